@@ -157,6 +157,16 @@ foreach t : unit_tests
   endif
 endforeach
 
+# A host built against the FIRST release's header (tests/abi_v1/gmss.h)
+# drives today's plugin through dlopen() only: no link to gmss at all.
+if fs.exists('tests/test_abi_v1.c')
+  abi_v1_exe = executable('test_abi_v1',
+    files('tests/test_abi_v1.c', 'tests/fixture_punch.c'),
+    c_args : ['-D_DEFAULT_SOURCE'], dependencies : [m_dep, dl_dep])
+  test('abi_v1', abi_v1_exe, env : test_env, protocol : 'tap',
+    timeout : 120, workdir : meson.project_build_root())
+endif
+
 # ---- benchmarks (not run by `meson test`) ---------------------------------
 foreach b : ['bench_op2', 'bench_srs', 'bench_recover', 'bench_pair',
              'bench_transient', 'bench_bound']

@@ -405,6 +405,163 @@ static void add_peer(void)
     closedir(d);
 }
 
+/* ---- full sessions: the whole chain on different jobs at once ----------
+ * Each thread owns a session (THREADS = 1) and runs gmss_run_job on a job
+ * of its own (the sample with different bound options and output names, all
+ * reading the same delivered files); the JSON summary of every concurrent
+ * run must equal the serial run of the same job byte for byte. */
+#define NJOB 3
+static char job_path[NJOB][1200];
+static char *job_serial[NJOB];
+static gmss_status job_serial_rc[NJOB];
+
+typedef struct job_worker {
+    int index;
+    int mismatches;
+    char first_bad[200];
+} job_worker;
+
+static char *run_summary(const char *job, gmss_status *rc)
+{
+    gmss_session *s = NULL;
+    *rc = api->session_create(&s);
+    if (*rc)
+        return NULL;
+    api->session_set_param(s, GMSS_PARAM_THREADS, 1);
+    const char *js = NULL;
+    *rc = api->run_job(s, job, &js);
+    char *copy = js ? strdup(js) : NULL;
+    api->session_destroy(s);
+    return copy;
+}
+
+static void *job_work(void *arg)
+{
+    job_worker *w = arg;
+    for (int r = 0; r < 2; r++) {
+        int j = (w->index + r) % NJOB;
+        gmss_status rc;
+        char *got = run_summary(job_path[j], &rc);
+        if (rc != job_serial_rc[j] || !got || !job_serial[j]
+            || strcmp(got, job_serial[j]) != 0) {
+            if (!w->mismatches++)
+                snprintf(w->first_bad, sizeof w->first_bad, "job %d: %s", j,
+                         rc ? api->last_error() : "summary differs");
+        }
+        free(got);
+    }
+    return NULL;
+}
+
+/* Job j: samples/sample.ini with its own basename, no HTML/punch, and
+ * different pair forms / combination rules / tuning per job. */
+static int write_job(const char *src, const char *dir, int j)
+{
+    static const char *variant[NJOB][3] = {
+        { "form = paper", "combine_lv = rss", "tuning = none" },
+        { "form = exact", "combine_lv = abs,qs+rss", "tuning = local" },
+        { "form = paper,srs-coupled", "combine_lv = rss", "tuning = global" },
+    };
+    FILE *in = fopen(src, "r");
+    snprintf(job_path[j], sizeof job_path[j], "%s/conc%d.ini", dir, j);
+    FILE *out = fopen(job_path[j], "w");
+    if (!in || !out) {
+        if (in)
+            fclose(in);
+        if (out)
+            fclose(out);
+        return -1;
+    }
+    char line[1024];
+    while (fgets(line, sizeof line, in)) {
+        if (!strncmp(line, "basename", 8))
+            fprintf(out, "basename = conc%d\n", j);
+        else if (!strncmp(line, "html", 4) || !strncmp(line, "punch", 5))
+            fprintf(out, "%.*s = no\n", (int)strcspn(line, " ="), line);
+        else if (!strncmp(line, "form", 4))
+            fprintf(out, "%s\n", variant[j][0]);
+        else if (!strncmp(line, "combine_lv", 10))
+            fprintf(out, "%s\n", variant[j][1]);
+        else if (!strncmp(line, "tuning", 6))
+            fprintf(out, "%s\n", variant[j][2]);
+        else
+            fputs(line, out);
+    }
+    fclose(in);
+    return fclose(out);
+}
+
+/* Valgrind runs the client with its preload library: the full-session
+ * part would take minutes there; ASan, TSan and the plain run cover it. */
+static int under_valgrind(void)
+{
+    const char *p = getenv("LD_PRELOAD");
+    return p && strstr(p, "vgpreload");
+}
+
+static void full_sessions(void)
+{
+    const char *root = getenv("GMSS_SOURCE_ROOT");
+    if (under_valgrind() || !root) {
+        printf("# full sessions skipped (%s)\n",
+               root ? "under valgrind" : "GMSS_SOURCE_ROOT not set");
+        return;
+    }
+    char dir[512], src[1024];
+    snprintf(dir, sizeof dir, "%s/sample", tmpdir);
+    snprintf(src, sizeof src, "%s/samples/sample.ini", root);
+    gmss_session *s = NULL;
+    int ok = mkdir(dir, 0755) == 0 && api->session_create(&s) == 0;
+    ok = ok && api->sample_write(s, dir) == 0;
+    if (s)
+        api->session_destroy(s);
+    CHECK(ok, "sample problem written for the full sessions");
+    if (!ok)
+        return;
+    int nj = 0;
+    for (int j = 0; j < NJOB; j++)
+        nj += write_job(src, dir, j) == 0;
+    CHECK(nj == NJOB, "%d job variants written", nj);
+    if (nj != NJOB)
+        return;
+    for (int j = 0; j < NJOB; j++) {
+        job_serial[j] = run_summary(job_path[j], &job_serial_rc[j]);
+        CHECK(job_serial_rc[j] == 0 && job_serial[j]
+              && strstr(job_serial[j], "\"status\":\"ok\""),
+              "serial run of job %d: %s", j,
+              job_serial_rc[j] ? api->last_error() : "ok");
+    }
+    CHECK(job_serial[0] && job_serial[1] && job_serial[2]
+          && strcmp(job_serial[0], job_serial[1]) != 0
+          && strcmp(job_serial[1], job_serial[2]) != 0,
+          "the three jobs give three different summaries");
+    pthread_t th[NJOB];
+    job_worker w[NJOB];
+    int started = 0;
+    for (int t = 0; t < NJOB; t++) {
+        memset(&w[t], 0, sizeof w[t]);
+        w[t].index = t;
+        if (pthread_create(&th[t], NULL, job_work, &w[t]) == 0)
+            started++;
+        else
+            w[t].mismatches = -2;
+    }
+    for (int t = 0; t < NJOB; t++)
+        if (w[t].mismatches != -2)
+            pthread_join(th[t], NULL);
+    CHECK(started == NJOB, "%d session threads started", started);
+    for (int t = 0; t < NJOB; t++)
+        CHECK(w[t].mismatches == 0, "session thread %d: 2 whole runs, "
+              "summaries identical to the serial runs (%d differ%s%s)", t,
+              w[t].mismatches, w[t].mismatches ? ": " : "", w[t].first_bad);
+    for (int j = 0; j < NJOB; j++)
+        free(job_serial[j]);
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    if (system(cmd) != 0)
+        printf("# could not remove %s\n", dir);
+}
+
 int main(void)
 {
     const char *plugin = getenv("GMSS_PLUGIN");
@@ -477,6 +634,7 @@ int main(void)
               "this thread's message for every refused file (%d wrong)", t,
               w[t].errors_wrong);
     }
+    full_sessions();
     for (int i = 0; i < nfixture; i++)
         unlink(files[i]);
     rmdir(tmpdir);

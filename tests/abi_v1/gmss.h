@@ -1,0 +1,462 @@
+/*
+ * gmss.h — the public C ABI of libgmss.so.1
+ *
+ * gmss computes generalized-modal-shock-spectra bounds on a spacecraft's
+ * loads (Trubert & Salama, JPL 1979) from NASTRAN results.  This header is
+ * the whole public interface; the `gmss` command is built on it alone.
+ *
+ * CONVENTIONS (read once, they hold for every function)
+ *
+ *  Status.  Every function that can fail returns a gmss_status: GMSS_OK (0)
+ *    on success, a negative value naming the class of error otherwise.  On
+ *    failure the message of the error (what went wrong and where: file,
+ *    table, record, byte offset, offending value) is available on the same
+ *    thread from gmss_last_error() until the next failing call on that
+ *    thread.  Output arguments are left untouched on failure unless stated.
+ *
+ *  Handles.  All objects are opaque and come in create/destroy pairs:
+ *    gmss_session (settings, callbacks) and gmss_file (what one input file
+ *    held).  A destroy function accepts NULL.  Objects are independent:
+ *    separate sessions and files may be used concurrently from different
+ *    threads; one object must not be used by two threads at once.
+ *
+ *  Ownership.  Strings and arrays returned through `const` pointers are
+ *    BORROWED: they belong to the object they came from and stay valid until
+ *    that object is destroyed.  Arrays the caller passes in are written up
+ *    to the capacity the caller states and never kept.
+ *
+ *  Options.  Settings are made one at a time by key on a session
+ *    (gmss_session_set_param), zstd-style.  Keys below 1000 are stable;
+ *    keys from GMSS_PARAM_EXPERIMENTAL_BASE (1000) up may change or vanish
+ *    in any release.
+ *
+ *  Side effects.  The library never prints, never exits and never aborts on
+ *    bad input; it never modifies input files and keeps no global mutable
+ *    state.  Notices and progress reach the host only through the callbacks
+ *    set on a session.
+ *
+ *  Plugin use.  A host that dlopen()s the library needs one symbol:
+ *    gmss_plugin_entry(), which returns a versioned, size-prefixed table of
+ *    pointers to every function below.  The same functions are exported
+ *    directly for ordinary linking.
+ */
+#ifndef GMSS_H
+#define GMSS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(__GNUC__)
+#define GMSS_API __attribute__((visibility("default")))
+#else
+#define GMSS_API
+#endif
+
+/* ---- versions --------------------------------------------------------- */
+
+/** Library version this header describes: major*10000 + minor*100 + patch. */
+#define GMSS_VERSION_MAJOR 0
+#define GMSS_VERSION_MINOR 1
+#define GMSS_VERSION_PATCH 0
+#define GMSS_VERSION_NUMBER \
+    (GMSS_VERSION_MAJOR * 10000 + GMSS_VERSION_MINOR * 100 + GMSS_VERSION_PATCH)
+
+/** ABI generation of the plugin entry table (GMSS_1 symbol version). */
+#define GMSS_ABI_VERSION 1
+
+/** Version of the library actually loaded, encoded as GMSS_VERSION_NUMBER. */
+GMSS_API unsigned gmss_version(void);
+
+/** The same as a string, e.g. "0.1.0".  Static storage; never NULL. */
+GMSS_API const char *gmss_version_string(void);
+
+/* ---- status and errors ------------------------------------------------ */
+
+/** Result of every fallible call.  Numbers are stable. */
+typedef enum gmss_status {
+    GMSS_OK = 0,             /**< success */
+    GMSS_E_ARG = -1,         /**< invalid argument from the caller (NULL
+                                  handle, index out of range, bad key or
+                                  value); nothing was done */
+    GMSS_E_IO = -2,          /**< a file could not be opened, read or
+                                  written (missing, directory, permission,
+                                  disk full) */
+    GMSS_E_FORMAT = -3,      /**< input file malformed: truncated, record
+                                  length that lies, NaN where a number is
+                                  required, inconsistent counts */
+    GMSS_E_UNSUPPORTED = -4, /**< input valid but uses a feature gmss does
+                                  not implement (e.g. complex OP4) */
+    GMSS_E_NOMEM = -5,       /**< memory allocation failed */
+    GMSS_E_LIMIT = -6,       /**< input exceeds a hard limit (a count
+                                  larger than the file could hold, or than
+                                  the documented maxima) */
+    GMSS_E_NUMERIC = -7,     /**< numerical failure: singular matrix, root
+                                  count mismatch, non-convergence */
+    GMSS_E_NOTFOUND = -8,    /**< the requested item (subcase, mode, grid,
+                                  matrix) is not in the object */
+    GMSS_E_STATE = -9,       /**< call made in a state that does not allow
+                                  it */
+    GMSS_E_CANCELLED = -10,  /**< the host's progress callback asked to stop */
+    GMSS_E_INTERNAL = -11    /**< a bug in gmss; please report it */
+} gmss_status;
+
+/** Short constant name of a status ("GMSS_E_FORMAT"); "unknown" otherwise. */
+GMSS_API const char *gmss_status_name(gmss_status status);
+
+/**
+ * Message of the last failing call on this thread (thread-local storage,
+ * valid until the next failing call on the same thread).  Empty string when
+ * no call has failed on this thread.  Never NULL.
+ */
+GMSS_API const char *gmss_last_error(void);
+
+/* ---- sessions ---------------------------------------------------------- */
+
+typedef struct gmss_session gmss_session;
+
+/** Levels of log messages, most severe first. */
+typedef enum gmss_log_level {
+    GMSS_LOG_ERROR = 1,
+    GMSS_LOG_WARNING = 2,
+    GMSS_LOG_NOTICE = 3,  /**< something the user should know (a skipped
+                               element type, a default taken) */
+    GMSS_LOG_INFO = 4,    /**< progress narration */
+    GMSS_LOG_DEBUG = 5
+} gmss_log_level;
+
+/**
+ * Log callback.  `msg` is borrowed for the duration of the call.  Called on
+ * the thread that made the library call; must not call back into the same
+ * session.
+ */
+typedef void (*gmss_log_fn)(void *user, int level, const char *msg);
+
+/**
+ * Progress callback: `stage` names the work ("read", ...), `fraction` is in
+ * [0, 1].  Return 0 to continue, nonzero to cancel (the running call then
+ * returns GMSS_E_CANCELLED, leaving no partial output).  Same threading
+ * rules as the log callback.
+ */
+typedef int (*gmss_progress_fn)(void *user, const char *stage,
+                                double fraction);
+
+/** Session parameters (gmss_session_set_param keys). */
+typedef enum gmss_param {
+    /** Threads numerics may use; 0 = as many as the machine has (default),
+        1 = serial.  Range 0..1024. */
+    GMSS_PARAM_THREADS = 1,
+    /** Most verbose level passed to the log callback (default
+        GMSS_LOG_NOTICE). Range GMSS_LOG_ERROR..GMSS_LOG_DEBUG. */
+    GMSS_PARAM_LOG_LEVEL = 2,
+
+    /** Reading: only this subcase (0 = all, the default). */
+    GMSS_PARAM_READ_SUBCASE = 100,
+    /** Reading: load mode shapes (1, default) or only eigenvalues (0). */
+    GMSS_PARAM_READ_SHAPES = 101,
+    /** Reading: load per-mode element results (1, default) or not (0). */
+    GMSS_PARAM_READ_ELEMENTS = 102,
+    /** Reading: load matrices (1, default) or not (0). */
+    GMSS_PARAM_READ_MATRICES = 103,
+
+    /** First experimental key: no stability guaranteed from here up. */
+    GMSS_PARAM_EXPERIMENTAL_BASE = 1000
+} gmss_param;
+
+/** Create a session with default parameters.  *out receives the handle. */
+GMSS_API gmss_status gmss_session_create(gmss_session **out);
+
+/** Destroy a session (NULL is allowed).  Files read through it stay valid. */
+GMSS_API void gmss_session_destroy(gmss_session *s);
+
+/** Set one parameter.  GMSS_E_ARG for an unknown key or out-of-range value
+    (the message names both). */
+GMSS_API gmss_status gmss_session_set_param(gmss_session *s, gmss_param key,
+                                            int64_t value);
+
+/** Read one parameter's current value into *value. */
+GMSS_API gmss_status gmss_session_get_param(const gmss_session *s,
+                                            gmss_param key, int64_t *value);
+
+/** Install (or, with fn == NULL, remove) the log callback. */
+GMSS_API gmss_status gmss_session_set_log(gmss_session *s, gmss_log_fn fn,
+                                          void *user);
+
+/** Install (or, with fn == NULL, remove) the progress callback. */
+GMSS_API gmss_status gmss_session_set_progress(gmss_session *s,
+                                               gmss_progress_fn fn,
+                                               void *user);
+
+/* ---- reading result files ---------------------------------------------- */
+
+typedef struct gmss_file gmss_file;
+
+/**
+ * Read a NASTRAN result or matrix file: OP2 (either endianness, 32/64-bit
+ * words, MSC/NX), punch (.pch), MSC-layout HDF5 (.h5), OP4 (text/binary),
+ * or CSV tables.  The format is detected from the content, not the name.
+ * What is loaded follows the session's GMSS_PARAM_READ_* settings.  Notices
+ * (e.g. skipped element types) go to the log callback and are kept in the
+ * file object (gmss_file_notice).  On success *out owns everything read;
+ * free it with gmss_file_destroy.  On failure *out is set to NULL.
+ */
+GMSS_API gmss_status gmss_file_read(gmss_session *s, const char *path,
+                                    gmss_file **out);
+
+/** Destroy a file object (NULL is allowed). */
+GMSS_API void gmss_file_destroy(gmss_file *f);
+
+/**
+ * What kind of file it was.  Any output pointer may be NULL.
+ *   format      "op2", "punch", "hdf5", "op4" or "csv" (borrowed)
+ *   variant     e.g. "MSC", "NX", "text", "binary" (borrowed, may be "")
+ *   big_endian  1 big-endian, 0 little-endian, -1 not applicable
+ *   word_bytes  4 or 8 for binary formats, 0 not applicable
+ */
+GMSS_API gmss_status gmss_file_format(const gmss_file *f, const char **format,
+                                      const char **variant, int *big_endian,
+                                      int *word_bytes);
+
+/** Number of tables / datasets / blocks found in the file (inventory). */
+GMSS_API gmss_status gmss_file_table_count(const gmss_file *f, size_t *n);
+
+/**
+ * Inventory entry idx (0-based): its name, byte offset in the file (-1 when
+ * not meaningful), size in bytes (-1 unknown) and a short description.
+ * Borrowed strings.  Any output pointer may be NULL.
+ */
+GMSS_API gmss_status gmss_file_table(const gmss_file *f, size_t idx,
+                                     const char **name, int64_t *offset,
+                                     int64_t *size, const char **what);
+
+/** Number of notices the reader recorded (skipped types, defaults). */
+GMSS_API gmss_status gmss_file_notice_count(const gmss_file *f, size_t *n);
+
+/** Notice idx (borrowed string). */
+GMSS_API gmss_status gmss_file_notice(const gmss_file *f, size_t idx,
+                                      const char **text);
+
+/* ---- modes ---------------------------------------------------------------
+ * Modes are grouped by subcase.  Every function taking `subcase` accepts a
+ * subcase id as the file numbers it, or 0 for the first subcase in the file.
+ * GMSS_E_NOTFOUND when the subcase is absent.
+ */
+
+/** Number of subcases holding modes. */
+GMSS_API gmss_status gmss_file_subcase_count(const gmss_file *f, size_t *n);
+
+/** Subcase id of the idx-th subcase (file order). */
+GMSS_API gmss_status gmss_file_subcase_id(const gmss_file *f, size_t idx,
+                                          int32_t *subcase);
+
+/** Title the file gives the subcase (borrowed, may be ""). */
+GMSS_API gmss_status gmss_modes_title(const gmss_file *f, int32_t subcase,
+                                      const char **title);
+
+/** Number of modes in a subcase. */
+GMSS_API gmss_status gmss_modes_count(const gmss_file *f, int32_t subcase,
+                                      size_t *n);
+
+/**
+ * Mode table of a subcase, in file order: mode id, eigenvalue (rad/s)^2,
+ * circular frequency (rad/s), frequency (Hz), generalized mass (NaN when the
+ * file carries none).  Each array, when not NULL, must hold `cap` entries;
+ * min(cap, count) entries are written.  Values are as the file gives them.
+ */
+GMSS_API gmss_status gmss_modes_get(const gmss_file *f, int32_t subcase,
+                                    size_t cap, int32_t *id,
+                                    double *eigenvalue, double *radians,
+                                    double *cycles, double *genmass);
+
+/** Number of points (grids, scalar points) carrying shapes in a subcase. */
+GMSS_API gmss_status gmss_points_count(const gmss_file *f, int32_t subcase,
+                                       size_t *n);
+
+/**
+ * Points of a subcase in ascending id order: id, kind (1 grid, 2 scalar,
+ * 3 extra, 7 fluid) and output coordinate system id (-1 unknown).  Arrays
+ * as in gmss_modes_get.
+ */
+GMSS_API gmss_status gmss_points_get(const gmss_file *f, int32_t subcase,
+                                     size_t cap, int32_t *id, int32_t *kind,
+                                     int32_t *cd);
+
+/**
+ * Shape of mode `mode_id` at point `point_id`: out[0..5] = T1 T2 T3 R1 R2 R3
+ * in the point's output coordinate system, exactly as stored in the file
+ * (no renormalisation).  Scalar points fill out[0], the rest 0.
+ * GMSS_E_NOTFOUND when the mode or point is absent or the file has no shapes.
+ */
+GMSS_API gmss_status gmss_shape_get(const gmss_file *f, int32_t subcase,
+                                    int32_t mode_id, int32_t point_id,
+                                    double out[6]);
+
+/* ---- per-mode element results ------------------------------------------- */
+
+/** Result kinds. */
+#define GMSS_RESULT_FORCE 1
+#define GMSS_RESULT_STRESS 2
+#define GMSS_RESULT_STRAIN 3
+
+/** Number of element-result blocks (one per table and element type). */
+GMSS_API gmss_status gmss_elemres_count(const gmss_file *f, int32_t subcase,
+                                        size_t *n);
+
+/**
+ * Block idx: source table ("OEF1X", "ELEMENT_FORCE/BAR"...), element type
+ * ("CBAR"), kind (GMSS_RESULT_*), number of components per row and number of
+ * rows ("items": an element at one end/station/node/fibre).  Borrowed
+ * strings; any output may be NULL.
+ */
+GMSS_API gmss_status gmss_elemres_info(const gmss_file *f, int32_t subcase,
+                                       size_t idx, const char **table,
+                                       const char **etype, int32_t *kind,
+                                       int32_t *ncomp, int64_t *nitem);
+
+/** Name of component `comp` of block idx, as the file names it. */
+GMSS_API gmss_status gmss_elemres_component(const gmss_file *f,
+                                            int32_t subcase, size_t idx,
+                                            int32_t comp, const char **name);
+
+/**
+ * Values of block idx for the mode at position `mode_index` (0-based, the
+ * order of gmss_modes_get).  Borrowed pointers: eid[nitem], sub[nitem]
+ * (sub-location index, 0 when an element has one row), and
+ * values[nitem * ncomp] row-major.  Any output may be NULL.
+ */
+GMSS_API gmss_status gmss_elemres_values(const gmss_file *f, int32_t subcase,
+                                         size_t idx, size_t mode_index,
+                                         const int32_t **eid,
+                                         const int32_t **sub,
+                                         const double **values);
+
+/* ---- geometry, mass properties, matrices, tables ------------------------ */
+
+/** Number of grids with geometry (GEOM1/BGPDT, HDF5 INPUT/NODE/GRID). */
+GMSS_API gmss_status gmss_grid_count(const gmss_file *f, size_t *n);
+
+/** Grid idx: id, coordinate system of x (cp), output system (cd), x[3]. */
+GMSS_API gmss_status gmss_grid_get(const gmss_file *f, size_t idx,
+                                   int32_t *id, int32_t *cp, int32_t *cd,
+                                   double x[3]);
+
+/**
+ * Grid point weight generator output (OGPWG): the 6x6 rigid-body mass
+ * matrix about the reference point, row-major, and that point's id.
+ * GMSS_E_NOTFOUND when the file has none.
+ */
+GMSS_API gmss_status gmss_gpwg_get(const gmss_file *f, double mo[36],
+                                   int32_t *ref_point);
+
+/** Number of matrices (OUTPUT2 DMAP, OP4, DMIG). */
+GMSS_API gmss_status gmss_matrix_count(const gmss_file *f, size_t *n);
+
+/** Matrix idx: name (borrowed), rows, columns, stored nonzeros, NASTRAN
+    form (1 square, 2 rectangular, 6 symmetric, ...). */
+GMSS_API gmss_status gmss_matrix_info(const gmss_file *f, size_t idx,
+                                      const char **name, int32_t *nrow,
+                                      int32_t *ncol, int64_t *nnz,
+                                      int32_t *form);
+
+/** Matrix idx in compressed sparse column form, borrowed: colptr[ncol+1],
+    rowind[nnz] (0-based), val[nnz]. */
+GMSS_API gmss_status gmss_matrix_csc(const gmss_file *f, size_t idx,
+                                     const int64_t **colptr,
+                                     const int32_t **rowind,
+                                     const double **val);
+
+/** Number of numeric tables (CSV time histories). */
+GMSS_API gmss_status gmss_series_count(const gmss_file *f, size_t *n);
+
+/** Table idx: name, rows, columns and its data row-major [nrow][ncol]
+    (borrowed). */
+GMSS_API gmss_status gmss_series_get(const gmss_file *f, size_t idx,
+                                     const char **name, int32_t *nrow,
+                                     int32_t *ncol, const double **data);
+
+/** Name of column `col` of table idx (borrowed). */
+GMSS_API gmss_status gmss_series_column(const gmss_file *f, size_t idx,
+                                        int32_t col, const char **name);
+
+/* ---- plugin entry table ------------------------------------------------- */
+
+/**
+ * Table of every public function, for hosts that dlopen() the plugin.
+ * `struct_size` is sizeof the table the library was built with: members are
+ * only ever appended, so a host compiled against an older header reads the
+ * members it knows and checks `struct_size` before touching newer ones.
+ * `abi_version` is GMSS_ABI_VERSION of the library.
+ */
+typedef struct gmss_api {
+    size_t struct_size;
+    unsigned abi_version;
+    unsigned (*version)(void);
+    const char *(*version_string)(void);
+    const char *(*status_name)(gmss_status);
+    const char *(*last_error)(void);
+    gmss_status (*session_create)(gmss_session **);
+    void (*session_destroy)(gmss_session *);
+    gmss_status (*session_set_param)(gmss_session *, gmss_param, int64_t);
+    gmss_status (*session_get_param)(const gmss_session *, gmss_param,
+                                     int64_t *);
+    gmss_status (*session_set_log)(gmss_session *, gmss_log_fn, void *);
+    gmss_status (*session_set_progress)(gmss_session *, gmss_progress_fn,
+                                        void *);
+    gmss_status (*file_read)(gmss_session *, const char *, gmss_file **);
+    void (*file_destroy)(gmss_file *);
+    gmss_status (*file_format)(const gmss_file *, const char **,
+                               const char **, int *, int *);
+    gmss_status (*file_table_count)(const gmss_file *, size_t *);
+    gmss_status (*file_table)(const gmss_file *, size_t, const char **,
+                              int64_t *, int64_t *, const char **);
+    gmss_status (*file_notice_count)(const gmss_file *, size_t *);
+    gmss_status (*file_notice)(const gmss_file *, size_t, const char **);
+    gmss_status (*file_subcase_count)(const gmss_file *, size_t *);
+    gmss_status (*file_subcase_id)(const gmss_file *, size_t, int32_t *);
+    gmss_status (*modes_title)(const gmss_file *, int32_t, const char **);
+    gmss_status (*modes_count)(const gmss_file *, int32_t, size_t *);
+    gmss_status (*modes_get)(const gmss_file *, int32_t, size_t, int32_t *,
+                             double *, double *, double *, double *);
+    gmss_status (*points_count)(const gmss_file *, int32_t, size_t *);
+    gmss_status (*points_get)(const gmss_file *, int32_t, size_t, int32_t *,
+                              int32_t *, int32_t *);
+    gmss_status (*shape_get)(const gmss_file *, int32_t, int32_t, int32_t,
+                             double[6]);
+    gmss_status (*elemres_count)(const gmss_file *, int32_t, size_t *);
+    gmss_status (*elemres_info)(const gmss_file *, int32_t, size_t,
+                                const char **, const char **, int32_t *,
+                                int32_t *, int64_t *);
+    gmss_status (*elemres_component)(const gmss_file *, int32_t, size_t,
+                                     int32_t, const char **);
+    gmss_status (*elemres_values)(const gmss_file *, int32_t, size_t, size_t,
+                                  const int32_t **, const int32_t **,
+                                  const double **);
+    gmss_status (*grid_count)(const gmss_file *, size_t *);
+    gmss_status (*grid_get)(const gmss_file *, size_t, int32_t *, int32_t *,
+                            int32_t *, double[3]);
+    gmss_status (*gpwg_get)(const gmss_file *, double[36], int32_t *);
+    gmss_status (*matrix_count)(const gmss_file *, size_t *);
+    gmss_status (*matrix_info)(const gmss_file *, size_t, const char **,
+                               int32_t *, int32_t *, int64_t *, int32_t *);
+    gmss_status (*matrix_csc)(const gmss_file *, size_t, const int64_t **,
+                              const int32_t **, const double **);
+    gmss_status (*series_count)(const gmss_file *, size_t *);
+    gmss_status (*series_get)(const gmss_file *, size_t, const char **,
+                              int32_t *, int32_t *, const double **);
+    gmss_status (*series_column)(const gmss_file *, size_t, int32_t,
+                                 const char **);
+} gmss_api;
+
+/** The entry table (static storage, never NULL). */
+GMSS_API const gmss_api *gmss_plugin_entry(void);
+
+/** Signature of gmss_plugin_entry, for dlsym(). */
+typedef const gmss_api *(*gmss_plugin_entry_fn)(void);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* GMSS_H */
