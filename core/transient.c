@@ -2,8 +2,10 @@
  * doc/transient.md (method.md §9). */
 #include "transient.h"
 
+#include <complex.h>
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -393,10 +395,669 @@ static void peak_update(const double *Xb, size_t rows, size_t ld, size_t nb,
         }
 }
 
+/* Reset the peaks the caller asked for. */
+static void peaks_reset(const gm_tr_outputs *out, size_t n, size_t p)
+{
+    if (!out)
+        return;
+    double *pk[3] = {out->peak_x, out->peak_v, out->peak_a};
+    for (int q = 0; q < 3; q++)
+        if (pk[q])
+            for (size_t i = 0; i < n; i++)
+                pk[q][i] = 0.0;
+    if (out->peak_k_x)
+        for (size_t i = 0; i < n; i++)
+            out->peak_k_x[i] = 0;
+    if (out->peak_y)
+        for (size_t i = 0; i < p; i++)
+            out->peak_y[i] = 0.0;
+    if (out->peak_k_y)
+        for (size_t i = 0; i < p; i++)
+            out->peak_k_y[i] = 0;
+}
+
+/* Peaks and histories of the output combinations of one block. */
+static void outputs_block(const gm_tr_outputs *out, const double *Yb,
+                          size_t p, size_t nb, size_t k0)
+{
+    if (out->peak_y)
+        peak_update(Yb, p, p, nb, k0, out->peak_y, out->peak_k_y);
+    for (size_t j = 0; j < nb; j++)
+        for (size_t h = 0; h < out->nh; h++)
+            out->hist[h + out->ldh * (k0 + j)] =
+                Yb[out->hist_rows[h] + p * j];
+}
+
+/* The problem after validation: M = Lm Lm^T, the state-space matrices and
+ * the output maps folded onto the state (shared by both paths). */
+typedef struct lti_prep {
+    size_t n, m, p;
+    const double *A;   /* 2n x 2n (ld 2n); rows n..2n-1 = [-M^-1K -M^-1C] */
+    const double *Bz;  /* 2n x m (ld 2n); rows n.. = M^-1 B */
+    const double *Dz;  /* p x 2n: y = Dz z + Df f */
+    const double *Df;  /* p x m, used when out->Ca */
+} lti_prep;
+
+/* ---------------------------------------------------------------------- */
+/* Dense path: z_{k+1} = Phi z_k + Gamma0 f_k + Gamma1 f_{k+1}              */
+
+static int dense_path(const lti_prep *pr, double dt, size_t nt,
+                      const double *F, size_t ldf, const double *x0,
+                      const double *v0, const gm_tr_outputs *out,
+                      gm_err *err)
+{
+    size_t n = pr->n, m = pr->m, p = pr->p, n2 = 2 * n, b = GM_TR_BLOCK;
+    int st;
+    /* Phi (4n^2), G0, G1 (2nm each), blocks Zb (2n b), Gb (2n b),
+     * Ab (n b), Yb (p b), z next (2n) */
+    double *Phi = alloc_doubles(n2 * n2), *G0 = alloc_doubles(n2 * m),
+           *G1 = alloc_doubles(n2 * m), *Zb = alloc_doubles(n2 * b),
+           *Gb = alloc_doubles(n2 * b), *Ab = alloc_doubles(n * b),
+           *zn = alloc_doubles(n2), *Yb = p ? alloc_doubles(p * b) : NULL;
+    if (!Phi || !G0 || !G1 || !Zb || !Gb || !Ab || !zn || (p && !Yb)) {
+        st = gm_err_set(err, GMSS_E_NOMEM,
+                        "transient: cannot allocate the discretised system "
+                        "(n = %zu, m = %zu, p = %zu)",
+                        n, m, p);
+        goto done;
+    }
+    st = gm_tr_foh(n2, m, pr->A, n2, pr->Bz, n2, dt, Phi, n2, G0, G1, n2,
+                   err);
+    if (st) {
+        gm_err_prefix(err, "transient: ");
+        goto done;
+    }
+    const double *Arow = pr->A + n, *MiB = pr->Bz + n; /* ld n2 */
+
+    for (size_t i = 0; i < n; i++) {
+        Zb[i] = x0 ? x0[i] : 0.0;
+        Zb[n + i] = v0 ? v0[i] : 0.0;
+    }
+    peaks_reset(out, n, p);
+    int want_a = out && out->peak_a;
+    int want_y = p > 0 && (out->peak_y || out->nh > 0);
+
+    for (size_t k0 = 0; k0 < nt; k0 += b) {
+        size_t nb = nt - k0 < b ? nt - k0 : b;
+        /* steps k0 .. k0+ns-1 (the last block stops at sample nt-1) */
+        size_t ns = k0 + nb < nt ? nb : nb - 1;
+        if (ns > 0) { /* Gb = Gamma0 F_k + Gamma1 F_{k+1} [one dgemm each] */
+            gemm('N', 'N', n2, ns, m, 1.0, G0, n2, F + ldf * k0, ldf, 0.0,
+                 Gb, n2);
+            gemm('N', 'N', n2, ns, m, 1.0, G1, n2, F + ldf * (k0 + 1), ldf,
+                 1.0, Gb, n2);
+        }
+        for (size_t j = 0; j < ns; j++) { /* z_{k+1} = Phi z_k + g_k */
+            double *dst = j + 1 < nb ? Zb + n2 * (j + 1) : zn;
+            memcpy(dst, Gb + n2 * j, n2 * sizeof *dst);
+            gemv(n2, n2, Phi, n2, Zb + n2 * j, dst);
+        }
+        for (size_t i = 0; i < n2 * nb; i++)
+            if (!isfinite(Zb[i])) {
+                st = gm_err_set(err, GMSS_E_NUMERIC,
+                                "transient: state %zu became non-finite "
+                                "at sample %zu (unstable system?)",
+                                i % n2, k0 + i / n2);
+                goto done;
+            }
+        if (out) {
+            if (out->peak_x)
+                peak_update(Zb, n, n2, nb, k0, out->peak_x, out->peak_k_x);
+            if (out->peak_v)
+                peak_update(Zb + n, n, n2, nb, k0, out->peak_v, NULL);
+        }
+        if (want_a) { /* a = [-M^-1 K, -M^-1 C] z + M^-1 B f */
+            gemm('N', 'N', n, nb, n2, 1.0, Arow, n2, Zb, n2, 0.0, Ab, n);
+            gemm('N', 'N', n, nb, m, 1.0, MiB, n2, F + ldf * k0, ldf, 1.0,
+                 Ab, n);
+            peak_update(Ab, n, n, nb, k0, out->peak_a, NULL);
+        }
+        if (want_y) { /* y = Dz z + Df f */
+            gemm('N', 'N', p, nb, n2, 1.0, pr->Dz, p, Zb, n2, 0.0, Yb, p);
+            if (out->Ca)
+                gemm('N', 'N', p, nb, m, 1.0, pr->Df, p, F + ldf * k0, ldf,
+                     1.0, Yb, p);
+            outputs_block(out, Yb, p, nb, k0);
+        }
+        if (k0 + nb < nt)
+            memcpy(Zb, zn, n2 * sizeof *Zb);
+    }
+    st = GMSS_OK;
+done:
+    free(Phi);
+    free(G0);
+    free(G1);
+    free(Zb);
+    free(Gb);
+    free(Ab);
+    free(zn);
+    free(Yb);
+    return st;
+}
+
+/* ---------------------------------------------------------------------- */
+/* Modal path: diagonalised state matrix, one scalar FOH map per mode       */
+
+/* The modal path does not apply (reason in *why); the caller falls back. */
+#define GM_TR_NOT_MODAL 1000
+
+/* Scalar first-order hold for eta' = lambda eta + u(t), u linear over a
+ * step h:  eta_{k+1} = mu eta_k + g0 u_k + g1 u_{k+1} with x = lambda h,
+ * mu = e^x, g1 = h phi2(x), g0 = h (phi1(x) - phi2(x)),
+ * phi1 = (e^x - 1)/x, phi2 = (e^x - 1 - x)/x^2 (the scalar case of the
+ * Van Loan blocks H0 = h phi1, H1 = h phi2).  Taylor series below
+ * |x| = 1/2 (no cancellation; 24 terms leave < 1e-30). */
+static void foh_scalar(double complex x, double h, double complex *mu,
+                       double complex *g0, double complex *g1)
+{
+    double complex e = cexp(x), p1, p2;
+    if (cabs(x) < 0.5) {
+        /* phi_k(x) = sum_j x^j / (j + k)!  (Horner from the top) */
+        double complex s1 = 0.0, s2 = 0.0;
+        for (int j = 24; j >= 0; j--) {
+            double f1 = 1.0, f2 = 1.0; /* 1/(j+1)!, 1/(j+2)! */
+            for (int q = 2; q <= j + 1; q++)
+                f1 /= (double)q;
+            f2 = f1 / (double)(j + 2);
+            s1 = s1 * x + f1;
+            s2 = s2 * x + f2;
+        }
+        p1 = s1;
+        p2 = s2;
+    } else {
+        p1 = (e - 1.0) / x;
+        p2 = (e - 1.0 - x) / (x * x);
+    }
+    *mu = e;
+    *g1 = h * p2;
+    *g0 = h * (p1 - p2);
+}
+
+/* Coordinates whose rows and columns of K and C are all exactly zero. */
+static size_t rigid_coords(const gm_tr_system *sys, size_t *J, size_t *Fi)
+{
+    size_t n = sys->n, ld = sys->ldm, r = 0, f = 0;
+    for (size_t j = 0; j < n; j++) {
+        int zero = 1;
+        for (size_t i = 0; i < n && zero; i++) {
+            zero = sys->K[i + ld * j] == 0.0 && sys->K[j + ld * i] == 0.0;
+            if (zero && sys->C)
+                zero = sys->C[i + ld * j] == 0.0 && sys->C[j + ld * i] == 0.0;
+        }
+        if (zero)
+            J[r++] = j;
+        else
+            Fi[f++] = j;
+    }
+    return r;
+}
+
+static double Bent(const gm_tr_system *sys, size_t i, size_t j)
+{
+    return sys->B ? sys->B[i + sys->ldb * j] : (i == j ? 1.0 : 0.0);
+}
+
+/* Modal-path transformation and coefficients.
+ * w = {a (r); a' (r); xi (2nf)}: z = T w.  For the rigid coordinates J and
+ * the others Fc, with H = M_rr^-1 M_rf, G = M_rr^-1 B_r,
+ *   x_J = a - H b, x_F = b,  {b; b'} = D Vb xi
+ * where b solves the M-orthogonally reduced elastic system
+ *   Ms b'' + C_ff b' + K_ff b = Bs f,  Ms = M_ff - M_fr H,
+ *   Bs = B_f - M_fr G,
+ * and a'' = G f (exact, since K and C vanish on J's rows and columns and
+ * M-orthogonality removes the mass coupling).  D = dgebal scaling, Vb the
+ * eigenvectors of D^-1 Af D, Af = [0 I; -Ms^-1 K_ff, -Ms^-1 C_ff]. */
+typedef struct modal_sys {
+    size_t n, m, r, nf, nw;   /* nw = 2n = rows of w */
+    double *T;                /* 2n x 2n, ld 2n */
+    double *P;                /* (r + 2nf) x m: u = P f  ([G; Vb^-1 D^-1 Bzf]) */
+    double complex *mu, *g0, *g1; /* [2nf] (a pair stored at its first) */
+    unsigned char *kind;      /* [2nf]: 0 real, 1 first of a pair, 2 second */
+    double *w0;               /* [2n] initial w */
+    double rcond;
+} modal_sys;
+
+static void modal_free(modal_sys *ms)
+{
+    free(ms->T);
+    free(ms->P);
+    free(ms->mu);
+    free(ms->g0);
+    free(ms->g1);
+    free(ms->kind);
+    free(ms->w0);
+    memset(ms, 0, sizeof *ms);
+}
+
+static int modal_setup(const gm_tr_system *sys, const double *Lm, double dt,
+                       const double *x0, const double *v0, modal_sys *ms,
+                       char *why, size_t whylen, gm_err *err)
+{
+    size_t n = sys->n, m = sys->m, ld = sys->ldm;
+    memset(ms, 0, sizeof *ms);
+    (void)Lm;
+    int st = GMSS_OK;
+    size_t *J = calloc(n, sizeof *J), *Fc = calloc(n, sizeof *Fc);
+    double *Mrr = NULL, *X = NULL, *Ms = NULL, *Af = NULL, *Bzf = NULL,
+           *Vb = NULL, *LU = NULL, *wr = NULL, *wi = NULL, *dsc = NULL,
+           *work = NULL, *Vx = NULL, *y0 = NULL;
+    gm_lapack_int *ipiv = NULL, *iwork = NULL;
+    if (!J || !Fc) {
+        st = gm_err_set(err, GMSS_E_NOMEM, "transient: out of memory");
+        goto done;
+    }
+    size_t r = rigid_coords(sys, J, Fc), nf = n - r, f2 = 2 * nf;
+    ms->n = n, ms->m = m, ms->r = r, ms->nf = nf, ms->nw = 2 * n;
+    ms->T = alloc_doubles(4 * n * n);
+    ms->P = alloc_doubles((r + f2) * m);
+    ms->w0 = alloc_doubles(2 * n);
+    ms->mu = calloc(f2 + 1, sizeof *ms->mu);
+    ms->g0 = calloc(f2 + 1, sizeof *ms->g0);
+    ms->g1 = calloc(f2 + 1, sizeof *ms->g1);
+    ms->kind = calloc(f2 + 1, 1);
+    /* X = M_rr^-1 [M_rf, B_r] (r x (nf + m)) */
+    Mrr = alloc_doubles(r * r + 1);
+    X = alloc_doubles(r * (nf + m) + 1);
+    Ms = alloc_doubles(nf * nf + 1);
+    Af = alloc_doubles(f2 * f2 + 1);
+    Bzf = alloc_doubles(f2 * m + 1);
+    y0 = alloc_doubles(f2 + 1);
+    if (!ms->T || !ms->P || !ms->w0 || !ms->mu || !ms->g0 || !ms->g1 ||
+        !ms->kind || !Mrr || !X || !Ms || !Af || !Bzf || !y0) {
+        st = gm_err_set(err, GMSS_E_NOMEM,
+                        "transient: cannot allocate the modal system "
+                        "(n = %zu)",
+                        n);
+        goto done;
+    }
+    gm_lapack_int info = 0;
+    if (r > 0) {
+        for (size_t b = 0; b < r; b++)
+            for (size_t a = 0; a < r; a++)
+                Mrr[a + r * b] = sys->M[J[a] + ld * J[b]];
+        for (size_t c = 0; c < nf; c++)
+            for (size_t a = 0; a < r; a++)
+                X[a + r * c] = sys->M[J[a] + ld * Fc[c]];
+        for (size_t c = 0; c < m; c++)
+            for (size_t a = 0; a < r; a++)
+                X[a + r * (nf + c)] = Bent(sys, J[a], c);
+        gm_lapack_int ir = (gm_lapack_int)r,
+                      nrhs = (gm_lapack_int)(nf + m);
+        dpotrf_("L", &ir, Mrr, &ir, &info, 1);
+        if (info == 0)
+            dpotrs_("L", &ir, &nrhs, Mrr, &ir, X, &ir, &info, 1);
+        if (info != 0) { /* cannot happen for an SPD M; be safe */
+            snprintf(why, whylen, "rigid-coordinate mass block not "
+                     "positive definite (dpotrf info %d)", (int)info);
+            st = GM_TR_NOT_MODAL;
+            goto done;
+        }
+    }
+    const double *H = X, *G = X + r * nf; /* ld r */
+    if (nf > 0) {
+        /* Ms = M_ff - M_fr H, Bs = B_f - M_fr G (Bs into Bzf rows nf..) */
+        for (size_t c = 0; c < nf; c++)
+            for (size_t a = 0; a < nf; a++)
+                Ms[a + nf * c] = sys->M[Fc[a] + ld * Fc[c]];
+        for (size_t c = 0; c < m; c++)
+            for (size_t a = 0; a < nf; a++)
+                Bzf[nf + a + f2 * c] = Bent(sys, Fc[a], c);
+        if (r > 0) {
+            double *Mfr = alloc_doubles(nf * r);
+            if (!Mfr) {
+                st = gm_err_set(err, GMSS_E_NOMEM, "transient: out of "
+                                "memory");
+                goto done;
+            }
+            for (size_t c = 0; c < r; c++)
+                for (size_t a = 0; a < nf; a++)
+                    Mfr[a + nf * c] = sys->M[Fc[a] + ld * J[c]];
+            gemm('N', 'N', nf, nf, r, -1.0, Mfr, nf, H, r, 1.0, Ms, nf);
+            gemm('N', 'N', nf, m, r, -1.0, Mfr, nf, G, r, 1.0, Bzf + nf, f2);
+            free(Mfr);
+            for (size_t c = 0; c < nf; c++) /* exact symmetry */
+                for (size_t a = c + 1; a < nf; a++) {
+                    double v = 0.5 * (Ms[a + nf * c] + Ms[c + nf * a]);
+                    Ms[a + nf * c] = Ms[c + nf * a] = v;
+                }
+        }
+        /* Af = [0 I; -Ms^-1 K_ff, -Ms^-1 C_ff], Bzf = [0; Ms^-1 Bs] */
+        for (size_t c = 0; c < nf; c++) {
+            Af[c + f2 * (nf + c)] = 1.0;
+            for (size_t a = 0; a < nf; a++) {
+                Af[nf + a + f2 * c] = -sys->K[Fc[a] + ld * Fc[c]];
+                Af[nf + a + f2 * (nf + c)] =
+                    sys->C ? -sys->C[Fc[a] + ld * Fc[c]] : 0.0;
+            }
+        }
+        gm_lapack_int inf = (gm_lapack_int)nf, if2 = (gm_lapack_int)f2,
+                      im = (gm_lapack_int)m;
+        dpotrf_("L", &inf, Ms, &inf, &info, 1);
+        if (info != 0) {
+            snprintf(why, whylen, "reduced elastic mass matrix not positive "
+                     "definite (dpotrf info %d)", (int)info);
+            st = GM_TR_NOT_MODAL;
+            goto done;
+        }
+        dpotrs_("L", &inf, &if2, Ms, &inf, Af + nf, &if2, &info, 1);
+        dpotrs_("L", &inf, &im, Ms, &inf, Bzf + nf, &if2, &info, 1);
+
+        /* balance: Af <- D^-1 Af D (powers of two, exact) */
+        dsc = alloc_doubles(f2);
+        wr = alloc_doubles(f2);
+        wi = alloc_doubles(f2);
+        Vb = alloc_doubles(f2 * f2);
+        LU = alloc_doubles(f2 * f2);
+        ipiv = calloc(f2, sizeof *ipiv);
+        iwork = calloc(f2, sizeof *iwork);
+        if (!dsc || !wr || !wi || !Vb || !LU || !ipiv || !iwork) {
+            st = gm_err_set(err, GMSS_E_NOMEM, "transient: out of memory "
+                            "(eigenvectors, 2 x %zu^2 doubles)", f2);
+            goto done;
+        }
+        gm_lapack_int ilo = 0, ihi = 0;
+        dgebal_("S", &if2, Af, &if2, &ilo, &ihi, dsc, &info, 1);
+        if (info != 0)
+            for (size_t i = 0; i < f2; i++)
+                dsc[i] = 1.0; /* (cannot happen for job 'S') */
+        for (size_t c = 0; c < m; c++)
+            for (size_t a = 0; a < f2; a++)
+                Bzf[a + f2 * c] /= dsc[a];
+        /* eigen-decomposition D^-1 Af D = Vb Lambda Vb^-1 */
+        gm_lapack_int lwork = -1, one = 1;
+        double wq = 0.0, dum = 0.0;
+        dgeev_("N", "V", &if2, Af, &if2, wr, wi, &dum, &one, Vb, &if2, &wq,
+               &lwork, &info, 1, 1);
+        lwork = info == 0 && wq > 0 ? (gm_lapack_int)wq : 8 * if2;
+        work = alloc_doubles((size_t)lwork);
+        if (!work) {
+            st = gm_err_set(err, GMSS_E_NOMEM, "transient: out of memory");
+            goto done;
+        }
+        dgeev_("N", "V", &if2, Af, &if2, wr, wi, &dum, &one, Vb, &if2, work,
+               &lwork, &info, 1, 1);
+        if (info != 0) {
+            snprintf(why, whylen, "dgeev did not converge (info %d)",
+                     (int)info);
+            st = GM_TR_NOT_MODAL;
+            goto done;
+        }
+        /* conditioning of Vb (unit columns) */
+        memcpy(LU, Vb, f2 * f2 * sizeof *LU);
+        double vnorm = norm1(Vb, f2, f2), rcond = 0.0;
+        dgetrf_(&if2, &if2, LU, &if2, ipiv, &info);
+        if (info == 0) {
+            free(work);
+            work = alloc_doubles(4 * f2);
+            if (!work) {
+                st = gm_err_set(err, GMSS_E_NOMEM, "transient: out of "
+                                "memory");
+                goto done;
+            }
+            dgecon_("1", &if2, LU, &if2, &vnorm, &rcond, work, iwork, &info,
+                    1);
+        }
+        ms->rcond = rcond;
+        if (!(rcond >= GM_TR_EIG_RCOND_MIN)) {
+            snprintf(why, whylen, "eigenvector matrix ill-conditioned "
+                     "(rcond %.3g < %.0e: defective or nearly defective "
+                     "state matrix)", rcond, GM_TR_EIG_RCOND_MIN);
+            st = GM_TR_NOT_MODAL;
+            goto done;
+        }
+        /* P rows r.. = Vb^-1 D^-1 Bzf; initial elastic state */
+        dgetrs_("N", &if2, &im, LU, &if2, ipiv, Bzf, &if2, &info, 1);
+        for (size_t c = 0; c < m; c++)
+            for (size_t a = 0; a < f2; a++)
+                ms->P[r + a + (r + f2) * c] = Bzf[a + f2 * c];
+        for (size_t a = 0; a < nf; a++) {
+            y0[a] = (x0 ? x0[Fc[a]] : 0.0) / dsc[a];
+            y0[nf + a] = (v0 ? v0[Fc[a]] : 0.0) / dsc[nf + a];
+        }
+        dgetrs_("N", &if2, &one, LU, &if2, ipiv, y0, &if2, &info, 1);
+        for (size_t a = 0; a < f2; a++)
+            ms->w0[2 * r + a] = y0[a];
+        /* scalar FOH coefficients */
+        for (size_t c = 0; c < f2; c++) {
+            if (wi[c] != 0.0 && c + 1 < f2) {
+                ms->kind[c] = 1;
+                ms->kind[c + 1] = 2;
+                foh_scalar((wr[c] + wi[c] * I) * dt, dt, &ms->mu[c],
+                           &ms->g0[c], &ms->g1[c]);
+                c++;
+            } else {
+                foh_scalar(wr[c] * dt, dt, &ms->mu[c], &ms->g0[c],
+                           &ms->g1[c]);
+            }
+        }
+        /* Vb <- D Vb */
+        for (size_t c = 0; c < f2; c++)
+            for (size_t a = 0; a < f2; a++)
+                Vb[a + f2 * c] *= dsc[a];
+        ms->rcond = rcond;
+    } else {
+        ms->rcond = 1.0;
+    }
+    /* T: columns a_i, a'_i, then xi */
+    size_t n2 = 2 * n;
+    double *T = ms->T;
+    for (size_t i = 0; i < r; i++) {
+        T[J[i] + n2 * i] = 1.0;
+        T[n + J[i] + n2 * (r + i)] = 1.0;
+    }
+    for (size_t c = 0; c < f2; c++)
+        for (size_t a = 0; a < nf; a++) {
+            T[Fc[a] + n2 * (2 * r + c)] = Vb[a + f2 * c];
+            T[n + Fc[a] + n2 * (2 * r + c)] = Vb[nf + a + f2 * c];
+        }
+    if (r > 0 && nf > 0) { /* x_J = a - H b, x'_J = a' - H b' */
+        Vx = alloc_doubles(r * f2);
+        if (!Vx) {
+            st = gm_err_set(err, GMSS_E_NOMEM, "transient: out of memory");
+            goto done;
+        }
+        for (int half = 0; half < 2; half++) {
+            gemm('N', 'N', r, f2, nf, -1.0, H, r, Vb + half * nf, f2, 0.0,
+                 Vx, r);
+            for (size_t c = 0; c < f2; c++)
+                for (size_t i = 0; i < r; i++)
+                    T[half * n + J[i] + n2 * (2 * r + c)] = Vx[i + r * c];
+        }
+    }
+    /* P rows 0..r-1 = G; initial rigid state a = x_J + H x_F */
+    for (size_t c = 0; c < m; c++)
+        for (size_t i = 0; i < r; i++)
+            ms->P[i + (r + f2) * c] = G[i + r * c];
+    for (size_t i = 0; i < r; i++) {
+        double a = x0 ? x0[J[i]] : 0.0, va = v0 ? v0[J[i]] : 0.0;
+        for (size_t c = 0; c < nf; c++) {
+            a += H[i + r * c] * (x0 ? x0[Fc[c]] : 0.0);
+            va += H[i + r * c] * (v0 ? v0[Fc[c]] : 0.0);
+        }
+        ms->w0[i] = a;
+        ms->w0[r + i] = va;
+    }
+    st = GMSS_OK;
+done:
+    free(J);
+    free(Fc);
+    free(Mrr);
+    free(X);
+    free(Ms);
+    free(Af);
+    free(Bzf);
+    free(Vb);
+    free(LU);
+    free(wr);
+    free(wi);
+    free(dsc);
+    free(work);
+    free(Vx);
+    free(y0);
+    free(ipiv);
+    free(iwork);
+    if (st != GMSS_OK) { /* keep the condition number for the report */
+        double rc = ms->rcond;
+        modal_free(ms);
+        ms->rcond = rc;
+    }
+    return st;
+}
+
+/* One exact step w -> wn of the modal coordinates (u = P f at both ends). */
+static void modal_step(const modal_sys *ms, double dt, const double *w,
+                       const double *uk, const double *uk1, double *wn)
+{
+    size_t r = ms->r, f2 = 2 * ms->nf;
+    for (size_t i = 0; i < r; i++) { /* a'' = g linear over the step */
+        double ga = uk[i], gb = uk1[i];
+        wn[r + i] = w[r + i] + 0.5 * dt * (ga + gb);
+        wn[i] = w[i] + dt * w[r + i] +
+                dt * dt * (ga / 3.0 + gb / 6.0);
+    }
+    const double *xi = w + 2 * r, *ua = uk + r, *ub = uk1 + r;
+    double *xn = wn + 2 * r;
+    for (size_t c = 0; c < f2; c++) {
+        if (ms->kind[c] == 1) {
+            /* z = p xi_c + q xi_{c+1} with v = p + iq: zeta = xi_c -
+             * i xi_{c+1} follows zeta' = lambda zeta + (u_c - i u_{c+1}) */
+            double complex z = xi[c] - xi[c + 1] * I,
+                           a = ua[c] - ua[c + 1] * I,
+                           b = ub[c] - ub[c + 1] * I;
+            double complex zn = ms->mu[c] * z + ms->g0[c] * a +
+                                ms->g1[c] * b;
+            xn[c] = creal(zn);
+            xn[c + 1] = -cimag(zn);
+            c++;
+        } else {
+            xn[c] = creal(ms->mu[c]) * xi[c] + creal(ms->g0[c]) * ua[c] +
+                    creal(ms->g1[c]) * ub[c];
+        }
+    }
+}
+
+static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
+                      const double *Lm, double dt, size_t nt,
+                      const double *F, size_t ldf, const double *x0,
+                      const double *v0, const gm_tr_outputs *out,
+                      double *rcond, size_t *nrigid, char *why,
+                      size_t whylen, gm_err *err)
+{
+    size_t n = pr->n, m = pr->m, p = pr->p, n2 = 2 * n, b = GM_TR_BLOCK;
+    modal_sys ms;
+    int st = modal_setup(sys, Lm, dt, x0, v0, &ms, why, whylen, err);
+    if (st == GM_TR_NOT_MODAL)
+        *rcond = ms.rcond;
+    if (st)
+        return st;
+    *rcond = ms.rcond;
+    *nrigid = ms.r;
+    size_t nu = ms.r + 2 * ms.nf;
+    int want_a = out && out->peak_a;
+    int want_y = p > 0 && (out->peak_y || out->nh > 0);
+    /* Oa = [-M^-1K -M^-1C] T (n x 2n), Oy = Dz T (p x 2n); blocks W (2n b),
+     * U (nu (b+1)), Xb (n b), Yb (p b), w next (2n) */
+    double *Oa = want_a ? alloc_doubles(n * n2) : NULL,
+           *Oy = want_y ? alloc_doubles(p * n2) : NULL,
+           *W = alloc_doubles(n2 * b), *U = alloc_doubles(nu * (b + 1) + 1),
+           *Xb = alloc_doubles(n * b), *Yb = want_y ? alloc_doubles(p * b)
+                                                     : NULL,
+           *wn = alloc_doubles(n2);
+    if ((want_a && !Oa) || (want_y && (!Oy || !Yb)) || !W || !U || !Xb ||
+        !wn) {
+        st = gm_err_set(err, GMSS_E_NOMEM,
+                        "transient: cannot allocate the modal output maps "
+                        "(n = %zu, p = %zu)",
+                        n, p);
+        goto done;
+    }
+    if (want_a)
+        gemm('N', 'N', n, n2, n2, 1.0, pr->A + n, n2, ms.T, n2, 0.0, Oa, n);
+    if (want_y)
+        gemm('N', 'N', p, n2, n2, 1.0, pr->Dz, p, ms.T, n2, 0.0, Oy, p);
+    const double *MiB = pr->Bz + n; /* ld n2 */
+
+    memcpy(W, ms.w0, n2 * sizeof *W);
+    peaks_reset(out, n, p);
+    for (size_t k0 = 0; k0 < nt; k0 += b) {
+        size_t nb = nt - k0 < b ? nt - k0 : b;
+        size_t nuc = k0 + nb < nt ? nb + 1 : nb; /* samples k0..k0+nuc-1 */
+        /* U = P F over the block's samples (and the next block's first) */
+        gemm('N', 'N', nu, nuc, m, 1.0, ms.P, nu, F + ldf * k0, ldf, 0.0, U,
+             nu);
+        for (size_t j = 0; j + 1 < nuc; j++)
+            modal_step(&ms, dt, W + n2 * j, U + nu * j, U + nu * (j + 1),
+                       j + 1 < nb ? W + n2 * (j + 1) : wn);
+        for (size_t i = 0; i < n2 * nb; i++)
+            if (!isfinite(W[i])) {
+                st = gm_err_set(err, GMSS_E_NUMERIC,
+                                "transient: modal coordinate %zu became "
+                                "non-finite at sample %zu (unstable "
+                                "system?)",
+                                i % n2, k0 + i / n2);
+                goto done;
+            }
+        if (out && out->peak_x) { /* x = T_x w */
+            gemm('N', 'N', n, nb, n2, 1.0, ms.T, n2, W, n2, 0.0, Xb, n);
+            peak_update(Xb, n, n, nb, k0, out->peak_x, out->peak_k_x);
+        }
+        if (out && out->peak_v) { /* x' = T_v w */
+            gemm('N', 'N', n, nb, n2, 1.0, ms.T + n, n2, W, n2, 0.0, Xb, n);
+            peak_update(Xb, n, n, nb, k0, out->peak_v, NULL);
+        }
+        if (want_a) { /* x'' = Oa w + M^-1 B f */
+            gemm('N', 'N', n, nb, n2, 1.0, Oa, n, W, n2, 0.0, Xb, n);
+            gemm('N', 'N', n, nb, m, 1.0, MiB, n2, F + ldf * k0, ldf, 1.0,
+                 Xb, n);
+            peak_update(Xb, n, n, nb, k0, out->peak_a, NULL);
+        }
+        if (want_y) { /* y = Oy w + Df f */
+            gemm('N', 'N', p, nb, n2, 1.0, Oy, p, W, n2, 0.0, Yb, p);
+            if (out->Ca)
+                gemm('N', 'N', p, nb, m, 1.0, pr->Df, p, F + ldf * k0, ldf,
+                     1.0, Yb, p);
+            outputs_block(out, Yb, p, nb, k0);
+        }
+        if (k0 + nb < nt)
+            memcpy(W, wn, n2 * sizeof *W);
+    }
+    st = GMSS_OK;
+done:
+    modal_free(&ms);
+    free(Oa);
+    free(Oy);
+    free(W);
+    free(U);
+    free(Xb);
+    free(Yb);
+    free(wn);
+    return st;
+}
+
+/* ---------------------------------------------------------------------- */
+/* Entry points                                                            */
+
 int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
                    const double *F, size_t ldf, const double *x0,
                    const double *v0, const gm_tr_outputs *out, gm_err *err)
 {
+    return gm_tr_lti2_run_ex(sys, dt, nt, F, ldf, x0, v0, out, GM_TR_AUTO,
+                             NULL, err);
+}
+
+int gm_tr_lti2_run_ex(const gm_tr_system *sys, double dt, size_t nt,
+                      const double *F, size_t ldf, const double *x0,
+                      const double *v0, const gm_tr_outputs *out,
+                      gm_tr_method method, gm_tr_info *info, gm_err *err)
+{
+    if (info) {
+        memset(info, 0, sizeof *info);
+        info->method = GM_TR_DENSE;
+    }
+    if (method != GM_TR_AUTO && method != GM_TR_DENSE &&
+        method != GM_TR_MODAL)
+        return gm_err_set(err, GMSS_E_ARG,
+                          "transient: unknown method %d", (int)method);
     if (!sys || !sys->M || !sys->K || !F)
         return gm_err_set(err, GMSS_E_ARG,
                           "transient: NULL system, M, K or forcing F");
@@ -460,27 +1121,20 @@ int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
     if (st)
         return st;
 
-    size_t n2 = 2 * n, p = out ? out->p : 0, b = GM_TR_BLOCK;
-    /* Lm (n^2), A (4n^2), Bz (2nm), Phi (4n^2), G0, G1 (2nm each),
-     * Dz (2pn), Df (pm), blocks Zb (2n b), Gb (2n b), Ab (n b), Yb (p b),
-     * z next (2n) */
+    size_t n2 = 2 * n, p = out ? out->p : 0;
+    /* Lm (n^2), A (4n^2), Bz (2nm), Dz (2pn), Df (pm) */
     double *Lm = alloc_doubles(n * n), *A = alloc_doubles(n2 * n2),
-           *Bz = alloc_doubles(n2 * m), *Phi = alloc_doubles(n2 * n2),
-           *G0 = alloc_doubles(n2 * m), *G1 = alloc_doubles(n2 * m),
-           *Zb = alloc_doubles(n2 * b), *Gb = alloc_doubles(n2 * b),
-           *Ab = alloc_doubles(n * b), *zn = alloc_doubles(n2);
-    double *Dz = NULL, *Df = NULL, *Yb = NULL;
-    int nomem = !Lm || !A || !Bz || !Phi || !G0 || !G1 || !Zb || !Gb ||
-                !Ab || !zn;
+           *Bz = alloc_doubles(n2 * m);
+    double *Dz = NULL, *Df = NULL;
+    int nomem = !Lm || !A || !Bz;
     if (p > 0) {
         Dz = alloc_doubles(p * n2);
         Df = alloc_doubles(p * m);
-        Yb = alloc_doubles(p * b);
-        nomem |= !Dz || !Df || !Yb;
+        nomem |= !Dz || !Df;
     }
     if (nomem) {
         st = gm_err_set(err, GMSS_E_NOMEM,
-                        "transient: cannot allocate the discretised system "
+                        "transient: cannot allocate the state-space system "
                         "(n = %zu, m = %zu, p = %zu)",
                         n, m, p);
         goto done;
@@ -488,16 +1142,16 @@ int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
 
     /* Cholesky of M: proves it positive definite, gives M^-1 K, M^-1 C,
      * M^-1 B by dpotrs. */
-    gm_lapack_int in = (gm_lapack_int)n, info = 0;
+    gm_lapack_int in = (gm_lapack_int)n, linfo = 0;
     for (size_t j = 0; j < n; j++)
         memcpy(Lm + n * j, sys->M + sys->ldm * j, n * sizeof *Lm);
-    dpotrf_("L", &in, Lm, &in, &info, 1);
-    if (info != 0) {
+    dpotrf_("L", &in, Lm, &in, &linfo, 1);
+    if (linfo != 0) {
         st = gm_err_set(err, GMSS_E_ARG,
                         "transient: mass matrix M (n = %zu) is not positive "
                         "definite: the leading minor of order %d is not "
                         "positive (dpotrf)",
-                        n, (int)info);
+                        n, (int)linfo);
         goto done;
     }
     /* A = [0 I; -M^-1 K  -M^-1 C] (2n x 2n); the lower block rows are
@@ -511,20 +1165,14 @@ int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
         }
     }
     gm_lapack_int nrhs = (gm_lapack_int)n2, ldA = (gm_lapack_int)n2;
-    dpotrs_("L", &in, &nrhs, Lm, &in, A + n, &ldA, &info, 1);
+    dpotrs_("L", &in, &nrhs, Lm, &in, A + n, &ldA, &linfo, 1);
     /* Bz = [0; M^-1 B] */
     for (size_t j = 0; j < m; j++)
         for (size_t i = 0; i < n; i++)
             Bz[(n + i) + n2 * j] =
                 sys->B ? sys->B[i + sys->ldb * j] : (i == j ? 1.0 : 0.0);
     nrhs = (gm_lapack_int)m;
-    dpotrs_("L", &in, &nrhs, Lm, &in, Bz + n, &ldA, &info, 1);
-
-    st = gm_tr_foh(n2, m, A, n2, Bz, n2, dt, Phi, n2, G0, G1, n2, err);
-    if (st) {
-        gm_err_prefix(err, "transient: ");
-        goto done;
-    }
+    dpotrs_("L", &in, &nrhs, Lm, &in, Bz + n, &ldA, &linfo, 1);
 
     /* Outputs y = Cx x + Cv v + Ca a with a = Arow z + M^-1 B f:
      * Dz = [Cx Cv] + Ca Arow, Df = Ca M^-1 B. */
@@ -544,96 +1192,39 @@ int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
         }
     }
 
-    /* initial state, peaks reset */
-    for (size_t i = 0; i < n; i++) {
-        Zb[i] = x0 ? x0[i] : 0.0;
-        Zb[n + i] = v0 ? v0[i] : 0.0;
+    lti_prep pr = {.n = n, .m = m, .p = p, .A = A, .Bz = Bz, .Dz = Dz,
+                   .Df = Df};
+    if (method != GM_TR_DENSE) {
+        char why[160] = "";
+        double rcond = 0.0;
+        size_t nrigid = 0;
+        st = modal_path(sys, &pr, Lm, dt, nt, F, ldf, x0, v0, out, &rcond,
+                        &nrigid, why, sizeof why, err);
+        if (info) {
+            info->rcond = rcond;
+            info->nrigid = nrigid;
+        }
+        if (st != GM_TR_NOT_MODAL) {
+            if (info && st == GMSS_OK)
+                info->method = GM_TR_MODAL;
+            goto done;
+        }
+        if (method == GM_TR_MODAL) {
+            st = gm_err_set(err, GMSS_E_NUMERIC,
+                            "transient: modal path not applicable: %s", why);
+            goto done;
+        }
+        if (info)
+            snprintf(info->why_dense, sizeof info->why_dense, "%s", why);
     }
-    if (out) {
-        double *pk[3] = {out->peak_x, out->peak_v, out->peak_a};
-        for (int q = 0; q < 3; q++)
-            if (pk[q])
-                for (size_t i = 0; i < n; i++)
-                    pk[q][i] = 0.0;
-        if (out->peak_k_x)
-            for (size_t i = 0; i < n; i++)
-                out->peak_k_x[i] = 0;
-        if (out->peak_y)
-            for (size_t i = 0; i < p; i++)
-                out->peak_y[i] = 0.0;
-        if (out->peak_k_y)
-            for (size_t i = 0; i < p; i++)
-                out->peak_k_y[i] = 0;
-    }
-    int want_a = out && out->peak_a;
-    int want_y = p > 0 && (out->peak_y || out->nh > 0);
-
-    for (size_t k0 = 0; k0 < nt; k0 += b) {
-        size_t nb = nt - k0 < b ? nt - k0 : b;
-        /* steps k0 .. k0+ns-1 (the last block stops at sample nt-1) */
-        size_t ns = k0 + nb < nt ? nb : nb - 1;
-        if (ns > 0) { /* Gb = Gamma0 F_k + Gamma1 F_{k+1} [one dgemm each] */
-            gemm('N', 'N', n2, ns, m, 1.0, G0, n2, F + ldf * k0, ldf, 0.0,
-                 Gb, n2);
-            gemm('N', 'N', n2, ns, m, 1.0, G1, n2, F + ldf * (k0 + 1), ldf,
-                 1.0, Gb, n2);
-        }
-        for (size_t j = 0; j < ns; j++) { /* z_{k+1} = Phi z_k + g_k */
-            double *dst = j + 1 < nb ? Zb + n2 * (j + 1) : zn;
-            memcpy(dst, Gb + n2 * j, n2 * sizeof *dst);
-            gemv(n2, n2, Phi, n2, Zb + n2 * j, dst);
-        }
-        for (size_t i = 0; i < n2 * nb; i++)
-            if (!isfinite(Zb[i])) {
-                st = gm_err_set(err, GMSS_E_NUMERIC,
-                                "transient: state %zu became non-finite "
-                                "at sample %zu (unstable system?)",
-                                i % n2, k0 + i / n2);
-                goto done;
-            }
-        if (out) {
-            if (out->peak_x)
-                peak_update(Zb, n, n2, nb, k0, out->peak_x, out->peak_k_x);
-            if (out->peak_v)
-                peak_update(Zb + n, n, n2, nb, k0, out->peak_v, NULL);
-        }
-        if (want_a) { /* a = [-M^-1 K, -M^-1 C] z + M^-1 B f */
-            gemm('N', 'N', n, nb, n2, 1.0, Arow, n2, Zb, n2, 0.0, Ab, n);
-            gemm('N', 'N', n, nb, m, 1.0, MiB, n2, F + ldf * k0, ldf, 1.0,
-                 Ab, n);
-            peak_update(Ab, n, n, nb, k0, out->peak_a, NULL);
-        }
-        if (want_y) { /* y = Dz z + Df f */
-            gemm('N', 'N', p, nb, n2, 1.0, Dz, p, Zb, n2, 0.0, Yb, p);
-            if (out->Ca)
-                gemm('N', 'N', p, nb, m, 1.0, Df, p, F + ldf * k0, ldf, 1.0,
-                     Yb, p);
-            if (out->peak_y)
-                peak_update(Yb, p, p, nb, k0, out->peak_y, out->peak_k_y);
-            for (size_t j = 0; j < nb; j++)
-                for (size_t h = 0; h < out->nh; h++)
-                    out->hist[h + out->ldh * (k0 + j)] =
-                        Yb[out->hist_rows[h] + p * j];
-        }
-        if (k0 + nb < nt)
-            memcpy(Zb, zn, n2 * sizeof *Zb);
-    }
-    st = GMSS_OK;
+    st = dense_path(&pr, dt, nt, F, ldf, x0, v0, out, err);
 
 done:
     free(Lm);
     free(A);
     free(Bz);
-    free(Phi);
-    free(G0);
-    free(G1);
-    free(Zb);
-    free(Gb);
-    free(Ab);
-    free(zn);
     free(Dz);
     free(Df);
-    free(Yb);
     return st;
 }
 
@@ -772,6 +1363,17 @@ int gm_tr_coupled_run(const gm_tr_coupled *cp, double dt, size_t nt,
                       double *peak_Ri, const gm_tr_outputs *phys,
                       gm_err *err)
 {
+    return gm_tr_coupled_run_ex(cp, dt, nt, F, ldf, peak_Q, peak_q, peak_Qdd,
+                                peak_qdd, peak_Ri, phys, GM_TR_AUTO, NULL,
+                                err);
+}
+
+int gm_tr_coupled_run_ex(const gm_tr_coupled *cp, double dt, size_t nt,
+                         const double *F, size_t ldf, double *peak_Q,
+                         double *peak_q, double *peak_Qdd, double *peak_qdd,
+                         double *peak_Ri, const gm_tr_outputs *phys,
+                         gm_tr_method method, gm_tr_info *info, gm_err *err)
+{
     int st = check_coupled(cp, err);
     if (st)
         return st;
@@ -834,7 +1436,8 @@ int gm_tr_coupled_run(const gm_tr_coupled *cp, double dt, size_t nt,
                        .nh = phys ? phys->nh : 0, .hist_rows = rows,
                        .hist = phys ? phys->hist : NULL,
                        .ldh = phys ? phys->ldh : 0};
-    st = gm_tr_lti2_run(&sys, dt, nt, F, ldf, NULL, NULL, &o, err);
+    st = gm_tr_lti2_run_ex(&sys, dt, nt, F, ldf, NULL, NULL, &o, method,
+                           info, err);
     if (st) {
         gm_err_prefix(err, "coupled (S = %zu, L = %zu): ", S, L);
         goto done;

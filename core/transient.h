@@ -153,7 +153,9 @@ typedef struct gm_tr_outputs {
  * ldf >= m: f_j(t_k) at F[j + ldf*k]), piecewise linear between samples,
  * from the initial state x0, v0 ([n] each; NULL = rest), recording *out.
  *
- * Method: gm_tr_foh on the state-space form; then the time loop runs in
+ * Method (GM_TR_AUTO: this is the GM_TR_DENSE path, used when the
+ * modal path of gm_tr_lti2_run_ex is not applicable): gm_tr_foh on the
+ * state-space form; then the time loop runs in
  * blocks of GM_TR_BLOCK samples: for a block, the forcing terms
  * Gamma0 f_k + Gamma1 f_{k+1} of all its steps are two dgemm calls, the
  * recursion z_{k+1} = Phi z_k + g_k is one dgemv per step (sequential in k;
@@ -165,6 +167,60 @@ typedef struct gm_tr_outputs {
 int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
                    const double *F, size_t ldf, const double *x0,
                    const double *v0, const gm_tr_outputs *out, gm_err *err);
+
+/* Which exact integrator gm_tr_lti2_run_ex / gm_tr_coupled_run_ex use.
+ *
+ *   GM_TR_DENSE  the dense Van Loan recursion above (O(n^2) memory traffic
+ *                per step; always applicable).
+ *   GM_TR_MODAL  the diagonalised recursion (doc/transient.md §1b):
+ *                coordinates j whose rows and columns of K and C are exactly
+ *                zero (rigid-body modal coordinates) are split off as exact
+ *                double integrators a'' = (M_rr^-1 B_r) f after an
+ *                M-orthogonal change of the other coordinates; the remaining
+ *                first-order state matrix is balanced (dgebal 'S'),
+ *                diagonalised (dgeev) and each (complex) mode eta_j' =
+ *                lambda_j eta_j + u_j(t) advances by its own scalar FOH map
+ *                eta_{k+1} = e^{lambda dt} eta_k + g0_j u_k + g1_j u_{k+1}
+ *                (O(n) per step).  The forcing projection and every output
+ *                (x, x', x'', y) are dgemm over blocks of GM_TR_BLOCK
+ *                samples.  Not applicable (GMSS_E_NUMERIC when forced) when
+ *                dgeev fails or the eigenvector matrix has a reciprocal
+ *                1-norm condition number (dgetrf + dgecon) below
+ *                GM_TR_EIG_RCOND_MIN: a defective or nearly defective
+ *                system (critical damping, a repeated root with one
+ *                eigenvector, a rigid-body mode not on a coordinate).
+ *   GM_TR_AUTO   GM_TR_MODAL when applicable, else GM_TR_DENSE.
+ * gm_tr_lti2_run and gm_tr_coupled_run use GM_TR_AUTO. */
+typedef enum gm_tr_method {
+    GM_TR_AUTO = 0,
+    GM_TR_DENSE = 1,
+    GM_TR_MODAL = 2
+} gm_tr_method;
+
+/* Below this reciprocal condition number of the (balanced, unit-column)
+ * eigenvector matrix the modal path is refused: its rounding error grows
+ * like eps / rcond, so 1e-6 keeps it near 1e-10 relative. */
+#define GM_TR_EIG_RCOND_MIN 1e-6
+
+/* What a run did (filled when the pointer is not NULL). */
+typedef struct gm_tr_info {
+    gm_tr_method method; /* GM_TR_DENSE or GM_TR_MODAL: the path taken */
+    double rcond;        /* eigenvector matrix reciprocal condition (1-norm
+                            estimate); 0 if not computed, 1 if no elastic
+                            coordinate */
+    size_t nrigid;       /* coordinates split off as double integrators */
+    char why_dense[160]; /* GM_TR_AUTO fell back: the reason, else "" */
+} gm_tr_info;
+
+/* gm_tr_lti2_run with a choice of integrator (see gm_tr_method) and an
+ * optional report *info.  Same arguments, outputs and errors; plus
+ * GMSS_E_NUMERIC when GM_TR_MODAL is forced and not applicable.
+ * Memory, modal path: O(n^2 + n m + p n) (the transformation, the output
+ * maps composed with it) plus (2n + n + p + 2n) GM_TR_BLOCK doubles. */
+int gm_tr_lti2_run_ex(const gm_tr_system *sys, double dt, size_t nt,
+                      const double *F, size_t ldf, const double *x0,
+                      const double *v0, const gm_tr_outputs *out,
+                      gm_tr_method method, gm_tr_info *info, gm_err *err);
 
 /* ---------------------------------------------------------------------- */
 /* Coupled spacecraft / launch-vehicle modal equations                     */
@@ -219,5 +275,14 @@ int gm_tr_coupled_run(const gm_tr_coupled *cp, double dt, size_t nt,
                       double *peak_q, double *peak_Qdd, double *peak_qdd,
                       double *peak_Ri, const gm_tr_outputs *phys,
                       gm_err *err);
+
+/* gm_tr_coupled_run with a choice of integrator and an optional report
+ * (see gm_tr_lti2_run_ex).  The LV rigid-body modes (Omega_l = 0) are
+ * exactly the coordinates the modal path splits off. */
+int gm_tr_coupled_run_ex(const gm_tr_coupled *cp, double dt, size_t nt,
+                         const double *F, size_t ldf, double *peak_Q,
+                         double *peak_q, double *peak_Qdd, double *peak_qdd,
+                         double *peak_Ri, const gm_tr_outputs *phys,
+                         gm_tr_method method, gm_tr_info *info, gm_err *err);
 
 #endif

@@ -11,7 +11,11 @@
  *      modes) against the physical-coordinate planar beam model assembled
  *      here, integrated by Newmark average acceleration with step halving
  *      and Richardson extrapolation (convergence shown), peaks to 1e-4;
- *   d. bad input.
+ *   d. bad input;
+ *   e. the modal (diagonalised) path against the dense Van Loan path on
+ *      the coupled problem of c. and on random systems (unsymmetric C,
+ *      rigid coordinates, initial state) to 1e-9; defective and nearly
+ *      defective systems fall back to the dense path (closed forms).
  */
 #include "transient.h"
 
@@ -24,6 +28,8 @@
 #include "lapack.h"
 
 static const double PI = 3.14159265358979323846;
+
+static double reldiff(const double *a, const double *b, size_t n);
 
 static double maxabs(const double *x, size_t n)
 {
@@ -833,6 +839,45 @@ static void test_coupled_case(const char *name, const double *M0)
     CHECK(st == GMSS_OK, "coupled %s: status %d %s", name, st, e.msg);
     (void)N;
 
+    /* the modal (diagonalised) path against the dense Van Loan path on the
+     * same coupled problem: every output */
+    {
+        double r[2][6][NLVD + NO];
+        gm_tr_info inf[2];
+        for (int q = 0; q < 2; q++) {
+            gm_tr_outputs ph = {.p = NOUT, .Cx = Cx, .Ca = Ca, .ldc = NOUT,
+                                .peak_y = r[q][5]};
+            gm_err_clear(&e);
+            int s2 = gm_tr_coupled_run_ex(&cp, dt, nt, F, NLVD, r[q][0],
+                                          r[q][1], r[q][2], r[q][3], r[q][4],
+                                          &ph, q ? GM_TR_MODAL : GM_TR_DENSE,
+                                          &inf[q], &e);
+            CHECK(s2 == GMSS_OK, "coupled %s: %s path status %d %s", name,
+                  q ? "modal" : "dense", s2, e.msg);
+        }
+        size_t len[6] = {NLVD, NO, NLVD, NO, NI, NOUT};
+        const char *nm[6] = {"Q", "q", "Q''", "q''", "R_i''", "physical"};
+        double worst = 0;
+        for (int o = 0; o < 6; o++) {
+            double d = reldiff(r[1][o], r[0][o], len[o]);
+            worst = fmax(worst, d);
+            CHECK(d < 1e-10, "coupled %s: modal vs dense peaks of %s: %.3g",
+                  name, nm[o], d);
+        }
+        CHECK(inf[1].method == GM_TR_MODAL && inf[1].nrigid == 3,
+              "coupled %s: modal path split off the 3 rigid LV + M0 modes "
+              "(%zu; rcond %.3g)",
+              name, inf[1].nrigid, inf[1].rcond);
+        /* the default entry point took the modal path and agrees */
+        CHECK(reldiff(pq, r[1][1], NO) == 0.0 &&
+                  reldiff(pRi, r[1][4], NI) == 0.0,
+              "coupled %s: gm_tr_coupled_run (GM_TR_AUTO) = modal path",
+              name);
+        printf("# coupled %s: modal vs dense max rel. peak diff %.3g "
+               "(rcond %.3g)\n",
+               name, worst, inf[1].rcond);
+    }
+
     /* physical reference: Newmark at dt/16, dt/32, dt/64 */
     int subs[3] = {16, 32, 64};
     double *R[3];
@@ -977,6 +1022,266 @@ static void test_coupled(void)
 }
 
 /* ---------------------------------------------------------------------- */
+/* e. modal (diagonalised) path against the dense Van Loan path            */
+
+static double lcg(unsigned long long *s) /* uniform in [-1, 1) */
+{
+    *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(*s >> 11) / 4503599627370496.0 - 1.0;
+}
+
+/* largest |a_i - b_i| over the largest |b_i| */
+static double reldiff(const double *a, const double *b, size_t n)
+{
+    double d = 0.0, s = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        d = fmax(d, fabs(a[i] - b[i]));
+        s = fmax(s, fabs(b[i]));
+    }
+    return s > 0 ? d / s : d;
+}
+
+enum { RN = 40, RM = 4, RP = 5, RNT = 900 };
+
+/* Random M (SPD, full), K (SPD), C (Rayleigh + a non-proportional dashpot
+ * + a skew, gyroscopic part: C unsymmetric), nr coordinates with zero K
+ * and C rows and columns (rigid-body modal coordinates), B random. */
+static void random_system(unsigned long long seed, size_t nr, double *M,
+                          double *C, double *K, double *B)
+{
+    double G[RN * RN];
+    for (size_t i = 0; i < RN * RN; i++)
+        G[i] = lcg(&seed);
+    for (size_t j = 0; j < RN; j++)
+        for (size_t i = 0; i < RN; i++) {
+            double m = 0, k = 0;
+            for (size_t q = 0; q < RN; q++) {
+                m += G[i + RN * q] * G[j + RN * q];
+                k += G[q + RN * i] * G[q + RN * j];
+            }
+            M[i + RN * j] = 0.02 * m + (i == j ? 1.0 : 0.0);
+            K[i + RN * j] = 3e3 * k + (i == j ? 1e4 : 0.0);
+        }
+    for (size_t j = 0; j < RN; j++)
+        for (size_t i = 0; i < RN; i++)
+            C[i + RN * j] = 0.5 * M[i + RN * j] + 2e-4 * K[i + RN * j] +
+                            (i < j ? 3.0 : i > j ? -3.0 : 0.0) *
+                                (double)((i + j) % 3 == 0);
+    C[1 + RN * 1] += 20.0; /* dashpot between 1 and 2 */
+    C[2 + RN * 2] += 20.0;
+    C[1 + RN * 2] -= 20.0;
+    C[2 + RN * 1] -= 20.0;
+    for (size_t a = 0; a < nr; a++) {
+        size_t j = 5 * a + 3; /* rigid coordinates 3, 8, 13, ... */
+        for (size_t i = 0; i < RN; i++)
+            C[i + RN * j] = C[j + RN * i] = K[i + RN * j] = K[j + RN * i] =
+                0.0;
+    }
+    for (size_t i = 0; i < RN * RM; i++)
+        B[i] = lcg(&seed);
+}
+
+static void compare_paths(const char *name, const gm_tr_system *sys,
+                          double dt, size_t nt, const double *F,
+                          const double *x0, const double *v0,
+                          const double *Cx, const double *Cv,
+                          const double *Ca, size_t p, size_t nrig_want,
+                          double tol)
+{
+    size_t n = sys->n;
+    double *pk[2][4];
+    size_t *kx[2], *ky[2];
+    double *hist[2];
+    size_t hr[2] = {0, p - 1};
+    gm_tr_info info[2];
+    for (int q = 0; q < 2; q++) {
+        for (int o = 0; o < 3; o++)
+            pk[q][o] = calloc(n, sizeof(double));
+        pk[q][3] = calloc(p, sizeof(double));
+        kx[q] = calloc(n, sizeof(size_t));
+        ky[q] = calloc(p, sizeof(size_t));
+        hist[q] = calloc(2 * nt, sizeof(double));
+        gm_tr_outputs out = {.peak_x = pk[q][0], .peak_v = pk[q][1],
+                             .peak_a = pk[q][2], .peak_k_x = kx[q],
+                             .p = p, .Cx = Cx, .Cv = Cv, .Ca = Ca,
+                             .ldc = p, .peak_y = pk[q][3],
+                             .peak_k_y = ky[q], .nh = 2, .hist_rows = hr,
+                             .hist = hist[q], .ldh = 2};
+        gm_err e;
+        gm_err_clear(&e);
+        int st = gm_tr_lti2_run_ex(sys, dt, nt, F, sys->m, x0, v0, &out,
+                                   q ? GM_TR_MODAL : GM_TR_DENSE, &info[q],
+                                   &e);
+        CHECK(st == GMSS_OK, "%s: %s path status %d %s", name,
+              q ? "modal" : "dense", st, e.msg);
+    }
+    CHECK(info[0].method == GM_TR_DENSE && info[1].method == GM_TR_MODAL &&
+              info[1].nrigid == nrig_want,
+          "%s: paths taken dense / modal, %zu rigid coordinates split off "
+          "(want %zu), eigenvector rcond %.3g",
+          name, info[1].nrigid, nrig_want, info[1].rcond);
+    const char *what[4] = {"x", "x'", "x''", "y"};
+    double worst = 0;
+    for (int o = 0; o < 4; o++) {
+        double d = reldiff(pk[1][o], pk[0][o], o < 3 ? n : p);
+        worst = fmax(worst, d);
+        CHECK(d < tol, "%s: modal vs dense peaks of %s: %.3g (< %.0e)", name,
+              what[o], d, tol);
+    }
+    double dh = reldiff(hist[1], hist[0], 2 * nt);
+    CHECK(dh < tol, "%s: modal vs dense output histories: %.3g", name, dh);
+    int same_k = 1;
+    for (size_t i = 0; i < n; i++) /* a peak index may move only on a tie */
+        same_k &= kx[0][i] == kx[1][i] ||
+                  fabs(pk[0][0][i] - pk[1][0][i]) < tol * pk[0][0][i];
+    CHECK(same_k, "%s: sample indices of the x peaks agree", name);
+    printf("# %s: modal vs dense max rel. diff peaks %.3g, histories %.3g; "
+           "rcond %.3g\n",
+           name, worst, dh, info[1].rcond);
+    for (int q = 0; q < 2; q++) {
+        for (int o = 0; o < 4; o++)
+            free(pk[q][o]);
+        free(kx[q]);
+        free(ky[q]);
+        free(hist[q]);
+    }
+}
+
+static void test_modal_random(void)
+{
+    static double M[RN * RN], C[RN * RN], K[RN * RN], B[RN * RM];
+    static double F[RM * RNT], Cx[RP * RN], Cv[RP * RN], Ca[RP * RN];
+    static double x0[RN], v0[RN];
+    const double dt = 1e-3;
+    for (int c = 0; c < 3; c++) {
+        unsigned long long seed = 777 + 1000 * (unsigned long long)c;
+        size_t nr = c == 0 ? 0 : c == 1 ? 3 : 7;
+        random_system(seed, nr, M, C, K, B);
+        for (size_t k = 0; k < RNT; k++)
+            for (size_t j = 0; j < RM; j++) {
+                double t = dt * (double)k;
+                F[j + RM * k] = (j + 1.0) * 50.0 *
+                                    (t < 0.03 ? t / 0.03 : 1.0) +
+                                20.0 * sin(2 * PI * (7.0 + 9.0 * (double)j) * t);
+            }
+        for (size_t i = 0; i < RP * RN; i++) {
+            Cx[i] = lcg(&seed);
+            Cv[i] = 0.01 * lcg(&seed);
+            Ca[i] = 1e-4 * lcg(&seed);
+        }
+        for (size_t i = 0; i < RN; i++) {
+            x0[i] = c == 2 ? 1e-3 * lcg(&seed) : 0.0;
+            v0[i] = c == 2 ? 0.1 * lcg(&seed) : 0.0;
+        }
+        gm_tr_system sys = {.n = RN, .m = RM, .M = M, .C = C, .K = K,
+                            .ldm = RN, .B = B, .ldb = RN};
+        char name[96];
+        snprintf(name, sizeof name,
+                 "random %d DOF, unsymmetric C, %zu rigid coordinates%s", RN,
+                 nr, c == 2 ? ", from x0, v0" : "");
+        compare_paths(name, &sys, dt, RNT, F, c == 2 ? x0 : NULL,
+                      c == 2 ? v0 : NULL, Cx, Cv, Ca, RP, nr, 1e-9);
+    }
+}
+
+/* Defective and nearly defective state matrices: GM_TR_AUTO falls back to
+ * the dense path (and says why), GM_TR_MODAL refuses; the answer is still
+ * exact (closed forms). */
+static void test_modal_fallback(void)
+{
+    /* (1) critically damped SDOF: lambda = -w twice, one eigenvector.
+     *     Step response x = (F/k) (1 - (1 + w t) e^{-w t}). */
+    const double m = 1.0, k = 400.0, w = 20.0, c = 2.0 * w, dt = 2e-3;
+    const size_t nt = 600;
+    double *F = malloc(2 * nt * sizeof *F), *H = malloc(2 * nt * sizeof *H);
+    for (size_t i = 0; i < nt; i++)
+        F[i] = 5.0;
+    double Cx1 = 1.0;
+    size_t hr0 = 0;
+    double px, py;
+    gm_tr_system sys = {.n = 1, .m = 1, .M = &m, .C = &c, .K = &k, .ldm = 1};
+    gm_tr_outputs out = {.peak_x = &px, .p = 1, .Cx = &Cx1, .ldc = 1,
+                         .peak_y = &py, .nh = 1, .hist_rows = &hr0,
+                         .hist = H, .ldh = 1};
+    gm_tr_info info;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = gm_tr_lti2_run_ex(&sys, dt, nt, F, 1, NULL, NULL, &out,
+                               GM_TR_AUTO, &info, &e);
+    double eh = 0;
+    for (size_t i = 0; i < nt; i++) {
+        double t = dt * (double)i;
+        double xw = 5.0 / k * (1.0 - (1.0 + w * t) * exp(-w * t));
+        eh = fmax(eh, fabs(H[i] - xw));
+    }
+    CHECK(st == GMSS_OK && info.method == GM_TR_DENSE &&
+              strstr(info.why_dense, "ill-conditioned"),
+          "fallback: critically damped SDOF -> dense path (status %d, "
+          "rcond %.3g: %s)",
+          st, info.rcond, info.why_dense);
+    CHECK(eh <= 1e-12 * 5.0 / k,
+          "fallback: critically damped step response = closed form (max "
+          "error %.3g of F/k)",
+          eh / (5.0 / k));
+    gm_err_clear(&e);
+    st = gm_tr_lti2_run_ex(&sys, dt, nt, F, 1, NULL, NULL, &out,
+                           GM_TR_MODAL, &info, &e);
+    CHECK(st == GMSS_E_NUMERIC && strstr(e.msg, "modal path not applicable"),
+          "fallback: forced modal path on a defective system -> "
+          "GMSS_E_NUMERIC: %s",
+          e.msg);
+
+    /* (2) damping ratio 1 - 1e-13: two real roots 1e-6 w apart, nearly
+     *     parallel eigenvectors (rcond ~ 1e-7): also the dense path. */
+    double c2 = 2.0 * w * (1.0 - 1e-13);
+    sys.C = &c2;
+    gm_err_clear(&e);
+    st = gm_tr_lti2_run_ex(&sys, dt, nt, F, 1, NULL, NULL, &out, GM_TR_AUTO,
+                           &info, &e);
+    CHECK(st == GMSS_OK && info.method == GM_TR_DENSE,
+          "fallback: nearly critical damping (xi = 1 - 1e-13) -> dense path "
+          "(rcond %.3g)",
+          info.rcond);
+    CHECK_REL(px, 5.0 / k * (1.0 - (1.0 + w * dt * (double)(nt - 1)) *
+                                      exp(-w * dt * (double)(nt - 1))),
+              1e-11, "fallback: nearly critical damping, peak = last sample "
+              "of the closed form");
+
+    /* (3) free-free 2-mass chain in physical coordinates: the rigid-body
+     *     mode is not a coordinate, A has a Jordan block at 0 -> dense.
+     *     x0 = F t^2/4 + F/(4 kk) (1 - cos(sqrt(2 kk) t)), x1 likewise. */
+    const double kk = 900.0, Mi[4] = {1, 0, 0, 1},
+                 Kf[4] = {kk, -kk, -kk, kk}, B2[2] = {1.0, 0.0};
+    gm_tr_system s2 = {.n = 2, .m = 1, .M = Mi, .K = Kf, .ldm = 2, .B = B2,
+                       .ldb = 2};
+    double Cx2[4] = {1, 0, 0, 1}, py2[2];
+    size_t hr2[2] = {0, 1};
+    gm_tr_outputs o2 = {.p = 2, .Cx = Cx2, .ldc = 2, .peak_y = py2, .nh = 2,
+                        .hist_rows = hr2, .hist = H, .ldh = 2};
+    gm_err_clear(&e);
+    st = gm_tr_lti2_run_ex(&s2, dt, nt, F, 1, NULL, NULL, &o2, GM_TR_AUTO,
+                           &info, &e);
+    double e2 = 0, sc = 0;
+    for (size_t i = 0; i < nt; i++) {
+        double t = dt * (double)i, X = 5.0 * t * t / 4.0,
+               u = 5.0 / (2.0 * kk) * (1.0 - cos(sqrt(2.0 * kk) * t));
+        e2 = fmax(e2, fmax(fabs(H[2 * i] - (X + u / 2)),
+                           fabs(H[2 * i + 1] - (X - u / 2))));
+        sc = fmax(sc, fabs(X + u / 2));
+    }
+    CHECK(st == GMSS_OK && info.method == GM_TR_DENSE && info.nrigid == 0,
+          "fallback: free-free chain in physical coordinates -> dense path "
+          "(rcond %.3g: %s)",
+          info.rcond, info.why_dense);
+    CHECK(e2 <= 1e-11 * sc,
+          "fallback: free-free chain = closed form (max error %.3g of the "
+          "peak)",
+          e2 / sc);
+    free(F);
+    free(H);
+}
+
+/* ---------------------------------------------------------------------- */
 /* d. bad input                                                            */
 
 static void test_bad(void)
@@ -1070,6 +1375,8 @@ int main(void)
     test_sdof();
     test_3dof();
     test_coupled();
+    test_modal_random();
+    test_modal_fallback();
     test_bad();
     return check_done();
 }
