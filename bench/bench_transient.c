@@ -24,6 +24,8 @@
 #include <string.h>
 #include <time.h>
 
+#include <sys/resource.h>
+
 #include "transient.h"
 
 static double now(void)
@@ -134,8 +136,9 @@ static int sys_make(sysdata *d, size_t N, size_t nt)
     return 0;
 }
 
-static int run_once(const sysdata *d, size_t nt, double *pQ, double *pq,
-                    double *pQdd, double *pRi, double *sec)
+static int run_once(const sysdata *d, size_t nt, gm_tr_method method,
+                    double *pQ, double *pq, double *pQdd, double *pRi,
+                    double *sec, gm_tr_info *info)
 {
     gm_tr_coupled cp = {.S = d->S, .L = d->L, .ni = d->ni,
                         .omega_s = d->omega_s, .xi_s = d->xi_s,
@@ -145,18 +148,19 @@ static int run_once(const sysdata *d, size_t nt, double *pQ, double *pq,
     gm_err e;
     gm_err_clear(&e);
     double t0 = now();
-    int st = gm_tr_coupled_run(&cp, d->dt, nt, d->F, d->L, pQ, pq, pQdd,
-                               NULL, pRi, NULL, &e);
+    int st = gm_tr_coupled_run_ex(&cp, d->dt, nt, d->F, d->L, pQ, pq, pQdd,
+                                  NULL, pRi, NULL, method, info, &e);
     *sec = now() - t0;
     if (st)
         fprintf(stderr, "bench_transient: %s\n", e.msg);
     return st;
 }
 
-/* header (6 doubles: N S L ni nt dt), M C K (N x N), F (L x nt),
- * C peaks Q (L), q (S) */
+/* header (6 doubles: N S L ni nt dt), M C K (N x N), Psi (ni x L),
+ * F (L x nt), gmss peaks Q (L), q (S), Q'' (L), R_i'' (ni) */
 static int write_bin(const char *path, const sysdata *d, size_t nt,
-                     const double *pQ, const double *pq)
+                     const double *pQ, const double *pq, const double *pQdd,
+                     const double *pRi)
 {
     size_t N = d->S + d->L;
     double *M = malloc(N * N * sizeof *M), *C = malloc(N * N * sizeof *C),
@@ -177,9 +181,13 @@ static int write_bin(const char *path, const sysdata *d, size_t nt,
             fwrite(M, sizeof(double), N * N, f) == N * N &&
             fwrite(C, sizeof(double), N * N, f) == N * N &&
             fwrite(K, sizeof(double), N * N, f) == N * N &&
+            fwrite(d->Psi, sizeof(double), d->ni * d->L, f) ==
+                d->ni * d->L &&
             fwrite(d->F, sizeof(double), d->L * nt, f) == d->L * nt &&
             fwrite(pQ, sizeof(double), d->L, f) == d->L &&
-            fwrite(pq, sizeof(double), d->S, f) == d->S)
+            fwrite(pq, sizeof(double), d->S, f) == d->S &&
+            fwrite(pQdd, sizeof(double), d->L, f) == d->L &&
+            fwrite(pRi, sizeof(double), d->ni, f) == d->ni)
             rc = 0;
     }
     if (f && fclose(f) != 0)
@@ -190,12 +198,59 @@ static int write_bin(const char *path, const sysdata *d, size_t nt,
     return rc;
 }
 
+static double maxrss_mb(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (double)ru.ru_maxrss / 1024.0;
+}
+
+/* Run the peer; echo its output; return its time (s) and peak RSS (MB) by
+ * parsing "time_s=" and "peer_maxrss_kb=" (from /usr/bin/time). */
+static int run_peer(const char *peer, const char *path, const char *method,
+                    size_t steps, double *sec, double *rss)
+{
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd,
+             "/usr/bin/time -f 'peer_maxrss_kb=%%M' /usr/bin/python3 -I %s "
+             "%s %s %zu 2>&1",
+             peer, path, method, steps);
+    FILE *p = popen(cmd, "r");
+    if (!p)
+        return -1;
+    char line[4096];
+    *sec = NAN;
+    *rss = NAN;
+    while (fgets(line, sizeof line, p)) {
+        char *q;
+        if ((q = strstr(line, "peer_maxrss_kb="))) {
+            *rss = atof(q + 15) / 1024.0;
+            continue;
+        }
+        if ((q = strstr(line, "time_s=")))
+            *sec = atof(q + 7);
+        fputs(line, stdout);
+    }
+    int rc = pclose(p);
+    fflush(stdout);
+    return rc == 0 && isfinite(*sec) ? 0 : -1;
+}
+
+static double rel_peak_diff(const double *a, const double *b, size_t n)
+{
+    double d = 0, s = 0;
+    for (size_t i = 0; i < n; i++) {
+        d = fmax(d, fabs(a[i] - b[i]));
+        s = fmax(s, fabs(b[i]));
+    }
+    return s > 0 ? d / s : d;
+}
+
 int main(int argc, char **argv)
 {
     size_t sizes[8] = {200, 500, 1000}, nsz = 3, steps = 100000;
-    int reps = 3, peer_reps = 1;
-    size_t lsim_max = 200;
-    double budget = 120.0;
+    int reps = 3;
+    size_t lsim_max = 200, dense_steps = 2000;
     const char *dir = "/tmp", *peer = "bench/transient_peer.py";
     for (int a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--sizes") && a + 1 < argc) {
@@ -210,12 +265,10 @@ int main(int argc, char **argv)
             steps = strtoul(argv[++a], NULL, 10);
         else if (!strcmp(argv[a], "--reps") && a + 1 < argc)
             reps = atoi(argv[++a]);
-        else if (!strcmp(argv[a], "--peer-reps") && a + 1 < argc)
-            peer_reps = atoi(argv[++a]);
+        else if (!strcmp(argv[a], "--dense-steps") && a + 1 < argc)
+            dense_steps = strtoul(argv[++a], NULL, 10);
         else if (!strcmp(argv[a], "--lsim-max") && a + 1 < argc)
             lsim_max = strtoul(argv[++a], NULL, 10);
-        else if (!strcmp(argv[a], "--budget") && a + 1 < argc)
-            budget = atof(argv[++a]);
         else if (!strcmp(argv[a], "--dir") && a + 1 < argc)
             dir = argv[++a];
         else if (!strcmp(argv[a], "--peer") && a + 1 < argc)
@@ -224,20 +277,22 @@ int main(int argc, char **argv)
             peer = NULL;
         else {
             fprintf(stderr, "usage: %s [--sizes 200,500,1000] [--steps N] "
-                            "[--reps R] [--peer-reps R] [--budget SEC] "
-                            "[--lsim-max N] [--dir DIR] "
-                            "[--peer PY | --no-peer]\n",
+                            "[--reps R] [--dense-steps N] [--lsim-max N] "
+                            "[--dir DIR] [--peer PY | --no-peer]\n",
                     argv[0]);
             return 2;
         }
     }
     if (reps < 1 || reps > 99)
         reps = 3;
-    if (peer_reps < 1 || peer_reps > 99)
-        peer_reps = 1;
-    printf("# bench_transient: exact coupled transient (FOH, Van Loan), "
-           "S = L = N/2, ni = 6, dt = 1 ms, median of %d\n",
-           reps);
+    if (steps < 2) {
+        fprintf(stderr, "bench_transient: --steps must be >= 2\n");
+        return 2;
+    }
+    printf("# bench_transient: exact coupled transient (FOH), S = L = N/2, "
+           "ni = 6, dt = 1 ms, %zu steps; gmss (GM_TR_AUTO) and the peer "
+           "interleaved, %d runs each, medians\n",
+           steps, reps);
     for (size_t z = 0; z < nsz; z++) {
         size_t N = sizes[z], nt = steps;
         if (N < 20 || N > GM_TR_MAX_N) {
@@ -254,57 +309,94 @@ int main(int argc, char **argv)
         size_t L = d.L, S = d.S;
         double *pQ = malloc(L * sizeof *pQ), *pq = malloc(S * sizeof *pq),
                *pQdd = malloc(L * sizeof *pQdd), pRi[6];
-        /* probe: setup (nt = 2) and per-step cost (nt = 1002) */
-        double t_setup, t_probe;
-        if (run_once(&d, 2, pQ, pq, pQdd, pRi, &t_setup) ||
-            run_once(&d, 1002, pQ, pq, pQdd, pRi, &t_probe))
+        double *dQ = malloc(L * sizeof *dQ), *dq = malloc(S * sizeof *dq),
+               *dQdd = malloc(L * sizeof *dQdd), dRi[6];
+        double rss0 = maxrss_mb();
+        gm_tr_info info;
+        /* setup alone: 2 samples */
+        double t_setup;
+        if (run_once(&d, 2, GM_TR_AUTO, pQ, pq, pQdd, pRi, &t_setup, &info))
             return 1;
-        double per_step = fmax((t_probe - t_setup) / 1000.0, 1e-9);
-        double est = t_setup + per_step * (double)nt;
-        int reduced = 0;
-        if (est > budget) {
-            size_t nr = (size_t)((budget - t_setup) / per_step);
-            nr = nr < 1000 ? 1000 : nr - nr % 1000;
-            if (nr < nt) {
-                nt = nr;
-                reduced = 1;
+        char path[4096];
+        snprintf(path, sizeof path, "%s/transient_%zu.bin", dir, N);
+        double tg[99], tp[99], prss = NAN;
+        int npeer = 0;
+        for (int r = 0; r < reps; r++) {
+            if (run_once(&d, nt, GM_TR_AUTO, pQ, pq, pQdd, pRi, &tg[r],
+                         &info))
+                return 1;
+            printf("gmss  N=%zu steps=%zu run %d: %.3f s (%s path, %zu "
+                   "rigid coordinates, eigenvector rcond %.3g)\n",
+                   N, nt, r + 1, tg[r],
+                   info.method == GM_TR_MODAL ? "modal" : "dense",
+                   info.nrigid, info.rcond);
+            fflush(stdout);
+            if (peer) {
+                if (r == 0 && write_bin(path, &d, nt, pQ, pq, pQdd, pRi)) {
+                    fprintf(stderr, "bench_transient: cannot write %s\n",
+                            path);
+                    return 1;
+                }
+                double rs;
+                if (run_peer(peer, path, "schur", 0, &tp[npeer], &rs)) {
+                    fprintf(stderr, "bench_transient: peer failed\n");
+                    return 1;
+                }
+                prss = isfinite(prss) ? fmax(prss, rs) : rs;
+                npeer++;
             }
         }
-        double times[99];
-        for (int r = 0; r < reps; r++)
-            if (run_once(&d, nt, pQ, pq, pQdd, pRi, &times[r]))
-                return 1;
-        qsort(times, (size_t)reps, sizeof *times, cmp_d);
-        double med = times[reps / 2];
-        printf("gmss  N=%zu (S=%zu L=%zu) steps=%zu%s: median %.3f s "
-               "(setup/discretisation %.3f s, %.1f us/step; est. for "
-               "%zu steps %.1f s)\n",
-               N, S, L, nt,
-               reduced ? " [REDUCED from --steps: budget]" : "", med,
-               t_setup, 1e6 * fmax(med - t_setup, 0.0) / (double)nt, steps,
-               t_setup + fmax(med - t_setup, 0.0) / (double)nt *
-                             (double)steps);
+        double rss1 = maxrss_mb();
+        qsort(tg, (size_t)reps, sizeof *tg, cmp_d);
+        double med = tg[reps / 2];
+        printf("gmss  N=%zu (S=%zu L=%zu) steps=%zu: median %.3f s (setup "
+               "%.3f s, %.1f us/step); RSS high-water %.0f MB before the "
+               "runs (forcing %.0f MB), %.0f MB after\n",
+               N, S, L, nt, med, t_setup,
+               1e6 * fmax(med - t_setup, 0.0) / (double)nt, rss0,
+               (double)(L * nt) * 8.0 / 1048576.0, rss1);
+        if (npeer) {
+            qsort(tp, (size_t)npeer, sizeof *tp, cmp_d);
+            printf("peer  N=%zu steps=%zu schur: median %.3f s of %d, peak "
+                   "RSS %.0f MB; ratio peer/gmss %.2f\n",
+                   N, nt, tp[npeer / 2], npeer, prss, tp[npeer / 2] / med);
+            if (N <= lsim_max) {
+                double tl, rl;
+                if (run_peer(peer, path, "lsim", 0, &tl, &rl) == 0)
+                    printf("peer  N=%zu scipy.signal.lsim: %.3f s, peak RSS "
+                           "%.0f MB; ratio lsim/gmss %.2f\n",
+                           N, tl, rl, tl / med);
+            }
+        }
         fflush(stdout);
-        if (peer) {
-            char path[4096], cmd[8192];
-            snprintf(path, sizeof path, "%s/transient_%zu.bin", dir, N);
-            if (write_bin(path, &d, nt, pQ, pq)) {
-                fprintf(stderr, "bench_transient: cannot write %s\n", path);
+        /* the dense Van Loan path on the first dense_steps samples, and the
+         * modal path on the same samples (peaks compared) */
+        if (dense_steps >= 2) {
+            size_t ns = dense_steps < nt ? dense_steps : nt;
+            double td, tm;
+            gm_tr_info id;
+            if (run_once(&d, ns, GM_TR_DENSE, dQ, dq, dQdd, dRi, &td, &id) ||
+                run_once(&d, ns, GM_TR_MODAL, pQ, pq, pQdd, pRi, &tm, &info))
                 return 1;
-            }
-            snprintf(cmd, sizeof cmd, "/usr/bin/python3 -I %s %s %d %d",
-                     peer, path, peer_reps, N <= lsim_max ? 1 : 0);
-            int rc = system(cmd);
-            remove(path);
-            if (rc != 0) {
-                fprintf(stderr, "bench_transient: peer failed (%d): %s\n",
-                        rc, cmd);
-                return 1;
-            }
+            double dd = fmax(fmax(rel_peak_diff(pQ, dQ, L),
+                                  rel_peak_diff(pq, dq, S)),
+                             fmax(rel_peak_diff(pQdd, dQdd, L),
+                                  rel_peak_diff(pRi, dRi, 6)));
+            printf("gmss  N=%zu dense Van Loan path, %zu steps: %.3f s "
+                   "(modal path on the same steps %.3f s); max rel. peak "
+                   "diff modal vs dense (Q, q, Q'', R_i'') %.2e; RSS "
+                   "high-water after %.0f MB\n",
+                   N, ns, td, tm, dd, maxrss_mb());
+            fflush(stdout);
         }
+        if (peer)
+            remove(path);
         free(pQ);
         free(pq);
         free(pQdd);
+        free(dQ);
+        free(dq);
+        free(dQdd);
         sys_free(&d);
     }
     return 0;
