@@ -35,6 +35,13 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static int cmp_d(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -138,7 +145,7 @@ static int sys_make(sysdata *d, size_t N, size_t nt)
 
 static int run_once(const sysdata *d, size_t nt, gm_tr_method method,
                     double *pQ, double *pq, double *pQdd, double *pRi,
-                    double *sec, gm_tr_info *info)
+                    double *sec, double *cpu, gm_tr_info *info)
 {
     gm_tr_coupled cp = {.S = d->S, .L = d->L, .ni = d->ni,
                         .omega_s = d->omega_s, .xi_s = d->xi_s,
@@ -147,10 +154,12 @@ static int run_once(const sysdata *d, size_t nt, gm_tr_method method,
                         .Psi = d->Psi, .ldpsi = d->ni, .M0 = d->M0};
     gm_err e;
     gm_err_clear(&e);
-    double t0 = now();
+    double t0 = now(), c0 = cpu_now();
     int st = gm_tr_coupled_run_ex(&cp, d->dt, nt, d->F, d->L, pQ, pq, pQdd,
                                   NULL, pRi, NULL, method, info, &e);
     *sec = now() - t0;
+    if (cpu)
+        *cpu = cpu_now() - c0;
     if (st)
         fprintf(stderr, "bench_transient: %s\n", e.msg);
     return st;
@@ -208,11 +217,12 @@ static double maxrss_mb(void)
 /* Run the peer; echo its output; return its time (s) and peak RSS (MB) by
  * parsing "time_s=" and "peer_maxrss_kb=" (from /usr/bin/time). */
 static int run_peer(const char *peer, const char *path, const char *method,
-                    size_t steps, double *sec, double *rss)
+                    size_t steps, double *sec, double *cpu, double *rss)
 {
     char cmd[8192];
     snprintf(cmd, sizeof cmd,
-             "/usr/bin/time -f 'peer_maxrss_kb=%%M' /usr/bin/python3 -I %s "
+             "/usr/bin/time -f 'peer_maxrss_kb=%%M peer_cpu_s=%%U %%S' "
+             "/usr/bin/python3 -I %s "
              "%s %s %zu 2>&1",
              peer, path, method, steps);
     FILE *p = popen(cmd, "r");
@@ -221,10 +231,17 @@ static int run_peer(const char *peer, const char *path, const char *method,
     char line[4096];
     *sec = NAN;
     *rss = NAN;
+    *cpu = NAN;
     while (fgets(line, sizeof line, p)) {
         char *q;
         if ((q = strstr(line, "peer_maxrss_kb="))) {
             *rss = atof(q + 15) / 1024.0;
+            char *c = strstr(line, "peer_cpu_s=");
+            if (c) {
+                char *e2;
+                double u = strtod(c + 11, &e2);
+                *cpu = u + strtod(e2, NULL);
+            }
             continue;
         }
         if ((q = strstr(line, "time_s=")))
@@ -315,19 +332,21 @@ int main(int argc, char **argv)
         gm_tr_info info;
         /* setup alone: 2 samples */
         double t_setup;
-        if (run_once(&d, 2, GM_TR_AUTO, pQ, pq, pQdd, pRi, &t_setup, &info))
+        if (run_once(&d, 2, GM_TR_AUTO, pQ, pq, pQdd, pRi, &t_setup, NULL,
+                     &info))
             return 1;
         char path[4096];
         snprintf(path, sizeof path, "%s/transient_%zu.bin", dir, N);
-        double tg[99], tp[99], prss = NAN;
+        double tg[99], tp[99], cg[99], cp[99], prss = NAN;
         int npeer = 0;
         for (int r = 0; r < reps; r++) {
             if (run_once(&d, nt, GM_TR_AUTO, pQ, pq, pQdd, pRi, &tg[r],
-                         &info))
+                         &cg[r], &info))
                 return 1;
-            printf("gmss  N=%zu steps=%zu run %d: %.3f s (%s path, %zu "
-                   "rigid coordinates, eigenvector rcond %.3g)\n",
-                   N, nt, r + 1, tg[r],
+            printf("gmss  N=%zu steps=%zu run %d: %.3f s wall, %.3f s CPU "
+                   "(%s path, %zu rigid coordinates, eigenvector rcond "
+                   "%.3g)\n",
+                   N, nt, r + 1, tg[r], cg[r],
                    info.method == GM_TR_MODAL ? "modal" : "dense",
                    info.nrigid, info.rcond);
             fflush(stdout);
@@ -338,34 +357,43 @@ int main(int argc, char **argv)
                     return 1;
                 }
                 double rs;
-                if (run_peer(peer, path, "schur", 0, &tp[npeer], &rs)) {
+                if (run_peer(peer, path, "schur", 0, &tp[npeer], &cp[npeer],
+                             &rs)) {
                     fprintf(stderr, "bench_transient: peer failed\n");
                     return 1;
                 }
                 prss = isfinite(prss) ? fmax(prss, rs) : rs;
+                printf("peer  N=%zu run %d: %.3f s wall, %.3f s CPU "
+                       "(process, reading the file included)\n",
+                       N, r + 1, tp[npeer], cp[npeer]);
                 npeer++;
             }
         }
         double rss1 = maxrss_mb();
         qsort(tg, (size_t)reps, sizeof *tg, cmp_d);
-        double med = tg[reps / 2];
-        printf("gmss  N=%zu (S=%zu L=%zu) steps=%zu: median %.3f s (setup "
-               "%.3f s, %.1f us/step); RSS high-water %.0f MB before the "
-               "runs (forcing %.0f MB), %.0f MB after\n",
-               N, S, L, nt, med, t_setup,
+        qsort(cg, (size_t)reps, sizeof *cg, cmp_d);
+        double med = tg[reps / 2], cmed = cg[reps / 2];
+        printf("gmss  N=%zu (S=%zu L=%zu) steps=%zu: median %.3f s wall, "
+               "%.3f s CPU (setup %.3f s, %.1f us/step); RSS high-water "
+               "%.0f MB before the runs (forcing %.0f MB), %.0f MB after\n",
+               N, S, L, nt, med, cmed, t_setup,
                1e6 * fmax(med - t_setup, 0.0) / (double)nt, rss0,
                (double)(L * nt) * 8.0 / 1048576.0, rss1);
         if (npeer) {
             qsort(tp, (size_t)npeer, sizeof *tp, cmp_d);
-            printf("peer  N=%zu steps=%zu schur: median %.3f s of %d, peak "
-                   "RSS %.0f MB; ratio peer/gmss %.2f\n",
-                   N, nt, tp[npeer / 2], npeer, prss, tp[npeer / 2] / med);
+            qsort(cp, (size_t)npeer, sizeof *cp, cmp_d);
+            printf("peer  N=%zu steps=%zu schur: median %.3f s wall, %.3f s "
+                   "CPU of %d, peak RSS %.0f MB; ratio peer/gmss %.2f wall, "
+                   "%.2f CPU\n",
+                   N, nt, tp[npeer / 2], cp[npeer / 2], npeer, prss,
+                   tp[npeer / 2] / med, cp[npeer / 2] / cmed);
             if (N <= lsim_max) {
-                double tl, rl;
-                if (run_peer(peer, path, "lsim", 0, &tl, &rl) == 0)
-                    printf("peer  N=%zu scipy.signal.lsim: %.3f s, peak RSS "
-                           "%.0f MB; ratio lsim/gmss %.2f\n",
-                           N, tl, rl, tl / med);
+                double tl, cl, rl;
+                if (run_peer(peer, path, "lsim", 0, &tl, &cl, &rl) == 0)
+                    printf("peer  N=%zu scipy.signal.lsim (1 run): %.3f s "
+                           "wall, %.3f s CPU, peak RSS %.0f MB; ratio "
+                           "lsim/gmss %.2f wall, %.2f CPU\n",
+                           N, tl, cl, rl, tl / med, cl / cmed);
             }
         }
         fflush(stdout);
@@ -375,8 +403,10 @@ int main(int argc, char **argv)
             size_t ns = dense_steps < nt ? dense_steps : nt;
             double td, tm;
             gm_tr_info id;
-            if (run_once(&d, ns, GM_TR_DENSE, dQ, dq, dQdd, dRi, &td, &id) ||
-                run_once(&d, ns, GM_TR_MODAL, pQ, pq, pQdd, pRi, &tm, &info))
+            if (run_once(&d, ns, GM_TR_DENSE, dQ, dq, dQdd, dRi, &td, NULL,
+                         &id) ||
+                run_once(&d, ns, GM_TR_MODAL, pQ, pq, pQdd, pRi, &tm, NULL,
+                         &info))
                 return 1;
             double dd = fmax(fmax(rel_peak_diff(pQ, dQ, L),
                                   rel_peak_diff(pq, dq, S)),
