@@ -2,6 +2,7 @@
  * the plugin entry table.  Glue only: reading is io/, numerics core/. */
 #include "gmss.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,6 +13,7 @@
 #include "detect.h"
 #include "error.h"
 #include "modeset.h"
+#include "csv.h"
 #include "csv_write.h"
 #include "h5msc_write.h"
 #include "job.h"
@@ -21,6 +23,7 @@
 #include "sample.h"
 #include "sample_ini.h"
 #include "sample_write.h"
+#include "srs.h"
 
 #define STR_(x) #x
 #define STR(x) STR_(x)
@@ -135,7 +138,7 @@ static const param_spec params_[] = {
     {GMSS_PARAM_LOG_LEVEL, "GMSS_PARAM_LOG_LEVEL", GMSS_LOG_ERROR,
      GMSS_LOG_DEBUG},
     {GMSS_PARAM_VERIFY, "GMSS_PARAM_VERIFY", 0, 1},
-    {GMSS_PARAM_RUN_STOP, "GMSS_PARAM_RUN_STOP", 0, 2},
+    {GMSS_PARAM_RUN_STOP, "GMSS_PARAM_RUN_STOP", 0, 3},
     {GMSS_PARAM_READ_SUBCASE, "GMSS_PARAM_READ_SUBCASE", 0, INT32_MAX},
     {GMSS_PARAM_READ_SHAPES, "GMSS_PARAM_READ_SHAPES", 0, 1},
     {GMSS_PARAM_READ_ELEMENTS, "GMSS_PARAM_READ_ELEMENTS", 0, 1},
@@ -941,6 +944,218 @@ GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
     return st;
 }
 
+/* ---- shock response spectra of a time-history CSV --------------------------- */
+
+/* Line number (1-based) of the header of a CSV file: the first line that
+ * is neither blank nor a '#' comment (the rule of io/csv.c); 0 unknown. */
+static int csv_header_line(const char *path)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        return 0;
+    char buf[4096];
+    int line = 0, found = 0;
+    int at_start = 1;
+    while (!found && fgets(buf, sizeof buf, fp)) {
+        if (at_start) {
+            line++;
+            const char *q = buf;
+            while (*q == ' ' || *q == '\t' || *q == '\r')
+                q++;
+            if (*q && *q != '\n' && *q != '#')
+                found = 1;
+        }
+        at_start = strchr(buf, '\n') != NULL; /* a long line continues */
+    }
+    fclose(fp);
+    return found ? line : 0;
+}
+
+GMSS_API gmss_status gmss_srs_csv(gmss_session *s, const char *in,
+                                  const char *out, const gmss_srs_spec *spec)
+{
+    if (!s || !in || !out || !spec)
+        return fail(GMSS_E_ARG, "gmss_srs_csv: NULL argument");
+    if (spec->struct_size < sizeof(gmss_srs_spec))
+        return fail(GMSS_E_ARG, "gmss_srs_csv: spec->struct_size %zu is "
+                    "smaller than this library's gmss_srs_spec (%zu)",
+                    spec->struct_size, sizeof(gmss_srs_spec));
+    int kinds;
+    const char *tname;
+    switch (spec->type) {
+    case GMSS_SRS_PSEUDO: kinds = GM_SRS_PSEUDO, tname = "pseudo"; break;
+    case GMSS_SRS_ABSACC: kinds = GM_SRS_ABSACC, tname = "abs"; break;
+    case GMSS_SRS_RELDISP: kinds = GM_SRS_RELDISP, tname = "rel"; break;
+    default:
+        return fail(GMSS_E_ARG, "gmss_srs_csv: type %d is not one of "
+                    "GMSS_SRS_PSEUDO (0), GMSS_SRS_ABSACC (1), "
+                    "GMSS_SRS_RELDISP (2)", spec->type);
+    }
+    double z = spec->damping;
+    if (!(z >= 0 && z < 1))
+        return fail(GMSS_E_ARG, "gmss_srs_csv: damping %.17g is outside "
+                    "[0, 1)", z);
+    double flo = spec->fmin_hz, fhi = spec->fmax_hz;
+    if (!(flo > 0) || !isfinite(flo) || !(fhi >= flo) || !isfinite(fhi))
+        return fail(GMSS_E_ARG, "gmss_srs_csv: frequency range %.17g .. "
+                    "%.17g Hz (need 0 < fmin <= fmax, finite)", flo, fhi);
+    int32_t nf;
+    if (spec->npoints > 0) {
+        if (spec->npoints > GMSS_SRS_MAX_FREQ)
+            return fail(GMSS_E_LIMIT, "gmss_srs_csv: %d frequencies, more "
+                        "than %d", spec->npoints, GMSS_SRS_MAX_FREQ);
+        if (spec->npoints == 1 && fhi != flo)
+            return fail(GMSS_E_ARG, "gmss_srs_csv: one frequency needs "
+                        "fmin == fmax (%.17g, %.17g)", flo, fhi);
+        if (spec->npoints > 1 && fhi == flo)
+            return fail(GMSS_E_ARG, "gmss_srs_csv: %d frequencies over an "
+                        "empty range (fmin == fmax = %.17g Hz)",
+                        spec->npoints, flo);
+        nf = spec->npoints;
+    } else if (spec->npoints == 0 && spec->octave > 0 &&
+               spec->octave <= GMSS_SRS_MAX_OCTAVE) {
+        /* fmin 2^(k/K) <= fmax; 1e-9 keeps an fmax on the grid */
+        double n = floor(spec->octave * log2(fhi / flo) + 1e-9) + 1;
+        if (n > GMSS_SRS_MAX_FREQ)
+            return fail(GMSS_E_LIMIT, "gmss_srs_csv: 1/%d octave from %.6g "
+                        "to %.6g Hz gives %.0f frequencies, more than %d",
+                        spec->octave, flo, fhi, n, GMSS_SRS_MAX_FREQ);
+        nf = (int32_t)n;
+    } else
+        return fail(GMSS_E_ARG, "gmss_srs_csv: give npoints > 0, or "
+                    "npoints = 0 and octave in 1..%d (npoints %d, octave "
+                    "%d)", GMSS_SRS_MAX_OCTAVE, spec->npoints, spec->octave);
+    if (strcmp(in, out) == 0)
+        return fail(GMSS_E_ARG, "gmss_srs_csv: %s: input and output are the "
+                    "same file (inputs are never modified)", in);
+    if (!spec->force && access(out, F_OK) == 0)
+        return fail(GMSS_E_IO, "gmss_srs_csv: %s exists (use force to "
+                    "replace it)", out);
+
+    gm_err e;
+    gm_err_clear(&e);
+    gm_file f;
+    gm_read_opts ro = s->read;
+    if (gm_csv_read(in, &ro, &f, &e))
+        return fail_err(&e);
+    gmss_status st = GMSS_OK;
+    const gm_table *t = f.nseries == 1 ? &f.series[0] : NULL;
+    int hl = csv_header_line(in);
+    double *acc = NULL, *fr = NULL, *res = NULL;
+    gm_table o;
+    memset(&o, 0, sizeof o);
+    if (!t) {
+        st = fail(GMSS_E_FORMAT, "%s: not one table", in);
+        goto done;
+    }
+    if (strcasecmp(t->colname[0], "time") != 0) {
+        st = fail(GMSS_E_FORMAT, "%s: line %d, column 1 ('%s'): the first "
+                  "column of a time history must be 'time' "
+                  "(doc/formats-text.md)", in, hl, t->colname[0]);
+        goto done;
+    }
+    if (t->ncol < 2) {
+        st = fail(GMSS_E_FORMAT, "%s: line %d: only the 'time' column: no "
+                  "signal column (column 2 missing) to compute a spectrum "
+                  "of", in, hl);
+        goto done;
+    }
+    if (t->nrow < 2) {
+        st = fail(GMSS_E_FORMAT, "%s: %d sample(s): a time step needs at "
+                  "least 2", in, t->nrow);
+        goto done;
+    }
+    /* io/csv.c has checked the step is uniform (GM_CSV_DT_RTOL) */
+    int64_t nt = t->nrow;
+    int32_t nsig = t->ncol - 1;
+    double dt = (t->data[(size_t)(nt - 1) * t->ncol] - t->data[0]) /
+                (double)(nt - 1);
+    int64_t npad = 0;
+    if (spec->pad) {
+        npad = gm_srs_default_pad(flo, dt);
+        if (npad < 0) {
+            st = fail((gmss_status)npad, "%s: padding one period of %.6g Hz "
+                      "at dt %.6g s is too long", in, flo, dt);
+            goto done;
+        }
+    }
+    acc = malloc((size_t)nsig * (size_t)nt * sizeof *acc);
+    fr = malloc((size_t)nf * sizeof *fr);
+    res = malloc((size_t)nsig * (size_t)nf * sizeof *res);
+    o.ncol = nsig + 1;
+    o.nrow = nf;
+    o.colname = calloc((size_t)o.ncol, sizeof *o.colname);
+    o.data = malloc((size_t)nf * (size_t)o.ncol * sizeof *o.data);
+    if (!acc || !fr || !res || !o.colname || !o.data) {
+        st = fail(GMSS_E_NOMEM, "%s: out of memory (%d signals x %lld "
+                  "samples)", in, nsig, (long long)nt);
+        goto done;
+    }
+    for (int32_t c = 0; c < nsig; c++)
+        for (int64_t k = 0; k < nt; k++)
+            acc[(size_t)c * nt + k] = t->data[(size_t)k * t->ncol + 1 + c];
+    if (spec->npoints > 0) {
+        if (gm_srs_logspace(flo, fhi, nf, fr, &e)) {
+            st = fail_err(&e);
+            goto done;
+        }
+    } else {
+        for (int32_t j = 0; j < nf; j++)
+            fr[j] = flo * exp2((double)j / spec->octave);
+    }
+    int32_t nunder = 0;
+    double *outp[3] = {NULL, NULL, NULL};
+    outp[kinds == GM_SRS_RELDISP ? 0 : kinds == GM_SRS_PSEUDO ? 1 : 2] = res;
+    if (gm_srs_batch(acc, nt, nsig, nt, dt, npad, fr, nf, z, kinds, outp[0],
+                     outp[1], outp[2], nf, NULL, &nunder, (int)s->threads,
+                     &e)) {
+        gm_err_prefix(&e, "%s: ", in);
+        st = fail_err(&e);
+        goto done;
+    }
+    gm_log l = session_log(s);
+    if (nunder)
+        gm_logf(&l, GMSS_LOG_WARNING, "%s: %d of %d frequencies have fewer "
+                "than %d samples per cycle at dt %.6g s (above %.6g Hz): the "
+                "peak between samples can be missed; resample the input",
+                in, nunder, nf, GM_SRS_MIN_PPC, dt,
+                1.0 / (GM_SRS_MIN_PPC * dt));
+    snprintf(o.colname[0], sizeof o.colname[0], "freq_hz");
+    for (int32_t c = 0; c < nsig; c++)
+        snprintf(o.colname[c + 1], sizeof o.colname[c + 1], "%s",
+                 t->colname[c + 1]);
+    for (int32_t j = 0; j < nf; j++) {
+        double *row = o.data + (size_t)j * o.ncol;
+        row[0] = fr[j];
+        for (int32_t c = 0; c < nsig; c++)
+            row[c + 1] = res[(size_t)c * nf + j];
+    }
+    char comment[1400];
+    snprintf(comment, sizeof comment,
+             "gmss srs: %s shock response spectra of %s\n"
+             "damping %.9g (Q = %.9g), %lld samples at dt %.9g s + %lld zero "
+             "samples of padding, %d frequencies %.9g .. %.9g Hz\n"
+             "columns: freq_hz, then one spectrum per input column (%s)",
+             tname, in, z, z > 0 ? 0.5 / z : INFINITY, (long long)nt, dt,
+             (long long)npad, nf, fr[0], fr[nf - 1],
+             kinds == GM_SRS_RELDISP ? "max |z|, input units x s^2"
+             : kinds == GM_SRS_PSEUDO ? "w^2 max |z|, input units"
+                                      : "max |z'' + u''|, input units");
+    if (csv_write_table(&o, out, comment, &e)) {
+        st = fail_err(&e);
+        goto done;
+    }
+    gm_logf(&l, GMSS_LOG_INFO, "%s SRS of %d columns of %s (%d frequencies, "
+            "damping %.4g) written to %s", tname, nsig, in, nf, z, out);
+done:
+    free(acc);
+    free(fr);
+    free(res);
+    gm_table_free(&o);
+    gm_file_free(&f);
+    return st;
+}
+
 /* ---- the entry table ------------------------------------------------------ */
 
 static const gmss_api api_ = {
@@ -988,6 +1203,7 @@ static const gmss_api api_ = {
     .demo = gmss_demo,
     .run_job = gmss_run_job,
     .convert = gmss_convert,
+    .srs_csv = gmss_srs_csv,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

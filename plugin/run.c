@@ -753,6 +753,210 @@ static int stage_write_recovery(run_state *st, int first_event, gm_err *e)
     return s;
 }
 
+/* ======================================================================
+ * The srs stage (gmss srs JOB.ini, GM_RUN_TO_SRS): the modal shock spectra
+ * of the recovered Qdd_l(t) that give v0l (method §3, §4), written as CSV,
+ * and the run stops there.  The numbers are the ones stage_bound uses:
+ * the same grid [1/2, 2] Omega_l with [srs] points log points, the same
+ * padding (one period of the band's lowest frequency), bound_v0_peak's
+ * refined peak and pair_params_derive's omega1, xi1 [R-14].
+ * ====================================================================== */
+
+/* One event: BASENAME_EVENT_srs.csv (mode, freq_hz, pseudo_acc: the coarse
+ * band of every elastic LV mode) and BASENAME_EVENT_v0.csv (one row per
+ * LV mode). */
+static int stage_srs(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    const gm_recovery *r = &st->rec;
+    int L = r->L, S = st->S, nt = st->nt;
+    int npts = c->srs_points;
+    if (S < 1)
+        return gm_err_set(e, GMSS_E_ARG, "srs: the spacecraft has no modes");
+    /* the v0 damping: one ratio, or the spacecraft's (uniform) xi_s */
+    double xv = c->srs_damping;
+    if (c->srs_damping_spacecraft) {
+        xv = st->xi_s[0];
+        for (int q = 1; q < S; q++)
+            if (st->xi_s[q] != xv)
+                return gm_err_set(e, GMSS_E_ARG,
+                                  "srs: spacecraft damping differs between "
+                                  "modes (mode 1 %.6g, mode %d %.6g): give "
+                                  "[srs] damping = a number",
+                                  xv, q + 1, st->xi_s[q]);
+    }
+    /* residual mass: M_res = M_ii - sum_s m_si m_si^T */
+    double Mres[36], m_is[6];
+    for (int j = 0; j < 6; j++)
+        for (int i = 0; i < 6; i++) {
+            double v = st->M_ii[i + 6 * j];
+            for (int q = 0; q < S; q++)
+                v -= st->m_si[q + (size_t)S * i] * st->m_si[q + (size_t)S * j];
+            Mres[i + 6 * j] = v;
+        }
+    for (int i = 0; i < 6; i++)
+        m_is[i] = st->m_si[(size_t)S * i]; /* spacecraft mode 1: R unused */
+    const double *M0 = c->m0 == JOB_M0_ZERO ? NULL : st->M0;
+
+    int32_t *rigid = gm_calloc_array((size_t)L, sizeof *rigid);
+    double *h = gm_calloc_array((size_t)nt, sizeof *h);
+    double *f = gm_calloc_array((size_t)npts, sizeof *f);
+    double *a = gm_calloc_array((size_t)npts, sizeof *a);
+    gm_table tc, tv;
+    memset(&tc, 0, sizeof tc);
+    memset(&tv, 0, sizeof tv);
+    int s = GMSS_OK;
+    if (!rigid || !h || !f || !a) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "srs: out of memory");
+        goto done;
+    }
+    int nrig = bound_rigid_detect(L, r->Omega, c->rigid_threshold_hz, rigid);
+    enum { NV = 11 };
+    static const char *const vhead[NV] = {
+        "mode", "freq_hz", "rigid", "one_plus_M_l", "omega1_hz", "xi1",
+        "srs_damping", "A_peak", "f_peak_hz", "omega1_v0", "v0"};
+    tv.ncol = NV;
+    tv.nrow = L;
+    tv.colname = gm_calloc_array(NV, sizeof *tv.colname);
+    tv.data = gm_calloc_array((size_t)L * NV, sizeof(double));
+    tc.ncol = 3;
+    tc.nrow = (L - nrig) * npts;
+    tc.colname = gm_calloc_array(3, sizeof *tc.colname);
+    tc.data = gm_calloc_array((size_t)(tc.nrow > 0 ? tc.nrow : 1) * 3,
+                              sizeof(double));
+    if (!tv.colname || !tv.data || !tc.colname || !tc.data) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "srs: out of memory");
+        goto done;
+    }
+    for (int j = 0; j < NV; j++)
+        snprintf(tv.colname[j], sizeof tv.colname[j], "%s", vhead[j]);
+    snprintf(tc.colname[0], sizeof tc.colname[0], "mode");
+    snprintf(tc.colname[1], sizeof tc.colname[1], "freq_hz");
+    snprintf(tc.colname[2], sizeof tc.colname[2], "pseudo_acc");
+    int32_t nunder = 0;
+    double Amax = 0;
+    int64_t crow = 0;
+    for (int l = 0; l < L && !s; l++) {
+        for (int k = 0; k < nt; k++)
+            h[k] = st->Qdd[l + (size_t)L * k];
+        double *row = tv.data + (size_t)l * NV;
+        gm_pair_params pp;
+        s = pair_params_derive(rigid[l] ? 0.0 : r->Omega[l], r->xi[l], 6,
+                               r->Psi + (size_t)6 * l, Mres, M0, m_is,
+                               st->omega_s[0], st->xi_s[0], &pp, e);
+        if (s)
+            break;
+        row[0] = l + 1;
+        row[1] = r->Omega[l] / TWO_PI;
+        row[2] = rigid[l] ? 1 : 0;
+        row[3] = 1 + pp.M_l;
+        row[4] = pp.omega1 / TWO_PI;
+        row[5] = pp.xi1;
+        row[6] = xv;
+        if (rigid[l]) {
+            /* rigid-body modes do not use v0 (their pair bound is [R-D]);
+               omega1_v0 holds max |Qdd_l| as in the bounds' diagnostics */
+            double m = 0;
+            for (int k = 0; k < nt; k++)
+                m = fmax(m, fabs(h[k]));
+            row[9] = m;
+            continue;
+        }
+        /* the coarse band (stage 1 of bound_v0_peak), then the refined
+           peak bound_run uses */
+        double f0 = r->Omega[l] / TWO_PI;
+        s = gm_srs_logspace(0.5 * f0, 2.0 * f0, npts, f, e);
+        if (!s)
+            s = gm_srs(h, nt, st->dt, gm_srs_default_pad(0.5 * f0, st->dt),
+                       f, npts, xv, GM_SRS_PSEUDO, NULL, a, NULL, NULL,
+                       NULL, e);
+        double A = 0, fp = 0, v0 = 0;
+        if (!s)
+            s = bound_v0_peak(h, nt, st->dt, r->Omega[l], xv, 0.5, 2.0, npts,
+                              GM_BOUND_V0_REFINE, &A, &fp, &nunder, e);
+        if (!s)
+            s = pair_v0(pp.omega1, pp.xi1, xv, A, &v0, e); /* */
+        if (s) {
+            gm_err_prefix(e, "srs: LV mode %d (%.6g Hz): ", l + 1, f0);
+            break;
+        }
+        for (int j = 0; j < npts; j++, crow++) {
+            double *cr = tc.data + (size_t)crow * 3;
+            cr[0] = l + 1;
+            cr[1] = f[j];
+            cr[2] = a[j];
+        }
+        row[7] = A;
+        row[8] = fp;
+        row[9] = pp.omega1 * v0;
+        row[10] = v0;
+        Amax = fmax(Amax, A);
+    }
+    if (s)
+        goto done;
+    if (nunder)
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "srs: %d spectrum points have fewer than %d samples per "
+                "cycle (dt %.6g s): resample the LV histories",
+                nunder, GM_SRS_MIN_PPC, st->dt);
+    char pc[2 * GM_ERR_MSG_MAX], pv[2 * GM_ERR_MSG_MAX], suffix[96];
+    snprintf(suffix, sizeof suffix, "_%s_srs.csv", st->ev->name);
+    s = out_path(st, suffix, pc, sizeof pc, e);
+    snprintf(suffix, sizeof suffix, "_%s_v0.csv", st->ev->name);
+    if (!s)
+        s = out_path(st, suffix, pv, sizeof pv, e);
+    if (!s)
+        s = check_new(st, pc, e);
+    if (!s)
+        s = check_new(st, pv, e);
+    char comment[512];
+    snprintf(comment, sizeof comment,
+             "gmss srs: pseudo-acceleration SRS of the recovered modal "
+             "accelerations Qdd_l, event %s\n"
+             "damping %.6g, %d log points over [Omega_l/2, 2 Omega_l] per "
+             "elastic LV mode, zero padding of one period of Omega_l/2\n"
+             "columns: mode (LV mode l), freq_hz (oscillator), pseudo_acc "
+             "(w^2 max|z|, units of Qdd)",
+             st->ev->name, xv, npts);
+    if (!s && tc.nrow > 0)
+        s = csv_write_table(&tc, pc, comment, e);
+    snprintf(comment, sizeof comment,
+             "gmss srs: v0 per LV mode [R-29] omega1 v0 = e (xi1 + xi) "
+             "A_peak, event %s\n"
+             "A_peak, f_peak_hz: refined peak of the SRS over [Omega_l/2, "
+             "2 Omega_l]; omega1 = Omega_l/sqrt(1 + M_l), xi1 = "
+             "xi_l/sqrt(1 + M_l) [R-14]\n"
+             "rigid = 1: a rigid-body mode (no v0; omega1_v0 = max|Qdd_l|)",
+             st->ev->name);
+    if (!s)
+        s = csv_write_table(&tv, pv, comment, e);
+    if (s) {
+        if (tc.nrow > 0)
+            unlink(pc); /* the pair is written together or not at all */
+        goto done;
+    }
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "srs, event %s: %d elastic LV modes (%d rigid), damping %.4g, "
+            "largest A_peak %.6g; wrote %s and %s",
+            st->ev->name, L - nrig, nrig, xv, Amax, pc, pv);
+    jb_printf(&st->js,
+              "\"srs\":{\"damping\":%.9g,\"points\":%d,\"elastic\":%d,"
+              "\"rigid\":%d,\"max_A_peak\":%.9g,\"under_sampled\":%d,",
+              xv, npts, L - nrig, nrig, Amax, (int)nunder);
+    jb_str(&st->js, "srs_curves", tc.nrow > 0 ? pc : "");
+    jb_str(&st->js, "srs_v0", pv);
+    st->js.n--; /* drop the comma jb_str wrote */
+    jb_printf(&st->js, "},");
+done:
+    free(rigid);
+    free(h);
+    free(f);
+    free(a);
+    gm_table_free(&tc);
+    gm_table_free(&tv);
+    return s;
+}
+
 /* ---- the new spacecraft ---------------------------------------------------- */
 
 static int load_spacecraft(run_state *st, gm_err *e)
@@ -1714,8 +1918,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         s = load_dummy(&st, e);
     if (!s && job->m0 == JOB_M0_DUMMY)
         memcpy(st.M0, st.M_iid, sizeof st.M0);
-    int bounds = stop != GM_RUN_TO_RECOVERY;
-    if (!s && bounds)
+    int bounds = stop != GM_RUN_TO_RECOVERY && stop != GM_RUN_TO_SRS;
+    if (!s && (bounds || stop == GM_RUN_TO_SRS))
         s = load_spacecraft(&st, e);
     if (!s && bounds && st.refs->qs_peaks)
         s = load_ref_qs(&st, e);
@@ -1755,6 +1959,10 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         }
         if (!s)
             s = stage_write_recovery(&st, ev == 0, e);
+        if (!s && stop == GM_RUN_TO_SRS)
+            s = stage(&st, "srs", f0 + 0.3 / (double)job->n_events, e);
+        if (!s && stop == GM_RUN_TO_SRS)
+            s = stage_srs(&st, e);
         if (!s && bounds)
             s = stage(&st, "bounds", f0 + 0.3 / (double)job->n_events, e);
         if (!s && bounds)

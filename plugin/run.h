@@ -33,11 +33,20 @@ typedef int (*gm_run_progress_fn)(void *user, const char *stage, double f);
  * per bound case (min, median, max, the 20 worst).  stop: GM_RUN_ALL, or
  * GM_RUN_TO_RECOVERY (recovered modes and modal accelerations only, as
  * CSV), or GM_RUN_TO_BOUNDS (also the bounds, in the summary; no result
- * files or report).  Errors: those of the readers, the recovery and the
+ * files or report), or GM_RUN_TO_SRS (the recovery and the v0 spectra, as
+ * CSV).  Errors: those of the readers, the recovery and the
  * bounds, with the stage named; GMSS_E_UNSUPPORTED for job options this
  * version does not implement (named). */
 /* How far a run goes (gmss recover / gmss bound run a prefix). */
-enum { GM_RUN_ALL = 0, GM_RUN_TO_RECOVERY = 1, GM_RUN_TO_BOUNDS = 2 };
+enum {
+    GM_RUN_ALL = 0,
+    GM_RUN_TO_RECOVERY = 1,
+    GM_RUN_TO_BOUNDS = 2,
+    /* the recovery, then the v0 spectra of the recovered Qdd_l (method
+       §3, §4) written as BASENAME_EVENT_srs.csv and BASENAME_EVENT_v0.csv
+       (gmss srs JOB.ini); no bounds, result files or report */
+    GM_RUN_TO_SRS = 3
+};
 
 int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
                 int verify, int stop, const gm_log *log,

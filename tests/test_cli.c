@@ -152,6 +152,460 @@ static void peer_checks(const char *shared)
     CHECK(strstr(out_, "42 points") != NULL, "42 points in the subcase");
 }
 
+/* ======================================================================
+ * gmss srs (issue #5): the standalone SRS of a time-history CSV against
+ * SDOF closed forms, its bad inputs, and the JOB form on the sample
+ * against an independent integrator (RK4 on the piecewise-linear input)
+ * and an independent 1 + M_l from the written tables.
+ * ====================================================================== */
+
+/* A small CSV reader for the checks: '#' comments, a header, numbers.
+ * Returns the number of rows (data[row*ncol + col], malloc'd), -1 on
+ * error; names (optional) receives up to 64 column names. */
+static int srs_csv_load(const char *path, int *ncol, double **data,
+                        char names[][32])
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    static char line[1 << 16];
+    int nc = 0, nr = 0, cap = 0;
+    double *d = NULL;
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#' || line[0] == '\n')
+            continue;
+        if (nc == 0) {
+            char *tok = strtok(line, ",\n");
+            while (tok) {
+                if (names && nc < 64)
+                    snprintf(names[nc], 32, "%s", tok);
+                nc++;
+                tok = strtok(NULL, ",\n");
+            }
+            continue;
+        }
+        if ((nr + 1) * nc > cap) {
+            cap = 2 * (nr + 1) * nc;
+            double *p2 = realloc(d, (size_t)cap * sizeof *d);
+            if (!p2) {
+                free(d);
+                fclose(f);
+                return -1;
+            }
+            d = p2;
+        }
+        char *q = line;
+        for (int c = 0; c < nc; c++) {
+            d[(size_t)nr * nc + c] = strtod(q, &q);
+            if (*q == ',')
+                q++;
+        }
+        nr++;
+    }
+    fclose(f);
+    *ncol = nc;
+    *data = d;
+    return nr;
+}
+
+/* SDOF closed forms from rest, z'' + 2 xi w z' + w^2 z = -u'':
+ *   step u'' = A:   z = -(A/w^2) [1 - e^{-xi w t}(cos wd t + (xi w/wd) sin wd t)]
+ *                   z' = -(A/wd) e^{-xi w t} sin wd t
+ *   ramp u'' = r t: z = -(r/w^2)(t - 2 xi/w) + e^{-xi w t}(C1 cos + C2 sin),
+ *                   C1 = -2 xi r/w^3, C2 = r (1 - 2 xi^2)/(w^2 wd).
+ * Returns max over t_k = k dt, k < n, of |z| (kind 0), w^2 |z| (1) or
+ * |2 xi w z' + w^2 z| (2: the absolute acceleration). */
+static double srs_closed(int ramp, double amp, double f_hz, double xi,
+                         double dt, int n, int kind)
+{
+    double w = 2 * M_PI * f_hz, wd = w * sqrt(1 - xi * xi), best = 0;
+    double C1 = -2 * xi * amp / (w * w * w);
+    double C2 = amp * (1 - 2 * xi * xi) / (w * w * wd);
+    for (int k = 0; k < n; k++) {
+        double t = k * dt, ex = exp(-xi * w * t);
+        double c = cos(wd * t), sn = sin(wd * t), z, zd;
+        if (!ramp) {
+            z = -(amp / (w * w)) * (1 - ex * (c + xi * w / wd * sn));
+            zd = -(amp / wd) * ex * sn;
+        } else {
+            z = -(amp / (w * w)) * (t - 2 * xi / w) + ex * (C1 * c + C2 * sn);
+            zd = -amp / (w * w) + ex * ((-xi * w * C1 + wd * C2) * c +
+                                         (-xi * w * C2 - wd * C1) * sn);
+        }
+        double v = kind == 0   ? fabs(z)
+                   : kind == 1 ? w * w * fabs(z)
+                               : fabs(2 * xi * w * zd + w * w * z);
+        if (v > best)
+            best = v;
+    }
+    return best;
+}
+
+/* Independent reference for the JOB form: classical RK4 with m substeps
+ * per sample on the piecewise-linear interpolant of a[0..n) followed by
+ * npad zeros; pseudo-acceleration w^2 max_k |z_k| over the n + npad
+ * sample instants. */
+static double srs_rk4(const double *a, int n, int npad, double dt,
+                      double f_hz, double xi, int m)
+{
+    double w = 2 * M_PI * f_hz, z = 0, v = 0, best = 0, h = dt / m;
+    for (int k = 0; k + 1 < n + npad; k++) {
+        double a0 = k < n ? a[k] : 0, a1 = k + 1 < n ? a[k + 1] : 0;
+        for (int j = 0; j < m; j++) {
+            double s0 = (double)j / m, s1 = (j + 0.5) / m, s2 = (j + 1.0) / m;
+            double u0 = a0 + (a1 - a0) * s0, u1 = a0 + (a1 - a0) * s1,
+                   u2 = a0 + (a1 - a0) * s2;
+#define SRS_ACC(zz, vv, uu) (-(uu) - 2 * xi * w * (vv) - w * w * (zz))
+            double k1z = v, k1v = SRS_ACC(z, v, u0);
+            double k2z = v + 0.5 * h * k1v,
+                   k2v = SRS_ACC(z + 0.5 * h * k1z, v + 0.5 * h * k1v, u1);
+            double k3z = v + 0.5 * h * k2v,
+                   k3v = SRS_ACC(z + 0.5 * h * k2z, v + 0.5 * h * k2v, u1);
+            double k4z = v + h * k3v,
+                   k4v = SRS_ACC(z + h * k3z, v + h * k3v, u2);
+#undef SRS_ACC
+            z += h / 6 * (k1z + 2 * k2z + 2 * k3z + k4z);
+            v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+        }
+        if (fabs(z) > best)
+            best = fabs(z);
+    }
+    return w * w * best;
+}
+
+static int srs_file_exists(const char *p) { return access(p, F_OK) == 0; }
+
+/* The standalone form: closed forms, grids, options, bad inputs. */
+static void srs_standalone_checks(void)
+{
+    char dir[] = "/tmp/gmss_srs_XXXXXX";
+    CHECK(mkdtemp(dir) != NULL, "srs scratch dir");
+    char hist[600], out[600], args[2048];
+    snprintf(hist, sizeof hist, "%s/hist.csv", dir);
+    snprintf(out, sizeof out, "%s/srs.csv", dir);
+    /* a step of 2.5 and a ramp of 40 t, dt = 1 ms, 3 s */
+    const double dt = 1e-3, A = 2.5, r = 40;
+    const int n = 3001;
+    FILE *f = fopen(hist, "w");
+    fprintf(f, "# test history\ntime,step,ramp\n");
+    for (int k = 0; k < n; k++)
+        fprintf(f, "%.17g,%.17g,%.17g\n", k * dt, A, r * k * dt);
+    fclose(f);
+    static const char *const tname[3] = {"rel", "pseudo", "abs"};
+    for (int kind = 0; kind < 3; kind++) {
+        const double xi = kind == 2 ? 0.05 : 0.03;
+        snprintf(args, sizeof args,
+                 "srs --input '%s' --type %s --damping %.17g --fmin 3 "
+                 "--fmax 70 --n 7 --output '%s' --force",
+                 hist, tname[kind], xi, out);
+        int rc = run(args);
+        CHECK(rc == 0 && strstr(out_, "srs.csv"), "srs --type %s exits 0 "
+              "and names the output (%s)", tname[kind], err_);
+        int nc = 0;
+        double *d = NULL;
+        char names[64][32];
+        int nr = srs_csv_load(out, &nc, &d, names);
+        CHECK(nr == 7 && nc == 3 && strcmp(names[0], "freq_hz") == 0 &&
+                  strcmp(names[1], "step") == 0 &&
+                  strcmp(names[2], "ramp") == 0,
+              "srs %s: 7 rows, columns freq_hz,step,ramp (%d x %d)",
+              tname[kind], nr, nc);
+        double worst = 0;
+        for (int j = 0; nr == 7 && nc == 3 && j < 7; j++) {
+            double fr = d[j * 3];
+            double want_f = 3 * pow(70.0 / 3, j / 6.0);
+            if (fabs(fr - want_f) > 1e-12 * want_f)
+                worst = 1;
+            for (int c = 0; c < 2; c++) {
+                double ref = srs_closed(c, c ? r : A, fr, xi, dt, n, kind);
+                double rel = fabs(d[j * 3 + 1 + c] - ref) / ref;
+                if (rel > worst)
+                    worst = rel;
+            }
+        }
+        CHECK(nr == 7 && worst <= 1e-6,
+              "srs %s: 7 frequencies x {step, ramp} match the SDOF closed "
+              "forms at the sample instants within 1e-6 (worst %.3g)",
+              tname[kind], worst);
+        free(d);
+    }
+    /* --q Q is --damping 1/(2Q); --octave K is fmin 2^(k/K) */
+    {
+        char o2[600];
+        snprintf(o2, sizeof o2, "%s/q.csv", dir);
+        snprintf(args, sizeof args, "srs --input '%s' --q 10 --fmin 2 "
+                 "--fmax 64 --octave 3 --output '%s'", hist, o2);
+        CHECK(run(args) == 0, "srs --q 10 --octave 3 (%s)", err_);
+        snprintf(args, sizeof args, "srs --input '%s' --damping 0.05 --fmin 2 "
+                 "--fmax 64 --octave 3 --output '%s'", hist, out);
+        /* out exists from above: refused without --force, left as it was */
+        CHECK(run(args) == 1 && strstr(err_, "exists"),
+              "srs refuses to replace an output without --force: %s", err_);
+        snprintf(args, sizeof args, "srs --input '%s' --damping 0.05 --fmin 2 "
+                 "--fmax 64 --octave 3 --force --output '%s'", hist, out);
+        CHECK(run(args) == 0, "srs --damping 0.05 --force (%s)", err_);
+        int n1, n2, c1, c2;
+        double *d1 = NULL, *d2 = NULL;
+        n1 = srs_csv_load(o2, &c1, &d1, NULL);
+        n2 = srs_csv_load(out, &c2, &d2, NULL);
+        int same = n1 == 16 && n2 == 16 && c1 == 3 && c2 == 3;
+        for (int j = 0; same && j < 16 * 3; j++)
+            same = d1[j] == d2[j];
+        CHECK(same, "--q 10 gives the spectra of --damping 0.05; 1/3 octave "
+              "2..64 Hz has 16 frequencies (%d)", n1);
+        double worst = 0;
+        for (int j = 0; n1 == 16 && j < 16; j++) {
+            double want_f = 2 * exp2(j / 3.0);
+            worst = fmax(worst, fabs(d1[j * 3] - want_f) / want_f);
+            double ref = srs_closed(0, A, d1[j * 3], 0.05, dt, n, 1);
+            worst = fmax(worst, fabs(d1[j * 3 + 1] - ref) / ref);
+        }
+        CHECK(n1 == 16 && worst <= 1e-6, "octave grid fmin 2^(k/3) and its "
+              "step spectrum vs the closed form (worst %.3g)", worst);
+        /* --pad: ceil(1/(fmin dt)) zeros; peaks over more instants */
+        char o3[600];
+        snprintf(o3, sizeof o3, "%s/pad.csv", dir);
+        snprintf(args, sizeof args, "srs --input '%s' --q 10 --fmin 2 "
+                 "--fmax 64 --octave 3 --pad --output '%s'", hist, o3);
+        CHECK(run(args) == 0, "srs --pad (%s)", err_);
+        double *d3 = NULL;
+        int c3, n3 = srs_csv_load(o3, &c3, &d3, NULL);
+        FILE *pf = fopen(o3, "r");
+        char head[512] = "";
+        if (pf) {
+            while (fgets(head, sizeof head, pf) && !strstr(head, "padding"))
+                ;
+            fclose(pf);
+        }
+        CHECK(strstr(head, "+ 500 zero samples of padding") != NULL,
+              "--pad appends one period of 2 Hz = 500 samples: %s", head);
+        int ge = n3 == 16 && n1 == 16;
+        for (int j = 0; ge && j < 16 * 3; j++)
+            ge = d3[j] >= d1[j];
+        CHECK(ge, "padded spectra >= unpadded (a superset of instants)");
+        free(d1);
+        free(d2);
+        free(d3);
+        unlink(o2);
+        unlink(o3);
+    }
+    /* bad inputs: exit 1, file + line + column named, no output left */
+    static const struct {
+        const char *text, *want1, *want2;
+    } bad[] = {
+        {"time,a,b\n0,1,2\n0.001,nan,2\n", "line 3, column 2 ('a')", "NaN"},
+        {"time,a\n0,1\n0.001,2\n0.003,3\n0.004,3\n", "line 4", "step"},
+        {"# only time\ntime\n0\n0.001\n", "line 2", "column 2 missing"},
+        {"time,a,b\n0,1,2\n0.001,2\n", "line 3", "2 cells"},
+        {"t,a\n0,1\n0.001,2\n", "column 1 ('t')", "must be 'time'"},
+        {"time,a\n0,1\n", "1 row", "at least 2"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char bp[600], bo[600], part[700];
+        snprintf(bp, sizeof bp, "%s/bad%zu.csv", dir, i);
+        snprintf(bo, sizeof bo, "%s/badout%zu.csv", dir, i);
+        snprintf(part, sizeof part, "%s.part", bo);
+        FILE *bf = fopen(bp, "w");
+        fputs(bad[i].text, bf);
+        fclose(bf);
+        snprintf(args, sizeof args, "srs --input '%s' --fmin 1 --fmax 10 "
+                 "--output '%s'", bp, bo);
+        int rc = run(args);
+        CHECK(rc == 1 && strstr(err_, bp) && strstr(err_, bad[i].want1) &&
+                  strstr(err_, bad[i].want2) && !srs_file_exists(bo) &&
+                  !srs_file_exists(part),
+              "srs bad input %zu: exit 1, '%s' ... '%s' named, no output: %s",
+              i, bad[i].want1, bad[i].want2, err_);
+        unlink(bp);
+    }
+    snprintf(args, sizeof args, "srs --input '%s/none.csv' --fmin 1 --fmax 10 "
+             "--output '%s/x.csv'", dir, dir);
+    CHECK(run(args) == 1 && strstr(err_, "none.csv"),
+          "srs: a missing input is named: %s", err_);
+    snprintf(args, sizeof args, "srs --input '%s' --fmin 1 --fmax 10 "
+             "--output '%s/nodir/x.csv'", hist, dir);
+    CHECK(run(args) == 1 && strstr(err_, "nodir"),
+          "srs: an output in a missing folder is named: %s", err_);
+    /* usage errors: exit 2 */
+    snprintf(args, sizeof args, "srs --input '%s' --damping 0.05 --q 10 "
+             "--fmin 1 --fmax 10 --output '%s/u.csv'", hist, dir);
+    CHECK(run(args) == 2 && strstr(err_, "not both"),
+          "--damping with --q: exit 2: %s", err_);
+    snprintf(args, sizeof args, "srs --input '%s' --n 5 --octave 3 --fmin 1 "
+             "--fmax 10 --output '%s/u.csv'", hist, dir);
+    CHECK(run(args) == 2, "--n with --octave: exit 2");
+    snprintf(args, sizeof args, "srs --input '%s' --output '%s/u.csv'", hist,
+             dir);
+    CHECK(run(args) == 2 && strstr(err_, "--fmin"),
+          "no --fmin/--fmax: exit 2: %s", err_);
+    snprintf(args, sizeof args, "srs --input '%s' --type velocity --fmin 1 "
+             "--fmax 10 --output '%s/u.csv'", hist, dir);
+    CHECK(run(args) == 2 && strstr(err_, "velocity"),
+          "unknown --type: exit 2, named: %s", err_);
+    snprintf(args, sizeof args, "srs --input '%s' --damping 1.2 --fmin 1 "
+             "--fmax 10 --output '%s/u.csv'", hist, dir);
+    CHECK(run(args) == 2, "--damping 1.2: exit 2");
+    snprintf(args, sizeof args, "srs --input '%s' --fmin 10 --fmax 1 "
+             "--output '%s/u.csv'", hist, dir);
+    CHECK(run(args) == 1 && strstr(err_, "fmin"),
+          "fmin > fmax: exit 1, named: %s", err_);
+    CHECK(!srs_file_exists(dir) || (unlink(hist), unlink(out), rmdir(dir) == 0),
+          "srs scratch dir removed");
+    CHECK(run("help srs") == 0 && strstr(out_, "--octave") &&
+              strstr(out_, "v0"),
+          "gmss help srs explains both forms");
+}
+
+/* The JOB form on the demo's files (ddir holds a finished demo). */
+static void srs_job_checks(const char *ddir)
+{
+    char args[2048], pv[700], pc[700], pq[700], pr[700];
+    snprintf(args, sizeof args, "srs '%s/sample.ini'", ddir);
+    int rc = run(args);
+    snprintf(pv, sizeof pv, "%s/./gmss_sample_thrust_v0.csv", ddir);
+    snprintf(pc, sizeof pc, "%s/./gmss_sample_thrust_srs.csv", ddir);
+    CHECK(rc == 0 && strstr(out_, "v0 per LV mode: ") && strstr(out_, pv) &&
+              strstr(out_, pc) && !strstr(out_, "\"cases\"") &&
+              !strstr(out_, "\"outputs\""),
+          "gmss srs JOB: exit 0, names both files, no bounds or result "
+          "files (%s)", err_);
+    snprintf(args, sizeof args, "srs '%s/sample.ini' --json", ddir);
+    rc = run(args);
+    CHECK(rc == 0 && out_[0] == '{' && strstr(out_, "\"srs\":{") &&
+              strstr(out_, "\"elastic\":90"),
+          "gmss srs JOB --json: the srs summary, 90 elastic LV modes");
+    snprintf(pq, sizeof pq, "%s/gmss_sample_thrust_qddot.csv", ddir);
+    snprintf(pr, sizeof pr, "%s/gmss_sample_recovered_modes.csv", ddir);
+    int cv, cc, cq, cr, cs, cm, cd;
+    double *v = NULL, *c = NULL, *q = NULL, *rm = NULL, *sc = NULL,
+           *sm = NULL, *dm = NULL;
+    char vn[64][32], rn[64][32], sn[64][32];
+    int nv = srs_csv_load(pv, &cv, &v, vn);
+    int nc = srs_csv_load(pc, &cc, &c, NULL);
+    int nq = srs_csv_load(pq, &cq, &q, NULL);
+    int nr = srs_csv_load(pr, &cr, &rm, rn);
+    char p2[700];
+    snprintf(p2, sizeof p2, "%s/newsc_modes.csv", ddir);
+    int ns = srs_csv_load(p2, &cs, &sc, sn);
+    snprintf(p2, sizeof p2, "%s/newsc_rigid_mass.csv", ddir);
+    int nm = srs_csv_load(p2, &cm, &sm, NULL);
+    snprintf(p2, sizeof p2, "%s/dummy_rigid_mass.csv", ddir);
+    int nd = srs_csv_load(p2, &cd, &dm, NULL);
+    static const char *const vhead[11] = {
+        "mode", "freq_hz", "rigid", "one_plus_M_l", "omega1_hz", "xi1",
+        "srs_damping", "A_peak", "f_peak_hz", "omega1_v0", "v0"};
+    int head_ok = nv == 96 && cv == 11;
+    for (int j = 0; head_ok && j < 11; j++)
+        head_ok = strcmp(vn[j], vhead[j]) == 0;
+    CHECK(head_ok, "v0 CSV: 96 LV modes, the documented 11 columns");
+    CHECK(nc == 90 * 50 && cc == 3, "SRS curves: 90 elastic modes x 50 "
+          "points, 3 columns (%d x %d)", nc, cc);
+    int ok_in = nq == 5001 && cq == 97 && nr == 96 && cr == 9 && ns == 60 &&
+                cs >= 10 && nm == 6 && cm == 6 && nd == 6 && cd == 6;
+    CHECK(ok_in, "the job's written tables read back (qddot %d x %d, "
+          "recovered %d, spacecraft %d, masses %d %d)", nq, cq, nr, ns, nm,
+          nd);
+    if (head_ok && nc == 4500 && ok_in) {
+        int nrig = 0;
+        for (int l = 0; l < 96; l++)
+            nrig += v[l * 11 + 2] == 1;
+        CHECK(nrig == 6, "6 rigid-body LV modes (%d)", nrig);
+        /* 1 + M_l = 1 + Psi^T (M_ii - sum_s m_s m_s^T - M0) Psi from the
+           written tables (M0 = the dummy's rigid mass: m0 = dummy) */
+        int jm = -1;
+        for (int j = 0; j < cs; j++)
+            if (strcmp(sn[j], "m_T1") == 0)
+                jm = j;
+        double dM[36];
+        for (int a = 0; a < 6; a++)
+            for (int b = 0; b < 6; b++) {
+                double x = sm[a * 6 + b] - dm[a * 6 + b];
+                for (int s2 = 0; jm >= 0 && s2 < 60; s2++)
+                    x -= sc[s2 * cs + jm + a] * sc[s2 * cs + jm + b];
+                dM[a * 6 + b] = x;
+            }
+        double worst_m = 0;
+        for (int l = 0; l < 96; l++) {
+            const double *P = rm + l * 9 + 3;
+            double Ml = 0;
+            for (int a = 0; a < 6; a++)
+                for (int b = 0; b < 6; b++)
+                    Ml += P[a] * dM[a * 6 + b] * P[b];
+            worst_m = fmax(worst_m,
+                           fabs(v[l * 11 + 3] - (1 + Ml)) / (1 + Ml));
+        }
+        CHECK(jm >= 0 && worst_m < 1e-6, "1 + M_l of all 96 LV modes vs "
+              "Psi^T (M_res - M0) Psi from the written tables (worst %.3g)",
+              worst_m);
+        /* three elastic modes: the first, the one of the largest A_peak,
+           the last; curve points and the peak vs RK4 (20 substeps) */
+        int lmax = 6;
+        for (int l = 6; l < 96; l++)
+            if (v[l * 11 + 7] > v[lmax * 11 + 7])
+                lmax = l;
+        int pick[3] = {6, lmax, 95};
+        double *h = malloc(5001 * sizeof *h);
+        double dtq = q[97] - q[0];
+        double worst = 0, worst_v0 = 0;
+        int above = 1;
+        for (int i = 0; h && i < 3; i++) {
+            int l = pick[i];
+            for (int k = 0; k < 5001; k++)
+                h[k] = q[k * 97 + 1 + l];
+            double xi = v[l * 11 + 6];
+            const double *cur = NULL;
+            for (int j = 0; j < 4500 && !cur; j++)
+                if ((int)c[j * 3] == l + 1)
+                    cur = c + j * 3;
+            if (!cur) {
+                worst = 1;
+                continue;
+            }
+            double flo = cur[1];
+            int npad = (int)ceil(1 / (flo * dtq) - 1e-9);
+            double cmax = 0;
+            for (int j = 0; j < 50; j++)
+                cmax = fmax(cmax, cur[j * 3 + 2]);
+            above = above && v[l * 11 + 7] >= cmax;
+            static const int pts[3] = {0, 24, 49};
+            for (int k = 0; k < 3; k++) {
+                double ref = srs_rk4(h, 5001, npad, dtq, cur[pts[k] * 3 + 1],
+                                     xi, 20);
+                worst = fmax(worst, fabs(cur[pts[k] * 3 + 2] - ref) / ref);
+            }
+            /* the refined peak: bound_v0_peak pads from its last bracket's
+               lower end, within 1e-3 of f_peak; one period of f_peak/1.001
+               rounds to the same or one more sample: take the larger */
+            double fp = v[l * 11 + 8];
+            int np2 = (int)ceil(1 / (fp / 1.01 * dtq));
+            double Aref = srs_rk4(h, 5001, np2, dtq, fp, xi, 20);
+            worst = fmax(worst, fabs(v[l * 11 + 7] - Aref) / Aref);
+            /* v0 [R-29] from the independent A, 1 + M_l and the recovered
+               frequency and damping */
+            double opm = v[l * 11 + 3];
+            double Om = 2 * M_PI * rm[l * 9 + 1], xil = rm[l * 9 + 2];
+            double w1 = Om / sqrt(opm), xi1 = xil / sqrt(opm);
+            double v0 = 2.71828182845904523536 * (xi1 + xi) * Aref / w1;
+            worst_v0 = fmax(worst_v0, fabs(v[l * 11 + 10] - v0) / v0);
+        }
+        free(h);
+        CHECK(worst <= 1e-6, "SRS curve points and A_peak of LV modes %d, "
+              "%d, 96 vs an RK4 integration of the written Qdd_l (worst "
+              "%.3g)", pick[0] + 1, pick[1] + 1, worst);
+        CHECK(above, "A_peak (refined) >= every coarse curve point");
+        CHECK(worst_v0 <= 1e-6, "v0 = e (xi1 + xi) A_peak / omega1 [R-29] "
+              "with omega1, xi1 from 1 + M_l (worst %.3g)", worst_v0);
+    }
+    free(v);
+    free(c);
+    free(q);
+    free(rm);
+    free(sc);
+    free(sm);
+    free(dm);
+}
+/* ==================== end of the gmss srs block ======================= */
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -339,6 +793,7 @@ int main(void)
         CHECK(rc == 0 && strstr(out_, "\"cases\"") &&
                   !strstr(out_, "\"outputs\""),
               "gmss bound stops after the bounds (%s)", err_);
+        srs_job_checks(ddir); /* gmss srs JOB (the srs block above) */
         /* a run that fails part way (a damaged dummy table) still prints a
            small valid summary naming the error */
         {
@@ -382,6 +837,8 @@ int main(void)
         CHECK(run("demo /nonexistent/dir/x") == 1 && strstr(err_, "/nonexistent"),
               "demo into an impossible directory: exit 1, named: %s", err_);
     }
+
+    srs_standalone_checks(); /* gmss srs --input (the srs block above) */
 
     const char *shared = check_shared_dir();
     if (shared)

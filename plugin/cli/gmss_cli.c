@@ -57,6 +57,20 @@ static int parse_i32(const char *s, int32_t *out)
     return 0;
 }
 
+/* Parse a finite double option value strictly. */
+static int parse_f64(const char *s, double *out)
+{
+    if (!s || !*s)
+        return -1;
+    errno = 0;
+    char *end;
+    double v = strtod(s, &end);
+    if (errno || *end || !(v == v) || v > 1e308 || v < -1e308)
+        return -1;
+    *out = v;
+    return 0;
+}
+
 static void cli_log(void *user, int level, const char *msg)
 {
     (void)user;
@@ -369,6 +383,27 @@ static gmss_session *run_session(int *verbose)
     return s;
 }
 
+/* gmss srs JOB.ini: name the files the srs stage wrote (the "srs_curves"
+ * and "srs_v0" entries of the summary, JSON-escaped as they stand). */
+static void print_srs_outputs(const char *summary)
+{
+    static const char *const keys[2] = {"\"srs_curves\":\"",
+                                        "\"srs_v0\":\""};
+    static const char *const what[2] = {"SRS curves (mode,freq_hz,"
+                                        "pseudo_acc)",
+                                        "v0 per LV mode"};
+    for (int k = 0; k < 2; k++)
+        for (const char *p = strstr(summary, keys[k]); p;
+             p = strstr(p + 1, keys[k])) {
+            const char *v = p + strlen(keys[k]);
+            const char *q = v;
+            while (*q && !(*q == '"' && q[-1] != '\\'))
+                q++;
+            if (q > v)
+                printf("  %s: %.*s\n", what[k], (int)(q - v), v);
+        }
+}
+
 static int run_or_verify(int argc, char **argv, int verify, int stop,
                          const char *cmd)
 {
@@ -398,9 +433,12 @@ static int run_or_verify(int argc, char **argv, int verify, int stop,
     int rc = st ? input_error(st) : 0;
     if (json && summary)
         printf("%s\n", summary);
-    else if (!st)
+    else if (!st) {
         printf("gmss %s: %s done\n  summary: %s\n", cmd, job,
                summary ? summary : "{}");
+        if (stop == GMSS_RUN_SRS && summary)
+            print_srs_outputs(summary);
+    }
     gmss_session_destroy(s);
     return rc;
 }
@@ -423,6 +461,116 @@ static int cmd_recover(int argc, char **argv)
 static int cmd_bound(int argc, char **argv)
 {
     return run_or_verify(argc, argv, 0, 2, "bound");
+}
+
+/* ---- gmss srs ---------------------------------------------------------------- */
+
+/* gmss srs --input HIST.csv ... --output OUT.csv: the standalone form. */
+static int srs_standalone(int argc, char **argv)
+{
+    const char *in = NULL, *out = NULL;
+    gmss_srs_spec sp;
+    memset(&sp, 0, sizeof sp);
+    sp.struct_size = sizeof sp;
+    sp.type = GMSS_SRS_PSEUDO;
+    sp.damping = 0.05;
+    int have_z = 0, have_q = 0, have_n = 0, have_oct = 0, have_lo = 0,
+        have_hi = 0, verbose = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        double x;
+        int32_t n;
+        if (strcmp(a, "--pad") == 0)
+            sp.pad = 1;
+        else if (strcmp(a, "--force") == 0)
+            sp.force = 1;
+        else if (strcmp(a, "--verbose") == 0 || strcmp(a, "-v") == 0)
+            verbose = 1;
+        else if (strcmp(a, "--input") == 0 || strcmp(a, "--output") == 0) {
+            if (!v || !*v)
+                return usage_error("srs", "%s needs a file name", a);
+            if (a[2] == 'i')
+                in = v;
+            else
+                out = v;
+            i++;
+        } else if (strcmp(a, "--type") == 0) {
+            if (v && strcmp(v, "pseudo") == 0)
+                sp.type = GMSS_SRS_PSEUDO;
+            else if (v && strcmp(v, "abs") == 0)
+                sp.type = GMSS_SRS_ABSACC;
+            else if (v && strcmp(v, "rel") == 0)
+                sp.type = GMSS_SRS_RELDISP;
+            else
+                return usage_error("srs", "--type needs pseudo, abs or rel "
+                                   "(got '%s')", v ? v : "");
+            i++;
+        } else if (strcmp(a, "--damping") == 0 || strcmp(a, "--q") == 0 ||
+                   strcmp(a, "--fmin") == 0 || strcmp(a, "--fmax") == 0) {
+            if (parse_f64(v, &x))
+                return usage_error("srs", "%s needs a number", a);
+            if (a[2] == 'd') {
+                if (!(x >= 0 && x < 1))
+                    return usage_error("srs", "--damping %s is outside "
+                                       "[0, 1)", v);
+                sp.damping = x, have_z = 1;
+            } else if (a[2] == 'q') {
+                if (!(x > 0.5))
+                    return usage_error("srs", "--q %s must be above 0.5 "
+                                       "(damping below critical)", v);
+                sp.damping = 0.5 / x, have_q = 1;
+            } else if (a[3] == 'm' && a[4] == 'i')
+                sp.fmin_hz = x, have_lo = 1;
+            else
+                sp.fmax_hz = x, have_hi = 1;
+            i++;
+        } else if (strcmp(a, "--n") == 0 || strcmp(a, "--octave") == 0) {
+            if (parse_i32(v, &n) || n < 1)
+                return usage_error("srs", "%s needs an integer >= 1", a);
+            if (a[2] == 'n')
+                sp.npoints = n, have_n = 1;
+            else
+                sp.octave = n, have_oct = 1;
+            i++;
+        } else if (a[0] == '-' && a[1])
+            return usage_error("srs", "unknown option '%s'", a);
+        else
+            return usage_error("srs", "unexpected argument '%s' (the "
+                               "standalone form takes --input and "
+                               "--output)", a);
+    }
+    if (!in || !out)
+        return usage_error("srs", "%s", "the standalone form needs --input "
+                           "HIST.csv and --output OUT.csv");
+    if (have_z && have_q)
+        return usage_error("srs", "%s", "give --damping or --q, not both");
+    if (have_n && have_oct)
+        return usage_error("srs", "%s", "give --n or --octave, not both");
+    if (!have_lo || !have_hi)
+        return usage_error("srs", "%s", "needs --fmin F and --fmax F (Hz)");
+    if (!have_n && !have_oct)
+        sp.octave = 6;
+    gmss_session *s;
+    gmss_status st = gmss_session_create(&s);
+    if (st)
+        return input_error(st);
+    gmss_session_set_log(s, cli_log_verbose, &verbose);
+    gmss_session_set_param(s, GMSS_PARAM_LOG_LEVEL, GMSS_LOG_INFO);
+    st = gmss_srs_csv(s, in, out, &sp);
+    gmss_session_destroy(s);
+    if (st)
+        return input_error(st);
+    printf("gmss srs: %s -> %s\n", in, out);
+    return 0;
+}
+
+static int cmd_srs(int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++)
+        if (strcmp(argv[i], "--input") == 0)
+            return srs_standalone(argc, argv);
+    return run_or_verify(argc, argv, 0, GMSS_RUN_SRS, "srs");
 }
 
 static int cmd_convert(int argc, char **argv)
@@ -562,6 +710,35 @@ static const command commands_[] = {
      "member/grid bounds), reported in the summary (--json), without writing\n"
      "the result files or the report.\n",
      cmd_bound},
+    {"srs", "gmss srs JOB.ini [--json] [--verbose]\n"
+     "  gmss srs --input HIST.csv [--type pseudo|abs|rel] [--damping Z | --q Q]\n"
+     "           [--fmin F --fmax F (--n N | --octave K)] [--pad] [--force]\n"
+     "           --output OUT.csv",
+     "JOB form: the recovery and modal accelerations (as 'gmss recover'),\n"
+     "then the shock spectra of the recovered modal accelerations Qdd_l that\n"
+     "give v0 (method sections 3 and 4), and stop.  Per event it writes\n"
+     "BASENAME_EVENT_srs.csv: columns mode, freq_hz, pseudo_acc, the SRS of\n"
+     "every elastic LV mode over [Omega_l/2, 2 Omega_l] ([srs] points log\n"
+     "points, [srs] damping), and BASENAME_EVENT_v0.csv: one row per LV mode,\n"
+     "columns mode, freq_hz, rigid, one_plus_M_l, omega1_hz, xi1,\n"
+     "srs_damping, A_peak, f_peak_hz (the refined peak), omega1_v0, v0\n"
+     "(omega1 v0 = e (xi1 + xi) A_peak [R-29]; rigid modes: no v0,\n"
+     "omega1_v0 = max|Qdd_l|).  The files are named on stdout.\n"
+     "\n"
+     "Standalone form (--input): the SRS of every column of a time-history\n"
+     "CSV (first column 'time', uniform step; doc/formats-text.md), written\n"
+     "to OUT.csv: header freq_hz,NAME2,..., one row per frequency.\n"
+     "  --type     pseudo (w^2 max|z|, default), abs (max|z''+u''|) or rel\n"
+     "             (max|z|)\n"
+     "  --damping  critical damping ratio (default 0.05); --q Q = 1/(2 Z)\n"
+     "  --fmin, --fmax  frequency range, Hz (required)\n"
+     "  --n N      N log-spaced frequencies, fmin and fmax included; or\n"
+     "  --octave K fmin 2^(k/K) up to fmax (default: --octave 6)\n"
+     "  --pad      append zeros for one period of fmin (residual peak)\n"
+     "  --force    replace an existing OUT.csv (written atomically)\n"
+     "Exit 1 naming the file, line and column of a NaN, a ragged row, a\n"
+     "missing column or a non-uniform time step.\n",
+     cmd_srs},
     {"verify", "gmss verify JOB.ini [--json] [--verbose]",
      "Run the job as 'gmss run' does, then integrate the exact coupled\n"
      "transient of the new spacecraft on the recovered LV under the same\n"

@@ -160,7 +160,11 @@ typedef enum gmss_param {
     /** Runs: how far gmss_run_job goes.  0 = the whole chain (default);
         1 = the recovery and the modal accelerations only (recovered modes
         and accelerations written as CSV); 2 = also the bounds, reported in
-        the summary, without result files or report. */
+        the summary, without result files or report; 3 = the recovery and
+        the modal accelerations, then the shock spectra of the recovered
+        modal accelerations that give v0 (method §3, §4), written as
+        BASENAME_EVENT_srs.csv and BASENAME_EVENT_v0.csv, without the
+        bounds (gmss srs JOB.ini).  The values are gmss_run_stop. */
     GMSS_PARAM_RUN_STOP = 4,
 
     /** Reading: only this subcase (0 = all, the default). */
@@ -175,6 +179,15 @@ typedef enum gmss_param {
     /** First experimental key: no stability guaranteed from here up. */
     GMSS_PARAM_EXPERIMENTAL_BASE = 1000
 } gmss_param;
+
+/** Values of GMSS_PARAM_RUN_STOP (how far gmss_run_job goes). */
+typedef enum gmss_run_stop {
+    GMSS_RUN_ALL = 0,       /**< the whole chain (default) */
+    GMSS_RUN_RECOVERY = 1,  /**< recovery and modal accelerations (CSV) */
+    GMSS_RUN_BOUNDS = 2,    /**< also the bounds, in the summary only */
+    GMSS_RUN_SRS = 3        /**< recovery, modal accelerations and the v0
+                                 spectra (CSV), no bounds */
+} gmss_run_stop;
 
 /** Create a session with default parameters.  *out receives the handle. */
 GMSS_API gmss_status gmss_session_create(gmss_session **out);
@@ -450,6 +463,77 @@ GMSS_API gmss_status gmss_demo(gmss_session *s, const char *dir,
 GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
                                   const char *out, int force);
 
+/* ---- shock response spectra of time histories ----------------------------
+ * The SRS of every column of a time-history CSV (doc/formats-text.md:
+ * first column `time`, uniform step; one signal per further column), with
+ * the library's exact ramp-invariant recursion (method §3, doc/srs.md):
+ * the oscillator z'' + 2 xi w z' + w^2 z = -u''(t) starts at rest at the
+ * first sample, u'' is the piecewise-linear interpolant of the samples,
+ * and a spectrum value is the peak of |response| over the sample instants
+ * (and the padded ones).
+ */
+
+/** Spectrum kinds (gmss_srs_spec.type). */
+typedef enum gmss_srs_type {
+    GMSS_SRS_PSEUDO = 0,   /**< pseudo-acceleration w^2 max|z| (input units) */
+    GMSS_SRS_ABSACC = 1,   /**< absolute acceleration max|z'' + u''| */
+    GMSS_SRS_RELDISP = 2   /**< relative displacement max|z| (input x s^2) */
+} gmss_srs_type;
+
+/** Most frequencies gmss_srs_csv computes. */
+#define GMSS_SRS_MAX_FREQ 100000
+/** Finest octave spacing accepted (1/96 octave). */
+#define GMSS_SRS_MAX_OCTAVE 96
+
+/**
+ * What gmss_srs_csv computes.  Set struct_size = sizeof(gmss_srs_spec)
+ * (members may be appended in later versions; the library checks it).
+ *   type      a gmss_srs_type
+ *   damping   critical damping ratio xi in [0, 1) (Q = 1 / (2 xi))
+ *   fmin_hz, fmax_hz
+ *             0 < fmin <= fmax, finite
+ *   npoints   > 0: npoints log-spaced frequencies from fmin to fmax, both
+ *             included (1 needs fmin == fmax);
+ *             0: the octave grid fmin 2^(k/octave), k = 0, 1, ... up to
+ *             fmax (fmax included when it falls on the grid)
+ *   octave    1 .. GMSS_SRS_MAX_OCTAVE points per octave (npoints = 0)
+ *   pad       nonzero: append zeros for one period of fmin after the record
+ *             (the residual, free-decay peak is caught); 0: none
+ *   force     nonzero: replace an existing output file
+ */
+typedef struct gmss_srs_spec {
+    size_t struct_size;
+    int32_t type;
+    double damping;
+    double fmin_hz, fmax_hz;
+    int32_t npoints;
+    int32_t octave;
+    int32_t pad;
+    int32_t force;
+} gmss_srs_spec;
+
+/**
+ * Shock response spectra of every column of the time-history CSV `in`,
+ * written to the CSV `out`: comment lines stating the kind, damping, step,
+ * padding and grid, a header `freq_hz,NAME2,NAME3,...` (the input's column
+ * names), and one row per frequency, ascending, values in full precision
+ * (%.17g).  `out` is written under a temporary name and renamed when
+ * complete; an existing `out` is replaced only with spec->force; `in` is
+ * never modified.  Frequencies with fewer than 10 samples per cycle are
+ * computed and reported with a warning to the log.  Threads follow
+ * GMSS_PARAM_THREADS.
+ * Errors: GMSS_E_ARG (NULL, a bad spec member, named, in == out),
+ * GMSS_E_IO (missing or unreadable input, output exists or cannot be
+ * written), GMSS_E_FORMAT (the CSV reader's errors with file, line and
+ * column: NaN / Inf / garbage cells, ragged rows, a non-uniform or
+ * non-increasing time step naming the row; a first column that is not
+ * `time`, no signal column, fewer than 2 samples), GMSS_E_LIMIT (more
+ * than GMSS_SRS_MAX_FREQ frequencies), GMSS_E_NOMEM.
+ */
+GMSS_API gmss_status gmss_srs_csv(gmss_session *s, const char *in,
+                                  const char *out,
+                                  const gmss_srs_spec *spec);
+
 /* ---- plugin entry table ------------------------------------------------- */
 
 /**
@@ -521,6 +605,8 @@ typedef struct gmss_api {
     gmss_status (*demo)(gmss_session *, const char *, const char **);
     gmss_status (*run_job)(gmss_session *, const char *, const char **);
     gmss_status (*convert)(gmss_session *, const char *, const char *, int);
+    gmss_status (*srs_csv)(gmss_session *, const char *, const char *,
+                           const gmss_srs_spec *);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
