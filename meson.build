@@ -167,6 +167,15 @@ if fs.exists('tests/test_abi_v1.c')
     timeout : 120, workdir : meson.project_build_root())
 endif
 
+# The HTML report as headless Chromium renders it (tests/report_render.sh,
+# TAP): suite 'render'; it skips itself when chromium is absent and under
+# a valgrind wrapper (memcheck over a shell and a browser checks nothing of
+# gmss).  Wall time on an idle machine is about 20 s, mostly Chromium.
+test('report_render', find_program('sh'),
+  args : [files('tests/report_render.sh')],
+  env : test_env, protocol : 'tap', timeout : 900, suite : 'render',
+  workdir : meson.project_build_root(), depends : [gmss_exe])
+
 # ---- benchmarks (not run by `meson test`) ---------------------------------
 foreach b : ['bench_op2', 'bench_srs', 'bench_recover', 'bench_pair',
              'bench_transient', 'bench_bound']

@@ -1,27 +1,51 @@
 #!/bin/sh
-# report_render.sh — render the report test_report writes in headless
-# Chromium: a screenshot (for a person to look at) and the DOM the browser
-# built (checked here: the text the page shows, the escaped title shown as
-# text, no script element, every plot parsed as SVG).
+# report_render.sh — the HTML report as a browser shows it: `gmss demo`
+# writes the sample problem and its report, a second run of the same job
+# with a short global tuning (and a title full of markup) writes a report
+# with the tuning curve; headless Chromium (Debian's chromium) renders
+# both, and the DOM it built and its screenshot are checked:
+#
+#   contents (links to every section), the warnings, the effective job,
+#   the root classification table (108 rows), the effective-mass table
+#   (T1..R3), the SRS plot as SVG with its series drawn, the Q_sl heat map
+#   (60 x 96 cells), the largest-bound table with the dominant (s, l)
+#   pair of every case, the global tuning curve, the escaped title (shown
+#   as text, no script element); the largest member-load / displacement /
+#   acceleration bounds are checked when the report has them (it does not
+#   yet: reported as a TAP skip); the screenshot is not blank (non-white
+#   pixels and the heat map's many colours, counted with PIL when present,
+#   else by decoding the PNG with zlib).
 #
 #   tests/report_render.sh [BUILD_DIR [OUT_DIR]]
 #
-# BUILD_DIR (default: build) holds test_report; OUT_DIR (default: a fresh
-# temporary directory, removed at the end unless given) receives report.html,
-# report.png and report.dom.html.  Prints TAP; skips (exit 77) when
-# /usr/bin/chromium is absent.  Network is never used: the page fetches
-# nothing, and Chromium is started with its background networking off.
+# The gmss executable is $GMSS_EXE (meson test sets it), else
+# BUILD_DIR/gmss (default build/gmss).  OUT_DIR (default: a temporary
+# directory, removed at the end) keeps the reports, DOM dumps and the
+# screenshot.  Prints TAP.  Skips (TAP "1..0 # SKIP", exit 0: meson's TAP
+# protocol reads a nonzero exit as an error) when chromium is absent or
+# when run under valgrind (memcheck over a shell and a browser checks
+# nothing of gmss; the plain and sanitizer passes run it).  The page
+# fetches nothing; Chromium runs with its background networking off.
 set -u
 
+case "${LD_PRELOAD:-}" in
+*vgpreload*)
+    echo "1..0 # SKIP under valgrind (the render test runs in the plain and ASan passes)"
+    exit 0
+    ;;
+esac
 build=${1:-build}
+exe=${GMSS_EXE:-$build/gmss}
 chromium=${CHROMIUM:-/usr/bin/chromium}
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
 if [ ! -x "$chromium" ]; then
     echo "1..0 # SKIP $chromium not installed (apt-get install chromium)"
-    exit 77
+    exit 0
 fi
-if [ ! -x "$build/test_report" ]; then
-    echo "1..0 # SKIP $build/test_report not built"
-    exit 77
+if [ ! -x "$exe" ]; then
+    echo "1..0 # SKIP $exe not built"
+    exit 0
 fi
 keep=1
 if [ $# -ge 2 ]; then
@@ -44,36 +68,309 @@ ok() {
     n=$((n + 1))
     if [ "$1" = 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi
 }
+t0=$(date +%s)
 
-GMSS_REPORT_OUT="$out/report.html" "$build/test_report" >/dev/null 2>&1
-[ -s "$out/report.html" ]; ok $? "test_report wrote $out/report.html"
+"$exe" demo "$out/demo" >"$out/demo.log" 2>&1
+ok $? "gmss demo wrote the sample and its report"
+report="$out/demo/gmss_sample.html"
+[ -s "$report" ]; ok $? "demo report $report"
+
+# the same job with a 3-step global tuning, the report only, and a title
+# that must be shown as text
+tuned="$out/demo/tuned.ini"
+sed -e 's/^tuning = none$/tuning = global\nalpha_min = 0.99\nalpha_max = 1.01\nalpha_step = 0.01/' \
+    -e 's/^title = .*/title = Tuned <script>alert(1)<\/script> \& co/' \
+    -e 's/^basename = .*/basename = tuned/' \
+    -e 's/^op2 = yes$/op2 = no/' -e 's/^hdf5 = yes$/hdf5 = no/' \
+    -e 's/^punch = yes$/punch = no/' "$out/demo/sample.ini" >"$tuned"
+"$exe" run "$tuned" >"$out/tuned.log" 2>&1
+ok $? "gmss run of the job with tuning = global (3 factors)"
+[ -s "$out/demo/tuned.html" ]; ok $? "tuned report written"
+t1=$(date +%s)
 
 flags="--headless --no-sandbox --disable-gpu --disable-quic --no-first-run
  --disable-background-networking --disable-component-update --disable-sync
  --user-data-dir=$profile"
+# one launch gives the DOM (stdout) and the screenshot; 9000 px holds the
+# whole demo report at 1200 px wide
 # shellcheck disable=SC2086
-timeout 120 "$chromium" $flags --screenshot="$out/report.png" \
-    --window-size=1200,3000 "file://$out/report.html" >/dev/null 2>&1
-[ -s "$out/report.png" ]; ok $? "screenshot $out/report.png"
-size=$(wc -c < "$out/report.png" 2>/dev/null || echo 0)
-[ "$size" -gt 20000 ]; ok $? "screenshot is not blank ($size bytes)"
-
+timeout 180 "$chromium" $flags --screenshot="$out/demo.png" \
+    --window-size=1200,9000 --dump-dom "file://$report" \
+    >"$out/demo.dom.html" 2>"$out/chromium.log"
+[ -s "$out/demo.dom.html" ]; ok $? "chromium rendered the demo report (DOM dumped)"
+[ -s "$out/demo.png" ]; ok $? "screenshot $out/demo.png"
 # shellcheck disable=SC2086
-timeout 120 "$chromium" $flags --dump-dom "file://$out/report.html" \
-    > "$out/report.dom.html" 2>/dev/null
-dom="$out/report.dom.html"
-[ -s "$dom" ]; ok $? "DOM dumped"
+timeout 180 "$chromium" $flags --dump-dom "file://$out/demo/tuned.html" \
+    >"$out/tuned.dom.html" 2>>"$out/chromium.log"
+[ -s "$out/tuned.dom.html" ]; ok $? "chromium rendered the tuned report"
+t2=$(date +%s)
 
-has() { grep -qF -- "$1" "$dom"; }
-has '<title>Run &lt;script&gt;alert(1)&lt;/script&gt; &amp; co</title>'
-ok $? "title shown as text, script tag escaped"
-! grep -qi '<script' "$dom"; ok $? "no script element in the DOM"
-has '<h2>Inputs &amp; &lt;checks&gt;</h2>'; ok $? "section heading"
-has '<td class="num">1.2345e-07</td>'; ok $? "table number as given"
-has '1 warning'; ok $? "warning count"
-nsvg=$(grep -o '<svg' "$dom" | wc -l)
-[ "$nsvg" -eq 6 ]; ok $? "six plots parsed as SVG ($nsvg)"
-has '>v0 peaks</text>'; ok $? "plot legend text in the DOM"
+# what the browser built: sections, tables, plots; the screenshot's pixels
+"$py" - "$n" "$out/demo.dom.html" "$out/tuned.dom.html" "$out/demo.png" <<'PY'
+import re, struct, sys, zlib
+from html.parser import HTMLParser
 
-echo "1..$n"
-exit $fail
+n = int(sys.argv[1])
+fail = 0
+
+def ok(cond, what):
+    global n, fail
+    n += 1
+    print(("ok" if cond else "not ok") + " %d - %s" % (n, what))
+    if not cond:
+        fail = 1
+
+def skip(what, why):
+    global n
+    n += 1
+    print("ok %d - %s # SKIP %s" % (n, what, why))
+
+class Dom(HTMLParser):
+    """Sections (by h2), tables (caption, header, rows of cell text), SVGs
+    (element counts, polyline point counts, fill colours), the title."""
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.stack = []
+        self.h2 = []            # h2 texts in order
+        self.section = None     # current h2 text
+        self.tables = []
+        self.svgs = []
+        self.title = None
+        self.scripts = 0
+        self.links = []
+        self.warn = []
+        self._text = None
+        self._cell = None
+        self._tab = None
+        self._svg = None
+        self._warn = None
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        self.stack.append(tag)
+        if tag == "script":
+            self.scripts += 1
+        if tag in ("h2", "title", "caption", "text"):
+            self._text = ""
+        if tag == "a" and "href" in a:
+            self.links.append(a["href"])
+        if tag == "div" and a.get("class") == "warn":
+            self._warn = ""
+        if tag == "table":
+            self._tab = {"section": self.section, "caption": "", "head": [],
+                         "rows": []}
+            self.tables.append(self._tab)
+        if tag == "tr" and self._tab is not None:
+            self._row = []
+        if tag in ("td", "th"):
+            self._cell = ""
+        if tag == "svg":
+            self._svg = {"section": self.section, "count": {}, "points": [],
+                         "fills": set(), "texts": []}
+            self.svgs.append(self._svg)
+        if self._svg is not None:
+            self._svg["count"][tag] = self._svg["count"].get(tag, 0) + 1
+            if tag == "polyline":
+                self._svg["points"].append(len(a.get("points", "").split()))
+            if tag == "path":
+                self._svg["points"].append(len(re.findall(r"[-\d.]+[ ,][-\d.]+", a.get("d", ""))))
+            if tag == "rect" and "fill" in a:
+                self._svg["fills"].add(a["fill"])
+    def handle_endtag(self, tag):
+        while self.stack and self.stack.pop() != tag:
+            pass
+        if tag == "h2":
+            self.h2.append(self._text.strip())
+            self.section = self._text.strip()
+        if tag == "title" and self._svg is None:
+            self.title = self._text
+        if tag == "caption" and self._tab is not None:
+            self._tab["caption"] = self._text.strip()
+        if tag == "text" and self._svg is not None:
+            self._svg["texts"].append(self._text)
+        if tag in ("td", "th") and self._cell is not None:
+            self._row.append((tag, self._cell.strip()))
+            self._cell = None
+        if tag == "tr" and self._tab is not None:
+            if all(t == "th" for t, _ in self._row):
+                self._tab["head"] = [c for _, c in self._row]
+            else:
+                self._tab["rows"].append([c for _, c in self._row])
+        if tag == "table":
+            self._tab = None
+        if tag == "svg":
+            self._svg = None
+        if tag == "div" and self._warn is not None:
+            self.warn.append(self._warn.strip())
+            self._warn = None
+    def handle_data(self, d):
+        if self._text is not None:
+            self._text += d
+        if self._cell is not None:
+            self._cell += d
+        if self._warn is not None:
+            self._warn += d
+
+def parse(path):
+    d = Dom()
+    with open(path, encoding="utf-8") as f:
+        d.feed(f.read())
+    return d
+
+def table(d, pred):
+    for t in d.tables:
+        if pred(t):
+            return t
+    return None
+
+d = parse(sys.argv[2])
+# contents: a link to every numbered section, each section present
+secs = [h for h in d.h2 if h not in ("Contents",) and not re.match(r"\d+ warnings?$", h)]
+ok("Contents" in d.h2 and all("#s%d" % i in d.links for i in range(1, 6)),
+   "contents: links #s1..#s5 (%d links)" % len(d.links))
+for want in ("Inputs and options", "Appendix C recovery",
+             "New spacecraft: mass and effective mass",
+             "Shock spectra of the recovered modal accelerations and v0",
+             "Pair bounds and the bounds per case"):
+    ok(want in secs, "section '%s' shown" % want)
+# warnings: the count heading and the warning text on the page
+nw = [h for h in d.h2 if re.match(r"\d+ warnings?$", h)]
+ok(nw and d.warn and "samples per cycle" in d.warn[0],
+   "warnings: '%s', first: %s" % (nw[0] if nw else "-", d.warn[0][:70] if d.warn else "-"))
+# the effective job
+t = table(d, lambda t: t["head"][:1] == ["effective job file (defaults marked)"])
+rows = [r[0] for r in t["rows"]] if t else []
+ok(t is not None and "interface_grid = 116" in rows and
+   any(r.endswith("; (default)") for r in rows) and "[bounds]" in rows,
+   "effective job table: %d lines, interface_grid = 116, defaults marked" % len(rows))
+# root classification: every root, the classes
+t = table(d, lambda t: t["caption"] == "Root classification")
+rows = t["rows"] if t else []
+cls = {r[3] for r in rows if len(r) > 3}
+ok(t is not None and t["head"][:4] == ["root", "frequency Hz", "g", "class"] and
+   len(rows) == 108 and {"LV", "null-mass", "complex"} <= cls and
+   sum(r[3] == "LV" for r in rows) == 96,
+   "root classification: %d rows (108), classes %s, 96 LV" % (len(rows), sorted(cls)))
+# effective mass table
+t = table(d, lambda t: t["caption"].startswith("Rigid mass about the interface"))
+rows = t["rows"] if t else []
+ok(t is not None and [r[0] for r in rows] == ["T1", "T2", "T3", "R1", "R2", "R3"] and
+   all(re.match(r"^-?[\d.]+(e[-+]?\d+)?$", r[2]) for r in rows),
+   "effective-mass table: T1..R3 with percentages (%s)" %
+   ", ".join(r[2] for r in rows))
+# the SRS plot: an SVG in its section, 6 series with many points each
+srs = [s for s in d.svgs if s["section"] == "Shock spectra of the recovered modal accelerations and v0"]
+series = srs[0]["points"] if srs else []
+ok(srs and len(series) >= 6 and min(series[:6]) >= 50 and
+   any("v0" in x for x in srs[0]["texts"]),
+   "SRS plot: SVG with %d drawn series (points %s), legend names v0" %
+   (len(series), series[:6]))
+# the Q_sl heat map: S x L cells in many colours
+hm = [s for s in d.svgs if any(x.startswith("Q_sl") for x in s["texts"])]
+nrect = hm[0]["count"].get("rect", 0) if hm else 0
+ok(hm and nrect >= 60 * 96 and len(hm[0]["fills"]) >= 50,
+   "Q_sl heat map: %d cells (>= 60 x 96), %d colours" %
+   (nrect, len(hm[0]["fills"]) if hm else 0))
+# the largest bounds with their dominant pairs
+t = table(d, lambda t: t["caption"] == "Largest modal bound per case")
+rows = t["rows"] if t else []
+ok(t is not None and len(rows) == 4 and
+   all(re.match(r"LV mode \d+ \([\d.]+ Hz\), \d+ %", r[-1]) for r in rows) and
+   all(float(r[5]) > 0 for r in rows),
+   "largest modal bound per case: %d cases, each with its dominant pair (%s)" %
+   (len(rows), rows[0][-1] if rows else "-"))
+for what, pat in (("member-load", r"member|force|load"),
+                  ("displacement", r"displacement"),
+                  ("acceleration", r"acceleration bound|largest acceleration")):
+    t = table(d, lambda t: re.search(pat, t["caption"], re.I) is not None)
+    if t is None:
+        skip("largest %s bounds with their pairs" % what,
+             "not in the report yet (plugin/run.c write_report has no such table)")
+    else:
+        ok(len(t["rows"]) > 0 and any(re.search(r"mode \d+", " ".join(r)) for r in t["rows"]),
+           "largest %s bounds: %d rows naming modes" % (what, len(t["rows"])))
+ok(d.scripts == 0, "no script element in the demo report")
+
+d2 = parse(sys.argv[3])
+tc = [s for s in d2.svgs if any(x == "Global tuning curve" for x in s["texts"])]
+ok(tc and tc[0]["points"] and tc[0]["points"][0] == 3,
+   "tuning curve: SVG plot of Qbar(alpha) over 3 factors (%s)" %
+   (tc[0]["points"] if tc else "-"))
+ok(d2.title == "Tuned <script>alert(1)</script> & co",
+   "the title with markup is shown as text: %r" % d2.title)
+ok(d2.scripts == 0, "no script element in the tuned report")
+t = table(d2, lambda t: t["caption"] == "Largest modal bound per case")
+ok(t is not None and all(r[3].startswith("global ") for r in t["rows"]),
+   "tuned cases report their design alpha (%s)" % (t["rows"][0][3] if t else "-"))
+
+# the screenshot: not blank, and the heat map's colours are on it
+def png_stats(path):
+    """(size, pixels with a channel below 235, distinct colours, how)"""
+    try:
+        from PIL import Image
+        from PIL import ImageChops
+        im = Image.open(path).convert("RGB")
+        # 1 where a channel is below 235; a pixel counts when any is
+        r, g, b = im.point(lambda v: 1 if v < 235 else 0).split()
+        anych = ImageChops.lighter(ImageChops.lighter(r, g), b)
+        nonwhite = anych.histogram()[1]
+        colours = len(im.getcolors(1 << 24))
+        return im.size, nonwhite, colours, "PIL"
+    except ImportError:
+        pass
+    size, px = png_rgb_zlib(path)
+    return size, sum(1 for p in px if min(p) < 235), len(set(px)), "zlib"
+
+def png_rgb_zlib(path):
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, w = 8, b"", 0
+    while pos < len(data):
+        ln, typ = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + ln]
+        if typ == b"IHDR":
+            w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and ctype in (2, 6)
+            bpp = 3 if ctype == 2 else 4
+        elif typ == b"IDAT":
+            idat += body
+        pos += 12 + ln
+    raw = zlib.decompress(idat)
+    stride = w * bpp
+    prev = bytearray(stride)
+    px = []
+    for y in range(h):
+        f = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b = prev[i]
+            c = prev[i - bpp] if i >= bpp else 0
+            if f == 1: line[i] = (line[i] + a) & 255
+            elif f == 2: line[i] = (line[i] + b) & 255
+            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        px.extend(tuple(line[i:i + 3]) for i in range(0, stride, bpp))
+        prev = line
+    return (w, h), px
+
+(w, h), nonwhite, colours, how = png_stats(sys.argv[4])
+ok(w == 1200 and h == 9000, "screenshot is 1200 x 9000 (%d x %d)" % (w, h))
+ok(nonwhite > 0.03 * w * h,
+   "screenshot is not blank: %.1f %% non-white pixels (%s)" % (100.0 * nonwhite / (w * h), how))
+ok(colours >= 200,
+   "screenshot shows the plots and the heat map: %d distinct colours" % colours)
+print("1..%d" % n)
+sys.exit(fail)
+PY
+rc=$?
+t3=$(date +%s)
+echo "# times: gmss demo + tuned run $((t1 - t0)) s, chromium $((t2 - t1)) s, checks $((t3 - t2)) s"
+if [ $rc -ne 0 ] || [ $fail -ne 0 ]; then
+    echo "# outputs: $out (kept: give OUT_DIR to keep them on success)"
+    keep=1
+    exit 1
+fi
+exit 0

@@ -1,9 +1,14 @@
 /* test_cli.c — the gmss command end to end: exit statuses, output formats,
  * and the README facts of the peer files read through the command. */
+#include <dirent.h>
+#include <fcntl.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -153,10 +158,13 @@ static void peer_checks(const char *shared)
 }
 
 /* ======================================================================
- * gmss srs (issue #5): the standalone SRS of a time-history CSV against
- * SDOF closed forms, its bad inputs, and the JOB form on the sample
- * against an independent integrator (RK4 on the piecewise-linear input)
- * and an independent 1 + M_l from the written tables.
+ * Issue #5 block: gmss srs -- the standalone SRS of a time-history CSV
+ * against SDOF closed forms, its bad inputs, and the JOB form on the
+ * sample against an independent integrator (RK4 on the piecewise-linear
+ * input) and an independent 1 + M_l from the written tables -- and the
+ * bad-job-file catalogue run through the command (missing input, unknown
+ * key, wrong type, contradictory options, missing / file output folder,
+ * no write permission, disk full), each leaving no partial output.
  * ====================================================================== */
 
 /* A small CSV reader for the checks: '#' comments, a header, numbers.
@@ -604,7 +612,251 @@ static void srs_job_checks(const char *ddir)
     free(sm);
     free(dm);
 }
-/* ==================== end of the gmss srs block ======================= */
+/* ---- bad job files: clear errors, no partial outputs (issue #5) -------- */
+
+/* `gmss ARGS` in a child with a file-size limit (bytes, 0 = none; SIGXFSZ
+ * ignored, so write() fails with EFBIG as on a full disk) and optionally
+ * as the unprivileged user 65534 (then the child exits 99 when setuid is
+ * not permitted).  stdout / stderr land in out_ / err_; returns the exit
+ * status, or -1. */
+static int run_limited(const char *args, long fsize, int as_nobody)
+{
+    char cmd[4096], op[64], ep[64];
+    snprintf(op, sizeof op, "/tmp/gmss_cli_lout_%d", (int)getpid());
+    snprintf(ep, sizeof ep, "/tmp/gmss_cli_lerr_%d", (int)getpid());
+    snprintf(cmd, sizeof cmd, "'%s' %s </dev/null", exe, args);
+    fflush(stdout);
+    pid_t pid = fork();
+    if (pid == 0) {
+        int fo = open(op, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int fe = open(ep, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fo < 0 || fe < 0)
+            _exit(98);
+        dup2(fo, 1);
+        dup2(fe, 2);
+        signal(SIGXFSZ, SIG_IGN);
+        if (fsize > 0) {
+            struct rlimit rl = {(rlim_t)fsize, (rlim_t)fsize};
+            if (setrlimit(RLIMIT_FSIZE, &rl) != 0)
+                _exit(97);
+        }
+        if (as_nobody && (setgid(65534) != 0 || setuid(65534) != 0))
+            _exit(99);
+        execl("/bin/sh", "sh", "-c", cmd, (char *)NULL);
+        _exit(127);
+    }
+    int stt = 0;
+    if (pid < 0 || waitpid(pid, &stt, 0) != pid)
+        return -1;
+    out_[0] = err_[0] = '\0';
+    FILE *f = fopen(op, "r");
+    if (f) {
+        size_t n = fread(out_, 1, sizeof out_ - 1, f);
+        out_[n] = '\0';
+        fclose(f);
+    }
+    f = fopen(ep, "r");
+    if (f) {
+        size_t n = fread(err_, 1, sizeof err_ - 1, f);
+        err_[n] = '\0';
+        fclose(f);
+    }
+    unlink(op);
+    unlink(ep);
+    return WIFEXITED(stt) ? WEXITSTATUS(stt) : -1;
+}
+
+/* Entries of a directory (without . and ..), names into list (may be
+ * NULL, cap bytes); -1 when it cannot be read. */
+static int dir_entries(const char *dir, char *list, size_t cap)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return -1;
+    int n = 0;
+    if (list && cap)
+        list[0] = '\0';
+    struct dirent *de;
+    while ((de = readdir(d)))
+        if (strcmp(de->d_name, ".") && strcmp(de->d_name, "..")) {
+            n++;
+            if (list && strlen(list) + strlen(de->d_name) + 2 < cap) {
+                strcat(list, de->d_name);
+                strcat(list, " ");
+            }
+        }
+    closedir(d);
+    return n;
+}
+
+/* Empty directory dir of everything in it (files only). */
+static void dir_clear(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *de;
+    char p[1200];
+    while ((de = readdir(d)))
+        if (strcmp(de->d_name, ".") && strcmp(de->d_name, "..")) {
+            snprintf(p, sizeof p, "%s/%s", dir, de->d_name);
+            unlink(p);
+        }
+    closedir(d);
+}
+
+/* The demo's sample.ini with `from` replaced by `to` (first occurrence),
+ * outputs into the subdirectory `bad` (force = no), written as
+ * ddir/name. */
+static int write_bad_job(const char *ddir, const char *name,
+                         const char *from, const char *to)
+{
+    char p[700];
+    snprintf(p, sizeof p, "%s/sample.ini", ddir);
+    FILE *f = fopen(p, "r");
+    if (!f)
+        return -1;
+    static char text[1 << 15], work[1 << 15];
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    text[n] = '\0';
+    fclose(f);
+    static const char *const sub[3][2] = {{"\ndir = .\n", "\ndir = bad\n"},
+                                          {"\nforce = yes\n",
+                                           "\nforce = no\n"},
+                                          {NULL, NULL}};
+    for (int k = 0; k < 3; k++) {
+        const char *a = k < 2 ? sub[k][0] : from;
+        const char *b = k < 2 ? sub[k][1] : to;
+        if (!a)
+            continue;
+        char *q = strstr(text, a);
+        if (!q)
+            return -1;
+        snprintf(work, sizeof work, "%.*s%s%s", (int)(q - text), text, b,
+                 q + strlen(a));
+        memcpy(text, work, strlen(work) + 1);
+    }
+    snprintf(p, sizeof p, "%s/%s", ddir, name);
+    f = fopen(p, "w");
+    if (!f)
+        return -1;
+    fputs(text, f);
+    fclose(f);
+    return 0;
+}
+
+static void bad_job_checks(const char *ddir)
+{
+    char bad[700], args[2048], list[1024];
+    snprintf(bad, sizeof bad, "%s/bad", ddir);
+    mkdir(bad, 0755);
+    /* job errors: exit 1, job file and line named, nothing written */
+    static const struct {
+        const char *what, *from, *to, *want;
+    } jc[] = {
+        {"missing input", "composite_modes = composite_modes.pch",
+         "composite_modes = nothere.pch", "[inputs] composite_modes: input "
+         "file"},
+        {"unknown key", "points = 50", "pionts = 50",
+         "[srs] pionts: unknown key"},
+        {"wrong type", "points = 50", "points = fifty",
+         "[srs] points: 'fifty' is not an integer"},
+        {"contradictory options", "interface_grid = 116",
+         "interface_grid = 116\ncomposite_damping = 0.02",
+         "contradicts composite_table"},
+        {"contradictory options (tuning)", "tuning = none",
+         "tuning = none\nalpha_min = 0.95", "applies only to tuning = global"},
+        {"output in a missing folder", "\ndir = bad\n", "\ndir = nofolder\n",
+         "does not create it"},
+        {"output folder that is a file", "\ndir = bad\n",
+         "\ndir = sample.ini\n", "not a directory"},
+    };
+    for (size_t i = 0; i < sizeof jc / sizeof jc[0]; i++) {
+        int w = write_bad_job(ddir, "badjob.ini", jc[i].from, jc[i].to);
+        snprintf(args, sizeof args, "run '%s/badjob.ini'", ddir);
+        int rc = w == 0 ? run(args) : -2;
+        int ne = dir_entries(bad, list, sizeof list);
+        CHECK(rc == 1 && strstr(err_, "badjob.ini:") &&
+                  strstr(err_, jc[i].want) && ne == 0,
+              "bad job (%s): exit %d, 'badjob.ini:LINE: ... %s', %d files "
+              "left", jc[i].what, rc, jc[i].want, ne);
+        if (rc != 1 || !strstr(err_, jc[i].want))
+            printf("# stderr: %s\n", err_);
+    }
+    /* no write permission: root writes anywhere, so the child drops to
+       user 65534 (nobody); the demo directory is made traversable */
+    {
+        char ro[760];
+        snprintf(ro, sizeof ro, "%s/ro", ddir);
+        mkdir(ro, 0555);
+        chmod(ro, 0555);
+        chmod(ddir, 0755);
+        int w = write_bad_job(ddir, "rojob.ini", "\ndir = bad\n",
+                              "\ndir = ro\n");
+        snprintf(args, sizeof args, "run '%s/rojob.ini'", ddir);
+        int rc = w == 0 ? run_limited(args, 0, geteuid() == 0) : -2;
+        if (rc == 99)
+            printf("ok %d - no write permission # SKIP running as root and "
+                   "setuid(65534) is not permitted here\n", ++check_n_);
+        else
+            CHECK(rc == 1 && strstr(err_, "rojob.ini:") &&
+                      strstr(err_, "not writable") &&
+                      dir_entries(ro, NULL, 0) == 0,
+                  "no write permission (%s): exit %d, '%s'",
+                  geteuid() == 0 ? "as user 65534" : "as this user", rc,
+                  err_);
+        rmdir(ro);
+    }
+    /* disk full: RLIMIT_FSIZE with SIGXFSZ ignored makes write() fail with
+       EFBIG.  The run writes BASENAME_recovered_modes.csv (16 kB), then
+       BASENAME_EVENT_qddot.csv (10 MB), then the result sets. */
+    int w = write_bad_job(ddir, "fulljob.ini", "\nbasename = gmss_sample\n",
+                          "\nbasename = full\n");
+    snprintf(args, sizeof args, "run '%s/fulljob.ini'", ddir);
+    int rc = w == 0 ? run_limited(args, 8 * 1024, 0) : -2;
+    int ne = dir_entries(bad, list, sizeof list);
+    CHECK(rc == 1 && strstr(err_, "File too large") &&
+              strstr(err_, "full_recovered_modes.csv") && ne == 0,
+          "disk full at the first output (8 kB limit): exit %d, the file "
+          "and 'File too large' named, %d files left (%s)", rc, ne, list);
+    rc = w == 0 ? run_limited(args, 100 * 1024, 0) : -2;
+    ne = dir_entries(bad, list, sizeof list);
+    CHECK(rc == 1 && strstr(err_, "File too large") &&
+              strstr(err_, "full_thrust_qddot.csv") && ne == 1 &&
+              strstr(list, "full_recovered_modes.csv") && !strstr(list, ".part"),
+          "disk full at the second output (100 kB limit): exit %d, named, "
+          "no temp file; left: %s", rc, list);
+    printf("# known: a run that fails after its first output keeps the "
+           "complete outputs written before (here %s)\n", list);
+    dir_clear(bad);
+    /* the result-set writers and the standalone SRS under the same limit */
+    static const char *const conv[4] = {"x.op2", "x.h5", "x.pch", NULL};
+    for (int k = 0; k < 4; k++) {
+        if (conv[k])
+            snprintf(args, sizeof args, "convert '%s/newsc_modes.pch' "
+                     "'%s/%s'", ddir, bad, conv[k]);
+        else
+            snprintf(args, sizeof args, "srs --input '%s/event_qddot.csv' "
+                     "--fmin 1 --fmax 100 --n 2000 --output '%s/s.csv'",
+                     ddir, bad);
+        rc = run_limited(args, 16 * 1024, 0);
+        ne = dir_entries(bad, list, sizeof list);
+        CHECK(rc == 1 && strstr(err_, "File too large") && ne == 0,
+              "disk full writing %s (16 kB limit): exit %d, 'File too "
+              "large', %d files left (%s)", conv[k] ? conv[k] : "an SRS CSV",
+              rc, ne, list);
+        dir_clear(bad);
+    }
+    rmdir(bad);
+    char p[760];
+    snprintf(p, sizeof p, "%s/badjob.ini", ddir);
+    unlink(p);
+    snprintf(p, sizeof p, "%s/rojob.ini", ddir);
+    unlink(p);
+    snprintf(p, sizeof p, "%s/fulljob.ini", ddir);
+    unlink(p);
+}
+/* ==================== end of the issue #5 block ======================== */
 
 int main(void)
 {
@@ -793,7 +1045,8 @@ int main(void)
         CHECK(rc == 0 && strstr(out_, "\"cases\"") &&
                   !strstr(out_, "\"outputs\""),
               "gmss bound stops after the bounds (%s)", err_);
-        srs_job_checks(ddir); /* gmss srs JOB (the srs block above) */
+        srs_job_checks(ddir); /* gmss srs JOB (the issue #5 block above) */
+        bad_job_checks(ddir); /* bad job files (the issue #5 block) */
         /* a run that fails part way (a damaged dummy table) still prints a
            small valid summary naming the error */
         {
@@ -838,7 +1091,7 @@ int main(void)
               "demo into an impossible directory: exit 1, named: %s", err_);
     }
 
-    srs_standalone_checks(); /* gmss srs --input (the srs block above) */
+    srs_standalone_checks(); /* gmss srs --input (the issue #5 block) */
 
     const char *shared = check_shared_dir();
     if (shared)
