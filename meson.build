@@ -170,7 +170,9 @@ endif
 # The HTML report as headless Chromium renders it (tests/report_render.sh,
 # TAP): suite 'render'; it skips itself when chromium is absent and under
 # a valgrind wrapper (memcheck over a shell and a browser checks nothing of
-# gmss).  Wall time on an idle machine is about 20 s, mostly Chromium.
+# gmss).  Measured on the shared 2-core machine at load average ~30: 152 s
+# wall plain, 174 s ASan (gmss demo + one tuned run, two Chromium launches
+# of 30-50 s each), skipped in 4 s under the valgrind wrapper.
 test('report_render', find_program('sh'),
   args : [files('tests/report_render.sh')],
   env : test_env, protocol : 'tap', timeout : 900, suite : 'render',
