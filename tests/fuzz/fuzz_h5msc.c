@@ -4,11 +4,14 @@
  * a memfd through /proc/self/fd): it goes through the format sniffer and then
  * gm_h5msc_read with everything requested (shapes, elements, matrices), and
  * once more asking for eigenvalues only, so both the decoding and the
- * skipping paths run.  The result is freed; LeakSanitizer checks that
- * nothing leaks on success or on error.  Build: meson setup build-fuzz
+ * skipping paths run.  The result is freed, and no HDF5 object may remain
+ * open afterwards (H5Fget_obj_count); LeakSanitizer checks gmss's own
+ * allocations (HDF5's internal ones are suppressed, tests/fuzz/lsan.supp).  Build: meson setup build-fuzz
  * -Dfuzz=true with CC=clang (see tests/fuzz/README.md).
  */
 #include "fuzz_input.h"
+
+#include <hdf5.h>
 
 #include "h5msc.h"
 
@@ -35,6 +38,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (rc != GMSS_OK && (e.msg[0] == '\0' || rc < GMSS_E_INTERNAL))
             abort();
         gm_file_free(&f);
+        /* Every file, group, dataset, datatype and attribute the reader
+         * opened must be closed again, on success and on every error path:
+         * an id left open keeps the file (and its descriptor) alive and is
+         * invisible to LeakSanitizer. */
+        if (H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) > 0)
+            abort();
     }
     unlink(path);
     return 0;
