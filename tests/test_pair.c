@@ -558,6 +558,77 @@ static void test_batch(void)
     }
 }
 
+
+/* ---- robustness (issue #7) -------------------------------------------------
+ * Extremely light spacecraft (mu down to 1e-14): the paper form tends to the
+ * mu -> 0 limit of §5, max|x2| = R/(e (xi1 + xi2)) at R = 1 (D_max =
+ * 1/(e w^2 (xi1 + xi2))), to 1e-6 at mu = 1e-14 and within 2 sqrt(mu) at
+ * mu = 1e-9; the exact form is continuous onto its mu = 0 branch.
+ * Extremely heavy spacecraft (mu = 1 .. 1e4, beyond the small-mass
+ * assumption [R-10]): both forms finite and positive; the exact peak equals
+ * the independent RK4 of [B-1]; the paper form is reported, not trusted
+ * (its distance from the exact peak is printed). */
+static void test_robust(void)
+{
+    const double xi = 0.02, lim = 1.0 / (E_NUM * 2.0 * xi);
+    double pp, pe, p0;
+    gm_err e = {0};
+    int st = pair_peak_paper(1.0, 1e-14, xi, xi, &pp, &e);
+    CHECK(st == 0 && fabs(pp / lim - 1) < 1e-6, "robustness: paper, mu = "
+          "1e-14: max|x2| = 1/(e (xi1+xi2)) to 1e-6 (rel %.2e)",
+          fabs(pp / lim - 1));
+    st = pair_peak_paper(1.0, 1e-9, xi, xi, &pp, &e);
+    CHECK(st == 0 && fabs(pp / lim - 1) < 2 * sqrt(1e-9), "robustness: "
+          "paper, mu = 1e-9: within 2 sqrt(mu) of the limit (rel %.2e)",
+          fabs(pp / lim - 1));
+    st = pair_peak_exact(1.0, 1e-9, xi, xi, &pe, NULL, &e);
+    pair_peak_exact(1.0, 0.0, xi, xi, &p0, NULL, NULL);
+    CHECK(st == 0 && fabs(pe / p0 - 1) < 1e-4, "robustness: exact, mu = "
+          "1e-9 -> exact mu = 0 (rel %.2e)", fabs(pe / p0 - 1));
+    /* off tuning (R = 0.5, 2) the light pair is finite and positive too */
+    for (int k = 0; k < 2; k++) {
+        double R = k ? 2.0 : 0.5;
+        int s1 = pair_peak_paper(R, 1e-9, xi, xi, &pp, &e);
+        int s2 = pair_peak_exact(R, 1e-9, xi, xi, &pe, NULL, &e);
+        double ref = ref_peak_norm(R, 1e-9, xi, xi);
+        CHECK(s1 == 0 && s2 == 0 && isfinite(pp) && pp > 0 &&
+              fabs(pe / ref - 1) < 1e-3, "robustness: mu = 1e-9, R = %g: "
+              "paper %.6g finite, exact %.6g = RK4 %.6g", R, pp, pe, ref);
+    }
+    /* heavy */
+    const double mus[3] = {1.0, 10.0, 100.0};
+    const double Rs[3] = {0.5, 1.0, 2.0};
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            double R = Rs[j], mu = mus[i];
+            int s1 = pair_peak_paper(R, mu, xi, xi, &pp, &e);
+            char m1[256];
+            snprintf(m1, sizeof m1, "%s", s1 ? e.msg : "");
+            int s2 = pair_peak_exact(R, mu, xi, xi, &pe, NULL, &e);
+            double ref = ref_peak_norm(R, mu, xi, xi);
+            printf("# heavy pair R %g mu %g: paper %.6g (rc %d %s) exact "
+                   "%.6g RK4 %.6g\n", R, mu, pp, s1, m1, pe, ref);
+            CHECK((s1 == 0 && isfinite(pp) && pp > 0) ||
+                  (s1 == GMSS_E_NUMERIC && strstr(m1, "mu") != NULL),
+                  "robustness: heavy mu = %g, R = %g: paper finite or a "
+                  "named GMSS_E_NUMERIC", mu, R);
+            CHECK(s2 == 0 && fabs(pe / ref - 1) < 1e-3, "robustness: heavy "
+                  "mu = %g, R = %g: exact %.6g = RK4 %.6g", mu, R, pe, ref);
+        }
+    /* mu = 1e4 with xi2 = 0.02: the light LV mass on the spacecraft's
+     * spring-damper is overdamped (local damping xi2 sqrt(mu) = 2 > 1), so
+     * the impulse idealisation has no two underdamped modes: both forms
+     * return a named GMSS_E_NUMERIC, never a number */
+    {
+        int s1 = pair_peak_paper(1.0, 1e4, xi, xi, &pp, &e);
+        CHECK(s1 == GMSS_E_NUMERIC && strstr(e.msg, "mu = 10000"),
+              "robustness: mu = 1e4, paper: GMSS_E_NUMERIC (%s)", e.msg);
+        int s2 = pair_peak_exact(1.0, 1e4, xi, xi, &pe, NULL, &e);
+        CHECK(s2 == GMSS_E_NUMERIC && strstr(e.msg, "underdamped"),
+              "robustness: mu = 1e4, exact: GMSS_E_NUMERIC (%s)", e.msg);
+    }
+}
+
 int main(void)
 {
     test_table();
@@ -570,5 +641,6 @@ int main(void)
     test_params_and_q();
     test_bad_input();
     test_batch();
+    test_robust();
     return check_done();
 }

@@ -806,6 +806,125 @@ static void test_bad_input(void)
 #undef BAD
 }
 
+
+/* =====================================================================
+ * Robustness (issue #7): very long records.
+ *
+ * A 2e7-sample history (> 2^24, the largest index a float carries
+ * exactly): (a) a sine dwell, checked against the closed-form steady
+ * state (resonant: D = A/(w^2 2 xi); off resonance: max of the exact
+ * transient over its first 20 s, after which it has decayed by e^-25,
+ * and the steady amplitude |Z|); (b) zeros then a late triangular pulse,
+ * whose peak value and sample index must be the closed form's at offset
+ * K0 > 2^24; (c) the resident-set growth during the call stays far below
+ * samples x frequencies x 8 bytes (the kernel allocates nothing).  Skipped
+ * under valgrind (LD_PRELOAD holding "vgpreload"): 3e8 oscillator steps
+ * would take minutes there.
+ * ===================================================================== */
+#include <sys/resource.h>
+
+static int under_valgrind(void)
+{
+    const char *p = getenv("LD_PRELOAD");
+    return p && strstr(p, "vgpreload") != NULL;
+}
+
+static long maxrss_kib(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_maxrss;
+}
+
+static void test_robust_long_record(void)
+{
+    if (under_valgrind()) {
+        CHECK(1, "robustness: 2e7-sample SRS # SKIP under valgrind (3e8 "
+              "oscillator steps)");
+        return;
+    }
+    const int64_t n = 20000000;
+    const double A = 2.0, f0 = 5.0, W = TWO_PI * f0;
+    const double dt = 1.0 / (f0 * 4000.0); /* 1000 s, 5000 cycles */
+    double *acc = malloc((size_t)n * sizeof *acc);
+    CHECK(acc != NULL, "robustness: 160 MB record allocated");
+    if (!acc)
+        return;
+    for (int64_t k = 0; k < n; k++)
+        acc[k] = A * sin(W * (double)k * dt);
+    long rss0 = maxrss_kib();
+
+    /* (a) sine dwell: 16 oscillators, the resonant one first */
+    enum { NF = 16 };
+    double fr[NF], D[NF];
+    int64_t idx[NF];
+    fr[0] = f0;
+    fr[1] = 8.0;
+    for (int j = 2; j < NF; j++)
+        fr[j] = 0.5 + 1.7 * j;
+    const double xi = 0.05;
+    gm_err e = {0};
+    int st = gm_srs(acc, n, dt, 0, fr, NF, xi, GM_SRS_RELDISP, D, NULL, NULL,
+                    idx, NULL, &e);
+    long rss1 = maxrss_kib();
+    CHECK(st == GMSS_OK, "robustness: gm_srs on 2e7 samples x %d freqs "
+          "(%s)", NF, st ? e.msg : "ok");
+    double w0 = TWO_PI * f0, H = A / (w0 * w0 * 2 * xi);
+    CHECK_REL(D[0], H, 1e-6, "robustness: 2e7-sample resonant dwell, D = "
+              "A/(w^2 2 xi)");
+    {
+        double w = TWO_PI * fr[1], dr = w * w - W * W, di = 2 * xi * w * W;
+        double Z = A / sqrt(dr * dr + di * di), ref = Z;
+        int64_t n1 = (int64_t)(20.0 / dt); /* e^{-xi w 20 s} = e^-50 */
+        for (int64_t k = 0; k < n1; k++) {
+            double z, v;
+            sine_resp(A, W, w, xi, (double)k * dt, &z, &v);
+            ref = fmax(ref, fabs(z));
+        }
+        CHECK_REL(D[1], ref, 1e-6, "robustness: 2e7-sample dwell, 8 Hz "
+                  "oscillator = max(exact transient, steady |Z| = %.6g)", Z);
+    }
+    int finite = 1;
+    for (int j = 0; j < NF; j++)
+        finite &= isfinite(D[j]) && idx[j] >= 0 && idx[j] < n;
+    CHECK(finite, "robustness: all 16 spectra finite, peak indices in "
+          "[0, 2e7)");
+    printf("# long record: max RSS %ld KiB before, %ld KiB after the call "
+           "(samples x freqs x 8 = %ld KiB)\n", rss0, rss1,
+           (long)(n * NF * 8 / 1024));
+    CHECK(rss1 - rss0 < 16 * 1024, "robustness: memory growth during the "
+          "call %ld KiB < 16 MiB (samples x freqs would be 2.4 GiB)",
+          rss1 - rss0);
+
+    /* (b) zeros, then a triangular pulse (peak P at K0 + m) near the end */
+    const int64_t K0 = n - 30000, m = 40;
+    const double P = 7.0, dtp = 1e-4;
+    memset(acc, 0, (size_t)n * sizeof *acc);
+    for (int64_t k = 0; k <= 2 * m; k++)
+        acc[K0 + k] = P * (double)(k <= m ? k : 2 * m - k) / (double)m;
+    const double fp[3] = {3.0, 40.0, 700.0};
+    int64_t npad = gm_srs_default_pad(fp[0], dtp);
+    double Dp[3];
+    int64_t ip[3];
+    st = gm_srs(acc, n, dtp, npad, fp, 3, 0.02, GM_SRS_RELDISP, Dp, NULL,
+                NULL, ip, NULL, &e);
+    CHECK(st == GMSS_OK, "robustness: late pulse in a 2e7 record (%s)",
+          st ? e.msg : "ok");
+    pl_input tri = {3, {0.0, m * dtp, 2 * m * dtp},
+                    {P / (m * dtp), -2 * P / (m * dtp), P / (m * dtp)}};
+    for (int j = 0; j < 3; j++) {
+        int64_t kloc;
+        double ref = pl_sample_peak(&tri, TWO_PI * fp[j], 0.02, dtp,
+                                    n - K0 + npad, 0, &kloc);
+        CHECK_REL(Dp[j], ref, 1e-9, "robustness: late pulse %g Hz, D = "
+                  "closed form", fp[j]);
+        CHECK(ip[j] == K0 + kloc, "robustness: late pulse %g Hz, peak index "
+              "%lld = K0 + %lld = %lld (> 2^24)", fp[j], (long long)ip[j],
+              (long long)kloc, (long long)(K0 + kloc));
+    }
+    free(acc);
+}
+
 int main(void)
 {
     test_coefficients();
@@ -815,5 +934,6 @@ int main(void)
     test_rk4();
     test_helpers();
     test_bad_input();
+    test_robust_long_record();
     return check_done();
 }
