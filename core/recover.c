@@ -28,6 +28,12 @@ double dlange_(const char *norm, const gm_lapack_int *m,
  * roots of a well-conditioned pencil carry ~1e-12 relative error. */
 #define RECOVER_CLUSTER_RTOL 1e-9
 
+/* Largest |Im lambda| / |lambda| of a complex pair that is taken as a real
+ * double root split by rounding (when its mass g says it is real; see
+ * recover_modes).  sqrt(DBL_EPSILON): QZ perturbs a double root by about
+ * sqrt(eps) at worst; the axisymmetric test model shows 2e-15. */
+#define RECOVER_SPLIT_RTOL 1.5e-8
+
 static double *dup_array(const double *a, size_t n)
 {
     double *p = gm_calloc_array(n ? n : 1, sizeof *p);
@@ -476,6 +482,35 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
     }
     /* roots, their signed generalised masses g = v^T Mt v (||v|| = 1) */
     double *Mv = v + N;
+    /* A repeated real root (an exactly repeated LV pair of an axisymmetric
+     * model) can come out of QZ as a complex pair with a rounding-size
+     * imaginary part.  A truly complex root of the real symmetric pencil
+     * has v^H Mt v = 0 exactly (v^H Kt v = lambda v^H Mt v with both sides
+     * real), so a pair with Re(v^H Mt v) >= GM_RECOVER_G_TOL and
+     * |Im lambda| <= RECOVER_SPLIT_RTOL |lambda| is a real double root:
+     * its real and imaginary vectors both lie in the real eigenspace (to
+     * the size of Im lambda) and are taken as two real roots. */
+    for (int j = 0; j + 1 < N; j++) {
+        if (!(ai[j] > 0) || be[j] == 0)
+            continue;
+        double lr = ar[j] / be[j], li = ai[j] / be[j];
+        if (fabs(li) > RECOVER_SPLIT_RTOL *
+                           fmax(fabs(lr), GM_RECOVER_RIGID_OMEGA *
+                                              GM_RECOVER_RIGID_OMEGA))
+            continue;
+        const double *re = VR + (size_t)N * j, *im = re + N;
+        double nv2 = dot(N, re, re) + dot(N, im, im), g;
+        matvec(N, out->Mt, re, Mv);
+        g = dot(N, re, Mv);
+        matvec(N, out->Mt, im, Mv);
+        g = (g + dot(N, im, Mv)) / nv2;
+        if (g >= GM_RECOVER_G_TOL) {
+            ai[j] = ai[j + 1] = 0;
+            ar[j + 1] = ar[j];
+            be[j + 1] = be[j];
+        }
+        j++;
+    }
     for (int j = 0; j < N; j++) {
         gm_root *p = &out->root[j];
         if (be[j] == 0) {

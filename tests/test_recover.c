@@ -902,6 +902,197 @@ static void test_sample_accel(double dt)
     sample_free(&smp);
 }
 
+
+/* ==== robustness (issue #7) ===============================================
+ * Each case has a defined behaviour checked against an independent
+ * reference (direct eigen-solution of LV + M0 from the assembled stick or
+ * hand matrices), doc/bad-inputs.md "Numerical robustness" lists them. */
+
+/* Largest M-weighted residual of the columns of S (n x k) off the span of
+ * the M-orthonormal columns of P (n x kp): ||(I - P P^T M) s||_M / ||s||_M
+ * (the sine of the largest principal angle for orthonormal S). */
+static double subspace_resid(int n, const double *Mdiag_full, int k,
+                             const double *S, int kp, const double *P)
+{
+    double worst = 0;
+    double *r = malloc(sizeof(double) * n);
+    for (int j = 0; j < k; j++) {
+        const double *s = S + (size_t)n * j;
+        memcpy(r, s, sizeof(double) * n);
+        for (int q = 0; q < kp; q++) {
+            const double *p = P + (size_t)n * q;
+            double c = 0;
+            for (int a = 0; a < n; a++)
+                for (int b = 0; b < n; b++)
+                    c += p[a] * Mdiag_full[a + (size_t)n * b] * s[b];
+            for (int a = 0; a < n; a++)
+                r[a] -= c * p[a];
+        }
+        double nr = 0, ns = 0;
+        for (int a = 0; a < n; a++)
+            for (int b = 0; b < n; b++) {
+                nr += r[a] * Mdiag_full[a + (size_t)n * b] * r[b];
+                ns += s[a] * Mdiag_full[a + (size_t)n * b] * s[b];
+            }
+        worst = fmax(worst, sqrt(fabs(nr) / ns));
+    }
+    free(r);
+    return worst;
+}
+
+/* 1. repeated frequencies: axisymmetric 3-D stick (EIy = EIz, Iy = Iz) so
+ * the bending modes of LV, dummy, composite and LV + M0 come in exactly
+ * repeated pairs, and the 6 rigid-body modes are one 6-fold root. */
+static int beam3(gm_stick *s, int nn, double x0, double x1, double EA,
+                 double EI, double GJ, double rhoA, double rhoIx)
+{
+    double x[32];
+    gm_beam_section sec[32];
+    gm_err e = {0};
+    for (int i = 0; i < nn; i++)
+        x[i] = x0 + (x1 - x0) * i / (nn - 1);
+    for (int i = 0; i < nn - 1; i++)
+        sec[i] = (gm_beam_section){.EA = EA, .EIz = EI, .EIy = EI, .GJ = GJ,
+                                   .rhoA = rhoA, .rhoIx = rhoIx};
+    int rc = stick_beam_build(3, nn, x, sec, s, &e);
+    if (rc)
+        printf("# %s\n", e.msg);
+    return rc;
+}
+
+static void test_robust_repeated(void)
+{
+    gm_stick lv, dm, comp;
+    gm_cantilever cant;
+    gm_err e = {0};
+    memset(&cant, 0, sizeof cant);
+    const int nl = 11, top = nl - 1, nlv = 6 * nl;
+    beam3(&lv, nl, 0, 30, 5e9, 2e9, 1.5e9, 800, 400);
+    beam3(&dm, 4, 30, 33, 2e8, 4e6, 3e6, 150, 20);
+    stick_add_point_mass(&dm, 3, 400, 50, 50, 50, &e);
+    stick_clear_node_mass(&dm, 0, &e);
+    const int idof[6] = {0, 1, 2, 3, 4, 5};
+    int rc = stick_cantilever(&dm, 6, idof, 18, &cant, &e);
+    int map[4];
+    rc = rc ? rc : stick_attach(&lv, top, &dm, 0, &comp, map, &e);
+    CHECK(rc == 0, "robustness/repeated: axisymmetric 3-D LV + dummy built "
+          "(%s)", rc ? e.msg : "ok");
+    if (rc)
+        return;
+    int n = comp.ndof, Sd = cant.nmode; /* 84 composite modes, 18 dummy */
+    double *lam = malloc(sizeof(double) * n), *phi = malloc(sizeof(double) *
+                                                             n * n);
+    double *oc = malloc(sizeof(double) * n), *pic = malloc(sizeof(double) *
+                                                           6 * n);
+    double od[18];
+    stick_eigen(n, comp.K, comp.M, lam, phi, &e);
+    for (int d = 0; d < Sd; d++)
+        od[d] = sqrt(cant.lambda[d]);
+    for (int c = 0; c < n; c++) {
+        double w = sqrt(fmax(lam[c], 0));
+        oc[c] = w < GM_RECOVER_RIGID_OMEGA ? 0 : w;
+        for (int a = 0; a < 6; a++)
+            pic[a + 6 * c] = phi[6 * top + a + (size_t)n * c];
+    }
+    int npair_c = 0;
+    for (int c = 7; c < n; c++)
+        npair_c += fabs(lam[c] - lam[c - 1]) < 1e-10 * lam[c];
+    printf("# axisymmetric composite: %d repeated pairs among %d modes\n",
+           npair_c, n);
+    CHECK(npair_c >= 20, "robustness/repeated: composite has %d exactly "
+          "repeated pairs (>= 20)", npair_c);
+    double *lamd = malloc(sizeof(double) * nlv),
+           *phid = malloc(sizeof(double) * nlv * nlv),
+           *sh = malloc(sizeof(double) * nlv * nlv);
+    for (int pass = 0; pass < 2; pass++) {
+        const double *M0 = pass ? cant.M_ii : NULL;
+        gm_recover_input in = {.ni = 6, .C = n, .Sd = Sd, .phi_ic = pic,
+                               .omega_c = oc, .omega_d = od,
+                               .m_di = cant.m_di, .M_iid = cant.M_ii,
+                               .M0 = M0};
+        gm_recovery r;
+        rc = recover_modes(&in, &r, &e);
+        CHECK(rc == 0 && r.L == nlv, "robustness/repeated, M0 %s: %d LV "
+              "modes recovered (%s)", pass ? "rigid" : "0", r.L,
+              rc ? e.msg : "ok");
+        if (rc) {
+            if (getenv("GMSS_ROBUST_DEBUG")) {
+                static char tab[1 << 16];
+                recover_root_table(&r, tab, sizeof tab);
+                printf("%s", tab);
+            }
+            recover_free(&r);
+            continue;
+        }
+        /* direct LV + M0 */
+        gm_stick d;
+        beam3(&d, nl, 0, 30, 5e9, 2e9, 1.5e9, 800, 400);
+        if (M0)
+            stick_add_node_mass(&d, top, M0, &e);
+        stick_eigen(nlv, d.K, d.M, lamd, phid, &e);
+        /* physical LV shapes of the recovered modes: Phi_c(LV rows) V_c */
+        for (int l = 0; l < nlv; l++)
+            for (int i = 0; i < nlv; i++) {
+                double sum = 0;
+                for (int c = 0; c < n; c++)
+                    sum += phi[i + (size_t)n * c] * r.V[c + (size_t)r.N * l];
+                sh[i + (size_t)nlv * l] = sum;
+            }
+        double wf = 0, wpair = 0, wsub = 0, wrig = 0;
+        int nclus = 0;
+        for (int l = 0; l < nlv;) {
+            int k = 1;
+            if (l < 6)
+                k = 6; /* the rigid-body 6-fold root */
+            else
+                while (l + k < nlv &&
+                       lamd[l + k] - lamd[l] < 1e-8 * lamd[l])
+                    k++;
+            double res = subspace_resid(nlv, d.M, k, sh + (size_t)nlv * l, k,
+                                        phid + (size_t)nlv * l);
+            if (l < 6) {
+                wrig = res;
+            } else {
+                for (int q = l; q < l + k; q++)
+                    wf = fmax(wf, fabs(r.Omega[q] - sqrt(lamd[q])) /
+                                      sqrt(lamd[q]));
+                if (k == 2) {
+                    nclus++;
+                    wpair = fmax(wpair, fabs(r.Omega[l + 1] - r.Omega[l]) /
+                                            r.Omega[l]);
+                    /* the top pairs of the 10-element LV are 4-fold
+                     * (near-coincident to 1e-9); compare pairs below
+                     * 500 Hz, where gaps are clear */
+                    if (HZ(r.Omega[l]) < 500)
+                        wsub = fmax(wsub, res);
+                }
+            }
+            l += k;
+        }
+        printf("# repeated, M0 %s: %d repeated pairs, freq diff %.2e, "
+               "within-pair split %.2e, pair subspace %.2e, rigid subspace "
+               "%.2e\n", pass ? "rigid" : "0", nclus, wf, wpair, wsub, wrig);
+        CHECK(nclus >= 15 && wf < 1e-8, "robustness/repeated, M0 %s: every "
+              "elastic frequency = direct LV + M0 to 1e-8 (%.1e), %d pairs",
+              pass ? "rigid" : "0", wf, nclus);
+        CHECK(wpair < 1e-9, "robustness/repeated, M0 %s: recovered pairs "
+              "repeated to 1e-9 (%.1e)", pass ? "rigid" : "0", wpair);
+        CHECK(wsub < 1e-6, "robustness/repeated, M0 %s: recovered pair "
+              "subspaces = direct (sin max principal angle %.1e)",
+              pass ? "rigid" : "0", wsub);
+        CHECK(wrig < 1e-6, "robustness/repeated, M0 %s: rigid-body subspace "
+              "= direct (%.1e)", pass ? "rigid" : "0", wrig);
+        CHECK(r.ortho_mass < 1e-9, "robustness/repeated, M0 %s: V^T Mt V = I "
+              "within pairs too (%.1e)", pass ? "rigid" : "0", r.ortho_mass);
+        stick_free(&d);
+        recover_free(&r);
+    }
+    free(lam), free(phi), free(oc), free(pic), free(lamd), free(phid);
+    free(sh);
+    stick_free(&lv), stick_free(&dm), stick_free(&comp);
+    cantilever_free(&cant);
+}
+
 int main(void)
 {
     test_sdof();
@@ -911,5 +1102,6 @@ int main(void)
     test_errors();
     test_sample_accel(2e-4);
     test_sample_accel(1e-4);
+    test_robust_repeated();
     return check_done();
 }
