@@ -1,22 +1,28 @@
 /* bench_transient.c — time the exact coupled transient (core/transient.c,
  * method.md §9) for S + L = 200, 500, 1000 coupled modes and run the
- * NumPy/SciPy peer (bench/transient_peer.py) on the same system.
+ * NumPy/SciPy peer (bench/transient_peer.py) on the same system in the
+ * same run.
  *
  * usage: bench_transient [--sizes 200,500,1000] [--steps 100000]
- *                        [--reps 3] [--peer-reps 1] [--budget 120]
- *                        [--lsim-max 200] [--dir /tmp]
+ *                        [--reps 3] [--dense-steps 2000] [--lsim-max 200]
+ *                        [--dir /tmp]
  *                        [--peer bench/transient_peer.py | --no-peer]
  *
  * The system is synthetic and deterministic: S = L = (S+L)/2, 6 interface
  * DOF, 6 rigid-body LV modes, LV modes 2..200 Hz (xi 1 %), spacecraft modes
  * 5..150 Hz (xi 2 %), M0 = M_res / 2, dt = 1 ms, forcing on every LV mode
- * (a thrust ramp plus decaying sines).  When a single run would exceed
- * --budget seconds (estimated from a 1000-step probe), the number of steps
- * is reduced proportionally and the line says so.  Each size's system and
- * forcing are written to <dir>/transient_<N>.bin (float64, native order)
- * for the peer, which reads them with numpy.fromfile, runs the same FOH
- * recursion and compares peaks of Q and q (median of --peer-reps runs), and
- * runs scipy.signal.lsim itself once for N <= --lsim-max.
+ * (a thrust ramp plus decaying sines).  Per size:
+ *   - gm_tr_coupled_run_ex (GM_TR_AUTO: the modal path here) on all
+ *     --steps samples, peaks of Q, q, Q'' and R_i'', --reps runs, each
+ *     followed by one run of the peer's "schur" method (interleaved: the
+ *     machine is shared); wall and process CPU time, medians, ratios;
+ *     RSS high-water of this process before and after the runs;
+ *   - the system, the forcing and gmss's peaks are written to
+ *     <dir>/transient_<N>.bin (float64, native order); the peer compares
+ *     its peaks with gmss's; its peak RSS comes from /usr/bin/time;
+ *   - scipy.signal.lsim once for N <= --lsim-max;
+ *   - the dense Van Loan path (GM_TR_DENSE) and the modal path on the first
+ *     --dense-steps samples, peaks compared.
  */
 #include <math.h>
 #include <stdio.h>
