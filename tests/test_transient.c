@@ -1184,6 +1184,52 @@ static void test_modal_random(void)
     }
 }
 
+/* Every coordinate rigid (K = C = 0, full M): the modal path is nothing
+ * but the double integrators; M x'' = c t from x0, v0 has the closed form
+ * x = x0 + v0 t + M^-1 c t^3 / 6. */
+static void test_modal_all_rigid(void)
+{
+    const double M[4] = {2.0, 0.5, 0.5, 1.0}, K[4] = {0}, c[2] = {3.0, 1.0};
+    const double x0[2] = {0.1, -0.2}, v0[2] = {1.0, 2.0}, dt = 0.01;
+    const size_t nt = 300;
+    double *F = malloc(2 * nt * sizeof *F), *H = malloc(2 * nt * sizeof *H);
+    for (size_t k = 0; k < nt; k++)
+        for (int j = 0; j < 2; j++)
+            F[j + 2 * k] = c[j] * dt * (double)k;
+    double Cx[4] = {1, 0, 0, 1}, py[2];
+    size_t hr[2] = {0, 1};
+    gm_tr_system sys = {.n = 2, .m = 2, .M = M, .K = K, .ldm = 2};
+    gm_tr_outputs out = {.p = 2, .Cx = Cx, .ldc = 2, .peak_y = py, .nh = 2,
+                         .hist_rows = hr, .hist = H, .ldh = 2};
+    gm_tr_info info;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = gm_tr_lti2_run_ex(&sys, dt, nt, F, 2, x0, v0, &out,
+                               GM_TR_AUTO, &info, &e);
+    /* M^-1 c: det = 1.75 */
+    double mc[2] = {(1.0 * c[0] - 0.5 * c[1]) / 1.75,
+                    (-0.5 * c[0] + 2.0 * c[1]) / 1.75};
+    double err = 0, sc = 0;
+    for (size_t k = 0; k < nt; k++) {
+        double t = dt * (double)k;
+        for (int i = 0; i < 2; i++) {
+            double x = x0[i] + v0[i] * t + mc[i] * t * t * t / 6.0;
+            err = fmax(err, fabs(H[i + 2 * k] - x));
+            sc = fmax(sc, fabs(x));
+        }
+    }
+    CHECK(st == GMSS_OK && info.method == GM_TR_MODAL && info.nrigid == 2,
+          "all-rigid 2-DOF: modal path, 2 rigid coordinates (status %d, "
+          "method %d, nrigid %zu)",
+          st, (int)info.method, info.nrigid);
+    CHECK(err <= 1e-13 * sc,
+          "all-rigid 2-DOF from x0, v0 under a ramp: x = x0 + v0 t + "
+          "M^-1 c t^3/6 (max error %.3g of the peak)",
+          err / sc);
+    free(F);
+    free(H);
+}
+
 /* Defective and nearly defective state matrices: GM_TR_AUTO falls back to
  * the dense path (and says why), GM_TR_MODAL refuses; the answer is still
  * exact (closed forms). */
@@ -1376,6 +1422,7 @@ int main(void)
     test_3dof();
     test_coupled();
     test_modal_random();
+    test_modal_all_rigid();
     test_modal_fallback();
     test_bad();
     return check_done();
