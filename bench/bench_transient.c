@@ -54,6 +54,12 @@ static int cmp_d(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_d);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 /* deterministic uniform in [-1, 1) */
 static double urand(unsigned long long *s)
 {
@@ -223,7 +229,8 @@ static double maxrss_mb(void)
 /* Run the peer; echo its output; return its time (s) and peak RSS (MB) by
  * parsing "time_s=" and "peer_maxrss_kb=" (from /usr/bin/time). */
 static int run_peer(const char *peer, const char *path, const char *method,
-                    size_t steps, double *sec, double *cpu, double *rss)
+                    size_t steps, double *sec, double *cpu, double *rss,
+                    double *setup)
 {
     char cmd[8192];
     snprintf(cmd, sizeof cmd,
@@ -252,6 +259,8 @@ static int run_peer(const char *peer, const char *path, const char *method,
         }
         if ((q = strstr(line, "time_s=")))
             *sec = atof(q + 7);
+        if ((q = strstr(line, "(setup ")) && setup)
+            *setup = atof(q + 7);
         fputs(line, stdout);
     }
     int rc = pclose(p);
@@ -273,7 +282,7 @@ int main(int argc, char **argv)
 {
     size_t sizes[8] = {200, 500, 1000}, nsz = 3, steps = 100000;
     int reps = 3;
-    size_t lsim_max = 200, dense_steps = 2000;
+    size_t lsim_max = 200, dense_steps = 2000, peer_steps = 0;
     const char *dir = "/tmp", *peer = "bench/transient_peer.py";
     for (int a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--sizes") && a + 1 < argc) {
@@ -290,6 +299,8 @@ int main(int argc, char **argv)
             reps = atoi(argv[++a]);
         else if (!strcmp(argv[a], "--dense-steps") && a + 1 < argc)
             dense_steps = strtoul(argv[++a], NULL, 10);
+        else if (!strcmp(argv[a], "--peer-steps") && a + 1 < argc)
+            peer_steps = strtoul(argv[++a], NULL, 10);
         else if (!strcmp(argv[a], "--lsim-max") && a + 1 < argc)
             lsim_max = strtoul(argv[++a], NULL, 10);
         else if (!strcmp(argv[a], "--dir") && a + 1 < argc)
@@ -300,7 +311,8 @@ int main(int argc, char **argv)
             peer = NULL;
         else {
             fprintf(stderr, "usage: %s [--sizes 200,500,1000] [--steps N] "
-                            "[--reps R] [--dense-steps N] [--lsim-max N] "
+                            "[--reps R] [--dense-steps N] [--peer-steps N] "
+                            "[--lsim-max N] "
                             "[--dir DIR] [--peer PY | --no-peer]\n",
                     argv[0]);
             return 2;
@@ -343,7 +355,11 @@ int main(int argc, char **argv)
             return 1;
         char path[4096];
         snprintf(path, sizeof path, "%s/transient_%zu.bin", dir, N);
-        double tg[99], tp[99], cg[99], cp[99], prss = NAN;
+        double tg[99], tp[99], cg[99], cp[99], tk[99], ck[99], sp[99],
+               prss = NAN;
+        size_t pks = peer_steps >= 2 && peer_steps < nt ? peer_steps : nt;
+        double *kQ = malloc(L * sizeof *kQ), *kq = malloc(S * sizeof *kq),
+               *kQdd = malloc(L * sizeof *kQdd), kRi[6];
         int npeer = 0;
         for (int r = 0; r < reps; r++) {
             if (run_once(&d, nt, GM_TR_AUTO, pQ, pq, pQdd, pRi, &tg[r],
@@ -357,14 +373,24 @@ int main(int argc, char **argv)
                    info.nrigid, info.rcond);
             fflush(stdout);
             if (peer) {
-                if (r == 0 && write_bin(path, &d, nt, pQ, pq, pQdd, pRi)) {
+                if (pks < nt) { /* gmss on the peer's shorter run too */
+                    if (run_once(&d, pks, GM_TR_AUTO, kQ, kq, kQdd, kRi,
+                                 &tk[r], &ck[r], &info))
+                        return 1;
+                    printf("gmss  N=%zu steps=%zu (the peer's run) run %d: "
+                           "%.3f s wall, %.3f s CPU\n",
+                           N, pks, r + 1, tk[r], ck[r]);
+                }
+                if (r == 0 &&
+                    (pks < nt ? write_bin(path, &d, pks, kQ, kq, kQdd, kRi)
+                              : write_bin(path, &d, nt, pQ, pq, pQdd, pRi))) {
                     fprintf(stderr, "bench_transient: cannot write %s\n",
                             path);
                     return 1;
                 }
                 double rs;
                 if (run_peer(peer, path, "schur", 0, &tp[npeer], &cp[npeer],
-                             &rs)) {
+                             &rs, &sp[npeer])) {
                     fprintf(stderr, "bench_transient: peer failed\n");
                     return 1;
                 }
@@ -376,9 +402,7 @@ int main(int argc, char **argv)
             }
         }
         double rss1 = maxrss_mb();
-        qsort(tg, (size_t)reps, sizeof *tg, cmp_d);
-        qsort(cg, (size_t)reps, sizeof *cg, cmp_d);
-        double med = tg[reps / 2], cmed = cg[reps / 2];
+        double med = median(tg, reps), cmed = median(cg, reps);
         printf("gmss  N=%zu (S=%zu L=%zu) steps=%zu: median %.3f s wall, "
                "%.3f s CPU (setup %.3f s, %.1f us/step); RSS high-water "
                "%.0f MB before the runs (forcing %.0f MB), %.0f MB after\n",
@@ -386,20 +410,34 @@ int main(int argc, char **argv)
                1e6 * fmax(med - t_setup, 0.0) / (double)nt, rss0,
                (double)(L * nt) * 8.0 / 1048576.0, rss1);
         if (npeer) {
-            qsort(tp, (size_t)npeer, sizeof *tp, cmp_d);
-            qsort(cp, (size_t)npeer, sizeof *cp, cmp_d);
-            printf("peer  N=%zu steps=%zu schur: median %.3f s wall, %.3f s "
-                   "CPU of %d, peak RSS %.0f MB; ratio peer/gmss %.2f wall, "
-                   "%.2f CPU\n",
-                   N, nt, tp[npeer / 2], cp[npeer / 2], npeer, prss,
-                   tp[npeer / 2] / med, cp[npeer / 2] / cmed);
+            double ps = median(sp, npeer), pt = median(tp, npeer),
+                   pc = median(cp, npeer);
+            if (pks < nt) {
+                double gk = median(tk, npeer), gc = median(ck, npeer);
+                double est = ps + (pt - ps) / (double)pks * (double)nt;
+                printf("peer  N=%zu steps=%zu (NOT %zu) schur: median %.3f s "
+                       "wall (setup %.3f s), %.3f s CPU of %d, peak RSS %.0f "
+                       "MB; gmss on the same %zu steps %.3f s wall, %.3f s "
+                       "CPU: ratio peer/gmss %.2f wall, %.2f CPU; peer "
+                       "scaled to %zu steps (setup + per-step x steps): "
+                       "%.1f s wall, ratio to gmss's %zu-step median %.2f\n",
+                       N, pks, nt, pt, ps, pc, npeer, prss, pks, gk, gc,
+                       pt / gk, pc / gc, nt, est, nt, est / med);
+            } else {
+                printf("peer  N=%zu steps=%zu schur: median %.3f s wall, "
+                       "%.3f s CPU of %d, peak RSS %.0f MB; ratio peer/gmss "
+                       "%.2f wall, %.2f CPU\n",
+                       N, nt, pt, pc, npeer, prss, pt / med, pc / cmed);
+            }
             if (N <= lsim_max) {
                 double tl, cl, rl;
-                if (run_peer(peer, path, "lsim", 0, &tl, &cl, &rl) == 0)
-                    printf("peer  N=%zu scipy.signal.lsim (1 run): %.3f s "
-                           "wall, %.3f s CPU, peak RSS %.0f MB; ratio "
-                           "lsim/gmss %.2f wall, %.2f CPU\n",
-                           N, tl, cl, rl, tl / med, cl / cmed);
+                double gw = pks < nt ? median(tk, npeer) : med,
+                       gcpu = pks < nt ? median(ck, npeer) : cmed;
+                if (run_peer(peer, path, "lsim", 0, &tl, &cl, &rl, NULL) == 0)
+                    printf("peer  N=%zu steps=%zu scipy.signal.lsim (1 run): "
+                           "%.3f s wall, %.3f s CPU, peak RSS %.0f MB; ratio "
+                           "lsim/gmss (same steps) %.2f wall, %.2f CPU\n",
+                           N, pks, tl, cl, rl, tl / gw, cl / gcpu);
             }
         }
         fflush(stdout);
@@ -427,6 +465,9 @@ int main(int argc, char **argv)
         }
         if (peer)
             remove(path);
+        free(kQ);
+        free(kq);
+        free(kQdd);
         free(pQ);
         free(pq);
         free(pQdd);

@@ -552,18 +552,17 @@ static void foh_scalar(double complex x, double h, double complex *mu,
 {
     double complex e = cexp(x), p1, p2;
     if (cabs(x) < 0.5) {
-        /* phi_k(x) = sum_j x^j / (j + k)!  (Horner from the top) */
-        double complex s1 = 0.0, s2 = 0.0;
-        for (int j = 24; j >= 0; j--) {
-            double f1 = 1.0, f2 = 1.0; /* 1/(j+1)!, 1/(j+2)! */
-            for (int q = 2; q <= j + 1; q++)
-                f1 /= (double)q;
-            f2 = f1 / (double)(j + 2);
-            s1 = s1 * x + f1;
-            s2 = s2 * x + f2;
+        /* phi_k(x) = sum_j x^j / (j + k)!, nested (Horner) from j = 24:
+         * phi1 = 1/1! + x (1/2! + x (1/3! + ...)), i.e.
+         * s <- 1 + s x / (j + 1) for j = 25, 24, .., 1 gives
+         * sum_j x^j / (j+1)! as s / 1 after the last step */
+        double complex s1 = 1.0, s2 = 1.0;
+        for (int j = 25; j >= 1; j--) {
+            s1 = 1.0 + s1 * x / (double)(j + 1);
+            s2 = 1.0 + s2 * x / (double)(j + 2);
         }
         p1 = s1;
-        p2 = s2;
+        p2 = 0.5 * s2;
     } else {
         p1 = (e - 1.0) / x;
         p2 = (e - 1.0 - x) / (x * x);
@@ -629,13 +628,12 @@ static void modal_free(modal_sys *ms)
     memset(ms, 0, sizeof *ms);
 }
 
-static int modal_setup(const gm_tr_system *sys, const double *Lm, double dt,
-                       const double *x0, const double *v0, modal_sys *ms,
-                       char *why, size_t whylen, gm_err *err)
+static int modal_setup(const gm_tr_system *sys, double dt, const double *x0,
+                       const double *v0, modal_sys *ms, char *why,
+                       size_t whylen, gm_err *err)
 {
     size_t n = sys->n, m = sys->m, ld = sys->ldm;
     memset(ms, 0, sizeof *ms);
-    (void)Lm;
     int st = GMSS_OK;
     size_t *J = calloc(n, sizeof *J), *Fc = calloc(n, sizeof *Fc);
     double *Mrr = NULL, *X = NULL, *Ms = NULL, *Af = NULL, *Bzf = NULL,
@@ -834,7 +832,6 @@ static int modal_setup(const gm_tr_system *sys, const double *Lm, double dt,
         for (size_t c = 0; c < f2; c++)
             for (size_t a = 0; a < f2; a++)
                 Vb[a + f2 * c] *= dsc[a];
-        ms->rcond = rcond;
     } else {
         ms->rcond = 1.0;
     }
@@ -937,7 +934,7 @@ static void modal_step(const modal_sys *ms, double dt, const double *w,
 }
 
 static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
-                      const double *Lm, double dt, size_t nt,
+                      double dt, size_t nt,
                       const double *F, size_t ldf, const double *x0,
                       const double *v0, const gm_tr_outputs *out,
                       double *rcond, size_t *nrigid, char *why,
@@ -945,7 +942,7 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
 {
     size_t n = pr->n, m = pr->m, p = pr->p, n2 = 2 * n, b = GM_TR_BLOCK;
     modal_sys ms;
-    int st = modal_setup(sys, Lm, dt, x0, v0, &ms, why, whylen, err);
+    int st = modal_setup(sys, dt, x0, v0, &ms, why, whylen, err);
     if (st == GM_TR_NOT_MODAL)
         *rcond = ms.rcond;
     if (st)
@@ -1198,7 +1195,7 @@ int gm_tr_lti2_run_ex(const gm_tr_system *sys, double dt, size_t nt,
         char why[160] = "";
         double rcond = 0.0;
         size_t nrigid = 0;
-        st = modal_path(sys, &pr, Lm, dt, nt, F, ldf, x0, v0, out, &rcond,
+        st = modal_path(sys, &pr, dt, nt, F, ldf, x0, v0, out, &rcond,
                         &nrigid, why, sizeof why, err);
         if (info) {
             info->rcond = rcond;
