@@ -1,5 +1,5 @@
 /* bench_recover.c — time the Appendix C recovery (recover_modes: pencil
- * build, dggev on all C + S_d roots, classification, normalisation,
+ * build, dggev3 on all C + S_d roots, classification, normalisation,
  * orthogonality check) for pencils of N = C + S_d = 300, 600, 1200.
  *
  * The pencils come from planar stick models made with core/stick: an LV
@@ -11,8 +11,12 @@
  *                      recovered LV lambda = Omega^2 (L values)
  *   DIR/pencil_N.txt = "N C Sd L"
  *
- * usage: bench_recover [DIR [REPS]]   (DIR default /tmp, REPS default 3)
- * prints: N C Sd L median_s min_s   one line per size.
+ * usage: bench_recover [DIR [REPS [SIZES]]]   (DIR default /tmp, REPS
+ *        default 3, SIZES a comma list, default 300,600,1200)
+ * prints one line per size: N C Sd L, the median and min wall time and the
+ * median process CPU time (all threads) of recover_modes.  On a shared,
+ * loaded machine the CPU time with OPENBLAS_NUM_THREADS=1 is the steadier
+ * figure; run recover_peer.py the same way, interleaved (doc/recovery.md).
  */
 #include <math.h>
 #include <stdio.h>
@@ -27,6 +31,13 @@ static double now(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static double cpu_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
@@ -95,12 +106,14 @@ static int run(int N, const char *dir, int reps)
                            .omega_c = om, .omega_d = omd, .m_di = cant.m_di,
                            .M_iid = cant.M_ii, .M0 = NULL};
     double *t = malloc(sizeof(double) * reps);
+    double *tc = malloc(sizeof(double) * reps);
     gm_recovery r;
     int rc = 0;
     for (int k = 0; k < reps; k++) {
-        double t0 = now();
+        double t0 = now(), c0 = cpu_now();
         rc = recover_modes(&in, &r, &e);
         t[k] = now() - t0;
+        tc[k] = cpu_now() - c0;
         if (rc) {
             fprintf(stderr, "N %d: %s\n", N, e.msg);
             recover_free(&r);
@@ -133,13 +146,16 @@ static int run(int N, const char *dir, int reps)
             fclose(f);
         }
         qsort(t, (size_t)reps, sizeof *t, cmp_d);
+        qsort(tc, (size_t)reps, sizeof *tc, cmp_d);
         printf("N %5d  C %5d  S_d %4d  L %5d  recover_modes median %.3f s "
-               "(min %.3f, %d runs)  ortho M %.1e K %.1e\n", N, C, Sd, r.L,
-               t[reps / 2], t[0], reps, r.ortho_mass, r.ortho_stiff);
+               "(min %.3f, %d runs)  cpu %.3f s  ortho M %.1e K %.1e\n", N,
+               C, Sd, r.L, t[reps / 2], t[0], reps, tc[reps / 2],
+               r.ortho_mass, r.ortho_stiff);
         fflush(stdout);
         recover_free(&r);
     }
     free(t);
+    free(tc);
     free(lam);
     free(phi);
     free(om);
@@ -158,9 +174,22 @@ int main(int argc, char **argv)
     int reps = argc > 2 ? atoi(argv[2]) : 3;
     if (reps < 1)
         reps = 1;
-    const int sizes[3] = {300, 600, 1200};
+    int sizes[16] = {300, 600, 1200}, ns = 3;
+    if (argc > 3) {
+        ns = 0;
+        for (char *p = argv[3], *q; *p && ns < 16; p = *q ? q + 1 : q) {
+            long v = strtol(p, &q, 10);
+            if (q == p || v < 18 || v > GM_RECOVER_MAX_N ||
+                (*q && *q != ',')) {
+                fprintf(stderr, "bench_recover: bad size list '%s' (comma "
+                        "list of N, 18..%d)\n", argv[3], GM_RECOVER_MAX_N);
+                return 2;
+            }
+            sizes[ns++] = (int)v;
+        }
+    }
     int bad = 0;
-    for (int k = 0; k < 3; k++)
+    for (int k = 0; k < ns; k++)
         bad |= run(sizes[k], dir, reps);
     return bad;
 }

@@ -14,6 +14,20 @@
 double dlange_(const char *norm, const gm_lapack_int *m,
                const gm_lapack_int *n, const double *a,
                const gm_lapack_int *lda, double *work, size_t);
+/* dggev3 (LAPACK >= 3.6.0): same job and arguments as dggev, blocked
+ * Hessenberg-triangular reduction (dgghd3); from LAPACK 3.10 its QZ is the
+ * multishift QZ with aggressive early deflation (dlaqz0). */
+void dggev3_(const char *jobvl, const char *jobvr, const gm_lapack_int *n,
+             double *a, const gm_lapack_int *lda, double *b,
+             const gm_lapack_int *ldb, double *alphar, double *alphai,
+             double *beta, double *vl, const gm_lapack_int *ldvl,
+             double *vr, const gm_lapack_int *ldvr, double *work,
+             const gm_lapack_int *lwork, gm_lapack_int *info, size_t,
+             size_t);
+void dgemv_(const char *trans, const gm_lapack_int *m, const gm_lapack_int *n,
+            const double *alpha, const double *a, const gm_lapack_int *lda,
+            const double *x, const gm_lapack_int *incx, const double *beta,
+            double *y, const gm_lapack_int *incy, size_t);
 
 #define TWO_PI (2 * 3.14159265358979323846)
 
@@ -435,12 +449,11 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
     double *ar = gm_calloc_array((size_t)N, sizeof(double));
     double *ai = gm_calloc_array((size_t)N, sizeof(double));
     double *be = gm_calloc_array((size_t)N, sizeof(double));
-    double *v = gm_calloc_array(2 * (size_t)N, sizeof(double));
     int *col = gm_calloc_array((size_t)N, sizeof(int));
     double *work = NULL, *MV = NULL;
     if (!out->Mt || !out->Kt || !out->phi_ic || !out->omega_c ||
         !out->omega_d || !out->m_di || !out->M_iid || !out->M0 ||
-        !out->root || !A || !B || !VR || !ar || !ai || !be || !v || !col) {
+        !out->root || !A || !B || !VR || !ar || !ai || !be || !col) {
         rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)", N);
         goto done;
     }
@@ -459,29 +472,35 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
                         GM_RECOVER_RCOND_MIN);
         goto done;
     }
-    /* Kt v = lambda Mt v: A = Kt, B = Mt (dggev overwrites both) */
+    /* Kt v = lambda Mt v: A = Kt, B = Mt (dggev3 overwrites both) */
     memcpy(A, out->Kt, NN * sizeof(double));
     memcpy(B, out->Mt, NN * sizeof(double));
     gm_lapack_int lwork = -1, info = 0, one_i = 1;
     double wq = 0, dummy = 0;
-    dggev_("N", "V", &N, A, &N, B, &N, ar, ai, be, &dummy, &one_i, VR, &N,
-           &wq, &lwork, &info, 1, 1);
+    dggev3_("N", "V", &N, A, &N, B, &N, ar, ai, be, &dummy, &one_i, VR, &N,
+            &wq, &lwork, &info, 1, 1);
     lwork = (gm_lapack_int)wq + 1;
-    work = gm_calloc_array((size_t)lwork, sizeof(double));
-    if (!work || info != 0) {
-        rc = gm_err_set(e, GMSS_E_NOMEM, "recover: dggev workspace (info "
-                        "%d)", (int)info);
+    work = info == 0 ? gm_calloc_array((size_t)lwork, sizeof(double)) : NULL;
+    if (!work) {
+        rc = gm_err_set(e, GMSS_E_NOMEM, "recover: dggev3 workspace of %ld "
+                        "doubles (info %d)", (long)lwork, (int)info);
         goto done;
     }
-    dggev_("N", "V", &N, A, &N, B, &N, ar, ai, be, &dummy, &one_i, VR, &N,
-           work, &lwork, &info, 1, 1);
+    dggev3_("N", "V", &N, A, &N, B, &N, ar, ai, be, &dummy, &one_i, VR, &N,
+            work, &lwork, &info, 1, 1);
     if (info != 0) {
-        rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: dggev failed (info %d: "
-                        "QZ iteration did not converge)", (int)info);
+        rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: dggev3 failed (info "
+                        "%d: QZ iteration did not converge)", (int)info);
         goto done;
     }
-    /* roots, their signed generalised masses g = v^T Mt v (||v|| = 1) */
-    double *Mv = v + N;
+    free(work);
+    work = NULL;
+    /* MVR = Mt VR in one product (A is free again): every g below and the
+     * normalisation reuse its columns */
+    const double one = 1, zero = 0;
+    double *MVR = A;
+    dgemm_("N", "N", &N, &N, &N, &one, out->Mt, &N, VR, &N, &zero, MVR, &N,
+           1, 1);
     /* A repeated real root (an exactly repeated LV pair of an axisymmetric
      * model) can come out of QZ as a complex pair with a rounding-size
      * imaginary part.  A truly complex root of the real symmetric pencil
@@ -499,11 +518,9 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
                                               GM_RECOVER_RIGID_OMEGA))
             continue;
         const double *re = VR + (size_t)N * j, *im = re + N;
-        double nv2 = dot(N, re, re) + dot(N, im, im), g;
-        matvec(N, out->Mt, re, Mv);
-        g = dot(N, re, Mv);
-        matvec(N, out->Mt, im, Mv);
-        g = (g + dot(N, im, Mv)) / nv2;
+        const double *Mre = MVR + (size_t)N * j, *Mim = Mre + N;
+        double g = (dot(N, re, Mre) + dot(N, im, Mim)) /
+                   (dot(N, re, re) + dot(N, im, im));
         if (g >= GM_RECOVER_G_TOL) {
             ai[j] = ai[j + 1] = 0;
             ar[j + 1] = ar[j];
@@ -511,34 +528,28 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
         }
         j++;
     }
+    /* roots, their signed generalised masses g = v^T Mt v / v^T v */
     for (int j = 0; j < N; j++) {
         gm_root *p = &out->root[j];
         if (be[j] == 0) {
             rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: infinite root %d "
-                            "(dggev beta = 0): Mtilde is singular", j);
+                            "(dggev3 beta = 0): Mtilde is singular", j);
             goto done;
         }
         p->lambda_re = ar[j] / be[j];
         p->lambda_im = ai[j] / be[j];
         double g = 0;
         if (ai[j] == 0) {
-            memcpy(v, VR + (size_t)N * j, (size_t)N * sizeof(double));
-            double nv = sqrt(dot(N, v, v));
-            for (int i = 0; i < N; i++)
-                v[i] /= nv;
-            matvec(N, out->Mt, v, Mv);
-            g = dot(N, v, Mv);
+            const double *vj = VR + (size_t)N * j;
+            g = dot(N, vj, MVR + (size_t)N * j) / dot(N, vj, vj);
             col[j] = j;
         } else {
-            /* pair (j, j+1): v = VR_j +- i VR_{j+1}; g = v^H Mt v */
+            /* pair (j, j+1): v = VR_j +- i VR_{j+1}; g = v^H Mt v / v^H v */
             int j0 = ai[j] > 0 ? j : j - 1;
             const double *re = VR + (size_t)N * j0, *im = re + N;
-            double nv2 = dot(N, re, re) + dot(N, im, im);
-            matvec(N, out->Mt, re, Mv);
-            g = dot(N, re, Mv);
-            matvec(N, out->Mt, im, Mv);
-            g += dot(N, im, Mv);
-            g /= nv2;
+            const double *Mre = MVR + (size_t)N * j0, *Mim = Mre + N;
+            g = (dot(N, re, Mre) + dot(N, im, Mim)) /
+                (dot(N, re, re) + dot(N, im, im));
             col[j] = -1;
         }
         p->g = g;
@@ -587,7 +598,8 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
         rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (L %d)", L);
         goto done;
     }
-    /* normalise v^T Mt v = 1; Omega = sqrt(lambda) */
+    /* normalise v^T Mt v = 1; Omega = sqrt(lambda).  MV_l = Mt v_l is the
+     * column of MVR scaled alike. */
     for (int k = 0, l = 0; k < N; k++) {
         gm_root *p = &out->root[k];
         if (p->cls != GM_ROOT_LV)
@@ -601,19 +613,21 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
         }
         p->lv_index = l;
         snprintf(p->reason, sizeof p->reason, "LV mode %d", l + 1);
-        double *vl = out->V + (size_t)N * l;
-        memcpy(vl, VR + (size_t)N * col[k], (size_t)N * sizeof(double));
-        matvec(N, out->Mt, vl, Mv);
-        double s = 1 / sqrt(dot(N, vl, Mv));
-        for (int i = 0; i < N; i++)
-            vl[i] *= s;
+        double *vl = out->V + (size_t)N * l, *mvl = MV + (size_t)N * l;
+        const double *vr = VR + (size_t)N * col[k];
+        const double *mvr = MVR + (size_t)N * col[k];
+        double s = 1 / sqrt(dot(N, vr, mvr));
+        for (int i = 0; i < N; i++) {
+            vl[i] = s * vr[i];
+            mvl[i] = s * mvr[i];
+        }
         out->Omega[l] = sqrt(fmax(p->lambda_re, 0));
         l++;
     }
     /* Mt-orthogonalise within clusters of repeated roots (modified
      * Gram-Schmidt in the Mt inner product, which is positive on LV modes) */
     for (int l = 1; l < L; l++) {
-        double *vl = out->V + (size_t)N * l;
+        double *vl = out->V + (size_t)N * l, *mvl = MV + (size_t)N * l;
         double la = out->Omega[l] * out->Omega[l];
         int changed = 0;
         for (int m = l - 1; m >= 0; m--) {
@@ -623,15 +637,14 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
             if (!rigid && fabs(la - lb) > RECOVER_CLUSTER_RTOL * la)
                 break;
             const double *vm = out->V + (size_t)N * m;
-            matvec(N, out->Mt, vm, Mv);
-            double c = dot(N, vl, Mv);
+            double c = dot(N, vl, MV + (size_t)N * m);
             for (int i = 0; i < N; i++)
                 vl[i] -= c * vm[i];
             changed = 1;
         }
         if (changed) {
-            matvec(N, out->Mt, vl, Mv);
-            double g = dot(N, vl, Mv);
+            matvec(N, out->Mt, vl, mvl);
+            double g = dot(N, vl, mvl);
             if (!(g > 0)) {
                 rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: repeated LV "
                                 "root at %.6g Hz: Mt not positive on its "
@@ -639,8 +652,11 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
                                 out->Omega[l] / TWO_PI, g);
                 goto done;
             }
-            for (int i = 0; i < N; i++)
-                vl[i] /= sqrt(g);
+            double s = 1 / sqrt(g);
+            for (int i = 0; i < N; i++) {
+                vl[i] *= s;
+                mvl[i] *= s;
+            }
         }
     }
     /* interface shapes Psi_il = phi_ic V_L,c  [C-11] */
@@ -651,19 +667,29 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
                 s += in->phi_ic[a + sni * c] * out->V[c + (size_t)N * l];
             out->Psi[a + sni * l] = s;
         }
-    /* orthogonality residuals (seed 004's orthogonality table) */
-    const double one = 1, zero = 0;
+    /* orthogonality residuals (seed 004's orthogonality table): V^T Mt V
+     * and V^T Kt V as products (Mt V recomputed, not the MV the
+     * normalisation carried; Kt is diagonal [C-10]), into G = B, free
+     * since dggev3 (L <= N) */
     double lmax = 0;
     for (int l = 0; l < L; l++)
         lmax = fmax(lmax, out->Omega[l] * out->Omega[l]);
+    double *G = B;
     for (int pass = 0; pass < 2; pass++) {
-        const double *X = pass == 0 ? out->Mt : out->Kt;
-        dgemm_("N", "N", &N, &L, &N, &one, X, &N, out->V, &N, &zero, MV, &N,
+        if (pass == 0)
+            dgemm_("N", "N", &N, &L, &N, &one, out->Mt, &N, out->V, &N, &zero,
+                   MV, &N, 1, 1);
+        else
+            for (int l = 0; l < L; l++)
+                for (int i = 0; i < N; i++)
+                    MV[i + (size_t)N * l] = out->Kt[i * ((size_t)N + 1)] *
+                                            out->V[i + (size_t)N * l];
+        dgemm_("T", "N", &L, &L, &N, &one, out->V, &N, MV, &N, &zero, G, &L,
                1, 1);
         double worst = 0;
         for (int b = 0; b < L; b++)
             for (int a = 0; a < L; a++) {
-                double s = dot(N, out->V + (size_t)N * a, MV + (size_t)N * b);
+                double s = G[a + (size_t)L * b];
                 if (pass == 0)
                     worst = fmax(worst, fabs(s - (a == b ? 1.0 : 0.0)));
                 else if (a != b)
@@ -681,7 +707,6 @@ done:
     free(ar);
     free(ai);
     free(be);
-    free(v);
     free(col);
     free(work);
     free(MV);
