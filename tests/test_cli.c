@@ -249,6 +249,33 @@ static double srs_closed(int ramp, double amp, double f_hz, double xi,
     return best;
 }
 
+/* Sine dwell from rest, u'' = A sin(W t): the full closed-form solution
+ * (steady state X sin + Y cos, plus the free decay that starts it at
+ * rest), the same maxima over t_k = k dt as srs_closed. */
+static double srs_sine(double amp, double W, double f_hz, double xi,
+                       double dt, int n, int kind)
+{
+    double w = 2 * M_PI * f_hz, wd = w * sqrt(1 - xi * xi), best = 0;
+    double D = (w * w - W * W) * (w * w - W * W) +
+               (2 * xi * w * W) * (2 * xi * w * W);
+    double X = -amp * (w * w - W * W) / D, Y = amp * 2 * xi * w * W / D;
+    double C1 = -Y, C2 = (xi * w * C1 - X * W) / wd;
+    for (int k = 0; k < n; k++) {
+        double t = k * dt, ex = exp(-xi * w * t);
+        double c = cos(wd * t), sn = sin(wd * t);
+        double z = X * sin(W * t) + Y * cos(W * t) + ex * (C1 * c + C2 * sn);
+        double zd = X * W * cos(W * t) - Y * W * sin(W * t) +
+                    ex * ((-xi * w * C1 + wd * C2) * c +
+                          (-xi * w * C2 - wd * C1) * sn);
+        double v = kind == 0   ? fabs(z)
+                   : kind == 1 ? w * w * fabs(z)
+                               : fabs(2 * xi * w * zd + w * w * z);
+        if (v > best)
+            best = v;
+    }
+    return best;
+}
+
 /* Independent reference for the JOB form: classical RK4 with m substeps
  * per sample on the piecewise-linear interpolant of a[0..n) followed by
  * npad zeros; pseudo-acceleration w^2 max_k |z_k| over the n + npad
@@ -336,6 +363,43 @@ static void srs_standalone_checks(void)
               "forms at the sample instants within 1e-6 (worst %.3g)",
               tname[kind], worst);
         free(d);
+    }
+    /* a sine dwell: 1.5 sin(2 pi 10 t) for 1 s at 10 000 samples per
+       cycle (the linear interpolation between samples moves the input by
+       at most A (W dt)^2 / 8 = 7e-8 A), oscillators at and around 10 Hz */
+    {
+        char sp[600];
+        snprintf(sp, sizeof sp, "%s/sine.csv", dir);
+        const double sdt = 1e-5, W = 2 * M_PI * 10, As = 1.5;
+        const int ns = 100001;
+        FILE *sf = fopen(sp, "w");
+        fprintf(sf, "time,dwell\n");
+        for (int k = 0; k < ns; k++)
+            fprintf(sf, "%.17g,%.17g\n", k * sdt, As * sin(W * k * sdt));
+        fclose(sf);
+        for (int kind = 0; kind < 3; kind += 2) {
+            snprintf(args, sizeof args,
+                     "srs --input '%s' --type %s --q 25 --fmin 5 --fmax 20 "
+                     "--n 5 --output '%s' --force", sp, tname[kind], out);
+            int rc = run(args);
+            int nc = 0;
+            double *d = NULL;
+            int nr = srs_csv_load(out, &nc, &d, NULL);
+            double worst = 0, at10 = 0, ref10 = 0;
+            for (int j = 0; rc == 0 && nr == 5 && nc == 2 && j < 5; j++) {
+                double ref = srs_sine(As, W, d[j * 2], 0.02, sdt, ns, kind);
+                worst = fmax(worst, fabs(d[j * 2 + 1] - ref) / ref);
+                if (j == 2)
+                    at10 = d[j * 2 + 1], ref10 = ref;
+            }
+            CHECK(rc == 0 && nr == 5 && worst <= 1e-6,
+                  "srs %s of a 10 Hz sine dwell at 5 .. 20 Hz (Q = 25) vs "
+                  "the closed-form solution from rest within 1e-6 (worst "
+                  "%.3g; at 10 Hz %.6g, ref %.6g)",
+                  tname[kind], worst, at10, ref10);
+            free(d);
+        }
+        unlink(sp);
     }
     /* --q Q is --damping 1/(2Q); --octave K is fmin 2^(k/K) */
     {
