@@ -464,10 +464,12 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
     rc = pencil_rcond(N, out->Mt, &rcond, e);
     if (rc)
         goto done;
+    out->rcond_Mt = rcond;
     if (!(rcond >= GM_RECOVER_RCOND_MIN)) {
         rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: Mtilde is singular "
-                        "(rcond %.3g < %.3g): the retained mass M0 cancels "
-                        "the composite's mass in some interface direction, "
+                        "or ill-conditioned (rcond %.3g < %.3g): the "
+                        "retained mass M0 cancels the composite's mass in "
+                        "some interface direction, the dummy dwarfs the LV, "
                         "or phi_ic / m_di are inconsistent", rcond,
                         GM_RECOVER_RCOND_MIN);
         goto done;
@@ -584,9 +586,10 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
         char tab[700];
         recover_root_table(out, tab, sizeof tab);
         rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: %d LV roots classified, "
-                        "expected C - S_d = %d - %d = %d; full root table in "
-                        "the diagnostics (recover_root_table). Start: %s", L,
-                        C, Sd, C - Sd, tab);
+                        "expected C - S_d = %d - %d = %d (rcond(Mtilde) "
+                        "%.3g); full root table in the diagnostics "
+                        "(recover_root_table). Start: %s", L, C, Sd, C - Sd,
+                        rcond, tab);
         goto done;
     }
     out->L = L;
@@ -714,10 +717,12 @@ done:
         /* keep the root table for the diagnostics, drop the rest */
         gm_root *root = out->root;
         int nroot = out->nroot;
+        double rcond_Mt = out->rcond_Mt;
         out->root = NULL;
         recover_free(out);
         out->root = root;
         out->nroot = nroot;
+        out->rcond_Mt = rcond_Mt;
         out->ni = ni;
         out->C = C;
         out->Sd = Sd;

@@ -48,9 +48,14 @@
 #define GM_RECOVER_G_TOL 1e-4
 
 /* Reciprocal condition number of Mt (1-norm, LU) below which Mt is called
- * singular: the pencil then has infinite roots and no digit of the
- * finite ones near them can be trusted.  1e3 x DBL_EPSILON. */
-#define GM_RECOVER_RCOND_MIN 2.2e-13
+ * singular or ill-conditioned (GMSS_E_NUMERIC naming rcond): near an
+ * infinite root the finite roots lose digits like DBL_EPSILON / rcond.
+ * Measured (tests/test_recover.c, robustness, two hand models driven to a
+ * singular Mt): recovered lambda within 1e-7 of the direct LV + M0 one for
+ * every rcond >= 1e-9; below, 8e-7 at rcond 3e-10, 2e-6 at 3e-11 (silent),
+ * or the |g| classification breaks (LV g < GM_RECOVER_G_TOL from
+ * rcond ~1e-9 on).  Stick models of method.md §11 have rcond ~7e-5. */
+#define GM_RECOVER_RCOND_MIN 1e-9
 
 /* Rigid-body threshold (method.md §4): a frequency below 0.01 Hz is a
  * rigid-body mode (omega below this in rad/s). */
@@ -113,6 +118,8 @@ typedef struct gm_recovery {
     /* the pencil and copies of the inputs the transient routes need */
     double *Mt, *Kt;      /* N x N */
     double *phi_ic, *omega_c, *omega_d, *m_di, *M_iid, *M0; /* copies */
+    double rcond_Mt;      /* reciprocal 1-norm condition estimate of Mt
+                             (LU, dgecon); set whenever Mt was built */
 } gm_recovery;
 
 /* Build Mt and Kt (caller-allocated N x N each, N = C + Sd) exactly as

@@ -11,6 +11,7 @@
  * would weigh 850 and the table's frequencies are not reproduced.
  */
 #include "check.h"
+#include "bound.h"
 #include "recover.h"
 #include "sample.h"
 #include "stick.h"
@@ -1093,6 +1094,249 @@ static void test_robust_repeated(void)
     cantilever_free(&cant);
 }
 
+/* 2. rigid-body composite modes among the elastic ones, unsorted, with
+ * the tiny eigenvalues real decks carry: the §11 planar model (15 dummy
+ * modes, all 78 composite modes), composite modes delivered in a shuffled
+ * order with the 3 rigid ones last, their lambda = +1e-6 (omega 1e-3
+ * rad/s) or -1e-6 (which the reader maps to omega 0, plugin/run.c).
+ * Same recovery as the sorted input; rigid LV modes by the absolute
+ * threshold of method §4, count = interface size 3. */
+static void test_robust_unsorted(void)
+{
+    model m;
+    if (model_build(&m, 4e6, 150, 400, 50, 15)) {
+        CHECK(0, "robustness/unsorted: model");
+        model_free(&m);
+        return;
+    }
+    const int C = 78;
+    int perm[78];
+    /* elastic modes 3..77 in a stride-7 shuffle, then rigid 2, 0, 1 */
+    for (int k = 0; k < 75; k++)
+        perm[k] = 3 + (k * 7) % 75;
+    perm[75] = 2, perm[76] = 0, perm[77] = 1;
+    double oc[78], pic[3 * 78];
+    for (int k = 0; k < C; k++) {
+        int c = perm[k];
+        oc[k] = m.omega_c[c];
+        if (c < 3) /* lambda +1e-6, -1e-6 (-> 0), +1e-6 */
+            oc[k] = c == 1 ? 0.0 : 1e-3;
+        for (int a = 0; a < 3; a++)
+            pic[a + 3 * k] = m.phi_ic[a + 3 * c];
+    }
+    double lam[63], *phi = malloc(sizeof(double) * 63 * 63);
+    gm_err e = {0};
+    for (int pass = 0; pass < 2; pass++) {
+        const double *M0 = pass ? m.cant.M_ii : NULL;
+        gm_recover_input in = model_input(&m, C, M0);
+        in.omega_c = oc;
+        in.phi_ic = pic;
+        gm_recovery r;
+        int rc = recover_modes(&in, &r, &e);
+        CHECK(rc == 0 && r.L == 63, "robustness/unsorted, M0 %s: 63 LV "
+              "modes (%s)", pass ? "rigid" : "0", rc ? e.msg : "ok");
+        if (rc) {
+            recover_free(&r);
+            continue;
+        }
+        lv_direct(M0, lam, phi);
+        double wf = 0, wpsi = 0;
+        for (int l = 3; l < 63; l++) {
+            double fd = sqrt(lam[l]);
+            wf = fmax(wf, fabs(r.Omega[l] - fd) / fd);
+            double gap = fmin((lam[l] - lam[l - 1]) / lam[l],
+                              l < 62 ? (lam[l + 1] - lam[l]) / lam[l] : 1);
+            if (gap < 1e-6)
+                continue;
+            double sg = r.Psi[0 + 3 * l] * phi[IDOF_LV_TOP[0] + 63 * l] +
+                        r.Psi[1 + 3 * l] * phi[IDOF_LV_TOP[1] + 63 * l] +
+                        r.Psi[2 + 3 * l] * phi[IDOF_LV_TOP[2] + 63 * l];
+            sg = sg < 0 ? -1 : 1;
+            for (int a = 0; a < 3; a++)
+                wpsi = fmax(wpsi, fabs(sg * r.Psi[a + 3 * l] -
+                                       phi[IDOF_LV_TOP[a] + 63 * l]));
+        }
+        /* rigid: Psi of the 3 rigid LV modes spans the interface rigid
+         * motion with unit mass of LV + M0: Psi_R Psi_R^T = M_RR^-1 at the
+         * top (interface) point, independent of the basis in the cluster */
+        double Pr[9] = {0}, Pd[9] = {0};
+        for (int l = 0; l < 3; l++)
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++) {
+                    Pr[a + 3 * b] += r.Psi[a + 3 * l] * r.Psi[b + 3 * l];
+                    Pd[a + 3 * b] += phi[IDOF_LV_TOP[a] + 63 * l] *
+                                     phi[IDOF_LV_TOP[b] + 63 * l];
+                }
+        double wr = 0, sc = 0;
+        for (int k = 0; k < 9; k++) {
+            wr = fmax(wr, fabs(Pr[k] - Pd[k]));
+            sc = fmax(sc, fabs(Pd[k]));
+        }
+        int32_t rig[63];
+        int nr = bound_rigid_detect(63, r.Omega, 0.01, rig);
+        double wmax = 0;
+        for (int l = 0; l < 3; l++)
+            wmax = fmax(wmax, r.Omega[l]);
+        printf("# unsorted, M0 %s: freq %.2e, Psi %.2e, rigid Psi Psi^T "
+               "%.2e, rigid Omega <= %.2e rad/s, %d rigid\n",
+               pass ? "rigid" : "0", wf, wpsi, wr / sc, wmax, nr);
+        CHECK(wf < 1e-8, "robustness/unsorted, M0 %s: elastic frequencies "
+              "= direct LV + M0 (%.1e)", pass ? "rigid" : "0", wf);
+        CHECK(wpsi < 1e-6, "robustness/unsorted, M0 %s: elastic Psi = "
+              "direct (%.1e)", pass ? "rigid" : "0", wpsi);
+        CHECK(wr < 1e-8 * sc, "robustness/unsorted, M0 %s: rigid Psi Psi^T "
+              "= direct (rel %.1e)", pass ? "rigid" : "0", wr / sc);
+        CHECK(nr == 3 && rig[0] && rig[1] && rig[2] && !rig[3],
+              "robustness/unsorted, M0 %s: 3 rigid LV modes by the 0.01 Hz "
+              "absolute threshold = interface size (Omega <= %.1e rad/s)",
+              pass ? "rigid" : "0", wmax);
+        recover_free(&r);
+    }
+    free(phi);
+    model_free(&m);
+}
+
+/* Hand model for cases 3 and 4 (n_i = 1): LV = masses m1 (base) and m2
+ * (top = interface) joined by a spring k; dummy = mass md on a spring kd
+ * from the top.  Composite 3 DOF, dummy 1 mode (omega_d^2 = kd/md,
+ * phi_d = 1/sqrt(md), m_di = sqrt(md), M_ii,d = md).  Direct LV + M0:
+ * lambda = 0 and k (1/m1 + 1/(m2 + M0)). */
+typedef struct hand {
+    double lam[3], phi[9], oc[3], pic[3], od, mdi, Mii;
+} hand;
+
+static int hand_build(double m1, double m2, double k, double md, double kd,
+                      hand *h)
+{
+    double M[9] = {m1, 0, 0, 0, m2, 0, 0, 0, md};
+    double K[9] = {k, -k, 0, -k, k + kd, -kd, 0, -kd, kd};
+    gm_err e = {0};
+    int rc = stick_eigen(3, K, M, h->lam, h->phi, &e);
+    for (int c = 0; c < 3; c++) {
+        double w = sqrt(fmax(h->lam[c], 0));
+        h->oc[c] = w < GM_RECOVER_RIGID_OMEGA ? 0 : w;
+        h->pic[c] = h->phi[1 + 3 * c];
+    }
+    h->od = sqrt(kd / md);
+    h->mdi = sqrt(md);
+    h->Mii = md;
+    return rc;
+}
+
+/* 3. omega_d equal to a composite frequency.  With k/m1 = kd/md the
+ * composite has a mode at exactly omega_d with no interface motion (the
+ * base mass and the dummy swing against each other about a still top):
+ * m1 = 2, m2 = 1, k = 8, md = 0.5, kd = 2: omega_d^2 = 4 = lambda_c.
+ * Variants: as solved (lambda_c = 4 to rounding, phi_ic ~ 1e-16), made
+ * exact (omega_c = omega_d = 2, phi_ic = 0), and omega_d moved by 1e-12
+ * relative.  The recovered LV must be the direct one: lambda 0 and
+ * 12 (M0 = 0), 8 (1/2 + 1/1.5) (M0 = M_ii,d). */
+static void test_robust_wd_equal(void)
+{
+    hand h;
+    gm_err e = {0};
+    CHECK(hand_build(2, 1, 8, 0.5, 2, &h) == 0, "robustness/omega_d: hand "
+          "model");
+    int jc = -1;
+    for (int c = 0; c < 3; c++)
+        if (fabs(h.lam[c] - 4) < 1e-9)
+            jc = c;
+    CHECK(jc >= 0 && fabs(h.pic[jc]) < 1e-12, "robustness/omega_d: "
+          "composite mode %d at lambda %.17g = omega_d^2, phi_ic %.1e", jc,
+          jc >= 0 ? h.lam[jc] : NAN, jc >= 0 ? h.pic[jc] : NAN);
+    if (jc < 0)
+        return;
+    for (int var = 0; var < 3; var++)
+        for (int pass = 0; pass < 2; pass++) {
+            double oc[3], pic[3], od = h.od;
+            memcpy(oc, h.oc, sizeof oc);
+            memcpy(pic, h.pic, sizeof pic);
+            if (var == 1)
+                oc[jc] = od, pic[jc] = 0;
+            if (var == 2)
+                od *= 1 + 1e-12;
+            double M0 = h.Mii;
+            gm_recover_input in = {.ni = 1, .C = 3, .Sd = 1, .phi_ic = pic,
+                                   .omega_c = oc, .omega_d = &od,
+                                   .m_di = &h.mdi, .M_iid = &h.Mii,
+                                   .M0 = pass ? &M0 : NULL};
+            gm_recovery r;
+            int rc = recover_modes(&in, &r, &e);
+            double want = 8 * (0.5 + 1 / (1 + (pass ? M0 : 0)));
+            const char *vn[3] = {"as solved", "exact", "1e-12 apart"};
+            if (rc == 0)
+                printf("# omega_d %s, M0 %s: Omega^2 = %.3g, %.15g\n",
+                       vn[var], pass ? "rigid" : "0", r.Omega[0] * r.Omega[0],
+                       r.Omega[1] * r.Omega[1]);
+            CHECK(rc == 0 && r.L == 2 && r.Omega[0] < GM_RECOVER_RIGID_OMEGA
+                  && fabs(r.Omega[1] * r.Omega[1] / want - 1) < 1e-12,
+                  "robustness/omega_d %s, M0 %s: L = 2, Omega^2 = 0 and "
+                  "%.6g = direct (%s)", vn[var], pass ? "rigid" : "0", want,
+                  rc ? e.msg : "ok");
+            recover_free(&r);
+        }
+}
+
+/* 4. nearly singular Mtilde.  (a) A dummy far heavier than the LV
+ * (md = rho, kd = 3 rho, rho = 1e2 .. 1e16) recovered with M0 = 0: Mtilde
+ * = I - phi_ci M_ii,d phi_ic loses its rigid direction, rcond ~ 1/rho^2.
+ * (b) M0 = -(1 - eps) m2, a retained mass cancelling the LV top mass
+ * (eps = 1e-1 .. 1e-15), rcond ~ 3 eps.  The measured accuracy of the
+ * recovered elastic lambda against rcond(Mtilde) set the threshold
+ * GM_RECOVER_RCOND_MIN = 1e-9 (recover.h): above it lambda = direct to
+ * 1e-7, below it GMSS_E_NUMERIC naming rcond. */
+static void test_robust_singular(void)
+{
+    gm_err e = {0};
+    for (int p = 8; p <= 64; p += (p >= 14 && p < 22) ? 1 : 8) {
+        double rho = pow(10.0, p / 4.0);
+        hand h;
+        hand_build(2, 1, 8, rho, 3 * rho, &h);
+        gm_recover_input in = {.ni = 1, .C = 3, .Sd = 1, .phi_ic = h.pic,
+                               .omega_c = h.oc, .omega_d = &h.od,
+                               .m_di = &h.mdi, .M_iid = &h.Mii, .M0 = NULL};
+        gm_recovery r;
+        int rc = recover_modes(&in, &r, &e);
+        double err = rc == 0 && r.L == 2
+                         ? fabs(r.Omega[1] * r.Omega[1] / 12 - 1) : NAN;
+        printf("# heavy dummy rho %.1e: rcond %.2e, rc %d, err %.2e (%.90s)\n",
+               rho, r.rcond_Mt, rc, err, rc ? e.msg : "");
+        int want_err = r.rcond_Mt < GM_RECOVER_RCOND_MIN;
+        CHECK(want_err ? rc == GMSS_E_NUMERIC && strstr(e.msg, "rcond")
+                       : rc == 0 && err < 1e-7,
+              "robustness/singular Mtilde, dummy %.1e x LV, rcond %.1e: %s "
+              "(%.1e)", rho, r.rcond_Mt, want_err ? "GMSS_E_NUMERIC naming "
+              "rcond" : "lambda_1 = 12 to 1e-7", err);
+        recover_free(&r);
+    }
+    /* the same through M0: a negative retained mass cancelling the LV top
+     * mass, M0 = -(1 - eps) m2 (LV + M0 top mass eps): direct lambda =
+     * 8 (1/2 + 1/eps) */
+    hand h;
+    hand_build(2, 1, 8, 0.5, 1.5, &h);
+    for (int p = 4; p <= 60; p += 4) {
+        double eps = pow(10.0, -p / 4.0), M0 = -(1 - eps);
+        gm_recover_input in = {.ni = 1, .C = 3, .Sd = 1, .phi_ic = h.pic,
+                               .omega_c = h.oc, .omega_d = &h.od,
+                               .m_di = &h.mdi, .M_iid = &h.Mii, .M0 = &M0};
+        gm_recovery r;
+        int rc = recover_modes(&in, &r, &e);
+        double want = 8 * (0.5 + 1 / eps);
+        double err = rc == 0 && r.L == 2
+                         ? fabs(r.Omega[1] * r.Omega[1] / want - 1) : NAN;
+        printf("# M0 -> -m2, eps %.1e: rcond %.2e, rc %d, err %.2e (%.90s)\n",
+               eps, r.rcond_Mt, rc, err, rc ? e.msg : "");
+        int want_err = r.rcond_Mt < GM_RECOVER_RCOND_MIN;
+        CHECK(want_err ? rc == GMSS_E_NUMERIC && strstr(e.msg, "rcond")
+                       : rc == 0 && err < 1e-7,
+              "robustness/singular Mtilde, LV + M0 top mass %.1e, rcond "
+              "%.1e: %s (%.1e)", eps, r.rcond_Mt, want_err ?
+              "GMSS_E_NUMERIC naming rcond" : "lambda_1 = direct to 1e-7",
+              err);
+        recover_free(&r);
+    }
+}
+
 int main(void)
 {
     test_sdof();
@@ -1103,5 +1347,8 @@ int main(void)
     test_sample_accel(2e-4);
     test_sample_accel(1e-4);
     test_robust_repeated();
+    test_robust_unsorted();
+    test_robust_wd_equal();
+    test_robust_singular();
     return check_done();
 }
