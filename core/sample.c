@@ -145,6 +145,28 @@ static void model_inputs(gm_sample *s)
     }
 }
 
+/* The variants (sample.h): new-SC masses x fm, section stiffnesses x fk. */
+static void scale_spacecraft(gm_sample *s, double fm, double fk)
+{
+    for (int j = 0; j < GM_SAMPLE_SC_ELEMS; j++) {
+        gm_beam_section *p = &s->sc_elem[j].sec;
+        p->EA *= fk;
+        p->EIz *= fk;
+        p->EIy *= fk;
+        p->GJ *= fk;
+        p->rhoA *= fm;
+        p->rhoIx *= fm;
+    }
+    for (int k = 0; k < s->sc_npm; k++) {
+        s->sc_pm[k].m *= fm;
+        s->sc_pm[k].Ix *= fm;
+        s->sc_pm[k].Iy *= fm;
+        s->sc_pm[k].Iz *= fm;
+    }
+    s->sc_mass_scale = fm;
+    s->sc_stiff_scale = fk;
+}
+
 /* ======================================================================
  * 3-D frame element (new spacecraft)
  * ====================================================================== */
@@ -1045,6 +1067,129 @@ void sample_free(gm_sample *s)
 
 static int finite_pos(double v) { return isfinite(v) && v > 0; }
 
+const char *sample_variant_name(int variant)
+{
+    switch (variant) {
+    case GM_SAMPLE_DEFAULT: return "default";
+    case GM_SAMPLE_HEAVY: return "heavy";
+    case GM_SAMPLE_TUNED: return "tuned";
+    default: return NULL;
+    }
+}
+
+int sample_variant_parse(const char *name)
+{
+    for (int v = GM_SAMPLE_DEFAULT; name && v <= GM_SAMPLE_TUNED; v++) {
+        const char *n = sample_variant_name(v);
+        size_t k = 0;
+        while (n[k] && name[k] &&
+               (name[k] | 0x20) == n[k]) /* ASCII lower-case compare */
+            k++;
+        if (!n[k] && !name[k])
+            return v;
+    }
+    return -1;
+}
+
+static double frob6(const double *A)
+{
+    double v = 0;
+    for (int k = 0; k < 36; k++)
+        v += A[k] * A[k];
+    return sqrt(v);
+}
+
+/* The thrust oscillation frequency build_event will use. */
+static double osc_hz_of(const gm_sample *s)
+{
+    if (s->opts.osc_hz > 0)
+        return s->opts.osc_hz;
+    size_t ld = (size_t)s->composite.ndof;
+    int d0 = s->lv_engine_node * NDN, di = s->lv_iface_node * NDN;
+    return 0.98 * dominant_mode_hz(s->ncomp, s->comp_lambda, s->comp_phi, ld,
+                                   d0, di);
+}
+
+/* TUNED pair (sample.h): row of ref_lv_m0_dummy (0-based) and SC mode
+ * (0-based).  s must hold sc_cant and ref_lv_m0_dummy. */
+static void tuned_pair(const gm_sample *s, double osc_hz, int *lrow,
+                       int *smode)
+{
+    const gm_table *t = &s->ref_lv_m0_dummy;
+    double pmax = 0;
+    for (int r = 0; r < t->nrow; r++)
+        if (t->data[(size_t)r * t->ncol + 1] >= GM_SAMPLE_RIGID_HZ)
+            pmax = fmax(pmax, fabs(t->data[(size_t)r * t->ncol + 3]));
+    double best = INFINITY;
+    *lrow = -1;
+    for (int r = 0; r < t->nrow; r++) {
+        const double *row = t->data + (size_t)r * t->ncol;
+        if (row[1] < GM_SAMPLE_RIGID_HZ || fabs(row[3]) < 0.1 * pmax)
+            continue;
+        if (fabs(row[1] - osc_hz) < best) {
+            best = fabs(row[1] - osc_hz);
+            *lrow = r;
+        }
+    }
+    const gm_cantilever *c = &s->sc_cant;
+    double mbest = -1;
+    *smode = -1;
+    for (int k = 0; k < c->nmode; k++)
+        if (fabs(c->m_di[k]) > mbest) { /* column T1 of m_si */
+            mbest = fabs(c->m_di[k]);
+            *smode = k;
+        }
+}
+
+/* Scale factors of the variant from a first build of the unscaled models
+ * (sample.h).  fm, fk = 1 for the default. */
+static int variant_scales(const gm_sample_opts *o, double *fm, double *fk,
+                          gm_err *e)
+{
+    *fm = *fk = 1;
+    if (o->variant == GM_SAMPLE_DEFAULT)
+        return GMSS_OK;
+    gm_sample t;
+    memset(&t, 0, sizeof t);
+    t.opts = *o;
+    t.opts.variant = GM_SAMPLE_DEFAULT;
+    model_inputs(&t);
+    int rc = build_models(&t, e);
+    if (!rc)
+        rc = build_spacecraft(&t, e);
+    if (!rc && o->variant == GM_SAMPLE_HEAVY) {
+        /* M_ii scales with fm exactly (geometry fixed) */
+        double r0 = frob6(t.sc_cant.M_ii) / frob6(t.lv_Mrr);
+        if (!(r0 > 0))
+            rc = gm_err_set(e, GMSS_E_NUMERIC, "sample: heavy variant: "
+                            "mass ratio of the unscaled spacecraft is %g",
+                            r0);
+        else
+            *fm = *fk = GM_SAMPLE_HEAVY_MASS_RATIO / r0;
+    } else if (!rc) {
+        rc = build_composite(&t, e);
+        if (!rc)
+            rc = build_ref_lv(&t, t.dummy_cant.M_ii, "ref_lv_m0_dummy",
+                              &t.ref_lv_m0_dummy, e);
+        if (!rc) {
+            int lr, sm;
+            tuned_pair(&t, osc_hz_of(&t), &lr, &sm);
+            if (lr < 0 || sm < 0)
+                rc = gm_err_set(e, GMSS_E_NUMERIC, "sample: tuned variant: "
+                                "no axial LV + M0 mode or SC mode found");
+            else {
+                double fl = t.ref_lv_m0_dummy.data[(size_t)lr *
+                                                   t.ref_lv_m0_dummy.ncol + 1];
+                double fs = freq_hz(t.sc_cant.lambda[sm]);
+                double c = (1 + GM_SAMPLE_TUNED_OFFSET) * fl / fs;
+                *fk = c * c; /* omega^2 scales with the stiffness */
+            }
+        }
+    }
+    sample_free(&t);
+    return rc;
+}
+
 int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
 {
     if (!out)
@@ -1075,9 +1220,17 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
                           "%g s gives %.0f samples (limit %ld)", o->duration,
                           o->dt, ntd, SAMPLE_MAX_NT);
     long nt = (long)ntd;
+    if (!sample_variant_name(o->variant))
+        return gm_err_set(e, GMSS_E_ARG, "sample_build: unknown variant %d "
+                          "(0 default, 1 heavy, 2 tuned)", o->variant);
+    double fm, fk;
+    int rc = variant_scales(o, &fm, &fk, e);
+    if (rc)
+        return rc;
     out->opts = *o;
     model_inputs(out);
-    int rc = build_models(out, e);
+    scale_spacecraft(out, fm, fk);
+    rc = build_models(out, e);
     if (!rc)
         rc = build_composite(out, e);
     if (!rc)
@@ -1092,6 +1245,19 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
                           e);
     if (!rc)
         rc = build_ref_coupled(out, nt, e);
+    if (!rc) {
+        out->mass_ratio = frob6(out->sc_cant.M_ii) / frob6(out->lv_Mrr);
+        if (o->variant == GM_SAMPLE_TUNED) {
+            int lr, sm;
+            tuned_pair(out, out->opts.osc_hz, &lr, &sm);
+            out->tuned_lv_mode = lr + 1;
+            out->tuned_sc_mode = sm + 1;
+            out->tuned_lv_hz = lr >= 0 ? out->ref_lv_m0_dummy.data
+                                             [(size_t)lr * out->ref_lv_m0_dummy.ncol + 1]
+                                       : NAN;
+            out->tuned_sc_hz = sm >= 0 ? freq_hz(out->sc_cant.lambda[sm]) : NAN;
+        }
+    }
     if (rc) {
         sample_free(out);
         return rc;

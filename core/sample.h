@@ -47,6 +47,36 @@
  * (the SRS of method.md §3 warns below 10). */
 #define GM_SAMPLE_MIN_SAMPLES_PER_PERIOD 10.0
 
+/* Variants of the sample (issue 6: conservatism on more than one problem).
+ * Every variant keeps the LV, the dummy, the composite and the event of the
+ * default sample unchanged; only the new spacecraft differs:
+ *   DEFAULT  the sample as documented in doc/sample.md.
+ *   HEAVY    every new-SC mass and inertia (point masses, rhoA, rhoIx) AND
+ *            every section stiffness (EA, EI, GJ) scaled by the same factor
+ *            f, chosen so that the method §10 mass ratio
+ *            ||M_ii,new||_F / ||M_RR||_F (M_RR: the LV's rigid mass about
+ *            the interface) equals GM_SAMPLE_HEAVY_MASS_RATIO.  Frequencies
+ *            and mode shapes' form are unchanged (K and M scale together);
+ *            only the mass changes.
+ *   TUNED    every new-SC section stiffness scaled by c^2 (masses kept), so
+ *            that the SC mode with the largest axial (T1) effective mass
+ *            lands at (1 + GM_SAMPLE_TUNED_OFFSET) x the LV + M0 mode
+ *            (M0 = the dummy's rigid mass) the thrust oscillation drives:
+ *            among elastic LV + M0 modes whose interface |Psi_T1| is at
+ *            least 10 % of the largest, the one nearest osc_hz. */
+typedef enum gm_sample_variant {
+    GM_SAMPLE_DEFAULT = 0,
+    GM_SAMPLE_HEAVY = 1,
+    GM_SAMPLE_TUNED = 2
+} gm_sample_variant;
+#define GM_SAMPLE_HEAVY_MASS_RATIO 0.1
+#define GM_SAMPLE_TUNED_OFFSET 0.01
+
+/* "default", "heavy", "tuned" (NULL for an unknown value). */
+const char *sample_variant_name(int variant);
+/* The variant of a name (case-insensitive), -1 if unknown. */
+int sample_variant_parse(const char *name);
+
 /* Fixed model sizes (the sample is one problem, not a family). */
 #define GM_SAMPLE_LV_NODES 16
 #define GM_SAMPLE_SC_NODES 11          /* new SC, interface node included */
@@ -76,6 +106,7 @@ typedef struct gm_sample_opts {
     double lat_hz;      /* its frequency; 0 = auto: 1.02 x the elastic
                            composite mode with the largest product of
                            engine T2 and interface T2 motion */
+    int variant;        /* gm_sample_variant (GM_SAMPLE_DEFAULT) */
 } gm_sample_opts;
 
 /* Fill o with the defaults above. */
@@ -163,6 +194,14 @@ typedef struct gm_sample {
     gm_table ref_member_peaks;/* eid, peak |BM1A| ... |TRQ| (8) */
     gm_table ref_iface_accel; /* comp (1..6), peak_abs_accel, time_of_peak */
 
+    /* ---- the variant (opts.variant) ------------------------------------ */
+    double sc_mass_scale;     /* factor on every new-SC mass (1 default) */
+    double sc_stiff_scale;    /* factor on every new-SC section stiffness */
+    double mass_ratio;        /* ||sc M_ii||_F / ||lv_Mrr||_F (every variant) */
+    int tuned_sc_mode;        /* TUNED: 1-based SC mode placed (0 otherwise) */
+    int tuned_lv_mode;        /* TUNED: 1-based row of ref_lv_m0_dummy */
+    double tuned_sc_hz, tuned_lv_hz; /* their frequencies after tuning */
+
     double build_seconds;     /* wall time of sample_build (CLOCK_MONOTONIC) */
 } gm_sample;
 
@@ -170,9 +209,10 @@ typedef struct gm_sample {
  * Errors: GMSS_E_ARG (non-finite or non-positive dt, duration, thrust,
  * rise_time; negative amplitudes; zeta outside [0, 1); a kept composite mode
  * with fewer than GM_SAMPLE_MIN_SAMPLES_PER_PERIOD samples per period — the
- * message names the mode and the largest dt allowed; more than 2e6 samples),
- * GMSS_E_NUMERIC (an eigen-solution failed, or a free-free model did not
- * come out with exactly 6 rigid-body modes), GMSS_E_NOMEM. */
+ * message names the mode and the largest dt allowed; more than 2e6 samples;
+ * an unknown variant), GMSS_E_NUMERIC (an eigen-solution failed, or a
+ * free-free model did not come out with exactly 6 rigid-body modes),
+ * GMSS_E_NOMEM. */
 int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e);
 
 /* Release everything sample_build allocated and zero s (NULL is fine). */

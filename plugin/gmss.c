@@ -83,6 +83,7 @@ struct gmss_session {
     int64_t log_level;
     int64_t verify;
     int64_t run_stop;
+    int64_t sample_variant;
     gmss_log_fn log_fn;
     void *log_user;
     gmss_progress_fn progress_fn;
@@ -139,6 +140,7 @@ static const param_spec params_[] = {
      GMSS_LOG_DEBUG},
     {GMSS_PARAM_VERIFY, "GMSS_PARAM_VERIFY", 0, 1},
     {GMSS_PARAM_RUN_STOP, "GMSS_PARAM_RUN_STOP", 0, 3},
+    {GMSS_PARAM_SAMPLE_VARIANT, "GMSS_PARAM_SAMPLE_VARIANT", 0, 2},
     {GMSS_PARAM_READ_SUBCASE, "GMSS_PARAM_READ_SUBCASE", 0, INT32_MAX},
     {GMSS_PARAM_READ_SHAPES, "GMSS_PARAM_READ_SHAPES", 0, 1},
     {GMSS_PARAM_READ_ELEMENTS, "GMSS_PARAM_READ_ELEMENTS", 0, 1},
@@ -152,6 +154,7 @@ static int64_t *param_slot(gmss_session *s, gmss_param key)
     case GMSS_PARAM_LOG_LEVEL: return &s->log_level;
     case GMSS_PARAM_VERIFY: return &s->verify;
     case GMSS_PARAM_RUN_STOP: return &s->run_stop;
+    case GMSS_PARAM_SAMPLE_VARIANT: return &s->sample_variant;
     default: break;
     }
     return NULL;
@@ -768,6 +771,7 @@ GMSS_API gmss_status gmss_sample_write(gmss_session *s, const char *dir)
         return fail(GMSS_E_CANCELLED, "sample writing cancelled by the host");
     gm_sample_opts o;
     sample_opts_default(&o);
+    o.variant = (int)s->sample_variant;
     gm_sample smp;
     gm_err e;
     gm_err_clear(&e);
@@ -775,11 +779,16 @@ GMSS_API gmss_status gmss_sample_write(gmss_session *s, const char *dir)
     if (st)
         return fail_err(&e);
     st = sample_write(&smp, dir, &e);
+    double smp_mass = smp.sc_mass_scale, smp_stiff = smp.sc_stiff_scale,
+           smp_ratio = smp.mass_ratio;
     sample_free(&smp);
     if (st)
         return fail_err(&e);
     gm_log l = session_log(s);
-    gm_logf(&l, GMSS_LOG_INFO, "sample problem written into %s", dir);
+    gm_logf(&l, GMSS_LOG_INFO, "sample problem (%s variant: new-SC mass x "
+            "%.6g, stiffness x %.6g, mass ratio %.4g) written into %s",
+            sample_variant_name(o.variant), smp_mass, smp_stiff, smp_ratio,
+            dir);
     if (s->progress_fn && s->progress_fn(s->progress_user, "sample", 1.0))
         return fail(GMSS_E_CANCELLED, "sample writing cancelled by the host");
     return GMSS_OK;

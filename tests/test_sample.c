@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "lapack.h"
 #include "csv.h"
 #include "csv_write.h"
 #include "punch_write.h"
@@ -526,6 +527,232 @@ static void test_writer_errors(const char *dir)
           "(%s)", e.msg);
 }
 
+/* ---- 9. variants (issue 6): the property each claims, computed here ---- */
+
+/* Gt M G over the nodes of a model (node k at xyz[k]) about ref: the rigid
+ * mass from the physical mass matrix and the geometric rigid-body modes
+ * (independent of stick_rigid_mass / stick_cantilever). */
+static void rigid_mass_direct(const gm_stick *m, const double (*xyz)[3],
+                              const double *ref, double *Mrr)
+{
+    int n = m->ndof, nn = m->nnode;
+    double *G = calloc((size_t)n * 6, sizeof *G);
+    for (int k = 0; k < nn; k++) {
+        double g[36];
+        geo_rigid(xyz[k], ref, g);
+        for (int r = 0; r < 6; r++)
+            for (int c = 0; c < 6; c++)
+                G[k * 6 + r + (size_t)n * c] = g[r + 6 * c];
+    }
+    for (int a = 0; a < 6; a++)
+        for (int b = 0; b < 6; b++) {
+            double v = 0;
+            for (int i = 0; i < n; i++)
+                for (int j = 0; j < n; j++)
+                    v += G[i + (size_t)n * a] * m->M[i + (size_t)n * j] *
+                         G[j + (size_t)n * b];
+            Mrr[a + 6 * b] = v;
+        }
+    free(G);
+}
+
+static double frob36(const double *A)
+{
+    double v = 0;
+    for (int k = 0; k < 36; k++)
+        v += A[k] * A[k];
+    return sqrt(v);
+}
+
+/* Direct eigen-solution K x = lambda M x by QZ (LAPACK dggev, not the
+ * symmetric solver the sample uses), vectors unit modal mass, ascending.
+ * K, M n x n column-major (copied).  Returns 0 on success. */
+static int eig_qz(int n, const double *K, const double *M, double *lam,
+                  double *phi)
+{
+    gm_lapack_int nn = n, lwork = -1, info = 0, ld1 = 1;
+    double *A = malloc((size_t)n * n * sizeof *A),
+           *B = malloc((size_t)n * n * sizeof *B),
+           *ar = malloc((size_t)n * sizeof *ar),
+           *ai = malloc((size_t)n * sizeof *ai),
+           *be = malloc((size_t)n * sizeof *be),
+           *vr = malloc((size_t)n * n * sizeof *vr), wq;
+    memcpy(A, K, (size_t)n * n * sizeof *A);
+    memcpy(B, M, (size_t)n * n * sizeof *B);
+    dggev_("N", "V", &nn, A, &nn, B, &nn, ar, ai, be, NULL, &ld1, vr, &nn,
+           &wq, &lwork, &info, 1, 1);
+    lwork = (gm_lapack_int)wq;
+    double *w = malloc((size_t)lwork * sizeof *w);
+    dggev_("N", "V", &nn, A, &nn, B, &nn, ar, ai, be, NULL, &ld1, vr, &nn,
+           w, &lwork, &info, 1, 1);
+    int *ord = malloc((size_t)n * sizeof *ord);
+    for (int k = 0; k < n; k++) {
+        ord[k] = k;
+        lam[k] = ar[k] / be[k];
+    }
+    for (int a = 1; a < n; a++) /* insertion sort by eigenvalue */
+        for (int b = a; b > 0 && lam[ord[b]] < lam[ord[b - 1]]; b--) {
+            int t = ord[b];
+            ord[b] = ord[b - 1];
+            ord[b - 1] = t;
+        }
+    double *ls = malloc((size_t)n * sizeof *ls);
+    for (int k = 0; k < n; k++) {
+        ls[k] = lam[ord[k]];
+        const double *v = vr + (size_t)n * ord[k];
+        double g = 0;
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++)
+                g += v[i] * M[i + (size_t)n * j] * v[j];
+        for (int i = 0; i < n; i++)
+            phi[i + (size_t)n * k] = v[i] / sqrt(g);
+    }
+    memcpy(lam, ls, (size_t)n * sizeof *lam);
+    free(A); free(B); free(ar); free(ai); free(be); free(vr); free(w);
+    free(ord); free(ls);
+    return info;
+}
+
+static void test_variants(const gm_sample *s0)
+{
+    gm_sample_opts o;
+    gm_err e = {0};
+    CHECK(sample_variant_parse("Heavy") == GM_SAMPLE_HEAVY &&
+              sample_variant_parse("tuned") == GM_SAMPLE_TUNED &&
+              sample_variant_parse("default") == GM_SAMPLE_DEFAULT &&
+              sample_variant_parse("heavier") == -1,
+          "variant names parse");
+    sample_opts_default(&o);
+    o.variant = 7;
+    gm_sample bad;
+    CHECK(sample_build(&o, &bad, &e) == GMSS_E_ARG &&
+              strstr(e.msg, "variant 7"),
+          "unknown variant refused, named (%s)", e.msg);
+
+    /* default: the mass ratio of the documented sample, for the doc */
+    double lvx[GM_SAMPLE_LV_NODES][3], Mrr[36], Mii[36];
+    for (int k = 0; k < GM_SAMPLE_LV_NODES; k++) {
+        lvx[k][0] = s0->lv_x[k];
+        lvx[k][1] = lvx[k][2] = 0;
+    }
+    rigid_mass_direct(&s0->lv, (const double(*)[3])lvx, s0->iface_xyz, Mrr);
+    rigid_mass_direct(&s0->newsc, (const double(*)[3])s0->sc_xyz,
+                      s0->iface_xyz, Mii);
+    double r0 = frob36(Mii) / frob36(Mrr);
+    printf("# default sample: ||M_ii||_F / ||M_RR||_F = %.6g (M_ii(1,1) "
+           "%.6g kg, M_RR(1,1) %.6g kg)\n", r0, Mii[0], Mrr[0]);
+    CHECK(fabs(s0->mass_ratio - r0) <= 1e-9 * r0 && s0->sc_mass_scale == 1 &&
+              s0->sc_stiff_scale == 1,
+          "default: unscaled, recorded mass ratio %.6g = direct %.6g",
+          s0->mass_ratio, r0);
+
+    /* heavy */
+    gm_sample h;
+    sample_opts_default(&o);
+    o.variant = GM_SAMPLE_HEAVY;
+    int rc = sample_build(&o, &h, &e);
+    CHECK(rc == 0, "heavy variant builds (%s)", e.msg);
+    if (rc == 0) {
+        rigid_mass_direct(&h.lv, (const double(*)[3])lvx, h.iface_xyz, Mrr);
+        rigid_mass_direct(&h.newsc, (const double(*)[3])h.sc_xyz,
+                          h.iface_xyz, Mii);
+        double r = frob36(Mii) / frob36(Mrr);
+        printf("# heavy: ||M_ii||_F / ||M_RR||_F = %.6g, spacecraft mass "
+               "%.6g kg (x %.6g), LV %.6g kg\n", r, Mii[0],
+               h.sc_mass_scale, Mrr[0]);
+        CHECK(fabs(r - GM_SAMPLE_HEAVY_MASS_RATIO) <= 0.01 *
+                                                        GM_SAMPLE_HEAVY_MASS_RATIO,
+              "heavy: mass ratio from the physical mass matrices %.6g "
+              "within 1 %% of %g", r, GM_SAMPLE_HEAVY_MASS_RATIO);
+        double df = 0;
+        for (int k = 0; k < h.sc_cant.nmode; k++)
+            df = fmax(df, fabs(h.sc_cant.lambda[k] / s0->sc_cant.lambda[k] -
+                               1));
+        CHECK(df < 1e-8, "heavy: spacecraft frequencies unchanged (K and M "
+              "scaled together): max rel. eigenvalue change %.3g", df);
+        CHECK(fabs(h.ref_iface_accel.data[1] - s0->ref_iface_accel.data[1]) >
+                  0.1 * s0->ref_iface_accel.data[1],
+              "heavy: the physical coupled transient sees the mass "
+              "(interface T1 peak %.4g vs %.4g m/s^2)",
+              h.ref_iface_accel.data[1], s0->ref_iface_accel.data[1]);
+        sample_free(&h);
+    }
+
+    /* tuned: direct eigen-solutions of the cantilevered new SC and of the
+       LV + M0 (dummy rigid mass from the dummy's mass matrix) */
+    gm_sample t;
+    sample_opts_default(&o);
+    o.variant = GM_SAMPLE_TUNED;
+    rc = sample_build(&o, &t, &e);
+    CHECK(rc == 0, "tuned variant builds (%s)", e.msg);
+    if (rc)
+        return;
+    int nsc = t.newsc.ndof, no = nsc - 6;
+    double *Ko = malloc((size_t)no * no * sizeof *Ko),
+           *Mo = malloc((size_t)no * no * sizeof *Mo),
+           *ls = malloc((size_t)no * sizeof *ls),
+           *ps = malloc((size_t)no * no * sizeof *ps);
+    for (int i = 0; i < no; i++)
+        for (int j = 0; j < no; j++) {
+            Ko[i + (size_t)no * j] = t.newsc.K[(6 + i) + (size_t)nsc * (6 + j)];
+            Mo[i + (size_t)no * j] = t.newsc.M[(6 + i) + (size_t)nsc * (6 + j)];
+        }
+    CHECK(eig_qz(no, Ko, Mo, ls, ps) == 0, "tuned: SC eigen-solution (QZ)");
+    int sbest = 0;
+    double mbest = -1;
+    for (int k = 0; k < no; k++) {
+        double m1 = 0; /* phi^T M u_T1 (interface node massless) */
+        for (int i = 0; i < no; i++)
+            for (int j = 0; j < no; j += 6)
+                m1 += ps[i + (size_t)no * k] * Mo[i + (size_t)no * j];
+        if (fabs(m1) > mbest) {
+            mbest = fabs(m1);
+            sbest = k;
+        }
+    }
+    double fs = sqrt(ls[sbest]) / TWO_PI;
+    /* LV + M0 */
+    double xd[2][3] = {{t.dummy_x[0], 0, 0}, {t.dummy_x[1], 0, 0}}, M0[36];
+    rigid_mass_direct(&t.dummy, (const double(*)[3])xd, t.iface_xyz, M0);
+    int nl = t.lv.ndof, di = t.lv_iface_node * 6;
+    double *Ml = malloc((size_t)nl * nl * sizeof *Ml),
+           *ll = malloc((size_t)nl * sizeof *ll),
+           *pl = malloc((size_t)nl * nl * sizeof *pl);
+    memcpy(Ml, t.lv.M, (size_t)nl * nl * sizeof *Ml);
+    for (int a = 0; a < 6; a++)
+        for (int b = 0; b < 6; b++)
+            Ml[di + a + (size_t)nl * (di + b)] += M0[a + 6 * b];
+    CHECK(eig_qz(nl, t.lv.K, Ml, ll, pl) == 0,
+          "tuned: LV + M0 eigen-solution (QZ)");
+    double pmax = 0, best = INFINITY, fl = NAN;
+    for (int k = 6; k < nl; k++)
+        pmax = fmax(pmax, fabs(pl[di + (size_t)nl * k]));
+    for (int k = 6; k < nl; k++) {
+        double f = sqrt(fabs(ll[k])) / TWO_PI;
+        if (fabs(pl[di + (size_t)nl * k]) >= 0.1 * pmax &&
+            fabs(f - t.opts.osc_hz) < best) {
+            best = fabs(f - t.opts.osc_hz);
+            fl = f;
+        }
+    }
+    double off = fs / fl - 1;
+    printf("# tuned: SC mode %d (largest axial effective mass %.4g kg) at "
+           "%.6g Hz, LV + M0 axial mode nearest the thrust oscillation "
+           "(%.5g Hz) at %.6g Hz: offset %+.3f %%; stiffness x %.6g\n",
+           sbest + 1, mbest * mbest, fs, t.opts.osc_hz, fl, 100 * off,
+           t.sc_stiff_scale);
+    CHECK(fabs(off) <= 0.02, "tuned: direct eigen-solutions put the SC's "
+          "main axial mode within 2 %% of the driven LV + M0 mode (%+.3f %%)",
+          100 * off);
+    CHECK(sbest + 1 == t.tuned_sc_mode &&
+              fabs(fs / t.tuned_sc_hz - 1) < 1e-6 &&
+              fabs(fl / t.tuned_lv_hz - 1) < 1e-6,
+          "tuned: recorded pair (SC %d %.6g Hz, LV+M0 %.6g Hz) = direct",
+          t.tuned_sc_mode, t.tuned_sc_hz, t.tuned_lv_hz);
+    free(Ko); free(Mo); free(ls); free(ps); free(Ml); free(ll); free(pl);
+    sample_free(&t);
+}
+
 int main(void)
 {
     gm_sample s;
@@ -556,6 +783,7 @@ int main(void)
     if (rc == 0)
         test_files(&s, dir);
     test_writer_errors(dir);
+    test_variants(&s);
 
     /* coupled reference: plateau rigid-body acceleration T/m is a floor of
      * the interface axial acceleration peak */

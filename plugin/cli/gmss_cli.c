@@ -615,10 +615,22 @@ static int cmd_convert(int argc, char **argv)
 static int cmd_demo(int argc, char **argv)
 {
     const char *dir = "gmss-demo";
-    int json = 0, verbose = 0, have_dir = 0;
+    int json = 0, verbose = 0, have_dir = 0, variant = 0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--json") == 0)
             json = 1;
+        else if (strcmp(argv[i], "--variant") == 0) {
+            const char *v = i + 1 < argc ? argv[++i] : "";
+            if (strcmp(v, "default") == 0)
+                variant = 0;
+            else if (strcmp(v, "heavy") == 0)
+                variant = 1;
+            else if (strcmp(v, "tuned") == 0)
+                variant = 2;
+            else
+                return usage_error("demo", "--variant '%s': use default, "
+                                   "heavy or tuned", v);
+        }
         else if (strcmp(argv[i], "--verbose") == 0 || strcmp(argv[i], "-v") == 0)
             verbose = 1;
         else if (argv[i][0] == '-' && argv[i][1])
@@ -643,7 +655,10 @@ static int cmd_demo(int argc, char **argv)
     if (!s)
         return input_error(GMSS_E_NOMEM);
     const char *summary = NULL;
-    gmss_status st = gmss_demo(s, dir, &summary);
+    gmss_status st = gmss_session_set_param(s, GMSS_PARAM_SAMPLE_VARIANT,
+                                            variant);
+    if (!st)
+        st = gmss_demo(s, dir, &summary);
     int rc = 0;
     if (st)
         rc = input_error(st);
@@ -746,14 +761,19 @@ static const command commands_[] = {
      "transient peak of each spacecraft modal coordinate: min, median, max,\n"
      "how many fall below 1, and the 20 worst modes.\n",
      cmd_verify},
-    {"demo", "gmss demo [DIR] [--json] [--verbose]",
+    {"demo", "gmss demo [DIR] [--variant default|heavy|tuned] [--json] "
+             "[--verbose]",
      "Write the built-in sample problem (a launch vehicle stick model with a\n"
      "dummy and a new spacecraft, generated from physics) and its job file\n"
      "into DIR (default ./gmss-demo, created if absent), then run the job:\n"
      "recovery, modal accelerations, bounds, OP2/HDF5 result sets and the\n"
      "HTML report, compared with the sample's direct eigen-solution and its\n"
      "exact coupled transient.  --json prints the run summary as JSON;\n"
-     "--verbose prints every log line (root table, effective job ...).\n",
+     "--verbose prints every log line (root table, effective job ...).\n"
+     "--variant heavy: the new spacecraft's mass (and stiffness) scaled to\n"
+     "a mass ratio ||M_ii||/||M_RR|| of 0.1; --variant tuned: its main axial\n"
+     "mode 1 % above the LV + M0 mode the thrust drives\n"
+     "(doc/conservatism.md).\n",
      cmd_demo},
     {"help", "gmss help [COMMAND]", "Show the commands, or one command's help.\n",
      cmd_help},

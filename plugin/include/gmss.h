@@ -166,6 +166,14 @@ typedef enum gmss_param {
         BASENAME_EVENT_srs.csv and BASENAME_EVENT_v0.csv, without the
         bounds (gmss srs JOB.ini).  The values are gmss_run_stop. */
     GMSS_PARAM_RUN_STOP = 4,
+    /** The sample problem gmss_sample_write and gmss_demo write (issue 6):
+        0 = the documented sample (default); 1 = "heavy": the new
+        spacecraft's masses and stiffnesses scaled together so that the
+        method §10 mass ratio ||M_ii||_F / ||M_RR||_F is 0.1 (frequencies
+        unchanged); 2 = "tuned": its stiffnesses scaled so that its mode
+        with the largest axial effective mass lies 1 % above the LV + M0
+        mode the thrust oscillation drives (doc/conservatism.md). */
+    GMSS_PARAM_SAMPLE_VARIANT = 5,
 
     /** Reading: only this subcase (0 = all, the default). */
     GMSS_PARAM_READ_SUBCASE = 100,
