@@ -130,6 +130,9 @@ typedef struct run_state {
     gm_bound_case cases[GM_BOUND_MAX_CASES];
     int ncase;
     double *ref_qs;        /* [S] reference peaks, NULL none */
+    /* verification: conservatism summaries (event x case x kind) */
+    struct vsum *vs;
+    int nvs;
     /* warnings for the report */
     char **warn;
     int nwarn;
@@ -1273,6 +1276,265 @@ static int ratio_cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+/* ---- conservatism per bounded quantity (issue 6) --------------------------
+ * Every bounded item of a case (spacecraft modal coordinate, member-load
+ * component, grid displacement and acceleration component) against the
+ * peak of the same quantity in the exact coupled transient:
+ *   q_s                      max_t |q_s(t)|
+ *   member load (C_ab phi_bs) sum_s (C_ab phi_bs) q_s(t)   (kept modes)
+ *   displacement             sum_s phi_bs q_s(t)           (relative to i)
+ *   acceleration             sum_s phi_bs q_s''(t)         (relative to i:
+ *                            the bound's own quantity when the run has no
+ *                            truncation data, method §8)
+ * Items with no bound (NaN: non-linear components; label columns) are not
+ * counted; an item whose exact peak is below VERIFY_NEGLIGIBLE x the largest
+ * peak of its kind and component is counted as negligible, not as a ratio. */
+enum { VK_QS = 0, VK_MEMBER = 1, VK_DISP = 2, VK_ACCEL = 3, VK_N = 4 };
+static const char *const vk_name[VK_N] = {"q_s", "members", "displacements",
+                                          "accelerations"};
+#define VERIFY_NWORST 20
+#define VERIFY_NEGLIGIBLE 1e-9
+/* Largest output map p x (L + S) doubles the run builds (two of them). */
+#define VERIFY_MAX_MAP 50000000.0
+
+typedef struct vitem {
+    double bound, peak, ratio;
+    int32_t id, sub;   /* mode id / eid (sub) / grid id */
+    int blk, comp;     /* element block, component index */
+} vitem;
+
+typedef struct vsum {
+    int event, subcase, kind;
+    gm_bound_case cs;
+    double alpha;
+    int n, below, negligible;
+    double min, median, max;
+    int nworst;
+    vitem worst[VERIFY_NWORST];
+} vsum;
+
+static int vitem_cmp(const void *a, const void *b)
+{
+    double x = ((const vitem *)a)->ratio, y = ((const vitem *)b)->ratio;
+    return (x > y) - (x < y);
+}
+
+/* Item label for the report and the JSON ("CBAR 3001 BM1A", "301 T2",
+ * "mode 13"). */
+static void vitem_label(const run_state *st, int kind, const vitem *it,
+                        char *buf, size_t cap)
+{
+    if (kind == VK_QS)
+        snprintf(buf, cap, "mode %d (%.4g Hz)", (int)it->id,
+                 st->omega_s[it->blk] / TWO_PI);
+    else if (kind == VK_MEMBER) {
+        const gm_elemres *er = &st->scm->elemres[it->blk];
+        if (it->sub)
+            snprintf(buf, cap, "%s %d/%d %s", er->etype, (int)it->id,
+                     (int)it->sub, er->comp[it->comp]);
+        else
+            snprintf(buf, cap, "%s %d %s", er->etype, (int)it->id,
+                     er->comp[it->comp]);
+    } else
+        snprintf(buf, cap, "grid %d %s", (int)it->id, comp_names[it->comp]);
+}
+
+/* Summarise n items (sorted here) into a new vsum entry and its JSON. */
+static int vsum_add(run_state *st, int ev, const gm_bound_case_diag *cd,
+                    int subcase, int kind, vitem *it, int n, int negligible,
+                    gm_err *e)
+{
+    vsum *p = realloc(st->vs, (size_t)(st->nvs + 1) * sizeof *p);
+    if (!p)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    st->vs = p;
+    vsum *v = &st->vs[st->nvs++];
+    memset(v, 0, sizeof *v);
+    v->event = ev;
+    v->subcase = subcase;
+    v->kind = kind;
+    v->cs = cd->cs;
+    v->alpha = cd->alpha;
+    v->n = n;
+    v->negligible = negligible;
+    v->min = v->median = v->max = NAN;
+    qsort(it, (size_t)n, sizeof *it, vitem_cmp);
+    for (int a = 0; a < n; a++)
+        v->below += it[a].ratio < 1.0;
+    if (n > 0) {
+        v->min = it[0].ratio;
+        v->median = it[n / 2].ratio; /* upper median for even n, as the
+                                        q_s summary has always given it */
+        v->max = it[n - 1].ratio;
+    }
+    v->nworst = n < VERIFY_NWORST ? n : VERIFY_NWORST;
+    memcpy(v->worst, it, (size_t)v->nworst * sizeof *it);
+    if (kind == VK_QS)
+        return GMSS_OK; /* its JSON keeps the layout of the first version */
+    jb_printf(&st->js, ",\"%s\":{\"items\":%d,\"below_1\":%d,"
+              "\"negligible\":%d", vk_name[kind], n, v->below, negligible);
+    if (n > 0) {
+        jb_printf(&st->js, ",\"min\":%.4g,\"median\":%.4g,\"max\":%.4g,"
+                  "\"worst\":[", v->min, v->median, v->max);
+        for (int a = 0; a < v->nworst; a++) {
+            char lab[96];
+            vitem_label(st, kind, &it[a], lab, sizeof lab);
+            jb_printf(&st->js, "%s{\"item\":\"%s\",\"bound\":%.6g,"
+                      "\"peak\":%.6g,\"ratio\":%.4g}", a ? "," : "", lab,
+                      it[a].bound, it[a].peak, it[a].ratio);
+        }
+        jb_printf(&st->js, "]");
+    }
+    jb_printf(&st->js, "}");
+    return GMSS_OK;
+}
+
+/* The output rows of the exact transient: member-load components (linear
+ * ones), then displacement and acceleration components of every point of
+ * the spacecraft modeset.  Returns the row count; *Cx, *Ca p x (L+S)
+ * (ld p), allocated here (NULL and 0 rows when the map would exceed
+ * VERIFY_MAX_MAP: the caller warns). */
+static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
+                       double **Cx, double **Ca, gm_err *e)
+{
+    const gm_modeset *m = st->scm;
+    size_t L = (size_t)st->rec.L, S = (size_t)st->S, N = L + S;
+    size_t nm = 0;
+    for (int32_t b = 0; b < m->nelemres; b++)
+        for (int32_t c = 0; c < m->elemres[b].ncomp; c++)
+            if (bound_comp_nonlinear(m->elemres[b].comp[c]) == 0)
+                nm += (size_t)m->elemres[b].nitem;
+    size_t ng = m->shape ? (size_t)m->npoint * 6 : 0;
+    size_t p = nm + 2 * ng;
+    *p_out = 0;
+    *nmem = nm;
+    *Cx = *Ca = NULL;
+    if (p == 0 || (double)p * (double)N > VERIFY_MAX_MAP)
+        return GMSS_OK;
+    *Cx = gm_calloc_array(p * N, sizeof(double));
+    *Ca = gm_calloc_array(p * N, sizeof(double));
+    if (!*Cx || !*Ca) {
+        free(*Cx);
+        free(*Ca);
+        *Cx = *Ca = NULL;
+        return gm_err_set(e, GMSS_E_NOMEM, "verification: out of memory for "
+                          "the %zu x %zu output maps", p, N);
+    }
+    size_t r = 0;
+    for (int32_t b = 0; b < m->nelemres; b++) {
+        const gm_elemres *er = &m->elemres[b];
+        for (int64_t i = 0; i < er->nitem; i++)
+            for (int32_t c = 0; c < er->ncomp; c++) {
+                if (bound_comp_nonlinear(er->comp[c]) != 0)
+                    continue;
+                for (size_t q = 0; q < S; q++) /* modal member force */
+                    (*Cx)[r + p * (L + q)] =
+                        er->value[(q * (size_t)er->nitem + (size_t)i) *
+                                      (size_t)er->ncomp + (size_t)c];
+                r++;
+            }
+    }
+    for (size_t k = 0; k < ng; k++) {
+        for (size_t q = 0; q < S; q++) {
+            double ph = m->shape[q * ng + k];
+            (*Cx)[nm + k + p * (L + q)] = ph;       /* displacement */
+            (*Ca)[nm + ng + k + p * (L + q)] = ph;  /* acceleration */
+        }
+    }
+    *p_out = p;
+    return GMSS_OK;
+}
+
+/* Items of one case against the transient's peaks; JSON and vsum entries. */
+static int verify_case_items(run_state *st, int ev, int k,
+                             const gm_resultset *rs, size_t p, size_t nm,
+                             const double *peak_y, gm_err *e)
+{
+    const gm_modeset *m = st->scm;
+    const gm_bound_case_diag *cd = &st->diag.cd[k];
+    size_t ng = (p - nm) / 2;
+    vitem *it = gm_calloc_array(p > 0 ? p : 1, sizeof *it);
+    double *gmax = gm_calloc_array(GM_MAX_COMPS, sizeof(double));
+    if (!it || !gmax) {
+        free(it);
+        free(gmax);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    int s = GMSS_OK;
+    /* member loads: rows in verify_maps order; bound blocks in the
+       modeset's block order (bound.h) */
+    if (nm > 0 && rs->nelemres == m->nelemres) {
+        size_t r = 0;
+        int n = 0, negl = 0;
+        for (int32_t b = 0; b < m->nelemres; b++) {
+            const gm_elemres *er = &m->elemres[b], *bb = &rs->elemres[b];
+            int same = bb->nitem == er->nitem && bb->ncomp == er->ncomp;
+            /* per component maxima of the peaks */
+            for (int32_t c = 0; c < er->ncomp; c++)
+                gmax[c] = 0;
+            size_t r0 = r;
+            for (int64_t i = 0; i < er->nitem; i++)
+                for (int32_t c = 0; c < er->ncomp; c++)
+                    if (bound_comp_nonlinear(er->comp[c]) == 0) {
+                        gmax[c] = fmax(gmax[c], peak_y[r0]);
+                        r0++;
+                    }
+            for (int64_t i = 0; i < er->nitem; i++)
+                for (int32_t c = 0; c < er->ncomp; c++) {
+                    if (bound_comp_nonlinear(er->comp[c]) != 0)
+                        continue;
+                    double pk = peak_y[r++];
+                    double bd = same ? bb->value[(size_t)i * bb->ncomp + c]
+                                     : NAN;
+                    if (!isfinite(bd))
+                        continue;
+                    if (!(pk > VERIFY_NEGLIGIBLE * gmax[c])) {
+                        negl++;
+                        continue;
+                    }
+                    it[n++] = (vitem){bd, pk, bd / pk, er->eid[i],
+                                      er->sub[i], b, c};
+                }
+        }
+        s = vsum_add(st, ev, cd, rs->subcase, VK_MEMBER, it, n, negl, e);
+    }
+    /* grid displacements and accelerations */
+    for (int kind = VK_DISP; !s && kind <= VK_ACCEL && ng > 0; kind++) {
+        int qty = kind == VK_DISP ? GM_QTY_DISPLACEMENT : GM_QTY_ACCELERATION;
+        const gm_gridres *g = NULL;
+        for (int32_t j = 0; j < rs->ngridres; j++)
+            if (rs->gridres[j].quantity == qty)
+                g = &rs->gridres[j];
+        if (!g)
+            continue;
+        const double *pk = peak_y + nm + (kind == VK_ACCEL ? ng : 0);
+        double cmax[6] = {0, 0, 0, 0, 0, 0};
+        for (size_t q = 0; q < ng; q++)
+            cmax[q % 6] = fmax(cmax[q % 6], pk[q]);
+        int n = 0, negl = 0;
+        for (int32_t j = 0; j < g->npoint; j++) {
+            int32_t pi = gm_modeset_point_index(m, g->point[j].id);
+            if (pi < 0)
+                continue;
+            for (int c = 0; c < 6; c++) {
+                double bd = g->value[(size_t)j * 6 + c];
+                double y = pk[(size_t)pi * 6 + c];
+                if (!isfinite(bd))
+                    continue;
+                if (!(y > VERIFY_NEGLIGIBLE * cmax[c])) {
+                    negl++;
+                    continue;
+                }
+                it[n++] = (vitem){bd, y, bd / y, g->point[j].id, 0, 0, c};
+            }
+        }
+        s = vsum_add(st, ev, cd, rs->subcase, kind, it, n, negl, e);
+    }
+    free(it);
+    free(gmax);
+    return s;
+}
+
 static int stage_verify(run_state *st, gm_err *e)
 {
     const gm_recovery *r = &st->rec;
@@ -1288,6 +1550,33 @@ static int stage_verify(run_state *st, gm_err *e)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     }
     recover_forcing(r, nt, st->F_c, F_l); /* */
+    /* conservatism of member loads, displacements, accelerations (issue 6):
+       their exact peaks through output maps of the coupled coordinates */
+    size_t vp = 0, vnm = 0;
+    double *vCx = NULL, *vCa = NULL, *vpeak = NULL;
+    int s = verify_maps(st, &vp, &vnm, &vCx, &vCa, e);
+    if (!s && vp > 0 && !(vpeak = gm_calloc_array(vp, sizeof(double))))
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    if (s) {
+        free(F_l);
+        free(peak_q);
+        free(it);
+        free(vCx);
+        free(vCa);
+        return s;
+    }
+    if (vp == 0 && (st->scm->nelemres > 0 || st->scm->shape))
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "verification: member loads and grid responses not compared "
+                "(the output map would exceed %.0f values); q_s only",
+                VERIFY_MAX_MAP);
+    gm_tr_outputs phys;
+    memset(&phys, 0, sizeof phys);
+    phys.p = vp;
+    phys.Cx = vCx;
+    phys.Ca = vCa;
+    phys.ldc = vp;
+    phys.peak_y = vpeak;
     gm_tr_coupled cp;
     memset(&cp, 0, sizeof cp);
     cp.S = (size_t)S;
@@ -1303,15 +1592,19 @@ static int stage_verify(run_state *st, gm_err *e)
     cp.Psi = r->Psi;
     cp.ldpsi = 6;
     cp.M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0;
-    int s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
-                              peak_q, NULL, NULL, peak_Ri, NULL, e);
+    s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
+                          peak_q, NULL, NULL, peak_Ri, vp ? &phys : NULL, e);
     free(F_l);
+    free(vCx);
+    free(vCa);
     if (s) {
         free(peak_q);
         free(it);
+        free(vpeak);
         return gm_err_prefix(e, "verification transient (event %s): ",
                              st->ev->name);
     }
+    int ev_index = (int)(st->ev - st->c->events);
     gm_logf(st->log, GMSS_LOG_INFO,
             "exact coupled transient (%d LV + %d spacecraft modes, %d "
             "steps): interface acceleration peaks T1..R3 %.4g %.4g %.4g "
@@ -1363,12 +1656,44 @@ static int stage_verify(run_state *st, gm_err *e)
                     st->scm->mode[it[0].s].id, it[n / 2].r, it[n - 1].r,
                     below, n);
         }
+        /* issue 6: every bounded quantity of the case */
+        const gm_resultset *rs =
+            st->res.nset >= d->ncase ? &st->res.set[st->res.nset - d->ncase + k]
+                                     : NULL;
+        int j0 = st->nvs;
+        vitem *vq = gm_calloc_array((size_t)S, sizeof *vq);
+        if (!vq)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        for (int a = 0; !s && a < n; a++)
+            vq[a] = (vitem){cd->Q_s[it[a].s], peak_q[it[a].s], it[a].r,
+                            st->scm->mode[it[a].s].id, 0, it[a].s, 0};
+        if (!s)
+            s = vsum_add(st, ev_index, cd, rs ? rs->subcase : 0, VK_QS, vq,
+                         n, S - n, e);
+        free(vq);
+        if (!s && rs && vp > 0)
+            s = verify_case_items(st, ev_index, k, rs, vp, vnm, vpeak, e);
+        if (!s)
+            for (int j = j0; j < st->nvs; j++)
+                if (st->vs[j].kind != VK_QS && st->vs[j].n > 0)
+                    gm_logf(st->log, GMSS_LOG_INFO,
+                            "  verify %s / LV %s / SC %s: %s: min %.3g, "
+                            "median %.3g, max %.3g; %d of %d below 1",
+                            bound_form_name(cd->cs.form),
+                            bound_comb_name(cd->cs.lv_rule),
+                            bound_comb_name(cd->cs.sc_rule),
+                            vk_name[st->vs[j].kind], st->vs[j].min,
+                            st->vs[j].median, st->vs[j].max, st->vs[j].below,
+                            st->vs[j].n);
         jb_printf(&st->js, "}");
+        if (s)
+            break;
     }
     jb_printf(&st->js, "]},");
     free(peak_q);
     free(it);
-    return GMSS_OK;
+    free(vpeak);
+    return s;
 }
 
 /* ---- outputs ------------------------------------------------------------------ */
@@ -1820,6 +2145,7 @@ static void state_free(run_state *st)
     free(st->xi_s);
     free(st->m_si);
     free(st->ref_qs);
+    free(st->vs);
     recover_free(&st->rec);
     gm_file_free(&st->scf);
     gm_results_free(&st->res);

@@ -13,13 +13,15 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "detect.h"
+#include <hdf5.h>
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
 
 static const char *exe;
-static char out_[1 << 16], err_[1 << 14];
+static char out_[1 << 20], err_[1 << 14]; /* verify summaries are long */
 
 /* Run `gmss ARGS` (args is a shell-quoted string), capture stdout/stderr,
  * return the exit status (or -1). */
@@ -922,6 +924,116 @@ static void bad_job_checks(const char *ddir)
 }
 /* ==================== end of the issue #5 block ======================== */
 
+
+/* ---- issue 6: conservatism of member loads (a test that can fail) --------
+ * The demo's first case is paper / LV RSS / SC RSS.  For each of the 20
+ * worst member-load items it reports, recompute the ratio here from
+ * independent pieces: the bound sqrt(sum_s (F_as Q_s)^2) from the modal
+ * member forces F_as of newsc_modes.pch (read by the project's punch
+ * reader) and the written modal bounds /GMSS/BOUND/CASE1/Q_S, over the peak
+ * of the same component in the sample's own physical-model transient
+ * (ref_coupled_member_peaks.csv: all 156 modes of the assembled LV + new
+ * spacecraft, no recovery, no coupled modal equations).  The two
+ * transients differ by the recovered modes' damping and truncation (1-2 %
+ * on the interface acceleration), hence the 4 % tolerance. */
+static void verify_member_ratios(const char *ddir, const char *json)
+{
+    char path[700];
+    snprintf(path, sizeof path, "%s/gmss_sample.h5", ddir);
+    double Q[256];
+    int S = 0;
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    hid_t d = f >= 0 ? H5Dopen2(f, "/GMSS/BOUND/CASE1/Q_S", H5P_DEFAULT) : -1;
+    if (d >= 0) {
+        hid_t sp = H5Dget_space(d);
+        hssize_t n = H5Sget_simple_extent_npoints(sp);
+        if (n > 0 && n <= 256 &&
+            H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, Q) >= 0)
+            S = (int)n;
+        H5Sclose(sp);
+        H5Dclose(d);
+    }
+    if (f >= 0)
+        H5Fclose(f);
+    CHECK(S == 60, "verify/members: Q_s of case 1 read from %s (%d)", path, S);
+    gm_file pf;
+    gm_read_opts ro;
+    gm_read_opts_default(&ro);
+    gm_err e = {0};
+    snprintf(path, sizeof path, "%s/newsc_modes.pch", ddir);
+    int rc = gm_read_any(path, &ro, &pf, &e);
+    CHECK(rc == 0 && pf.nset == 1 && pf.set[0].nelemres == 1 &&
+              pf.set[0].nmode == S,
+          "verify/members: modal member forces read (%s)", e.msg);
+    if (rc)
+        return;
+    const gm_elemres *er = &pf.set[0].elemres[0];
+    /* the physical-model reference peaks: eid, 8 components */
+    double ref[64][9];
+    int nref = 0;
+    snprintf(path, sizeof path, "%s/ref_coupled_member_peaks.csv", ddir);
+    FILE *rf = fopen(path, "r");
+    char line[1024];
+    while (rf && fgets(line, sizeof line, rf) && nref < 64) {
+        if (line[0] < '0' || line[0] > '9')
+            continue;
+        char *p = line;
+        for (int j = 0; j < 9; j++) {
+            ref[nref][j] = strtod(p, &p);
+            if (*p == ',')
+                p++;
+        }
+        nref++;
+    }
+    if (rf)
+        fclose(rf);
+    CHECK(nref == 10, "verify/members: %d reference elements", nref);
+    const char *c0 = strstr(json, "\"members\":{");
+    const char *w = c0 ? strstr(c0, "\"worst\":[") : NULL;
+    int checked = 0, bad = 0;
+    double worst_dev = 0;
+    for (int a = 0; w && a < 20; a++) {
+        const char *q = strstr(w, "{\"item\":\"");
+        if (!q)
+            break;
+        q += 9;
+        char et[16];
+        int eid, comp;
+        if (sscanf(q, "%15s %d V%d", et, &eid, &comp) != 3) /* punch: V2.. */
+            break;
+        double ratio = num_after(q, "\"ratio\":");
+        int item = -1, rr = -1;
+        for (int64_t i = 0; i < er->nitem; i++)
+            if (er->eid[i] == eid)
+                item = (int)i;
+        for (int r = 0; r < nref; r++)
+            if ((int)ref[r][0] == eid)
+                rr = r;
+        int c = comp - 1; /* V1 = first force component after the id */
+        if (item < 0 || rr < 0 || c < 0 || c >= er->ncomp || c >= 8) {
+            bad++;
+            w = q;
+            continue;
+        }
+        double b2 = 0;
+        for (int sm = 0; sm < S; sm++) {
+            double F = er->value[((size_t)sm * er->nitem + item) * er->ncomp + c];
+            b2 += F * Q[sm] * F * Q[sm];
+        }
+        double want = sqrt(b2) / ref[rr][1 + c];
+        double dev = fabs(ratio / want - 1);
+        worst_dev = fmax(worst_dev, dev);
+        bad += !(dev <= 0.04);
+        checked++;
+        w = q;
+    }
+    CHECK(checked == 20 && bad == 0,
+          "verify/members: 20 worst member ratios = sqrt(sum (F_as Q_s)^2) "
+          "/ physical-model peak within 4 %% (%d checked, %d off, largest "
+          "deviation %.3g)", checked, bad, worst_dev);
+    gm_file_free(&pf);
+}
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -1071,6 +1183,7 @@ int main(void)
                       "verify: interface T1 acceleration peak through the "
                       "recovered modes vs the physical coupled transient");
         }
+        verify_member_ratios(ddir, out_); /* issue 6 */
         static const char *const outs[] = {
             "gmss_sample_recovered_modes.csv", "gmss_sample_thrust_qddot.csv",
             "gmss_sample.op2", "gmss_sample.h5", "gmss_sample.html",
