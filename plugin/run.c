@@ -1706,7 +1706,7 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     int64_t dimS[1] = {S};
     double *psiT = gm_calloc_array((size_t)L * 6, sizeof(double));
     int na = 0;
-    gm_h5_array a[8 + 2 * GM_BOUND_MAX_CASES];
+    gm_h5_array a[8 + 2 * GM_BOUND_MAX_CASES + 2];
     char qname[GM_BOUND_MAX_CASES][64], sname[GM_BOUND_MAX_CASES][64];
     double *qT[GM_BOUND_MAX_CASES];
     memset(qT, 0, sizeof qT);
@@ -1762,6 +1762,56 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
                                 "bound of each spacecraft modal coordinate",
                                 0, NULL, NULL};
     }
+    /* issue 6: conservatism of every bounded quantity (gmss verify) */
+    double *vsumv = NULL, *vworst = NULL;
+    int64_t dimVS[2] = {st->nvs, 10}, dimVW[3] = {st->nvs, VERIFY_NWORST, 6};
+    if (!s && st->nvs > 0) {
+        vsumv = gm_calloc_array((size_t)st->nvs * 10, sizeof(double));
+        vworst = gm_calloc_array((size_t)st->nvs * VERIFY_NWORST * 6,
+                                 sizeof(double));
+        if (!vsumv || !vworst)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    if (!s && st->nvs > 0) {
+        for (int j = 0; j < st->nvs; j++) {
+            const vsum *v = &st->vs[j];
+            double row[10] = {v->event + 1, v->subcase, v->kind, v->n,
+                              v->below, v->negligible, v->min, v->median,
+                              v->max, v->alpha};
+            memcpy(vsumv + (size_t)j * 10, row, sizeof row);
+            for (int w = 0; w < VERIFY_NWORST; w++) {
+                double *o = vworst + ((size_t)j * VERIFY_NWORST + w) * 6;
+                const vitem *it = &v->worst[w];
+                if (w >= v->nworst) {
+                    for (int c = 0; c < 6; c++)
+                        o[c] = NAN;
+                    continue;
+                }
+                o[0] = it->id;
+                o[1] = it->sub;
+                o[2] = v->kind == VK_QS ? 0 : it->comp + 1;
+                o[3] = it->bound;
+                o[4] = it->peak;
+                o[5] = it->ratio;
+            }
+        }
+        a[na++] = (gm_h5_array){
+            "/GMSS/VERIFY/SUMMARY", 2, dimVS, vsumv, "1",
+            "bound / exact coupled-transient peak per event, bound case and "
+            "quantity; columns: event (1-based), subcase, kind (0 q_s, 1 "
+            "member-load components, 2 grid displacements, 3 grid "
+            "accelerations relative to the interface), items compared, "
+            "items below 1, items with a negligible exact peak, min, median "
+            "(upper for even counts), max, design alpha",
+            0, NULL, NULL};
+        a[na++] = (gm_h5_array){
+            "/GMSS/VERIFY/WORST", 3, dimVW, vworst, "1",
+            "the 20 lowest ratios of each SUMMARY row (NaN padded): id "
+            "(spacecraft mode id, element id or grid id), sub-location, "
+            "component (1-based: element result column or T1..R3; 0 for "
+            "q_s), bound, exact peak, ratio",
+            0, NULL, NULL};
+    }
     if (!s) {
         size_t need = job_print_effective(st->c, NULL, 0);
         char *jobtxt = malloc(need + 1);
@@ -1787,6 +1837,8 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     }
     for (int k = 0; k < d->ncase; k++)
         free(qT[k]);
+    free(vsumv);
+    free(vworst);
     free(psiT);
     free(fhz);
     return s;
@@ -1838,6 +1890,121 @@ static int case_cell(void *user, size_t row, size_t col, char *buf,
     }
     }
     return 0;
+}
+
+/* cells of the conservatism tables (issue 6) */
+typedef struct vs_rows {
+    const run_state *st;
+    int j0, nworst_of; /* worst table: the vsum entry, -1 for the summary */
+    int rows[VK_N * VERIFY_NWORST][2]; /* (vsum index, item) */
+} vs_rows;
+
+static int vs_cell(void *user, size_t row, size_t col, char *buf, size_t cap)
+{
+    const vs_rows *vr = user;
+    const run_state *st = vr->st;
+    if (vr->nworst_of < 0) {
+        const vsum *v = &st->vs[row];
+        switch (col) {
+        case 0:
+            snprintf(buf, cap, "%s", st->c->events[v->event].name);
+            break;
+        case 1:
+            snprintf(buf, cap, "%s / LV %s / SC %s / %s %.4g",
+                     bound_form_name(v->cs.form),
+                     bound_comb_name(v->cs.lv_rule),
+                     bound_comb_name(v->cs.sc_rule),
+                     bound_tune_name(v->cs.tune), v->alpha);
+            break;
+        case 2: snprintf(buf, cap, "%s", vk_name[v->kind]); break;
+        case 3: snprintf(buf, cap, "%d", v->n); break;
+        case 4: snprintf(buf, cap, "%d", v->below); break;
+        case 5: snprintf(buf, cap, "%.4g", v->min); break;
+        case 6: snprintf(buf, cap, "%.4g", v->median); break;
+        case 7: snprintf(buf, cap, "%.4g", v->max); break;
+        default:
+            if (v->nworst > 0)
+                vitem_label(st, v->kind, &v->worst[0], buf, cap);
+            else
+                snprintf(buf, cap, "-");
+        }
+        return 0;
+    }
+    const vsum *v = &st->vs[vr->rows[row][0]];
+    const vitem *it = &v->worst[vr->rows[row][1]];
+    switch (col) {
+    case 0: snprintf(buf, cap, "%s", vk_name[v->kind]); break;
+    case 1: vitem_label(st, v->kind, it, buf, cap); break;
+    case 2: snprintf(buf, cap, "%.5g", it->bound); break;
+    case 3: snprintf(buf, cap, "%.5g", it->peak); break;
+    default: snprintf(buf, cap, "%.4g", it->ratio);
+    }
+    return 0;
+}
+
+static int report_conservatism(gm_report *r, const run_state *st, gm_err *e)
+{
+    int s = report_section(r, "Conservatism: bound / exact coupled transient "
+                           "peak", e);
+    if (!s)
+        s = report_paragraph(
+            r,
+            "For every bounded quantity, the bound over the peak of the same "
+            "quantity in the exact coupled transient of the new spacecraft "
+            "on the recovered LV (method section 9, no small-mass "
+            "approximation, exact first-order-hold integration, same "
+            "forcing): spacecraft modal coordinates q_s; member-load "
+            "components sum_s (C_ab phi_bs) q_s(t) over the kept modes; "
+            "grid displacements sum_s phi_bs q_s(t) and accelerations "
+            "sum_s phi_bs q_s''(t), both relative to the interface like the "
+            "bounds (no truncation data in the run).  A ratio below 1 means "
+            "the bound is NOT a bound for that item.  Items whose exact peak "
+            "is below 1e-9 of the largest of their kind and component are "
+            "left out as negligible; components without a bound (non-linear, "
+            "labels) are not counted.  The median is the upper one for even "
+            "counts.",
+            e);
+    vs_rows *vr = calloc(1, sizeof *vr);
+    if (!s && !vr)
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    if (!s) {
+        static const char *const head[9] = {
+            "event", "case", "quantity", "items", "below 1", "min",
+            "median", "max", "worst item"};
+        vr->st = st;
+        vr->nworst_of = -1;
+        s = report_table_fn(r, "bound / exact peak per case and quantity", 9,
+                            head, (size_t)st->nvs, vs_cell, vr, e);
+    }
+    /* one table of the 20 worst items per quantity for every case */
+    for (int j = 0; !s && j < st->nvs;) {
+        int j1 = j + 1;
+        while (j1 < st->nvs && st->vs[j1].event == st->vs[j].event &&
+               st->vs[j1].subcase == st->vs[j].subcase &&
+               st->vs[j1].kind > st->vs[j1 - 1].kind)
+            j1++;
+        size_t n = 0;
+        for (int q = j; q < j1 && q < j + VK_N; q++)
+            for (int w = 0; w < st->vs[q].nworst; w++) {
+                vr->rows[n][0] = q;
+                vr->rows[n][1] = w;
+                n++;
+            }
+        vr->nworst_of = j;
+        char cap[256];
+        const vsum *v = &st->vs[j];
+        snprintf(cap, sizeof cap, "20 lowest ratios per quantity: event %s, "
+                 "%s / LV %s / SC %s / tuning %s", st->c->events[v->event].name,
+                 bound_form_name(v->cs.form), bound_comb_name(v->cs.lv_rule),
+                 bound_comb_name(v->cs.sc_rule), bound_tune_name(v->cs.tune));
+        static const char *const head2[5] = {"quantity", "item", "bound",
+                                             "exact peak", "ratio"};
+        if (n > 0)
+            s = report_table_fn(r, cap, 5, head2, n, vs_cell, vr, e);
+        j = j1;
+    }
+    free(vr);
+    return s;
 }
 
 static int write_report(run_state *st, const char *path, gm_err *e)
@@ -2053,6 +2220,9 @@ static int write_report(run_state *st, const char *path, gm_err *e)
                 break;
             }
     }
+    /* issue 6: conservatism of every bounded quantity (gmss verify) */
+    if (!s && st->nvs > 0)
+        s = report_conservatism(r, st, e);
     if (s) {
         report_discard(r);
         return s;

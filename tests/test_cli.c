@@ -956,6 +956,45 @@ static void verify_member_ratios(const char *ddir, const char *json)
     if (f >= 0)
         H5Fclose(f);
     CHECK(S == 60, "verify/members: Q_s of case 1 read from %s (%d)", path, S);
+    /* the same summary in /GMSS: row 2 = event 1, case 1, member loads */
+    double vs[4][10];
+    int nvs = 0;
+    f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    d = f >= 0 ? H5Dopen2(f, "/GMSS/VERIFY/SUMMARY", H5P_DEFAULT) : -1;
+    if (d >= 0) {
+        hid_t sp = H5Dget_space(d);
+        hsize_t dims[2] = {0, 0};
+        H5Sget_simple_extent_dims(sp, dims, NULL);
+        double *all = dims[1] == 10 ? malloc(dims[0] * 10 * sizeof *all) : NULL;
+        if (all && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                           all) >= 0)
+            for (; nvs < 4 && (hsize_t)nvs < dims[0]; nvs++)
+                memcpy(vs[nvs], all + 10 * nvs, sizeof vs[nvs]);
+        free(all);
+        H5Sclose(sp);
+        H5Dclose(d);
+    }
+    if (f >= 0)
+        H5Fclose(f);
+    const char *jm = strstr(json, "\"members\":{");
+    CHECK(nvs == 4 && vs[1][2] == 1 && jm &&
+              fabs(vs[1][6] - num_after(jm, "\"min\":")) <=
+                  1e-3 * vs[1][6],
+          "verify/members: /GMSS/VERIFY/SUMMARY holds the member summary "
+          "of case 1 (min %.4g)", nvs == 4 ? vs[1][6] : NAN);
+    {
+        char hp[700];
+        snprintf(hp, sizeof hp, "%s/gmss_sample.html", ddir);
+        FILE *hf = fopen(hp, "r");
+        static char html[1 << 20];
+        size_t hn = hf ? fread(html, 1, sizeof html - 1, hf) : 0;
+        html[hn] = '\0';
+        if (hf)
+            fclose(hf);
+        CHECK(strstr(html, "Conservatism: bound / exact coupled transient") &&
+                  strstr(html, "20 lowest ratios per quantity"),
+              "verify/members: the HTML report has the conservatism section");
+    }
     gm_file pf;
     gm_read_opts ro;
     gm_read_opts_default(&ro);
