@@ -758,8 +758,9 @@ static const command commands_[] = {
      "Run the job as 'gmss run' does, then integrate the exact coupled\n"
      "transient of the new spacecraft on the recovered LV under the same\n"
      "forcing (method section 9) and report, for every bound case, bound /\n"
-     "transient peak of each spacecraft modal coordinate: min, median, max,\n"
-     "how many fall below 1, and the 20 worst modes.\n",
+     "transient peak of each spacecraft modal coordinate, member-load\n"
+     "component, grid displacement and (relative) acceleration: min, median,\n"
+     "max, how many fall below 1, and the 20 worst items of each.\n",
      cmd_verify},
     {"demo", "gmss demo [DIR] [--variant default|heavy|tuned] [--json] "
              "[--verbose]",

@@ -154,7 +154,9 @@ typedef enum gmss_param {
     GMSS_PARAM_LOG_LEVEL = 2,
     /** Runs (gmss_run_job, gmss_demo): 1 = also integrate the exact coupled
         transient of the new spacecraft on the recovered LV and report bound
-        / transient peak per spacecraft mode and bound case (method §9);
+        / transient peak per bound case for every spacecraft mode, member-load
+        component, grid displacement and acceleration (method §9; summary,
+        HTML report and /GMSS/VERIFY);
         0 = not (default for gmss_run_job; gmss_demo always verifies). */
     GMSS_PARAM_VERIFY = 3,
     /** Runs: how far gmss_run_job goes.  0 = the whole chain (default);
