@@ -36,9 +36,16 @@
 /* 2 pi (M_PI is not ISO C). */
 #define SRS_TWO_PI 6.283185307179586476925286766559
 
-/* Channels per tile: one tile is processed over the whole record with its
- * state in registers (2 AVX-512 vectors, 4 AVX2 vectors). */
-#define SRS_TILE 16
+/* Channels per tile (capacity): one tile is processed over the whole record
+ * with its state in registers.  A tile with at most SRS_HALF used channels
+ * runs only its first half (section 3). */
+#define SRS_TILE 32
+#define SRS_HALF 16
+
+/* A tile is normalised by b0 (section 3) when every |b0| is in
+ * [SRS_NORM_MIN, 1 / SRS_NORM_MIN]: y / b0 then overflows only for peak
+ * responses above ~1e208 (reported as overflow, like any non-finite peak). */
+#define SRS_NORM_MIN 1e-100
 
 /* |mu| below which the phi-functions are summed as Taylor series (no
  * cancellation); above it the closed forms lose at most a factor ~2. */
@@ -269,6 +276,22 @@ int gm_srs_filter(double freq_hz, double dt, double xi, int kind, double b[3],
  * running peak of |y_k| and, on request, its sample index.  Per channel and
  * sample: 5 multiply-adds, 1 abs, 1 max.  Unused channels of the last tile
  * have zero coefficients.
+ *
+ * Normalised tiles: the peak of |y| is |b0| times the peak of |y / b0|, and
+ * y / b0 obeys the same recursion with b0 = 1, b1 / b0, b2 / b0.  Then the
+ * input term b0 a_k is a_k itself, the addend of the first multiply-add:
+ *     f = b2' a_{k-2} + (b1' a_{k-1} + a_k),  y' = a1 y'_{k-1} + (a2 y'_{k-2} + f)
+ * is 4 multiply-adds per channel-sample instead of 5.  A tile is normalised
+ * when every channel's b0 is a safe divisor (srs_tile_setup); otherwise it
+ * runs the 5-multiply-add form.
+ *
+ * Latency: y_k waits for y_{k-1} through one multiply-add (4 cycles), so a
+ * kernel needs 4 cycles x 2 FMA/cycle / (multiply-adds per vector-step)
+ * independent vectors to be throughput-bound: 2 AVX-512 vectors (16
+ * channels) for the 5-multiply-add form, 4 (32 channels) for the normalised
+ * one.  The AVX-512 kernel therefore runs a full normalised tile as 4
+ * vectors and everything else as 16-channel halves of 2 vectors; AVX2 and
+ * the scalar loop run 16-channel halves.
  * ===================================================================== */
 
 typedef struct srs_tile {
@@ -280,6 +303,8 @@ typedef struct srs_tile {
     _Alignas(64) double y1[SRS_TILE];   /* in: response at k = 1 */
     _Alignas(64) double peak[SRS_TILE]; /* in: peak over k <= 1; out */
     _Alignas(64) double idx[SRS_TILE];  /* in/out: sample index of peak */
+    _Alignas(64) double scale[SRS_TILE]; /* |b0| of a normalised tile, or 1 */
+    int norm;                            /* b0 = 1 in every channel */
 } srs_tile;
 
 /* Loop k = 2 .. ntot-1 with the input sample a = a_k: two passes so the
@@ -296,28 +321,32 @@ typedef struct srs_tile {
                  once_ > 0.0; once_ = 0.0)
 
 typedef void (*srs_kernel_fn)(const double *acc, int64_t nsamp, int64_t ntot,
-                              srs_tile *t, int want_idx);
+                              srs_tile *t, int want_idx, int norm,
+                              int width);
 
 /* Portable scalar kernel (any C11 compiler; gcc/clang vectorise the inner
- * loop when OpenMP simd is on). */
-static void srs_run_scalar(const double *acc, int64_t nsamp, int64_t ntot,
-                           srs_tile *t, int want_idx)
+ * loop when OpenMP simd is on): channels h .. h + SRS_HALF - 1. */
+static void srs_half_scalar(const double *acc, int64_t nsamp, int64_t ntot,
+                            srs_tile *t, int h, int want_idx, int norm)
 {
-    double y0[SRS_TILE], y1[SRS_TILE], pk[SRS_TILE], ix[SRS_TILE];
-    for (int j = 0; j < SRS_TILE; j++) {
+    double y0[SRS_HALF], y1[SRS_HALF], pk[SRS_HALF], ix[SRS_HALF];
+    const double *A1 = t->a1 + h, *A2 = t->a2 + h, *B0 = t->b0 + h,
+                 *B1 = t->b1 + h, *B2 = t->b2 + h;
+    for (int j = 0; j < SRS_HALF; j++) {
         y0[j] = 0.0;
-        y1[j] = t->y1[j];
-        pk[j] = t->peak[j];
-        ix[j] = t->idx[j];
+        y1[j] = t->y1[h + j];
+        pk[j] = t->peak[h + j];
+        ix[j] = t->idx[h + j];
     }
     double am2 = acc[0], am1 = nsamp > 1 ? acc[1] : 0.0;
     SRS_FOR_RECORD_THEN_PAD(k, a)
     {
         double kd = (double)k;
         SRS_OMP_SIMD
-        for (int j = 0; j < SRS_TILE; j++) {
-            double f = t->b0[j] * a + t->b1[j] * am1 + t->b2[j] * am2;
-            double y = t->a1[j] * y1[j] + (t->a2[j] * y0[j] + f);
+        for (int j = 0; j < SRS_HALF; j++) {
+            double f = norm ? B2[j] * am2 + (B1[j] * am1 + a)
+                            : B0[j] * a + B1[j] * am1 + B2[j] * am2;
+            double y = A1[j] * y1[j] + (A2[j] * y0[j] + f);
             y0[j] = y1[j];
             y1[j] = y;
             double ay = fabs(y);
@@ -329,10 +358,17 @@ static void srs_run_scalar(const double *acc, int64_t nsamp, int64_t ntot,
         am2 = am1;
         am1 = a;
     }
-    for (int j = 0; j < SRS_TILE; j++) {
-        t->peak[j] = pk[j];
-        t->idx[j] = want_idx ? ix[j] : 0.0;
+    for (int j = 0; j < SRS_HALF; j++) {
+        t->peak[h + j] = pk[j];
+        t->idx[h + j] = want_idx ? ix[j] : 0.0;
     }
+}
+
+static void srs_run_scalar(const double *acc, int64_t nsamp, int64_t ntot,
+                           srs_tile *t, int want_idx, int norm, int width)
+{
+    for (int h = 0; h < width; h += SRS_HALF)
+        srs_half_scalar(acc, nsamp, ntot, t, h, want_idx, norm);
 }
 
 #if SRS_HAVE_X86
@@ -359,8 +395,11 @@ static void srs_run_scalar(const double *acc, int64_t nsamp, int64_t ntot,
 
 #define SRS_STEP256(v)                                                        \
     do {                                                                      \
-        __m256d f_ = _mm256_fmadd_pd(                                         \
-            B0##v, va, _mm256_fmadd_pd(B1##v, v1, _mm256_mul_pd(B2##v, v2))); \
+        __m256d f_ =                                                          \
+            norm ? _mm256_fmadd_pd(B2##v, v2, _mm256_fmadd_pd(B1##v, v1, va)) \
+                 : _mm256_fmadd_pd(B0##v, va,                                 \
+                                   _mm256_fmadd_pd(B1##v, v1,                 \
+                                                   _mm256_mul_pd(B2##v, v2)));\
         __m256d y_ = _mm256_fmadd_pd(A1##v, Y1##v,                            \
                                      _mm256_fmadd_pd(A2##v, Y0##v, f_));      \
         Y0##v = Y1##v;                                                        \
@@ -383,12 +422,12 @@ static void srs_run_scalar(const double *acc, int64_t nsamp, int64_t ntot,
 
 static inline __attribute__((always_inline)) SRS_T256 void
 srs_body_avx2(const double *acc, int64_t nsamp, int64_t ntot, srs_tile *t,
-              const int want_idx)
+              const int h, const int want_idx, const int norm)
 {
-    SRS_LOAD256(a, 0);
-    SRS_LOAD256(b, 4);
-    SRS_LOAD256(c, 8);
-    SRS_LOAD256(d, 12);
+    SRS_LOAD256(a, h);
+    SRS_LOAD256(b, h + 4);
+    SRS_LOAD256(c, h + 8);
+    SRS_LOAD256(d, h + 12);
     const __m256d absmask = _mm256_castsi256_pd(
         _mm256_set1_epi64x(0x7fffffffffffffffLL));
     __m256d v2 = _mm256_set1_pd(acc[0]),
@@ -404,23 +443,31 @@ srs_body_avx2(const double *acc, int64_t nsamp, int64_t ntot, srs_tile *t,
         v2 = v1;
         v1 = va;
     }
-    SRS_STORE256(a, 0);
-    SRS_STORE256(b, 4);
-    SRS_STORE256(c, 8);
-    SRS_STORE256(d, 12);
+    SRS_STORE256(a, h);
+    SRS_STORE256(b, h + 4);
+    SRS_STORE256(c, h + 8);
+    SRS_STORE256(d, h + 12);
 }
 
 static SRS_T256 void srs_run_avx2(const double *acc, int64_t nsamp,
-                                  int64_t ntot, srs_tile *t, int want_idx)
+                                  int64_t ntot, srs_tile *t, int want_idx,
+                                  int norm, int width)
 {
-    if (want_idx)
-        srs_body_avx2(acc, nsamp, ntot, t, 1);
-    else
-        srs_body_avx2(acc, nsamp, ntot, t, 0);
+    for (int h = 0; h < width; h += SRS_HALF) {
+        if (want_idx && norm)
+            srs_body_avx2(acc, nsamp, ntot, t, h, 1, 1);
+        else if (want_idx)
+            srs_body_avx2(acc, nsamp, ntot, t, h, 1, 0);
+        else if (norm)
+            srs_body_avx2(acc, nsamp, ntot, t, h, 0, 1);
+        else
+            srs_body_avx2(acc, nsamp, ntot, t, h, 0, 0);
+    }
 }
 
-/* AVX-512F: 2 vectors of 8 channels; coefficients and state stay in the 32
- * zmm registers. */
+/* AVX-512F: 2 or 4 vectors of 8 channels; coefficients and state stay in
+ * the 32 zmm registers (4 vectors with the peak index: 36 values, the
+ * compiler keeps a few coefficients as FMA memory operands). */
 #define SRS_T512 __attribute__((target("avx512f,fma")))
 
 #define SRS_LOAD512(v, o)                                                     \
@@ -435,8 +482,11 @@ static SRS_T256 void srs_run_avx2(const double *acc, int64_t nsamp,
 
 #define SRS_STEP512(v)                                                        \
     do {                                                                      \
-        __m512d f_ = _mm512_fmadd_pd(                                         \
-            B0##v, va, _mm512_fmadd_pd(B1##v, v1, _mm512_mul_pd(B2##v, v2))); \
+        __m512d f_ =                                                          \
+            norm ? _mm512_fmadd_pd(B2##v, v2, _mm512_fmadd_pd(B1##v, v1, va)) \
+                 : _mm512_fmadd_pd(B0##v, va,                                 \
+                                   _mm512_fmadd_pd(B1##v, v1,                 \
+                                                   _mm512_mul_pd(B2##v, v2)));\
         __m512d y_ = _mm512_fmadd_pd(A1##v, Y1##v,                            \
                                      _mm512_fmadd_pd(A2##v, Y0##v, f_));      \
         Y0##v = Y1##v;                                                        \
@@ -459,10 +509,10 @@ static SRS_T256 void srs_run_avx2(const double *acc, int64_t nsamp,
 
 static inline __attribute__((always_inline)) SRS_T512 void
 srs_body_avx512(const double *acc, int64_t nsamp, int64_t ntot, srs_tile *t,
-                const int want_idx)
+                const int h, const int want_idx, const int norm)
 {
-    SRS_LOAD512(a, 0);
-    SRS_LOAD512(b, 8);
+    SRS_LOAD512(a, h);
+    SRS_LOAD512(b, h + 8);
     /* a_{k-2}, a_{k-1} stay broadcast: one broadcast per sample */
     __m512d v2 = _mm512_set1_pd(acc[0]),
             v1 = _mm512_set1_pd(nsamp > 1 ? acc[1] : 0.0);
@@ -475,17 +525,60 @@ srs_body_avx512(const double *acc, int64_t nsamp, int64_t ntot, srs_tile *t,
         v2 = v1;
         v1 = va;
     }
+    SRS_STORE512(a, h);
+    SRS_STORE512(b, h + 8);
+}
+
+/* The full normalised tile: 4 vectors (section 3, latency). */
+static inline __attribute__((always_inline)) SRS_T512 void
+srs_body4_avx512(const double *acc, int64_t nsamp, int64_t ntot, srs_tile *t,
+                 const int want_idx)
+{
+    const int norm = 1;
+    SRS_LOAD512(a, 0);
+    SRS_LOAD512(b, 8);
+    SRS_LOAD512(c, 16);
+    SRS_LOAD512(d, 24);
+    __m512d v2 = _mm512_set1_pd(acc[0]),
+            v1 = _mm512_set1_pd(nsamp > 1 ? acc[1] : 0.0);
+    SRS_FOR_RECORD_THEN_PAD(k, a)
+    {
+        __m512d va = _mm512_set1_pd(a);
+        __m512d kd = want_idx ? _mm512_set1_pd((double)k) : va;
+        SRS_STEP512(a);
+        SRS_STEP512(b);
+        SRS_STEP512(c);
+        SRS_STEP512(d);
+        v2 = v1;
+        v1 = va;
+    }
     SRS_STORE512(a, 0);
     SRS_STORE512(b, 8);
+    SRS_STORE512(c, 16);
+    SRS_STORE512(d, 24);
 }
 
 static SRS_T512 void srs_run_avx512(const double *acc, int64_t nsamp,
-                                    int64_t ntot, srs_tile *t, int want_idx)
+                                    int64_t ntot, srs_tile *t, int want_idx,
+                                    int norm, int width)
 {
-    if (want_idx)
-        srs_body_avx512(acc, nsamp, ntot, t, 1);
-    else
-        srs_body_avx512(acc, nsamp, ntot, t, 0);
+    if (norm && width == SRS_TILE) {
+        if (want_idx)
+            srs_body4_avx512(acc, nsamp, ntot, t, 1);
+        else
+            srs_body4_avx512(acc, nsamp, ntot, t, 0);
+        return;
+    }
+    for (int h = 0; h < width; h += SRS_HALF) {
+        if (want_idx && norm)
+            srs_body_avx512(acc, nsamp, ntot, t, h, 1, 1);
+        else if (want_idx)
+            srs_body_avx512(acc, nsamp, ntot, t, h, 1, 0);
+        else if (norm)
+            srs_body_avx512(acc, nsamp, ntot, t, h, 0, 1);
+        else
+            srs_body_avx512(acc, nsamp, ntot, t, h, 0, 0);
+    }
 }
 #endif /* SRS_HAVE_X86 */
 
@@ -529,9 +622,11 @@ static void srs_tile_setup(const srs_plan *pl, int64_t tile, const double *acc,
                            srs_tile *t)
 {
     double a0 = acc[0], a1 = pl->nsamp > 1 ? acc[1] : 0.0;
+    t->norm = 1;
     for (int j = 0; j < SRS_TILE; j++) {
         int64_t c = tile * SRS_TILE + j;
-        t->a1[j] = t->a2[j] = t->b0[j] = t->b1[j] = t->b2[j] = 0.0;
+        t->a1[j] = t->a2[j] = t->b1[j] = t->b2[j] = 0.0;
+        t->b0[j] = t->scale[j] = 1.0; /* unused channel: y = a_k, finite */
         t->y1[j] = t->peak[j] = t->idx[j] = 0.0;
         if (c >= (int64_t)pl->nser * pl->nfreq)
             continue;
@@ -554,6 +649,22 @@ static void srs_tile_setup(const srs_plan *pl, int64_t tile, const double *acc,
                 t->idx[j] = 1.0;
             }
         }
+        /* b0 = r . gam1 is of order (w h)^2 h^2 .. h^2: a safe divisor
+         * unless absurdly small or large */
+        double ab0 = fabs(f.b0);
+        if (!(ab0 >= SRS_NORM_MIN && ab0 <= 1.0 / SRS_NORM_MIN))
+            t->norm = 0;
+    }
+    if (!t->norm)
+        return;
+    for (int j = 0; j < SRS_TILE; j++) {
+        double b0 = t->b0[j];
+        t->b0[j] = 1.0;
+        t->b1[j] /= b0;
+        t->b2[j] /= b0;
+        t->y1[j] /= b0;
+        t->peak[j] /= fabs(b0);
+        t->scale[j] = fabs(b0);
     }
 }
 
@@ -572,13 +683,14 @@ static void srs_tile_store(const srs_plan *pl, int64_t tile,
         int32_t fj = (int32_t)(c % pl->nfreq);
         int64_t o = sig * ldo + fj;
         double w = SRS_TWO_PI * pl->freq[fj];
+        double peak = t->scale[j] * t->peak[j];
         if (pl->ser_kind[s] == GM_SRS_RELDISP) {
             if (kinds & GM_SRS_RELDISP)
-                out_reldisp[o] = t->peak[j];
+                out_reldisp[o] = peak;
             if (kinds & GM_SRS_PSEUDO)
-                out_pseudo[o] = w * w * t->peak[j]; /* A = w^2 D */
+                out_pseudo[o] = w * w * peak; /* A = w^2 D */
         } else {
-            out_absacc[o] = t->peak[j];
+            out_absacc[o] = peak;
         }
         if (s == 0 && out_peak_index)
             out_peak_index[o] = (int64_t)t->idx[j];
@@ -713,7 +825,9 @@ int gm_srs_batch(const double *acc, int64_t lda, int64_t nsig, int64_t nsamp,
         const double *x = acc + s * lda;
         srs_tile t;
         srs_tile_setup(&pl, tile, x, &t);
-        pl.kernel(x, pl.nsamp, pl.ntot, &t, pl.want_idx);
+        int64_t used = (int64_t)pl.nser * pl.nfreq - tile * SRS_TILE;
+        pl.kernel(x, pl.nsamp, pl.ntot, &t, pl.want_idx, t.norm,
+                  used > SRS_HALF ? SRS_TILE : SRS_HALF);
         srs_tile_store(&pl, tile, &t, kinds, s, ldo, out_reldisp, out_pseudo,
                        out_absacc, out_peak_index);
     }
