@@ -1223,6 +1223,18 @@ int main(void)
                       "recovered modes vs the physical coupled transient");
         }
         verify_member_ratios(ddir, out_); /* issue 6 */
+        {
+            /* issue 6: the sample variants are named; a wrong one is a
+               usage error naming it (the variants themselves: test_sample,
+               bench/conservatism.py) */
+            char a2[700];
+            snprintf(a2, sizeof a2, "demo '%s' --variant heaviest", ddir);
+            CHECK(run(a2) == 2 && strstr(err_, "heaviest") &&
+                      strstr(err_, "tuned"),
+                  "demo --variant heaviest: exit 2, named");
+            CHECK(run("help demo") == 0 && strstr(out_, "--variant"),
+                  "help demo documents --variant");
+        }
         static const char *const outs[] = {
             "gmss_sample_recovered_modes.csv", "gmss_sample_thrust_qddot.csv",
             "gmss_sample.op2", "gmss_sample.h5", "gmss_sample.html",
