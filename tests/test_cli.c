@@ -312,6 +312,10 @@ static double srs_rk4(const double *a, int n, int npad, double dt,
 
 static int srs_file_exists(const char *p) { return access(p, F_OK) == 0; }
 
+/* exit status of the last run(), taken before a CHECK formats its text
+ * (so the text shows this run's stderr, not the previous one's) */
+static int srs_rc_;
+
 /* The standalone form: closed forms, grids, options, bad inputs. */
 static void srs_standalone_checks(void)
 {
@@ -409,15 +413,18 @@ static void srs_standalone_checks(void)
         snprintf(o2, sizeof o2, "%s/q.csv", dir);
         snprintf(args, sizeof args, "srs --input '%s' --q 10 --fmin 2 "
                  "--fmax 64 --octave 3 --output '%s'", hist, o2);
-        CHECK(run(args) == 0, "srs --q 10 --octave 3 (%s)", err_);
+        srs_rc_ = run(args);
+        CHECK(srs_rc_ == 0, "srs --q 10 --octave 3 (%s)", err_);
         snprintf(args, sizeof args, "srs --input '%s' --damping 0.05 --fmin 2 "
                  "--fmax 64 --octave 3 --output '%s'", hist, out);
         /* out exists from above: refused without --force, left as it was */
-        CHECK(run(args) == 1 && strstr(err_, "exists"),
+        srs_rc_ = run(args);
+        CHECK(srs_rc_ == 1 && strstr(err_, "exists"),
               "srs refuses to replace an output without --force: %s", err_);
         snprintf(args, sizeof args, "srs --input '%s' --damping 0.05 --fmin 2 "
                  "--fmax 64 --octave 3 --force --output '%s'", hist, out);
-        CHECK(run(args) == 0, "srs --damping 0.05 --force (%s)", err_);
+        srs_rc_ = run(args);
+        CHECK(srs_rc_ == 0, "srs --damping 0.05 --force (%s)", err_);
         int n1, n2, c1, c2;
         double *d1 = NULL, *d2 = NULL;
         n1 = srs_csv_load(o2, &c1, &d1, NULL);
@@ -441,7 +448,8 @@ static void srs_standalone_checks(void)
         snprintf(o3, sizeof o3, "%s/pad.csv", dir);
         snprintf(args, sizeof args, "srs --input '%s' --q 10 --fmin 2 "
                  "--fmax 64 --octave 3 --pad --output '%s'", hist, o3);
-        CHECK(run(args) == 0, "srs --pad (%s)", err_);
+        srs_rc_ = run(args);
+        CHECK(srs_rc_ == 0, "srs --pad (%s)", err_);
         double *d3 = NULL;
         int c3, n3 = srs_csv_load(o3, &c3, &d3, NULL);
         FILE *pf = fopen(o3, "r");
@@ -494,38 +502,47 @@ static void srs_standalone_checks(void)
     }
     snprintf(args, sizeof args, "srs --input '%s/none.csv' --fmin 1 --fmax 10 "
              "--output '%s/x.csv'", dir, dir);
-    CHECK(run(args) == 1 && strstr(err_, "none.csv"),
+    srs_rc_ = run(args);
+    CHECK(srs_rc_ == 1 && strstr(err_, "none.csv"),
           "srs: a missing input is named: %s", err_);
     snprintf(args, sizeof args, "srs --input '%s' --fmin 1 --fmax 10 "
              "--output '%s/nodir/x.csv'", hist, dir);
-    CHECK(run(args) == 1 && strstr(err_, "nodir"),
+    srs_rc_ = run(args);
+    CHECK(srs_rc_ == 1 && strstr(err_, "nodir"),
           "srs: an output in a missing folder is named: %s", err_);
     /* usage errors: exit 2 */
     snprintf(args, sizeof args, "srs --input '%s' --damping 0.05 --q 10 "
              "--fmin 1 --fmax 10 --output '%s/u.csv'", hist, dir);
-    CHECK(run(args) == 2 && strstr(err_, "not both"),
+    srs_rc_ = run(args);
+    CHECK(srs_rc_ == 2 && strstr(err_, "not both"),
           "--damping with --q: exit 2: %s", err_);
     snprintf(args, sizeof args, "srs --input '%s' --n 5 --octave 3 --fmin 1 "
              "--fmax 10 --output '%s/u.csv'", hist, dir);
-    CHECK(run(args) == 2, "--n with --octave: exit 2");
+    srs_rc_ = run(args);
+    CHECK(srs_rc_ == 2, "--n with --octave: exit 2");
     snprintf(args, sizeof args, "srs --input '%s' --output '%s/u.csv'", hist,
              dir);
-    CHECK(run(args) == 2 && strstr(err_, "--fmin"),
+    srs_rc_ = run(args);
+    CHECK(srs_rc_ == 2 && strstr(err_, "--fmin"),
           "no --fmin/--fmax: exit 2: %s", err_);
     snprintf(args, sizeof args, "srs --input '%s' --type velocity --fmin 1 "
              "--fmax 10 --output '%s/u.csv'", hist, dir);
-    CHECK(run(args) == 2 && strstr(err_, "velocity"),
+    srs_rc_ = run(args);
+    CHECK(srs_rc_ == 2 && strstr(err_, "velocity"),
           "unknown --type: exit 2, named: %s", err_);
     snprintf(args, sizeof args, "srs --input '%s' --damping 1.2 --fmin 1 "
              "--fmax 10 --output '%s/u.csv'", hist, dir);
-    CHECK(run(args) == 2, "--damping 1.2: exit 2");
+    srs_rc_ = run(args);
+    CHECK(srs_rc_ == 2, "--damping 1.2: exit 2");
     snprintf(args, sizeof args, "srs --input '%s' --fmin 10 --fmax 1 "
              "--output '%s/u.csv'", hist, dir);
-    CHECK(run(args) == 1 && strstr(err_, "fmin"),
+    srs_rc_ = run(args);
+    CHECK(srs_rc_ == 1 && strstr(err_, "fmin"),
           "fmin > fmax: exit 1, named: %s", err_);
     CHECK(!srs_file_exists(dir) || (unlink(hist), unlink(out), rmdir(dir) == 0),
           "srs scratch dir removed");
-    CHECK(run("help srs") == 0 && strstr(out_, "--octave") &&
+    srs_rc_ = run("help srs");
+    CHECK(srs_rc_ == 0 && strstr(out_, "--octave") &&
               strstr(out_, "v0"),
           "gmss help srs explains both forms");
 }
