@@ -15,6 +15,7 @@
 #include <hdf5.h>
 
 #include "bound.h"
+#include "cgw.h"
 #include "csv.h"
 #include "csv_write.h"
 #include "detect.h"
@@ -1263,6 +1264,43 @@ static int load_ref_qs(run_state *st, gm_err *e)
 }
 
 
+/* ---- verification: Chen-Garba-Wada reduced transient (method §9) -------- */
+
+/* The CGW corrected interface accelerations from the recovered LV modes'
+ * rigid-payload solution st->Qdd (core/cgw), logged and put in the verify
+ * summary beside the exact coupled peaks peak_exact (same description cp). */
+static int verify_cgw(run_state *st, const gm_tr_coupled *cp,
+                      const double *peak_exact, gm_err *e)
+{
+    double pc[6] = {0, 0, 0, 0, 0, 0}, py[6] = {0, 0, 0, 0, 0, 0};
+    gm_cgw_input in = {.dt = st->dt, .nt = (size_t)st->nt, .Qdd_l = st->Qdd,
+                       .ldq = (size_t)st->rec.L};
+    gm_cgw_outputs out = {.peak_xI_dd = pc, .peak_yI_dd = py};
+    int s = gm_cgw_run(cp, &in, &out, e);
+    if (s)
+        return gm_err_prefix(e, "CGW reduced transient (event %s): ",
+                             st->ev->name);
+    double worst = 0;
+    for (int i = 0; i < 6; i++)
+        if (peak_exact[i] > 0)
+            worst = fmax(worst, fabs(pc[i] - peak_exact[i]) / peak_exact[i]);
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "CGW reduced transient: interface acceleration peaks T1..R3 "
+            "%.4g %.4g %.4g %.4g %.4g %.4g (largest difference from the "
+            "exact coupled peaks %.2g %%; rigid-payload %.4g %.4g %.4g %.4g "
+            "%.4g %.4g)",
+            pc[0], pc[1], pc[2], pc[3], pc[4], pc[5], 100 * worst, py[0],
+            py[1], py[2], py[3], py[4], py[5]);
+    jb_printf(&st->js, "\"cgw\":{\"interface_accel_peak\":[");
+    for (int i = 0; i < 6; i++)
+        jb_printf(&st->js, "%s%.6g", i ? "," : "", pc[i]);
+    jb_printf(&st->js, "],\"rigid_payload_interface_accel_peak\":[");
+    for (int i = 0; i < 6; i++)
+        jb_printf(&st->js, "%s%.6g", i ? "," : "", py[i]);
+    jb_printf(&st->js, "],\"max_rel_diff_from_exact\":%.4g},", worst);
+    return GMSS_OK;
+}
+
 /* ---- verification: exact coupled transient (method §9) ------------------ */
 
 typedef struct ratio_item {
@@ -1614,7 +1652,14 @@ static int stage_verify(run_state *st, gm_err *e)
     jb_printf(&st->js, "\"verify\":{\"interface_accel_peak\":[");
     for (int i = 0; i < 6; i++)
         jb_printf(&st->js, "%s%.6g", i ? "," : "", peak_Ri[i]);
-    jb_printf(&st->js, "],\"cases\":[");
+    jb_printf(&st->js, "],");
+    s = verify_cgw(st, &cp, peak_Ri, e);
+    if (s) {
+        free(peak_q);
+        free(it);
+        return s;
+    }
+    jb_printf(&st->js, "\"cases\":[");
     const gm_bound_diag *d = &st->diag;
     for (int k = 0; k < d->ncase; k++) {
         const gm_bound_case_diag *cd = &d->cd[k];
