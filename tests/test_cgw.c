@@ -704,6 +704,68 @@ static void test_errors(void)
     EXPECT_RC(gm_cgw_run(&cp, &in, &o2, &e), GMSS_E_ARG, "ldx < ni refused");
 }
 
+/* ---------------------------------------------------------------------- */
+/* d. gmss verify (through gmss demo): the CGW peaks in the JSON summary   */
+
+/* the n numbers of the JSON array that follows key in text */
+static int json_array(const char *text, const char *key, double *v, int n)
+{
+    const char *p = strstr(text, key);
+    if (!p)
+        return -1;
+    p += strlen(key);
+    for (int i = 0; i < n; i++) {
+        char *end;
+        v[i] = strtod(p, &end);
+        if (end == p)
+            return -1;
+        p = end + 1;
+    }
+    return 0;
+}
+
+static void test_cli_verify(void)
+{
+    const char *exe = getenv("GMSS_EXE");
+    if (!exe) {
+        printf("# GMSS_EXE not set: gmss verify check skipped\n");
+        return;
+    }
+    char dir[] = "/tmp/gmss_cgw_XXXXXX", cmd[1200];
+    if (!mkdtemp(dir)) {
+        CHECK(0, "scratch directory");
+        return;
+    }
+    snprintf(cmd, sizeof cmd, "'%s' demo '%s' --json 2>/dev/null", exe, dir);
+    FILE *f = popen(cmd, "r");
+    size_t cap = 1 << 20, len = 0;
+    char *buf = malloc(cap + 1);
+    if (f && buf) {
+        size_t k;
+        while ((k = fread(buf + len, 1, cap - len, f)) > 0 && len < cap)
+            len += k;
+    }
+    int rc = f ? pclose(f) : -1;
+    buf[len] = '\0';
+    double ex[6], cg[6];
+    /* the exact coupled peaks come first in "verify", then "cgw" */
+    int ok = rc == 0 && json_array(buf, "\"verify\":{\"interface_accel_peak\":[",
+                                   ex, 6) == 0 &&
+             json_array(buf, "\"cgw\":{\"interface_accel_peak\":[", cg, 6) == 0;
+    CHECK(ok, "gmss demo (verify) JSON carries verify.cgw.interface_accel_peak "
+              "(exit %d)", rc);
+    double w = 0;
+    for (int i = 0; ok && i < 6; i++)
+        w = fmax(w, fabs(cg[i] - ex[i]) / ex[i]);
+    CHECK(ok && w < 1e-3,
+          "gmss verify: CGW interface acceleration peaks within 1e-3 of the "
+          "exact coupled ones (largest %.2e; T1 %.6g vs %.6g)",
+          w, ok ? cg[0] : 0.0, ok ? ex[0] : 0.0);
+    free(buf);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    CHECK(system(cmd) == 0, "scratch directory removed");
+}
+
 int main(void)
 {
     test_errors();
@@ -713,5 +775,6 @@ int main(void)
           "sample: the CGW - exact difference is second order in dt (interface "
           "history error %.2e at 2e-4, %.2e at 1e-4: %.2fx)",
           h1, h2, h2 > 0 ? h1 / h2 : 0.0);
+    test_cli_verify();
     return check_done();
 }
