@@ -22,6 +22,11 @@ static int check_args(const gm_tr_coupled *cp, const gm_cgw_input *in,
         return gm_err_set(err, GMSS_E_ARG,
                           "cgw: the payload has no modes (S = 0): nothing "
                           "to correct");
+    if (cp->L == 0 || cp->ni == 0 || cp->ni > 6)
+        return gm_err_set(err, GMSS_E_ARG,
+                          "cgw: need L >= 1 LV modes and 1..6 interface DOF "
+                          "(L = %zu, ni = %zu)",
+                          cp->L, cp->ni);
     if (cp->L + 2 * cp->S > GM_TR_MAX_N)
         return gm_err_set(err, GMSS_E_LIMIT,
                           "cgw: L + 2S = %zu exceeds the limit %d",

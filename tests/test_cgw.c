@@ -1,6 +1,7 @@
 /* test_cgw.c — the Chen-Garba-Wada reduced transient (core/cgw) against
  * independent references.
  *
+ *  0. Closed form: rigid LV mass + a one-mode payload under a step force.
  *  a. A small planar stick problem built from physics (core/stick): LV =
  *     11-node free-free beam 0..20 m, payload = 5-node beam 20..24 m with a
  *     tip mass, cantilevered at the LV top node (interface ux, uy, theta_z).
@@ -55,6 +56,51 @@
 static double *dz(size_t n)
 {
     return calloc(n ? n : 1, sizeof(double));
+}
+
+/* ---------------------------------------------------------------------- */
+/* 0. closed form: rigid LV mass m1 + payload mass m2 on a spring k        */
+
+/* Step force F0 on m1 from rest, undamped.  Total-mass acceleration
+ * F0/(m1+m2); relative coordinate z = x2 - x1 = -(F0 m2 / ((m1+m2) k))
+ * (1 - cos W t), W^2 = k (m1+m2)/(m1 m2); interface acceleration
+ * x1'' = F0/(m1+m2) + F0 m2/(m1 (m1+m2)) cos W t.  The LV + M0 (M0 = m2)
+ * model is one rigid mode Psi = 1/sqrt(m1+m2); the payload one mode,
+ * phi_s = 1/sqrt(m2), m_si = sqrt(m2), q_s = sqrt(m2) z.  y_I'' is constant
+ * (piecewise linear): CGW must be exact to rounding. */
+static void test_closed_form(void)
+{
+    const double m1 = 1000, m2 = 200, k = 4e6, F0 = 5e3, dt = 1e-3;
+    const size_t nt = 800;
+    double om = sqrt(k / m2), xi = 0, msi = sqrt(m2), Mii = m2;
+    double Om = 0, xl = 0, Psi = 1 / sqrt(m1 + m2);
+    gm_tr_coupled cp = {.S = 1, .L = 1, .ni = 1, .omega_s = &om, .xi_s = &xi,
+                        .m_si = &msi, .ldmsi = 1, .M_ii = &Mii,
+                        .Omega_l = &Om, .xi_l = &xl, .Psi = &Psi, .ldpsi = 1,
+                        .M0 = &Mii};
+    double *Q = dz(nt), *x = dz(nt), *q = dz(nt);
+    for (size_t j = 0; j < nt; j++)
+        Q[j] = Psi * F0; /* rigid-payload modal acceleration */
+    gm_cgw_input in = {.dt = dt, .nt = nt, .Qdd_l = Q, .ldq = 1};
+    gm_cgw_outputs out = {.xI_dd = x, .ldx = 1, .q = q, .ldqs = 1};
+    gm_err e = {0};
+    int rc = gm_cgw_run(&cp, &in, &out, &e);
+    double W = sqrt(k * (m1 + m2) / (m1 * m2)), ex = 0, eq = 0, px = 0,
+           pq = 0;
+    for (size_t j = 0; !rc && j < nt; j++) {
+        double t = dt * (double)j;
+        double xw = F0 / (m1 + m2) + F0 * m2 / (m1 * (m1 + m2)) * cos(W * t);
+        double qw = -sqrt(m2) * F0 * m2 / ((m1 + m2) * k) * (1 - cos(W * t));
+        ex = fmax(ex, fabs(x[j] - xw));
+        eq = fmax(eq, fabs(q[j] - qw));
+        px = fmax(px, fabs(xw));
+        pq = fmax(pq, fabs(qw));
+    }
+    CHECK(rc == 0 && ex <= 1e-10 * px && eq <= 1e-10 * pq,
+          "closed form 2-mass: CGW interface acceleration and q_s exact "
+          "(errors %.2e, %.2e of peaks %.4g, %.4g) (%s)",
+          ex / px, eq / pq, px, pq, e.msg);
+    free(Q), free(x), free(q);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -690,6 +736,9 @@ static void test_errors(void)
     c2.S = 0;
     EXPECT_RC(gm_cgw_run(&c2, &in, &out, &e), GMSS_E_ARG, "S = 0 refused");
     c2 = cp;
+    c2.ni = 0;
+    EXPECT_RC(gm_cgw_run(&c2, &in, &out, &e), GMSS_E_ARG, "ni = 0 refused");
+    c2 = cp;
     double bad_om[1] = {-1};
     c2.omega_s = bad_om;
     EXPECT_RC(gm_cgw_run(&c2, &in, &out, &e), GMSS_E_ARG,
@@ -769,6 +818,7 @@ static void test_cli_verify(void)
 int main(void)
 {
     test_errors();
+    test_closed_form();
     test_stick();
     double h1 = test_sample(2e-4), h2 = test_sample(1e-4);
     CHECK(h1 > 0 && h2 > 0 && h1 / h2 > 3.0,
