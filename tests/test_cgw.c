@@ -267,12 +267,23 @@ typedef struct ref_run {
     double *F;    /* 2 x nt */
     double *xI;   /* NI x nt physical interface accelerations */
     double *q;    /* no x nt payload modal coordinates (projected) */
+    double *tip;  /* 2 x nt: payload tip uy absolute acceleration, tip uy
+                     displacement relative to the interface's rigid motion */
 } ref_run;
 
 static void ref_free(ref_run *r)
 {
-    free(r->F), free(r->xI), free(r->q);
+    free(r->F), free(r->xI), free(r->q), free(r->tip);
     memset(r, 0, sizeof *r);
+}
+
+/* o-set row of the payload tip's uy */
+static int tip_row(const stick_prob *p)
+{
+    for (int r = 0; r < p->no; r++)
+        if (p->cant.idof_o[r] == (PL_NODES - 1) * 3 + 1)
+            return r;
+    return 0;
 }
 
 static int ref_build(const stick_prob *p, double dt, ref_run *r)
@@ -292,8 +303,14 @@ static int ref_build(const stick_prob *p, double dt, ref_run *r)
     double *B = dz((size_t)np * 2);
     B[0] = 1.0;              /* node 0 ux */
     B[1 + (size_t)np] = 1.0; /* node 0 uy */
-    size_t pr = NI + (size_t)no;
+    size_t pr = NI + (size_t)no + 2;
     double *Cx = dz(pr * np), *Ca = dz(pr * np);
+    int rt = tip_row(p);
+    Ca[(NI + no) + pr * p->co[rt]] = 1.0;
+    Cx[(NI + no + 1) + pr * p->co[rt]] = 1.0;
+    for (int i = 0; i < NI; i++)
+        Cx[(NI + no + 1) + pr * (LV_TOP * 3 + i)] =
+            -p->cant.phi_R[rt + (size_t)no * i];
     for (int i = 0; i < NI; i++)
         Ca[i + pr * (LV_TOP * 3 + i)] = 1.0;
     /* q_s = phi_s^T M_oo (u_o - phi_R u_I) */
@@ -325,7 +342,10 @@ static int ref_build(const stick_prob *p, double dt, ref_run *r)
         printf("# physical reference: %s\n", e.msg);
     r->xI = dz(NI * nt);
     r->q = dz((size_t)no * nt);
+    r->tip = dz(2 * nt);
     for (size_t k = 0; k < nt; k++) {
+        r->tip[2 * k] = H[(NI + no) + pr * k];
+        r->tip[2 * k + 1] = H[(NI + no + 1) + pr * k];
         for (int i = 0; i < NI; i++)
             r->xI[i + NI * k] = H[i + pr * k];
         for (int s = 0; s < no; s++)
@@ -339,6 +359,8 @@ typedef struct cgw_res {
     double eh_x[NI], ep_x[NI];   /* interface accel: history / peak error */
     double eh_y[NI], ep_y[NI];   /* uncorrected y_I'' */
     double ep_q, eh_q, ep_v2;    /* worst over the kept payload modes */
+    double eh_tipa, eh_tipd;     /* physical outputs: tip absolute accel,
+                                    tip relative displacement */
     int worst_q;
 } cgw_res;
 
@@ -371,8 +393,23 @@ static int cgw_vs_ref(const stick_prob *p, const ref_run *r, int Lk, int Sk,
                        .ldq = (size_t)Lk};
     double *x = dz(NI * nt), *q = dz((size_t)Sk * nt);
     double pV2[32], pq[32];
+    /* physical outputs: tip absolute acceleration phi_s qdd + phi_R xI''
+       and tip relative displacement phi_s q (the kind of linear map a
+       member load is) */
+    int rt = tip_row(p);
+    double *Dq = dz(2 * (size_t)Sk), *Da = dz(2 * (size_t)Sk), Di[2 * NI];
+    double *yo = dz(2 * nt);
+    for (int s = 0; s < Sk; s++) {
+        Da[0 + 2 * s] = p->cant.phi[rt + (size_t)no * s];
+        Dq[1 + 2 * s] = p->cant.phi[rt + (size_t)no * s];
+    }
+    for (int i = 0; i < NI; i++) {
+        Di[0 + 2 * i] = p->cant.phi_R[rt + (size_t)no * i];
+        Di[1 + 2 * i] = 0.0;
+    }
     gm_cgw_outputs out = {.xI_dd = x, .ldx = NI, .q = q, .ldqs = (size_t)Sk,
-                          .peak_V2 = pV2, .peak_q = pq};
+                          .peak_V2 = pV2, .peak_q = pq, .p = 2, .Dq = Dq,
+                          .Da = Da, .Di = Di, .ldd = 2, .y = yo, .ldyo = 2};
     if (!rc)
         rc = gm_cgw_run(&cp, &in, &out, &e);
     if (rc)
@@ -410,7 +447,16 @@ static int cgw_vs_ref(const stick_prob *p, const ref_run *r, int Lk, int Sk,
         res->eh_q = fmax(res->eh_q, d / pk_r);
         res->ep_v2 = fmax(res->ep_v2, fabs(pV2[s] - pk_r) / pk_r);
     }
-    free(g), free(a), free(Qdd), free(x), free(q);
+    for (int j = 0; !rc && j < 2; j++) {
+        double pk = 0, d = 0;
+        for (size_t k = 0; k < nt; k++) {
+            pk = fmax(pk, fabs(r->tip[j + 2 * k]));
+            d = fmax(d, fabs(yo[j + 2 * k] - r->tip[j + 2 * k]));
+        }
+        *(j ? &res->eh_tipd : &res->eh_tipa) = d / pk;
+    }
+    free(g), free(a), free(Qdd), free(x), free(q), free(Dq), free(Da),
+        free(yo);
     return rc;
 }
 
@@ -474,7 +520,7 @@ static void test_stick(void)
         }
         /* all modes, two time steps */
         const double dts[2] = {2e-4, 1e-4};
-        double eh[2] = {0, 0}, eq[2] = {0, 0};
+        double eh[2] = {0, 0}, eq[2] = {0, 0}, et[2] = {0, 0};
         for (int q = 0; q < 2; q++) {
             ref_run r;
             cgw_res res;
@@ -485,6 +531,11 @@ static void test_stick(void)
             if (!rc) {
                 eh[q] = max3(res.eh_x);
                 eq[q] = res.eh_q;
+                et[q] = fmax(res.eh_tipa, res.eh_tipd);
+                printf("# stick M0 = %g M_ii, dt %.0e: payload tip uy "
+                       "absolute acceleration history error / peak %.2e, "
+                       "tip relative displacement %.2e\n",
+                       scales[sc], dts[q], res.eh_tipa, res.eh_tipd);
                 printf("# stick M0 = %g M_ii, all %d LV + %d payload modes, "
                        "dt %.0e: interface accel history error / peak "
                        "T1 %.2e T2 %.2e R3 %.2e, peak errors %.2e %.2e "
@@ -502,6 +553,11 @@ static void test_stick(void)
               "stick (M0 = %g M_ii), all modes, dt 1e-4: CGW = physical "
               "coupled transient (interface accel %.2e, q_s %.2e of peak)",
               scales[sc], eh[1], eq[1]);
+        CHECK(et[1] < 2e-3,
+              "stick (M0 = %g M_ii), all modes, dt 1e-4: CGW physical "
+              "outputs (payload tip absolute acceleration, relative "
+              "displacement) = physical transient (%.2e of peak)",
+              scales[sc], et[1]);
         CHECK(eh[0] / eh[1] > 3.0 && eq[0] / eq[1] > 3.0,
               "stick (M0 = %g M_ii), all modes: the difference is the "
               "sampling of y_I'' (second order: falls %.2fx / %.2fx when dt "
