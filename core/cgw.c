@@ -27,10 +27,13 @@ static int check_args(const gm_tr_coupled *cp, const gm_cgw_input *in,
                           "cgw: need L >= 1 LV modes and 1..6 interface DOF "
                           "(L = %zu, ni = %zu)",
                           cp->L, cp->ni);
-    if (cp->L + 2 * cp->S > GM_TR_MAX_N)
+    size_t n = cp->L + cp->S +
+               (out->peak_V2 || out->peak_V2dd ? cp->S : 0);
+    if (n > GM_TR_MAX_N)
         return gm_err_set(err, GMSS_E_LIMIT,
-                          "cgw: L + 2S = %zu exceeds the limit %d",
-                          cp->L + 2 * cp->S, GM_TR_MAX_N);
+                          "cgw: %zu coordinates (L + S, + S for the V2 "
+                          "peaks) exceed the limit %d",
+                          n, GM_TR_MAX_N);
     if (!isfinite(in->dt) || !(in->dt > 0.0))
         return gm_err_set(err, GMSS_E_ARG, "cgw: time step dt = %g (need > 0)",
                           in->dt);
@@ -91,8 +94,11 @@ int gm_cgw_run(const gm_tr_coupled *cp, const gm_cgw_input *in,
     if (st)
         return st;
     const size_t S = cp->S, L = cp->L, ni = cp->ni, nt = in->nt;
-    const size_t N = L + S, n = L + 2 * S;
-    const size_t oW1 = S, oW2 = S + L; /* x = {V2; W1; W2} */
+    const size_t N = L + S;
+    /* x = {W1 (L); U2 = q_s (S); V2 (S), only when its peaks are asked} */
+    const int want_v2 = out->peak_V2 || out->peak_V2dd;
+    const size_t n = N + (want_v2 ? S : 0);
+    const size_t oW1 = 0, oU2 = L, oV2 = N;
     const size_t p = out->p;
     const size_t rI = 0, rq = ni, rqa = ni + S, rp = ni + 2 * S;
     const size_t ptot = ni + 2 * S + p;
@@ -142,39 +148,24 @@ int gm_cgw_run(const gm_tr_coupled *cp, const gm_cgw_input *in,
         ldy = ni;
     }
 
-    /* ---- the combined system (cgw.h): M = blockdiag(I_S, Mc) ---------- */
-    for (size_t s = 0; s < S; s++) {
-        M[s + n * s] = 1.0;
-        for (size_t s2 = 0; s2 < S; s2++) { /* [CGW-15]: D2, omega_s^2 */
-            C[s + n * s2] = Dc[(L + s) + N * (L + s2)];
-            K[s + n * s2] = Kc[(L + s) + N * (L + s2)];
-        }
-    }
+    /* ---- the system of cgw.h: M = blockdiag(Mc, I_S) ------------------- */
     for (size_t a = 0; a < N; a++)
         for (size_t b = 0; b < N; b++) {
-            M[(S + a) + n * (S + b)] = Mc[a + N * b];
-            C[(S + a) + n * (S + b)] = Dc[a + N * b];
-            K[(S + a) + n * (S + b)] = Kc[a + N * b];
+            M[a + n * b] = Mc[a + N * b];
+            C[a + n * b] = Dc[a + N * b];
+            K[a + n * b] = Kc[a + N * b];
         }
-    /* [CGW-29] right-hand side -Psi^T m_is V2'' with V2'' from [CGW-15]:
-       +Psi^T m_is (m_si yI'' + D2 V2' + K2 V2) -> LHS coupling terms and
-       input matrix rows of W1 */
-    for (size_t l = 0; l < L; l++) {
-        for (size_t s = 0; s < S; s++) {
-            double c = 0.0, k = 0.0;
-            for (size_t s2 = 0; s2 < S; s2++) {
-                double pm = Mc[l + N * (L + s2)]; /* (Psi^T m_is)_{l s2} */
-                c += pm * Dc[(L + s2) + N * (L + s)];
-                k += pm * Kc[(L + s2) + N * (L + s)];
-            }
-            C[(oW1 + l) + n * s] = -c;
-            K[(oW1 + l) + n * s] = -k;
+    for (size_t s = 0; want_v2 && s < S; s++) /* [CGW-15] on its own */
+        for (size_t s2 = 0; s2 < S; s2++) {
+            M[(oV2 + s) + n * (oV2 + s2)] = s == s2 ? 1.0 : 0.0;
+            C[(oV2 + s) + n * (oV2 + s2)] = Dc[(L + s) + N * (L + s2)];
+            K[(oV2 + s) + n * (oV2 + s2)] = Kc[(L + s) + N * (L + s2)];
         }
-        for (size_t i = 0; i < ni; i++) {
+    /* input y_I'': W1 rows -Psi^T dM (dM = M_ii - M0), U2 and V2 rows
+       -m_si ([CGW-29] with [CGW-15] substituted, cgw.h) */
+    for (size_t i = 0; i < ni; i++) {
+        for (size_t l = 0; l < L; l++) {
             double b = 0.0;
-            for (size_t s = 0; s < S; s++)
-                b += Mc[l + N * (L + s)] * cp->m_si[s + cp->ldmsi * i];
-            /* - Psi^T dM yI'', dM = M_ii - M0 */
             for (size_t j = 0; j < ni; j++) {
                 double dM = cp->M_ii[j + ni * i] -
                             (cp->M0 ? cp->M0[j + ni * i] : 0.0);
@@ -182,29 +173,27 @@ int gm_cgw_run(const gm_tr_coupled *cp, const gm_cgw_input *in,
             }
             B[(oW1 + l) + n * i] = b;
         }
+        for (size_t s = 0; s < S; s++) {
+            B[(oU2 + s) + n * i] = -cp->m_si[s + cp->ldmsi * i];
+            if (want_v2)
+                B[(oV2 + s) + n * i] = -cp->m_si[s + cp->ldmsi * i];
+        }
     }
-    for (size_t s = 0; s < S; s++)
-        for (size_t i = 0; i < ni; i++)
-            B[s + n * i] = -cp->m_si[s + cp->ldmsi * i]; /* [CGW-15] */
 
     /* ---- output rows --------------------------------------------------- */
     for (size_t l = 0; l < L; l++) /* Psi W1'' [CGW-20] */
         for (size_t i = 0; i < ni; i++)
             Ca[(rI + i) + ptot * (oW1 + l)] = cp->Psi[i + cp->ldpsi * l];
-    for (size_t s = 0; s < S; s++) { /* q = V2 + W2, qdd [CGW-17] */
-        Cx[(rq + s) + ptot * s] = 1.0;
-        Cx[(rq + s) + ptot * (oW2 + s)] = 1.0;
-        Ca[(rqa + s) + ptot * s] = 1.0;
-        Ca[(rqa + s) + ptot * (oW2 + s)] = 1.0;
+    for (size_t s = 0; s < S; s++) { /* q = U2 = V2 + W2 [CGW-17] */
+        Cx[(rq + s) + ptot * (oU2 + s)] = 1.0;
+        Ca[(rqa + s) + ptot * (oU2 + s)] = 1.0;
     }
     for (size_t r = 0; r < p; r++) {
         for (size_t s = 0; s < S; s++) {
             double dq = out->Dq ? out->Dq[r + out->ldd * s] : 0.0;
             double da = out->Da ? out->Da[r + out->ldd * s] : 0.0;
-            Cx[(rp + r) + ptot * s] = dq;
-            Cx[(rp + r) + ptot * (oW2 + s)] = dq;
-            Ca[(rp + r) + ptot * s] = da;
-            Ca[(rp + r) + ptot * (oW2 + s)] = da;
+            Cx[(rp + r) + ptot * (oU2 + s)] = dq;
+            Ca[(rp + r) + ptot * (oU2 + s)] = da;
         }
         for (size_t l = 0; l < L && out->Di; l++) {
             double v = 0.0;
@@ -262,9 +251,9 @@ int gm_cgw_run(const gm_tr_coupled *cp, const gm_cgw_input *in,
         if (out->peak_qdd)
             out->peak_qdd[s] = py[rqa + s];
         if (out->peak_V2)
-            out->peak_V2[s] = px[s];
+            out->peak_V2[s] = px[oV2 + s];
         if (out->peak_V2dd)
-            out->peak_V2dd[s] = pa[s];
+            out->peak_V2dd[s] = pa[oV2 + s];
     }
     for (size_t k = 0; k < nt; k++)
         for (size_t s = 0; s < S; s++) {

@@ -32,19 +32,20 @@
  * equations of core/transient.h exactly: the method adds no approximation
  * beyond modal truncation and the sampling of y_I''.
  *
- * Integration: Eqs. 15 and 29 are solved together as one linear
- * time-invariant system in x = {V2 (S); W1 (L); W2 (S)} (n = L + 2S) whose
- * only input is y_I''(t): V2'' is eliminated from the right-hand side of
- * Eq. 29 with Eq. 15, which gives
- *   blockdiag(I_S, Mc) x'' + C x' + K x = B y_I''
- *   C = [D2 0 0; -Psi^T m_is D2  D1  0; 0 0 D2],  K likewise with Omega^2,
- *   B = [-m_si; Psi^T (m_is m_si - dM); 0],
- * and integrated by core/transient.h's exact first-order-hold solver
- * (gm_tr_lti2_run): exact for y_I'' piecewise linear between samples.  The
- * seed instead diagonalised Eq. 29 (classical modes); the state-space route
- * needs no damping assumption on the coupled modes.  All coordinates start
- * from rest (the seed's remark on initial conditions: a non-rest start is
- * not supported).
+ * Integration: Eqs. 15 and 29 are solved in the variables W1 and
+ * U2 = V2 + W2 (= q_s).  Adding [CGW-15] to the second block row of
+ * [CGW-29] and using Mc's first block row, the pair becomes
+ *   Mc {W1''; U2''} + D {W1'; U2'} + Kd {W1; U2} = {-Psi^T dM; -m_si} y_I''
+ * (same symmetric Mc, diagonal D and Kd; the only input is y_I''), and V2
+ * (needed only for its own peaks) is [CGW-15] on its own.  One linear
+ * time-invariant system in x = {W1 (L); U2 (S); V2 (S, only when its peaks
+ * are asked)} is integrated by core/transient.h's exact first-order-hold
+ * solver (gm_tr_lti2_run: exact for y_I'' piecewise linear between
+ * samples; the LV rigid-body modes are rigid coordinates there).  The seed
+ * instead diagonalised Eq. 29 (classical coupled modes); the state-space
+ * route needs no damping assumption on the coupled modes.  All coordinates
+ * start from rest (the seed's remark on initial conditions: a non-rest
+ * start is not supported).
  *
  * Conventions: column-major arrays, sizes size_t, time histories
  * "rows x nt" (sample k of row r at [r + ld*k]); every output array is
@@ -62,7 +63,8 @@
  *                   the input (message names row and sample), inputs the
  *                   coupled description refuses (core/transient.h:
  *                   gm_tr_coupled_build), Mc not positive definite.
- *   GMSS_E_LIMIT    L + 2S above GM_TR_MAX_N.
+ *   GMSS_E_LIMIT    L + S (+ S when the V2 peaks are asked) above
+ *                   GM_TR_MAX_N.
  *   GMSS_E_NUMERIC  the response became non-finite.
  *   GMSS_E_NOMEM    allocation failed.
  */
