@@ -632,6 +632,16 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
         double r = sqrt(c->opM[l]);
         c->omega1[l] = c->rigid[l] ? 0 : lv->Omega[l] / r;
         c->xi1[l] = lv->xi[l] / r;
+        /* 1 + M_l -> 0+ drives xi1 = xi_l / sqrt(1 + M_l) [R-14] past
+         * critical: the 2-DOF idealisation of §5 has no underdamped LV
+         * mode left (doc/bad-inputs.md, numerical robustness) */
+        if (!c->rigid[l] && !(c->xi1[l] < 1))
+            return gm_err_set(e, GMSS_E_ARG, "bound: LV mode %d (%.6g Hz): "
+                              "corrected damping xi1 = xi_l/sqrt(1 + M_l) = "
+                              "%.6g >= 1 (1 + M_l = %.6g): M0 nearly cancels "
+                              "the spacecraft's residual mass on this mode",
+                              l + 1, lv->Omega[l] / TWO_PI, c->xi1[l],
+                              c->opM[l]);
         for (int32_t s = 0; s < S; s++) {
             double v = 0;
             for (int32_t i = 0; i < ni; i++)

@@ -315,8 +315,9 @@ int bound_v0_peak(const double *acc, int64_t nt, double dt, double Omega,
  * diagnostics.  o NULL = defaults.  On error out and diag are left as they
  * were before the call (diag zeroed).
  * Errors: GMSS_E_ARG — NULL or inconsistent sizes, non-finite input, ni
- *   mismatch, 1 + M_l <= 0 (names the LV mode and the value), rigid count
- *   != expected (strict), non-uniform spacecraft damping with xi_v0 < 0,
+ *   mismatch, 1 + M_l <= 0 (names the LV mode and the value), or so small
+ *   that an elastic mode's xi1 = xi_l/sqrt(1 + M_l) >= 1 (names both),
+ *   rigid count != expected (strict), non-uniform spacecraft damping with xi_v0 < 0,
  *   a weighting table that does not cover a frequency, WEIGHTED without a
  *   table, QSRSS as a spacecraft rule, tuning range empty or too fine,
  *   want_members with a spacecraft mode that has no member forces (an

@@ -1084,6 +1084,193 @@ static void test_sample(void)
     sample_free(&s);
 }
 
+/* ==== robustness (issue #7) ===============================================
+ * The synthetic problem of test_synthetic with (a) an extremely light
+ * spacecraft (mass x 1e-9: mass ratio 1e-9), (b) extremely heavy ones
+ * (mass ratio 2 and 20, beyond the small-mass assumption [R-10]), (c)
+ * 1 + M_l -> 0+ on an elastic LV mode, (d) two LV modes of exactly the
+ * same frequency.  doc/bad-inputs.md "Numerical robustness" lists them. */
+
+typedef struct warn_log {
+    int nwarn;
+    char last[512];
+} warn_log;
+
+static void warn_fn(void *user, int level, const char *msg)
+{
+    warn_log *w = user;
+    if (level == GMSS_LOG_WARNING && strstr(msg, "mass ratio")) {
+        w->nwarn++;
+        snprintf(w->last, sizeof w->last, "%s", msg);
+    }
+}
+
+static void test_robust(void)
+{
+    const gm_bound_case cs[3] = {
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_RSS, GM_COMB_RSS},
+        {GM_BFORM_EXACT, GM_TUNE_NONE, GM_COMB_RSS, GM_COMB_RSS},
+        {GM_BFORM_SRS_COUPLED, GM_TUNE_NONE, GM_COMB_RSS, GM_COMB_RSS}};
+    const double fac[3] = {1e-9, 2.0, 20.0};
+    for (int k = 0; k < 3; k++) {
+        synth z;
+        synth_build(&z);
+        double f = fac[k], M_RR = 1.0;
+        z.Mii *= f;
+        for (int s = 0; s < SL_S; s++)
+            z.msi[s] *= sqrt(f);
+        z.M0 = 0;
+        z.lv.M0 = NULL;
+        z.lv.M_RR = &M_RR;
+        gm_bound_opts o;
+        bound_opts_default(&o);
+        o.want_members = 0;
+        o.want_grids = 0;
+        warn_log wl = {0, ""};
+        o.log = (gm_log){warn_fn, &wl};
+        gm_results r = {0};
+        gm_bound_diag d;
+        gm_err e = {0};
+        int st = bound_run(&z.lv, &z.sc, 3, cs, &o, &r, &d, &e);
+        CHECK(st == 0, "robustness: mass ratio %g: 3 forms run (%s)", f,
+              st ? e.msg : "ok");
+        if (st) {
+            synth_free(&z);
+            continue;
+        }
+        int fin = 1;
+        for (int c = 0; c < 3; c++)
+            for (int s = 0; s < SL_S; s++) {
+                fin &= isfinite(d.cd[c].Q_s[s]) && d.cd[c].Q_s[s] > 0;
+                for (int l = 0; l < SL_L; l++)
+                    fin &= isfinite(d.cd[c].Q_sl[s + SL_S * l]);
+            }
+        CHECK(fin, "robustness: mass ratio %g: every Q_sl finite, Q_s > 0",
+              f);
+        CHECK_REL(d.mass_ratio, f, 1e-12, "robustness: mass ratio %g "
+                  "reported (§10)", f);
+        CHECK(f > GM_BOUND_MASS_RATIO_WARN ? wl.nwarn == 1 : wl.nwarn == 0,
+              "robustness: mass ratio %g: %d mass-ratio warning (%s)", f,
+              wl.nwarn, wl.nwarn ? wl.last : "none");
+        if (k == 0) {
+            /* mu ~ 1e-10: srs-coupled = sqrt(m_sl) D_l(omega_s) (C -> 1),
+             * the exact value for an infinitesimal spacecraft */
+            double worst = 0, wlim = 0;
+            for (int s = 0; s < SL_S; s++)
+                for (int l = 0; l < SL_L; l++) {
+                    double D = rel_disp_srs(z.a, z.nt, z.dt, SL_L, l,
+                                            z.om[s] / TWO_PI, z.xs[s]);
+                    double want = fabs(z.Psi[l] * z.msi[s]) * D;
+                    worst = fmax(worst, fabs(d.cd[2].Q_sl[s + SL_S * l] -
+                                             want) / want);
+                    if (l == 0)
+                        continue;
+                    /* paper form at mu -> 0 against the §5 limit at the
+                     * tuned pair: Q = sqrt(m_sl) (v0/w_s) R/(e (xi1+xi2))
+                     * holds at R = 1 only; check the pair nearest 1 */
+                    double R = d.omega1[l] / z.om[s];
+                    if (fabs(R - 1) < 0.1) {
+                        double pk;
+                        pair_peak_exact(R, 0, d.xi1[l], z.xs[s], &pk, NULL,
+                                        NULL);
+                        double q0 = fabs(z.Psi[l] * z.msi[s]) * d.v0[l] /
+                                    z.om[s] * pk;
+                        wlim = fmax(wlim, fabs(d.cd[1].Q_sl[s + SL_S * l] -
+                                               q0) / q0);
+                    }
+                }
+            CHECK(worst < 1e-6, "robustness: mass ratio 1e-9, srs-coupled "
+                  "Q_sl = sqrt(m_sl) D_l(w_s) (rel %.1e)", worst);
+            CHECK(wlim < 1e-4, "robustness: mass ratio 1e-9, exact Q_sl = "
+                  "its mu = 0 limit near R = 1 (rel %.1e)", wlim);
+        }
+        bound_diag_free(&d);
+        gm_results_free(&r);
+        synth_free(&z);
+    }
+
+    /* (c) 1 + M_l -> 0+ on elastic mode 1 (Psi 1.5) through M0 */
+    const double del[5] = {1e-2, 1e-3, 1e-4, 1e-12, 0.0};
+    for (int k = 0; k < 5; k++) {
+        synth z;
+        synth_build(&z);
+        z.Psi[1] = 1.5;
+        double Mres = z.Mii;
+        for (int s = 0; s < SL_S; s++)
+            Mres -= z.msi[s] * z.msi[s];
+        z.M0 = Mres + (1 - del[k]) / (1.5 * 1.5);
+        gm_bound_opts o;
+        bound_opts_default(&o);
+        o.want_members = 0;
+        o.want_grids = 0;
+        gm_results r = {0};
+        gm_bound_diag d;
+        gm_err e = {0};
+        int st = bound_run(&z.lv, &z.sc, 3, cs, &o, &r, &d, &e);
+        int fin = st == 0;
+        for (int c = 0; fin && c < 3; c++)
+            for (int s = 0; s < SL_S; s++)
+                fin &= isfinite(d.cd[c].Q_s[s]);
+        printf("# 1 + M_l = %g: rc %d %s; 1+M_1 %.3g\n", del[k], st,
+               st ? e.msg : "", st ? NAN : d.one_plus_Ml[1]);
+        /* xi1 = 0.02/sqrt(1 + M_l): below 1 finite bounds, beyond it
+         * GMSS_E_ARG naming the mode (messages count modes from 1) */
+        int crit = 0.02 / sqrt(del[k] > 0 ? del[k] : 1e-300) >= 1;
+        CHECK(crit ? st == GMSS_E_ARG && strstr(e.msg, "LV mode 2") &&
+                         strstr(e.msg, "1 + M_l")
+                   : st == 0 && fin && fabs(d.one_plus_Ml[1] / del[k] - 1) <
+                                           1e-9,
+              "robustness: 1 + M_l = %g on LV index 1: %s (%s)", del[k],
+              crit ? "GMSS_E_ARG naming the mode" : "finite bounds",
+              st ? e.msg : "finite");
+        if (st == 0)
+            bound_diag_free(&d);
+        gm_results_free(&r);
+        synth_free(&z);
+    }
+
+    /* (d) two LV modes of exactly the same frequency (3 Hz) with different
+     * shapes and histories: each pair is its own, against pair.h */
+    {
+        synth z;
+        synth_build(&z);
+        z.Om[2] = z.Om[1];
+        gm_bound_opts o;
+        bound_opts_default(&o);
+        o.want_members = 0;
+        o.want_grids = 0;
+        gm_results r = {0};
+        gm_bound_diag d;
+        gm_err e = {0};
+        int st = bound_run(&z.lv, &z.sc, 3, cs, &o, &r, &d, &e);
+        CHECK(st == 0, "robustness: repeated LV frequency: bound runs (%s)",
+              st ? e.msg : "ok");
+        if (st == 0) {
+            double Mres = z.Mii, worst = 0;
+            for (int s = 0; s < SL_S; s++)
+                Mres -= z.msi[s] * z.msi[s];
+            for (int s = 0; s < SL_S; s++)
+                for (int l = 1; l <= 2; l++) {
+                    gm_pair_params p;
+                    double want;
+                    pair_params_derive(z.Om[l], z.xil[l], 1, &z.Psi[l],
+                                       &Mres, &z.M0, &z.msi[s], z.om[s],
+                                       z.xs[s], &p, &e);
+                    pair_q_sl(&p, d.v0[l], GM_PAIR_PAPER, &want, &e);
+                    worst = fmax(worst, fabs(d.cd[0].Q_sl[s + SL_S * l] -
+                                             want) / want);
+                }
+            CHECK(worst < 1e-12 && d.A_peak[1] != d.A_peak[2],
+                  "robustness: repeated LV frequency: both pairs = pair.h "
+                  "(%.1e), each with its own v0 spectrum peak (%.6g, %.6g)",
+                  worst, d.A_peak[1], d.A_peak[2]);
+            bound_diag_free(&d);
+        }
+        gm_results_free(&r);
+        synth_free(&z);
+    }
+}
+
 int main(void)
 {
     test_kernels();
@@ -1092,5 +1279,6 @@ int main(void)
     test_synthetic();
     test_bad_input();
     test_sample();
+    test_robust();
     return check_done();
 }
