@@ -48,14 +48,15 @@
 #define GM_RECOVER_G_TOL 1e-4
 
 /* Reciprocal condition number of Mt (1-norm, LU) below which Mt is called
- * singular or ill-conditioned (GMSS_E_NUMERIC naming rcond): near an
- * infinite root the finite roots lose digits like DBL_EPSILON / rcond.
- * Measured (tests/test_recover.c, robustness, two hand models driven to a
- * singular Mt): recovered lambda within 1e-7 of the direct LV + M0 one for
- * every rcond >= 1e-9; below, 8e-7 at rcond 3e-10, 2e-6 at 3e-11 (silent),
- * or the |g| classification breaks (LV g < GM_RECOVER_G_TOL from
- * rcond ~1e-9 on).  Stick models of method.md §11 have rcond ~7e-5. */
-#define GM_RECOVER_RCOND_MIN 1e-9
+ * singular (GMSS_E_NUMERIC naming rcond).  1e3 x DBL_EPSILON.  Above it the
+ * finite roots lose digits like DBL_EPSILON / rcond: measured on two hand
+ * models driven to a singular Mt (tests/test_recover.c, robustness), the
+ * recovered lambda is within max(1e-12, 1e-15 / rcond) of the direct one
+ * (2.3e-6 at rcond 2.7e-11), or the |g| classification fails with the
+ * root table and rcond in the message.  A limit of 1e-9 was tried and
+ * reverted: fine planar stick pencils (N = 600, 1200) have rcond 5e-10 and
+ * 6e-12 and recover correctly. */
+#define GM_RECOVER_RCOND_MIN 2.2e-13
 
 /* Rigid-body threshold (method.md §4): a frequency below 0.01 Hz is a
  * rigid-body mode (omega below this in rad/s). */

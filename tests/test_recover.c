@@ -1282,9 +1282,9 @@ static void test_robust_wd_equal(void)
  * = I - phi_ci M_ii,d phi_ic loses its rigid direction, rcond ~ 1/rho^2.
  * (b) M0 = -(1 - eps) m2, a retained mass cancelling the LV top mass
  * (eps = 1e-1 .. 1e-15), rcond ~ 3 eps.  The measured accuracy of the
- * recovered elastic lambda against rcond(Mtilde) set the threshold
- * GM_RECOVER_RCOND_MIN = 1e-9 (recover.h): above it lambda = direct to
- * 1e-7, below it GMSS_E_NUMERIC naming rcond. */
+ * recovered elastic lambda against rcond(Mtilde): lambda = direct to
+ * max(1e-12, 1e-15 / rcond), or GMSS_E_NUMERIC naming rcond (below
+ * GM_RECOVER_RCOND_MIN, or when the |g| classification fails). */
 static void test_robust_singular(void)
 {
     gm_err e = {0};
@@ -1301,12 +1301,13 @@ static void test_robust_singular(void)
                          ? fabs(r.Omega[1] * r.Omega[1] / 12 - 1) : NAN;
         printf("# heavy dummy rho %.1e: rcond %.2e, rc %d, err %.2e (%.90s)\n",
                rho, r.rcond_Mt, rc, err, rc ? e.msg : "");
+        double tol = fmax(1e-12, 1e-15 / r.rcond_Mt);
         int want_err = r.rcond_Mt < GM_RECOVER_RCOND_MIN;
-        CHECK(want_err ? rc == GMSS_E_NUMERIC && strstr(e.msg, "rcond")
-                       : rc == 0 && err < 1e-7,
+        CHECK(want_err || rc ? rc == GMSS_E_NUMERIC && strstr(e.msg, "rcond")
+                             : err <= tol,
               "robustness/singular Mtilde, dummy %.1e x LV, rcond %.1e: %s "
               "(%.1e)", rho, r.rcond_Mt, want_err ? "GMSS_E_NUMERIC naming "
-              "rcond" : "lambda_1 = 12 to 1e-7", err);
+              "rcond" : "lambda_1 = 12 to max(1e-12, 1e-15/rcond)", err);
         recover_free(&r);
     }
     /* the same through M0: a negative retained mass cancelling the LV top
@@ -1326,12 +1327,14 @@ static void test_robust_singular(void)
                          ? fabs(r.Omega[1] * r.Omega[1] / want - 1) : NAN;
         printf("# M0 -> -m2, eps %.1e: rcond %.2e, rc %d, err %.2e (%.90s)\n",
                eps, r.rcond_Mt, rc, err, rc ? e.msg : "");
+        double tol = fmax(1e-12, 1e-15 / r.rcond_Mt);
         int want_err = r.rcond_Mt < GM_RECOVER_RCOND_MIN;
-        CHECK(want_err ? rc == GMSS_E_NUMERIC && strstr(e.msg, "rcond")
-                       : rc == 0 && err < 1e-7,
+        CHECK(want_err || rc ? rc == GMSS_E_NUMERIC && strstr(e.msg, "rcond")
+                             : err <= tol,
               "robustness/singular Mtilde, LV + M0 top mass %.1e, rcond "
               "%.1e: %s (%.1e)", eps, r.rcond_Mt, want_err ?
-              "GMSS_E_NUMERIC naming rcond" : "lambda_1 = direct to 1e-7",
+              "GMSS_E_NUMERIC naming rcond" : "lambda_1 = direct to max(1e-12, "
+              "1e-15/rcond)",
               err);
         recover_free(&r);
     }
