@@ -96,6 +96,10 @@ void gm_file_free(gm_file *f)
     for (int32_t i = 0; i < f->nnotice; i++)
         free(f->notice[i]);
     free(f->notice);
+    if (f->results) {
+        gm_results_free(f->results);
+        free(f->results);
+    }
     gm_file_init(f);
 }
 
@@ -295,4 +299,22 @@ gm_gridres *gm_resultset_add_gridres(gm_resultset *s, gm_err *e)
 gm_elemres *gm_resultset_add_elemres(gm_resultset *s, gm_err *e)
 {
     return grow_one((void **)&s->elemres, &s->nelemres, sizeof(gm_elemres), e);
+}
+
+gm_results *gm_file_results(gm_file *f, gm_err *e)
+{
+    if (!f->results) {
+        f->results = calloc(1, sizeof *f->results);
+        if (!f->results)
+            gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    return f->results;
+}
+
+gm_resultset *gm_results_find_set(const gm_results *r, int32_t subcase)
+{
+    for (int32_t i = 0; r && i < r->nset; i++)
+        if (r->set[i].subcase == subcase)
+            return &r->set[i];
+    return NULL;
 }

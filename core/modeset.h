@@ -152,6 +152,10 @@ typedef struct gm_file {
     gm_gpwg gpwg;
     int32_t nseries; gm_table *series;
     int32_t nnotice; char **notice;   /* skipped types etc., in file order */
+    /* Result sets (static subcases: bounds written by gmss, SOL 101
+     * output) when gm_read_opts.want_results asked for them and the file
+     * has any; NULL otherwise.  Owned; geometry stays in grid above. */
+    struct gm_results *results;
 } gm_file;
 
 /* ---- result sets (what the writers write back) ------------------------
@@ -191,6 +195,10 @@ void gm_results_free(gm_results *r);
 gm_resultset *gm_results_add_set(gm_results *r, gm_err *e);
 gm_gridres *gm_resultset_add_gridres(gm_resultset *s, gm_err *e);
 gm_elemres *gm_resultset_add_elemres(gm_resultset *s, gm_err *e);
+/* f->results, allocated (empty) on first use; NULL with e = GMSS_E_NOMEM. */
+gm_results *gm_file_results(gm_file *f, gm_err *e);
+/* The set of subcase in r, or NULL. */
+gm_resultset *gm_results_find_set(const gm_results *r, int32_t subcase);
 
 /* What a reader should load (memory close to what is asked for). */
 typedef struct gm_read_opts {
@@ -199,6 +207,9 @@ typedef struct gm_read_opts {
     int32_t want_elements; /* nonzero: load element results */
     int32_t want_matrices; /* nonzero: load matrices */
     gm_log log;            /* notices go here as well as into gm_file */
+    int32_t want_results;  /* nonzero: also read result sets (static
+                              subcases) into gm_file.results; 0 (default):
+                              they are skipped with a notice, as always */
 } gm_read_opts;
 
 /* Defaults: everything, all subcases, no log. */

@@ -21,6 +21,7 @@
 #include <hdf5.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -1424,6 +1425,428 @@ static int read_element_group(rd *r, const char *group, int kind,
     return st;
 }
 
+/* ---- result sets (static domains, gm_read_opts.want_results) -----------------
+ * Domains with ANALYSIS 1 (statics) are result sets: one gm_resultset per
+ * domain (SUBCASE), titles from /GMSS/RESULT_SETS when the file has it
+ * (gmss writes it; MSC keeps titles in its case-control tables), nodal
+ * DISPLACEMENT / VELOCITY / ACCELERATION rows of the domain, and element
+ * FORCE / STRESS / STRAIN rows (one gm_elemres per dataset, nmode 1, MSC's
+ * field names as the mode sets have them).  NaN element values (components
+ * without a bound) are kept; infinities and NaN nodal values are errors. */
+
+#define DS_RESULT_SETS "/GMSS/RESULT_SETS"
+#define GR_STRAIN "/NASTRAN/RESULT/ELEMENTAL/STRAIN"
+#define H5_AN_STATICS 1
+
+typedef struct sdom {
+    int64_t id, subcase;
+} sdom;
+
+static int dom_cmp_sdom(const void *a, const void *b)
+{
+    int64_t x = ((const sdom *)a)->id, y = ((const sdom *)b)->id;
+    return (x > y) - (x < y);
+}
+
+/* element datasets of result sets: the mode sets' types and the corner
+ * forms gmss writes (CQUAD4 type 144) */
+static const etype_map h5_result_etypes[] = {
+    {"QUAD4_CN", "CQUAD4", 144}, {"QUAD_CN", "CQUAD4", 144},
+};
+
+static const etype_map *etype_lookup_results(const char *h5name)
+{
+    const etype_map *em = etype_lookup(h5name);
+    for (size_t i = 0; !em && i < sizeof h5_result_etypes
+                                      / sizeof h5_result_etypes[0]; i++)
+        if (strcmp(h5_result_etypes[i].h5name, h5name) == 0)
+            em = &h5_result_etypes[i];
+    return em;
+}
+
+/* The static domains, ascending by id; their result sets are created in
+ * that order.  Returns the count in *n (0: none, no error). */
+static int static_domains(rd *r, sdom **out, int64_t *n)
+{
+    *out = NULL;
+    *n = 0;
+    col c[] = {{"ID", COL_INT, 1, 1, 0, 0, 0, {0}},
+               {"SUBCASE", COL_INT, 1, 1, 0, 0, 0, {0}},
+               {"ANALYSIS", COL_INT, 0, 1, 0, 0, 0, {0}}};
+    tab t;
+    int st = tab_read(r, DS_DOMAINS, c, 3, &t);
+    if (st)
+        return st;
+    if (!c[2].present) {
+        tab_free(&t);
+        return GMSS_OK;
+    }
+    sdom *d = gm_calloc_array((size_t)(t.nrow ? t.nrow : 1), sizeof *d);
+    if (!d) {
+        tab_free(&t);
+        return gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+    }
+    int64_t k = 0;
+    for (int64_t i = 0; i < t.nrow; i++)
+        if (tab_i(&t, i, &c[2], 0) == H5_AN_STATICS) {
+            d[k].id = tab_i(&t, i, &c[0], 0);
+            d[k].subcase = tab_i(&t, i, &c[1], 0);
+            k++;
+        }
+    tab_free(&t);
+    qsort(d, (size_t)k, sizeof *d, dom_cmp_sdom);
+    for (int64_t i = 0; i < k; i++) {
+        if (d[i].subcase < 0 || d[i].subcase > INT32_MAX) {
+            st = rd_fail(r, GMSS_E_FORMAT, DS_DOMAINS, "domain %lld: SUBCASE "
+                         "%lld out of range", (long long)d[i].id,
+                         (long long)d[i].subcase);
+            break;
+        }
+        for (int64_t j = 0; j < i && !st; j++)
+            if (d[j].subcase == d[i].subcase || d[j].id == d[i].id)
+                st = rd_fail(r, GMSS_E_UNSUPPORTED, DS_DOMAINS,
+                             "static domains %lld and %lld: the same subcase "
+                             "%lld or domain id", (long long)d[j].id,
+                             (long long)d[i].id, (long long)d[i].subcase);
+        if (st)
+            break;
+    }
+    if (st) {
+        free(d);
+        return st;
+    }
+    *out = d;
+    *n = k;
+    return GMSS_OK;
+}
+
+static int64_t sdom_index(const sdom *d, int64_t n, int64_t id)
+{
+    int64_t lo = 0, hi = n - 1;
+    while (lo <= hi) {
+        int64_t mid = lo + (hi - lo) / 2;
+        if (d[mid].id == id)
+            return mid;
+        if (d[mid].id < id)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return -1;
+}
+
+/* Titles from /GMSS/RESULT_SETS (optional; unreadable: a notice). */
+static int result_titles(rd *r, const sdom *d, int64_t nd)
+{
+    if (!h5_exists(r, DS_RESULT_SETS))
+        return GMSS_OK;
+    enum { TL = 128 };
+    typedef struct {
+        long long subcase, domain;
+        char t[3][TL];
+    } row;
+    hid_t st = H5Tcopy(H5T_C_S1);
+    H5Tset_size(st, TL);
+    H5Tset_strpad(st, H5T_STR_NULLPAD);
+    hid_t mt = H5Tcreate(H5T_COMPOUND, sizeof(row));
+    H5Tinsert(mt, "SUBCASE", offsetof(row, subcase), H5T_NATIVE_LLONG);
+    H5Tinsert(mt, "DOMAIN_ID", offsetof(row, domain), H5T_NATIVE_LLONG);
+    H5Tinsert(mt, "TITLE", offsetof(row, t[0]), st);
+    H5Tinsert(mt, "SUBTITLE", offsetof(row, t[1]), st);
+    H5Tinsert(mt, "LABEL", offsetof(row, t[2]), st);
+    hid_t ds = H5Dopen2(r->fid, DS_RESULT_SETS, H5P_DEFAULT);
+    hid_t sp = ds >= 0 ? H5Dget_space(ds) : -1;
+    hssize_t n = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
+    row *v = n > 0 && n <= (hssize_t)GM_MAX_POINTS
+             ? calloc((size_t)n, sizeof *v) : NULL;
+    int ok = v && H5Dread(ds, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0;
+    int rc = GMSS_OK;
+    for (hssize_t i = 0; ok && i < n; i++) {
+        int64_t k = sdom_index(d, nd, v[i].domain);
+        gm_resultset *rs = k >= 0 ? gm_results_find_set(r->f->results,
+                                                        (int32_t)d[k].subcase)
+                                  : NULL;
+        if (!rs)
+            continue;
+        char *dst[3] = {rs->title, rs->subtitle, rs->label};
+        for (int j = 0; j < 3; j++) {
+            size_t len = strnlen(v[i].t[j], TL);
+            memcpy(dst[j], v[i].t[j], len);
+            dst[j][len] = 0;
+        }
+    }
+    if (!ok && gm_file_notice(r->f, &r->o->log, "%s: %s: titles not read "
+                              "(unexpected layout)", r->path, DS_RESULT_SETS))
+        rc = gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+    free(v);
+    if (sp >= 0)
+        H5Sclose(sp);
+    if (ds >= 0)
+        H5Dclose(ds);
+    H5Tclose(mt);
+    H5Tclose(st);
+    H5Eclear2(H5E_DEFAULT);
+    return rc;
+}
+
+/* One nodal dataset into the result sets. */
+static int result_nodal(rd *r, const char *dpath, int32_t qty, const sdom *d,
+                        int64_t nd, const int32_t *sp, int64_t nsp,
+                        const int32_t *ep, int64_t nep)
+{
+    if (!h5_exists(r, dpath))
+        return GMSS_OK;
+    static const char *const fn[6] = {"X", "Y", "Z", "RX", "RY", "RZ"};
+    col c[8] = {{"ID", COL_INT, 1, 1, 0, 0, 0, {0}}};
+    for (int k = 0; k < 6; k++)
+        c[1 + k] = (col){"", COL_REAL, 1, 1, 0, 0, 0, {0}};
+    for (int k = 0; k < 6; k++)
+        snprintf(c[1 + k].name, sizeof c[1 + k].name, "%s", fn[k]);
+    c[7] = (col){"DOMAIN_ID", COL_INT, 1, 1, 0, 0, 0, {0}};
+    tab t;
+    int st = tab_read(r, dpath, c, 8, &t);
+    if (st)
+        return st;
+    for (int64_t k = 0; k < nd && !st; k++) {
+        int64_t n = 0;
+        for (int64_t i = 0; i < t.nrow; i++)
+            n += tab_i(&t, i, &c[7], 0) == d[k].id;
+        if (n == 0)
+            continue;
+        gm_resultset *rs = gm_results_find_set(r->f->results,
+                                               (int32_t)d[k].subcase);
+        gm_gridres *g = gm_resultset_add_gridres(rs, r->e);
+        if (!g) {
+            st = r->e->status;
+            break;
+        }
+        g->quantity = qty;
+        g->point = gm_calloc_array((size_t)n, sizeof *g->point);
+        g->value = gm_calloc_array((size_t)n * 6, sizeof(double));
+        if (!g->point || !g->value) {
+            st = gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+            break;
+        }
+        g->npoint = (int32_t)n;
+        int64_t at = 0;
+        for (int64_t i = 0; i < t.nrow && !st; i++) {
+            if (tab_i(&t, i, &c[7], 0) != d[k].id)
+                continue;
+            gm_point *p = &g->point[at];
+            st = id32(r, dpath, i, "ID", tab_i(&t, i, &c[0], 0), &p->id);
+            if (!st && (p->id <= 0 || (at > 0 && p->id <= p[-1].id)))
+                st = rd_fail(r, GMSS_E_FORMAT, dpath, "row %lld: ID %d not "
+                             "positive and ascending within domain %lld",
+                             (long long)i, (int)p->id, (long long)d[k].id);
+            p->kind = in_ids(sp, nsp, p->id)   ? GM_POINT_SCALAR
+                      : in_ids(ep, nep, p->id) ? GM_POINT_EXTRA
+                                               : GM_POINT_GRID;
+            p->cd = -1;
+            for (int q = 0; q < 6 && !st; q++) {
+                double x = tab_d(&t, i, &c[1 + q], 0);
+                if (!isfinite(x))
+                    st = rd_fail(r, GMSS_E_NUMERIC, dpath, "row %lld (ID %d) "
+                                 "%s is %s", (long long)i, (int)p->id, fn[q],
+                                 isnan(x) ? "NaN" : "infinite");
+                g->value[(size_t)at * 6 + (size_t)q] = x;
+            }
+            at++;
+        }
+    }
+    tab_free(&t);
+    return st;
+}
+
+/* One element dataset into the result sets. */
+static int result_element_table(rd *r, const char *group, const char *h5name,
+                                int kind, const sdom *d, int64_t nd)
+{
+    char dpath[H5MSC_PATH_MAX], table[GM_NAME_MAX];
+    snprintf(dpath, sizeof dpath, "%s/%s", group, h5name);
+    snprintf(table, sizeof table, "%s/%s", strrchr(group, '/') + 1, h5name);
+    const etype_map *em = etype_lookup_results(h5name);
+    if (!em) {
+        if (gm_file_notice(r->f, &r->o->log, "%s: %s: element type not read "
+                           "(unsupported)", r->path, dpath))
+            return gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+        return GMSS_OK;
+    }
+    col *c = NULL;
+    int nc = 0;
+    int st = element_columns(r, dpath, &c, &nc);
+    if (st)
+        return st;
+    tab t;
+    memset(&t, 0, sizeof t);
+    if ((st = tab_read(r, dpath, c, nc, &t)))
+        goto done;
+    int ncomp = 0;
+    for (int i = 2; i < nc; i++)
+        ncomp += c[i].count;
+    if (ncomp > GM_MAX_COMPS) {
+        st = rd_fail(r, GMSS_E_LIMIT, dpath, "%d components", ncomp);
+        goto done;
+    }
+    for (int64_t k = 0; k < nd && !st; k++) {
+        int64_t n = 0;
+        for (int64_t i = 0; i < t.nrow; i++)
+            n += tab_i(&t, i, &c[1], 0) == d[k].id;
+        if (n == 0)
+            continue;
+        gm_resultset *rs = gm_results_find_set(r->f->results,
+                                               (int32_t)d[k].subcase);
+        gm_elemres *er = gm_resultset_add_elemres(rs, r->e);
+        if (!er) {
+            st = r->e->status;
+            break;
+        }
+        snprintf(er->table, sizeof er->table, "%s", table);
+        snprintf(er->etype, sizeof er->etype, "%s", em->etype);
+        er->etype_code = em->code;
+        er->kind = kind;
+        er->ncomp = ncomp;
+        er->nitem = n;
+        er->nmode = 1;
+        er->comp = gm_calloc_array((size_t)(ncomp ? ncomp : 1),
+                                   sizeof *er->comp);
+        er->eid = gm_calloc_array((size_t)n, sizeof *er->eid);
+        er->sub = gm_calloc_array((size_t)n, sizeof *er->sub);
+        er->value = gm_calloc_array((size_t)n, (size_t)(ncomp ? ncomp : 1)
+                                                   * sizeof(double));
+        if (!er->comp || !er->eid || !er->sub || !er->value) {
+            st = gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+            break;
+        }
+        for (int i = 2, q = 0; i < nc; i++)
+            for (int j = 0; j < c[i].count; j++, q++) {
+                if (c[i].ndims == 0)
+                    snprintf(er->comp[q], GM_NAME_MAX, "%s", c[i].name);
+                else
+                    snprintf(er->comp[q], GM_NAME_MAX, "%s[%d]", c[i].name, j);
+            }
+        int64_t at = 0;
+        for (int64_t i = 0; i < t.nrow && !st; i++) {
+            if (tab_i(&t, i, &c[1], 0) != d[k].id)
+                continue;
+            st = id32(r, dpath, i, "EID", tab_i(&t, i, &c[0], 0),
+                      &er->eid[at]);
+            er->sub[at] = at > 0 && er->eid[at - 1] == er->eid[at]
+                          ? er->sub[at - 1] + 1 : 0;
+            double *v = er->value + (size_t)at * (size_t)ncomp;
+            for (int q = 2, m = 0; q < nc && !st; q++)
+                for (int w = 0; w < c[q].count && !st; w++, m++) {
+                    v[m] = tab_d(&t, i, &c[q], w);
+                    if (isinf(v[m]))
+                        st = rd_fail(r, GMSS_E_NUMERIC, dpath, "row %lld "
+                                     "(EID %d) %s is infinite", (long long)i,
+                                     (int)er->eid[at], er->comp[m]);
+                }
+            at++;
+        }
+    }
+done:
+    tab_free(&t);
+    free(c);
+    return st;
+}
+
+static int result_element_group(rd *r, const char *group, int kind,
+                                const sdom *d, int64_t nd)
+{
+    if (!h5_exists(r, group))
+        return GMSS_OK;
+    hid_t g = H5Gopen2(r->fid, group, H5P_DEFAULT);
+    if (g < 0)
+        return h5_fail(r, GMSS_E_FORMAT, group, "cannot open group");
+    H5G_info_t gi;
+    int st = GMSS_OK;
+    if (H5Gget_info(g, &gi) < 0)
+        st = h5_fail(r, GMSS_E_FORMAT, group, "cannot list group");
+    for (hsize_t i = 0; st == GMSS_OK && i < gi.nlinks; i++) {
+        char name[128];
+        ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i,
+                                         name, sizeof name, H5P_DEFAULT);
+        if (len < 0 || (size_t)len >= sizeof name) {
+            H5Eclear2(H5E_DEFAULT);
+            continue;
+        }
+        hid_t obj = H5Oopen(g, name, H5P_DEFAULT);
+        int is_ds = obj >= 0 && H5Iget_type(obj) == H5I_DATASET;
+        if (obj >= 0)
+            H5Oclose(obj);
+        H5Eclear2(H5E_DEFAULT);
+        if (is_ds)
+            st = result_element_table(r, group, name, kind, d, nd);
+    }
+    H5Gclose(g);
+    return st;
+}
+
+/* All result sets of the file into r->f->results (none: nothing). */
+static int read_results(rd *r)
+{
+    sdom *d = NULL;
+    int64_t nd = 0;
+    int32_t *sp = NULL, *ep = NULL;
+    int64_t nsp = 0, nep = 0;
+    int st = static_domains(r, &d, &nd);
+    if (st || nd == 0)
+        return st;
+    gm_results *res = gm_file_results(r->f, r->e);
+    if (!res)
+        st = r->e->status;
+    for (int64_t k = 0; k < nd && !st; k++) {
+        if (r->o->subcase && d[k].subcase != r->o->subcase)
+            continue;
+        gm_resultset *rs = gm_results_add_set(res, r->e);
+        if (!rs)
+            st = r->e->status;
+        else
+            rs->subcase = (int32_t)d[k].subcase;
+    }
+    /* only the selected subcase's domains are read further */
+    int64_t keep = 0;
+    for (int64_t k = 0; k < nd; k++)
+        if (!r->o->subcase || d[k].subcase == r->o->subcase)
+            d[keep++] = d[k];
+    nd = keep;
+    if (!st)
+        st = result_titles(r, d, nd);
+    if (!st)
+        st = read_ids(r, DS_SPOINT, &sp, &nsp);
+    if (!st)
+        st = read_ids(r, DS_EPOINT, &ep, &nep);
+    static const char *const qpath[3] = {"/NASTRAN/RESULT/NODAL/DISPLACEMENT",
+                                         "/NASTRAN/RESULT/NODAL/VELOCITY",
+                                         "/NASTRAN/RESULT/NODAL/ACCELERATION"};
+    for (int q = 0; q < 3 && !st; q++)
+        st = result_nodal(r, qpath[q], GM_QTY_DISPLACEMENT + q, d, nd, sp, nsp,
+                          ep, nep);
+    if (!st && r->o->want_elements)
+        st = result_element_group(r, GR_FORCE, GM_RES_FORCE, d, nd);
+    if (!st && r->o->want_elements)
+        st = result_element_group(r, GR_STRESS, GM_RES_STRESS, d, nd);
+    if (!st && r->o->want_elements)
+        st = result_element_group(r, GR_STRAIN, GM_RES_STRAIN, d, nd);
+    /* output systems of the points from the grids */
+    for (int32_t s = 0; !st && s < res->nset; s++)
+        for (int32_t g = 0; g < res->set[s].ngridres; g++) {
+            gm_gridres *gr = &res->set[s].gridres[g];
+            for (int32_t i = 0; i < gr->npoint; i++) {
+                gm_grid key = {gr->point[i].id, 0, 0, 0, {0, 0, 0}};
+                const gm_grid *gg = r->f->ngrid
+                    ? bsearch(&key, r->f->grid, (size_t)r->f->ngrid,
+                              sizeof key, grid_cmp) : NULL;
+                if (gg)
+                    gr->point[i].cd = gg->cd;
+            }
+        }
+    free(sp);
+    free(ep);
+    free(d);
+    return st;
+}
+
 /* ---- entry point -------------------------------------------------------------- */
 
 /* Everything after the file is open; r->fid valid. */
@@ -1436,6 +1859,14 @@ static int read_open_file(rd *r)
         return rd_fail(r, GMSS_E_FORMAT, "/NASTRAN",
                        "group missing: not an MSC Nastran HDF5 result file");
     const char *required[] = {DS_DOMAINS, DS_EIGENVALUE, DS_EIGENVECTOR};
+    /* a file of result sets only (no modes): read when asked for */
+    if (r->o->want_results && h5_exists(r, DS_DOMAINS)
+        && (!h5_exists(r, DS_EIGENVALUE) || !h5_exists(r, DS_EIGENVECTOR))) {
+        if ((st = read_grids(r)) || (st = read_results(r)))
+            return st;
+        if (r->f->results && r->f->results->nset > 0)
+            return GMSS_OK;
+    }
     for (size_t i = 0; i < 3; i++)
         if (!h5_exists(r, required[i]))
             return rd_fail(r, GMSS_E_FORMAT, required[i],
@@ -1458,6 +1889,8 @@ static int read_open_file(rd *r)
         if ((st = read_element_group(r, GR_STRESS, GM_RES_STRESS, dm, ndom)))
             goto done;
     }
+    if (r->o->want_results)
+        st = read_results(r);
 done:
     free(dm);
     free(ev);

@@ -46,7 +46,24 @@ typedef struct hw {
     int deflate;
     gm_log log;
     int status;
+    int allow_no_bound;      /* result sets: NaN allowed where no bound */
+    char *nobound;           /* "DATASET FIELD\n" lines of such fields */
+    size_t nobound_len;
 } hw;
+
+/* Note field of dataset dpath as one that has no bound. */
+static void hw_note_no_bound(hw *w, const char *dpath, const char *field)
+{
+    size_t add = strlen(dpath) + strlen(field) + 3;
+    char *p = realloc(w->nobound, w->nobound_len + add);
+    if (!p) {
+        w->status = gm_err_set(w->e, GMSS_E_NOMEM, "out of memory");
+        return;
+    }
+    w->nobound = p;
+    w->nobound_len += (size_t)snprintf(p + w->nobound_len, add, "%s %s\n",
+                                       dpath, field);
+}
 
 static int hw_fail(hw *w, int status, const char *fmt, ...)
 #if defined(__GNUC__)
@@ -634,8 +651,11 @@ static int hw_elem_dataset(hw *w, const char *group, const char *name,
                         for (int st = 0; st < f[j].count; st++, s++) {
                             double v = gm_elem_map_value(&x->m, x->r, k, el,
                                                          st, opc[j]);
-                            if (hw_check(w, v, x->r->etype, x->subcase, eid,
-                                         f[j].name))
+                            if (!(isnan(v) && w->allow_no_bound
+                                  && gm_elem_map_no_bound(&x->m, x->r,
+                                                          opc[j]))
+                                && hw_check(w, v, x->r->etype, x->subcase, eid,
+                                            f[j].name))
                                 break;
                             if (f[j].kind == F_INT)
                                 slot_i(q + 8 * s, (int64_t)v);
@@ -648,6 +668,11 @@ static int hw_elem_dataset(hw *w, const char *group, const char *name,
     char dpath[256];
     snprintf(dpath, sizeof dpath, "/NASTRAN/RESULT/ELEMENTAL/%s/%s", group,
              name);
+    for (int j = 0; w->allow_no_bound && j < nf && !w->status; j++)
+        if (strcmp(f[j].name, "EID") && strcmp(f[j].name, "DOMAIN_ID")
+            && f[j].kind != F_STR4
+            && gm_elem_map_no_bound(&bl[0].m, bl[0].r, opc[j]))
+            hw_note_no_bound(w, dpath, f[j].name);
     if (dropped)
         gm_logf(&w->log, GMSS_LOG_WARNING, "write %s: %s: MSC's layout has no "
                 "field for the angle, principal and von Mises components; "
@@ -872,6 +897,7 @@ int h5msc_write_results(const char *path, const gm_results *r,
     int rc = hw_open(&w, &h, path, o, est, e);
     if (rc && w.fid < 0)
         return rc;
+    w.allow_no_bound = 1; /* NaN = no bound (op2_write.h) */
     dom *dm = calloc((size_t)(r->nset > 0 ? r->nset : 1), sizeof *dm);
     int64_t *domid = calloc((size_t)(r->nset > 0 ? r->nset : 1),
                             sizeof *domid);
@@ -972,6 +998,24 @@ int h5msc_write_results(const char *path, const gm_results *r,
         H5Tclose(st);
         free(b);
     }
+    /* components without a bound, named: /GMSS/NO_BOUND */
+    if (!rc && w.status)
+        rc = w.status;
+    if (!rc && w.nobound_len) {
+        gm_h5_text t = {"/GMSS/NO_BOUND", w.nobound,
+                        "element result fields that have no bound (not "
+                        "linear in the modal coordinates: von Mises, "
+                        "principal stresses, margins; method section 8): "
+                        "their values are NaN. One line per field: dataset "
+                        "path, field name"};
+        rc = gmss_root(w.fid, e);
+        if (!rc)
+            rc = h5_gmss_text_write(w.fid, &t, e);
+        if (rc)
+            w.status = rc;
+    }
+    free(w.nobound);
+    w.nobound = NULL;
     free(dm);
     free(domid);
     free(eb);

@@ -352,11 +352,13 @@ static void op2_name(const op2 *r, const unsigned char *b, int64_t n,
     snprintf(out, outlen, "%s", tmp);
 }
 
-/* The 128-character title of a results header record at data offset h. */
-static void op2_title(const op2 *r, int64_t h, char *out, size_t outlen)
+/* The 128-character text at 0-based word w0 of a results header record at
+ * data offset h (title 50, subtitle 82, label 114). */
+static void op2_text(const op2 *r, int64_t h, int w0, char *out,
+                     size_t outlen)
 {
     char t[129];
-    const unsigned char *b = r->p + h + (int64_t)OP2_TITLE_WORD * r->wb;
+    const unsigned char *b = r->p + h + (int64_t)w0 * r->wb;
     int m = 0;
     for (int i = 0; i < 128; i++) {
         /* 64-bit files carry 4 characters in each 8-byte word */
@@ -370,6 +372,11 @@ static void op2_title(const op2 *r, int64_t h, char *out, size_t outlen)
     while (t[s] == ' ')
         s++;
     snprintf(out, outlen, "%s", t + s);
+}
+
+static void op2_title(const op2 *r, int64_t h, char *out, size_t outlen)
+{
+    op2_text(r, h, OP2_TITLE_WORD, out, outlen);
 }
 
 /* The record's payload as one contiguous pointer; only for one-piece
@@ -395,6 +402,7 @@ typedef struct op2_table {
     int64_t body;       /* offset of the first "-2" group */
     int64_t end;        /* set by the handler: offset after the table */
     int64_t nrec;
+    const char *what;   /* set by a handler: inventory text over the default */
 } op2_table;
 
 /* Walk to the end of the table; used by handlers that skip. */
@@ -650,6 +658,109 @@ static int op2_pidx_cmp(const void *a, const void *b)
 static const char *const op2_comp_name[6] = { "T1", "T2", "T3",
                                               "R1", "R2", "R3" };
 
+/* ---- 3c'. result sets (static subcases, gm_read_opts.want_results) ---- */
+
+#define OP2_AN_STATICS 1
+#define OP2_SUBTITLE_WORD 82
+#define OP2_LABEL_WORD 114
+
+/* The result set of pair p's subcase, created (titles from p's header) on
+ * first sight. */
+static gm_resultset *op2_res_set(op2 *r, const op2_pair *p)
+{
+    gm_results *res = gm_file_results(r->f, r->e);
+    if (!res)
+        return NULL;
+    gm_resultset *rs = gm_results_find_set(res, (int32_t)p->subcase);
+    if (rs)
+        return rs;
+    rs = gm_results_add_set(res, r->e);
+    if (!rs)
+        return NULL;
+    rs->subcase = (int32_t)p->subcase;
+    op2_text(r, p->hdr, OP2_TITLE_WORD, rs->title, sizeof rs->title);
+    op2_text(r, p->hdr, OP2_SUBTITLE_WORD, rs->subtitle, sizeof rs->subtitle);
+    op2_text(r, p->hdr, OP2_LABEL_WORD, rs->label, sizeof rs->label);
+    return rs;
+}
+
+/* One static OUGV1 pair: displacement (table code 1), velocity (10) or
+ * acceleration (11) of every point, 8 words each: id*10+device, kind,
+ * T1..R3.  Points must ascend (NASTRAN and gmss write them so). */
+static int op2_static_grid(op2 *r, op2_table *t, const op2_pair *p)
+{
+    int32_t qty = p->tcode == 1 ? GM_QTY_DISPLACEMENT
+                  : p->tcode == 10 ? GM_QTY_VELOCITY
+                  : p->tcode == 11 ? GM_QTY_ACCELERATION : 0;
+    if (!qty || p->format != 1 || op2_is_sort2(t->name, p->tcode))
+        return op2_notice_once(r, "skipped %s subcase %lld (static, table "
+                               "code %lld, format %lld: gmss reads real SORT1 "
+                               "displacement / velocity / acceleration)",
+                               t->name, (long long)p->subcase,
+                               (long long)p->tcode, (long long)p->format);
+    if (p->num_wide != 8)
+        return op2_fail(r, GMSS_E_FORMAT, p->hdr + 9 * r->wb,
+                        "subcase %lld: static point entries of %lld words, "
+                        "expected 8", (long long)p->subcase,
+                        (long long)p->num_wide);
+    int64_t ent = 8 * (int64_t)r->wb;
+    if (p->data.nbytes % ent)
+        return op2_fail(r, GMSS_E_FORMAT, p->data.off,
+                        "subcase %lld: %lld bytes is not a whole number of "
+                        "8-word point entries", (long long)p->subcase,
+                        (long long)p->data.nbytes);
+    int64_t np = p->data.nbytes / ent;
+    if (np > GM_MAX_POINTS)
+        return op2_fail(r, GMSS_E_LIMIT, p->data.off, "%lld points",
+                        (long long)np);
+    gm_resultset *rs = op2_res_set(r, p);
+    if (!rs)
+        return r->e->status;
+    for (int32_t g = 0; g < rs->ngridres; g++)
+        if (rs->gridres[g].quantity == qty)
+            return op2_fail(r, GMSS_E_FORMAT, p->hdr,
+                            "subcase %lld: table code %lld appears twice",
+                            (long long)p->subcase, (long long)p->tcode);
+    gm_gridres *gr = gm_resultset_add_gridres(rs, r->e);
+    if (!gr)
+        return r->e->status;
+    gr->quantity = qty;
+    gr->point = gm_calloc_array((size_t)(np ? np : 1), sizeof *gr->point);
+    gr->value = gm_calloc_array((size_t)(np ? np : 1) * 6, sizeof(double));
+    if (!gr->point || !gr->value)
+        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    gr->npoint = (int32_t)np;
+    unsigned char scratch[8 * 8];
+    op2_rd d;
+    op2_rd_init(&d, r, &p->data);
+    for (int64_t i = 0; i < np; i++) {
+        int64_t off;
+        const unsigned char *q = op2_rd_take(&d, ent, scratch, &off);
+        if (!q)
+            return r->e->status;
+        int64_t id = op2_int(r, q) / 10;
+        if (id <= 0 || id > INT32_MAX || (i > 0 && id <= gr->point[i - 1].id))
+            return op2_fail(r, GMSS_E_FORMAT, off,
+                            "subcase %lld: point id %lld is not positive and "
+                            "ascending", (long long)p->subcase, (long long)id);
+        gr->point[i].id = (int32_t)id;
+        gr->point[i].kind = (int32_t)op2_int(r, q + r->wb);
+        gr->point[i].cd = -1;
+        for (int c = 0; c < 6; c++) {
+            double x = op2_flt(r, q + (2 + c) * r->wb);
+            if (!isfinite(x))
+                return op2_fail(r, GMSS_E_NUMERIC, off + (2 + c) * r->wb,
+                                "subcase %lld point %lld %s is %s",
+                                (long long)p->subcase, (long long)id,
+                                op2_comp_name[c],
+                                isnan(x) ? "NaN" : "infinite");
+            gr->value[(size_t)i * 6 + c] = x;
+        }
+    }
+    t->what = "static results";
+    return GMSS_OK;
+}
+
 /* Decode the eigenvectors of one subcase: pairs sel[0..n) of ps. */
 static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
                           const int64_t *sel, int32_t n, int32_t cplx)
@@ -862,6 +973,12 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
         int64_t an = p->approach / 10;
         if (done[i])
             continue;
+        if (an == OP2_AN_STATICS && r->o.want_results) {
+            done[i] = 1;
+            if (op2_wanted_subcase(r, p->subcase))
+                rc = op2_static_grid(r, t, p);
+            continue;
+        }
         if (an != OP2_AN_MODES && an != OP2_AN_CMODES) {
             done[i] = 1;
             rc = op2_notice_once(r, "skipped %s subcase %lld (analysis code "
@@ -995,9 +1112,13 @@ static int op2_split_comps(const char *s, char (**out)[GM_NAME_MAX],
     return c;
 }
 
+/* Element results of one (table, element type, subcase): modes (statics
+ * 0, every pair one mode, awaiting the mode set in r->pend) or one static
+ * result (statics 1: one pair, moved into the subcase's result set; NaN
+ * values — components without a bound — are kept, infinities refused). */
 static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
                           const int64_t *sel, int32_t n,
-                          const op2_elayout *L, int kind)
+                          const op2_elayout *L, int kind, int statics)
 {
     op2_pair *p0 = &ps->v[sel[0]];
     int64_t ent = (int64_t)L->num_wide * r->wb;
@@ -1077,7 +1198,7 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
                         continue;
                     }
                     double x = op2_flt(r, w + c * r->wb);
-                    if (!isfinite(x))
+                    if (!isfinite(x) && !(statics && isnan(x)))
                         return op2_fail(r, GMSS_E_NUMERIC, off,
                                         "%s element %d mode %lld %s is %s",
                                         res->etype, (int)eid, (long long)p->w5,
@@ -1089,11 +1210,29 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
         }
     }
     char what[96];
-    snprintf(what, sizeof what, "%s %s, %d modes x %lld elements",
-             res->etype, kind == GM_RES_FORCE ? "forces" : "stresses", (int)n,
-             (long long)nel);
+    const char *kn = kind == GM_RES_FORCE ? "forces"
+                     : kind == GM_RES_STRESS ? "stresses" : "strains";
+    if (statics)
+        snprintf(what, sizeof what, "%s %s, static subcase %lld, %lld "
+                 "elements", res->etype, kn, (long long)pd->subcase,
+                 (long long)nel);
+    else
+        snprintf(what, sizeof what, "%s %s, %d modes x %lld elements",
+                 res->etype, kn, (int)n, (long long)nel);
     if (!gm_file_add_table(r->f, t->name, t->off, -1, what, r->e))
         return r->e->status;
+    if (!statics)
+        return GMSS_OK;
+    /* a result set holds one value per component: into the subcase's set */
+    gm_resultset *rs = op2_res_set(r, p0);
+    gm_elemres *dst = rs ? gm_resultset_add_elemres(rs, r->e) : NULL;
+    if (!dst)
+        return r->e->status;
+    pd = &r->pend[r->npend - 1];
+    *dst = pd->res;
+    free(pd->mode_id);
+    free(pd->eig);
+    r->npend--;
     return GMSS_OK;
 }
 
@@ -1120,7 +1259,21 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
         }
         int64_t an = p->approach / 10;
         const char *en = op2_etype_name(p->w3);
-        if (an != OP2_AN_MODES) {
+        int statics = an == OP2_AN_STATICS && r->o.want_results;
+        if (statics && n > 1) {
+            rc = op2_fail(r, GMSS_E_FORMAT, ps.v[sel[1]].hdr,
+                          "%s static subcase %lld: element type %lld (%s) "
+                          "appears %d times", t->name, (long long)p->subcase,
+                          (long long)p->w3, en, (int)n);
+            continue;
+        }
+        if (kind == GM_RES_STRAIN && !statics) {
+            rc = op2_notice_once(r, "skipped %s subcase %lld (strains are "
+                                 "read for result sets only)", t->name,
+                                 (long long)p->subcase);
+            continue;
+        }
+        if (an != OP2_AN_MODES && !statics) {
             rc = op2_notice_once(r, "skipped %s subcase %lld (analysis code "
                                  "%lld, not real modes)", t->name,
                                  (long long)p->subcase, (long long)an);
@@ -1129,8 +1282,9 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
         if (!op2_wanted_subcase(r, p->subcase))
             continue;
         const op2_elayout *L = NULL;
+        int lkind = kind == GM_RES_STRAIN ? GM_RES_STRESS : kind;
         for (size_t l = 0; l < sizeof op2_layouts / sizeof op2_layouts[0]; l++)
-            if (op2_layouts[l].etype == p->w3 && op2_layouts[l].kind == kind
+            if (op2_layouts[l].etype == p->w3 && op2_layouts[l].kind == lkind
                 && op2_layouts[l].num_wide == p->num_wide)
                 L = &op2_layouts[l];
         if (!L || p->format != 1 || op2_is_sort2(t->name, p->tcode)) {
@@ -1144,8 +1298,10 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
                                      t->name, (long long)p->w3, en);
             continue;
         }
+        if (statics)
+            t->what = "static results";
         if (r->o.want_elements)
-            rc = op2_elem_group(r, t, &ps, sel, n, L, kind);
+            rc = op2_elem_group(r, t, &ps, sel, n, L, kind, statics);
     }
     free(done);
     free(sel);
@@ -1466,6 +1622,8 @@ static const char *const op2_ev_tables[] = {
 static const char *const op2_force_tables[] = { "OEF1X", "OEF1", NULL };
 static const char *const op2_stress_tables[] = { "OES1X", "OES1X1", "OES1",
                                                  NULL };
+/* strains: read for result sets only (want_results) */
+static const char *const op2_strain_tables[] = { "OSTR1X", "OSTR1", NULL };
 
 /* Open the table at pos: name record, -1, trailer. */
 static int op2_open_table(op2 *r, int64_t pos, op2_table *t)
@@ -1527,6 +1685,9 @@ static int op2_table_dispatch(op2 *r, op2_table *t)
     } else if (op2_is_one_of(nm, op2_stress_tables)) {
         what = "element stresses";
         rc = op2_h_elem(r, t, GM_RES_STRESS);
+    } else if (r->o.want_results && op2_is_one_of(nm, op2_strain_tables)) {
+        what = "element strains";
+        rc = op2_h_elem(r, t, GM_RES_STRAIN);
     } else if (strcmp(nm, "OGPWG") == 0) {
         what = "grid point weight generator";
         rc = op2_h_ogpwg(r, t);
@@ -1545,6 +1706,8 @@ static int op2_table_dispatch(op2 *r, op2_table *t)
     }
     if (rc)
         return rc;
+    if (t->what)
+        what = t->what;
     /* the table's own line goes before the per-element-type lines */
     gm_table_info *ti = gm_file_add_table(r->f, nm, t->off, t->end - t->off,
                                           what, r->e);
@@ -1738,6 +1901,19 @@ static int op2_finish(op2 *r)
         dst->nmode = m->nmode;
     }
     /* output coordinate systems from the grids */
+    for (int32_t s = 0; f->results && s < f->results->nset; s++)
+        for (int32_t g = 0; g < f->results->set[s].ngridres; g++) {
+            gm_gridres *gr = &f->results->set[s].gridres[g];
+            for (int32_t i = 0, j = 0; i < gr->npoint && j < f->ngrid;) {
+                /* NASTRAN's grids ascend too; else a lookup per point */
+                if (f->grid[j].id == gr->point[i].id)
+                    gr->point[i++].cd = f->grid[j].cd;
+                else if (f->grid[j].id < gr->point[i].id)
+                    j++;
+                else
+                    i++;
+            }
+        }
     if (f->ngrid > 0) {
         for (int32_t s = 0; s < f->nset; s++) {
             gm_modeset *m = &f->set[s];
@@ -1748,7 +1924,7 @@ static int op2_finish(op2 *r)
             }
         }
     }
-    if (f->nset == 0 && f->nmatrix == 0)
+    if (f->nset == 0 && f->nmatrix == 0 && !(f->results && f->results->nset))
         return gm_err_set(r->e, GMSS_E_NOTFOUND,
                           "%s: no modes in the file (no LAMA, eigenvector or "
                           "modal element table%s)", r->path,

@@ -27,6 +27,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bound.h"
 #include "bytes.h"
 
 /* ---- 1. atomic output ---------------------------------------------------- */
@@ -329,6 +330,43 @@ int32_t gm_elem_map_eid(const gm_elem_map *m, const gm_elemres *r, int64_t el)
     return r->eid[m->h5_form ? el : el * m->L->nsub];
 }
 
+/* ---- NaN policy: components that have no bound ---------------------------
+ * The bound module (core/bound.c, method section 8) gives components that
+ * are not linear in the modal coordinates (von Mises, principal stresses,
+ * margins, ...) no bound and stores NaN for them.  The writers write those
+ * NaN as they are; every other NaN or infinity stays an error.  One rule,
+ * bound_comp_nonlinear(), applied to the OP2 name of the component and to
+ * the result's own name for it (HDF5 field names, V1..Vn from punch). */
+int gm_elem_map_no_bound(const gm_elem_map *m, const gm_elemres *r, int32_t c)
+{
+    char cn[GM_NAME_MAX];
+    gm_elem_word(m->L->op2_comps, c, cn, sizeof cn);
+    if (bound_comp_nonlinear(cn) == 1)
+        return 1;
+    int32_t k = m->h5_form ? m->src[c] : c;
+    return r->comp && k >= 0 && k < r->ncomp
+           && bound_comp_nonlinear(r->comp[k]) == 1;
+}
+
+int gm_elem_comp_no_bound(const gm_elemres *r, int32_t k)
+{
+    if (!r || k < 0 || k >= r->ncomp)
+        return 0;
+    if (r->comp && bound_comp_nonlinear(r->comp[k]) == 1)
+        return 1;
+    gm_elem_map m;
+    gm_err e;
+    gm_err_clear(&e);
+    if (gm_elem_map_make(r, &m, &e))
+        return 0;
+    if (!m.h5_form)
+        return gm_elem_map_no_bound(&m, r, k);
+    for (int32_t c = 0; c < m.L->ncomp; c++)
+        if (m.src[c] >= 0 && k >= m.src[c] && k < m.src[c] + m.L->nsub)
+            return gm_elem_map_no_bound(&m, r, c);
+    return 0;
+}
+
 /* ---- 3. the emitter ------------------------------------------------------- */
 
 #define OW_PIECE_WORDS 16386   /* NASTRAN's Fortran record piece */
@@ -361,6 +399,7 @@ typedef struct ow {
     int64_t rec_left, piece_left, piece, piece_words;
     int32_t date[3];
     int skip;                /* skip_unsupported */
+    int allow_no_bound;      /* result sets: NaN allowed where no bound */
     gm_log log;
 } ow;
 
@@ -702,6 +741,9 @@ static int ow_elem_pair(ow *w, const gm_elem_map *m, const gm_elemres *r,
                 double x = gm_elem_map_value(m, r, k, el, s, c);
                 char cn[GM_NAME_MAX];
                 gm_elem_word(L->op2_comps, c, cn, sizeof cn);
+                if (isnan(x) && w->allow_no_bound
+                    && gm_elem_map_no_bound(m, r, c))
+                    continue; /* no bound: written as a float NaN */
                 if (ow_check(w, x, r->etype, h0->subcase, eid, cn))
                     return w->status;
                 if (c == 0 && L->grid_first && (x != floor(x) || fabs(x) > 1e9))
@@ -991,6 +1033,7 @@ int op2_write_results(const char *path, const gm_results *r,
     int rc = ow_open(&w, &of, path, o, e);
     if (rc)
         return rc;
+    w.allow_no_bound = 1; /* result sets: NaN = no bound (see above) */
     if (o->geometry && r->ngrid > 0)
         rc = ow_geom1(&w, r->grid, r->ngrid);
     if (!rc)

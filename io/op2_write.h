@@ -126,6 +126,18 @@ double gm_elem_map_value(const gm_elem_map *m, const gm_elemres *r, int32_t k,
 /* Element id of element el. */
 int32_t gm_elem_map_eid(const gm_elem_map *m, const gm_elemres *r, int64_t el);
 
+/* NaN policy of the result-set writers (doc/formats-writers.md): a
+ * component that has no bound (not linear in the modal coordinates: von
+ * Mises, principal stresses, margins — core/bound.h bound_comp_nonlinear,
+ * method section 8) holds NaN and is written as NaN; any other NaN or
+ * infinity is an error.
+ * gm_elem_map_no_bound: 1 when OP2 component c of the mapped layout, or r's
+ * own name for it, is such a component.
+ * gm_elem_comp_no_bound: the same for component k in r's own order (its
+ * name, or through the layout: V1..Vn by position, HDF5 NAME[j]). */
+int gm_elem_map_no_bound(const gm_elem_map *m, const gm_elemres *r, int32_t c);
+int gm_elem_comp_no_bound(const gm_elemres *r, int32_t k);
+
 /* The i-th whitespace-separated word of list into out (empty when absent). */
 void gm_elem_word(const char *list, int i, char *out, size_t outlen);
 
@@ -161,7 +173,9 @@ void op2_write_opts_default(gm_op2_write_opts *o);
  * Errors: GMSS_E_ARG (NULL r, duplicate subcases, a gridres whose points
  * are NULL or not ascending, unknown quantity, non-finite value or one
  * beyond float32 range in a 4-byte-word file — naming subcase, point or
- * element and component; element results with nmode != 1), GMSS_E_
+ * element and component; NaN is written only for element components that
+ * have no bound, see gm_elem_map_no_bound; element results with nmode !=
+ * 1), GMSS_E_
  * UNSUPPORTED (element type without layout), GMSS_E_IO (exists, cannot
  * create, write failed — e.g. disk full or file size limit), GMSS_E_NOMEM. */
 int op2_write_results(const char *path, const gm_results *r,

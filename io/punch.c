@@ -100,7 +100,10 @@ typedef struct dmig_build {
     dmig_term *term;
 } dmig_build;
 
-enum { RT_NONE = 0, RT_EIGVEC, RT_DISP, RT_FORCE, RT_OTHER };
+enum { RT_NONE = 0, RT_EIGVEC, RT_DISP, RT_FORCE, RT_OTHER, RT_VELO,
+       RT_ACCE, RT_STRESS, RT_STRAIN };
+
+struct sblk;
 
 typedef struct punch_state {
     const char *path;
@@ -120,6 +123,8 @@ typedef struct punch_state {
     int32_t etype_code;
     char etype_name[GM_NAME_MAX];
     char title[128];
+    char subtitle[128], label[128];
+    int block_static;       /* this block is a static result (results) */
     int last_was_label;
     int block_skipped;      /* data of this block are ignored */
     int block_noticed;
@@ -138,6 +143,8 @@ typedef struct punch_state {
     elem_build *el;
     int64_t ndm, capdm;
     dmig_build *dm;
+    int64_t nsb, capsb;
+    struct sblk *sb;        /* static result blocks (want_results) */
     /* pending bulk card */
     int in_card;
     int card_is_dmig;
@@ -445,6 +452,204 @@ static int flush_element(punch_state *s)
     return GMSS_OK;
 }
 
+/* ---- static result blocks (gm_read_opts.want_results) ----------------------
+ * $DISPLACEMENTS / $VELOCITY / $ACCELERATION and $ELEMENT FORCES /
+ * STRESSES / STRAINS blocks without an $EIGENVALUE line: one gm_resultset
+ * per subcase (titles of its first block), one gm_gridres per quantity,
+ * one gm_elemres (nmode 1, components V1..Vn by position) per element
+ * type and kind. */
+
+typedef struct sblk {
+    int32_t subcase;
+    int kind;               /* 0 grid quantity, else GM_RES_* */
+    int32_t qty;            /* GM_QTY_* (kind 0) */
+    int32_t code;           /* element type code */
+    char name[GM_NAME_MAX]; /* element type as punched */
+    int32_t ncomp;          /* values per element record (first record) */
+    int64_t n, cap;
+    int32_t *id, *sub, *pkind;
+    double *val;            /* [n][6] points, [n][ncomp] elements */
+    int64_t first_line;
+} sblk;
+
+static int rtype_static_kind(int rtype)
+{
+    return rtype == RT_FORCE ? GM_RES_FORCE : rtype == RT_STRESS ? GM_RES_STRESS
+           : rtype == RT_STRAIN ? GM_RES_STRAIN : 0;
+}
+
+static sblk *find_sblk(punch_state *s)
+{
+    int kind = rtype_static_kind(s->rtype);
+    int32_t qty = s->rtype == RT_DISP ? GM_QTY_DISPLACEMENT
+                  : s->rtype == RT_VELO ? GM_QTY_VELOCITY
+                  : s->rtype == RT_ACCE ? GM_QTY_ACCELERATION : 0;
+    for (int64_t i = 0; i < s->nsb; i++) {
+        sblk *b = &s->sb[i];
+        if (b->subcase == s->subcase && b->kind == kind && b->qty == qty
+            && (!kind || (b->code == s->etype_code
+                          && strcmp(b->name, s->etype_name) == 0)))
+            return b;
+    }
+    if (grow((void **)&s->sb, &s->capsb, s->nsb + 1, sizeof *s->sb))
+        return NULL;
+    sblk *b = &s->sb[s->nsb++];
+    memset(b, 0, sizeof *b);
+    b->subcase = s->subcase;
+    b->kind = kind;
+    b->qty = qty;
+    b->code = s->etype_code;
+    snprintf(b->name, sizeof b->name, "%s", s->etype_name);
+    b->ncomp = -1;
+    b->first_line = s->rec_line;
+    /* the subcase's result set: titles of its first block */
+    gm_results *res = gm_file_results(s->out, s->e);
+    if (!res)
+        return NULL;
+    if (!gm_results_find_set(res, s->subcase)) {
+        gm_resultset *rs = gm_results_add_set(res, s->e);
+        if (!rs)
+            return NULL;
+        rs->subcase = s->subcase;
+        snprintf(rs->title, sizeof rs->title, "%s", s->title);
+        snprintf(rs->subtitle, sizeof rs->subtitle, "%s", s->subtitle);
+        snprintf(rs->label, sizeof rs->label, "%s", s->label);
+    }
+    return b;
+}
+
+static int flush_static(punch_state *s)
+{
+    sblk *b = find_sblk(s);
+    if (!b)
+        return s->e->status ? s->e->status : nomem(s);
+    int nv = b->kind ? s->rec_n : 6;
+    if (b->kind) {
+        if (b->ncomp < 0)
+            b->ncomp = s->rec_n;
+        if (s->rec_n != b->ncomp)
+            return gm_err_set(s->e, GMSS_E_FORMAT,
+                              "%s: line %lld: element %d (type %s) has %d "
+                              "values, the first element of the block %d",
+                              s->path, (long long)s->rec_line, s->rec_id,
+                              b->name, s->rec_n, b->ncomp);
+    } else {
+        int kind = point_kind(s->rec_type);
+        int ok = kind && (s->rec_n == 6
+                          || (kind != GM_POINT_GRID && s->rec_n == 1));
+        if (!ok || s->cplx)
+            return gm_err_set(s->e, GMSS_E_FORMAT,
+                              "%s: line %lld: point %d (type '%c') has %d "
+                              "values; real static output expects 6 (grid) "
+                              "or 1 (scalar)", s->path,
+                              (long long)s->rec_line, s->rec_id,
+                              s->rec_type ? s->rec_type : ' ', s->rec_n);
+        if (b->n > 0 && s->rec_id <= b->id[b->n - 1])
+            return gm_err_set(s->e, GMSS_E_FORMAT,
+                              "%s: line %lld: point %d after point %d "
+                              "(points must ascend, each once)", s->path,
+                              (long long)s->rec_line, s->rec_id,
+                              b->id[b->n - 1]);
+    }
+    if (b->n >= GM_MAX_POINTS)
+        return gm_err_set(s->e, GMSS_E_LIMIT, "%s: line %lld: more than %d "
+                          "records in a block", s->path,
+                          (long long)s->rec_line, GM_MAX_POINTS);
+    if (b->n == b->cap) {
+        int64_t c = b->cap ? 2 * b->cap : 64;
+        int32_t *id = realloc(b->id, (size_t)c * sizeof *id);
+        if (id)
+            b->id = id;
+        int32_t *sub = realloc(b->sub, (size_t)c * sizeof *sub);
+        if (sub)
+            b->sub = sub;
+        int32_t *pk = realloc(b->pkind, (size_t)c * sizeof *pk);
+        if (pk)
+            b->pkind = pk;
+        size_t per = (size_t)(nv > 0 ? nv : 1);
+        double *v = (size_t)c <= SIZE_MAX / per / sizeof *v
+                    ? realloc(b->val, (size_t)c * per * sizeof *v) : NULL;
+        if (v)
+            b->val = v;
+        if (!id || !sub || !pk || !v)
+            return nomem(s);
+        b->cap = c;
+    }
+    int64_t i = b->n++;
+    b->id[i] = s->rec_id;
+    b->sub[i] = b->kind && i > 0 && b->id[i - 1] == s->rec_id
+                ? b->sub[i - 1] + 1 : 0;
+    b->pkind[i] = b->kind ? 0 : point_kind(s->rec_type);
+    double *v = b->val + (size_t)i * (size_t)(nv > 0 ? nv : 1);
+    for (int k = 0; k < nv; k++)
+        v[k] = k < s->rec_n ? s->rec_v[k] : 0.0;
+    return GMSS_OK;
+}
+
+static int assemble_static(punch_state *s)
+{
+    static const char *const qn[4] = { "", "DISPLACEMENTS", "VELOCITY",
+                                       "ACCELERATION" };
+    static const char *const kn[4] = { "", "ELEMENT FORCES",
+                                       "ELEMENT STRESSES", "ELEMENT STRAINS" };
+    for (int64_t i = 0; i < s->nsb; i++) {
+        sblk *b = &s->sb[i];
+        gm_resultset *rs = gm_results_find_set(s->out->results, b->subcase);
+        char what[96];
+        if (!b->kind) {
+            gm_gridres *g = gm_resultset_add_gridres(rs, s->e);
+            if (!g)
+                return s->e->status;
+            g->quantity = b->qty;
+            g->npoint = (int32_t)b->n;
+            g->point = gm_calloc_array((size_t)(b->n ? b->n : 1),
+                                       sizeof *g->point);
+            g->value = b->val;
+            b->val = NULL;
+            if (!g->point)
+                return nomem(s);
+            for (int64_t k = 0; k < b->n; k++) {
+                g->point[k].id = b->id[k];
+                g->point[k].kind = b->pkind[k];
+                g->point[k].cd = -1;
+            }
+            snprintf(what, sizeof what, "static subcase %d: %lld points",
+                     (int)b->subcase, (long long)b->n);
+            if (!gm_file_add_table(s->out, qn[b->qty], -1, -1, what, s->e))
+                return s->e->status;
+            continue;
+        }
+        gm_elemres *r = gm_resultset_add_elemres(rs, s->e);
+        if (!r)
+            return s->e->status;
+        snprintf(r->table, sizeof r->table, "%s", kn[b->kind]);
+        /* the punch names the type without its leading C (BAR, ELAS2) */
+        snprintf(r->etype, sizeof r->etype, "%s%s",
+                 b->name[0] == 'C' ? "" : "C", b->name);
+        r->etype_code = b->code;
+        r->kind = b->kind;
+        r->ncomp = b->ncomp > 0 ? b->ncomp : 0;
+        r->nitem = b->n;
+        r->nmode = 1;
+        r->comp = gm_calloc_array((size_t)(r->ncomp ? r->ncomp : 1),
+                                  sizeof *r->comp);
+        r->eid = b->id;
+        r->sub = b->sub;
+        r->value = b->val;
+        b->id = b->sub = NULL;
+        b->val = NULL;
+        if (!r->comp)
+            return nomem(s);
+        for (int32_t c = 0; c < r->ncomp; c++)
+            snprintf(r->comp[c], sizeof r->comp[c], "V%d", c + 1);
+        snprintf(what, sizeof what, "%s, static subcase %d: %lld rows",
+                 r->etype, (int)b->subcase, (long long)b->n);
+        if (!gm_file_add_table(s->out, kn[b->kind], -1, -1, what, s->e))
+            return s->e->status;
+    }
+    return GMSS_OK;
+}
+
 static int flush_record(punch_state *s)
 {
     if (!s->have_rec)
@@ -452,6 +657,8 @@ static int flush_record(punch_state *s)
     s->have_rec = 0;
     if (s->block_skipped)
         return GMSS_OK;
+    if (s->block_static)
+        return flush_static(s);
     if (s->rtype == RT_FORCE)
         return flush_element(s);
     return flush_point(s);
@@ -461,8 +668,33 @@ static int flush_record(punch_state *s)
 static int open_block(punch_state *s, int64_t line)
 {
     s->block_skipped = 1;
+    s->block_static = 0;
     char msg[160];
-    if (s->rtype == RT_NONE || s->rtype == RT_OTHER) {
+    int stat_type = s->rtype == RT_DISP || s->rtype == RT_VELO
+                    || s->rtype == RT_ACCE || s->rtype == RT_FORCE
+                    || s->rtype == RT_STRESS || s->rtype == RT_STRAIN;
+    if (!s->has_eig && stat_type && s->o->want_results) {
+        if (s->o->subcase && s->subcase != s->o->subcase)
+            return GMSS_OK;
+        if (s->cplx) {
+            snprintf(msg, sizeof msg, "complex static %s skipped", s->rname);
+            return notice_once(s, "complex-static", msg, line);
+        }
+        if (rtype_static_kind(s->rtype) && s->etype_code == 0
+            && s->etype_name[0] == '\0')
+            return gm_err_set(s->e, GMSS_E_FORMAT,
+                              "%s: line %lld: %s data without an $ELEMENT "
+                              "TYPE = line", s->path, (long long)line,
+                              s->rname);
+        s->block_static = 1;
+        s->block_skipped = 0;
+        return GMSS_OK;
+    }
+    /* the types read for result sets only are skipped as before */
+    int other = s->rtype == RT_NONE || s->rtype == RT_OTHER
+                || s->rtype == RT_VELO || s->rtype == RT_ACCE
+                || s->rtype == RT_STRESS || s->rtype == RT_STRAIN;
+    if (other) {
         snprintf(msg, sizeof msg, "result block '%s' skipped (gmss reads "
                  "EIGENVECTOR, modal DISPLACEMENTS and ELEMENT FORCES)",
                  s->rtype == RT_NONE ? "(untitled)" : s->rname);
@@ -538,6 +770,11 @@ static int add_values(punch_state *s, const char *l, size_t n, int64_t line)
                               s->rec_id, GM_PUNCH_MAX_RECORD);
         double v;
         int rc = parse_nastran_real(f, fl, &v);
+        if (rc && s->block_static && rtype_static_kind(s->rtype) && fl == 3
+            && strncasecmp(f, "NaN", 3) == 0) {
+            v = NAN; /* a component without a bound (result sets) */
+            rc = 0;
+        }
         if (rc) {
             char cell[24];
             snprintf(cell, sizeof cell, "%.*s", (int)fl, f);
@@ -683,10 +920,12 @@ static int dollar_line(punch_state *s, const char *l, size_t n, int64_t line)
         s->etype_name[0] = '\0';
         s->block_noticed = 0;
         header_text(s->title, sizeof s->title, l, n);
+        s->subtitle[0] = s->label[0] = '\0';
         s->any_content = 1;
     } else if (starts(l, n, "$SUBTITLE")) {
-        /* not kept */
+        header_text(s->subtitle, sizeof s->subtitle, l, n);
     } else if (starts(l, n, "$LABEL")) {
+        header_text(s->label, sizeof s->label, l, n);
         s->last_was_label = 1;
     } else if (starts(l, n, "$REAL-IMAGINARY OUTPUT")) {
         s->cplx = 1;
@@ -734,6 +973,19 @@ static int dollar_line(punch_state *s, const char *l, size_t n, int64_t line)
     } else if (starts(l, n, "$ELEMENT FORCES")) {
         s->rtype = RT_FORCE;
         snprintf(s->rname, sizeof s->rname, "ELEMENT FORCES");
+    } else if (was_label && s->in_result
+               && (starts(l, n, "$VELOCITY") || starts(l, n, "$ACCELERATION")
+                   || starts(l, n, "$ELEMENT STRESSES")
+                   || starts(l, n, "$ELEMENT STRAINS"))) {
+        /* read for result sets; otherwise skipped like any other block */
+        s->rtype = starts(l, n, "$VELOCITY") ? RT_VELO
+                   : starts(l, n, "$ACCELERATION") ? RT_ACCE
+                   : starts(l, n, "$ELEMENT STRESSES") ? RT_STRESS
+                                                        : RT_STRAIN;
+        const char *a = l + 1;
+        size_t len = n - 1;
+        trim(&a, &len);
+        snprintf(s->rname, sizeof s->rname, "%.*s", (int)len, a);
     } else if (was_label && s->in_result) {
         s->rtype = RT_OTHER;
         const char *a = l + 1;
@@ -1370,7 +1622,7 @@ static int assemble(punch_state *s)
     for (int64_t i = 0; i < s->ndm; i++)
         if ((st = assemble_dmig(s, &s->dm[i])))
             return st;
-    return GMSS_OK;
+    return assemble_static(s);
 }
 
 static void state_free(punch_state *s)
@@ -1388,6 +1640,13 @@ static void state_free(punch_state *s)
     for (int64_t i = 0; i < s->ndm; i++)
         free(s->dm[i].term);
     free(s->dm);
+    for (int64_t i = 0; i < s->nsb; i++) {
+        free(s->sb[i].id);
+        free(s->sb[i].sub);
+        free(s->sb[i].pkind);
+        free(s->sb[i].val);
+    }
+    free(s->sb);
     free(s->field);
 }
 

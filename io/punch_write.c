@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "csv_write.h"
+#include "op2_write.h"
 
 #define PCH_TEXT_COLS 72
 #define PCH_FIELD 18
@@ -52,8 +53,11 @@ static void pch_values(const pch *p, char *buf, size_t len, const double *v,
     size_t off = 0;
     buf[0] = 0;
     for (int k = 0; k < nv && off < len; k++) {
-        int n = snprintf(buf + off, len - off, "%*.*E", PCH_FIELD, p->digits,
-                         v[k]);
+        /* NaN (a component without a bound, result sets only): "NaN" */
+        int n = isnan(v[k]) ? snprintf(buf + off, len - off, "%*s", PCH_FIELD,
+                                       "NaN")
+                            : snprintf(buf + off, len - off, "%*.*E",
+                                       PCH_FIELD, p->digits, v[k]);
         if (n < 0)
             break;
         off += (size_t)n;
@@ -255,14 +259,20 @@ int punch_write_results(const gm_results *r, const char *path,
                                       er->etype, (int)er->eid[i],
                                       (int)er->sub[i]);
             for (size_t k = 0; k < (size_t)er->nitem * er->ncomp; k++)
-                if (!isfinite(er->value[k]))
+                if (!isfinite(er->value[k])
+                    && !(isnan(er->value[k])
+                         && gm_elem_comp_no_bound(er,
+                                                  (int32_t)(k % er->ncomp))))
                     return gm_err_set(e, GMSS_E_ARG, "punch write %s: subcase "
-                                      "%d %s element %d component %d is not "
-                                      "finite (a component with no bound "
-                                      "cannot be punched)", path,
+                                      "%d %s element %d component %d (%s) is "
+                                      "%s (only components without a bound "
+                                      "may be NaN)", path,
                                       (int)rs->subcase, er->etype,
                                       (int)er->eid[k / er->ncomp],
-                                      (int)(k % er->ncomp) + 1);
+                                      (int)(k % er->ncomp) + 1,
+                                      er->comp ? er->comp[k % er->ncomp] : "?",
+                                      isnan(er->value[k]) ? "NaN"
+                                                          : "infinite");
         }
     }
     gm_textout w;
@@ -282,6 +292,13 @@ int punch_write_results(const gm_results *r, const char *path,
                      (int)rs->subcase);
             for (int32_t q = 0; q < gr->npoint; q++) {
                 const double *v = gr->value + (size_t)q * 6;
+                int kind = gr->point[q].kind;
+                if (kind == GM_POINT_SCALAR || kind == GM_POINT_EXTRA) {
+                    pch_values(&p, vals, sizeof vals, v, 1);
+                    pch_line(&p, "%10d       %c%s", (int)gr->point[q].id,
+                             kind == GM_POINT_SCALAR ? 'S' : 'E', vals);
+                    continue;
+                }
                 pch_values(&p, vals, sizeof vals, v, 3);
                 pch_line(&p, "%10d       G%s", (int)gr->point[q].id, vals);
                 pch_values(&p, vals, sizeof vals, v + 3, 3);

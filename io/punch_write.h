@@ -54,12 +54,15 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
 
 /* Write result sets (bounds) as punch blocks, one subcase per set:
  * $DISPLACEMENTS / $VELOCITY / $ACCELERATION blocks of every grid result
- * (grid lines T1 T2 T3, -CONT- R1 R2 R3) and $ELEMENT FORCES / STRESSES /
+ * (grid lines T1 T2 T3, -CONT- R1 R2 R3; scalar / extra points one value
+ * on an "S" / "E" line, as in mode sets) and $ELEMENT FORCES / STRESSES /
  * STRAINS blocks of every element result (nmode 1), titled with the set's
  * title, subtitle and label.  Every value is checked before the file is
  * created; written as <path>.part and renamed when complete (an existing
  * file is replaced: callers decide about force).  Errors: GMSS_E_ARG
- * (NULL, a newline in a title, unknown quantity, a non-finite value, an
+ * (NULL, a newline in a title, unknown quantity, a non-finite value other
+ * than NaN in an element component without a bound (gm_elem_comp_no_bound,
+ * written as the field "NaN", which io/punch.c reads back), an
  * element result with nmode != 1), GMSS_E_UNSUPPORTED (sub-locations),
  * GMSS_E_IO. */
 int punch_write_results(const gm_results *r, const char *path,

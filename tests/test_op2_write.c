@@ -35,6 +35,7 @@
 #include "op2.h"
 #include "op2_write.h"
 #include "punch.h"
+#include "results_compare.h"
 
 static char tmpdir[] = "/tmp/gmss_test_op2_write_XXXXXX";
 
@@ -401,6 +402,94 @@ static int check_elem_record(const drec *d, const gm_elemres *er, int nsub,
             }
     }
     return bad;
+}
+
+
+/* ---- round trip of result sets through io/op2.c (issue #5) -------------- */
+
+static void test_results_roundtrip(void)
+{
+    gm_results r;
+    rt_make(&r, 1);
+    gm_err e;
+    gm_err_clear(&e);
+    char path[512], why[512];
+    path_in(path, sizeof path, "rt.op2");
+    int rc = op2_write_results(path, &r, NULL, &e);
+    CHECK(rc == GMSS_OK, "round trip: 3 bound cases with NaN (no bound) "
+          "components written to OP2 (%s)", e.msg);
+    gm_read_opts ro;
+    gm_read_opts_default(&ro);
+    ro.want_results = 1;
+    gm_file f;
+    rc = gm_op2_read(path, &ro, &f, &e);
+    CHECK(rc == GMSS_OK && f.nset == 0 && f.ngrid == 4,
+          "io/op2.c reads the result file (want_results): no mode sets, "
+          "4 grids (rc %d: %s)", rc, e.msg);
+    rt_stats st;
+    int bad = rt_compare(&r, f.results, RT_F32, 0, &st, why, sizeof why);
+    CHECK(bad == 0 && st.values > 500 && st.nan > 50,
+          "io/op2.c reads back every subcase, title, subtitle, label, point, "
+          "element id, sub-row, component name and value as the float32 of "
+          "the input, NaN where no bound (%ld values, %ld NaN, %ld ids): %s",
+          st.values, st.nan, st.ids, why);
+    int nstat = 0;
+    for (int i = 0; i < f.ntable; i++)
+        nstat += strcmp(f.table[i].what, "static results") == 0;
+    CHECK(nstat >= 6, "the inventory names OUGV1 x3, OEF1X, OES1X1, OSTR1X "
+          "as static results (%d)", nstat);
+    gm_file_free(&f);
+
+    /* one subcase selected */
+    ro.subcase = 22;
+    rc = gm_op2_read(path, &ro, &f, &e);
+    CHECK(rc == GMSS_OK && f.results && f.results->nset == 1
+              && f.results->set[0].subcase == 22
+              && f.results->set[0].ngridres == 3,
+          "subcase 22 alone: one set with its 3 grid quantities (rc %d)", rc);
+    gm_file_free(&f);
+    ro.subcase = 0;
+
+    /* 64-bit big-endian: doubles back exactly */
+    gm_op2_write_opts o;
+    op2_write_opts_default(&o);
+    o.word_bytes = 8;
+    o.big_endian = 1;
+    path_in(path, sizeof path, "rt64.op2");
+    rc = op2_write_results(path, &r, &o, &e);
+    if (!rc)
+        rc = gm_op2_read(path, &ro, &f, &e);
+    bad = rc ? 1 : rt_compare(&r, f.results, RT_F64, 0, &st, why, sizeof why);
+    CHECK(rc == GMSS_OK && bad == 0, "64-bit big-endian OP2: every value back "
+          "exactly (%ld values): %s %s", st.values, e.msg, why);
+    gm_file_free(&f);
+
+    /* mode-set reading unchanged: without want_results it holds no modes */
+    path_in(path, sizeof path, "rt.op2");
+    rc = gm_op2_read(path, NULL, &f, &e);
+    CHECK(rc == GMSS_E_NOTFOUND && !f.results,
+          "default read of the result file: GMSS_E_NOTFOUND, no results "
+          "(rc %d)", rc);
+    gm_file_free(&f);
+
+    /* NaN outside the no-bound components stays an error */
+    char pbad[512];
+    path_in(pbad, sizeof pbad, "rt_bad.op2");
+    gm_elemres *bar = &r.set[0].elemres[0]; /* CBAR forces: linear */
+    bar->value[6] = NAN;
+    rc = op2_write_results(pbad, &r, NULL, &e);
+    CHECK(rc == GMSS_E_ARG && strstr(e.msg, "NaN") && strstr(e.msg, "AF")
+              && access(pbad, F_OK) != 0,
+          "NaN in CBAR AF (a bounded component) refused, no file (%s)", e.msg);
+    bar->value[6] = 1.0;
+    gm_elemres *rod = &r.set[0].elemres[1]; /* CROD stress, AMS: no bound */
+    rod->value[1] = INFINITY;
+    rc = op2_write_results(pbad, &r, NULL, &e);
+    CHECK(rc == GMSS_E_ARG && strstr(e.msg, "infinite")
+              && access(pbad, F_OK) != 0,
+          "infinite margin (no-bound component) refused too (%s)", e.msg);
+    rod->value[1] = NAN;
+    gm_results_free(&r);
 }
 
 /* Expectations for tests/peer_check_op2.py, from the inputs. */
@@ -1131,6 +1220,7 @@ int main(void)
         return 1;
     }
     test_results();
+    test_results_roundtrip();
     test_modesets();
     test_convert_h5();
     test_convert_punch();
