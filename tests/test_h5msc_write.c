@@ -32,6 +32,7 @@
 #include "h5msc_write.h"
 #include "op2.h"
 #include "op2_write.h"
+#include "results_compare.h"
 
 static char tmpdir[] = "/tmp/gmss_test_h5msc_write_XXXXXX";
 
@@ -636,6 +637,106 @@ static void test_results(void)
 
 /* ---- atomic output -------------------------------------------------------- */
 
+
+/* ---- round trip of result sets through io/h5msc.c (issue #5) ------------ */
+
+static char *read_vlen_text(hid_t f, const char *dpath)
+{
+    hid_t d = H5Dopen2(f, dpath, H5P_DEFAULT);
+    if (d < 0)
+        return NULL;
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, H5T_VARIABLE);
+    H5Tset_cset(t, H5T_CSET_UTF8);
+    char *v = NULL, *out = NULL;
+    if (H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) >= 0 && v) {
+        out = strdup(v);
+        H5free_memory(v);
+    }
+    H5Tclose(t);
+    H5Dclose(d);
+    return out;
+}
+
+static void test_results_roundtrip(void)
+{
+    gm_results r;
+    rt_make(&r, 1);
+    gm_err e;
+    gm_err_clear(&e);
+    char path[512], why[512];
+    path_in(path, sizeof path, "rt.h5");
+    int rc = h5msc_write_results(path, &r, NULL, &e);
+    CHECK(rc == GMSS_OK, "round trip: 3 bound cases with NaN (no bound) "
+          "components written to HDF5 (%s)", e.msg);
+    gm_read_opts ro;
+    gm_read_opts_default(&ro);
+    ro.want_results = 1;
+    gm_file f;
+    rc = gm_h5msc_read(path, &ro, &f, &e);
+    CHECK(rc == GMSS_OK && f.nset == 0 && f.ngrid == 4,
+          "io/h5msc.c reads the result file (want_results): no mode sets, "
+          "4 grids (rc %d: %s)", rc, e.msg);
+    rt_stats st;
+    int bad = rc ? 1 : rt_compare(&r, f.results, RT_EXACT, 0, &st, why,
+                                  sizeof why);
+    CHECK(bad == 0 && st.values > 400 && st.nan > 20,
+          "io/h5msc.c reads back every subcase, title, subtitle, label, "
+          "point (kind from SPOINT), element id, MSC field and value as the "
+          "identical double, NaN where no bound (%ld values, %ld NaN, %ld "
+          "ids, %ld fields)", st.values, st.nan, st.ids, st.names);
+    if (bad)
+        printf("# %s\n", why);
+    CHECK(st.dropped > 0, "plate stress angle / principal / von Mises have "
+          "no MSC field: %ld values not in the file (documented)",
+          st.dropped);
+    gm_file_free(&f);
+
+    /* the NaN are in the file (HDF5 library), and named in /GMSS */
+    hid_t h = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    const char *fn[2] = {"MSA", "A"};
+    const int cnt[2] = {1, 1};
+    long nrow = 0;
+    double *v = h >= 0 ? read_fields(h, "/NASTRAN/RESULT/ELEMENTAL/STRESS/ROD",
+                                     fn, cnt, 2, &nrow) : NULL;
+    int nnan = 0, nfin = 0;
+    for (long i = 0; v && i < nrow; i++) {
+        nnan += isnan(v[2 * i]) != 0;
+        nfin += isfinite(v[2 * i + 1]) != 0;
+    }
+    CHECK(v && nrow > 0 && nnan == nrow && nfin == nrow,
+          "STRESS/ROD: MSA (margin, no bound) is NaN in all %ld rows, A "
+          "finite", nrow);
+    free(v);
+    char *nb = h >= 0 ? read_vlen_text(h, "/GMSS/NO_BOUND") : NULL;
+    CHECK(nb && strstr(nb, "/NASTRAN/RESULT/ELEMENTAL/STRESS/ROD MSA\n")
+              && strstr(nb, "/NASTRAN/RESULT/ELEMENTAL/STRESS/BAR MAXA\n")
+              && strstr(nb, "STRAIN/ROD MST\n")
+              && !strstr(nb, "ELEMENT_FORCE"),
+          "/GMSS/NO_BOUND names the no-bound fields (ROD MSA, BAR MAXA, "
+          "strain ROD MST; no force field)");
+    free(nb);
+    if (h >= 0)
+        H5Fclose(h);
+
+    /* without want_results: the mode-set reader's error as before */
+    rc = gm_h5msc_read(path, NULL, &f, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "EIGENVALUE"),
+          "default read of the result file: EIGENVALUE missing, as before "
+          "(%s)", e.msg);
+    gm_file_free(&f);
+
+    /* NaN in a bounded component stays an error */
+    char pbad[512];
+    path_in(pbad, sizeof pbad, "rt_bad.h5");
+    r.set[1].elemres[0].value[0] = NAN; /* CBAR BM1A */
+    rc = h5msc_write_results(pbad, &r, NULL, &e);
+    CHECK(rc == GMSS_E_ARG && strstr(e.msg, "NaN")
+              && access(pbad, F_OK) != 0,
+          "NaN in CBAR BM1A refused, no file (%s)", e.msg);
+    gm_results_free(&r);
+}
+
 static int count_tmp(void)
 {
     DIR *d = opendir(tmpdir);
@@ -736,6 +837,7 @@ int main(void)
     test_modesets();
     test_convert();
     test_results();
+    test_results_roundtrip();
     test_atomic();
     if (!getenv("GMSS_KEEP_TMP"))
         rm_tree();
