@@ -490,6 +490,17 @@ static void test_results_roundtrip(void)
           "infinite margin (no-bound component) refused too (%s)", e.msg);
     rod->value[1] = NAN;
     gm_results_free(&r);
+
+    /* for the by-hand pyNastran check (tests/peer_check_rt_op2.py): the
+       same cases without CBEAM / CQUAD4-144 (pyNastran refuses a subcase
+       holding CQUAD4 centre (33) and corner (144) stresses together) */
+    rt_make(&r, 0);
+    gm_err_clear(&e);
+    path_in(path, sizeof path, "rt_pn.op2");
+    rc = op2_write_results(path, &r, NULL, &e);
+    CHECK(rc == GMSS_OK, "rt_pn.op2 written for the pyNastran check (%s)",
+          e.msg);
+    gm_results_free(&r);
 }
 
 /* Expectations for tests/peer_check_op2.py, from the inputs. */
