@@ -257,7 +257,9 @@ GMSS_API gmss_status gmss_file_read(gmss_session *s, const char *path,
     }
     gm_err e;
     gm_err_clear(&e);
-    int st = gm_read_any(path, &s->read, &h->f, &e);
+    gm_read_opts ro = s->read;
+    ro.want_results = 1; /* result sets too (gmss_resultset_*) */
+    int st = gm_read_any(path, &ro, &h->f, &e);
     if (st) {
         free(h);
         return fail_err(&e);
@@ -605,6 +607,155 @@ GMSS_API gmss_status gmss_elemres_values(const gmss_file *h, int32_t subcase,
         *sub = r->sub;
     if (values)
         *values = r->value + mode_index * (size_t)r->nitem * (size_t)r->ncomp;
+    return GMSS_OK;
+}
+
+/* ---- result sets ------------------------------------------------------------ */
+
+static gmss_status get_rset(const gmss_file *h, size_t idx,
+                            const gm_resultset **out, const char *fn)
+{
+    if (!h)
+        return fail(GMSS_E_ARG, "%s: file is NULL", fn);
+    int32_t n = h->f.results ? h->f.results->nset : 0;
+    gmss_status st = index_check(idx, n, fn, "result set");
+    if (st)
+        return st;
+    *out = &h->f.results->set[idx];
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_resultset_count(const gmss_file *h, size_t *n)
+{
+    NEED(h && n, "gmss_resultset_count");
+    *n = h->f.results ? (size_t)h->f.results->nset : 0;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_resultset_info(const gmss_file *h, size_t idx,
+                                         int32_t *subcase, const char **title,
+                                         const char **subtitle,
+                                         const char **label, size_t *ngrid,
+                                         size_t *nelem)
+{
+    const gm_resultset *r = NULL;
+    gmss_status st = get_rset(h, idx, &r, "gmss_resultset_info");
+    if (st)
+        return st;
+    if (subcase)
+        *subcase = r->subcase;
+    if (title)
+        *title = r->title;
+    if (subtitle)
+        *subtitle = r->subtitle;
+    if (label)
+        *label = r->label;
+    if (ngrid)
+        *ngrid = (size_t)r->ngridres;
+    if (nelem)
+        *nelem = (size_t)r->nelemres;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_resultset_grid(const gmss_file *h, size_t idx,
+                                         size_t g, int32_t *quantity,
+                                         size_t *npoint, const double **values)
+{
+    const gm_resultset *r = NULL;
+    gmss_status st = get_rset(h, idx, &r, "gmss_resultset_grid");
+    if (!st)
+        st = index_check(g, r->ngridres, "gmss_resultset_grid",
+                         "grid quantity");
+    if (st)
+        return st;
+    const gm_gridres *gr = &r->gridres[g];
+    if (quantity)
+        *quantity = gr->quantity;
+    if (npoint)
+        *npoint = (size_t)gr->npoint;
+    if (values)
+        *values = gr->value;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_resultset_grid_points(const gmss_file *h,
+                                                size_t idx, size_t g,
+                                                size_t cap, int32_t *id,
+                                                int32_t *kind)
+{
+    const gm_resultset *r = NULL;
+    gmss_status st = get_rset(h, idx, &r, "gmss_resultset_grid_points");
+    if (!st)
+        st = index_check(g, r->ngridres, "gmss_resultset_grid_points",
+                         "grid quantity");
+    if (st)
+        return st;
+    const gm_gridres *gr = &r->gridres[g];
+    if (cap < (size_t)gr->npoint)
+        return fail(GMSS_E_ARG, "gmss_resultset_grid_points: cap %zu < %d "
+                    "points", cap, gr->npoint);
+    for (int32_t i = 0; i < gr->npoint; i++) {
+        if (id)
+            id[i] = gr->point[i].id;
+        if (kind)
+            kind[i] = gr->point[i].kind;
+    }
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_resultset_elem(const gmss_file *h, size_t idx,
+                                         size_t b, const char **table,
+                                         const char **etype, int32_t *kind,
+                                         int32_t *ncomp, int64_t *nitem,
+                                         const int32_t **eid,
+                                         const int32_t **sub,
+                                         const double **values)
+{
+    const gm_resultset *r = NULL;
+    gmss_status st = get_rset(h, idx, &r, "gmss_resultset_elem");
+    if (!st)
+        st = index_check(b, r->nelemres, "gmss_resultset_elem",
+                         "element-result block");
+    if (st)
+        return st;
+    const gm_elemres *er = &r->elemres[b];
+    if (table)
+        *table = er->table;
+    if (etype)
+        *etype = er->etype;
+    if (kind)
+        *kind = er->kind;
+    if (ncomp)
+        *ncomp = er->ncomp;
+    if (nitem)
+        *nitem = er->nitem;
+    if (eid)
+        *eid = er->eid;
+    if (sub)
+        *sub = er->sub;
+    if (values)
+        *values = er->value;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_resultset_elem_component(const gmss_file *h,
+                                                   size_t idx, size_t b,
+                                                   int32_t comp,
+                                                   const char **name)
+{
+    const gm_resultset *r = NULL;
+    gmss_status st = get_rset(h, idx, &r, "gmss_resultset_elem_component");
+    if (!st)
+        st = index_check(b, r->nelemres, "gmss_resultset_elem_component",
+                         "element-result block");
+    if (st)
+        return st;
+    NEED(name, "gmss_resultset_elem_component");
+    const gm_elemres *er = &r->elemres[b];
+    if (comp < 0 || comp >= er->ncomp)
+        return fail(GMSS_E_ARG, "gmss_resultset_elem_component: component %d "
+                    "out of range (%d present)", comp, er->ncomp);
+    *name = er->comp[comp];
     return GMSS_OK;
 }
 
@@ -1213,6 +1364,12 @@ static const gmss_api api_ = {
     .run_job = gmss_run_job,
     .convert = gmss_convert,
     .srs_csv = gmss_srs_csv,
+    .resultset_count = gmss_resultset_count,
+    .resultset_info = gmss_resultset_info,
+    .resultset_grid = gmss_resultset_grid,
+    .resultset_grid_points = gmss_resultset_grid_points,
+    .resultset_elem = gmss_resultset_elem,
+    .resultset_elem_component = gmss_resultset_elem_component,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

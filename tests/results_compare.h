@@ -37,14 +37,14 @@
 
 enum { RT_F32 = 1, RT_EXACT = 2, RT_PUNCH = 3, RT_F64 = 4 };
 
-static double rt_value(int set, int id, int sub, int c)
+static inline double rt_value(int set, int id, int sub, int c)
 {
     /* spread over magnitudes, not float32-exact */
     return sin(1.0 + 7.0 * set + 0.37 * id + 0.11 * sub + 1.3 * c)
            * pow(10.0, (double)(c % 3) - 1.0);
 }
 
-static void rt_elem(gm_resultset *rs, const char *table, const char *etype,
+static inline void rt_elem(gm_resultset *rs, const char *table, const char *etype,
                     int code, int kind, const char *comps, int nel, int nsub,
                     int eid0, int set)
 {
@@ -88,7 +88,7 @@ static void rt_elem(gm_resultset *rs, const char *table, const char *etype,
 }
 
 /* sub_rows: also CBEAM and CQUAD4-144 (the punch layout has no sub-rows) */
-static void rt_make(gm_results *r, int sub_rows)
+static inline void rt_make(gm_results *r, int sub_rows)
 {
     gm_err e;
     gm_err_clear(&e);
@@ -158,7 +158,7 @@ static void rt_make(gm_results *r, int sub_rows)
     }
 }
 
-static double rt_expect(double v, int mode, int digits)
+static inline double rt_expect(double v, int mode, int digits)
 {
     if (isnan(v) || mode == RT_EXACT || mode == RT_F64)
         return v;
@@ -169,12 +169,12 @@ static double rt_expect(double v, int mode, int digits)
     return strtod(b, NULL);
 }
 
-static int rt_same(double got, double want)
+static inline int rt_same(double got, double want)
 {
     return (isnan(got) && isnan(want)) || got == want;
 }
 
-static const gm_elemres *rt_find(const gm_resultset *s, int code, int kind)
+static inline const gm_elemres *rt_find(const gm_resultset *s, int code, int kind)
 {
     for (int32_t j = 0; j < s->nelemres; j++)
         if (s->elemres[j].etype_code == code && s->elemres[j].kind == kind)
@@ -187,7 +187,7 @@ typedef struct rt_stats {
 } rt_stats;
 
 /* 0 when got matches want (stored as mode); else 1 with why[] filled. */
-static int rt_compare(const gm_results *want, const gm_results *got, int mode,
+static inline int rt_compare(const gm_results *want, const gm_results *got, int mode,
                       int digits, rt_stats *st, char *why, size_t wl)
 {
     memset(st, 0, sizeof *st);

@@ -8,6 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include "h5msc_write.h"
+#include "punch_write.h"
+#include "results_compare.h"
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -154,6 +157,7 @@ static void peer_checks(const char *shared)
     CHECK(rc == 0, "gmss info modes_elements.op2 exits 0 (%s)", err_);
     CHECK(strstr(out_, "format: op2") != NULL, "info says op2");
     CHECK(strstr(out_, "LAMA") != NULL, "info lists the LAMA table");
+
     CHECK(strstr(out_, "OEF1X") && strstr(out_, "CBAR"),
           "info lists OEF1X CBAR element results");
     CHECK(strstr(out_, "42 points") != NULL, "42 points in the subcase");
@@ -1090,6 +1094,53 @@ static void verify_member_ratios(const char *ddir, const char *json)
     gm_file_free(&pf);
 }
 
+/* ---- gmss info on result files written by gmss (issue #5, readback) ------
+ * The three writers write the same bound cases (tests/results_compare.h);
+ * gmss info lists each file's result sets: subcases, titles, grid
+ * quantities, element types, the values without a bound. */
+static void info_result_files(void)
+{
+    char dir[] = "/tmp/gmss_cli_rs_XXXXXX";
+    if (!mkdtemp(dir)) {
+        CHECK(0, "scratch dir for result files");
+        return;
+    }
+    gm_results r;
+    rt_make(&r, 0);
+    gm_err e;
+    gm_err_clear(&e);
+    static const char *const ext[3] = {"op2", "h5", "pch"};
+    for (int k = 0; k < 3; k++) {
+        char p[512], args[1024];
+        snprintf(p, sizeof p, "%s/bounds.%s", dir, ext[k]);
+        int rc = k == 0 ? op2_write_results(p, &r, NULL, &e)
+                 : k == 1 ? h5msc_write_results(p, &r, NULL, &e)
+                          : punch_write_results(&r, p, NULL, &e);
+        CHECK(rc == GMSS_OK, "bounds.%s written (%s)", ext[k], e.msg);
+        snprintf(args, sizeof args, "info '%s'", p);
+        rc = run(args);
+        const char *bar = k == 1 ? "STRESS/BAR" : k == 0 ? "OES1X1" : "CBAR";
+        CHECK(rc == 0 && strstr(out_, "result sets (bound cases): 3")
+                  && strstr(out_, "subcase 21 \"GMSS BOUND LIFTOFF\"")
+                  && strstr(out_, "subcase 23 \"GMSS BOUND MECO\"")
+                  && strstr(out_, "subtitle: LV RSS / SC ABS / TUNING "
+                                  "GLOBAL 1.01")
+                  && strstr(out_, "velocity     4 points")
+                  && strstr(out_, "acceleration 4 points")
+                  && strstr(out_, bar) && strstr(out_, "CELAS2")
+                  && strstr(out_, "values without a bound (NaN)"),
+              "gmss info bounds.%s lists the 3 result sets, titles, grid "
+              "quantities, element types and the NaN (no bound) values "
+              "(rc %d: %s)", ext[k], rc, err_);
+        if (rc != 0 || !strstr(out_, "result sets (bound cases): 3"))
+            printf("# %s\n", out_);
+        unlink(p);
+    }
+    gm_results_free(&r);
+    rmdir(dir);
+}
+/* ---- end of gmss info on result files ---------------------------------- */
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -1265,13 +1316,22 @@ int main(void)
            holds result sets, not modes: the reader says so) */
         snprintf(args, sizeof args, "info '%s/gmss_sample.op2'", ddir);
         rc = run(args);
-        CHECK(strstr(out_, "OUGV1") != NULL || strstr(err_, "no modes"),
-              "gmss info on the written OP2 lists its tables (%s)", err_);
+        CHECK(rc == 0 && strstr(out_, "OUGV1") != NULL &&
+                  strstr(out_, "result sets (bound cases)"),
+              "gmss info on the written OP2 lists its tables and result "
+              "sets (%s)", err_);
+        snprintf(args, sizeof args, "info '%s/gmss_sample.h5'", ddir);
+        rc = run(args);
+        CHECK(rc == 0 && strstr(out_, "result sets (bound cases)") &&
+                  strstr(out_, "acceleration"),
+              "gmss info on the written HDF5 lists its result sets (%s)",
+              err_);
         /* the punch result sets: displacement / acceleration blocks the
-           project's punch reader recognises (and skips: not modes) */
+           project's punch reader reads back as result sets */
         snprintf(args, sizeof args, "info '%s/gmss_sample.pch'", ddir);
         rc = run(args);
-        CHECK(rc == 0 && strstr(out_, "DISPLACEMENTS block") &&
+        CHECK(rc == 0 && strstr(out_, "result sets (bound cases)") &&
+                  strstr(out_, "DISPLACEMENTS") &&
                   strstr(out_, "ACCELERATION"),
               "punch result sets hold displacement and acceleration blocks");
         /* the job file written by the demo runs again with gmss run */
@@ -1337,6 +1397,7 @@ int main(void)
     }
 
     srs_standalone_checks(); /* gmss srs --input (the issue #5 block) */
+    info_result_files(); /* readback: gmss info on result files */
 
     const char *shared = check_shared_dir();
     if (shared)

@@ -5,6 +5,7 @@
  */
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -116,6 +117,58 @@ static const char *kind_name(int32_t kind)
     return "result";
 }
 
+/* ---- gmss info: result sets (bound cases) ----------------------------------
+ * One block per result set: subcase, title, subtitle, label, grid
+ * quantities with their point counts, element-result blocks with the
+ * number of values that have no bound (NaN). */
+static void info_resultsets(const gmss_file *f)
+{
+    size_t nrs = 0;
+    gmss_resultset_count(f, &nrs);
+    if (nrs == 0)
+        return;
+    static const char *const qn[4] = {"?", "displacement", "velocity",
+                                      "acceleration"};
+    printf("result sets (bound cases): %zu\n", nrs);
+    for (size_t i = 0; i < nrs; i++) {
+        int32_t sc = 0;
+        const char *title = "", *subtitle = "", *label = "";
+        size_t ngr = 0, nel = 0;
+        gmss_resultset_info(f, i, &sc, &title, &subtitle, &label, &ngr, &nel);
+        printf("  subcase %d%s%s%s\n", sc, *title ? " \"" : "", title,
+               *title ? "\"" : "");
+        if (*subtitle)
+            printf("    subtitle: %s\n", subtitle);
+        if (*label)
+            printf("    label: %s\n", label);
+        for (size_t g = 0; g < ngr; g++) {
+            int32_t q = 0;
+            size_t np = 0;
+            gmss_resultset_grid(f, i, g, &q, &np, NULL);
+            printf("    %-12s %zu points\n", q >= 1 && q <= 3 ? qn[q] : qn[0],
+                   np);
+        }
+        if (nel)
+            printf("    element results: %zu blocks\n", nel);
+        for (size_t b = 0; b < nel; b++) {
+            const char *table = "", *etype = "";
+            int32_t kind = 0, ncomp = 0;
+            int64_t nitem = 0;
+            const double *v = NULL;
+            gmss_resultset_elem(f, i, b, &table, &etype, &kind, &ncomp,
+                                &nitem, NULL, NULL, &v);
+            long nnan = 0;
+            for (int64_t k = 0; v && k < nitem * ncomp; k++)
+                nnan += isnan(v[k]) != 0;
+            printf("      %-16s %-8s %-6s %lld rows x %d components", table,
+                   etype, kind_name(kind), (long long)nitem, ncomp);
+            if (nnan)
+                printf(", %ld values without a bound (NaN)", nnan);
+            printf("\n");
+        }
+    }
+}
+
 static int cmd_info(int argc, char **argv)
 {
     if (argc != 2)
@@ -188,6 +241,9 @@ static int cmd_info(int argc, char **argv)
                    etype, kind_name(kind), (long long)nitem, ncomp);
         }
     }
+    /* ---- result sets (bound files gmss writes, static subcases) ---- */
+    info_resultsets(f);
+    /* ---- end of result sets ---- */
     size_t ng = 0, nmat = 0, nser = 0, nnot = 0;
     gmss_grid_count(f, &ng);
     printf("grids with geometry: %zu\n", ng);

@@ -233,8 +233,11 @@ typedef struct gmss_file gmss_file;
  * or CSV tables.  The format is detected from the content, not the name.
  * What is loaded follows the session's GMSS_PARAM_READ_* settings.  Notices
  * (e.g. skipped element types) go to the log callback and are kept in the
- * file object (gmss_file_notice).  On success *out owns everything read;
- * free it with gmss_file_destroy.  On failure *out is set to NULL.
+ * file object (gmss_file_notice).  Result sets (static subcases: the bound
+ * files gmss writes as OP2 / HDF5 / punch, SOL 101 output) are read too and
+ * listed by gmss_resultset_count; a file holding only result sets reads
+ * successfully with no mode subcases.  On success *out owns everything
+ * read; free it with gmss_file_destroy.  On failure *out is set to NULL.
  */
 GMSS_API gmss_status gmss_file_read(gmss_session *s, const char *path,
                                     gmss_file **out);
@@ -365,6 +368,72 @@ GMSS_API gmss_status gmss_elemres_values(const gmss_file *f, int32_t subcase,
                                          const int32_t **eid,
                                          const int32_t **sub,
                                          const double **values);
+
+/* ---- result sets ---------------------------------------------------------
+ * One result set per static subcase: the bound files gmss writes hold one
+ * per bound case (event x combination rule x tuning case).  Indexes are
+ * 0-based in file order; strings and arrays are borrowed from the file. */
+
+/** Grid quantities of a result set. */
+#define GMSS_QUANTITY_DISPLACEMENT 1
+#define GMSS_QUANTITY_VELOCITY 2
+#define GMSS_QUANTITY_ACCELERATION 3
+
+/** Number of result sets (0 for a file of mode sets only). */
+GMSS_API gmss_status gmss_resultset_count(const gmss_file *f, size_t *n);
+
+/**
+ * Result set idx: subcase, title, subtitle, label (borrowed), number of
+ * grid quantities and of element-result blocks.  Any output may be NULL.
+ */
+GMSS_API gmss_status gmss_resultset_info(const gmss_file *f, size_t idx,
+                                         int32_t *subcase, const char **title,
+                                         const char **subtitle,
+                                         const char **label, size_t *ngrid,
+                                         size_t *nelem);
+
+/**
+ * Grid quantity g of result set idx: GMSS_QUANTITY_*, number of points and
+ * the values (borrowed, [npoint * 6] row-major, T1 T2 T3 R1 R2 R3 in each
+ * point's output system; scalar points use the first).  Any output may be
+ * NULL.
+ */
+GMSS_API gmss_status gmss_resultset_grid(const gmss_file *f, size_t idx,
+                                         size_t g, int32_t *quantity,
+                                         size_t *npoint,
+                                         const double **values);
+
+/**
+ * Points of grid quantity g of result set idx, ascending: id and kind (1
+ * grid, 2 scalar, 3 extra) copied into arrays of cap entries (either may be
+ * NULL); GMSS_E_ARG when cap is smaller than the number of points.
+ */
+GMSS_API gmss_status gmss_resultset_grid_points(const gmss_file *f,
+                                                size_t idx, size_t g,
+                                                size_t cap, int32_t *id,
+                                                int32_t *kind);
+
+/**
+ * Element-result block b of result set idx: source table, element type,
+ * kind (GMSS_RESULT_*), components per row, rows, and the borrowed arrays
+ * eid[nitem], sub[nitem], values[nitem * ncomp] (one value per component:
+ * a bound).  A component without a bound (not linear in the modal
+ * coordinates: von Mises, principal stresses, margins) holds NaN.  Any
+ * output may be NULL.
+ */
+GMSS_API gmss_status gmss_resultset_elem(const gmss_file *f, size_t idx,
+                                         size_t b, const char **table,
+                                         const char **etype, int32_t *kind,
+                                         int32_t *ncomp, int64_t *nitem,
+                                         const int32_t **eid,
+                                         const int32_t **sub,
+                                         const double **values);
+
+/** Name of component comp of element block b of result set idx. */
+GMSS_API gmss_status gmss_resultset_elem_component(const gmss_file *f,
+                                                   size_t idx, size_t b,
+                                                   int32_t comp,
+                                                   const char **name);
 
 /* ---- geometry, mass properties, matrices, tables ------------------------ */
 
@@ -617,6 +686,20 @@ typedef struct gmss_api {
     gmss_status (*convert)(gmss_session *, const char *, const char *, int);
     gmss_status (*srs_csv)(gmss_session *, const char *, const char *,
                            const gmss_srs_spec *);
+    gmss_status (*resultset_count)(const gmss_file *, size_t *);
+    gmss_status (*resultset_info)(const gmss_file *, size_t, int32_t *,
+                                  const char **, const char **, const char **,
+                                  size_t *, size_t *);
+    gmss_status (*resultset_grid)(const gmss_file *, size_t, size_t,
+                                  int32_t *, size_t *, const double **);
+    gmss_status (*resultset_grid_points)(const gmss_file *, size_t, size_t,
+                                         size_t, int32_t *, int32_t *);
+    gmss_status (*resultset_elem)(const gmss_file *, size_t, size_t,
+                                  const char **, const char **, int32_t *,
+                                  int32_t *, int64_t *, const int32_t **,
+                                  const int32_t **, const double **);
+    gmss_status (*resultset_elem_component)(const gmss_file *, size_t, size_t,
+                                            int32_t, const char **);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
