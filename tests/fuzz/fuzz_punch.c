@@ -21,6 +21,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (int pass = 0; pass < 2; pass++) {
         gm_read_opts o;
         gm_read_opts_default(&o);
+        o.want_results = pass == 0; /* result sets too (static subcases) */
         if (pass == 1) {
             o.want_shapes = 0;
             o.want_elements = 0;
