@@ -871,16 +871,31 @@ static void test_cli_verify(void)
     CHECK(system(cmd) == 0, "scratch directory removed");
 }
 
+/* Valgrind runs the client with its preload library (LD_PRELOAD holds
+ * "vgpreload"): the sample part (two 96 + 60 mode coupled solves per time
+ * step size) takes most of an hour there; the plain and ASan runs cover
+ * it, and every code path of core/cgw.c runs in the parts before it. */
+static int under_valgrind(void)
+{
+    const char *p = getenv("LD_PRELOAD");
+    return p && strstr(p, "vgpreload") != NULL;
+}
+
 int main(void)
 {
     test_errors();
     test_closed_form();
     test_stick();
-    double h1 = test_sample(2e-4), h2 = test_sample(1e-4);
-    CHECK(h1 > 0 && h2 > 0 && h1 / h2 > 3.0,
-          "sample: the CGW - exact difference is second order in dt (interface "
-          "history error %.2e at 2e-4, %.2e at 1e-4: %.2fx)",
-          h1, h2, h2 > 0 ? h1 / h2 : 0.0);
+    if (under_valgrind()) {
+        printf("# sample part skipped under valgrind (plain and ASan runs "
+               "cover it)\n");
+    } else {
+        double h1 = test_sample(2e-4), h2 = test_sample(1e-4);
+        CHECK(h1 > 0 && h2 > 0 && h1 / h2 > 3.0,
+              "sample: the CGW - exact difference is second order in dt "
+              "(interface history error %.2e at 2e-4, %.2e at 1e-4: %.2fx)",
+              h1, h2, h2 > 0 ? h1 / h2 : 0.0);
+    }
     test_cli_verify();
     return check_done();
 }
