@@ -96,7 +96,12 @@ int bound_comp_nonlinear(const char *comp)
     static const char *const prefix[] = {"MAJOR", "MINOR", "ANGLE", "SMAX",
                                          "SMIN",  "MAXP",  "MINP",  "TMAX",
                                          "VM",    "OVM"};
-    static const char *const equal[] = {"MS", "MST", "MSC", "AMS", "TMS"};
+    /* whole names: margins, and the MSC HDF5 layout's combined extremes
+     * (CBAR MAXA/MINA/MAXB/MINB, CBEAM MAX/MIN, CROD margin MSA) */
+    static const char *const equal[] = {"MS",   "MST",  "MSC",  "AMS",
+                                        "TMS",  "MSA",  "MSB",  "MAX",
+                                        "MIN",  "MAXA", "MAXB", "MINA",
+                                        "MINB"};
     for (size_t i = 0; i < sizeof contains / sizeof *contains; i++)
         if (strstr(n, contains[i]))
             return 1;

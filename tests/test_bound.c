@@ -128,9 +128,12 @@ static void test_kernels(void)
     const char *nl[] = {"VONMISES1", "von mises", "MAJOR2", "MINOR1",
                         "ANGLE1", "SMAXA", "SMINB", "MST", "MSC", "AMS",
                         "TMS", "MAX_SHEAR", "OCTAHEDRAL", "Principal 1",
-                        "MARGIN", "OVM"};
+                        "MARGIN", "OVM",
+                        /* MSC HDF5 field names (CBAR, CBEAM, CROD stress) */
+                        "MAXA", "MINA", "MAXB", "MINB", "MAX", "MIN", "MSA"};
     const char *lin[] = {"BM1A", "AF", "TRQ", "SX1", "TXY2", "FX", "QX",
-                         "S1A", "AX", "TS1", "MXY", "F", "T1"};
+                         "S1A", "AX", "TS1", "MXY", "F", "T1",
+                         "X1A", "X4B", "XC", "A", "T"};
     const char *lab[] = {"GRID", "SD", "FD1", "FD2"};
     int ok = 1;
     for (size_t k = 0; k < sizeof nl / sizeof *nl; k++)
