@@ -678,6 +678,13 @@ static void test_h5msc(void)
 static const struct { const char *file, *pending; } regress_pending[] = {
     { "marker-word-count-overflow.op2",
       OP2_PENDING },
+    /* SEGV inside Debian's HDF5 1.10.8 (H5Gget_info -> H5G__stab_count ->
+     * H5G__node_sumup -> H5F__accum_read memcpy from NULL) on a damaged
+     * symbol-table B-tree; no gmss code is on the faulting frames.  Pending
+     * a reader that keeps HDF5 out of the host process (doc/bad-inputs.md,
+     * "Open findings"). */
+    { "hdf5-symtab-btree-null-read.h5",
+      "HDF5 1.10.8 crashes in H5Gget_info on this damaged file" },
 };
 
 static void test_regressions(void)
