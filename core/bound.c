@@ -135,8 +135,10 @@ static int axis_locate(const char *what, int32_t n, const double *f,
     if (!(x >= f[0] && x <= f[n - 1]))
         return gm_err_set(e, GMSS_E_ARG,
                           "bound: weighting table %s axis covers %.6g .. "
-                          "%.6g Hz, frequency %.6g Hz is outside it",
-                          what, f[0], f[n - 1], x);
+                          "%.6g%s, %s %.6g%s is outside it",
+                          what, f[0], f[n - 1], strchr(what, '/') ? "" : " Hz",
+                          strchr(what, '/') ? "ratio" : "frequency", x,
+                          strchr(what, '/') ? "" : " Hz");
     if (n == 1) {
         *j = 0;
         *t = 0;
@@ -199,6 +201,15 @@ int bound_weight_eval(const gm_bound_weight *w, double f1_hz, double f2_hz,
     }
     int32_t i, j = 0;
     double t, u = 0;
+    if (w->ratio) { /* W(f_l / f_s), one axis */
+        double r = f2_hz / f1_hz;
+        int st = axis_locate("f_l/f_s", w->n1, w->f1_hz, r, &i, &t, e);
+        if (st)
+            return gm_err_prefix(e, "f_l %.6g Hz / f_s %.6g Hz: ", f2_hz,
+                                 f1_hz);
+        *W = (1 - t) * w->W[i] + t * w->W[i + (w->n1 > 1)];
+        return GMSS_OK;
+    }
     int st = axis_locate("f_s", w->n1, w->f1_hz, f1_hz, &i, &t, e);
     if (!st && w->n2 > 0)
         st = axis_locate("f_l", w->n2, w->f2_hz, f2_hz, &j, &u, e);
@@ -533,6 +544,21 @@ static int check_inputs(const gm_bound_lv *lv, const gm_bound_sc *sc,
     if (o->w_sc.n1 > 0 && o->w_sc.n2 > 0)
         return gm_err_set(e, GMSS_E_ARG, "bound: the spacecraft weighting "
                           "depends on f_s only (n2 must be 0)");
+    if (o->v0_rule != GM_V0_BAND && o->v0_rule != GM_V0_AT_OMEGA &&
+        o->v0_rule != GM_V0_GIVEN)
+        return gm_err_set(e, GMSS_E_ARG, "bound: v0 rule %d unknown",
+                          (int)o->v0_rule);
+    if (o->v0_rule == GM_V0_GIVEN && !o->w1v0_given)
+        return gm_err_set(e, GMSS_E_ARG, "bound: v0 rule GIVEN without the "
+                          "omega1 v0l values (w1v0_given)");
+    if (o->w_sc.ratio)
+        return gm_err_set(e, GMSS_E_ARG, "bound: a weighting table over the "
+                          "frequency ratio f_l/f_s applies over LV modes "
+                          "only, not to the combination over spacecraft "
+                          "modes");
+    if (o->w_lv.ratio && o->w_lv.n2 != 0)
+        return gm_err_set(e, GMSS_E_ARG, "bound: a frequency-ratio weighting "
+                          "table has one axis (n2 must be 0)");
     if (!(o->rigid_hz >= 0) || !isfinite(o->rigid_hz) || o->v0_npts < 50 ||
         !(o->v0_lo > 0) || !(o->v0_hi > o->v0_lo) || !isfinite(o->v0_hi) ||
         !(o->local_tol >= 0) || !isfinite(o->local_tol))
@@ -672,6 +698,13 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
     if (d)
         d->xi_v0 = xv;
 
+    if (o->v0_rule == GM_V0_GIVEN)
+        for (int32_t l = 0; l < L; l++)
+            if (!c->rigid[l] &&
+                !(o->w1v0_given[l] >= 0 && isfinite(o->w1v0_given[l])))
+                return gm_err_set(e, GMSS_E_ARG, "bound: LV mode %d: given "
+                                  "omega1 v0l = %.17g must be finite and >= "
+                                  "0", l + 1, o->w1v0_given[l]);
     /* v0l per elastic LV mode, max |Qdd| per rigid mode; spectra D_l at
      * every spacecraft frequency (rigid l always, all l for srs-coupled) */
     double *Apk = d ? d->A_peak : NULL, *fpk = d ? d->f_peak_hz : NULL;
@@ -698,11 +731,22 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
                 continue;
             lv_signal(lv, l, buf);
             int st = GMSS_OK;
-            if (!c->rigid[l]) {
-                double A, f;
-                st = bound_v0_peak(buf, lv->nt, lv->dt, lv->Omega[l], xv,
-                                   o->v0_lo, o->v0_hi, o->v0_npts,
-                                   GM_BOUND_V0_REFINE, &A, &f, &nunder, &le);
+            if (!c->rigid[l] && o->v0_rule == GM_V0_GIVEN) {
+                c->w1v0[l] = o->w1v0_given[l]; /* by the caller */
+                if (Apk) { /* no spectrum peak on this route */
+                    Apk[l] = 0;
+                    fpk[l] = 0;
+                }
+            } else if (!c->rigid[l]) {
+                double A = 0, f = lv->Omega[l] / TWO_PI;
+                if (o->v0_rule == GM_V0_AT_OMEGA) /* no band search */
+                    st = srs_points(buf, lv->nt, lv->dt, 1, &f, &xv,
+                                    GM_SRS_PSEUDO, &A, &nunder, &le);
+                else
+                    st = bound_v0_peak(buf, lv->nt, lv->dt, lv->Omega[l], xv,
+                                       o->v0_lo, o->v0_hi, o->v0_npts,
+                                       GM_BOUND_V0_REFINE, &A, &f, &nunder,
+                                       &le);
                 if (!st) {
                     c->w1v0[l] = BOUND_E * (c->xi1[l] + xv) * A; /* */
                     if (Apk) {

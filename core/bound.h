@@ -142,7 +142,23 @@ typedef struct gm_bound_weight {
     int32_t n1, n2;
     const double *f1_hz, *f2_hz;
     const double *W;
+    int32_t ratio;          /* nonzero: axis 1 is the frequency RATIO
+                               f_l / f_s (n2 must be 0; the job file's
+                               `weights = FILE` form, for the rule over LV
+                               modes only); rigid LV modes look up ratio 0 */
 } gm_bound_weight;
+
+/* How v0l of an elastic LV mode is obtained (step 2 of the pipeline). */
+typedef enum gm_bound_v0 {
+    GM_V0_BAND = 0,     /* peak of the pseudo-acceleration SRS over the band
+                           [v0_lo, v0_hi] Omega_l  [R-29] (default) */
+    GM_V0_AT_OMEGA = 1, /* the pseudo-acceleration SRS at Omega_l itself,
+                           no band search: omega1 v0l = e (xi1+xi) A_l(Omega_l)
+                           (job file v0 = rigid) */
+    GM_V0_GIVEN = 2     /* omega1 v0l given by the caller (w1v0_given), e.g.
+                           the fallback from physical interface histories
+                           [R-30, R-31] (v0fit.h) */
+} gm_bound_v0;
 
 /* The launch vehicle side: L modes of the LV loaded by M0. */
 typedef struct gm_bound_lv {
@@ -218,6 +234,9 @@ typedef struct gm_bound_opts {
     const char *event;        /* title "GMSS BOUND <event>"; NULL: none */
     int max_threads;          /* 0: OpenMP default, 1: serial, n: cap */
     gm_log log;               /* warnings (§10) */
+    gm_bound_v0 v0_rule;      /* GM_V0_BAND (default) */
+    const double *w1v0_given; /* [L] omega1 v0l for GM_V0_GIVEN (finite,
+                                 >= 0; entries of rigid modes ignored) */
 } gm_bound_opts;
 
 /* Per-case diagnostics. */

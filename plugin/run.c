@@ -134,6 +134,9 @@ typedef struct run_state {
     /* verification: conservatism summaries (event x case x kind) */
     struct vsum *vs;
     int nvs;
+    /* [bounds] weights = FILE: W(f_l / f_s) over LV modes */
+    int nwr;
+    double *wr_ratio, *wr_W;
     /* warnings for the report */
     char **warn;
     int nwarn;
@@ -222,6 +225,53 @@ static int need_mpf_cols(const gm_table *t, const char *path, int jm[6],
         snprintf(nm, sizeof nm, "m_%s", comp_names[i]);
         s = need_col(t, path, nm, &jm[i], e);
     }
+    return s;
+}
+
+/* A two-column curve (x strictly increasing, both finite) from the CSV at
+ * path, columns xname and yname: *x, *y malloc'd [*n].  x_min: smallest x
+ * allowed. */
+static int read_curve(const char *path, const char *what, const char *xname,
+                      const char *yname, double x_min, int *n, double **x,
+                      double **y, gm_err *e)
+{
+    gm_file tf;
+    *x = *y = NULL;
+    *n = 0;
+    int s = read_table(path, what, &tf, e);
+    if (s)
+        return s;
+    const gm_table *t = &tf.series[0];
+    int jx, jy;
+    if ((s = need_col(t, path, xname, &jx, e)) ||
+        (s = need_col(t, path, yname, &jy, e))) {
+        gm_file_free(&tf);
+        return gm_err_prefix(e, "%s: ", what);
+    }
+    double *a = gm_calloc_array((size_t)t->nrow, sizeof *a);
+    double *b = gm_calloc_array((size_t)t->nrow, sizeof *b);
+    if (!a || !b)
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int32_t r = 0; !s && r < t->nrow; r++) {
+        a[r] = t->data[(size_t)r * t->ncol + jx];
+        b[r] = t->data[(size_t)r * t->ncol + jy];
+        if (!isfinite(a[r]) || !isfinite(b[r]) || a[r] < x_min ||
+            (r && !(a[r] > a[r - 1])))
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: %s: row %d: %s = %.9g, %s = %.9g (%s must be "
+                           ">= %g and strictly increasing, both finite)",
+                           what, path, r + 1, xname, a[r], yname, b[r],
+                           xname, x_min);
+    }
+    if (!s) {
+        *n = t->nrow;
+        *x = a;
+        *y = b;
+    } else {
+        free(a);
+        free(b);
+    }
+    gm_file_free(&tf);
     return s;
 }
 
@@ -483,6 +533,42 @@ static int load_history(run_state *st, const char *path, const char *what,
     return GMSS_OK;
 }
 
+/* [recovery] m0 = FILE: an n_i x n_i rigid mass (layout of
+ * dummy_rigid_mass), symmetric and with a non-negative diagonal. */
+static int load_m0(run_state *st, gm_err *e)
+{
+    const char *path = st->c->m0_path;
+    int s = read_rigid_mass(path, "[recovery] m0", st->M0, e);
+    if (s)
+        return s;
+    double big = 0;
+    for (int k = 0; k < 36; k++) {
+        if (!isfinite(st->M0[k]))
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "[recovery] m0: %s: row %d column %d is not "
+                              "finite",
+                              path, k % 6 + 1, k / 6 + 1);
+        big = fmax(big, fabs(st->M0[k]));
+    }
+    for (int i = 0; i < 6; i++) {
+        if (st->M0[i + 6 * i] < 0)
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "[recovery] m0: %s: diagonal %s = %.9g is "
+                              "negative",
+                              path, comp_names[i], st->M0[i + 6 * i]);
+        for (int j = 0; j < i; j++)
+            if (fabs(st->M0[i + 6 * j] - st->M0[j + 6 * i]) > 1e-9 * big)
+                return gm_err_set(e, GMSS_E_FORMAT,
+                                  "[recovery] m0: %s: not symmetric: (%s, %s) "
+                                  "= %.9g but (%s, %s) = %.9g",
+                                  path, comp_names[i], comp_names[j],
+                                  st->M0[i + 6 * j], comp_names[j],
+                                  comp_names[i], st->M0[j + 6 * i]);
+    }
+    gm_logf(st->log, GMSS_LOG_INFO, "M0 from %s: mass %.6g", path, st->M0[0]);
+    return GMSS_OK;
+}
+
 /* ---- stages ----------------------------------------------------------------- */
 
 static int stage_recover(run_state *st, gm_err *e)
@@ -539,11 +625,32 @@ static int stage_recover(run_state *st, gm_err *e)
     jb_printf(&st->js, "]},");
     if (st->c->recovered_damping == JOB_RDAMP_ENERGY)
         return recover_damping_energy(&st->rec, st->xi_c, e);
-    if (st->c->lv_damping_table)
-        return gm_err_set(e, GMSS_E_UNSUPPORTED,
-                          "[recovery] lv_damping: a damping table (%s) is not "
-                          "implemented in this version; give a constant",
-                          st->c->lv_damping_table);
+    if (st->c->lv_damping_table) {
+        double *f = NULL, *z = NULL;
+        int n = 0;
+        int s2 = read_curve(st->c->lv_damping_table, "[recovery] lv_damping",
+                            "freq_hz", "zeta", 0, &n, &f, &z, e);
+        for (int k = 0; !s2 && k < n; k++)
+            if (!(z[k] >= 0 && z[k] < 1))
+                s2 = gm_err_set(e, GMSS_E_FORMAT,
+                                "[recovery] lv_damping: %s: row %d: zeta "
+                                "%.9g outside [0, 1)",
+                                st->c->lv_damping_table, k + 1, z[k]);
+        if (!s2) {
+            s2 = recover_damping_table(&st->rec, n, f, z, e);
+            if (s2)
+                gm_err_prefix(e, "[recovery] lv_damping: %s: ",
+                              st->c->lv_damping_table);
+        }
+        if (!s2)
+            gm_logf(st->log, GMSS_LOG_INFO,
+                    "recovered-mode damping: table %s (%d rows, %.4g .. "
+                    "%.4g Hz, linear, constant beyond its ends)",
+                    st->c->lv_damping_table, n, f[0], f[n - 1]);
+        free(f);
+        free(z);
+        return s2;
+    }
     double f1 = 1.0, z1 = st->c->lv_damping;
     return recover_damping_table(&st->rec, 1, &f1, &z1, e);
 }
@@ -1167,7 +1274,14 @@ static int stage_bound(run_state *st, gm_err *e)
     if (c->weight >= 0) {
         o.w_lv.constant = c->weight;
         o.w_sc.constant = c->weight;
+    } else if (st->nwr > 0) { /* W(f_l / f_s), over LV modes only */
+        o.w_lv.n1 = st->nwr;
+        o.w_lv.f1_hz = st->wr_ratio;
+        o.w_lv.W = st->wr_W;
+        o.w_lv.ratio = 1;
     }
+    if (c->v0 == JOB_V0_RIGID)
+        o.v0_rule = GM_V0_AT_OMEGA;
     o.want_members = st->scm->nelemres > 0;
     o.truncation = c->truncation;
     o.subcase0 = st->res.nset + 1;
@@ -1177,6 +1291,8 @@ static int stage_bound(run_state *st, gm_err *e)
     bound_diag_free(&st->diag);
     int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
                       &st->diag, e);
+    if (s && st->nwr > 0 && strstr(e->msg, "f_l/f_s"))
+        gm_err_prefix(e, "[bounds] weights: table %s: ", c->weights_table);
     if (s)
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
     const gm_bound_diag *d = &st->diag;
@@ -2361,6 +2477,8 @@ static void state_free(run_state *st)
     free(st->m_si);
     free(st->ref_qs);
     free(st->vs);
+    free(st->wr_ratio);
+    free(st->wr_W);
     recover_free(&st->rec);
     gm_file_free(&st->scf);
     gm_results_free(&st->res);
@@ -2398,20 +2516,17 @@ static int check_supported(const gm_job *c, gm_err *e)
                           "%s: interface_components: only the full 6-DOF "
                           "interface (123456) is implemented",
                           c->source);
-    if (c->m0 == JOB_M0_FILE)
-        return gm_err_set(e, GMSS_E_UNSUPPORTED,
-                          "%s: [recovery] m0 = FILE is not implemented in "
-                          "this version (use zero or dummy)",
-                          c->source);
-    if (c->v0 != JOB_V0_SRS)
+    if (c->v0 == JOB_V0_INTERFACE)
         return gm_err_set(e, GMSS_E_UNSUPPORTED,
                           "%s: [bounds] v0 = %s is not implemented in this "
-                          "version (use srs)",
+                          "version (use srs or rigid)",
                           c->source, job_v0_name(c->v0));
-    if (c->weights_table)
+    if (c->weights_table && (c->combine_sc & JOB_COMBINE_WEIGHTED))
         return gm_err_set(e, GMSS_E_UNSUPPORTED,
-                          "%s: [bounds] weights: a weighting table (%s) is not "
-                          "implemented in this version; give a constant",
+                          "%s: [bounds] weights: the table %s gives W as a "
+                          "function of f_l / f_s, which applies over LV modes "
+                          "(combine_lv) only; combine_sc = weighted needs a "
+                          "constant weight",
                           c->source, c->weights_table);
     if (c->spacecraft_k || c->spacecraft_m)
         return gm_err_set(e, GMSS_E_UNSUPPORTED,
@@ -2459,11 +2574,22 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         s = load_dummy(&st, e);
     if (!s && job->m0 == JOB_M0_DUMMY)
         memcpy(st.M0, st.M_iid, sizeof st.M0);
+    if (!s && job->m0 == JOB_M0_FILE)
+        s = load_m0(&st, e);
     int bounds = stop != GM_RUN_TO_RECOVERY && stop != GM_RUN_TO_SRS;
     if (!s && (bounds || stop == GM_RUN_TO_SRS))
         s = load_spacecraft(&st, e);
     if (!s && bounds && st.refs->qs_peaks)
         s = load_ref_qs(&st, e);
+    if (!s && bounds && job->weights_table)
+        s = read_curve(job->weights_table, "[bounds] weights", "freq_ratio",
+                       "weight", 0, &st.nwr, &st.wr_ratio, &st.wr_W, e);
+    for (int k = 0; !s && k < st.nwr; k++)
+        if (!(st.wr_W[k] >= 0))
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "[bounds] weights: %s: row %d: weight %.9g must be "
+                           ">= 0",
+                           job->weights_table, k + 1, st.wr_W[k]);
     if (!s && bounds)
         s = make_cases(&st, e);
     if (!s)

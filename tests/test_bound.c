@@ -168,7 +168,7 @@ static void test_kernels(void)
               5 + sqrt(16 + 1 + 0.25), 1e-15, "QS+RSS hand sum");
 
     double f1[3] = {1, 10, 100}, f2[2] = {0, 50}, W[6] = {1, 2, 3, 4, 5, 6};
-    gm_bound_weight wt = {0, 3, 2, f1, f2, W};
+    gm_bound_weight wt = {0, 3, 2, f1, f2, W, 0};
     double v;
     gm_err e;
     gm_err_clear(&e);
@@ -434,8 +434,8 @@ static void test_synthetic(void)
     bound_opts_default(&o);
     double f1[2] = {0, 20}, f2[2] = {0, 20}, W2[4] = {1, 0.5, 0.8, 0.2};
     double W1[2] = {1.0, 0.6};
-    o.w_lv = (gm_bound_weight){0, 2, 2, f1, f2, W2};
-    o.w_sc = (gm_bound_weight){0, 2, 0, f1, NULL, W1};
+    o.w_lv = (gm_bound_weight){0, 2, 2, f1, f2, W2, 0};
+    o.w_sc = (gm_bound_weight){0, 2, 0, f1, NULL, W1, 0};
     o.tune_step = 0.01;
     o.max_threads = 2;
     o.event = "SYNTH";
@@ -657,6 +657,157 @@ static void test_synthetic(void)
     synth_free(&z);
 }
 
+/* ---- 3b. v0 routes and the frequency-ratio weighting ------------------- */
+
+/* v0 = rigid (GM_V0_AT_OMEGA): omega1 v0l = e (xi1 + xi) A_l(Omega_l) with
+ * A from an RK4 SDOF at Omega_l (no band search); v0 given by the caller
+ * (GM_V0_GIVEN): the pair bound of the exact form equals the RK4 peak of
+ * the 2-DOF system started with that v0. */
+static void test_v0_routes(void)
+{
+    double fl = 1.1, W = TWO_PI * fl, xil = 0.04, dt = 0.005;
+    long nt = (long)(30.0 / dt);
+    double *a = malloc((size_t)nt * sizeof *a);
+    for (long k = 0; k < nt; k++) /* off-resonance content: the band peak
+                                     and the value at Omega differ */
+        a[k] = 0.7 * decay_acc(W, xil, 1.0, k * dt) +
+               0.4 * sin(TWO_PI * 1.4 * k * dt) * (k * dt < 8);
+    double Psi = 1, msi = 0.2, Mii = 0.05, M0 = 0.21;
+    double om = TWO_PI * 1.1 / sqrt(0.8) / 0.9, xs = 0.05;
+    gm_bound_lv lv = {0};
+    lv.L = 1;
+    lv.ni = 1;
+    lv.Omega = &W;
+    lv.xi = &xil;
+    lv.Psi = &Psi;
+    lv.M0 = &M0;
+    lv.nt = nt;
+    lv.dt = dt;
+    lv.Qdd = a;
+    lv.ld_mode = nt;
+    lv.ld_time = 1;
+    gm_bound_sc sc = {0};
+    sc.S = 1;
+    sc.ni = 1;
+    sc.omega = &om;
+    sc.xi = &xs;
+    sc.m_si = &msi;
+    sc.M_ii = &Mii;
+    gm_bound_opts o;
+    bound_opts_default(&o);
+    o.rigid_expected = 0;
+    o.want_grids = o.want_members = 0;
+    gm_bound_case cs = {GM_BFORM_EXACT, GM_TUNE_NONE, GM_COMB_ABS,
+                        GM_COMB_ABS};
+    double opM = 1 + (Mii - msi * msi - M0), msl = msi * msi;
+    double w1 = W / sqrt(opM), x1 = xil / sqrt(opM), mu = msl / opM;
+    double T = TWO_PI / om;
+    gm_err e;
+    gm_err_clear(&e);
+    /* band peak (default) for comparison */
+    gm_results r = {0};
+    gm_bound_diag d;
+    int st = bound_run(&lv, &sc, 1, &cs, &o, &r, &d, &e);
+    double band = st ? NAN : d.w1v0[0];
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    o.v0_rule = GM_V0_AT_OMEGA;
+    st = bound_run(&lv, &sc, 1, &cs, &o, &r, &d, &e);
+    CHECK(st == 0, "v0 = rigid (SRS at Omega_l) runs (%s)", e.msg);
+    if (!st) {
+        double z = rk4_sdof_peak(a, nt, dt, W, xs, 20);
+        double want = E_NUM * (x1 + xs) * W * W * z;
+        CHECK_REL(d.w1v0[0], want, 1e-6, "v0 = rigid: omega1 v0l = e(xi1+xi) "
+                  "A(Omega_l), A by an RK4 SDOF at %.3f Hz", fl);
+        CHECK(d.w1v0[0] < band * (1 - 1e-3),
+              "v0 = rigid is below the band peak here (%.4g < %.4g)",
+              d.w1v0[0], band);
+        double pk = rk4_two_dof(w1, x1, om, xs, mu, d.v0[0], 60 * T, T / 2000);
+        CHECK_REL(d.cd[0].Q_s[0], sqrt(msl) / opM * pk, 1e-6,
+                  "v0 = rigid: Q_sl = RK4 2-DOF peak with that v0");
+    }
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    double given = 3.7;
+    o.v0_rule = GM_V0_GIVEN;
+    o.w1v0_given = &given;
+    st = bound_run(&lv, &sc, 1, &cs, &o, &r, &d, &e);
+    CHECK(st == 0, "v0 given runs (%s)", e.msg);
+    if (!st) {
+        CHECK_REL(d.v0[0], given / w1, 1e-14, "v0 given: v0l = (omega1 v0l)/"
+                  "omega1");
+        double pk = rk4_two_dof(w1, x1, om, xs, mu, given / w1, 60 * T,
+                                T / 2000);
+        CHECK_REL(d.cd[0].Q_s[0], sqrt(msl) / opM * pk, 1e-6,
+                  "v0 given: Q_sl = RK4 2-DOF peak with that v0");
+    }
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    given = NAN;
+    st = bound_run(&lv, &sc, 1, &cs, &o, &r, &d, &e);
+    CHECK(st == GMSS_E_ARG && strstr(e.msg, "LV mode 1"),
+          "a non-finite given v0 is a clear error (%s)", e.msg);
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    o.w1v0_given = NULL;
+    st = bound_run(&lv, &sc, 1, &cs, &o, &r, &d, &e);
+    CHECK(st == GMSS_E_ARG, "v0 GIVEN without values: error (%s)", e.msg);
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    free(a);
+
+    /* W(f_l / f_s) table (job file weights = FILE) on the synthetic
+       problem: Q_s = hand weighted RSS with W interpolated by hand */
+    synth z;
+    synth_build(&z);
+    bound_opts_default(&o);
+    double rt[3] = {0, 1, 4}, Wt[3] = {1.0, 0.5, 2.0};
+    o.w_lv = (gm_bound_weight){0, 3, 0, rt, NULL, Wt, 1};
+    gm_bound_case cw = {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_WEIGHTED,
+                        GM_COMB_RSS};
+    st = bound_run(&z.lv, &z.sc, 1, &cw, &o, &r, &d, &e);
+    CHECK(st == 0, "ratio-weighted case runs (%s)", e.msg);
+    if (!st) {
+        double worst = 0;
+        for (int s2 = 0; s2 < SL_S; s2++) {
+            double sum = 0;
+            for (int l = 0; l < SL_L; l++) {
+                double ratio = l ? d.omega1[l] / z.om[s2] : 0;
+                double w = ratio <= 1 ? 1.0 + (0.5 - 1.0) * ratio
+                                      : 0.5 + (2.0 - 0.5) * (ratio - 1) / 3;
+                double q = w * d.cd[0].Q_sl[s2 + SL_S * l];
+                sum += q * q;
+            }
+            worst = fmax(worst, fabs(d.cd[0].Q_s[s2] - sqrt(sum)) / sqrt(sum));
+        }
+        CHECK(worst < 1e-13, "W(f_l/f_s) weighted RSS = hand sum (%.2e)",
+              worst);
+    }
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    /* a ratio table that does not cover 13 Hz / 4 Hz = 3.25 */
+    double rt2[2] = {0, 3}, Wt2[2] = {1, 1};
+    o.w_lv = (gm_bound_weight){0, 2, 0, rt2, NULL, Wt2, 1};
+    st = bound_run(&z.lv, &z.sc, 1, &cw, &o, &r, &d, &e);
+    CHECK(st == GMSS_E_ARG && strstr(e.msg, "f_l/f_s") &&
+              strstr(e.msg, "outside") && strstr(e.msg, "f_s 4 Hz"),
+          "ratio table short of f_l/f_s: error naming the frequencies (%s)",
+          e.msg);
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    /* a ratio table for the rule over spacecraft modes is refused */
+    bound_opts_default(&o);
+    o.w_sc = (gm_bound_weight){0, 3, 0, rt, NULL, Wt, 1};
+    gm_bound_case cws = {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_RSS,
+                         GM_COMB_WEIGHTED};
+    st = bound_run(&z.lv, &z.sc, 1, &cws, &o, &r, &d, &e);
+    CHECK(st == GMSS_E_ARG && strstr(e.msg, "over LV modes only"),
+          "ratio table over spacecraft modes refused (%s)", e.msg);
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    synth_free(&z);
+}
+
 /* ---- 5. bad input -------------------------------------------------------- */
 
 static void expect_err(synth *z, const gm_bound_opts *o,
@@ -698,13 +849,13 @@ static void test_bad_input(void)
     o.ngrid_ids = 0;
     /* weighting table not covering the frequencies */
     double f1[2] = {0, 10}, W1[2] = {1, 1};
-    o.w_sc = (gm_bound_weight){0, 2, 0, f1, NULL, W1};
+    o.w_sc = (gm_bound_weight){0, 2, 0, f1, NULL, W1, 0};
     gm_bound_case cw = {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_RSS,
                         GM_COMB_WEIGHTED};
     expect_err(&z, &o, &cw, "outside", "SC weighting table short of 12 Hz");
     double f2[2] = {0, 10};
     double W2[4] = {1, 1, 1, 1}, f1b[2] = {0, 20};
-    o.w_lv = (gm_bound_weight){0, 2, 2, f1b, f2, W2};
+    o.w_lv = (gm_bound_weight){0, 2, 2, f1b, f2, W2, 0};
     gm_bound_case cw2 = {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_WEIGHTED,
                          GM_COMB_RSS};
     expect_err(&z, &o, &cw2, "f_l axis", "LV weighting table short of 13 Hz");
@@ -1281,6 +1432,7 @@ int main(void)
     test_rk4();
     test_synthetic();
     test_bad_input();
+    test_v0_routes();
     test_sample();
     test_robust();
     return check_done();

@@ -1140,6 +1140,305 @@ static void info_result_files(void)
     rmdir(dir);
 }
 /* ---- end of gmss info on result files ---------------------------------- */
+/* ==== issue 4: job options the run carries out (routes block) ==========
+ * Helpers: a variant of the demo's sample.ini with some keys replaced,
+ * removed or added, and small readers of the CSVs the run writes. */
+
+/* edits: "section|key|value" — replace the line "key = ..." (value NULL
+ * text "-": remove it); a key not in the file is added after "[section]".
+ * basename is set to base. */
+static int rt_is_key(const char *line, const char *key)
+{
+    size_t kl = strlen(key);
+    return strncmp(line, key, kl) == 0 && (line[kl] == ' ' || line[kl] == '=');
+}
+
+static int rt_variant(const char *dir, const char *base,
+                      const char *const *edits, int nedit, char *path,
+                      size_t cap)
+{
+    char src[700], line[512], sec[16][64], key[16][64];
+    const char *val[16];
+    int there[16] = {0};
+    snprintf(src, sizeof src, "%s/sample.ini", dir);
+    snprintf(path, cap, "%s/%s.ini", dir, base);
+    for (int k = 0; k < nedit && k < 16; k++) {
+        sscanf(edits[k], "%63[^|]|%63[^|]", sec[k], key[k]);
+        val[k] = strchr(strchr(edits[k], '|') + 1, '|') + 1;
+    }
+    FILE *in = fopen(src, "r");
+    while (in && fgets(line, sizeof line, in))
+        for (int k = 0; k < nedit; k++)
+            there[k] |= rt_is_key(line, key[k]);
+    if (in)
+        rewind(in);
+    FILE *out = fopen(path, "w");
+    if (!in || !out) {
+        if (in)
+            fclose(in);
+        if (out)
+            fclose(out);
+        return -1;
+    }
+    while (fgets(line, sizeof line, in)) {
+        int done = 0;
+        if (rt_is_key(line, "basename")) {
+            fprintf(out, "basename = %s\n", base);
+            continue;
+        }
+        for (int k = 0; k < nedit && !done; k++)
+            if (rt_is_key(line, key[k])) {
+                if (strcmp(val[k], "-") != 0)
+                    fprintf(out, "%s = %s\n", key[k], val[k]);
+                done = 1;
+            }
+        if (!done)
+            fputs(line, out);
+        if (line[0] == '[') /* keys the file lacks go first in their section */
+            for (int k = 0; k < nedit; k++)
+                if (!there[k] && strncmp(line, sec[k], strlen(sec[k])) == 0 &&
+                    strcmp(val[k], "-") != 0)
+                    fprintf(out, "%s = %s\n", key[k], val[k]);
+    }
+    fclose(in);
+    fclose(out);
+    return 0;
+}
+
+/* Column `col` (by header name) of a CSV with '#' comment lines into v
+ * (at most nmax rows).  Returns the row count, -1 on error. */
+static int rt_csv_col(const char *path, const char *col, double *v, int nmax)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    char line[8192];
+    int jc = -1, n = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#')
+            continue;
+        if (jc < 0) {
+            int j = 0;
+            for (char *t = strtok(line, ",\n"); t; t = strtok(NULL, ",\n"), j++)
+                if (strcmp(t, col) == 0)
+                    jc = j;
+            if (jc < 0)
+                break;
+            continue;
+        }
+        char *t = strtok(line, ",\n");
+        for (int j = 0; t && j < jc; j++)
+            t = strtok(NULL, ",\n");
+        if (t && n < nmax)
+            v[n++] = strtod(t, NULL);
+    }
+    fclose(f);
+    return jc < 0 ? -1 : n;
+}
+
+/* Largest relative difference of the elastic frequencies (> 0.01 Hz) in
+ * two mode tables (freq_hz columns), mode by mode in order. */
+static double rt_freq_diff(const char *a, const char *b, int *n_out)
+{
+    double fa[256], fb[256];
+    int na = rt_csv_col(a, "freq_hz", fa, 256);
+    int nb = rt_csv_col(b, "freq_hz", fb, 256);
+    *n_out = 0;
+    if (na <= 0 || nb <= 0)
+        return INFINITY;
+    double worst = 0;
+    int i = 0, j = 0;
+    while (1) {
+        while (i < na && fa[i] < 0.01)
+            i++;
+        while (j < nb && fb[j] < 0.01)
+            j++;
+        if (i >= na || j >= nb)
+            break;
+        worst = fmax(worst, fabs(fa[i] - fb[j]) / fb[j]);
+        (*n_out)++;
+        i++;
+        j++;
+    }
+    return worst;
+}
+
+static void routes_checks(void)
+{
+    char dir[] = "/tmp/gmss_routes_XXXXXX";
+    char args[2048], job[800], p1[800], p2[800];
+    CHECK(mkdtemp(dir) != NULL, "routes: scratch dir");
+    snprintf(args, sizeof args, "demo '%s'", dir);
+    CHECK(run(args) == 0, "routes: demo writes the sample (%s)", err_);
+
+    /* m0 = FILE: the dummy's rigid mass as a file recovers LV + dummy rigid
+       mass, a zero matrix the LV alone; both against the sample's direct
+       eigen-solutions of those models (independent of Appendix C) */
+    {
+        snprintf(p1, sizeof p1, "%s/m0_zero.csv", dir);
+        FILE *f = fopen(p1, "w");
+        if (f) {
+            fputs("T1,T2,T3,R1,R2,R3\n", f);
+            for (int i = 0; i < 6; i++)
+                fputs("0,0,0,0,0,0\n", f);
+            fclose(f);
+        }
+        static const char *const ez[] = {"[recovery]|m0|m0_zero.csv"};
+        rt_variant(dir, "rt_m0zero", ez, 1, job, sizeof job);
+        snprintf(args, sizeof args, "recover '%s'", job);
+        int rc = run(args);
+        CHECK(rc == 0, "m0 = FILE (zeros) runs (%s)", err_);
+        snprintf(p1, sizeof p1, "%s/rt_m0zero_recovered_modes.csv", dir);
+        snprintf(p2, sizeof p2, "%s/ref_lv_m0_zero.csv", dir);
+        int n = 0;
+        double w = rt_freq_diff(p1, p2, &n);
+        CHECK(n >= 80 && w < 1e-7, "m0 = zero-matrix file: %d recovered "
+              "elastic frequencies = LV alone's direct solution (%.2e)", n, w);
+        static const char *const ed[] = {
+            "[recovery]|m0|dummy_rigid_mass.csv"};
+        rt_variant(dir, "rt_m0file", ed, 1, job, sizeof job);
+        snprintf(args, sizeof args, "recover '%s'", job);
+        rc = run(args);
+        CHECK(rc == 0, "m0 = FILE (dummy mass) runs (%s)", err_);
+        snprintf(p1, sizeof p1, "%s/rt_m0file_recovered_modes.csv", dir);
+        snprintf(p2, sizeof p2, "%s/ref_lv_m0_dummy.csv", dir);
+        w = rt_freq_diff(p1, p2, &n);
+        CHECK(n >= 80 && w < 1e-8, "m0 = the dummy mass as a file: %d "
+              "frequencies = LV + rigid dummy direct solution (%.2e)", n, w);
+        /* an asymmetric M0 file: a clear error naming file and entries */
+        snprintf(p1, sizeof p1, "%s/m0_bad.csv", dir);
+        f = fopen(p1, "w");
+        if (f) {
+            fputs("T1,T2,T3,R1,R2,R3\n", f);
+            for (int i = 0; i < 6; i++)
+                fprintf(f, "%d,%d,0,0,0,0\n", i == 0 ? 10 : 0,
+                        i == 1 ? 10 : (i == 0 ? 3 : 0));
+            fclose(f);
+        }
+        static const char *const eb[] = {"[recovery]|m0|m0_bad.csv"};
+        rt_variant(dir, "rt_m0bad", eb, 1, job, sizeof job);
+        snprintf(args, sizeof args, "recover '%s'", job);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "m0_bad.csv") &&
+                  strstr(err_, "not symmetric"),
+              "asymmetric m0 file: clear error (%s)", err_);
+    }
+
+    /* lv_damping = FILE: the recovered modes' damping is the table
+       interpolated linearly in frequency at each mode, constant beyond
+       its ends (interpolated here by hand) */
+    {
+        snprintf(p1, sizeof p1, "%s/lvdamp.csv", dir);
+        FILE *f = fopen(p1, "w");
+        if (f) {
+            fputs("freq_hz,zeta\n5,0.01\n50,0.04\n", f);
+            fclose(f);
+        }
+        static const char *const el[] = {"[recovery]|lv_damping|lvdamp.csv"};
+        rt_variant(dir, "rt_lvdamp", el, 1, job, sizeof job);
+        snprintf(args, sizeof args, "recover '%s'", job);
+        int rc = run(args);
+        CHECK(rc == 0, "lv_damping = FILE runs (%s)", err_);
+        snprintf(p1, sizeof p1, "%s/rt_lvdamp_recovered_modes.csv", dir);
+        double fr[256], z[256];
+        int n = rt_csv_col(p1, "freq_hz", fr, 256);
+        int nz = rt_csv_col(p1, "zeta", z, 256);
+        double worst = n > 0 && n == nz ? 0 : INFINITY;
+        int nin = 0;
+        for (int k = 0; k < n && n == nz; k++) {
+            double want = fr[k] <= 5 ? 0.01 : fr[k] >= 50 ? 0.04
+                          : 0.01 + 0.03 * (fr[k] - 5) / 45;
+            nin += fr[k] > 5 && fr[k] < 50;
+            worst = fmax(worst, fabs(z[k] - want));
+        }
+        CHECK(n == 96 && nin > 10 && worst < 1e-12,
+              "recovered damping = the table at Omega_l, %d of %d modes "
+              "inside it (%.2e)", nin, n, worst);
+        snprintf(p1, sizeof p1, "%s/lvdamp_bad.csv", dir);
+        f = fopen(p1, "w");
+        if (f) {
+            fputs("freq_hz,zeta\n5,0.01\n4,0.04\n", f);
+            fclose(f);
+        }
+        static const char *const eb[] = {
+            "[recovery]|lv_damping|lvdamp_bad.csv"};
+        rt_variant(dir, "rt_lvdampbad", eb, 1, job, sizeof job);
+        snprintf(args, sizeof args, "recover '%s'", job);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "lvdamp_bad.csv") &&
+                  strstr(err_, "row 2"),
+              "decreasing damping table: clear error (%s)", err_);
+    }
+
+    /* weights = FILE, W(f_l / f_s) over LV modes: a table at 0.5 everywhere
+       gives exactly half the RSS bound (linearity); a table that does not
+       reach ratio 0 (the rigid LV modes) is an error naming the table and
+       the frequencies */
+    {
+        snprintf(p1, sizeof p1, "%s/wtab.csv", dir);
+        FILE *f = fopen(p1, "w");
+        if (f) {
+            fputs("freq_ratio,weight\n0,0.5\n1000,0.5\n", f);
+            fclose(f);
+        }
+        static const char *const ew[] = {"[bounds]|combine_lv|rss,weighted",
+                                         "[bounds]|form|paper",
+                                         "[bounds]|weights|wtab.csv"};
+        rt_variant(dir, "rt_wtab", ew, 3, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        int rc = run(args);
+        CHECK(rc == 0, "weights = FILE runs (%s)", err_);
+        const char *a = strstr(out_, "\"lv\":\"RSS\"");
+        const char *b = strstr(out_, "\"lv\":\"WEIGHTED\"");
+        double qr = a ? num_after(a, "\"max_Q_s\":") : NAN;
+        double qw = b ? num_after(b, "\"max_Q_s\":") : NAN;
+        CHECK(fabs(qw - 0.5 * qr) <= 1e-5 * qr,
+              "weighted with W = 0.5 table = half the RSS bound (%.6g, %.6g)",
+              qw, qr);
+        f = fopen(p1, "w");
+        if (f) {
+            fputs("freq_ratio,weight\n0.5,1\n2,1\n", f);
+            fclose(f);
+        }
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "wtab.csv") &&
+                  strstr(err_, "f_l/f_s") && strstr(err_, "Hz"),
+              "a weighting table that does not cover the frequencies: "
+              "clear error naming the table and the frequency (%s)", err_);
+        static const char *const es[] = {"[bounds]|combine_sc|weighted",
+                                         "[bounds]|weights|wtab.csv"};
+        rt_variant(dir, "rt_wtabsc", es, 2, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s'", job);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "combine_sc"),
+              "a ratio table for combine_sc: clear error (%s)", err_);
+    }
+
+    /* v0 = rigid: the SRS at Omega_l instead of the band peak; the band
+       peak is the larger (it includes Omega_l), so every paper bound is
+       at most the v0 = srs one (numbers: test_bound) */
+    {
+        static const char *const e0[] = {"[bounds]|form|paper",
+                                         "[bounds]|combine_lv|rss"};
+        rt_variant(dir, "rt_v0srs", e0, 2, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        int rc = run(args);
+        double qs = rc == 0 ? num_after(out_, "\"max_Q_s\":") : NAN;
+        static const char *const e1[] = {"[bounds]|form|paper",
+                                         "[bounds]|combine_lv|rss",
+                                         "[bounds]|v0|rigid"};
+        rt_variant(dir, "rt_v0rigid", e1, 3, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        double qr = rc == 0 ? num_after(out_, "\"max_Q_s\":") : NAN;
+        CHECK(rc == 0 && qr > 0 && qr <= qs * (1 + 1e-6),
+              "v0 = rigid runs, bound %.6g <= v0 = srs bound %.6g (%s)", qr,
+              qs, err_);
+    }
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    CHECK(system(args) == 0, "routes: scratch dir removed");
+}
+/* ==== end of the routes block =========================================== */
 
 int main(void)
 {
@@ -1398,6 +1697,7 @@ int main(void)
 
     srs_standalone_checks(); /* gmss srs --input (the issue #5 block) */
     info_result_files(); /* readback: gmss info on result files */
+    routes_checks();
 
     const char *shared = check_shared_dir();
     if (shared)
