@@ -85,6 +85,7 @@ typedef struct fitctx {
     double *Strue;           /* ni x K */
     double *v0all;           /* [N] */
     double *sg;              /* [M] sign of fitted mode m (+1 / -1) */
+    double *G;               /* M x nt unit responses, NULL when too big */
     int32_t nunder;
 } fitctx;
 
@@ -114,8 +115,21 @@ static int true_spectrum(fitctx *c, const double *theta, gm_err *e)
     memset(c->v0all, 0, (size_t)c->N * sizeof *c->v0all);
     for (int32_t m = 0; m < c->M; m++)
         c->v0all[c->mode[m]] = c->sg[m] * sqrt(exp(theta[m]));
-    v0fit_synth(c->N, c->ni, in->omega, in->xi, in->phi, c->v0all, in->nt,
-                in->dt, c->syn);
+    if (c->G) { /* the stored unit responses */
+        memset(c->syn, 0, (size_t)c->ni * (size_t)in->nt * sizeof *c->syn);
+        for (int32_t m = 0; m < c->M; m++) {
+            int32_t n = c->mode[m];
+            const double *p = in->phi + (size_t)c->ni * n;
+            const double *gm = c->G + (size_t)m * in->nt;
+            double v = c->v0all[n];
+            for (int64_t k = 0; k < in->nt; k++)
+                for (int32_t i = 0; i < c->ni; i++)
+                    c->syn[i + (size_t)c->ni * k] += p[i] * v * gm[k];
+        }
+    } else {
+        v0fit_synth(c->N, c->ni, in->omega, in->xi, in->phi, c->v0all,
+                    in->nt, in->dt, c->syn);
+    }
     for (int32_t i = 0; i < c->ni; i++)
         for (int64_t k = 0; k < in->nt; k++)
             c->hist[(size_t)i * in->nt + k] = c->syn[i + (size_t)c->ni * k];
@@ -401,6 +415,13 @@ int v0fit_run(const gm_v0fit_input *in, gm_v0fit *out, gm_err *e)
     }
     if (st)
         goto done;
+    /* unit responses kept for the true spectra when they fit 256 MiB */
+    if ((double)M * (double)in->nt <= 32.0 * 1024 * 1024 &&
+        (c.G = gm_calloc_array((size_t)M * (size_t)in->nt, sizeof *c.G)))
+        for (int32_t m = 0; m < M; m++)
+            for (int64_t k = 0; k < in->nt; k++)
+                c.G[(size_t)m * in->nt + k] = unit_acc(
+                    in->omega[c.mode[m]], in->xi[c.mode[m]], (double)k * in->dt);
     for (int32_t p = 0; p < P; p++) {
         double s = 0;
         for (int32_t m = 0; m < M; m++)
@@ -630,6 +651,7 @@ done:
     free(c.Strue);
     free(c.v0all);
     free(c.sg);
+    free(c.G);
     if (st)
         v0fit_free(out);
     return st;

@@ -27,6 +27,7 @@
 #include "report.h"
 #include "srs.h"
 #include "transient.h"
+#include "v0fit.h"
 
 #define TWO_PI 6.283185307179586476925
 #define RUN_STR_(x) #x
@@ -1235,6 +1236,83 @@ static int make_cases(run_state *st, gm_err *e)
     return GMSS_OK;
 }
 
+/* v0 = interface: the physical interface accelerations of the composite
+ * analysis, u_i(t) = phi_ic qdd_c(t), and the composite modes they belong
+ * to; v0n fitted so that their synthesised spectrum envelopes the given
+ * one [R-30] (core/v0fit), then omega1 v0l = sqrt(sum_c (V_cl omega_c
+ * v0c)^2) [R-31] with the composite rows of the recovery's V. */
+static int v0_interface(run_state *st, double **w1v0_out, gm_err *e)
+{
+    const gm_job *c = st->c;
+    int C = st->C, nt = st->nt, L = st->rec.L;
+    double xs = c->srs_damping;
+    if (c->srs_damping_spacecraft) {
+        xs = st->xi_s[0];
+        for (int q = 1; q < st->S; q++)
+            if (st->xi_s[q] != xs)
+                return gm_err_set(e, GMSS_E_ARG,
+                                  "the spacecraft damping differs between "
+                                  "modes (mode 1 %.6g, mode %d %.6g): give "
+                                  "[srs] damping as a number",
+                                  xs, q + 1, st->xi_s[q]);
+    }
+    double *acc = gm_calloc_array((size_t)6 * nt, sizeof *acc);
+    double *w1v0 = gm_calloc_array((size_t)L, sizeof *w1v0);
+    if (!acc || !w1v0) {
+        free(acc);
+        free(w1v0);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int k = 0; k < nt; k++)
+        for (int q = 0; q < C; q++) {
+            double a = st->qdd_c[q + (size_t)C * k];
+            for (int i = 0; i < 6; i++)
+                acc[i + 6 * (size_t)k] += st->phi_ic[i + 6 * (size_t)q] * a;
+        }
+    gm_v0fit_input in;
+    memset(&in, 0, sizeof in);
+    in.N = C;
+    in.ni = 6;
+    in.omega = st->omega_c;
+    in.xi = st->xi_c;
+    in.phi = st->phi_ic;
+    in.nt = nt;
+    in.dt = st->dt;
+    in.acc = acc;
+    in.xi_srs = xs;
+    in.nthreads = st->threads;
+    gm_v0fit f;
+    int s = v0fit_run(&in, &f, e);
+    free(acc);
+    if (!s)
+        s = v0fit_lv(C, st->omega_c, f.v0n, L, st->rec.V, st->rec.N, w1v0,
+                     e);
+    if (!s) {
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "v0 = interface [R-30, R-31]: %d of %d composite modes "
+                "fitted to the interface spectra (%d points, %.4g .. %.4g "
+                "Hz, damping %.4g); rms log misfit %.3f before and %.3f "
+                "after the envelope factor %.4f; synthesised / given "
+                "spectrum %.4f .. %.4f",
+                C - f.nfixed, C, 6 * f.nfreq, f.f_hz[0],
+                f.f_hz[f.nfreq - 1], xs, f.rms_log_ls, f.rms_log,
+                f.envelope_scale, f.min_ratio, f.max_ratio);
+        jb_printf(&st->js,
+                  "\"v0_interface\":{\"modes_fitted\":%d,\"rms_log_ls\":"
+                  "%.4g,\"rms_log\":%.4g,\"envelope_scale\":%.6g,"
+                  "\"min_ratio\":%.6g,\"max_ratio\":%.6g},",
+                  C - f.nfixed, f.rms_log_ls, f.rms_log, f.envelope_scale,
+                  f.min_ratio, f.max_ratio);
+    }
+    v0fit_free(&f);
+    if (s) {
+        free(w1v0);
+        return s;
+    }
+    *w1v0_out = w1v0;
+    return GMSS_OK;
+}
+
 static int stage_bound(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -1282,6 +1360,15 @@ static int stage_bound(run_state *st, gm_err *e)
     }
     if (c->v0 == JOB_V0_RIGID)
         o.v0_rule = GM_V0_AT_OMEGA;
+    double *w1v0 = NULL;
+    if (c->v0 == JOB_V0_INTERFACE) {
+        int s0 = v0_interface(st, &w1v0, e);
+        if (s0)
+            return gm_err_prefix(e, "bounds (event %s): v0 = interface "
+                                 "[R-30, R-31]: ", st->ev->name);
+        o.v0_rule = GM_V0_GIVEN;
+        o.w1v0_given = w1v0;
+    }
     o.want_members = st->scm->nelemres > 0;
     o.truncation = c->truncation;
     o.subcase0 = st->res.nset + 1;
@@ -1291,6 +1378,7 @@ static int stage_bound(run_state *st, gm_err *e)
     bound_diag_free(&st->diag);
     int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
                       &st->diag, e);
+    free(w1v0);
     if (s && st->nwr > 0 && strstr(e->msg, "f_l/f_s"))
         gm_err_prefix(e, "[bounds] weights: table %s: ", c->weights_table);
     if (s)
@@ -2516,11 +2604,6 @@ static int check_supported(const gm_job *c, gm_err *e)
                           "%s: interface_components: only the full 6-DOF "
                           "interface (123456) is implemented",
                           c->source);
-    if (c->v0 == JOB_V0_INTERFACE)
-        return gm_err_set(e, GMSS_E_UNSUPPORTED,
-                          "%s: [bounds] v0 = %s is not implemented in this "
-                          "version (use srs or rigid)",
-                          c->source, job_v0_name(c->v0));
     if (c->weights_table && (c->combine_sc & JOB_COMBINE_WEIGHTED))
         return gm_err_set(e, GMSS_E_UNSUPPORTED,
                           "%s: [bounds] weights: the table %s gives W as a "

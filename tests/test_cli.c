@@ -1435,6 +1435,27 @@ static void routes_checks(void)
               "v0 = rigid runs, bound %.6g <= v0 = srs bound %.6g (%s)", qr,
               qs, err_);
     }
+    /* v0 = interface [R-30, R-31]: v0n of the composite modes fitted to
+       the spectra of the composite's physical interface accelerations
+       phi_ic qdd_c(t); the summary reports the envelope (numbers against
+       known v0n: test_v0fit) */
+    {
+        static const char *const ei[] = {"[bounds]|form|paper",
+                                         "[bounds]|combine_lv|rss",
+                                         "[bounds]|v0|interface"};
+        rt_variant(dir, "rt_v0if", ei, 3, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        int rc = run(args);
+        CHECK(rc == 0 && strstr(out_, "\"v0_interface\""),
+              "v0 = interface runs (%s)", err_);
+        double fitted = num_after(out_, "\"modes_fitted\":");
+        double rmin = num_after(out_, "\"min_ratio\":");
+        double q = num_after(out_, "\"max_Q_s\":");
+        CHECK(fitted == 96 && rmin >= 1 - 1e-9 && q > 0 && isfinite(q),
+              "v0 = interface: %g composite modes fitted, synthesised / "
+              "given interface spectrum >= %.9f, bound %.6g", fitted, rmin,
+              q);
+    }
     snprintf(args, sizeof args, "rm -rf '%s'", dir);
     CHECK(system(args) == 0, "routes: scratch dir removed");
 }
