@@ -25,6 +25,7 @@
 #include "punch_write.h"
 #include "recover.h"
 #include "report.h"
+#include "scmodal.h"
 #include "srs.h"
 #include "transient.h"
 #include "v0fit.h"
@@ -125,6 +126,9 @@ typedef struct run_state {
     int S;
     double *omega_s, *xi_s, *m_si; /* m_si S x 6 */
     double M_ii[36];
+    int have_tab_mpf, have_tab_mass; /* the tables' m_si / M_ii were read */
+    int iface_cd_comp;     /* output system of the interface grid in the
+                              composite modes file (-1 unknown) */
     /* bounds over all events */
     gm_results res;
     gm_bound_diag diag;   /* of the last event */
@@ -313,6 +317,7 @@ static int load_composite(run_state *st, gm_err *e)
     }
     int C = m->nmode;
     st->C = C;
+    st->iface_cd_comp = m->point[p].cd;
     st->phi_ic = gm_calloc_array((size_t)6 * C, sizeof(double));
     st->omega_c = gm_calloc_array((size_t)C, sizeof(double));
     st->xi_c = gm_calloc_array((size_t)C, sizeof(double));
@@ -1071,6 +1076,246 @@ done:
 
 /* ---- the new spacecraft ---------------------------------------------------- */
 
+/* The one matrix of a K or M file (or the only one whose name starts
+ * with `letter`). */
+static int read_km(const char *path, const char *what, char letter,
+                   gm_file *f, const gm_matrix **out, gm_err *e)
+{
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_shapes = 0;
+    o.want_elements = 0;
+    int s = gm_read_any(path, &o, f, e);
+    if (s)
+        return gm_err_prefix(e, "%s: ", what);
+    const gm_matrix *a = f->nmatrix == 1 ? &f->matrix[0] : NULL;
+    for (int32_t k = 0; !a && k < f->nmatrix; k++)
+        if (f->matrix[k].name[0] == letter) {
+            if (a) {
+                a = NULL;
+                break;
+            }
+            a = &f->matrix[k];
+        }
+    if (!a)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: %s holds %d matrices (%s%s%s...): give a file "
+                          "with one, or one whose name starts with %c",
+                          what, path, f->nmatrix,
+                          f->nmatrix > 0 ? f->matrix[0].name : "",
+                          f->nmatrix > 1 ? ", " : "",
+                          f->nmatrix > 1 ? f->matrix[1].name : "", letter);
+    if (a->nrow != a->ncol || a->nrow < 7)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: %s: matrix %s is %d x %d (a square spacecraft "
+                          "matrix with more DOFs than the interface is "
+                          "needed)",
+                          what, path, a->name, a->nrow, a->ncol);
+    *out = a;
+    return GMSS_OK;
+}
+
+/* spacecraft_k / spacecraft_m: phi_R, M_ii and m_si from the matrices
+ * (core/scmodal, CHOLMOD) with the mode shapes of the modes file (unit
+ * modal mass by now) on the o-set; replace the tables' values, compared
+ * with them when the tables give them.  DOF rows: the matrices' own labels
+ * (punch DMIG), or — OP4 and OP2 matrices carry none — the modes file's
+ * points in order, T1..R3 each. */
+static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
+{
+    const gm_job *c = st->c;
+    gm_file fk, fm;
+    gm_file_init(&fk);
+    gm_file_init(&fm);
+    const gm_matrix *K = NULL, *M = NULL;
+    int32_t *pt = NULL, *cp = NULL, *dcomp = NULL;
+    double *phi = NULL, *xyz = NULL;
+    gm_scmodal out;
+    memset(&out, 0, sizeof out);
+    int s = read_km(c->spacecraft_k, "spacecraft_k", 'K', &fk, &K, e);
+    if (!s)
+        s = read_km(c->spacecraft_m, "spacecraft_m", 'M', &fm, &M, e);
+    if (s)
+        goto done;
+    int n = K->nrow, S = st->S;
+    if (M->nrow != n) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "K (%s, %d DOFs) and M (%s, %d DOFs) differ in size",
+                       c->spacecraft_k, n, c->spacecraft_m, M->nrow);
+        goto done;
+    }
+    pt = gm_calloc_array((size_t)n, sizeof *pt);
+    cp = gm_calloc_array((size_t)n, sizeof *cp);
+    if (!pt || !cp) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    const gm_matrix *lab = K->row_grid ? K : (M->row_grid ? M : NULL);
+    if (lab) {
+        for (int r = 0; r < n; r++) {
+            int gp = gm_modeset_point_index(m, lab->row_grid[r]);
+            int q = lab->row_comp[r];
+            if (gp < 0) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: matrix row %d is grid %d, which is "
+                               "missing from the shapes in %s",
+                               lab == K ? c->spacecraft_k : c->spacecraft_m,
+                               r + 1, lab->row_grid[r], c->spacecraft_modes);
+                goto done;
+            }
+            if (q < 1 || q > 6) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: matrix row %d: grid %d component %d (only "
+                               "grid components 1..6 are supported)",
+                               lab == K ? c->spacecraft_k : c->spacecraft_m,
+                               r + 1, lab->row_grid[r], q);
+                goto done;
+            }
+            pt[r] = gp;
+            cp[r] = q - 1;
+        }
+    } else {
+        if (n != 6 * m->npoint) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s holds %d DOFs without DOF labels, but the "
+                           "shapes in %s have %d points (%d DOFs): an "
+                           "unlabelled matrix's rows must be the modes "
+                           "file's points in order, T1..R3 each",
+                           c->spacecraft_k, n, c->spacecraft_modes,
+                           m->npoint, 6 * m->npoint);
+            goto done;
+        }
+        for (int r = 0; r < n; r++) {
+            pt[r] = r / 6;
+            cp[r] = r % 6;
+        }
+    }
+    int32_t idof_i[6];
+    int ni = 0, pi = gm_modeset_point_index(m, c->interface_grid);
+    for (int q = 0; q < 6; q++)
+        for (int r = 0; r < n; r++)
+            if (pt[r] == pi && cp[r] == q)
+                idof_i[ni++] = r;
+    if (pi < 0 || ni != 6) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "the matrices have %d of the 6 DOFs of the interface "
+                       "grid %d%s",
+                       ni, c->interface_grid,
+                       pi < 0 ? " (the grid is missing from the shapes)" : "");
+        goto done;
+    }
+    /* o-set shapes, ascending DOF order (scmodal's idof_o) */
+    int no = n - 6;
+    phi = gm_calloc_array((size_t)no * S, sizeof *phi);
+    if (!phi) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int k = 0; k < S; k++) {
+        int o = 0;
+        for (int r = 0; r < n; r++) {
+            int isi = 0;
+            for (int q = 0; q < 6; q++)
+                isi |= idof_i[q] == r;
+            if (isi)
+                continue;
+            phi[o++ + (size_t)no * k] =
+                m->shape[((size_t)k * m->npoint + pt[r]) * 6 + cp[r]];
+        }
+    }
+    /* geometry for the determinacy check when the modes file has grids in
+       the basic system */
+    double ref[3] = {0, 0, 0};
+    int geo = st->scf.ngrid > 0;
+    xyz = gm_calloc_array((size_t)n * 3, sizeof *xyz);
+    dcomp = gm_calloc_array((size_t)n, sizeof *dcomp);
+    for (int r = 0; geo && xyz && dcomp && r < n; r++) {
+        const gm_grid *g = NULL;
+        for (int32_t q = 0; q < st->scf.ngrid && !g; q++)
+            if (st->scf.grid[q].id == m->point[pt[r]].id)
+                g = &st->scf.grid[q];
+        if (!g || g->cp != 0) {
+            geo = 0;
+            break;
+        }
+        memcpy(xyz + 3 * (size_t)r, g->x, sizeof g->x);
+        dcomp[r] = cp[r] + 1;
+        if (pt[r] == pi)
+            memcpy(ref, g->x, sizeof ref);
+    }
+    gm_scm_input in;
+    memset(&in, 0, sizeof in);
+    in.K = K;
+    in.M = M;
+    in.ni = 6;
+    in.idof_i = idof_i;
+    if (geo && xyz && dcomp) {
+        in.dof_xyz = xyz;
+        in.dof_comp = dcomp;
+        in.ref_xyz = ref;
+    }
+    in.S = S;
+    in.phi_s = phi;
+    in.ldphi = no;
+    if ((s = scm_compute(&in, &out, e))) {
+        gm_err_prefix(e, "K %s, M %s, shapes %s: ", c->spacecraft_k,
+                      c->spacecraft_m, c->spacecraft_modes);
+        goto done;
+    }
+    /* compare with the tables, then replace */
+    double dM = 0, Mbig = 0, dm = 0, mbig = 0;
+    for (int k = 0; k < 36; k++) {
+        dM = fmax(dM, fabs(out.M_ii[k] - st->M_ii[k]));
+        Mbig = fmax(Mbig, fabs(out.M_ii[k]));
+    }
+    for (size_t k = 0; k < (size_t)S * 6; k++) {
+        dm = fmax(dm, fabs(out.m_si[k] - st->m_si[k]));
+        mbig = fmax(mbig, fabs(out.m_si[k]));
+    }
+    double rM = st->have_tab_mass ? dM / fmax(Mbig, 1e-300) : NAN;
+    double rm = st->have_tab_mpf ? dm / fmax(mbig, 1e-300) : NAN;
+    if (st->have_tab_mass && st->M_ii[0] > 0 &&
+        fabs(out.M_ii[0] / st->M_ii[0] - 1) > 1e-3) {
+        s = gm_err_set(e, GMSS_E_ARG,
+                       "the mass from K and M (%.9g, %s) and from %s (%.9g) "
+                       "differ by a factor %.6g: the decks do not match "
+                       "(units or models)",
+                       out.M_ii[0], c->spacecraft_m, c->spacecraft_rigid_mass,
+                       st->M_ii[0], out.M_ii[0] / st->M_ii[0]);
+        goto done;
+    }
+    memcpy(st->M_ii, out.M_ii, sizeof st->M_ii);
+    memcpy(st->m_si, out.m_si, (size_t)S * 6 * sizeof *st->m_si);
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "spacecraft from K and M (%s, %s; %d DOFs, %s): mass %.9g; "
+            "interface %s (phi_R vs geometric %.3g relative); largest "
+            "|phi_s' M phi_s - 1| %.3g; vs the tables: M_ii %.3g, m_si %.3g "
+            "relative",
+            c->spacecraft_k, c->spacecraft_m, n,
+            lab ? "DOF labels of the matrix" : "rows = the modes file's points",
+            out.M_ii[0],
+            out.determinate == 1   ? "statically determinate"
+            : out.determinate == 0 ? "NOT determinate (accepted)"
+                                   : "not checked (no basic-system grids)",
+            out.rigid_diff_rel, out.genmass_maxdev, rM, rm);
+    jb_printf(&st->js,
+              "\"spacecraft_km\":{\"dofs\":%d,\"mass\":%.12g,"
+              "\"determinate\":%d,\"genmass_maxdev\":%.3e,"
+              "\"M_ii_vs_table\":%.3e,\"m_si_vs_table\":%.3e},",
+              n, out.M_ii[0], out.determinate, out.genmass_maxdev,
+              isnan(rM) ? -1.0 : rM, isnan(rm) ? -1.0 : rm);
+done:
+    scm_free(&out);
+    free(pt);
+    free(cp);
+    free(dcomp);
+    free(phi);
+    free(xyz);
+    gm_file_free(&fk);
+    gm_file_free(&fm);
+    return s;
+}
+
 static int load_spacecraft(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -1109,8 +1354,14 @@ static int load_spacecraft(run_state *st, gm_err *e)
         s = need_col(t, c->spacecraft_table, "freq_hz", &jf, e);
     if (!s)
         s = need_col(t, c->spacecraft_table, "zeta", &jz, e);
-    if (!s)
+    /* with K and M the participation factors come from them (method
+       §1); the table's, when present, are compared */
+    int km = c->spacecraft_k && c->spacecraft_m;
+    st->have_tab_mpf = 0;
+    if (!s && (!km || col_index(t, "m_T1") >= 0)) {
         s = need_mpf_cols(t, c->spacecraft_table, jmi, e);
+        st->have_tab_mpf = !s;
+    }
     for (int k = 0; k < S && !s; k++) {
         const double *row = NULL;
         for (int32_t r = 0; r < t->nrow && !row; r++)
@@ -1154,7 +1405,7 @@ static int load_spacecraft(run_state *st, gm_err *e)
         st->omega_s[k] = TWO_PI * f;
         st->xi_s[k] = row[jz];
         for (int i = 0; i < 6; i++)
-            st->m_si[k + (size_t)S * i] = row[jmi[i]];
+            st->m_si[k + (size_t)S * i] = st->have_tab_mpf ? row[jmi[i]] : 0;
         /* unit modal mass: shapes and modal member forces scale together */
         if (fabs(g - 1.0) > 0) {
             double sc = 1.0 / sqrt(g);
@@ -1172,9 +1423,25 @@ static int load_spacecraft(run_state *st, gm_err *e)
     gm_file_free(&tf);
     if (s)
         return s;
-    if ((s = read_rigid_mass(c->spacecraft_rigid_mass,
+    st->have_tab_mass = c->spacecraft_rigid_mass != NULL;
+    if (st->have_tab_mass &&
+        (s = read_rigid_mass(c->spacecraft_rigid_mass,
                              "spacecraft rigid mass", st->M_ii, e)))
         return s;
+    /* coordinate systems of the interface grid in the two decks (what the
+       files say; -1 = the format does not say) */
+    int pi = gm_modeset_point_index(m, c->interface_grid);
+    if (pi >= 0 && m->point[pi].cd >= 0 && st->iface_cd_comp >= 0 &&
+        m->point[pi].cd != st->iface_cd_comp)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "interface grid %d: output coordinate system %d in "
+                          "%s but %d in %s: the decks do not match (give both "
+                          "in the same system)",
+                          c->interface_grid, m->point[pi].cd,
+                          c->spacecraft_modes, st->iface_cd_comp,
+                          c->composite_modes);
+    if (km && (s = spacecraft_km(st, m, e)))
+        return gm_err_prefix(e, "spacecraft from K and M (method §1): ");
     int nblk = m->nelemres;
     gm_logf(st->log, GMSS_LOG_INFO,
             "new spacecraft: %d cantilevered modes (%.4g .. %.4g Hz), %d "
@@ -2611,17 +2878,6 @@ static int check_supported(const gm_job *c, gm_err *e)
                           "(combine_lv) only; combine_sc = weighted needs a "
                           "constant weight",
                           c->source, c->weights_table);
-    if (c->spacecraft_k || c->spacecraft_m)
-        return gm_err_set(e, GMSS_E_UNSUPPORTED,
-                          "%s: spacecraft_k / spacecraft_m: bounds from the "
-                          "spacecraft's K and M are not wired into the run in "
-                          "this version (give its modal tables)",
-                          c->source);
-    if (!c->spacecraft_rigid_mass)
-        return gm_err_set(e, GMSS_E_UNSUPPORTED,
-                          "%s: spacecraft_rigid_mass is required in this "
-                          "version",
-                          c->source);
     return GMSS_OK;
 }
 

@@ -18,6 +18,8 @@
 #include "check.h"
 #include "detect.h"
 #include <hdf5.h>
+#include "fixture_op4.h"
+#include "sample.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -1455,6 +1457,95 @@ static void routes_checks(void)
               "v0 = interface: %g composite modes fitted, synthesised / "
               "given interface spectrum >= %.9f, bound %.6g", fitted, rmin,
               q);
+    }
+    /* spacecraft_k / spacecraft_m: the sample's new-spacecraft K and M
+       (its own assembled matrices, sample.h) written as OP4; the run takes
+       M_ii and m_si from them (method §1, CHOLMOD) instead of the tables.
+       Independent reference: the modal tables come from the sample's dense
+       dsygvd solution.  Bounds must agree with the table run */
+    {
+        gm_sample sm;
+        gm_err e;
+        gm_err_clear(&e);
+        int rs = sample_build(NULL, &sm, &e);
+        CHECK(rs == 0, "sample built for its K and M (%s)", e.msg);
+        if (!rs) {
+            int n = sm.newsc.ndof;
+            fx_op4_matrix mk[1] = {{"KAA", n, n, 6, sm.newsc.K}};
+            fx_op4_matrix mm[1] = {{"MAA", n, n, 6, sm.newsc.M}};
+            fx_op4_opts oo = {1, 0, 0, 2, FX_OP4_NONBIGMAT};
+            snprintf(p1, sizeof p1, "%s/newsc_k.op4", dir);
+            snprintf(p2, sizeof p2, "%s/newsc_m.op4", dir);
+            CHECK(fx_op4_write(p1, mk, 1, &oo) == 0 &&
+                      fx_op4_write(p2, mm, 1, &oo) == 0,
+                  "K and M (%d DOFs) written as OP4", n);
+            sample_free(&sm);
+        }
+        static const char *const e0[] = {"[bounds]|form|paper,exact",
+                                         "[bounds]|combine_lv|rss,abs"};
+        rt_variant(dir, "rt_tab", e0, 2, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        int rc = run(args);
+        double qt[4];
+        const char *q = out_;
+        for (int k = 0; k < 4; k++) {
+            q = q ? strstr(q, "\"max_Q_s\":") : NULL;
+            qt[k] = q ? strtod(q + 10, NULL) : NAN;
+            if (q)
+                q++;
+        }
+        CHECK(rc == 0, "table run (%s)", err_);
+        static const char *const ek[] = {
+            "[bounds]|form|paper,exact", "[bounds]|combine_lv|rss,abs",
+            "[inputs]|spacecraft_rigid_mass|-",
+            "[inputs]|spacecraft_k|newsc_k.op4",
+            "[inputs]|spacecraft_m|newsc_m.op4"};
+        rt_variant(dir, "rt_km", ek, 5, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        CHECK(rc == 0 && strstr(out_, "\"spacecraft_km\""),
+              "K/M run (%s)", err_);
+        double mass = num_after(out_, "\"spacecraft_km\":{\"dofs\":66,\"mass\":");
+        double dmsi = num_after(out_, "\"m_si_vs_table\":");
+        double gdev = num_after(out_, "\"genmass_maxdev\":");
+        CHECK_REL(mass, 1642.18823, 1e-8, "spacecraft mass from K and M");
+        CHECK(dmsi >= 0 && dmsi < 1e-5 && gdev < 1e-5,
+              "m_si from K/M vs the table %.3g, modal mass of the punch "
+              "shapes on M %.3g", dmsi, gdev);
+        q = out_;
+        double worst = 0;
+        for (int k = 0; k < 4; k++) {
+            q = q ? strstr(q, "\"max_Q_s\":") : NULL;
+            double v = q ? strtod(q + 10, NULL) : NAN;
+            if (q)
+                q++;
+            worst = fmax(worst, fabs(v - qt[k]) / qt[k]);
+            if (!(v == v))
+                worst = INFINITY;
+        }
+        CHECK(worst < 2e-5, "bounds from K and M = bounds from the modal "
+              "tables, 4 cases (largest relative difference %.2e)", worst);
+        /* the decks do not match: the mass file in other units (t, not kg)
+           against the rigid-mass table */
+        static const char *const eu[] = {"[inputs]|spacecraft_k|newsc_k.op4",
+                                         "[inputs]|spacecraft_m|newsc_mt.op4"};
+        gm_sample sm2;
+        if (sample_build(NULL, &sm2, &e) == 0) {
+            int n = sm2.newsc.ndof;
+            for (size_t k = 0; k < (size_t)n * n; k++)
+                sm2.newsc.M[k] *= 1e-3;
+            fx_op4_matrix mm[1] = {{"MAA", n, n, 6, sm2.newsc.M}};
+            fx_op4_opts oo = {0, 0, 0, 2, FX_OP4_DENSE};
+            snprintf(p2, sizeof p2, "%s/newsc_mt.op4", dir);
+            fx_op4_write(p2, mm, 1, &oo);
+            sample_free(&sm2);
+        }
+        rt_variant(dir, "rt_kmunits", eu, 2, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s'", job);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "newsc_mt.op4"),
+              "K/M and the shapes / tables in different mass units: clear "
+              "error (%s)", err_);
     }
     snprintf(args, sizeof args, "rm -rf '%s'", dir);
     CHECK(system(args) == 0, "routes: scratch dir removed");
