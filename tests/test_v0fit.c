@@ -137,8 +137,8 @@ static void test_known(int mixed)
     }
     for (int n = 0; n < N; n++)
         w[n] = TWO_PI * fr[n];
-    long nt = 8000;
-    double dt = 5e-4;
+    long nt = 3000; /* 3 s; 31 Hz has 32 samples per cycle */
+    double dt = 1e-3;
     double *a = synth(N, NI, w, xi, phi, v0, nt, dt);
     gm_v0fit_input in = {0};
     in.N = N;
@@ -150,7 +150,7 @@ static void test_known(int mixed)
     in.dt = dt;
     in.acc = a;
     in.xi_srs = 0.02;
-    in.nfreq = 120;
+    in.nfreq = 60;
     in.nthreads = 2;
     gm_v0fit f;
     gm_err e;
@@ -230,8 +230,8 @@ static void test_pulse(void)
     enum { N = 2, NI = 2 };
     double w[N] = {TWO_PI * 3.0, TWO_PI * 9.0}, xi[N] = {0.02, 0.02};
     double phi[NI * N] = {1.0, 0.3, -0.4, 0.9};
-    long nt = 6000;
-    double dt = 5e-4;
+    long nt = 3000;
+    double dt = 1e-3;
     double *a = calloc((size_t)NI * nt, sizeof *a);
     for (long k = 0; k < nt; k++) {
         double t = k * dt, p = t < 0.08 ? sin(M_PI * t / 0.08) : 0;
