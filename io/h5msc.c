@@ -1511,7 +1511,7 @@ static int static_domains(rd *r, sdom **out, int64_t *n)
         if (st)
             break;
     }
-    if (st) {
+    if (st || k == 0) { /* none static: nothing to hand out */
         free(d);
         return st;
     }
