@@ -1389,8 +1389,15 @@ done:
     return st;
 }
 
-static int read_element_group(rd *r, const char *group, int kind,
-                              const dom *dm, int64_t ndom)
+/* Calls fn(r, group, name, ctx) for every dataset directly in `group`, in
+ * name order, until one returns nonzero; a missing group is no datasets.
+ * Links that cannot be named or opened are skipped (HDF5's error stack is
+ * cleared).  The one walk of the element groups, for mode sets and result
+ * sets alike. */
+typedef int (*dataset_fn)(rd *r, const char *group, const char *name,
+                          void *ctx);
+
+static int each_dataset(rd *r, const char *group, dataset_fn fn, void *ctx)
 {
     if (!h5_exists(r, group))
         return GMSS_OK;
@@ -1409,20 +1416,36 @@ static int read_element_group(rd *r, const char *group, int kind,
             H5Eclear2(H5E_DEFAULT);
             continue;
         }
-        H5O_type_t ot = H5O_TYPE_UNKNOWN;
         hid_t obj = H5Oopen(g, name, H5P_DEFAULT);
-        if (obj >= 0) {
-            ot = H5Iget_type(obj) == H5I_DATASET ? H5O_TYPE_DATASET
-                                                : H5O_TYPE_GROUP;
+        int is_ds = obj >= 0 && H5Iget_type(obj) == H5I_DATASET;
+        if (obj >= 0)
             H5Oclose(obj);
-        }
         H5Eclear2(H5E_DEFAULT);
-        if (ot != H5O_TYPE_DATASET)
-            continue;
-        st = read_element_table(r, group, name, kind, dm, ndom);
+        if (is_ds)
+            st = fn(r, group, name, ctx);
     }
     H5Gclose(g);
     return st;
+}
+
+typedef struct elem_group_ctx {
+    int kind;
+    const dom *dm;
+    int64_t ndom;
+} elem_group_ctx;
+
+static int elem_table_fn(rd *r, const char *group, const char *name,
+                         void *ctx)
+{
+    const elem_group_ctx *c = ctx;
+    return read_element_table(r, group, name, c->kind, c->dm, c->ndom);
+}
+
+static int read_element_group(rd *r, const char *group, int kind,
+                              const dom *dm, int64_t ndom)
+{
+    elem_group_ctx c = {kind, dm, ndom};
+    return each_dataset(r, group, elem_table_fn, &c);
 }
 
 /* ---- result sets (static domains, gm_read_opts.want_results) -----------------
@@ -1750,36 +1773,24 @@ done:
     return st;
 }
 
+typedef struct result_group_ctx {
+    int kind;
+    const sdom *d;
+    int64_t nd;
+} result_group_ctx;
+
+static int result_table_fn(rd *r, const char *group, const char *name,
+                           void *ctx)
+{
+    const result_group_ctx *c = ctx;
+    return result_element_table(r, group, name, c->kind, c->d, c->nd);
+}
+
 static int result_element_group(rd *r, const char *group, int kind,
                                 const sdom *d, int64_t nd)
 {
-    if (!h5_exists(r, group))
-        return GMSS_OK;
-    hid_t g = H5Gopen2(r->fid, group, H5P_DEFAULT);
-    if (g < 0)
-        return h5_fail(r, GMSS_E_FORMAT, group, "cannot open group");
-    H5G_info_t gi;
-    int st = GMSS_OK;
-    if (H5Gget_info(g, &gi) < 0)
-        st = h5_fail(r, GMSS_E_FORMAT, group, "cannot list group");
-    for (hsize_t i = 0; st == GMSS_OK && i < gi.nlinks; i++) {
-        char name[128];
-        ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i,
-                                         name, sizeof name, H5P_DEFAULT);
-        if (len < 0 || (size_t)len >= sizeof name) {
-            H5Eclear2(H5E_DEFAULT);
-            continue;
-        }
-        hid_t obj = H5Oopen(g, name, H5P_DEFAULT);
-        int is_ds = obj >= 0 && H5Iget_type(obj) == H5I_DATASET;
-        if (obj >= 0)
-            H5Oclose(obj);
-        H5Eclear2(H5E_DEFAULT);
-        if (is_ds)
-            st = result_element_table(r, group, name, kind, d, nd);
-    }
-    H5Gclose(g);
-    return st;
+    result_group_ctx c = {kind, d, nd};
+    return each_dataset(r, group, result_table_fn, &c);
 }
 
 /* All result sets of the file into r->f->results (none: nothing). */
