@@ -57,7 +57,9 @@ cholmod_dep = declare_dependency(dependencies : cholmod_lib,
   compile_args : ['-I/usr/include/suitesparse'])
 openmp_dep = dependency('openmp', required : false)
 
-deps = [m_dep, thread_dep, hdf5_dep, inih_dep, cholmod_dep, openmp_dep] + lapack_deps
+deps = [m_dep, thread_dep, dl_dep, hdf5_dep, inih_dep, cholmod_dep, openmp_dep] + lapack_deps
+# zlib (brought by HDF5): test_isolate provokes a crash inside it
+zlib_dep = dependency('zlib', required : false)
 
 inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 
@@ -65,7 +67,7 @@ inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 # Modules are listed by name; a module is one .c with one .h.
 core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
                 'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit']
-io_modules = ['bytes', 'detect', 'op2', 'punch', 'h5msc', 'op4', 'csv',
+io_modules = ['bytes', 'isolate', 'detect', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
               'h5msc_write', 'job', 'report']
 plugin_modules = ['gmss', 'run']
@@ -150,7 +152,7 @@ foreach t : unit_tests
   src = 'tests' / 'test_' + t + '.c'
   if fs.exists(src)
     exe = executable('test_' + t, [files(src)] + fixture_sources,
-      include_directories : inc, dependencies : deps + [dl_dep],
+      include_directories : inc, dependencies : deps + [dl_dep, zlib_dep],
       link_with : gmss_internal)
     test(t, exe, env : test_env, protocol : 'tap', timeout : 300,
       workdir : meson.project_build_root())
@@ -197,7 +199,10 @@ if get_option('fuzz')
   fuzz_args = ['-fsanitize=fuzzer,address,undefined', '-fno-sanitize-recover=undefined']
   fuzz_lib = static_library('gmss_fuzz_internal', lib_sources,
     include_directories : inc, dependencies : deps,
-    c_args : ['-fsanitize=fuzzer-no-link,address,undefined'])
+    # FUZZING_BUILD_MODE_...: io/isolate.c hands gmss's own crashes in the
+    # HDF5 checking child on to the sanitizer, so the fuzzer reports them.
+    c_args : ['-fsanitize=fuzzer-no-link,address,undefined',
+              '-DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION'])
   foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job']
     src = 'tests' / 'fuzz' / 'fuzz_' + h + '.c'
     if fs.exists(src)

@@ -20,6 +20,7 @@
 
 #include <hdf5.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -27,6 +28,7 @@
 #include <string.h>
 
 #include "bytes.h"
+#include "isolate.h"
 
 /* Most rows any one dataset may claim (memory is allocated per row). */
 #define H5MSC_MAX_ROWS ((int64_t)GM_MAX_POINTS)
@@ -39,6 +41,10 @@
 /* Most links the inventory walk visits: hard links may form cycles, and the
  * depth limit alone still allows n^depth visits. */
 #define H5MSC_MAX_VISITS 100000
+/* Time limit of the checking child: a fixed allowance plus the file's size
+ * at a slow 10 MB/s. */
+#define H5MSC_CHECK_SECONDS 120u
+#define H5MSC_CHECK_BYTES_PER_SECOND 10000000
 
 #define DS_DOMAINS "/NASTRAN/RESULT/DOMAINS"
 #define DS_EIGENVALUE "/NASTRAN/RESULT/SUMMARY/EIGENVALUE"
@@ -1908,6 +1914,83 @@ done:
     return st;
 }
 
+/* Serialises gmss's use of HDF5 (reader and writer): no gmss thread is
+ * inside HDF5 when the reader forks its checking child, so the child never
+ * inherits HDF5's lock held by a thread that does not exist there. */
+static pthread_mutex_t h5_lock = PTHREAD_MUTEX_INITIALIZER;
+
+void gm_h5_lock(void)
+{
+    pthread_mutex_lock(&h5_lock);
+}
+
+void gm_h5_unlock(void)
+{
+    pthread_mutex_unlock(&h5_lock);
+}
+
+/* The read itself, in whichever process runs it. */
+static int read_here(const char *path, int64_t size, const gm_read_opts *o,
+                     gm_file *out, gm_err *e)
+{
+    snprintf(out->path, sizeof out->path, "%s", path);
+    snprintf(out->format, sizeof out->format, "hdf5");
+    snprintf(out->variant, sizeof out->variant, "MSC");
+    out->big_endian = -1;
+    out->word_bytes = 0;
+
+    /* HDF5 would print its error stack on stderr: switch that off for this
+     * thread for the duration of the call, restore it afterwards.  The
+     * messages are taken from the stack with H5Ewalk2 instead. */
+    H5E_auto2_t old_fn = NULL;
+    void *old_data = NULL;
+    H5Eget_auto2(H5E_DEFAULT, &old_fn, &old_data);
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+
+    int st;
+    rd r = {path, size, -1, 0, o, out, e};
+    r.fid = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (r.fid < 0)
+        st = h5_fail(&r, GMSS_E_FORMAT, "superblock",
+                     "cannot open as HDF5 (damaged or truncated?)");
+    else
+        st = read_open_file(&r);
+    if (r.fid >= 0 && H5Fclose(r.fid) < 0 && st == GMSS_OK)
+        st = h5_fail(&r, GMSS_E_FORMAT, "close", "cannot close the file");
+    H5Eclear2(H5E_DEFAULT);
+    H5Eset_auto2(H5E_DEFAULT, old_fn, old_data);
+    return st;
+}
+
+typedef struct check_ctx {
+    const char *path;
+    int64_t size;
+    const gm_read_opts *o;
+} check_ctx;
+
+/* Runs in the checking child: the same read, with the host's log callback
+ * left out (notices are reported by the parent's read). */
+static int check_read(void *p)
+{
+    const check_ctx *c = p;
+    gm_read_opts o = *c->o;
+    o.log.fn = NULL;
+    o.log.user = NULL;
+    gm_file f;
+    gm_file_init(&f);
+    gm_err e;
+    gm_err_clear(&e);
+    int st = read_here(c->path, c->size, &o, &f, &e);
+    gm_file_free(&f);
+    return st;
+}
+
+int gm_h5msc_isolated(void)
+{
+    const char *v = getenv("GMSS_HDF5_ISOLATE");
+    return !(v && strcmp(v, "0") == 0);
+}
+
 int gm_h5msc_read(const char *path, const gm_read_opts *o, gm_file *out,
                   gm_err *e)
 {
@@ -1941,31 +2024,53 @@ int gm_h5msc_read(const char *path, const gm_read_opts *o, gm_file *out,
                           "%s: not an HDF5 file (no HDF5 signature at byte "
                           "0, 512, 1024, ...)", path);
 
-    snprintf(out->path, sizeof out->path, "%s", path);
-    snprintf(out->format, sizeof out->format, "hdf5");
-    snprintf(out->variant, sizeof out->variant, "MSC");
-    out->big_endian = -1;
-    out->word_bytes = 0;
-
-    /* HDF5 would print its error stack on stderr: switch that off for this
-     * thread for the duration of the call, restore it afterwards.  The
-     * messages are taken from the stack with H5Ewalk2 instead. */
-    H5E_auto2_t old_fn = NULL;
-    void *old_data = NULL;
-    H5Eget_auto2(H5E_DEFAULT, &old_fn, &old_data);
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-
-    rd r = {path, size, -1, 0, o, out, e};
-    r.fid = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (r.fid < 0)
-        st = h5_fail(&r, GMSS_E_FORMAT, "superblock",
-                     "cannot open as HDF5 (damaged or truncated?)");
-    else
-        st = read_open_file(&r);
-    if (r.fid >= 0 && H5Fclose(r.fid) < 0 && st == GMSS_OK)
-        st = h5_fail(&r, GMSS_E_FORMAT, "close", "cannot close the file");
-    H5Eclear2(H5E_DEFAULT);
-    H5Eset_auto2(H5E_DEFAULT, old_fn, old_data);
+    gm_h5_lock();
+    if (gm_h5msc_isolated()) {
+        /* The same read in a child first: HDF5 itself can crash on a
+         * damaged file (doc/bad-inputs.md, finding 7). */
+        check_ctx c = {path, size, o};
+        unsigned limit = H5MSC_CHECK_SECONDS
+                         + (unsigned)(size / H5MSC_CHECK_BYTES_PER_SECOND);
+        gm_isolate_result ir = gm_isolate_run(check_read, &c, "libhdf5",
+                                              limit);
+        char how[160];
+        gm_isolate_describe(&ir, "libhdf5", how, sizeof how);
+        switch (ir.end) {
+        case GM_ISOLATE_RETURNED:
+            break; /* the parent's read gives the same status and message */
+        case GM_ISOLATE_LIBCRASH:
+            gm_h5_unlock();
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "%s: the HDF5 library %s while reading this "
+                              "file in gmss's checking process (the calling "
+                              "process is unaffected): the file's internal "
+                              "structure is damaged; nothing was read", path,
+                              how);
+        case GM_ISOLATE_CRASH:
+            gm_h5_unlock();
+            return gm_err_set(e, GMSS_E_INTERNAL,
+                              "%s: gmss's HDF5 reader %s in its checking "
+                              "process (the calling process is unaffected); "
+                              "this is a gmss bug: please report it with the "
+                              "file", path, how);
+        case GM_ISOLATE_TIMEOUT:
+            gm_h5_unlock();
+            return gm_err_set(e, GMSS_E_LIMIT,
+                              "%s: gmss's checking read %s (%u s); another "
+                              "thread of the calling program using HDF5 at "
+                              "the same time can cause this: set "
+                              "GMSS_HDF5_ISOLATE=0 to read without the check",
+                              path, how, limit);
+        case GM_ISOLATE_UNKNOWN:
+        default:
+            gm_file_notice(out, o->log.fn ? &o->log : NULL,
+                           "%s: HDF5 checking process %s; read in this "
+                           "process without the check", path, how);
+            break;
+        }
+    }
+    st = read_here(path, size, o, out, e);
+    gm_h5_unlock();
     if (st != GMSS_OK)
         gm_file_free(out);
     return st;

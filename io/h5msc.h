@@ -14,8 +14,17 @@
  * module builds (H5Tget_member_index), so member order and the precision of
  * the file's fields (int32/int64, float/double) do not matter.
  *
- * Threading: HDF5 calls are serialised by the HDF5 library's own lock (the
- * Debian build is thread-safe).  The reader switches HDF5's automatic error
+ * Crash containment: HDF5 itself can crash on a damaged file (Debian's
+ * 1.10.8 dereferences NULL in H5Gget_info on a broken symbol-table B-tree,
+ * doc/bad-inputs.md finding 7).  So gm_h5msc_read first runs the same read
+ * in a fork()ed child (io/isolate.h) and reads in the calling process only
+ * when the child ended normally; a crash inside libhdf5 becomes
+ * GMSS_E_FORMAT naming the file.  This costs one extra read of the file.
+ * GMSS_HDF5_ISOLATE=0 in the environment turns the check off.
+ *
+ * Threading: gmss's own HDF5 use (this reader and io/h5msc_write.c) holds
+ * one process-wide mutex, gm_h5_lock(), for a whole read or write, so no
+ * gmss thread is inside HDF5 when the checking child is forked.  The reader switches HDF5's automatic error
  * printing off for the calling thread for the duration of one call and
  * restores the previous handler before returning (HDF5 keeps that handler
  * per thread in thread-safe builds; a build without thread safety must not
@@ -45,7 +54,8 @@
  *
  * Returns GMSS_OK, or
  *   GMSS_E_IO          missing / unreadable file (message names the path),
- *   GMSS_E_FORMAT      not HDF5, truncated HDF5, no /NASTRAN group, a
+ *   GMSS_E_FORMAT      not HDF5, truncated HDF5, a file on which the HDF5
+ *                      library crashed (in the checking child), no /NASTRAN group, a
  *                      required dataset or field missing, a domain id not in
  *                      DOMAINS, EIGENVECTOR rows not a whole number of modes
  *                      (messages name the dataset path and row),
@@ -53,10 +63,21 @@
  *   GMSS_E_UNSUPPORTED two domains claiming the same subcase and mode,
  *   GMSS_E_NOTFOUND    o->subcase is not in the file,
  *   GMSS_E_LIMIT       a dataset larger than GM_MAX_* or than its storage,
+ *                      the checking child over its time limit,
+ *   GMSS_E_INTERNAL    the checking child crashed outside libhdf5 (a gmss
+ *                      bug; the calling process is unaffected),
  *   GMSS_E_NOMEM.
  * Errors raised inside HDF5 carry HDF5's innermost message. */
 int gm_h5msc_read(const char *path, const gm_read_opts *o, gm_file *out,
                   gm_err *e);
+
+/* gmss's process-wide HDF5 lock (not recursive): held by gm_h5msc_read and
+ * by the writers of io/h5msc_write.h for the whole call. */
+void gm_h5_lock(void);
+void gm_h5_unlock(void);
+
+/* 1 unless GMSS_HDF5_ISOLATE=0 is set: reads are checked in a child. */
+int gm_h5msc_isolated(void);
 
 /* Does the buffer p[0..n) start an HDF5 file?  Looks for the 8-byte HDF5
  * signature at offset 0, 512, 1024, 2048, ... (an HDF5 user block) within

@@ -22,6 +22,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "h5msc.h"
 #include "op2_write.h"
 
 #define H5W_SCHEMA 20200          /* file attribute SCHEMA, DOMAINS version */
@@ -835,7 +836,7 @@ static int hw_close(hw *w, hout *h, const gm_h5_write_opts *o, int rc)
     return gm_outfile_commit(&h->of, w->e);
 }
 
-int h5msc_write_results(const char *path, const gm_results *r,
+static int write_results(const char *path, const gm_results *r,
                         const gm_h5_write_opts *o, gm_err *e)
 {
     gm_h5_write_opts def;
@@ -1024,7 +1025,7 @@ int h5msc_write_results(const char *path, const gm_results *r,
     return hw_close(&w, &h, o, rc);
 }
 
-int h5msc_write_modesets(const char *path, const gm_modeset *sets,
+static int write_modesets(const char *path, const gm_modeset *sets,
                          int32_t nset, const gm_grid *grid, int32_t ngrid,
                          const gm_h5_write_opts *o, gm_err *e)
 {
@@ -1161,4 +1162,26 @@ int h5msc_write_modesets(const char *path, const gm_modeset *sets,
     free(pl);
     free(ev);
     return hw_close(&w, &h, o, rc);
+}
+
+/* The public writers hold gmss's HDF5 lock (gm_h5_lock, io/h5msc.h) for
+ * the whole write, so the reader's checking child is never forked while a
+ * gmss thread is inside HDF5. */
+int h5msc_write_results(const char *path, const gm_results *r,
+                        const gm_h5_write_opts *o, gm_err *e)
+{
+    gm_h5_lock();
+    int rc = write_results(path, r, o, e);
+    gm_h5_unlock();
+    return rc;
+}
+
+int h5msc_write_modesets(const char *path, const gm_modeset *sets,
+                         int32_t nset, const gm_grid *grid, int32_t ngrid,
+                         const gm_h5_write_opts *o, gm_err *e)
+{
+    gm_h5_lock();
+    int rc = write_modesets(path, sets, nset, grid, ngrid, o, e);
+    gm_h5_unlock();
+    return rc;
 }

@@ -677,6 +677,47 @@ static void test_peer(void)
     gm_file_free(&f);
 }
 
+/* HDF5 1.10.8 itself crashes on this damaged file (doc/bad-inputs.md,
+ * finding 7): the read runs first in a checking child (io/isolate.h), so
+ * this process survives and gets GMSS_E_FORMAT naming the file and the
+ * library.  Without the check (GMSS_HDF5_ISOLATE=0) good files read the
+ * same. */
+static void test_isolation(void)
+{
+    const char *src = getenv("GMSS_SOURCE_ROOT");
+    if (!src) {
+        printf("# GMSS_SOURCE_ROOT not set: isolation case not run\n");
+        return;
+    }
+    char path[1024];
+    snprintf(path, sizeof path, "%s/tests/fuzz/regressions/h5msc/"
+             "hdf5-symtab-btree-null-read.h5", src);
+    CHECK(gm_h5msc_isolated(), "checking child on by default");
+    const char *pre = getenv("LD_PRELOAD");
+    if (pre && strstr(pre, "vgpreload")) {
+        /* memcheck reports HDF5's own invalid read in the child, and its
+         * --error-exitcode replaces the child's exit code */
+        printf("ok %d - # SKIP the HDF5-crashing file under valgrind\n",
+               ++check_n_);
+    } else {
+        gm_file f;
+        gm_err e;
+        int st = gm_h5msc_read(path, NULL, &f, &e);
+        CHECK(st == GMSS_E_FORMAT && strstr(e.msg, path)
+                  && strstr(e.msg, "inside libhdf5")
+                  && strstr(e.msg, "damaged"),
+              "file that crashes HDF5: GMSS_E_FORMAT naming file and "
+              "library (%d: %s)", st, e.msg);
+        CHECK(f.nset == 0 && f.set == NULL, "nothing returned from it");
+    }
+    /* the same process can go on reading good files */
+    setenv("GMSS_HDF5_ISOLATE", "0", 1);
+    CHECK(!gm_h5msc_isolated(), "GMSS_HDF5_ISOLATE=0 turns the check off");
+    read_fixture(FX_H5_PLAIN, "double, no checking child", 0);
+    unsetenv("GMSS_HDF5_ISOLATE");
+    read_fixture(FX_H5_PLAIN, "double, after the crash case", 0);
+}
+
 int main(void)
 {
     snprintf(tmpdir, sizeof tmpdir, "/tmp/gmss_h5msc_XXXXXX");
@@ -696,6 +737,7 @@ int main(void)
     test_bad_input();
     test_error_handler_restored();
     test_peer();
+    test_isolation();
     rmdir(tmpdir);
     return check_done();
 }

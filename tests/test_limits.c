@@ -678,13 +678,6 @@ static void test_h5msc(void)
 static const struct { const char *file, *pending; } regress_pending[] = {
     { "marker-word-count-overflow.op2",
       OP2_PENDING },
-    /* SEGV inside Debian's HDF5 1.10.8 (H5Gget_info -> H5G__stab_count ->
-     * H5G__node_sumup -> H5F__accum_read memcpy from NULL) on a damaged
-     * symbol-table B-tree; no gmss code is on the faulting frames.  Pending
-     * a reader that keeps HDF5 out of the host process (doc/bad-inputs.md,
-     * "Open findings"). */
-    { "hdf5-symtab-btree-null-read.h5",
-      "HDF5 1.10.8 crashes in H5Gget_info on this damaged file" },
 };
 
 static void test_regressions(void)
@@ -713,6 +706,13 @@ static void test_regressions(void)
                 continue;
             char path[1400];
             snprintf(path, sizeof path, "%s/%s", dir, ent->d_name);
+            if (valgrind_run && strcmp(rdr[k].dir, "h5msc") == 0) {
+                /* HDF5 crashes on these in the checking child; memcheck
+                 * reports HDF5's invalid read there (test_h5msc.c) */
+                printf("# %s/%s skipped under valgrind\n", rdr[k].dir,
+                       ent->d_name);
+                continue;
+            }
             const char *pending = NULL;
             for (size_t i = 0; i < sizeof regress_pending / sizeof regress_pending[0]; i++)
                 if (strcmp(regress_pending[i].file, ent->d_name) == 0)

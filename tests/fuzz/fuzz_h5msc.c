@@ -6,12 +6,16 @@
  * once more asking for eigenvalues only, so both the decoding and the
  * skipping paths run.  The result is freed, and no HDF5 object may remain
  * open afterwards (H5Fget_obj_count); LeakSanitizer checks gmss's own
- * allocations (HDF5's internal ones are suppressed, tests/fuzz/lsan.supp).  Build: meson setup build-fuzz
+ * allocations (HDF5's internal ones are suppressed, tests/fuzz/lsan.supp).
+ * Each read first runs in a forked checking child (io/isolate.h), so a
+ * crash inside libhdf5 on a damaged file ends as GMSS_E_FORMAT, not as a
+ * fuzzer crash; gmss's own crashes still abort.  Build: meson setup build-fuzz
  * -Dfuzz=true with CC=clang (see tests/fuzz/README.md).
  */
 #include "fuzz_input.h"
 
 #include <hdf5.h>
+#include <string.h>
 
 #include "h5msc.h"
 
@@ -37,6 +41,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         int rc = gm_h5msc_read(path, &o, &f, &e);
         /* A failing read must say why; a status outside the enum is a bug. */
         if (rc != GMSS_OK && (e.msg[0] == '\0' || rc < GMSS_E_INTERNAL))
+            abort();
+        /* gmss's own code crashed in the checking child (io/isolate.h):
+         * the child's sanitizer report is in the log; fail loudly here too.
+         * A crash inside libhdf5 is the file's fault and a clean error. */
+        if (rc == GMSS_E_INTERNAL && strstr(e.msg, "checking process"))
             abort();
         gm_file_free(&f);
         /* Every file, group, dataset, datatype and attribute the reader

@@ -1,0 +1,147 @@
+/* test_isolate.c — io/isolate: a function run in a child process, and how
+ * its end is told apart (returned, crash inside a named library, crash
+ * elsewhere, time limit, outcome unknown).
+ *
+ * The "library" crash is provoked inside zlib (crc32 over an unmapped
+ * address), which every HDF5 installation brings along. */
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include "check.h"
+#include "gmss.h"
+#include "isolate.h"
+
+static int touched = 0;
+
+static int fn_ok(void *ctx)
+{
+    (void)ctx;
+    touched = 1; /* only in the child's copy of memory */
+    return GMSS_OK;
+}
+
+static int fn_status(void *ctx)
+{
+    return *(int *)ctx;
+}
+
+static int fn_libcrash(void *ctx)
+{
+    (void)ctx;
+    /* a page that is never mapped: the fault is inside libz */
+    const unsigned char *bad = (const unsigned char *)(uintptr_t)64;
+    volatile unsigned long c = crc32(0L, bad, 4096);
+    return c == 12345 ? 1 : GMSS_OK;
+}
+
+static int fn_owncrash(void *ctx)
+{
+    volatile int *p = (volatile int *)ctx; /* NULL */
+    *p = 1;
+    return GMSS_OK;
+}
+
+static int fn_abort(void *ctx)
+{
+    (void)ctx;
+    abort();
+}
+
+static int fn_sleep(void *ctx)
+{
+    (void)ctx;
+    struct timespec t = {30, 0};
+    nanosleep(&t, NULL);
+    return GMSS_OK;
+}
+
+static int under_valgrind(void)
+{
+    const char *p = getenv("LD_PRELOAD");
+    return p && strstr(p, "vgpreload") != NULL;
+}
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+int main(void)
+{
+    char how[200];
+    gm_isolate_result r = gm_isolate_run(fn_ok, NULL, "libz", 60);
+    CHECK(r.end == GM_ISOLATE_RETURNED && r.status == GMSS_OK,
+          "returning child: end %d status %d", (int)r.end, r.status);
+    CHECK(touched == 0, "the child's writes do not reach the parent");
+
+    int codes[] = {GMSS_E_ARG, GMSS_E_FORMAT, GMSS_E_INTERNAL};
+    for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++) {
+        r = gm_isolate_run(fn_status, &codes[i], "libz", 60);
+        CHECK(r.end == GM_ISOLATE_RETURNED && r.status == codes[i],
+              "child returning status %d: end %d status %d", codes[i],
+              (int)r.end, r.status);
+    }
+    int odd = 7;
+    r = gm_isolate_run(fn_status, &odd, "libz", 60);
+    CHECK(r.end == GM_ISOLATE_RETURNED && r.status < GMSS_E_INTERNAL,
+          "a non-status return (7) is not mistaken for success: status %d",
+          r.status);
+
+    if (under_valgrind()) {
+        /* memcheck reports the children's deliberate invalid accesses, and
+         * its --error-exitcode then replaces the child's exit code */
+        printf("ok %d - # SKIP crash cases under valgrind\n", ++check_n_);
+    } else {
+        r = gm_isolate_run(fn_libcrash, NULL, "libz", 60);
+        gm_isolate_describe(&r, "libz", how, sizeof how);
+        CHECK(r.end == GM_ISOLATE_LIBCRASH && r.sig == SIGSEGV,
+              "fault inside libz: LIBCRASH, signal %d (%s)", r.sig, how);
+        CHECK(strstr(how, "signal 11") && strstr(how, "libz"),
+              "description names signal and library: '%s'", how);
+
+        r = gm_isolate_run(fn_libcrash, NULL, "libnotloaded", 60);
+        CHECK(r.end == GM_ISOLATE_CRASH && r.sig == SIGSEGV,
+              "same fault, other library named: CRASH (end %d, sig %d)",
+              (int)r.end, r.sig);
+        r = gm_isolate_run(fn_owncrash, NULL, "libz", 60);
+        gm_isolate_describe(&r, "libz", how, sizeof how);
+        /* a signal, or UBSan's abnormal exit in a sanitizer build */
+        CHECK(r.end == GM_ISOLATE_CRASH
+                  && (r.sig == SIGSEGV || (r.sig == 0 && r.exit_code != 0)),
+              "NULL write in gmss's own code: CRASH (%s)", how);
+        r = gm_isolate_run(fn_abort, NULL, "libz", 60);
+        CHECK(r.end == GM_ISOLATE_CRASH && r.sig == SIGABRT,
+              "abort(): CRASH, signal %d", r.sig);
+    }
+
+    double t0 = now();
+    r = gm_isolate_run(fn_sleep, NULL, "libz", 1);
+    double dt = now() - t0;
+    gm_isolate_describe(&r, "libz", how, sizeof how);
+    CHECK(r.end == GM_ISOLATE_TIMEOUT && dt < 10,
+          "30 s child, 1 s limit: TIMEOUT after %.2f s (%s)", dt, how);
+
+    /* A host that ignores SIGCHLD has its children reaped by the kernel:
+     * the outcome cannot be known, and is not guessed. */
+    struct sigaction ign, old;
+    memset(&ign, 0, sizeof ign);
+    ign.sa_handler = SIG_IGN;
+    sigaction(SIGCHLD, &ign, &old);
+    r = gm_isolate_run(fn_ok, NULL, "libz", 60);
+    sigaction(SIGCHLD, &old, NULL);
+    gm_isolate_describe(&r, "libz", how, sizeof how);
+    CHECK(r.end == GM_ISOLATE_UNKNOWN, "SIGCHLD ignored: UNKNOWN (%s)", how);
+
+    r = gm_isolate_run(fn_ok, NULL, NULL, 0);
+    CHECK(r.end == GM_ISOLATE_RETURNED && r.status == 0,
+          "no library, no limit: returns");
+    return check_done();
+}
