@@ -2523,6 +2523,214 @@ static int report_conservatism(gm_report *r, const run_state *st, gm_err *e)
     return s;
 }
 
+/* ---- report: the largest response bounds and the pairs behind them ----
+ * For the last event's cases: the REPORT_TOP largest member-load (force),
+ * stress, displacement and acceleration bounds over every case, each with
+ * the spacecraft mode whose term |T_s| Q_s carries most of it (its share
+ * of sum_s |T_s| Q_s, or of the squares under the SC RSS rule) and that
+ * mode's dominant LV mode (share of Q_s^2, §10).  T_s is the modal value
+ * the bound combines: the member result of mode s, phi_s, omega_s^2 phi_s. */
+#define REPORT_TOP 10
+enum { RT_FORCE, RT_STRESS, RT_DISP, RT_ACC, RT_N };
+static const char *const rt_title[RT_N] = {
+    "Largest member-load bounds", "Largest stress bounds",
+    "Largest displacement bounds", "Largest acceleration bounds"};
+
+typedef struct rtop {
+    double bound;
+    int set;      /* index into st->res.set */
+    int ccase;    /* index into st->diag.cd */
+    int blk;      /* elemres block (members) */
+    int64_t row;  /* item (members) or point (grids) */
+    int comp;
+} rtop;
+
+typedef struct rtop_rows {
+    const run_state *st;
+    int kind;
+    int n;
+    rtop top[REPORT_TOP];
+} rtop_rows;
+
+static void rtop_offer(rtop_rows *t, const rtop *c)
+{
+    if (!(c->bound > 0) || !isfinite(c->bound))
+        return;
+    if (t->n == REPORT_TOP && c->bound <= t->top[REPORT_TOP - 1].bound)
+        return;
+    int k = t->n < REPORT_TOP ? t->n++ : REPORT_TOP - 1;
+    while (k > 0 && t->top[k - 1].bound < c->bound) {
+        t->top[k] = t->top[k - 1];
+        k--;
+    }
+    t->top[k] = *c;
+}
+
+/* modal value T_s of a ranked quantity */
+static double rtop_T(const run_state *st, int kind, const rtop *t, int q)
+{
+    const gm_modeset *m = st->scm;
+    if (kind == RT_FORCE || kind == RT_STRESS) {
+        const gm_elemres *er = &m->elemres[t->blk];
+        size_t nrow = (size_t)er->nitem * (size_t)er->ncomp;
+        return er->value[(size_t)q * nrow
+                         + (size_t)t->row * (size_t)er->ncomp
+                         + (size_t)t->comp];
+    }
+    double ph = m->shape[((size_t)q * (size_t)m->npoint + (size_t)t->row) * 6
+                         + (size_t)t->comp];
+    return kind == RT_ACC ? st->omega_s[q] * st->omega_s[q] * ph : ph;
+}
+
+static int rtop_cell(void *user, size_t row, size_t col, char *buf,
+                     size_t cap)
+{
+    const rtop_rows *rr = user;
+    const run_state *st = rr->st;
+    const rtop *t = &rr->top[row];
+    const gm_bound_case_diag *cd = &st->diag.cd[t->ccase];
+    int S = st->S, qbest = -1;
+    int sq = cd->cs.sc_rule == GM_COMB_RSS;
+    double sum = 0, best = 0;
+    for (int q = 0; q < S; q++) {
+        double term = fabs(rtop_T(st, rr->kind, t, q)) * cd->Q_s[q];
+        if (sq)
+            term *= term;
+        sum += term;
+        if (term > best) {
+            best = term;
+            qbest = q;
+        }
+    }
+    switch (col) {
+    case 0:
+        snprintf(buf, cap, "%s / LV %s / SC %s / %s %.4g",
+                 bound_form_name(cd->cs.form),
+                 bound_comb_name(cd->cs.lv_rule),
+                 bound_comb_name(cd->cs.sc_rule),
+                 bound_tune_name(cd->cs.tune), cd->alpha);
+        break;
+    case 1:
+        if (rr->kind == RT_FORCE || rr->kind == RT_STRESS) {
+            const gm_elemres *er =
+                &st->res.set[t->set].elemres[t->blk];
+            if (er->sub && er->sub[t->row])
+                snprintf(buf, cap, "%s %d/%d %s", er->etype,
+                         (int)er->eid[t->row], (int)er->sub[t->row],
+                         er->comp[t->comp]);
+            else
+                snprintf(buf, cap, "%s %d %s", er->etype,
+                         (int)er->eid[t->row], er->comp[t->comp]);
+        } else
+            snprintf(buf, cap, "grid %d %s",
+                     (int)st->scm->point[t->row].id, comp_names[t->comp]);
+        break;
+    case 2:
+        snprintf(buf, cap, "%.5g", t->bound);
+        break;
+    case 3:
+        if (qbest >= 0)
+            snprintf(buf, cap, "%d (%.4g Hz), %.0f %%", qbest + 1,
+                     st->omega_s[qbest] / TWO_PI, 100 * best / sum);
+        else /* no mode moves it: the interface (truncation) term alone */
+            snprintf(buf, cap, "none (interface term)");
+        break;
+    default: {
+        int l = qbest >= 0 ? cd->dom_l[qbest * GM_BOUND_NDOM] : -1;
+        if (l >= 0)
+            snprintf(buf, cap, "%d (%.4g Hz), %.0f %%", l + 1,
+                     st->rec.Omega[l] / TWO_PI,
+                     100 * cd->dom_frac[qbest * GM_BOUND_NDOM]);
+        else
+            snprintf(buf, cap, "-");
+    }
+    }
+    return 0;
+}
+
+static int report_top_responses(gm_report *r, const run_state *st,
+                                gm_err *e)
+{
+    const gm_bound_diag *d = &st->diag;
+    const gm_modeset *m = st->scm;
+    int set0 = st->res.nset - d->ncase;
+    if (!m || d->ncase < 1 || set0 < 0)
+        return GMSS_OK;
+    rtop_rows *rr = calloc(RT_N, sizeof *rr);
+    if (!rr)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int k = 0; k < RT_N; k++) {
+        rr[k].st = st;
+        rr[k].kind = k;
+    }
+    for (int cc = 0; cc < d->ncase; cc++) {
+        const gm_resultset *rs = &st->res.set[set0 + cc];
+        for (int b = 0; b < rs->nelemres && b < m->nelemres; b++) {
+            const gm_elemres *er = &rs->elemres[b];
+            const gm_elemres *mr = &m->elemres[b];
+            if (er->nitem != mr->nitem || er->ncomp != mr->ncomp
+                || strcmp(er->etype, mr->etype) != 0)
+                continue; /* not the block it was bound from */
+            int kind = er->kind == GM_RES_FORCE    ? RT_FORCE
+                       : er->kind == GM_RES_STRESS ? RT_STRESS : -1;
+            if (kind < 0)
+                continue;
+            for (int c = 0; c < er->ncomp; c++) {
+                if (bound_comp_nonlinear(er->comp[c]))
+                    continue;
+                for (int64_t it = 0; it < er->nitem; it++) {
+                    rtop t = {er->value[it * er->ncomp + c], set0 + cc, cc,
+                              b, it, c};
+                    rtop_offer(&rr[kind], &t);
+                }
+            }
+        }
+        for (int g = 0; g < rs->ngridres && m->shape; g++) {
+            const gm_gridres *gr = &rs->gridres[g];
+            int kind = gr->quantity == GM_QTY_DISPLACEMENT   ? RT_DISP
+                       : gr->quantity == GM_QTY_ACCELERATION ? RT_ACC : -1;
+            if (kind < 0)
+                continue;
+            for (int32_t p = 0; p < gr->npoint; p++) {
+                int32_t ix = gm_modeset_point_index(m, gr->point[p].id);
+                if (ix < 0)
+                    continue;
+                for (int c = 0; c < 6; c++) {
+                    rtop t = {gr->value[(size_t)p * 6 + c], set0 + cc, cc,
+                              -1, ix, c};
+                    rtop_offer(&rr[kind], &t);
+                }
+            }
+        }
+    }
+    char cap[512];
+    snprintf(cap, sizeof cap, "Each row: the bound, the spacecraft mode s "
+             "whose term |T_s| Q_s carries the largest share of it (of the "
+             "sum of the terms, or of their squares under the SC RSS rule; "
+             "T_s is the mode's member result, phi_s or omega_s^2 phi_s), "
+             "and the LV mode l with the largest share of that mode's "
+             "Q_s^2.  Event %s, all %d cases; the full result sets are in "
+             "the OP2, HDF5 and punch outputs.", st->ev ? st->ev->name : "",
+             d->ncase);
+    int s = report_section(r, "Largest response bounds and the pairs "
+                           "behind them", e);
+    if (!s)
+        s = report_paragraph(r, cap, e);
+    static const char *const head[5] = {"case", "quantity", "bound",
+                                        "spacecraft mode s (share)",
+                                        "LV mode l of that s (share)"};
+    for (int k = 0; k < RT_N && !s; k++) {
+        if (rr[k].n == 0)
+            continue;
+        snprintf(cap, sizeof cap, "%s (top %d over the cases)", rt_title[k],
+                 rr[k].n);
+        s = report_table_fn(r, cap, 5, head, (size_t)rr[k].n, rtop_cell,
+                            &rr[k], e);
+    }
+    free(rr);
+    return s;
+}
+
 static int write_report(run_state *st, const char *path, gm_err *e)
 {
     gm_report *r;
@@ -2736,6 +2944,8 @@ static int write_report(run_state *st, const char *path, gm_err *e)
                 break;
             }
     }
+    if (!s && d->ncase > 0)
+        s = report_top_responses(r, st, e);
     /* issue 6: conservatism of every bounded quantity (gmss verify) */
     if (!s && st->nvs > 0)
         s = report_conservatism(r, st, e);

@@ -11,8 +11,8 @@
 #   (60 x 96 cells), the largest-bound table with the dominant (s, l)
 #   pair of every case, the global tuning curve, the escaped title (shown
 #   as text, no script element); the largest member-load / displacement /
-#   acceleration bounds are checked when the report has them (it does not
-#   yet: reported as a TAP skip); the screenshot is not blank (non-white
+#   acceleration bounds with the (s, l) pair behind each (the top bound of
+#   each equal to the largest in the HDF5 output, read with h5py); the screenshot is not blank (non-white
 #   pixels and the heat map's many colours, counted with PIL when present,
 #   else by decoding the PNG with zlib).
 #
@@ -106,7 +106,7 @@ timeout 180 "$chromium" $flags --dump-dom "file://$out/demo/tuned.html" \
 t2=$(date +%s)
 
 # what the browser built: sections, tables, plots; the screenshot's pixels
-"$py" - "$n" "$out/demo.dom.html" "$out/tuned.dom.html" "$out/demo.png" <<'PY'
+"$py" - "$n" "$out/demo.dom.html" "$out/tuned.dom.html" "$out/demo.png" "$out/demo/gmss_sample.h5" <<'PY'
 import re, struct, sys, zlib
 from html.parser import HTMLParser
 
@@ -278,16 +278,47 @@ ok(t is not None and len(rows) == 4 and
    all(float(r[5]) > 0 for r in rows),
    "largest modal bound per case: %d cases, each with its dominant pair (%s)" %
    (len(rows), rows[0][-1] if rows else "-"))
-for what, pat in (("member-load", r"member|force|load"),
-                  ("displacement", r"displacement"),
-                  ("acceleration", r"acceleration bound|largest acceleration")):
-    t = table(d, lambda t: re.search(pat, t["caption"], re.I) is not None)
-    if t is None:
-        skip("largest %s bounds with their pairs" % what,
-             "not in the report yet (plugin/run.c write_report has no such table)")
+# the largest member-load / displacement / acceleration bounds with the
+# pairs behind them: every row names a spacecraft mode and an LV mode with
+# their shares, and the first row's bound is the largest value of that
+# quantity in the HDF5 output, read here by h5py (an independent reader)
+def h5_max(path, group, names):
+    try:
+        import h5py
+    except ImportError:
+        return None
+    with h5py.File(path, "r") as f:
+        best = 0.0
+        g = f[group]
+        dsets = [g] if isinstance(g, h5py.Dataset) else [g[k] for k in g]
+        for ds in dsets:
+            a = ds[()]
+            for nm in a.dtype.names:
+                if nm in names or (names == "*" and nm not in ("EID", "ID", "DOMAIN_ID")):
+                    col = a[nm].astype(float).ravel()
+                    if col.size:
+                        best = max(best, float(abs(col).max()))
+        return best
+pair_re = re.compile(r"^\d+ \([\d.e+-]+ Hz\), \d+ %$")
+for what, cap, grp, names in (
+        ("member-load", "Largest member-load bounds", "/NASTRAN/RESULT/ELEMENTAL/ELEMENT_FORCE", "*"),
+        ("displacement", "Largest displacement bounds", "/NASTRAN/RESULT/NODAL/DISPLACEMENT", ("X", "Y", "Z", "RX", "RY", "RZ")),
+        ("acceleration", "Largest acceleration bounds", "/NASTRAN/RESULT/NODAL/ACCELERATION", ("X", "Y", "Z", "RX", "RY", "RZ"))):
+    t = table(d, lambda t: t["caption"].startswith(cap))
+    rows = t["rows"] if t else []
+    ok(t is not None and len(rows) == 10 and
+       t["head"] == ["case", "quantity", "bound", "spacecraft mode s (share)", "LV mode l of that s (share)"] and
+       all(pair_re.match(r[3]) and pair_re.match(r[4]) for r in rows) and
+       all(float(rows[k][2]) >= float(rows[k + 1][2]) for k in range(len(rows) - 1)),
+       "largest %s bounds: %d rows, descending, each with its (s, l) pair and shares (%s | %s | %s)" %
+       (what, len(rows), rows[0][1] if rows else "-", rows[0][3] if rows else "-", rows[0][4] if rows else "-"))
+    hm5 = h5_max(sys.argv[5], grp, names)
+    if hm5 is None:
+        skip("largest %s bound = the HDF5 output's largest" % what, "python3-h5py not installed")
     else:
-        ok(len(t["rows"]) > 0 and any(re.search(r"mode \d+", " ".join(r)) for r in t["rows"]),
-           "largest %s bounds: %d rows naming modes" % (what, len(t["rows"])))
+        top = float(rows[0][2]) if rows else float("nan")
+        ok(abs(top - hm5) <= 1e-4 * hm5,
+           "largest %s bound %.6g = largest in the HDF5 output by h5py %.6g" % (what, top, hm5))
 ok(d.scripts == 0, "no script element in the demo report")
 
 d2 = parse(sys.argv[3])
