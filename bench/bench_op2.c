@@ -10,10 +10,16 @@
  *   - gm_op2_read, eigenvectors only   (want_elements = want_matrices = 0),
  *   - pyNastran reading the same file  (bench/op2_peer.py under
  *     /usr/bin/python3, when GMSS_PYNASTRAN_PATH gives its PYTHONPATH),
- * as seconds and MB/s (MB = 1e6 bytes of file).  Not a test: figures go to
- * doc/formats-op2.md.
+ * as seconds and MB/s (MB = 1e6 bytes of file), gmss's process CPU time
+ * per read beside its wall time, and
+ *   - the double-precision floor: allocating the shapes' nmode x npoint x 6
+ *     doubles the way the reader does (2 MB-aligned, MADV_HUGEPAGE) and
+ *     writing each once — what any reader that returns double shapes in
+ *     fresh memory pays, whatever its decoding costs.
+ * Not a test: figures go to doc/formats-op2.md.
  */
 #include <stdint.h>
+#include <sys/mman.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -59,9 +65,40 @@ static double time_cat(const char *path)
     return median(t, RUNS);
 }
 
-static double time_gmss(const char *path, int *nmode, int *npoint)
+static double cpu_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* The floor: n doubles in fresh 2 MB-aligned, huge-page-advised memory,
+ * each written once (median of RUNS). */
+static double time_floor(size_t n)
 {
     double t[RUNS];
+    for (int i = 0; i < RUNS; i++) {
+        double t0 = now();
+        void *p = NULL;
+        if (posix_memalign(&p, (size_t)2 << 20, n * sizeof(double) + 1))
+            return -1;
+#ifdef MADV_HUGEPAGE
+        (void)madvise(p, n * sizeof(double), MADV_HUGEPAGE);
+#endif
+        volatile double *v = p;
+        for (size_t k = 0; k < n; k++)
+            v[k] = (double)k;
+        free(p);
+        t[i] = now() - t0;
+    }
+    return median(t, RUNS);
+}
+
+static double gmss_cpu_median = -1;
+
+static double time_gmss(const char *path, int *nmode, int *npoint)
+{
+    double t[RUNS], c[RUNS];
     gm_read_opts o;
     gm_read_opts_default(&o);
     o.want_elements = 0;
@@ -70,9 +107,10 @@ static double time_gmss(const char *path, int *nmode, int *npoint)
         gm_file f;
         gm_err e;
         gm_err_clear(&e);
-        double t0 = now();
+        double t0 = now(), c0 = cpu_now();
         int rc = gm_op2_read(path, &o, &f, &e);
         t[i] = now() - t0;
+        c[i] = cpu_now() - c0;
         if (rc) {
             fprintf(stderr, "bench_op2: %s\n", e.msg);
             gm_file_free(&f);
@@ -82,6 +120,7 @@ static double time_gmss(const char *path, int *nmode, int *npoint)
         *npoint = f.nset ? f.set[0].npoint : 0;
         gm_file_free(&f);
     }
+    gmss_cpu_median = median(c, RUNS);
     return median(t, RUNS);
 }
 
@@ -124,7 +163,13 @@ static void report(const char *label, const char *path, const char *script)
     if (tc > 0)
         printf("  cat > /dev/null   %9.4f s  %8.1f MB/s\n", tc, mb / tc);
     if (tg > 0)
-        printf("  gmss gm_op2_read  %9.4f s  %8.1f MB/s\n", tg, mb / tg);
+        printf("  gmss gm_op2_read  %9.4f s  %8.1f MB/s   (CPU %.4f s)\n", tg,
+               mb / tg, gmss_cpu_median);
+    double tf = time_floor((size_t)nmode * (size_t)npoint * 6);
+    if (tf > 0)
+        printf("  floor: fresh %.0f MB of doubles written once  %9.4f s  "
+               "%8.1f MB/s of file\n",
+               (double)nmode * npoint * 48 / 1e6, tf, mb / tf);
     if (tp > 0)
         printf("  pyNastran         %9.4f s  %8.1f MB/s\n", tp, mb / tp);
     else

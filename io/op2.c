@@ -555,6 +555,40 @@ static gm_modeset *op2_set(op2 *r, int64_t subcase, int create)
  * 4 KB page fault per 85 shape entries otherwise dominates the read.  The
  * result is released with free(). */
 #define OP2_HUGE_BYTES ((size_t)2 << 20)
+/* Eigenvector entries [0, cnt) of a real 32-bit record piece at q (8 words
+ * each: 10 * id + device code, point type, T1 T2 T3 R1 R2 R3), written to
+ * sk + 6 * perm[i].  Stops at the first entry whose point id is not the
+ * expected one or whose values are not all finite (exponent bits all set),
+ * leaving it to the careful path that reports it.  Returns the number of
+ * entries decoded. */
+static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
+                               const int32_t *perm, const gm_point *pt,
+                               double *sk)
+{
+    for (int64_t i = 0; i < cnt; i++, q += 32) {
+        uint32_t w[8];
+        memcpy(w, q, sizeof w);
+        if (big)
+            for (int c = 0; c < 8; c++)
+                w[c] = __builtin_bswap32(w[c]);
+        int32_t s = perm[i];
+        if ((int32_t)w[0] / 10 != pt[s].id)
+            return i;
+        uint32_t nonfinite = 0;
+        for (int c = 2; c < 8; c++)
+            nonfinite |= (w[c] & 0x7f800000u) == 0x7f800000u;
+        if (nonfinite)
+            return i;
+        double *dst = sk + (size_t)s * 6;
+        for (int c = 0; c < 6; c++) {
+            float f;
+            memcpy(&f, &w[2 + c], sizeof f);
+            dst[c] = (double)f;
+        }
+    }
+    return cnt;
+}
+
 static double *op2_alloc_filled(size_t n)
 {
     if (n > SIZE_MAX / sizeof(double))
@@ -910,7 +944,28 @@ static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
         double *sk = m->shape + (size_t)k * (size_t)np * 6;
         op2_rd_init(&d, r, &p->data);
         int magph = cplx && p->format == 3;
+        int fast = !magph && r->wb == 4 && ent == 32;
         for (int64_t i = 0; i < np; i++) {
+            if (fast) {
+                /* the run of whole entries left in the current piece */
+                while (d.qleft == 0 && d.left > 0 && !rc)
+                    rc = op2_rd_piece(&d);
+                if (rc)
+                    break;
+                int64_t cnt = d.qleft / ent;
+                if (cnt > np - i)
+                    cnt = np - i;
+                int64_t done = op2_shape_run32(r->p + d.q, cnt, r->big,
+                                               perm + i, m->point, sk);
+                d.q += done * ent;
+                d.qleft -= done * ent;
+                d.left -= done * ent;
+                i += done;
+                if (i >= np)
+                    break;
+                /* an entry across pieces, or one the careful path below
+                 * must report (wrong point id, value not finite) */
+            }
             int64_t off;
             const unsigned char *q = op2_rd_take(&d, ent, scratch, &off);
             if (!q) {
