@@ -580,6 +580,102 @@ static SRS_T512 void srs_run_avx512(const double *acc, int64_t nsamp,
             srs_body_avx512(acc, nsamp, ntot, t, h, 0, 0);
     }
 }
+
+/* Last tiles of up to 4 signals at once (section 3, latency): when the
+ * last tile uses at most SRS_QUARTER channels (one vector), a tile run
+ * alone is 1 vector, latency-bound at the cost of a full tile.  Here
+ * vector v holds channels 0 .. 7 of tile tv[v], driven by signal av[v]:
+ * 4 independent vectors, throughput-bound like a full tile.  Normalised
+ * tiles only (their coefficients are the same for every signal: they
+ * depend on the frequencies, dt and xi). */
+#define SRS_QUARTER 8
+
+/* Coefficients once (the same in the 4 tiles), state per vector; the
+ * input history is re-read from memory (a broadcast load) instead of kept
+ * in registers, so that everything fits the 32 zmm registers. */
+#define SRS_LOAD512T(v, tp)                                                   \
+    __m512d Y0##v = _mm512_setzero_pd(), Y1##v = _mm512_load_pd((tp)->y1),    \
+            P##v = _mm512_load_pd((tp)->peak), I##v = _mm512_load_pd((tp)->idx)
+
+#define SRS_STEP512T(v, x0, x1, x2)                                           \
+    do {                                                                      \
+        __m512d f_ = _mm512_fmadd_pd(                                         \
+            B2, _mm512_set1_pd(x2),                                           \
+            _mm512_fmadd_pd(B1, _mm512_set1_pd(x1), _mm512_set1_pd(x0)));     \
+        __m512d y_ = _mm512_fmadd_pd(A1, Y1##v,                               \
+                                     _mm512_fmadd_pd(A2, Y0##v, f_));         \
+        Y0##v = Y1##v;                                                        \
+        Y1##v = y_;                                                           \
+        __m512d ay_ = _mm512_abs_pd(y_);                                      \
+        if (want_idx) {                                                       \
+            __mmask8 m_ = _mm512_cmp_pd_mask(ay_, P##v, _CMP_GT_OQ);          \
+            P##v = _mm512_mask_blend_pd(m_, P##v, ay_);                       \
+            I##v = _mm512_mask_blend_pd(m_, I##v, kd);                        \
+        } else {                                                              \
+            P##v = _mm512_max_pd(ay_, P##v);                                  \
+        }                                                                     \
+    } while (0)
+
+#define SRS_STORE512T(v, tp)                                                  \
+    do {                                                                      \
+        _mm512_store_pd((tp)->peak, P##v);                                    \
+        _mm512_store_pd((tp)->idx, I##v);                                     \
+    } while (0)
+
+/* a_k of signal v: the record, then the zero padding */
+#define SRS_AT(v, k) ((k) < nsamp ? av[v][k] : 0.0)
+
+static inline __attribute__((always_inline)) SRS_T512 void
+srs_body4sig_avx512(const double *const av[4], int64_t nsamp, int64_t ntot,
+                    srs_tile *const tv[4], const int want_idx)
+{
+    const __m512d A1 = _mm512_load_pd(tv[0]->a1),
+                  A2 = _mm512_load_pd(tv[0]->a2),
+                  B1 = _mm512_load_pd(tv[0]->b1),
+                  B2 = _mm512_load_pd(tv[0]->b2);
+    SRS_LOAD512T(0, tv[0]);
+    SRS_LOAD512T(1, tv[1]);
+    SRS_LOAD512T(2, tv[2]);
+    SRS_LOAD512T(3, tv[3]);
+    const double *a0 = av[0], *a1 = av[1], *a2 = av[2], *a3 = av[3];
+    int64_t kr = nsamp < ntot ? nsamp : ntot;
+    /* the record: k-1, k-2 < nsamp as well */
+    for (int64_t k = 2; k < kr; k++) {
+        /* keep the compiler from carrying the 8 input values of the last
+         * two steps in registers (it spills them): re-read them, as
+         * broadcast operands of the multiply-adds */
+        __asm__ __volatile__("" ::: "memory");
+        __m512d kd = _mm512_set1_pd((double)k);
+        (void)kd;
+        SRS_STEP512T(0, a0[k], a0[k - 1], a0[k - 2]);
+        SRS_STEP512T(1, a1[k], a1[k - 1], a1[k - 2]);
+        SRS_STEP512T(2, a2[k], a2[k - 1], a2[k - 2]);
+        SRS_STEP512T(3, a3[k], a3[k - 1], a3[k - 2]);
+    }
+    /* the padding: its first two steps still see the record's end */
+    for (int64_t k = kr > 2 ? kr : 2; k < ntot; k++) {
+        __m512d kd = _mm512_set1_pd((double)k);
+        (void)kd;
+        SRS_STEP512T(0, 0.0, SRS_AT(0, k - 1), SRS_AT(0, k - 2));
+        SRS_STEP512T(1, 0.0, SRS_AT(1, k - 1), SRS_AT(1, k - 2));
+        SRS_STEP512T(2, 0.0, SRS_AT(2, k - 1), SRS_AT(2, k - 2));
+        SRS_STEP512T(3, 0.0, SRS_AT(3, k - 1), SRS_AT(3, k - 2));
+    }
+    SRS_STORE512T(0, tv[0]);
+    SRS_STORE512T(1, tv[1]);
+    SRS_STORE512T(2, tv[2]);
+    SRS_STORE512T(3, tv[3]);
+}
+
+static SRS_T512 void srs_run4sig_avx512(const double *const av[4],
+                                        int64_t nsamp, int64_t ntot,
+                                        srs_tile *const tv[4], int want_idx)
+{
+    if (want_idx)
+        srs_body4sig_avx512(av, nsamp, ntot, tv, 1);
+    else
+        srs_body4sig_avx512(av, nsamp, ntot, tv, 0);
+}
 #endif /* SRS_HAVE_X86 */
 
 static srs_kernel_fn srs_pick_kernel(int kinds)
@@ -697,6 +793,38 @@ static void srs_tile_store(const srs_plan *pl, int64_t tile,
     }
 }
 
+/* The last tiles of signals s0 .. s0+3 (fewer at the end: the missing
+ * ones repeat signal s0 into a scratch tile that is not stored). */
+static void srs_group(const srs_plan *pl, const double *acc, int64_t lda,
+                      int64_t nsig, int64_t s0, int kinds, int64_t ldo,
+                      double *out_reldisp, double *out_pseudo,
+                      double *out_absacc, int64_t *out_peak_index)
+{
+    int64_t tile = pl->ntile - 1;
+    srs_tile t[4];
+    const double *av[4];
+    srs_tile *tv[4];
+    int n = nsig - s0 < 4 ? (int)(nsig - s0) : 4, norm = 1;
+    for (int v = 0; v < 4; v++) {
+        int64_t s = s0 + (v < n ? v : 0);
+        av[v] = acc + s * lda;
+        tv[v] = &t[v];
+        srs_tile_setup(pl, tile, av[v], &t[v]);
+        norm &= t[v].norm;
+    }
+#if SRS_HAVE_X86
+    if (norm)
+        srs_run4sig_avx512(av, pl->nsamp, pl->ntot, tv, pl->want_idx);
+    else
+#endif
+        for (int v = 0; v < n; v++)
+            pl->kernel(av[v], pl->nsamp, pl->ntot, &t[v], pl->want_idx,
+                       t[v].norm, SRS_HALF);
+    for (int v = 0; v < n; v++)
+        srs_tile_store(pl, tile, &t[v], kinds, s0 + v, ldo, out_reldisp,
+                       out_pseudo, out_absacc, out_peak_index);
+}
+
 /* First non-finite sample of one signal, or -1.  The simd sum of x*0 is NaN
  * exactly when some x is Inf or NaN. */
 static int64_t srs_first_bad(const double *x, int64_t n)
@@ -807,8 +935,17 @@ int gm_srs_batch(const double *acc, int64_t lda, int64_t nsig, int64_t nsamp,
     pl.want_idx = out_peak_index != NULL;
     pl.kernel = srs_pick_kernel(kinds);
 
-    /* ---- run: one work item = (signal, tile) ---- */
-    int64_t nitem = nsig * pl.ntile;
+    /* ---- run: one work item = (signal, tile), or the last tiles of up to
+     * 4 signals when they use at most one vector (srs_run4sig_avx512) ---- */
+    int64_t last_used = (int64_t)pl.nser * nfreq - (pl.ntile - 1) * SRS_TILE;
+    int grouped = 0;
+#if SRS_HAVE_X86
+    grouped = pl.kernel == srs_run_avx512 && last_used <= SRS_QUARTER &&
+              nsig >= 2;
+#endif
+    int64_t nfull = grouped ? pl.ntile - 1 : pl.ntile;
+    int64_t ngroup = grouped ? (nsig + 3) / 4 : 0;
+    int64_t nitem = nsig * nfull + ngroup;
     int nt = 1;
 #ifdef _OPENMP
     nt = nthreads == 0 ? omp_get_max_threads() : nthreads;
@@ -821,7 +958,13 @@ int gm_srs_batch(const double *acc, int64_t lda, int64_t nsig, int64_t nsamp,
     (void)nthreads;
 #endif
     for (int64_t it = 0; it < nitem; it++) {
-        int64_t s = it / pl.ntile, tile = it % pl.ntile;
+        if (it >= nsig * nfull) {
+            srs_group(&pl, acc, lda, nsig, 4 * (it - nsig * nfull), kinds,
+                      ldo, out_reldisp, out_pseudo, out_absacc,
+                      out_peak_index);
+            continue;
+        }
+        int64_t s = it / nfull, tile = it % nfull;
         const double *x = acc + s * lda;
         srs_tile t;
         srs_tile_setup(&pl, tile, x, &t);

@@ -652,6 +652,69 @@ static void test_rk4(void)
     free(zhs);
 }
 
+/* Last tiles with at most 8 used channels are run 4 signals at a time
+ * (core/srs.c srs_group): 1 .. 9 signals, with 40 absacc frequencies
+ * (1 full tile + 8) and with 36 frequencies of both series (2 tiles + 8),
+ * each signal against its own RK4 integration. */
+static void test_rk4_groups(void)
+{
+    const int64_t nsamp = 240, npad = 40, ntot = nsamp + npad;
+    const double dt = 0.01, xi = 0.03;
+    enum { MAXSIG = 9, MAXF = 40 };
+    double fr[MAXF];
+    gm_err e;
+    double *acc = calloc((size_t)MAXSIG * nsamp, sizeof *acc);
+    double *zh = malloc((size_t)ntot * sizeof *zh);
+    for (int s = 0; s < MAXSIG; s++)
+        for (int64_t k = 0; k < nsamp; k++)
+            acc[s * nsamp + k] = (urand() - 0.5) * (1 + 0.3 * s);
+    static const int nsigs[] = {1, 2, 3, 4, 5, 9};
+    for (int cfg = 0; cfg < 2; cfg++) {
+        int nf = cfg == 0 ? 40 : 36;
+        int kinds = cfg == 0 ? GM_SRS_ABSACC : ALL_KINDS;
+        gm_srs_logspace(0.5, 9.0, nf, fr, &e);
+        double rz[MAXSIG][MAXF], ra[MAXSIG][MAXF];
+        for (int s = 0; s < MAXSIG; s++)
+            for (int j = 0; j < nf; j++)
+                rk4_peaks(acc + s * nsamp, nsamp, ntot, dt, TWO_PI * fr[j],
+                          xi, &rz[s][j], &ra[s][j], zh);
+        for (size_t q = 0; q < sizeof nsigs / sizeof nsigs[0]; q++) {
+            int nsig = nsigs[q];
+            double D[MAXSIG * MAXF], PA[MAXSIG * MAXF], AA[MAXSIG * MAXF];
+            int64_t idx[MAXSIG * MAXF];
+            int st = gm_srs_batch(acc, nsamp, nsig, nsamp, dt, npad, fr, nf,
+                                  xi, kinds, D, PA, AA, nf, idx, NULL, 2, &e);
+            double wa = 0, wd = 0;
+            for (int s = 0; s < nsig; s++)
+                for (int j = 0; j < nf; j++) {
+                    wa = fmax(wa, fabs(AA[s * nf + j] - ra[s][j]) / ra[s][j]);
+                    if (kinds & GM_SRS_RELDISP)
+                        wd = fmax(wd, fabs(D[s * nf + j] - rz[s][j]) /
+                                          rz[s][j]);
+                }
+            CHECK(st == GMSS_OK && wa < 1e-8 && wd < 1e-8,
+                  "grouped last tiles: %d signals x %d freqs (%s): absacc "
+                  "worst rel %.2e, reldisp %.2e vs RK4", nsig, nf,
+                  cfg ? "both series" : "absacc", wa, wd);
+            /* peak indices: the same as each signal run alone (one signal
+             * is never grouped) */
+            int same = 1;
+            for (int s = 0; s < nsig && nsig > 1; s++) {
+                double D1[MAXF], P1[MAXF], A1[MAXF];
+                int64_t i1[MAXF];
+                gm_srs_batch(acc + s * nsamp, nsamp, 1, nsamp, dt, npad, fr,
+                             nf, xi, kinds, D1, P1, A1, nf, i1, NULL, 1, &e);
+                for (int j = 0; j < nf; j++)
+                    same &= i1[j] == idx[s * nf + j] && A1[j] == AA[s * nf + j];
+            }
+            CHECK(same, "grouped last tiles: %d signals: peak indices and "
+                  "values = single-signal runs", nsig);
+        }
+    }
+    free(acc);
+    free(zh);
+}
+
 /* ---------------------------------------------------------------------
  * 6. helpers, edge sizes, bad input
  * --------------------------------------------------------------------- */
@@ -932,6 +995,7 @@ int main(void)
     test_pulses();
     test_residual_pad();
     test_rk4();
+    test_rk4_groups();
     test_helpers();
     test_bad_input();
     test_robust_long_record();
