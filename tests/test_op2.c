@@ -718,6 +718,132 @@ static void test_peer_elements(const char *shared)
     gm_file_free(&f);
 }
 
+/* A real 64-bit MSC OP2: pyNastran's models/msc/64_bit/d173.op2 (SOL 101,
+ * two static subcases; fetched outside the tree, never committed), named by
+ * GMSS_OP2_64 when present.  Facts below are pyNastran 1d25a92's reading
+ * of it (read_op2; it keeps displacements in single precision, hence the
+ * 1e-7 tolerance there; element results in full precision). */
+static const struct {
+    int32_t grid;
+    double v[6];
+} d173_disp[] = {
+    {11, {-0.16816155612468719, -3.5127408504486084, -4.0416064262390137,
+          0.093039818108081818, 0.00091820064699277282,
+          0.0056299585849046707}},
+    {101, {-0.081575401127338409, -3.7157282829284668, 2.217280387878418,
+           0.069433741271495819, 0, 0.00094168056966736913}},
+    {172, {0.56914633512496948, -195.28410339355469, 3.4409289360046387,
+           0.12709315121173859, 0, -0.032614067196846008}},
+};
+
+static const gm_elemres *find_block(const gm_resultset *rs, const char *table,
+                                    const char *etype)
+{
+    for (int32_t b = 0; b < rs->nelemres; b++)
+        if (strcmp(rs->elemres[b].table, table) == 0
+            && strcmp(rs->elemres[b].etype, etype) == 0)
+            return &rs->elemres[b];
+    return NULL;
+}
+
+/* row of element eid in block r (first sub-row), or -1 */
+static int64_t elem_row(const gm_elemres *r, int32_t eid)
+{
+    for (int64_t i = 0; r && i < r->nitem; i++)
+        if (r->eid[i] == eid)
+            return i;
+    return -1;
+}
+
+static void test_real_64bit(void)
+{
+    const char *path = getenv("GMSS_OP2_64");
+    if (!path || access(path, R_OK) != 0) {
+        printf("ok %d - real 64-bit MSC OP2 # SKIP GMSS_OP2_64 not set "
+               "(pyNastran's models/msc/64_bit/d173.op2)\n", ++check_n_);
+        return;
+    }
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_results = 1;
+    gm_file f;
+    gm_err e;
+    int st = gm_op2_read(path, &o, &f, &e);
+    CHECK(st == GMSS_OK && f.word_bytes == 8 && f.big_endian == 0,
+          "real 64-bit OP2 reads: status %d, %d-byte words (%s)", st,
+          f.word_bytes, st ? e.msg : "");
+    if (st)
+        return;
+    CHECK(f.results && f.results->nset == 2, "d173: 2 static subcases (%d)",
+          f.results ? f.results->nset : -1);
+    if (!f.results || f.results->nset < 1) {
+        gm_file_free(&f);
+        return;
+    }
+    const gm_resultset *rs = &f.results->set[0];
+    const gm_gridres *g = rs->ngridres > 0 ? &rs->gridres[0] : NULL;
+    double worst = 0;
+    int found = 0;
+    for (size_t k = 0; g && k < sizeof d173_disp / sizeof d173_disp[0]; k++)
+        for (int32_t p = 0; p < g->npoint; p++)
+            if (g->point[p].id == d173_disp[k].grid) {
+                found++;
+                for (int c = 0; c < 6; c++) {
+                    double w = d173_disp[k].v[c], x = g->value[p * 6 + c];
+                    worst = fmax(worst, fabs(x - w) / fmax(fabs(w), 1e-6));
+                }
+            }
+    CHECK(g && g->npoint == 172 && found == 3 && worst < 2e-7,
+          "d173 subcase 1: displacements of grids 11, 101, 172 = pyNastran "
+          "(172 points; worst rel %.2e)", worst);
+    /* element results: pyNastran's first rows */
+    const gm_elemres *rod = find_block(rs, "OES1", "CROD");
+    const double rod_ax[3] = {-181.01463481378102, -84.605613971396963,
+                              -115.11574465547699};
+    int ok = rod && rod->nitem == 360;
+    for (int k = 0; ok && k < 3; k++) {
+        int64_t i = elem_row(rod, 258 + k);
+        ok = i >= 0 && fabs(rod->value[i * rod->ncomp] - rod_ax[k])
+                           <= 1e-12 * fabs(rod_ax[k]);
+    }
+    CHECK(ok, "d173: CROD 258..260 axial stress = pyNastran");
+    const gm_elemres *bar = find_block(rs, "OES1", "CBAR");
+    const double bar_v[7] = {66.50522867437067, 69.472626260191319,
+                             -66.50522867437067, -69.472626260191319,
+                             -232.67072300927856, -163.19809674908726,
+                             -302.14334926946987};
+    int64_t ib = elem_row(bar, 274);
+    ok = bar && ib >= 0 && bar->ncomp >= 7;
+    for (int c = 0; ok && c < 7; c++)
+        ok = fabs(bar->value[ib * bar->ncomp + c] - bar_v[c])
+             <= 1e-12 * fabs(bar_v[c]);
+    CHECK(ok, "d173: CBAR 274 s1a..smina = pyNastran");
+    const gm_elemres *qf = find_block(rs, "OEF1", "CQUAD4");
+    const double qf_v[8] = {-0.00021395032801051032, -5.9974381996559349e-05,
+                            0.0010429020632763955, 7.765284128196344e-06,
+                            -1.7232232475427533e-05, -1.1426915943623799e-05,
+                            -1.2757031550821919e-07, -1.4887930911544866e-07};
+    int64_t iq = elem_row(qf, 3);
+    ok = qf && iq >= 0 && qf->ncomp == 8;
+    for (int c = 0; ok && c < 8; c++)
+        ok = fabs(qf->value[iq * 8 + c] - qf_v[c]) <= 1e-12 * fabs(qf_v[c]);
+    CHECK(ok, "d173: CQUAD4 3 forces mx..ty = pyNastran");
+    const gm_elemres *qs = find_block(rs, "OES1", "CQUAD4");
+    const double qs_v[16] = {
+        -1.7999999999999996, -15.8306969266814, -7.7166971215801237,
+        42.022262230820452, 47.75723832709658, 30.443950603432938,
+        -53.991344651694462, 42.2176476275637, 1.8000000000000018,
+        -15.909873868125485, -5.6164029230201526, 44.185861451276899,
+        48.321915075806238, 33.721457120356845, -55.247733911502479,
+        44.484595515929662};
+    int64_t is = elem_row(qs, 3);
+    ok = qs && is >= 0 && qs->ncomp == 16;
+    for (int c = 0; ok && c < 16; c++)
+        ok = fabs(qs->value[is * 16 + c] - qs_v[c]) <= 1e-12 * fabs(qs_v[c]);
+    CHECK(ok, "d173: CQUAD4 3 stresses, both fibres = pyNastran");
+    gm_file_free(&f);
+}
+
 int main(void)
 {
     snprintf(tmpdir, sizeof tmpdir, "/tmp/gmss_test_op2_XXXXXX");
@@ -736,6 +862,7 @@ int main(void)
     test_big_records(0, 4);
     test_big_records(1, 8);
     test_bad_input();
+    test_real_64bit();
 
     const char *shared = check_shared_dir();
     if (shared) {
