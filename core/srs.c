@@ -480,6 +480,19 @@ static SRS_T256 void srs_run_avx2(const double *acc, int64_t nsamp,
             P##v = _mm512_load_pd(t->peak + (o)),                             \
             I##v = _mm512_load_pd(t->idx + (o))
 
+/* Running peak of |y| (and, with want_idx, the sample index kd of it). */
+#define SRS_PEAK512(v, y)                                                     \
+    do {                                                                      \
+        __m512d ay_ = _mm512_abs_pd(y);                                       \
+        if (want_idx) {                                                       \
+            __mmask8 m_ = _mm512_cmp_pd_mask(ay_, P##v, _CMP_GT_OQ);          \
+            P##v = _mm512_mask_blend_pd(m_, P##v, ay_);                       \
+            I##v = _mm512_mask_blend_pd(m_, I##v, kd);                        \
+        } else {                                                              \
+            P##v = _mm512_max_pd(ay_, P##v);                                  \
+        }                                                                     \
+    } while (0)
+
 #define SRS_STEP512(v)                                                        \
     do {                                                                      \
         __m512d f_ =                                                          \
@@ -491,14 +504,7 @@ static SRS_T256 void srs_run_avx2(const double *acc, int64_t nsamp,
                                      _mm512_fmadd_pd(A2##v, Y0##v, f_));      \
         Y0##v = Y1##v;                                                        \
         Y1##v = y_;                                                           \
-        __m512d ay_ = _mm512_abs_pd(y_);                                      \
-        if (want_idx) {                                                       \
-            __mmask8 m_ = _mm512_cmp_pd_mask(ay_, P##v, _CMP_GT_OQ);          \
-            P##v = _mm512_mask_blend_pd(m_, P##v, ay_);                       \
-            I##v = _mm512_mask_blend_pd(m_, I##v, kd);                        \
-        } else {                                                              \
-            P##v = _mm512_max_pd(ay_, P##v);                                  \
-        }                                                                     \
+        SRS_PEAK512(v, y_);                                                   \
     } while (0)
 
 #define SRS_STORE512(v, o)                                                    \
@@ -606,14 +612,7 @@ static SRS_T512 void srs_run_avx512(const double *acc, int64_t nsamp,
                                      _mm512_fmadd_pd(A2, Y0##v, f_));         \
         Y0##v = Y1##v;                                                        \
         Y1##v = y_;                                                           \
-        __m512d ay_ = _mm512_abs_pd(y_);                                      \
-        if (want_idx) {                                                       \
-            __mmask8 m_ = _mm512_cmp_pd_mask(ay_, P##v, _CMP_GT_OQ);          \
-            P##v = _mm512_mask_blend_pd(m_, P##v, ay_);                       \
-            I##v = _mm512_mask_blend_pd(m_, I##v, kd);                        \
-        } else {                                                              \
-            P##v = _mm512_max_pd(ay_, P##v);                                  \
-        }                                                                     \
+        SRS_PEAK512(v, y_);                                                   \
     } while (0)
 
 #define SRS_STORE512T(v, tp)                                                  \

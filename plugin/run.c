@@ -2360,6 +2360,21 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     return s;
 }
 
+/* "<prefix>l (f Hz), share %" of spacecraft mode s's dominant LV mode
+ * (§10), or "-" when s < 0 or it has none. */
+static void dominant_lv_text(const run_state *st,
+                             const gm_bound_case_diag *cd, int s,
+                             const char *prefix, char *buf, size_t cap)
+{
+    int l = s >= 0 ? cd->dom_l[s * GM_BOUND_NDOM] : -1;
+    if (l >= 0)
+        snprintf(buf, cap, "%s%d (%.4g Hz), %.0f %%", prefix, l + 1,
+                 st->rec.Omega[l] / TWO_PI,
+                 100 * cd->dom_frac[s * GM_BOUND_NDOM]);
+    else
+        snprintf(buf, cap, "-");
+}
+
 /* cells of the "largest bounds" table: the largest Q_s per case */
 typedef struct case_rows {
     const run_state *st;
@@ -2395,15 +2410,8 @@ static int case_cell(void *user, size_t row, size_t col, char *buf,
     case 5:
         snprintf(buf, cap, "%.5g", cd->Q_s[smax]);
         break;
-    default: {
-        int l = cd->dom_l[smax * GM_BOUND_NDOM];
-        if (l >= 0)
-            snprintf(buf, cap, "LV mode %d (%.4g Hz), %.0f %%", l + 1,
-                     st->rec.Omega[l] / TWO_PI,
-                     100 * cd->dom_frac[smax * GM_BOUND_NDOM]);
-        else
-            snprintf(buf, cap, "-");
-    }
+    default:
+        dominant_lv_text(st, cd, smax, "LV mode ", buf, cap);
     }
     return 0;
 }
@@ -2635,15 +2643,8 @@ static int rtop_cell(void *user, size_t row, size_t col, char *buf,
         else /* no mode moves it: the interface (truncation) term alone */
             snprintf(buf, cap, "none (interface term)");
         break;
-    default: {
-        int l = qbest >= 0 ? cd->dom_l[qbest * GM_BOUND_NDOM] : -1;
-        if (l >= 0)
-            snprintf(buf, cap, "%d (%.4g Hz), %.0f %%", l + 1,
-                     st->rec.Omega[l] / TWO_PI,
-                     100 * cd->dom_frac[qbest * GM_BOUND_NDOM]);
-        else
-            snprintf(buf, cap, "-");
-    }
+    default:
+        dominant_lv_text(st, cd, qbest, "", buf, cap);
     }
     return 0;
 }
