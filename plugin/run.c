@@ -148,6 +148,10 @@ typedef struct run_state {
     const gm_log *host_log;
 } run_state;
 
+/* rcond of M~ below which a run warns about the recovered eigenvalues'
+ * accuracy (1e-15 / rcond > 1e-7). */
+#define RUN_RCOND_WARN 1e-8
+
 static int stage(run_state *st, const char *name, double f, gm_err *e)
 {
     gm_logf(st->log, GMSS_LOG_INFO, "%s (%.0f %%)", name, 100 * f);
@@ -604,14 +608,23 @@ static int stage_recover(run_state *st, gm_err *e)
             st->rec.L, job_m0_name(st->c->m0),
             ncls[1], ncls[2], ncls[3], st->rec.ortho_mass,
             st->rec.ortho_stiff);
+    /* accepted but ill-conditioned M~: say what accuracy to expect (the
+     * measured bound of core/recover.h, GM_RECOVER_RCOND_MIN) */
+    if (st->rec.rcond_Mt < RUN_RCOND_WARN)
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "recovery: M~ is ill-conditioned (rcond %.2e): recovered LV "
+                "eigenvalues may be off by up to about %.1e relative "
+                "(1e-15 / rcond); check the composite and dummy interface "
+                "data", st->rec.rcond_Mt, 1e-15 / st->rec.rcond_Mt);
     jb_printf(&st->js,
               "\"recovery\":{\"m0\":\"%s\",\"lv_modes\":%d,\"roots\":%d,"
               "\"spurious_complex\":%d,\"spurious_null_mass\":%d,"
               "\"spurious_paired\":%d,\"ortho_mass\":%.3e,"
-              "\"ortho_stiff\":%.3e,\"first_elastic_hz\":[",
+              "\"ortho_stiff\":%.3e,\"rcond_Mt\":%.3e,"
+              "\"first_elastic_hz\":[",
               job_m0_name(st->c->m0), st->rec.L,
               st->rec.nroot, ncls[1], ncls[2], ncls[3], st->rec.ortho_mass,
-              st->rec.ortho_stiff);
+              st->rec.ortho_stiff, st->rec.rcond_Mt);
     int shown = 0;
     for (int l = 0; l < st->rec.L && shown < 6; l++)
         if (st->rec.Omega[l] >= TWO_PI * RUN_RIGID_HZ)
