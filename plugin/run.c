@@ -10,6 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <hdf5.h>
@@ -91,6 +94,16 @@ static void jb_str(jbuf *b, const char *key, const char *v)
     jb_printf(b, "\",");
 }
 
+/* One output of the run (issue #5): written to tmp, a reserved name beside
+ * final in the output folder, and renamed onto final only when every
+ * output of the run is written (outs_commit); backup holds a replaced
+ * file's old contents while the set is moved into place. */
+typedef struct run_out {
+    char *final, *tmp, *backup;
+    int moved;  /* backup made by rename (no hard links), not link */
+    int placed; /* tmp is on final now */
+} run_out;
+
 /* ---- reading helpers ------------------------------------------------------- */
 
 typedef struct run_state {
@@ -146,6 +159,9 @@ typedef struct run_state {
     char **warn;
     int nwarn;
     const gm_log *host_log;
+    /* outputs written so far, under temporary names */
+    run_out *outs;
+    int nouts;
 } run_state;
 
 /* rcond of M~ below which a run warns about the recovered eigenvalues'
@@ -807,12 +823,246 @@ static int out_path(const run_state *st, const char *suffix, char *buf,
     return GMSS_OK;
 }
 
+/* ---- the run's output set (issue #5: all outputs or none) ------------------
+ * Every output of a run (result files, report, CSV side outputs) is written
+ * onto a reserved temporary name beside its final name in the output
+ * folder (out_reserve); only when all are written does outs_commit move
+ * them onto their final names.  A failure anywhere before that removes the
+ * temporaries (outs_discard) and leaves the folder as it was. */
+
+static char *str_dup(const char *a)
+{
+    size_t n = strlen(a) + 1;
+    char *p = malloc(n);
+    if (p)
+        memcpy(p, a, n);
+    return p;
+}
+
+/* "final.TAG-PID-K" for the first K < 64 that open(O_EXCL) creates; the
+ * empty file made is the reservation (closed).  NULL on failure, errno set. */
+static char *side_name(const char *final, const char *tag, int create)
+{
+    size_t n = strlen(final) + strlen(tag) + 32;
+    char *p = malloc(n);
+    if (!p) {
+        errno = ENOMEM;
+        return NULL;
+    }
+    for (int k = 0; k < 64; k++) {
+        snprintf(p, n, "%s.%s-%ld-%d", final, tag, (long)getpid(), k);
+        if (!create) {
+            struct stat sb;
+            if (lstat(p, &sb) != 0 && errno == ENOENT)
+                return p;
+            continue;
+        }
+        int fd = open(p, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            close(fd);
+            return p;
+        }
+        if (errno != EEXIST)
+            break;
+    }
+    int err = errno == 0 ? EEXIST : errno;
+    free(p);
+    errno = err;
+    return NULL;
+}
+
+/* Reserve the temporary for the output final (a path from out_path) and
+ * copy its name to tmp: the writer writes there, replacing the empty
+ * reservation (writers' force = 1: nothing but the reservation can be
+ * replaced). */
+static int out_reserve(run_state *st, const char *final, char *tmp,
+                       size_t cap, gm_err *e)
+{
+    int s = check_new(st, final, e);
+    if (s)
+        return s;
+    for (int i = 0; i < st->nouts; i++)
+        if (strcmp(st->outs[i].final, final) == 0)
+            return gm_err_set(e, GMSS_E_ARG,
+                              "output %s would be written twice by this run",
+                              final);
+    run_out *p = realloc(st->outs, (size_t)(st->nouts + 1) * sizeof *p);
+    if (!p)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    st->outs = p;
+    run_out o = {NULL, NULL, NULL, 0, 0};
+    o.final = str_dup(final);
+    if (!o.final)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    o.tmp = side_name(final, "run", 1);
+    if (!o.tmp) {
+        int err = errno;
+        free(o.final);
+        return gm_err_set(e, GMSS_E_IO,
+                          "%s: cannot create a temporary beside it: %s", final,
+                          strerror(err));
+    }
+    if (strlen(o.tmp) >= cap) {
+        unlink(o.tmp);
+        free(o.tmp);
+        free(o.final);
+        return gm_err_set(e, GMSS_E_LIMIT, "output path too long: %s",
+                          final);
+    }
+    snprintf(tmp, cap, "%s", o.tmp);
+    st->outs[st->nouts++] = o;
+    return GMSS_OK;
+}
+
+/* Remove every temporary of the run (a stage failed); finals untouched. */
+static void outs_discard(run_state *st)
+{
+    for (int i = 0; i < st->nouts; i++) {
+        run_out *o = &st->outs[i];
+        if (o->tmp && !o->placed)
+            unlink(o->tmp);
+        free(o->final);
+        free(o->tmp);
+        free(o->backup);
+    }
+    free(st->outs);
+    st->outs = NULL;
+    st->nouts = 0;
+}
+
+/* Move the whole set onto the final names.  1: every final name that
+ * exists (force) is kept under a backup name (a hard link; a rename where
+ * the file system has none); 2: every temporary is renamed onto its final
+ * name (no force: linked, so a file that appeared meanwhile is not
+ * replaced); a failure in 1 or 2 puts every old file back, removes every
+ * new one and the temporaries; 3: the backups are removed. */
+static int outs_commit(run_state *st, gm_err *e)
+{
+    int force = st->c->force, s = GMSS_OK;
+    for (int k = 0; k < st->nouts && !s; k++) {
+        run_out *o = &st->outs[k];
+        struct stat sb;
+        if (lstat(o->final, &sb) != 0)
+            continue;
+        if (!force) {
+            s = gm_err_set(e, GMSS_E_IO,
+                           "%s exists (it appeared while the run worked): "
+                           "set [outputs] force = yes to replace it",
+                           o->final);
+            break;
+        }
+        if (S_ISDIR(sb.st_mode)) {
+            s = gm_err_set(e, GMSS_E_IO, "%s is a directory: cannot replace "
+                           "it with the output", o->final);
+            break;
+        }
+        o->backup = side_name(o->final, "old", 0);
+        int err = errno;
+        if (o->backup && link(o->final, o->backup) != 0) {
+            err = errno;
+            if (err == EPERM || err == ENOTSUP || err == ENOSYS ||
+                err == EMLINK || err == EOPNOTSUPP) {
+                if (rename(o->final, o->backup) == 0)
+                    o->moved = 1;
+                else
+                    err = errno;
+            }
+            if (!o->moved) {
+                free(o->backup);
+                o->backup = NULL;
+            }
+        }
+        if (!o->backup)
+            s = gm_err_set(e, GMSS_E_IO, "%s: cannot keep the file it "
+                           "replaces until every output is written: %s",
+                           o->final, strerror(err));
+    }
+    for (int k = 0; k < st->nouts && !s; k++) {
+        run_out *o = &st->outs[k];
+        int rc;
+        if (force)
+            rc = rename(o->tmp, o->final);
+        else if ((rc = link(o->tmp, o->final)) == 0)
+            unlink(o->tmp);
+        else if (errno != EEXIST && access(o->final, F_OK) != 0)
+            rc = rename(o->tmp, o->final); /* no hard links here */
+        if (rc == 0) {
+            o->placed = 1;
+            continue;
+        }
+        int err = errno;
+        s = gm_err_set(e, GMSS_E_IO, "%s: cannot move %s onto it: %s",
+                       o->final, o->tmp, strerror(err));
+    }
+    if (s) {
+        for (int k = 0; k < st->nouts; k++) {
+            run_out *o = &st->outs[k];
+            if (o->placed) {
+                if (o->backup)
+                    rename(o->backup, o->final); /* the old file back */
+                else
+                    unlink(o->final);
+                o->placed = 0;
+                free(o->tmp);
+                o->tmp = NULL; /* gone: renamed onto final */
+            } else if (o->backup) {
+                if (o->moved)
+                    rename(o->backup, o->final);
+                else
+                    unlink(o->backup);
+            }
+        }
+        outs_discard(st);
+        return gm_err_prefix(e, "outputs not written (none of this run's "
+                             "outputs was kept): ");
+    }
+    for (int k = 0; k < st->nouts; k++) {
+        run_out *o = &st->outs[k];
+        if (o->backup)
+            unlink(o->backup);
+        gm_logf(st->log, GMSS_LOG_INFO, "wrote %s", o->final);
+    }
+    outs_discard(st);
+    return GMSS_OK;
+}
+
+/* force = no: every output this run would write must be new, before any
+ * work (the result files are checked already when the job is read). */
+static int outs_check_planned(run_state *st, int stop, gm_err *e)
+{
+    const gm_job *c = st->c;
+    char path[2 * GM_ERR_MSG_MAX], suffix[160];
+    if (c->force)
+        return GMSS_OK;
+    int s = out_path(st, "_recovered_modes.csv", path, sizeof path, e);
+    if (!s)
+        s = check_new(st, path, e);
+    static const char *const ev_out[3] = {"qddot", "srs", "v0"};
+    for (size_t ev = 0; !s && ev < c->n_events; ev++)
+        for (int k = 0; !s && k < (stop == GM_RUN_TO_SRS ? 3 : 1); k++) {
+            snprintf(suffix, sizeof suffix, "_%s_%s.csv", c->events[ev].name,
+                     ev_out[k]);
+            s = out_path(st, suffix, path, sizeof path, e);
+            if (!s)
+                s = check_new(st, path, e);
+        }
+    static const char *const res_ext[4] = {".op2", ".h5", ".pch", ".html"};
+    int on[4] = {c->op2, c->hdf5, c->punch, c->html};
+    for (int k = 0; !s && stop == GM_RUN_ALL && k < 4; k++)
+        if (on[k]) {
+            s = out_path(st, res_ext[k], path, sizeof path, e);
+            if (!s)
+                s = check_new(st, path, e);
+        }
+    return s;
+}
+
 /* Recovered modes (once) and each event's modal accelerations as CSV. */
 static int stage_write_recovery(run_state *st, int first_event, gm_err *e)
 {
     const gm_recovery *r = &st->rec;
     int L = r->L, nt = st->nt;
-    char path[2 * GM_ERR_MSG_MAX];
+    char path[2 * GM_ERR_MSG_MAX], final[2 * GM_ERR_MSG_MAX];
     gm_table t;
     int s;
     if (first_event) {
@@ -839,14 +1089,16 @@ static int stage_write_recovery(run_state *st, int first_event, gm_err *e)
             for (int i = 0; i < 6; i++)
                 row[3 + i] = r->Psi[i + (size_t)6 * l];
         }
-        s = out_path(st, "_recovered_modes.csv", path, sizeof path, e);
+        s = out_path(st, "_recovered_modes.csv", final, sizeof final, e);
         if (!s)
-            s = check_new(st, path, e);
+            s = out_reserve(st, final, path, sizeof path, e);
         if (!s)
             s = csv_write_table(&t, path,
                                 "gmss: LV modes loaded by M0, recovered by "
                                 "Appendix C; psi = interface shapes [C-11]",
                                 e);
+        if (s)
+            gm_err_prefix(e, "%s: ", final);
         gm_table_free(&t);
         if (s)
             return s;
@@ -871,14 +1123,16 @@ static int stage_write_recovery(run_state *st, int first_event, gm_err *e)
     }
     char suffix[96];
     snprintf(suffix, sizeof suffix, "_%s_qddot.csv", st->ev->name);
-    s = out_path(st, suffix, path, sizeof path, e);
+    s = out_path(st, suffix, final, sizeof final, e);
     if (!s)
-        s = check_new(st, path, e);
+        s = out_reserve(st, final, path, sizeof path, e);
     if (!s)
         s = csv_write_table(&t, path,
                             "gmss: modal accelerations of the recovered LV "
                             "modes",
                             e);
+    if (s)
+        gm_err_prefix(e, "%s: ", final);
     gm_table_free(&t);
     return s;
 }
@@ -1035,10 +1289,11 @@ static int stage_srs(run_state *st, gm_err *e)
     snprintf(suffix, sizeof suffix, "_%s_v0.csv", st->ev->name);
     if (!s)
         s = out_path(st, suffix, pv, sizeof pv, e);
+    char tpc[2 * GM_ERR_MSG_MAX], tpv[2 * GM_ERR_MSG_MAX];
+    if (!s && tc.nrow > 0)
+        s = out_reserve(st, pc, tpc, sizeof tpc, e);
     if (!s)
-        s = check_new(st, pc, e);
-    if (!s)
-        s = check_new(st, pv, e);
+        s = out_reserve(st, pv, tpv, sizeof tpv, e);
     char comment[512];
     snprintf(comment, sizeof comment,
              "gmss srs: pseudo-acceleration SRS of the recovered modal "
@@ -1048,8 +1303,8 @@ static int stage_srs(run_state *st, gm_err *e)
              "columns: mode (LV mode l), freq_hz (oscillator), pseudo_acc "
              "(w^2 max|z|, units of Qdd)",
              st->ev->name, xv, npts);
-    if (!s && tc.nrow > 0)
-        s = csv_write_table(&tc, pc, comment, e);
+    if (!s && tc.nrow > 0 && (s = csv_write_table(&tc, tpc, comment, e)))
+        gm_err_prefix(e, "%s: ", pc);
     snprintf(comment, sizeof comment,
              "gmss srs: v0 per LV mode [R-29] omega1 v0 = e (xi1 + xi) "
              "A_peak, event %s\n"
@@ -1058,16 +1313,13 @@ static int stage_srs(run_state *st, gm_err *e)
              "xi_l/sqrt(1 + M_l) [R-14]\n"
              "rigid = 1: a rigid-body mode (no v0; omega1_v0 = max|Qdd_l|)",
              st->ev->name);
-    if (!s)
-        s = csv_write_table(&tv, pv, comment, e);
-    if (s) {
-        if (tc.nrow > 0)
-            unlink(pc); /* the pair is written together or not at all */
-        goto done;
-    }
+    if (!s && (s = csv_write_table(&tv, tpv, comment, e)))
+        gm_err_prefix(e, "%s: ", pv);
+    if (s)
+        goto done; /* the run's temporaries go in outs_discard */
     gm_logf(st->log, GMSS_LOG_INFO,
             "srs, event %s: %d elastic LV modes (%d rigid), damping %.4g, "
-            "largest A_peak %.6g; wrote %s and %s",
+            "largest A_peak %.6g; %s and %s written when the run ends",
             st->ev->name, L - nrig, nrig, xv, Amax, pc, pv);
     jb_printf(&st->js,
               "\"srs\":{\"damping\":%.9g,\"points\":%d,\"elastic\":%d,"
@@ -2354,7 +2606,7 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
                  "gmss version that wrote this file"}};
             gm_h5_write_opts o;
             h5msc_write_opts_default(&o);
-            o.force = st->c->force;
+            o.force = 1; /* onto the run's reserved temporary */
             o.gmss = a;
             o.ngmss = na;
             o.text = tx;
@@ -2748,7 +3000,8 @@ static int report_top_responses(gm_report *r, const run_state *st,
 static int write_report(run_state *st, const char *path, gm_err *e)
 {
     gm_report *r;
-    int s = report_open(path, st->c->title, st->c->force, &r, e);
+    /* force: path is the run's reserved temporary (out_reserve) */
+    int s = report_open(path, st->c->title, 1, &r, e);
     if (s)
         return s;
     const gm_bound_diag *d = &st->diag;
@@ -2970,62 +3223,70 @@ static int write_report(run_state *st, const char *path, gm_err *e)
     return report_close(r, e);
 }
 
-/* One entry {"key":"path"} of the summary's output list, and the log line. */
-static void output_written(run_state *st, const char *key, const char *path,
-                           int *n)
+/* One entry {"key":"path"} of the summary's output list (the final name:
+ * the file is there when the run ends with status ok). */
+static void output_listed(run_state *st, const char *key, const char *path,
+                          int *n)
 {
     jb_printf(&st->js, "%s{", (*n)++ ? "," : "");
     jb_str(&st->js, key, path);
     st->js.n--; /* drop the trailing comma jb_str wrote */
     jb_printf(&st->js, "}");
-    gm_logf(st->log, GMSS_LOG_INFO, "wrote %s", path);
 }
 
+/* The result files and the report, each onto its reserved temporary; they
+ * and the CSV side outputs move onto their names in outs_commit. */
 static int stage_outputs(run_state *st, gm_err *e)
 {
-    char path[2 * GM_ERR_MSG_MAX];
+    char path[2 * GM_ERR_MSG_MAX], final[2 * GM_ERR_MSG_MAX];
     int s = GMSS_OK;
     jb_printf(&st->js, "\"outputs\":[");
     int n = 0;
     if (st->c->op2) {
         gm_op2_write_opts o;
         op2_write_opts_default(&o);
-        o.force = st->c->force;
+        o.force = 1; /* onto the reserved temporary */
         o.log = *st->log;
-        s = out_path(st, ".op2", path, sizeof path, e);
+        s = out_path(st, ".op2", final, sizeof final, e);
+        if (!s)
+            s = out_reserve(st, final, path, sizeof path, e);
         if (!s)
             s = op2_write_results(path, &st->res, &o, e);
         if (s)
-            return gm_err_prefix(e, "OP2 output: ");
-        output_written(st, "op2", path, &n);
+            return gm_err_prefix(e, "OP2 output %s: ", final);
+        output_listed(st, "op2", final, &n);
     }
     if (st->c->hdf5) {
-        s = out_path(st, ".h5", path, sizeof path, e);
+        s = out_path(st, ".h5", final, sizeof final, e);
+        if (!s)
+            s = out_reserve(st, final, path, sizeof path, e);
         if (!s)
             s = write_h5(st, path, e);
         if (s)
-            return gm_err_prefix(e, "HDF5 output: ");
-        output_written(st, "hdf5", path, &n);
+            return gm_err_prefix(e, "HDF5 output %s: ", final);
+        output_listed(st, "hdf5", final, &n);
     }
     if (st->c->punch) {
-        s = out_path(st, ".pch", path, sizeof path, e);
+        s = out_path(st, ".pch", final, sizeof final, e);
         if (!s)
-            s = check_new(st, path, e);
+            s = out_reserve(st, final, path, sizeof path, e);
         gm_punch_write_opts po;
         punch_write_opts_default(&po);
         if (!s)
             s = punch_write_results(&st->res, path, &po, e);
         if (s)
-            return gm_err_prefix(e, "punch output: ");
-        output_written(st, "punch", path, &n);
+            return gm_err_prefix(e, "punch output %s: ", final);
+        output_listed(st, "punch", final, &n);
     }
     if (st->c->html) {
-        s = out_path(st, ".html", path, sizeof path, e);
+        s = out_path(st, ".html", final, sizeof final, e);
+        if (!s)
+            s = out_reserve(st, final, path, sizeof path, e);
         if (!s)
             s = write_report(st, path, e);
         if (s)
-            return gm_err_prefix(e, "HTML report: ");
-        output_written(st, "html", path, &n);
+            return gm_err_prefix(e, "HTML report %s: ", final);
+        output_listed(st, "html", final, &n);
     }
     jb_printf(&st->js, "],");
     return GMSS_OK;
@@ -3130,6 +3391,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
 
     int s = check_supported(job, e);
     if (!s)
+        s = outs_check_planned(&st, stop, e);
+    if (!s)
         s = stage(&st, "read", 0.0, e);
     if (!s)
         s = load_composite(&st, e);
@@ -3216,8 +3479,15 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         s = stage(&st, "write", 0.9, e);
     if (!s && stop == GM_RUN_ALL)
         s = stage_outputs(&st, e);
+    /* the host's last chance to cancel comes before the outputs move into
+       place: a cancelled run leaves none */
     if (!s)
         s = stage(&st, "done", 1.0, e);
+    /* issue #5: all of the run's outputs appear together, or none */
+    if (!s)
+        s = outs_commit(&st, e);
+    else
+        outs_discard(&st);
     if (s) {
         /* a stage failed part way: the partial text may be cut inside an
            object, so scripts get a small, valid summary instead */

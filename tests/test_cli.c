@@ -834,6 +834,74 @@ static int write_bad_job(const char *ddir, const char *name,
     return 0;
 }
 
+/* 1 when the file path holds exactly the bytes want. */
+static int file_is(const char *path, const char *want)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return 0;
+    static char buf[4096];
+    size_t n = fread(buf, 1, sizeof buf, f);
+    fclose(f);
+    return n == strlen(want) && memcmp(buf, want, n) == 0;
+}
+
+/* Issue #5: a run's outputs appear together or not at all.  The sample job
+ * with force = yes into bad/, where gmss_sample.op2 and
+ * gmss_sample_recovered_modes.csv exist with other contents and
+ * gmss_sample.html is a directory: every output is written, and the last
+ * one cannot go onto its name.  Afterwards the two old files hold their
+ * bytes, no other output of the run (h5, pch, qddot CSV) and no temporary
+ * exists.  Then, the directory gone, the same job writes all six. */
+static void all_or_nothing_checks(const char *ddir, const char *bad)
+{
+    static const char old_op2[] = "not an OP2: the file before the run\n";
+    static const char old_csv[] = "# the recovered modes before the run\n";
+    char args[2048], list[1024], p_op2[800], p_csv[800], p_html[800];
+    snprintf(p_op2, sizeof p_op2, "%s/gmss_sample.op2", bad);
+    snprintf(p_csv, sizeof p_csv, "%s/gmss_sample_recovered_modes.csv", bad);
+    snprintf(p_html, sizeof p_html, "%s/gmss_sample.html", bad);
+    dir_clear(bad);
+    FILE *f = fopen(p_op2, "wb");
+    if (f) {
+        fputs(old_op2, f);
+        fclose(f);
+    }
+    f = fopen(p_csv, "wb");
+    if (f) {
+        fputs(old_csv, f);
+        fclose(f);
+    }
+    CHECK(mkdir(p_html, 0755) == 0, "the HTML output's name is a directory");
+    int w = write_bad_job(ddir, "latejob.ini", "\nforce = no\n",
+                          "\nforce = yes\n");
+    snprintf(args, sizeof args, "run '%s/latejob.ini'", ddir);
+    int rc = w == 0 ? run(args) : -2;
+    int ne = dir_entries(bad, list, sizeof list);
+    struct stat sb;
+    CHECK(rc == 1 && strstr(err_, "gmss_sample.html") &&
+              strstr(err_, "is a directory") &&
+              strstr(err_, "none of this run's outputs"),
+          "late failure (the HTML name is a directory): exit %d, named: %s",
+          rc, err_);
+    CHECK(ne == 3 && file_is(p_op2, old_op2) && file_is(p_csv, old_csv) &&
+              stat(p_html, &sb) == 0 && S_ISDIR(sb.st_mode),
+          "late failure: the pre-existing OP2 and CSV unchanged byte for "
+          "byte, no other output or temporary (%d entries: %s)", ne, list);
+    rmdir(p_html);
+    rc = run(args);
+    ne = dir_entries(bad, list, sizeof list);
+    CHECK(rc == 0 && ne == 6 && !file_is(p_op2, old_op2) &&
+              !file_is(p_csv, old_csv) && access(p_html, R_OK) == 0 &&
+              !strstr(list, ".run-") && !strstr(list, ".old-"),
+          "the same job without the obstacle writes all six outputs and "
+          "replaces the old ones, no temporary left (exit %d, %d entries: "
+          "%s)", rc, ne, list);
+    dir_clear(bad);
+    snprintf(args, sizeof args, "%s/latejob.ini", ddir);
+    unlink(args);
+}
+
 static void bad_job_checks(const char *ddir)
 {
     char bad[700], args[2048], list[1024];
@@ -911,13 +979,12 @@ static void bad_job_checks(const char *ddir)
     rc = w == 0 ? run_limited(args, 100 * 1024, 0) : -2;
     ne = dir_entries(bad, list, sizeof list);
     CHECK(rc == 1 && strstr(err_, "File too large") &&
-              strstr(err_, "full_thrust_qddot.csv") && ne == 1 &&
-              strstr(list, "full_recovered_modes.csv") && !strstr(list, ".part"),
+              strstr(err_, "full_thrust_qddot.csv") && ne == 0,
           "disk full at the second output (100 kB limit): exit %d, named, "
-          "no temp file; left: %s", rc, list);
-    printf("# known: a run that fails after its first output keeps the "
-           "complete outputs written before (here %s)\n", list);
+          "the complete first output not kept either, %d files left (%s)",
+          rc, ne, list);
     dir_clear(bad);
+    all_or_nothing_checks(ddir, bad);
     /* the result-set writers and the standalone SRS under the same limit */
     static const char *const conv[4] = {"x.op2", "x.h5", "x.pch", NULL};
     for (int k = 0; k < 4; k++) {
