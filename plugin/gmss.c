@@ -1033,6 +1033,102 @@ static int ends_with(const char *s, const char *suffix)
     return n >= k && strcasecmp(s + n - k, suffix) == 0;
 }
 
+/* Element results read from MSC HDF5 hold one item per element with MSC's
+ * fields (gm_elem_map "h5 form"); the OP2 and punch layouts need one item
+ * per sub-row with the OP2 components.  Rewrite r in that form: values
+ * through gm_elem_map_value, NaN for the OP2 components MSC's compound has
+ * no field for (plate-stress angle, principal, von Mises: components
+ * without a bound, which the writers write as NaN).  Results already in
+ * OP2 form, or without a layout (the writer then names them), are left. */
+static int elem_to_op2_form(gm_elemres *r, gm_err *e)
+{
+    gm_elem_map m;
+    gm_err ignore;
+    if (gm_elem_map_make(r, &m, &ignore) || !m.h5_form)
+        return GMSS_OK;
+    const gm_elem_layout *L = m.L;
+    gm_elemres o;
+    memset(&o, 0, sizeof o);
+    snprintf(o.table, sizeof o.table, "%s",
+             r->kind == GM_RES_FORCE ? "OEF1X"
+             : r->kind == GM_RES_STRESS ? "OES1X1" : "OSTR1X");
+    snprintf(o.etype, sizeof o.etype, "%s", r->etype);
+    o.etype_code = r->etype_code;
+    o.kind = r->kind;
+    o.ncomp = L->ncomp;
+    o.nitem = m.nel * L->nsub;
+    o.nmode = r->nmode;
+    o.comp = calloc((size_t)o.ncomp, sizeof *o.comp);
+    o.eid = calloc((size_t)o.nitem + 1, sizeof *o.eid);
+    o.sub = calloc((size_t)o.nitem + 1, sizeof *o.sub);
+    o.value = calloc((size_t)o.nmode * (size_t)o.nitem * (size_t)o.ncomp + 1,
+                     sizeof *o.value);
+    if (!o.comp || !o.eid || !o.sub || !o.value) {
+        gm_elemres_free(&o);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int32_t c = 0; c < o.ncomp; c++)
+        gm_elem_word(L->op2_comps, c, o.comp[c], sizeof o.comp[c]);
+    size_t per = (size_t)o.nitem * (size_t)o.ncomp;
+    for (int64_t el = 0; el < m.nel; el++)
+        for (int32_t sr = 0; sr < L->nsub; sr++) {
+            int64_t i = el * L->nsub + sr;
+            o.eid[i] = gm_elem_map_eid(&m, r, el);
+            o.sub[i] = sr;
+            for (int32_t k = 0; k < o.nmode; k++)
+                for (int32_t c = 0; c < o.ncomp; c++)
+                    o.value[(size_t)k * per + (size_t)i * (size_t)o.ncomp +
+                            (size_t)c] =
+                        gm_elem_map_value(&m, r, k, el, sr, c);
+        }
+    gm_elemres_free(r);
+    *r = o;
+    return GMSS_OK;
+}
+
+/* The result sets of a file (the bounds gmss writes: static subcases)
+ * into out: one subcase per set, titles kept (op2_write.h, h5msc_write.h, punch_write.h). */
+static gmss_status convert_results(gmss_session *s, gm_file *f,
+                                   const char *in, const char *out, int to,
+                                   int force, const gm_log *l)
+{
+    gm_err e;
+    gm_err_clear(&e);
+    gm_results *r = f->results;
+    for (int32_t k = 0; to != 1 && k < r->nset; k++)
+        for (int32_t j = 0; j < r->set[k].nelemres; j++)
+            if (elem_to_op2_form(&r->set[k].elemres[j], &e))
+                return fail_err(&e);
+    if (to == 0) {
+        gm_op2_write_opts o;
+        op2_write_opts_default(&o);
+        o.force = force;
+        o.skip_unsupported = 1;
+        o.log = *l;
+        if (op2_write_results(out, r, &o, &e))
+            return fail_err(&e);
+    } else if (to == 1) {
+        gm_h5_write_opts o;
+        h5msc_write_opts_default(&o);
+        o.force = force;
+        o.log = *l;
+        if (h5msc_write_results(out, r, &o, &e))
+            return fail_err(&e);
+    } else {
+        if (!force && access(out, F_OK) == 0)
+            return fail(GMSS_E_IO, "gmss_convert: %s exists (use force to "
+                        "replace it)", out);
+        gm_punch_write_opts o;
+        punch_write_opts_default(&o);
+        if (punch_write_results(r, out, &o, &e))
+            return fail_err(&e);
+    }
+    (void)s;
+    gm_logf(l, GMSS_LOG_INFO, "converted %s (%s, %d result sets) to %s", in,
+            f->format, (int)r->nset, out);
+    return GMSS_OK;
+}
+
 GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
                                   const char *out, int force)
 {
@@ -1056,13 +1152,29 @@ GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
     gm_err e;
     gm_err_clear(&e);
     gm_file f;
-    if (gm_read_any(in, &s->read, &f, &e))
+    /* result sets too: a file of bounds converts as result sets */
+    gm_read_opts ro = s->read;
+    ro.want_results = 1;
+    if (gm_read_any(in, &ro, &f, &e))
         return fail_err(&e);
     gmss_status st = GMSS_OK;
     gm_log l = session_log(s);
-    if (f.nset == 0) {
-        st = fail(GMSS_E_NOTFOUND, "gmss_convert: %s holds no modes to "
-                  "convert", in);
+    int nres = f.results ? (int)f.results->nset : 0;
+    if (f.nset == 0 && nres == 0) {
+        st = fail(GMSS_E_NOTFOUND, "gmss_convert: %s holds no modes and no "
+                  "result sets to convert", in);
+    } else if (f.nset == 0) {
+        st = convert_results(s, &f, in, out, (int)to, force, &l);
+        gm_file_free(&f);
+        return st;
+    } else if (nres > 0) {
+        gm_logf(&l, GMSS_LOG_NOTICE, "gmss_convert: %s holds %d mode sets "
+                "and %d result sets; the mode sets are converted, the result "
+                "sets left out (a file is written with one or the other)",
+                in, (int)f.nset, nres);
+    }
+    if (st) {
+        /* nothing to convert */
     } else if (to == TO_OP2) {
         gm_op2_write_opts o;
         op2_write_opts_default(&o);

@@ -1209,6 +1209,142 @@ static void info_result_files(void)
     rmdir(dir);
 }
 /* ---- end of gmss info on result files ---------------------------------- */
+
+/* ---- gmss convert on result files (issue #5) ----------------------------
+ * rt_make's three bound cases (results_compare.h: grid and scalar points,
+ * CBAR / CELAS2 forces, CROD / CBAR / CQUAD4 stresses, a CROD strain, NaN
+ * where there is no bound) written by the project's writers as OP2, HDF5
+ * and punch; `gmss convert` takes each to the two other formats and the
+ * project's readers read the result back.  Expected: the inputs rounded by
+ * the source format, then by the target format (rt_expect, computed here,
+ * not by the converter): RT_F32 into OP2, exact into HDF5, 6 digits into
+ * punch.  rt_compare checks every subcase, title, subtitle, label, point
+ * id and kind, element type, table, component name, id and value. */
+
+/* r's values as a file of format mode would store them. */
+static void rt_round(gm_results *r, int mode)
+{
+    for (int32_t s = 0; s < r->nset; s++) {
+        gm_resultset *rs = &r->set[s];
+        for (int32_t g = 0; g < rs->ngridres; g++)
+            for (int64_t k = 0; k < (int64_t)rs->gridres[g].npoint * 6; k++)
+                rs->gridres[g].value[k] =
+                    rt_expect(rs->gridres[g].value[k], mode, 6);
+        for (int32_t j = 0; j < rs->nelemres; j++) {
+            gm_elemres *er = &rs->elemres[j];
+            for (int64_t k = 0; k < er->nitem * er->ncomp; k++)
+                er->value[k] = rt_expect(er->value[k], mode, 6);
+        }
+    }
+}
+
+static void convert_result_files(int sub_rows)
+{
+    char dir[] = "/tmp/gmss_cli_cv_XXXXXX";
+    if (!mkdtemp(dir)) {
+        CHECK(0, "scratch dir for result conversions");
+        return;
+    }
+    static const char *const ext[3] = {"op2", "h5", "pch"};
+    static const int mode[3] = {RT_F32, RT_EXACT, RT_PUNCH};
+    char src[3][600];
+    gm_results r;
+    rt_make(&r, sub_rows);
+    int nf = sub_rows ? 2 : 3; /* punch holds no sub-rows */
+    gm_err e;
+    gm_err_clear(&e);
+    for (int k = 0; k < nf; k++) {
+        snprintf(src[k], sizeof src[k], "%s/bounds.%s", dir, ext[k]);
+        int rc = k == 0 ? op2_write_results(src[k], &r, NULL, &e)
+                 : k == 1 ? h5msc_write_results(src[k], &r, NULL, &e)
+                          : punch_write_results(&r, src[k], NULL, &e);
+        CHECK(rc == GMSS_OK, "convert source bounds.%s written (%s)", ext[k],
+              e.msg);
+        gm_err_clear(&e);
+    }
+    gm_results_free(&r);
+    for (int a = 0; a < nf; a++)
+        for (int b = 0; b < nf; b++) {
+            if (a == b)
+                continue;
+            char out[640], args[1400];
+            snprintf(out, sizeof out, "%s/from_%s.%s", dir, ext[a], ext[b]);
+            snprintf(args, sizeof args, "convert '%s' '%s'", src[a], out);
+            int rc = run(args);
+            CHECK(rc == 0, "convert result sets %s -> %s%s: exit %d (%s)",
+                  ext[a], ext[b], sub_rows ? " (CBEAM stations, CQUAD4 "
+                  "corners)" : "", rc, err_);
+            gm_results want;
+            rt_make(&want, sub_rows);
+            rt_round(&want, mode[a]);
+            gm_read_opts ro;
+            gm_read_opts_default(&ro);
+            ro.want_results = 1;
+            gm_file f;
+            rc = gm_read_any(out, &ro, &f, &e);
+            rt_stats stt = {0, 0, 0, 0, 0};
+            char why[512] = "";
+            int bad = rc ? 1
+                         : rt_compare(&want, f.results, mode[b], 6, &stt, why,
+                                      sizeof why);
+            CHECK(rc == 0 && !bad && f.nset == 0,
+                  "%s -> %s%s read back by the project's reader: %d sets, "
+                  "%ld values (%ld NaN), %ld ids, %ld names as expected "
+                  "(%s%s)", ext[a], ext[b], sub_rows ? " (sub-rows)" : "",
+                  rc ? -1 : f.results ? (int)f.results->nset : 0, stt.values,
+                  stt.nan, stt.ids, stt.names, rc ? e.msg : "", why);
+            if (!rc)
+                gm_file_free(&f);
+            gm_results_free(&want);
+            if (b == 1 && a == 0 && !sub_rows && access("/usr/bin/python3", X_OK) == 0) {
+                /* h5py on the converted HDF5: CBAR TRQ of element 104 in
+                   subcase 21 and DISPLACEMENT Y of grid 3 in subcase 23,
+                   found by domain id and field name */
+                char cmd[2400];
+                snprintf(cmd, sizeof cmd,
+                         "/usr/bin/python3 -I -c \"import h5py\n"
+                         "f=h5py.File('%s','r')\n"
+                         "dom=f['/NASTRAN/RESULT/DOMAINS'][:]\n"
+                         "sc={int(d['ID']):int(d['SUBCASE']) for d in dom}\n"
+                         "b=f['/NASTRAN/RESULT/ELEMENTAL/ELEMENT_FORCE/BAR']"
+                         "[:]\n"
+                         "t=[r['TRQ'] for r in b if r['EID']==104 and "
+                         "sc[int(r['DOMAIN_ID'])]==21]\n"
+                         "d=f['/NASTRAN/RESULT/NODAL/DISPLACEMENT'][:]\n"
+                         "y=[r['Y'] for r in d if r['ID']==3 and "
+                         "sc[int(r['DOMAIN_ID'])]==23]\n"
+                         "print('%%.17g %%.17g %%d %%d' %% (t[0], y[0], "
+                         "len(t), len(y)))\" 2>&1",
+                         out);
+                FILE *p = popen(cmd, "r");
+                char line[512] = "";
+                int got = p && fgets(line, sizeof line, p) != NULL;
+                int pst = p ? pclose(p) : -1;
+                double trq = NAN, y = NAN;
+                int nt = 0, ny = 0;
+                if (got && pst == 0 &&
+                    sscanf(line, "%lf %lf %d %d", &trq, &y, &nt, &ny) == 4) {
+                    /* rt_elem: CBAR eid 101 + 3 i, value rt_value(set, eid +
+                       code, 0, c); rt_make: grid values rt_value(s + 10 q,
+                       id, 0, c) */
+                    double w_trq = (double)(float)rt_value(0, 104 + 34, 0, 7);
+                    double w_y = (double)(float)rt_value(2, 3, 0, 1);
+                    CHECK(nt == 1 && ny == 1 && trq == w_trq && y == w_y,
+                          "h5py on the OP2 -> HDF5 conversion: BAR TRQ %.9g "
+                          "(want %.9g), DISPLACEMENT Y %.9g (want %.9g)", trq,
+                          w_trq, y, w_y);
+                } else if (strstr(line, "No module") || !got)
+                    printf("ok %d - h5py on the converted file # SKIP h5py "
+                           "unavailable\n", ++check_n_);
+                else
+                    CHECK(0, "h5py on the converted file: %s", line);
+            }
+            unlink(out);
+        }
+    for (int k = 0; k < nf; k++)
+        unlink(src[k]);
+    rmdir(dir);
+}
 /* ==== issue 4: job options the run carries out (routes block) ==========
  * Helpers: a variant of the demo's sample.ini with some keys replaced,
  * removed or added, and small readers of the CSVs the run writes. */
@@ -1876,6 +2012,8 @@ int main(void)
 
     srs_standalone_checks(); /* gmss srs --input (the issue #5 block) */
     info_result_files(); /* readback: gmss info on result files */
+    convert_result_files(0); /* issue #5: gmss convert on result sets */
+    convert_result_files(1); /* the same with sub-rows (OP2, HDF5) */
     routes_checks();
 
     const char *shared = check_shared_dir();

@@ -760,8 +760,13 @@ static const command commands_[] = {
      cmd_shape},
     {"convert", "gmss convert IN OUT [--subcase N] [--force]",
      "Convert the mode sets of IN (OP2, HDF5, punch ...) to OUT, whose\n"
-     "extension names the format: .op2, .h5 or .pch.  OUT is replaced only\n"
-     "with --force; IN is never modified.\n",
+     "extension names the format: .op2, .h5 or .pch.  A file of result\n"
+     "sets (the bounds gmss run writes) converts its result sets: one\n"
+     "subcase per bound case, titles kept; from HDF5 into OP2 or punch the\n"
+     "plate-stress angle / principal / von Mises components (no bound) are\n"
+     "NaN, and the /GMSS arrays of a run's HDF5 are not carried.  A file\n"
+     "with both converts its mode sets.  OUT is replaced only with --force;\n"
+     "IN is never modified.\n",
      cmd_convert},
     {"run", "gmss run JOB.ini [--json] [--verbose]",
      "Run the analysis a job file describes (doc/job-file.md): Appendix C\n"

@@ -535,9 +535,12 @@ GMSS_API gmss_status gmss_demo(gmss_session *s, const char *dir,
  * whose extension names the format: .op2 (MSC OP2, little-endian 32-bit:
  * LAMA, OUGV1 eigenvectors, element tables per mode), .h5 / .hdf5 (MSC
  * layout) or .pch / .punch (one subcase).  Element results a format cannot
- * hold are left out with a notice to the log.  An existing `out` is
- * replaced only when force is nonzero; the file is written under a
- * temporary name and renamed when complete; `in` is never modified.
+ * hold are left out with a notice to the log.  A file holding result sets
+ * and no modes (the bounds gmss_run_job writes) converts its result sets
+ * instead, one subcase per set with its titles, in any of the three
+ * formats (doc/formats-writers.md, "Result-set conversion").  An existing
+ * `out` is replaced only when force is nonzero; the file is written under
+ * a temporary name and renamed when complete; `in` is never modified.
  */
 GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
                                   const char *out, int force);
