@@ -303,12 +303,24 @@ static void lv_signal(const gm_bound_lv *lv, int32_t l, double *buf)
         buf[k] = p[k * lv->ld_time];
 }
 
+int64_t bound_pad_samples(double pad_periods, double f_lowest_hz, double dt)
+{
+    if (!(pad_periods >= 0) || !isfinite(pad_periods))
+        return GMSS_E_ARG;
+    if (pad_periods == 0)
+        return 0;
+    /* ceil(pad_periods / (f dt)): gm_srs_default_pad of f / pad_periods */
+    return gm_srs_default_pad(f_lowest_hz / pad_periods, dt);
+}
+
 /* One spectrum kind (GM_SRS_RELDISP or GM_SRS_PSEUDO) of signal buf at nf
  * points (f_hz[k], xi[k]); points sharing a damping go through one kernel
- * pass.  Padding: one period of the group's lowest frequency (§3). */
+ * pass.  Padding: pad_periods periods of the group's lowest frequency (§3;
+ * 1 for the D spectra, [srs] pad_periods for the v0 ones). */
 static int srs_points(const double *buf, int64_t nt, double dt, int32_t nf,
                       const double *f_hz, const double *xi, int kind,
-                      double *out, int32_t *nunder, gm_err *e)
+                      double pad_periods, double *out, int32_t *nunder,
+                      gm_err *e)
 {
     int32_t *idx = malloc((size_t)nf * sizeof *idx);
     double *ff = malloc((size_t)nf * sizeof *ff);
@@ -331,10 +343,11 @@ static int srs_points(const double *buf, int64_t nt, double dt, int32_t nf,
                 ff[n++] = f_hz[k];
                 fmin = fmin < f_hz[k] ? fmin : f_hz[k];
             }
-        int64_t npad = gm_srs_default_pad(fmin, dt);
+        int64_t npad = bound_pad_samples(pad_periods, fmin, dt);
         if (npad < 0) {
-            st = gm_err_set(e, (int)npad, "bound: spectrum padding for "
-                            "%.6g Hz at dt %.6g s", fmin, dt);
+            st = gm_err_set(e, (int)npad, "bound: spectrum padding of %.6g "
+                            "periods of %.6g Hz at dt %.6g s", pad_periods,
+                            fmin, dt);
             break;
         }
         int32_t nu = 0;
@@ -368,11 +381,22 @@ int bound_v0_peak(const double *acc, int64_t nt, double dt, double Omega,
                   int32_t nrefine, double *A_peak, double *f_peak_hz,
                   int32_t *nunder, gm_err *e)
 {
+    return bound_v0_peak_pad(acc, nt, dt, Omega, xi, lo, hi, npts, nrefine,
+                             1.0, A_peak, f_peak_hz, nunder, e);
+}
+
+int bound_v0_peak_pad(const double *acc, int64_t nt, double dt, double Omega,
+                      double xi, double lo, double hi, int32_t npts,
+                      int32_t nrefine, double pad_periods, double *A_peak,
+                      double *f_peak_hz, int32_t *nunder, gm_err *e)
+{
     if (!acc || !A_peak || !f_peak_hz || !(Omega > 0) || !isfinite(Omega) ||
-        !(lo > 0) || !(hi > lo) || !isfinite(hi) || npts < 2 || nrefine < 0)
+        !(lo > 0) || !(hi > lo) || !isfinite(hi) || npts < 2 || nrefine < 0 ||
+        !(pad_periods >= 0) || !isfinite(pad_periods))
         return gm_err_set(e, GMSS_E_ARG, "bound v0: bad argument (Omega "
-                          "%.17g, grid %.6g..%.6g x Omega, %d points)",
-                          Omega, lo, hi, npts);
+                          "%.17g, grid %.6g..%.6g x Omega, %d points, "
+                          "padding %.6g periods)",
+                          Omega, lo, hi, npts, pad_periods);
     int32_t nmax = npts > GM_BOUND_V0_RPTS ? npts : GM_BOUND_V0_RPTS;
     double *f = malloc((size_t)nmax * sizeof *f);
     double *A = malloc((size_t)nmax * sizeof *A);
@@ -388,8 +412,17 @@ int bound_v0_peak(const double *acc, int64_t nt, double dt, double Omega,
         if ((st = gm_srs_logspace(flo, fhi, n, f, e)))
             break;
         int32_t nu = 0;
-        st = gm_srs(acc, nt, dt, gm_srs_default_pad(flo, dt), f, n, xi,
-                    GM_SRS_PSEUDO, NULL, A, NULL, NULL, &nu, e);
+        /* §3: zeros for pad_periods periods of the bracket's lowest
+           frequency after the record, so the residual peak is caught */
+        int64_t npad = bound_pad_samples(pad_periods, flo, dt);
+        if (npad < 0) {
+            st = gm_err_set(e, (int)npad, "bound v0: spectrum padding of "
+                            "%.6g periods of %.6g Hz at dt %.6g s",
+                            pad_periods, flo, dt);
+            break;
+        }
+        st = gm_srs(acc, nt, dt, npad, f, n, xi, GM_SRS_PSEUDO, NULL, A,
+                    NULL, NULL, &nu, e);
         if (st)
             break;
         if (nunder && round == 0)
@@ -561,11 +594,13 @@ static int check_inputs(const gm_bound_lv *lv, const gm_bound_sc *sc,
                           "table has one axis (n2 must be 0)");
     if (!(o->rigid_hz >= 0) || !isfinite(o->rigid_hz) || o->v0_npts < 50 ||
         !(o->v0_lo > 0) || !(o->v0_hi > o->v0_lo) || !isfinite(o->v0_hi) ||
-        !(o->local_tol >= 0) || !isfinite(o->local_tol))
+        !(o->local_tol >= 0) || !isfinite(o->local_tol) ||
+        !(o->v0_pad_periods >= 0) || !isfinite(o->v0_pad_periods))
         return gm_err_set(e, GMSS_E_ARG, "bound: options: rigid_hz %.6g, "
                           "v0 grid %.6g..%.6g x Omega with %d points (>= "
-                          "50), local_tol %.6g", o->rigid_hz, o->v0_lo,
-                          o->v0_hi, o->v0_npts, o->local_tol);
+                          "50), local_tol %.6g, v0 padding %.6g periods "
+                          "(>= 0)", o->rigid_hz, o->v0_lo, o->v0_hi,
+                          o->v0_npts, o->local_tol, o->v0_pad_periods);
     return GMSS_OK;
 }
 
@@ -741,12 +776,14 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
                 double A = 0, f = lv->Omega[l] / TWO_PI;
                 if (o->v0_rule == GM_V0_AT_OMEGA) /* no band search */
                     st = srs_points(buf, lv->nt, lv->dt, 1, &f, &xv,
-                                    GM_SRS_PSEUDO, &A, &nunder, &le);
+                                    GM_SRS_PSEUDO, o->v0_pad_periods, &A,
+                                    &nunder, &le);
                 else
-                    st = bound_v0_peak(buf, lv->nt, lv->dt, lv->Omega[l], xv,
-                                       o->v0_lo, o->v0_hi, o->v0_npts,
-                                       GM_BOUND_V0_REFINE, &A, &f, &nunder,
-                                       &le);
+                    st = bound_v0_peak_pad(buf, lv->nt, lv->dt, lv->Omega[l],
+                                           xv, o->v0_lo, o->v0_hi, o->v0_npts,
+                                           GM_BOUND_V0_REFINE,
+                                           o->v0_pad_periods, &A, &f, &nunder,
+                                           &le);
                 if (!st) {
                     c->w1v0[l] = BOUND_E * (c->xi1[l] + xv) * A; /* */
                     if (Apk) {
@@ -762,7 +799,7 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
             }
             if (!st && (c->rigid[l] || any_srs)) {
                 st = srs_points(buf, lv->nt, lv->dt, S, c->f_s, sc->xi,
-                                GM_SRS_RELDISP, out, &nunder, &le);
+                                GM_SRS_RELDISP, 1.0, out, &nunder, &le);
                 for (int32_t s = 0; !st && s < S; s++)
                     c->D[s + (size_t)S * l] = out[s];
             }
@@ -821,7 +858,7 @@ static int spectra_tuned(const bctx *c, double alpha, double *Da, gm_err *e)
             for (int32_t s = 0; s < S; s++)
                 fs[s] = c->f_s[s] / alpha;
             int st = srs_points(buf, c->lv->nt, c->lv->dt, S, fs, c->sc->xi,
-                                GM_SRS_RELDISP, col, NULL, &le);
+                                GM_SRS_RELDISP, 1.0, col, NULL, &le);
             if (st) {
                 gm_err_prefix(&le, "bound: LV mode %d, alpha %.6g: ", l + 1,
                               alpha);
@@ -959,7 +996,7 @@ static int local_pick(const bctx *c, gm_bound_form form, int32_t *local_l,
             lv_signal(c->lv, l, buf);
             double f = c->omega1[l] / TWO_PI, a = c->sc->omega[s] / c->omega1[l];
             if (srs_points(buf, c->lv->nt, c->lv->dt, 1, &f, &c->sc->xi[s],
-                           GM_SRS_RELDISP, &Dloc[s], NULL, &le)) {
+                           GM_SRS_RELDISP, 1.0, &Dloc[s], NULL, &le)) {
                 first_err_note(&fe, s, &le);
                 continue;
             }
@@ -1644,6 +1681,7 @@ void bound_opts_default(gm_bound_opts *o)
     o->v0_npts = GM_BOUND_V0_NPTS;
     o->v0_lo = 0.5;
     o->v0_hi = 2.0;
+    o->v0_pad_periods = 1.0;
     o->tune_lo = GM_BOUND_TUNE_LO;
     o->tune_hi = GM_BOUND_TUNE_HI;
     o->tune_step = GM_BOUND_TUNE_STEP;

@@ -237,6 +237,11 @@ typedef struct gm_bound_opts {
     gm_bound_v0 v0_rule;      /* GM_V0_BAND (default) */
     const double *w1v0_given; /* [L] omega1 v0l for GM_V0_GIVEN (finite,
                                  >= 0; entries of rigid modes ignored) */
+    double v0_pad_periods;    /* zeros after the record for the v0 spectra,
+                                 in periods of the lowest frequency of each
+                                 spectrum's grid (§3 residual peak; job
+                                 [srs] pad_periods): 1 (default); 0 none.
+                                 The D spectra always pad one period. */
 } gm_bound_opts;
 
 /* Per-case diagnostics. */
@@ -326,6 +331,23 @@ int bound_v0_peak(const double *acc, int64_t nt, double dt, double Omega,
                   double xi, double lo, double hi, int32_t npts,
                   int32_t nrefine, double *A_peak, double *f_peak_hz,
                   int32_t *nunder, gm_err *e);
+
+/* bound_v0_peak with the zero padding of every spectrum pass chosen:
+ * pad_periods (finite, >= 0; 0 none) periods of the lowest frequency of
+ * the pass's grid (method §3: the residual, free-decay peak).
+ * bound_v0_peak is this with pad_periods = 1.  Errors: as bound_v0_peak;
+ * GMSS_E_ARG for a bad pad_periods, GMSS_E_LIMIT when the padding exceeds
+ * GM_SRS_MAX_SAMPLES. */
+int bound_v0_peak_pad(const double *acc, int64_t nt, double dt, double Omega,
+                      double xi, double lo, double hi, int32_t npts,
+                      int32_t nrefine, double pad_periods, double *A_peak,
+                      double *f_peak_hz, int32_t *nunder, gm_err *e);
+
+/* Zero samples for pad_periods periods of f_lowest_hz at dt:
+ * ceil(pad_periods / (f_lowest_hz dt)), 0 when pad_periods = 0.  Returns
+ * GMSS_E_ARG (< 0) for a negative or non-finite pad_periods or a bad f /
+ * dt, GMSS_E_LIMIT above GM_SRS_MAX_SAMPLES. */
+int64_t bound_pad_samples(double pad_periods, double f_lowest_hz, double dt);
 
 /* The whole bound (see the top of the file).  ncase 1..GM_BOUND_MAX_CASES
  * cases; out receives one result set per case, subcases subcase0,

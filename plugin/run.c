@@ -1142,8 +1142,9 @@ static int stage_write_recovery(run_state *st, int first_event, gm_err *e)
  * of the recovered Qdd_l(t) that give v0l (method §3, §4), written as CSV,
  * and the run stops there.  The numbers are the ones stage_bound uses:
  * the same grid [1/2, 2] Omega_l with [srs] points log points, the same
- * padding (one period of the band's lowest frequency), bound_v0_peak's
- * refined peak and pair_params_derive's omega1, xi1 [R-14].
+ * padding ([srs] pad_periods periods of the band's lowest frequency),
+ * bound_v0_peak_pad's refined peak and pair_params_derive's omega1, xi1
+ * [R-14].
  * ====================================================================== */
 
 /* One event: BASENAME_EVENT_srs.csv (mode, freq_hz, pseudo_acc: the coarse
@@ -1249,15 +1250,20 @@ static int stage_srs(run_state *st, gm_err *e)
         /* the coarse band (stage 1 of bound_v0_peak), then the refined
            peak bound_run uses */
         double f0 = r->Omega[l] / TWO_PI;
-        s = gm_srs_logspace(0.5 * f0, 2.0 * f0, npts, f, e);
+        int64_t npad = bound_pad_samples(c->srs_pad_periods, 0.5 * f0,
+                                         st->dt);
+        s = npad < 0 ? gm_err_set(e, (int)npad, "srs: padding of %.6g "
+                                  "periods of %.6g Hz at dt %.6g s",
+                                  c->srs_pad_periods, 0.5 * f0, st->dt)
+                     : gm_srs_logspace(0.5 * f0, 2.0 * f0, npts, f, e);
         if (!s)
-            s = gm_srs(h, nt, st->dt, gm_srs_default_pad(0.5 * f0, st->dt),
-                       f, npts, xv, GM_SRS_PSEUDO, NULL, a, NULL, NULL,
-                       NULL, e);
+            s = gm_srs(h, nt, st->dt, npad, f, npts, xv, GM_SRS_PSEUDO, NULL,
+                       a, NULL, NULL, NULL, e);
         double A = 0, fp = 0, v0 = 0;
         if (!s)
-            s = bound_v0_peak(h, nt, st->dt, r->Omega[l], xv, 0.5, 2.0, npts,
-                              GM_BOUND_V0_REFINE, &A, &fp, &nunder, e);
+            s = bound_v0_peak_pad(h, nt, st->dt, r->Omega[l], xv, 0.5, 2.0,
+                                  npts, GM_BOUND_V0_REFINE,
+                                  c->srs_pad_periods, &A, &fp, &nunder, e);
         if (!s)
             s = pair_v0(pp.omega1, pp.xi1, xv, A, &v0, e); /* */
         if (s) {
@@ -1299,10 +1305,11 @@ static int stage_srs(run_state *st, gm_err *e)
              "gmss srs: pseudo-acceleration SRS of the recovered modal "
              "accelerations Qdd_l, event %s\n"
              "damping %.6g, %d log points over [Omega_l/2, 2 Omega_l] per "
-             "elastic LV mode, zero padding of one period of Omega_l/2\n"
+             "elastic LV mode, zero padding of %.6g periods of Omega_l/2 "
+             "([srs] pad_periods)\n"
              "columns: mode (LV mode l), freq_hz (oscillator), pseudo_acc "
              "(w^2 max|z|, units of Qdd)",
-             st->ev->name, xv, npts);
+             st->ev->name, xv, npts, c->srs_pad_periods);
     if (!s && tc.nrow > 0 && (s = csv_write_table(&tc, tpc, comment, e)))
         gm_err_prefix(e, "%s: ", pc);
     snprintf(comment, sizeof comment,
@@ -1877,6 +1884,7 @@ static int stage_bound(run_state *st, gm_err *e)
     o.rigid_hz = c->rigid_threshold_hz;
     o.xi_v0 = c->srs_damping_spacecraft ? -1.0 : c->srs_damping;
     o.v0_npts = c->srs_points;
+    o.v0_pad_periods = c->srs_pad_periods; /* [srs] pad_periods, §3 */
     o.tune_lo = c->alpha_min;
     o.tune_hi = c->alpha_max;
     o.tune_step = c->alpha_step;
@@ -3140,9 +3148,15 @@ static int write_report(run_state *st, const char *path, gm_err *e)
             }
             for (int k = 0; k < st->nt; k++)
                 h[k] = st->Qdd[l + (size_t)st->rec.L * k];
-            s = gm_srs(h, st->nt, st->dt, gm_srs_default_pad(f0 / 2, st->dt),
-                       f, NF, xi, GM_SRS_PSEUDO, NULL, a, NULL, NULL, &nunder,
-                       e);
+            /* the padding of the run's v0 spectra ([srs] pad_periods), so
+               the A^P markers sit on their curves */
+            int64_t npad = bound_pad_samples(st->c->srs_pad_periods, f0 / 2,
+                                             st->dt);
+            s = npad < 0 ? gm_err_set(e, (int)npad, "report: v0 spectrum "
+                                      "padding for %.6g Hz", f0 / 2)
+                         : gm_srs(h, st->nt, st->dt, npad, f, NF, xi,
+                                  GM_SRS_PSEUDO, NULL, a, NULL, NULL,
+                                  &nunder, e);
             free(h);
             if (s)
                 break;

@@ -1425,6 +1425,128 @@ static void test_robust(void)
     }
 }
 
+/* [srs] pad_periods (method §3: pad so the residual peak is caught).  A
+ * symmetric triangular pulse of LV modal acceleration, 0 -> A0 -> 0 over
+ * td, sampled exactly (piecewise linear: the ramp-invariant kernel is
+ * exact for it), then the record ends.  Undamped SDOF from rest: after the
+ * pulse z is a free vibration of amplitude |F(w)| / w, F the Fourier
+ * transform of the pulse, |F| = A0 (td/2) sinc^2(w td / 4), so the
+ * residual pseudo-acceleration spectrum is
+ *     A_res(f) = w^2 |F| / w = (2 A0 / x) sin^2 x,   x = pi f td / 2.
+ * With x <= 0.6 over the band [Omega/2, 2 Omega] A_res rises with f and
+ * exceeds the in-pulse peak (0.99 vs 1.06 A0 at the top, checked with an
+ * independent Duhamel integration in numpy), so the v0 band peak is
+ * A_res(2 f0) when the record is padded long enough, and smaller without
+ * padding. */
+static void test_v0_padding(void)
+{
+    const double A0 = 3.0, f0 = 10.0, x_hi = 0.6;
+    const double td = 2 * x_hi / (M_PI * 2 * f0);
+    const long half = 1000, nt = 2 * half + 1;
+    const double dt = td / (2 * half);
+    double *a = malloc((size_t)nt * sizeof *a);
+    for (long k = 0; k < nt; k++)
+        a[k] = A0 * (k <= half ? (double)k / half : (double)(nt - 1 - k) / half);
+    double want = 2 * A0 / x_hi * sin(x_hi) * sin(x_hi);
+    double W = TWO_PI * f0;
+    gm_err e;
+    gm_err_clear(&e);
+    /* the padding itself */
+    CHECK(bound_pad_samples(0, 5.0, dt) == 0, "pad_periods 0: no samples");
+    CHECK(bound_pad_samples(1, 5.0, dt) == (int64_t)ceil(0.2 / dt) &&
+              bound_pad_samples(2.5, 5.0, dt) == (int64_t)ceil(0.5 / dt),
+          "pad samples: ceil(pad_periods / (f dt)) (%lld, %lld)",
+          (long long)bound_pad_samples(1, 5.0, dt),
+          (long long)bound_pad_samples(2.5, 5.0, dt));
+    CHECK(bound_pad_samples(-1, 5.0, dt) == GMSS_E_ARG &&
+              bound_pad_samples(NAN, 5.0, dt) == GMSS_E_ARG,
+          "negative / NaN pad_periods: GMSS_E_ARG");
+    /* bound_v0_peak_pad directly */
+    double A = 0, f = 0;
+    int st = bound_v0_peak_pad(a, nt, dt, W, 0.0, 0.5, 2.0, 50,
+                               GM_BOUND_V0_REFINE, 1.0, &A, &f, NULL, &e);
+    CHECK(st == 0, "bound_v0_peak_pad runs (%s)", e.msg);
+    CHECK_REL(A, want, 1e-6, "padded one period: the band peak is the "
+              "closed-form residual spectrum (2 A0/x) sin^2 x at 2 f0");
+    CHECK_REL(f, 2 * f0, 1e-12, "its frequency is the band's top, 2 f0");
+    double A1 = 0;
+    st = bound_v0_peak(a, nt, dt, W, 0.0, 0.5, 2.0, 50, GM_BOUND_V0_REFINE,
+                       &A1, &f, NULL, &e);
+    CHECK(st == 0 && A1 == A, "bound_v0_peak = bound_v0_peak_pad with 1 "
+          "period (%.17g, %.17g)", A1, A);
+    st = bound_v0_peak_pad(a, nt, dt, W, 0.0, 0.5, 2.0, 50,
+                           GM_BOUND_V0_REFINE, -0.5, &A, &f, NULL, &e);
+    CHECK(st == GMSS_E_ARG && strstr(e.msg, "padding"),
+          "negative padding refused: %s", e.msg);
+    /* through bound_run: gm_bound_opts.v0_pad_periods (job [srs]
+       pad_periods) reaches the v0 spectra */
+    double Psi = 1, msi = 0.2, Mii = 0.05, M0 = 0.21, xil = 0.02;
+    double om = TWO_PI * 7.0, xs = 0.02;
+    gm_bound_lv lv = {0};
+    lv.L = 1;
+    lv.ni = 1;
+    lv.Omega = &W;
+    lv.xi = &xil;
+    lv.Psi = &Psi;
+    lv.M0 = &M0;
+    lv.nt = nt;
+    lv.dt = dt;
+    lv.Qdd = a;
+    lv.ld_mode = nt;
+    lv.ld_time = 1;
+    gm_bound_sc sc = {0};
+    sc.S = 1;
+    sc.ni = 1;
+    sc.omega = &om;
+    sc.xi = &xs;
+    sc.m_si = &msi;
+    sc.M_ii = &Mii;
+    gm_bound_opts o;
+    bound_opts_default(&o);
+    CHECK(o.v0_pad_periods == 1.0, "default v0 padding: one period");
+    o.rigid_expected = 0;
+    o.want_grids = o.want_members = 0;
+    o.xi_v0 = 0.0;
+    gm_bound_case cs = {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS,
+                        GM_COMB_ABS};
+    static const double pads[3] = {1.0, 3.0, 0.0};
+    double Ap[3] = {NAN, NAN, NAN};
+    for (int k = 0; k < 3; k++) {
+        o.v0_pad_periods = pads[k];
+        gm_results r = {0};
+        gm_bound_diag d;
+        gm_err_clear(&e);
+        st = bound_run(&lv, &sc, 1, &cs, &o, &r, &d, &e);
+        CHECK(st == 0, "bound_run with v0 padding %.0f periods (%s)", pads[k],
+              e.msg);
+        if (!st)
+            Ap[k] = d.A_peak[0];
+        if (!st)
+            bound_diag_free(&d);
+        gm_results_free(&r);
+    }
+    CHECK_REL(Ap[0], want, 1e-6, "bound_run, pad 1 period: A^P = closed-form "
+              "residual spectrum %.9g", want);
+    CHECK_REL(Ap[1], want, 1e-6, "bound_run, pad 3 periods: the same (the "
+              "residual peak is caught within one)");
+    CHECK(Ap[2] < 0.95 * want,
+          "bound_run, pad_periods = 0: A^P %.6g is the in-pulse peak, below "
+          "the residual %.6g by %.1f %%", Ap[2], want,
+          100 * (1 - Ap[2] / want));
+    /* the in-pulse peak at 2 f0: 0.99051249 A0 by a Duhamel integration
+       in numpy (4e5 trapezoid steps over the pulse, computed once) */
+    CHECK_REL(Ap[2], 0.99051249 * A0, 1e-6, "bound_run, pad_periods = 0: "
+              "A^P is the in-pulse peak at 2 f0 of an independent "
+              "integration");
+    o.v0_pad_periods = -1;
+    gm_results r = {0};
+    st = bound_run(&lv, &sc, 1, &cs, &o, &r, NULL, &e);
+    CHECK(st == GMSS_E_ARG && strstr(e.msg, "padding"),
+          "bound_run refuses a negative v0 padding: %s", e.msg);
+    gm_results_free(&r);
+    free(a);
+}
+
 int main(void)
 {
     test_kernels();
@@ -1433,6 +1555,7 @@ int main(void)
     test_synthetic();
     test_bad_input();
     test_v0_routes();
+    test_v0_padding();
     test_sample();
     test_robust();
     return check_done();

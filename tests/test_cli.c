@@ -1755,6 +1755,63 @@ static void routes_checks(void)
 }
 /* ==== end of the routes block =========================================== */
 
+/* ---- issue #5: [srs] pad_periods reaches the v0 spectra ------------------
+ * `gmss srs` on the sample with pad_periods = 0 and = 1.  The padded
+ * record starts with the same samples, so every point of the coarse v0
+ * band spectra (BASENAME_EVENT_srs.csv, the same frequencies) can only
+ * grow with padding; it grows where the residual (after-record) peak
+ * dominates.  The closed-form value of the padding is test_bound.c
+ * test_v0_padding. */
+static void pad_periods_checks(const char *ddir)
+{
+    static const char *const ed[2][1] = {{"[srs]|pad_periods|0"},
+                                         {"[srs]|pad_periods|1"}};
+    static const char *const base[2] = {"pad0", "pad1"};
+    static double fq[2][4500], pa[2][4500];
+    char job[800], args[2048], p[800];
+    int n[2] = {-1, -1};
+    for (int k = 0; k < 2; k++) {
+        rt_variant(ddir, base[k], ed[k], 1, job, sizeof job);
+        snprintf(args, sizeof args, "srs '%s'", job);
+        int rc = run(args);
+        CHECK(rc == 0, "gmss srs with [srs] pad_periods = %d (%s)", k, err_);
+        snprintf(p, sizeof p, "%s/%s_thrust_srs.csv", ddir, base[k]);
+        n[k] = rt_csv_col(p, "pseudo_acc", pa[k], 4500);
+        rt_csv_col(p, "freq_hz", fq[k], 4500);
+    }
+    int same_f = n[0] == 4500 && n[1] == 4500, up = 0, down = 0;
+    double most = 0;
+    for (int j = 0; same_f && j < 4500; j++) {
+        same_f = fq[0][j] == fq[1][j];
+        if (pa[0][j] > pa[1][j])
+            down++;
+        if (pa[0][j] < pa[1][j] * (1 - 1e-9)) {
+            up++;
+            most = fmax(most, pa[1][j] / pa[0][j] - 1);
+        }
+    }
+    CHECK(same_f && down == 0 && up > 0,
+          "pad_periods 0 -> 1: %d of %d v0 spectrum points rise (largest "
+          "+%.2f %%), none falls, same frequencies", up, n[0], 100 * most);
+    snprintf(p, sizeof p, "%s/pad0_thrust_srs.csv", ddir);
+    FILE *f = fopen(p, "r");
+    char line[512];
+    int said = 0;
+    while (f && fgets(line, sizeof line, f) && line[0] == '#')
+        said |= strstr(line, "zero padding of 0 periods") != NULL;
+    if (f)
+        fclose(f);
+    CHECK(said, "the spectra CSV states the padding used (0 periods)");
+    static const char *const outs[] = {"_recovered_modes.csv",
+                                       "_thrust_qddot.csv", "_thrust_srs.csv",
+                                       "_thrust_v0.csv", ".ini"};
+    for (int k = 0; k < 2; k++)
+        for (size_t i = 0; i < sizeof outs / sizeof outs[0]; i++) {
+            snprintf(p, sizeof p, "%s/%s%s", ddir, base[k], outs[i]);
+            unlink(p);
+        }
+}
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -1965,6 +2022,7 @@ int main(void)
                   !strstr(out_, "\"outputs\""),
               "gmss bound stops after the bounds (%s)", err_);
         srs_job_checks(ddir); /* gmss srs JOB (the issue #5 block above) */
+        pad_periods_checks(ddir); /* [srs] pad_periods (issue #5) */
         bad_job_checks(ddir); /* bad job files (the issue #5 block) */
         /* a run that fails part way (a damaged dummy table) still prints a
            small valid summary naming the error */
