@@ -889,6 +889,45 @@ static void all_or_nothing_checks(const char *ddir, const char *bad)
           "late failure: the pre-existing OP2 and CSV unchanged byte for "
           "byte, no other output or temporary (%d entries: %s)", ne, list);
     rmdir(p_html);
+    /* force = no: an existing CSV side output is refused before any work
+       (no recovery, no bounds: their log lines are absent) */
+    {
+        char p_q[800], a2[2048];
+        snprintf(p_q, sizeof p_q, "%s/gmss_sample_thrust_qddot.csv", bad);
+        f = fopen(p_q, "wb");
+        if (f) {
+            fputs(old_csv, f);
+            fclose(f);
+        }
+        unlink(p_op2);
+        unlink(p_csv);
+        int w2 = write_bad_job(ddir, "nfjob.ini", "\nbasename = gmss_sample\n",
+                               "\nbasename = gmss_sample\n");
+        snprintf(a2, sizeof a2, "run '%s/nfjob.ini' --verbose", ddir);
+        int rc2 = w2 == 0 ? run(a2) : -2;
+        int ne2 = dir_entries(bad, list, sizeof list);
+        CHECK(rc2 == 1 && strstr(err_, "gmss_sample_thrust_qddot.csv exists") &&
+                  strstr(err_, "force = yes") && !strstr(err_, "read (0 %)") &&
+                  ne2 == 1 && file_is(p_q, old_csv),
+              "force = no and an existing CSV side output: refused before "
+              "any work, the file unchanged, nothing else written (exit %d, "
+              "%d entries: %s)", rc2, ne2, list);
+        if (rc2 != 1 || !strstr(err_, "exists"))
+            printf("# stderr: %.400s\n", err_);
+        unlink(p_q);
+        snprintf(a2, sizeof a2, "%s/nfjob.ini", ddir);
+        unlink(a2);
+        f = fopen(p_op2, "wb");
+        if (f) {
+            fputs(old_op2, f);
+            fclose(f);
+        }
+        f = fopen(p_csv, "wb");
+        if (f) {
+            fputs(old_csv, f);
+            fclose(f);
+        }
+    }
     rc = run(args);
     ne = dir_entries(bad, list, sizeof list);
     CHECK(rc == 0 && ne == 6 && !file_is(p_op2, old_op2) &&
