@@ -196,6 +196,35 @@ static void rigid_geo(int32_t n, const double *xyz, const int32_t *comp,
  * Public
  * ====================================================================== */
 
+int scm_rigid_point(const double xyz[3], const double ref[3], int32_t ni,
+                    const int32_t *comp, double *G, gm_err *e)
+{
+    if (!xyz || !ref || !comp || !G || ni < 1 || ni > 6)
+        return gm_err_set(e, GMSS_E_ARG, "scmodal: rigid point: NULL "
+                          "argument or ni %d outside 1..6", ni);
+    for (int k = 0; k < 3; k++)
+        if (!isfinite(xyz[k]) || !isfinite(ref[k]))
+            return gm_err_set(e, GMSS_E_ARG, "scmodal: rigid point: "
+                              "coordinate %d not finite (%g, ref %g)", k + 1,
+                              xyz[k], ref[k]);
+    for (int32_t a = 0; a < ni; a++)
+        if (comp[a] < 1 || comp[a] > 6)
+            return gm_err_set(e, GMSS_E_ARG, "scmodal: rigid point: "
+                              "interface component %d outside 1..6", comp[a]);
+    /* the point's six DOFs as rows of rigid_geo (n = 6, all at xyz) */
+    double x6[18], G6[36];
+    int32_t c6[6];
+    for (int k = 0; k < 6; k++) {
+        memcpy(x6 + 3 * k, xyz, 3 * sizeof *x6);
+        c6[k] = k + 1;
+    }
+    rigid_geo(6, x6, c6, ref, G6);
+    for (int k = 0; k < 6; k++)
+        for (int32_t a = 0; a < ni; a++)
+            G[k * ni + a] = G6[k + 6 * (comp[a] - 1)];
+    return GMSS_OK;
+}
+
 void scm_free(gm_scmodal *m)
 {
     if (!m)

@@ -158,6 +158,19 @@ int scm_grid_dofs(const gm_matrix *A, int32_t grid, int32_t *idof,
 int scm_dof_geometry(const gm_matrix *A, const gm_grid *grids, int32_t ngrid,
                      double *dof_xyz, int32_t *dof_comp, gm_err *e);
 
+/* Geometric rigid-body transformation of one point (method §1.1, the
+ * statically determinate case): the motion T1..R3 (basic frame) of a grid
+ * point at xyz for a unit motion of each of the ni interface components
+ * comp[0..ni-1] (1..6 = T1 T2 T3 R1 R2 R3, basic frame) of the point ref,
+ * every other interface component held at zero:
+ *     translation u = t + theta x (xyz - ref),   rotation = theta.
+ * G[k * ni + a] (row-major 6 x ni: row k = point component T1..R3, column
+ * a = interface component comp[a]) — the layout of gm_bound_sc.phi_R_pt.
+ * Errors: GMSS_E_ARG (NULL, ni outside 1..6, a component outside 1..6,
+ * non-finite coordinates). */
+int scm_rigid_point(const double xyz[3], const double ref[3], int32_t ni,
+                    const int32_t *comp, double *G, gm_err *e);
+
 /* A ready-made gm_scm_map_fn: user = a const gm_matrix * C (p x n CSC),
  * out = C u. */
 int scm_map_csc(void *user, int64_t n, const double *u, int64_t p,

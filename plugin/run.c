@@ -142,6 +142,11 @@ typedef struct run_state {
     int have_tab_mpf, have_tab_mass; /* the tables' m_si / M_ii were read */
     int iface_cd_comp;     /* output system of the interface grid in the
                               composite modes file (-1 unknown) */
+    /* truncation data (method §8): the rigid-body motion of every point of
+       scm for unit motions of the six interface components,
+       [point][k = T1..R3][i = T1..R3] row-major; NULL = none */
+    double *phi_R_pt;
+    const char *phi_R_src;  /* "K/M", "geometry" or NULL */
     /* bounds over all events */
     gm_results res;
     gm_bound_diag diag;   /* of the last event */
@@ -1558,6 +1563,42 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
     }
     memcpy(st->M_ii, out.M_ii, sizeof st->M_ii);
     memcpy(st->m_si, out.m_si, (size_t)S * 6 * sizeof *st->m_si);
+    /* phi_R = -K_oo^-1 K_oi per point for the truncation corrections
+       (method §1.1, §8): interface DOFs the identity; a point of the
+       shapes with DOFs the matrices lack gets none (then the geometry is
+       tried) */
+    free(st->phi_R_pt);
+    st->phi_R_pt = gm_calloc_array((size_t)m->npoint * 36, sizeof(double));
+    unsigned char *got = gm_calloc_array((size_t)m->npoint * 6, 1);
+    if (!st->phi_R_pt || !got) {
+        free(got);
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int q = 0; q < 6; q++) {
+        st->phi_R_pt[((size_t)pi * 6 + q) * 6 + q] = 1;
+        got[(size_t)pi * 6 + q] = 1;
+    }
+    for (int o = 0; o < out.no; o++) {
+        int r = out.idof_o[o];
+        for (int a = 0; a < 6; a++)
+            st->phi_R_pt[((size_t)pt[r] * 6 + cp[r]) * 6 + a] =
+                out.phi_R[o + (size_t)out.no * a];
+        got[(size_t)pt[r] * 6 + cp[r]] = 1;
+    }
+    for (size_t k = 0; k < (size_t)m->npoint * 6; k++)
+        if (!got[k] && m->point[k / 6].kind == GM_POINT_GRID) {
+            gm_logf(st->log, GMSS_LOG_INFO,
+                    "truncation data: grid %d component %s is not in the "
+                    "matrices: phi_R from K and M not used",
+                    m->point[k / 6].id, comp_names[k % 6]);
+            free(st->phi_R_pt);
+            st->phi_R_pt = NULL;
+            break;
+        }
+    free(got);
+    if (st->phi_R_pt)
+        st->phi_R_src = "K/M";
     gm_logf(st->log, GMSS_LOG_INFO,
             "spacecraft from K and M (%s, %s; %d DOFs, %s): mass %.9g; "
             "interface %s (phi_R vs geometric %.3g relative); largest "
@@ -1586,6 +1627,102 @@ done:
     gm_file_free(&fk);
     gm_file_free(&fm);
     return s;
+}
+
+static int grid_id_cmp(const void *a, const void *b)
+{
+    int32_t x = ((const gm_grid *)a)->id, y = ((const gm_grid *)b)->id;
+    return (x > y) - (x < y);
+}
+
+/* The geometric rigid-body transformation about the interface grid
+ * (method §1.1) of every point of the spacecraft shapes, from the grid
+ * geometry of the spacecraft file (OP2 GEOM1 / BGPDT, HDF5 GRID), for the
+ * truncation corrections of method §8.  Needs every grid of the shapes in
+ * the geometry, in the basic system (cp 0) and with its shapes in the basic
+ * system (cd 0); otherwise there are no truncation data and the log says
+ * which grid stopped it.  Scalar points do not move rigidly (zero rows). */
+static int spacecraft_rigid_geometry(run_state *st, const gm_modeset *m,
+                                     gm_err *e)
+{
+    const char *why = NULL;
+    char whybuf[200];
+    int32_t ng = st->scf.ngrid;
+    if (ng < 1) {
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "truncation data: none (%s carries no grid geometry and no "
+                "K / M was given): the bounds are relative accelerations "
+                "and member loads without the corrections of method §8",
+                st->c->spacecraft_modes);
+        return GMSS_OK;
+    }
+    gm_grid *g = gm_calloc_array((size_t)ng, sizeof *g);
+    double *phi = gm_calloc_array((size_t)m->npoint * 36, sizeof *phi);
+    if (!g || !phi) {
+        free(g);
+        free(phi);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    memcpy(g, st->scf.grid, (size_t)ng * sizeof *g);
+    qsort(g, (size_t)ng, sizeof *g, grid_id_cmp);
+    gm_grid key;
+    memset(&key, 0, sizeof key);
+    key.id = st->c->interface_grid;
+    const gm_grid *gi = bsearch(&key, g, (size_t)ng, sizeof *g, grid_id_cmp);
+    if (!gi) {
+        snprintf(whybuf, sizeof whybuf, "the interface grid %d is not in "
+                 "the geometry", key.id);
+        why = whybuf;
+    } else if (gi->cp != 0) {
+        snprintf(whybuf, sizeof whybuf, "the interface grid %d is given in "
+                 "coordinate system %d, not the basic system", gi->id,
+                 gi->cp);
+        why = whybuf;
+    }
+    static const int32_t all6[6] = {1, 2, 3, 4, 5, 6};
+    for (int32_t p = 0; !why && p < m->npoint; p++) {
+        if (m->point[p].kind != GM_POINT_GRID)
+            continue;
+        key.id = m->point[p].id;
+        const gm_grid *gp =
+            bsearch(&key, g, (size_t)ng, sizeof *g, grid_id_cmp);
+        int cd = gp ? (m->point[p].cd >= 0 ? m->point[p].cd : gp->cd) : 0;
+        if (!gp)
+            snprintf(whybuf, sizeof whybuf, "grid %d of the shapes is not in "
+                     "the geometry", key.id);
+        else if (gp->cp != 0 || cd != 0)
+            snprintf(whybuf, sizeof whybuf, "grid %d uses coordinate "
+                     "systems cp %d / cd %d (only the basic system is "
+                     "supported)", key.id, gp->cp, cd);
+        if (!gp || gp->cp != 0 || cd != 0) {
+            why = whybuf;
+            break;
+        }
+        gm_err e2;
+        gm_err_clear(&e2);
+        if (scm_rigid_point(gp->x, gi->x, 6, all6, phi + (size_t)p * 36,
+                            &e2)) {
+            snprintf(whybuf, sizeof whybuf, "grid %d: %s", key.id, e2.msg);
+            why = whybuf;
+        }
+    }
+    free(g);
+    if (why) {
+        free(phi);
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "truncation data: none from the geometry of %s: %s; the "
+                "bounds are relative accelerations and member loads without "
+                "the corrections of method §8",
+                st->c->spacecraft_modes, why);
+        return GMSS_OK;
+    }
+    st->phi_R_pt = phi;
+    st->phi_R_src = "geometry";
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "truncation data: geometric phi_R about grid %d at %d points "
+            "(grid geometry of %s)",
+            st->c->interface_grid, m->npoint, st->c->spacecraft_modes);
+    return GMSS_OK;
 }
 
 static int load_spacecraft(run_state *st, gm_err *e)
@@ -1714,6 +1851,11 @@ static int load_spacecraft(run_state *st, gm_err *e)
                           c->composite_modes);
     if (km && (s = spacecraft_km(st, m, e)))
         return gm_err_prefix(e, "spacecraft from K and M (method §1): ");
+    if (!st->phi_R_pt && (s = spacecraft_rigid_geometry(st, m, e)))
+        return s;
+    jb_printf(&st->js, "\"truncation_data\":{\"phi_R\":\"%s\",\"ltm_static\":"
+              "\"none\"},",
+              st->phi_R_src ? st->phi_R_src : "none");
     int nblk = m->nelemres;
     gm_logf(st->log, GMSS_LOG_INFO,
             "new spacecraft: %d cantilevered modes (%.4g .. %.4g Hz), %d "
@@ -1877,6 +2019,7 @@ static int stage_bound(run_state *st, gm_err *e)
     sc.m_si = st->m_si;
     sc.M_ii = st->M_ii;
     sc.modes = st->scm;
+    sc.phi_R_pt = st->phi_R_pt;
     sc.grid = st->scf.grid;
     sc.ngrid = st->scf.ngrid;
     gm_bound_opts o;
@@ -1938,11 +2081,17 @@ static int stage_bound(run_state *st, gm_err *e)
             qmax = fmax(qmax, cd->Q_s[q]);
         jb_printf(&st->js,
                   "%s{\"form\":\"%s\",\"lv\":\"%s\",\"sc\":\"%s\","
-                  "\"tuning\":\"%s\",\"alpha\":%.6g,\"max_Q_s\":%.6g",
+                  "\"tuning\":\"%s\",\"alpha\":%.6g,\"max_Q_s\":%.6g,"
+                  "\"trunc_acc_max\":%.6g,\"trunc_acc_rel\":%.6g,"
+                  "\"trunc_load_max\":%.6g,\"Q_s\":[",
                   k ? "," : "", bound_form_name(cd->cs.form),
                   bound_comb_name(cd->cs.lv_rule),
                   bound_comb_name(cd->cs.sc_rule),
-                  bound_tune_name(cd->cs.tune), cd->alpha, qmax);
+                  bound_tune_name(cd->cs.tune), cd->alpha, qmax,
+                  cd->trunc_acc_max, cd->trunc_acc_rel, cd->trunc_load_max);
+        for (int q = 0; q < d->S; q++)
+            jb_printf(&st->js, "%s%.9g", q ? "," : "", cd->Q_s[q]);
+        jb_printf(&st->js, "]");
         if (st->ref_qs) {
             /* conservatism: bound / exact coupled-transient peak of q_s */
             double *ratio = gm_calloc_array((size_t)d->S, sizeof(double));
@@ -2067,7 +2216,10 @@ static int ratio_cmp(const void *a, const void *b)
  *   displacement             sum_s phi_bs q_s(t)           (relative to i)
  *   acceleration             sum_s phi_bs q_s''(t)         (relative to i:
  *                            the bound's own quantity when the run has no
- *                            truncation data, method §8)
+ *                            truncation data, method §8); with them
+ *                            (truncation on) the absolute acceleration
+ *                            phi_bR Psi_il Q_l''(t) + sum_s phi_bs q_s''(t),
+ *                            the quantity the corrected bound bounds
  * Items with no bound (NaN: non-linear components; label columns) are not
  * counted; an item whose exact peak is below VERIFY_NEGLIGIBLE x the largest
  * peak of its kind and component is counted as negligible, not as a ratio. */
@@ -2216,11 +2368,21 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
                 r++;
             }
     }
+    int absacc = st->c->truncation && st->phi_R_pt;
     for (size_t k = 0; k < ng; k++) {
         for (size_t q = 0; q < S; q++) {
             double ph = m->shape[q * ng + k];
             (*Cx)[nm + k + p * (L + q)] = ph;       /* displacement */
             (*Ca)[nm + ng + k + p * (L + q)] = ph;  /* acceleration */
+        }
+        /* rigid-body part of the absolute acceleration: phi_bR u_i'' with
+           u_i'' = Psi Q'' (Psi 6 x L, zero rows outside the interface) */
+        for (size_t l = 0; absacc && l < L; l++) {
+            double v = 0;
+            for (int i = 0; i < 6; i++)
+                v += st->phi_R_pt[k * 6 + (size_t)i] *
+                     st->rec.Psi[(size_t)i + 6 * l];
+            (*Ca)[nm + ng + k + p * l] = v;
         }
     }
     *p_out = p;
@@ -3329,6 +3491,7 @@ static void state_free(run_state *st)
     free(st->omega_s);
     free(st->xi_s);
     free(st->m_si);
+    free(st->phi_R_pt);
     free(st->ref_qs);
     free(st->vs);
     free(st->wr_ratio);

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/resource.h>
 #include "h5msc_write.h"
+#include "op2_write.h"
 #include "punch_write.h"
 #include "results_compare.h"
 #include <sys/stat.h>
@@ -1851,6 +1852,157 @@ static void pad_periods_checks(const char *ddir)
         }
 }
 
+/* ==== issue 4: truncation data in the run (method §8) ====================
+ * The sample's new-spacecraft modes (shapes at 116, 301..310 and CBAR
+ * forces, from sample_build) with the lowest `nkeep` modes only, and the
+ * frame's grid geometry (basic system), written as an OP2 with GEOM1
+ * (8-byte words: doubles).  Returns 0 on success. */
+static int tr_write_modes(const gm_sample *sm, int nkeep, const char *path)
+{
+    gm_modeset ms = sm->sc_modes;
+    gm_elemres er[4];
+    if (ms.nelemres > 4 || nkeep > ms.nmode)
+        return -1;
+    for (int32_t b = 0; b < ms.nelemres; b++) {
+        er[b] = ms.elemres[b];
+        er[b].nmode = nkeep;
+    }
+    ms.elemres = er;
+    ms.nmode = nkeep;
+    gm_grid g[GM_SAMPLE_SC_NODES];
+    memset(g, 0, sizeof g);
+    for (int k = 0; k < GM_SAMPLE_SC_NODES; k++) {
+        g[k].id = k == 0 ? 116 : GM_SAMPLE_SC_GRID0 + k - 1;
+        memcpy(g[k].x, sm->sc_xyz[k], sizeof g[k].x);
+    }
+    gm_op2_write_opts o;
+    op2_write_opts_default(&o);
+    o.word_bytes = 8;
+    o.force = 1;
+    gm_err e;
+    gm_err_clear(&e);
+    int rc = op2_write_modesets(path, &ms, 1, g, GM_SAMPLE_SC_NODES, &o, &e);
+    if (rc)
+        fprintf(stderr, "tr_write_modes: %s\n", e.msg);
+    return rc;
+}
+
+/* The number after key in case k (0-based) of a run summary. */
+static double tr_case_num(const char *json, int k, const char *key)
+{
+    const char *q = strstr(json, "\"cases\":[");
+    for (int j = 0; q && j <= k; j++) {
+        q = strstr(q + 1, "{\"form\":");
+    }
+    return q ? num_after(q, key) : NAN;
+}
+
+static void truncation_checks(void)
+{
+    char dir[] = "/tmp/gmss_trunc_XXXXXX";
+    char args[2048], job[800], path[800], ed[3][200];
+    CHECK(mkdtemp(dir) != NULL, "truncation: scratch dir");
+    snprintf(args, sizeof args, "demo '%s'", dir);
+    CHECK(run(args) == 0, "truncation: demo writes the sample (%s)", err_);
+    gm_sample sm;
+    gm_err e;
+    gm_err_clear(&e);
+    if (sample_build(NULL, &sm, &e)) {
+        CHECK(0, "truncation: sample built (%s)", e.msg);
+        return;
+    }
+    /* the punch spacecraft of the sample carries no geometry: no data */
+    snprintf(args, sizeof args, "bound '%s/sample.ini' --json", dir);
+    int rc = run(args);
+    CHECK(rc == 0 && strstr(out_, "\"truncation_data\":{\"phi_R\":\"none\""),
+          "punch spacecraft (no geometry): no truncation data, said in the "
+          "summary (%s)", err_);
+    /* kept modes 10, 20, 40, all 60: the acceleration correction
+       ||(phi_R - sum_s phi_s m_si) Rdd_i|| (method §8, [J-40]) */
+    static const int keep[4] = {10, 20, 40, 60};
+    double tacc[4][2], tload[4];
+    for (int t = 0; t < 4; t++) {
+        snprintf(path, sizeof path, "%s/newsc_%d.op2", dir, keep[t]);
+        CHECK(tr_write_modes(&sm, keep[t], path) == 0,
+              "spacecraft modes 1..%d with geometry written as OP2", keep[t]);
+        snprintf(ed[0], sizeof ed[0], "[inputs]|spacecraft_modes|newsc_%d.op2",
+                 keep[t]);
+        const char *const edits[3] = {ed[0], "[bounds]|form|paper",
+                                      "[bounds]|combine_lv|rss"};
+        char base[32];
+        snprintf(base, sizeof base, "tr_keep%d", keep[t]);
+        rt_variant(dir, base, edits, 3, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        CHECK(rc == 0 &&
+                  strstr(out_, "\"truncation_data\":{\"phi_R\":\"geometry\""),
+              "%d modes: the run takes phi_R from the OP2 geometry (%s)",
+              keep[t], err_);
+        tacc[t][0] = tr_case_num(out_, 0, "\"trunc_acc_max\":");
+        tacc[t][1] = tr_case_num(out_, 0, "\"trunc_acc_rel\":");
+        tload[t] = tr_case_num(out_, 0, "\"trunc_load_max\":");
+        printf("# %d modes kept: acceleration correction %.6g (%.3g of the "
+               "largest acceleration bound)\n",
+               keep[t], tacc[t][0], tacc[t][1]);
+    }
+    CHECK(tacc[3][1] < 1e-9,
+          "all 60 modes kept: the acceleration truncation correction "
+          "vanishes to rounding (%.2e of the largest bound, %.3g m/s^2)",
+          tacc[3][1], tacc[3][0]);
+    /* the largest correction over the DOFs is not monotone in the number
+       of modes (the residual at one DOF is not; its mass-weighted sum, the
+       residual mass, is): 10 modes 53.0, 20 modes 67.0 m/s^2 */
+    CHECK(tacc[0][1] > 1e-2 && tacc[1][1] > 1e-2 && tacc[2][1] > 1e-3 &&
+              tacc[2][0] < 0.1 * fmin(tacc[0][0], tacc[1][0]) &&
+              tacc[3][0] < 1e-9 * tacc[2][0],
+          "truncated: correction nonzero (%.4g, %.4g, %.4g m/s^2 with 10, "
+          "20, 40 modes) and shrinking to %.3g with all 60",
+          tacc[0][0], tacc[1][0], tacc[2][0], tacc[3][0]);
+    CHECK(tload[0] == 0 && tload[3] == 0,
+          "no LTM_static in the run: no member-load correction");
+    /* a different route to phi_R: -K_oo^-1 K_oi from the sample's K and M
+       (OP4, CHOLMOD) with the same 20-mode shapes: the same correction */
+    {
+        int n = sm.newsc.ndof;
+        fx_op4_matrix mk[1] = {{"KAA", n, n, 6, sm.newsc.K}};
+        fx_op4_matrix mm[1] = {{"MAA", n, n, 6, sm.newsc.M}};
+        fx_op4_opts oo = {1, 0, 0, 2, FX_OP4_NONBIGMAT};
+        snprintf(path, sizeof path, "%s/k.op4", dir);
+        int w = fx_op4_write(path, mk, 1, &oo);
+        snprintf(path, sizeof path, "%s/m.op4", dir);
+        w |= fx_op4_write(path, mm, 1, &oo);
+        CHECK(w == 0, "K and M written as OP4");
+        const char *const edits[6] = {
+            "[inputs]|spacecraft_modes|newsc_20.op2", "[bounds]|form|paper",
+            "[bounds]|combine_lv|rss", "[inputs]|spacecraft_rigid_mass|-",
+            "[inputs]|spacecraft_k|k.op4", "[inputs]|spacecraft_m|m.op4"};
+        rt_variant(dir, "tr_km20", edits, 6, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        double t = tr_case_num(out_, 0, "\"trunc_acc_max\":");
+        CHECK(rc == 0 && strstr(out_, "\"truncation_data\":{\"phi_R\":\"K/M\""),
+              "K/M route: phi_R from the matrices (%s)", err_);
+        CHECK(fabs(t - tacc[1][0]) <= 1e-6 * tacc[1][0],
+              "20 modes: correction with phi_R from K and M %.9g = with the "
+              "geometric phi_R %.9g", t, tacc[1][0]);
+    }
+    /* truncation = off: no correction even with the data */
+    {
+        const char *const edits[4] = {"[inputs]|spacecraft_modes|newsc_10.op2",
+                                      "[bounds]|form|paper",
+                                      "[bounds]|combine_lv|rss",
+                                      "[bounds]|truncation|off"};
+        rt_variant(dir, "tr_off", edits, 4, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        CHECK(rc == 0 && tr_case_num(out_, 0, "\"trunc_acc_max\":") == 0,
+              "truncation = off: correction 0 (%s)", err_);
+    }
+    sample_free(&sm);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    CHECK(system(args) == 0, "truncation: scratch dir removed");
+}
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -2112,6 +2264,7 @@ int main(void)
     convert_result_files(0); /* issue #5: gmss convert on result sets */
     convert_result_files(1); /* the same with sub-rows (OP2, HDF5) */
     routes_checks();
+    truncation_checks();
 
     const char *shared = check_shared_dir();
     if (shared)

@@ -367,9 +367,80 @@ static void test_tables(void)
     CHECK(st == GMSS_E_ARG, "negative rigid mass rejected: %s", e.msg);
 }
 
+/* scm_rigid_point (the geometric phi_R per point the run passes to the
+ * bound's truncation corrections) against the closed form written out
+ * here, and against the dense constraint modes -K_oo^-1 K_oi of
+ * stick_cantilever (a different route: the stiffness, not the geometry)
+ * at every point of the sample frame; a component subset selects
+ * columns. */
+static void test_rigid_point(void)
+{
+    gm_sample s;
+    gm_err e;
+    gm_err_clear(&e);
+    if (sample_build(NULL, &s, &e)) {
+        CHECK(0, "sample_build (%s)", e.msg);
+        return;
+    }
+    const gm_cantilever *ca = &s.sc_cant;
+    const double *ref = s.sc_xyz[0];
+    int32_t all[6] = {1, 2, 3, 4, 5, 6};
+    double worst_cf = 0, worst_k = 0;
+    int st = 0;
+    for (int p = 0; p < GM_SAMPLE_SC_NODES; p++) {
+        double G[36];
+        st |= scm_rigid_point(s.sc_xyz[p], ref, 6, all, G, &e);
+        double dx = s.sc_xyz[p][0] - ref[0], dy = s.sc_xyz[p][1] - ref[1],
+               dz = s.sc_xyz[p][2] - ref[2];
+        /* rows T1 T2 T3 R1 R2 R3, columns unit t1 t2 t3 theta1 theta2 theta3 */
+        const double cf[36] = {1, 0, 0, 0,   dz,  -dy,
+                               0, 1, 0, -dz, 0,   dx,
+                               0, 0, 1, dy,  -dx, 0,
+                               0, 0, 0, 1,   0,   0,
+                               0, 0, 0, 0,   1,   0,
+                               0, 0, 0, 0,   0,   1};
+        for (int k = 0; k < 36; k++)
+            worst_cf = fmax(worst_cf, fabs(G[k] - cf[k]));
+        /* node p >= 1 holds o-set rows 6 (p - 1) .. of the cantilever */
+        for (int k = 0; p > 0 && k < 6; k++)
+            for (int a = 0; a < 6; a++)
+                worst_k = fmax(worst_k,
+                               fabs(G[k * 6 + a] -
+                                    ca->phi_R[(size_t)(6 * (p - 1) + k) +
+                                              (size_t)ca->no * a]));
+    }
+    CHECK(st == 0 && worst_cf == 0, "scm_rigid_point = the closed form "
+          "t + theta x d at all %d points (%.1e)", GM_SAMPLE_SC_NODES,
+          worst_cf);
+    CHECK(worst_k < 1e-9, "scm_rigid_point = -K_oo^-1 K_oi (dense, "
+          "stick_cantilever) at the o-set points (%.1e)", worst_k);
+    int32_t sub[3] = {1, 2, 6};
+    double G3[18], G6[36];
+    const double *x = s.sc_xyz[GM_SAMPLE_SC_NODES - 1];
+    st = scm_rigid_point(x, ref, 3, sub, G3, &e) |
+         scm_rigid_point(x, ref, 6, all, G6, &e);
+    double dsub = 0;
+    for (int k = 0; k < 6; k++)
+        for (int a = 0; a < 3; a++)
+            dsub = fmax(dsub, fabs(G3[k * 3 + a] - G6[k * 6 + sub[a] - 1]));
+    CHECK(st == 0 && dsub == 0 && G3[1 * 3 + 2] == x[0] - ref[0] &&
+              G3[0 * 3 + 2] == -(x[1] - ref[1]),
+          "components 126: columns T1, T2, R3 of the full transformation");
+    double bad[3] = {0, NAN, 0};
+    int32_t badc[1] = {7};
+    st = scm_rigid_point(bad, ref, 6, all, G6, &e);
+    CHECK(st == GMSS_E_ARG && strstr(e.msg, "not finite"),
+          "non-finite coordinate: error (%s)", e.msg);
+    st = scm_rigid_point(x, ref, 1, badc, G6, &e);
+    CHECK(st == GMSS_E_ARG && strstr(e.msg, "component 7"),
+          "component 7: error (%s)", e.msg);
+    sample_free(&s);
+}
+
 int main(void)
 {
     test_tables();
+    test_rigid_point();
     test_sample_frame();
     return check_done();
 }
