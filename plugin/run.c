@@ -117,6 +117,14 @@ typedef struct run_state {
     void *progress_user;
     jbuf js;
 
+    /* interface: ni components (interface_components), icomp[a] = 0-based
+       component (T1..R3) of interface DOF a.  Everything read is kept in
+       6-component storage; the *_i copies hold the chosen components only
+       (ni rows / columns) for the core calls (pack_interface) */
+    int ni;
+    int icomp[6];
+    double *phi_ic_i, *m_di_i, *m_si_i, *Psi_i, *phi_R_i;
+    double M_iid_i[36], M0_i[36], M_ii_i[36];
     /* composite */
     int C;
     double *phi_ic; /* 6 x C */
@@ -600,14 +608,139 @@ static int load_m0(run_state *st, gm_err *e)
     return GMSS_OK;
 }
 
+/* ---- the interface components ---------------------------------------------- */
+
+/* Effective-mass fraction m_di^2 / M_ii,d(i,i) below which a dummy mode
+ * counts as not coupled to the chosen interface components. */
+#define RUN_DUMMY_UNCOUPLED 1e-12
+
+/* ni x ni block of the chosen components of a 6 x 6 matrix. */
+static void pack_sq(const run_state *st, const double *A, double *out)
+{
+    for (int a = 0; a < st->ni; a++)
+        for (int b = 0; b < st->ni; b++)
+            out[a + st->ni * b] = A[st->icomp[a] + 6 * st->icomp[b]];
+}
+
+/* n x ni columns of the chosen components of an n x 6 matrix (malloc'd). */
+static double *pack_cols(const run_state *st, const double *A, size_t n)
+{
+    double *out = gm_calloc_array(n * (size_t)st->ni + 1, sizeof *out);
+    for (int a = 0; out && a < st->ni; a++)
+        memcpy(out + n * (size_t)a, A + n * (size_t)st->icomp[a],
+               n * sizeof *out);
+    return out;
+}
+
+/* ni x n rows of the chosen components of a 6 x n matrix (malloc'd). */
+static double *pack_rows(const run_state *st, const double *A, size_t n)
+{
+    double *out = gm_calloc_array(n * (size_t)st->ni + 1, sizeof *out);
+    for (size_t c = 0; out && c < n; c++)
+        for (int a = 0; a < st->ni; a++)
+            out[(size_t)a + (size_t)st->ni * c] = A[st->icomp[a] + 6 * c];
+    return out;
+}
+
+/* interface_components other than 123456: the dummy modes without
+ * participation in the chosen components (effective-mass fraction below
+ * RUN_DUMMY_UNCOUPLED in each of them: modes of the decoupled directions)
+ * are left out of the recovery — in the Appendix C pencil each would be a
+ * root at exactly omega_d with the eigenvector of q'_d alone (g = -1), a
+ * known spurious root that the classification would pair with, and so
+ * remove, a true LV root.  Then the chosen components of every interface
+ * quantity into the *_i copies. */
+static int pack_interface(run_state *st, int with_sc, gm_err *e)
+{
+    int ni = st->ni;
+    if (ni < 6) {
+        int keep = 0;
+        for (int d = 0; d < st->Sd; d++) {
+            double fmax_ = 0;
+            for (int a = 0; a < ni; a++) {
+                int i = st->icomp[a];
+                double mi = st->m_di[d + (size_t)st->Sd * i];
+                double Mii = st->M_iid[i + 6 * i];
+                fmax_ = fmax(fmax_, Mii > 0 ? mi * mi / Mii
+                                            : (mi != 0 ? INFINITY : 0));
+            }
+            if (fmax_ < RUN_DUMMY_UNCOUPLED) {
+                gm_logf(st->log, GMSS_LOG_NOTICE,
+                        "dummy mode %d (%.6g Hz) has no participation in "
+                        "the interface components (largest effective-mass "
+                        "fraction %.3g): left out of the recovery",
+                        d + 1, st->omega_d[d] / TWO_PI, fmax_);
+                continue;
+            }
+            st->omega_d[keep] = st->omega_d[d];
+            st->xi_d[keep] = st->xi_d[d];
+            for (int i = 0; i < 6; i++)
+                st->m_di[keep + (size_t)st->Sd * i] =
+                    st->m_di[d + (size_t)st->Sd * i];
+            keep++;
+        }
+        if (keep < st->Sd) {
+            /* compact the columns to the new leading dimension */
+            for (int i = 1; i < 6; i++)
+                memmove(st->m_di + (size_t)keep * i,
+                        st->m_di + (size_t)st->Sd * i,
+                        (size_t)keep * sizeof *st->m_di);
+            jb_printf(&st->js, "\"dummy_modes_uncoupled\":%d,",
+                      st->Sd - keep);
+            st->Sd = keep;
+        }
+    }
+    st->phi_ic_i = pack_rows(st, st->phi_ic, (size_t)st->C);
+    st->m_di_i = pack_cols(st, st->m_di, (size_t)st->Sd);
+    if (!st->phi_ic_i || !st->m_di_i)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    pack_sq(st, st->M_iid, st->M_iid_i);
+    pack_sq(st, st->M0, st->M0_i);
+    if (with_sc) {
+        pack_sq(st, st->M_ii, st->M_ii_i);
+        st->m_si_i = pack_cols(st, st->m_si, (size_t)st->S);
+        if (!st->m_si_i)
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        if (st->phi_R_pt) {
+            size_t np = (size_t)st->scm->npoint;
+            st->phi_R_i = gm_calloc_array(np * 6 * (size_t)ni, sizeof(double));
+            if (!st->phi_R_i)
+                return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            for (size_t pk = 0; pk < np * 6; pk++)
+                for (int a = 0; a < ni; a++)
+                    st->phi_R_i[pk * (size_t)ni + (size_t)a] =
+                        st->phi_R_pt[pk * 6 + (size_t)st->icomp[a]];
+        }
+    }
+    return GMSS_OK;
+}
+
 /* ---- stages ----------------------------------------------------------------- */
 
 static int stage_recover(run_state *st, gm_err *e)
 {
-    gm_recover_input in = {6,          st->C,   st->Sd,  st->phi_ic,
-                           st->omega_c, st->omega_d, st->m_di, st->M_iid,
-                           st->c->m0 == JOB_M0_ZERO ? NULL : st->M0};
+    gm_recover_input in = {st->ni,      st->C,       st->Sd,
+                           st->phi_ic_i, st->omega_c, st->omega_d,
+                           st->m_di_i,   st->M_iid_i,
+                           st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i};
     int s = recover_modes(&in, &st->rec, e);
+    if (!s) {
+        /* Psi of the chosen components for the core calls; st->rec.Psi
+           becomes 6 x L, rows of components outside the interface zero
+           (what the output stage writes) */
+        int L = st->rec.L, ni = st->ni;
+        st->Psi_i = st->rec.Psi;
+        st->rec.Psi = gm_calloc_array((size_t)6 * L + 1, sizeof(double));
+        if (!st->rec.Psi) {
+            st->rec.Psi = st->Psi_i;
+            st->Psi_i = NULL;
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        }
+        for (int l = 0; l < L; l++)
+            for (int a = 0; a < ni; a++)
+                st->rec.Psi[st->icomp[a] + 6 * (size_t)l] =
+                    st->Psi_i[a + (size_t)ni * l];
+    }
     size_t need = recover_root_table(&st->rec, NULL, 0);
     char *tab = malloc(need + 1);
     if (tab) {
@@ -1176,17 +1309,19 @@ static int stage_srs(run_state *st, gm_err *e)
                                   xv, q + 1, st->xi_s[q]);
     }
     /* residual mass: M_res = M_ii - sum_s m_si m_si^T */
+    int ni = st->ni;
     double Mres[36], m_is[6];
-    for (int j = 0; j < 6; j++)
-        for (int i = 0; i < 6; i++) {
-            double v = st->M_ii[i + 6 * j];
+    for (int j = 0; j < ni; j++)
+        for (int i = 0; i < ni; i++) {
+            double v = st->M_ii_i[i + ni * j];
             for (int q = 0; q < S; q++)
-                v -= st->m_si[q + (size_t)S * i] * st->m_si[q + (size_t)S * j];
-            Mres[i + 6 * j] = v;
+                v -= st->m_si_i[q + (size_t)S * i] *
+                     st->m_si_i[q + (size_t)S * j];
+            Mres[i + ni * j] = v;
         }
-    for (int i = 0; i < 6; i++)
-        m_is[i] = st->m_si[(size_t)S * i]; /* spacecraft mode 1: R unused */
-    const double *M0 = c->m0 == JOB_M0_ZERO ? NULL : st->M0;
+    for (int i = 0; i < ni; i++)
+        m_is[i] = st->m_si_i[(size_t)S * i]; /* spacecraft mode 1: R unused */
+    const double *M0 = c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
 
     int32_t *rigid = gm_calloc_array((size_t)L, sizeof *rigid);
     double *h = gm_calloc_array((size_t)nt, sizeof *h);
@@ -1231,8 +1366,9 @@ static int stage_srs(run_state *st, gm_err *e)
             h[k] = st->Qdd[l + (size_t)L * k];
         double *row = tv.data + (size_t)l * NV;
         gm_pair_params pp;
-        s = pair_params_derive(rigid[l] ? 0.0 : r->Omega[l], r->xi[l], 6,
-                               r->Psi + (size_t)6 * l, Mres, M0, m_is,
+        s = pair_params_derive(rigid[l] ? 0.0 : r->Omega[l], r->xi[l],
+                               (size_t)ni, st->Psi_i + (size_t)ni * l, Mres,
+                               M0, m_is,
                                st->omega_s[0], st->xi_s[0], &pp, e);
         if (s)
             break;
@@ -1937,7 +2073,8 @@ static int v0_interface(run_state *st, double **w1v0_out, gm_err *e)
                                   "[srs] damping as a number",
                                   xs, q + 1, st->xi_s[q]);
     }
-    double *acc = gm_calloc_array((size_t)6 * nt, sizeof *acc);
+    int ni = st->ni;
+    double *acc = gm_calloc_array((size_t)ni * nt, sizeof *acc);
     double *w1v0 = gm_calloc_array((size_t)L, sizeof *w1v0);
     if (!acc || !w1v0) {
         free(acc);
@@ -1947,16 +2084,17 @@ static int v0_interface(run_state *st, double **w1v0_out, gm_err *e)
     for (int k = 0; k < nt; k++)
         for (int q = 0; q < C; q++) {
             double a = st->qdd_c[q + (size_t)C * k];
-            for (int i = 0; i < 6; i++)
-                acc[i + 6 * (size_t)k] += st->phi_ic[i + 6 * (size_t)q] * a;
+            for (int i = 0; i < ni; i++)
+                acc[i + (size_t)ni * k] +=
+                    st->phi_ic_i[i + (size_t)ni * q] * a;
         }
     gm_v0fit_input in;
     memset(&in, 0, sizeof in);
     in.N = C;
-    in.ni = 6;
+    in.ni = ni;
     in.omega = st->omega_c;
     in.xi = st->xi_c;
-    in.phi = st->phi_ic;
+    in.phi = st->phi_ic_i;
     in.nt = nt;
     in.dt = st->dt;
     in.acc = acc;
@@ -1975,7 +2113,7 @@ static int v0_interface(run_state *st, double **w1v0_out, gm_err *e)
                 "Hz, damping %.4g); rms log misfit %.3f before and %.3f "
                 "after the envelope factor %.4f; synthesised / given "
                 "spectrum %.4f .. %.4f",
-                C - f.nfixed, C, 6 * f.nfreq, f.f_hz[0],
+                C - f.nfixed, C, ni * f.nfreq, f.f_hz[0],
                 f.f_hz[f.nfreq - 1], xs, f.rms_log_ls, f.rms_log,
                 f.envelope_scale, f.min_ratio, f.max_ratio);
         jb_printf(&st->js,
@@ -2000,11 +2138,11 @@ static int stage_bound(run_state *st, gm_err *e)
     gm_bound_lv lv;
     memset(&lv, 0, sizeof lv);
     lv.L = st->rec.L;
-    lv.ni = 6;
+    lv.ni = st->ni;
     lv.Omega = st->rec.Omega;
     lv.xi = st->rec.xi;
-    lv.Psi = st->rec.Psi;
-    lv.M0 = c->m0 == JOB_M0_ZERO ? NULL : st->M0;
+    lv.Psi = st->Psi_i;
+    lv.M0 = c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
     lv.nt = st->nt;
     lv.dt = st->dt;
     lv.Qdd = st->Qdd;
@@ -2013,18 +2151,27 @@ static int stage_bound(run_state *st, gm_err *e)
     gm_bound_sc sc;
     memset(&sc, 0, sizeof sc);
     sc.S = st->S;
-    sc.ni = 6;
+    sc.ni = st->ni;
     sc.omega = st->omega_s;
     sc.xi = st->xi_s;
-    sc.m_si = st->m_si;
-    sc.M_ii = st->M_ii;
+    sc.m_si = st->m_si_i;
+    sc.M_ii = st->M_ii_i;
     sc.modes = st->scm;
-    sc.phi_R_pt = st->phi_R_pt;
+    sc.phi_R_pt = st->phi_R_i;
     sc.grid = st->scf.grid;
     sc.ngrid = st->scf.ngrid;
     gm_bound_opts o;
     bound_opts_default(&o);
     o.rigid_hz = c->rigid_threshold_hz;
+    if (st->ni < 6) {
+        /* a component subset of a 3-D interface: the LV still has the
+           composite's rigid-body modes (the recovery keeps their number),
+           not ni of them */
+        int nrc = 0;
+        for (int k = 0; k < st->C; k++)
+            nrc += st->omega_c[k] < TWO_PI * c->rigid_threshold_hz;
+        o.rigid_expected = nrc;
+    }
     o.xi_v0 = c->srs_damping_spacecraft ? -1.0 : c->srs_damping;
     o.v0_npts = c->srs_points;
     o.v0_pad_periods = c->srs_pad_periods; /* [srs] pad_periods, §3 */
@@ -2069,10 +2216,10 @@ static int stage_bound(run_state *st, gm_err *e)
     const gm_bound_diag *d = &st->diag;
     gm_logf(st->log, GMSS_LOG_INFO,
             "bounds, event %s: %d cases, %d LV modes (%d rigid) x %d "
-            "spacecraft modes; effective mass %.1f %% .. %.1f %% per "
-            "direction",
-            st->ev->name, st->ncase, d->L, d->nrigid, d->S,
-            100 * d->eff_frac[0], 100 * d->eff_frac[5]);
+            "spacecraft modes, %d interface components; effective mass "
+            "%.1f %% (first) .. %.1f %% (last component)",
+            st->ev->name, st->ncase, d->L, d->nrigid, d->S, d->ni,
+            100 * d->eff_frac[0], 100 * d->eff_frac[d->ni - 1]);
     jb_printf(&st->js, "\"lv_rigid\":%d,\"cases\":[", d->nrigid);
     for (int k = 0; k < d->ncase; k++) {
         const gm_bound_case_diag *cd = &d->cd[k];
@@ -2166,13 +2313,18 @@ static int verify_cgw(run_state *st, const gm_tr_coupled *cp,
                       const double *peak_exact, gm_err *e)
 {
     double pc[6] = {0, 0, 0, 0, 0, 0}, py[6] = {0, 0, 0, 0, 0, 0};
+    double pcn[6] = {0, 0, 0, 0, 0, 0}, pyn[6] = {0, 0, 0, 0, 0, 0};
     gm_cgw_input in = {.dt = st->dt, .nt = (size_t)st->nt, .Qdd_l = st->Qdd,
                        .ldq = (size_t)st->rec.L};
-    gm_cgw_outputs out = {.peak_xI_dd = pc, .peak_yI_dd = py};
+    gm_cgw_outputs out = {.peak_xI_dd = pcn, .peak_yI_dd = pyn};
     int s = gm_cgw_run(cp, &in, &out, e);
     if (s)
         return gm_err_prefix(e, "CGW reduced transient (event %s): ",
                              st->ev->name);
+    for (int a = 0; a < st->ni; a++) { /* 6 components, zero outside i */
+        pc[st->icomp[a]] = pcn[a];
+        py[st->icomp[a]] = pyn[a];
+    }
     double worst = 0;
     for (int i = 0; i < 6; i++)
         if (peak_exact[i] > 0)
@@ -2485,7 +2637,7 @@ static int stage_verify(run_state *st, gm_err *e)
     int L = r->L, S = st->S, nt = st->nt;
     double *F_l = gm_calloc_array((size_t)L * nt, sizeof(double));
     double *peak_q = gm_calloc_array((size_t)S, sizeof(double));
-    double peak_Ri[6] = {0, 0, 0, 0, 0, 0};
+    double peak_Ri[6] = {0, 0, 0, 0, 0, 0}, peak_ni[6] = {0, 0, 0, 0, 0, 0};
     ratio_item *it = gm_calloc_array((size_t)S, sizeof(ratio_item));
     if (!F_l || !peak_q || !it) {
         free(F_l);
@@ -2525,19 +2677,21 @@ static int stage_verify(run_state *st, gm_err *e)
     memset(&cp, 0, sizeof cp);
     cp.S = (size_t)S;
     cp.L = (size_t)L;
-    cp.ni = 6;
+    cp.ni = (size_t)st->ni;
     cp.omega_s = st->omega_s;
     cp.xi_s = st->xi_s;
-    cp.m_si = st->m_si;
+    cp.m_si = st->m_si_i;
     cp.ldmsi = (size_t)S;
-    cp.M_ii = st->M_ii;
+    cp.M_ii = st->M_ii_i;
     cp.Omega_l = r->Omega;
     cp.xi_l = r->xi;
-    cp.Psi = r->Psi;
-    cp.ldpsi = 6;
-    cp.M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0;
+    cp.Psi = st->Psi_i;
+    cp.ldpsi = (size_t)st->ni;
+    cp.M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
     s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
-                          peak_q, NULL, NULL, peak_Ri, vp ? &phys : NULL, e);
+                          peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL, e);
+    for (int a = 0; a < st->ni; a++) /* 6 components, zero outside i */
+        peak_Ri[st->icomp[a]] = peak_ni[a];
     free(F_l);
     free(vCx);
     free(vCa);
@@ -3492,6 +3646,11 @@ static void state_free(run_state *st)
     free(st->xi_s);
     free(st->m_si);
     free(st->phi_R_pt);
+    free(st->phi_ic_i);
+    free(st->m_di_i);
+    free(st->m_si_i);
+    free(st->Psi_i);
+    free(st->phi_R_i);
     free(st->ref_qs);
     free(st->vs);
     free(st->wr_ratio);
@@ -3528,11 +3687,6 @@ static void run_log(void *user, int level, const char *msg)
 /* Job options this version does not implement: a clear error up front. */
 static int check_supported(const gm_job *c, gm_err *e)
 {
-    if (c->n_interface != 6)
-        return gm_err_set(e, GMSS_E_UNSUPPORTED,
-                          "%s: interface_components: only the full 6-DOF "
-                          "interface (123456) is implemented",
-                          c->source);
     if (c->weights_table && (c->combine_sc & JOB_COMBINE_WEIGHTED))
         return gm_err_set(e, GMSS_E_UNSUPPORTED,
                           "%s: [bounds] weights: the table %s gives W as a "
@@ -3566,7 +3720,13 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     jb_str(&st.js, "job", job->source ? job->source : "");
     jb_str(&st.js, "title", job->title ? job->title : "");
 
+    for (int q = 0; q < 6; q++)
+        if (job->interface_components & (1u << q))
+            st.icomp[st.ni++] = q;
     int s = check_supported(job, e);
+    if (!s && st.ni < 1)
+        s = gm_err_set(e, GMSS_E_ARG, "%s: interface_components: none",
+                       job->source);
     if (!s)
         s = outs_check_planned(&st, stop, e);
     if (!s)
@@ -3595,6 +3755,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
                            job->weights_table, k + 1, st.wr_W[k]);
     if (!s && bounds)
         s = make_cases(&st, e);
+    if (!s)
+        s = pack_interface(&st, bounds || stop == GM_RUN_TO_SRS, e);
     if (!s)
         s = stage(&st, "recover", 0.1, e);
     if (!s)

@@ -1852,6 +1852,247 @@ static void pad_periods_checks(const char *ddir)
         }
 }
 
+/* ==== issue 4: interface_components other than 123456 ====================
+ * A problem whose planes are exactly decoupled: the sample's LV, dummy and
+ * composite (a straight stick along x, masses on the axis, diagonal
+ * inertias) with the sample's DUMMY (beam + tip mass on the axis) as the
+ * new spacecraft: its 6 cantilevered modes (core/stick dense solution)
+ * are axial or x-y bending (components 1 2 6), or x-z bending or torsion
+ * (3 4 5).  The bound with components 126 (or 345) must give the same Q_s
+ * as the full 123456 run for the spacecraft modes of that set (the other
+ * set's LV modes add exactly nothing to them), and zero for the others. */
+static int pl_write_sc(const gm_sample *sm, const char *dir)
+{
+    const gm_cantilever *ca = &sm->dummy_cant;
+    int S = ca->nmode;
+    gm_mode md[6];
+    gm_point pt[2] = {{116, GM_POINT_GRID, 0}, {201, GM_POINT_GRID, 0}};
+    double sh[6 * 2 * 6];
+    memset(sh, 0, sizeof sh);
+    for (int k = 0; k < S; k++) {
+        double w = sqrt(ca->lambda[k]);
+        md[k] = (gm_mode){k + 1, k + 1, ca->lambda[k], w, w / (2 * M_PI), 1.0,
+                          ca->lambda[k]};
+        for (int c = 0; c < 6; c++) /* o-set = the tip's T1..R3 */
+            sh[(k * 2 + 1) * 6 + c] = ca->phi[c + (size_t)ca->no * k];
+    }
+    gm_modeset ms;
+    memset(&ms, 0, sizeof ms);
+    ms.subcase = 1;
+    ms.nmode = S;
+    ms.mode = md;
+    ms.npoint = 2;
+    ms.point = pt;
+    ms.shape = sh;
+    gm_grid g[2];
+    memset(g, 0, sizeof g);
+    g[0].id = 116;
+    g[1].id = 201;
+    g[0].x[0] = sm->dummy.x[0];
+    g[1].x[0] = sm->dummy.x[sm->dummy.nnode - 1];
+    gm_op2_write_opts o;
+    op2_write_opts_default(&o);
+    o.word_bytes = 8;
+    o.force = 1;
+    gm_err e;
+    gm_err_clear(&e);
+    char path[800];
+    snprintf(path, sizeof path, "%s/pl_modes.op2", dir);
+    if (op2_write_modesets(path, &ms, 1, g, 2, &o, &e)) {
+        fprintf(stderr, "pl_write_sc: %s\n", e.msg);
+        return -1;
+    }
+    snprintf(path, sizeof path, "%s/pl_modes.csv", dir);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    fprintf(f, "mode,freq_hz,eigenvalue,zeta,m_T1,m_T2,m_T3,m_R1,m_R2,m_R3,"
+               "genmass\n");
+    for (int k = 0; k < S; k++) {
+        fprintf(f, "%d,%.17g,%.17g,0.01", k + 1, md[k].cycles, ca->lambda[k]);
+        for (int i = 0; i < 6; i++)
+            fprintf(f, ",%.17g", ca->m_di[k + (size_t)S * i]);
+        fprintf(f, ",1\n");
+    }
+    fclose(f);
+    snprintf(path, sizeof path, "%s/pl_rigid.csv", dir);
+    f = fopen(path, "w");
+    if (!f)
+        return -1;
+    fprintf(f, "T1,T2,T3,R1,R2,R3\n");
+    for (int r = 0; r < 6; r++)
+        for (int c = 0; c < 6; c++)
+            fprintf(f, "%.17g%s", ca->M_ii[r + 6 * c], c < 5 ? "," : "\n");
+    fclose(f);
+    return 0;
+}
+
+/* Q_s array of case k of a run summary into q (at most nmax). */
+static int pl_case_qs(const char *json, int k, double *q, int nmax)
+{
+    const char *p = strstr(json, "\"cases\":[");
+    for (int j = 0; p && j <= k; j++)
+        p = strstr(p + 1, "{\"form\":");
+    p = p ? strstr(p, "\"Q_s\":[") : NULL;
+    if (!p)
+        return -1;
+    p += 7;
+    int n = 0;
+    while (n < nmax && *p && *p != ']') {
+        char *end;
+        q[n++] = strtod(p, &end);
+        p = *end == ',' ? end + 1 : end;
+    }
+    return n;
+}
+
+static void components_checks(void)
+{
+    char dir[] = "/tmp/gmss_comps_XXXXXX";
+    char args[2048], job[800];
+    CHECK(mkdtemp(dir) != NULL, "components: scratch dir");
+    snprintf(args, sizeof args, "demo '%s'", dir);
+    CHECK(run(args) == 0, "components: demo writes the sample (%s)", err_);
+    gm_sample sm;
+    gm_err e;
+    gm_err_clear(&e);
+    if (sample_build(NULL, &sm, &e)) {
+        CHECK(0, "components: sample built (%s)", e.msg);
+        return;
+    }
+    CHECK(pl_write_sc(&sm, dir) == 0, "the dummy as the new spacecraft "
+          "(OP2 with geometry, table, rigid mass) written");
+    /* which set each spacecraft mode belongs to, from its participation */
+    const gm_cantilever *ca = &sm.dummy_cant;
+    int S = ca->nmode, inplane[6];
+    for (int k = 0; k < S; k++) {
+        double a = 0, b = 0;
+        for (int i = 0; i < 6; i++) {
+            double v = ca->m_di[k + (size_t)S * i] * ca->m_di[k + (size_t)S * i] /
+                       ca->M_ii[i + 6 * i];
+            if (i == 0 || i == 1 || i == 5)
+                a += v;
+            else
+                b += v;
+        }
+        inplane[k] = a > b;
+        CHECK(fmin(a, b) < 1e-20 * fmax(a, b), "spacecraft mode %d (%.4g Hz) "
+              "is %s (other plane's effective-mass fraction %.1e)", k + 1,
+              sqrt(ca->lambda[k]) / (2 * M_PI),
+              a > b ? "in the x-y plane" : "out of it", fmin(a, b));
+    }
+    static const char *const sets[3] = {"123456", "126", "345"};
+    double q[3][2][8];
+    int nq[3][2];
+    for (int c = 0; c < 3; c++) {
+        char ed[200], base[32];
+        snprintf(ed, sizeof ed, "[inputs]|interface_components|%s", sets[c]);
+        const char *const edits[7] = {
+            ed, "[inputs]|spacecraft_modes|pl_modes.op2",
+            "[inputs]|spacecraft_table|pl_modes.csv",
+            "[inputs]|spacecraft_rigid_mass|pl_rigid.csv",
+            "[bounds]|form|paper,srs-coupled", "[bounds]|combine_lv|rss",
+            "[bounds]|combine_sc|rss"};
+        snprintf(base, sizeof base, "pl_%s", sets[c]);
+        rt_variant(dir, base, edits, 7, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        int rc = run(args);
+        CHECK(rc == 0, "interface_components = %s runs (%s)", sets[c], err_);
+        for (int k = 0; k < 2; k++)
+            nq[c][k] = rc == 0 ? pl_case_qs(out_, k, q[c][k], 8) : -1;
+        if (c == 1)
+            CHECK(strstr(out_, "\"dummy_modes_uncoupled\":3") != NULL,
+                  "126: the dummy's 3 out-of-plane modes left out of the "
+                  "recovery");
+    }
+    for (int c = 1; c < 3; c++)
+        for (int k = 0; k < 2; k++) {
+            double worst = nq[c][k] == S && nq[0][k] == S ? 0 : INFINITY;
+            double qmax = 0, other = 0;
+            int nset = 0;
+            for (int s = 0; s < S && worst < INFINITY; s++)
+                qmax = fmax(qmax, q[0][k][s]);
+            for (int s = 0; s < S && worst < INFINITY; s++) {
+                int mine = (c == 1) == (inplane[s] != 0);
+                if (mine) {
+                    nset++;
+                    worst = fmax(worst, fabs(q[c][k][s] - q[0][k][s]) /
+                                            q[0][k][s]);
+                } else {
+                    other = fmax(other, q[c][k][s] / qmax);
+                }
+            }
+            CHECK(nset == 3 && worst < 1e-6 && other < 1e-9,
+                  "components %s, %s form: Q_s of its %d spacecraft modes = "
+                  "the 123456 run's (largest relative difference %.2e); the "
+                  "other plane's modes %.1e of the largest", sets[c],
+                  k ? "srs-coupled" : "paper", nset, worst, other);
+        }
+    /* a single component is an interface too (ni = 1: axial only) */
+    {
+        const char *const edits[6] = {
+            "[inputs]|interface_components|1",
+            "[inputs]|spacecraft_modes|pl_modes.op2",
+            "[inputs]|spacecraft_table|pl_modes.csv",
+            "[inputs]|spacecraft_rigid_mass|pl_rigid.csv",
+            "[bounds]|form|paper", "[bounds]|combine_lv|rss"};
+        rt_variant(dir, "pl_1", edits, 6, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        int rc = run(args);
+        double q1[8];
+        int n1 = rc == 0 ? pl_case_qs(out_, 0, q1, 8) : -1;
+        /* the axial mode: the largest T1 effective mass */
+        int ax = 0;
+        for (int k = 1; k < S; k++)
+            if (fabs(ca->m_di[k]) > fabs(ca->m_di[ax]))
+                ax = k;
+        CHECK(rc == 0 && n1 == S &&
+                  fabs(q1[ax] - q[0][0][ax]) <= 1e-6 * q[0][0][ax],
+              "interface_components = 1: Q_s of the axial mode %d = the "
+              "123456 run's (%.9g, %.9g) (%s)", ax + 1, n1 == S ? q1[ax] : NAN,
+              q[0][0][ax], err_);
+    }
+    /* the whole chain with a subset: gmss run (outputs, report) and the
+       verification transient with n_i = 3 */
+    {
+        double ipk[2][6];
+        for (int c = 0; c < 2; c++) {
+            snprintf(args, sizeof args, "verify '%s/pl_%s.ini' --json", dir,
+                     sets[c]);
+            int rc = run(args);
+            CHECK(rc == 0 && strstr(out_, "\"verify\""),
+                  "verify with components %s runs (%s)", sets[c], err_);
+            const char *v = strstr(out_, "\"interface_accel_peak\":[");
+            char *end = v ? (char *)v + 24 : NULL;
+            for (int i = 0; i < 6; i++) {
+                ipk[c][i] = end ? strtod(end, &end) : NAN;
+                if (end && *end == ',')
+                    end++;
+            }
+        }
+        CHECK(ipk[1][2] == 0 && ipk[1][3] == 0 && ipk[1][4] == 0,
+              "126: the exact transient's interface accelerations T3 R1 R2 "
+              "are zero (not in the interface)");
+        double dv = 0;
+        for (int i = 0; i < 6; i++)
+            if (i == 0 || i == 1 || i == 5)
+                dv = fmax(dv, fabs(ipk[1][i] - ipk[0][i]) / ipk[0][i]);
+        CHECK(dv < 1e-5, "126: the exact coupled transient's interface "
+              "acceleration peaks T1 T2 R3 (%.6g %.6g %.6g) = the 123456 "
+              "run's (%.6g %.6g %.6g), largest difference %.1e",
+              ipk[1][0], ipk[1][1], ipk[1][5], ipk[0][0], ipk[0][1],
+              ipk[0][5], dv);
+        int rc;
+        snprintf(args, sizeof args, "run '%s/pl_126.ini'", dir);
+        rc = run(args);
+        CHECK(rc == 0, "gmss run with components 126 writes its outputs (%s)",
+              err_);
+    }
+    sample_free(&sm);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    CHECK(system(args) == 0, "components: scratch dir removed");
+}
+
 /* ==== issue 4: truncation data in the run (method §8) ====================
  * The sample's new-spacecraft modes (shapes at 116, 301..310 and CBAR
  * forces, from sample_build) with the lowest `nkeep` modes only, and the
@@ -2265,6 +2506,7 @@ int main(void)
     convert_result_files(1); /* the same with sub-rows (OP2, HDF5) */
     routes_checks();
     truncation_checks();
+    components_checks();
 
     const char *shared = check_shared_dir();
     if (shared)
