@@ -131,6 +131,7 @@ static const keydef keys[] = {
     {JOB_K_COMBINE_LV, SEC_BOUNDS, "combine_lv", T_SET, 0, 0, 0, names_clv},
     {JOB_K_COMBINE_SC, SEC_BOUNDS, "combine_sc", T_SET, 0, 0, 0, names_csc},
     {JOB_K_WEIGHTS, SEC_BOUNDS, "weights", T_REAL_OR_FILE, 0, 1e6, OPEN_LO, NULL},
+    {JOB_K_WEIGHTS_SC, SEC_BOUNDS, "weights_sc", T_REAL_OR_FILE, 0, 1e6, OPEN_LO, NULL},
     {JOB_K_TRUNCATION, SEC_BOUNDS, "truncation", T_BOOL, 0, 0, 0, NULL},
     {JOB_K_THREADS, SEC_BOUNDS, "threads", T_INT, 0, 1024, 0, NULL},
 
@@ -553,6 +554,13 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         }
         j->weight = -1;
         return set_path(c, k->name, &j->weights_table, v, 1);
+    case JOB_K_WEIGHTS_SC:
+        if (is_number) {
+            j->weight_sc = dv;
+            break;
+        }
+        j->weight_sc = -1;
+        return set_path(c, k->name, &j->weights_sc_table, v, 1);
     case JOB_K_TRUNCATION: j->truncation = bv; break;
     case JOB_K_THREADS: j->threads = (int)iv; break;
     case JOB_K_DIR: {
@@ -799,6 +807,7 @@ static void job_defaults(gm_job *j)
     j->combine_lv = JOB_COMBINE_RSS;
     j->combine_sc = JOB_COMBINE_RSS;
     j->weight = -1;
+    j->weight_sc = -1;
     j->truncation = 1;
     j->threads = 0;
     j->op2 = 1;
@@ -927,16 +936,37 @@ static int job_check(job_ctx *c)
                             "than the range alpha_max - alpha_min = %.10g",
                             j->alpha_step, j->alpha_max - j->alpha_min);
     }
-    int weighted = ((j->combine_lv | j->combine_sc) & JOB_COMBINE_WEIGHTED)
-                   != 0;
-    if (weighted && !L[JOB_K_WEIGHTS])
-        return key_fail(c, (j->combine_lv & JOB_COMBINE_WEIGHTED)
-                               ? JOB_K_COMBINE_LV : JOB_K_COMBINE_SC,
-                        GMSS_E_ARG, "'weighted' needs weights (a constant "
-                        "or a CSV table) in [bounds]");
-    if (!weighted && L[JOB_K_WEIGHTS])
-        return key_fail(c, JOB_K_WEIGHTS, GMSS_E_ARG, "not used: neither "
-                        "combine_lv nor combine_sc lists 'weighted'");
+    /* weights: W_l over LV modes [R-37] (a constant, or a table of
+       f_l / f_s) and, when weights_sc is not given and weights is a
+       constant, W_s over spacecraft modes too; weights_sc: W_s(f_s)
+       [R-40] (a constant or a table of f_s) */
+    int lv_w = (j->combine_lv & JOB_COMBINE_WEIGHTED) != 0;
+    int sc_w = (j->combine_sc & JOB_COMBINE_WEIGHTED) != 0;
+    if (lv_w && !L[JOB_K_WEIGHTS])
+        return key_fail(c, JOB_K_COMBINE_LV, GMSS_E_ARG, "'weighted' needs "
+                        "weights (a constant or a CSV table freq_ratio, "
+                        "weight) in [bounds]");
+    if (sc_w && !L[JOB_K_WEIGHTS_SC] && j->weights_table)
+        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted': the "
+                        "table of weights (line %d) is W_l(f_l / f_s) over LV "
+                        "modes [R-37], which has no meaning over spacecraft "
+                        "modes; give weights_sc (a constant, or a CSV table "
+                        "freq_hz, weight: W_s(f_s) [R-40])",
+                        L[JOB_K_WEIGHTS]);
+    if (sc_w && !L[JOB_K_WEIGHTS_SC] && !L[JOB_K_WEIGHTS])
+        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted' needs "
+                        "weights_sc (a constant or a CSV table freq_hz, "
+                        "weight) or a constant weights in [bounds]");
+    if (L[JOB_K_WEIGHTS] && !lv_w && !(sc_w && !L[JOB_K_WEIGHTS_SC]))
+        return key_fail(c, JOB_K_WEIGHTS, GMSS_E_ARG, "not used: %s",
+                        sc_w ? "combine_lv does not list 'weighted' and "
+                               "weights_sc gives the weighting over "
+                               "spacecraft modes"
+                             : "neither combine_lv nor combine_sc lists "
+                               "'weighted'");
+    if (L[JOB_K_WEIGHTS_SC] && !sc_w)
+        return key_fail(c, JOB_K_WEIGHTS_SC, GMSS_E_ARG, "not used: "
+                        "combine_sc does not list 'weighted'");
 
     /* outputs */
     if (!j->op2 && !j->punch && !j->hdf5 && !j->html) {
@@ -1157,6 +1187,7 @@ void job_free(gm_job *job)
         &job->spacecraft_modes, &job->spacecraft_table,
         &job->spacecraft_rigid_mass, &job->spacecraft_k, &job->spacecraft_m,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
+        &job->weights_sc_table,
         &job->out_dir, &job->basename,
     };
     for (size_t i = 0; i < sizeof strs / sizeof strs[0]; i++)
@@ -1321,6 +1352,13 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
             return NULL;
         fmt_real(b, cap, j->weight);
         return b;
+    case JOB_K_WEIGHTS_SC:
+        if (j->weights_sc_table)
+            return j->weights_sc_table;
+        if (j->weight_sc < 0)
+            return NULL;
+        fmt_real(b, cap, j->weight_sc);
+        return b;
     case JOB_K_TRUNCATION: return j->truncation ? "on" : "off";
     case JOB_K_THREADS: snprintf(b, cap, "%d", j->threads); return b;
     case JOB_K_DIR: return j->out_dir;
@@ -1359,6 +1397,9 @@ static const char *unused_reason(const gm_job *j, job_key k, char *b,
     case JOB_K_WEIGHTS:
         return ((j->combine_lv | j->combine_sc) & JOB_COMBINE_WEIGHTED)
                    ? NULL : "not used: no 'weighted' combination";
+    case JOB_K_WEIGHTS_SC:
+        return (j->combine_sc & JOB_COMBINE_WEIGHTED)
+                   ? NULL : "not used: combine_sc is not 'weighted'";
     default:
         return NULL;
     }

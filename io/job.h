@@ -15,7 +15,7 @@
  *   [srs]       damping, points, pad_periods
  *   [bounds]    form, v0, tuning, alpha_min, alpha_max, alpha_step,
  *               local_tolerance, combine_lv, combine_sc, weights,
- *               truncation, threads
+ *               weights_sc, truncation, threads
  *   [outputs]   dir, basename, op2, punch, hdf5, html, force
  *
  * Checking is complete at load time: unknown sections and keys, repeated
@@ -116,7 +116,8 @@ typedef enum job_key {
     JOB_K_SRS_DAMPING, JOB_K_SRS_POINTS, JOB_K_SRS_PAD_PERIODS,
     JOB_K_FORM, JOB_K_V0, JOB_K_TUNING, JOB_K_ALPHA_MIN, JOB_K_ALPHA_MAX,
     JOB_K_ALPHA_STEP, JOB_K_LOCAL_TOLERANCE, JOB_K_COMBINE_LV,
-    JOB_K_COMBINE_SC, JOB_K_WEIGHTS, JOB_K_TRUNCATION, JOB_K_THREADS,
+    JOB_K_COMBINE_SC, JOB_K_WEIGHTS, JOB_K_WEIGHTS_SC, JOB_K_TRUNCATION,
+    JOB_K_THREADS,
     JOB_K_DIR, JOB_K_BASENAME, JOB_K_OP2, JOB_K_PUNCH, JOB_K_HDF5,
     JOB_K_HTML, JOB_K_FORCE,
     JOB_K_COUNT
@@ -177,7 +178,11 @@ typedef struct gm_job {
     unsigned combine_lv;       /* JOB_COMBINE_* bits */
     unsigned combine_sc;       /* JOB_COMBINE_* bits (no QS_RSS) */
     double weight;             /* constant W when weights is a number, else < 0 */
-    char *weights_table;       /* CSV freq_ratio,weight or NULL */
+    char *weights_table;       /* CSV freq_ratio,weight or NULL: W_l(f_l/f_s)
+                                  over LV modes [R-37] */
+    double weight_sc;          /* weights_sc a number: constant W_s, else < 0 */
+    char *weights_sc_table;    /* CSV freq_hz,weight or NULL: W_s(f_s) over
+                                  spacecraft modes [R-40] */
     int truncation;            /* 1 on, 0 off */
     int threads;               /* 0 = all cores */
 

@@ -168,6 +168,9 @@ typedef struct run_state {
     /* [bounds] weights = FILE: W(f_l / f_s) over LV modes */
     int nwr;
     double *wr_ratio, *wr_W;
+    /* [bounds] weights_sc = FILE: W_s(f_s) over spacecraft modes */
+    int nws;
+    double *ws_f, *ws_W;
     /* warnings for the report */
     char **warn;
     int nwarn;
@@ -2188,6 +2191,16 @@ static int stage_bound(run_state *st, gm_err *e)
         o.w_lv.W = st->wr_W;
         o.w_lv.ratio = 1;
     }
+    /* W_s(f_s) over spacecraft modes [R-40]: weights_sc, else the constant
+       weights */
+    if (c->weight_sc >= 0) {
+        o.w_sc.constant = c->weight_sc;
+    } else if (st->nws > 0) {
+        o.w_sc.constant = 0;
+        o.w_sc.n1 = st->nws;
+        o.w_sc.f1_hz = st->ws_f;
+        o.w_sc.W = st->ws_W;
+    }
     if (c->v0 == JOB_V0_RIGID)
         o.v0_rule = GM_V0_AT_OMEGA;
     double *w1v0 = NULL;
@@ -2211,6 +2224,9 @@ static int stage_bound(run_state *st, gm_err *e)
     free(w1v0);
     if (s && st->nwr > 0 && strstr(e->msg, "f_l/f_s"))
         gm_err_prefix(e, "[bounds] weights: table %s: ", c->weights_table);
+    else if (s && st->nws > 0 && strstr(e->msg, "weight"))
+        gm_err_prefix(e, "[bounds] weights_sc: table %s: ",
+                      c->weights_sc_table);
     if (s)
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
     const gm_bound_diag *d = &st->diag;
@@ -3655,6 +3671,8 @@ static void state_free(run_state *st)
     free(st->vs);
     free(st->wr_ratio);
     free(st->wr_W);
+    free(st->ws_f);
+    free(st->ws_W);
     recover_free(&st->rec);
     gm_file_free(&st->scf);
     gm_results_free(&st->res);
@@ -3684,19 +3702,6 @@ static void run_log(void *user, int level, const char *msg)
     }
 }
 
-/* Job options this version does not implement: a clear error up front. */
-static int check_supported(const gm_job *c, gm_err *e)
-{
-    if (c->weights_table && (c->combine_sc & JOB_COMBINE_WEIGHTED))
-        return gm_err_set(e, GMSS_E_UNSUPPORTED,
-                          "%s: [bounds] weights: the table %s gives W as a "
-                          "function of f_l / f_s, which applies over LV modes "
-                          "(combine_lv) only; combine_sc = weighted needs a "
-                          "constant weight",
-                          c->source, c->weights_table);
-    return GMSS_OK;
-}
-
 int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
                 int verify, int stop, const gm_log *log,
                 gm_run_progress_fn progress, void *progress_user,
@@ -3723,8 +3728,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     for (int q = 0; q < 6; q++)
         if (job->interface_components & (1u << q))
             st.icomp[st.ni++] = q;
-    int s = check_supported(job, e);
-    if (!s && st.ni < 1)
+    int s = GMSS_OK;
+    if (st.ni < 1)
         s = gm_err_set(e, GMSS_E_ARG, "%s: interface_components: none",
                        job->source);
     if (!s)
@@ -3753,6 +3758,16 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
                            "[bounds] weights: %s: row %d: weight %.9g must be "
                            ">= 0",
                            job->weights_table, k + 1, st.wr_W[k]);
+    if (!s && bounds && job->weights_sc_table)
+        s = read_curve(job->weights_sc_table, "[bounds] weights_sc",
+                       "freq_hz", "weight", 0, &st.nws, &st.ws_f, &st.ws_W,
+                       e);
+    for (int k = 0; !s && k < st.nws; k++)
+        if (!(st.ws_W[k] >= 0))
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "[bounds] weights_sc: %s: row %d: weight %.9g must "
+                           "be >= 0",
+                           job->weights_sc_table, k + 1, st.ws_W[k]);
     if (!s && bounds)
         s = make_cases(&st, e);
     if (!s)

@@ -1655,8 +1655,10 @@ static void routes_checks(void)
         rt_variant(dir, "rt_wtabsc", es, 2, job, sizeof job);
         snprintf(args, sizeof args, "bound '%s'", job);
         rc = run(args);
-        CHECK(rc == 1 && strstr(err_, "combine_sc"),
-              "a ratio table for combine_sc: clear error (%s)", err_);
+        CHECK(rc == 1 && strstr(err_, "rt_wtabsc.ini:") &&
+                  strstr(err_, "combine_sc") && strstr(err_, "weights_sc"),
+              "a ratio table for combine_sc: job-file error naming the file, "
+              "line and key (%s)", err_);
     }
 
     /* v0 = rigid: the SRS at Omega_l instead of the band peak; the band
@@ -2238,6 +2240,127 @@ static void truncation_checks(void)
         rc = run(args);
         CHECK(rc == 0 && tr_case_num(out_, 0, "\"trunc_acc_max\":") == 0,
               "truncation = off: correction 0 (%s)", err_);
+    }
+    /* combine_sc = weighted with weights_sc = FILE: W_s(f_s) [R-40] over
+       the spacecraft modes, here on 2 modes (9.32 and 10.06 Hz) and the
+       table 5 Hz 0.4, 20 Hz 1.6 (linear).  Hand computation: every grid
+       displacement bound D_b = sqrt(sum_s (W_s phi_bs Q_s)^2) with W_s
+       interpolated here, phi_bs the sample's shapes, Q_s the summary's */
+    {
+        snprintf(path, sizeof path, "%s/newsc_2.op2", dir);
+        CHECK(tr_write_modes(&sm, 2, path) == 0, "2-mode spacecraft written");
+        snprintf(path, sizeof path, "%s/wsc.csv", dir);
+        FILE *f = fopen(path, "w");
+        if (f) {
+            fputs("freq_hz,weight\n5,0.4\n20,1.6\n", f);
+            fclose(f);
+        }
+        const char *const edits[9] = {
+            "[inputs]|spacecraft_modes|newsc_2.op2", "[bounds]|form|paper",
+            "[bounds]|combine_lv|rss", "[bounds]|combine_sc|weighted",
+            "[bounds]|weights_sc|wsc.csv", "[outputs]|op2|no",
+            "[outputs]|punch|no", "[outputs]|html|no", "[outputs]|hdf5|yes"};
+        rt_variant(dir, "tr_wsc", edits, 9, job, sizeof job);
+        snprintf(args, sizeof args, "run '%s' --json", job);
+        rc = run(args);
+        CHECK(rc == 0, "combine_sc = weighted, weights_sc = FILE runs (%s)",
+              err_);
+        double q[2];
+        int nq = rc == 0 ? pl_case_qs(out_, 0, q, 2) : -1;
+        const gm_modeset *ms = &sm.sc_modes;
+        double W[2];
+        for (int k = 0; k < 2; k++)
+            W[k] = 0.4 + 1.2 * (ms->mode[k].cycles - 5) / 15;
+        gm_read_opts ro;
+        gm_read_opts_default(&ro);
+        ro.want_results = 1;
+        gm_file rf;
+        gm_file_init(&rf);
+        snprintf(path, sizeof path, "%s/tr_wsc.h5", dir);
+        int rr = gm_read_any(path, &ro, &rf, &e);
+        const gm_resultset *set =
+            rr == 0 && rf.results ? gm_results_find_set(rf.results, 1) : NULL;
+        const gm_gridres *gd = NULL;
+        for (int32_t g = 0; set && g < set->ngridres; g++)
+            if (set->gridres[g].quantity == GM_QTY_DISPLACEMENT)
+                gd = &set->gridres[g];
+        double worst = gd && nq == 2 ? 0 : INFINITY, dmax = 0;
+        int nval = 0;
+        for (int32_t j = 0; gd && j < gd->npoint; j++) {
+            int p = gm_modeset_point_index(ms, gd->point[j].id);
+            for (int c = 0; p >= 0 && c < 6; c++) {
+                double v = 0;
+                for (int k = 0; k < 2; k++) {
+                    double t = W[k] * ms->shape[((size_t)k * ms->npoint + p) *
+                                                6 + c] * q[k];
+                    v += t * t;
+                }
+                v = sqrt(v);
+                dmax = fmax(dmax, v);
+                worst = fmax(worst, fabs(gd->value[(size_t)j * 6 + c] - v));
+                nval++;
+            }
+        }
+        CHECK(nval == 66 && worst <= 1e-8 * dmax,
+              "weights_sc table: %d displacement bounds = the hand "
+              "sqrt(sum (W_s phi Q_s)^2), W_s = %.6f, %.6f (largest "
+              "difference %.2e of %.4g) (%s)", nval, W[0], W[1], worst, dmax,
+              rr ? e.msg : "");
+        gm_file_free(&rf);
+        /* a table that does not cover a spacecraft frequency */
+        snprintf(path, sizeof path, "%s/wsc.csv", dir);
+        f = fopen(path, "w");
+        if (f) {
+            fputs("freq_hz,weight\n10,1\n20,1\n", f);
+            fclose(f);
+        }
+        snprintf(args, sizeof args, "bound '%s'", job);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "weights_sc") &&
+                  strstr(err_, "wsc.csv") && strstr(err_, "mode 1"),
+              "a weights_sc table that misses mode 1's 9.32 Hz: error naming "
+              "the table and the mode (%s)", err_);
+    }
+    /* output coordinate systems of the interface grid: the composite
+       modes as an OP2 with GEOM1 (LV grids 101..116 on the x axis) whose
+       grid 116 has cd = cdi, the spacecraft OP2 with cd 0 */
+    for (int cdi = 0; cdi < 2; cdi++) {
+        gm_grid g[GM_SAMPLE_LV_NODES];
+        memset(g, 0, sizeof g);
+        for (int k = 0; k < GM_SAMPLE_LV_NODES; k++) {
+            g[k].id = GM_SAMPLE_LV_GRID0 + k;
+            g[k].x[0] = sm.lv.x[k];
+        }
+        g[GM_SAMPLE_LV_NODES - 1].cd = cdi;
+        gm_op2_write_opts o;
+        op2_write_opts_default(&o);
+        o.word_bytes = 8;
+        o.force = 1;
+        snprintf(path, sizeof path, "%s/comp_cd%d.op2", dir, cdi);
+        int w = op2_write_modesets(path, &sm.comp_modes, 1, g,
+                                   GM_SAMPLE_LV_NODES, &o, &e);
+        CHECK(w == 0, "composite modes with grid 116 in cd %d written (%s)",
+              cdi, e.msg);
+        char ec[80], base[32];
+        snprintf(ec, sizeof ec, "[inputs]|composite_modes|comp_cd%d.op2", cdi);
+        const char *const edits[4] = {ec, "[inputs]|spacecraft_modes|"
+                                      "newsc_60.op2", "[bounds]|form|paper",
+                                      "[bounds]|combine_lv|rss"};
+        snprintf(base, sizeof base, "tr_cd%d", cdi);
+        rt_variant(dir, base, edits, 4, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        if (cdi == 0)
+            CHECK(rc == 0, "composite and spacecraft both in cd 0: runs (%s)",
+                  err_);
+        else
+            CHECK(rc == 1 && strstr(err_, "interface grid 116") &&
+                      strstr(err_, "output coordinate system 0") &&
+                      strstr(err_, "but 1 in") &&
+                      strstr(err_, "comp_cd1.op2") &&
+                      strstr(err_, "newsc_60.op2"),
+                  "interface grid in cd 1 (composite) and cd 0 (spacecraft): "
+                  "clear error naming both files (%s)", err_);
     }
     sample_free(&sm);
     snprintf(args, sizeof args, "rm -rf '%s'", dir);

@@ -112,6 +112,8 @@ static int same_job(const gm_job *a, const gm_job *b)
         a->combine_lv == b->combine_lv && a->combine_sc == b->combine_sc &&
         a->weight == b->weight &&
         same_str(a->weights_table, b->weights_table) &&
+        a->weight_sc == b->weight_sc &&
+        same_str(a->weights_sc_table, b->weights_sc_table) &&
         a->truncation == b->truncation && a->threads == b->threads &&
         same_str(a->out_dir, b->out_dir) &&
         same_str(a->basename, b->basename) && a->op2 == b->op2 &&
@@ -368,6 +370,11 @@ static const ecase cases[] = {
     {5, "combine_lv = rss,weighted\n", NULL, GMSS_E_ARG, "combine_lv", 0, "[bounds] combine_lv: 'weighted' needs weights"},
     {5, "combine_sc = weighted\n", NULL, GMSS_E_ARG, "combine_sc", 0, "needs weights"},
     {5, "weights = 2\n", NULL, GMSS_E_ARG, "weights", 0, "[bounds] weights: not used"},
+    {5, "combine_sc = weighted\nweights = d.csv\n", NULL, GMSS_E_ARG, "combine_sc", 0, "[bounds] combine_sc: 'weighted': the table of weights (line"},
+    {5, "combine_sc = weighted\nweights = d.csv\n", NULL, GMSS_E_ARG, "combine_sc", 0, "give weights_sc"},
+    {5, "weights_sc = d.csv\n", NULL, GMSS_E_ARG, "weights_sc", 0, "[bounds] weights_sc: not used"},
+    {5, "combine_sc = weighted\nweights_sc = 2\nweights = 2\n", NULL, GMSS_E_ARG, "weights = 2", 0, "[bounds] weights: not used: combine_lv does not list"},
+    {5, "combine_sc = weighted\nweights_sc = nofile.csv\n", NULL, GMSS_E_IO, "weights_sc", 0, "nofile.csv"},
     {5, "combine_sc = qs+rss\n", NULL, GMSS_E_FORMAT, "combine_sc", 0, "'qs+rss' is not one of abs, rss, weighted"},
     {5, "form = srs-coupled\n", NULL, GMSS_E_ARG, "form", 0, "list paper too"},
     {5, "form = paper,paper\n", NULL, GMSS_E_FORMAT, "form", 0, "listed twice"},
