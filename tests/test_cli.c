@@ -2341,13 +2341,26 @@ static void truncation_checks(void)
                                    GM_SAMPLE_LV_NODES, &o, &e);
         CHECK(w == 0, "composite modes with grid 116 in cd %d written (%s)",
               cdi, e.msg);
+        /* its summary table from the same in-process solution (the demo's
+           rigid-mode eigenvalues are rounding noise that differs between
+           builds, e.g. under valgrind) */
+        snprintf(path, sizeof path, "%s/comp_cd.csv", dir);
+        FILE *f = fopen(path, "w");
+        if (f) {
+            fputs("mode,eigenvalue,genmass,zeta\n", f);
+            for (int32_t k = 0; k < sm.comp_modes.nmode; k++)
+                fprintf(f, "%d,%.17g,1,%.17g\n", sm.comp_modes.mode[k].id,
+                        sm.comp_modes.mode[k].eigenvalue, sm.comp_zeta[k]);
+            fclose(f);
+        }
         char ec[80], base[32];
         snprintf(ec, sizeof ec, "[inputs]|composite_modes|comp_cd%d.op2", cdi);
-        const char *const edits[4] = {ec, "[inputs]|spacecraft_modes|"
+        const char *const edits[5] = {ec, "[inputs]|spacecraft_modes|"
                                       "newsc_60.op2", "[bounds]|form|paper",
-                                      "[bounds]|combine_lv|rss"};
+                                      "[bounds]|combine_lv|rss",
+                                      "[inputs]|composite_table|comp_cd.csv"};
         snprintf(base, sizeof base, "tr_cd%d", cdi);
-        rt_variant(dir, base, edits, 4, job, sizeof job);
+        rt_variant(dir, base, edits, 5, job, sizeof job);
         snprintf(args, sizeof args, "bound '%s' --json", job);
         rc = run(args);
         if (cdi == 0)
