@@ -3075,24 +3075,32 @@ static int report_conservatism(gm_report *r, const run_state *st, gm_err *e)
 {
     int s = report_section(r, "Conservatism: bound / exact coupled transient "
                            "peak", e);
+    char acc[320];
+    if (st->phi_R_src)
+        snprintf(acc, sizeof acc, "accelerations phi_R Psi Q'' + sum_s "
+                 "phi_bs q_s''(t), absolute like the bounds (the rigid-body "
+                 "motion phi_R from %s, so the bounds carry the truncation "
+                 "correction of method section 8)", st->phi_R_src);
+    else
+        snprintf(acc, sizeof acc, "accelerations sum_s phi_bs q_s''(t), "
+                 "relative to the interface like the bounds (no truncation "
+                 "data in the run: the spacecraft file has no grid geometry "
+                 "and no K/M was given)");
+    char para[1600];
+    snprintf(para, sizeof para,
+        "For every bounded quantity, the bound over the peak of the same "
+        "quantity in the exact coupled transient of the new spacecraft on the "
+        "recovered LV (method section 9, no small-mass approximation, exact "
+        "first-order-hold integration, same forcing): spacecraft modal "
+        "coordinates q_s; member-load components sum_s (C_ab phi_bs) q_s(t) "
+        "over the kept modes; grid displacements sum_s phi_bs q_s(t) relative "
+        "to the interface; %s.  A ratio below 1 means the bound is NOT a bound "
+        "for that item.  Items whose exact peak is below 1e-9 of the largest "
+        "of their kind and component are left out as negligible; components "
+        "without a bound (non-linear, labels) are not counted.  The median is "
+        "the upper one for even counts.", acc);
     if (!s)
-        s = report_paragraph(
-            r,
-            "For every bounded quantity, the bound over the peak of the same "
-            "quantity in the exact coupled transient of the new spacecraft "
-            "on the recovered LV (method section 9, no small-mass "
-            "approximation, exact first-order-hold integration, same "
-            "forcing): spacecraft modal coordinates q_s; member-load "
-            "components sum_s (C_ab phi_bs) q_s(t) over the kept modes; "
-            "grid displacements sum_s phi_bs q_s(t) and accelerations "
-            "sum_s phi_bs q_s''(t), both relative to the interface like the "
-            "bounds (no truncation data in the run).  A ratio below 1 means "
-            "the bound is NOT a bound for that item.  Items whose exact peak "
-            "is below 1e-9 of the largest of their kind and component are "
-            "left out as negligible; components without a bound (non-linear, "
-            "labels) are not counted.  The median is the upper one for even "
-            "counts.",
-            e);
+        s = report_paragraph(r, para, e);
     vs_rows *vr = calloc(1, sizeof *vr);
     if (!s && !vr)
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
