@@ -2062,7 +2062,10 @@ int gm_h5msc_read(const char *path, const gm_read_opts *o, gm_file *out,
                               "GMSS_HDF5_ISOLATE=0 to read without the check",
                               path, how, limit);
         case GM_ISOLATE_UNKNOWN:
+        case GM_ISOLATE_STALLED:
         default:
+            /* cannot tell (SIGCHLD ignored), or the child blocked on a lock
+             * another thread held at the fork: read here, unchecked */
             gm_file_notice(out, o->log.fn ? &o->log : NULL,
                            "%s: HDF5 checking process %s; read in this "
                            "process without the check", path, how);

@@ -89,6 +89,30 @@ static void child_run(int (*fn)(void *), void *ctx, const char *lib)
     _exit(st == 0 ? 0 : RET_BASE - st);
 }
 
+/* CPU ticks (utime + stime) of process pid from /proc, or -1. */
+static long long proc_cpu_ticks(pid_t pid)
+{
+    char path[64], buf[1024];
+    snprintf(path, sizeof path, "/proc/%d/stat", (int)pid);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    /* fields after the command name, which is in parentheses */
+    char *p = strrchr(buf, ')');
+    if (!p)
+        return -1;
+    unsigned long long ut = 0, stt = 0;
+    /* state ppid pgrp session tty tpgid flags minflt cminflt majflt
+     * cmajflt utime stime */
+    if (sscanf(p + 1, " %*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu",
+               &ut, &stt) != 2)
+        return -1;
+    return (long long)(ut + stt);
+}
+
 static double mono_now(void)
 {
     struct timespec t;
@@ -112,16 +136,30 @@ gm_isolate_result gm_isolate_run(int (*fn)(void *ctx), void *ctx,
 
     /* Poll, so that a time limit can be kept without touching the host's
      * signal dispositions (no SIGALRM, no SIGCHLD handler). */
-    double t0 = mono_now();
+    double t0 = mono_now(), t_moved = t0;
+    long long ticks = -1;
     long nap_ns = 100000; /* 0.1 ms, doubling to 20 ms */
     int ws = 0;
     for (;;) {
         pid_t w = waitpid(pid, &ws, WNOHANG);
+        int werr = errno;
         if (w == pid)
             break;
-        if (w < 0 && errno != EINTR) {
+        if (w < 0 && werr != EINTR) {
             r.end = GM_ISOLATE_UNKNOWN; /* e.g. ECHILD: SIGCHLD ignored */
-            r.sig = errno;
+            r.sig = werr;
+            return r;
+        }
+        double tn = mono_now();
+        long long tk = proc_cpu_ticks(pid);
+        if (tk != ticks) {
+            ticks = tk;
+            t_moved = tn;
+        } else if (tk >= 0 && tn - t_moved > GM_ISOLATE_STALL_S) {
+            kill(pid, SIGKILL);
+            while (waitpid(pid, &ws, 0) < 0 && errno == EINTR)
+                ;
+            r.end = GM_ISOLATE_STALLED;
             return r;
         }
         if (timeout_s && mono_now() - t0 > (double)timeout_s) {
@@ -180,6 +218,10 @@ const char *gm_isolate_describe(const gm_isolate_result *r, const char *lib,
     case GM_ISOLATE_TIMEOUT:
         snprintf(buf, n, "did not finish within its time limit and was "
                  "stopped");
+        break;
+    case GM_ISOLATE_STALLED:
+        snprintf(buf, n, "used no CPU time for %.0f s (blocked) and was "
+                 "stopped", GM_ISOLATE_STALL_S);
         break;
     case GM_ISOLATE_UNKNOWN:
     default:

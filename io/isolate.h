@@ -30,7 +30,8 @@
  * host thread of its own inside the same library could leave the child
  * blocked on the library's lock — the time limit then ends it.
  * A host that reaps children itself (SIGCHLD ignored) makes the outcome
- * unknown: GM_ISOLATE_UNKNOWN, and the caller decides.
+ * unknown: GM_ISOLATE_UNKNOWN, and the caller decides; so does a child that
+ * stops using CPU time (GM_ISOLATE_STALLED, below).
  */
 #ifndef GM_ISOLATE_H
 #define GM_ISOLATE_H
@@ -40,7 +41,10 @@ typedef enum gm_isolate_end {
     GM_ISOLATE_LIBCRASH,     /* fatal signal .sig inside the named library */
     GM_ISOLATE_CRASH,        /* fatal signal .sig (or abnormal exit) elsewhere */
     GM_ISOLATE_TIMEOUT,      /* still running after the time limit: killed */
-    GM_ISOLATE_UNKNOWN       /* fork or wait failed; .sig holds errno */
+    GM_ISOLATE_UNKNOWN,      /* fork or wait failed; .sig holds errno */
+    GM_ISOLATE_STALLED       /* used no CPU time for GM_ISOLATE_STALL_S
+                                seconds (blocked, e.g. on a lock another
+                                thread held at the fork): killed */
 } gm_isolate_end;
 
 typedef struct gm_isolate_result {
@@ -49,6 +53,13 @@ typedef struct gm_isolate_result {
     int sig;    /* signal number (LIBCRASH, CRASH), errno (UNKNOWN) */
     int exit_code; /* raw exit status of an abnormal exit, else 0 */
 } gm_isolate_result;
+
+/* A child whose CPU time (/proc/PID/stat utime + stime) has not moved for
+ * this many seconds is taken as blocked.  fork() copies only the calling
+ * thread: a lock another thread held at that instant (an allocator that
+ * has no fork handlers, such as GCC 12's AddressSanitizer allocator, or a
+ * library of the host's) stays locked in the child for ever. */
+#define GM_ISOLATE_STALL_S 2.0
 
 /* Run fn(ctx) in a child process and wait for it (at most timeout_s
  * seconds, 0: no limit).  fn's return value must be a gmss status

@@ -4,6 +4,7 @@
  *
  * The "library" crash is provoked inside zlib (crc32 over an unmapped
  * address), which every HDF5 installation brings along. */
+#include <pthread.h>
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -53,11 +54,42 @@ static int fn_abort(void *ctx)
     abort();
 }
 
-static int fn_sleep(void *ctx)
+static double now(void);
+
+/* busy for 30 s: uses CPU, so only the time limit stops it */
+static int fn_spin(void *ctx)
 {
     (void)ctx;
-    struct timespec t = {30, 0};
-    nanosleep(&t, NULL);
+    volatile double x = 0;
+    double t0 = now();
+    while (now() - t0 < 30)
+        x += 1;
+    return x < 0 ? 1 : GMSS_OK;
+}
+
+/* a lock another thread of the parent holds at the fork: the child's copy
+ * stays locked for ever (the fork copies only the calling thread) */
+static pthread_mutex_t held = PTHREAD_MUTEX_INITIALIZER;
+static volatile int holder_ready = 0, holder_release = 0;
+
+static void *holder(void *arg)
+{
+    (void)arg;
+    pthread_mutex_lock(&held);
+    holder_ready = 1;
+    while (!holder_release) {
+        struct timespec t = {0, 1000000};
+        nanosleep(&t, NULL);
+    }
+    pthread_mutex_unlock(&held);
+    return NULL;
+}
+
+static int fn_lock(void *ctx)
+{
+    (void)ctx;
+    pthread_mutex_lock(&held);
+    pthread_mutex_unlock(&held);
     return GMSS_OK;
 }
 
@@ -123,11 +155,27 @@ int main(void)
     }
 
     double t0 = now();
-    r = gm_isolate_run(fn_sleep, NULL, "libz", 1);
+    r = gm_isolate_run(fn_spin, NULL, "libz", 1);
     double dt = now() - t0;
     gm_isolate_describe(&r, "libz", how, sizeof how);
     CHECK(r.end == GM_ISOLATE_TIMEOUT && dt < 10,
-          "30 s child, 1 s limit: TIMEOUT after %.2f s (%s)", dt, how);
+          "30 s busy child, 1 s limit: TIMEOUT after %.2f s (%s)", dt, how);
+
+    pthread_t th;
+    pthread_create(&th, NULL, holder, NULL);
+    while (!holder_ready) {
+        struct timespec t = {0, 1000000};
+        nanosleep(&t, NULL);
+    }
+    t0 = now();
+    r = gm_isolate_run(fn_lock, NULL, "libz", 60);
+    dt = now() - t0;
+    holder_release = 1;
+    pthread_join(th, NULL);
+    gm_isolate_describe(&r, "libz", how, sizeof how);
+    CHECK(r.end == GM_ISOLATE_STALLED && dt < 10,
+          "child blocked on a lock another thread held at the fork: STALLED "
+          "after %.2f s, not the 60 s limit (%s)", dt, how);
 
     /* A host that ignores SIGCHLD has its children reaped by the kernel:
      * the outcome cannot be known, and is not guessed. */
