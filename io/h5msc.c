@@ -2065,10 +2065,12 @@ int gm_h5msc_read(const char *path, const gm_read_opts *o, gm_file *out,
         case GM_ISOLATE_STALLED:
         default:
             /* cannot tell (SIGCHLD ignored), or the child blocked on a lock
-             * another thread held at the fork: read here, unchecked */
-            gm_file_notice(out, o->log.fn ? &o->log : NULL,
-                           "%s: HDF5 checking process %s; read in this "
-                           "process without the check", path, how);
+             * another thread held at the fork: read here, unchecked.  Said
+             * in the log only: it is an event of this process, not a fact
+             * of the file (the file's notices stay the same). */
+            gm_logf(&o->log, GMSS_LOG_WARNING,
+                    "%s: HDF5 checking process %s; read in this process "
+                    "without the check", path, how);
             break;
         }
     }
