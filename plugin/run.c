@@ -3164,6 +3164,8 @@ typedef struct rtop {
     int blk;      /* elemres block (members) */
     int64_t row;  /* item (members) or point (grids) */
     int comp;
+    int qbest;    /* spacecraft mode with the largest term (-1 none) */
+    double share; /* its share of the sum of terms (or of squares) */
 } rtop;
 
 typedef struct rtop_rows {
@@ -3210,19 +3212,7 @@ static int rtop_cell(void *user, size_t row, size_t col, char *buf,
     const run_state *st = rr->st;
     const rtop *t = &rr->top[row];
     const gm_bound_case_diag *cd = &st->diag.cd[t->ccase];
-    int S = st->S, qbest = -1;
-    int sq = cd->cs.sc_rule == GM_COMB_RSS;
-    double sum = 0, best = 0;
-    for (int q = 0; q < S; q++) {
-        double term = fabs(rtop_T(st, rr->kind, t, q)) * cd->Q_s[q];
-        if (sq)
-            term *= term;
-        sum += term;
-        if (term > best) {
-            best = term;
-            qbest = q;
-        }
-    }
+    int qbest = t->qbest;
     switch (col) {
     case 0:
         snprintf(buf, cap, "%s / LV %s / SC %s / %s %.4g",
@@ -3252,7 +3242,7 @@ static int rtop_cell(void *user, size_t row, size_t col, char *buf,
     case 3:
         if (qbest >= 0)
             snprintf(buf, cap, "%d (%.4g Hz), %.0f %%", qbest + 1,
-                     st->omega_s[qbest] / TWO_PI, 100 * best / sum);
+                     st->omega_s[qbest] / TWO_PI, 100 * t->share);
         else /* no mode moves it: the interface (truncation) term alone */
             snprintf(buf, cap, "none (interface term)");
         break;
@@ -3294,7 +3284,7 @@ static int report_top_responses(gm_report *r, const run_state *st,
                     continue;
                 for (int64_t it = 0; it < er->nitem; it++) {
                     rtop t = {er->value[it * er->ncomp + c], set0 + cc, cc,
-                              b, it, c};
+                              b, it, c, -1, 0};
                     rtop_offer(&rr[kind], &t);
                 }
             }
@@ -3311,12 +3301,32 @@ static int report_top_responses(gm_report *r, const run_state *st,
                     continue;
                 for (int c = 0; c < 6; c++) {
                     rtop t = {gr->value[(size_t)p * 6 + c], set0 + cc, cc,
-                              -1, ix, c};
+                              -1, ix, c, -1, 0};
                     rtop_offer(&rr[kind], &t);
                 }
             }
         }
     }
+    /* the spacecraft mode behind each ranked row, once per row */
+    for (int k = 0; k < RT_N; k++)
+        for (int i = 0; i < rr[k].n; i++) {
+            rtop *t = &rr[k].top[i];
+            const gm_bound_case_diag *cd = &d->cd[t->ccase];
+            int sq = cd->cs.sc_rule == GM_COMB_RSS;
+            double sum = 0, best = 0;
+            t->qbest = -1;
+            for (int q = 0; q < st->S; q++) {
+                double term = fabs(rtop_T(st, k, t, q)) * cd->Q_s[q];
+                if (sq)
+                    term *= term;
+                sum += term;
+                if (term > best) {
+                    best = term;
+                    t->qbest = q;
+                }
+            }
+            t->share = sum > 0 ? best / sum : 0;
+        }
     char cap[512];
     snprintf(cap, sizeof cap, "Each row: the bound, the spacecraft mode s "
              "whose term |T_s| Q_s carries the largest share of it (of the "
