@@ -148,6 +148,7 @@ endforeach
 
 unit_tests = core_modules + io_modules + ['cli', 'abi_host', 'peer_data',
   'concurrency', 'fds', 'limits']
+have_op2_test = false
 foreach t : unit_tests
   src = 'tests' / 'test_' + t + '.c'
   if fs.exists(src)
@@ -156,8 +157,23 @@ foreach t : unit_tests
       link_with : gmss_internal)
     test(t, exe, env : test_env, protocol : 'tap', timeout : 300,
       workdir : meson.project_build_root())
+    if t == 'op2'
+      op2_test_exe = exe
+      have_op2_test = true
+    endif
   endif
 endforeach
+
+# The OP2 reader again with its portable eigenvector loop (the default is
+# the AVX2 one wherever the CPU has it): both must read every fixture.
+if have_op2_test
+  test_env_scalar = environment()
+  test_env_scalar.set('GMSS_SHARED', shared_dir)
+  test_env_scalar.set('GMSS_SOURCE_ROOT', meson.project_source_root())
+  test_env_scalar.set('GMSS_OP2_SCALAR', '1')
+  test('op2_scalar', op2_test_exe, env : test_env_scalar, protocol : 'tap',
+    timeout : 300, workdir : meson.project_build_root())
+endif
 
 # A host built against the FIRST release's header (tests/abi_v1/gmss.h)
 # drives today's plugin through dlopen() only: no link to gmss at all.

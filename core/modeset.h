@@ -210,6 +210,10 @@ typedef struct gm_read_opts {
     int32_t want_results;  /* nonzero: also read result sets (static
                               subcases) into gm_file.results; 0 (default):
                               they are skipped with a notice, as always */
+    int32_t threads;       /* threads a reader may use for bulk values
+                              (OP2 eigenvectors): 0 (default) one per
+                              online CPU for large reads, 1 serial, N up to
+                              N; results and errors do not depend on it */
 } gm_read_opts;
 
 /* Defaults: everything, all subcases, no log. */

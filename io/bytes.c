@@ -11,6 +11,7 @@
 int gm_map_open(gm_map *m, const char *path, gm_err *e)
 {
     memset(m, 0, sizeof *m);
+    m->fd = -1;
     snprintf(m->path, sizeof m->path, "%s", path);
     int fd = open(path, O_RDONLY | O_CLOEXEC);
     if (fd < 0)
@@ -39,11 +40,13 @@ int gm_map_open(gm_map *m, const char *path, gm_err *e)
     }
     void *p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE, fd, 0);
     int err = errno;
-    close(fd);
-    if (p == MAP_FAILED)
+    if (p == MAP_FAILED) {
+        close(fd);
         return gm_err_set(e, GMSS_E_IO, "%s: cannot map %lld bytes: %s", path,
                           (long long)m->size, strerror(err));
+    }
     m->p = p;
+    m->fd = fd;
     return GMSS_OK;
 }
 
@@ -57,6 +60,35 @@ void gm_map_close(gm_map *m)
 {
     if (m->p)
         munmap((void *)m->p, (size_t)m->size);
+    if (m->fd >= 0)
+        close(m->fd);
+    m->fd = -1;
     m->p = NULL;
     m->size = 0;
+}
+
+int gm_map_pread(const gm_map *m, int64_t off, int64_t n, void *buf,
+                 gm_err *e)
+{
+    unsigned char *b = buf;
+    if (off < 0 || n < 0 || off > m->size || n > m->size - off || m->fd < 0)
+        return gm_err_set(e, GMSS_E_INTERNAL, "%s: byte %lld: read of %lld "
+                          "bytes outside the file (%lld bytes)", m->path,
+                          (long long)off, (long long)n, (long long)m->size);
+    while (n > 0) {
+        ssize_t got = pread(m->fd, b, (size_t)n, (off_t)off);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got <= 0)
+            return gm_err_set(e, GMSS_E_IO, "%s: byte %lld: cannot read %lld "
+                              "bytes: %s", m->path, (long long)off,
+                              (long long)n,
+                              got < 0 ? strerror(errno)
+                                      : "the file is shorter than when it "
+                                        "was opened");
+        b += got;
+        off += got;
+        n -= got;
+    }
+    return GMSS_OK;
 }

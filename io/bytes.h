@@ -15,6 +15,7 @@
 typedef struct gm_map {
     const unsigned char *p;  /* NULL for an empty file */
     int64_t size;            /* bytes */
+    int fd;                  /* the open file (-1 none), for gm_map_pread */
     char path[1024];
 } gm_map;
 
@@ -25,6 +26,17 @@ void gm_map_close(gm_map *m);
 
 /* Hint the kernel that m will be read sequentially (best effort). */
 void gm_map_sequential(const gm_map *m);
+
+
+/* Copy n bytes at offset off of m's file into buf with pread(2).  Bulk data
+ * read once (eigenvector values) goes this way: on the machines measured,
+ * copying page-cache pages into a small buffer ran about 6 times faster than
+ * loading the same bytes through the mapping (doc/formats-op2.md).  The
+ * range must lie inside the file (callers have checked it against
+ * m->size); a short read (the file shrank) or an I/O error is GMSS_E_IO
+ * naming the path and offset. */
+int gm_map_pread(const gm_map *m, int64_t off, int64_t n, void *buf,
+                 gm_err *e);
 
 static inline uint32_t gm_get_u32(const unsigned char *p, int big)
 {

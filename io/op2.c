@@ -19,11 +19,13 @@
 #include "op2.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include "bytes.h"
 
@@ -44,7 +46,13 @@ enum { OP2_AN_MODES = 2, OP2_AN_CMODES = 9 };
 typedef struct op2 {
     const char *path;
     const unsigned char *p;
+    const gm_map *map;      /* for gm_map_pread */
     int64_t size;
+    /* Framing and bulk values are read through this window, filled with
+     * pread, never through the map (gm_map_pread says why): wbuf holds file
+     * bytes [wstart, wstart + wlen); a miss fetches max(n, wahead) bytes. */
+    unsigned char *wbuf;
+    int64_t wcap, wstart, wlen, wahead;
     int big;                /* 1 big-endian */
     int wb;                 /* word bytes, 4 or 8 */
     gm_file *f;
@@ -97,6 +105,53 @@ static inline double op2_flt(const op2 *r, const unsigned char *q)
     return r->wb == 4 ? (double)gm_get_f32(q, r->big) : gm_get_f64(q, r->big);
 }
 
+#define OP2_WIN_SMALL ((int64_t)64)          /* framing walks */
+#define OP2_WIN_LARGE ((int64_t)1 << 20)     /* value streams */
+
+/* Window of wcap bytes with misses fetching ahead bytes (0 on success). */
+static int op2_win_init(op2 *r, int64_t wcap, int64_t ahead)
+{
+    r->wbuf = malloc((size_t)wcap);
+    r->wcap = wcap;
+    r->wstart = 0;
+    r->wlen = 0;
+    r->wahead = ahead;
+    return r->wbuf ? GMSS_OK
+                   : gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory",
+                                r->path);
+}
+
+static void op2_win_free(op2 *r)
+{
+    free(r->wbuf);
+    r->wbuf = NULL;
+    r->wlen = 0;
+}
+
+/* n (<= wcap) bytes at off, inside the file (the caller has checked), from
+ * the window; NULL with r->e set when the read fails. */
+static const unsigned char *op2_at(op2 *r, int64_t off, int64_t n)
+{
+    if (off >= r->wstart && off + n <= r->wstart + r->wlen)
+        return r->wbuf + (off - r->wstart);
+    int64_t len = n > r->wahead ? n : r->wahead;
+    if (len > r->wcap)
+        len = r->wcap;
+    if (len > r->size - off)
+        len = r->size - off;
+    r->wlen = 0;
+    if (!r->wbuf || n > len) {
+        gm_err_set(r->e, GMSS_E_INTERNAL, "%s: byte %lld: no window for a "
+                   "%lld-byte read", r->path, (long long)off, (long long)n);
+        return NULL;
+    }
+    if (gm_map_pread(r->map, off, len, r->wbuf, r->e))
+        return NULL;
+    r->wstart = off;
+    r->wlen = len;
+    return r->wbuf;
+}
+
 /* The Fortran block at pos: payload at *data (offset), *len bytes; *next is
  * the offset after the trailing length. */
 static int op2_block(op2 *r, int64_t pos, int64_t *data, int64_t *len,
@@ -107,7 +162,10 @@ static int op2_block(op2 *r, int64_t pos, int64_t *data, int64_t *len,
                         "file ends inside a record length marker "
                         "(file is %lld bytes; truncated?)",
                         (long long)r->size);
-    int32_t n = gm_get_i32(r->p + pos, r->big);
+    const unsigned char *b = op2_at(r, pos, 4);
+    if (!b)
+        return r->e->status;
+    int32_t n = gm_get_i32(b, r->big);
     if (n < 0)
         return op2_fail(r, GMSS_E_FORMAT, pos,
                         "negative record length %d", (int)n);
@@ -116,7 +174,9 @@ static int op2_block(op2 *r, int64_t pos, int64_t *data, int64_t *len,
                         "record length %d runs past the end of the file "
                         "(%lld bytes left; truncated or a lying length)",
                         (int)n, (long long)(r->size - pos - 4));
-    int32_t n2 = gm_get_i32(r->p + pos + 4 + n, r->big);
+    if (!(b = op2_at(r, pos + 4 + n, 4)))
+        return r->e->status;
+    int32_t n2 = gm_get_i32(b, r->big);
     if (n2 != n)
         return op2_fail(r, GMSS_E_FORMAT, pos,
                         "record length markers disagree: leading %d, "
@@ -139,20 +199,30 @@ static int op2_marker(op2 *r, int64_t pos, int64_t *val, int64_t *next)
         return op2_fail(r, GMSS_E_FORMAT, pos,
                         "expected a %d-byte marker, found a %lld-byte block",
                         r->wb, (long long)n);
-    *val = op2_int(r, r->p + d);
+    const unsigned char *b = op2_at(r, d, r->wb);
+    if (!b)
+        return r->e->status;
+    *val = op2_int(r, b);
     return GMSS_OK;
 }
 
 /* Peek: 1 and *val if a marker block starts at pos, 0 if pos is at EOF or
- * the block there is not one word long. */
+ * the block there is not one word long (or cannot be read: the read that
+ * follows reports it). */
 static int op2_peek_marker(op2 *r, int64_t pos, int64_t *val)
 {
     if (pos + 8 + r->wb > r->size)
         return 0;
-    if (gm_get_i32(r->p + pos, r->big) != r->wb
-        || gm_get_i32(r->p + pos + 4 + r->wb, r->big) != r->wb)
+    gm_err keep = *r->e;
+    const unsigned char *b = op2_at(r, pos, 8 + r->wb);
+    if (!b) {
+        *r->e = keep;
         return 0;
-    *val = op2_int(r, r->p + pos + 4);
+    }
+    if (gm_get_i32(b, r->big) != r->wb
+        || gm_get_i32(b + 4 + r->wb, r->big) != r->wb)
+        return 0;
+    *val = op2_int(r, b + 4);
     return 1;
 }
 
@@ -268,6 +338,118 @@ static const unsigned char *op2_rd_take(op2_rd *d, int64_t n,
         d->left -= c;
     }
     return scratch;
+}
+
+/* Record bytes copied into a buffer with pread (bulk values: see
+ * gm_map_pread for why not through the map).  A fill takes the next n bytes
+ * of the record across its pieces; seg[] remembers where each run of the
+ * buffer came from, so an error can name the byte offset in the file. */
+typedef struct op2_seg {
+    int64_t bpos;     /* first buffer byte of the run */
+    int64_t off;      /* its file offset */
+} op2_seg;
+
+typedef struct op2_stream {
+    op2 rr;           /* the reader's state with a large window of its own */
+    op2_rd d;
+    unsigned char *buf;
+    int64_t cap;      /* buffer bytes */
+    op2_seg *seg;
+    int64_t nseg, segcap;
+} op2_stream;
+
+#define OP2_STREAM_BYTES ((int64_t)256 << 10)
+
+static int op2_stream_init(op2_stream *s, op2 *r, const op2_rec *rec,
+                           int64_t ent)
+{
+    memset(s, 0, sizeof *s);
+    s->rr = *r;
+    s->rr.wbuf = NULL;
+    if (op2_win_init(&s->rr, OP2_WIN_LARGE, OP2_WIN_LARGE))
+        return r->e->status;
+    op2_rd_init(&s->d, &s->rr, rec);
+    s->cap = OP2_STREAM_BYTES / ent * ent;
+    if (s->cap < ent)
+        s->cap = ent;
+    s->buf = malloc((size_t)s->cap);
+    s->segcap = 16;
+    s->seg = malloc((size_t)s->segcap * sizeof *s->seg);
+    if (!s->buf || !s->seg)
+        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    return GMSS_OK;
+}
+
+static void op2_stream_rewind(op2_stream *s, const op2_rec *rec)
+{
+    op2_rd_init(&s->d, s->d.r, rec);
+}
+
+static void op2_stream_free(op2_stream *s)
+{
+    op2_win_free(&s->rr);
+    free(s->buf);
+    free(s->seg);
+    s->buf = NULL;
+    s->seg = NULL;
+}
+
+/* The next n (<= cap) bytes of the record into s->buf. */
+static int op2_stream_fill(op2_stream *s, int64_t n)
+{
+    op2_rd *d = &s->d;
+    op2 *r = d->r;
+    if (n > d->left)
+        return op2_fail(r, GMSS_E_FORMAT, d->q, "record ends %lld bytes "
+                        "short of an entry", (long long)(n - d->left));
+    s->nseg = 0;
+    int64_t got = 0;
+    while (got < n) {
+        while (d->qleft == 0) {
+            int rc = op2_rd_piece(d);
+            if (rc)
+                return rc;
+        }
+        int64_t c = n - got < d->qleft ? n - got : d->qleft;
+        if (s->nseg == s->segcap) {
+            op2_seg *g = realloc(s->seg, (size_t)s->segcap * 2 * sizeof *g);
+            if (!g)
+                return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory",
+                                  r->path);
+            s->seg = g;
+            s->segcap *= 2;
+        }
+        s->seg[s->nseg].bpos = got;
+        s->seg[s->nseg].off = d->q;
+        s->nseg++;
+        while (c > 0) {
+            int64_t k = c < r->wcap ? c : r->wcap;
+            const unsigned char *b = op2_at(r, d->q, k);
+            if (!b)
+                return r->e->status;
+            memcpy(s->buf + got, b, (size_t)k);
+            got += k;
+            c -= k;
+            d->q += k;
+            d->qleft -= k;
+            d->left -= k;
+        }
+    }
+    return GMSS_OK;
+}
+
+/* File offset of buffer byte b of the last fill. */
+static int64_t op2_stream_off(const op2_stream *s, int64_t b)
+{
+    int64_t lo = 0, hi = s->nseg - 1;
+    while (lo < hi) {
+        int64_t mid = (lo + hi + 1) / 2;
+        if (s->seg[mid].bpos <= b)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return s->nseg ? s->seg[lo].off + (b - s->seg[lo].bpos) : -1;
 }
 
 /* ---- 2. tables: walker, names, titles -------------------------------- */
@@ -550,20 +732,16 @@ static gm_modeset *op2_set(op2 *r, int64_t subcase, int create)
     return m;
 }
 
-/* Allocate n doubles that the caller fills completely.  Large arrays are
- * 2 MB aligned and advised as transparent huge pages: on virtual machines a
- * 4 KB page fault per 85 shape entries otherwise dominates the read.  The
- * result is released with free(). */
 #define OP2_HUGE_BYTES ((size_t)2 << 20)
 /* Eigenvector entries [0, cnt) of a real 32-bit record piece at q (8 words
  * each: 10 * id + device code, point type, T1 T2 T3 R1 R2 R3), written to
- * sk + 6 * perm[i].  Stops at the first entry whose point id is not the
+ * sk + 6 * s, s = perm[i0 + i] (i0 + i when perm is NULL).  Stops at the first entry whose point id is not the
  * expected one or whose values are not all finite (exponent bits all set),
  * leaving it to the careful path that reports it.  Returns the number of
  * entries decoded. */
-static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
-                               const int32_t *perm, const gm_point *pt,
-                               double *sk)
+static int64_t op2_shape_run32_c(const unsigned char *q, int64_t cnt, int big,
+                               const int32_t *perm, int64_t i0,
+                               const gm_point *pt, double *sk)
 {
     for (int64_t i = 0; i < cnt; i++, q += 32) {
         uint32_t w[8];
@@ -571,7 +749,7 @@ static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
         if (big)
             for (int c = 0; c < 8; c++)
                 w[c] = __builtin_bswap32(w[c]);
-        int32_t s = perm[i];
+        int32_t s = (int32_t)(perm ? perm[i0 + i] : i0 + i);
         if ((int32_t)w[0] / 10 != pt[s].id)
             return i;
         uint32_t nonfinite = 0;
@@ -589,11 +767,60 @@ static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
     return cnt;
 }
 
-static double *op2_alloc_filled(size_t n)
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+/* The same for little-endian files with AVX2: one 8-word entry per vector;
+ * the exponent test on all six values at once, four converted to double in
+ * one instruction and two in another. */
+__attribute__((target("avx2"))) static int64_t
+op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
+                     int64_t i0, const gm_point *pt, double *sk)
 {
-    if (n > SIZE_MAX / sizeof(double))
+    const __m256i expo = _mm256_set1_epi32(0x7f800000);
+    for (int64_t i = 0; i < cnt; i++, q += 32) {
+        __m256i w = _mm256_loadu_si256((const __m256i *)(const void *)q);
+        int32_t s = (int32_t)(perm ? perm[i0 + i] : i0 + i);
+        int32_t w0 = _mm256_extract_epi32(w, 0);
+        int bad = _mm256_movemask_ps(_mm256_castsi256_ps(
+            _mm256_cmpeq_epi32(_mm256_and_si256(w, expo), expo)));
+        if (w0 / 10 != pt[s].id || (bad & 0xfc))
+            return i;
+        double *dst = sk + (size_t)s * 6;
+        __m128 f4 = _mm_loadu_ps((const float *)(const void *)(q + 8));
+        __m128 f2 = _mm_castpd_ps(
+            _mm_load_sd((const double *)(const void *)(q + 24)));
+        _mm256_storeu_pd(dst, _mm256_cvtps_pd(f4));
+        _mm_storeu_pd(dst + 4, _mm_cvtps_pd(f2));
+    }
+    return cnt;
+}
+#endif
+
+static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
+                               const int32_t *perm, int64_t i0,
+                               const gm_point *pt, double *sk)
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+    /* GMSS_OP2_SCALAR=1 forces the portable loop (tests compare both) */
+    static int have_avx2 = -1;
+    if (have_avx2 < 0)
+        have_avx2 = __builtin_cpu_supports("avx2") && !getenv("GMSS_OP2_SCALAR");
+    if (!big && have_avx2)
+        return op2_shape_run32_avx2(q, cnt, perm, i0, pt, sk);
+#endif
+    return op2_shape_run32_c(q, cnt, big, perm, i0, pt, sk);
+}
+
+/* Allocate n items of size bytes that the caller fills completely (not
+ * zeroed).  Large arrays are 2 MB aligned and advised as transparent huge
+ * pages: on the virtual machines measured a 4 KB page fault costs about
+ * 10 us, which otherwise dominates the read (a fault per 85 shape entries).
+ * The result is released with free(). */
+static void *op2_alloc_big(size_t n, size_t size)
+{
+    if (size && n > SIZE_MAX / size)
         return NULL;
-    size_t bytes = n * sizeof(double);
+    size_t bytes = n * size;
     if (bytes < 4 * OP2_HUGE_BYTES)
         return malloc(bytes ? bytes : 1);
     void *p = NULL;
@@ -796,6 +1023,198 @@ static int op2_static_grid(op2 *r, op2_table *t, const op2_pair *p)
 }
 
 /* Decode the eigenvectors of one subcase: pairs sel[0..n) of ps. */
+/* Points read in file order that are not ascending: sort them by id
+ * (an id twice is an error) and give *perm, the sorted position of each
+ * file entry. */
+static int op2_sort_points(op2 *r, gm_modeset *m, int64_t off,
+                           int64_t subcase, int32_t **perm_out)
+{
+    int64_t np = m->npoint;
+    op2_pidx *ix = gm_calloc_array((size_t)np, sizeof *ix);
+    int32_t *perm = gm_calloc_array((size_t)np, sizeof *perm);
+    int32_t *kind = gm_calloc_array((size_t)np, sizeof *kind);
+    if (!ix || !perm || !kind) {
+        free(ix), free(perm), free(kind);
+        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    }
+    for (int64_t i = 0; i < np; i++) {
+        ix[i].id = m->point[i].id;
+        ix[i].at = (int32_t)i;
+        kind[i] = m->point[i].kind;
+    }
+    qsort(ix, (size_t)np, sizeof *ix, op2_pidx_cmp);
+    for (int64_t s = 0; s < np; s++) {
+        if (s > 0 && ix[s].id == ix[s - 1].id) {
+            int32_t dup = ix[s].id;
+            free(ix), free(perm), free(kind);
+            return op2_fail(r, GMSS_E_FORMAT, off,
+                            "subcase %lld: point %d appears twice",
+                            (long long)subcase, (int)dup);
+        }
+        perm[ix[s].at] = (int32_t)s;
+        m->point[s].id = ix[s].id;
+        m->point[s].kind = kind[ix[s].at];
+        m->point[s].cd = -1;
+    }
+    free(ix);
+    free(kind);
+    *perm_out = perm;
+    return GMSS_OK;
+}
+
+/* One eigenvector entry the fast path did not take, decoded with every
+ * check: q is the entry, off its file offset. */
+static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
+                        int magph, int64_t subcase, int64_t mode,
+                        int64_t mode0, int32_t s, const gm_point *pt,
+                        double *sk)
+{
+    int32_t id = (int32_t)(op2_int(r, q) / 10);
+    if (id != pt[s].id)
+        return op2_fail(r, GMSS_E_FORMAT, off, "subcase %lld mode %lld: point "
+                        "%d where mode %lld has point %d", (long long)subcase,
+                        (long long)mode, (int)id, (long long)mode0,
+                        (int)pt[s].id);
+    double *dst = sk + (size_t)s * 6;
+    const unsigned char *v = q + 2 * r->wb;
+    for (int c = 0; c < 6; c++) {
+        double x = op2_flt(r, v + c * r->wb);
+        if (magph) /* magnitude / phase (degrees): real part */
+            x *= cos(op2_flt(r, v + (6 + c) * r->wb) * OP2_DEG);
+        if (!isfinite(x))
+            return op2_fail(r, GMSS_E_NUMERIC, off + (2 + c) * r->wb,
+                            "subcase %lld mode %lld point %d %s is %s",
+                            (long long)subcase, (long long)mode, (int)id,
+                            op2_comp_name[c], isnan(x) ? "NaN" : "infinite");
+        dst[c] = x;
+    }
+    return GMSS_OK;
+}
+
+/* Modes [k0, k1) of one subcase's eigenvector values, decoded into
+ * m->shape.  A job has its own copy of the reader state and its own error,
+ * so jobs can run side by side; each stops at its first error. */
+typedef struct op2_evjob {
+    op2 r;
+    gm_err err;
+    const op2_pairs *ps;
+    const int64_t *sel;
+    int32_t k0, k1;
+    int64_t np, ent;
+    int32_t cplx;
+    const int32_t *perm;
+    gm_modeset *m;
+    int64_t subcase, mode0;
+    int rc;
+} op2_evjob;
+
+static int op2_ev_modes(op2_evjob *j)
+{
+    op2 *r = &j->r;
+    const int64_t np = j->np, ent = j->ent;
+    op2_stream st;
+    int rc = op2_stream_init(&st, r, &j->ps->v[j->sel[j->k0]].data, ent);
+    for (int32_t k = j->k0; !rc && k < j->k1; k++) {
+        const op2_pair *p = &j->ps->v[j->sel[k]];
+        double *sk = j->m->shape + (size_t)k * (size_t)np * 6;
+        op2_stream_rewind(&st, &p->data);
+        int magph = j->cplx && p->format == 3;
+        int fast = !magph && r->wb == 4 && ent == 32;
+        for (int64_t i = 0; !rc && i < np;) {
+            int64_t cnt = st.cap / ent < np - i ? st.cap / ent : np - i;
+            rc = op2_stream_fill(&st, cnt * ent);
+            for (int64_t e = 0; !rc && e < cnt; e++) {
+                if (fast) {
+                    e += op2_shape_run32(st.buf + e * ent, cnt - e, r->big,
+                                         j->perm, i + e, j->m->point, sk);
+                    if (e >= cnt)
+                        break;
+                }
+                /* an entry the fast path left for the careful one (wrong
+                 * point id, value not finite), or no fast path */
+                rc = op2_ev_entry(r, st.buf + e * ent,
+                                  op2_stream_off(&st, e * ent), magph,
+                                  j->subcase, p->w5, j->mode0,
+                                  (int32_t)(j->perm ? j->perm[i + e] : i + e),
+                                  j->m->point, sk);
+            }
+            i += cnt;
+        }
+    }
+    op2_stream_free(&st);
+    return rc;
+}
+
+static void *op2_ev_thread(void *arg)
+{
+    op2_evjob *j = arg;
+    j->rc = op2_ev_modes(j);
+    return NULL;
+}
+
+/* Below this many bytes of values one thread reads them all. */
+#define OP2_PARALLEL_BYTES ((int64_t)32 << 20)
+#define OP2_MAX_THREADS 16
+
+/* Every mode's values, split over up to r->o.threads threads in contiguous
+ * ranges of modes (0: one per online CPU, and only for reads of at least
+ * OP2_PARALLEL_BYTES; an explicit count is used as given).  The error reported is the
+ * one of the lowest mode, as a serial read would report. */
+static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
+                         int32_t n, int64_t np, int64_t ent, int32_t cplx,
+                         const int32_t *perm, gm_modeset *m, int64_t subcase,
+                         int64_t mode0)
+{
+    int64_t nt = r->o.threads;
+    int chosen = nt <= 0; /* ours to choose: small reads stay serial */
+    if (chosen)
+        nt = sysconf(_SC_NPROCESSORS_ONLN);
+    if (nt > OP2_MAX_THREADS)
+        nt = OP2_MAX_THREADS;
+    if (nt > n)
+        nt = n;
+    if (nt < 1 || (chosen && (int64_t)n * np * ent < OP2_PARALLEL_BYTES))
+        nt = 1;
+    op2_evjob job[OP2_MAX_THREADS];
+    pthread_t tid[OP2_MAX_THREADS];
+    int started[OP2_MAX_THREADS] = { 0 };
+    for (int64_t t = 0; t < nt; t++) {
+        op2_evjob *j = &job[t];
+        memset(j, 0, sizeof *j);
+        j->r = *r;
+        j->r.wbuf = NULL; /* the job's streams have windows of their own */
+        j->r.wlen = 0;
+        gm_err_clear(&j->err);
+        j->r.e = &j->err;
+        j->ps = ps;
+        j->sel = sel;
+        j->k0 = (int32_t)(n * t / nt);
+        j->k1 = (int32_t)(n * (t + 1) / nt);
+        j->np = np;
+        j->ent = ent;
+        j->cplx = cplx;
+        j->perm = perm;
+        j->m = m;
+        j->subcase = subcase;
+        j->mode0 = mode0;
+    }
+    for (int64_t t = 1; t < nt; t++)
+        started[t] = pthread_create(&tid[t], NULL, op2_ev_thread, &job[t]) == 0;
+    job[0].rc = op2_ev_modes(&job[0]);
+    for (int64_t t = 1; t < nt; t++) {
+        if (started[t])
+            pthread_join(tid[t], NULL);
+        else /* no thread: this range here */
+            job[t].rc = op2_ev_modes(&job[t]);
+    }
+    for (int64_t t = 0; t < nt; t++)
+        if (job[t].rc) {
+            *r->e = job[t].err;
+            return job[t].rc;
+        }
+    return GMSS_OK;
+}
+
 static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
                           const int64_t *sel, int32_t n, int32_t cplx)
 {
@@ -842,13 +1261,10 @@ static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
     /* modes from the record headers (LAMA, when present, overrides) */
     free(m->mode);
     m->mode = gm_calloc_array((size_t)n, sizeof(gm_mode));
-    op2_pidx *ix = gm_calloc_array((size_t)np, sizeof *ix);
     free(m->point);
-    m->point = gm_calloc_array((size_t)np, sizeof(gm_point));
-    if (!m->mode || !ix || !m->point) {
-        free(ix);
+    m->point = op2_alloc_big((size_t)np, sizeof(gm_point)); /* all set below */
+    if (!m->mode || !m->point)
         return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
-    }
     m->nmode = n;
     m->npoint = (int32_t)np;
     for (int32_t k = 0; k < n; k++) {
@@ -871,138 +1287,54 @@ static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
                                   p->hdr + (cplx ? 6 : 5) * r->wb,
                                   "eigenvalue of (subcase, mode)", subcase,
                                   p->w5, 0);
-        if (rc) {
-            free(ix);
+        if (rc)
             return rc;
-        }
     }
 
-    /* points from the first mode, sorted by id */
-    unsigned char scratch[14 * 8];
-    op2_rd d;
-    op2_rd_init(&d, r, &p0->data);
-    for (int64_t i = 0; i < np; i++) {
-        int64_t off;
-        const unsigned char *q = op2_rd_take(&d, ent, scratch, &off);
-        if (!q) {
-            free(ix);
-            return r->e->status;
+    /* points from the first mode, in file order */
+    op2_stream st;
+    int rc0 = op2_stream_init(&st, r, &p0->data, ent);
+    int unsorted = 0;
+    for (int64_t i = 0; i < np && !rc0;) {
+        int64_t cnt = st.cap / ent < np - i ? st.cap / ent : np - i;
+        rc0 = op2_stream_fill(&st, cnt * ent);
+        for (int64_t j = 0; !rc0 && j < cnt; j++, i++) {
+            const unsigned char *q = st.buf + j * ent;
+            int64_t w0 = op2_int(r, q);
+            gm_point *pt = &m->point[i];
+            pt->id = (int32_t)(w0 / 10);
+            pt->kind = (int32_t)op2_int(r, q + r->wb);
+            pt->cd = -1;
+            if (pt->id <= 0)
+                rc0 = op2_fail(r, GMSS_E_FORMAT, op2_stream_off(&st, j * ent),
+                               "subcase %lld: point id %lld is not positive",
+                               (long long)subcase, (long long)(w0 / 10));
+            unsorted |= i > 0 && pt->id <= pt[-1].id;
         }
-        int64_t w0 = op2_int(r, q);
-        ix[i].id = (int32_t)(w0 / 10);
-        ix[i].at = (int32_t)i;
-        if (ix[i].id <= 0) {
-            free(ix);
-            return op2_fail(r, GMSS_E_FORMAT, off,
-                            "subcase %lld: point id %lld is not positive",
-                            (long long)subcase, (long long)(w0 / 10));
-        }
-        m->point[i].kind = (int32_t)op2_int(r, q + r->wb);
     }
-    /* NASTRAN writes points in ascending id order: sort only when not */
-    int64_t unsorted = 0;
-    for (int64_t i = 1; i < np && !unsorted; i++)
-        unsorted = ix[i].id < ix[i - 1].id;
-    if (unsorted)
-        qsort(ix, (size_t)np, sizeof *ix, op2_pidx_cmp);
-    /* perm[i]: sorted position of file entry i (reuse the kinds first) */
-    int32_t *perm = gm_calloc_array((size_t)np, sizeof *perm);
-    int32_t *kind = gm_calloc_array((size_t)np, sizeof *kind);
-    if (!perm || !kind) {
-        free(ix), free(perm), free(kind);
-        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
-    }
-    for (int64_t i = 0; i < np; i++)
-        kind[i] = m->point[i].kind;
-    for (int64_t s = 0; s < np; s++) {
-        if (s > 0 && ix[s].id == ix[s - 1].id) {
-            int32_t dup = ix[s].id;
-            free(ix), free(perm), free(kind);
-            return op2_fail(r, GMSS_E_FORMAT, p0->data.off,
-                            "subcase %lld: point %d appears twice",
-                            (long long)subcase, (int)dup);
-        }
-        perm[ix[s].at] = (int32_t)s;
-        m->point[s].id = ix[s].id;
-        m->point[s].kind = kind[ix[s].at];
-        m->point[s].cd = -1;
-    }
-    free(kind);
-
+    op2_stream_free(&st);
+    if (rc0)
+        return rc0;
+    /* NASTRAN writes points in ascending id order; only otherwise are they
+     * sorted, with perm[i] the sorted position of file entry i (NULL: the
+     * identity) */
+    int32_t *perm = NULL;
+    if (unsorted && (rc0 = op2_sort_points(r, m, p0->data.off, subcase,
+                                           &perm)))
+        return rc0;
     int rc = GMSS_OK;
     if (r->o.want_shapes) {
         /* every entry is written below: each mode holds every point */
         size_t nv = (size_t)n * (size_t)np;
-        m->shape = nv <= SIZE_MAX / 6 ? op2_alloc_filled(nv * 6) : NULL;
+        m->shape = nv <= SIZE_MAX / 6 ? op2_alloc_big(nv * 6, sizeof(double)) : NULL;
         if (!m->shape)
             rc = gm_err_set(r->e, GMSS_E_NOMEM,
                             "%s: out of memory for %d modes x %lld points",
                             r->path, (int)n, (long long)np);
     }
-    for (int32_t k = 0; !rc && m->shape && k < n; k++) {
-        op2_pair *p = &ps->v[sel[k]];
-        double *sk = m->shape + (size_t)k * (size_t)np * 6;
-        op2_rd_init(&d, r, &p->data);
-        int magph = cplx && p->format == 3;
-        int fast = !magph && r->wb == 4 && ent == 32;
-        for (int64_t i = 0; i < np; i++) {
-            if (fast) {
-                /* the run of whole entries left in the current piece */
-                while (d.qleft == 0 && d.left > 0 && !rc)
-                    rc = op2_rd_piece(&d);
-                if (rc)
-                    break;
-                int64_t cnt = d.qleft / ent;
-                if (cnt > np - i)
-                    cnt = np - i;
-                int64_t done = op2_shape_run32(r->p + d.q, cnt, r->big,
-                                               perm + i, m->point, sk);
-                d.q += done * ent;
-                d.qleft -= done * ent;
-                d.left -= done * ent;
-                i += done;
-                if (i >= np)
-                    break;
-                /* an entry across pieces, or one the careful path below
-                 * must report (wrong point id, value not finite) */
-            }
-            int64_t off;
-            const unsigned char *q = op2_rd_take(&d, ent, scratch, &off);
-            if (!q) {
-                rc = r->e->status;
-                break;
-            }
-            int32_t id = (int32_t)(op2_int(r, q) / 10);
-            int32_t s = perm[i];
-            if (id != m->point[s].id) {
-                rc = op2_fail(r, GMSS_E_FORMAT, off,
-                              "subcase %lld mode %lld: point %d where mode "
-                              "%lld has point %d", (long long)subcase,
-                              (long long)p->w5, (int)id, (long long)p0->w5,
-                              (int)m->point[s].id);
-                break;
-            }
-            double *dst = sk + (size_t)s * 6;
-            const unsigned char *v = q + 2 * r->wb;
-            for (int c = 0; c < 6; c++) {
-                double x = op2_flt(r, v + c * r->wb);
-                if (magph) /* magnitude / phase (degrees): real part */
-                    x *= cos(op2_flt(r, v + (6 + c) * r->wb) * OP2_DEG);
-                if (!isfinite(x)) {
-                    rc = op2_fail(r, GMSS_E_NUMERIC, off + (2 + c) * r->wb,
-                                  "subcase %lld mode %lld point %d %s is %s",
-                                  (long long)subcase, (long long)p->w5,
-                                  (int)id, op2_comp_name[c],
-                                  isnan(x) ? "NaN" : "infinite");
-                    break;
-                }
-                dst[c] = x;
-            }
-            if (rc)
-                break;
-        }
-    }
-    free(ix);
+    if (!rc && m->shape)
+        rc = op2_ev_values(r, ps, sel, n, np, ent, cplx, perm, m, subcase,
+                           p0->w5);
     free(perm);
     if (!rc && cplx)
         rc = op2_notice_once(r, "%s subcase %lld: complex eigenvectors, real "
@@ -1998,11 +2330,17 @@ static void op2_cleanup(op2 *r)
         gm_elemres_free(&r->pend[i].res);
     }
     free(r->pend);
+    op2_win_free(r);
 }
 
 int gm_op2_read(const char *path, const gm_read_opts *opts, gm_file *out,
                 gm_err *e)
 {
+    gm_err no_err; /* e may be NULL: the reader still needs somewhere */
+    if (!e) {
+        gm_err_clear(&no_err);
+        e = &no_err;
+    }
     gm_file_init(out);
     if (!path)
         return gm_err_set(e, GMSS_E_ARG, "gm_op2_read: path is NULL");
@@ -2024,6 +2362,7 @@ int gm_op2_read(const char *path, const gm_read_opts *opts, gm_file *out,
     if (rc)
         return rc;
     r.p = map.p;
+    r.map = &map;
     r.size = map.size;
     if (r.size == 0) {
         gm_map_close(&map);
@@ -2037,6 +2376,11 @@ int gm_op2_read(const char *path, const gm_read_opts *opts, gm_file *out,
                           "byte order)", path);
     }
     gm_map_sequential(&map);
+    rc = op2_win_init(&r, OP2_WIN_SMALL, OP2_WIN_SMALL);
+    if (rc) {
+        gm_map_close(&map);
+        return rc;
+    }
     out->big_endian = r.big;
     out->word_bytes = r.wb;
     int64_t pos = 0;

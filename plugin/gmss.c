@@ -259,6 +259,7 @@ GMSS_API gmss_status gmss_file_read(gmss_session *s, const char *path,
     gm_err_clear(&e);
     gm_read_opts ro = s->read;
     ro.want_results = 1; /* result sets too (gmss_resultset_*) */
+    ro.threads = (int32_t)s->threads; /* the session's thread cap */
     int st = gm_read_any(path, &ro, &h->f, &e);
     if (st) {
         free(h);
@@ -1155,6 +1156,7 @@ GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
     /* result sets too: a file of bounds converts as result sets */
     gm_read_opts ro = s->read;
     ro.want_results = 1;
+    ro.threads = (int32_t)s->threads;
     if (gm_read_any(in, &ro, &f, &e))
         return fail_err(&e);
     gmss_status st = GMSS_OK;

@@ -327,6 +327,7 @@ static int load_composite(run_state *st, gm_err *e)
     o.want_matrices = 0;
     o.subcase = c->composite_subcase;
     o.log = *st->log;
+    o.threads = st->threads;
     gm_file f, tf;
     gm_file_init(&tf);
     double *gmass = NULL, *lam = NULL;
@@ -1872,6 +1873,7 @@ static int load_spacecraft(run_state *st, gm_err *e)
     o.want_matrices = 0;
     o.subcase = c->spacecraft_subcase;
     o.log = *st->log;
+    o.threads = st->threads;
     int s = gm_read_any(c->spacecraft_modes, &o, &st->scf, e);
     if (s)
         return gm_err_prefix(e, "spacecraft modes: ");

@@ -290,6 +290,109 @@ static void test_big_records(int big, int wb)
     unlink(path);
 }
 
+static unsigned char *slurp(const char *path, long *n);
+
+/* Values split over threads (gm_read_opts.threads): the same mode set as a
+ * serial read, bit for bit, and both equal to the fixture's closed form;
+ * with NaN in two modes that different threads decode, the error is the
+ * lowest mode's, as the serial read reports it. */
+static void test_threads(int big, int wb)
+{
+    char path[512];
+    tmp_path(path, sizeof path, "threads.op2");
+    enum { TM = 7, TP = 3000 };
+    static int32_t ids[TP], mid[TM];
+    static double ev[TM], sh[TM * TP * 6];
+    for (int i = 0; i < TP; i++)
+        ids[i] = 3 * i + 1;
+    for (int k = 0; k < TM; k++) {
+        mid[k] = k + 1;
+        ev[k] = 100.0 * (k + 1) * (k + 1);
+        for (int i = 0; i < TP; i++)
+            for (int c = 0; c < 6; c++)
+                sh[((size_t)k * TP + i) * 6 + c] =
+                    fixture_op2_shape_value(k, i, c);
+    }
+    fixture_modes fm;
+    memset(&fm, 0, sizeof fm);
+    fm.subcase = 1;
+    fm.nmode = TM;
+    fm.mode_id = mid;
+    fm.eigenvalue = ev;
+    fm.with_vectors = 1;
+    fm.npoint = TP;
+    fm.point_id = ids;
+    fm.shape = sh;
+    gm_err e;
+    fixture_op2_write(path, big, wb, &fm, &e);
+    const char *lab = big ? (wb == 4 ? "BE/32" : "BE/64")
+                          : (wb == 4 ? "LE/32" : "LE/64");
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    gm_file f1, f4;
+    o.threads = 1;
+    int rc1 = read_file(path, &o, &f1, &e);
+    o.threads = 4;
+    int rc4 = read_file(path, &o, &f4, &e);
+    CHECK(rc1 == 0 && rc4 == 0 && f1.nset == 1 && f4.nset == 1,
+          "%s: 7 modes read serially and over 4 threads (%s)", lab, e.msg);
+    if (!rc1 && !rc4 && f1.nset == 1 && f4.nset == 1) {
+        const gm_modeset *a = &f1.set[0], *b = &f4.set[0];
+        size_t nv = (size_t)TM * TP * 6;
+        CHECK(a->shape && b->shape
+                  && memcmp(a->shape, b->shape, nv * sizeof(double)) == 0,
+              "%s: threaded shapes equal the serial ones bit for bit", lab);
+        int bad = 0;
+        double tol = wb == 4 ? 1e-7 : 1e-15;
+        for (size_t k = 0; b->shape && k < nv; k++)
+            bad += fabs(b->shape[k] - sh[k]) > tol * fabs(sh[k]) + 1e-30;
+        CHECK(bad == 0, "%s: threaded shapes equal the written ones (%d off)",
+              lab, bad);
+    }
+    gm_file_free(&f1);
+    gm_file_free(&f4);
+
+    /* NaN in modes 6 and 2 (threads 3 and 1 of 4 decode them) */
+    sh[((size_t)5 * TP + 2000) * 6 + 1] = NAN;
+    sh[((size_t)1 * TP + 10) * 6 + 3] = NAN;
+    fixture_op2_write(path, big, wb, &fm, &e);
+    gm_err e1, e4;
+    o.threads = 1;
+    rc1 = read_file(path, &o, &f1, &e1);
+    gm_file_free(&f1);
+    o.threads = 4;
+    rc4 = read_file(path, &o, &f4, &e4);
+    gm_file_free(&f4);
+    CHECK(rc1 == GMSS_E_NUMERIC && rc4 == GMSS_E_NUMERIC
+              && strstr(e4.msg, "mode 2 point 31 R1 is NaN")
+              && strcmp(e1.msg, e4.msg) == 0,
+          "%s: NaN in modes 2 and 6: the threaded error is mode 2's, as the "
+          "serial one (%s | %s)", lab, e1.msg, e4.msg);
+    /* the byte the message names holds that NaN */
+    const char *at = strstr(e4.msg, ": byte ");
+    long n = 0, off = at ? atol(at + 7) : -1;
+    unsigned char *b = slurp(path, &n);
+    int isnan_there = 0;
+    if (b && off >= 0 && off + wb <= n) {
+        unsigned char w[8];
+        for (int i = 0; i < wb; i++)
+            w[i] = b[off + (big ? wb - 1 - i : i)];
+        if (wb == 4) {
+            float x;
+            memcpy(&x, w, 4);
+            isnan_there = isnan(x);
+        } else {
+            double x;
+            memcpy(&x, w, 8);
+            isnan_there = isnan(x);
+        }
+    }
+    free(b);
+    CHECK(isnan_there, "%s: the file holds a NaN at the byte the error names "
+          "(%ld)", lab, off);
+    unlink(path);
+}
+
 /* ---- bad input ---- */
 
 static unsigned char *slurp(const char *path, long *n)
@@ -861,6 +964,9 @@ int main(void)
     test_no_lama();
     test_big_records(0, 4);
     test_big_records(1, 8);
+    for (int big = 0; big < 2; big++)
+        for (int wb = 4; wb <= 8; wb += 4)
+            test_threads(big, wb);
     test_bad_input();
     test_real_64bit();
 
