@@ -11,7 +11,8 @@
  *   - pyNastran reading the same file  (bench/op2_peer.py under
  *     /usr/bin/python3, when GMSS_PYNASTRAN_PATH gives its PYTHONPATH),
  * as seconds and MB/s (MB = 1e6 bytes of file), gmss's process CPU time
- * per read beside its wall time, and
+ * per read beside its wall time (all threads; gm_read_opts.threads = 0: one
+ * per online CPU), the first of gmss's runs (huge pages not yet free), and
  *   - the double-precision floor: allocating the shapes' nmode x npoint x 6
  *     doubles the way the reader does (2 MB-aligned, MADV_HUGEPAGE) and
  *     writing each once — what any reader that returns double shapes in
@@ -94,7 +95,7 @@ static double time_floor(size_t n)
     return median(t, RUNS);
 }
 
-static double gmss_cpu_median = -1;
+static double gmss_cpu_median = -1, gmss_first = -1;
 
 static double time_gmss(const char *path, int *nmode, int *npoint)
 {
@@ -120,6 +121,7 @@ static double time_gmss(const char *path, int *nmode, int *npoint)
         *npoint = f.nset ? f.set[0].npoint : 0;
         gm_file_free(&f);
     }
+    gmss_first = t[0];
     gmss_cpu_median = median(c, RUNS);
     return median(t, RUNS);
 }
@@ -156,6 +158,10 @@ static void report(const char *label, const char *path, const char *script)
     double mb = (double)st.st_size / 1e6;
     int nmode = 0, npoint = 0;
     double tg = time_gmss(path, &nmode, &npoint); /* also warms the cache */
+    double first = gmss_first;
+    /* the floor right after gmss's reads, before pyNastran's large arrays
+     * fragment free memory (which makes huge pages slow to find) */
+    double tf = time_floor((size_t)nmode * (size_t)npoint * 6);
     double tc = time_cat(path);
     double tp = time_pynastran(path, script);
     printf("%s: %s, %.1f MB, %d modes x %d points, median of %d runs\n", label,
@@ -163,9 +169,8 @@ static void report(const char *label, const char *path, const char *script)
     if (tc > 0)
         printf("  cat > /dev/null   %9.4f s  %8.1f MB/s\n", tc, mb / tc);
     if (tg > 0)
-        printf("  gmss gm_op2_read  %9.4f s  %8.1f MB/s   (CPU %.4f s)\n", tg,
-               mb / tg, gmss_cpu_median);
-    double tf = time_floor((size_t)nmode * (size_t)npoint * 6);
+        printf("  gmss gm_op2_read  %9.4f s  %8.1f MB/s   (CPU %.4f s; first "
+               "of the runs %.4f s)\n", tg, mb / tg, gmss_cpu_median, first);
     if (tf > 0)
         printf("  floor: fresh %.0f MB of doubles written once  %9.4f s  "
                "%8.1f MB/s of file\n",
@@ -174,6 +179,9 @@ static void report(const char *label, const char *path, const char *script)
         printf("  pyNastran         %9.4f s  %8.1f MB/s\n", tp, mb / tp);
     else
         printf("  pyNastran         (not run: set GMSS_PYNASTRAN_PATH)\n");
+    if (tg > 0 && tc > 0)
+        printf("  ratios: gmss / cat %.2f; pyNastran / gmss %.1f\n", tg / tc,
+               tp > 0 ? tp / tg : -1.0);
     fflush(stdout);
 }
 

@@ -468,7 +468,7 @@ static SRS_T256 void srs_run_avx2(const double *acc, int64_t nsamp,
 /* AVX-512F: 2 or 4 vectors of 8 channels; coefficients and state stay in
  * the 32 zmm registers (4 vectors with the peak index: 36 values, the
  * compiler keeps a few coefficients as FMA memory operands). */
-#define SRS_T512 __attribute__((target("avx512f,fma")))
+#define SRS_T512 __attribute__((target("avx512f,avx512dq,fma")))
 
 #define SRS_LOAD512(v, o)                                                     \
     __m512d A1##v = _mm512_load_pd(t->a1 + (o)),                              \
@@ -483,13 +483,13 @@ static SRS_T256 void srs_run_avx2(const double *acc, int64_t nsamp,
 /* Running peak of |y| (and, with want_idx, the sample index kd of it). */
 #define SRS_PEAK512(v, y)                                                     \
     do {                                                                      \
-        __m512d ay_ = _mm512_abs_pd(y);                                       \
         if (want_idx) {                                                       \
+            __m512d ay_ = _mm512_abs_pd(y);                                   \
             __mmask8 m_ = _mm512_cmp_pd_mask(ay_, P##v, _CMP_GT_OQ);          \
             P##v = _mm512_mask_blend_pd(m_, P##v, ay_);                       \
             I##v = _mm512_mask_blend_pd(m_, I##v, kd);                        \
-        } else {                                                              \
-            P##v = _mm512_max_pd(ay_, P##v);                                  \
+        } else { /* VRANGEPD 0x0B: max(|P|, |y|), sign cleared: one op */     \
+            P##v = _mm512_range_pd(P##v, y, 0x0B);                            \
         }                                                                     \
     } while (0)
 
@@ -681,7 +681,8 @@ static srs_kernel_fn srs_pick_kernel(int kinds)
 {
 #if SRS_HAVE_X86
     if (!(kinds & GM_SRS_SCALAR)) {
-        if (__builtin_cpu_supports("avx512f"))
+        if (__builtin_cpu_supports("avx512f")
+            && __builtin_cpu_supports("avx512dq"))
             return srs_run_avx512;
         if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
             return srs_run_avx2;
