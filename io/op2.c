@@ -796,6 +796,31 @@ op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
 }
 #endif
 
+/* The same for real 64-bit entries (8 words of 8 bytes: 10 * id + device
+ * code, point type, six doubles), either byte order. */
+static int64_t op2_shape_run64(const unsigned char *q, int64_t cnt, int big,
+                               const int32_t *perm, int64_t i0,
+                               const gm_point *pt, double *sk)
+{
+    for (int64_t i = 0; i < cnt; i++, q += 64) {
+        uint64_t w[8];
+        memcpy(w, q, sizeof w);
+        if (big)
+            for (int c = 0; c < 8; c++)
+                w[c] = __builtin_bswap64(w[c]);
+        int32_t s = (int32_t)(perm ? perm[i0 + i] : i0 + i);
+        if ((int64_t)w[0] / 10 != pt[s].id)
+            return i;
+        uint64_t nonfinite = 0;
+        for (int c = 2; c < 8; c++)
+            nonfinite |= (w[c] & 0x7ff0000000000000u) == 0x7ff0000000000000u;
+        if (nonfinite)
+            return i;
+        memcpy(sk + (size_t)s * 6, &w[2], 6 * sizeof(double));
+    }
+    return cnt;
+}
+
 static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
                                const int32_t *perm, int64_t i0,
                                const gm_point *pt, double *sk)
@@ -1119,14 +1144,16 @@ static int op2_ev_modes(op2_evjob *j)
         double *sk = j->m->shape + (size_t)k * (size_t)np * 6;
         op2_stream_rewind(&st, &p->data);
         int magph = j->cplx && p->format == 3;
-        int fast = !magph && r->wb == 4 && ent == 32;
+        int fast = !magph && ((r->wb == 4 && ent == 32)
+                              || (r->wb == 8 && ent == 64));
         for (int64_t i = 0; !rc && i < np;) {
             int64_t cnt = st.cap / ent < np - i ? st.cap / ent : np - i;
             rc = op2_stream_fill(&st, cnt * ent);
             for (int64_t e = 0; !rc && e < cnt; e++) {
                 if (fast) {
-                    e += op2_shape_run32(st.buf + e * ent, cnt - e, r->big,
-                                         j->perm, i + e, j->m->point, sk);
+                    e += (r->wb == 4 ? op2_shape_run32 : op2_shape_run64)(
+                        st.buf + e * ent, cnt - e, r->big, j->perm, i + e,
+                        j->m->point, sk);
                     if (e >= cnt)
                         break;
                 }
