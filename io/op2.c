@@ -1526,6 +1526,25 @@ static int op2_split_comps(const char *s, char (**out)[GM_NAME_MAX],
     return c;
 }
 
+int gm_op2_comp_names(int32_t etype, int32_t kind, int32_t nvalue,
+                      char (*names)[GM_NAME_MAX])
+{
+    int lkind = kind == GM_RES_STRAIN ? GM_RES_STRESS : kind;
+    for (size_t l = 0; l < sizeof op2_layouts / sizeof op2_layouts[0]; l++) {
+        const op2_elayout *L = &op2_layouts[l];
+        if (L->etype != etype || L->kind != lkind || L->lead != 0
+            || L->nsub != 1 || L->num_wide - 1 != nvalue || nvalue < 1)
+            continue;
+        char(*c)[GM_NAME_MAX] = NULL;
+        int got = op2_split_comps(L->comps, &c, nvalue);
+        if (got == nvalue)
+            memcpy(names, c, (size_t)nvalue * GM_NAME_MAX);
+        free(c);
+        return got == nvalue;
+    }
+    return 0;
+}
+
 /* Element results of one (table, element type, subcase): modes (statics
  * 0, every pair one mode, awaiting the mode set in r->pend) or one static
  * result (statics 1: one pair, moved into the subcase's result set; NaN

@@ -61,4 +61,15 @@ int gm_op2_read(const char *path, const gm_read_opts *opts, gm_file *out,
  * else 0.  Used by format detection; reads at most 24 bytes. */
 int gm_op2_sniff(const unsigned char *p, int64_t n);
 
+/* The component names of a real SORT1 element result row of NASTRAN element
+ * type etype (34 CBAR, 33 CQUAD4, ...) and kind (GM_RES_FORCE, GM_RES_STRESS;
+ * GM_RES_STRAIN uses the stress layout), from the layouts the OP2 reader
+ * decodes: when that type has one row per element of exactly nvalue words
+ * after the element id, the names go into names[0 .. nvalue-1] and 1 is
+ * returned; otherwise names is untouched and 0 is returned.  Readers of
+ * formats without names (punch) use it, so that derived columns (von
+ * Mises, principal stresses) are recognised by name and left unbounded. */
+int gm_op2_comp_names(int32_t etype, int32_t kind, int32_t nvalue,
+                      char (*names)[GM_NAME_MAX]);
+
 #endif

@@ -9,6 +9,7 @@
  * gm_file arrays, each allocation sized by records actually read.
  */
 #include "punch.h"
+#include "op2.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -452,6 +453,18 @@ static int flush_element(punch_state *s)
     return GMSS_OK;
 }
 
+/* Component names of r (r->ncomp allocated): the punch gives none, so the
+ * element type's layout names them (BM1A ... TRQ for a CBAR's 8 forces,
+ * gm_op2_comp_names) when its row has exactly ncomp values; otherwise
+ * V1..Vn by position. */
+static void punch_comp_names(gm_elemres *r)
+{
+    if (gm_op2_comp_names(r->etype_code, r->kind, r->ncomp, r->comp))
+        return;
+    for (int32_t c = 0; c < r->ncomp; c++)
+        snprintf(r->comp[c], sizeof r->comp[c], "V%d", c + 1);
+}
+
 /* ---- static result blocks (gm_read_opts.want_results) ----------------------
  * $DISPLACEMENTS / $VELOCITY / $ACCELERATION and $ELEMENT FORCES /
  * STRESSES / STRAINS blocks without an $EIGENVALUE line: one gm_resultset
@@ -640,8 +653,7 @@ static int assemble_static(punch_state *s)
         b->val = NULL;
         if (!r->comp)
             return nomem(s);
-        for (int32_t c = 0; c < r->ncomp; c++)
-            snprintf(r->comp[c], sizeof r->comp[c], "V%d", c + 1);
+        punch_comp_names(r);
         snprintf(what, sizeof what, "%s, static subcase %d: %lld rows",
                  r->etype, (int)b->subcase, (long long)b->n);
         if (!gm_file_add_table(s->out, kn[b->kind], -1, -1, what, s->e))
@@ -1390,8 +1402,7 @@ static int assemble_elem(punch_state *s, elem_build *eb)
         st = nomem(s);
         goto done;
     }
-    for (int32_t c = 0; c < ncomp; c++)
-        snprintf(r->comp[c], sizeof r->comp[c], "V%d", c + 1);
+    punch_comp_names(r);
     for (int64_t i = 0; i < ni; i++) {
         r->eid[i] = eb->rec[i].eid;
         r->sub[i] = eb->rec[i].sub;

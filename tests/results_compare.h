@@ -283,12 +283,12 @@ static inline int rt_compare(const gm_results *want, const gm_results *got, int 
                              y->ncomp);
                     return 1;
                 }
+                /* punch files name no components: the reader names the
+                 * rows of the layouts it knows (all of rt_make's punch
+                 * types) as the DMAP guide does, like the OP2 reader */
                 for (int32_t c = 0; c < x->ncomp; c++) {
-                    char vn[GM_NAME_MAX];
-                    snprintf(vn, sizeof vn, "V%d", c + 1);
                     st->names++;
-                    if (strcmp(y->comp[c], mode == RT_PUNCH ? vn
-                                                            : x->comp[c])) {
+                    if (strcmp(y->comp[c], x->comp[c])) {
                         snprintf(why, wl, "subcase %d %s component %d named "
                                  "'%s'", a->subcase, x->etype, c,
                                  y->comp[c]);

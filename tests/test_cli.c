@@ -1166,10 +1166,13 @@ static void verify_member_ratios(const char *ddir, const char *json)
         if (!q)
             break;
         q += 9;
-        char et[16];
-        int eid, comp;
-        if (sscanf(q, "%15s %d V%d", et, &eid, &comp) != 3) /* punch: V2.. */
+        char et[16], cn[GM_NAME_MAX];
+        int eid, comp = 0;
+        if (sscanf(q, "%15s %d %31[A-Za-z0-9]", et, &eid, cn) != 3)
             break;
+        for (int c = 0; c < er->ncomp; c++) /* the component by name */
+            if (strcmp(er->comp[c], cn) == 0)
+                comp = c + 1;
         double ratio = num_after(q, "\"ratio\":");
         int item = -1, rr = -1;
         for (int64_t i = 0; i < er->nitem; i++)
@@ -1178,7 +1181,7 @@ static void verify_member_ratios(const char *ddir, const char *json)
         for (int r = 0; r < nref; r++)
             if ((int)ref[r][0] == eid)
                 rr = r;
-        int c = comp - 1; /* V1 = first force component after the id */
+        int c = comp - 1; /* 0 = first force component after the id */
         if (item < 0 || rr < 0 || c < 0 || c >= er->ncomp || c >= 8) {
             bad++;
             w = q;

@@ -159,8 +159,15 @@ static void test_fixture(void)
                   "BAR (34): 2 items x 8 values x 3 modes");
             CHECK(r->eid[0] == 7 && r->eid[1] == 3 && r->sub[0] == 0,
                   "items in punch order");
-            CHECK(strcmp(r->comp[0], "V1") == 0 && strcmp(r->comp[7], "V8") == 0,
-                  "generic component names V1..V8");
+            /* CBAR force order of the DMAP guide (OEF record 4) */
+            static const char *const bar[8] = { "BM1A", "BM2A", "BM1B",
+                                                "BM2B", "TS1", "TS2", "AF",
+                                                "TRQ" };
+            int named = 0;
+            for (int c = 0; c < 8; c++)
+                named += strcmp(r->comp[c], bar[c]) == 0;
+            CHECK(named == 8, "CBAR force components named BM1A ... TRQ "
+                  "(%d of 8; first '%s')", named, r->comp[0]);
             /* mode id 2 is file mode index 2: value 300 + 10*el - c */
             CHECK(r->value[((size_t)1 * 2 + 1) * 8 + 5] == 300.0 + 10 - 5,
                   "force of element 3, mode 2, component 6");
@@ -233,6 +240,37 @@ static void test_fixture(void)
 }
 
 /* ---- typed by hand ---------------------------------------------------------- */
+
+/* Types whose layout the reader does not know, or a known type with
+ * another number of values, keep generic names V1..Vn. */
+static void test_generic_names(void)
+{
+    fill();
+    static const struct { int code; const char *name; int ncomp; } cs[2] = {
+        { 999, "WHATEVER", 8 }, /* no layout */
+        { 34, "BAR", 5 },       /* CBAR forces are 8 values */
+    };
+    for (int t = 0; t < 2; t++) {
+        fx_punch_set set = { 1, "GENERIC", 3, mode1, eig1, 3, pid1, ptype1,
+                             shape1, cs[t].code, cs[t].name, 2, eid1,
+                             cs[t].ncomp, force1 };
+        CHECK(fx_punch_write(path, &set, 1, NULL, 0) == 0, "punch written");
+        gm_file f;
+        gm_err e;
+        gm_err_clear(&e);
+        int st = gm_punch_read(path, NULL, &f, &e);
+        const gm_modeset *m = st ? NULL : gm_file_find_set(&f, 1);
+        const gm_elemres *r = m && m->nelemres == 1 ? &m->elemres[0] : NULL;
+        char last[8];
+        snprintf(last, sizeof last, "V%d", cs[t].ncomp);
+        CHECK(r && r->ncomp == cs[t].ncomp && strcmp(r->comp[0], "V1") == 0
+                  && strcmp(r->comp[r->ncomp - 1], last) == 0,
+              "%s (%d), %d values: generic names V1..V%d (%s)", cs[t].name,
+              cs[t].code, cs[t].ncomp, cs[t].ncomp, st ? e.msg : "read");
+        if (!st)
+            gm_file_free(&f);
+    }
+}
 
 static void test_hand(void)
 {
@@ -470,6 +508,7 @@ int main(void)
         check_skip_all("cannot create a temporary directory");
     snprintf(path, sizeof path, "%s/t.pch", dir);
     test_fixture();
+    test_generic_names();
     test_hand();
     test_fsi();
     test_bad();
