@@ -581,6 +581,9 @@ static int check_inputs(const gm_bound_lv *lv, const gm_bound_sc *sc,
         o->v0_rule != GM_V0_GIVEN)
         return gm_err_set(e, GMSS_E_ARG, "bound: v0 rule %d unknown",
                           (int)o->v0_rule);
+    if ((unsigned)o->rdd_rule > GM_RDD_MAX)
+        return gm_err_set(e, GMSS_E_ARG, "bound: interface acceleration "
+                          "rule %d unknown", (int)o->rdd_rule);
     if (o->v0_rule == GM_V0_GIVEN && !o->w1v0_given)
         return gm_err_set(e, GMSS_E_ARG, "bound: v0 rule GIVEN without the "
                           "omega1 v0l values (w1v0_given)");
@@ -1591,6 +1594,76 @@ static double frob(int32_t n, const double *A)
     return sqrt(sumsq((size_t)n * (size_t)n, A));
 }
 
+/* The interface acceleration of the LV loaded by the rigid mass M0,
+ * Rdd_i(t) = sum_l Psi_il Qdd_l(t) (method §2's recovered modes), and its
+ * peak max_t |Rdd_i(t)| over the samples with the time of the peak (the
+ * first sample holding it). */
+static void rdd_peak(const gm_bound_lv *lv, double *pk, double *tk)
+{
+    int32_t ni = lv->ni, L = lv->L;
+    for (int32_t i = 0; i < ni; i++)
+        pk[i] = tk[i] = 0;
+    for (int64_t k = 0; k < lv->nt; k++) {
+        double a[GM_PAIR_MAX_NI] = {0};
+        for (int32_t l = 0; l < L; l++) {
+            double q = lv->Qdd[(int64_t)l * lv->ld_mode + k * lv->ld_time];
+            const double *P = lv->Psi + (size_t)ni * l;
+            for (int32_t i = 0; i < ni; i++)
+                a[i] += P[i] * q;
+        }
+        for (int32_t i = 0; i < ni; i++)
+            if (fabs(a[i]) > pk[i]) {
+                pk[i] = fabs(a[i]);
+                tk[i] = (double)k * lv->dt;
+            }
+    }
+}
+
+/* Rdd_i of the truncation corrections for one case, by opts.rdd_rule. */
+static void rdd_of_case(const gm_bound_diag *d, gm_bound_rdd rule,
+                        gm_bound_comb lv_rule, double *out)
+{
+    const double *j = lv_rule == GM_COMB_ABS ? d->Rdd_abs : d->Rdd_rss;
+    for (int32_t i = 0; i < d->ni; i++)
+        out[i] = rule == GM_RDD_PEAK  ? d->Rdd_peak[i]
+                 : rule == GM_RDD_MAX ? fmax(j[i], d->Rdd_peak[i])
+                                      : j[i];
+}
+
+/* Warn where the smallest [J-41] value a case uses falls below the peak of
+ * the M0-loaded interface acceleration (bits in d->Rdd_below). */
+static void rdd_warn(gm_bound_diag *d, int32_t ncase,
+                     const gm_bound_case *cases, gm_bound_rdd rule,
+                     int used, const gm_log *log)
+{
+    static const char *const cn[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+    int any_rss = 0;
+    for (int32_t k = 0; k < ncase; k++)
+        any_rss |= cases[k].lv_rule != GM_COMB_ABS;
+    const double *j = any_rss ? d->Rdd_rss : d->Rdd_abs;
+    d->Rdd_below = 0;
+    for (int32_t i = 0; i < d->ni; i++) {
+        if (!(j[i] < d->Rdd_peak[i]))
+            continue;
+        d->Rdd_below |= 1 << i;
+        gm_logf(log, used ? GMSS_LOG_WARNING : GMSS_LOG_INFO,
+                "bound: interface acceleration component %d%s%s: the "
+                "[J-41] bound ||Psi_il omega1 v0l||_l (%s over l) = %.6g is "
+                "below the peak of the M0-loaded interface acceleration "
+                "max_t|sum_l Psi_il Qdd_l(t)| = %.6g (t = %.6g s); %s",
+                i + 1, d->ni == 6 ? " " : "", d->ni == 6 ? cn[i] : "",
+                any_rss ? "RSS" : "ABS", j[i], d->Rdd_peak[i],
+                d->Rdd_peak_t[i],
+                !used ? "not used (no truncation correction)"
+                : rule == GM_RDD_PEAK ? "the truncation corrections use "
+                                        "the peak"
+                : rule == GM_RDD_MAX ? "the truncation corrections use "
+                                       "the larger, the peak"
+                                     : "the truncation corrections use "
+                                       "the [J-41] value");
+    }
+}
+
 static void diag_fill(const bctx *c, gm_bound_diag *d)
 {
     int32_t L = c->L, S = c->S, ni = c->ni;
@@ -1625,6 +1698,7 @@ static void diag_fill(const bctx *c, gm_bound_diag *d)
         d->Rdd_abs[i] = ra;
         d->Rdd_rss[i] = sqrt(rr);
     }
+    rdd_peak(c->lv, d->Rdd_peak, d->Rdd_peak_t);
 }
 
 static void diag_warn(const gm_bound_diag *d, const gm_log *log)
@@ -1781,6 +1855,11 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         goto fail;
     diag_fill(&c, &d);
     diag_warn(&d, &o_in->log);
+    rdd_warn(&d, ncase, cases, o_in->rdd_rule,
+             o_in->truncation &&
+                 ((o_in->want_grids && sc->phi_R_pt) ||
+                  (o_in->want_members && sc->ltm_static)),
+             &o_in->log);
 
     /* pairs, tuning, combination per case; identical (form, tuning) reuse
      * the pair matrix of the first such case */
@@ -1841,9 +1920,7 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     }
     for (int32_t k = 0; k < ncase && !st; k++) {
         st = sc_multipliers(&c, &d.cd[k], qm + (size_t)S * k, &absr[k], e);
-        memcpy(Rdd[k], d.cd[k].cs.lv_rule == GM_COMB_ABS ? d.Rdd_abs
-                                                          : d.Rdd_rss,
-               sizeof Rdd[k]);
+        rdd_of_case(&d, o_in->rdd_rule, d.cd[k].cs.lv_rule, Rdd[k]);
     }
     if (st)
         goto fail;

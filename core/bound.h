@@ -47,7 +47,10 @@
  *      Truncation corrections [J-40], [J-43] (on by default when the data
  *      exist), with the interface acceleration bound [J-41]
  *          Rdd_i = || Psi_il omega1 v0l ||_l   (rigid l: Psi_il max|Qdd_l|)
- *      (RSS over l, ABS when the case's LV rule is ABS):
+ *      (RSS over l, ABS when the case's LV rule is ABS), or, by
+ *      opts.rdd_rule, the time-domain peak of the M0-loaded interface
+ *      acceleration max_t |sum_l Psi_il Qdd_l(t)| or the larger of the two
+ *      (gm_bound_rdd; a [J-41] value below that peak is a warning):
  *        acceleration  + || (phi_bR - sum_s phi_bs m_si) Rdd_i ||_i
  *                      (the bound is then the ABSOLUTE acceleration)
  *        member loads  + || (LTM_static - sum_s C_ab phi_bs m_si/omega_s^2)
@@ -160,6 +163,24 @@ typedef enum gm_bound_v0 {
                            [R-30, R-31] (v0fit.h) */
 } gm_bound_v0;
 
+/* The interface acceleration Rdd_i that multiplies the truncation residuals
+ * of step 6 (job [bounds] interface_acc).  Both values are always computed
+ * and reported in the diagnostics; this chooses the one used.
+ *   J41   || Psi_il omega1 v0l ||_l  [J-41] (rigid l: Psi_il max|Qdd_l|),
+ *         RSS over l, ABS when the case's LV rule is ABS: the equivalent-
+ *         impulse excitation level of each LV mode, combined (default);
+ *   PEAK  max_t | sum_l Psi_il Qdd_l(t) |: the peak interface acceleration
+ *         of the LV loaded by the RIGID mass M0 (method §2's recovered
+ *         modes and modal accelerations), the same for every case.  Not the
+ *         coupled system's interface acceleration: the new spacecraft's
+ *         dynamic feedback (CGW's Psi W1'', cgw.h) is not in it;
+ *   MAX   the larger of the two, per interface component and case. */
+typedef enum gm_bound_rdd {
+    GM_RDD_J41 = 0,
+    GM_RDD_PEAK = 1,
+    GM_RDD_MAX = 2
+} gm_bound_rdd;
+
 /* The launch vehicle side: L modes of the LV loaded by M0. */
 typedef struct gm_bound_lv {
     int32_t L, ni;          /* ni = 1 .. GM_PAIR_MAX_NI */
@@ -242,6 +263,8 @@ typedef struct gm_bound_opts {
                                  spectrum's grid (§3 residual peak; job
                                  [srs] pad_periods): 1 (default); 0 none.
                                  The D spectra always pad one period. */
+    gm_bound_rdd rdd_rule;    /* interface acceleration of the truncation
+                                 corrections: GM_RDD_J41 (default) */
 } gm_bound_opts;
 
 /* Per-case diagnostics. */
@@ -283,6 +306,14 @@ typedef struct gm_bound_diag {
     double *eff_cum_pct;      /* S x ni [s + S*i] cumulative % (Table 12) */
     double M_res[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI]; /* */
     double Rdd_rss[GM_PAIR_MAX_NI], Rdd_abs[GM_PAIR_MAX_NI]; /* [J-41] */
+    double Rdd_peak[GM_PAIR_MAX_NI];  /* max_t |sum_l Psi_il Qdd_l(t)|: the
+                                 M0-loaded LV's interface acceleration */
+    double Rdd_peak_t[GM_PAIR_MAX_NI];/* its time, s */
+    int32_t Rdd_below;        /* bit i set: the smallest [J-41] value a
+                                 case uses in component i (Rdd_rss when a
+                                 case combines over l by another rule than
+                                 ABS, else Rdd_abs) is below Rdd_peak[i]
+                                 (a warning through log names both) */
     int32_t nskipped;         /* non-linear components given no bound */
     char (*skipped)[2 * GM_NAME_MAX]; /* "CQUAD4 VONMISES1" ... */
     int32_t ncase;

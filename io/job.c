@@ -83,6 +83,7 @@ static const char *const names_rdamp[] = {"table", "energy", NULL};
 static const char *const names_route[] = {"forcing", "pencil", "approx1",
                                           "approx2", NULL};
 static const char *const names_v0[] = {"srs", "rigid", "interface", NULL};
+static const char *const names_iface_acc[] = {"j41", "peak", "max", NULL};
 static const char *const names_tuning[] = {"none", "local", "global", NULL};
 static const char *const names_form[] = {"paper", "exact", "srs-coupled",
                                          NULL};
@@ -133,6 +134,7 @@ static const keydef keys[] = {
     {JOB_K_WEIGHTS, SEC_BOUNDS, "weights", T_REAL_OR_FILE, 0, 1e6, OPEN_LO, NULL},
     {JOB_K_WEIGHTS_SC, SEC_BOUNDS, "weights_sc", T_REAL_OR_FILE, 0, 1e6, OPEN_LO, NULL},
     {JOB_K_TRUNCATION, SEC_BOUNDS, "truncation", T_BOOL, 0, 0, 0, NULL},
+    {JOB_K_INTERFACE_ACC, SEC_BOUNDS, "interface_acc", T_ENUM, 0, 0, 0, names_iface_acc},
     {JOB_K_THREADS, SEC_BOUNDS, "threads", T_INT, 0, 1024, 0, NULL},
 
     {JOB_K_DIR, SEC_OUTPUTS, "dir", T_OUTDIR, 0, 0, 0, NULL},
@@ -562,6 +564,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         j->weight_sc = -1;
         return set_path(c, k->name, &j->weights_sc_table, v, 1);
     case JOB_K_TRUNCATION: j->truncation = bv; break;
+    case JOB_K_INTERFACE_ACC: j->interface_acc = (job_iface_acc)ev; break;
     case JOB_K_THREADS: j->threads = (int)iv; break;
     case JOB_K_DIR: {
         char *p = resolve_path(j, v);
@@ -809,6 +812,7 @@ static void job_defaults(gm_job *j)
     j->weight = -1;
     j->weight_sc = -1;
     j->truncation = 1;
+    j->interface_acc = JOB_IFACE_ACC_MAX;
     j->threads = 0;
     j->op2 = 1;
     j->punch = 0;
@@ -1360,6 +1364,7 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
         fmt_real(b, cap, j->weight_sc);
         return b;
     case JOB_K_TRUNCATION: return j->truncation ? "on" : "off";
+    case JOB_K_INTERFACE_ACC: return names_iface_acc[j->interface_acc];
     case JOB_K_THREADS: snprintf(b, cap, "%d", j->threads); return b;
     case JOB_K_DIR: return j->out_dir;
     case JOB_K_BASENAME: return j->basename;
@@ -1400,6 +1405,8 @@ static const char *unused_reason(const gm_job *j, job_key k, char *b,
     case JOB_K_WEIGHTS_SC:
         return (j->combine_sc & JOB_COMBINE_WEIGHTED)
                    ? NULL : "not used: combine_sc is not 'weighted'";
+    case JOB_K_INTERFACE_ACC:
+        return j->truncation ? NULL : "not used: truncation = off";
     default:
         return NULL;
     }

@@ -15,7 +15,7 @@
  *   [srs]       damping, points, pad_periods
  *   [bounds]    form, v0, tuning, alpha_min, alpha_max, alpha_step,
  *               local_tolerance, combine_lv, combine_sc, weights,
- *               weights_sc, truncation, threads
+ *               weights_sc, truncation, interface_acc, threads
  *   [outputs]   dir, basename, op2, punch, hdf5, html, force
  *
  * Checking is complete at load time: unknown sections and keys, repeated
@@ -74,6 +74,12 @@ typedef enum job_v0 {
     JOB_V0_INTERFACE       /* from physical interface histories */
 } job_v0;
 
+typedef enum job_iface_acc {
+    JOB_IFACE_ACC_J41 = 0, /* ||Psi_il omega1 v0l||_l [J-41] */
+    JOB_IFACE_ACC_PEAK,    /* max_t |sum_l Psi_il Qdd_l(t)| (LV + M0) */
+    JOB_IFACE_ACC_MAX      /* the larger of the two */
+} job_iface_acc;
+
 typedef enum job_tuning {
     JOB_TUNING_NONE = 0,   /* default */
     JOB_TUNING_LOCAL,
@@ -117,7 +123,7 @@ typedef enum job_key {
     JOB_K_FORM, JOB_K_V0, JOB_K_TUNING, JOB_K_ALPHA_MIN, JOB_K_ALPHA_MAX,
     JOB_K_ALPHA_STEP, JOB_K_LOCAL_TOLERANCE, JOB_K_COMBINE_LV,
     JOB_K_COMBINE_SC, JOB_K_WEIGHTS, JOB_K_WEIGHTS_SC, JOB_K_TRUNCATION,
-    JOB_K_THREADS,
+    JOB_K_INTERFACE_ACC, JOB_K_THREADS,
     JOB_K_DIR, JOB_K_BASENAME, JOB_K_OP2, JOB_K_PUNCH, JOB_K_HDF5,
     JOB_K_HTML, JOB_K_FORCE,
     JOB_K_COUNT
@@ -184,6 +190,7 @@ typedef struct gm_job {
     char *weights_sc_table;    /* CSV freq_hz,weight or NULL: W_s(f_s) over
                                   spacecraft modes [R-40] */
     int truncation;            /* 1 on, 0 off */
+    job_iface_acc interface_acc; /* Rdd_i of the truncation corrections */
     int threads;               /* 0 = all cores */
 
     /* [outputs] */

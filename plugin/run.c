@@ -2216,6 +2216,9 @@ static int stage_bound(run_state *st, gm_err *e)
     }
     o.want_members = st->scm->nelemres > 0;
     o.truncation = c->truncation;
+    o.rdd_rule = c->interface_acc == JOB_IFACE_ACC_PEAK  ? GM_RDD_PEAK
+                 : c->interface_acc == JOB_IFACE_ACC_MAX ? GM_RDD_MAX
+                                                         : GM_RDD_J41;
     o.subcase0 = st->res.nset + 1;
     o.event = st->ev->name;
     o.max_threads = st->threads;
@@ -2238,6 +2241,45 @@ static int stage_bound(run_state *st, gm_err *e)
             "%.1f %% (first) .. %.1f %% (last component)",
             st->ev->name, st->ncase, d->L, d->nrigid, d->S, d->ni,
             100 * d->eff_frac[0], 100 * d->eff_frac[d->ni - 1]);
+    /* the interface acceleration of the truncation corrections (method
+       §8): the [J-41] values and the peak of the M0-loaded interface
+       acceleration sum_l Psi_il Qdd_l(t), per interface component */
+    {
+        static const char *const cn[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+        static const char *const rn[3] = {"j41", "peak", "max"};
+        const double *ar[4] = {d->Rdd_rss, d->Rdd_abs, d->Rdd_peak,
+                               d->Rdd_peak_t};
+        static const char *const an[4] = {"j41_rss", "j41_abs", "peak_m0",
+                                          "peak_m0_time"};
+        jb_printf(&st->js, "\"interface_acc\":{\"rule\":\"%s\","
+                  "\"components\":[", rn[c->interface_acc]);
+        for (int a = 0; a < d->ni; a++)
+            jb_printf(&st->js, "%s\"%s\"", a ? "," : "", cn[st->icomp[a]]);
+        jb_printf(&st->js, "]");
+        for (int q = 0; q < 4; q++) {
+            jb_printf(&st->js, ",\"%s\":[", an[q]);
+            for (int a = 0; a < d->ni; a++)
+                jb_printf(&st->js, "%s%.6g", a ? "," : "", ar[q][a]);
+            jb_printf(&st->js, "]");
+        }
+        jb_printf(&st->js, ",\"j41_below_peak\":[");
+        for (int a = 0, n = 0; a < d->ni; a++)
+            if (d->Rdd_below & (1 << a))
+                jb_printf(&st->js, "%s\"%s\"", n++ ? "," : "",
+                          cn[st->icomp[a]]);
+        jb_printf(&st->js, "]},");
+        char lb[512];
+        size_t n = 0;
+        for (int a = 0; a < d->ni && n < sizeof lb; a++)
+            n += (size_t)snprintf(lb + n, sizeof lb - n, "%s%s %.4g / %.4g",
+                                  a ? ", " : "", cn[st->icomp[a]],
+                                  d->Rdd_rss[a], d->Rdd_peak[a]);
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "bounds, event %s: interface acceleration of the truncation "
+                "corrections: interface_acc = %s; [J-41] RSS / peak of the "
+                "M0-loaded interface acceleration: %s", st->ev->name,
+                rn[c->interface_acc], lb);
+    }
     jb_printf(&st->js, "\"lv_rigid\":%d,\"cases\":[", d->nrigid);
     for (int k = 0; k < d->ncase; k++) {
         const gm_bound_case_diag *cd = &d->cd[k];

@@ -1547,6 +1547,146 @@ static void test_v0_padding(void)
     free(a);
 }
 
+/* ---- 9. interface acceleration of the truncation corrections ------------
+ * One interface component, L = 2 LV modes: a rigid mode with Qdd_0(t) = 1
+ * (t > 0) and an elastic 5 Hz mode with Qdd_1(t) = sin(2 pi 5 t), Psi =
+ * {0.8, -0.5}, dt = 1 ms.  Closed form: Rdd(t) = 0.8 - 0.5 sin(2 pi 5 t),
+ * peak 1.3 at t = 0.15 s (sample 150); [J-41] with omega1 v0 = g given:
+ * RSS sqrt(0.8^2 + (0.5 g)^2), ABS 0.8 + 0.5 g.  One spacecraft mode,
+ * points 1 (interface, phi = 0) and 2 (phi_T1 = 0.6), phi_R = 1 in T1,
+ * m_si = 0.5: the T1 residual r = 1 - 0.6 x 0.5 = 0.7, so the absolute
+ * acceleration bound is omega^2 0.6 Q_s + 0.7 Rdd at point 2 and Rdd at
+ * point 1. */
+typedef struct rdd_log {
+    int nwarn;
+    char last[1024];
+} rdd_log;
+
+static void rdd_log_fn(void *user, int level, const char *msg)
+{
+    rdd_log *w = user;
+    if (level == GMSS_LOG_WARNING && strstr(msg, "[J-41]")) {
+        w->nwarn++;
+        snprintf(w->last, sizeof w->last, "%s", msg);
+    }
+}
+
+static void test_interface_acc(void)
+{
+    enum { NT = 1001 };
+    static double a[2 * NT];
+    const double dt = 1e-3, f1 = 5.0;
+    for (int k = 0; k < NT; k++) {
+        a[0 + 2 * k] = k == 0 ? 0.0 : 1.0;
+        a[1 + 2 * k] = sin(TWO_PI * f1 * k * dt);
+    }
+    double Om[2] = {0, TWO_PI * f1}, xl[2] = {0.02, 0.02},
+           Psi[2] = {0.8, -0.5};
+    gm_bound_lv lv = {0};
+    lv.L = 2;
+    lv.ni = 1;
+    lv.Omega = Om;
+    lv.xi = xl;
+    lv.Psi = Psi;
+    lv.nt = NT;
+    lv.dt = dt;
+    lv.Qdd = a;
+    lv.ld_mode = 1;
+    lv.ld_time = 2;
+    double om = TWO_PI * 8, xs = 0.02, msi = 0.5, Mii = 1.0;
+    gm_modeset m;
+    memset(&m, 0, sizeof m);
+    m.nmode = 1;
+    m.mode = calloc(1, sizeof *m.mode);
+    m.npoint = 2;
+    m.point = calloc(2, sizeof *m.point);
+    m.point[0] = (gm_point){1, GM_POINT_GRID, 0};
+    m.point[1] = (gm_point){2, GM_POINT_GRID, 0};
+    m.shape = calloc(12, sizeof *m.shape);
+    m.shape[6 + 0] = 0.6;
+    double phiR[2 * 6] = {0};
+    phiR[0] = 1; /* point 1, T1 */
+    phiR[6] = 1; /* point 2, T1 */
+    gm_bound_sc sc = {0};
+    sc.S = 1;
+    sc.ni = 1;
+    sc.omega = &om;
+    sc.xi = &xs;
+    sc.m_si = &msi;
+    sc.M_ii = &Mii;
+    sc.modes = &m;
+    sc.phi_R_pt = phiR;
+    const gm_bound_case cs[2] = {
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_RSS, GM_COMB_RSS},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_RSS}};
+    const double peak = 1.3;
+    const double gv[2] = {0.1, 10.0}; /* [J-41] below / above the peak */
+    for (int gi = 0; gi < 2; gi++) {
+        double g = gv[gi], w1v0[2] = {0, g};
+        double j41[2] = {sqrt(0.64 + 0.25 * g * g), 0.8 + 0.5 * g};
+        double acc1[3][2], acc2[3][2], qs[3][2];
+        for (int rule = 0; rule < 3; rule++) {
+            gm_bound_opts o;
+            bound_opts_default(&o);
+            o.want_members = 0;
+            o.v0_rule = GM_V0_GIVEN;
+            o.w1v0_given = w1v0;
+            o.rdd_rule = (gm_bound_rdd)rule;
+            rdd_log wl = {0, ""};
+            o.log = (gm_log){rdd_log_fn, &wl};
+            gm_results r = {0};
+            gm_bound_diag d;
+            gm_err e = {0};
+            int st = bound_run(&lv, &sc, 2, cs, &o, &r, &d, &e);
+            CHECK(st == 0, "interface_acc: rule %d runs (%s)", rule,
+                  st ? e.msg : "ok");
+            if (st)
+                continue;
+            CHECK_REL(d.Rdd_peak[0], peak, 1e-14,
+                      "max_t|sum_l Psi_l Qdd_l(t)| = 0.8 + 0.5 (closed form)");
+            CHECK(fabs(d.Rdd_peak_t[0] - 0.15) < 1e-12,
+                  "its time 0.15 s (%.6g)", d.Rdd_peak_t[0]);
+            CHECK_REL(d.Rdd_rss[0], j41[0], 1e-14, "[J-41] RSS");
+            CHECK_REL(d.Rdd_abs[0], j41[1], 1e-14, "[J-41] ABS");
+            int below = j41[0] < peak;
+            CHECK(d.Rdd_below == below && wl.nwarn == below,
+                  "g = %g: [J-41] RSS %.6g %s the peak: bit %d, %d warning(s)"
+                  " (%s)", g, j41[0], below ? "below" : "above",
+                  d.Rdd_below, wl.nwarn, wl.last);
+            if (below)
+                CHECK(strstr(wl.last, "0.801561") && strstr(wl.last, "1.3") &&
+                          strstr(wl.last, "t = 0.15"),
+                      "the warning names both numbers and the time (%s)",
+                      wl.last);
+            for (int c = 0; c < 2; c++) {
+                const gm_gridres *ga = NULL;
+                for (int32_t q = 0; q < r.set[c].ngridres; q++)
+                    if (r.set[c].gridres[q].quantity == GM_QTY_ACCELERATION)
+                        ga = &r.set[c].gridres[q];
+                acc1[rule][c] = ga ? ga->value[0] : NAN;
+                acc2[rule][c] = ga ? ga->value[6] : NAN;
+                qs[rule][c] = d.cd[c].Q_s[0];
+            }
+            bound_diag_free(&d);
+            gm_results_free(&r);
+        }
+        for (int c = 0; c < 2; c++) {
+            double want[3] = {j41[c], peak, fmax(j41[c], peak)};
+            for (int rule = 0; rule < 3; rule++) {
+                CHECK_REL(acc1[rule][c], want[rule], 1e-13,
+                          "g = %g, LV %s, rule %d: acceleration bound at the "
+                          "interface = Rdd", g, c ? "ABS" : "RSS", rule);
+                CHECK_REL(acc2[rule][c],
+                          om * om * 0.6 * qs[rule][c] + 0.7 * want[rule],
+                          1e-12, "g = %g, LV %s, rule %d: at point 2 = "
+                          "omega^2 phi Q_s + 0.7 Rdd", g, c ? "ABS" : "RSS",
+                          rule);
+            }
+        }
+    }
+    gm_modeset_free(&m);
+}
+
 int main(void)
 {
     test_kernels();
@@ -1558,5 +1698,6 @@ int main(void)
     test_v0_padding();
     test_sample();
     test_robust();
+    test_interface_acc();
     return check_done();
 }

@@ -2232,6 +2232,65 @@ static void truncation_checks(void)
               "20 modes: correction with phi_R from K and M %.9g = with the "
               "geometric phi_R %.9g", t, tacc[1][0]);
     }
+    /* the interface acceleration of the corrections ([bounds]
+       interface_acc, default max): the summary's peak of the M0-loaded
+       interface acceleration max_t|sum_l Psi_il Qdd_l(t)| against CGW's
+       rigid-payload interface acceleration peaks (core/cgw forms Psi V1''
+       itself), the [J-41] values below it warned about, and the bound at
+       the interface grid = the rule's value */
+    {
+        static const char *const rule[3] = {"j41", "peak", "max"};
+        double pk[6] = {0}, cg[6] = {0}, jr[6] = {0};
+        for (int q = 0; q < 3; q++) {
+            char ra[64];
+            snprintf(ra, sizeof ra, "[bounds]|interface_acc|%s", rule[q]);
+            const char *const edits[4] = {
+                "[inputs]|spacecraft_modes|newsc_60.op2",
+                "[bounds]|form|paper", "[bounds]|combine_lv|rss",
+                q == 2 ? "[bounds]|truncation|on" : ra};
+            char base[32];
+            snprintf(base, sizeof base, "tr_iacc_%s", rule[q]);
+            rt_variant(dir, base, edits, 4, job, sizeof job);
+            snprintf(args, sizeof args, "verify '%s' --json", job);
+            rc = run(args);
+            const char *ia = strstr(out_, "\"interface_acc\":{");
+            const char *pm = ia ? strstr(ia, "\"peak_m0\":[") : NULL;
+            const char *jj = ia ? strstr(ia, "\"j41_rss\":[") : NULL;
+            const char *cw = strstr(out_, "\"rigid_payload_interface_accel_"
+                                          "peak\":[");
+            char want[64];
+            snprintf(want, sizeof want, "\"rule\":\"%s\"", rule[q]);
+            CHECK(rc == 0 && ia && pm && jj && cw && strstr(ia, want),
+                  "verify, interface_acc %s%s: summary has the interface "
+                  "acceleration block (%s)", rule[q],
+                  q == 2 ? " (the default)" : "", err_);
+            if (!(rc == 0 && ia && pm && jj && cw))
+                continue;
+            pm = strchr(pm, '[');
+            jj = strchr(jj, '[');
+            cw = strchr(cw, '[');
+            double wcg = 0;
+            for (int i = 0; i < 6; i++) {
+                pk[i] = strtod(pm + 1, (char **)&pm);
+                jr[i] = strtod(jj + 1, (char **)&jj);
+                cg[i] = strtod(cw + 1, (char **)&cw);
+                wcg = fmax(wcg, fabs(pk[i] - cg[i]) / fmax(cg[0], 1e-300));
+            }
+            CHECK(wcg < 1e-5,
+                  "peak of sum_l Psi_il Qdd_l(t) T1..R3 %.6g %.6g %.6g %.6g "
+                  "%.6g %.6g = CGW's rigid-payload interface peaks %.6g "
+                  "%.6g %.6g %.6g %.6g %.6g (%.1e of T1)", pk[0], pk[1],
+                  pk[2], pk[3], pk[4], pk[5], cg[0], cg[1], cg[2], cg[3],
+                  cg[4], cg[5], wcg);
+            CHECK(strstr(ia, "\"j41_below_peak\":[\"T3\",\"R2\"]") &&
+                      jr[2] < pk[2] && jr[4] < pk[4] &&
+                      strstr(err_, "component 3 T3: the [J-41] bound") &&
+                      strstr(err_, "component 5 R2: the [J-41] bound"),
+                  "[J-41] RSS T3 %.4g < %.4g and R2 %.4g < %.4g: listed in "
+                  "the summary and warned about with both numbers", jr[2],
+                  pk[2], jr[4], pk[4]);
+        }
+    }
     /* truncation = off: no correction even with the data */
     {
         const char *const edits[4] = {"[inputs]|spacecraft_modes|newsc_10.op2",
