@@ -725,6 +725,107 @@ static int build_spacecraft(gm_sample *s, gm_err *e)
     return GMSS_OK;
 }
 
+/* The LTM run of the new spacecraft (method §1.4), what a NASTRAN SOL 101
+ * of the cantilevered spacecraft with one static subcase per interface
+ * direction gives: subcase j (1..6 = T1..R3) carries the inertial loads of
+ * a unit interface acceleration in +j, -(M_oo phi_R + M_oi) e_j (the
+ * rigid-body acceleration field [phi_R; I] e_j), solved on the sample's own
+ * K_oo (dense LU, not the modes): u_o = -K_oo^-1 (M_oo phi_R + M_oi) e_j;
+ * the CBAR forces of u by sample_cbar_force, the displacements at every SC
+ * grid (the interface 116 fixed: zero). */
+static int build_ltm(gm_sample *s, gm_err *e)
+{
+    const gm_cantilever *c = &s->sc_cant;
+    const gm_stick *sc = &s->newsc;
+    int no = c->no, n = sc->ndof, np = GM_SAMPLE_SC_NODES;
+    double *K = gm_calloc_array((size_t)no * no, sizeof *K);
+    double *B = gm_calloc_array((size_t)no * 6, sizeof *B);
+    gm_lapack_int *ip = gm_calloc_array((size_t)no, sizeof *ip);
+    int rc = GMSS_OK;
+    if (!K || !B || !ip) {
+        rc = gm_err_set(e, GMSS_E_NOMEM, "sample: out of memory (LTM)");
+        goto done;
+    }
+    for (int j = 0; j < no; j++)
+        for (int i = 0; i < no; i++)
+            K[i + (size_t)no * j] =
+                sc->K[c->idof_o[i] + (size_t)n * c->idof_o[j]];
+    for (int a = 0; a < 6; a++) /* interface DOFs are 0..5 of the frame */
+        for (int i = 0; i < no; i++) {
+            double v = sc->M[c->idof_o[i] + (size_t)n * a];
+            for (int j = 0; j < no; j++)
+                v += sc->M[c->idof_o[i] + (size_t)n * c->idof_o[j]] *
+                     c->phi_R[j + (size_t)no * a];
+            B[i + (size_t)no * a] = -v; /* inertial load of +1 along a */
+        }
+    gm_lapack_int N = no, six = 6, info = 0;
+    dgesv_(&N, &six, K, &N, ip, B, &N, &info);
+    if (info) {
+        rc = gm_err_set(e, GMSS_E_NUMERIC, "sample: LTM static solution: "
+                        "K_oo singular (dgesv info %d)", (int)info);
+        goto done;
+    }
+    static const char *const dir[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+    static const char *const CB[8] = {"BM1A", "BM2A", "BM1B", "BM2B",
+                                      "TS1",  "TS2",  "AF",   "TRQ"};
+    int ne = GM_SAMPLE_SC_ELEMS;
+    for (int a = 0; a < 6 && !rc; a++) {
+        gm_resultset *rs = gm_results_add_set(&s->sc_ltm, e);
+        gm_gridres *g = rs ? gm_resultset_add_gridres(rs, e) : NULL;
+        gm_elemres *er = g ? gm_resultset_add_elemres(rs, e) : NULL;
+        if (!er) {
+            rc = gm_err_prefix(e, "sample: LTM: ");
+            break;
+        }
+        rs->subcase = a + 1;
+        snprintf(rs->title, sizeof rs->title, "GMSS SAMPLE NEW SPACECRAFT "
+                 "LTM (CANTILEVERED AT GRID 116)");
+        snprintf(rs->subtitle, sizeof rs->subtitle, "UNIT INTERFACE "
+                 "ACCELERATION +%s: INERTIAL LOADS -M PHI_R", dir[a]);
+        snprintf(rs->label, sizeof rs->label, "SUBCASE %d = INTERFACE "
+                 "COMPONENT %d", a + 1, a + 1);
+        g->quantity = GM_QTY_DISPLACEMENT;
+        g->npoint = np;
+        g->point = gm_calloc_array((size_t)np, sizeof *g->point);
+        g->value = gm_calloc_array((size_t)np * 6, sizeof *g->value);
+        snprintf(er->table, sizeof er->table, "OEF1X");
+        snprintf(er->etype, sizeof er->etype, "CBAR");
+        er->etype_code = 34;
+        er->kind = GM_RES_FORCE;
+        er->ncomp = 8;
+        er->nitem = ne;
+        er->nmode = 1;
+        er->comp = gm_calloc_array(8, sizeof *er->comp);
+        er->eid = gm_calloc_array((size_t)ne, sizeof *er->eid);
+        er->sub = gm_calloc_array((size_t)ne, sizeof *er->sub);
+        er->value = gm_calloc_array((size_t)ne * 8, sizeof *er->value);
+        if (!g->point || !g->value || !er->comp || !er->eid || !er->sub ||
+            !er->value) {
+            rc = gm_err_set(e, GMSS_E_NOMEM, "sample: out of memory (LTM)");
+            break;
+        }
+        for (int p = 0; p < np; p++)
+            g->point[p] = s->sc_modes.point[p];
+        for (int i = 0; i < no; i++) /* node-major SC DOF, node 0 = 116 */
+            g->value[c->idof_o[i]] = B[i + (size_t)no * a];
+        for (int k = 0; k < 8; k++)
+            snprintf(er->comp[k], GM_NAME_MAX, "%s", CB[k]);
+        for (int j = 0; j < ne; j++) {
+            const gm_sample_elem *el = &s->sc_elem[j];
+            double ue[12];
+            er->eid[j] = el->eid;
+            memcpy(ue, g->value + (size_t)el->a * 6, 6 * sizeof *ue);
+            memcpy(ue + 6, g->value + (size_t)el->b * 6, 6 * sizeof *ue);
+            sample_cbar_force(el, ue, er->value + (size_t)j * 8);
+        }
+    }
+done:
+    free(K);
+    free(B);
+    free(ip);
+    return rc;
+}
+
 /* Thrust transient at the engine grid, basic frame (see sample.h). */
 static void event_load(const gm_sample_opts *o, double t, double *F)
 {
@@ -1054,6 +1155,7 @@ void sample_free(gm_sample *s)
     cantilever_free(&s->dummy_cant);
     cantilever_free(&s->sc_cant);
     gm_modeset_free(&s->sc_modes);
+    gm_results_free(&s->sc_ltm);
     gm_table *t[] = {&s->event_force, &s->event_qddot, &s->event_q,
                      &s->event_qdot, &s->comp_summary, &s->dummy_modes,
                      &s->dummy_mass, &s->sc_modes_tab, &s->sc_mass,
@@ -1235,6 +1337,8 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
         rc = build_composite(out, e);
     if (!rc)
         rc = build_spacecraft(out, e);
+    if (!rc)
+        rc = build_ltm(out, e);
     if (!rc)
         rc = build_event(out, nt, e);
     if (!rc)

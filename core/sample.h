@@ -173,6 +173,14 @@ typedef struct gm_sample {
     gm_cantilever sc_cant;      /* all 60 modes */
     gm_modeset sc_modes;        /* shapes at grids 116, 301..310 + CBAR
                                    element forces per mode (elemres[0]) */
+    gm_results sc_ltm;          /* the LTM run of the new SC (method §1.4):
+                                   6 static result sets, subcase j (1..6 =
+                                   T1..R3) under the inertial loads
+                                   -(M_oo phi_R + M_oi) e_j of a unit
+                                   interface acceleration in +j (K_oo
+                                   solve, not the modes): displacements at
+                                   116, 301..310 and the CBAR forces, the
+                                   layout of sc_modes */
 
     /* ---- event and composite modal response (tables: column 0 "time") */
     gm_table event_force;    /* time, F_T1, F_T2, F_T3 at the engine grid */

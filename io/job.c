@@ -62,7 +62,8 @@ typedef enum ktype {
     T_COMPS,         /* interface components: digits 1..6, no repeats */
     T_M0,            /* zero | dummy | FILE */
     T_REAL_OR_FILE,  /* a number in range, or a FILE */
-    T_REAL_OR_WORD   /* names[0] (e.g. "spacecraft"), or a number in range */
+    T_REAL_OR_WORD,  /* names[0] (e.g. "spacecraft"), or a number in range */
+    T_INTLIST        /* comma list of 1..6 distinct integers in [lo, hi] */
 } ktype;
 
 /* open: bit 0 = lower bound excluded, bit 1 = upper bound excluded */
@@ -111,6 +112,9 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_RIGID_MASS, SEC_INPUTS, "spacecraft_rigid_mass", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_K, SEC_INPUTS, "spacecraft_k", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_M, SEC_INPUTS, "spacecraft_m", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_LTM, SEC_INPUTS, "spacecraft_ltm", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_LTM_SUBCASES, SEC_INPUTS, "spacecraft_ltm_subcases", T_INTLIST, 1, 99999999, 0, NULL},
+    {JOB_K_SPACECRAFT_LTM_ACCEL, SEC_INPUTS, "spacecraft_ltm_accel", T_REAL, -1e30, 1e30, 0, NULL},
 
     {JOB_K_M0, SEC_RECOVERY, "m0", T_M0, 0, 0, 0, names_m0},
     {JOB_K_RECOVERED_DAMPING, SEC_RECOVERY, "recovered_damping", T_ENUM, 0, 0, 0, names_rdamp},
@@ -481,6 +485,47 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
                             dv, buf);
         }
         break;
+    case T_INTLIST: {
+        int *dst = j->ltm_subcases, n = 0;
+        const char *p = v;
+        for (;;) {
+            while (*p == ' ' || *p == '\t')
+                p++;
+            const char *q = p;
+            while (*q && *q != ',')
+                q++;
+            const char *r = q;
+            while (r > p && (r[-1] == ' ' || r[-1] == '\t'))
+                r--;
+            char item[32];
+            if (r == p || (size_t)(r - p) >= sizeof item)
+                return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s': %s item "
+                                "in the list", v, r == p ? "empty" : "a long");
+            memcpy(item, p, (size_t)(r - p));
+            item[r - p] = '\0';
+            if (parse_long(item, &iv) != 0)
+                return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is not an "
+                                "integer", item);
+            if (!in_range(k, (double)iv)) {
+                range_text(k, buf, sizeof buf);
+                return ctx_fail(c, GMSS_E_ARG, k->name, "%lld is outside %s",
+                                iv, buf);
+            }
+            if (n >= 6)
+                return ctx_fail(c, GMSS_E_ARG, k->name, "'%s': more than 6 "
+                                "subcases (one per interface component)", v);
+            for (int a = 0; a < n; a++)
+                if (dst[a] == (int)iv)
+                    return ctx_fail(c, GMSS_E_ARG, k->name, "subcase %lld "
+                                    "is listed twice", iv);
+            dst[n++] = (int)iv;
+            if (!*q)
+                break;
+            p = q + 1;
+        }
+        j->n_ltm_subcases = n;
+        break;
+    }
     case T_REAL_OR_WORD:
         ev = name_index(k->names, v, strlen(v));
         if (ev < 0) {
@@ -515,6 +560,15 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_SPACECRAFT_RIGID_MASS: return set_path(c, k->name, &j->spacecraft_rigid_mass, v, 1);
     case JOB_K_SPACECRAFT_K: return set_path(c, k->name, &j->spacecraft_k, v, 1);
     case JOB_K_SPACECRAFT_M: return set_path(c, k->name, &j->spacecraft_m, v, 1);
+    case JOB_K_SPACECRAFT_LTM: return set_path(c, k->name, &j->spacecraft_ltm, v, 1);
+    case JOB_K_SPACECRAFT_LTM_SUBCASES: break; /* stored above */
+    case JOB_K_SPACECRAFT_LTM_ACCEL:
+        if (dv == 0)
+            return ctx_fail(c, GMSS_E_ARG, k->name, "must not be 0 (the "
+                            "interface acceleration each LTM subcase stands "
+                            "for)");
+        j->ltm_accel = dv;
+        break;
     case JOB_K_M0:
         if (ev >= 0) {
             j->m0 = ev == 0 ? JOB_M0_ZERO : JOB_M0_DUMMY;
@@ -813,6 +867,7 @@ static void job_defaults(gm_job *j)
     j->weight_sc = -1;
     j->truncation = 1;
     j->interface_acc = JOB_IFACE_ACC_MAX;
+    j->ltm_accel = 1;
     j->threads = 0;
     j->op2 = 1;
     j->punch = 0;
@@ -873,6 +928,24 @@ static int job_check(job_ctx *c)
                                           : JOB_K_SPACECRAFT_M;
         return key_fail(c, k, GMSS_E_ARG, "spacecraft_k and spacecraft_m "
                         "go together");
+    }
+    static const job_key ltm_keys[] = {JOB_K_SPACECRAFT_LTM_SUBCASES,
+                                       JOB_K_SPACECRAFT_LTM_ACCEL};
+    for (size_t i = 0; i < 2; i++)
+        if (L[ltm_keys[i]] && !L[JOB_K_SPACECRAFT_LTM])
+            return key_fail(c, ltm_keys[i], GMSS_E_ARG, "applies only with "
+                            "spacecraft_ltm (the static LTM file)");
+    if (L[JOB_K_SPACECRAFT_LTM_SUBCASES] &&
+        j->n_ltm_subcases != j->n_interface)
+        return key_fail(c, JOB_K_SPACECRAFT_LTM_SUBCASES, GMSS_E_ARG,
+                        "%d subcases for %d interface components (give one "
+                        "per component of interface_components, in "
+                        "ascending component order T1 .. R3)", j->n_ltm_subcases, j->n_interface);
+    if (!L[JOB_K_SPACECRAFT_LTM_SUBCASES]) {
+        int n = 0;
+        for (int q = 0; q < 6; q++)
+            if (j->interface_components & (1u << q))
+                j->ltm_subcases[n++] = q + 1;
     }
     if (L[JOB_K_COMPOSITE_TABLE] && L[JOB_K_COMPOSITE_DAMPING])
         return key_fail(c, JOB_K_COMPOSITE_DAMPING, GMSS_E_ARG, "contradicts "
@@ -1190,6 +1263,7 @@ void job_free(gm_job *job)
         &job->composite_table, &job->dummy_modes, &job->dummy_rigid_mass,
         &job->spacecraft_modes, &job->spacecraft_table,
         &job->spacecraft_rigid_mass, &job->spacecraft_k, &job->spacecraft_m,
+        &job->spacecraft_ltm,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
         &job->weights_sc_table,
         &job->out_dir, &job->basename,
@@ -1322,6 +1396,19 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_SPACECRAFT_RIGID_MASS: return j->spacecraft_rigid_mass;
     case JOB_K_SPACECRAFT_K: return j->spacecraft_k;
     case JOB_K_SPACECRAFT_M: return j->spacecraft_m;
+    case JOB_K_SPACECRAFT_LTM: return j->spacecraft_ltm;
+    case JOB_K_SPACECRAFT_LTM_SUBCASES: {
+        size_t n = 0;
+        b[0] = '\0';
+        for (int a = 0; a < j->n_interface && a < 6 && n < cap; a++) {
+            int w = snprintf(b + n, cap - n, "%s%d", a ? "," : "",
+                             j->ltm_subcases[a]);
+            if (w > 0)
+                n += (size_t)w;
+        }
+        return b;
+    }
+    case JOB_K_SPACECRAFT_LTM_ACCEL: fmt_real(b, cap, j->ltm_accel); return b;
     case JOB_K_M0: return j->m0 == JOB_M0_FILE ? j->m0_path : job_m0_name(j->m0);
     case JOB_K_RECOVERED_DAMPING: return names_rdamp[j->recovered_damping];
     case JOB_K_LV_DAMPING:
@@ -1407,6 +1494,8 @@ static const char *unused_reason(const gm_job *j, job_key k, char *b,
                    ? NULL : "not used: combine_sc is not 'weighted'";
     case JOB_K_INTERFACE_ACC:
         return j->truncation ? NULL : "not used: truncation = off";
+    case JOB_K_SPACECRAFT_LTM_SUBCASES: case JOB_K_SPACECRAFT_LTM_ACCEL:
+        return j->spacecraft_ltm ? NULL : "not used: no spacecraft_ltm";
     default:
         return NULL;
     }

@@ -9,7 +9,8 @@
  *               composite_damping, interface_grid, interface_components,
  *               dummy_modes, dummy_rigid_mass, spacecraft_modes,
  *               spacecraft_subcase, spacecraft_table, spacecraft_rigid_mass,
- *               spacecraft_k, spacecraft_m
+ *               spacecraft_k, spacecraft_m, spacecraft_ltm,
+ *               spacecraft_ltm_subcases, spacecraft_ltm_accel
  *   [event NAME] qddot, q, qdot            (one section per event, >= 1)
  *   [recovery]  m0, recovered_damping, lv_damping, route, rigid_threshold_hz
  *   [srs]       damping, points, pad_periods
@@ -117,6 +118,8 @@ typedef enum job_key {
     JOB_K_DUMMY_MODES, JOB_K_DUMMY_RIGID_MASS, JOB_K_SPACECRAFT_MODES,
     JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_TABLE,
     JOB_K_SPACECRAFT_RIGID_MASS, JOB_K_SPACECRAFT_K, JOB_K_SPACECRAFT_M,
+    JOB_K_SPACECRAFT_LTM, JOB_K_SPACECRAFT_LTM_SUBCASES,
+    JOB_K_SPACECRAFT_LTM_ACCEL,
     JOB_K_M0, JOB_K_RECOVERED_DAMPING, JOB_K_LV_DAMPING, JOB_K_ROUTE,
     JOB_K_RIGID_THRESHOLD_HZ,
     JOB_K_SRS_DAMPING, JOB_K_SRS_POINTS, JOB_K_SRS_PAD_PERIODS,
@@ -156,6 +159,19 @@ typedef struct gm_job {
     char *spacecraft_rigid_mass; /* CSV 6x6: required unless K and M given */
     char *spacecraft_k;        /* matrix file (OP4/OP2/punch DMIG) or NULL */
     char *spacecraft_m;        /* given together with spacecraft_k */
+    /* LTM_static (method §1.4, §8): static element results of the
+       cantilevered spacecraft under unit interface accelerations, one
+       static subcase per interface component (NULL = none) */
+    char *spacecraft_ltm;
+    int ltm_subcases[6];       /* subcase of the a-th chosen interface
+                                  component, ascending (T1 .. R3); default:
+                                  the component number itself */
+    int n_ltm_subcases;        /* entries given (0: the default) */
+    double ltm_accel;          /* interface acceleration each subcase
+                                  stands for, signed, model units (1): the
+                                  file holds the response to the inertial
+                                  loads -M phi_R ltm_accel, so LTM_static =
+                                  -(file) / ltm_accel */
 
     size_t n_events;           /* >= 1 */
     gm_job_event *events;

@@ -110,5 +110,16 @@ int sample_write(const gm_sample *s, const char *dir, gm_err *e)
     if (!rc)
         rc = put_pch(dir, "newsc_modes.pch", &s->sc_modes,
                      "NEW SPACECRAFT CANTILEVERED AT GRID 116", e);
+    /* the LTM run (method §1.4): one static subcase per interface
+       direction, the [inputs] spacecraft_ltm of sample.ini */
+    if (!rc) {
+        char path[1024];
+        rc = path_in(path, sizeof path, dir, "newsc_ltm.pch", e);
+        gm_punch_write_opts o;
+        punch_write_opts_default(&o);
+        o.digits = GM_SAMPLE_PUNCH_DIGITS;
+        if (!rc)
+            rc = punch_write_results(&s->sc_ltm, path, &o, e);
+    }
     return rc;
 }

@@ -67,8 +67,8 @@ static int line_of(const char *text, const char *needle)
 static const char *const sample_files[] = {
     "composite_modes.pch", "composite_modes.csv", "dummy_modes.csv",
     "dummy_rigid_mass.csv", "newsc_modes.pch", "newsc_modes.csv",
-    "newsc_rigid_mass.csv", "event_qddot.csv", "event_q.csv",
-    "event_qdot.csv", NULL
+    "newsc_rigid_mass.csv", "newsc_ltm.pch", "event_qddot.csv",
+    "event_q.csv", "event_qdot.csv", NULL
 };
 
 static int same_str(const char *a, const char *b)
@@ -95,6 +95,9 @@ static int same_job(const gm_job *a, const gm_job *b)
         same_str(a->spacecraft_rigid_mass, b->spacecraft_rigid_mass) &&
         same_str(a->spacecraft_k, b->spacecraft_k) &&
         same_str(a->spacecraft_m, b->spacecraft_m) &&
+        same_str(a->spacecraft_ltm, b->spacecraft_ltm) &&
+        !memcmp(a->ltm_subcases, b->ltm_subcases, sizeof a->ltm_subcases) &&
+        a->ltm_accel == b->ltm_accel &&
         a->n_events == b->n_events && a->m0 == b->m0 &&
         same_str(a->m0_path, b->m0_path) &&
         a->recovered_damping == b->recovered_damping &&
@@ -177,6 +180,17 @@ static void test_sample(void)
           j.line[JOB_K_INTERFACE_GRID]);
     CHECK(strcmp(j.basename, "gmss_sample") == 0 && j.force == 1,
           "outputs basename/force");
+    snprintf(want, sizeof want, "%s/newsc_ltm.pch", dir);
+    CHECK(j.spacecraft_ltm && strcmp(j.spacecraft_ltm, want) == 0 &&
+              j.ltm_accel == 1 && j.n_ltm_subcases == 0,
+          "spacecraft_ltm resolved, spacecraft_ltm_accel defaults to 1");
+    {
+        int ok = 1;
+        for (int a = 0; a < 6; a++)
+            ok &= j.ltm_subcases[a] == a + 1;
+        CHECK(ok, "spacecraft_ltm_subcases default: subcase c for "
+              "component c (1..6)");
+    }
 
     /* effective settings */
     size_t need = job_print_effective(&j, NULL, 0);
@@ -387,6 +401,17 @@ static const ecase cases[] = {
     {1, "interface_components = 112\n", NULL, GMSS_E_FORMAT, "interface_components", 0, "listed twice"},
     {1, "interface_grid = 0\n", "interface_grid", GMSS_E_ARG, "interface_grid = 0", 0, "outside [1, 999999999]"},
     {1, "spacecraft_k = k.op4\n", NULL, GMSS_E_ARG, "spacecraft_k", 0, "go together"},
+    {1, "spacecraft_ltm = nofile.op2\n", NULL, GMSS_E_IO, "spacecraft_ltm", 0, "[inputs] spacecraft_ltm: input file"},
+    {1, "spacecraft_ltm_subcases = 1,2,3,4,5,6\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "applies only with spacecraft_ltm"},
+    {1, "spacecraft_ltm_accel = 9.81\n", NULL, GMSS_E_ARG, "spacecraft_ltm_accel", 0, "applies only with spacecraft_ltm"},
+    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,3\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "3 subcases for 6 interface components"},
+    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,3,4,5,5\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "subcase 5 is listed twice"},
+    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,x,4,5,6\n", NULL, GMSS_E_FORMAT, "spacecraft_ltm_subcases", 0, "'x' is not an integer"},
+    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,,4,5,6\n", NULL, GMSS_E_FORMAT, "spacecraft_ltm_subcases", 0, "empty item"},
+    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 0,2,3,4,5,6\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "0 is outside [1, 99999999]"},
+    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,3,4,5,6,7\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "more than 6"},
+    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_accel = 0\n", NULL, GMSS_E_ARG, "spacecraft_ltm_accel", 0, "must not be 0"},
+    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_accel = -9.80665\ninterface_components = 135\nspacecraft_ltm_subcases = 11, 13 ,15\n", "title", GMSS_E_OK_MARK, NULL, -1, NULL},
     {1, "", "spacecraft_rigid_mass", GMSS_E_FORMAT, "[inputs]", 0, "spacecraft_rigid_mass: required key missing"},
     {1, "", "composite_modes", GMSS_E_FORMAT, "[inputs]", 0, "[inputs] composite_modes: required key missing"},
     {1, "dummy_modes = missing.csv\n", "dummy_modes", GMSS_E_IO, "missing.csv", 0, "[inputs] dummy_modes: input file"},

@@ -14,6 +14,7 @@
 #include "lapack.h"
 #include "csv.h"
 #include "csv_write.h"
+#include "detect.h"
 #include "punch_write.h"
 #include "sample.h"
 #include "sample_write.h"
@@ -491,6 +492,84 @@ static void test_files(const gm_sample *s, const char *dir)
     CHECK(access(path, F_OK) != 0, "no .part file left");
 }
 
+/* ---- 6b. the LTM run (method §1.4) ------------------------------------------
+ * The sample's static solution u = -K_oo^-1 (M_oo phi_R + M_oi) e_j (a
+ * linear solve) against an independent route, the modal completeness
+ * identity over all 60 mass-normalised modes:
+ *   K_oo^-1 (M_oo phi_R + M_oi) = sum_s phi_s m_si / omega_s^2,
+ * for the displacements and the CBAR forces (C phi_s: the per-mode element
+ * forces of sc_modes); then newsc_ltm.pch read back by io/punch.c. */
+static void test_ltm(const gm_sample *s, const char *dir)
+{
+    const gm_cantilever *c = &s->sc_cant;
+    const gm_modeset *m = &s->sc_modes;
+    const gm_elemres *F = &m->elemres[0];
+    int S = c->nmode, np = m->npoint;
+    size_t nrow = (size_t)F->nitem * F->ncomp;
+    CHECK(s->sc_ltm.nset == 6, "LTM: 6 static subcases (%d)", s->sc_ltm.nset);
+    double ef = 0, eu = 0, bf = 0, bu = 0;
+    for (int a = 0; a < 6 && s->sc_ltm.nset == 6; a++) {
+        const gm_resultset *rs = &s->sc_ltm.set[a];
+        const gm_elemres *x = &rs->elemres[0];
+        const gm_gridres *g = &rs->gridres[0];
+        CHECK(rs->subcase == a + 1 && rs->nelemres == 1 &&
+                  rs->ngridres == 1 && x->nitem == F->nitem &&
+                  x->ncomp == F->ncomp && g->npoint == np,
+              "LTM subcase %d: CBAR forces and displacements in the modal "
+              "layout", a + 1);
+        for (size_t k = 0; k < nrow; k++) {
+            double v = 0;
+            for (int q = 0; q < S; q++)
+                v += F->value[(size_t)q * nrow + k] *
+                     c->m_di[q + (size_t)S * a] / c->lambda[q];
+            ef = fmax(ef, fabs(x->value[k] + v)); /* file = -LTM_static */
+            bf = fmax(bf, fabs(v));
+        }
+        for (size_t k = 0; k < (size_t)np * 6; k++) {
+            double v = 0;
+            for (int q = 0; q < S; q++)
+                v += m->shape[(size_t)q * np * 6 + k] *
+                     c->m_di[q + (size_t)S * a] / c->lambda[q];
+            eu = fmax(eu, fabs(g->value[k] + v));
+            bu = fmax(bu, fabs(v));
+        }
+    }
+    CHECK(ef <= 1e-8 * bf && eu <= 1e-8 * bu && bf > 0,
+          "LTM (K_oo solve) = -sum over all %d modes of C phi_s m_si / "
+          "omega_s^2: forces %.2e of %.4g N, displacements %.2e of %.4g m",
+          S, ef, bf, eu, bu);
+    /* the file, through the project's punch reader */
+    char path[2048];
+    snprintf(path, sizeof path, "%s/newsc_ltm.pch", dir);
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_results = 1;
+    gm_file f;
+    gm_err e = {0};
+    int rc = gm_read_any(path, &o, &f, &e);
+    const gm_results *rr = rc == 0 ? f.results : NULL;
+    CHECK(rr && rr->nset == 6, "newsc_ltm.pch: 6 static subcases (%s)",
+          rc ? e.msg : "");
+    double err = 0;
+    for (int a = 0; rr && rr->nset == 6 && a < 6; a++) {
+        const gm_resultset *rs = gm_results_find_set(rr, a + 1);
+        const gm_elemres *x = rs && rs->nelemres == 1 ? &rs->elemres[0]
+                                                      : NULL;
+        const gm_elemres *w = &s->sc_ltm.set[a].elemres[0];
+        if (!x || x->nitem != w->nitem || x->ncomp != w->ncomp) {
+            err = INFINITY;
+            break;
+        }
+        double big = maxabs(w->value, nrow);
+        for (size_t k = 0; k < nrow; k++)
+            err = fmax(err, fabs(x->value[k] - w->value[k]) / big);
+    }
+    CHECK(err < 1e-8, "newsc_ltm.pch CBAR forces = in-memory (rel %.2g)",
+          err);
+    if (rc == 0)
+        gm_file_free(&f);
+}
+
 /* ---- 7. writers' error paths ------------------------------------------------ */
 static void test_writer_errors(const char *dir)
 {
@@ -782,6 +861,8 @@ int main(void)
     test_equilibrium(&s, s.sc_cant.nmode - 1);
     if (rc == 0)
         test_files(&s, dir);
+    if (rc == 0)
+        test_ltm(&s, dir);
     test_writer_errors(dir);
     test_variants(&s);
 
@@ -800,7 +881,7 @@ int main(void)
         "ref_lv_m0_dummy.csv", "ref_lv_m0_zero.csv",
         "ref_coupled_qs_peaks.csv", "ref_coupled_member_peaks.csv",
         "ref_coupled_iface_accel.csv", "composite_modes.pch",
-        "newsc_modes.pch"};
+        "newsc_modes.pch", "newsc_ltm.pch"};
     char path[2048];
     int missing = 0;
     for (size_t k = 0; k < sizeof files / sizeof files[0]; k++) {
