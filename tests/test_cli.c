@@ -2173,11 +2173,12 @@ static void truncation_checks(void)
               "spacecraft modes 1..%d with geometry written as OP2", keep[t]);
         snprintf(ed[0], sizeof ed[0], "[inputs]|spacecraft_modes|newsc_%d.op2",
                  keep[t]);
-        const char *const edits[3] = {ed[0], "[bounds]|form|paper",
-                                      "[bounds]|combine_lv|rss"};
+        const char *const edits[4] = {ed[0], "[bounds]|form|paper",
+                                      "[bounds]|combine_lv|rss",
+                                      "[inputs]|spacecraft_ltm|-"};
         char base[32];
         snprintf(base, sizeof base, "tr_keep%d", keep[t]);
-        rt_variant(dir, base, edits, 3, job, sizeof job);
+        rt_variant(dir, base, edits, 4, job, sizeof job);
         snprintf(args, sizeof args, "bound '%s' --json", job);
         rc = run(args);
         CHECK(rc == 0 &&
@@ -2442,6 +2443,290 @@ static void truncation_checks(void)
     CHECK(system(args) == 0, "truncation: scratch dir removed");
 }
 
+/* ==== LTM_static in the run (method §1.4, §8) ==============================
+ * [inputs] spacecraft_ltm: the sample's LTM run (core/sample.c: K_oo solve
+ * under the inertial loads of unit interface accelerations, not the modes)
+ * written as an OP2 of static subcases; the spacecraft modes truncated to
+ * 10 / 20 / 40 / all 60 (tr_write_modes).  References: the completeness
+ * identity (all modes: the correction vanishes) and the sample's own exact
+ * coupled transient of the PHYSICAL LV + new-SC model
+ * (ref_coupled_member_peaks.csv: every DOF, no modal truncation). */
+
+/* Write the sample's LTM result sets to path as OP2 (8-byte words);
+ * nset < 6 keeps the first nset subcases, drop_last drops the last element
+ * of every CBAR block, move_iface gives grid 116 a T1 displacement. */
+static int ltm_write(const gm_sample *sm, const char *path, int nset,
+                     int drop_last, int move_iface)
+{
+    gm_results r = sm->sc_ltm;
+    gm_resultset sets[6];
+    gm_elemres er[6];
+    gm_gridres gr[6];
+    double *gv[6] = {0};
+    r.nset = nset;
+    r.set = sets;
+    for (int k = 0; k < nset; k++) {
+        sets[k] = sm->sc_ltm.set[k];
+        er[k] = sets[k].elemres[0];
+        gr[k] = sets[k].gridres[0];
+        if (drop_last)
+            er[k].nitem--;
+        if (move_iface) {
+            gv[k] = malloc((size_t)gr[k].npoint * 6 * sizeof(double));
+            memcpy(gv[k], gr[k].value, (size_t)gr[k].npoint * 6 *
+                   sizeof(double));
+            gv[k][0] = 1e-6; /* point 0 is grid 116 */
+            gr[k].value = gv[k];
+        }
+        sets[k].elemres = &er[k];
+        sets[k].gridres = &gr[k];
+    }
+    gm_op2_write_opts o;
+    op2_write_opts_default(&o);
+    o.word_bytes = 8;
+    o.force = 1;
+    gm_err e;
+    gm_err_clear(&e);
+    int rc = op2_write_results(path, &r, &o, &e);
+    if (rc)
+        fprintf(stderr, "ltm_write: %s\n", e.msg);
+    for (int k = 0; k < nset; k++)
+        free(gv[k]);
+    return rc;
+}
+
+/* Member-load bounds of result set 1 of an HDF5 output against the peaks
+ * of ref_coupled_member_peaks (eid, 8 CBAR components): the number of
+ * items below 1 of those not negligible (*n), and the smallest ratio. */
+static int ltm_below_physical(const gm_sample *sm, const char *h5, int *n,
+                              double *rmin)
+{
+    gm_read_opts ro;
+    gm_read_opts_default(&ro);
+    ro.want_results = 1;
+    gm_file rf;
+    gm_file_init(&rf);
+    gm_err e;
+    gm_err_clear(&e);
+    *n = 0;
+    *rmin = INFINITY;
+    if (gm_read_any(h5, &ro, &rf, &e) != 0 || !rf.results) {
+        gm_file_free(&rf);
+        return -1;
+    }
+    const gm_resultset *set = gm_results_find_set(rf.results, 1);
+    const gm_elemres *b = set && set->nelemres == 1 ? &set->elemres[0] : NULL;
+    const gm_table *t = &sm->ref_member_peaks;
+    double cmax[8] = {0};
+    for (int32_t i = 0; i < t->nrow; i++)
+        for (int c = 0; c < 8; c++)
+            cmax[c] = fmax(cmax[c], t->data[(size_t)i * t->ncol + 1 + c]);
+    int below = 0;
+    for (int64_t j = 0; b && b->ncomp == 8 && j < b->nitem; j++) {
+        const double *row = NULL;
+        for (int32_t i = 0; i < t->nrow && !row; i++)
+            if ((int32_t)t->data[(size_t)i * t->ncol] == b->eid[j])
+                row = t->data + (size_t)i * t->ncol + 1;
+        for (int c = 0; row && c < 8; c++) {
+            if (!(row[c] > 1e-9 * cmax[c]))
+                continue;
+            double ratio = b->value[(size_t)j * 8 + c] / row[c];
+            below += ratio < 1;
+            *rmin = fmin(*rmin, ratio);
+            (*n)++;
+        }
+    }
+    gm_file_free(&rf);
+    return b ? below : -1;
+}
+
+/* below_1 of the members of verify case k in a summary (-1 if absent). */
+static int ltm_verify_below(const char *json, int k)
+{
+    const char *q = strstr(json, "\"verify\":");
+    q = q ? strstr(q, "\"cases\":[") : NULL;
+    for (int j = 0; q && j <= k; j++)
+        q = strstr(q + 1, "{\"form\":");
+    q = q ? strstr(q, "\"members\":{") : NULL;
+    return q ? (int)num_after(q, "\"below_1\":") : -1;
+}
+
+static void ltm_checks(void)
+{
+    char dir[] = "/tmp/gmss_ltm_XXXXXX";
+    char args[2048], job[800], path[800], ed[2][200], base[32];
+    CHECK(mkdtemp(dir) != NULL, "ltm: scratch dir");
+    snprintf(args, sizeof args, "demo '%s' --json", dir);
+    CHECK(run(args) == 0, "ltm: demo writes the sample (%s)", err_);
+    CHECK(strstr(out_, "\"ltm_static\":\"") &&
+              strstr(out_, "newsc_ltm.pch\",\"ltm_subcases\":[1,2,3,4,5,6],"
+                           "\"ltm_accel\":1,\"ltm_blocks\":1,"
+                           "\"ltm_blocks_missing\":0"),
+          "the demo takes LTM_static from the sample's newsc_ltm.pch, said "
+          "in truncation_data");
+    gm_sample sm;
+    gm_err e;
+    gm_err_clear(&e);
+    if (sample_build(NULL, &sm, &e)) {
+        CHECK(0, "ltm: sample built (%s)", e.msg);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/ltm.op2", dir);
+    CHECK(ltm_write(&sm, path, 6, 0, 0) == 0, "LTM run written as an OP2 "
+          "of 6 static subcases");
+    static const int keep[4] = {10, 20, 40, 60};
+    double tl[4][2], tlr[4];
+    int below_v[4][2], below_p[4][2], nitem[4][2];
+    double rmin[4][2];
+    for (int t = 0; t < 4; t++) {
+        snprintf(path, sizeof path, "%s/newsc_%d.op2", dir, keep[t]);
+        CHECK(tr_write_modes(&sm, keep[t], path) == 0,
+              "spacecraft modes 1..%d written as OP2", keep[t]);
+        for (int w = 0; w < 2; w++) {
+            snprintf(ed[0], sizeof ed[0],
+                     "[inputs]|spacecraft_modes|newsc_%d.op2", keep[t]);
+            snprintf(ed[1], sizeof ed[1], "[inputs]|spacecraft_ltm|%s",
+                     w ? "ltm.op2" : "-");
+            const char *const edits[8] = {
+                ed[0], ed[1], "[bounds]|form|paper", "[bounds]|combine_lv|rss",
+                "[outputs]|op2|no", "[outputs]|punch|no", "[outputs]|html|no",
+                "[outputs]|hdf5|yes"};
+            snprintf(base, sizeof base, "ltm_%d_%d", keep[t], w);
+            rt_variant(dir, base, edits, 8, job, sizeof job);
+            snprintf(args, sizeof args, "verify '%s' --json", job);
+            int rc = run(args);
+            CHECK(rc == 0 && (w ? strstr(out_, "ltm.op2\",\"ltm_subcases\"")
+                                : strstr(out_, "\"ltm_static\":\"none\"")),
+                  "%d modes, %s LTM: verify runs (%s)", keep[t],
+                  w ? "with" : "without", err_);
+            tl[t][w] = tr_case_num(out_, 0, "\"trunc_load_max\":");
+            if (w)
+                tlr[t] = tr_case_num(out_, 0, "\"trunc_load_rel\":");
+            below_v[t][w] = ltm_verify_below(out_, 0);
+            snprintf(path, sizeof path, "%s/%s.h5", dir, base);
+            below_p[t][w] = ltm_below_physical(&sm, path, &nitem[t][w],
+                                               &rmin[t][w]);
+        }
+        printf("# %d modes: member-load LTM correction %.6g N (%.3g of the "
+               "largest bound); items below 1 vs the physical coupled "
+               "transient: %d of %d without, %d of %d with (min ratio %.3f "
+               "-> %.3f); vs the run's own verify: %d without, %d with\n",
+               keep[t], tl[t][1], tlr[t], below_p[t][0], nitem[t][0],
+               below_p[t][1], nitem[t][1], rmin[t][0], rmin[t][1],
+               below_v[t][0], below_v[t][1]);
+    }
+    CHECK(tl[0][0] == 0 && tl[3][0] == 0, "without spacecraft_ltm: no "
+          "member-load correction");
+    CHECK(tlr[3] < 1e-9, "all 60 modes kept: the member-load LTM correction "
+          "vanishes to rounding (%.2e of the largest bound, %.3g N): "
+          "LTM_static = sum_s C phi_s m_si / omega_s^2, so the sign "
+          "convention of the file (inertial loads -M phi_R) is the bound's",
+          tlr[3], tl[3][1]);
+    CHECK(tlr[0] > 1e-3 && tlr[1] > 1e-3 && tlr[2] > 1e-4,
+          "truncated: correction nonzero (%.3g, %.3g, %.3g of the largest "
+          "bound with 10, 20, 40 modes)", tlr[0], tlr[1], tlr[2]);
+    int ok = 1;
+    for (int t = 0; t < 3; t++)
+        ok &= below_p[t][1] >= 0 && below_p[t][1] <= below_p[t][0] &&
+              rmin[t][1] >= rmin[t][0];
+    CHECK(ok, "10 / 20 / 40 modes: the correction never adds an "
+          "unconservative item nor lowers the smallest bound / physical "
+          "peak ratio (below 1: %d -> %d, %d -> %d, %d -> %d)",
+          below_p[0][0], below_p[0][1], below_p[1][0], below_p[1][1],
+          below_p[2][0], below_p[2][1]);
+    /* the opposite sign (the file read as the response to +M phi_R): the
+       static part is then added twice instead of cancelling */
+    {
+        const char *const edits[9] = {
+            "[inputs]|spacecraft_modes|newsc_60.op2",
+            "[inputs]|spacecraft_ltm|ltm.op2",
+            "[inputs]|spacecraft_ltm_accel|-1", "[bounds]|form|paper",
+            "[bounds]|combine_lv|rss", "[outputs]|op2|no",
+            "[outputs]|punch|no", "[outputs]|html|no", "[outputs]|hdf5|yes"};
+        rt_variant(dir, "ltm_sign", edits, 9, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        int rc = run(args);
+        double r = tr_case_num(out_, 0, "\"trunc_load_rel\":");
+        CHECK(rc == 0 && r > 0.05, "spacecraft_ltm_accel = -1 with all 60 "
+              "modes: the correction no longer vanishes (%.3g of the largest "
+              "bound): the sign is checked by the identity (%s)", r, err_);
+    }
+    /* bad input: a missing subcase, a subcase map to a subcase the file
+       lacks, an element missing, a moving interface, a missing file */
+    {
+        snprintf(path, sizeof path, "%s/ltm5.op2", dir);
+        CHECK(ltm_write(&sm, path, 5, 0, 0) == 0, "5-subcase LTM written");
+        snprintf(path, sizeof path, "%s/ltm_drop.op2", dir);
+        CHECK(ltm_write(&sm, path, 6, 1, 0) == 0, "LTM without element 3010 "
+              "written");
+        snprintf(path, sizeof path, "%s/ltm_move.op2", dir);
+        CHECK(ltm_write(&sm, path, 6, 0, 1) == 0, "LTM with grid 116 moving "
+              "written");
+        static const struct {
+            const char *file, *sub, *want1, *want2;
+        } bad[5] = {
+            {"ltm5.op2", NULL, "no static subcase 6", "interface component R3"},
+            {"ltm.op2", "1,2,3,4,5,7", "no static subcase 7",
+             "the file's subcases: 1, 2, 3, 4, 5, 6"},
+            {"ltm_drop.op2", NULL, "subcase 1: CBAR element 3010",
+             "is not in the static results"},
+            {"ltm_move.op2", NULL, "the interface grid 116 moves",
+             "cantilevered"},
+            {"nofile.op2", NULL, "spacecraft_ltm: input file", "nofile.op2"},
+        };
+        for (int k = 0; k < 5; k++) {
+            char e1[200], e2[200];
+            snprintf(e1, sizeof e1, "[inputs]|spacecraft_ltm|%s", bad[k].file);
+            snprintf(e2, sizeof e2, "[inputs]|spacecraft_ltm_subcases|%s",
+                     bad[k].sub ? bad[k].sub : "-");
+            const char *const edits[3] = {
+                "[inputs]|spacecraft_modes|newsc_20.op2", e1, e2};
+            rt_variant(dir, "ltm_bad", edits, 3, job, sizeof job);
+            snprintf(args, sizeof args, "bound '%s'", job);
+            int rc = run(args);
+            CHECK(rc == 1 && strstr(err_, bad[k].file) &&
+                      strstr(err_, bad[k].want1) && strstr(err_, bad[k].want2),
+                  "bad LTM input %d (%s): exit 1, clear error (%s)", k,
+                  bad[k].file, err_);
+        }
+    }
+    /* punch modes (V1..V8) with a punch LTM of 7 components: V8 missing */
+    {
+        gm_results r = sm.sc_ltm;
+        gm_resultset sets[6];
+        gm_elemres er[6];
+        double *v[6];
+        r.set = sets;
+        for (int k = 0; k < 6; k++) {
+            sets[k] = sm.sc_ltm.set[k];
+            er[k] = sets[k].elemres[0];
+            v[k] = malloc((size_t)er[k].nitem * 7 * sizeof(double));
+            for (int64_t j = 0; j < er[k].nitem; j++)
+                memcpy(v[k] + j * 7, er[k].value + j * 8, 7 * sizeof(double));
+            er[k].ncomp = 7;
+            er[k].value = v[k];
+            sets[k].elemres = &er[k];
+        }
+        snprintf(path, sizeof path, "%s/ltm7.pch", dir);
+        gm_punch_write_opts po;
+        punch_write_opts_default(&po);
+        int w = punch_write_results(&r, path, &po, &e);
+        for (int k = 0; k < 6; k++)
+            free(v[k]);
+        const char *const edits[1] = {"[inputs]|spacecraft_ltm|ltm7.pch"};
+        rt_variant(dir, "ltm_bad7", edits, 1, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s'", job);
+        int rc = w ? -1 : run(args);
+        CHECK(rc == 1 && strstr(err_, "ltm7.pch") &&
+                  strstr(err_, "has no component 'V8'"),
+              "punch LTM with 7 of the 8 CBAR components: error naming the "
+              "file, subcase and component (%s)", err_);
+    }
+    sample_free(&sm);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    CHECK(system(args) == 0, "ltm: scratch dir removed");
+}
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -2704,6 +2989,7 @@ int main(void)
     convert_result_files(1); /* the same with sub-rows (OP2, HDF5) */
     routes_checks();
     truncation_checks();
+    ltm_checks();
     components_checks();
 
     const char *shared = check_shared_dir();
