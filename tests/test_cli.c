@@ -2718,7 +2718,9 @@ static void ltm_checks(void)
         snprintf(args, sizeof args, "bound '%s'", job);
         int rc = w ? -1 : run(args);
         CHECK(rc == 1 && strstr(err_, "ltm7.pch") &&
-                  strstr(err_, "has no component 'V8'"),
+                  strstr(err_, "subcase 1: ") &&
+                  strstr(err_, "has no component '") &&
+                  strstr(err_, "the static ones have 7 components"),
               "punch LTM with 7 of the 8 CBAR components: error naming the "
               "file, subcase and component (%s)", err_);
     }
