@@ -2110,6 +2110,32 @@ static int spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e)
             s = ltm_fill(st, r, ltm_find_block(rs[a], r),
                          c->ltm_subcases[a], a, st->ltm_i[b], e);
     }
+    /* the same model: grids both files place (OP2 GEOM1 / BGPDT, HDF5
+       GRID) at the same point in the same system */
+    double ext = 0;
+    for (int32_t q = 0; q < st->scf.ngrid; q++)
+        for (int k = 0; k < 3; k++)
+            ext = fmax(ext, fabs(st->scf.grid[q].x[k]));
+    for (int32_t g = 0; g < f.ngrid && !s; g++) {
+        const gm_grid *a = &f.grid[g];
+        for (int32_t q = 0; q < st->scf.ngrid && !s; q++) {
+            const gm_grid *b = &st->scf.grid[q];
+            if (b->id != a->id)
+                continue;
+            double d = 0;
+            for (int k = 0; k < 3; k++)
+                d = fmax(d, fabs(a->x[k] - b->x[k]));
+            if (a->cp != b->cp || d > 1e-6 * fmax(ext, 1e-300))
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "spacecraft_ltm: %s: grid %d is at (%.9g, "
+                               "%.9g, %.9g) in system %d, but at (%.9g, "
+                               "%.9g, %.9g) in system %d in %s: the LTM run "
+                               "and the modal run are not the same model",
+                               c->spacecraft_ltm, a->id, a->x[0], a->x[1],
+                               a->x[2], a->cp, b->x[0], b->x[1], b->x[2],
+                               b->cp, c->spacecraft_modes);
+        }
+    }
     /* the interface is fixed in a cantilevered static run: a moving
        interface grid means a different (free or differently supported)
        model */

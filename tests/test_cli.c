@@ -2459,6 +2459,18 @@ static int ltm_write(const gm_sample *sm, const char *path, int nset,
                      int drop_last, int move_iface)
 {
     gm_results r = sm->sc_ltm;
+    /* the frame's geometry too (basic system); move_iface 2: grid 305
+       1 mm off (a different model) */
+    gm_grid geo[GM_SAMPLE_SC_NODES];
+    memset(geo, 0, sizeof geo);
+    for (int k = 0; k < GM_SAMPLE_SC_NODES; k++) {
+        geo[k].id = k == 0 ? 116 : GM_SAMPLE_SC_GRID0 + k - 1;
+        memcpy(geo[k].x, sm->sc_xyz[k], sizeof geo[k].x);
+    }
+    if (move_iface == 2)
+        geo[5].x[1] += 1e-3;
+    r.grid = geo;
+    r.ngrid = GM_SAMPLE_SC_NODES;
     gm_resultset sets[6];
     gm_elemres er[6];
     gm_gridres gr[6];
@@ -2471,7 +2483,7 @@ static int ltm_write(const gm_sample *sm, const char *path, int nset,
         gr[k] = sets[k].gridres[0];
         if (drop_last)
             er[k].nitem--;
-        if (move_iface) {
+        if (move_iface == 1) {
             gv[k] = malloc((size_t)gr[k].npoint * 6 * sizeof(double));
             memcpy(gv[k], gr[k].value, (size_t)gr[k].npoint * 6 *
                    sizeof(double));
@@ -2651,6 +2663,56 @@ static void ltm_checks(void)
               "modes: the correction no longer vanishes (%.3g of the largest "
               "bound): the sign is checked by the identity (%s)", r, err_);
     }
+    /* the same 20-mode problem with modes and LTM run in MSC HDF5 (their
+       own element layout and component names): the same correction; OP2
+       modes with the HDF5 LTM run (different component names): the
+       correction too, or a clear component error */
+    {
+        gm_modeset ms = sm.sc_modes;
+        gm_elemres er = ms.elemres[0];
+        ms.nmode = 20;
+        er.nmode = 20;
+        ms.elemres = &er;
+        gm_grid g[GM_SAMPLE_SC_NODES];
+        memset(g, 0, sizeof g);
+        for (int k = 0; k < GM_SAMPLE_SC_NODES; k++) {
+            g[k].id = k == 0 ? 116 : GM_SAMPLE_SC_GRID0 + k - 1;
+            memcpy(g[k].x, sm.sc_xyz[k], sizeof g[k].x);
+        }
+        gm_h5_write_opts ho;
+        h5msc_write_opts_default(&ho);
+        ho.force = 1;
+        snprintf(path, sizeof path, "%s/newsc_20.h5", dir);
+        int w = h5msc_write_modesets(path, &ms, 1, g, GM_SAMPLE_SC_NODES, &ho,
+                                     &e);
+        snprintf(path, sizeof path, "%s/ltm.h5", dir);
+        w |= h5msc_write_results(path, &sm.sc_ltm, &ho, &e);
+        CHECK(w == 0, "20 modes and the LTM run written as MSC HDF5 (%s)",
+              e.msg);
+        static const char *const mf[2] = {"newsc_20.h5", "newsc_20.op2"};
+        for (int k = 0; k < 2; k++) {
+            char e1[200];
+            snprintf(e1, sizeof e1, "[inputs]|spacecraft_modes|%s", mf[k]);
+            const char *const edits[4] = {e1,
+                                          "[inputs]|spacecraft_ltm|ltm.h5",
+                                          "[bounds]|form|paper",
+                                          "[bounds]|combine_lv|rss"};
+            rt_variant(dir, "ltm_h5", edits, 4, job, sizeof job);
+            snprintf(args, sizeof args, "bound '%s' --json", job);
+            int rc = run(args);
+            double t = tr_case_num(out_, 0, "\"trunc_load_max\":");
+            if (k == 0 || rc == 0)
+                CHECK(rc == 0 && fabs(t - tl[1][1]) <= 1e-6 * tl[1][1],
+                      "20 modes from %s, LTM from ltm.h5: correction %.9g N "
+                      "= the OP2 route's %.9g (%s)", mf[k], t, tl[1][1],
+                      err_);
+            else
+                CHECK(rc == 1 && strstr(err_, "ltm.h5") &&
+                          strstr(err_, "has no component"),
+                      "OP2 modes with an HDF5 LTM run: clear component "
+                      "error (%s)", err_);
+        }
+    }
     /* bad input: a missing subcase, a subcase map to a subcase the file
        lacks, an element missing, a moving interface, a missing file */
     {
@@ -2662,9 +2724,13 @@ static void ltm_checks(void)
         snprintf(path, sizeof path, "%s/ltm_move.op2", dir);
         CHECK(ltm_write(&sm, path, 6, 0, 1) == 0, "LTM with grid 116 moving "
               "written");
+        snprintf(path, sizeof path, "%s/ltm_geo.op2", dir);
+        CHECK(ltm_write(&sm, path, 6, 0, 2) == 0, "LTM with grid 305 1 mm "
+              "off written");
         static const struct {
             const char *file, *sub, *want1, *want2;
-        } bad[5] = {
+        } bad[6] = {
+            {"ltm_geo.op2", NULL, "grid 305 is at (", "not the same model"},
             {"ltm5.op2", NULL, "no static subcase 6", "interface component R3"},
             {"ltm.op2", "1,2,3,4,5,7", "no static subcase 7",
              "the file's subcases: 1, 2, 3, 4, 5, 6"},
@@ -2674,7 +2740,7 @@ static void ltm_checks(void)
              "cantilevered"},
             {"nofile.op2", NULL, "spacecraft_ltm: input file", "nofile.op2"},
         };
-        for (int k = 0; k < 5; k++) {
+        for (int k = 0; k < 6; k++) {
             char e1[200], e2[200];
             snprintf(e1, sizeof e1, "[inputs]|spacecraft_ltm|%s", bad[k].file);
             snprintf(e2, sizeof e2, "[inputs]|spacecraft_ltm_subcases|%s",
