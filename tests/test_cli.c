@@ -2456,7 +2456,7 @@ static void truncation_checks(void)
  * nset < 6 keeps the first nset subcases, drop_last drops the last element
  * of every CBAR block, move_iface gives grid 116 a T1 displacement. */
 static int ltm_write(const gm_sample *sm, const char *path, int nset,
-                     int drop_last, int move_iface)
+                     int drop_last, int move_iface, int renumber)
 {
     gm_results r = sm->sc_ltm;
     /* the frame's geometry too (basic system); move_iface 2: grid 305
@@ -2479,6 +2479,12 @@ static int ltm_write(const gm_sample *sm, const char *path, int nset,
     r.set = sets;
     for (int k = 0; k < nset; k++) {
         sets[k] = sm->sc_ltm.set[k];
+        /* renumber: subcases 16, 15, ..., 11 for T1 .. R3, written in
+           ascending subcase order */
+        if (renumber)
+            sets[k] = sm->sc_ltm.set[5 - k];
+        if (renumber)
+            sets[k].subcase = 11 + k;
         er[k] = sets[k].elemres[0];
         gr[k] = sets[k].gridres[0];
         if (drop_last)
@@ -2584,7 +2590,7 @@ static void ltm_checks(void)
         return;
     }
     snprintf(path, sizeof path, "%s/ltm.op2", dir);
-    CHECK(ltm_write(&sm, path, 6, 0, 0) == 0, "LTM run written as an OP2 "
+    CHECK(ltm_write(&sm, path, 6, 0, 0, 0) == 0, "LTM run written as an OP2 "
           "of 6 static subcases");
     static const int keep[4] = {10, 20, 40, 60};
     double tl[4][2], tlr[4];
@@ -2646,6 +2652,43 @@ static void ltm_checks(void)
           "peak ratio (below 1: %d -> %d, %d -> %d, %d -> %d)",
           below_p[0][0], below_p[0][1], below_p[1][0], below_p[1][1],
           below_p[2][0], below_p[2][1]);
+    /* the subcase map: the LTM run renumbered (subcase 16 = T1, 15 = T2,
+       14 = T3, ...), interface_components = 123 with
+       spacecraft_ltm_subcases = 16,15,14: all modes kept, the correction
+       vanishes only if every column is its component's */
+    {
+        snprintf(path, sizeof path, "%s/ltm_ren.op2", dir);
+        CHECK(ltm_write(&sm, path, 6, 0, 0, 1) == 0, "renumbered LTM run "
+              "written");
+        const char *const edits[6] = {
+            "[inputs]|spacecraft_modes|newsc_60.op2",
+            "[inputs]|spacecraft_ltm|ltm_ren.op2",
+            "[inputs]|interface_components|123",
+            "[inputs]|spacecraft_ltm_subcases|16,15,14",
+            "[bounds]|form|paper", "[bounds]|combine_lv|rss"};
+        rt_variant(dir, "ltm_ren", edits, 6, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        int rc = run(args);
+        double r = tr_case_num(out_, 0, "\"trunc_load_rel\":");
+        CHECK(rc == 0 && strstr(out_, "\"ltm_subcases\":[16,15,14]") &&
+                  r < 1e-9,
+              "interface 123, subcases 16,15,14 of a renumbered LTM run: "
+              "mapped per component (correction %.2e of the bound with all "
+              "modes) (%s)", r, err_);
+        const char *const edits2[6] = {
+            "[inputs]|spacecraft_modes|newsc_60.op2",
+            "[inputs]|spacecraft_ltm|ltm_ren.op2",
+            "[inputs]|interface_components|123",
+            "[inputs]|spacecraft_ltm_subcases|14,15,16",
+            "[bounds]|form|paper", "[bounds]|combine_lv|rss"};
+        rt_variant(dir, "ltm_ren2", edits2, 6, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        r = tr_case_num(out_, 0, "\"trunc_load_rel\":");
+        CHECK(rc == 0 && r > 1e-3, "the same with T1 and T3 swapped "
+              "(14,15,16): the correction no longer vanishes (%.3g) (%s)", r,
+              err_);
+    }
     /* the opposite sign (the file read as the response to +M phi_R): the
        static part is then added twice instead of cancelling */
     {
@@ -2717,15 +2760,15 @@ static void ltm_checks(void)
        lacks, an element missing, a moving interface, a missing file */
     {
         snprintf(path, sizeof path, "%s/ltm5.op2", dir);
-        CHECK(ltm_write(&sm, path, 5, 0, 0) == 0, "5-subcase LTM written");
+        CHECK(ltm_write(&sm, path, 5, 0, 0, 0) == 0, "5-subcase LTM written");
         snprintf(path, sizeof path, "%s/ltm_drop.op2", dir);
-        CHECK(ltm_write(&sm, path, 6, 1, 0) == 0, "LTM without element 3010 "
+        CHECK(ltm_write(&sm, path, 6, 1, 0, 0) == 0, "LTM without element 3010 "
               "written");
         snprintf(path, sizeof path, "%s/ltm_move.op2", dir);
-        CHECK(ltm_write(&sm, path, 6, 0, 1) == 0, "LTM with grid 116 moving "
+        CHECK(ltm_write(&sm, path, 6, 0, 1, 0) == 0, "LTM with grid 116 moving "
               "written");
         snprintf(path, sizeof path, "%s/ltm_geo.op2", dir);
-        CHECK(ltm_write(&sm, path, 6, 0, 2) == 0, "LTM with grid 305 1 mm "
+        CHECK(ltm_write(&sm, path, 6, 0, 2, 0) == 0, "LTM with grid 305 1 mm "
               "off written");
         static const struct {
             const char *file, *sub, *want1, *want2;
