@@ -1292,6 +1292,100 @@ static int variant_scales(const gm_sample_opts *o, double *fm, double *fk,
     return rc;
 }
 
+int sample_gpwg(const gm_sample *s, const double ref_xyz[3],
+                int32_t ref_point, gm_gpwg *g, gm_err *e)
+{
+    if (!s || !ref_xyz || !g || !s->newsc.M)
+        return gm_err_set(e, GMSS_E_ARG, "sample_gpwg: NULL argument");
+    const gm_stick *st = &s->newsc;
+    int n = st->ndof, nn = st->nnode;
+    /* node-lumped: no mass between two nodes */
+    for (int c = 0; c < n; c++)
+        for (int r = 0; r < n; r++)
+            if (r / NDN != c / NDN && st->M[r + (size_t)n * c] != 0)
+                return gm_err_set(e, GMSS_E_ARG, "sample_gpwg: mass term "
+                                  "between DOF %d and %d (nodes %d, %d)", r,
+                                  c, r / NDN, c / NDN);
+    memset(g, 0, sizeof *g);
+    double MO[36] = {0};
+    for (int p = 0; p < nn; p++) {
+        double d[3], D[36] = {0}, Mn[36], T[36];
+        for (int k = 0; k < 3; k++)
+            d[k] = s->sc_xyz[p][k] - ref_xyz[k];
+        for (int k = 0; k < 6; k++)
+            D[k + 6 * k] = 1;
+        /* translation of the node for a rotation theta of the reference
+           point: theta x d = -[d]x theta (column-major D[row + 6 col]) */
+        D[0 + 6 * 4] = d[2];
+        D[0 + 6 * 5] = -d[1];
+        D[1 + 6 * 3] = -d[2];
+        D[1 + 6 * 5] = d[0];
+        D[2 + 6 * 3] = d[1];
+        D[2 + 6 * 4] = -d[0];
+        for (int c = 0; c < 6; c++)
+            for (int r = 0; r < 6; r++)
+                Mn[r + 6 * c] = st->M[(p * NDN + r) + (size_t)n * (p * NDN + c)];
+        for (int c = 0; c < 6; c++) /* T = M_n D */
+            for (int r = 0; r < 6; r++) {
+                double v = 0;
+                for (int k = 0; k < 6; k++)
+                    v += Mn[r + 6 * k] * D[k + 6 * c];
+                T[r + 6 * c] = v;
+            }
+        for (int c = 0; c < 6; c++) /* MO += D^T T */
+            for (int r = 0; r < 6; r++) {
+                double v = 0;
+                for (int k = 0; k < 6; k++)
+                    v += D[k + 6 * r] * T[k + 6 * c];
+                MO[r + 6 * c] += v;
+            }
+    }
+    g->present = 1;
+    g->ref_point = ref_point;
+    for (int r = 0; r < 6; r++) /* symmetrise against rounding */
+        for (int c = 0; c < 6; c++)
+            g->mo[6 * r + c] = 0.5 * (MO[r + 6 * c] + MO[c + 6 * r]);
+    const double *m6 = g->mo;
+    for (int k = 0; k < 3; k++) {
+        g->s[3 * k + k] = 1;
+        g->mass[k] = m6[7 * k];
+    }
+    double m = g->mass[0];
+    double cg[3] = {0, 0, 0};
+    if (m > 0) {
+        /* rows X, Y, Z of (x, y, z) c.g. */
+        g->cg[0 * 3 + 1] = -m6[0 * 6 + 5] / g->mass[0];
+        g->cg[0 * 3 + 2] = m6[0 * 6 + 4] / g->mass[0];
+        g->cg[1 * 3 + 0] = m6[1 * 6 + 5] / g->mass[1];
+        g->cg[1 * 3 + 2] = -m6[1 * 6 + 3] / g->mass[1];
+        g->cg[2 * 3 + 0] = -m6[2 * 6 + 4] / g->mass[2];
+        g->cg[2 * 3 + 1] = m6[2 * 6 + 3] / g->mass[2];
+        cg[0] = g->cg[1 * 3 + 0];
+        cg[1] = g->cg[0 * 3 + 1];
+        cg[2] = g->cg[0 * 3 + 2];
+    }
+    double c2 = cg[0] * cg[0] + cg[1] * cg[1] + cg[2] * cg[2];
+    double A[9];
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) {
+            g->is[3 * r + c] = m6[6 * (3 + r) + 3 + c] -
+                               m * ((r == c ? c2 : 0) - cg[r] * cg[c]);
+            A[r + 3 * c] = g->is[3 * r + c];
+        }
+    gm_lapack_int three = 3, lw = 64, info = 0;
+    double w[3], work[64];
+    dsyev_("V", "L", &three, A, &three, w, work, &lw, &info, 1, 1);
+    if (info != 0)
+        return gm_err_set(e, GMSS_E_NUMERIC, "sample_gpwg: dsyev info %d",
+                          (int)info);
+    for (int k = 0; k < 3; k++) {
+        g->iq[k] = w[k];
+        for (int r = 0; r < 3; r++)
+            g->q[3 * r + k] = A[r + 3 * k];
+    }
+    return GMSS_OK;
+}
+
 int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
 {
     if (!out)
@@ -1337,6 +1431,10 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
         rc = build_composite(out, e);
     if (!rc)
         rc = build_spacecraft(out, e);
+    if (!rc) { /* OGPWG of the new SC about the basic origin */
+        const double origin[3] = {0, 0, 0};
+        rc = sample_gpwg(out, origin, 0, &out->sc_gpwg, e);
+    }
     if (!rc)
         rc = build_ltm(out, e);
     if (!rc)

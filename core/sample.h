@@ -211,6 +211,11 @@ typedef struct gm_sample {
     double tuned_sc_hz, tuned_lv_hz; /* their frequencies after tuning */
 
     double build_seconds;     /* wall time of sample_build (CLOCK_MONOTONIC) */
+
+    /* ---- the new spacecraft's grid point weight generator output ------- */
+    gm_gpwg sc_gpwg;          /* about the basic origin (reference point 0),
+                                 by sample_gpwg: what a NASTRAN run of the
+                                 frame with PARAM,GRDPNT,0 prints (OGPWG) */
 } gm_sample;
 
 /* Build the whole sample.  o may be NULL (defaults).  out is overwritten.
@@ -222,6 +227,26 @@ typedef struct gm_sample {
  * free-free model did not come out with exactly 6 rigid-body modes),
  * GMSS_E_NOMEM. */
 int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e);
+
+/* The grid point weight generator of the new spacecraft frame (what
+ * NASTRAN's GPWG computes), by summation over its nodes: each node n at
+ * sc_xyz[n] with its 6 x 6 mass block M_n of newsc.M (the frame's mass is
+ * node-lumped: no terms between nodes) contributes D_n^T M_n D_n, D_n =
+ * [I -[d_n x]; 0 I] the rigid motion of the node for a unit motion of the
+ * reference point, d_n = sc_xyz[n] - ref_xyz:  MO = sum_n D_n^T M_n D_n
+ * (basic frame, row-major = column-major: symmetric).  Then, as NASTRAN:
+ * S = I (the translational mass is isotropic), mass[k] = MO(k,k), the
+ * centre of gravity relative to the reference point per direction (X: 0,
+ * -MO(0,5)/m, MO(0,4)/m; Y: MO(1,5)/m, 0, -MO(1,3)/m; Z: -MO(2,4)/m,
+ * MO(2,3)/m, 0), I(S) = the inertia tensor about the centre of gravity
+ * (MO's rotational block less m (|c|^2 I - c c^T)), I(Q) its eigenvalues
+ * ascending and Q its eigenvectors (columns, row-major 3 x 3).  Not from
+ * the cantilever's M_ii: the comparison with it is a test.  ref_point goes
+ * into g->ref_point (0 = the basic origin).  Errors: GMSS_E_ARG (NULL, a
+ * mass term between two nodes), GMSS_E_NUMERIC (the 3 x 3 eigen-solution
+ * failed). */
+int sample_gpwg(const gm_sample *s, const double ref_xyz[3],
+                int32_t ref_point, gm_gpwg *g, gm_err *e);
 
 /* Release everything sample_build allocated and zero s (NULL is fine). */
 void sample_free(gm_sample *s);

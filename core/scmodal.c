@@ -517,35 +517,9 @@ int scm_compute(const gm_scm_input *in, gm_scmodal *out, gm_err *e)
                             "DOF geometry and both reference points");
             goto done;
         }
-        /* motion of the interface point for a rigid motion of the GPWG
-         * reference point: D = [I -[d]x; 0 I], d = r_i - r_ref */
-        double d[3], D[36] = {0}, MD[36], Mr[36];
-        for (int k = 0; k < 3; k++)
-            d[k] = in->ref_xyz[k] - in->gpwg_ref_xyz[k];
-        for (int k = 0; k < 6; k++)
-            D[k + 6 * k] = 1;
-        /* translation of i from rotation theta: theta x d = -[d]x theta */
-        D[0 + 6 * 4] = d[2];  D[0 + 6 * 5] = -d[1];
-        D[1 + 6 * 3] = -d[2]; D[1 + 6 * 5] = d[0];
-        D[2 + 6 * 3] = d[1];  D[2 + 6 * 4] = -d[0];
-        for (int b = 0; b < 6; b++)
-            for (int a = 0; a < 6; a++) {
-                double v = 0;
-                for (int k = 0; k < 6; k++)
-                    v += out->M_ii[a + 6 * k] * D[k + 6 * b];
-                MD[a + 6 * b] = v;
-            }
-        for (int b = 0; b < 6; b++)
-            for (int a = 0; a < 6; a++) {
-                double v = 0;
-                for (int k = 0; k < 6; k++)
-                    v += D[k + 6 * a] * MD[k + 6 * b];
-                Mr[a + 6 * b] = v;
-            }
-        double dm = 0, mm = maxabs(36, in->gpwg_mo);
-        for (int k = 0; k < 36; k++)
-            dm = fmax(dm, fabs(Mr[k] - in->gpwg_mo[k]));
-        out->gpwg_diff_rel = mm > 0 ? dm / mm : dm;
+        double Mg[36];
+        scm_gpwg_move(in->gpwg_mo, in->gpwg_ref_xyz, in->ref_xyz, Mg);
+        out->gpwg_diff_rel = scm_rigid_mass_diff(out->M_ii, Mg, NULL, NULL);
     }
 
     /* m_si = phi_s^T (M [phi_R; I])_o  [§1.3]; modal mass check */
@@ -722,4 +696,63 @@ int scm_map_csc(void *user, int64_t n, const double *u, int64_t p,
         for (int64_t k = C->colptr[c]; k < C->colptr[c + 1]; k++)
             out[C->rowind[k]] += C->val[k] * u[c];
     return GMSS_OK;
+}
+
+void scm_gpwg_move(const double mo[36], const double ref_xyz[3],
+                   const double p_xyz[3], double M_p[36])
+{
+    double d[3], T[36] = {0}, MT[36];
+    for (int k = 0; k < 3; k++)
+        d[k] = ref_xyz[k] - p_xyz[k];
+    for (int k = 0; k < 6; k++)
+        T[k + 6 * k] = 1;
+    /* theta x d = -[d]x theta, column-major T[row + 6 col] */
+    T[0 + 6 * 4] = d[2];
+    T[0 + 6 * 5] = -d[1];
+    T[1 + 6 * 3] = -d[2];
+    T[1 + 6 * 5] = d[0];
+    T[2 + 6 * 3] = d[1];
+    T[2 + 6 * 4] = -d[0];
+    for (int b = 0; b < 6; b++) /* MO T, MO(a,k) = mo[6a + k] */
+        for (int a = 0; a < 6; a++) {
+            double v = 0;
+            for (int k = 0; k < 6; k++)
+                v += mo[6 * a + k] * T[k + 6 * b];
+            MT[a + 6 * b] = v;
+        }
+    for (int b = 0; b < 6; b++)
+        for (int a = 0; a < 6; a++) {
+            double v = 0;
+            for (int k = 0; k < 6; k++)
+                v += T[k + 6 * a] * MT[k + 6 * b];
+            M_p[a + 6 * b] = v;
+        }
+}
+
+double scm_rigid_mass_diff(const double A[36], const double B[36],
+                           int32_t *ia, int32_t *ib)
+{
+    if (!A || !B)
+        return NAN;
+    double big = 0, worst = -1;
+    for (int k = 0; k < 36; k++)
+        big = fmax(big, fabs(B[k]));
+    int wa = 0, wb = 0;
+    for (int b = 0; b < 6; b++)
+        for (int a = 0; a < 6; a++) {
+            double s = sqrt(fabs(B[7 * a]) * fabs(B[7 * b]));
+            if (!(s > 0))
+                s = big > 0 ? big : 1;
+            double r = fabs(A[a + 6 * b] - B[a + 6 * b]) / s;
+            if (!(r <= worst)) { /* NaN counts as worst */
+                worst = r;
+                wa = a;
+                wb = b;
+            }
+        }
+    if (ia)
+        *ia = wa;
+    if (ib)
+        *ib = wb;
+    return worst;
 }

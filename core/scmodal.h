@@ -86,7 +86,9 @@ typedef struct gm_scm_input {
     const double *phi_s;
     int64_t ldphi;
     /* optional OGPWG check: 6 x 6 rigid mass mo about gpwg_ref_xyz
-     * (needs ni = 6, interface components 1..6 in order, and ref_xyz) */
+     * (row-major as OGPWG holds it; needs ni = 6, interface components
+     * 1..6 in order, and ref_xyz): mo moved to ref_xyz by scm_gpwg_move,
+     * compared by scm_rigid_mass_diff */
     const double *gpwg_mo;
     const double *gpwg_ref_xyz;
     /* optional static load transformation map with p outputs */
@@ -107,7 +109,8 @@ typedef struct gm_scmodal {
                                3-D, 3 planar), 0 without geometry */
     int32_t determinate;    /* 1 yes, 0 no (accepted), -1 not checked */
     double *M_ii;           /* ni x ni */
-    double gpwg_diff_rel;   /* max |M_ref - mo| / max |mo|, NAN if n/a */
+    double gpwg_diff_rel;   /* scm_rigid_mass_diff(M_ii, mo moved to the
+                               interface point), NAN if n/a */
     double *m_si;           /* S x ni (ld S), NULL when S = 0 */
     double genmass_maxdev;  /* max |phi_s^T M_oo phi_s - 1| (diagonal) */
     double *eff;            /* S x ni effective masses m_si^2 [J-9] */
@@ -170,6 +173,27 @@ int scm_dof_geometry(const gm_matrix *A, const gm_grid *grids, int32_t ngrid,
  * non-finite coordinates). */
 int scm_rigid_point(const double xyz[3], const double ref[3], int32_t ni,
                     const int32_t *comp, double *G, gm_err *e);
+
+/* The grid point weight generator's rigid-body mass matrix moved to
+ * another point (method §1.2): mo (6 x 6, ROW-major as OGPWG holds it,
+ * basic frame, about the reference point at ref_xyz) -> M_p (6 x 6
+ * column-major) about p_xyz, same axes:
+ *     M_p = T^T MO T,   T = [I  -[d]x; 0  I],   d = ref_xyz - p_xyz,
+ * T the motion of the reference point for a unit rigid motion of p
+ * (translation t + theta x d).  The rule holds for the whole body's rigid
+ * mass whatever the points; the axes stay the basic ones (M_ii in the
+ * interface grid's output system must be basic too). */
+void scm_gpwg_move(const double mo[36], const double ref_xyz[3],
+                   const double p_xyz[3], double M_p[36]);
+
+/* Largest difference between two 6 x 6 rigid mass matrices (column-major),
+ * each entry relative to the reference's diagonal:
+ *     max_ab |A_ab - B_ab| / sqrt(|B_aa| |B_bb|)
+ * (dimensionless: translations and rotations in their own units; a zero
+ * diagonal falls back to max |B|).  *ia, *ib (may be NULL) get the entry
+ * (0-based row, column).  Returns NAN for NULL arguments. */
+double scm_rigid_mass_diff(const double A[36], const double B[36],
+                           int32_t *ia, int32_t *ib);
 
 /* A ready-made gm_scm_map_fn: user = a const gm_matrix * C (p x n CSC),
  * out = C u. */

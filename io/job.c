@@ -84,6 +84,7 @@ static const char *const names_rdamp[] = {"table", "energy", NULL};
 static const char *const names_route[] = {"forcing", "pencil", "approx1",
                                           "approx2", NULL};
 static const char *const names_v0[] = {"srs", "rigid", "interface", NULL};
+static const char *const names_gpwg[] = {"warn", "error", "off", NULL};
 static const char *const names_iface_acc[] = {"j41", "peak", "max", NULL};
 static const char *const names_tuning[] = {"none", "local", "global", NULL};
 static const char *const names_form[] = {"paper", "exact", "srs-coupled",
@@ -115,6 +116,7 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_LTM, SEC_INPUTS, "spacecraft_ltm", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_LTM_SUBCASES, SEC_INPUTS, "spacecraft_ltm_subcases", T_INTLIST, 1, 99999999, 0, NULL},
     {JOB_K_SPACECRAFT_LTM_ACCEL, SEC_INPUTS, "spacecraft_ltm_accel", T_REAL, -1e30, 1e30, 0, NULL},
+    {JOB_K_GPWG_CHECK, SEC_INPUTS, "gpwg_check", T_ENUM, 0, 0, 0, names_gpwg},
 
     {JOB_K_M0, SEC_RECOVERY, "m0", T_M0, 0, 0, 0, names_m0},
     {JOB_K_RECOVERED_DAMPING, SEC_RECOVERY, "recovered_damping", T_ENUM, 0, 0, 0, names_rdamp},
@@ -619,6 +621,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         return set_path(c, k->name, &j->weights_sc_table, v, 1);
     case JOB_K_TRUNCATION: j->truncation = bv; break;
     case JOB_K_INTERFACE_ACC: j->interface_acc = (job_iface_acc)ev; break;
+    case JOB_K_GPWG_CHECK: j->gpwg_check = (job_gpwg_check)ev; break;
     case JOB_K_THREADS: j->threads = (int)iv; break;
     case JOB_K_DIR: {
         char *p = resolve_path(j, v);
@@ -868,6 +871,7 @@ static void job_defaults(gm_job *j)
     j->truncation = 1;
     j->interface_acc = JOB_IFACE_ACC_MAX;
     j->ltm_accel = 1;
+    j->gpwg_check = JOB_GPWG_WARN;
     j->threads = 0;
     j->op2 = 1;
     j->punch = 0;
@@ -1452,6 +1456,7 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
         return b;
     case JOB_K_TRUNCATION: return j->truncation ? "on" : "off";
     case JOB_K_INTERFACE_ACC: return names_iface_acc[j->interface_acc];
+    case JOB_K_GPWG_CHECK: return names_gpwg[j->gpwg_check];
     case JOB_K_THREADS: snprintf(b, cap, "%d", j->threads); return b;
     case JOB_K_DIR: return j->out_dir;
     case JOB_K_BASENAME: return j->basename;

@@ -10,7 +10,8 @@
  *               dummy_modes, dummy_rigid_mass, spacecraft_modes,
  *               spacecraft_subcase, spacecraft_table, spacecraft_rigid_mass,
  *               spacecraft_k, spacecraft_m, spacecraft_ltm,
- *               spacecraft_ltm_subcases, spacecraft_ltm_accel
+ *               spacecraft_ltm_subcases, spacecraft_ltm_accel,
+ *               gpwg_check
  *   [event NAME] qddot, q, qdot            (one section per event, >= 1)
  *   [recovery]  m0, recovered_damping, lv_damping, route, rigid_threshold_hz
  *   [srs]       damping, points, pad_periods
@@ -75,6 +76,12 @@ typedef enum job_v0 {
     JOB_V0_INTERFACE       /* from physical interface histories */
 } job_v0;
 
+typedef enum job_gpwg_check {
+    JOB_GPWG_WARN = 0,     /* compare M_ii with the file's OGPWG, warn */
+    JOB_GPWG_ERROR,        /* the same, an error above the tolerance */
+    JOB_GPWG_OFF           /* no comparison */
+} job_gpwg_check;
+
 typedef enum job_iface_acc {
     JOB_IFACE_ACC_J41 = 0, /* ||Psi_il omega1 v0l||_l [J-41] */
     JOB_IFACE_ACC_PEAK,    /* max_t |sum_l Psi_il Qdd_l(t)| (LV + M0) */
@@ -120,6 +127,7 @@ typedef enum job_key {
     JOB_K_SPACECRAFT_RIGID_MASS, JOB_K_SPACECRAFT_K, JOB_K_SPACECRAFT_M,
     JOB_K_SPACECRAFT_LTM, JOB_K_SPACECRAFT_LTM_SUBCASES,
     JOB_K_SPACECRAFT_LTM_ACCEL,
+    JOB_K_GPWG_CHECK,
     JOB_K_M0, JOB_K_RECOVERED_DAMPING, JOB_K_LV_DAMPING, JOB_K_ROUTE,
     JOB_K_RIGID_THRESHOLD_HZ,
     JOB_K_SRS_DAMPING, JOB_K_SRS_POINTS, JOB_K_SRS_PAD_PERIODS,
@@ -172,6 +180,7 @@ typedef struct gm_job {
                                   file holds the response to the inertial
                                   loads -M phi_R ltm_accel, so LTM_static =
                                   -(file) / ltm_accel */
+    job_gpwg_check gpwg_check; /* M_ii vs the modes file's OGPWG */
 
     size_t n_events;           /* >= 1 */
     gm_job_event *events;

@@ -381,6 +381,7 @@ int gm_elem_comp_no_bound(const gm_elemres *r, int32_t k)
 #define OW_TC_EIGVEC 7
 #define OW_TC_VELO 10
 #define OW_TC_ACCE 11
+#define OW_TC_OGPWG 13
 #define OW_SCODE_STRESS 1      /* von Mises, stress, fibre distance */
 #define OW_SCODE_STRAIN 15     /* strain, fibre distance */
 #define OW_GRID_KEY0 4501      /* GEOM1 GRID record key 4501 45 1 */
@@ -1051,6 +1052,39 @@ int op2_write_results(const char *path, const gm_results *r,
     return ow_close(&w, &of, rc);
 }
 
+/* OGPWG: one (header, data) pair; header word 3 = reference point,
+ * data MO(36) S(9) [mass cg_x cg_y cg_z] x 3 I(S)(9) I(Q)(3) Q(9). */
+static int ow_ogpwg(ow *w, const gm_gpwg *g)
+{
+    double v[78];
+    memcpy(v, g->mo, 36 * sizeof *v);
+    memcpy(v + 36, g->s, 9 * sizeof *v);
+    for (int a = 0; a < 3; a++) {
+        v[45 + 4 * a] = g->mass[a];
+        for (int b = 0; b < 3; b++)
+            v[45 + 4 * a + 1 + b] = g->cg[3 * a + b];
+    }
+    memcpy(v + 57, g->is, 9 * sizeof *v);
+    memcpy(v + 66, g->iq, 3 * sizeof *v);
+    memcpy(v + 69, g->q, 9 * sizeof *v);
+    for (int k = 0; k < 78; k++)
+        if (ow_check(w, v[k], "OGPWG (reference point, word)", g->ref_point,
+                     k + 1, "value"))
+            return w->status;
+    int64_t tr[7] = { 101, 0, 0, 0, 0, 0, 0 };
+    ow_table_begin(w, "OGPWG", tr);
+    ow_hdr h = { OW_DEVICE, OW_TC_OGPWG, g->ref_point, 0, 0, 0.0, 0.0, 78, 0,
+                 "GRID POINT WEIGHT GENERATOR", NULL, NULL };
+    ow_group(w, -3, 0);
+    ow_results_header(w, &h);
+    ow_group(w, -4, 0);
+    ow_begin(w, 78);
+    for (int k = 0; k < 78; k++)
+        ow_f(w, v[k]);
+    ow_table_end(w, -5);
+    return w->status;
+}
+
 /* LAMA: one (header, data) pair per set; 7 words per mode. */
 static int ow_lama(ow *w, const gm_modeset *sets, int32_t nset)
 {
@@ -1217,6 +1251,8 @@ int op2_write_modesets(const char *path, const gm_modeset *sets, int32_t nset,
         return rc;
     if (o->geometry && ngrid > 0)
         rc = ow_geom1(&w, grid, ngrid);
+    if (!rc && o->gpwg && o->gpwg->present)
+        rc = ow_ogpwg(&w, o->gpwg);
     if (!rc && nset > 0)
         rc = ow_lama(&w, sets, nset);
     if (!rc)

@@ -25,6 +25,10 @@
  *               num_wide of the spacecraft run (gm_elem_layout)
  *     OES1X1    stress bounds, table code 5, s_code 1; OSTR1X for strains
  *               (table code 5, s_code 15)
+ *   OGPWG       (op2_write_modesets, opts.gpwg) grid point weight
+ *               generator: approach code 1, table code 13, word 3 the
+ *               reference point; one 78-word record MO(36, row-major)
+ *               S(9) [mass, c.g. x y z] x 3 I(S)(9) I(Q)(3) Q(9)
  *   mode sets (op2_write_modesets): LAMA (7 words per mode), OUGV1
  *               eigenvectors (table code 7, approach 21), OEF1X / OES1X1 /
  *               OSTR1X per mode (approach 21, word 5 mode, word 6 eigenvalue)
@@ -160,6 +164,11 @@ typedef struct gm_op2_write_opts {
                                lacking OP2 words) are left out with a notice
                                to log instead of failing the write */
     gm_log log;             /* notices */
+    const gm_gpwg *gpwg;    /* op2_write_modesets: when non-NULL (and
+                               present), an OGPWG table (grid point weight
+                               generator: reference point in header word 3,
+                               78 words MO S mass/c.g. I(S) I(Q) Q, the
+                               layout io/op2.c reads) after GEOM1 */
 } gm_op2_write_opts;
 
 /* Defaults: little-endian, 4-byte words, MSC label, header, geometry,

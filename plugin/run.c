@@ -2179,6 +2179,115 @@ static int spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e)
     return s;
 }
 
+/* Largest normalised difference accepted between the spacecraft's M_ii
+ * and the modes file's grid point weight generator (OGPWG) moved to the
+ * interface (core/scmodal scm_rigid_mass_diff: each entry over the root of
+ * its two diagonal terms), the same 0.1 % the run allows between the K/M
+ * mass and the table's. */
+#define RUN_GPWG_TOL 1e-3
+
+/* Method §1.2: M_ii must equal the mass properties about i; the modes
+ * file's OGPWG (MO about its reference point, basic frame) is moved to the
+ * interface grid, M_i = T^T MO T (scm_gpwg_move), and compared with the
+ * M_ii the run uses (from K and M, else spacecraft_rigid_mass).  Needs the
+ * interface grid (and the reference grid unless it is 0, the basic
+ * origin) in the file's geometry with cp 0, and the interface grid's
+ * shapes in cd 0 (MO is in the basic frame); otherwise a notice says why
+ * it was not checked.  Above RUN_GPWG_TOL: a warning, or with
+ * gpwg_check = error an error. */
+static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
+{
+    const gm_job *c = st->c;
+    const gm_gpwg *g = &st->scf.gpwg;
+    if (c->gpwg_check == JOB_GPWG_OFF || !g->present) {
+        jb_printf(&st->js, "\"gpwg\":{\"present\":%d,\"checked\":0},",
+                  g->present ? 1 : 0);
+        if (g->present)
+            gm_logf(st->log, GMSS_LOG_INFO, "OGPWG of %s not compared with "
+                    "M_ii (gpwg_check = off)", c->spacecraft_modes);
+        return GMSS_OK;
+    }
+    const gm_grid *gi = NULL, *gr = NULL;
+    for (int32_t k = 0; k < st->scf.ngrid; k++) {
+        if (st->scf.grid[k].id == c->interface_grid)
+            gi = &st->scf.grid[k];
+        if (g->ref_point > 0 && st->scf.grid[k].id == g->ref_point)
+            gr = &st->scf.grid[k];
+    }
+    int pi = gm_modeset_point_index(m, c->interface_grid);
+    char why[256] = "";
+    if (!gi)
+        snprintf(why, sizeof why, "the interface grid %d is not in its "
+                 "geometry", c->interface_grid);
+    else if (g->ref_point > 0 && !gr)
+        snprintf(why, sizeof why, "its reference point, grid %d, is not in "
+                 "its geometry", (int)g->ref_point);
+    else if (gi->cp != 0 || (gr && gr->cp != 0))
+        snprintf(why, sizeof why, "grid %d is given in coordinate system "
+                 "%d, not the basic system", gi->cp ? gi->id : gr->id,
+                 gi->cp ? gi->cp : gr->cp);
+    else if (g->ref_point < 0)
+        snprintf(why, sizeof why, "reference point %d", (int)g->ref_point);
+    else if (pi >= 0 && m->point[pi].cd > 0)
+        snprintf(why, sizeof why, "the interface grid's output system is "
+                 "%d, MO is in the basic frame", m->point[pi].cd);
+    if (why[0]) {
+        gm_logf(st->log, GMSS_LOG_NOTICE, "OGPWG of %s (reference point %d) "
+                "not compared with M_ii: %s", c->spacecraft_modes,
+                (int)g->ref_point, why);
+        jb_printf(&st->js, "\"gpwg\":{\"present\":1,\"checked\":0,"
+                  "\"reference_point\":%d},", (int)g->ref_point);
+        return GMSS_OK;
+    }
+    const double origin[3] = {0, 0, 0};
+    double Mg[36];
+    scm_gpwg_move(g->mo, gr ? gr->x : origin, gi->x, Mg);
+    int32_t ia = 0, ib = 0;
+    double d = scm_rigid_mass_diff(st->M_ii, Mg, &ia, &ib);
+    int km = c->spacecraft_k && c->spacecraft_m;
+    const char *src = km ? c->spacecraft_m : c->spacecraft_rigid_mass;
+    double a = st->M_ii[ia + 6 * ib], b = Mg[ia + 6 * ib];
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "OGPWG of %s (reference point %d) moved to the interface grid "
+            "%d: mass %.9g; largest difference from M_ii (%s%s) %.3g of "
+            "the diagonal at %s,%s (M_ii %.9g, OGPWG %.9g; tolerance %g)",
+            c->spacecraft_modes, (int)g->ref_point, c->interface_grid, Mg[0],
+            km ? "from K and M, " : "", src, d, comp_names[ia],
+            comp_names[ib], a, b, RUN_GPWG_TOL);
+    jb_printf(&st->js,
+              "\"gpwg\":{\"present\":1,\"checked\":1,"
+              "\"reference_point\":%d,\"M_ii_from\":\"%s\","
+              "\"mass\":%.9g,\"max_rel_diff\":%.3e,\"entry\":[\"%s\","
+              "\"%s\"],\"M_ii_entry\":%.9g,\"ogpwg_entry\":%.9g,"
+              "\"tolerance\":%g},",
+              (int)g->ref_point, km ? "K/M" : "table", Mg[0], d,
+              comp_names[ia], comp_names[ib], a, b, RUN_GPWG_TOL);
+    if (!(d <= RUN_GPWG_TOL)) {
+        if (c->gpwg_check == JOB_GPWG_ERROR)
+            return gm_err_set(e, GMSS_E_ARG,
+                              "[inputs] gpwg_check = error: the spacecraft's "
+                              "M_ii (%s) differs from the grid point weight "
+                              "generator of %s (OGPWG, reference point %d, "
+                              "moved to grid %d) by %.3g of the diagonal at "
+                              "%s,%s: M_ii %.9g, OGPWG %.9g (tolerance %g; "
+                              "mass %.9g vs %.9g)",
+                              src, c->spacecraft_modes, (int)g->ref_point,
+                              c->interface_grid, d, comp_names[ia],
+                              comp_names[ib], a, b, RUN_GPWG_TOL, st->M_ii[0],
+                              Mg[0]);
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "the spacecraft's M_ii (%s) differs from the grid point "
+                "weight generator of %s (OGPWG, reference point %d, moved to "
+                "grid %d) by %.3g of the diagonal at %s,%s: M_ii %.9g, "
+                "OGPWG %.9g (tolerance %g; mass %.9g vs %.9g): the decks may "
+                "not match",
+                src, c->spacecraft_modes, (int)g->ref_point,
+                c->interface_grid, d, comp_names[ia], comp_names[ib], a, b,
+                RUN_GPWG_TOL, st->M_ii[0], Mg[0]);
+    }
+    return GMSS_OK;
+}
+
 static int load_spacecraft(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -2309,6 +2418,8 @@ static int load_spacecraft(run_state *st, gm_err *e)
     if (!st->phi_R_pt && (s = spacecraft_rigid_geometry(st, m, e)))
         return s;
     if (c->spacecraft_ltm && (s = spacecraft_ltm(st, m, e)))
+        return s;
+    if ((s = spacecraft_gpwg(st, m, e)))
         return s;
     jb_printf(&st->js, "\"truncation_data\":{\"phi_R\":\"%s\",",
               st->phi_R_src ? st->phi_R_src : "none");

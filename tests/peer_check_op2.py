@@ -182,6 +182,19 @@ def check(op2_path, expect_path):
         if len(k) != 1 or len(i) != 1 or not close(obj.data[k[0], i[0], :], want):
             fail(f'modal cbar_force subcase {sc} mode {mode} element {eid}')
 
+    for r in rows['gpwg']:
+        ref = int(r[0])
+        want = np.array([float(x) for x in r[1:37]]).reshape(6, 6)
+        ncheck += 1
+        gw = getattr(model, 'grid_point_weight', None) or {}
+        objs = list(gw.values()) if isinstance(gw, dict) else [gw]
+        if not objs:
+            fail('OGPWG missing')
+            continue
+        g = objs[0]
+        if int(g.reference_point) != ref or not close(np.asarray(g.MO), want):
+            fail(f'OGPWG reference point {g.reference_point} != {ref} or MO')
+
     grids = len(getattr(model, 'nodes', {}) or {})
     print(f'{op2_path}: {ncheck} checks, {nbad} mismatches; GEOM1 grids read: {grids}')
     for line in report[:20]:

@@ -2103,7 +2103,18 @@ static void components_checks(void)
  * forces, from sample_build) with the lowest `nkeep` modes only, and the
  * frame's grid geometry (basic system), written as an OP2 with GEOM1
  * (8-byte words: doubles).  Returns 0 on success. */
+static int tr_write_modes_g(const gm_sample *sm, int nkeep, const char *path,
+                            double mo_scale);
 static int tr_write_modes(const gm_sample *sm, int nkeep, const char *path)
+{
+    return tr_write_modes_g(sm, nkeep, path, 1.0);
+}
+
+/* The same with the sample's OGPWG (about the basic origin, from its own
+ * mass summation, core/sample sample_gpwg) whose MO is scaled by mo_scale
+ * (1: as computed; 0: no OGPWG table). */
+static int tr_write_modes_g(const gm_sample *sm, int nkeep, const char *path,
+                            double mo_scale)
 {
     gm_modeset ms = sm->sc_modes;
     gm_elemres er[4];
@@ -2125,6 +2136,11 @@ static int tr_write_modes(const gm_sample *sm, int nkeep, const char *path)
     op2_write_opts_default(&o);
     o.word_bytes = 8;
     o.force = 1;
+    gm_gpwg gw = sm->sc_gpwg;
+    for (int k = 0; k < 36; k++)
+        gw.mo[k] *= mo_scale;
+    if (mo_scale != 0)
+        o.gpwg = &gw;
     gm_err e;
     gm_err_clear(&e);
     int rc = op2_write_modesets(path, &ms, 1, g, GM_SAMPLE_SC_NODES, &o, &e);
@@ -2291,6 +2307,82 @@ static void truncation_checks(void)
                   "the summary and warned about with both numbers", jr[2],
                   pk[2], jr[4], pk[4]);
         }
+    }
+    /* method §1.2: M_ii against the file's grid point weight generator.
+       The sample's OGPWG (about the basic origin, the sample's own mass
+       summation over its nodes) moved to grid 116 equals the table's M_ii
+       (the sample's stick_cantilever, phi_R from K) and the K/M route's;
+       MO x 1.1 gives the warning naming the file and both numbers, and an
+       error with gpwg_check = error */
+    {
+        double dg[3] = {NAN, NAN, NAN};
+        const char *what[3] = {"table M_ii", "K/M M_ii", "no OGPWG"};
+        for (int q = 0; q < 3; q++) {
+            if (q == 2) {
+                snprintf(path, sizeof path, "%s/newsc_nogpwg.op2", dir);
+                CHECK(tr_write_modes_g(&sm, 60, path, 0) == 0,
+                      "spacecraft OP2 without OGPWG written");
+            }
+            const char *const e0[2] = {"[inputs]|spacecraft_modes|"
+                                       "newsc_60.op2",
+                                       "[bounds]|form|paper"};
+            const char *const e1[5] = {
+                "[inputs]|spacecraft_modes|newsc_20.op2",
+                "[bounds]|form|paper", "[inputs]|spacecraft_rigid_mass|-",
+                "[inputs]|spacecraft_k|k.op4", "[inputs]|spacecraft_m|m.op4"};
+            const char *const e2[2] = {"[inputs]|spacecraft_modes|"
+                                       "newsc_nogpwg.op2",
+                                       "[bounds]|form|paper"};
+            rt_variant(dir, "tr_gpwg", q == 0 ? e0 : q == 1 ? e1 : e2,
+                       q == 1 ? 5 : 2, job, sizeof job);
+            snprintf(args, sizeof args, "bound '%s' --json", job);
+            rc = run(args);
+            const char *gp = strstr(out_, "\"gpwg\":{");
+            if (q < 2) {
+                dg[q] = gp ? num_after(gp, "\"max_rel_diff\":") : NAN;
+                CHECK(rc == 0 && gp && strstr(gp, "\"checked\":1") &&
+                          strstr(gp, q ? "\"M_ii_from\":\"K/M\""
+                                       : "\"M_ii_from\":\"table\"") &&
+                          dg[q] < 1e-9 && !strstr(err_, "grid point weight"),
+                      "%s = the sample's OGPWG moved from the origin to grid "
+                      "116: largest difference %.2e of the diagonal, no "
+                      "warning (%s)", what[q], dg[q], err_);
+            } else {
+                CHECK(rc == 0 && gp && strstr(gp, "\"present\":0"),
+                      "no OGPWG in the file: said in the summary (%s)", err_);
+            }
+        }
+        snprintf(path, sizeof path, "%s/newsc_gpwg11.op2", dir);
+        CHECK(tr_write_modes_g(&sm, 60, path, 1.1) == 0,
+              "spacecraft OP2 with its OGPWG's MO x 1.1 written");
+        const char *const et[2] = {"[inputs]|spacecraft_modes|"
+                                   "newsc_gpwg11.op2",
+                                   "[bounds]|form|paper"};
+        rt_variant(dir, "tr_gpwg11", et, 2, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        const char *gp = strstr(out_, "\"gpwg\":{");
+        double d11 = gp ? num_after(gp, "\"max_rel_diff\":") : NAN;
+        char m11[32];
+        snprintf(m11, sizeof m11, "%.9g", 1.1 * sm.sc_cant.M_ii[0]);
+        CHECK(rc == 0 && fabs(d11 - 0.1 / 1.1) < 1e-6 &&
+                  strstr(err_, "warning") &&
+                  strstr(err_, "newsc_gpwg11.op2") &&
+                  strstr(err_, "grid point weight generator") &&
+                  strstr(err_, m11),
+              "MO x 1.1: largest difference %.6f (= 0.1/1.1) and a warning "
+              "naming the file and the OGPWG mass %s (%s)", d11, m11, err_);
+        const char *const es[3] = {"[inputs]|spacecraft_modes|"
+                                   "newsc_gpwg11.op2",
+                                   "[bounds]|form|paper",
+                                   "[inputs]|gpwg_check|error"};
+        rt_variant(dir, "tr_gpwg11s", es, 3, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s'", job);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "gpwg_check = error") &&
+                  strstr(err_, "newsc_gpwg11.op2") && strstr(err_, m11),
+              "gpwg_check = error: exit 1 naming the file and the numbers "
+              "(%s)", err_);
     }
     /* truncation = off: no correction even with the data */
     {

@@ -857,6 +857,27 @@ static void test_modesets(void)
         { 8, 0, 0, 0.0, "modes64.op2" },
         { 8, 1, 200, 0.0, "modes64_be.op2" },
     };
+    /* an OGPWG table: every one of the 78 words distinct */
+    gm_gpwg gw;
+    memset(&gw, 0, sizeof gw);
+    gw.present = 1;
+    gw.ref_point = grid_id[1];
+    {
+        double *w78[6] = {gw.mo, gw.s, NULL, gw.is, gw.iq, gw.q};
+        int nw[6] = {36, 9, 12, 9, 3, 9}, k = 0;
+        for (int b = 0; b < 6; b++)
+            for (int j = 0; j < nw[b]; j++, k++) {
+                double v = (1 + 0.37 * k) * (k % 2 ? -1 : 1) * 1e3;
+                if (b == 2) {
+                    if (j % 4 == 0)
+                        gw.mass[j / 4] = v;
+                    else
+                        gw.cg[3 * (j / 4) + j % 4 - 1] = v;
+                } else {
+                    w78[b][j] = v;
+                }
+            }
+    }
     for (size_t v = 0; v < sizeof var / sizeof var[0]; v++) {
         char path[512];
         path_in(path, sizeof path, var[v].name);
@@ -865,6 +886,7 @@ static void test_modesets(void)
         o.word_bytes = var[v].wb;
         o.big_endian = var[v].big;
         o.piece_words = var[v].piece;
+        o.gpwg = &gw;
         gm_err e;
         gm_err_clear(&e);
         int rc = op2_write_modesets(path, m, 2, grid, 4, &o, &e);
@@ -873,11 +895,45 @@ static void test_modesets(void)
             char ex[512];
             path_in(ex, sizeof ex, "modes.expect");
             write_expect_modes(m, 2, ex);
+            FILE *fx = fopen(ex, "a");
+            if (fx) { /* for the pyNastran check */
+                fprintf(fx, "gpwg %d", (int)gw.ref_point);
+                for (int k = 0; k < 36; k++)
+                    fprintf(fx, " %.9g", gw.mo[k]);
+                fprintf(fx, "\n");
+                fclose(fx);
+            }
         }
         gm_file f;
         rc = gm_op2_read(path, NULL, &f, &e);
         CHECK(rc == GMSS_OK && f.nset == 2, "%s: io/op2.c reads 2 sets (%s)",
               var[v].name, e.msg);
+        {
+            const gm_gpwg *g = &f.gpwg;
+            double a[78], b[78];
+            int k = 0;
+            for (int pass = 0; pass < 2; pass++) {
+                const gm_gpwg *x = pass ? &gw : g;
+                double *y = pass ? b : a;
+                k = 0;
+                for (int j = 0; j < 36; j++) y[k++] = x->mo[j];
+                for (int j = 0; j < 9; j++) y[k++] = x->s[j];
+                for (int j = 0; j < 3; j++) y[k++] = x->mass[j];
+                for (int j = 0; j < 9; j++) y[k++] = x->cg[j];
+                for (int j = 0; j < 9; j++) y[k++] = x->is[j];
+                for (int j = 0; j < 3; j++) y[k++] = x->iq[j];
+                for (int j = 0; j < 9; j++) y[k++] = x->q[j];
+            }
+            double worst = 0;
+            for (int j = 0; j < 78; j++)
+                worst = fmax(worst, fabs(a[j] - b[j]) / fabs(b[j]));
+            CHECK(rc == GMSS_OK && g->present &&
+                      g->ref_point == gw.ref_point &&
+                      worst <= (var[v].tol > 0 ? 6e-8 : 0),
+                  "%s: OGPWG read back by io/op2.c: reference point %d, "
+                  "all 78 words (largest relative difference %.1e)",
+                  var[v].name, (int)g->ref_point, worst);
+        }
         for (int s = 0; rc == GMSS_OK && s < 2 && s < f.nset; s++) {
             const gm_modeset *a = gm_file_find_set(&f, m[s].subcase);
             char why[256] = "";

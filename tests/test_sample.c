@@ -692,6 +692,62 @@ static int eig_qz(int n, const double *K, const double *M, double *lam,
     return info;
 }
 
+/* ---- 10. the new spacecraft's OGPWG (sample_gpwg) -------------------- */
+static void test_gpwg(const gm_sample *s)
+{
+    /* about the interface point: the cantilever's M_ii (phi_R from K,
+       stick_cantilever) — a different route from the node summation */
+    gm_gpwg g;
+    gm_err e = {0};
+    int rc = sample_gpwg(s, s->iface_xyz, 116, &g, &e);
+    CHECK(rc == 0 && g.present && g.ref_point == 116, "sample_gpwg about "
+          "the interface (%s)", e.msg);
+    double d = 0, mx = 0;
+    for (int r = 0; r < 6; r++)
+        for (int c = 0; c < 6; c++) {
+            d = fmax(d, fabs(g.mo[6 * r + c] - s->sc_cant.M_ii[r + 6 * c]));
+            mx = fmax(mx, fabs(s->sc_cant.M_ii[r + 6 * c]));
+        }
+    CHECK(d <= 1e-12 * mx, "OGPWG MO about grid 116 = the cantilever's "
+          "M_ii (phi_R = -K_oo^-1 K_oi): largest difference %.2e of %.6g",
+          d, mx);
+    /* about the basic origin (the sample's own OGPWG): G^T M G with the
+       geometric rigid modes over the whole mass matrix, computed here */
+    double Md[36], org[3] = {0, 0, 0};
+    rigid_mass_direct(&s->newsc, s->sc_xyz, org, Md);
+    d = mx = 0;
+    for (int r = 0; r < 6; r++)
+        for (int c = 0; c < 6; c++) {
+            d = fmax(d, fabs(s->sc_gpwg.mo[6 * r + c] - Md[r + 6 * c]));
+            mx = fmax(mx, fabs(Md[r + 6 * c]));
+        }
+    const gm_gpwg *o = &s->sc_gpwg;
+    CHECK(o->present && o->ref_point == 0 && d <= 1e-12 * mx,
+          "sample OGPWG about the origin = G^T M G (%.2e of %.6g)", d, mx);
+    CHECK_REL(o->mass[0], s->sc_cant.M_ii[0], 1e-13, "OGPWG mass = M_ii T1");
+    CHECK(o->mass[1] == o->mass[0] && o->mass[2] == o->mass[0] &&
+              o->s[0] == 1 && o->s[4] == 1 && o->s[8] == 1,
+          "isotropic translational mass, S = I");
+    /* c.g. from M_ii about the interface: x = 30 + M(T2,R3)/m */
+    double m = s->sc_cant.M_ii[0];
+    double cx = s->iface_xyz[0] + s->sc_cant.M_ii[1 + 6 * 5] / m;
+    CHECK_REL(o->cg[1 * 3 + 0], cx, 1e-12, "OGPWG c.g. x (direction Y) = 30 "
+              "+ M_ii(T2,R3)/m = %.6f", cx);
+    CHECK_REL(o->cg[2 * 3 + 0], cx, 1e-12, "OGPWG c.g. x (direction Z)");
+    /* Q^T I(S) Q = diag(I(Q)) */
+    double wq = 0, sc = fabs(o->iq[2]);
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) {
+            double v = 0;
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++)
+                    v += o->q[3 * i + a] * o->is[3 * i + j] * o->q[3 * j + b];
+            wq = fmax(wq, fabs(v - (a == b ? o->iq[a] : 0)));
+        }
+    CHECK(wq <= 1e-10 * sc && o->iq[0] > 0, "I(Q) = eigenvalues of I(S) "
+          "(%.1e), %.6g %.6g %.6g", wq, o->iq[0], o->iq[1], o->iq[2]);
+}
+
 static void test_variants(const gm_sample *s0)
 {
     gm_sample_opts o;
@@ -865,6 +921,7 @@ int main(void)
         test_ltm(&s, dir);
     test_writer_errors(dir);
     test_variants(&s);
+    test_gpwg(&s);
 
     /* coupled reference: plateau rigid-body acceleration T/m is a floor of
      * the interface axial acceleration peak */

@@ -162,8 +162,9 @@ static void test_sample_frame(void)
               "M_ii = dense [phi_R; I]^T M [phi_R; I] (%.1e)",
               maxdiff(36, r.M_ii, ca->M_ii, NULL));
         CHECK_REL(r.M_ii[0], 1642.19, 1e-5, "spacecraft mass");
-        CHECK(r.gpwg_diff_rel < 1e-10, "M_ii moved to the origin = mass "
-              "properties about the origin (%.1e)", r.gpwg_diff_rel);
+        CHECK(r.gpwg_diff_rel < 1e-10, "mass properties about the origin "
+              "moved to the interface (scm_gpwg_move) = M_ii (%.1e)",
+              r.gpwg_diff_rel);
         CHECK(maxdiff((size_t)S * 6, r.m_si, ca->m_di, NULL) < 1e-9,
               "m_si = dense phi_s^T M phi_R (%.1e)",
               maxdiff((size_t)S * 6, r.m_si, ca->m_di, NULL));
@@ -437,8 +438,69 @@ static void test_rigid_point(void)
     sample_free(&s);
 }
 
+/* scm_gpwg_move / scm_rigid_mass_diff against closed forms: one point
+ * mass m with inertia diag(Jx, Jy, Jz) at c; its rigid mass about a point
+ * q is [m I, -m [c-q]x; m [c-q]x, J + m (|c-q|^2 I - (c-q)(c-q)^T)]
+ * (the standard mass matrix of a rigid body, [d]x the cross-product
+ * matrix). */
+static void rigid_mass_closed(double m, const double *J, const double *c,
+                              const double *q, double *M)
+{
+    double d[3] = {c[0] - q[0], c[1] - q[1], c[2] - q[2]};
+    double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    double X[9] = {0, -d[2], d[1], d[2], 0, -d[0], -d[1], d[0], 0}; /* [d]x
+                                                                     row-major */
+    memset(M, 0, 36 * sizeof *M);
+    for (int a = 0; a < 3; a++) {
+        M[a + 6 * a] = m;
+        for (int b = 0; b < 3; b++) {
+            /* translation-rotation block: f = m (theta x d) = -m [d]x theta */
+            M[a + 6 * (3 + b)] = -m * X[3 * a + b];
+            M[(3 + b) + 6 * a] = -m * X[3 * a + b];
+            M[(3 + a) + 6 * (3 + b)] =
+                (a == b ? J[a] + m * dd : 0) - m * d[a] * d[b];
+        }
+    }
+}
+
+static void test_gpwg_move(void)
+{
+    const double m = 7.5, J[3] = {2, 3, 4}, c[3] = {1.2, -0.7, 2.5},
+                 ref[3] = {0.3, 0.4, -0.2}, p[3] = {-2, 1.5, 0.8};
+    double Mr[36], Mp[36], mo[36], got[36];
+    rigid_mass_closed(m, J, c, ref, Mr);
+    rigid_mass_closed(m, J, c, p, Mp);
+    for (int a = 0; a < 6; a++) /* OGPWG holds it row-major */
+        for (int b = 0; b < 6; b++)
+            mo[6 * a + b] = Mr[a + 6 * b];
+    scm_gpwg_move(mo, ref, p, got);
+    double d = 0;
+    for (int k = 0; k < 36; k++)
+        d = fmax(d, fabs(got[k] - Mp[k]));
+    CHECK(d < 1e-12, "scm_gpwg_move: a point mass's rigid mass about the "
+          "reference point moved to p = its closed form about p (%.1e)", d);
+    scm_gpwg_move(mo, ref, ref, got);
+    d = 0;
+    for (int k = 0; k < 36; k++)
+        d = fmax(d, fabs(got[k] - Mr[k]));
+    CHECK(d == 0, "scm_gpwg_move to the reference point itself: unchanged");
+    /* normalised difference: one entry off by 0.4 against diag 2 and 8 */
+    double B[36] = {0}, A[36];
+    for (int k = 0; k < 6; k++)
+        B[7 * k] = k < 3 ? 2 : 8;
+    memcpy(A, B, sizeof A);
+    A[0 + 6 * 4] += 0.4;
+    int32_t ia = -1, ib = -1;
+    double r = scm_rigid_mass_diff(A, B, &ia, &ib);
+    CHECK(fabs(r - 0.1) < 1e-15 && ia == 0 && ib == 4,
+          "scm_rigid_mass_diff: 0.4 / sqrt(2 x 8) = 0.1 at (T1, R2): %.17g "
+          "(%d, %d)", r, (int)ia, (int)ib);
+    CHECK(scm_rigid_mass_diff(B, B, NULL, NULL) == 0, "equal matrices: 0");
+}
+
 int main(void)
 {
+    test_gpwg_move();
     test_tables();
     test_rigid_point();
     test_sample_frame();
