@@ -1597,8 +1597,10 @@ static double frob(int32_t n, const double *A)
 /* The interface acceleration of the LV loaded by the rigid mass M0,
  * Rdd_i(t) = sum_l Psi_il Qdd_l(t) (method §2's recovered modes), and its
  * peak max_t |Rdd_i(t)| over the samples with the time of the peak (the
- * first sample holding it). */
-static void rdd_peak(const gm_bound_lv *lv, double *pk, double *tk)
+ * first sample holding it).  only (may be NULL = every mode): the modes
+ * l with only[l] nonzero. */
+static void rdd_peak(const gm_bound_lv *lv, const int32_t *only, double *pk,
+                     double *tk)
 {
     int32_t ni = lv->ni, L = lv->L;
     for (int32_t i = 0; i < ni; i++)
@@ -1606,6 +1608,8 @@ static void rdd_peak(const gm_bound_lv *lv, double *pk, double *tk)
     for (int64_t k = 0; k < lv->nt; k++) {
         double a[GM_PAIR_MAX_NI] = {0};
         for (int32_t l = 0; l < L; l++) {
+            if (only && !only[l])
+                continue;
             double q = lv->Qdd[(int64_t)l * lv->ld_mode + k * lv->ld_time];
             const double *P = lv->Psi + (size_t)ni * l;
             for (int32_t i = 0; i < ni; i++)
@@ -1689,8 +1693,19 @@ static void diag_fill(const bctx *c, gm_bound_diag *d)
             d->eff_cum_pct[s + (size_t)S * i] = Mi > 0 ? 100 * cum / Mi : NAN;
         }
         d->eff_frac[i] = Mi > 0 ? cum / Mi : NAN;
-        double ra = 0, rr = 0;
+    }
+    /* [J-41] ||Psi_il omega1 v0l||_l over the elastic modes; the rigid-body
+     * modes enter as ONE term, the peak of their summed interface
+     * acceleration max_t |sum_{rigid l} Psi_il Qdd_l(t)|: invariant to the
+     * basis the eigensolver picks inside the rigid-body subspace (per-mode
+     * terms Psi_il max|Qdd_l| are not) */
+    double rpk[GM_PAIR_MAX_NI], rtk[GM_PAIR_MAX_NI];
+    rdd_peak(c->lv, c->rigid, rpk, rtk);
+    for (int32_t i = 0; i < ni; i++) {
+        double ra = rpk[i], rr = rpk[i] * rpk[i];
         for (int32_t l = 0; l < L; l++) {
+            if (c->rigid[l])
+                continue;
             double v = c->lv->Psi[i + (size_t)ni * l] * c->w1v0[l]; /* [J-41] */
             ra += fabs(v);
             rr += v * v;
@@ -1698,7 +1713,7 @@ static void diag_fill(const bctx *c, gm_bound_diag *d)
         d->Rdd_abs[i] = ra;
         d->Rdd_rss[i] = sqrt(rr);
     }
-    rdd_peak(c->lv, d->Rdd_peak, d->Rdd_peak_t);
+    rdd_peak(c->lv, NULL, d->Rdd_peak, d->Rdd_peak_t);
 }
 
 static void diag_warn(const gm_bound_diag *d, const gm_log *log)

@@ -46,7 +46,9 @@
  *                      at every point of the modeset (or the listed grids).
  *      Truncation corrections [J-40], [J-43] (on by default when the data
  *      exist), with the interface acceleration bound [J-41]
- *          Rdd_i = || Psi_il omega1 v0l ||_l   (rigid l: Psi_il max|Qdd_l|)
+ *          Rdd_i = || Psi_il omega1 v0l ||_l   (elastic l; the rigid l as
+ *                  one term max_t |sum_{rigid l} Psi_il Qdd_l(t)|, which
+ *                  does not depend on the rigid-body basis)
  *      (RSS over l, ABS when the case's LV rule is ABS), or, by
  *      opts.rdd_rule, the time-domain peak of the M0-loaded interface
  *      acceleration max_t |sum_l Psi_il Qdd_l(t)| or the larger of the two
@@ -166,7 +168,8 @@ typedef enum gm_bound_v0 {
 /* The interface acceleration Rdd_i that multiplies the truncation residuals
  * of step 6 (job [bounds] interface_acc).  Both values are always computed
  * and reported in the diagnostics; this chooses the one used.
- *   J41   || Psi_il omega1 v0l ||_l  [J-41] (rigid l: Psi_il max|Qdd_l|),
+ *   J41   || Psi_il omega1 v0l ||_l  [J-41] (the rigid l as one term,
+ *         max_t |sum_{rigid l} Psi_il Qdd_l(t)|),
  *         RSS over l, ABS when the case's LV rule is ABS: the equivalent-
  *         impulse excitation level of each LV mode, combined (default);
  *   PEAK  max_t | sum_l Psi_il Qdd_l(t) |: the peak interface acceleration
@@ -305,7 +308,8 @@ typedef struct gm_bound_diag {
     double eff_frac[GM_PAIR_MAX_NI];  /* sum_s m_si^2 / M_ii(i,i) */
     double *eff_cum_pct;      /* S x ni [s + S*i] cumulative % (Table 12) */
     double M_res[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI]; /* */
-    double Rdd_rss[GM_PAIR_MAX_NI], Rdd_abs[GM_PAIR_MAX_NI]; /* [J-41] */
+    double Rdd_rss[GM_PAIR_MAX_NI], Rdd_abs[GM_PAIR_MAX_NI]; /* [J-41]
+                                 (rigid modes as one basis-invariant term) */
     double Rdd_peak[GM_PAIR_MAX_NI];  /* max_t |sum_l Psi_il Qdd_l(t)|: the
                                  M0-loaded LV's interface acceleration */
     double Rdd_peak_t[GM_PAIR_MAX_NI];/* its time, s */

@@ -1687,6 +1687,78 @@ static void test_interface_acc(void)
     gm_modeset_free(&m);
 }
 
+/* The rigid-body part of [J-41] does not depend on the basis of the
+ * rigid-body subspace: two rigid modes, n_i = 2, interface accelerations
+ * a(t) = 1 (t > 0) and b(t) = sin(2 pi 3 t); basis 1 Psi = I with Qdd =
+ * (a, b), basis 2 Psi' = R(30 deg), Qdd' = R^T (a, b) — the same motion.
+ * Closed form: the rigid term per component = max|a| = 1, max|b| = 1 in
+ * both bases (per-mode terms Psi_il max|Qdd_l| would give 1 in basis 1 and
+ * sqrt((c max|Qdd'_1|)^2 + (s max|Qdd'_2|)^2) = 1.37 in basis 2). */
+static void test_rdd_rigid_basis(void)
+{
+    enum { NT = 1001 };
+    static double a[2][2 * NT];
+    const double dt = 1e-3, th = M_PI / 6, cs = cos(th), sn = sin(th);
+    for (int k = 0; k < NT; k++) {
+        double x = k == 0 ? 0.0 : 1.0, y = sin(TWO_PI * 3 * k * dt);
+        a[0][0 + 2 * k] = x;
+        a[0][1 + 2 * k] = y;
+        a[1][0 + 2 * k] = cs * x + sn * y; /* R^T (x, y) */
+        a[1][1 + 2 * k] = -sn * x + cs * y;
+    }
+    /* Psi ni x L column-major: basis 2 columns = the columns of R */
+    double Psi[2][4] = {{1, 0, 0, 1}, {cs, sn, -sn, cs}};
+    double Om[2] = {0, 0}, xl[2] = {0.02, 0.02};
+    double om = TWO_PI * 8, xs = 0.02, msi[2] = {0.3, 0.2}, Mii[4] = {1, 0,
+                                                                      0, 1};
+    const gm_bound_case cs1 = {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_RSS,
+                               GM_COMB_RSS};
+    double rss[2][2] = {{0}}, ab[2][2] = {{0}};
+    for (int b = 0; b < 2; b++) {
+        gm_bound_lv lv = {0};
+        lv.L = 2;
+        lv.ni = 2;
+        lv.Omega = Om;
+        lv.xi = xl;
+        lv.Psi = Psi[b];
+        lv.nt = NT;
+        lv.dt = dt;
+        lv.Qdd = a[b];
+        lv.ld_mode = 1;
+        lv.ld_time = 2;
+        gm_bound_sc sc = {0};
+        sc.S = 1;
+        sc.ni = 2;
+        sc.omega = &om;
+        sc.xi = &xs;
+        sc.m_si = msi;
+        sc.M_ii = Mii;
+        gm_bound_opts o;
+        bound_opts_default(&o);
+        o.want_members = 0;
+        o.want_grids = 0;
+        gm_results r = {0};
+        gm_bound_diag d;
+        gm_err e = {0};
+        int st = bound_run(&lv, &sc, 1, &cs1, &o, &r, &d, &e);
+        CHECK(st == 0, "rigid basis %d runs (%s)", b + 1, st ? e.msg : "ok");
+        if (st)
+            continue;
+        for (int i = 0; i < 2; i++) {
+            rss[b][i] = d.Rdd_rss[i];
+            ab[b][i] = d.Rdd_abs[i];
+        }
+        bound_diag_free(&d);
+        gm_results_free(&r);
+    }
+    for (int i = 0; i < 2; i++)
+        CHECK(fabs(rss[0][i] - 1) < 1e-14 && fabs(rss[1][i] - 1) < 1e-14 &&
+                  fabs(ab[0][i] - 1) < 1e-14 && fabs(ab[1][i] - 1) < 1e-14,
+              "[J-41] rigid term, component %d: %.15g (basis 1), %.15g "
+              "(basis 2, rotated 30 deg) = max|a|, max|b| = 1", i + 1,
+              rss[0][i], rss[1][i]);
+}
+
 int main(void)
 {
     test_kernels();
@@ -1699,5 +1771,6 @@ int main(void)
     test_sample();
     test_robust();
     test_interface_acc();
+    test_rdd_rigid_basis();
     return check_done();
 }
