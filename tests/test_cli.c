@@ -2661,6 +2661,23 @@ static int ltm_verify_below(const char *json, int k)
     return q ? (int)num_after(q, "\"below_1\":") : -1;
 }
 
+/* The 6 numbers of the array after key (e.g. "\"j41_rss\":[") in json. */
+static int ltm_array6(const char *json, const char *key, double *v)
+{
+    const char *q = strstr(json, key);
+    if (!q)
+        return -1;
+    q += strlen(key);
+    for (int i = 0; i < 6; i++) {
+        char *end;
+        v[i] = strtod(q, &end);
+        if (end == q)
+            return -1;
+        q = end + 1;
+    }
+    return 0;
+}
+
 static void ltm_checks(void)
 {
     char dir[] = "/tmp/gmss_ltm_XXXXXX";
@@ -2687,7 +2704,7 @@ static void ltm_checks(void)
     static const int keep[4] = {10, 20, 40, 60};
     double tl[4][2], tlr[4];
     int below_v[4][2], below_p[4][2], nitem[4][2];
-    double rmin[4][2];
+    double rmin[4][2], rdd20[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
     for (int t = 0; t < 4; t++) {
         snprintf(path, sizeof path, "%s/newsc_%d.op2", dir, keep[t]);
         CHECK(tr_write_modes(&sm, keep[t], path) == 0,
@@ -2713,6 +2730,14 @@ static void ltm_checks(void)
             if (w)
                 tlr[t] = tr_case_num(out_, 0, "\"trunc_load_rel\":");
             below_v[t][w] = ltm_verify_below(out_, 0);
+            if (keep[t] == 20 && w == 1) {
+                double j41[6], pk[6];
+                const char *ia = strstr(out_, "\"interface_acc\":{");
+                int okp = ia && !ltm_array6(ia, "\"j41_rss\":[", j41) &&
+                          !ltm_array6(ia, "\"peak_m0\":[", pk);
+                for (int i = 0; i < 6; i++) /* interface_acc = max */
+                    rdd20[i] = okp ? fmax(j41[i], pk[i]) : NAN;
+            }
             snprintf(path, sizeof path, "%s/%s.h5", dir, base);
             below_p[t][w] = ltm_below_physical(&sm, path, &nitem[t][w],
                                                &rmin[t][w]);
@@ -2727,6 +2752,54 @@ static void ltm_checks(void)
     }
     CHECK(tl[0][0] == 0 && tl[3][0] == 0, "without spacecraft_ltm: no "
           "member-load correction");
+    /* by hand, 20 modes: every member bound with the LTM run minus the one
+       without = sqrt(sum_i ((LTM_static - sum_s C phi_s m_si /
+       omega_s^2) Rdd_i)^2), LTM_static = -(the sample's LTM run), m_si and
+       omega_s the sample's dsygvd modes, Rdd_i the summary's interface
+       acceleration (the larger of [J-41] RSS and the M0-loaded peak) */
+    {
+        gm_read_opts ro;
+        gm_read_opts_default(&ro);
+        ro.want_results = 1;
+        gm_file f0, f1;
+        gm_file_init(&f0);
+        gm_file_init(&f1);
+        snprintf(path, sizeof path, "%s/ltm_20_0.h5", dir);
+        int r0 = gm_read_any(path, &ro, &f0, &e);
+        snprintf(path, sizeof path, "%s/ltm_20_1.h5", dir);
+        int r1 = gm_read_any(path, &ro, &f1, &e);
+        const gm_resultset *s0 =
+            r0 == 0 && f0.results ? gm_results_find_set(f0.results, 1) : NULL;
+        const gm_resultset *s1 =
+            r1 == 0 && f1.results ? gm_results_find_set(f1.results, 1) : NULL;
+        const gm_elemres *b0 = s0 && s0->nelemres == 1 ? s0->elemres : NULL;
+        const gm_elemres *b1 = s1 && s1->nelemres == 1 ? s1->elemres : NULL;
+        const gm_elemres *F = &sm.sc_modes.elemres[0];
+        const gm_cantilever *cc = &sm.sc_cant;
+        size_t nrow = (size_t)F->nitem * 8;
+        int S = 20, Sall = cc->nmode, n = 0;
+        double worst = b0 && b1 && !isnan(rdd20[0]) ? 0 : INFINITY, tmax = 0;
+        for (size_t k = 0; worst < INFINITY && k < nrow; k++) {
+            double t2 = 0;
+            for (int a = 0; a < 6; a++) {
+                double rl = -sm.sc_ltm.set[a].elemres[0].value[k];
+                for (int q = 0; q < S; q++)
+                    rl -= F->value[(size_t)q * nrow + k] *
+                          cc->m_di[q + (size_t)Sall * a] / cc->lambda[q];
+                t2 += rl * rdd20[a] * rl * rdd20[a];
+            }
+            double t = sqrt(t2), d = b1->value[k] - b0->value[k];
+            tmax = fmax(tmax, t);
+            worst = fmax(worst, fabs(d - t));
+            n++;
+        }
+        CHECK(n == 80 && worst <= 1e-6 * tmax,
+              "20 modes: all %d member bounds with LTM - without = the hand "
+              "||(LTM_static - sum_s C phi_s m_si/omega_s^2) Rdd_i|| (largest "
+              "difference %.3g N of %.6g N)", n, worst, tmax);
+        gm_file_free(&f0);
+        gm_file_free(&f1);
+    }
     CHECK(tlr[3] < 1e-9, "all 60 modes kept: the member-load LTM correction "
           "vanishes to rounding (%.2e of the largest bound, %.3g N): "
           "LTM_static = sum_s C phi_s m_si / omega_s^2, so the sign "
