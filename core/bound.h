@@ -217,7 +217,10 @@ typedef struct gm_bound_sc {
      *             the geometric transformation);
      *   ltm_static[b] for elemres block b: (nitem*ncomp) x ni column-major
      *             (ld nitem*ncomp), row = item*ncomp + comp, the member
-     *             results under unit interface accelerations (§1.4);
+     *             results under unit interface accelerations (§1.4),
+     *             C_ab K_oo^-1 M phi_R: the sign of sum_s C phi_s m_si /
+     *             omega_s^2 (gmss run: [inputs] spacecraft_ltm, built by
+     *             plugin/run.c from a static LTM run);
      *             NULL array or NULL entry = none for that block. */
     const double *phi_R_pt;
     const double *const *ltm_static;
