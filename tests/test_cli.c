@@ -2590,6 +2590,14 @@ static int ltm_write(const gm_sample *sm, const char *path, int nset,
         }
         sets[k].elemres = &er[k];
         sets[k].gridres = &gr[k];
+        if (move_iface == 3 && k == 1)
+            sets[k].nelemres = 0;
+    }
+    int32_t eid2[GM_SAMPLE_SC_ELEMS];
+    if (move_iface == 4 && nset > 0) {
+        memcpy(eid2, er[0].eid, sizeof eid2);
+        eid2[1] = eid2[0];
+        er[0].eid = eid2;
     }
     gm_op2_write_opts o;
     op2_write_opts_default(&o);
@@ -2935,9 +2943,20 @@ static void ltm_checks(void)
         snprintf(path, sizeof path, "%s/ltm_geo.op2", dir);
         CHECK(ltm_write(&sm, path, 6, 0, 2, 0) == 0, "LTM with grid 305 1 mm "
               "off written");
+        snprintf(path, sizeof path, "%s/ltm_nob.op2", dir);
+        CHECK(ltm_write(&sm, path, 6, 0, 3, 0) == 0, "LTM without the CBAR "
+              "block in subcase 2 written");
+        snprintf(path, sizeof path, "%s/ltm_dup.op2", dir);
+        CHECK(ltm_write(&sm, path, 6, 0, 4, 0) == 0, "LTM with element 3001 "
+              "twice in subcase 1 written");
         static const struct {
             const char *file, *sub, *want1, *want2;
-        } bad[6] = {
+        } bad[9] = {
+            {"newsc_20.op2", NULL, "holds no static subcases", "SOL 101"},
+            {"ltm_nob.op2", NULL, "is in static subcase 1 but not in "
+             "subcase 2", "CBAR"},
+            {"ltm_dup.op2", NULL, "subcase 1: CBAR element 3001 "
+             "(sub-location 0) appears twice", "ltm_dup.op2"},
             {"ltm_geo.op2", NULL, "grid 305 is at (", "not the same model"},
             {"ltm5.op2", NULL, "no static subcase 6", "interface component R3"},
             {"ltm.op2", "1,2,3,4,5,7", "no static subcase 7",
@@ -2948,7 +2967,7 @@ static void ltm_checks(void)
              "cantilevered"},
             {"nofile.op2", NULL, "spacecraft_ltm: input file", "nofile.op2"},
         };
-        for (int k = 0; k < 6; k++) {
+        for (int k = 0; k < 9; k++) {
             char e1[200], e2[200];
             snprintf(e1, sizeof e1, "[inputs]|spacecraft_ltm|%s", bad[k].file);
             snprintf(e2, sizeof e2, "[inputs]|spacecraft_ltm_subcases|%s",
