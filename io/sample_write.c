@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include "csv_write.h"
+#include "op2_write.h"
 #include "punch_write.h"
 
 static int path_in(char *buf, size_t len, const char *dir, const char *name,
@@ -110,6 +111,29 @@ int sample_write(const gm_sample *s, const char *dir, gm_err *e)
     if (!rc)
         rc = put_pch(dir, "newsc_modes.pch", &s->sc_modes,
                      "NEW SPACECRAFT CANTILEVERED AT GRID 116", e);
+    /* the new spacecraft's modes also as an OP2 (32-bit words, MSC):
+       GEOM1 grids 116, 301..310 (basic system) and the grid point weight
+       generator about the basic origin (OGPWG, sample_gpwg) — what a SOL
+       103 run with PARAM,POST,-1 and PARAM,GRDPNT,0 gives; sample.ini uses
+       the punch file, a job naming this one gets the geometric truncation
+       data and the OGPWG check of M_ii (doc/bounds.md) */
+    if (!rc) {
+        char path[1024];
+        rc = path_in(path, sizeof path, dir, "newsc_modes.op2", e);
+        gm_grid g[GM_SAMPLE_SC_NODES];
+        memset(g, 0, sizeof g);
+        for (int k = 0; k < GM_SAMPLE_SC_NODES; k++) {
+            g[k].id = s->sc_modes.point[k].id;
+            memcpy(g[k].x, s->sc_xyz[k], sizeof g[k].x);
+        }
+        gm_op2_write_opts o;
+        op2_write_opts_default(&o);
+        o.force = 1;
+        o.gpwg = &s->sc_gpwg;
+        if (!rc)
+            rc = op2_write_modesets(path, &s->sc_modes, 1, g,
+                                    GM_SAMPLE_SC_NODES, &o, e);
+    }
     /* the LTM run (method §1.4): one static subcase per interface
        direction, the [inputs] spacecraft_ltm of sample.ini */
     if (!rc) {

@@ -2383,6 +2383,23 @@ static void truncation_checks(void)
                   strstr(err_, "newsc_gpwg11.op2") && strstr(err_, m11),
               "gpwg_check = error: exit 1 naming the file and the numbers "
               "(%s)", err_);
+        /* the demo's own spacecraft OP2 (32-bit words: float32 MO, the
+           30 m transfer cancels digits): checked, within the tolerance */
+        const char *const ed2[2] = {"[inputs]|spacecraft_modes|"
+                                    "newsc_modes.op2",
+                                    "[bounds]|form|paper"};
+        rt_variant(dir, "tr_gpwg_demo", ed2, 2, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        gp = strstr(out_, "\"gpwg\":{");
+        double dd = gp ? num_after(gp, "\"max_rel_diff\":") : NAN;
+        CHECK(rc == 0 && gp && strstr(gp, "\"checked\":1") && dd < 1e-4 &&
+                  strstr(out_, "\"truncation_data\":{\"phi_R\":"
+                               "\"geometry\"") &&
+                  !strstr(err_, "grid point weight generator"),
+              "the demo's newsc_modes.op2 (32-bit): geometry truncation data "
+              "and the OGPWG check, largest difference %.2e, no warning "
+              "(%s)", dd, err_);
     }
     /* truncation = off: no correction even with the data */
     {

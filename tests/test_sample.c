@@ -693,8 +693,33 @@ static int eig_qz(int n, const double *K, const double *M, double *lam,
 }
 
 /* ---- 10. the new spacecraft's OGPWG (sample_gpwg) -------------------- */
-static void test_gpwg(const gm_sample *s)
+static void test_gpwg(const gm_sample *s, const char *dir)
 {
+    /* the written OP2 of the new spacecraft carries it (io/op2.c reads) */
+    {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/newsc_modes.op2", dir);
+        gm_read_opts ro;
+        gm_read_opts_default(&ro);
+        gm_file f;
+        gm_file_init(&f);
+        gm_err e0 = {0};
+        int r0 = gm_read_any(path, &ro, &f, &e0);
+        double w = 0;
+        for (int k = 0; k < 36; k++)
+            w = fmax(w, fabs(f.gpwg.mo[k] - s->sc_gpwg.mo[k]) /
+                            fmax(fabs(s->sc_gpwg.mo[k]), 1e-300));
+        int ok = r0 == 0 && f.gpwg.present && f.gpwg.ref_point == 0 &&
+                 f.ngrid == GM_SAMPLE_SC_NODES && f.nset == 1 &&
+                 f.set[0].nmode == s->sc_cant.nmode;
+        for (int k = 0; k < 36; k++) /* zero entries stay zero */
+            ok &= s->sc_gpwg.mo[k] != 0 || f.gpwg.mo[k] == 0;
+        CHECK(ok && w < 1e-7, "newsc_modes.op2: %d modes, %d grids, OGPWG "
+              "reference point 0 with MO = the sample's to float precision "
+              "(%.1e) (%s)", r0 ? -1 : f.set[0].nmode, (int)f.ngrid, w,
+              e0.msg);
+        gm_file_free(&f);
+    }
     /* about the interface point: the cantilever's M_ii (phi_R from K,
        stick_cantilever) — a different route from the node summation */
     gm_gpwg g;
@@ -921,7 +946,7 @@ int main(void)
         test_ltm(&s, dir);
     test_writer_errors(dir);
     test_variants(&s);
-    test_gpwg(&s);
+    test_gpwg(&s, dir);
 
     /* coupled reference: plateau rigid-body acceleration T/m is a floor of
      * the interface axial acceleration peak */
@@ -938,7 +963,7 @@ int main(void)
         "ref_lv_m0_dummy.csv", "ref_lv_m0_zero.csv",
         "ref_coupled_qs_peaks.csv", "ref_coupled_member_peaks.csv",
         "ref_coupled_iface_accel.csv", "composite_modes.pch",
-        "newsc_modes.pch", "newsc_ltm.pch"};
+        "newsc_modes.pch", "newsc_ltm.pch", "newsc_modes.op2"};
     char path[2048];
     int missing = 0;
     for (size_t k = 0; k < sizeof files / sizeof files[0]; k++) {
