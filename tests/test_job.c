@@ -300,6 +300,8 @@ static void test_load_file(void)
     CHECK(j.combine_lv == (JOB_COMBINE_WEIGHTED | JOB_COMBINE_ABS) &&
           j.weight == 1.5, "weighted combination with a constant weight");
     CHECK(j.truncation == 0, "truncation off");
+    CHECK(j.interface_acc == JOB_IFACE_ACC_MAX && j.gpwg_check == JOB_GPWG_WARN,
+          "defaults interface_acc = max, gpwg_check = warn");
     CHECK(strcmp(j.title, "my run.ini") == 0, "default title = file name");
     CHECK(strcmp(j.basename, "my run") == 0, "default basename = stem");
     char sreal[PATH_MAX];
@@ -395,6 +397,8 @@ static const ecase cases[] = {
     {5, "form = paper,\n", NULL, GMSS_E_FORMAT, "form", 0, "empty item"},
     {5, "threads = 2000\n", NULL, GMSS_E_ARG, "threads", 0, "outside [0, 1024]"},
     {5, "truncation = maybe\n", NULL, GMSS_E_FORMAT, "truncation", 0, "not yes or no"},
+    {5, "interface_acc = rss\n", NULL, GMSS_E_FORMAT, "interface_acc", 0, "'rss' is not one of j41, peak, max"},
+    {1, "gpwg_check = strict\n", NULL, GMSS_E_FORMAT, "gpwg_check", 0, "'strict' is not one of warn, error, off"},
     {1, "composite_damping = 0.01\n", NULL, GMSS_E_ARG, "composite_damping", 0, "contradicts composite_table"},
     {1, "", "composite_table", GMSS_E_FORMAT, "[inputs]", 0, "composite modal damping"},
     {1, "interface_components = 1237\n", NULL, GMSS_E_FORMAT, "interface_components", 0, "digits 1..6"},
