@@ -19,6 +19,8 @@
  *     fresh memory pays, whatever its decoding costs.
  * Not a test: figures go to doc/formats-op2.md.
  */
+/* madvise(MADV_HUGEPAGE), as io/op2.c: without it the floor took 4 KB pages */
+#define _DEFAULT_SOURCE 1
 #include <stdint.h>
 #include <sys/mman.h>
 #include <stdio.h>
@@ -74,7 +76,11 @@ static double cpu_now(void)
 }
 
 /* The floor: n doubles in fresh 2 MB-aligned, huge-page-advised memory,
- * each written once (median of RUNS). */
+ * each written once: the best of RUNS (and the first in floor_first).  On
+ * the virtual machines measured, memory freed back to the host is slow to
+ * touch again (first use of 1.5 GB: ~3 s against ~0.2 s), and which runs
+ * get such memory varies, so the median is not a floor. */
+static double floor_first = -1;
 static double time_floor(size_t n)
 {
     double t[RUNS];
@@ -92,7 +98,11 @@ static double time_floor(size_t n)
         free(p);
         t[i] = now() - t0;
     }
-    return median(t, RUNS);
+    floor_first = t[0];
+    double best = t[0];
+    for (int i = 1; i < RUNS; i++)
+        best = t[i] < best ? t[i] : best;
+    return best;
 }
 
 static double gmss_cpu_median = -1, gmss_first = -1;
@@ -173,8 +183,9 @@ static void report(const char *label, const char *path, const char *script)
                "of the runs %.4f s)\n", tg, mb / tg, gmss_cpu_median, first);
     if (tf > 0)
         printf("  floor: fresh %.0f MB of doubles written once  %9.4f s  "
-               "%8.1f MB/s of file\n",
-               (double)nmode * npoint * 48 / 1e6, tf, mb / tf);
+               "%8.1f MB/s of file  (best of %d; first %.4f s)\n",
+               (double)nmode * npoint * 48 / 1e6, tf, mb / tf, RUNS,
+               floor_first);
     if (tp > 0)
         printf("  pyNastran         %9.4f s  %8.1f MB/s\n", tp, mb / tp);
     else
