@@ -354,37 +354,46 @@ static int set_path(job_ctx *c, const char *key, char **slot, const char *v,
     return set_str(c, slot, p);
 }
 
+/* The next item of the comma-separated list at *p, blanks trimmed: its
+ * start, and its length in *len; *p moves past the comma, or to NULL after
+ * the last item. */
+static const char *list_next(const char **p, size_t *len)
+{
+    const char *s = *p;
+    while (*s == ' ' || *s == '\t')
+        s++;
+    const char *q = s;
+    while (*q && *q != ',')
+        q++;
+    const char *r = q;
+    while (r > s && (r[-1] == ' ' || r[-1] == '\t'))
+        r--;
+    *len = (size_t)(r - s);
+    *p = *q ? q + 1 : NULL;
+    return s;
+}
+
 static int parse_set(job_ctx *c, const keydef *k, const char *v,
                      unsigned *out)
 {
     unsigned set = 0;
-    const char *p = v;
     char known[160];
-    for (;;) {
-        while (*p == ' ' || *p == '\t')
-            p++;
-        const char *q = p;
-        while (*q && *q != ',')
-            q++;
-        const char *r = q;
-        while (r > p && (r[-1] == ' ' || r[-1] == '\t'))
-            r--;
-        if (r == p)
+    for (const char *p = v; p;) {
+        size_t n;
+        const char *s = list_next(&p, &n);
+        if (n == 0)
             return ctx_fail(c, GMSS_E_FORMAT, k->name, "empty item in the "
                             "list '%s'", v);
-        int i = name_index(k->names, p, (size_t)(r - p));
+        int i = name_index(k->names, s, n);
         if (i < 0) {
             names_list(k->names, known, sizeof known);
             return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%.*s' is not one "
-                            "of %s", (int)(r - p), p, known);
+                            "of %s", (int)n, s, known);
         }
         if (set & (1u << i))
             return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is listed "
                             "twice", k->names[i]);
         set |= 1u << i;
-        if (!*q)
-            break;
-        p = q + 1;
     }
     *out = set;
     return GMSS_OK;
@@ -489,22 +498,15 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         break;
     case T_INTLIST: {
         int *dst = j->ltm_subcases, n = 0;
-        const char *p = v;
-        for (;;) {
-            while (*p == ' ' || *p == '\t')
-                p++;
-            const char *q = p;
-            while (*q && *q != ',')
-                q++;
-            const char *r = q;
-            while (r > p && (r[-1] == ' ' || r[-1] == '\t'))
-                r--;
+        for (const char *p = v; p;) {
+            size_t len;
+            const char *s = list_next(&p, &len);
             char item[32];
-            if (r == p || (size_t)(r - p) >= sizeof item)
+            if (len == 0 || len >= sizeof item)
                 return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s': %s item "
-                                "in the list", v, r == p ? "empty" : "a long");
-            memcpy(item, p, (size_t)(r - p));
-            item[r - p] = '\0';
+                                "in the list", v, len == 0 ? "empty" : "a long");
+            memcpy(item, s, len);
+            item[len] = '\0';
             if (parse_long(item, &iv) != 0)
                 return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is not an "
                                 "integer", item);
@@ -521,9 +523,6 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
                     return ctx_fail(c, GMSS_E_ARG, k->name, "subcase %lld "
                                     "is listed twice", iv);
             dst[n++] = (int)iv;
-            if (!*q)
-                break;
-            p = q + 1;
         }
         j->n_ltm_subcases = n;
         break;
