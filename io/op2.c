@@ -1526,23 +1526,35 @@ static int op2_split_comps(const char *s, char (**out)[GM_NAME_MAX],
     return c;
 }
 
+/* The layout of element type etype, result kind (strains use the stress
+ * layouts) and num_wide words per entry; NULL when none (the table holds
+ * one entry per such triple). */
+static const op2_elayout *op2_find_layout(int64_t etype, int kind,
+                                          int64_t num_wide)
+{
+    int lkind = kind == GM_RES_STRAIN ? GM_RES_STRESS : kind;
+    for (size_t l = 0; l < sizeof op2_layouts / sizeof op2_layouts[0]; l++)
+        if (op2_layouts[l].etype == etype && op2_layouts[l].kind == lkind
+            && op2_layouts[l].num_wide == num_wide)
+            return &op2_layouts[l];
+    return NULL;
+}
+
 int gm_op2_comp_names(int32_t etype, int32_t kind, int32_t nvalue,
                       char (*names)[GM_NAME_MAX])
 {
-    int lkind = kind == GM_RES_STRAIN ? GM_RES_STRESS : kind;
-    for (size_t l = 0; l < sizeof op2_layouts / sizeof op2_layouts[0]; l++) {
-        const op2_elayout *L = &op2_layouts[l];
-        if (L->etype != etype || L->kind != lkind || L->lead != 0
-            || L->nsub != 1 || L->num_wide - 1 != nvalue || nvalue < 1)
-            continue;
-        char(*c)[GM_NAME_MAX] = NULL;
-        int got = op2_split_comps(L->comps, &c, nvalue);
-        if (got == nvalue)
-            memcpy(names, c, (size_t)nvalue * GM_NAME_MAX);
-        free(c);
-        return got == nvalue;
-    }
-    return 0;
+    /* one row per element: nvalue words after the element id */
+    const op2_elayout *L = nvalue >= 1 ? op2_find_layout(etype, kind,
+                                                         nvalue + 1)
+                                       : NULL;
+    if (!L || L->lead != 0 || L->nsub != 1)
+        return 0;
+    char(*c)[GM_NAME_MAX] = NULL;
+    int got = op2_split_comps(L->comps, &c, nvalue);
+    if (got == nvalue)
+        memcpy(names, c, (size_t)nvalue * GM_NAME_MAX);
+    free(c);
+    return got == nvalue;
 }
 
 /* Element results of one (table, element type, subcase): modes (statics
@@ -1714,12 +1726,7 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
         }
         if (!op2_wanted_subcase(r, p->subcase))
             continue;
-        const op2_elayout *L = NULL;
-        int lkind = kind == GM_RES_STRAIN ? GM_RES_STRESS : kind;
-        for (size_t l = 0; l < sizeof op2_layouts / sizeof op2_layouts[0]; l++)
-            if (op2_layouts[l].etype == p->w3 && op2_layouts[l].kind == lkind
-                && op2_layouts[l].num_wide == p->num_wide)
-                L = &op2_layouts[l];
+        const op2_elayout *L = op2_find_layout(p->w3, kind, p->num_wide);
         if (!L || p->format != 1 || op2_is_sort2(t->name, p->tcode)) {
             char what[96];
             snprintf(what, sizeof what, "skipped element type %lld (%s)",
