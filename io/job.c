@@ -373,6 +373,22 @@ static const char *list_next(const char **p, size_t *len)
     return s;
 }
 
+/* An integer value of key k within its range, or a clear error. */
+static int parse_int_key(job_ctx *c, const keydef *k, const char *v,
+                         long long *out)
+{
+    char buf[160];
+    if (parse_long(v, out) != 0)
+        return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is not an integer",
+                        v);
+    if (!in_range(k, (double)*out)) {
+        range_text(k, buf, sizeof buf);
+        return ctx_fail(c, GMSS_E_ARG, k->name, "%lld is outside %s", *out,
+                        buf);
+    }
+    return GMSS_OK;
+}
+
 static int parse_set(job_ctx *c, const keydef *k, const char *v,
                      unsigned *out)
 {
@@ -437,16 +453,12 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
             return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' must be a "
                             "plain file name (no '/'), not a path", v);
         break;
-    case T_INT:
-        if (parse_long(v, &iv) != 0)
-            return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is not an "
-                            "integer", v);
-        if (!in_range(k, (double)iv)) {
-            range_text(k, buf, sizeof buf);
-            return ctx_fail(c, GMSS_E_ARG, k->name, "%lld is outside %s",
-                            iv, buf);
-        }
+    case T_INT: {
+        int rc = parse_int_key(c, k, v, &iv);
+        if (rc)
+            return rc;
         break;
+    }
     case T_REAL:
         if (parse_real(v, &dv) != 0)
             return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is not a "
@@ -507,14 +519,9 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
                                 "in the list", v, len == 0 ? "empty" : "a long");
             memcpy(item, s, len);
             item[len] = '\0';
-            if (parse_long(item, &iv) != 0)
-                return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is not an "
-                                "integer", item);
-            if (!in_range(k, (double)iv)) {
-                range_text(k, buf, sizeof buf);
-                return ctx_fail(c, GMSS_E_ARG, k->name, "%lld is outside %s",
-                                iv, buf);
-            }
+            int rc = parse_int_key(c, k, item, &iv);
+            if (rc)
+                return rc;
             if (n >= 6)
                 return ctx_fail(c, GMSS_E_ARG, k->name, "'%s': more than 6 "
                                 "subcases (one per interface component)", v);
