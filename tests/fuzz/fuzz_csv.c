@@ -33,9 +33,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         gm_err e;
         gm_err_clear(&e);
         int rc = gm_csv_read(path, &o, &f, &e);
-        /* A failing read must say why; a status outside the enum is a bug. */
-        if (rc != GMSS_OK && (e.msg[0] == '\0' || rc < GMSS_E_INTERNAL))
-            abort();
+        fuzz_check_read(rc, &e);
         gm_file_free(&f);
     }
     close(fd);

@@ -39,9 +39,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         gm_err e;
         gm_err_clear(&e);
         int rc = gm_h5msc_read(path, &o, &f, &e);
-        /* A failing read must say why; a status outside the enum is a bug. */
-        if (rc != GMSS_OK && (e.msg[0] == '\0' || rc < GMSS_E_INTERNAL))
-            abort();
+        fuzz_check_read(rc, &e);
         /* gmss's own code crashed in the checking child (io/isolate.h):
          * the child's sanitizer report is in the log; fail loudly here too.
          * A crash inside libhdf5 is the file's fault and a clean error. */

@@ -19,6 +19,15 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include "error.h"
+
+/* A failing read must say why; a status outside the enum is a bug. */
+static inline void fuzz_check_read(int rc, const gm_err *e)
+{
+    if (rc != GMSS_OK && (e->msg[0] == '\0' || rc < GMSS_E_INTERNAL))
+        abort();
+}
+
 /* Write data[0..size) into a new memfd; fills path and returns the fd
  * (close it after the read).  Aborts when the memfd cannot be made: that is
  * an environment failure, not a finding. */

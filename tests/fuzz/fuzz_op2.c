@@ -17,19 +17,24 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-/* Everything requested; threads as given (1 serial, 3: the value threads
- * even for small files). */
-static int read_all(const char *path, int threads, gm_file *f, gm_err *e)
+/* One read: everything (result sets too) with threads as given (1 serial,
+ * 3: the value threads even for small files), or eigenvalues only (the
+ * skipping paths). */
+static int read_op2(const char *path, int threads, int eigenvalues_only,
+                    gm_file *f, gm_err *e)
 {
     gm_read_opts o;
     gm_read_opts_default(&o);
-    o.want_results = 1; /* result sets too (static subcases) */
+    o.want_results = !eigenvalues_only;
     o.threads = threads;
+    if (eigenvalues_only) {
+        o.want_shapes = 0;
+        o.want_elements = 0;
+        o.want_matrices = 0;
+    }
     gm_err_clear(e);
     int rc = gm_op2_read(path, &o, f, e);
-    /* A failing read must say why; a status outside the enum is a bug. */
-    if (rc != GMSS_OK && (e->msg[0] == '\0' || rc < GMSS_E_INTERNAL))
-        abort();
+    fuzz_check_read(rc, e);
     return rc;
 }
 
@@ -65,24 +70,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     (void)gm_op2_sniff(data, (int64_t)size);
     gm_file f1, f3;
     gm_err e1, e3;
-    int rc1 = read_all(path, 1, &f1, &e1);
-    int rc3 = read_all(path, 3, &f3, &e3);
+    int rc1 = read_op2(path, 1, 0, &f1, &e1);
+    int rc3 = read_op2(path, 3, 0, &f3, &e3);
     same_or_abort(rc1, &e1, &f1, rc3, &e3, &f3);
     gm_file_free(&f1);
     gm_file_free(&f3);
-    /* eigenvalues only: the skipping paths */
-    gm_read_opts o;
-    gm_read_opts_default(&o);
-    o.want_shapes = 0;
-    o.want_elements = 0;
-    o.want_matrices = 0;
-    gm_file f;
-    gm_err e;
-    gm_err_clear(&e);
-    int rc = gm_op2_read(path, &o, &f, &e);
-    if (rc != GMSS_OK && (e.msg[0] == '\0' || rc < GMSS_E_INTERNAL))
-        abort();
-    gm_file_free(&f);
+    (void)read_op2(path, 0, 1, &f1, &e1);
+    gm_file_free(&f1);
     close(fd);
     return 0;
 }
