@@ -584,6 +584,17 @@ int main(void)
         printf("Bail out! mkdtemp: %s\n", strerror(errno));
         return 1;
     }
+    /* memcheck follows fork(): the HDF5 reader's checking child, forked
+     * while the other threads hold heap blocks, exits with their blocks
+     * "definitely lost" and with valgrind's error exit code, which gmss
+     * reads as its reader crashing.  Under valgrind the HDF5 files are read
+     * in this process (GMSS_HDF5_ISOLATE=0), so memcheck checks the reader
+     * itself; the checking child is tested in the plain, ASan and TSan
+     * runs. */
+    if (under_valgrind()) {
+        setenv("GMSS_HDF5_ISOLATE", "0", 1);
+        printf("# under valgrind: HDF5 read without the checking child\n");
+    }
     make_fixtures();
     int nfixture = nfile;
     add_peer();
