@@ -53,6 +53,10 @@ typedef struct op2 {
      * bytes [wstart, wstart + wlen); a miss fetches max(n, wahead) bytes. */
     unsigned char *wbuf;
     int64_t wcap, wstart, wlen, wahead;
+    /* a large window's small misses (markers and lengths at the far end of
+     * a piece) go here, so the window still holds the piece's values */
+    unsigned char side[64];
+    int64_t sstart, slen;
     int big;                /* 1 big-endian */
     int wb;                 /* word bytes, 4 or 8 */
     gm_file *f;
@@ -60,6 +64,10 @@ typedef struct op2 {
     gm_err *e;
     char table[20];         /* current table name, "(header)" before any */
     int64_t table_off;
+    /* op2_record may skip over runs of identical full pieces (predict),
+     * checked later; npredicted counts the records it did that for */
+    int predict, nopredict;
+    int64_t npredicted;
     /* collected while reading, merged when finishing */
     struct op2_lama *lama; int32_t nlama;
     struct op2_pend *pend; int32_t npend;
@@ -74,6 +82,8 @@ typedef struct op2_rec {
     int32_t mismatch; /* some piece's word count disagreed with its block */
     int32_t k;        /* record number -2, -3, ... */
     int32_t flag;     /* third marker of the group: 0 data, 1 matrix column */
+    int32_t predicted;/* pieces skipped over by op2_gallop, not yet read */
+    int64_t end;      /* offset after its last piece */
 } op2_rec;
 
 /* ---- 1. framing ------------------------------------------------------- */
@@ -116,6 +126,7 @@ static int op2_win_init(op2 *r, int64_t wcap, int64_t ahead)
     r->wstart = 0;
     r->wlen = 0;
     r->wahead = ahead;
+    r->slen = 0;
     return r->wbuf ? GMSS_OK
                    : gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory",
                                 r->path);
@@ -134,6 +145,24 @@ static const unsigned char *op2_at(op2 *r, int64_t off, int64_t n)
 {
     if (off >= r->wstart && off + n <= r->wstart + r->wlen)
         return r->wbuf + (off - r->wstart);
+    if (r->wcap > (int64_t)sizeof r->side && n <= (int64_t)sizeof r->side) {
+        if (off >= r->sstart && off + n <= r->sstart + r->slen)
+            return r->side + (off - r->sstart);
+        int64_t sl = (int64_t)sizeof r->side;
+        if (sl > r->size - off)
+            sl = r->size - off;
+        r->slen = 0;
+        if (n > sl || gm_map_pread(r->map, off, sl, r->side, r->e)) {
+            if (n > sl)
+                gm_err_set(r->e, GMSS_E_INTERNAL, "%s: byte %lld: a %lld-byte "
+                           "read past the end", r->path, (long long)off,
+                           (long long)n);
+            return NULL;
+        }
+        r->sstart = off;
+        r->slen = sl;
+        return r->side;
+    }
     int64_t len = n > r->wahead ? n : r->wahead;
     if (len > r->wcap)
         len = r->wcap;
@@ -228,14 +257,68 @@ static int op2_peek_marker(op2 *r, int64_t pos, int64_t *val)
 
 /* Read the logical record starting at pos (a positive word-count marker):
  * every (marker, block) piece until a marker <= 0 or EOF. */
+/* Runs of full pieces at least this long are skipped over (predict). */
+#define OP2_PREDICT_MIN ((int64_t)16 << 10)
+
+/* 1 when a piece of the same framing as the one whose first n bytes are
+ * pat starts at pos and ends inside the file. */
+static int op2_probe(op2 *r, int64_t pos, int64_t stride,
+                     const unsigned char *pat, int n)
+{
+    if (pos > r->size - stride)
+        return 0;
+    gm_err keep = *r->e;
+    const unsigned char *b = op2_at(r, pos, n);
+    if (!b) {
+        *r->e = keep;
+        return 0;
+    }
+    return memcmp(b, pat, (size_t)n) == 0;
+}
+
+/* How many pieces from pos on look like the one before (same markers and
+ * length, stride bytes apart): found with O(log count) probes, exponential
+ * then binary, on the assumption that they run unbroken to a last, shorter
+ * piece, as NASTRAN writes long records.  Not a check: the pieces skipped
+ * are read when the record's values are, and any disagreement makes the
+ * whole file read again without prediction (gm_op2_read). */
+static int64_t op2_gallop(op2 *r, int64_t pos, int64_t stride,
+                          const unsigned char *pat, int n)
+{
+    int64_t lo = 0, hi, step = 1;
+    for (;;) {
+        int64_t j = lo + step - 1;
+        if (j > (r->size - pos) / stride || !op2_probe(r, pos + j * stride,
+                                                      stride, pat, n)) {
+            hi = j;
+            break;
+        }
+        lo = j + 1;
+        step *= 2;
+    }
+    while (lo < hi) { /* probe(lo - 1) holds, probe(hi) does not */
+        int64_t mid = lo + (hi - lo) / 2;
+        if (op2_probe(r, pos + mid * stride, stride, pat, n))
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 static int op2_record(op2 *r, int64_t pos, op2_rec *rec, int64_t *next)
 {
     rec->off = pos;
     rec->nbytes = 0;
     rec->npiece = 0;
     rec->mismatch = 0;
+    rec->predicted = 0;
+    /* the framing of the last piece, for predict */
+    unsigned char pat[12 + 8];
+    const int patn = 12 + r->wb;
+    int64_t plen = -1, pstride = 0, same = 0;
     for (;;) {
-        int64_t n, after, d, len;
+        int64_t n, after, d, len, start = pos;
         int rc = op2_marker(r, pos, &n, &after);
         if (rc)
             return rc;
@@ -250,10 +333,37 @@ static int op2_record(op2 *r, int64_t pos, op2_rec *rec, int64_t *next)
             rec->mismatch = 1;
         rec->nbytes += len;
         rec->npiece++;
+        if (r->predict && !r->nopredict && len >= OP2_PREDICT_MIN
+            && !rec->mismatch) {
+            if (len == plen && pos - start == pstride) {
+                same++;
+            } else {
+                const unsigned char *b = op2_at(r, start, patn);
+                if (!b)
+                    return r->e->status;
+                memcpy(pat, b, (size_t)patn);
+                plen = len;
+                pstride = pos - start;
+                same = 1;
+            }
+            if (same >= 2) {
+                int64_t k = op2_gallop(r, pos, pstride, pat, patn);
+                if (k > 0) {
+                    rec->nbytes += k * len;
+                    rec->npiece += (int32_t)k;
+                    pos += k * pstride;
+                    if (!rec->predicted)
+                        r->npredicted++;
+                    rec->predicted = 1;
+                }
+                same = 0;
+            }
+        }
         int64_t v;
         if (pos >= r->size || !op2_peek_marker(r, pos, &v) || v <= 0)
             break;
     }
+    rec->end = pos;
     *next = pos;
     return GMSS_OK;
 }
@@ -265,6 +375,8 @@ typedef struct op2_rd {
     int64_t q;        /* offset of the unread part of the current piece */
     int64_t qleft;    /* bytes unread in the current piece */
     int64_t left;     /* bytes unread in the record */
+    int64_t end;      /* where the record ends */
+    int predicted;    /* check the pieces against the prediction */
 } op2_rd;
 
 static void op2_rd_init(op2_rd *d, op2 *r, const op2_rec *rec)
@@ -274,6 +386,8 @@ static void op2_rd_init(op2_rd *d, op2 *r, const op2_rec *rec)
     d->q = rec->off;
     d->qleft = 0;
     d->left = rec->nbytes;
+    d->end = rec->end;
+    d->predicted = rec->predicted;
 }
 
 static int op2_rd_piece(op2_rd *d)
@@ -286,6 +400,13 @@ static int op2_rd_piece(op2_rd *d)
     if (rc)
         return rc;
     d->qleft = len;
+    /* a record op2_record skipped pieces of: each piece a real one, the
+     * last ending where the record does (else the file is read again
+     * without prediction) */
+    if (d->predicted && (n <= 0 || len != n * d->r->wb || len > d->left
+                         || (len == d->left && d->pos != d->end)))
+        return op2_fail(d->r, GMSS_E_FORMAT, after, "pieces not as predicted "
+                        "from the ones before");
     return GMSS_OK;
 }
 
@@ -358,7 +479,6 @@ typedef struct op2_stream {
     int64_t nseg, segcap;
 } op2_stream;
 
-#define OP2_STREAM_BYTES ((int64_t)256 << 10)
 
 static int op2_stream_init(op2_stream *s, op2 *r, const op2_rec *rec,
                            int64_t ent)
@@ -369,9 +489,7 @@ static int op2_stream_init(op2_stream *s, op2 *r, const op2_rec *rec,
     if (op2_win_init(&s->rr, OP2_WIN_LARGE, OP2_WIN_LARGE))
         return r->e->status;
     op2_rd_init(&s->d, &s->rr, rec);
-    s->cap = OP2_STREAM_BYTES / ent * ent;
-    if (s->cap < ent)
-        s->cap = ent;
+    s->cap = ent; /* one entry gathered across pieces (op2_stream_run) */
     s->buf = malloc((size_t)s->cap);
     s->segcap = 16;
     s->seg = malloc((size_t)s->segcap * sizeof *s->seg);
@@ -438,7 +556,55 @@ static int op2_stream_fill(op2_stream *s, int64_t n)
     return GMSS_OK;
 }
 
-/* File offset of buffer byte b of the last fill. */
+/* The next run of whole entries (at most max) of ent bytes: *q points at
+ * *cnt entries lying in one piece, in the stream's window (valid until the
+ * next call), or at one entry gathered across pieces into s->buf.
+ * op2_stream_off names the file offset of any byte of the run.  Each byte
+ * of the file is copied once, from the page cache into the window. */
+static int op2_stream_run(op2_stream *s, int64_t ent, int64_t max,
+                          const unsigned char **q, int64_t *cnt)
+{
+    op2_rd *d = &s->d;
+    op2 *r = d->r;
+    if (ent > d->left)
+        return op2_fail(r, GMSS_E_FORMAT, d->q, "record ends %lld bytes "
+                        "short of an entry", (long long)(ent - d->left));
+    while (d->qleft == 0) {
+        int rc = op2_rd_piece(d);
+        if (rc)
+            return rc;
+    }
+    if (d->qleft < ent) { /* the entry straddles pieces */
+        *cnt = 1;
+        *q = s->buf;
+        return op2_stream_fill(s, ent);
+    }
+    int64_t c = d->qleft / ent;
+    if (c > max)
+        c = max;
+    if (c > r->wcap / ent)
+        c = r->wcap / ent;
+    /* what the window holds first; the rest from a window that starts
+     * where this run ends */
+    int64_t held = d->q >= r->wstart && d->q < r->wstart + r->wlen
+                   ? (r->wstart + r->wlen - d->q) / ent : 0;
+    if (held > 0 && c > held)
+        c = held;
+    const unsigned char *b = op2_at(r, d->q, c * ent);
+    if (!b)
+        return r->e->status;
+    s->nseg = 1;
+    s->seg[0].bpos = 0;
+    s->seg[0].off = d->q;
+    d->q += c * ent;
+    d->qleft -= c * ent;
+    d->left -= c * ent;
+    *q = b;
+    *cnt = c;
+    return GMSS_OK;
+}
+
+/* File offset of byte b of the last fill or run. */
 static int64_t op2_stream_off(const op2_stream *s, int64_t b)
 {
     int64_t lo = 0, hi = s->nseg - 1;
@@ -741,7 +907,7 @@ static gm_modeset *op2_set(op2 *r, int64_t subcase, int create)
  * entries decoded. */
 static int64_t op2_shape_run32_c(const unsigned char *q, int64_t cnt, int big,
                                const int32_t *perm, int64_t i0,
-                               const gm_point *pt, double *sk)
+                               const int32_t *ids, double *sk)
 {
     for (int64_t i = 0; i < cnt; i++, q += 32) {
         uint32_t w[8];
@@ -750,7 +916,7 @@ static int64_t op2_shape_run32_c(const unsigned char *q, int64_t cnt, int big,
             for (int c = 0; c < 8; c++)
                 w[c] = __builtin_bswap32(w[c]);
         int32_t s = (int32_t)(perm ? perm[i0 + i] : i0 + i);
-        if ((int32_t)w[0] / 10 != pt[s].id)
+        if ((int32_t)w[0] / 10 != ids[i0 + i])
             return i;
         uint32_t nonfinite = 0;
         for (int c = 2; c < 8; c++)
@@ -774,7 +940,7 @@ static int64_t op2_shape_run32_c(const unsigned char *q, int64_t cnt, int big,
  * one instruction and two in another. */
 __attribute__((target("avx2"))) static int64_t
 op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
-                     int64_t i0, const gm_point *pt, double *sk)
+                     int64_t i0, const int32_t *ids, double *sk, int nt)
 {
     const __m256i expo = _mm256_set1_epi32(0x7f800000);
     for (int64_t i = 0; i < cnt; i++, q += 32) {
@@ -783,15 +949,25 @@ op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
         int32_t w0 = _mm256_extract_epi32(w, 0);
         int bad = _mm256_movemask_ps(_mm256_castsi256_ps(
             _mm256_cmpeq_epi32(_mm256_and_si256(w, expo), expo)));
-        if (w0 / 10 != pt[s].id || (bad & 0xfc))
+        if (w0 / 10 != ids[i0 + i] || (bad & 0xfc))
             return i;
         double *dst = sk + (size_t)s * 6;
         __m128 f4 = _mm_loadu_ps((const float *)(const void *)(q + 8));
         __m128 f2 = _mm_castpd_ps(
             _mm_load_sd((const double *)(const void *)(q + 24)));
-        _mm256_storeu_pd(dst, _mm256_cvtps_pd(f4));
-        _mm_storeu_pd(dst + 4, _mm_cvtps_pd(f2));
+        __m256d d4 = _mm256_cvtps_pd(f4);
+        __m128d d2 = _mm_cvtps_pd(f2);
+        if (nt) { /* dst is 16-byte aligned: 48-byte entries, aligned base */
+            _mm_stream_pd(dst, _mm256_castpd256_pd128(d4));
+            _mm_stream_pd(dst + 2, _mm256_extractf128_pd(d4, 1));
+            _mm_stream_pd(dst + 4, d2);
+        } else {
+            _mm256_storeu_pd(dst, d4);
+            _mm_storeu_pd(dst + 4, d2);
+        }
     }
+    if (nt)
+        _mm_sfence(); /* the streamed stores before anything after */
     return cnt;
 }
 #endif
@@ -800,8 +976,9 @@ op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
  * code, point type, six doubles), either byte order. */
 static int64_t op2_shape_run64(const unsigned char *q, int64_t cnt, int big,
                                const int32_t *perm, int64_t i0,
-                               const gm_point *pt, double *sk)
+                               const int32_t *ids, double *sk, int nt)
 {
+    (void)nt; /* values are copied as they are */
     for (int64_t i = 0; i < cnt; i++, q += 64) {
         uint64_t w[8];
         memcpy(w, q, sizeof w);
@@ -809,7 +986,7 @@ static int64_t op2_shape_run64(const unsigned char *q, int64_t cnt, int big,
             for (int c = 0; c < 8; c++)
                 w[c] = __builtin_bswap64(w[c]);
         int32_t s = (int32_t)(perm ? perm[i0 + i] : i0 + i);
-        if ((int64_t)w[0] / 10 != pt[s].id)
+        if ((int64_t)w[0] / 10 != ids[i0 + i])
             return i;
         uint64_t nonfinite = 0;
         for (int c = 2; c < 8; c++)
@@ -823,7 +1000,7 @@ static int64_t op2_shape_run64(const unsigned char *q, int64_t cnt, int big,
 
 static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
                                const int32_t *perm, int64_t i0,
-                               const gm_point *pt, double *sk)
+                               const int32_t *ids, double *sk, int nt)
 {
 #if defined(__x86_64__) && defined(__GNUC__)
     /* GMSS_OP2_SCALAR=1 forces the portable loop (tests compare both) */
@@ -831,9 +1008,10 @@ static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
     if (have_avx2 < 0)
         have_avx2 = __builtin_cpu_supports("avx2") && !getenv("GMSS_OP2_SCALAR");
     if (!big && have_avx2)
-        return op2_shape_run32_avx2(q, cnt, perm, i0, pt, sk);
+        return op2_shape_run32_avx2(q, cnt, perm, i0, ids, sk, nt);
 #endif
-    return op2_shape_run32_c(q, cnt, big, perm, i0, pt, sk);
+    (void)nt;
+    return op2_shape_run32_c(q, cnt, big, perm, i0, ids, sk);
 }
 
 /* Allocate n items of size bytes that the caller fills completely (not
@@ -1087,19 +1265,30 @@ static int op2_sort_points(op2 *r, gm_modeset *m, int64_t off,
     return GMSS_OK;
 }
 
+/* How a job treats the first mode of its range.  The points come from the
+ * first mode of the subcase (FIRST: ids, kinds, each id positive and above
+ * the one before).  A job starting at a later mode records that mode's ids
+ * (OWN) and checks its further modes against them; after the join they are
+ * compared with the first mode's. */
+enum { OP2_REC_NONE = 0, OP2_REC_FIRST = 1, OP2_REC_OWN = 2 };
+/* a job's stop that is not an error: the first mode's points are not in
+ * ascending order (sorted and read again) */
+#define OP2_EV_UNSORTED 1
+
 /* One eigenvector entry the fast path did not take, decoded with every
- * check: q is the entry, off its file offset. */
+ * check: q is the entry, i its index in the file, off its file offset;
+ * ids[i] the id every mode must have there; values go to sk + 6 s. */
 static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
                         int magph, int64_t subcase, int64_t mode,
-                        int64_t mode0, int32_t s, const gm_point *pt,
-                        double *sk)
+                        int64_t mode0, int64_t i, int32_t s,
+                        const int32_t *ids, double *sk)
 {
     int32_t id = (int32_t)(op2_int(r, q) / 10);
-    if (id != pt[s].id)
+    if (id != ids[i])
         return op2_fail(r, GMSS_E_FORMAT, off, "subcase %lld mode %lld: point "
                         "%d where mode %lld has point %d", (long long)subcase,
                         (long long)mode, (int)id, (long long)mode0,
-                        (int)pt[s].id);
+                        (int)ids[i]);
     double *dst = sk + (size_t)s * 6;
     const unsigned char *v = q + 2 * r->wb;
     for (int c = 0; c < 6; c++) {
@@ -1116,9 +1305,63 @@ static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
     return GMSS_OK;
 }
 
+/* The ids of entries [0, cnt) at q (entries i0 ...) into ids[]; with
+ * FIRST also the points, stopping at the first id that is not positive,
+ * beyond int32 or not above *prev (left to op2_ev_rec_entry).  Returns the
+ * number recorded. */
+static int64_t op2_ev_rec_run(const op2 *r, const unsigned char *q,
+                              int64_t cnt, int64_t ent, int64_t i0, int rec,
+                              int64_t *prev, int32_t *ids, gm_point *pt)
+{
+    if (rec == OP2_REC_OWN) {
+        for (int64_t i = 0; i < cnt; i++, q += ent)
+            ids[i0 + i] = (int32_t)(op2_int(r, q) / 10);
+        return cnt;
+    }
+    int64_t last = *prev, i = 0;
+    for (; i < cnt; i++, q += ent) {
+        int64_t id = op2_int(r, q) / 10;
+        if (id <= last || id > INT32_MAX)
+            break;
+        ids[i0 + i] = (int32_t)id;
+        pt[i0 + i].id = (int32_t)id;
+        pt[i0 + i].kind = (int32_t)op2_int(r, q + r->wb);
+        pt[i0 + i].cd = -1;
+        last = id;
+    }
+    *prev = last;
+    return i;
+}
+
+/* The same for one entry, with the errors: a FIRST id not positive is an
+ * error; one not above the previous stops the pass (OP2_EV_UNSORTED). */
+static int op2_ev_rec_entry(op2 *r, const unsigned char *q, int64_t off,
+                            int64_t i, int rec, int64_t subcase,
+                            int64_t *prev, int32_t *ids, gm_point *pt)
+{
+    int64_t id = op2_int(r, q) / 10;
+    if (rec == OP2_REC_FIRST) {
+        if (id <= 0)
+            return op2_fail(r, GMSS_E_FORMAT, off, "subcase %lld: point id "
+                            "%lld is not positive", (long long)subcase,
+                            (long long)id);
+        if (id > INT32_MAX)
+            return op2_fail(r, GMSS_E_FORMAT, off, "subcase %lld: point id "
+                            "%lld is beyond 2^31 - 1", (long long)subcase,
+                            (long long)id);
+        if (id <= *prev)
+            return OP2_EV_UNSORTED;
+    }
+    if (op2_ev_rec_run(r, q, 1, 0, i, rec, prev, ids, pt) != 1)
+        return gm_err_set(r->e, GMSS_E_INTERNAL, "%s: byte %lld: point not "
+                          "recorded", r->path, (long long)off);
+    return GMSS_OK;
+}
+
 /* Modes [k0, k1) of one subcase's eigenvector values, decoded into
  * m->shape.  A job has its own copy of the reader state and its own error,
- * so jobs can run side by side; each stops at its first error. */
+ * so jobs can run side by side; each stops at its first error, and says
+ * where: (ek, ei), mode index and file entry. */
 typedef struct op2_evjob {
     op2 r;
     gm_err err;
@@ -1128,9 +1371,16 @@ typedef struct op2_evjob {
     int64_t np, ent;
     int32_t cplx;
     const int32_t *perm;
+    int32_t *ids;        /* [np] file order: the first mode's ids */
+    int32_t *own;        /* [np] OWN: the ids of mode k0 */
+    int rec0;            /* OP2_REC_* for mode k0 */
     gm_modeset *m;
     int64_t subcase, mode0;
     int rc;
+    int32_t ek;
+    int64_t ei;
+    int64_t rec_n;       /* entries of mode k0 whose ids are recorded */
+    int stream;          /* write shapes with non-temporal stores */
 } op2_evjob;
 
 static int op2_ev_modes(op2_evjob *j)
@@ -1139,31 +1389,57 @@ static int op2_ev_modes(op2_evjob *j)
     const int64_t np = j->np, ent = j->ent;
     op2_stream st;
     int rc = op2_stream_init(&st, r, &j->ps->v[j->sel[j->k0]].data, ent);
+    const int32_t *cmp = j->rec0 == OP2_REC_OWN ? j->own : j->ids;
+    int32_t *recids = j->rec0 == OP2_REC_OWN ? j->own : j->ids;
+    int64_t prev = 0;
+    j->ek = j->k0;
+    j->ei = 0;
     for (int32_t k = j->k0; !rc && k < j->k1; k++) {
         const op2_pair *p = &j->ps->v[j->sel[k]];
         double *sk = j->m->shape + (size_t)k * (size_t)np * 6;
+        int rec = k == j->k0 ? j->rec0 : OP2_REC_NONE;
         op2_stream_rewind(&st, &p->data);
         int magph = j->cplx && p->format == 3;
         int fast = !magph && ((r->wb == 4 && ent == 32)
                               || (r->wb == 8 && ent == 64));
+        j->ek = k;
         for (int64_t i = 0; !rc && i < np;) {
-            int64_t cnt = st.cap / ent < np - i ? st.cap / ent : np - i;
-            rc = op2_stream_fill(&st, cnt * ent);
-            for (int64_t e = 0; !rc && e < cnt; e++) {
-                if (fast) {
-                    e += (r->wb == 4 ? op2_shape_run32 : op2_shape_run64)(
-                        st.buf + e * ent, cnt - e, r->big, j->perm, i + e,
-                        j->m->point, sk);
-                    if (e >= cnt)
-                        break;
+            const unsigned char *q;
+            int64_t cnt = 0;
+            j->ei = i;
+            if ((rc = op2_stream_run(&st, ent, np - i, &q, &cnt)))
+                break;
+            for (int64_t e = 0; e < cnt;) {
+                int64_t ok = cnt - e;
+                if (rec) {
+                    ok = op2_ev_rec_run(r, q + e * ent, ok, ent, i + e, rec,
+                                        &prev, recids, j->m->point);
+                    j->rec_n = i + e + ok;
                 }
-                /* an entry the fast path left for the careful one (wrong
-                 * point id, value not finite), or no fast path */
-                rc = op2_ev_entry(r, st.buf + e * ent,
-                                  op2_stream_off(&st, e * ent), magph,
-                                  j->subcase, p->w5, j->mode0,
-                                  (int32_t)(j->perm ? j->perm[i + e] : i + e),
-                                  j->m->point, sk);
+                if (fast && ok > 0)
+                    e += (r->wb == 4 ? op2_shape_run32 : op2_shape_run64)(
+                        q + e * ent, ok, r->big, j->perm, i + e, cmp, sk,
+                        j->stream);
+                if (e >= cnt)
+                    break;
+                /* an entry the fast path left for the careful one (point
+                 * not recorded, wrong point id, value not finite), or no
+                 * fast path */
+                int64_t off = op2_stream_off(&st, e * ent);
+                j->ei = i + e;
+                if (rec && (rc = op2_ev_rec_entry(r, q + e * ent, off, i + e,
+                                                  rec, j->subcase, &prev,
+                                                  recids, j->m->point)))
+                    break;
+                if (rec)
+                    j->rec_n = i + e + 1;
+                if ((rc = op2_ev_entry(r, q + e * ent, off, magph, j->subcase,
+                                       p->w5, j->mode0, i + e,
+                                       (int32_t)(j->perm ? j->perm[i + e]
+                                                         : i + e),
+                                       cmp, sk)))
+                    break;
+                e++;
             }
             i += cnt;
         }
@@ -1182,15 +1458,25 @@ static void *op2_ev_thread(void *arg)
 /* Below this many bytes of values one thread reads them all. */
 #define OP2_PARALLEL_BYTES ((int64_t)32 << 20)
 #define OP2_MAX_THREADS 16
+/* From this many bytes of shapes on they are written with streaming stores */
+#define OP2_STREAM_NT_BYTES ((int64_t)64 << 20)
 
 /* Every mode's values, split over up to r->o.threads threads in contiguous
  * ranges of modes (0: one per online CPU, and only for reads of at least
- * OP2_PARALLEL_BYTES; an explicit count is used as given).  The error reported is the
- * one of the lowest mode, as a serial read would report. */
+ * OP2_PARALLEL_BYTES; an explicit count is used as given).
+ *
+ * fused: the points are read from the first mode in the same pass (ids
+ * and m->point in file order, perm NULL); OP2_EV_UNSORTED when they are
+ * not ascending.  Otherwise ids[] holds them already (perm: the sorted
+ * position of each file entry, NULL for the identity).
+ *
+ * What is reported is what a serial read meets first, in (mode, point)
+ * order: each job stops at its first event; a job's own first-mode ids are
+ * compared with the first mode's after the join. */
 static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
                          int32_t n, int64_t np, int64_t ent, int32_t cplx,
-                         const int32_t *perm, gm_modeset *m, int64_t subcase,
-                         int64_t mode0)
+                         const int32_t *perm, int32_t *ids, int fused,
+                         gm_modeset *m, int64_t subcase, int64_t mode0)
 {
     int64_t nt = r->o.threads;
     int chosen = nt <= 0; /* ours to choose: small reads stay serial */
@@ -1205,6 +1491,7 @@ static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
     op2_evjob job[OP2_MAX_THREADS];
     pthread_t tid[OP2_MAX_THREADS];
     int started[OP2_MAX_THREADS] = { 0 };
+    int rc = GMSS_OK;
     for (int64_t t = 0; t < nt; t++) {
         op2_evjob *j = &job[t];
         memset(j, 0, sizeof *j);
@@ -1221,9 +1508,24 @@ static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
         j->ent = ent;
         j->cplx = cplx;
         j->perm = perm;
+        j->ids = ids;
         j->m = m;
         j->subcase = subcase;
         j->mode0 = mode0;
+        /* shapes far beyond the caches are written around them: no read
+         * of each line before its write */
+        j->stream = (int64_t)n * np * 48 >= OP2_STREAM_NT_BYTES;
+        j->rec0 = !fused ? OP2_REC_NONE
+                         : t == 0 ? OP2_REC_FIRST : OP2_REC_OWN;
+        if (j->rec0 == OP2_REC_OWN
+            && !(j->own = op2_alloc_big((size_t)np, sizeof *j->own)))
+            rc = gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory",
+                            r->path);
+    }
+    if (rc) {
+        for (int64_t t = 0; t < nt; t++)
+            free(job[t].own);
+        return rc;
     }
     for (int64_t t = 1; t < nt; t++)
         started[t] = pthread_create(&tid[t], NULL, op2_ev_thread, &job[t]) == 0;
@@ -1234,17 +1536,92 @@ static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
         else /* no thread: this range here */
             job[t].rc = op2_ev_modes(&job[t]);
     }
+    /* the first event in (mode, point) order */
+    int64_t best = -1, bk = INT64_MAX, bi = INT64_MAX;
+    int mismatch = 0;
+    for (int64_t t = 0; t < nt; t++) {
+        op2_evjob *j = &job[t];
+        int64_t lim = j->rc && j->ek == j->k0 ? j->rec_n : np;
+        if (j->rec0 == OP2_REC_OWN && !(job[0].rc && job[0].ek == 0))
+            for (int64_t i = 0; i < lim; i++)
+                if (j->own[i] != ids[i]) { /* first-mode ids all recorded */
+                    if (j->k0 < bk || (j->k0 == bk && i < bi))
+                        best = t, bk = j->k0, bi = i, mismatch = 1;
+                    break;
+                }
+        if (j->rc && (j->ek < bk || (j->ek == bk && j->ei < bi)))
+            best = t, bk = j->ek, bi = j->ei, mismatch = 0;
+    }
+    if (best >= 0 && mismatch) {
+        /* decode that mode again against the first mode's ids: it stops at
+         * the entry a serial read stops at, with its message */
+        op2_evjob *j = &job[best];
+        gm_err_clear(&j->err);
+        j->k1 = j->k0 + 1;
+        j->rec0 = OP2_REC_NONE;
+        j->rc = op2_ev_modes(j);
+        if (!j->rc)
+            j->rc = gm_err_set(&j->err, GMSS_E_INTERNAL, "%s: subcase %lld: "
+                               "point ids of a mode differ, yet decode",
+                               r->path, (long long)subcase);
+    }
+    if (best >= 0) {
+        rc = job[best].rc;
+        if (rc != OP2_EV_UNSORTED)
+            *r->e = job[best].err;
+    }
     for (int64_t t = 0; t < nt; t++)
-        if (job[t].rc) {
-            *r->e = job[t].err;
-            return job[t].rc;
-        }
-    return GMSS_OK;
+        free(job[t].own);
+    return rc;
 }
 
-static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
-                          const int64_t *sel, int32_t n, int32_t cplx)
+/* The points of a subcase from its first mode, in file order (when they
+ * are not ascending, or no shapes are wanted), sorted when they need to be
+ * (*perm), then the values when shapes are wanted. */
+static int op2_ev_points(op2 *r, const op2_pairs *ps, const int64_t *sel,
+                         int32_t n, int64_t np, int64_t ent, int32_t cplx,
+                         int32_t *ids, gm_modeset *m, int64_t subcase,
+                         const op2_pair *p0, int32_t **perm_out)
 {
+    op2_stream st;
+    int rc0 = op2_stream_init(&st, r, &p0->data, ent);
+    int unsorted = 0;
+    for (int64_t i = 0; i < np && !rc0;) {
+        const unsigned char *q;
+        int64_t cnt = 0;
+        rc0 = op2_stream_run(&st, ent, np - i, &q, &cnt);
+        for (int64_t j = 0; !rc0 && j < cnt; j++, i++, q += ent) {
+            int64_t w0 = op2_int(r, q);
+            gm_point *pt = &m->point[i];
+            pt->id = (int32_t)(w0 / 10);
+            pt->kind = (int32_t)op2_int(r, q + r->wb);
+            pt->cd = -1;
+            ids[i] = pt->id;
+            if (pt->id <= 0)
+                rc0 = op2_fail(r, GMSS_E_FORMAT, op2_stream_off(&st, j * ent),
+                               "subcase %lld: point id %lld is not positive",
+                               (long long)subcase, (long long)(w0 / 10));
+            unsorted |= i > 0 && pt->id <= pt[-1].id;
+        }
+    }
+    op2_stream_free(&st);
+    /* sorted by id, with perm[i] the sorted position of file entry i (NULL:
+     * the identity) */
+    if (!rc0 && unsorted)
+        rc0 = op2_sort_points(r, m, p0->data.off, subcase, perm_out);
+    if (!rc0 && m->shape)
+        rc0 = op2_ev_values(r, ps, sel, n, np, ent, cplx, *perm_out, ids, 0, m,
+                            subcase, p0->w5);
+    return rc0;
+}
+
+/* One subcase's modes, points and shapes.  *streamed: every record of
+ * sel[] was read to its end (which checks a predicted one). */
+static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
+                          const int64_t *sel, int32_t n, int32_t cplx,
+                          int *streamed)
+{
+    *streamed = 0;
     op2_pair *p0 = &ps->v[sel[0]];
     int64_t subcase = p0->subcase;
     gm_modeset *m = op2_set(r, subcase, 1);
@@ -1318,37 +1695,9 @@ static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
             return rc;
     }
 
-    /* points from the first mode, in file order */
-    op2_stream st;
-    int rc0 = op2_stream_init(&st, r, &p0->data, ent);
-    int unsorted = 0;
-    for (int64_t i = 0; i < np && !rc0;) {
-        int64_t cnt = st.cap / ent < np - i ? st.cap / ent : np - i;
-        rc0 = op2_stream_fill(&st, cnt * ent);
-        for (int64_t j = 0; !rc0 && j < cnt; j++, i++) {
-            const unsigned char *q = st.buf + j * ent;
-            int64_t w0 = op2_int(r, q);
-            gm_point *pt = &m->point[i];
-            pt->id = (int32_t)(w0 / 10);
-            pt->kind = (int32_t)op2_int(r, q + r->wb);
-            pt->cd = -1;
-            if (pt->id <= 0)
-                rc0 = op2_fail(r, GMSS_E_FORMAT, op2_stream_off(&st, j * ent),
-                               "subcase %lld: point id %lld is not positive",
-                               (long long)subcase, (long long)(w0 / 10));
-            unsorted |= i > 0 && pt->id <= pt[-1].id;
-        }
-    }
-    op2_stream_free(&st);
-    if (rc0)
-        return rc0;
-    /* NASTRAN writes points in ascending id order; only otherwise are they
-     * sorted, with perm[i] the sorted position of file entry i (NULL: the
-     * identity) */
-    int32_t *perm = NULL;
-    if (unsorted && (rc0 = op2_sort_points(r, m, p0->data.off, subcase,
-                                           &perm)))
-        return rc0;
+    int32_t *ids = op2_alloc_big((size_t)(np ? np : 1), sizeof *ids);
+    if (!ids)
+        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
     int rc = GMSS_OK;
     if (r->o.want_shapes) {
         /* every entry is written below: each mode holds every point */
@@ -1358,21 +1707,49 @@ static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
             rc = gm_err_set(r->e, GMSS_E_NOMEM,
                             "%s: out of memory for %d modes x %lld points",
                             r->path, (int)n, (long long)np);
+        /* NASTRAN writes points in ascending id order: then the points are
+         * read with the first mode's values, in one pass */
+        if (!rc)
+            rc = op2_ev_values(r, ps, sel, n, np, ent, cplx, NULL, ids, 1, m,
+                               subcase, p0->w5);
     }
-    if (!rc && m->shape)
-        rc = op2_ev_values(r, ps, sel, n, np, ent, cplx, perm, m, subcase,
-                           p0->w5);
+    int32_t *perm = NULL;
+    if (!r->o.want_shapes || rc == OP2_EV_UNSORTED)
+        rc = op2_ev_points(r, ps, sel, n, np, ent, cplx, ids, m, subcase,
+                           p0, &perm);
+    free(ids);
     free(perm);
+    *streamed = !rc && m->shape;
     if (!rc && cplx)
         rc = op2_notice_once(r, "%s subcase %lld: complex eigenvectors, real "
                              "part kept", t->name, (long long)subcase);
     return rc;
 }
 
+/* A record op2_record predicted, walked piece by piece now. */
+static int op2_rec_verify(op2 *r, const op2_rec *rec)
+{
+    int keep = r->nopredict;
+    r->nopredict = 1;
+    op2_rec real;
+    int64_t next;
+    int rc = op2_record(r, rec->off, &real, &next);
+    r->nopredict = keep;
+    if (!rc && (real.nbytes != rec->nbytes || real.end != rec->end
+                || real.mismatch))
+        rc = op2_fail(r, GMSS_E_FORMAT, rec->off, "record pieces not as "
+                      "predicted");
+    return rc;
+}
+
 static int op2_h_eigvec(op2 *r, op2_table *t)
 {
     op2_pairs ps;
+    /* eigenvector records are long and are read to their ends (which
+     * checks what op2_record predicted); others are checked below */
+    r->predict = r->o.want_shapes;
     int rc = op2_read_pairs(r, t, &ps);
+    r->predict = 0;
     int64_t *sel = NULL;
     if (!rc && ps.n)
         sel = gm_calloc_array((size_t)ps.n, sizeof *sel);
@@ -1417,8 +1794,14 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
         }
         if (!op2_wanted_subcase(r, p->subcase))
             continue;
-        rc = op2_ev_subcase(r, t, &ps, sel, n, cplx);
+        int streamed = 0;
+        rc = op2_ev_subcase(r, t, &ps, sel, n, cplx, &streamed);
+        for (int32_t k = 0; streamed && k < n; k++)
+            done[sel[k]] = 2;
     }
+    for (int64_t i = 0; !rc && i < ps.n; i++)
+        if (ps.v[i].data.predicted && done[i] != 2)
+            rc = op2_rec_verify(r, &ps.v[i].data);
     free(done);
     free(sel);
     free(ps.v);
@@ -2386,14 +2769,10 @@ static void op2_cleanup(op2 *r)
     op2_win_free(r);
 }
 
-int gm_op2_read(const char *path, const gm_read_opts *opts, gm_file *out,
-                gm_err *e)
+static int op2_read_file(const char *path, const gm_read_opts *opts,
+                         gm_file *out, gm_err *e, int nopredict,
+                         int64_t *npredicted)
 {
-    gm_err no_err; /* e may be NULL: the reader still needs somewhere */
-    if (!e) {
-        gm_err_clear(&no_err);
-        e = &no_err;
-    }
     gm_file_init(out);
     if (!path)
         return gm_err_set(e, GMSS_E_ARG, "gm_op2_read: path is NULL");
@@ -2402,6 +2781,7 @@ int gm_op2_read(const char *path, const gm_read_opts *opts, gm_file *out,
     r.path = path;
     r.f = out;
     r.e = e;
+    r.nopredict = nopredict;
     if (opts)
         r.o = *opts;
     else
@@ -2456,5 +2836,29 @@ int gm_op2_read(const char *path, const gm_read_opts *opts, gm_file *out,
         rc = op2_finish(&r);
     op2_cleanup(&r);
     gm_map_close(&map);
+    *npredicted = r.npredicted;
+    return rc;
+}
+
+int gm_op2_read(const char *path, const gm_read_opts *opts, gm_file *out,
+                gm_err *e)
+{
+    gm_err no_err; /* e may be NULL: the reader still needs somewhere */
+    if (!e) {
+        gm_err_clear(&no_err);
+        e = &no_err;
+    }
+    /* GMSS_OP2_PREDICT=0: every piece of every record walked in turn */
+    const char *pv = getenv("GMSS_OP2_PREDICT");
+    int nopredict = pv && strcmp(pv, "0") == 0;
+    int64_t npredicted = 0;
+    int rc = op2_read_file(path, opts, out, e, nopredict, &npredicted);
+    if (rc && npredicted) {
+        /* something failed after op2_record skipped pieces: read it all
+         * again piece by piece, which is what the file really says */
+        gm_file_free(out);
+        gm_err_clear(e);
+        rc = op2_read_file(path, opts, out, e, 1, &npredicted);
+    }
     return rc;
 }
