@@ -953,8 +953,9 @@ op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
             return i;
         double *dst = sk + (size_t)s * 6;
         __m128 f4 = _mm_loadu_ps((const float *)(const void *)(q + 8));
-        __m128 f2 = _mm_castpd_ps(
-            _mm_load_sd((const double *)(const void *)(q + 24)));
+        /* q is wherever the entry lies in the window: unaligned loads */
+        __m128 f2 = _mm_castsi128_ps(
+            _mm_loadl_epi64((const __m128i *)(const void *)(q + 24)));
         __m256d d4 = _mm256_cvtps_pd(f4);
         __m128d d2 = _mm_cvtps_pd(f2);
         if (nt) { /* dst is 16-byte aligned: 48-byte entries, aligned base */

@@ -19,6 +19,9 @@ typedef struct fx {
     int failed;
     /* an open record: words left in it, in the current piece, piece size */
     int64_t rec_left, piece_left, piece;
+    int64_t pidx;   /* pieces begun in the record */
+    int32_t split;  /* fixture_modes.split_piece */
+    int32_t parts;  /* fixture_modes.split_parts */
 } fx;
 
 static void fx_raw(fx *w, const void *p, size_t n)
@@ -59,7 +62,18 @@ static void fx_marker(fx *w, int64_t v)
 static void fx_word_bytes(fx *w, const unsigned char *b)
 {
     if (w->piece_left == 0) {
-        w->piece = w->rec_left < FX_PIECE_WORDS ? w->rec_left : FX_PIECE_WORDS;
+        int64_t full = FX_PIECE_WORDS;
+        /* a split piece: parts whose framing and words fill one full one */
+        int64_t frame = (16 + w->wb) / w->wb; /* marker block + 2 lengths */
+        int64_t parts = w->parts < 2 ? 2 : w->parts;
+        int64_t words = FX_PIECE_WORDS - (parts - 1) * frame;
+        if (w->split > 0 && w->pidx >= w->split
+            && w->pidx < w->split + parts)
+            full = w->pidx < w->split + parts - 1
+                       ? words / parts
+                       : words - (parts - 1) * (words / parts);
+        w->pidx++;
+        w->piece = w->rec_left < full ? w->rec_left : full;
         fx_marker(w, w->piece);
         fx_len(w, (int32_t)(w->piece * w->wb));
         w->piece_left = w->piece;
@@ -76,6 +90,7 @@ static void fx_begin(fx *w, int64_t nwords)
     w->rec_left = nwords;
     w->piece_left = 0;
     w->piece = 0;
+    w->pidx = 0;
 }
 
 static void fx_i(fx *w, int64_t v)
@@ -367,6 +382,8 @@ int fixture_op2_write(const char *path, int big_endian, int word_bytes,
     fx w;
     memset(&w, 0, sizeof w);
     w.big = big_endian ? 1 : 0;
+    w.split = m ? m->split_piece : 0;
+    w.parts = m ? m->split_parts : 0;
     w.wb = word_bytes;
     w.nx = m->nx;
     w.fp = fopen(path, "wb");

@@ -40,6 +40,12 @@ typedef struct fixture_modes {
     int32_t mat_type;         /* 1 real single, 2 real double */
     const double *mat_dense;  /* [ncol][nrow] (column-major) */
     const char *unknown_table; /* NULL or the name of a table to add */
+    /* > 0: in every record, piece number split_piece (0-based) is written
+     * as split_parts pieces that together take the bytes of one full one: valid
+     * framing, yet pieces at the full-piece stride after it look as if
+     * every piece were full (what io/op2.c's prediction must not trust) */
+    int32_t split_piece;
+    int32_t split_parts;      /* into this many pieces (< 2: two) */
 } fixture_modes;
 
 /* The closed-form shape used when m->shape is NULL: component c (0..5) of

@@ -292,6 +292,110 @@ static void test_big_records(int big, int wb)
 
 static unsigned char *slurp(const char *path, long *n);
 
+/* Long records: the table walk skips over runs of full pieces
+ * (op2_record's prediction) and the values pass checks them.  The mode set
+ * is the same, bit for bit, as from a read that walks every piece
+ * (GMSS_OP2_PREDICT=0) and equals the written values: on regular pieces,
+ * and on records with one piece split in 2 or 9 that still take one full
+ * piece's bytes, so the pieces after it sit where full pieces would (the
+ * prediction is wrong: with 2 parts the record's length is no whole number
+ * of entries, with 9 it is, 5 entries too long, and only reading the
+ * values finds out).  A NaN in a skipped piece is the same error both
+ * ways. */
+static void test_predict(int big, int wb)
+{
+    char path[512];
+    tmp_path(path, sizeof path, "predict.op2");
+    enum { PM = 3, PP = 30000 };
+    static int32_t ids[PP], mid[PM];
+    static double ev[PM], sh[PM * PP * 6];
+    for (int i = 0; i < PP; i++)
+        ids[i] = i + 1;
+    for (int k = 0; k < PM; k++) {
+        mid[k] = k + 1;
+        ev[k] = 100.0 * (k + 1) * (k + 1);
+        for (int i = 0; i < PP; i++)
+            for (int c = 0; c < 6; c++)
+                sh[((size_t)k * PP + i) * 6 + c] =
+                    fixture_op2_shape_value(k, i, c);
+    }
+    fixture_modes fm;
+    memset(&fm, 0, sizeof fm);
+    fm.subcase = 1;
+    fm.nmode = PM;
+    fm.mode_id = mid;
+    fm.eigenvalue = ev;
+    fm.with_vectors = 1;
+    fm.npoint = PP;
+    fm.point_id = ids;
+    fm.shape = sh;
+    const char *lab = big ? (wb == 4 ? "BE/32" : "BE/64")
+                          : (wb == 4 ? "LE/32" : "LE/64");
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    const int parts[] = { 0, 2, 9 };
+    for (int pi = 0; pi < 3; pi++) {
+        fm.split_piece = parts[pi] ? 5 : 0; /* a piece the probes pass over */
+        fm.split_parts = parts[pi];
+        gm_err e;
+        fixture_op2_write(path, big, wb, &fm, &e);
+        for (int nt = 1; nt <= 2; nt++) {
+            gm_file fp, fw;
+            gm_err ep, ew;
+            o.threads = nt;
+            int rcp = read_file(path, &o, &fp, &ep);
+            setenv("GMSS_OP2_PREDICT", "0", 1);
+            int rcw = read_file(path, &o, &fw, &ew);
+            unsetenv("GMSS_OP2_PREDICT");
+            int ok = rcp == 0 && rcw == 0 && fp.nset == 1 && fw.nset == 1
+                     && fp.set[0].npoint == PP && fw.set[0].npoint == PP
+                     && fp.set[0].shape && fw.set[0].shape;
+            CHECK(ok, "%s, %s pieces, %d thread(s): read with and without "
+                  "prediction (%s | %s)", lab,
+                  parts[pi] ? (parts[pi] == 2 ? "one split in 2" : "one split "
+                                                "in 9") : "regular",
+                  nt, ep.msg, ew.msg);
+            if (ok) {
+                size_t nv = (size_t)PM * PP * 6;
+                int bad = 0;
+                double tol = wb == 4 ? 1e-7 : 1e-15;
+                for (size_t k = 0; k < nv; k++)
+                    bad += fabs(fp.set[0].shape[k] - sh[k])
+                           > tol * fabs(sh[k]) + 1e-30;
+                CHECK(bad == 0 && memcmp(fp.set[0].shape, fw.set[0].shape,
+                                         nv * sizeof(double)) == 0,
+                      "%s, split %d, %d thread(s): the values written, the "
+                      "same bit for bit both ways (%d off)", lab, parts[pi],
+                      nt, bad);
+            }
+            gm_file_free(&fp);
+            gm_file_free(&fw);
+        }
+    }
+    /* a NaN well inside a run of skipped pieces (mode 2, point 20001) */
+    fm.split_piece = 0;
+    fm.split_parts = 0;
+    sh[((size_t)1 * PP + 20000) * 6 + 2] = NAN;
+    gm_err e, ep, ew;
+    fixture_op2_write(path, big, wb, &fm, &e);
+    gm_file fp, fw;
+    o.threads = 2;
+    int rcp = read_file(path, &o, &fp, &ep);
+    setenv("GMSS_OP2_PREDICT", "0", 1);
+    int rcw = read_file(path, &o, &fw, &ew);
+    unsetenv("GMSS_OP2_PREDICT");
+    gm_file_free(&fp);
+    gm_file_free(&fw);
+    CHECK(rcp == GMSS_E_NUMERIC && rcw == GMSS_E_NUMERIC
+              && strstr(ep.msg, "mode 2 point 20001 T3 is NaN")
+              && strcmp(ep.msg, ew.msg) == 0,
+          "%s: a NaN in a skipped piece: the same error with and without "
+          "prediction (%s | %s)", lab, ep.msg, ew.msg);
+    sh[((size_t)1 * PP + 20000) * 6 + 2] = fixture_op2_shape_value(1, 20000, 2);
+    unlink(path);
+}
+
+
 /* Values split over threads (gm_read_opts.threads): the same mode set as a
  * serial read, bit for bit, and both equal to the fixture's closed form;
  * with NaN in two modes that different threads decode, the error is the
@@ -965,8 +1069,10 @@ int main(void)
     test_big_records(0, 4);
     test_big_records(1, 8);
     for (int big = 0; big < 2; big++)
-        for (int wb = 4; wb <= 8; wb += 4)
+        for (int wb = 4; wb <= 8; wb += 4) {
             test_threads(big, wb);
+            test_predict(big, wb);
+        }
     test_bad_input();
     test_real_64bit();
 

@@ -2,7 +2,8 @@
  *
  * Each input is one whole file: it goes through the format sniffer and then
  * gm_op2_read with everything requested (shapes, elements, matrices),
- * serially and again with 3 value threads — the two must agree: status,
+ * serially, again with 3 value threads and again walking every piece of
+ * every record (GMSS_OP2_PREDICT=0) — all three must agree: status,
  * message, points and shapes bit for bit — and once more asking for
  * eigenvalues only, so both the decoding and the skipping paths run.  The result is freed; LeakSanitizer checks that
  * nothing leaks on success or on error.  Build: meson setup build-fuzz
@@ -38,8 +39,9 @@ static int read_op2(const char *path, int threads, int eigenvalues_only,
     return rc;
 }
 
-/* The threaded read must give what the serial one gives: the same status
- * and message, and the same mode sets bit for bit. */
+/* The threaded read, and the read without prediction, must give what the
+ * serial one gives: the same status and message, and the same mode sets
+ * bit for bit. */
 static void same_or_abort(int rc1, const gm_err *e1, const gm_file *a,
                           int rc3, const gm_err *e3, const gm_file *b)
 {
@@ -72,6 +74,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     gm_err e1, e3;
     int rc1 = read_op2(path, 1, 0, &f1, &e1);
     int rc3 = read_op2(path, 3, 0, &f3, &e3);
+    same_or_abort(rc1, &e1, &f1, rc3, &e3, &f3);
+    gm_file_free(&f3);
+    setenv("GMSS_OP2_PREDICT", "0", 1);
+    rc3 = read_op2(path, 1, 0, &f3, &e3);
+    unsetenv("GMSS_OP2_PREDICT");
     same_or_abort(rc1, &e1, &f1, rc3, &e3, &f3);
     gm_file_free(&f1);
     gm_file_free(&f3);
