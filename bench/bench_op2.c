@@ -15,8 +15,10 @@
  * per online CPU), the first of gmss's runs (huge pages not yet free), and
  *   - the double-precision floor: allocating the shapes' nmode x npoint x 6
  *     doubles the way the reader does (2 MB-aligned, MADV_HUGEPAGE) and
- *     writing each once — what any reader that returns double shapes in
- *     fresh memory pays, whatever its decoding costs.
+ *     writing each once as it does (one thread per CPU, streaming stores)
+ *     — what any reader that returns double shapes in fresh memory pays,
+ *     whatever its decoding costs.
+ * `cat` is started without a shell, so only its own start-up counts.
  * Not a test: figures go to doc/formats-op2.md.
  */
 /* madvise(MADV_HUGEPAGE), as io/op2.c: without it the floor took 4 KB pages */
@@ -29,6 +31,14 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#if defined(__x86_64__)
+#include <emmintrin.h>
+#endif
+
+extern char **environ;
 
 #include "../tests/fixture_op2.h" /* tests/ is not on the bench include path */
 #include "op2.h"
@@ -54,16 +64,26 @@ static double median(double *v, int n)
     return v[n / 2];
 }
 
+/* `cat FILE > /dev/null`, started without a shell (posix_spawn, stdout
+ * on /dev/null): the command's own start-up counts, a shell's does not. */
 static double time_cat(const char *path)
 {
-    char cmd[2048];
     double t[RUNS];
-    snprintf(cmd, sizeof cmd, "cat '%s' > /dev/null", path);
     for (int i = 0; i < RUNS; i++) {
+        posix_spawn_file_actions_t fa;
+        posix_spawn_file_actions_init(&fa);
+        posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+        char *argv[] = { "cat", (char *)path, NULL };
         double t0 = now();
-        if (system(cmd) != 0)
-            return -1;
+        pid_t pid;
+        int st = 0;
+        int rc = posix_spawnp(&pid, "cat", &fa, NULL, argv, environ);
+        if (rc == 0 && waitpid(pid, &st, 0) < 0)
+            rc = -1;
         t[i] = now() - t0;
+        posix_spawn_file_actions_destroy(&fa);
+        if (rc != 0 || !WIFEXITED(st) || WEXITSTATUS(st) != 0)
+            return -1;
     }
     return median(t, RUNS);
 }
@@ -76,7 +96,9 @@ static double cpu_now(void)
 }
 
 /* The floor: n doubles in fresh 2 MB-aligned, huge-page-advised memory,
- * each written once: the best of RUNS (and the first in floor_first).  On
+ * each written once, as the reader writes them: split over one thread per
+ * online CPU, with streaming stores (x86-64): the best of RUNS (and the
+ * first in floor_first).  On
  * the virtual machines measured, memory freed back to the host is slow to
  * touch again (first use of 1.5 GB: ~3 s against ~0.2 s), and which runs
  * get such memory varies, so the median is not a floor. */
@@ -92,9 +114,25 @@ static double time_floor(size_t n)
 #ifdef MADV_HUGEPAGE
         (void)madvise(p, n * sizeof(double), MADV_HUGEPAGE);
 #endif
-        volatile double *v = p;
-        for (size_t k = 0; k < n; k++)
-            v[k] = (double)k;
+        double *v = p;
+#pragma omp parallel for schedule(static)
+        for (size_t k = 0; k < n / 2; k++) {
+#if defined(__x86_64__)
+            _mm_stream_pd(v + 2 * k, _mm_set_pd((double)(2 * k + 1),
+                                                (double)(2 * k)));
+#else
+            v[2 * k] = (double)(2 * k);
+            v[2 * k + 1] = (double)(2 * k + 1);
+#endif
+        }
+#if defined(__x86_64__)
+        _mm_sfence();
+#endif
+        if (n % 2)
+            v[n - 1] = (double)(n - 1);
+        /* the stores must not be optimised away */
+        volatile double sink = v[n / 3];
+        (void)sink;
         free(p);
         t[i] = now() - t0;
     }
@@ -182,7 +220,8 @@ static void report(const char *label, const char *path, const char *script)
         printf("  gmss gm_op2_read  %9.4f s  %8.1f MB/s   (CPU %.4f s; first "
                "of the runs %.4f s)\n", tg, mb / tg, gmss_cpu_median, first);
     if (tf > 0)
-        printf("  floor: fresh %.0f MB of doubles written once  %9.4f s  "
+        printf("  floor: fresh %.0f MB of doubles written once (threads, "
+               "streaming)  %9.4f s  "
                "%8.1f MB/s of file  (best of %d; first %.4f s)\n",
                (double)nmode * npoint * 48 / 1e6, tf, mb / tf, RUNS,
                floor_first);
