@@ -98,6 +98,22 @@ static void op2_seeds(const char *dir)
     subdir(path, sizeof path, dir, "op2", "sort2.op2");
     if (fixture_op2_write(path, 1, 4, &v, &e) != 0)
         failed(path, e.msg);
+    /* one mode of 7000 points: a record of four pieces, the third skipped
+     * over by the table walk's prediction (under -max_len) */
+    static int32_t lid[7000];
+    for (int i = 0; i < 7000; i++)
+        lid[i] = 2 * i + 1;
+    v = m;
+    v.nmode = 1;
+    v.with_lama = 0;
+    v.npoint = 7000;
+    v.point_id = lid;
+    v.nbar = 0;
+    v.mat_name = NULL;
+    v.unknown_table = NULL;
+    subdir(path, sizeof path, dir, "op2", "long_record.op2");
+    if (fixture_op2_write(path, 0, 4, &v, &e) != 0)
+        failed(path, e.msg);
 }
 
 static void punch_seeds(const char *dir)
