@@ -1543,7 +1543,8 @@ static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
     for (int64_t t = 0; t < nt; t++) {
         op2_evjob *j = &job[t];
         int64_t lim = j->rc && j->ek == j->k0 ? j->rec_n : np;
-        if (j->rec0 == OP2_REC_OWN && !(job[0].rc && job[0].ek == 0))
+        if (j->rec0 == OP2_REC_OWN && !(job[0].rc && job[0].ek == 0)
+            && memcmp(j->own, ids, (size_t)lim * sizeof *ids) != 0)
             for (int64_t i = 0; i < lim; i++)
                 if (j->own[i] != ids[i]) { /* first-mode ids all recorded */
                     if (j->k0 < bk || (j->k0 == bk && i < bi))

@@ -291,6 +291,7 @@ static void test_big_records(int big, int wb)
 }
 
 static unsigned char *slurp(const char *path, long *n);
+static void spit(const char *path, const unsigned char *b, long n);
 
 /* Long records: the table walk skips over runs of full pieces
  * (op2_record's prediction) and the values pass checks them.  The mode set
@@ -494,6 +495,44 @@ static void test_threads(int big, int wb)
     free(b);
     CHECK(isnan_there, "%s: the file holds a NaN at the byte the error names "
           "(%ld)", lab, off);
+
+    /* mode 6's point 2001 (file entry 2000) given another id: mode index 5
+     * starts the last of 4 threads' ranges, whose ids are compared with
+     * the first mode's only after the join; the error is the serial one.
+     * The entry is found from a NaN's byte offset, then the NaN undone. */
+    sh[((size_t)1 * TP + 10) * 6 + 3] = fixture_op2_shape_value(1, 10, 3);
+    sh[((size_t)5 * TP + 2000) * 6 + 1] = fixture_op2_shape_value(5, 2000, 1);
+    sh[((size_t)5 * TP + 2000) * 6 + 0] = NAN;
+    fixture_op2_write(path, big, wb, &fm, &e);
+    o.threads = 1;
+    rc1 = read_file(path, &o, &f1, &e1);
+    gm_file_free(&f1);
+    at = strstr(e1.msg, ": byte ");
+    long ent_off = at ? atol(at + 7) - 2 * wb : -1; /* T1 is word 3 */
+    sh[((size_t)5 * TP + 2000) * 6 + 0] = fixture_op2_shape_value(5, 2000, 0);
+    fixture_op2_write(path, big, wb, &fm, &e);
+    b = slurp(path, &n);
+    int patched = 0;
+    if (rc1 == GMSS_E_NUMERIC && b && ent_off > 0 && ent_off + wb <= n) {
+        int64_t w = (int64_t)(ids[2000] + 1) * 10 + 1; /* id 6002, device 1 */
+        for (int i = 0; i < wb; i++)
+            b[ent_off + (big ? wb - 1 - i : i)] = (unsigned char)(w >> (8 * i));
+        spit(path, b, n);
+        patched = 1;
+    }
+    free(b);
+    o.threads = 1;
+    rc1 = read_file(path, &o, &f1, &e1);
+    gm_file_free(&f1);
+    o.threads = 4;
+    rc4 = read_file(path, &o, &f4, &e4);
+    gm_file_free(&f4);
+    CHECK(patched && rc1 == GMSS_E_FORMAT && rc4 == GMSS_E_FORMAT
+              && strstr(e4.msg, "mode 6: point 6002 where mode 1 has point "
+                                "6001")
+              && strcmp(e1.msg, e4.msg) == 0,
+          "%s: a point id changed in mode 6, which starts a thread's range: "
+          "the serial error over 4 threads (%s | %s)", lab, e1.msg, e4.msg);
     unlink(path);
 }
 
