@@ -64,6 +64,15 @@ int gm_detect_format(const char *path, const char **fmt, gm_err *e)
     if (n == 0)
         return gm_err_set(e, GMSS_E_FORMAT, "%s: empty file (0 bytes)", path);
 
+    /* OUTPUT2 written with FORM=FORMATTED starts with its character set */
+    static const char formatted[] = "X 0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ";
+    if (n >= (ssize_t)sizeof formatted - 1
+        && memcmp(buf, formatted, sizeof formatted - 1) == 0)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: byte 0: a formatted OUTPUT2 file "
+                          "(ASSIGN OUTPUT2 ... FORM=FORMATTED), which gmss "
+                          "does not read; write the OP2 unformatted (the "
+                          "default form)", path);
     if (gm_h5msc_sniff(buf, n))
         *fmt = GM_FMT_HDF5;
     else if (gm_op2_sniff(buf, n))

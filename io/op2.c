@@ -18,6 +18,7 @@
 
 #include "op2.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdarg.h>
@@ -36,6 +37,8 @@
 #define OP2_OGPWG_WORDS 78     /* MO(36) S(9) mass/cg(12) IS(9) IQ(3) Q(9) */
 #define OP2_GRID_WIDE 8        /* GEOM1 GRID: id cp x1 x2 x3 cd ps seid */
 #define OP2_GRID_KEY 4501      /* GEOM1 record key of GRID cards */
+#define OP2_GRID_KEY_DP 1120001 /* third key word: coordinates in doubles */
+#define OP2_GRID_WIDE_DP 11    /* id cp x1 x2 x3 (2 words each) cd ps seid */
 #define OP2_MAX_ENTRY_WORDS 512 /* widest entry decoded (CBEAM stress 111) */
 #define OP2_TWO_PI 6.283185307179586476925286766559
 #define OP2_DEG 0.017453292519943295769236907684886 /* pi / 180 */
@@ -1183,9 +1186,12 @@ static int op2_static_grid(op2 *r, op2_table *t, const op2_pair *p)
         return r->e->status;
     for (int32_t g = 0; g < rs->ngridres; g++)
         if (rs->gridres[g].quantity == qty)
-            return op2_fail(r, GMSS_E_FORMAT, p->hdr,
-                            "subcase %lld: table code %lld appears twice",
-                            (long long)p->subcase, (long long)p->tcode);
+            return op2_notice_once(r, "skipped %s subcase %lld table code "
+                                   "%lld at byte %lld (the subcase has it "
+                                   "already: another superelement or design "
+                                   "cycle; gmss keeps the first)", t->name,
+                                   (long long)p->subcase, (long long)p->tcode,
+                                   (long long)p->hdr);
     gm_gridres *gr = gm_resultset_add_gridres(rs, r->e);
     if (!gr)
         return r->e->status;
@@ -2066,6 +2072,22 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
     return GMSS_OK;
 }
 
+/* Whether subcase's result set has element results of etype and kind. */
+static int op2_res_has_elem(const op2 *r, int64_t subcase, int64_t etype,
+                            int kind)
+{
+    const gm_results *res = r->f->results;
+    for (int32_t s = 0; res && s < res->nset; s++) {
+        if (res->set[s].subcase != subcase)
+            continue;
+        for (int32_t k = 0; k < res->set[s].nelemres; k++)
+            if (res->set[s].elemres[k].etype_code == etype
+                && res->set[s].elemres[k].kind == kind)
+                return 1;
+    }
+    return 0;
+}
+
 static int op2_h_elem(op2 *r, op2_table *t, int kind)
 {
     op2_pairs ps;
@@ -2090,12 +2112,19 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
         int64_t an = p->approach / 10;
         const char *en = op2_etype_name(p->w3);
         int statics = an == OP2_AN_STATICS && r->o.want_results;
-        if (statics && n > 1) {
-            rc = op2_fail(r, GMSS_E_FORMAT, ps.v[sel[1]].hdr,
-                          "%s static subcase %lld: element type %lld (%s) "
-                          "appears %d times", t->name, (long long)p->subcase,
-                          (long long)p->w3, en, (int)n);
-            continue;
+        if (statics && (n > 1 || op2_res_has_elem(r, p->subcase, p->w3,
+                                                  kind))) {
+            /* superelements, design cycles: the first one is kept */
+            rc = op2_notice_once(r, "skipped %s static subcase %lld element "
+                                 "type %lld (%s) at byte %lld (the subcase "
+                                 "has it already: another superelement or "
+                                 "design cycle; gmss keeps the first)",
+                                 t->name, (long long)p->subcase,
+                                 (long long)p->w3, en,
+                                 (long long)ps.v[sel[n > 1 ? 1 : 0]].hdr);
+            if (rc || n == 1 || op2_res_has_elem(r, p->subcase, p->w3, kind))
+                continue;
+            n = 1;
         }
         if (kind == GM_RES_STRAIN && !statics) {
             rc = op2_notice_once(r, "skipped %s subcase %lld (strains are "
@@ -2206,19 +2235,33 @@ static int op2_h_geom1(op2 *r, op2_table *t)
             continue;
         op2_rd d;
         int64_t off;
-        unsigned char scratch[OP2_GRID_WIDE * 8];
+        unsigned char scratch[OP2_GRID_WIDE_DP * 8];
         op2_rd_init(&d, r, &rec);
         const unsigned char *q = op2_rd_take(&d, 3 * r->wb, scratch, &off);
         if (!q)
             return r->e->status;
         if (op2_int(r, q) != OP2_GRID_KEY)
             continue;
-        int64_t ent = (int64_t)OP2_GRID_WIDE * r->wb;
+        /* key (4501, 45, 1): x1 x2 x3 in words; (4501, 45, 1120001): in
+         * double precision (NX, MSC 2014 and later), 11 words in 32-bit
+         * files; in 64-bit files both forms are 8 words of 8 bytes */
+        int64_t k3 = op2_int(r, q + 2 * r->wb);
+        if (k3 != 1 && k3 != OP2_GRID_KEY_DP) {
+            if ((rc = op2_notice_once(r, "skipped %s GRID record at byte "
+                                      "%lld (key 4501 45 %lld not known)",
+                                      t->name, (long long)rec.off,
+                                      (long long)k3)))
+                return rc;
+            continue;
+        }
+        int dp = k3 == OP2_GRID_KEY_DP && r->wb == 4;
+        int wide = dp ? OP2_GRID_WIDE_DP : OP2_GRID_WIDE;
+        int64_t ent = (int64_t)wide * r->wb;
         int64_t body = rec.nbytes - 3 * r->wb;
         if (body % ent)
             return op2_fail(r, GMSS_E_FORMAT, rec.off,
                             "GRID record of %lld bytes is not a whole number "
-                            "of %d-word cards", (long long)body, OP2_GRID_WIDE);
+                            "of %d-word cards", (long long)body, wide);
         int64_t n = body / ent;
         if ((rc = op2_add_grids(r, n)))
             return rc;
@@ -2230,14 +2273,16 @@ static int op2_h_geom1(op2 *r, op2_table *t)
             g->id = (int32_t)op2_int(r, q);
             g->cp = (int32_t)op2_int(r, q + r->wb);
             for (int c = 0; c < 3; c++) {
-                g->x[c] = op2_flt(r, q + (2 + c) * r->wb);
-                if ((rc = op2_check_finite(r, g->x[c], off + (2 + c) * r->wb,
+                int64_t at = dp ? 8 + 8 * c : (2 + c) * r->wb;
+                g->x[c] = dp ? gm_get_f64(q + at, r->big) : op2_flt(r, q + at);
+                if ((rc = op2_check_finite(r, g->x[c], off + at,
                                            "GRID (id, coordinate)", g->id,
                                            c + 1, c + 1)))
                     return rc;
             }
-            g->cd = (int32_t)op2_int(r, q + 5 * r->wb);
-            g->ps = (int32_t)op2_int(r, q + 6 * r->wb);
+            int after = dp ? 8 : 5; /* cd ps seid after the coordinates */
+            g->cd = (int32_t)op2_int(r, q + after * r->wb);
+            g->ps = (int32_t)op2_int(r, q + (after + 1) * r->wb);
             r->f->ngrid++;
         }
         r->grids_from_geom1 = 1;
@@ -2316,6 +2361,29 @@ static int op2_trailer_is_matrix(const int64_t *tr)
     return ok && type >= 1 && type <= 4 && tr[1] >= 0 && tr[2] > 0;
 }
 
+/* A table whose trailer reads like a matrix's (CSTM, CLAMA, OUGPSD1, TOL,
+ * ...) but whose first record is not a column, or which has no columns:
+ * skipped like any table gmss does not read.  A matrix whose columns
+ * start well and go wrong later is an error (op2_h_matrix). */
+static int op2_not_matrix(op2 *r, op2_table *t, const op2_rec *first)
+{
+    int rc = op2_skip_table(r, t);
+    if (rc)
+        return rc;
+    if (!gm_file_add_table(r->f, t->name, t->off, t->end - t->off,
+                           "skipped", r->e))
+        return r->e->status;
+    if (first)
+        return op2_notice_once(r, "skipped table %s (not read by gmss; not a "
+                               "matrix: record %d at byte %lld is not a "
+                               "column)", t->name, (int)first->k,
+                               (long long)first->off);
+    return op2_notice_once(r, "skipped table %s (not read by gmss; not a "
+                           "matrix: no column records for the %lld columns "
+                           "of its trailer)", t->name,
+                           (long long)t->trailer[1]);
+}
+
 static int op2_h_matrix(op2 *r, op2_table *t)
 {
     int64_t ncol = t->trailer[1], nrow = t->trailer[2];
@@ -2333,6 +2401,8 @@ static int op2_h_matrix(op2 *r, op2_table *t)
         t->nrec++;
         if (rec.k == -2)
             continue;
+        if (!rec.flag && cols == 0)
+            return op2_not_matrix(r, t, &rec);
         if (!rec.flag)
             return op2_fail(r, GMSS_E_FORMAT, rec.off,
                             "matrix %s record %d is not a column", t->name,
@@ -2362,6 +2432,8 @@ static int op2_h_matrix(op2 *r, op2_table *t)
     if (rc < 0)
         return rc;
     t->end = w.pos;
+    if (cols == 0 && ncol > 0)
+        return op2_not_matrix(r, t, NULL);
     if (cols != ncol)
         return op2_fail(r, GMSS_E_FORMAT, t->off,
                         "matrix %s: trailer says %lld columns, found %lld",
@@ -2474,6 +2546,13 @@ static int op2_open_table(op2 *r, int64_t pos, op2_table *t)
     r->table_off = pos;
     if ((rc = op2_marker(r, next, &v, &next)))
         return rc;
+    if (v > 0 && v <= 16) {
+        /* MSC 2014 and later: version and name again ("20141   0   ...") */
+        if ((rc = op2_block(r, next, &d, &len, &next)))
+            return rc;
+        if ((rc = op2_marker(r, next, &v, &next)))
+            return rc;
+    }
     if (v != -1)
         return op2_fail(r, GMSS_E_FORMAT, next,
                         "marker %lld after the table name, expected -1",
@@ -2575,7 +2654,8 @@ int gm_op2_sniff(const unsigned char *p, int64_t n)
     return gm_get_i32(p + 4 + wb, big) == wb;
 }
 
-/* File header (PARAM,POST,-1): 3 [date] 7 [tape id] 2 [label] -1 0. */
+/* File header (PARAM,POST,-1): 3 [date] 7 [tape id] 2 [label] -1 0;
+ * MSC 2014 and later add 6 [version] before the -1. */
 static int op2_header(op2 *r, int64_t *pos)
 {
     int64_t v, next, d, len;
@@ -2612,6 +2692,22 @@ static int op2_header(op2 *r, int64_t *pos)
         snprintf(r->f->variant, sizeof r->f->variant, "NX");
     if ((rc = op2_marker(r, next, &v, &next)))
         return rc;
+    if (v > 0 && v <= 16) {
+        /* MSC 2014 and later: a version record ("20141   0   ...") */
+        if ((rc = op2_block(r, next, &d, &len, &next)))
+            return rc;
+        const unsigned char *q = r->p + d;
+        if (len >= 5 && isdigit(q[0]) && isdigit(q[1]) && isdigit(q[2])
+            && isdigit(q[3]) && isdigit(q[4]))
+        {
+            char base[sizeof r->f->variant];
+            snprintf(base, sizeof base, "%s", r->f->variant);
+            snprintf(r->f->variant, sizeof r->f->variant, "%s %.4s.%c",
+                     base, (const char *)q, q[4]);
+        }
+        if ((rc = op2_marker(r, next, &v, &next)))
+            return rc;
+    }
     if (v != -1)
         return op2_fail(r, GMSS_E_FORMAT, next - 8 - r->wb,
                         "header ends with marker %lld, expected -1",

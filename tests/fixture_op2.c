@@ -22,6 +22,7 @@ typedef struct fx {
     int64_t pidx;   /* pieces begun in the record */
     int32_t split;  /* fixture_modes.split_piece */
     int32_t parts;  /* fixture_modes.split_parts */
+    const char *version; /* fixture_modes.msc_version */
 } fx;
 
 static void fx_raw(fx *w, const void *p, size_t n)
@@ -151,10 +152,24 @@ static void fx_name(fx *w, const char *name)
     fx_text(w, pad, 2);
 }
 
+/* MSC 2014 and later: 6 words, version text, a word, the name again */
+static void fx_version(fx *w, const char *name)
+{
+    if (!w->version)
+        return;
+    char v[13];
+    snprintf(v, sizeof v, "%-8.5s0   ", w->version);
+    fx_begin(w, 6);
+    fx_text(w, v, 3);
+    fx_i(w, 0x1234);
+    fx_name(w, name ? name : "        ");
+}
+
 static void fx_table_begin(fx *w, const char *name, const int64_t tr[7])
 {
     fx_begin(w, 2);
     fx_name(w, name);
+    fx_version(w, name);
     fx_marker(w, -1);
     fx_begin(w, 7);
     for (int i = 0; i < 7; i++)
@@ -228,6 +243,7 @@ static void fx_header(fx *w, int nx)
     fx_text(w, "NASTRAN FORT TAPE ID CODE - ", 7);
     fx_begin(w, 2);
     fx_text(w, nx ? "NX2019.2" : "XXXXXXXX", 2);
+    fx_version(w, NULL);
     fx_marker(w, -1);
     fx_marker(w, 0);
 }
@@ -334,6 +350,7 @@ static void fx_matrix(fx *w, const fixture_modes *m)
     int64_t tr[7] = { 101, m->mat_ncol, m->mat_nrow, 2, m->mat_type, 0, 0 };
     fx_begin(w, 2);
     fx_name(w, m->mat_name);
+    fx_version(w, m->mat_name);
     fx_marker(w, -1);
     fx_begin(w, 7);
     for (int i = 0; i < 7; i++)
@@ -363,15 +380,78 @@ static void fx_matrix(fx *w, const fixture_modes *m)
     fx_table_end(w, k_rec);
 }
 
-static void fx_unknown(fx *w, const char *name)
+static void fx_unknown(fx *w, const char *name, int matrix_like)
 {
     int64_t tr[7] = { 101, 1, 2, 0, 0, 0, 0 };
+    if (matrix_like) { /* form 2, type 1: reads like a matrix's trailer */
+        tr[3] = 2;
+        tr[4] = 1;
+    }
     fx_table_begin(w, name, tr);
+    if (matrix_like == 2) {
+        fx_table_end(w, -3);
+        return;
+    }
     fx_group(w, -3, 0);
     fx_begin(w, 5);
     for (int i = 0; i < 5; i++)
         fx_i(w, 1000 + i);
     fx_table_end(w, -4);
+}
+
+/* GEOM1 with one GRID record: key, then id cp x1 x2 x3 cd ps seid each */
+static void fx_geom1(fx *w, const fixture_modes *m)
+{
+    int64_t tr[7] = { 101, 0, 0, 8, 0, 0, 0 };
+    fx_table_begin(w, "GEOM1", tr);
+    fx_group(w, -3, 0);
+    int dp = m->grid_dp && w->wb == 4; /* 8-byte words hold doubles */
+    fx_begin(w, 3 + (int64_t)m->ngrid * (dp ? 11 : 8));
+    fx_i(w, 4501);
+    fx_i(w, 45);
+    fx_i(w, m->grid_dp ? 1120001 : 1);
+    for (int32_t g = 0; g < m->ngrid; g++) {
+        fx_i(w, m->grid_id[g]);
+        fx_i(w, 0);
+        for (int c = 0; c < 3; c++) {
+            double x = m->grid_x[3 * g + c];
+            if (dp) { /* one double in two words, in the file's byte order */
+                uint64_t u;
+                unsigned char b[8];
+                memcpy(&u, &x, 8);
+                gm_put_u64(b, u, w->big);
+                fx_word_bytes(w, b);
+                fx_word_bytes(w, b + 4);
+            } else {
+                fx_f(w, x);
+            }
+        }
+        fx_i(w, m->grid_id[g] % 3); /* cd */
+        fx_i(w, 0);
+        fx_i(w, 0);
+    }
+    fx_table_end(w, -4);
+}
+
+/* Static OUGV1: subcase 1 displacements, then static_dup - 1 repeats. */
+static void fx_static(fx *w, const fixture_modes *m, const char *title)
+{
+    int64_t tr[7] = { 101, 0, m->npoint * 8, 0, 0, 0, 1 };
+    fx_table_begin(w, "OUGV1", tr);
+    int64_t k_rec = -3;
+    for (int32_t r = 0; r < m->static_dup; r++) {
+        fx_group(w, k_rec--, 0);
+        fx_results_header(w, 11, 1, 0, 1, 1, 0.0, 8, title);
+        fx_group(w, k_rec--, 0);
+        fx_begin(w, (int64_t)8 * m->npoint);
+        for (int64_t i = 0; i < m->npoint; i++) {
+            fx_i(w, (int64_t)m->point_id[i] * 10 + 1);
+            fx_i(w, 1);
+            for (int c = 0; c < 6; c++)
+                fx_f(w, r == 0 ? fixture_op2_shape_value(0, i, c) : -1.0);
+        }
+    }
+    fx_table_end(w, k_rec);
 }
 
 int fixture_op2_write(const char *path, int big_endian, int word_bytes,
@@ -386,6 +466,7 @@ int fixture_op2_write(const char *path, int big_endian, int word_bytes,
     w.parts = m ? m->split_parts : 0;
     w.wb = word_bytes;
     w.nx = m->nx;
+    w.version = m->msc_version;
     w.fp = fopen(path, "wb");
     if (!w.fp)
         return gm_err_set(e, GMSS_E_IO, "%s: cannot create: %s", path,
@@ -396,8 +477,10 @@ int fixture_op2_write(const char *path, int big_endian, int word_bytes,
     const char *title = m->title ? m->title : "GMSS FIXTURE";
     if (!m->no_header)
         fx_header(&w, m->nx);
+    if (m->ngrid > 0)
+        fx_geom1(&w, m);
     if (m->unknown_table)
-        fx_unknown(&w, m->unknown_table);
+        fx_unknown(&w, m->unknown_table, m->unknown_matrix_like);
     if (m->nmode > 0 && m->with_lama)
         fx_lama(&w, m, title);
     if (m->nmode > 0 && m->with_vectors)
@@ -406,6 +489,8 @@ int fixture_op2_write(const char *path, int big_endian, int word_bytes,
         fx_bars(&w, m, title);
     if (m->mat_name)
         fx_matrix(&w, m);
+    if (m->static_dup > 0 && m->npoint > 0)
+        fx_static(&w, m, title);
     fx_marker(&w, 0);
     int bad = w.failed;
     if (fclose(w.fp) != 0)

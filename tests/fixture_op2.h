@@ -46,6 +46,24 @@ typedef struct fixture_modes {
      * every piece were full (what io/op2.c's prediction must not trust) */
     int32_t split_piece;
     int32_t split_parts;      /* into this many pieces (< 2: two) */
+    /* MSC 2014 and later: "20211"-style version, written as a 6-word
+     * record after the header's label and after every table name; NULL:
+     * none (the older layout) */
+    const char *msc_version;
+    /* GEOM1 GRID cards: ngrid grids, [ngrid][3] coordinates; grid_dp: the
+     * double-precision record (key 4501 45 1120001) instead of 4501 45 1 */
+    int32_t ngrid;
+    const int32_t *grid_id;
+    const double *grid_x;
+    int grid_dp;
+    /* unknown_table is written with a matrix's trailer (form 2, type 1):
+     * 1 with one ordinary record, 2 with no record after the -2 one */
+    int unknown_matrix_like;
+    /* > 0: a static OUGV1 table (subcase 1, displacements of the
+     * points, values fixture_op2_shape_value(0, i, c)), followed in the
+     * same table by static_dup - 1 repetitions of subcase 1 whose values
+     * are -1 (what a superelement or design-cycle file repeats) */
+    int32_t static_dup;
 } fixture_modes;
 
 /* The closed-form shape used when m->shape is NULL: component c (0..5) of

@@ -179,6 +179,12 @@ int main(void)
     expect_error(tmp("empty.op2"), GMSS_E_FORMAT, "empty");
     write_text(tmp("junk.op2"), "\x01\x02\x03hello world\xff\xfe");
     expect_error(tmp("junk.op2"), GMSS_E_FORMAT, "not a format");
+    /* OUTPUT2 FORM=FORMATTED (as in pyNastran's plate_formatted.op2):
+     * named as such, not taken for a CSV file */
+    write_text(tmp("formatted.op2"),
+               "X 0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ$/+-()'=.*\"#%&,;:<>?@"
+               "![]^_\\        020080\n 62^626N6C^66^GNASTGRAN\n");
+    expect_error(tmp("formatted.op2"), GMSS_E_FORMAT, "formatted OUTPUT2");
     expect_error(dir_, GMSS_E_IO, "directory");
     expect_error(tmp("absent.op2"), GMSS_E_IO, "cannot open");
     {
@@ -195,7 +201,8 @@ int main(void)
     same_run_two_formats();
 
     const char *names[] = {"a.dat", "b.dat", "c.dat", "c2.dat", "d.dat",
-                           "e.dat", "f.dat", "g.dat", "empty.op2", "junk.op2"};
+                           "e.dat", "f.dat", "g.dat", "empty.op2", "junk.op2",
+                           "formatted.op2"};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         unlink(tmp(names[i]));
     rmdir(dir_);

@@ -220,6 +220,137 @@ static void test_options(void)
     unlink(path);
 }
 
+static int has_notice(const gm_file *f, const char *a, const char *b)
+{
+    for (int i = 0; i < f->nnotice; i++)
+        if (strstr(f->notice[i], a) && (!b || strstr(f->notice[i], b)))
+            return 1;
+    return 0;
+}
+
+/* Layouts seen in real files (pyNastran's model collection, session 6):
+ * MSC 2014+ version records, GEOM1 GRID in double precision, tables whose
+ * trailer reads like a matrix's, a static subcase repeated (superelements,
+ * design cycles). */
+static void test_layouts(int big, int wb)
+{
+    char path[512];
+    tmp_path(path, sizeof path, "layouts.op2");
+    gm_err e;
+    gm_file f;
+    /* MSC 2014+: the header's and every table's version record */
+    fixture_modes fm = basic();
+    fm.msc_version = "20211";
+    CHECK(fixture_op2_write(path, big, wb, &fm, &e) == 0, "write: %s", e.msg);
+    int rc = read_file(path, NULL, &f, &e);
+    int same = rc == 0 && f.nset == 1 && f.set[0].nmode == NM
+               && f.set[0].npoint == NP && f.nmatrix == 1
+               && f.set[0].nelemres == 1;
+    for (int k = 0; same && k < NM; k++)
+        same = f.set[0].mode[k].genmass == gmass[k];
+    for (int k = 0; same && k < NM; k++)
+        for (int i = 0; same && i < NP; i++) {
+            int at = gm_modeset_point_index(&f.set[0], pid[i]);
+            for (int c = 0; same && c < 6; c++) {
+                double want = shape[(k * NP + i) * 6 + c];
+                if (wb == 4)
+                    want = (double)(float)want;
+                same = at >= 0 && f.set[0].shape[((size_t)k * NP + (size_t)at)
+                                                 * 6 + (size_t)c] == want;
+            }
+        }
+    CHECK(same, "big=%d wb=%d MSC 2021.1 version records: modes, LAMA, "
+          "shapes, CBAR forces and the matrix read as without them (%s)",
+          big, wb, rc ? e.msg : "");
+    if (wb == 4)
+        CHECK(rc == 0 && strcmp(f.variant, "MSC 2021.1") == 0,
+              "big=%d: variant \"%s\" names the version", big, f.variant);
+    gm_file_free(&f);
+
+    /* GEOM1 GRID, single and double precision; 8 double-precision cards
+     * are 352 bytes = 11 single-precision cards, which the reader must not
+     * take for those */
+    enum { NG = 8 };
+    int32_t gid[NG] = { 11, 3, 25, 4, 99, 7, 8, 12 };
+    double gx[NG * 3];
+    for (int g = 0; g < NG * 3; g++)
+        gx[g] = 0.1 * (g + 1) - 1.0 / 3.0 + 1e-9 * g;
+    for (int dp = 0; dp < 2; dp++) {
+        fm = basic();
+        fm.ngrid = NG;
+        fm.grid_id = gid;
+        fm.grid_x = gx;
+        fm.grid_dp = dp;
+        fixture_op2_write(path, big, wb, &fm, &e);
+        rc = read_file(path, NULL, &f, &e);
+        int ok = rc == 0 && f.ngrid == NG && f.nset == 1;
+        for (int g = 0; ok && g < NG; g++) {
+            ok = f.grid[g].id == gid[g] && f.grid[g].cd == gid[g] % 3
+                 && f.grid[g].cp == 0;
+            for (int c = 0; ok && c < 3; c++) {
+                double want = gx[3 * g + c];
+                if (!dp && wb == 4)
+                    want = (double)(float)want;
+                ok = f.grid[g].x[c] == want;
+            }
+        }
+        CHECK(ok, "big=%d wb=%d GEOM1 GRID key 4501 45 %s: %d grids, ids, "
+              "cd and coordinates %s (%s)", big, wb, dp ? "1120001" : "1", NG,
+              dp || wb == 8 ? "to the bit" : "as float32",
+              rc ? e.msg : "");
+        gm_file_free(&f);
+    }
+
+    /* a table with a matrix's trailer that is not a matrix: skipped */
+    for (int like = 1; like <= 2; like++) {
+        fm = basic();
+        fm.unknown_table = "CSTM";
+        fm.unknown_matrix_like = like;
+        fixture_op2_write(path, big, wb, &fm, &e);
+        rc = read_file(path, NULL, &f, &e);
+        CHECK(rc == 0 && f.nset == 1 && f.nmatrix == 1
+                  && strcmp(f.matrix[0].name, "KAAX") == 0
+                  && has_notice(&f, "CSTM", "not a matrix"),
+              "big=%d wb=%d CSTM with a matrix-like trailer and %s: "
+              "skipped with a notice, KAAX still read (%s)", big, wb,
+              like == 1 ? "an ordinary record" : "no records",
+              rc ? e.msg : "");
+        gm_file_free(&f);
+    }
+
+    /* a static subcase repeated in the table: the first kept */
+    enum { NS = 4 };
+    const int32_t sid[NS] = { 2, 5, 9, 14 };
+    memset(&fm, 0, sizeof fm);
+    fm.npoint = NS;
+    fm.point_id = sid;
+    fm.static_dup = 3;
+    fixture_op2_write(path, big, wb, &fm, &e);
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_results = 1;
+    rc = read_file(path, &o, &f, &e);
+    int ok = rc == 0 && f.results && f.results->nset == 1
+             && f.results->set[0].ngridres == 1
+             && f.results->set[0].gridres[0].npoint == NS;
+    for (int i = 0; ok && i < NS; i++) {
+        const gm_gridres *gr = &f.results->set[0].gridres[0];
+        ok = gr->point[i].id == sid[i];
+        for (int c = 0; ok && c < 6; c++) {
+            double want = fixture_op2_shape_value(0, i, c);
+            if (wb == 4)
+                want = (double)(float)want;
+            ok = gr->value[i * 6 + c] == want;
+        }
+    }
+    CHECK(ok && has_notice(&f, "subcase 1", "keeps the first"),
+          "big=%d wb=%d static subcase 1 written 3 times: the first "
+          "displacements kept, a notice for the others (%s)", big, wb,
+          rc ? e.msg : "");
+    gm_file_free(&f);
+    unlink(path);
+}
+
 /* No LAMA: eigenvalues from the eigenvector record headers, genmass NAN. */
 static void test_no_lama(void)
 {
@@ -1104,6 +1235,9 @@ int main(void)
     test_roundtrip(0, 8, 0, 0); /* MSC 64-bit: straight 8-character names */
     test_roundtrip(1, 4, 0, 1); /* PARAM,POST,-2 style: no file header */
     test_options();
+    for (int big = 0; big < 2; big++)
+        for (int wb = 4; wb <= 8; wb += 4)
+            test_layouts(big, wb);
     test_no_lama();
     test_big_records(0, 4);
     test_big_records(1, 8);
