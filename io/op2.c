@@ -73,6 +73,9 @@ typedef struct op2 {
     int64_t npredicted;
     /* collected while reading, merged when finishing */
     struct op2_lama *lama; int32_t nlama;
+    /* subcases whose mode sets came from complex eigenvectors: LAMA's real
+     * eigenvalues are not theirs */
+    int64_t *cplx_sub; int32_t ncplx;
     struct op2_pend *pend; int32_t npend;
     int grids_from_geom1;
 } op2;
@@ -1728,9 +1731,15 @@ static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
     free(ids);
     free(perm);
     *streamed = !rc && m->shape;
-    if (!rc && cplx)
+    if (!rc && cplx) {
+        int64_t *cs = realloc(r->cplx_sub, (size_t)(r->ncplx + 1) * sizeof *cs);
+        if (!cs)
+            return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+        r->cplx_sub = cs;
+        cs[r->ncplx++] = subcase;
         rc = op2_notice_once(r, "%s subcase %lld: complex eigenvectors, real "
                              "part kept", t->name, (long long)subcase);
+    }
     return rc;
 }
 
@@ -2780,7 +2789,10 @@ static int op2_finish(op2 *r)
     for (int32_t s = 0; s < f->nset; s++) {
         gm_modeset *m = &f->set[s];
         op2_lama *l = op2_lama_for(r, m);
-        if (!l)
+        int cplx = 0;
+        for (int32_t i = 0; i < r->ncplx; i++)
+            cplx |= r->cplx_sub[i] == m->subcase;
+        if (!l || cplx)
             continue;
         if (!m->title[0])
             snprintf(m->title, sizeof m->title, "%s", l->title);
@@ -2855,6 +2867,7 @@ static int op2_finish(op2 *r)
 
 static void op2_cleanup(op2 *r)
 {
+    free(r->cplx_sub);
     for (int32_t i = 0; i < r->nlama; i++)
         free(r->lama[i].mode);
     free(r->lama);

@@ -202,9 +202,10 @@ static void fx_table_end(fx *w, int64_t k)
 
 /* Results header record: approach, table code, element type, subcase,
  * mode, eigenvalue, 0, 0, format 1, num_wide, ..., title at word 51. */
-static void fx_results_header(fx *w, int64_t approach, int64_t tcode,
-                              int64_t etype, int64_t subcase, int64_t mode,
-                              double eig, int64_t num_wide, const char *title)
+static void fx_results_header_c(fx *w, int64_t approach, int64_t tcode,
+                                int64_t etype, int64_t subcase, int64_t mode,
+                                double eig, double eigi, int64_t format,
+                                int64_t num_wide, const char *title)
 {
     fx_begin(w, FX_HDR_WORDS);
     fx_i(w, approach);
@@ -213,9 +214,9 @@ static void fx_results_header(fx *w, int64_t approach, int64_t tcode,
     fx_i(w, subcase);
     fx_i(w, mode);
     fx_f(w, eig);
-    fx_f(w, 0.0);
+    fx_f(w, eigi);
     fx_i(w, 0);
-    fx_i(w, 1);
+    fx_i(w, format);
     fx_i(w, num_wide);
     for (int i = 10; i < 50; i++)
         fx_i(w, 0);
@@ -223,6 +224,14 @@ static void fx_results_header(fx *w, int64_t approach, int64_t tcode,
     snprintf(t, sizeof t, "%-128s", title);
     fx_text(w, t, 32);
     fx_text(w, "", 64); /* subtitle, label */
+}
+
+static void fx_results_header(fx *w, int64_t approach, int64_t tcode,
+                              int64_t etype, int64_t subcase, int64_t mode,
+                              double eig, int64_t num_wide, const char *title)
+{
+    fx_results_header_c(w, approach, tcode, etype, subcase, mode, eig, 0.0, 1,
+                        num_wide, title);
 }
 
 double fixture_op2_shape_value(int32_t k, int64_t i, int c)
@@ -277,19 +286,26 @@ static void fx_vectors(fx *w, const fixture_modes *m, const char *title)
     fx_table_begin(w, "OUGV1", tr);
     int64_t k_rec = -3;
     for (int32_t k = 0; k < m->nmode; k++) {
+        int cx = m->complex_vectors;
         fx_group(w, k_rec--, 0);
-        fx_results_header(w, 21, m->sort2 ? 2007 : 7, 0, m->subcase,
-                          m->mode_id[k], m->eigenvalue[k], 8, title);
+        if (cx)
+            fx_results_header_c(w, 91, 7, 0, m->subcase, m->mode_id[k], -0.01,
+                                sqrt(fabs(m->eigenvalue[k])), 2, 14, title);
+        else
+            fx_results_header(w, 21, m->sort2 ? 2007 : 7, 0, m->subcase,
+                              m->mode_id[k], m->eigenvalue[k], 8, title);
         fx_group(w, k_rec--, 0);
-        fx_begin(w, (int64_t)8 * m->npoint);
+        fx_begin(w, (int64_t)(cx ? 14 : 8) * m->npoint);
         for (int64_t i = 0; i < m->npoint; i++) {
             fx_i(w, (int64_t)m->point_id[i] * 10 + 1);
             fx_i(w, 1);
-            for (int c = 0; c < 6; c++)
-                fx_f(w, m->shape
-                            ? m->shape[((size_t)k * (size_t)m->npoint
-                                        + (size_t)i) * 6 + (size_t)c]
-                            : fixture_op2_shape_value(k, i, c));
+            for (int part = 0; part < (cx ? 2 : 1); part++)
+                for (int c = 0; c < 6; c++)
+                    fx_f(w, (part ? 0.5 : 1.0)
+                                * (m->shape
+                                       ? m->shape[((size_t)k * (size_t)m->npoint
+                                                   + (size_t)i) * 6 + (size_t)c]
+                                       : fixture_op2_shape_value(k, i, c)));
         }
     }
     fx_table_end(w, k_rec);

@@ -64,6 +64,10 @@ typedef struct fixture_modes {
      * same table by static_dup - 1 repetitions of subcase 1 whose values
      * are -1 (what a superelement or design-cycle file repeats) */
     int32_t static_dup;
+    /* OUGV1 as complex modes (analysis code 9, real/imaginary, 14 words:
+     * the shape values as real parts, half of them as imaginary parts;
+     * eigenvalue -0.01 + i sqrt(eigenvalue[k])); LAMA stays real */
+    int complex_vectors;
 } fixture_modes;
 
 /* The closed-form shape used when m->shape is NULL: component c (0..5) of

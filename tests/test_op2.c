@@ -318,6 +318,36 @@ static void test_layouts(int big, int wb)
         gm_file_free(&f);
     }
 
+    /* complex eigenvectors beside a real LAMA (as in pyNastran's
+     * mass_spring_damper file): real parts kept, frequencies from the
+     * imaginary parts of their own eigenvalues, LAMA's values not applied */
+    fm = basic();
+    fm.complex_vectors = 1;
+    fm.nbar = 0;
+    fixture_op2_write(path, big, wb, &fm, &e);
+    rc = read_file(path, NULL, &f, &e);
+    same = rc == 0 && f.nset == 1 && f.set[0].nmode == NM
+           && has_notice(&f, "complex eigenvectors", NULL);
+    for (int k = 0; same && k < NM; k++) {
+        double om = sqrt(eig[k]);
+        if (wb == 4)
+            om = (double)(float)om;
+        same = f.set[0].mode[k].radians == om && isnan(f.set[0].mode[k].genmass);
+    }
+    for (int k = 0; same && k < NM; k++)
+        for (int i = 0; same && i < NP; i++) {
+            int at = gm_modeset_point_index(&f.set[0], pid[i]);
+            double want = shape[(k * NP + i) * 6 + 2];
+            if (wb == 4)
+                want = (double)(float)want;
+            same = at >= 0 && f.set[0].shape[((size_t)k * NP + (size_t)at) * 6
+                                             + 2] == want;
+        }
+    CHECK(same, "big=%d wb=%d complex eigenvectors with a real LAMA: real "
+          "parts, omega = |imaginary part|, generalized masses NaN, not "
+          "LAMA's (%s)", big, wb, rc ? e.msg : "");
+    gm_file_free(&f);
+
     /* a static subcase repeated in the table: the first kept */
     enum { NS = 4 };
     const int32_t sid[NS] = { 2, 5, 9, 14 };
