@@ -114,6 +114,27 @@ static void op2_seeds(const char *dir)
     subdir(path, sizeof path, dir, "op2", "long_record.op2");
     if (fixture_op2_write(path, 0, 4, &v, &e) != 0)
         failed(path, e.msg);
+    /* layouts of real files (session 6): MSC 2014+ version records, GEOM1
+     * GRID in double precision, a matrix-like CSTM, complex modes, a
+     * repeated static subcase */
+    static const int32_t gid[3] = { 4, 2, 9 };
+    static const double gx[9] = { 0.1, 0.2, 0.3, -1, 2.5, 1e3, 0, 0, 7 };
+    for (int k = 0; k < 3; k++) {
+        v = m;
+        v.msc_version = "20211";
+        v.ngrid = 3;
+        v.grid_id = gid;
+        v.grid_x = gx;
+        v.grid_dp = 1;
+        v.unknown_table = "CSTM";
+        v.unknown_matrix_like = 1 + (k == 2);
+        v.complex_vectors = k == 1;
+        v.static_dup = k == 2 ? 2 : 0;
+        snprintf(name, sizeof name, "layouts%d.op2", k);
+        subdir(path, sizeof path, dir, "op2", name);
+        if (fixture_op2_write(path, k == 1, k == 2 ? 8 : 4, &v, &e) != 0)
+            failed(path, e.msg);
+    }
 }
 
 static void punch_seeds(const char *dir)
