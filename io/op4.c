@@ -525,14 +525,18 @@ static int txt_values(txtfile *t, mat_build *b, int64_t nv, int perline,
         for (int j = 0; j < perline && k < nv; j++, k++) {
             size_t a = (size_t)j * (size_t)numlen;
             double v = 0;
-            int rc = a + (size_t)numlen <= t->ln
-                         ? gm_text_number(t->ls + a, (size_t)numlen, 1, &v)
-                         : -3;
-            if (rc == -1 && a + (size_t)numlen <= t->ln) {
+            /* a line shorter than its last field (trailing blanks dropped
+             * by an editor or a writer, as in pyNastran's mat_t_s1.op4) is
+             * what Fortran pads with blanks: the field is what remains; a
+             * field that starts past the line's end is missing */
+            size_t w = a + (size_t)numlen <= t->ln ? (size_t)numlen
+                       : a < t->ln ? t->ln - a : 0;
+            int rc = w > 0 ? gm_text_number(t->ls + a, w, 1, &v) : -3;
+            if (rc == -1 && w > 0) {
                 /* name NaN / Inf explicitly */
                 char cell[128];
                 size_t q = 0;
-                for (size_t i = 0; i < (size_t)numlen && q + 1 < sizeof cell; i++)
+                for (size_t i = 0; i < w && q + 1 < sizeof cell; i++)
                     cell[q++] = (char)tolower((unsigned char)t->ls[a + i]);
                 cell[q] = '\0';
                 if (strstr(cell, "nan") || strstr(cell, "inf"))

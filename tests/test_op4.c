@@ -186,6 +186,45 @@ static void test_hand_text(void)
     gm_file_free(&f);
 }
 
+/* Lines shorter than their last field (pyNastran's mat_t_s1.op4: an
+ * E23.16 matrix whose lines hold 22-character values, CRLF endings): the
+ * field is what the line holds, as Fortran pads a short record with
+ * blanks; a field that starts past the line's end is still an error. */
+static void test_short_lines(void)
+{
+    const char *txt =
+        "       2       2       2       2SHORT   1P,3E23.16\r\n"
+        "       1       1       2\r\n"
+        " 1.000000000000000E+00 -2.50000000000000E-01\r\n"
+        "       2       2       1\r\n"
+        " 7.000000000000000E+00\r\n"
+        "       3       1       1\r\n"
+        " 1.000000000000000E+00\r\n";
+    char path[128];
+    path_in(path, sizeof path, "short.op4");
+    write_bytes(path, txt, strlen(txt));
+    gm_file f;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = gm_op4_read(path, NULL, &f, &e);
+    const double want[4] = { 1.0, -0.25, 0, 7.0 };
+    CHECK(st == 0 && f.nmatrix == 1 && same_dense(&f.matrix[0], want, 2, 2),
+          "short last fields, CRLF: read as Fortran pads them (%s)", e.msg);
+    gm_file_free(&f);
+    const char *missing =
+        "       2       2       2       2SHORT   1P,3E23.16\n"
+        "       1       1       2\n"
+        " 1.000000000000000E+00\n";
+    write_bytes(path, missing, strlen(missing));
+    gm_err_clear(&e);
+    st = gm_op4_read(path, NULL, &f, &e);
+    CHECK(st == GMSS_E_FORMAT && strstr(e.msg, "line 3, column 24")
+              && strstr(e.msg, "too short"),
+          "a value missing from a line: error at its column (%s)", e.msg);
+    gm_file_free(&f);
+    unlink(path);
+}
+
 /* A big-endian i32 binary OP4 built word by word: 2 x 2 RS dense
  * [[1, 0], [2, 3]] (column-major 1 2 0 3). */
 static void test_hand_binary(void)
@@ -411,6 +450,7 @@ int main(void)
         check_skip_all("cannot create a temporary directory");
     test_variants();
     test_hand_text();
+    test_short_lines();
     test_hand_binary();
     test_bad_text();
     test_inventory_only();
