@@ -538,6 +538,7 @@ done:
 
 typedef struct dom {
     int64_t id, subcase, mode;
+    int64_t analysis; /* NASTRAN analysis code (2 real modes), 0 absent */
 } dom;
 
 static int dom_cmp(const void *a, const void *b)
@@ -565,9 +566,10 @@ static int read_domains(rd *r, dom **out, int64_t *nout)
 {
     col c[] = {{"ID", COL_INT, 1, 1, 0, 0, 0, {0}},
                {"SUBCASE", COL_INT, 1, 1, 0, 0, 0, {0}},
-               {"MODE", COL_INT, 1, 1, 0, 0, 0, {0}}};
+               {"MODE", COL_INT, 1, 1, 0, 0, 0, {0}},
+               {"ANALYSIS", COL_INT, 0, 1, 0, 0, 0, {0}}};
     tab t;
-    int st = tab_read(r, DS_DOMAINS, c, 3, &t);
+    int st = tab_read(r, DS_DOMAINS, c, 4, &t);
     if (st)
         return st;
     dom *d = gm_calloc_array((size_t)t.nrow, sizeof *d);
@@ -579,6 +581,7 @@ static int read_domains(rd *r, dom **out, int64_t *nout)
         d[i].id = tab_i(&t, i, &c[0], 0);
         d[i].subcase = tab_i(&t, i, &c[1], 0);
         d[i].mode = tab_i(&t, i, &c[2], 0);
+        d[i].analysis = c[3].present ? tab_i(&t, i, &c[3], 0) : 0;
     }
     tab_free(&t);
     qsort(d, (size_t)t.nrow, sizeof *d, dom_cmp);
@@ -858,7 +861,7 @@ static int build_set(rd *r, int64_t subcase, const tab *t, const col *c,
         int64_t n = 0;
         for (int64_t k = 0; k < ndom; k++)
             if (dm[k].subcase == subcase && domrows[k] > 0)
-                tmp[n++] = (dom){dm[k].mode, 0, k}; /* id := mode, mode := k */
+                tmp[n++] = (dom){dm[k].mode, 0, k, 0}; /* id := mode, mode := k */
         qsort(tmp, (size_t)nmode, sizeof *tmp, dom_cmp);
         for (int64_t j = 0; j < nmode; j++)
             modedom[j] = tmp[j].mode;
@@ -1071,6 +1074,31 @@ static int read_modesets(rd *r, const dom *dm, int64_t ndom, const eig *ev,
         rowdom[i] = d - dm;
         domrows[rowdom[i]]++;
     }
+    /* eigenvectors of other analyses (8: buckling, as in SOL 105 files)
+     * are not vibration modes: their domains are left out, with a notice */
+    for (int64_t k = 0; k < ndom; k++) {
+        if (domrows[k] == 0 || dm[k].analysis == 0 || dm[k].analysis == 2)
+            continue;
+        int said = 0; /* one notice per subcase and analysis */
+        for (int64_t j = 0; j < k && !said; j++)
+            said = dm[j].subcase == dm[k].subcase
+                   && dm[j].analysis == dm[k].analysis && domrows[j] < 0;
+        if (!said
+            && (st = gm_file_notice(r->f, &r->o->log,
+                                    "%s: %s: skipped subcase %lld (DOMAINS "
+                                    "ANALYSIS %lld%s, not real vibration "
+                                    "modes)", r->path, DS,
+                                    (long long)dm[k].subcase,
+                                    (long long)dm[k].analysis,
+                                    dm[k].analysis == 8 ? ": buckling" : ""))) {
+            gm_err_set(r->e, st, "out of memory");
+            goto done;
+        }
+        domrows[k] = -1; /* skipped: counted as no rows below */
+    }
+    for (int64_t k = 0; k < ndom; k++)
+        if (domrows[k] < 0)
+            domrows[k] = 0;
     /* the subcases present, ascending */
     for (int64_t k = 0; k < ndom; k++)
         if (domrows[k] > 0)

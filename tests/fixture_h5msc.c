@@ -342,7 +342,10 @@ static int write_all(wr *w)
         memset(p, 0, 16 * sizeof *p);
         p[0] = doms[r].id;
         p[1] = doms[r].subcase;
-        p[3] = doms[r].analysis;
+        p[3] = (fl & FX_H5_BUCKLING_2) && doms[r].subcase == 2
+                       && doms[r].analysis == 2
+                   ? 8
+                   : doms[r].analysis;
         p[6] = doms[r].mode;
     }
     if (write_table(w, "/NASTRAN/RESULT/DOMAINS", f_domains, NF(f_domains),

@@ -35,8 +35,10 @@ enum {
     FX_H5_DROP_ROW = 1 << 4,       /* last EIGENVECTOR row left out */
     FX_H5_NO_EIGENVALUE = 1 << 5,  /* SUMMARY/EIGENVALUE not written */
     FX_H5_NO_NASTRAN = 1 << 6,     /* a valid HDF5 file holding only /OTHER */
-    FX_H5_USERBLOCK = 1 << 7       /* 512-byte user block before the
+    FX_H5_USERBLOCK = 1 << 7,      /* 512-byte user block before the
                                       superblock */
+    FX_H5_BUCKLING_2 = 1 << 8      /* subcase 2's result domains have
+                                      ANALYSIS 8 (buckling), as SOL 105 */
 };
 
 #define FX_H5_NPOINT 6

@@ -397,6 +397,28 @@ static void test_bad_input(void)
                  "/NASTRAN/RESULT/SUMMARY/EIGENVALUE", "missing");
     unlink(path);
 
+    /* buckling eigenvectors (DOMAINS ANALYSIS 8, SOL 105 as in pyNastran's
+     * buckling_solid_shell_bar.h5) are not vibration modes: subcase 2
+     * skipped with a notice, subcase 1 read */
+    tmp_path(path, sizeof path, "buckling.h5");
+    fx_h5msc_write(path, FX_H5_BUCKLING_2, why, sizeof why);
+    {
+        gm_file f;
+        gm_err e;
+        gm_err_clear(&e);
+        int st = gm_h5msc_read(path, NULL, &f, &e);
+        int noticed = 0;
+        for (int i = 0; st == 0 && i < f.nnotice; i++)
+            noticed |= strstr(f.notice[i], "skipped subcase 2") != NULL
+                       && strstr(f.notice[i], "ANALYSIS 8") != NULL;
+        CHECK(st == 0 && f.nset == 1 && f.set[0].subcase == 1
+                  && f.set[0].nmode == fx_h5msc_nmode(1) && noticed,
+              "buckling subcase 2 (ANALYSIS 8): skipped with a notice, "
+              "subcase 1's %d modes read (%s)", fx_h5msc_nmode(1), e.msg);
+        gm_file_free(&f);
+    }
+    unlink(path);
+
     tmp_path(path, sizeof path, "nan.h5");
     fx_h5msc_write(path, FX_H5_NAN, why, sizeof why);
     char row[64];
