@@ -206,6 +206,11 @@ foreach b : ['bench_op2', 'bench_srs', 'bench_recover', 'bench_pair',
   endif
 endforeach
 
+# gmss's reading of a result file as JSON, for tests/sweep/op2_sweep.py
+# (the comparison with pyNastran over a folder of real OP2 files; not a test)
+executable('op2_dump', files('tests/sweep/op2_dump.c'),
+  include_directories : inc, dependencies : deps, link_with : gmss_internal)
+
 # ---- fuzz harnesses (clang + libFuzzer): meson setup build-fuzz -Dfuzz=true
 #      with CC=clang; each tests/fuzz/fuzz_<name>.c becomes fuzz_<name>.
 if get_option('fuzz')
