@@ -241,6 +241,7 @@ static void test_layouts(int big, int wb)
     /* MSC 2014+: the header's and every table's version record */
     fixture_modes fm = basic();
     fm.msc_version = "20211";
+    gm_err_clear(&e);
     CHECK(fixture_op2_write(path, big, wb, &fm, &e) == 0, "write: %s", e.msg);
     int rc = read_file(path, NULL, &f, &e);
     int same = rc == 0 && f.nset == 1 && f.set[0].nmode == NM
