@@ -214,6 +214,9 @@ typedef struct gm_read_opts {
                               (OP2 eigenvectors): 0 (default) one per
                               online CPU for large reads, 1 serial, N up to
                               N; results and errors do not depend on it */
+    int32_t inventory;     /* nonzero: an OP2 without modes, matrices or
+                              result sets is read (tables and notices only)
+                              instead of failing with GMSS_E_NOTFOUND */
 } gm_read_opts;
 
 /* Defaults: everything, all subcases, no log. */

@@ -1761,6 +1761,7 @@ static int op2_rec_verify(op2 *r, const op2_rec *rec)
 
 static int op2_h_eigvec(op2 *r, op2_table *t)
 {
+    int32_t nset0 = r->f->nset;
     op2_pairs ps;
     /* eigenvector records are long and are read to their ends (which
      * checks what op2_record predicted); others are checked below */
@@ -1819,6 +1820,8 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
     for (int64_t i = 0; !rc && i < ps.n; i++)
         if (ps.v[i].data.predicted && done[i] != 2)
             rc = op2_rec_verify(r, &ps.v[i].data);
+    if (!rc && !t->what && r->f->nset == nset0)
+        t->what = "skipped"; /* nothing read (transient, frequency, ...) */
     free(done);
     free(sel);
     free(ps.v);
@@ -2099,6 +2102,7 @@ static int op2_res_has_elem(const op2 *r, int64_t subcase, int64_t etype,
 
 static int op2_h_elem(op2 *r, op2_table *t, int kind)
 {
+    int32_t npend0 = r->npend;
     op2_pairs ps;
     int rc = op2_read_pairs(r, t, &ps);
     int64_t *sel = ps.n ? gm_calloc_array((size_t)ps.n, sizeof *sel) : NULL;
@@ -2166,6 +2170,8 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
         if (r->o.want_elements)
             rc = op2_elem_group(r, t, &ps, sel, n, L, kind, statics);
     }
+    if (!rc && !t->what && r->o.want_elements && r->npend == npend0)
+        t->what = "skipped"; /* nothing read (transient, frequency, ...) */
     free(done);
     free(sel);
     free(ps.v);
@@ -2857,6 +2863,13 @@ static int op2_finish(op2 *r)
             }
         }
     }
+    if (f->nset == 0 && f->nmatrix == 0 && !(f->results && f->results->nset)
+        && r->o.inventory)
+        return op2_notice_once(r, "no modes, matrices or static result sets "
+                               "in the file (no LAMA, eigenvector, modal "
+                               "element or DMAP matrix table%s)",
+                               r->o.subcase ? " for the selected subcase"
+                                            : "");
     if (f->nset == 0 && f->nmatrix == 0 && !(f->results && f->results->nset))
         return gm_err_set(r->e, GMSS_E_NOTFOUND,
                           "%s: no modes in the file (no LAMA, eigenvector or "

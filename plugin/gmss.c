@@ -145,6 +145,7 @@ static const param_spec params_[] = {
     {GMSS_PARAM_READ_SHAPES, "GMSS_PARAM_READ_SHAPES", 0, 1},
     {GMSS_PARAM_READ_ELEMENTS, "GMSS_PARAM_READ_ELEMENTS", 0, 1},
     {GMSS_PARAM_READ_MATRICES, "GMSS_PARAM_READ_MATRICES", 0, 1},
+    {GMSS_PARAM_READ_INVENTORY, "GMSS_PARAM_READ_INVENTORY", 0, 1},
 };
 
 static int64_t *param_slot(gmss_session *s, gmss_param key)
@@ -167,6 +168,7 @@ static int32_t *read_slot(gmss_session *s, gmss_param key)
     case GMSS_PARAM_READ_SHAPES: return &s->read.want_shapes;
     case GMSS_PARAM_READ_ELEMENTS: return &s->read.want_elements;
     case GMSS_PARAM_READ_MATRICES: return &s->read.want_matrices;
+    case GMSS_PARAM_READ_INVENTORY: return &s->read.inventory;
     default: break;
     }
     return NULL;

@@ -19,6 +19,7 @@
 #include "check.h"
 #include "detect.h"
 #include <hdf5.h>
+#include "fixture_op2.h"
 #include "fixture_op4.h"
 #include "sample.h"
 
@@ -3068,6 +3069,33 @@ int main(void)
           "missing file: exit 1, named: %s", err_);
     CHECK(run("info /tmp") == 1 && strstr(err_, "directory"),
           "a directory: exit 1: %s", err_);
+
+    /* an OP2 holding nothing gmss reads (like a transient run's): info
+     * lists its tables and exits 0, modes exits 1 */
+    {
+        char nd[] = "/tmp/gmss_cli_empty_XXXXXX", np[128], args[256];
+        CHECK(mkdtemp(nd) != NULL, "empty-op2 scratch dir");
+        snprintf(np, sizeof np, "%s/nothing.op2", nd);
+        fixture_modes fm;
+        memset(&fm, 0, sizeof fm);
+        fm.unknown_table = "XYZTAB";
+        gm_err fe;
+        gm_err_clear(&fe);
+        CHECK(fixture_op2_write(np, 0, 4, &fm, &fe) == 0, "write %s", fe.msg);
+        snprintf(args, sizeof args, "info '%s'", np);
+        int rc = run(args);
+        CHECK(rc == 0 && strstr(out_, "XYZTAB")
+                  && strstr(out_, "subcases with modes: 0")
+                  && strstr(out_, "no modes, matrices or static result sets"),
+              "info of an OP2 without modes: exit 0, its tables listed "
+              "(rc %d: %s%s)", rc, out_, err_);
+        snprintf(args, sizeof args, "modes '%s'", np);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "no modes"),
+              "modes of it: exit 1, 'no modes' (rc %d: %s)", rc, err_);
+        unlink(np);
+        rmdir(nd);
+    }
 
     /* a punch file written here with hand-chosen values */
     char dir[] = "/tmp/gmss_cli_XXXXXX";

@@ -91,8 +91,12 @@ static int open_file(const char *path, int32_t subcase, int shapes, int quiet,
         return input_error(st);
     if (!quiet)
         gmss_session_set_log(*s, cli_log, NULL);
+    /* quiet is gmss info's: it lists what a file holds, also when that is
+     * nothing gmss reads */
     if ((st = gmss_session_set_param(*s, GMSS_PARAM_READ_SUBCASE, subcase)) ||
-        (st = gmss_session_set_param(*s, GMSS_PARAM_READ_SHAPES, shapes))) {
+        (st = gmss_session_set_param(*s, GMSS_PARAM_READ_SHAPES, shapes)) ||
+        (quiet && (st = gmss_session_set_param(*s, GMSS_PARAM_READ_INVENTORY,
+                                               1)))) {
         gmss_session_destroy(*s);
         return input_error(st);
     }

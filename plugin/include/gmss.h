@@ -185,6 +185,12 @@ typedef enum gmss_param {
     GMSS_PARAM_READ_ELEMENTS = 102,
     /** Reading: load matrices (1, default) or not (0). */
     GMSS_PARAM_READ_MATRICES = 103,
+    /** Reading: a file that holds nothing gmss reads (an OP2 of transient,
+        frequency-response or thermal results: no modes, matrices or static
+        result sets) opens anyway (1), so that its tables and notices can be
+        listed, or fails with GMSS_E_NOTFOUND (0, default).  OP2 only; the
+        other formats fail as before.  (`gmss info` sets it.) */
+    GMSS_PARAM_READ_INVENTORY = 104,
 
     /** First experimental key: no stability guaranteed from here up. */
     GMSS_PARAM_EXPERIMENTAL_BASE = 1000
