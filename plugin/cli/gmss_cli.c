@@ -749,7 +749,9 @@ static const command commands_[] = {
      "Show what a result file holds: format, endianness, word size, every\n"
      "table or dataset with its byte offset, subcases, modes, points,\n"
      "element result types, grids, mass properties, matrices and any\n"
-     "notices (element types the reader skipped).\n",
+     "notices (element types the reader skipped).  An OP2 holding nothing\n"
+     "gmss reads (a transient or frequency-response run) is listed too,\n"
+     "with exit status 0; the other commands refuse it.\n",
      cmd_info},
     {"modes", "gmss modes FILE [--subcase N] [--csv]",
      "List the modes of a subcase (default: the first), one row per mode:\n"
