@@ -248,9 +248,10 @@ static void *work(void *arg)
             char err[256];
             uint64_t h = read_digest(s, files[i], err, sizeof err);
             if (h != serial_digest[i]) {
-                if (!w->mismatches)
-                    snprintf(w->first_bad, sizeof w->first_bad, "%s",
-                             files[i]);
+                if (!w->mismatches) /* both messages, to diagnose it */
+                    snprintf(w->first_bad, sizeof w->first_bad,
+                             "%s (this thread: \"%s\"; serial: \"%s\")",
+                             files[i], err, serial_error[i]);
                 w->mismatches++;
             }
             if (strcmp(err, serial_error[i]) != 0)
