@@ -596,6 +596,22 @@ int main(void)
         setenv("GMSS_HDF5_ISOLATE", "0", 1);
         printf("# under valgrind: HDF5 read without the checking child\n");
     }
+    /* Under AddressSanitizer the same for another reason: a child forked
+     * while another thread holds ASan's own stack-depot spin lock spins on
+     * it until the check's 120 s limit (seen in session 6: gdb in the child,
+     * sched_yield in StaticSpinMutex::LockSlow on traceAllocator, one read in
+     * about three runs).  That lock exists only in the sanitizer runtime;
+     * the checking child under threads is tested in the plain and TSan
+     * runs, and under ASan single-threaded by test_isolate. */
+#if defined(__SANITIZE_ADDRESS__)
+    setenv("GMSS_HDF5_ISOLATE", "0", 1);
+    printf("# under ASan: HDF5 read without the checking child\n");
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    setenv("GMSS_HDF5_ISOLATE", "0", 1);
+    printf("# under ASan: HDF5 read without the checking child\n");
+#endif
+#endif
     make_fixtures();
     int nfixture = nfile;
     add_peer();
