@@ -2125,9 +2125,9 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
         int64_t an = p->approach / 10;
         const char *en = op2_etype_name(p->w3);
         int statics = an == OP2_AN_STATICS && r->o.want_results;
-        if (statics && (n > 1 || op2_res_has_elem(r, p->subcase, p->w3,
-                                                  kind))) {
-            /* superelements, design cycles: the first one is kept */
+        /* superelements, design cycles: the first one is kept */
+        int seen = statics && op2_res_has_elem(r, p->subcase, p->w3, kind);
+        if (statics && (n > 1 || seen)) {
             rc = op2_notice_once(r, "skipped %s static subcase %lld element "
                                  "type %lld (%s) at byte %lld (the subcase "
                                  "has it already: another superelement or "
@@ -2135,7 +2135,7 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
                                  t->name, (long long)p->subcase,
                                  (long long)p->w3, en,
                                  (long long)ps.v[sel[n > 1 ? 1 : 0]].hdr);
-            if (rc || n == 1 || op2_res_has_elem(r, p->subcase, p->w3, kind))
+            if (rc || seen)
                 continue;
             n = 1;
         }
