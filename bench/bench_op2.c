@@ -13,11 +13,13 @@
  * as seconds and MB/s (MB = 1e6 bytes of file), gmss's process CPU time
  * per read beside its wall time (all threads; gm_read_opts.threads = 0: one
  * per online CPU), the first of gmss's runs (huge pages not yet free), and
- *   - the double-precision floor: allocating the shapes' nmode x npoint x 6
- *     doubles the way the reader does (2 MB-aligned, MADV_HUGEPAGE) and
- *     writing each once as it does (one thread per CPU, streaming stores)
- *     — what any reader that returns double shapes in fresh memory pays,
- *     whatever its decoding costs.
+ *   - the floor: allocating the shapes' nmode x npoint x 6 values in the
+ *     precision the reader holds them (floats for a 32-bit file, doubles
+ *     for a 64-bit one) the way it does (2 MB-aligned, MADV_HUGEPAGE) and
+ *     writing each once (one thread per CPU, streaming stores) — what any
+ *     reader that returns the shapes in fresh memory pays, whatever its
+ *     decoding costs; for a 32-bit file also the floor in doubles, what
+ *     the reader paid before it kept the file's floats.
  * `cat` is started without a shell, so only its own start-up counts.
  * Not a test: figures go to doc/formats-op2.md.
  */
@@ -95,7 +97,8 @@ static double cpu_now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* The floor: n doubles in fresh 2 MB-aligned, huge-page-advised memory,
+/* The floor: n values of elsize bytes (4 or 8) in fresh 2 MB-aligned,
+ * huge-page-advised memory,
  * each written once, as the reader writes them: split over one thread per
  * online CPU, with streaming stores (x86-64): the best of RUNS (and the
  * first in floor_first).  On
@@ -103,35 +106,50 @@ static double cpu_now(void)
  * touch again (first use of 1.5 GB: ~3 s against ~0.2 s), and which runs
  * get such memory varies, so the median is not a floor. */
 static double floor_first = -1;
-static double time_floor(size_t n)
+static double time_floor(size_t n, size_t elsize)
 {
     double t[RUNS];
     for (int i = 0; i < RUNS; i++) {
         double t0 = now();
         void *p = NULL;
-        if (posix_memalign(&p, (size_t)2 << 20, n * sizeof(double) + 1))
+        if (posix_memalign(&p, (size_t)2 << 20, n * elsize + 16))
             return -1;
 #ifdef MADV_HUGEPAGE
-        (void)madvise(p, n * sizeof(double), MADV_HUGEPAGE);
+        (void)madvise(p, n * elsize, MADV_HUGEPAGE);
 #endif
-        double *v = p;
+        if (elsize == sizeof(double)) {
+            double *v = p;
 #pragma omp parallel for schedule(static)
-        for (size_t k = 0; k < n / 2; k++) {
+            for (size_t k = 0; k < n / 2; k++) {
 #if defined(__x86_64__)
-            _mm_stream_pd(v + 2 * k, _mm_set_pd((double)(2 * k + 1),
-                                                (double)(2 * k)));
+                _mm_stream_pd(v + 2 * k, _mm_set_pd((double)(2 * k + 1),
+                                                    (double)(2 * k)));
 #else
-            v[2 * k] = (double)(2 * k);
-            v[2 * k + 1] = (double)(2 * k + 1);
+                v[2 * k] = (double)(2 * k);
+                v[2 * k + 1] = (double)(2 * k + 1);
 #endif
+            }
+            if (n % 2)
+                v[n - 1] = (double)(n - 1);
+        } else {
+            float *v = p;
+#pragma omp parallel for schedule(static)
+            for (size_t k = 0; k < n / 4; k++) {
+#if defined(__x86_64__)
+                _mm_stream_ps(v + 4 * k, _mm_set1_ps((float)k));
+#else
+                for (int c = 0; c < 4; c++)
+                    v[4 * k + c] = (float)k;
+#endif
+            }
+            for (size_t k = n / 4 * 4; k < n; k++)
+                v[k] = (float)k;
         }
 #if defined(__x86_64__)
         _mm_sfence();
 #endif
-        if (n % 2)
-            v[n - 1] = (double)(n - 1);
         /* the stores must not be optimised away */
-        volatile double sink = v[n / 3];
+        volatile unsigned char sink = ((unsigned char *)p)[n * elsize / 3];
         (void)sink;
         free(p);
         t[i] = now() - t0;
@@ -145,7 +163,8 @@ static double time_floor(size_t n)
 
 static double gmss_cpu_median = -1, gmss_first = -1;
 
-static double time_gmss(const char *path, int *nmode, int *npoint)
+static double time_gmss(const char *path, int *nmode, int *npoint,
+                        size_t *elsize)
 {
     double t[RUNS], c[RUNS];
     gm_read_opts o;
@@ -167,6 +186,7 @@ static double time_gmss(const char *path, int *nmode, int *npoint)
         }
         *nmode = f.nset ? f.set[0].nmode : 0;
         *npoint = f.nset ? f.set[0].npoint : 0;
+        *elsize = f.nset && f.set[0].shape32 ? sizeof(float) : sizeof(double);
         gm_file_free(&f);
     }
     gmss_first = t[0];
@@ -205,11 +225,14 @@ static void report(const char *label, const char *path, const char *script)
     }
     double mb = (double)st.st_size / 1e6;
     int nmode = 0, npoint = 0;
-    double tg = time_gmss(path, &nmode, &npoint); /* also warms the cache */
+    size_t es = sizeof(double);
+    double tg = time_gmss(path, &nmode, &npoint, &es); /* warms the cache */
     double first = gmss_first;
-    /* the floor right after gmss's reads, before pyNastran's large arrays
+    /* the floors right after gmss's reads, before pyNastran's large arrays
      * fragment free memory (which makes huge pages slow to find) */
-    double tf = time_floor((size_t)nmode * (size_t)npoint * 6);
+    size_t nv = (size_t)nmode * (size_t)npoint * 6;
+    double tf = time_floor(nv, es), tf_first = floor_first;
+    double td = es == sizeof(double) ? -1 : time_floor(nv, sizeof(double));
     double tc = time_cat(path);
     double tp = time_pynastran(path, script);
     printf("%s: %s, %.1f MB, %d modes x %d points, median of %d runs\n", label,
@@ -220,18 +243,24 @@ static void report(const char *label, const char *path, const char *script)
         printf("  gmss gm_op2_read  %9.4f s  %8.1f MB/s   (CPU %.4f s; first "
                "of the runs %.4f s)\n", tg, mb / tg, gmss_cpu_median, first);
     if (tf > 0)
-        printf("  floor: fresh %.0f MB of doubles written once (threads, "
+        printf("  floor: fresh %.0f MB of %s written once (threads, "
                "streaming)  %9.4f s  "
                "%8.1f MB/s of file  (best of %d; first %.4f s)\n",
-               (double)nmode * npoint * 48 / 1e6, tf, mb / tf, RUNS,
+               (double)nv * (double)es / 1e6,
+               es == sizeof(double) ? "doubles" : "floats (as held)", tf,
+               mb / tf, RUNS, tf_first);
+    if (td > 0)
+        printf("  floor in doubles: fresh %.0f MB  %9.4f s  (best of %d; "
+               "first %.4f s)\n", (double)nv * 8 / 1e6, td, RUNS,
                floor_first);
     if (tp > 0)
         printf("  pyNastran         %9.4f s  %8.1f MB/s\n", tp, mb / tp);
     else
         printf("  pyNastran         (not run: set GMSS_PYNASTRAN_PATH)\n");
     if (tg > 0 && tc > 0)
-        printf("  ratios: gmss / cat %.2f; pyNastran / gmss %.1f\n", tg / tc,
-               tp > 0 ? tp / tg : -1.0);
+        printf("  ratios: gmss / cat %.2f; pyNastran / gmss %.1f; floor / cat "
+               "%.2f; gmss / floor %.2f\n", tg / tc, tp > 0 ? tp / tg : -1.0,
+               tf > 0 ? tf / tc : -1.0, tf > 0 ? tg / tf : -1.0);
     fflush(stdout);
 }
 

@@ -1229,7 +1229,7 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
         }
     }
     if (o->want_grids) {
-        if (!m || !m->shape || m->npoint < 1)
+        if (!m || !gm_modeset_has_shapes(m) || m->npoint < 1)
             return gm_err_set(e, GMSS_E_ARG, "bound: grid bounds asked but "
                               "the spacecraft modes carry no shapes");
         int32_t np = o->grid_ids ? o->ngrid_ids : m->npoint;
@@ -1251,8 +1251,10 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
             }
         }
         size_t n6 = (size_t)m->nmode * (size_t)m->npoint * 6;
-        size_t bad;
-        if (!finite_all(m->shape, n6, &bad)) {
+        size_t bad = 0;
+        while (bad < n6 && isfinite(gm_shape_at(m, bad)))
+            bad++;
+        if (bad < n6) {
             free(ix);
             return gm_err_set(e, GMSS_E_ARG, "bound: spacecraft mode %zu: "
                               "shape not finite at point %d", bad / ((size_t)
@@ -1294,7 +1296,7 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                     size_t pk = (size_t)pidx[p] * 6 + k;
                     double v = c->sc->phi_R_pt[pk * ni + i];
                     for (int32_t s = 0; s < S; s++)
-                        v -= m->shape[s * NP * 6 + pk] *
+                        v -= gm_shape_at(m, s * NP * 6 + pk) *
                              c->sc->m_si[s + (size_t)S * i];
                     G[((size_t)p * 6 + k) * ni + i] = v;
                 }
@@ -1320,8 +1322,9 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                 double sd = 0, sa = 0;
                 int oset = 0; /* some mode moves it: not an interface DOF */
                 for (int32_t s = 0; s < S; s++) {
-                    oset |= m->shape[s * NP * 6 + pk] != 0;
-                    double ph = m->shape[s * NP * 6 + pk] * q[s];
+                    double ph = gm_shape_at(m, s * NP * 6 + pk);
+                    oset |= ph != 0;
+                    ph *= q[s];
                     double w2 = c->sc->omega[s] * c->sc->omega[s];
                     if (absr[cc]) {
                         sd += fabs(ph);

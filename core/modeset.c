@@ -49,10 +49,46 @@ void gm_modeset_free(gm_modeset *m)
     free(m->mode);
     free(m->point);
     free(m->shape);
+    free(m->shape32);
     for (int32_t i = 0; i < m->nelemres; i++)
         gm_elemres_free(&m->elemres[i]);
     free(m->elemres);
     memset(m, 0, sizeof *m);
+}
+
+void gm_shape_copy(const gm_modeset *m, size_t i, size_t n, double *out)
+{
+    if (m->shape)
+        memcpy(out, m->shape + i, n * sizeof *out);
+    else
+        for (size_t j = 0; j < n; j++)
+            out[j] = (double)m->shape32[i + j];
+}
+
+const double *gm_shape_mode(const gm_modeset *m, int32_t k, double *buf)
+{
+    size_t n = (size_t)m->npoint * 6, i = (size_t)k * n;
+    if (m->shape)
+        return m->shape + i;
+    gm_shape_copy(m, i, n, buf);
+    return buf;
+}
+
+int gm_modeset_widen(gm_modeset *m, gm_err *e)
+{
+    if (m->shape || !m->shape32)
+        return GMSS_OK;
+    size_t n = (size_t)m->nmode * (size_t)m->npoint * 6;
+    double *d = gm_calloc_array(n, sizeof *d);
+    if (!d)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory widening %d modes "
+                          "x %d points of shapes to double precision",
+                          (int)m->nmode, (int)m->npoint);
+    gm_shape_copy(m, 0, n, d);
+    free(m->shape32);
+    m->shape32 = NULL;
+    m->shape = d;
+    return GMSS_OK;
 }
 
 void gm_matrix_free(gm_matrix *a)
@@ -240,23 +276,24 @@ int gm_modeset_compare(const gm_modeset *a, const gm_modeset *b, double rtol,
             return 1;
         }
     }
-    if (!a->shape != !b->shape) {
+    if (gm_modeset_has_shapes(a) != gm_modeset_has_shapes(b)) {
         snprintf(why, whylen, "one set has shapes, the other not");
         return 1;
     }
-    if (!a->shape)
+    if (!gm_modeset_has_shapes(a))
         return 0;
+    /* either precision on either side: compared as the values they hold */
     for (int32_t k = 0; k < a->nmode; k++) {
-        const double *sa = a->shape + (size_t)k * a->npoint * 6;
-        const double *sb = b->shape + (size_t)k * b->npoint * 6;
+        size_t k0 = (size_t)k * a->npoint * 6;
         double scale = 0;
         for (size_t j = 0; j < (size_t)a->npoint * 6; j++)
-            scale = fmax(scale, fabs(sa[j]));
+            scale = fmax(scale, fabs(gm_shape_at(a, k0 + j)));
         for (size_t j = 0; j < (size_t)a->npoint * 6; j++) {
-            if (rel_differs(sa[j], sb[j], scale, rtol)) {
+            double sa = gm_shape_at(a, k0 + j), sb = gm_shape_at(b, k0 + j);
+            if (rel_differs(sa, sb, scale, rtol)) {
                 snprintf(why, whylen,
                          "mode %d point %d comp %d: %.17g vs %.17g", k,
-                         a->point[j / 6].id, (int)(j % 6) + 1, sa[j], sb[j]);
+                         a->point[j / 6].id, (int)(j % 6) + 1, sa, sb);
                 return 1;
             }
         }

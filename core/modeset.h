@@ -11,6 +11,7 @@
  * Layouts (row-major, C order):
  *   gm_modeset.shape   [nmode][npoint][6]   T1 T2 T3 R1 R2 R3 (scalar points
  *                                           use component 0, the rest are 0)
+ *   gm_modeset.shape32 the same, in single precision (see gm_shape_at)
  *   gm_elemres.value   [nmode][nitem][ncomp]
  *   gm_table.data      [nrow][ncol]
  *   gm_matrix          compressed sparse column (dense input is stored with
@@ -82,6 +83,11 @@ typedef struct gm_modeset {
     int32_t npoint;
     gm_point *point;                 /* [npoint], ascending id */
     double *shape;                   /* [nmode][npoint][6], NULL if none */
+    float *shape32;                  /* the same as the file's floats, when
+                                        the file held single precision
+                                        (32-bit OP2 real modes): at most one
+                                        of shape and shape32 is set.  Read
+                                        either through gm_shape_at/_copy */
     int32_t nelemres;
     gm_elemres *elemres;             /* [nelemres] */
 } gm_modeset;
@@ -252,6 +258,32 @@ int32_t gm_modeset_point_index(const gm_modeset *m, int32_t id);
  * to each mode's max |shape|); returns 0 when equal, else fills why[]. */
 int gm_modeset_compare(const gm_modeset *a, const gm_modeset *b, double rtol,
                        char *why, size_t whylen);
+
+/* Shapes: a reader keeps single-precision values as floats (shape32), so a
+ * large 32-bit OP2 takes half the memory; widening a float to a double is
+ * exact, so every value read through these is the file's value.  The flat
+ * index of mode k, point p, component c is ((k * npoint) + p) * 6 + c. */
+static inline int gm_modeset_has_shapes(const gm_modeset *m)
+{
+    return m->shape != NULL || m->shape32 != NULL;
+}
+
+static inline double gm_shape_at(const gm_modeset *m, size_t i)
+{
+    return m->shape ? m->shape[i] : (double)m->shape32[i];
+}
+
+/* out[0 .. n) = the shape values at flat indices [i, i + n). */
+void gm_shape_copy(const gm_modeset *m, size_t i, size_t n, double *out);
+
+/* Mode k's npoint * 6 values as doubles: a pointer into m->shape, or buf
+ * (npoint * 6 doubles, the caller's) filled from m->shape32. */
+const double *gm_shape_mode(const gm_modeset *m, int32_t k, double *buf);
+
+/* Make m->shape the double array (for code that changes shapes in place):
+ * converts shape32 and frees it; nothing to do when the shapes are double
+ * already or absent.  GMSS_E_NOMEM (m unchanged) when out of memory. */
+int gm_modeset_widen(gm_modeset *m, gm_err *e);
 
 /* Overflow-checked allocation of n*size bytes (NULL on overflow / failure). */
 void *gm_calloc_array(size_t n, size_t size);

@@ -541,6 +541,7 @@ typedef struct nblock {
     const gm_point *pt;
     int32_t np;
     const double *v;
+    const float *v32;   /* instead of v: single-precision shapes */
     int64_t domain;
     int32_t subcase, mode;
 } nblock;
@@ -566,7 +567,8 @@ static int hw_nodal(hw *w, const char *dpath, const nblock *bl, int64_t nbl,
                         what, (int)bl[i].subcase, (int)bl[i].pt[p].id);
             slot_i(q, bl[i].pt[p].id);
             for (int c = 0; c < 6; c++) {
-                double x = bl[i].v[(size_t)p * 6 + c];
+                size_t at = (size_t)p * 6 + (size_t)c;
+                double x = bl[i].v ? bl[i].v[at] : (double)bl[i].v32[at];
                 hw_check(w, x, what, bl[i].subcase, bl[i].pt[p].id, fn[c]);
                 slot_d(q + 8 + 8 * c, x);
             }
@@ -943,7 +945,8 @@ static int write_results(const char *path, const gm_results *r,
                 const gm_gridres *gr = &r->set[s].gridres[g];
                 if (gr->quantity == q)
                     nb[n++] = (nblock){ gr->point, gr->npoint, gr->value,
-                                        domid[s], r->set[s].subcase, 0 };
+                                        NULL, domid[s], r->set[s].subcase,
+                                        0 };
             }
         rc = hw_nodal(&w, qpath[q], nb, n, qname[q]);
     }
@@ -1115,11 +1118,12 @@ static int write_modesets(const char *path, const gm_modeset *sets,
             slot_d(p + 40, isfinite(md->genmass) ? md->genmass : 0.0);
             slot_d(p + 48, isfinite(md->genstiff) ? md->genstiff : 0.0);
             slot_i(p + 72, at + 1);
-            if (m->shape && m->npoint > 0)
+            size_t k6 = (size_t)k * (size_t)m->npoint * 6;
+            if (gm_modeset_has_shapes(m) && m->npoint > 0)
                 nb[nblk_nodal++] = (nblock){
-                    m->point, m->npoint,
-                    m->shape + (size_t)k * (size_t)m->npoint * 6,
-                    resdom[at], m->subcase, md->id };
+                    m->point, m->npoint, m->shape ? m->shape + k6 : NULL,
+                    m->shape ? NULL : m->shape32 + k6, resdom[at],
+                    m->subcase, md->id };
         }
         pl[s] = (plist){ m->point, m->npoint };
     }

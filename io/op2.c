@@ -906,14 +906,15 @@ static gm_modeset *op2_set(op2 *r, int64_t subcase, int create)
 
 #define OP2_HUGE_BYTES ((size_t)2 << 20)
 /* Eigenvector entries [0, cnt) of a real 32-bit record piece at q (8 words
- * each: 10 * id + device code, point type, T1 T2 T3 R1 R2 R3), written to
- * sk + 6 * s, s = perm[i0 + i] (i0 + i when perm is NULL).  Stops at the first entry whose point id is not the
- * expected one or whose values are not all finite (exponent bits all set),
- * leaving it to the careful path that reports it.  Returns the number of
- * entries decoded. */
+ * each: 10 * id + device code, point type, T1 T2 T3 R1 R2 R3), written as
+ * the file's floats to sf + 6 * s, s = perm[i0 + i] (i0 + i when perm is
+ * NULL).  Stops at the first entry whose point id is not the expected one
+ * or whose values are not all finite (exponent bits all set), leaving it
+ * to the careful path that reports it.  Returns the number of entries
+ * decoded. */
 static int64_t op2_shape_run32_c(const unsigned char *q, int64_t cnt, int big,
                                const int32_t *perm, int64_t i0,
-                               const int32_t *ids, double *sk)
+                               const int32_t *ids, float *sf)
 {
     for (int64_t i = 0; i < cnt; i++, q += 32) {
         uint32_t w[8];
@@ -929,24 +930,19 @@ static int64_t op2_shape_run32_c(const unsigned char *q, int64_t cnt, int big,
             nonfinite |= (w[c] & 0x7f800000u) == 0x7f800000u;
         if (nonfinite)
             return i;
-        double *dst = sk + (size_t)s * 6;
-        for (int c = 0; c < 6; c++) {
-            float f;
-            memcpy(&f, &w[2 + c], sizeof f);
-            dst[c] = (double)f;
-        }
+        memcpy(sf + (size_t)s * 6, &w[2], 6 * sizeof(float));
     }
     return cnt;
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
-/* The same for little-endian files with AVX2: one 8-word entry per vector;
- * the exponent test on all six values at once, four converted to double in
- * one instruction and two in another. */
+/* The same for little-endian files with AVX2: one 8-word entry per vector,
+ * the exponent test on all six values at once; with nt the 24 bytes go out
+ * as three 8-byte streaming stores (entries are only 8-byte aligned). */
 __attribute__((target("avx2"))) static int64_t
 op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
-                     int64_t i0, const int32_t *ids, double *sk, int nt)
+                     int64_t i0, const int32_t *ids, float *sf, int nt)
 {
     const __m256i expo = _mm256_set1_epi32(0x7f800000);
     for (int64_t i = 0; i < cnt; i++, q += 32) {
@@ -957,20 +953,18 @@ op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
             _mm256_cmpeq_epi32(_mm256_and_si256(w, expo), expo)));
         if (w0 / 10 != ids[i0 + i] || (bad & 0xfc))
             return i;
-        double *dst = sk + (size_t)s * 6;
-        __m128 f4 = _mm_loadu_ps((const float *)(const void *)(q + 8));
+        float *dst = sf + (size_t)s * 6;
         /* q is wherever the entry lies in the window: unaligned loads */
-        __m128 f2 = _mm_castsi128_ps(
-            _mm_loadl_epi64((const __m128i *)(const void *)(q + 24)));
-        __m256d d4 = _mm256_cvtps_pd(f4);
-        __m128d d2 = _mm_cvtps_pd(f2);
-        if (nt) { /* dst is 16-byte aligned: 48-byte entries, aligned base */
-            _mm_stream_pd(dst, _mm256_castpd256_pd128(d4));
-            _mm_stream_pd(dst + 2, _mm256_extractf128_pd(d4, 1));
-            _mm_stream_pd(dst + 4, d2);
+        __m128i v4 = _mm_loadu_si128((const __m128i *)(const void *)(q + 8));
+        __m128i v2 = _mm_loadl_epi64((const __m128i *)(const void *)(q + 24));
+        if (nt) {
+            long long *d8 = (long long *)(void *)dst;
+            _mm_stream_si64(d8, _mm_cvtsi128_si64(v4));
+            _mm_stream_si64(d8 + 1, _mm_extract_epi64(v4, 1));
+            _mm_stream_si64(d8 + 2, _mm_cvtsi128_si64(v2));
         } else {
-            _mm256_storeu_pd(dst, d4);
-            _mm_storeu_pd(dst + 4, d2);
+            _mm_storeu_si128((__m128i *)(void *)dst, v4);
+            _mm_storel_epi64((__m128i *)(void *)(dst + 4), v2);
         }
     }
     if (nt)
@@ -1007,7 +1001,7 @@ static int64_t op2_shape_run64(const unsigned char *q, int64_t cnt, int big,
 
 static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
                                const int32_t *perm, int64_t i0,
-                               const int32_t *ids, double *sk, int nt)
+                               const int32_t *ids, float *sf, int nt)
 {
 #if defined(__x86_64__) && defined(__GNUC__)
     /* GMSS_OP2_SCALAR=1 forces the portable loop (tests compare both) */
@@ -1015,10 +1009,10 @@ static int64_t op2_shape_run32(const unsigned char *q, int64_t cnt, int big,
     if (have_avx2 < 0)
         have_avx2 = __builtin_cpu_supports("avx2") && !getenv("GMSS_OP2_SCALAR");
     if (!big && have_avx2)
-        return op2_shape_run32_avx2(q, cnt, perm, i0, ids, sk, nt);
+        return op2_shape_run32_avx2(q, cnt, perm, i0, ids, sf, nt);
 #endif
     (void)nt;
-    return op2_shape_run32_c(q, cnt, big, perm, i0, ids, sk);
+    return op2_shape_run32_c(q, cnt, big, perm, i0, ids, sf);
 }
 
 /* Allocate n items of size bytes that the caller fills completely (not
@@ -1291,7 +1285,7 @@ enum { OP2_REC_NONE = 0, OP2_REC_FIRST = 1, OP2_REC_OWN = 2 };
 static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
                         int magph, int64_t subcase, int64_t mode,
                         int64_t mode0, int64_t i, int32_t s,
-                        const int32_t *ids, double *sk)
+                        const int32_t *ids, double *sk, float *sf)
 {
     int32_t id = (int32_t)(op2_int(r, q) / 10);
     if (id != ids[i])
@@ -1299,7 +1293,6 @@ static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
                         "%d where mode %lld has point %d", (long long)subcase,
                         (long long)mode, (int)id, (long long)mode0,
                         (int)ids[i]);
-    double *dst = sk + (size_t)s * 6;
     const unsigned char *v = q + 2 * r->wb;
     for (int c = 0; c < 6; c++) {
         double x = op2_flt(r, v + c * r->wb);
@@ -1310,7 +1303,10 @@ static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
                             "subcase %lld mode %lld point %d %s is %s",
                             (long long)subcase, (long long)mode, (int)id,
                             op2_comp_name[c], isnan(x) ? "NaN" : "infinite");
-        dst[c] = x;
+        if (sf) /* the file's float: exact */
+            sf[(size_t)s * 6 + (size_t)c] = (float)x;
+        else
+            sk[(size_t)s * 6 + (size_t)c] = x;
     }
     return GMSS_OK;
 }
@@ -1369,7 +1365,7 @@ static int op2_ev_rec_entry(op2 *r, const unsigned char *q, int64_t off,
 }
 
 /* Modes [k0, k1) of one subcase's eigenvector values, decoded into
- * m->shape.  A job has its own copy of the reader state and its own error,
+ * m->shape or m->shape32.  A job has its own copy of the reader state and its own error,
  * so jobs can run side by side; each stops at its first error, and says
  * where: (ek, ei), mode index and file entry. */
 typedef struct op2_evjob {
@@ -1406,12 +1402,15 @@ static int op2_ev_modes(op2_evjob *j)
     j->ei = 0;
     for (int32_t k = j->k0; !rc && k < j->k1; k++) {
         const op2_pair *p = &j->ps->v[j->sel[k]];
-        double *sk = j->m->shape + (size_t)k * (size_t)np * 6;
+        double *sk = j->m->shape ? j->m->shape + (size_t)k * (size_t)np * 6
+                                 : NULL;
+        float *sf = j->m->shape32 ? j->m->shape32 + (size_t)k * (size_t)np * 6
+                                  : NULL;
         int rec = k == j->k0 ? j->rec0 : OP2_REC_NONE;
         op2_stream_rewind(&st, &p->data);
         int magph = j->cplx && p->format == 3;
-        int fast = !magph && ((r->wb == 4 && ent == 32)
-                              || (r->wb == 8 && ent == 64));
+        int fast = !magph && ((sf && r->wb == 4 && ent == 32)
+                              || (sk && r->wb == 8 && ent == 64));
         j->ek = k;
         for (int64_t i = 0; !rc && i < np;) {
             const unsigned char *q;
@@ -1427,9 +1426,12 @@ static int op2_ev_modes(op2_evjob *j)
                     j->rec_n = i + e + ok;
                 }
                 if (fast && ok > 0)
-                    e += (r->wb == 4 ? op2_shape_run32 : op2_shape_run64)(
-                        q + e * ent, ok, r->big, j->perm, i + e, cmp, sk,
-                        j->stream);
+                    e += sf ? op2_shape_run32(q + e * ent, ok, r->big,
+                                              j->perm, i + e, cmp, sf,
+                                              j->stream)
+                            : op2_shape_run64(q + e * ent, ok, r->big,
+                                              j->perm, i + e, cmp, sk,
+                                              j->stream);
                 if (e >= cnt)
                     break;
                 /* an entry the fast path left for the careful one (point
@@ -1447,7 +1449,7 @@ static int op2_ev_modes(op2_evjob *j)
                                        p->w5, j->mode0, i + e,
                                        (int32_t)(j->perm ? j->perm[i + e]
                                                          : i + e),
-                                       cmp, sk)))
+                                       cmp, sk, sf)))
                     break;
                 e++;
             }
@@ -1524,7 +1526,8 @@ static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
         j->mode0 = mode0;
         /* shapes far beyond the caches are written around them: no read
          * of each line before its write */
-        j->stream = (int64_t)n * np * 48 >= OP2_STREAM_NT_BYTES;
+        j->stream = (int64_t)n * np * (m->shape32 ? 24 : 48)
+                    >= OP2_STREAM_NT_BYTES;
         j->rec0 = !fused ? OP2_REC_NONE
                          : t == 0 ? OP2_REC_FIRST : OP2_REC_OWN;
         if (j->rec0 == OP2_REC_OWN
@@ -1620,7 +1623,7 @@ static int op2_ev_points(op2 *r, const op2_pairs *ps, const int64_t *sel,
      * the identity) */
     if (!rc0 && unsorted)
         rc0 = op2_sort_points(r, m, p0->data.off, subcase, perm_out);
-    if (!rc0 && m->shape)
+    if (!rc0 && gm_modeset_has_shapes(m))
         rc0 = op2_ev_values(r, ps, sel, n, np, ent, cplx, *perm_out, ids, 0, m,
                             subcase, p0->w5);
     return rc0;
@@ -1713,8 +1716,18 @@ static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
     if (r->o.want_shapes) {
         /* every entry is written below: each mode holds every point */
         size_t nv = (size_t)n * (size_t)np;
-        m->shape = nv <= SIZE_MAX / 6 ? op2_alloc_big(nv * 6, sizeof(double)) : NULL;
-        if (!m->shape)
+        /* real modes of a 32-bit file are kept as the file's floats (half
+         * the memory); complex ones as the double real part */
+        int f32 = r->wb == 4 && !cplx;
+        void *sv = nv <= SIZE_MAX / 6
+                       ? op2_alloc_big(nv * 6, f32 ? sizeof(float)
+                                                   : sizeof(double))
+                       : NULL;
+        if (f32)
+            m->shape32 = sv;
+        else
+            m->shape = sv;
+        if (!sv)
             rc = gm_err_set(r->e, GMSS_E_NOMEM,
                             "%s: out of memory for %d modes x %lld points",
                             r->path, (int)n, (long long)np);
@@ -1730,7 +1743,7 @@ static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
                            p0, &perm);
     free(ids);
     free(perm);
-    *streamed = !rc && m->shape;
+    *streamed = !rc && gm_modeset_has_shapes(m);
     if (!rc && cplx) {
         int64_t *cs = realloc(r->cplx_sub, (size_t)(r->ncplx + 1) * sizeof *cs);
         if (!cs)

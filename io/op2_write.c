@@ -1136,25 +1136,35 @@ static int ow_eigvec(ow *w, const gm_modeset *sets, int32_t nset)
     int64_t np_max = 0;
     for (int32_t s = 0; s < nset; s++) {
         const gm_modeset *m = &sets[s];
-        if (!m->shape || m->nmode == 0 || m->npoint == 0)
+        if (!gm_modeset_has_shapes(m) || m->nmode == 0 || m->npoint == 0)
             continue;
         any = 1;
         if (m->npoint > np_max)
             np_max = m->npoint;
-        for (int32_t k = 0; k < m->nmode; k++)
-            if (ow_check_points(w, "eigenvector", m->subcase, m->point,
-                                m->npoint,
-                                m->shape + (size_t)k * (size_t)m->npoint * 6))
-                return w->status;
     }
     if (!any)
         return GMSS_OK;
+    /* a mode of single-precision shapes, as doubles */
+    double *buf = gm_calloc_array((size_t)np_max * 6, sizeof *buf);
+    if (!buf)
+        return ow_fail(w, GMSS_E_NOMEM, "eigenvector: out of memory");
+    for (int32_t s = 0; s < nset; s++) {
+        const gm_modeset *m = &sets[s];
+        if (!gm_modeset_has_shapes(m) || m->nmode == 0 || m->npoint == 0)
+            continue;
+        for (int32_t k = 0; k < m->nmode; k++)
+            if (ow_check_points(w, "eigenvector", m->subcase, m->point,
+                                m->npoint, gm_shape_mode(m, k, buf))) {
+                free(buf);
+                return w->status;
+            }
+    }
     int64_t tr[7] = { 101, 0, np_max * 8, 0, 0, 0, 1 };
     ow_table_begin(w, "OUGV1", tr);
     int64_t kr = -3;
     for (int32_t s = 0; s < nset; s++) {
         const gm_modeset *m = &sets[s];
-        if (!m->shape || m->nmode == 0 || m->npoint == 0)
+        if (!gm_modeset_has_shapes(m) || m->nmode == 0 || m->npoint == 0)
             continue;
         for (int32_t k = 0; k < m->nmode; k++) {
             ow_hdr h = { 10 * OW_AN_MODES + OW_DEVICE, OW_TC_EIGVEC, 0,
@@ -1163,10 +1173,10 @@ static int ow_eigvec(ow *w, const gm_modeset *sets, int32_t nset)
             ow_group(w, kr--, 0);
             ow_results_header(w, &h);
             ow_group(w, kr--, 0);
-            ow_points(w, m->point, m->npoint,
-                      m->shape + (size_t)k * (size_t)m->npoint * 6);
+            ow_points(w, m->point, m->npoint, gm_shape_mode(m, k, buf));
         }
     }
+    free(buf);
     ow_table_end(w, kr);
     return w->status;
 }

@@ -97,13 +97,13 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
         has_newline(o->label))
         return gm_err_set(e, GMSS_E_ARG, "punch write %s: title, subtitle "
                           "or label contains a newline", path);
-    if (o->shapes && m->nmode > 0 && m->npoint > 0 && !m->shape)
+    if (o->shapes && m->nmode > 0 && m->npoint > 0 && !gm_modeset_has_shapes(m))
         return gm_err_set(e, GMSS_E_ARG, "punch write %s: shapes requested "
                           "but the modeset has none", path);
     size_t np = m->npoint > 0 ? (size_t)m->npoint : 0;
-    if (o->shapes && m->shape)
+    if (o->shapes && gm_modeset_has_shapes(m))
         for (size_t k = 0; k < (size_t)m->nmode * np * 6; k++)
-            if (!isfinite(m->shape[k]))
+            if (!isfinite(gm_shape_at(m, k)))
                 return gm_err_set(e, GMSS_E_ARG, "punch write %s: mode %d "
                                   "point %d component %d is not finite",
                                   path, (int)m->mode[k / (np * 6)].id,
@@ -144,12 +144,14 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
         return rc;
     pch p = {w.fp, 0, digits};
     char vals[4 * PCH_FIELD + 8];
-    for (int32_t k = 0; o->shapes && m->shape && k < m->nmode; k++) {
+    for (int32_t k = 0; o->shapes && gm_modeset_has_shapes(m) && k < m->nmode;
+         k++) {
         pch_head(&p, o, title, "$EIGENVECTOR", (int)m->subcase);
         pch_line(&p, "$EIGENVALUE =%15.7E  MODE =%6d",
                  m->mode[k].eigenvalue, (int)m->mode[k].id);
         for (size_t q = 0; q < np; q++) {
-            const double *v = m->shape + ((size_t)k * np + q) * 6;
+            double v[6];
+            gm_shape_copy(m, ((size_t)k * np + q) * 6, 6, v);
             int kind = m->point[q].kind;
             if (kind == GM_POINT_SCALAR || kind == GM_POINT_EXTRA) {
                 pch_values(&p, vals, sizeof vals, v, 1);

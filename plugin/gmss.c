@@ -495,7 +495,7 @@ GMSS_API gmss_status gmss_shape_get(const gmss_file *h, int32_t subcase,
     if (st)
         return st;
     NEED(out, "gmss_shape_get");
-    if (!m->shape)
+    if (!gm_modeset_has_shapes(m))
         return fail(GMSS_E_NOTFOUND,
                     "gmss_shape_get: %s subcase %d has no mode shapes "
                     "(or they were not loaded)",
@@ -518,8 +518,7 @@ GMSS_API gmss_status gmss_shape_get(const gmss_file *h, int32_t subcase,
         return fail(GMSS_E_NOTFOUND,
                     "gmss_shape_get: %s subcase %d has no point %d", h->f.path,
                     m->subcase, point_id);
-    memcpy(out, m->shape + ((size_t)k * (size_t)m->npoint + (size_t)p) * 6,
-           6 * sizeof(double));
+    gm_shape_copy(m, ((size_t)k * (size_t)m->npoint + (size_t)p) * 6, 6, out);
     return GMSS_OK;
 }
 

@@ -341,7 +341,7 @@ static int load_composite(run_state *st, gm_err *e)
     const gm_modeset *m = c->composite_subcase
                               ? gm_file_find_set(&f, c->composite_subcase)
                               : (f.nset ? &f.set[0] : NULL);
-    if (!m || m->nmode < 1 || !m->shape) {
+    if (!m || m->nmode < 1 || !gm_modeset_has_shapes(m)) {
         s = gm_err_set(e, GMSS_E_FORMAT,
                        "composite modes: %s holds no mode shapes%s",
                        c->composite_modes,
@@ -447,7 +447,8 @@ static int load_composite(run_state *st, gm_err *e)
             goto done;
         }
         double sc = 1.0 / sqrt(gmass[k]);
-        const double *sh = m->shape + ((size_t)k * m->npoint + (size_t)p) * 6;
+        double sh[6];
+        gm_shape_copy(m, ((size_t)k * m->npoint + (size_t)p) * 6, 6, sh);
         for (int i = 0; i < 6; i++)
             st->phi_ic[i + 6 * (size_t)k] = sh[i] * sc;
         st->omega_c[k] = lam[k] > 0 ? sqrt(lam[k]) : 0.0;
@@ -1640,8 +1641,8 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
                 isi |= idof_i[q] == r;
             if (isi)
                 continue;
-            phi[o++ + (size_t)no * k] =
-                m->shape[((size_t)k * m->npoint + pt[r]) * 6 + cp[r]];
+            phi[o++ + (size_t)no * k] = gm_shape_at(
+                m, ((size_t)k * m->npoint + (size_t)pt[r]) * 6 + (size_t)cp[r]);
         }
     }
     /* geometry for the determinacy check when the modes file has grids in
@@ -2303,10 +2304,13 @@ static int load_spacecraft(run_state *st, gm_err *e)
     gm_modeset *m = c->spacecraft_subcase
                         ? gm_file_find_set(&st->scf, c->spacecraft_subcase)
                         : (st->scf.nset ? &st->scf.set[0] : NULL);
-    if (!m || m->nmode < 1 || !m->shape)
+    if (!m || m->nmode < 1 || !gm_modeset_has_shapes(m))
         return gm_err_set(e, GMSS_E_FORMAT,
                           "spacecraft modes: %s holds no mode shapes",
                           c->spacecraft_modes);
+    /* scaled to unit modal mass in place below: double precision */
+    if (gm_modeset_widen(m, e))
+        return gm_err_prefix(e, "spacecraft modes: ");
     st->scm = m;
     int S = m->nmode;
     st->S = S;
@@ -2994,7 +2998,7 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
         for (int32_t c = 0; c < m->elemres[b].ncomp; c++)
             if (bound_comp_nonlinear(m->elemres[b].comp[c]) == 0)
                 nm += (size_t)m->elemres[b].nitem;
-    size_t ng = m->shape ? (size_t)m->npoint * 6 : 0;
+    size_t ng = gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
     size_t p = nm + 2 * ng;
     *p_out = 0;
     *nmem = nm;
@@ -3043,7 +3047,7 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
     int absacc = st->c->truncation && st->phi_R_pt;
     for (size_t k = 0; k < ng; k++) {
         for (size_t q = 0; q < S; q++) {
-            double ph = m->shape[q * ng + k];
+            double ph = gm_shape_at(m, q * ng + k);
             (*Cx)[nm + k + p * (L + q)] = ph;       /* displacement */
             (*Ca)[nm + ng + k + p * (L + q)] = ph;  /* acceleration */
         }
@@ -3181,7 +3185,7 @@ static int stage_verify(run_state *st, gm_err *e)
         free(vCa);
         return s;
     }
-    if (vp == 0 && (st->scm->nelemres > 0 || st->scm->shape))
+    if (vp == 0 && (st->scm->nelemres > 0 || gm_modeset_has_shapes(st->scm)))
         gm_logf(st->log, GMSS_LOG_WARNING,
                 "verification: member loads and grid responses not compared "
                 "(the output map would exceed %.0f values); q_s only",
@@ -3711,8 +3715,8 @@ static double rtop_T(const run_state *st, int kind, const rtop *t, int q)
                          + (size_t)t->row * (size_t)er->ncomp
                          + (size_t)t->comp];
     }
-    double ph = m->shape[((size_t)q * (size_t)m->npoint + (size_t)t->row) * 6
-                         + (size_t)t->comp];
+    double ph = gm_shape_at(m, ((size_t)q * (size_t)m->npoint
+                                + (size_t)t->row) * 6 + (size_t)t->comp);
     return kind == RT_ACC ? st->omega_s[q] * st->omega_s[q] * ph : ph;
 }
 
@@ -3800,7 +3804,7 @@ static int report_top_responses(gm_report *r, const run_state *st,
                 }
             }
         }
-        for (int g = 0; g < rs->ngridres && m->shape; g++) {
+        for (int g = 0; g < rs->ngridres && gm_modeset_has_shapes(m); g++) {
             const gm_gridres *gr = &rs->gridres[g];
             int kind = gr->quantity == GM_QTY_DISPLACEMENT   ? RT_DISP
                        : gr->quantity == GM_QTY_ACCELERATION ? RT_ACC : -1;

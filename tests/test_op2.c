@@ -84,6 +84,13 @@ static int read_file(const char *path, const gm_read_opts *o, gm_file *f,
     return gm_op2_read(path, o, f, e);
 }
 
+/* The shape array a set holds, whichever precision, and its element size. */
+static const void *shape_bytes(const gm_modeset *m, size_t *elsize)
+{
+    *elsize = m->shape ? sizeof(double) : sizeof(float);
+    return m->shape ? (const void *)m->shape : (const void *)m->shape32;
+}
+
 static void test_roundtrip(int big, int wb, int nx, int no_header)
 {
     char path[512], tag[64];
@@ -125,17 +132,48 @@ static void test_roundtrip(int big, int wb, int nx, int no_header)
                   && m->point[4].id == 50 && m->point[2].kind == GM_POINT_GRID,
               "%s: points sorted by id", tag);
         int bad = 0;
-        for (int k = 0; m->shape && k < NM; k++)
+        for (int k = 0; gm_modeset_has_shapes(m) && k < NM; k++)
             for (int i = 0; i < NP; i++) {
                 int32_t s = gm_modeset_point_index(m, pid[i]);
                 for (int c = 0; c < 6; c++) {
                     double want = shape[(k * NP + i) * 6 + c];
-                    double got = m->shape[((size_t)k * NP + s) * 6 + c];
+                    double got = gm_shape_at(m, ((size_t)k * NP + s) * 6 + c);
                     if (fabs(got - want) > rt * fabs(want) + 1e-300)
                         bad++;
                 }
             }
-        CHECK(m->shape && bad == 0, "%s: all shape components (%d off)", tag, bad);
+        CHECK(gm_modeset_has_shapes(m) && bad == 0,
+              "%s: all shape components (%d off)", tag, bad);
+        /* the file's precision is kept: floats from a 32-bit file (each
+         * the written value rounded to float, exactly), doubles from a
+         * 64-bit one; widening gives the same values as doubles */
+        CHECK(wb == 4 ? (m->shape32 && !m->shape) : (m->shape && !m->shape32),
+              "%s: shapes held in %s precision", tag,
+              wb == 4 ? "single" : "double");
+        int exact = gm_modeset_has_shapes(m);
+        for (int k = 0; exact && k < NM; k++)
+            for (int i = 0; i < NP; i++)
+                for (int c = 0; c < 6; c++) {
+                    int32_t s = gm_modeset_point_index(m, pid[i]);
+                    double want = shape[(k * NP + i) * 6 + c];
+                    if (wb == 4)
+                        want = (double)(float)want;
+                    exact &= gm_shape_at(m, ((size_t)k * NP + s) * 6 + c)
+                             == want;
+                }
+        CHECK(exact, "%s: every shape value is the file's, bit for bit", tag);
+        size_t n6 = (size_t)NM * NP * 6;
+        double *before = malloc(n6 * sizeof *before);
+        if (before && gm_modeset_has_shapes(m)) {
+            gm_shape_copy(m, 0, n6, before);
+            gm_err ew;
+            gm_err_clear(&ew);
+            int rw = gm_modeset_widen(m, &ew);
+            CHECK(rw == 0 && m->shape && !m->shape32
+                      && memcmp(m->shape, before, n6 * sizeof *before) == 0,
+                  "%s: widened to doubles, same values (%s)", tag, ew.msg);
+        }
+        free(before);
         gm_elemres *r = m->nelemres ? &m->elemres[0] : NULL;
         CHECK(m->nelemres == 1 && r && strcmp(r->etype, "CBAR") == 0
                   && r->etype_code == 34 && r->kind == GM_RES_FORCE
@@ -191,7 +229,7 @@ static void test_options(void)
     o.want_elements = 0;
     o.want_matrices = 0;
     int rc = read_file(path, &o, &f, &e);
-    CHECK(rc == 0 && f.nset == 1 && f.set[0].shape == NULL
+    CHECK(rc == 0 && f.nset == 1 && !gm_modeset_has_shapes(&f.set[0])
               && f.set[0].nelemres == 0 && f.nmatrix == 0
               && f.set[0].nmode == NM && f.set[0].npoint == NP,
           "eigenvalues only: no shapes, elements or matrices allocated");
@@ -256,8 +294,9 @@ static void test_layouts(int big, int wb)
                 double want = shape[(k * NP + i) * 6 + c];
                 if (wb == 4)
                     want = (double)(float)want;
-                same = at >= 0 && f.set[0].shape[((size_t)k * NP + (size_t)at)
-                                                 * 6 + (size_t)c] == want;
+                same = at >= 0 && gm_shape_at(&f.set[0],
+                                              ((size_t)k * NP + (size_t)at) * 6
+                                                  + (size_t)c) == want;
             }
         }
     CHECK(same, "big=%d wb=%d MSC 2021.1 version records: modes, LAMA, "
@@ -341,8 +380,9 @@ static void test_layouts(int big, int wb)
             double want = shape[(k * NP + i) * 6 + 2];
             if (wb == 4)
                 want = (double)(float)want;
-            same = at >= 0 && f.set[0].shape[((size_t)k * NP + (size_t)at) * 6
-                                             + 2] == want;
+            same = at >= 0 && gm_shape_at(&f.set[0],
+                                          ((size_t)k * NP + (size_t)at) * 6
+                                              + 2) == want;
         }
     CHECK(same, "big=%d wb=%d complex eigenvectors with a real LAMA: real "
           "parts, omega = |imaginary part|, generalized masses NaN, not "
@@ -429,7 +469,7 @@ static void test_big_records(int big, int wb)
     CHECK(rc == 0 && f.nset == 1 && f.set[0].npoint == BP,
           "%s %d-bit: 5000 points over several pieces (%s)", big ? "BE" : "LE",
           wb * 8, e.msg);
-    if (rc == 0 && f.nset == 1 && f.set[0].shape) {
+    if (rc == 0 && f.nset == 1 && gm_modeset_has_shapes(&f.set[0])) {
         gm_modeset *m = &f.set[0];
         int bad = 0;
         double tol = wb == 4 ? 1e-7 : 1e-15;
@@ -438,7 +478,7 @@ static void test_big_records(int big, int wb)
                 int32_t s = gm_modeset_point_index(m, ids[i]);
                 for (int c = 0; c < 6; c++) {
                     double w = fixture_op2_shape_value(k, i, c);
-                    double g = m->shape[((size_t)k * BP + s) * 6 + c];
+                    double g = gm_shape_at(m, ((size_t)k * BP + s) * 6 + c);
                     if (s < 0 || fabs(g - w) > tol * (fabs(w) + 1e-30) + 1e-30)
                         bad++;
                 }
@@ -512,7 +552,8 @@ static void test_predict(int big, int wb)
             unsetenv("GMSS_OP2_PREDICT");
             int ok = rcp == 0 && rcw == 0 && fp.nset == 1 && fw.nset == 1
                      && fp.set[0].npoint == PP && fw.set[0].npoint == PP
-                     && fp.set[0].shape && fw.set[0].shape;
+                     && gm_modeset_has_shapes(&fp.set[0])
+                     && gm_modeset_has_shapes(&fw.set[0]);
             CHECK(ok, "%s, %s pieces, %d thread(s): read with and without "
                   "prediction (%s | %s)", lab,
                   parts[pi] ? (parts[pi] == 2 ? "one split in 2" : "one split "
@@ -523,10 +564,12 @@ static void test_predict(int big, int wb)
                 int bad = 0;
                 double tol = wb == 4 ? 1e-7 : 1e-15;
                 for (size_t k = 0; k < nv; k++)
-                    bad += fabs(fp.set[0].shape[k] - sh[k])
+                    bad += fabs(gm_shape_at(&fp.set[0], k) - sh[k])
                            > tol * fabs(sh[k]) + 1e-30;
-                CHECK(bad == 0 && memcmp(fp.set[0].shape, fw.set[0].shape,
-                                         nv * sizeof(double)) == 0,
+                size_t ep, ew2;
+                const void *vp = shape_bytes(&fp.set[0], &ep);
+                const void *vw = shape_bytes(&fw.set[0], &ew2);
+                CHECK(bad == 0 && ep == ew2 && memcmp(vp, vw, nv * ep) == 0,
                       "%s, split %d, %d thread(s): the values written, the "
                       "same bit for bit both ways (%d off)", lab, parts[pi],
                       nt, bad);
@@ -606,13 +649,14 @@ static void test_threads(int big, int wb)
     if (!rc1 && !rc4 && f1.nset == 1 && f4.nset == 1) {
         const gm_modeset *a = &f1.set[0], *b = &f4.set[0];
         size_t nv = (size_t)TM * TP * 6;
-        CHECK(a->shape && b->shape
-                  && memcmp(a->shape, b->shape, nv * sizeof(double)) == 0,
+        size_t ea, eb;
+        const void *va = shape_bytes(a, &ea), *vb = shape_bytes(b, &eb);
+        CHECK(va && vb && ea == eb && memcmp(va, vb, nv * ea) == 0,
               "%s: threaded shapes equal the serial ones bit for bit", lab);
         int bad = 0;
         double tol = wb == 4 ? 1e-7 : 1e-15;
-        for (size_t k = 0; b->shape && k < nv; k++)
-            bad += fabs(b->shape[k] - sh[k]) > tol * fabs(sh[k]) + 1e-30;
+        for (size_t k = 0; vb && k < nv; k++)
+            bad += fabs(gm_shape_at(b, k) - sh[k]) > tol * fabs(sh[k]) + 1e-30;
         CHECK(bad == 0, "%s: threaded shapes equal the written ones (%d off)",
               lab, bad);
     }
@@ -999,16 +1043,18 @@ static void test_peer_file(const char *shared, const fact *F)
         CHECK_REL(m->mode[k].genmass, F->genmass[k], 6e-5, "%s: genmass[%d]",
                   F->file, k);
     int32_t s = gm_modeset_point_index(m, F->point);
-    CHECK(s >= 0 && m->shape, "%s: point %d present", F->file, F->point);
-    if (s >= 0 && m->shape) {
-        const double *v = m->shape + (size_t)s * 6;
+    CHECK(s >= 0 && gm_modeset_has_shapes(m), "%s: point %d present",
+          F->file, F->point);
+    if (s >= 0 && gm_modeset_has_shapes(m)) {
+        double v[6];
+        gm_shape_copy(m, (size_t)s * 6, 6, v);
         for (int c = 0; c < 6; c++)
             CHECK(close_printed(v[c], F->phi[c], F->phi_tol),
                   "%s: point %d mode 1 %s = %.9g (want %.7g)", F->file, F->point,
                   comp_name[c], v[c], F->phi[c]);
         double mx = 0;
         for (int64_t j = 0; j < (int64_t)m->npoint * 6; j++)
-            mx = fmax(mx, fabs(m->shape[j]));
+            mx = fmax(mx, fabs(gm_shape_at(m, (size_t)j)));
         CHECK(close_6sig(mx, F->maxphi), "%s: max|phi| mode 1 = %.7g (want %g)",
               F->file, mx, F->maxphi);
     }

@@ -147,9 +147,11 @@ static void check_file(const char *shared, const peer_fact *pf)
             CHECK_REL(m->mode[k].genmass, pf->genmass[k], 1e-3,
                       "%s: mode %d generalized mass", pf->file, k + 1);
     int32_t p = gm_modeset_point_index(m, pf->point);
-    CHECK(p >= 0 && m->shape, "%s: point %d has a shape", pf->file, pf->point);
-    if (p >= 0 && m->shape) {
-        const double *s = m->shape + (size_t)p * 6;
+    CHECK(p >= 0 && gm_modeset_has_shapes(m), "%s: point %d has a shape",
+          pf->file, pf->point);
+    if (p >= 0 && gm_modeset_has_shapes(m)) {
+        double s[6];
+        gm_shape_copy(m, (size_t)p * 6, 6, s);
         double rowmax = 0;
         for (int c = 0; c < 6; c++)
             rowmax = fmax(rowmax, fabs(pf->shape[c]));
@@ -160,7 +162,7 @@ static void check_file(const char *shared, const peer_fact *pf)
                       c + 1);
         double mx = 0;
         for (size_t j = 0; j < (size_t)m->npoint * 6; j++)
-            mx = fmax(mx, fabs(m->shape[j]));
+            mx = fmax(mx, fabs(gm_shape_at(m, j)));
         CHECK_REL(mx, pf->maxphi, FACT_PRINT_RTOL, "%s: max|phi| mode 1",
                   pf->file);
     }

@@ -54,10 +54,13 @@ static void same_or_abort(int rc1, const gm_err *e1, const gm_file *a,
     for (int32_t i = 0; i < a->nset; i++) {
         const gm_modeset *x = &a->set[i], *y = &b->set[i];
         if (x->nmode != y->nmode || x->npoint != y->npoint
-            || !x->shape != !y->shape)
+            || !x->shape != !y->shape || !x->shape32 != !y->shape32)
             abort();
         size_t n = (size_t)x->nmode * (size_t)x->npoint * 6;
         if (x->shape && memcmp(x->shape, y->shape, n * sizeof(double)) != 0)
+            abort();
+        if (x->shape32
+            && memcmp(x->shape32, y->shape32, n * sizeof(float)) != 0)
             abort();
         if (x->npoint
             && memcmp(x->point, y->point, (size_t)x->npoint * sizeof *x->point))

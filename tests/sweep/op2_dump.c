@@ -48,11 +48,11 @@ int main(int argc, char **argv)
         fprintf(o, "], \"kind\": [");
         for (int p = 0; p < m->npoint; p++) fprintf(o, "%s%d", p ? "," : "", m->point[p].kind);
         fprintf(o, "], \"data\": [");
-        for (int k = 0; m->shape && k < m->nmode; k++) {
+        for (int k = 0; gm_modeset_has_shapes(m) && k < m->nmode; k++) {
             fprintf(o, "%s[", k ? "," : "");
             for (int p = 0; p < m->npoint; p++) {
                 fprintf(o, "%s[", p ? "," : "");
-                for (int c = 0; c < 6; c++) { if (c) fputc(',', o); num(o, m->shape[((size_t)k * m->npoint + p) * 6 + c]); }
+                for (int c = 0; c < 6; c++) { if (c) fputc(',', o); num(o, gm_shape_at(m, ((size_t)k * m->npoint + p) * 6 + c)); }
                 fputc(']', o);
             }
             fputc(']', o);
