@@ -90,6 +90,10 @@ typedef struct gm_modeset {
                                         either through gm_shape_at/_copy */
     int32_t nelemres;
     gm_elemres *elemres;             /* [nelemres] */
+    int32_t complex_part;            /* nonzero: the file held complex
+                                        eigenvectors and shape holds their
+                                        real parts (OP2; readers say so in a
+                                        notice) */
 } gm_modeset;
 
 /* A matrix (OUTPUT2 DMAP matrix, OP4, DMIG) in CSC form. */

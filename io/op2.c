@@ -1750,6 +1750,7 @@ static int op2_ev_subcase(op2 *r, op2_table *t, op2_pairs *ps,
             return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
         r->cplx_sub = cs;
         cs[r->ncplx++] = subcase;
+        m->complex_part = 1;
         rc = op2_notice_once(r, "%s subcase %lld: complex eigenvectors, real "
                              "part kept", t->name, (long long)subcase);
     }

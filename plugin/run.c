@@ -348,6 +348,14 @@ static int load_composite(run_state *st, gm_err *e)
                        c->composite_subcase ? " in that subcase" : "");
         goto done;
     }
+    if (m->complex_part) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "composite modes: %s subcase %d holds complex "
+                       "eigenvectors (only their real parts were read); the "
+                       "method needs real normal modes (SOL 103)",
+                       c->composite_modes, (int)m->subcase);
+        goto done;
+    }
     int p = gm_modeset_point_index(m, c->interface_grid);
     if (p < 0) {
         s = gm_err_set(e, GMSS_E_FORMAT,
@@ -2308,6 +2316,12 @@ static int load_spacecraft(run_state *st, gm_err *e)
         return gm_err_set(e, GMSS_E_FORMAT,
                           "spacecraft modes: %s holds no mode shapes",
                           c->spacecraft_modes);
+    if (m->complex_part)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "spacecraft modes: %s subcase %d holds complex "
+                          "eigenvectors (only their real parts were read); "
+                          "the method needs real normal modes (SOL 103)",
+                          c->spacecraft_modes, (int)m->subcase);
     /* scaled to unit modal mass in place below: double precision */
     if (gm_modeset_widen(m, e))
         return gm_err_prefix(e, "spacecraft modes: ");

@@ -2414,6 +2414,49 @@ static void truncation_checks(void)
         CHECK(rc == 0 && tr_case_num(out_, 0, "\"trunc_acc_max\":") == 0,
               "truncation = off: correction 0 (%s)", err_);
     }
+    /* complex eigenvectors as the spacecraft modes: refused, not run on
+       their real parts (the reader keeps those, with a notice) */
+    {
+        snprintf(path, sizeof path, "%s/cplx_sc.op2", dir);
+        static const int32_t cm_id[2] = {1, 2}, cm_pt[2] = {1, 2};
+        static const double cm_eig[2] = {3.5e3, 4.1e3}, cm_gm[2] = {1, 1};
+        fixture_modes fm;
+        memset(&fm, 0, sizeof fm);
+        fm.subcase = 1;
+        fm.nmode = 2;
+        fm.mode_id = cm_id;
+        fm.eigenvalue = cm_eig;
+        fm.genmass = cm_gm;
+        fm.with_lama = 1;
+        fm.with_vectors = 1;
+        fm.npoint = 2;
+        fm.point_id = cm_pt;
+        fm.complex_vectors = 1;
+        gm_err fe;
+        gm_err_clear(&fe);
+        CHECK(fixture_op2_write(path, 0, 4, &fm, &fe) == 0,
+              "complex spacecraft modes written (%s)", fe.msg);
+        const char *const edits[3] = {"[inputs]|spacecraft_modes|cplx_sc.op2",
+                                      "[bounds]|form|paper",
+                                      "[bounds]|combine_lv|rss"};
+        rt_variant(dir, "tr_cplx", edits, 3, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "cplx_sc.op2")
+                  && strstr(err_, "complex eigenvectors")
+                  && strstr(err_, "real normal modes"),
+              "complex spacecraft modes: exit 1, refused and named (rc %d: "
+              "%s)", rc, err_);
+        const char *const ec[3] = {"[inputs]|composite_modes|cplx_sc.op2",
+                                   "[bounds]|form|paper",
+                                   "[bounds]|combine_lv|rss"};
+        rt_variant(dir, "tr_cplx_lv", ec, 3, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "composite modes: ")
+                  && strstr(err_, "real normal modes"),
+              "complex composite modes: exit 1, refused (rc %d: %s)", rc, err_);
+    }
     /* combine_sc = weighted with weights_sc = FILE: W_s(f_s) [R-40] over
        the spacecraft modes, here on 2 modes (9.32 and 10.06 Hz) and the
        table 5 Hz 0.4, 20 Hz 1.6 (linear).  Hand computation: every grid

@@ -329,7 +329,8 @@ GMSS_API gmss_status gmss_points_get(const gmss_file *f, int32_t subcase,
 /**
  * Shape of mode `mode_id` at point `point_id`: out[0..5] = T1 T2 T3 R1 R2 R3
  * in the point's output coordinate system, exactly as stored in the file
- * (no renormalisation).  Scalar points fill out[0], the rest 0.
+ * (no renormalisation; a single-precision file's floats widened to double,
+ * which is exact).  Scalar points fill out[0], the rest 0.
  * GMSS_E_NOTFOUND when the mode or point is absent or the file has no shapes.
  */
 GMSS_API gmss_status gmss_shape_get(const gmss_file *f, int32_t subcase,
