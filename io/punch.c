@@ -1724,11 +1724,47 @@ static int read_lines(punch_state *s, const gm_map *m)
     return st;
 }
 
+/* Bulk data cards a NASTRAN model file commonly starts with (after '$'
+ * comments): such a file is read like a punch file's bulk data, DMIG
+ * cards anywhere in it, the other cards skipped with a notice. */
+static const char *const bulk_first[] = {
+    "BEGIN BULK", "BEGIN SUPER", "GRID", "SPOINT", "EPOINT", "CORD1",
+    "CORD2", "CBAR", "CBEAM", "CBUSH", "CELAS", "CMASS", "CONM1", "CONM2",
+    "CONROD", "CQUAD", "CTRIA", "CROD", "CTUBE", "CHEXA", "CPENTA", "CTETRA",
+    "CSHEAR", "CDAMP", "CVISC", "MAT1", "MAT2", "MAT8", "MAT9", "PBAR",
+    "PBEAM", "PBUSH", "PELAS", "PROD", "PSHELL", "PSOLID", "PCOMP", "RBE2",
+    "RBE3", "RBAR", "SPC", "SPC1", "ASET", "ASET1", "QSET1", "SUPORT",
+    "EIGRL", "EIGR", "PARAM", "INCLUDE", "MPC", "ENDDATA"};
+
+static int bulk_card_line(const char *s, size_t len)
+{
+    for (size_t i = 0; i < sizeof bulk_first / sizeof bulk_first[0]; i++) {
+        size_t k = strlen(bulk_first[i]);
+        if (len < k || strncmp(s, bulk_first[i], k) != 0)
+            continue;
+        /* the name ends (or continues into its digits: CQUAD4, CORD2R) */
+        size_t j = k;
+        while (j < len && (isdigit((unsigned char)s[j])
+                           || (j < 8 && isupper((unsigned char)s[j]))))
+            j++;
+        if (k == strlen("BEGIN BULK") || j == len || s[j] == ' '
+            || s[j] == '*' || s[j] == '\t' || s[j] == '\r')
+            return 1;
+        /* free field: a number or an empty field next, not a CSV header's
+         * column name ("GRID,T1,T2") */
+        if (s[j] == ',' && (j + 1 == len || strchr("0123456789+-., \r",
+                                                   s[j + 1])))
+            return 1;
+    }
+    return 0;
+}
+
 int gm_punch_sniff(const unsigned char *p, int64_t n)
 {
     if (!p || n <= 0 || memchr(p, '\0', (size_t)n))
         return 0;
     const char *s = (const char *)p, *end = s + n;
+    int first = 1; /* no line but comments and blanks yet */
     for (int lines = 0; s < end && lines < 40; lines++) {
         const char *nl = memchr(s, '\n', (size_t)(end - s));
         size_t len = (size_t)((nl ? nl : end) - s);
@@ -1737,6 +1773,14 @@ int gm_punch_sniff(const unsigned char *p, int64_t n)
             || starts(s, len, "DMIG ") || starts(s, len, "DMIG*")
             || starts(s, len, "DMIG,"))
             return 1;
+        size_t k = 0;
+        while (k < len && (s[k] == ' ' || s[k] == '\t' || s[k] == '\r'))
+            k++;
+        if (first && k < len && s[0] != '$') {
+            if (bulk_card_line(s, len))
+                return 1;
+            first = 0;
+        }
         if (!nl)
             break;
         s = nl + 1;

@@ -45,7 +45,9 @@
 
 /* 1 when the first n bytes look like a punch file (a `$TITLE`, `$SUBTITLE`,
  * `$LABEL` or `$EIGENVECTOR` line, or a DMIG card, among the first lines,
- * and no NUL bytes), else 0.  Never reads past p[n-1]. */
+ * and no NUL bytes) or a NASTRAN bulk data file (its first line after `$`
+ * comments a common bulk data card or BEGIN BULK: its DMIG cards may come
+ * later), else 0.  Never reads past p[n-1]. */
 int gm_punch_sniff(const unsigned char *p, int64_t n);
 
 /* Read the punch file at path into out (initialised here; on failure out is

@@ -174,6 +174,42 @@ int main(void)
     write_text(tmp("g.dat"), "# history\ntime,a\n0,1\n");
     expect_format(tmp("g.dat"), GM_FMT_CSV);
 
+    /* NASTRAN bulk data: read as a punch file's bulk data, so a DMIG past
+     * the first lines (here after 60 GRID cards) is found; a CSV header
+     * that starts with a card name is still CSV */
+    {
+        char bulk[8192];
+        size_t n = (size_t)snprintf(bulk, sizeof bulk,
+                                    "$ a model\n$ comments first\n");
+        for (int g = 1; g <= 60; g++)
+            n += (size_t)snprintf(bulk + n, sizeof bulk - n,
+                                  "GRID    %8d        %8.1f     0.0     0.0\n",
+                                  g, (double)g);
+        snprintf(bulk + n, sizeof bulk - n,
+                 "DMIG    KAAX           0       6       1\n"
+                 "DMIG    KAAX           1       1               1       1"
+                 "     2.5\nENDDATA\n");
+        write_text(tmp("h.bdf"), bulk);
+        expect_format(tmp("h.bdf"), GM_FMT_PUNCH);
+        gm_read_opts o;
+        gm_read_opts_default(&o);
+        gm_file f;
+        gm_err e;
+        gm_err_clear(&e);
+        int st = gm_read_any(tmp("h.bdf"), &o, &f, &e);
+        CHECK(st == 0 && f.nmatrix == 1 && strcmp(f.matrix[0].name, "KAAX") == 0
+                  && f.matrix[0].nnz == 1 && f.matrix[0].val[0] == 2.5,
+              "bulk data: the DMIG after 60 GRID cards read (%s)", e.msg);
+        if (st == 0)
+            gm_file_free(&f);
+        write_text(tmp("i.bdf"), "BEGIN BULK\nGRID,1,,0.,0.,0.\nENDDATA\n");
+        expect_format(tmp("i.bdf"), GM_FMT_PUNCH);
+        write_text(tmp("j.bdf"), "GRID,1,,0.,0.,0.\n");
+        expect_format(tmp("j.bdf"), GM_FMT_PUNCH);
+        write_text(tmp("k.csv"), "GRID,T1,T2\n1,0.5,0.25\n");
+        expect_format(tmp("k.csv"), GM_FMT_CSV);
+    }
+
     /* what is not a result file */
     write_text(tmp("empty.op2"), "");
     expect_error(tmp("empty.op2"), GMSS_E_FORMAT, "empty");
@@ -202,7 +238,8 @@ int main(void)
 
     const char *names[] = {"a.dat", "b.dat", "c.dat", "c2.dat", "d.dat",
                            "e.dat", "f.dat", "g.dat", "empty.op2", "junk.op2",
-                           "formatted.op2"};
+                           "formatted.op2", "h.bdf", "i.bdf", "j.bdf",
+                           "k.csv"};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         unlink(tmp(names[i]));
     rmdir(dir_);
