@@ -123,6 +123,7 @@ static inline double op2_flt(const op2 *r, const unsigned char *q)
 
 #define OP2_WIN_SMALL ((int64_t)64)          /* framing walks */
 #define OP2_WIN_LARGE ((int64_t)1 << 20)     /* value streams */
+#define OP2_WIN_MIN ((int64_t)64 << 10)      /* ... of records this small */
 
 /* Window of wcap bytes with misses fetching ahead bytes (0 on success). */
 static int op2_win_init(op2 *r, int64_t wcap, int64_t ahead)
@@ -492,7 +493,13 @@ static int op2_stream_init(op2_stream *s, op2 *r, const op2_rec *rec,
     memset(s, 0, sizeof *s);
     s->rr = *r;
     s->rr.wbuf = NULL;
-    if (op2_win_init(&s->rr, OP2_WIN_LARGE, OP2_WIN_LARGE))
+    /* a window no larger than the record: each fresh page of it costs a
+     * fault, which on a small file's records (a 143 KB mode) is most of a
+     * 1 MB window's cost */
+    int64_t span = rec->end > rec->off ? rec->end - rec->off : OP2_WIN_LARGE;
+    int64_t wcap = span < OP2_WIN_MIN ? OP2_WIN_MIN
+                   : span > OP2_WIN_LARGE ? OP2_WIN_LARGE : (span + 4095) & ~(int64_t)4095;
+    if (op2_win_init(&s->rr, wcap, wcap))
         return r->e->status;
     op2_rd_init(&s->d, &s->rr, rec);
     s->cap = ent; /* one entry gathered across pieces (op2_stream_run) */
