@@ -173,6 +173,13 @@ if have_op2_test
   test_env_scalar.set('GMSS_OP2_SCALAR', '1')
   test('op2_scalar', op2_test_exe, env : test_env_scalar, protocol : 'tap',
     timeout : 300, workdir : meson.project_build_root())
+  # ... and with the streaming stores of large reads at every size
+  test_env_stream = environment()
+  test_env_stream.set('GMSS_SHARED', shared_dir)
+  test_env_stream.set('GMSS_SOURCE_ROOT', meson.project_source_root())
+  test_env_stream.set('GMSS_OP2_STREAM', '1')
+  test('op2_stream', op2_test_exe, env : test_env_stream, protocol : 'tap',
+    timeout : 300, workdir : meson.project_build_root())
 endif
 
 # A host built against the FIRST release's header (tests/abi_v1/gmss.h)

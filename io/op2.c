@@ -65,7 +65,7 @@ typedef struct op2 {
     gm_file *f;
     gm_read_opts o;
     gm_err *e;
-    char table[20];         /* current table name, "(header)" before any */
+    char table[32];         /* current table name, "(header)" before any */
     int64_t table_off;
     /* op2_record may skip over runs of identical full pieces (predict),
      * checked later; npredicted counts the records it did that for */
@@ -193,6 +193,7 @@ static const unsigned char *op2_at(op2 *r, int64_t off, int64_t n)
 static int op2_block(op2 *r, int64_t pos, int64_t *data, int64_t *len,
                      int64_t *next)
 {
+    *data = *len = *next = 0; /* defined on every return */
     if (pos + 4 > r->size)
         return op2_fail(r, GMSS_E_FORMAT, pos,
                         "file ends inside a record length marker "
@@ -227,6 +228,7 @@ static int op2_block(op2 *r, int64_t pos, int64_t *data, int64_t *len,
 /* A one-word block (a marker) at pos. */
 static int op2_marker(op2 *r, int64_t pos, int64_t *val, int64_t *next)
 {
+    *val = 0;
     int64_t d, n;
     int rc = op2_block(r, pos, &d, &n, next);
     if (rc)
@@ -799,7 +801,7 @@ typedef struct op2_pairs {
 static int op2_read_pairs(op2 *r, op2_table *t, op2_pairs *ps)
 {
     op2_walk w = { t->body, -2 };
-    op2_rec rec, hrec;
+    op2_rec rec, hrec = { 0 };
     int rc, have_hdr = 0;
     memset(ps, 0, sizeof *ps);
     while ((rc = op2_walk_next(r, &w, &rec)) > 0) {
@@ -944,26 +946,77 @@ static int64_t op2_shape_run32_c(const unsigned char *q, int64_t cnt, int big,
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
-/* The same for little-endian files with AVX2: one 8-word entry per vector,
- * the exponent test on all six values at once; with nt the 24 bytes go out
- * as three 8-byte streaming stores (entries are only 8-byte aligned). */
+/* The same for little-endian files with AVX2.  Sorted points (no perm):
+ * four entries at a time, their 24 value floats laid out with three
+ * blends of unaligned loads and written as three 32-byte stores (streamed
+ * with nt, once dst is 32-byte aligned); a block with a value not finite
+ * or an unexpected id, and everything else, one entry at a time (the
+ * exponent test on all six values at once; with nt the 24 bytes as three
+ * 8-byte streaming stores: entries are only 8-byte aligned).  The id test
+ * w0 / 10 == id is 0 <= w0 - 10 id <= 9 (ids are positive). */
 __attribute__((target("avx2"))) static int64_t
 op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
                      int64_t i0, const int32_t *ids, float *sf, int nt)
 {
     const __m256i expo = _mm256_set1_epi32(0x7f800000);
-    for (int64_t i = 0; i < cnt; i++, q += 32) {
-        __m256i w = _mm256_loadu_si256((const __m256i *)(const void *)q);
+    int64_t i = 0;
+    while (i < cnt) {
+        float *dst = sf + (size_t)(i0 + i) * 6;
+        if (!perm && cnt - i >= 4 && (!nt || ((uintptr_t)dst & 31) == 0)) {
+            const unsigned char *p = q + i * 32;
+            __m256i w0 = _mm256_loadu_si256((const __m256i *)(const void *)p);
+            __m256i w1 = _mm256_loadu_si256((const __m256i *)(const void *)(p + 32));
+            __m256i w2 = _mm256_loadu_si256((const __m256i *)(const void *)(p + 64));
+            __m256i w3 = _mm256_loadu_si256((const __m256i *)(const void *)(p + 96));
+            __m256i b = _mm256_or_si256(
+                _mm256_or_si256(
+                    _mm256_cmpeq_epi32(_mm256_and_si256(w0, expo), expo),
+                    _mm256_cmpeq_epi32(_mm256_and_si256(w1, expo), expo)),
+                _mm256_or_si256(
+                    _mm256_cmpeq_epi32(_mm256_and_si256(w2, expo), expo),
+                    _mm256_cmpeq_epi32(_mm256_and_si256(w3, expo), expo)));
+            const int32_t *id = ids + i0 + i;
+            int64_t d0 = (int64_t)_mm256_cvtsi256_si32(w0) - 10 * (int64_t)id[0];
+            int64_t d1 = (int64_t)_mm256_cvtsi256_si32(w1) - 10 * (int64_t)id[1];
+            int64_t d2 = (int64_t)_mm256_cvtsi256_si32(w2) - 10 * (int64_t)id[2];
+            int64_t d3 = (int64_t)_mm256_cvtsi256_si32(w3) - 10 * (int64_t)id[3];
+            if (!(_mm256_movemask_ps(_mm256_castsi256_ps(b)) & 0xfc)
+                && (uint64_t)d0 < 10 && (uint64_t)d1 < 10
+                && (uint64_t)d2 < 10 && (uint64_t)d3 < 10) {
+#define OP2_LD(o) _mm256_loadu_si256((const __m256i *)(const void *)(p + (o)))
+                __m256i o0 = _mm256_blend_epi32(OP2_LD(8), OP2_LD(16), 0xC0);
+                __m256i o1 = _mm256_blend_epi32(OP2_LD(48), OP2_LD(56), 0xF0);
+                __m256i o2 = _mm256_blend_epi32(OP2_LD(88), OP2_LD(96), 0xFC);
+#undef OP2_LD
+                __m256i *o = (__m256i *)(void *)dst;
+                if (nt) {
+                    _mm256_stream_si256(o, o0);
+                    _mm256_stream_si256(o + 1, o1);
+                    _mm256_stream_si256(o + 2, o2);
+                } else {
+                    _mm256_storeu_si256(o, o0);
+                    _mm256_storeu_si256(o + 1, o1);
+                    _mm256_storeu_si256(o + 2, o2);
+                }
+                i += 4;
+                continue;
+            }
+        }
+        const unsigned char *e = q + i * 32;
+        __m256i w = _mm256_loadu_si256((const __m256i *)(const void *)e);
         int32_t s = (int32_t)(perm ? perm[i0 + i] : i0 + i);
         int32_t w0 = _mm256_extract_epi32(w, 0);
         int bad = _mm256_movemask_ps(_mm256_castsi256_ps(
             _mm256_cmpeq_epi32(_mm256_and_si256(w, expo), expo)));
-        if (w0 / 10 != ids[i0 + i] || (bad & 0xfc))
+        if (w0 / 10 != ids[i0 + i] || (bad & 0xfc)) {
+            if (nt)
+                _mm_sfence();
             return i;
-        float *dst = sf + (size_t)s * 6;
-        /* q is wherever the entry lies in the window: unaligned loads */
-        __m128i v4 = _mm_loadu_si128((const __m128i *)(const void *)(q + 8));
-        __m128i v2 = _mm_loadl_epi64((const __m128i *)(const void *)(q + 24));
+        }
+        dst = sf + (size_t)s * 6;
+        /* e is wherever the entry lies in the window: unaligned loads */
+        __m128i v4 = _mm_loadu_si128((const __m128i *)(const void *)(e + 8));
+        __m128i v2 = _mm_loadl_epi64((const __m128i *)(const void *)(e + 24));
         if (nt) {
             long long *d8 = (long long *)(void *)dst;
             _mm_stream_si64(d8, _mm_cvtsi128_si64(v4));
@@ -973,6 +1026,7 @@ op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
             _mm_storeu_si128((__m128i *)(void *)dst, v4);
             _mm_storel_epi64((__m128i *)(void *)(dst + 4), v2);
         }
+        i++;
     }
     if (nt)
         _mm_sfence(); /* the streamed stores before anything after */
@@ -1507,6 +1561,10 @@ static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
         nt = n;
     if (nt < 1 || (chosen && (int64_t)n * np * ent < OP2_PARALLEL_BYTES))
         nt = 1;
+    /* GMSS_OP2_STREAM=1: streaming stores at any size (the tests run the
+     * small fixtures through that path too) */
+    const char *sv = getenv("GMSS_OP2_STREAM");
+    int stream_all = sv && strcmp(sv, "1") == 0;
     op2_evjob job[OP2_MAX_THREADS];
     pthread_t tid[OP2_MAX_THREADS];
     int started[OP2_MAX_THREADS] = { 0 };
@@ -1533,8 +1591,8 @@ static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
         j->mode0 = mode0;
         /* shapes far beyond the caches are written around them: no read
          * of each line before its write */
-        j->stream = (int64_t)n * np * (m->shape32 ? 24 : 48)
-                    >= OP2_STREAM_NT_BYTES;
+        j->stream = stream_all || (int64_t)n * np * (m->shape32 ? 24 : 48)
+                                      >= OP2_STREAM_NT_BYTES;
         j->rec0 = !fused ? OP2_REC_NONE
                          : t == 0 ? OP2_REC_FIRST : OP2_REC_OWN;
         if (j->rec0 == OP2_REC_OWN
@@ -2736,10 +2794,14 @@ static int op2_header(op2 *r, int64_t *pos)
         if (len >= 5 && isdigit(q[0]) && isdigit(q[1]) && isdigit(q[2])
             && isdigit(q[3]) && isdigit(q[4]))
         {
-            char base[sizeof r->f->variant];
-            snprintf(base, sizeof base, "%s", r->f->variant);
-            snprintf(r->f->variant, sizeof r->f->variant, "%s %.4s.%c",
-                     base, (const char *)q, q[4]);
+            char v[sizeof r->f->variant + 16];
+            snprintf(v, sizeof v, "%s %.4s.%c", r->f->variant,
+                     (const char *)q, q[4]);
+            size_t vl = strlen(v);
+            if (vl >= sizeof r->f->variant) /* never with "MSC", "NX" */
+                vl = sizeof r->f->variant - 1;
+            memcpy(r->f->variant, v, vl);
+            r->f->variant[vl] = '\0';
         }
         if ((rc = op2_marker(r, next, &v, &next)))
             return rc;

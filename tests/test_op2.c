@@ -602,6 +602,107 @@ static void test_predict(int big, int wb)
 }
 
 
+/* The eigenvector loops decode entries in blocks (4 at a time on AVX2):
+ * a NaN or a changed point id at each position of the first two blocks of
+ * mode 2, in a 32-bit little-endian file, is reported exactly as by the
+ * one-entry path (point, component, byte); the other values are the
+ * file's.  Run as well with GMSS_OP2_SCALAR=1 and GMSS_OP2_STREAM=1
+ * (meson tests op2_scalar, op2_stream). */
+static void test_block_positions(void)
+{
+    char path[512];
+    tmp_path(path, sizeof path, "blocks.op2");
+    enum { BM = 2, BQ = 13 };
+    static const char *const cn[6] = { "T1", "T2", "T3", "R1", "R2", "R3" };
+    int32_t ids[BQ], mid[BM] = { 1, 2 };
+    double ev[BM] = { 400.0, 900.0 }, sh[BM * BQ * 6];
+    for (int i = 0; i < BQ; i++)
+        ids[i] = 1000 + 7 * i;
+    fixture_modes fm;
+    memset(&fm, 0, sizeof fm);
+    fm.subcase = 1;
+    fm.nmode = BM;
+    fm.mode_id = mid;
+    fm.eigenvalue = ev;
+    fm.with_vectors = 1;
+    fm.npoint = BQ;
+    fm.point_id = ids;
+    fm.shape = sh;
+    int ok_nan = 1, ok_id = 1, ok_vals = 1;
+    char why[600] = "";
+    for (int pos = 0; pos < 8; pos++) {
+        for (size_t k = 0; k < (size_t)BM * BQ * 6; k++)
+            sh[k] = fixture_op2_shape_value((int32_t)(k / (BQ * 6)),
+                                            (int64_t)(k / 6 % BQ), (int)(k % 6));
+        int c = pos % 6;
+        sh[((size_t)1 * BQ + (size_t)pos) * 6 + (size_t)c] = NAN;
+        gm_err e;
+        gm_err_clear(&e);
+        fixture_op2_write(path, 0, 4, &fm, &e);
+        gm_file f;
+        int rc = read_file(path, NULL, &f, &e);
+        char want[96];
+        snprintf(want, sizeof want, "mode 2 point %d %s is NaN", ids[pos],
+                 cn[c]);
+        if (rc != GMSS_E_NUMERIC || !strstr(e.msg, want)) {
+            ok_nan = 0;
+            snprintf(why, sizeof why, "NaN at %d: rc %d %s", pos, rc, e.msg);
+        }
+        if (!rc)
+            gm_file_free(&f);
+
+        /* no NaN; mode 2's entry pos given the id of the next point */
+        sh[((size_t)1 * BQ + (size_t)pos) * 6 + (size_t)c] =
+            fixture_op2_shape_value(1, pos, c);
+        fixture_op2_write(path, 0, 4, &fm, &e);
+        rc = read_file(path, NULL, &f, &e);
+        /* every value the file's (each a float) */
+        for (int k = 0; !rc && k < BM; k++)
+            for (int i = 0; i < BQ; i++)
+                for (int cc = 0; cc < 6; cc++)
+                    if (gm_shape_at(&f.set[0], ((size_t)k * BQ + (size_t)i) * 6
+                                                   + (size_t)cc)
+                        != (double)(float)sh[((size_t)k * BQ + (size_t)i) * 6
+                                             + (size_t)cc])
+                        ok_vals = 0;
+        if (!rc)
+            gm_file_free(&f);
+        else
+            ok_vals = 0;
+        long n = 0;
+        unsigned char *b = slurp(path, &n);
+        /* the word 10 id + 1 of point pos: its second occurrence (mode 2) */
+        uint32_t w = (uint32_t)ids[pos] * 10 + 1, w2 = (uint32_t)(ids[pos] + 1) * 10 + 1;
+        int seen = 0, patched = 0;
+        for (long q = 0; b && q + 4 <= n && !patched; q += 4) {
+            uint32_t x;
+            memcpy(&x, b + q, 4);
+            if (x == w && ++seen == 2) {
+                memcpy(b + q, &w2, 4);
+                patched = 1;
+            }
+        }
+        if (patched)
+            spit(path, b, n);
+        free(b);
+        rc = read_file(path, NULL, &f, &e);
+        snprintf(want, sizeof want, "mode 2: point %d where mode 1 has point "
+                 "%d", ids[pos] + 1, ids[pos]);
+        if (!patched || rc != GMSS_E_FORMAT || !strstr(e.msg, want)) {
+            ok_id = 0;
+            snprintf(why, sizeof why, "id at %d: patched %d rc %d %s", pos,
+                     patched, rc, e.msg);
+        }
+        if (!rc)
+            gm_file_free(&f);
+    }
+    CHECK(ok_nan, "blocks: a NaN at each of 8 positions is named (%s)", why);
+    CHECK(ok_id, "blocks: a changed point id at each of 8 positions is named "
+          "(%s)", why);
+    CHECK(ok_vals, "blocks: every other read gives the file's values");
+    unlink(path);
+}
+
 /* Values split over threads (gm_read_opts.threads): the same mode set as a
  * serial read, bit for bit, and both equal to the fixture's closed form;
  * with NaN in two modes that different threads decode, the error is the
@@ -1324,6 +1425,7 @@ int main(void)
             test_predict(big, wb);
         }
     test_bad_input();
+    test_block_positions();
     test_real_64bit();
 
     const char *shared = check_shared_dir();
