@@ -165,21 +165,17 @@ foreach t : unit_tests
 endforeach
 
 # The OP2 reader again with its portable eigenvector loop (the default is
-# the AVX2 one wherever the CPU has it): both must read every fixture.
+# the AVX2 one wherever the CPU has it), and with the streaming stores of
+# large reads at every size: each must read every fixture.
 if have_op2_test
-  test_env_scalar = environment()
-  test_env_scalar.set('GMSS_SHARED', shared_dir)
-  test_env_scalar.set('GMSS_SOURCE_ROOT', meson.project_source_root())
-  test_env_scalar.set('GMSS_OP2_SCALAR', '1')
-  test('op2_scalar', op2_test_exe, env : test_env_scalar, protocol : 'tap',
-    timeout : 300, workdir : meson.project_build_root())
-  # ... and with the streaming stores of large reads at every size
-  test_env_stream = environment()
-  test_env_stream.set('GMSS_SHARED', shared_dir)
-  test_env_stream.set('GMSS_SOURCE_ROOT', meson.project_source_root())
-  test_env_stream.set('GMSS_OP2_STREAM', '1')
-  test('op2_stream', op2_test_exe, env : test_env_stream, protocol : 'tap',
-    timeout : 300, workdir : meson.project_build_root())
+  foreach v : [['op2_scalar', 'GMSS_OP2_SCALAR'], ['op2_stream', 'GMSS_OP2_STREAM']]
+    venv = environment()
+    venv.set('GMSS_SHARED', shared_dir)
+    venv.set('GMSS_SOURCE_ROOT', meson.project_source_root())
+    venv.set(v[1], '1')
+    test(v[0], op2_test_exe, env : venv, protocol : 'tap',
+      timeout : 300, workdir : meson.project_build_root())
+  endforeach
 endif
 
 # A host built against the FIRST release's header (tests/abi_v1/gmss.h)
