@@ -3205,6 +3205,23 @@ int main(void)
         CHECK(run(args) == 0, "shape of the round-tripped file (%s)", err_);
         CHECK_REL(num_after(out_, "R2 "), -0.8, 1e-6, "R2 after 3 formats");
         CHECK_REL(num_after(out_, "T3 "), 1e-6, 1e-6, "T3 after 3 formats");
+        /* a 32-bit OP2's shapes are held as its floats: written out again
+         * as OP2 and as punch they are the same values */
+        char p5[600], p6[600];
+        snprintf(p5, sizeof p5, "%s/again.op2", dir);
+        snprintf(p6, sizeof p6, "%s/again.pch", dir);
+        for (int w = 0; w < 2; w++) {
+            const char *dst = w ? p6 : p5;
+            snprintf(args, sizeof args, "convert '%s' '%s'", p2, dst);
+            int rw = run(args);
+            snprintf(args, sizeof args, "shape '%s' --mode 2 --grid 20", dst);
+            int rs = rw == 0 ? run(args) : -1;
+            CHECK(rw == 0 && rs == 0, "convert OP2 -> %s, shape read back "
+                  "(%s)", w ? "punch" : "OP2", err_);
+            CHECK_REL(num_after(out_, "R2 "), -0.8, 1e-6, "R2 via %s",
+                      w ? "punch" : "OP2");
+            unlink(dst);
+        }
         snprintf(args, sizeof args, "convert '%s' '%s/x.txt'", path, dir);
         CHECK(run(args) == 1 && strstr(err_, "extension"),
               "unknown output extension: exit 1: %s", err_);
