@@ -648,8 +648,7 @@ static void test_block_positions(void)
             ok_nan = 0;
             snprintf(why, sizeof why, "NaN at %d: rc %d %s", pos, rc, e.msg);
         }
-        if (!rc)
-            gm_file_free(&f);
+        gm_file_free(&f); /* after an error too */
 
         /* no NaN; mode 2's entry pos given the id of the next point */
         sh[((size_t)1 * BQ + (size_t)pos) * 6 + (size_t)c] =
@@ -665,10 +664,9 @@ static void test_block_positions(void)
                         != (double)(float)sh[((size_t)k * BQ + (size_t)i) * 6
                                              + (size_t)cc])
                         ok_vals = 0;
-        if (!rc)
-            gm_file_free(&f);
-        else
+        if (rc)
             ok_vals = 0;
+        gm_file_free(&f);
         long n = 0;
         unsigned char *b = slurp(path, &n);
         /* the word 10 id + 1 of point pos: its second occurrence (mode 2) */
@@ -693,8 +691,7 @@ static void test_block_positions(void)
             snprintf(why, sizeof why, "id at %d: patched %d rc %d %s", pos,
                      patched, rc, e.msg);
         }
-        if (!rc)
-            gm_file_free(&f);
+        gm_file_free(&f);
     }
     CHECK(ok_nan, "blocks: a NaN at each of 8 positions is named (%s)", why);
     CHECK(ok_id, "blocks: a changed point id at each of 8 positions is named "
