@@ -73,6 +73,18 @@ int gm_detect_format(const char *path, const char **fmt, gm_err *e)
                           "(ASSIGN OUTPUT2 ... FORM=FORMATTED), which gmss "
                           "does not read; write the OP2 unformatted (the "
                           "default form)", path);
+    /* HDF5's signature is 89 'HDF' 0d 0a 1a 0a: without its 0d the file
+     * went through a CRLF -> LF conversion, which also shifted every
+     * offset in it */
+    static const char h5_lf[] = "\x89HDF\n\x1a\n";
+    if (n >= (ssize_t)sizeof h5_lf - 1
+        && memcmp(buf, h5_lf, sizeof h5_lf - 1) == 0)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: byte 0: an HDF5 signature with its carriage "
+                          "return (byte 0x0d) missing: the file went through "
+                          "a text-mode line-ending conversion (git autocrlf "
+                          "or text attributes, FTP ASCII mode) and is "
+                          "damaged; copy it again in binary mode", path);
     if (gm_h5msc_sniff(buf, n))
         *fmt = GM_FMT_HDF5;
     else if (gm_op2_sniff(buf, n))

@@ -221,6 +221,18 @@ int main(void)
                "X 0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ$/+-()'=.*\"#%&,;:<>?@"
                "![]^_\\        020080\n 62^626N6C^66^GNASTGRAN\n");
     expect_error(tmp("formatted.op2"), GMSS_E_FORMAT, "formatted OUTPUT2");
+    /* an HDF5 file whose CR bytes a text-mode copy removed (4 of
+     * pyNastran's stored .h5 files start so): named as damaged */
+    {
+        static const unsigned char lf[16] = { 0x89, 'H', 'D', 'F', 0x0a, 0x1a,
+                                              0x0a, 0x00, 0, 0, 0, 0, 8, 8, 0, 4 };
+        FILE *fp = fopen(tmp("crlf.h5"), "wb");
+        if (fp) {
+            fwrite(lf, 1, sizeof lf, fp);
+            fclose(fp);
+        }
+        expect_error(tmp("crlf.h5"), GMSS_E_FORMAT, "carriage return");
+    }
     expect_error(dir_, GMSS_E_IO, "directory");
     expect_error(tmp("absent.op2"), GMSS_E_IO, "cannot open");
     {
@@ -238,7 +250,7 @@ int main(void)
 
     const char *names[] = {"a.dat", "b.dat", "c.dat", "c2.dat", "d.dat",
                            "e.dat", "f.dat", "g.dat", "empty.op2", "junk.op2",
-                           "formatted.op2", "h.bdf", "i.bdf", "j.bdf",
+                           "formatted.op2", "crlf.h5", "h.bdf", "i.bdf", "j.bdf",
                            "k.csv"};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         unlink(tmp(names[i]));
