@@ -1251,9 +1251,7 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
             }
         }
         size_t n6 = (size_t)m->nmode * (size_t)m->npoint * 6;
-        size_t bad = 0;
-        while (bad < n6 && isfinite(gm_shape_at(m, bad)))
-            bad++;
+        size_t bad = gm_shape_nonfinite(m);
         if (bad < n6) {
             free(ix);
             return gm_err_set(e, GMSS_E_ARG, "bound: spacecraft mode %zu: "

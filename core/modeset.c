@@ -65,6 +65,16 @@ void gm_shape_copy(const gm_modeset *m, size_t i, size_t n, double *out)
             out[j] = (double)m->shape32[i + j];
 }
 
+size_t gm_shape_nonfinite(const gm_modeset *m)
+{
+    size_t n = (size_t)m->nmode * (size_t)m->npoint * 6, i = 0;
+    if (!gm_modeset_has_shapes(m))
+        return n;
+    while (i < n && isfinite(gm_shape_at(m, i)))
+        i++;
+    return i;
+}
+
 const double *gm_shape_mode(const gm_modeset *m, int32_t k, double *buf)
 {
     size_t n = (size_t)m->npoint * 6, i = (size_t)k * n;

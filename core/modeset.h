@@ -280,6 +280,10 @@ static inline double gm_shape_at(const gm_modeset *m, size_t i)
 /* out[0 .. n) = the shape values at flat indices [i, i + n). */
 void gm_shape_copy(const gm_modeset *m, size_t i, size_t n, double *out);
 
+/* The flat index of the first shape value that is not finite, or
+ * nmode * npoint * 6 when all are (or there are no shapes). */
+size_t gm_shape_nonfinite(const gm_modeset *m);
+
 /* Mode k's npoint * 6 values as doubles: a pointer into m->shape, or buf
  * (npoint * 6 doubles, the caller's) filled from m->shape32. */
 const double *gm_shape_mode(const gm_modeset *m, int32_t k, double *buf);

@@ -64,27 +64,31 @@ int gm_detect_format(const char *path, const char **fmt, gm_err *e)
     if (n == 0)
         return gm_err_set(e, GMSS_E_FORMAT, "%s: empty file (0 bytes)", path);
 
-    /* OUTPUT2 written with FORM=FORMATTED starts with its character set */
-    static const char formatted[] = "X 0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ";
-    if (n >= (ssize_t)sizeof formatted - 1
-        && memcmp(buf, formatted, sizeof formatted - 1) == 0)
-        return gm_err_set(e, GMSS_E_FORMAT,
-                          "%s: byte 0: a formatted OUTPUT2 file "
-                          "(ASSIGN OUTPUT2 ... FORM=FORMATTED), which gmss "
-                          "does not read; write the OP2 unformatted (the "
-                          "default form)", path);
-    /* HDF5's signature is 89 'HDF' 0d 0a 1a 0a: without its 0d the file
-     * went through a CRLF -> LF conversion, which also shifted every
-     * offset in it */
-    static const char h5_lf[] = "\x89HDF\n\x1a\n";
-    if (n >= (ssize_t)sizeof h5_lf - 1
-        && memcmp(buf, h5_lf, sizeof h5_lf - 1) == 0)
-        return gm_err_set(e, GMSS_E_FORMAT,
-                          "%s: byte 0: an HDF5 signature with its carriage "
-                          "return (byte 0x0d) missing: the file went through "
-                          "a text-mode line-ending conversion (git autocrlf "
-                          "or text attributes, FTP ASCII mode) and is "
-                          "damaged; copy it again in binary mode", path);
+    /* Files gmss recognises but does not read, named by how they start:
+     * OUTPUT2 written with FORM=FORMATTED starts with its character set;
+     * HDF5's signature 89 'HDF' 0d 0a 1a 0a without its 0d is a file that
+     * went through a CRLF -> LF conversion, which also shifted every offset
+     * in it */
+    static const struct {
+        const char *start;
+        const char *why;
+    } refused[] = {
+        { "X 0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ",
+          "a formatted OUTPUT2 file (ASSIGN OUTPUT2 ... FORM=FORMATTED), "
+          "which gmss does not read; write the OP2 unformatted (the default "
+          "form)" },
+        { "\x89HDF\n\x1a\n",
+          "an HDF5 signature with its carriage return (byte 0x0d) missing: "
+          "the file went through a text-mode line-ending conversion (git "
+          "autocrlf or text attributes, FTP ASCII mode) and is damaged; copy "
+          "it again in binary mode" },
+    };
+    for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++) {
+        size_t k = strlen(refused[i].start);
+        if ((size_t)n >= k && memcmp(buf, refused[i].start, k) == 0)
+            return gm_err_set(e, GMSS_E_FORMAT, "%s: byte 0: %s", path,
+                              refused[i].why);
+    }
     if (gm_h5msc_sniff(buf, n))
         *fmt = GM_FMT_HDF5;
     else if (gm_op2_sniff(buf, n))

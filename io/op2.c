@@ -499,8 +499,9 @@ static int op2_stream_init(op2_stream *s, op2 *r, const op2_rec *rec,
      * fault, which on a small file's records (a 143 KB mode) is most of a
      * 1 MB window's cost */
     int64_t span = rec->end > rec->off ? rec->end - rec->off : OP2_WIN_LARGE;
-    int64_t wcap = span < OP2_WIN_MIN ? OP2_WIN_MIN
-                   : span > OP2_WIN_LARGE ? OP2_WIN_LARGE : (span + 4095) & ~(int64_t)4095;
+    int64_t wcap = span < OP2_WIN_MIN     ? OP2_WIN_MIN
+                   : span > OP2_WIN_LARGE ? OP2_WIN_LARGE
+                                          : (span + 4095) & ~(int64_t)4095;
     if (op2_win_init(&s->rr, wcap, wcap))
         return r->e->status;
     op2_rd_init(&s->d, &s->rr, rec);
@@ -954,6 +955,13 @@ static int64_t op2_shape_run32_c(const unsigned char *q, int64_t cnt, int big,
  * exponent test on all six values at once; with nt the 24 bytes as three
  * 8-byte streaming stores: entries are only 8-byte aligned).  The id test
  * w0 / 10 == id is 0 <= w0 - 10 id <= 9 (ids are positive). */
+/* Lanes of w whose exponent bits are all set (Inf or NaN floats). */
+__attribute__((target("avx2"))) static inline __m256i
+op2_nonfinite_lanes(__m256i w, __m256i expo)
+{
+    return _mm256_cmpeq_epi32(_mm256_and_si256(w, expo), expo);
+}
+
 __attribute__((target("avx2"))) static int64_t
 op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
                      int64_t i0, const int32_t *ids, float *sf, int nt)
@@ -964,25 +972,19 @@ op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
         float *dst = sf + (size_t)(i0 + i) * 6;
         if (!perm && cnt - i >= 4 && (!nt || ((uintptr_t)dst & 31) == 0)) {
             const unsigned char *p = q + i * 32;
-            __m256i w0 = _mm256_loadu_si256((const __m256i *)(const void *)p);
-            __m256i w1 = _mm256_loadu_si256((const __m256i *)(const void *)(p + 32));
-            __m256i w2 = _mm256_loadu_si256((const __m256i *)(const void *)(p + 64));
-            __m256i w3 = _mm256_loadu_si256((const __m256i *)(const void *)(p + 96));
-            __m256i b = _mm256_or_si256(
-                _mm256_or_si256(
-                    _mm256_cmpeq_epi32(_mm256_and_si256(w0, expo), expo),
-                    _mm256_cmpeq_epi32(_mm256_and_si256(w1, expo), expo)),
-                _mm256_or_si256(
-                    _mm256_cmpeq_epi32(_mm256_and_si256(w2, expo), expo),
-                    _mm256_cmpeq_epi32(_mm256_and_si256(w3, expo), expo)));
             const int32_t *id = ids + i0 + i;
-            int64_t d0 = (int64_t)_mm256_cvtsi256_si32(w0) - 10 * (int64_t)id[0];
-            int64_t d1 = (int64_t)_mm256_cvtsi256_si32(w1) - 10 * (int64_t)id[1];
-            int64_t d2 = (int64_t)_mm256_cvtsi256_si32(w2) - 10 * (int64_t)id[2];
-            int64_t d3 = (int64_t)_mm256_cvtsi256_si32(w3) - 10 * (int64_t)id[3];
-            if (!(_mm256_movemask_ps(_mm256_castsi256_ps(b)) & 0xfc)
-                && (uint64_t)d0 < 10 && (uint64_t)d1 < 10
-                && (uint64_t)d2 < 10 && (uint64_t)d3 < 10) {
+            __m256i bad = _mm256_setzero_si256();
+            int ids_ok = 1;
+            for (int b = 0; b < 4; b++) {
+                __m256i w = _mm256_loadu_si256(
+                    (const __m256i *)(const void *)(p + 32 * b));
+                bad = _mm256_or_si256(bad, op2_nonfinite_lanes(w, expo));
+                int64_t d = (int64_t)_mm256_cvtsi256_si32(w)
+                            - 10 * (int64_t)id[b];
+                ids_ok &= (uint64_t)d < 10;
+            }
+            if (ids_ok
+                && !(_mm256_movemask_ps(_mm256_castsi256_ps(bad)) & 0xfc)) {
 #define OP2_LD(o) _mm256_loadu_si256((const __m256i *)(const void *)(p + (o)))
                 __m256i o0 = _mm256_blend_epi32(OP2_LD(8), OP2_LD(16), 0xC0);
                 __m256i o1 = _mm256_blend_epi32(OP2_LD(48), OP2_LD(56), 0xF0);
@@ -1006,8 +1008,8 @@ op2_shape_run32_avx2(const unsigned char *q, int64_t cnt, const int32_t *perm,
         __m256i w = _mm256_loadu_si256((const __m256i *)(const void *)e);
         int32_t s = (int32_t)(perm ? perm[i0 + i] : i0 + i);
         int32_t w0 = _mm256_extract_epi32(w, 0);
-        int bad = _mm256_movemask_ps(_mm256_castsi256_ps(
-            _mm256_cmpeq_epi32(_mm256_and_si256(w, expo), expo)));
+        int bad = _mm256_movemask_ps(
+            _mm256_castsi256_ps(op2_nonfinite_lanes(w, expo)));
         if (w0 / 10 != ids[i0 + i] || (bad & 0xfc)) {
             if (nt)
                 _mm_sfence();

@@ -1130,13 +1130,19 @@ static int ow_lama(ow *w, const gm_modeset *sets, int32_t nset)
     return w->status;
 }
 
+/* A set with eigenvectors to write: shapes, modes and points. */
+static int ow_has_vectors(const gm_modeset *m)
+{
+    return gm_modeset_has_shapes(m) && m->nmode > 0 && m->npoint > 0;
+}
+
 static int ow_eigvec(ow *w, const gm_modeset *sets, int32_t nset)
 {
     int any = 0;
     int64_t np_max = 0;
     for (int32_t s = 0; s < nset; s++) {
         const gm_modeset *m = &sets[s];
-        if (!gm_modeset_has_shapes(m) || m->nmode == 0 || m->npoint == 0)
+        if (!ow_has_vectors(m))
             continue;
         any = 1;
         if (m->npoint > np_max)
@@ -1150,7 +1156,7 @@ static int ow_eigvec(ow *w, const gm_modeset *sets, int32_t nset)
         return ow_fail(w, GMSS_E_NOMEM, "eigenvector: out of memory");
     for (int32_t s = 0; s < nset; s++) {
         const gm_modeset *m = &sets[s];
-        if (!gm_modeset_has_shapes(m) || m->nmode == 0 || m->npoint == 0)
+        if (!ow_has_vectors(m))
             continue;
         for (int32_t k = 0; k < m->nmode; k++)
             if (ow_check_points(w, "eigenvector", m->subcase, m->point,
@@ -1164,7 +1170,7 @@ static int ow_eigvec(ow *w, const gm_modeset *sets, int32_t nset)
     int64_t kr = -3;
     for (int32_t s = 0; s < nset; s++) {
         const gm_modeset *m = &sets[s];
-        if (!gm_modeset_has_shapes(m) || m->nmode == 0 || m->npoint == 0)
+        if (!ow_has_vectors(m))
             continue;
         for (int32_t k = 0; k < m->nmode; k++) {
             ow_hdr h = { 10 * OW_AN_MODES + OW_DEVICE, OW_TC_EIGVEC, 0,

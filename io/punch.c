@@ -1747,8 +1747,8 @@ static int bulk_card_line(const char *s, size_t len)
         while (j < len && (isdigit((unsigned char)s[j])
                            || (j < 8 && isupper((unsigned char)s[j]))))
             j++;
-        if (k == strlen("BEGIN BULK") || j == len || s[j] == ' '
-            || s[j] == '*' || s[j] == '\t' || s[j] == '\r')
+        if (strcmp(bulk_first[i], "BEGIN BULK") == 0 || j == len
+            || s[j] == ' ' || s[j] == '*' || s[j] == '\t' || s[j] == '\r')
             return 1;
         /* free field: a number or an empty field next, not a CSV header's
          * column name ("GRID,T1,T2") */

@@ -101,14 +101,12 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
         return gm_err_set(e, GMSS_E_ARG, "punch write %s: shapes requested "
                           "but the modeset has none", path);
     size_t np = m->npoint > 0 ? (size_t)m->npoint : 0;
-    if (o->shapes && gm_modeset_has_shapes(m))
-        for (size_t k = 0; k < (size_t)m->nmode * np * 6; k++)
-            if (!isfinite(gm_shape_at(m, k)))
-                return gm_err_set(e, GMSS_E_ARG, "punch write %s: mode %d "
-                                  "point %d component %d is not finite",
-                                  path, (int)m->mode[k / (np * 6)].id,
-                                  (int)m->point[(k / 6) % np].id,
-                                  (int)(k % 6) + 1);
+    size_t k = o->shapes ? gm_shape_nonfinite(m) : 0;
+    if (o->shapes && k < (size_t)m->nmode * np * 6)
+        return gm_err_set(e, GMSS_E_ARG, "punch write %s: mode %d point %d "
+                          "component %d is not finite", path,
+                          (int)m->mode[k / (np * 6)].id,
+                          (int)m->point[(k / 6) % np].id, (int)(k % 6) + 1);
     for (int32_t r = 0; o->elements && r < m->nelemres; r++) {
         const gm_elemres *er = &m->elemres[r];
         if (er->kind != GM_RES_FORCE && er->kind != GM_RES_STRESS &&

@@ -197,6 +197,19 @@ static int stage(run_state *st, const char *name, double f, gm_err *e)
     return GMSS_OK;
 }
 
+/* Complex eigenvectors (the reader kept their real parts) are not the
+ * normal modes the method needs: GMSS_E_FORMAT naming what and path. */
+static int need_real_modes(const gm_modeset *m, const char *what,
+                           const char *path, gm_err *e)
+{
+    if (!m->complex_part)
+        return GMSS_OK;
+    return gm_err_set(e, GMSS_E_FORMAT, "%s: %s subcase %d holds complex "
+                      "eigenvectors (only their real parts were read); the "
+                      "method needs real normal modes (SOL 103)", what, path,
+                      (int)m->subcase);
+}
+
 /* Read a CSV table (one gm_table) from path. */
 static int read_table(const char *path, const char *what, gm_file *f,
                       gm_err *e)
@@ -348,14 +361,8 @@ static int load_composite(run_state *st, gm_err *e)
                        c->composite_subcase ? " in that subcase" : "");
         goto done;
     }
-    if (m->complex_part) {
-        s = gm_err_set(e, GMSS_E_FORMAT,
-                       "composite modes: %s subcase %d holds complex "
-                       "eigenvectors (only their real parts were read); the "
-                       "method needs real normal modes (SOL 103)",
-                       c->composite_modes, (int)m->subcase);
+    if ((s = need_real_modes(m, "composite modes", c->composite_modes, e)))
         goto done;
-    }
     int p = gm_modeset_point_index(m, c->interface_grid);
     if (p < 0) {
         s = gm_err_set(e, GMSS_E_FORMAT,
@@ -2316,12 +2323,8 @@ static int load_spacecraft(run_state *st, gm_err *e)
         return gm_err_set(e, GMSS_E_FORMAT,
                           "spacecraft modes: %s holds no mode shapes",
                           c->spacecraft_modes);
-    if (m->complex_part)
-        return gm_err_set(e, GMSS_E_FORMAT,
-                          "spacecraft modes: %s subcase %d holds complex "
-                          "eigenvectors (only their real parts were read); "
-                          "the method needs real normal modes (SOL 103)",
-                          c->spacecraft_modes, (int)m->subcase);
+    if ((s = need_real_modes(m, "spacecraft modes", c->spacecraft_modes, e)))
+        return s;
     /* scaled to unit modal mass in place below: double precision */
     if (gm_modeset_widen(m, e))
         return gm_err_prefix(e, "spacecraft modes: ");

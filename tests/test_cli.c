@@ -2436,26 +2436,26 @@ static void truncation_checks(void)
         gm_err_clear(&fe);
         CHECK(fixture_op2_write(path, 0, 4, &fm, &fe) == 0,
               "complex spacecraft modes written (%s)", fe.msg);
-        const char *const edits[3] = {"[inputs]|spacecraft_modes|cplx_sc.op2",
-                                      "[bounds]|form|paper",
-                                      "[bounds]|combine_lv|rss"};
-        rt_variant(dir, "tr_cplx", edits, 3, job, sizeof job);
-        snprintf(args, sizeof args, "bound '%s' --json", job);
-        rc = run(args);
-        CHECK(rc == 1 && strstr(err_, "cplx_sc.op2")
-                  && strstr(err_, "complex eigenvectors")
-                  && strstr(err_, "real normal modes"),
-              "complex spacecraft modes: exit 1, refused and named (rc %d: "
-              "%s)", rc, err_);
-        const char *const ec[3] = {"[inputs]|composite_modes|cplx_sc.op2",
-                                   "[bounds]|form|paper",
-                                   "[bounds]|combine_lv|rss"};
-        rt_variant(dir, "tr_cplx_lv", ec, 3, job, sizeof job);
-        snprintf(args, sizeof args, "bound '%s' --json", job);
-        rc = run(args);
-        CHECK(rc == 1 && strstr(err_, "composite modes: ")
-                  && strstr(err_, "real normal modes"),
-              "complex composite modes: exit 1, refused (rc %d: %s)", rc, err_);
+        static const char *const key[2] = {"spacecraft_modes",
+                                           "composite_modes"};
+        static const char *const what[2] = {"spacecraft modes: ",
+                                            "composite modes: "};
+        for (int w = 0; w < 2; w++) {
+            char ed[96], base[32];
+            snprintf(ed, sizeof ed, "[inputs]|%s|cplx_sc.op2", key[w]);
+            snprintf(base, sizeof base, "tr_cplx_%d", w);
+            const char *const edits[3] = {ed, "[bounds]|form|paper",
+                                          "[bounds]|combine_lv|rss"};
+            rt_variant(dir, base, edits, 3, job, sizeof job);
+            snprintf(args, sizeof args, "bound '%s' --json", job);
+            rc = run(args);
+            CHECK(rc == 1 && strstr(err_, what[w])
+                      && strstr(err_, "cplx_sc.op2")
+                      && strstr(err_, "complex eigenvectors")
+                      && strstr(err_, "real normal modes"),
+                  "complex %s: exit 1, refused and named (rc %d: %s)",
+                  key[w], rc, err_);
+        }
     }
     /* combine_sc = weighted with weights_sc = FILE: W_s(f_s) [R-40] over
        the spacecraft modes, here on 2 modes (9.32 and 10.06 Hz) and the
