@@ -1669,6 +1669,71 @@ static void rdd_warn(gm_bound_diag *d, int32_t ncase,
     }
 }
 
+/* The LV's own rigid-body mass about the interface (method §10, [R-10])
+ * from its rigid-body modes: nr modes of unit modal mass moving the
+ * interface by Psi_R (ni x nr) carry, at the interface, the apparent rigid
+ * mass (Psi_R Psi_R^T)^-1 (the rigid-body part of the interface
+ * receptance is -Psi_R Psi_R^T / omega^2).  It does not depend on the basis
+ * of the rigid-body subspace.  The LV modes are those of the LV loaded by
+ * M0, so the LV alone is M_RR = (Psi_R Psi_R^T)^-1 - M0.  Returns 0, or -1
+ * when Psi_R Psi_R^T is not positive definite (fewer rigid-body modes than
+ * interface components, or modes that do not move some component). */
+static int lv_rigid_mass(const bctx *c, double M_RR[GM_PAIR_MAX_NI *
+                                                    GM_PAIR_MAX_NI])
+{
+    int32_t ni = c->ni, L = c->L;
+    double A[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI] = {0};
+    for (int32_t l = 0; l < L; l++) {
+        if (!c->rigid[l])
+            continue;
+        const double *p = c->lv->Psi + (size_t)ni * l;
+        for (int32_t j = 0; j < ni; j++)
+            for (int32_t i = 0; i < ni; i++)
+                A[i + ni * j] += p[i] * p[j];
+    }
+    /* Cholesky A = R^T R (upper R in place), pivots relative to the
+     * largest diagonal: a pivot below GM_BOUND_RIGID_PIVOT of it is a
+     * direction the rigid-body modes do not move */
+    double dmax = 0;
+    for (int32_t i = 0; i < ni; i++)
+        dmax = fmax(dmax, A[i + ni * i]);
+    if (!(dmax > 0))
+        return -1;
+    for (int32_t j = 0; j < ni; j++) {
+        for (int32_t k = 0; k < j; k++) {
+            double s = A[k + ni * j];
+            for (int32_t m = 0; m < k; m++)
+                s -= A[m + ni * k] * A[m + ni * j];
+            A[k + ni * j] = s / A[k + ni * k];
+        }
+        double dj = A[j + ni * j];
+        for (int32_t m = 0; m < j; m++)
+            dj -= A[m + ni * j] * A[m + ni * j];
+        if (!(dj > GM_BOUND_RIGID_PIVOT * dmax))
+            return -1;
+        A[j + ni * j] = sqrt(dj);
+    }
+    /* M_RR = A^-1 = R^-1 R^-T, column by column: solve R^T y = e_j, R x = y */
+    for (int32_t j = 0; j < ni; j++) {
+        double x[GM_PAIR_MAX_NI];
+        for (int32_t i = 0; i < ni; i++) {
+            double s = i == j;
+            for (int32_t m = 0; m < i; m++)
+                s -= A[m + ni * i] * x[m];
+            x[i] = s / A[i + ni * i];
+        }
+        for (int32_t i = ni - 1; i >= 0; i--) {
+            double s = x[i];
+            for (int32_t m = i + 1; m < ni; m++)
+                s -= A[i + ni * m] * x[m];
+            x[i] = s / A[i + ni * i];
+        }
+        for (int32_t i = 0; i < ni; i++)
+            M_RR[i + ni * j] = x[i] - (c->lv->M0 ? c->lv->M0[i + ni * j] : 0);
+    }
+    return 0;
+}
+
 static void diag_fill(const bctx *c, gm_bound_diag *d)
 {
     int32_t L = c->L, S = c->S, ni = c->ni;
@@ -1684,7 +1749,16 @@ static void diag_fill(const bctx *c, gm_bound_diag *d)
         d->w1v0[l] = c->w1v0[l];
         d->v0[l] = c->rigid[l] ? 0 : c->w1v0[l] / c->omega1[l];
     }
-    d->mass_ratio = c->lv->M_RR ? frob(ni, sc->M_ii) / frob(ni, c->lv->M_RR)
+    /* the §10 mass ratio: the caller's M_RR, else the LV's own rigid mass
+     * from its rigid-body modes (every run has them) */
+    d->M_RR_src = 0;
+    if (c->lv->M_RR) {
+        memcpy(d->M_RR, c->lv->M_RR, sizeof(double) * (size_t)(ni * ni));
+        d->M_RR_src = 1;
+    } else if (lv_rigid_mass(c, d->M_RR) == 0) {
+        d->M_RR_src = 2;
+    }
+    d->mass_ratio = d->M_RR_src ? frob(ni, sc->M_ii) / frob(ni, d->M_RR)
                                 : NAN;
     for (int32_t i = 0; i < ni; i++) {
         double cum = 0, Mi = sc->M_ii[i + ni * i];
@@ -1719,6 +1793,12 @@ static void diag_fill(const bctx *c, gm_bound_diag *d)
 
 static void diag_warn(const gm_bound_diag *d, const gm_log *log)
 {
+    if (!d->M_RR_src)
+        gm_logf(log, GMSS_LOG_WARNING, "bound: the mass ratio "
+                "||M_ii||/||M_RR|| of method §10 [R-10] could not be "
+                "computed: the %d rigid-body LV modes do not move every one "
+                "of the %d interface components (give M_RR)", d->nrigid,
+                d->ni);
     if (d->mass_ratio > GM_BOUND_MASS_RATIO_WARN)
         gm_logf(log, GMSS_LOG_WARNING, "bound: mass ratio ||M_ii||/||M_RR|| "
                 "= %.3g above %.2g: the small-mass assumption [R-10] is "

@@ -112,6 +112,10 @@
  * diag(M_ii); mass ratio ||M_ii,new||_F / ||M_RR||_F above this [R-10]. */
 #define GM_BOUND_EFFMASS_WARN 0.90
 #define GM_BOUND_MASS_RATIO_WARN 0.1
+/* M_RR from the rigid-body LV modes: a Cholesky pivot of Psi_R Psi_R^T
+ * below this fraction of its largest diagonal means the rigid-body modes do
+ * not move some interface component (the ratio is then not computed). */
+#define GM_BOUND_RIGID_PIVOT 1e-12
 /* Dominant pairs kept per spacecraft mode in the diagnostics. */
 #define GM_BOUND_NDOM 3
 /* Largest sizes accepted (dense S x L pair matrices). */
@@ -198,7 +202,8 @@ typedef struct gm_bound_lv {
     const double *Qdd;      /* Qdd_l(k dt) = Qdd[l*ld_mode + k*ld_time] */
     int64_t ld_mode, ld_time;
     const double *M_RR;     /* ni x ni LV rigid mass about i, optional (the
-                               §10 mass ratio; NAN in diag when NULL) */
+                               §10 mass ratio; NULL: derived from the
+                               rigid-body LV modes, gm_bound_diag.M_RR) */
 } gm_bound_lv;
 
 /* The new spacecraft: S cantilevered modes. */
@@ -308,6 +313,11 @@ typedef struct gm_bound_diag {
     double xi_v0;             /* damping used for the v0 spectra */
     int32_t nunder;           /* spectrum points with < 10 samples/cycle */
     double mass_ratio;        /* ||M_ii||_F / ||M_RR||_F, NAN if no M_RR */
+    double M_RR[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI]; /* ni x ni the M_RR used:
+                                 the caller's (M_RR_src 1), else the LV's
+                                 own rigid mass about i from its rigid-body
+                                 modes, (Psi_R Psi_R^T)^-1 - M0 (src 2) */
+    int32_t M_RR_src;         /* 0 none (mass_ratio NAN, a warning), 1, 2 */
     double eff_frac[GM_PAIR_MAX_NI];  /* sum_s m_si^2 / M_ii(i,i) */
     double *eff_cum_pct;      /* S x ni [s + S*i] cumulative % (Table 12) */
     double M_res[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI]; /* */

@@ -187,6 +187,12 @@ typedef struct run_state {
 /* rcond of M~ below which a run warns about the recovered eigenvalues'
  * accuracy (1e-15 / rcond > 1e-7). */
 #define RUN_RCOND_WARN 1e-8
+/* Orthogonality residuals of the recovered modes (method §10: max
+ * |V'M~V - I| and the relative off-diagonal of V'K~V) above which a run
+ * warns: the bounds treat the LV modes as uncoupled, and a residual of
+ * 1e-6 is already 1e5 times what the sample and the stick models give
+ * (5.6e-13 and 3.6e-14 on the sample). */
+#define RUN_ORTHO_WARN 1e-6
 
 static int stage(run_state *st, const char *name, double f, gm_err *e)
 {
@@ -786,6 +792,14 @@ static int stage_recover(run_state *st, gm_err *e)
             st->rec.L, job_m0_name(st->c->m0),
             ncls[1], ncls[2], ncls[3], st->rec.ortho_mass,
             st->rec.ortho_stiff);
+    if (!(st->rec.ortho_mass <= RUN_ORTHO_WARN) ||
+        !(st->rec.ortho_stiff <= RUN_ORTHO_WARN))
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "recovery: the recovered LV modes are not orthogonal: max "
+                "|V'M~V - I| = %.2e, max off-diagonal |V'K~V| (relative) = "
+                "%.2e, above %.0e (method §10): the bounds treat the LV "
+                "modes as uncoupled", st->rec.ortho_mass,
+                st->rec.ortho_stiff, RUN_ORTHO_WARN);
     /* accepted but ill-conditioned M~: say what accuracy to expect (the
      * measured bound of core/recover.h, GM_RECOVER_RCOND_MIN) */
     if (st->rec.rcond_Mt < RUN_RCOND_WARN)
@@ -2739,6 +2753,17 @@ static int stage_bound(run_state *st, gm_err *e)
                 "M0-loaded interface acceleration: %s", st->ev->name,
                 rn[c->interface_acc], lb);
     }
+    /* method §10: the mass ratio, from the LV's rigid-body modes */
+    if (d->M_RR_src)
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s: mass ratio "
+                "||M_ii||_F / ||M_RR||_F = %.4g (warning above %.2g; M_RR "
+                "the LV's rigid mass about the interface from its %d "
+                "rigid-body modes)", st->ev->name, d->mass_ratio,
+                GM_BOUND_MASS_RATIO_WARN, d->nrigid);
+    if (d->M_RR_src)
+        jb_printf(&st->js, "\"mass_ratio\":%.6g,", d->mass_ratio);
+    else
+        jb_printf(&st->js, "\"mass_ratio\":null,");
     jb_printf(&st->js, "\"lv_rigid\":%d,\"cases\":[", d->nrigid);
     for (int k = 0; k < d->ncase; k++) {
         const gm_bound_case_diag *cd = &d->cd[k];
@@ -3987,16 +4012,44 @@ static int write_report(run_state *st, const char *path, gm_err *e)
                                             "effective mass, all modes %"};
         char store[6][3][48];
         const char *cells[18];
+        /* eff_frac is per interface component a (ni of them), T1..R3 =
+           st->icomp[a]: the components not in the interface have none */
         for (int i = 0; i < 6; i++) {
+            int a = -1;
+            for (int q = 0; q < d->ni; q++)
+                if (st->icomp[q] == i)
+                    a = q;
             snprintf(store[i][0], 48, "%s", comp_names[i]);
             snprintf(store[i][1], 48, "%.6g", st->M_ii[i + 6 * i]);
-            snprintf(store[i][2], 48, "%.2f", 100 * d->eff_frac[i]);
+            if (a >= 0)
+                snprintf(store[i][2], 48, "%.2f", 100 * d->eff_frac[a]);
+            else
+                snprintf(store[i][2], 48, "not in the interface");
             for (int j = 0; j < 3; j++)
                 cells[i * 3 + j] = store[i][j];
         }
         s = report_table(r, "Rigid mass about the interface and the sum of "
                             "the modal effective masses",
                          3, head, 6, cells, e);
+    }
+    if (!s) {
+        if (d->M_RR_src)
+            snprintf(buf, sizeof buf,
+                     "Mass ratio ||M_ii||_F / ||M_RR||_F = %.4g (method §10, "
+                     "assumption [R-10]; warning above %.2g), M_RR the "
+                     "launch vehicle's own rigid mass about the interface "
+                     "from its %d rigid-body modes%s.",
+                     d->mass_ratio, GM_BOUND_MASS_RATIO_WARN, d->nrigid,
+                     d->mass_ratio > GM_BOUND_MASS_RATIO_WARN
+                         ? ": ABOVE the limit, the bounds' small-mass "
+                           "assumption is strained"
+                         : "");
+        else
+            snprintf(buf, sizeof buf,
+                     "Mass ratio (method §10): not computed, the %d "
+                     "rigid-body LV modes do not move every interface "
+                     "component.", d->nrigid);
+        s = report_paragraph(r, buf, e);
     }
 
     /* v0 spectra of the first elastic LV modes */
