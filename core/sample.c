@@ -167,6 +167,43 @@ static void scale_spacecraft(gm_sample *s, double fm, double fk)
     s->sc_stiff_scale = fk;
 }
 
+/* OFFSET (sample.h): the +y antenna (node 6) and its boom (element 5,
+ * nodes 3-6) heavier and stiffer by the same factor. */
+static void offset_spacecraft(gm_sample *s)
+{
+    for (int k = 0; k < s->sc_npm; k++)
+        if (s->sc_pm[k].node == 6) {
+            s->sc_pm[k].m *= GM_SAMPLE_OFFSET_FACTOR;
+            s->sc_pm[k].Ix *= GM_SAMPLE_OFFSET_FACTOR;
+            s->sc_pm[k].Iy *= GM_SAMPLE_OFFSET_FACTOR;
+            s->sc_pm[k].Iz *= GM_SAMPLE_OFFSET_FACTOR;
+        }
+    for (int j = 0; j < GM_SAMPLE_SC_ELEMS; j++) {
+        gm_sample_elem *el = &s->sc_elem[j];
+        if (!(el->a == 3 && el->b == 6))
+            continue;
+        el->sec.EA *= GM_SAMPLE_OFFSET_FACTOR;
+        el->sec.EIz *= GM_SAMPLE_OFFSET_FACTOR;
+        el->sec.EIy *= GM_SAMPLE_OFFSET_FACTOR;
+        el->sec.GJ *= GM_SAMPLE_OFFSET_FACTOR;
+    }
+}
+
+/* INERTIA (sample.h): roll inertias (Ix of the point masses, rhoIx of the
+ * tube along x) and the tube's GJ times fr. */
+static void roll_spacecraft(gm_sample *s, double fr)
+{
+    for (int k = 0; k < s->sc_npm; k++)
+        s->sc_pm[k].Ix *= fr;
+    for (int j = 0; j < GM_SAMPLE_SC_ELEMS; j++) {
+        gm_sample_elem *el = &s->sc_elem[j];
+        if (el->b != el->a + 1 || el->b > 5) /* the tube: nodes 0-1-...-5 */
+            continue;
+        el->sec.rhoIx *= fr;
+        el->sec.GJ *= fr;
+    }
+}
+
 /* ======================================================================
  * 3-D frame element (new spacecraft)
  * ====================================================================== */
@@ -1175,13 +1212,16 @@ const char *sample_variant_name(int variant)
     case GM_SAMPLE_DEFAULT: return "default";
     case GM_SAMPLE_HEAVY: return "heavy";
     case GM_SAMPLE_TUNED: return "tuned";
+    case GM_SAMPLE_OFFSET: return "offset";
+    case GM_SAMPLE_INERTIA: return "inertia";
+    case GM_SAMPLE_RESONANT: return "resonant";
     default: return NULL;
     }
 }
 
 int sample_variant_parse(const char *name)
 {
-    for (int v = GM_SAMPLE_DEFAULT; name && v <= GM_SAMPLE_TUNED; v++) {
+    for (int v = GM_SAMPLE_DEFAULT; name && v < GM_SAMPLE_NVARIANT; v++) {
         const char *n = sample_variant_name(v);
         size_t k = 0;
         while (n[k] && name[k] &&
@@ -1243,14 +1283,81 @@ static void tuned_pair(const gm_sample *s, double osc_hz, int *lrow,
         }
 }
 
-/* Scale factors of the variant from a first build of the unscaled models
- * (sample.h).  fm, fk = 1 for the default. */
-static int variant_scales(const gm_sample_opts *o, double *fm, double *fk,
-                          gm_err *e)
+/* What a variant changes (sample.h), found from first builds of the
+ * default models: new-SC masses x fm and stiffnesses x fk (HEAVY, TUNED),
+ * the offset antenna (OFFSET), roll inertias x fr (INERTIA), the event's
+ * oscillations (RESONANT: osc_hz, lat_hz and their amplitudes in o). */
+typedef struct variant_mods {
+    double fm, fk, fr;
+    int offset;
+} variant_mods;
+
+/* The elastic row of ref_lv_m0_dummy (0-based) nearest near_hz among those
+ * whose interface shape column col (3 = T1, 4 = T2) is at least 10 % of
+ * the largest (the modes the interface moves with), -1 if none. */
+static int lv_m0_near(const gm_sample *s, int col, double near_hz)
 {
-    *fm = *fk = 1;
-    if (o->variant == GM_SAMPLE_DEFAULT)
+    const gm_table *t = &s->ref_lv_m0_dummy;
+    double pmax = 0, dbest = INFINITY;
+    int best = -1;
+    for (int r = 0; r < t->nrow; r++)
+        if (t->data[(size_t)r * t->ncol + 1] >= GM_SAMPLE_RIGID_HZ)
+            pmax = fmax(pmax, fabs(t->data[(size_t)r * t->ncol + col]));
+    for (int r = 0; r < t->nrow; r++) {
+        const double *row = t->data + (size_t)r * t->ncol;
+        if (row[1] >= GM_SAMPLE_RIGID_HZ && fabs(row[col]) >= 0.1 * pmax &&
+            fabs(row[1] - near_hz) < dbest) {
+            dbest = fabs(row[1] - near_hz);
+            best = r;
+        }
+    }
+    return best;
+}
+
+/* Roll inertia M_ii(R1,R1) of the new SC with its roll inertias x fr. */
+static int roll_inertia(const gm_sample_opts *o, double fr, double *I,
+                        double *lv_roll, gm_err *e)
+{
+    gm_sample t;
+    memset(&t, 0, sizeof t);
+    t.opts = *o;
+    t.opts.variant = GM_SAMPLE_DEFAULT;
+    model_inputs(&t);
+    roll_spacecraft(&t, fr);
+    int rc = build_models(&t, e);
+    if (!rc)
+        rc = build_spacecraft(&t, e);
+    if (!rc) {
+        *I = t.sc_cant.M_ii[3 + 6 * 3];
+        *lv_roll = t.lv_Mrr[3 + 6 * 3];
+    }
+    sample_free(&t);
+    return rc;
+}
+
+static int variant_setup(gm_sample_opts *o, variant_mods *v, gm_err *e)
+{
+    v->fm = v->fk = v->fr = 1;
+    v->offset = o->variant == GM_SAMPLE_OFFSET;
+    if (o->variant == GM_SAMPLE_DEFAULT || o->variant == GM_SAMPLE_OFFSET)
         return GMSS_OK;
+    if (o->variant == GM_SAMPLE_INERTIA) {
+        /* M_ii(R1,R1) = a + fr b (roll inertias scale, the translational
+         * masses' m (y^2 + z^2) do not): two builds give a and b */
+        double I1, I2, lv;
+        int rc = roll_inertia(o, 1, &I1, &lv, e);
+        if (!rc)
+            rc = roll_inertia(o, 2, &I2, &lv, e);
+        if (rc)
+            return rc;
+        double b = I2 - I1, a = I1 - b;
+        v->fr = (GM_SAMPLE_INERTIA_RATIO * lv - a) / b;
+        if (!(b > 0) || !(v->fr >= 1))
+            return gm_err_set(e, GMSS_E_NUMERIC, "sample: inertia variant: "
+                              "roll inertia %g + %g fr cannot reach %g x the "
+                              "LV's %g", a, b, GM_SAMPLE_INERTIA_RATIO, lv);
+        return GMSS_OK;
+    }
     gm_sample t;
     memset(&t, 0, sizeof t);
     t.opts = *o;
@@ -1267,13 +1374,33 @@ static int variant_scales(const gm_sample_opts *o, double *fm, double *fk,
                             "mass ratio of the unscaled spacecraft is %g",
                             r0);
         else
-            *fm = *fk = GM_SAMPLE_HEAVY_MASS_RATIO / r0;
+            v->fm = v->fk = GM_SAMPLE_HEAVY_MASS_RATIO / r0;
     } else if (!rc) {
         rc = build_composite(&t, e);
         if (!rc)
             rc = build_ref_lv(&t, t.dummy_cant.M_ii, "ref_lv_m0_dummy",
                               &t.ref_lv_m0_dummy, e);
-        if (!rc) {
+        if (!rc && o->variant == GM_SAMPLE_RESONANT) {
+            /* the LV + M0 modes nearest where the default event puts
+               its oscillations (build_event) */
+            size_t ld = (size_t)t.composite.ndof;
+            int d0 = t.lv_engine_node * NDN, di = t.lv_iface_node * NDN;
+            double lat = 1.02 * dominant_mode_hz(t.ncomp, t.comp_lambda,
+                                                 t.comp_phi, ld, d0 + 1,
+                                                 di + 1);
+            int ra = lv_m0_near(&t, 3, osc_hz_of(&t)),
+                rl = lv_m0_near(&t, 4, lat);
+            if (ra < 0 || rl < 0)
+                rc = gm_err_set(e, GMSS_E_NUMERIC, "sample: resonant "
+                                "variant: no elastic LV + M0 mode");
+            else {
+                const gm_table *tb = &t.ref_lv_m0_dummy;
+                o->osc_hz = tb->data[(size_t)ra * tb->ncol + 1];
+                o->lat_hz = tb->data[(size_t)rl * tb->ncol + 1];
+                o->osc_amp = GM_SAMPLE_RESONANT_OSC;
+                o->lat_amp = GM_SAMPLE_RESONANT_LAT;
+            }
+        } else if (!rc) {
             int lr, sm;
             tuned_pair(&t, osc_hz_of(&t), &lr, &sm);
             if (lr < 0 || sm < 0)
@@ -1284,7 +1411,7 @@ static int variant_scales(const gm_sample_opts *o, double *fm, double *fk,
                                                    t.ref_lv_m0_dummy.ncol + 1];
                 double fs = freq_hz(t.sc_cant.lambda[sm]);
                 double c = (1 + GM_SAMPLE_TUNED_OFFSET) * fl / fs;
-                *fk = c * c; /* omega^2 scales with the stiffness */
+                v->fk = c * c; /* omega^2 scales with the stiffness */
             }
         }
     }
@@ -1418,14 +1545,22 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
     long nt = (long)ntd;
     if (!sample_variant_name(o->variant))
         return gm_err_set(e, GMSS_E_ARG, "sample_build: unknown variant %d "
-                          "(0 default, 1 heavy, 2 tuned)", o->variant);
-    double fm, fk;
-    int rc = variant_scales(o, &fm, &fk, e);
-    if (rc)
-        return rc;
+                          "(0 default, 1 heavy, 2 tuned, 3 offset, 4 "
+                          "inertia, 5 resonant)", o->variant);
     out->opts = *o;
+    variant_mods vm;
+    int rc = variant_setup(&out->opts, &vm, e);
+    if (rc) {
+        memset(out, 0, sizeof *out);
+        return rc;
+    }
     model_inputs(out);
-    scale_spacecraft(out, fm, fk);
+    scale_spacecraft(out, vm.fm, vm.fk);
+    if (vm.offset)
+        offset_spacecraft(out);
+    if (vm.fr != 1)
+        roll_spacecraft(out, vm.fr);
+    out->sc_roll_scale = vm.fr;
     rc = build_models(out, e);
     if (!rc)
         rc = build_composite(out, e);

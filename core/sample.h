@@ -63,16 +63,42 @@
  *            lands at (1 + GM_SAMPLE_TUNED_OFFSET) x the LV + M0 mode
  *            (M0 = the dummy's rigid mass) the thrust oscillation drives:
  *            among elastic LV + M0 modes whose interface |Psi_T1| is at
- *            least 10 % of the largest, the one nearest osc_hz. */
+ *            least 10 % of the largest, the one nearest osc_hz.
+ *   OFFSET   an asymmetric spacecraft: the +y antenna (grid 306) and its
+ *            boom GM_SAMPLE_OFFSET_FACTOR times heavier and stiffer (its
+ *            own frequency kept), which moves the centre of gravity about
+ *            0.7 m off the axis (issue 16).
+ *   INERTIA  every new-SC roll inertia (point masses' Ix, the tube's
+ *            rhoIx) and the tube's torsion stiffness GJ scaled by the same
+ *            factor, chosen so that the spacecraft's roll inertia about
+ *            the interface, M_ii(R1,R1), is GM_SAMPLE_INERTIA_RATIO times
+ *            the LV's, M_RR(R1,R1) (issue 16: a roll mode of such a
+ *            spacecraft was under-bounded by every rule).
+ *   RESONANT the event changes, not the spacecraft: the thrust and lateral
+ *            oscillations sit exactly on LV + M0 (M0 = the dummy's rigid
+ *            mass) modes: those nearest the default event's oscillation
+ *            frequencies among the modes whose interface T1 (thrust) / T2
+ *            (lateral) shape is at least 10 % of the largest, with
+ *            GM_SAMPLE_RESONANT_OSC / _LAT of the plateau, sustained over
+ *            the whole event (a forced resonance, not an impulse). */
 typedef enum gm_sample_variant {
     GM_SAMPLE_DEFAULT = 0,
     GM_SAMPLE_HEAVY = 1,
-    GM_SAMPLE_TUNED = 2
+    GM_SAMPLE_TUNED = 2,
+    GM_SAMPLE_OFFSET = 3,
+    GM_SAMPLE_INERTIA = 4,
+    GM_SAMPLE_RESONANT = 5
 } gm_sample_variant;
+#define GM_SAMPLE_NVARIANT 6
 #define GM_SAMPLE_HEAVY_MASS_RATIO 0.1
 #define GM_SAMPLE_TUNED_OFFSET 0.01
+#define GM_SAMPLE_OFFSET_FACTOR 20.0
+#define GM_SAMPLE_INERTIA_RATIO 10.0
+#define GM_SAMPLE_RESONANT_OSC 0.05
+#define GM_SAMPLE_RESONANT_LAT 0.02
 
-/* "default", "heavy", "tuned" (NULL for an unknown value). */
+/* "default", "heavy", "tuned", "offset", "inertia", "resonant" (NULL for
+ * an unknown value). */
 const char *sample_variant_name(int variant);
 /* The variant of a name (case-insensitive), -1 if unknown. */
 int sample_variant_parse(const char *name);
@@ -205,6 +231,8 @@ typedef struct gm_sample {
     /* ---- the variant (opts.variant) ------------------------------------ */
     double sc_mass_scale;     /* factor on every new-SC mass (1 default) */
     double sc_stiff_scale;    /* factor on every new-SC section stiffness */
+    double sc_roll_scale;     /* INERTIA: factor on the roll inertias and the
+                                 tube's GJ (1 otherwise) */
     double mass_ratio;        /* ||sc M_ii||_F / ||lv_Mrr||_F (every variant) */
     int tuned_sc_mode;        /* TUNED: 1-based SC mode placed (0 otherwise) */
     int tuned_lv_mode;        /* TUNED: 1-based row of ref_lv_m0_dummy */

@@ -783,10 +783,10 @@ static void test_variants(const gm_sample *s0)
               sample_variant_parse("heavier") == -1,
           "variant names parse");
     sample_opts_default(&o);
-    o.variant = 7;
+    o.variant = GM_SAMPLE_NVARIANT;
     gm_sample bad;
     CHECK(sample_build(&o, &bad, &e) == GMSS_E_ARG &&
-              strstr(e.msg, "variant 7"),
+              strstr(e.msg, "variant 6"),
           "unknown variant refused, named (%s)", e.msg);
 
     /* default: the mass ratio of the documented sample, for the doc */
@@ -911,6 +911,66 @@ static void test_variants(const gm_sample *s0)
           t.tuned_sc_mode, t.tuned_sc_hz, t.tuned_lv_hz);
     free(Ko); free(Mo); free(ls); free(ps); free(Ml); free(ll); free(pl);
     sample_free(&t);
+
+    /* offset, inertia (issue 16): the property each claims, from the
+       physical mass matrices (rigid_mass_direct), not the cantilever route */
+    gm_sample v;
+    sample_opts_default(&o);
+    o.variant = GM_SAMPLE_OFFSET;
+    rc = sample_build(&o, &v, &e);
+    CHECK(rc == 0, "offset variant builds (%s)", e.msg);
+    if (!rc) {
+        rigid_mass_direct(&v.newsc, (const double(*)[3])v.sc_xyz,
+                          v.iface_xyz, Mii);
+        /* M(T1,R3) = -m y_cg, M(T1,R2) = m z_cg about the interface */
+        double ycg = -Mii[0 + 6 * 5] / Mii[0], zcg = Mii[0 + 6 * 4] / Mii[0];
+        printf("# offset: spacecraft mass %.6g kg, centre of gravity y %.4g "
+               "m, z %.4g m off the axis\n", Mii[0], ycg, zcg);
+        CHECK(hypot(ycg, zcg) > 0.5 && fabs(v.sc_cant.M_ii[0] - Mii[0]) <=
+                                           1e-9 * Mii[0],
+              "offset: centre of gravity %.3g m off the axis (> 0.5 m), "
+              "M_ii(T1,T1) %.6g = direct %.6g", hypot(ycg, zcg),
+              v.sc_cant.M_ii[0], Mii[0]);
+        sample_free(&v);
+    }
+    sample_opts_default(&o);
+    o.variant = GM_SAMPLE_INERTIA;
+    rc = sample_build(&o, &v, &e);
+    CHECK(rc == 0, "inertia variant builds (%s)", e.msg);
+    if (!rc) {
+        rigid_mass_direct(&v.newsc, (const double(*)[3])v.sc_xyz,
+                          v.iface_xyz, Mii);
+        rigid_mass_direct(&v.lv, (const double(*)[3])lvx, v.iface_xyz, Mrr);
+        double q = Mii[3 + 6 * 3] / Mrr[3 + 6 * 3];
+        printf("# inertia: roll inertia about the interface: spacecraft "
+               "%.6g, LV %.6g kg m^2 (x %.6g); roll factor %.6g\n",
+               Mii[21], Mrr[21], q, v.sc_roll_scale);
+        CHECK(fabs(q / GM_SAMPLE_INERTIA_RATIO - 1) < 1e-9,
+              "inertia: spacecraft roll inertia %.6g = %.6g x the LV's",
+              Mii[21], q);
+        sample_free(&v);
+    }
+    sample_opts_default(&o);
+    o.variant = GM_SAMPLE_RESONANT;
+    rc = sample_build(&o, &v, &e);
+    CHECK(rc == 0, "resonant variant builds (%s)", e.msg);
+    if (!rc) {
+        /* the oscillations sit on LV + M0 frequencies of its own table */
+        const gm_table *tb = &v.ref_lv_m0_dummy;
+        int hit_a = 0, hit_l = 0;
+        for (int r = 0; r < tb->nrow; r++) {
+            double f = tb->data[(size_t)r * tb->ncol + 1];
+            hit_a |= fabs(f - v.opts.osc_hz) <= 1e-12 * f;
+            hit_l |= fabs(f - v.opts.lat_hz) <= 1e-12 * f;
+        }
+        printf("# resonant: thrust oscillation %.3g of the plateau at %.6g "
+               "Hz, lateral %.3g at %.6g Hz\n", v.opts.osc_amp,
+               v.opts.osc_hz, v.opts.lat_amp, v.opts.lat_hz);
+        CHECK(hit_a && hit_l && v.opts.osc_amp == GM_SAMPLE_RESONANT_OSC,
+              "resonant: both oscillations on LV + M0 modes (%.6g, %.6g Hz)",
+              v.opts.osc_hz, v.opts.lat_hz);
+        sample_free(&v);
+    }
 }
 
 int main(void)

@@ -680,16 +680,17 @@ static int cmd_demo(int argc, char **argv)
         if (strcmp(argv[i], "--json") == 0)
             json = 1;
         else if (strcmp(argv[i], "--variant") == 0) {
+            static const char *const vn[] = {"default", "heavy", "tuned",
+                                             "offset", "inertia", "resonant"};
             const char *v = i + 1 < argc ? argv[++i] : "";
-            if (strcmp(v, "default") == 0)
-                variant = 0;
-            else if (strcmp(v, "heavy") == 0)
-                variant = 1;
-            else if (strcmp(v, "tuned") == 0)
-                variant = 2;
-            else
+            variant = -1;
+            for (int k = 0; k < (int)(sizeof vn / sizeof vn[0]); k++)
+                if (strcmp(v, vn[k]) == 0)
+                    variant = k;
+            if (variant < 0)
                 return usage_error("demo", "--variant '%s': use default, "
-                                   "heavy or tuned", v);
+                                   "heavy, tuned, offset, inertia or "
+                                   "resonant", v);
         }
         else if (strcmp(argv[i], "--verbose") == 0 || strcmp(argv[i], "-v") == 0)
             verbose = 1;
@@ -829,8 +830,8 @@ static const command commands_[] = {
      "component, grid displacement and (relative) acceleration: min, median,\n"
      "max, how many fall below 1, and the 20 worst items of each.\n",
      cmd_verify},
-    {"demo", "gmss demo [DIR] [--variant default|heavy|tuned] [--json] "
-             "[--verbose]",
+    {"demo", "gmss demo [DIR] [--variant default|heavy|tuned|offset|inertia|"
+             "resonant] [--json] [--verbose]",
      "Write the built-in sample problem (a launch vehicle stick model with a\n"
      "dummy and a new spacecraft, generated from physics) and its job file\n"
      "into DIR (default ./gmss-demo, created if absent), then run the job:\n"

@@ -174,7 +174,13 @@ typedef enum gmss_param {
         method §10 mass ratio ||M_ii||_F / ||M_RR||_F is 0.1 (frequencies
         unchanged); 2 = "tuned": its stiffnesses scaled so that its mode
         with the largest axial effective mass lies 1 % above the LV + M0
-        mode the thrust oscillation drives (doc/conservatism.md). */
+        mode the thrust oscillation drives (doc/conservatism.md);
+        3 = "offset": an asymmetric spacecraft (a 20x heavier, 20x stiffer
+        +y antenna, centre of gravity off the axis); 4 = "inertia": its
+        roll inertia 10x the launch vehicle's about the interface; 5 =
+        "resonant": the event's thrust and lateral oscillations exactly on
+        LV + M0 modes (those nearest the default event's oscillations),
+        sustained. */
     GMSS_PARAM_SAMPLE_VARIANT = 5,
 
     /** Reading: only this subcase (0 = all, the default). */
