@@ -1340,6 +1340,223 @@ static void test_robust_singular(void)
     }
 }
 
+/* ---- issue 15: truncated composite sets (campaign) ----------------------
+ * Stick models with composite AND dummy modes cut at the same frequency, as
+ * a delivery is: f_cut = k x the dummy's first cantilevered frequency,
+ * k = 2 .. 20 (10 cut-offs), M0 = 0 and M0 = the dummy's rigid mass.
+ * Reference: the direct eigen-solution of LV + M0 (stick_eigen).  Every
+ * recovered LV root (i-th recovered against i-th direct, both ascending:
+ * a spurious root kept or a true one dropped shifts the index and shows)
+ * whose frequency is below f_cut / 3 must be within 2 % of the direct
+ * one, or the recovery is refused (GMSS_E_NUMERIC) with a message naming
+ * roots by frequency. */
+typedef struct camp_model {
+    const char *name;
+    int dim, nl;          /* LV: 2 or 3-D, nodes over 0..30 m */
+    double eiy;           /* LV EIy / EIz (3-D: close bending pairs) */
+    double EI_d, rhoA_d, mt; /* dummy 6-node beam 30..33 m, tip mass */
+} camp_model;
+
+static int camp_beam(gm_stick *s, int dim, int nn, double x0, double x1,
+                     double EA, double EIz, double EIy, double rhoA)
+{
+    double x[64];
+    gm_beam_section sec[64];
+    gm_err e = {0};
+    for (int i = 0; i < nn; i++)
+        x[i] = x0 + (x1 - x0) * i / (nn - 1);
+    for (int i = 0; i < nn - 1; i++)
+        sec[i] = (gm_beam_section){.EA = EA, .EIz = EIz, .EIy = EIy,
+                                   .GJ = 0.75 * EIz, .rhoA = rhoA,
+                                   .rhoIx = 0.5 * rhoA};
+    return stick_beam_build(dim, nn, x, sec, s, &e);
+}
+
+typedef struct camp_data {
+    int ni, n, nd, nlv;
+    double *oc, *pic, *od, *mdi, Mii[36], *fdir[2]; /* fdir Hz, M0 0 / rigid */
+} camp_data;
+
+static void camp_free(camp_data *c)
+{
+    free(c->oc), free(c->pic), free(c->od), free(c->mdi);
+    free(c->fdir[0]), free(c->fdir[1]);
+    memset(c, 0, sizeof *c);
+}
+
+static int camp_build(const camp_model *cm, camp_data *c)
+{
+    gm_stick lv, dm, comp;
+    gm_cantilever cant;
+    gm_err e = {0};
+    memset(c, 0, sizeof *c);
+    memset(&cant, 0, sizeof cant);
+    int dim = cm->dim, ndn = dim == 2 ? 3 : 6, nd = 6;
+    if (camp_beam(&lv, dim, cm->nl, 0, 30, 5e9, 2e9, 2e9 * cm->eiy, 800) ||
+        camp_beam(&dm, dim, nd, 30, 33, 2e8, cm->EI_d,
+                  cm->EI_d * (dim == 3 ? 1.03 : 1), cm->rhoA_d))
+        return -1;
+    double j = cm->mt / 8;
+    stick_add_point_mass(&dm, nd - 1, cm->mt, dim == 3 ? j : 0,
+                         dim == 3 ? j : 0, j, &e);
+    stick_clear_node_mass(&dm, 0, &e);
+    const int idof[6] = {0, 1, 2, 3, 4, 5};
+    int ndo = dm.ndof - ndn, map[8], rc;
+    rc = stick_cantilever(&dm, ndn, idof, ndo, &cant, &e);
+    rc = rc ? rc : stick_attach(&lv, cm->nl - 1, &dm, 0, &comp, map, &e);
+    if (rc) {
+        stick_free(&lv), stick_free(&dm);
+        cantilever_free(&cant);
+        return -1;
+    }
+    int n = comp.ndof, nlv = lv.ndof;
+    c->ni = ndn, c->n = n, c->nd = ndo, c->nlv = nlv;
+    c->oc = malloc(sizeof(double) * n);
+    c->pic = malloc(sizeof(double) * ndn * n);
+    c->od = malloc(sizeof(double) * ndo);
+    c->mdi = malloc(sizeof(double) * ndo * ndn);
+    double *lam = malloc(sizeof(double) * n),
+           *phi = malloc(sizeof(double) * n * n);
+    rc = stick_eigen(n, comp.K, comp.M, lam, phi, &e);
+    for (int k = 0; !rc && k < n; k++) {
+        double w = sqrt(fmax(lam[k], 0));
+        c->oc[k] = w < GM_RECOVER_RIGID_OMEGA ? 0 : w;
+        for (int a = 0; a < ndn; a++)
+            c->pic[a + ndn * k] =
+                phi[(cm->nl - 1) * ndn + a + (size_t)n * k];
+    }
+    for (int d = 0; d < ndo; d++)
+        c->od[d] = sqrt(cant.lambda[d]);
+    memcpy(c->mdi, cant.m_di, sizeof(double) * ndo * ndn);
+    memcpy(c->Mii, cant.M_ii, sizeof(double) * ndn * ndn);
+    for (int pass = 0; !rc && pass < 2; pass++) {
+        gm_stick d;
+        rc = camp_beam(&d, dim, cm->nl, 0, 30, 5e9, 2e9, 2e9 * cm->eiy, 800);
+        if (!rc && pass)
+            rc = stick_add_node_mass(&d, cm->nl - 1, cant.M_ii, &e);
+        double *l2 = malloc(sizeof(double) * nlv),
+               *p2 = malloc(sizeof(double) * nlv * nlv);
+        rc = rc ? rc : stick_eigen(nlv, d.K, d.M, l2, p2, &e);
+        c->fdir[pass] = malloc(sizeof(double) * nlv);
+        for (int k = 0; k < nlv; k++)
+            c->fdir[pass][k] = HZ(sqrt(fmax(l2[k], 0)));
+        free(l2), free(p2);
+        stick_free(&d);
+    }
+    free(lam), free(phi);
+    stick_free(&lv), stick_free(&dm), stick_free(&comp);
+    cantilever_free(&cant);
+    return rc;
+}
+
+static void test_truncation_campaign(void)
+{
+    static const camp_model models[] = {
+        {"planar, light 805 kg dummy, fd1 4.63 Hz", 2, 41, 1, 4e6, 150, 400},
+        {"planar, heavy 5405 kg dummy, fd1 4.62 Hz (LV+M0 4.37)", 2, 41, 1,
+         4e7, 150, 5000},
+        {"planar, heavy 5405 kg dummy, fd1 12.66 Hz (LV+M0 12.52)", 2, 41,
+         1, 3e8, 150, 5000},
+        {"3-D, heavy 3405 kg dummy, fd1 5.93 Hz, LV pairs 0.25 % apart", 3,
+         31, 1.005, 4e7, 150, 3000},
+        {"3-D, light 120 kg dummy, fd1 24.5 Hz", 3, 31, 1.005, 2e7, 15, 80},
+        {"3-D, heavy 6405 kg dummy, fd1 7.32 Hz", 3, 31, 1.003, 1.2e8, 150,
+         6000},
+    };
+    static const double mult[] = {2, 3, 4, 5, 6, 8, 10, 12, 15, 20};
+    const int nmult = (int)(sizeof mult / sizeof mult[0]);
+    int n_acc = 0, n_acc_roots = 0, n_ref = 0, n_bad = 0, n_case = 0;
+    double worst_acc = 0;
+    printf("# truncation campaign: model | cut = k x fd1 | M0 | C, S_d | "
+           "outcome | roots below cut/3 | worst error there\n");
+    for (size_t mi = 0; mi < sizeof models / sizeof models[0]; mi++) {
+        camp_data c;
+        if (camp_build(&models[mi], &c)) {
+            CHECK(0, "campaign: build %s", models[mi].name);
+            camp_free(&c);
+            continue;
+        }
+        double fd1 = HZ(c.od[0]);
+        double *mdi = malloc(sizeof(double) * c.nd * c.ni);
+        for (int k = 0; k < nmult; k++)
+            for (int rig = 0; rig < 2; rig++) {
+                double fcut = mult[k] * fd1;
+                int C = 0, Sd = 0;
+                while (C < c.n && HZ(c.oc[C]) <= fcut)
+                    C++;
+                while (Sd < c.nd && HZ(c.od[Sd]) <= fcut)
+                    Sd++;
+                if (C >= c.n)
+                    continue;
+                for (int d = 0; d < Sd; d++)
+                    for (int a = 0; a < c.ni; a++)
+                        mdi[d + Sd * a] = c.mdi[d + c.nd * a];
+                gm_recover_input in = {.ni = c.ni, .C = C, .Sd = Sd,
+                                       .phi_ic = c.pic, .omega_c = c.oc,
+                                       .omega_d = c.od, .m_di = mdi,
+                                       .M_iid = c.Mii,
+                                       .M0 = rig ? c.Mii : NULL};
+                gm_recovery r;
+                gm_err e = {0};
+                int rc = recover_modes(&in, &r, &e);
+                n_case++;
+                const double *fd = c.fdir[rig];
+                double worst = 0;
+                int nb = 0, wl = -1;
+                if (rc == 0)
+                    for (int l = 0; l < r.L && l < c.nlv; l++) {
+                        double f = HZ(r.Omega[l]);
+                        if (fd[l] < 0.01 || fmin(f, fd[l]) >= fcut / 3)
+                            continue;
+                        nb++;
+                        double er = fabs(f / fd[l] - 1);
+                        if (er > worst)
+                            worst = er, wl = l;
+                    }
+                const char *out;
+                if (rc == 0 && worst <= 0.02) {
+                    out = "accepted";
+                    n_acc++;
+                    n_acc_roots += nb;
+                    worst_acc = fmax(worst_acc, worst);
+                } else if (rc == 0) {
+                    out = "WRONG";
+                    n_bad++;
+                } else {
+                    out = "refused";
+                    n_ref++;
+                }
+                printf("# %s | %.0f x %.3g = %.4g Hz | %s | %d, %d | %s | "
+                       "%d | %.2e", models[mi].name, mult[k], fd1, fcut,
+                       rig ? "rigid" : "0", C, Sd, out, nb, worst);
+                if (wl >= 0 && worst > 0.02)
+                    printf(" (mode %d: %.4f Hz, direct %.4f Hz)", wl + 1,
+                           HZ(r.Omega[wl]), fd[wl]);
+                printf("\n");
+                if (rc)
+                    printf("#   refused: %.300s\n", e.msg);
+                CHECK(rc == 0 ? worst <= 0.02
+                              : rc == GMSS_E_NUMERIC && strstr(e.msg, "Hz"),
+                      "campaign %s, cut %.4g Hz, M0 %s: %s (worst %.2e "
+                      "below cut/3)", models[mi].name, fcut,
+                      rig ? "rigid" : "0", rc == 0 ? "every root below "
+                      "cut/3 within 2 % of the direct LV + M0 solution"
+                      : "refused naming roots by frequency", worst);
+                recover_free(&r);
+            }
+        free(mdi);
+        camp_free(&c);
+    }
+    printf("# truncation campaign: %d recoveries: %d accepted (%d roots "
+           "below cut/3, worst %.2e), %d refused, %d wrong\n", n_case, n_acc,
+           n_acc_roots, worst_acc, n_ref, n_bad);
+    CHECK(n_bad == 0, "campaign: no recovery accepted with a root below "
+          "cut/3 more than 2 %% off (%d)", n_bad);
+    CHECK(n_acc_roots >= 100, "campaign: the accepted recoveries cover %d "
+          "roots below cut/3 (>= 100: the check is not passed by refusing)",
+          n_acc_roots);
+}
+
 int main(void)
 {
     test_sdof();
@@ -1353,5 +1570,6 @@ int main(void)
     test_robust_unsorted();
     test_robust_wd_equal();
     test_robust_singular();
+    test_truncation_campaign();
     return check_done();
 }
