@@ -48,6 +48,15 @@ void dgemv_(const char *trans, const gm_lapack_int *m, const gm_lapack_int *n,
  * sqrt(eps) at worst; the axisymmetric test model shows 2e-15. */
 #define RECOVER_SPLIT_RTOL 1.5e-8
 
+/* A composite mode whose (m_d phi_ic)^2 is below this fraction of the
+ * largest is no pole of m_d H_c m_d^T (recover_zeta): the interface
+ * participation of a mode with no interface motion is rounding (1e-16). */
+#define RECOVER_ZETA_RESID 1e-24
+
+/* A dummy mode's m_d adds a direction to the span the residual-flexibility
+ * fit determines when it is independent of the others to this fraction. */
+#define RECOVER_SPAN_RTOL 1e-6
+
 static double *dup_array(const double *a, size_t n)
 {
     double *p = gm_calloc_array(n ? n : 1, sizeof *p);
@@ -299,14 +308,90 @@ size_t recover_root_table(const gm_recovery *r, char *buf, size_t n)
     return used;
 }
 
-/* Classification of method.md §2 on r->root (sorted by Re lambda). */
-static void classify_roots(gm_recovery *r)
+/* Anti-resonance of dummy mode d (recover.h): zero of
+ * h(lambda) = sum_c (m_d phi_ic)^2 / (omega_c^2 - lambda), increasing
+ * between consecutive poles, in the pole interval around omega_d^2. */
+double recover_zeta(const gm_recover_input *in, int d)
 {
-    int N = r->nroot;
+    int C = in->C, ni = in->ni, Sd = in->Sd;
+    double L = in->omega_d[d] * in->omega_d[d], amax = 0;
+    for (int c = 0; c < C; c++) {
+        double s = 0;
+        for (int a = 0; a < ni; a++)
+            s += in->m_di[d + (size_t)Sd * a] * in->phi_ic[a + (size_t)ni * c];
+        amax = fmax(amax, s * s);
+    }
+    if (amax == 0)
+        return L;
+    double lo = -INFINITY, hi = INFINITY;
+    for (int c = 0; c < C; c++) {
+        double s = 0;
+        for (int a = 0; a < ni; a++)
+            s += in->m_di[d + (size_t)Sd * a] * in->phi_ic[a + (size_t)ni * c];
+        if (s * s <= RECOVER_ZETA_RESID * amax)
+            continue; /* no residue: not a pole of h */
+        double p = in->omega_c[c] * in->omega_c[c];
+        if (p == L)
+            return L; /* a composite mode exactly at omega_d: h has a pole,
+                         not a zero, there; no measure of the violation */
+        if (p < L)
+            lo = fmax(lo, p);
+        else
+            hi = fmin(hi, p);
+    }
+    if (!isfinite(lo) || !isfinite(hi))
+        return INFINITY; /* h has one sign beyond the outermost pole */
+    double x0 = lo, x1 = hi;
+    for (int it = 0; it < 200 && x1 - x0 > 1e-15 * fmax(fabs(x1), 1e-300);
+         it++) {
+        double xm = 0.5 * (x0 + x1), h = 0;
+        if (xm <= x0 || xm >= x1)
+            break;
+        for (int c = 0; c < C; c++) {
+            double s = 0;
+            for (int a = 0; a < ni; a++)
+                s += in->m_di[d + (size_t)Sd * a] *
+                     in->phi_ic[a + (size_t)ni * c];
+            if (s * s <= RECOVER_ZETA_RESID * amax)
+                continue;
+            h += s * s / (in->omega_c[c] * in->omega_c[c] - xm);
+        }
+        if (h < 0)
+            x0 = xm;
+        else
+            x1 = xm;
+    }
+    return 0.5 * (x0 + x1);
+}
+
+/* Classification (recover.h, steps 1-3) on r->root (sorted by Re lambda).
+ * att[k * Sd + d]: attachment of sorted root k to dummy mode d; zeta[d]
+ * the anti-resonances (rad/s)^2.  Returns the number of negative-type
+ * units found (S_d when the classification could be made), or -1 when a
+ * unit found no g > 0 partner. */
+static int classify_roots(gm_recovery *r, const double *att,
+                          const double *zeta, int *unit_a, int *unit_b,
+                          int *unit_d)
+{
+    int N = r->nroot, Sd = r->Sd, nunit = 0;
     gm_root *rt = r->root;
     for (int k = 0; k < N; k++) {
         rt[k].partner = -1;
         rt[k].lv_index = -1;
+        rt[k].dummy = -1;
+        rt[k].margin = NAN;
+        rt[k].trunc_est = NAN;
+        rt[k].problem = 0;
+        rt[k].trusted = rt[k].freq_hz < r->f_trust_hz;
+        rt[k].attach = 0;
+        rt[k].attach_d = -1;
+        for (int d = 0; d < Sd; d++)
+            if (att[(size_t)k * Sd + d] > rt[k].attach) {
+                rt[k].attach = att[(size_t)k * Sd + d];
+                rt[k].attach_d = d;
+            }
+        rt[k].zeta_hz = rt[k].attach_d >= 0
+                            ? sqrt(zeta[rt[k].attach_d]) / TWO_PI : NAN;
         if (rt[k].lambda_im != 0) {
             rt[k].cls = GM_ROOT_COMPLEX;
             snprintf(rt[k].reason, sizeof rt[k].reason, "complex pair");
@@ -315,15 +400,35 @@ static void classify_roots(gm_recovery *r)
             rt[k].reason[0] = '\0';
         }
     }
-    /* null-mass roots: |g| < tol, in twins.  A dummy root is a double root
-     * of the pencil; rounding splits it into two real roots beside the same
-     * omega_d with |g| ~ 0 (of opposite signs in every case seen).  Pair
-     * such roots with each other, closest first, both beside the same dummy
-     * mode.  A lone |g| < tol root is left to the g-sign pairing below: an
-     * LV root very close to a dummy root has a small g too (its dummy
-     * coordinates grow like 1/(lambda - omega_d^2)), e.g. g = 9e-6 at a
-     * relative distance 6e-6 from a dummy root at 3178.6 Hz in the N = 600
-     * benchmark pencil. */
+    /* 1. units: complex pairs */
+    for (int k = 0; k < N; k++)
+        if (rt[k].cls == GM_ROOT_COMPLEX && rt[k].partner < 0) {
+            /* the conjugate: dggev's two betas of a pair may differ in
+             * the last bits, so the nearest conjugate, not an equal one */
+            int j = N;
+            double best = INFINITY,
+                   mod = hypot(rt[k].lambda_re, rt[k].lambda_im);
+            for (int q = k + 1; q < N; q++) {
+                if (rt[q].cls != GM_ROOT_COMPLEX || rt[q].partner >= 0)
+                    continue;
+                double dd = hypot(rt[q].lambda_re - rt[k].lambda_re,
+                                  rt[q].lambda_im + rt[k].lambda_im);
+                if (dd < best && dd <= RECOVER_CLUSTER_RTOL * mod) {
+                    best = dd;
+                    j = q;
+                }
+            }
+            if (j < N) {
+                rt[k].partner = j;
+                rt[j].partner = k;
+            }
+            unit_a[nunit] = k;
+            unit_b[nunit++] = j < N ? j : -1;
+        }
+    /* null-mass twins: |g| < tol, two beside the same dummy frequency,
+     * closest first (a dummy double root split by rounding; a lone
+     * |g| < tol root is an LV root very close to a dummy root, e.g.
+     * g = 9e-6 at 6e-6 from one at 3178.6 Hz in the N = 600 benchmark) */
     for (;;) {
         int bi = -1, bj = -1;
         double best = INFINITY;
@@ -335,13 +440,13 @@ static void classify_roots(gm_recovery *r)
                     fabs(rt[j].g) >= GM_RECOVER_G_TOL ||
                     rt[j].nearest_d != rt[k].nearest_d)
                     continue;
-                double d = fabs(rt[k].freq_hz - rt[j].freq_hz);
-                if (d < best) {
-                    best = d;
+                double dd = fabs(rt[k].freq_hz - rt[j].freq_hz);
+                if (dd < best) {
+                    best = dd;
                     bi = k;
                     bj = j;
                 }
-                break; /* sorted: the first candidate is the closest */
+                break;
             }
         }
         if (bi < 0)
@@ -349,72 +454,303 @@ static void classify_roots(gm_recovery *r)
         rt[bi].cls = rt[bj].cls = GM_ROOT_NULLMASS;
         rt[bi].partner = bj;
         rt[bj].partner = bi;
-        snprintf(rt[bi].reason, sizeof rt[bi].reason, "|g| < %g, twin %d",
-                 GM_RECOVER_G_TOL, bj);
-        snprintf(rt[bj].reason, sizeof rt[bj].reason, "|g| < %g, twin %d",
-                 GM_RECOVER_G_TOL, bi);
+        unit_a[nunit] = bi;
+        unit_b[nunit++] = bj;
     }
-    /* link the two halves of every complex pair */
-    for (int k = 0; k < N; k++)
-        if (rt[k].cls == GM_ROOT_COMPLEX && rt[k].partner < 0)
-            for (int j = k + 1; j < N; j++)
-                if (rt[j].cls == GM_ROOT_COMPLEX && rt[j].partner < 0 &&
-                    rt[j].lambda_re == rt[k].lambda_re &&
-                    rt[j].lambda_im == -rt[k].lambda_im) {
-                    rt[k].partner = j;
-                    rt[j].partner = k;
-                    break;
-                }
-    /* pair g < 0 roots with the nearest unassigned g > 0 root, globally
-     * closest pair first (independent of the order the roots come in) */
-    for (;;) {
-        int bi = -1, bj = -1;
-        double best = INFINITY;
-        for (int k = 0; k < N; k++) {
-            if (rt[k].cls != GM_ROOT_LV || rt[k].g >= 0 || rt[k].partner >= 0)
-                continue;
-            /* roots are sorted, so scan outward and stop at the first hit
-             * on each side */
-            for (int j = k - 1; j >= 0; j--)
-                if (rt[j].cls == GM_ROOT_LV && rt[j].g > 0 &&
-                    rt[j].partner < 0) {
-                    double d = fabs(rt[k].freq_hz - rt[j].freq_hz);
-                    if (d < best) {
-                        best = d;
-                        bi = k;
-                        bj = j;
-                    }
-                    break;
-                }
-            for (int j = k + 1; j < N; j++)
-                if (rt[j].cls == GM_ROOT_LV && rt[j].g > 0 &&
-                    rt[j].partner < 0) {
-                    double d = fabs(rt[k].freq_hz - rt[j].freq_hz);
-                    if (d < best) {
-                        best = d;
-                        bi = k;
-                        bj = j;
-                    }
-                    break;
-                }
-        }
-        if (bi < 0)
-            break;
-        rt[bi].partner = bj;
-        rt[bj].partner = bi;
-        rt[bi].cls = rt[bj].cls = GM_ROOT_PAIRED;
-        snprintf(rt[bi].reason, sizeof rt[bi].reason, "g<0, pair of %d", bj);
-        snprintf(rt[bj].reason, sizeof rt[bj].reason, "pair of g<0 root %d",
-                 bi);
-    }
-    /* a g < 0 root left unpaired stays non-LV: mark it so the count fails
-     * loudly instead of passing a negative-mass "mode" on */
+    /* lone negative-mass roots */
     for (int k = 0; k < N; k++)
         if (rt[k].cls == GM_ROOT_LV && rt[k].g < 0) {
             rt[k].cls = GM_ROOT_PAIRED;
-            snprintf(rt[k].reason, sizeof rt[k].reason,
-                     "g<0, no g>0 root left");
+            snprintf(rt[k].reason, sizeof rt[k].reason, "g<0, unassigned");
+            unit_a[nunit] = k;
+            unit_b[nunit++] = -1;
         }
+    if (nunit != Sd)
+        return nunit;
+    /* 2. each unit to a dummy mode, one unit per mode, nearest first
+     * (relative distance of Re lambda to omega_d^2; of the unit's nearer
+     * root for twins).  The attachment is not used here: at a dummy double
+     * root (every composite mode kept) the eigenvectors of the pair are an
+     * arbitrary basis and |v_d|^2 / |v^T Mt v| of any mode can be large. */
+    for (int u = 0; u < nunit; u++)
+        unit_d[u] = -1;
+    for (int step = 0; step < nunit; step++) {
+        int bu = -1, bd = -1;
+        double best = INFINITY;
+        for (int u = 0; u < nunit; u++) {
+            if (unit_d[u] >= 0)
+                continue;
+            for (int d = 0; d < Sd; d++) {
+                int taken = 0;
+                for (int v = 0; v < nunit && !taken; v++)
+                    taken = unit_d[v] == d;
+                if (taken)
+                    continue;
+                double w2 = r->omega_d[d] * r->omega_d[d];
+                double c = fabs(rt[unit_a[u]].lambda_re - w2) / w2;
+                if (unit_b[u] >= 0)
+                    c = fmin(c, fabs(rt[unit_b[u]].lambda_re - w2) / w2);
+                if (c < best) {
+                    best = c;
+                    bu = u;
+                    bd = d;
+                }
+            }
+        }
+        unit_d[bu] = bd;
+        rt[unit_a[bu]].dummy = bd;
+        if (unit_b[bu] >= 0)
+            rt[unit_b[bu]].dummy = bd;
+    }
+    for (int u = 0; u < nunit; u++) {
+        int a = unit_a[u], b = unit_b[u], d = unit_d[u];
+        double fd = r->omega_d[d] / TWO_PI;
+        if (rt[a].cls == GM_ROOT_COMPLEX) {
+            for (int k = 0; k < 2; k++) {
+                int q = k ? b : a;
+                if (q < 0)
+                    continue;
+                snprintf(rt[q].reason, sizeof rt[q].reason,
+                         "complex pair, dummy %d (%.5g Hz)", d + 1, fd);
+                if (rt[q].trusted &&
+                    fabs(rt[q].freq_hz - fd) > GM_RECOVER_CX_RTOL * fd) {
+                    rt[q].problem = 1;
+                    snprintf(rt[q].reason, sizeof rt[q].reason,
+                             "complex, %.0f%% from dummy %d: LV?",
+                             100 * fabs(rt[q].freq_hz / fd - 1), d + 1);
+                }
+            }
+        } else if (rt[a].cls == GM_ROOT_NULLMASS) {
+            snprintf(rt[a].reason, sizeof rt[a].reason, "|g| < %g, twin %d, "
+                     "dummy %d", GM_RECOVER_G_TOL, b, d + 1);
+            snprintf(rt[b].reason, sizeof rt[b].reason, "|g| < %g, twin %d, "
+                     "dummy %d", GM_RECOVER_G_TOL, a, d + 1);
+        }
+    }
+    /* 3. partners of the lone g < 0 roots: the g > 0 real root nearest
+     * zeta_d, the unit with the nearest partner (relative) first */
+    for (;;) {
+        int bu = -1, bk = -1, bk2 = -1;
+        double best = INFINITY, best2 = INFINITY;
+        for (int u = 0; u < nunit; u++) {
+            if (rt[unit_a[u]].cls != GM_ROOT_PAIRED ||
+                rt[unit_a[u]].partner >= 0)
+                continue;
+            int d = unit_d[u];
+            double ref = isfinite(zeta[d]) ? zeta[d]
+                                           : r->omega_d[d] * r->omega_d[d];
+            double d1 = INFINITY, d2 = INFINITY;
+            int k1 = -1, k2 = -1;
+            for (int k = 0; k < N; k++) {
+                if (rt[k].cls != GM_ROOT_LV || !(rt[k].g > 0))
+                    continue;
+                double dist = fabs(rt[k].lambda_re - ref) / ref;
+                if (dist < d1) {
+                    d2 = d1, k2 = k1;
+                    d1 = dist, k1 = k;
+                } else if (dist < d2) {
+                    d2 = dist, k2 = k;
+                }
+            }
+            if (k1 < 0)
+                return -1;
+            if (d1 < best) {
+                best = d1, best2 = d2;
+                bu = u, bk = k1, bk2 = k2;
+            }
+        }
+        if (bu < 0)
+            break;
+        int a = unit_a[bu], d = unit_d[bu];
+        rt[a].partner = bk;
+        rt[bk].partner = a;
+        rt[bk].cls = GM_ROOT_PAIRED;
+        rt[bk].dummy = d;
+        rt[bk].margin = best > 0 ? best2 / best : INFINITY;
+        snprintf(rt[a].reason, sizeof rt[a].reason, "g<0, dummy %d, pair of "
+                 "%d", d + 1, bk);
+        snprintf(rt[bk].reason, sizeof rt[bk].reason, "nearest zeta_%d, pair "
+                 "of %d", d + 1, a);
+        double fdd = r->omega_d[d] / TWO_PI;
+        for (int h = 0; h < 2; h++) {
+            int q = h ? bk : a;
+            if (rt[q].trusted &&
+                fabs(rt[q].freq_hz - fdd) > GM_RECOVER_CX_RTOL * fdd) {
+                rt[q].problem = 1;
+                snprintf(rt[q].reason, sizeof rt[q].reason, "spurious? "
+                         "%.0f%% from dummy %d: LV?",
+                         100 * fabs(rt[q].freq_hz / fdd - 1), d + 1);
+            }
+        }
+        if (!(rt[bk].margin >= GM_RECOVER_MARGIN) &&
+            (rt[bk].trusted || (bk2 >= 0 && rt[bk2].trusted))) {
+            rt[bk].problem = 1;
+            snprintf(rt[bk].reason, sizeof rt[bk].reason, "ambiguous: "
+                     "zeta_%d partner, margin %.2g vs %d", d + 1,
+                     rt[bk].margin, bk2);
+            if (bk2 >= 0) {
+                rt[bk2].problem = 1;
+                snprintf(rt[bk2].reason, sizeof rt[bk2].reason,
+                         "ambiguous: zeta_%d partner? (%d)", d + 1, bk);
+            }
+        }
+    }
+    return nunit;
+}
+
+/* Step 4: truncation error estimate of every LV root (recover.h).  R, the
+ * composite's missing interface residual flexibility, is fitted to
+ * (H_c(omega_d^2) + R) m_d^T = 0 over the dummy modes below half the top
+ * composite frequency (least squares, minimum norm, projected on PSD);
+ * the interface directions those m_d do not span get the flexibility of
+ * the kept composite modes above half the top frequency.  Then
+ * trunc_est = |lambda^2 f^T R f / (v^T Mt v)| / (2 lambda). */
+static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
+                           const double *VR, const double *MVR,
+                           const int *col, gm_err *e)
+{
+    int ni = in->ni, C = in->C, Sd = in->Sd, N = C + Sd, nu = ni * (ni + 1) / 2;
+    double wmax = 0;
+    for (int c = 0; c < C; c++)
+        wmax = fmax(wmax, in->omega_c[c]);
+    double AtA[21 * 21] = {0}, Atb[21] = {0}, R[36] = {0}, B[36];
+    int nb = 0;
+    for (int d = 0; d < Sd; d++) {
+        double L = in->omega_d[d] * in->omega_d[d], md[6], rhs[6] = {0};
+        if (!(in->omega_d[d] <= wmax / 2))
+            continue;
+        int skip = 0;
+        for (int a = 0; a < ni; a++)
+            md[a] = in->m_di[d + (size_t)Sd * a];
+        for (int c = 0; c < C && !skip; c++) {
+            double den = in->omega_c[c] * in->omega_c[c] - L, s = 0;
+            if (den == 0) {
+                skip = 1;
+                break;
+            }
+            for (int a = 0; a < ni; a++)
+                s += in->phi_ic[a + (size_t)ni * c] * md[a];
+            for (int a = 0; a < ni; a++)
+                rhs[a] -= in->phi_ic[a + (size_t)ni * c] * s / den;
+        }
+        if (skip)
+            continue;
+        for (int a = 0; a < ni; a++) {
+            double row[21];
+            for (int p = 0, j = 0; p < ni; p++)
+                for (int q = p; q < ni; q++, j++)
+                    row[j] = (p == a ? md[q] : 0) +
+                             (q == a && p != q ? md[p] : 0);
+            for (int i = 0; i < nu; i++) {
+                Atb[i] += row[i] * rhs[a];
+                for (int j = 0; j < nu; j++)
+                    AtA[i + nu * j] += row[i] * row[j];
+            }
+        }
+        /* orthonormal basis of span{m_d}: modified Gram-Schmidt */
+        double nrm0 = sqrt(dot(ni, md, md));
+        for (int b = 0; b < nb; b++) {
+            double c = dot(ni, md, B + ni * b);
+            for (int a = 0; a < ni; a++)
+                md[a] -= c * B[a + ni * b];
+        }
+        double nrm = sqrt(dot(ni, md, md));
+        if (nb < ni && nrm > RECOVER_SPAN_RTOL * nrm0) {
+            for (int a = 0; a < ni; a++)
+                B[a + ni * nb] = md[a] / nrm;
+            nb++;
+        }
+    }
+    /* minimum-norm least squares through the eigen-decomposition of AtA */
+    gm_lapack_int n_ = nu, lw = 64 * 21, info = 0;
+    double ev[21], wk[64 * 21], x[21] = {0};
+    dsyev_("V", "L", &n_, AtA, &n_, ev, wk, &lw, &info, 1, 1);
+    if (info)
+        return gm_err_set(e, GMSS_E_NUMERIC, "recover: residual flexibility "
+                          "fit: dsyev info %d", (int)info);
+    for (int k = 0; k < nu; k++) {
+        if (!(ev[k] > 1e-12 * ev[nu - 1]))
+            continue;
+        double c = dot(nu, AtA + nu * k, Atb) / ev[k];
+        for (int i = 0; i < nu; i++)
+            x[i] += c * AtA[i + nu * k];
+    }
+    for (int p = 0, j = 0; p < ni; p++)
+        for (int q = p; q < ni; q++, j++)
+            R[p + ni * q] = R[q + ni * p] = x[j];
+    /* positive semi-definite part (a flexibility) */
+    n_ = ni;
+    dsyev_("V", "L", &n_, R, &n_, ev, wk, &lw, &info, 1, 1);
+    if (info)
+        return gm_err_set(e, GMSS_E_NUMERIC, "recover: residual flexibility "
+                          "fit: dsyev info %d", (int)info);
+    double Rp[36] = {0}, Rb[36] = {0};
+    for (int k = 0; k < ni; k++)
+        for (int a = 0; a < ni; a++)
+            for (int b = 0; b < ni; b++)
+                Rp[a + ni * b] += fmax(ev[k], 0) * R[a + ni * k] *
+                                  R[b + ni * k];
+    /* directions no m_d spans: the top half-band of the kept modes,
+     * projected by Q = I - B B^T */
+    for (int c = 0; c < C; c++) {
+        if (!(in->omega_c[c] > wmax / 2))
+            continue;
+        double w2 = in->omega_c[c] * in->omega_c[c], q[6];
+        for (int a = 0; a < ni; a++)
+            q[a] = in->phi_ic[a + (size_t)ni * c];
+        for (int b = 0; b < nb; b++) {
+            double s = dot(ni, q, B + ni * b);
+            for (int a = 0; a < ni; a++)
+                q[a] -= s * B[a + ni * b];
+        }
+        for (int a = 0; a < ni; a++)
+            for (int b = 0; b < ni; b++)
+                Rb[a + ni * b] += q[a] * q[b] / w2;
+    }
+    for (int k = 0; k < ni * ni; k++)
+        Rp[k] += Rb[k];
+    double dM[36];
+    for (int k = 0; k < ni * ni; k++)
+        dM[k] = in->M_iid[k] - (in->M0 ? in->M0[k] : 0);
+    r->trunc_est_max = 0;
+    r->n_untrusted_flag = 0;
+    for (int k = 0; k < r->nroot; k++) {
+        gm_root *p = &r->root[k];
+        if (p->cls != GM_ROOT_LV || col[k] < 0)
+            continue;
+        double lam = p->lambda_re;
+        if (!(lam > GM_RECOVER_RIGID_OMEGA * GM_RECOVER_RIGID_OMEGA)) {
+            p->trunc_est = 0;
+            continue;
+        }
+        const double *v = VR + (size_t)N * col[k];
+        double g = dot(N, v, MVR + (size_t)N * col[k]), u[6], f[6];
+        for (int a = 0; a < ni; a++) {
+            u[a] = 0;
+            for (int c = 0; c < C; c++)
+                u[a] += in->phi_ic[a + (size_t)ni * c] * v[c];
+        }
+        for (int a = 0; a < ni; a++) {
+            f[a] = 0;
+            for (int b = 0; b < ni; b++)
+                f[a] += dM[a + ni * b] * u[b];
+            for (int d = 0; d < Sd; d++)
+                f[a] += in->m_di[d + (size_t)Sd * a] * v[C + d];
+        }
+        double fRf = 0;
+        for (int a = 0; a < ni; a++)
+            for (int b = 0; b < ni; b++)
+                fRf += f[a] * Rp[a + ni * b] * f[b];
+        p->trunc_est = fabs(lam * lam * fRf / g) / (2 * lam);
+        if (p->trusted) {
+            r->trunc_est_max = fmax(r->trunc_est_max, p->trunc_est);
+            if (p->trunc_est > GM_RECOVER_TRUNC_TOL)
+                p->problem = 1;
+        } else if (p->trunc_est > GM_RECOVER_TRUNC_TOL) {
+            r->n_untrusted_flag++;
+        }
+    }
+    return GMSS_OK;
 }
 
 int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
@@ -450,7 +786,9 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
     double *ai = gm_calloc_array((size_t)N, sizeof(double));
     double *be = gm_calloc_array((size_t)N, sizeof(double));
     int *col = gm_calloc_array((size_t)N, sizeof(int));
-    double *work = NULL, *MV = NULL;
+    double *work = NULL, *MV = NULL, *attc = NULL, *atts = NULL,
+           *zeta = NULL;
+    int *units = NULL;
     if (!out->Mt || !out->Kt || !out->phi_ic || !out->omega_c ||
         !out->omega_d || !out->m_di || !out->M_iid || !out->M0 ||
         !out->root || !A || !B || !VR || !ar || !ai || !be || !col) {
@@ -530,6 +868,33 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
         }
         j++;
     }
+    /* attachment of every root to every dummy mode, |v_d|^2 / |v^T Mt v|
+     * (unconjugated for complex roots: the first-order sensitivity
+     * |d lambda / d omega_d^2| of a root of the symmetric pencil) */
+    attc = gm_calloc_array((size_t)N * (Sd ? Sd : 1), sizeof(double));
+    atts = gm_calloc_array((size_t)N * (Sd ? Sd : 1), sizeof(double));
+    zeta = gm_calloc_array((size_t)(Sd ? Sd : 1), sizeof(double));
+    units = gm_calloc_array(3 * (size_t)N + 3, sizeof(int));
+    if (!attc || !atts || !zeta || !units) {
+        rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)", N);
+        goto done;
+    }
+    for (int j = 0; j < N; j++) {
+        int cx = ai[j] != 0, j0 = ai[j] > 0 ? j : j - 1;
+        const double *re = VR + (size_t)N * (cx ? j0 : j);
+        const double *Mre = MVR + (size_t)N * (cx ? j0 : j);
+        double gu = dot(N, re, Mre);
+        if (cx) {
+            const double *im = re + N, *Mim = Mre + N;
+            gu = hypot(gu - dot(N, im, Mim), 2 * dot(N, re, Mim));
+        }
+        for (int d = 0; d < Sd; d++) {
+            double vd2 = re[C + d] * re[C + d];
+            if (cx)
+                vd2 += re[N + C + d] * re[N + C + d];
+            attc[(size_t)j * Sd + d] = gu > 0 ? vd2 / fabs(gu) : INFINITY;
+        }
+    }
     /* roots, their signed generalised masses g = v^T Mt v / v^T v */
     for (int j = 0; j < N; j++) {
         gm_root *p = &out->root[j];
@@ -576,21 +941,76 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
     for (int k = 0; k < N; k++) {
         int j = out->root[k].partner;
         col[k] = ai[j] == 0 ? j : -1; /* reuse: dggev column of root k */
+        memcpy(atts + (size_t)k * Sd, attc + (size_t)j * Sd,
+               (size_t)Sd * sizeof(double));
     }
-    classify_roots(out);
+    double wcmax = 0;
+    for (int c = 0; c < C; c++)
+        wcmax = fmax(wcmax, in->omega_c[c]);
+    out->f_trust_hz = GM_RECOVER_TRUST_FRAC * wcmax / TWO_PI;
+    for (int d = 0; d < Sd; d++)
+        zeta[d] = recover_zeta(in, d);
+    int nunit = classify_roots(out, atts, zeta, units, units + N,
+                               units + 2 * N);
     int L = 0;
     for (int k = 0; k < N; k++)
         if (out->root[k].cls == GM_ROOT_LV)
             L++;
-    if (L != C - Sd) {
-        char tab[700];
+    if (nunit != Sd || L != C - Sd) {
+        char tab[600];
         recover_root_table(out, tab, sizeof tab);
-        rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: %d LV roots classified, "
-                        "expected C - S_d = %d - %d = %d (rcond(Mtilde) "
-                        "%.3g); full root table in the diagnostics "
-                        "(recover_root_table). Start: %s", L, C, Sd, C - Sd,
-                        rcond, tab);
+        rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: %d negative-type roots "
+                        "(complex pairs, null-mass twins, g < 0), expected "
+                        "S_d = %d (one per dummy mode); %d LV roots, "
+                        "expected C - S_d = %d (rcond(Mtilde) %.3g): the "
+                        "roots cannot be classified; full root table in the "
+                        "diagnostics (recover_root_table). Start: %s",
+                        nunit < 0 ? -1 : nunit, Sd, L, C - Sd, rcond, tab);
         goto done;
+    }
+    rc = trunc_estimates(in, out, VR, MVR, col, e);
+    if (rc)
+        goto done;
+    {
+        /* step 5: refuse, naming every root below f_trust that is not
+         * classified with confidence or not accurate enough */
+        char list[GM_ERR_MSG_MAX];
+        size_t used = 0;
+        int nprob = 0;
+        list[0] = '\0';
+        for (int k = 0; k < N; k++) {
+            const gm_root *p = &out->root[k];
+            if (!p->problem)
+                continue;
+            nprob++;
+            if (used + 120 < sizeof list) {
+                int m = p->cls == GM_ROOT_LV &&
+                                strncmp(p->reason, "ambiguous", 9) != 0
+                            ? snprintf(list + used, sizeof list - used,
+                                       "%sroot %d %.5g Hz (LV, estimated "
+                                       "truncation error %.2g %%)",
+                                       nprob > 1 ? "; " : "", k,
+                                       p->freq_hz, 100 * p->trunc_est)
+                            : snprintf(list + used, sizeof list - used,
+                                       "%sroot %d %.5g Hz (%s)",
+                                       nprob > 1 ? "; " : "", k, p->freq_hz,
+                                       p->reason);
+                if (m > 0)
+                    used += (size_t)m;
+            }
+        }
+        if (nprob) {
+            rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: %d root(s) below "
+                            "f_trust = %.4g Hz (1/3 of the top composite "
+                            "frequency) cannot be recovered with confidence "
+                            "from the composite modes kept (truncation error "
+                            "estimate above %.3g %%, an ambiguous spurious "
+                            "pair, or an LV root made complex); keep more "
+                            "composite modes, or see the root table: %s",
+                            nprob, out->f_trust_hz,
+                            100 * GM_RECOVER_TRUNC_TOL, list);
+            goto done;
+        }
     }
     out->L = L;
     out->Omega = gm_calloc_array((size_t)L + 1, sizeof(double));
@@ -713,16 +1133,23 @@ done:
     free(col);
     free(work);
     free(MV);
+    free(attc);
+    free(atts);
+    free(zeta);
+    free(units);
     if (rc) {
         /* keep the root table for the diagnostics, drop the rest */
         gm_root *root = out->root;
         int nroot = out->nroot;
-        double rcond_Mt = out->rcond_Mt;
+        double rcond_Mt = out->rcond_Mt, ft = out->f_trust_hz,
+               tm = out->trunc_est_max;
         out->root = NULL;
         recover_free(out);
         out->root = root;
         out->nroot = nroot;
         out->rcond_Mt = rcond_Mt;
+        out->f_trust_hz = ft;
+        out->trunc_est_max = tm;
         out->ni = ni;
         out->C = C;
         out->Sd = Sd;

@@ -15,18 +15,36 @@
  *        [ -m_di phi_ic                         -I_Sd        ]
  *   Kt = diag(omega_c^2, -omega_d^2)
  * is symmetric and indefinite; all N roots come from LAPACK dggev and are
- * classified (recover_modes):
- *   1. complex roots (dggev alphai != 0) are spurious (complex pairs);
- *      infinite roots (beta = 0) are an error: Mt is singular;
- *   2. real roots with |g| < GM_RECOVER_G_TOL, g = v^T Mt v for ||v||_2 = 1,
- *      are spurious (null-mass) in twins: two such roots beside the same
- *      dummy frequency, closest first (one dummy double root split by
- *      rounding).  A lone |g| < tol root goes on to step 3: an LV root very
- *      close to a dummy root has a small g too;
- *   3. every remaining g < 0 root is paired with the nearest (in frequency)
- *      unassigned g > 0 root, closest pairs first; both are spurious;
- *   4. the rest are the LV modes; their count must be L = C - S_d, else
- *      GMSS_E_NUMERIC with the root table (message and out->root).
+ * classified (recover_modes; doc/recovery.md "Roots and their
+ * classification" says why, with the campaign that checks it):
+ *   1. negative-type units: every complex pair (dggev alphai != 0), every
+ *      null-mass twin (two real roots with |g| < GM_RECOVER_G_TOL beside the
+ *      same dummy frequency) and every other real root with g < 0.  The
+ *      pencil's Mt has exactly S_d negative eigenvalues, so there are S_d
+ *      units, one per dummy mode; any other count refuses the recovery.
+ *      Infinite roots (beta = 0) are an error: Mt is singular;
+ *   2. each unit goes to the dummy mode it is most attached to (attachment
+ *      a_d = |v_d|^2 / |v^T Mt v|, = |d lambda / d omega_d^2|), greedily,
+ *      largest first, one unit per dummy mode;
+ *   3. a lone g < 0 root's partner is the g > 0 real root nearest (in
+ *      lambda) to its dummy mode's anti-resonance zeta_d: the zero near
+ *      omega_d^2 of m_d H_c(lambda) m_d^T, H_c = sum_c phi_ic phi_ci /
+ *      (omega_c^2 - lambda) the kept composite modes' interface receptance
+ *      (= omega_d^2 when no composite mode is missing).  The runner-up must
+ *      be GM_RECOVER_MARGIN times farther, else the pair is ambiguous;
+ *   4. the rest are the LV modes (L = C - S_d).  Each gets a truncation
+ *      error estimate trunc_est (relative frequency): the first-order shift
+ *      lambda^2 f^T R f / (2 lambda g), f = (M_iid - M0) u + m_id v_d, from
+ *      the composite's missing residual flexibility R, fitted to the
+ *      dummy's anti-resonances: (H_c(omega_d^2) + R) m_d^T = 0 for every
+ *      dummy mode below half the top composite frequency (exact with every
+ *      composite mode kept), the directions no such m_d spans from the
+ *      composite modes above half the top frequency;
+ *   5. GMSS_E_NUMERIC with the root table (message and out->root) names
+ *      every root below f_trust = (top composite frequency) / 3 that is an
+ *      ambiguous partner, an LV root with trunc_est > GM_RECOVER_TRUNC_TOL,
+ *      or a complex pair farther than GM_RECOVER_CX_RTOL from its dummy
+ *      frequency (an LV root that truncation made complex).
  *
  * Ownership: a gm_recovery owns every array in it (malloc'd); recover_free()
  * releases them.  Nothing here keeps global state; inputs are never
@@ -46,6 +64,28 @@
  * dummy's repeated roots is 1.3e-6 (all composite modes kept); 1e-4 sits
  * about two decades from both. */
 #define GM_RECOVER_G_TOL 1e-4
+
+/* Step 3 of the classification: the partner of a g < 0 root must be this
+ * many times nearer (in lambda) to the anti-resonance zeta_d than the next
+ * g > 0 root, else the pair is ambiguous.  The truncation campaign
+ * (tests/test_recover.c) has no wrong acceptance with it. */
+#define GM_RECOVER_MARGIN 2.0
+
+/* Largest truncation error estimate (relative frequency) of an accepted LV
+ * root below f_trust: half the 2 % the campaign requires, because the
+ * estimate is first order (measured: within a factor 1.5 of the real error
+ * where it is below 2 %). */
+#define GM_RECOVER_TRUNC_TOL 0.01
+
+/* Roots below this fraction of the top composite frequency must be right
+ * (issue 15: the band where a truncated delivery is meant to be used). */
+#define GM_RECOVER_TRUST_FRAC (1.0 / 3.0)
+
+/* A spurious complex pair sits beside its dummy frequency: 0.05 .. 3.1 %
+ * away in the campaign and the method.md §11 model; LV roots that
+ * truncation made complex were 11 .. 55 % away.  Below f_trust a complex
+ * pair farther than this (relative) from its dummy mode refuses. */
+#define GM_RECOVER_CX_RTOL 0.10
 
 /* Reciprocal condition number of Mt (1-norm, LU) below which Mt is called
  * singular (GMSS_E_NUMERIC naming rcond).  1e3 x DBL_EPSILON.  Above it the
@@ -98,6 +138,23 @@ typedef struct gm_root {
     int nearest_d;        /* index of the nearest omega_d, -1 if S_d = 0 */
     double nearest_d_hz;  /* that dummy frequency in Hz */
     char reason[48];      /* short text: "complex pair", "|g| < tol", ... */
+    /* evidence of the classification (method.md §2 correction, issue 15) */
+    int dummy;            /* dummy mode the root is attached to as spurious,
+                             -1 for LV roots */
+    double attach;        /* largest |v_d|^2 / |v^T Mt v| over dummy modes
+                             (|d lambda / d omega_d^2|): 1 for a pure
+                             negative-dummy root, small for an LV root */
+    int attach_d;         /* the dummy mode of that largest attachment */
+    double zeta_hz;       /* anti-resonance of that dummy mode (Hz; inf if
+                             none), equal to its frequency when no
+                             composite mode is missing */
+    double margin;        /* g > 0 partner: runner-up / chosen distance to
+                             zeta (>= GM_RECOVER_MARGIN or ambiguous);
+                             NAN otherwise */
+    double trunc_est;     /* LV roots: estimated truncation error, relative
+                             frequency (step 4); NAN otherwise */
+    int trusted;          /* 1 if below f_trust (must be right or refused) */
+    int problem;          /* 1 if this root refused the recovery */
 } gm_root;
 
 /* damping rules for the recovered modes */
@@ -121,6 +178,11 @@ typedef struct gm_recovery {
     double *phi_ic, *omega_c, *omega_d, *m_di, *M_iid, *M0; /* copies */
     double rcond_Mt;      /* reciprocal 1-norm condition estimate of Mt
                              (LU, dgecon); set whenever Mt was built */
+    double f_trust_hz;    /* GM_RECOVER_TRUST_FRAC x top composite Hz */
+    double trunc_est_max; /* largest trunc_est of the LV roots below
+                             f_trust */
+    int n_untrusted_flag; /* LV roots above f_trust with trunc_est above
+                             GM_RECOVER_TRUNC_TOL (reported, not refused) */
 } gm_recovery;
 
 /* Build Mt and Kt (caller-allocated N x N each, N = C + Sd) exactly as
@@ -148,6 +210,12 @@ void recover_free(gm_recovery *r);
  * dummy frequency.  Returns the length the full table needs (like
  * snprintf). */
 size_t recover_root_table(const gm_recovery *r, char *buf, size_t n);
+
+/* Anti-resonance zeta_d (rad/s)^2 of dummy mode d: the zero of
+ * h(lambda) = sum_c (m_d phi_ic)^2 / (omega_c^2 - lambda) between the poles
+ * around omega_d^2 (INFINITY if h has none there, omega_d^2 if m_d phi_ic
+ * vanishes for every kept mode).  Exposed for the tests. */
+double recover_zeta(const gm_recover_input *in, int d);
 
 /* Name of a class ("LV", "complex", "null-mass", "paired"). */
 const char *recover_class_name(int cls);

@@ -708,7 +708,7 @@ static void test_errors(void)
           "root table kept for the diagnostics on that error");
     char txt[2048];
     recover_root_table(&r, txt, sizeof txt);
-    CHECK(strstr(txt, "no g>0 root left") && strstr(txt, "paired"),
+    CHECK(strstr(txt, "g<0, unassigned") && strstr(txt, "paired"),
           "root table names the classes and the unpaired root");
     recover_free(&r);
     /* damping/transient routes refuse a recovery without modes or xi */
