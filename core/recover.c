@@ -512,7 +512,7 @@ static int classify_roots(gm_recovery *r, const double *att,
                     continue;
                 snprintf(rt[q].reason, sizeof rt[q].reason,
                          "complex pair, dummy %d (%.5g Hz)", d + 1, fd);
-                if (rt[q].trusted &&
+                if (rt[q].freq_hz < 3 * r->f_trust_hz &&
                     fabs(rt[q].freq_hz - fd) > GM_RECOVER_CX_RTOL * fd) {
                     rt[q].problem = 1;
                     snprintf(rt[q].reason, sizeof rt[q].reason,
@@ -574,7 +574,7 @@ static int classify_roots(gm_recovery *r, const double *att,
         double fdd = r->omega_d[d] / TWO_PI;
         for (int h = 0; h < 2; h++) {
             int q = h ? bk : a;
-            if (rt[q].trusted &&
+            if (rt[q].freq_hz < GM_RECOVER_SPUR_FRAC * 3 * r->f_trust_hz &&
                 fabs(rt[q].freq_hz - fdd) > GM_RECOVER_CX_RTOL * fdd) {
                 rt[q].problem = 1;
                 snprintf(rt[q].reason, sizeof rt[q].reason, "spurious? "

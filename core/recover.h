@@ -87,6 +87,14 @@
  * pair farther than this (relative) from its dummy mode refuses. */
 #define GM_RECOVER_CX_RTOL 0.10
 
+/* ... and that check covers the complex pairs below the top composite
+ * frequency and the real spurious roots below this fraction of it, not
+ * only those below f_trust: an LV root lost
+ * below f_trust (complex, or taken as spurious) is replaced by one from
+ * above it, so the lost root itself is the evidence (campaign: complex
+ * pairs at 3.93 Hz, 15 % from a 4.62 Hz dummy, top composite 13 Hz). */
+#define GM_RECOVER_SPUR_FRAC 0.5
+
 /* Reciprocal condition number of Mt (1-norm, LU) below which Mt is called
  * singular (GMSS_E_NUMERIC naming rcond).  1e3 x DBL_EPSILON.  Above it the
  * finite roots lose digits like DBL_EPSILON / rcond: measured on two hand
