@@ -279,7 +279,7 @@ static int cmp_root_re(const void *a, const void *b)
 size_t recover_root_table(const gm_recovery *r, char *buf, size_t n)
 {
     size_t used = 0;
-    char line[200];
+    char line[320];
     if (buf && n)
         buf[0] = '\0';
     if (!r)
@@ -288,14 +288,18 @@ size_t recover_root_table(const gm_recovery *r, char *buf, size_t n)
         int m;
         if (k < 0) {
             m = snprintf(line, sizeof line, "root  lambda_re  lambda_im  "
-                         "f_Hz  g  class  reason  nearest_dummy_Hz\n");
+                         "f_Hz  g  class  reason  nearest_dummy_Hz  dummy  "
+                         "attach  zeta_Hz  margin  trunc_est  refuses\n");
         } else {
             const gm_root *p = &r->root[k];
             m = snprintf(line, sizeof line,
-                         "%d %.9g %.3g %.6g %.3g %s %s %.6g\n", k,
+                         "%d %.9g %.3g %.6g %.3g %s %s %.6g %d %.3g %.6g "
+                         "%.3g %.3g %s\n", k,
                          p->lambda_re, p->lambda_im, p->freq_hz, p->g,
                          recover_class_name(p->cls), p->reason,
-                         p->nearest_d >= 0 ? p->nearest_d_hz : NAN);
+                         p->nearest_d >= 0 ? p->nearest_d_hz : NAN,
+                         p->dummy + 1, p->attach, p->zeta_hz, p->margin,
+                         p->trunc_est, p->problem ? "yes" : "no");
         }
         if (m < 0)
             continue;

@@ -814,10 +814,17 @@ static int stage_recover(run_state *st, gm_err *e)
         jb_printf(&st->js,
                   "%s{\"lambda_re\":%.12g,\"lambda_im\":%.12g,"
                   "\"freq_hz\":%.9g,\"g\":%.6g,\"class\":\"%s\","
-                  "\"reason\":\"%s\",\"nearest_dummy_hz\":%.9g}",
+                  "\"reason\":\"%s\",\"nearest_dummy_hz\":%.9g,"
+                  "\"dummy\":%d,\"attach\":%.6g,\"zeta_hz\":%.9g,"
+                  "\"margin\":%.6g,\"trunc_est\":%.6g,\"refuses\":%d}",
                   q ? "," : "", rt->lambda_re, rt->lambda_im, rt->freq_hz,
                   rt->g, recover_class_name(rt->cls), rt->reason,
-                  rt->nearest_d_hz);
+                  rt->nearest_d_hz, rt->dummy + 1,
+                  isfinite(rt->attach) ? rt->attach : -1,
+                  isfinite(rt->zeta_hz) ? rt->zeta_hz : -1,
+                  isfinite(rt->margin) ? rt->margin : -1,
+                  isfinite(rt->trunc_est) ? rt->trunc_est : -1,
+                  rt->problem);
     }
     jb_printf(&st->js, "]},");
     if (st->c->recovered_damping == JOB_RDAMP_ENERGY)
