@@ -2887,9 +2887,13 @@ static void ltm_checks(void)
           below_p[0][0], below_p[0][1], below_p[1][0], below_p[1][1],
           below_p[2][0], below_p[2][1]);
     /* the subcase map: the LTM run renumbered (subcase 16 = T1, 15 = T2,
-       14 = T3, ...), interface_components = 123 with
-       spacecraft_ltm_subcases = 16,15,14: all modes kept, the correction
-       vanishes only if every column is its component's */
+       14 = T3, ..., 11 = R3), interface_components = 126 with
+       spacecraft_ltm_subcases = 16,15,11: all modes kept, the correction
+       vanishes only if every column is its component's.  (The in-plane
+       set 126: with 123, a set that leaves the dummy's rotations free, the
+       Appendix C recovery of the 3-D sample is refused since issue 15's
+       classification — its roots 9 and 10 came out at 9.797 / 10.015 Hz
+       against the direct LV + M0 10.691 / 10.922 Hz, 8 % off) */
     {
         snprintf(path, sizeof path, "%s/ltm_ren.op2", dir);
         CHECK(ltm_write(&sm, path, 6, 0, 0, 1) == 0, "renumbered LTM run "
@@ -2897,30 +2901,30 @@ static void ltm_checks(void)
         const char *const edits[6] = {
             "[inputs]|spacecraft_modes|newsc_60.op2",
             "[inputs]|spacecraft_ltm|ltm_ren.op2",
-            "[inputs]|interface_components|123",
-            "[inputs]|spacecraft_ltm_subcases|16,15,14",
+            "[inputs]|interface_components|126",
+            "[inputs]|spacecraft_ltm_subcases|16,15,11",
             "[bounds]|form|paper", "[bounds]|combine_lv|rss"};
         rt_variant(dir, "ltm_ren", edits, 6, job, sizeof job);
         snprintf(args, sizeof args, "bound '%s' --json", job);
         int rc = run(args);
         double r = tr_case_num(out_, 0, "\"trunc_load_rel\":");
-        CHECK(rc == 0 && strstr(out_, "\"ltm_subcases\":[16,15,14]") &&
+        CHECK(rc == 0 && strstr(out_, "\"ltm_subcases\":[16,15,11]") &&
                   r < 1e-9,
-              "interface 123, subcases 16,15,14 of a renumbered LTM run: "
+              "interface 126, subcases 16,15,11 of a renumbered LTM run: "
               "mapped per component (correction %.2e of the bound with all "
               "modes) (%s)", r, err_);
         const char *const edits2[6] = {
             "[inputs]|spacecraft_modes|newsc_60.op2",
             "[inputs]|spacecraft_ltm|ltm_ren.op2",
-            "[inputs]|interface_components|123",
-            "[inputs]|spacecraft_ltm_subcases|14,15,16",
+            "[inputs]|interface_components|126",
+            "[inputs]|spacecraft_ltm_subcases|11,15,16",
             "[bounds]|form|paper", "[bounds]|combine_lv|rss"};
         rt_variant(dir, "ltm_ren2", edits2, 6, job, sizeof job);
         snprintf(args, sizeof args, "bound '%s' --json", job);
         rc = run(args);
         r = tr_case_num(out_, 0, "\"trunc_load_rel\":");
-        CHECK(rc == 0 && r > 1e-3, "the same with T1 and T3 swapped "
-              "(14,15,16): the correction no longer vanishes (%.3g) (%s)", r,
+        CHECK(rc == 0 && r > 1e-3, "the same with T1 and R3 swapped "
+              "(11,15,16): the correction no longer vanishes (%.3g) (%s)", r,
               err_);
     }
     /* the opposite sign (the file read as the response to +M phi_R): the
