@@ -918,6 +918,17 @@ int recover_composite_forcing(int C, int nt, double dt, const double *omega_c,
                               const double *qd_c, const double *q_c,
                               double *F_c, const gm_log *log, gm_err *e)
 {
+    return recover_composite_forcing_from(C, nt, dt, omega_c, xi_c, qdd_c,
+                                          qd_c, q_c, NULL, NULL, F_c, log, e);
+}
+
+int recover_composite_forcing_from(int C, int nt, double dt,
+                                   const double *omega_c, const double *xi_c,
+                                   const double *qdd_c, const double *qd_c,
+                                   const double *q_c, const double *q0,
+                                   const double *qd0, double *F_c,
+                                   const gm_log *log, gm_err *e)
+{
     if (C < 1 || nt < 1 || !(dt > 0) || !isfinite(dt) || !omega_c || !xi_c ||
         !qdd_c || !F_c)
         return gm_err_set(e, GMSS_E_ARG, "recover_composite_forcing: bad "
@@ -929,16 +940,19 @@ int recover_composite_forcing(int C, int nt, double dt, const double *omega_c,
     int rc;
     if ((rc = check_finite(qdd_c, n, "qdd_c", e)) ||
         (qd_c && (rc = check_finite(qd_c, n, "qd_c", e))) ||
-        (q_c && (rc = check_finite(q_c, n, "q_c", e))))
+        (q_c && (rc = check_finite(q_c, n, "q_c", e))) ||
+        (!q_c && q0 && (rc = check_finite(q0, (size_t)C, "q0", e))) ||
+        (!q_c && qd0 && (rc = check_finite(qd0, (size_t)C, "qd0", e))))
         return rc;
-    if (!q_c)
+    if (!q_c && !q0 && !qd0)
         gm_logf(log, GMSS_LOG_NOTICE, "composite q_c, qd_c integrated from "
                 "rest from piecewise-linear qdd_c; a non-rest initial state "
                 "must be supplied as q_c, qd_c");
     for (int c = 0; c < C; c++) {
         double w = omega_c[c], z = xi_c[c];
         int rigid = w < GM_RECOVER_RIGID_OMEGA;
-        double v = 0, u = 0; /* integrated state when not delivered */
+        /* integrated state when not delivered, from (q0, qd0) */
+        double v = qd0 ? qd0[c] : 0, u = q0 ? q0[c] : 0;
         for (int k = 0; k < nt; k++) {
             size_t ix = (size_t)c + (size_t)C * k;
             double a = qdd_c[ix];
@@ -960,6 +974,34 @@ int recover_composite_forcing(int C, int nt, double dt, const double *omega_c,
 int recover_accel_forcing(const gm_recovery *r, int nt, double dt,
                           const double *F_c, double *Qdd, gm_err *e)
 {
+    return recover_accel_forcing_start(r, nt, dt, F_c, GM_START_REST, Qdd, e);
+}
+
+/* Initial state of recovered mode l for a start kind (issue 15): rest, or
+ * the static deflection of an elastic mode under its initial forcing f0
+ * (rigid modes start at 0 and carry Qdd_l(0) = f0). */
+static double start_Q0(const gm_recovery *r, int l, double f0, int start)
+{
+    double w = r->Omega[l];
+    if (start != GM_START_STATIC || w < GM_RECOVER_RIGID_OMEGA)
+        return 0.0;
+    return f0 / (w * w);
+}
+
+static int check_start(int start, const char *who, gm_err *e)
+{
+    if (start != GM_START_REST && start != GM_START_STATIC)
+        return gm_err_set(e, GMSS_E_ARG, "%s: initial state %d is neither "
+                          "rest nor static", who, start);
+    return GMSS_OK;
+}
+
+int recover_accel_forcing_start(const gm_recovery *r, int nt, double dt,
+                                const double *F_c, int start, double *Qdd,
+                                gm_err *e)
+{
+    if (check_start(start, "recover_accel_forcing", e))
+        return GMSS_E_ARG;
     if (!r || r->L < 1 || !r->xi || nt < 1 || !F_c || !Qdd)
         return gm_err_set(e, GMSS_E_ARG, "recover_accel_forcing: no modes, "
                           "damping not set (recover_damping_*) or bad "
@@ -978,8 +1020,9 @@ int recover_accel_forcing(const gm_recovery *r, int nt, double dt,
     for (int l = 0; l < L; l++) {
         for (int k = 0; k < nt; k++)
             f[k] = Fl[l + (size_t)L * k];
-        rc = recover_sdof_ramp(r->Omega[l], r->xi[l], dt, nt, f, 0, 0, NULL,
-                               NULL, a, e);
+        rc = recover_sdof_ramp(r->Omega[l], r->xi[l], dt, nt, f,
+                               start_Q0(r, l, f[0], start), 0, NULL, NULL, a,
+                               e);
         if (rc) {
             gm_err_prefix(e, "recovered mode %d: ", l + 1);
             goto done;
@@ -999,6 +1042,15 @@ done:
 int recover_accel_pencil(const gm_recovery *r, int nt, double dt,
                          const double *F_c, double *Qdd, gm_err *e)
 {
+    return recover_accel_pencil_start(r, nt, dt, F_c, GM_START_REST, Qdd, e);
+}
+
+int recover_accel_pencil_start(const gm_recovery *r, int nt, double dt,
+                               const double *F_c, int start, double *Qdd,
+                               gm_err *e)
+{
+    if (check_start(start, "recover_accel_pencil", e))
+        return GMSS_E_ARG;
     if (!r || r->L < 1 || !r->xi || nt < 1 || !(dt > 0) || !F_c || !Qdd)
         return gm_err_set(e, GMSS_E_ARG, "recover_accel_pencil: no modes, "
                           "damping not set or bad arguments");
@@ -1045,10 +1097,23 @@ int recover_accel_pencil(const gm_recovery *r, int nt, double dt,
                         "Newmark step matrix (dgetrf info %d)", (int)info);
         goto done;
     }
-    /* rest, a_0 = Mt^-1 {F_c(0); 0} */
+    /* rest, or (static start, issue 15) q'(0) = V_L Q(0) with the
+     * recovered modes' static deflections Q_l(0) = F_l(0) / Omega_l^2;
+     * then a_0 = Mt^-1 ({F_c(0); 0} - Kt q'(0)) */
     for (int i = 0; i < N; i++)
         u[i] = v[i] = a[i] = fn[i] = 0;
+    if (start == GM_START_STATIC)
+        for (int l = 0; l < L; l++) {
+            double f0 = 0;
+            for (int c = 0; c < C; c++)
+                f0 += r->V[c + (size_t)N * l] * F_c[c]; /* */
+            double q0 = start_Q0(r, l, f0, start);
+            for (int i = 0; i < N; i++)
+                u[i] += r->V[i + (size_t)N * l] * q0;
+        }
     memcpy(a, F_c, (size_t)C * sizeof(double));
+    for (int i = 0; i < N; i++)
+        a[i] -= r->Kt[i * ((size_t)N + 1)] * u[i]; /* Kt is diagonal */
     dgetrs_("N", &N, &nrhs, M0f, &N, ipm, a, &N, &info, 1);
     for (int k = 0;; k++) {
         for (int l = 0; l < L; l++) /* Qdd = V^T Mt q'' = W^T a  [C-14] */
@@ -1087,8 +1152,8 @@ done:
 /* qdd'_d of [C-19] for every dummy mode (Sd x nt) and the interface drive
  * drv = -m_di phi_ic qdd_c (Sd x nt). */
 static int dummy_response(const gm_recovery *r, const double *xi_d, int nt,
-                          double dt, const double *qdd_c, double *qdd_d,
-                          double *drv, gm_err *e)
+                          double dt, const double *qdd_c, int start,
+                          double *qdd_d, double *drv, gm_err *e)
 {
     int Sd = r->Sd, C = r->C, ni = r->ni;
     double *f = gm_calloc_array((size_t)nt, sizeof *f);
@@ -1117,8 +1182,12 @@ static int dummy_response(const gm_recovery *r, const double *xi_d, int nt,
     for (int d = 0; d < Sd && !rc; d++) {
         for (int k = 0; k < nt; k++)
             f[k] = drv[d + (size_t)Sd * k];
-        rc = recover_sdof_ramp(r->omega_d[d], xi_d[d], dt, nt, f, 0, 0, NULL,
-                               NULL, a, e); /* [C-19] */
+        /* [C-19], from rest or (issue 15) from the static equilibrium
+           with the initial drive */
+        double w = r->omega_d[d];
+        double q0 = start == GM_START_STATIC ? f[0] / (w * w) : 0.0;
+        rc = recover_sdof_ramp(w, xi_d[d], dt, nt, f, q0, 0, NULL, NULL, a,
+                               e);
         for (int k = 0; k < nt && !rc; k++)
             qdd_d[d + (size_t)Sd * k] = a[k];
     }
@@ -1145,6 +1214,16 @@ int recover_accel_approx1(const gm_recovery *r, const double *xi_d, int nt,
                           double dt, const double *qdd_c, double *Qdd,
                           gm_err *e)
 {
+    return recover_accel_approx1_start(r, xi_d, nt, dt, qdd_c, GM_START_REST,
+                                       Qdd, e);
+}
+
+int recover_accel_approx1_start(const gm_recovery *r, const double *xi_d,
+                                int nt, double dt, const double *qdd_c,
+                                int start, double *Qdd, gm_err *e)
+{
+    if (check_start(start, "recover approximate solution 1", e))
+        return GMSS_E_ARG;
     int rc = approx_args(r, xi_d, nt, dt, qdd_c, Qdd, e);
     if (rc)
         return rc;
@@ -1156,7 +1235,7 @@ int recover_accel_approx1(const gm_recovery *r, const double *xi_d, int nt,
         rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory");
         goto done;
     }
-    rc = dummy_response(r, xi_d, nt, dt, qdd_c, qdd_d, y, e);
+    rc = dummy_response(r, xi_d, nt, dt, qdd_c, start, qdd_d, y, e);
     if (rc)
         goto done;
     for (size_t k = 0; k + 1 < nd; k++)
@@ -1178,6 +1257,16 @@ int recover_accel_approx2(const gm_recovery *r, const double *xi_d, int nt,
                           double dt, const double *qdd_c, double *Qdd,
                           gm_err *e)
 {
+    return recover_accel_approx2_start(r, xi_d, nt, dt, qdd_c, GM_START_REST,
+                                       Qdd, e);
+}
+
+int recover_accel_approx2_start(const gm_recovery *r, const double *xi_d,
+                                int nt, double dt, const double *qdd_c,
+                                int start, double *Qdd, gm_err *e)
+{
+    if (check_start(start, "recover approximate solution 2", e))
+        return GMSS_E_ARG;
     int rc = approx_args(r, xi_d, nt, dt, qdd_c, Qdd, e);
     if (rc)
         return rc;
@@ -1195,7 +1284,7 @@ int recover_accel_approx2(const gm_recovery *r, const double *xi_d, int nt,
         rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory");
         goto done;
     }
-    rc = dummy_response(r, xi_d, nt, dt, qdd_c, qdd_d, drv, e);
+    rc = dummy_response(r, xi_d, nt, dt, qdd_c, start, qdd_d, drv, e);
     if (rc)
         goto done;
     for (int c = 0; c < C; c++)
@@ -1280,4 +1369,81 @@ double recover_accel_compare(int L, int nt, const double *Qdd_approx,
                     l + 1, 100 * d, 100 * GM_RECOVER_APPROX_WARN);
     }
     return worst;
+}
+
+/* ---- initial state of an event (issue 15) -------------------------------- */
+
+const char *recover_start_name(int kind)
+{
+    switch (kind) {
+    case GM_START_REST: return "rest";
+    case GM_START_STATIC: return "static";
+    case GM_START_MOVING: return "moving";
+    case GM_START_UNKNOWN: return "unknown";
+    }
+    return "?";
+}
+
+/* value <= GM_RECOVER_REST_RTOL x scale (a zero scale: only an exact 0) */
+static int negligible(double v, double scale)
+{
+    return fabs(v) <= GM_RECOVER_REST_RTOL * scale;
+}
+
+int recover_start_check(int C, int nt, const double *omega_c,
+                        const double *qdd_c, const double *qd_c,
+                        const double *q_c, gm_start_check *out, gm_err *e)
+{
+    if (!out || C < 1 || nt < 1 || !omega_c || !qdd_c ||
+        (qd_c == NULL) != (q_c == NULL))
+        return gm_err_set(e, GMSS_E_ARG, "recover_start_check: bad "
+                          "arguments (C %d, nt %d; give both q_c and qd_c, "
+                          "or neither)", C, nt);
+    gm_start_check o;
+    memset(&o, 0, sizeof o);
+    o.have_state = q_c != NULL;
+    o.a0_mode = o.aR0_mode = o.aE0_mode = o.vE0_mode = o.uE0_mode = -1;
+    for (int c = 0; c < C; c++) {
+        int rigid = omega_c[c] < GM_RECOVER_RIGID_OMEGA;
+        for (int k = 0; k < nt; k++) {
+            size_t ix = (size_t)c + (size_t)C * k;
+            o.scale_a = fmax(o.scale_a, fabs(qdd_c[ix]));
+            if (q_c && !rigid) {
+                o.scale_v = fmax(o.scale_v, fabs(qd_c[ix]));
+                o.scale_q = fmax(o.scale_q, fabs(q_c[ix]));
+            }
+        }
+        double a = fabs(qdd_c[c]);
+        if (a > o.a0 || o.a0_mode < 0)
+            o.a0 = a, o.a0_mode = c;
+        if (rigid && (a > o.aR0 || o.aR0_mode < 0))
+            o.aR0 = a, o.aR0_mode = c;
+        if (!rigid && (a > o.aE0 || o.aE0_mode < 0))
+            o.aE0 = a, o.aE0_mode = c;
+        if (!rigid && q_c) {
+            if (fabs(qd_c[c]) > o.vE0 || o.vE0_mode < 0)
+                o.vE0 = fabs(qd_c[c]), o.vE0_mode = c;
+            if (fabs(q_c[c]) > o.uE0 || o.uE0_mode < 0)
+                o.uE0 = fabs(q_c[c]), o.uE0_mode = c;
+        }
+    }
+    int a_zero = negligible(o.a0, o.scale_a);
+    int aE_zero = negligible(o.aE0, o.scale_a);
+    int aR_zero = negligible(o.aR0, o.scale_a);
+    if (!o.have_state)
+        o.kind = a_zero ? GM_START_REST : GM_START_UNKNOWN;
+    else {
+        int v_zero = negligible(o.vE0, o.scale_v);
+        int u_zero = negligible(o.uE0, o.scale_q);
+        if (!v_zero)
+            o.kind = GM_START_MOVING;
+        else if (aE_zero && !(u_zero && aR_zero))
+            o.kind = GM_START_STATIC; /* loaded, in equilibrium */
+        else if (u_zero)
+            o.kind = GM_START_REST;   /* (a sudden load when qdd(0) != 0) */
+        else
+            o.kind = GM_START_MOVING; /* deflected, not in equilibrium */
+    }
+    *out = o;
+    return GMSS_OK;
 }

@@ -238,4 +238,102 @@ double recover_accel_compare(int L, int nt, const double *Qdd_approx,
                              const double *Qdd_ref, double *diff,
                              const gm_log *log, const char *route);
 
+/* ---- initial state of an event (issue 15) -------------------------------
+ *
+ * Real events begin from a loaded state (engine cut-off: steady thrust, a
+ * steady rigid-body acceleration, the elastic modes at their static
+ * deflection).  The composite state at t = 0 (q_c, qd_c, qdd_c of every
+ * composite mode) is classified, against the scale of the history itself,
+ * into
+ *   GM_START_REST    elastic q_c(0) = qd_c(0) = 0: the structure at rest;
+ *                    a non-zero qdd_c(0) is a load applied suddenly at 0;
+ *   GM_START_STATIC  elastic qd_c(0) = qdd_c(0) = 0 with an initial load
+ *                    (a rigid-body acceleration or an elastic deflection):
+ *                    the quasi-static equilibrium of a steady load;
+ *   GM_START_MOVING  anything else (elastic velocities, or a deflection
+ *                    not in equilibrium): no recovered initial state
+ *                    follows from it, the run refuses it;
+ *   GM_START_UNKNOWN only qdd_c is known and qdd_c(0) is not zero: rest
+ *                    under a sudden load and a loaded state cannot be
+ *                    told apart, the initial state must be delivered.
+ * Rigid-body composite modes (omega_c < GM_RECOVER_RIGID_OMEGA) enter
+ * through qdd_c(0) only (their q and qd are the flight path, irrelevant to
+ * every acceleration).  "= 0" means at most GM_RECOVER_REST_RTOL times the
+ * largest |value| of the same quantity over the history (all modes for
+ * qdd; elastic modes for q and qd). */
+
+/* 1e-4 of the history's scale: a printed history (6-7 significant digits)
+ * has rounding near 1e-6 of its peak, two decades below; a departure of
+ * 1e-4 moves the peaks of the responses by about that fraction. */
+#define GM_RECOVER_REST_RTOL 1e-4
+
+enum {
+    GM_START_REST = 0,
+    GM_START_STATIC = 1,
+    GM_START_MOVING = 2,
+    GM_START_UNKNOWN = 3
+};
+
+typedef struct gm_start_check {
+    int kind;              /* GM_START_* */
+    int have_state;        /* q_c and qd_c known at t = 0 */
+    /* scales: largest |qdd_c| (all modes), |qd_c|, |q_c| (elastic modes)
+       over every sample */
+    double scale_a, scale_v, scale_q;
+    /* largest first-sample values and their composite mode (0-based; -1
+       when none): all modes' qdd, the rigid modes' qdd, the elastic modes'
+       qdd, qd and q */
+    double a0, aR0, aE0, vE0, uE0;
+    int a0_mode, aR0_mode, aE0_mode, vE0_mode, uE0_mode;
+} gm_start_check;
+
+/* Classify the state at t = 0 of the composite histories (C x nt each;
+ * qd_c, q_c may be NULL: only qdd_c known, have_state = 0).  Errors:
+ * GMSS_E_ARG (sizes, NULL qdd_c or omega_c, only one of qd_c / q_c). */
+int recover_start_check(int C, int nt, const double *omega_c,
+                        const double *qdd_c, const double *qd_c,
+                        const double *q_c, gm_start_check *out, gm_err *e);
+
+/* Name of a start kind ("rest", "static", "moving", "unknown"). */
+const char *recover_start_name(int kind);
+
+/* recover_composite_forcing with the initial state of the integrals: when
+ * q_c and qd_c are NULL they are integrated from q0, qd0 ([C] each; NULL =
+ * rest) instead of from rest, and no notice is logged when q0 is given.
+ * q0 / qd0 are ignored when q_c, qd_c are delivered. */
+int recover_composite_forcing_from(int C, int nt, double dt,
+                                   const double *omega_c, const double *xi_c,
+                                   const double *qdd_c, const double *qd_c,
+                                   const double *q_c, const double *q0,
+                                   const double *qd0, double *F_c,
+                                   const gm_log *log, gm_err *e);
+
+/* The forcing route from an initial state: start = GM_START_REST
+ * (recover_accel_forcing: every recovered mode from rest) or
+ * GM_START_STATIC (each elastic recovered mode from its static deflection
+ * under the initial forcing, Q_l(0) = F_l(0) / Omega_l^2, Qd_l(0) = 0, so
+ * Qdd_l(0) = 0; rigid modes carry Qdd_l(0) = F_l(0), the initial
+ * rigid-body acceleration).  Errors: as recover_accel_forcing, GMSS_E_ARG
+ * for another start. */
+int recover_accel_forcing_start(const gm_recovery *r, int nt, double dt,
+                                const double *F_c, int start, double *Qdd,
+                                gm_err *e);
+
+/* The pencil transient [C-14] from an initial state: GM_START_STATIC
+ * starts the pencil coordinates at q' = V_L Q(0) (the recovered modes'
+ * static state above), q'' from the equation of motion. */
+int recover_accel_pencil_start(const gm_recovery *r, int nt, double dt,
+                               const double *F_c, int start, double *Qdd,
+                               gm_err *e);
+
+/* Approximate solutions 1 and 2 from an initial state: GM_START_STATIC
+ * starts every dummy SDOF of [C-19] in static equilibrium with its initial
+ * drive, q'_d(0) = -m_di phi_ic qdd_c(0) / omega_d^2, qd'_d(0) = 0. */
+int recover_accel_approx1_start(const gm_recovery *r, const double *xi_d,
+                                int nt, double dt, const double *qdd_c,
+                                int start, double *Qdd, gm_err *e);
+int recover_accel_approx2_start(const gm_recovery *r, const double *xi_d,
+                                int nt, double dt, const double *qdd_c,
+                                int start, double *Qdd, gm_err *e);
+
 #endif

@@ -1354,6 +1354,129 @@ int gm_tr_coupled_build(const gm_tr_coupled *cp, double *M, double *C,
     return GMSS_OK;
 }
 
+int gm_tr_static_state(const gm_tr_system *sys, const double *f0,
+                       double *x0, double *a0, gm_err *err)
+{
+    if (!sys || !sys->M || !sys->K || !f0 || !x0 || sys->n == 0 ||
+        sys->m == 0 || sys->ldm < sys->n || (sys->B && sys->ldb < sys->n) ||
+        (!sys->B && sys->m != sys->n))
+        return gm_err_set(err, GMSS_E_ARG, "static state: NULL array or bad "
+                          "sizes");
+    if (sys->n > GM_TR_MAX_N)
+        return gm_err_set(err, GMSS_E_LIMIT, "static state: n = %zu exceeds "
+                          "%d", sys->n, GM_TR_MAX_N);
+    size_t n = sys->n, ld = sys->ldm, m = sys->m;
+    int st = check_finite(f0, m, 1, m, "static state: f0", err);
+    if (st)
+        return st;
+    size_t *J = calloc(n, sizeof *J), *Fi = calloc(n, sizeof *Fi);
+    double *bf = alloc_doubles(n), *A = alloc_doubles(n * n);
+    gm_lapack_int *ipiv = calloc(n, sizeof *ipiv);
+    if (!J || !Fi || !bf || !A || !ipiv) {
+        st = gm_err_set(err, GMSS_E_NOMEM, "static state: out of memory");
+        goto out;
+    }
+    size_t r = rigid_coords(sys, J, Fi), f = n - r;
+    for (size_t i = 0; i < n; i++) { /* B f0 */
+        double v = 0;
+        for (size_t j = 0; j < m; j++)
+            v += Bent(sys, i, j) * f0[j];
+        bf[i] = v;
+        x0[i] = 0.0;
+        if (a0)
+            a0[i] = 0.0;
+    }
+    gm_lapack_int one = 1, info = 0;
+    double *a = alloc_doubles(r ? r : 1), *x = alloc_doubles(f ? f : 1);
+    if (!a || !x) {
+        free(a);
+        free(x);
+        st = gm_err_set(err, GMSS_E_NOMEM, "static state: out of memory");
+        goto out;
+    }
+    /* M_JJ a_J = B_J f0 */
+    if (r > 0) {
+        gm_lapack_int nr = (gm_lapack_int)r;
+        for (size_t q = 0; q < r; q++) {
+            a[q] = bf[J[q]];
+            for (size_t p = 0; p < r; p++)
+                A[p + r * q] = sys->M[J[p] + ld * J[q]];
+        }
+        dgesv_(&nr, &one, A, &nr, ipiv, a, &nr, &info);
+        if (info != 0)
+            st = gm_err_set(err, GMSS_E_NUMERIC, "static state: the mass "
+                            "block of the %zu rigid coordinates is singular "
+                            "(dgesv info %d)", r, (int)info);
+    }
+    /* K_FF x_F = B_F f0 - M_FJ a_J */
+    if (!st && f > 0) {
+        gm_lapack_int nf = (gm_lapack_int)f;
+        for (size_t p = 0; p < f; p++) {
+            double v = bf[Fi[p]];
+            for (size_t q = 0; q < r; q++)
+                v -= sys->M[Fi[p] + ld * J[q]] * a[q];
+            x[p] = v;
+            for (size_t q = 0; q < f; q++)
+                A[p + f * q] = sys->K[Fi[p] + ld * Fi[q]];
+        }
+        dgesv_(&nf, &one, A, &nf, ipiv, x, &nf, &info);
+        if (info != 0)
+            st = gm_err_set(err, GMSS_E_NUMERIC, "static state: the "
+                            "stiffness of the %zu non-rigid coordinates is "
+                            "singular (dgesv info %d): no static equilibrium "
+                            "(a rigid-body mode that is not a coordinate?)",
+                            f, (int)info);
+        for (size_t p = 0; !st && p < f; p++)
+            x0[Fi[p]] = x[p];
+    }
+    for (size_t q = 0; !st && a0 && q < r; q++)
+        a0[J[q]] = a[q];
+    free(a);
+    free(x);
+    if (st)
+        goto out;
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(x0[i]) || (a0 && !isfinite(a0[i]))) {
+            st = gm_err_set(err, GMSS_E_NUMERIC, "static state: coordinate "
+                            "%zu is not finite", i);
+            break;
+        }
+out:
+    free(J);
+    free(Fi);
+    free(bf);
+    free(A);
+    free(ipiv);
+    return st;
+}
+
+int gm_tr_coupled_static(const gm_tr_coupled *cp, const double *F0,
+                         double *x0, double *a0, gm_err *err)
+{
+    int st = check_coupled(cp, err);
+    if (st)
+        return st;
+    if (!F0 || !x0)
+        return gm_err_set(err, GMSS_E_ARG, "coupled static: NULL F0 or x0");
+    size_t L = cp->L, N = cp->S + L;
+    double *M = alloc_doubles(N * N), *C = alloc_doubles(N * N),
+           *K = alloc_doubles(N * N), *B = alloc_doubles(N * L);
+    if (!M || !C || !K || !B)
+        st = gm_err_set(err, GMSS_E_NOMEM, "coupled static: out of memory");
+    if (!st)
+        st = gm_tr_coupled_build(cp, M, C, K, N, B, N, err);
+    if (!st) {
+        gm_tr_system sys = {.n = N, .m = L, .M = M, .C = C, .K = K, .ldm = N,
+                            .B = B, .ldb = N};
+        st = gm_tr_static_state(&sys, F0, x0, a0, err);
+    }
+    free(M);
+    free(C);
+    free(K);
+    free(B);
+    return st;
+}
+
 int gm_tr_coupled_run(const gm_tr_coupled *cp, double dt, size_t nt,
                       const double *F, size_t ldf, double *peak_Q,
                       double *peak_q, double *peak_Qdd, double *peak_qdd,
@@ -1433,8 +1556,26 @@ int gm_tr_coupled_run_ex(const gm_tr_coupled *cp, double dt, size_t nt,
                        .nh = phys ? phys->nh : 0, .hist_rows = rows,
                        .hist = phys ? phys->hist : NULL,
                        .ldh = phys ? phys->ldh : 0};
-    st = gm_tr_lti2_run_ex(&sys, dt, nt, F, ldf, NULL, NULL, &o, method,
-                           info, err);
+    double *x0 = NULL;
+    if (cp->start == GM_TR_START_STATIC) {
+        /* issue 15: the event starts from its quasi-static equilibrium
+           under the initial loads F(:, 0), the spacecraft included */
+        if (!(x0 = alloc_doubles(N))) {
+            st = gm_err_set(err, GMSS_E_NOMEM, "coupled: out of memory");
+            goto done;
+        }
+        st = check_finite(F, L, 1, ldf, "coupled: forcing F", err);
+        if (!st)
+            st = gm_tr_static_state(&sys, F, x0, NULL, err);
+        if (st) {
+            free(x0);
+            gm_err_prefix(err, "coupled: static initial state: ");
+            goto done;
+        }
+    }
+    st = gm_tr_lti2_run_ex(&sys, dt, nt, F, ldf, x0, NULL, &o, method, info,
+                           err);
+    free(x0);
     if (st) {
         gm_err_prefix(err, "coupled (S = %zu, L = %zu): ", S, L);
         goto done;

@@ -246,7 +246,14 @@ typedef struct gm_tr_coupled {
     const double *Psi;
     size_t ldpsi;
     const double *M0;
+    int start;   /* initial state (issue 15): GM_TR_START_REST (0, the
+                    default of a zeroed struct) or GM_TR_START_STATIC: the
+                    quasi-static equilibrium under the first forcing sample
+                    F(:, 0) (gm_tr_coupled_static) */
 } gm_tr_coupled;
+
+/* gm_tr_coupled.start */
+enum { GM_TR_START_REST = 0, GM_TR_START_STATIC = 1 };
 
 /* Assemble the coupled matrices of the equations at the top of this file
  * in coordinates x = {Q_l; q_s} (N = L + S): M, C, K are N x N (ld >= N),
@@ -257,8 +264,32 @@ int gm_tr_coupled_build(const gm_tr_coupled *cp, double *M, double *C,
                         double *K, size_t ld, double *B, size_t ldb,
                         gm_err *err);
 
+/* Quasi-static equilibrium of sys under the constant forcing f0 [m]
+ * (issue 15: an event that starts from a steady load).  The coordinates J
+ * whose rows and columns of K and C are exactly zero (rigid-body modal
+ * coordinates) take the steady acceleration, the others a constant
+ * deflection:
+ *   M_JJ a_J = B_J f0,   K_FF x_F = B_F f0 - M_FJ a_J,
+ *   x_J = 0, x' = 0, x''_F = 0
+ * (the pseudo-static solution: every elastic coordinate in equilibrium with
+ * the load and the inertia of the steady acceleration).  x0, a0 [n]
+ * (a0 may be NULL).  Errors: GMSS_E_ARG (as gm_tr_lti2_run), GMSS_E_NUMERIC
+ * (M_JJ or K_FF singular: no static equilibrium, e.g. a rigid-body mode not
+ * on a coordinate), GMSS_E_NOMEM. */
+int gm_tr_static_state(const gm_tr_system *sys, const double *f0,
+                       double *x0, double *a0, gm_err *err);
+
+/* The quasi-static state of the coupled system (gm_tr_coupled_build's
+ * matrices) under the LV modal forcing F0 [L]: x0 = {Q; q}, a0 = {Q''; q''}
+ * ([L + S] each, a0 may be NULL).  The spacecraft's static coordinates are
+ * q_s = -m_si R''_i / omega_s^2 with R''_i = Psi Q'' the steady interface
+ * acceleration.  Errors: as gm_tr_coupled_build and gm_tr_static_state. */
+int gm_tr_coupled_static(const gm_tr_coupled *cp, const double *F0,
+                         double *x0, double *a0, gm_err *err);
+
 /* Exact transient of the coupled system forced by the LV modal forcing
- * F_l(t) (F: L x nt, ldf >= L), from rest.  Records (each may be NULL):
+ * F_l(t) (F: L x nt, ldf >= L), from rest or (cp->start) from the
+ * quasi-static equilibrium under F(:, 0).  Records (each may be NULL):
  *   peak_Q  [L]   peaks of |Q_l|      peak_q [S]  peaks of |q_s|
  *   peak_Qdd [L]  peaks of |Q_l''|    peak_qdd [S] peaks of |q_s''|
  *   peak_Ri [ni]  peaks of the interface accelerations |(Psi Q'')_i|

@@ -690,6 +690,53 @@ static double force_c(int j, size_t k, double dt)
     return t < 0.03 ? 1e5 * sin(PI * t / 0.03) : 0.0;
 }
 
+/* Engine cut-off (issue 15): the event starts under a steady thrust 2e5
+ * on ux and a steady side load 3e4 on uy at node 0, both in force since
+ * long before t = 0 (the structure in its quasi-static equilibrium: steady
+ * rigid-body acceleration, elastic deflection in equilibrium with the
+ * inertia loads); at 50 ms both fall linearly to 0 in 20 ms. */
+static double force_cut(int j, size_t k, double dt)
+{
+    double t = dt * (double)k, f0 = j == 0 ? 2e5 : 3e4;
+    if (t <= 0.05)
+        return f0;
+    return t < 0.07 ? f0 * (0.07 - t) / 0.02 : 0.0;
+}
+
+typedef double (*force_fn)(int j, size_t k, double dt);
+
+/* The physical model's quasi-static equilibrium under the constant load
+ * f0 = fc(., 0): its own eigen-solution (dsygvd of K, M: 3 rigid-body
+ * modes, 21 elastic), steady rigid acceleration a = Phi_R Phi_R^T f0 and
+ * the elastic deflection sum_j phi_j phi_j^T f0 / lambda_j (no part along
+ * the rigid modes).  Independent of the coupled modal formulation. */
+static int phys_static(const model *md, force_fn fc, double dt, double *u0,
+                       double *a0)
+{
+    static double V[NDOF * NDOF];
+    double w[NDOF], f0[NDOF] = {0};
+    f0[0] = fc(0, 0, dt);
+    f0[1] = fc(1, 0, dt);
+    if (sygv(NDOF, md->K, md->M, w, V))
+        return -1;
+    memset(u0, 0, NDOF * sizeof *u0);
+    memset(a0, 0, NDOF * sizeof *a0);
+    for (size_t j = 0; j < NDOF; j++) {
+        const double *v = V + NDOF * j;
+        double pf = v[0] * f0[0] + v[1] * f0[1];
+        int rigid = j < 3;
+        if (rigid != (w[j] < RIGID_REL * w[NDOF - 1]))
+            return -2; /* not exactly 3 rigid-body modes */
+        for (size_t i = 0; i < NDOF; i++) {
+            if (rigid)
+                a0[i] += v[i] * pf;
+            else
+                u0[i] += v[i] * pf / w[j];
+        }
+    }
+    return 0;
+}
+
 /* reference quantities per sample, in this order */
 enum { R_Q = 0, R_RI = NO, R_PH = NO + NI, R_QL = NO + NI + NOUT,
        NREF = NO + NI + NOUT + NLVD };
@@ -697,20 +744,27 @@ enum { R_Q = 0, R_RI = NO, R_PH = NO + NI, R_QL = NO + NI + NOUT,
 /* Newmark average acceleration on the physical model, nsub substeps per
  * sample, f linear within a sample interval; writes NREF x nt. */
 static void newmark_phys(const model *md, double dt, size_t nt, int nsub,
+                         force_fn fc, const double *u0, const double *a0,
                          double *R)
 {
     double h = dt / nsub, Ke[NDOF * NDOF], u[NDOF] = {0}, v[NDOF] = {0},
            a[NDOF] = {0}, Mf[NDOF * NDOF];
+    if (u0)
+        memcpy(u, u0, sizeof u);
     gm_lapack_int n = NDOF, one = 1, ipiv[NDOF], ipm[NDOF], info;
     for (size_t k = 0; k < NDOF * NDOF; k++)
         Ke[k] = md->K[k] + 4 / (h * h) * md->M[k] + 2 / h * md->C[k];
     dgetrf_(&n, &n, Ke, &n, ipiv, &info);
     memcpy(Mf, md->M, sizeof Mf);
     dgetrf_(&n, &n, Mf, &n, ipm, &info);
-    /* a0 = M^-1 f0 (at rest) */
-    a[0] = force_c(0, 0, dt);
-    a[1] = force_c(1, 0, dt);
-    dgetrs_("N", &n, &one, Mf, &n, ipm, a, &n, &info, 1);
+    /* a0 = M^-1 f0 (at rest), or the static state's steady acceleration */
+    if (a0)
+        memcpy(a, a0, sizeof a);
+    else {
+        a[0] = fc(0, 0, dt);
+        a[1] = fc(1, 0, dt);
+        dgetrs_("N", &n, &one, Mf, &n, ipm, a, &n, &info, 1);
+    }
     double E[2][NSCD];
     root_force_rows(E);
     for (size_t k = 0; k < nt; k++) {
@@ -753,8 +807,7 @@ static void newmark_phys(const model *md, double dt, size_t nt, int nsub,
             double tau = (double)(s + 1) / nsub, rhs[NDOF] = {0}, t1[NDOF],
                    t2[NDOF];
             for (int j = 0; j < 2; j++)
-                rhs[j] = force_c(j, k, dt) +
-                         (force_c(j, k + 1, dt) - force_c(j, k, dt)) * tau;
+                rhs[j] = fc(j, k, dt) + (fc(j, k + 1, dt) - fc(j, k, dt)) * tau;
             for (size_t i = 0; i < NDOF; i++) {
                 t1[i] = 4 / (h * h) * u[i] + 4 / h * v[i] + a[i];
                 t2[i] = 2 / h * u[i] + v[i];
@@ -775,8 +828,12 @@ static void newmark_phys(const model *md, double dt, size_t nt, int nsub,
     }
 }
 
-static void test_coupled_case(const char *name, const double *M0)
+/* start: GM_TR_START_REST with the lift-off forcing force_c, or
+ * GM_TR_START_STATIC with the cut-off forcing force_cut from the physical
+ * model's own quasi-static equilibrium (issue 15) */
+static void test_coupled_case(const char *name, const double *M0, int start)
 {
+    force_fn fc = start == GM_TR_START_STATIC ? force_cut : force_c;
     static model md;
     int rc = build_model(&md, M0);
     CHECK(rc == 0, "coupled %s: model built (rc %d)", name, rc);
@@ -797,8 +854,8 @@ static void test_coupled_case(const char *name, const double *M0)
     double *F = malloc(NLVD * nt * sizeof *F);
     for (size_t k = 0; k < nt; k++)
         for (size_t l = 0; l < NLVD; l++)
-            F[l + NLVD * k] = md.Phi[0 + NLVD * l] * force_c(0, k, dt) +
-                              md.Phi[1 + NLVD * l] * force_c(1, k, dt);
+            F[l + NLVD * k] = md.Phi[0 + NLVD * l] * fc(0, k, dt) +
+                              md.Phi[1 + NLVD * l] * fc(1, k, dt);
 
     /* physical output maps in coupled coordinates {Q (18); q (6)} */
     const size_t N = NLVD + NO;
@@ -831,11 +888,23 @@ static void test_coupled_case(const char *name, const double *M0)
                         .omega_s = md.omega_s, .xi_s = md.xis,
                         .m_si = md.msi, .ldmsi = NO, .M_ii = md.Mii,
                         .Omega_l = md.Omega, .xi_l = md.xiL, .Psi = md.Psi,
-                        .ldpsi = NI, .M0 = md.M0};
+                        .ldpsi = NI, .M0 = md.M0, .start = start};
     gm_err e;
     gm_err_clear(&e);
     int st = gm_tr_coupled_run(&cp, dt, nt, F, NLVD, pQ, pq, pQdd, pqdd,
                                pRi, &phys, &e);
+    /* what the same event gives when started from rest (gmss before issue
+       15 had only that): kept to print how far off it is */
+    double pRi_rest[NI], pq_rest[NO];
+    if (start == GM_TR_START_STATIC) {
+        gm_tr_coupled cr = cp;
+        cr.start = GM_TR_START_REST;
+        gm_err_clear(&e);
+        int s3 = gm_tr_coupled_run(&cr, dt, nt, F, NLVD, NULL, pq_rest, NULL,
+                                   NULL, pRi_rest, NULL, &e);
+        CHECK(s3 == GMSS_OK, "coupled %s: from rest: status %d %s", name, s3,
+              e.msg);
+    }
     CHECK(st == GMSS_OK, "coupled %s: status %d %s", name, st, e.msg);
     (void)N;
 
@@ -878,12 +947,20 @@ static void test_coupled_case(const char *name, const double *M0)
                name, worst, inf[1].rcond);
     }
 
-    /* physical reference: Newmark at dt/16, dt/32, dt/64 */
+    /* physical reference: Newmark at dt/16, dt/32, dt/64, from rest or
+       from the physical model's own static equilibrium */
+    double u0[NDOF], a0[NDOF];
+    int stat = start == GM_TR_START_STATIC;
+    if (stat) {
+        int s4 = phys_static(&md, fc, dt, u0, a0);
+        CHECK(s4 == 0, "coupled %s: physical static state (rc %d)", name, s4);
+    }
     int subs[3] = {16, 32, 64};
     double *R[3];
     for (int r = 0; r < 3; r++) {
         R[r] = malloc(NREF * nt * sizeof *R[r]);
-        newmark_phys(&md, dt, nt, subs[r], R[r]);
+        newmark_phys(&md, dt, nt, subs[r], fc, stat ? u0 : NULL,
+                     stat ? a0 : NULL, R[r]);
     }
     /* convergence: second order, differences fall ~4x per halving */
     double d1 = 0, d2 = 0, sc[NREF] = {0};
@@ -930,12 +1007,31 @@ static void test_coupled_case(const char *name, const double *M0)
     for (int o = 0; o < NOUT; o++)
         CHECK_REL(py[o], pk[R_PH + o], 1e-4, "coupled %s: peak %s vs physical",
                   name, pn[o]);
+    /* the static start fixes no rigid-body position (the physical state has
+       none along the whole structure's rigid modes, the coupled one none
+       along the LV + M0 rigid modes): only the elastic Q_l compare */
     double wl = 0;
-    for (size_t l = 0; l < NLVD; l++)
+    for (size_t l = stat ? 3 : 0; l < NLVD; l++)
         wl = fmax(wl, fabs(pQ[l] - pk[R_QL + l]) / pk[R_QL + l]);
-    CHECK(wl < 1e-4, "coupled %s: peaks of all 18 Q_l vs physical "
+    CHECK(wl < 1e-4, "coupled %s: peaks of the %s Q_l vs physical "
           "(Phi^T M_LV0 u): max rel. diff %.3g",
-          name, wl);
+          name, stat ? "15 elastic" : "all 18", wl);
+    if (stat) {
+        double rq = 0;
+        for (size_t s = 0; s < NO; s++)
+            rq = fmax(rq, pq_rest[s] / pk[R_Q + s]);
+        printf("# coupled %s: started from rest instead (what gmss did "
+               "before issue 15): peak interface acc. ux %.4g uy %.4g rz "
+               "%.4g = %.3f %.3f %.3f x the physical static-start peaks; "
+               "q_s up to %.3g x\n",
+               name, pRi_rest[0], pRi_rest[1], pRi_rest[2],
+               pRi_rest[0] / pk[R_RI], pRi_rest[1] / pk[R_RI + 1],
+               pRi_rest[2] / pk[R_RI + 2], rq);
+        CHECK(fabs(pRi_rest[0] / pk[R_RI] - 1) > 0.1,
+              "coupled %s: the rest start is far from the physical "
+              "static-start answer (ux %.3f x): the test can tell them apart",
+              name, pRi_rest[0] / pk[R_RI]);
+    }
     /* q'' peaks must be consistent with Qdd (not NULL-skipped) */
     CHECK(pqdd[0] > 0 && pQdd[3] > 0, "coupled %s: q'' and Q'' peaks filled",
           name);
@@ -1017,8 +1113,11 @@ static void test_coupled(void)
     /* M0 neither 0 nor the SC's rigid mass: the term Psi^T (M_ii - M0) Psi
      * is exercised with both signs of its entries */
     double M0[9] = {150, 0, 0, 0, 120, 0, 0, 0, 30};
-    test_coupled_case("M0=0", Z);
-    test_coupled_case("M0=diag(150,120,30)", M0);
+    test_coupled_case("M0=0", Z, GM_TR_START_REST);
+    test_coupled_case("M0=diag(150,120,30)", M0, GM_TR_START_REST);
+    /* issue 15: engine cut-off from the quasi-static equilibrium */
+    test_coupled_case("cut-off, M0=0", Z, GM_TR_START_STATIC);
+    test_coupled_case("cut-off, M0=diag(150,120,30)", M0, GM_TR_START_STATIC);
 }
 
 /* ---------------------------------------------------------------------- */
