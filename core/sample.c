@@ -384,9 +384,18 @@ void sample_sdof_foh(double omega, double zeta, double dt, long nt,
                      const double *f, long fstride, double *q, double *qd,
                      double *qdd, long stride)
 {
+    sample_sdof_foh_from(omega, zeta, dt, nt, f, fstride, 0, 0, q, qd, qdd,
+                         stride);
+}
+
+void sample_sdof_foh_from(double omega, double zeta, double dt, long nt,
+                          const double *f, long fstride, double x0,
+                          double v0, double *q, double *qd, double *qdd,
+                          long stride)
+{
     if (nt < 1)
         return;
-    double x = 0, v = 0;
+    double x = x0, v = v0;
     if (omega < TWO_PI * GM_SAMPLE_RIGID_HZ) {
         for (long k = 0; k < nt; k++) {
             double fk = f[k * fstride];
@@ -829,6 +838,20 @@ done:
 /* Thrust transient at the engine grid, basic frame (see sample.h). */
 static void event_load(const gm_sample_opts *o, double t, double *F)
 {
+    if (o->variant == GM_SAMPLE_CUTOFF) { /* engine cut-off, issue 15 */
+        double tc = t - GM_SAMPLE_CUTOFF_T, r = 1.0;
+        if (tc > 0)
+            r = tc < o->rise_time
+                    ? 0.5 * (1 + cos((TWO_PI / 2) * tc / o->rise_time))
+                    : 0.0;
+        double on = tc > 0 ? 1.0 : 0.0;
+        F[0] = o->thrust * (r + 4 * o->osc_amp * r * (1 - r) *
+                                    sin(TWO_PI * o->osc_hz * tc) * on);
+        F[1] = o->lat_amp * o->thrust * (1 - r) *
+               sin(TWO_PI * o->lat_hz * tc) * on;
+        F[2] = 0.5 * o->lat_amp * o->thrust * r;
+        return;
+    }
     double r = t < o->rise_time ? 0.5 * (1 - cos((TWO_PI / 2) * t / o->rise_time))
                                 : 1.0;
     F[0] = o->thrust * r * (1 + o->osc_amp * sin(TWO_PI * o->osc_hz * t));
@@ -853,6 +876,18 @@ static double dominant_mode_hz(int n, const double *lam, const double *phi,
         }
     }
     return hz;
+}
+
+/* The initial displacement of a modal coordinate (frequency^2 lam, first
+ * modal force f0): 0 from rest; in the CUTOFF variant the static
+ * deflection f0 / lam of an elastic mode (rigid modes: 0, their
+ * acceleration f0 is the steady one). */
+static double start_x0(const gm_sample *s, double lam, double f0)
+{
+    double w0 = TWO_PI * GM_SAMPLE_RIGID_HZ;
+    if (s->opts.variant != GM_SAMPLE_CUTOFF || lam < w0 * w0)
+        return 0.0;
+    return f0 / lam;
 }
 
 static int build_event(gm_sample *s, long nt, gm_err *e)
@@ -906,10 +941,12 @@ static int build_event(gm_sample *s, long nt, gm_err *e)
         }
     }
     for (int m = 0; m < C; m++)
-        sample_sdof_foh(sqrt(fmax(s->comp_lambda[m], 0)), s->comp_zeta[m],
-                        s->opts.dt, nt, fm + m, C,
-                        s->event_q.data + 1 + m, s->event_qdot.data + 1 + m,
-                        s->event_qddot.data + 1 + m, C + 1);
+        sample_sdof_foh_from(sqrt(fmax(s->comp_lambda[m], 0)),
+                             s->comp_zeta[m], s->opts.dt, nt, fm + m, C,
+                             start_x0(s, s->comp_lambda[m], fm[m]), 0,
+                             s->event_q.data + 1 + m,
+                             s->event_qdot.data + 1 + m,
+                             s->event_qddot.data + 1 + m, C + 1);
     free(fm);
     return GMSS_OK;
 }
@@ -987,8 +1024,9 @@ static int build_ref_coupled(gm_sample *s, long nt, gm_err *e)
         }
     }
     for (int m = 0; m < N; m++)
-        sample_sdof_foh(sqrt(fmax(lam[m], 0)), s->opts.zeta, s->opts.dt, nt,
-                        fm + m, N, Q + m, Qd + m, Qdd + m, N);
+        sample_sdof_foh_from(sqrt(fmax(lam[m], 0)), s->opts.zeta, s->opts.dt,
+                             nt, fm + m, N, start_x0(s, lam[m], fm[m]), 0,
+                             Q + m, Qd + m, Qdd + m, N);
     /* P = phi_s^T M_oo (S x no), PR = P phi_R (S x 6): q_s = P u_o - PR u_i
      * (method.md §1: the SC's relative motion u_o - phi_R u_i). */
     const gm_cantilever *c = &s->sc_cant;
@@ -1175,13 +1213,14 @@ const char *sample_variant_name(int variant)
     case GM_SAMPLE_DEFAULT: return "default";
     case GM_SAMPLE_HEAVY: return "heavy";
     case GM_SAMPLE_TUNED: return "tuned";
+    case GM_SAMPLE_CUTOFF: return "cutoff";
     default: return NULL;
     }
 }
 
 int sample_variant_parse(const char *name)
 {
-    for (int v = GM_SAMPLE_DEFAULT; name && v <= GM_SAMPLE_TUNED; v++) {
+    for (int v = GM_SAMPLE_DEFAULT; name && v <= GM_SAMPLE_CUTOFF; v++) {
         const char *n = sample_variant_name(v);
         size_t k = 0;
         while (n[k] && name[k] &&
@@ -1249,8 +1288,8 @@ static int variant_scales(const gm_sample_opts *o, double *fm, double *fk,
                           gm_err *e)
 {
     *fm = *fk = 1;
-    if (o->variant == GM_SAMPLE_DEFAULT)
-        return GMSS_OK;
+    if (o->variant == GM_SAMPLE_DEFAULT || o->variant == GM_SAMPLE_CUTOFF)
+        return GMSS_OK; /* the cut-off variant changes the event only */
     gm_sample t;
     memset(&t, 0, sizeof t);
     t.opts = *o;
@@ -1418,7 +1457,7 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
     long nt = (long)ntd;
     if (!sample_variant_name(o->variant))
         return gm_err_set(e, GMSS_E_ARG, "sample_build: unknown variant %d "
-                          "(0 default, 1 heavy, 2 tuned)", o->variant);
+                          "(0 default, 1 heavy, 2 tuned, 3 cutoff)", o->variant);
     double fm, fk;
     int rc = variant_scales(o, &fm, &fk, e);
     if (rc)

@@ -63,16 +63,34 @@
  *            lands at (1 + GM_SAMPLE_TUNED_OFFSET) x the LV + M0 mode
  *            (M0 = the dummy's rigid mass) the thrust oscillation drives:
  *            among elastic LV + M0 modes whose interface |Psi_T1| is at
- *            least 10 % of the largest, the one nearest osc_hz. */
+ *            least 10 % of the largest, the one nearest osc_hz.
+ *   CUTOFF   (issue 15) the default models with an event that does NOT
+ *            start at rest: engine cut-off.  Up to GM_SAMPLE_CUTOFF_T the
+ *            thrust (plateau `thrust`) and the steady side load T3
+ *            (lat_amp/2 of it) have acted for a long time: the structure is
+ *            in its quasi-static equilibrium (steady rigid-body
+ *            acceleration, every elastic mode at its static deflection),
+ *            which is the initial state of every modal history (composite
+ *            and coupled reference alike: each mode starts at f(0)/omega^2,
+ *            velocity 0).  Then the thrust falls to 0 over rise_time
+ *            (half-cosine) with a shutdown oscillation of osc_amp at osc_hz
+ *            (amplitude 4 osc_amp r (1 - r) of the plateau, r the remaining
+ *            fraction) and a lateral T2 load lat_amp (1 - r) sin at lat_hz
+ *            starting at the cut.  The histories start at t = 0 in the
+ *            loaded state: q_c(0) = F_c(0)/omega_c^2 (elastic), qd_c(0) = 0,
+ *            qdd_c(0) = the steady rigid-body acceleration (rigid modes). */
 typedef enum gm_sample_variant {
     GM_SAMPLE_DEFAULT = 0,
     GM_SAMPLE_HEAVY = 1,
-    GM_SAMPLE_TUNED = 2
+    GM_SAMPLE_TUNED = 2,
+    GM_SAMPLE_CUTOFF = 3
 } gm_sample_variant;
+/* Time of the engine cut-off of the CUTOFF variant, s. */
+#define GM_SAMPLE_CUTOFF_T 0.1
 #define GM_SAMPLE_HEAVY_MASS_RATIO 0.1
 #define GM_SAMPLE_TUNED_OFFSET 0.01
 
-/* "default", "heavy", "tuned" (NULL for an unknown value). */
+/* "default", "heavy", "tuned", "cutoff" (NULL for an unknown value). */
 const char *sample_variant_name(int variant);
 /* The variant of a name (case-insensitive), -1 if unknown. */
 int sample_variant_parse(const char *name);
@@ -260,6 +278,12 @@ void sample_free(gm_sample *s);
 void sample_sdof_foh(double omega, double zeta, double dt, long nt,
                      const double *f, long fstride, double *q, double *qd,
                      double *qdd, long stride);
+
+/* sample_sdof_foh from the initial state (x0, v0) instead of rest. */
+void sample_sdof_foh_from(double omega, double zeta, double dt, long nt,
+                          const double *f, long fstride, double x0,
+                          double v0, double *q, double *qd, double *qdd,
+                          long stride);
 
 /* The 8 CBAR-layout force components of one element for element-end
  * displacements ue (12, basic frame: node a T1..R3 then node b), see

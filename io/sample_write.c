@@ -53,14 +53,27 @@ int sample_write(const gm_sample *s, const char *dir, gm_err *e)
     if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
         return gm_err_set(e, GMSS_E_ARG, "sample_write: %s is not an "
                           "existing directory", dir);
-    char ev[256];
-    snprintf(ev, sizeof ev,
-             "gmss sample event: thrust %.6g N, rise %.6g s, oscillation "
-             "%.6g at %.6g Hz, lateral %.6g at %.6g Hz\n"
-             "dt %.6g s, composite modal damping %.6g, from rest",
-             s->opts.thrust, s->opts.rise_time, s->opts.osc_amp,
-             s->opts.osc_hz, s->opts.lat_amp, s->opts.lat_hz, s->opts.dt,
-             s->opts.zeta);
+    char ev[512];
+    if (s->opts.variant == GM_SAMPLE_CUTOFF) /* issue 15: not at rest */
+        snprintf(ev, sizeof ev,
+                 "gmss sample event: engine cut-off at %.6g s from a steady "
+                 "thrust %.6g N (fall %.6g s), shutdown oscillation %.6g at "
+                 "%.6g Hz, lateral %.6g at %.6g Hz\n"
+                 "dt %.6g s, composite modal damping %.6g; NOT from rest: "
+                 "t = 0 is the quasi-static equilibrium under the steady "
+                 "thrust (elastic q = F/omega^2, qd = 0; rigid qdd = the "
+                 "steady acceleration)",
+                 GM_SAMPLE_CUTOFF_T, s->opts.thrust, s->opts.rise_time,
+                 s->opts.osc_amp, s->opts.osc_hz, s->opts.lat_amp,
+                 s->opts.lat_hz, s->opts.dt, s->opts.zeta);
+    else
+        snprintf(ev, sizeof ev,
+                 "gmss sample event: thrust %.6g N, rise %.6g s, oscillation "
+                 "%.6g at %.6g Hz, lateral %.6g at %.6g Hz\n"
+                 "dt %.6g s, composite modal damping %.6g, from rest",
+                 s->opts.thrust, s->opts.rise_time, s->opts.osc_amp,
+                 s->opts.osc_hz, s->opts.lat_amp, s->opts.lat_hz, s->opts.dt,
+                 s->opts.zeta);
     struct {
         const char *name;
         const gm_table *t;

@@ -15,6 +15,7 @@
 #include "recover.h"
 #include "sample.h"
 #include "stick.h"
+#include "transient.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -1340,6 +1341,261 @@ static void test_robust_singular(void)
     }
 }
 
+/* ==== issue 15: an event that does not start at rest =====================
+ * The sample's engine cut-off variant: at t = 0 the structure is in its
+ * quasi-static equilibrium under a steady 8e5 N thrust (steady rigid-body
+ * acceleration, elastic modes at their static deflection); the thrust then
+ * falls to 0.  Independent references: (a) the direct LV + M0 modal
+ * solution (stick_eigen of the assembled LV + dummy rigid mass), each mode
+ * started at its static deflection; (b) the sample's own exact transient
+ * of the physical LV + new SC model (all 156 modes, each from its static
+ * deflection = the physical model's static equilibrium). */
+
+/* Worst relative peak error over elastic groups of coinciding frequencies
+ * (RSS within a group: repeated bending pairs have a free basis), over the
+ * groups carrying at least `floor` of the largest reference peak. */
+static double group_peak_err(int n, const double *lam, int nt,
+                             const double *Qref, const double *Qrec,
+                             double wrig, double floor, int *ngroups)
+{
+    double gmax = 0, worst = 0;
+    for (size_t j = 0; j < (size_t)n * nt; j++)
+        gmax = fmax(gmax, fabs(Qref[j]));
+    *ngroups = 0;
+    for (int l = 0; l < n;) {
+        int g1 = l + 1;
+        while (g1 < n && fabs(sqrt(fabs(lam[g1])) - sqrt(fabs(lam[l]))) <=
+                             GROUP_RTOL * sqrt(fabs(lam[g1])))
+            g1++;
+        double pr = 0, pc = 0;
+        for (int k = 0; k < nt; k++) {
+            double a = 0, b = 0;
+            for (int q = l; q < g1; q++) {
+                a += Qref[q + (size_t)n * k] * Qref[q + (size_t)n * k];
+                b += Qrec[q + (size_t)n * k] * Qrec[q + (size_t)n * k];
+            }
+            pr = fmax(pr, sqrt(a));
+            pc = fmax(pc, sqrt(b));
+        }
+        if (sqrt(fabs(lam[l])) >= wrig && pr > floor * gmax) {
+            worst = fmax(worst, fabs(pc - pr) / pr);
+            (*ngroups)++;
+        }
+        l = g1;
+    }
+    return worst;
+}
+
+static void test_sample_cutoff(void)
+{
+    gm_sample_opts so;
+    sample_opts_default(&so);
+    so.variant = GM_SAMPLE_CUTOFF;
+    so.duration = 0.4;
+    gm_sample smp;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = sample_build(&so, &smp, &e);
+    CHECK(st == 0, "cut-off sample built (%s)", e.msg);
+    if (st)
+        return;
+    const double dt = so.dt, wrig = 2 * PI * 0.01;
+    const int n = smp.lv.ndof, C = smp.ncomp, Sd = smp.dummy_cant.nmode;
+    const int nt = smp.event_qddot.nrow, S = smp.sc_cant.nmode;
+    const int iface = smp.lv_iface_node, eng = smp.lv_engine_node;
+    /* (a) direct LV + M0 (M0 = the dummy's rigid mass), from its static
+       deflection under the first load sample */
+    double *K = malloc(sizeof(double) * n * n), *M = malloc(sizeof(double) * n * n);
+    double *lam = malloc(sizeof(double) * n), *phi = malloc(sizeof(double) * n * n);
+    memcpy(K, smp.lv.K, sizeof(double) * n * n);
+    memcpy(M, smp.lv.M, sizeof(double) * n * n);
+    for (int a = 0; a < 6; a++)
+        for (int b = 0; b < 6; b++)
+            M[(iface * 6 + a) + (size_t)n * (iface * 6 + b)] +=
+                smp.dummy_cant.M_ii[a + 6 * b];
+    st = stick_eigen(n, K, M, lam, phi, &e);
+    CHECK(st == 0, "cut-off: direct LV + M0 eigen-solution (%s)", e.msg);
+    double *Qref = calloc((size_t)n * nt, sizeof(double));
+    double *f = calloc((size_t)nt, sizeof(double));
+    double *qdd = calloc((size_t)nt, sizeof(double));
+    const gm_table *F = &smp.event_force;
+    for (int l = 0; !st && l < n; l++) {
+        for (int k = 0; k < nt; k++) {
+            double s = 0;
+            for (int c = 0; c < 3; c++)
+                s += phi[(eng * 6 + c) + (size_t)n * l] *
+                     F->data[(size_t)k * F->ncol + 1 + c];
+            f[k] = s;
+        }
+        double w = lam[l] > wrig * wrig ? sqrt(lam[l]) : 0.0;
+        st = recover_sdof_ramp(w, w > 0 ? 0.01 : 0.0, dt, nt, f,
+                               w > 0 ? f[0] / (w * w) : 0.0, 0, NULL, NULL,
+                               qdd, &e);
+        for (int k = 0; k < nt; k++)
+            Qref[l + (size_t)n * k] = qdd[k];
+    }
+    /* the recovery from the deliveries */
+    double *phi_ic = malloc(sizeof(double) * 6 * C);
+    double *omega_c = malloc(sizeof(double) * C), *omega_d = malloc(sizeof(double) * Sd);
+    for (int c = 0; c < C; c++) {
+        for (int i = 0; i < 6; i++)
+            phi_ic[i + 6 * c] =
+                smp.comp_phi[(iface * 6 + i) + (size_t)smp.composite.ndof * c];
+        omega_c[c] = smp.comp_lambda[c] > wrig * wrig ? sqrt(smp.comp_lambda[c]) : 0;
+    }
+    for (int d = 0; d < Sd; d++)
+        omega_d[d] = sqrt(smp.dummy_cant.lambda[d]);
+    gm_recover_input in = {6, C, Sd, phi_ic, omega_c, omega_d,
+                           smp.dummy_cant.m_di, smp.dummy_cant.M_ii,
+                           smp.dummy_cant.M_ii};
+    gm_recovery rec;
+    memset(&rec, 0, sizeof rec);
+    if (!st)
+        st = recover_modes(&in, &rec, &e);
+    CHECK(st == 0 && rec.L == n, "cut-off: %d LV modes recovered (%s)",
+          rec.L, e.msg);
+    double one = 1.0, z = 0.01;
+    if (!st)
+        st = recover_damping_table(&rec, 1, &one, &z, &e);
+    double *qddc = malloc(sizeof(double) * C * nt), *qdc = malloc(sizeof(double) * C * nt);
+    double *qc = malloc(sizeof(double) * C * nt), *Fc = malloc(sizeof(double) * C * nt);
+    double *Fc2 = malloc(sizeof(double) * C * nt);
+    double *Qrec = calloc((size_t)n * nt, sizeof(double));
+    double *Qold = calloc((size_t)n * nt, sizeof(double));
+    double q0[600], qd0[600];
+    for (int k = 0; k < nt; k++)
+        for (int c = 0; c < C; c++) {
+            size_t col = (size_t)k * (C + 1) + 1 + c;
+            qddc[c + (size_t)C * k] = smp.event_qddot.data[col];
+            qdc[c + (size_t)C * k] = smp.event_qdot.data[col];
+            qc[c + (size_t)C * k] = smp.event_q.data[col];
+        }
+    for (int c = 0; c < C && c < 600; c++)
+        q0[c] = qc[c], qd0[c] = qdc[c];
+    /* the initial state is recognised: static with q, qd; unknown from
+       qdd alone (rest under a sudden load or a loaded state?) */
+    gm_start_check sc1, sc2;
+    if (!st)
+        st = recover_start_check(C, nt, omega_c, qddc, qdc, qc, &sc1, &e);
+    if (!st)
+        st = recover_start_check(C, nt, omega_c, qddc, NULL, NULL, &sc2, &e);
+    CHECK(st == 0 && sc1.kind == GM_START_STATIC && sc2.kind == GM_START_UNKNOWN,
+          "cut-off: start check: %s with q, qd (rigid qdd(0) %.4g of mode %d; "
+          "elastic qdd(0) %.3g, qd(0) %.3g vs scales %.3g, %.3g); %s from "
+          "qdd alone", recover_start_name(sc1.kind), sc1.aR0,
+          sc1.aR0_mode + 1, sc1.aE0, sc1.vE0, sc1.scale_a, sc1.scale_v,
+          recover_start_name(sc2.kind));
+    if (!st)
+        st = recover_composite_forcing(C, nt, dt, omega_c, smp.comp_zeta, qddc,
+                                       qdc, qc, Fc, NULL, &e);
+    if (!st)
+        st = recover_composite_forcing_from(C, nt, dt, omega_c, smp.comp_zeta,
+                                            qddc, NULL, NULL, q0, qd0, Fc2,
+                                            NULL, &e);
+    int ng = 0, ng2 = 0;
+    double w_static = 1, w_int = 1, w_rest = 0;
+    if (!st)
+        st = recover_accel_forcing_start(&rec, nt, dt, Fc, GM_START_STATIC,
+                                         Qrec, &e);
+    if (!st)
+        w_static = group_peak_err(n, lam, nt, Qref, Qrec, wrig, 1e-9, &ng);
+    if (!st)
+        st = recover_accel_forcing_start(&rec, nt, dt, Fc2, GM_START_STATIC,
+                                         Qrec, &e);
+    if (!st)
+        w_int = group_peak_err(n, lam, nt, Qref, Qrec, wrig, 1e-3, &ng2);
+    if (!st) /* what gmss did before: every recovered mode from rest */
+        st = recover_accel_forcing(&rec, nt, dt, Fc, Qold, &e);
+    if (!st)
+        w_rest = group_peak_err(n, lam, nt, Qref, Qold, wrig, 1e-3, &ng2);
+    CHECK(st == 0, "cut-off: forcing routes ran (%s)", e.msg);
+    printf("# cut-off: recovered Qdd_l peaks vs the direct LV + M0 "
+           "static-start transient: static start %.3e (delivered q, qd; %d "
+           "elastic groups); over the %d groups carrying >= 0.1 %% of the "
+           "largest peak: %.3e (qdd integrated from q(0), qd(0)), from rest "
+           "(before issue 15) %.3g\n", w_static, ng, ng2, w_int, w_rest);
+    CHECK(w_static <= 1e-6, "cut-off: forcing route from the static start, "
+          "delivered q, qd: Qdd_l peaks within 1e-6 of the direct LV + M0 "
+          "(%.2e)", w_static);
+    /* the piecewise-linear integration of qdd costs ~0.3 % (recovery.md) */
+    CHECK(w_int <= 1e-2, "cut-off: forcing route, qdd integrated from the "
+          "delivered initial state: within 1 %% (%.2e)", w_int);
+    CHECK(w_rest > 0.5, "cut-off: the rest start is far off (%.3g): the "
+          "test tells them apart", w_rest);
+
+    /* (b) the exact coupled transient through the recovered modes, from
+       the coupled system's static equilibrium, against the sample's
+       physical LV + new SC transient */
+    double *Fl = calloc((size_t)n * nt, sizeof(double));
+    double *Om = malloc(sizeof(double) * n), *xis = malloc(sizeof(double) * S);
+    double *ws = malloc(sizeof(double) * S), *pq = calloc((size_t)S, sizeof(double));
+    double *pq_rest = calloc((size_t)S, sizeof(double));
+    double pRi[6] = {0}, pRi_rest[6] = {0};
+    for (int l = 0; l < n; l++) /* rigid-body modes exactly 0 */
+        Om[l] = rec.Omega[l] < wrig ? 0.0 : rec.Omega[l];
+    for (int q = 0; q < S; q++) {
+        ws[q] = sqrt(smp.sc_cant.lambda[q]);
+        xis[q] = 0.01;
+    }
+    if (!st)
+        recover_forcing(&rec, nt, Fc, Fl);
+    gm_tr_coupled cp = {.S = (size_t)S, .L = (size_t)n, .ni = 6,
+                        .omega_s = ws, .xi_s = xis, .m_si = smp.sc_cant.m_di,
+                        .ldmsi = (size_t)S, .M_ii = smp.sc_cant.M_ii,
+                        .Omega_l = Om, .xi_l = rec.xi, .Psi = rec.Psi,
+                        .ldpsi = 6, .M0 = smp.dummy_cant.M_ii,
+                        .start = GM_TR_START_STATIC};
+    if (!st)
+        st = gm_tr_coupled_run(&cp, dt, (size_t)nt, Fl, (size_t)n, NULL, pq,
+                               NULL, NULL, pRi, NULL, &e);
+    cp.start = GM_TR_START_REST;
+    if (!st)
+        st = gm_tr_coupled_run(&cp, dt, (size_t)nt, Fl, (size_t)n, NULL,
+                               pq_rest, NULL, NULL, pRi_rest, NULL, &e);
+    CHECK(st == 0, "cut-off: coupled transients ran (%s)", e.msg);
+    const char *cn[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+    for (int i = 0; !st && i < 6; i++) {
+        double want = smp.ref_iface_accel.data[i * 3 + 1];
+        printf("# cut-off: interface %s peak: physical %.5g, static start "
+               "%.5g (%.4f x), from rest %.5g (%.3g x)\n", cn[i], want,
+               pRi[i], pRi[i] / want, pRi_rest[i], pRi_rest[i] / want);
+        if (i == 0 || i == 2) /* the loaded directions (thrust, side load) */
+            CHECK_REL(pRi[i], want, 0.03, "cut-off: coupled transient from "
+                      "the static equilibrium: interface %s peak vs the "
+                      "physical model", cn[i]);
+    }
+    if (!st) {
+        CHECK(pRi_rest[0] / smp.ref_iface_accel.data[1] > 1.3,
+              "cut-off: from rest the interface T1 peak is %.3g x the "
+              "physical one", pRi_rest[0] / smp.ref_iface_accel.data[1]);
+        /* q_s of the modes carrying >= 1 % of the largest peak */
+        double qmax = 0, wq = 0, wq_rest = 0;
+        int nq = 0;
+        for (int q = 0; q < S; q++)
+            qmax = fmax(qmax, smp.ref_qs_peaks.data[q * 4 + 2]);
+        for (int q = 0; q < S; q++) {
+            double want = smp.ref_qs_peaks.data[q * 4 + 2];
+            if (want < 1e-2 * qmax)
+                continue;
+            nq++;
+            wq = fmax(wq, fabs(pq[q] - want) / want);
+            wq_rest = fmax(wq_rest, fabs(pq_rest[q] - want) / want);
+        }
+        printf("# cut-off: q_s peaks of %d modes (>= 1 %% of the largest): "
+               "worst relative error static start %.3g, from rest %.3g\n",
+               nq, wq, wq_rest);
+        CHECK(wq < 0.05, "cut-off: coupled q_s peaks from the static start "
+              "within 5 %% of the physical model over %d modes (%.3g)", nq,
+              wq);
+    }
+    recover_free(&rec);
+    free(K), free(M), free(lam), free(phi), free(Qref), free(f), free(qdd);
+    free(phi_ic), free(omega_c), free(omega_d), free(qddc), free(qdc);
+    free(qc), free(Fc), free(Fc2), free(Qrec), free(Qold), free(Fl), free(Om);
+    free(xis), free(ws), free(pq), free(pq_rest);
+    sample_free(&smp);
+}
+
 int main(void)
 {
     test_sdof();
@@ -1353,5 +1609,6 @@ int main(void)
     test_robust_unsorted();
     test_robust_wd_equal();
     test_robust_singular();
+    test_sample_cutoff();
     return check_done();
 }
