@@ -2015,3 +2015,120 @@ fail:
     gm_results_free(&res);
     return st;
 }
+
+/* ======================================================================
+ * Issue 15: the static part of an event that starts from a quasi-static
+ * state (bound.h bound_add_static).  A separate step after bound_run: it
+ * reads nothing bound_run computes except the result set it adds to.
+ * ====================================================================== */
+
+static int32_t point_index(const gm_modeset *m, int32_t id)
+{
+    int32_t lo = 0, hi = m->npoint - 1;
+    while (lo <= hi) { /* points ascending by id */
+        int32_t mid = lo + (hi - lo) / 2;
+        if (m->point[mid].id == id)
+            return mid;
+        if (m->point[mid].id < id)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return -1;
+}
+
+int bound_add_static(const gm_bound_sc *sc, int truncation,
+                     const double *q_s0, const double *Rdd0,
+                     gm_resultset *rs, gm_bound_case_diag *cd,
+                     double *added_max, gm_err *e)
+{
+    if (added_max)
+        *added_max = 0;
+    if (!sc || !q_s0 || !Rdd0 || !cd || !cd->Q_s || sc->S < 1 ||
+        sc->ni < 1 || sc->ni > GM_PAIR_MAX_NI)
+        return gm_err_set(e, GMSS_E_ARG, "bound static part: NULL argument "
+                          "or bad sizes");
+    int32_t S = sc->S, ni = sc->ni;
+    for (int32_t q = 0; q < S; q++)
+        if (!isfinite(q_s0[q]))
+            return gm_err_set(e, GMSS_E_ARG, "bound static part: q_s0[%d] = "
+                              "%g", q, q_s0[q]);
+    for (int32_t i = 0; i < ni; i++)
+        if (!isfinite(Rdd0[i]))
+            return gm_err_set(e, GMSS_E_ARG, "bound static part: Rdd0[%d] = "
+                              "%g", i, Rdd0[i]);
+    for (int32_t q = 0; q < S; q++) /* Q_s */
+        cd->Q_s[q] += fabs(q_s0[q]);
+    const gm_modeset *m = sc->modes;
+    if (!rs || !m)
+        return GMSS_OK;
+    /* member loads: block j of the result set is the spacecraft run's block
+       of the same table, element type and size, in order */
+    int32_t b = 0;
+    double amax = 0;
+    for (int32_t j = 0; j < rs->nelemres; j++) {
+        gm_elemres *o = &rs->elemres[j];
+        while (b < m->nelemres &&
+               !(strcmp(m->elemres[b].table, o->table) == 0 &&
+                 strcmp(m->elemres[b].etype, o->etype) == 0 &&
+                 m->elemres[b].nitem == o->nitem &&
+                 m->elemres[b].ncomp == o->ncomp))
+            b++;
+        if (b >= m->nelemres)
+            return gm_err_set(e, GMSS_E_ARG, "bound static part: result "
+                              "block %s %s matches no block of the "
+                              "spacecraft modes", o->table, o->etype);
+        const gm_elemres *r = &m->elemres[b];
+        const double *ltm = truncation && sc->ltm_static
+                                ? sc->ltm_static[b] : NULL;
+        size_t nrow = (size_t)r->nitem * (size_t)r->ncomp;
+        for (size_t row = 0; row < nrow; row++) {
+            int cls = bound_comp_nonlinear(r->comp[row % (size_t)r->ncomp]);
+            if (cls || !isfinite(o->value[row]))
+                continue; /* no bound (NAN) or a label column */
+            double v = 0;
+            if (ltm) /* static member load -LTM_static Rdd0 (§1.4) */
+                for (int32_t i = 0; i < ni; i++)
+                    v -= ltm[row + nrow * (size_t)i] * Rdd0[i];
+            else
+                for (int32_t q = 0; q < S; q++)
+                    v += r->value[(size_t)q * nrow + row] * q_s0[q];
+            o->value[row] += fabs(v);
+            amax = fmax(amax, fabs(v));
+        }
+        b++;
+    }
+    if (added_max)
+        *added_max = amax;
+    /* grid results */
+    size_t NP = (size_t)m->npoint;
+    int absacc = truncation && sc->phi_R_pt;
+    for (int32_t j = 0; j < rs->ngridres; j++) {
+        gm_gridres *g = &rs->gridres[j];
+        int disp = g->quantity == GM_QTY_DISPLACEMENT;
+        if (!disp && !(g->quantity == GM_QTY_ACCELERATION && absacc))
+            continue;
+        if (disp && !gm_modeset_has_shapes(m))
+            continue;
+        for (int32_t p = 0; p < g->npoint; p++) {
+            int32_t pm = point_index(m, g->point[p].id);
+            if (pm < 0)
+                return gm_err_set(e, GMSS_E_ARG, "bound static part: grid "
+                                  "%d is not a point of the spacecraft "
+                                  "modes", g->point[p].id);
+            for (int k = 0; k < 6; k++) {
+                size_t pk = (size_t)pm * 6 + k;
+                double v = 0;
+                if (disp)
+                    for (int32_t q = 0; q < S; q++)
+                        v += gm_shape_at(m, (size_t)q * NP * 6 + pk) *
+                             q_s0[q];
+                else /* the steady absolute acceleration phi_R Rdd0 */
+                    for (int32_t i = 0; i < ni; i++)
+                        v += sc->phi_R_pt[pk * (size_t)ni + i] * Rdd0[i];
+                g->value[(size_t)p * 6 + k] += fabs(v);
+            }
+        }
+    }
+    return GMSS_OK;
+}

@@ -409,4 +409,40 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
               const gm_bound_case *cases, const gm_bound_opts *o,
               gm_results *out, gm_bound_diag *diag, gm_err *e);
 
+/* ---- issue 15: the static part of an event that starts loaded ----------
+ *
+ * An event that starts in a quasi-static equilibrium (engine cut-off from a
+ * steady thrust) is bounded in two parts: bound_run on the CHANGE from the
+ * initial state (Qdd_l(t) - Qdd_l(0): the impulse idealisation of v0 and
+ * the spectra assume a start from rest), plus the exact static response
+ * of the coupled system under the initial loads, added in absolute value
+ * (|static + dynamic| <= |static| + dynamic bound).  This step adds it to
+ * one case's results; it is separate from bound_run and changes nothing
+ * when q_s0 and Rdd0 are zero.
+ *   q_s0  [S]   the spacecraft's static modal coordinates (the coupled
+ *               quasi-static state, transient.h gm_tr_coupled_static)
+ *   Rdd0  [ni]  the steady interface acceleration of that state
+ * Adds, per item:
+ *   Q_s                    |q_s0|                         (cd->Q_s)
+ *   member loads (block b) |sum_s (C_ab phi_bs) q_s0|, or with the
+ *                          truncation data of block b (opts truncation on,
+ *                          sc->ltm_static[b]) the full static load
+ *                          |LTM_static Rdd0| (the truncated modes' quasi-
+ *                          static part included; LTM_static has the sign
+ *                          of sum_s C phi_s m_si / omega_s^2 and
+ *                          q_s0 = -m_si Rdd0 / omega_s^2)
+ *   displacements          |sum_s phi_bs q_s0|
+ *   accelerations          the steady absolute acceleration
+ *                          |phi_bR Rdd0| when the acceleration bound is
+ *                          absolute (truncation on and sc->phi_R_pt), else
+ *                          nothing (the static relative acceleration is 0)
+ * Non-linear (NAN) and label components are left as they are.  *added_max
+ * (may be NULL) receives the largest value added to a member load.
+ * Errors: GMSS_E_ARG (NULL, sizes, a result block that matches no block of
+ * sc->modes, non-finite q_s0 or Rdd0). */
+int bound_add_static(const gm_bound_sc *sc, int truncation,
+                     const double *q_s0, const double *Rdd0,
+                     gm_resultset *rs, gm_bound_case_diag *cd,
+                     double *added_max, gm_err *e);
+
 #endif

@@ -1447,3 +1447,32 @@ int recover_start_check(int C, int nt, const double *omega_c,
     *out = o;
     return GMSS_OK;
 }
+
+int recover_integrate_composite(int C, int nt, double dt, const double *qdd_c,
+                                const double *q0, const double *qd0,
+                                double *qd_c, double *q_c, gm_err *e)
+{
+    if (C < 1 || nt < 1 || !(dt > 0) || !isfinite(dt) || !qdd_c || !qd_c ||
+        !q_c)
+        return gm_err_set(e, GMSS_E_ARG, "recover_integrate_composite: bad "
+                          "arguments (C %d, nt %d, dt %g)", C, nt, dt);
+    int rc;
+    if ((rc = check_finite(qdd_c, (size_t)C * nt, "qdd_c", e)) ||
+        (q0 && (rc = check_finite(q0, (size_t)C, "q0", e))) ||
+        (qd0 && (rc = check_finite(qd0, (size_t)C, "qd0", e))))
+        return rc;
+    for (int c = 0; c < C; c++) {
+        double v = qd0 ? qd0[c] : 0, u = q0 ? q0[c] : 0;
+        for (int k = 0; k < nt; k++) {
+            size_t ix = (size_t)c + (size_t)C * k;
+            if (k > 0) {
+                double ap = qdd_c[ix - C], a = qdd_c[ix];
+                u = u + dt * v + dt * dt * (2 * ap + a) / 6;
+                v = v + dt * (ap + a) / 2;
+            }
+            qd_c[ix] = v;
+            q_c[ix] = u;
+        }
+    }
+    return GMSS_OK;
+}

@@ -308,6 +308,14 @@ int recover_composite_forcing_from(int C, int nt, double dt,
                                    const double *qd0, double *F_c,
                                    const gm_log *log, gm_err *e);
 
+/* The exact integrals of piecewise-linear qdd_c (C x nt) from the initial
+ * state q0, qd0 ([C] each, NULL = 0), the formulas of
+ * recover_composite_forcing: qd_c, q_c (C x nt, caller-allocated).
+ * Errors: GMSS_E_ARG (sizes, NULL, non-finite values). */
+int recover_integrate_composite(int C, int nt, double dt, const double *qdd_c,
+                                const double *q0, const double *qd0,
+                                double *qd_c, double *q_c, gm_err *e);
+
 /* The forcing route from an initial state: start = GM_START_REST
  * (recover_accel_forcing: every recovered mode from rest) or
  * GM_START_STATIC (each elastic recovered mode from its static deflection

@@ -28,6 +28,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -153,7 +154,9 @@ static const keydef keys[] = {
 };
 #define NKEYS (sizeof keys / sizeof keys[0])
 
-static const char *const event_keys[] = {"qddot", "q", "qdot", NULL};
+static const char *const event_keys[] = {"qddot", "q", "qdot",
+                                         "initial_state", NULL};
+#define NEVKEYS 4
 
 /* Output files: job key, extension. */
 static const struct { job_key id; const char *ext; } outputs[] = {
@@ -172,7 +175,8 @@ typedef struct job_ctx {
     sec_id cur_sec;
     gm_job_event *cur_event;
     int sec_line[SEC_COUNT];   /* first header line of each section */
-    int event_line[3 * JOB_MAX_EVENTS]; /* per event: qddot, q, qdot lines */
+    int event_line[NEVKEYS * JOB_MAX_EVENTS]; /* per event: qddot, q, qdot,
+                                                 initial_state lines */
 } job_ctx;
 
 static int ctx_fail(job_ctx *c, int status, const char *key, const char *fmt,
@@ -662,11 +666,26 @@ static int on_event_key(job_ctx *c, const char *name, const char *value)
         return ctx_fail(c, GMSS_E_FORMAT, name, "unknown key in an event "
                         "section (known: %s)", known);
     }
-    int *line = &c->event_line[3 * (size_t)(ev - c->job->events) + (size_t)i];
+    int *line = &c->event_line[NEVKEYS * (size_t)(ev - c->job->events) +
+                               (size_t)i];
     if (*line)
         return ctx_fail(c, GMSS_E_FORMAT, name, "given twice (first at line "
                         "%d)", *line);
     *line = c->lineno;
+    if (i == 3) { /* initial_state = auto | rest | first-sample | FILE */
+        ev->initial_state_line = c->lineno;
+        if (strcasecmp(value, "auto") == 0)
+            ev->initial_state = JOB_INIT_AUTO;
+        else if (strcasecmp(value, "rest") == 0)
+            ev->initial_state = JOB_INIT_REST;
+        else if (strcasecmp(value, "first-sample") == 0)
+            ev->initial_state = JOB_INIT_FIRST_SAMPLE;
+        else {
+            ev->initial_state = JOB_INIT_FILE;
+            return set_path(c, name, &ev->initial_state_path, value, 1);
+        }
+        return GMSS_OK;
+    }
     char **slot = i == 0 ? &ev->qddot : i == 1 ? &ev->q : &ev->qdot;
     return set_path(c, name, slot, value, 1);
 }
@@ -979,6 +998,21 @@ static int job_check(job_ctx *c)
             return ctx_fail(c, GMSS_E_FORMAT, "qddot", "required key missing "
                             "(the composite modal accelerations)");
         }
+    for (size_t i = 0; i < j->n_events; i++) { /* issue 15 */
+        gm_job_event *x = &j->events[i];
+        c->lineno = x->initial_state_line;
+        c->cur_sec = SEC_EVENT;
+        c->cur_event = x;
+        if (x->initial_state == JOB_INIT_FIRST_SAMPLE && (!x->q || !x->qdot))
+            return ctx_fail(c, GMSS_E_FORMAT, "initial_state", "first-sample "
+                            "needs both q and qdot (their first samples are "
+                            "the initial state)");
+        if (x->initial_state == JOB_INIT_FILE && (x->q || x->qdot))
+            return ctx_fail(c, GMSS_E_ARG, "initial_state", "a file is for "
+                            "histories of qddot alone: with q and qdot given "
+                            "the initial state is their first samples "
+                            "(initial_state = first-sample or auto)");
+    }
 
     /* recovery */
     if (j->recovered_damping == JOB_RDAMP_TABLE && !L[JOB_K_LV_DAMPING])
@@ -1285,6 +1319,7 @@ void job_free(gm_job *job)
             free(job->events[i].qddot);
             free(job->events[i].q);
             free(job->events[i].qdot);
+            free(job->events[i].initial_state_path);
         }
     free(job->events);
     memset(job, 0, sizeof *job);
@@ -1548,6 +1583,14 @@ size_t job_print_effective(const gm_job *job, char *buf, size_t cap)
                         out_printf(&o, "qdot = %s\n", x->qdot);
                     else
                         out_printf(&o, "; qdot = (none) (default)\n");
+                    if (x->initial_state == JOB_INIT_FILE)
+                        out_printf(&o, "initial_state = %s\n",
+                                   x->initial_state_path);
+                    else
+                        out_printf(&o, "initial_state = %s%s\n",
+                                   job_initial_state_name(x->initial_state),
+                                   x->initial_state_line ? ""
+                                                         : " ; (default)");
                 }
             }
             cur = k->sec;
@@ -1569,4 +1612,15 @@ size_t job_print_effective(const gm_job *job, char *buf, size_t cap)
     if (have_loc)
         gm_numloc_end(&nl);
     return o.len;
+}
+
+const char *job_initial_state_name(job_initial_state v)
+{
+    switch (v) {
+    case JOB_INIT_AUTO: return "auto";
+    case JOB_INIT_REST: return "rest";
+    case JOB_INIT_FIRST_SAMPLE: return "first-sample";
+    case JOB_INIT_FILE: return "file";
+    }
+    return "?";
 }

@@ -107,6 +107,20 @@ enum {
     JOB_COMBINE_QS_RSS = 1u << 3   /* combine_lv only */
 };
 
+/* [event NAME] initial_state (issue 15): the state of the composite modes
+ * at t = 0 (doc/job-file.md). */
+typedef enum job_initial_state {
+    JOB_INIT_AUTO = 0,     /* from the histories: rest, or a quasi-static
+                              start read from the first samples of q and
+                              qdot; not decidable -> error (default) */
+    JOB_INIT_REST,         /* the analyst declares rest (q = qd = 0 at 0);
+                              a non-zero qdd(0) is a load applied suddenly */
+    JOB_INIT_FIRST_SAMPLE, /* the first samples of q and qdot (both
+                              required) */
+    JOB_INIT_FILE          /* CSV mode, q0, qd0 (initial_state_path): the
+                              initial state qdd is integrated from */
+} job_initial_state;
+
 /* One [event NAME] section: composite modal accelerations and, optionally,
  * the modal displacements and velocities (absolute paths, owned). */
 typedef struct gm_job_event {
@@ -115,6 +129,9 @@ typedef struct gm_job_event {
     char *q;          /* NULL when not given */
     char *qdot;       /* NULL when not given */
     int line;         /* line of the section header */
+    job_initial_state initial_state;
+    char *initial_state_path; /* JOB_INIT_FILE only */
+    int initial_state_line;   /* 0 when not given (auto) */
 } gm_job_event;
 
 /* Identifiers of every key, for gm_job.line[] (where it was set). */
@@ -268,5 +285,7 @@ const char *job_m0_name(job_m0 v);
 const char *job_route_name(job_route v);
 const char *job_v0_name(job_v0 v);
 const char *job_tuning_name(job_tuning v);
+/* "auto", "rest", "first-sample", "file" */
+const char *job_initial_state_name(job_initial_state v);
 
 #endif

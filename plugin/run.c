@@ -138,6 +138,13 @@ typedef struct run_state {
     int nt;
     double dt;
     double *qdd_c, *qd_c, *q_c; /* C x nt */
+    /* initial state of the event (issue 15): GM_START_REST or
+       GM_START_STATIC, the check behind it, and a line per event for the
+       report */
+    int start;
+    gm_start_check start_chk;
+    char start_text[2048];
+    size_t start_len;
     /* products */
     gm_recovery rec;
     double *F_c, *Qdd; /* C x nt, L x nt */
@@ -596,6 +603,190 @@ static int load_history(run_state *st, const char *path, const char *what,
     return GMSS_OK;
 }
 
+/* [event] initial_state = FILE: CSV mode, q0, qd0 for the C composite
+ * modes (each mode once). */
+static int read_initial_file(run_state *st, const char *path, double *q0,
+                             double *qd0, gm_err *e)
+{
+    const char *what = "[event] initial_state";
+    gm_file tf;
+    int s = read_table(path, what, &tf, e);
+    if (s)
+        return s;
+    const gm_table *t = &tf.series[0];
+    int jm, jq, jv;
+    if ((s = need_col(t, path, "mode", &jm, e)) ||
+        (s = need_col(t, path, "q0", &jq, e)) ||
+        (s = need_col(t, path, "qd0", &jv, e))) {
+        gm_file_free(&tf);
+        return gm_err_prefix(e, "%s: ", what);
+    }
+    int C = st->C;
+    char *seen = gm_calloc_array((size_t)C + 1, 1);
+    if (!seen) {
+        gm_file_free(&tf);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int k = 0; !s && k < t->nrow; k++) {
+        const double *row = t->data + (size_t)k * t->ncol;
+        double m = row[jm];
+        if (!(m >= 1 && m <= C && m == floor(m)))
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s row %d: mode %g is not "
+                           "a composite mode 1..%d", what, path, k + 1, m, C);
+        else if (seen[(int)m])
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s row %d: mode %d given "
+                           "twice", what, path, k + 1, (int)m);
+        else if (!isfinite(row[jq]) || !isfinite(row[jv]))
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s row %d (mode %d): q0 "
+                           "%g, qd0 %g not finite", what, path, k + 1,
+                           (int)m, row[jq], row[jv]);
+        else {
+            seen[(int)m] = 1;
+            q0[(int)m - 1] = row[jq];
+            qd0[(int)m - 1] = row[jv];
+        }
+    }
+    for (int c = 1; !s && c <= C; c++)
+        if (!seen[c])
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s has no row for "
+                           "composite mode %d (every one of the %d modes is "
+                           "needed)", what, path, c, C);
+    free(seen);
+    gm_file_free(&tf);
+    return s;
+}
+
+/* Issue 15: the initial state of the event, decided from the job's
+ * [event] initial_state and the histories (recover_start_check), or an
+ * error naming the file, the column and the value.  Sets st->start. */
+static int event_initial_state(run_state *st, gm_err *e)
+{
+    const gm_job_event *ev = st->ev;
+    int C = st->C, nt = st->nt, s = GMSS_OK;
+    const char *src = "the delivered q, qdot";
+    if (ev->initial_state == JOB_INIT_FILE) {
+        /* q0, qd0 from the file; q_c, qd_c become the exact integrals of
+           qdd_c from them, as if delivered */
+        double *q0 = gm_calloc_array((size_t)C, sizeof(double));
+        double *qd0 = gm_calloc_array((size_t)C, sizeof(double));
+        st->q_c = gm_calloc_array((size_t)C * nt, sizeof(double));
+        st->qd_c = gm_calloc_array((size_t)C * nt, sizeof(double));
+        if (!q0 || !qd0 || !st->q_c || !st->qd_c)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        if (!s)
+            s = read_initial_file(st, ev->initial_state_path, q0, qd0, e);
+        if (!s)
+            s = recover_integrate_composite(C, nt, st->dt, st->qdd_c, q0, qd0,
+                                            st->qd_c, st->q_c, e);
+        free(q0);
+        free(qd0);
+        if (s)
+            return gm_err_prefix(e, "event %s: ", ev->name);
+        src = "initial_state file (q, qd integrated from it)";
+    } else if (!st->q_c)
+        src = "qddot alone";
+    gm_start_check *k = &st->start_chk;
+    s = recover_start_check(C, nt, st->omega_c, st->qdd_c, st->qd_c, st->q_c,
+                            k, e);
+    if (s)
+        return gm_err_prefix(e, "event %s: ", ev->name);
+    const char *qf = ev->q ? ev->q : ev->initial_state_path;
+    const char *vf = ev->qdot ? ev->qdot : ev->initial_state_path;
+    double tol = GM_RECOVER_REST_RTOL;
+    if (ev->initial_state == JOB_INIT_REST) {
+        /* declared: the state must be rest; a qdd(0) is a sudden load */
+        if (k->have_state && k->uE0 > tol * k->scale_q)
+            return gm_err_set(e, GMSS_E_FORMAT, "event %s: initial_state = "
+                              "rest, but %s starts at q = %.6g in column %d "
+                              "(composite mode %d), %.3g of its largest |q| "
+                              "%.6g: the history does not start at rest",
+                              ev->name, qf, k->uE0, k->uE0_mode + 2,
+                              k->uE0_mode + 1, k->uE0 / k->scale_q,
+                              k->scale_q);
+        if (k->have_state && k->vE0 > tol * k->scale_v)
+            return gm_err_set(e, GMSS_E_FORMAT, "event %s: initial_state = "
+                              "rest, but %s starts at qd = %.6g in column %d "
+                              "(composite mode %d), %.3g of its largest |qd| "
+                              "%.6g: the history does not start at rest",
+                              ev->name, vf, k->vE0, k->vE0_mode + 2,
+                              k->vE0_mode + 1, k->vE0 / k->scale_v,
+                              k->scale_v);
+        if (k->a0 > tol * k->scale_a)
+            gm_logf(st->log, GMSS_LOG_WARNING, "event %s: initial_state = "
+                    "rest with qdd(0) = %.6g in column %d of %s (composite "
+                    "mode %d; %.3g of the largest |qdd| %.6g): taken as a "
+                    "load applied suddenly at t = 0 on the structure at "
+                    "rest; if the event starts from a steady load (e.g. "
+                    "engine cut-off), give its initial state (q and qdot, "
+                    "or initial_state = FILE): from rest the response to "
+                    "the steady part is a step response",
+                    ev->name, k->a0, k->a0_mode + 2, ev->qddot,
+                    k->a0_mode + 1, k->a0 / k->scale_a, k->scale_a);
+        st->start = GM_START_REST;
+        src = "declared (initial_state = rest)";
+    } else if (k->kind == GM_START_UNKNOWN)
+        return gm_err_set(e, GMSS_E_FORMAT, "event %s: %s does not start at "
+                          "rest: column %d (composite mode %d) has qdd(0) = "
+                          "%.6g, %.3g of the history's largest |qdd| %.6g; "
+                          "from the accelerations alone a steady load at "
+                          "t = 0 (engine cut-off) and a load applied "
+                          "suddenly cannot be told apart: give the modal "
+                          "displacements and velocities (q, qdot: their "
+                          "first samples are the initial state), or "
+                          "initial_state = FILE (mode, q0, qd0), or "
+                          "initial_state = rest for a load applied suddenly "
+                          "at t = 0 (doc/job-file.md)",
+                          ev->name, ev->qddot, k->a0_mode + 2,
+                          k->a0_mode + 1, k->a0, k->a0 / k->scale_a,
+                          k->scale_a);
+    else if (k->kind == GM_START_MOVING) {
+        int vel = k->vE0 > tol * k->scale_v;
+        return gm_err_set(e, GMSS_E_FORMAT, "event %s: the initial state is "
+                          "neither rest nor a static equilibrium: %s column "
+                          "%d (composite mode %d) starts at %s = %.6g (%.3g "
+                          "of its largest |%s| %.6g)%s; gmss handles events "
+                          "that start at rest or from a steady "
+                          "(quasi-static) load: start the history where the "
+                          "structure is quiescent",
+                          ev->name, vel ? vf : ev->qddot,
+                          (vel ? k->vE0_mode : k->aE0_mode) + 2,
+                          (vel ? k->vE0_mode : k->aE0_mode) + 1,
+                          vel ? "qd" : "qdd", vel ? k->vE0 : k->aE0,
+                          vel ? k->vE0 / k->scale_v : k->aE0 / k->scale_a,
+                          vel ? "qd" : "qdd", vel ? k->scale_v : k->scale_a,
+                          vel ? "" : " with the elastic modes deflected");
+    } else
+        st->start = k->kind;
+    const char *what = st->start == GM_START_STATIC
+                           ? "quasi-static equilibrium under the initial "
+                             "loads (steady acceleration, elastic modes at "
+                             "their static deflection)"
+                       : k->a0 > tol * k->scale_a
+                           ? "rest, loads applied suddenly at t = 0"
+                           : "rest";
+    gm_logf(st->log, GMSS_LOG_INFO, "event %s: initial state %s (%s): "
+            "largest rigid-body qdd(0) %.6g (composite mode %d), elastic "
+            "q(0) %.4g, qd(0) %.3g, qdd(0) %.3g", ev->name, what, src,
+            k->aR0, k->aR0_mode + 1, k->uE0, k->vE0, k->aE0);
+    jb_printf(&st->js, "\"initial_state\":{\"rule\":\"%s\",\"state\":\"%s\","
+              "\"source\":\"%s\",\"rigid_qdd0_max\":%.6g,"
+              "\"rigid_qdd0_mode\":%d,\"elastic_q0_max\":%.6g,"
+              "\"elastic_qd0_max\":%.6g,\"elastic_qdd0_max\":%.6g},",
+              job_initial_state_name(ev->initial_state),
+              recover_start_name(st->start), src, k->aR0, k->aR0_mode + 1,
+              k->uE0, k->vE0, k->aE0);
+    if (st->start_len < sizeof st->start_text) {
+        int n = snprintf(st->start_text + st->start_len,
+                         sizeof st->start_text - st->start_len,
+                         "%sevent %s: %s (%s; largest rigid-body qdd(0) "
+                         "%.4g)", st->start_len ? "; " : "", ev->name, what,
+                         src, k->aR0);
+        if (n > 0)
+            st->start_len += (size_t)n;
+    }
+    return GMSS_OK;
+}
+
 /* [recovery] m0 = FILE: an n_i x n_i rigid mass (layout of
  * dummy_rigid_mass), symmetric and with a non-negative diagonal. */
 static int load_m0(run_state *st, gm_err *e)
@@ -910,7 +1101,9 @@ static int stage_accel(run_state *st, gm_err *e)
                                       st->log, e);
     if (s)
         return gm_err_prefix(e, "composite modal forcing [C-1]: ");
-    s = recover_accel_forcing(r, nt, st->dt, st->F_c, st->Qdd, e);
+    /* issue 15: the recovered modes from the event's initial state */
+    s = recover_accel_forcing_start(r, nt, st->dt, st->F_c, st->start,
+                                    st->Qdd, e);
     if (s)
         return gm_err_prefix(e, "forcing route: ");
     const char *route = "forcing";
@@ -924,15 +1117,16 @@ static int stage_accel(run_state *st, gm_err *e)
         }
         if (st->c->route == JOB_ROUTE_PENCIL) {
             route = "pencil";
-            s = recover_accel_pencil(r, nt, st->dt, st->F_c, A, e);
+            s = recover_accel_pencil_start(r, nt, st->dt, st->F_c, st->start,
+                                           A, e);
         } else if (st->c->route == JOB_ROUTE_APPROX1) {
             route = "approx1";
-            s = recover_accel_approx1(r, st->xi_d, nt, st->dt, st->qdd_c, A,
-                                      e);
+            s = recover_accel_approx1_start(r, st->xi_d, nt, st->dt,
+                                            st->qdd_c, st->start, A, e);
         } else {
             route = "approx2";
-            s = recover_accel_approx2(r, st->xi_d, nt, st->dt, st->qdd_c, A,
-                                      e);
+            s = recover_accel_approx2_start(r, st->xi_d, nt, st->dt,
+                                            st->qdd_c, st->start, A, e);
         }
         if (!s) {
             double worst = recover_accel_compare(L, nt, A, st->Qdd, diff,
@@ -2595,6 +2789,102 @@ static int v0_interface(run_state *st, double **w1v0_out, gm_err *e)
     return GMSS_OK;
 }
 
+/* The coupled LV + new spacecraft description of the verification
+ * transient (method §9).  Om: [L] a copy of the recovered frequencies with
+ * the rigid-body modes (below [recovery] rigid_threshold_hz) set to
+ * exactly 0 (issue 15: the static state splits them off as the steady
+ * acceleration; a rigid mode at 1e-4 rad/s would be a huge static
+ * deflection instead). */
+static void coupled_desc(const run_state *st, double *Om, gm_tr_coupled *cp)
+{
+    const gm_recovery *r = &st->rec;
+    for (int l = 0; l < r->L; l++)
+        Om[l] = r->Omega[l] < TWO_PI * st->c->rigid_threshold_hz
+                    ? 0.0 : r->Omega[l];
+    memset(cp, 0, sizeof *cp);
+    cp->S = (size_t)st->S;
+    cp->L = (size_t)r->L;
+    cp->ni = (size_t)st->ni;
+    cp->omega_s = st->omega_s;
+    cp->xi_s = st->xi_s;
+    cp->m_si = st->m_si_i;
+    cp->ldmsi = (size_t)st->S;
+    cp->M_ii = st->M_ii_i;
+    cp->Omega_l = Om;
+    cp->xi_l = r->xi;
+    cp->Psi = st->Psi_i;
+    cp->ldpsi = (size_t)st->ni;
+    cp->M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
+    cp->start = st->start == GM_START_STATIC ? GM_TR_START_STATIC
+                                             : GM_TR_START_REST;
+}
+
+/* Issue 15, an event that starts in a quasi-static state: the exact static
+ * response of the coupled system under the initial loads F_l(0) added to
+ * every case's bounds (core/bound.c bound_add_static; doc/bounds.md). */
+static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
+{
+    const gm_recovery *r = &st->rec;
+    int L = r->L, S = st->S, ni = st->ni;
+    size_t N = (size_t)L + (size_t)S;
+    double *Fl0 = gm_calloc_array((size_t)L, sizeof(double));
+    double *Om = gm_calloc_array((size_t)L, sizeof(double));
+    double *x0 = gm_calloc_array(N, sizeof(double));
+    double *a0 = gm_calloc_array(N, sizeof(double));
+    int s = GMSS_OK;
+    if (!Fl0 || !Om || !x0 || !a0)
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    gm_tr_coupled cp;
+    double Rdd0[6] = {0, 0, 0, 0, 0, 0};
+    if (!s) {
+        recover_forcing(r, 1, st->F_c, Fl0); /* F_l(0) */
+        coupled_desc(st, Om, &cp);
+        s = gm_tr_coupled_static(&cp, Fl0, x0, a0, e);
+    }
+    for (int i = 0; !s && i < ni; i++)
+        for (int l = 0; l < L; l++)
+            Rdd0[i] += st->Psi_i[i + (size_t)ni * l] * a0[l];
+    double qmax = 0, mmax = 0;
+    for (int q = 0; !s && q < S; q++)
+        qmax = fmax(qmax, fabs(x0[L + q]));
+    const gm_bound_diag *d = &st->diag;
+    for (int k = 0; !s && k < d->ncase; k++) {
+        gm_resultset *rs = st->res.nset >= d->ncase
+                               ? &st->res.set[st->res.nset - d->ncase + k]
+                               : NULL;
+        double am = 0;
+        s = bound_add_static(sc, st->c->truncation, x0 + L, Rdd0, rs,
+                             &d->cd[k], &am, e);
+        mmax = fmax(mmax, am);
+    }
+    if (!s) {
+        char lb[256];
+        size_t n = 0;
+        for (int a = 0; a < ni && n < sizeof lb; a++)
+            n += (size_t)snprintf(lb + n, sizeof lb - n, "%s%s %.4g",
+                                  a ? ", " : "", comp_names[st->icomp[a]],
+                                  Rdd0[a]);
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s: static part of "
+                "the initial state added (|static| + dynamic bound of the "
+                "change from it): steady interface acceleration %s; largest "
+                "|q_s| %.4g, largest member load %.4g", st->ev->name, lb,
+                qmax, mmax);
+        jb_printf(&st->js, "\"static_part\":{\"interface_acc\":[");
+        for (int a = 0; a < ni; a++)
+            jb_printf(&st->js, "%s%.6g", a ? "," : "", Rdd0[a]);
+        jb_printf(&st->js, "],\"q_s_max\":%.6g,\"member_max\":%.6g},",
+                  qmax, mmax);
+    }
+    free(Fl0);
+    free(Om);
+    free(x0);
+    free(a0);
+    if (s)
+        return gm_err_prefix(e, "bounds (event %s): static part of the "
+                             "initial state: ", st->ev->name);
+    return GMSS_OK;
+}
+
 static int stage_bound(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -2611,6 +2901,19 @@ static int stage_bound(run_state *st, gm_err *e)
     lv.Qdd = st->Qdd;
     lv.ld_mode = 1;
     lv.ld_time = st->rec.L;
+    /* issue 15: from a quasi-static start the dynamic bound acts on the
+       change from the initial state, Qdd_l(t) - Qdd_l(0) (the impulse
+       idealisation of v0 and the spectra start from rest); the static
+       part is added after bound_run (bound_static_part) */
+    double *dQdd = NULL;
+    if (st->start == GM_START_STATIC) {
+        size_t L = (size_t)st->rec.L, n = L * (size_t)st->nt;
+        if (!(dQdd = gm_calloc_array(n, sizeof(double))))
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        for (size_t j = 0; j < n; j++)
+            dQdd[j] = st->Qdd[j] - st->Qdd[j % L];
+        lv.Qdd = dQdd;
+    }
     gm_bound_sc sc;
     memset(&sc, 0, sizeof sc);
     sc.S = st->S;
@@ -2667,9 +2970,11 @@ static int stage_bound(run_state *st, gm_err *e)
     double *w1v0 = NULL;
     if (c->v0 == JOB_V0_INTERFACE) {
         int s0 = v0_interface(st, &w1v0, e);
-        if (s0)
+        if (s0) {
+            free(dQdd);
             return gm_err_prefix(e, "bounds (event %s): v0 = interface "
                                  "[R-30, R-31]: ", st->ev->name);
+        }
         o.v0_rule = GM_V0_GIVEN;
         o.w1v0_given = w1v0;
     }
@@ -2686,6 +2991,7 @@ static int stage_bound(run_state *st, gm_err *e)
     int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
                       &st->diag, e);
     free(w1v0);
+    free(dQdd);
     if (s && st->nwr > 0 && strstr(e->msg, "f_l/f_s"))
         gm_err_prefix(e, "[bounds] weights: table %s: ", c->weights_table);
     else if (s && st->nws > 0 && strstr(e->msg, "weight"))
@@ -2693,6 +2999,8 @@ static int stage_bound(run_state *st, gm_err *e)
                       c->weights_sc_table);
     if (s)
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+    if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
+        return s;
     const gm_bound_diag *d = &st->diag;
     gm_logf(st->log, GMSS_LOG_INFO,
             "bounds, event %s: %d cases, %d LV modes (%d rigid) x %d "
@@ -3229,8 +3537,20 @@ static int stage_verify(run_state *st, gm_err *e)
     cp.Psi = st->Psi_i;
     cp.ldpsi = (size_t)st->ni;
     cp.M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
-    s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
-                          peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL, e);
+    /* issue 15: a quasi-static start begins in the coupled system's static
+       equilibrium under F_l(0), the new spacecraft included */
+    double *Om0 = NULL;
+    if (st->start == GM_START_STATIC) {
+        if (!(Om0 = gm_calloc_array((size_t)L, sizeof(double))))
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        else
+            coupled_desc(st, Om0, &cp);
+    }
+    if (!s)
+        s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
+                              peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL,
+                              e);
+    free(Om0);
     for (int a = 0; a < st->ni; a++) /* 6 components, zero outside i */
         peak_Ri[st->icomp[a]] = peak_ni[a];
     free(F_l);
@@ -3246,11 +3566,17 @@ static int stage_verify(run_state *st, gm_err *e)
     int ev_index = (int)(st->ev - st->c->events);
     gm_logf(st->log, GMSS_LOG_INFO,
             "exact coupled transient (%d LV + %d spacecraft modes, %d "
-            "steps): interface acceleration peaks T1..R3 %.4g %.4g %.4g "
-            "%.4g %.4g %.4g",
-            L, S, nt, peak_Ri[0], peak_Ri[1], peak_Ri[2], peak_Ri[3],
+            "steps, from %s): interface acceleration peaks T1..R3 %.4g "
+            "%.4g %.4g %.4g %.4g %.4g",
+            L, S, nt,
+            st->start == GM_START_STATIC
+                ? "the static equilibrium under the initial loads"
+                : "rest",
+            peak_Ri[0], peak_Ri[1], peak_Ri[2], peak_Ri[3],
             peak_Ri[4], peak_Ri[5]);
-    jb_printf(&st->js, "\"verify\":{\"interface_accel_peak\":[");
+    jb_printf(&st->js, "\"verify\":{\"start\":\"%s\","
+              "\"interface_accel_peak\":[",
+              recover_start_name(st->start));
     for (int i = 0; i < 6; i++)
         jb_printf(&st->js, "%s%.6g", i ? "," : "", peak_Ri[i]);
     jb_printf(&st->js, "],");
@@ -3950,6 +4276,16 @@ static int write_report(run_state *st, const char *path, gm_err *e)
                  st->rec.ortho_mass, st->rec.ortho_stiff);
         s = report_paragraph(r, buf, e);
     }
+    if (!s && st->start_len > 0) { /* issue 15: the initial state used */
+        char ib[2200];
+        snprintf(ib, sizeof ib, "Initial state of the events: %s. From a "
+                 "quasi-static state the bounds are the exact static "
+                 "response under the initial loads plus the bound of the "
+                 "change from it (doc/bounds.md), and the verification "
+                 "transient starts in the coupled static equilibrium.",
+                 st->start_text);
+        s = report_paragraph(r, ib, e);
+    }
     if (!s) {
         static const char *const head[6] = {"root", "frequency Hz", "g",
                                             "class", "reason",
@@ -4348,13 +4684,15 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
             s = gm_err_set(e, GMSS_E_ARG,
                            "event %s: give both the modal displacements and "
                            "velocities, or neither (they are then integrated "
-                           "exactly from rest)",
+                           "exactly from the initial state)",
                            st.ev->name);
         if (!s) {
             jb_printf(&st.js, "%s{", ev ? "," : "");
             jb_str(&st.js, "event", st.ev->name);
-            s = stage_accel(&st, e);
+            s = event_initial_state(&st, e); /* issue 15 */
         }
+        if (!s)
+            s = stage_accel(&st, e);
         if (!s)
             s = stage_write_recovery(&st, ev == 0, e);
         if (!s && stop == GM_RUN_TO_SRS)

@@ -687,9 +687,11 @@ static int cmd_demo(int argc, char **argv)
                 variant = 1;
             else if (strcmp(v, "tuned") == 0)
                 variant = 2;
+            else if (strcmp(v, "cutoff") == 0)
+                variant = 3;
             else
                 return usage_error("demo", "--variant '%s': use default, "
-                                   "heavy or tuned", v);
+                                   "heavy, tuned or cutoff", v);
         }
         else if (strcmp(argv[i], "--verbose") == 0 || strcmp(argv[i], "-v") == 0)
             verbose = 1;
@@ -829,7 +831,7 @@ static const command commands_[] = {
      "component, grid displacement and (relative) acceleration: min, median,\n"
      "max, how many fall below 1, and the 20 worst items of each.\n",
      cmd_verify},
-    {"demo", "gmss demo [DIR] [--variant default|heavy|tuned] [--json] "
+    {"demo", "gmss demo [DIR] [--variant default|heavy|tuned|cutoff] [--json] "
              "[--verbose]",
      "Write the built-in sample problem (a launch vehicle stick model with a\n"
      "dummy and a new spacecraft, generated from physics) and its job file\n"
@@ -841,7 +843,8 @@ static const command commands_[] = {
      "--variant heavy: the new spacecraft's mass (and stiffness) scaled to\n"
      "a mass ratio ||M_ii||/||M_RR|| of 0.1; --variant tuned: its main axial\n"
      "mode 1 % above the LV + M0 mode the thrust drives\n"
-     "(doc/conservatism.md).\n",
+     "(doc/conservatism.md); --variant cutoff: an engine cut-off event that\n"
+     "starts from the steady-thrust equilibrium, not at rest.\n",
      cmd_demo},
     {"help", "gmss help [COMMAND]", "Show the commands, or one command's help.\n",
      cmd_help},

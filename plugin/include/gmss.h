@@ -174,7 +174,10 @@ typedef enum gmss_param {
         method §10 mass ratio ||M_ii||_F / ||M_RR||_F is 0.1 (frequencies
         unchanged); 2 = "tuned": its stiffnesses scaled so that its mode
         with the largest axial effective mass lies 1 % above the LV + M0
-        mode the thrust oscillation drives (doc/conservatism.md). */
+        mode the thrust oscillation drives (doc/conservatism.md); 3 =
+        "cutoff": the default models with an engine cut-off event that
+        starts in the quasi-static equilibrium under a steady thrust, not
+        at rest (issue 15, doc/sample.md). */
     GMSS_PARAM_SAMPLE_VARIANT = 5,
 
     /** Reading: only this subcase (0 = all, the default). */
