@@ -698,7 +698,7 @@ static int event_initial_state(run_state *st, gm_err *e)
         if (k->have_state && k->uE0 > tol * k->scale_q)
             return gm_err_set(e, GMSS_E_FORMAT, "event %s: initial_state = "
                               "rest, but %s starts at q = %.6g in column %d "
-                              "(composite mode %d), %.3g of its largest |q| "
+                              "(composite mode %d), %.3g x its largest |q| "
                               "%.6g: the history does not start at rest",
                               ev->name, qf, k->uE0, k->uE0_mode + 2,
                               k->uE0_mode + 1, k->uE0 / k->scale_q,
@@ -706,7 +706,7 @@ static int event_initial_state(run_state *st, gm_err *e)
         if (k->have_state && k->vE0 > tol * k->scale_v)
             return gm_err_set(e, GMSS_E_FORMAT, "event %s: initial_state = "
                               "rest, but %s starts at qd = %.6g in column %d "
-                              "(composite mode %d), %.3g of its largest |qd| "
+                              "(composite mode %d), %.3g x its largest |qd| "
                               "%.6g: the history does not start at rest",
                               ev->name, vf, k->vE0, k->vE0_mode + 2,
                               k->vE0_mode + 1, k->vE0 / k->scale_v,
@@ -714,7 +714,7 @@ static int event_initial_state(run_state *st, gm_err *e)
         if (k->a0 > tol * k->scale_a)
             gm_logf(st->log, GMSS_LOG_WARNING, "event %s: initial_state = "
                     "rest with qdd(0) = %.6g in column %d of %s (composite "
-                    "mode %d; %.3g of the largest |qdd| %.6g): taken as a "
+                    "mode %d; %.3g x the largest |qdd| %.6g): taken as a "
                     "load applied suddenly at t = 0 on the structure at "
                     "rest; if the event starts from a steady load (e.g. "
                     "engine cut-off), give its initial state (q and qdot, "
@@ -727,7 +727,7 @@ static int event_initial_state(run_state *st, gm_err *e)
     } else if (k->kind == GM_START_UNKNOWN)
         return gm_err_set(e, GMSS_E_FORMAT, "event %s: %s does not start at "
                           "rest: column %d (composite mode %d) has qdd(0) = "
-                          "%.6g, %.3g of the history's largest |qdd| %.6g; "
+                          "%.6g, %.3g x the history's largest |qdd| %.6g; "
                           "from the accelerations alone a steady load at "
                           "t = 0 (engine cut-off) and a load applied "
                           "suddenly cannot be told apart: give the modal "
@@ -743,8 +743,8 @@ static int event_initial_state(run_state *st, gm_err *e)
         int vel = k->vE0 > tol * k->scale_v;
         return gm_err_set(e, GMSS_E_FORMAT, "event %s: the initial state is "
                           "neither rest nor a static equilibrium: %s column "
-                          "%d (composite mode %d) starts at %s = %.6g (%.3g "
-                          "of its largest |%s| %.6g)%s; gmss handles events "
+                          "%d (composite mode %d) starts at %s = %.6g (%.3g x "
+                          "its largest |%s| %.6g)%s; gmss handles events "
                           "that start at rest or from a steady "
                           "(quasi-static) load: start the history where the "
                           "structure is quiescent",
