@@ -3083,6 +3083,90 @@ static void ltm_checks(void)
     CHECK(system(args) == 0, "ltm: scratch dir removed");
 }
 
+/* Peak of component comp (1..6) in a written ref_coupled_iface_accel.csv. */
+static double ref_iface_peak(const char *dir, int comp)
+{
+    char refp[600], line[256];
+    snprintf(refp, sizeof refp, "%s/ref_coupled_iface_accel.csv", dir);
+    FILE *rf = fopen(refp, "r");
+    double want = NAN;
+    while (rf && fgets(line, sizeof line, rf))
+        if (line[0] == '0' + comp && line[1] == ',')
+            want = strtod(line + 2, NULL);
+    if (rf)
+        fclose(rf);
+    return want;
+}
+
+/* Issue 15: an event that does not start at rest.  gmss demo --variant
+ * cutoff writes the sample with an engine cut-off from a steady 8e5 N
+ * thrust (every history starts in the quasi-static equilibrium) and runs
+ * it; the verification transient through the recovered modes must match
+ * the sample's physical LV + new SC transient, itself started from the
+ * physical model's static equilibrium (all 156 modes).  Before issue 15
+ * gmss ran the same files from rest and exited 0 with a T1 peak of 128.9
+ * for 13.87 (9.3x).  A qddot-only job of the same event is an error naming
+ * the file and the column; initial_state = rest is a warning with the
+ * figures. */
+static void test_nonrest_event(void)
+{
+    char ddir[] = "/tmp/gmss_cutoff_XXXXXX", args[900];
+    CHECK(mkdtemp(ddir) != NULL, "cut-off scratch dir");
+    snprintf(args, sizeof args, "demo '%s' --variant cutoff --json", ddir);
+    int rc = run(args);
+    CHECK(rc == 0, "gmss demo --variant cutoff exits 0 (%s)", err_);
+    CHECK(strstr(out_, "\"initial_state\":{\"rule\":\"auto\",\"state\":"
+                       "\"static\"") != NULL,
+          "cut-off: the summary states the initial state (static, from the "
+          "first samples)");
+    CHECK(strstr(out_, "\"verify\":{\"start\":\"static\"") != NULL,
+          "cut-off: the verification starts in the static equilibrium");
+    CHECK(strstr(out_, "\"static_part\":{") != NULL,
+          "cut-off: the bounds carry the static part");
+    const char *v = strstr(out_, "\"interface_accel_peak\":[");
+    double got[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
+    if (v) {
+        v += strlen("\"interface_accel_peak\":[");
+        for (int i = 0; i < 6 && v; i++) {
+            got[i] = strtod(v, NULL);
+            v = strchr(v, ',');
+            v = v ? v + 1 : NULL;
+        }
+    }
+    CHECK_REL(got[0], ref_iface_peak(ddir, 1), 0.03,
+              "cut-off: interface T1 peak through the recovered modes vs the "
+              "physical static-start transient");
+    CHECK_REL(got[2], ref_iface_peak(ddir, 3), 0.03,
+              "cut-off: interface T3 peak vs the physical transient");
+    /* the same event from qddot alone: not decidable, an error */
+    char job[700], cmd[2000];
+    snprintf(job, sizeof job, "%s/qdd_only.ini", ddir);
+    snprintf(cmd, sizeof cmd, "sed -e '/^q = /d' -e '/^qdot = /d' "
+             "'%s/sample.ini' > '%s'", ddir, job);
+    CHECK(system(cmd) == 0, "qddot-only job written");
+    snprintf(args, sizeof args, "run '%s'", job);
+    rc = run(args);
+    CHECK(rc == 1 && strstr(err_, "event_qddot.csv does not start at rest") &&
+              strstr(err_, "column 4 (composite mode 3)") &&
+              strstr(err_, "initial_state"),
+          "cut-off from qddot alone: exit 1 naming the file, the column and "
+          "the way out (%d: %s)", rc, err_);
+    /* declared rest: a warning with the figures, the run goes on */
+    snprintf(cmd, sizeof cmd, "sed -e '/^q = /d' -e '/^qdot = /d' -e "
+             "'s/^qddot = event_qddot.csv/qddot = event_qddot.csv\\n"
+             "initial_state = rest/' '%s/sample.ini' > '%s'", ddir, job);
+    CHECK(system(cmd) == 0, "rest job written");
+    snprintf(args, sizeof args, "run '%s'", job);
+    rc = run(args);
+    CHECK(rc == 0 && strstr(err_, "warning: event thrust: initial_state = "
+                                  "rest with qdd(0) = 3332.03"),
+          "cut-off declared rest: exit 0 with a warning giving qdd(0) (%d: "
+          "%.300s)", rc, err_);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", ddir);
+    if (system(cmd) != 0)
+        fprintf(stderr, "# could not remove %s\n", ddir);
+}
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -3397,5 +3481,6 @@ int main(void)
         peer_checks(shared);
     else
         printf("# peer-data checks skipped: no ../shared\n");
+    test_nonrest_event(); /* issue 15 */
     return check_done();
 }

@@ -126,7 +126,10 @@ static int same_job(const gm_job *a, const gm_job *b)
         ok = strcmp(a->events[i].name, b->events[i].name) == 0 &&
              same_str(a->events[i].qddot, b->events[i].qddot) &&
              same_str(a->events[i].q, b->events[i].q) &&
-             same_str(a->events[i].qdot, b->events[i].qdot);
+             same_str(a->events[i].qdot, b->events[i].qdot) &&
+             a->events[i].initial_state == b->events[i].initial_state &&
+             same_str(a->events[i].initial_state_path,
+                      b->events[i].initial_state_path);
     return ok;
 }
 
@@ -430,6 +433,15 @@ static const ecase cases[] = {
     {2, "[event e2]\n", NULL, GMSS_E_FORMAT, "[event e2]", 0, "[event e2] qddot: required key missing"},
     {2, "", "qddot", GMSS_E_FORMAT, "[event e1]", 0, "qddot: required key missing"},
     {2, "qdot = nofile.csv\n", NULL, GMSS_E_IO, "qdot", 0, "[event e1] qdot: input file"},
+    /* issue 15: [event] initial_state */
+    {2, "initial_state = rest\n", "title", GMSS_E_OK_MARK, NULL, -1, NULL},
+    {2, "initial_state = AUTO\n", "title", GMSS_E_OK_MARK, NULL, -1, NULL},
+    {2, "initial_state = d.csv\n", "title", GMSS_E_OK_MARK, NULL, -1, NULL},
+    {2, "initial_state = first-sample\n", NULL, GMSS_E_FORMAT, "initial_state", 0, "[event e1] initial_state: first-sample needs both q and qdot"},
+    {2, "q = qdd.csv\ninitial_state = first-sample\n", NULL, GMSS_E_FORMAT, "initial_state", 0, "first-sample needs both q and qdot"},
+    {2, "initial_state = nofile.csv\n", NULL, GMSS_E_IO, "initial_state", 0, "[event e1] initial_state: input file"},
+    {2, "q = qdd.csv\nqdot = qdd.csv\ninitial_state = d.csv\n", NULL, GMSS_E_ARG, "initial_state", 0, "a file is for histories of qddot alone"},
+    {2, "initial_state = rest\ninitial_state = auto\n", NULL, GMSS_E_FORMAT, "initial_state = auto", 0, "given twice"},
     {6, "dir = nodir\n", "dir", GMSS_E_IO, "dir = nodir", 0, "does not create it"},
     {6, "dir = c.op2\n", "dir", GMSS_E_IO, "dir = c.op2", 0, "not a directory"},
     {6, "basename = a/b\n", NULL, GMSS_E_FORMAT, "basename", 0, "plain file name"},
