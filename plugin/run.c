@@ -3550,7 +3550,6 @@ static int stage_verify(run_state *st, gm_err *e)
         s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
                               peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL,
                               e);
-    free(Om0);
     for (int a = 0; a < st->ni; a++) /* 6 components, zero outside i */
         peak_Ri[st->icomp[a]] = peak_ni[a];
     free(F_l);
@@ -3560,6 +3559,7 @@ static int stage_verify(run_state *st, gm_err *e)
         free(peak_q);
         free(it);
         free(vpeak);
+        free(Om0);
         return gm_err_prefix(e, "verification transient (event %s): ",
                              st->ev->name);
     }
@@ -3580,10 +3580,19 @@ static int stage_verify(run_state *st, gm_err *e)
     for (int i = 0; i < 6; i++)
         jb_printf(&st->js, "%s%.6g", i ? "," : "", peak_Ri[i]);
     jb_printf(&st->js, "],");
+    if (st->start == GM_START_STATIC)
+        gm_logf(st->log, GMSS_LOG_WARNING, "event %s: the Chen-Garba-Wada "
+                "reduced transient (core/cgw) starts from rest: for this "
+                "event, which starts from a quasi-static state, its "
+                "interface accelerations are not comparable (the exact "
+                "coupled transient above starts in the static equilibrium)",
+                st->ev->name);
     s = verify_cgw(st, &cp, peak_Ri, e);
+    free(Om0); /* cp.Omega_l of a static start: used up to here */
     if (s) {
         free(peak_q);
         free(it);
+        free(vpeak);
         return s;
     }
     jb_printf(&st->js, "\"cases\":[");
