@@ -155,7 +155,9 @@ foreach t : unit_tests
     exe = executable('test_' + t, [files(src)] + fixture_sources,
       include_directories : inc, dependencies : deps + [dl_dep, zlib_dep],
       link_with : gmss_internal)
-    test(t, exe, env : test_env, protocol : 'tap', timeout : 300,
+    # the end-to-end command test runs the whole chain dozens of times
+    test(t, exe, env : test_env, protocol : 'tap',
+      timeout : t == 'cli' ? 900 : 300,
       workdir : meson.project_build_root())
     if t == 'op2'
       op2_test_exe = exe

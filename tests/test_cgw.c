@@ -853,9 +853,11 @@ static void test_cli_verify(void)
     int rc = f ? pclose(f) : -1;
     buf[len] = '\0';
     double ex[6], cg[6];
-    /* the exact coupled peaks come first in "verify", then "cgw" */
-    int ok = rc == 0 && json_array(buf, "\"verify\":{\"interface_accel_peak\":[",
-                                   ex, 6) == 0 &&
+    /* the exact coupled peaks come first in "verify" (after its "start",
+       issue 15), then "cgw" */
+    const char *vj = strstr(buf, "\"verify\":{");
+    int ok = rc == 0 && vj &&
+             json_array(vj, "\"interface_accel_peak\":[", ex, 6) == 0 &&
              json_array(buf, "\"cgw\":{\"interface_accel_peak\":[", cg, 6) == 0;
     CHECK(ok, "gmss demo (verify) JSON carries verify.cgw.interface_accel_peak "
               "(exit %d)", rc);
