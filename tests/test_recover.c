@@ -15,6 +15,7 @@
 #include "recover.h"
 #include "sample.h"
 #include "stick.h"
+#include "transient.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -708,7 +709,7 @@ static void test_errors(void)
           "root table kept for the diagnostics on that error");
     char txt[2048];
     recover_root_table(&r, txt, sizeof txt);
-    CHECK(strstr(txt, "no g>0 root left") && strstr(txt, "paired"),
+    CHECK(strstr(txt, "g<0, unassigned") && strstr(txt, "paired"),
           "root table names the classes and the unpaired root");
     recover_free(&r);
     /* damping/transient routes refuse a recovery without modes or xi */
@@ -1340,6 +1341,478 @@ static void test_robust_singular(void)
     }
 }
 
+/* ---- issue 15: truncated composite sets (campaign) ----------------------
+ * Stick models with composite AND dummy modes cut at the same frequency, as
+ * a delivery is: f_cut = k x the dummy's first cantilevered frequency,
+ * k = 2 .. 20 (10 cut-offs), M0 = 0 and M0 = the dummy's rigid mass.
+ * Reference: the direct eigen-solution of LV + M0 (stick_eigen).  Every
+ * recovered LV root (i-th recovered against i-th direct, both ascending:
+ * a spurious root kept or a true one dropped shifts the index and shows)
+ * whose frequency is below f_cut / 3 must be within 2 % of the direct
+ * one, or the recovery is refused (GMSS_E_NUMERIC) with a message naming
+ * roots by frequency. */
+typedef struct camp_model {
+    const char *name;
+    int dim, nl;          /* LV: 2 or 3-D, nodes over 0..30 m */
+    double eiy;           /* LV EIy / EIz (3-D: close bending pairs) */
+    double EI_d, rhoA_d, mt; /* dummy 6-node beam 30..33 m, tip mass */
+} camp_model;
+
+static int camp_beam(gm_stick *s, int dim, int nn, double x0, double x1,
+                     double EA, double EIz, double EIy, double rhoA)
+{
+    double x[64];
+    gm_beam_section sec[64];
+    gm_err e = {0};
+    for (int i = 0; i < nn; i++)
+        x[i] = x0 + (x1 - x0) * i / (nn - 1);
+    for (int i = 0; i < nn - 1; i++)
+        sec[i] = (gm_beam_section){.EA = EA, .EIz = EIz, .EIy = EIy,
+                                   .GJ = 0.75 * EIz, .rhoA = rhoA,
+                                   .rhoIx = 0.5 * rhoA};
+    return stick_beam_build(dim, nn, x, sec, s, &e);
+}
+
+typedef struct camp_data {
+    int ni, n, nd, nlv;
+    double *oc, *pic, *od, *mdi, Mii[36], *fdir[2]; /* fdir Hz, M0 0 / rigid */
+} camp_data;
+
+static void camp_free(camp_data *c)
+{
+    free(c->oc), free(c->pic), free(c->od), free(c->mdi);
+    free(c->fdir[0]), free(c->fdir[1]);
+    memset(c, 0, sizeof *c);
+}
+
+static int camp_build(const camp_model *cm, camp_data *c)
+{
+    gm_stick lv, dm, comp;
+    gm_cantilever cant;
+    gm_err e = {0};
+    memset(c, 0, sizeof *c);
+    memset(&cant, 0, sizeof cant);
+    int dim = cm->dim, ndn = dim == 2 ? 3 : 6, nd = 6;
+    if (camp_beam(&lv, dim, cm->nl, 0, 30, 5e9, 2e9, 2e9 * cm->eiy, 800) ||
+        camp_beam(&dm, dim, nd, 30, 33, 2e8, cm->EI_d,
+                  cm->EI_d * (dim == 3 ? 1.03 : 1), cm->rhoA_d))
+        return -1;
+    double j = cm->mt / 8;
+    stick_add_point_mass(&dm, nd - 1, cm->mt, dim == 3 ? j : 0,
+                         dim == 3 ? j : 0, j, &e);
+    stick_clear_node_mass(&dm, 0, &e);
+    const int idof[6] = {0, 1, 2, 3, 4, 5};
+    int ndo = dm.ndof - ndn, map[8], rc;
+    rc = stick_cantilever(&dm, ndn, idof, ndo, &cant, &e);
+    rc = rc ? rc : stick_attach(&lv, cm->nl - 1, &dm, 0, &comp, map, &e);
+    if (rc) {
+        stick_free(&lv), stick_free(&dm);
+        cantilever_free(&cant);
+        return -1;
+    }
+    int n = comp.ndof, nlv = lv.ndof;
+    c->ni = ndn, c->n = n, c->nd = ndo, c->nlv = nlv;
+    c->oc = malloc(sizeof(double) * n);
+    c->pic = malloc(sizeof(double) * ndn * n);
+    c->od = malloc(sizeof(double) * ndo);
+    c->mdi = malloc(sizeof(double) * ndo * ndn);
+    double *lam = malloc(sizeof(double) * n),
+           *phi = malloc(sizeof(double) * n * n);
+    rc = stick_eigen(n, comp.K, comp.M, lam, phi, &e);
+    for (int k = 0; !rc && k < n; k++) {
+        double w = sqrt(fmax(lam[k], 0));
+        c->oc[k] = w < GM_RECOVER_RIGID_OMEGA ? 0 : w;
+        for (int a = 0; a < ndn; a++)
+            c->pic[a + ndn * k] =
+                phi[(cm->nl - 1) * ndn + a + (size_t)n * k];
+    }
+    for (int d = 0; d < ndo; d++)
+        c->od[d] = sqrt(cant.lambda[d]);
+    memcpy(c->mdi, cant.m_di, sizeof(double) * ndo * ndn);
+    memcpy(c->Mii, cant.M_ii, sizeof(double) * ndn * ndn);
+    for (int pass = 0; !rc && pass < 2; pass++) {
+        gm_stick d;
+        rc = camp_beam(&d, dim, cm->nl, 0, 30, 5e9, 2e9, 2e9 * cm->eiy, 800);
+        if (!rc && pass)
+            rc = stick_add_node_mass(&d, cm->nl - 1, cant.M_ii, &e);
+        double *l2 = malloc(sizeof(double) * nlv),
+               *p2 = malloc(sizeof(double) * nlv * nlv);
+        rc = rc ? rc : stick_eigen(nlv, d.K, d.M, l2, p2, &e);
+        c->fdir[pass] = malloc(sizeof(double) * nlv);
+        for (int k = 0; k < nlv; k++)
+            c->fdir[pass][k] = HZ(sqrt(fmax(l2[k], 0)));
+        free(l2), free(p2);
+        stick_free(&d);
+    }
+    free(lam), free(phi);
+    stick_free(&lv), stick_free(&dm), stick_free(&comp);
+    cantilever_free(&cant);
+    return rc;
+}
+
+static void test_truncation_campaign(void)
+{
+    static const camp_model models[] = {
+        {"planar, light 805 kg dummy, fd1 4.63 Hz", 2, 41, 1, 4e6, 150, 400},
+        {"planar, heavy 5405 kg dummy, fd1 4.62 Hz (LV+M0 4.37)", 2, 41, 1,
+         4e7, 150, 5000},
+        {"planar, heavy 5405 kg dummy, fd1 12.66 Hz (LV+M0 12.52)", 2, 41,
+         1, 3e8, 150, 5000},
+        {"3-D, heavy 3405 kg dummy, fd1 5.93 Hz, LV pairs 0.25 % apart", 3,
+         31, 1.005, 4e7, 150, 3000},
+        {"3-D, light 120 kg dummy, fd1 24.5 Hz", 3, 31, 1.005, 2e7, 15, 80},
+        {"3-D, heavy 6405 kg dummy, fd1 7.32 Hz", 3, 31, 1.003, 1.2e8, 150,
+         6000},
+    };
+    static const double mult[] = {2, 3, 4, 5, 6, 8, 10, 12, 15, 20};
+    const int nmult = (int)(sizeof mult / sizeof mult[0]);
+    int n_acc = 0, n_acc_roots = 0, n_ref = 0, n_bad = 0, n_case = 0;
+    double worst_acc = 0;
+    printf("# truncation campaign: model | cut = k x fd1 | M0 | C, S_d | "
+           "outcome | roots below cut/3 | worst error there\n");
+    for (size_t mi = 0; mi < sizeof models / sizeof models[0]; mi++) {
+        camp_data c;
+        if (camp_build(&models[mi], &c)) {
+            CHECK(0, "campaign: build %s", models[mi].name);
+            camp_free(&c);
+            continue;
+        }
+        double fd1 = HZ(c.od[0]);
+        double *mdi = malloc(sizeof(double) * c.nd * c.ni);
+        for (int k = 0; k < nmult; k++)
+            for (int rig = 0; rig < 2; rig++) {
+                double fcut = mult[k] * fd1;
+                int C = 0, Sd = 0;
+                while (C < c.n && HZ(c.oc[C]) <= fcut)
+                    C++;
+                while (Sd < c.nd && HZ(c.od[Sd]) <= fcut)
+                    Sd++;
+                if (C >= c.n)
+                    continue;
+                for (int d = 0; d < Sd; d++)
+                    for (int a = 0; a < c.ni; a++)
+                        mdi[d + Sd * a] = c.mdi[d + c.nd * a];
+                gm_recover_input in = {.ni = c.ni, .C = C, .Sd = Sd,
+                                       .phi_ic = c.pic, .omega_c = c.oc,
+                                       .omega_d = c.od, .m_di = mdi,
+                                       .M_iid = c.Mii,
+                                       .M0 = rig ? c.Mii : NULL};
+                gm_recovery r;
+                gm_err e = {0};
+                int rc = recover_modes(&in, &r, &e);
+                n_case++;
+                const double *fd = c.fdir[rig];
+                double worst = 0;
+                int nb = 0, wl = -1;
+                if (rc == 0)
+                    for (int l = 0; l < r.L && l < c.nlv; l++) {
+                        double f = HZ(r.Omega[l]);
+                        if (fd[l] < 0.01 || fmin(f, fd[l]) >= fcut / 3)
+                            continue;
+                        nb++;
+                        double er = fabs(f / fd[l] - 1);
+                        if (er > worst)
+                            worst = er, wl = l;
+                    }
+                const char *out;
+                if (rc == 0 && worst <= 0.02) {
+                    out = "accepted";
+                    n_acc++;
+                    n_acc_roots += nb;
+                    worst_acc = fmax(worst_acc, worst);
+                } else if (rc == 0) {
+                    out = "WRONG";
+                    n_bad++;
+                } else {
+                    out = "refused";
+                    n_ref++;
+                }
+                printf("# %s | %.0f x %.3g = %.4g Hz | %s | %d, %d | %s | "
+                       "%d | %.2e", models[mi].name, mult[k], fd1, fcut,
+                       rig ? "rigid" : "0", C, Sd, out, nb, worst);
+                if (wl >= 0 && worst > 0.02)
+                    printf(" (mode %d: %.4f Hz, direct %.4f Hz)", wl + 1,
+                           HZ(r.Omega[wl]), fd[wl]);
+                printf("\n");
+                if (rc)
+                    printf("#   refused: %.300s\n", e.msg);
+                CHECK(rc == 0 ? worst <= 0.02
+                              : rc == GMSS_E_NUMERIC && strstr(e.msg, "Hz"),
+                      "campaign %s, cut %.4g Hz, M0 %s: %s (worst %.2e "
+                      "below cut/3)", models[mi].name, fcut,
+                      rig ? "rigid" : "0", rc == 0 ? "every root below "
+                      "cut/3 within 2 % of the direct LV + M0 solution"
+                      : "refused naming roots by frequency", worst);
+                recover_free(&r);
+            }
+        free(mdi);
+        camp_free(&c);
+    }
+    printf("# truncation campaign: %d recoveries: %d accepted (%d roots "
+           "below cut/3, worst %.2e), %d refused, %d wrong\n", n_case, n_acc,
+           n_acc_roots, worst_acc, n_ref, n_bad);
+    CHECK(n_bad == 0, "campaign: no recovery accepted with a root below "
+          "cut/3 more than 2 %% off (%d)", n_bad);
+    CHECK(n_acc_roots >= 100, "campaign: the accepted recoveries cover %d "
+          "roots below cut/3 (>= 100: the check is not passed by refusing)",
+          n_acc_roots);
+}
+
+/* ==== issue 15: an event that does not start at rest =====================
+ * The sample's engine cut-off variant: at t = 0 the structure is in its
+ * quasi-static equilibrium under a steady 8e5 N thrust (steady rigid-body
+ * acceleration, elastic modes at their static deflection); the thrust then
+ * falls to 0.  Independent references: (a) the direct LV + M0 modal
+ * solution (stick_eigen of the assembled LV + dummy rigid mass), each mode
+ * started at its static deflection; (b) the sample's own exact transient
+ * of the physical LV + new SC model (all 156 modes, each from its static
+ * deflection = the physical model's static equilibrium). */
+
+/* Worst relative peak error over elastic groups of coinciding frequencies
+ * (RSS within a group: repeated bending pairs have a free basis), over the
+ * groups carrying at least `floor` of the largest reference peak. */
+static double group_peak_err(int n, const double *lam, int nt,
+                             const double *Qref, const double *Qrec,
+                             double wrig, double floor, int *ngroups)
+{
+    double gmax = 0, worst = 0;
+    for (size_t j = 0; j < (size_t)n * nt; j++)
+        gmax = fmax(gmax, fabs(Qref[j]));
+    *ngroups = 0;
+    for (int l = 0; l < n;) {
+        int g1 = l + 1;
+        while (g1 < n && fabs(sqrt(fabs(lam[g1])) - sqrt(fabs(lam[l]))) <=
+                             GROUP_RTOL * sqrt(fabs(lam[g1])))
+            g1++;
+        double pr = 0, pc = 0;
+        for (int k = 0; k < nt; k++) {
+            double a = 0, b = 0;
+            for (int q = l; q < g1; q++) {
+                a += Qref[q + (size_t)n * k] * Qref[q + (size_t)n * k];
+                b += Qrec[q + (size_t)n * k] * Qrec[q + (size_t)n * k];
+            }
+            pr = fmax(pr, sqrt(a));
+            pc = fmax(pc, sqrt(b));
+        }
+        if (sqrt(fabs(lam[l])) >= wrig && pr > floor * gmax) {
+            worst = fmax(worst, fabs(pc - pr) / pr);
+            (*ngroups)++;
+        }
+        l = g1;
+    }
+    return worst;
+}
+
+static void test_sample_cutoff(void)
+{
+    gm_sample_opts so;
+    sample_opts_default(&so);
+    so.variant = GM_SAMPLE_CUTOFF;
+    so.duration = 0.4;
+    gm_sample smp;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = sample_build(&so, &smp, &e);
+    CHECK(st == 0, "cut-off sample built (%s)", e.msg);
+    if (st)
+        return;
+    const double dt = so.dt, wrig = 2 * PI * 0.01;
+    const int n = smp.lv.ndof, C = smp.ncomp, Sd = smp.dummy_cant.nmode;
+    const int nt = smp.event_qddot.nrow, S = smp.sc_cant.nmode;
+    const int iface = smp.lv_iface_node, eng = smp.lv_engine_node;
+    /* (a) direct LV + M0 (M0 = the dummy's rigid mass), from its static
+       deflection under the first load sample */
+    double *K = malloc(sizeof(double) * n * n), *M = malloc(sizeof(double) * n * n);
+    double *lam = malloc(sizeof(double) * n), *phi = malloc(sizeof(double) * n * n);
+    memcpy(K, smp.lv.K, sizeof(double) * n * n);
+    memcpy(M, smp.lv.M, sizeof(double) * n * n);
+    for (int a = 0; a < 6; a++)
+        for (int b = 0; b < 6; b++)
+            M[(iface * 6 + a) + (size_t)n * (iface * 6 + b)] +=
+                smp.dummy_cant.M_ii[a + 6 * b];
+    st = stick_eigen(n, K, M, lam, phi, &e);
+    CHECK(st == 0, "cut-off: direct LV + M0 eigen-solution (%s)", e.msg);
+    double *Qref = calloc((size_t)n * nt, sizeof(double));
+    double *f = calloc((size_t)nt, sizeof(double));
+    double *qdd = calloc((size_t)nt, sizeof(double));
+    const gm_table *F = &smp.event_force;
+    for (int l = 0; !st && l < n; l++) {
+        for (int k = 0; k < nt; k++) {
+            double s = 0;
+            for (int c = 0; c < 3; c++)
+                s += phi[(eng * 6 + c) + (size_t)n * l] *
+                     F->data[(size_t)k * F->ncol + 1 + c];
+            f[k] = s;
+        }
+        double w = lam[l] > wrig * wrig ? sqrt(lam[l]) : 0.0;
+        st = recover_sdof_ramp(w, w > 0 ? 0.01 : 0.0, dt, nt, f,
+                               w > 0 ? f[0] / (w * w) : 0.0, 0, NULL, NULL,
+                               qdd, &e);
+        for (int k = 0; k < nt; k++)
+            Qref[l + (size_t)n * k] = qdd[k];
+    }
+    /* the recovery from the deliveries */
+    double *phi_ic = malloc(sizeof(double) * 6 * C);
+    double *omega_c = malloc(sizeof(double) * C), *omega_d = malloc(sizeof(double) * Sd);
+    for (int c = 0; c < C; c++) {
+        for (int i = 0; i < 6; i++)
+            phi_ic[i + 6 * c] =
+                smp.comp_phi[(iface * 6 + i) + (size_t)smp.composite.ndof * c];
+        omega_c[c] = smp.comp_lambda[c] > wrig * wrig ? sqrt(smp.comp_lambda[c]) : 0;
+    }
+    for (int d = 0; d < Sd; d++)
+        omega_d[d] = sqrt(smp.dummy_cant.lambda[d]);
+    gm_recover_input in = {6, C, Sd, phi_ic, omega_c, omega_d,
+                           smp.dummy_cant.m_di, smp.dummy_cant.M_ii,
+                           smp.dummy_cant.M_ii};
+    gm_recovery rec;
+    memset(&rec, 0, sizeof rec);
+    if (!st)
+        st = recover_modes(&in, &rec, &e);
+    CHECK(st == 0 && rec.L == n, "cut-off: %d LV modes recovered (%s)",
+          rec.L, e.msg);
+    double one = 1.0, z = 0.01;
+    if (!st)
+        st = recover_damping_table(&rec, 1, &one, &z, &e);
+    double *qddc = malloc(sizeof(double) * C * nt), *qdc = malloc(sizeof(double) * C * nt);
+    double *qc = malloc(sizeof(double) * C * nt), *Fc = malloc(sizeof(double) * C * nt);
+    double *Fc2 = malloc(sizeof(double) * C * nt);
+    double *Qrec = calloc((size_t)n * nt, sizeof(double));
+    double *Qold = calloc((size_t)n * nt, sizeof(double));
+    double q0[600], qd0[600];
+    for (int k = 0; k < nt; k++)
+        for (int c = 0; c < C; c++) {
+            size_t col = (size_t)k * (C + 1) + 1 + c;
+            qddc[c + (size_t)C * k] = smp.event_qddot.data[col];
+            qdc[c + (size_t)C * k] = smp.event_qdot.data[col];
+            qc[c + (size_t)C * k] = smp.event_q.data[col];
+        }
+    for (int c = 0; c < C && c < 600; c++)
+        q0[c] = qc[c], qd0[c] = qdc[c];
+    /* the initial state is recognised: static with q, qd; unknown from
+       qdd alone (rest under a sudden load or a loaded state?) */
+    gm_start_check sc1, sc2;
+    if (!st)
+        st = recover_start_check(C, nt, omega_c, qddc, qdc, qc, &sc1, &e);
+    if (!st)
+        st = recover_start_check(C, nt, omega_c, qddc, NULL, NULL, &sc2, &e);
+    CHECK(st == 0 && sc1.kind == GM_START_STATIC && sc2.kind == GM_START_UNKNOWN,
+          "cut-off: start check: %s with q, qd (rigid qdd(0) %.4g of mode %d; "
+          "elastic qdd(0) %.3g, qd(0) %.3g vs scales %.3g, %.3g); %s from "
+          "qdd alone", recover_start_name(sc1.kind), sc1.aR0,
+          sc1.aR0_mode + 1, sc1.aE0, sc1.vE0, sc1.scale_a, sc1.scale_v,
+          recover_start_name(sc2.kind));
+    if (!st)
+        st = recover_composite_forcing(C, nt, dt, omega_c, smp.comp_zeta, qddc,
+                                       qdc, qc, Fc, NULL, &e);
+    if (!st)
+        st = recover_composite_forcing_from(C, nt, dt, omega_c, smp.comp_zeta,
+                                            qddc, NULL, NULL, q0, qd0, Fc2,
+                                            NULL, &e);
+    int ng = 0, ng2 = 0;
+    double w_static = 1, w_int = 1, w_rest = 0;
+    if (!st)
+        st = recover_accel_forcing_start(&rec, nt, dt, Fc, GM_START_STATIC,
+                                         Qrec, &e);
+    if (!st)
+        w_static = group_peak_err(n, lam, nt, Qref, Qrec, wrig, 1e-9, &ng);
+    if (!st)
+        st = recover_accel_forcing_start(&rec, nt, dt, Fc2, GM_START_STATIC,
+                                         Qrec, &e);
+    if (!st)
+        w_int = group_peak_err(n, lam, nt, Qref, Qrec, wrig, 1e-3, &ng2);
+    if (!st) /* what gmss did before: every recovered mode from rest */
+        st = recover_accel_forcing(&rec, nt, dt, Fc, Qold, &e);
+    if (!st)
+        w_rest = group_peak_err(n, lam, nt, Qref, Qold, wrig, 1e-3, &ng2);
+    CHECK(st == 0, "cut-off: forcing routes ran (%s)", e.msg);
+    printf("# cut-off: recovered Qdd_l peaks vs the direct LV + M0 "
+           "static-start transient: static start %.3e (delivered q, qd; %d "
+           "elastic groups); over the %d groups carrying >= 0.1 %% of the "
+           "largest peak: %.3e (qdd integrated from q(0), qd(0)), from rest "
+           "(before issue 15) %.3g\n", w_static, ng, ng2, w_int, w_rest);
+    CHECK(w_static <= 1e-6, "cut-off: forcing route from the static start, "
+          "delivered q, qd: Qdd_l peaks within 1e-6 of the direct LV + M0 "
+          "(%.2e)", w_static);
+    /* the piecewise-linear integration of qdd costs ~0.3 % (recovery.md) */
+    CHECK(w_int <= 1e-2, "cut-off: forcing route, qdd integrated from the "
+          "delivered initial state: within 1 %% (%.2e)", w_int);
+    CHECK(w_rest > 0.5, "cut-off: the rest start is far off (%.3g): the "
+          "test tells them apart", w_rest);
+
+    /* (b) the exact coupled transient through the recovered modes, from
+       the coupled system's static equilibrium, against the sample's
+       physical LV + new SC transient */
+    double *Fl = calloc((size_t)n * nt, sizeof(double));
+    double *Om = malloc(sizeof(double) * n), *xis = malloc(sizeof(double) * S);
+    double *ws = malloc(sizeof(double) * S), *pq = calloc((size_t)S, sizeof(double));
+    double *pq_rest = calloc((size_t)S, sizeof(double));
+    double pRi[6] = {0}, pRi_rest[6] = {0};
+    for (int l = 0; l < n; l++) /* rigid-body modes exactly 0 */
+        Om[l] = rec.Omega[l] < wrig ? 0.0 : rec.Omega[l];
+    for (int q = 0; q < S; q++) {
+        ws[q] = sqrt(smp.sc_cant.lambda[q]);
+        xis[q] = 0.01;
+    }
+    if (!st)
+        recover_forcing(&rec, nt, Fc, Fl);
+    gm_tr_coupled cp = {.S = (size_t)S, .L = (size_t)n, .ni = 6,
+                        .omega_s = ws, .xi_s = xis, .m_si = smp.sc_cant.m_di,
+                        .ldmsi = (size_t)S, .M_ii = smp.sc_cant.M_ii,
+                        .Omega_l = Om, .xi_l = rec.xi, .Psi = rec.Psi,
+                        .ldpsi = 6, .M0 = smp.dummy_cant.M_ii,
+                        .start = GM_TR_START_STATIC};
+    if (!st)
+        st = gm_tr_coupled_run(&cp, dt, (size_t)nt, Fl, (size_t)n, NULL, pq,
+                               NULL, NULL, pRi, NULL, &e);
+    cp.start = GM_TR_START_REST;
+    if (!st)
+        st = gm_tr_coupled_run(&cp, dt, (size_t)nt, Fl, (size_t)n, NULL,
+                               pq_rest, NULL, NULL, pRi_rest, NULL, &e);
+    CHECK(st == 0, "cut-off: coupled transients ran (%s)", e.msg);
+    const char *cn[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+    for (int i = 0; !st && i < 6; i++) {
+        double want = smp.ref_iface_accel.data[i * 3 + 1];
+        printf("# cut-off: interface %s peak: physical %.5g, static start "
+               "%.5g (%.4f x), from rest %.5g (%.3g x)\n", cn[i], want,
+               pRi[i], pRi[i] / want, pRi_rest[i], pRi_rest[i] / want);
+        if (i == 0 || i == 2) /* the loaded directions (thrust, side load) */
+            CHECK_REL(pRi[i], want, 0.03, "cut-off: coupled transient from "
+                      "the static equilibrium: interface %s peak vs the "
+                      "physical model", cn[i]);
+    }
+    if (!st) {
+        CHECK(pRi_rest[0] / smp.ref_iface_accel.data[1] > 1.3,
+              "cut-off: from rest the interface T1 peak is %.3g x the "
+              "physical one", pRi_rest[0] / smp.ref_iface_accel.data[1]);
+        /* q_s of the modes carrying >= 1 % of the largest peak */
+        double qmax = 0, wq = 0, wq_rest = 0;
+        int nq = 0;
+        for (int q = 0; q < S; q++)
+            qmax = fmax(qmax, smp.ref_qs_peaks.data[q * 4 + 2]);
+        for (int q = 0; q < S; q++) {
+            double want = smp.ref_qs_peaks.data[q * 4 + 2];
+            if (want < 1e-2 * qmax)
+                continue;
+            nq++;
+            wq = fmax(wq, fabs(pq[q] - want) / want);
+            wq_rest = fmax(wq_rest, fabs(pq_rest[q] - want) / want);
+        }
+        printf("# cut-off: q_s peaks of %d modes (>= 1 %% of the largest): "
+               "worst relative error static start %.3g, from rest %.3g\n",
+               nq, wq, wq_rest);
+        CHECK(wq < 0.05, "cut-off: coupled q_s peaks from the static start "
+              "within 5 %% of the physical model over %d modes (%.3g)", nq,
+              wq);
+    }
+    recover_free(&rec);
+    free(K), free(M), free(lam), free(phi), free(Qref), free(f), free(qdd);
+    free(phi_ic), free(omega_c), free(omega_d), free(qddc), free(qdc);
+    free(qc), free(Fc), free(Fc2), free(Qrec), free(Qold), free(Fl), free(Om);
+    free(xis), free(ws), free(pq), free(pq_rest);
+    sample_free(&smp);
+}
+
 int main(void)
 {
     test_sdof();
@@ -1353,5 +1826,7 @@ int main(void)
     test_robust_unsorted();
     test_robust_wd_equal();
     test_robust_singular();
+    test_truncation_campaign();
+    test_sample_cutoff();
     return check_done();
 }

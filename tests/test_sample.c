@@ -786,7 +786,7 @@ static void test_variants(const gm_sample *s0)
     o.variant = GM_SAMPLE_NVARIANT;
     gm_sample bad;
     CHECK(sample_build(&o, &bad, &e) == GMSS_E_ARG &&
-              strstr(e.msg, "variant 6"),
+              strstr(e.msg, "variant 7"),
           "unknown variant refused, named (%s)", e.msg);
 
     /* default: the mass ratio of the documented sample, for the doc */

@@ -681,7 +681,8 @@ static int cmd_demo(int argc, char **argv)
             json = 1;
         else if (strcmp(argv[i], "--variant") == 0) {
             static const char *const vn[] = {"default", "heavy", "tuned",
-                                             "offset", "inertia", "resonant"};
+                                             "cutoff", "offset", "inertia",
+                                             "resonant"};
             const char *v = i + 1 < argc ? argv[++i] : "";
             variant = -1;
             for (int k = 0; k < (int)(sizeof vn / sizeof vn[0]); k++)
@@ -689,8 +690,8 @@ static int cmd_demo(int argc, char **argv)
                     variant = k;
             if (variant < 0)
                 return usage_error("demo", "--variant '%s': use default, "
-                                   "heavy, tuned, offset, inertia or "
-                                   "resonant", v);
+                                   "heavy, tuned, cutoff, offset, inertia "
+                                   "or resonant", v);
         }
         else if (strcmp(argv[i], "--verbose") == 0 || strcmp(argv[i], "-v") == 0)
             verbose = 1;
@@ -830,8 +831,8 @@ static const command commands_[] = {
      "component, grid displacement and (relative) acceleration: min, median,\n"
      "max, how many fall below 1, and the 20 worst items of each.\n",
      cmd_verify},
-    {"demo", "gmss demo [DIR] [--variant default|heavy|tuned|offset|inertia|"
-             "resonant] [--json] [--verbose]",
+    {"demo", "gmss demo [DIR] [--variant default|heavy|tuned|cutoff|offset|"
+             "inertia|resonant] [--json] [--verbose]",
      "Write the built-in sample problem (a launch vehicle stick model with a\n"
      "dummy and a new spacecraft, generated from physics) and its job file\n"
      "into DIR (default ./gmss-demo, created if absent), then run the job:\n"
@@ -842,7 +843,8 @@ static const command commands_[] = {
      "--variant heavy: the new spacecraft's mass (and stiffness) scaled to\n"
      "a mass ratio ||M_ii||/||M_RR|| of 0.1; --variant tuned: its main axial\n"
      "mode 1 % above the LV + M0 mode the thrust drives\n"
-     "(doc/conservatism.md).\n",
+     "(doc/conservatism.md); --variant cutoff: an engine cut-off event that\n"
+     "starts from the steady-thrust equilibrium, not at rest.\n",
      cmd_demo},
     {"help", "gmss help [COMMAND]", "Show the commands, or one command's help.\n",
      cmd_help},

@@ -174,13 +174,15 @@ typedef enum gmss_param {
         method §10 mass ratio ||M_ii||_F / ||M_RR||_F is 0.1 (frequencies
         unchanged); 2 = "tuned": its stiffnesses scaled so that its mode
         with the largest axial effective mass lies 1 % above the LV + M0
-        mode the thrust oscillation drives (doc/conservatism.md);
-        3 = "offset": an asymmetric spacecraft (a 20x heavier, 20x stiffer
-        +y antenna, centre of gravity off the axis); 4 = "inertia": its
-        roll inertia 10x the launch vehicle's about the interface; 5 =
-        "resonant": the event's thrust and lateral oscillations exactly on
-        LV + M0 modes (those nearest the default event's oscillations),
-        sustained. */
+        mode the thrust oscillation drives (doc/conservatism.md); 3 =
+        "cutoff": the default models with an engine cut-off event that
+        starts in the quasi-static equilibrium under a steady thrust, not
+        at rest (issue 15, doc/sample.md); 4 = "offset": an asymmetric
+        spacecraft (a 20x heavier, 20x stiffer +y antenna, centre of
+        gravity off the axis); 5 = "inertia": its roll inertia 10x the
+        launch vehicle's about the interface; 6 = "resonant": the event's
+        thrust and lateral oscillations exactly on LV + M0 modes (those
+        nearest the default event's oscillations), sustained. */
     GMSS_PARAM_SAMPLE_VARIANT = 5,
 
     /** Reading: only this subcase (0 = all, the default). */
