@@ -2102,21 +2102,6 @@ fail:
  * reads nothing bound_run computes except the result set it adds to.
  * ====================================================================== */
 
-static int32_t point_index(const gm_modeset *m, int32_t id)
-{
-    int32_t lo = 0, hi = m->npoint - 1;
-    while (lo <= hi) { /* points ascending by id */
-        int32_t mid = lo + (hi - lo) / 2;
-        if (m->point[mid].id == id)
-            return mid;
-        if (m->point[mid].id < id)
-            lo = mid + 1;
-        else
-            hi = mid - 1;
-    }
-    return -1;
-}
-
 int bound_add_static(const gm_bound_sc *sc, int truncation,
                      const double *q_s0, const double *Rdd0,
                      gm_resultset *rs, gm_bound_case_diag *cd,
@@ -2191,7 +2176,7 @@ int bound_add_static(const gm_bound_sc *sc, int truncation,
         if (disp && !gm_modeset_has_shapes(m))
             continue;
         for (int32_t p = 0; p < g->npoint; p++) {
-            int32_t pm = point_index(m, g->point[p].id);
+            int32_t pm = gm_modeset_point_index(m, g->point[p].id);
             if (pm < 0)
                 return gm_err_set(e, GMSS_E_ARG, "bound static part: grid "
                                   "%d is not a point of the spacecraft "
