@@ -45,6 +45,13 @@
  * at a slow 10 MB/s. */
 #define H5MSC_CHECK_SECONDS 120u
 #define H5MSC_CHECK_BYTES_PER_SECOND 10000000
+/* EIGENVALUE's FREQ and OMEGA against its EIGEN: MSC derives both from the
+ * eigenvalue (FREQ = sqrt(|EIGEN|) / 2 pi, OMEGA = sqrt(|EIGEN|); the
+ * absolute value as its buckling files show), so they agree to rounding:
+ * 6.2e-16 relative in pyNastran's 9 MSC files.  A float32 file rounds each
+ * of the three to 6e-8, so 1e-6 leaves a wide margin while a value edited
+ * or garbled in one column cannot pass. */
+#define H5MSC_FREQ_RTOL 1e-6
 
 #define DS_DOMAINS "/NASTRAN/RESULT/DOMAINS"
 #define DS_EIGENVALUE "/NASTRAN/RESULT/SUMMARY/EIGENVALUE"
@@ -602,6 +609,7 @@ static int read_domains(rd *r, dom **out, int64_t *nout)
 
 typedef struct eig {
     int64_t subcase, mode, order;
+    int64_t row; /* in the EIGENVALUE dataset */
     double eigen, omega, freq, mass, stiff;
 } eig;
 
@@ -616,7 +624,7 @@ static int eig_cmp(const void *a, const void *b)
 static const eig *eig_find(const eig *v, int64_t n, int64_t subcase,
                            int64_t mode)
 {
-    eig key = {subcase, mode, 0, 0, 0, 0, 0, 0};
+    eig key = {subcase, mode, 0, 0, 0, 0, 0, 0, 0};
     return bsearch(&key, v, (size_t)n, sizeof *v, eig_cmp);
 }
 
@@ -650,6 +658,7 @@ static int read_eigenvalues(rd *r, const dom *dm, int64_t ndom, eig **out,
             break;
         }
         eig *x = &v[i];
+        x->row = i;
         x->subcase = d->subcase;
         x->mode = tab_i(&t, i, &c[0], 0);
         x->order = c[1].present ? tab_i(&t, i, &c[1], 0) : x->mode;
@@ -700,6 +709,12 @@ static int i32_cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+static int i64_cmp(const void *a, const void *b)
+{
+    int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+    return (x > y) - (x < y);
+}
+
 /* A file id must fit the int32 ids gmss uses. */
 static int id32(rd *r, const char *dpath, int64_t row, const char *field,
                 int64_t v, int32_t *out)
@@ -733,15 +748,42 @@ static int read_grids(rd *r)
         tab_free(&t);
         return gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
     }
+    /* (id, row) keys, to name both rows of a repeated id */
+    int64_t *key = gm_calloc_array((size_t)(t.nrow ? t.nrow : 1), sizeof *key);
+    if (!key) {
+        free(g);
+        tab_free(&t);
+        return gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+    }
     for (int64_t i = 0; i < t.nrow && st == GMSS_OK; i++) {
         st = id32(r, DS_GRID, i, "ID", tab_i(&t, i, &c[0], 0), &g[i].id);
         g[i].cp = c[1].present ? (int32_t)tab_i(&t, i, &c[1], 0) : 0;
         g[i].cd = c[3].present ? (int32_t)tab_i(&t, i, &c[3], 0) : 0;
         g[i].ps = c[4].present ? (int32_t)tab_i(&t, i, &c[4], 0) : 0;
-        for (int k = 0; k < 3; k++)
+        for (int k = 0; k < 3 && st == GMSS_OK; k++) {
             g[i].x[k] = tab_d(&t, i, &c[2], k);
+            if (!isfinite(g[i].x[k]))
+                st = rd_fail(r, GMSS_E_NUMERIC, DS_GRID,
+                             "row %lld: grid ID %d coordinate X[%d] is %g",
+                             (long long)i, g[i].id, k, g[i].x[k]);
+        }
+        /* |id| < 2^31 and row < 2^31: no overflow */
+        key[i] = (int64_t)g[i].id * ((int64_t)1 << 32) + i;
     }
     tab_free(&t);
+    if (st == GMSS_OK) {
+        qsort(key, (size_t)t.nrow, sizeof *key, i64_cmp);
+        for (int64_t i = 1; i < t.nrow && st == GMSS_OK; i++) {
+            int64_t id0 = key[i - 1] >> 32, id1 = key[i] >> 32;
+            if (id0 == id1)
+                st = rd_fail(r, GMSS_E_FORMAT, DS_GRID,
+                             "grid ID %lld appears twice (rows %lld and "
+                             "%lld)", (long long)id1,
+                             (long long)(key[i - 1] & 0xffffffff),
+                             (long long)(key[i] & 0xffffffff));
+        }
+    }
+    free(key);
     if (st) {
         free(g);
         return st;
@@ -819,10 +861,36 @@ static int point_cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static int i64_cmp(const void *a, const void *b)
+/* The eigenvalue summary row of a mode that is read: FREQ and OMEGA must be
+ * what EIGEN gives (H5MSC_FREQ_RTOL), the generalized mass positive (a
+ * mode of mass <= 0 cannot be mass-normalised; the method divides by it). */
+static int check_mode_row(rd *r, int64_t subcase, const eig *x)
 {
-    int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
-    return (x > y) - (x < y);
+    const double two_pi = 6.283185307179586477;
+    double root = sqrt(fabs(x->eigen));
+    struct {
+        const char *name;
+        double got, want;
+        const char *how;
+    } q[2] = {{"FREQ", x->freq, root / two_pi, "sqrt(|EIGEN|)/2pi"},
+              {"OMEGA", x->omega, root, "sqrt(|EIGEN|)"}};
+    for (int k = 0; k < 2; k++) {
+        double scale = fmax(fabs(q[k].got), fabs(q[k].want));
+        if (fabs(q[k].got - q[k].want) > H5MSC_FREQ_RTOL * scale)
+            return rd_fail(r, GMSS_E_FORMAT, DS_EIGENVALUE,
+                           "row %lld (subcase %lld mode %lld): %s %.9g but "
+                           "EIGEN %.9g gives %s = %.9g: they disagree by "
+                           "more than %g relative", (long long)x->row,
+                           (long long)subcase, (long long)x->mode,
+                           q[k].name, q[k].got, x->eigen, q[k].how,
+                           q[k].want, H5MSC_FREQ_RTOL);
+    }
+    if (!isnan(x->mass) && !(x->mass > 0))
+        return rd_fail(r, GMSS_E_NUMERIC, DS_EIGENVALUE,
+                       "row %lld (subcase %lld mode %lld): generalized mass "
+                       "MASS %g is not positive", (long long)x->row,
+                       (long long)subcase, (long long)x->mode, x->mass);
+    return GMSS_OK;
 }
 
 /* Build the mode set of one subcase from the EIGENVECTOR rows whose domain
@@ -949,6 +1017,8 @@ static int build_set(rd *r, int64_t subcase, const tab *t, const col *c,
                          (long long)x->order);
             goto done;
         }
+        if ((st = check_mode_row(r, subcase, x)))
+            goto done;
         g->id = (int32_t)x->mode;
         g->order = (int32_t)x->order;
         g->eigenvalue = x->eigen;
@@ -989,6 +1059,13 @@ static int build_set(rd *r, int64_t subcase, const tab *t, const col *c,
         if (dm[rowdom[i]].subcase != subcase)
             continue;
         int64_t j = modeof[rowdom[i]];
+        if (j < 0) { /* read_modesets refuses such subcases: never here */
+            st = rd_fail(r, GMSS_E_INTERNAL, DS,
+                         "row %lld: domain %lld is not one of subcase "
+                         "%lld's modes", (long long)i,
+                         (long long)dm[rowdom[i]].id, (long long)subcase);
+            goto done;
+        }
         int64_t id = tab_i(t, i, &c[0], 0);
         int32_t p = (id < INT32_MIN || id > INT32_MAX)
                         ? -1 : gm_modeset_point_index(m, (int32_t)id);
@@ -1029,6 +1106,75 @@ done:
     free(modedom);
     free(modeof);
     free(seen);
+    return st;
+}
+
+/* Real vibration modes: DOMAINS ANALYSIS 2, or 0 (the field absent). */
+static int dom_is_modes(const dom *d)
+{
+    return d->analysis == 0 || d->analysis == 2;
+}
+
+static int sub_k_cmp(const void *a, const void *b)
+{
+    const int64_t *x = a, *y = b;
+    if (x[0] != y[0])
+        return (x[0] > y[0]) - (x[0] < y[0]);
+    return (x[1] > y[1]) - (x[1] < y[1]);
+}
+
+/* Every domain holding EIGENVECTOR rows of one subcase must be of one kind:
+ * all real modes (ANALYSIS 2) or all of one other analysis (skipped as a
+ * whole).  MSC writes one analysis per subcase; a subcase that mixes them
+ * is damaged or not MSC's (issue 21: a lone ANALYSIS 8 domain among
+ * ANALYSIS 2 ones once left its rows without a mode). */
+static int check_subcase_analyses(rd *r, const dom *dm, int64_t ndom,
+                                  const int64_t *domrows)
+{
+    int64_t n = 0;
+    for (int64_t k = 0; k < ndom; k++)
+        n += domrows[k] > 0;
+    if (n == 0)
+        return GMSS_OK;
+    int64_t *sk = gm_calloc_array((size_t)n, 2 * sizeof *sk);
+    if (!sk)
+        return gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+    n = 0;
+    for (int64_t k = 0; k < ndom; k++)
+        if (domrows[k] > 0) {
+            sk[2 * n] = dm[k].subcase;
+            sk[2 * n + 1] = k;
+            n++;
+        }
+    qsort(sk, (size_t)n, 2 * sizeof *sk, sub_k_cmp);
+    int st = GMSS_OK;
+    for (int64_t a = 0; a < n && st == GMSS_OK;) {
+        int64_t b = a;
+        while (b < n && sk[2 * b] == sk[2 * a])
+            b++;
+        /* [a, b): one subcase's domains, ascending domain index */
+        const dom *first = &dm[sk[2 * a + 1]];
+        for (int64_t i = a + 1; i < b; i++) {
+            const dom *d = &dm[sk[2 * i + 1]];
+            if (dom_is_modes(d) == dom_is_modes(first)
+                && (dom_is_modes(d) || d->analysis == first->analysis))
+                continue;
+            const dom *odd = dom_is_modes(d) ? first : d;
+            const dom *ref = odd == d ? first : d;
+            st = rd_fail(r, GMSS_E_FORMAT, DS_DOMAINS,
+                         "subcase %lld: domain %lld (mode %lld) has ANALYSIS "
+                         "%lld but domain %lld (mode %lld) ANALYSIS %lld: "
+                         "the subcase's " DS_EIGENVECTOR " rows mix "
+                         "analyses (MSC writes one per subcase)",
+                         (long long)first->subcase, (long long)odd->id,
+                         (long long)odd->mode, (long long)odd->analysis,
+                         (long long)ref->id, (long long)ref->mode,
+                         (long long)ref->analysis);
+            break;
+        }
+        a = b;
+    }
+    free(sk);
     return st;
 }
 
@@ -1074,6 +1220,8 @@ static int read_modesets(rd *r, const dom *dm, int64_t ndom, const eig *ev,
         rowdom[i] = d - dm;
         domrows[rowdom[i]]++;
     }
+    if ((st = check_subcase_analyses(r, dm, ndom, domrows)))
+        goto done;
     /* eigenvectors of other analyses (8: buckling, as in SOL 105 files)
      * are not vibration modes: their domains are left out, with a notice */
     for (int64_t k = 0; k < ndom; k++) {

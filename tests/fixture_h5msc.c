@@ -185,7 +185,44 @@ typedef struct wr {
     unsigned flags;
     char *why;
     size_t whylen;
+    const fx_h5_edit *ed;
+    int ned;
+    int napplied;
 } wr;
+
+/* Does dataset path end in "/table"? */
+static int path_is(const char *path, const char *table)
+{
+    size_t n = strlen(path), m = strlen(table);
+    return m < n && path[n - m - 1] == '/' && strcmp(path + n - m, table) == 0;
+}
+
+/* Apply the edits for dataset path to the row buffer (slots of 8 bytes:
+ * int64 for integer fields, double for reals). */
+static void apply_edits(wr *w, const char *path, const fld *f, int nf,
+                        int nrow, int ns, unsigned char *buf)
+{
+    for (int q = 0; q < w->ned; q++) {
+        const fx_h5_edit *ed = &w->ed[q];
+        if (!ed->table || !ed->field || !path_is(path, ed->table)
+            || ed->row < 0 || ed->row >= nrow)
+            continue;
+        int slot = 0;
+        for (int i = 0; i < nf; slot += f[i].count, i++) {
+            if (strcmp(f[i].name, ed->field) != 0 || f[i].kind == K_STR
+                || ed->k < 0 || ed->k >= f[i].count)
+                continue;
+            unsigned char *p =
+                buf + ((size_t)ed->row * (size_t)ns + (size_t)(slot + ed->k)) * 8;
+            if (f[i].kind == K_INT)
+                memcpy(p, &ed->ivalue, 8);
+            else
+                memcpy(p, &ed->value, 8);
+            w->napplied++;
+            break;
+        }
+    }
+}
 
 /* Row values: [nrow][nslot] doubles, one slot per scalar value (strings
  * take one slot and are written as "CEN"). */
@@ -275,6 +312,7 @@ static int write_table(wr *w, const char *path, const fld *f, int nf,
                 }
             }
     }
+    apply_edits(w, path, f, nf, nrow, ns, buf);
     hid_t ft = make_type(w, f, nf, 0), mt = make_type(w, f, nf, 1);
     hsize_t dims = (hsize_t)nrow, maxd = H5S_UNLIMITED;
     hsize_t chunk = nrow > 0 ? (hsize_t)nrow : 1;
@@ -458,7 +496,43 @@ static int write_all(wr *w)
     return 0;
 }
 
+int fx_h5msc_domain_row(int subcase, int mode)
+{
+    for (int r = 0; r < NDOM; r++)
+        if (doms[r].id == result_domain(subcase, mode))
+            return r;
+    return -1;
+}
+
+int fx_h5msc_eigenvalue_row(int subcase, int mode)
+{
+    if (mode < 1 || mode > fx_h5msc_nmode(subcase))
+        return -1;
+    return subcase == 1 ? mode - 1 : fx_h5msc_nmode(1) + mode - 1;
+}
+
+int fx_h5msc_eigenvector_row(int subcase, int mode)
+{
+    int r = fx_h5msc_eigenvalue_row(subcase, mode);
+    return r < 0 ? -1 : r * FX_H5_NPOINT;
+}
+
+int fx_h5msc_grid_row(int32_t id)
+{
+    for (int q = 0; q < FX_H5_NGRID; q++)
+        if (grid_order[q] == id)
+            return q;
+    return -1;
+}
+
 int fx_h5msc_write(const char *path, unsigned flags, char *why, size_t whylen)
+{
+    return fx_h5msc_write_edits(path, flags, NULL, 0, NULL, why, whylen);
+}
+
+int fx_h5msc_write_edits(const char *path, unsigned flags,
+                         const fx_h5_edit *ed, int ned, int *napplied,
+                         char *why, size_t whylen)
 {
     H5E_auto2_t old_fn = NULL;
     void *old_data = NULL;
@@ -475,13 +549,15 @@ int fx_h5msc_write(const char *path, unsigned flags, char *why, size_t whylen)
         snprintf(why, whylen, "cannot create %s", path);
         rc = -1;
     } else {
-        wr w = {fid, flags, why, whylen};
+        wr w = {fid, flags, why, whylen, ed, ned > 0 ? ned : 0, 0};
         if (flags & FX_H5_NO_NASTRAN) {
             double v[2] = {1, 1};
             rc = write_table(&w, "/OTHER/SPOINT", f_point, NF(f_point), 1, v);
         } else {
             rc = write_all(&w);
         }
+        if (napplied)
+            *napplied = w.napplied;
         if (H5Fclose(fid) < 0) {
             snprintf(why, whylen, "closing %s failed", path);
             rc = -1;

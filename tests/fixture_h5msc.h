@@ -92,4 +92,37 @@ const char *fx_h5msc_comp_name(int t, int comp, char *buf, size_t n);
 int fx_h5msc_write(const char *path, unsigned flags, char *why,
                    size_t whylen);
 
+/* One value edit of a dataset as the fixture writes it (the mutations of
+ * tests/test_h5msc.c and of the structured fuzz harness): row `row` of the
+ * dataset whose path ends in "/<table>" ("DOMAINS", "EIGENVALUE",
+ * "EIGENVECTOR", "GRID", "SPOINT", "BAR", ...), field `field`, array
+ * element k (0 for a scalar).  Integer fields take ivalue, real fields
+ * value; an edit naming a row, field or element the dataset does not have
+ * is ignored (fx_h5msc_write_edits counts the ones applied).  The file
+ * types stay those of the variant (an int64 edit into an FX_H5_FLOAT32
+ * file is converted, and clamped, by HDF5). */
+typedef struct fx_h5_edit {
+    const char *table;
+    int row;
+    const char *field;
+    int k;
+    double value;
+    int64_t ivalue;
+} fx_h5_edit;
+
+/* Dataset rows in the fixture (for edits): DOMAINS row of (subcase, mode)'s
+ * result domain, EIGENVALUE row of (subcase, mode), first EIGENVECTOR row
+ * of (subcase, mode), GRID row of grid id (written order 5 1 10 3 7);
+ * -1 for none. */
+int fx_h5msc_domain_row(int subcase, int mode);
+int fx_h5msc_eigenvalue_row(int subcase, int mode);
+int fx_h5msc_eigenvector_row(int subcase, int mode);
+int fx_h5msc_grid_row(int32_t id);
+
+/* fx_h5msc_write with edits ed[0..ned) applied; *napplied (may be NULL)
+ * receives the number of edits that hit a value. */
+int fx_h5msc_write_edits(const char *path, unsigned flags,
+                         const fx_h5_edit *ed, int ned, int *napplied,
+                         char *why, size_t whylen);
+
 #endif

@@ -11,6 +11,8 @@
  *    with h5py (an independent HDF5 reader), skipped without shared/.
  */
 #include <hdf5.h>
+#include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -466,6 +468,161 @@ static void test_bad_input(void)
     unlink(full);
 }
 
+/* ---- mutated fixtures: one dataset value edited ------------------------------ */
+
+#define DS_DOM "/NASTRAN/RESULT/DOMAINS"
+#define DS_EIG "/NASTRAN/RESULT/SUMMARY/EIGENVALUE"
+#define DS_VEC "/NASTRAN/RESULT/NODAL/EIGENVECTOR"
+#define DS_GRD "/NASTRAN/INPUT/NODE/GRID"
+
+/* Write the fixture with edits, read it, expect status and up to three
+ * substrings in the message (which must name the file). */
+static void expect_edit(const char *label, const fx_h5_edit *ed, int ned,
+                        int status, const char *n1, const char *n2,
+                        const char *n3)
+{
+    char path[512], why[256] = "";
+    tmp_path(path, sizeof path, "edit.h5");
+    int napplied = 0;
+    int wrc = fx_h5msc_write_edits(path, FX_H5_PLAIN, ed, ned, &napplied, why,
+                                   sizeof why);
+    gm_file f;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = gm_h5msc_read(path, NULL, &f, &e);
+    int ok = wrc == 0 && napplied == ned && st == status
+             && (status == GMSS_OK || strstr(e.msg, path) != NULL)
+             && (!n1 || strstr(e.msg, n1)) && (!n2 || strstr(e.msg, n2))
+             && (!n3 || strstr(e.msg, n3));
+    CHECK(ok, "%s -> status %d with '%s' '%s' '%s' (wrote %d, %d of %d "
+          "edits applied; got %d: %s)", label, status, n1 ? n1 : "",
+          n2 ? n2 : "", n3 ? n3 : "", wrc, napplied, ned, st, e.msg);
+    gm_file_free(&f);
+    unlink(path);
+}
+
+static void test_mutations(void)
+{
+    char want[160];
+    /* issue 21: one domain of an eigenvector subcase with ANALYSIS 8 (the
+     * others 2): its rows had mode index -1 and build_set wrote before
+     * its buffers.  Now: the subcase mixes analyses, an error naming both
+     * domains and both codes. */
+    for (int mode = 1; mode <= 2; mode++) {
+        fx_h5_edit ed = {"DOMAINS", fx_h5msc_domain_row(1, mode), "ANALYSIS",
+                         0, 0, 8};
+        char label[96];
+        snprintf(label, sizeof label, "subcase 1 mode %d's domain ANALYSIS 8 "
+                 "among ANALYSIS 2", mode);
+        snprintf(want, sizeof want, "domain %d", 10 + mode);
+        expect_edit(label, &ed, 1, GMSS_E_FORMAT, DS_DOM, want,
+                    "ANALYSIS 8");
+    }
+    /* NaN grid coordinate (the OP2 reader refuses them too) */
+    {
+        fx_h5_edit ed = {"GRID", fx_h5msc_grid_row(3), "X", 1, NAN, 0};
+        snprintf(want, sizeof want, "row %d", fx_h5msc_grid_row(3));
+        expect_edit("GRID 3 X[1] = NaN", &ed, 1, GMSS_E_NUMERIC, DS_GRD, want,
+                    "ID 3");
+        ed.value = -INFINITY;
+        ed.k = 2;
+        expect_edit("GRID 3 X[2] = -inf", &ed, 1, GMSS_E_NUMERIC, DS_GRD,
+                    want, "ID 3");
+    }
+    /* duplicate grid id: rows 0 (5) and 1 (1 -> 5) */
+    {
+        fx_h5_edit ed = {"GRID", fx_h5msc_grid_row(1), "ID", 0, 0, 5};
+        expect_edit("GRID id 1 -> 5 (twice)", &ed, 1, GMSS_E_FORMAT, DS_GRD,
+                    "ID 5", "rows 0 and 1");
+    }
+    /* FREQ / OMEGA against EIGEN of the same row */
+    {
+        int row = fx_h5msc_eigenvalue_row(1, 2);
+        fx_h5_edit ed = {"EIGENVALUE", row, "FREQ", 0, 16.6, 0};
+        snprintf(want, sizeof want, "row %d", row);
+        expect_edit("EIGENVALUE FREQ 16.6 for an eigenvalue of 16.5 Hz", &ed,
+                    1, GMSS_E_FORMAT, DS_EIG, want, "FREQ 16.6");
+        fx_h5_edit eo = {"EIGENVALUE", row, "OMEGA", 0, 2.0, 0};
+        expect_edit("EIGENVALUE OMEGA 2 against EIGEN", &eo, 1, GMSS_E_FORMAT,
+                    DS_EIG, want, "OMEGA 2");
+        /* EIGEN changed alone: FREQ and OMEGA both disagree with it */
+        fx_h5_edit ee = {"EIGENVALUE", row, "EIGEN", 0, 1.0e4, 0};
+        expect_edit("EIGENVALUE EIGEN 1e4 against FREQ / OMEGA", &ee, 1,
+                    GMSS_E_FORMAT, DS_EIG, want, "EIGEN 10000");
+        /* a consistent edit of all three is read back */
+        double fq = 20.0, om = 6.283185307179586477 * fq;
+        fx_h5_edit all[3] = {{"EIGENVALUE", row, "FREQ", 0, fq, 0},
+                             {"EIGENVALUE", row, "OMEGA", 0, om, 0},
+                             {"EIGENVALUE", row, "EIGEN", 0, om * om, 0}};
+        expect_edit("EIGEN, OMEGA, FREQ edited consistently (20 Hz)", all, 3,
+                    GMSS_OK, NULL, NULL, NULL);
+    }
+    /* generalized mass <= 0 */
+    {
+        int row = fx_h5msc_eigenvalue_row(2, 1);
+        snprintf(want, sizeof want, "row %d", row);
+        fx_h5_edit ed = {"EIGENVALUE", row, "MASS", 0, 0.0, 0};
+        expect_edit("EIGENVALUE MASS 0", &ed, 1, GMSS_E_NUMERIC, DS_EIG, want,
+                    "MASS 0");
+        ed.value = -1.5;
+        expect_edit("EIGENVALUE MASS -1.5", &ed, 1, GMSS_E_NUMERIC, DS_EIG,
+                    want, "MASS -1.5");
+    }
+    /* extreme integers in every integer field the reader uses, first row
+     * of each table (the 64-bit ids, counts and codes): an error or a good
+     * read, never a crash (run under ASan+UBSan in CI) */
+    {
+        static const struct {
+            const char *table, *field;
+        } ints[] = {
+            {"DOMAINS", "ID"},        {"DOMAINS", "SUBCASE"},
+            {"DOMAINS", "MODE"},      {"DOMAINS", "ANALYSIS"},
+            {"EIGENVALUE", "MODE"},   {"EIGENVALUE", "ORDER"},
+            {"EIGENVALUE", "DOMAIN_ID"}, {"EIGENVECTOR", "ID"},
+            {"EIGENVECTOR", "DOMAIN_ID"}, {"GRID", "ID"},
+            {"GRID", "CP"},           {"GRID", "CD"},
+            {"SPOINT", "ID"},
+        };
+        const int64_t vals[] = {INT64_MIN, INT64_MAX, INT64_MIN + 1, -1, 0,
+                                (int64_t)INT32_MAX + 1};
+        int nok = 0, nbad = 0, nall = 0;
+        char first_bad[300] = "";
+        for (size_t i = 0; i < sizeof ints / sizeof ints[0]; i++)
+            for (size_t v = 0; v < sizeof vals / sizeof vals[0]; v++)
+                for (int row = 0; row < 10; row += 9) {
+                    char path[512], why[256];
+                    tmp_path(path, sizeof path, "edit.h5");
+                    fx_h5_edit ed = {ints[i].table, row, ints[i].field, 0, 0,
+                                     vals[v]};
+                    int nap = 0;
+                    fx_h5msc_write_edits(path, FX_H5_PLAIN, &ed, 1, &nap, why,
+                                         sizeof why);
+                    if (nap != 1)
+                        continue;
+                    nall++;
+                    gm_file f;
+                    gm_err e;
+                    gm_err_clear(&e);
+                    int st = gm_h5msc_read(path, NULL, &f, &e);
+                    if (st == GMSS_OK)
+                        nok++;
+                    else if (st < GMSS_OK && strstr(e.msg, path)
+                             && st != GMSS_E_INTERNAL)
+                        nbad++;
+                    else if (!first_bad[0])
+                        snprintf(first_bad, sizeof first_bad,
+                                 "%s.%s row %d = %lld: %d %s", ints[i].table,
+                                 ints[i].field, row, (long long)vals[v], st,
+                                 e.msg);
+                    gm_file_free(&f);
+                    unlink(path);
+                }
+        CHECK(nall > 100 && nok + nbad == nall,
+              "%d extreme-integer edits: %d read, %d clean errors naming the "
+              "file, none else (%s)", nall, nok, nbad, first_bad);
+    }
+}
+
 /* The reader must leave the thread's HDF5 error handler as it found it. */
 static int handler_calls;
 static herr_t my_handler(hid_t stack, void *data)
@@ -757,6 +914,7 @@ int main(void)
     test_options();
     test_log();
     test_bad_input();
+    test_mutations();
     test_error_handler_restored();
     test_peer();
     test_isolation();
