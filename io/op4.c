@@ -53,6 +53,14 @@ typedef struct mat_build {
  * allocate (8 MB) while leaving room for genuinely empty columns. */
 #define GM_OP4_MAX_NULL_COLS (1 << 20)
 
+/* Do n values from 0-based row r0 fit a matrix of nrow rows?  Every
+ * operand may come from the file (an 8-byte word holds any int64), so no
+ * sum is formed that could overflow. */
+static int rows_fit(int64_t r0, int64_t n, int64_t nrow)
+{
+    return r0 >= 0 && n >= 0 && r0 <= nrow && n <= nrow - r0;
+}
+
 static void build_free(mat_build *b)
 {
     free(b->col);
@@ -69,6 +77,12 @@ static int build_push(mat_build *b, int64_t row, int64_t col, double v,
 {
     if (b->ncomp == 2)
         return GMSS_OK; /* complex matrices are walked, not kept */
+    if (row < 0 || row >= b->nrow || col < 0 || col >= b->ncol)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: %s: matrix %s: entry (row %lld, column %lld) "
+                          "outside its %lld x %lld", path, where, b->name,
+                          (long long)row + 1, (long long)col + 1,
+                          (long long)b->nrow, (long long)b->ncol);
     if (!isfinite(v))
         return gm_err_set(e, GMSS_E_FORMAT,
                           "%s: %s: matrix %s row %lld column %lld: value is "
@@ -177,11 +191,11 @@ static int header_check(mat_build *b, int64_t ncol, int64_t nrow,
         return gm_err_set(e, GMSS_E_FORMAT,
                           "%s: %s: matrix %s: type %lld is not 1..4", path,
                           where, b->name, (long long)type);
-    int64_t arow = nrow < 0 ? -nrow : nrow;
     if (ncol < 0 || nrow == INT64_MIN)
         return gm_err_set(e, GMSS_E_FORMAT,
-                          "%s: %s: matrix %s: %lld columns", path, where,
-                          b->name, (long long)ncol);
+                          "%s: %s: matrix %s: %lld columns, %lld rows", path,
+                          where, b->name, (long long)ncol, (long long)nrow);
+    int64_t arow = nrow < 0 ? -nrow : nrow; /* INT64_MIN refused above */
     if (arow > GM_OP4_MAX_DIM || ncol > GM_OP4_MAX_DIM)
         return gm_err_set(e, GMSS_E_LIMIT,
                           "%s: %s: matrix %s claims %lld x %lld, above the "
@@ -345,7 +359,7 @@ static int bin_matrix(const binfile *f, int64_t *off, gm_file *out, int keep,
         if (irow > 0) { /* dense */
             b.dense_seen = 1;
             int64_t nv = nwords / wper;
-            if (nwords % (wper * nc) || irow - 1 + nv / nc > b.nrow) {
+            if (nwords % (wper * nc) || !rows_fit(irow - 1, nv / nc, b.nrow)) {
                 st = gm_err_set(e, GMSS_E_FORMAT,
                                 "%s: byte offset %lld: matrix %s column "
                                 "%lld: %lld words from row %lld do not fit "
@@ -381,16 +395,18 @@ static int bin_matrix(const binfile *f, int64_t *off, gm_file *out, int keep,
             }
             int64_t L, r;
             if (b.bigmat) {
-                L = bin_int(f, at) - 1;
+                int64_t l1 = bin_int(f, at); /* L + 1, any int64 */
+                L = l1 >= 1 ? l1 - 1 : -1;
                 r = bin_int(f, at + w);
             } else {
                 int64_t is = bin_int(f, at);
                 L = is > 0 ? (is >> 16) - 1 : -1;
-                r = is - ((L + 1) << 16);
+                r = is > 0 ? is & 0xffff : -1; /* is - (L + 1) * 65536 */
             }
+            /* L first bounded by the record, then the rows by rows_fit */
             int64_t nv = L > 0 ? L / wper : 0;
-            if (L <= 0 || L % (wper * nc) || r < 1 || r - 1 + nv / nc > b.nrow
-                || L > (dend - at - hw * w) / w) {
+            if (L <= 0 || L > (dend - at - hw * w) / w || L % (wper * nc)
+                || r < 1 || !rows_fit(r - 1, nv / nc, b.nrow)) {
                 st = gm_err_set(e, GMSS_E_FORMAT,
                                 "%s: byte offset %lld: matrix %s column "
                                 "%lld: string of %lld words at row %lld does "
@@ -509,8 +525,61 @@ static int int_field(const char *s, size_t n, size_t a, size_t w,
     return 0;
 }
 
+/* Does the text s[0..n) (blanks trimmed) end in an exponent of at least
+ * two digits ("E+02", "D-05", "e12")?  Fortran's Ew.d / Dw.d output always
+ * does, as do C's and Python's %E. */
+static int ends_in_exponent(const char *s, size_t n)
+{
+    size_t k = n, digits = 0;
+    while (k > 0 && isdigit((unsigned char)s[k - 1])) {
+        k--;
+        digits++;
+    }
+    if (digits < 2 || k == 0)
+        return 0;
+    if (s[k - 1] == '+' || s[k - 1] == '-')
+        k--;
+    return k > 0 && strchr("EeDd", s[k - 1]) != NULL;
+}
+
+/* A value's field must hold all of its number (issue 21).  Fortran writes
+ * a number right-justified into its field, so when the characters stop
+ * before the field's end (blanks inside it, or the line ends inside it) or
+ * run on past it (a digit, point or exponent letter right after it), the
+ * field holds only part of a number, unless that part ends in a complete
+ * exponent: a value written narrower than the format says (pyNastran's
+ * mat_t_s1.op4 writes E22.15 values under 1P,3E23.16) is whole.  Without
+ * this, "-4.062000000E+02" cut to "-4.06" read as -4.06.  Returns 0, or
+ * the 1-based column where the number is broken (*why says how). */
+static size_t field_broken(const txtfile *t, size_t a, size_t w, int numlen,
+                           const char **why)
+{
+    size_t i = a, z = a + w;
+    while (i < z && t->ls[i] == ' ')
+        i++;
+    while (z > i && t->ls[z - 1] == ' ')
+        z--;
+    if (ends_in_exponent(t->ls + i, z - i))
+        return 0;
+    size_t fend = a + (size_t)numlen;
+    if (z < fend) {
+        *why = z < t->ln ? "blanks inside the field where characters of the "
+                           "number should be"
+                         : "the line ends inside the field";
+        return z + 1;
+    }
+    if (fend < t->ln && strchr("0123456789.EeDd", t->ls[fend])) {
+        *why = "the number runs on past the field (written wider than the "
+               "format says)";
+        return fend + 1;
+    }
+    return 0;
+}
+
 /* Read nv numbers of width numlen, perline per line, into column col from
- * 0-based row r0 (b may be NULL to discard). */
+ * 0-based row r0 (b may be NULL to discard: the closing record's value,
+ * whose field is not checked by field_broken: it is not used, and
+ * pyNastran's mat_t_s1.op4 writes it in another width than its matrix's). */
 static int txt_values(txtfile *t, mat_build *b, int64_t nv, int perline,
                       int numlen, int64_t r0, int64_t col, gm_err *e)
 {
@@ -556,6 +625,22 @@ static int txt_values(txtfile *t, mat_build *b, int64_t nv, int perline,
                                   : rc == -2 ? "number overflows a double"
                                              : "not a number",
                                   j + 1, perline, numlen);
+            const char *why = NULL;
+            size_t bad = b ? field_broken(t, a, w, numlen, &why) : 0;
+            if (bad) {
+                char cell[64];
+                size_t q = 0;
+                for (size_t i = 0; i < w && q + 1 < sizeof cell; i++)
+                    cell[q++] = t->ls[a + i];
+                cell[q] = '\0';
+                return gm_err_set(e, GMSS_E_FORMAT,
+                                  "%s: line %lld, column %zu: matrix %s: "
+                                  "value field '%s' (width %d) holds part "
+                                  "of a number and no exponent: %s (at "
+                                  "column %zu); refusing to read it as %.9g",
+                                  t->path, (long long)t->lineno, a + 1,
+                                  b->name, cell, numlen, why, bad, v);
+            }
             if (b) {
                 char where[48];
                 snprintf(where, sizeof where, "line %lld", (long long)t->lineno);
@@ -676,7 +761,7 @@ static int txt_matrix(txtfile *t, gm_file *out, int keep, const gm_log *log,
         const int64_t col = icol - 1;
         if (irow > 0) { /* dense: NWORDS counts the numbers written */
             b.dense_seen = 1;
-            if (nwords % nc || irow - 1 + nwords / nc > b.nrow) {
+            if (nwords % nc || !rows_fit(irow - 1, nwords / nc, b.nrow)) {
                 st = gm_err_set(e, GMSS_E_FORMAT,
                                 "%s: line %lld: matrix %s column %lld: %lld "
                                 "values from row %lld do not fit %lld rows",
@@ -724,8 +809,8 @@ static int txt_matrix(txtfile *t, gm_file *out, int keep, const gm_log *log,
                 r = is - ((L + 1) << 16);
             }
             int64_t nv = L > 0 ? L / wper : 0;
-            if (L <= 0 || L % (wper * nc) || r < 1 || r - 1 + nv / nc > b.nrow
-                || hw + L > left) {
+            if (L <= 0 || L > left - hw || L % (wper * nc) || r < 1
+                || !rows_fit(r - 1, nv / nc, b.nrow)) {
                 st = gm_err_set(e, GMSS_E_FORMAT,
                                 "%s: line %lld: matrix %s column %lld: bad "
                                 "string header (%lld words at row %lld; "

@@ -260,3 +260,43 @@ int fx_op4_write(const char *path, const fx_op4_matrix *m, int nmat,
         rc = -1;
     return rc;
 }
+
+/* ---- structured mutation ----------------------------------------------- */
+
+const int64_t fx_op4_extreme[FX_OP4_NEXTREME] = {
+    INT64_MIN, INT64_MIN + 1, -1, 0, 1, INT32_MAX, (int64_t)INT32_MAX + 1,
+    INT64_MAX - 1, INT64_MAX, ((int64_t)1 << 48) + 1};
+
+static uint32_t get_u32(const unsigned char *p, int big)
+{
+    return big ? (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16
+                     | (uint32_t)p[2] << 8 | p[3]
+               : (uint32_t)p[3] << 24 | (uint32_t)p[2] << 16
+                     | (uint32_t)p[1] << 8 | p[0];
+}
+
+int fx_op4_records(const unsigned char *p, size_t n, int big, size_t *body,
+                   size_t *len, int max)
+{
+    size_t off = 0;
+    int k = 0;
+    while (k < max && n - off >= 8) {
+        size_t L = get_u32(p + off, big);
+        if (L > n - off - 8 || get_u32(p + off + 4 + L, big) != L)
+            break;
+        body[k] = off + 4;
+        len[k] = L;
+        k++;
+        off += L + 8;
+    }
+    return k;
+}
+
+void fx_op4_put_word(unsigned char *p, int w, int big, int64_t v)
+{
+    uint64_t u = (uint64_t)v;
+    for (int i = 0; i < w; i++) {
+        int shift = 8 * (big ? w - 1 - i : i);
+        p[i] = (unsigned char)(u >> shift);
+    }
+}

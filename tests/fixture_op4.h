@@ -33,4 +33,26 @@ typedef struct fx_op4_matrix {
 int fx_op4_write(const char *path, const fx_op4_matrix *m, int nmat,
                  const fx_op4_opts *o);
 
+/* ---- structured mutation of a binary file (tests, fuzz_op4) ----------- */
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* Offsets of the bodies of the Fortran records of a binary OP4 image
+ * p[0..n) (4-byte length markers of byte order big), at most max of them,
+ * into body[] and their lengths into len[]; returns the number found
+ * (stops at the first marker that does not fit). */
+int fx_op4_records(const unsigned char *p, size_t n, int big, size_t *body,
+                   size_t *len, int max);
+
+/* Store the w-byte (4 or 8) integer v at p in byte order big. */
+void fx_op4_put_word(unsigned char *p, int w, int big, int64_t v);
+
+/* Extreme values for 8-byte (and 4-byte) row / count / column fields:
+ * INT64_MIN, INT64_MIN + 1, -1, 0, 1, INT32_MAX, INT32_MAX + 1,
+ * INT64_MAX - 1, INT64_MAX, and 2^48 + 1 (a non-bigmat string header
+ * whose L part overflows 32 bits). */
+#define FX_OP4_NEXTREME 10
+extern const int64_t fx_op4_extreme[FX_OP4_NEXTREME];
+
 #endif

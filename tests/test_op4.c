@@ -225,6 +225,66 @@ static void test_short_lines(void)
     unlink(path);
 }
 
+/* Issue 21: a value that lost characters inside its field.  Fortran's
+ * Ew.d output is right-justified and ends in an exponent of at least two
+ * digits, so a number that stops short of its field's end without one has
+ * lost its last characters (a line cut inside a value: -406.2 written
+ * "-4.062000000E+02" and cut to "-4.06" was read as -4.06); and a field
+ * followed on its line by more digits is a number wider than the format
+ * says (pyNastran's long_name.op4 writes 1.00000000000000000E+01 under
+ * 5E16.9: the first 16 characters read 1.0, not 10). */
+static void test_short_values(void)
+{
+    const char *head = "       1       2       2       2CUT     1P,5E16.9\n"
+                       "       1       1       2\n";
+    const char *tail = "       2       1       1\n 1.000000000E+00\n";
+    struct {
+        const char *line, *want, *what;
+        int ok;
+        double v0, v1;
+    } cases[] = {
+        { "-4.062000000E+02-1.000000000E+00", NULL, "intact", 1, -406.2,
+          -1.0 },
+        { "-4.062000000E+02-1.00000000E+00", NULL,
+          "last field one character short, exponent intact", 1, -406.2,
+          -1.0 },
+        { "-1.000000000E+00-4.06", "line 3, column 17", "value cut to -4.06",
+          0, 0, 0 },
+        { "-1.000000000E+00-4.062000000E+0", "line 3, column 17",
+          "exponent cut to one digit", 0, 0, 0 },
+        { "-4.06           -1.000000000E+00", "line 3, column 1",
+          "blanks inside a field where digits were", 0, 0, 0 },
+        { " 1.00000000000000000E+01", "line 3, column 1",
+          "number wider than its field (read as 1.0 and 0.0 before)", 0, 0,
+          0 },
+    };
+    char path[128];
+    path_in(path, sizeof path, "cut.op4");
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        char txt[512];
+        snprintf(txt, sizeof txt, "%s%s\n%s", head, cases[k].line, tail);
+        write_bytes(path, txt, strlen(txt));
+        gm_file f;
+        gm_err e;
+        gm_err_clear(&e);
+        int st = gm_op4_read(path, NULL, &f, &e);
+        if (cases[k].ok) {
+            const double want[2] = { cases[k].v0, cases[k].v1 };
+            CHECK(st == 0 && f.nmatrix == 1
+                      && same_dense(&f.matrix[0], want, 2, 1),
+                  "text %s: read (%s)", cases[k].what, e.msg);
+        } else {
+            CHECK(st == GMSS_E_FORMAT && strstr(e.msg, path)
+                      && strstr(e.msg, cases[k].want)
+                      && strstr(e.msg, "field"),
+                  "text %s: error at %s (%d: %s)", cases[k].what,
+                  cases[k].want, st, e.msg);
+        }
+        gm_file_free(&f);
+    }
+    unlink(path);
+}
+
 /* A big-endian i32 binary OP4 built word by word: 2 x 2 RS dense
  * [[1, 0], [2, 3]] (column-major 1 2 0 3). */
 static void test_hand_binary(void)
@@ -329,6 +389,152 @@ static void test_hand_binary(void)
                     "byte offset");
 #undef W32
 #undef F32
+}
+
+/* A read that succeeded must hand over a well-formed CSC matrix: column
+ * pointers from 0 to nnz, never decreasing, every row index inside the
+ * matrix (gmss_matrix_csc passes them to a host as they are). */
+static int csc_ok(const gm_file *f, char *why, size_t n)
+{
+    for (int32_t k = 0; k < f->nmatrix; k++) {
+        const gm_matrix *a = &f->matrix[k];
+        if (a->nrow < 0 || a->ncol < 0 || a->colptr[0] != 0
+            || a->colptr[a->ncol] != a->nnz) {
+            snprintf(why, n, "matrix %s: %d x %d, colptr[0] %lld, colptr[ncol]"
+                     " %lld, nnz %lld", a->name, a->nrow, a->ncol,
+                     (long long)a->colptr[0], (long long)a->colptr[a->ncol],
+                     (long long)a->nnz);
+            return 0;
+        }
+        for (int32_t j = 0; j < a->ncol; j++)
+            if (a->colptr[j + 1] < a->colptr[j]) {
+                snprintf(why, n, "matrix %s: colptr decreases at %d", a->name,
+                         j);
+                return 0;
+            }
+        for (int64_t q = 0; q < a->nnz; q++)
+            if (a->rowind[q] < 0 || a->rowind[q] >= a->nrow) {
+                snprintf(why, n, "matrix %s: entry %lld has row index %d of "
+                         "%d rows", a->name, (long long)q, a->rowind[q],
+                         a->nrow);
+                return 0;
+            }
+    }
+    return 1;
+}
+
+/* Issue 21: 8-byte-word binary OP4 with extreme row / count / column
+ * fields.  Every 8-byte word of every record of the fixture (dense,
+ * non-bigmat and bigmat; RS and RD; both byte orders) is set in turn to
+ * each of fx_op4_extreme[]; each read must either fail with a message
+ * naming the file and a byte offset, or give well-formed matrices.  On
+ * main this found signed overflow in `irow - 1 + nv / nc` and
+ * `bin_int() - 1` (UBSan) and, in a plain build, an accepted matrix whose
+ * row indices were -2 and -1. */
+static void test_word8_extremes(void)
+{
+    static const char *sp_name[] = { "dense", "nonbigmat", "bigmat" };
+    fx_op4_matrix m = { "AMAT", 5, 4, 2, A };
+    char path[128];
+    path_in(path, sizeof path, "w8.op4");
+    int nread = 0, nok = 0, nerr = 0, nbad = 0;
+    char first_bad[400] = "";
+    for (int big = 0; big <= 1; big++)
+        for (int type = 1; type <= 2; type++)
+            for (int sp = 0; sp < 3; sp++) {
+                fx_op4_opts o = { 1, big, 1, type, sp };
+                if (fx_op4_write(path, &m, 1, &o) != 0) {
+                    CHECK(0, "i64 fixture written");
+                    return;
+                }
+                size_t n = 0;
+                unsigned char *p = slurp(path, &n);
+                unsigned char *q = malloc(n);
+                size_t body[64], len[64];
+                int nrec = p && q ? fx_op4_records(p, n, big, body, len, 64)
+                                  : 0;
+                for (int r = 0; r < nrec; r++)
+                    for (size_t wd = 0; wd + 8 <= len[r]; wd += 8)
+                        for (int v = 0; v < FX_OP4_NEXTREME; v++) {
+                            memcpy(q, p, n);
+                            fx_op4_put_word(q + body[r] + wd, 8, big,
+                                            fx_op4_extreme[v]);
+                            write_bytes(path, q, n);
+                            gm_file f;
+                            gm_err e;
+                            gm_err_clear(&e);
+                            int st = gm_op4_read(path, NULL, &f, &e);
+                            char why[200] = "";
+                            nread++;
+                            if (st == 0 && csc_ok(&f, why, sizeof why))
+                                nok++;
+                            else if (st != 0 && strstr(e.msg, path)
+                                     && strstr(e.msg, "byte offset"))
+                                nerr++;
+                            else {
+                                if (!nbad++)
+                                    snprintf(first_bad, sizeof first_bad,
+                                             "%s %s %s record %d word %zu = "
+                                             "%lld: status %d %s%s",
+                                             big ? "BE" : "LE",
+                                             type == 1 ? "RS" : "RD",
+                                             sp_name[sp], r, wd / 8,
+                                             (long long)fx_op4_extreme[v], st,
+                                             e.msg, why);
+                            }
+                            gm_file_free(&f);
+                        }
+                free(p);
+                free(q);
+            }
+    CHECK(nread > 1000 && nbad == 0,
+          "i64 OP4, every word set to each extreme value: %d reads, %d "
+          "well-formed, %d errors naming file and byte offset, %d other "
+          "(first: %s)", nread, nok, nerr, nbad, first_bad);
+
+    /* the named cases: dense IROW = INT64_MAX (first row past the end and
+     * `irow - 1 + nv` overflowing), bigmat L + 1 = INT64_MIN (`L - 1`) */
+    struct {
+        int sp, rec;
+        size_t word;
+        int64_t v;
+        const char *need;
+        int at; /* byte offset named, relative to the record body */
+    } named[] = {
+        { FX_OP4_DENSE, 1, 1, INT64_MAX, "from row 9223372036854775807", -4 },
+        { FX_OP4_DENSE, 1, 1, INT64_MAX - 1, "from row 9223372036854775806",
+          -4 },
+        { FX_OP4_BIGMAT, 1, 3, INT64_MIN, "string", 24 },
+        { FX_OP4_BIGMAT, 1, 4, INT64_MAX, "at row 9223372036854775807", 24 },
+        { FX_OP4_NONBIGMAT, 1, 3, INT64_MAX, "string", 24 },
+    };
+    for (size_t k = 0; k < sizeof named / sizeof named[0]; k++) {
+        fx_op4_opts o = { 1, 0, 1, 2, named[k].sp };
+        fx_op4_write(path, &m, 1, &o);
+        size_t n = 0;
+        unsigned char *p = slurp(path, &n);
+        size_t body[64], len[64];
+        int nrec = fx_op4_records(p, n, 0, body, len, 64);
+        if (named[k].rec < nrec && (named[k].word + 1) * 8 <= len[named[k].rec])
+            fx_op4_put_word(p + body[named[k].rec] + 8 * named[k].word, 8, 0,
+                            named[k].v);
+        write_bytes(path, p, n);
+        free(p);
+        gm_file f;
+        gm_err e;
+        gm_err_clear(&e);
+        int st = gm_op4_read(path, NULL, &f, &e);
+        char where[48];
+        snprintf(where, sizeof where, "byte offset %lld",
+                 (long long)body[named[k].rec] + named[k].at);
+        CHECK(st == GMSS_E_FORMAT && strstr(e.msg, "AMAT")
+                  && strstr(e.msg, named[k].need) && strstr(e.msg, where),
+              "i64 %s record %d word %zu = %lld: error naming %s, '%s' "
+              "(%d: %s)", sp_name[named[k].sp], named[k].rec, named[k].word,
+              (long long)named[k].v, where, named[k].need, st, e.msg);
+        gm_file_free(&f);
+    }
+    unlink(path);
 }
 
 static void test_bad_text(void)
@@ -451,7 +657,9 @@ int main(void)
     test_variants();
     test_hand_text();
     test_short_lines();
+    test_short_values();
     test_hand_binary();
+    test_word8_extremes();
     test_bad_text();
     test_inventory_only();
     const char *names[] = { "v.op4", "hand.op4", "hand.bin", "bad.op4",
