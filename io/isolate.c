@@ -5,7 +5,9 @@
 #include <dlfcn.h>
 #include <errno.h>
 #include <execinfo.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/types.h>
@@ -16,18 +18,44 @@
 /* Exit codes of the child: 0 for GMSS_OK, RET_BASE - status for a gmss
  * error status (-1 .. -GM_ISO_MAX_STATUS), LIB_BASE + signal for a crash
  * inside the named library.  Anything else (a sanitizer's exit code, a
- * signal) is an abnormal end. */
+ * signal) is an abnormal end.
+ *
+ * An exit code alone cannot say who chose it: UBSan, ASan (exitcode=N),
+ * valgrind's --error-exitcode or an atexit handler may end the child with
+ * any code, 66 read as "signal 2 inside libhdf5" (issue 21).  So the child
+ * also writes a report (the same outcome) into a pipe just before its
+ * _exit, and the parent takes the exit code as gmss's only when the report
+ * came and agrees with it. */
 #define RET_BASE 10
 #define GM_ISO_MAX_STATUS 40
 #define LIB_BASE 64
+
+typedef struct child_report {
+    uint32_t magic;  /* REPORT_MAGIC */
+    int32_t code;    /* the exit code the child is about to _exit with */
+} child_report;
+#define REPORT_MAGIC 0x474d4953u /* "GMIS" */
 
 static const int fatal_sigs[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 #define NFATAL (sizeof fatal_sigs / sizeof fatal_sigs[0])
 
 /* Child-only state (the child has one thread). */
 static const char *child_lib;
+static int child_report_fd = -1;
 static struct sigaction child_old[NFATAL];
 static char child_altstack[64 * 1024];
+
+/* Report the exit code to the parent and end (async-signal-safe: write
+ * and _exit only). */
+static void child_exit(int code)
+{
+    child_report rep = {REPORT_MAGIC, code};
+    if (child_report_fd >= 0) {
+        ssize_t w = write(child_report_fd, &rep, sizeof rep);
+        (void)w; /* a lost report makes the parent see an abnormal end */
+    }
+    _exit(code);
+}
 
 static void child_on_fatal(int sig, siginfo_t *si, void *uc)
 {
@@ -40,7 +68,7 @@ static void child_on_fatal(int sig, siginfo_t *si, void *uc)
         Dl_info di;
         if (dladdr(bt[i], &di) && di.dli_fname
             && strstr(di.dli_fname, child_lib))
-            _exit(LIB_BASE + sig);
+            child_exit(LIB_BASE + sig);
     }
     /* Not the library's: a gmss bug.  Hand the signal on — to the handler
      * the child inherited in a fuzzing build (the sanitizer reports it with
@@ -64,9 +92,11 @@ static void child_on_fatal(int sig, siginfo_t *si, void *uc)
         raise(sig);
 }
 
-static void child_run(int (*fn)(void *), void *ctx, const char *lib)
+static void child_run(int (*fn)(void *), void *ctx, const char *lib,
+                      int report_fd)
 {
     child_lib = lib;
+    child_report_fd = report_fd;
     /* backtrace() loads libgcc_s on first use: do it now, not in a handler */
     void *warm[2];
     backtrace(warm, 2);
@@ -86,7 +116,7 @@ static void child_run(int (*fn)(void *), void *ctx, const char *lib)
     int st = fn(ctx);
     if (st > 0 || st < -GM_ISO_MAX_STATUS)
         st = -GM_ISO_MAX_STATUS; /* not a gmss status: report as such */
-    _exit(st == 0 ? 0 : RET_BASE - st);
+    child_exit(st == 0 ? 0 : RET_BASE - st);
 }
 
 /* CPU ticks (utime + stime) of process pid from /proc, or -1. */
@@ -120,19 +150,60 @@ static double mono_now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+static gm_isolate_result wait_child(pid_t pid, unsigned timeout_s);
+
 gm_isolate_result gm_isolate_run(int (*fn)(void *ctx), void *ctx,
                                  const char *lib, unsigned timeout_s)
 {
     gm_isolate_result r;
     memset(&r, 0, sizeof r);
-    pid_t pid = fork();
-    if (pid < 0) {
+    int pfd[2];
+    if (pipe2(pfd, O_CLOEXEC) < 0) {
         r.end = GM_ISOLATE_UNKNOWN;
         r.sig = errno;
         return r;
     }
-    if (pid == 0)
-        child_run(fn, ctx, lib); /* does not return */
+    pid_t pid = fork();
+    if (pid < 0) {
+        r.end = GM_ISOLATE_UNKNOWN;
+        r.sig = errno;
+        close(pfd[0]);
+        close(pfd[1]);
+        return r;
+    }
+    if (pid == 0) {
+        close(pfd[0]);
+        child_run(fn, ctx, lib, pfd[1]); /* does not return */
+    }
+    close(pfd[1]);
+    /* never block on the report: a process the child started could hold
+     * the write end open after the child ended */
+    fcntl(pfd[0], F_SETFL, O_NONBLOCK);
+    r = wait_child(pid, timeout_s);
+    if (r.end == GM_ISOLATE_RETURNED || r.end == GM_ISOLATE_LIBCRASH) {
+        child_report rep;
+        ssize_t got = read(pfd[0], &rep, sizeof rep);
+        int code = r.end == GM_ISOLATE_LIBCRASH ? LIB_BASE + r.sig
+                   : r.status == 0               ? 0
+                                                 : RET_BASE - r.status;
+        if (got != (ssize_t)sizeof rep || rep.magic != REPORT_MAGIC
+            || rep.code != code) {
+            /* an exit code gmss's child did not choose */
+            memset(&r, 0, sizeof r);
+            r.end = GM_ISOLATE_CRASH;
+            r.exit_code = code;
+        }
+    }
+    close(pfd[0]);
+    return r;
+}
+
+/* Wait for the child (poll; time limit, stall watch) and classify its end
+ * by its exit code; gm_isolate_run checks the report. */
+static gm_isolate_result wait_child(pid_t pid, unsigned timeout_s)
+{
+    gm_isolate_result r;
+    memset(&r, 0, sizeof r);
 
     /* Poll, so that a time limit can be kept without touching the host's
      * signal dispositions (no SIGALRM, no SIGCHLD handler). */
@@ -212,8 +283,9 @@ const char *gm_isolate_describe(const gm_isolate_result *r, const char *lib,
             snprintf(buf, n, "crashed with signal %d (%s)", r->sig,
                      strsignal(r->sig));
         else
-            snprintf(buf, n, "ended abnormally (exit status %d)",
-                     r->exit_code);
+            snprintf(buf, n, "ended abnormally (exit status %d, not one "
+                     "gmss's checking code reported: a sanitizer's, "
+                     "valgrind's or an exit handler's)", r->exit_code);
         break;
     case GM_ISOLATE_TIMEOUT:
         snprintf(buf, n, "did not finish within its time limit and was "

@@ -22,7 +22,12 @@
  *     the handler the child inherited (the sanitizer's), so that the fuzzer
  *     still reports gmss's own crashes with a stack;
  *   - killed or ended otherwise (sanitizer report, time limit): GM_ISOLATE_CRASH
- *     or GM_ISOLATE_TIMEOUT.
+ *     or GM_ISOLATE_TIMEOUT;
+ *   - an exit code is taken as the child's own (returned status, library
+ *     crash) only when the child also reported that very code through a
+ *     pipe just before its _exit: an exit code chosen by someone else (a
+ *     sanitizer's, valgrind's --error-exitcode, an atexit handler), even
+ *     one in the ranges gmss uses, is GM_ISOLATE_CRASH with .exit_code.
  *
  * Threads: only the calling thread exists in the child.  The caller must
  * make sure no other thread of the process is inside the library at the

@@ -54,6 +54,13 @@ static int fn_abort(void *ctx)
     abort();
 }
 
+/* ends the child with an exit code of its own, as a sanitizer, valgrind's
+ * --error-exitcode or an atexit handler would */
+static int fn_exit_code(void *ctx)
+{
+    _exit(*(int *)ctx);
+}
+
 static double now(void);
 
 /* busy for 30 s: uses CPU, so only the time limit stops it */
@@ -126,6 +133,22 @@ int main(void)
     CHECK(r.end == GM_ISOLATE_RETURNED && r.status < GMSS_E_INTERNAL,
           "a non-status return (7) is not mistaken for success: status %d",
           r.status);
+
+    /* Issue 21: exit codes 65..127 (LIB_BASE + signal) and 11..50 (a gmss
+     * status) once read as "crashed inside the library" / "returned" with
+     * no check that gmss's own code chose them: a sanitizer's exit code
+     * (UBSan, or ASan's exitcode=66) blamed the file for a gmss bug. */
+    int foreign[] = {66, 64 + SIGSEGV, 100, 127, 13, 1, 0};
+    for (size_t i = 0; i < sizeof foreign / sizeof foreign[0]; i++) {
+        r = gm_isolate_run(fn_exit_code, &foreign[i], "libz", 60);
+        gm_isolate_describe(&r, "libz", how, sizeof how);
+        CHECK(r.end == GM_ISOLATE_CRASH && r.exit_code == foreign[i]
+                  && r.sig == 0 && strstr(how, "exit status")
+                  && !strstr(how, "libz"),
+              "child ending with exit code %d of its own (not gmss's report):"
+              " CRASH naming the exit status, not the library (end %d, sig "
+              "%d: %s)", foreign[i], (int)r.end, r.sig, how);
+    }
 
     if (under_valgrind()) {
         /* memcheck reports the children's deliberate invalid accesses, and
