@@ -861,9 +861,19 @@ static int point_cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+/* MASS and STIFF both exactly 0: not given.  gmss's own HDF5 writer
+ * (io/h5msc_write.c) writes 0 for a generalized mass / stiffness it does
+ * not know (from a punch file, or an OP2 without LAMA), and no real mode
+ * has both zero (a rigid-body mode has STIFF 0, MASS > 0). */
+static int mass_not_given(const eig *x)
+{
+    return x->mass == 0 && x->stiff == 0;
+}
+
 /* The eigenvalue summary row of a mode that is read: FREQ and OMEGA must be
  * what EIGEN gives (H5MSC_FREQ_RTOL), the generalized mass positive (a
- * mode of mass <= 0 cannot be mass-normalised; the method divides by it). */
+ * mode of mass <= 0 cannot be mass-normalised; the method divides by it)
+ * unless MASS and STIFF are both 0 (mass_not_given). */
 static int check_mode_row(rd *r, int64_t subcase, const eig *x)
 {
     const double two_pi = 6.283185307179586477;
@@ -885,7 +895,7 @@ static int check_mode_row(rd *r, int64_t subcase, const eig *x)
                            q[k].name, q[k].got, x->eigen, q[k].how,
                            q[k].want, H5MSC_FREQ_RTOL);
     }
-    if (!isnan(x->mass) && !(x->mass > 0))
+    if (!isnan(x->mass) && !(x->mass > 0) && !mass_not_given(x))
         return rd_fail(r, GMSS_E_NUMERIC, DS_EIGENVALUE,
                        "row %lld (subcase %lld mode %lld): generalized mass "
                        "MASS %g is not positive", (long long)x->row,
@@ -996,6 +1006,7 @@ static int build_set(rd *r, int64_t subcase, const tab *t, const col *c,
     }
     /* modes, joined to the eigenvalue summary by (subcase, mode); MSC writes
      * the summary under SUBCASE 0 in single-subcase runs */
+    int64_t nunset = 0; /* modes whose MASS and STIFF are not given */
     for (int64_t j = 0; j < nmode; j++) {
         int64_t mode = dm[modedom[j]].mode;
         const eig *x = eig_find(ev, nev, subcase, mode);
@@ -1024,8 +1035,24 @@ static int build_set(rd *r, int64_t subcase, const tab *t, const col *c,
         g->eigenvalue = x->eigen;
         g->radians = x->omega;
         g->cycles = x->freq;
-        g->genmass = x->mass;
-        g->genstiff = x->stiff;
+        if (mass_not_given(x)) {
+            g->genmass = g->genstiff = NAN;
+            nunset++;
+        } else {
+            g->genmass = x->mass;
+            g->genstiff = x->stiff;
+        }
+    }
+    if (nunset
+        && (st = gm_file_notice(r->f, &r->o->log,
+                                "%s: %s: subcase %lld: MASS and STIFF are 0 "
+                                "for %lld of %lld modes: taken as not given "
+                                "(generalized mass unknown), as gmss's HDF5 "
+                                "writer writes an unknown one", r->path,
+                                DS_EIGENVALUE, (long long)subcase,
+                                (long long)nunset, (long long)nmode))) {
+        gm_err_set(r->e, st, "out of memory");
+        goto done;
     }
     /* points: the ids of the first mode, ascending */
     {

@@ -394,12 +394,13 @@ static int bin_matrix(const binfile *f, int64_t *off, gm_file *out, int keep,
                 goto fail;
             }
             int64_t L, r;
+            const int64_t hdr0 = bin_int(f, at); /* as the file says */
             if (b.bigmat) {
-                int64_t l1 = bin_int(f, at); /* L + 1, any int64 */
+                int64_t l1 = hdr0; /* L + 1, any int64 */
                 L = l1 >= 1 ? l1 - 1 : -1;
                 r = bin_int(f, at + w);
             } else {
-                int64_t is = bin_int(f, at);
+                int64_t is = hdr0;
                 L = is > 0 ? (is >> 16) - 1 : -1;
                 r = is > 0 ? is & 0xffff : -1; /* is - (L + 1) * 65536 */
             }
@@ -409,11 +410,12 @@ static int bin_matrix(const binfile *f, int64_t *off, gm_file *out, int keep,
                 || r < 1 || !rows_fit(r - 1, nv / nc, b.nrow)) {
                 st = gm_err_set(e, GMSS_E_FORMAT,
                                 "%s: byte offset %lld: matrix %s column "
-                                "%lld: string of %lld words at row %lld does "
-                                "not fit the record (%lld bytes left) or "
-                                "the %lld rows", f->path, (long long)at,
-                                b.name, (long long)icol, (long long)L,
-                                (long long)r,
+                                "%lld: string of %lld words at row %lld "
+                                "(string header word %lld) does not fit the "
+                                "record (%lld bytes left) or the %lld rows",
+                                f->path, (long long)at, b.name,
+                                (long long)icol, (long long)L, (long long)r,
+                                (long long)hdr0,
                                 (long long)(dend - at - hw * w),
                                 (long long)b.nrow);
                 goto fail;

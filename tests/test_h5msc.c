@@ -567,6 +567,25 @@ static void test_mutations(void)
         ed.value = -1.5;
         expect_edit("EIGENVALUE MASS -1.5", &ed, 1, GMSS_E_NUMERIC, DS_EIG,
                     want, "MASS -1.5");
+        /* MASS and STIFF both 0: not given (what gmss's own writer writes
+         * for an unknown generalized mass): NaN, with a notice */
+        fx_h5_edit two[2] = {{"EIGENVALUE", row, "MASS", 0, 0.0, 0},
+                             {"EIGENVALUE", row, "STIFF", 0, 0.0, 0}};
+        char path[512], why[256];
+        tmp_path(path, sizeof path, "edit.h5");
+        fx_h5msc_write_edits(path, FX_H5_PLAIN, two, 2, NULL, why, sizeof why);
+        gm_file f;
+        gm_err e;
+        gm_err_clear(&e);
+        int st = gm_h5msc_read(path, NULL, &f, &e);
+        const gm_modeset *m2 = st == 0 && f.nset == 2 ? &f.set[1] : NULL;
+        CHECK(m2 && m2->subcase == 2 && isnan(m2->mode[0].genmass)
+                  && isnan(m2->mode[0].genstiff) && m2->mode[1].genmass == 2.0
+                  && has_notice(&f, "MASS and STIFF are 0 for 1 of 2 modes"),
+              "MASS = STIFF = 0: generalized mass not given (NaN), noticed "
+              "(%d: %s)", st, st ? e.msg : f.nnotice ? f.notice[0] : "");
+        gm_file_free(&f);
+        unlink(path);
     }
     /* extreme integers in every integer field the reader uses, first row
      * of each table (the 64-bit ids, counts and codes): an error or a good
