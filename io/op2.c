@@ -2402,7 +2402,9 @@ static int op2_h_bgpdt(op2 *r, op2_table *t)
         t->nrec++;
         if (rec.k != -3 || r->grids_from_geom1 || nnode <= 0)
             continue;
-        if (rec.nbytes != nnode * nw * r->wb) {
+        /* nnode is the trailer's (any int64): compare by division first */
+        if (nnode > rec.nbytes / (nw * r->wb)
+            || rec.nbytes != nnode * nw * r->wb) {
             rc = op2_notice_once(r, "skipped BGPDT (%lld bytes for %lld grids: "
                                  "not the %lld-word form)",
                                  (long long)rec.nbytes, (long long)nnode,
@@ -2516,12 +2518,13 @@ static int op2_h_matrix(op2 *r, op2_table *t)
                                 t->name, (long long)cols, (long long)len);
             int64_t nv = (len - r->wb) / (vb * (complex_ ? 2 : 1));
             int64_t row = op2_int(r, r->p + q);
-            if (row < 1 || row + nv - 1 > nrow)
+            /* row and nrow are any int64 of a 64-bit file: no row + nv */
+            if (row < 1 || nrow < 0 || nv > nrow || row - 1 > nrow - nv)
                 return op2_fail(r, GMSS_E_FORMAT, q,
-                                "matrix %s column %lld: rows %lld..%lld "
-                                "outside 1..%lld", t->name, (long long)cols,
-                                (long long)row, (long long)(row + nv - 1),
-                                (long long)nrow);
+                                "matrix %s column %lld: %lld rows from row "
+                                "%lld outside 1..%lld", t->name,
+                                (long long)cols, (long long)nv,
+                                (long long)row, (long long)nrow);
             nnz += nv;
         }
     }
