@@ -230,7 +230,10 @@ if get_option('fuzz')
   foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job']
     src = 'tests' / 'fuzz' / 'fuzz_' + h + '.c'
     if fs.exists(src)
-      executable('fuzz_' + h, files(src),
+      # the structured modes of fuzz_h5msc / fuzz_op4 write their files
+      # with the fixture writers (tests/fuzz/README.md)
+      fx = h in ['h5msc', 'op4'] ? files('tests' / 'fixture_' + h + '.c') : []
+      executable('fuzz_' + h, files(src) + fx,
         include_directories : [inc, include_directories('tests')],
         dependencies : deps, link_with : fuzz_lib,
         c_args : fuzz_args, link_args : fuzz_args)

@@ -193,6 +193,59 @@ static void h5msc_seeds(const char *dir)
     }
 }
 
+/* Write n bytes to path. */
+static void write_blob(const char *path, const void *p, size_t n)
+{
+    FILE *f = fopen(path, "wb");
+    if (!f || fwrite(p, 1, n, f) != n || fclose(f) != 0)
+        failed(path, "cannot write");
+}
+
+/* Recipes of the structured modes of fuzz_h5msc ("GMSSEDIT") and fuzz_op4
+ * ("GMSSOP4W"); their layouts are described in those harnesses. */
+static void recipe_seeds(const char *dir)
+{
+    char path[1024];
+    /* h5msc: no edit; DOMAINS ANALYSIS = 8 (field 2) in row 5 (small value
+     * selector 1, raw 16 -> 16 - 8 = 8); GRID X[1] (field 18) = NaN
+     * (extreme selector 0, index 0); float32 variant, EIGENVALUE FREQ
+     * (field 8) raw */
+    static const unsigned char h0[] = "GMSSEDIT\0";
+    static const unsigned char h1[] = "GMSSEDIT\0"
+        "\x02\x05\x00\x01\x10\0\0\0\0\0\0\0";
+    static const unsigned char h2[] = "GMSSEDIT\0"
+        "\x12\x02\x01\x00\x00\0\0\0\0\0\0\0";
+    static const unsigned char h3[] = "GMSSEDIT\x01"
+        "\x08\x01\x00\x02\x00\0\0\0\0\0\x30\x40";
+    const struct { const unsigned char *p; size_t n; const char *name; } h[] = {
+        { h0, sizeof h0 - 1, "edit_none.bin" },
+        { h1, sizeof h1 - 1, "edit_analysis.bin" },
+        { h2, sizeof h2 - 1, "edit_grid_nan.bin" },
+        { h3, sizeof h3 - 1, "edit_f32_freq.bin" },
+    };
+    for (size_t i = 0; i < sizeof h / sizeof h[0]; i++) {
+        subdir(path, sizeof path, dir, "h5msc", h[i].name);
+        write_blob(path, h[i].p, h[i].n);
+    }
+    /* op4, 8-byte words: dense / nonbigmat / bigmat RD with no edit, and
+     * dense with record 1 word 1 (IROW) = fx_op4_extreme[7] = INT64_MAX-1 */
+    static const unsigned char o0[] = "GMSSOP4W\x08";
+    static const unsigned char o1[] = "GMSSOP4W\x09";
+    static const unsigned char o2[] = "GMSSOP4W\x1a";
+    static const unsigned char o3[] = "GMSSOP4W\x08"
+        "\x01\x01\x00\x07\0\0\0\0\0\0\0";
+    const struct { const unsigned char *p; size_t n; const char *name; } o[] = {
+        { o0, sizeof o0 - 1, "w8_dense.bin" },
+        { o1, sizeof o1 - 1, "w8_nonbig.bin" },
+        { o2, sizeof o2 - 1, "w8_bigmat_two.bin" },
+        { o3, sizeof o3 - 1, "w8_dense_irow.bin" },
+    };
+    for (size_t i = 0; i < sizeof o / sizeof o[0]; i++) {
+        subdir(path, sizeof path, dir, "op4", o[i].name);
+        write_blob(path, o[i].p, o[i].n);
+    }
+}
+
 static void op4_seeds(const char *dir)
 {
     /* 4 x 3 with a zero run (two sparse strings) and a 2 x 2 symmetric */
@@ -252,6 +305,7 @@ int main(int argc, char **argv)
     punch_seeds(argv[1]);
     h5msc_seeds(argv[1]);
     op4_seeds(argv[1]);
+    recipe_seeds(argv[1]);
     csv_seeds(argv[1]);
     return failures ? 1 : 0;
 }
