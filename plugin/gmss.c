@@ -848,6 +848,22 @@ GMSS_API gmss_status gmss_matrix_csc(const gmss_file *h, size_t idx,
     if (st)
         return st;
     const gm_matrix *a = &h->f.matrix[idx];
+    /* the arrays go to the host as they are: never malformed ones (issue
+     * 21: a reader once accepted row indices -2 and -1) */
+    int64_t bad = a->colptr && (a->colptr[0] != 0
+                                || a->colptr[a->ncol] != a->nnz) ? 0 : -1;
+    for (int32_t j = 0; bad < 0 && a->colptr && j < a->ncol; j++)
+        if (a->colptr[j + 1] < a->colptr[j])
+            bad = a->colptr[j];
+    for (int64_t k = 0; bad < 0 && a->rowind && k < a->nnz; k++)
+        if (a->rowind[k] < 0 || a->rowind[k] >= a->nrow)
+            bad = k;
+    if (bad >= 0)
+        return fail(GMSS_E_INTERNAL, "gmss_matrix_csc: matrix %s (%d x %d, "
+                    "%lld entries) is not well-formed CSC near entry %lld: "
+                    "a reader bug, please report it with the file", a->name,
+                    (int)a->nrow, (int)a->ncol, (long long)a->nnz,
+                    (long long)bad);
     if (colptr)
         *colptr = a->colptr;
     if (rowind)
