@@ -9,6 +9,7 @@
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -143,6 +144,36 @@ static long long proc_cpu_ticks(pid_t pid)
     return (long long)(ut + stt);
 }
 
+/* CPU ticks of pid and of the processes it started and is waiting for
+ * (/proc/PID/task/PID/children): a child whose sanitizer runs its
+ * symbolizer waits without CPU of its own while that process works, and
+ * is not blocked (on a loaded machine the wait passed GM_ISOLATE_STALL_S
+ * and the file was then read unchecked in the caller, whose HDF5 crashed).
+ * One level deep; -1 when pid's own ticks cannot be read. */
+static long long tree_cpu_ticks(pid_t pid)
+{
+    long long t = proc_cpu_ticks(pid);
+    if (t < 0)
+        return t;
+    char path[96], buf[512];
+    snprintf(path, sizeof path, "/proc/%d/task/%d/children", (int)pid,
+             (int)pid);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return t;
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, " \n", &save); tok;
+         tok = strtok_r(NULL, " \n", &save)) {
+        long long c = proc_cpu_ticks((pid_t)atol(tok));
+        if (c > 0)
+            t += c;
+    }
+    return t;
+}
+
 static double mono_now(void)
 {
     struct timespec t;
@@ -222,7 +253,7 @@ static gm_isolate_result wait_child(pid_t pid, unsigned timeout_s)
             return r;
         }
         double tn = mono_now();
-        long long tk = proc_cpu_ticks(pid);
+        long long tk = tree_cpu_ticks(pid);
         if (tk != ticks) {
             ticks = tk;
             t_moved = tn;

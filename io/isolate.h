@@ -59,8 +59,9 @@ typedef struct gm_isolate_result {
     int exit_code; /* raw exit status of an abnormal exit, else 0 */
 } gm_isolate_result;
 
-/* A child whose CPU time (/proc/PID/stat utime + stime) has not moved for
- * this many seconds is taken as blocked.  fork() copies only the calling
+/* A child whose CPU time (/proc/PID/stat utime + stime, plus that of the
+ * processes it started, /proc/PID/task/PID/children: a sanitizer's
+ * symbolizer) has not moved for this many seconds is taken as blocked.  fork() copies only the calling
  * thread: a lock another thread held at that instant (an allocator that
  * has no fork handlers, such as GCC 12's AddressSanitizer allocator, or a
  * library of the host's) stays locked in the child for ever. */

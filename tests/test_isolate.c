@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 #include <zlib.h>
@@ -62,6 +63,23 @@ static int fn_exit_code(void *ctx)
 }
 
 static double now(void);
+
+/* waits 3 s (more than GM_ISOLATE_STALL_S) for a process of its own that
+ * spins, as a sanitizer waits for its symbolizer */
+static int fn_wait_busy_child(void *ctx)
+{
+    (void)ctx;
+    pid_t p = fork();
+    if (p == 0) {
+        double t0 = now();
+        volatile double x = 0;
+        while (now() - t0 < GM_ISOLATE_STALL_S + 1.0)
+            x += 1.0;
+        _exit(0);
+    }
+    int ws;
+    return p > 0 && waitpid(p, &ws, 0) == p ? GMSS_OK : GMSS_E_INTERNAL;
+}
 
 /* busy for 30 s: uses CPU, so only the time limit stops it */
 static int fn_spin(void *ctx)
@@ -149,6 +167,15 @@ int main(void)
               " CRASH naming the exit status, not the library (end %d, sig "
               "%d: %s)", foreign[i], (int)r.end, r.sig, how);
     }
+
+    /* a child waiting for a busy process of its own is not stalled (its
+     * sanitizer's symbolizer: the fuzz run of issue 21 read files unchecked
+     * in the caller after such waits) */
+    r = gm_isolate_run(fn_wait_busy_child, NULL, "libz", 60);
+    gm_isolate_describe(&r, "libz", how, sizeof how);
+    CHECK(r.end == GM_ISOLATE_RETURNED && r.status == GMSS_OK,
+          "child waiting %.0f s for a busy process of its own: RETURNED, "
+          "not STALLED (%s)", GM_ISOLATE_STALL_S + 1.0, how);
 
     if (under_valgrind()) {
         /* memcheck reports the children's deliberate invalid accesses, and
