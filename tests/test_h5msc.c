@@ -600,7 +600,8 @@ static void test_mutations(void)
             {"EIGENVALUE", "DOMAIN_ID"}, {"EIGENVECTOR", "ID"},
             {"EIGENVECTOR", "DOMAIN_ID"}, {"GRID", "ID"},
             {"GRID", "CP"},           {"GRID", "CD"},
-            {"SPOINT", "ID"},
+            {"SPOINT", "ID"},         {"BAR", "EID"},
+            {"BAR", "DOMAIN_ID"},
         };
         const int64_t vals[] = {INT64_MIN, INT64_MAX, INT64_MIN + 1, -1, 0,
                                 (int64_t)INT32_MAX + 1};
@@ -616,7 +617,7 @@ static void test_mutations(void)
                     int nap = 0;
                     fx_h5msc_write_edits(path, FX_H5_PLAIN, &ed, 1, &nap, why,
                                          sizeof why);
-                    if (nap != 1)
+                    if (nap < 1) /* BAR: force and stress tables */
                         continue;
                     nall++;
                     gm_file f;
@@ -636,7 +637,7 @@ static void test_mutations(void)
                     gm_file_free(&f);
                     unlink(path);
                 }
-        CHECK(nall > 100 && nok + nbad == nall,
+        CHECK(nall > 130 && nok + nbad == nall,
               "%d extreme-integer edits: %d read, %d clean errors naming the "
               "file, none else (%s)", nall, nok, nbad, first_bad);
     }
