@@ -790,6 +790,7 @@ typedef struct op2_pair {
     double w6, w7;
     int64_t format, num_wide, w11;
     int64_t hdr;       /* payload offset of the header record */
+    int32_t hk;        /* the header's record number (-3, -5, ...) */
     op2_rec data;
 } op2_pair;
 
@@ -850,10 +851,34 @@ static int op2_read_pairs(op2 *r, op2_table *t, op2_pairs *ps)
         p->num_wide = op2_int(r, b + 9 * wb);
         p->w11 = op2_int(r, b + 10 * wb);
         p->hdr = h;
+        p->hk = hrec.k;
         p->data = rec;
+        if (p->subcase < 0 || p->subcase > INT32_MAX)
+            return op2_fail(r, GMSS_E_FORMAT, h + 3 * wb, "record %d: "
+                            "subcase %lld outside 0..%d", (int)hrec.k,
+                            (long long)p->subcase, (int)INT32_MAX);
     }
     if (rc < 0)
         return rc;
+    if (have_hdr) {
+        /* a header is always followed by its data: a table that ends
+         * after one has lost a record (a mode, an element type) */
+        int64_t h = -1;
+        int64_t w5 = 0, sub = 0;
+        if (hrec.nbytes >= 5 * r->wb && !op2_rec_flat(r, &hrec, &h)) {
+            const unsigned char *b = op2_at(r, h, 5 * r->wb);
+            if (b) {
+                sub = op2_int(r, b + 3 * r->wb);
+                w5 = op2_int(r, b + 4 * r->wb);
+            }
+        }
+        gm_err_clear(r->e);
+        return op2_fail(r, GMSS_E_FORMAT, hrec.off, "record %d: a results "
+                        "header (subcase %lld, word 5 = %lld) with no data "
+                        "record after it: the table ends at record %d "
+                        "(a record lost?)", (int)hrec.k, (long long)sub,
+                        (long long)w5, (int)hrec.k - 1);
+    }
     t->end = w.pos;
     return GMSS_OK;
 }
@@ -1101,12 +1126,43 @@ static void *op2_alloc_big(size_t n, size_t size)
 
 /* ---- 3b. LAMA -------------------------------------------------------- */
 
+/* (key, index) pairs sorted by key then index: groups of equal keys in
+ * O(n log n) (op2_pairs_check, op2_modes_unique) */
+typedef struct op2_kix {
+    int64_t key, ix;
+} op2_kix;
+
+static int op2_kix_cmp(const void *a, const void *b)
+{
+    const op2_kix *x = a, *y = b;
+    if (x->key != y->key)
+        return (x->key > y->key) - (x->key < y->key);
+    return (x->ix > y->ix) - (x->ix < y->ix);
+}
+
+
 typedef struct op2_lama {
     int64_t subcase;
     char title[128];
     int32_t nmode;
     gm_mode *mode;
+    int32_t *byid;      /* [nmode] indices into mode[], ascending by id */
+    int32_t k;          /* its data record number */
 } op2_lama;
+
+/* LAMA, the eigenvector and the element record headers print one
+ * eigenvalue each as a 4- or 8-byte real, and LAMA prints radians and
+ * cycles derived from it: agreement to a few float32 ulps (6e-8 each) is
+ * what an undamaged file shows; 1e-5 leaves room for a writer that rounds
+ * differently, and still catches a wrong word (issue 21: a ~0 Hz rigid
+ * mode shown at 67.1 Hz, 12 345 Hz cycles beside 12.6 Hz radians). */
+#define OP2_EIG_RTOL 1e-5
+
+static int op2_close(double a, double b)
+{
+    return fabs(a - b) <= OP2_EIG_RTOL * fmax(fabs(a), fabs(b));
+}
+
 
 static int op2_h_lama(op2 *r, op2_table *t)
 {
@@ -1165,10 +1221,70 @@ static int op2_h_lama(op2 *r, op2_table *t)
                                       "LAMA entry (mode, word)", m->id, 3 + c,
                                       c + 3);
             }
+            int64_t id = op2_int(r, q);
+            if (!rc && (id < 1 || id > INT32_MAX))
+                rc = op2_fail(r, GMSS_E_FORMAT, off, "record %d: entry %lld: "
+                              "mode number %lld (mode numbers are 1..%d)",
+                              (int)p->data.k, (long long)(j + 1),
+                              (long long)id, (int)INT32_MAX);
+            /* radians = sqrt(|eigenvalue|), cycles = radians / 2 pi */
+            double om = sqrt(fabs(m->eigenvalue));
+            if (!rc && !op2_close(m->radians, om))
+                rc = op2_fail(r, GMSS_E_FORMAT, off + 3 * r->wb, "record "
+                              "%d: mode %d: radians %.9g but sqrt(|eigenvalue "
+                              "%.9g|) = %.9g", (int)p->data.k, (int)m->id,
+                              m->radians, m->eigenvalue, om);
+            if (!rc && !op2_close(m->cycles, m->radians / OP2_TWO_PI))
+                rc = op2_fail(r, GMSS_E_FORMAT, off + 4 * r->wb, "record "
+                              "%d: mode %d: cycles %.9g but radians %.9g / "
+                              "2 pi = %.9g", (int)p->data.k, (int)m->id,
+                              m->cycles, m->radians, m->radians / OP2_TWO_PI);
         }
+        /* each mode once; byid for op2_finish's look-ups */
+        op2_kix *x = rc ? NULL : gm_calloc_array((size_t)(n ? n : 1), sizeof *x);
+        l->byid = rc ? NULL : gm_calloc_array((size_t)(n ? n : 1),
+                                              sizeof *l->byid);
+        l->k = p->data.k;
+        if (!rc && (!x || !l->byid))
+            rc = gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+        for (int64_t j = 0; !rc && j < n; j++) {
+            x[j].key = l->mode[j].id;
+            x[j].ix = j;
+        }
+        if (!rc)
+            qsort(x, (size_t)n, sizeof *x, op2_kix_cmp);
+        for (int64_t j = 0; !rc && j < n; j++) {
+            l->byid[j] = (int32_t)x[j].ix;
+            if (j > 0 && x[j].key == x[j - 1].key)
+                rc = op2_fail(r, GMSS_E_FORMAT, p->data.off, "record %d: "
+                              "mode %lld given twice (entries %lld and %lld, "
+                              "eigenvalues %.9g and %.9g)", (int)p->data.k,
+                              (long long)x[j].key, (long long)x[j - 1].ix + 1,
+                              (long long)x[j].ix + 1,
+                              l->mode[x[j - 1].ix].eigenvalue,
+                              l->mode[x[j].ix].eigenvalue);
+        }
+        free(x);
     }
     free(ps.v);
     return rc;
+}
+
+/* The entry of LAMA l for mode id, or NULL. */
+static const gm_mode *op2_lama_mode(const op2_lama *l, int32_t id)
+{
+    int32_t lo = 0, hi = l->nmode - 1;
+    while (l->byid && lo <= hi) {
+        int32_t mid = lo + (hi - lo) / 2;
+        const gm_mode *md = &l->mode[l->byid[mid]];
+        if (md->id == id)
+            return md;
+        if (md->id < id)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return NULL;
 }
 
 /* ---- 3c. eigenvectors ------------------------------------------------ */
@@ -1840,6 +1956,72 @@ static int op2_rec_verify(op2 *r, const op2_rec *rec)
     return rc;
 }
 
+/* The records of one results table, before anything is read from them:
+ * every record of a subcase carries that subcase's approach code (one
+ * damaged code would otherwise split a mode off into another analysis
+ * and drop it), and a modal record's mode number is 1..INT32_MAX. */
+static int op2_pairs_check(op2 *r, const op2_pairs *ps)
+{
+    if (ps->n == 0)
+        return GMSS_OK;
+    op2_kix *x = gm_calloc_array((size_t)ps->n, sizeof *x);
+    if (!x)
+        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    for (int64_t i = 0; i < ps->n; i++) {
+        x[i].key = ps->v[i].subcase;
+        x[i].ix = i;
+    }
+    qsort(x, (size_t)ps->n, sizeof *x, op2_kix_cmp);
+    int rc = GMSS_OK;
+    for (int64_t i = 0, g = 0; !rc && i < ps->n; i++) {
+        if (x[i].key != x[g].key)
+            g = i;
+        const op2_pair *p = &ps->v[x[i].ix], *p0 = &ps->v[x[g].ix];
+        int64_t an = p->approach / 10;
+        if (p->approach != p0->approach)
+            rc = op2_fail(r, GMSS_E_FORMAT, p->hdr, "record %d: subcase "
+                          "%lld has approach code %lld here but approach "
+                          "code %lld in record %d (a damaged header, or two "
+                          "analyses under one subcase id)", (int)p->hk,
+                          (long long)p->subcase, (long long)p->approach,
+                          (long long)p0->approach, (int)p0->hk);
+        else if ((an == OP2_AN_MODES || an == OP2_AN_CMODES)
+                 && (p->w5 < 1 || p->w5 > INT32_MAX))
+            rc = op2_fail(r, GMSS_E_FORMAT, p->hdr + 4 * r->wb, "record %d: "
+                          "subcase %lld: mode number %lld (mode numbers are "
+                          "1..%d)", (int)p->hk, (long long)p->subcase,
+                          (long long)p->w5, (int)INT32_MAX);
+    }
+    free(x);
+    return rc;
+}
+
+/* The n records sel[] of one subcase name each mode once. */
+static int op2_modes_unique(op2 *r, const char *table, const op2_pairs *ps,
+                            const int64_t *sel, int32_t n)
+{
+    op2_kix *x = gm_calloc_array((size_t)(n ? n : 1), sizeof *x);
+    if (!x)
+        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    for (int32_t k = 0; k < n; k++) {
+        x[k].key = ps->v[sel[k]].w5;
+        x[k].ix = sel[k];
+    }
+    qsort(x, (size_t)n, sizeof *x, op2_kix_cmp);
+    int rc = GMSS_OK;
+    for (int32_t k = 1; !rc && k < n; k++)
+        if (x[k].key == x[k - 1].key) {
+            const op2_pair *a = &ps->v[x[k - 1].ix], *b = &ps->v[x[k].ix];
+            rc = op2_fail(r, GMSS_E_FORMAT, b->hdr + 4 * r->wb, "%s subcase "
+                          "%lld: mode %lld given twice (records %d and %d, "
+                          "eigenvalues %.9g and %.9g)", table,
+                          (long long)a->subcase, (long long)a->w5,
+                          (int)a->hk, (int)b->hk, a->w6, b->w6);
+        }
+    free(x);
+    return rc;
+}
+
 static int op2_h_eigvec(op2 *r, op2_table *t)
 {
     int32_t nset0 = r->f->nset;
@@ -1849,6 +2031,8 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
     r->predict = r->o.want_shapes;
     int rc = op2_read_pairs(r, t, &ps);
     r->predict = 0;
+    if (!rc)
+        rc = op2_pairs_check(r, &ps);
     int64_t *sel = NULL;
     if (!rc && ps.n)
         sel = gm_calloc_array((size_t)ps.n, sizeof *sel);
@@ -1893,6 +2077,8 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
         }
         if (!op2_wanted_subcase(r, p->subcase))
             continue;
+        if ((rc = op2_modes_unique(r, t->name, &ps, sel, n)))
+            break;
         int streamed = 0;
         rc = op2_ev_subcase(r, t, &ps, sel, n, cplx, &streamed);
         for (int32_t k = 0; streamed && k < n; k++)
@@ -1989,6 +2175,7 @@ typedef struct op2_pend {
     int64_t subcase;
     int32_t *mode_id;       /* [res.nmode] */
     double *eig;            /* [res.nmode] header eigenvalues */
+    int32_t *hk;            /* [res.nmode] their header record numbers */
     gm_elemres res;
 } op2_pend;
 
@@ -2085,11 +2272,12 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
     res->nmode = n;
     pd->mode_id = gm_calloc_array((size_t)n, sizeof(int32_t));
     pd->eig = gm_calloc_array((size_t)n, sizeof(double));
+    pd->hk = gm_calloc_array((size_t)n, sizeof(int32_t));
     res->eid = gm_calloc_array((size_t)nitem, sizeof(int32_t));
     res->sub = gm_calloc_array((size_t)nitem, sizeof(int32_t));
     res->value = gm_calloc_array((size_t)n * (size_t)nitem * (size_t)sw,
                                  sizeof(double));
-    if (!pd->mode_id || !pd->eig || !res->eid || !res->sub || !res->value
+    if (!pd->mode_id || !pd->eig || !pd->hk || !res->eid || !res->sub || !res->value
         || op2_split_comps(L->comps, &res->comp, sw) != sw)
         return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
     unsigned char scratch[OP2_MAX_ENTRY_WORDS * 8];
@@ -2097,6 +2285,7 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
         op2_pair *p = &ps->v[sel[k]];
         pd->mode_id[k] = (int32_t)p->w5;
         pd->eig[k] = p->w6;
+        pd->hk[k] = p->hk;
         op2_rd d;
         op2_rd_init(&d, r, &p->data);
         double *vk = res->value + (size_t)k * (size_t)nitem * (size_t)sw;
@@ -2161,6 +2350,7 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
     *dst = pd->res;
     free(pd->mode_id);
     free(pd->eig);
+    free(pd->hk);
     r->npend--;
     return GMSS_OK;
 }
@@ -2186,6 +2376,8 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
     int32_t npend0 = r->npend;
     op2_pairs ps;
     int rc = op2_read_pairs(r, t, &ps);
+    if (!rc)
+        rc = op2_pairs_check(r, &ps);
     int64_t *sel = ps.n ? gm_calloc_array((size_t)ps.n, sizeof *sel) : NULL;
     char *done = ps.n ? calloc((size_t)ps.n, 1) : NULL;
     if (!rc && ps.n && (!sel || !done))
@@ -2248,7 +2440,9 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
         }
         if (statics)
             t->what = "static results";
-        if (r->o.want_elements)
+        if (r->o.want_elements && !statics)
+            rc = op2_modes_unique(r, t->name, &ps, sel, n);
+        if (!rc && r->o.want_elements)
             rc = op2_elem_group(r, t, &ps, sel, n, L, kind, statics);
     }
     if (!rc && !t->what && r->o.want_elements && r->npend == npend0)
@@ -2887,12 +3081,22 @@ static int op2_finish(op2 *r)
             continue;
         if (!m->title[0])
             snprintf(m->title, sizeof m->title, "%s", l->title);
-        for (int32_t k = 0; k < m->nmode; k++)
-            for (int32_t j = 0; j < l->nmode; j++)
-                if (l->mode[j].id == m->mode[k].id) {
-                    m->mode[k] = l->mode[j];
-                    break;
-                }
+        for (int32_t k = 0; k < m->nmode; k++) {
+            const gm_mode *lm = op2_lama_mode(l, m->mode[k].id);
+            if (!lm)
+                continue;
+            /* the record header printed the same eigenvalue */
+            if (!op2_close(lm->eigenvalue, m->mode[k].eigenvalue))
+                return gm_err_set(r->e, GMSS_E_FORMAT, "%s: table LAMA: "
+                                  "record %d: subcase %d mode %d: eigenvalue "
+                                  "%.9g, but the %s record header of that "
+                                  "mode says %.9g", r->path, (int)l->k,
+                                  (int)m->subcase, (int)m->mode[k].id,
+                                  lm->eigenvalue, m->source_table[0]
+                                      ? m->source_table : "element",
+                                  m->mode[k].eigenvalue);
+            m->mode[k] = *lm;
+        }
     }
     /* element results in their mode set's mode order */
     for (int32_t i = 0; i < r->npend; i++) {
@@ -2908,18 +3112,69 @@ static int op2_finish(op2 *r)
             same = pd->mode_id[k] == m->mode[k].id;
         if (same)
             continue;
-        size_t per = (size_t)dst->nitem * (size_t)dst->ncomp;
-        double *v = gm_calloc_array((size_t)m->nmode * per, sizeof(double));
-        if (!v)
+        /* the same modes in another order: put into the set's order; a
+         * mode missing or extra is an error (never a NaN filled in) */
+        op2_kix *x = gm_calloc_array((size_t)m->nmode + 1, sizeof *x);
+        int32_t *at = gm_calloc_array((size_t)m->nmode + 1, sizeof *at);
+        if (!x || !at) {
+            free(x);
+            free(at);
             return gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
-        for (int32_t k = 0; k < m->nmode; k++) {
-            int32_t j = 0;
-            while (j < dst->nmode && pd->mode_id[j] != m->mode[k].id)
-                j++;
-            for (size_t c = 0; c < per; c++)
-                v[(size_t)k * per + c] =
-                    j < dst->nmode ? dst->value[(size_t)j * per + c] : NAN;
         }
+        for (int32_t k = 0; k < m->nmode; k++) {
+            x[k].key = m->mode[k].id;
+            x[k].ix = k;
+            at[k] = -1;
+        }
+        qsort(x, (size_t)m->nmode, sizeof *x, op2_kix_cmp);
+        int rc = GMSS_OK;
+        for (int32_t j = 0; !rc && j < dst->nmode; j++) {
+            int32_t lo = 0, hi = m->nmode - 1, hit = -1;
+            while (lo <= hi) {
+                int32_t mid = lo + (hi - lo) / 2;
+                if (x[mid].key == pd->mode_id[j]) {
+                    hit = (int32_t)x[mid].ix;
+                    break;
+                }
+                if (x[mid].key < pd->mode_id[j])
+                    lo = mid + 1;
+                else
+                    hi = mid - 1;
+            }
+            if (hit < 0)
+                rc = gm_err_set(r->e, GMSS_E_FORMAT, "%s: table %s: record "
+                                "%d: subcase %lld element type %s: mode %d "
+                                "is not among the %d modes of the subcase's "
+                                "%s (modes %d .. %d)", r->path, dst->table,
+                                (int)pd->hk[j], (long long)pd->subcase,
+                                dst->etype, (int)pd->mode_id[j],
+                                (int)m->nmode, m->source_table,
+                                (int)x[0].key,
+                                (int)x[m->nmode ? m->nmode - 1 : 0].key);
+            else
+                at[hit] = j;
+        }
+        for (int32_t k = 0; !rc && k < m->nmode; k++)
+            if (at[k] < 0)
+                rc = gm_err_set(r->e, GMSS_E_FORMAT, "%s: table %s: subcase "
+                                "%lld element type %s: no results for mode "
+                                "%d of the subcase's %s (%d modes there, %d "
+                                "here)", r->path, dst->table,
+                                (long long)pd->subcase, dst->etype,
+                                (int)m->mode[k].id, m->source_table,
+                                (int)m->nmode, (int)dst->nmode);
+        size_t per = (size_t)dst->nitem * (size_t)dst->ncomp;
+        double *v = rc ? NULL
+                       : gm_calloc_array((size_t)m->nmode * per, sizeof(double));
+        if (!rc && !v)
+            rc = gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+        for (int32_t k = 0; !rc && k < m->nmode; k++)
+            memcpy(v + (size_t)k * per, dst->value + (size_t)at[k] * per,
+                   per * sizeof(double));
+        free(x);
+        free(at);
+        if (rc)
+            return rc;
         free(dst->value);
         dst->value = v;
         dst->nmode = m->nmode;
@@ -2966,12 +3221,15 @@ static int op2_finish(op2 *r)
 static void op2_cleanup(op2 *r)
 {
     free(r->cplx_sub);
-    for (int32_t i = 0; i < r->nlama; i++)
+    for (int32_t i = 0; i < r->nlama; i++) {
         free(r->lama[i].mode);
+        free(r->lama[i].byid);
+    }
     free(r->lama);
     for (int32_t i = 0; i < r->npend; i++) {
         free(r->pend[i].mode_id);
         free(r->pend[i].eig);
+        free(r->pend[i].hk);
         gm_elemres_free(&r->pend[i].res);
     }
     free(r->pend);

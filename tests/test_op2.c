@@ -12,6 +12,7 @@
 
 #include "check.h"
 #include "fixture_op2.h"
+#include "fuzz/op2_records.h"
 #include "op2.h"
 
 static char tmpdir[256];
@@ -1017,6 +1018,153 @@ static void test_bad_input(void)
           "sniff: LE 32-bit and BE 64-bit headers yes, text no");
 }
 
+/* ---- content checks: record-aware mutations of the basic fixture ----
+ * Each case changes the content of one record of a valid file (the
+ * framing stays valid, record numbers renumbered where a group is removed
+ * or added: tests/fuzz/op2_records.h), so only the reader's consistency
+ * checks can catch it.  Every one used to read "successfully" (issue 21:
+ * a dropped or duplicated mode, LAMA overriding the eigenvector headers,
+ * element results filled with NaN). */
+
+/* MUT_LAMA: LAMA entry `word` gets eigenvalue rval with its radians and
+ * cycles (a consistent entry, so only the cross-check can see it) */
+typedef enum { MUT_WORD, MUT_REAL, MUT_LAMA, MUT_REMOVE, MUT_DUP } mut_kind;
+
+typedef struct mutation {
+    const char *what;
+    mut_kind kind;
+    const char *table;
+    int64_t k;          /* record number */
+    int64_t word;       /* word of its first piece (MUT_WORD / MUT_REAL) */
+    int64_t ival;
+    double rval;
+    int status;
+    const char *must1, *must2;
+} mutation;
+
+/* The fixture bytes b (n) with mutation u applied, written to path; 0 when
+ * the record was found. */
+static int apply_mutation(const unsigned char *b, long n, const mutation *u,
+                          const char *path)
+{
+    op2r_file f;
+    if (op2r_scan(b, n, &f))
+        return -1;
+    int64_t cap = 2 * (int64_t)n, len = n;
+    unsigned char *c = malloc((size_t)cap);
+    memcpy(c, b, (size_t)n);
+    int32_t i = op2r_find(&f, u->table, 0, u->k);
+    int rc = i < 0 ? -1 : 0;
+    if (!rc && (u->kind == MUT_WORD || u->kind == MUT_REAL)) {
+        int64_t at = op2r_word_at(&f, i, u->word);
+        rc = at < 0 ? -1 : 0;
+        if (!rc && u->kind == MUT_WORD)
+            op2r_put_word(&f, c + at, u->ival);
+        else if (!rc)
+            op2r_put_real(&f, c + at, u->rval);
+    } else if (!rc && u->kind == MUT_LAMA) {
+        int64_t at = op2r_word_at(&f, i, 7 * u->word + 4);
+        rc = at < 0 ? -1 : 0;
+        double om = sqrt(fabs(u->rval));
+        if (!rc) {
+            op2r_put_real(&f, c + at - 2 * f.wb, u->rval);
+            op2r_put_real(&f, c + at - f.wb, om);
+            op2r_put_real(&f, c + at, om / 6.283185307179586476925286766559);
+        }
+    } else if (!rc && u->kind == MUT_REMOVE) {
+        op2r_remove(&f, c, &len, i);
+    } else if (!rc) {
+        rc = op2r_duplicate_pair(&f, c, &len, cap, i);
+    }
+    if (!rc)
+        spit(path, c, len);
+    free(c);
+    op2r_free(&f);
+    return rc;
+}
+
+static void test_content(int big, int wb)
+{
+    char good[512], path[512];
+    tmp_path(good, sizeof good, "content_good.op2");
+    tmp_path(path, sizeof path, "content.op2");
+    fixture_modes fm = basic();
+    gm_err e;
+    CHECK(fixture_op2_write(good, big, wb, &fm, &e) == 0, "fixture written");
+    long n = 0;
+    unsigned char *b = slurp(good, &n);
+    if (!b)
+        return;
+    /* OUGV1: headers -3 -5 -7 (modes 1 2 3), data -4 -6 -8, end -9;
+     * LAMA: header -3, data -4 (7 words per mode); OEF1X likewise */
+    const mutation cases[] = {
+        { "a mode given twice (mode 2's header says mode 1)", MUT_WORD,
+          "OUGV1", -5, 4, 1, 0, GMSS_E_FORMAT, "mode 1", "twice" },
+        { "a (header, data) pair written twice", MUT_DUP, "OUGV1", -5, 0, 0,
+          0, GMSS_E_FORMAT, "mode 2", "twice" },
+        { "mode number field 0", MUT_WORD, "OUGV1", -5, 4, 0, 0,
+          GMSS_E_FORMAT, "mode number 0", "record -5" },
+        { "mode number field -1", MUT_WORD, "OUGV1", -7, 4, -1, 0,
+          GMSS_E_FORMAT, "mode number -1", "record -7" },
+        { "approach code of one mode damaged (21 -> 12, statics)", MUT_WORD,
+          "OUGV1", -5, 0, 12, 0, GMSS_E_FORMAT, "approach code 12",
+          "approach code 21" },
+        { "approach code of one mode damaged (21 -> 91, complex)", MUT_WORD,
+          "OUGV1", -7, 0, 91, 0, GMSS_E_FORMAT, "approach code 91",
+          "approach code 21" },
+        { "eigenvector header without its data record at the table end",
+          MUT_REMOVE, "OUGV1", -8, 0, 0, 0, GMSS_E_FORMAT, "record -7",
+          "no data record" },
+        { "LAMA eigenvalue disagrees with the eigenvector header",
+          MUT_LAMA, "LAMA", -4, 0, 0, 4500.0, GMSS_E_FORMAT, "4500",
+          "39.47" },
+        { "LAMA eigenvalue alone damaged (~0 Hz mode shown at 10.7 Hz)",
+          MUT_REAL, "LAMA", -4, 2, 0, 4500.0, GMSS_E_FORMAT, "radians",
+          "4500" },
+        { "LAMA cycles inconsistent with its radians", MUT_REAL, "LAMA",
+          -4, 7 + 4, 0, 12345.0, GMSS_E_FORMAT, "12345", "cycles" },
+        { "LAMA radians inconsistent with its eigenvalue", MUT_REAL, "LAMA",
+          -4, 14 + 3, 0, 5.0, GMSS_E_FORMAT, "radians", "188.49" },
+        { "LAMA mode given twice", MUT_WORD, "LAMA", -4, 7, 1, 0,
+          GMSS_E_FORMAT, "LAMA", "twice" },
+        { "element results of a mode the eigenvectors do not have",
+          MUT_WORD, "OEF1X", -5, 4, 9, 0, GMSS_E_FORMAT, "OEF1X",
+          "mode 9" },
+        { "element results: a mode given twice", MUT_WORD, "OEF1X", -7, 4,
+          2, 0, GMSS_E_FORMAT, "OEF1X", "twice" },
+        { "element header without its data record at the table end",
+          MUT_REMOVE, "OEF1X", -8, 0, 0, 0, GMSS_E_FORMAT, "record -7",
+          "no data record" },
+    };
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        char what[200];
+        snprintf(what, sizeof what, "%s (%s, %d-byte words)", cases[c].what,
+                 big ? "big-endian" : "little-endian", wb);
+        if (apply_mutation(b, n, &cases[c], path)) {
+            CHECK(0, "%s: mutation applied", what);
+            continue;
+        }
+        expect_fail(what, path, cases[c].status, cases[c].must1,
+                    cases[c].must2);
+        if (big == 0 && wb == 4) { /* the message, for doc/bad-inputs.md */
+            gm_file f;
+            read_file(path, NULL, &f, &e);
+            printf("# %s: %s\n", cases[c].what, e.msg);
+            gm_file_free(&f);
+        }
+    }
+    /* the unmutated file still reads, with LAMA's generalized masses */
+    gm_file f;
+    int rc = read_file(good, NULL, &f, &e);
+    CHECK(rc == 0 && f.nset == 1 && f.set[0].nmode == NM
+              && fabs(f.set[0].mode[1].genmass - gmass[1]) < 1e-6,
+          "unmutated fixture reads (%s)", rc ? e.msg : "ok");
+    gm_file_free(&f);
+    unlink(path);
+    unlink(good);
+    free(b);
+}
+
 /* ---- peer data ---- */
 
 typedef struct fact {
@@ -1422,6 +1570,9 @@ int main(void)
             test_predict(big, wb);
         }
     test_bad_input();
+    for (int big = 0; big < 2; big++)
+        for (int wb = 4; wb <= 8; wb += 4)
+            test_content(big, wb);
     test_block_positions();
     test_real_64bit();
 
