@@ -84,7 +84,55 @@ typedef struct set_build {
     mode_rec *mode;
     point_rec *pt;
     int64_t first_line;
+    /* mode id -> index + 1 into mode[] (0 empty), open addressing over a
+     * power-of-two table at most half full: a mode is found in O(1), so a
+     * file of N modes reads in O(N) (was a scan of every mode per block
+     * and per point: 320 000 one-point modes took 24 s) */
+    int64_t *hslot;
+    int64_t hcap;
 } set_build;
+
+static uint64_t mode_hash(int32_t id)
+{
+    return ((uint64_t)(uint32_t)id * 0x9E3779B97F4A7C15ull) >> 20;
+}
+
+static int64_t mode_find(const set_build *b, int32_t id)
+{
+    if (b->nmode > 0 && b->mode[b->nmode - 1].id == id)
+        return b->nmode - 1; /* the usual case: the mode just opened */
+    for (int64_t h = b->hcap ? (int64_t)(mode_hash(id) & (uint64_t)(b->hcap - 1))
+                             : 0;
+         b->hcap && b->hslot[h]; h = (h + 1) & (b->hcap - 1))
+        if (b->mode[b->hslot[h] - 1].id == id)
+            return b->hslot[h] - 1;
+    return -1;
+}
+
+/* Enter mode[ix] into the table (0, or -1 out of memory). */
+static int mode_index_add(set_build *b, int64_t ix)
+{
+    if (2 * (ix + 1) > b->hcap) {
+        int64_t cap = b->hcap ? 2 * b->hcap : 64;
+        int64_t *t = calloc((size_t)cap, sizeof *t);
+        if (!t)
+            return -1;
+        free(b->hslot);
+        b->hslot = t;
+        b->hcap = cap;
+        for (int64_t i = 0; i < ix; i++) {
+            int64_t h = (int64_t)(mode_hash(b->mode[i].id) & (uint64_t)(cap - 1));
+            while (t[h])
+                h = (h + 1) & (cap - 1);
+            t[h] = i + 1;
+        }
+    }
+    int64_t h = (int64_t)(mode_hash(b->mode[ix].id) & (uint64_t)(b->hcap - 1));
+    while (b->hslot[h])
+        h = (h + 1) & (b->hcap - 1);
+    b->hslot[h] = ix + 1;
+    return 0;
+}
 
 typedef struct dmig_term {
     int32_t gj, cj, gi, ci;
@@ -97,6 +145,8 @@ typedef struct dmig_build {
     int have_header;
     int32_t form, tin;
     int64_t header_line;
+    int64_t b_line;     /* first column card with a B (imaginary) field */
+    char b_text[FIELD_MAX];
     int64_t nterm, capterm;
     dmig_term *term;
 } dmig_build;
@@ -295,19 +345,19 @@ static int current_mode(punch_state *s, set_build *b, mode_rec **m)
         eig = s->eig_re;
         rad = sqrt(fabs(eig));
     }
-    for (int64_t i = 0; i < b->nmode; i++)
-        if (b->mode[i].id == s->mode_id) {
-            if (fabs(b->mode[i].eigenvalue - eig)
-                > EIG_MATCH_RTOL * fmax(fabs(eig), fabs(b->mode[i].eigenvalue)))
-                return gm_err_set(s->e, GMSS_E_FORMAT,
-                                  "%s: line %lld: mode %d has eigenvalue "
-                                  "%.17g here but %.17g at line %lld",
-                                  s->path, (long long)s->eig_line,
-                                  s->mode_id, eig, b->mode[i].eigenvalue,
-                                  (long long)b->mode[i].line);
-            *m = &b->mode[i];
-            return GMSS_OK;
-        }
+    int64_t i = mode_find(b, s->mode_id);
+    if (i >= 0) {
+        if (fabs(b->mode[i].eigenvalue - eig)
+            > EIG_MATCH_RTOL * fmax(fabs(eig), fabs(b->mode[i].eigenvalue)))
+            return gm_err_set(s->e, GMSS_E_FORMAT,
+                              "%s: line %lld: mode %d has eigenvalue "
+                              "%.17g here but %.17g at line %lld",
+                              s->path, (long long)s->eig_line,
+                              s->mode_id, eig, b->mode[i].eigenvalue,
+                              (long long)b->mode[i].line);
+        *m = &b->mode[i];
+        return GMSS_OK;
+    }
     if (b->nmode >= GM_MAX_MODES)
         return gm_err_set(s->e, GMSS_E_LIMIT, "%s: line %lld: more than %d "
                           "modes", s->path, (long long)s->eig_line,
@@ -321,6 +371,8 @@ static int current_mode(punch_state *s, set_build *b, mode_rec **m)
     r->radians = rad;
     r->line = s->eig_line;
     *m = r;
+    if (mode_index_add(b, b->nmode - 1))
+        return nomem(s);
     return GMSS_OK;
 }
 
@@ -702,6 +754,17 @@ static int open_block(punch_state *s, int64_t line)
         s->block_skipped = 0;
         return GMSS_OK;
     }
+    /* an $EIGENVALUE line says the block is modal output; one without a
+     * result-type line after $LABEL has lost that line (its mode would be
+     * dropped with a notice) */
+    if (s->has_eig && s->rtype == RT_NONE)
+        return gm_err_set(s->e, GMSS_E_FORMAT,
+                          "%s: line %lld: data of mode %d (the $EIGENVALUE "
+                          "line at line %lld) in a block without a result "
+                          "type line ($EIGENVECTOR, $DISPLACEMENTS, $ELEMENT "
+                          "FORCES, ... after $LABEL): a header line missing",
+                          s->path, (long long)line, s->mode_id,
+                          (long long)s->eig_line);
     /* the types read for result sets only are skipped as before */
     int other = s->rtype == RT_NONE || s->rtype == RT_OTHER
                 || s->rtype == RT_VELO || s->rtype == RT_ACCE
@@ -780,6 +843,24 @@ static int add_values(punch_state *s, const char *l, size_t n, int64_t line)
                               "%s: line %lld: record of id %d has more than "
                               "%d values", s->path, (long long)line,
                               s->rec_id, GM_PUNCH_MAX_RECORD);
+        /* NASTRAN punches every result value as a real (E13.6 / E18.6):
+         * a bare integer here is the sequence number of columns 73-80
+         * that slid into the value columns because a value (or some
+         * characters) went missing from the line */
+        size_t dg = f[0] == '+' || f[0] == '-';
+        while (dg < fl && isdigit((unsigned char)f[dg]))
+            dg++;
+        if (dg == fl && fl > 0 && isdigit((unsigned char)f[fl - 1])) {
+            char cell[24];
+            snprintf(cell, sizeof cell, "%.*s", (int)fl, f);
+            return gm_err_set(s->e, GMSS_E_FORMAT,
+                              "%s: line %lld, columns %zu-%zu: '%s' is an "
+                              "integer where a real value is punched (the "
+                              "sequence number of columns 73-80 moved into "
+                              "the values? a value missing from the line, "
+                              "which has %zu columns)", s->path,
+                              (long long)line, a + 1, a + w, cell, n);
+        }
         double v;
         int rc = parse_nastran_real(f, fl, &v);
         if (rc && s->block_static && rtype_static_kind(s->rtype) && fl == 3
@@ -894,6 +975,19 @@ static int eigen_line(punch_state *s, const char *l, size_t n, int64_t line)
                 k++;
             ok = parse_int(ms, k, &mode) == 0 && mode >= 0
                  && mode <= INT32_MAX;
+            /* "MODE = 12xyz", "MODE = 1.5": not a mode number (was 12, 1) */
+            size_t j = k;
+            while (ok && j < ml && ms[j] == ' ')
+                j++;
+            if (ok && j < ml) {
+                char shown[24];
+                snprintf(shown, sizeof shown, "%.*s",
+                         (int)(ml < 20 ? ml : 20), ms);
+                return gm_err_set(s->e, GMSS_E_FORMAT,
+                                  "%s: line %lld: mode number '%s' is not "
+                                  "an integer (text after its digits)",
+                                  s->path, (long long)line, shown);
+            }
         } else {
             ok = 0;
         }
@@ -1104,6 +1198,21 @@ static int dof_check(punch_state *s, int64_t g, int64_t c, int64_t line,
     return GMSS_OK;
 }
 
+/* A real matrix (TIN 1, 2) has no imaginary parts: text in a B field is
+ * a value cut across the A and B fields ("1.556+2" read as 1.55, "6+2"
+ * beside it) or a complex matrix with a wrong TIN. */
+static int dmig_b_check(punch_state *s, const dmig_build *d)
+{
+    if (!d->b_line || !d->have_header || d->tin > 2)
+        return GMSS_OK;
+    return gm_err_set(s->e, GMSS_E_FORMAT,
+                      "%s: line %lld: DMIG %s: '%s' in the B (imaginary "
+                      "part) field of a real matrix (TIN %d, header at line "
+                      "%lld): a value cut across two fields?", s->path,
+                      (long long)d->b_line, d->name, d->b_text, d->tin,
+                      (long long)d->header_line);
+}
+
 static int flush_card(punch_state *s)
 {
     if (!s->in_card)
@@ -1142,7 +1251,7 @@ static int flush_card(punch_state *s)
         d->form = (int32_t)ifo;
         d->tin = (int32_t)tin;
         d->header_line = s->card_line;
-        return GMSS_OK;
+        return dmig_b_check(s, d); /* column cards before their header */
     }
     if ((st = field_int(s, 2, &cj, "CJ")))
         return st;
@@ -1159,6 +1268,13 @@ static int flush_card(punch_state *s)
             || (st = field_int(s, k + 1, &ci, "row component")))
             return st;
         if ((st = dof_check(s, gi, ci, s->card_line, "row")))
+            return st;
+        const char *bf = k + 3 < s->nfield ? s->field[k + 3] : "";
+        if (bf[0] && !d->b_line) {
+            d->b_line = s->card_line;
+            snprintf(d->b_text, sizeof d->b_text, "%s", bf);
+        }
+        if ((st = dmig_b_check(s, d)))
             return st;
         int rc = parse_nastran_real(a, strlen(a), &v);
         if (rc)
@@ -1411,8 +1527,42 @@ static int assemble_elem(punch_state *s, elem_build *eb)
         key[i].idx = i;
     }
     qsort(key, (size_t)ni, sizeof *key, cmp_item);
+    /* every record of one position in an element (sub 0, 1, ...) has as
+     * many values as the first such record: a shorter one lost a -CONT-
+     * line (or values), which used to be filled with NaN */
+    int32_t maxsub = 0;
+    for (int64_t i = 0; i < eb->nrec; i++)
+        if (eb->rec[i].sub > maxsub)
+            maxsub = eb->rec[i].sub;
+    int64_t *first = gm_calloc_array((size_t)maxsub + 1, sizeof *first);
+    if (!first) {
+        st = nomem(s);
+        goto done;
+    }
+    for (int32_t q = 0; q <= maxsub; q++)
+        first[q] = -1;
+    for (int64_t i = 0; i < eb->nrec; i++) {
+        const elem_rec *x = &eb->rec[i];
+        int64_t j = first[x->sub];
+        if (j < 0)
+            first[x->sub] = j = i;
+        if (eb->rec[j].n != x->n) {
+            free(first);
+            st = gm_err_set(s->e, GMSS_E_FORMAT,
+                            "%s: line %lld: element %d (type %s) mode %d has "
+                            "%d values, element %d mode %d at line %lld has "
+                            "%d (a -CONT- line or values missing?)", s->path,
+                            (long long)x->line, x->eid, eb->name, x->mode_id,
+                            x->n, eb->rec[j].eid, eb->rec[j].mode_id,
+                            (long long)eb->rec[j].line, eb->rec[j].n);
+            goto done;
+        }
+    }
+    free(first);
+    /* positions whose records are shorter than the longest (a layout that
+     * punches fewer values there) keep NAN in the components they lack */
     for (size_t q = 0; q < eb->nrec * (size_t)ncomp; q++)
-        r->value[q] = NAN; /* short records keep NAN in their last values */
+        r->value[q] = NAN;
     for (int64_t i = 0; i < eb->nrec; i++) {
         const elem_rec *x = &eb->rec[i];
         int32_t k = mode_index(m, x->mode_id);
@@ -1641,6 +1791,7 @@ static void state_free(punch_state *s)
     for (int64_t i = 0; i < s->nset; i++) {
         free(s->set[i].mode);
         free(s->set[i].pt);
+        free(s->set[i].hslot);
     }
     free(s->set);
     for (int64_t i = 0; i < s->nel; i++) {
@@ -1677,6 +1828,15 @@ static int read_lines(punch_state *s, const gm_map *m)
         if (b > l && b[-1] == '\r')
             b--;
         size_t n = (size_t)(b - l);
+        const char *cr = memchr(l, '\r', n);
+        if (cr) {
+            st = gm_err_set(s->e, GMSS_E_FORMAT,
+                            "%s: line %lld, column %lld: a carriage return "
+                            "inside a line (CR-only line ends?); gmss reads "
+                            "LF or CR LF line ends", s->path,
+                            (long long)line, (long long)(cr - l + 1));
+            break;
+        }
         size_t k = 0;
         while (k < n && (l[k] == ' ' || l[k] == '\t'))
             k++;

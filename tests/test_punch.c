@@ -501,6 +501,155 @@ static void test_bad(void)
           nfail);
 }
 
+/* ---- content checks: mutations of the fixture's text ---------------------
+ * Each case damages the fixture the way a cut, edited or mis-copied file
+ * is damaged; every one used to read "successfully" (issues 19 and 21). */
+
+static char *slurp_text(size_t *n)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    static char buf[1 << 16];
+    *n = fread(buf, 1, sizeof buf - 1, fp);
+    fclose(fp);
+    buf[*n] = '\0';
+    char *c = malloc(*n + 64);
+    if (c)
+        memcpy(c, buf, *n + 1);
+    return c;
+}
+
+/* Replace len bytes at at by the string rep (the text grows or shrinks). */
+static void splice(char *t, size_t at, size_t len, const char *rep)
+{
+    size_t n = strlen(t), r = strlen(rep);
+    memmove(t + at + r, t + at + len, n - at - len + 1);
+    memcpy(t + at, rep, r);
+}
+
+/* Offset of the start of the line holding the occ-th (0-based) match of
+ * key, or -1. */
+static long line_of(const char *t, const char *key, int occ)
+{
+    const char *p = t;
+    for (int i = 0; p && i <= occ; i++) {
+        p = strstr(p, key);
+        if (p && i < occ)
+            p++;
+    }
+    if (!p)
+        return -1;
+    while (p > t && p[-1] != '\n')
+        p--;
+    return p - t;
+}
+
+static void test_mutations(void)
+{
+    fill();
+    fx_punch_set set = { 1, "MUTATED", 3, mode1, eig1, 3, pid1, ptype1,
+                         shape1, 34, "BAR", 2, eid1, 8, force1 };
+    const int kgj[2] = { 10, 20 }, kcj[2] = { 1, 3 };
+    const int kgi[2] = { 10, 10 }, kci[2] = { 1, 1 };
+    const double ka[2] = { 155.6, -1.25 };
+    fx_dmig dm = { "KSYM", 6, 2, FX_DMIG_SMALL, 2, kgj, kcj, kgi, kci, ka };
+    CHECK(fx_punch_write(path, &set, 1, &dm, 1) == 0, "fixture written");
+    size_t n = 0;
+    char *good = slurp_text(&n);
+    if (!good)
+        return;
+    enum { M_DMIG_CUT, M_CR, M_MODE_XYZ, M_MODE_REAL, M_VALUE_GONE,
+           M_NO_EIGVEC, M_CONT_GONE, M_COUNT };
+    static const struct {
+        const char *what, *want1, *want2;
+    } c[M_COUNT] = {
+        { "DMIG value 155.6 cut across the A and B fields (1.55 | 6+2)",
+          "6+2", "cut across" },
+        { "CR-only line ends", "line 1, column", "carriage return" },
+        { "MODE = 12xyz", "'12xyz'", "not an integer" },
+        { "MODE = 1.5", "'1.5'", "not an integer" },
+        { "a value deleted: the sequence number slides into the values",
+          "is an integer", "sequence number" },
+        { "the $EIGENVECTOR line of the second block (mode 1) deleted", "mode 1",
+          "result type" },
+        { "a -CONT- line of an element-force record deleted",
+          "values missing", "has 5 values" },
+    };
+    gm_file f;
+    gm_err e;
+    for (int k = 0; k < M_COUNT; k++) {
+        char *t = malloc(n + 64);
+        memcpy(t, good, n + 1);
+        long at = -1;
+        switch (k) {
+        case M_DMIG_CUT: {
+            char *v = strstr(t, "   155.6");
+            at = v ? v - t : -1;
+            if (v)
+                splice(t, (size_t)at, 8, "    1.556+2");
+            break;
+        }
+        case M_CR:
+            for (char *q = t; *q; q++)
+                if (*q == '\n')
+                    *q = '\r';
+            at = 0;
+            break;
+        case M_MODE_XYZ:
+        case M_MODE_REAL: {
+            char *v = strstr(t, "MODE =     1");
+            at = v ? v - t : -1;
+            if (v)
+                splice(t, (size_t)at + 7, 5,
+                       k == M_MODE_XYZ ? "12xyz" : "  1.5");
+            break;
+        }
+        case M_VALUE_GONE:
+            at = line_of(t, "-CONT-", 0);
+            if (at >= 0)
+                splice(t, (size_t)at + 18, 18, "");
+            break;
+        case M_NO_EIGVEC: {
+            at = line_of(t, "$EIGENVECTOR", 1);
+            char *nl = at >= 0 ? strchr(t + at, '\n') : NULL;
+            if (nl)
+                splice(t, (size_t)at, (size_t)(nl + 1 - (t + at)), "");
+            break;
+        }
+        case M_CONT_GONE: {
+            long ef = line_of(t, "$ELEMENT FORCES", 1);
+            char *cont = ef >= 0 ? strstr(t + ef, "\n-CONT-") : NULL;
+            at = cont ? cont + 1 - t : -1;
+            char *nl = cont ? strchr(cont + 1, '\n') : NULL;
+            if (nl)
+                splice(t, (size_t)at, (size_t)(nl + 1 - (t + at)), "");
+            break;
+        }
+        }
+        CHECK(at >= 0, "%s: mutation applied", c[k].what);
+        FILE *fp = fopen(path, "wb");
+        fputs(t, fp);
+        fclose(fp);
+        gm_err_clear(&e);
+        int st = gm_punch_read(path, NULL, &f, &e);
+        CHECK(st == GMSS_E_FORMAT && strstr(e.msg, path)
+                  && strstr(e.msg, c[k].want1) && strstr(e.msg, c[k].want2),
+              "%s: status %d: %s", c[k].what, st, st ? e.msg : "(read)");
+        gm_file_free(&f);
+        free(t);
+    }
+    /* the unmutated text reads */
+    FILE *fp = fopen(path, "wb");
+    fputs(good, fp);
+    fclose(fp);
+    int st = gm_punch_read(path, NULL, &f, &e);
+    CHECK(st == 0 && f.nset == 1 && f.nmatrix == 1,
+          "unmutated fixture reads (%s)", st ? e.msg : "ok");
+    gm_file_free(&f);
+    free(good);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "/tmp/gmss_pch_XXXXXX");
@@ -512,6 +661,7 @@ int main(void)
     test_hand();
     test_fsi();
     test_bad();
+    test_mutations();
     unlink(path);
     rmdir(dir);
     return check_done();
