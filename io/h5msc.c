@@ -659,8 +659,8 @@ static int read_eigenvalues(rd *r, const dom *dm, int64_t ndom, eig **out,
         x->mass = c[5].present ? tab_d(&t, i, &c[5], 0) : NAN;
         x->stiff = c[6].present ? tab_d(&t, i, &c[6], 0) : NAN;
         if (!isfinite(x->eigen) || !isfinite(x->omega) || !isfinite(x->freq)
-            || (c[5].present && !isfinite(x->mass))
-            || (c[6].present && !isfinite(x->stiff)))
+            || (c[5].present && isinf(x->mass)) /* NaN: unknown */
+            || (c[6].present && isinf(x->stiff)))
             st = rd_fail(r, GMSS_E_NUMERIC, DS_EIGENVALUE,
                          "row %lld (mode %lld): non-finite value (EIGEN %g "
                          "OMEGA %g FREQ %g MASS %g STIFF %g)", (long long)i,

@@ -1115,8 +1115,9 @@ static int write_modesets(const char *path, const gm_modeset *sets,
             slot_d(p + 16, md->eigenvalue);
             slot_d(p + 24, md->radians);
             slot_d(p + 32, md->cycles);
-            slot_d(p + 40, isfinite(md->genmass) ? md->genmass : 0.0);
-            slot_d(p + 48, isfinite(md->genstiff) ? md->genstiff : 0.0);
+            /* unknown (a punch source has none): NaN, never 0.0 */
+            slot_d(p + 40, isfinite(md->genmass) ? md->genmass : NAN);
+            slot_d(p + 48, isfinite(md->genstiff) ? md->genstiff : NAN);
             slot_i(p + 72, at + 1);
             size_t k6 = (size_t)k * (size_t)m->npoint * 6;
             if (gm_modeset_has_shapes(m) && m->npoint > 0)

@@ -112,7 +112,8 @@ int h5msc_write_results(const char *path, const gm_results *r,
                         const gm_h5_write_opts *o, gm_err *e);
 
 /* Write nset mode sets and ngrid grids (may be 0) to path: what
- * io/h5msc.c reads back.  Genmass / genstiff NAN are written as 0.
+ * io/h5msc.c reads back.  Genmass / genstiff NAN (unknown) are written as
+ * NaN, which io/h5msc.c reads back as unknown.
  * Errors: as h5msc_write_results; GMSS_E_ARG also for element results
  * whose nmode differs from their set's. */
 int h5msc_write_modesets(const char *path, const gm_modeset *sets,

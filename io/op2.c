@@ -1217,6 +1217,10 @@ static int op2_h_lama(op2 *r, op2_table *t)
                                &m->genmass, &m->genstiff };
             for (int c = 0; c < 5 && !rc; c++) {
                 *dst[c] = op2_flt(r, q + (2 + c) * r->wb);
+                /* NaN generalized mass / stiffness: unknown (what gmss's
+                 * writer puts there for a source without them) */
+                if (c >= 3 && isnan(*dst[c]))
+                    continue;
                 rc = op2_check_finite(r, *dst[c], off + (2 + c) * r->wb,
                                       "LAMA entry (mode, word)", m->id, 3 + c,
                                       c + 3);

@@ -1122,8 +1122,11 @@ static int ow_lama(ow *w, const gm_modeset *sets, int32_t nset)
             ow_f(w, md->eigenvalue);
             ow_f(w, md->radians);
             ow_f(w, md->cycles);
-            ow_f(w, isfinite(md->genmass) ? md->genmass : 0.0);
-            ow_f(w, isfinite(md->genstiff) ? md->genstiff : 0.0);
+            /* an unknown generalized mass (a punch source has none) is
+             * written as NaN, never as 0.0: gmss reads it back as
+             * unknown (doc/formats-writers.md) */
+            ow_f(w, isfinite(md->genmass) ? md->genmass : NAN);
+            ow_f(w, isfinite(md->genstiff) ? md->genstiff : NAN);
         }
     }
     ow_table_end(w, k);

@@ -192,8 +192,9 @@ int op2_write_results(const char *path, const gm_results *r,
 
 /* Write nset mode sets (one subcase each) and ngrid grids (may be 0) to
  * path, as LAMA + OUGV1 eigenvectors + element tables per mode.  A set
- * without shapes (shape NULL) gets LAMA only.  Genmass / genstiff NAN are
- * written as 0 (LAMA has no "absent").
+ * without shapes (shape NULL) gets LAMA only.  Genmass / genstiff NAN
+ * (unknown: a punch source has none) are written as NaN, which io/op2.c
+ * reads back as unknown (NASTRAN itself never writes NaN there).
  * Errors: as op2_write_results; GMSS_E_ARG also for an element result whose
  * nmode differs from its set's. */
 int op2_write_modesets(const char *path, const gm_modeset *sets, int32_t nset,

@@ -32,6 +32,7 @@
 #include "fixture_h5msc.h"
 #include "fixture_punch.h"
 #include "h5msc.h"
+#include "h5msc_write.h"
 #include "op2.h"
 #include "op2_write.h"
 #include "punch.h"
@@ -1151,6 +1152,32 @@ static void test_convert_punch(void)
                            != force[(k * 2 + i) * 8 + c];
     }
     CHECK(bad == 0, "punch -> OP2: CBAR forces per mode exact");
+    /* the punch has no generalized masses: unknown (NaN) in, unknown out
+     * (the writer used to put 0.0 in LAMA, read back as a zero mass) */
+    int unknown = rc == GMSS_OK;
+    for (int k = 0; unknown && k < out.set[0].nmode; k++)
+        unknown = isnan(in.set[0].mode[k].genmass)
+                  && isnan(out.set[0].mode[k].genmass)
+                  && isnan(out.set[0].mode[k].genstiff);
+    CHECK(unknown, "punch -> OP2: unknown generalized mass stays unknown "
+          "(mode 1: %g)", rc ? 0.0 : out.set[0].mode[0].genmass);
+    /* and through the MSC HDF5 writer */
+    char h5[512];
+    path_in(h5, sizeof h5, "fx_from_pch.h5");
+    gm_file hf;
+    int rh = h5msc_write_modesets(h5, in.set, in.nset, NULL, 0, NULL, &e);
+    if (rh == GMSS_OK)
+        rh = gm_h5msc_read(h5, NULL, &hf, &e);
+    else
+        gm_file_init(&hf);
+    unknown = rh == GMSS_OK && hf.nset == 1;
+    for (int k = 0; unknown && k < hf.set[0].nmode; k++)
+        unknown = isnan(hf.set[0].mode[k].genmass)
+                  && isnan(hf.set[0].mode[k].genstiff);
+    CHECK(unknown, "punch -> HDF5: unknown generalized mass stays unknown "
+          "(%s)", rh ? e.msg : "read");
+    gm_file_free(&hf);
+    unlink(h5);
     gm_file_free(&in);
     gm_file_free(&out);
 }
