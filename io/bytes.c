@@ -8,7 +8,19 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+static int map_open(gm_map *m, const char *path, int map, gm_err *e);
+
 int gm_map_open(gm_map *m, const char *path, gm_err *e)
+{
+    return map_open(m, path, 1, e);
+}
+
+int gm_map_open_pread(gm_map *m, const char *path, gm_err *e)
+{
+    return map_open(m, path, 0, e);
+}
+
+static int map_open(gm_map *m, const char *path, int map, gm_err *e)
 {
     memset(m, 0, sizeof *m);
     m->fd = -1;
@@ -36,6 +48,10 @@ int gm_map_open(gm_map *m, const char *path, gm_err *e)
     m->size = (int64_t)st.st_size;
     if (m->size == 0) {
         close(fd);
+        return GMSS_OK;
+    }
+    if (!map) {
+        m->fd = fd;
         return GMSS_OK;
     }
     void *p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE, fd, 0);

@@ -22,6 +22,10 @@ typedef struct gm_map {
 /* Map path read-only.  Errors (GMSS_E_IO) name the path: missing file,
  * a directory, unreadable.  An empty file maps with p == NULL, size == 0. */
 int gm_map_open(gm_map *m, const char *path, gm_err *e);
+/* The same, but nothing is mapped (m->p stays NULL): the file is read with
+ * gm_map_pread only, so a file larger than the address space the process
+ * may map (ulimit -v) reads too (the OP2 reader, issue 21). */
+int gm_map_open_pread(gm_map *m, const char *path, gm_err *e);
 void gm_map_close(gm_map *m);
 
 /* Hint the kernel that m will be read sequentially (best effort). */

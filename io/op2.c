@@ -48,8 +48,7 @@ enum { OP2_AN_MODES = 2, OP2_AN_CMODES = 9 };
 
 typedef struct op2 {
     const char *path;
-    const unsigned char *p;
-    const gm_map *map;      /* for gm_map_pread */
+    const gm_map *map;      /* the open file (not mapped): gm_map_pread */
     int64_t size;
     /* Framing and bulk values are read through this window, filled with
      * pread, never through the map (gm_map_pread says why): wbuf holds file
@@ -60,6 +59,12 @@ typedef struct op2 {
      * a piece) go here, so the window still holds the piece's values */
     unsigned char side[64];
     int64_t sstart, slen;
+    /* entries, headers, names and matrix strings of the tables other than
+     * the eigenvector values: bytes [bstart, bstart + blen) of the file,
+     * filled OP2_BULK_BYTES at a time (allocated on first use; a copy of
+     * the state, a stream or a thread's job, starts without one) */
+    unsigned char *bbuf;
+    int64_t bstart, blen;
     int big;                /* 1 big-endian */
     int wb;                 /* word bytes, 4 or 8 */
     gm_file *f;
@@ -144,6 +149,39 @@ static void op2_win_free(op2 *r)
     free(r->wbuf);
     r->wbuf = NULL;
     r->wlen = 0;
+    free(r->bbuf);
+    r->bbuf = NULL;
+    r->blen = 0;
+}
+
+#define OP2_BULK_BYTES ((int64_t)64 << 10)
+
+/* n (<= OP2_BULK_BYTES) bytes at off, inside the file, from the bulk
+ * window; NULL with r->e set when the read fails.  Valid until the next
+ * call. */
+static const unsigned char *op2_bulk(op2 *r, int64_t off, int64_t n)
+{
+    if (r->bbuf && off >= r->bstart && off + n <= r->bstart + r->blen)
+        return r->bbuf + (off - r->bstart);
+    if (!r->bbuf && !(r->bbuf = malloc((size_t)OP2_BULK_BYTES))) {
+        gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+        return NULL;
+    }
+    int64_t len = OP2_BULK_BYTES;
+    if (len > r->size - off)
+        len = r->size - off;
+    r->blen = 0;
+    if (n > len) {
+        gm_err_set(r->e, GMSS_E_INTERNAL, "%s: byte %lld: a %lld-byte read "
+                   "past the end or beyond the window", r->path,
+                   (long long)off, (long long)n);
+        return NULL;
+    }
+    if (gm_map_pread(r->map, off, len, r->bbuf, r->e))
+        return NULL;
+    r->bstart = off;
+    r->blen = len;
+    return r->bbuf;
 }
 
 /* n (<= wcap) bytes at off, inside the file (the caller has checked), from
@@ -432,8 +470,8 @@ static int op2_rd_next_piece(op2_rd *d, int64_t *q, int64_t *len)
     return GMSS_OK;
 }
 
-/* n contiguous bytes of the record: a pointer into the map when they lie in
- * one piece, else gathered into scratch (>= n bytes).  *off: file offset of
+/* n contiguous bytes of the record: a pointer into the bulk window when
+ * they lie in one piece, else gathered into scratch (>= n bytes).  *off: file offset of
  * the first byte.  NULL on error (e set). */
 static const unsigned char *op2_rd_take(op2_rd *d, int64_t n,
                                         unsigned char *scratch, int64_t *off)
@@ -448,8 +486,10 @@ static const unsigned char *op2_rd_take(op2_rd *d, int64_t n,
         if (op2_rd_piece(d))
             return NULL;
     *off = d->q;
-    if (n <= d->qleft) {
-        const unsigned char *p = d->r->p + d->q;
+    if (n <= d->qleft && n <= OP2_BULK_BYTES) {
+        const unsigned char *p = op2_bulk(d->r, d->q, n);
+        if (!p)
+            return NULL;
         d->q += n;
         d->qleft -= n;
         d->left -= n;
@@ -461,7 +501,12 @@ static const unsigned char *op2_rd_take(op2_rd *d, int64_t n,
             if (op2_rd_piece(d))
                 return NULL;
         int64_t c = n - got < d->qleft ? n - got : d->qleft;
-        memcpy(scratch + got, d->r->p + d->q, (size_t)c);
+        if (c > OP2_BULK_BYTES)
+            c = OP2_BULK_BYTES;
+        const unsigned char *p = op2_bulk(d->r, d->q, c);
+        if (!p)
+            return NULL;
+        memcpy(scratch + got, p, (size_t)c);
         got += c;
         d->q += c;
         d->qleft -= c;
@@ -495,6 +540,8 @@ static int op2_stream_init(op2_stream *s, op2 *r, const op2_rec *rec,
     memset(s, 0, sizeof *s);
     s->rr = *r;
     s->rr.wbuf = NULL;
+    s->rr.bbuf = NULL;
+    s->rr.blen = 0;
     /* a window no larger than the record: each fresh page of it costs a
      * fault, which on a small file's records (a 143 KB mode) is most of a
      * 1 MB window's cost */
@@ -718,12 +765,19 @@ static void op2_name(const op2 *r, const unsigned char *b, int64_t n,
 
 /* The 128-character text at 0-based word w0 of a results header record at
  * data offset h (title 50, subtitle 82, label 114). */
-static void op2_text(const op2 *r, int64_t h, int w0, char *out,
+static void op2_text(op2 *r, int64_t h, int w0, char *out,
                      size_t outlen)
 {
     char t[129];
-    const unsigned char *b = r->p + h + (int64_t)w0 * r->wb;
     int m = 0;
+    gm_err keep = *r->e;
+    const unsigned char *b = op2_bulk(r, h + (int64_t)w0 * r->wb,
+                                      32 * (int64_t)r->wb);
+    if (!b) { /* the header was read whole before: cannot happen */
+        *r->e = keep;
+        out[0] = '\0';
+        return;
+    }
     for (int i = 0; i < 128; i++) {
         /* 64-bit files carry 4 characters in each 8-byte word */
         unsigned char c = r->wb == 4 ? b[i] : b[(i / 4) * 8 + i % 4];
@@ -738,7 +792,7 @@ static void op2_text(const op2 *r, int64_t h, int w0, char *out,
     snprintf(out, outlen, "%s", t + s);
 }
 
-static void op2_title(const op2 *r, int64_t h, char *out, size_t outlen)
+static void op2_title(op2 *r, int64_t h, char *out, size_t outlen)
 {
     op2_text(r, h, OP2_TITLE_WORD, out, outlen);
 }
@@ -838,8 +892,10 @@ static int op2_read_pairs(op2 *r, op2_table *t, op2_pairs *ps)
             ps->cap = nc;
         }
         op2_pair *p = &ps->v[ps->n++];
-        const unsigned char *b = r->p + h;
         int wb = r->wb;
+        const unsigned char *b = op2_bulk(r, h, 11 * (int64_t)wb);
+        if (!b)
+            return r->e->status;
         p->approach = op2_int(r, b);
         p->tcode = op2_int(r, b + wb);
         p->w3 = op2_int(r, b + 2 * wb);
@@ -866,7 +922,7 @@ static int op2_read_pairs(op2 *r, op2_table *t, op2_pairs *ps)
         int64_t h = -1;
         int64_t w5 = 0, sub = 0;
         if (hrec.nbytes >= 5 * r->wb && !op2_rec_flat(r, &hrec, &h)) {
-            const unsigned char *b = op2_at(r, h, 5 * r->wb);
+            const unsigned char *b = op2_bulk(r, h, 5 * r->wb);
             if (b) {
                 sub = op2_int(r, b + 3 * r->wb);
                 w5 = op2_int(r, b + 4 * r->wb);
@@ -1695,6 +1751,8 @@ static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
         op2_evjob *j = &job[t];
         memset(j, 0, sizeof *j);
         j->r = *r;
+        j->r.bbuf = NULL; /* its own windows (the stream's) only */
+        j->r.blen = 0;
         j->r.wbuf = NULL; /* the job's streams have windows of their own */
         j->r.wlen = 0;
         gm_err_clear(&j->err);
@@ -2713,12 +2771,19 @@ static int op2_h_matrix(op2 *r, op2_table *t)
                                 "matrix %s column %lld: string of %lld bytes",
                                 t->name, (long long)cols, (long long)len);
             int64_t nv = (len - r->wb) / (vb * (complex_ ? 2 : 1));
-            int64_t row = op2_int(r, r->p + q);
-            if (row < 1 || row + nv - 1 > nrow)
+            const unsigned char *rb = op2_bulk(r, q, r->wb);
+            if (!rb)
+                return r->e->status;
+            int64_t row = op2_int(r, rb);
+            /* rows row .. row + nv - 1 within 1..nrow, in arithmetic that
+             * cannot overflow (row and nrow are 64-bit words of the file) */
+            if (row < 1 || row > nrow || nv > nrow - row + 1)
                 return op2_fail(r, GMSS_E_FORMAT, q,
                                 "matrix %s column %lld: rows %lld..%lld "
                                 "outside 1..%lld", t->name, (long long)cols,
-                                (long long)row, (long long)(row + nv - 1),
+                                (long long)row,
+                                (long long)(row <= INT64_MAX - nv
+                                                ? row + nv - 1 : INT64_MAX),
                                 (long long)nrow);
             nnz += nv;
         }
@@ -2772,13 +2837,18 @@ static int op2_h_matrix(op2 *r, op2_table *t)
             if ((rc = op2_rd_next_piece(&d, &q, &len)))
                 return rc;
             int64_t nv = (len - r->wb) / vb;
-            int64_t row = op2_int(r, r->p + q);
+            const unsigned char *rb = op2_bulk(r, q, r->wb);
+            if (!rb)
+                return r->e->status;
+            int64_t row = op2_int(r, rb);
             if (row <= last)
                 return op2_fail(r, GMSS_E_FORMAT, q,
                                 "matrix %s column %lld: strings out of row "
                                 "order", t->name, (long long)(j + 1));
             for (int64_t i = 0; i < nv; i++) {
-                const unsigned char *v = r->p + q + r->wb + i * vb;
+                const unsigned char *v = op2_bulk(r, q + r->wb + i * vb, vb);
+                if (!v)
+                    return r->e->status;
                 double x = vb == 8 ? gm_get_f64(v, r->big)
                                    : (double)gm_get_f32(v, r->big);
                 if (!isfinite(x))
@@ -2835,7 +2905,10 @@ static int op2_open_table(op2 *r, int64_t pos, op2_table *t)
     if (len < 8)
         return op2_fail(r, GMSS_E_FORMAT, d, "table name of %lld bytes",
                         (long long)len);
-    op2_name(r, r->p + d, len, t->name, sizeof t->name);
+    const unsigned char *nb = op2_bulk(r, d, len < 16 ? len : 16);
+    if (!nb)
+        return r->e->status;
+    op2_name(r, nb, len < 16 ? len : 16, t->name, sizeof t->name);
     snprintf(r->table, sizeof r->table, "%s", t->name);
     r->table_off = pos;
     if ((rc = op2_marker(r, next, &v, &next)))
@@ -2860,8 +2933,11 @@ static int op2_open_table(op2 *r, int64_t pos, op2_table *t)
     int64_t h;
     if ((rc = op2_rec_flat(r, &tr, &h)))
         return rc;
+    const unsigned char *tb = op2_bulk(r, h, 7 * (int64_t)r->wb);
+    if (!tb)
+        return r->e->status;
     for (int i = 0; i < 7; i++)
-        t->trailer[i] = op2_int(r, r->p + h + i * r->wb);
+        t->trailer[i] = op2_int(r, tb + i * r->wb);
     return GMSS_OK;
 }
 
@@ -2971,8 +3047,11 @@ static int op2_header(op2 *r, int64_t *pos)
         return rc;
     if ((rc = op2_block(r, next, &d, &len, &next)))  /* tape id */
         return rc;
-    if (len < 8 || (memcmp(r->p + d, "NASTRAN ", 8) != 0
-                    && memcmp(r->p + d, "NAST    ", 8) != 0))
+    const unsigned char *hb = len >= 8 ? op2_bulk(r, d, 8) : NULL;
+    if (len >= 8 && !hb)
+        return r->e->status;
+    if (len < 8 || (memcmp(hb, "NASTRAN ", 8) != 0
+                    && memcmp(hb, "NAST    ", 8) != 0))
         rc = op2_notice_once(r, "OP2 header: unusual tape id record");
     if (rc)
         return rc;
@@ -2981,7 +3060,9 @@ static int op2_header(op2 *r, int64_t *pos)
     if ((rc = op2_block(r, next, &d, &len, &next)))  /* label */
         return rc;
     char label[20];
-    op2_name(r, r->p + d, len, label, sizeof label);
+    if (!(hb = op2_bulk(r, d, len < 16 ? len : 16)))
+        return r->e->status;
+    op2_name(r, hb, len < 16 ? len : 16, label, sizeof label);
     if (strncmp(label, "NX", 2) == 0)
         snprintf(r->f->variant, sizeof r->f->variant, "NX");
     if ((rc = op2_marker(r, next, &v, &next)))
@@ -2990,7 +3071,9 @@ static int op2_header(op2 *r, int64_t *pos)
         /* MSC 2014 and later: a version record ("20141   0   ...") */
         if ((rc = op2_block(r, next, &d, &len, &next)))
             return rc;
-        const unsigned char *q = r->p + d;
+        const unsigned char *q = len >= 5 ? op2_bulk(r, d, 5) : NULL;
+        if (len >= 5 && !q)
+            return r->e->status;
         if (len >= 5 && isdigit(q[0]) && isdigit(q[1]) && isdigit(q[2])
             && isdigit(q[3]) && isdigit(q[4]))
         {
@@ -3261,11 +3344,12 @@ static int op2_read_file(const char *path, const gm_read_opts *opts,
     snprintf(out->path, sizeof out->path, "%s", path);
     snprintf(out->format, sizeof out->format, "op2");
 
+    /* read with pread through windows, never mapped: a 60 GB file under
+     * ulimit -v 16G reads (issue 21) */
     gm_map map;
-    int rc = gm_map_open(&map, path, e);
+    int rc = gm_map_open_pread(&map, path, e);
     if (rc)
         return rc;
-    r.p = map.p;
     r.map = &map;
     r.size = map.size;
     if (r.size == 0) {
@@ -3273,13 +3357,17 @@ static int op2_read_file(const char *path, const gm_read_opts *opts,
         return gm_err_set(e, GMSS_E_FORMAT, "%s: empty file (0 bytes), not "
                           "an OP2", path);
     }
-    if (!op2_detect(r.p, r.size, &r.big, &r.wb)) {
+    unsigned char first[4];
+    if ((rc = gm_map_pread(&map, 0, r.size < 4 ? r.size : 4, first, e))) {
+        gm_map_close(&map);
+        return rc;
+    }
+    if (!op2_detect(first, r.size, &r.big, &r.wb)) {
         gm_map_close(&map);
         return gm_err_set(e, GMSS_E_FORMAT, "%s: byte 0: not an OP2 file "
                           "(first record length is not 4 or 8 in either "
                           "byte order)", path);
     }
-    gm_map_sequential(&map);
     rc = op2_win_init(&r, OP2_WIN_SMALL, OP2_WIN_SMALL);
     if (rc) {
         gm_map_close(&map);

@@ -7,7 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "check.h"
@@ -1165,6 +1167,84 @@ static void test_content(int big, int wb)
     free(b);
 }
 
+/* ---- a file larger than the address space the process may map ----
+ * Issue 21: the reader mapped the whole file, so under `ulimit -v 16G` a
+ * 60 GB file failed with "cannot map ... bytes".  Here a child limits its
+ * address space (RLIMIT_AS) to what it uses now plus 24 MB and reads a
+ * 64 MB fixture (eigenvalues and points: nothing large allocated); on the
+ * mapping reader this failed with GMSS_E_IO "cannot map".  Skipped under
+ * AddressSanitizer, whose shadow memory needs terabytes of address space. */
+#if defined(__SANITIZE_ADDRESS__)
+#define TEST_OP2_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TEST_OP2_ASAN 1
+#endif
+#endif
+
+static void test_address_limit(void)
+{
+#ifdef TEST_OP2_ASAN
+    printf("ok %d - read under an address-space limit # SKIP AddressSanitizer "
+           "reserves the address space\n", ++check_n_);
+#else
+    char path[512];
+    tmp_path(path, sizeof path, "aslimit.op2");
+    enum { AS_NP = 1100000 };
+    int32_t *ids = malloc(AS_NP * sizeof *ids);
+    for (int i = 0; i < AS_NP; i++)
+        ids[i] = i + 1;
+    fixture_modes fm = basic();
+    fm.npoint = AS_NP;
+    fm.point_id = ids;
+    fm.shape = NULL;
+    fm.nbar = 0;
+    fm.mat_name = NULL;
+    fm.nmode = 2;
+    gm_err e;
+    int wr = fixture_op2_write(path, 0, 4, &fm, &e);
+    free(ids);
+    struct stat st;
+    long long size = wr == 0 && stat(path, &st) == 0 ? (long long)st.st_size
+                                                     : -1;
+    CHECK(size > 64000000, "70 MB fixture written (%lld bytes)", size);
+    pid_t pid = fork();
+    if (pid == 0) {
+        long pages = 0, rss = 0;
+        FILE *fp = fopen("/proc/self/statm", "r");
+        if (!fp || fscanf(fp, "%ld %ld", &pages, &rss) != 2)
+            _exit(3);
+        fclose(fp);
+        struct rlimit rl;
+        rl.rlim_cur = rl.rlim_max =
+            (rlim_t)pages * (rlim_t)sysconf(_SC_PAGESIZE) + (24u << 20);
+        if (setrlimit(RLIMIT_AS, &rl) != 0)
+            _exit(4);
+        gm_read_opts o;
+        gm_read_opts_default(&o);
+        o.want_shapes = 0;
+        o.want_elements = 0;
+        o.want_matrices = 0;
+        o.threads = 1;
+        gm_file f;
+        gm_err ce;
+        int rc = read_file(path, &o, &f, &ce);
+        if (rc)
+            fprintf(stderr, "# %s\n", ce.msg);
+        int ok = rc == 0 && f.nset == 1 && f.set[0].npoint == AS_NP
+                 && f.set[0].nmode == 2;
+        _exit(ok ? 0 : rc == GMSS_E_IO ? 1 : 2);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0,
+          "a 70 MB file read under an address-space limit of current + 24 MB "
+          "(child exit %d: 1 = I/O error such as 'cannot map', 2 other)",
+          WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    unlink(path);
+#endif
+}
+
 /* ---- peer data ---- */
 
 typedef struct fact {
@@ -1574,6 +1654,7 @@ int main(void)
         for (int wb = 4; wb <= 8; wb += 4)
             test_content(big, wb);
     test_block_positions();
+    test_address_limit();
     test_real_64bit();
 
     const char *shared = check_shared_dir();
