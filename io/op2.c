@@ -984,6 +984,19 @@ static int op2_check_finite(op2 *r, double v, int64_t off, const char *what,
                     isnan(v) ? "NaN" : "infinite");
 }
 
+/* A word of the file that gmss keeps as an int32 (ids, coordinate
+ * systems, point types): 64-bit files hold any 64-bit value there, and a
+ * truncated one would be a different, plausible number. */
+static int op2_to_i32(op2 *r, int64_t v, int64_t off, const char *what,
+                      int32_t *out)
+{
+    if (v < INT32_MIN || v > INT32_MAX)
+        return op2_fail(r, GMSS_E_FORMAT, off, "%s %lld is outside the "
+                        "32-bit range", what, (long long)v);
+    *out = (int32_t)v;
+    return GMSS_OK;
+}
+
 static gm_modeset *op2_set(op2 *r, int64_t subcase, int create)
 {
     gm_modeset *m = gm_file_find_set(r->f, (int32_t)subcase);
@@ -1267,8 +1280,9 @@ static int op2_h_lama(op2 *r, op2_table *t)
                 break;
             }
             gm_mode *m = &l->mode[j];
-            m->id = (int32_t)op2_int(r, q);
-            m->order = (int32_t)op2_int(r, q + r->wb);
+            m->id = (int32_t)op2_int(r, q); /* range checked below */
+            rc = op2_to_i32(r, op2_int(r, q + r->wb), off + r->wb,
+                            "LAMA order", &m->order);
             double *dst[5] = { &m->eigenvalue, &m->radians, &m->cycles,
                                &m->genmass, &m->genstiff };
             for (int c = 0; c < 5 && !rc; c++) {
@@ -1451,7 +1465,10 @@ static int op2_static_grid(op2 *r, op2_table *t, const op2_pair *p)
                             "subcase %lld: point id %lld is not positive and "
                             "ascending", (long long)p->subcase, (long long)id);
         gr->point[i].id = (int32_t)id;
-        gr->point[i].kind = (int32_t)op2_int(r, q + r->wb);
+        int rc = op2_to_i32(r, op2_int(r, q + r->wb), off + r->wb,
+                            "point type", &gr->point[i].kind);
+        if (rc)
+            return rc;
         gr->point[i].cd = -1;
         for (int c = 0; c < 6; c++) {
             double x = op2_flt(r, q + (2 + c) * r->wb);
@@ -1526,11 +1543,11 @@ static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
                         int64_t mode0, int64_t i, int32_t s,
                         const int32_t *ids, double *sk, float *sf)
 {
-    int32_t id = (int32_t)(op2_int(r, q) / 10);
+    int64_t id = op2_int(r, q) / 10; /* all 64 bits compared */
     if (id != ids[i])
         return op2_fail(r, GMSS_E_FORMAT, off, "subcase %lld mode %lld: point "
-                        "%d where mode %lld has point %d", (long long)subcase,
-                        (long long)mode, (int)id, (long long)mode0,
+                        "%lld where mode %lld has point %d", (long long)subcase,
+                        (long long)mode, (long long)id, (long long)mode0,
                         (int)ids[i]);
     const unsigned char *v = q + 2 * r->wb;
     for (int c = 0; c < 6; c++) {
@@ -1539,8 +1556,8 @@ static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
             x *= cos(op2_flt(r, v + (6 + c) * r->wb) * OP2_DEG);
         if (!isfinite(x))
             return op2_fail(r, GMSS_E_NUMERIC, off + (2 + c) * r->wb,
-                            "subcase %lld mode %lld point %d %s is %s",
-                            (long long)subcase, (long long)mode, (int)id,
+                            "subcase %lld mode %lld point %lld %s is %s",
+                            (long long)subcase, (long long)mode, (long long)id,
                             op2_comp_name[c], isnan(x) ? "NaN" : "infinite");
         if (sf) /* the file's float: exact */
             sf[(size_t)s * 6 + (size_t)c] = (float)x;
@@ -1559,8 +1576,11 @@ static int64_t op2_ev_rec_run(const op2 *r, const unsigned char *q,
                               int64_t *prev, int32_t *ids, gm_point *pt)
 {
     if (rec == OP2_REC_OWN) {
-        for (int64_t i = 0; i < cnt; i++, q += ent)
-            ids[i0 + i] = (int32_t)(op2_int(r, q) / 10);
+        for (int64_t i = 0; i < cnt; i++, q += ent) {
+            /* an id beyond int32 (never a first mode's: 0 matches none) */
+            int64_t id = op2_int(r, q) / 10;
+            ids[i0 + i] = id > 0 && id <= INT32_MAX ? (int32_t)id : 0;
+        }
         return cnt;
     }
     int64_t last = *prev, i = 0;
@@ -2356,7 +2376,11 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
             const unsigned char *q = op2_rd_take(&d, ent, scratch, &off);
             if (!q)
                 return r->e->status;
-            int32_t eid = (int32_t)(op2_int(r, q) / 10);
+            int32_t eid = 0;
+            int rc = op2_to_i32(r, op2_int(r, q) / 10, off, "element id",
+                                &eid);
+            if (rc)
+                return rc;
             for (int s = 0; s < L->nsub; s++) {
                 int64_t it = e * L->nsub + s;
                 if (k == 0) {
@@ -2622,8 +2646,10 @@ static int op2_h_geom1(op2 *r, op2_table *t)
             if (!q)
                 return r->e->status;
             gm_grid *g = &r->f->grid[r->f->ngrid];
-            g->id = (int32_t)op2_int(r, q);
-            g->cp = (int32_t)op2_int(r, q + r->wb);
+            if ((rc = op2_to_i32(r, op2_int(r, q), off, "GRID id", &g->id))
+                || (rc = op2_to_i32(r, op2_int(r, q + r->wb), off + r->wb,
+                                    "GRID cp", &g->cp)))
+                return rc;
             for (int c = 0; c < 3; c++) {
                 int64_t at = dp ? 8 + 8 * c : (2 + c) * r->wb;
                 g->x[c] = dp ? gm_get_f64(q + at, r->big) : op2_flt(r, q + at);
@@ -2633,8 +2659,12 @@ static int op2_h_geom1(op2 *r, op2_table *t)
                     return rc;
             }
             int after = dp ? 8 : 5; /* cd ps seid after the coordinates */
-            g->cd = (int32_t)op2_int(r, q + after * r->wb);
-            g->ps = (int32_t)op2_int(r, q + (after + 1) * r->wb);
+            if ((rc = op2_to_i32(r, op2_int(r, q + after * r->wb),
+                                 off + after * r->wb, "GRID cd", &g->cd))
+                || (rc = op2_to_i32(r, op2_int(r, q + (after + 1) * r->wb),
+                                    off + (after + 1) * r->wb, "GRID ps",
+                                    &g->ps)))
+                return rc;
             r->f->ngrid++;
         }
         r->grids_from_geom1 = 1;
@@ -2658,7 +2688,9 @@ static int op2_h_bgpdt(op2 *r, op2_table *t)
         t->nrec++;
         if (rec.k != -3 || r->grids_from_geom1 || nnode <= 0)
             continue;
-        if (rec.nbytes != nnode * nw * r->wb) {
+        /* nnode is the trailer's word: compared by division, as
+         * nnode * nw * wb can overflow (issue 21) */
+        if (rec.nbytes % (nw * r->wb) || rec.nbytes / (nw * r->wb) != nnode) {
             rc = op2_notice_once(r, "skipped BGPDT (%lld bytes for %lld grids: "
                                  "not the %lld-word form)",
                                  (long long)rec.nbytes, (long long)nnode,
@@ -2679,9 +2711,12 @@ static int op2_h_bgpdt(op2 *r, op2_table *t)
                 return r->e->status;
             gm_grid *g = &r->f->grid[r->f->ngrid];
             memset(g, 0, sizeof *g);
-            g->cd = (int32_t)op2_int(r, q);
-            g->id = (int32_t)op2_int(r, q + 2 * r->wb);
-            g->ps = (int32_t)op2_int(r, q + 4 * r->wb);
+            if ((rc = op2_to_i32(r, op2_int(r, q), off, "BGPDT cd", &g->cd))
+                || (rc = op2_to_i32(r, op2_int(r, q + 2 * r->wb),
+                                    off + 2 * r->wb, "BGPDT id", &g->id))
+                || (rc = op2_to_i32(r, op2_int(r, q + 4 * r->wb),
+                                    off + 4 * r->wb, "BGPDT ps", &g->ps)))
+                return rc;
             g->cp = 0; /* BGPDT is in the basic system */
             for (int c = 0; c < 3; c++) {
                 g->x[c] = gm_get_f64(q + 6 * r->wb + 8 * c, r->big);
@@ -2779,12 +2814,10 @@ static int op2_h_matrix(op2 *r, op2_table *t)
              * cannot overflow (row and nrow are 64-bit words of the file) */
             if (row < 1 || row > nrow || nv > nrow - row + 1)
                 return op2_fail(r, GMSS_E_FORMAT, q,
-                                "matrix %s column %lld: rows %lld..%lld "
-                                "outside 1..%lld", t->name, (long long)cols,
-                                (long long)row,
-                                (long long)(row <= INT64_MAX - nv
-                                                ? row + nv - 1 : INT64_MAX),
-                                (long long)nrow);
+                                "matrix %s column %lld: a string of %lld "
+                                "values from row %lld, outside rows 1..%lld",
+                                t->name, (long long)cols, (long long)nv,
+                                (long long)row, (long long)nrow);
             nnz += nv;
         }
     }

@@ -1155,6 +1155,22 @@ static void test_content(int big, int wb)
             gm_file_free(&f);
         }
     }
+    if (wb == 8) {
+        /* 64-bit words: a matrix string's first row near INT64_MAX.  Its
+         * last row, row + nv - 1, overflowed, passed the bound check and
+         * became row indices -2 and -1 (issue 21) */
+        const mutation m = { "matrix string at row 2^63 - 1", MUT_WORD,
+                             "KAAX", -5, 0, INT64_MAX, 0, GMSS_E_FORMAT,
+                             "2 values from row 9223372036854775807",
+                             "outside rows 1..4" };
+        char what[200];
+        snprintf(what, sizeof what, "%s (%s)", m.what,
+                 big ? "big-endian" : "little-endian");
+        if (apply_mutation(b, n, &m, path) == 0)
+            expect_fail(what, path, m.status, m.must1, m.must2);
+        else
+            CHECK(0, "%s: mutation applied", what);
+    }
     /* the unmutated file still reads, with LAMA's generalized masses */
     gm_file f;
     int rc = read_file(good, NULL, &f, &e);
