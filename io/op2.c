@@ -65,6 +65,12 @@ typedef struct op2 {
      * the state, a stream or a thread's job, starts without one) */
     unsigned char *bbuf;
     int64_t bstart, blen;
+    /* > 0: a miss right after the window (small blocks in a row) fetches
+     * this many bytes, a miss after a jump (over a large payload, a probe)
+     * only OP2_WIN_SMALL, so the walk does not copy the payloads of large
+     * records: the table walk's window (OP2_WIN_FRAMING), and a stream over
+     * records smaller than its window (the whole window) */
+    int64_t adaptive;
     int big;                /* 1 big-endian */
     int wb;                 /* word bytes, 4 or 8 */
     gm_file *f;
@@ -129,6 +135,8 @@ static inline double op2_flt(const op2 *r, const unsigned char *q)
 #define OP2_WIN_SMALL ((int64_t)64)          /* framing walks */
 #define OP2_WIN_LARGE ((int64_t)1 << 20)     /* value streams */
 #define OP2_WIN_MIN ((int64_t)64 << 10)      /* ... of records this small */
+#define OP2_WIN_FRAMING ((int64_t)16 << 10)  /* walks over small records */
+#define OP2_WIN_NEAR ((int64_t)4 << 10)      /* "right after the window" */
 
 /* Window of wcap bytes with misses fetching ahead bytes (0 on success). */
 static int op2_win_init(op2 *r, int64_t wcap, int64_t ahead)
@@ -190,6 +198,31 @@ static const unsigned char *op2_at(op2 *r, int64_t off, int64_t n)
 {
     if (off >= r->wstart && off + n <= r->wstart + r->wlen)
         return r->wbuf + (off - r->wstart);
+    if (r->adaptive) {
+        /* 100 000 one-point modes: ~10 small blocks per mode, one pread
+         * per 16 KB (64 KB) instead of one per block: 26 -> 2.5 us a mode */
+        int64_t gap = off - (r->wstart + r->wlen);
+        int64_t len = gap >= 0 && gap < OP2_WIN_NEAR && r->wlen > 0
+                          ? r->adaptive : OP2_WIN_SMALL;
+        if (len < n)
+            len = n;
+        if (len > r->wcap)
+            len = r->wcap;
+        if (len > r->size - off)
+            len = r->size - off;
+        r->wlen = 0;
+        if (n > len) {
+            gm_err_set(r->e, GMSS_E_INTERNAL, "%s: byte %lld: no window for "
+                       "a %lld-byte read", r->path, (long long)off,
+                       (long long)n);
+            return NULL;
+        }
+        if (gm_map_pread(r->map, off, len, r->wbuf, r->e))
+            return NULL;
+        r->wstart = off;
+        r->wlen = len;
+        return r->wbuf;
+    }
     if (r->wcap > (int64_t)sizeof r->side && n <= (int64_t)sizeof r->side) {
         if (off >= r->sstart && off + n <= r->sstart + r->slen)
             return r->side + (off - r->sstart);
@@ -551,6 +584,10 @@ static int op2_stream_init(op2_stream *s, op2 *r, const op2_rec *rec,
                                           : (span + 4095) & ~(int64_t)4095;
     if (op2_win_init(&s->rr, wcap, wcap))
         return r->e->status;
+    /* records smaller than the window: each refill at a record's marker
+     * brings the whole record (and the next ones), so small misses refill
+     * the window; larger records keep the side buffer for their far ends */
+    s->rr.adaptive = span < OP2_WIN_MIN ? wcap : 0;
     op2_rd_init(&s->d, &s->rr, rec);
     s->cap = ent; /* one entry gathered across pieces (op2_stream_run) */
     s->buf = malloc((size_t)s->cap);
@@ -3401,7 +3438,8 @@ static int op2_read_file(const char *path, const gm_read_opts *opts,
                           "(first record length is not 4 or 8 in either "
                           "byte order)", path);
     }
-    rc = op2_win_init(&r, OP2_WIN_SMALL, OP2_WIN_SMALL);
+    rc = op2_win_init(&r, OP2_WIN_FRAMING, OP2_WIN_SMALL);
+    r.adaptive = OP2_WIN_FRAMING;
     if (rc) {
         gm_map_close(&map);
         return rc;
