@@ -1338,9 +1338,12 @@ static int op2_h_lama(op2 *r, op2_table *t)
                               "mode number %lld (mode numbers are 1..%d)",
                               (int)p->data.k, (long long)(j + 1),
                               (long long)id, (int)INT32_MAX);
-            /* radians = sqrt(|eigenvalue|), cycles = radians / 2 pi */
+            /* radians = sqrt(|eigenvalue|), cycles = radians / 2 pi; a
+             * negative eigenvalue (a rigid mode a little below zero) may
+             * carry radians 0 (as gmss's own writer and NASTRAN write it) */
             double om = sqrt(fabs(m->eigenvalue));
-            if (!rc && !op2_close(m->radians, om))
+            if (!rc && !op2_close(m->radians, om)
+                && !(m->eigenvalue <= 0 && m->radians == 0))
                 rc = op2_fail(r, GMSS_E_FORMAT, off + 3 * r->wb, "record "
                               "%d: mode %d: radians %.9g but sqrt(|eigenvalue "
                               "%.9g|) = %.9g", (int)p->data.k, (int)m->id,

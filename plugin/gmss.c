@@ -404,6 +404,22 @@ static gmss_status get_set(const gmss_file *h, int32_t subcase,
     return GMSS_OK;
 }
 
+/* Complex eigenvectors (the OP2 reader keeps their real parts, for the
+ * inventory) are not real modes: refused where real modes are meant — the
+ * mode list and convert (issue 19: a conjugate pair became two identical
+ * real modes, 1.2338 Hz twice, written out as real modes). */
+static gmss_status refuse_complex(const gm_modeset *m, const char *path,
+                                  const char *fn)
+{
+    if (!m->complex_part)
+        return GMSS_OK;
+    return fail(GMSS_E_UNSUPPORTED, "%s: %s subcase %d holds complex "
+                "eigenvectors (only their real parts were read; a conjugate "
+                "pair would be two identical real modes); gmss lists and "
+                "writes real normal modes only (SOL 103)", fn, path,
+                (int)m->subcase);
+}
+
 GMSS_API gmss_status gmss_modes_title(const gmss_file *h, int32_t subcase,
                                       const char **title)
 {
@@ -421,6 +437,8 @@ GMSS_API gmss_status gmss_modes_count(const gmss_file *h, int32_t subcase,
 {
     const gm_modeset *m;
     gmss_status st = get_set(h, subcase, &m, "gmss_modes_count");
+    if (!st)
+        st = refuse_complex(m, h->f.path, "gmss_modes_count");
     if (st)
         return st;
     NEED(n, "gmss_modes_count");
@@ -435,6 +453,8 @@ GMSS_API gmss_status gmss_modes_get(const gmss_file *h, int32_t subcase,
 {
     const gm_modeset *m;
     gmss_status st = get_set(h, subcase, &m, "gmss_modes_get");
+    if (!st)
+        st = refuse_complex(m, h->f.path, "gmss_modes_get");
     if (st)
         return st;
     size_t n = (size_t)m->nmode < cap ? (size_t)m->nmode : cap;
@@ -1170,6 +1190,11 @@ GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
         st = convert_results(s, &f, in, out, (int)to, force, &l);
         gm_file_free(&f);
         return st;
+    }
+    for (int32_t i = 0; !st && i < f.nset; i++)
+        st = refuse_complex(&f.set[i], in, "gmss_convert");
+    if (st) {
+        /* refused */
     } else if (nres > 0) {
         gm_logf(&l, GMSS_LOG_NOTICE, "gmss_convert: %s holds %d mode sets "
                 "and %d result sets; the mode sets are converted, the result "

@@ -2456,6 +2456,23 @@ static void truncation_checks(void)
                   "complex %s: exit 1, refused and named (rc %d: %s)",
                   key[w], rc, err_);
         }
+        /* issue 19: convert and modes refuse them too (they wrote / listed
+           the real parts as real modes, a conjugate pair twice) */
+        static const char *const cmd[2] = {"convert '%s' '%s/cplx_out.op2'",
+                                           "modes '%s'"};
+        static const char *const cmdname[2] = {"convert", "modes"};
+        for (int w = 0; w < 2; w++) {
+            snprintf(args, sizeof args, cmd[w], path, dir);
+            rc = run(args);
+            char out_path[600];
+            snprintf(out_path, sizeof out_path, "%s/cplx_out.op2", dir);
+            CHECK(rc == 1 && strstr(err_, "cplx_sc.op2")
+                      && strstr(err_, "complex eigenvectors")
+                      && strstr(err_, "real normal modes")
+                      && access(out_path, F_OK) != 0,
+                  "complex modes, %s: exit 1, refused and named, nothing "
+                  "written (rc %d: %s)", cmdname[w], rc, err_);
+        }
     }
     /* combine_sc = weighted with weights_sc = FILE: W_s(f_s) [R-40] over
        the spacecraft modes, here on 2 modes (9.32 and 10.06 Hz) and the
