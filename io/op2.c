@@ -2079,7 +2079,7 @@ static int op2_rec_verify(op2 *r, const op2_rec *rec)
 }
 
 /* The records of one results table, before anything is read from them:
- * every record of a subcase carries that subcase's approach code (one
+ * every record of a subcase carries that subcase's analysis code (one
  * damaged code would otherwise split a mode off into another analysis
  * and drop it), and a modal record's mode number is 1..INT32_MAX. */
 static int op2_pairs_check(op2 *r, const op2_pairs *ps)
@@ -2099,14 +2099,19 @@ static int op2_pairs_check(op2 *r, const op2_pairs *ps)
         if (x[i].key != x[g].key)
             g = i;
         const op2_pair *p = &ps->v[x[i].ix], *p0 = &ps->v[x[g].ix];
+        /* the analysis code (approach / 10); the device code (approach %
+         * 10: print, plot, punch) may differ between records (real files:
+         * 61 and 64, 11 and 13 under one subcase) */
         int64_t an = p->approach / 10;
-        if (p->approach != p0->approach)
+        if (an != p0->approach / 10)
             rc = op2_fail(r, GMSS_E_FORMAT, p->hdr, "record %d: subcase "
                           "%lld has approach code %lld here but approach "
-                          "code %lld in record %d (a damaged header, or two "
-                          "analyses under one subcase id)", (int)p->hk,
-                          (long long)p->subcase, (long long)p->approach,
-                          (long long)p0->approach, (int)p0->hk);
+                          "code %lld in record %d: analysis codes %lld and "
+                          "%lld (a damaged header, or two analyses under one "
+                          "subcase id)", (int)p->hk, (long long)p->subcase,
+                          (long long)p->approach, (long long)p0->approach,
+                          (int)p0->hk, (long long)an,
+                          (long long)(p0->approach / 10));
         else if ((an == OP2_AN_MODES || an == OP2_AN_CMODES)
                  && (p->w5 < 1 || p->w5 > INT32_MAX))
             rc = op2_fail(r, GMSS_E_FORMAT, p->hdr + 4 * r->wb, "record %d: "

@@ -18,7 +18,9 @@
  *   - the inventory of every table (name, byte offset, size, description);
  *   - LAMA real eigenvalue summaries; per subcase one gm_modeset;
  *   - eigenvectors OUGV1 / BOUGV1 / OUG1 / OPHIG (SORT1, real; complex
- *     eigenvectors keep the real part with a notice); SORT2 tables give
+ *     eigenvectors keep the real part with a notice and are marked
+ *     gm_modeset.complex_part, which modes / convert / run refuse); SORT2
+ *     tables give
  *     GMSS_E_UNSUPPORTED.  Without LAMA each mode's eigenvalue comes from the
  *     eigenvector record header and genmass/genstiff are NAN;
  *   - element forces (OEF1X, OEF1) and stresses (OES1X, OES1X1, OES1) per
@@ -28,9 +30,18 @@
  *   - OGPWG mass properties, GEOM1 GRID cards, BGPDT (12-word form) grids;
  *   - OUTPUT2 DMAP matrices, real single or double precision, in CSC form.
  *
- * Memory: the file is mapped (gm_map_open) and decoded in place; shapes,
- * element results and matrices are allocated only when gm_read_opts asks for
- * them, and only for the selected subcase.
+ * Content that contradicts itself is GMSS_E_FORMAT naming table, record and
+ * both values (doc/formats-op2.md, "Consistency checks"): a mode given
+ * twice, a mode number outside 1..2^31-1, one record's analysis code unlike
+ * its subcase's, a header without its data record, LAMA radians / cycles
+ * unlike its eigenvalue or its eigenvalue unlike the record header's,
+ * element results whose modes are not the eigenvectors', ids beyond int32.
+ *
+ * Memory: the file is never mapped (a file larger than the address space
+ * the process may map reads too): it is read with pread through windows;
+ * shapes, element results and matrices are allocated only when
+ * gm_read_opts asks for them, and only for the selected subcase.  Time is
+ * linear in the number of records.
  */
 #ifndef GM_OP2_H
 #define GM_OP2_H
