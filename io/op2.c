@@ -2686,15 +2686,37 @@ static int op2_h_geom1(op2 *r, op2_table *t)
         int64_t n = body / ent;
         if ((rc = op2_add_grids(r, n)))
             return rc;
+        int32_t ngrid0 = r->f->ngrid;
         for (int64_t i = 0; i < n; i++) {
             q = op2_rd_take(&d, ent, scratch, &off);
             if (!q)
                 return r->e->status;
             gm_grid *g = &r->f->grid[r->f->ngrid];
-            if ((rc = op2_to_i32(r, op2_int(r, q), off, "GRID id", &g->id))
-                || (rc = op2_to_i32(r, op2_int(r, q + r->wb), off + r->wb,
-                                    "GRID cp", &g->cp)))
-                return rc;
+            int64_t wide[4] = { op2_int(r, q), op2_int(r, q + r->wb), 0, 0 };
+            int after = dp ? 8 : 5; /* cd ps seid after the coordinates */
+            wide[2] = op2_int(r, q + after * r->wb);
+            wide[3] = op2_int(r, q + (after + 1) * r->wb);
+            int c4 = 0;
+            while (c4 < 4 && wide[c4] >= INT32_MIN && wide[c4] <= INT32_MAX)
+                c4++;
+            if (c4 < 4) {
+                /* ids gmss cannot keep (64-bit MSC files number
+                 * superelement grids 80000000001 ...): the record is
+                 * skipped, never truncated into other ids; the grids give
+                 * only output coordinate systems */
+                static const char *const nm[4] = { "id", "cp", "cd", "ps" };
+                r->f->ngrid = ngrid0;
+                rc = op2_notice_once(r, "skipped %s GRID record at byte %lld "
+                                     "(GRID %s %lld at byte %lld is beyond "
+                                     "the 32-bit range gmss keeps)", t->name,
+                                     (long long)rec.off, nm[c4],
+                                     (long long)wide[c4], (long long)off);
+                if (rc)
+                    return rc;
+                break;
+            }
+            g->id = (int32_t)wide[0];
+            g->cp = (int32_t)wide[1];
             for (int c = 0; c < 3; c++) {
                 int64_t at = dp ? 8 + 8 * c : (2 + c) * r->wb;
                 g->x[c] = dp ? gm_get_f64(q + at, r->big) : op2_flt(r, q + at);
@@ -2703,16 +2725,12 @@ static int op2_h_geom1(op2 *r, op2_table *t)
                                            c + 1, c + 1)))
                     return rc;
             }
-            int after = dp ? 8 : 5; /* cd ps seid after the coordinates */
-            if ((rc = op2_to_i32(r, op2_int(r, q + after * r->wb),
-                                 off + after * r->wb, "GRID cd", &g->cd))
-                || (rc = op2_to_i32(r, op2_int(r, q + (after + 1) * r->wb),
-                                    off + (after + 1) * r->wb, "GRID ps",
-                                    &g->ps)))
-                return rc;
+            g->cd = (int32_t)wide[2];
+            g->ps = (int32_t)wide[3];
             r->f->ngrid++;
         }
-        r->grids_from_geom1 = 1;
+        if (r->f->ngrid > ngrid0)
+            r->grids_from_geom1 = 1;
     }
     if (rc < 0)
         return rc;
@@ -2756,12 +2774,25 @@ static int op2_h_bgpdt(op2 *r, op2_table *t)
                 return r->e->status;
             gm_grid *g = &r->f->grid[r->f->ngrid];
             memset(g, 0, sizeof *g);
-            if ((rc = op2_to_i32(r, op2_int(r, q), off, "BGPDT cd", &g->cd))
-                || (rc = op2_to_i32(r, op2_int(r, q + 2 * r->wb),
-                                    off + 2 * r->wb, "BGPDT id", &g->id))
-                || (rc = op2_to_i32(r, op2_int(r, q + 4 * r->wb),
-                                    off + 4 * r->wb, "BGPDT ps", &g->ps)))
-                return rc;
+            int64_t wide[3] = { op2_int(r, q), op2_int(r, q + 2 * r->wb),
+                                op2_int(r, q + 4 * r->wb) };
+            int c3 = 0;
+            while (c3 < 3 && wide[c3] >= INT32_MIN && wide[c3] <= INT32_MAX)
+                c3++;
+            if (c3 < 3) { /* as GEOM1: skipped, never truncated */
+                static const char *const nm[3] = { "cd", "id", "ps" };
+                r->f->ngrid -= (int32_t)i;
+                rc = op2_notice_once(r, "skipped %s (BGPDT %s %lld at byte "
+                                     "%lld is beyond the 32-bit range gmss "
+                                     "keeps)", t->name, nm[c3],
+                                     (long long)wide[c3], (long long)off);
+                if (rc)
+                    return rc;
+                break;
+            }
+            g->cd = (int32_t)wide[0];
+            g->id = (int32_t)wide[1];
+            g->ps = (int32_t)wide[2];
             g->cp = 0; /* BGPDT is in the basic system */
             for (int c = 0; c < 3; c++) {
                 g->x[c] = gm_get_f64(q + 6 * r->wb + 8 * c, r->big);

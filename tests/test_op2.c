@@ -1171,6 +1171,38 @@ static void test_content(int big, int wb)
         else
             CHECK(0, "%s: mutation applied", what);
     }
+    if (wb == 8) {
+        /* a GRID id beyond int32 (a real 64-bit MSC file numbers its
+         * superelement grids 80000000001 ...; pyNastran's
+         * sdr11se_s2dclg.op2): the GRID record is skipped with a notice,
+         * never truncated into other ids (80000000001 became -1604378623) */
+        static const int32_t gid[2] = { 10, 30 };
+        static const double gx[6] = { 0, 0, 0, 1, 2, 3 };
+        fixture_modes fg = basic();
+        fg.ngrid = 2;
+        fg.grid_id = gid;
+        fg.grid_x = gx;
+        char gpath[512];
+        tmp_path(gpath, sizeof gpath, "content_grid.op2");
+        fixture_op2_write(gpath, big, wb, &fg, &e);
+        long gn = 0;
+        unsigned char *gb = slurp(gpath, &gn);
+        const mutation m = { "GRID id 80000000001", MUT_WORD, "GEOM1", -3, 3,
+                             80000000001LL, 0, 0, NULL, NULL };
+        gm_file f;
+        int rc = gb && apply_mutation(gb, gn, &m, path) == 0
+                     ? read_file(path, NULL, &f, &e) : -100;
+        CHECK(rc == 0 && f.ngrid == 0 && f.nset == 1
+                  && has_notice(&f, "GRID id 80000000001",
+                                "beyond the 32-bit range"),
+              "64-bit GRID id 80000000001 (%s): GRID record skipped with a "
+              "notice, modes read (rc %d, %d grids)",
+              big ? "big-endian" : "little-endian", rc, rc ? -1 : f.ngrid);
+        if (rc != -100)
+            gm_file_free(&f);
+        free(gb);
+        unlink(gpath);
+    }
     /* the unmutated file still reads, with LAMA's generalized masses */
     gm_file f;
     int rc = read_file(good, NULL, &f, &e);
