@@ -7,7 +7,7 @@
  * an OP2 file (fixture_op2: LAMA and one OUGV1 header/data pair per mode,
  * 32-bit little-endian) into a mkdtemp directory under /tmp, reads each
  * with the project's reader (shapes wanted, one thread), prints the best of
- * 3 reads (1 for N >= 1e6), the time per mode, and the ratio of the read
+ * 3 reads (wall and process CPU time), the time per mode, and the ratio of the read
  * time to that of N / 10: about 10 for a read linear in N, 100 for a
  * quadratic one (both readers were quadratic before issue 21: 80k punch
  * modes 1.6 s, 160k 6.1 s, 320k 23.9 s).  FORMAT "punch" or "op2" runs one of the two.
@@ -29,10 +29,10 @@
 #include "op2.h"
 #include "punch.h"
 
-static double now(void)
+static double clock_s(clockid_t id)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(id, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
@@ -44,9 +44,11 @@ static long long file_bytes(const char *path)
 
 typedef int (*reader)(const char *, const gm_read_opts *, gm_file *, gm_err *);
 
-/* Best of runs reads of path; -1 when a read fails or gives the wrong
- * number of modes. */
-static double time_read(reader rd, const char *path, int32_t n, int runs)
+/* Best of runs reads of path (wall time; *cpu the process CPU time of that
+ * read, which a loaded machine disturbs less); -1 when a read fails or
+ * gives the wrong number of modes. */
+static double time_read(reader rd, const char *path, int32_t n, int runs,
+                        double *cpu)
 {
     double best = -1;
     for (int r = 0; r < runs; r++) {
@@ -56,17 +58,21 @@ static double time_read(reader rd, const char *path, int32_t n, int runs)
         gm_file f;
         gm_err e;
         gm_err_clear(&e);
-        double t0 = now();
+        double t0 = clock_s(CLOCK_MONOTONIC);
+        double c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
         int rc = rd(path, &o, &f, &e);
-        double t = now() - t0;
+        double t = clock_s(CLOCK_MONOTONIC) - t0;
+        double c = clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
         int ok = rc == 0 && f.nset == 1 && f.set[0].nmode == n;
         if (!ok)
             fprintf(stderr, "read %s: %s\n", path, rc ? e.msg : "wrong count");
         gm_file_free(&f);
         if (!ok)
             return -1;
-        if (best < 0 || t < best)
+        if (best < 0 || t < best) {
             best = t;
+            *cpu = c;
+        }
     }
     return best;
 }
@@ -102,14 +108,15 @@ int main(int argc, char **argv)
     static const int pid[1] = { 101 };
     static const char ptype[1] = { 'G' };
     printf("read time against the number of one-point modes (best of 3 "
-           "reads, 1 from 1e6 on; shapes wanted, 1 thread)\n");
-    printf("%-6s %9s %12s %10s %12s %12s\n", "format", "modes", "file MB",
-           "read s", "us / mode", "t / t(N/10)");
+           "reads, file synced first; shapes wanted, 1 thread)\n");
+    printf("%-6s %9s %10s %9s %9s %10s %12s %12s\n", "format", "modes",
+           "file MB", "read s", "CPU s", "us / mode", "t / t(N/10)",
+           "CPU ratio");
     for (int fmt = 0; fmt < 2; fmt++) {
         const char *name = fmt ? "op2" : "punch";
         if (only[0] && strcmp(only, name) != 0)
             continue;
-        double prev = -1;
+        double prev = -1, prevc = -1;
         for (int64_t n = 1000; n <= max; n *= 10) {
             char path[256];
             snprintf(path, sizeof path, "%s/modes.%s", dir, fmt ? "op2" : "pch");
@@ -138,13 +145,17 @@ int main(int argc, char **argv)
                 fprintf(stderr, "cannot write %s\n", path);
                 return 1;
             }
+            sync(); /* the read is not to compete with the write-back */
+            double cpu = 0;
             double t = time_read(fmt ? gm_op2_read : gm_punch_read, path,
-                                 (int32_t)n, n >= 1000000 ? 1 : 3);
+                                 (int32_t)n, 3, &cpu);
             double per = t / (double)n * 1e6;
-            printf("%-6s %9lld %12.1f %10.4f %12.3f %10.1f\n", name,
-                   (long long)n, (double)file_bytes(path) / 1e6, t, per,
-                   prev > 0 ? t / prev : 0.0);
+            printf("%-6s %9lld %10.1f %9.4f %9.4f %10.3f %12.1f %12.1f\n",
+                   name, (long long)n, (double)file_bytes(path) / 1e6, t, cpu,
+                   per, prev > 0 ? t / prev : 0.0,
+                   prevc > 0 ? cpu / prevc : 0.0);
             prev = t;
+            prevc = cpu;
             fflush(stdout);
             unlink(path);
             if (t < 0)

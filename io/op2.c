@@ -1361,11 +1361,13 @@ static int op2_h_lama(op2 *r, op2_table *t)
         l->k = p->data.k;
         if (!rc && (!x || !l->byid))
             rc = gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+        int ascending = 1; /* the usual order: no sort needed */
         for (int64_t j = 0; !rc && j < n; j++) {
             x[j].key = l->mode[j].id;
             x[j].ix = j;
+            ascending &= j == 0 || x[j].key > x[j - 1].key;
         }
-        if (!rc)
+        if (!rc && !ascending)
             qsort(x, (size_t)n, sizeof *x, op2_kix_cmp);
         for (int64_t j = 0; !rc && j < n; j++) {
             l->byid[j] = (int32_t)x[j].ix;
@@ -2086,6 +2088,11 @@ static int op2_pairs_check(op2 *r, const op2_pairs *ps)
 {
     if (ps->n == 0)
         return GMSS_OK;
+    /* the usual table (one subcase, or subcases one after the other):
+     * checked in file order, no sort */
+    int64_t runs = 1;
+    for (int64_t i = 1; i < ps->n; i++)
+        runs += ps->v[i].subcase != ps->v[i - 1].subcase;
     op2_kix *x = gm_calloc_array((size_t)ps->n, sizeof *x);
     if (!x)
         return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
@@ -2093,7 +2100,11 @@ static int op2_pairs_check(op2 *r, const op2_pairs *ps)
         x[i].key = ps->v[i].subcase;
         x[i].ix = i;
     }
-    qsort(x, (size_t)ps->n, sizeof *x, op2_kix_cmp);
+    int sorted = 1; /* subcases ascending in file order: already grouped */
+    for (int64_t i = 1; sorted && i < ps->n; i++)
+        sorted = ps->v[i].subcase >= ps->v[i - 1].subcase;
+    if (!sorted && runs > 1)
+        qsort(x, (size_t)ps->n, sizeof *x, op2_kix_cmp);
     int rc = GMSS_OK;
     for (int64_t i = 0, g = 0; !rc && i < ps->n; i++) {
         if (x[i].key != x[g].key)
@@ -2130,11 +2141,14 @@ static int op2_modes_unique(op2 *r, const char *table, const op2_pairs *ps,
     op2_kix *x = gm_calloc_array((size_t)(n ? n : 1), sizeof *x);
     if (!x)
         return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    int ascending = 1; /* the usual order: no sort needed */
     for (int32_t k = 0; k < n; k++) {
         x[k].key = ps->v[sel[k]].w5;
         x[k].ix = sel[k];
+        ascending &= k == 0 || x[k].key > x[k - 1].key;
     }
-    qsort(x, (size_t)n, sizeof *x, op2_kix_cmp);
+    if (!ascending)
+        qsort(x, (size_t)n, sizeof *x, op2_kix_cmp);
     int rc = GMSS_OK;
     for (int32_t k = 1; !rc && k < n; k++)
         if (x[k].key == x[k - 1].key) {
