@@ -48,8 +48,7 @@ enum { OP2_AN_MODES = 2, OP2_AN_CMODES = 9 };
 
 typedef struct op2 {
     const char *path;
-    const unsigned char *p;
-    const gm_map *map;      /* for gm_map_pread */
+    const gm_map *map;      /* the open file (not mapped): gm_map_pread */
     int64_t size;
     /* Framing and bulk values are read through this window, filled with
      * pread, never through the map (gm_map_pread says why): wbuf holds file
@@ -60,6 +59,18 @@ typedef struct op2 {
      * a piece) go here, so the window still holds the piece's values */
     unsigned char side[64];
     int64_t sstart, slen;
+    /* entries, headers, names and matrix strings of the tables other than
+     * the eigenvector values: bytes [bstart, bstart + blen) of the file,
+     * filled OP2_BULK_BYTES at a time (allocated on first use; a copy of
+     * the state, a stream or a thread's job, starts without one) */
+    unsigned char *bbuf;
+    int64_t bstart, blen;
+    /* > 0: a miss right after the window (small blocks in a row) fetches
+     * this many bytes, a miss after a jump (over a large payload, a probe)
+     * only OP2_WIN_SMALL, so the walk does not copy the payloads of large
+     * records: the table walk's window (OP2_WIN_FRAMING), and a stream over
+     * records smaller than its window (the whole window) */
+    int64_t adaptive;
     int big;                /* 1 big-endian */
     int wb;                 /* word bytes, 4 or 8 */
     gm_file *f;
@@ -124,6 +135,8 @@ static inline double op2_flt(const op2 *r, const unsigned char *q)
 #define OP2_WIN_SMALL ((int64_t)64)          /* framing walks */
 #define OP2_WIN_LARGE ((int64_t)1 << 20)     /* value streams */
 #define OP2_WIN_MIN ((int64_t)64 << 10)      /* ... of records this small */
+#define OP2_WIN_FRAMING ((int64_t)16 << 10)  /* walks over small records */
+#define OP2_WIN_NEAR ((int64_t)4 << 10)      /* "right after the window" */
 
 /* Window of wcap bytes with misses fetching ahead bytes (0 on success). */
 static int op2_win_init(op2 *r, int64_t wcap, int64_t ahead)
@@ -144,6 +157,39 @@ static void op2_win_free(op2 *r)
     free(r->wbuf);
     r->wbuf = NULL;
     r->wlen = 0;
+    free(r->bbuf);
+    r->bbuf = NULL;
+    r->blen = 0;
+}
+
+#define OP2_BULK_BYTES ((int64_t)64 << 10)
+
+/* n (<= OP2_BULK_BYTES) bytes at off, inside the file, from the bulk
+ * window; NULL with r->e set when the read fails.  Valid until the next
+ * call. */
+static const unsigned char *op2_bulk(op2 *r, int64_t off, int64_t n)
+{
+    if (r->bbuf && off >= r->bstart && off + n <= r->bstart + r->blen)
+        return r->bbuf + (off - r->bstart);
+    if (!r->bbuf && !(r->bbuf = malloc((size_t)OP2_BULK_BYTES))) {
+        gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+        return NULL;
+    }
+    int64_t len = OP2_BULK_BYTES;
+    if (len > r->size - off)
+        len = r->size - off;
+    r->blen = 0;
+    if (n > len) {
+        gm_err_set(r->e, GMSS_E_INTERNAL, "%s: byte %lld: a %lld-byte read "
+                   "past the end or beyond the window", r->path,
+                   (long long)off, (long long)n);
+        return NULL;
+    }
+    if (gm_map_pread(r->map, off, len, r->bbuf, r->e))
+        return NULL;
+    r->bstart = off;
+    r->blen = len;
+    return r->bbuf;
 }
 
 /* n (<= wcap) bytes at off, inside the file (the caller has checked), from
@@ -152,6 +198,31 @@ static const unsigned char *op2_at(op2 *r, int64_t off, int64_t n)
 {
     if (off >= r->wstart && off + n <= r->wstart + r->wlen)
         return r->wbuf + (off - r->wstart);
+    if (r->adaptive) {
+        /* 100 000 one-point modes: ~10 small blocks per mode, one pread
+         * per 16 KB (64 KB) instead of one per block: 26 -> 2.5 us a mode */
+        int64_t gap = off - (r->wstart + r->wlen);
+        int64_t len = gap >= 0 && gap < OP2_WIN_NEAR && r->wlen > 0
+                          ? r->adaptive : OP2_WIN_SMALL;
+        if (len < n)
+            len = n;
+        if (len > r->wcap)
+            len = r->wcap;
+        if (len > r->size - off)
+            len = r->size - off;
+        r->wlen = 0;
+        if (n > len) {
+            gm_err_set(r->e, GMSS_E_INTERNAL, "%s: byte %lld: no window for "
+                       "a %lld-byte read", r->path, (long long)off,
+                       (long long)n);
+            return NULL;
+        }
+        if (gm_map_pread(r->map, off, len, r->wbuf, r->e))
+            return NULL;
+        r->wstart = off;
+        r->wlen = len;
+        return r->wbuf;
+    }
     if (r->wcap > (int64_t)sizeof r->side && n <= (int64_t)sizeof r->side) {
         if (off >= r->sstart && off + n <= r->sstart + r->slen)
             return r->side + (off - r->sstart);
@@ -432,8 +503,8 @@ static int op2_rd_next_piece(op2_rd *d, int64_t *q, int64_t *len)
     return GMSS_OK;
 }
 
-/* n contiguous bytes of the record: a pointer into the map when they lie in
- * one piece, else gathered into scratch (>= n bytes).  *off: file offset of
+/* n contiguous bytes of the record: a pointer into the bulk window when
+ * they lie in one piece, else gathered into scratch (>= n bytes).  *off: file offset of
  * the first byte.  NULL on error (e set). */
 static const unsigned char *op2_rd_take(op2_rd *d, int64_t n,
                                         unsigned char *scratch, int64_t *off)
@@ -448,8 +519,10 @@ static const unsigned char *op2_rd_take(op2_rd *d, int64_t n,
         if (op2_rd_piece(d))
             return NULL;
     *off = d->q;
-    if (n <= d->qleft) {
-        const unsigned char *p = d->r->p + d->q;
+    if (n <= d->qleft && n <= OP2_BULK_BYTES) {
+        const unsigned char *p = op2_bulk(d->r, d->q, n);
+        if (!p)
+            return NULL;
         d->q += n;
         d->qleft -= n;
         d->left -= n;
@@ -461,7 +534,12 @@ static const unsigned char *op2_rd_take(op2_rd *d, int64_t n,
             if (op2_rd_piece(d))
                 return NULL;
         int64_t c = n - got < d->qleft ? n - got : d->qleft;
-        memcpy(scratch + got, d->r->p + d->q, (size_t)c);
+        if (c > OP2_BULK_BYTES)
+            c = OP2_BULK_BYTES;
+        const unsigned char *p = op2_bulk(d->r, d->q, c);
+        if (!p)
+            return NULL;
+        memcpy(scratch + got, p, (size_t)c);
         got += c;
         d->q += c;
         d->qleft -= c;
@@ -495,6 +573,8 @@ static int op2_stream_init(op2_stream *s, op2 *r, const op2_rec *rec,
     memset(s, 0, sizeof *s);
     s->rr = *r;
     s->rr.wbuf = NULL;
+    s->rr.bbuf = NULL;
+    s->rr.blen = 0;
     /* a window no larger than the record: each fresh page of it costs a
      * fault, which on a small file's records (a 143 KB mode) is most of a
      * 1 MB window's cost */
@@ -504,6 +584,10 @@ static int op2_stream_init(op2_stream *s, op2 *r, const op2_rec *rec,
                                           : (span + 4095) & ~(int64_t)4095;
     if (op2_win_init(&s->rr, wcap, wcap))
         return r->e->status;
+    /* records smaller than the window: each refill at a record's marker
+     * brings the whole record (and the next ones), so small misses refill
+     * the window; larger records keep the side buffer for their far ends */
+    s->rr.adaptive = span < OP2_WIN_MIN ? wcap : 0;
     op2_rd_init(&s->d, &s->rr, rec);
     s->cap = ent; /* one entry gathered across pieces (op2_stream_run) */
     s->buf = malloc((size_t)s->cap);
@@ -718,12 +802,19 @@ static void op2_name(const op2 *r, const unsigned char *b, int64_t n,
 
 /* The 128-character text at 0-based word w0 of a results header record at
  * data offset h (title 50, subtitle 82, label 114). */
-static void op2_text(const op2 *r, int64_t h, int w0, char *out,
+static void op2_text(op2 *r, int64_t h, int w0, char *out,
                      size_t outlen)
 {
     char t[129];
-    const unsigned char *b = r->p + h + (int64_t)w0 * r->wb;
     int m = 0;
+    gm_err keep = *r->e;
+    const unsigned char *b = op2_bulk(r, h + (int64_t)w0 * r->wb,
+                                      32 * (int64_t)r->wb);
+    if (!b) { /* the header was read whole before: cannot happen */
+        *r->e = keep;
+        out[0] = '\0';
+        return;
+    }
     for (int i = 0; i < 128; i++) {
         /* 64-bit files carry 4 characters in each 8-byte word */
         unsigned char c = r->wb == 4 ? b[i] : b[(i / 4) * 8 + i % 4];
@@ -738,7 +829,7 @@ static void op2_text(const op2 *r, int64_t h, int w0, char *out,
     snprintf(out, outlen, "%s", t + s);
 }
 
-static void op2_title(const op2 *r, int64_t h, char *out, size_t outlen)
+static void op2_title(op2 *r, int64_t h, char *out, size_t outlen)
 {
     op2_text(r, h, OP2_TITLE_WORD, out, outlen);
 }
@@ -790,6 +881,7 @@ typedef struct op2_pair {
     double w6, w7;
     int64_t format, num_wide, w11;
     int64_t hdr;       /* payload offset of the header record */
+    int32_t hk;        /* the header's record number (-3, -5, ...) */
     op2_rec data;
 } op2_pair;
 
@@ -837,8 +929,10 @@ static int op2_read_pairs(op2 *r, op2_table *t, op2_pairs *ps)
             ps->cap = nc;
         }
         op2_pair *p = &ps->v[ps->n++];
-        const unsigned char *b = r->p + h;
         int wb = r->wb;
+        const unsigned char *b = op2_bulk(r, h, 11 * (int64_t)wb);
+        if (!b)
+            return r->e->status;
         p->approach = op2_int(r, b);
         p->tcode = op2_int(r, b + wb);
         p->w3 = op2_int(r, b + 2 * wb);
@@ -850,10 +944,34 @@ static int op2_read_pairs(op2 *r, op2_table *t, op2_pairs *ps)
         p->num_wide = op2_int(r, b + 9 * wb);
         p->w11 = op2_int(r, b + 10 * wb);
         p->hdr = h;
+        p->hk = hrec.k;
         p->data = rec;
+        if (p->subcase < 0 || p->subcase > INT32_MAX)
+            return op2_fail(r, GMSS_E_FORMAT, h + 3 * wb, "record %d: "
+                            "subcase %lld outside 0..%d", (int)hrec.k,
+                            (long long)p->subcase, (int)INT32_MAX);
     }
     if (rc < 0)
         return rc;
+    if (have_hdr) {
+        /* a header is always followed by its data: a table that ends
+         * after one has lost a record (a mode, an element type) */
+        int64_t h = -1;
+        int64_t w5 = 0, sub = 0;
+        if (hrec.nbytes >= 5 * r->wb && !op2_rec_flat(r, &hrec, &h)) {
+            const unsigned char *b = op2_bulk(r, h, 5 * r->wb);
+            if (b) {
+                sub = op2_int(r, b + 3 * r->wb);
+                w5 = op2_int(r, b + 4 * r->wb);
+            }
+        }
+        gm_err_clear(r->e);
+        return op2_fail(r, GMSS_E_FORMAT, hrec.off, "record %d: a results "
+                        "header (subcase %lld, word 5 = %lld) with no data "
+                        "record after it: the table ends at record %d "
+                        "(a record lost?)", (int)hrec.k, (long long)sub,
+                        (long long)w5, (int)hrec.k - 1);
+    }
     t->end = w.pos;
     return GMSS_OK;
 }
@@ -901,6 +1019,19 @@ static int op2_check_finite(op2 *r, double v, int64_t off, const char *what,
     return op2_fail(r, GMSS_E_NUMERIC, off, "%s %lld %lld component %d is %s",
                     what, (long long)a, (long long)b, c,
                     isnan(v) ? "NaN" : "infinite");
+}
+
+/* A word of the file that gmss keeps as an int32 (ids, coordinate
+ * systems, point types): 64-bit files hold any 64-bit value there, and a
+ * truncated one would be a different, plausible number. */
+static int op2_to_i32(op2 *r, int64_t v, int64_t off, const char *what,
+                      int32_t *out)
+{
+    if (v < INT32_MIN || v > INT32_MAX)
+        return op2_fail(r, GMSS_E_FORMAT, off, "%s %lld is outside the "
+                        "32-bit range", what, (long long)v);
+    *out = (int32_t)v;
+    return GMSS_OK;
 }
 
 static gm_modeset *op2_set(op2 *r, int64_t subcase, int create)
@@ -1101,12 +1232,43 @@ static void *op2_alloc_big(size_t n, size_t size)
 
 /* ---- 3b. LAMA -------------------------------------------------------- */
 
+/* (key, index) pairs sorted by key then index: groups of equal keys in
+ * O(n log n) (op2_pairs_check, op2_modes_unique) */
+typedef struct op2_kix {
+    int64_t key, ix;
+} op2_kix;
+
+static int op2_kix_cmp(const void *a, const void *b)
+{
+    const op2_kix *x = a, *y = b;
+    if (x->key != y->key)
+        return (x->key > y->key) - (x->key < y->key);
+    return (x->ix > y->ix) - (x->ix < y->ix);
+}
+
+
 typedef struct op2_lama {
     int64_t subcase;
     char title[128];
     int32_t nmode;
     gm_mode *mode;
+    int32_t *byid;      /* [nmode] indices into mode[], ascending by id */
+    int32_t k;          /* its data record number */
 } op2_lama;
+
+/* LAMA, the eigenvector and the element record headers print one
+ * eigenvalue each as a 4- or 8-byte real, and LAMA prints radians and
+ * cycles derived from it: agreement to a few float32 ulps (6e-8 each) is
+ * what an undamaged file shows; 1e-5 leaves room for a writer that rounds
+ * differently, and still catches a wrong word (issue 21: a ~0 Hz rigid
+ * mode shown at 67.1 Hz, 12 345 Hz cycles beside 12.6 Hz radians). */
+#define OP2_EIG_RTOL 1e-5
+
+static int op2_close(double a, double b)
+{
+    return fabs(a - b) <= OP2_EIG_RTOL * fmax(fabs(a), fabs(b));
+}
+
 
 static int op2_h_lama(op2 *r, op2_table *t)
 {
@@ -1155,20 +1317,90 @@ static int op2_h_lama(op2 *r, op2_table *t)
                 break;
             }
             gm_mode *m = &l->mode[j];
-            m->id = (int32_t)op2_int(r, q);
-            m->order = (int32_t)op2_int(r, q + r->wb);
+            m->id = (int32_t)op2_int(r, q); /* range checked below */
+            rc = op2_to_i32(r, op2_int(r, q + r->wb), off + r->wb,
+                            "LAMA order", &m->order);
             double *dst[5] = { &m->eigenvalue, &m->radians, &m->cycles,
                                &m->genmass, &m->genstiff };
             for (int c = 0; c < 5 && !rc; c++) {
                 *dst[c] = op2_flt(r, q + (2 + c) * r->wb);
+                /* NaN generalized mass / stiffness: unknown (what gmss's
+                 * writer puts there for a source without them) */
+                if (c >= 3 && isnan(*dst[c]))
+                    continue;
                 rc = op2_check_finite(r, *dst[c], off + (2 + c) * r->wb,
                                       "LAMA entry (mode, word)", m->id, 3 + c,
                                       c + 3);
             }
+            int64_t id = op2_int(r, q);
+            if (!rc && (id < 1 || id > INT32_MAX))
+                rc = op2_fail(r, GMSS_E_FORMAT, off, "record %d: entry %lld: "
+                              "mode number %lld (mode numbers are 1..%d)",
+                              (int)p->data.k, (long long)(j + 1),
+                              (long long)id, (int)INT32_MAX);
+            /* radians = sqrt(|eigenvalue|), cycles = radians / 2 pi; a
+             * negative eigenvalue (a rigid mode a little below zero) may
+             * carry radians 0 (as gmss's own writer and NASTRAN write it) */
+            double om = sqrt(fabs(m->eigenvalue));
+            if (!rc && !op2_close(m->radians, om)
+                && !(m->eigenvalue <= 0 && m->radians == 0))
+                rc = op2_fail(r, GMSS_E_FORMAT, off + 3 * r->wb, "record "
+                              "%d: mode %d: radians %.9g but sqrt(|eigenvalue "
+                              "%.9g|) = %.9g", (int)p->data.k, (int)m->id,
+                              m->radians, m->eigenvalue, om);
+            if (!rc && !op2_close(m->cycles, m->radians / OP2_TWO_PI))
+                rc = op2_fail(r, GMSS_E_FORMAT, off + 4 * r->wb, "record "
+                              "%d: mode %d: cycles %.9g but radians %.9g / "
+                              "2 pi = %.9g", (int)p->data.k, (int)m->id,
+                              m->cycles, m->radians, m->radians / OP2_TWO_PI);
         }
+        /* each mode once; byid for op2_finish's look-ups */
+        op2_kix *x = rc ? NULL : gm_calloc_array((size_t)(n ? n : 1), sizeof *x);
+        l->byid = rc ? NULL : gm_calloc_array((size_t)(n ? n : 1),
+                                              sizeof *l->byid);
+        l->k = p->data.k;
+        if (!rc && (!x || !l->byid))
+            rc = gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+        int ascending = 1; /* the usual order: no sort needed */
+        for (int64_t j = 0; !rc && j < n; j++) {
+            x[j].key = l->mode[j].id;
+            x[j].ix = j;
+            ascending &= j == 0 || x[j].key > x[j - 1].key;
+        }
+        if (!rc && !ascending)
+            qsort(x, (size_t)n, sizeof *x, op2_kix_cmp);
+        for (int64_t j = 0; !rc && j < n; j++) {
+            l->byid[j] = (int32_t)x[j].ix;
+            if (j > 0 && x[j].key == x[j - 1].key)
+                rc = op2_fail(r, GMSS_E_FORMAT, p->data.off, "record %d: "
+                              "mode %lld given twice (entries %lld and %lld, "
+                              "eigenvalues %.9g and %.9g)", (int)p->data.k,
+                              (long long)x[j].key, (long long)x[j - 1].ix + 1,
+                              (long long)x[j].ix + 1,
+                              l->mode[x[j - 1].ix].eigenvalue,
+                              l->mode[x[j].ix].eigenvalue);
+        }
+        free(x);
     }
     free(ps.v);
     return rc;
+}
+
+/* The entry of LAMA l for mode id, or NULL. */
+static const gm_mode *op2_lama_mode(const op2_lama *l, int32_t id)
+{
+    int32_t lo = 0, hi = l->nmode - 1;
+    while (l->byid && lo <= hi) {
+        int32_t mid = lo + (hi - lo) / 2;
+        const gm_mode *md = &l->mode[l->byid[mid]];
+        if (md->id == id)
+            return md;
+        if (md->id < id)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return NULL;
 }
 
 /* ---- 3c. eigenvectors ------------------------------------------------ */
@@ -1275,7 +1507,10 @@ static int op2_static_grid(op2 *r, op2_table *t, const op2_pair *p)
                             "subcase %lld: point id %lld is not positive and "
                             "ascending", (long long)p->subcase, (long long)id);
         gr->point[i].id = (int32_t)id;
-        gr->point[i].kind = (int32_t)op2_int(r, q + r->wb);
+        int rc = op2_to_i32(r, op2_int(r, q + r->wb), off + r->wb,
+                            "point type", &gr->point[i].kind);
+        if (rc)
+            return rc;
         gr->point[i].cd = -1;
         for (int c = 0; c < 6; c++) {
             double x = op2_flt(r, q + (2 + c) * r->wb);
@@ -1350,11 +1585,11 @@ static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
                         int64_t mode0, int64_t i, int32_t s,
                         const int32_t *ids, double *sk, float *sf)
 {
-    int32_t id = (int32_t)(op2_int(r, q) / 10);
+    int64_t id = op2_int(r, q) / 10; /* all 64 bits compared */
     if (id != ids[i])
         return op2_fail(r, GMSS_E_FORMAT, off, "subcase %lld mode %lld: point "
-                        "%d where mode %lld has point %d", (long long)subcase,
-                        (long long)mode, (int)id, (long long)mode0,
+                        "%lld where mode %lld has point %d", (long long)subcase,
+                        (long long)mode, (long long)id, (long long)mode0,
                         (int)ids[i]);
     const unsigned char *v = q + 2 * r->wb;
     for (int c = 0; c < 6; c++) {
@@ -1363,8 +1598,8 @@ static int op2_ev_entry(op2 *r, const unsigned char *q, int64_t off,
             x *= cos(op2_flt(r, v + (6 + c) * r->wb) * OP2_DEG);
         if (!isfinite(x))
             return op2_fail(r, GMSS_E_NUMERIC, off + (2 + c) * r->wb,
-                            "subcase %lld mode %lld point %d %s is %s",
-                            (long long)subcase, (long long)mode, (int)id,
+                            "subcase %lld mode %lld point %lld %s is %s",
+                            (long long)subcase, (long long)mode, (long long)id,
                             op2_comp_name[c], isnan(x) ? "NaN" : "infinite");
         if (sf) /* the file's float: exact */
             sf[(size_t)s * 6 + (size_t)c] = (float)x;
@@ -1383,8 +1618,11 @@ static int64_t op2_ev_rec_run(const op2 *r, const unsigned char *q,
                               int64_t *prev, int32_t *ids, gm_point *pt)
 {
     if (rec == OP2_REC_OWN) {
-        for (int64_t i = 0; i < cnt; i++, q += ent)
-            ids[i0 + i] = (int32_t)(op2_int(r, q) / 10);
+        for (int64_t i = 0; i < cnt; i++, q += ent) {
+            /* an id beyond int32 (never a first mode's: 0 matches none) */
+            int64_t id = op2_int(r, q) / 10;
+            ids[i0 + i] = id > 0 && id <= INT32_MAX ? (int32_t)id : 0;
+        }
         return cnt;
     }
     int64_t last = *prev, i = 0;
@@ -1575,6 +1813,8 @@ static int op2_ev_values(op2 *r, const op2_pairs *ps, const int64_t *sel,
         op2_evjob *j = &job[t];
         memset(j, 0, sizeof *j);
         j->r = *r;
+        j->r.bbuf = NULL; /* its own windows (the stream's) only */
+        j->r.blen = 0;
         j->r.wbuf = NULL; /* the job's streams have windows of their own */
         j->r.wlen = 0;
         gm_err_clear(&j->err);
@@ -1840,6 +2080,89 @@ static int op2_rec_verify(op2 *r, const op2_rec *rec)
     return rc;
 }
 
+/* The records of one results table, before anything is read from them:
+ * every record of a subcase carries that subcase's analysis code (one
+ * damaged code would otherwise split a mode off into another analysis
+ * and drop it), and a modal record's mode number is 1..INT32_MAX. */
+static int op2_pairs_check(op2 *r, const op2_pairs *ps)
+{
+    if (ps->n == 0)
+        return GMSS_OK;
+    /* the usual table (one subcase, or subcases one after the other):
+     * checked in file order, no sort */
+    int64_t runs = 1;
+    for (int64_t i = 1; i < ps->n; i++)
+        runs += ps->v[i].subcase != ps->v[i - 1].subcase;
+    op2_kix *x = gm_calloc_array((size_t)ps->n, sizeof *x);
+    if (!x)
+        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    for (int64_t i = 0; i < ps->n; i++) {
+        x[i].key = ps->v[i].subcase;
+        x[i].ix = i;
+    }
+    int sorted = 1; /* subcases ascending in file order: already grouped */
+    for (int64_t i = 1; sorted && i < ps->n; i++)
+        sorted = ps->v[i].subcase >= ps->v[i - 1].subcase;
+    if (!sorted && runs > 1)
+        qsort(x, (size_t)ps->n, sizeof *x, op2_kix_cmp);
+    int rc = GMSS_OK;
+    for (int64_t i = 0, g = 0; !rc && i < ps->n; i++) {
+        if (x[i].key != x[g].key)
+            g = i;
+        const op2_pair *p = &ps->v[x[i].ix], *p0 = &ps->v[x[g].ix];
+        /* the analysis code (approach / 10); the device code (approach %
+         * 10: print, plot, punch) may differ between records (real files:
+         * 61 and 64, 11 and 13 under one subcase) */
+        int64_t an = p->approach / 10;
+        if (an != p0->approach / 10)
+            rc = op2_fail(r, GMSS_E_FORMAT, p->hdr, "record %d: subcase "
+                          "%lld has approach code %lld here but approach "
+                          "code %lld in record %d: analysis codes %lld and "
+                          "%lld (a damaged header, or two analyses under one "
+                          "subcase id)", (int)p->hk, (long long)p->subcase,
+                          (long long)p->approach, (long long)p0->approach,
+                          (int)p0->hk, (long long)an,
+                          (long long)(p0->approach / 10));
+        else if ((an == OP2_AN_MODES || an == OP2_AN_CMODES)
+                 && (p->w5 < 1 || p->w5 > INT32_MAX))
+            rc = op2_fail(r, GMSS_E_FORMAT, p->hdr + 4 * r->wb, "record %d: "
+                          "subcase %lld: mode number %lld (mode numbers are "
+                          "1..%d)", (int)p->hk, (long long)p->subcase,
+                          (long long)p->w5, (int)INT32_MAX);
+    }
+    free(x);
+    return rc;
+}
+
+/* The n records sel[] of one subcase name each mode once. */
+static int op2_modes_unique(op2 *r, const char *table, const op2_pairs *ps,
+                            const int64_t *sel, int32_t n)
+{
+    op2_kix *x = gm_calloc_array((size_t)(n ? n : 1), sizeof *x);
+    if (!x)
+        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    int ascending = 1; /* the usual order: no sort needed */
+    for (int32_t k = 0; k < n; k++) {
+        x[k].key = ps->v[sel[k]].w5;
+        x[k].ix = sel[k];
+        ascending &= k == 0 || x[k].key > x[k - 1].key;
+    }
+    if (!ascending)
+        qsort(x, (size_t)n, sizeof *x, op2_kix_cmp);
+    int rc = GMSS_OK;
+    for (int32_t k = 1; !rc && k < n; k++)
+        if (x[k].key == x[k - 1].key) {
+            const op2_pair *a = &ps->v[x[k - 1].ix], *b = &ps->v[x[k].ix];
+            rc = op2_fail(r, GMSS_E_FORMAT, b->hdr + 4 * r->wb, "%s subcase "
+                          "%lld: mode %lld given twice (records %d and %d, "
+                          "eigenvalues %.9g and %.9g)", table,
+                          (long long)a->subcase, (long long)a->w5,
+                          (int)a->hk, (int)b->hk, a->w6, b->w6);
+        }
+    free(x);
+    return rc;
+}
+
 static int op2_h_eigvec(op2 *r, op2_table *t)
 {
     int32_t nset0 = r->f->nset;
@@ -1849,6 +2172,8 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
     r->predict = r->o.want_shapes;
     int rc = op2_read_pairs(r, t, &ps);
     r->predict = 0;
+    if (!rc)
+        rc = op2_pairs_check(r, &ps);
     int64_t *sel = NULL;
     if (!rc && ps.n)
         sel = gm_calloc_array((size_t)ps.n, sizeof *sel);
@@ -1893,6 +2218,8 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
         }
         if (!op2_wanted_subcase(r, p->subcase))
             continue;
+        if ((rc = op2_modes_unique(r, t->name, &ps, sel, n)))
+            break;
         int streamed = 0;
         rc = op2_ev_subcase(r, t, &ps, sel, n, cplx, &streamed);
         for (int32_t k = 0; streamed && k < n; k++)
@@ -1989,6 +2316,7 @@ typedef struct op2_pend {
     int64_t subcase;
     int32_t *mode_id;       /* [res.nmode] */
     double *eig;            /* [res.nmode] header eigenvalues */
+    int32_t *hk;            /* [res.nmode] their header record numbers */
     gm_elemres res;
 } op2_pend;
 
@@ -2085,11 +2413,12 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
     res->nmode = n;
     pd->mode_id = gm_calloc_array((size_t)n, sizeof(int32_t));
     pd->eig = gm_calloc_array((size_t)n, sizeof(double));
+    pd->hk = gm_calloc_array((size_t)n, sizeof(int32_t));
     res->eid = gm_calloc_array((size_t)nitem, sizeof(int32_t));
     res->sub = gm_calloc_array((size_t)nitem, sizeof(int32_t));
     res->value = gm_calloc_array((size_t)n * (size_t)nitem * (size_t)sw,
                                  sizeof(double));
-    if (!pd->mode_id || !pd->eig || !res->eid || !res->sub || !res->value
+    if (!pd->mode_id || !pd->eig || !pd->hk || !res->eid || !res->sub || !res->value
         || op2_split_comps(L->comps, &res->comp, sw) != sw)
         return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
     unsigned char scratch[OP2_MAX_ENTRY_WORDS * 8];
@@ -2097,6 +2426,7 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
         op2_pair *p = &ps->v[sel[k]];
         pd->mode_id[k] = (int32_t)p->w5;
         pd->eig[k] = p->w6;
+        pd->hk[k] = p->hk;
         op2_rd d;
         op2_rd_init(&d, r, &p->data);
         double *vk = res->value + (size_t)k * (size_t)nitem * (size_t)sw;
@@ -2105,7 +2435,11 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
             const unsigned char *q = op2_rd_take(&d, ent, scratch, &off);
             if (!q)
                 return r->e->status;
-            int32_t eid = (int32_t)(op2_int(r, q) / 10);
+            int32_t eid = 0;
+            int rc = op2_to_i32(r, op2_int(r, q) / 10, off, "element id",
+                                &eid);
+            if (rc)
+                return rc;
             for (int s = 0; s < L->nsub; s++) {
                 int64_t it = e * L->nsub + s;
                 if (k == 0) {
@@ -2161,6 +2495,7 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
     *dst = pd->res;
     free(pd->mode_id);
     free(pd->eig);
+    free(pd->hk);
     r->npend--;
     return GMSS_OK;
 }
@@ -2186,6 +2521,8 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
     int32_t npend0 = r->npend;
     op2_pairs ps;
     int rc = op2_read_pairs(r, t, &ps);
+    if (!rc)
+        rc = op2_pairs_check(r, &ps);
     int64_t *sel = ps.n ? gm_calloc_array((size_t)ps.n, sizeof *sel) : NULL;
     char *done = ps.n ? calloc((size_t)ps.n, 1) : NULL;
     if (!rc && ps.n && (!sel || !done))
@@ -2248,7 +2585,9 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
         }
         if (statics)
             t->what = "static results";
-        if (r->o.want_elements)
+        if (r->o.want_elements && !statics)
+            rc = op2_modes_unique(r, t->name, &ps, sel, n);
+        if (!rc && r->o.want_elements)
             rc = op2_elem_group(r, t, &ps, sel, n, L, kind, statics);
     }
     if (!rc && !t->what && r->o.want_elements && r->npend == npend0)
@@ -2361,13 +2700,37 @@ static int op2_h_geom1(op2 *r, op2_table *t)
         int64_t n = body / ent;
         if ((rc = op2_add_grids(r, n)))
             return rc;
+        int32_t ngrid0 = r->f->ngrid;
         for (int64_t i = 0; i < n; i++) {
             q = op2_rd_take(&d, ent, scratch, &off);
             if (!q)
                 return r->e->status;
             gm_grid *g = &r->f->grid[r->f->ngrid];
-            g->id = (int32_t)op2_int(r, q);
-            g->cp = (int32_t)op2_int(r, q + r->wb);
+            int64_t wide[4] = { op2_int(r, q), op2_int(r, q + r->wb), 0, 0 };
+            int after = dp ? 8 : 5; /* cd ps seid after the coordinates */
+            wide[2] = op2_int(r, q + after * r->wb);
+            wide[3] = op2_int(r, q + (after + 1) * r->wb);
+            int c4 = 0;
+            while (c4 < 4 && wide[c4] >= INT32_MIN && wide[c4] <= INT32_MAX)
+                c4++;
+            if (c4 < 4) {
+                /* ids gmss cannot keep (64-bit MSC files number
+                 * superelement grids 80000000001 ...): the record is
+                 * skipped, never truncated into other ids; the grids give
+                 * only output coordinate systems */
+                static const char *const nm[4] = { "id", "cp", "cd", "ps" };
+                r->f->ngrid = ngrid0;
+                rc = op2_notice_once(r, "skipped %s GRID record at byte %lld "
+                                     "(GRID %s %lld at byte %lld is beyond "
+                                     "the 32-bit range gmss keeps)", t->name,
+                                     (long long)rec.off, nm[c4],
+                                     (long long)wide[c4], (long long)off);
+                if (rc)
+                    return rc;
+                break;
+            }
+            g->id = (int32_t)wide[0];
+            g->cp = (int32_t)wide[1];
             for (int c = 0; c < 3; c++) {
                 int64_t at = dp ? 8 + 8 * c : (2 + c) * r->wb;
                 g->x[c] = dp ? gm_get_f64(q + at, r->big) : op2_flt(r, q + at);
@@ -2376,12 +2739,12 @@ static int op2_h_geom1(op2 *r, op2_table *t)
                                            c + 1, c + 1)))
                     return rc;
             }
-            int after = dp ? 8 : 5; /* cd ps seid after the coordinates */
-            g->cd = (int32_t)op2_int(r, q + after * r->wb);
-            g->ps = (int32_t)op2_int(r, q + (after + 1) * r->wb);
+            g->cd = (int32_t)wide[2];
+            g->ps = (int32_t)wide[3];
             r->f->ngrid++;
         }
-        r->grids_from_geom1 = 1;
+        if (r->f->ngrid > ngrid0)
+            r->grids_from_geom1 = 1;
     }
     if (rc < 0)
         return rc;
@@ -2402,9 +2765,9 @@ static int op2_h_bgpdt(op2 *r, op2_table *t)
         t->nrec++;
         if (rec.k != -3 || r->grids_from_geom1 || nnode <= 0)
             continue;
-        /* nnode is the trailer's (any int64): compare by division first */
-        if (nnode > rec.nbytes / (nw * r->wb)
-            || rec.nbytes != nnode * nw * r->wb) {
+        /* nnode is the trailer's word: compared by division, as
+         * nnode * nw * wb can overflow (issue 21) */
+        if (rec.nbytes % (nw * r->wb) || rec.nbytes / (nw * r->wb) != nnode) {
             rc = op2_notice_once(r, "skipped BGPDT (%lld bytes for %lld grids: "
                                  "not the %lld-word form)",
                                  (long long)rec.nbytes, (long long)nnode,
@@ -2425,9 +2788,25 @@ static int op2_h_bgpdt(op2 *r, op2_table *t)
                 return r->e->status;
             gm_grid *g = &r->f->grid[r->f->ngrid];
             memset(g, 0, sizeof *g);
-            g->cd = (int32_t)op2_int(r, q);
-            g->id = (int32_t)op2_int(r, q + 2 * r->wb);
-            g->ps = (int32_t)op2_int(r, q + 4 * r->wb);
+            int64_t wide[3] = { op2_int(r, q), op2_int(r, q + 2 * r->wb),
+                                op2_int(r, q + 4 * r->wb) };
+            int c3 = 0;
+            while (c3 < 3 && wide[c3] >= INT32_MIN && wide[c3] <= INT32_MAX)
+                c3++;
+            if (c3 < 3) { /* as GEOM1: skipped, never truncated */
+                static const char *const nm[3] = { "cd", "id", "ps" };
+                r->f->ngrid -= (int32_t)i;
+                rc = op2_notice_once(r, "skipped %s (BGPDT %s %lld at byte "
+                                     "%lld is beyond the 32-bit range gmss "
+                                     "keeps)", t->name, nm[c3],
+                                     (long long)wide[c3], (long long)off);
+                if (rc)
+                    return rc;
+                break;
+            }
+            g->cd = (int32_t)wide[0];
+            g->id = (int32_t)wide[1];
+            g->ps = (int32_t)wide[2];
             g->cp = 0; /* BGPDT is in the basic system */
             for (int c = 0; c < 3; c++) {
                 g->x[c] = gm_get_f64(q + 6 * r->wb + 8 * c, r->big);
@@ -2517,13 +2896,17 @@ static int op2_h_matrix(op2 *r, op2_table *t)
                                 "matrix %s column %lld: string of %lld bytes",
                                 t->name, (long long)cols, (long long)len);
             int64_t nv = (len - r->wb) / (vb * (complex_ ? 2 : 1));
-            int64_t row = op2_int(r, r->p + q);
-            /* row and nrow are any int64 of a 64-bit file: no row + nv */
-            if (row < 1 || nrow < 0 || nv > nrow || row - 1 > nrow - nv)
+            const unsigned char *rb = op2_bulk(r, q, r->wb);
+            if (!rb)
+                return r->e->status;
+            int64_t row = op2_int(r, rb);
+            /* rows row .. row + nv - 1 within 1..nrow, in arithmetic that
+             * cannot overflow (row and nrow are 64-bit words of the file) */
+            if (row < 1 || row > nrow || nv > nrow - row + 1)
                 return op2_fail(r, GMSS_E_FORMAT, q,
-                                "matrix %s column %lld: %lld rows from row "
-                                "%lld outside 1..%lld", t->name,
-                                (long long)cols, (long long)nv,
+                                "matrix %s column %lld: a string of %lld "
+                                "values from row %lld, outside rows 1..%lld",
+                                t->name, (long long)cols, (long long)nv,
                                 (long long)row, (long long)nrow);
             nnz += nv;
         }
@@ -2577,13 +2960,18 @@ static int op2_h_matrix(op2 *r, op2_table *t)
             if ((rc = op2_rd_next_piece(&d, &q, &len)))
                 return rc;
             int64_t nv = (len - r->wb) / vb;
-            int64_t row = op2_int(r, r->p + q);
+            const unsigned char *rb = op2_bulk(r, q, r->wb);
+            if (!rb)
+                return r->e->status;
+            int64_t row = op2_int(r, rb);
             if (row <= last)
                 return op2_fail(r, GMSS_E_FORMAT, q,
                                 "matrix %s column %lld: strings out of row "
                                 "order", t->name, (long long)(j + 1));
             for (int64_t i = 0; i < nv; i++) {
-                const unsigned char *v = r->p + q + r->wb + i * vb;
+                const unsigned char *v = op2_bulk(r, q + r->wb + i * vb, vb);
+                if (!v)
+                    return r->e->status;
                 double x = vb == 8 ? gm_get_f64(v, r->big)
                                    : (double)gm_get_f32(v, r->big);
                 if (!isfinite(x))
@@ -2640,7 +3028,10 @@ static int op2_open_table(op2 *r, int64_t pos, op2_table *t)
     if (len < 8)
         return op2_fail(r, GMSS_E_FORMAT, d, "table name of %lld bytes",
                         (long long)len);
-    op2_name(r, r->p + d, len, t->name, sizeof t->name);
+    const unsigned char *nb = op2_bulk(r, d, len < 16 ? len : 16);
+    if (!nb)
+        return r->e->status;
+    op2_name(r, nb, len < 16 ? len : 16, t->name, sizeof t->name);
     snprintf(r->table, sizeof r->table, "%s", t->name);
     r->table_off = pos;
     if ((rc = op2_marker(r, next, &v, &next)))
@@ -2665,8 +3056,11 @@ static int op2_open_table(op2 *r, int64_t pos, op2_table *t)
     int64_t h;
     if ((rc = op2_rec_flat(r, &tr, &h)))
         return rc;
+    const unsigned char *tb = op2_bulk(r, h, 7 * (int64_t)r->wb);
+    if (!tb)
+        return r->e->status;
     for (int i = 0; i < 7; i++)
-        t->trailer[i] = op2_int(r, r->p + h + i * r->wb);
+        t->trailer[i] = op2_int(r, tb + i * r->wb);
     return GMSS_OK;
 }
 
@@ -2776,8 +3170,11 @@ static int op2_header(op2 *r, int64_t *pos)
         return rc;
     if ((rc = op2_block(r, next, &d, &len, &next)))  /* tape id */
         return rc;
-    if (len < 8 || (memcmp(r->p + d, "NASTRAN ", 8) != 0
-                    && memcmp(r->p + d, "NAST    ", 8) != 0))
+    const unsigned char *hb = len >= 8 ? op2_bulk(r, d, 8) : NULL;
+    if (len >= 8 && !hb)
+        return r->e->status;
+    if (len < 8 || (memcmp(hb, "NASTRAN ", 8) != 0
+                    && memcmp(hb, "NAST    ", 8) != 0))
         rc = op2_notice_once(r, "OP2 header: unusual tape id record");
     if (rc)
         return rc;
@@ -2786,7 +3183,9 @@ static int op2_header(op2 *r, int64_t *pos)
     if ((rc = op2_block(r, next, &d, &len, &next)))  /* label */
         return rc;
     char label[20];
-    op2_name(r, r->p + d, len, label, sizeof label);
+    if (!(hb = op2_bulk(r, d, len < 16 ? len : 16)))
+        return r->e->status;
+    op2_name(r, hb, len < 16 ? len : 16, label, sizeof label);
     if (strncmp(label, "NX", 2) == 0)
         snprintf(r->f->variant, sizeof r->f->variant, "NX");
     if ((rc = op2_marker(r, next, &v, &next)))
@@ -2795,7 +3194,9 @@ static int op2_header(op2 *r, int64_t *pos)
         /* MSC 2014 and later: a version record ("20141   0   ...") */
         if ((rc = op2_block(r, next, &d, &len, &next)))
             return rc;
-        const unsigned char *q = r->p + d;
+        const unsigned char *q = len >= 5 ? op2_bulk(r, d, 5) : NULL;
+        if (len >= 5 && !q)
+            return r->e->status;
         if (len >= 5 && isdigit(q[0]) && isdigit(q[1]) && isdigit(q[2])
             && isdigit(q[3]) && isdigit(q[4]))
         {
@@ -2890,12 +3291,22 @@ static int op2_finish(op2 *r)
             continue;
         if (!m->title[0])
             snprintf(m->title, sizeof m->title, "%s", l->title);
-        for (int32_t k = 0; k < m->nmode; k++)
-            for (int32_t j = 0; j < l->nmode; j++)
-                if (l->mode[j].id == m->mode[k].id) {
-                    m->mode[k] = l->mode[j];
-                    break;
-                }
+        for (int32_t k = 0; k < m->nmode; k++) {
+            const gm_mode *lm = op2_lama_mode(l, m->mode[k].id);
+            if (!lm)
+                continue;
+            /* the record header printed the same eigenvalue */
+            if (!op2_close(lm->eigenvalue, m->mode[k].eigenvalue))
+                return gm_err_set(r->e, GMSS_E_FORMAT, "%s: table LAMA: "
+                                  "record %d: subcase %d mode %d: eigenvalue "
+                                  "%.9g, but the %s record header of that "
+                                  "mode says %.9g", r->path, (int)l->k,
+                                  (int)m->subcase, (int)m->mode[k].id,
+                                  lm->eigenvalue, m->source_table[0]
+                                      ? m->source_table : "element",
+                                  m->mode[k].eigenvalue);
+            m->mode[k] = *lm;
+        }
     }
     /* element results in their mode set's mode order */
     for (int32_t i = 0; i < r->npend; i++) {
@@ -2911,18 +3322,69 @@ static int op2_finish(op2 *r)
             same = pd->mode_id[k] == m->mode[k].id;
         if (same)
             continue;
-        size_t per = (size_t)dst->nitem * (size_t)dst->ncomp;
-        double *v = gm_calloc_array((size_t)m->nmode * per, sizeof(double));
-        if (!v)
+        /* the same modes in another order: put into the set's order; a
+         * mode missing or extra is an error (never a NaN filled in) */
+        op2_kix *x = gm_calloc_array((size_t)m->nmode + 1, sizeof *x);
+        int32_t *at = gm_calloc_array((size_t)m->nmode + 1, sizeof *at);
+        if (!x || !at) {
+            free(x);
+            free(at);
             return gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
-        for (int32_t k = 0; k < m->nmode; k++) {
-            int32_t j = 0;
-            while (j < dst->nmode && pd->mode_id[j] != m->mode[k].id)
-                j++;
-            for (size_t c = 0; c < per; c++)
-                v[(size_t)k * per + c] =
-                    j < dst->nmode ? dst->value[(size_t)j * per + c] : NAN;
         }
+        for (int32_t k = 0; k < m->nmode; k++) {
+            x[k].key = m->mode[k].id;
+            x[k].ix = k;
+            at[k] = -1;
+        }
+        qsort(x, (size_t)m->nmode, sizeof *x, op2_kix_cmp);
+        int rc = GMSS_OK;
+        for (int32_t j = 0; !rc && j < dst->nmode; j++) {
+            int32_t lo = 0, hi = m->nmode - 1, hit = -1;
+            while (lo <= hi) {
+                int32_t mid = lo + (hi - lo) / 2;
+                if (x[mid].key == pd->mode_id[j]) {
+                    hit = (int32_t)x[mid].ix;
+                    break;
+                }
+                if (x[mid].key < pd->mode_id[j])
+                    lo = mid + 1;
+                else
+                    hi = mid - 1;
+            }
+            if (hit < 0)
+                rc = gm_err_set(r->e, GMSS_E_FORMAT, "%s: table %s: record "
+                                "%d: subcase %lld element type %s: mode %d "
+                                "is not among the %d modes of the subcase's "
+                                "%s (modes %d .. %d)", r->path, dst->table,
+                                (int)pd->hk[j], (long long)pd->subcase,
+                                dst->etype, (int)pd->mode_id[j],
+                                (int)m->nmode, m->source_table,
+                                (int)x[0].key,
+                                (int)x[m->nmode ? m->nmode - 1 : 0].key);
+            else
+                at[hit] = j;
+        }
+        for (int32_t k = 0; !rc && k < m->nmode; k++)
+            if (at[k] < 0)
+                rc = gm_err_set(r->e, GMSS_E_FORMAT, "%s: table %s: subcase "
+                                "%lld element type %s: no results for mode "
+                                "%d of the subcase's %s (%d modes there, %d "
+                                "here)", r->path, dst->table,
+                                (long long)pd->subcase, dst->etype,
+                                (int)m->mode[k].id, m->source_table,
+                                (int)m->nmode, (int)dst->nmode);
+        size_t per = (size_t)dst->nitem * (size_t)dst->ncomp;
+        double *v = rc ? NULL
+                       : gm_calloc_array((size_t)m->nmode * per, sizeof(double));
+        if (!rc && !v)
+            rc = gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+        for (int32_t k = 0; !rc && k < m->nmode; k++)
+            memcpy(v + (size_t)k * per, dst->value + (size_t)at[k] * per,
+                   per * sizeof(double));
+        free(x);
+        free(at);
+        if (rc)
+            return rc;
         free(dst->value);
         dst->value = v;
         dst->nmode = m->nmode;
@@ -2969,12 +3431,15 @@ static int op2_finish(op2 *r)
 static void op2_cleanup(op2 *r)
 {
     free(r->cplx_sub);
-    for (int32_t i = 0; i < r->nlama; i++)
+    for (int32_t i = 0; i < r->nlama; i++) {
         free(r->lama[i].mode);
+        free(r->lama[i].byid);
+    }
     free(r->lama);
     for (int32_t i = 0; i < r->npend; i++) {
         free(r->pend[i].mode_id);
         free(r->pend[i].eig);
+        free(r->pend[i].hk);
         gm_elemres_free(&r->pend[i].res);
     }
     free(r->pend);
@@ -3002,11 +3467,12 @@ static int op2_read_file(const char *path, const gm_read_opts *opts,
     snprintf(out->path, sizeof out->path, "%s", path);
     snprintf(out->format, sizeof out->format, "op2");
 
+    /* read with pread through windows, never mapped: a 60 GB file under
+     * ulimit -v 16G reads (issue 21) */
     gm_map map;
-    int rc = gm_map_open(&map, path, e);
+    int rc = gm_map_open_pread(&map, path, e);
     if (rc)
         return rc;
-    r.p = map.p;
     r.map = &map;
     r.size = map.size;
     if (r.size == 0) {
@@ -3014,14 +3480,19 @@ static int op2_read_file(const char *path, const gm_read_opts *opts,
         return gm_err_set(e, GMSS_E_FORMAT, "%s: empty file (0 bytes), not "
                           "an OP2", path);
     }
-    if (!op2_detect(r.p, r.size, &r.big, &r.wb)) {
+    unsigned char first[4];
+    if ((rc = gm_map_pread(&map, 0, r.size < 4 ? r.size : 4, first, e))) {
+        gm_map_close(&map);
+        return rc;
+    }
+    if (!op2_detect(first, r.size, &r.big, &r.wb)) {
         gm_map_close(&map);
         return gm_err_set(e, GMSS_E_FORMAT, "%s: byte 0: not an OP2 file "
                           "(first record length is not 4 or 8 in either "
                           "byte order)", path);
     }
-    gm_map_sequential(&map);
-    rc = op2_win_init(&r, OP2_WIN_SMALL, OP2_WIN_SMALL);
+    rc = op2_win_init(&r, OP2_WIN_FRAMING, OP2_WIN_SMALL);
+    r.adaptive = OP2_WIN_FRAMING;
     if (rc) {
         gm_map_close(&map);
         return rc;

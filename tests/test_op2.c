@@ -7,11 +7,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "check.h"
 #include "fixture_op2.h"
+#include "fuzz/op2_records.h"
 #include "op2.h"
 
 static char tmpdir[256];
@@ -1017,6 +1020,279 @@ static void test_bad_input(void)
           "sniff: LE 32-bit and BE 64-bit headers yes, text no");
 }
 
+/* ---- content checks: record-aware mutations of the basic fixture ----
+ * Each case changes the content of one record of a valid file (the
+ * framing stays valid, record numbers renumbered where a group is removed
+ * or added: tests/fuzz/op2_records.h), so only the reader's consistency
+ * checks can catch it.  Every one used to read "successfully" (issue 21:
+ * a dropped or duplicated mode, LAMA overriding the eigenvector headers,
+ * element results filled with NaN). */
+
+/* MUT_LAMA: LAMA entry `word` gets eigenvalue rval with its radians and
+ * cycles (a consistent entry, so only the cross-check can see it) */
+typedef enum { MUT_WORD, MUT_REAL, MUT_LAMA, MUT_REMOVE, MUT_DUP } mut_kind;
+
+typedef struct mutation {
+    const char *what;
+    mut_kind kind;
+    const char *table;
+    int64_t k;          /* record number */
+    int64_t word;       /* word of its first piece (MUT_WORD / MUT_REAL) */
+    int64_t ival;
+    double rval;
+    int status;
+    const char *must1, *must2;
+} mutation;
+
+/* The fixture bytes b (n) with mutation u applied, written to path; 0 when
+ * the record was found. */
+static int apply_mutation(const unsigned char *b, long n, const mutation *u,
+                          const char *path)
+{
+    op2r_file f;
+    if (op2r_scan(b, n, &f))
+        return -1;
+    int64_t cap = 2 * (int64_t)n, len = n;
+    unsigned char *c = malloc((size_t)cap);
+    memcpy(c, b, (size_t)n);
+    int32_t i = op2r_find(&f, u->table, 0, u->k);
+    int rc = i < 0 ? -1 : 0;
+    if (!rc && (u->kind == MUT_WORD || u->kind == MUT_REAL)) {
+        int64_t at = op2r_word_at(&f, i, u->word);
+        rc = at < 0 ? -1 : 0;
+        if (!rc && u->kind == MUT_WORD)
+            op2r_put_word(&f, c + at, u->ival);
+        else if (!rc)
+            op2r_put_real(&f, c + at, u->rval);
+    } else if (!rc && u->kind == MUT_LAMA) {
+        int64_t at = op2r_word_at(&f, i, 7 * u->word + 4);
+        rc = at < 0 ? -1 : 0;
+        double om = sqrt(fabs(u->rval));
+        if (!rc) {
+            op2r_put_real(&f, c + at - 2 * f.wb, u->rval);
+            op2r_put_real(&f, c + at - f.wb, om);
+            op2r_put_real(&f, c + at, om / 6.283185307179586476925286766559);
+        }
+    } else if (!rc && u->kind == MUT_REMOVE) {
+        op2r_remove(&f, c, &len, i);
+    } else if (!rc) {
+        rc = op2r_duplicate_pair(&f, c, &len, cap, i);
+    }
+    if (!rc)
+        spit(path, c, len);
+    free(c);
+    op2r_free(&f);
+    return rc;
+}
+
+static void test_content(int big, int wb)
+{
+    char good[512], path[512];
+    tmp_path(good, sizeof good, "content_good.op2");
+    tmp_path(path, sizeof path, "content.op2");
+    fixture_modes fm = basic();
+    gm_err e;
+    CHECK(fixture_op2_write(good, big, wb, &fm, &e) == 0, "fixture written");
+    long n = 0;
+    unsigned char *b = slurp(good, &n);
+    if (!b)
+        return;
+    /* OUGV1: headers -3 -5 -7 (modes 1 2 3), data -4 -6 -8, end -9;
+     * LAMA: header -3, data -4 (7 words per mode); OEF1X likewise */
+    const mutation cases[] = {
+        { "a mode given twice (mode 2's header says mode 1)", MUT_WORD,
+          "OUGV1", -5, 4, 1, 0, GMSS_E_FORMAT, "mode 1", "twice" },
+        { "a (header, data) pair written twice", MUT_DUP, "OUGV1", -5, 0, 0,
+          0, GMSS_E_FORMAT, "mode 2", "twice" },
+        { "mode number field 0", MUT_WORD, "OUGV1", -5, 4, 0, 0,
+          GMSS_E_FORMAT, "mode number 0", "record -5" },
+        { "mode number field -1", MUT_WORD, "OUGV1", -7, 4, -1, 0,
+          GMSS_E_FORMAT, "mode number -1", "record -7" },
+        { "approach code of one mode damaged (21 -> 12, statics)", MUT_WORD,
+          "OUGV1", -5, 0, 12, 0, GMSS_E_FORMAT, "approach code 12",
+          "approach code 21" },
+        { "approach code of one mode damaged (21 -> 91, complex)", MUT_WORD,
+          "OUGV1", -7, 0, 91, 0, GMSS_E_FORMAT, "approach code 91",
+          "approach code 21" },
+        { "eigenvector header without its data record at the table end",
+          MUT_REMOVE, "OUGV1", -8, 0, 0, 0, GMSS_E_FORMAT, "record -7",
+          "no data record" },
+        { "LAMA eigenvalue disagrees with the eigenvector header",
+          MUT_LAMA, "LAMA", -4, 0, 0, 4500.0, GMSS_E_FORMAT, "4500",
+          "39.47" },
+        { "LAMA eigenvalue alone damaged (~0 Hz mode shown at 10.7 Hz)",
+          MUT_REAL, "LAMA", -4, 2, 0, 4500.0, GMSS_E_FORMAT, "radians",
+          "4500" },
+        { "LAMA cycles inconsistent with its radians", MUT_REAL, "LAMA",
+          -4, 7 + 4, 0, 12345.0, GMSS_E_FORMAT, "12345", "cycles" },
+        { "LAMA radians inconsistent with its eigenvalue", MUT_REAL, "LAMA",
+          -4, 14 + 3, 0, 5.0, GMSS_E_FORMAT, "radians", "188.49" },
+        { "LAMA mode given twice", MUT_WORD, "LAMA", -4, 7, 1, 0,
+          GMSS_E_FORMAT, "LAMA", "twice" },
+        { "element results of a mode the eigenvectors do not have",
+          MUT_WORD, "OEF1X", -5, 4, 9, 0, GMSS_E_FORMAT, "OEF1X",
+          "mode 9" },
+        { "element results: a mode given twice", MUT_WORD, "OEF1X", -7, 4,
+          2, 0, GMSS_E_FORMAT, "OEF1X", "twice" },
+        { "element header without its data record at the table end",
+          MUT_REMOVE, "OEF1X", -8, 0, 0, 0, GMSS_E_FORMAT, "record -7",
+          "no data record" },
+    };
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        char what[200];
+        snprintf(what, sizeof what, "%s (%s, %d-byte words)", cases[c].what,
+                 big ? "big-endian" : "little-endian", wb);
+        if (apply_mutation(b, n, &cases[c], path)) {
+            CHECK(0, "%s: mutation applied", what);
+            continue;
+        }
+        expect_fail(what, path, cases[c].status, cases[c].must1,
+                    cases[c].must2);
+        if (big == 0 && wb == 4) { /* the message, for doc/bad-inputs.md */
+            gm_file f;
+            read_file(path, NULL, &f, &e);
+            printf("# %s: %s\n", cases[c].what, e.msg);
+            gm_file_free(&f);
+        }
+    }
+    if (wb == 8) {
+        /* 64-bit words: a matrix string's first row near INT64_MAX.  Its
+         * last row, row + nv - 1, overflowed, passed the bound check and
+         * became row indices -2 and -1 (issue 21) */
+        const mutation m = { "matrix string at row 2^63 - 1", MUT_WORD,
+                             "KAAX", -5, 0, INT64_MAX, 0, GMSS_E_FORMAT,
+                             "2 values from row 9223372036854775807",
+                             "outside rows 1..4" };
+        char what[200];
+        snprintf(what, sizeof what, "%s (%s)", m.what,
+                 big ? "big-endian" : "little-endian");
+        if (apply_mutation(b, n, &m, path) == 0)
+            expect_fail(what, path, m.status, m.must1, m.must2);
+        else
+            CHECK(0, "%s: mutation applied", what);
+    }
+    if (wb == 8) {
+        /* a GRID id beyond int32 (a real 64-bit MSC file numbers its
+         * superelement grids 80000000001 ...; pyNastran's
+         * sdr11se_s2dclg.op2): the GRID record is skipped with a notice,
+         * never truncated into other ids (80000000001 became -1604378623) */
+        static const int32_t gid[2] = { 10, 30 };
+        static const double gx[6] = { 0, 0, 0, 1, 2, 3 };
+        fixture_modes fg = basic();
+        fg.ngrid = 2;
+        fg.grid_id = gid;
+        fg.grid_x = gx;
+        char gpath[512];
+        tmp_path(gpath, sizeof gpath, "content_grid.op2");
+        fixture_op2_write(gpath, big, wb, &fg, &e);
+        long gn = 0;
+        unsigned char *gb = slurp(gpath, &gn);
+        const mutation m = { "GRID id 80000000001", MUT_WORD, "GEOM1", -3, 3,
+                             80000000001LL, 0, 0, NULL, NULL };
+        gm_file f;
+        int rc = gb && apply_mutation(gb, gn, &m, path) == 0
+                     ? read_file(path, NULL, &f, &e) : -100;
+        CHECK(rc == 0 && f.ngrid == 0 && f.nset == 1
+                  && has_notice(&f, "GRID id 80000000001",
+                                "beyond the 32-bit range"),
+              "64-bit GRID id 80000000001 (%s): GRID record skipped with a "
+              "notice, modes read (rc %d, %d grids)",
+              big ? "big-endian" : "little-endian", rc, rc ? -1 : f.ngrid);
+        if (rc != -100)
+            gm_file_free(&f);
+        free(gb);
+        unlink(gpath);
+    }
+    /* the unmutated file still reads, with LAMA's generalized masses */
+    gm_file f;
+    int rc = read_file(good, NULL, &f, &e);
+    CHECK(rc == 0 && f.nset == 1 && f.set[0].nmode == NM
+              && fabs(f.set[0].mode[1].genmass - gmass[1]) < 1e-6,
+          "unmutated fixture reads (%s)", rc ? e.msg : "ok");
+    gm_file_free(&f);
+    unlink(path);
+    unlink(good);
+    free(b);
+}
+
+/* ---- a file larger than the address space the process may map ----
+ * Issue 21: the reader mapped the whole file, so under `ulimit -v 16G` a
+ * 60 GB file failed with "cannot map ... bytes".  Here a child limits its
+ * address space (RLIMIT_AS) to what it uses now plus 24 MB and reads a
+ * 64 MB fixture (eigenvalues and points: nothing large allocated); on the
+ * mapping reader this failed with GMSS_E_IO "cannot map".  Skipped under
+ * AddressSanitizer, whose shadow memory needs terabytes of address space. */
+#if defined(__SANITIZE_ADDRESS__)
+#define TEST_OP2_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TEST_OP2_ASAN 1
+#endif
+#endif
+
+static void test_address_limit(void)
+{
+#ifdef TEST_OP2_ASAN
+    printf("ok %d - read under an address-space limit # SKIP AddressSanitizer "
+           "reserves the address space\n", ++check_n_);
+#else
+    char path[512];
+    tmp_path(path, sizeof path, "aslimit.op2");
+    enum { AS_NP = 1100000 };
+    int32_t *ids = malloc(AS_NP * sizeof *ids);
+    for (int i = 0; i < AS_NP; i++)
+        ids[i] = i + 1;
+    fixture_modes fm = basic();
+    fm.npoint = AS_NP;
+    fm.point_id = ids;
+    fm.shape = NULL;
+    fm.nbar = 0;
+    fm.mat_name = NULL;
+    fm.nmode = 2;
+    gm_err e;
+    int wr = fixture_op2_write(path, 0, 4, &fm, &e);
+    free(ids);
+    struct stat st;
+    long long size = wr == 0 && stat(path, &st) == 0 ? (long long)st.st_size
+                                                     : -1;
+    CHECK(size > 64000000, "70 MB fixture written (%lld bytes)", size);
+    pid_t pid = fork();
+    if (pid == 0) {
+        long pages = 0, rss = 0;
+        FILE *fp = fopen("/proc/self/statm", "r");
+        if (!fp || fscanf(fp, "%ld %ld", &pages, &rss) != 2)
+            _exit(3);
+        fclose(fp);
+        struct rlimit rl;
+        rl.rlim_cur = rl.rlim_max =
+            (rlim_t)pages * (rlim_t)sysconf(_SC_PAGESIZE) + (24u << 20);
+        if (setrlimit(RLIMIT_AS, &rl) != 0)
+            _exit(4);
+        gm_read_opts o;
+        gm_read_opts_default(&o);
+        o.want_shapes = 0;
+        o.want_elements = 0;
+        o.want_matrices = 0;
+        o.threads = 1;
+        gm_file f;
+        gm_err ce;
+        int rc = read_file(path, &o, &f, &ce);
+        if (rc)
+            fprintf(stderr, "# %s\n", ce.msg);
+        int ok = rc == 0 && f.nset == 1 && f.set[0].npoint == AS_NP
+                 && f.set[0].nmode == 2;
+        _exit(ok ? 0 : rc == GMSS_E_IO ? 1 : 2);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0,
+          "a 70 MB file read under an address-space limit of current + 24 MB "
+          "(child exit %d: 1 = I/O error such as 'cannot map', 2 other)",
+          WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    unlink(path);
+#endif
+}
+
 /* ---- peer data ---- */
 
 typedef struct fact {
@@ -1422,7 +1698,11 @@ int main(void)
             test_predict(big, wb);
         }
     test_bad_input();
+    for (int big = 0; big < 2; big++)
+        for (int wb = 4; wb <= 8; wb += 4)
+            test_content(big, wb);
     test_block_positions();
+    test_address_limit();
     test_real_64bit();
 
     const char *shared = check_shared_dir();
