@@ -1759,6 +1759,415 @@ static void test_rdd_rigid_basis(void)
               rss[0][i], rss[1][i]);
 }
 
+/* ==== basis invariance (issue 15) ==========================================
+ * Any orthonormal rotation of the rigid-body LV modes (the modal
+ * accelerations rotated alike: Psi_R' = Psi_R Q, Qdd_R' = Q^T Qdd_R, the
+ * interface motion sum_l Psi_il Qdd_l(t) unchanged) is an equally valid
+ * delivery, and so is a rotation inside a cluster of degenerate elastic LV
+ * modes (equal Omega and xi).  Every output of bound_run — Q_s, the pair
+ * matrix (its rigid / cluster terms lumped in the first column of the
+ * subspace), tuning, dominant pairs, the interface accelerations and every
+ * result-set value — must not change.  The reference is the unrotated run
+ * of the same problem (the property under test is the invariance itself);
+ * the values of the rigid term are checked against closed forms and RK4 in
+ * test_rigid_term. */
+
+#define INV_LMAX 16
+#define INV_S 5
+#define INV_NP 3
+#define INV_NIT 4
+#define INV_NC 3
+
+typedef struct inv_prob {
+    int ni, nrig, L;
+    long nt;
+    double dt;
+    double Om[INV_LMAX], xl[INV_LMAX], Psi[6 * INV_LMAX], M0[36];
+    double om[INV_S], xs[INV_S], msi[INV_S * 6], Mii[36];
+    double *a; /* time-major a[l + L k] */
+    double phiR[INV_NP * 6 * 6], ltm[INV_NIT * INV_NC * 6];
+    const double *ltmv[1];
+    gm_modeset ms;
+    gm_bound_lv lv;
+    gm_bound_sc sc;
+} inv_prob;
+
+static double inv_rand(unsigned long long *s) /* uniform in [-1, 1) */
+{
+    *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(*s >> 11) / 4503599627370496.0 - 1.0;
+}
+
+/* ni = nrig rigid modes, then elastic modes (Hz); the pairs at 3.1 Hz and
+ * 9 Hz are exactly degenerate (equal Omega and xi). */
+static const double inv_fel[] = {2.5, 3.1, 3.1, 6.0, 9.0, 9.0, 14.0, 21.0};
+#define INV_NEL ((int)(sizeof inv_fel / sizeof *inv_fel))
+
+static void inv_build(inv_prob *z, int ni, unsigned long long seed)
+{
+    memset(z, 0, sizeof *z);
+    unsigned long long r = seed;
+    z->ni = ni;
+    z->nrig = ni;
+    z->L = ni + INV_NEL;
+    z->dt = 0.002;
+    z->nt = 4000;
+    int L = z->L, S = INV_S;
+    for (int l = 0; l < L; l++) {
+        z->Om[l] = l < ni ? 0 : TWO_PI * inv_fel[l - ni];
+        z->xl[l] = 0.02;
+        for (int i = 0; i < ni; i++)
+            z->Psi[i + ni * l] = 0.8 * inv_rand(&r) + (i == l ? 1.0 : 0.0);
+    }
+    double fs[INV_S] = {3.0, 4.5, 8.8, 13.0, 30.0};
+    for (int s = 0; s < S; s++) {
+        z->om[s] = TWO_PI * fs[s];
+        z->xs[s] = 0.02;
+        for (int i = 0; i < ni; i++)
+            z->msi[s + S * i] = 0.3 * inv_rand(&r);
+    }
+    for (int i = 0; i < ni; i++)
+        for (int j = 0; j < ni; j++) {
+            double v = i == j ? 1.0 : 0.0; /* M_res = I */
+            for (int s = 0; s < S; s++)
+                v += z->msi[s + S * i] * z->msi[s + S * j];
+            z->Mii[i + ni * j] = v;
+            z->M0[i + ni * j] = i == j ? 0.3 : 0.02;
+        }
+    z->a = calloc((size_t)z->nt * L, sizeof *z->a);
+    double amp[INV_LMAX], ph[INV_LMAX], fr[INV_LMAX];
+    for (int l = 0; l < L; l++) {
+        amp[l] = 1 + 0.5 * inv_rand(&r);
+        ph[l] = M_PI * inv_rand(&r);
+        fr[l] = 0.7 + 0.3 * inv_rand(&r);
+    }
+    for (long k = 0; k < z->nt; k++) {
+        double t = k * z->dt;
+        for (int l = 0; l < L; l++) {
+            double v;
+            if (l < ni) /* thrust-like ramp-step + a slow oscillation */
+                v = amp[l] * (t < 0.1 ? t / 0.1 : 1.0) +
+                    0.5 * sin(TWO_PI * fr[l] * t + ph[l]);
+            else /* free decay + a forced oscillation with its own phase */
+                v = amp[l] * decay_acc(z->Om[l], 0.02, 1, t) +
+                    0.3 * sin(TWO_PI * 4.2 * t + ph[l]) * (t < 2);
+            z->a[l + L * k] = v;
+        }
+    }
+    z->lv = (gm_bound_lv){0};
+    z->lv.L = L;
+    z->lv.ni = ni;
+    z->lv.Omega = z->Om;
+    z->lv.xi = z->xl;
+    z->lv.Psi = z->Psi;
+    z->lv.M0 = z->M0;
+    z->lv.nt = z->nt;
+    z->lv.dt = z->dt;
+    z->lv.Qdd = z->a;
+    z->lv.ld_mode = 1;
+    z->lv.ld_time = L;
+    gm_modeset *m = &z->ms;
+    m->nmode = S;
+    m->mode = calloc(S, sizeof *m->mode);
+    m->npoint = INV_NP;
+    m->point = calloc(INV_NP, sizeof *m->point);
+    for (int p = 0; p < INV_NP; p++)
+        m->point[p] = (gm_point){10 * (p + 1), GM_POINT_GRID, 0};
+    m->shape = calloc((size_t)S * INV_NP * 6, sizeof *m->shape);
+    for (int k = 0; k < S * INV_NP * 6; k++)
+        m->shape[k] = inv_rand(&r);
+    m->nelemres = 1;
+    m->elemres = calloc(1, sizeof *m->elemres);
+    gm_elemres *er = &m->elemres[0];
+    snprintf(er->table, sizeof er->table, "OEF1X");
+    snprintf(er->etype, sizeof er->etype, "CBAR");
+    er->kind = GM_RES_FORCE;
+    er->ncomp = INV_NC;
+    er->comp = calloc(INV_NC, sizeof *er->comp);
+    snprintf(er->comp[0], GM_NAME_MAX, "AF");
+    snprintf(er->comp[1], GM_NAME_MAX, "BM1A");
+    snprintf(er->comp[2], GM_NAME_MAX, "TS1");
+    er->nitem = INV_NIT;
+    er->eid = calloc(INV_NIT, sizeof *er->eid);
+    er->sub = calloc(INV_NIT, sizeof *er->sub);
+    for (int it = 0; it < INV_NIT; it++)
+        er->eid[it] = 100 + it;
+    er->nmode = S;
+    er->value = calloc((size_t)S * INV_NIT * INV_NC, sizeof *er->value);
+    for (int k = 0; k < S * INV_NIT * INV_NC; k++)
+        er->value[k] = 1e3 * inv_rand(&r);
+    for (int k = 0; k < INV_NP * 6 * ni; k++)
+        z->phiR[k] = inv_rand(&r);
+    for (int k = 0; k < INV_NIT * INV_NC * ni; k++)
+        z->ltm[k] = 10 * inv_rand(&r);
+    z->ltmv[0] = z->ltm;
+    z->sc = (gm_bound_sc){0};
+    z->sc.S = S;
+    z->sc.ni = ni;
+    z->sc.omega = z->om;
+    z->sc.xi = z->xs;
+    z->sc.m_si = z->msi;
+    z->sc.M_ii = z->Mii;
+    z->sc.modes = m;
+    z->sc.phi_R_pt = z->phiR;
+    z->sc.ltm_static = z->ltmv;
+}
+
+static void inv_free(inv_prob *z)
+{
+    free(z->a);
+    gm_modeset_free(&z->ms);
+}
+
+/* Random orthogonal n x n Q (column-major), reflections included. */
+static void inv_orth(int n, unsigned long long *r, double *Q)
+{
+    for (int k = 0; k < n * n; k++)
+        Q[k] = inv_rand(r);
+    for (int j = 0; j < n; j++) { /* modified Gram-Schmidt */
+        for (int i = 0; i < j; i++) {
+            double d = 0;
+            for (int k = 0; k < n; k++)
+                d += Q[k + n * i] * Q[k + n * j];
+            for (int k = 0; k < n; k++)
+                Q[k + n * j] -= d * Q[k + n * i];
+        }
+        double nn = sqrt(sum_sq((size_t)n, Q + n * j));
+        for (int k = 0; k < n; k++)
+            Q[k + n * j] /= nn;
+    }
+}
+
+/* Rotate LV modes idx[0..n) of z by Q: Psi' = Psi Q, Qdd' = Q^T Qdd. */
+static void inv_rotate(inv_prob *z, int n, const int *idx, const double *Q)
+{
+    int ni = z->ni, L = z->L;
+    double P[6 * INV_LMAX], a[INV_LMAX];
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < ni; i++) {
+            double v = 0;
+            for (int k = 0; k < n; k++)
+                v += z->Psi[i + ni * idx[k]] * Q[k + n * j];
+            P[i + ni * j] = v;
+        }
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < ni; i++)
+            z->Psi[i + ni * idx[j]] = P[i + ni * j];
+    for (long t = 0; t < z->nt; t++) {
+        for (int j = 0; j < n; j++) {
+            double v = 0;
+            for (int k = 0; k < n; k++)
+                v += Q[k + n * j] * z->a[idx[k] + L * t];
+            a[j] = v;
+        }
+        for (int j = 0; j < n; j++)
+            z->a[idx[j] + L * t] = a[j];
+    }
+}
+
+/* Cases: every form x tuning x LV rule, the SC rule cycling. */
+static int inv_cases(gm_bound_case *cs)
+{
+    int n = 0;
+    for (int f = 0; f < 3; f++)
+        for (int t = 0; t < 3; t++)
+            for (int lr = 0; lr < 4; lr++)
+                cs[n++] = (gm_bound_case){(gm_bound_form)f, (gm_bound_tune)t,
+                                          (gm_bound_comb)lr,
+                                          (gm_bound_comb)((f + t + lr) % 3)};
+    return n;
+}
+
+static void inv_opts(gm_bound_opts *o, const double *fa, const double *fb,
+                     const double *W2, const double *W1)
+{
+    bound_opts_default(o);
+    o->tune_step = 0.02; /* 11 steps: enough to exercise the argmax */
+    o->w_lv = (gm_bound_weight){0, 3, 3, fa, fb, W2, 0};
+    o->w_sc = (gm_bound_weight){0, 3, 0, fa, NULL, W1, 0};
+    o->max_threads = 2;
+}
+
+/* Largest |x - y| / scale over n values (NaN == NaN). */
+static double inv_dev(size_t n, const double *x, const double *y)
+{
+    double sc = 0, w = 0;
+    for (size_t k = 0; k < n; k++)
+        if (isfinite(x[k]))
+            sc = fmax(sc, fabs(x[k]));
+    for (size_t k = 0; k < n; k++) {
+        if (isnan(x[k]) && isnan(y[k]))
+            continue;
+        double d = fabs(x[k] - y[k]);
+        w = fmax(w, sc > 0 ? d / sc : d);
+        if (!isfinite(d))
+            w = INFINITY;
+    }
+    return w;
+}
+
+/* Worst relative deviation between two runs over every output; *what names
+ * the first output at the worst. */
+static double inv_compare(const gm_bound_diag *d1, const gm_results *r1,
+                          const gm_bound_diag *d2, const gm_results *r2,
+                          char *what, size_t cap, double *wbound)
+{
+    double worst = 0, wb = 0;
+    snprintf(what, cap, "-");
+#define INV_NOTE(v, ...)                                                     \
+    do {                                                                     \
+        double v_ = (v);                                                     \
+        if (v_ > worst) {                                                    \
+            worst = v_;                                                      \
+            snprintf(what, cap, __VA_ARGS__);                                \
+        }                                                                    \
+    } while (0)
+    int S = d1->S, L = d1->L;
+    INV_NOTE(inv_dev((size_t)d1->ni, d1->Rdd_rss, d2->Rdd_rss), "Rdd_rss");
+    INV_NOTE(inv_dev((size_t)d1->ni, d1->Rdd_abs, d2->Rdd_abs), "Rdd_abs");
+    INV_NOTE(inv_dev((size_t)d1->ni, d1->Rdd_peak, d2->Rdd_peak), "Rdd_peak");
+    for (int c = 0; c < d1->ncase; c++) {
+        const gm_bound_case_diag *a = &d1->cd[c], *b = &d2->cd[c];
+        wb = fmax(wb, inv_dev((size_t)S, a->Q_s, b->Q_s));
+        INV_NOTE(inv_dev((size_t)S, a->Q_s, b->Q_s), "case %d Q_s", c + 1);
+        for (int s = 0; s < S; s++) {
+            double x[INV_LMAX], y[INV_LMAX];
+            for (int l = 0; l < L; l++) {
+                x[l] = a->Q_sl[s + (size_t)S * l];
+                y[l] = b->Q_sl[s + (size_t)S * l];
+            }
+            INV_NOTE(inv_dev((size_t)L, x, y), "case %d Q_sl row %d", c + 1,
+                     s + 1);
+            for (int k = 0; k < GM_BOUND_NDOM; k++)
+                INV_NOTE(a->dom_l[s * GM_BOUND_NDOM + k] !=
+                                 b->dom_l[s * GM_BOUND_NDOM + k]
+                             ? 1.0 : 0.0,
+                         "case %d dominant term %d of mode %d: %d vs %d",
+                         c + 1, k + 1, s + 1,
+                         a->dom_l[s * GM_BOUND_NDOM + k] + 1,
+                         b->dom_l[s * GM_BOUND_NDOM + k] + 1);
+            INV_NOTE(inv_dev(GM_BOUND_NDOM, a->dom_frac + s * GM_BOUND_NDOM,
+                             b->dom_frac + s * GM_BOUND_NDOM),
+                     "case %d dom_frac mode %d", c + 1, s + 1);
+            if (a->local_l)
+                INV_NOTE(a->local_l[s] != b->local_l[s] ? 1.0 : 0.0,
+                         "case %d local tuning of mode %d", c + 1, s + 1);
+        }
+        INV_NOTE(fabs(a->alpha - b->alpha), "case %d alpha", c + 1);
+        if (a->ncurve == b->ncurve)
+            INV_NOTE(inv_dev((size_t)a->ncurve, a->curve_qbar, b->curve_qbar),
+                     "case %d Qbar curve", c + 1);
+        double t1[4] = {a->trunc_acc_max, a->trunc_load_max, a->trunc_acc_rel,
+                        a->trunc_load_rel};
+        double t2[4] = {b->trunc_acc_max, b->trunc_load_max, b->trunc_acc_rel,
+                        b->trunc_load_rel};
+        for (int k = 0; k < 4; k++)
+            INV_NOTE(inv_dev(1, &t1[k], &t2[k]), "case %d truncation diag %d",
+                     c + 1, k);
+    }
+    for (int k = 0; k < r1->nset && k < r2->nset; k++) {
+        const gm_resultset *a = &r1->set[k], *b = &r2->set[k];
+        for (int g = 0; g < a->ngridres; g++)
+            wb = fmax(wb, inv_dev((size_t)a->gridres[g].npoint * 6,
+                                  a->gridres[g].value, b->gridres[g].value));
+        for (int j = 0; j < a->nelemres; j++)
+            wb = fmax(wb, inv_dev((size_t)a->elemres[j].nitem *
+                                      (size_t)a->elemres[j].ncomp,
+                                  a->elemres[j].value, b->elemres[j].value));
+        for (int g = 0; g < a->ngridres; g++)
+            INV_NOTE(inv_dev((size_t)a->gridres[g].npoint * 6,
+                             a->gridres[g].value, b->gridres[g].value),
+                     "set %d grid results %d", k + 1, g + 1);
+        for (int j = 0; j < a->nelemres; j++)
+            INV_NOTE(inv_dev((size_t)a->elemres[j].nitem *
+                                 (size_t)a->elemres[j].ncomp,
+                             a->elemres[j].value, b->elemres[j].value),
+                     "set %d element results %d", k + 1, j + 1);
+        INV_NOTE(strcmp(a->subtitle, b->subtitle) ? 1.0 : 0.0,
+                 "set %d subtitle", k + 1);
+    }
+#undef INV_NOTE
+    *wbound = wb;
+    return worst;
+}
+
+static int inv_run(inv_prob *z, gm_bound_diag *d, gm_results *r, gm_err *e)
+{
+    static const double fa[3] = {0, 10, 100}, fb[3] = {0, 10, 100};
+    static const double W2[9] = {1.2, 0.8, 1.0, 0.9, 1.3, 0.7, 1.1, 1.0, 0.6};
+    static const double W1[3] = {1.1, 0.9, 1.2};
+    gm_bound_case cs[GM_BOUND_MAX_CASES];
+    int nc = inv_cases(cs);
+    gm_bound_opts o;
+    inv_opts(&o, fa, fb, W2, W1);
+    memset(r, 0, sizeof *r);
+    return bound_run(&z->lv, &z->sc, nc, cs, &o, r, d, e);
+}
+
+static void test_basis_invariance(void)
+{
+    static const int nis[2] = {3, 6};
+    static const unsigned long long seeds[3] = {11, 2027, 987654321};
+    for (int a = 0; a < 2; a++) {
+        int ni = nis[a];
+        inv_prob z0;
+        inv_build(&z0, ni, 7 + (unsigned long long)ni);
+        gm_bound_diag d0;
+        gm_results r0;
+        gm_err e = {0};
+        int st = inv_run(&z0, &d0, &r0, &e);
+        CHECK(st == 0, "invariance, %d rigid modes: reference run (%s)", ni,
+              st ? e.msg : "ok");
+        if (st) {
+            inv_free(&z0);
+            continue;
+        }
+        for (int kind = 0; kind < 2; kind++)
+            for (int k = 0; k < 3; k++) {
+                inv_prob z;
+                inv_build(&z, ni, 7 + (unsigned long long)ni);
+                unsigned long long r = seeds[k] + 31 * kind;
+                double Q[36];
+                int idx[6];
+                for (int j = 0; j < ni; j++)
+                    idx[j] = j;
+                if (kind == 0) { /* the rigid-body subspace */
+                    inv_orth(ni, &r, Q);
+                    inv_rotate(&z, ni, idx, Q);
+                } else { /* both degenerate elastic pairs */
+                    int p1[2] = {ni + 1, ni + 2}, p2[2] = {ni + 4, ni + 5};
+                    inv_orth(2, &r, Q);
+                    inv_rotate(&z, 2, p1, Q);
+                    inv_orth(2, &r, Q);
+                    inv_rotate(&z, 2, p2, Q);
+                }
+                gm_bound_diag d;
+                gm_results rr;
+                st = inv_run(&z, &d, &rr, &e);
+                char what[160];
+                double wb = INFINITY;
+                double w = st ? INFINITY
+                              : inv_compare(&d0, &r0, &d, &rr, what,
+                                            sizeof what, &wb);
+                CHECK(st == 0 && w < 1e-9,
+                      "invariance, %d rigid modes, random rotation of the "
+                      "%s (seed %llu), 36 cases: bounds (Q_s, result sets) "
+                      "deviate by %.3g, every output by %.3g (%s)", ni,
+                      kind ? "two degenerate elastic pairs"
+                           : "rigid-body basis",
+                      seeds[k], wb, w, st ? e.msg : what);
+                if (!st) {
+                    bound_diag_free(&d);
+                    gm_results_free(&rr);
+                }
+                inv_free(&z);
+            }
+        bound_diag_free(&d0);
+        gm_results_free(&r0);
+        inv_free(&z0);
+    }
+}
+
 int main(void)
 {
     test_kernels();
@@ -1772,5 +2181,6 @@ int main(void)
     test_robust();
     test_interface_acc();
     test_rdd_rigid_basis();
+    test_basis_invariance();
     return check_done();
 }
