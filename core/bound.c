@@ -474,6 +474,27 @@ typedef struct bctx {
                          every column when a case is srs-coupled */
     double *f_s;      /* [S] spacecraft frequencies, Hz */
     int32_t nunder;
+    double xv;        /* damping of the v0 spectra */
+    double dM[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI]; /* M_res - M0 */
+    /* The rigid-body LV modes are ONE subspace (method §5, Correction):
+     * their one term per spacecraft mode s, Qrig[s] = D(omega_s, xi_s) of
+     * m_si^T Rdd_i,rigid(t), sits in the column of the first rigid mode
+     * rig0; the other rigid columns hold 0. */
+    int32_t rig0;     /* -1: no rigid-body mode */
+    double *Qrig;     /* [S] */
+    /* Degenerate elastic clusters (equal Omega and xi within
+     * opts.degen_rel): one term per (s, cluster), the cluster's mode in
+     * the direction u_s = (Psi_l^T m_is)_l / sqrt(m_sC) (bound.h), in the
+     * column of its head (lowest index); other members hold 0. */
+    int32_t ncl;
+    int32_t *cl_of;   /* [L] cluster of l, -1 none */
+    int32_t *cl_mem;  /* [L] members grouped by cluster, ascending */
+    int32_t *cl_start, *cl_n; /* [ncl] */
+    double *cl_Om, *cl_xi;    /* [ncl] the members' mean Omega, xi */
+    double *cl_opM, *cl_w1, *cl_xi1, *cl_w1v0; /* [ncl * S], [k*S + s] */
+    double *cl_rdd;   /* [ncl * ni]: |Psi_iC| omega1 v0 of direction
+                         Psi_iC/|Psi_iC| ([J-41] term of the cluster) */
+    int cl_given_warn; /* v0 given per mode inside a cluster */
 } bctx;
 
 static void ctx_free(bctx *c)
@@ -486,6 +507,115 @@ static void ctx_free(bctx *c)
     free(c->msl);
     free(c->D);
     free(c->f_s);
+    free(c->Qrig);
+    free(c->cl_of);
+    free(c->cl_mem);
+    free(c->cl_start);
+    free(c->cl_n);
+    free(c->cl_Om);
+    free(c->cl_xi);
+    free(c->cl_opM);
+    free(c->cl_w1);
+    free(c->cl_xi1);
+    free(c->cl_w1v0);
+    free(c->cl_rdd);
+}
+
+/* Parameters of the term in column l for spacecraft mode s: a cluster
+ * head's are those of its mode in the direction of s (per s). */
+static int32_t cl_head_of(const bctx *c, int32_t l)
+{
+    int32_t k = c->cl_of ? c->cl_of[l] : -1;
+    return k >= 0 ? c->cl_mem[c->cl_start[k]] : l;
+}
+
+static double par_opM(const bctx *c, int32_t s, int32_t l)
+{
+    int32_t k = c->cl_of ? c->cl_of[l] : -1;
+    return k >= 0 ? c->cl_opM[(size_t)k * c->S + s] : c->opM[l];
+}
+
+static double par_w1(const bctx *c, int32_t s, int32_t l)
+{
+    int32_t k = c->cl_of ? c->cl_of[l] : -1;
+    return k >= 0 ? c->cl_w1[(size_t)k * c->S + s] : c->omega1[l];
+}
+
+static double par_xi1(const bctx *c, int32_t s, int32_t l)
+{
+    int32_t k = c->cl_of ? c->cl_of[l] : -1;
+    return k >= 0 ? c->cl_xi1[(size_t)k * c->S + s] : c->xi1[l];
+}
+
+static double par_w1v0(const bctx *c, int32_t s, int32_t l)
+{
+    int32_t k = c->cl_of ? c->cl_of[l] : -1;
+    return k >= 0 ? c->cl_w1v0[(size_t)k * c->S + s] : c->w1v0[l];
+}
+
+/* Column l carries no term of its own: a rigid mode other than rig0, a
+ * cluster member other than the head. */
+static int col_lumped(const bctx *c, int32_t l)
+{
+    return c->rigid[l] ? l != c->rig0 : cl_head_of(c, l) != l;
+}
+
+/* Coefficients g_l = Psi_l^T m_is of spacecraft mode s (m_sl = g_l^2). */
+static double g_sl(const bctx *c, int32_t s, int32_t l)
+{
+    const double *P = c->lv->Psi + (size_t)c->ni * l;
+    double v = 0;
+    for (int32_t i = 0; i < c->ni; i++)
+        v += P[i] * c->sc->m_si[s + (size_t)c->S * i];
+    return v;
+}
+
+/* buf[nt] = sum_j w[j] Qdd_{mem[j]}(t), j < n. */
+static void lv_combo(const gm_bound_lv *lv, int32_t n, const int32_t *mem,
+                     const double *w, double *buf)
+{
+    for (int64_t k = 0; k < lv->nt; k++)
+        buf[k] = 0;
+    for (int32_t j = 0; j < n; j++) {
+        const double *p = lv->Qdd + (int64_t)mem[j] * lv->ld_mode;
+        for (int64_t k = 0; k < lv->nt; k++)
+            buf[k] += w[j] * p[k * lv->ld_time];
+    }
+}
+
+/* Unit direction u[n] of spacecraft mode s in cluster k; returns
+ * m_sC = sum_j g_j^2 (u undefined when 0). */
+static double cl_dir(const bctx *c, int32_t k, int32_t s, double *u)
+{
+    int32_t n = c->cl_n[k];
+    const int32_t *mem = c->cl_mem + c->cl_start[k];
+    double m = 0;
+    for (int32_t j = 0; j < n; j++) {
+        u[j] = g_sl(c, s, mem[j]);
+        m += u[j] * u[j];
+    }
+    double r = sqrt(m);
+    for (int32_t j = 0; m > 0 && j < n; j++)
+        u[j] /= r;
+    return m;
+}
+
+/* The history of the term in column l for spacecraft mode s into buf
+ * (a cluster head: its mode in the direction of s; u scratch [L]). */
+static void term_signal(const bctx *c, int32_t s, int32_t l, double *u,
+                        double *buf)
+{
+    int32_t k = c->cl_of ? c->cl_of[l] : -1;
+    if (k < 0) {
+        lv_signal(c->lv, l, buf);
+        return;
+    }
+    if (!(cl_dir(c, k, s, u) > 0)) { /* s does not see the cluster */
+        for (int64_t t = 0; t < c->lv->nt; t++)
+            buf[t] = 0;
+        return;
+    }
+    lv_combo(c->lv, c->cl_n[k], c->cl_mem + c->cl_start[k], u, buf);
 }
 
 /* ======================================================================
@@ -598,12 +728,15 @@ static int check_inputs(const gm_bound_lv *lv, const gm_bound_sc *sc,
     if (!(o->rigid_hz >= 0) || !isfinite(o->rigid_hz) || o->v0_npts < 50 ||
         !(o->v0_lo > 0) || !(o->v0_hi > o->v0_lo) || !isfinite(o->v0_hi) ||
         !(o->local_tol >= 0) || !isfinite(o->local_tol) ||
-        !(o->v0_pad_periods >= 0) || !isfinite(o->v0_pad_periods))
+        !(o->v0_pad_periods >= 0) || !isfinite(o->v0_pad_periods) ||
+        !(o->degen_rel >= 0 && o->degen_rel <= GM_BOUND_DEGEN_MAX))
         return gm_err_set(e, GMSS_E_ARG, "bound: options: rigid_hz %.6g, "
                           "v0 grid %.6g..%.6g x Omega with %d points (>= "
                           "50), local_tol %.6g, v0 padding %.6g periods "
-                          "(>= 0)", o->rigid_hz, o->v0_lo, o->v0_hi,
-                          o->v0_npts, o->local_tol, o->v0_pad_periods);
+                          "(>= 0), degenerate tolerance %.6g (0 .. %.6g)",
+                          o->rigid_hz, o->v0_lo, o->v0_hi, o->v0_npts,
+                          o->local_tol, o->v0_pad_periods, o->degen_rel,
+                          GM_BOUND_DEGEN_MAX);
     return GMSS_OK;
 }
 
@@ -629,6 +762,221 @@ static int tune_steps(const gm_bound_opts *o, int32_t *n, gm_err *e)
  * LV side [R-14], v0 [R-29], spectra D_l
  * ====================================================================== */
 
+/* Cholesky test: nonzero when the n x n symmetric A (column-major, lower
+ * triangle used, overwritten) is positive definite. */
+static int chol_pd(int32_t n, double *A)
+{
+    for (int32_t j = 0; j < n; j++) {
+        double d = A[j + (size_t)n * j];
+        for (int32_t k = 0; k < j; k++)
+            d -= A[j + (size_t)n * k] * A[j + (size_t)n * k];
+        if (!(d > 0))
+            return 0;
+        d = sqrt(d);
+        A[j + (size_t)n * j] = d;
+        for (int32_t i = j + 1; i < n; i++) {
+            double v = A[i + (size_t)n * j];
+            for (int32_t k = 0; k < j; k++)
+                v -= A[i + (size_t)n * k] * A[j + (size_t)n * k];
+            A[i + (size_t)n * j] = v / d;
+        }
+    }
+    return 1;
+}
+
+/* "a, b, c" of the n LV modes mem[] (1-based, at most 8 listed). */
+static void mode_list(int32_t n, const int32_t *mem, char *buf, size_t cap)
+{
+    size_t k = 0;
+    buf[0] = 0;
+    for (int32_t j = 0; j < n && k + 16 < cap; j++) {
+        if (j == 8) {
+            snprintf(buf + k, cap - k, ", ...");
+            break;
+        }
+        k += (size_t)snprintf(buf + k, cap - k, "%s%d", j ? ", " : "",
+                              mem[j] + 1);
+    }
+}
+
+/* The subspace of the n LV modes mem[] must carry a positive definite
+ * I + Psi^T (M_res - M0) Psi (its diagonal in every basis is 1 + M_l
+ * [R-14]; a basis-independent form of the per-mode test 1 + M_l > 0). */
+static int block_check(const bctx *c, int32_t n, const int32_t *mem,
+                       const char *what, gm_err *e)
+{
+    int32_t ni = c->ni;
+    double *B = malloc((size_t)n * (size_t)n * sizeof *B);
+    if (!B)
+        return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
+    for (int32_t a = 0; a < n; a++)
+        for (int32_t b = 0; b < n; b++) {
+            const double *P = c->lv->Psi + (size_t)ni * mem[a];
+            const double *Q = c->lv->Psi + (size_t)ni * mem[b];
+            double v = a == b;
+            for (int32_t j = 0; j < ni; j++)
+                for (int32_t i = 0; i < ni; i++)
+                    v += P[i] * c->dM[i + ni * j] * Q[j];
+            B[a + (size_t)n * b] = v;
+        }
+    int ok = chol_pd(n, B);
+    free(B);
+    if (ok)
+        return GMSS_OK;
+    char ml[128];
+    mode_list(n, mem, ml, sizeof ml);
+    return gm_err_set(e, GMSS_E_ARG, "bound: %s (LV modes %s): I + Psi^T "
+                      "(M_res - M0) Psi is not positive definite, so some "
+                      "mode of the subspace has 1 + M_l <= 0 (M0 larger "
+                      "than the mass the spacecraft puts on these modes?)",
+                      what, ml);
+}
+
+/* Degenerate elastic clusters: elastic LV modes whose Omega agree within
+ * degen_rel of the cluster's lowest and whose xi agree within degen_rel of
+ * the larger (method §5, Correction; bound.h). */
+static int cl_detect(bctx *c, gm_err *e)
+{
+    int32_t L = c->L, S = c->S, ni = c->ni;
+    double tol = c->o->degen_rel;
+    const double *Om = c->lv->Omega, *xi = c->lv->xi;
+    c->ncl = 0;
+    if (!(tol > 0))
+        return GMSS_OK;
+    int32_t *ord = malloc((size_t)L * sizeof *ord), n = 0;
+    c->cl_of = malloc((size_t)L * sizeof *c->cl_of);
+    c->cl_mem = malloc((size_t)L * sizeof *c->cl_mem);
+    if (!ord || !c->cl_of || !c->cl_mem) {
+        free(ord);
+        return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
+    }
+    for (int32_t l = 0; l < L; l++) {
+        c->cl_of[l] = -1;
+        if (!c->rigid[l])
+            ord[n++] = l;
+    }
+    /* insertion sort by (Omega, index): LV modes come nearly sorted */
+    for (int32_t a = 1; a < n; a++) {
+        int32_t v = ord[a], b = a;
+        while (b > 0 && (Om[ord[b - 1]] > Om[v] ||
+                         (Om[ord[b - 1]] == Om[v] && ord[b - 1] > v))) {
+            ord[b] = ord[b - 1];
+            b--;
+        }
+        ord[b] = v;
+    }
+    int32_t nmem = 0, ncl = 0;
+    for (int32_t a = 0; a < n;) {
+        int32_t b = a + 1;
+        while (b < n && Om[ord[b]] - Om[ord[a]] <= tol * Om[ord[a]] &&
+               fabs(xi[ord[b]] - xi[ord[a]]) <=
+                   tol * fmax(xi[ord[a]], xi[ord[b]]))
+            b++;
+        if (b - a > 1) {
+            /* members ascending by index (the head carries the term) */
+            for (int32_t j = a; j < b; j++) {
+                int32_t v = ord[j], q = nmem + (j - a);
+                while (q > nmem && c->cl_mem[q - 1] > v) {
+                    c->cl_mem[q] = c->cl_mem[q - 1];
+                    q--;
+                }
+                c->cl_mem[q] = v;
+                c->cl_of[v] = ncl;
+            }
+            nmem += b - a;
+            ncl++;
+        }
+        a = b;
+    }
+    free(ord);
+    c->ncl = ncl;
+    if (!ncl)
+        return GMSS_OK;
+    c->cl_start = calloc((size_t)ncl, sizeof *c->cl_start);
+    c->cl_n = calloc((size_t)ncl, sizeof *c->cl_n);
+    c->cl_Om = calloc((size_t)ncl, sizeof *c->cl_Om);
+    c->cl_xi = calloc((size_t)ncl, sizeof *c->cl_xi);
+    c->cl_opM = gm_calloc_array((size_t)ncl * S, sizeof(double));
+    c->cl_w1 = gm_calloc_array((size_t)ncl * S, sizeof(double));
+    c->cl_xi1 = gm_calloc_array((size_t)ncl * S, sizeof(double));
+    c->cl_w1v0 = gm_calloc_array((size_t)ncl * S, sizeof(double));
+    c->cl_rdd = gm_calloc_array((size_t)ncl * ni, sizeof(double));
+    if (!c->cl_start || !c->cl_n || !c->cl_Om || !c->cl_xi || !c->cl_opM ||
+        !c->cl_w1 || !c->cl_xi1 || !c->cl_w1v0 || !c->cl_rdd)
+        return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
+    for (int32_t j = 0, k = -1; j < nmem; j++) {
+        int32_t l = c->cl_mem[j];
+        if (c->cl_of[l] != k) {
+            k = c->cl_of[l];
+            c->cl_start[k] = j;
+        }
+        c->cl_n[k]++;
+        c->cl_Om[k] += Om[l];
+        c->cl_xi[k] += xi[l];
+    }
+    for (int32_t k = 0; k < ncl; k++) {
+        c->cl_Om[k] /= c->cl_n[k];
+        c->cl_xi[k] /= c->cl_n[k];
+        gm_logf(&c->o->log, GMSS_LOG_INFO, "bound: LV modes %d .. (%d "
+                "modes at %.6g Hz) are degenerate (Omega and xi equal within "
+                "%.3g): one term per spacecraft mode", c->cl_mem[c->cl_start[k]]
+                + 1, c->cl_n[k], c->cl_Om[k] / TWO_PI, tol);
+    }
+    return GMSS_OK;
+}
+
+/* Cluster k's mode in the unit direction u over its members (method §5,
+ * Correction): Psi_e = sum_j u_j Psi_j, 1 + M_e = Psi_e^T (M_res - M0)
+ * Psi_e + 1, omega1, xi1 [R-14], its history sum_j u_j Qdd_j(t) into buf
+ * and omega1 v0 of that history [R-29] by the options' v0 rule. */
+static int eff_mode(const bctx *c, int32_t k, const double *u, double *buf,
+                    double *opM, double *w1, double *xi1, double *w1v0,
+                    int32_t *nunder, gm_err *e)
+{
+    int32_t n = c->cl_n[k], ni = c->ni;
+    const int32_t *mem = c->cl_mem + c->cl_start[k];
+    const gm_bound_opts *o = c->o;
+    double P[GM_PAIR_MAX_NI] = {0}, Ml = 0;
+    for (int32_t j = 0; j < n; j++)
+        for (int32_t i = 0; i < ni; i++)
+            P[i] += u[j] * c->lv->Psi[i + (size_t)ni * mem[j]];
+    for (int32_t j = 0; j < ni; j++)
+        for (int32_t i = 0; i < ni; i++)
+            Ml += P[i] * c->dM[i + ni * j] * P[j];
+    *opM = 1 + Ml; /* > 0: the cluster's block is positive definite */
+    double r = sqrt(*opM);
+    *w1 = c->cl_Om[k] / r;
+    *xi1 = c->cl_xi[k] / r;
+    if (!(*xi1 < 1))
+        return gm_err_set(e, GMSS_E_ARG, "bound: degenerate LV modes %d .. "
+                          "(%.6g Hz): corrected damping xi1 = %.6g >= 1 (1 "
+                          "+ M = %.6g in the direction of a spacecraft mode "
+                          "or interface component): M0 nearly cancels the "
+                          "spacecraft's residual mass", mem[0] + 1,
+                          c->cl_Om[k] / TWO_PI, *xi1, *opM);
+    if (o->v0_rule == GM_V0_GIVEN) { /* per-mode values: see bound.h */
+        double v = 0;
+        for (int32_t j = 0; j < n; j++)
+            v += u[j] * u[j] * o->w1v0_given[mem[j]] * o->w1v0_given[mem[j]];
+        *w1v0 = sqrt(v);
+        return GMSS_OK;
+    }
+    lv_combo(c->lv, n, mem, u, buf);
+    double A = 0, f = c->cl_Om[k] / TWO_PI, xv = c->xv;
+    int st;
+    if (o->v0_rule == GM_V0_AT_OMEGA)
+        st = srs_points(buf, c->lv->nt, c->lv->dt, 1, &f, &xv, GM_SRS_PSEUDO,
+                        o->v0_pad_periods, &A, nunder, e);
+    else
+        st = bound_v0_peak_pad(buf, c->lv->nt, c->lv->dt, c->cl_Om[k], xv,
+                               o->v0_lo, o->v0_hi, o->v0_npts,
+                               GM_BOUND_V0_REFINE, o->v0_pad_periods, &A, &f,
+                               nunder, e);
+    if (!st)
+        *w1v0 = BOUND_E * (*xi1 + xv) * A; /* */
+    return st;
+}
+
 static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
 {
     const gm_bound_lv *lv = c->lv;
@@ -644,8 +992,9 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
     c->msl = gm_calloc_array(SL, sizeof *c->msl);
     c->D = gm_calloc_array(SL, sizeof *c->D);
     c->f_s = calloc((size_t)S, sizeof *c->f_s);
+    c->Qrig = calloc((size_t)S, sizeof *c->Qrig);
     if (!c->rigid || !c->opM || !c->omega1 || !c->xi1 || !c->w1v0 ||
-        !c->msl || !c->D || !c->f_s)
+        !c->msl || !c->D || !c->f_s || !c->Qrig)
         return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory (%d x %d "
                           "pairs)", S, L);
     for (int32_t s = 0; s < S; s++)
@@ -668,13 +1017,18 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
         gm_logf(&o->log, GMSS_LOG_WARNING, "bound: %d rigid-body LV modes, "
                 "expected %d", nrig, want);
     }
-    for (int32_t l = 0; l < L; l++)
+    c->rig0 = -1;
+    for (int32_t l = 0; l < L; l++) {
+        if (c->rigid[l] && c->rig0 < 0)
+            c->rig0 = l;
         if (c->rigid[l] && lv->Omega[l] >= TWO_PI * 1.0)
             gm_logf(&o->log, GMSS_LOG_WARNING, "bound: LV mode %d flagged "
                     "rigid at %.6g Hz", l + 1, lv->Omega[l] / TWO_PI);
+    }
 
     /* residual mass and 1 + M_l */
-    double Mres[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI], dM[36];
+    double Mres[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI];
+    double *dM = c->dM;
     for (int32_t j = 0; j < ni; j++)
         for (int32_t i = 0; i < ni; i++) {
             double v = sc->M_ii[i + ni * j];
@@ -685,6 +1039,9 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
         }
     if (d)
         memcpy(d->M_res, Mres, sizeof(double) * (size_t)(ni * ni));
+    int st0 = cl_detect(c, e);
+    if (st0)
+        return st0;
     for (int32_t l = 0; l < L; l++) {
         const double *P = lv->Psi + (size_t)ni * l;
         double Ml = 0;
@@ -692,19 +1049,22 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
             for (int32_t i = 0; i < ni; i++)
                 Ml += P[i] * dM[i + ni * j] * P[j];
         c->opM[l] = 1 + Ml;
-        if (!(c->opM[l] > 0))
+        /* rigid modes and cluster members: their subspace is tested as a
+         * whole below (a per-mode test would depend on the basis) */
+        int sub = c->rigid[l] || (c->cl_of && c->cl_of[l] >= 0);
+        if (!sub && !(c->opM[l] > 0))
             return gm_err_set(e, GMSS_E_ARG, "bound: LV mode %d (%.6g Hz): "
                               "1 + M_l = %.17g <= 0 (M_l = Psi^T (M_res - "
                               "M0) Psi; M0 larger than the mass the "
                               "spacecraft puts on this mode?)", l + 1,
                               lv->Omega[l] / TWO_PI, c->opM[l]);
-        double r = sqrt(c->opM[l]);
+        double r = sqrt(fmax(c->opM[l], 0));
         c->omega1[l] = c->rigid[l] ? 0 : lv->Omega[l] / r;
         c->xi1[l] = lv->xi[l] / r;
         /* 1 + M_l -> 0+ drives xi1 = xi_l / sqrt(1 + M_l) [R-14] past
          * critical: the 2-DOF idealisation of §5 has no underdamped LV
          * mode left (doc/bad-inputs.md, numerical robustness) */
-        if (!c->rigid[l] && !(c->xi1[l] < 1))
+        if (!sub && !(c->xi1[l] < 1))
             return gm_err_set(e, GMSS_E_ARG, "bound: LV mode %d (%.6g Hz): "
                               "corrected damping xi1 = xi_l/sqrt(1 + M_l) = "
                               "%.6g >= 1 (1 + M_l = %.6g): M0 nearly cancels "
@@ -712,12 +1072,26 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
                               l + 1, lv->Omega[l] / TWO_PI, c->xi1[l],
                               c->opM[l]);
         for (int32_t s = 0; s < S; s++) {
-            double v = 0;
-            for (int32_t i = 0; i < ni; i++)
-                v += P[i] * sc->m_si[s + (size_t)S * i];
+            double v = g_sl(c, s, l);
             c->msl[s + (size_t)S * l] = v * v; /* (Psi^T m_is)^2 */
         }
     }
+    if (nrig > 0) {
+        int32_t *rl = malloc((size_t)nrig * sizeof *rl), n = 0;
+        if (!rl)
+            return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
+        for (int32_t l = 0; l < L; l++)
+            if (c->rigid[l])
+                rl[n++] = l;
+        st0 = block_check(c, nrig, rl, "the rigid-body subspace", e);
+        free(rl);
+        if (st0)
+            return st0;
+    }
+    for (int32_t k = 0; k < c->ncl; k++)
+        if ((st0 = block_check(c, c->cl_n[k], c->cl_mem + c->cl_start[k],
+                               "a degenerate cluster", e)))
+            return st0;
 
     /* damping of the v0 spectra */
     double xv = o->xi_v0;
@@ -733,6 +1107,7 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
         return gm_err_set(e, GMSS_E_ARG, "bound: xi_v0 = %.17g outside "
                           "[0, 1)", xv);
     }
+    c->xv = xv;
     if (d)
         d->xi_v0 = xv;
 
@@ -743,8 +1118,15 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
                 return gm_err_set(e, GMSS_E_ARG, "bound: LV mode %d: given "
                                   "omega1 v0l = %.17g must be finite and >= "
                                   "0", l + 1, o->w1v0_given[l]);
-    /* v0l per elastic LV mode, max |Qdd| per rigid mode; spectra D_l at
-     * every spacecraft frequency (rigid l always, all l for srs-coupled) */
+    if (o->v0_rule == GM_V0_GIVEN && c->ncl > 0)
+        gm_logf(&o->log, GMSS_LOG_WARNING, "bound: v0 given per LV mode "
+                "(interface-history fallback) inside %d degenerate "
+                "cluster(s): their term uses sqrt(sum_l u_l^2 (omega1 "
+                "v0l)^2), which depends on the basis the modes were "
+                "delivered in", c->ncl);
+    /* v0l per elastic LV mode (cluster members: their delivered-basis
+     * values, for the diagnostics only); spectra D_l at every spacecraft
+     * frequency for srs-coupled (elastic l outside clusters) */
     double *Apk = d ? d->A_peak : NULL, *fpk = d ? d->f_peak_hz : NULL;
     first_err fe = {-1, {0, {0}}};
     int32_t nunder = 0;
@@ -753,11 +1135,10 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
 #endif
     {
         double *buf = malloc((size_t)lv->nt * sizeof *buf);
-        double *fs = malloc((size_t)S * sizeof *fs);
         double *out = malloc((size_t)S * sizeof *out);
         gm_err le;
         gm_err_clear(&le);
-        if (!buf || !fs || !out)
+        if (!buf || !out)
             gm_err_set(&le, GMSS_E_NOMEM, "bound: out of memory (spectra)");
         if (le.status)
             first_err_note(&fe, -1, &le);
@@ -765,17 +1146,17 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
 #pragma omp for schedule(dynamic)
 #endif
         for (int32_t l = 0; l < L; l++) {
-            if (le.status)
-                continue;
+            if (le.status || c->rigid[l])
+                continue; /* rigid: no v0 (w1v0 = 0), one term below */
             lv_signal(lv, l, buf);
             int st = GMSS_OK;
-            if (!c->rigid[l] && o->v0_rule == GM_V0_GIVEN) {
+            if (o->v0_rule == GM_V0_GIVEN) {
                 c->w1v0[l] = o->w1v0_given[l]; /* by the caller */
                 if (Apk) { /* no spectrum peak on this route */
                     Apk[l] = 0;
                     fpk[l] = 0;
                 }
-            } else if (!c->rigid[l]) {
+            } else {
                 double A = 0, f = lv->Omega[l] / TWO_PI;
                 if (o->v0_rule == GM_V0_AT_OMEGA) /* no band search */
                     st = srs_points(buf, lv->nt, lv->dt, 1, &f, &xv,
@@ -794,13 +1175,8 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
                         fpk[l] = f;
                     }
                 }
-            } else {
-                double m = 0;
-                for (int64_t k = 0; k < lv->nt; k++)
-                    m = fmax(m, fabs(buf[k]));
-                c->w1v0[l] = m;
             }
-            if (!st && (c->rigid[l] || any_srs)) {
+            if (!st && any_srs && !(c->cl_of && c->cl_of[l] >= 0)) {
                 st = srs_points(buf, lv->nt, lv->dt, S, c->f_s, sc->xi,
                                 GM_SRS_RELDISP, 1.0, out, &nunder, &le);
                 for (int32_t s = 0; !st && s < S; s++)
@@ -812,10 +1188,119 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
             }
         }
         free(buf);
-        free(fs);
         free(out);
     }
-    if (fe.idx >= -1 && fe.err.status) {
+    if (fe.err.status) {
+        if (e)
+            *e = fe.err;
+        return fe.err.status;
+    }
+
+    /* One term per subspace (method §5, Correction):
+     *   job s < S            the rigid-body term of spacecraft mode s,
+     *                        D(omega_s, xi_s) of sum_{rigid l} g_sl Qdd_l(t)
+     *                        = m_si^T Rdd_i,rigid(t);
+     *   next ncl * S jobs    cluster k's mode in the direction of s;
+     *   next ncl * ni jobs   cluster k's [J-41] term of interface
+     *                        component i. */
+    int32_t *rl = calloc((size_t)(nrig > 0 ? nrig : 1), sizeof *rl);
+    if (!rl)
+        return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
+    for (int32_t l = 0, n = 0; l < L; l++)
+        if (c->rigid[l])
+            rl[n++] = l;
+    int64_t nj = (int64_t)S * (nrig > 0) + (int64_t)c->ncl * (S + ni);
+#ifdef _OPENMP
+#pragma omp parallel num_threads(c->nth) reduction(+ : nunder)
+#endif
+    {
+        double *buf = malloc((size_t)lv->nt * sizeof *buf);
+        double *u = malloc((size_t)L * sizeof *u);
+        gm_err le;
+        gm_err_clear(&le);
+        if (!buf || !u) {
+            gm_err_set(&le, GMSS_E_NOMEM, "bound: out of memory (spectra)");
+            first_err_note(&fe, -1, &le);
+        }
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic)
+#endif
+        for (int64_t j = 0; j < nj; j++) {
+            if (le.status)
+                continue;
+            int st = GMSS_OK;
+            int64_t q = j - (nrig > 0 ? S : 0);
+            if (q < 0) { /* the rigid-body term of s = j */
+                int32_t s = (int32_t)j;
+                for (int32_t r = 0; r < nrig; r++)
+                    u[r] = g_sl(c, s, rl[r]);
+                lv_combo(lv, nrig, rl, u, buf);
+                st = srs_points(buf, lv->nt, lv->dt, 1, &c->f_s[s],
+                                &sc->xi[s], GM_SRS_RELDISP, 1.0, &c->Qrig[s],
+                                &nunder, &le);
+                if (st)
+                    gm_err_prefix(&le, "bound: rigid-body term of spacecraft "
+                                  "mode %d: ", s + 1);
+            } else if (q < (int64_t)c->ncl * S) { /* cluster k, mode s */
+                int32_t k = (int32_t)(q / S), s = (int32_t)(q % S);
+                const int32_t *mem = c->cl_mem + c->cl_start[k];
+                double m = cl_dir(c, k, s, u);
+                size_t ks = (size_t)k * S + s;
+                for (int32_t a = 0; a < c->cl_n[k]; a++)
+                    c->msl[s + (size_t)S * mem[a]] = a ? 0 : m;
+                if (m > 0) {
+                    st = eff_mode(c, k, u, buf, &c->cl_opM[ks], &c->cl_w1[ks],
+                                  &c->cl_xi1[ks], &c->cl_w1v0[ks], &nunder,
+                                  &le);
+                    if (!st && any_srs) {
+                        if (o->v0_rule == GM_V0_GIVEN) /* no history yet */
+                            lv_combo(lv, c->cl_n[k], mem, u, buf);
+                        st = srs_points(buf, lv->nt, lv->dt, 1, &c->f_s[s],
+                                        &sc->xi[s], GM_SRS_RELDISP, 1.0,
+                                        &c->D[s + (size_t)S * mem[0]],
+                                        &nunder, &le);
+                    }
+                } else { /* s does not see the cluster: Q = 0; the
+                            direction-free 1 + mean_l M_l for tuning */
+                    double t = 0;
+                    for (int32_t a = 0; a < c->cl_n[k]; a++)
+                        t += c->opM[mem[a]];
+                    t /= c->cl_n[k];
+                    c->cl_opM[ks] = t;
+                    c->cl_w1[ks] = c->cl_Om[k] / sqrt(t);
+                    c->cl_xi1[ks] = c->cl_xi[k] / sqrt(t);
+                    c->cl_w1v0[ks] = 0;
+                }
+                if (st)
+                    gm_err_prefix(&le, "bound: spacecraft mode %d: ", s + 1);
+            } else { /* cluster k, interface component i: [J-41] term */
+                q -= (int64_t)c->ncl * S;
+                int32_t k = (int32_t)(q / ni), i = (int32_t)(q % ni);
+                const int32_t *mem = c->cl_mem + c->cl_start[k];
+                double nw = 0, opM, w1, x1, wv = 0;
+                for (int32_t a = 0; a < c->cl_n[k]; a++) {
+                    u[a] = lv->Psi[i + (size_t)ni * mem[a]];
+                    nw += u[a] * u[a];
+                }
+                nw = sqrt(nw);
+                for (int32_t a = 0; nw > 0 && a < c->cl_n[k]; a++)
+                    u[a] /= nw;
+                if (nw > 0)
+                    st = eff_mode(c, k, u, buf, &opM, &w1, &x1, &wv, &nunder,
+                                  &le);
+                c->cl_rdd[(size_t)k * ni + i] = nw * wv; /* [J-41] */
+                if (st)
+                    gm_err_prefix(&le, "bound: interface component %d: ",
+                                  i + 1);
+            }
+            if (st)
+                first_err_note(&fe, L + j, &le);
+        }
+        free(buf);
+        free(u);
+    }
+    free(rl);
+    if (fe.err.status) {
         if (e)
             *e = fe.err;
         return fe.err.status;
@@ -840,9 +1325,10 @@ static int spectra_tuned(const bctx *c, double alpha, double *Da, gm_err *e)
     {
         double *buf = malloc((size_t)c->lv->nt * sizeof *buf);
         double *fs = malloc((size_t)S * sizeof *fs);
+        double *u = malloc((size_t)L * sizeof *u);
         gm_err le;
         gm_err_clear(&le);
-        if (!buf || !fs) {
+        if (!buf || !fs || !u) {
             gm_err_set(&le, GMSS_E_NOMEM, "bound: out of memory (spectra)");
             first_err_note(&fe, -1, &le);
         }
@@ -853,15 +1339,25 @@ static int spectra_tuned(const bctx *c, double alpha, double *Da, gm_err *e)
             double *col = Da + (size_t)S * l;
             if (le.status)
                 continue;
-            if (c->rigid[l]) {
-                memcpy(col, c->D + (size_t)S * l, (size_t)S * sizeof *col);
+            if (c->rigid[l] || col_lumped(c, l)) { /* no D of its own */
+                memset(col, 0, (size_t)S * sizeof *col);
                 continue;
             }
-            lv_signal(c->lv, l, buf);
             for (int32_t s = 0; s < S; s++)
                 fs[s] = c->f_s[s] / alpha;
-            int st = srs_points(buf, c->lv->nt, c->lv->dt, S, fs, c->sc->xi,
+            int st = GMSS_OK;
+            if (c->cl_of && c->cl_of[l] >= 0) /* head: per-s history */
+                for (int32_t s = 0; s < S && !st; s++) {
+                    term_signal(c, s, l, u, buf);
+                    st = srs_points(buf, c->lv->nt, c->lv->dt, 1, &fs[s],
+                                    &c->sc->xi[s], GM_SRS_RELDISP, 1.0,
+                                    &col[s], NULL, &le);
+                }
+            else {
+                lv_signal(c->lv, l, buf);
+                st = srs_points(buf, c->lv->nt, c->lv->dt, S, fs, c->sc->xi,
                                 GM_SRS_RELDISP, 1.0, col, NULL, &le);
+            }
             if (st) {
                 gm_err_prefix(&le, "bound: LV mode %d, alpha %.6g: ", l + 1,
                               alpha);
@@ -873,6 +1369,7 @@ static int spectra_tuned(const bctx *c, double alpha, double *Da, gm_err *e)
         }
         free(buf);
         free(fs);
+        free(u);
     }
     if (fe.err.status) {
         if (e)
@@ -892,21 +1389,29 @@ static int pair_one(const bctx *c, gm_bound_form form, int32_t s, int32_t l,
                     double a, double Dl, double *Q, gm_err *e)
 {
     double msl = c->msl[s + (size_t)c->S * l];
-    if (c->rigid[l])
-        return pair_q_sl_rigid(msl, Dl, Q, e); /* [R-D] */
+    if (c->rigid[l]) { /* [R-D], the rigid-body subspace as one term */
+        *Q = l == c->rig0 ? c->Qrig[s] : 0;
+        return GMSS_OK;
+    }
+    if (col_lumped(c, l)) { /* carried by its cluster's head */
+        *Q = 0;
+        return GMSS_OK;
+    }
+    double opM = par_opM(c, s, l);
     gm_pair_params p;
-    p.M_l = c->opM[l] - 1;
+    p.M_l = opM - 1;
     p.m_sl = msl;
-    p.mu = msl / c->opM[l];
-    p.omega1 = a * c->omega1[l];
-    p.xi1 = c->xi1[l];
+    p.mu = msl / opM;
+    p.omega1 = a * par_w1(c, s, l);
+    p.xi1 = par_xi1(c, s, l);
     p.omega2 = c->sc->omega[s];
     p.xi2 = c->sc->xi[s];
     p.R = p.omega1 / p.omega2;
     if (form == GM_BFORM_SRS_COUPLED)
         return pair_q_sl_srs_coupled(&p, Dl, Q, e); /* §5b */
     /* omega1 v0l held fixed under tuning (bound.h step 2) */
-    return pair_q_sl(&p, c->w1v0[l] / p.omega1, (gm_pair_form)form, Q, e);
+    return pair_q_sl(&p, par_w1v0(c, s, l) / p.omega1, (gm_pair_form)form,
+                     Q, e);
 }
 
 /* Q (S x L) for one form at global scale alpha; Da the srs-coupled spectra
@@ -928,7 +1433,7 @@ static int pairs_fill(const bctx *c, gm_bound_form form, double alpha,
             size_t k = s + (size_t)S * l;
             double a = alpha, Dl = c->rigid[l] ? c->D[k] : D[k];
             if (local_l && local_l[s] == l) {
-                a = c->sc->omega[s] / c->omega1[l]; /* R = 1 */
+                a = c->sc->omega[s] / par_w1(c, s, l); /* R = 1 */
                 Dl = Dloc ? Dloc[s] : 0;
             }
             if (pair_one(c, form, s, l, a, Dl, &Q[k], &le)) {
@@ -964,9 +1469,9 @@ static int local_pick(const bctx *c, gm_bound_form form, int32_t *local_l,
         local_l[s] = -1;
         double best = INFINITY;
         for (int32_t l = 0; l < L; l++) {
-            if (c->rigid[l])
+            if (c->rigid[l] || col_lumped(c, l))
                 continue;
-            double R = c->omega1[l] / c->sc->omega[s];
+            double R = par_w1(c, s, l) / c->sc->omega[s];
             if (fabs(R - 1) <= c->o->local_tol && fabs(log(R)) < best) {
                 best = fabs(log(R));
                 local_l[s] = l;
@@ -982,9 +1487,10 @@ static int local_pick(const bctx *c, gm_bound_form form, int32_t *local_l,
 #endif
     {
         double *buf = malloc((size_t)c->lv->nt * sizeof *buf);
+        double *u = malloc((size_t)L * sizeof *u);
         gm_err le;
         gm_err_clear(&le);
-        if (!buf) {
+        if (!buf || !u) {
             gm_err_set(&le, GMSS_E_NOMEM, "bound: out of memory");
             first_err_note(&fe, -1, &le);
         }
@@ -996,8 +1502,9 @@ static int local_pick(const bctx *c, gm_bound_form form, int32_t *local_l,
             Dloc[s] = 0;
             if (l < 0 || le.status)
                 continue;
-            lv_signal(c->lv, l, buf);
-            double f = c->omega1[l] / TWO_PI, a = c->sc->omega[s] / c->omega1[l];
+            term_signal(c, s, l, u, buf);
+            double w1 = par_w1(c, s, l);
+            double f = w1 / TWO_PI, a = c->sc->omega[s] / w1;
             if (srs_points(buf, c->lv->nt, c->lv->dt, 1, &f, &c->sc->xi[s],
                            GM_SRS_RELDISP, 1.0, &Dloc[s], NULL, &le)) {
                 first_err_note(&fe, s, &le);
@@ -1006,6 +1513,7 @@ static int local_pick(const bctx *c, gm_bound_form form, int32_t *local_l,
             Dloc[s] /= a * a;
         }
         free(buf);
+        free(u);
     }
     if (fe.err.status) {
         if (e)
@@ -1103,11 +1611,11 @@ static int case_combine(const bctx *c, gm_bound_case_diag *cd, gm_err *e)
         if (cd->cs.lv_rule == GM_COMB_WEIGHTED)
             for (int32_t l = 0; l < L && !st; l++) {
                 double fl = 0;
-                if (!c->rigid[l]) {
-                    double a = cd->alpha;
+                if (!c->rigid[l]) { /* rigid: f_l = 0 (one term) */
+                    double a = cd->alpha, w1 = par_w1(c, s, l);
                     if (cd->local_l && cd->local_l[s] == l)
-                        a = c->sc->omega[s] / c->omega1[l];
-                    fl = a * c->omega1[l] / TWO_PI;
+                        a = c->sc->omega[s] / w1;
+                    fl = a * w1 / TWO_PI;
                 }
                 st = bound_weight_eval(&c->o->w_lv, c->f_s[s], fl, &wt[l], e);
                 if (st)
@@ -1550,6 +2058,7 @@ void bound_diag_free(gm_bound_diag *d)
     free(d->w1v0);
     free(d->v0);
     free(d->eff_cum_pct);
+    free(d->term_col);
     free(d->skipped);
     for (int32_t c = 0; c < d->ncase && d->cd; c++) {
         gm_bound_case_diag *k = &d->cd[c];
@@ -1582,10 +2091,12 @@ static int diag_alloc(gm_bound_diag *d, int32_t L, int32_t S, int32_t ni,
     d->w1v0 = calloc((size_t)L, sizeof *d->w1v0);
     d->v0 = calloc((size_t)L, sizeof *d->v0);
     d->eff_cum_pct = calloc((size_t)S * ni, sizeof *d->eff_cum_pct);
+    d->term_col = calloc((size_t)L, sizeof *d->term_col);
     d->cd = calloc((size_t)ncase, sizeof *d->cd);
+    d->rigid_col = -1;
     if (!d->is_rigid || !d->one_plus_Ml || !d->omega1 || !d->xi1 ||
         !d->A_peak || !d->f_peak_hz || !d->w1v0 || !d->v0 ||
-        !d->eff_cum_pct || !d->cd)
+        !d->eff_cum_pct || !d->term_col || !d->cd)
         return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory (diag)");
     return GMSS_OK;
 }
@@ -1748,7 +2259,10 @@ static void diag_fill(const bctx *c, gm_bound_diag *d)
         d->xi1[l] = c->xi1[l];
         d->w1v0[l] = c->w1v0[l];
         d->v0[l] = c->rigid[l] ? 0 : c->w1v0[l] / c->omega1[l];
+        d->term_col[l] = c->rigid[l] ? c->rig0 : cl_head_of(c, l);
     }
+    d->rigid_col = c->rig0;
+    d->ncluster = c->ncl;
     /* the §10 mass ratio: the caller's M_RR, else the LV's own rigid mass
      * from its rigid-body modes (every run has them) */
     d->M_RR_src = 0;
@@ -1779,9 +2293,14 @@ static void diag_fill(const bctx *c, gm_bound_diag *d)
     for (int32_t i = 0; i < ni; i++) {
         double ra = rpk[i], rr = rpk[i] * rpk[i];
         for (int32_t l = 0; l < L; l++) {
-            if (c->rigid[l])
+            if (c->rigid[l] || (c->cl_of && c->cl_of[l] >= 0))
                 continue;
             double v = c->lv->Psi[i + (size_t)ni * l] * c->w1v0[l]; /* [J-41] */
+            ra += fabs(v);
+            rr += v * v;
+        }
+        for (int32_t k = 0; k < c->ncl; k++) { /* one term per cluster */
+            double v = c->cl_rdd[(size_t)k * ni + i];
             ra += fabs(v);
             rr += v * v;
         }
@@ -1862,6 +2381,7 @@ void bound_opts_default(gm_bound_opts *o)
     o->want_grids = 1;
     o->truncation = 1;
     o->subcase0 = 1;
+    o->degen_rel = GM_BOUND_DEGEN_REL;
 }
 
 static void set_titles(const bctx *c, const gm_bound_case_diag *cd,

@@ -96,6 +96,16 @@
 /* Rigid-body LV modes: below this frequency (Hz), method.md §4.  Absolute on
  * purpose (never relative to the largest eigenvalue). */
 #define GM_BOUND_RIGID_HZ 0.01
+/* Degenerate elastic LV modes (method §5, Correction): modes whose Omega
+ * agree within this fraction of the cluster's lowest, and whose xi within
+ * this fraction of the larger, form one cluster whose basis is as
+ * arbitrary as the rigid-body one.  1e-6: far above the split an
+ * eigensolver leaves between modes equal by symmetry (1e-13 .. 1e-9
+ * relative in the sample and peer data), far below any split a model
+ * means (the sample LV's lateral pairs are 2 % apart).  Accepted range of
+ * opts.degen_rel: 0 (no clusters) .. GM_BOUND_DEGEN_MAX. */
+#define GM_BOUND_DEGEN_REL 1e-6
+#define GM_BOUND_DEGEN_MAX 1e-2
 /* v0 spectrum: coarse log points over [lo, hi] Omega_l (method: >= 50), then
  * refinement rounds of GM_BOUND_V0_RPTS points between the neighbours of
  * the maximum (each round narrows the bracket by (RPTS-1)/2 = 8x). */
@@ -276,17 +286,28 @@ typedef struct gm_bound_opts {
                                  The D spectra always pad one period. */
     gm_bound_rdd rdd_rule;    /* interface acceleration of the truncation
                                  corrections: GM_RDD_J41 (default) */
+    double degen_rel;         /* GM_BOUND_DEGEN_REL; 0: no degenerate
+                                 clusters (every elastic mode its own
+                                 term) */
 } gm_bound_opts;
 
 /* Per-case diagnostics. */
 typedef struct gm_bound_case_diag {
     gm_bound_case cs;
     double alpha;             /* design alpha (1 unless global tuning) */
-    double *Q_sl;             /* S x L, [s + S*l], at the design alpha */
+    double *Q_sl;             /* S x L, [s + S*l], at the design alpha; the
+                                 rigid-body subspace's one term in column
+                                 diag.rigid_col (0 in the other rigid
+                                 columns), a degenerate cluster's in its
+                                 head's column (0 in the other members'):
+                                 every rule applied to a row is then the
+                                 rule over the terms */
     double *Q_s;              /* [S] combined over l */
     int32_t *local_l;         /* [S] LV mode tuned to R = 1 (-1 none);
                                  NULL unless local tuning */
-    int32_t *dom_l;           /* [S*GM_BOUND_NDOM] dominant l (-1 unused) */
+    int32_t *dom_l;           /* [S*GM_BOUND_NDOM] dominant column l (-1
+                                 unused): rigid_col = the rigid-body
+                                 subspace, a cluster head = its cluster */
     double *dom_frac;         /* [S*GM_BOUND_NDOM] Q_sl^2 / sum_l Q_sl^2 */
     int32_t ncurve;           /* global tuning: Qbar(alpha) curve */
     double *curve_alpha, *curve_qbar;
@@ -308,7 +329,7 @@ typedef struct gm_bound_diag {
     double *omega1, *xi1;     /* [L] corrected LV frequency and damping */
     double *A_peak;           /* [L] v0 spectrum peak A^P_l (0 rigid) */
     double *f_peak_hz;        /* [L] its frequency */
-    double *w1v0;             /* [L] omega1 v0l (rigid: max|Qdd_l|) */
+    double *w1v0;             /* [L] omega1 v0l (0 for rigid modes) */
     double *v0;               /* [L] v0l (0 for rigid modes) */
     double xi_v0;             /* damping used for the v0 spectra */
     int32_t nunder;           /* spectrum points with < 10 samples/cycle */
@@ -335,6 +356,16 @@ typedef struct gm_bound_diag {
     char (*skipped)[2 * GM_NAME_MAX]; /* "CQUAD4 VONMISES1" ... */
     int32_t ncase;
     gm_bound_case_diag *cd;   /* [ncase] */
+    int32_t rigid_col;        /* column carrying the rigid-body term (the
+                                 first rigid mode), -1 none */
+    int32_t ncluster;         /* degenerate elastic clusters */
+    int32_t *term_col;        /* [L] the column carrying mode l's term:
+                                 rigid_col for rigid modes, the cluster
+                                 head for cluster members, else l.  The
+                                 per-mode entries above (1 + M_l, omega1,
+                                 xi1, A_peak, w1v0, v0) of rigid modes and
+                                 cluster members describe the delivered
+                                 basis and are not used by the bound */
 } gm_bound_diag;
 
 /* Defaults above into o. */

@@ -1384,8 +1384,13 @@ static void test_robust(void)
     }
 
     /* (d) two LV modes of exactly the same frequency (3 Hz) with different
-     * shapes and histories: each pair is its own, against pair.h */
-    {
+     * shapes and histories.  degen_rel = 0: each pair is its own, against
+     * pair.h.  Default: one degenerate cluster (method §5, Correction):
+     * with n_i = 1 every spacecraft mode sees the combination
+     * Psi_e = sqrt(Psi_1^2 + Psi_2^2), Qdd_e = (Psi_1 Qdd_1 + Psi_2 Qdd_2)
+     * / Psi_e, whose pair (pair.h, v0 from bound_v0_peak of Qdd_e) sits in
+     * column 1 and 0 in column 2. */
+    for (int clus = 0; clus < 2; clus++) {
         synth z;
         synth_build(&z);
         z.Om[2] = z.Om[1];
@@ -1393,13 +1398,15 @@ static void test_robust(void)
         bound_opts_default(&o);
         o.want_members = 0;
         o.want_grids = 0;
+        if (!clus)
+            o.degen_rel = 0;
         gm_results r = {0};
         gm_bound_diag d;
         gm_err e = {0};
         int st = bound_run(&z.lv, &z.sc, 3, cs, &o, &r, &d, &e);
-        CHECK(st == 0, "robustness: repeated LV frequency: bound runs (%s)",
-              st ? e.msg : "ok");
-        if (st == 0) {
+        CHECK(st == 0, "robustness: repeated LV frequency%s: bound runs (%s)",
+              clus ? ", one cluster" : "", st ? e.msg : "ok");
+        if (st == 0 && !clus) {
             double Mres = z.Mii, worst = 0;
             for (int s = 0; s < SL_S; s++)
                 Mres -= z.msi[s] * z.msi[s];
@@ -1415,11 +1422,42 @@ static void test_robust(void)
                                              want) / want);
                 }
             CHECK(worst < 1e-12 && d.A_peak[1] != d.A_peak[2],
-                  "robustness: repeated LV frequency: both pairs = pair.h "
-                  "(%.1e), each with its own v0 spectrum peak (%.6g, %.6g)",
-                  worst, d.A_peak[1], d.A_peak[2]);
-            bound_diag_free(&d);
+                  "robustness: repeated LV frequency, degen_rel = 0: both "
+                  "pairs = pair.h (%.1e), each with its own v0 spectrum peak "
+                  "(%.6g, %.6g)", worst, d.A_peak[1], d.A_peak[2]);
         }
+        if (st == 0 && clus) {
+            double Mres = z.Mii, worst = 0, zero = 0;
+            for (int s = 0; s < SL_S; s++)
+                Mres -= z.msi[s] * z.msi[s];
+            double Pe = hypot(z.Psi[1], z.Psi[2]);
+            double *h = malloc((size_t)z.nt * sizeof *h), A = 0, f = 0;
+            for (long k = 0; k < z.nt; k++)
+                h[k] = (z.Psi[1] * z.a[1 + SL_L * k] +
+                        z.Psi[2] * z.a[2 + SL_L * k]) / Pe;
+            bound_v0_peak(h, z.nt, z.dt, z.Om[1], z.xs[0], 0.5, 2.0,
+                          GM_BOUND_V0_NPTS, GM_BOUND_V0_REFINE, &A, &f, NULL,
+                          &e);
+            free(h);
+            for (int s = 0; s < SL_S; s++) {
+                gm_pair_params p;
+                double want;
+                pair_params_derive(z.Om[1], z.xil[1], 1, &Pe, &Mres, &z.M0,
+                                   &z.msi[s], z.om[s], z.xs[s], &p, &e);
+                double v0 = E_NUM * (p.xi1 + z.xs[0]) * A / p.omega1;
+                pair_q_sl(&p, v0, GM_PAIR_PAPER, &want, &e);
+                worst = fmax(worst, fabs(d.cd[0].Q_sl[s + SL_S * 1] - want) /
+                                        want);
+                zero = fmax(zero, fabs(d.cd[0].Q_sl[s + SL_S * 2]));
+            }
+            CHECK(worst < 1e-12 && zero == 0 && d.ncluster == 1 &&
+                      d.term_col[2] == 1,
+                  "robustness: repeated LV frequency: one cluster, its pair "
+                  "= pair.h of the combined mode (%.1e), member column 0 "
+                  "(%.1g)", worst, zero);
+        }
+        if (st == 0)
+            bound_diag_free(&d);
         gm_results_free(&r);
         synth_free(&z);
     }
