@@ -3769,7 +3769,12 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
                 qT[k][(size_t)l * S + q] = cd->Q_sl[q + (size_t)S * l];
         a[na++] = (gm_h5_array){qname[k], 2, dimQ, qT[k], "1",
                                 "pair bounds Q_sl, row = LV mode l, column = "
-                                "spacecraft mode s, at the design alpha",
+                                "spacecraft mode s, at the design alpha; the "
+                                "rigid-body modes are one term (the SRS of "
+                                "m_si^T Rdd_i,rigid(t)) in the row of the "
+                                "first rigid mode, 0 in the other rigid "
+                                "rows; a degenerate cluster's one term in "
+                                "the row of its first mode, 0 in the others",
                                 0, NULL, NULL};
         a[na++] = (gm_h5_array){sname[k], 1, dimS, cd->Q_s, "1",
                                 "bound of each spacecraft modal coordinate",
@@ -3857,18 +3862,42 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     return s;
 }
 
-/* "<prefix>l (f Hz), share %" of spacecraft mode s's dominant LV mode
- * (§10), or "-" when s < 0 or it has none. */
+/* Name of the term in pair-matrix column l (bound.h: the rigid-body
+ * subspace and each degenerate cluster are one term): "rigid body",
+ * "<prefix>7+8 (4.29 Hz, degenerate)" or "<prefix>l (f Hz)". */
+static void lv_term_name(const run_state *st, int l, const char *prefix,
+                         char *buf, size_t cap)
+{
+    const gm_bound_diag *d = &st->diag;
+    if (l == d->rigid_col) {
+        snprintf(buf, cap, "rigid body");
+        return;
+    }
+    int n = 0;
+    size_t k = (size_t)snprintf(buf, cap, "%s", prefix);
+    for (int j = 0; j < d->L && k < cap; j++)
+        if (d->term_col[j] == l)
+            k += (size_t)snprintf(buf + k, cap - k, "%s%d", n++ ? "+" : "",
+                                  j + 1);
+    if (k < cap)
+        snprintf(buf + k, cap - k, " (%.4g Hz%s)", st->rec.Omega[l] / TWO_PI,
+                 n > 1 ? ", degenerate" : "");
+}
+
+/* "<prefix>l (f Hz), share %" of spacecraft mode s's dominant LV term
+ * (§10; "rigid body, share %" for the rigid-body subspace), or "-" when
+ * s < 0 or it has none. */
 static void dominant_lv_text(const run_state *st,
                              const gm_bound_case_diag *cd, int s,
                              const char *prefix, char *buf, size_t cap)
 {
     int l = s >= 0 ? cd->dom_l[s * GM_BOUND_NDOM] : -1;
-    if (l >= 0)
-        snprintf(buf, cap, "%s%d (%.4g Hz), %.0f %%", prefix, l + 1,
-                 st->rec.Omega[l] / TWO_PI,
+    if (l >= 0) {
+        char nm[96];
+        lv_term_name(st, l, prefix, nm, sizeof nm);
+        snprintf(buf, cap, "%s, %.0f %%", nm,
                  100 * cd->dom_frac[s * GM_BOUND_NDOM]);
-    else
+    } else
         snprintf(buf, cap, "-");
 }
 
@@ -4474,23 +4503,37 @@ static int write_report(run_state *st, const char *path, gm_err *e)
         if (!s) {
             snprintf(buf, sizeof buf,
                      "Q_sl, %s form, LV %s (spacecraft modes as rows, LV "
-                     "modes as columns)",
+                     "terms as columns: the rigid-body subspace and each "
+                     "degenerate cluster one term)",
                      bound_form_name(d->cd[0].cs.form),
                      bound_comb_name(d->cd[0].cs.lv_rule));
-            /* row-major S x L from the column-major diag matrix */
-            double *v = gm_calloc_array((size_t)st->S * st->rec.L,
-                                        sizeof(double));
-            if (!v)
+            /* row-major S x T from the column-major diag matrix, one
+               column per term (the columns the bound lumps dropped) */
+            int L = st->rec.L, T = 0;
+            int *col = gm_calloc_array((size_t)L, sizeof *col);
+            char(*lab)[48] = gm_calloc_array((size_t)L, sizeof *lab);
+            const char **labp = gm_calloc_array((size_t)L, sizeof *labp);
+            double *v = gm_calloc_array((size_t)st->S * L, sizeof(double));
+            if (!v || !col || !lab || !labp)
                 s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-            for (int q = 0; v && q < st->S; q++)
-                for (int l = 0; l < st->rec.L; l++)
-                    v[(size_t)q * st->rec.L + l] =
-                        d->cd[0].Q_sl[q + (size_t)st->S * l];
+            for (int l = 0; !s && l < L; l++)
+                if (d->term_col[l] == l) {
+                    lv_term_name(st, l, "", lab[T], sizeof lab[T]);
+                    labp[T] = lab[T];
+                    col[T++] = l;
+                }
+            for (int q = 0; !s && q < st->S; q++)
+                for (int j = 0; j < T; j++)
+                    v[(size_t)q * T + j] =
+                        d->cd[0].Q_sl[q + (size_t)st->S * col[j]];
             if (!s)
-                s = report_heatmap(r, buf, (size_t)st->S, (size_t)st->rec.L,
-                                   NULL, NULL, v, 1, "spacecraft mode s",
-                                   "LV mode l", e);
+                s = report_heatmap(r, buf, (size_t)st->S, (size_t)T, NULL,
+                                   labp, v, 1, "spacecraft mode s",
+                                   "LV term", e);
             free(v);
+            free(col);
+            free(lab);
+            free(labp);
         }
         if (!s) {
             static const char *const head[7] = {

@@ -2206,6 +2206,139 @@ static void test_basis_invariance(void)
     }
 }
 
+/* The rigid-body term itself (method §5, Correction), against closed forms
+ * and RK4, in a rotated basis (3 rigid modes, n_i = 3).
+ * (a) Interface acceleration a step R''_i(t) = c_i (sample 0 = 0, so a ramp
+ *     over dt): spacecraft mode s sees the base step A_s = m_si^T c, whose
+ *     peak relative displacement is (A_s / w^2)(1 + exp(-pi xi /
+ *     sqrt(1 - xi^2))) (the ramp over dt lowers it by (w dt)^2 / 24 =
+ *     4e-7 here).
+ * (b) General histories: the term = RK4 of the SDOF (w_s, xi_s) under
+ *     sum_l (Psi_l^T m_is) Qdd_l(t). */
+static void test_rigid_term(void)
+{
+    enum { NR = 3, NT = 40001, S2 = 2 };
+    const double dt = 1e-4;
+    unsigned long long rs = 424242;
+    double Q[9], c[NR] = {0.7, -1.3, 0.4}, Om[NR] = {0, 0, 0};
+    double xl[NR] = {0.02, 0.02, 0.02};
+    inv_orth(NR, &rs, Q);
+    double om[S2] = {TWO_PI * 5, TWO_PI * 11}, xs[S2] = {0.03, 0.03};
+    double msi[S2 * NR] = {0.3, -0.2, 0.5, 0.1, -0.4, 0.25}, Mii[9];
+    for (int i = 0; i < NR; i++)
+        for (int j = 0; j < NR; j++) {
+            double v = i == j ? 2.0 : 0.0;
+            for (int s = 0; s < S2; s++)
+                v += msi[s + S2 * i] * msi[s + S2 * j];
+            Mii[i + NR * j] = v;
+        }
+    double *a = calloc((size_t)NT * NR, sizeof *a);
+    for (int part = 0; part < 2; part++) {
+        /* Psi = Q (orthogonal): Qdd = Q^T R''(t) reproduces R''(t) */
+        for (long k = 0; k < NT; k++) {
+            double t = k * dt, R[NR];
+            for (int i = 0; i < NR; i++)
+                R[i] = part == 0 ? (k ? c[i] : 0.0)
+                       : t < 2.0 ? c[i] * (t < 0.05 ? t / 0.05 : 1.0) +
+                                       0.4 * sin(TWO_PI * (1.5 + i) * t + i)
+                                 : 0.0;
+            for (int l = 0; l < NR; l++) {
+                double v = 0;
+                for (int i = 0; i < NR; i++)
+                    v += Q[i + NR * l] * R[i];
+                a[l + NR * k] = v;
+            }
+        }
+        gm_bound_lv lv = {0};
+        lv.L = NR;
+        lv.ni = NR;
+        lv.Omega = Om;
+        lv.xi = xl;
+        lv.Psi = Q;
+        lv.nt = NT;
+        lv.dt = dt;
+        lv.Qdd = a;
+        lv.ld_mode = 1;
+        lv.ld_time = NR;
+        gm_bound_sc sc = {0};
+        sc.S = S2;
+        sc.ni = NR;
+        sc.omega = om;
+        sc.xi = xs;
+        sc.m_si = msi;
+        sc.M_ii = Mii;
+        gm_bound_opts o;
+        bound_opts_default(&o);
+        o.want_members = 0;
+        o.want_grids = 0;
+        gm_bound_case cs[3] = {
+            {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_RSS},
+            {GM_BFORM_EXACT, GM_TUNE_NONE, GM_COMB_RSS, GM_COMB_RSS},
+            {GM_BFORM_SRS_COUPLED, GM_TUNE_NONE, GM_COMB_QSRSS, GM_COMB_RSS}};
+        gm_results r = {0};
+        gm_bound_diag d;
+        gm_err e = {0};
+        int st = bound_run(&lv, &sc, 3, cs, &o, &r, &d, &e);
+        CHECK(st == 0, "rigid term %s: bound runs (%s)",
+              part ? "(b)" : "(a)", st ? e.msg : "ok");
+        if (st)
+            continue;
+        for (int s = 0; s < S2; s++) {
+            double A = 0, want;
+            for (int i = 0; i < NR; i++)
+                A += msi[s + S2 * i] * c[i];
+            if (part == 0) {
+                double w = om[s], x = xs[s];
+                want = fabs(A) / (w * w) *
+                       (1 + exp(-M_PI * x / sqrt(1 - x * x)));
+            } else {
+                double *h = malloc((size_t)NT * sizeof *h);
+                for (long k = 0; k < NT; k++) {
+                    double v = 0;
+                    for (int l = 0; l < NR; l++) {
+                        double g = 0;
+                        for (int i = 0; i < NR; i++)
+                            g += Q[i + NR * l] * msi[s + S2 * i];
+                        v += g * a[l + NR * k];
+                    }
+                    h[k] = v;
+                }
+                want = rk4_sdof_peak(h, NT, dt, om[s], xs[s], 4);
+                free(h);
+            }
+            double worst = 0;
+            for (int k = 0; k < 3; k++)
+                worst = fmax(worst, fabs(d.cd[k].Q_s[s] - want) / want);
+            /* the per-mode rule of before, for the record */
+            double old_rss = 0, old_abs = 0;
+            for (int l = 0; l < NR; l++) {
+                double g = 0;
+                for (int i = 0; i < NR; i++)
+                    g += Q[i + NR * l] * msi[s + S2 * i];
+                double Dl = rel_disp_srs(a, NT, dt, NR, l, om[s] / TWO_PI,
+                                         xs[s]);
+                old_rss += g * g * Dl * Dl;
+                old_abs += fabs(g) * Dl;
+            }
+            CHECK(worst < (part ? 1e-6 : 1e-5),
+                  "rigid term %s, spacecraft mode %d: Q_s (ABS, RSS, QS+RSS) "
+                  "= %s %.8g (rel %.1e); the per-mode rule gave RSS %.4g, "
+                  "ABS %.4g", part ? "(b)" : "(a)", s + 1,
+                  part ? "RK4" : "closed form", want, worst, sqrt(old_rss),
+                  old_abs);
+        }
+        CHECK(d.rigid_col == 0 && d.cd[0].Q_sl[S2 * 1] == 0 &&
+                  d.cd[0].Q_sl[S2 * 2] == 0 && d.cd[0].dom_l[0] == 0 &&
+                  d.cd[0].dom_frac[0] == 1,
+              "rigid term %s: one column (rigid_col %d), the other rigid "
+              "columns 0, dominant term the rigid body (share %.3g)",
+              part ? "(b)" : "(a)", d.rigid_col, d.cd[0].dom_frac[0]);
+        bound_diag_free(&d);
+        gm_results_free(&r);
+    }
+    free(a);
+}
+
 int main(void)
 {
     test_kernels();
@@ -2220,5 +2353,6 @@ int main(void)
     test_interface_acc();
     test_rdd_rigid_basis();
     test_basis_invariance();
+    test_rigid_term();
     return check_done();
 }

@@ -2015,24 +2015,32 @@ static void components_checks(void)
         for (int k = 0; k < 2; k++) {
             double worst = nq[c][k] == S && nq[0][k] == S ? 0 : INFINITY;
             double qmax = 0, other = 0;
-            int nset = 0;
+            int nset = 0, nneg = 0;
             for (int s = 0; s < S && worst < INFINITY; s++)
                 qmax = fmax(qmax, q[0][k][s]);
             for (int s = 0; s < S && worst < INFINITY; s++) {
                 int mine = (c == 1) == (inplane[s] != 0);
                 if (mine) {
                     nset++;
-                    worst = fmax(worst, fabs(q[c][k][s] - q[0][k][s]) /
-                                            q[0][k][s]);
+                    /* a mode the in-plane event does not excite (its bound
+                       below 1e-8 of the largest in both runs: the
+                       out-of-plane rigid-body interface acceleration is
+                       round-off, issue 15) is compared absolutely */
+                    if (fmax(q[c][k][s], q[0][k][s]) < 1e-8 * qmax)
+                        nneg++;
+                    else
+                        worst = fmax(worst, fabs(q[c][k][s] - q[0][k][s]) /
+                                                q[0][k][s]);
                 } else {
                     other = fmax(other, q[c][k][s] / qmax);
                 }
             }
-            CHECK(nset == 3 && worst < 1e-6 && other < 1e-9,
+            CHECK(nset == 3 && nneg < 3 && worst < 1e-6 && other < 1e-9,
                   "components %s, %s form: Q_s of its %d spacecraft modes = "
-                  "the 123456 run's (largest relative difference %.2e); the "
+                  "the 123456 run's (largest relative difference %.2e, %d "
+                  "not excited: below 1e-8 of the largest in both); the "
                   "other plane's modes %.1e of the largest", sets[c],
-                  k ? "srs-coupled" : "paper", nset, worst, other);
+                  k ? "srs-coupled" : "paper", nset, worst, nneg, other);
         }
     /* a single component is an interface too (ni = 1: axial only) */
     {
