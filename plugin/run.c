@@ -4080,6 +4080,10 @@ static int report_conservatism(gm_report *r, const run_state *st, gm_err *e)
  * mode's dominant LV mode (share of Q_s^2, §10).  T_s is the modal value
  * the bound combines: the member result of mode s, phi_s, omega_s^2 phi_s. */
 #define REPORT_TOP 10
+/* The report's Q_sl heat map: entries below this fraction of the largest
+ * are round-off (pairs of the other plane) and drawn grey; six decades of
+ * colour remain. */
+#define RUN_HEATMAP_FLOOR 1e-6
 enum { RT_FORCE, RT_STRESS, RT_DISP, RT_ACC, RT_N };
 static const char *const rt_title[RT_N] = {
     "Largest member-load bounds", "Largest stress bounds",
@@ -4504,9 +4508,10 @@ static int write_report(run_state *st, const char *path, gm_err *e)
             snprintf(buf, sizeof buf,
                      "Q_sl, %s form, LV %s (spacecraft modes as rows, LV "
                      "terms as columns: the rigid-body subspace and each "
-                     "degenerate cluster one term)",
+                     "degenerate cluster one term; grey below %.0e of the "
+                     "largest)",
                      bound_form_name(d->cd[0].cs.form),
-                     bound_comb_name(d->cd[0].cs.lv_rule));
+                     bound_comb_name(d->cd[0].cs.lv_rule), RUN_HEATMAP_FLOOR);
             /* row-major S x T from the column-major diag matrix, one
                column per term (the columns the bound lumps dropped) */
             int L = st->rec.L, T = 0;
@@ -4522,10 +4527,20 @@ static int write_report(run_state *st, const char *path, gm_err *e)
                     labp[T] = lab[T];
                     col[T++] = l;
                 }
+            double vmax = 0;
             for (int q = 0; !s && q < st->S; q++)
-                for (int j = 0; j < T; j++)
+                for (int j = 0; j < T; j++) {
                     v[(size_t)q * T + j] =
                         d->cd[0].Q_sl[q + (size_t)st->S * col[j]];
+                    vmax = fmax(vmax, v[(size_t)q * T + j]);
+                }
+            /* round-off pairs (a mode of the other plane: m_sl ~ 1e-20)
+               would set the low end of the log colour scale, and change
+               it from run to run: below RUN_HEATMAP_FLOOR of the largest
+               they are drawn grey */
+            for (size_t k = 0; !s && k < (size_t)st->S * T; k++)
+                if (v[k] < RUN_HEATMAP_FLOOR * vmax)
+                    v[k] = 0;
             if (!s)
                 s = report_heatmap(r, buf, (size_t)st->S, (size_t)T, NULL,
                                    labp, v, 1, "spacecraft mode s",

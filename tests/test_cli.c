@@ -1952,6 +1952,138 @@ static int pl_case_qs(const char *json, int k, double *q, int nmax)
     return n;
 }
 
+/* Whole file into a malloc'd NUL-terminated buffer (NULL on failure). */
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    rewind(f);
+    char *b = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
+        free(b);
+        b = NULL;
+    }
+    if (b)
+        b[n] = 0;
+    fclose(f);
+    return b;
+}
+
+/* Two text files compared token by token (whitespace separated): the
+ * largest |a - b| / max(|a|, |b|, 1e-9 of the largest |number| of the
+ * files) over numeric tokens; a differing non-numeric token, a different
+ * token count or an unreadable file gives INFINITY. */
+static double text_compare(const char *p1, const char *p2)
+{
+    char *t[2] = {slurp(p1), slurp(p2)};
+    double worst = t[0] && t[1] ? 0 : INFINITY, vmax = 0;
+    for (int pass = 0; pass < 2 && worst < INFINITY; pass++) {
+        const char *a = t[0], *b = t[1];
+        for (;;) {
+            a += strspn(a, " ,\t\r\n");
+            b += strspn(b, " ,\t\r\n");
+            size_t na = strcspn(a, " ,\t\r\n"), nb = strcspn(b, " ,\t\r\n");
+            if (!na || !nb) {
+                if (na || nb)
+                    worst = INFINITY;
+                break;
+            }
+            char *ea, *eb;
+            double x = strtod(a, &ea), y = strtod(b, &eb);
+            if (ea != a + na || eb != b + nb) { /* not a number */
+                if (na != nb || strncmp(a, b, na))
+                    worst = INFINITY;
+            } else if (pass == 0) {
+                vmax = fmax(vmax, fmax(fabs(x), fabs(y)));
+            } else {
+                double sc = fmax(fmax(fabs(x), fabs(y)), 1e-9 * vmax);
+                if (sc > 0)
+                    worst = fmax(worst, fabs(x - y) / sc);
+            }
+            a += na;
+            b += nb;
+        }
+    }
+    free(t[0]);
+    free(t[1]);
+    return worst;
+}
+
+/* Issue 15: the composite's rigid-body modes come out of the sample's
+ * eigensolver in a basis that depends on OPENBLAS_NUM_THREADS (an equally
+ * valid delivery each time).  The bounds must not depend on it: every
+ * case's Q_s (the JSON summary, 9 digits) and every value of the punch
+ * result file (7 digits) agree between a 1-thread and a 2-thread demo.
+ * On the code before issue 15 the Q_s differed by up to 21 %. */
+static void demo_threads_checks(void)
+{
+    char dir[2][32] = {"/tmp/gmss_thr1_XXXXXX", "/tmp/gmss_thr2_XXXXXX"};
+    char args[256], *js[2] = {NULL, NULL};
+    const char *old = getenv("OPENBLAS_NUM_THREADS");
+    char *keep = old ? strdup(old) : NULL;
+    for (int t = 0; t < 2; t++) {
+        CHECK(mkdtemp(dir[t]) != NULL, "threads: scratch dir");
+        setenv("OPENBLAS_NUM_THREADS", t ? "2" : "1", 1);
+        snprintf(args, sizeof args, "demo '%s' --json", dir[t]);
+        int rc = run(args);
+        CHECK(rc == 0, "demo with OPENBLAS_NUM_THREADS=%d runs (%s)", t + 1,
+              err_);
+        js[t] = strdup(out_);
+    }
+    if (keep)
+        setenv("OPENBLAS_NUM_THREADS", keep, 1);
+    else
+        unsetenv("OPENBLAS_NUM_THREADS");
+    free(keep);
+    /* the premise: the two deliveries differ (only noted: another BLAS
+       may happen to give the same basis) */
+    char c1[128], c2[128];
+    snprintf(c1, sizeof c1, "%s/event_qddot.csv", dir[0]);
+    snprintf(c2, sizeof c2, "%s/event_qddot.csv", dir[1]);
+    double dq = text_compare(c1, c2);
+    printf("# composite modal accelerations of the two runs differ by %.3g "
+           "(relative; the rigid-body basis)\n", dq);
+    double worst = 0;
+    int ncase = 0, nq = 0;
+    for (int k = 0; js[0] && js[1] && k < 16; k++) {
+        double q1[128], q2[128];
+        int n1 = pl_case_qs(js[0], k, q1, 128);
+        int n2 = pl_case_qs(js[1], k, q2, 128);
+        if (n1 < 0 && n2 < 0)
+            break;
+        ncase++;
+        if (n1 != n2 || n1 <= 0) {
+            worst = INFINITY;
+            break;
+        }
+        double qmax = 0;
+        for (int s = 0; s < n1; s++)
+            qmax = fmax(qmax, q1[s]);
+        for (int s = 0; s < n1; s++) {
+            double sc = fmax(fmax(q1[s], q2[s]), 1e-9 * qmax);
+            worst = fmax(worst, fabs(q1[s] - q2[s]) / sc);
+            nq++;
+        }
+    }
+    CHECK(ncase >= 1 && worst < 1e-7,
+          "demo, OPENBLAS_NUM_THREADS=1 and =2: Q_s of %d cases (%d values) "
+          "agree to %.2e (relative; 9 printed digits)", ncase, nq, worst);
+    snprintf(c1, sizeof c1, "%s/gmss_sample.pch", dir[0]);
+    snprintf(c2, sizeof c2, "%s/gmss_sample.pch", dir[1]);
+    double wp = text_compare(c1, c2);
+    CHECK(wp < 2e-6, "demo, OPENBLAS_NUM_THREADS=1 and =2: every bound in "
+          "gmss_sample.pch agrees to %.2e (relative; 7 printed digits)", wp);
+    free(js[0]);
+    free(js[1]);
+    for (int t = 0; t < 2; t++) {
+        snprintf(args, sizeof args, "rm -rf '%s'", dir[t]);
+        CHECK(system(args) == 0, "threads: scratch dir removed");
+    }
+}
+
 static void components_checks(void)
 {
     char dir[] = "/tmp/gmss_comps_XXXXXX";
@@ -3487,6 +3619,7 @@ int main(void)
     truncation_checks();
     ltm_checks();
     components_checks();
+    demo_threads_checks();
 
     const char *shared = check_shared_dir();
     if (shared)
