@@ -21,9 +21,28 @@
  *   3. Pair bounds Q_sl for every (s, l) in the case's form (pair.h):
  *        paper / exact   [R-23]  sqrt(m_sl)/(1+M_l) (v0l/omega_s) peak
  *        srs-coupled     §5b     sqrt(m_sl) D_l(omega_s, xi_s) C_sl
- *        rigid l (R = 0) [R-D]   sqrt(m_sl) D_l(omega_s, xi_s)  (every form)
  *      D_l = relative-displacement SRS of Qdd_l at the spacecraft frequency
- *      and damping.
+ *      and damping.  The rigid-body LV modes (R = 0) are ONE term per s in
+ *      every form (method §5, Correction; [R-D] for one rigid mode):
+ *          Q_s,rigid = D(omega_s, xi_s) of  sum_{rigid l} g_sl Qdd_l(t)
+ *                    = m_si^T Rdd_i,rigid(t),   g_sl = Psi_l^T m_is,
+ *      in the column of the first rigid mode (0 in the other rigid
+ *      columns), so every rule of step 5 treats it as one term and nothing
+ *      depends on the basis of the rigid-body subspace.  Their subspace
+ *      must have I + Psi_R^T (M_res - M0) Psi_R positive definite (the
+ *      basis-free form of 1 + M_l > 0).
+ *      Degenerate elastic clusters (Omega and xi equal within
+ *      opts.degen_rel, GM_BOUND_DEGEN_REL): spacecraft mode s couples only
+ *      to the cluster's mode in the direction u_s = g_s / |g_s| (g_sl over
+ *      the members), Psi_e = sum u_l Psi_l, Qdd_e(t) = sum u_l Qdd_l(t),
+ *      m_sC = |g_s|^2; that mode's 1 + M, omega1, xi1, v0 (from the
+ *      spectrum of Qdd_e), D spectra, tuning and weighting give the one
+ *      term of (s, cluster), in the column of its first member (0 in the
+ *      others) — the per-mode rule evaluated in the basis adapted to s, so
+ *      invariant to rotations inside the cluster.  The cluster's block of
+ *      I + Psi^T (M_res - M0) Psi must be positive definite.  With v0 given
+ *      per mode (GM_V0_GIVEN) the cluster's omega1 v0 is sqrt(sum_l u_l^2
+ *      (omega1 v0l)^2), which is not invariant (a warning says so).
  *   4. Tuning §6: none; local (for each s the elastic l with R nearest 1,
  *      if |R - 1| <= local_tol, is evaluated at R = 1); global (every
  *      elastic omega1 scaled by alpha = tune_lo, tune_lo + tune_step, ...,
@@ -35,8 +54,10 @@
  *      spectrum shifts by alpha with unchanged peak, consistent with step 2).
  *   5. Combination over l (§7, per case): ABS sum|Q_sl|, RSS
  *      sqrt(sum Q_sl^2), WEIGHTED sqrt(sum (W(f_s, f_l) Q_sl)^2), QS+RSS
- *      sum_{rigid} |Q_sl| + sqrt(sum_{elastic} Q_sl^2).  Rigid LV modes are
- *      looked up in a weighting table at f_l = 0 Hz.
+ *      sum_{rigid} |Q_sl| + sqrt(sum_{elastic} Q_sl^2), over the TERMS of
+ *      step 3 (the rigid-body subspace one, each cluster one).  The rigid
+ *      term is looked up in a weighting table at f_l = 0 Hz, a cluster's
+ *      at its omega1 in the direction of s.
  *   6. Responses (§8, per case) combined over s by ABS, RSS or WEIGHTED
  *      (W(f_s), chosen independently of the rule over l):
  *        member loads  F_as = (C_ab phi_bs) Q_s from the per-mode element
@@ -48,7 +69,9 @@
  *      exist), with the interface acceleration bound [J-41]
  *          Rdd_i = || Psi_il omega1 v0l ||_l   (elastic l; the rigid l as
  *                  one term max_t |sum_{rigid l} Psi_il Qdd_l(t)|, which
- *                  does not depend on the rigid-body basis)
+ *                  does not depend on the rigid-body basis; a degenerate
+ *                  cluster as one term |Psi_iC| omega1 v0 of its mode in
+ *                  the direction Psi_iC / |Psi_iC|)
  *      (RSS over l, ABS when the case's LV rule is ABS), or, by
  *      opts.rdd_rule, the time-domain peak of the M0-loaded interface
  *      acceleration max_t |sum_l Psi_il Qdd_l(t)| or the larger of the two

@@ -157,7 +157,12 @@ int pair_q_sl(const gm_pair_params *p, double v0, gm_pair_form form,
 /* Rigid-body LV mode (R = 0) [R-D1 … D-8]: *Q = sqrt(m_sl) * D_l, where D_l
  * is the relative-displacement SRS of Qdd_l(t) at (omega_s, xi_s), supplied
  * by the caller (the (1 + M_l) factors cancel).  m_sl >= 0, D_l >= 0, finite.
- * Errors: GMSS_E_ARG. */
+ * Errors: GMSS_E_ARG.
+ * For ONE rigid-body mode only: with several, taken one at a time, the
+ * terms depend on the basis of the rigid-body subspace (method §5,
+ * Correction).  bound.c therefore does not call this: it computes the
+ * subspace's one term, the SRS of sum_{rigid l} (Psi_l^T m_is) Qdd_l(t),
+ * which equals this function's value when there is one rigid mode. */
 int pair_q_sl_rigid(double m_sl, double D_l, double *Q, gm_err *e);
 
 /* Coupling factor of method §5b (Appendix A's reduction factor [R-A6],
