@@ -2339,6 +2339,73 @@ static void test_rigid_term(void)
     free(a);
 }
 
+/* Near-degenerate pairs (doc/bounds.md "Basis invariance"): the 3.1 Hz
+ * pair of inv_build delivered in a basis rotated by theta, then split by
+ * eps (Omega_2 = Omega_1 (1 + eps)).  Below GM_BOUND_DEGEN_REL the pair is
+ * one cluster and the bound does not depend on theta; above it each mode
+ * is its own term and the bound follows the basis.  Printed for the
+ * record; checked: the cluster's values equal the exact-degenerate ones. */
+static void test_near_degenerate(void)
+{
+    static const double eps[4] = {1e-2, 1e-4, 2e-6, 5e-7};
+    static const double th[3] = {0, M_PI / 6, M_PI / 3};
+    static const double fa[3] = {0, 10, 100}, fb[3] = {0, 10, 100};
+    static const double W2[9] = {1, 1, 1, 1, 1, 1, 1, 1, 1};
+    const gm_bound_case cs[2] = {
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_RSS, GM_COMB_RSS},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_RSS}};
+    double ref[2][INV_S] = {{0}}, worst_in = 0;
+    printf("# near-degenerate pair (3.1 Hz): Q_s / Q_s(exact degenerate), "
+           "min .. max over the basis angle 0, 30, 60 deg\n");
+    for (int k = -1; k < 4; k++) {
+        double lo[2] = {INFINITY, INFINITY}, hi[2] = {0, 0};
+        for (int t = 0; t < (k < 0 ? 1 : 3); t++) {
+            inv_prob z;
+            inv_build(&z, 3, 10);
+            int p[2] = {4, 5};
+            double Q[4] = {cos(th[t]), sin(th[t]), -sin(th[t]), cos(th[t])};
+            inv_rotate(&z, 2, p, Q);
+            if (k >= 0)
+                z.Om[5] = z.Om[4] * (1 + eps[k]);
+            gm_bound_opts o;
+            inv_opts(&o, fa, fb, W2, W2);
+            o.want_members = 0;
+            o.want_grids = 0;
+            gm_results r = {0};
+            gm_bound_diag d;
+            gm_err e = {0};
+            int st = bound_run(&z.lv, &z.sc, 2, cs, &o, &r, &d, &e);
+            if (st) {
+                CHECK(0, "near-degenerate eps %g runs: %s",
+                      k < 0 ? 0 : eps[k], e.msg);
+                inv_free(&z);
+                continue;
+            }
+            for (int c = 0; c < 2; c++)
+                for (int s = 0; s < INV_S; s++) {
+                    if (k < 0)
+                        ref[c][s] = d.cd[c].Q_s[s];
+                    double q = d.cd[c].Q_s[s] / ref[c][s];
+                    lo[c] = fmin(lo[c], q);
+                    hi[c] = fmax(hi[c], q);
+                    if (k == 3)
+                        worst_in = fmax(worst_in, fabs(q - 1));
+                }
+            bound_diag_free(&d);
+            gm_results_free(&r);
+            inv_free(&z);
+        }
+        if (k >= 0)
+            printf("#   eps %-6g %s  RSS %.4f .. %.4f   ABS %.4f .. %.4f\n",
+                   eps[k], eps[k] <= GM_BOUND_DEGEN_REL ? "(cluster) "
+                                                        : "(per mode)",
+                   lo[0], hi[0], lo[1], hi[1]);
+    }
+    CHECK(worst_in < 1e-5, "near-degenerate pair split by 5e-7 (inside "
+          "GM_BOUND_DEGEN_REL): one cluster, Q_s = the exact-degenerate "
+          "value whatever the basis (%.1e)", worst_in);
+}
+
 int main(void)
 {
     test_kernels();
@@ -2354,5 +2421,6 @@ int main(void)
     test_rdd_rigid_basis();
     test_basis_invariance();
     test_rigid_term();
+    test_near_degenerate();
     return check_done();
 }
