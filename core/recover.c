@@ -757,6 +757,120 @@ static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
     return GMSS_OK;
 }
 
+/* ---- canonical basis of repeated LV modes (issue 15) -----------------------
+ * Inside the rigid-body subspace, and inside a cluster of repeated elastic
+ * roots, the eigensolver's basis is arbitrary (the sample's changed with
+ * OPENBLAS_NUM_THREADS), and so is the sign of every other mode.  The bound does not depend on it (bound.h), but
+ * every output that lists LV modes does (interface shapes, 1 + M_l, the
+ * recovered-modes table).  canon_block rotates such a block of n modes by
+ * the orthogonal Q of a QR factorisation of Psi_B^T (n x ni, Householder,
+ * in interface-component order, a column skipped when what is left of it
+ * is below RECOVER_CANON_RTOL of |Psi_B|, each pivot made positive):
+ * Psi_B Q is then lower trapezoidal with a positive pivot in each column —
+ * a function of the subspace only, whatever basis it came in (a single
+ * mode: the sign that makes its first significant component positive).
+ * V_B is rotated alike, so V^T Mt V and V^T Kt V keep their form. */
+#define RECOVER_CANON_RTOL 1e-8
+
+static void canon_block(gm_recovery *out, size_t sni, int l0, int n)
+{
+    int ni = out->ni, N = out->N;
+    double A[6 * 6], Q[6 * 6], nrm = 0; /* A = Psi_B^T, n x ni (ld n) */
+    if (n < 1 || n > 6) /* larger clusters: left as solved (rare) */
+        return;
+    for (int j = 0; j < ni; j++)
+        for (int k = 0; k < n; k++) {
+            A[k + n * j] = out->Psi[j + sni * (size_t)(l0 + k)];
+            nrm += A[k + n * j] * A[k + n * j];
+        }
+    nrm = sqrt(nrm);
+    if (!(nrm > 0))
+        return;
+    for (int a = 0; a < n * n; a++)
+        Q[a] = a % (n + 1) == 0;
+    for (int j = 0, k = 0; j < ni && k < n; j++) {
+        double x2 = 0;
+        for (int i = k; i < n; i++)
+            x2 += A[i + n * j] * A[i + n * j];
+        double xn = sqrt(x2);
+        if (!(xn > RECOVER_CANON_RTOL * nrm))
+            continue; /* this component has no (more) rank here */
+        /* Householder H = I - 2 v v^T / v^T v with H x = -sign(x_k)|x| e_k */
+        double v[6], al = A[k + n * j] >= 0 ? -xn : xn, vv = 0;
+        for (int i = 0; i < n; i++)
+            v[i] = i < k ? 0 : A[i + n * j];
+        v[k] -= al;
+        for (int i = k; i < n; i++)
+            vv += v[i] * v[i];
+        if (vv > 0) {
+            for (int c = 0; c < ni; c++) { /* A <- H A */
+                double d = 0;
+                for (int i = k; i < n; i++)
+                    d += v[i] * A[i + n * c];
+                d *= 2 / vv;
+                for (int i = k; i < n; i++)
+                    A[i + n * c] -= d * v[i];
+            }
+            for (int r = 0; r < n; r++) { /* Q <- Q H */
+                double d = 0;
+                for (int i = k; i < n; i++)
+                    d += Q[r + n * i] * v[i];
+                d *= 2 / vv;
+                for (int i = k; i < n; i++)
+                    Q[r + n * i] -= d * v[i];
+            }
+        }
+        if (A[k + n * j] < 0) /* positive pivot: flip row k / column k */
+            for (int r = 0; r < n; r++)
+                Q[r + n * k] = -Q[r + n * k];
+        k++;
+    }
+    /* V_B <- V_B Q, Psi_B <- Psi_B Q */
+    double *tmp = malloc((size_t)N * n * sizeof *tmp);
+    if (!tmp)
+        return; /* out of memory: the basis stays as solved (still valid) */
+    for (int c = 0; c < n; c++)
+        for (int i = 0; i < N; i++) {
+            double s = 0;
+            for (int k = 0; k < n; k++)
+                s += out->V[i + (size_t)N * (l0 + k)] * Q[k + n * c];
+            tmp[i + (size_t)N * c] = s;
+        }
+    memcpy(out->V + (size_t)N * l0, tmp, (size_t)N * n * sizeof *tmp);
+    for (int c = 0; c < n; c++)
+        for (int j = 0; j < ni; j++) {
+            double s = 0;
+            for (int k = 0; k < n; k++)
+                s += out->Psi[j + sni * (size_t)(l0 + k)] * Q[k + n * c];
+            tmp[j + (size_t)ni * c] = s;
+        }
+    for (int c = 0; c < n; c++)
+        for (int j = 0; j < ni; j++)
+            out->Psi[j + sni * (size_t)(l0 + c)] = tmp[j + (size_t)ni * c];
+    free(tmp);
+}
+
+/* Every rigid-body block and repeated-root cluster (the grouping of the
+ * Mt-orthogonalisation above) into its canonical basis. */
+static void canon_basis(gm_recovery *out, size_t sni)
+{
+    int L = out->L;
+    for (int l0 = 0; l0 < L;) {
+        int l1 = l0 + 1;
+        double la = out->Omega[l0] * out->Omega[l0];
+        while (l1 < L) {
+            double lb = out->Omega[l1] * out->Omega[l1];
+            int rigid = out->Omega[l0] < GM_RECOVER_RIGID_OMEGA &&
+                        out->Omega[l1] < GM_RECOVER_RIGID_OMEGA;
+            if (!rigid && fabs(lb - la) > RECOVER_CLUSTER_RTOL * lb)
+                break;
+            l1++;
+        }
+        canon_block(out, sni, l0, l1 - l0);
+        l0 = l1;
+    }
+}
+
 int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
 {
     if (!out)
@@ -1094,6 +1208,7 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
                 s += in->phi_ic[a + sni * c] * out->V[c + (size_t)N * l];
             out->Psi[a + sni * l] = s;
         }
+    canon_basis(out, sni); /* issue 15: a basis-free listing */
     /* orthogonality residuals (seed 004's orthogonality table): V^T Mt V
      * and V^T Kt V as products (Mt V recomputed, not the MV the
      * normalisation carried; Kt is diagonal [C-10]), into G = B, free
