@@ -2012,6 +2012,8 @@ static double text_compare(const char *p1, const char *p2)
     return worst;
 }
 
+static void components_checks(const char *demo_dir);
+
 /* Issue 15: the composite's rigid-body modes come out of the sample's
  * eigensolver in a basis that depends on OPENBLAS_NUM_THREADS (an equally
  * valid delivery each time).  The bounds must not depend on it: every
@@ -2078,19 +2080,27 @@ static void demo_threads_checks(void)
           "gmss_sample.pch agrees to %.2e (relative; 7 printed digits)", wp);
     free(js[0]);
     free(js[1]);
-    for (int t = 0; t < 2; t++) {
-        snprintf(args, sizeof args, "rm -rf '%s'", dir[t]);
-        CHECK(system(args) == 0, "threads: scratch dir removed");
-    }
+    snprintf(args, sizeof args, "rm -rf '%s'", dir[0]);
+    CHECK(system(args) == 0, "threads: scratch dir removed");
+    /* the second demo serves the interface-components checks (one demo
+       run fewer for this long test) */
+    components_checks(dir[1]);
 }
 
-static void components_checks(void)
+/* demo_dir: a directory the demo has written (removed at the end), or
+ * NULL: write one here. */
+static void components_checks(const char *demo_dir)
 {
-    char dir[] = "/tmp/gmss_comps_XXXXXX";
+    char dir[64] = "/tmp/gmss_comps_XXXXXX";
     char args[2048], job[800];
-    CHECK(mkdtemp(dir) != NULL, "components: scratch dir");
-    snprintf(args, sizeof args, "demo '%s'", dir);
-    CHECK(run(args) == 0, "components: demo writes the sample (%s)", err_);
+    if (demo_dir) {
+        snprintf(dir, sizeof dir, "%s", demo_dir);
+    } else {
+        CHECK(mkdtemp(dir) != NULL, "components: scratch dir");
+        snprintf(args, sizeof args, "demo '%s'", dir);
+        CHECK(run(args) == 0, "components: demo writes the sample (%s)",
+              err_);
+    }
     gm_sample sm;
     gm_err e;
     gm_err_clear(&e);
@@ -3618,8 +3628,7 @@ int main(void)
     routes_checks();
     truncation_checks();
     ltm_checks();
-    components_checks();
-    demo_threads_checks();
+    demo_threads_checks(); /* and components_checks on its demo */
 
     const char *shared = check_shared_dir();
     if (shared)
