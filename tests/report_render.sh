@@ -264,17 +264,19 @@ ok(srs and len(series) >= 6 and min(series[:6]) >= 50 and
    any("v0" in x for x in srs[0]["texts"]),
    "SRS plot: SVG with %d drawn series (points %s), legend names v0" %
    (len(series), series[:6]))
-# the Q_sl heat map: S x L cells in many colours
+# the Q_sl heat map: S x (LV terms) cells in many colours; the 6 rigid-body
+# modes are one term (issue 15): 90 elastic LV modes + the rigid body
 hm = [s for s in d.svgs if any(x.startswith("Q_sl") for x in s["texts"])]
 nrect = hm[0]["count"].get("rect", 0) if hm else 0
-ok(hm and nrect >= 60 * 96 and len(hm[0]["fills"]) >= 50,
-   "Q_sl heat map: %d cells (>= 60 x 96), %d colours" %
+ok(hm and nrect >= 60 * 91 and len(hm[0]["fills"]) >= 50,
+   "Q_sl heat map: %d cells (>= 60 x 91 LV terms), %d colours" %
    (nrect, len(hm[0]["fills"]) if hm else 0))
 # the largest bounds with their dominant pairs
 t = table(d, lambda t: t["caption"] == "Largest modal bound per case")
 rows = t["rows"] if t else []
 ok(t is not None and len(rows) == 4 and
-   all(re.match(r"LV mode \d+ \([\d.]+ Hz\), \d+ %", r[-1]) for r in rows) and
+   all(re.match(r"(LV mode \d+(\+\d+)* \([\d.]+ Hz(, degenerate)?\)|rigid body), \d+ %",
+                r[-1]) for r in rows) and
    all(float(r[5]) > 0 for r in rows),
    "largest modal bound per case: %d cases, each with its dominant pair (%s)" %
    (len(rows), rows[0][-1] if rows else "-"))
@@ -299,7 +301,9 @@ def h5_max(path, group, names):
                     if col.size:
                         best = max(best, float(abs(col).max()))
         return best
-pair_re = re.compile(r"^\d+ \([\d.e+-]+ Hz\), \d+ %$")
+# an LV term: a mode, a degenerate cluster "7+8 (f Hz, degenerate)" or the
+# rigid-body subspace (issue 15)
+pair_re = re.compile(r"^(\d+(\+\d+)* \([\d.e+-]+ Hz(, degenerate)?\)|rigid body), \d+ %$")
 for what, cap, grp, names in (
         ("member-load", "Largest member-load bounds", "/NASTRAN/RESULT/ELEMENTAL/ELEMENT_FORCE", "*"),
         ("displacement", "Largest displacement bounds", "/NASTRAN/RESULT/NODAL/DISPLACEMENT", ("X", "Y", "Z", "RX", "RY", "RZ")),
