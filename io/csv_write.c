@@ -5,28 +5,37 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 int gm_textout_open(gm_textout *w, const char *path, gm_err *e)
 {
     memset(w, 0, sizeof *w);
+    w->of.fd = -1;
     if (!path || !*path)
         return gm_err_set(e, GMSS_E_ARG, "write: empty path");
-    if (strlen(path) >= sizeof w->path)
+    if (strlen(path) >= sizeof w->of.path)
         return gm_err_set(e, GMSS_E_ARG, "write: path too long (%zu "
                           "characters)", strlen(path));
-    snprintf(w->path, sizeof w->path, "%s", path);
-    snprintf(w->part, sizeof w->part, "%s.part", path);
     w->c_loc = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
     if (w->c_loc == (locale_t)0)
         return gm_err_set(e, GMSS_E_NOMEM, "write %s: cannot create the C "
                           "locale", path);
-    w->fp = fopen(w->part, "w");
-    if (!w->fp) {
-        int err = errno;
+    /* text outputs replace an existing file: their callers check first */
+    int rc = gm_outfile_begin(&w->of, path, 1, e);
+    if (!rc) {
+        w->fp = fdopen(w->of.fd, "w");
+        if (!w->fp) {
+            int err = errno;
+            gm_outfile_abort(&w->of);
+            rc = gm_err_set(e, GMSS_E_IO, "write %s: cannot create %s: %s",
+                            path, w->of.tmp, strerror(err));
+        } else
+            w->of.fd = -1; /* the stream owns it now */
+    }
+    if (rc) {
         freelocale(w->c_loc);
         w->c_loc = (locale_t)0;
-        return gm_err_set(e, GMSS_E_IO, "write %s: cannot create %s: %s",
-                          path, w->part, strerror(err));
+        return rc;
     }
     w->old_loc = uselocale(w->c_loc);
     return GMSS_OK;
@@ -46,8 +55,8 @@ void gm_textout_abort(gm_textout *w)
     if (w->fp) {
         fclose(w->fp);
         w->fp = NULL;
-        remove(w->part);
     }
+    gm_outfile_abort(&w->of);
     textout_restore(w);
 }
 
@@ -55,6 +64,11 @@ int gm_textout_commit(gm_textout *w, gm_err *e)
 {
     int bad = ferror(w->fp) != 0 || fflush(w->fp) != 0;
     int err = errno;
+    if (!bad && fsync(fileno(w->fp)) != 0 && errno != EINVAL &&
+        errno != EROFS) {
+        bad = 1;
+        err = errno;
+    }
     if (fclose(w->fp) != 0 && !bad) {
         bad = 1;
         err = errno;
@@ -62,17 +76,11 @@ int gm_textout_commit(gm_textout *w, gm_err *e)
     w->fp = NULL;
     textout_restore(w);
     if (bad) {
-        remove(w->part);
+        gm_outfile_abort(&w->of);
         return gm_err_set(e, GMSS_E_IO, "write %s: writing %s failed: %s",
-                          w->path, w->part, strerror(err));
+                          w->of.path, w->of.tmp, strerror(err));
     }
-    if (rename(w->part, w->path) != 0) {
-        err = errno;
-        remove(w->part);
-        return gm_err_set(e, GMSS_E_IO, "write %s: rename from %s failed: "
-                          "%s", w->path, w->part, strerror(err));
-    }
-    return GMSS_OK;
+    return gm_outfile_commit(&w->of, e);
 }
 
 int csv_write_table(const gm_table *t, const char *path, const char *comment,

@@ -9,9 +9,11 @@
  *     process locale is.
  * Non-finite values are refused (the reader rejects them too).
  *
- * Atomic output: a file is written under "<path>.part" and renamed onto
- * path only when complete and flushed, so a reader never sees half a file;
- * on any error the partial file is removed and path is left untouched.
+ * Atomic output: a file is written in a private directory beside path
+ * (gm_outfile, io/outfile.h) and moved onto path only when complete and
+ * flushed, so a reader never sees half a file and a link planted beside
+ * the output is never followed; on any error the partial file is removed
+ * and path is left untouched.
  */
 #ifndef GM_CSV_WRITE_H
 #define GM_CSV_WRITE_H
@@ -20,28 +22,31 @@
 #include <stdio.h>
 
 #include "modeset.h"
+#include "outfile.h"
 
 /* An output file being written.  Fields are private to the writer. */
 typedef struct gm_textout {
     FILE *fp;
-    char path[1024];
-    char part[1040];
+    gm_outfile of;
     locale_t c_loc;
     locale_t old_loc;
 } gm_textout;
 
-/* Open "<path>.part" for writing and switch this thread's numeric locale to
- * "C".  Errors: GMSS_E_ARG (NULL or over-long path), GMSS_E_IO (cannot
- * create: the message names the file and strerror), GMSS_E_NOMEM. */
+/* Open the temporary of path for writing (an existing regular file at
+ * path is replaced on commit; a link or directory there is refused) and
+ * switch this thread's numeric locale to "C".  Errors: GMSS_E_ARG (NULL or
+ * over-long path), GMSS_E_IO (cannot create: the message names the file
+ * and strerror; a link or directory at path), GMSS_E_NOMEM,
+ * GMSS_E_CANCELLED. */
 int gm_textout_open(gm_textout *w, const char *path, gm_err *e);
 
-/* Check the stream, close it and rename it onto path; restores the locale.
- * Errors: GMSS_E_IO (write, close or rename failed: the .part file is
- * removed).  Must be called exactly once after a successful open, unless
+/* Check the stream, flush and close it and move it onto path; restores
+ * the locale.  Errors: GMSS_E_IO (write, close or move failed: the
+ * temporary is removed), GMSS_E_CANCELLED.  Must be called exactly once after a successful open, unless
  * gm_textout_abort is. */
 int gm_textout_commit(gm_textout *w, gm_err *e);
 
-/* Give up: close and remove the .part file, restore the locale. */
+/* Give up: close and remove the temporary, restore the locale. */
 void gm_textout_abort(gm_textout *w);
 
 /* Write table t to path (atomically).  comment may be NULL; otherwise it is

@@ -45,41 +45,10 @@
 #include <stdio.h>
 
 #include "modeset.h"
+#include "outfile.h"
 
-/* ---- atomic output ---------------------------------------------------- *
- * The file is written under a unique temporary name in the directory of
- * path ("<path>.tmp-<pid>-<n>", created O_EXCL with mode 0666 & ~umask) and
- * moved onto path only when complete and flushed to disk.  Without force an
- * existing path is never replaced: the final step is link(2) (atomic
- * no-replace; rename(2) after a check where the file system has no hard
- * links), so two writers racing for one name cannot both win.  On any error
- * the temporary is removed and path is untouched. */
-typedef struct gm_outfile {
-    char path[1024];
-    char tmp[1100];
-    int fd;          /* open descriptor of tmp, -1 once released/closed */
-    int force;
-    int active;      /* tmp exists */
-} gm_outfile;
-
-/* Create the temporary for path.  force: nonzero allows replacing an
- * existing file.  Errors: GMSS_E_ARG (NULL/empty/over-long path),
- * GMSS_E_IO (path exists and !force: message "... exists (pass force to
- * replace it)"; path is a directory; the directory cannot be written — each
- * naming the path and strerror). */
-int gm_outfile_begin(gm_outfile *o, const char *path, int force, gm_err *e);
-
-/* Close the descriptor (writers that reopen tmp by name, e.g. HDF5). */
-void gm_outfile_release_fd(gm_outfile *o);
-
-/* fsync the temporary and move it onto path (link or rename, see above).
- * Errors: GMSS_E_IO (fsync, close or rename failed; path appeared in the
- * meantime and !force).  The temporary is removed on failure. */
-int gm_outfile_commit(gm_outfile *o, gm_err *e);
-
-/* Give up: close and remove the temporary.  Safe to call twice, and after
- * a failed commit. */
-void gm_outfile_abort(gm_outfile *o);
+/* ---- atomic output: gm_outfile, io/outfile.h (private directory beside
+ * the output, moved onto its name when complete). */
 
 /* ---- element result layouts -------------------------------------------- *
  * One row per (element type, result kind): the OP2 words of one element

@@ -58,7 +58,8 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
  * on an "S" / "E" line, as in mode sets) and $ELEMENT FORCES / STRESSES /
  * STRAINS blocks of every element result (nmode 1), titled with the set's
  * title, subtitle and label.  Every value is checked before the file is
- * created; written as <path>.part and renamed when complete (an existing
+ * created; written through gm_textout (io/outfile.h) and moved onto path
+ * when complete (an existing
  * file is replaced: callers decide about force).  Errors: GMSS_E_ARG
  * (NULL, a newline in a title, unknown quantity, a non-finite value other
  * than NaN in an element component without a bound (gm_elem_comp_no_bound,

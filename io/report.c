@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "csv.h" /* gm_numloc, gm_text_number */
+#include "outfile.h"
 
 /* ---- growable buffer -------------------------------------------------------- */
 
@@ -173,9 +174,8 @@ size_t report_escape(const char *text, char *buf, size_t cap)
 
 struct gm_report {
     char *path;       /* final path */
-    char *tmp;        /* temporary file (created by open) */
-    int fd;
-    int force;
+    gm_outfile of;    /* its temporary (io/outfile.h) */
+    int fd;           /* of.fd */
     char *title;
     rbuf body;
     rbuf toc;         /* <li> entries of the contents */
@@ -224,31 +224,22 @@ int report_open(const char *path, const char *title, int force,
     if (!r)
         return gm_err_set(e, GMSS_E_NOMEM, "report_open: out of memory");
     r->fd = -1;
-    r->force = force != 0;
+    r->of.fd = -1;
     size_t n = strlen(path);
     r->path = malloc(n + 1);
-    r->tmp = malloc(n + 16);
     r->title = malloc(strlen(title) + 1);
-    if (!r->path || !r->tmp || !r->title) {
+    if (!r->path || !r->title) {
         report_discard(r);
         return gm_err_set(e, GMSS_E_NOMEM, "report_open: out of memory");
     }
     memcpy(r->path, path, n + 1);
     memcpy(r->title, title, strlen(title) + 1);
-    snprintf(r->tmp, n + 16, "%s.tmp-XXXXXX", path);
-    r->fd = mkstemp(r->tmp);
-    if (r->fd < 0) {
-        int err = errno;
-        r->tmp[0] = '\0';
+    int rc = gm_outfile_begin(&r->of, path, force, e);
+    if (rc) {
         report_discard(r);
-        return gm_err_set(e, GMSS_E_IO, "%s: cannot create the report's "
-                          "temporary file: %s", path, strerror(err));
+        return rc;
     }
-    if (fchmod(r->fd, 0644) != 0) { /* mkstemp makes 0600 */
-        int err = errno;
-        report_discard(r);
-        return gm_err_set(e, GMSS_E_IO, "%s: chmod: %s", path, strerror(err));
-    }
+    r->fd = r->of.fd;
     *out = r;
     return GMSS_OK;
 }
@@ -257,12 +248,8 @@ void report_discard(gm_report *r)
 {
     if (!r)
         return;
-    if (r->fd >= 0)
-        close(r->fd);
-    if (r->tmp && r->tmp[0])
-        unlink(r->tmp);
+    gm_outfile_abort(&r->of); /* closes fd */
     free(r->path);
-    free(r->tmp);
     free(r->title);
     free(r->body.p);
     free(r->toc.p);
@@ -1127,46 +1114,15 @@ int report_close(gm_report *r, gm_err *e)
         werr = errno;
     free(head.p);
     free(tail.p);
-    if (!werr && fsync(r->fd) != 0 && errno != EINVAL && errno != EROFS)
-        werr = errno;
-    if (close(r->fd) != 0 && !werr)
-        werr = errno;
-    r->fd = -1;
     if (werr) {
-        rc = gm_err_set(e, GMSS_E_IO, "%s: writing the report: %s", r->tmp,
-                        strerror(werr));
+        rc = gm_err_set(e, GMSS_E_IO, "%s: writing the report: %s",
+                        r->of.tmp, strerror(werr));
         report_discard(r);
         return rc;
     }
-    if (r->force) {
-        if (rename(r->tmp, r->path) != 0) {
-            rc = gm_err_set(e, GMSS_E_IO, "%s: rename from %s: %s", r->path,
-                            r->tmp, strerror(errno));
-            report_discard(r);
-            return rc;
-        }
-    } else if (link(r->tmp, r->path) != 0) {
-        int err = errno;
-        struct stat st;
-        if (err == EEXIST) {
-            rc = gm_err_set(e, GMSS_E_IO, "%s: the report exists (it appeared "
-                            "while this one was built; force replaces it)",
-                            r->path);
-            report_discard(r);
-            return rc;
-        }
-        /* a file system without hard links: check, then rename */
-        if (stat(r->path, &st) == 0 || rename(r->tmp, r->path) != 0) {
-            rc = gm_err_set(e, GMSS_E_IO, "%s: cannot move the report into "
-                            "place: %s", r->path,
-                            strerror(err == EEXIST ? EEXIST : errno));
-            report_discard(r);
-            return rc;
-        }
-        r->tmp[0] = '\0';
-    } else
-        unlink(r->tmp);
-    r->tmp[0] = '\0';
+    /* flushed, closed and moved onto its name (no replace without force) */
+    r->fd = -1;
+    rc = gm_outfile_commit(&r->of, e);
     report_discard(r);
-    return GMSS_OK;
+    return rc;
 }

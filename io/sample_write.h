@@ -12,7 +12,7 @@
 #define GM_SAMPLE_PUNCH_DIGITS 9
 
 /* Write every file of s into the existing directory dir, each atomically
- * (written as <name>.part, then renamed).  Existing files of the same
+ * (gm_textout / gm_outfile, io/outfile.h).  Existing files of the same
  * names are replaced.  Errors: GMSS_E_ARG (NULL sample, dir NULL / not a
  * directory / path too long), GMSS_E_IO (naming the file), GMSS_E_NOMEM. */
 int sample_write(const gm_sample *s, const char *dir, gm_err *e);

@@ -1163,7 +1163,8 @@ static int count_tmp(void)
     int n = 0;
     struct dirent *de;
     while (d && (de = readdir(d)))
-        n += strstr(de->d_name, ".tmp-") != NULL;
+        n += strstr(de->d_name, ".tmp-") != NULL ||
+             strncmp(de->d_name, ".gmss-", 6) == 0; /* io/outfile.h */
     if (d)
         closedir(d);
     return n;

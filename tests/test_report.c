@@ -173,7 +173,8 @@ static int tmp_files_left(const char *dir)
     int n = 0;
     struct dirent *de;
     while ((de = readdir(d)) != NULL)
-        if (strstr(de->d_name, ".tmp-"))
+        if (strstr(de->d_name, ".tmp-") ||
+            strncmp(de->d_name, ".gmss-", 6) == 0) /* io/outfile.h */
             n++;
     closedir(d);
     return n;

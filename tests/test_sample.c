@@ -4,6 +4,7 @@
  * mass identity, a fine-step RK4 of the modal equations, free-body
  * equilibrium of the element forces, and the written files read back (CSV
  * by the project's reader io/csv.c, punch by a small parser here). */
+#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -487,9 +488,17 @@ static void test_files(const gm_sample *s, const char *dir)
           "(rel err %.2g)", err);
     free(r.val);
     free(r.eig);
-    /* no .part left behind */
+    /* no temporary left behind (io/outfile.h: .gmss-PID-XXXX directories;
+       .part files of earlier versions) */
     snprintf(path, sizeof path, "%s/event_q.csv.part", dir);
-    CHECK(access(path, F_OK) != 0, "no .part file left");
+    int left = access(path, F_OK) == 0;
+    DIR *dd = opendir(dir);
+    struct dirent *de;
+    while (dd && (de = readdir(dd)))
+        left += strncmp(de->d_name, ".gmss-", 6) == 0;
+    if (dd)
+        closedir(dd);
+    CHECK(dd && left == 0, "no temporary file left (%d)", left);
 }
 
 /* ---- 6b. the LTM run (method §1.4) ------------------------------------------
