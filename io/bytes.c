@@ -8,31 +8,53 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+int gm_open_regular(const char *path, struct stat *st, gm_err *e)
+{
+    int fd = open(path, O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
+    if (fd < 0) {
+        gm_err_set(e, GMSS_E_IO, "%s: cannot open: %s", path,
+                   strerror(errno));
+        return -1;
+    }
+    if (fstat(fd, st) != 0) {
+        int err = errno;
+        close(fd);
+        gm_err_set(e, GMSS_E_IO, "%s: cannot stat: %s", path, strerror(err));
+        return -1;
+    }
+    const char *what = S_ISREG(st->st_mode)    ? NULL
+                       : S_ISDIR(st->st_mode)  ? "is a directory, not a file"
+                       : S_ISFIFO(st->st_mode) ? "is a FIFO (named pipe), not "
+                                                 "a regular file"
+                       : S_ISSOCK(st->st_mode) ? "is a socket, not a regular "
+                                                 "file"
+                       : S_ISCHR(st->st_mode) || S_ISBLK(st->st_mode)
+                           ? "is a device, not a regular file"
+                           : "not a regular file";
+    if (what) {
+        close(fd);
+        if (S_ISDIR(st->st_mode))
+            gm_err_set(e, GMSS_E_IO, "%s: %s", path, what);
+        else
+            gm_err_set(e, GMSS_E_IO, "%s: %s: gmss reads files it can map "
+                       "and read twice", path, what);
+        return -1;
+    }
+    int fl = fcntl(fd, F_GETFL);
+    if (fl != -1)
+        (void)fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+    return fd;
+}
+
 int gm_map_open(gm_map *m, const char *path, gm_err *e)
 {
     memset(m, 0, sizeof *m);
     m->fd = -1;
     snprintf(m->path, sizeof m->path, "%s", path);
-    int fd = open(path, O_RDONLY | O_CLOEXEC);
-    if (fd < 0)
-        return gm_err_set(e, GMSS_E_IO, "%s: cannot open: %s", path,
-                          strerror(errno));
     struct stat st;
-    if (fstat(fd, &st) != 0) {
-        int err = errno;
-        close(fd);
-        return gm_err_set(e, GMSS_E_IO, "%s: cannot stat: %s", path,
-                          strerror(err));
-    }
-    if (S_ISDIR(st.st_mode)) {
-        close(fd);
-        return gm_err_set(e, GMSS_E_IO, "%s: is a directory, not a file",
-                          path);
-    }
-    if (!S_ISREG(st.st_mode)) {
-        close(fd);
-        return gm_err_set(e, GMSS_E_IO, "%s: not a regular file", path);
-    }
+    int fd = gm_open_regular(path, &st, e);
+    if (fd < 0)
+        return GMSS_E_IO;
     m->size = (int64_t)st.st_size;
     if (m->size == 0) {
         close(fd);

@@ -10,6 +10,8 @@
 #include <stdint.h>
 #include <string.h>
 
+#include <sys/stat.h>
+
 #include "error.h"
 
 typedef struct gm_map {
@@ -18,6 +20,15 @@ typedef struct gm_map {
     int fd;                  /* the open file (-1 none), for gm_map_pread */
     char path[1024];
 } gm_map;
+
+/* Open path for reading, refusing anything but a regular file before a
+ * read can block: the open is non-blocking (a FIFO with no writer would
+ * otherwise wait forever in open(2)), then fstat decides; the descriptor
+ * returned is blocking again.  Errors (GMSS_E_IO): "PATH: cannot open:
+ * strerror", "PATH: is a directory, not a file", "PATH: is a FIFO (named
+ * pipe), not a regular file: gmss reads files it can map and read
+ * twice", likewise a socket or a device.  Returns the descriptor, or -1. */
+int gm_open_regular(const char *path, struct stat *st, gm_err *e);
 
 /* Map path read-only.  Errors (GMSS_E_IO) name the path: missing file,
  * a directory, unreadable.  An empty file maps with p == NULL, size == 0. */

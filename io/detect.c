@@ -1,6 +1,8 @@
 /* detect.c — see detect.h. */
 #include "detect.h"
 
+#include "bytes.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -42,18 +44,10 @@ static int csv_sniff(const unsigned char *p, ssize_t n)
 
 int gm_detect_format(const char *path, const char **fmt, gm_err *e)
 {
-    int fd = open(path, O_RDONLY | O_CLOEXEC);
-    if (fd < 0)
-        return gm_err_set(e, GMSS_E_IO, "%s: cannot open: %s", path,
-                          strerror(errno));
     struct stat st;
-    if (fstat(fd, &st) != 0 || S_ISDIR(st.st_mode) || !S_ISREG(st.st_mode)) {
-        int dir = S_ISDIR(st.st_mode);
-        close(fd);
-        return gm_err_set(e, GMSS_E_IO, "%s: %s", path,
-                          dir ? "is a directory, not a file"
-                              : "not a regular file");
-    }
+    int fd = gm_open_regular(path, &st, e);
+    if (fd < 0)
+        return GMSS_E_IO;
     unsigned char buf[SNIFF_BYTES];
     ssize_t n = read(fd, buf, sizeof buf);
     int err = errno;

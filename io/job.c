@@ -33,6 +33,7 @@
 
 #include <ini.h>
 
+#include "bytes.h" /* gm_open_regular */
 #include "csv.h" /* gm_text_number, gm_numloc */
 
 /* ---- sections ------------------------------------------------------------ */
@@ -1217,13 +1218,16 @@ int job_load(const char *path, gm_job *job, gm_err *e)
         e = &local;
     gm_err_clear(e);
 
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return gm_err_set(e, GMSS_E_IO, "%s: %s", path, strerror(errno));
+    /* checked before any read can block (a FIFO job file) */
     struct stat st;
-    if (fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) {
-        fclose(fp);
-        return gm_err_set(e, GMSS_E_IO, "%s: not a regular file", path);
+    int fd = gm_open_regular(path, &st, e);
+    FILE *fp = fd >= 0 ? fdopen(fd, "rb") : NULL;
+    if (!fp) {
+        if (fd >= 0) {
+            close(fd);
+            return gm_err_set(e, GMSS_E_NOMEM, "%s: out of memory", path);
+        }
+        return GMSS_E_IO;
     }
     if (st.st_size > JOB_MAX_BYTES) {
         fclose(fp);

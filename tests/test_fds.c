@@ -9,13 +9,16 @@
  * every single read (HDF5 keeps a file open as long as any object id in it
  * is open, so a leaked HDF5 id shows up here as a leaked descriptor too).
  * Each read is repeated 3 times so a leak cannot hide in a cached
- * descriptor that is reused.
+ * descriptor that is reused.  A FIFO given as the input is refused at
+ * once by every reader and by the job file reader (check_fifo).
  */
 #include <dirent.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "check.h"
@@ -26,6 +29,7 @@
 #include "fixture_op4.h"
 #include "fixture_punch.h"
 #include "h5msc.h"
+#include "job.h"
 #include "op2.h"
 #include "op4.h"
 #include "punch.h"
@@ -159,6 +163,82 @@ static void check_reader(const char *reader, reader_fn rd, const char *good,
                    text ? -1 : 0);
 }
 
+/* A FIFO given as an input (issue #21): every reader refuses it at once,
+ * naming it, instead of blocking in open(2) for a writer that never comes.
+ * Each read runs in a child with a 10 s alarm, so a reader that blocks
+ * fails the test instead of hanging it; the descriptor count is checked in
+ * the child.  The job file reader too (a FIFO job file). */
+static void check_fifo(void)
+{
+    char fifo[512];
+    tmp_path(fifo, sizeof fifo, "input.fifo");
+    unlink(fifo);
+    if (mkfifo(fifo, 0600) != 0) {
+        CHECK(0, "mkfifo %s: %s", fifo, strerror(errno));
+        return;
+    }
+    static const struct {
+        const char *name;
+        reader_fn fn;
+    } rd[] = {{"op2", gm_op2_read},     {"punch", gm_punch_read},
+              {"h5msc", gm_h5msc_read}, {"op4", gm_op4_read},
+              {"csv", gm_csv_read},     {"read_any", gm_read_any},
+              {"job", NULL}};
+    for (size_t k = 0; k < sizeof rd / sizeof rd[0]; k++) {
+        int pfd[2];
+        if (pipe(pfd) != 0)
+            break;
+        pid_t pid = fork();
+        if (pid == 0) {
+            close(pfd[0]);
+            alarm(10);
+            int before = count_fds();
+            gm_err e;
+            gm_err_clear(&e);
+            int st;
+            if (rd[k].fn) {
+                gm_read_opts o;
+                gm_read_opts_default(&o);
+                gm_file f;
+                st = rd[k].fn(fifo, &o, &f, &e);
+                if (!st)
+                    gm_file_free(&f);
+            } else {
+                gm_job job;
+                st = job_load(fifo, &job, &e);
+                if (!st)
+                    job_free(&job);
+            }
+            char msg[1200];
+            int n = snprintf(msg, sizeof msg, "%d %d %s", st,
+                             count_fds() - before, e.msg);
+            if (write(pfd[1], msg, (size_t)n) != n)
+                _exit(3);
+            _exit(0);
+        }
+        close(pfd[1]);
+        char msg[1200] = "";
+        ssize_t n = pid > 0 ? read(pfd[0], msg, sizeof msg - 1) : -1;
+        msg[n > 0 ? n : 0] = '\0';
+        close(pfd[0]);
+        int ws = 0;
+        if (pid > 0)
+            waitpid(pid, &ws, 0);
+        int st = 0, leak = 1, off = 0;
+        sscanf(msg, "%d %d %n", &st, &leak, &off);
+        char want[600];
+        snprintf(want, sizeof want, "%s: is a FIFO (named pipe), not a "
+                 "regular file", fifo);
+        CHECK(pid > 0 && WIFEXITED(ws) && WEXITSTATUS(ws) == 0 &&
+                  st == GMSS_E_IO && leak == 0 && strstr(msg + off, want),
+              "%s: a FIFO input is refused at once, no descriptor left "
+              "(child %s, status %d, fds %+d): %s", rd[k].name,
+              WIFSIGNALED(ws) ? "killed: blocked" : "exited", st, leak,
+              msg + off);
+    }
+    unlink(fifo);
+}
+
 int main(void)
 {
     snprintf(tmpdir, sizeof tmpdir, "/tmp/gmss_test_fds_XXXXXX");
@@ -222,6 +302,7 @@ int main(void)
         check_read("read_any", gm_read_any, what, goods[i], 1);
     }
     check_reader("read_any", gm_read_any, NULL, 0);
+    check_fifo();
 
     const char *names[] = { "good.op2", "good.pch", "good.h5",
                             "good_text.op4", "good_bin.op4", "good.csv",
