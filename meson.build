@@ -125,7 +125,7 @@ install_headers('plugin/include/gmss.h')
 
 gmss_exe = executable('gmss', files('plugin/cli/gmss_cli.c'),
   include_directories : include_directories('plugin/include'),
-  link_with : libgmss, dependencies : [m_dep],
+  link_with : libgmss, dependencies : [m_dep, thread_dep],
   install : true)
 
 # ---- tests -----------------------------------------------------------------

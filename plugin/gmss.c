@@ -18,6 +18,7 @@
 #include "h5msc_write.h"
 #include "job.h"
 #include "op2_write.h"
+#include "outfile.h"
 #include "punch_write.h"
 #include "run.h"
 #include "sample.h"
@@ -90,6 +91,8 @@ struct gmss_session {
     void *progress_user;
     gm_read_opts read;
     char *summary; /* JSON of the last run (gmss_demo) */
+    gm_outreg outreg; /* private directories of the running call
+                         (io/outfile.h; gmss_session_interrupt) */
 };
 
 struct gmss_file {
@@ -114,6 +117,7 @@ GMSS_API gmss_status gmss_session_create(gmss_session **out)
     s->threads = 0;
     s->log_level = GMSS_LOG_NOTICE;
     gm_read_opts_default(&s->read);
+    gm_outreg_init(&s->outreg);
     s->read.log.fn = session_log_bridge;
     s->read.log.user = s;
     *out = s;
@@ -125,7 +129,49 @@ GMSS_API void gmss_session_destroy(gmss_session *s)
     if (!s)
         return;
     free(s->summary);
+    gm_outreg_destroy(&s->outreg);
     free(s);
+}
+
+GMSS_API gmss_status gmss_session_interrupt(gmss_session *s)
+{
+    if (!s)
+        return fail(GMSS_E_ARG, "gmss_session_interrupt: NULL session");
+    gm_outreg_interrupt(&s->outreg);
+    return GMSS_OK;
+}
+
+/* ---- calls that write files (issue #21) ------------------------------------
+ * Each runs with the session's registry as this thread's current one, so
+ * that gmss_session_interrupt (from another thread) can remove the
+ * temporaries it makes; an interrupted call reports GMSS_E_CANCELLED. */
+
+static gm_outreg *writing_begin(gmss_session *s)
+{
+    gm_outreg *prev = gm_outreg_enter(&s->outreg);
+    if (prev != &s->outreg)
+        gm_outreg_reset(&s->outreg); /* the outermost call of the session */
+    return prev;
+}
+
+static gmss_status writing_end(gmss_session *s, gm_outreg *prev,
+                               gmss_status st)
+{
+    gm_outreg_leave(prev);
+    if (st && prev != &s->outreg) {
+        pthread_mutex_lock(&s->outreg.mu);
+        int intr = s->outreg.interrupted;
+        pthread_mutex_unlock(&s->outreg.mu);
+        if (intr) {
+            char why[GM_ERR_MSG_MAX];
+            snprintf(why, sizeof why, "%s", last_error_);
+            return fail(GMSS_E_CANCELLED, "interrupted "
+                        "(gmss_session_interrupt): the call's temporary "
+                        "files are removed and none of its outputs was "
+                        "written (%.600s)", why);
+        }
+    }
+    return st;
 }
 
 typedef struct param_spec {
@@ -916,7 +962,7 @@ static int run_progress_bridge(void *user, const char *stage, double f)
     return s->progress_fn ? s->progress_fn(s->progress_user, stage, f) : 0;
 }
 
-GMSS_API gmss_status gmss_sample_write(gmss_session *s, const char *dir)
+static gmss_status sample_write_impl(gmss_session *s, const char *dir)
 {
     if (!s || !dir)
         return fail(GMSS_E_ARG, "gmss_sample_write: NULL argument");
@@ -947,6 +993,14 @@ GMSS_API gmss_status gmss_sample_write(gmss_session *s, const char *dir)
     return GMSS_OK;
 }
 
+GMSS_API gmss_status gmss_sample_write(gmss_session *s, const char *dir)
+{
+    if (!s)
+        return sample_write_impl(s, dir);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, sample_write_impl(s, dir));
+}
+
 /* Run a loaded job with the session's callbacks; keeps the summary. */
 static gmss_status session_run(gmss_session *s, const gm_job *job,
                                const gm_run_refs *refs, int verify, int stop,
@@ -966,8 +1020,8 @@ static gmss_status session_run(gmss_session *s, const gm_job *job,
     return GMSS_OK;
 }
 
-GMSS_API gmss_status gmss_run_job(gmss_session *s, const char *job_path,
-                                  const char **summary_json)
+static gmss_status run_job_impl(gmss_session *s, const char *job_path,
+                                const char **summary_json)
 {
     if (summary_json)
         *summary_json = NULL;
@@ -992,8 +1046,17 @@ GMSS_API gmss_status gmss_run_job(gmss_session *s, const char *job_path,
     return st;
 }
 
-GMSS_API gmss_status gmss_demo(gmss_session *s, const char *dir,
-                               const char **summary_json)
+GMSS_API gmss_status gmss_run_job(gmss_session *s, const char *job_path,
+                                  const char **summary_json)
+{
+    if (!s)
+        return run_job_impl(s, job_path, summary_json);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, run_job_impl(s, job_path, summary_json));
+}
+
+static gmss_status demo_impl(gmss_session *s, const char *dir,
+                             const char **summary_json)
 {
     if (summary_json)
         *summary_json = NULL;
@@ -1025,6 +1088,15 @@ GMSS_API gmss_status gmss_demo(gmss_session *s, const char *dir,
     st = session_run(s, &job, &refs, 1, GM_RUN_ALL, summary_json);
     job_free(&job);
     return st;
+}
+
+GMSS_API gmss_status gmss_demo(gmss_session *s, const char *dir,
+                               const char **summary_json)
+{
+    if (!s)
+        return demo_impl(s, dir, summary_json);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, demo_impl(s, dir, summary_json));
 }
 
 /* ---- conversion ------------------------------------------------------------ */
@@ -1131,8 +1203,8 @@ static gmss_status convert_results(gmss_session *s, gm_file *f,
     return GMSS_OK;
 }
 
-GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
-                                  const char *out, int force)
+static gmss_status convert_impl(gmss_session *s, const char *in,
+                                const char *out, int force)
 {
     if (!s || !in || !out)
         return fail(GMSS_E_ARG, "gmss_convert: NULL argument");
@@ -1219,6 +1291,15 @@ GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
     return st;
 }
 
+GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
+                                  const char *out, int force)
+{
+    if (!s)
+        return convert_impl(s, in, out, force);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, convert_impl(s, in, out, force));
+}
+
 /* ---- shock response spectra of a time-history CSV --------------------------- */
 
 /* Line number (1-based) of the header of a CSV file: the first line that
@@ -1246,8 +1327,8 @@ static int csv_header_line(const char *path)
     return found ? line : 0;
 }
 
-GMSS_API gmss_status gmss_srs_csv(gmss_session *s, const char *in,
-                                  const char *out, const gmss_srs_spec *spec)
+static gmss_status srs_csv_impl(gmss_session *s, const char *in,
+                                const char *out, const gmss_srs_spec *spec)
 {
     if (!s || !in || !out || !spec)
         return fail(GMSS_E_ARG, "gmss_srs_csv: NULL argument");
@@ -1431,6 +1512,15 @@ done:
     return st;
 }
 
+GMSS_API gmss_status gmss_srs_csv(gmss_session *s, const char *in,
+                                  const char *out, const gmss_srs_spec *spec)
+{
+    if (!s)
+        return srs_csv_impl(s, in, out, spec);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, srs_csv_impl(s, in, out, spec));
+}
+
 /* ---- the entry table ------------------------------------------------------ */
 
 static const gmss_api api_ = {
@@ -1485,6 +1575,7 @@ static const gmss_api api_ = {
     .resultset_grid_points = gmss_resultset_grid_points,
     .resultset_elem = gmss_resultset_elem,
     .resultset_elem_component = gmss_resultset_elem_component,
+    .session_interrupt = gmss_session_interrupt,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

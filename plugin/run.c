@@ -11,7 +11,9 @@
 #include <string.h>
 #include <strings.h>
 #include <errno.h>
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -25,6 +27,7 @@
 #include "h5msc_write.h"
 #include "modeset.h"
 #include "op2_write.h"
+#include "outfile.h"
 #include "punch_write.h"
 #include "recover.h"
 #include "report.h"
@@ -94,15 +97,9 @@ static void jb_str(jbuf *b, const char *key, const char *v)
     jb_printf(b, "\",");
 }
 
-/* One output of the run (issue #5): written to tmp, a reserved name beside
- * final in the output folder, and renamed onto final only when every
- * output of the run is written (outs_commit); backup holds a replaced
- * file's old contents while the set is moved into place. */
-typedef struct run_out {
-    char *final, *tmp, *backup;
-    int moved;  /* backup made by rename (no hard links), not link */
-    int placed; /* tmp is on final now */
-} run_out;
+/* The outputs of a run (issues #5, #21) are a gm_outset (io/outfile.h):
+ * written into a private directory in the output folder and published
+ * together by outs_commit, all or nothing even under SIGKILL. */
 
 /* ---- reading helpers ------------------------------------------------------- */
 
@@ -179,9 +176,9 @@ typedef struct run_state {
     char **warn;
     int nwarn;
     const gm_log *host_log;
-    /* outputs written so far, under temporary names */
-    run_out *outs;
-    int nouts;
+    /* outputs written so far, in the set's private directory */
+    gm_outset outs;
+    int have_outs;
 } run_state;
 
 /* rcond of M~ below which a run warns about the recovered eigenvalues'
@@ -964,14 +961,14 @@ static int stage_accel(run_state *st, gm_err *e)
     return GMSS_OK;
 }
 
-/* Refuse to replace an existing output unless the job says force. */
+/* Refuse to replace an existing output unless the job says force, and a
+ * symbolic link, directory or other non-regular file at an output name
+ * always (io/outfile.h: never followed, never replaced). */
 static int check_new(const run_state *st, const char *path, gm_err *e)
 {
-    if (!st->c->force && access(path, F_OK) == 0)
-        return gm_err_set(e, GMSS_E_IO,
-                          "%s exists: set [outputs] force = yes to replace it",
-                          path);
-    return GMSS_OK;
+    return gm_out_check_target(path, st->c->force,
+                               ": set [outputs] force = yes to replace it",
+                               e);
 }
 
 static int out_path(const run_state *st, const char *suffix, char *buf,
@@ -985,217 +982,115 @@ static int out_path(const run_state *st, const char *suffix, char *buf,
     return GMSS_OK;
 }
 
-/* ---- the run's output set (issue #5: all outputs or none) ------------------
+/* ---- the run's output set (issue #5: all outputs or none; #21: even under
+ * SIGKILL) -------------------------------------------------------------------
  * Every output of a run (result files, report, CSV side outputs) is written
- * onto a reserved temporary name beside its final name in the output
- * folder (out_reserve); only when all are written does outs_commit move
- * them onto their final names.  A failure anywhere before that removes the
- * temporaries (outs_discard) and leaves the folder as it was. */
+ * into the set's private directory OUT_DIR/.gmss-PID-XXXXXXXXXXXX/new/
+ * (out_reserve); only when all are written does outs_commit publish them
+ * (backups of replaced files, a journal, then the moves: gm_outset_commit).
+ * A failure anywhere before that removes the directory (outs_discard) and
+ * leaves the folder as it was; a process killed during the publication is
+ * finished by the next run's tidy_outputs. */
 
-static char *str_dup(const char *a)
+/* Leftovers of gmss versions before the private directories, named after
+ * this job's outputs: BASENAME*.run-PID-K (a reserved output),
+ * BASENAME*.run-PID-K.part, BASENAME*.tmp-PID-N (a writer's temporary) of
+ * a PID no longer running.  (BASENAME*.old-PID-K, a replaced file kept
+ * during a commit, is left: it may be the only copy of an old output.) */
+static int legacy_temporary(const char *name, const char *base, long *pid)
 {
-    size_t n = strlen(a) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, a, n);
-    return p;
-}
-
-/* "final.TAG-PID-K" for the first K < 64 that open(O_EXCL) creates; the
- * empty file made is the reservation (closed).  NULL on failure, errno set. */
-static char *side_name(const char *final, const char *tag, int create)
-{
-    size_t n = strlen(final) + strlen(tag) + 32;
-    char *p = malloc(n);
-    if (!p) {
-        errno = ENOMEM;
-        return NULL;
-    }
-    for (int k = 0; k < 64; k++) {
-        snprintf(p, n, "%s.%s-%ld-%d", final, tag, (long)getpid(), k);
-        if (!create) {
-            struct stat sb;
-            if (lstat(p, &sb) != 0 && errno == ENOENT)
-                return p;
+    size_t bl = strlen(base);
+    if (strncmp(name, base, bl) != 0)
+        return 0;
+    for (const char *p = name + bl; (p = strchr(p, '.')) != NULL; p++) {
+        const char *q = p + 1;
+        if (strncmp(q, "run-", 4) == 0 || strncmp(q, "tmp-", 4) == 0)
+            q += 4;
+        else
             continue;
-        }
-        int fd = open(p, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            close(fd);
-            return p;
-        }
-        if (errno != EEXIST)
-            break;
+        char *end;
+        long v = strtol(q, &end, 10);
+        if (end == q || *end != '-' || v <= 0)
+            continue;
+        const char *k = end + 1;
+        size_t nd = strspn(k, "0123456789");
+        if (nd == 0 || (k[nd] && strcmp(k + nd, ".part") != 0))
+            continue;
+        *pid = v;
+        return 1;
     }
-    int err = errno == 0 ? EEXIST : errno;
-    free(p);
-    errno = err;
-    return NULL;
+    return 0;
 }
 
-/* Reserve the temporary for the output final (a path from out_path) and
- * copy its name to tmp: the writer writes there, replacing the empty
- * reservation (writers' force = 1: nothing but the reservation can be
- * replaced). */
+/* Start of a run: finish or remove what dead gmss processes left in the
+ * output folder (io/outfile.h gm_out_tidy: their private directories,
+ * interrupted commits rolled forward or back), and the temporaries of
+ * earlier versions (legacy_temporary).  Never a live process's files. */
+static void tidy_outputs(run_state *st)
+{
+    const char *dir = st->c->out_dir;
+    gm_out_tidy(dir, st->log);
+    DIR *d = opendir(dir);
+    struct dirent *de;
+    while (d && (de = readdir(d)) != NULL) {
+        long pid;
+        char p[2 * GM_ERR_MSG_MAX];
+        struct stat sb;
+        if (!legacy_temporary(de->d_name, st->c->basename, &pid) ||
+            (kill((pid_t)pid, 0) == 0 || errno == EPERM) ||
+            snprintf(p, sizeof p, "%s/%s", dir, de->d_name) >= (int)sizeof p ||
+            lstat(p, &sb) != 0 || !S_ISREG(sb.st_mode) ||
+            sb.st_uid != geteuid())
+            continue;
+        if (unlink(p) == 0)
+            gm_logf(st->log, GMSS_LOG_NOTICE, "removed %s, a temporary file "
+                    "of gmss process %ld, which is no longer running", p,
+                    pid);
+    }
+    if (d)
+        closedir(d);
+}
+
+/* Reserve the output final (a path from out_path) and copy to tmp the name
+ * the writer writes (inside the set's private directory; writers' force =
+ * 1: nothing there but what they write). */
 static int out_reserve(run_state *st, const char *final, char *tmp,
                        size_t cap, gm_err *e)
 {
-    int s = check_new(st, final, e);
-    if (s)
-        return s;
-    for (int i = 0; i < st->nouts; i++)
-        if (strcmp(st->outs[i].final, final) == 0)
-            return gm_err_set(e, GMSS_E_ARG,
-                              "output %s would be written twice by this run",
-                              final);
-    run_out *p = realloc(st->outs, (size_t)(st->nouts + 1) * sizeof *p);
-    if (!p)
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    st->outs = p;
-    run_out o = {NULL, NULL, NULL, 0, 0};
-    o.final = str_dup(final);
-    if (!o.final)
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    o.tmp = side_name(final, "run", 1);
-    if (!o.tmp) {
-        int err = errno;
-        free(o.final);
-        return gm_err_set(e, GMSS_E_IO,
-                          "%s: cannot create a temporary beside it: %s", final,
-                          strerror(err));
+    if (!st->have_outs) {
+        gm_outset_init(&st->outs, st->c->out_dir, st->c->force);
+        st->have_outs = 1;
     }
-    if (strlen(o.tmp) >= cap) {
-        unlink(o.tmp);
-        free(o.tmp);
-        free(o.final);
-        return gm_err_set(e, GMSS_E_LIMIT, "output path too long: %s",
-                          final);
-    }
-    snprintf(tmp, cap, "%s", o.tmp);
-    st->outs[st->nouts++] = o;
-    return GMSS_OK;
+    return gm_outset_reserve(&st->outs, final, tmp, cap, e);
 }
 
 /* Remove every temporary of the run (a stage failed); finals untouched. */
 static void outs_discard(run_state *st)
 {
-    for (int i = 0; i < st->nouts; i++) {
-        run_out *o = &st->outs[i];
-        if (o->tmp && !o->placed)
-            unlink(o->tmp);
-        free(o->final);
-        free(o->tmp);
-        free(o->backup);
-    }
-    free(st->outs);
-    st->outs = NULL;
-    st->nouts = 0;
+    if (st->have_outs)
+        gm_outset_discard(&st->outs);
+    st->have_outs = 0;
 }
 
-/* Move the whole set onto the final names.  1: every final name that
- * exists (force) is kept under a backup name (a hard link; a rename where
- * the file system has none); 2: every temporary is renamed onto its final
- * name (no force: linked, so a file that appeared meanwhile is not
- * replaced); a failure in 1 or 2 puts every old file back, removes every
- * new one and the temporaries; 3: the backups are removed. */
+/* Publish the whole set (gm_outset_commit): on failure nothing of it is on
+ * a final name and every file it would have replaced is as it was. */
 static int outs_commit(run_state *st, gm_err *e)
 {
-    int force = st->c->force, s = GMSS_OK;
-    for (int k = 0; k < st->nouts && !s; k++) {
-        run_out *o = &st->outs[k];
-        struct stat sb;
-        if (lstat(o->final, &sb) != 0)
-            continue;
-        if (!force) {
-            s = gm_err_set(e, GMSS_E_IO,
-                           "%s exists (it appeared while the run worked): "
-                           "set [outputs] force = yes to replace it",
-                           o->final);
-            break;
-        }
-        if (S_ISDIR(sb.st_mode)) {
-            s = gm_err_set(e, GMSS_E_IO, "%s is a directory: cannot replace "
-                           "it with the output", o->final);
-            break;
-        }
-        o->backup = side_name(o->final, "old", 0);
-        int err = errno;
-        if (o->backup && link(o->final, o->backup) != 0) {
-            err = errno;
-            if (err == EPERM || err == ENOTSUP || err == ENOSYS ||
-                err == EMLINK || err == EOPNOTSUPP) {
-                if (rename(o->final, o->backup) == 0)
-                    o->moved = 1;
-                else
-                    err = errno;
-            }
-            if (!o->moved) {
-                free(o->backup);
-                o->backup = NULL;
-            }
-        }
-        if (!o->backup)
-            s = gm_err_set(e, GMSS_E_IO, "%s: cannot keep the file it "
-                           "replaces until every output is written: %s",
-                           o->final, strerror(err));
-    }
-    for (int k = 0; k < st->nouts && !s; k++) {
-        run_out *o = &st->outs[k];
-        int rc;
-        if (force)
-            rc = rename(o->tmp, o->final);
-        else if ((rc = link(o->tmp, o->final)) == 0)
-            unlink(o->tmp);
-        else if (errno != EEXIST && access(o->final, F_OK) != 0)
-            rc = rename(o->tmp, o->final); /* no hard links here */
-        if (rc == 0) {
-            o->placed = 1;
-            continue;
-        }
-        int err = errno;
-        s = gm_err_set(e, GMSS_E_IO, "%s: cannot move %s onto it: %s",
-                       o->final, o->tmp, strerror(err));
-    }
-    if (s) {
-        for (int k = 0; k < st->nouts; k++) {
-            run_out *o = &st->outs[k];
-            if (o->placed) {
-                if (o->backup)
-                    rename(o->backup, o->final); /* the old file back */
-                else
-                    unlink(o->final);
-                o->placed = 0;
-                free(o->tmp);
-                o->tmp = NULL; /* gone: renamed onto final */
-            } else if (o->backup) {
-                if (o->moved)
-                    rename(o->backup, o->final);
-                else
-                    unlink(o->backup);
-            }
-        }
-        outs_discard(st);
-        return gm_err_prefix(e, "outputs not written (none of this run's "
-                             "outputs was kept): ");
-    }
-    for (int k = 0; k < st->nouts; k++) {
-        run_out *o = &st->outs[k];
-        if (o->backup)
-            unlink(o->backup);
-        gm_logf(st->log, GMSS_LOG_INFO, "wrote %s", o->final);
-    }
-    outs_discard(st);
-    return GMSS_OK;
+    if (!st->have_outs)
+        return GMSS_OK;
+    int s = gm_outset_commit(&st->outs, st->log, e);
+    st->have_outs = 0;
+    return s;
 }
 
-/* force = no: every output this run would write must be new, before any
- * work (the result files are checked already when the job is read). */
+/* Every output this run would write, checked before any work: a link,
+ * directory or non-regular file at its name always refused, an existing
+ * file without force (the result files are checked already when the job
+ * is read). */
 static int outs_check_planned(run_state *st, int stop, gm_err *e)
 {
     const gm_job *c = st->c;
     char path[2 * GM_ERR_MSG_MAX], suffix[160];
-    if (c->force)
-        return GMSS_OK;
     int s = out_path(st, "_recovered_modes.csv", path, sizeof path, e);
     if (!s)
         s = check_new(st, path, e);
@@ -4283,6 +4178,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     if (st.ni < 1)
         s = gm_err_set(e, GMSS_E_ARG, "%s: interface_components: none",
                        job->source);
+    if (!s)
+        tidy_outputs(&st);
     if (!s)
         s = outs_check_planned(&st, stop, e);
     if (!s)

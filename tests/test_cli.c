@@ -881,15 +881,18 @@ static void all_or_nothing_checks(const char *ddir, const char *bad)
     int rc = w == 0 ? run(args) : -2;
     int ne = dir_entries(bad, list, sizeof list);
     struct stat sb;
-    CHECK(rc == 1 && strstr(err_, "gmss_sample.html") &&
-              strstr(err_, "is a directory") &&
-              strstr(err_, "none of this run's outputs"),
-          "late failure (the HTML name is a directory): exit %d, named: %s",
-          rc, err_);
+    /* issue #21: a directory (or link) at an output name is refused
+       before the run's work, not found after it */
+    CHECK(rc == 1 && strstr(err_, "gmss_sample.html is a directory: cannot "
+                            "replace it with the output") &&
+              !strstr(err_, "none of this run's outputs"),
+          "the HTML name is a directory: refused before any work, exit %d, "
+          "named: %s", rc, err_);
     CHECK(ne == 3 && file_is(p_op2, old_op2) && file_is(p_csv, old_csv) &&
               stat(p_html, &sb) == 0 && S_ISDIR(sb.st_mode),
-          "late failure: the pre-existing OP2 and CSV unchanged byte for "
-          "byte, no other output or temporary (%d entries: %s)", ne, list);
+          "the HTML name is a directory: the pre-existing OP2 and CSV "
+          "unchanged byte for byte, no other output or temporary (%d "
+          "entries: %s)", ne, list);
     rmdir(p_html);
     /* force = no: an existing CSV side output is refused before any work
        (no recovery, no bounds: their log lines are absent) */
@@ -934,7 +937,8 @@ static void all_or_nothing_checks(const char *ddir, const char *bad)
     ne = dir_entries(bad, list, sizeof list);
     CHECK(rc == 0 && ne == 6 && !file_is(p_op2, old_op2) &&
               !file_is(p_csv, old_csv) && access(p_html, R_OK) == 0 &&
-              !strstr(list, ".run-") && !strstr(list, ".old-"),
+              !strstr(list, ".run-") && !strstr(list, ".old-") &&
+              !strstr(list, ".gmss-"),
           "the same job without the obstacle writes all six outputs and "
           "replaces the old ones, no temporary left (exit %d, %d entries: "
           "%s)", rc, ne, list);

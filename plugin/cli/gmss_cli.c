@@ -4,8 +4,11 @@
  * 2 usage error (unknown command or option, missing argument).
  */
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <math.h>
+#include <pthread.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,6 +29,91 @@ typedef struct command {
 
 static const command *find_command(const char *name);
 static void print_usage(FILE *out);
+
+/* ---- signals (issue #21) ------------------------------------------------------
+ * SIGINT, SIGTERM and SIGHUP (unless ignored when gmss started, as under
+ * nohup) are caught by a handler that only writes the signal's number to
+ * a pipe (async-signal-safe; any thread may take the signal: OpenBLAS
+ * starts its threads before main).  A thread of its own reads the pipe,
+ * asks the library to remove the running call's temporaries
+ * (gmss_session_interrupt: a publication in progress finishes first, so
+ * outputs are whole or absent), then ends the process by the same signal
+ * with its default action (the shell sees "killed by SIGINT").  SIGXFSZ
+ * is ignored, so a write beyond the file-size limit (ulimit -f) fails with
+ * EFBIG and is reported as an error naming the file, its temporaries
+ * removed, instead of killing the process mid-write.  The library installs
+ * no handler: this is the host's business. */
+
+static pthread_mutex_t cli_sig_mu = PTHREAD_MUTEX_INITIALIZER;
+static gmss_session *cli_sig_session; /* the session writing files, or NULL */
+static int cli_sig_pipe[2] = {-1, -1};
+
+/* The session whose temporaries a signal removes (NULL: none; call it
+ * before gmss_session_destroy). */
+static void cli_signals_watch(gmss_session *s)
+{
+    pthread_mutex_lock(&cli_sig_mu);
+    cli_sig_session = s;
+    pthread_mutex_unlock(&cli_sig_mu);
+}
+
+static void cli_on_signal(int sig)
+{
+    int saved = errno;
+    unsigned char b = (unsigned char)sig;
+    if (write(cli_sig_pipe[1], &b, 1) != 1) {
+        /* the pipe is full: an earlier signal is being handled */
+    }
+    errno = saved;
+}
+
+static void *cli_signal_thread(void *arg)
+{
+    (void)arg;
+    unsigned char b = 0;
+    while (read(cli_sig_pipe[0], &b, 1) != 1)
+        if (errno != EINTR)
+            return NULL;
+    int sig = b;
+    pthread_mutex_lock(&cli_sig_mu); /* held until the process ends */
+    if (cli_sig_session)
+        gmss_session_interrupt(cli_sig_session);
+    signal(sig, SIG_DFL);
+    raise(sig);
+    _exit(128 + sig); /* not reached */
+}
+
+static void cli_signals_setup(void)
+{
+    signal(SIGXFSZ, SIG_IGN);
+    if (pipe(cli_sig_pipe) != 0)
+        return;
+    for (int k = 0; k < 2; k++) {
+        fcntl(cli_sig_pipe[k], F_SETFD, FD_CLOEXEC);
+        fcntl(cli_sig_pipe[k], F_SETFL,
+              fcntl(cli_sig_pipe[k], F_GETFL) | (k ? O_NONBLOCK : 0));
+    }
+    pthread_t t;
+    pthread_attr_t at;
+    if (pthread_attr_init(&at) != 0)
+        return;
+    pthread_attr_setdetachstate(&at, PTHREAD_CREATE_DETACHED);
+    int ok = pthread_create(&t, &at, cli_signal_thread, NULL) == 0;
+    pthread_attr_destroy(&at);
+    if (!ok) /* no thread to act: the default actions, unchanged */
+        return;
+    static const int sigs[3] = {SIGINT, SIGTERM, SIGHUP};
+    for (int k = 0; k < 3; k++) {
+        struct sigaction old, sa;
+        if (sigaction(sigs[k], NULL, &old) != 0 || old.sa_handler == SIG_IGN)
+            continue; /* ignored by whoever started gmss: stays so */
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = cli_on_signal;
+        sa.sa_flags = SA_RESTART;
+        sigfillset(&sa.sa_mask);
+        sigaction(sigs[k], &sa, NULL);
+    }
+}
 
 /* ---- small helpers ------------------------------------------------------- */
 
@@ -440,6 +528,7 @@ static gmss_session *run_session(int *verbose)
     gmss_session_set_param(s, GMSS_PARAM_LOG_LEVEL, GMSS_LOG_INFO);
     if (isatty(STDERR_FILENO) && !*verbose)
         gmss_session_set_progress(s, cli_progress, NULL);
+    cli_signals_watch(s);
     return s;
 }
 
@@ -499,6 +588,7 @@ static int run_or_verify(int argc, char **argv, int verify, int stop,
         if (stop == GMSS_RUN_SRS && summary)
             print_srs_outputs(summary);
     }
+    cli_signals_watch(NULL);
     gmss_session_destroy(s);
     return rc;
 }
@@ -617,7 +707,9 @@ static int srs_standalone(int argc, char **argv)
         return input_error(st);
     gmss_session_set_log(s, cli_log_verbose, &verbose);
     gmss_session_set_param(s, GMSS_PARAM_LOG_LEVEL, GMSS_LOG_INFO);
+    cli_signals_watch(s);
     st = gmss_srs_csv(s, in, out, &sp);
+    cli_signals_watch(NULL);
     gmss_session_destroy(s);
     if (st)
         return input_error(st);
@@ -664,7 +756,9 @@ static int cmd_convert(int argc, char **argv)
         return input_error(st);
     gmss_session_set_log(s, cli_log, NULL);
     gmss_session_set_param(s, GMSS_PARAM_READ_SUBCASE, subcase);
+    cli_signals_watch(s);
     st = gmss_convert(s, in, out, force);
+    cli_signals_watch(NULL);
     gmss_session_destroy(s);
     if (st)
         return input_error(st);
@@ -736,6 +830,7 @@ static int cmd_demo(int argc, char **argv)
                "gmss_sample_thrust_qddot.csv\n");
         printf("  (--json prints the run summary)\n");
     }
+    cli_signals_watch(NULL);
     gmss_session_destroy(s);
     return rc;
 }
@@ -883,6 +978,7 @@ static int cmd_help(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    cli_signals_setup();
     if (argc < 2) {
         print_usage(stderr);
         return EXIT_USAGE;

@@ -229,6 +229,28 @@ GMSS_API gmss_status gmss_session_set_progress(gmss_session *s,
                                                gmss_progress_fn fn,
                                                void *user);
 
+/**
+ * Interrupt the call running on session s, from another thread: a host's
+ * signal-handling thread (the gmss command's, on SIGINT, SIGTERM and
+ * SIGHUP, doc/job-file.md "Signals"), a cancel button.  Before it returns,
+ * every temporary file of the call's outputs not yet published is removed
+ * (they live in private directories OUTDIR/.gmss-PID-XXXXXXXXXXXX); the
+ * call's further writes fail and the call returns GMSS_E_CANCELLED.  An
+ * output set being published when it is called is completed first (it
+ * waits for that, milliseconds), so outputs are whole or absent.  Outputs
+ * the call already published stay.  The mark is cleared when the next
+ * writing call (gmss_run_job, gmss_demo, gmss_convert, gmss_srs_csv,
+ * gmss_sample_write) starts on s.
+ *
+ * This is the one function that may be called on a session while another
+ * thread uses it.  It is not async-signal-safe (it takes a lock, reads
+ * directories): call it from a thread that waits in sigwait(), never from
+ * inside a signal handler.  The library installs no signal handler of its
+ * own.  GMSS_E_ARG for NULL.  (Added in 1.x; the entry table member
+ * session_interrupt.)
+ */
+GMSS_API gmss_status gmss_session_interrupt(gmss_session *s);
+
 /* ---- reading result files ---------------------------------------------- */
 
 typedef struct gmss_file gmss_file;
@@ -710,6 +732,7 @@ typedef struct gmss_api {
                                   const int32_t **, const double **);
     gmss_status (*resultset_elem_component)(const gmss_file *, size_t, size_t,
                                             int32_t, const char **);
+    gmss_status (*session_interrupt)(gmss_session *);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
