@@ -28,6 +28,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -431,6 +432,17 @@ static int parse_bool(const char *v, int *out)
     return -1;
 }
 
+/* The first control character (below 0x20, or DEL) of s, or NULL: an
+ * output name with one would put terminal escapes into listings and
+ * messages (issue #21). */
+static const char *control_char(const char *s)
+{
+    for (; *s; s++)
+        if ((unsigned char)*s < 0x20 || (unsigned char)*s == 0x7f)
+            return s;
+    return NULL;
+}
+
 /* Parse and store one key of the main table. */
 static int store_key(job_ctx *c, const keydef *k, const char *v)
 {
@@ -449,11 +461,18 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         break; /* set_path below */
     case T_OUTDIR:
         break;
-    case T_NAME:
+    case T_NAME: {
         if (strchr(v, '/') || strcmp(v, ".") == 0 || strcmp(v, "..") == 0)
             return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' must be a "
                             "plain file name (no '/'), not a path", v);
+        const char *cc = control_char(v);
+        if (cc)
+            return ctx_fail(c, GMSS_E_FORMAT, k->name, "contains the control "
+                            "character 0x%02x at character %d: an output "
+                            "name is printable text", (unsigned char)*cc,
+                            (int)(cc - v) + 1);
         break;
+    }
     case T_INT: {
         int rc = parse_int_key(c, k, v, &iv);
         if (rc)
@@ -589,6 +608,11 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         return set_path(c, k->name, &j->m0_path, v, 1);
     case JOB_K_RECOVERED_DAMPING: j->recovered_damping = (job_recovered_damping)ev; break;
     case JOB_K_LV_DAMPING:
+        if (is_number && dv == 0)
+            return ctx_fail(c, GMSS_E_ARG, k->name, "0 is outside (0, 1): "
+                            "the pair bounds need damped LV modes (xi1 > 0, "
+                            "method section 5); give the damping ratio of "
+                            "the recovered modes");
         if (is_number) {
             j->lv_damping = dv;
             break;
@@ -777,6 +801,13 @@ static int on_header(job_ctx *c, const char *line, size_t n)
                 return ctx_fail(c, GMSS_E_FORMAT, NULL, "[event %s] appears "
                                 "twice (first at line %d)", j->events[i].name,
                                 j->events[i].line);
+            else if (strlen(j->events[i].name) == nlen &&
+                     strncasecmp(j->events[i].name, nm, nlen) == 0)
+                return ctx_fail(c, GMSS_E_FORMAT, NULL, "[event %.*s] and "
+                                "[event %s] (line %d) differ only in case: "
+                                "their output files would be one file on a "
+                                "case-insensitive file system", (int)nlen,
+                                nm, j->events[i].name, j->events[i].line);
         if (j->n_events >= JOB_MAX_EVENTS)
             return ctx_fail(c, GMSS_E_LIMIT, NULL, "more than %d event "
                             "sections", JOB_MAX_EVENTS);
@@ -971,6 +1002,13 @@ static int job_check(job_ctx *c)
         c->cur_sec = SEC_NONE;
         return ctx_fail(c, GMSS_E_FORMAT, NULL, "no [event NAME] section: a "
                         "job needs at least one event");
+    }
+    if (!L[JOB_K_BASENAME] && control_char(j->basename)) {
+        c->lineno = 0;
+        c->cur_sec = SEC_NONE;
+        return ctx_fail(c, GMSS_E_FORMAT, NULL, "the default [outputs] "
+                        "basename (the job file's name) contains a control "
+                        "character: set basename");
     }
     for (size_t i = 0; i < j->n_events; i++)
         if (!j->events[i].qddot) {

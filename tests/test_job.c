@@ -441,6 +441,11 @@ static const ecase cases[] = {
     {7, "[outputs\n", NULL, GMSS_E_FORMAT, "[outputs\n", 0, "syntax error"},
     {7, "[srs] trailing\n", NULL, GMSS_E_FORMAT, "[srs] trailing", 0, "text after the section header"},
     {7, "LONG", NULL, GMSS_E_LIMIT, "title = aaa", 0, "characters long"},
+    /* issue #21: names that collide on a case-insensitive file system,
+       terminal escapes in output names, an undamped LV */
+    {2, "[event E1]\nqddot = qdd.csv\n", NULL, GMSS_E_FORMAT, "[event E1]", 0, "[event E1] and [event e1] (line 12) differ only in case"},
+    {6, "basename = a\x1b[31mb\n", NULL, GMSS_E_FORMAT, "basename = a", 0, "[outputs] basename: contains the control character 0x1b at character 2"},
+    {3, "lv_damping = 0\n", "lv_damping", GMSS_E_ARG, "lv_damping = 0", 0, "[recovery] lv_damping: 0 is outside (0, 1): the pair bounds need damped LV modes"},
 };
 
 static void build_case(const ecase *c, char *out, size_t cap)
