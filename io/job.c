@@ -35,6 +35,7 @@
 #include <ini.h>
 
 #include "bytes.h" /* gm_open_regular */
+#include "outfile.h" /* gm_out_tidy */
 #include "csv.h" /* gm_text_number, gm_numloc */
 
 /* ---- sections ------------------------------------------------------------ */
@@ -1110,6 +1111,10 @@ static int job_check(job_ctx *c)
             return c->e->status;
         }
     }
+    /* what a gmss process killed in the folder left is finished first
+       (io/outfile.h: an interrupted commit rolled forward or back), so the
+       check below sees whole sets only */
+    gm_out_tidy(j->out_dir, NULL);
     if (!j->force) {
         char path[PATH_MAX + 64];
         for (size_t i = 0; i < sizeof outputs / sizeof outputs[0]; i++) {

@@ -101,6 +101,31 @@ static void rm_tree(const char *path)
     rm_tree_at(AT_FDCWD, path, 0);
 }
 
+/* Remove a private directory: its lock file last, so that a process
+ * killed part way leaves a locked-looking directory only while it lives
+ * (gm_out_tidy then finds the lock free), or an empty one. */
+static void rm_priv(const char *path)
+{
+    int fd = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0)
+        return;
+    int dfd = dup(fd);
+    DIR *d = dfd >= 0 ? fdopendir(dfd) : NULL;
+    if (d) {
+        struct dirent *de;
+        while ((de = readdir(d)) != NULL)
+            if (strcmp(de->d_name, ".") && strcmp(de->d_name, "..") &&
+                strcmp(de->d_name, "lock"))
+                rm_tree_at(fd, de->d_name, 1);
+        closedir(d);
+    } else if (dfd >= 0)
+        close(dfd);
+    unlinkat(fd, "lock", 0);
+    close(fd);
+    if (rmdir(path) != 0 && errno == ENOTEMPTY)
+        rm_tree(path); /* a writer added a file meanwhile */
+}
+
 /* The folder of path ("." for a bare name) into buf. */
 static int dir_of(const char *path, char *buf, size_t cap)
 {
@@ -150,7 +175,7 @@ void gm_outreg_interrupt(gm_outreg *r)
     pthread_mutex_lock(&r->mu);
     r->interrupted = 1;
     for (size_t k = 0; k < r->n; k++) {
-        rm_tree(r->dirs[k]);
+        rm_priv(r->dirs[k]);
         free(r->dirs[k]);
     }
     r->n = 0;
@@ -268,7 +293,7 @@ void gm_privdir_remove(gm_privdir *d)
         return;
     if (d->reg)
         pthread_mutex_lock(&d->reg->mu);
-    rm_tree(d->path);
+    rm_priv(d->path);
     if (d->reg) {
         reg_forget(d->reg, d->path);
         pthread_mutex_unlock(&d->reg->mu);
@@ -423,6 +448,16 @@ int gm_outfile_commit(gm_outfile *o, gm_err *e)
     if (!o->active)
         return gm_err_set(e, GMSS_E_ARG, "write %s: nothing to commit",
                           o->path);
+    if (o->d.reg) {
+        pthread_mutex_lock(&o->d.reg->mu);
+        int intr = o->d.reg->interrupted;
+        pthread_mutex_unlock(&o->d.reg->mu);
+        if (intr) {
+            gm_outfile_abort(o);
+            return gm_err_set(e, GMSS_E_CANCELLED, "write %s: not written: "
+                              "the call was interrupted", o->path);
+        }
+    }
     int fd = o->fd >= 0 ? o->fd
                         : open(o->tmp, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
     if (fd < 0 || fsync(fd) != 0) {
@@ -461,7 +496,7 @@ int gm_outfile_commit(gm_outfile *o, gm_err *e)
         gm_err_prefix(e, "write: ");
     if (o->d.reg) {
         /* unregister under the lock the commit holds */
-        rm_tree(o->d.path);
+        rm_priv(o->d.path);
         reg_forget(o->d.reg, o->d.path);
     }
     commit_unlock(o->d.reg);
@@ -717,7 +752,7 @@ int gm_outset_commit(gm_outset *s, const gm_log *log, gm_err *e)
     fsync_dir(s->dir);
     /* 5: the private directory (journal, backups) goes */
     if (reg) {
-        rm_tree(priv);
+        rm_priv(priv);
         reg_forget(reg, priv);
     }
     commit_unlock(reg);
@@ -754,6 +789,19 @@ static long priv_name_pid(const char *name)
     return *p ? -1 : pid;
 }
 
+static int dir_empty(const char *path)
+{
+    DIR *d = opendir(path);
+    if (!d)
+        return 0;
+    int n = 0;
+    struct dirent *de;
+    while ((de = readdir(d)) != NULL)
+        n += strcmp(de->d_name, ".") && strcmp(de->d_name, "..");
+    closedir(d);
+    return n == 0;
+}
+
 static int pid_running(long pid)
 {
     return pid > 0 && (kill((pid_t)pid, 0) == 0 || errno == EPERM);
@@ -769,11 +817,13 @@ static int priv_abandoned(const char *priv, long pid, int *lock_fd)
         return 0;
     int fd = open(lp, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
     if (fd < 0) {
-        /* no lock file (yet): only an old directory of a process gone */
+        /* no lock file (not yet, or no more): a process gone, and the
+           directory empty (its owner was removing it) or old */
         struct stat sb;
         return errno == ENOENT && !pid_running(pid) &&
                lstat(priv, &sb) == 0 &&
-               time(NULL) - sb.st_mtime > GM_OUT_LOCK_GRACE_S;
+               (dir_empty(priv) ||
+                time(NULL) - sb.st_mtime > GM_OUT_LOCK_GRACE_S);
     }
     char txt[320] = "", host[256] = "";
     ssize_t n = read(fd, txt, sizeof txt - 1);
@@ -928,7 +978,7 @@ int gm_out_tidy(const char *dir, const gm_log *log)
             rec = set_recover(dir, priv, log);
         if (rec < 0)
             set_abandon(dir, priv);
-        rm_tree(priv);
+        rm_priv(priv);
         if (lock_fd >= 0)
             close(lock_fd);
         gm_logf(log, GMSS_LOG_NOTICE, "%s: removed the temporary files of "
