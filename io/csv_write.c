@@ -77,8 +77,8 @@ int gm_textout_commit(gm_textout *w, gm_err *e)
     textout_restore(w);
     if (bad) {
         gm_outfile_abort(&w->of);
-        return gm_err_set(e, GMSS_E_IO, "write %s: writing %s failed: %s",
-                          w->of.path, w->of.tmp, strerror(err));
+        return gm_err_set(e, GMSS_E_IO, "write %s failed: %s", w->of.path,
+                          strerror(err));
     }
     return gm_outfile_commit(&w->of, e);
 }

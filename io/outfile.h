@@ -29,9 +29,10 @@
  * Stale directories.  A process killed outright (SIGKILL, power loss)
  * leaves its private directory.  gm_out_tidy(DIR) — run before any output
  * is made in DIR — removes the ones whose owner is gone (nobody holds the
- * lock; a directory without its lock file yet only when the PID is not
- * running and the directory is older than GM_OUT_LOCK_GRACE_S), and never
- * a directory of a live process.
+ * lock, which names this host; a directory without a lock file only when
+ * the PID is not running and the directory is empty or older than
+ * GM_OUT_LOCK_GRACE_S), and never a directory of a live process.  The
+ * owner removes its lock file last.
  *
  * Output sets (gm_outset: all outputs of a `gmss run`, doc/job-file.md "All
  * outputs or none").  The outputs are written into PRIV/new/; the commit
@@ -50,9 +51,10 @@
 
 #include "error.h"
 
-/* A directory without its lock file is left alone for this long: the owner
- * creates the lock file microseconds after the directory, so a directory
- * this old without one was left by a process killed in between. */
+/* A non-empty directory without its lock file is left alone for this long:
+ * the owner makes the lock file microseconds after the directory, so one
+ * this old without it was left by a process killed in between (this
+ * covers a PID that means nothing here: another PID namespace). */
 #define GM_OUT_LOCK_GRACE_S 60
 
 /* Longest output path accepted (the temporaries add at most 64 bytes). */
