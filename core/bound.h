@@ -112,6 +112,10 @@
  * diag(M_ii); mass ratio ||M_ii,new||_F / ||M_RR||_F above this [R-10]. */
 #define GM_BOUND_EFFMASS_WARN 0.90
 #define GM_BOUND_MASS_RATIO_WARN 0.1
+/* M_RR from the rigid-body LV modes: a Cholesky pivot of Psi_R Psi_R^T
+ * below this fraction of its largest diagonal means the rigid-body modes do
+ * not move some interface component (the ratio is then not computed). */
+#define GM_BOUND_RIGID_PIVOT 1e-12
 /* Dominant pairs kept per spacecraft mode in the diagnostics. */
 #define GM_BOUND_NDOM 3
 /* Largest sizes accepted (dense S x L pair matrices). */
@@ -198,7 +202,8 @@ typedef struct gm_bound_lv {
     const double *Qdd;      /* Qdd_l(k dt) = Qdd[l*ld_mode + k*ld_time] */
     int64_t ld_mode, ld_time;
     const double *M_RR;     /* ni x ni LV rigid mass about i, optional (the
-                               §10 mass ratio; NAN in diag when NULL) */
+                               §10 mass ratio; NULL: derived from the
+                               rigid-body LV modes, gm_bound_diag.M_RR) */
 } gm_bound_lv;
 
 /* The new spacecraft: S cantilevered modes. */
@@ -308,6 +313,11 @@ typedef struct gm_bound_diag {
     double xi_v0;             /* damping used for the v0 spectra */
     int32_t nunder;           /* spectrum points with < 10 samples/cycle */
     double mass_ratio;        /* ||M_ii||_F / ||M_RR||_F, NAN if no M_RR */
+    double M_RR[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI]; /* ni x ni the M_RR used:
+                                 the caller's (M_RR_src 1), else the LV's
+                                 own rigid mass about i from its rigid-body
+                                 modes, (Psi_R Psi_R^T)^-1 - M0 (src 2) */
+    int32_t M_RR_src;         /* 0 none (mass_ratio NAN, a warning), 1, 2 */
     double eff_frac[GM_PAIR_MAX_NI];  /* sum_s m_si^2 / M_ii(i,i) */
     double *eff_cum_pct;      /* S x ni [s + S*i] cumulative % (Table 12) */
     double M_res[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI]; /* */
@@ -408,5 +418,41 @@ int64_t bound_pad_samples(double pad_periods, double f_lowest_hz, double dt);
 int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
               const gm_bound_case *cases, const gm_bound_opts *o,
               gm_results *out, gm_bound_diag *diag, gm_err *e);
+
+/* ---- issue 15: the static part of an event that starts loaded ----------
+ *
+ * An event that starts in a quasi-static equilibrium (engine cut-off from a
+ * steady thrust) is bounded in two parts: bound_run on the CHANGE from the
+ * initial state (Qdd_l(t) - Qdd_l(0): the impulse idealisation of v0 and
+ * the spectra assume a start from rest), plus the exact static response
+ * of the coupled system under the initial loads, added in absolute value
+ * (|static + dynamic| <= |static| + dynamic bound).  This step adds it to
+ * one case's results; it is separate from bound_run and changes nothing
+ * when q_s0 and Rdd0 are zero.
+ *   q_s0  [S]   the spacecraft's static modal coordinates (the coupled
+ *               quasi-static state, transient.h gm_tr_coupled_static)
+ *   Rdd0  [ni]  the steady interface acceleration of that state
+ * Adds, per item:
+ *   Q_s                    |q_s0|                         (cd->Q_s)
+ *   member loads (block b) |sum_s (C_ab phi_bs) q_s0|, or with the
+ *                          truncation data of block b (opts truncation on,
+ *                          sc->ltm_static[b]) the full static load
+ *                          |LTM_static Rdd0| (the truncated modes' quasi-
+ *                          static part included; LTM_static has the sign
+ *                          of sum_s C phi_s m_si / omega_s^2 and
+ *                          q_s0 = -m_si Rdd0 / omega_s^2)
+ *   displacements          |sum_s phi_bs q_s0|
+ *   accelerations          the steady absolute acceleration
+ *                          |phi_bR Rdd0| when the acceleration bound is
+ *                          absolute (truncation on and sc->phi_R_pt), else
+ *                          nothing (the static relative acceleration is 0)
+ * Non-linear (NAN) and label components are left as they are.  *added_max
+ * (may be NULL) receives the largest value added to a member load.
+ * Errors: GMSS_E_ARG (NULL, sizes, a result block that matches no block of
+ * sc->modes, non-finite q_s0 or Rdd0). */
+int bound_add_static(const gm_bound_sc *sc, int truncation,
+                     const double *q_s0, const double *Rdd0,
+                     gm_resultset *rs, gm_bound_case_diag *cd,
+                     double *added_max, gm_err *e);
 
 #endif
