@@ -247,10 +247,13 @@ GMSS_API gmss_status gmss_session_set_progress(gmss_session *s,
  *
  * This is the one function that may be called on a session while another
  * thread uses it.  It is not async-signal-safe (it takes a lock, reads
- * directories): call it from a thread that waits in sigwait(), never from
- * inside a signal handler.  The library installs no signal handler of its
- * own.  GMSS_E_ARG for NULL.  (Added in 1.x; the entry table member
- * session_interrupt.)
+ * directories): call it from an ordinary thread, never from inside a
+ * signal handler.  The gmss command's handler only writes the signal's
+ * number to a pipe that such a thread reads (blocking the signals and
+ * sigwait() is not enough: OpenBLAS starts threads before main, and any
+ * thread may take a process signal).  The library installs no signal
+ * handler of its own.  GMSS_E_ARG for NULL.  (An addition to ABI 1,
+ * issue #21; entry table member session_interrupt.)
  */
 GMSS_API gmss_status gmss_session_interrupt(gmss_session *s);
 
