@@ -967,6 +967,22 @@ static int require(job_ctx *c, job_key k, const char *what)
     return key_fail(c, k, GMSS_E_FORMAT, "required key missing (%s)", what);
 }
 
+/* gm_log sink of job_load's gm_out_tidy: the notices kept in the job. */
+static void tidy_note(void *user, int level, const char *msg)
+{
+    (void)level;
+    gm_job *j = user;
+    size_t have = j->tidy_notes ? strlen(j->tidy_notes) : 0;
+    size_t n = strlen(msg);
+    char *p = realloc(j->tidy_notes, have + n + 2);
+    if (!p)
+        return;
+    memcpy(p + have, msg, n);
+    p[have + n] = '\n';
+    p[have + n + 1] = '\0';
+    j->tidy_notes = p;
+}
+
 static int job_check(job_ctx *c)
 {
     gm_job *j = c->job;
@@ -1147,7 +1163,8 @@ static int job_check(job_ctx *c)
     /* what a gmss process killed in the folder left is finished first
        (io/outfile.h: an interrupted commit rolled forward or back), so the
        check below sees whole sets only */
-    gm_out_tidy(j->out_dir, NULL);
+    gm_log notes = {tidy_note, j};
+    gm_out_tidy(j->out_dir, &notes);
     if (!j->force) {
         char path[PATH_MAX + 64];
         for (size_t i = 0; i < sizeof outputs / sizeof outputs[0]; i++) {
@@ -1356,7 +1373,7 @@ void job_free(gm_job *job)
         &job->spacecraft_ltm,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
         &job->weights_sc_table,
-        &job->out_dir, &job->basename,
+        &job->out_dir, &job->basename, &job->tidy_notes,
     };
     for (size_t i = 0; i < sizeof strs / sizeof strs[0]; i++)
         free(*strs[i]);

@@ -241,6 +241,10 @@ typedef struct gm_job {
     int op2, punch, hdf5, html, force;
 
     int line[JOB_K_COUNT];
+    /* notices of the folder tidying job_load did (io/outfile.h
+       gm_out_tidy: a killed gmss's commit finished, its temporaries
+       removed), one per line, for the run to log; NULL none */
+    char *tidy_notes;
 } gm_job;
 
 /* Read and check the job file at path into *job (initialised here; on

@@ -1244,6 +1244,12 @@ static int legacy_temporary(const char *name, const char *base, long *pid)
 static void tidy_outputs(run_state *st)
 {
     const char *dir = st->c->out_dir;
+    /* what job_load tidied already, then anything since */
+    for (const char *p = st->c->tidy_notes; p && *p;) {
+        size_t n = strcspn(p, "\n");
+        gm_logf(st->log, GMSS_LOG_NOTICE, "%.*s", (int)n, p);
+        p += n + (p[n] == '\n');
+    }
     gm_out_tidy(dir, st->log);
     DIR *d = opendir(dir);
     struct dirent *de;

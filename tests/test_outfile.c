@@ -663,8 +663,15 @@ static void test_cli_stale(const char *job)
     plant_old_set();
     const char *const ra[] = {"run", job, "--verbose", NULL};
     int rc = run_wait(ra, 0);
+    char note_dir[700], note_legacy[800];
+    snprintf(note_dir, sizeof note_dir, ".gmss-%ld-0123456789ab: removed "
+             "the temporary files of gmss process %ld, which is no longer "
+             "running", (long)dead, (long)dead);
+    snprintf(note_legacy, sizeof note_legacy, "gmss_sample.op2.run-%ld-0, a "
+             "temporary file of gmss process %ld, which is no longer "
+             "running", (long)dead, (long)dead);
     CHECK(rc == 0 && access(priv, F_OK) != 0 && access(legacy, F_OK) != 0 &&
-              strstr(err_, "which is no longer running") &&
+              strstr(err_, note_dir) && strstr(err_, note_legacy) &&
               count_priv(ddir) == 0,
           "a dead process's private directory (1 MB) and an earlier "
           "version's gmss_sample.op2.run-PID-0 are removed when the next "
