@@ -34,6 +34,8 @@
 
 #include <ini.h>
 
+#include "bytes.h" /* gm_open_regular */
+#include "outfile.h" /* gm_out_tidy */
 #include "csv.h" /* gm_text_number, gm_numloc */
 
 /* ---- sections ------------------------------------------------------------ */
@@ -434,6 +436,17 @@ static int parse_bool(const char *v, int *out)
     return -1;
 }
 
+/* The first control character (below 0x20, or DEL) of s, or NULL: an
+ * output name with one would put terminal escapes into listings and
+ * messages (issue #21). */
+static const char *control_char(const char *s)
+{
+    for (; *s; s++)
+        if ((unsigned char)*s < 0x20 || (unsigned char)*s == 0x7f)
+            return s;
+    return NULL;
+}
+
 /* Parse and store one key of the main table. */
 static int store_key(job_ctx *c, const keydef *k, const char *v)
 {
@@ -452,11 +465,18 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         break; /* set_path below */
     case T_OUTDIR:
         break;
-    case T_NAME:
+    case T_NAME: {
         if (strchr(v, '/') || strcmp(v, ".") == 0 || strcmp(v, "..") == 0)
             return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' must be a "
                             "plain file name (no '/'), not a path", v);
+        const char *cc = control_char(v);
+        if (cc)
+            return ctx_fail(c, GMSS_E_FORMAT, k->name, "contains the control "
+                            "character 0x%02x at character %d: an output "
+                            "name is printable text", (unsigned char)*cc,
+                            (int)(cc - v) + 1);
         break;
+    }
     case T_INT: {
         int rc = parse_int_key(c, k, v, &iv);
         if (rc)
@@ -592,6 +612,11 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         return set_path(c, k->name, &j->m0_path, v, 1);
     case JOB_K_RECOVERED_DAMPING: j->recovered_damping = (job_recovered_damping)ev; break;
     case JOB_K_LV_DAMPING:
+        if (is_number && dv == 0)
+            return ctx_fail(c, GMSS_E_ARG, k->name, "0 is outside (0, 1): "
+                            "the pair bounds need damped LV modes (xi1 > 0, "
+                            "method section 5); give the damping ratio of "
+                            "the recovered modes");
         if (is_number) {
             j->lv_damping = dv;
             break;
@@ -795,6 +820,13 @@ static int on_header(job_ctx *c, const char *line, size_t n)
                 return ctx_fail(c, GMSS_E_FORMAT, NULL, "[event %s] appears "
                                 "twice (first at line %d)", j->events[i].name,
                                 j->events[i].line);
+            else if (strlen(j->events[i].name) == nlen &&
+                     strncasecmp(j->events[i].name, nm, nlen) == 0)
+                return ctx_fail(c, GMSS_E_FORMAT, NULL, "[event %.*s] and "
+                                "[event %s] (line %d) differ only in case: "
+                                "their output files would be one file on a "
+                                "case-insensitive file system", (int)nlen,
+                                nm, j->events[i].name, j->events[i].line);
         if (j->n_events >= JOB_MAX_EVENTS)
             return ctx_fail(c, GMSS_E_LIMIT, NULL, "more than %d event "
                             "sections", JOB_MAX_EVENTS);
@@ -935,6 +967,22 @@ static int require(job_ctx *c, job_key k, const char *what)
     return key_fail(c, k, GMSS_E_FORMAT, "required key missing (%s)", what);
 }
 
+/* gm_log sink of job_load's gm_out_tidy: the notices kept in the job. */
+static void tidy_note(void *user, int level, const char *msg)
+{
+    (void)level;
+    gm_job *j = user;
+    size_t have = j->tidy_notes ? strlen(j->tidy_notes) : 0;
+    size_t n = strlen(msg);
+    char *p = realloc(j->tidy_notes, have + n + 2);
+    if (!p)
+        return;
+    memcpy(p + have, msg, n);
+    p[have + n] = '\n';
+    p[have + n + 1] = '\0';
+    j->tidy_notes = p;
+}
+
 static int job_check(job_ctx *c)
 {
     gm_job *j = c->job;
@@ -989,6 +1037,13 @@ static int job_check(job_ctx *c)
         c->cur_sec = SEC_NONE;
         return ctx_fail(c, GMSS_E_FORMAT, NULL, "no [event NAME] section: a "
                         "job needs at least one event");
+    }
+    if (!L[JOB_K_BASENAME] && control_char(j->basename)) {
+        c->lineno = 0;
+        c->cur_sec = SEC_NONE;
+        return ctx_fail(c, GMSS_E_FORMAT, NULL, "the default [outputs] "
+                        "basename (the job file's name) contains a control "
+                        "character: set basename");
     }
     for (size_t i = 0; i < j->n_events; i++)
         if (!j->events[i].qddot) {
@@ -1105,6 +1160,11 @@ static int job_check(job_ctx *c)
             return c->e->status;
         }
     }
+    /* what a gmss process killed in the folder left is finished first
+       (io/outfile.h: an interrupted commit rolled forward or back), so the
+       check below sees whole sets only */
+    gm_log notes = {tidy_note, j};
+    gm_out_tidy(j->out_dir, &notes);
     if (!j->force) {
         char path[PATH_MAX + 64];
         for (size_t i = 0; i < sizeof outputs / sizeof outputs[0]; i++) {
@@ -1251,13 +1311,16 @@ int job_load(const char *path, gm_job *job, gm_err *e)
         e = &local;
     gm_err_clear(e);
 
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return gm_err_set(e, GMSS_E_IO, "%s: %s", path, strerror(errno));
+    /* checked before any read can block (a FIFO job file) */
     struct stat st;
-    if (fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) {
-        fclose(fp);
-        return gm_err_set(e, GMSS_E_IO, "%s: not a regular file", path);
+    int fd = gm_open_regular(path, &st, e);
+    FILE *fp = fd >= 0 ? fdopen(fd, "rb") : NULL;
+    if (!fp) {
+        if (fd >= 0) {
+            close(fd);
+            return gm_err_set(e, GMSS_E_NOMEM, "%s: out of memory", path);
+        }
+        return GMSS_E_IO;
     }
     if (st.st_size > JOB_MAX_BYTES) {
         fclose(fp);
@@ -1310,7 +1373,7 @@ void job_free(gm_job *job)
         &job->spacecraft_ltm,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
         &job->weights_sc_table,
-        &job->out_dir, &job->basename,
+        &job->out_dir, &job->basename, &job->tidy_notes,
     };
     for (size_t i = 0; i < sizeof strs / sizeof strs[0]; i++)
         free(*strs[i]);
