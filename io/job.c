@@ -173,6 +173,7 @@ typedef struct job_ctx {
     gm_job_event *cur_event;
     int sec_line[SEC_COUNT];   /* first header line of each section */
     int event_line[3 * JOB_MAX_EVENTS]; /* per event: qddot, q, qdot lines */
+    const gm_job_overrides *ov; /* [outputs] overrides, NULL none */
 } job_ctx;
 
 static int ctx_fail(job_ctx *c, int status, const char *key, const char *fmt,
@@ -298,6 +299,19 @@ static char *resolve_path(const gm_job *job, const char *v)
 }
 
 /* ---- values ---------------------------------------------------------------- */
+
+/* Whether the job value v names an existing file (resolved as set_path
+ * does); a value that is neither a number nor a file gets its own message. */
+static int path_exists(const gm_job *job, const char *v)
+{
+    char *p = resolve_path(job, v);
+    if (!p)
+        return 1; /* out of memory: let set_path report it */
+    struct stat st;
+    int ok = stat(p, &st) == 0;
+    free(p);
+    return ok;
+}
 
 /* Check that path is an existing, readable regular file. */
 static int check_infile(job_ctx *c, const char *key, const char *path)
@@ -592,6 +606,27 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
             j->lv_damping = dv;
             break;
         }
+        if (!path_exists(j, v)) {
+            /* neither a number nor a file: say what is expected rather
+               than "No such file" for a value such as "1%" */
+            double pct;
+            size_t n = strlen(v);
+            char num[64];
+            if (n > 1 && n < sizeof num && v[n - 1] == '%') {
+                memcpy(num, v, n - 1);
+                num[n - 1] = '\0';
+                if (parse_real(num, &pct) == 0)
+                    return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is not "
+                                    "a damping ratio: write the fraction of "
+                                    "critical damping, %.10g for %s, or the "
+                                    "path of a CSV table freq_hz,zeta", v,
+                                    pct / 100, v);
+            }
+            return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is neither a "
+                            "damping ratio (a fraction of critical, e.g. "
+                            "0.01 for 1 %%) nor an existing CSV table "
+                            "freq_hz,zeta", v);
+        }
         j->lv_damping = -1;
         return set_path(c, k->name, &j->lv_damping_table, v, 1);
     case JOB_K_ROUTE: j->route = (job_route)ev; break;
@@ -679,8 +714,10 @@ static int on_key(void *user, const char *section, const char *name,
     if (ctx_failed(c))
         return 1; /* keep the first error; the reader stops the parse */
     if (c->cur_sec == SEC_NONE) {
-        ctx_fail(c, GMSS_E_FORMAT, name, "key outside any section (the "
-                 "file must start with a [section] header)");
+        ctx_fail(c, GMSS_E_FORMAT, NULL, "not a job file: '%s' comes "
+                 "before any [section] header (a job file is INI text "
+                 "whose first entry is a section such as [inputs]; "
+                 "doc/job-file.md)", name);
         return 0;
     }
     if (!value || !*value) {
@@ -819,8 +856,9 @@ static char *read_line(char *str, int num, void *stream)
     if (n > 0 && line[n - 1] == '\r')
         n--;
     if (memchr(line, '\0', n)) {
-        ctx_fail(c, GMSS_E_FORMAT, NULL, "NUL byte in the line (not a text "
-                 "file?)");
+        ctx_fail(c, GMSS_E_FORMAT, NULL, "not a job file: a NUL byte in "
+                 "the line (a binary file; a job file is INI text, "
+                 "doc/job-file.md)");
         return NULL;
     }
     size_t max = (size_t)num - 3 < JOB_MAX_LINE ? (size_t)num - 3
@@ -914,6 +952,49 @@ static int require(job_ctx *c, job_key k, const char *what)
     if (c->job->line[k])
         return GMSS_OK;
     return key_fail(c, k, GMSS_E_FORMAT, "required key missing (%s)", what);
+}
+
+/* The [outputs] overrides (gmss run --outdir, --basename, --force) over
+ * the file's values, before the checks of the directory and of existing
+ * outputs that follow in job_check.  Their errors name the override, not a
+ * line of the file. */
+static int apply_overrides(job_ctx *c)
+{
+    const gm_job_overrides *ov = c->ov;
+    gm_job *j = c->job;
+    if (ov->basename) {
+        const char *b = ov->basename;
+        if (!*b || strchr(b, '/') || strcmp(b, ".") == 0 ||
+            strcmp(b, "..") == 0)
+            return gm_err_set(c->e, GMSS_E_ARG, "basename override '%s' "
+                              "(--basename) must be a plain file name (no "
+                              "'/'), not a path", b);
+        if (set_str(c, &j->basename, dup_str(b)) != GMSS_OK)
+            return c->e->status;
+    }
+    if (ov->out_dir) {
+        const char *d = ov->out_dir;
+        struct stat st;
+        if (!*d)
+            return gm_err_set(c->e, GMSS_E_ARG, "output directory override "
+                              "(--outdir) is empty");
+        if (stat(d, &st) != 0)
+            return gm_err_set(c->e, GMSS_E_IO, "output directory %s "
+                              "(--outdir): %s (gmss does not create it)", d,
+                              strerror(errno));
+        if (!S_ISDIR(st.st_mode))
+            return gm_err_set(c->e, GMSS_E_IO, "output directory %s "
+                              "(--outdir) is not a directory", d);
+        if (access(d, W_OK | X_OK) != 0)
+            return gm_err_set(c->e, GMSS_E_IO, "output directory %s "
+                              "(--outdir) is not writable: %s", d,
+                              strerror(errno));
+        if (set_str(c, &j->out_dir, dup_str(d)) != GMSS_OK)
+            return c->e->status;
+    }
+    if (ov->force >= 0)
+        j->force = ov->force != 0;
+    return GMSS_OK;
 }
 
 static int job_check(job_ctx *c)
@@ -1056,6 +1137,8 @@ static int job_check(job_ctx *c)
                         "combine_sc does not list 'weighted'");
 
     /* outputs */
+    if (c->ov && apply_overrides(c) != GMSS_OK)
+        return c->e->status;
     if (!j->op2 && !j->punch && !j->hdf5 && !j->html) {
         job_key k = L[JOB_K_OP2] ? JOB_K_OP2 : L[JOB_K_PUNCH] ? JOB_K_PUNCH
                   : L[JOB_K_HDF5] ? JOB_K_HDF5 : JOB_K_HTML;
@@ -1111,10 +1194,12 @@ static char *stem_of(const char *name)
     return s;
 }
 
-static int parse_text(const char *text, size_t len, gm_job *job, gm_err *e)
+static int parse_text(const char *text, size_t len, gm_job *job,
+                      const gm_job_overrides *ov, gm_err *e)
 {
     job_ctx c;
     memset(&c, 0, sizeof c);
+    c.ov = ov;
     c.job = job;
     c.e = e;
     c.text = text;
@@ -1198,13 +1283,19 @@ int job_parse_string(const char *text, const char *name, const char *base_dir,
     gm_err_clear(e);
     int rc = job_begin(job, name, base_dir ? base_dir : ".", e);
     if (rc == GMSS_OK)
-        rc = parse_text(text, strlen(text), job, e);
+        rc = parse_text(text, strlen(text), job, NULL, e);
     if (rc != GMSS_OK)
         job_free(job);
     return rc;
 }
 
 int job_load(const char *path, gm_job *job, gm_err *e)
+{
+    return job_load_overrides(path, NULL, job, e);
+}
+
+int job_load_overrides(const char *path, const gm_job_overrides *ov,
+                       gm_job *job, gm_err *e)
 {
     if (!job)
         return gm_err_set(e, GMSS_E_ARG, "job_load: NULL job");
@@ -1257,7 +1348,7 @@ int job_load(const char *path, gm_job *job, gm_err *e)
 
     int rc = job_begin(job, path, dir, e);
     if (rc == GMSS_OK)
-        rc = parse_text(text, size, job, e);
+        rc = parse_text(text, size, job, ov, e);
     free(text);
     if (rc != GMSS_OK)
         job_free(job);

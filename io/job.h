@@ -238,6 +238,20 @@ typedef struct gm_job {
  * the line and the key. */
 int job_load(const char *path, gm_job *job, gm_err *e);
 
+/* Overrides of a job's [outputs] (the command line's --outdir, --basename,
+ * --force; gmss_session_set_outputs), applied after the file is read and
+ * before the output directory and the existing outputs are checked. */
+typedef struct gm_job_overrides {
+    const char *out_dir;  /* NULL: the job's dir; a relative path is
+                             relative to the working directory */
+    const char *basename; /* NULL: the job's; a plain file name */
+    int force;            /* -1: the job's force; 0 no; 1 yes */
+} gm_job_overrides;
+
+/* job_load with overrides of [outputs] (ov NULL: none). */
+int job_load_overrides(const char *path, const gm_job_overrides *ov,
+                       gm_job *job, gm_err *e);
+
 /* The same for job text held in memory.  name is used in messages and for
  * the default title and basename (e.g. "sample.ini"); base_dir is the
  * directory relative paths resolve against (NULL = "."). */

@@ -90,6 +90,9 @@ struct gmss_session {
     void *progress_user;
     gm_read_opts read;
     char *summary; /* JSON of the last run (gmss_demo) */
+    /* [outputs] overrides of gmss_run_job (gmss_session_set_outputs) */
+    char *out_dir, *out_basename;
+    int out_force; /* -1: the job's */
 };
 
 struct gmss_file {
@@ -113,6 +116,7 @@ GMSS_API gmss_status gmss_session_create(gmss_session **out)
         return fail(GMSS_E_NOMEM, "gmss_session_create: out of memory");
     s->threads = 0;
     s->log_level = GMSS_LOG_NOTICE;
+    s->out_force = -1;
     gm_read_opts_default(&s->read);
     s->read.log.fn = session_log_bridge;
     s->read.log.user = s;
@@ -125,6 +129,8 @@ GMSS_API void gmss_session_destroy(gmss_session *s)
     if (!s)
         return;
     free(s->summary);
+    free(s->out_dir);
+    free(s->out_basename);
     free(s);
 }
 
@@ -976,7 +982,8 @@ GMSS_API gmss_status gmss_run_job(gmss_session *s, const char *job_path,
     gm_job job;
     gm_err e;
     gm_err_clear(&e);
-    if (job_load(job_path, &job, &e))
+    gm_job_overrides ov = {s->out_dir, s->out_basename, s->out_force};
+    if (job_load_overrides(job_path, &ov, &job, &e))
         return fail_err(&e);
     gm_log l = session_log(s);
     size_t need = job_print_effective(&job, NULL, 0);
@@ -1431,6 +1438,51 @@ done:
     return st;
 }
 
+/* ---- overrides of a job's [outputs] ---------------------------------------- */
+
+static int dup_opt(const char *v, char **out)
+{
+    *out = NULL;
+    if (!v)
+        return 0;
+    size_t n = strlen(v) + 1;
+    if (!(*out = malloc(n)))
+        return -1;
+    memcpy(*out, v, n);
+    return 0;
+}
+
+GMSS_API gmss_status gmss_session_set_outputs(gmss_session *s,
+                                              const char *dir,
+                                              const char *basename, int force)
+{
+    if (!s)
+        return fail(GMSS_E_ARG, "session is NULL");
+    if (force < -1 || force > 1)
+        return fail(GMSS_E_ARG, "output force %d: use -1 (the job's), 0 or "
+                    "1", force);
+    if (dir && !*dir)
+        return fail(GMSS_E_ARG, "output directory override is empty");
+    if (basename && (!*basename || strchr(basename, '/') ||
+                     strcmp(basename, ".") == 0 ||
+                     strcmp(basename, "..") == 0))
+        return fail(GMSS_E_ARG, "basename '%s' must be a plain file name "
+                    "(no '/'), not a path", basename);
+    char *d, *b;
+    if (dup_opt(dir, &d))
+        return fail(GMSS_E_NOMEM, "out of memory");
+    if (dup_opt(basename, &b)) {
+        free(d);
+        return fail(GMSS_E_NOMEM, "out of memory");
+    }
+    free(s->out_dir);
+    free(s->out_basename);
+    s->out_dir = d;
+    s->out_basename = b;
+    s->out_force = force;
+    return GMSS_OK;
+}
+
 /* ---- the entry table ------------------------------------------------------ */
 
 static const gmss_api api_ = {
@@ -1485,6 +1537,7 @@ static const gmss_api api_ = {
     .resultset_grid_points = gmss_resultset_grid_points,
     .resultset_elem = gmss_resultset_elem,
     .resultset_elem_component = gmss_resultset_elem_component,
+    .session_set_outputs = gmss_session_set_outputs,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

@@ -513,7 +513,10 @@ GMSS_API gmss_status gmss_sample_write(gmss_session *s, const char *dir);
  * (every default marked) goes to the log at GMSS_LOG_INFO.  On return
  * *summary_json (when not NULL) points to a JSON summary borrowed from the
  * session (valid until the session is destroyed or runs again); it is
- * also set when the run fails part way.  Errors name the job file and line
+ * also set when the run fails part way.  Its "warning_list" holds every
+ * warning of the run in order ("warnings" is their count) and, when the
+ * run succeeded, "written" the final name of every output it put in
+ * place (CSV side outputs included).  Errors name the job file and line
  * for job errors, the input file and record for input errors, the stage
  * for numerical failures; outputs are written under temporary names and
  * renamed only when complete.
@@ -623,6 +626,33 @@ GMSS_API gmss_status gmss_srs_csv(gmss_session *s, const char *in,
                                   const char *out,
                                   const gmss_srs_spec *spec);
 
+/* ---- overrides of a job's [outputs] --------------------------------------- */
+
+/**
+ * Overrides of the [outputs] section of the jobs this session runs
+ * (gmss_run_job; gmss_demo writes into its own directory and ignores
+ * them): the `gmss run` options --outdir, --basename and --force.  They
+ * replace the job file's dir, basename and force before the job is
+ * checked, so the checks of the output directory and of existing outputs
+ * apply to the overridden values, and they show in the effective job.
+ *   dir       the output directory, NULL for the job's [outputs] dir.  A
+ *             relative dir is relative to the current working directory
+ *             (the job's own dir is relative to the job file's directory).
+ *             It must exist and be writable when the job runs
+ *             (GMSS_E_IO from gmss_run_job, naming it).
+ *   basename  a plain file name (no '/'), NULL for the job's basename.
+ *   force     -1 the job's [outputs] force, 0 no, 1 yes (replace
+ *             existing outputs).
+ * A call replaces every override (NULL, NULL, -1 removes them).  Strings
+ * are copied.  Errors: GMSS_E_ARG (NULL session, an empty dir or basename,
+ * a basename with '/', force outside -1..1; nothing is changed),
+ * GMSS_E_NOMEM.
+ */
+GMSS_API gmss_status gmss_session_set_outputs(gmss_session *s,
+                                              const char *dir,
+                                              const char *basename,
+                                              int force);
+
 /* ---- plugin entry table ------------------------------------------------- */
 
 /**
@@ -710,6 +740,9 @@ typedef struct gmss_api {
                                   const int32_t **, const double **);
     gmss_status (*resultset_elem_component)(const gmss_file *, size_t, size_t,
                                             int32_t, const char **);
+    /* appended after the first release (check struct_size first) */
+    gmss_status (*session_set_outputs)(gmss_session *, const char *,
+                                       const char *, int);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
