@@ -474,7 +474,32 @@ typedef struct bctx {
                          every column when a case is srs-coupled */
     double *f_s;      /* [S] spacecraft frequencies, Hz */
     int32_t nunder;
+    int32_t case_k, ncase; /* the case being paired, of ncase (progress) */
 } bctx;
+
+/* Share of bound_run's progress before the pair loop (the v0 spectra) and
+ * after it (the responses): the pair loop, where tuning spends its time,
+ * gets the rest. */
+#define BOUND_PROGRESS_PREP 0.1
+#define BOUND_PROGRESS_RESP 0.9
+
+/* Report progress (o->progress); GMSS_E_CANCELLED when the host stops. */
+static int bound_progress(const bctx *c, const char *what, double f,
+                          gm_err *e)
+{
+    if (c->o->progress && c->o->progress(c->o->progress_user, what, f))
+        return gm_err_set(e, GMSS_E_CANCELLED, "bound: cancelled by the host "
+                          "(%s)", what);
+    return GMSS_OK;
+}
+
+/* Progress fraction of case k (of n) at fraction g of its pairing. */
+static double bound_case_fraction(const bctx *c, double g)
+{
+    double n = c->ncase > 0 ? (double)c->ncase : 1.0;
+    return BOUND_PROGRESS_PREP + (BOUND_PROGRESS_RESP - BOUND_PROGRESS_PREP) *
+                                     ((double)c->case_k + g) / n;
+}
 
 static void ctx_free(bctx *c)
 {
@@ -1067,6 +1092,10 @@ static int case_pairs(const bctx *c, gm_bound_case_diag *cd, gm_err *e)
         if (st)
             break;
         double qb = sqrt(sumsq(SL, Qt));
+        st = bound_progress(c, "tuning",
+                            bound_case_fraction(c, (k + 1.0) / n), e);
+        if (st)
+            break;
         cd->curve_alpha[k] = alpha;
         cd->curve_qbar[k] = qb;
         if (qb > best) { /* keep it: swap current and best */
@@ -1867,7 +1896,9 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     int any_srs = 0;
     for (int32_t k = 0; k < ncase; k++)
         any_srs |= cases[k].form == GM_BFORM_SRS_COUPLED;
-    if ((st = prepare(&c, any_srs, &d, e)))
+    c.ncase = ncase;
+    if ((st = bound_progress(&c, "spectra", 0.0, e)) ||
+        (st = prepare(&c, any_srs, &d, e)))
         goto fail;
     diag_fill(&c, &d);
     diag_warn(&d, &o_in->log);
@@ -1882,6 +1913,9 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     for (int32_t k = 0; k < ncase && !st; k++) {
         gm_bound_case_diag *cd = &d.cd[k];
         cd->cs = cases[k];
+        c.case_k = k;
+        if ((st = bound_progress(&c, "pairs", bound_case_fraction(&c, 0), e)))
+            break;
         int32_t same = -1;
         for (int32_t j = 0; j < k && same < 0; j++)
             if (cases[j].form == cases[k].form &&
@@ -1927,6 +1961,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         goto fail;
 
     /* responses */
+    if ((st = bound_progress(&c, "responses", BOUND_PROGRESS_RESP, e)))
+        goto fail;
     qm = gm_calloc_array((size_t)S * ncase, sizeof *qm);
     absr = calloc((size_t)ncase, sizeof *absr);
     Rdd = calloc((size_t)ncase, sizeof *Rdd);

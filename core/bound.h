@@ -271,6 +271,13 @@ typedef struct gm_bound_opts {
                                  The D spectra always pad one period. */
     gm_bound_rdd rdd_rule;    /* interface acceleration of the truncation
                                  corrections: GM_RDD_J41 (default) */
+    /* Progress of bound_run (NULL: none, the default): `what` names the
+       step ("spectra", "pairs", "tuning", "responses"), `fraction` in
+       [0, 1] is of the whole call, reported between steps and after each
+       alpha of a global tuning; nonzero return cancels (GMSS_E_CANCELLED).
+       Called on the calling thread, outside parallel regions. */
+    int (*progress)(void *user, const char *what, double fraction);
+    void *progress_user;
 } gm_bound_opts;
 
 /* Per-case diagnostics. */

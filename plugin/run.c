@@ -94,6 +94,21 @@ static void jb_str(jbuf *b, const char *key, const char *v)
     jb_printf(b, "\",");
 }
 
+/* A JSON string value alone (no key, no comma), escaped as jb_str does. */
+static void jb_strval(jbuf *b, const char *v)
+{
+    jb_printf(b, "\"");
+    for (const char *p = v; *p; p++) {
+        if (*p == '"' || *p == '\\')
+            jb_printf(b, "\\%c", *p);
+        else if ((unsigned char)*p < 0x20)
+            jb_printf(b, "\\u%04x", (unsigned char)*p);
+        else
+            jb_printf(b, "%c", *p);
+    }
+    jb_printf(b, "\"");
+}
+
 /* One output of the run (issue #5): written to tmp, a reserved name beside
  * final in the output folder, and renamed onto final only when every
  * output of the run is written (outs_commit); backup holds a replaced
@@ -182,6 +197,11 @@ typedef struct run_state {
     /* outputs written so far, under temporary names */
     run_out *outs;
     int nouts;
+    /* progress within the current stage: its name and the range of the
+       whole run's fraction it spans (stage_span) */
+    const char *span_name;
+    double span_lo, span_hi;
+    char span_text[64];
 } run_state;
 
 /* rcond of M~ below which a run warns about the recovered eigenvalues'
@@ -195,6 +215,45 @@ static int stage(run_state *st, const char *name, double f, gm_err *e)
         return gm_err_set(e, GMSS_E_CANCELLED, "run cancelled by the host "
                           "during '%s'", name);
     return GMSS_OK;
+}
+
+/* A stage that reports progress within itself: `name` (logged as stage()
+ * does) spans [lo, hi) of the whole run's fraction. */
+static int stage_span(run_state *st, const char *name, double lo, double hi,
+                      gm_err *e)
+{
+    st->span_name = name;
+    st->span_lo = lo;
+    st->span_hi = hi;
+    return stage(st, name, lo, e);
+}
+
+/* Progress at fraction g in [0, 1] of the current span, the step `what`
+ * (NULL: none) named after the stage ("bounds: tuning"); not logged (a
+ * tuning loop reports hundreds of these). */
+static int span_progress(run_state *st, const char *what, double g, gm_err *e)
+{
+    if (!st->progress || !st->span_name)
+        return GMSS_OK;
+    if (what)
+        snprintf(st->span_text, sizeof st->span_text, "%s: %s",
+                 st->span_name, what);
+    else
+        snprintf(st->span_text, sizeof st->span_text, "%s", st->span_name);
+    g = g < 0 ? 0 : g > 1 ? 1 : g;
+    double f = st->span_lo + (st->span_hi - st->span_lo) * g;
+    if (st->progress(st->progress_user, st->span_text, f))
+        return gm_err_set(e, GMSS_E_CANCELLED, "run cancelled by the host "
+                          "during '%s'", st->span_text);
+    return GMSS_OK;
+}
+
+/* bound_run's progress into the span of the bounds stage. */
+static int bound_progress_bridge(void *user, const char *what, double f)
+{
+    gm_err ignored;
+    gm_err_clear(&ignored);
+    return span_progress(user, what, f, &ignored) != GMSS_OK;
 }
 
 /* Complex eigenvectors (the reader kept their real parts) are not the
@@ -1386,6 +1445,8 @@ static int stage_srs(run_state *st, gm_err *e)
     double Amax = 0;
     int64_t crow = 0;
     for (int l = 0; l < L && !s; l++) {
+        if ((s = span_progress(st, "LV modes", (double)l / L, e)))
+            break;
         for (int k = 0; k < nt; k++)
             h[k] = st->Qdd[l + (size_t)L * k];
         double *row = tv.data + (size_t)l * NV;
@@ -2682,6 +2743,8 @@ static int stage_bound(run_state *st, gm_err *e)
     o.event = st->ev->name;
     o.max_threads = st->threads;
     o.log = *st->log;
+    o.progress = bound_progress_bridge;
+    o.progress_user = st;
     bound_diag_free(&st->diag);
     int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
                       &st->diag, e);
@@ -3229,8 +3292,11 @@ static int stage_verify(run_state *st, gm_err *e)
     cp.Psi = st->Psi_i;
     cp.ldpsi = (size_t)st->ni;
     cp.M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
-    s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
-                          peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL, e);
+    s = span_progress(st, "exact coupled transient", 0.0, e);
+    if (!s)
+        s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
+                              peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL,
+                              e);
     for (int a = 0; a < st->ni; a++) /* 6 components, zero outside i */
         peak_Ri[st->icomp[a]] = peak_ni[a];
     free(F_l);
@@ -3254,7 +3320,9 @@ static int stage_verify(run_state *st, gm_err *e)
     for (int i = 0; i < 6; i++)
         jb_printf(&st->js, "%s%.6g", i ? "," : "", peak_Ri[i]);
     jb_printf(&st->js, "],");
-    s = verify_cgw(st, &cp, peak_Ri, e);
+    s = span_progress(st, "reduced transient (CGW)", 0.6, e);
+    if (!s)
+        s = verify_cgw(st, &cp, peak_Ri, e);
     if (s) {
         free(peak_q);
         free(it);
@@ -3265,6 +3333,7 @@ static int stage_verify(run_state *st, gm_err *e)
     for (int k = 0; k < d->ncase; k++) {
         const gm_bound_case_diag *cd = &d->cd[k];
         int n = 0;
+        span_progress(st, "comparing", 0.8 + 0.2 * k / d->ncase, e);
         for (int q = 0; q < S; q++)
             if (peak_q[q] > 0) {
                 it[n].r = cd->Q_s[q] / peak_q[q];
@@ -4357,19 +4426,24 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         }
         if (!s)
             s = stage_write_recovery(&st, ev == 0, e);
+        /* the event's share of the run, 0.6 / n_events from f0: the
+           spectra or bounds from its middle, the verification from 5/6 */
+        double fe = 0.6 / (double)job->n_events;
         if (!s && stop == GM_RUN_TO_SRS)
-            s = stage(&st, "srs", f0 + 0.3 / (double)job->n_events, e);
+            s = stage_span(&st, "srs", f0 + fe / 2, f0 + fe, e);
         if (!s && stop == GM_RUN_TO_SRS)
             s = stage_srs(&st, e);
         if (!s && bounds)
-            s = stage(&st, "bounds", f0 + 0.3 / (double)job->n_events, e);
+            s = stage_span(&st, "bounds", f0 + fe / 2,
+                           f0 + fe * (st.verify ? 5.0 / 6 : 1), e);
         if (!s && bounds)
             s = stage_bound(&st, e);
         if (!s && bounds && st.verify) {
-            s = stage(&st, "verify", f0 + 0.5 / (double)job->n_events, e);
+            s = stage_span(&st, "verify", f0 + fe * 5 / 6, f0 + fe, e);
             if (!s)
                 s = stage_verify(&st, e);
         }
+        st.span_name = NULL;
         if (!s) {
             st.js.n--; /* the event's entries ended with a comma */
             jb_printf(&st.js, "}");
@@ -4388,6 +4462,14 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
        place: a cancelled run leaves none */
     if (!s)
         s = stage(&st, "done", 1.0, e);
+    /* the names every output will have, for the summary once they are
+       in place (outs_commit frees the list) */
+    jbuf written;
+    memset(&written, 0, sizeof written);
+    for (int k = 0; !s && k < st.nouts; k++) {
+        jb_printf(&written, "%s", k ? "," : "");
+        jb_strval(&written, st.outs[k].final);
+    }
     /* issue #5: all of the run's outputs appear together, or none */
     if (!s)
         s = outs_commit(&st, e);
@@ -4402,6 +4484,17 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         jb_printf(&st.js, "\"status_code\":%d,", s);
         jb_str(&st.js, "error", e && e->msg[0] ? e->msg : "");
     }
+    /* every output in place (issue 19) and every warning, in order
+       (issue 15; the count stays "warnings") */
+    if (!s && !written.fail)
+        jb_printf(&st.js, "\"written\":[%s],", written.s ? written.s : "");
+    free(written.s);
+    jb_printf(&st.js, "\"warning_list\":[");
+    for (int w = 0; w < st.nwarn; w++) {
+        jb_printf(&st.js, "%s", w ? "," : "");
+        jb_strval(&st.js, st.warn[w]);
+    }
+    jb_printf(&st.js, "],");
     jb_printf(&st.js, "\"warnings\":%d,\"status\":\"%s\"}", st.nwarn,
               s ? "failed" : "ok");
     if (summary_json && !st.js.fail)
