@@ -123,9 +123,15 @@ libgmss = shared_library('gmss', plugin_sources + [sample_ini_h],
   install : true)
 install_headers('plugin/include/gmss.h')
 
+# The command reads the run summary the library returns as JSON with
+# libjansson (issue 19: the summary it prints for people), never by hand.
+jansson_dep = dependency('jansson', required : false)
+if not jansson_dep.found()
+  error('libjansson not found: apt-get install libjansson-dev')
+endif
 gmss_exe = executable('gmss', files('plugin/cli/gmss_cli.c'),
   include_directories : include_directories('plugin/include'),
-  link_with : libgmss, dependencies : [m_dep],
+  link_with : libgmss, dependencies : [m_dep, jansson_dep],
   install : true)
 
 # ---- tests -----------------------------------------------------------------

@@ -1092,8 +1092,11 @@ static int case_pairs(const bctx *c, gm_bound_case_diag *cd, gm_err *e)
         if (st)
             break;
         double qb = sqrt(sumsq(SL, Qt));
-        st = bound_progress(c, "tuning",
-                            bound_case_fraction(c, (k + 1.0) / n), e);
+        char what[48];
+        snprintf(what, sizeof what, "tuning, case %d of %d", c->case_k + 1,
+                 c->ncase);
+        st = bound_progress(c, what, bound_case_fraction(c, (k + 1.0) / n),
+                            e);
         if (st)
             break;
         cd->curve_alpha[k] = alpha;

@@ -272,7 +272,7 @@ typedef struct gm_bound_opts {
     gm_bound_rdd rdd_rule;    /* interface acceleration of the truncation
                                  corrections: GM_RDD_J41 (default) */
     /* Progress of bound_run (NULL: none, the default): `what` names the
-       step ("spectra", "pairs", "tuning", "responses"), `fraction` in
+       step ("spectra", "pairs", "tuning, case K of N", "responses"), `fraction` in
        [0, 1] is of the whole call, reported between steps and after each
        alpha of a global tuning; nonzero return cancels (GMSS_E_CANCELLED).
        Called on the calling thread, outside parallel regions. */
