@@ -384,13 +384,17 @@ static int opt_common(int opt, const char *cmd, char **argv)
 /* ---- reading a file ------------------------------------------------------- */
 
 /* The subcases with modes of path, as "1, 2, 5" into buf ("" when the file
- * cannot be read or holds none): read again for eigenvalues only. */
-static void list_subcases(const char *path, char *buf, size_t cap)
+ * cannot be read or holds none), read again for eigenvalues only and
+ * without a subcase selection.  1 when `want` is one of them, 0 when not,
+ * -1 when the file could not be read so. */
+static int list_subcases(const char *path, int32_t want, char *buf,
+                         size_t cap)
 {
     buf[0] = '\0';
+    int found = -1;
     gmss_session *s;
     if (gmss_session_create(&s))
-        return;
+        return -1;
     gmss_file *f = NULL;
     if (!gmss_session_set_param(s, GMSS_PARAM_READ_SHAPES, 0) &&
         !gmss_session_set_param(s, GMSS_PARAM_READ_ELEMENTS, 0) &&
@@ -398,15 +402,28 @@ static void list_subcases(const char *path, char *buf, size_t cap)
         !gmss_file_read(s, path, &f)) {
         size_t n = 0, used = 0;
         gmss_file_subcase_count(f, &n);
-        for (size_t i = 0; i < n && used + 16 < cap; i++) {
+        found = 0;
+        for (size_t i = 0; i < n; i++) {
             int32_t id = 0;
             gmss_file_subcase_id(f, i, &id);
-            used += (size_t)snprintf(buf + used, cap - used, "%s%d",
-                                     i ? ", " : "", id);
+            found |= id == want;
+            if (used + 16 < cap)
+                used += (size_t)snprintf(buf + used, cap - used, "%s%d",
+                                         i ? ", " : "", id);
         }
     }
     gmss_file_destroy(f);
     gmss_session_destroy(s);
+    return found;
+}
+
+static int no_subcase(const cli *c, const char *path, int32_t subcase,
+                      const char *have)
+{
+    fprintf(stderr, "gmss %s: error: %s has no subcase %d with modes; its "
+            "subcases with modes: %s (--subcase N; 0 = the first)\n", c->cmd,
+            path, (int)subcase, have);
+    return EXIT_INPUT;
 }
 
 /* Open a session (notices grouped; inventory: gmss info, which lists what
@@ -428,21 +445,27 @@ static int open_file(cli *c, const char *path, int32_t subcase, int shapes,
     }
     st = gmss_file_read(*s, path, f);
     notices_flush(c);
+    char have[256];
     if (st) {
         gmss_session_destroy(*s);
         *s = NULL;
-        if (st == GMSS_E_NOTFOUND && subcase != 0) {
-            /* name the subcases there are, not only the one that is not */
-            char have[256];
-            list_subcases(path, have, sizeof have);
-            if (*have) {
-                fprintf(stderr, "gmss %s: error: %s has no subcase %d with "
-                        "modes; its subcases with modes: %s (--subcase N; "
-                        "0 = the first)\n", c->cmd, path, (int)subcase, have);
-                return EXIT_INPUT;
-            }
-        }
+        /* name the subcases there are, not only the one that is not */
+        if (st == GMSS_E_NOTFOUND && subcase != 0 &&
+            list_subcases(path, subcase, have, sizeof have) == 0 && *have)
+            return no_subcase(c, path, subcase, have);
         return input_error(c, st);
+    }
+    /* An OP2 whose LAMA carries no subcase id has its eigenvalues given the
+       selected subcase number by the reader, whatever it is (an OP2 of
+       subcase 1 read with --subcase 99 answered with subcase 1's modes):
+       the subcase must be one the file holds when read without a
+       selection. */
+    if (subcase != 0 && list_subcases(path, subcase, have, sizeof have) == 0) {
+        gmss_file_destroy(*f);
+        gmss_session_destroy(*s);
+        *f = NULL;
+        *s = NULL;
+        return no_subcase(c, path, subcase, have);
     }
     return 0;
 }
