@@ -19,6 +19,7 @@
 #include "check.h"
 #include "detect.h"
 #include <hdf5.h>
+#include <pty.h>
 #include "fixture_op2.h"
 #include "fixture_op4.h"
 #include "sample.h"
@@ -3083,6 +3084,469 @@ static void ltm_checks(void)
     CHECK(system(args) == 0, "ltm: scratch dir removed");
 }
 
+/* ==== issue 19 (and issue 15's --strict): what the terminal says ==========
+ * getopt_long on every command, the summary for people, --json, --strict,
+ * the progress line on a terminal only, notices grouped / --quiet, the
+ * [outputs] overrides, and messages in the command's terms. */
+
+/* Run `gmss ARGS` on a pseudo-terminal (stdout to /dev/null): everything
+ * it writes to the terminal (stderr) into buf; returns the exit status. */
+static int run_pty(const char *args, char *buf, size_t cap)
+{
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "exec '%s' %s >/dev/null </dev/null", exe,
+             args);
+    int master = -1;
+    pid_t pid = forkpty(&master, NULL, NULL, NULL);
+    if (pid < 0)
+        return -1;
+    if (pid == 0) {
+        execl("/bin/sh", "sh", "-c", cmd, (char *)NULL);
+        _exit(127);
+    }
+    size_t n = 0;
+    for (;;) {
+        ssize_t k = read(master, buf + n, cap - 1 - n);
+        if (k <= 0)
+            break; /* EIO once the child closed the terminal */
+        n += (size_t)k;
+        if (n + 1 >= cap)
+            n = 0; /* keep the tail only */
+    }
+    buf[n] = '\0';
+    close(master);
+    int st;
+    if (waitpid(pid, &st, 0) != pid || !WIFEXITED(st))
+        return -1;
+    return WEXITSTATUS(st);
+}
+
+/* Number of occurrences of s in text. */
+static int count_of(const char *text, const char *s)
+{
+    int n = 0;
+    for (const char *p = strstr(text, s); p; p = strstr(p + 1, s))
+        n++;
+    return n;
+}
+
+/* The options every command takes, and the parser's errors. */
+static void cli19_options(const char *pch)
+{
+    static const char *const cmds[] = {"info", "modes", "shape", "convert",
+                                       "run", "recover", "bound", "srs",
+                                       "verify", "demo", "help"};
+    char args[1024], want[64];
+    int bad = 0;
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+        static const char *const h[2] = {"--help", "-h"};
+        snprintf(want, sizeof want, "usage: gmss %s", cmds[i]);
+        for (int k = 0; k < 2; k++) {
+            snprintf(args, sizeof args, "%s %s", cmds[i], h[k]);
+            int rc = run(args);
+            if (rc != 0 || strncmp(out_, want, strlen(want)) != 0 || *err_) {
+                printf("# %s: rc %d, out '%.60s', err '%.80s'\n", args, rc,
+                       out_, err_);
+                bad++;
+            }
+        }
+        snprintf(args, sizeof args, "%s --version", cmds[i]);
+        if (run(args) != 0 || strncmp(out_, "gmss 0.", 7) != 0) {
+            printf("# %s: '%.60s'\n", args, out_);
+            bad++;
+        }
+        snprintf(args, sizeof args, "%s x --frobnicate", cmds[i]);
+        if (run(args) != 2 || !strstr(err_, "unknown option '--frobnicate'")) {
+            printf("# %s: '%.100s'\n", args, err_);
+            bad++;
+        }
+    }
+    CHECK(bad == 0, "--help and -h print the command's usage (exit 0), "
+          "--version the version, an unknown option is exit 2 naming it, "
+          "on every one of the 11 commands (%d failures)", bad);
+    /* before the change: 'gmss run --help' was exit 1 'cannot open', 'gmss
+       info --version' exit 2 'expects exactly one FILE' */
+    CHECK(run("run --help") == 0 && strstr(out_, "--strict") &&
+              strstr(out_, "--outdir") && strstr(out_, "--basename"),
+          "run --help documents --strict, --force, --outdir, --basename");
+    /* --opt=value and --opt value are the same */
+    snprintf(args, sizeof args, "modes '%s' --subcase=1 --csv", pch);
+    int r1 = run(args);
+    static char first[4096];
+    snprintf(first, sizeof first, "%s", out_);
+    snprintf(args, sizeof args, "modes --csv --subcase 1 '%s'", pch);
+    int r2 = run(args);
+    CHECK(r1 == 0 && r2 == 0 && strcmp(first, out_) == 0 &&
+              strstr(out_, "\n2,"),
+          "modes --subcase=1 FILE and --subcase 1 before FILE: the same "
+          "rows (%d %d)", r1, r2);
+    snprintf(args, sizeof args, "modes '%s' --subcase", pch);
+    CHECK(run(args) == 2 && strstr(err_, "'--subcase' needs a value"),
+          "an option without its value: exit 2, named (%s)", err_);
+    snprintf(args, sizeof args, "info --bogus=3 '%s'", pch);
+    CHECK(run(args) == 2 && strstr(err_, "--bogus=3"),
+          "--bogus=3: exit 2, named (%s)", err_);
+    snprintf(args, sizeof args, "shape '%s' --mode=x --grid 20", pch);
+    CHECK(run(args) == 2 && strstr(err_, "--mode needs an integer"),
+          "--mode=x: exit 2, '--mode needs an integer' (%s)", err_);
+    CHECK(run("help") == 0 && strstr(out_, "3 a run with warnings"),
+          "help documents exit status 3");
+}
+
+/* Messages: no function names, --force named, the subcases listed. */
+static void cli19_messages(const char *dir, const char *pch)
+{
+    char args[1024], op2[600];
+    snprintf(args, sizeof args, "shape '%s' --mode 9 --grid 20", pch);
+    CHECK(run(args) == 1 && strstr(err_, "mode 9") &&
+              !strstr(err_, "gmss_shape_get"),
+          "absent mode: named, no function name (%s)", err_);
+    snprintf(op2, sizeof op2, "%s/m19.op2", dir);
+    snprintf(args, sizeof args, "convert '%s' '%s'", pch, op2);
+    int rc = run(args);
+    CHECK(rc == 0, "convert punch -> OP2 (%s)", err_);
+    rc = run(args);
+    CHECK(rc == 1 && strstr(err_, "exists") && strstr(err_, "--force") &&
+              !strstr(err_, "pass force") && !strstr(err_, "use force") &&
+              !strstr(err_, "gmss_convert"),
+          "convert onto an existing file: exit 1, '--force' named, no "
+          "function name (%s)", err_);
+    snprintf(args, sizeof args, "modes '%s' --subcase 4", pch);
+    CHECK(run(args) == 1 && strstr(err_, "no subcase 4") &&
+              strstr(err_, "its subcases with modes: 1"),
+          "--subcase 4 of a one-subcase punch: the subcases there are "
+          "listed (%s)", err_);
+    /* an OP2 with eigenvalues only, its LAMA without a subcase id: it was
+       read as subcase 7 when asked for --subcase 7 (modes shown, exit 0) */
+    {
+        static const int32_t id[2] = {1, 2};
+        static const double ev[2] = {3.9478418e3, 1.5791367e4};
+        static const double gm[2] = {1, 1};
+        fixture_modes fm;
+        memset(&fm, 0, sizeof fm);
+        fm.subcase = 0;
+        fm.nmode = 2;
+        fm.mode_id = id;
+        fm.eigenvalue = ev;
+        fm.genmass = gm;
+        fm.with_lama = 1;
+        fm.unknown_table = "XYZTAB";
+        char lp[600];
+        snprintf(lp, sizeof lp, "%s/lama.op2", dir);
+        gm_err fe;
+        gm_err_clear(&fe);
+        CHECK(fixture_op2_write(lp, 0, 4, &fm, &fe) == 0, "write %s", fe.msg);
+        snprintf(args, sizeof args, "modes '%s' --subcase 7", lp);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "no subcase 7") &&
+                  strstr(err_, "subcases with modes: 1") && !*out_,
+              "eigenvalue-only OP2, --subcase 7: exit 1 listing subcase 1, "
+              "no rows (rc %d: %s%s)", rc, out_, err_);
+        snprintf(args, sizeof args, "modes '%s' --csv", lp);
+        rc = run(args);
+        CHECK(rc == 0 && strstr(out_, "\n2,15791.367") &&
+                  count_of(err_, "\n") == 1 &&
+                  strstr(err_, "gmss: notice: skipped 1 table gmss does not "
+                         "read: XYZTAB\n") &&
+                  !strstr(err_, "skipped table"),
+              "its unknown table: one grouped notice line (%s)", err_);
+        snprintf(args, sizeof args, "modes '%s' --quiet", lp);
+        CHECK(run(args) == 0 && !*err_, "--quiet: no notice (%s)", err_);
+        unlink(lp);
+    }
+    unlink(op2);
+}
+
+/* The peer files: notices grouped into one line per kind, as many names as
+ * the file object's own notice list holds (gmss info lists them one by
+ * one); --subcase 99 of real OP2 files. */
+static void cli19_peer(const char *shared)
+{
+    char path[600], args[1024];
+    snprintf(path, sizeof path, "%s/peer-data/elements/modes_elements.op2",
+             shared);
+    if (access(path, R_OK) != 0) {
+        printf("ok %d - # SKIP %s absent\n", ++check_n_, path);
+        return;
+    }
+    snprintf(args, sizeof args, "info '%s'", path);
+    CHECK(run(args) == 0, "info %s", path);
+    /* the file's notices, after the inventory (whose lines also say
+       "skipped element type") */
+    const char *nl = strstr(out_, "\nnotices: ");
+    nl = nl ? nl : "";
+    int ntab = count_of(nl, "  skipped table ");
+    int ntype = 0;
+    for (const char *p = strstr(nl, "  skipped "); p;
+         p = strstr(p + 1, "  skipped "))
+        ntype += strncmp(p, "  skipped table ", 16) != 0 &&
+                 strstr(p, " element type ") &&
+                 strstr(p, " element type ") < strchr(p, '\n');
+    snprintf(args, sizeof args, "modes '%s'", path);
+    CHECK(run(args) == 0, "modes %s", path);
+    char want[128], want2[128];
+    snprintf(want, sizeof want, "gmss: notice: skipped %d tables gmss does "
+             "not read: PVT0, ", ntab);
+    snprintf(want2, sizeof want2, "gmss: notice: skipped %d element types "
+             "gmss does not read", ntype);
+    CHECK(ntab >= 10 && ntype >= 10 && strstr(err_, want) &&
+              strstr(err_, want2) && !strstr(err_, "skipped table ") &&
+              !strstr(err_, " element type ") && count_of(err_, "\n") <= 3,
+          "modes_elements.op2: %d skipped tables and %d element types (as "
+          "gmss info lists them) in two lines, at most 3 lines in all (%s)",
+          ntab, ntype, err_);
+    snprintf(args, sizeof args, "modes '%s' -q", path);
+    CHECK(run(args) == 0 && !*err_, "-q: no notices (%s)", err_);
+    snprintf(path, sizeof path, "%s/peer-data/beam_modes/beam_modes_m1.op2",
+             shared);
+    snprintf(args, sizeof args, "modes '%s' --subcase 99", path);
+    int rc = run(args);
+    CHECK(rc == 1 && strstr(err_, "no subcase 99") &&
+              strstr(err_, "its subcases with modes: 1") && !*out_,
+          "beam_modes_m1.op2 --subcase 99: exit 1 listing subcase 1 (it "
+          "printed subcase 1's 10 modes, exit 0) (rc %d: %.200s)", rc, err_);
+    snprintf(path, sizeof path, "%s/peer-data/fsi/fsi.pch", shared);
+    snprintf(args, sizeof args, "run '%s'", path);
+    rc = run(args);
+    CHECK(rc == 1 && strstr(err_, "not a job file") &&
+              !strstr(err_, "key outside"),
+          "gmss run on a punch file: 'not a job file' (%s)", err_);
+    snprintf(path, sizeof path, "%s/peer-data/fsi/fsi.op2", shared);
+    snprintf(args, sizeof args, "run '%s'", path);
+    rc = run(args);
+    CHECK(rc == 1 && strstr(err_, "not a job file"),
+          "gmss run on an OP2: 'not a job file' (%s)", err_);
+}
+
+/* A run: the summary for people, --json, --strict, the overrides, the
+ * progress line.  ddir holds the demo (sample.ini, force = yes). */
+static void cli19_runs(const char *ddir)
+{
+    char args[2048], job[700], p[800];
+    /* the summary for people: short, every case's largest Q_s as the JSON
+       summary's Q_s array has it, every warning, every file written */
+    snprintf(args, sizeof args, "run '%s/sample.ini' --json", ddir);
+    int rc = run(args);
+    static char js[1 << 17];
+    snprintf(js, sizeof js, "%s", out_);
+    size_t jl = strlen(js);
+    int nw = (int)num_after(js, "\"warnings\":");
+    const char *wl = strstr(js, "\"warning_list\":[");
+    CHECK(rc == 0 && js[0] == '{' && jl > 2 && js[jl - 2] == '}' &&
+              js[jl - 1] == '\n' && nw >= 1 && wl &&
+              count_of(wl, "\",\"") + 1 == nw,
+          "run --json: one JSON object as before, with 'warning_list' of "
+          "the %d warnings", nw);
+    snprintf(args, sizeof args, "run '%s/sample.ini'", ddir);
+    rc = run(args);
+    CHECK(rc == 0 && out_[0] != '{' && strlen(out_) < 4000 &&
+              strstr(out_, "recovery  96 LV modes") &&
+              count_of(out_, "max Q_s ") == 4 && !strstr(out_, "\"Q_s\""),
+          "run: a summary for people (%zu bytes, not the %zu-byte JSON): "
+          "96 LV modes, 4 bound cases", strlen(out_), jl);
+    /* each case's largest Q_s, recomputed from the JSON's Q_s array */
+    {
+        const char *c = js, *h = out_;
+        int ok = 0;
+        for (int k = 0; k < 4; k++) {
+            c = c ? strstr(c, "\"Q_s\":[") : NULL;
+            h = h ? strstr(h, "max Q_s ") : NULL;
+            if (!c || !h)
+                break;
+            c += 7;
+            double qmax = 0;
+            int arg = 0, n = 0;
+            while (*c && *c != ']') {
+                char *e;
+                double v = strtod(c, &e);
+                if (v > qmax)
+                    qmax = v, arg = n;
+                n++;
+                c = *e == ',' ? e + 1 : e;
+            }
+            h += 8;
+            double shown = strtod(h, NULL);
+            char at[64];
+            snprintf(at, sizeof at, "(spacecraft mode %d of %d)", arg + 1, n);
+            const char *eol = strchr(h, '\n');
+            const char *pat = strstr(h, at);
+            ok += fabs(shown - qmax) <= 1e-5 * qmax && pat && pat < eol;
+        }
+        CHECK(ok == 4, "each case's 'max Q_s' (6 digits) and its mode are "
+              "the largest entry of the case's Q_s array (%d of 4)", ok);
+    }
+    {
+        char wn[32];
+        snprintf(wn, sizeof wn, "  warnings  %d\n", nw);
+        int listed = count_of(out_, "\n    - ");
+        CHECK(strstr(out_, wn) && listed == nw &&
+                  strstr(out_, "spectrum points have fewer than 10 samples") &&
+                  !strstr(err_, "warning"),
+              "every warning (%d) listed in the summary, not on stderr", nw);
+        int nwr = 0, there = 0;
+        for (const char *q = strstr(out_, "\n    /"); q;
+             q = strstr(q + 1, "\n    /")) {
+            char f[700];
+            if (sscanf(q + 5, "%699s", f) == 1) {
+                nwr++;
+                there += access(f, R_OK) == 0;
+            }
+        }
+        CHECK(strstr(out_, "  written   6 files\n") && nwr == 6 && there == 6,
+              "the 6 files written are listed and exist (%d of %d)", there,
+              nwr);
+    }
+    /* --strict: the run's warnings make exit status 3; a stage without
+       warnings stays 0 */
+    snprintf(args, sizeof args, "run '%s/sample.ini' --strict", ddir);
+    rc = run(args);
+    CHECK(rc == 3 && strstr(err_, "--strict") && strstr(out_, "warnings  "),
+          "run --strict with %d warnings: exit status 3 (%d)", nw, rc);
+    snprintf(args, sizeof args, "recover '%s/sample.ini' --strict", ddir);
+    rc = run(args);
+    CHECK(rc == 0 && strstr(out_, "warnings  none"),
+          "recover --strict without warnings: exit 0 (%d: %s)", rc, err_);
+    snprintf(args, sizeof args, "run --json --strict '%s/sample.ini'", ddir);
+    rc = run(args);
+    CHECK(rc == 3 && out_[0] == '{' && strstr(err_, "gmss: warning: "),
+          "run --json --strict: the JSON, the warnings on stderr, exit 3");
+    /* verify: the bound / exact-transient ratios of each case, as the JSON
+       summary's verify entries have them */
+    snprintf(args, sizeof args, "verify '%s/sample.ini' -q", ddir);
+    rc = run(args);
+    {
+        static char vt[1 << 13];
+        snprintf(vt, sizeof vt, "%s", out_);
+        snprintf(args, sizeof args, "verify '%s/sample.ini' -q --json", ddir);
+        int rj = run(args);
+        const char *vc = strstr(out_, "\"verify\":{");
+        vc = vc ? strstr(vc, "\"cases\":[") : NULL;
+        char want[160];
+        snprintf(want, sizeof want, "modal q_s      min %.3g  median %.3g  "
+                 "max %.3g  (%.0f of 60 below 1)",
+                 vc ? num_after(vc, "\"min\":") : NAN,
+                 vc ? num_after(vc, "\"median\":") : NAN,
+                 vc ? num_after(vc, "\"max\":") : NAN,
+                 vc ? num_after(vc, "\"below_1\":") : NAN);
+        CHECK(rc == 0 && rj == 0 && count_of(vt, "modal q_s ") == 4 &&
+                  count_of(vt, "member loads ") == 4 &&
+                  count_of(vt, "accelerations  min") == 4 &&
+                  strstr(vt, want) && strlen(vt) < 8000,
+              "verify: per case the q_s / member / displacement / "
+              "acceleration ratios, the first as its JSON entry ('%s')",
+              want);
+    }
+    /* a failing run still exits 1, not 3 */
+    snprintf(args, sizeof args, "run '%s/none.ini' --strict", ddir);
+    CHECK(run(args) == 1, "a failing run under --strict: exit 1");
+
+    /* overrides of [outputs]: the sample's job with force = no, its
+       outputs there from the runs above */
+    {
+        const char *const ed[1] = {"[outputs]|force|no"};
+        CHECK(rt_variant(ddir, "gmss_sample", ed, 1, job, sizeof job) == 0,
+              "job with force = no written");
+    }
+    snprintf(args, sizeof args, "run '%s'", job);
+    rc = run(args);
+    CHECK(rc == 1 && strstr(err_, "exists") && strstr(err_, "--force"),
+          "force = no and the outputs there: exit 1, '--force' named (%s)",
+          err_);
+    snprintf(args, sizeof args, "run '%s' --force -q", job);
+    rc = run(args);
+    CHECK(rc == 0, "--force replaces them (%s)", err_);
+    char od[700];
+    snprintf(od, sizeof od, "%s/out19", ddir);
+    mkdir(od, 0777);
+    snprintf(args, sizeof args, "run '%s' --outdir '%s' --basename=other -q",
+             job, od);
+    rc = run(args);
+    int there = 0;
+    static const char *const ext[] = {"_recovered_modes.csv",
+                                      "_thrust_qddot.csv", ".op2", ".h5",
+                                      ".pch", ".html"};
+    for (int k = 0; k < 6; k++) {
+        snprintf(p, sizeof p, "%s/other%s", od, ext[k]);
+        there += access(p, R_OK) == 0;
+    }
+    snprintf(p, sizeof p, "%s/other.op2", ddir);
+    CHECK(rc == 0 && there == 6 && access(p, F_OK) != 0,
+          "--outdir DIR --basename=other: the 6 outputs as DIR/other.*, "
+          "none in the job's dir (%d of 6; %s)", there, err_);
+    /* the same numbers under the other name: the recovered modes CSV is
+       the one the job's own run wrote, byte for byte */
+    {
+        char a[800], b[800];
+        snprintf(a, sizeof a, "%s/other_recovered_modes.csv", od);
+        snprintf(b, sizeof b, "%s/gmss_sample_recovered_modes.csv", ddir);
+        snprintf(args, sizeof args, "cmp -s '%s' '%s'", a, b);
+        CHECK(system(args) == 0, "the overridden run's recovered modes = "
+              "the job's own run's");
+    }
+    snprintf(args, sizeof args, "run '%s' --outdir '%s' --basename other",
+             job, od);
+    CHECK(run(args) == 1 && strstr(err_, "other.op2") &&
+              strstr(err_, "--force"),
+          "again without --force (force = no): refused naming the file and "
+          "--force (%s)", err_);
+    snprintf(args, sizeof args, "run '%s' --outdir '%s/none'", job, ddir);
+    CHECK(run(args) == 1 && strstr(err_, "--outdir") &&
+              strstr(err_, "No such file"),
+          "--outdir of a missing directory: exit 1 naming --outdir (%s)",
+          err_);
+    snprintf(args, sizeof args, "run '%s' --basename a/b", job);
+    CHECK(run(args) == 2 && strstr(err_, "plain file name"),
+          "--basename a/b: a usage error (%s)", err_);
+    snprintf(args, sizeof args, "rm -rf '%s'", od);
+    CHECK(system(args) == 0, "out19 removed");
+
+    /* lv_damping = 1%: what is expected, not 'No such file' */
+    {
+        const char *const ed[1] = {"[recovery]|lv_damping|1%"};
+        rt_variant(ddir, "pct19", ed, 1, job, sizeof job);
+        snprintf(args, sizeof args, "run '%s'", job);
+        rc = run(args);
+        CHECK(rc == 1 && strstr(err_, "lv_damping") &&
+                  strstr(err_, "0.01 for 1%") &&
+                  !strstr(err_, "No such file"),
+              "lv_damping = 1%%: 'write ... 0.01 for 1%%' (%s)", err_);
+        unlink(job);
+    }
+
+    /* the progress line: on a terminal only, in place (\r), and within the
+       bounds stage (each tuning case) */
+    {
+        const char *const ed[5] = {"[bounds]|tuning|global",
+                                   "[bounds]|alpha_min|0.98",
+                                   "[bounds]|alpha_max|1.02",
+                                   "[bounds]|alpha_step|0.01",
+                                   "[outputs]|html|no"};
+        rt_variant(ddir, "tune19", ed, 5, job, sizeof job);
+        static char tty[1 << 16];
+        snprintf(args, sizeof args, "run '%s' -q", job);
+        rc = run_pty(args, tty, sizeof tty);
+        CHECK(rc == 0 && count_of(tty, "\r\033[Kgmss run: [") >= 6 &&
+                  strstr(tty, "%  read") && strstr(tty, "%  recover") &&
+                  strstr(tty, "%  bounds: tuning, case 1 of 4") &&
+                  strstr(tty, "%  bounds: tuning, case 3 of 4") &&
+                  strstr(tty, "100 %"),
+              "on a terminal: a progress line redrawn in place (%d draws), "
+              "within the bounds stage the tuning of cases 1 and 3 (2 and 4 "
+              "reuse their pairs) (rc %d)",
+              count_of(tty, "\r\033[Kgmss run: ["), rc);
+        rc = run(args);
+        CHECK(rc == 0 && !strchr(err_, '\r') && !strstr(err_, " %"),
+              "stderr not a terminal: no progress line (%s)", err_);
+        snprintf(args, sizeof args, "run '%s' -q --verbose", job);
+        rc = run_pty(args, tty, sizeof tty);
+        CHECK(rc == 0 && !strstr(tty, "\033[K") && strstr(tty, "bounds (50 %)"),
+              "--verbose on a terminal: the log's stage lines, no progress "
+              "line");
+        unlink(job);
+    }
+}
+/* ==== end of the issue 19 block =========================================== */
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -3229,6 +3693,8 @@ int main(void)
         unlink(p3);
         unlink(p4);
     }
+    cli19_options(path); /* issue 19 */
+    cli19_messages(dir, path);
     snprintf(args, sizeof args, "info '%s'", path);
     CHECK(run(args) == 0 && strstr(out_, "format: punch") &&
               strstr(out_, "2 modes, 2 points"),
@@ -3336,6 +3802,7 @@ int main(void)
         CHECK(rc == 0 && strstr(out_, "\"cases\"") &&
                   !strstr(out_, "\"outputs\""),
               "gmss bound stops after the bounds (%s)", err_);
+        cli19_runs(ddir); /* issue 19: the summary, --strict, overrides */
         srs_job_checks(ddir); /* gmss srs JOB (the issue #5 block above) */
         pad_periods_checks(ddir); /* [srs] pad_periods (issue #5) */
         bad_job_checks(ddir); /* bad job files (the issue #5 block) */
@@ -3393,8 +3860,10 @@ int main(void)
     components_checks();
 
     const char *shared = check_shared_dir();
-    if (shared)
+    if (shared) {
         peer_checks(shared);
+        cli19_peer(shared);
+    }
     else
         printf("# peer-data checks skipped: no ../shared\n");
     return check_done();

@@ -584,8 +584,9 @@ static void test_errors(void)
     CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "no [event NAME] section"),
           "no events: %s", e.msg);
     rc = job_parse_string("title = x\n", "job.ini", dir, &j, &e);
-    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "job.ini:1: title: key "
-                                                "outside any section"),
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "job.ini:1: not a job "
+                                                "file: 'title' comes before "
+                                                "any [section] header"),
           "key before any section: %s", e.msg);
     rc = job_parse_string("", "job.ini", dir, &j, &e);
     CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "required key missing"),
