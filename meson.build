@@ -161,7 +161,11 @@ foreach t : unit_tests
     exe = executable('test_' + t, [files(src)] + fixture_sources,
       include_directories : inc, dependencies : deps + [dl_dep, zlib_dep],
       link_with : gmss_internal)
-    test(t, exe, env : test_env, protocol : 'tap', timeout : 300,
+    # test_cli runs the sample through the command some 40 times: 244 s
+    # before issue 19's checks and 301 s after on the shared 2-core
+    # machine at load 12-17, so it gets twice the others' time
+    test(t, exe, env : test_env, protocol : 'tap',
+      timeout : t == 'cli' ? 600 : 300,
       workdir : meson.project_build_root())
     if t == 'op2'
       op2_test_exe = exe

@@ -3183,6 +3183,12 @@ static void cli19_options(const char *pch)
     snprintf(args, sizeof args, "modes '%s' --subcase", pch);
     CHECK(run(args) == 2 && strstr(err_, "'--subcase' needs a value"),
           "an option without its value: exit 2, named (%s)", err_);
+    snprintf(args, sizeof args, "modes '%s' --csv=3", pch);
+    CHECK(run(args) == 2 && strstr(err_, "option '--csv' takes no value"),
+          "--csv=3: exit 2, 'takes no value' (%s)", err_);
+    snprintf(args, sizeof args, "modes '%s' -z", pch);
+    CHECK(run(args) == 2 && strstr(err_, "unknown option '-z'"),
+          "-z: exit 2, named (%s)", err_);
     snprintf(args, sizeof args, "info --bogus=3 '%s'", pch);
     CHECK(run(args) == 2 && strstr(err_, "--bogus=3"),
           "--bogus=3: exit 2, named (%s)", err_);
@@ -3325,21 +3331,27 @@ static void cli19_runs(const char *ddir)
     char args[2048], job[700], p[800];
     /* the summary for people: short, every case's largest Q_s as the JSON
        summary's Q_s array has it, every warning, every file written */
-    snprintf(args, sizeof args, "run '%s/sample.ini' --json", ddir);
+    snprintf(args, sizeof args, "run --json --strict '%s/sample.ini'", ddir);
     int rc = run(args);
+    int rc_json = rc;
     static char js[1 << 17];
     snprintf(js, sizeof js, "%s", out_);
     size_t jl = strlen(js);
     int nw = (int)num_after(js, "\"warnings\":");
     const char *wl = strstr(js, "\"warning_list\":[");
-    CHECK(rc == 0 && js[0] == '{' && jl > 2 && js[jl - 2] == '}' &&
+    CHECK(js[0] == '{' && jl > 2 && js[jl - 2] == '}' &&
               js[jl - 1] == '\n' && nw >= 1 && wl &&
-              count_of(wl, "\",\"") + 1 == nw,
+              count_of(wl, "\",\"") + 1 == nw && strstr(err_, "gmss: warning: "),
           "run --json: one JSON object as before, with 'warning_list' of "
-          "the %d warnings", nw);
-    snprintf(args, sizeof args, "run '%s/sample.ini'", ddir);
+          "the %d warnings; they go to stderr too", nw);
+    CHECK(rc_json == 3 && strstr(js, "\"status\":\"ok\""),
+          "run --json --strict with %d warnings: exit status 3 (%d)", nw,
+          rc_json);
+    snprintf(args, sizeof args, "run '%s/sample.ini' --strict", ddir);
     rc = run(args);
-    CHECK(rc == 0 && out_[0] != '{' && strlen(out_) < 4000 &&
+    CHECK(rc == 3 && strstr(err_, "--strict"),
+          "run --strict: exit status 3, said on stderr (%d)", rc);
+    CHECK(out_[0] != '{' && strlen(out_) < 4000 &&
               strstr(out_, "recovery  96 LV modes") &&
               count_of(out_, "max Q_s ") == 4 && !strstr(out_, "\"Q_s\""),
           "run: a summary for people (%zu bytes, not the %zu-byte JSON): "
@@ -3381,7 +3393,7 @@ static void cli19_runs(const char *ddir)
         int listed = count_of(out_, "\n    - ");
         CHECK(strstr(out_, wn) && listed == nw &&
                   strstr(out_, "spectrum points have fewer than 10 samples") &&
-                  !strstr(err_, "warning"),
+                  !strstr(err_, "gmss: warning:"),
               "every warning (%d) listed in the summary, not on stderr", nw);
         int nwr = 0, there = 0;
         for (const char *q = strstr(out_, "\n    /"); q;
@@ -3396,20 +3408,11 @@ static void cli19_runs(const char *ddir)
               "the 6 files written are listed and exist (%d of %d)", there,
               nwr);
     }
-    /* --strict: the run's warnings make exit status 3; a stage without
-       warnings stays 0 */
-    snprintf(args, sizeof args, "run '%s/sample.ini' --strict", ddir);
-    rc = run(args);
-    CHECK(rc == 3 && strstr(err_, "--strict") && strstr(out_, "warnings  "),
-          "run --strict with %d warnings: exit status 3 (%d)", nw, rc);
+    /* --strict: a stage without warnings stays 0 */
     snprintf(args, sizeof args, "recover '%s/sample.ini' --strict", ddir);
     rc = run(args);
     CHECK(rc == 0 && strstr(out_, "warnings  none"),
           "recover --strict without warnings: exit 0 (%d: %s)", rc, err_);
-    snprintf(args, sizeof args, "run --json --strict '%s/sample.ini'", ddir);
-    rc = run(args);
-    CHECK(rc == 3 && out_[0] == '{' && strstr(err_, "gmss: warning: "),
-          "run --json --strict: the JSON, the warnings on stderr, exit 3");
     /* verify: the bound / exact-transient ratios of each case, as the JSON
        summary's verify entries have them */
     snprintf(args, sizeof args, "verify '%s/sample.ini' -q", ddir);
@@ -3516,30 +3519,34 @@ static void cli19_runs(const char *ddir)
     /* the progress line: on a terminal only, in place (\r), and within the
        bounds stage (each tuning case) */
     {
-        const char *const ed[5] = {"[bounds]|tuning|global",
+        const char *const ed[6] = {"[bounds]|tuning|global",
                                    "[bounds]|alpha_min|0.98",
                                    "[bounds]|alpha_max|1.02",
                                    "[bounds]|alpha_step|0.01",
+                                   "[bounds]|form|paper",
                                    "[outputs]|html|no"};
-        rt_variant(ddir, "tune19", ed, 5, job, sizeof job);
+        rt_variant(ddir, "tune19", ed, 6, job, sizeof job);
         static char tty[1 << 16];
         snprintf(args, sizeof args, "run '%s' -q", job);
         rc = run_pty(args, tty, sizeof tty);
         CHECK(rc == 0 && count_of(tty, "\r\033[Kgmss run: [") >= 6 &&
                   strstr(tty, "%  read") && strstr(tty, "%  recover") &&
-                  strstr(tty, "%  bounds: tuning, case 1 of 4") &&
-                  strstr(tty, "%  bounds: tuning, case 3 of 4") &&
+                  strstr(tty, "%  bounds: tuning, case 1 of 2") &&
+                  strstr(tty, "%  bounds: pairs") &&
+                  strstr(tty, "%  bounds: responses") &&
                   strstr(tty, "100 %"),
               "on a terminal: a progress line redrawn in place (%d draws), "
-              "within the bounds stage the tuning of cases 1 and 3 (2 and 4 "
-              "reuse their pairs) (rc %d)",
+              "within the bounds stage its steps and the tuning of case 1 "
+              "(case 2 reuses its pairs) (rc %d)",
               count_of(tty, "\r\033[Kgmss run: ["), rc);
+        snprintf(args, sizeof args, "recover '%s' -q", job);
         rc = run(args);
         CHECK(rc == 0 && !strchr(err_, '\r') && !strstr(err_, " %"),
               "stderr not a terminal: no progress line (%s)", err_);
-        snprintf(args, sizeof args, "run '%s' -q --verbose", job);
+        snprintf(args, sizeof args, "recover '%s' -q --verbose", job);
         rc = run_pty(args, tty, sizeof tty);
-        CHECK(rc == 0 && !strstr(tty, "\033[K") && strstr(tty, "bounds (50 %)"),
+        CHECK(rc == 0 && !strstr(tty, "\033[K") &&
+                  strstr(tty, "recover (10 %)"),
               "--verbose on a terminal: the log's stage lines, no progress "
               "line");
         unlink(job);

@@ -370,11 +370,17 @@ static int opt_common(int opt, const char *cmd, char **argv)
     case ':':
         return usage_error(cmd, "option '%s' needs a value", argv[optind - 1]);
     case '?':
-        if (optopt)
-            fprintf(stderr, "gmss %s: unknown option '-%c'\n", cmd, optopt);
-        else
+        /* a long option (unknown, ambiguous, or given a value it does not
+           take) is named as written; an unknown short one by its letter */
+        if (optopt >= OPT_JSON && strchr(argv[optind - 1], '='))
+            fprintf(stderr, "gmss %s: option '%.*s' takes no value\n", cmd,
+                    (int)strcspn(argv[optind - 1], "="), argv[optind - 1]);
+        else if (strncmp(argv[optind - 1], "--", 2) == 0 || optopt <= 0 ||
+                 optopt > 127)
             fprintf(stderr, "gmss %s: unknown option '%s'\n", cmd,
                     argv[optind - 1]);
+        else
+            fprintf(stderr, "gmss %s: unknown option '-%c'\n", cmd, optopt);
         fprintf(stderr, "Try 'gmss %s --help'.\n", cmd);
         return EXIT_USAGE;
     }
@@ -963,10 +969,10 @@ static gmss_session *run_session(cli *c)
     gmss_session_set_log(s, cli_log, c);
     gmss_session_set_param(s, GMSS_PARAM_LOG_LEVEL, GMSS_LOG_INFO);
     /* the line is redrawn in place: only on a terminal, and not among the
-       lines of --verbose */
+       lines of --verbose (the callback is installed in any case: it is
+       also where a run can be stopped) */
     c->progress = isatty(STDERR_FILENO) && !c->verbose;
-    if (c->progress)
-        gmss_session_set_progress(s, cli_progress, c);
+    gmss_session_set_progress(s, cli_progress, c);
     return s;
 }
 
