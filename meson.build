@@ -152,7 +152,7 @@ foreach f : ['fixture_op2', 'fixture_punch', 'fixture_h5msc', 'fixture_op4']
   endif
 endforeach
 
-unit_tests = core_modules + io_modules + ['cli', 'abi_host', 'peer_data',
+unit_tests = core_modules + io_modules + ['cli', 'run', 'abi_host', 'peer_data',
   'concurrency', 'fds', 'limits']
 have_op2_test = false
 foreach t : unit_tests
@@ -161,11 +161,11 @@ foreach t : unit_tests
     exe = executable('test_' + t, [files(src)] + fixture_sources,
       include_directories : inc, dependencies : deps + [dl_dep, zlib_dep],
       link_with : gmss_internal)
-    # test_cli runs the sample through the command some 40 times: 244 s
-    # before issue 19's checks and 301 s after on the shared 2-core
-    # machine at load 12-17, so it gets twice the others' time
+    # the end-to-end command test runs the whole chain dozens of times
+    # (244 s before issue 19's checks, 301-308 s after, on the shared
+    # 2-core machine at load 12-17)
     test(t, exe, env : test_env, protocol : 'tap',
-      timeout : t == 'cli' ? 600 : 300,
+      timeout : t == 'cli' ? 900 : 300,
       workdir : meson.project_build_root())
     if t == 'op2'
       op2_test_exe = exe

@@ -1321,17 +1321,20 @@ static int cmd_demo(int argc, char **argv)
         case 'v': verbose = 1; break;
         case 'q': quiet = 1; break;
         case OPT_STRICT: strict = 1; break;
-        case OPT_VARIANT:
-            if (strcmp(optarg, "default") == 0)
-                variant = 0;
-            else if (strcmp(optarg, "heavy") == 0)
-                variant = 1;
-            else if (strcmp(optarg, "tuned") == 0)
-                variant = 2;
-            else
+        case OPT_VARIANT: {
+            static const char *const vn[] = {"default", "heavy", "tuned",
+                                             "cutoff", "offset", "inertia",
+                                             "resonant"};
+            variant = -1;
+            for (int k = 0; k < (int)(sizeof vn / sizeof vn[0]); k++)
+                if (strcmp(optarg, vn[k]) == 0)
+                    variant = k;
+            if (variant < 0)
                 return usage_error("demo", "--variant '%s': use default, "
-                                   "heavy or tuned", optarg);
+                                   "heavy, tuned, cutoff, offset, inertia "
+                                   "or resonant", optarg);
             break;
+        }
         default: {
             int rc = opt_common(opt, "demo", argv);
             if (rc >= 0)
@@ -1492,8 +1495,8 @@ static const command commands_[] = {
      "--json).  Takes the options of 'gmss run'; --strict: exit status 3\n"
      "when it succeeded with warnings.\n",
      cmd_verify},
-    {"demo", "gmss demo [DIR] [--variant default|heavy|tuned] [--json] "
-             "[--verbose] [--quiet] [--strict]",
+    {"demo", "gmss demo [DIR] [--variant default|heavy|tuned|cutoff|offset|"
+             "inertia|resonant] [--json] [--verbose] [--quiet] [--strict]",
      "Write the built-in sample problem (a launch vehicle stick model with a\n"
      "dummy and a new spacecraft, generated from physics) and its job file\n"
      "into DIR (default ./gmss-demo, created if absent), then run the job:\n"
@@ -1504,7 +1507,8 @@ static const command commands_[] = {
      "--variant heavy: the new spacecraft's mass (and stiffness) scaled to\n"
      "a mass ratio ||M_ii||/||M_RR|| of 0.1; --variant tuned: its main axial\n"
      "mode 1 % above the LV + M0 mode the thrust drives\n"
-     "(doc/conservatism.md).\n",
+     "(doc/conservatism.md); --variant cutoff: an engine cut-off event that\n"
+     "starts from the steady-thrust equilibrium, not at rest.\n",
      cmd_demo},
     {"help", "gmss help [COMMAND]", "Show the commands, or one command's help.\n",
      cmd_help},
