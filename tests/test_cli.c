@@ -3397,8 +3397,9 @@ static void cli19_runs(const char *ddir)
         int listed = count_of(out_, "\n    - ");
         CHECK(strstr(out_, wn) && listed == nw &&
                   strstr(out_, "spectrum points have fewer than 10 samples") &&
-                  !strstr(err_, "gmss: warning:"),
-              "every warning (%d) listed in the summary, not on stderr", nw);
+                  count_of(err_, "gmss: warning: ") == nw,
+              "every warning (%d) listed in the summary, and on stderr as "
+              "it came", nw);
         int nwr = 0, there = 0;
         for (const char *q = strstr(out_, "\n    /"); q;
              q = strstr(q + 1, "\n    /")) {

@@ -220,12 +220,10 @@ static void cli_log(void *user, int level, const char *msg)
     cli *c = user;
     msg = clean_msg(msg);
     if (level <= GMSS_LOG_WARNING && level > GMSS_LOG_ERROR) {
+        /* on stderr as it comes, and kept for the summary's list */
         c->nwarn++;
-        if (c->collect) {
+        if (c->collect)
             sl_add(&c->warnings, msg);
-            if (!c->verbose)
-                return;
-        }
     }
     if (level == GMSS_LOG_NOTICE) {
         if (c->quiet)
@@ -942,7 +940,10 @@ static void print_summary(const cli *c, const char *summary)
                         json_object_get(cs, "accelerations"), "items");
         }
     }
-    if (c->warnings.n) {
+    if (c->warnings.n && isatty(STDOUT_FILENO) && isatty(STDERR_FILENO))
+        /* both on the terminal: they are on the screen already */
+        printf("  warnings  %zu (above)\n", c->warnings.n);
+    else if (c->warnings.n) {
         printf("  warnings  %zu\n", c->warnings.n);
         for (size_t i = 0; i < c->warnings.n; i++)
             printf("    - %s\n", c->warnings.v[i]);
@@ -985,9 +986,6 @@ static int run_finish(cli *c, gmss_status st, const char *summary, int json,
     notices_flush(c);
     int rc = 0;
     if (st) {
-        /* the warnings that came before the error, then the error */
-        for (size_t i = 0; i < c->warnings.n; i++)
-            fprintf(stderr, "gmss: warning: %s\n", c->warnings.v[i]);
         rc = input_error(c, st);
         if (strstr(gmss_last_error(), "force = yes"))
             fprintf(stderr, "gmss %s: --force replaces existing outputs "
@@ -1053,7 +1051,7 @@ static int run_or_verify(int argc, char **argv, int verify, int stop,
     cli_init(&c, cmd);
     c.verbose = verbose;
     c.quiet = quiet;
-    c.collect = !json; /* listed in the summary; --json: on stderr */
+    c.collect = !json; /* listed in the summary too */
     gmss_session *s = run_session(&c);
     if (!s)
         return input_error(&c, GMSS_E_NOMEM);
@@ -1427,10 +1425,12 @@ static const command commands_[] = {
      "recovery, modal accelerations, bounds, and the OP2 / HDF5 result sets\n"
      "and HTML report it asks for.  On stdout a short summary: what was\n"
      "read, the recovery, per event and bound case the largest spacecraft\n"
-     "modal bound Q_s, every warning, the files written.  On a terminal a\n"
-     "progress line on stderr (not when stderr is a file or a pipe).\n"
+     "modal bound Q_s, every warning, the files written.  Warnings also go\n"
+     "to stderr as they come (the summary then says 'above' when both are\n"
+     "the terminal).  On a terminal a progress line on stderr (not when\n"
+     "stderr is a file or a pipe).\n"
      "  --json      the run summary as JSON on stdout instead (also when the\n"
-     "              run fails part way); warnings then go to stderr\n"
+     "              run fails part way)\n"
      "  --verbose   every log line (the effective job with every default\n"
      "              marked, the root table), no progress line\n"
      "  --quiet     no notices (skipped tables and element types)\n"
