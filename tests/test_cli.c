@@ -3095,11 +3095,19 @@ static void ltm_checks(void)
 
 /* Run `gmss ARGS` on a pseudo-terminal (stdout to /dev/null): everything
  * it writes to the terminal (stderr) into buf; returns the exit status. */
+static int run_pty_out(const char *args, char *buf, size_t cap, int out);
+
 static int run_pty(const char *args, char *buf, size_t cap)
 {
+    return run_pty_out(args, buf, cap, 0);
+}
+
+/* The same; out: stdout on the terminal too. */
+static int run_pty_out(const char *args, char *buf, size_t cap, int out)
+{
     char cmd[4096];
-    snprintf(cmd, sizeof cmd, "exec '%s' %s >/dev/null </dev/null", exe,
-             args);
+    snprintf(cmd, sizeof cmd, "exec '%s' %s %s </dev/null", exe, args,
+             out ? "" : ">/dev/null");
     int master = -1;
     pid_t pid = forkpty(&master, NULL, NULL, NULL);
     if (pid < 0)
@@ -3544,6 +3552,18 @@ static void cli19_runs(const char *ddir)
               "within the bounds stage its steps and the tuning of case 1 "
               "(case 2 reuses its pairs) (rc %d)",
               count_of(tty, "\r\033[Kgmss run: ["), rc);
+        /* stdout on the terminal too: the warnings, printed as they came,
+           are counted in the summary, not repeated */
+        snprintf(args, sizeof args, "bound '%s' -q", job);
+        rc = run_pty_out(args, tty, sizeof tty, 1);
+        const char *wa = strstr(tty, "  warnings  ");
+        int na = wa ? atoi(wa + 12) : -1;
+        CHECK(rc == 0 && na >= 1 && wa && strncmp(strchr(wa + 12, ' '),
+                                                  " (above)", 8) == 0 &&
+                  count_of(tty, "gmss: warning: ") == na &&
+                  !strstr(tty, "\n    - "),
+              "stdout and stderr on the terminal: the %d warnings once, the "
+              "summary says '(above)'", na);
         snprintf(args, sizeof args, "recover '%s' -q", job);
         rc = run(args);
         CHECK(rc == 0 && !strchr(err_, '\r') && !strstr(err_, " %"),
