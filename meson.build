@@ -123,9 +123,15 @@ libgmss = shared_library('gmss', plugin_sources + [sample_ini_h],
   install : true)
 install_headers('plugin/include/gmss.h')
 
+# The command reads the run summary the library returns as JSON with
+# libjansson (issue 19: the summary it prints for people), never by hand.
+jansson_dep = dependency('jansson', required : false)
+if not jansson_dep.found()
+  error('libjansson not found: apt-get install libjansson-dev')
+endif
 gmss_exe = executable('gmss', files('plugin/cli/gmss_cli.c'),
   include_directories : include_directories('plugin/include'),
-  link_with : libgmss, dependencies : [m_dep, thread_dep],
+  link_with : libgmss, dependencies : [m_dep, thread_dep, jansson_dep],
   install : true)
 
 # ---- tests -----------------------------------------------------------------
@@ -156,6 +162,8 @@ foreach t : unit_tests
       include_directories : inc, dependencies : deps + [dl_dep, zlib_dep],
       link_with : gmss_internal)
     # the end-to-end command test runs the whole chain dozens of times
+    # (244 s before issue 19's checks, 301-308 s after, on the shared
+    # 2-core machine at load 12-17)
     test(t, exe, env : test_env, protocol : 'tap',
       timeout : t == 'cli' ? 900 : 300,
       workdir : meson.project_build_root())

@@ -312,6 +312,13 @@ typedef struct gm_bound_opts {
     double degen_rel;         /* GM_BOUND_DEGEN_REL; 0: no degenerate
                                  clusters (every elastic mode its own
                                  term) */
+    /* Progress of bound_run (NULL: none, the default): `what` names the
+       step ("spectra", "pairs", "tuning, case K of N", "responses"), `fraction` in
+       [0, 1] is of the whole call, reported between steps and after each
+       alpha of a global tuning; nonzero return cancels (GMSS_E_CANCELLED).
+       Called on the calling thread, outside parallel regions. */
+    int (*progress)(void *user, const char *what, double fraction);
+    void *progress_user;
 } gm_bound_opts;
 
 /* Per-case diagnostics. */
