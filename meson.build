@@ -48,6 +48,12 @@ inih_dep = dependency('inih', required : false)
 if not inih_dep.found()
   error('libinih not found: apt-get install libinih-dev')
 endif
+# SHA-256 of every input in the report's provenance (io/report.c): GnuTLS's
+# nettle, a small Debian library (libnettle8 is on every system with GnuTLS)
+nettle_dep = dependency('nettle', required : false)
+if not nettle_dep.found()
+  error('nettle not found: apt-get install nettle-dev')
+endif
 # SuiteSparse 5.12 on Debian 12 ships no pkg-config file.
 cholmod_lib = cc.find_library('cholmod', required : false)
 if not cholmod_lib.found() or not cc.has_header('suitesparse/cholmod.h')
@@ -57,7 +63,7 @@ cholmod_dep = declare_dependency(dependencies : cholmod_lib,
   compile_args : ['-I/usr/include/suitesparse'])
 openmp_dep = dependency('openmp', required : false)
 
-deps = [m_dep, thread_dep, dl_dep, hdf5_dep, inih_dep, cholmod_dep, openmp_dep] + lapack_deps
+deps = [m_dep, thread_dep, dl_dep, hdf5_dep, inih_dep, nettle_dep, cholmod_dep, openmp_dep] + lapack_deps
 # zlib (brought by HDF5): test_isolate provokes a crash inside it
 zlib_dep = dependency('zlib', required : false)
 

@@ -95,10 +95,13 @@ static const char *const names_clv[] = {"abs", "rss", "weighted", "qs+rss",
 static const char *const names_csc[] = {"abs", "rss", "weighted", NULL};
 static const char *const names_sc[] = {"spacecraft", NULL};
 static const char *const names_m0[] = {"zero", "dummy", NULL};
+static const char *const names_units[] = {"SI", "kg-mm-s", "lbf-in-s",
+                                          NULL};
 
 /* The order here is the order of job_print_effective. */
 static const keydef keys[] = {
     {JOB_K_TITLE, SEC_JOB, "title", T_TEXT, 0, 0, 0, NULL},
+    {JOB_K_UNITS, SEC_JOB, "units", T_ENUM, 0, 0, 0, names_units},
 
     {JOB_K_COMPOSITE_MODES, SEC_INPUTS, "composite_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_COMPOSITE_SUBCASE, SEC_INPUTS, "composite_subcase", T_INT, 0, 99999999, 0, NULL},
@@ -555,6 +558,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
 
     switch (k->id) {
     case JOB_K_TITLE: return set_str(c, &j->title, dup_str(v));
+    case JOB_K_UNITS: j->units = (job_units)ev; break;
     case JOB_K_COMPOSITE_MODES: return set_path(c, k->name, &j->composite_modes, v, 1);
     case JOB_K_COMPOSITE_SUBCASE: j->composite_subcase = (int)iv; break;
     case JOB_K_COMPOSITE_TABLE: return set_path(c, k->name, &j->composite_table, v, 1);
@@ -897,6 +901,7 @@ static void job_defaults(gm_job *j)
     j->interface_acc = JOB_IFACE_ACC_MAX;
     j->ltm_accel = 1;
     j->gpwg_check = JOB_GPWG_WARN;
+    j->units = JOB_UNITS_UNSTATED;
     j->threads = 0;
     j->op2 = 1;
     j->punch = 0;
@@ -1416,6 +1421,8 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
 {
     switch (k) {
     case JOB_K_TITLE: return j->title;
+    case JOB_K_UNITS:
+        return j->units == JOB_UNITS_UNSTATED ? NULL : names_units[j->units];
     case JOB_K_COMPOSITE_MODES: return j->composite_modes;
     case JOB_K_COMPOSITE_SUBCASE: snprintf(b, cap, "%d", j->composite_subcase); return b;
     case JOB_K_COMPOSITE_TABLE: return j->composite_table;
@@ -1612,6 +1619,29 @@ size_t job_print_effective(const gm_job *job, char *buf, size_t cap)
     if (have_loc)
         gm_numloc_end(&nl);
     return o.len;
+}
+
+const char *job_units_name(job_units u)
+{
+    if (u < JOB_UNITS_SI || u > JOB_UNITS_LBF_IN_S)
+        return "model units, not stated";
+    return names_units[u];
+}
+
+const char *job_unit(job_units u, job_dim d)
+{
+    /* rows: SI, kg-mm-s, lbf-in-s; columns: job_dim.  kg-mm-s: the force
+     * unit is kg mm / s^2 = 1e-3 N, the stress unit mN / mm^2 = kPa;
+     * lbf-in-s: the mass unit is lbf s^2 / in */
+    static const char *const tab[3][8] = {
+        {"m", "m/s", "m/s^2", "N", "N m", "Pa", "kg", "kg m^2"},
+        {"mm", "mm/s", "mm/s^2", "mN", "mN mm", "kPa", "kg", "kg mm^2"},
+        {"in", "in/s", "in/s^2", "lbf", "lbf in", "psi", "lbf s^2/in",
+         "lbf s^2 in"}};
+    if (u < JOB_UNITS_SI || u > JOB_UNITS_LBF_IN_S || (int)d < 0 ||
+        (int)d >= 8)
+        return NULL;
+    return tab[u][d];
 }
 
 const char *job_initial_state_name(job_initial_state v)

@@ -4,7 +4,7 @@
  * The format, every key with its type, default and meaning, is
  * doc/job-file.md; samples/sample.ini is a complete example.  In short:
  *
- *   [job]       title
+ *   [job]       title, units
  *   [inputs]    composite_modes, composite_subcase, composite_table,
  *               composite_damping, interface_grid, interface_components,
  *               dummy_modes, dummy_rigid_mass, spacecraft_modes,
@@ -76,6 +76,23 @@ typedef enum job_v0 {
     JOB_V0_INTERFACE       /* from physical interface histories */
 } job_v0;
 
+/* [job] units: a label of the model's unit system, carried into the
+ * report's axes and columns and the HDF5 /GMSS unit attributes, never a
+ * conversion (method.md section 0: units are the model's own). */
+typedef enum job_units {
+    JOB_UNITS_UNSTATED = -1, /* default: "model units, not stated" */
+    JOB_UNITS_SI = 0,        /* kg, m, s: N, Pa */
+    JOB_UNITS_KG_MM_S,       /* kg, mm, s: force kg mm/s^2 = mN, kPa */
+    JOB_UNITS_LBF_IN_S       /* lbf s^2/in, in, s: lbf, psi */
+} job_units;
+
+/* Physical dimensions a unit label is asked for (job_unit). */
+typedef enum job_dim {
+    JOB_DIM_LENGTH = 0, JOB_DIM_VELOCITY, JOB_DIM_ACCELERATION,
+    JOB_DIM_FORCE, JOB_DIM_MOMENT, JOB_DIM_STRESS, JOB_DIM_MASS,
+    JOB_DIM_INERTIA
+} job_dim;
+
 typedef enum job_gpwg_check {
     JOB_GPWG_WARN = 0,     /* compare M_ii with the file's OGPWG, warn */
     JOB_GPWG_ERROR,        /* the same, an error above the tolerance */
@@ -136,7 +153,7 @@ typedef struct gm_job_event {
 
 /* Identifiers of every key, for gm_job.line[] (where it was set). */
 typedef enum job_key {
-    JOB_K_TITLE = 0,
+    JOB_K_TITLE = 0, JOB_K_UNITS,
     JOB_K_COMPOSITE_MODES, JOB_K_COMPOSITE_SUBCASE, JOB_K_COMPOSITE_TABLE,
     JOB_K_COMPOSITE_DAMPING, JOB_K_INTERFACE_GRID, JOB_K_INTERFACE_COMPONENTS,
     JOB_K_DUMMY_MODES, JOB_K_DUMMY_RIGID_MASS, JOB_K_SPACECRAFT_MODES,
@@ -167,6 +184,7 @@ typedef struct gm_job {
 
     /* [job] */
     char *title;               /* default: the job file's base name */
+    job_units units;           /* default JOB_UNITS_UNSTATED */
 
     /* [inputs] */
     char *composite_modes;     /* OP2 / HDF5 / punch: required */
@@ -282,6 +300,12 @@ int job_output_path(const gm_job *job, const char *ext, char *buf, size_t cap,
 
 /* Names of the enum values as written in the job file (static strings). */
 const char *job_m0_name(job_m0 v);
+/* The job file's name of a unit system ("SI", "kg-mm-s", "lbf-in-s"), or
+ * "model units, not stated" for JOB_UNITS_UNSTATED. */
+const char *job_units_name(job_units u);
+/* The unit of dimension d in system u ("m/s^2", "N", "psi", ...), or
+ * NULL when u is JOB_UNITS_UNSTATED (callers then say "model units"). */
+const char *job_unit(job_units u, job_dim d);
 const char *job_route_name(job_route v);
 const char *job_v0_name(job_v0 v);
 const char *job_tuning_name(job_tuning v);

@@ -64,15 +64,94 @@ static void pch_values(const pch *p, char *buf, size_t len, const double *v,
     }
 }
 
+/* Columns the text of a $TITLE / $SUBTITLE / $LABEL line holds after its
+ * 11-column key ("$SUBTITLE= "). */
+#define PCH_HEAD_TEXT (PCH_TEXT_COLS - 11)
+
+/* A header text longer than its line holds: the whole of it on comment
+ * lines ("$ LABEL in full: ...", then "$   ..."), written before $TITLE
+ * because io/punch.c (and NASTRAN's readers) take the block kind from the
+ * line right after $LABEL.  The $ line itself keeps the first
+ * PCH_HEAD_TEXT characters. */
+static void pch_full_text(pch *p, const char *key, const char *text)
+{
+    size_t n = text ? strlen(text) : 0;
+    if (n <= PCH_HEAD_TEXT)
+        return;
+    char lead[32];
+    int k = snprintf(lead, sizeof lead, "$ %s in full: ", key);
+    size_t off = 0;
+    for (int first = 1; off < n; first = 0) {
+        /* words kept whole (a reader trims the lines: a line ends at a
+           space, the next one starts after it) */
+        size_t room = first ? (size_t)(PCH_TEXT_COLS - k)
+                            : (size_t)(PCH_TEXT_COLS - 4);
+        size_t len = n - off <= room ? n - off : room;
+        if (off + len < n && text[off + len] != ' ') {
+            size_t b = len;
+            while (b > 0 && text[off + b - 1] != ' ')
+                b--;
+            if (b > 0)
+                len = b;
+        }
+        size_t show = len;
+        while (show > 0 && text[off + show - 1] == ' ')
+            show--;
+        pch_line(p, "%s%.*s", first ? lead : "$   ", (int)show, text + off);
+        off += len;
+        while (off < n && text[off] == ' ')
+            off++;
+    }
+}
+
 static void pch_head(pch *p, const gm_punch_write_opts *o, const char *title,
                      const char *what, int subcase)
 {
+    pch_full_text(p, "TITLE", title);
+    pch_full_text(p, "SUBTITLE", o->subtitle);
+    pch_full_text(p, "LABEL", o->label);
     pch_line(p, "$TITLE   = %s", title);
     pch_line(p, "$SUBTITLE= %s", o->subtitle ? o->subtitle : "");
     pch_line(p, "$LABEL   = %s", o->label ? o->label : "");
     pch_line(p, "%s", what);
     pch_line(p, "$REAL OUTPUT");
     pch_line(p, "$SUBCASE ID =%12d", subcase);
+}
+
+/* Sub-locations (CBEAM stations, CQUAD4 corners, ...): one record per
+ * item, the element id repeated on every sub-location's record (NASTRAN's
+ * punch does the same; io/punch.c counts the repeats back into sub).  That
+ * holds the items only when each element's sub-locations are consecutive
+ * and numbered 0, 1, 2, ... in order; the index of the first item that
+ * breaks it, or -1 when the block can be written. */
+static int64_t sub_break(const gm_elemres *er)
+{
+    for (int64_t i = 0; er->sub && i < er->nitem; i++) {
+        int32_t want = i > 0 && er->eid[i] == er->eid[i - 1]
+                           ? er->sub[i - 1] + 1 : 0;
+        if (er->sub[i] != want)
+            return i;
+    }
+    return -1;
+}
+
+/* Whether block er is written; a block whose sub-locations the layout
+ * cannot hold is left out with a notice naming it (the rest of the file
+ * is written, as the OP2 writer does with what it cannot hold). */
+static int block_writable(const gm_elemres *er, const gm_log *log,
+                          const char *path, int32_t subcase)
+{
+    int64_t i = sub_break(er);
+    if (i < 0)
+        return 1;
+    gm_logf(log, GMSS_LOG_WARNING, "punch write %s: subcase %d: %s %s left out: "
+            "element %d sub-location %d is not the next of its element "
+            "(item %lld; the punch layout holds consecutive sub-locations "
+            "0, 1, 2, ... only)", path, (int)subcase, er->etype,
+            er->kind == GM_RES_FORCE ? "forces" : er->kind == GM_RES_STRESS
+                                                      ? "stresses" : "strains",
+            (int)er->eid[i], (int)er->sub[i], (long long)i);
+    return 0;
 }
 
 static int has_newline(const char *s) { return s && strpbrk(s, "\n\r"); }
@@ -120,12 +199,6 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
                               "%s has %d modes / %d components (modeset %d "
                               "modes)", path, er->etype, (int)er->nmode,
                               (int)er->ncomp, (int)m->nmode);
-        for (int64_t i = 0; er->sub && i < er->nitem; i++)
-            if (er->sub[i] != 0)
-                return gm_err_set(e, GMSS_E_ARG, "punch write %s: %s element "
-                                  "%d has sub-location %d (one row per "
-                                  "element only)", path, er->etype,
-                                  (int)er->eid[i], (int)er->sub[i]);
         size_t nv = (size_t)er->nmode * (size_t)er->nitem * er->ncomp;
         for (size_t k = 0; k < nv; k++)
             if (!isfinite(er->value[k]))
@@ -165,6 +238,8 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
     }
     for (int32_t r = 0; o->elements && r < m->nelemres; r++) {
         const gm_elemres *er = &m->elemres[r];
+        if (!block_writable(er, &o->log, path, m->subcase))
+            continue;
         const char *name = er->etype;
         if (name[0] == 'C' && name[1])
             name++;
@@ -251,13 +326,6 @@ int punch_write_results(const gm_results *r, const char *path,
                                   "holds one value per item)", path,
                                   (int)rs->subcase, er->etype,
                                   (int)er->nmode);
-            for (int64_t i = 0; er->sub && i < er->nitem; i++)
-                if (er->sub[i] != 0)
-                    return gm_err_set(e, GMSS_E_UNSUPPORTED, "punch write %s: "
-                                      "%s element %d has sub-location %d "
-                                      "(one row per element only)", path,
-                                      er->etype, (int)er->eid[i],
-                                      (int)er->sub[i]);
             for (size_t k = 0; k < (size_t)er->nitem * er->ncomp; k++)
                 if (!isfinite(er->value[k])
                     && !(isnan(er->value[k])
@@ -307,6 +375,8 @@ int punch_write_results(const gm_results *r, const char *path,
         }
         for (int32_t b = 0; b < rs->nelemres; b++) {
             const gm_elemres *er = &rs->elemres[b];
+            if (!block_writable(er, &o->log, path, rs->subcase))
+                continue;
             const char *name = er->etype;
             if (name[0] == 'C' && name[1])
                 name++;

@@ -19,6 +19,14 @@
  *     $EIGENVALUE = ... MODE = ..., and per item:
  *                  <eid I10>        <v1><v2><v3>     (18 wide)
  *                  -CONT-            <v4><v5><v6>     ... 3 values a line
+ *     an element with sub-locations (CBEAM stations, CQUAD4 corners: sub
+ *     0, 1, 2, ... consecutive) has one such record per sub-location, its
+ *     id repeated (io/punch.c counts the repeats back into sub); a block
+ *     whose sub-locations are not in that order is left out with a
+ *     GMSS_LOG_WARNING through o->log naming it, the rest is written.
+ *   Title, subtitle and label keep their first 61 characters on their
+ *   $ line; a longer text is also written whole on comment lines
+ *   "$ LABEL in full: ..." / "$   ..." just before that block's $TITLE.
  *
  * Values are written %18.<digits>E in the C numeric locale; NASTRAN's own
  * punch has digits = 6, more keeps more of a double (up to 10 still fits
@@ -36,6 +44,7 @@ typedef struct gm_punch_write_opts {
     int digits;             /* digits after the point, 1..10; 0 = 6 */
     int shapes;             /* nonzero: write $EIGENVECTOR blocks */
     int elements;           /* nonzero: write element result blocks */
+    gm_log log;             /* warnings: element blocks left out */
 } gm_punch_write_opts;
 
 /* Defaults: modeset title, 6 digits, shapes and elements. */
@@ -45,8 +54,7 @@ void punch_write_opts_default(gm_punch_write_opts *o);
  * the 72 columns; a title containing a newline is an error.
  * Errors: GMSS_E_ARG (NULL modeset, shapes requested but m->shape NULL,
  * digits out of range, non-finite value naming mode and point or element,
- * an element result whose nmode differs from m->nmode or with items of
- * sub != 0 — one line group per element is all this layout holds),
+ * an element result whose nmode differs from m->nmode),
  * GMSS_E_UNSUPPORTED (an element result of kind other than FORCE, STRESS,
  * STRAIN), GMSS_E_IO, GMSS_E_NOMEM. */
 int punch_write_modeset(const gm_modeset *m, const char *path,
@@ -63,8 +71,7 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
  * (NULL, a newline in a title, unknown quantity, a non-finite value other
  * than NaN in an element component without a bound (gm_elem_comp_no_bound,
  * written as the field "NaN", which io/punch.c reads back), an
- * element result with nmode != 1), GMSS_E_UNSUPPORTED (sub-locations),
- * GMSS_E_IO. */
+ * element result with nmode != 1), GMSS_E_IO. */
 int punch_write_results(const gm_results *r, const char *path,
                         const gm_punch_write_opts *o, gm_err *e);
 

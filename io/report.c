@@ -19,6 +19,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <nettle/sha2.h> /* sha256 for the provenance (libnettle) */
+
 #include "csv.h" /* gm_numloc, gm_text_number */
 
 /* ---- growable buffer -------------------------------------------------------- */
@@ -181,6 +183,7 @@ struct gm_report {
     rbuf toc;         /* <li> entries of the contents */
     rbuf warns;       /* <li> entries of the warnings list */
     size_t nsections, nwarnings, nplots;
+    size_t nbad;      /* table cells flagged REPORT_CELL_BAD */
     int in_section;
     int broken;       /* an allocation failed: nothing more is accepted */
 };
@@ -325,6 +328,35 @@ int report_paragraph(gm_report *r, const char *text, gm_err *e)
     return finish_element(r, "report_paragraph", e);
 }
 
+int report_links(gm_report *r, const char *lead, size_t n,
+                 const char *const text[], const char *const href[],
+                 gm_err *e)
+{
+    int rc = check_handle(r, "report_links", e);
+    if (rc)
+        return rc;
+    if (n > 0 && (!text || !href))
+        return gm_err_set(e, GMSS_E_ARG, "report_links: NULL text or href");
+    for (size_t k = 0; k < n; k++)
+        if (!text[k] || !href[k])
+            return gm_err_set(e, GMSS_E_ARG, "report_links: NULL link %zu",
+                              k);
+    rb_puts(&r->body, "<p class=\"links\">");
+    if (lead) {
+        escape_into(&r->body, lead);
+        rb_puts(&r->body, " ");
+    }
+    for (size_t k = 0; k < n; k++) {
+        rb_puts(&r->body, "<a href=\"");
+        escape_into(&r->body, href[k]);
+        rb_puts(&r->body, "\">");
+        escape_into(&r->body, text[k]);
+        rb_puts(&r->body, "</a>");
+    }
+    rb_puts(&r->body, "</p>\n");
+    return finish_element(r, "report_links", e);
+}
+
 int report_warning(gm_report *r, const char *text, gm_err *e)
 {
     int rc = check_handle(r, "report_warning", e);
@@ -396,11 +428,14 @@ static int table_common(gm_report *r, const char *fn, const char *caption,
         rb_puts(&r->body, "<tr>");
         for (size_t j = 0; j < ncol; j++) {
             const char *s;
+            int bad = 0;
             if (direct) {
                 s = direct[i * ncol + j] ? direct[i * ncol + j] : "";
             } else {
                 buf[0] = '\0';
-                if (cell(user, i, j, buf, sizeof buf) != 0) {
+                int cr = cell(user, i, j, buf, sizeof buf);
+                bad = cr == REPORT_CELL_BAD;
+                if (cr != 0 && !bad) {
                     failed = 1;
                     gm_err_set(e, GMSS_E_ARG, "%s: the cell formatter "
                                "failed at row %zu, column %zu", fn, i, j);
@@ -409,8 +444,13 @@ static int table_common(gm_report *r, const char *fn, const char *caption,
                 buf[sizeof buf - 1] = '\0';
                 s = buf;
             }
-            rb_puts(&r->body, looks_numeric(s) ? "<td class=\"num\">"
-                                               : "<td>");
+            if (bad)
+                r->nbad++;
+            rb_puts(&r->body, bad ? (looks_numeric(s)
+                                         ? "<td class=\"num bad\">"
+                                         : "<td class=\"bad\">")
+                    : looks_numeric(s) ? "<td class=\"num\">"
+                                       : "<td>");
             escape_into(&r->body, s);
             rb_puts(&r->body, "</td>");
         }
@@ -848,6 +888,20 @@ int report_heatmap(gm_report *r, const char *title, size_t nrow, size_t ncol,
                    int log_scale, const char *row_title,
                    const char *col_title, gm_err *e)
 {
+    return report_heatmap_clip(r, title, nrow, ncol, row_labels, col_labels,
+                               values, log_scale, 0, row_title, col_title,
+                               e);
+}
+
+size_t report_nbad(const gm_report *r) { return r ? r->nbad : 0; }
+
+int report_heatmap_clip(gm_report *r, const char *title, size_t nrow,
+                        size_t ncol, const char *const row_labels[],
+                        const char *const col_labels[], const double *values,
+                        int log_scale, double clip_decades,
+                        const char *row_title, const char *col_title,
+                        gm_err *e)
+{
     int rc = check_handle(r, "report_heatmap", e);
     if (rc)
         return rc;
@@ -894,6 +948,16 @@ int report_heatmap(gm_report *r, const char *title, size_t nrow, size_t ncol,
         free(cell);
         return e->status;
     }
+    /* the colour range: at most clip_decades below the largest value; the
+       cells below it take the lowest colour (the caption counts them) */
+    size_t nclip = 0;
+    double vmin_all = vlo;
+    if (log_scale && clip_decades > 0 && isfinite(vhi) &&
+        vlo < vhi * pow(10, -clip_decades)) {
+        vlo = vhi * pow(10, -clip_decades);
+        for (size_t k = 0; k < nr * nc; k++)
+            nclip += isfinite(cell[k]) && cell[k] < vlo;
+    }
     axis cb = {0};
     int any = isfinite(vlo);
     if (any) {
@@ -913,7 +977,9 @@ int report_heatmap(gm_report *r, const char *title, size_t nrow, size_t ncol,
     rb_printf(b, "<figure class=\"plot\">\n<svg viewBox=\"0 0 %.0f %.0f\" "
               "width=\"%.0f\" height=\"%.0f\" role=\"img\">\n", W, H, W, H);
     plot_title(b, 0.5 * (x0 + x1), title);
-    int tips = nr * nc <= 5000; /* tooltips add ~50 bytes a cell */
+    /* every cell has its value on hover (<title>, ~60 bytes a cell: at
+       most REPORT_HEATMAP_MAX_ROWS x _COLS cells, about 1 MB) */
+    const int tips = 1;
     char col[16], lab[96];
     rb_puts(b, "<g shape-rendering=\"crispEdges\">\n"); /* no seams */
     for (size_t i = 0; i < nr; i++)
@@ -921,7 +987,7 @@ int report_heatmap(gm_report *r, const char *title, size_t nrow, size_t ncol,
             double v = cell[i * nc + j];
             double t = 0;
             if (isfinite(v)) {
-                double tv = log_scale ? log10(v) : v;
+                double tv = log_scale ? log10(fmax(v, vlo)) : v;
                 t = (tv - cb.tlo) / (cb.thi - cb.tlo);
                 colour_at(t, col, sizeof col);
             } else
@@ -1018,6 +1084,12 @@ int report_heatmap(gm_report *r, const char *title, size_t nrow, size_t ncol,
     if (br > 1 || bc > 1)
         rb_printf(b, "; each cell is the maximum over a block of %zu &#215; "
                   "%zu values", br, bc);
+    if (nclip)
+        rb_printf(b, "; colours span %.3g decades below the largest value "
+                  "%.4g: %zu cell%s below %.4g (smallest %.4g) %s drawn in "
+                  "the lowest colour", clip_decades, vhi, nclip,
+                  nclip == 1 ? "" : "s", vlo, vmin_all,
+                  nclip == 1 ? "is" : "are");
     if (bad)
         rb_printf(b, "; %zu value%s not finite%s left out (a cell with no "
                   "value left is grey)", bad, bad == 1 ? "" : "s",
@@ -1026,6 +1098,53 @@ int report_heatmap(gm_report *r, const char *title, size_t nrow, size_t ncol,
     gm_numloc_end(&nl);
     free(cell);
     return finish_element(r, "report_heatmap", e);
+}
+
+/* ---- provenance ------------------------------------------------------------ */
+
+int report_sha256_file(const char *path, char hex[65], long long *size,
+                       gm_err *e)
+{
+    if (!path || !hex || !size)
+        return gm_err_set(e, GMSS_E_ARG, "report_sha256_file: NULL argument");
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return gm_err_set(e, GMSS_E_IO, "%s: cannot open for its SHA-256: %s",
+                          path, strerror(errno));
+    struct sha256_ctx ctx;
+    sha256_init(&ctx);
+    enum { CHUNK = 65536 };
+    uint8_t *buf = malloc(CHUNK);
+    if (!buf) {
+        close(fd);
+        return gm_err_set(e, GMSS_E_NOMEM, "report_sha256_file: out of "
+                          "memory");
+    }
+    long long n = 0;
+    for (;;) {
+        ssize_t k = read(fd, buf, CHUNK);
+        if (k < 0 && errno == EINTR)
+            continue;
+        if (k < 0) {
+            int err = errno;
+            free(buf);
+            close(fd);
+            return gm_err_set(e, GMSS_E_IO, "%s: read failed at byte %lld: "
+                              "%s", path, n, strerror(err));
+        }
+        if (k == 0)
+            break;
+        sha256_update(&ctx, (size_t)k, buf);
+        n += k;
+    }
+    free(buf);
+    close(fd);
+    uint8_t d[SHA256_DIGEST_SIZE];
+    sha256_digest(&ctx, sizeof d, d);
+    for (int i = 0; i < SHA256_DIGEST_SIZE; i++)
+        snprintf(hex + 2 * i, 3, "%02x", d[i]);
+    *size = n;
+    return GMSS_OK;
 }
 
 /* ---- writing ----------------------------------------------------------------- */
@@ -1048,6 +1167,8 @@ static const char css[] =
     "th{background:#eef2f6;text-align:left}\n"
     "td.num{text-align:right;font-variant-numeric:tabular-nums;"
     "white-space:nowrap}\n"
+    "td.bad{color:#b00020;background:#fde7ea;font-weight:600}\n"
+    "p.links a{margin-right:1.2em}\n"
     "tbody tr:nth-child(even){background:#fafbfc}\n"
     "figure.plot{margin:1.2em 0}\n"
     "figure.plot svg{max-width:100%;height:auto;font-size:12px;"

@@ -14,8 +14,9 @@
  * warnings with links to them, then the elements in the order added.  All
  * text given is HTML-escaped (& < > " ') and invalid UTF-8 bytes become
  * U+FFFD, so any string is safe to pass.  Numbers in plots are written in
- * the C locale whatever the process locale is.  The output is deterministic
- * (no dates or host names in it).
+ * the C locale whatever the process locale is.  This module adds no date
+ * or host name of its own (the same calls give the same page); a caller's
+ * provenance text (plugin/run.c: run date, host) is its own.
  *
  * Errors: every function returns GMSS_OK or a negative status and fills e.
  * A call that fails on its arguments (GMSS_E_ARG) adds nothing and leaves
@@ -74,8 +75,11 @@ int report_table(gm_report *r, const char *caption, size_t ncol,
 
 /* Cell formatter for report_table_fn: write the text of (row, col) into
  * buf (cap bytes, NUL-terminated; truncated text is shown truncated);
- * return 0, or nonzero to abort the table (report_table_fn then fails with
- * GMSS_E_ARG and adds nothing). */
+ * return 0, REPORT_CELL_BAD to show the cell flagged (red: e.g. a bound /
+ * exact ratio below 1, a value that is not a bound), or any other nonzero
+ * to abort the table (report_table_fn then fails with GMSS_E_ARG and adds
+ * nothing). */
+#define REPORT_CELL_BAD 2
 typedef int (*report_cell_fn)(void *user, size_t row, size_t col, char *buf,
                               size_t cap);
 
@@ -133,6 +137,35 @@ int report_heatmap(gm_report *r, const char *title, size_t nrow, size_t ncol,
                    const char *const col_labels[], const double *values,
                    int log_scale, const char *row_title,
                    const char *col_title, gm_err *e);
+
+/* The same as report_heatmap, with the colour range of a log scale
+ * clipped to clip_decades below the largest value (0 = not clipped): the
+ * cells below take the lowest colour and the caption counts them and
+ * gives the smallest value.  Every cell (up to REPORT_HEATMAP_MAX_ROWS x
+ * _COLS drawn) has its labels and value as a hover tooltip. */
+int report_heatmap_clip(gm_report *r, const char *title, size_t nrow,
+                        size_t ncol, const char *const row_labels[],
+                        const char *const col_labels[], const double *values,
+                        int log_scale, double clip_decades,
+                        const char *row_title, const char *col_title,
+                        gm_err *e);
+
+/* A paragraph "lead link1 link2 ...": n links, text[k] shown, href[k] the
+ * target (relative paths for files beside the report), both escaped.
+ * Errors: GMSS_E_ARG (NULL arrays with n > 0, a NULL entry). */
+int report_links(gm_report *r, const char *lead, size_t n,
+                 const char *const text[], const char *const href[],
+                 gm_err *e);
+
+/* Table cells flagged REPORT_CELL_BAD so far (0 for NULL). */
+size_t report_nbad(const gm_report *r);
+
+/* SHA-256 of the file at path as 64 lower-case hex digits into hex[65],
+ * and its size in bytes (GnuTLS nettle's sha256, streamed in 64 KiB
+ * reads).  Errors: GMSS_E_ARG (NULL), GMSS_E_IO (open / read failed:
+ * the message names the path and strerror). */
+int report_sha256_file(const char *path, char hex[65], long long *size,
+                       gm_err *e);
 
 /* Finish: close the last section, write the page into the temporary file,
  * then rename it onto the path (force) or link it there (no force: fails

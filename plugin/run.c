@@ -13,6 +13,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <hdf5.h>
@@ -3711,6 +3712,225 @@ static int stage_verify(run_state *st, gm_err *e)
 
 /* ---- outputs ------------------------------------------------------------------ */
 
+/* Report plots (issue 19): the SRS curves leave out what lies more than
+ * REPORT_SRS_DECADES below their largest value (the old plot spanned 14
+ * decades, all but 2 of them noise); the Q_sl heat maps' colours span
+ * REPORT_QSL_DECADES below each case's largest pair bound; the interface
+ * SRS stops at REPORT_SRS_MIN_SPC samples per cycle (the run warns about
+ * sampling below 10). */
+#define REPORT_SRS_DECADES 4
+#define REPORT_SRS_FLOOR 1e-4
+#define REPORT_QSL_DECADES 3.0
+#define REPORT_SRS_MIN_SPC 10.0
+
+/* ---- report (issue 19): units, result titles, CSV tables, provenance ---- */
+
+/* The unit label of dimension d from [job] units, or "model units" when
+ * the job does not state them (a label only: never a conversion). */
+static const char *ulab(const run_state *st, job_dim d)
+{
+    const char *u = job_unit(st->c->units, d);
+    return u ? u : "model units";
+}
+
+/* Modal coordinates of unit-generalised-mass modes: q in mass^(1/2)
+ * length, so Qdd in mass^(1/2) length / s^2 (method section 0). */
+static void modal_unit(const run_state *st, job_dim d, char *buf, size_t cap)
+{
+    const char *m = job_unit(st->c->units, JOB_DIM_MASS);
+    if (!m)
+        snprintf(buf, cap, "model units");
+    else
+        snprintf(buf, cap, "(%s)^(1/2) %s", m, job_unit(st->c->units, d));
+}
+
+/* "text (unit)" */
+static void with_unit(char *buf, size_t cap, const char *text,
+                      const char *unit)
+{
+    snprintf(buf, cap, "%s (%s)", text, unit);
+}
+
+/* TITLE of every result set: the job's title (core/bound.c writes "GMSS
+ * BOUND <event>"); that event name moves to the front of the SUBTITLE,
+ * e.g. "BOUND LIFTOFF: PAPER / LV RSS / SC RSS / TUNING GLOBAL 0.9000".
+ * The LABEL stays whole (the punch writer keeps what its 61 columns hold
+ * and writes the rest on comment lines). */
+static void result_titles(run_state *st)
+{
+    for (int k = 0; k < st->res.nset; k++) {
+        gm_resultset *rs = &st->res.set[k];
+        char ev[sizeof rs->title], sub[sizeof rs->subtitle];
+        const char *t = rs->title;
+        if (strncmp(t, "GMSS ", 5) == 0)
+            t += 5;
+        snprintf(ev, sizeof ev, "%s", t);
+        snprintf(sub, sizeof sub, "%s", rs->subtitle);
+        snprintf(rs->subtitle, sizeof rs->subtitle, "%s: %s", ev, sub);
+        snprintf(rs->title, sizeof rs->title, "%s", st->c->title);
+    }
+}
+
+/* One report table also as CSV beside the report, "<basename>_<tag>.csv"
+ * (RFC 4180 quoting), reserved and committed with the run's outputs;
+ * *rel gets its file name for the report's link. */
+static int table_csv(run_state *st, const char *tag, size_t ncol,
+                     const char *const head[], size_t nrow,
+                     report_cell_fn fn, void *user, char *rel, size_t relcap,
+                     gm_err *e)
+{
+    char suffix[96], final[2 * GM_ERR_MSG_MAX], tmp[2 * GM_ERR_MSG_MAX];
+    snprintf(suffix, sizeof suffix, "_%s.csv", tag);
+    int s = out_path(st, suffix, final, sizeof final, e);
+    if (!s)
+        s = out_reserve(st, final, tmp, sizeof tmp, e);
+    if (s)
+        return s;
+    const char *b = strrchr(final, '/');
+    snprintf(rel, relcap, "%s", b ? b + 1 : final);
+    gm_textout w;
+    s = gm_textout_open(&w, tmp, e);
+    if (s)
+        return s;
+    char buf[256];
+    for (size_t i = 0; i <= nrow; i++)
+        for (size_t j = 0; j < ncol; j++) {
+            const char *v = buf;
+            if (i == 0)
+                v = head[j];
+            else {
+                buf[0] = '\0';
+                int rc = fn(user, i - 1, j, buf, sizeof buf);
+                if (rc != 0 && rc != REPORT_CELL_BAD) {
+                    gm_textout_abort(&w);
+                    return gm_err_set(e, GMSS_E_ARG, "%s: cell %zu, %zu",
+                                      final, i - 1, j);
+                }
+            }
+            fputc('"', w.fp);
+            for (const char *p = v; *p; p++) {
+                if (*p == '"')
+                    fputc('"', w.fp);
+                fputc(*p, w.fp);
+            }
+            fputs(j + 1 < ncol ? "\"," : "\"\n", w.fp);
+        }
+    return gm_textout_commit(&w, e);
+}
+
+/* A report table and its CSV, linked under it. */
+static int table_and_csv(gm_report *r, run_state *st, const char *tag,
+                         const char *caption, size_t ncol,
+                         const char *const head[], size_t nrow,
+                         report_cell_fn fn, void *user, gm_err *e)
+{
+    int s = report_table_fn(r, caption, ncol, head, nrow, fn, user, e);
+    char rel[512];
+    if (!s)
+        s = table_csv(st, tag, ncol, head, nrow, fn, user, rel, sizeof rel,
+                      e);
+    if (!s) {
+        const char *txt[1] = {rel}, *href[1] = {rel};
+        s = report_links(r, "This table as CSV:", 1, txt, href, e);
+    }
+    return s;
+}
+
+/* cells of the provenance table */
+typedef struct prov_rows {
+    int n;
+    char what[64][48];
+    char path[64][256];
+    char size[64][24];
+    char sha[64][72];
+} prov_rows;
+
+static int prov_cell(void *user, size_t row, size_t col, char *buf,
+                     size_t cap)
+{
+    const prov_rows *p = user;
+    snprintf(buf, cap, "%s", col == 0 ? p->what[row] : col == 1
+                                                         ? p->path[row]
+                             : col == 2 ? p->size[row] : p->sha[row]);
+    return 0;
+}
+
+static void prov_add(prov_rows *p, const char *what, const char *path)
+{
+    if (!path || p->n >= 64)
+        return;
+    int k = p->n++;
+    snprintf(p->what[k], sizeof p->what[k], "%s", what);
+    snprintf(p->path[k], sizeof p->path[k], "%s", path);
+    long long n = 0;
+    gm_err e;
+    gm_err_clear(&e);
+    if (report_sha256_file(path, p->sha[k], &n, &e) == GMSS_OK)
+        snprintf(p->size[k], sizeof p->size[k], "%lld", n);
+    else {
+        snprintf(p->size[k], sizeof p->size[k], "-");
+        snprintf(p->sha[k], sizeof p->sha[k], "not read: %.50s", e.msg);
+    }
+}
+
+/* Provenance: gmss version, run date (UTC), host, the job file and every
+ * input with its path, size and SHA-256 (so a signed-off page names
+ * exactly the files behind its numbers). */
+static int report_provenance(gm_report *r, const run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    char host[256] = "unknown", date[64] = "unknown", para[1024];
+    if (gethostname(host, sizeof host) != 0)
+        snprintf(host, sizeof host, "unknown");
+    host[sizeof host - 1] = '\0';
+    time_t now = time(NULL);
+    struct tm tmv;
+    if (gmtime_r(&now, &tmv))
+        strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", &tmv);
+    snprintf(para, sizeof para, "Written by %s on %s, host %s. Units: %s "
+             "([job] units; a label, never converted: method section 0).",
+             GMSS_VERSION_STRING_RUN, date, host,
+             job_units_name(c->units));
+    int s = report_paragraph(r, para, e);
+    prov_rows *p = calloc(1, sizeof *p);
+    if (!p)
+        return s ? s : gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    prov_add(p, "job file", c->source);
+    prov_add(p, "composite_modes", c->composite_modes);
+    prov_add(p, "composite_table", c->composite_table);
+    prov_add(p, "dummy_modes", c->dummy_modes);
+    prov_add(p, "dummy_rigid_mass", c->dummy_rigid_mass);
+    prov_add(p, "spacecraft_modes", c->spacecraft_modes);
+    prov_add(p, "spacecraft_table", c->spacecraft_table);
+    prov_add(p, "spacecraft_rigid_mass", c->spacecraft_rigid_mass);
+    prov_add(p, "spacecraft_k", c->spacecraft_k);
+    prov_add(p, "spacecraft_m", c->spacecraft_m);
+    prov_add(p, "spacecraft_ltm", c->spacecraft_ltm);
+    prov_add(p, "m0", c->m0_path);
+    prov_add(p, "lv_damping", c->lv_damping_table);
+    prov_add(p, "weights", c->weights_table);
+    prov_add(p, "weights_sc", c->weights_sc_table);
+    for (size_t ev = 0; ev < c->n_events; ev++) {
+        char w[48];
+        snprintf(w, sizeof w, "[event %.20s] qddot", c->events[ev].name);
+        prov_add(p, w, c->events[ev].qddot);
+        snprintf(w, sizeof w, "[event %.20s] q", c->events[ev].name);
+        prov_add(p, w, c->events[ev].q);
+        snprintf(w, sizeof w, "[event %.20s] qdot", c->events[ev].name);
+        prov_add(p, w, c->events[ev].qdot);
+        snprintf(w, sizeof w, "[event %.20s] initial_state",
+                 c->events[ev].name);
+        prov_add(p, w, c->events[ev].initial_state_path);
+    }
+    static const char *const head[4] = {"input", "path", "size (bytes)",
+                                        "SHA-256"};
+    if (!s)
+        s = report_table_fn(r, "Inputs of the run", 4, head, (size_t)p->n,
+                            prov_cell, p, e);
+    free(p);
+    return s;
+}
+
 static int write_h5(run_state *st, const char *path, gm_err *e)
 {
     const gm_bound_diag *d = &st->diag;
@@ -3744,12 +3964,15 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
                             "interface shapes Psi_il [C-11], row = LV mode, "
                             "columns T1..R3",
                             0, NULL, NULL};
-    a[na++] = (gm_h5_array){"/GMSS/V0/A_PEAK", 1, dimL, d->A_peak, "m/s^2",
+    char u_acc[64], u_vel[64]; /* [job] units, a label (issue 19) */
+    modal_unit(st, JOB_DIM_ACCELERATION, u_acc, sizeof u_acc);
+    modal_unit(st, JOB_DIM_VELOCITY, u_vel, sizeof u_vel);
+    a[na++] = (gm_h5_array){"/GMSS/V0/A_PEAK", 1, dimL, d->A_peak, u_acc,
                             "peak of the SRS of Qdd_l used for v0 [R-29]", 0,
                             NULL, NULL};
     a[na++] = (gm_h5_array){"/GMSS/V0/F_PEAK", 1, dimL, d->f_peak_hz, "Hz",
                             "frequency of that peak", 0, NULL, NULL};
-    a[na++] = (gm_h5_array){"/GMSS/V0/V0", 1, dimL, d->v0, "m/s",
+    a[na++] = (gm_h5_array){"/GMSS/V0/V0", 1, dimL, d->v0, u_vel,
                             "initial modal velocity v0l", 0, NULL, NULL};
     a[na++] = (gm_h5_array){"/GMSS/BOUND/ONE_PLUS_ML", 1, dimL, d->one_plus_Ml,
                             "1", "1 + M_l per LV mode (section 5)", 0, NULL,
@@ -3939,8 +4162,12 @@ static int vs_cell(void *user, size_t row, size_t col, char *buf, size_t cap)
             break;
         case 2: snprintf(buf, cap, "%s", vk_name[v->kind]); break;
         case 3: snprintf(buf, cap, "%d", v->n); break;
-        case 4: snprintf(buf, cap, "%d", v->below); break;
-        case 5: snprintf(buf, cap, "%.4g", v->min); break;
+        case 4:
+            snprintf(buf, cap, "%d", v->below);
+            return v->below > 0 ? REPORT_CELL_BAD : 0;
+        case 5:
+            snprintf(buf, cap, "%.4g", v->min);
+            return v->n > 0 && v->min < 1 ? REPORT_CELL_BAD : 0;
         case 6: snprintf(buf, cap, "%.4g", v->median); break;
         case 7: snprintf(buf, cap, "%.4g", v->max); break;
         default:
@@ -3958,15 +4185,33 @@ static int vs_cell(void *user, size_t row, size_t col, char *buf, size_t cap)
     case 1: vitem_label(st, v->kind, it, buf, cap); break;
     case 2: snprintf(buf, cap, "%.5g", it->bound); break;
     case 3: snprintf(buf, cap, "%.5g", it->peak); break;
-    default: snprintf(buf, cap, "%.4g", it->ratio);
+    default:
+        snprintf(buf, cap, "%.4g", it->ratio);
+        return it->ratio < 1 ? REPORT_CELL_BAD : 0; /* not a bound */
     }
     return 0;
 }
 
-static int report_conservatism(gm_report *r, const run_state *st, gm_err *e)
+static int report_conservatism(gm_report *r, run_state *st, gm_err *e)
 {
     int s = report_section(r, "Conservatism: bound / exact coupled transient "
                            "peak", e);
+    /* every ratio below 1 is not a bound: counted in the warnings at the
+       top and red in the tables below (issue 19) */
+    long nbelow = 0, ncmp = 0;
+    int nrows = 0;
+    for (int j = 0; j < st->nvs; j++) {
+        nbelow += st->vs[j].below;
+        ncmp += st->vs[j].n;
+        nrows += st->vs[j].below > 0;
+    }
+    if (!s && nbelow > 0) {
+        char w[320];
+        snprintf(w, sizeof w, "%ld of %ld compared items have bound / exact "
+                 "peak < 1: NOT bounds (in %d case-quantity rows; shown in "
+                 "red in the conservatism tables)", nbelow, ncmp, nrows);
+        s = report_warning(r, w, e);
+    }
     char acc[320];
     if (st->phi_R_src)
         snprintf(acc, sizeof acc, "accelerations phi_R Psi Q'' + sum_s "
@@ -4005,12 +4250,13 @@ static int report_conservatism(gm_report *r, const run_state *st, gm_err *e)
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     if (!s) {
         static const char *const head[9] = {
-            "event", "case", "quantity", "items", "below 1", "min",
-            "median", "max", "worst item"};
+            "event", "case", "quantity", "items", "below 1", "min (1)",
+            "median (1)", "max (1)", "worst item"};
         vr->st = st;
         vr->nworst_of = -1;
-        s = report_table_fn(r, "bound / exact peak per case and quantity", 9,
-                            head, (size_t)st->nvs, vs_cell, vr, e);
+        s = table_and_csv(r, st, "conservatism",
+                          "bound / exact peak per case and quantity", 9,
+                          head, (size_t)st->nvs, vs_cell, vr, e);
     }
     /* one table of the 20 worst items per quantity for every case */
     for (int j = 0; !s && j < st->nvs;) {
@@ -4033,8 +4279,9 @@ static int report_conservatism(gm_report *r, const run_state *st, gm_err *e)
                  "%s / LV %s / SC %s / tuning %s", st->c->events[v->event].name,
                  bound_form_name(v->cs.form), bound_comb_name(v->cs.lv_rule),
                  bound_comb_name(v->cs.sc_rule), bound_tune_name(v->cs.tune));
-        static const char *const head2[5] = {"quantity", "item", "bound",
-                                             "exact peak", "ratio"};
+        static const char *const head2[5] = {
+            "quantity", "item", "bound (units of the quantity)",
+            "exact peak (same units)", "ratio (1)"};
         if (n > 0)
             s = report_table_fn(r, cap, 5, head2, n, vs_cell, vr, e);
         j = j1;
@@ -4151,8 +4398,7 @@ static int rtop_cell(void *user, size_t row, size_t col, char *buf,
     return 0;
 }
 
-static int report_top_responses(gm_report *r, const run_state *st,
-                                gm_err *e)
+static int report_top_responses(gm_report *r, run_state *st, gm_err *e)
 {
     const gm_bound_diag *d = &st->diag;
     const gm_modeset *m = st->scm;
@@ -4239,16 +4485,32 @@ static int report_top_responses(gm_report *r, const run_state *st,
                            "behind them", e);
     if (!s)
         s = report_paragraph(r, cap, e);
-    static const char *const head[5] = {"case", "quantity", "bound",
-                                        "spacecraft mode s (share)",
-                                        "LV mode l of that s (share)"};
+    static const char *const rt_tag[RT_N] = {"top_member_loads",
+                                             "top_stresses",
+                                             "top_displacements",
+                                             "top_accelerations"};
     for (int k = 0; k < RT_N && !s; k++) {
         if (rr[k].n == 0)
             continue;
+        char bh[96];
+        if (k == RT_FORCE)
+            snprintf(bh, sizeof bh, "bound (%s; %s for moments)",
+                     ulab(st, JOB_DIM_FORCE), ulab(st, JOB_DIM_MOMENT));
+        else if (k == RT_STRESS)
+            snprintf(bh, sizeof bh, "bound (%s)", ulab(st, JOB_DIM_STRESS));
+        else if (k == RT_DISP)
+            snprintf(bh, sizeof bh, "bound (%s; rad for R1..R3)",
+                     ulab(st, JOB_DIM_LENGTH));
+        else
+            snprintf(bh, sizeof bh, "bound (%s; rad/s^2 for R1..R3)",
+                     ulab(st, JOB_DIM_ACCELERATION));
+        const char *const head[5] = {"case", "quantity", bh,
+                                     "spacecraft mode s (share)",
+                                     "LV mode l of that s (share)"};
         snprintf(cap, sizeof cap, "%s (top %d over the cases)", rt_title[k],
                  rr[k].n);
-        s = report_table_fn(r, cap, 5, head, (size_t)rr[k].n, rtop_cell,
-                            &rr[k], e);
+        s = table_and_csv(r, st, rt_tag[k], cap, 5, head, (size_t)rr[k].n,
+                          rtop_cell, &rr[k], e);
     }
     free(rr);
     return s;
@@ -4298,6 +4560,8 @@ static int write_report(run_state *st, const char *path, gm_err *e)
         free(rows);
     }
     free(jobtxt);
+    if (!s)
+        s = report_provenance(r, st, e);
 
     /* recovery */
     if (!s)
@@ -4360,8 +4624,11 @@ static int write_report(run_state *st, const char *path, gm_err *e)
     if (!s)
         s = report_section(r, "New spacecraft: mass and effective mass", e);
     if (!s) {
-        static const char *const head[3] = {"direction", "M_ii",
-                                            "effective mass, all modes %"};
+        char mh[96];
+        snprintf(mh, sizeof mh, "M_ii (%s; %s for R1..R3)",
+                 ulab(st, JOB_DIM_MASS), ulab(st, JOB_DIM_INERTIA));
+        const char *const head[3] = {"direction", mh,
+                                     "effective mass, all modes %"};
         char store[6][3][48];
         const char *cells[18];
         /* eff_frac is per interface component a (ni of them), T1..R3 =
@@ -4409,18 +4676,84 @@ static int write_report(run_state *st, const char *path, gm_err *e)
         s = report_section(r, "Shock spectra of the recovered modal "
                               "accelerations and v0",
                            e);
+    /* v0 spectra of the governing LV modes (issue 19): the dominant LV
+       modes of each case's largest spacecraft bound (method section 10,
+       share of Q_s^2), largest share first, then the modes with the
+       largest pair bounds; each over [Omega_l/2, 2 Omega_l] */
     if (!s) {
         enum { NPLOT = 6, NF = 120 };
-        report_series ser[NPLOT];
+        report_series ser[NPLOT + 1];
         report_marker mk[NPLOT];
-        char names[NPLOT][48], mlab[NPLOT][48];
+        char names[NPLOT][64], mlab[NPLOT][48];
+        int pick[NPLOT];
+        double pshare[NPLOT];
+        int npick = 0, L = st->rec.L;
+        for (int k = 0; k < d->ncase; k++) {
+            const gm_bound_case_diag *cd = &d->cd[k];
+            int smax = 0;
+            for (int q = 1; q < st->S; q++)
+                if (cd->Q_s[q] > cd->Q_s[smax])
+                    smax = q;
+            for (int j = 0; cd->dom_l && j < GM_BOUND_NDOM; j++) {
+                int l = cd->dom_l[smax * GM_BOUND_NDOM + j];
+                double f = cd->dom_frac[smax * GM_BOUND_NDOM + j];
+                if (l < 0 || l >= L || d->is_rigid[l])
+                    continue;
+                int have = -1;
+                for (int q = 0; q < npick; q++)
+                    if (pick[q] == l)
+                        have = q;
+                if (have >= 0) {
+                    pshare[have] = fmax(pshare[have], f);
+                    continue;
+                }
+                if (npick < NPLOT) {
+                    pick[npick] = l;
+                    pshare[npick++] = f;
+                }
+            }
+        }
+        /* then by the largest Q_sl over the cases and s */
+        while (npick < NPLOT && d->ncase > 0) {
+            int best = -1;
+            double bq = 0;
+            for (int l = 0; l < L; l++) {
+                int have = d->is_rigid[l];
+                for (int q = 0; q < npick && !have; q++)
+                    have = pick[q] == l;
+                if (have)
+                    continue;
+                double m = 0;
+                for (int k = 0; k < d->ncase; k++)
+                    for (int q = 0; q < st->S; q++)
+                        m = fmax(m, d->cd[k].Q_sl[q + (size_t)st->S * l]);
+                if (m > bq) {
+                    bq = m;
+                    best = l;
+                }
+            }
+            if (best < 0)
+                break;
+            pick[npick] = best;
+            pshare[npick++] = 0;
+        }
+        /* largest share first */
+        for (int a = 1; a < npick; a++)
+            for (int b2 = a; b2 > 0 && pshare[b2] > pshare[b2 - 1]; b2--) {
+                int tl = pick[b2];
+                double tf = pshare[b2];
+                pick[b2] = pick[b2 - 1];
+                pshare[b2] = pshare[b2 - 1];
+                pick[b2 - 1] = tl;
+                pshare[b2 - 1] = tf;
+            }
         double *fx = gm_calloc_array((size_t)NPLOT * NF, sizeof(double));
         double *ay = gm_calloc_array((size_t)NPLOT * NF, sizeof(double));
         int np = 0;
         double xi = d->xi_v0 > 0 ? d->xi_v0 : 0.01;
-        for (int l = 0; !s && fx && ay && l < st->rec.L && np < NPLOT; l++) {
-            if (d->is_rigid[l])
-                continue;
+        double ymax = 0;
+        for (int q = 0; !s && fx && ay && q < npick; q++) {
+            int l = pick[q];
             double f0 = st->rec.Omega[l] / TWO_PI;
             double *f = fx + (size_t)np * NF, *a = ay + (size_t)np * NF;
             s = gm_srs_logspace(f0 / 2, 2 * f0, NF, f, e);
@@ -4447,8 +4780,16 @@ static int write_report(run_state *st, const char *path, gm_err *e)
             free(h);
             if (s)
                 break;
-            snprintf(names[np], sizeof names[np], "LV mode %d (%.3g Hz)",
-                     l + 1, f0);
+            for (int k = 0; k < NF; k++)
+                ymax = fmax(ymax, a[k]);
+            ymax = fmax(ymax, d->A_peak[l]);
+            if (pshare[q] > 0)
+                snprintf(names[np], sizeof names[np], "LV mode %d (%.3g Hz), "
+                         "%.0f %% of a largest Q_s^2", l + 1, f0,
+                         100 * pshare[q]);
+            else
+                snprintf(names[np], sizeof names[np], "LV mode %d (%.3g Hz)",
+                         l + 1, f0);
             snprintf(mlab[np], sizeof mlab[np], "A^P mode %d", l + 1);
             ser[np] = (report_series){names[np], NF, f, a};
             mk[np] = (report_marker){d->f_peak_hz[l], d->A_peak[l], mlab[np]};
@@ -4456,14 +4797,103 @@ static int write_report(run_state *st, const char *path, gm_err *e)
         }
         if (!fx || !ay)
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        /* a sane range: the spectra's parts more than REPORT_SRS_DECADES
+           below the largest value are left out of the plot */
+        for (int q = 0; !s && q < np; q++)
+            for (int k = 0; k < NF; k++)
+                if (ay[(size_t)q * NF + k] < ymax * REPORT_SRS_FLOOR)
+                    ay[(size_t)q * NF + k] = NAN;
+        char ttl[160], yl[96], mu[64];
+        modal_unit(st, JOB_DIM_ACCELERATION, mu, sizeof mu);
+        snprintf(ttl, sizeof ttl, "Pseudo-acceleration SRS of Qdd_l over "
+                 "[Omega_l/2, 2 Omega_l], damping %.3g (Q = %.3g)", xi,
+                 1 / (2 * xi));
+        with_unit(yl, sizeof yl, "pseudo-acceleration", mu);
         if (!s && np > 0) {
-            report_plot p = {"Pseudo-acceleration SRS of Qdd_l over "
-                             "[Omega_l/2, 2 Omega_l]",
-                             "frequency (Hz)", "pseudo-acceleration",
-                             1, 1, (size_t)np, ser, (size_t)np, mk,
+            report_plot p = {ttl, "frequency (Hz)", yl, 1, 1, (size_t)np,
+                             ser, (size_t)np, mk,
                              "peaks used for v0 [R-29]"};
             s = report_lineplot(r, &p, e);
         }
+        if (!s) {
+            snprintf(buf, sizeof buf, "The %d LV modes that govern the "
+                     "bounds: the dominant LV modes (share of Q_s^2, method "
+                     "section 10) of each case's largest spacecraft bound "
+                     "Q_s, then the modes with the largest pair bounds "
+                     "Q_sl. Damping %.3g, Q = 1/(2 damping) = %.3g. Values "
+                     "more than %d decades below the largest are not "
+                     "drawn.", np, xi, 1 / (2 * xi), REPORT_SRS_DECADES);
+            s = report_paragraph(r, buf, e);
+        }
+        /* the interface acceleration sum_l Psi_il Qdd_l(t) and its SRS
+           per interface component, over the recovered modes' band */
+        double flo = INFINITY, fhi = 0;
+        for (int l = 0; l < L; l++)
+            if (!d->is_rigid[l]) {
+                flo = fmin(flo, st->rec.Omega[l] / TWO_PI / 2);
+                fhi = fmax(fhi, 2 * st->rec.Omega[l] / TWO_PI);
+            }
+        fhi = fmin(fhi, 1 / (REPORT_SRS_MIN_SPC * st->dt));
+        double *ia = NULL, *iy = NULL, *ifx = NULL;
+        report_series iser[6];
+        char inames[6][32];
+        int ni = 0;
+        if (!s && isfinite(flo) && fhi > flo && st->nt > 1) {
+            ia = gm_calloc_array((size_t)st->nt, sizeof(double));
+            iy = gm_calloc_array((size_t)6 * NF, sizeof(double));
+            ifx = gm_calloc_array((size_t)NF, sizeof(double));
+            if (!ia || !iy || !ifx)
+                s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            if (!s)
+                s = gm_srs_logspace(flo, fhi, NF, ifx, e);
+            int64_t npad = s ? 0 : bound_pad_samples(st->c->srs_pad_periods,
+                                                     flo, st->dt);
+            if (!s && npad < 0)
+                s = gm_err_set(e, (int)npad, "report: interface SRS padding "
+                               "for %.6g Hz", flo);
+            for (int a = 0; !s && a < d->ni; a++) {
+                int i = st->icomp[a];
+                for (int k = 0; k < st->nt; k++) {
+                    double acc = 0;
+                    for (int l = 0; l < L; l++)
+                        acc += st->rec.Psi[i + (size_t)6 * l] *
+                               st->Qdd[l + (size_t)L * k];
+                    ia[k] = acc;
+                }
+                int32_t nunder = 0;
+                s = gm_srs(ia, st->nt, st->dt, npad, ifx, NF, xi,
+                           GM_SRS_PSEUDO, NULL, iy + (size_t)ni * NF, NULL,
+                           NULL, &nunder, e);
+                if (s)
+                    break;
+                snprintf(inames[ni], sizeof inames[ni], "%s", comp_names[i]);
+                iser[ni] = (report_series){inames[ni], NF, ifx,
+                                           iy + (size_t)ni * NF};
+                ni++;
+            }
+            double imax = 0;
+            for (int k = 0; k < ni * NF; k++)
+                imax = fmax(imax, iy[k]);
+            for (int k = 0; k < ni * NF; k++)
+                if (iy[k] < imax * REPORT_SRS_FLOOR)
+                    iy[k] = NAN;
+            if (!s && ni > 0) {
+                char it[160], iyl[96];
+                snprintf(it, sizeof it, "Pseudo-acceleration SRS of the "
+                         "interface acceleration sum_l Psi_il Qdd_l(t), "
+                         "damping %.3g (Q = %.3g)", xi, 1 / (2 * xi));
+                snprintf(iyl, sizeof iyl, "pseudo-acceleration (%s; %s for "
+                         "R1..R3)", ulab(st, JOB_DIM_ACCELERATION),
+                         st->c->units == JOB_UNITS_UNSTATED ? "model units"
+                                                             : "rad/s^2");
+                report_plot p = {it, "frequency (Hz)", iyl, 1, 1,
+                                 (size_t)ni, iser, 0, NULL, NULL};
+                s = report_lineplot(r, &p, e);
+            }
+        }
+        free(ia);
+        free(iy);
+        free(ifx);
         free(fx);
         free(ay);
     }
@@ -4471,46 +4901,108 @@ static int write_report(run_state *st, const char *path, gm_err *e)
     /* Q_sl heat map and the largest bounds */
     if (!s && d->ncase > 0) {
         s = report_section(r, "Pair bounds and the bounds per case", e);
+        /* the largest bound per case, then per case its Q_sl heat map
+           and its tuning curve (issue 19) */
         if (!s) {
-            snprintf(buf, sizeof buf,
-                     "Q_sl, %s form, LV %s (spacecraft modes as rows, LV "
-                     "modes as columns)",
-                     bound_form_name(d->cd[0].cs.form),
-                     bound_comb_name(d->cd[0].cs.lv_rule));
-            /* row-major S x L from the column-major diag matrix */
-            double *v = gm_calloc_array((size_t)st->S * st->rec.L,
-                                        sizeof(double));
-            if (!v)
-                s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-            for (int q = 0; v && q < st->S; q++)
-                for (int l = 0; l < st->rec.L; l++)
-                    v[(size_t)q * st->rec.L + l] =
-                        d->cd[0].Q_sl[q + (size_t)st->S * l];
-            if (!s)
-                s = report_heatmap(r, buf, (size_t)st->S, (size_t)st->rec.L,
-                                   NULL, NULL, v, 1, "spacecraft mode s",
-                                   "LV mode l", e);
-            free(v);
-        }
-        if (!s) {
-            static const char *const head[7] = {
+            char qh[96];
+            char mq[64];
+            modal_unit(st, JOB_DIM_LENGTH, mq, sizeof mq);
+            snprintf(qh, sizeof qh, "Q_s (%s)", mq);
+            const char *const head[7] = {
                 "form", "LV rule", "SC rule", "tuning, alpha",
-                "largest Q_s: mode", "Q_s", "dominant pair"};
+                "largest Q_s: mode", qh, "dominant pair"};
             case_rows cr = {st};
-            s = report_table_fn(r, "Largest modal bound per case", 7, head,
-                                (size_t)d->ncase, case_cell, &cr, e);
+            s = table_and_csv(r, st, "largest_modal_bounds",
+                              "Largest modal bound per case", 7, head,
+                              (size_t)d->ncase, case_cell, &cr, e);
         }
-        for (int k = 0; !s && k < d->ncase; k++)
-            if (d->cd[k].ncurve > 1) {
-                report_series ser = {"Qbar(alpha)", (size_t)d->cd[k].ncurve,
-                                     d->cd[k].curve_alpha,
-                                     d->cd[k].curve_qbar};
-                report_plot p = {"Global tuning curve", "alpha",
-                                 "Qbar = sqrt(sum Q_sl^2)", 0, 0, 1, &ser,
-                                 0, NULL, NULL};
-                s = report_lineplot(r, &p, e);
-                break;
+        int S = st->S, L = st->rec.L;
+        char **rl = gm_calloc_array((size_t)S, sizeof(char *));
+        char **cl = gm_calloc_array((size_t)L, sizeof(char *));
+        char *lstore = gm_calloc_array((size_t)(S + L), 32);
+        double *v = gm_calloc_array((size_t)S * L, sizeof(double));
+        if (!s && (!rl || !cl || !lstore || !v))
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        for (int q = 0; !s && q < S; q++) {
+            rl[q] = lstore + (size_t)q * 32;
+            snprintf(rl[q], 32, "%.3g Hz", st->omega_s[q] / TWO_PI);
+        }
+        for (int l = 0; !s && l < L; l++) {
+            cl[l] = lstore + (size_t)(S + l) * 32;
+            snprintf(cl[l], 32, "%.3g Hz", st->rec.Omega[l] / TWO_PI);
+        }
+        for (int k = 0; !s && k < d->ncase; k++) {
+            const gm_bound_case_diag *cd = &d->cd[k];
+            char cname[160];
+            snprintf(cname, sizeof cname, "case %d: %s / LV %s / SC %s / "
+                     "tuning %s alpha %.4g", k + 1,
+                     bound_form_name(cd->cs.form),
+                     bound_comb_name(cd->cs.lv_rule),
+                     bound_comb_name(cd->cs.sc_rule),
+                     bound_tune_name(cd->cs.tune), cd->alpha);
+            /* repeated form / LV rule: the same Q_sl, one map each */
+            int same = -1;
+            for (int q = 0; q < k && same < 0; q++)
+                if (d->cd[q].cs.form == cd->cs.form &&
+                    d->cd[q].cs.lv_rule == cd->cs.lv_rule &&
+                    d->cd[q].alpha == cd->alpha &&
+                    memcmp(d->cd[q].Q_sl, cd->Q_sl,
+                           (size_t)S * L * sizeof(double)) == 0)
+                    same = q;
+            if (same >= 0) {
+                snprintf(buf, sizeof buf, "Q_sl of %s: the same as case %d "
+                         "(same form, LV rule and alpha).", cname, same + 1);
+                s = report_paragraph(r, buf, e);
+            } else {
+                snprintf(buf, sizeof buf, "Q_sl, %s (spacecraft modes as "
+                         "rows, LV modes as columns)", cname);
+                /* row-major S x L from the column-major diag matrix */
+                for (int q = 0; q < S; q++)
+                    for (int l = 0; l < L; l++)
+                        v[(size_t)q * L + l] = cd->Q_sl[q + (size_t)S * l];
+                s = report_heatmap_clip(r, buf, (size_t)S, (size_t)L,
+                                        (const char *const *)rl,
+                                        (const char *const *)cl, v, 1,
+                                        REPORT_QSL_DECADES,
+                                        "spacecraft mode s (Hz)",
+                                        "LV mode l (Hz)", e);
             }
+            if (!s && cd->ncurve > 1) {
+                /* the tuning curve, its design alpha marked */
+                report_series ser = {"Qbar(alpha)", (size_t)cd->ncurve,
+                                     cd->curve_alpha, cd->curve_qbar};
+                int kb = 0;
+                for (int q = 1; q < cd->ncurve; q++)
+                    if (fabs(cd->curve_alpha[q] - cd->alpha) <
+                        fabs(cd->curve_alpha[kb] - cd->alpha))
+                        kb = q;
+                char ml[64], pt[200];
+                snprintf(ml, sizeof ml, "design alpha %.4g", cd->alpha);
+                report_marker mk = {cd->alpha, cd->curve_qbar[kb], ml};
+                snprintf(pt, sizeof pt, "Global tuning curve, %s", cname);
+                report_plot p = {pt, "alpha (1)",
+                                 "Qbar = sqrt(sum Q_sl^2) (1)", 0, 0, 1,
+                                 &ser, 1, &mk, "governing alpha"};
+                s = report_lineplot(r, &p, e);
+                /* on the edge of the range: the optimum may lie outside */
+                double a0 = cd->curve_alpha[0];
+                double a1 = cd->curve_alpha[cd->ncurve - 1];
+                double step = fabs(cd->curve_alpha[1] - cd->curve_alpha[0]);
+                if (!s && (fabs(cd->alpha - a0) <= 0.5 * step ||
+                           fabs(cd->alpha - a1) <= 0.5 * step)) {
+                    snprintf(buf, sizeof buf, "%s: the governing alpha %.4g "
+                             "is on the edge of the tuning range [%.4g, "
+                             "%.4g]: the worst tuning may lie outside it "
+                             "(widen [bounds] alpha_min / alpha_max)",
+                             cname, cd->alpha, fmin(a0, a1), fmax(a0, a1));
+                    s = report_warning(r, buf, e);
+                }
+            }
+        }
+        free(rl);
+        free(cl);
+        free(lstore);
+        free(v);
     }
     if (!s && d->ncase > 0)
         s = report_top_responses(r, st, e);
@@ -4543,6 +5035,7 @@ static int stage_outputs(run_state *st, gm_err *e)
     int s = GMSS_OK;
     jb_printf(&st->js, "\"outputs\":[");
     int n = 0;
+    result_titles(st); /* issue 19: the job's title in every result file */
     if (st->c->op2) {
         gm_op2_write_opts o;
         op2_write_opts_default(&o);
@@ -4573,6 +5066,7 @@ static int stage_outputs(run_state *st, gm_err *e)
             s = out_reserve(st, final, path, sizeof path, e);
         gm_punch_write_opts po;
         punch_write_opts_default(&po);
+        po.log = *st->log; /* issue 19: blocks left out are warned about */
         if (!s)
             s = punch_write_results(&st->res, path, &po, e);
         if (s)

@@ -426,6 +426,10 @@ static const ecase cases[] = {
     {1, "title = again\n", NULL, GMSS_E_FORMAT, "title = again", 0, "unknown key"},
     {0, "[job]\n", NULL, GMSS_E_FORMAT, "[job]\n[inputs]", 0, "appears twice"},
     {0, "", "title", GMSS_E_OK_MARK, NULL, -1, NULL},
+    /* issue 19: [job] units, a label (SI | kg-mm-s | lbf-in-s) */
+    {0, "units = si\n", NULL, GMSS_E_FORMAT, "units = si", 0, "[job] units: 'si' is not one of SI, kg-mm-s, lbf-in-s"},
+    {0, "units = kg-m-s\n", NULL, GMSS_E_FORMAT, "units", 0, "'kg-m-s' is not one of SI, kg-mm-s, lbf-in-s"},
+    {0, "units = SI\nunits = SI\n", NULL, GMSS_E_FORMAT, NULL, -1, "[job] units: given twice"},
     {2, "qdd = x.csv\n", NULL, GMSS_E_FORMAT, "qdd =", 0, "[event e1] qdd: unknown key"},
     {2, "[event e1]\n", NULL, GMSS_E_FORMAT, "[event e1]\n[rec", 0, "appears twice"},
     {2, "[event]\n", NULL, GMSS_E_FORMAT, "[event]", 0, "[event NAME]"},
@@ -607,6 +611,73 @@ static void test_errors(void)
     CHECK(job_load(NULL, &j, &e) == GMSS_E_ARG, "NULL path");
 }
 
+/* issue 19: [job] units carried as a label, its effective line */
+static void test_units(void)
+{
+    static const struct {
+        const char *key;
+        job_units u;
+        const char *acc, *force, *stress;
+    } want[] = {{"SI", JOB_UNITS_SI, "m/s^2", "N", "Pa"},
+                {"kg-mm-s", JOB_UNITS_KG_MM_S, "mm/s^2", "mN", "kPa"},
+                {"lbf-in-s", JOB_UNITS_LBF_IN_S, "in/s^2", "lbf", "psi"}};
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s/err", tmp);
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        char add[64], text[8192];
+        snprintf(add, sizeof add, "units = %s\n", want[i].key);
+        ecase c = {0, add, NULL, GMSS_E_OK_MARK, NULL, -1, NULL};
+        build_case(&c, text, sizeof text);
+        gm_job j;
+        gm_err e;
+        int rc = job_parse_string(text, "job.ini", dir, &j, &e);
+        CHECK(rc == GMSS_OK && j.units == want[i].u
+                  && strcmp(job_units_name(j.units), want[i].key) == 0
+                  && strcmp(job_unit(j.units, JOB_DIM_ACCELERATION),
+                            want[i].acc) == 0
+                  && strcmp(job_unit(j.units, JOB_DIM_FORCE), want[i].force)
+                         == 0
+                  && strcmp(job_unit(j.units, JOB_DIM_STRESS),
+                            want[i].stress) == 0,
+              "units = %s: acceleration %s, force %s, stress %s (%s)",
+              want[i].key, want[i].acc, want[i].force, want[i].stress,
+              rc ? e.msg : "ok");
+        if (rc)
+            continue;
+        size_t n = job_print_effective(&j, NULL, 0);
+        char *eff = malloc(n + 1);
+        char line[64];
+        snprintf(line, sizeof line, "\nunits = %s\n", want[i].key);
+        CHECK(eff && job_print_effective(&j, eff, n + 1) == n
+                  && strstr(eff, line) != NULL,
+              "the effective job has 'units = %s' (not marked default)",
+              want[i].key);
+        free(eff);
+        job_free(&j);
+    }
+    /* not given: stated as not stated, no unit */
+    char text[8192];
+    ecase c = {0, "", NULL, GMSS_E_OK_MARK, NULL, -1, NULL};
+    build_case(&c, text, sizeof text);
+    gm_job j;
+    gm_err e;
+    int rc = job_parse_string(text, "job.ini", dir, &j, &e);
+    CHECK(rc == GMSS_OK && j.units == JOB_UNITS_UNSTATED
+              && job_unit(j.units, JOB_DIM_VELOCITY) == NULL
+              && strcmp(job_units_name(j.units), "model units, not stated")
+                     == 0,
+          "units not given: 'model units, not stated', no unit label");
+    if (rc == GMSS_OK) {
+        size_t n = job_print_effective(&j, NULL, 0);
+        char *eff = malloc(n + 1);
+        CHECK(eff && job_print_effective(&j, eff, n + 1) == n
+                  && strstr(eff, "; units = (none) (default)") != NULL,
+              "the effective job shows '; units = (none) (default)'");
+        free(eff);
+        job_free(&j);
+    }
+}
+
 static void rm_tree(const char *dir)
 {
     char cmd[600];
@@ -625,6 +696,7 @@ int main(void)
     test_sample();
     test_load_file();
     test_errors();
+    test_units();
     rm_tree(tmp);
     return check_done();
 }

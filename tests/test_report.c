@@ -431,7 +431,10 @@ static void test_full(void)
           count(s, "<rect"));
     CHECK(count(s, "fill=\"#cccccc\"") == 0,
           "the zero is hidden by its block's maximum");
-    CHECK(!strstr(s, "<title>"), "no per-cell tooltips on big maps");
+    CHECK(count(s, "<title>row ") == 100 * 125 &&
+              strstr(s, "<title>row 1, column 1: ") != NULL,
+          "every drawn cell of a big map has its value on hover (%zu)",
+          count(s, "<title>row "));
     free(h);
     CHECK(tmp_files_left(tmp) == 0, "no temporary file left");
 
