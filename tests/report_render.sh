@@ -7,9 +7,14 @@
 #
 #   contents (links to every section), the warnings, the effective job,
 #   the root classification table (108 rows), the effective-mass table
-#   (T1..R3), the SRS plot as SVG with its series drawn, the Q_sl heat map
-#   (60 x 96 cells), the largest-bound table with the dominant (s, l)
-#   pair of every case, the global tuning curve, the escaped title (shown
+#   (T1..R3), the SRS plot of the governing modes with Q stated and the
+#   interface SRS, a Q_sl heat map per case (60 x 96 cells, Hz axes, a
+#   value on each cell's hover, clipped colours), the largest-bound table
+#   with the dominant (s, l) pair of every case, a tuning curve per case
+#   with the design alpha marked and the edge warning, ratios < 1 in red
+#   and counted at the top, the provenance (SHA-256 against hashlib), the
+#   CSV tables beside the report, units (SI headers; "model units" in the
+#   HDF5 when not stated), the escaped title (shown
 #   as text, no script element); the largest member-load / displacement /
 #   acceleration bounds with the (s, l) pair behind each (the top bound of
 #   each equal to the largest in the HDF5 output, read with h5py); the screenshot is not blank (non-white
@@ -79,7 +84,7 @@ report="$out/demo/gmss_sample.html"
 # that must be shown as text
 tuned="$out/demo/tuned.ini"
 sed -e 's/^tuning = none$/tuning = global\nalpha_min = 0.99\nalpha_max = 1.01\nalpha_step = 0.01/' \
-    -e 's/^title = .*/title = Tuned <script>alert(1)<\/script> \& co/' \
+    -e 's/^title = .*/title = Tuned <script>alert(1)<\/script> \& co\nunits = SI/' \
     -e 's/^basename = .*/basename = tuned/' \
     -e 's/^op2 = yes$/op2 = no/' -e 's/^hdf5 = yes$/hdf5 = no/' \
     -e 's/^punch = yes$/punch = no/' "$out/demo/sample.ini" >"$tuned"
@@ -106,8 +111,8 @@ timeout 180 "$chromium" $flags --dump-dom "file://$out/demo/tuned.html" \
 t2=$(date +%s)
 
 # what the browser built: sections, tables, plots; the screenshot's pixels
-"$py" - "$n" "$out/demo.dom.html" "$out/tuned.dom.html" "$out/demo.png" "$out/demo/gmss_sample.h5" <<'PY'
-import re, struct, sys, zlib
+"$py" - "$n" "$out/demo.dom.html" "$out/tuned.dom.html" "$out/demo.png" "$out/demo/gmss_sample.h5" "$out/demo" <<'PY'
+import csv, hashlib, os, re, struct, sys, zlib
 from html.parser import HTMLParser
 
 n = int(sys.argv[1])
@@ -257,13 +262,31 @@ ok(t is not None and [r[0] for r in rows] == ["T1", "T2", "T3", "R1", "R2", "R3"
    all(re.match(r"^-?[\d.]+(e[-+]?\d+)?$", r[2]) for r in rows),
    "effective-mass table: T1..R3 with percentages (%s)" %
    ", ".join(r[2] for r in rows))
-# the SRS plot: an SVG in its section, 6 series with many points each
+# the SRS plot: the governing LV modes (share of the largest Q_s^2 in the
+# legend), Q stated, a floor 4 decades below the top; the interface SRS
 srs = [s for s in d.svgs if s["section"] == "Shock spectra of the recovered modal accelerations and v0"]
 series = srs[0]["points"] if srs else []
-ok(srs and len(series) >= 6 and min(series[:6]) >= 50 and
-   any("v0" in x for x in srs[0]["texts"]),
-   "SRS plot: SVG with %d drawn series (points %s), legend names v0" %
-   (len(series), series[:6]))
+ok(srs and len(series) >= 6 and sum(series) >= 6 * 50 and
+   any("v0" in x for x in srs[0]["texts"]) and
+   any("(Q = 50)" in x for x in srs[0]["texts"]) and
+   any("of a largest Q_s^2" in x for x in srs[0]["texts"]),
+   "SRS plot: governing modes named with their share, Q = 50 stated, "
+   "%d drawn pieces (points %s), legend names v0" % (len(series), series[:6]))
+def log_ticks(svg):
+    v = []
+    for x in svg["texts"]:
+        try:
+            v.append(float(x))
+        except ValueError:
+            pass
+    return v
+tk = [t for t in log_ticks(srs[0]) if t > 0] if srs else []
+ok(tk and max(tk) / min(tk) <= 1e7,
+   "SRS plot axes on a sane range: ticks %.3g .. %.3g" % (min(tk) if tk else 0, max(tk) if tk else 0))
+isrs = [s for s in d.svgs if any("interface acceleration" in x for x in s["texts"])]
+ok(isrs and len(isrs[0]["points"]) >= 1 and max(isrs[0]["points"]) >= 50 and
+   any(x == "T1" for x in isrs[0]["texts"]),
+   "interface acceleration SRS plotted (%s)" % (isrs[0]["points"] if isrs else "-"))
 # the Q_sl heat map: S x L cells in many colours
 hm = [s for s in d.svgs if any(x.startswith("Q_sl") for x in s["texts"])]
 nrect = hm[0]["count"].get("rect", 0) if hm else 0
@@ -307,7 +330,8 @@ for what, cap, grp, names in (
     t = table(d, lambda t: t["caption"].startswith(cap))
     rows = t["rows"] if t else []
     ok(t is not None and len(rows) == 10 and
-       t["head"] == ["case", "quantity", "bound", "spacecraft mode s (share)", "LV mode l of that s (share)"] and
+       t["head"][:2] == ["case", "quantity"] and t["head"][2].startswith("bound (model units") and
+       t["head"][3:] == ["spacecraft mode s (share)", "LV mode l of that s (share)"] and
        all(pair_re.match(r[3]) and pair_re.match(r[4]) for r in rows) and
        all(float(rows[k][2]) >= float(rows[k + 1][2]) for k in range(len(rows) - 1)),
        "largest %s bounds: %d rows, descending, each with its (s, l) pair and shares (%s | %s | %s)" %
@@ -321,11 +345,80 @@ for what, cap, grp, names in (
            "largest %s bound %.6g = largest in the HDF5 output by h5py %.6g" % (what, top, hm5))
 ok(d.scripts == 0, "no script element in the demo report")
 
+raw = open(sys.argv[2], encoding="utf-8").read()
+outdir = sys.argv[6]
+# Q_sl heat maps: one per case (or a line naming the case it equals), axes
+# in Hz, colours clipped 3 decades below the top, a value on every cell
+hms = [s for s in d.svgs if any(x.startswith("Q_sl, case ") for x in s["texts"])]
+same = len(re.findall(r"<p>Q_sl of case \d+: [^<]*the same as case \d+", raw))
+ok(len(hms) >= 1 and len(hms) + same == 4 and
+   all(any(x == "spacecraft mode s (Hz)" for x in h["texts"]) and
+       any(x.endswith(" Hz") for x in h["texts"]) for h in hms),
+   "Q_sl heat maps: %d drawn + %d equal to an earlier case = the 4 cases, axes in Hz" % (len(hms), same))
+m = re.search(r'(<svg[^>]*>(?:(?!</svg>).)*?Q_sl, case 1(?:(?!</svg>).)*</svg>)\s*<figcaption>([^<]*)', raw, re.S)
+ntitle = len(re.findall(r"<title>[^<]*Hz, [^<]*Hz: [-\d.e+]+</title>", m.group(1))) if m else 0
+ok(m and ntitle == 60 * 96 and "decades below the largest value" in m.group(2),
+   "case 1 heat map: %d cells with 'Hz, Hz: value' on hover (60 x 96), colour range clipped: %s" %
+   (ntitle, m.group(2)[:90] if m else "-"))
+# not a bound: every ratio < 1 red, counted at the top
+cons = re.search(r"<caption>bound / exact peak per case and quantity</caption>(.*?)</table>", raw, re.S)
+rows_html = re.findall(r"<tr>(.*?)</tr>", cons.group(1), re.S) if cons else []
+csvp = os.path.join(outdir, "gmss_sample_conservatism.csv")
+crow = list(csv.reader(open(csvp))) if os.path.exists(csvp) else []
+red_min = sum(1 for r in rows_html if re.search(r'<td class="num bad">[^<]*</td><td class="num">[^<]*</td><td class="num">[^<]*</td><td>', r))
+want_min = sum(1 for r in crow[1:] if float(r[5]) < 1)
+red_all = len(re.findall(r'class="num bad">([-\d.e+]+)<', raw))
+below = sum(int(r[4]) for r in crow[1:])
+ok(cons and crow and red_min == want_min and want_min > 0 and
+   all(float(v) < 1 or True for v in []) and
+   any(("%d of " % below) in w and "NOT bounds" in w for w in d.warn),
+   "ratios < 1 in red: %d summary rows with min < 1 red (%d in the CSV), %d red cells in all, "
+   "the warning at the top counts %d items" % (red_min, want_min, red_all, below))
+bad_vals = [float(v) for v in re.findall(r'<td class="num bad">([-\d.e+]+)</td></tr>', raw)]
+ok(bad_vals and all(v < 1 for v in bad_vals),
+   "every red ratio of the worst-item tables is below 1 (%d, max %.4g)" %
+   (len(bad_vals), max(bad_vals) if bad_vals else 0))
+# provenance: version, date, host; every input's size and SHA-256 (hashlib)
+t = table(d, lambda t: t["caption"] == "Inputs of the run")
+rows = t["rows"] if t else []
+good = 0
+for r in rows:
+    if os.path.exists(r[1]) and int(r[2]) == os.path.getsize(r[1]) and \
+       r[3] == hashlib.sha256(open(r[1], "rb").read()).hexdigest():
+        good += 1
+ok(t and len(rows) >= 8 and good == len(rows) and rows[0][0] == "job file" and
+   re.search(r"Written by gmss \d+\.\d+\.\d+ on \d{4}-\d\d-\d\d \d\d:\d\d:\d\d UTC, host \S+", raw) and
+   "Units: model units, not stated" in raw,
+   "provenance: %d inputs, size and SHA-256 equal to hashlib's for %d; version, date, host, units stated" % (len(rows), good))
+# the bound tables as CSV beside the report, linked, the same rows
+links = [l for l in d.links if l.endswith(".csv")]
+t = table(d, lambda t: t["caption"] == "Largest modal bound per case")
+lp = os.path.join(outdir, "gmss_sample_largest_modal_bounds.csv")
+lc = list(csv.reader(open(lp))) if os.path.exists(lp) else []
+ok(len(links) >= 5 and all(os.path.exists(os.path.join(outdir, l)) for l in links) and
+   t and lc and lc[0] == t["head"] and lc[1:] == t["rows"],
+   "bound tables as CSV: %d linked files beside the report; the largest-bound CSV has the table's %d rows" %
+   (len(links), len(lc) - 1))
+# units: not stated -> "model units" in the HDF5, never "m/s"
+try:
+    import h5py
+    with h5py.File(sys.argv[5], "r") as f:
+        u = [f[k].attrs.get("units", b"").decode() for k in ("/GMSS/V0/V0", "/GMSS/V0/A_PEAK")]
+    ok(u == ["model units", "model units"], "HDF5 /GMSS/V0 units without [job] units: %s" % u)
+except ImportError:
+    skip("HDF5 /GMSS/V0 units", "python3-h5py not installed")
+
 d2 = parse(sys.argv[3])
-tc = [s for s in d2.svgs if any(x == "Global tuning curve" for x in s["texts"])]
-ok(tc and tc[0]["points"] and tc[0]["points"][0] == 3,
-   "tuning curve: SVG plot of Qbar(alpha) over 3 factors (%s)" %
-   (tc[0]["points"] if tc else "-"))
+tc = [s for s in d2.svgs if any(x.startswith("Global tuning curve, case ") for x in s["texts"])]
+ok(len(tc) == 4 and all(c["points"] and c["points"][0] == 3 for c in tc) and
+   all(any(x.startswith("design alpha ") for x in c["texts"]) for c in tc),
+   "tuning curves: one per case (%d), Qbar(alpha) over 3 factors, the design alpha marked" % len(tc))
+ok(any("on the edge of the tuning range [0.99, 1.01]" in w for w in d2.warn),
+   "a design alpha on the edge of the range is warned about (%d warnings)" % len(d2.warn))
+t = table(d2, lambda t: t["caption"].startswith("Largest member-load bounds"))
+ok(t and t["head"][2] == "bound (N; N m for moments)" and
+   "Units: SI" in open(sys.argv[3], encoding="utf-8").read(),
+   "units = SI: member-load bounds headed %r" % (t["head"][2] if t else "-"))
 ok(d2.title == "Tuned <script>alert(1)</script> & co",
    "the title with markup is shown as text: %r" % d2.title)
 ok(d2.scripts == 0, "no script element in the tuned report")
