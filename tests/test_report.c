@@ -165,6 +165,114 @@ static int fail_cell(void *user, size_t row, size_t col, char *buf,
     return row == 2;
 }
 
+/* ratios: column 1 flagged when below 1 (issue 19) */
+static const double ratio_v[4] = {1.5, 0.75, 1.0, 0.999};
+static int ratio_cell(void *user, size_t row, size_t col, char *buf,
+                      size_t cap)
+{
+    (void)user;
+    if (col == 0) {
+        snprintf(buf, cap, "item %zu", row + 1);
+        return 0;
+    }
+    snprintf(buf, cap, "%.4g", ratio_v[row]);
+    return ratio_v[row] < 1 ? REPORT_CELL_BAD : 0;
+}
+
+/* Issue 19 additions: flagged cells, clipped heat map, links, SHA-256 */
+static void test_issue19(void)
+{
+    char path[300];
+    snprintf(path, sizeof path, "%s/i19.html", tmp);
+    gm_report *r = NULL;
+    gm_err e;
+    int rc = report_open(path, "issue 19", 0, &r, &e);
+    static const char *const head[2] = {"item", "ratio (1)"};
+    if (!rc)
+        rc = report_table_fn(r, "ratios", 2, head, 4, ratio_cell, NULL, &e);
+    size_t nbad = report_nbad(r);
+    /* 6 decades of values, clipped to 3: 1e-6 .. 1 in a 2 x 3 map */
+    static const double v[6] = {1, 1e-1, 1e-2, 1e-4, 1e-5, 1e-6};
+    static const char *const rl[2] = {"1.5 Hz", "2.5 Hz"};
+    static const char *const cl[3] = {"10 Hz", "20 Hz", "30 Hz"};
+    if (!rc)
+        rc = report_heatmap_clip(r, "clipped", 2, 3, rl, cl, v, 1, 3.0,
+                                 "s (Hz)", "l (Hz)", &e);
+    static const char *const lt[2] = {"a.csv", "b <&>.csv"};
+    if (!rc)
+        rc = report_links(r, "Tables:", 2, lt, lt, &e);
+    int rc_bad = r ? report_links(r, "x", 1, NULL, lt, &e) : -1;
+    if (!rc)
+        rc = report_close(r, &e);
+    else
+        report_discard(r);
+    CHECK(rc == GMSS_OK && rc_bad == GMSS_E_ARG, "issue 19 report written "
+          "(%s); NULL link arrays refused", rc ? e.msg : "ok");
+    char *h = slurp(path, NULL);
+    if (!h) {
+        CHECK(0, "read %s", path);
+        return;
+    }
+    CHECK(nbad == 2 && strstr(h, "<td class=\"num bad\">0.75</td>")
+              && strstr(h, "<td class=\"num bad\">0.999</td>")
+              && strstr(h, "<td class=\"num\">1</td>")
+              && strstr(h, "<td class=\"num\">1.5</td>")
+              && strstr(h, "td.bad{color:#b00020"),
+          "ratios 0.75 and 0.999 flagged red (%zu), 1 and 1.5 not", nbad);
+    /* colours: 1 -> viridis end, 1e-3 and below -> viridis start: the
+     * three values 1e-4, 1e-5, 1e-6 all at the bottom colour */
+    CHECK(count(h, "fill=\"#440154\">") == 3 + 0
+              && count(h, "fill=\"#fde725\">") == 1,
+          "clipped at 3 decades: 3 cells (1e-4..1e-6) in the lowest colour, "
+          "1 in the top (%zu, %zu)", count(h, "fill=\"#440154\">"),
+          count(h, "fill=\"#fde725\">"));
+    CHECK(strstr(h, "colours span 3 decades below the largest value 1: 3 "
+                    "cells below 0.001 (smallest 1e-06) are drawn in the "
+                    "lowest colour") != NULL,
+          "the caption states the clip");
+    CHECK(strstr(h, "<title>2.5 Hz, 30 Hz: 1e-06</title>") != NULL,
+          "hover: the cell's labels and its (unclipped) value");
+    CHECK(strstr(h, "<p class=\"links\">Tables: <a href=\"a.csv\">a.csv"
+                    "</a><a href=\"b &lt;&amp;&gt;.csv\">b &lt;&amp;&gt;.csv"
+                    "</a></p>") != NULL,
+          "links escaped in text and href");
+    char why[200];
+    CHECK(check_balanced(h, why, sizeof why) == 0, "balanced: %s", why);
+    free(h);
+
+    /* SHA-256: FIPS 180-2 test vectors (independent of nettle) */
+    char f1[300];
+    snprintf(f1, sizeof f1, "%s/abc.bin", tmp);
+    FILE *fp = fopen(f1, "wb");
+    if (fp) {
+        fputs("abc", fp);
+        fclose(fp);
+    }
+    char hex[65];
+    long long n = -1;
+    rc = report_sha256_file(f1, hex, &n, &e);
+    CHECK(rc == GMSS_OK && n == 3
+              && strcmp(hex, "ba7816bf8f01cfea414140de5dae2223b00361a396177a"
+                             "9cb410ff61f20015ad") == 0,
+          "SHA-256('abc') = FIPS 180-2 vector (%s)", rc ? e.msg : hex);
+    /* one million 'a': more than one 64 KiB read */
+    fp = fopen(f1, "wb");
+    for (int k = 0; fp && k < 1000000; k++)
+        fputc('a', fp);
+    if (fp)
+        fclose(fp);
+    rc = report_sha256_file(f1, hex, &n, &e);
+    CHECK(rc == GMSS_OK && n == 1000000
+              && strcmp(hex, "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a49720"
+                             "0e046d39ccc7112cd0") == 0,
+          "SHA-256 of 10^6 'a' (16 reads) = FIPS 180-2 vector");
+    unlink(f1);
+    rc = report_sha256_file(f1, hex, &n, &e);
+    CHECK(rc == GMSS_E_IO && strstr(e.msg, "abc.bin"),
+          "missing file: %s", e.msg);
+    unlink(path);
+}
+
 static int tmp_files_left(const char *dir)
 {
     DIR *d = opendir(dir);
@@ -496,6 +604,7 @@ int main(void)
     }
     test_escape();
     test_full();
+    test_issue19();
     const char *keep = getenv("GMSS_REPORT_OUT");
     if (keep && *keep) {
         gm_err e;
