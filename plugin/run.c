@@ -4784,9 +4784,8 @@ static int write_report(run_state *st, const char *path, gm_err *e)
                 ymax = fmax(ymax, a[k]);
             ymax = fmax(ymax, d->A_peak[l]);
             if (pshare[q] > 0)
-                snprintf(names[np], sizeof names[np], "LV mode %d (%.3g Hz), "
-                         "%.0f %% of a largest Q_s^2", l + 1, f0,
-                         100 * pshare[q]);
+                snprintf(names[np], sizeof names[np], "LV %d, %.3g Hz, "
+                         "%.0f %%", l + 1, f0, 100 * pshare[q]);
             else
                 snprintf(names[np], sizeof names[np], "LV mode %d (%.3g Hz)",
                          l + 1, f0);
@@ -4817,9 +4816,9 @@ static int write_report(run_state *st, const char *path, gm_err *e)
         }
         if (!s) {
             snprintf(buf, sizeof buf, "The %d LV modes that govern the "
-                     "bounds: the dominant LV modes (share of Q_s^2, method "
-                     "section 10) of each case's largest spacecraft bound "
-                     "Q_s, then the modes with the largest pair bounds "
+                     "bounds: the dominant LV modes (the legend's %% is the "
+                     "share of a largest Q_s^2, method section 10) of each "
+                     "case's largest spacecraft bound Q_s, then the modes with the largest pair bounds "
                      "Q_sl. Damping %.3g, Q = 1/(2 damping) = %.3g. Values "
                      "more than %d decades below the largest are not "
                      "drawn.", np, xi, 1 / (2 * xi), REPORT_SRS_DECADES);

@@ -269,7 +269,8 @@ series = srs[0]["points"] if srs else []
 ok(srs and len(series) >= 6 and sum(series) >= 6 * 50 and
    any("v0" in x for x in srs[0]["texts"]) and
    any("(Q = 50)" in x for x in srs[0]["texts"]) and
-   any("of a largest Q_s^2" in x for x in srs[0]["texts"]),
+   any(re.match(r"LV \d+, [\d.]+ Hz, \d+ %$", x) for x in srs[0]["texts"]) and
+   "share of a largest Q_s^2" in open(sys.argv[2], encoding="utf-8").read(),
    "SRS plot: governing modes named with their share, Q = 50 stated, "
    "%d drawn pieces (points %s), legend names v0" % (len(series), series[:6]))
 def log_ticks(svg):
