@@ -936,11 +936,12 @@ static void all_or_nothing_checks(const char *ddir, const char *bad)
     }
     rc = run(args);
     ne = dir_entries(bad, list, sizeof list);
-    CHECK(rc == 0 && ne == 6 && !file_is(p_op2, old_op2) &&
+    /* six result files and the report's four CSV tables (issue 19) */
+    CHECK(rc == 0 && ne == 10 && !file_is(p_op2, old_op2) &&
               !file_is(p_csv, old_csv) && access(p_html, R_OK) == 0 &&
               !strstr(list, ".run-") && !strstr(list, ".old-") &&
               !strstr(list, ".gmss-"),
-          "the same job without the obstacle writes all six outputs and "
+          "the same job without the obstacle writes all ten outputs and "
           "replaces the old ones, no temporary left (exit %d, %d entries: "
           "%s)", rc, ne, list);
     dir_clear(bad);
@@ -1122,7 +1123,7 @@ static void verify_member_ratios(const char *ddir, const char *json)
         char hp[700];
         snprintf(hp, sizeof hp, "%s/gmss_sample.html", ddir);
         FILE *hf = fopen(hp, "r");
-        static char html[1 << 20];
+        static char html[1 << 23]; /* the report is ~2 MB (issue 19) */
         size_t hn = hf ? fread(html, 1, sizeof html - 1, hf) : 0;
         html[hn] = '\0';
         if (hf)
