@@ -964,10 +964,8 @@ int report_heatmap_clip(gm_report *r, const char *title, size_t nrow,
     rb_printf(b, "<figure class=\"plot\">\n<svg viewBox=\"0 0 %.0f %.0f\" "
               "width=\"%.0f\" height=\"%.0f\" role=\"img\">\n", W, H, W, H);
     plot_title(b, 0.5 * (x0 + x1), title);
-    /* every cell in the colour range has its value on hover (<title>,
-       ~60 bytes a cell: at most REPORT_HEATMAP_MAX_ROWS x _COLS cells,
-       about 1 MB); cells clipped below it (nclip, stated under the map)
-       have none: on the sample that is most of the map's size */
+    /* every cell has its value on hover (<title>, ~60 bytes a cell: at
+       most REPORT_HEATMAP_MAX_ROWS x _COLS cells, about 1 MB) */
     const int tips = 1;
     char col[16], lab[96];
     rb_puts(b, "<g shape-rendering=\"crispEdges\">\n"); /* no seams */
@@ -984,7 +982,7 @@ int report_heatmap_clip(gm_report *r, const char *title, size_t nrow,
             rb_printf(b, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" "
                       "height=\"%.2f\" fill=\"%s\">", x0 + cw * (double)j,
                       y0 + ch * (double)i, cw + 0.05, ch + 0.05, col);
-            if (tips && !(isfinite(v) && v < vlo)) {
+            if (tips) {
                 rb_puts(b, "<title>");
                 if (br == 1 && row_labels && row_labels[i])
                     escape_into(b, row_labels[i]);

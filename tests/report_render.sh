@@ -8,7 +8,7 @@
 #   contents (links to every section), the warnings, the effective job,
 #   the root classification table (108 rows), the effective-mass table
 #   (T1..R3), the SRS plot of the governing modes with Q stated and the
-#   interface SRS, a Q_sl heat map per case (60 x 96 cells, Hz axes, a
+#   interface SRS, a Q_sl heat map per case (60 x 91 cells, Hz axes, a
 #   value on each cell's hover, clipped colours), the largest-bound table
 #   with the dominant (s, l) pair of every case, a tuning curve per case
 #   with the design alpha marked and the edge warning, ratios < 1 in red
@@ -361,9 +361,11 @@ ok(len(hms) >= 1 and len(hms) + same == 4 and
        any(x.endswith(" Hz") for x in h["texts"]) for h in hms),
    "Q_sl heat maps: %d drawn + %d equal to an earlier case = the 4 cases, axes in Hz" % (len(hms), same))
 m = re.search(r'(<svg[^>]*>(?:(?!</svg>).)*?Q_sl, case 1(?:(?!</svg>).)*</svg>)\s*<figcaption>([^<]*)', raw, re.S)
-ntitle = len(re.findall(r"<title>[^<]*Hz, [^<]*Hz: [-\d.e+]+</title>", m.group(1))) if m else 0
-ok(m and ntitle == 60 * 96 and "decades below the largest value" in m.group(2),
-   "case 1 heat map: %d cells with 'Hz, Hz: value' on hover (60 x 96), colour range clipped: %s" %
+# columns are the bound's LV terms (issue 15): 90 elastic modes "LV l (f Hz)"
+# and the rigid-body subspace "rigid body"
+ntitle = len(re.findall(r"<title>[^<]*Hz, (?:LV [^<]*Hz\)|rigid body): [-\d.e+]+</title>", m.group(1))) if m else 0
+ok(m and ntitle == 60 * 91 and "decades below the largest value" in m.group(2),
+   "case 1 heat map: %d cells with 'f Hz, LV term: value' on hover (60 x 91), colour range clipped: %s" %
    (ntitle, m.group(2)[:90] if m else "-"))
 # not a bound: every ratio < 1 red, counted at the top
 cons = re.search(r"<caption>bound / exact peak per case and quantity</caption>(.*?)</table>", raw, re.S)

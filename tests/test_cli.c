@@ -3589,8 +3589,10 @@ static void cli19_runs(const char *ddir)
                 there += access(f, R_OK) == 0;
             }
         }
-        CHECK(strstr(out_, "  written   6 files\n") && nwr == 6 && there == 6,
-              "the 6 files written are listed and exist (%d of %d)", there,
+        /* six result files and the report's four CSV tables (issue 19) */
+        CHECK(strstr(out_, "  written   10 files\n") && nwr == 10 &&
+                  there == 10,
+              "the 10 files written are listed and exist (%d of %d)", there,
               nwr);
     }
     /* --strict: a stage without warnings stays 0 */
