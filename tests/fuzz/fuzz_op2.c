@@ -75,8 +75,8 @@ static size_t op2_mutate_records(uint8_t *data, size_t size, size_t max,
         switch (rnd_next(rs) % 9) {
         case 0: v = 0; break;
         case 1: v = -1; break;
-        case 2: v += 1; break;
-        case 3: v -= 1; break;
+        case 2: v = (int64_t)((uint64_t)v + 1); break; /* wraps, no UB */
+        case 3: v = (int64_t)((uint64_t)v - 1); break;
         case 4: v = f.wb == 8 ? INT64_MAX : INT32_MAX; break;
         case 5: v = f.wb == 8 ? INT64_MIN : INT32_MIN; break;
         case 6: if (other >= 0) v = op2r_word(&f, data + other); break;

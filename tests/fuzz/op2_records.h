@@ -81,7 +81,10 @@ static inline void op2r_put_word(const op2r_file *f, uint8_t *p, int64_t v)
 static inline void op2r_put_real(const op2r_file *f, uint8_t *p, double v)
 {
     if (f->wb == 4) {
-        float x = (float)v;
+        /* beyond float's range a conversion is undefined: infinity */
+        float x = v > 3.4028234663852886e38 ? __builtin_inff()
+                  : v < -3.4028234663852886e38 ? -__builtin_inff()
+                                              : (float)v;
         uint32_t u;
         memcpy(&u, &x, 4);
         op2r_put_word(f, p, (int64_t)(int32_t)u);
