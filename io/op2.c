@@ -2134,6 +2134,54 @@ static int op2_pairs_check(op2 *r, const op2_pairs *ps)
     return rc;
 }
 
+/* Groups of records with equal keys (a subcase's eigenvectors; one
+ * (subcase, element type, approach, width) of an element table), in O(n log
+ * n): next[i] is the next record of i's group in file order, -1 after the
+ * last (a scan of the rest of the table per group was quadratic in the
+ * number of subcases). */
+typedef struct op2_gkey {
+    int64_t k[4], ix;
+} op2_gkey;
+
+static int op2_gkey_cmp(const void *a, const void *b)
+{
+    const op2_gkey *x = a, *y = b;
+    for (int c = 0; c < 4; c++)
+        if (x->k[c] != y->k[c])
+            return (x->k[c] > y->k[c]) - (x->k[c] < y->k[c]);
+    return (x->ix > y->ix) - (x->ix < y->ix);
+}
+
+static int64_t *op2_group_next(op2 *r, const op2_pairs *ps, int elem)
+{
+    op2_gkey *x = gm_calloc_array((size_t)ps->n + 1, sizeof *x);
+    int64_t *next = gm_calloc_array((size_t)ps->n + 1, sizeof *next);
+    if (!x || !next) {
+        free(x);
+        free(next);
+        gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+        return NULL;
+    }
+    int sorted = 1;
+    for (int64_t i = 0; i < ps->n; i++) {
+        const op2_pair *p = &ps->v[i];
+        x[i].k[0] = p->subcase;
+        x[i].k[1] = elem ? p->w3 : 0;
+        x[i].k[2] = elem ? p->approach : 0;
+        x[i].k[3] = elem ? p->num_wide : 0;
+        x[i].ix = i;
+        sorted &= i == 0 || op2_gkey_cmp(&x[i - 1], &x[i]) < 0;
+    }
+    if (!sorted)
+        qsort(x, (size_t)ps->n, sizeof *x, op2_gkey_cmp);
+    for (int64_t j = 0; j < ps->n; j++)
+        next[x[j].ix] = j + 1 < ps->n
+                                && memcmp(x[j].k, x[j + 1].k, sizeof x[j].k) == 0
+                            ? x[j + 1].ix : -1;
+    free(x);
+    return next;
+}
+
 /* The n records sel[] of one subcase name each mode once. */
 static int op2_modes_unique(op2 *r, const char *table, const op2_pairs *ps,
                             const int64_t *sel, int32_t n)
@@ -2174,7 +2222,9 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
     r->predict = 0;
     if (!rc)
         rc = op2_pairs_check(r, &ps);
-    int64_t *sel = NULL;
+    int64_t *sel = NULL, *next = NULL;
+    if (!rc && ps.n && !(next = op2_group_next(r, &ps, 0)))
+        rc = r->e->status;
     if (!rc && ps.n)
         sel = gm_calloc_array((size_t)ps.n, sizeof *sel);
     if (!rc && ps.n && !sel)
@@ -2209,13 +2259,12 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
         }
         int32_t n = 0;
         int32_t cplx = an == OP2_AN_CMODES || p->format == 2 || p->format == 3;
-        for (int64_t j = i; j < ps.n; j++) {
-            if (done[j] || ps.v[j].subcase != p->subcase
-                || ps.v[j].approach / 10 != an)
-                continue;
-            done[j] = 1;
-            sel[n++] = j;
-        }
+        /* the subcase's records (one analysis code: op2_pairs_check) */
+        for (int64_t j = i; j >= 0; j = next[j])
+            if (!done[j]) {
+                done[j] = 1;
+                sel[n++] = j;
+            }
         if (!op2_wanted_subcase(r, p->subcase))
             continue;
         if ((rc = op2_modes_unique(r, t->name, &ps, sel, n)))
@@ -2231,6 +2280,7 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
     if (!rc && !t->what && r->f->nset == nset0)
         t->what = "skipped"; /* nothing read (transient, frequency, ...) */
     free(done);
+    free(next);
     free(sel);
     free(ps.v);
     return rc;
@@ -2525,21 +2575,21 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
         rc = op2_pairs_check(r, &ps);
     int64_t *sel = ps.n ? gm_calloc_array((size_t)ps.n, sizeof *sel) : NULL;
     char *done = ps.n ? calloc((size_t)ps.n, 1) : NULL;
-    if (!rc && ps.n && (!sel || !done))
-        rc = gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    int64_t *next = !rc && ps.n ? op2_group_next(r, &ps, 1) : NULL;
+    if (!rc && ps.n && (!sel || !done || !next))
+        rc = next ? gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory",
+                               r->path)
+                  : r->e->status;
     for (int64_t i = 0; !rc && i < ps.n; i++) {
         op2_pair *p = &ps.v[i];
         if (done[i])
             continue;
         int32_t n = 0;
-        for (int64_t j = i; j < ps.n; j++) {
-            op2_pair *q = &ps.v[j];
-            if (done[j] || q->subcase != p->subcase || q->w3 != p->w3
-                || q->approach != p->approach || q->num_wide != p->num_wide)
-                continue;
-            done[j] = 1;
-            sel[n++] = j;
-        }
+        for (int64_t j = i; j >= 0; j = next[j])
+            if (!done[j]) {
+                done[j] = 1;
+                sel[n++] = j;
+            }
         int64_t an = p->approach / 10;
         const char *en = op2_etype_name(p->w3);
         int statics = an == OP2_AN_STATICS && r->o.want_results;
@@ -2593,6 +2643,7 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
     if (!rc && !t->what && r->o.want_elements && r->npend == npend0)
         t->what = "skipped"; /* nothing read (transient, frequency, ...) */
     free(done);
+    free(next);
     free(sel);
     free(ps.v);
     return rc;

@@ -190,6 +190,7 @@ typedef struct punch_state {
     /* collected */
     int64_t nset, capset;
     set_build *set;
+    int64_t last_set, last_el; /* found last (find_set, find_elem) */
     int64_t nel, capel;
     elem_build *el;
     int64_t ndm, capdm;
@@ -311,13 +312,21 @@ static int starts(const char *s, size_t n, const char *word)
 
 static set_build *find_set(punch_state *s, int32_t subcase, int create)
 {
+    /* the set of the record before, first: a record does not scan every
+     * subcase (a file of many subcases stays linear) */
+    if (s->last_set >= 0 && s->last_set < s->nset
+        && s->set[s->last_set].subcase == subcase)
+        return &s->set[s->last_set];
     for (int64_t i = 0; i < s->nset; i++)
-        if (s->set[i].subcase == subcase)
+        if (s->set[i].subcase == subcase) {
+            s->last_set = i;
             return &s->set[i];
+        }
     if (!create)
         return NULL;
     if (grow((void **)&s->set, &s->capset, s->nset + 1, sizeof *s->set))
         return NULL;
+    s->last_set = s->nset;
     set_build *b = &s->set[s->nset++];
     memset(b, 0, sizeof *b);
     b->subcase = subcase;
@@ -379,12 +388,19 @@ static int current_mode(punch_state *s, set_build *b, mode_rec **m)
 static elem_build *find_elem(punch_state *s, int32_t subcase, int32_t code,
                              const char *name)
 {
+    int64_t j = s->last_el; /* the block of the record before, first */
+    if (j >= 0 && j < s->nel && s->el[j].subcase == subcase
+        && s->el[j].code == code && strcmp(s->el[j].name, name) == 0)
+        return &s->el[j];
     for (int64_t i = 0; i < s->nel; i++)
         if (s->el[i].subcase == subcase && s->el[i].code == code
-            && strcmp(s->el[i].name, name) == 0)
+            && strcmp(s->el[i].name, name) == 0) {
+            s->last_el = i;
             return &s->el[i];
+        }
     if (grow((void **)&s->el, &s->capel, s->nel + 1, sizeof *s->el))
         return NULL;
+    s->last_el = s->nel;
     elem_build *b = &s->el[s->nel++];
     memset(b, 0, sizeof *b);
     b->subcase = subcase;
@@ -1980,6 +1996,7 @@ int gm_punch_read(const char *path, const gm_read_opts *o, gm_file *out,
     s->out = out;
     s->e = e;
     s->last_eid = -1;
+    s->last_set = s->last_el = -1;
     gm_map_sequential(&m);
     gm_numloc loc;
     st = gm_numloc_begin(&loc, e);
