@@ -67,7 +67,7 @@ inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 # Modules are listed by name; a module is one .c with one .h.
 core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
                 'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit']
-io_modules = ['bytes', 'isolate', 'detect', 'op2', 'punch', 'h5msc', 'op4', 'csv',
+io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
               'h5msc_write', 'job', 'report']
 plugin_modules = ['gmss', 'run']
@@ -125,7 +125,7 @@ install_headers('plugin/include/gmss.h')
 
 gmss_exe = executable('gmss', files('plugin/cli/gmss_cli.c'),
   include_directories : include_directories('plugin/include'),
-  link_with : libgmss, dependencies : [m_dep],
+  link_with : libgmss, dependencies : [m_dep, thread_dep],
   install : true)
 
 # ---- tests -----------------------------------------------------------------
@@ -146,7 +146,7 @@ foreach f : ['fixture_op2', 'fixture_punch', 'fixture_h5msc', 'fixture_op4']
   endif
 endforeach
 
-unit_tests = core_modules + io_modules + ['cli', 'abi_host', 'peer_data',
+unit_tests = core_modules + io_modules + ['cli', 'run', 'abi_host', 'peer_data',
   'concurrency', 'fds', 'limits']
 have_op2_test = false
 foreach t : unit_tests
@@ -155,7 +155,9 @@ foreach t : unit_tests
     exe = executable('test_' + t, [files(src)] + fixture_sources,
       include_directories : inc, dependencies : deps + [dl_dep, zlib_dep],
       link_with : gmss_internal)
-    test(t, exe, env : test_env, protocol : 'tap', timeout : 300,
+    # the end-to-end command test runs the whole chain dozens of times
+    test(t, exe, env : test_env, protocol : 'tap',
+      timeout : t == 'cli' ? 900 : 300,
       workdir : meson.project_build_root())
     if t == 'op2'
       op2_test_exe = exe
@@ -230,7 +232,10 @@ if get_option('fuzz')
   foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job']
     src = 'tests' / 'fuzz' / 'fuzz_' + h + '.c'
     if fs.exists(src)
-      executable('fuzz_' + h, files(src),
+      # the structured modes of fuzz_h5msc / fuzz_op4 write their files
+      # with the fixture writers (tests/fuzz/README.md)
+      fx = h in ['h5msc', 'op4'] ? files('tests' / 'fixture_' + h + '.c') : []
+      executable('fuzz_' + h, files(src) + fx,
         include_directories : [inc, include_directories('tests')],
         dependencies : deps, link_with : fuzz_lib,
         c_args : fuzz_args, link_args : fuzz_args)

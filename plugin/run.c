@@ -11,7 +11,9 @@
 #include <string.h>
 #include <strings.h>
 #include <errno.h>
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -25,6 +27,7 @@
 #include "h5msc_write.h"
 #include "modeset.h"
 #include "op2_write.h"
+#include "outfile.h"
 #include "punch_write.h"
 #include "recover.h"
 #include "report.h"
@@ -94,15 +97,9 @@ static void jb_str(jbuf *b, const char *key, const char *v)
     jb_printf(b, "\",");
 }
 
-/* One output of the run (issue #5): written to tmp, a reserved name beside
- * final in the output folder, and renamed onto final only when every
- * output of the run is written (outs_commit); backup holds a replaced
- * file's old contents while the set is moved into place. */
-typedef struct run_out {
-    char *final, *tmp, *backup;
-    int moved;  /* backup made by rename (no hard links), not link */
-    int placed; /* tmp is on final now */
-} run_out;
+/* The outputs of a run (issues #5, #21) are a gm_outset (io/outfile.h):
+ * written into a private directory in the output folder and published
+ * together by outs_commit, all or nothing even under SIGKILL. */
 
 /* ---- reading helpers ------------------------------------------------------- */
 
@@ -138,6 +135,13 @@ typedef struct run_state {
     int nt;
     double dt;
     double *qdd_c, *qd_c, *q_c; /* C x nt */
+    /* initial state of the event (issue 15): GM_START_REST or
+       GM_START_STATIC, the check behind it, and a line per event for the
+       report */
+    int start;
+    gm_start_check start_chk;
+    char start_text[2048];
+    size_t start_len;
     /* products */
     gm_recovery rec;
     double *F_c, *Qdd; /* C x nt, L x nt */
@@ -179,14 +183,20 @@ typedef struct run_state {
     char **warn;
     int nwarn;
     const gm_log *host_log;
-    /* outputs written so far, under temporary names */
-    run_out *outs;
-    int nouts;
+    /* outputs written so far, in the set's private directory */
+    gm_outset outs;
+    int have_outs;
 } run_state;
 
 /* rcond of M~ below which a run warns about the recovered eigenvalues'
  * accuracy (1e-15 / rcond > 1e-7). */
 #define RUN_RCOND_WARN 1e-8
+/* Orthogonality residuals of the recovered modes (method §10: max
+ * |V'M~V - I| and the relative off-diagonal of V'K~V) above which a run
+ * warns: the bounds treat the LV modes as uncoupled, and a residual of
+ * 1e-6 is already 1e5 times what the sample and the stick models give
+ * (5.6e-13 and 3.6e-14 on the sample). */
+#define RUN_ORTHO_WARN 1e-6
 
 static int stage(run_state *st, const char *name, double f, gm_err *e)
 {
@@ -596,6 +606,190 @@ static int load_history(run_state *st, const char *path, const char *what,
     return GMSS_OK;
 }
 
+/* [event] initial_state = FILE: CSV mode, q0, qd0 for the C composite
+ * modes (each mode once). */
+static int read_initial_file(run_state *st, const char *path, double *q0,
+                             double *qd0, gm_err *e)
+{
+    const char *what = "[event] initial_state";
+    gm_file tf;
+    int s = read_table(path, what, &tf, e);
+    if (s)
+        return s;
+    const gm_table *t = &tf.series[0];
+    int jm, jq, jv;
+    if ((s = need_col(t, path, "mode", &jm, e)) ||
+        (s = need_col(t, path, "q0", &jq, e)) ||
+        (s = need_col(t, path, "qd0", &jv, e))) {
+        gm_file_free(&tf);
+        return gm_err_prefix(e, "%s: ", what);
+    }
+    int C = st->C;
+    char *seen = gm_calloc_array((size_t)C + 1, 1);
+    if (!seen) {
+        gm_file_free(&tf);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int k = 0; !s && k < t->nrow; k++) {
+        const double *row = t->data + (size_t)k * t->ncol;
+        double m = row[jm];
+        if (!(m >= 1 && m <= C && m == floor(m)))
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s row %d: mode %g is not "
+                           "a composite mode 1..%d", what, path, k + 1, m, C);
+        else if (seen[(int)m])
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s row %d: mode %d given "
+                           "twice", what, path, k + 1, (int)m);
+        else if (!isfinite(row[jq]) || !isfinite(row[jv]))
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s row %d (mode %d): q0 "
+                           "%g, qd0 %g not finite", what, path, k + 1,
+                           (int)m, row[jq], row[jv]);
+        else {
+            seen[(int)m] = 1;
+            q0[(int)m - 1] = row[jq];
+            qd0[(int)m - 1] = row[jv];
+        }
+    }
+    for (int c = 1; !s && c <= C; c++)
+        if (!seen[c])
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s has no row for "
+                           "composite mode %d (every one of the %d modes is "
+                           "needed)", what, path, c, C);
+    free(seen);
+    gm_file_free(&tf);
+    return s;
+}
+
+/* Issue 15: the initial state of the event, decided from the job's
+ * [event] initial_state and the histories (recover_start_check), or an
+ * error naming the file, the column and the value.  Sets st->start. */
+static int event_initial_state(run_state *st, gm_err *e)
+{
+    const gm_job_event *ev = st->ev;
+    int C = st->C, nt = st->nt, s = GMSS_OK;
+    const char *src = "the delivered q, qdot";
+    if (ev->initial_state == JOB_INIT_FILE) {
+        /* q0, qd0 from the file; q_c, qd_c become the exact integrals of
+           qdd_c from them, as if delivered */
+        double *q0 = gm_calloc_array((size_t)C, sizeof(double));
+        double *qd0 = gm_calloc_array((size_t)C, sizeof(double));
+        st->q_c = gm_calloc_array((size_t)C * nt, sizeof(double));
+        st->qd_c = gm_calloc_array((size_t)C * nt, sizeof(double));
+        if (!q0 || !qd0 || !st->q_c || !st->qd_c)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        if (!s)
+            s = read_initial_file(st, ev->initial_state_path, q0, qd0, e);
+        if (!s)
+            s = recover_integrate_composite(C, nt, st->dt, st->qdd_c, q0, qd0,
+                                            st->qd_c, st->q_c, e);
+        free(q0);
+        free(qd0);
+        if (s)
+            return gm_err_prefix(e, "event %s: ", ev->name);
+        src = "initial_state file (q, qd integrated from it)";
+    } else if (!st->q_c)
+        src = "qddot alone";
+    gm_start_check *k = &st->start_chk;
+    s = recover_start_check(C, nt, st->omega_c, st->qdd_c, st->qd_c, st->q_c,
+                            k, e);
+    if (s)
+        return gm_err_prefix(e, "event %s: ", ev->name);
+    const char *qf = ev->q ? ev->q : ev->initial_state_path;
+    const char *vf = ev->qdot ? ev->qdot : ev->initial_state_path;
+    double tol = GM_RECOVER_REST_RTOL;
+    if (ev->initial_state == JOB_INIT_REST) {
+        /* declared: the state must be rest; a qdd(0) is a sudden load */
+        if (k->have_state && k->uE0 > tol * k->scale_q)
+            return gm_err_set(e, GMSS_E_FORMAT, "event %s: initial_state = "
+                              "rest, but %s starts at q = %.6g in column %d "
+                              "(composite mode %d), %.3g x its largest |q| "
+                              "%.6g: the history does not start at rest",
+                              ev->name, qf, k->uE0, k->uE0_mode + 2,
+                              k->uE0_mode + 1, k->uE0 / k->scale_q,
+                              k->scale_q);
+        if (k->have_state && k->vE0 > tol * k->scale_v)
+            return gm_err_set(e, GMSS_E_FORMAT, "event %s: initial_state = "
+                              "rest, but %s starts at qd = %.6g in column %d "
+                              "(composite mode %d), %.3g x its largest |qd| "
+                              "%.6g: the history does not start at rest",
+                              ev->name, vf, k->vE0, k->vE0_mode + 2,
+                              k->vE0_mode + 1, k->vE0 / k->scale_v,
+                              k->scale_v);
+        if (k->a0 > tol * k->scale_a)
+            gm_logf(st->log, GMSS_LOG_WARNING, "event %s: initial_state = "
+                    "rest with qdd(0) = %.6g in column %d of %s (composite "
+                    "mode %d; %.3g x the largest |qdd| %.6g): taken as a "
+                    "load applied suddenly at t = 0 on the structure at "
+                    "rest; if the event starts from a steady load (e.g. "
+                    "engine cut-off), give its initial state (q and qdot, "
+                    "or initial_state = FILE): from rest the response to "
+                    "the steady part is a step response",
+                    ev->name, k->a0, k->a0_mode + 2, ev->qddot,
+                    k->a0_mode + 1, k->a0 / k->scale_a, k->scale_a);
+        st->start = GM_START_REST;
+        src = "declared (initial_state = rest)";
+    } else if (k->kind == GM_START_UNKNOWN)
+        return gm_err_set(e, GMSS_E_FORMAT, "event %s: %s does not start at "
+                          "rest: column %d (composite mode %d) has qdd(0) = "
+                          "%.6g, %.3g x the history's largest |qdd| %.6g; "
+                          "from the accelerations alone a steady load at "
+                          "t = 0 (engine cut-off) and a load applied "
+                          "suddenly cannot be told apart: give the modal "
+                          "displacements and velocities (q, qdot: their "
+                          "first samples are the initial state), or "
+                          "initial_state = FILE (mode, q0, qd0), or "
+                          "initial_state = rest for a load applied suddenly "
+                          "at t = 0 (doc/job-file.md)",
+                          ev->name, ev->qddot, k->a0_mode + 2,
+                          k->a0_mode + 1, k->a0, k->a0 / k->scale_a,
+                          k->scale_a);
+    else if (k->kind == GM_START_MOVING) {
+        int vel = k->vE0 > tol * k->scale_v;
+        return gm_err_set(e, GMSS_E_FORMAT, "event %s: the initial state is "
+                          "neither rest nor a static equilibrium: %s column "
+                          "%d (composite mode %d) starts at %s = %.6g (%.3g x "
+                          "its largest |%s| %.6g)%s; gmss handles events "
+                          "that start at rest or from a steady "
+                          "(quasi-static) load: start the history where the "
+                          "structure is quiescent",
+                          ev->name, vel ? vf : ev->qddot,
+                          (vel ? k->vE0_mode : k->aE0_mode) + 2,
+                          (vel ? k->vE0_mode : k->aE0_mode) + 1,
+                          vel ? "qd" : "qdd", vel ? k->vE0 : k->aE0,
+                          vel ? k->vE0 / k->scale_v : k->aE0 / k->scale_a,
+                          vel ? "qd" : "qdd", vel ? k->scale_v : k->scale_a,
+                          vel ? "" : " with the elastic modes deflected");
+    } else
+        st->start = k->kind;
+    const char *what = st->start == GM_START_STATIC
+                           ? "quasi-static equilibrium under the initial "
+                             "loads (steady acceleration, elastic modes at "
+                             "their static deflection)"
+                       : k->a0 > tol * k->scale_a
+                           ? "rest, loads applied suddenly at t = 0"
+                           : "rest";
+    gm_logf(st->log, GMSS_LOG_INFO, "event %s: initial state %s (%s): "
+            "largest rigid-body qdd(0) %.6g (composite mode %d), elastic "
+            "q(0) %.4g, qd(0) %.3g, qdd(0) %.3g", ev->name, what, src,
+            k->aR0, k->aR0_mode + 1, k->uE0, k->vE0, k->aE0);
+    jb_printf(&st->js, "\"initial_state\":{\"rule\":\"%s\",\"state\":\"%s\","
+              "\"source\":\"%s\",\"rigid_qdd0_max\":%.6g,"
+              "\"rigid_qdd0_mode\":%d,\"elastic_q0_max\":%.6g,"
+              "\"elastic_qd0_max\":%.6g,\"elastic_qdd0_max\":%.6g},",
+              job_initial_state_name(ev->initial_state),
+              recover_start_name(st->start), src, k->aR0, k->aR0_mode + 1,
+              k->uE0, k->vE0, k->aE0);
+    if (st->start_len < sizeof st->start_text) {
+        int n = snprintf(st->start_text + st->start_len,
+                         sizeof st->start_text - st->start_len,
+                         "%sevent %s: %s (%s; largest rigid-body qdd(0) "
+                         "%.4g)", st->start_len ? "; " : "", ev->name, what,
+                         src, k->aR0);
+        if (n > 0)
+            st->start_len += (size_t)n;
+    }
+    return GMSS_OK;
+}
+
 /* [recovery] m0 = FILE: an n_i x n_i rigid mass (layout of
  * dummy_rigid_mass), symmetric and with a non-negative diagonal. */
 static int load_m0(run_state *st, gm_err *e)
@@ -786,6 +980,14 @@ static int stage_recover(run_state *st, gm_err *e)
             st->rec.L, job_m0_name(st->c->m0),
             ncls[1], ncls[2], ncls[3], st->rec.ortho_mass,
             st->rec.ortho_stiff);
+    if (!(st->rec.ortho_mass <= RUN_ORTHO_WARN) ||
+        !(st->rec.ortho_stiff <= RUN_ORTHO_WARN))
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "recovery: the recovered LV modes are not orthogonal: max "
+                "|V'M~V - I| = %.2e, max off-diagonal |V'K~V| (relative) = "
+                "%.2e, above %.0e (method §10): the bounds treat the LV "
+                "modes as uncoupled", st->rec.ortho_mass,
+                st->rec.ortho_stiff, RUN_ORTHO_WARN);
     /* accepted but ill-conditioned M~: say what accuracy to expect (the
      * measured bound of core/recover.h, GM_RECOVER_RCOND_MIN) */
     if (st->rec.rcond_Mt < RUN_RCOND_WARN)
@@ -814,10 +1016,17 @@ static int stage_recover(run_state *st, gm_err *e)
         jb_printf(&st->js,
                   "%s{\"lambda_re\":%.12g,\"lambda_im\":%.12g,"
                   "\"freq_hz\":%.9g,\"g\":%.6g,\"class\":\"%s\","
-                  "\"reason\":\"%s\",\"nearest_dummy_hz\":%.9g}",
+                  "\"reason\":\"%s\",\"nearest_dummy_hz\":%.9g,"
+                  "\"dummy\":%d,\"attach\":%.6g,\"zeta_hz\":%.9g,"
+                  "\"margin\":%.6g,\"trunc_est\":%.6g,\"refuses\":%d}",
                   q ? "," : "", rt->lambda_re, rt->lambda_im, rt->freq_hz,
                   rt->g, recover_class_name(rt->cls), rt->reason,
-                  rt->nearest_d_hz);
+                  rt->nearest_d_hz, rt->dummy + 1,
+                  isfinite(rt->attach) ? rt->attach : -1,
+                  isfinite(rt->zeta_hz) ? rt->zeta_hz : -1,
+                  isfinite(rt->margin) ? rt->margin : -1,
+                  isfinite(rt->trunc_est) ? rt->trunc_est : -1,
+                  rt->problem);
     }
     jb_printf(&st->js, "]},");
     if (st->c->recovered_damping == JOB_RDAMP_ENERGY)
@@ -910,7 +1119,9 @@ static int stage_accel(run_state *st, gm_err *e)
                                       st->log, e);
     if (s)
         return gm_err_prefix(e, "composite modal forcing [C-1]: ");
-    s = recover_accel_forcing(r, nt, st->dt, st->F_c, st->Qdd, e);
+    /* issue 15: the recovered modes from the event's initial state */
+    s = recover_accel_forcing_start(r, nt, st->dt, st->F_c, st->start,
+                                    st->Qdd, e);
     if (s)
         return gm_err_prefix(e, "forcing route: ");
     const char *route = "forcing";
@@ -924,15 +1135,16 @@ static int stage_accel(run_state *st, gm_err *e)
         }
         if (st->c->route == JOB_ROUTE_PENCIL) {
             route = "pencil";
-            s = recover_accel_pencil(r, nt, st->dt, st->F_c, A, e);
+            s = recover_accel_pencil_start(r, nt, st->dt, st->F_c, st->start,
+                                           A, e);
         } else if (st->c->route == JOB_ROUTE_APPROX1) {
             route = "approx1";
-            s = recover_accel_approx1(r, st->xi_d, nt, st->dt, st->qdd_c, A,
-                                      e);
+            s = recover_accel_approx1_start(r, st->xi_d, nt, st->dt,
+                                            st->qdd_c, st->start, A, e);
         } else {
             route = "approx2";
-            s = recover_accel_approx2(r, st->xi_d, nt, st->dt, st->qdd_c, A,
-                                      e);
+            s = recover_accel_approx2_start(r, st->xi_d, nt, st->dt,
+                                            st->qdd_c, st->start, A, e);
         }
         if (!s) {
             double worst = recover_accel_compare(L, nt, A, st->Qdd, diff,
@@ -964,14 +1176,14 @@ static int stage_accel(run_state *st, gm_err *e)
     return GMSS_OK;
 }
 
-/* Refuse to replace an existing output unless the job says force. */
+/* Refuse to replace an existing output unless the job says force, and a
+ * symbolic link, directory or other non-regular file at an output name
+ * always (io/outfile.h: never followed, never replaced). */
 static int check_new(const run_state *st, const char *path, gm_err *e)
 {
-    if (!st->c->force && access(path, F_OK) == 0)
-        return gm_err_set(e, GMSS_E_IO,
-                          "%s exists: set [outputs] force = yes to replace it",
-                          path);
-    return GMSS_OK;
+    return gm_out_check_target(path, st->c->force,
+                               ": set [outputs] force = yes to replace it",
+                               e);
 }
 
 static int out_path(const run_state *st, const char *suffix, char *buf,
@@ -985,217 +1197,121 @@ static int out_path(const run_state *st, const char *suffix, char *buf,
     return GMSS_OK;
 }
 
-/* ---- the run's output set (issue #5: all outputs or none) ------------------
+/* ---- the run's output set (issue #5: all outputs or none; #21: even under
+ * SIGKILL) -------------------------------------------------------------------
  * Every output of a run (result files, report, CSV side outputs) is written
- * onto a reserved temporary name beside its final name in the output
- * folder (out_reserve); only when all are written does outs_commit move
- * them onto their final names.  A failure anywhere before that removes the
- * temporaries (outs_discard) and leaves the folder as it was. */
+ * into the set's private directory OUT_DIR/.gmss-PID-XXXXXXXXXXXX/new/
+ * (out_reserve); only when all are written does outs_commit publish them
+ * (backups of replaced files, a journal, then the moves: gm_outset_commit).
+ * A failure anywhere before that removes the directory (outs_discard) and
+ * leaves the folder as it was; a process killed during the publication is
+ * finished by the next run's tidy_outputs. */
 
-static char *str_dup(const char *a)
+/* Leftovers of gmss versions before the private directories, named after
+ * this job's outputs: BASENAME*.run-PID-K (a reserved output),
+ * BASENAME*.run-PID-K.part, BASENAME*.tmp-PID-N (a writer's temporary) of
+ * a PID no longer running.  (BASENAME*.old-PID-K, a replaced file kept
+ * during a commit, is left: it may be the only copy of an old output.) */
+static int legacy_temporary(const char *name, const char *base, long *pid)
 {
-    size_t n = strlen(a) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, a, n);
-    return p;
-}
-
-/* "final.TAG-PID-K" for the first K < 64 that open(O_EXCL) creates; the
- * empty file made is the reservation (closed).  NULL on failure, errno set. */
-static char *side_name(const char *final, const char *tag, int create)
-{
-    size_t n = strlen(final) + strlen(tag) + 32;
-    char *p = malloc(n);
-    if (!p) {
-        errno = ENOMEM;
-        return NULL;
-    }
-    for (int k = 0; k < 64; k++) {
-        snprintf(p, n, "%s.%s-%ld-%d", final, tag, (long)getpid(), k);
-        if (!create) {
-            struct stat sb;
-            if (lstat(p, &sb) != 0 && errno == ENOENT)
-                return p;
+    size_t bl = strlen(base);
+    if (strncmp(name, base, bl) != 0)
+        return 0;
+    for (const char *p = name + bl; (p = strchr(p, '.')) != NULL; p++) {
+        const char *q = p + 1;
+        if (strncmp(q, "run-", 4) == 0 || strncmp(q, "tmp-", 4) == 0)
+            q += 4;
+        else
             continue;
-        }
-        int fd = open(p, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            close(fd);
-            return p;
-        }
-        if (errno != EEXIST)
-            break;
+        char *end;
+        long v = strtol(q, &end, 10);
+        if (end == q || *end != '-' || v <= 0)
+            continue;
+        const char *k = end + 1;
+        size_t nd = strspn(k, "0123456789");
+        if (nd == 0 || (k[nd] && strcmp(k + nd, ".part") != 0))
+            continue;
+        *pid = v;
+        return 1;
     }
-    int err = errno == 0 ? EEXIST : errno;
-    free(p);
-    errno = err;
-    return NULL;
+    return 0;
 }
 
-/* Reserve the temporary for the output final (a path from out_path) and
- * copy its name to tmp: the writer writes there, replacing the empty
- * reservation (writers' force = 1: nothing but the reservation can be
- * replaced). */
+/* Start of a run: finish or remove what dead gmss processes left in the
+ * output folder (io/outfile.h gm_out_tidy: their private directories,
+ * interrupted commits rolled forward or back), and the temporaries of
+ * earlier versions (legacy_temporary).  Never a live process's files. */
+static void tidy_outputs(run_state *st)
+{
+    const char *dir = st->c->out_dir;
+    /* what job_load tidied already, then anything since */
+    for (const char *p = st->c->tidy_notes; p && *p;) {
+        size_t n = strcspn(p, "\n");
+        gm_logf(st->log, GMSS_LOG_NOTICE, "%.*s", (int)n, p);
+        p += n + (p[n] == '\n');
+    }
+    gm_out_tidy(dir, st->log);
+    DIR *d = opendir(dir);
+    struct dirent *de;
+    while (d && (de = readdir(d)) != NULL) {
+        long pid;
+        char p[2 * GM_ERR_MSG_MAX];
+        struct stat sb;
+        if (!legacy_temporary(de->d_name, st->c->basename, &pid) ||
+            (kill((pid_t)pid, 0) == 0 || errno == EPERM) ||
+            snprintf(p, sizeof p, "%s/%s", dir, de->d_name) >= (int)sizeof p ||
+            lstat(p, &sb) != 0 || !S_ISREG(sb.st_mode) ||
+            sb.st_uid != geteuid())
+            continue;
+        if (unlink(p) == 0)
+            gm_logf(st->log, GMSS_LOG_NOTICE, "removed %s, a temporary file "
+                    "of gmss process %ld, which is no longer running", p,
+                    pid);
+    }
+    if (d)
+        closedir(d);
+}
+
+/* Reserve the output final (a path from out_path) and copy to tmp the name
+ * the writer writes (inside the set's private directory; writers' force =
+ * 1: nothing there but what they write). */
 static int out_reserve(run_state *st, const char *final, char *tmp,
                        size_t cap, gm_err *e)
 {
-    int s = check_new(st, final, e);
-    if (s)
-        return s;
-    for (int i = 0; i < st->nouts; i++)
-        if (strcmp(st->outs[i].final, final) == 0)
-            return gm_err_set(e, GMSS_E_ARG,
-                              "output %s would be written twice by this run",
-                              final);
-    run_out *p = realloc(st->outs, (size_t)(st->nouts + 1) * sizeof *p);
-    if (!p)
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    st->outs = p;
-    run_out o = {NULL, NULL, NULL, 0, 0};
-    o.final = str_dup(final);
-    if (!o.final)
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    o.tmp = side_name(final, "run", 1);
-    if (!o.tmp) {
-        int err = errno;
-        free(o.final);
-        return gm_err_set(e, GMSS_E_IO,
-                          "%s: cannot create a temporary beside it: %s", final,
-                          strerror(err));
+    if (!st->have_outs) {
+        gm_outset_init(&st->outs, st->c->out_dir, st->c->force);
+        st->have_outs = 1;
     }
-    if (strlen(o.tmp) >= cap) {
-        unlink(o.tmp);
-        free(o.tmp);
-        free(o.final);
-        return gm_err_set(e, GMSS_E_LIMIT, "output path too long: %s",
-                          final);
-    }
-    snprintf(tmp, cap, "%s", o.tmp);
-    st->outs[st->nouts++] = o;
-    return GMSS_OK;
+    return gm_outset_reserve(&st->outs, final, tmp, cap, e);
 }
 
 /* Remove every temporary of the run (a stage failed); finals untouched. */
 static void outs_discard(run_state *st)
 {
-    for (int i = 0; i < st->nouts; i++) {
-        run_out *o = &st->outs[i];
-        if (o->tmp && !o->placed)
-            unlink(o->tmp);
-        free(o->final);
-        free(o->tmp);
-        free(o->backup);
-    }
-    free(st->outs);
-    st->outs = NULL;
-    st->nouts = 0;
+    if (st->have_outs)
+        gm_outset_discard(&st->outs);
+    st->have_outs = 0;
 }
 
-/* Move the whole set onto the final names.  1: every final name that
- * exists (force) is kept under a backup name (a hard link; a rename where
- * the file system has none); 2: every temporary is renamed onto its final
- * name (no force: linked, so a file that appeared meanwhile is not
- * replaced); a failure in 1 or 2 puts every old file back, removes every
- * new one and the temporaries; 3: the backups are removed. */
+/* Publish the whole set (gm_outset_commit): on failure nothing of it is on
+ * a final name and every file it would have replaced is as it was. */
 static int outs_commit(run_state *st, gm_err *e)
 {
-    int force = st->c->force, s = GMSS_OK;
-    for (int k = 0; k < st->nouts && !s; k++) {
-        run_out *o = &st->outs[k];
-        struct stat sb;
-        if (lstat(o->final, &sb) != 0)
-            continue;
-        if (!force) {
-            s = gm_err_set(e, GMSS_E_IO,
-                           "%s exists (it appeared while the run worked): "
-                           "set [outputs] force = yes to replace it",
-                           o->final);
-            break;
-        }
-        if (S_ISDIR(sb.st_mode)) {
-            s = gm_err_set(e, GMSS_E_IO, "%s is a directory: cannot replace "
-                           "it with the output", o->final);
-            break;
-        }
-        o->backup = side_name(o->final, "old", 0);
-        int err = errno;
-        if (o->backup && link(o->final, o->backup) != 0) {
-            err = errno;
-            if (err == EPERM || err == ENOTSUP || err == ENOSYS ||
-                err == EMLINK || err == EOPNOTSUPP) {
-                if (rename(o->final, o->backup) == 0)
-                    o->moved = 1;
-                else
-                    err = errno;
-            }
-            if (!o->moved) {
-                free(o->backup);
-                o->backup = NULL;
-            }
-        }
-        if (!o->backup)
-            s = gm_err_set(e, GMSS_E_IO, "%s: cannot keep the file it "
-                           "replaces until every output is written: %s",
-                           o->final, strerror(err));
-    }
-    for (int k = 0; k < st->nouts && !s; k++) {
-        run_out *o = &st->outs[k];
-        int rc;
-        if (force)
-            rc = rename(o->tmp, o->final);
-        else if ((rc = link(o->tmp, o->final)) == 0)
-            unlink(o->tmp);
-        else if (errno != EEXIST && access(o->final, F_OK) != 0)
-            rc = rename(o->tmp, o->final); /* no hard links here */
-        if (rc == 0) {
-            o->placed = 1;
-            continue;
-        }
-        int err = errno;
-        s = gm_err_set(e, GMSS_E_IO, "%s: cannot move %s onto it: %s",
-                       o->final, o->tmp, strerror(err));
-    }
-    if (s) {
-        for (int k = 0; k < st->nouts; k++) {
-            run_out *o = &st->outs[k];
-            if (o->placed) {
-                if (o->backup)
-                    rename(o->backup, o->final); /* the old file back */
-                else
-                    unlink(o->final);
-                o->placed = 0;
-                free(o->tmp);
-                o->tmp = NULL; /* gone: renamed onto final */
-            } else if (o->backup) {
-                if (o->moved)
-                    rename(o->backup, o->final);
-                else
-                    unlink(o->backup);
-            }
-        }
-        outs_discard(st);
-        return gm_err_prefix(e, "outputs not written (none of this run's "
-                             "outputs was kept): ");
-    }
-    for (int k = 0; k < st->nouts; k++) {
-        run_out *o = &st->outs[k];
-        if (o->backup)
-            unlink(o->backup);
-        gm_logf(st->log, GMSS_LOG_INFO, "wrote %s", o->final);
-    }
-    outs_discard(st);
-    return GMSS_OK;
+    if (!st->have_outs)
+        return GMSS_OK;
+    int s = gm_outset_commit(&st->outs, st->log, e);
+    st->have_outs = 0;
+    return s;
 }
 
-/* force = no: every output this run would write must be new, before any
- * work (the result files are checked already when the job is read). */
+/* Every output this run would write, checked before any work: a link,
+ * directory or non-regular file at its name always refused, an existing
+ * file without force (the result files are checked already when the job
+ * is read). */
 static int outs_check_planned(run_state *st, int stop, gm_err *e)
 {
     const gm_job *c = st->c;
     char path[2 * GM_ERR_MSG_MAX], suffix[160];
-    if (c->force)
-        return GMSS_OK;
     int s = out_path(st, "_recovered_modes.csv", path, sizeof path, e);
     if (!s)
         s = check_new(st, path, e);
@@ -2595,6 +2711,102 @@ static int v0_interface(run_state *st, double **w1v0_out, gm_err *e)
     return GMSS_OK;
 }
 
+/* The coupled LV + new spacecraft description of the verification
+ * transient (method §9).  Om: [L] a copy of the recovered frequencies with
+ * the rigid-body modes (below [recovery] rigid_threshold_hz) set to
+ * exactly 0 (issue 15: the static state splits them off as the steady
+ * acceleration; a rigid mode at 1e-4 rad/s would be a huge static
+ * deflection instead). */
+static void coupled_desc(const run_state *st, double *Om, gm_tr_coupled *cp)
+{
+    const gm_recovery *r = &st->rec;
+    for (int l = 0; l < r->L; l++)
+        Om[l] = r->Omega[l] < TWO_PI * st->c->rigid_threshold_hz
+                    ? 0.0 : r->Omega[l];
+    memset(cp, 0, sizeof *cp);
+    cp->S = (size_t)st->S;
+    cp->L = (size_t)r->L;
+    cp->ni = (size_t)st->ni;
+    cp->omega_s = st->omega_s;
+    cp->xi_s = st->xi_s;
+    cp->m_si = st->m_si_i;
+    cp->ldmsi = (size_t)st->S;
+    cp->M_ii = st->M_ii_i;
+    cp->Omega_l = Om;
+    cp->xi_l = r->xi;
+    cp->Psi = st->Psi_i;
+    cp->ldpsi = (size_t)st->ni;
+    cp->M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
+    cp->start = st->start == GM_START_STATIC ? GM_TR_START_STATIC
+                                             : GM_TR_START_REST;
+}
+
+/* Issue 15, an event that starts in a quasi-static state: the exact static
+ * response of the coupled system under the initial loads F_l(0) added to
+ * every case's bounds (core/bound.c bound_add_static; doc/bounds.md). */
+static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
+{
+    const gm_recovery *r = &st->rec;
+    int L = r->L, S = st->S, ni = st->ni;
+    size_t N = (size_t)L + (size_t)S;
+    double *Fl0 = gm_calloc_array((size_t)L, sizeof(double));
+    double *Om = gm_calloc_array((size_t)L, sizeof(double));
+    double *x0 = gm_calloc_array(N, sizeof(double));
+    double *a0 = gm_calloc_array(N, sizeof(double));
+    int s = GMSS_OK;
+    if (!Fl0 || !Om || !x0 || !a0)
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    gm_tr_coupled cp;
+    double Rdd0[6] = {0, 0, 0, 0, 0, 0};
+    if (!s) {
+        recover_forcing(r, 1, st->F_c, Fl0); /* F_l(0) [R-24] */
+        coupled_desc(st, Om, &cp);
+        s = gm_tr_coupled_static(&cp, Fl0, x0, a0, e);
+    }
+    for (int i = 0; !s && i < ni; i++)
+        for (int l = 0; l < L; l++)
+            Rdd0[i] += st->Psi_i[i + (size_t)ni * l] * a0[l];
+    double qmax = 0, mmax = 0;
+    for (int q = 0; !s && q < S; q++)
+        qmax = fmax(qmax, fabs(x0[L + q]));
+    const gm_bound_diag *d = &st->diag;
+    for (int k = 0; !s && k < d->ncase; k++) {
+        gm_resultset *rs = st->res.nset >= d->ncase
+                               ? &st->res.set[st->res.nset - d->ncase + k]
+                               : NULL;
+        double am = 0;
+        s = bound_add_static(sc, st->c->truncation, x0 + L, Rdd0, rs,
+                             &d->cd[k], &am, e);
+        mmax = fmax(mmax, am);
+    }
+    if (!s) {
+        char lb[256];
+        size_t n = 0;
+        for (int a = 0; a < ni && n < sizeof lb; a++)
+            n += (size_t)snprintf(lb + n, sizeof lb - n, "%s%s %.4g",
+                                  a ? ", " : "", comp_names[st->icomp[a]],
+                                  Rdd0[a]);
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s: static part of "
+                "the initial state added (|static| + dynamic bound of the "
+                "change from it): steady interface acceleration %s; largest "
+                "|q_s| %.4g, largest member load %.4g", st->ev->name, lb,
+                qmax, mmax);
+        jb_printf(&st->js, "\"static_part\":{\"interface_acc\":[");
+        for (int a = 0; a < ni; a++)
+            jb_printf(&st->js, "%s%.6g", a ? "," : "", Rdd0[a]);
+        jb_printf(&st->js, "],\"q_s_max\":%.6g,\"member_max\":%.6g},",
+                  qmax, mmax);
+    }
+    free(Fl0);
+    free(Om);
+    free(x0);
+    free(a0);
+    if (s)
+        return gm_err_prefix(e, "bounds (event %s): static part of the "
+                             "initial state: ", st->ev->name);
+    return GMSS_OK;
+}
+
 static int stage_bound(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -2611,6 +2823,19 @@ static int stage_bound(run_state *st, gm_err *e)
     lv.Qdd = st->Qdd;
     lv.ld_mode = 1;
     lv.ld_time = st->rec.L;
+    /* issue 15: from a quasi-static start the dynamic bound acts on the
+       change from the initial state, Qdd_l(t) - Qdd_l(0) (the impulse
+       idealisation of v0 and the spectra start from rest); the static
+       part is added after bound_run (bound_static_part) */
+    double *dQdd = NULL;
+    if (st->start == GM_START_STATIC) {
+        size_t L = (size_t)st->rec.L, n = L * (size_t)st->nt;
+        if (!(dQdd = gm_calloc_array(n, sizeof(double))))
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        for (size_t j = 0; j < n; j++)
+            dQdd[j] = st->Qdd[j] - st->Qdd[j % L];
+        lv.Qdd = dQdd;
+    }
     gm_bound_sc sc;
     memset(&sc, 0, sizeof sc);
     sc.S = st->S;
@@ -2667,9 +2892,11 @@ static int stage_bound(run_state *st, gm_err *e)
     double *w1v0 = NULL;
     if (c->v0 == JOB_V0_INTERFACE) {
         int s0 = v0_interface(st, &w1v0, e);
-        if (s0)
+        if (s0) {
+            free(dQdd);
             return gm_err_prefix(e, "bounds (event %s): v0 = interface "
                                  "[R-30, R-31]: ", st->ev->name);
+        }
         o.v0_rule = GM_V0_GIVEN;
         o.w1v0_given = w1v0;
     }
@@ -2686,6 +2913,7 @@ static int stage_bound(run_state *st, gm_err *e)
     int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
                       &st->diag, e);
     free(w1v0);
+    free(dQdd);
     if (s && st->nwr > 0 && strstr(e->msg, "f_l/f_s"))
         gm_err_prefix(e, "[bounds] weights: table %s: ", c->weights_table);
     else if (s && st->nws > 0 && strstr(e->msg, "weight"))
@@ -2693,6 +2921,8 @@ static int stage_bound(run_state *st, gm_err *e)
                       c->weights_sc_table);
     if (s)
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+    if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
+        return s;
     const gm_bound_diag *d = &st->diag;
     gm_logf(st->log, GMSS_LOG_INFO,
             "bounds, event %s: %d cases, %d LV modes (%d rigid) x %d "
@@ -2739,6 +2969,17 @@ static int stage_bound(run_state *st, gm_err *e)
                 "M0-loaded interface acceleration: %s", st->ev->name,
                 rn[c->interface_acc], lb);
     }
+    /* method §10 [R-10]: the mass ratio, from the LV's rigid-body modes */
+    if (d->M_RR_src)
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s: mass ratio "
+                "||M_ii||_F / ||M_RR||_F = %.4g (warning above %.2g; M_RR "
+                "the LV's rigid mass about the interface from its %d "
+                "rigid-body modes)", st->ev->name, d->mass_ratio,
+                GM_BOUND_MASS_RATIO_WARN, d->nrigid);
+    if (d->M_RR_src)
+        jb_printf(&st->js, "\"mass_ratio\":%.6g,", d->mass_ratio);
+    else
+        jb_printf(&st->js, "\"mass_ratio\":null,");
     jb_printf(&st->js, "\"lv_rigid\":%d,\"cases\":[", d->nrigid);
     for (int k = 0; k < d->ncase; k++) {
         const gm_bound_case_diag *cd = &d->cd[k];
@@ -3229,8 +3470,19 @@ static int stage_verify(run_state *st, gm_err *e)
     cp.Psi = st->Psi_i;
     cp.ldpsi = (size_t)st->ni;
     cp.M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
-    s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
-                          peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL, e);
+    /* issue 15: a quasi-static start begins in the coupled system's static
+       equilibrium under F_l(0), the new spacecraft included */
+    double *Om0 = NULL;
+    if (st->start == GM_START_STATIC) {
+        if (!(Om0 = gm_calloc_array((size_t)L, sizeof(double))))
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        else
+            coupled_desc(st, Om0, &cp);
+    }
+    if (!s)
+        s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
+                              peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL,
+                              e);
     for (int a = 0; a < st->ni; a++) /* 6 components, zero outside i */
         peak_Ri[st->icomp[a]] = peak_ni[a];
     free(F_l);
@@ -3240,24 +3492,40 @@ static int stage_verify(run_state *st, gm_err *e)
         free(peak_q);
         free(it);
         free(vpeak);
+        free(Om0);
         return gm_err_prefix(e, "verification transient (event %s): ",
                              st->ev->name);
     }
     int ev_index = (int)(st->ev - st->c->events);
     gm_logf(st->log, GMSS_LOG_INFO,
             "exact coupled transient (%d LV + %d spacecraft modes, %d "
-            "steps): interface acceleration peaks T1..R3 %.4g %.4g %.4g "
-            "%.4g %.4g %.4g",
-            L, S, nt, peak_Ri[0], peak_Ri[1], peak_Ri[2], peak_Ri[3],
+            "steps, from %s): interface acceleration peaks T1..R3 %.4g "
+            "%.4g %.4g %.4g %.4g %.4g",
+            L, S, nt,
+            st->start == GM_START_STATIC
+                ? "the static equilibrium under the initial loads"
+                : "rest",
+            peak_Ri[0], peak_Ri[1], peak_Ri[2], peak_Ri[3],
             peak_Ri[4], peak_Ri[5]);
-    jb_printf(&st->js, "\"verify\":{\"interface_accel_peak\":[");
+    jb_printf(&st->js, "\"verify\":{\"start\":\"%s\","
+              "\"interface_accel_peak\":[",
+              recover_start_name(st->start));
     for (int i = 0; i < 6; i++)
         jb_printf(&st->js, "%s%.6g", i ? "," : "", peak_Ri[i]);
     jb_printf(&st->js, "],");
+    if (st->start == GM_START_STATIC)
+        gm_logf(st->log, GMSS_LOG_WARNING, "event %s: the Chen-Garba-Wada "
+                "reduced transient (core/cgw) starts from rest: for this "
+                "event, which starts from a quasi-static state, its "
+                "interface accelerations are not comparable (the exact "
+                "coupled transient above starts in the static equilibrium)",
+                st->ev->name);
     s = verify_cgw(st, &cp, peak_Ri, e);
+    free(Om0); /* cp.Omega_l of a static start: used up to here */
     if (s) {
         free(peak_q);
         free(it);
+        free(vpeak);
         return s;
     }
     jb_printf(&st->js, "\"cases\":[");
@@ -3402,7 +3670,12 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
                 qT[k][(size_t)l * S + q] = cd->Q_sl[q + (size_t)S * l];
         a[na++] = (gm_h5_array){qname[k], 2, dimQ, qT[k], "1",
                                 "pair bounds Q_sl, row = LV mode l, column = "
-                                "spacecraft mode s, at the design alpha",
+                                "spacecraft mode s, at the design alpha; the "
+                                "rigid-body modes are one term (the SRS of "
+                                "m_si^T Rdd_i,rigid(t)) in the row of the "
+                                "first rigid mode, 0 in the other rigid "
+                                "rows; a degenerate cluster's one term in "
+                                "the row of its first mode, 0 in the others",
                                 0, NULL, NULL};
         a[na++] = (gm_h5_array){sname[k], 1, dimS, cd->Q_s, "1",
                                 "bound of each spacecraft modal coordinate",
@@ -3490,18 +3763,42 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     return s;
 }
 
-/* "<prefix>l (f Hz), share %" of spacecraft mode s's dominant LV mode
- * (§10), or "-" when s < 0 or it has none. */
+/* Name of the term in pair-matrix column l (bound.h: the rigid-body
+ * subspace and each degenerate cluster are one term): "rigid body",
+ * "<prefix>7+8 (4.29 Hz, degenerate)" or "<prefix>l (f Hz)". */
+static void lv_term_name(const run_state *st, int l, const char *prefix,
+                         char *buf, size_t cap)
+{
+    const gm_bound_diag *d = &st->diag;
+    if (l == d->rigid_col) {
+        snprintf(buf, cap, "rigid body");
+        return;
+    }
+    int n = 0;
+    size_t k = (size_t)snprintf(buf, cap, "%s", prefix);
+    for (int j = 0; j < d->L && k < cap; j++)
+        if (d->term_col[j] == l)
+            k += (size_t)snprintf(buf + k, cap - k, "%s%d", n++ ? "+" : "",
+                                  j + 1);
+    if (k < cap)
+        snprintf(buf + k, cap - k, " (%.4g Hz%s)", st->rec.Omega[l] / TWO_PI,
+                 n > 1 ? ", degenerate" : "");
+}
+
+/* "<prefix>l (f Hz), share %" of spacecraft mode s's dominant LV term
+ * (§10; "rigid body, share %" for the rigid-body subspace), or "-" when
+ * s < 0 or it has none. */
 static void dominant_lv_text(const run_state *st,
                              const gm_bound_case_diag *cd, int s,
                              const char *prefix, char *buf, size_t cap)
 {
     int l = s >= 0 ? cd->dom_l[s * GM_BOUND_NDOM] : -1;
-    if (l >= 0)
-        snprintf(buf, cap, "%s%d (%.4g Hz), %.0f %%", prefix, l + 1,
-                 st->rec.Omega[l] / TWO_PI,
+    if (l >= 0) {
+        char nm[96];
+        lv_term_name(st, l, prefix, nm, sizeof nm);
+        snprintf(buf, cap, "%s, %.0f %%", nm,
                  100 * cd->dom_frac[s * GM_BOUND_NDOM]);
-    else
+    } else
         snprintf(buf, cap, "-");
 }
 
@@ -3684,6 +3981,10 @@ static int report_conservatism(gm_report *r, const run_state *st, gm_err *e)
  * mode's dominant LV mode (share of Q_s^2, §10).  T_s is the modal value
  * the bound combines: the member result of mode s, phi_s, omega_s^2 phi_s. */
 #define REPORT_TOP 10
+/* The report's Q_sl heat map: entries below this fraction of the largest
+ * are round-off (pairs of the other plane) and drawn grey; six decades of
+ * colour remain. */
+#define RUN_HEATMAP_FLOOR 1e-6
 enum { RT_FORCE, RT_STRESS, RT_DISP, RT_ACC, RT_N };
 static const char *const rt_title[RT_N] = {
     "Largest member-load bounds", "Largest stress bounds",
@@ -3950,6 +4251,16 @@ static int write_report(run_state *st, const char *path, gm_err *e)
                  st->rec.ortho_mass, st->rec.ortho_stiff);
         s = report_paragraph(r, buf, e);
     }
+    if (!s && st->start_len > 0) { /* issue 15: the initial state used */
+        char ib[2200];
+        snprintf(ib, sizeof ib, "Initial state of the events: %s. From a "
+                 "quasi-static state the bounds are the exact static "
+                 "response under the initial loads plus the bound of the "
+                 "change from it (doc/bounds.md), and the verification "
+                 "transient starts in the coupled static equilibrium.",
+                 st->start_text);
+        s = report_paragraph(r, ib, e);
+    }
     if (!s) {
         static const char *const head[6] = {"root", "frequency Hz", "g",
                                             "class", "reason",
@@ -3987,16 +4298,44 @@ static int write_report(run_state *st, const char *path, gm_err *e)
                                             "effective mass, all modes %"};
         char store[6][3][48];
         const char *cells[18];
+        /* eff_frac is per interface component a (ni of them), T1..R3 =
+           st->icomp[a]: the components not in the interface have none */
         for (int i = 0; i < 6; i++) {
+            int a = -1;
+            for (int q = 0; q < d->ni; q++)
+                if (st->icomp[q] == i)
+                    a = q;
             snprintf(store[i][0], 48, "%s", comp_names[i]);
             snprintf(store[i][1], 48, "%.6g", st->M_ii[i + 6 * i]);
-            snprintf(store[i][2], 48, "%.2f", 100 * d->eff_frac[i]);
+            if (a >= 0)
+                snprintf(store[i][2], 48, "%.2f", 100 * d->eff_frac[a]);
+            else
+                snprintf(store[i][2], 48, "not in the interface");
             for (int j = 0; j < 3; j++)
                 cells[i * 3 + j] = store[i][j];
         }
         s = report_table(r, "Rigid mass about the interface and the sum of "
                             "the modal effective masses",
                          3, head, 6, cells, e);
+    }
+    if (!s) {
+        if (d->M_RR_src)
+            snprintf(buf, sizeof buf,
+                     "Mass ratio ||M_ii||_F / ||M_RR||_F = %.4g (method §10, "
+                     "assumption [R-10]; warning above %.2g), M_RR the "
+                     "launch vehicle's own rigid mass about the interface "
+                     "from its %d rigid-body modes%s.",
+                     d->mass_ratio, GM_BOUND_MASS_RATIO_WARN, d->nrigid,
+                     d->mass_ratio > GM_BOUND_MASS_RATIO_WARN
+                         ? ": ABOVE the limit, the bounds' small-mass "
+                           "assumption is strained"
+                         : "");
+        else
+            snprintf(buf, sizeof buf,
+                     "Mass ratio (method §10): not computed, the %d "
+                     "rigid-body LV modes do not move every interface "
+                     "component.", d->nrigid);
+        s = report_paragraph(r, buf, e);
     }
 
     /* v0 spectra of the first elastic LV modes */
@@ -4069,23 +4408,48 @@ static int write_report(run_state *st, const char *path, gm_err *e)
         if (!s) {
             snprintf(buf, sizeof buf,
                      "Q_sl, %s form, LV %s (spacecraft modes as rows, LV "
-                     "modes as columns)",
+                     "terms as columns: the rigid-body subspace and each "
+                     "degenerate cluster one term; grey below %.0e of the "
+                     "largest)",
                      bound_form_name(d->cd[0].cs.form),
-                     bound_comb_name(d->cd[0].cs.lv_rule));
-            /* row-major S x L from the column-major diag matrix */
-            double *v = gm_calloc_array((size_t)st->S * st->rec.L,
-                                        sizeof(double));
-            if (!v)
+                     bound_comb_name(d->cd[0].cs.lv_rule), RUN_HEATMAP_FLOOR);
+            /* row-major S x T from the column-major diag matrix, one
+               column per term (the columns the bound lumps dropped) */
+            int L = st->rec.L, T = 0;
+            int *col = gm_calloc_array((size_t)L, sizeof *col);
+            char(*lab)[48] = gm_calloc_array((size_t)L, sizeof *lab);
+            const char **labp = gm_calloc_array((size_t)L, sizeof *labp);
+            double *v = gm_calloc_array((size_t)st->S * L, sizeof(double));
+            if (!v || !col || !lab || !labp)
                 s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-            for (int q = 0; v && q < st->S; q++)
-                for (int l = 0; l < st->rec.L; l++)
-                    v[(size_t)q * st->rec.L + l] =
-                        d->cd[0].Q_sl[q + (size_t)st->S * l];
+            for (int l = 0; !s && l < L; l++)
+                if (d->term_col[l] == l) {
+                    lv_term_name(st, l, "", lab[T], sizeof lab[T]);
+                    labp[T] = lab[T];
+                    col[T++] = l;
+                }
+            double vmax = 0;
+            for (int q = 0; !s && q < st->S; q++)
+                for (int j = 0; j < T; j++) {
+                    v[(size_t)q * T + j] =
+                        d->cd[0].Q_sl[q + (size_t)st->S * col[j]];
+                    vmax = fmax(vmax, v[(size_t)q * T + j]);
+                }
+            /* round-off pairs (a mode of the other plane: m_sl ~ 1e-20)
+               would set the low end of the log colour scale, and change
+               it from run to run: below RUN_HEATMAP_FLOOR of the largest
+               they are drawn grey */
+            for (size_t k = 0; !s && k < (size_t)st->S * T; k++)
+                if (v[k] < RUN_HEATMAP_FLOOR * vmax)
+                    v[k] = 0;
             if (!s)
-                s = report_heatmap(r, buf, (size_t)st->S, (size_t)st->rec.L,
-                                   NULL, NULL, v, 1, "spacecraft mode s",
-                                   "LV mode l", e);
+                s = report_heatmap(r, buf, (size_t)st->S, (size_t)T, NULL,
+                                   labp, v, 1, "spacecraft mode s",
+                                   "LV term", e);
             free(v);
+            free(col);
+            free(lab);
+            free(labp);
         }
         if (!s) {
             static const char *const head[7] = {
@@ -4284,6 +4648,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         s = gm_err_set(e, GMSS_E_ARG, "%s: interface_components: none",
                        job->source);
     if (!s)
+        tidy_outputs(&st);
+    if (!s)
         s = outs_check_planned(&st, stop, e);
     if (!s)
         s = stage(&st, "read", 0.0, e);
@@ -4348,13 +4714,15 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
             s = gm_err_set(e, GMSS_E_ARG,
                            "event %s: give both the modal displacements and "
                            "velocities, or neither (they are then integrated "
-                           "exactly from rest)",
+                           "exactly from the initial state)",
                            st.ev->name);
         if (!s) {
             jb_printf(&st.js, "%s{", ev ? "," : "");
             jb_str(&st.js, "event", st.ev->name);
-            s = stage_accel(&st, e);
+            s = event_initial_state(&st, e); /* issue 15 */
         }
+        if (!s)
+            s = stage_accel(&st, e);
         if (!s)
             s = stage_write_recovery(&st, ev == 0, e);
         if (!s && stop == GM_RUN_TO_SRS)

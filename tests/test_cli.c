@@ -881,15 +881,18 @@ static void all_or_nothing_checks(const char *ddir, const char *bad)
     int rc = w == 0 ? run(args) : -2;
     int ne = dir_entries(bad, list, sizeof list);
     struct stat sb;
-    CHECK(rc == 1 && strstr(err_, "gmss_sample.html") &&
-              strstr(err_, "is a directory") &&
-              strstr(err_, "none of this run's outputs"),
-          "late failure (the HTML name is a directory): exit %d, named: %s",
-          rc, err_);
+    /* issue #21: a directory (or link) at an output name is refused
+       before the run's work, not found after it */
+    CHECK(rc == 1 && strstr(err_, "gmss_sample.html is a directory: cannot "
+                            "replace it with the output") &&
+              !strstr(err_, "none of this run's outputs"),
+          "the HTML name is a directory: refused before any work, exit %d, "
+          "named: %s", rc, err_);
     CHECK(ne == 3 && file_is(p_op2, old_op2) && file_is(p_csv, old_csv) &&
               stat(p_html, &sb) == 0 && S_ISDIR(sb.st_mode),
-          "late failure: the pre-existing OP2 and CSV unchanged byte for "
-          "byte, no other output or temporary (%d entries: %s)", ne, list);
+          "the HTML name is a directory: the pre-existing OP2 and CSV "
+          "unchanged byte for byte, no other output or temporary (%d "
+          "entries: %s)", ne, list);
     rmdir(p_html);
     /* force = no: an existing CSV side output is refused before any work
        (no recovery, no bounds: their log lines are absent) */
@@ -934,7 +937,8 @@ static void all_or_nothing_checks(const char *ddir, const char *bad)
     ne = dir_entries(bad, list, sizeof list);
     CHECK(rc == 0 && ne == 6 && !file_is(p_op2, old_op2) &&
               !file_is(p_csv, old_csv) && access(p_html, R_OK) == 0 &&
-              !strstr(list, ".run-") && !strstr(list, ".old-"),
+              !strstr(list, ".run-") && !strstr(list, ".old-") &&
+              !strstr(list, ".gmss-"),
           "the same job without the obstacle writes all six outputs and "
           "replaces the old ones, no temporary left (exit %d, %d entries: "
           "%s)", rc, ne, list);
@@ -1952,13 +1956,155 @@ static int pl_case_qs(const char *json, int k, double *q, int nmax)
     return n;
 }
 
-static void components_checks(void)
+/* Whole file into a malloc'd NUL-terminated buffer (NULL on failure). */
+static char *slurp(const char *path)
 {
-    char dir[] = "/tmp/gmss_comps_XXXXXX";
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    rewind(f);
+    char *b = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
+        free(b);
+        b = NULL;
+    }
+    if (b)
+        b[n] = 0;
+    fclose(f);
+    return b;
+}
+
+/* Two text files compared token by token (whitespace separated): the
+ * largest |a - b| / max(|a|, |b|, 1e-9 of the largest |number| of the
+ * files) over numeric tokens; a differing non-numeric token, a different
+ * token count or an unreadable file gives INFINITY. */
+static double text_compare(const char *p1, const char *p2)
+{
+    char *t[2] = {slurp(p1), slurp(p2)};
+    double worst = t[0] && t[1] ? 0 : INFINITY, vmax = 0;
+    for (int pass = 0; pass < 2 && worst < INFINITY; pass++) {
+        const char *a = t[0], *b = t[1];
+        for (;;) {
+            a += strspn(a, " ,\t\r\n");
+            b += strspn(b, " ,\t\r\n");
+            size_t na = strcspn(a, " ,\t\r\n"), nb = strcspn(b, " ,\t\r\n");
+            if (!na || !nb) {
+                if (na || nb)
+                    worst = INFINITY;
+                break;
+            }
+            char *ea, *eb;
+            double x = strtod(a, &ea), y = strtod(b, &eb);
+            if (ea != a + na || eb != b + nb) { /* not a number */
+                if (na != nb || strncmp(a, b, na))
+                    worst = INFINITY;
+            } else if (pass == 0) {
+                vmax = fmax(vmax, fmax(fabs(x), fabs(y)));
+            } else {
+                double sc = fmax(fmax(fabs(x), fabs(y)), 1e-9 * vmax);
+                if (sc > 0)
+                    worst = fmax(worst, fabs(x - y) / sc);
+            }
+            a += na;
+            b += nb;
+        }
+    }
+    free(t[0]);
+    free(t[1]);
+    return worst;
+}
+
+static void components_checks(const char *demo_dir);
+
+/* Issue 15: the composite's rigid-body modes come out of the sample's
+ * eigensolver in a basis that depends on OPENBLAS_NUM_THREADS (an equally
+ * valid delivery each time).  The bounds must not depend on it: every
+ * case's Q_s (the JSON summary, 9 digits) and every value of the punch
+ * result file (7 digits) agree between a 1-thread and a 2-thread demo.
+ * On the code before issue 15 the Q_s differed by up to 21 %. */
+static void demo_threads_checks(void)
+{
+    char dir[2][32] = {"/tmp/gmss_thr1_XXXXXX", "/tmp/gmss_thr2_XXXXXX"};
+    char args[256], *js[2] = {NULL, NULL};
+    const char *old = getenv("OPENBLAS_NUM_THREADS");
+    char *keep = old ? strdup(old) : NULL;
+    for (int t = 0; t < 2; t++) {
+        CHECK(mkdtemp(dir[t]) != NULL, "threads: scratch dir");
+        setenv("OPENBLAS_NUM_THREADS", t ? "2" : "1", 1);
+        snprintf(args, sizeof args, "demo '%s' --json", dir[t]);
+        int rc = run(args);
+        CHECK(rc == 0, "demo with OPENBLAS_NUM_THREADS=%d runs (%s)", t + 1,
+              err_);
+        js[t] = strdup(out_);
+    }
+    if (keep)
+        setenv("OPENBLAS_NUM_THREADS", keep, 1);
+    else
+        unsetenv("OPENBLAS_NUM_THREADS");
+    free(keep);
+    /* the premise: the two deliveries differ (only noted: another BLAS
+       may happen to give the same basis) */
+    char c1[128], c2[128];
+    snprintf(c1, sizeof c1, "%s/event_qddot.csv", dir[0]);
+    snprintf(c2, sizeof c2, "%s/event_qddot.csv", dir[1]);
+    double dq = text_compare(c1, c2);
+    printf("# composite modal accelerations of the two runs differ by %.3g "
+           "(relative; the rigid-body basis)\n", dq);
+    double worst = 0;
+    int ncase = 0, nq = 0;
+    for (int k = 0; js[0] && js[1] && k < 16; k++) {
+        double q1[128], q2[128];
+        int n1 = pl_case_qs(js[0], k, q1, 128);
+        int n2 = pl_case_qs(js[1], k, q2, 128);
+        if (n1 < 0 && n2 < 0)
+            break;
+        ncase++;
+        if (n1 != n2 || n1 <= 0) {
+            worst = INFINITY;
+            break;
+        }
+        double qmax = 0;
+        for (int s = 0; s < n1; s++)
+            qmax = fmax(qmax, q1[s]);
+        for (int s = 0; s < n1; s++) {
+            double sc = fmax(fmax(q1[s], q2[s]), 1e-9 * qmax);
+            worst = fmax(worst, fabs(q1[s] - q2[s]) / sc);
+            nq++;
+        }
+    }
+    CHECK(ncase >= 1 && worst < 1e-7,
+          "demo, OPENBLAS_NUM_THREADS=1 and =2: Q_s of %d cases (%d values) "
+          "agree to %.2e (relative; 9 printed digits)", ncase, nq, worst);
+    snprintf(c1, sizeof c1, "%s/gmss_sample.pch", dir[0]);
+    snprintf(c2, sizeof c2, "%s/gmss_sample.pch", dir[1]);
+    double wp = text_compare(c1, c2);
+    CHECK(wp < 2e-6, "demo, OPENBLAS_NUM_THREADS=1 and =2: every bound in "
+          "gmss_sample.pch agrees to %.2e (relative; 7 printed digits)", wp);
+    free(js[0]);
+    free(js[1]);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir[0]);
+    CHECK(system(args) == 0, "threads: scratch dir removed");
+    /* the second demo serves the interface-components checks (one demo
+       run fewer for this long test) */
+    components_checks(dir[1]);
+}
+
+/* demo_dir: a directory the demo has written (removed at the end), or
+ * NULL: write one here. */
+static void components_checks(const char *demo_dir)
+{
+    char dir[64] = "/tmp/gmss_comps_XXXXXX";
     char args[2048], job[800];
-    CHECK(mkdtemp(dir) != NULL, "components: scratch dir");
-    snprintf(args, sizeof args, "demo '%s'", dir);
-    CHECK(run(args) == 0, "components: demo writes the sample (%s)", err_);
+    if (demo_dir) {
+        snprintf(dir, sizeof dir, "%s", demo_dir);
+    } else {
+        CHECK(mkdtemp(dir) != NULL, "components: scratch dir");
+        snprintf(args, sizeof args, "demo '%s'", dir);
+        CHECK(run(args) == 0, "components: demo writes the sample (%s)",
+              err_);
+    }
     gm_sample sm;
     gm_err e;
     gm_err_clear(&e);
@@ -2015,24 +2161,32 @@ static void components_checks(void)
         for (int k = 0; k < 2; k++) {
             double worst = nq[c][k] == S && nq[0][k] == S ? 0 : INFINITY;
             double qmax = 0, other = 0;
-            int nset = 0;
+            int nset = 0, nneg = 0;
             for (int s = 0; s < S && worst < INFINITY; s++)
                 qmax = fmax(qmax, q[0][k][s]);
             for (int s = 0; s < S && worst < INFINITY; s++) {
                 int mine = (c == 1) == (inplane[s] != 0);
                 if (mine) {
                     nset++;
-                    worst = fmax(worst, fabs(q[c][k][s] - q[0][k][s]) /
-                                            q[0][k][s]);
+                    /* a mode the in-plane event does not excite (its bound
+                       below 1e-8 of the largest in both runs: the
+                       out-of-plane rigid-body interface acceleration is
+                       round-off, issue 15) is compared absolutely */
+                    if (fmax(q[c][k][s], q[0][k][s]) < 1e-8 * qmax)
+                        nneg++;
+                    else
+                        worst = fmax(worst, fabs(q[c][k][s] - q[0][k][s]) /
+                                                q[0][k][s]);
                 } else {
                     other = fmax(other, q[c][k][s] / qmax);
                 }
             }
-            CHECK(nset == 3 && worst < 1e-6 && other < 1e-9,
+            CHECK(nset == 3 && nneg < 3 && worst < 1e-6 && other < 1e-9,
                   "components %s, %s form: Q_s of its %d spacecraft modes = "
-                  "the 123456 run's (largest relative difference %.2e); the "
+                  "the 123456 run's (largest relative difference %.2e, %d "
+                  "not excited: below 1e-8 of the largest in both); the "
                   "other plane's modes %.1e of the largest", sets[c],
-                  k ? "srs-coupled" : "paper", nset, worst, other);
+                  k ? "srs-coupled" : "paper", nset, worst, nneg, other);
         }
     /* a single component is an interface too (ni = 1: axial only) */
     {
@@ -2904,9 +3058,13 @@ static void ltm_checks(void)
           below_p[0][0], below_p[0][1], below_p[1][0], below_p[1][1],
           below_p[2][0], below_p[2][1]);
     /* the subcase map: the LTM run renumbered (subcase 16 = T1, 15 = T2,
-       14 = T3, ...), interface_components = 123 with
-       spacecraft_ltm_subcases = 16,15,14: all modes kept, the correction
-       vanishes only if every column is its component's */
+       14 = T3, ..., 11 = R3), interface_components = 126 with
+       spacecraft_ltm_subcases = 16,15,11: all modes kept, the correction
+       vanishes only if every column is its component's.  (The in-plane
+       set 126: with 123, a set that leaves the dummy's rotations free, the
+       Appendix C recovery of the 3-D sample is refused since issue 15's
+       classification — its roots 9 and 10 came out at 9.797 / 10.015 Hz
+       against the direct LV + M0 10.691 / 10.922 Hz, 8 % off) */
     {
         snprintf(path, sizeof path, "%s/ltm_ren.op2", dir);
         CHECK(ltm_write(&sm, path, 6, 0, 0, 1) == 0, "renumbered LTM run "
@@ -2914,30 +3072,30 @@ static void ltm_checks(void)
         const char *const edits[6] = {
             "[inputs]|spacecraft_modes|newsc_60.op2",
             "[inputs]|spacecraft_ltm|ltm_ren.op2",
-            "[inputs]|interface_components|123",
-            "[inputs]|spacecraft_ltm_subcases|16,15,14",
+            "[inputs]|interface_components|126",
+            "[inputs]|spacecraft_ltm_subcases|16,15,11",
             "[bounds]|form|paper", "[bounds]|combine_lv|rss"};
         rt_variant(dir, "ltm_ren", edits, 6, job, sizeof job);
         snprintf(args, sizeof args, "bound '%s' --json", job);
         int rc = run(args);
         double r = tr_case_num(out_, 0, "\"trunc_load_rel\":");
-        CHECK(rc == 0 && strstr(out_, "\"ltm_subcases\":[16,15,14]") &&
+        CHECK(rc == 0 && strstr(out_, "\"ltm_subcases\":[16,15,11]") &&
                   r < 1e-9,
-              "interface 123, subcases 16,15,14 of a renumbered LTM run: "
+              "interface 126, subcases 16,15,11 of a renumbered LTM run: "
               "mapped per component (correction %.2e of the bound with all "
               "modes) (%s)", r, err_);
         const char *const edits2[6] = {
             "[inputs]|spacecraft_modes|newsc_60.op2",
             "[inputs]|spacecraft_ltm|ltm_ren.op2",
-            "[inputs]|interface_components|123",
-            "[inputs]|spacecraft_ltm_subcases|14,15,16",
+            "[inputs]|interface_components|126",
+            "[inputs]|spacecraft_ltm_subcases|11,15,16",
             "[bounds]|form|paper", "[bounds]|combine_lv|rss"};
         rt_variant(dir, "ltm_ren2", edits2, 6, job, sizeof job);
         snprintf(args, sizeof args, "bound '%s' --json", job);
         rc = run(args);
         r = tr_case_num(out_, 0, "\"trunc_load_rel\":");
-        CHECK(rc == 0 && r > 1e-3, "the same with T1 and T3 swapped "
-              "(14,15,16): the correction no longer vanishes (%.3g) (%s)", r,
+        CHECK(rc == 0 && r > 1e-3, "the same with T1 and R3 swapped "
+              "(11,15,16): the correction no longer vanishes (%.3g) (%s)", r,
               err_);
     }
     /* the opposite sign (the file read as the response to +M phi_R): the
@@ -3098,6 +3256,90 @@ static void ltm_checks(void)
     sample_free(&sm);
     snprintf(args, sizeof args, "rm -rf '%s'", dir);
     CHECK(system(args) == 0, "ltm: scratch dir removed");
+}
+
+/* Peak of component comp (1..6) in a written ref_coupled_iface_accel.csv. */
+static double ref_iface_peak(const char *dir, int comp)
+{
+    char refp[600], line[256];
+    snprintf(refp, sizeof refp, "%s/ref_coupled_iface_accel.csv", dir);
+    FILE *rf = fopen(refp, "r");
+    double want = NAN;
+    while (rf && fgets(line, sizeof line, rf))
+        if (line[0] == '0' + comp && line[1] == ',')
+            want = strtod(line + 2, NULL);
+    if (rf)
+        fclose(rf);
+    return want;
+}
+
+/* Issue 15: an event that does not start at rest.  gmss demo --variant
+ * cutoff writes the sample with an engine cut-off from a steady 8e5 N
+ * thrust (every history starts in the quasi-static equilibrium) and runs
+ * it; the verification transient through the recovered modes must match
+ * the sample's physical LV + new SC transient, itself started from the
+ * physical model's static equilibrium (all 156 modes).  Before issue 15
+ * gmss ran the same files from rest and exited 0 with a T1 peak of 128.9
+ * for 13.87 (9.3x).  A qddot-only job of the same event is an error naming
+ * the file and the column; initial_state = rest is a warning with the
+ * figures. */
+static void test_nonrest_event(void)
+{
+    char ddir[] = "/tmp/gmss_cutoff_XXXXXX", args[900];
+    CHECK(mkdtemp(ddir) != NULL, "cut-off scratch dir");
+    snprintf(args, sizeof args, "demo '%s' --variant cutoff --json", ddir);
+    int rc = run(args);
+    CHECK(rc == 0, "gmss demo --variant cutoff exits 0 (%s)", err_);
+    CHECK(strstr(out_, "\"initial_state\":{\"rule\":\"auto\",\"state\":"
+                       "\"static\"") != NULL,
+          "cut-off: the summary states the initial state (static, from the "
+          "first samples)");
+    CHECK(strstr(out_, "\"verify\":{\"start\":\"static\"") != NULL,
+          "cut-off: the verification starts in the static equilibrium");
+    CHECK(strstr(out_, "\"static_part\":{") != NULL,
+          "cut-off: the bounds carry the static part");
+    const char *v = strstr(out_, "\"interface_accel_peak\":[");
+    double got[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
+    if (v) {
+        v += strlen("\"interface_accel_peak\":[");
+        for (int i = 0; i < 6 && v; i++) {
+            got[i] = strtod(v, NULL);
+            v = strchr(v, ',');
+            v = v ? v + 1 : NULL;
+        }
+    }
+    CHECK_REL(got[0], ref_iface_peak(ddir, 1), 0.03,
+              "cut-off: interface T1 peak through the recovered modes vs the "
+              "physical static-start transient");
+    CHECK_REL(got[2], ref_iface_peak(ddir, 3), 0.03,
+              "cut-off: interface T3 peak vs the physical transient");
+    /* the same event from qddot alone: not decidable, an error */
+    char job[700], cmd[2000];
+    snprintf(job, sizeof job, "%s/qdd_only.ini", ddir);
+    snprintf(cmd, sizeof cmd, "sed -e '/^q = /d' -e '/^qdot = /d' "
+             "'%s/sample.ini' > '%s'", ddir, job);
+    CHECK(system(cmd) == 0, "qddot-only job written");
+    snprintf(args, sizeof args, "run '%s'", job);
+    rc = run(args);
+    CHECK(rc == 1 && strstr(err_, "event_qddot.csv does not start at rest") &&
+              strstr(err_, "column 4 (composite mode 3)") &&
+              strstr(err_, "initial_state"),
+          "cut-off from qddot alone: exit 1 naming the file, the column and "
+          "the way out (%d: %s)", rc, err_);
+    /* declared rest: a warning with the figures, the run goes on */
+    snprintf(cmd, sizeof cmd, "sed -e '/^q = /d' -e '/^qdot = /d' -e "
+             "'s/^qddot = event_qddot.csv/qddot = event_qddot.csv\\n"
+             "initial_state = rest/' '%s/sample.ini' > '%s'", ddir, job);
+    CHECK(system(cmd) == 0, "rest job written");
+    snprintf(args, sizeof args, "run '%s'", job);
+    rc = run(args);
+    CHECK(rc == 0 && strstr(err_, "warning: event thrust: initial_state = "
+                                  "rest with qdd(0) = 3332.03"),
+          "cut-off declared rest: exit 0 with a warning giving qdd(0) (%d: "
+          "%.300s)", rc, err_);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", ddir);
+    if (system(cmd) != 0)
+        fprintf(stderr, "# could not remove %s\n", ddir);
 }
 
 int main(void)
@@ -3407,12 +3649,13 @@ int main(void)
     routes_checks();
     truncation_checks();
     ltm_checks();
-    components_checks();
+    demo_threads_checks(); /* and components_checks on its demo */
 
     const char *shared = check_shared_dir();
     if (shared)
         peer_checks(shared);
     else
         printf("# peer-data checks skipped: no ../shared\n");
+    test_nonrest_event(); /* issue 15 */
     return check_done();
 }

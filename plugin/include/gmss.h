@@ -174,7 +174,15 @@ typedef enum gmss_param {
         method §10 mass ratio ||M_ii||_F / ||M_RR||_F is 0.1 (frequencies
         unchanged); 2 = "tuned": its stiffnesses scaled so that its mode
         with the largest axial effective mass lies 1 % above the LV + M0
-        mode the thrust oscillation drives (doc/conservatism.md). */
+        mode the thrust oscillation drives (doc/conservatism.md); 3 =
+        "cutoff": the default models with an engine cut-off event that
+        starts in the quasi-static equilibrium under a steady thrust, not
+        at rest (issue 15, doc/sample.md); 4 = "offset": an asymmetric
+        spacecraft (a 20x heavier, 20x stiffer +y antenna, centre of
+        gravity off the axis); 5 = "inertia": its roll inertia 10x the
+        launch vehicle's about the interface; 6 = "resonant": the event's
+        thrust and lateral oscillations exactly on LV + M0 modes (those
+        nearest the default event's oscillations), sustained. */
     GMSS_PARAM_SAMPLE_VARIANT = 5,
 
     /** Reading: only this subcase (0 = all, the default). */
@@ -228,6 +236,31 @@ GMSS_API gmss_status gmss_session_set_log(gmss_session *s, gmss_log_fn fn,
 GMSS_API gmss_status gmss_session_set_progress(gmss_session *s,
                                                gmss_progress_fn fn,
                                                void *user);
+
+/**
+ * Interrupt the call running on session s, from another thread: a host's
+ * signal-handling thread (the gmss command's, on SIGINT, SIGTERM and
+ * SIGHUP, doc/job-file.md "Signals"), a cancel button.  Before it returns,
+ * every temporary file of the call's outputs not yet published is removed
+ * (they live in private directories OUTDIR/.gmss-PID-XXXXXXXXXXXX); the
+ * call's further writes fail and the call returns GMSS_E_CANCELLED.  An
+ * output set being published when it is called is completed first (it
+ * waits for that, milliseconds), so outputs are whole or absent.  Outputs
+ * the call already published stay.  The mark is cleared when the next
+ * writing call (gmss_run_job, gmss_demo, gmss_convert, gmss_srs_csv,
+ * gmss_sample_write) starts on s.
+ *
+ * This is the one function that may be called on a session while another
+ * thread uses it.  It is not async-signal-safe (it takes a lock, reads
+ * directories): call it from an ordinary thread, never from inside a
+ * signal handler.  The gmss command's handler only writes the signal's
+ * number to a pipe that such a thread reads (blocking the signals and
+ * sigwait() is not enough: OpenBLAS starts threads before main, and any
+ * thread may take a process signal).  The library installs no signal
+ * handler of its own.  GMSS_E_ARG for NULL.  (An addition to ABI 1,
+ * issue #21; entry table member session_interrupt.)
+ */
+GMSS_API gmss_status gmss_session_interrupt(gmss_session *s);
 
 /* ---- reading result files ---------------------------------------------- */
 
@@ -710,6 +743,7 @@ typedef struct gmss_api {
                                   const int32_t **, const double **);
     gmss_status (*resultset_elem_component)(const gmss_file *, size_t, size_t,
                                             int32_t, const char **);
+    gmss_status (*session_interrupt)(gmss_session *);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
