@@ -1221,11 +1221,12 @@ static void test_content(int big, int wb)
  * address space (RLIMIT_AS) to what it uses now plus 24 MB and reads a
  * 64 MB fixture (eigenvalues and points: nothing large allocated); on the
  * mapping reader this failed with GMSS_E_IO "cannot map".  Skipped under
- * AddressSanitizer, whose shadow memory needs terabytes of address space. */
-#if defined(__SANITIZE_ADDRESS__)
+ * AddressSanitizer and ThreadSanitizer, whose shadow memory needs
+ * terabytes of address space, and under valgrind. */
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define TEST_OP2_ASAN 1
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
 #define TEST_OP2_ASAN 1
 #endif
 #endif
@@ -1233,9 +1234,15 @@ static void test_content(int big, int wb)
 static void test_address_limit(void)
 {
 #ifdef TEST_OP2_ASAN
-    printf("ok %d - read under an address-space limit # SKIP AddressSanitizer "
+    printf("ok %d - read under an address-space limit # SKIP a sanitizer "
            "reserves the address space\n", ++check_n_);
 #else
+    const char *pre = getenv("LD_PRELOAD");
+    if (pre && strstr(pre, "vgpreload")) { /* valgrind's own memory */
+        printf("ok %d - read under an address-space limit # SKIP under "
+               "valgrind\n", ++check_n_);
+        return;
+    }
     char path[512];
     tmp_path(path, sizeof path, "aslimit.op2");
     enum { AS_NP = 1100000 };
