@@ -762,6 +762,166 @@ GMSS_API gmss_status gmss_resultset_elem_component(const gmss_file *h,
     return GMSS_OK;
 }
 
+/* ---- bulk getters (caller buffers, issue 18) ------------------------------ */
+
+/* A caller's array of cap elements must hold need: GMSS_E_ARG otherwise. */
+static gmss_status cap_check(size_t cap, size_t need, const char *fn,
+                             const char *what)
+{
+    if (cap < need)
+        return fail(GMSS_E_ARG, "%s: %s holds %zu elements, the block needs "
+                    "%zu", fn, what, cap, need);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_shapes_copy(const gmss_file *h, int32_t subcase,
+                                      size_t mode_first, size_t mode_count,
+                                      size_t cap, double *out)
+{
+    static const char fn[] = "gmss_shapes_copy";
+    const gm_modeset *m;
+    gmss_status st = get_set(h, subcase, &m, fn);
+    if (st)
+        return st;
+    size_t nmode = (size_t)m->nmode;
+    if (mode_first > nmode || mode_count > nmode - mode_first)
+        return fail(GMSS_E_ARG, "%s: %s subcase %d: modes at positions %zu "
+                    "+ %zu beyond its %zu modes", fn, h->f.path, m->subcase,
+                    mode_first, mode_count, nmode);
+    if (!gm_modeset_has_shapes(m))
+        return fail(GMSS_E_NOTFOUND, "%s: %s subcase %d has no mode shapes "
+                    "(or they were not loaded)", fn, h->f.path, m->subcase);
+    if (mode_count == 0)
+        return GMSS_OK;
+    NEED(out, fn);
+    /* nmode * npoint * 6 values are held in memory: the product fits */
+    size_t per_mode = (size_t)m->npoint * 6;
+    st = cap_check(cap, mode_count * per_mode, fn, "out");
+    if (st)
+        return st;
+    gm_shape_copy(m, mode_first * per_mode, mode_count * per_mode, out);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_shape_point_copy(const gmss_file *h,
+                                           int32_t subcase, int32_t point_id,
+                                           size_t cap, double *out)
+{
+    static const char fn[] = "gmss_shape_point_copy";
+    const gm_modeset *m;
+    gmss_status st = get_set(h, subcase, &m, fn);
+    if (st)
+        return st;
+    NEED(out, fn);
+    if (!gm_modeset_has_shapes(m))
+        return fail(GMSS_E_NOTFOUND, "%s: %s subcase %d has no mode shapes "
+                    "(or they were not loaded)", fn, h->f.path, m->subcase);
+    int32_t p = gm_modeset_point_index(m, point_id);
+    if (p < 0)
+        return fail(GMSS_E_NOTFOUND, "%s: %s subcase %d has no point %d", fn,
+                    h->f.path, m->subcase, point_id);
+    size_t per_mode = (size_t)m->npoint * 6;
+    st = cap_check(cap, (size_t)m->nmode * 6, fn, "out");
+    if (st)
+        return st;
+    for (int32_t k = 0; k < m->nmode; k++)
+        gm_shape_copy(m, (size_t)k * per_mode + (size_t)p * 6, 6,
+                      out + (size_t)k * 6);
+    return GMSS_OK;
+}
+
+/* eid / sub / values of one gm_elemres block with nmode modes */
+static gmss_status elem_block_copy(const gm_elemres *r, size_t nmode,
+                                   size_t item_cap, int32_t *eid,
+                                   int32_t *sub, size_t value_cap,
+                                   double *values, const char *fn)
+{
+    size_t nitem = (size_t)r->nitem;
+    size_t nval = nmode * nitem * (size_t)r->ncomp;
+    gmss_status st = GMSS_OK;
+    if (eid)
+        st = cap_check(item_cap, nitem, fn, "eid");
+    if (!st && sub)
+        st = cap_check(item_cap, nitem, fn, "sub");
+    if (!st && values)
+        st = cap_check(value_cap, nval, fn, "values");
+    if (st)
+        return st;
+    if (eid && nitem)
+        memcpy(eid, r->eid, nitem * sizeof *eid);
+    if (sub && nitem)
+        memcpy(sub, r->sub, nitem * sizeof *sub);
+    if (values && nval)
+        memcpy(values, r->value, nval * sizeof *values);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_elemres_copy(const gmss_file *h, int32_t subcase,
+                                       size_t idx, size_t item_cap,
+                                       int32_t *eid, int32_t *sub,
+                                       size_t value_cap, double *values)
+{
+    static const char fn[] = "gmss_elemres_copy";
+    const gm_elemres *r;
+    gmss_status st = get_block(h, subcase, idx, &r, fn);
+    if (st)
+        return st;
+    return elem_block_copy(r, (size_t)r->nmode, item_cap, eid, sub,
+                           value_cap, values, fn);
+}
+
+GMSS_API gmss_status gmss_resultset_grid_copy(const gmss_file *h, size_t idx,
+                                              size_t g, size_t point_cap,
+                                              int32_t *id, int32_t *kind,
+                                              size_t value_cap,
+                                              double *values)
+{
+    static const char fn[] = "gmss_resultset_grid_copy";
+    const gm_resultset *r = NULL;
+    gmss_status st = get_rset(h, idx, &r, fn);
+    if (!st)
+        st = index_check(g, r->ngridres, fn, "grid quantity");
+    if (st)
+        return st;
+    const gm_gridres *gr = &r->gridres[g];
+    size_t np = (size_t)gr->npoint;
+    if (id)
+        st = cap_check(point_cap, np, fn, "id");
+    if (!st && kind)
+        st = cap_check(point_cap, np, fn, "kind");
+    if (!st && values)
+        st = cap_check(value_cap, np * 6, fn, "values");
+    if (st)
+        return st;
+    for (size_t i = 0; i < np; i++) {
+        if (id)
+            id[i] = gr->point[i].id;
+        if (kind)
+            kind[i] = gr->point[i].kind;
+    }
+    if (values && np)
+        memcpy(values, gr->value, np * 6 * sizeof *values);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_resultset_elem_copy(const gmss_file *h, size_t idx,
+                                              size_t b, size_t item_cap,
+                                              int32_t *eid, int32_t *sub,
+                                              size_t value_cap,
+                                              double *values)
+{
+    static const char fn[] = "gmss_resultset_elem_copy";
+    const gm_resultset *r = NULL;
+    gmss_status st = get_rset(h, idx, &r, fn);
+    if (!st)
+        st = index_check(b, r->nelemres, fn, "element-result block");
+    if (st)
+        return st;
+    /* a result set's element blocks hold one "mode": the bound */
+    return elem_block_copy(&r->elemres[b], 1, item_cap, eid, sub, value_cap,
+                           values, fn);
+}
+
 /* ---- geometry, mass, matrices, series ------------------------------------ */
 
 GMSS_API gmss_status gmss_grid_count(const gmss_file *h, size_t *n)
@@ -1486,6 +1646,11 @@ static const gmss_api api_ = {
     .resultset_grid_points = gmss_resultset_grid_points,
     .resultset_elem = gmss_resultset_elem,
     .resultset_elem_component = gmss_resultset_elem_component,
+    .shapes_copy = gmss_shapes_copy,
+    .shape_point_copy = gmss_shape_point_copy,
+    .elemres_copy = gmss_elemres_copy,
+    .resultset_grid_copy = gmss_resultset_grid_copy,
+    .resultset_elem_copy = gmss_resultset_elem_copy,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "fixture_op2.h"
+#include "fixture_punch.h"
 #include "gmss.h"
 
 static const gmss_api *api;
@@ -62,6 +64,148 @@ static void write_file(const char *path, const char *text)
     }
     fputs(text, f);
     fclose(f);
+}
+
+/* The bulk getters (issue 18) against the values the test wrote itself:
+ * a punch file of 3 modes x 3 points (one scalar) with BAR forces, and an
+ * OP2 static subcase (a result set of displacements). */
+static void bulk_getters(gmss_session *s, const char *dir)
+{
+    enum { NM = 3, NP = 3, NE = 2, NC = 8 };
+    const int mode_id[NM] = { 3, 1, 2 }; /* written out of order */
+    const double eig[NM] = { 400.0, 0.0, 100.0 };
+    const int pid[NP] = { 30, 10, 20 };  /* 20 is a scalar point */
+    const char ptype[NP] = { 'G', 'G', 'S' };
+    const int eid[NE] = { 7, 3 };
+    double shape[NM * NP * 6], force[NM * NE * NC];
+    for (int k = 0; k < NM; k++)
+        for (int p = 0; p < NP; p++)
+            for (int c = 0; c < 6; c++)
+                shape[(k * NP + p) * 6 + c] =
+                    ptype[p] == 'S' && c > 0 ? 0
+                                             : 0.5 * (k + 1) + p + 0.125 * c;
+    for (int k = 0; k < NM; k++)
+        for (int el = 0; el < NE; el++)
+            for (int c = 0; c < NC; c++)
+                force[(k * NE + el) * NC + c] = 100.0 * (k + 1) + 10 * el - c;
+    fx_punch_set set = { 4, "BULK", NM, mode_id, eig, NP, pid, ptype, shape,
+                         34, "BAR", NE, eid, NC, force };
+    char path[512];
+    snprintf(path, sizeof path, "%s/bulk.pch", dir);
+    CHECK(fx_punch_write(path, &set, 1, NULL, 0) == 0, "bulk punch written");
+    gmss_file *f = NULL;
+    gmss_status st = api->file_read(s, path, &f);
+    CHECK(st == GMSS_OK, "bulk punch read (%s)", st ? api->last_error() : "");
+    if (st)
+        return;
+    /* file position of mode position k (ascending id) and point position p
+     * (ascending id): mode ids 1 2 3 are file 1 2 0, points 10 20 30 are
+     * file 1 2 0 */
+    static const int fk_of[NM] = { 1, 2, 0 }, fp_of[NP] = { 1, 2, 0 };
+    double all[NM * NP * 6];
+    memset(all, 0, sizeof all);
+    st = api->shapes_copy(f, 4, 0, NM, NM * NP * 6, all);
+    int ok = st == GMSS_OK;
+    for (int k = 0; ok && k < NM; k++)
+        for (int p = 0; ok && p < NP; p++)
+            for (int c = 0; c < 6; c++)
+                ok = ok && all[(k * NP + p) * 6 + c] ==
+                               shape[(fk_of[k] * NP + fp_of[p]) * 6 + c];
+    CHECK(ok, "shapes_copy: all 3 modes x 3 points x 6 as written (%s)",
+          st ? api->last_error() : "");
+    double one[NP * 6];
+    st = api->shapes_copy(f, 0, 2, 1, NP * 6, one);
+    CHECK(st == GMSS_OK && memcmp(one, all + 2 * NP * 6, sizeof one) == 0,
+          "shapes_copy of mode position 2 alone: the same values");
+    double c6[6];
+    ok = 1;
+    for (int k = 0; k < NM && ok; k++)
+        for (int p = 0; p < NP && ok; p++) {
+            int32_t mid = k + 1, ptid = (p + 1) * 10;
+            ok = api->shape_get(f, 4, mid, ptid, c6) == GMSS_OK &&
+                 memcmp(c6, all + (k * NP + p) * 6, sizeof c6) == 0;
+        }
+    CHECK(ok, "shapes_copy agrees with shape_get at every (mode, point)");
+    st = api->shapes_copy(f, 4, 0, NM, NM * NP * 6 - 1, all);
+    CHECK(st == GMSS_E_ARG && strstr(api->last_error(), "needs 54"),
+          "a buffer one short: GMSS_E_ARG naming the size (%s)",
+          api->last_error());
+    st = api->shapes_copy(f, 4, 2, 2, 1000, all);
+    CHECK(st == GMSS_E_ARG,
+          "mode range beyond the modes: GMSS_E_ARG (%s)", api->last_error());
+    CHECK(api->shapes_copy(f, 4, 1, 0, 0, NULL) == GMSS_OK,
+          "zero modes: nothing to copy");
+    CHECK(api->shapes_copy(f, 9, 0, 1, 1000, all) == GMSS_E_NOTFOUND,
+          "absent subcase: GMSS_E_NOTFOUND");
+    double rows[NM * 6];
+    st = api->shape_point_copy(f, 4, 30, NM * 6, rows);
+    ok = st == GMSS_OK;
+    for (int k = 0; ok && k < NM; k++)
+        for (int c = 0; c < 6; c++)
+            ok = ok && rows[k * 6 + c] == shape[(fk_of[k] * NP + 0) * 6 + c];
+    CHECK(ok, "shape_point_copy: grid 30's row of each mode as written");
+    CHECK(api->shape_point_copy(f, 4, 31, NM * 6, rows) == GMSS_E_NOTFOUND,
+          "shape_point_copy of an absent point: GMSS_E_NOTFOUND");
+    CHECK(api->shape_point_copy(f, 4, 30, NM * 6 - 1, rows) == GMSS_E_ARG,
+          "shape_point_copy into a short buffer: GMSS_E_ARG");
+    int32_t e[NE] = { 0, 0 }, sb[NE] = { -1, -1 };
+    double val[NM * NE * NC];
+    st = api->elemres_copy(f, 4, 0, NE, e, sb, NM * NE * NC, val);
+    ok = st == GMSS_OK && e[0] == 7 && e[1] == 3 && sb[0] == 0 && sb[1] == 0;
+    for (int k = 0; ok && k < NM; k++)
+        for (int i = 0; i < NE * NC; i++)
+            ok = ok && val[k * NE * NC + i] == force[fk_of[k] * NE * NC + i];
+    CHECK(ok, "elemres_copy: eids 7 3 and the BAR forces of every mode as "
+          "written (%s)", st ? api->last_error() : "");
+    st = api->elemres_copy(f, 4, 0, NE - 1, e, NULL, 0, NULL);
+    CHECK(st == GMSS_E_ARG,
+          "elemres_copy: eid buffer too small: GMSS_E_ARG (%s)",
+          api->last_error());
+    CHECK(api->elemres_copy(f, 4, 1, NE, e, sb, NM * NE * NC, val) ==
+              GMSS_E_ARG,
+          "elemres_copy: block index out of range: GMSS_E_ARG");
+    api->file_destroy(f);
+    unlink(path);
+
+    /* a result set: the OP2 fixture's static subcase of displacements */
+    enum { NS = 4 };
+    const int32_t sid[NS] = { 2, 5, 9, 14 };
+    fixture_modes fm;
+    memset(&fm, 0, sizeof fm);
+    fm.npoint = NS;
+    fm.point_id = sid;
+    fm.static_dup = 1;
+    gm_err err;
+    gm_err_clear(&err);
+    snprintf(path, sizeof path, "%s/static.op2", dir);
+    CHECK(fixture_op2_write(path, 0, 8, &fm, &err) == 0, "static OP2 written");
+    st = api->file_read(s, path, &f);
+    CHECK(st == GMSS_OK, "static OP2 read (%s)", st ? api->last_error() : "");
+    if (st)
+        return;
+    int32_t ids[NS], kinds[NS];
+    double disp[NS * 6];
+    st = api->resultset_grid_copy(f, 0, 0, NS, ids, kinds, NS * 6, disp);
+    ok = st == GMSS_OK;
+    for (int i = 0; ok && i < NS; i++) {
+        ok = ids[i] == sid[i] && kinds[i] == 1;
+        for (int c = 0; ok && c < 6; c++)
+            ok = disp[i * 6 + c] == fixture_op2_shape_value(0, i, c);
+    }
+    CHECK(ok, "resultset_grid_copy: ids 2 5 9 14 and the displacements as "
+          "written (%s)", st ? api->last_error() : "");
+    CHECK(api->resultset_grid_copy(f, 0, 0, NS, ids, NULL, NS * 6 - 1, disp)
+              == GMSS_E_ARG,
+          "resultset_grid_copy: values buffer too small: GMSS_E_ARG");
+    CHECK(api->resultset_grid_copy(f, 1, 0, NS, ids, NULL, 0, NULL) ==
+              GMSS_E_ARG,
+          "resultset_grid_copy: result set 1 of 1: GMSS_E_ARG");
+    st = api->resultset_elem_copy(f, 0, 0, 0, NULL, NULL, 0, NULL);
+    CHECK(st == GMSS_E_ARG && strstr(api->last_error(), "element-result"),
+          "resultset_elem_copy: no element block: GMSS_E_ARG (%s)",
+          api->last_error());
+    api->file_destroy(f);
+    unlink(path);
 }
 
 int main(void)
@@ -195,6 +339,8 @@ int main(void)
     CHECK(api->file_read(s, path, &f) == GMSS_E_CANCELLED && f == NULL,
           "host can cancel through the progress callback");
     unlink(path);
+    api->session_set_progress(s, NULL, NULL);
+    bulk_getters(s, dir);
     rmdir(dir);
 
     api->session_destroy(s);

@@ -177,6 +177,27 @@ int main(void)
               c[0], c[5]);
         CHECK(api->shape_get(f, 7, 2, 999, c) == GMSS_E_NOTFOUND,
               "absent grid: GMSS_E_NOTFOUND");
+        /* members appended since the first release (issue 18's bulk
+         * getters): an old host finds them by symbol, and they read the
+         * values this test wrote.  Signature of gmss_shapes_copy: */
+        typedef gmss_status (*shapes_copy_fn)(const gmss_file *, int32_t,
+                                              size_t, size_t, size_t,
+                                              double *);
+        shapes_copy_fn shapes_copy;
+        *(void **)&shapes_copy = dlsym(h, "gmss_shapes_copy");
+        CHECK(shapes_copy != NULL, "gmss_shapes_copy exported");
+        CHECK(api->struct_size >= sizeof(gmss_api) + 5 * sizeof(void *),
+              "the table grew at its end (%zu bytes, first release %zu)",
+              api->struct_size, sizeof(gmss_api));
+        if (shapes_copy) {
+            double all[2 * 2 * 6];
+            same = shapes_copy(f, 7, 0, 2, 2 * 2 * 6, all) == GMSS_OK
+                   && memcmp(all, shape, sizeof all) == 0;
+            CHECK(same, "gmss_shapes_copy: both modes at both grids as "
+                  "written");
+            CHECK(shapes_copy(f, 7, 0, 2, 2 * 2 * 6 - 1, all) == GMSS_E_ARG,
+                  "gmss_shapes_copy into a buffer one short: GMSS_E_ARG");
+        }
         api->file_destroy(f);
     }
     /* errors still name the file */

@@ -450,6 +450,86 @@ GMSS_API gmss_status gmss_resultset_elem_component(const gmss_file *f,
                                                    int32_t comp,
                                                    const char **name);
 
+/* ---- bulk getters (caller buffers) ----------------------------------------
+ * One call copies a whole block into an array the caller owns, in place of
+ * one gmss_shape_get / gmss_elemres_values call per (mode, point) or per
+ * mode (issue 18: 50 000 grids x 300 modes by gmss_shape_get took ~75 s).
+ * The conventions are LAPACK's: every array comes with its capacity in
+ * elements (not bytes), stated explicitly; a capacity smaller than what the
+ * block needs is GMSS_E_ARG with a message naming the needed and the given
+ * size, and nothing is written.  An array argument may be NULL (that part
+ * is not copied; its capacity is then ignored).  Values are the file's, as
+ * gmss_shape_get / gmss_elemres_values / gmss_resultset_* return them (a
+ * single-precision file's floats widened to double, which is exact).
+ * Errors set gmss_last_error() as every other call does.
+ */
+
+/**
+ * Shapes of modes mode_first .. mode_first + mode_count - 1 (positions, 0-
+ * based, the order of gmss_modes_get) at every point of the subcase, into
+ * out[mode_count][npoint][6]: the value of mode position mode_first + k,
+ * point position p (the order of gmss_points_get), component c (T1 T2 T3 R1
+ * R2 R3; scalar points fill c = 0, the rest 0) is
+ * out[((k * npoint) + p) * 6 + c].  cap (doubles) must be at least
+ * mode_count * npoint * 6.  mode_count 0 copies nothing and succeeds.
+ * Errors: GMSS_E_ARG (NULL file or out with mode_count > 0, the mode range
+ * beyond the subcase's modes, cap too small), GMSS_E_NOTFOUND (no such
+ * subcase, no shapes in the file or not loaded).
+ */
+GMSS_API gmss_status gmss_shapes_copy(const gmss_file *f, int32_t subcase,
+                                      size_t mode_first, size_t mode_count,
+                                      size_t cap, double *out);
+
+/**
+ * Every mode's row at point `point_id` (e.g. an interface grid: the rows of
+ * the interface partition), into out[nmode][6]: out[k * 6 + c] is mode
+ * position k, component c.  cap (doubles) at least nmode * 6.
+ * Errors: GMSS_E_ARG (NULL, cap too small), GMSS_E_NOTFOUND (no such
+ * subcase or point, no shapes).
+ */
+GMSS_API gmss_status gmss_shape_point_copy(const gmss_file *f,
+                                           int32_t subcase, int32_t point_id,
+                                           size_t cap, double *out);
+
+/**
+ * Element-result block idx of a subcase for every mode: eid[nitem] and
+ * sub[nitem] (as gmss_elemres_values; capacity item_cap each, at least
+ * nitem), values[nmode][nitem][ncomp] (values[(k * nitem + i) * ncomp + c]
+ * for mode position k, row i, component c; capacity value_cap, at least
+ * nmode * nitem * ncomp).  Sizes from gmss_elemres_info and
+ * gmss_modes_count.  Errors: GMSS_E_ARG (NULL file, idx out of range, a
+ * capacity too small), GMSS_E_NOTFOUND (no such subcase).
+ */
+GMSS_API gmss_status gmss_elemres_copy(const gmss_file *f, int32_t subcase,
+                                       size_t idx, size_t item_cap,
+                                       int32_t *eid, int32_t *sub,
+                                       size_t value_cap, double *values);
+
+/**
+ * Grid quantity g of result set idx: the point ids and kinds (capacity
+ * point_cap each, at least npoint, ascending ids as
+ * gmss_resultset_grid_points) and the values[npoint][6] (capacity
+ * value_cap, at least npoint * 6).  Errors: GMSS_E_ARG (NULL file, idx or g
+ * out of range, a capacity too small).
+ */
+GMSS_API gmss_status gmss_resultset_grid_copy(const gmss_file *f, size_t idx,
+                                              size_t g, size_t point_cap,
+                                              int32_t *id, int32_t *kind,
+                                              size_t value_cap,
+                                              double *values);
+
+/**
+ * Element block b of result set idx: eid[nitem], sub[nitem] (capacity
+ * item_cap each) and values[nitem][ncomp] (capacity value_cap; NaN where a
+ * component has no bound, as gmss_resultset_elem).  Errors: GMSS_E_ARG
+ * (NULL file, idx or b out of range, a capacity too small).
+ */
+GMSS_API gmss_status gmss_resultset_elem_copy(const gmss_file *f, size_t idx,
+                                              size_t b, size_t item_cap,
+                                              int32_t *eid, int32_t *sub,
+                                              size_t value_cap,
+                                              double *values);
+
 /* ---- geometry, mass properties, matrices, tables ------------------------ */
 
 /** Number of grids with geometry (GEOM1/BGPDT, HDF5 INPUT/NODE/GRID). */
@@ -718,6 +798,19 @@ typedef struct gmss_api {
                                   const int32_t **, const double **);
     gmss_status (*resultset_elem_component)(const gmss_file *, size_t, size_t,
                                             int32_t, const char **);
+    /* bulk getters (issue 18) */
+    gmss_status (*shapes_copy)(const gmss_file *, int32_t, size_t, size_t,
+                               size_t, double *);
+    gmss_status (*shape_point_copy)(const gmss_file *, int32_t, int32_t,
+                                    size_t, double *);
+    gmss_status (*elemres_copy)(const gmss_file *, int32_t, size_t, size_t,
+                                int32_t *, int32_t *, size_t, double *);
+    gmss_status (*resultset_grid_copy)(const gmss_file *, size_t, size_t,
+                                       size_t, int32_t *, int32_t *, size_t,
+                                       double *);
+    gmss_status (*resultset_elem_copy)(const gmss_file *, size_t, size_t,
+                                       size_t, int32_t *, int32_t *, size_t,
+                                       double *);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
