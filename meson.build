@@ -190,6 +190,40 @@ if fs.exists('tests/test_abi_v1.c')
     timeout : 120, workdir : meson.project_build_root())
 endif
 
+# The Python package (python/gmss, ctypes over libgmss.so.1; doc/python.md)
+# for Debian's /usr/bin/python3, installed where that interpreter finds it,
+# and its test under that interpreter (it skips, exit 77, without
+# python3-numpy).  Plain files: nothing is compiled.
+pymod = import('python')
+py3_debian = pymod.find_installation('/usr/bin/python3', required : false)
+if py3_debian.found()
+  # The first of the interpreter's own sys.path entries under the prefix
+  # (Debian: /usr -> /usr/lib/python3/dist-packages, /usr/local ->
+  # /usr/local/lib/python3.11/dist-packages; meson's default for
+  # /usr/local, lib/python3/dist-packages, is not on Debian's path); for
+  # another prefix lib/python3/dist-packages, to be put on PYTHONPATH.
+  py_site = run_command(py3_debian, '-c',
+    'import sys; p = sys.argv[1].rstrip("/") + "/"; ' +
+    'c = [d for d in sys.path if d.startswith(p) and d.endswith("-packages")]; ' +
+    'print(c[0] if c else p + "lib/python3/dist-packages")',
+    get_option('prefix'), check : true).stdout().strip()
+  install_data(files('python/gmss/__init__.py',
+      'python/gmss/_lib.py', 'python/gmss/errors.py',
+      'python/gmss/session.py', 'python/gmss/file.py',
+      'python/gmss/analysis.py'),
+    install_dir : py_site / 'gmss')
+  py_env = environment()
+  py_env.set('GMSS_SHARED', shared_dir)
+  py_env.set('GMSS_SOURCE_ROOT', meson.project_source_root())
+  py_env.set('GMSS_EXE', gmss_exe.full_path())
+  py_env.set('OMP_NUM_THREADS', '2')
+  py_env.set('GMSS_LIBRARY', libgmss.full_path())
+  py_env.set('PYTHONPATH', meson.project_source_root() / 'python')
+  test('python', py3_debian, args : [files('tests/test_python.py')],
+    env : py_env, timeout : 300, workdir : meson.project_build_root(),
+    depends : [libgmss, gmss_exe])
+endif
+
 # The HTML report as headless Chromium renders it (tests/report_render.sh,
 # TAP): suite 'render'; it skips itself when chromium is absent and under
 # a valgrind wrapper (memcheck over a shell and a browser checks nothing of

@@ -1,0 +1,397 @@
+#!/usr/bin/python3
+"""test_python.py -- the Python package gmss (python/gmss) over the built
+libgmss.so.1 ($GMSS_LIBRARY), run by `meson test python` with Debian's
+/usr/bin/python3.  Skips (exit 77) without numpy.
+
+References are independent of the package: a punch file this test writes
+by hand (its values chosen here), the `gmss` command's readings of the
+same files ($GMSS_EXE), the peer-data facts pyNastran read
+($GMSS_SHARED/peer-data/README.md; skipped when absent), and three
+different readers (OP2, HDF5, punch) of the same bound result sets.
+"""
+import logging
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+try:
+    import numpy as np
+except ImportError:
+    print("1..0 # SKIP numpy is not importable (apt-get install "
+          "python3-numpy)")
+    sys.exit(77)
+
+import gmss  # noqa: E402
+
+EXE = os.environ.get("GMSS_EXE", "gmss")
+SHARED = os.environ.get("GMSS_SHARED", "")
+PEER = os.path.join(SHARED, "peer-data") if SHARED else ""
+
+# Single-precision files hold floats: two readers of the same float agree
+# exactly, a float against a double of the same value to float rounding.
+FLOAT_RTOL = 2.0 ** -23
+
+
+def punch_line(out, content):
+    out.append(f"{content:<72.72}{len(out) + 1:8d}")
+
+
+def write_punch(path, subcase, title, modes, points, shapes, dmig=None):
+    """A NASTRAN punch file written here, not by gmss: modes [(id, eig)],
+    points [(id, 'G'|'S')] (file order), shapes[k][p] 6 (or 1) values,
+    dmig (name, [(gj, cj, gi, ci, a)]) as a free-field square matrix."""
+    lines = []
+    for k, (mid, eig) in enumerate(modes):
+        for text in (f"$TITLE   = {title}", "$SUBTITLE=", "$LABEL   =",
+                     "$EIGENVECTOR", "$REAL OUTPUT",
+                     f"$SUBCASE ID = {subcase:11d}",
+                     f"$EIGENVALUE = {eig:15.7E}  MODE = {mid:5d}"):
+            punch_line(lines, text)
+        for p, (pid, ptype) in enumerate(points):
+            v = shapes[k][p] if ptype == "G" else shapes[k][p][:1]
+            head = f"{pid:10d}{ptype:>8}" + "".join(f"{x:18.6E}"
+                                                     for x in v[:3])
+            punch_line(lines, head)
+            if len(v) > 3:
+                punch_line(lines, "-CONT-            "
+                           + "".join(f"{x:18.6E}" for x in v[3:]))
+    text = "\n".join(lines) + "\n"
+    if dmig:
+        name, terms = dmig
+        text += f"DMIG,{name},0,1,2,0\n"
+        for gj, cj, gi, ci, a in terms:
+            text += f"DMIG,{name},{gj},{cj},,{gi},{ci},{a!r}\n"
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def cli(*args):
+    return subprocess.run([EXE, *args], check=True, capture_output=True,
+                          text=True).stdout
+
+
+class Punch(unittest.TestCase):
+    """A punch file with values chosen here (exact at 7 digits)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory(prefix="gmss_py_")
+        cls.path = os.path.join(cls.dir.name, "hand.pch")
+        cls.modes = [(3, 400.0), (1, 0.0), (2, 100.0)]  # out of id order
+        cls.points = [(30, "G"), (10, "G"), (20, "S")]
+        cls.shape = [[[0.5 * (k + 1) + p + 0.125 * c for c in range(6)]
+                      for p in range(3)] for k in range(3)]
+        cls.dmig = ("KSQ", [(10, 1, 10, 1, 2.5), (10, 1, 30, 2, -0.75),
+                            (30, 2, 30, 2, 4.0)])
+        write_punch(cls.path, 5, "HAND PUNCH", cls.modes, cls.points,
+                    cls.shape, cls.dmig)
+        cls.f = gmss.File(cls.path)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.f.close()
+        cls.dir.cleanup()
+
+    def test_format_and_subcases(self):
+        self.assertEqual(self.f.format.format, "punch")
+        self.assertEqual(self.f.subcases, [5])
+        self.assertEqual(self.f.title(5), "HAND PUNCH")
+
+    def test_modes_table(self):
+        m = self.f.modes()
+        self.assertEqual(m.dtype.names, ("id", "eigenvalue", "radians",
+                                         "cycles", "genmass"))
+        self.assertEqual(list(m["id"]), [1, 2, 3])  # ascending
+        self.assertEqual(list(m["eigenvalue"]), [0.0, 100.0, 400.0])
+        self.assertEqual(m["radians"][2], 20.0)
+        self.assertAlmostEqual(m["cycles"][2], 20.0 / (2 * math.pi),
+                               places=14)
+        self.assertTrue(np.isnan(m["genmass"]).all())  # punch: none
+
+    def test_points(self):
+        p = self.f.points()
+        self.assertEqual(list(p["id"]), [10, 20, 30])
+        self.assertEqual(list(p["kind"]), [1, 2, 1])
+
+    def test_shapes_bulk_as_written(self):
+        phi = self.f.shapes()
+        self.assertEqual(phi.shape, (3, 3, 6))
+        self.assertTrue(phi.flags.c_contiguous and phi.flags.owndata)
+        fk = {1: 1, 2: 2, 3: 0}   # mode id -> file position
+        fp = {10: 1, 20: 2, 30: 0}  # point id -> file position
+        for k, mid in enumerate([1, 2, 3]):
+            for p, pid in enumerate([10, 20, 30]):
+                want = list(self.shape[fk[mid]][fp[pid]])
+                if pid == 20:  # scalar point: first value, the rest 0
+                    want = want[:1] + [0.0] * 5
+                self.assertEqual(list(phi[k, p]), want, (mid, pid))
+
+    def test_shapes_slices_and_out(self):
+        phi = self.f.shapes()
+        np.testing.assert_array_equal(self.f.shapes(modes=1), phi[1])
+        np.testing.assert_array_equal(self.f.shapes(modes=slice(1, 3)),
+                                      phi[1:3])
+        buf = np.zeros((3, 3, 6))
+        got = self.f.shapes(out=buf)
+        self.assertTrue(np.shares_memory(got, buf))
+        np.testing.assert_array_equal(buf, phi)
+        with self.assertRaises(ValueError):
+            self.f.shapes(out=np.zeros((3, 3, 5)))
+
+    def test_per_call_and_point_rows(self):
+        phi = self.f.shapes()
+        np.testing.assert_array_equal(self.f.shape(2, 30), phi[1, 2])
+        np.testing.assert_array_equal(self.f.point_rows(30), phi[:, 2, :])
+
+    def test_matrix(self):
+        self.assertEqual(self.f.matrix_names, ["KSQ"])
+        m = self.f.matrix("KSQ")
+        dense = m.toarray()
+        self.assertEqual(dense.shape, (2, 2))
+        # rows / columns: (10,1) then (30,2)
+        self.assertEqual(dense.tolist(), [[2.5, 0.0], [-0.75, 4.0]])
+
+    def test_errors_carry_the_message(self):
+        with self.assertRaises(gmss.NotFoundError) as cm:
+            self.f.shape(2, 999)
+        self.assertIn("no point 999", str(cm.exception))
+        self.assertEqual(cm.exception.status, -8)
+        with self.assertRaises(gmss.NotFoundError) as cm:
+            self.f.modes(subcase=6)
+        self.assertIn("no subcase 6", cm.exception.message)
+        with self.assertRaises(IndexError):
+            self.f.shapes(modes=3)
+        with self.assertRaises(KeyError):
+            self.f.matrix("NOPE")
+
+
+class Errors(unittest.TestCase):
+    def test_missing_file(self):
+        with self.assertRaises(gmss.GmssIOError) as cm:
+            gmss.File("/nonexistent/x.op2")
+        self.assertIn("/nonexistent/x.op2", str(cm.exception))
+        self.assertIsInstance(cm.exception, OSError)
+        self.assertEqual(cm.exception.status_name, "GMSS_E_IO")
+
+    def test_empty_file(self):
+        with tempfile.NamedTemporaryFile(suffix=".op2") as t:
+            with self.assertRaises(gmss.FormatError) as cm:
+                gmss.File(t.name)
+            self.assertIn("empty", str(cm.exception))
+
+    def test_bad_param(self):
+        s = gmss.Session()
+        with self.assertRaises(gmss.ArgumentError) as cm:
+            s.set_param("threads", -3)
+        self.assertIn("GMSS_PARAM_THREADS", str(cm.exception))
+        self.assertIsInstance(cm.exception, ValueError)
+        with self.assertRaises(KeyError):
+            s.set_param("no_such", 1)
+        s.set_param("threads", 2)
+        self.assertEqual(s.get_param("threads"), 2)
+        self.assertEqual(s.params()["read_shapes"], 1)
+
+    def test_missing_job(self):
+        with self.assertRaises(gmss.GmssError) as cm:
+            gmss.run_job("/nonexistent/job.ini")
+        self.assertIn("/nonexistent/job.ini", str(cm.exception))
+
+
+class Sample(unittest.TestCase):
+    """The sample problem: gmss demo's files, one run of its job."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory(prefix="gmss_py_sample_")
+        d = cls.dir.name
+        cls.s = gmss.Session(threads=2)
+        cls.s.logger = logging.getLogger("gmss.test")
+        cls.records = []
+
+        class Keep(logging.Handler):
+            def emit(h, record):
+                cls.records.append(record)
+
+        cls.s.logger.addHandler(Keep())
+        cls.s.logger.setLevel(logging.DEBUG)
+        cls.s.logger.propagate = False
+        cls.stages = []
+        cls.s.progress = lambda st, fr: cls.stages.append((st, fr)) and False
+        gmss.sample_write(d, session=cls.s)
+        # the job the demo writes (samples/sample.ini, built into the
+        # library): gmss demo would also run the verification (slower)
+        src = os.environ.get("GMSS_SOURCE_ROOT", "")
+        with open(os.path.join(src, "samples", "sample.ini")) as fi, \
+                open(os.path.join(d, "sample.ini"), "w") as fo:
+            fo.write(fi.read())
+        cls.summary = gmss.run_job(os.path.join(d, "sample.ini"),
+                                   session=cls.s)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.s.close()
+        cls.dir.cleanup()
+
+    def p(self, name):
+        return os.path.join(self.dir.name, name)
+
+    def test_summary_and_callbacks(self):
+        self.assertIsInstance(self.summary, dict)
+        self.assertTrue(any(r.levelno == logging.WARNING
+                            for r in self.records),
+                        "the run's warnings reach Python logging")
+        self.assertTrue(self.stages, "progress reported")
+        self.assertTrue(all(0.0 <= fr <= 1.0 for _, fr in self.stages))
+
+    def test_modes_against_cli(self):
+        f = gmss.File(self.p("newsc_modes.op2"))
+        m = f.modes()
+        rows = [r for r in cli("modes", self.p("newsc_modes.op2"),
+                               "--csv").splitlines()[1:] if r]
+        self.assertEqual(len(rows), len(m))
+        for r, row in zip(m, rows):
+            v = row.split(",")
+            self.assertEqual(int(v[0]), r["id"])
+            self.assertEqual(float(v[1]), r["eigenvalue"])
+            self.assertEqual(float(v[3]), r["cycles"])
+
+    def test_shapes_against_cli(self):
+        path = self.p("newsc_modes.op2")
+        f = gmss.File(path)
+        m, pts, phi = f.modes(), f.points(), f.shapes()
+        for k in (0, len(m) // 2, len(m) - 1):
+            for p in (0, len(pts) - 1):
+                out = cli("shape", path, "--mode", str(m["id"][k]),
+                          "--grid", str(pts["id"][p]))
+                want = [float(line.split()[1]) for line in out.splitlines()]
+                self.assertEqual(list(phi[k, p]), want)
+
+    def test_op2_and_punch_readers_agree(self):
+        a = gmss.File(self.p("newsc_modes.op2"))
+        b = gmss.File(self.p("newsc_modes.pch"))
+        pa, pb = a.shapes(), b.shapes()
+        self.assertEqual(pa.shape, pb.shape)
+        # punch keeps 7 significant digits (%E, 6 decimals)
+        scale = np.abs(pa).max(axis=(1, 2), keepdims=True)
+        self.assertLess(np.abs(pa - pb).max() / scale.min(), 1e-6)
+        ea = a.element_results()[0]
+        eb = b.element_results()[0]
+        np.testing.assert_array_equal(ea.eid, eb.eid)
+        self.assertEqual(ea.values.shape, (len(a.modes()), len(ea.eid), 8))
+        np.testing.assert_allclose(eb.values, ea.values, rtol=1e-6,
+                                   atol=1e-6 * np.abs(ea.values).max())
+
+    def test_result_sets_three_readers(self):
+        sets = {}
+        for ext in ("op2", "h5", "pch"):
+            with gmss.File(self.p("gmss_sample." + ext)) as f:
+                sets[ext] = f.result_sets
+        op2 = sets["op2"]
+        self.assertEqual(len(op2), 4)
+        self.assertEqual([r.subcase for r in op2], [1, 2, 3, 4])
+        for ext in ("h5", "pch"):
+            self.assertEqual(len(sets[ext]), len(op2), ext)
+            for ra, rb in zip(op2, sets[ext]):
+                self.assertEqual(ra.title, rb.title)
+                for q in ("displacement", "acceleration"):
+                    ga, gb = ra.grid(q), rb.grid(q)
+                    np.testing.assert_array_equal(ga.ids, gb.ids)
+                    tol = 1e-6 if ext == "pch" else FLOAT_RTOL
+                    np.testing.assert_allclose(
+                        ga.values, gb.values, rtol=tol,
+                        atol=tol * np.abs(ga.values).max(), err_msg=ext)
+                ea, eb = ra.elements[0], rb.elements[0]
+                self.assertEqual(ea.components[:2], eb.components[:2])
+                np.testing.assert_array_equal(ea.eid, eb.eid)
+                ok = ~np.isnan(ea.values)
+                np.testing.assert_allclose(
+                    ea.values[ok], eb.values[ok], rtol=1e-6,
+                    atol=1e-6 * np.abs(ea.values[ok]).max())
+        acc = op2[0].grid("acceleration")
+        self.assertEqual(acc.values.shape, (len(acc.ids), 6))
+        self.assertTrue((acc.values >= 0).all(), "bounds are magnitudes")
+
+    def test_series(self):
+        s = gmss.File(self.p("event_qddot.csv")).series[0]
+        self.assertEqual(s.columns[0], "time")
+        self.assertEqual(s.data[0, 0], 0.0)
+        self.assertAlmostEqual(s.data[1, 0], 0.0002, places=15)
+
+    def test_srs(self):
+        out = self.p("qdd_srs.csv")
+        s = gmss.srs(self.p("event_qddot.csv"), out, q=10, fmin=5,
+                     fmax=100, npoints=20, force=True)
+        self.assertEqual(s.columns[0], "freq_hz")
+        self.assertEqual(s.data.shape[0], 20)
+        self.assertAlmostEqual(s.data[0, 0], 5.0, places=12)
+        self.assertAlmostEqual(s.data[-1, 0], 100.0, places=10)
+        with self.assertRaises(gmss.GmssIOError):
+            gmss.srs(self.p("event_qddot.csv"), out, q=10)  # exists
+
+    def test_convert_and_cancel(self):
+        out = self.p("newsc_copy.h5")
+        gmss.convert(self.p("newsc_modes.op2"), out)
+        np.testing.assert_array_equal(gmss.File(out).shapes(),
+                                      gmss.File(self.p(
+                                          "newsc_modes.op2")).shapes())
+        s = gmss.Session(progress=lambda st, fr: True)
+        with self.assertRaises(gmss.CancelledError):
+            gmss.File(out, session=s)
+
+        def boom(st, fr):
+            raise RuntimeError("host stops here")
+        s.progress = boom
+        with self.assertRaises(RuntimeError):
+            gmss.File(out, session=s)
+        s.progress = None
+        gmss.File(out, session=s).close()
+
+    def test_read_options(self):
+        f = gmss.File(self.p("newsc_modes.op2"), session=self.s,
+                      shapes=False)
+        with self.assertRaises(gmss.NotFoundError):
+            f.shapes()
+        self.assertEqual(self.s.get_param("read_shapes"), 1, "restored")
+
+
+@unittest.skipUnless(PEER and os.path.isdir(PEER),
+                     "peer data ($GMSS_SHARED/peer-data) absent")
+class PeerData(unittest.TestCase):
+    """Facts pyNastran read (peer-data/README.md)."""
+
+    def test_femap_exhaust(self):
+        f = gmss.File(os.path.join(PEER, "femap_exhaust",
+                                   "modal_example.op2"))
+        m, pts, phi = f.modes(), f.points(), f.shapes()
+        self.assertEqual(phi.shape, (10, 4472, 6))
+        np.testing.assert_allclose(m["cycles"][:4],
+                                   [3.502451, 71.9576, 93.66592, 101.43599],
+                                   rtol=2e-6)
+        p = int(np.searchsorted(pts["id"], 17366))
+        self.assertEqual(pts["id"][p], 17366)
+        np.testing.assert_allclose(
+            phi[0, p], [0.455657, 0.815538, -3.547661, -0.574404, -0.063125,
+                        -0.086632], rtol=2e-6, atol=1e-6)
+        self.assertAlmostEqual(np.abs(phi[0]).max(), 7.7721, places=4)
+
+    def test_beam_modes(self):
+        f = gmss.File(os.path.join(PEER, "beam_modes", "beam_modes_m1.op2"))
+        m, pts, phi = f.modes(), f.points(), f.shapes()
+        self.assertEqual(phi.shape, (10, 12, 6))
+        np.testing.assert_allclose(m["genmass"][:3],
+                                   [0.008719, 0.008719, 0.017141], rtol=1e-4)
+        p = int(np.searchsorted(pts["id"], 7))
+        np.testing.assert_allclose(
+            phi[0, p], [6.744972e-17, 6.822230e-02, 4.572994e-01,
+                        3.267388e-16, -1.231883e-01, 1.837788e-02],
+            rtol=2e-6, atol=1e-12)
+        self.assertEqual(np.abs(phi[0]).max(), 1.0)
+        tables = {(b.table, b.etype) for b in f.element_results()}
+        self.assertIn(("OEF1X", "CBAR"), tables)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
