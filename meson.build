@@ -245,6 +245,13 @@ foreach b : ['bench_op2', 'bench_srs', 'bench_recover', 'bench_pair',
   endif
 endforeach
 
+# the bulk getters through the public ABI (bench/bench_bulk.py drives it)
+if fs.exists('bench/bench_bulk.c')
+  executable('bench_bulk', files('bench/bench_bulk.c') + fixture_sources,
+    include_directories : inc, dependencies : deps,
+    link_with : [libgmss, gmss_internal])
+endif
+
 # gmss's reading of a result file as JSON, for tests/sweep/op2_sweep.py
 # (the comparison with pyNastran over a folder of real OP2 files; not a test)
 executable('op2_dump', files('tests/sweep/op2_dump.c'),
