@@ -17,6 +17,13 @@ import sys
 import tempfile
 import unittest
 
+if "vgpreload" in os.environ.get("LD_PRELOAD", ""):
+    # memcheck over the interpreter and numpy checks little of gmss and
+    # takes many minutes; the plain and ASan passes run this test, and
+    # valgrind runs over the C tests of the same calls (abi_host, abi_v1)
+    print("1..0 # SKIP under valgrind")
+    sys.exit(77)
+
 try:
     import numpy as np
 except ImportError:
