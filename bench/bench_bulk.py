@@ -88,9 +88,13 @@ def run(path):
     print(f"file {path}: {mb:.1f} MB, {nmode} modes x {npoint} points; "
           f"shapes {nbytes / 1e6:.1f} MB as float64")
     print(f"  read        {t_read:.4f} s  ({mb / t_read:.0f} MB/s of file)")
-    holder = []
-    t_sh, ts = median_time(lambda: holder.append(f.shapes()) or
-                           holder.clear())
+    ts = []
+    for _ in range(RUNS):  # the array's release is not timed
+        t0 = time.perf_counter()
+        a = f.shapes()
+        ts.append(time.perf_counter() - t0)
+        a = None
+    t_sh = statistics.median(ts)
     print(f"  shapes      {t_sh:.4f} s  {nbytes / t_sh / 1e9:.2f} GB/s  "
           f"(runs {', '.join(f'{t:.3f}' for t in ts)} s)")
     a = f.shapes()
@@ -118,7 +122,7 @@ def run(path):
           f"every pair {t_pc / ncall * every:.1f} s; raw ctypes "
           f"gmss_shape_get {t_raw / ncall * 1e6:.2f} us/call, every pair "
           f"{t_raw / ncall * every:.1f} s  (over {ncall} calls)")
-    del a, holder
+    a = None  # free the 720 MB before the next measurements
     f.close()
     # per stage call: the package's wrapper against the raw ctypes call
     bad_job = b"/nonexistent/bench.ini"
