@@ -321,6 +321,27 @@ class Sample(unittest.TestCase):
         self.assertEqual(acc.values.shape, (len(acc.ids), 6))
         self.assertTrue((acc.values >= 0).all(), "bounds are magnitudes")
 
+    def test_gpwg_against_rigid_mass(self):
+        """The OP2's GPWG (about the origin, single precision) moved to
+        the interface grid by the rigid-body transformation (closed form)
+        is the sample's own M_ii about grid 116 (newsc_rigid_mass.csv)."""
+        f = gmss.File(self.p("newsc_modes.op2"))
+        mo, ref = f.gpwg()
+        self.assertEqual(ref, 0)
+        g = f.grids
+        self.assertEqual(g.dtype.names, ("id", "cp", "cd", "x"))
+        x116 = g["x"][g["id"] == 116][0]
+        d = -x116  # from grid 116 to the reference point (the origin)
+        skew = np.array([[0, -d[2], d[1]], [d[2], 0, -d[0]],
+                         [-d[1], d[0], 0]])
+        t = np.eye(6)
+        t[:3, 3:] = -skew  # u_O = u_P + theta x (O - P)
+        want = gmss.File(self.p("newsc_rigid_mass.csv")).series[0].data
+        # the GPWG's entries are floats: 4 float roundings of its largest
+        np.testing.assert_allclose(t.T @ mo @ t, want, rtol=0,
+                                   atol=4 * FLOAT_RTOL * np.abs(mo).max())
+        self.assertIsNone(gmss.File(self.p("composite_modes.pch")).gpwg())
+
     def test_series(self):
         s = gmss.File(self.p("event_qddot.csv")).series[0]
         self.assertEqual(s.columns[0], "time")
