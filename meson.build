@@ -219,6 +219,26 @@ if py3_debian.found()
   py_env.set('OMP_NUM_THREADS', '2')
   py_env.set('GMSS_LIBRARY', libgmss.full_path())
   py_env.set('PYTHONPATH', meson.project_source_root() / 'python')
+  # A sanitizer build's library needs its runtime loaded first: preloaded
+  # into the (uninstrumented) interpreter.  Leak checking is off for this
+  # test only: it would report the interpreter's and numpy's own
+  # allocations kept until exit; memory errors in gmss are still caught.
+  sanitize = get_option('b_sanitize')
+  if sanitize != 'none'
+    preload = []
+    foreach rt : [['address', 'libasan.so'], ['undefined', 'libubsan.so'],
+                  ['thread', 'libtsan.so']]
+      if sanitize.contains(rt[0])
+        rtp = run_command(cc, '-print-file-name=' + rt[1],
+                          check : false).stdout().strip()
+        if rtp != rt[1] and fs.exists(rtp)
+          preload += rtp
+        endif
+      endif
+    endforeach
+    py_env.set('LD_PRELOAD', ':'.join(preload))
+    py_env.set('ASAN_OPTIONS', 'detect_leaks=0:abort_on_error=0')
+  endif
   test('python', py3_debian, args : [files('tests/test_python.py')],
     env : py_env, timeout : 300, workdir : meson.project_build_root(),
     depends : [libgmss, gmss_exe])
