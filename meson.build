@@ -67,7 +67,7 @@ inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 # Modules are listed by name; a module is one .c with one .h.
 core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
                 'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit']
-io_modules = ['bytes', 'isolate', 'detect', 'op2', 'punch', 'h5msc', 'op4', 'csv',
+io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
               'h5msc_write', 'job', 'report']
 plugin_modules = ['gmss', 'run']
@@ -131,7 +131,7 @@ if not jansson_dep.found()
 endif
 gmss_exe = executable('gmss', files('plugin/cli/gmss_cli.c'),
   include_directories : include_directories('plugin/include'),
-  link_with : libgmss, dependencies : [m_dep, jansson_dep],
+  link_with : libgmss, dependencies : [m_dep, thread_dep, jansson_dep],
   install : true)
 
 # ---- tests -----------------------------------------------------------------
@@ -211,7 +211,7 @@ test('report_render', find_program('sh'),
 
 # ---- benchmarks (not run by `meson test`) ---------------------------------
 foreach b : ['bench_op2', 'bench_srs', 'bench_recover', 'bench_pair',
-             'bench_transient', 'bench_bound']
+             'bench_transient', 'bench_bound', 'bench_modes']
   if fs.exists('bench' / b + '.c')
     executable(b, files('bench' / b + '.c') + fixture_sources,
       include_directories : inc, dependencies : deps,
@@ -240,7 +240,10 @@ if get_option('fuzz')
   foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job']
     src = 'tests' / 'fuzz' / 'fuzz_' + h + '.c'
     if fs.exists(src)
-      executable('fuzz_' + h, files(src),
+      # the structured modes of fuzz_h5msc / fuzz_op4 write their files
+      # with the fixture writers (tests/fuzz/README.md)
+      fx = h in ['h5msc', 'op4'] ? files('tests' / 'fixture_' + h + '.c') : []
+      executable('fuzz_' + h, files(src) + fx,
         include_directories : [inc, include_directories('tests')],
         dependencies : deps, link_with : fuzz_lib,
         c_args : fuzz_args, link_args : fuzz_args)

@@ -21,9 +21,28 @@
  *   3. Pair bounds Q_sl for every (s, l) in the case's form (pair.h):
  *        paper / exact   [R-23]  sqrt(m_sl)/(1+M_l) (v0l/omega_s) peak
  *        srs-coupled     §5b     sqrt(m_sl) D_l(omega_s, xi_s) C_sl
- *        rigid l (R = 0) [R-D]   sqrt(m_sl) D_l(omega_s, xi_s)  (every form)
  *      D_l = relative-displacement SRS of Qdd_l at the spacecraft frequency
- *      and damping.
+ *      and damping.  The rigid-body LV modes (R = 0) are ONE term per s in
+ *      every form (method §5, Correction; [R-D] for one rigid mode):
+ *          Q_s,rigid = D(omega_s, xi_s) of  sum_{rigid l} g_sl Qdd_l(t)
+ *                    = m_si^T Rdd_i,rigid(t),   g_sl = Psi_l^T m_is,
+ *      in the column of the first rigid mode (0 in the other rigid
+ *      columns), so every rule of step 5 treats it as one term and nothing
+ *      depends on the basis of the rigid-body subspace.  Their subspace
+ *      must have I + Psi_R^T (M_res - M0) Psi_R positive definite (the
+ *      basis-free form of 1 + M_l > 0).
+ *      Degenerate elastic clusters (Omega and xi equal within
+ *      opts.degen_rel, GM_BOUND_DEGEN_REL): spacecraft mode s couples only
+ *      to the cluster's mode in the direction u_s = g_s / |g_s| (g_sl over
+ *      the members), Psi_e = sum u_l Psi_l, Qdd_e(t) = sum u_l Qdd_l(t),
+ *      m_sC = |g_s|^2; that mode's 1 + M, omega1, xi1, v0 (from the
+ *      spectrum of Qdd_e), D spectra, tuning and weighting give the one
+ *      term of (s, cluster), in the column of its first member (0 in the
+ *      others) — the per-mode rule evaluated in the basis adapted to s, so
+ *      invariant to rotations inside the cluster.  The cluster's block of
+ *      I + Psi^T (M_res - M0) Psi must be positive definite.  With v0 given
+ *      per mode (GM_V0_GIVEN) the cluster's omega1 v0 is sqrt(sum_l u_l^2
+ *      (omega1 v0l)^2), which is not invariant (a warning says so).
  *   4. Tuning §6: none; local (for each s the elastic l with R nearest 1,
  *      if |R - 1| <= local_tol, is evaluated at R = 1); global (every
  *      elastic omega1 scaled by alpha = tune_lo, tune_lo + tune_step, ...,
@@ -35,8 +54,10 @@
  *      spectrum shifts by alpha with unchanged peak, consistent with step 2).
  *   5. Combination over l (§7, per case): ABS sum|Q_sl|, RSS
  *      sqrt(sum Q_sl^2), WEIGHTED sqrt(sum (W(f_s, f_l) Q_sl)^2), QS+RSS
- *      sum_{rigid} |Q_sl| + sqrt(sum_{elastic} Q_sl^2).  Rigid LV modes are
- *      looked up in a weighting table at f_l = 0 Hz.
+ *      sum_{rigid} |Q_sl| + sqrt(sum_{elastic} Q_sl^2), over the TERMS of
+ *      step 3 (the rigid-body subspace one, each cluster one).  The rigid
+ *      term is looked up in a weighting table at f_l = 0 Hz, a cluster's
+ *      at its omega1 in the direction of s.
  *   6. Responses (§8, per case) combined over s by ABS, RSS or WEIGHTED
  *      (W(f_s), chosen independently of the rule over l):
  *        member loads  F_as = (C_ab phi_bs) Q_s from the per-mode element
@@ -48,7 +69,9 @@
  *      exist), with the interface acceleration bound [J-41]
  *          Rdd_i = || Psi_il omega1 v0l ||_l   (elastic l; the rigid l as
  *                  one term max_t |sum_{rigid l} Psi_il Qdd_l(t)|, which
- *                  does not depend on the rigid-body basis)
+ *                  does not depend on the rigid-body basis; a degenerate
+ *                  cluster as one term |Psi_iC| omega1 v0 of its mode in
+ *                  the direction Psi_iC / |Psi_iC|)
  *      (RSS over l, ABS when the case's LV rule is ABS), or, by
  *      opts.rdd_rule, the time-domain peak of the M0-loaded interface
  *      acceleration max_t |sum_l Psi_il Qdd_l(t)| or the larger of the two
@@ -96,6 +119,16 @@
 /* Rigid-body LV modes: below this frequency (Hz), method.md §4.  Absolute on
  * purpose (never relative to the largest eigenvalue). */
 #define GM_BOUND_RIGID_HZ 0.01
+/* Degenerate elastic LV modes (method §5, Correction): modes whose Omega
+ * agree within this fraction of the cluster's lowest, and whose xi within
+ * this fraction of the larger, form one cluster whose basis is as
+ * arbitrary as the rigid-body one.  1e-6: far above the split an
+ * eigensolver leaves between modes equal by symmetry (1e-13 .. 1e-9
+ * relative in the sample and peer data), far below any split a model
+ * means (the sample LV's lateral pairs are 2 % apart).  Accepted range of
+ * opts.degen_rel: 0 (no clusters) .. GM_BOUND_DEGEN_MAX. */
+#define GM_BOUND_DEGEN_REL 1e-6
+#define GM_BOUND_DEGEN_MAX 1e-2
 /* v0 spectrum: coarse log points over [lo, hi] Omega_l (method: >= 50), then
  * refinement rounds of GM_BOUND_V0_RPTS points between the neighbours of
  * the maximum (each round narrows the bracket by (RPTS-1)/2 = 8x). */
@@ -276,6 +309,9 @@ typedef struct gm_bound_opts {
                                  The D spectra always pad one period. */
     gm_bound_rdd rdd_rule;    /* interface acceleration of the truncation
                                  corrections: GM_RDD_J41 (default) */
+    double degen_rel;         /* GM_BOUND_DEGEN_REL; 0: no degenerate
+                                 clusters (every elastic mode its own
+                                 term) */
     /* Progress of bound_run (NULL: none, the default): `what` names the
        step ("spectra", "pairs", "tuning, case K of N", "responses"), `fraction` in
        [0, 1] is of the whole call, reported between steps and after each
@@ -289,11 +325,19 @@ typedef struct gm_bound_opts {
 typedef struct gm_bound_case_diag {
     gm_bound_case cs;
     double alpha;             /* design alpha (1 unless global tuning) */
-    double *Q_sl;             /* S x L, [s + S*l], at the design alpha */
+    double *Q_sl;             /* S x L, [s + S*l], at the design alpha; the
+                                 rigid-body subspace's one term in column
+                                 diag.rigid_col (0 in the other rigid
+                                 columns), a degenerate cluster's in its
+                                 head's column (0 in the other members'):
+                                 every rule applied to a row is then the
+                                 rule over the terms */
     double *Q_s;              /* [S] combined over l */
     int32_t *local_l;         /* [S] LV mode tuned to R = 1 (-1 none);
                                  NULL unless local tuning */
-    int32_t *dom_l;           /* [S*GM_BOUND_NDOM] dominant l (-1 unused) */
+    int32_t *dom_l;           /* [S*GM_BOUND_NDOM] dominant column l (-1
+                                 unused): rigid_col = the rigid-body
+                                 subspace, a cluster head = its cluster */
     double *dom_frac;         /* [S*GM_BOUND_NDOM] Q_sl^2 / sum_l Q_sl^2 */
     int32_t ncurve;           /* global tuning: Qbar(alpha) curve */
     double *curve_alpha, *curve_qbar;
@@ -315,7 +359,7 @@ typedef struct gm_bound_diag {
     double *omega1, *xi1;     /* [L] corrected LV frequency and damping */
     double *A_peak;           /* [L] v0 spectrum peak A^P_l (0 rigid) */
     double *f_peak_hz;        /* [L] its frequency */
-    double *w1v0;             /* [L] omega1 v0l (rigid: max|Qdd_l|) */
+    double *w1v0;             /* [L] omega1 v0l (0 for rigid modes) */
     double *v0;               /* [L] v0l (0 for rigid modes) */
     double xi_v0;             /* damping used for the v0 spectra */
     int32_t nunder;           /* spectrum points with < 10 samples/cycle */
@@ -342,6 +386,16 @@ typedef struct gm_bound_diag {
     char (*skipped)[2 * GM_NAME_MAX]; /* "CQUAD4 VONMISES1" ... */
     int32_t ncase;
     gm_bound_case_diag *cd;   /* [ncase] */
+    int32_t rigid_col;        /* column carrying the rigid-body term (the
+                                 first rigid mode), -1 none */
+    int32_t ncluster;         /* degenerate elastic clusters */
+    int32_t *term_col;        /* [L] the column carrying mode l's term:
+                                 rigid_col for rigid modes, the cluster
+                                 head for cluster members, else l.  The
+                                 per-mode entries above (1 + M_l, omega1,
+                                 xi1, A_peak, w1v0, v0) of rigid modes and
+                                 cluster members describe the delivered
+                                 basis and are not used by the bound */
 } gm_bound_diag;
 
 /* Defaults above into o. */

@@ -30,130 +30,7 @@
 #include "bound.h"
 #include "bytes.h"
 
-/* ---- 1. atomic output ---------------------------------------------------- */
-
-#define OUT_TMP_TRIES 64
-
-int gm_outfile_begin(gm_outfile *o, const char *path, int force, gm_err *e)
-{
-    memset(o, 0, sizeof *o);
-    o->fd = -1;
-    if (!path || !*path)
-        return gm_err_set(e, GMSS_E_ARG, "write: empty output path");
-    if (strlen(path) >= sizeof o->path)
-        return gm_err_set(e, GMSS_E_ARG, "write: output path too long (%zu "
-                          "characters)", strlen(path));
-    snprintf(o->path, sizeof o->path, "%s", path);
-    o->force = force != 0;
-    struct stat st;
-    if (stat(path, &st) == 0) {
-        if (S_ISDIR(st.st_mode))
-            return gm_err_set(e, GMSS_E_IO, "write %s: is a directory", path);
-        if (!o->force)
-            return gm_err_set(e, GMSS_E_IO, "write %s: file exists (pass "
-                              "force to replace it)", path);
-    }
-    /* a unique name beside path: pid and a counter seeded from the address
-     * of o and the time, retried on collision */
-    unsigned long seed = (unsigned long)(uintptr_t)o ^ (unsigned long)time(NULL);
-    for (int t = 0; t < OUT_TMP_TRIES; t++) {
-        unsigned long n = (seed + (unsigned long)t * 2654435761UL) % 1000000UL;
-        snprintf(o->tmp, sizeof o->tmp, "%s.tmp-%ld-%06lu", path,
-                 (long)getpid(), n);
-        o->fd = open(o->tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (o->fd >= 0) {
-            o->active = 1;
-            return GMSS_OK;
-        }
-        if (errno != EEXIST)
-            break;
-    }
-    int err = errno;
-    return gm_err_set(e, GMSS_E_IO, "write %s: cannot create the temporary "
-                      "%s: %s", path, o->tmp, strerror(err));
-}
-
-void gm_outfile_release_fd(gm_outfile *o)
-{
-    if (o->fd >= 0) {
-        close(o->fd);
-        o->fd = -1;
-    }
-}
-
-void gm_outfile_abort(gm_outfile *o)
-{
-    gm_outfile_release_fd(o);
-    if (o->active) {
-        unlink(o->tmp);
-        o->active = 0;
-    }
-}
-
-int gm_outfile_commit(gm_outfile *o, gm_err *e)
-{
-    if (!o->active)
-        return gm_err_set(e, GMSS_E_ARG, "write %s: nothing to commit",
-                          o->path);
-    int fd = o->fd >= 0 ? o->fd : open(o->tmp, O_RDONLY | O_CLOEXEC);
-    if (fd < 0 || fsync(fd) != 0) {
-        int err = errno;
-        if (fd >= 0 && fd != o->fd)
-            close(fd);
-        gm_outfile_abort(o);
-        return gm_err_set(e, GMSS_E_IO, "write %s: cannot flush %s: %s",
-                          o->path, o->tmp, strerror(err));
-    }
-    if (fd != o->fd)
-        close(fd);
-    if (o->fd >= 0) {
-        int rc = close(o->fd);
-        o->fd = -1;
-        if (rc != 0) {
-            int err = errno;
-            gm_outfile_abort(o);
-            return gm_err_set(e, GMSS_E_IO, "write %s: closing %s failed: %s",
-                              o->path, o->tmp, strerror(err));
-        }
-    }
-    if (o->force) {
-        if (rename(o->tmp, o->path) != 0) {
-            int err = errno;
-            gm_outfile_abort(o);
-            return gm_err_set(e, GMSS_E_IO, "write %s: rename from %s "
-                              "failed: %s", o->path, o->tmp, strerror(err));
-        }
-        o->active = 0;
-        return GMSS_OK;
-    }
-    /* no replace: link() fails with EEXIST if path appeared meanwhile */
-    if (link(o->tmp, o->path) == 0) {
-        unlink(o->tmp);
-        o->active = 0;
-        return GMSS_OK;
-    }
-    int err = errno;
-    if (err == EEXIST) {
-        gm_outfile_abort(o);
-        return gm_err_set(e, GMSS_E_IO, "write %s: file exists (pass force "
-                          "to replace it)", o->path);
-    }
-    /* file systems without hard links: check, then rename */
-    struct stat st;
-    if (stat(o->path, &st) == 0) {
-        gm_outfile_abort(o);
-        return gm_err_set(e, GMSS_E_IO, "write %s: file exists (pass force "
-                          "to replace it)", o->path);
-    }
-    if (rename(o->tmp, o->path) != 0) {
-        err = errno;
-        gm_outfile_abort(o);
-        return gm_err_set(e, GMSS_E_IO, "write %s: rename from %s failed: %s",
-                          o->path, o->tmp, strerror(err));
-    }
-    o->active = 0;
-    return GMSS_OK;
-}
+/* ---- 1. atomic output: gm_outfile (io/outfile.c) ------------------------ */
 
 /* ---- 2. element layouts ------------------------------------------------- */
 
@@ -1122,8 +999,11 @@ static int ow_lama(ow *w, const gm_modeset *sets, int32_t nset)
             ow_f(w, md->eigenvalue);
             ow_f(w, md->radians);
             ow_f(w, md->cycles);
-            ow_f(w, isfinite(md->genmass) ? md->genmass : 0.0);
-            ow_f(w, isfinite(md->genstiff) ? md->genstiff : 0.0);
+            /* an unknown generalized mass (a punch source has none) is
+             * written as NaN, never as 0.0: gmss reads it back as
+             * unknown (doc/formats-writers.md) */
+            ow_f(w, isfinite(md->genmass) ? md->genmass : NAN);
+            ow_f(w, isfinite(md->genstiff) ? md->genstiff : NAN);
         }
     }
     ow_table_end(w, k);

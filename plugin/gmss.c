@@ -18,6 +18,7 @@
 #include "h5msc_write.h"
 #include "job.h"
 #include "op2_write.h"
+#include "outfile.h"
 #include "punch_write.h"
 #include "run.h"
 #include "sample.h"
@@ -90,6 +91,8 @@ struct gmss_session {
     void *progress_user;
     gm_read_opts read;
     char *summary; /* JSON of the last run (gmss_demo) */
+    gm_outreg outreg; /* private directories of the running call
+                         (io/outfile.h; gmss_session_interrupt) */
     /* [outputs] overrides of gmss_run_job (gmss_session_set_outputs) */
     char *out_dir, *out_basename;
     int out_force; /* -1: the job's */
@@ -118,6 +121,7 @@ GMSS_API gmss_status gmss_session_create(gmss_session **out)
     s->log_level = GMSS_LOG_NOTICE;
     s->out_force = -1;
     gm_read_opts_default(&s->read);
+    gm_outreg_init(&s->outreg);
     s->read.log.fn = session_log_bridge;
     s->read.log.user = s;
     *out = s;
@@ -129,9 +133,51 @@ GMSS_API void gmss_session_destroy(gmss_session *s)
     if (!s)
         return;
     free(s->summary);
+    gm_outreg_destroy(&s->outreg);
     free(s->out_dir);
     free(s->out_basename);
     free(s);
+}
+
+GMSS_API gmss_status gmss_session_interrupt(gmss_session *s)
+{
+    if (!s)
+        return fail(GMSS_E_ARG, "gmss_session_interrupt: NULL session");
+    gm_outreg_interrupt(&s->outreg);
+    return GMSS_OK;
+}
+
+/* ---- calls that write files (issue #21) ------------------------------------
+ * Each runs with the session's registry as this thread's current one, so
+ * that gmss_session_interrupt (from another thread) can remove the
+ * temporaries it makes; an interrupted call reports GMSS_E_CANCELLED. */
+
+static gm_outreg *writing_begin(gmss_session *s)
+{
+    gm_outreg *prev = gm_outreg_enter(&s->outreg);
+    if (prev != &s->outreg)
+        gm_outreg_reset(&s->outreg); /* the outermost call of the session */
+    return prev;
+}
+
+static gmss_status writing_end(gmss_session *s, gm_outreg *prev,
+                               gmss_status st)
+{
+    gm_outreg_leave(prev);
+    if (st && prev != &s->outreg) {
+        pthread_mutex_lock(&s->outreg.mu);
+        int intr = s->outreg.interrupted;
+        pthread_mutex_unlock(&s->outreg.mu);
+        if (intr) {
+            char why[GM_ERR_MSG_MAX];
+            snprintf(why, sizeof why, "%s", last_error_);
+            return fail(GMSS_E_CANCELLED, "interrupted "
+                        "(gmss_session_interrupt): the call's temporary "
+                        "files are removed and none of its outputs was "
+                        "written (%.600s)", why);
+        }
+    }
+    return st;
 }
 
 typedef struct param_spec {
@@ -411,6 +457,22 @@ static gmss_status get_set(const gmss_file *h, int32_t subcase,
     return GMSS_OK;
 }
 
+/* Complex eigenvectors (the OP2 reader keeps their real parts, for the
+ * inventory) are not real modes: refused where real modes are meant — the
+ * mode list and convert (issue 19: a conjugate pair became two identical
+ * real modes, 1.2338 Hz twice, written out as real modes). */
+static gmss_status refuse_complex(const gm_modeset *m, const char *path,
+                                  const char *fn)
+{
+    if (!m->complex_part)
+        return GMSS_OK;
+    return fail(GMSS_E_UNSUPPORTED, "%s: %s subcase %d holds complex "
+                "eigenvectors (only their real parts were read; a conjugate "
+                "pair would be two identical real modes); gmss lists and "
+                "writes real normal modes only (SOL 103)", fn, path,
+                (int)m->subcase);
+}
+
 GMSS_API gmss_status gmss_modes_title(const gmss_file *h, int32_t subcase,
                                       const char **title)
 {
@@ -428,6 +490,8 @@ GMSS_API gmss_status gmss_modes_count(const gmss_file *h, int32_t subcase,
 {
     const gm_modeset *m;
     gmss_status st = get_set(h, subcase, &m, "gmss_modes_count");
+    if (!st)
+        st = refuse_complex(m, h->f.path, "gmss_modes_count");
     if (st)
         return st;
     NEED(n, "gmss_modes_count");
@@ -442,6 +506,8 @@ GMSS_API gmss_status gmss_modes_get(const gmss_file *h, int32_t subcase,
 {
     const gm_modeset *m;
     gmss_status st = get_set(h, subcase, &m, "gmss_modes_get");
+    if (!st)
+        st = refuse_complex(m, h->f.path, "gmss_modes_get");
     if (st)
         return st;
     size_t n = (size_t)m->nmode < cap ? (size_t)m->nmode : cap;
@@ -855,6 +921,22 @@ GMSS_API gmss_status gmss_matrix_csc(const gmss_file *h, size_t idx,
     if (st)
         return st;
     const gm_matrix *a = &h->f.matrix[idx];
+    /* the arrays go to the host as they are: never malformed ones (issue
+     * 21: a reader once accepted row indices -2 and -1) */
+    int64_t bad = a->colptr && (a->colptr[0] != 0
+                                || a->colptr[a->ncol] != a->nnz) ? 0 : -1;
+    for (int32_t j = 0; bad < 0 && a->colptr && j < a->ncol; j++)
+        if (a->colptr[j + 1] < a->colptr[j])
+            bad = a->colptr[j];
+    for (int64_t k = 0; bad < 0 && a->rowind && k < a->nnz; k++)
+        if (a->rowind[k] < 0 || a->rowind[k] >= a->nrow)
+            bad = k;
+    if (bad >= 0)
+        return fail(GMSS_E_INTERNAL, "gmss_matrix_csc: matrix %s (%d x %d, "
+                    "%lld entries) is not well-formed CSC near entry %lld: "
+                    "a reader bug, please report it with the file", a->name,
+                    (int)a->nrow, (int)a->ncol, (long long)a->nnz,
+                    (long long)bad);
     if (colptr)
         *colptr = a->colptr;
     if (rowind)
@@ -923,7 +1005,7 @@ static int run_progress_bridge(void *user, const char *stage, double f)
     return s->progress_fn ? s->progress_fn(s->progress_user, stage, f) : 0;
 }
 
-GMSS_API gmss_status gmss_sample_write(gmss_session *s, const char *dir)
+static gmss_status sample_write_impl(gmss_session *s, const char *dir)
 {
     if (!s || !dir)
         return fail(GMSS_E_ARG, "gmss_sample_write: NULL argument");
@@ -954,6 +1036,14 @@ GMSS_API gmss_status gmss_sample_write(gmss_session *s, const char *dir)
     return GMSS_OK;
 }
 
+GMSS_API gmss_status gmss_sample_write(gmss_session *s, const char *dir)
+{
+    if (!s)
+        return sample_write_impl(s, dir);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, sample_write_impl(s, dir));
+}
+
 /* Run a loaded job with the session's callbacks; keeps the summary. */
 static gmss_status session_run(gmss_session *s, const gm_job *job,
                                const gm_run_refs *refs, int verify, int stop,
@@ -973,8 +1063,8 @@ static gmss_status session_run(gmss_session *s, const gm_job *job,
     return GMSS_OK;
 }
 
-GMSS_API gmss_status gmss_run_job(gmss_session *s, const char *job_path,
-                                  const char **summary_json)
+static gmss_status run_job_impl(gmss_session *s, const char *job_path,
+                                const char **summary_json)
 {
     if (summary_json)
         *summary_json = NULL;
@@ -1000,8 +1090,17 @@ GMSS_API gmss_status gmss_run_job(gmss_session *s, const char *job_path,
     return st;
 }
 
-GMSS_API gmss_status gmss_demo(gmss_session *s, const char *dir,
-                               const char **summary_json)
+GMSS_API gmss_status gmss_run_job(gmss_session *s, const char *job_path,
+                                  const char **summary_json)
+{
+    if (!s)
+        return run_job_impl(s, job_path, summary_json);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, run_job_impl(s, job_path, summary_json));
+}
+
+static gmss_status demo_impl(gmss_session *s, const char *dir,
+                             const char **summary_json)
 {
     if (summary_json)
         *summary_json = NULL;
@@ -1033,6 +1132,15 @@ GMSS_API gmss_status gmss_demo(gmss_session *s, const char *dir,
     st = session_run(s, &job, &refs, 1, GM_RUN_ALL, summary_json);
     job_free(&job);
     return st;
+}
+
+GMSS_API gmss_status gmss_demo(gmss_session *s, const char *dir,
+                               const char **summary_json)
+{
+    if (!s)
+        return demo_impl(s, dir, summary_json);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, demo_impl(s, dir, summary_json));
 }
 
 /* ---- conversion ------------------------------------------------------------ */
@@ -1139,8 +1247,8 @@ static gmss_status convert_results(gmss_session *s, gm_file *f,
     return GMSS_OK;
 }
 
-GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
-                                  const char *out, int force)
+static gmss_status convert_impl(gmss_session *s, const char *in,
+                                const char *out, int force)
 {
     if (!s || !in || !out)
         return fail(GMSS_E_ARG, "gmss_convert: NULL argument");
@@ -1178,6 +1286,11 @@ GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
         st = convert_results(s, &f, in, out, (int)to, force, &l);
         gm_file_free(&f);
         return st;
+    }
+    for (int32_t i = 0; !st && i < f.nset; i++)
+        st = refuse_complex(&f.set[i], in, "gmss_convert");
+    if (st) {
+        /* refused */
     } else if (nres > 0) {
         gm_logf(&l, GMSS_LOG_NOTICE, "gmss_convert: %s holds %d mode sets "
                 "and %d result sets; the mode sets are converted, the result "
@@ -1227,6 +1340,15 @@ GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
     return st;
 }
 
+GMSS_API gmss_status gmss_convert(gmss_session *s, const char *in,
+                                  const char *out, int force)
+{
+    if (!s)
+        return convert_impl(s, in, out, force);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, convert_impl(s, in, out, force));
+}
+
 /* ---- shock response spectra of a time-history CSV --------------------------- */
 
 /* Line number (1-based) of the header of a CSV file: the first line that
@@ -1254,8 +1376,8 @@ static int csv_header_line(const char *path)
     return found ? line : 0;
 }
 
-GMSS_API gmss_status gmss_srs_csv(gmss_session *s, const char *in,
-                                  const char *out, const gmss_srs_spec *spec)
+static gmss_status srs_csv_impl(gmss_session *s, const char *in,
+                                const char *out, const gmss_srs_spec *spec)
 {
     if (!s || !in || !out || !spec)
         return fail(GMSS_E_ARG, "gmss_srs_csv: NULL argument");
@@ -1484,6 +1606,15 @@ GMSS_API gmss_status gmss_session_set_outputs(gmss_session *s,
     return GMSS_OK;
 }
 
+GMSS_API gmss_status gmss_srs_csv(gmss_session *s, const char *in,
+                                  const char *out, const gmss_srs_spec *spec)
+{
+    if (!s)
+        return srs_csv_impl(s, in, out, spec);
+    gm_outreg *prev = writing_begin(s);
+    return writing_end(s, prev, srs_csv_impl(s, in, out, spec));
+}
+
 /* ---- the entry table ------------------------------------------------------ */
 
 static const gmss_api api_ = {
@@ -1538,6 +1669,7 @@ static const gmss_api api_ = {
     .resultset_grid_points = gmss_resultset_grid_points,
     .resultset_elem = gmss_resultset_elem,
     .resultset_elem_component = gmss_resultset_elem_component,
+    .session_interrupt = gmss_session_interrupt,
     .session_set_outputs = gmss_session_set_outputs,
 };
 

@@ -11,7 +11,9 @@
 #include <string.h>
 #include <strings.h>
 #include <errno.h>
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -25,6 +27,7 @@
 #include "h5msc_write.h"
 #include "modeset.h"
 #include "op2_write.h"
+#include "outfile.h"
 #include "punch_write.h"
 #include "recover.h"
 #include "report.h"
@@ -109,15 +112,9 @@ static void jb_strval(jbuf *b, const char *v)
     jb_printf(b, "\"");
 }
 
-/* One output of the run (issue #5): written to tmp, a reserved name beside
- * final in the output folder, and renamed onto final only when every
- * output of the run is written (outs_commit); backup holds a replaced
- * file's old contents while the set is moved into place. */
-typedef struct run_out {
-    char *final, *tmp, *backup;
-    int moved;  /* backup made by rename (no hard links), not link */
-    int placed; /* tmp is on final now */
-} run_out;
+/* The outputs of a run (issues #5, #21) are a gm_outset (io/outfile.h):
+ * written into a private directory in the output folder and published
+ * together by outs_commit, all or nothing even under SIGKILL. */
 
 /* ---- reading helpers ------------------------------------------------------- */
 
@@ -201,9 +198,9 @@ typedef struct run_state {
     char **warn;
     int nwarn;
     const gm_log *host_log;
-    /* outputs written so far, under temporary names */
-    run_out *outs;
-    int nouts;
+    /* outputs written so far, in the set's private directory */
+    gm_outset outs;
+    int have_outs;
     /* progress within the current stage: its name and the range of the
        whole run's fraction it spans (stage_span) */
     const char *span_name;
@@ -1238,14 +1235,14 @@ static int stage_accel(run_state *st, gm_err *e)
     return GMSS_OK;
 }
 
-/* Refuse to replace an existing output unless the job says force. */
+/* Refuse to replace an existing output unless the job says force, and a
+ * symbolic link, directory or other non-regular file at an output name
+ * always (io/outfile.h: never followed, never replaced). */
 static int check_new(const run_state *st, const char *path, gm_err *e)
 {
-    if (!st->c->force && access(path, F_OK) == 0)
-        return gm_err_set(e, GMSS_E_IO,
-                          "%s exists: set [outputs] force = yes to replace it",
-                          path);
-    return GMSS_OK;
+    return gm_out_check_target(path, st->c->force,
+                               ": set [outputs] force = yes to replace it",
+                               e);
 }
 
 static int out_path(const run_state *st, const char *suffix, char *buf,
@@ -1259,217 +1256,121 @@ static int out_path(const run_state *st, const char *suffix, char *buf,
     return GMSS_OK;
 }
 
-/* ---- the run's output set (issue #5: all outputs or none) ------------------
+/* ---- the run's output set (issue #5: all outputs or none; #21: even under
+ * SIGKILL) -------------------------------------------------------------------
  * Every output of a run (result files, report, CSV side outputs) is written
- * onto a reserved temporary name beside its final name in the output
- * folder (out_reserve); only when all are written does outs_commit move
- * them onto their final names.  A failure anywhere before that removes the
- * temporaries (outs_discard) and leaves the folder as it was. */
+ * into the set's private directory OUT_DIR/.gmss-PID-XXXXXXXXXXXX/new/
+ * (out_reserve); only when all are written does outs_commit publish them
+ * (backups of replaced files, a journal, then the moves: gm_outset_commit).
+ * A failure anywhere before that removes the directory (outs_discard) and
+ * leaves the folder as it was; a process killed during the publication is
+ * finished by the next run's tidy_outputs. */
 
-static char *str_dup(const char *a)
+/* Leftovers of gmss versions before the private directories, named after
+ * this job's outputs: BASENAME*.run-PID-K (a reserved output),
+ * BASENAME*.run-PID-K.part, BASENAME*.tmp-PID-N (a writer's temporary) of
+ * a PID no longer running.  (BASENAME*.old-PID-K, a replaced file kept
+ * during a commit, is left: it may be the only copy of an old output.) */
+static int legacy_temporary(const char *name, const char *base, long *pid)
 {
-    size_t n = strlen(a) + 1;
-    char *p = malloc(n);
-    if (p)
-        memcpy(p, a, n);
-    return p;
-}
-
-/* "final.TAG-PID-K" for the first K < 64 that open(O_EXCL) creates; the
- * empty file made is the reservation (closed).  NULL on failure, errno set. */
-static char *side_name(const char *final, const char *tag, int create)
-{
-    size_t n = strlen(final) + strlen(tag) + 32;
-    char *p = malloc(n);
-    if (!p) {
-        errno = ENOMEM;
-        return NULL;
-    }
-    for (int k = 0; k < 64; k++) {
-        snprintf(p, n, "%s.%s-%ld-%d", final, tag, (long)getpid(), k);
-        if (!create) {
-            struct stat sb;
-            if (lstat(p, &sb) != 0 && errno == ENOENT)
-                return p;
+    size_t bl = strlen(base);
+    if (strncmp(name, base, bl) != 0)
+        return 0;
+    for (const char *p = name + bl; (p = strchr(p, '.')) != NULL; p++) {
+        const char *q = p + 1;
+        if (strncmp(q, "run-", 4) == 0 || strncmp(q, "tmp-", 4) == 0)
+            q += 4;
+        else
             continue;
-        }
-        int fd = open(p, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            close(fd);
-            return p;
-        }
-        if (errno != EEXIST)
-            break;
+        char *end;
+        long v = strtol(q, &end, 10);
+        if (end == q || *end != '-' || v <= 0)
+            continue;
+        const char *k = end + 1;
+        size_t nd = strspn(k, "0123456789");
+        if (nd == 0 || (k[nd] && strcmp(k + nd, ".part") != 0))
+            continue;
+        *pid = v;
+        return 1;
     }
-    int err = errno == 0 ? EEXIST : errno;
-    free(p);
-    errno = err;
-    return NULL;
+    return 0;
 }
 
-/* Reserve the temporary for the output final (a path from out_path) and
- * copy its name to tmp: the writer writes there, replacing the empty
- * reservation (writers' force = 1: nothing but the reservation can be
- * replaced). */
+/* Start of a run: finish or remove what dead gmss processes left in the
+ * output folder (io/outfile.h gm_out_tidy: their private directories,
+ * interrupted commits rolled forward or back), and the temporaries of
+ * earlier versions (legacy_temporary).  Never a live process's files. */
+static void tidy_outputs(run_state *st)
+{
+    const char *dir = st->c->out_dir;
+    /* what job_load tidied already, then anything since */
+    for (const char *p = st->c->tidy_notes; p && *p;) {
+        size_t n = strcspn(p, "\n");
+        gm_logf(st->log, GMSS_LOG_NOTICE, "%.*s", (int)n, p);
+        p += n + (p[n] == '\n');
+    }
+    gm_out_tidy(dir, st->log);
+    DIR *d = opendir(dir);
+    struct dirent *de;
+    while (d && (de = readdir(d)) != NULL) {
+        long pid;
+        char p[2 * GM_ERR_MSG_MAX];
+        struct stat sb;
+        if (!legacy_temporary(de->d_name, st->c->basename, &pid) ||
+            (kill((pid_t)pid, 0) == 0 || errno == EPERM) ||
+            snprintf(p, sizeof p, "%s/%s", dir, de->d_name) >= (int)sizeof p ||
+            lstat(p, &sb) != 0 || !S_ISREG(sb.st_mode) ||
+            sb.st_uid != geteuid())
+            continue;
+        if (unlink(p) == 0)
+            gm_logf(st->log, GMSS_LOG_NOTICE, "removed %s, a temporary file "
+                    "of gmss process %ld, which is no longer running", p,
+                    pid);
+    }
+    if (d)
+        closedir(d);
+}
+
+/* Reserve the output final (a path from out_path) and copy to tmp the name
+ * the writer writes (inside the set's private directory; writers' force =
+ * 1: nothing there but what they write). */
 static int out_reserve(run_state *st, const char *final, char *tmp,
                        size_t cap, gm_err *e)
 {
-    int s = check_new(st, final, e);
-    if (s)
-        return s;
-    for (int i = 0; i < st->nouts; i++)
-        if (strcmp(st->outs[i].final, final) == 0)
-            return gm_err_set(e, GMSS_E_ARG,
-                              "output %s would be written twice by this run",
-                              final);
-    run_out *p = realloc(st->outs, (size_t)(st->nouts + 1) * sizeof *p);
-    if (!p)
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    st->outs = p;
-    run_out o = {NULL, NULL, NULL, 0, 0};
-    o.final = str_dup(final);
-    if (!o.final)
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    o.tmp = side_name(final, "run", 1);
-    if (!o.tmp) {
-        int err = errno;
-        free(o.final);
-        return gm_err_set(e, GMSS_E_IO,
-                          "%s: cannot create a temporary beside it: %s", final,
-                          strerror(err));
+    if (!st->have_outs) {
+        gm_outset_init(&st->outs, st->c->out_dir, st->c->force);
+        st->have_outs = 1;
     }
-    if (strlen(o.tmp) >= cap) {
-        unlink(o.tmp);
-        free(o.tmp);
-        free(o.final);
-        return gm_err_set(e, GMSS_E_LIMIT, "output path too long: %s",
-                          final);
-    }
-    snprintf(tmp, cap, "%s", o.tmp);
-    st->outs[st->nouts++] = o;
-    return GMSS_OK;
+    return gm_outset_reserve(&st->outs, final, tmp, cap, e);
 }
 
 /* Remove every temporary of the run (a stage failed); finals untouched. */
 static void outs_discard(run_state *st)
 {
-    for (int i = 0; i < st->nouts; i++) {
-        run_out *o = &st->outs[i];
-        if (o->tmp && !o->placed)
-            unlink(o->tmp);
-        free(o->final);
-        free(o->tmp);
-        free(o->backup);
-    }
-    free(st->outs);
-    st->outs = NULL;
-    st->nouts = 0;
+    if (st->have_outs)
+        gm_outset_discard(&st->outs);
+    st->have_outs = 0;
 }
 
-/* Move the whole set onto the final names.  1: every final name that
- * exists (force) is kept under a backup name (a hard link; a rename where
- * the file system has none); 2: every temporary is renamed onto its final
- * name (no force: linked, so a file that appeared meanwhile is not
- * replaced); a failure in 1 or 2 puts every old file back, removes every
- * new one and the temporaries; 3: the backups are removed. */
+/* Publish the whole set (gm_outset_commit): on failure nothing of it is on
+ * a final name and every file it would have replaced is as it was. */
 static int outs_commit(run_state *st, gm_err *e)
 {
-    int force = st->c->force, s = GMSS_OK;
-    for (int k = 0; k < st->nouts && !s; k++) {
-        run_out *o = &st->outs[k];
-        struct stat sb;
-        if (lstat(o->final, &sb) != 0)
-            continue;
-        if (!force) {
-            s = gm_err_set(e, GMSS_E_IO,
-                           "%s exists (it appeared while the run worked): "
-                           "set [outputs] force = yes to replace it",
-                           o->final);
-            break;
-        }
-        if (S_ISDIR(sb.st_mode)) {
-            s = gm_err_set(e, GMSS_E_IO, "%s is a directory: cannot replace "
-                           "it with the output", o->final);
-            break;
-        }
-        o->backup = side_name(o->final, "old", 0);
-        int err = errno;
-        if (o->backup && link(o->final, o->backup) != 0) {
-            err = errno;
-            if (err == EPERM || err == ENOTSUP || err == ENOSYS ||
-                err == EMLINK || err == EOPNOTSUPP) {
-                if (rename(o->final, o->backup) == 0)
-                    o->moved = 1;
-                else
-                    err = errno;
-            }
-            if (!o->moved) {
-                free(o->backup);
-                o->backup = NULL;
-            }
-        }
-        if (!o->backup)
-            s = gm_err_set(e, GMSS_E_IO, "%s: cannot keep the file it "
-                           "replaces until every output is written: %s",
-                           o->final, strerror(err));
-    }
-    for (int k = 0; k < st->nouts && !s; k++) {
-        run_out *o = &st->outs[k];
-        int rc;
-        if (force)
-            rc = rename(o->tmp, o->final);
-        else if ((rc = link(o->tmp, o->final)) == 0)
-            unlink(o->tmp);
-        else if (errno != EEXIST && access(o->final, F_OK) != 0)
-            rc = rename(o->tmp, o->final); /* no hard links here */
-        if (rc == 0) {
-            o->placed = 1;
-            continue;
-        }
-        int err = errno;
-        s = gm_err_set(e, GMSS_E_IO, "%s: cannot move %s onto it: %s",
-                       o->final, o->tmp, strerror(err));
-    }
-    if (s) {
-        for (int k = 0; k < st->nouts; k++) {
-            run_out *o = &st->outs[k];
-            if (o->placed) {
-                if (o->backup)
-                    rename(o->backup, o->final); /* the old file back */
-                else
-                    unlink(o->final);
-                o->placed = 0;
-                free(o->tmp);
-                o->tmp = NULL; /* gone: renamed onto final */
-            } else if (o->backup) {
-                if (o->moved)
-                    rename(o->backup, o->final);
-                else
-                    unlink(o->backup);
-            }
-        }
-        outs_discard(st);
-        return gm_err_prefix(e, "outputs not written (none of this run's "
-                             "outputs was kept): ");
-    }
-    for (int k = 0; k < st->nouts; k++) {
-        run_out *o = &st->outs[k];
-        if (o->backup)
-            unlink(o->backup);
-        gm_logf(st->log, GMSS_LOG_INFO, "wrote %s", o->final);
-    }
-    outs_discard(st);
-    return GMSS_OK;
+    if (!st->have_outs)
+        return GMSS_OK;
+    int s = gm_outset_commit(&st->outs, st->log, e);
+    st->have_outs = 0;
+    return s;
 }
 
-/* force = no: every output this run would write must be new, before any
- * work (the result files are checked already when the job is read). */
+/* Every output this run would write, checked before any work: a link,
+ * directory or non-regular file at its name always refused, an existing
+ * file without force (the result files are checked already when the job
+ * is read). */
 static int outs_check_planned(run_state *st, int stop, gm_err *e)
 {
     const gm_job *c = st->c;
     char path[2 * GM_ERR_MSG_MAX], suffix[160];
-    if (c->force)
-        return GMSS_OK;
     int s = out_path(st, "_recovered_modes.csv", path, sizeof path, e);
     if (!s)
         s = check_new(st, path, e);
@@ -3836,7 +3737,12 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
                 qT[k][(size_t)l * S + q] = cd->Q_sl[q + (size_t)S * l];
         a[na++] = (gm_h5_array){qname[k], 2, dimQ, qT[k], "1",
                                 "pair bounds Q_sl, row = LV mode l, column = "
-                                "spacecraft mode s, at the design alpha",
+                                "spacecraft mode s, at the design alpha; the "
+                                "rigid-body modes are one term (the SRS of "
+                                "m_si^T Rdd_i,rigid(t)) in the row of the "
+                                "first rigid mode, 0 in the other rigid "
+                                "rows; a degenerate cluster's one term in "
+                                "the row of its first mode, 0 in the others",
                                 0, NULL, NULL};
         a[na++] = (gm_h5_array){sname[k], 1, dimS, cd->Q_s, "1",
                                 "bound of each spacecraft modal coordinate",
@@ -3924,18 +3830,42 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     return s;
 }
 
-/* "<prefix>l (f Hz), share %" of spacecraft mode s's dominant LV mode
- * (§10), or "-" when s < 0 or it has none. */
+/* Name of the term in pair-matrix column l (bound.h: the rigid-body
+ * subspace and each degenerate cluster are one term): "rigid body",
+ * "<prefix>7+8 (4.29 Hz, degenerate)" or "<prefix>l (f Hz)". */
+static void lv_term_name(const run_state *st, int l, const char *prefix,
+                         char *buf, size_t cap)
+{
+    const gm_bound_diag *d = &st->diag;
+    if (l == d->rigid_col) {
+        snprintf(buf, cap, "rigid body");
+        return;
+    }
+    int n = 0;
+    size_t k = (size_t)snprintf(buf, cap, "%s", prefix);
+    for (int j = 0; j < d->L && k < cap; j++)
+        if (d->term_col[j] == l)
+            k += (size_t)snprintf(buf + k, cap - k, "%s%d", n++ ? "+" : "",
+                                  j + 1);
+    if (k < cap)
+        snprintf(buf + k, cap - k, " (%.4g Hz%s)", st->rec.Omega[l] / TWO_PI,
+                 n > 1 ? ", degenerate" : "");
+}
+
+/* "<prefix>l (f Hz), share %" of spacecraft mode s's dominant LV term
+ * (§10; "rigid body, share %" for the rigid-body subspace), or "-" when
+ * s < 0 or it has none. */
 static void dominant_lv_text(const run_state *st,
                              const gm_bound_case_diag *cd, int s,
                              const char *prefix, char *buf, size_t cap)
 {
     int l = s >= 0 ? cd->dom_l[s * GM_BOUND_NDOM] : -1;
-    if (l >= 0)
-        snprintf(buf, cap, "%s%d (%.4g Hz), %.0f %%", prefix, l + 1,
-                 st->rec.Omega[l] / TWO_PI,
+    if (l >= 0) {
+        char nm[96];
+        lv_term_name(st, l, prefix, nm, sizeof nm);
+        snprintf(buf, cap, "%s, %.0f %%", nm,
                  100 * cd->dom_frac[s * GM_BOUND_NDOM]);
-    else
+    } else
         snprintf(buf, cap, "-");
 }
 
@@ -4118,6 +4048,10 @@ static int report_conservatism(gm_report *r, const run_state *st, gm_err *e)
  * mode's dominant LV mode (share of Q_s^2, §10).  T_s is the modal value
  * the bound combines: the member result of mode s, phi_s, omega_s^2 phi_s. */
 #define REPORT_TOP 10
+/* The report's Q_sl heat map: entries below this fraction of the largest
+ * are round-off (pairs of the other plane) and drawn grey; six decades of
+ * colour remain. */
+#define RUN_HEATMAP_FLOOR 1e-6
 enum { RT_FORCE, RT_STRESS, RT_DISP, RT_ACC, RT_N };
 static const char *const rt_title[RT_N] = {
     "Largest member-load bounds", "Largest stress bounds",
@@ -4541,23 +4475,48 @@ static int write_report(run_state *st, const char *path, gm_err *e)
         if (!s) {
             snprintf(buf, sizeof buf,
                      "Q_sl, %s form, LV %s (spacecraft modes as rows, LV "
-                     "modes as columns)",
+                     "terms as columns: the rigid-body subspace and each "
+                     "degenerate cluster one term; grey below %.0e of the "
+                     "largest)",
                      bound_form_name(d->cd[0].cs.form),
-                     bound_comb_name(d->cd[0].cs.lv_rule));
-            /* row-major S x L from the column-major diag matrix */
-            double *v = gm_calloc_array((size_t)st->S * st->rec.L,
-                                        sizeof(double));
-            if (!v)
+                     bound_comb_name(d->cd[0].cs.lv_rule), RUN_HEATMAP_FLOOR);
+            /* row-major S x T from the column-major diag matrix, one
+               column per term (the columns the bound lumps dropped) */
+            int L = st->rec.L, T = 0;
+            int *col = gm_calloc_array((size_t)L, sizeof *col);
+            char(*lab)[48] = gm_calloc_array((size_t)L, sizeof *lab);
+            const char **labp = gm_calloc_array((size_t)L, sizeof *labp);
+            double *v = gm_calloc_array((size_t)st->S * L, sizeof(double));
+            if (!v || !col || !lab || !labp)
                 s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-            for (int q = 0; v && q < st->S; q++)
-                for (int l = 0; l < st->rec.L; l++)
-                    v[(size_t)q * st->rec.L + l] =
-                        d->cd[0].Q_sl[q + (size_t)st->S * l];
+            for (int l = 0; !s && l < L; l++)
+                if (d->term_col[l] == l) {
+                    lv_term_name(st, l, "", lab[T], sizeof lab[T]);
+                    labp[T] = lab[T];
+                    col[T++] = l;
+                }
+            double vmax = 0;
+            for (int q = 0; !s && q < st->S; q++)
+                for (int j = 0; j < T; j++) {
+                    v[(size_t)q * T + j] =
+                        d->cd[0].Q_sl[q + (size_t)st->S * col[j]];
+                    vmax = fmax(vmax, v[(size_t)q * T + j]);
+                }
+            /* round-off pairs (a mode of the other plane: m_sl ~ 1e-20)
+               would set the low end of the log colour scale, and change
+               it from run to run: below RUN_HEATMAP_FLOOR of the largest
+               they are drawn grey */
+            for (size_t k = 0; !s && k < (size_t)st->S * T; k++)
+                if (v[k] < RUN_HEATMAP_FLOOR * vmax)
+                    v[k] = 0;
             if (!s)
-                s = report_heatmap(r, buf, (size_t)st->S, (size_t)st->rec.L,
-                                   NULL, NULL, v, 1, "spacecraft mode s",
-                                   "LV mode l", e);
+                s = report_heatmap(r, buf, (size_t)st->S, (size_t)T, NULL,
+                                   labp, v, 1, "spacecraft mode s",
+                                   "LV term", e);
             free(v);
+            free(col);
+            free(lab);
+            free(labp);
         }
         if (!s) {
             static const char *const head[7] = {
@@ -4756,6 +4715,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         s = gm_err_set(e, GMSS_E_ARG, "%s: interface_components: none",
                        job->source);
     if (!s)
+        tidy_outputs(&st);
+    if (!s)
         s = outs_check_planned(&st, stop, e);
     if (!s)
         s = stage(&st, "read", 0.0, e);
@@ -4868,12 +4829,12 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     if (!s)
         s = stage(&st, "done", 1.0, e);
     /* the names every output will have, for the summary once they are
-       in place (outs_commit frees the list) */
+       in place (outs_commit forgets the set) */
     jbuf written;
     memset(&written, 0, sizeof written);
-    for (int k = 0; !s && k < st.nouts; k++) {
+    for (size_t k = 0; !s && st.have_outs && k < st.outs.n; k++) {
         jb_printf(&written, "%s", k ? "," : "");
-        jb_strval(&written, st.outs[k].final);
+        jb_strval(&written, st.outs.item[k].final);
     }
     /* issue #5: all of the run's outputs appear together, or none */
     if (!s)

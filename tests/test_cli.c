@@ -882,15 +882,18 @@ static void all_or_nothing_checks(const char *ddir, const char *bad)
     int rc = w == 0 ? run(args) : -2;
     int ne = dir_entries(bad, list, sizeof list);
     struct stat sb;
-    CHECK(rc == 1 && strstr(err_, "gmss_sample.html") &&
-              strstr(err_, "is a directory") &&
-              strstr(err_, "none of this run's outputs"),
-          "late failure (the HTML name is a directory): exit %d, named: %s",
-          rc, err_);
+    /* issue #21: a directory (or link) at an output name is refused
+       before the run's work, not found after it */
+    CHECK(rc == 1 && strstr(err_, "gmss_sample.html is a directory: cannot "
+                            "replace it with the output") &&
+              !strstr(err_, "none of this run's outputs"),
+          "the HTML name is a directory: refused before any work, exit %d, "
+          "named: %s", rc, err_);
     CHECK(ne == 3 && file_is(p_op2, old_op2) && file_is(p_csv, old_csv) &&
               stat(p_html, &sb) == 0 && S_ISDIR(sb.st_mode),
-          "late failure: the pre-existing OP2 and CSV unchanged byte for "
-          "byte, no other output or temporary (%d entries: %s)", ne, list);
+          "the HTML name is a directory: the pre-existing OP2 and CSV "
+          "unchanged byte for byte, no other output or temporary (%d "
+          "entries: %s)", ne, list);
     rmdir(p_html);
     /* force = no: an existing CSV side output is refused before any work
        (no recovery, no bounds: their log lines are absent) */
@@ -935,7 +938,8 @@ static void all_or_nothing_checks(const char *ddir, const char *bad)
     ne = dir_entries(bad, list, sizeof list);
     CHECK(rc == 0 && ne == 6 && !file_is(p_op2, old_op2) &&
               !file_is(p_csv, old_csv) && access(p_html, R_OK) == 0 &&
-              !strstr(list, ".run-") && !strstr(list, ".old-"),
+              !strstr(list, ".run-") && !strstr(list, ".old-") &&
+              !strstr(list, ".gmss-"),
           "the same job without the obstacle writes all six outputs and "
           "replaces the old ones, no temporary left (exit %d, %d entries: "
           "%s)", rc, ne, list);
@@ -1953,13 +1957,155 @@ static int pl_case_qs(const char *json, int k, double *q, int nmax)
     return n;
 }
 
-static void components_checks(void)
+/* Whole file into a malloc'd NUL-terminated buffer (NULL on failure). */
+static char *slurp(const char *path)
 {
-    char dir[] = "/tmp/gmss_comps_XXXXXX";
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    rewind(f);
+    char *b = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
+        free(b);
+        b = NULL;
+    }
+    if (b)
+        b[n] = 0;
+    fclose(f);
+    return b;
+}
+
+/* Two text files compared token by token (whitespace separated): the
+ * largest |a - b| / max(|a|, |b|, 1e-9 of the largest |number| of the
+ * files) over numeric tokens; a differing non-numeric token, a different
+ * token count or an unreadable file gives INFINITY. */
+static double text_compare(const char *p1, const char *p2)
+{
+    char *t[2] = {slurp(p1), slurp(p2)};
+    double worst = t[0] && t[1] ? 0 : INFINITY, vmax = 0;
+    for (int pass = 0; pass < 2 && worst < INFINITY; pass++) {
+        const char *a = t[0], *b = t[1];
+        for (;;) {
+            a += strspn(a, " ,\t\r\n");
+            b += strspn(b, " ,\t\r\n");
+            size_t na = strcspn(a, " ,\t\r\n"), nb = strcspn(b, " ,\t\r\n");
+            if (!na || !nb) {
+                if (na || nb)
+                    worst = INFINITY;
+                break;
+            }
+            char *ea, *eb;
+            double x = strtod(a, &ea), y = strtod(b, &eb);
+            if (ea != a + na || eb != b + nb) { /* not a number */
+                if (na != nb || strncmp(a, b, na))
+                    worst = INFINITY;
+            } else if (pass == 0) {
+                vmax = fmax(vmax, fmax(fabs(x), fabs(y)));
+            } else {
+                double sc = fmax(fmax(fabs(x), fabs(y)), 1e-9 * vmax);
+                if (sc > 0)
+                    worst = fmax(worst, fabs(x - y) / sc);
+            }
+            a += na;
+            b += nb;
+        }
+    }
+    free(t[0]);
+    free(t[1]);
+    return worst;
+}
+
+static void components_checks(const char *demo_dir);
+
+/* Issue 15: the composite's rigid-body modes come out of the sample's
+ * eigensolver in a basis that depends on OPENBLAS_NUM_THREADS (an equally
+ * valid delivery each time).  The bounds must not depend on it: every
+ * case's Q_s (the JSON summary, 9 digits) and every value of the punch
+ * result file (7 digits) agree between a 1-thread and a 2-thread demo.
+ * On the code before issue 15 the Q_s differed by up to 21 %. */
+static void demo_threads_checks(void)
+{
+    char dir[2][32] = {"/tmp/gmss_thr1_XXXXXX", "/tmp/gmss_thr2_XXXXXX"};
+    char args[256], *js[2] = {NULL, NULL};
+    const char *old = getenv("OPENBLAS_NUM_THREADS");
+    char *keep = old ? strdup(old) : NULL;
+    for (int t = 0; t < 2; t++) {
+        CHECK(mkdtemp(dir[t]) != NULL, "threads: scratch dir");
+        setenv("OPENBLAS_NUM_THREADS", t ? "2" : "1", 1);
+        snprintf(args, sizeof args, "demo '%s' --json", dir[t]);
+        int rc = run(args);
+        CHECK(rc == 0, "demo with OPENBLAS_NUM_THREADS=%d runs (%s)", t + 1,
+              err_);
+        js[t] = strdup(out_);
+    }
+    if (keep)
+        setenv("OPENBLAS_NUM_THREADS", keep, 1);
+    else
+        unsetenv("OPENBLAS_NUM_THREADS");
+    free(keep);
+    /* the premise: the two deliveries differ (only noted: another BLAS
+       may happen to give the same basis) */
+    char c1[128], c2[128];
+    snprintf(c1, sizeof c1, "%s/event_qddot.csv", dir[0]);
+    snprintf(c2, sizeof c2, "%s/event_qddot.csv", dir[1]);
+    double dq = text_compare(c1, c2);
+    printf("# composite modal accelerations of the two runs differ by %.3g "
+           "(relative; the rigid-body basis)\n", dq);
+    double worst = 0;
+    int ncase = 0, nq = 0;
+    for (int k = 0; js[0] && js[1] && k < 16; k++) {
+        double q1[128], q2[128];
+        int n1 = pl_case_qs(js[0], k, q1, 128);
+        int n2 = pl_case_qs(js[1], k, q2, 128);
+        if (n1 < 0 && n2 < 0)
+            break;
+        ncase++;
+        if (n1 != n2 || n1 <= 0) {
+            worst = INFINITY;
+            break;
+        }
+        double qmax = 0;
+        for (int s = 0; s < n1; s++)
+            qmax = fmax(qmax, q1[s]);
+        for (int s = 0; s < n1; s++) {
+            double sc = fmax(fmax(q1[s], q2[s]), 1e-9 * qmax);
+            worst = fmax(worst, fabs(q1[s] - q2[s]) / sc);
+            nq++;
+        }
+    }
+    CHECK(ncase >= 1 && worst < 1e-7,
+          "demo, OPENBLAS_NUM_THREADS=1 and =2: Q_s of %d cases (%d values) "
+          "agree to %.2e (relative; 9 printed digits)", ncase, nq, worst);
+    snprintf(c1, sizeof c1, "%s/gmss_sample.pch", dir[0]);
+    snprintf(c2, sizeof c2, "%s/gmss_sample.pch", dir[1]);
+    double wp = text_compare(c1, c2);
+    CHECK(wp < 2e-6, "demo, OPENBLAS_NUM_THREADS=1 and =2: every bound in "
+          "gmss_sample.pch agrees to %.2e (relative; 7 printed digits)", wp);
+    free(js[0]);
+    free(js[1]);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir[0]);
+    CHECK(system(args) == 0, "threads: scratch dir removed");
+    /* the second demo serves the interface-components checks (one demo
+       run fewer for this long test) */
+    components_checks(dir[1]);
+}
+
+/* demo_dir: a directory the demo has written (removed at the end), or
+ * NULL: write one here. */
+static void components_checks(const char *demo_dir)
+{
+    char dir[64] = "/tmp/gmss_comps_XXXXXX";
     char args[2048], job[800];
-    CHECK(mkdtemp(dir) != NULL, "components: scratch dir");
-    snprintf(args, sizeof args, "demo '%s'", dir);
-    CHECK(run(args) == 0, "components: demo writes the sample (%s)", err_);
+    if (demo_dir) {
+        snprintf(dir, sizeof dir, "%s", demo_dir);
+    } else {
+        CHECK(mkdtemp(dir) != NULL, "components: scratch dir");
+        snprintf(args, sizeof args, "demo '%s'", dir);
+        CHECK(run(args) == 0, "components: demo writes the sample (%s)",
+              err_);
+    }
     gm_sample sm;
     gm_err e;
     gm_err_clear(&e);
@@ -2016,24 +2162,32 @@ static void components_checks(void)
         for (int k = 0; k < 2; k++) {
             double worst = nq[c][k] == S && nq[0][k] == S ? 0 : INFINITY;
             double qmax = 0, other = 0;
-            int nset = 0;
+            int nset = 0, nneg = 0;
             for (int s = 0; s < S && worst < INFINITY; s++)
                 qmax = fmax(qmax, q[0][k][s]);
             for (int s = 0; s < S && worst < INFINITY; s++) {
                 int mine = (c == 1) == (inplane[s] != 0);
                 if (mine) {
                     nset++;
-                    worst = fmax(worst, fabs(q[c][k][s] - q[0][k][s]) /
-                                            q[0][k][s]);
+                    /* a mode the in-plane event does not excite (its bound
+                       below 1e-8 of the largest in both runs: the
+                       out-of-plane rigid-body interface acceleration is
+                       round-off, issue 15) is compared absolutely */
+                    if (fmax(q[c][k][s], q[0][k][s]) < 1e-8 * qmax)
+                        nneg++;
+                    else
+                        worst = fmax(worst, fabs(q[c][k][s] - q[0][k][s]) /
+                                                q[0][k][s]);
                 } else {
                     other = fmax(other, q[c][k][s] / qmax);
                 }
             }
-            CHECK(nset == 3 && worst < 1e-6 && other < 1e-9,
+            CHECK(nset == 3 && nneg < 3 && worst < 1e-6 && other < 1e-9,
                   "components %s, %s form: Q_s of its %d spacecraft modes = "
-                  "the 123456 run's (largest relative difference %.2e); the "
+                  "the 123456 run's (largest relative difference %.2e, %d "
+                  "not excited: below 1e-8 of the largest in both); the "
                   "other plane's modes %.1e of the largest", sets[c],
-                  k ? "srs-coupled" : "paper", nset, worst, other);
+                  k ? "srs-coupled" : "paper", nset, worst, nneg, other);
         }
     /* a single component is an interface too (ni = 1: axial only) */
     {
@@ -2456,6 +2610,23 @@ static void truncation_checks(void)
                       && strstr(err_, "real normal modes"),
                   "complex %s: exit 1, refused and named (rc %d: %s)",
                   key[w], rc, err_);
+        }
+        /* issue 19: convert and modes refuse them too (they wrote / listed
+           the real parts as real modes, a conjugate pair twice) */
+        static const char *const cmd[2] = {"convert '%s' '%s/cplx_out.op2'",
+                                           "modes '%s'"};
+        static const char *const cmdname[2] = {"convert", "modes"};
+        for (int w = 0; w < 2; w++) {
+            snprintf(args, sizeof args, cmd[w], path, dir);
+            rc = run(args);
+            char out_path[600];
+            snprintf(out_path, sizeof out_path, "%s/cplx_out.op2", dir);
+            CHECK(rc == 1 && strstr(err_, "cplx_sc.op2")
+                      && strstr(err_, "complex eigenvectors")
+                      && strstr(err_, "real normal modes")
+                      && access(out_path, F_OK) != 0,
+                  "complex modes, %s: exit 1, refused and named, nothing "
+                  "written (rc %d: %s)", cmdname[w], rc, err_);
         }
     }
     /* combine_sc = weighted with weights_sc = FILE: W_s(f_s) [R-40] over
@@ -3973,7 +4144,7 @@ int main(void)
     routes_checks();
     truncation_checks();
     ltm_checks();
-    components_checks();
+    demo_threads_checks(); /* and components_checks on its demo */
 
     const char *shared = check_shared_dir();
     if (shared) {

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 #include <zlib.h>
@@ -54,7 +55,31 @@ static int fn_abort(void *ctx)
     abort();
 }
 
+/* ends the child with an exit code of its own, as a sanitizer, valgrind's
+ * --error-exitcode or an atexit handler would */
+static int fn_exit_code(void *ctx)
+{
+    _exit(*(int *)ctx);
+}
+
 static double now(void);
+
+/* waits 3 s (more than GM_ISOLATE_STALL_S) for a process of its own that
+ * spins, as a sanitizer waits for its symbolizer */
+static int fn_wait_busy_child(void *ctx)
+{
+    (void)ctx;
+    pid_t p = fork();
+    if (p == 0) {
+        double t0 = now();
+        volatile double x = 0;
+        while (now() - t0 < GM_ISOLATE_STALL_S + 1.0)
+            x += 1.0;
+        _exit(0);
+    }
+    int ws;
+    return p > 0 && waitpid(p, &ws, 0) == p ? GMSS_OK : GMSS_E_INTERNAL;
+}
 
 /* busy for 30 s: uses CPU, so only the time limit stops it */
 static int fn_spin(void *ctx)
@@ -126,6 +151,31 @@ int main(void)
     CHECK(r.end == GM_ISOLATE_RETURNED && r.status < GMSS_E_INTERNAL,
           "a non-status return (7) is not mistaken for success: status %d",
           r.status);
+
+    /* Issue 21: exit codes 65..127 (LIB_BASE + signal) and 11..50 (a gmss
+     * status) once read as "crashed inside the library" / "returned" with
+     * no check that gmss's own code chose them: a sanitizer's exit code
+     * (UBSan, or ASan's exitcode=66) blamed the file for a gmss bug. */
+    int foreign[] = {66, 64 + SIGSEGV, 100, 127, 13, 1, 0};
+    for (size_t i = 0; i < sizeof foreign / sizeof foreign[0]; i++) {
+        r = gm_isolate_run(fn_exit_code, &foreign[i], "libz", 60);
+        gm_isolate_describe(&r, "libz", how, sizeof how);
+        CHECK(r.end == GM_ISOLATE_CRASH && r.exit_code == foreign[i]
+                  && r.sig == 0 && strstr(how, "exit status")
+                  && !strstr(how, "libz"),
+              "child ending with exit code %d of its own (not gmss's report):"
+              " CRASH naming the exit status, not the library (end %d, sig "
+              "%d: %s)", foreign[i], (int)r.end, r.sig, how);
+    }
+
+    /* a child waiting for a busy process of its own is not stalled (its
+     * sanitizer's symbolizer: the fuzz run of issue 21 read files unchecked
+     * in the caller after such waits) */
+    r = gm_isolate_run(fn_wait_busy_child, NULL, "libz", 60);
+    gm_isolate_describe(&r, "libz", how, sizeof how);
+    CHECK(r.end == GM_ISOLATE_RETURNED && r.status == GMSS_OK,
+          "child waiting %.0f s for a busy process of its own: RETURNED, "
+          "not STALLED (%s)", GM_ISOLATE_STALL_S + 1.0, how);
 
     if (under_valgrind()) {
         /* memcheck reports the children's deliberate invalid accesses, and
