@@ -83,22 +83,8 @@ static void jb_printf(jbuf *b, const char *fmt, ...)
     }
 }
 
-/* JSON string contents (quotes, backslashes, control characters escaped). */
-static void jb_str(jbuf *b, const char *key, const char *v)
-{
-    jb_printf(b, "\"%s\":\"", key);
-    for (const char *p = v; *p; p++) {
-        if (*p == '"' || *p == '\\')
-            jb_printf(b, "\\%c", *p);
-        else if ((unsigned char)*p < 0x20)
-            jb_printf(b, "\\u%04x", (unsigned char)*p);
-        else
-            jb_printf(b, "%c", *p);
-    }
-    jb_printf(b, "\",");
-}
-
-/* A JSON string value alone (no key, no comma), escaped as jb_str does. */
+/* A JSON string value alone (no key, no comma): quotes, backslashes and
+ * control characters escaped. */
 static void jb_strval(jbuf *b, const char *v)
 {
     jb_printf(b, "\"");
@@ -111,6 +97,14 @@ static void jb_strval(jbuf *b, const char *v)
             jb_printf(b, "%c", *p);
     }
     jb_printf(b, "\"");
+}
+
+/* "key":"value", with the value escaped as jb_strval does. */
+static void jb_str(jbuf *b, const char *key, const char *v)
+{
+    jb_printf(b, "\"%s\":", key);
+    jb_strval(b, v);
+    jb_printf(b, ",");
 }
 
 /* The outputs of a run (issues #5, #21) are a gm_outset (io/outfile.h):
