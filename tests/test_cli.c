@@ -1982,25 +1982,52 @@ static char *slurp(const char *path)
  * largest |a - b| / max(|a|, |b|, 1e-9 of the largest |number| of the
  * files) over numeric tokens; a differing non-numeric token, a different
  * token count or an unreadable file gives INFINITY. */
+/* Separators of text_compare's tokens. */
+static int tc_sep(char c)
+{
+    return c == ' ' || c == ',' || c == '\t' || c == '\r' || c == '\n';
+}
+
 static double text_compare(const char *p1, const char *p2)
 {
+    /* tokens are scanned by hand and copied before strtod: libc string
+       calls on the multi-MB text (strspn, strtod) are checked over the
+       whole rest of the string by ASan's strict_string_checks, which made
+       this loop quadratic (over 15 CPU-minutes in the CI's ASan stage) */
     char *t[2] = {slurp(p1), slurp(p2)};
     double worst = t[0] && t[1] ? 0 : INFINITY, vmax = 0;
     for (int pass = 0; pass < 2 && worst < INFINITY; pass++) {
         const char *a = t[0], *b = t[1];
         for (;;) {
-            a += strspn(a, " ,\t\r\n");
-            b += strspn(b, " ,\t\r\n");
-            size_t na = strcspn(a, " ,\t\r\n"), nb = strcspn(b, " ,\t\r\n");
+            while (*a && tc_sep(*a))
+                a++;
+            while (*b && tc_sep(*b))
+                b++;
+            size_t na = 0, nb = 0;
+            while (a[na] && !tc_sep(a[na]))
+                na++;
+            while (b[nb] && !tc_sep(b[nb]))
+                nb++;
             if (!na || !nb) {
                 if (na || nb)
                     worst = INFINITY;
                 break;
             }
-            char *ea, *eb;
-            double x = strtod(a, &ea), y = strtod(b, &eb);
-            if (ea != a + na || eb != b + nb) { /* not a number */
-                if (na != nb || strncmp(a, b, na))
+            char ta[64], tb[64];
+            int num = na < sizeof ta && nb < sizeof tb;
+            double x = 0, y = 0;
+            if (num) {
+                memcpy(ta, a, na);
+                ta[na] = '\0';
+                memcpy(tb, b, nb);
+                tb[nb] = '\0';
+                char *ea, *eb;
+                x = strtod(ta, &ea);
+                y = strtod(tb, &eb);
+                num = ea == ta + na && eb == tb + nb;
+            }
+            if (!num) { /* not a number */
+                if (na != nb || memcmp(a, b, na))
                     worst = INFINITY;
             } else if (pass == 0) {
                 vmax = fmax(vmax, fmax(fabs(x), fabs(y)));
