@@ -5296,7 +5296,7 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     if (!s)
         s = stage(&st, "done", 1.0, e);
     /* the names every output will have, for the summary once they are
-       in place (outs_commit frees the list) */
+       in place (outs_commit forgets the set) */
     jbuf written;
     memset(&written, 0, sizeof written);
     for (size_t k = 0; !s && st.have_outs && k < st.outs.n; k++) {
