@@ -236,7 +236,7 @@ static void test_issue19(void)
                     "</a><a href=\"b &lt;&amp;&gt;.csv\">b &lt;&amp;&gt;.csv"
                     "</a></p>") != NULL,
           "links escaped in text and href");
-    char why[200];
+    char why[200] = "";
     CHECK(check_balanced(h, why, sizeof why) == 0, "balanced: %s", why);
     free(h);
 
