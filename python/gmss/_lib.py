@@ -161,3 +161,37 @@ def check(status, function):
 def call(name, *args):
     """Call gmss function `name` and raise on failure."""
     check(getattr(lib, name)(*args), name)
+
+
+class Handle:
+    """An owned gmss handle (a gmss_file or gmss_session pointer in
+    self._h): close(), the context manager and the `handle` property, the
+    same for every kind.  A subclass names its destroy function in
+    _DESTROY and says what is closed in _closed()."""
+
+    _DESTROY = None
+
+    def _closed(self):
+        return "gmss: the handle is closed"
+
+    def close(self):
+        """Release the handle (arrays already returned stay valid)."""
+        if getattr(self, "_h", None) and self._h.value:
+            getattr(lib, self._DESTROY)(self._h)
+            self._h = ctypes.c_void_p()
+
+    def __del__(self):
+        self.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    @property
+    def handle(self):
+        """The gmss pointer (ctypes.c_void_p)."""
+        if not self._h.value:
+            raise ValueError(self._closed())
+        return self._h

@@ -135,7 +135,7 @@ def _copy_borrowed(ptr, n, ctype, dtype):
                                  (n,)).astype(dtype, copy=True)
 
 
-class File:
+class File(_lib.Handle):
     """What one input file held: mode sets by subcase, element results,
     result sets, grids, matrices, time-history tables.
 
@@ -174,27 +174,10 @@ class File:
         self._h = h
         self.path = str(path)
 
-    def close(self):
-        """Free what was read (the arrays already returned stay valid)."""
-        if getattr(self, "_h", None) and self._h.value:
-            lib.gmss_file_destroy(self._h)
-            self._h = ctypes.c_void_p()
+    _DESTROY = "gmss_file_destroy"
 
-    def __del__(self):
-        self.close()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    @property
-    def handle(self):
-        """The gmss_file pointer (ctypes.c_void_p)."""
-        if not self._h.value:
-            raise ValueError(f"gmss: {self.path}: the file is closed")
-        return self._h
+    def _closed(self):
+        return f"gmss: {self.path}: the file is closed"
 
     def _count(self, name, *args):
         n = c_size_t()

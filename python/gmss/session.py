@@ -40,7 +40,7 @@ SAMPLE_VARIANTS = {"default": 0, "heavy": 1, "tuned": 2, "cutoff": 3,
                    "offset": 4, "inertia": 5, "resonant": 6}
 
 
-class Session:
+class Session(_lib.Handle):
     """A gmss session: parameters, log and progress callbacks.
 
     Keyword arguments set parameters by name (see :data:`PARAMS`), e.g.
@@ -75,27 +75,11 @@ class Session:
             self.set_param(k, v)
 
     # -- lifetime
-    def close(self):
-        """Destroy the session (files read through it stay valid)."""
-        if getattr(self, "_h", None) and self._h.value:
-            lib.gmss_session_destroy(self._h)
-            self._h = ctypes.c_void_p()
+    # close() destroys the session (files read through it stay valid)
+    _DESTROY = "gmss_session_destroy"
 
-    def __del__(self):
-        self.close()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    @property
-    def handle(self):
-        """The gmss_session pointer (ctypes.c_void_p)."""
-        if not self._h.value:
-            raise ValueError("gmss: the session is closed")
-        return self._h
+    def _closed(self):
+        return "gmss: the session is closed"
 
     # -- parameters
     @staticmethod
