@@ -87,6 +87,10 @@ typedef struct op2 {
     /* subcases whose mode sets came from complex eigenvectors: LAMA's real
      * eigenvalues are not theirs */
     int64_t *cplx_sub; int32_t ncplx;
+    /* the subcases of modal tables (eigenvectors, modal element results)
+     * left out by the subcase selection: the first one and how many
+     * distinct ones (a LAMA without a subcase id belongs to them) */
+    int64_t skipped_sub; int32_t nskipped_sub;
     struct op2_pend *pend; int32_t npend;
     int grids_from_geom1;
 } op2;
@@ -987,6 +991,18 @@ static int op2_is_sort2(const char *table, int64_t tcode)
 static int op2_wanted_subcase(const op2 *r, int64_t subcase)
 {
     return r->o.subcase == 0 || r->o.subcase == subcase;
+}
+
+/* A modal table's subcase the selection leaves out: kept (its first value
+ * and whether there were others) for a LAMA without a subcase id. */
+static void op2_skipped_subcase(op2 *r, int64_t subcase)
+{
+    if (r->nskipped_sub == 0) {
+        r->skipped_sub = subcase;
+        r->nskipped_sub = 1;
+    } else if (subcase != r->skipped_sub && r->nskipped_sub == 1) {
+        r->nskipped_sub = 2;
+    }
 }
 
 static int op2_notice_once(op2 *r, const char *fmt, ...)
@@ -2265,8 +2281,10 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
                 done[j] = 1;
                 sel[n++] = j;
             }
-        if (!op2_wanted_subcase(r, p->subcase))
+        if (!op2_wanted_subcase(r, p->subcase)) {
+            op2_skipped_subcase(r, p->subcase);
             continue;
+        }
         if ((rc = op2_modes_unique(r, t->name, &ps, sel, n)))
             break;
         int streamed = 0;
@@ -2619,8 +2637,10 @@ static int op2_h_elem(op2 *r, op2_table *t, int kind)
                                  (long long)p->subcase, (long long)an);
             continue;
         }
-        if (!op2_wanted_subcase(r, p->subcase))
+        if (!op2_wanted_subcase(r, p->subcase)) {
+            op2_skipped_subcase(r, p->subcase);
             continue;
+        }
         const op2_elayout *L = op2_find_layout(p->w3, kind, p->num_wide);
         if (!L || p->format != 1 || op2_is_sort2(t->name, p->tcode)) {
             char what[96];
@@ -3313,10 +3333,19 @@ static int op2_finish(op2 *r)
         }
     }
     /* only eigenvalues in the file: one mode set per LAMA */
+    /* A LAMA without a subcase id (NASTRAN writes 0 there) is not given
+     * the selected subcase's number: that answered --subcase 99 with
+     * subcase 1's eigenvalues.  It is the subcase of the modal tables the
+     * selection left out when they name one subcase; none left out (a file
+     * of eigenvalues only): subcase 1; several: it cannot be placed, and
+     * no set is made of it (the read then says the subcase is not there). */
     if (f->nset == 0)
         for (int32_t i = 0; i < r->nlama; i++) {
-            int64_t sc = r->lama[i].subcase ? r->lama[i].subcase
-                         : (r->o.subcase ? r->o.subcase : 1);
+            int64_t sc = r->lama[i].subcase;
+            if (sc == 0 && r->nskipped_sub > 1)
+                continue;
+            if (sc == 0)
+                sc = r->nskipped_sub == 1 ? r->skipped_sub : 1;
             if (!op2_wanted_subcase(r, sc) || gm_file_find_set(f, (int32_t)sc))
                 continue;
             gm_modeset *m = op2_set(r, sc, 1);

@@ -262,7 +262,8 @@ static void fx_lama(fx *w, const fixture_modes *m, const char *title)
     int64_t tr[7] = { 101, m->nmode, 0, 0, 0, 0, 0 };
     fx_table_begin(w, "LAMA", tr);
     fx_group(w, -3, 0);
-    fx_results_header(w, 21, 6, 0, m->subcase, 0, 0.0, 7, title);
+    fx_results_header(w, 21, 6, 0, m->lama_no_subcase ? 0 : m->subcase, 0,
+                      0.0, 7, title);
     fx_group(w, -4, 0);
     fx_begin(w, (int64_t)7 * m->nmode);
     for (int32_t k = 0; k < m->nmode; k++) {

@@ -22,6 +22,7 @@ typedef struct fixture_modes {
     const double *eigenvalue; /* [nmode] (rad/s)^2 */
     const double *genmass;    /* [nmode]; genstiff = eigenvalue * genmass */
     int with_lama;            /* write a LAMA table */
+    int lama_no_subcase;      /* its header's subcase word 0 (NASTRAN's) */
     int with_vectors;         /* write an OUGV1 table */
     int sort2;                /* mark the OUGV1 table code as SORT2 */
     int nx;                   /* header label "NX2019.2" instead of MSC's */

@@ -448,6 +448,53 @@ static void test_no_lama(void)
 }
 
 /* Records longer than one 16386-word piece: entries straddle pieces. */
+/* A LAMA whose header carries no subcase id (NASTRAN writes 0 there) read
+ * with a subcase selected: the reader once gave its eigenvalues the
+ * selected number, so subcase 99 of a file of subcase 7 answered with
+ * subcase 7's modes. */
+static void test_lama_subcase(void)
+{
+    char path[600];
+    snprintf(path, sizeof path, "%s/lama_sub.op2", tmpdir);
+    gm_err e;
+    gm_read_opts o;
+    gm_file f;
+    for (int vectors = 1; vectors >= 0; vectors--) {
+        fixture_modes fm = basic();
+        fm.lama_no_subcase = 1;
+        fm.with_vectors = vectors;
+        fm.nbar = 0;          /* modal element results name a subcase too */
+        fm.mat_name = NULL;   /* a matrix would make the read succeed */
+        const char *what = vectors ? "LAMA (no subcase id) + eigenvectors of "
+                                     "subcase 7"
+                                   : "LAMA only (no subcase id)";
+        CHECK(fixture_op2_write(path, 0, 4, &fm, &e) == 0, "%s written", what);
+        int32_t absent = vectors ? 99 : 7, present = vectors ? 7 : 1;
+        gm_read_opts_default(&o);
+        o.subcase = absent;
+        int rc = read_file(path, &o, &f, &e);
+        CHECK(rc == GMSS_E_NOTFOUND && f.nset == 0,
+              "%s, subcase %d selected: not found (rc %d, %d sets%s%d)", what,
+              (int)absent, rc, (int)f.nset, f.nset ? ", the first subcase " : "",
+              f.nset ? (int)f.set[0].subcase : 0);
+        gm_file_free(&f);
+        o.subcase = present;
+        rc = read_file(path, &o, &f, &e);
+        CHECK(rc == 0 && f.nset == 1 && f.set[0].subcase == present
+                  && f.set[0].nmode == NM
+                  && f.set[0].mode[1].genmass == gmass[1],
+              "%s, subcase %d selected: its %d modes with LAMA's generalized "
+              "masses (rc %d: %s)", what, (int)present, NM, rc, e.msg);
+        gm_file_free(&f);
+        o.subcase = 0;
+        rc = read_file(path, &o, &f, &e);
+        CHECK(rc == 0 && f.nset == 1 && f.set[0].subcase == present,
+              "%s, no selection: subcase %d", what, (int)present);
+        gm_file_free(&f);
+    }
+    unlink(path);
+}
+
 static void test_big_records(int big, int wb)
 {
     char path[512];
@@ -1440,6 +1487,15 @@ static void test_peer_file(const char *shared, const fact *F)
               F->file, mx, F->maxphi);
     }
     gm_file_free(&f);
+    /* a subcase the file does not hold gets no modes (it once got the
+       file's LAMA, which carries no subcase id, under the asked number) */
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.subcase = F->subcase + 98;
+    rc = read_file(path, &o, &f, &e);
+    CHECK(f.nset == 0, "%s: subcase %d (absent) selected: no mode set (rc %d, "
+          "%d sets)", F->file, (int)o.subcase, rc, (int)f.nset);
+    gm_file_free(&f);
 }
 
 /* Element results and other tables against numbers printed in the .f06
@@ -1697,6 +1753,7 @@ int main(void)
         for (int wb = 4; wb <= 8; wb += 4)
             test_layouts(big, wb);
     test_no_lama();
+    test_lama_subcase();
     test_big_records(0, 4);
     test_big_records(1, 8);
     for (int big = 0; big < 2; big++)

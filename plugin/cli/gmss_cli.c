@@ -547,12 +547,12 @@ static int open_file(cli *c, const char *path, int32_t subcase, int shapes,
             return no_subcase(c, path, subcase, have);
         return input_error(c, st);
     }
-    /* An OP2 whose LAMA carries no subcase id has its eigenvalues given the
-       selected subcase number by the reader, whatever it is (an OP2 of
-       subcase 1 read with --subcase 99 answered with subcase 1's modes):
-       the subcase must be one the file holds when read without a
-       selection. */
-    if (subcase != 0 && list_subcases(path, subcase, have, sizeof have) == 0) {
+    /* the selected subcase has no modes, yet the file read (it holds
+       matrices or result sets): name the subcases that do */
+    size_t nsets = 0;
+    if (subcase != 0 && !inventory && !gmss_file_subcase_count(*f, &nsets) &&
+        nsets == 0 && list_subcases(path, subcase, have, sizeof have) == 0 &&
+        *have) {
         gmss_file_destroy(*f);
         gmss_session_destroy(*s);
         *f = NULL;
