@@ -28,6 +28,7 @@
 #include <string.h>
 
 #include "bytes.h"
+#include "h5xfer.h"
 #include "isolate.h"
 
 /* Most rows any one dataset may claim (memory is allocated per row). */
@@ -422,7 +423,11 @@ static int tab_read(rd *r, const char *dpath, col *cols, int ncol, tab *t)
             goto done;
         }
     }
-    if (H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, t->buf) < 0) {
+    hid_t xf = gm_h5_xfer((size_t)t->nrow,
+                          tsz > (size_t)nslot * 8 ? tsz : (size_t)nslot * 8);
+    herr_t rrc = H5Dread(d, mt, H5S_ALL, H5S_ALL, xf, t->buf);
+    gm_h5_xfer_close(xf);
+    if (rrc < 0) {
         st = h5_fail(r, GMSS_E_FORMAT, dpath, "reading %lld rows failed",
                      (long long)t->nrow);
         goto done;
@@ -1791,7 +1796,14 @@ static int result_titles(rd *r, const sdom *d, int64_t nd)
     hssize_t n = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
     row *v = n > 0 && n <= (hssize_t)GM_MAX_POINTS
              ? calloc((size_t)n, sizeof *v) : NULL;
-    int ok = v && H5Dread(ds, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0;
+    hid_t ft = ds >= 0 ? H5Dget_type(ds) : -1;
+    size_t fsz = ft >= 0 ? H5Tget_size(ft) : 0;
+    if (ft >= 0)
+        H5Tclose(ft);
+    hid_t xf = gm_h5_xfer(n > 0 ? (size_t)n : 1,
+                          fsz > sizeof(row) ? fsz : sizeof(row));
+    int ok = v && H5Dread(ds, mt, H5S_ALL, H5S_ALL, xf, v) >= 0;
+    gm_h5_xfer_close(xf);
     int rc = GMSS_OK;
     for (hssize_t i = 0; ok && i < n; i++) {
         int64_t k = sdom_index(d, nd, v[i].domain);

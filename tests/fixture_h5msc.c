@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "h5xfer.h"
 
 const int32_t fx_h5msc_point_id[FX_H5_NPOINT] = {1, 3, 5, 7, 10, FX_H5_SPOINT};
 
@@ -324,7 +325,11 @@ static int write_table(wr *w, const char *path, const fld *f, int nf,
     H5Pset_deflate(dcpl, 1);
     hid_t d = H5Dcreate2(w->fid, path, ft, sp, lcpl, dcpl, H5P_DEFAULT);
     int rc = 0;
-    if (d < 0 || H5Dwrite(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0) {
+    size_t ms = H5Tget_size(mt), fs = H5Tget_size(ft);
+    hid_t xf = gm_h5_xfer(nrow > 0 ? (size_t)nrow : 1, ms > fs ? ms : fs);
+    herr_t wrc = d < 0 ? -1 : H5Dwrite(d, mt, H5S_ALL, H5S_ALL, xf, buf);
+    gm_h5_xfer_close(xf);
+    if (wrc < 0) {
         snprintf(w->why, w->whylen, "writing %s failed", path);
         rc = -1;
     }
