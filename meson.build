@@ -76,7 +76,12 @@ core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
               'h5msc_write', 'job', 'report']
-plugin_modules = ['gmss', 'run']
+# The job runner is run.c (the driver) and one file per stage, sharing the
+# private header plugin/run_priv.h (doc/layout.md).
+plugin_modules = ['gmss', 'run', 'run_summary', 'run_inputs', 'run_event',
+                  'run_recover', 'run_srs', 'run_spacecraft', 'run_ltm',
+                  'run_bound', 'run_verify', 'run_outputs', 'run_report',
+                  'run_report_tables']
 
 lib_sources = []
 foreach m : core_modules

@@ -1,0 +1,461 @@
+/* run_bound.c — the bound cases and the bounds stage.  Split from run.c: the
+ * run's state and the functions these files share are in run_priv.h. */
+#include "run_priv.h"
+
+int run_make_cases(run_state *st, gm_err *e)
+{
+    static const struct {
+        unsigned bit;
+        gm_bound_form f;
+    } forms[] = {{JOB_FORM_PAPER, GM_BFORM_PAPER},
+                 {JOB_FORM_EXACT, GM_BFORM_EXACT},
+                 {JOB_FORM_SRS_COUPLED, GM_BFORM_SRS_COUPLED}};
+    static const struct {
+        unsigned bit;
+        gm_bound_comb r;
+    } rules[] = {{JOB_COMBINE_ABS, GM_COMB_ABS},
+                 {JOB_COMBINE_RSS, GM_COMB_RSS},
+                 {JOB_COMBINE_WEIGHTED, GM_COMB_WEIGHTED},
+                 {JOB_COMBINE_QS_RSS, GM_COMB_QSRSS}};
+    gm_bound_tune tune = st->c->tuning == JOB_TUNING_GLOBAL  ? GM_TUNE_GLOBAL
+                         : st->c->tuning == JOB_TUNING_LOCAL ? GM_TUNE_LOCAL
+                                                             : GM_TUNE_NONE;
+    st->ncase = 0;
+    for (size_t a = 0; a < 3; a++) {
+        if (!(st->c->forms & forms[a].bit))
+            continue;
+        for (size_t b = 0; b < 4; b++) {
+            if (!(st->c->combine_lv & rules[b].bit))
+                continue;
+            for (size_t d = 0; d < 3; d++) {
+                if (!(st->c->combine_sc & rules[d].bit))
+                    continue;
+                if (st->ncase >= GM_BOUND_MAX_CASES)
+                    return gm_err_set(e, GMSS_E_LIMIT,
+                                      "more than %d bound cases (forms x "
+                                      "combination rules)",
+                                      GM_BOUND_MAX_CASES);
+                gm_bound_case *cs = &st->cases[st->ncase++];
+                cs->form = forms[a].f;
+                cs->tune = tune;
+                cs->lv_rule = rules[b].r;
+                cs->sc_rule = rules[d].r;
+            }
+        }
+    }
+    if (st->ncase == 0)
+        return gm_err_set(e, GMSS_E_ARG, "no bound case: [bounds] form, "
+                          "combine_lv and combine_sc select nothing");
+    return GMSS_OK;
+}
+
+/* v0 = interface: the physical interface accelerations of the composite
+ * analysis, u_i(t) = phi_ic qdd_c(t), and the composite modes they belong
+ * to; v0n fitted so that their synthesised spectrum envelopes the given
+ * one [R-30] (core/v0fit), then omega1 v0l = sqrt(sum_c (V_cl omega_c
+ * v0c)^2) [R-31] with the composite rows of the recovery's V. */
+static int v0_interface(run_state *st, double **w1v0_out, gm_err *e)
+{
+    const gm_job *c = st->c;
+    int C = st->C, nt = st->nt, L = st->rec.L;
+    double xs = c->srs_damping;
+    if (c->srs_damping_spacecraft) {
+        xs = st->xi_s[0];
+        for (int q = 1; q < st->S; q++)
+            if (st->xi_s[q] != xs)
+                return gm_err_set(e, GMSS_E_ARG,
+                                  "the spacecraft damping differs between "
+                                  "modes (mode 1 %.6g, mode %d %.6g): give "
+                                  "[srs] damping as a number",
+                                  xs, q + 1, st->xi_s[q]);
+    }
+    int ni = st->ni;
+    double *acc = gm_calloc_array((size_t)ni * nt, sizeof *acc);
+    double *w1v0 = gm_calloc_array((size_t)L, sizeof *w1v0);
+    if (!acc || !w1v0) {
+        free(acc);
+        free(w1v0);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int k = 0; k < nt; k++)
+        for (int q = 0; q < C; q++) {
+            double a = st->qdd_c[q + (size_t)C * k];
+            for (int i = 0; i < ni; i++)
+                acc[i + (size_t)ni * k] +=
+                    st->phi_ic_i[i + (size_t)ni * q] * a;
+        }
+    gm_v0fit_input in;
+    memset(&in, 0, sizeof in);
+    in.N = C;
+    in.ni = ni;
+    in.omega = st->omega_c;
+    in.xi = st->xi_c;
+    in.phi = st->phi_ic_i;
+    in.nt = nt;
+    in.dt = st->dt;
+    in.acc = acc;
+    in.xi_srs = xs;
+    in.nthreads = st->threads;
+    gm_v0fit f;
+    int s = v0fit_run(&in, &f, e);
+    free(acc);
+    if (!s)
+        s = v0fit_lv(C, st->omega_c, f.v0n, L, st->rec.V, st->rec.N, w1v0,
+                     e);
+    if (!s) {
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "v0 = interface [R-30, R-31]: %d of %d composite modes "
+                "fitted to the interface spectra (%d points, %.4g .. %.4g "
+                "Hz, damping %.4g); rms log misfit %.3f before and %.3f "
+                "after the envelope factor %.4f; synthesised / given "
+                "spectrum %.4f .. %.4f",
+                C - f.nfixed, C, ni * f.nfreq, f.f_hz[0],
+                f.f_hz[f.nfreq - 1], xs, f.rms_log_ls, f.rms_log,
+                f.envelope_scale, f.min_ratio, f.max_ratio);
+        run_jb_printf(&st->js,
+                      "\"v0_interface\":{\"modes_fitted\":%d,\"rms_log_ls\":"
+                      "%.4g,\"rms_log\":%.4g,\"envelope_scale\":%.6g,"
+                      "\"min_ratio\":%.6g,\"max_ratio\":%.6g},",
+                      C - f.nfixed, f.rms_log_ls, f.rms_log, f.envelope_scale,
+                      f.min_ratio, f.max_ratio);
+    }
+    v0fit_free(&f);
+    if (s) {
+        free(w1v0);
+        return s;
+    }
+    *w1v0_out = w1v0;
+    return GMSS_OK;
+}
+
+/* The coupled LV + new spacecraft description of the verification
+ * transient (method §9).  Om: [L] a copy of the recovered frequencies with
+ * the rigid-body modes (below [recovery] rigid_threshold_hz) set to
+ * exactly 0 (issue 15: the static state splits them off as the steady
+ * acceleration; a rigid mode at 1e-4 rad/s would be a huge static
+ * deflection instead). */
+void run_coupled_desc(const run_state *st, double *Om, gm_tr_coupled *cp)
+{
+    const gm_recovery *r = &st->rec;
+    for (int l = 0; l < r->L; l++)
+        Om[l] = r->Omega[l] < TWO_PI * st->c->rigid_threshold_hz
+                    ? 0.0 : r->Omega[l];
+    memset(cp, 0, sizeof *cp);
+    cp->S = (size_t)st->S;
+    cp->L = (size_t)r->L;
+    cp->ni = (size_t)st->ni;
+    cp->omega_s = st->omega_s;
+    cp->xi_s = st->xi_s;
+    cp->m_si = st->m_si_i;
+    cp->ldmsi = (size_t)st->S;
+    cp->M_ii = st->M_ii_i;
+    cp->Omega_l = Om;
+    cp->xi_l = r->xi;
+    cp->Psi = st->Psi_i;
+    cp->ldpsi = (size_t)st->ni;
+    cp->M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
+    cp->start = st->start == GM_START_STATIC ? GM_TR_START_STATIC
+                                             : GM_TR_START_REST;
+}
+
+/* Issue 15, an event that starts in a quasi-static state: the exact static
+ * response of the coupled system under the initial loads F_l(0) added to
+ * every case's bounds (core/bound.c bound_add_static; doc/bounds.md). */
+static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
+{
+    const gm_recovery *r = &st->rec;
+    int L = r->L, S = st->S, ni = st->ni;
+    size_t N = (size_t)L + (size_t)S;
+    double *Fl0 = gm_calloc_array((size_t)L, sizeof(double));
+    double *Om = gm_calloc_array((size_t)L, sizeof(double));
+    double *x0 = gm_calloc_array(N, sizeof(double));
+    double *a0 = gm_calloc_array(N, sizeof(double));
+    int s = GMSS_OK;
+    if (!Fl0 || !Om || !x0 || !a0)
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    gm_tr_coupled cp;
+    double Rdd0[6] = {0, 0, 0, 0, 0, 0};
+    if (!s) {
+        recover_forcing(r, 1, st->F_c, Fl0); /* F_l(0) */
+        run_coupled_desc(st, Om, &cp);
+        s = gm_tr_coupled_static(&cp, Fl0, x0, a0, e);
+    }
+    for (int i = 0; !s && i < ni; i++)
+        for (int l = 0; l < L; l++)
+            Rdd0[i] += st->Psi_i[i + (size_t)ni * l] * a0[l];
+    double qmax = 0, mmax = 0;
+    for (int q = 0; !s && q < S; q++)
+        qmax = fmax(qmax, fabs(x0[L + q]));
+    const gm_bound_diag *d = &st->diag;
+    for (int k = 0; !s && k < d->ncase; k++) {
+        gm_resultset *rs = st->res.nset >= d->ncase
+                               ? &st->res.set[st->res.nset - d->ncase + k]
+                               : NULL;
+        double am = 0;
+        s = bound_add_static(sc, st->c->truncation, x0 + L, Rdd0, rs,
+                             &d->cd[k], &am, e);
+        mmax = fmax(mmax, am);
+    }
+    if (!s) {
+        char lb[256];
+        size_t n = 0;
+        for (int a = 0; a < ni && n < sizeof lb; a++)
+            n += (size_t)snprintf(lb + n, sizeof lb - n, "%s%s %.4g",
+                                  a ? ", " : "", run_comp_names[st->icomp[a]],
+                                  Rdd0[a]);
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s: static part of "
+                "the initial state added (|static| + dynamic bound of the "
+                "change from it): steady interface acceleration %s; largest "
+                "|q_s| %.4g, largest member load %.4g", st->ev->name, lb,
+                qmax, mmax);
+        run_jb_printf(&st->js, "\"static_part\":{\"interface_acc\":[");
+        for (int a = 0; a < ni; a++)
+            run_jb_printf(&st->js, "%s%.6g", a ? "," : "", Rdd0[a]);
+        run_jb_printf(&st->js, "],\"q_s_max\":%.6g,\"member_max\":%.6g},",
+                      qmax, mmax);
+    }
+    free(Fl0);
+    free(Om);
+    free(x0);
+    free(a0);
+    if (s)
+        return gm_err_prefix(e, "bounds (event %s): static part of the "
+                             "initial state: ", st->ev->name);
+    return GMSS_OK;
+}
+
+int run_stage_bound(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    gm_bound_lv lv;
+    memset(&lv, 0, sizeof lv);
+    lv.L = st->rec.L;
+    lv.ni = st->ni;
+    lv.Omega = st->rec.Omega;
+    lv.xi = st->rec.xi;
+    lv.Psi = st->Psi_i;
+    lv.M0 = c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
+    lv.nt = st->nt;
+    lv.dt = st->dt;
+    lv.Qdd = st->Qdd;
+    lv.ld_mode = 1;
+    lv.ld_time = st->rec.L;
+    /* issue 15: from a quasi-static start the dynamic bound acts on the
+       change from the initial state, Qdd_l(t) - Qdd_l(0) (the impulse
+       idealisation of v0 and the spectra start from rest); the static
+       part is added after bound_run (bound_static_part) */
+    double *dQdd = NULL;
+    if (st->start == GM_START_STATIC) {
+        size_t L = (size_t)st->rec.L, n = L * (size_t)st->nt;
+        if (!(dQdd = gm_calloc_array(n, sizeof(double))))
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        for (size_t j = 0; j < n; j++)
+            dQdd[j] = st->Qdd[j] - st->Qdd[j % L];
+        lv.Qdd = dQdd;
+    }
+    gm_bound_sc sc;
+    memset(&sc, 0, sizeof sc);
+    sc.S = st->S;
+    sc.ni = st->ni;
+    sc.omega = st->omega_s;
+    sc.xi = st->xi_s;
+    sc.m_si = st->m_si_i;
+    sc.M_ii = st->M_ii_i;
+    sc.modes = st->scm;
+    sc.phi_R_pt = st->phi_R_i;
+    sc.ltm_static = (const double *const *)st->ltm_i;
+    sc.grid = st->scf.grid;
+    sc.ngrid = st->scf.ngrid;
+    gm_bound_opts o;
+    bound_opts_default(&o);
+    o.rigid_hz = c->rigid_threshold_hz;
+    if (st->ni < 6) {
+        /* a component subset of a 3-D interface: the LV still has the
+           composite's rigid-body modes (the recovery keeps their number),
+           not ni of them */
+        int nrc = 0;
+        for (int k = 0; k < st->C; k++)
+            nrc += st->omega_c[k] < TWO_PI * c->rigid_threshold_hz;
+        o.rigid_expected = nrc;
+    }
+    o.xi_v0 = c->srs_damping_spacecraft ? -1.0 : c->srs_damping;
+    o.v0_npts = c->srs_points;
+    o.v0_pad_periods = c->srs_pad_periods; /* [srs] pad_periods, §3 */
+    o.tune_lo = c->alpha_min;
+    o.tune_hi = c->alpha_max;
+    o.tune_step = c->alpha_step;
+    o.local_tol = c->local_tolerance;
+    if (c->weight >= 0) {
+        o.w_lv.constant = c->weight;
+        o.w_sc.constant = c->weight;
+    } else if (st->nwr > 0) { /* W(f_l / f_s), over LV modes only */
+        o.w_lv.n1 = st->nwr;
+        o.w_lv.f1_hz = st->wr_ratio;
+        o.w_lv.W = st->wr_W;
+        o.w_lv.ratio = 1;
+    }
+    /* W_s(f_s) over spacecraft modes [R-40]: weights_sc, else the constant
+       weights */
+    if (c->weight_sc >= 0) {
+        o.w_sc.constant = c->weight_sc;
+    } else if (st->nws > 0) {
+        o.w_sc.constant = 0;
+        o.w_sc.n1 = st->nws;
+        o.w_sc.f1_hz = st->ws_f;
+        o.w_sc.W = st->ws_W;
+    }
+    if (c->v0 == JOB_V0_RIGID)
+        o.v0_rule = GM_V0_AT_OMEGA;
+    double *w1v0 = NULL;
+    if (c->v0 == JOB_V0_INTERFACE) {
+        int s0 = v0_interface(st, &w1v0, e);
+        if (s0) {
+            free(dQdd);
+            return gm_err_prefix(e, "bounds (event %s): v0 = interface "
+                                 "[R-30, R-31]: ", st->ev->name);
+        }
+        o.v0_rule = GM_V0_GIVEN;
+        o.w1v0_given = w1v0;
+    }
+    o.want_members = st->scm->nelemres > 0;
+    o.truncation = c->truncation;
+    o.rdd_rule = c->interface_acc == JOB_IFACE_ACC_PEAK  ? GM_RDD_PEAK
+                 : c->interface_acc == JOB_IFACE_ACC_MAX ? GM_RDD_MAX
+                                                         : GM_RDD_J41;
+    o.subcase0 = st->res.nset + 1;
+    o.event = st->ev->name;
+    o.max_threads = st->threads;
+    o.log = *st->log;
+    o.progress = run_bound_progress_bridge;
+    o.progress_user = st;
+    bound_diag_free(&st->diag);
+    int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
+                      &st->diag, e);
+    free(w1v0);
+    free(dQdd);
+    if (s && st->nwr > 0 && strstr(e->msg, "f_l/f_s"))
+        gm_err_prefix(e, "[bounds] weights: table %s: ", c->weights_table);
+    else if (s && st->nws > 0 && strstr(e->msg, "weight"))
+        gm_err_prefix(e, "[bounds] weights_sc: table %s: ",
+                      c->weights_sc_table);
+    if (s)
+        return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+    if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
+        return s;
+    const gm_bound_diag *d = &st->diag;
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "bounds, event %s: %d cases, %d LV modes (%d rigid) x %d "
+            "spacecraft modes, %d interface components; effective mass "
+            "%.1f %% (first) .. %.1f %% (last component)",
+            st->ev->name, st->ncase, d->L, d->nrigid, d->S, d->ni,
+            100 * d->eff_frac[0], 100 * d->eff_frac[d->ni - 1]);
+    /* the interface acceleration of the truncation corrections (method
+       §8): the [J-41] values and the peak of the M0-loaded interface
+       acceleration sum_l Psi_il Qdd_l(t), per interface component */
+    {
+        static const char *const cn[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+        static const char *const rn[3] = {"j41", "peak", "max"};
+        const double *ar[4] = {d->Rdd_rss, d->Rdd_abs, d->Rdd_peak,
+                               d->Rdd_peak_t};
+        static const char *const an[4] = {"j41_rss", "j41_abs", "peak_m0",
+                                          "peak_m0_time"};
+        run_jb_printf(&st->js, "\"interface_acc\":{\"rule\":\"%s\","
+                      "\"components\":[", rn[c->interface_acc]);
+        for (int a = 0; a < d->ni; a++)
+            run_jb_printf(&st->js, "%s\"%s\"", a ? "," : "", cn[st->icomp[a]]);
+        run_jb_printf(&st->js, "]");
+        for (int q = 0; q < 4; q++) {
+            run_jb_printf(&st->js, ",\"%s\":[", an[q]);
+            for (int a = 0; a < d->ni; a++)
+                run_jb_printf(&st->js, "%s%.6g", a ? "," : "", ar[q][a]);
+            run_jb_printf(&st->js, "]");
+        }
+        run_jb_printf(&st->js, ",\"j41_below_peak\":[");
+        for (int a = 0, n = 0; a < d->ni; a++)
+            if (d->Rdd_below & (1 << a))
+                run_jb_printf(&st->js, "%s\"%s\"", n++ ? "," : "",
+                              cn[st->icomp[a]]);
+        run_jb_printf(&st->js, "]},");
+        char lb[512];
+        size_t n = 0;
+        for (int a = 0; a < d->ni && n < sizeof lb; a++)
+            n += (size_t)snprintf(lb + n, sizeof lb - n, "%s%s %.4g / %.4g",
+                                  a ? ", " : "", cn[st->icomp[a]],
+                                  d->Rdd_rss[a], d->Rdd_peak[a]);
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "bounds, event %s: interface acceleration of the truncation "
+                "corrections: interface_acc = %s; [J-41] RSS / peak of the "
+                "M0-loaded interface acceleration: %s", st->ev->name,
+                rn[c->interface_acc], lb);
+    }
+    /* method §10: the mass ratio, from the LV's rigid-body modes */
+    if (d->M_RR_src)
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s: mass ratio "
+                "||M_ii||_F / ||M_RR||_F = %.4g (warning above %.2g; M_RR "
+                "the LV's rigid mass about the interface from its %d "
+                "rigid-body modes)", st->ev->name, d->mass_ratio,
+                GM_BOUND_MASS_RATIO_WARN, d->nrigid);
+    if (d->M_RR_src)
+        run_jb_printf(&st->js, "\"mass_ratio\":%.6g,", d->mass_ratio);
+    else
+        run_jb_printf(&st->js, "\"mass_ratio\":null,");
+    run_jb_printf(&st->js, "\"lv_rigid\":%d,\"cases\":[", d->nrigid);
+    for (int k = 0; k < d->ncase; k++) {
+        const gm_bound_case_diag *cd = &d->cd[k];
+        double qmax = 0;
+        for (int q = 0; q < d->S; q++)
+            qmax = fmax(qmax, cd->Q_s[q]);
+        run_jb_printf(&st->js,
+                      "%s{\"form\":\"%s\",\"lv\":\"%s\",\"sc\":\"%s\","
+                      "\"tuning\":\"%s\",\"alpha\":%.6g,\"max_Q_s\":%.6g,"
+                      "\"trunc_acc_max\":%.6g,\"trunc_acc_rel\":%.6g,"
+                      "\"trunc_load_max\":%.6g,\"trunc_load_rel\":%.6g,"
+                      "\"Q_s\":[",
+                      k ? "," : "", bound_form_name(cd->cs.form),
+                      bound_comb_name(cd->cs.lv_rule),
+                      bound_comb_name(cd->cs.sc_rule),
+                      bound_tune_name(cd->cs.tune), cd->alpha, qmax,
+                      cd->trunc_acc_max, cd->trunc_acc_rel, cd->trunc_load_max,
+                      cd->trunc_load_rel);
+        for (int q = 0; q < d->S; q++)
+            run_jb_printf(&st->js, "%s%.9g", q ? "," : "", cd->Q_s[q]);
+        run_jb_printf(&st->js, "]");
+        if (st->ref_qs) {
+            /* conservatism: bound / exact coupled-transient peak of q_s */
+            double *ratio = gm_calloc_array((size_t)d->S, sizeof(double));
+            int n = 0;
+            for (int q = 0; ratio && q < d->S; q++)
+                if (st->ref_qs[q] > 0)
+                    ratio[n++] = cd->Q_s[q] / st->ref_qs[q];
+            if (n > 0) {
+                /* sort for min / median / max */
+                for (int a = 1; a < n; a++)
+                    for (int b = a; b > 0 && ratio[b] < ratio[b - 1]; b--) {
+                        double tmp = ratio[b];
+                        ratio[b] = ratio[b - 1];
+                        ratio[b - 1] = tmp;
+                    }
+                int below = 0;
+                for (int a = 0; a < n; a++)
+                    below += ratio[a] < 1.0;
+                run_jb_printf(&st->js,
+                              ",\"ratio_to_transient\":{\"min\":%.4g,"
+                              "\"median\":%.4g,\"max\":%.4g,\"below_1\":%d,"
+                              "\"modes\":%d}",
+                              ratio[0], ratio[n / 2], ratio[n - 1], below, n);
+                gm_logf(st->log, GMSS_LOG_INFO,
+                        "  %s / LV %s / SC %s: bound / exact transient peak "
+                        "of q_s: min %.3g, median %.3g, max %.3g; %d of %d "
+                        "modes below 1",
+                        bound_form_name(cd->cs.form),
+                        bound_comb_name(cd->cs.lv_rule),
+                        bound_comb_name(cd->cs.sc_rule), ratio[0],
+                        ratio[n / 2], ratio[n - 1], below, n);
+            }
+            free(ratio);
+        }
+        run_jb_printf(&st->js, "}");
+    }
+    run_jb_printf(&st->js, "],");
+    return GMSS_OK;
+}

@@ -1,0 +1,512 @@
+/* run_inputs.c — reading helpers and the LV side's inputs: composite modes,
+ * dummy tables, M0, the reference q_s peaks, and the interface components
+ * packed for the core.  Split from run.c: the run's state and the functions
+ * these files share are in run_priv.h. */
+#include "run_priv.h"
+
+/* Complex eigenvectors (the reader kept their real parts) are not the
+ * normal modes the method needs: GMSS_E_FORMAT naming what and path. */
+int run_need_real_modes(const gm_modeset *m, const char *what,
+                        const char *path, gm_err *e)
+{
+    if (!m->complex_part)
+        return GMSS_OK;
+    return gm_err_set(e, GMSS_E_FORMAT, "%s: %s subcase %d holds complex "
+                      "eigenvectors (only their real parts were read); the "
+                      "method needs real normal modes (SOL 103)", what, path,
+                      (int)m->subcase);
+}
+
+/* Read a CSV table (one gm_table) from path. */
+int run_read_table(const char *path, const char *what, gm_file *f,
+                   gm_err *e)
+{
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    int s = gm_csv_read(path, &o, f, e);
+    if (s)
+        return gm_err_prefix(e, "%s: ", what);
+    if (f->nseries != 1 || f->series[0].nrow < 1) {
+        gm_file_free(f);
+        return gm_err_set(e, GMSS_E_FORMAT, "%s: %s holds no table rows",
+                          what, path);
+    }
+    return GMSS_OK;
+}
+
+int run_col_index(const gm_table *t, const char *name)
+{
+    for (int32_t j = 0; j < t->ncol; j++)
+        if (strcasecmp(t->colname[j], name) == 0)
+            return j;
+    return -1;
+}
+
+int run_need_col(const gm_table *t, const char *path, const char *name,
+                 int *out, gm_err *e)
+{
+    *out = run_col_index(t, name);
+    if (*out < 0)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: no column '%s' (columns: %s%s%s ...)", path,
+                          name, t->ncol > 0 ? t->colname[0] : "",
+                          t->ncol > 1 ? ", " : "",
+                          t->ncol > 1 ? t->colname[1] : "");
+    return GMSS_OK;
+}
+
+const char *const run_comp_names[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+
+/* A 6 x 6 rigid-mass table (rows and the last 6 columns T1..R3) into M
+ * (column-major). */
+int run_read_rigid_mass(const char *path, const char *what, double M[36],
+                        gm_err *e)
+{
+    gm_file tf;
+    int s = run_read_table(path, what, &tf, e);
+    if (s)
+        return s;
+    const gm_table *t = &tf.series[0];
+    if (t->nrow != 6 || t->ncol < 6)
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "%s: the rigid mass must be 6 rows x 6 columns "
+                       "(T1..R3), found %d x %d",
+                       path, t->nrow, t->ncol);
+    for (int r = 0; !s && r < 6; r++)
+        for (int q = 0; q < 6; q++)
+            M[r + 6 * q] =
+                t->data[(size_t)r * t->ncol + (size_t)(t->ncol - 6 + q)];
+    gm_file_free(&tf);
+    return s;
+}
+
+/* The participation-factor columns m_T1 .. m_R3 of a modal table. */
+int run_need_mpf_cols(const gm_table *t, const char *path, int jm[6],
+                      gm_err *e)
+{
+    int s = GMSS_OK;
+    for (int i = 0; i < 6 && !s; i++) {
+        char nm[8];
+        snprintf(nm, sizeof nm, "m_%s", run_comp_names[i]);
+        s = run_need_col(t, path, nm, &jm[i], e);
+    }
+    return s;
+}
+
+/* A two-column curve (x strictly increasing, both finite) from the CSV at
+ * path, columns xname and yname: *x, *y malloc'd [*n].  x_min: smallest x
+ * allowed. */
+int run_read_curve(const char *path, const char *what, const char *xname,
+                   const char *yname, double x_min, int *n, double **x,
+                   double **y, gm_err *e)
+{
+    gm_file tf;
+    *x = *y = NULL;
+    *n = 0;
+    int s = run_read_table(path, what, &tf, e);
+    if (s)
+        return s;
+    const gm_table *t = &tf.series[0];
+    int jx, jy;
+    if ((s = run_need_col(t, path, xname, &jx, e)) ||
+        (s = run_need_col(t, path, yname, &jy, e))) {
+        gm_file_free(&tf);
+        return gm_err_prefix(e, "%s: ", what);
+    }
+    double *a = gm_calloc_array((size_t)t->nrow, sizeof *a);
+    double *b = gm_calloc_array((size_t)t->nrow, sizeof *b);
+    if (!a || !b)
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int32_t r = 0; !s && r < t->nrow; r++) {
+        a[r] = t->data[(size_t)r * t->ncol + jx];
+        b[r] = t->data[(size_t)r * t->ncol + jy];
+        if (!isfinite(a[r]) || !isfinite(b[r]) || a[r] < x_min ||
+            (r && !(a[r] > a[r - 1])))
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: %s: row %d: %s = %.9g, %s = %.9g (%s must be "
+                           ">= %g and strictly increasing, both finite)",
+                           what, path, r + 1, xname, a[r], yname, b[r],
+                           xname, x_min);
+    }
+    if (!s) {
+        *n = t->nrow;
+        *x = a;
+        *y = b;
+    } else {
+        free(a);
+        free(b);
+    }
+    gm_file_free(&tf);
+    return s;
+}
+
+/* ---- inputs ------------------------------------------------------------------ */
+
+int run_load_composite(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_elements = 0;
+    o.want_matrices = 0;
+    o.subcase = c->composite_subcase;
+    o.log = *st->log;
+    o.threads = st->threads;
+    gm_file f, tf;
+    gm_file_init(&tf);
+    double *gmass = NULL, *lam = NULL;
+    int s = gm_read_any(c->composite_modes, &o, &f, e);
+    if (s)
+        return gm_err_prefix(e, "composite modes: ");
+    const gm_modeset *m = c->composite_subcase
+                              ? gm_file_find_set(&f, c->composite_subcase)
+                              : (f.nset ? &f.set[0] : NULL);
+    if (!m || m->nmode < 1 || !gm_modeset_has_shapes(m)) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "composite modes: %s holds no mode shapes%s",
+                       c->composite_modes,
+                       c->composite_subcase ? " in that subcase" : "");
+        goto done;
+    }
+    if ((s = run_need_real_modes(m, "composite modes", c->composite_modes, e)))
+        goto done;
+    int p = gm_modeset_point_index(m, c->interface_grid);
+    if (p < 0) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "composite modes: %s has no shape at the interface "
+                       "grid %d",
+                       c->composite_modes, c->interface_grid);
+        goto done;
+    }
+    int C = m->nmode;
+    st->C = C;
+    st->iface_cd_comp = m->point[p].cd;
+    st->phi_ic = gm_calloc_array((size_t)6 * C, sizeof(double));
+    st->omega_c = gm_calloc_array((size_t)C, sizeof(double));
+    st->xi_c = gm_calloc_array((size_t)C, sizeof(double));
+    gmass = gm_calloc_array((size_t)C, sizeof(double));
+    lam = gm_calloc_array((size_t)C, sizeof(double));
+    if (!st->phi_ic || !st->omega_c || !st->xi_c || !gmass || !lam) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int k = 0; k < C; k++) {
+        gmass[k] = m->mode[k].genmass;
+        lam[k] = m->mode[k].eigenvalue;
+        st->xi_c[k] = c->composite_damping;
+    }
+    /* generalised masses, damping and full-precision eigenvalues from the
+       summary table, matched by mode id */
+    int have_zeta = 0;
+    if (c->composite_table) {
+        if ((s = run_read_table(c->composite_table, "composite summary", &tf,
+                                e)))
+            goto done;
+        const gm_table *t = &tf.series[0];
+        int jm, jg;
+        int jz = run_col_index(t, "zeta");
+        int je = run_col_index(t, "eigenvalue");
+        if ((s = run_need_col(t, c->composite_table, "mode", &jm, e)) ||
+            (s = run_need_col(t, c->composite_table, "genmass", &jg, e)))
+            goto done;
+        for (int k = 0; k < C; k++) {
+            const double *row = NULL;
+            for (int32_t r = 0; r < t->nrow && !row; r++)
+                if ((int)t->data[(size_t)r * t->ncol + jm] == m->mode[k].id)
+                    row = t->data + (size_t)r * t->ncol;
+            if (!row) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: no row for composite mode %d",
+                               c->composite_table, m->mode[k].id);
+                goto done;
+            }
+            double g = row[jg];
+            if (!isnan(gmass[k]) &&
+                fabs(gmass[k] - g) > 1e-6 * fmax(1.0, fabs(g))) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "composite mode %d: generalized mass %.9g in "
+                               "%s but %.9g in %s",
+                               m->mode[k].id, gmass[k], c->composite_modes, g,
+                               c->composite_table);
+                goto done;
+            }
+            gmass[k] = g;
+            /* the table's eigenvalue (full precision) replaces the mode
+               file's printed one when they agree to the printed digits;
+               anything else means mismatched files */
+            if (je >= 0) {
+                double lt = row[je];
+                if (fabs(lt - lam[k]) > 1e-6 * fmax(fabs(lt), 1e-6)) {
+                    s = gm_err_set(e, GMSS_E_FORMAT,
+                                   "composite mode %d: eigenvalue %.9g in %s "
+                                   "but %.9g in %s",
+                                   m->mode[k].id, lam[k], c->composite_modes,
+                                   lt, c->composite_table);
+                    goto done;
+                }
+                lam[k] = lt;
+            }
+            if (jz >= 0)
+                st->xi_c[k] = row[jz];
+        }
+        have_zeta = jz >= 0;
+    }
+    if (!have_zeta && !(c->composite_damping >= 0)) {
+        s = gm_err_set(e, GMSS_E_ARG,
+                       "composite modal damping: neither a zeta column in "
+                       "the composite table nor composite_damping is given");
+        goto done;
+    }
+    for (int k = 0; k < C; k++) {
+        if (isnan(gmass[k]) || !(gmass[k] > 0)) {
+            s = gm_err_set(
+                e, GMSS_E_FORMAT,
+                "composite mode %d: generalized mass %s (%s carries none; "
+                "name a summary table with a genmass column: shapes are "
+                "never assumed to be unit-mass)",
+                m->mode[k].id, isnan(gmass[k]) ? "missing" : "not positive",
+                c->composite_modes);
+            goto done;
+        }
+        double sc = 1.0 / sqrt(gmass[k]);
+        double sh[6];
+        gm_shape_copy(m, ((size_t)k * m->npoint + (size_t)p) * 6, 6, sh);
+        for (int i = 0; i < 6; i++)
+            st->phi_ic[i + 6 * (size_t)k] = sh[i] * sc;
+        st->omega_c[k] = lam[k] > 0 ? sqrt(lam[k]) : 0.0;
+        if (st->omega_c[k] < TWO_PI * RUN_RIGID_HZ)
+            st->omega_c[k] = 0.0;
+    }
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "composite: %d modes from %s (%s), interface grid %d", C,
+            c->composite_modes, f.format, c->interface_grid);
+    run_jb_printf(&st->js, "\"composite_modes\":%d,", C);
+done:
+    free(lam);
+    free(gmass);
+    gm_file_free(&tf);
+    gm_file_free(&f);
+    return s;
+}
+
+int run_load_dummy(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    gm_file tf;
+    int s = run_read_table(c->dummy_modes, "dummy modes", &tf, e);
+    if (s)
+        return s;
+    const gm_table *t = &tf.series[0];
+    int jf, jz, jm[6];
+    s = run_need_col(t, c->dummy_modes, "freq_hz", &jf, e);
+    if (!s)
+        s = run_need_col(t, c->dummy_modes, "zeta", &jz, e);
+    if (!s)
+        s = run_need_mpf_cols(t, c->dummy_modes, jm, e);
+    if (s) {
+        gm_file_free(&tf);
+        return s;
+    }
+    int Sd = t->nrow;
+    st->Sd = Sd;
+    st->omega_d = gm_calloc_array((size_t)Sd, sizeof(double));
+    st->xi_d = gm_calloc_array((size_t)Sd, sizeof(double));
+    st->m_di = gm_calloc_array((size_t)Sd * 6, sizeof(double));
+    if (!st->omega_d || !st->xi_d || !st->m_di) {
+        gm_file_free(&tf);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int d = 0; d < Sd; d++) {
+        const double *row = t->data + (size_t)d * t->ncol;
+        if (!(row[jf] > 0)) {
+            gm_file_free(&tf);
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "%s: row %d: dummy frequency %g Hz must be "
+                              "positive (cantilevered modes)",
+                              c->dummy_modes, d + 1, row[jf]);
+        }
+        st->omega_d[d] = TWO_PI * row[jf];
+        st->xi_d[d] = row[jz];
+        for (int i = 0; i < 6; i++)
+            st->m_di[d + (size_t)Sd * i] = row[jm[i]];
+    }
+    gm_file_free(&tf);
+
+    s = run_read_rigid_mass(c->dummy_rigid_mass, "dummy rigid mass", st->M_iid,
+                            e);
+    if (s)
+        return s;
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "dummy: %d cantilevered modes, rigid mass %.6g", Sd, st->M_iid[0]);
+    run_jb_printf(&st->js, "\"dummy_modes\":%d,\"dummy_mass\":%.9g,", Sd,
+                  st->M_iid[0]);
+    return GMSS_OK;
+}
+
+
+/* [recovery] m0 = FILE: an n_i x n_i rigid mass (layout of
+ * dummy_rigid_mass), symmetric and with a non-negative diagonal. */
+int run_load_m0(run_state *st, gm_err *e)
+{
+    const char *path = st->c->m0_path;
+    int s = run_read_rigid_mass(path, "[recovery] m0", st->M0, e);
+    if (s)
+        return s;
+    double big = 0;
+    for (int k = 0; k < 36; k++) {
+        if (!isfinite(st->M0[k]))
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "[recovery] m0: %s: row %d column %d is not "
+                              "finite",
+                              path, k % 6 + 1, k / 6 + 1);
+        big = fmax(big, fabs(st->M0[k]));
+    }
+    for (int i = 0; i < 6; i++) {
+        if (st->M0[i + 6 * i] < 0)
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "[recovery] m0: %s: diagonal %s = %.9g is "
+                              "negative",
+                              path, run_comp_names[i], st->M0[i + 6 * i]);
+        for (int j = 0; j < i; j++)
+            if (fabs(st->M0[i + 6 * j] - st->M0[j + 6 * i]) > 1e-9 * big)
+                return gm_err_set(e, GMSS_E_FORMAT,
+                                  "[recovery] m0: %s: not symmetric: (%s, %s) "
+                                  "= %.9g but (%s, %s) = %.9g",
+                                  path, run_comp_names[i], run_comp_names[j],
+                                  st->M0[i + 6 * j], run_comp_names[j],
+                                  run_comp_names[i], st->M0[j + 6 * i]);
+    }
+    gm_logf(st->log, GMSS_LOG_INFO, "M0 from %s: mass %.6g", path, st->M0[0]);
+    return GMSS_OK;
+}
+
+/* ---- the interface components ---------------------------------------------- */
+
+/* Effective-mass fraction m_di^2 / M_ii,d(i,i) below which a dummy mode
+ * counts as not coupled to the chosen interface components. */
+#define RUN_DUMMY_UNCOUPLED 1e-12
+
+/* ni x ni block of the chosen components of a 6 x 6 matrix. */
+static void pack_sq(const run_state *st, const double *A, double *out)
+{
+    for (int a = 0; a < st->ni; a++)
+        for (int b = 0; b < st->ni; b++)
+            out[a + st->ni * b] = A[st->icomp[a] + 6 * st->icomp[b]];
+}
+
+/* n x ni columns of the chosen components of an n x 6 matrix (malloc'd). */
+static double *pack_cols(const run_state *st, const double *A, size_t n)
+{
+    double *out = gm_calloc_array(n * (size_t)st->ni + 1, sizeof *out);
+    for (int a = 0; out && a < st->ni; a++)
+        memcpy(out + n * (size_t)a, A + n * (size_t)st->icomp[a],
+               n * sizeof *out);
+    return out;
+}
+
+/* ni x n rows of the chosen components of a 6 x n matrix (malloc'd). */
+static double *pack_rows(const run_state *st, const double *A, size_t n)
+{
+    double *out = gm_calloc_array(n * (size_t)st->ni + 1, sizeof *out);
+    for (size_t c = 0; out && c < n; c++)
+        for (int a = 0; a < st->ni; a++)
+            out[(size_t)a + (size_t)st->ni * c] = A[st->icomp[a] + 6 * c];
+    return out;
+}
+
+/* interface_components other than 123456: the dummy modes without
+ * participation in the chosen components (effective-mass fraction below
+ * RUN_DUMMY_UNCOUPLED in each of them: modes of the decoupled directions)
+ * are left out of the recovery — in the Appendix C pencil each would be a
+ * root at exactly omega_d with the eigenvector of q'_d alone (g = -1), a
+ * known spurious root that the classification would pair with, and so
+ * remove, a true LV root.  Then the chosen components of every interface
+ * quantity into the *_i copies. */
+int run_pack_interface(run_state *st, int with_sc, gm_err *e)
+{
+    int ni = st->ni;
+    if (ni < 6) {
+        int keep = 0;
+        for (int d = 0; d < st->Sd; d++) {
+            double fmax_ = 0;
+            for (int a = 0; a < ni; a++) {
+                int i = st->icomp[a];
+                double mi = st->m_di[d + (size_t)st->Sd * i];
+                double Mii = st->M_iid[i + 6 * i];
+                fmax_ = fmax(fmax_, Mii > 0 ? mi * mi / Mii
+                                            : (mi != 0 ? INFINITY : 0));
+            }
+            if (fmax_ < RUN_DUMMY_UNCOUPLED) {
+                gm_logf(st->log, GMSS_LOG_NOTICE,
+                        "dummy mode %d (%.6g Hz) has no participation in "
+                        "the interface components (largest effective-mass "
+                        "fraction %.3g): left out of the recovery",
+                        d + 1, st->omega_d[d] / TWO_PI, fmax_);
+                continue;
+            }
+            st->omega_d[keep] = st->omega_d[d];
+            st->xi_d[keep] = st->xi_d[d];
+            for (int i = 0; i < 6; i++)
+                st->m_di[keep + (size_t)st->Sd * i] =
+                    st->m_di[d + (size_t)st->Sd * i];
+            keep++;
+        }
+        if (keep < st->Sd) {
+            /* compact the columns to the new leading dimension */
+            for (int i = 1; i < 6; i++)
+                memmove(st->m_di + (size_t)keep * i,
+                        st->m_di + (size_t)st->Sd * i,
+                        (size_t)keep * sizeof *st->m_di);
+            run_jb_printf(&st->js, "\"dummy_modes_uncoupled\":%d,",
+                          st->Sd - keep);
+            st->Sd = keep;
+        }
+    }
+    st->phi_ic_i = pack_rows(st, st->phi_ic, (size_t)st->C);
+    st->m_di_i = pack_cols(st, st->m_di, (size_t)st->Sd);
+    if (!st->phi_ic_i || !st->m_di_i)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    pack_sq(st, st->M_iid, st->M_iid_i);
+    pack_sq(st, st->M0, st->M0_i);
+    if (with_sc) {
+        pack_sq(st, st->M_ii, st->M_ii_i);
+        st->m_si_i = pack_cols(st, st->m_si, (size_t)st->S);
+        if (!st->m_si_i)
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        if (st->phi_R_pt) {
+            size_t np = (size_t)st->scm->npoint;
+            st->phi_R_i = gm_calloc_array(np * 6 * (size_t)ni, sizeof(double));
+            if (!st->phi_R_i)
+                return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            for (size_t pk = 0; pk < np * 6; pk++)
+                for (int a = 0; a < ni; a++)
+                    st->phi_R_i[pk * (size_t)ni + (size_t)a] =
+                        st->phi_R_pt[pk * 6 + (size_t)st->icomp[a]];
+        }
+    }
+    return GMSS_OK;
+}
+
+int run_load_ref_qs(run_state *st, gm_err *e)
+{
+    gm_file tf;
+    int s = run_read_table(st->refs->qs_peaks, "reference q_s peaks", &tf, e);
+    if (s)
+        return s;
+    const gm_table *t = &tf.series[0];
+    int jm, jp;
+    s = run_need_col(t, st->refs->qs_peaks, "mode", &jm, e);
+    if (!s)
+        s = run_need_col(t, st->refs->qs_peaks, "peak_abs_q", &jp, e);
+    if (!s) {
+        st->ref_qs = gm_calloc_array((size_t)st->S, sizeof(double));
+        if (!st->ref_qs)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int k = 0; !s && k < st->S; k++)
+        for (int32_t r = 0; r < t->nrow; r++)
+            if ((int)t->data[(size_t)r * t->ncol + jm] == st->scm->mode[k].id)
+                st->ref_qs[k] = t->data[(size_t)r * t->ncol + jp];
+    gm_file_free(&tf);
+    return s;
+}

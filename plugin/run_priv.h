@@ -1,0 +1,289 @@
+/* run_priv.h — private to the job runner plugin/run*.c (see run.h): the
+ * run's state, shared by the stage files, and their shared functions.
+ * run.c drives the stages in order; each plugin/run_STAGE.c holds one
+ * stage (or the inputs, the outputs, the report, the summary).  Nothing
+ * here is exported: the library is built with hidden visibility and
+ * gmss.map exports gmss_* only. */
+#ifndef GMSS_RUN_PRIV_H
+#define GMSS_RUN_PRIV_H
+
+#include "run.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <errno.h>
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <hdf5.h>
+
+#include "bound.h"
+#include "cgw.h"
+#include "csv.h"
+#include "csv_write.h"
+#include "detect.h"
+#include "h5msc_write.h"
+#include "modeset.h"
+#include "op2_write.h"
+#include "outfile.h"
+#include "punch_write.h"
+#include "recover.h"
+#include "report.h"
+#include "scmodal.h"
+#include "srs.h"
+#include "transient.h"
+#include "v0fit.h"
+
+#define TWO_PI 6.283185307179586476925
+#define RUN_STR_(x) #x
+#define RUN_STR(x) RUN_STR_(x)
+#define GMSS_VERSION_STRING_RUN                                               \
+    "gmss " RUN_STR(GMSS_VERSION_MAJOR) "." RUN_STR(GMSS_VERSION_MINOR) "."   \
+        RUN_STR(GMSS_VERSION_PATCH)
+/* Modes below this frequency are rigid-body modes (method §4: an absolute
+ * threshold, never one relative to the largest eigenvalue). */
+#define RUN_RIGID_HZ 0.01
+
+/* A growing JSON text: the run summary (run_summary.c). */
+typedef struct jbuf {
+    char *s;
+    size_t n, cap;
+    int fail;
+} jbuf;
+
+/* ---- the run's state, shared by every stage ------------------------------ */
+
+typedef struct run_state {
+    const gm_job *c;
+    const gm_run_refs *refs;
+    int threads;
+    int verify;
+    const gm_job_event *ev;
+    const gm_log *log;
+    gm_run_progress_fn progress;
+    void *progress_user;
+    jbuf js;
+
+    /* interface: ni components (interface_components), icomp[a] = 0-based
+       component (T1..R3) of interface DOF a.  Everything read is kept in
+       6-component storage; the *_i copies hold the chosen components only
+       (ni rows / columns) for the core calls (pack_interface) */
+    int ni;
+    int icomp[6];
+    double *phi_ic_i, *m_di_i, *m_si_i, *Psi_i, *phi_R_i;
+    double M_iid_i[36], M0_i[36], M_ii_i[36];
+    /* composite */
+    int C;
+    double *phi_ic; /* 6 x C */
+    double *omega_c, *xi_c;
+    /* dummy */
+    int Sd;
+    double *omega_d, *xi_d, *m_di; /* m_di Sd x 6 */
+    double M_iid[36];
+    double M0[36];
+    /* event */
+    int nt;
+    double dt;
+    double *qdd_c, *qd_c, *q_c; /* C x nt */
+    /* initial state of the event (issue 15): GM_START_REST or
+       GM_START_STATIC, the check behind it, and a line per event for the
+       report */
+    int start;
+    gm_start_check start_chk;
+    char start_text[2048];
+    size_t start_len;
+    /* products */
+    gm_recovery rec;
+    double *F_c, *Qdd; /* C x nt, L x nt */
+    /* new spacecraft */
+    gm_file scf;
+    gm_modeset *scm;   /* into scf */
+    int S;
+    double *omega_s, *xi_s, *m_si; /* m_si S x 6 */
+    double M_ii[36];
+    int have_tab_mpf, have_tab_mass; /* the tables' m_si / M_ii were read */
+    int iface_cd_comp;     /* output system of the interface grid in the
+                              composite modes file (-1 unknown) */
+    /* truncation data (method §8): the rigid-body motion of every point of
+       scm for unit motions of the six interface components,
+       [point][k = T1..R3][i = T1..R3] row-major; NULL = none */
+    double *phi_R_pt;
+    const char *phi_R_src;  /* "K/M", "geometry" or NULL */
+    /* LTM_static per element-result block of scm ([inputs] spacecraft_ltm,
+       method §1.4): (nitem*ncomp) x ni column-major, NULL = none */
+    double **ltm_i;
+    int ltm_nalloc, ltm_nblk, ltm_nmiss;
+    /* bounds over all events */
+    gm_results res;
+    gm_bound_diag diag;   /* of the last event */
+    int ndiag_cases;
+    gm_bound_case cases[GM_BOUND_MAX_CASES];
+    int ncase;
+    double *ref_qs;        /* [S] reference peaks, NULL none */
+    /* verification: conservatism summaries (event x case x kind) */
+    struct vsum *vs;
+    int nvs;
+    /* [bounds] weights = FILE: W(f_l / f_s) over LV modes */
+    int nwr;
+    double *wr_ratio, *wr_W;
+    /* [bounds] weights_sc = FILE: W_s(f_s) over spacecraft modes */
+    int nws;
+    double *ws_f, *ws_W;
+    /* warnings for the report */
+    char **warn;
+    int nwarn;
+    const gm_log *host_log;
+    /* outputs written so far, in the set's private directory */
+    gm_outset outs;
+    int have_outs;
+    /* progress within the current stage: its name and the range of the
+       whole run's fraction it spans (stage_span) */
+    const char *span_name;
+    double span_lo, span_hi;
+    char span_text[64];
+} run_state;
+
+/* ---- conservatism per bounded quantity (issue 6) --------------------------
+ * Every bounded item of a case (spacecraft modal coordinate, member-load
+ * component, grid displacement and acceleration component) against the
+ * peak of the same quantity in the exact coupled transient:
+ *   q_s                      max_t |q_s(t)|
+ *   member load (C_ab phi_bs) sum_s (C_ab phi_bs) q_s(t)   (kept modes;
+ *                            with LTM_static and truncation on, minus
+ *                            (LTM_static - sum_s C phi_s m_si/omega_s^2)
+ *                            Psi Q''(t): the truncated modes' quasi-static
+ *                            part, the quantity the corrected bound bounds)
+ *   displacement             sum_s phi_bs q_s(t)           (relative to i)
+ *   acceleration             sum_s phi_bs q_s''(t)         (relative to i:
+ *                            the bound's own quantity when the run has no
+ *                            truncation data, method §8); with them
+ *                            (truncation on) the absolute acceleration
+ *                            phi_bR Psi_il Q_l''(t) + sum_s phi_bs q_s''(t),
+ *                            the quantity the corrected bound bounds
+ * Items with no bound (NaN: non-linear components; label columns) are not
+ * counted; an item whose exact peak is below VERIFY_NEGLIGIBLE x the largest
+ * peak of its kind and component is counted as negligible, not as a ratio. */
+enum { VK_QS = 0, VK_MEMBER = 1, VK_DISP = 2, VK_ACCEL = 3, VK_N = 4 };
+#define VERIFY_NWORST 20
+
+typedef struct vitem {
+    double bound, peak, ratio;
+    int32_t id, sub;   /* mode id / eid (sub) / grid id */
+    int blk, comp;     /* element block, component index */
+} vitem;
+
+typedef struct vsum {
+    int event, subcase, kind;
+    gm_bound_case cs;
+    double alpha;
+    int n, below, negligible;
+    double min, median, max;
+    int nworst;
+    vitem worst[VERIFY_NWORST];
+} vsum;
+
+/* ---- functions shared between the run files, by the file that defines
+ * them (each was a static function of run.c: same name, run_ prefix) ---- */
+
+/* ---- run.c ---- */
+int run_span_progress(run_state *st, const char *what, double g, gm_err *e);
+int run_bound_progress_bridge(void *user, const char *what, double f);
+
+/* ---- run_summary.c ---- */
+void run_jb_printf(jbuf *b, const char *fmt, ...);
+void run_jb_strval(jbuf *b, const char *v);
+void run_jb_str(jbuf *b, const char *key, const char *v);
+
+/* ---- run_inputs.c ---- */
+int run_need_real_modes(const gm_modeset *m, const char *what,
+                        const char *path, gm_err *e);
+int run_read_table(const char *path, const char *what, gm_file *f,
+                   gm_err *e);
+int run_col_index(const gm_table *t, const char *name);
+int run_need_col(const gm_table *t, const char *path, const char *name,
+                 int *out, gm_err *e);
+extern const char *const run_comp_names[6];
+int run_read_rigid_mass(const char *path, const char *what, double M[36],
+                        gm_err *e);
+int run_need_mpf_cols(const gm_table *t, const char *path, int jm[6],
+                      gm_err *e);
+int run_read_curve(const char *path, const char *what, const char *xname,
+                   const char *yname, double x_min, int *n, double **x,
+                   double **y, gm_err *e);
+int run_load_composite(run_state *st, gm_err *e);
+int run_load_dummy(run_state *st, gm_err *e);
+int run_load_m0(run_state *st, gm_err *e);
+int run_pack_interface(run_state *st, int with_sc, gm_err *e);
+int run_load_ref_qs(run_state *st, gm_err *e);
+
+/* ---- run_event.c ---- */
+int run_load_history(run_state *st, const char *path, const char *what,
+                     double **out, gm_err *e);
+int run_event_initial_state(run_state *st, gm_err *e);
+
+/* ---- run_recover.c ---- */
+int run_stage_recover(run_state *st, gm_err *e);
+int run_stage_reference(run_state *st, gm_err *e);
+int run_stage_accel(run_state *st, gm_err *e);
+int run_stage_write_recovery(run_state *st, int first_event, gm_err *e);
+
+/* ---- run_srs.c ---- */
+int run_stage_srs(run_state *st, gm_err *e);
+
+/* ---- run_spacecraft.c ---- */
+int run_load_spacecraft(run_state *st, gm_err *e);
+
+/* ---- run_ltm.c ---- */
+void run_ltm_free(run_state *st);
+int run_spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e);
+
+/* ---- run_bound.c ---- */
+int run_make_cases(run_state *st, gm_err *e);
+void run_coupled_desc(const run_state *st, double *Om, gm_tr_coupled *cp);
+int run_stage_bound(run_state *st, gm_err *e);
+
+/* ---- run_verify.c ---- */
+extern const char *const run_vk_name[VK_N];
+void run_vitem_label(const run_state *st, int kind, const vitem *it,
+                     char *buf, size_t cap);
+int run_stage_verify(run_state *st, gm_err *e);
+
+/* ---- run_outputs.c ---- */
+int run_out_path(const run_state *st, const char *suffix, char *buf,
+                 size_t cap, gm_err *e);
+void run_tidy_outputs(run_state *st);
+int run_out_reserve(run_state *st, const char *final, char *tmp,
+                    size_t cap, gm_err *e);
+void run_outs_discard(run_state *st);
+int run_outs_commit(run_state *st, gm_err *e);
+int run_outs_check_planned(run_state *st, int stop, gm_err *e);
+int run_stage_outputs(run_state *st, gm_err *e);
+
+/* ---- run_report.c ---- */
+const char *run_ulab(const run_state *st, job_dim d);
+void run_modal_unit(const run_state *st, job_dim d, char *buf, size_t cap);
+void run_result_titles(run_state *st);
+int run_table_and_csv(gm_report *r, run_state *st, const char *tag,
+                      const char *caption, size_t ncol,
+                      const char *const head[], size_t nrow,
+                      report_cell_fn fn, void *user, gm_err *e);
+int run_write_report(run_state *st, const char *path, gm_err *e);
+
+/* ---- run_report_tables.c ---- */
+void run_lv_term_name(const run_state *st, int l, const char *prefix,
+                      char *buf, size_t cap);
+void run_dominant_lv_text(const run_state *st,
+                          const gm_bound_case_diag *cd, int s,
+                          const char *prefix, char *buf, size_t cap);
+int run_report_conservatism(gm_report *r, run_state *st, gm_err *e);
+int run_report_top_responses(gm_report *r, run_state *st, gm_err *e);
+
+#endif

@@ -1,0 +1,653 @@
+/* run_spacecraft.c — the new spacecraft: K/M, rigid geometry, the OGPWG
+ * check, load_spacecraft.  Split from run.c: the run's state and the
+ * functions these files share are in run_priv.h. */
+#include "run_priv.h"
+
+/* ---- the new spacecraft ---------------------------------------------------- */
+
+/* The one matrix of a K or M file (or the only one whose name starts
+ * with `letter`). */
+static int read_km(const char *path, const char *what, char letter,
+                   gm_file *f, const gm_matrix **out, gm_err *e)
+{
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_shapes = 0;
+    o.want_elements = 0;
+    int s = gm_read_any(path, &o, f, e);
+    if (s)
+        return gm_err_prefix(e, "%s: ", what);
+    const gm_matrix *a = f->nmatrix == 1 ? &f->matrix[0] : NULL;
+    for (int32_t k = 0; !a && k < f->nmatrix; k++)
+        if (f->matrix[k].name[0] == letter) {
+            if (a) {
+                a = NULL;
+                break;
+            }
+            a = &f->matrix[k];
+        }
+    if (!a)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: %s holds %d matrices (%s%s%s...): give a file "
+                          "with one, or one whose name starts with %c",
+                          what, path, f->nmatrix,
+                          f->nmatrix > 0 ? f->matrix[0].name : "",
+                          f->nmatrix > 1 ? ", " : "",
+                          f->nmatrix > 1 ? f->matrix[1].name : "", letter);
+    if (a->nrow != a->ncol || a->nrow < 7)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: %s: matrix %s is %d x %d (a square spacecraft "
+                          "matrix with more DOFs than the interface is "
+                          "needed)",
+                          what, path, a->name, a->nrow, a->ncol);
+    *out = a;
+    return GMSS_OK;
+}
+
+/* spacecraft_k / spacecraft_m: phi_R, M_ii and m_si from the matrices
+ * (core/scmodal, CHOLMOD) with the mode shapes of the modes file (unit
+ * modal mass by now) on the o-set; replace the tables' values, compared
+ * with them when the tables give them.  DOF rows: the matrices' own labels
+ * (punch DMIG), or — OP4 and OP2 matrices carry none — the modes file's
+ * points in order, T1..R3 each. */
+static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
+{
+    const gm_job *c = st->c;
+    gm_file fk, fm;
+    gm_file_init(&fk);
+    gm_file_init(&fm);
+    const gm_matrix *K = NULL, *M = NULL;
+    int32_t *pt = NULL, *cp = NULL, *dcomp = NULL;
+    double *phi = NULL, *xyz = NULL;
+    gm_scmodal out;
+    memset(&out, 0, sizeof out);
+    int s = read_km(c->spacecraft_k, "spacecraft_k", 'K', &fk, &K, e);
+    if (!s)
+        s = read_km(c->spacecraft_m, "spacecraft_m", 'M', &fm, &M, e);
+    if (s)
+        goto done;
+    int n = K->nrow, S = st->S;
+    if (M->nrow != n) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "K (%s, %d DOFs) and M (%s, %d DOFs) differ in size",
+                       c->spacecraft_k, n, c->spacecraft_m, M->nrow);
+        goto done;
+    }
+    pt = gm_calloc_array((size_t)n, sizeof *pt);
+    cp = gm_calloc_array((size_t)n, sizeof *cp);
+    if (!pt || !cp) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    const gm_matrix *lab = K->row_grid ? K : (M->row_grid ? M : NULL);
+    if (lab) {
+        for (int r = 0; r < n; r++) {
+            int gp = gm_modeset_point_index(m, lab->row_grid[r]);
+            int q = lab->row_comp[r];
+            if (gp < 0) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: matrix row %d is grid %d, which is "
+                               "missing from the shapes in %s",
+                               lab == K ? c->spacecraft_k : c->spacecraft_m,
+                               r + 1, lab->row_grid[r], c->spacecraft_modes);
+                goto done;
+            }
+            if (q < 1 || q > 6) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: matrix row %d: grid %d component %d (only "
+                               "grid components 1..6 are supported)",
+                               lab == K ? c->spacecraft_k : c->spacecraft_m,
+                               r + 1, lab->row_grid[r], q);
+                goto done;
+            }
+            pt[r] = gp;
+            cp[r] = q - 1;
+        }
+    } else {
+        if (n != 6 * m->npoint) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s holds %d DOFs without DOF labels, but the "
+                           "shapes in %s have %d points (%d DOFs): an "
+                           "unlabelled matrix's rows must be the modes "
+                           "file's points in order, T1..R3 each",
+                           c->spacecraft_k, n, c->spacecraft_modes,
+                           m->npoint, 6 * m->npoint);
+            goto done;
+        }
+        for (int r = 0; r < n; r++) {
+            pt[r] = r / 6;
+            cp[r] = r % 6;
+        }
+    }
+    int32_t idof_i[6];
+    int ni = 0, pi = gm_modeset_point_index(m, c->interface_grid);
+    for (int q = 0; q < 6; q++)
+        for (int r = 0; r < n; r++)
+            if (pt[r] == pi && cp[r] == q)
+                idof_i[ni++] = r;
+    if (pi < 0 || ni != 6) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "the matrices have %d of the 6 DOFs of the interface "
+                       "grid %d%s",
+                       ni, c->interface_grid,
+                       pi < 0 ? " (the grid is missing from the shapes)" : "");
+        goto done;
+    }
+    /* o-set shapes, ascending DOF order (scmodal's idof_o) */
+    int no = n - 6;
+    phi = gm_calloc_array((size_t)no * S, sizeof *phi);
+    if (!phi) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int k = 0; k < S; k++) {
+        int o = 0;
+        for (int r = 0; r < n; r++) {
+            int isi = 0;
+            for (int q = 0; q < 6; q++)
+                isi |= idof_i[q] == r;
+            if (isi)
+                continue;
+            phi[o++ + (size_t)no * k] = gm_shape_at(
+                m, ((size_t)k * m->npoint + (size_t)pt[r]) * 6 + (size_t)cp[r]);
+        }
+    }
+    /* geometry for the determinacy check when the modes file has grids in
+       the basic system */
+    double ref[3] = {0, 0, 0};
+    int geo = st->scf.ngrid > 0;
+    xyz = gm_calloc_array((size_t)n * 3, sizeof *xyz);
+    dcomp = gm_calloc_array((size_t)n, sizeof *dcomp);
+    for (int r = 0; geo && xyz && dcomp && r < n; r++) {
+        const gm_grid *g = NULL;
+        for (int32_t q = 0; q < st->scf.ngrid && !g; q++)
+            if (st->scf.grid[q].id == m->point[pt[r]].id)
+                g = &st->scf.grid[q];
+        if (!g || g->cp != 0) {
+            geo = 0;
+            break;
+        }
+        memcpy(xyz + 3 * (size_t)r, g->x, sizeof g->x);
+        dcomp[r] = cp[r] + 1;
+        if (pt[r] == pi)
+            memcpy(ref, g->x, sizeof ref);
+    }
+    gm_scm_input in;
+    memset(&in, 0, sizeof in);
+    in.K = K;
+    in.M = M;
+    in.ni = 6;
+    in.idof_i = idof_i;
+    if (geo && xyz && dcomp) {
+        in.dof_xyz = xyz;
+        in.dof_comp = dcomp;
+        in.ref_xyz = ref;
+    }
+    in.S = S;
+    in.phi_s = phi;
+    in.ldphi = no;
+    if ((s = scm_compute(&in, &out, e))) {
+        gm_err_prefix(e, "K %s, M %s, shapes %s: ", c->spacecraft_k,
+                      c->spacecraft_m, c->spacecraft_modes);
+        goto done;
+    }
+    /* compare with the tables, then replace */
+    double dM = 0, Mbig = 0, dm = 0, mbig = 0;
+    for (int k = 0; k < 36; k++) {
+        dM = fmax(dM, fabs(out.M_ii[k] - st->M_ii[k]));
+        Mbig = fmax(Mbig, fabs(out.M_ii[k]));
+    }
+    for (size_t k = 0; k < (size_t)S * 6; k++) {
+        dm = fmax(dm, fabs(out.m_si[k] - st->m_si[k]));
+        mbig = fmax(mbig, fabs(out.m_si[k]));
+    }
+    double rM = st->have_tab_mass ? dM / fmax(Mbig, 1e-300) : NAN;
+    double rm = st->have_tab_mpf ? dm / fmax(mbig, 1e-300) : NAN;
+    if (st->have_tab_mass && st->M_ii[0] > 0 &&
+        fabs(out.M_ii[0] / st->M_ii[0] - 1) > 1e-3) {
+        s = gm_err_set(e, GMSS_E_ARG,
+                       "the mass from K and M (%.9g, %s) and from %s (%.9g) "
+                       "differ by a factor %.6g: the decks do not match "
+                       "(units or models)",
+                       out.M_ii[0], c->spacecraft_m, c->spacecraft_rigid_mass,
+                       st->M_ii[0], out.M_ii[0] / st->M_ii[0]);
+        goto done;
+    }
+    memcpy(st->M_ii, out.M_ii, sizeof st->M_ii);
+    memcpy(st->m_si, out.m_si, (size_t)S * 6 * sizeof *st->m_si);
+    /* phi_R = -K_oo^-1 K_oi per point for the truncation corrections
+       (method §1.1, §8): interface DOFs the identity; a point of the
+       shapes with DOFs the matrices lack gets none (then the geometry is
+       tried) */
+    free(st->phi_R_pt);
+    st->phi_R_pt = gm_calloc_array((size_t)m->npoint * 36, sizeof(double));
+    unsigned char *got = gm_calloc_array((size_t)m->npoint * 6, 1);
+    if (!st->phi_R_pt || !got) {
+        free(got);
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int q = 0; q < 6; q++) {
+        st->phi_R_pt[((size_t)pi * 6 + q) * 6 + q] = 1;
+        got[(size_t)pi * 6 + q] = 1;
+    }
+    for (int o = 0; o < out.no; o++) {
+        int r = out.idof_o[o];
+        for (int a = 0; a < 6; a++)
+            st->phi_R_pt[((size_t)pt[r] * 6 + cp[r]) * 6 + a] =
+                out.phi_R[o + (size_t)out.no * a];
+        got[(size_t)pt[r] * 6 + cp[r]] = 1;
+    }
+    for (size_t k = 0; k < (size_t)m->npoint * 6; k++)
+        if (!got[k] && m->point[k / 6].kind == GM_POINT_GRID) {
+            gm_logf(st->log, GMSS_LOG_INFO,
+                    "truncation data: grid %d component %s is not in the "
+                    "matrices: phi_R from K and M not used",
+                    m->point[k / 6].id, run_comp_names[k % 6]);
+            free(st->phi_R_pt);
+            st->phi_R_pt = NULL;
+            break;
+        }
+    free(got);
+    if (st->phi_R_pt)
+        st->phi_R_src = "K/M";
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "spacecraft from K and M (%s, %s; %d DOFs, %s): mass %.9g; "
+            "interface %s (phi_R vs geometric %.3g relative); largest "
+            "|phi_s' M phi_s - 1| %.3g; vs the tables: M_ii %.3g, m_si %.3g "
+            "relative",
+            c->spacecraft_k, c->spacecraft_m, n,
+            lab ? "DOF labels of the matrix" : "rows = the modes file's points",
+            out.M_ii[0],
+            out.determinate == 1   ? "statically determinate"
+            : out.determinate == 0 ? "NOT determinate (accepted)"
+                                   : "not checked (no basic-system grids)",
+            out.rigid_diff_rel, out.genmass_maxdev, rM, rm);
+    run_jb_printf(&st->js,
+                  "\"spacecraft_km\":{\"dofs\":%d,\"mass\":%.12g,"
+                  "\"determinate\":%d,\"genmass_maxdev\":%.3e,"
+                  "\"M_ii_vs_table\":%.3e,\"m_si_vs_table\":%.3e},",
+                  n, out.M_ii[0], out.determinate, out.genmass_maxdev,
+                  isnan(rM) ? -1.0 : rM, isnan(rm) ? -1.0 : rm);
+done:
+    scm_free(&out);
+    free(pt);
+    free(cp);
+    free(dcomp);
+    free(phi);
+    free(xyz);
+    gm_file_free(&fk);
+    gm_file_free(&fm);
+    return s;
+}
+
+static int grid_id_cmp(const void *a, const void *b)
+{
+    int32_t x = ((const gm_grid *)a)->id, y = ((const gm_grid *)b)->id;
+    return (x > y) - (x < y);
+}
+
+/* The geometric rigid-body transformation about the interface grid
+ * (method §1.1) of every point of the spacecraft shapes, from the grid
+ * geometry of the spacecraft file (OP2 GEOM1 / BGPDT, HDF5 GRID), for the
+ * truncation corrections of method §8.  Needs every grid of the shapes in
+ * the geometry, in the basic system (cp 0) and with its shapes in the basic
+ * system (cd 0); otherwise there are no truncation data and the log says
+ * which grid stopped it.  Scalar points do not move rigidly (zero rows). */
+static int spacecraft_rigid_geometry(run_state *st, const gm_modeset *m,
+                                     gm_err *e)
+{
+    const char *why = NULL;
+    char whybuf[200];
+    int32_t ng = st->scf.ngrid;
+    if (ng < 1) {
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "truncation data: none (%s carries no grid geometry and no "
+                "K / M was given): the bounds are relative accelerations "
+                "and member loads without the corrections of method §8",
+                st->c->spacecraft_modes);
+        return GMSS_OK;
+    }
+    gm_grid *g = gm_calloc_array((size_t)ng, sizeof *g);
+    double *phi = gm_calloc_array((size_t)m->npoint * 36, sizeof *phi);
+    if (!g || !phi) {
+        free(g);
+        free(phi);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    memcpy(g, st->scf.grid, (size_t)ng * sizeof *g);
+    qsort(g, (size_t)ng, sizeof *g, grid_id_cmp);
+    gm_grid key;
+    memset(&key, 0, sizeof key);
+    key.id = st->c->interface_grid;
+    const gm_grid *gi = bsearch(&key, g, (size_t)ng, sizeof *g, grid_id_cmp);
+    if (!gi) {
+        snprintf(whybuf, sizeof whybuf, "the interface grid %d is not in "
+                 "the geometry", key.id);
+        why = whybuf;
+    } else if (gi->cp != 0) {
+        snprintf(whybuf, sizeof whybuf, "the interface grid %d is given in "
+                 "coordinate system %d, not the basic system", gi->id,
+                 gi->cp);
+        why = whybuf;
+    }
+    static const int32_t all6[6] = {1, 2, 3, 4, 5, 6};
+    for (int32_t p = 0; !why && p < m->npoint; p++) {
+        if (m->point[p].kind != GM_POINT_GRID)
+            continue;
+        key.id = m->point[p].id;
+        const gm_grid *gp =
+            bsearch(&key, g, (size_t)ng, sizeof *g, grid_id_cmp);
+        int cd = gp ? (m->point[p].cd >= 0 ? m->point[p].cd : gp->cd) : 0;
+        if (!gp)
+            snprintf(whybuf, sizeof whybuf, "grid %d of the shapes is not in "
+                     "the geometry", key.id);
+        else if (gp->cp != 0 || cd != 0)
+            snprintf(whybuf, sizeof whybuf, "grid %d uses coordinate "
+                     "systems cp %d / cd %d (only the basic system is "
+                     "supported)", key.id, gp->cp, cd);
+        if (!gp || gp->cp != 0 || cd != 0) {
+            why = whybuf;
+            break;
+        }
+        gm_err e2;
+        gm_err_clear(&e2);
+        if (scm_rigid_point(gp->x, gi->x, 6, all6, phi + (size_t)p * 36,
+                            &e2)) {
+            snprintf(whybuf, sizeof whybuf, "grid %d: %s", key.id, e2.msg);
+            why = whybuf;
+        }
+    }
+    free(g);
+    if (why) {
+        free(phi);
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "truncation data: none from the geometry of %s: %s; the "
+                "bounds are relative accelerations and member loads without "
+                "the corrections of method §8",
+                st->c->spacecraft_modes, why);
+        return GMSS_OK;
+    }
+    st->phi_R_pt = phi;
+    st->phi_R_src = "geometry";
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "truncation data: geometric phi_R about grid %d at %d points "
+            "(grid geometry of %s)",
+            st->c->interface_grid, m->npoint, st->c->spacecraft_modes);
+    return GMSS_OK;
+}
+
+/* Largest normalised difference accepted between the spacecraft's M_ii
+ * and the modes file's grid point weight generator (OGPWG) moved to the
+ * interface (core/scmodal scm_rigid_mass_diff: each entry over the root of
+ * its two diagonal terms), the same 0.1 % the run allows between the K/M
+ * mass and the table's. */
+#define RUN_GPWG_TOL 1e-3
+
+/* Method §1.2: M_ii must equal the mass properties about i; the modes
+ * file's OGPWG (MO about its reference point, basic frame) is moved to the
+ * interface grid, M_i = T^T MO T (scm_gpwg_move), and compared with the
+ * M_ii the run uses (from K and M, else spacecraft_rigid_mass).  Needs the
+ * interface grid (and the reference grid unless it is 0, the basic
+ * origin) in the file's geometry with cp 0, and the interface grid's
+ * shapes in cd 0 (MO is in the basic frame); otherwise a notice says why
+ * it was not checked.  Above RUN_GPWG_TOL: a warning, or with
+ * gpwg_check = error an error. */
+static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
+{
+    const gm_job *c = st->c;
+    const gm_gpwg *g = &st->scf.gpwg;
+    if (c->gpwg_check == JOB_GPWG_OFF || !g->present) {
+        run_jb_printf(&st->js, "\"gpwg\":{\"present\":%d,\"checked\":0},",
+                      g->present ? 1 : 0);
+        if (g->present)
+            gm_logf(st->log, GMSS_LOG_INFO, "OGPWG of %s not compared with "
+                    "M_ii (gpwg_check = off)", c->spacecraft_modes);
+        return GMSS_OK;
+    }
+    const gm_grid *gi = NULL, *gr = NULL;
+    for (int32_t k = 0; k < st->scf.ngrid; k++) {
+        if (st->scf.grid[k].id == c->interface_grid)
+            gi = &st->scf.grid[k];
+        if (g->ref_point > 0 && st->scf.grid[k].id == g->ref_point)
+            gr = &st->scf.grid[k];
+    }
+    int pi = gm_modeset_point_index(m, c->interface_grid);
+    char why[256] = "";
+    if (!gi)
+        snprintf(why, sizeof why, "the interface grid %d is not in its "
+                 "geometry", c->interface_grid);
+    else if (g->ref_point > 0 && !gr)
+        snprintf(why, sizeof why, "its reference point, grid %d, is not in "
+                 "its geometry", (int)g->ref_point);
+    else if (gi->cp != 0 || (gr && gr->cp != 0))
+        snprintf(why, sizeof why, "grid %d is given in coordinate system "
+                 "%d, not the basic system", gi->cp ? gi->id : gr->id,
+                 gi->cp ? gi->cp : gr->cp);
+    else if (g->ref_point < 0)
+        snprintf(why, sizeof why, "reference point %d", (int)g->ref_point);
+    else if (pi >= 0 && m->point[pi].cd > 0)
+        snprintf(why, sizeof why, "the interface grid's output system is "
+                 "%d, MO is in the basic frame", m->point[pi].cd);
+    if (why[0]) {
+        gm_logf(st->log, GMSS_LOG_NOTICE, "OGPWG of %s (reference point %d) "
+                "not compared with M_ii: %s", c->spacecraft_modes,
+                (int)g->ref_point, why);
+        run_jb_printf(&st->js, "\"gpwg\":{\"present\":1,\"checked\":0,"
+                      "\"reference_point\":%d},", (int)g->ref_point);
+        return GMSS_OK;
+    }
+    const double origin[3] = {0, 0, 0};
+    double Mg[36];
+    scm_gpwg_move(g->mo, gr ? gr->x : origin, gi->x, Mg);
+    int32_t ia = 0, ib = 0;
+    double d = scm_rigid_mass_diff(st->M_ii, Mg, &ia, &ib);
+    int km = c->spacecraft_k && c->spacecraft_m;
+    const char *src = km ? c->spacecraft_m : c->spacecraft_rigid_mass;
+    double a = st->M_ii[ia + 6 * ib], b = Mg[ia + 6 * ib];
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "OGPWG of %s (reference point %d) moved to the interface grid "
+            "%d: mass %.9g; largest difference from M_ii (%s%s) %.3g of "
+            "the diagonal at %s,%s (M_ii %.9g, OGPWG %.9g; tolerance %g)",
+            c->spacecraft_modes, (int)g->ref_point, c->interface_grid, Mg[0],
+            km ? "from K and M, " : "", src, d, run_comp_names[ia],
+            run_comp_names[ib], a, b, RUN_GPWG_TOL);
+    run_jb_printf(&st->js,
+                  "\"gpwg\":{\"present\":1,\"checked\":1,"
+                  "\"reference_point\":%d,\"M_ii_from\":\"%s\","
+                  "\"mass\":%.9g,\"max_rel_diff\":%.3e,\"entry\":[\"%s\","
+                  "\"%s\"],\"M_ii_entry\":%.9g,\"ogpwg_entry\":%.9g,"
+                  "\"tolerance\":%g},",
+                  (int)g->ref_point, km ? "K/M" : "table", Mg[0], d,
+                  run_comp_names[ia], run_comp_names[ib], a, b, RUN_GPWG_TOL);
+    if (!(d <= RUN_GPWG_TOL)) {
+        if (c->gpwg_check == JOB_GPWG_ERROR)
+            return gm_err_set(e, GMSS_E_ARG,
+                              "[inputs] gpwg_check = error: the spacecraft's "
+                              "M_ii (%s) differs from the grid point weight "
+                              "generator of %s (OGPWG, reference point %d, "
+                              "moved to grid %d) by %.3g of the diagonal at "
+                              "%s,%s: M_ii %.9g, OGPWG %.9g (tolerance %g; "
+                              "mass %.9g vs %.9g)",
+                              src, c->spacecraft_modes, (int)g->ref_point,
+                              c->interface_grid, d, run_comp_names[ia],
+                              run_comp_names[ib], a, b, RUN_GPWG_TOL, st->M_ii[0],
+                              Mg[0]);
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "the spacecraft's M_ii (%s) differs from the grid point "
+                "weight generator of %s (OGPWG, reference point %d, moved to "
+                "grid %d) by %.3g of the diagonal at %s,%s: M_ii %.9g, "
+                "OGPWG %.9g (tolerance %g; mass %.9g vs %.9g): the decks may "
+                "not match",
+                src, c->spacecraft_modes, (int)g->ref_point,
+                c->interface_grid, d, run_comp_names[ia], run_comp_names[ib], a, b,
+                RUN_GPWG_TOL, st->M_ii[0], Mg[0]);
+    }
+    return GMSS_OK;
+}
+
+int run_load_spacecraft(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_matrices = 0;
+    o.subcase = c->spacecraft_subcase;
+    o.log = *st->log;
+    o.threads = st->threads;
+    int s = gm_read_any(c->spacecraft_modes, &o, &st->scf, e);
+    if (s)
+        return gm_err_prefix(e, "spacecraft modes: ");
+    gm_modeset *m = c->spacecraft_subcase
+                        ? gm_file_find_set(&st->scf, c->spacecraft_subcase)
+                        : (st->scf.nset ? &st->scf.set[0] : NULL);
+    if (!m || m->nmode < 1 || !gm_modeset_has_shapes(m))
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "spacecraft modes: %s holds no mode shapes",
+                          c->spacecraft_modes);
+    if ((s = run_need_real_modes(m, "spacecraft modes", c->spacecraft_modes, e)))
+        return s;
+    /* scaled to unit modal mass in place below: double precision */
+    if (gm_modeset_widen(m, e))
+        return gm_err_prefix(e, "spacecraft modes: ");
+    st->scm = m;
+    int S = m->nmode;
+    st->S = S;
+    st->omega_s = gm_calloc_array((size_t)S, sizeof(double));
+    st->xi_s = gm_calloc_array((size_t)S, sizeof(double));
+    st->m_si = gm_calloc_array((size_t)S * 6, sizeof(double));
+    if (!st->omega_s || !st->xi_s || !st->m_si)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+
+    gm_file tf;
+    if ((s = run_read_table(c->spacecraft_table, "spacecraft table", &tf, e)))
+        return s;
+    const gm_table *t = &tf.series[0];
+    int jm, jf, jz, jmi[6];
+    int jg = run_col_index(t, "genmass");
+    s = run_need_col(t, c->spacecraft_table, "mode", &jm, e);
+    if (!s)
+        s = run_need_col(t, c->spacecraft_table, "freq_hz", &jf, e);
+    if (!s)
+        s = run_need_col(t, c->spacecraft_table, "zeta", &jz, e);
+    /* with K and M the participation factors come from them (method
+       §1); the table's, when present, are compared */
+    int km = c->spacecraft_k && c->spacecraft_m;
+    st->have_tab_mpf = 0;
+    if (!s && (!km || run_col_index(t, "m_T1") >= 0)) {
+        s = run_need_mpf_cols(t, c->spacecraft_table, jmi, e);
+        st->have_tab_mpf = !s;
+    }
+    for (int k = 0; k < S && !s; k++) {
+        const double *row = NULL;
+        for (int32_t r = 0; r < t->nrow && !row; r++)
+            if ((int)t->data[(size_t)r * t->ncol + jm] == m->mode[k].id)
+                row = t->data + (size_t)r * t->ncol;
+        if (!row) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: no row for spacecraft mode %d",
+                           c->spacecraft_table, m->mode[k].id);
+            break;
+        }
+        double g = !isnan(m->mode[k].genmass) ? m->mode[k].genmass
+                   : jg >= 0                   ? row[jg]
+                                               : NAN;
+        if (isnan(g) || !(g > 0)) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "spacecraft mode %d: generalized mass %s (neither "
+                           "%s nor %s gives one: shapes are never assumed "
+                           "unit-mass)",
+                           m->mode[k].id, isnan(g) ? "missing" : "not positive",
+                           c->spacecraft_modes, c->spacecraft_table);
+            break;
+        }
+        double f = row[jf];
+        if (!(f > 0)) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: spacecraft mode %d frequency %g Hz must be "
+                           "positive (cantilevered modes)",
+                           c->spacecraft_table, m->mode[k].id, f);
+            break;
+        }
+        double fm = m->mode[k].cycles;
+        if (fm > 0 && fabs(fm - f) > 1e-5 * f) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "spacecraft mode %d: %.9g Hz in %s but %.9g Hz in "
+                           "%s",
+                           m->mode[k].id, fm, c->spacecraft_modes, f,
+                           c->spacecraft_table);
+            break;
+        }
+        st->omega_s[k] = TWO_PI * f;
+        st->xi_s[k] = row[jz];
+        for (int i = 0; i < 6; i++)
+            st->m_si[k + (size_t)S * i] = st->have_tab_mpf ? row[jmi[i]] : 0;
+        /* unit modal mass: shapes and modal member forces scale together */
+        if (fabs(g - 1.0) > 0) {
+            double sc = 1.0 / sqrt(g);
+            double *sh = m->shape + (size_t)k * m->npoint * 6;
+            for (size_t j = 0; j < (size_t)m->npoint * 6; j++)
+                sh[j] *= sc;
+            for (int32_t b = 0; b < m->nelemres; b++) {
+                gm_elemres *er = &m->elemres[b];
+                double *v = er->value + (size_t)k * er->nitem * er->ncomp;
+                for (size_t j = 0; j < (size_t)er->nitem * er->ncomp; j++)
+                    v[j] *= sc;
+            }
+        }
+    }
+    gm_file_free(&tf);
+    if (s)
+        return s;
+    st->have_tab_mass = c->spacecraft_rigid_mass != NULL;
+    if (st->have_tab_mass &&
+        (s = run_read_rigid_mass(c->spacecraft_rigid_mass,
+                                 "spacecraft rigid mass", st->M_ii, e)))
+        return s;
+    /* coordinate systems of the interface grid in the two decks (what the
+       files say; -1 = the format does not say) */
+    int pi = gm_modeset_point_index(m, c->interface_grid);
+    if (pi >= 0 && m->point[pi].cd >= 0 && st->iface_cd_comp >= 0 &&
+        m->point[pi].cd != st->iface_cd_comp)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "interface grid %d: output coordinate system %d in "
+                          "%s but %d in %s: the decks do not match (give both "
+                          "in the same system)",
+                          c->interface_grid, m->point[pi].cd,
+                          c->spacecraft_modes, st->iface_cd_comp,
+                          c->composite_modes);
+    if (km && (s = spacecraft_km(st, m, e)))
+        return gm_err_prefix(e, "spacecraft from K and M (method §1): ");
+    if (!st->phi_R_pt && (s = spacecraft_rigid_geometry(st, m, e)))
+        return s;
+    if (c->spacecraft_ltm && (s = run_spacecraft_ltm(st, m, e)))
+        return s;
+    if ((s = spacecraft_gpwg(st, m, e)))
+        return s;
+    run_jb_printf(&st->js, "\"truncation_data\":{\"phi_R\":\"%s\",",
+                  st->phi_R_src ? st->phi_R_src : "none");
+    if (st->ltm_i) {
+        run_jb_str(&st->js, "ltm_static", c->spacecraft_ltm);
+        run_jb_printf(&st->js, "\"ltm_subcases\":[");
+        for (int a = 0; a < st->ni; a++)
+            run_jb_printf(&st->js, "%s%d", a ? "," : "", c->ltm_subcases[a]);
+        run_jb_printf(&st->js, "],\"ltm_accel\":%.9g,\"ltm_blocks\":%d,"
+                      "\"ltm_blocks_missing\":%d},",
+                      c->ltm_accel, st->ltm_nblk, st->ltm_nmiss);
+    } else {
+        run_jb_printf(&st->js, "\"ltm_static\":\"none\"},");
+    }
+    int nblk = m->nelemres;
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "new spacecraft: %d cantilevered modes (%.4g .. %.4g Hz), %d "
+            "points, %d element-result blocks, mass %.6g",
+            S, st->omega_s[0] / TWO_PI, st->omega_s[S - 1] / TWO_PI,
+            m->npoint, nblk, st->M_ii[0]);
+    run_jb_printf(&st->js,
+                  "\"spacecraft\":{\"modes\":%d,\"points\":%d,\"element_blocks\":"
+                  "%d,\"mass\":%.9g},",
+                  S, m->npoint, nblk, st->M_ii[0]);
+    return GMSS_OK;
+}
+
+/* Bound cases: forms x LV rules x SC rules, the job's tuning. */

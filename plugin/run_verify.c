@@ -1,0 +1,516 @@
+/* run_verify.c — the verification stage: CGW and the exact coupled
+ * transient, conservatism per bounded quantity (issue 6).  Split from run.c:
+ * the run's state and the functions these files share are in run_priv.h. */
+#include "run_priv.h"
+
+const char *const run_vk_name[VK_N] = {"q_s", "members", "displacements",
+                                       "accelerations"};
+
+#define VERIFY_NEGLIGIBLE 1e-9
+/* Largest output map p x (L + S) doubles the run builds (two of them). */
+#define VERIFY_MAX_MAP 50000000.0
+
+/* ---- verification: Chen-Garba-Wada reduced transient (method §9) -------- */
+
+/* The CGW corrected interface accelerations from the recovered LV modes'
+ * rigid-payload solution st->Qdd (core/cgw), logged and put in the verify
+ * summary beside the exact coupled peaks peak_exact (same description cp). */
+static int verify_cgw(run_state *st, const gm_tr_coupled *cp,
+                      const double *peak_exact, gm_err *e)
+{
+    double pc[6] = {0, 0, 0, 0, 0, 0}, py[6] = {0, 0, 0, 0, 0, 0};
+    double pcn[6] = {0, 0, 0, 0, 0, 0}, pyn[6] = {0, 0, 0, 0, 0, 0};
+    gm_cgw_input in = {.dt = st->dt, .nt = (size_t)st->nt, .Qdd_l = st->Qdd,
+                       .ldq = (size_t)st->rec.L};
+    gm_cgw_outputs out = {.peak_xI_dd = pcn, .peak_yI_dd = pyn};
+    int s = gm_cgw_run(cp, &in, &out, e);
+    if (s)
+        return gm_err_prefix(e, "CGW reduced transient (event %s): ",
+                             st->ev->name);
+    for (int a = 0; a < st->ni; a++) { /* 6 components, zero outside i */
+        pc[st->icomp[a]] = pcn[a];
+        py[st->icomp[a]] = pyn[a];
+    }
+    double worst = 0;
+    for (int i = 0; i < 6; i++)
+        if (peak_exact[i] > 0)
+            worst = fmax(worst, fabs(pc[i] - peak_exact[i]) / peak_exact[i]);
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "CGW reduced transient: interface acceleration peaks T1..R3 "
+            "%.4g %.4g %.4g %.4g %.4g %.4g (largest difference from the "
+            "exact coupled peaks %.2g %%; rigid-payload %.4g %.4g %.4g %.4g "
+            "%.4g %.4g)",
+            pc[0], pc[1], pc[2], pc[3], pc[4], pc[5], 100 * worst, py[0],
+            py[1], py[2], py[3], py[4], py[5]);
+    run_jb_printf(&st->js, "\"cgw\":{\"interface_accel_peak\":[");
+    for (int i = 0; i < 6; i++)
+        run_jb_printf(&st->js, "%s%.6g", i ? "," : "", pc[i]);
+    run_jb_printf(&st->js, "],\"rigid_payload_interface_accel_peak\":[");
+    for (int i = 0; i < 6; i++)
+        run_jb_printf(&st->js, "%s%.6g", i ? "," : "", py[i]);
+    run_jb_printf(&st->js, "],\"max_rel_diff_from_exact\":%.4g},", worst);
+    return GMSS_OK;
+}
+
+/* ---- verification: exact coupled transient (method §9) ------------------ */
+
+typedef struct ratio_item {
+    double r;
+    int s;
+} ratio_item;
+
+static int ratio_cmp(const void *a, const void *b)
+{
+    double x = ((const ratio_item *)a)->r, y = ((const ratio_item *)b)->r;
+    return (x > y) - (x < y);
+}
+
+
+static int vitem_cmp(const void *a, const void *b)
+{
+    double x = ((const vitem *)a)->ratio, y = ((const vitem *)b)->ratio;
+    return (x > y) - (x < y);
+}
+
+/* Item label for the report and the JSON ("CBAR 3001 BM1A", "301 T2",
+ * "mode 13"). */
+void run_vitem_label(const run_state *st, int kind, const vitem *it,
+                     char *buf, size_t cap)
+{
+    if (kind == VK_QS)
+        snprintf(buf, cap, "mode %d (%.4g Hz)", (int)it->id,
+                 st->omega_s[it->blk] / TWO_PI);
+    else if (kind == VK_MEMBER) {
+        const gm_elemres *er = &st->scm->elemres[it->blk];
+        if (it->sub)
+            snprintf(buf, cap, "%s %d/%d %s", er->etype, (int)it->id,
+                     (int)it->sub, er->comp[it->comp]);
+        else
+            snprintf(buf, cap, "%s %d %s", er->etype, (int)it->id,
+                     er->comp[it->comp]);
+    } else
+        snprintf(buf, cap, "grid %d %s", (int)it->id, run_comp_names[it->comp]);
+}
+
+/* Summarise n items (sorted here) into a new vsum entry and its JSON. */
+static int vsum_add(run_state *st, int ev, const gm_bound_case_diag *cd,
+                    int subcase, int kind, vitem *it, int n, int negligible,
+                    gm_err *e)
+{
+    vsum *p = realloc(st->vs, (size_t)(st->nvs + 1) * sizeof *p);
+    if (!p)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    st->vs = p;
+    vsum *v = &st->vs[st->nvs++];
+    memset(v, 0, sizeof *v);
+    v->event = ev;
+    v->subcase = subcase;
+    v->kind = kind;
+    v->cs = cd->cs;
+    v->alpha = cd->alpha;
+    v->n = n;
+    v->negligible = negligible;
+    v->min = v->median = v->max = NAN;
+    qsort(it, (size_t)n, sizeof *it, vitem_cmp);
+    for (int a = 0; a < n; a++)
+        v->below += it[a].ratio < 1.0;
+    if (n > 0) {
+        v->min = it[0].ratio;
+        v->median = it[n / 2].ratio; /* upper median for even n, as the
+                                        q_s summary has always given it */
+        v->max = it[n - 1].ratio;
+    }
+    v->nworst = n < VERIFY_NWORST ? n : VERIFY_NWORST;
+    memcpy(v->worst, it, (size_t)v->nworst * sizeof *it);
+    if (kind == VK_QS)
+        return GMSS_OK; /* its JSON keeps the layout of the first version */
+    run_jb_printf(&st->js, ",\"%s\":{\"items\":%d,\"below_1\":%d,"
+                  "\"negligible\":%d", run_vk_name[kind], n, v->below, negligible);
+    if (n > 0) {
+        run_jb_printf(&st->js, ",\"min\":%.4g,\"median\":%.4g,\"max\":%.4g,"
+                      "\"worst\":[", v->min, v->median, v->max);
+        for (int a = 0; a < v->nworst; a++) {
+            char lab[96];
+            run_vitem_label(st, kind, &it[a], lab, sizeof lab);
+            run_jb_printf(&st->js, "%s{\"item\":\"%s\",\"bound\":%.6g,"
+                          "\"peak\":%.6g,\"ratio\":%.4g}", a ? "," : "", lab,
+                          it[a].bound, it[a].peak, it[a].ratio);
+        }
+        run_jb_printf(&st->js, "]");
+    }
+    run_jb_printf(&st->js, "}");
+    return GMSS_OK;
+}
+
+/* The output rows of the exact transient: member-load components (linear
+ * ones), then displacement and acceleration components of every point of
+ * the spacecraft modeset.  Returns the row count; *Cx, *Ca p x (L+S)
+ * (ld p), allocated here (NULL and 0 rows when the map would exceed
+ * VERIFY_MAX_MAP: the caller warns). */
+static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
+                       double **Cx, double **Ca, gm_err *e)
+{
+    const gm_modeset *m = st->scm;
+    size_t L = (size_t)st->rec.L, S = (size_t)st->S, N = L + S;
+    size_t nm = 0;
+    for (int32_t b = 0; b < m->nelemres; b++)
+        for (int32_t c = 0; c < m->elemres[b].ncomp; c++)
+            if (bound_comp_nonlinear(m->elemres[b].comp[c]) == 0)
+                nm += (size_t)m->elemres[b].nitem;
+    size_t ng = gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
+    size_t p = nm + 2 * ng;
+    *p_out = 0;
+    *nmem = nm;
+    *Cx = *Ca = NULL;
+    if (p == 0 || (double)p * (double)N > VERIFY_MAX_MAP)
+        return GMSS_OK;
+    *Cx = gm_calloc_array(p * N, sizeof(double));
+    *Ca = gm_calloc_array(p * N, sizeof(double));
+    if (!*Cx || !*Ca) {
+        free(*Cx);
+        free(*Ca);
+        *Cx = *Ca = NULL;
+        return gm_err_set(e, GMSS_E_NOMEM, "verification: out of memory for "
+                          "the %zu x %zu output maps", p, N);
+    }
+    size_t r = 0, ni = (size_t)st->ni;
+    for (int32_t b = 0; b < m->nelemres; b++) {
+        const gm_elemres *er = &m->elemres[b];
+        size_t nrow = (size_t)er->nitem * (size_t)er->ncomp;
+        const double *ltm =
+            st->c->truncation && st->ltm_i ? st->ltm_i[b] : NULL;
+        for (int64_t i = 0; i < er->nitem; i++)
+            for (int32_t c = 0; c < er->ncomp; c++) {
+                if (bound_comp_nonlinear(er->comp[c]) != 0)
+                    continue;
+                size_t row = (size_t)i * (size_t)er->ncomp + (size_t)c;
+                for (size_t q = 0; q < S; q++) /* modal member force */
+                    (*Cx)[r + p * (L + q)] = er->value[q * nrow + row];
+                /* with LTM_static the quasi-static part of the truncated
+                   modes (mode acceleration): q_s'' + omega_s^2 q_s =
+                   -m_si R_i'' gives -(LTM_static - sum_s C phi_s m_si /
+                   omega_s^2) R_i'', R_i'' = Psi Q'' — the quantity the
+                   corrected bound bounds (method §8) */
+                for (size_t a = 0; ltm && a < ni; a++) {
+                    double rl = ltm[row + nrow * a];
+                    for (size_t q = 0; q < S; q++)
+                        rl -= er->value[q * nrow + row] *
+                              st->m_si_i[q + S * a] /
+                              (st->omega_s[q] * st->omega_s[q]);
+                    for (size_t l = 0; l < L; l++)
+                        (*Ca)[r + p * l] -= rl * st->Psi_i[a + ni * l];
+                }
+                r++;
+            }
+    }
+    int absacc = st->c->truncation && st->phi_R_pt;
+    for (size_t k = 0; k < ng; k++) {
+        for (size_t q = 0; q < S; q++) {
+            double ph = gm_shape_at(m, q * ng + k);
+            (*Cx)[nm + k + p * (L + q)] = ph;       /* displacement */
+            (*Ca)[nm + ng + k + p * (L + q)] = ph;  /* acceleration */
+        }
+        /* rigid-body part of the absolute acceleration: phi_bR u_i'' with
+           u_i'' = Psi Q'' (Psi 6 x L, zero rows outside the interface) */
+        for (size_t l = 0; absacc && l < L; l++) {
+            double v = 0;
+            for (int i = 0; i < 6; i++)
+                v += st->phi_R_pt[k * 6 + (size_t)i] *
+                     st->rec.Psi[(size_t)i + 6 * l];
+            (*Ca)[nm + ng + k + p * l] = v;
+        }
+    }
+    *p_out = p;
+    return GMSS_OK;
+}
+
+/* Items of one case against the transient's peaks; JSON and vsum entries. */
+static int verify_case_items(run_state *st, int ev, int k,
+                             const gm_resultset *rs, size_t p, size_t nm,
+                             const double *peak_y, gm_err *e)
+{
+    const gm_modeset *m = st->scm;
+    const gm_bound_case_diag *cd = &st->diag.cd[k];
+    size_t ng = (p - nm) / 2;
+    vitem *it = gm_calloc_array(p > 0 ? p : 1, sizeof *it);
+    double *gmax = gm_calloc_array(GM_MAX_COMPS, sizeof(double));
+    if (!it || !gmax) {
+        free(it);
+        free(gmax);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    int s = GMSS_OK;
+    /* member loads: rows in verify_maps order; bound blocks in the
+       modeset's block order (bound.h) */
+    if (nm > 0 && rs->nelemres == m->nelemres) {
+        size_t r = 0;
+        int n = 0, negl = 0;
+        for (int32_t b = 0; b < m->nelemres; b++) {
+            const gm_elemres *er = &m->elemres[b], *bb = &rs->elemres[b];
+            int same = bb->nitem == er->nitem && bb->ncomp == er->ncomp;
+            /* per component maxima of the peaks */
+            for (int32_t c = 0; c < er->ncomp; c++)
+                gmax[c] = 0;
+            size_t r0 = r;
+            for (int64_t i = 0; i < er->nitem; i++)
+                for (int32_t c = 0; c < er->ncomp; c++)
+                    if (bound_comp_nonlinear(er->comp[c]) == 0) {
+                        gmax[c] = fmax(gmax[c], peak_y[r0]);
+                        r0++;
+                    }
+            for (int64_t i = 0; i < er->nitem; i++)
+                for (int32_t c = 0; c < er->ncomp; c++) {
+                    if (bound_comp_nonlinear(er->comp[c]) != 0)
+                        continue;
+                    double pk = peak_y[r++];
+                    double bd = same ? bb->value[(size_t)i * bb->ncomp + c]
+                                     : NAN;
+                    if (!isfinite(bd))
+                        continue;
+                    if (!(pk > VERIFY_NEGLIGIBLE * gmax[c])) {
+                        negl++;
+                        continue;
+                    }
+                    it[n++] = (vitem){bd, pk, bd / pk, er->eid[i],
+                                      er->sub[i], b, c};
+                }
+        }
+        s = vsum_add(st, ev, cd, rs->subcase, VK_MEMBER, it, n, negl, e);
+    }
+    /* grid displacements and accelerations */
+    for (int kind = VK_DISP; !s && kind <= VK_ACCEL && ng > 0; kind++) {
+        int qty = kind == VK_DISP ? GM_QTY_DISPLACEMENT : GM_QTY_ACCELERATION;
+        const gm_gridres *g = NULL;
+        for (int32_t j = 0; j < rs->ngridres; j++)
+            if (rs->gridres[j].quantity == qty)
+                g = &rs->gridres[j];
+        if (!g)
+            continue;
+        const double *pk = peak_y + nm + (kind == VK_ACCEL ? ng : 0);
+        double cmax[6] = {0, 0, 0, 0, 0, 0};
+        for (size_t q = 0; q < ng; q++)
+            cmax[q % 6] = fmax(cmax[q % 6], pk[q]);
+        int n = 0, negl = 0;
+        for (int32_t j = 0; j < g->npoint; j++) {
+            int32_t pi = gm_modeset_point_index(m, g->point[j].id);
+            if (pi < 0)
+                continue;
+            for (int c = 0; c < 6; c++) {
+                double bd = g->value[(size_t)j * 6 + c];
+                double y = pk[(size_t)pi * 6 + c];
+                if (!isfinite(bd))
+                    continue;
+                if (!(y > VERIFY_NEGLIGIBLE * cmax[c])) {
+                    negl++;
+                    continue;
+                }
+                it[n++] = (vitem){bd, y, bd / y, g->point[j].id, 0, 0, c};
+            }
+        }
+        s = vsum_add(st, ev, cd, rs->subcase, kind, it, n, negl, e);
+    }
+    free(it);
+    free(gmax);
+    return s;
+}
+
+int run_stage_verify(run_state *st, gm_err *e)
+{
+    const gm_recovery *r = &st->rec;
+    int L = r->L, S = st->S, nt = st->nt;
+    double *F_l = gm_calloc_array((size_t)L * nt, sizeof(double));
+    double *peak_q = gm_calloc_array((size_t)S, sizeof(double));
+    double peak_Ri[6] = {0, 0, 0, 0, 0, 0}, peak_ni[6] = {0, 0, 0, 0, 0, 0};
+    ratio_item *it = gm_calloc_array((size_t)S, sizeof(ratio_item));
+    if (!F_l || !peak_q || !it) {
+        free(F_l);
+        free(peak_q);
+        free(it);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    recover_forcing(r, nt, st->F_c, F_l); /* */
+    /* conservatism of member loads, displacements, accelerations (issue 6):
+       their exact peaks through output maps of the coupled coordinates */
+    size_t vp = 0, vnm = 0;
+    double *vCx = NULL, *vCa = NULL, *vpeak = NULL;
+    int s = verify_maps(st, &vp, &vnm, &vCx, &vCa, e);
+    if (!s && vp > 0 && !(vpeak = gm_calloc_array(vp, sizeof(double))))
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    if (s) {
+        free(F_l);
+        free(peak_q);
+        free(it);
+        free(vCx);
+        free(vCa);
+        return s;
+    }
+    if (vp == 0 && (st->scm->nelemres > 0 || gm_modeset_has_shapes(st->scm)))
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "verification: member loads and grid responses not compared "
+                "(the output map would exceed %.0f values); q_s only",
+                VERIFY_MAX_MAP);
+    gm_tr_outputs phys;
+    memset(&phys, 0, sizeof phys);
+    phys.p = vp;
+    phys.Cx = vCx;
+    phys.Ca = vCa;
+    phys.ldc = vp;
+    phys.peak_y = vpeak;
+    gm_tr_coupled cp;
+    memset(&cp, 0, sizeof cp);
+    cp.S = (size_t)S;
+    cp.L = (size_t)L;
+    cp.ni = (size_t)st->ni;
+    cp.omega_s = st->omega_s;
+    cp.xi_s = st->xi_s;
+    cp.m_si = st->m_si_i;
+    cp.ldmsi = (size_t)S;
+    cp.M_ii = st->M_ii_i;
+    cp.Omega_l = r->Omega;
+    cp.xi_l = r->xi;
+    cp.Psi = st->Psi_i;
+    cp.ldpsi = (size_t)st->ni;
+    cp.M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
+    s = run_span_progress(st, "exact coupled transient", 0.0, e);
+    /* issue 15: a quasi-static start begins in the coupled system's static
+       equilibrium under F_l(0), the new spacecraft included */
+    double *Om0 = NULL;
+    if (!s && st->start == GM_START_STATIC) {
+        if (!(Om0 = gm_calloc_array((size_t)L, sizeof(double))))
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        else
+            run_coupled_desc(st, Om0, &cp);
+    }
+    if (!s)
+        s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
+                              peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL,
+                              e);
+    for (int a = 0; a < st->ni; a++) /* 6 components, zero outside i */
+        peak_Ri[st->icomp[a]] = peak_ni[a];
+    free(F_l);
+    free(vCx);
+    free(vCa);
+    if (s) {
+        free(peak_q);
+        free(it);
+        free(vpeak);
+        free(Om0);
+        return gm_err_prefix(e, "verification transient (event %s): ",
+                             st->ev->name);
+    }
+    int ev_index = (int)(st->ev - st->c->events);
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "exact coupled transient (%d LV + %d spacecraft modes, %d "
+            "steps, from %s): interface acceleration peaks T1..R3 %.4g "
+            "%.4g %.4g %.4g %.4g %.4g",
+            L, S, nt,
+            st->start == GM_START_STATIC
+                ? "the static equilibrium under the initial loads"
+                : "rest",
+            peak_Ri[0], peak_Ri[1], peak_Ri[2], peak_Ri[3],
+            peak_Ri[4], peak_Ri[5]);
+    run_jb_printf(&st->js, "\"verify\":{\"start\":\"%s\","
+                  "\"interface_accel_peak\":[",
+                  recover_start_name(st->start));
+    for (int i = 0; i < 6; i++)
+        run_jb_printf(&st->js, "%s%.6g", i ? "," : "", peak_Ri[i]);
+    run_jb_printf(&st->js, "],");
+    if (st->start == GM_START_STATIC)
+        gm_logf(st->log, GMSS_LOG_WARNING, "event %s: the Chen-Garba-Wada "
+                "reduced transient (core/cgw) starts from rest: for this "
+                "event, which starts from a quasi-static state, its "
+                "interface accelerations are not comparable (the exact "
+                "coupled transient above starts in the static equilibrium)",
+                st->ev->name);
+    s = run_span_progress(st, "reduced transient (CGW)", 0.6, e);
+    if (!s)
+        s = verify_cgw(st, &cp, peak_Ri, e);
+    free(Om0); /* cp.Omega_l of a static start: used up to here */
+    if (s) {
+        free(peak_q);
+        free(it);
+        free(vpeak);
+        return s;
+    }
+    run_jb_printf(&st->js, "\"cases\":[");
+    const gm_bound_diag *d = &st->diag;
+    for (int k = 0; k < d->ncase; k++) {
+        const gm_bound_case_diag *cd = &d->cd[k];
+        int n = 0;
+        run_span_progress(st, "comparing", 0.8 + 0.2 * k / d->ncase, e);
+        for (int q = 0; q < S; q++)
+            if (peak_q[q] > 0) {
+                it[n].r = cd->Q_s[q] / peak_q[q];
+                it[n].s = q;
+                n++;
+            }
+        qsort(it, (size_t)n, sizeof *it, ratio_cmp);
+        int below = 0;
+        for (int a = 0; a < n; a++)
+            below += it[a].r < 1.0;
+        run_jb_printf(&st->js,
+                      "%s{\"form\":\"%s\",\"lv\":\"%s\",\"sc\":\"%s\","
+                      "\"tuning\":\"%s\",\"modes\":%d,\"below_1\":%d",
+                      k ? "," : "", bound_form_name(cd->cs.form),
+                      bound_comb_name(cd->cs.lv_rule),
+                      bound_comb_name(cd->cs.sc_rule),
+                      bound_tune_name(cd->cs.tune), n, below);
+        if (n > 0) {
+            run_jb_printf(&st->js,
+                          ",\"min\":%.4g,\"median\":%.4g,\"max\":%.4g,"
+                          "\"worst\":[",
+                          it[0].r, it[n / 2].r, it[n - 1].r);
+            for (int a = 0; a < n && a < 20; a++)
+                run_jb_printf(&st->js, "%s{\"mode\":%d,\"hz\":%.6g,\"ratio\":%.4g}",
+                              a ? "," : "", st->scm->mode[it[a].s].id,
+                              st->omega_s[it[a].s] / TWO_PI, it[a].r);
+            run_jb_printf(&st->js, "]");
+            gm_logf(st->log, GMSS_LOG_INFO,
+                    "  verify %s / LV %s / SC %s: bound / exact coupled "
+                    "transient peak of q_s: min %.3g (mode %d), median "
+                    "%.3g, max %.3g; %d of %d modes below 1",
+                    bound_form_name(cd->cs.form),
+                    bound_comb_name(cd->cs.lv_rule),
+                    bound_comb_name(cd->cs.sc_rule), it[0].r,
+                    st->scm->mode[it[0].s].id, it[n / 2].r, it[n - 1].r,
+                    below, n);
+        }
+        /* issue 6: every bounded quantity of the case */
+        const gm_resultset *rs =
+            st->res.nset >= d->ncase ? &st->res.set[st->res.nset - d->ncase + k]
+                                     : NULL;
+        int j0 = st->nvs;
+        vitem *vq = gm_calloc_array((size_t)S, sizeof *vq);
+        if (!vq)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        for (int a = 0; !s && a < n; a++)
+            vq[a] = (vitem){cd->Q_s[it[a].s], peak_q[it[a].s], it[a].r,
+                            st->scm->mode[it[a].s].id, 0, it[a].s, 0};
+        if (!s)
+            s = vsum_add(st, ev_index, cd, rs ? rs->subcase : 0, VK_QS, vq,
+                         n, S - n, e);
+        free(vq);
+        if (!s && rs && vp > 0)
+            s = verify_case_items(st, ev_index, k, rs, vp, vnm, vpeak, e);
+        if (!s)
+            for (int j = j0; j < st->nvs; j++)
+                if (st->vs[j].kind != VK_QS && st->vs[j].n > 0)
+                    gm_logf(st->log, GMSS_LOG_INFO,
+                            "  verify %s / LV %s / SC %s: %s: min %.3g, "
+                            "median %.3g, max %.3g; %d of %d below 1",
+                            bound_form_name(cd->cs.form),
+                            bound_comb_name(cd->cs.lv_rule),
+                            bound_comb_name(cd->cs.sc_rule),
+                            run_vk_name[st->vs[j].kind], st->vs[j].min,
+                            st->vs[j].median, st->vs[j].max, st->vs[j].below,
+                            st->vs[j].n);
+        run_jb_printf(&st->js, "}");
+        if (s)
+            break;
+    }
+    run_jb_printf(&st->js, "]},");
+    free(peak_q);
+    free(it);
+    free(vpeak);
+    return s;
+}
