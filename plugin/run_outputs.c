@@ -166,157 +166,78 @@ int run_outs_check_planned(run_state *st, int stop, gm_err *e)
     return s;
 }
 
+/* The HDF5 result file (io/h5run_write.h): the run's recovery, v0, bounds
+ * and verification tables and its effective job, onto path (the reserved
+ * temporary). */
 static int write_h5(run_state *st, const char *path, gm_err *e)
 {
-    const gm_bound_diag *d = &st->diag;
-    int L = st->rec.L, S = st->S;
-    int64_t dimL[1] = {L}, dimPsi[2] = {L, 6}, dimQ[2] = {L, S};
-    int64_t dimS[1] = {S};
-    double *psiT = gm_calloc_array((size_t)L * 6, sizeof(double));
-    int na = 0;
-    gm_h5_array a[8 + 2 * GM_BOUND_MAX_CASES + 2];
-    char qname[GM_BOUND_MAX_CASES][64], sname[GM_BOUND_MAX_CASES][64];
-    double *qT[GM_BOUND_MAX_CASES];
-    memset(qT, 0, sizeof qT);
-    if (!psiT)
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    for (int l = 0; l < L; l++)
-        for (int i = 0; i < 6; i++)
-            psiT[(size_t)l * 6 + i] = st->rec.Psi[i + (size_t)6 * l];
-    double *fhz = gm_calloc_array((size_t)L, sizeof(double));
-    if (!fhz) {
-        free(psiT);
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    }
-    for (int l = 0; l < L; l++)
-        fhz[l] = st->rec.Omega[l] / TWO_PI;
-    a[na++] = (gm_h5_array){"/GMSS/RECOVERY/FREQUENCY", 1, dimL, fhz, "Hz",
-                            "recovered LV + M0 frequencies", 0, NULL, NULL};
-    a[na++] = (gm_h5_array){"/GMSS/RECOVERY/DAMPING", 1, dimL, st->rec.xi,
-                            "1", "damping of the recovered modes", 0, NULL,
-                            NULL};
-    a[na++] = (gm_h5_array){"/GMSS/RECOVERY/PSI", 2, dimPsi, psiT, "1",
-                            "interface shapes Psi_il [C-11], row = LV mode, "
-                            "columns T1..R3",
-                            0, NULL, NULL};
+    gm_h5run in;
+    memset(&in, 0, sizeof in);
+    in.rec = &st->rec;
+    in.diag = &st->diag;
+    in.S = st->S;
     char u_acc[64], u_vel[64]; /* [job] units, a label (issue 19) */
     run_modal_unit(st, JOB_DIM_ACCELERATION, u_acc, sizeof u_acc);
     run_modal_unit(st, JOB_DIM_VELOCITY, u_vel, sizeof u_vel);
-    a[na++] = (gm_h5_array){"/GMSS/V0/A_PEAK", 1, dimL, d->A_peak, u_acc,
-                            "peak of the SRS of Qdd_l used for v0 [R-29]", 0,
-                            NULL, NULL};
-    a[na++] = (gm_h5_array){"/GMSS/V0/F_PEAK", 1, dimL, d->f_peak_hz, "Hz",
-                            "frequency of that peak", 0, NULL, NULL};
-    a[na++] = (gm_h5_array){"/GMSS/V0/V0", 1, dimL, d->v0, u_vel,
-                            "initial modal velocity v0l", 0, NULL, NULL};
-    a[na++] = (gm_h5_array){"/GMSS/BOUND/ONE_PLUS_ML", 1, dimL, d->one_plus_Ml,
-                            "1", "1 + M_l per LV mode (section 5)", 0, NULL,
-                            NULL};
+    in.unit_acc = u_acc;
+    in.unit_vel = u_vel;
+    in.version = GMSS_VERSION_STRING_RUN;
+    in.res = &st->res;
+    in.log = *st->log;
     int s = GMSS_OK;
-    for (int k = 0; k < d->ncase && !s; k++) {
-        const gm_bound_case_diag *cd = &d->cd[k];
-        snprintf(qname[k], sizeof qname[k], "/GMSS/BOUND/CASE%d/Q_SL", k + 1);
-        snprintf(sname[k], sizeof sname[k], "/GMSS/BOUND/CASE%d/Q_S", k + 1);
-        qT[k] = gm_calloc_array((size_t)L * S, sizeof(double));
-        if (!qT[k]) {
-            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-            break;
-        }
-        for (int l = 0; l < L; l++)
-            for (int q = 0; q < S; q++)
-                qT[k][(size_t)l * S + q] = cd->Q_sl[q + (size_t)S * l];
-        a[na++] = (gm_h5_array){qname[k], 2, dimQ, qT[k], "1",
-                                "pair bounds Q_sl, row = LV mode l, column = "
-                                "spacecraft mode s, at the design alpha; the "
-                                "rigid-body modes are one term (the SRS of "
-                                "m_si^T Rdd_i,rigid(t)) in the row of the "
-                                "first rigid mode, 0 in the other rigid "
-                                "rows; a degenerate cluster's one term in "
-                                "the row of its first mode, 0 in the others",
-                                0, NULL, NULL};
-        a[na++] = (gm_h5_array){sname[k], 1, dimS, cd->Q_s, "1",
-                                "bound of each spacecraft modal coordinate",
-                                0, NULL, NULL};
-    }
     /* issue 6: conservatism of every bounded quantity (gmss verify) */
     double *vsumv = NULL, *vworst = NULL;
-    int64_t dimVS[2] = {st->nvs, 10}, dimVW[3] = {st->nvs, VERIFY_NWORST, 6};
-    if (!s && st->nvs > 0) {
-        vsumv = gm_calloc_array((size_t)st->nvs * 10, sizeof(double));
-        vworst = gm_calloc_array((size_t)st->nvs * VERIFY_NWORST * 6,
+    if (st->nvs > 0) {
+        vsumv = gm_calloc_array((size_t)st->nvs * GM_H5RUN_VS_COLS,
+                                sizeof(double));
+        vworst = gm_calloc_array((size_t)st->nvs * VERIFY_NWORST *
+                                     GM_H5RUN_VW_COLS,
                                  sizeof(double));
         if (!vsumv || !vworst)
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     }
-    if (!s && st->nvs > 0) {
-        for (int j = 0; j < st->nvs; j++) {
-            const vsum *v = &st->vs[j];
-            double row[10] = {v->event + 1, v->subcase, v->kind, v->n,
-                              v->below, v->negligible, v->min, v->median,
-                              v->max, v->alpha};
-            memcpy(vsumv + (size_t)j * 10, row, sizeof row);
-            for (int w = 0; w < VERIFY_NWORST; w++) {
-                double *o = vworst + ((size_t)j * VERIFY_NWORST + w) * 6;
-                const vitem *it = &v->worst[w];
-                if (w >= v->nworst) {
-                    for (int c = 0; c < 6; c++)
-                        o[c] = NAN;
-                    continue;
-                }
-                o[0] = it->id;
-                o[1] = it->sub;
-                o[2] = v->kind == VK_QS ? 0 : it->comp + 1;
-                o[3] = it->bound;
-                o[4] = it->peak;
-                o[5] = it->ratio;
+    for (int j = 0; !s && j < st->nvs; j++) {
+        const vsum *v = &st->vs[j];
+        double row[GM_H5RUN_VS_COLS] = {v->event + 1, v->subcase, v->kind,
+                                        v->n, v->below, v->negligible,
+                                        v->min, v->median, v->max, v->alpha};
+        memcpy(vsumv + (size_t)j * GM_H5RUN_VS_COLS, row, sizeof row);
+        for (int w = 0; w < VERIFY_NWORST; w++) {
+            double *o =
+                vworst + ((size_t)j * VERIFY_NWORST + w) * GM_H5RUN_VW_COLS;
+            const vitem *it = &v->worst[w];
+            if (w >= v->nworst) {
+                for (int c = 0; c < GM_H5RUN_VW_COLS; c++)
+                    o[c] = NAN;
+                continue;
             }
+            o[0] = it->id;
+            o[1] = it->sub;
+            o[2] = v->kind == VK_QS ? 0 : it->comp + 1;
+            o[3] = it->bound;
+            o[4] = it->peak;
+            o[5] = it->ratio;
         }
-        a[na++] = (gm_h5_array){
-            "/GMSS/VERIFY/SUMMARY", 2, dimVS, vsumv, "1",
-            "bound / exact coupled-transient peak per event, bound case and "
-            "quantity; columns: event (1-based), subcase, kind (0 q_s, 1 "
-            "member-load components, 2 grid displacements, 3 grid "
-            "accelerations relative to the interface), items compared, "
-            "items below 1, items with a negligible exact peak, min, median "
-            "(upper for even counts), max, design alpha",
-            0, NULL, NULL};
-        a[na++] = (gm_h5_array){
-            "/GMSS/VERIFY/WORST", 3, dimVW, vworst, "1",
-            "the 20 lowest ratios of each SUMMARY row (NaN padded): id "
-            "(spacecraft mode id, element id or grid id), sub-location, "
-            "component (1-based: element result column or T1..R3; 0 for "
-            "q_s), bound, exact peak, ratio",
-            0, NULL, NULL};
     }
+    in.nvs = st->nvs;
+    in.nworst = VERIFY_NWORST;
+    in.vsum = vsumv;
+    in.vworst = vworst;
+    char *jobtxt = NULL;
     if (!s) {
         size_t need = job_print_effective(st->c, NULL, 0);
-        char *jobtxt = malloc(need + 1);
+        jobtxt = malloc(need + 1);
         if (!jobtxt)
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-        else {
+        else
             job_print_effective(st->c, jobtxt, need + 1);
-            gm_h5_text tx[2] = {
-                {"/GMSS/JOB", jobtxt, "effective job file of the run"},
-                {"/GMSS/VERSION", GMSS_VERSION_STRING_RUN,
-                 "gmss version that wrote this file"}};
-            gm_h5_write_opts o;
-            h5msc_write_opts_default(&o);
-            o.force = 1; /* onto the run's reserved temporary */
-            o.gmss = a;
-            o.ngmss = na;
-            o.text = tx;
-            o.ntext = 2;
-            o.log = *st->log;
-            s = h5msc_write_results(path, &st->res, &o, e);
-            free(jobtxt);
-        }
     }
-    for (int k = 0; k < d->ncase; k++)
-        free(qT[k]);
+    in.job_text = jobtxt;
+    if (!s)
+        s = h5run_write(path, &in, e);
+    free(jobtxt);
     free(vsumv);
     free(vworst);
-    free(psiT);
-    free(fhz);
     return s;
 }
 

@@ -23,14 +23,12 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <hdf5.h>
-
 #include "bound.h"
 #include "cgw.h"
 #include "csv.h"
 #include "csv_write.h"
 #include "detect.h"
-#include "h5msc_write.h"
+#include "h5run_write.h"
 #include "modeset.h"
 #include "op2_write.h"
 #include "outfile.h"
