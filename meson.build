@@ -124,8 +124,15 @@ lib_link_args = ['-Wl,--version-script=' + version_script,
 if get_option('b_sanitize') == 'none'
   lib_link_args += ['-Wl,--no-undefined']
 endif
+# The run summary is JSON built with libjansson (plugin/run_summary.c,
+# issue 18), and the command reads it with libjansson (issue 19: the
+# summary it prints for people): never by hand.
+jansson_dep = dependency('jansson', required : false)
+if not jansson_dep.found()
+  error('libjansson not found: apt-get install libjansson-dev')
+endif
 libgmss = shared_library('gmss', plugin_sources + [sample_ini_h],
-  include_directories : inc, dependencies : deps,
+  include_directories : inc, dependencies : deps + [jansson_dep],
   link_whole : gmss_internal,
   version : '1.0.0', soversion : '1',
   gnu_symbol_visibility : 'hidden',
@@ -134,12 +141,6 @@ libgmss = shared_library('gmss', plugin_sources + [sample_ini_h],
   install : true)
 install_headers('plugin/include/gmss.h')
 
-# The command reads the run summary the library returns as JSON with
-# libjansson (issue 19: the summary it prints for people), never by hand.
-jansson_dep = dependency('jansson', required : false)
-if not jansson_dep.found()
-  error('libjansson not found: apt-get install libjansson-dev')
-endif
 gmss_exe = executable('gmss', files('plugin/cli/gmss_cli.c'),
   include_directories : include_directories('plugin/include'),
   link_with : libgmss, dependencies : [m_dep, thread_dep, jansson_dep],

@@ -138,9 +138,11 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     st.log = &bridge;
     st.progress = progress;
     st.progress_user = progress_user;
-    run_jb_printf(&st.js, "{");
-    run_jb_str(&st.js, "job", job->source ? job->source : "");
-    run_jb_str(&st.js, "title", job->title ? job->title : "");
+    st.js = json_object();
+    if (!st.js)
+        st.js_fail = 1;
+    run_js_set(&st, st.js, "job", run_js_str(job->source));
+    run_js_set(&st, st.js, "title", run_js_str(job->title));
 
     for (int q = 0; q < 6; q++)
         if (job->interface_components & (1u << q))
@@ -197,8 +199,9 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         s = run_stage_recover(&st, e);
     if (!s && st.refs->lv_modes)
         s = run_stage_reference(&st, e);
+    json_t *jevents = NULL;
     if (!s)
-        run_jb_printf(&st.js, "\"events\":[");
+        jevents = run_js_arr(&st, st.js, "events");
     for (size_t ev = 0; !s && ev < job->n_events; ev++) {
         st.ev = &job->events[ev];
         double f0 = 0.2 + 0.6 * (double)ev / (double)job->n_events;
@@ -219,8 +222,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
                            "exactly from the initial state)",
                            st.ev->name);
         if (!s) {
-            run_jb_printf(&st.js, "%s{", ev ? "," : "");
-            run_jb_str(&st.js, "event", st.ev->name);
+            st.jev = run_js_add_obj(&st, jevents);
+            run_js_set(&st, st.jev, "event", run_js_str(st.ev->name));
             s = run_event_initial_state(&st, e); /* issue 15 */
         }
         if (!s)
@@ -245,16 +248,11 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
                 s = run_stage_verify(&st, e);
         }
         st.span_name = NULL;
-        if (!s) {
-            st.js.n--; /* the event's entries ended with a comma */
-            run_jb_printf(&st.js, "}");
-        }
+        st.jev = NULL;
         /* the last event's histories stay for the report's spectra */
         if (ev + 1 < job->n_events)
             state_free_event(&st);
     }
-    if (!s)
-        run_jb_printf(&st.js, "],");
     if (!s && stop == GM_RUN_ALL)
         s = stage(&st, "write", 0.9, e);
     if (!s && stop == GM_RUN_ALL)
@@ -265,12 +263,13 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         s = stage(&st, "done", 1.0, e);
     /* the names every output will have, for the summary once they are
        in place (outs_commit forgets the set) */
-    jbuf written;
-    memset(&written, 0, sizeof written);
-    for (size_t k = 0; !s && st.have_outs && k < st.outs.n; k++) {
-        run_jb_printf(&written, "%s", k ? "," : "");
-        run_jb_strval(&written, st.outs.item[k].final);
-    }
+    json_t *written = s ? NULL : json_array();
+    for (size_t k = 0; written && st.have_outs && k < st.outs.n; k++)
+        if (json_array_append_new(written,
+                                  run_js_str(st.outs.item[k].final))) {
+            json_decref(written); /* no memory: the list is left out */
+            written = NULL;
+        }
     /* issue #5: all of the run's outputs appear together, or none */
     if (!s)
         s = run_outs_commit(&st, e);
@@ -279,29 +278,28 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     if (s) {
         /* a stage failed part way: the partial text may be cut inside an
            object, so scripts get a small, valid summary instead */
-        st.js.n = 0;
-        run_jb_printf(&st.js, "{");
-        run_jb_str(&st.js, "job", job->source ? job->source : "");
-        run_jb_printf(&st.js, "\"status_code\":%d,", s);
-        run_jb_str(&st.js, "error", e && e->msg[0] ? e->msg : "");
+        json_decref(st.js);
+        st.js = json_object();
+        st.js_fail = !st.js;
+        run_js_set(&st, st.js, "job", run_js_str(job->source));
+        run_js_set(&st, st.js, "status_code", json_integer(s));
+        run_js_set(&st, st.js, "error",
+                   run_js_str(e && e->msg[0] ? e->msg : ""));
     }
     /* every output in place (issue 19) and every warning, in order
        (issue 15; the count stays "warnings") */
-    if (!s && !written.fail)
-        run_jb_printf(&st.js, "\"written\":[%s],", written.s ? written.s : "");
-    free(written.s);
-    run_jb_printf(&st.js, "\"warning_list\":[");
-    for (int w = 0; w < st.nwarn; w++) {
-        run_jb_printf(&st.js, "%s", w ? "," : "");
-        run_jb_strval(&st.js, st.warn[w]);
-    }
-    run_jb_printf(&st.js, "],");
-    run_jb_printf(&st.js, "\"warnings\":%d,\"status\":\"%s\"}", st.nwarn,
-                  s ? "failed" : "ok");
-    if (summary_json && !st.js.fail)
-        *summary_json = st.js.s;
+    if (!s && written)
+        run_js_set(&st, st.js, "written", written);
     else
-        free(st.js.s);
+        json_decref(written);
+    json_t *wl = run_js_arr(&st, st.js, "warning_list");
+    for (int w = 0; w < st.nwarn; w++)
+        run_js_add(&st, wl, run_js_str(st.warn[w]));
+    run_js_set(&st, st.js, "warnings", json_integer(st.nwarn));
+    run_js_set(&st, st.js, "status", run_js_str(s ? "failed" : "ok"));
+    if (summary_json)
+        *summary_json = run_js_dump(&st);
+    json_decref(st.js);
     state_free(&st);
     return s;
 }

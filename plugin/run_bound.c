@@ -112,12 +112,14 @@ static int v0_interface(run_state *st, double **w1v0_out, gm_err *e)
                 C - f.nfixed, C, ni * f.nfreq, f.f_hz[0],
                 f.f_hz[f.nfreq - 1], xs, f.rms_log_ls, f.rms_log,
                 f.envelope_scale, f.min_ratio, f.max_ratio);
-        run_jb_printf(&st->js,
-                      "\"v0_interface\":{\"modes_fitted\":%d,\"rms_log_ls\":"
-                      "%.4g,\"rms_log\":%.4g,\"envelope_scale\":%.6g,"
-                      "\"min_ratio\":%.6g,\"max_ratio\":%.6g},",
-                      C - f.nfixed, f.rms_log_ls, f.rms_log, f.envelope_scale,
-                      f.min_ratio, f.max_ratio);
+        json_t *jv = run_js_obj(st, st->jev, "v0_interface");
+        run_js_set(st, jv, "modes_fitted", json_integer(C - f.nfixed));
+        run_js_set(st, jv, "rms_log_ls", run_js_num("%.4g", f.rms_log_ls));
+        run_js_set(st, jv, "rms_log", run_js_num("%.4g", f.rms_log));
+        run_js_set(st, jv, "envelope_scale",
+                   run_js_num("%.6g", f.envelope_scale));
+        run_js_set(st, jv, "min_ratio", run_js_num("%.6g", f.min_ratio));
+        run_js_set(st, jv, "max_ratio", run_js_num("%.6g", f.max_ratio));
     }
     v0fit_free(&f);
     if (s) {
@@ -208,11 +210,10 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
                 "change from it): steady interface acceleration %s; largest "
                 "|q_s| %.4g, largest member load %.4g", st->ev->name, lb,
                 qmax, mmax);
-        run_jb_printf(&st->js, "\"static_part\":{\"interface_acc\":[");
-        for (int a = 0; a < ni; a++)
-            run_jb_printf(&st->js, "%s%.6g", a ? "," : "", Rdd0[a]);
-        run_jb_printf(&st->js, "],\"q_s_max\":%.6g,\"member_max\":%.6g},",
-                      qmax, mmax);
+        json_t *jp = run_js_obj(st, st->jev, "static_part");
+        run_js_set(st, jp, "interface_acc", run_js_nums("%.6g", Rdd0, ni));
+        run_js_set(st, jp, "q_s_max", run_js_num("%.6g", qmax));
+        run_js_set(st, jp, "member_max", run_js_num("%.6g", mmax));
     }
     free(Fl0);
     free(Om);
@@ -359,23 +360,17 @@ int run_stage_bound(run_state *st, gm_err *e)
                                d->Rdd_peak_t};
         static const char *const an[4] = {"j41_rss", "j41_abs", "peak_m0",
                                           "peak_m0_time"};
-        run_jb_printf(&st->js, "\"interface_acc\":{\"rule\":\"%s\","
-                      "\"components\":[", rn[c->interface_acc]);
+        json_t *ji = run_js_obj(st, st->jev, "interface_acc");
+        run_js_set(st, ji, "rule", run_js_str(rn[c->interface_acc]));
+        json_t *jc = run_js_arr(st, ji, "components");
         for (int a = 0; a < d->ni; a++)
-            run_jb_printf(&st->js, "%s\"%s\"", a ? "," : "", cn[st->icomp[a]]);
-        run_jb_printf(&st->js, "]");
-        for (int q = 0; q < 4; q++) {
-            run_jb_printf(&st->js, ",\"%s\":[", an[q]);
-            for (int a = 0; a < d->ni; a++)
-                run_jb_printf(&st->js, "%s%.6g", a ? "," : "", ar[q][a]);
-            run_jb_printf(&st->js, "]");
-        }
-        run_jb_printf(&st->js, ",\"j41_below_peak\":[");
-        for (int a = 0, n = 0; a < d->ni; a++)
+            run_js_add(st, jc, run_js_str(cn[st->icomp[a]]));
+        for (int q = 0; q < 4; q++)
+            run_js_set(st, ji, an[q], run_js_nums("%.6g", ar[q], d->ni));
+        json_t *jb = run_js_arr(st, ji, "j41_below_peak");
+        for (int a = 0; a < d->ni; a++)
             if (d->Rdd_below & (1 << a))
-                run_jb_printf(&st->js, "%s\"%s\"", n++ ? "," : "",
-                              cn[st->icomp[a]]);
-        run_jb_printf(&st->js, "]},");
+                run_js_add(st, jb, run_js_str(cn[st->icomp[a]]));
         char lb[512];
         size_t n = 0;
         for (int a = 0; a < d->ni && n < sizeof lb; a++)
@@ -396,30 +391,33 @@ int run_stage_bound(run_state *st, gm_err *e)
                 "rigid-body modes)", st->ev->name, d->mass_ratio,
                 GM_BOUND_MASS_RATIO_WARN, d->nrigid);
     if (d->M_RR_src)
-        run_jb_printf(&st->js, "\"mass_ratio\":%.6g,", d->mass_ratio);
+        run_js_set(st, st->jev, "mass_ratio",
+                   run_js_num("%.6g", d->mass_ratio));
     else
-        run_jb_printf(&st->js, "\"mass_ratio\":null,");
-    run_jb_printf(&st->js, "\"lv_rigid\":%d,\"cases\":[", d->nrigid);
+        run_js_set(st, st->jev, "mass_ratio", json_null());
+    run_js_set(st, st->jev, "lv_rigid", json_integer(d->nrigid));
+    json_t *jcases = run_js_arr(st, st->jev, "cases");
     for (int k = 0; k < d->ncase; k++) {
         const gm_bound_case_diag *cd = &d->cd[k];
         double qmax = 0;
         for (int q = 0; q < d->S; q++)
             qmax = fmax(qmax, cd->Q_s[q]);
-        run_jb_printf(&st->js,
-                      "%s{\"form\":\"%s\",\"lv\":\"%s\",\"sc\":\"%s\","
-                      "\"tuning\":\"%s\",\"alpha\":%.6g,\"max_Q_s\":%.6g,"
-                      "\"trunc_acc_max\":%.6g,\"trunc_acc_rel\":%.6g,"
-                      "\"trunc_load_max\":%.6g,\"trunc_load_rel\":%.6g,"
-                      "\"Q_s\":[",
-                      k ? "," : "", bound_form_name(cd->cs.form),
-                      bound_comb_name(cd->cs.lv_rule),
-                      bound_comb_name(cd->cs.sc_rule),
-                      bound_tune_name(cd->cs.tune), cd->alpha, qmax,
-                      cd->trunc_acc_max, cd->trunc_acc_rel, cd->trunc_load_max,
-                      cd->trunc_load_rel);
-        for (int q = 0; q < d->S; q++)
-            run_jb_printf(&st->js, "%s%.9g", q ? "," : "", cd->Q_s[q]);
-        run_jb_printf(&st->js, "]");
+        json_t *jk = run_js_add_obj(st, jcases);
+        run_js_set(st, jk, "form", run_js_str(bound_form_name(cd->cs.form)));
+        run_js_set(st, jk, "lv", run_js_str(bound_comb_name(cd->cs.lv_rule)));
+        run_js_set(st, jk, "sc", run_js_str(bound_comb_name(cd->cs.sc_rule)));
+        run_js_set(st, jk, "tuning", run_js_str(bound_tune_name(cd->cs.tune)));
+        run_js_set(st, jk, "alpha", run_js_num("%.6g", cd->alpha));
+        run_js_set(st, jk, "max_Q_s", run_js_num("%.6g", qmax));
+        run_js_set(st, jk, "trunc_acc_max",
+                   run_js_num("%.6g", cd->trunc_acc_max));
+        run_js_set(st, jk, "trunc_acc_rel",
+                   run_js_num("%.6g", cd->trunc_acc_rel));
+        run_js_set(st, jk, "trunc_load_max",
+                   run_js_num("%.6g", cd->trunc_load_max));
+        run_js_set(st, jk, "trunc_load_rel",
+                   run_js_num("%.6g", cd->trunc_load_rel));
+        run_js_set(st, jk, "Q_s", run_js_nums("%.9g", cd->Q_s, d->S));
         if (st->ref_qs) {
             /* conservatism: bound / exact coupled-transient peak of q_s */
             double *ratio = gm_calloc_array((size_t)d->S, sizeof(double));
@@ -438,11 +436,12 @@ int run_stage_bound(run_state *st, gm_err *e)
                 int below = 0;
                 for (int a = 0; a < n; a++)
                     below += ratio[a] < 1.0;
-                run_jb_printf(&st->js,
-                              ",\"ratio_to_transient\":{\"min\":%.4g,"
-                              "\"median\":%.4g,\"max\":%.4g,\"below_1\":%d,"
-                              "\"modes\":%d}",
-                              ratio[0], ratio[n / 2], ratio[n - 1], below, n);
+                json_t *jr = run_js_obj(st, jk, "ratio_to_transient");
+                run_js_set(st, jr, "min", run_js_num("%.4g", ratio[0]));
+                run_js_set(st, jr, "median", run_js_num("%.4g", ratio[n / 2]));
+                run_js_set(st, jr, "max", run_js_num("%.4g", ratio[n - 1]));
+                run_js_set(st, jr, "below_1", json_integer(below));
+                run_js_set(st, jr, "modes", json_integer(n));
                 gm_logf(st->log, GMSS_LOG_INFO,
                         "  %s / LV %s / SC %s: bound / exact transient peak "
                         "of q_s: min %.3g, median %.3g, max %.3g; %d of %d "
@@ -454,8 +453,6 @@ int run_stage_bound(run_state *st, gm_err *e)
             }
             free(ratio);
         }
-        run_jb_printf(&st->js, "}");
     }
-    run_jb_printf(&st->js, "],");
     return GMSS_OK;
 }

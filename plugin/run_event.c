@@ -228,13 +228,16 @@ int run_event_initial_state(run_state *st, gm_err *e)
             "largest rigid-body qdd(0) %.6g (composite mode %d), elastic "
             "q(0) %.4g, qd(0) %.3g, qdd(0) %.3g", ev->name, what, src,
             k->aR0, k->aR0_mode + 1, k->uE0, k->vE0, k->aE0);
-    run_jb_printf(&st->js, "\"initial_state\":{\"rule\":\"%s\",\"state\":\"%s\","
-                  "\"source\":\"%s\",\"rigid_qdd0_max\":%.6g,"
-                  "\"rigid_qdd0_mode\":%d,\"elastic_q0_max\":%.6g,"
-                  "\"elastic_qd0_max\":%.6g,\"elastic_qdd0_max\":%.6g},",
-                  job_initial_state_name(ev->initial_state),
-                  recover_start_name(st->start), src, k->aR0, k->aR0_mode + 1,
-                  k->uE0, k->vE0, k->aE0);
+    json_t *js = run_js_obj(st, st->jev, "initial_state");
+    run_js_set(st, js, "rule",
+               run_js_str(job_initial_state_name(ev->initial_state)));
+    run_js_set(st, js, "state", run_js_str(recover_start_name(st->start)));
+    run_js_set(st, js, "source", run_js_str(src));
+    run_js_set(st, js, "rigid_qdd0_max", run_js_num("%.6g", k->aR0));
+    run_js_set(st, js, "rigid_qdd0_mode", json_integer(k->aR0_mode + 1));
+    run_js_set(st, js, "elastic_q0_max", run_js_num("%.6g", k->uE0));
+    run_js_set(st, js, "elastic_qd0_max", run_js_num("%.6g", k->vE0));
+    run_js_set(st, js, "elastic_qdd0_max", run_js_num("%.6g", k->aE0));
     if (st->start_len < sizeof st->start_text) {
         int n = snprintf(st->start_text + st->start_len,
                          sizeof st->start_text - st->start_len,

@@ -280,7 +280,7 @@ int run_load_composite(run_state *st, gm_err *e)
     gm_logf(st->log, GMSS_LOG_INFO,
             "composite: %d modes from %s (%s), interface grid %d", C,
             c->composite_modes, f.format, c->interface_grid);
-    run_jb_printf(&st->js, "\"composite_modes\":%d,", C);
+    run_js_set(st, st->js, "composite_modes", json_integer(C));
 done:
     free(lam);
     free(gmass);
@@ -338,8 +338,8 @@ int run_load_dummy(run_state *st, gm_err *e)
         return s;
     gm_logf(st->log, GMSS_LOG_INFO,
             "dummy: %d cantilevered modes, rigid mass %.6g", Sd, st->M_iid[0]);
-    run_jb_printf(&st->js, "\"dummy_modes\":%d,\"dummy_mass\":%.9g,", Sd,
-                  st->M_iid[0]);
+    run_js_set(st, st->js, "dummy_modes", json_integer(Sd));
+    run_js_set(st, st->js, "dummy_mass", run_js_num("%.9g", st->M_iid[0]));
     return GMSS_OK;
 }
 
@@ -457,8 +457,8 @@ int run_pack_interface(run_state *st, int with_sc, gm_err *e)
                 memmove(st->m_di + (size_t)keep * i,
                         st->m_di + (size_t)st->Sd * i,
                         (size_t)keep * sizeof *st->m_di);
-            run_jb_printf(&st->js, "\"dummy_modes_uncoupled\":%d,",
-                          st->Sd - keep);
+            run_js_set(st, st->js, "dummy_modes_uncoupled",
+                       json_integer(st->Sd - keep));
             st->Sd = keep;
         }
     }

@@ -244,12 +244,9 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
 /* One entry {"key":"path"} of the summary's output list (the final name:
  * the file is there when the run ends with status ok). */
 static void output_listed(run_state *st, const char *key, const char *path,
-                          int *n)
+                          json_t *list)
 {
-    run_jb_printf(&st->js, "%s{", (*n)++ ? "," : "");
-    run_jb_str(&st->js, key, path);
-    st->js.n--; /* drop the trailing comma jb_str wrote */
-    run_jb_printf(&st->js, "}");
+    run_js_set(st, run_js_add_obj(st, list), key, run_js_str(path));
 }
 
 /* The result files and the report, each onto its reserved temporary; they
@@ -258,8 +255,7 @@ int run_stage_outputs(run_state *st, gm_err *e)
 {
     char path[2 * GM_ERR_MSG_MAX], final[2 * GM_ERR_MSG_MAX];
     int s = GMSS_OK;
-    run_jb_printf(&st->js, "\"outputs\":[");
-    int n = 0;
+    json_t *list = run_js_arr(st, st->js, "outputs");
     run_result_titles(st); /* issue 19: the job's title in every result file */
     if (st->c->op2) {
         gm_op2_write_opts o;
@@ -273,7 +269,7 @@ int run_stage_outputs(run_state *st, gm_err *e)
             s = op2_write_results(path, &st->res, &o, e);
         if (s)
             return gm_err_prefix(e, "OP2 output %s: ", final);
-        output_listed(st, "op2", final, &n);
+        output_listed(st, "op2", final, list);
     }
     if (st->c->hdf5) {
         s = run_out_path(st, ".h5", final, sizeof final, e);
@@ -283,7 +279,7 @@ int run_stage_outputs(run_state *st, gm_err *e)
             s = write_h5(st, path, e);
         if (s)
             return gm_err_prefix(e, "HDF5 output %s: ", final);
-        output_listed(st, "hdf5", final, &n);
+        output_listed(st, "hdf5", final, list);
     }
     if (st->c->punch) {
         s = run_out_path(st, ".pch", final, sizeof final, e);
@@ -296,7 +292,7 @@ int run_stage_outputs(run_state *st, gm_err *e)
             s = punch_write_results(&st->res, path, &po, e);
         if (s)
             return gm_err_prefix(e, "punch output %s: ", final);
-        output_listed(st, "punch", final, &n);
+        output_listed(st, "punch", final, list);
     }
     if (st->c->html) {
         s = run_out_path(st, ".html", final, sizeof final, e);
@@ -306,8 +302,7 @@ int run_stage_outputs(run_state *st, gm_err *e)
             s = run_write_report(st, path, e);
         if (s)
             return gm_err_prefix(e, "HTML report %s: ", final);
-        output_listed(st, "html", final, &n);
+        output_listed(st, "html", final, list);
     }
-    run_jb_printf(&st->js, "],");
     return GMSS_OK;
 }

@@ -23,6 +23,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <jansson.h>
+
 #include "bound.h"
 #include "cgw.h"
 #include "csv.h"
@@ -50,13 +52,6 @@
  * threshold, never one relative to the largest eigenvalue). */
 #define RUN_RIGID_HZ 0.01
 
-/* A growing JSON text: the run summary (run_summary.c). */
-typedef struct jbuf {
-    char *s;
-    size_t n, cap;
-    int fail;
-} jbuf;
-
 /* ---- the run's state, shared by every stage ------------------------------ */
 
 typedef struct run_state {
@@ -68,7 +63,10 @@ typedef struct run_state {
     const gm_log *log;
     gm_run_progress_fn progress;
     void *progress_user;
-    jbuf js;
+    /* the run summary (run_summary.c): the root object, the current
+       event's object in "events", and whether building it failed */
+    json_t *js, *jev;
+    int js_fail;
 
     /* interface: ni components (interface_components), icomp[a] = 0-based
        component (T1..R3) of interface DOF a.  Everything read is kept in
@@ -196,9 +194,25 @@ int run_span_progress(run_state *st, const char *what, double g, gm_err *e);
 int run_bound_progress_bridge(void *user, const char *what, double f);
 
 /* ---- run_summary.c ---- */
-void run_jb_printf(jbuf *b, const char *fmt, ...);
-void run_jb_strval(jbuf *b, const char *v);
-void run_jb_str(jbuf *b, const char *key, const char *v);
+/* The number x as the printf format fmt ("%.9g") shows it (an integer
+ * when that text is one), null when x is not finite. */
+json_t *run_js_num(const char *fmt, double x);
+/* An array of n such numbers. */
+json_t *run_js_nums(const char *fmt, const double *x, int n);
+/* A string ("" for NULL; bytes of a string that is not UTF-8 above 0x7f
+ * as '?'). */
+json_t *run_js_str(const char *s);
+/* o[key] = v, the array a gets v (v's reference taken in either case);
+ * a failure (no memory, NULL o, a or v) marks the summary failed. */
+void run_js_set(run_state *st, json_t *o, const char *key, json_t *v);
+void run_js_add(run_state *st, json_t *a, json_t *v);
+/* A new object / array as o[key], a new object appended to arr: borrowed
+ * (o / arr own it), NULL after a failure. */
+json_t *run_js_obj(run_state *st, json_t *o, const char *key);
+json_t *run_js_arr(run_state *st, json_t *o, const char *key);
+json_t *run_js_add_obj(run_state *st, json_t *arr);
+/* The summary's text (compact, malloc'd), NULL when building it failed. */
+char *run_js_dump(run_state *st);
 
 /* ---- run_inputs.c ---- */
 int run_need_real_modes(const gm_modeset *m, const char *what,

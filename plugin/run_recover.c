@@ -77,39 +77,49 @@ int run_stage_recover(run_state *st, gm_err *e)
                 "eigenvalues may be off by up to about %.1e relative "
                 "(1e-15 / rcond); check the composite and dummy interface "
                 "data", st->rec.rcond_Mt, 1e-15 / st->rec.rcond_Mt);
-    run_jb_printf(&st->js,
-                  "\"recovery\":{\"m0\":\"%s\",\"lv_modes\":%d,\"roots\":%d,"
-                  "\"spurious_complex\":%d,\"spurious_null_mass\":%d,"
-                  "\"spurious_paired\":%d,\"ortho_mass\":%.3e,"
-                  "\"ortho_stiff\":%.3e,\"rcond_Mt\":%.3e,"
-                  "\"first_elastic_hz\":[",
-                  job_m0_name(st->c->m0), st->rec.L,
-                  st->rec.nroot, ncls[1], ncls[2], ncls[3], st->rec.ortho_mass,
-                  st->rec.ortho_stiff, st->rec.rcond_Mt);
+    json_t *jr = run_js_obj(st, st->js, "recovery");
+    run_js_set(st, jr, "m0", run_js_str(job_m0_name(st->c->m0)));
+    run_js_set(st, jr, "lv_modes", json_integer(st->rec.L));
+    run_js_set(st, jr, "roots", json_integer(st->rec.nroot));
+    run_js_set(st, jr, "spurious_complex", json_integer(ncls[1]));
+    run_js_set(st, jr, "spurious_null_mass", json_integer(ncls[2]));
+    run_js_set(st, jr, "spurious_paired", json_integer(ncls[3]));
+    run_js_set(st, jr, "ortho_mass", run_js_num("%.3e", st->rec.ortho_mass));
+    run_js_set(st, jr, "ortho_stiff",
+               run_js_num("%.3e", st->rec.ortho_stiff));
+    run_js_set(st, jr, "rcond_Mt", run_js_num("%.3e", st->rec.rcond_Mt));
+    json_t *jf = run_js_arr(st, jr, "first_elastic_hz");
     int shown = 0;
     for (int l = 0; l < st->rec.L && shown < 6; l++)
-        if (st->rec.Omega[l] >= TWO_PI * RUN_RIGID_HZ)
-            run_jb_printf(&st->js, "%s%.9g", shown++ ? "," : "",
-                          st->rec.Omega[l] / TWO_PI);
-    run_jb_printf(&st->js, "],\"root_table\":[");
+        if (st->rec.Omega[l] >= TWO_PI * RUN_RIGID_HZ) {
+            run_js_add(st, jf, run_js_num("%.9g", st->rec.Omega[l] / TWO_PI));
+            shown++;
+        }
+    json_t *jt = run_js_arr(st, jr, "root_table");
     for (int q = 0; q < st->rec.nroot; q++) {
         const gm_root *rt = &st->rec.root[q];
-        run_jb_printf(&st->js,
-                      "%s{\"lambda_re\":%.12g,\"lambda_im\":%.12g,"
-                      "\"freq_hz\":%.9g,\"g\":%.6g,\"class\":\"%s\","
-                      "\"reason\":\"%s\",\"nearest_dummy_hz\":%.9g,"
-                      "\"dummy\":%d,\"attach\":%.6g,\"zeta_hz\":%.9g,"
-                      "\"margin\":%.6g,\"trunc_est\":%.6g,\"refuses\":%d}",
-                      q ? "," : "", rt->lambda_re, rt->lambda_im, rt->freq_hz,
-                      rt->g, recover_class_name(rt->cls), rt->reason,
-                      rt->nearest_d_hz, rt->dummy + 1,
-                      isfinite(rt->attach) ? rt->attach : -1,
-                      isfinite(rt->zeta_hz) ? rt->zeta_hz : -1,
-                      isfinite(rt->margin) ? rt->margin : -1,
-                      isfinite(rt->trunc_est) ? rt->trunc_est : -1,
-                      rt->problem);
+        json_t *o = run_js_add_obj(st, jt);
+        run_js_set(st, o, "lambda_re", run_js_num("%.12g", rt->lambda_re));
+        run_js_set(st, o, "lambda_im", run_js_num("%.12g", rt->lambda_im));
+        run_js_set(st, o, "freq_hz", run_js_num("%.9g", rt->freq_hz));
+        run_js_set(st, o, "g", run_js_num("%.6g", rt->g));
+        run_js_set(st, o, "class", run_js_str(recover_class_name(rt->cls)));
+        run_js_set(st, o, "reason", run_js_str(rt->reason));
+        run_js_set(st, o, "nearest_dummy_hz",
+                   run_js_num("%.9g", rt->nearest_d_hz));
+        run_js_set(st, o, "dummy", json_integer(rt->dummy + 1));
+        run_js_set(st, o, "attach",
+                   run_js_num("%.6g", isfinite(rt->attach) ? rt->attach : -1));
+        run_js_set(st, o, "zeta_hz",
+                   run_js_num("%.9g",
+                              isfinite(rt->zeta_hz) ? rt->zeta_hz : -1));
+        run_js_set(st, o, "margin",
+                   run_js_num("%.6g", isfinite(rt->margin) ? rt->margin : -1));
+        run_js_set(st, o, "trunc_est",
+                   run_js_num("%.6g",
+                              isfinite(rt->trunc_est) ? rt->trunc_est : -1));
+        run_js_set(st, o, "refuses", json_integer(rt->problem));
     }
-    run_jb_printf(&st->js, "]},");
     if (st->c->recovered_damping == JOB_RDAMP_ENERGY)
         return recover_damping_energy(&st->rec, st->xi_c, e);
     if (st->c->lv_damping_table) {
@@ -179,10 +189,10 @@ int run_stage_reference(run_state *st, gm_err *e)
             "recovered vs direct eigen-solution (%s): %d elastic modes, "
             "largest relative frequency error %.3e (elastic mode %d)",
             path, n, worst, worst_mode);
-    run_jb_printf(&st->js,
-                  "\"reference\":{\"elastic_modes\":%d,\"max_rel_freq_error\":%.3e,"
-                  "\"worst_elastic_mode\":%d},",
-                  n, worst, worst_mode);
+    json_t *jr = run_js_obj(st, st->js, "reference");
+    run_js_set(st, jr, "elastic_modes", json_integer(n));
+    run_js_set(st, jr, "max_rel_freq_error", run_js_num("%.3e", worst));
+    run_js_set(st, jr, "worst_elastic_mode", json_integer(worst_mode));
     return GMSS_OK;
 }
 
@@ -234,8 +244,8 @@ int run_stage_accel(run_state *st, gm_err *e)
                     "route %s: largest peak difference from the forcing "
                     "route %.1f %%",
                     route, 100 * worst);
-            run_jb_printf(&st->js, "\"route_vs_forcing_max_peak_diff\":%.4g,",
-                          worst);
+            run_js_set(st, st->jev, "route_vs_forcing_max_peak_diff",
+                       run_js_num("%.4g", worst));
             memcpy(st->Qdd, A, (size_t)L * nt * sizeof(double));
         }
         free(A);
@@ -250,10 +260,11 @@ int run_stage_accel(run_state *st, gm_err *e)
             "modal accelerations of %d recovered modes by the %s route, %d "
             "samples at dt %.4g s; largest |Qdd| %.4g",
             L, route, nt, st->dt, peak);
-    run_jb_printf(&st->js,
-                  "\"accelerations\":{\"route\":\"%s\",\"samples\":%d,\"dt\":%.9g,"
-                  "\"max_abs\":%.6g},",
-                  route, nt, st->dt, peak);
+    json_t *ja = run_js_obj(st, st->jev, "accelerations");
+    run_js_set(st, ja, "route", run_js_str(route));
+    run_js_set(st, ja, "samples", json_integer(nt));
+    run_js_set(st, ja, "dt", run_js_num("%.9g", st->dt));
+    run_js_set(st, ja, "max_abs", run_js_num("%.6g", peak));
     return GMSS_OK;
 }
 

@@ -263,12 +263,14 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
             : out.determinate == 0 ? "NOT determinate (accepted)"
                                    : "not checked (no basic-system grids)",
             out.rigid_diff_rel, out.genmass_maxdev, rM, rm);
-    run_jb_printf(&st->js,
-                  "\"spacecraft_km\":{\"dofs\":%d,\"mass\":%.12g,"
-                  "\"determinate\":%d,\"genmass_maxdev\":%.3e,"
-                  "\"M_ii_vs_table\":%.3e,\"m_si_vs_table\":%.3e},",
-                  n, out.M_ii[0], out.determinate, out.genmass_maxdev,
-                  isnan(rM) ? -1.0 : rM, isnan(rm) ? -1.0 : rm);
+    json_t *jk = run_js_obj(st, st->js, "spacecraft_km");
+    run_js_set(st, jk, "dofs", json_integer(n));
+    run_js_set(st, jk, "mass", run_js_num("%.12g", out.M_ii[0]));
+    run_js_set(st, jk, "determinate", json_integer(out.determinate));
+    run_js_set(st, jk, "genmass_maxdev",
+               run_js_num("%.3e", out.genmass_maxdev));
+    run_js_set(st, jk, "M_ii_vs_table", run_js_num("%.3e", isnan(rM) ? -1.0 : rM));
+    run_js_set(st, jk, "m_si_vs_table", run_js_num("%.3e", isnan(rm) ? -1.0 : rm));
 done:
     scm_free(&out);
     free(pt);
@@ -398,8 +400,9 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
     const gm_job *c = st->c;
     const gm_gpwg *g = &st->scf.gpwg;
     if (c->gpwg_check == JOB_GPWG_OFF || !g->present) {
-        run_jb_printf(&st->js, "\"gpwg\":{\"present\":%d,\"checked\":0},",
-                      g->present ? 1 : 0);
+        json_t *jg = run_js_obj(st, st->js, "gpwg");
+        run_js_set(st, jg, "present", json_integer(g->present ? 1 : 0));
+        run_js_set(st, jg, "checked", json_integer(0));
         if (g->present)
             gm_logf(st->log, GMSS_LOG_INFO, "OGPWG of %s not compared with "
                     "M_ii (gpwg_check = off)", c->spacecraft_modes);
@@ -433,8 +436,10 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
         gm_logf(st->log, GMSS_LOG_NOTICE, "OGPWG of %s (reference point %d) "
                 "not compared with M_ii: %s", c->spacecraft_modes,
                 (int)g->ref_point, why);
-        run_jb_printf(&st->js, "\"gpwg\":{\"present\":1,\"checked\":0,"
-                      "\"reference_point\":%d},", (int)g->ref_point);
+        json_t *jg = run_js_obj(st, st->js, "gpwg");
+        run_js_set(st, jg, "present", json_integer(1));
+        run_js_set(st, jg, "checked", json_integer(0));
+        run_js_set(st, jg, "reference_point", json_integer((int)g->ref_point));
         return GMSS_OK;
     }
     const double origin[3] = {0, 0, 0};
@@ -452,14 +457,19 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
             c->spacecraft_modes, (int)g->ref_point, c->interface_grid, Mg[0],
             km ? "from K and M, " : "", src, d, run_comp_names[ia],
             run_comp_names[ib], a, b, RUN_GPWG_TOL);
-    run_jb_printf(&st->js,
-                  "\"gpwg\":{\"present\":1,\"checked\":1,"
-                  "\"reference_point\":%d,\"M_ii_from\":\"%s\","
-                  "\"mass\":%.9g,\"max_rel_diff\":%.3e,\"entry\":[\"%s\","
-                  "\"%s\"],\"M_ii_entry\":%.9g,\"ogpwg_entry\":%.9g,"
-                  "\"tolerance\":%g},",
-                  (int)g->ref_point, km ? "K/M" : "table", Mg[0], d,
-                  run_comp_names[ia], run_comp_names[ib], a, b, RUN_GPWG_TOL);
+    json_t *jg = run_js_obj(st, st->js, "gpwg");
+    run_js_set(st, jg, "present", json_integer(1));
+    run_js_set(st, jg, "checked", json_integer(1));
+    run_js_set(st, jg, "reference_point", json_integer((int)g->ref_point));
+    run_js_set(st, jg, "M_ii_from", run_js_str(km ? "K/M" : "table"));
+    run_js_set(st, jg, "mass", run_js_num("%.9g", Mg[0]));
+    run_js_set(st, jg, "max_rel_diff", run_js_num("%.3e", d));
+    json_t *je = run_js_arr(st, jg, "entry");
+    run_js_add(st, je, run_js_str(run_comp_names[ia]));
+    run_js_add(st, je, run_js_str(run_comp_names[ib]));
+    run_js_set(st, jg, "M_ii_entry", run_js_num("%.9g", a));
+    run_js_set(st, jg, "ogpwg_entry", run_js_num("%.9g", b));
+    run_js_set(st, jg, "tolerance", run_js_num("%g", RUN_GPWG_TOL));
     if (!(d <= RUN_GPWG_TOL)) {
         if (c->gpwg_check == JOB_GPWG_ERROR)
             return gm_err_set(e, GMSS_E_ARG,
@@ -624,18 +634,19 @@ int run_load_spacecraft(run_state *st, gm_err *e)
         return s;
     if ((s = spacecraft_gpwg(st, m, e)))
         return s;
-    run_jb_printf(&st->js, "\"truncation_data\":{\"phi_R\":\"%s\",",
-                  st->phi_R_src ? st->phi_R_src : "none");
+    json_t *jt = run_js_obj(st, st->js, "truncation_data");
+    run_js_set(st, jt, "phi_R",
+               run_js_str(st->phi_R_src ? st->phi_R_src : "none"));
     if (st->ltm_i) {
-        run_jb_str(&st->js, "ltm_static", c->spacecraft_ltm);
-        run_jb_printf(&st->js, "\"ltm_subcases\":[");
+        run_js_set(st, jt, "ltm_static", run_js_str(c->spacecraft_ltm));
+        json_t *ju = run_js_arr(st, jt, "ltm_subcases");
         for (int a = 0; a < st->ni; a++)
-            run_jb_printf(&st->js, "%s%d", a ? "," : "", c->ltm_subcases[a]);
-        run_jb_printf(&st->js, "],\"ltm_accel\":%.9g,\"ltm_blocks\":%d,"
-                      "\"ltm_blocks_missing\":%d},",
-                      c->ltm_accel, st->ltm_nblk, st->ltm_nmiss);
+            run_js_add(st, ju, json_integer(c->ltm_subcases[a]));
+        run_js_set(st, jt, "ltm_accel", run_js_num("%.9g", c->ltm_accel));
+        run_js_set(st, jt, "ltm_blocks", json_integer(st->ltm_nblk));
+        run_js_set(st, jt, "ltm_blocks_missing", json_integer(st->ltm_nmiss));
     } else {
-        run_jb_printf(&st->js, "\"ltm_static\":\"none\"},");
+        run_js_set(st, jt, "ltm_static", run_js_str("none"));
     }
     int nblk = m->nelemres;
     gm_logf(st->log, GMSS_LOG_INFO,
@@ -643,10 +654,11 @@ int run_load_spacecraft(run_state *st, gm_err *e)
             "points, %d element-result blocks, mass %.6g",
             S, st->omega_s[0] / TWO_PI, st->omega_s[S - 1] / TWO_PI,
             m->npoint, nblk, st->M_ii[0]);
-    run_jb_printf(&st->js,
-                  "\"spacecraft\":{\"modes\":%d,\"points\":%d,\"element_blocks\":"
-                  "%d,\"mass\":%.9g},",
-                  S, m->npoint, nblk, st->M_ii[0]);
+    json_t *js = run_js_obj(st, st->js, "spacecraft");
+    run_js_set(st, js, "modes", json_integer(S));
+    run_js_set(st, js, "points", json_integer(m->npoint));
+    run_js_set(st, js, "element_blocks", json_integer(nblk));
+    run_js_set(st, js, "mass", run_js_num("%.9g", st->M_ii[0]));
     return GMSS_OK;
 }
 

@@ -198,14 +198,15 @@ int run_stage_srs(run_state *st, gm_err *e)
             "srs, event %s: %d elastic LV modes (%d rigid), damping %.4g, "
             "largest A_peak %.6g; %s and %s written when the run ends",
             st->ev->name, L - nrig, nrig, xv, Amax, pc, pv);
-    run_jb_printf(&st->js,
-                  "\"srs\":{\"damping\":%.9g,\"points\":%d,\"elastic\":%d,"
-                  "\"rigid\":%d,\"max_A_peak\":%.9g,\"under_sampled\":%d,",
-                  xv, npts, L - nrig, nrig, Amax, (int)nunder);
-    run_jb_str(&st->js, "srs_curves", tc.nrow > 0 ? pc : "");
-    run_jb_str(&st->js, "srs_v0", pv);
-    st->js.n--; /* drop the comma jb_str wrote */
-    run_jb_printf(&st->js, "},");
+    json_t *js = run_js_obj(st, st->jev, "srs");
+    run_js_set(st, js, "damping", run_js_num("%.9g", xv));
+    run_js_set(st, js, "points", json_integer(npts));
+    run_js_set(st, js, "elastic", json_integer(L - nrig));
+    run_js_set(st, js, "rigid", json_integer(nrig));
+    run_js_set(st, js, "max_A_peak", run_js_num("%.9g", Amax));
+    run_js_set(st, js, "under_sampled", json_integer((int)nunder));
+    run_js_set(st, js, "srs_curves", run_js_str(tc.nrow > 0 ? pc : ""));
+    run_js_set(st, js, "srs_v0", run_js_str(pv));
 done:
     free(rigid);
     free(h);

@@ -16,7 +16,7 @@ const char *const run_vk_name[VK_N] = {"q_s", "members", "displacements",
  * rigid-payload solution st->Qdd (core/cgw), logged and put in the verify
  * summary beside the exact coupled peaks peak_exact (same description cp). */
 static int verify_cgw(run_state *st, const gm_tr_coupled *cp,
-                      const double *peak_exact, gm_err *e)
+                      const double *peak_exact, json_t *jverify, gm_err *e)
 {
     double pc[6] = {0, 0, 0, 0, 0, 0}, py[6] = {0, 0, 0, 0, 0, 0};
     double pcn[6] = {0, 0, 0, 0, 0, 0}, pyn[6] = {0, 0, 0, 0, 0, 0};
@@ -42,13 +42,11 @@ static int verify_cgw(run_state *st, const gm_tr_coupled *cp,
             "%.4g %.4g)",
             pc[0], pc[1], pc[2], pc[3], pc[4], pc[5], 100 * worst, py[0],
             py[1], py[2], py[3], py[4], py[5]);
-    run_jb_printf(&st->js, "\"cgw\":{\"interface_accel_peak\":[");
-    for (int i = 0; i < 6; i++)
-        run_jb_printf(&st->js, "%s%.6g", i ? "," : "", pc[i]);
-    run_jb_printf(&st->js, "],\"rigid_payload_interface_accel_peak\":[");
-    for (int i = 0; i < 6; i++)
-        run_jb_printf(&st->js, "%s%.6g", i ? "," : "", py[i]);
-    run_jb_printf(&st->js, "],\"max_rel_diff_from_exact\":%.4g},", worst);
+    json_t *jc = run_js_obj(st, jverify, "cgw");
+    run_js_set(st, jc, "interface_accel_peak", run_js_nums("%.6g", pc, 6));
+    run_js_set(st, jc, "rigid_payload_interface_accel_peak",
+               run_js_nums("%.6g", py, 6));
+    run_js_set(st, jc, "max_rel_diff_from_exact", run_js_num("%.4g", worst));
     return GMSS_OK;
 }
 
@@ -92,10 +90,11 @@ void run_vitem_label(const run_state *st, int kind, const vitem *it,
         snprintf(buf, cap, "grid %d %s", (int)it->id, run_comp_names[it->comp]);
 }
 
-/* Summarise n items (sorted here) into a new vsum entry and its JSON. */
+/* Summarise n items (sorted here) into a new vsum entry and its JSON (in
+ * jcase, the case's object of the verify summary). */
 static int vsum_add(run_state *st, int ev, const gm_bound_case_diag *cd,
                     int subcase, int kind, vitem *it, int n, int negligible,
-                    gm_err *e)
+                    json_t *jcase, gm_err *e)
 {
     vsum *p = realloc(st->vs, (size_t)(st->nvs + 1) * sizeof *p);
     if (!p)
@@ -124,21 +123,25 @@ static int vsum_add(run_state *st, int ev, const gm_bound_case_diag *cd,
     memcpy(v->worst, it, (size_t)v->nworst * sizeof *it);
     if (kind == VK_QS)
         return GMSS_OK; /* its JSON keeps the layout of the first version */
-    run_jb_printf(&st->js, ",\"%s\":{\"items\":%d,\"below_1\":%d,"
-                  "\"negligible\":%d", run_vk_name[kind], n, v->below, negligible);
+    json_t *jk = run_js_obj(st, jcase, run_vk_name[kind]);
+    run_js_set(st, jk, "items", json_integer(n));
+    run_js_set(st, jk, "below_1", json_integer(v->below));
+    run_js_set(st, jk, "negligible", json_integer(negligible));
     if (n > 0) {
-        run_jb_printf(&st->js, ",\"min\":%.4g,\"median\":%.4g,\"max\":%.4g,"
-                      "\"worst\":[", v->min, v->median, v->max);
+        run_js_set(st, jk, "min", run_js_num("%.4g", v->min));
+        run_js_set(st, jk, "median", run_js_num("%.4g", v->median));
+        run_js_set(st, jk, "max", run_js_num("%.4g", v->max));
+        json_t *jw = run_js_arr(st, jk, "worst");
         for (int a = 0; a < v->nworst; a++) {
             char lab[96];
             run_vitem_label(st, kind, &it[a], lab, sizeof lab);
-            run_jb_printf(&st->js, "%s{\"item\":\"%s\",\"bound\":%.6g,"
-                          "\"peak\":%.6g,\"ratio\":%.4g}", a ? "," : "", lab,
-                          it[a].bound, it[a].peak, it[a].ratio);
+            json_t *o = run_js_add_obj(st, jw);
+            run_js_set(st, o, "item", run_js_str(lab));
+            run_js_set(st, o, "bound", run_js_num("%.6g", it[a].bound));
+            run_js_set(st, o, "peak", run_js_num("%.6g", it[a].peak));
+            run_js_set(st, o, "ratio", run_js_num("%.4g", it[a].ratio));
         }
-        run_jb_printf(&st->js, "]");
     }
-    run_jb_printf(&st->js, "}");
     return GMSS_OK;
 }
 
@@ -227,7 +230,7 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
 /* Items of one case against the transient's peaks; JSON and vsum entries. */
 static int verify_case_items(run_state *st, int ev, int k,
                              const gm_resultset *rs, size_t p, size_t nm,
-                             const double *peak_y, gm_err *e)
+                             const double *peak_y, json_t *jcase, gm_err *e)
 {
     const gm_modeset *m = st->scm;
     const gm_bound_case_diag *cd = &st->diag.cd[k];
@@ -275,7 +278,8 @@ static int verify_case_items(run_state *st, int ev, int k,
                                       er->sub[i], b, c};
                 }
         }
-        s = vsum_add(st, ev, cd, rs->subcase, VK_MEMBER, it, n, negl, e);
+        s = vsum_add(st, ev, cd, rs->subcase, VK_MEMBER, it, n, negl, jcase,
+                     e);
     }
     /* grid displacements and accelerations */
     for (int kind = VK_DISP; !s && kind <= VK_ACCEL && ng > 0; kind++) {
@@ -307,7 +311,7 @@ static int verify_case_items(run_state *st, int ev, int k,
                 it[n++] = (vitem){bd, y, bd / y, g->point[j].id, 0, 0, c};
             }
         }
-        s = vsum_add(st, ev, cd, rs->subcase, kind, it, n, negl, e);
+        s = vsum_add(st, ev, cd, rs->subcase, kind, it, n, negl, jcase, e);
     }
     free(it);
     free(gmax);
@@ -409,12 +413,10 @@ int run_stage_verify(run_state *st, gm_err *e)
                 : "rest",
             peak_Ri[0], peak_Ri[1], peak_Ri[2], peak_Ri[3],
             peak_Ri[4], peak_Ri[5]);
-    run_jb_printf(&st->js, "\"verify\":{\"start\":\"%s\","
-                  "\"interface_accel_peak\":[",
-                  recover_start_name(st->start));
-    for (int i = 0; i < 6; i++)
-        run_jb_printf(&st->js, "%s%.6g", i ? "," : "", peak_Ri[i]);
-    run_jb_printf(&st->js, "],");
+    json_t *jv = run_js_obj(st, st->jev, "verify");
+    run_js_set(st, jv, "start", run_js_str(recover_start_name(st->start)));
+    run_js_set(st, jv, "interface_accel_peak",
+               run_js_nums("%.6g", peak_Ri, 6));
     if (st->start == GM_START_STATIC)
         gm_logf(st->log, GMSS_LOG_WARNING, "event %s: the Chen-Garba-Wada "
                 "reduced transient (core/cgw) starts from rest: for this "
@@ -424,7 +426,7 @@ int run_stage_verify(run_state *st, gm_err *e)
                 st->ev->name);
     s = run_span_progress(st, "reduced transient (CGW)", 0.6, e);
     if (!s)
-        s = verify_cgw(st, &cp, peak_Ri, e);
+        s = verify_cgw(st, &cp, peak_Ri, jv, e);
     free(Om0); /* cp.Omega_l of a static start: used up to here */
     if (s) {
         free(peak_q);
@@ -432,7 +434,7 @@ int run_stage_verify(run_state *st, gm_err *e)
         free(vpeak);
         return s;
     }
-    run_jb_printf(&st->js, "\"cases\":[");
+    json_t *jcases = run_js_arr(st, jv, "cases");
     const gm_bound_diag *d = &st->diag;
     for (int k = 0; k < d->ncase; k++) {
         const gm_bound_case_diag *cd = &d->cd[k];
@@ -448,23 +450,26 @@ int run_stage_verify(run_state *st, gm_err *e)
         int below = 0;
         for (int a = 0; a < n; a++)
             below += it[a].r < 1.0;
-        run_jb_printf(&st->js,
-                      "%s{\"form\":\"%s\",\"lv\":\"%s\",\"sc\":\"%s\","
-                      "\"tuning\":\"%s\",\"modes\":%d,\"below_1\":%d",
-                      k ? "," : "", bound_form_name(cd->cs.form),
-                      bound_comb_name(cd->cs.lv_rule),
-                      bound_comb_name(cd->cs.sc_rule),
-                      bound_tune_name(cd->cs.tune), n, below);
+        json_t *jk = run_js_add_obj(st, jcases);
+        run_js_set(st, jk, "form", run_js_str(bound_form_name(cd->cs.form)));
+        run_js_set(st, jk, "lv", run_js_str(bound_comb_name(cd->cs.lv_rule)));
+        run_js_set(st, jk, "sc", run_js_str(bound_comb_name(cd->cs.sc_rule)));
+        run_js_set(st, jk, "tuning", run_js_str(bound_tune_name(cd->cs.tune)));
+        run_js_set(st, jk, "modes", json_integer(n));
+        run_js_set(st, jk, "below_1", json_integer(below));
         if (n > 0) {
-            run_jb_printf(&st->js,
-                          ",\"min\":%.4g,\"median\":%.4g,\"max\":%.4g,"
-                          "\"worst\":[",
-                          it[0].r, it[n / 2].r, it[n - 1].r);
-            for (int a = 0; a < n && a < 20; a++)
-                run_jb_printf(&st->js, "%s{\"mode\":%d,\"hz\":%.6g,\"ratio\":%.4g}",
-                              a ? "," : "", st->scm->mode[it[a].s].id,
-                              st->omega_s[it[a].s] / TWO_PI, it[a].r);
-            run_jb_printf(&st->js, "]");
+            run_js_set(st, jk, "min", run_js_num("%.4g", it[0].r));
+            run_js_set(st, jk, "median", run_js_num("%.4g", it[n / 2].r));
+            run_js_set(st, jk, "max", run_js_num("%.4g", it[n - 1].r));
+            json_t *jw = run_js_arr(st, jk, "worst");
+            for (int a = 0; a < n && a < 20; a++) {
+                json_t *o = run_js_add_obj(st, jw);
+                run_js_set(st, o, "mode",
+                           json_integer(st->scm->mode[it[a].s].id));
+                run_js_set(st, o, "hz",
+                           run_js_num("%.6g", st->omega_s[it[a].s] / TWO_PI));
+                run_js_set(st, o, "ratio", run_js_num("%.4g", it[a].r));
+            }
             gm_logf(st->log, GMSS_LOG_INFO,
                     "  verify %s / LV %s / SC %s: bound / exact coupled "
                     "transient peak of q_s: min %.3g (mode %d), median "
@@ -488,10 +493,11 @@ int run_stage_verify(run_state *st, gm_err *e)
                             st->scm->mode[it[a].s].id, 0, it[a].s, 0};
         if (!s)
             s = vsum_add(st, ev_index, cd, rs ? rs->subcase : 0, VK_QS, vq,
-                         n, S - n, e);
+                         n, S - n, jk, e);
         free(vq);
         if (!s && rs && vp > 0)
-            s = verify_case_items(st, ev_index, k, rs, vp, vnm, vpeak, e);
+            s = verify_case_items(st, ev_index, k, rs, vp, vnm, vpeak, jk,
+                                  e);
         if (!s)
             for (int j = j0; j < st->nvs; j++)
                 if (st->vs[j].kind != VK_QS && st->vs[j].n > 0)
@@ -504,11 +510,9 @@ int run_stage_verify(run_state *st, gm_err *e)
                             run_vk_name[st->vs[j].kind], st->vs[j].min,
                             st->vs[j].median, st->vs[j].max, st->vs[j].below,
                             st->vs[j].n);
-        run_jb_printf(&st->js, "}");
         if (s)
             break;
     }
-    run_jb_printf(&st->js, "]},");
     free(peak_q);
     free(it);
     free(vpeak);
