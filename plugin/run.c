@@ -276,8 +276,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     else
         run_outs_discard(&st);
     if (s) {
-        /* a stage failed part way: the partial text may be cut inside an
-           object, so scripts get a small, valid summary instead */
+        /* a stage failed part way: its keys may be half there, so
+           scripts get a small summary naming the error instead */
         json_decref(st.js);
         st.js = json_object();
         st.js_fail = !st.js;

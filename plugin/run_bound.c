@@ -354,7 +354,7 @@ int run_stage_bound(run_state *st, gm_err *e)
        §8): the [J-41] values and the peak of the M0-loaded interface
        acceleration sum_l Psi_il Qdd_l(t), per interface component */
     {
-        static const char *const cn[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+        const char *const *cn = run_comp_names;
         static const char *const rn[3] = {"j41", "peak", "max"};
         const double *ar[4] = {d->Rdd_rss, d->Rdd_abs, d->Rdd_peak,
                                d->Rdd_peak_t};

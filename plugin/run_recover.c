@@ -269,12 +269,28 @@ int run_stage_accel(run_state *st, gm_err *e)
 }
 
 
+/* Table t as the CSV output BASENAME<suffix> (onto its reserved
+ * temporary: it moves onto its name with the others in outs_commit);
+ * errors prefixed with the output's name. */
+static int write_csv_output(run_state *st, const char *suffix,
+                            const gm_table *t, const char *comment, gm_err *e)
+{
+    char path[2 * GM_ERR_MSG_MAX], final[2 * GM_ERR_MSG_MAX];
+    int s = run_out_path(st, suffix, final, sizeof final, e);
+    if (!s)
+        s = run_out_reserve(st, final, path, sizeof path, e);
+    if (!s)
+        s = csv_write_table(t, path, comment, e);
+    if (s)
+        gm_err_prefix(e, "%s: ", final);
+    return s;
+}
+
 /* Recovered modes (once) and each event's modal accelerations as CSV. */
 int run_stage_write_recovery(run_state *st, int first_event, gm_err *e)
 {
     const gm_recovery *r = &st->rec;
     int L = r->L, nt = st->nt;
-    char path[2 * GM_ERR_MSG_MAX], final[2 * GM_ERR_MSG_MAX];
     gm_table t;
     int s;
     if (first_event) {
@@ -301,16 +317,10 @@ int run_stage_write_recovery(run_state *st, int first_event, gm_err *e)
             for (int i = 0; i < 6; i++)
                 row[3 + i] = r->Psi[i + (size_t)6 * l];
         }
-        s = run_out_path(st, "_recovered_modes.csv", final, sizeof final, e);
-        if (!s)
-            s = run_out_reserve(st, final, path, sizeof path, e);
-        if (!s)
-            s = csv_write_table(&t, path,
-                                "gmss: LV modes loaded by M0, recovered by "
-                                "Appendix C; psi = interface shapes [C-11]",
-                                e);
-        if (s)
-            gm_err_prefix(e, "%s: ", final);
+        s = write_csv_output(st, "_recovered_modes.csv", &t,
+                             "gmss: LV modes loaded by M0, recovered by "
+                             "Appendix C; psi = interface shapes [C-11]",
+                             e);
         gm_table_free(&t);
         if (s)
             return s;
@@ -335,16 +345,10 @@ int run_stage_write_recovery(run_state *st, int first_event, gm_err *e)
     }
     char suffix[96];
     snprintf(suffix, sizeof suffix, "_%s_qddot.csv", st->ev->name);
-    s = run_out_path(st, suffix, final, sizeof final, e);
-    if (!s)
-        s = run_out_reserve(st, final, path, sizeof path, e);
-    if (!s)
-        s = csv_write_table(&t, path,
-                            "gmss: modal accelerations of the recovered LV "
-                            "modes",
-                            e);
-    if (s)
-        gm_err_prefix(e, "%s: ", final);
+    s = write_csv_output(st, suffix, &t,
+                         "gmss: modal accelerations of the recovered LV "
+                         "modes",
+                         e);
     gm_table_free(&t);
     return s;
 }

@@ -42,6 +42,16 @@ void run_dominant_lv_text(const run_state *st,
         snprintf(buf, cap, "-");
 }
 
+/* "paper / LV rss / SC abs / global 1.035": a bound case and its design
+ * alpha, as the report's tables name it. */
+static void case_label(const gm_bound_case *cs, double alpha, char *buf,
+                       size_t cap)
+{
+    snprintf(buf, cap, "%s / LV %s / SC %s / %s %.4g",
+             bound_form_name(cs->form), bound_comb_name(cs->lv_rule),
+             bound_comb_name(cs->sc_rule), bound_tune_name(cs->tune), alpha);
+}
+
 /* cells of the conservatism tables (issue 6) */
 typedef struct vs_rows {
     const run_state *st;
@@ -60,11 +70,7 @@ static int vs_cell(void *user, size_t row, size_t col, char *buf, size_t cap)
             snprintf(buf, cap, "%s", st->c->events[v->event].name);
             break;
         case 1:
-            snprintf(buf, cap, "%s / LV %s / SC %s / %s %.4g",
-                     bound_form_name(v->cs.form),
-                     bound_comb_name(v->cs.lv_rule),
-                     bound_comb_name(v->cs.sc_rule),
-                     bound_tune_name(v->cs.tune), v->alpha);
+            case_label(&v->cs, v->alpha, buf, cap);
             break;
         case 2: snprintf(buf, cap, "%s", run_vk_name[v->kind]); break;
         case 3: snprintf(buf, cap, "%d", v->n); break;
@@ -267,11 +273,7 @@ static int rtop_cell(void *user, size_t row, size_t col, char *buf,
     int qbest = t->qbest;
     switch (col) {
     case 0:
-        snprintf(buf, cap, "%s / LV %s / SC %s / %s %.4g",
-                 bound_form_name(cd->cs.form),
-                 bound_comb_name(cd->cs.lv_rule),
-                 bound_comb_name(cd->cs.sc_rule),
-                 bound_tune_name(cd->cs.tune), cd->alpha);
+        case_label(&cd->cs, cd->alpha, buf, cap);
         break;
     case 1:
         if (rr->kind == RT_FORCE || rr->kind == RT_STRESS) {
