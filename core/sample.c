@@ -1086,43 +1086,58 @@ static int build_ref_coupled(gm_sample *s, long nt, gm_err *e)
     /* coupled DOF of every SC DOF */
     int nsd = GM_SAMPLE_SC_NODES * NDN;
     int *cdof = gm_calloc_array((size_t)nsd, sizeof *cdof);
-    double *u = gm_calloc_array((size_t)nsd, sizeof *u);
     double *qpk = gm_calloc_array((size_t)S, sizeof *qpk);
     double *qtk = gm_calloc_array((size_t)S, sizeof *qtk);
+    /* the SC DOFs' rows of phi (nsd x N), the SC physical motion of every
+     * step U = Pc Q^T (nsd x nt), q_s = Pq U with Pq = [-PR | P at the
+     * o-set columns] (S x nsd), the interface acceleration A = Pc(0:6) Qdd^T:
+     * three products instead of strided dot products per step (the loop
+     * was most of the sample's time, and of its tests' under valgrind) */
+    double *Pc = gm_calloc_array((size_t)nsd * N, sizeof *Pc);
+    double *Pq = gm_calloc_array((size_t)S * nsd, sizeof *Pq);
+    double *U = gm_calloc_array((size_t)nsd * nt, sizeof *U);
+    double *Qs = gm_calloc_array((size_t)S * nt, sizeof *Qs);
+    double *A = gm_calloc_array((size_t)6 * nt, sizeof *A);
     double mpk[GM_SAMPLE_SC_ELEMS][8] = {{0}};
     double apk[6] = {0}, atk[6] = {0};
-    if (!cdof || !u || !qpk || !qtk) {
+    if (!cdof || !qpk || !qtk || !Pc || !Pq || !U || !Qs || !A) {
         rc = gm_err_set(e, GMSS_E_NOMEM, "sample: out of memory (coupled)");
         goto done2;
     }
     for (int j = 0; j < nsd; j++)
         cdof[j] = s->coupled_sc_node[j / NDN] * NDN + j % NDN;
+    for (int m = 0; m < N; m++)
+        for (int j = 0; j < nsd; j++)
+            Pc[j + (size_t)nsd * m] = phi[cdof[j] + ld * m];
+    for (int i = 0; i < 6; i++)
+        for (int kk = 0; kk < S; kk++)
+            Pq[kk + (size_t)S * i] -= PR[kk + (size_t)S * i];
+    for (int r = 0; r < no; r++)
+        for (int kk = 0; kk < S; kk++)
+            Pq[kk + (size_t)S * c->idof_o[r]] += P[kk + (size_t)S * r];
+    {
+        gm_lapack_int ns = nsd, nn = N, nT = (gm_lapack_int)nt, nS = S,
+                      six = 6;
+        double one = 1, zero = 0;
+        dgemm_("N", "N", &ns, &nT, &nn, &one, Pc, &ns, Q, &nn, &zero, U, &ns,
+               1, 1);
+        dgemm_("N", "N", &nS, &nT, &ns, &one, Pq, &nS, U, &ns, &zero, Qs, &nS,
+               1, 1);
+        dgemm_("N", "N", &six, &nT, &nn, &one, Pc, &ns, Qdd, &nn, &zero, A,
+               &six, 1, 1);
+    }
     for (long k = 0; k < nt; k++) {
-        const double *q = Q + k * N, *qdd = Qdd + k * N;
         double t = k * s->opts.dt;
-        for (int j = 0; j < nsd; j++) {
-            double v = 0;
-            const double *row = phi + cdof[j];
-            for (int m = 0; m < N; m++)
-                v += row[ld * m] * q[m];
-            u[j] = v;
-        }
+        const double *uk = U + (size_t)nsd * k;
         for (int i = 0; i < 6; i++) {
-            double a = 0;
-            const double *row = phi + cdof[i];
-            for (int m = 0; m < N; m++)
-                a += row[ld * m] * qdd[m];
+            double a = A[(size_t)6 * k + i];
             if (fabs(a) > apk[i]) {
                 apk[i] = fabs(a);
                 atk[i] = t;
             }
         }
         for (int kk = 0; kk < S; kk++) {
-            double v = 0;
-            for (int r = 0; r < no; r++)
-                v += P[kk + (size_t)S * r] * u[c->idof_o[r]];
-            for (int i = 0; i < 6; i++)
-                v -= PR[kk + (size_t)S * i] * u[i];
+            double v = Qs[(size_t)S * k + kk];
             if (fabs(v) > qpk[kk]) {
                 qpk[kk] = fabs(v);
                 qtk[kk] = t;
@@ -1131,8 +1146,8 @@ static int build_ref_coupled(gm_sample *s, long nt, gm_err *e)
         for (int j = 0; j < GM_SAMPLE_SC_ELEMS; j++) {
             const gm_sample_elem *el = &s->sc_elem[j];
             double ue[12], fo[8];
-            memcpy(ue, u + el->a * NDN, 6 * sizeof *ue);
-            memcpy(ue + 6, u + el->b * NDN, 6 * sizeof *ue);
+            memcpy(ue, uk + el->a * NDN, 6 * sizeof *ue);
+            memcpy(ue + 6, uk + el->b * NDN, 6 * sizeof *ue);
             sample_cbar_force(el, ue, fo);
             for (int q2 = 0; q2 < 8; q2++)
                 mpk[j][q2] = fmax(mpk[j][q2], fabs(fo[q2]));
@@ -1181,7 +1196,11 @@ static int build_ref_coupled(gm_sample *s, long nt, gm_err *e)
     }
 done2:
     free(cdof);
-    free(u);
+    free(Pc);
+    free(Pq);
+    free(U);
+    free(Qs);
+    free(A);
     free(qpk);
     free(qtk);
 done:
