@@ -31,6 +31,16 @@
 #define PAIR_TAU_SCAN 64
 #define PAIR_TAU_RTOL 1e-14
 #define PAIR_TAU_MAXIT 200
+/* The fast path (paper_tau_newton) iterates on the phase x = rho tau in
+ * (0, pi): it takes a last Newton step once a step is below PAIR_TAU_XTOL
+ * (absolute in x; the convergence is quadratic, so that step leaves an
+ * error ~1e-24, below rounding; the rounding noise of the phase function
+ * is ~1e-15, so a smaller tolerance would only chase it).  It gives up
+ * after PAIR_TAU_NEWTON_MAXIT steps (then the scan above decides).  Arguments below PAIR_SMALL_ARG use the Taylor series of
+ * atan, sin and cos (truncation below 1e-24 relative there). */
+#define PAIR_TAU_XTOL 1e-12
+#define PAIR_TAU_NEWTON_MAXIT 40
+#define PAIR_SMALL_ARG 1e-2
 
 /* Exact form: golden-section refinement of a candidate peak stops when the
  * bracket is PAIR_EXACT_GOLDEN_RTOL of the sample step wide; the value error
@@ -153,8 +163,99 @@ static double paper_stationarity(double tau, double rho, double a,
     return rho * f * cos(rho * tau) - (theta + beta * f) * sin(rho * tau);
 }
 
-/* Smallest positive root tau of in (0, pi/rho). */
-static int paper_tau(double rho, double a, double theta, double beta,
+/* Taylor series of atan t, sin d, cos d for |t|, |d| < PAIR_SMALL_ARG
+ * (first omitted terms t^13/13, d^9/9!, d^10/10!: below 1e-24 relative). */
+static inline double pair_atan_series(double t)
+{
+    double t2 = t * t;
+    return t * (1.0 - t2 * (1.0 / 3 - t2 * (1.0 / 5 - t2 * (1.0 / 7 -
+                t2 * (1.0 / 9 - t2 * (1.0 / 11))))));
+}
+
+static inline void pair_sincos_series(double d, double *sd, double *cd)
+{
+    double d2 = d * d;
+    *sd = d * (1.0 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040 -
+               d2 * (1.0 / 362880)))));
+    *cd = 1.0 - d2 * (1.0 / 2 - d2 * (1.0 / 24 - d2 * (1.0 / 720 -
+                d2 * (1.0 / 40320 - d2 * (1.0 / 3628800)))));
+}
+
+/* Smallest positive root of [R-22] by Newton's method on the phase.
+ *
+ * With x = rho tau, A(x) = rho a - theta x and B(x) = theta + beta a -
+ * (beta theta / rho) x, the stationarity function is A cos x - B sin x
+ * (paper_stationarity times nothing: same zeros).  (B, A) runs along a
+ * straight line as x grows, so its angle psi(x) = atan2(A, B) is continuous
+ * and psi'(x) = -theta^2 / (A^2 + B^2) <= 0; A(0) = rho a > 0 puts psi(0)
+ * in (0, pi).  Hence G(x) = x - psi(x) is strictly increasing (G' = 1 +
+ * theta^2/(A^2 + B^2) >= 1), G(0) < 0 < G(pi), and its one zero in (0, pi)
+ * is the first zero of the stationarity function, i.e. the root the scan of
+ * paper_tau_scan brackets.  Newton on G from x0 = psi(0), keeping the
+ * bracket (lo, hi) with G(lo) < 0 < G(hi); (cos x, sin x) is carried along
+ * by rotations, G = atan2(-(A c - B s), B c + A s) by its series near the
+ * root, so an iteration costs no library call once the steps are small.
+ * Returns 0 and x, sin x on convergence; 1 when it
+ * did not converge in PAIR_TAU_NEWTON_MAXIT steps (the caller then falls
+ * back to the scan). */
+static int paper_tau_newton(double rho, double a, double theta, double beta,
+                            double *x_out, double *sin_out)
+{
+    const double A0 = rho * a, B0 = theta + beta * a, kB = beta * theta / rho;
+    const double r0 = sqrt(A0 * A0 + B0 * B0);
+    if (!(r0 > 0.0) || !isfinite(r0))
+        return 1;
+    double x = atan2(A0, B0), c = B0 / r0, s = A0 / r0; /* x0 = psi(0) */
+    double lo = 0.0, hi = M_PI;
+    for (int it = 0; it < PAIR_TAU_NEWTON_MAXIT; it++) {
+        double A = A0 - theta * x, B = B0 - kB * x;
+        double f = A * c - B * s, g = B * c + A * s, r2 = A * A + B * B;
+        if (!(r2 > 0.0))
+            return 1;
+        double G; /* x - psi(x), in (-pi, pi) */
+        if (g > 0.0 && fabs(f) < PAIR_SMALL_ARG * g) {
+            G = pair_atan_series(-f / g);
+        } else {
+            G = atan2(-f, g);
+        }
+        if (G < 0.0)
+            lo = x;
+        else if (G > 0.0)
+            hi = x;
+        else { /* on the root to the last bit */
+            *x_out = x;
+            *sin_out = s;
+            return 0;
+        }
+        double dx = -G * r2 / (r2 + theta * theta), xn = x + dx;
+        if (fabs(dx) <= PAIR_TAU_XTOL) { /* last step: error ~ dx^2 */
+            *x_out = x + dx;
+            *sin_out = s + c * dx;
+            return 0;
+        }
+        if (!(xn > lo && xn < hi)) { /* safeguard: bisect */
+            xn = 0.5 * (lo + hi);
+            dx = xn - x;
+            c = cos(xn);
+            s = sin(xn);
+        } else if (fabs(dx) < PAIR_SMALL_ARG) { /* rotate by dx */
+            double sd, cd;
+            pair_sincos_series(dx, &sd, &cd);
+            double cn = c * cd - s * sd;
+            s = s * cd + c * sd;
+            c = cn;
+        } else {
+            c = cos(xn);
+            s = sin(xn);
+        }
+        x = xn;
+    }
+    return 1;
+}
+
+/* Smallest positive root tau of [R-22] in (0, pi/rho) by scan and Illinois
+ * (the reference path, and the fallback of paper_tau_newton). */
+static int paper_tau_scan(double rho, double a, double theta, double beta,
                      double *tau, int k, double R, double mu, gm_err *e)
 {
     double top = M_PI / rho;
@@ -203,16 +304,13 @@ static int paper_tau(double rho, double a, double theta, double beta,
     return GMSS_OK;
 }
 
-int pair_peak_paper(double R, double mu, double xi1, double xi2, double *peak,
-                    gm_err *e)
+/* [R-16 … R-22] after the argument checks; scan != 0 takes the reference
+ * root path (paper_tau_scan) for both roots, else paper_tau_newton with the
+ * scan as its fallback.  The two give the same roots to rounding (tests). */
+static int paper_peak(double R, double mu, double xi1, double xi2, int scan,
+                      double *peak, gm_err *e)
 {
     int st;
-    if (!peak)
-        return gm_err_set(e, GMSS_E_ARG, "pair paper: NULL output");
-    if ((st = check_R_mu("paper", R, mu, 1, e)) ||
-        (st = check_damping("xi1", xi1, 0, e)) ||
-        (st = check_damping("xi2", xi2, 0, e)))
-        return st;
     double beta = 0.5 * (xi1 * R + (1.0 + mu) * xi2); /* */
     if (!(beta > 0.0))
         return gm_err_set(e, GMSS_E_ARG,
@@ -239,19 +337,242 @@ int pair_peak_paper(double R, double mu, double xi1, double xi2, double *peak,
                           xin, R, mu);
     double sq = sqrt(1.0 - xin * xin);
     double rho1 = Omega0 * sq, rho2 = 0.5 * dOmega * sq; /* */
+    double a1 = rho2 / rho1, a2 = rho1 / rho2;
 
-    double tau1, tau2;
-    if ((st = paper_tau(rho1, rho2 / rho1, theta, beta, &tau1, 1, R, mu, e)) ||
-        (st = paper_tau(rho2, rho1 / rho2, theta, beta, &tau2, 2, R, mu, e)))
-        return st;
+    /* tau_k as the phase x_k = rho_k tau_k and sin x_k */
+    double x1, x2, s1, s2;
+    if (scan || paper_tau_newton(rho1, a1, theta, beta, &x1, &s1)) {
+        double tau1;
+        if ((st = paper_tau_scan(rho1, a1, theta, beta, &tau1, 1, R, mu, e)))
+            return st;
+        x1 = rho1 * tau1;
+        s1 = sin(x1);
+    }
+    if (scan || paper_tau_newton(rho2, a2, theta, beta, &x2, &s2)) {
+        double tau2;
+        if ((st = paper_tau_scan(rho2, a2, theta, beta, &tau2, 2, R, mu, e)))
+            return st;
+        x2 = rho2 * tau2;
+        s2 = sin(x2);
+    }
+    double tau1 = x1 / rho1, tau2 = x2 / rho2;
     /* with w2 = 1 */
-    double D1 = (rho2 / rho1 - theta * tau1) * exp(-beta * tau1) *
-                sin(rho1 * tau1) / (2.0 * rho2);
-    double D2 = (rho1 / rho2 - theta * tau2) * exp(-beta * tau2) *
-                sin(rho2 * tau2) / (2.0 * rho1);
+    double D1 = (a1 - theta * tau1) * exp(-beta * tau1) * s1 / (2.0 * rho2);
+    double D2 = (a2 - theta * tau2) * exp(-beta * tau2) * s2 / (2.0 * rho1);
     /* max|x2| = w1 v0 max(|D1max|, |D2max|), w1 = R for w2 = v0 = 1 */
     *peak = R * fmax(fabs(D1), fabs(D2));
     return GMSS_OK;
+}
+
+static int paper_check(double R, double mu, double xi1, double xi2,
+                       const double *peak, gm_err *e)
+{
+    int st;
+    if (!peak)
+        return gm_err_set(e, GMSS_E_ARG, "pair paper: NULL output");
+    if ((st = check_R_mu("paper", R, mu, 1, e)) ||
+        (st = check_damping("xi1", xi1, 0, e)) ||
+        (st = check_damping("xi2", xi2, 0, e)))
+        return st;
+    return GMSS_OK;
+}
+
+/* ---- paper form over many pairs (issue 20) ------------------------------
+ *
+ * paper_block evaluates up to PAIR_BLOCK pairs with the arithmetic of
+ * paper_peak and paper_tau_newton laid out as loops over the pairs
+ * (structure of arrays), so the compiler can vectorise them and the
+ * divisions of independent pairs overlap: the pair parameters, then the
+ * library atan2 of the starting phase, then PAIR_BLOCK_NEWTON Newton steps
+ * with the series forms only (no branch, no library call), then exp.  A lane
+ * whose input is outside the closed form's domain, whose steps are not all
+ * small (PAIR_SMALL_ARG) or whose last step is not below PAIR_TAU_XTOL is
+ * flagged in bad[] and left to paper_peak (full checks, bracketed Newton,
+ * the scan, the error message): in the benchmark's pair set 4 % of the
+ * lanes.  Every pair goes through here, one at a time or in blocks, so a
+ * pair's value does not depend on the batch it is in. */
+#define PAIR_BLOCK 64
+#define PAIR_BLOCK_NEWTON 3
+
+#ifdef _OPENMP
+#define PAIR_SIMD _Pragma("omp simd")
+#else
+#define PAIR_SIMD
+#endif
+/* The Newton loop is also built for AVX2 and AVX-512 and picked at load
+ * time (4 or 8 lanes instead of SSE2's 2).  The same operations in the
+ * same order in every clone: ISO C mode compiles with -ffp-contract=off,
+ * so no clone fuses a multiply-add, and every clone gives the same bits. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) &&      \
+    defined(__linux__)
+#define PAIR_CLONES                                                          \
+    __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define PAIR_CLONES
+#endif
+
+
+/* PAIR_BLOCK_NEWTON Newton steps of paper_tau_newton for n lanes of one
+ * root, series forms only; x in: the phase x0, out: tau. */
+PAIR_CLONES
+static void paper_block_newton(int n, const double *theta, const double *beta,
+                               const double *rho, const double *A0,
+                               const double *B0, double *x, double *c,
+                               double *sn, double *ok)
+{
+    PAIR_SIMD
+    for (int k = 0; k < n; k++) {
+        double th = theta[k], rh = rho[k];
+        double kB = beta[k] * th / rh;
+        double xk = x[k], ck = c[k], sk = sn[k], dx = 0.0;
+        double good = ok[k]; /* 1 or 0: a double flag vectorises */
+#pragma GCC unroll 4
+        for (int it = 0; it < PAIR_BLOCK_NEWTON; it++) {
+            double A = A0[k] - th * xk, B = B0[k] - kB * xk;
+            double f = A * ck - B * sk, g = B * ck + A * sk;
+            double r2 = A * A + B * B;
+            good = g > 0.0 ? good : 0.0;
+            good = fabs(f) < PAIR_SMALL_ARG * g ? good : 0.0;
+            double t = -f / g;
+            dx = -pair_atan_series(t) * r2 / (r2 + th * th);
+            good = fabs(dx) < PAIR_SMALL_ARG ? good : 0.0;
+            double sd, cd;
+            pair_sincos_series(dx, &sd, &cd);
+            double cn = ck * cd - sk * sd;
+            sk = sk * cd + ck * sd;
+            ck = cn;
+            xk += dx;
+        }
+        good = fabs(dx) <= PAIR_TAU_XTOL ? good : 0.0;
+        good = xk > 0.0 ? good : 0.0;
+        good = xk < M_PI ? good : 0.0;
+        x[k] = xk / rh; /* tau */
+        sn[k] = sk;
+        ok[k] = good;
+    }
+}
+
+static void paper_block(int n, const double *R, const double *mu,
+                        const double *xi1, const double *xi2, double *peak,
+                        double *bad)
+{
+    double beta[PAIR_BLOCK], theta[PAIR_BLOCK], rho1[PAIR_BLOCK],
+        rho2[PAIR_BLOCK], A0[2 * PAIR_BLOCK], B0[2 * PAIR_BLOCK],
+        x[2 * PAIR_BLOCK], c[2 * PAIR_BLOCK], sn[2 * PAIR_BLOCK],
+        ex[2 * PAIR_BLOCK];
+    double ok[2 * PAIR_BLOCK]; /* per root: lane k root 1, k + n root 2 */
+    if (n < 1 || n > PAIR_BLOCK)
+        return;
+    for (int k = 0; k < n; k++) { /* sqrt's errno path: not vectorised */
+        double Rk = R[k], m = mu[k], z1 = xi1[k], z2 = xi2[k];
+        /* the domain of pair_peak_paper (NaN fails every comparison);
+         * outside it harmless values, the lane goes to paper_peak */
+        int in = (Rk > 0.0) & (Rk <= DBL_MAX) & (m > 0.0) & (m <= DBL_MAX) &
+                 (z1 >= 0.0) & (z1 < 1.0) & (z2 >= 0.0) & (z2 < 1.0);
+        Rk = in ? Rk : 1.0;
+        m = in ? m : 0.5;
+        z1 = in ? z1 : 0.01;
+        z2 = in ? z2 : 0.01;
+        double bt = 0.5 * (z1 * Rk + (1.0 + m) * z2); /* */
+        double Omega0 = 0.5 * sqrt((Rk + 1.0) * (Rk + 1.0) + m);
+        double dOmega = sqrt((Rk - 1.0) * (Rk - 1.0) + m);
+        double Omega1 = Rk / (Omega0 + 0.5 * dOmega);
+        double b = Rk * Rk + m - 1.0, disc = sqrt(b * b + 4.0 * m);
+        double u = b > 0.0 ? 2.0 * m / (b + disc) : 0.5 * (disc - b);
+        double O1_4 = Omega1 * Omega1 * Omega1 * Omega1;
+        double th = (z1 * Rk * u * u + m * z2 * O1_4) / (u * u + m) - bt;
+        double xin = (Omega0 * bt + 0.5 * dOmega * th) / Rk; /* */
+        in &= (bt > 0.0) & (fabs(xin) < 1.0);
+        double sq = sqrt(fabs(1.0 - xin * xin));
+        double r1 = Omega0 * sq, r2 = 0.5 * dOmega * sq; /* [R-18/19] */
+        double a1 = r2 / r1, a2 = r1 / r2;
+        double A1 = r1 * a1, B1 = th + bt * a1, A2 = r2 * a2,
+               B2 = th + bt * a2;
+        double n1 = sqrt(A1 * A1 + B1 * B1), n2 = sqrt(A2 * A2 + B2 * B2);
+        in &= (n1 > 0.0) & (n1 <= DBL_MAX) & (n2 > 0.0) & (n2 <= DBL_MAX);
+        beta[k] = bt;
+        theta[k] = th;
+        rho1[k] = r1;
+        rho2[k] = r2;
+        A0[k] = A1;
+        B0[k] = B1;
+        c[k] = B1 / n1;
+        sn[k] = A1 / n1;
+        A0[k + n] = A2;
+        B0[k + n] = B2;
+        c[k + n] = B2 / n2;
+        sn[k + n] = A2 / n2;
+        ok[k] = ok[k + n] = in ? 1.0 : 0.0;
+    }
+    for (int k = 0; k < 2 * n; k++)
+        x[k] = atan2(A0[k], B0[k]); /* x0 = psi(0) */
+    for (int q = 0; q < 2; q++)
+        paper_block_newton(n, theta, beta, q ? rho2 : rho1, A0 + q * n,
+                           B0 + q * n, x + q * n, c + q * n, sn + q * n,
+                           ok + q * n);
+    for (int k = 0; k < n; k++) {
+        ex[k] = exp(-beta[k] * x[k]);
+        ex[k + n] = exp(-beta[k] * x[k + n]);
+    }
+    PAIR_SIMD
+    for (int k = 0; k < n; k++) {
+        /* with w2 = 1, [R-20] */
+        double a1 = rho2[k] / rho1[k], a2 = rho1[k] / rho2[k];
+        double D1 = fabs((a1 - theta[k] * x[k]) * ex[k] * sn[k] /
+                         (2.0 * rho2[k]));
+        double D2 = fabs((a2 - theta[k] * x[k + n]) * ex[k + n] * sn[k + n] /
+                         (2.0 * rho1[k]));
+        peak[k] = R[k] * (D1 > D2 ? D1 : D2);
+        bad[k] = 1.0 - ok[k] * ok[k + n];
+    }
+}
+
+/* pairs [k0, k1) of the paper form: blocks, the flagged lanes by paper_peak.
+ * Returns the first failing index (k1 if none), its status/message in e. */
+static size_t paper_range(size_t k0, size_t k1, const double *R,
+                          const double *mu, const double *xi1,
+                          const double *xi2, double *peak, gm_err *e)
+{
+    double bad[PAIR_BLOCK];
+    for (size_t k = k0; k < k1; k += PAIR_BLOCK) {
+        int m = k1 - k < PAIR_BLOCK ? (int)(k1 - k) : PAIR_BLOCK;
+        paper_block(m, R + k, mu + k, xi1 + k, xi2 + k, peak + k, bad);
+        for (int j = 0; j < m; j++) {
+            if (bad[j] == 0.0)
+                continue;
+            size_t q = k + (size_t)j;
+            int st = paper_check(R[q], mu[q], xi1[q], xi2[q], peak + q, e);
+            if (!st)
+                st = paper_peak(R[q], mu[q], xi1[q], xi2[q], 0, peak + q, e);
+            if (st)
+                return q;
+        }
+    }
+    return k1;
+}
+
+int pair_peak_paper(double R, double mu, double xi1, double xi2, double *peak,
+                    gm_err *e)
+{
+    if (!peak)
+        return gm_err_set(e, GMSS_E_ARG, "pair paper: NULL output");
+    double v;
+    gm_err le;
+    gm_err_clear(&le);
+    if (paper_range(0, 1, &R, &mu, &xi1, &xi2, &v, &le) == 0) {
+        if (e)
+            *e = le;
+        return le.status;
+    }
+    *peak = v;
+    return GMSS_OK;
+}
+
+int pair_peak_paper_scan(double R, double mu, double xi1, double xi2,
+                         double *peak, gm_err *e)
+{
+    int st = paper_check(R, mu, xi1, xi2, peak, e);
+    return st ? st : paper_peak(R, mu, xi1, xi2, 1, peak, e);
 }
 
 /* ---- simplified closed form [R-A5] -------------------------------------- */
@@ -709,16 +1030,50 @@ int pair_peak_batch(gm_pair_form form, size_t n, const double *R,
     long long nn = (long long)n, first_bad = nn;
 #ifdef _OPENMP
     int nt = max_threads > 0 ? max_threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 4) num_threads(nt)                \
-    reduction(min : first_bad) if (nt > 1)
 #else
+    int nt = 1;
     (void)max_threads;
 #endif
-    for (long long k = 0; k < nn; k++) {
-        if (pair_peak(form, R[k], mu[k], xi1[k], xi2[k], &peak[k], NULL) !=
-                GMSS_OK &&
-            k < first_bad)
-            first_bad = k;
+    if (form == GM_PAIR_PAPER) {
+        /* contiguous ranges of whole blocks, one per thread: no shared
+         * counter, and threads write disjoint cache lines except at the
+         * range ends; each stops at its first failure */
+        long long nb = (nn + PAIR_BLOCK - 1) / PAIR_BLOCK;
+        if (nt > nb)
+            nt = (int)nb;
+#ifdef _OPENMP
+#pragma omp parallel num_threads(nt) reduction(min : first_bad) if (nt > 1)
+#endif
+        {
+#ifdef _OPENMP
+            long long t = omp_get_thread_num(), T = omp_get_num_threads();
+#else
+            long long t = 0, T = 1;
+#endif
+            size_t k0 = (size_t)(nb * t / T) * PAIR_BLOCK;
+            size_t k1 = (size_t)(nb * (t + 1) / T) * PAIR_BLOCK;
+            if (k1 > n)
+                k1 = n;
+            gm_err le;
+            size_t kb = k0 < k1 ? paper_range(k0, k1, R, mu, xi1, xi2, peak,
+                                              &le)
+                                : k1;
+            if (kb < k1)
+                first_bad = (long long)kb;
+        }
+    } else {
+        /* the exact search's cost varies from pair to pair: dynamic, in
+         * chunks of 16 (two cache lines of peak[] per chunk) */
+#ifdef _OPENMP
+#pragma omp parallel for schedule(dynamic, 16) num_threads(nt)               \
+    reduction(min : first_bad) if (nt > 1)
+#endif
+        for (long long k = 0; k < nn; k++) {
+            if (pair_peak_exact(R[k], mu[k], xi1[k], xi2[k], &peak[k], NULL,
+                                NULL) != GMSS_OK &&
+                k < first_bad)
+                first_bad = k;
+        }
     }
     if (first_bad < nn) { /* the lowest failing pair, again, for its message */
         size_t k = (size_t)first_bad;

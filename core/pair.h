@@ -102,6 +102,15 @@ int pair_params_derive(double Omega_l, double xi_l, size_t n_i,
 int pair_peak_paper(double R, double mu, double xi1, double xi2, double *peak,
                     gm_err *e);
 
+/* The same closed form with the reference root path: every tau_k by the
+ * PAIR_TAU_SCAN-step scan and Illinois iteration (the only path before
+ * issue 20).  pair_peak_paper solves [R-22] by a safeguarded Newton
+ * iteration on the phase instead (about 20 times fewer library calls; the
+ * scan stays as its fallback); both give the same peak to rounding (tests,
+ * doc/pair-bounds.md).  For tests and the benchmark. */
+int pair_peak_paper_scan(double R, double mu, double xi1, double xi2,
+                         double *peak, gm_err *e);
+
 /* Simplified closed form [R-A5] (theta = 0, xi_n dropped from the damped
  * frequencies, only the beat term D2):
  *   *peak = R exp(-alpha 2 beta / dOmega) / sqrt(dOmega^2 + 4 beta^2),

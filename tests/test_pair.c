@@ -629,6 +629,69 @@ static void test_robust(void)
     }
 }
 
+/* ---- issue 20: the Newton root path against the scan --------------------
+ * pair_peak_paper (phase Newton, vectorised over blocks) against
+ * pair_peak_paper_scan (the 64-step scan and Illinois iteration, an
+ * independent root finder of the same [R-22]) on a wide grid: R 0.01 … 100,
+ * mu 1e-10 … 10, unequal and zero dampings.  Same status everywhere, same
+ * peak to PAIR_NEWTON_SCAN_RTOL (a few ulps: both roots are exact to
+ * rounding and the peak is stationary in tau); batch == single calls. */
+#define PAIR_NEWTON_SCAN_RTOL 1e-14
+
+static void test_newton_vs_scan(void)
+{
+    static const double xs[][2] = {{0.02, 0.02}, {0.0005, 0.05},
+                                   {0.3, 0.0},   {0.0, 0.1},
+                                   {0.05, 0.05}, {0.9, 0.9}};
+    enum { NMAX = 8000 };
+    static double R[NMAX], mu[NMAX], x1[NMAX], x2[NMAX], pb[NMAX];
+    int n = 0, nstat = 0, nok = 0;
+    double worst = 0, wR = 0, wmu = 0;
+    for (double r = 0.01; r < 100; r *= 1.12)
+        for (double m = 1e-10; m <= 10; m *= 2.2)
+            for (int x = 0; x < 6; x++) {
+                double pn, ps;
+                gm_err en, es;
+                int sn = pair_peak_paper(r, m, xs[x][0], xs[x][1], &pn, &en);
+                int ss = pair_peak_paper_scan(r, m, xs[x][0], xs[x][1], &ps,
+                                              &es);
+                if (sn != ss) {
+                    nstat++;
+                    continue;
+                }
+                if (sn)
+                    continue;
+                nok++;
+                double d = fabs(pn / ps - 1);
+                if (d > worst) {
+                    worst = d;
+                    wR = r;
+                    wmu = m;
+                }
+                if (n < NMAX) {
+                    R[n] = r;
+                    mu[n] = m;
+                    x1[n] = xs[x][0];
+                    x2[n] = xs[x][1];
+                    n++;
+                }
+            }
+    CHECK(nstat == 0 && nok > 10000,
+          "paper Newton vs scan: same status on the wide grid (%d "
+          "differ, %d evaluated)", nstat, nok);
+    CHECK(worst <= PAIR_NEWTON_SCAN_RTOL,
+          "paper Newton vs scan: max rel diff %.3g <= %g (at R %g mu %g)",
+          worst, PAIR_NEWTON_SCAN_RTOL, wR, wmu);
+    int same = pair_peak_batch(GM_PAIR_PAPER, (size_t)n, R, mu, x1, x2, 2, pb,
+                               NULL) == 0;
+    for (int k = 0; k < n && same; k++) {
+        double v;
+        same = pair_peak_paper(R[k], mu[k], x1[k], x2[k], &v, NULL) == 0 &&
+               v == pb[k];
+    }
+    CHECK(same, "paper batch of %d (blocks, 2 threads) == single calls", n);
+}
+
 int main(void)
 {
     test_table();
@@ -641,6 +704,7 @@ int main(void)
     test_params_and_q();
     test_bad_input();
     test_batch();
+    test_newton_vs_scan();
     test_robust();
     return check_done();
 }
