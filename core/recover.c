@@ -871,6 +871,174 @@ static void canon_basis(gm_recovery *out, size_t sni)
     }
 }
 
+/* A backward error of a Ritz pair (x, theta) of the pencil,
+ * |Kt x - theta Mt x| / ((|Kt| + |theta| |Mt|) |x|) (2-norm of the residual,
+ * 1-norms of the matrices), at most this is an eigenpair to the accuracy of
+ * the eigen-solution itself (LAPACK's backward errors are ~1e-15; the
+ * rigid double root of the robustness test gives 1e-17). */
+#define RECOVER_RITZ_RTOL 1e-11
+
+/* Rayleigh-Ritz of Kt v = lambda Mt v (Kt diagonal) on span(re, im), the
+ * two vectors of a complex pair whose mass g says it is real: when
+ * V^T Mt V is positive definite and both Ritz pairs have a backward error
+ * <= RECOVER_RITZ_RTOL, re, im and Mre, Mim are replaced by the Ritz
+ * vectors x1, x2 and Mt x1, Mt x2, *l1, *l2 by the Ritz values, and 1 is
+ * returned; else nothing changes and 0 is returned (a genuine complex
+ * pair has v^H Mt v = 0: the projected mass is indefinite). */
+static int split_ritz(int N, const double *Kt, double knorm, double mnorm,
+                      double *re, double *im, double *Mre, double *Mim,
+                      double *l1, double *l2)
+{
+    size_t N1 = (size_t)N + 1;
+    double m00 = dot(N, re, Mre), m11 = dot(N, im, Mim),
+           m01 = 0.5 * (dot(N, re, Mim) + dot(N, im, Mre));
+    double k00 = 0, k11 = 0, k01 = 0;
+    for (int i = 0; i < N; i++) {
+        double k = Kt[i * N1];
+        k00 += re[i] * k * re[i];
+        k11 += im[i] * k * im[i];
+        k01 += re[i] * k * im[i];
+    }
+    double dm = m00 * m11 - m01 * m01;
+    if (!(m00 > 0 && dm > 0))
+        return 0;
+    /* det(Kp - theta Mp) = dm theta^2 + b theta + dk = 0, real roots for a
+     * definite Mp; the stable quadratic formula */
+    double b = -(k00 * m11 + k11 * m00 - 2 * k01 * m01);
+    double dk = k00 * k11 - k01 * k01;
+    double disc = b * b - 4 * dm * dk;
+    if (!(disc >= 0))
+        disc = 0;
+    double q = -0.5 * (b + copysign(sqrt(disc), b));
+    double th[2];
+    th[0] = q / dm;
+    th[1] = q != 0 ? dk / q : th[0];
+    double y[2][2];
+    for (int r = 0; r < 2; r++) {
+        /* (Kp - th Mp) y = 0: y from the row of larger norm */
+        double a0 = k00 - th[r] * m00, a1 = k01 - th[r] * m01,
+               c0 = k01 - th[r] * m01, c1 = k11 - th[r] * m11;
+        if (hypot(a0, a1) >= hypot(c0, c1)) {
+            y[r][0] = -a1;
+            y[r][1] = a0;
+        } else {
+            y[r][0] = -c1;
+            y[r][1] = c0;
+        }
+        if (y[r][0] == 0 && y[r][1] == 0) { /* Kp = th Mp: any basis */
+            y[r][0] = r == 0;
+            y[r][1] = r == 1;
+        }
+    }
+    /* the residual of each Ritz pair, then the replacement */
+    for (int r = 0; r < 2; r++) {
+        double rr = 0, xx = 0;
+        for (int i = 0; i < N; i++) {
+            double x = y[r][0] * re[i] + y[r][1] * im[i];
+            double mx = y[r][0] * Mre[i] + y[r][1] * Mim[i];
+            double res = Kt[i * N1] * x - th[r] * mx;
+            rr += res * res;
+            xx += x * x;
+        }
+        if (!(sqrt(rr) <= RECOVER_RITZ_RTOL * (knorm + fabs(th[r]) * mnorm) *
+                              sqrt(xx)))
+            return 0;
+    }
+    for (int i = 0; i < N; i++) {
+        double x0 = y[0][0] * re[i] + y[0][1] * im[i];
+        double x1 = y[1][0] * re[i] + y[1][1] * im[i];
+        double mx0 = y[0][0] * Mre[i] + y[0][1] * Mim[i];
+        double mx1 = y[1][0] * Mre[i] + y[1][1] * Mim[i];
+        re[i] = x0;
+        im[i] = x1;
+        Mre[i] = mx0;
+        Mim[i] = mx1;
+    }
+    *l1 = th[0];
+    *l2 = th[1];
+    return 1;
+}
+
+/* The eigen-solution of Kt v = lambda Mt v, all N roots and right vectors,
+ * into ar, ai, be (lambda = (ar + i ai) / be, dggev's convention) and VR
+ * (dggev's layout: a complex pair (j, j+1) is VR_j +- i VR_{j+1}).
+ *
+ * Kt is diagonal [C-10] and Mt well conditioned (rcond(Mt) >=
+ * GM_RECOVER_RCOND_MIN is checked before), so the pencil is the standard
+ * problem  (Mt^-1 Kt) v = lambda v  with the same roots and vectors: one LU
+ * of Mt (dgetrf), N triangular solves on the diagonal Kt (dgetrs; the
+ * product Mt^-1 Kt costs no more than a GEMM), then dgeev (balancing,
+ * Hessenberg QR) in place of QZ, about 4x less work than dggev3 (issue 20;
+ * doc/recovery.md).  The pencil is indefinite (Kt has -omega_d^2, Mt has
+ * -I on the dummy block; complex pairs are genuine), so no symmetric
+ * reduction applies.  The roots' rounding is that of QZ on the pencil
+ * (eps |Kt| / |g| times cond(Mt) <= 1/GM_RECOVER_RCOND_MIN), checked
+ * against dggev3 and against the direct eigen-solutions of
+ * tests/test_recover.c.  If dgetrf or dgeev fails, dggev3 on the pencil
+ * (QZ) decides, and *qz says so.  A and B are N x N work arrays. */
+static int pencil_eig(gm_lapack_int N, const double *Mt, const double *Kt,
+                      double *A, double *B, double *ar, double *ai,
+                      double *be, double *VR, int *qz, gm_err *e)
+{
+    size_t NN = (size_t)N * N;
+    gm_lapack_int info = 0, lwork = -1, one_i = 1;
+    double wq = 0, dummy = 0, *work = NULL;
+    gm_lapack_int *ipiv = gm_calloc_array((size_t)N, sizeof *ipiv);
+    if (!ipiv)
+        return gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)",
+                          (int)N);
+    *qz = 0;
+    memcpy(B, Mt, NN * sizeof(double));
+    dgetrf_(&N, &N, B, &N, ipiv, &info);
+    if (info == 0) {
+        memset(A, 0, NN * sizeof(double));
+        for (size_t i = 0; i < (size_t)N; i++)
+            A[i * ((size_t)N + 1)] = Kt[i * ((size_t)N + 1)];
+        dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
+    }
+    free(ipiv);
+    if (info == 0) {
+        dgeev_("N", "V", &N, A, &N, ar, ai, &dummy, &one_i, VR, &N, &wq,
+               &lwork, &info, 1, 1);
+        lwork = (gm_lapack_int)wq + 1;
+        work = info == 0 ? gm_calloc_array((size_t)lwork, sizeof(double))
+                         : NULL;
+        if (!work)
+            return gm_err_set(e, GMSS_E_NOMEM, "recover: dgeev workspace of "
+                              "%ld doubles (info %d)", (long)lwork,
+                              (int)info);
+        dgeev_("N", "V", &N, A, &N, ar, ai, &dummy, &one_i, VR, &N, work,
+               &lwork, &info, 1, 1);
+        free(work);
+        work = NULL;
+        if (info == 0) {
+            for (gm_lapack_int j = 0; j < N; j++)
+                be[j] = 1;
+            return GMSS_OK;
+        }
+    }
+    /* fallback: QZ on the pencil (dggev3 overwrites A = Kt, B = Mt) */
+    *qz = 1;
+    memcpy(A, Kt, NN * sizeof(double));
+    memcpy(B, Mt, NN * sizeof(double));
+    lwork = -1;
+    info = 0;
+    dggev3_("N", "V", &N, A, &N, B, &N, ar, ai, be, &dummy, &one_i, VR, &N,
+            &wq, &lwork, &info, 1, 1);
+    lwork = (gm_lapack_int)wq + 1;
+    work = info == 0 ? gm_calloc_array((size_t)lwork, sizeof(double)) : NULL;
+    if (!work)
+        return gm_err_set(e, GMSS_E_NOMEM, "recover: dggev3 workspace of %ld "
+                          "doubles (info %d)", (long)lwork, (int)info);
+    dggev3_("N", "V", &N, A, &N, B, &N, ar, ai, be, &dummy, &one_i, VR, &N,
+            work, &lwork, &info, 1, 1);
+    free(work);
+    if (info != 0)
+        return gm_err_set(e, GMSS_E_NUMERIC, "recover: dggev3 failed (info "
+                          "%d: QZ iteration did not converge)", (int)info);
+    return GMSS_OK;
+}
+
 int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
 {
     if (!out)
@@ -930,29 +1098,11 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
                         GM_RECOVER_RCOND_MIN);
         goto done;
     }
-    /* Kt v = lambda Mt v: A = Kt, B = Mt (dggev3 overwrites both) */
-    memcpy(A, out->Kt, NN * sizeof(double));
-    memcpy(B, out->Mt, NN * sizeof(double));
-    gm_lapack_int lwork = -1, info = 0, one_i = 1;
-    double wq = 0, dummy = 0;
-    dggev3_("N", "V", &N, A, &N, B, &N, ar, ai, be, &dummy, &one_i, VR, &N,
-            &wq, &lwork, &info, 1, 1);
-    lwork = (gm_lapack_int)wq + 1;
-    work = info == 0 ? gm_calloc_array((size_t)lwork, sizeof(double)) : NULL;
-    if (!work) {
-        rc = gm_err_set(e, GMSS_E_NOMEM, "recover: dggev3 workspace of %ld "
-                        "doubles (info %d)", (long)lwork, (int)info);
+    /* Kt v = lambda Mt v (A, B are work space here, free afterwards) */
+    int used_qz = 0;
+    rc = pencil_eig(N, out->Mt, out->Kt, A, B, ar, ai, be, VR, &used_qz, e);
+    if (rc)
         goto done;
-    }
-    dggev3_("N", "V", &N, A, &N, B, &N, ar, ai, be, &dummy, &one_i, VR, &N,
-            work, &lwork, &info, 1, 1);
-    if (info != 0) {
-        rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: dggev3 failed (info "
-                        "%d: QZ iteration did not converge)", (int)info);
-        goto done;
-    }
-    free(work);
-    work = NULL;
     /* MVR = Mt VR in one product (A is free again): every g below and the
      * normalisation reuse its columns */
     const double one = 1, zero = 0;
@@ -966,23 +1116,41 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
      * real), so a pair with Re(v^H Mt v) >= GM_RECOVER_G_TOL and
      * |Im lambda| <= RECOVER_SPLIT_RTOL |lambda| is a real double root:
      * its real and imaginary vectors both lie in the real eigenspace (to
-     * the size of Im lambda) and are taken as two real roots. */
+     * the size of Im lambda) and are taken as two real roots.  The
+     * standard form (pencil_eig) splits a double root near 0 by more than
+     * QZ does (its rounding is eps |Mt^-1 Kt| absolute: the robustness
+     * test's two rigid roots at lambda 1e-6 came out 6.8e-11 apart, above
+     * RECOVER_SPLIT_RTOL's 5.9e-11); such a pair, g >= GM_RECOVER_G_TOL,
+     * is tested by split_ritz: two real roots when the pencil restricted
+     * to span(re, im) is definite and both Ritz pairs are eigenpairs to
+     * RECOVER_RITZ_RTOL. */
+    double knorm = 0, mnorm = 0;
+    for (int i = 0; i < N; i++) {
+        double cs = 0;
+        for (int k = 0; k < N; k++)
+            cs += fabs(out->Mt[k + (size_t)N * i]);
+        mnorm = fmax(mnorm, cs);
+        knorm = fmax(knorm, fabs(out->Kt[i * ((size_t)N + 1)]));
+    }
     for (int j = 0; j + 1 < N; j++) {
         if (!(ai[j] > 0) || be[j] == 0)
             continue;
         double lr = ar[j] / be[j], li = ai[j] / be[j];
-        if (fabs(li) > RECOVER_SPLIT_RTOL *
-                           fmax(fabs(lr), GM_RECOVER_RIGID_OMEGA *
-                                              GM_RECOVER_RIGID_OMEGA))
-            continue;
-        const double *re = VR + (size_t)N * j, *im = re + N;
-        const double *Mre = MVR + (size_t)N * j, *Mim = Mre + N;
+        double *re = VR + (size_t)N * j, *im = re + N;
+        double *Mre = MVR + (size_t)N * j, *Mim = Mre + N;
         double g = (dot(N, re, Mre) + dot(N, im, Mim)) /
                    (dot(N, re, re) + dot(N, im, im));
-        if (g >= GM_RECOVER_G_TOL) {
+        if (g >= GM_RECOVER_G_TOL &&
+            fabs(li) <= RECOVER_SPLIT_RTOL *
+                            fmax(fabs(lr), GM_RECOVER_RIGID_OMEGA *
+                                               GM_RECOVER_RIGID_OMEGA)) {
             ai[j] = ai[j + 1] = 0;
             ar[j + 1] = ar[j];
             be[j + 1] = be[j];
+        } else if (g >= GM_RECOVER_G_TOL && !used_qz &&
+                   split_ritz(N, out->Kt, knorm, mnorm, re, im, Mre, Mim,
+                              &ar[j], &ar[j + 1])) {
+            ai[j] = ai[j + 1] = 0;
         }
         j++;
     }
