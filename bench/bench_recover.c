@@ -108,30 +108,52 @@ static int run(int N, const char *dir, int reps)
     double *t = malloc(sizeof(double) * reps);
     double *tc = malloc(sizeof(double) * reps);
     gm_recovery r;
-    int rc = 0;
+    int rc = 0, hard = 0;
     for (int k = 0; k < reps; k++) {
         double t0 = now(), c0 = cpu_now();
         rc = recover_modes(&in, &r, &e);
         t[k] = now() - t0;
         tc[k] = cpu_now() - c0;
-        if (rc) {
+        if (rc && (rc != GMSS_E_NUMERIC || !r.root)) {
             fprintf(stderr, "N %d: %s\n", N, e.msg);
             recover_free(&r);
+            hard = 1;
             break;
         }
         if (k + 1 < reps)
             recover_free(&r);
     }
+    /* A refusal after the eigen-solution (step 5: a root below f_trust
+     * not recovered with confidence) is timed like a success: the work is
+     * the same; the pencil comes from recover_pencil_build and the LV roots
+     * from the root table the refusal keeps. */
+    int refused = rc != 0 && !hard;
+    double *Mt = r.Mt, *Kt = r.Kt;
+    size_t NN = (size_t)N * N;
+    if (refused) {
+        fprintf(stderr, "N %d (timed, refused): %.300s\n", N, e.msg);
+        Mt = malloc(sizeof(double) * NN);
+        Kt = malloc(sizeof(double) * NN);
+        rc = !Mt || !Kt || recover_pencil_build(&in, Mt, Kt, &e);
+        r.L = 0;
+        for (int k = 0; k < r.nroot; k++)
+            r.L += r.root[k].cls == GM_ROOT_LV;
+    }
     if (!rc) {
         char path[4096];
         snprintf(path, sizeof path, "%s/pencil_%d.bin", dir, N);
         FILE *f = fopen(path, "wb");
-        size_t NN = (size_t)N * N;
-        double *l2 = malloc(sizeof(double) * r.L);
-        for (int l = 0; l < r.L; l++)
-            l2[l] = r.Omega[l] * r.Omega[l];
-        if (!f || fwrite(r.Mt, sizeof(double), NN, f) != NN ||
-            fwrite(r.Kt, sizeof(double), NN, f) != NN ||
+        double *l2 = malloc(sizeof(double) * (r.L + 1));
+        if (refused)
+            for (int k = 0, l = 0; k < r.nroot; k++) {
+                if (r.root[k].cls == GM_ROOT_LV)
+                    l2[l++] = fmax(r.root[k].lambda_re, 0);
+            }
+        else
+            for (int l = 0; l < r.L; l++)
+                l2[l] = r.Omega[l] * r.Omega[l];
+        if (!f || fwrite(Mt, sizeof(double), NN, f) != NN ||
+            fwrite(Kt, sizeof(double), NN, f) != NN ||
             fwrite(l2, sizeof(double), (size_t)r.L, f) != (size_t)r.L) {
             fprintf(stderr, "cannot write %s\n", path);
             rc = 1;
@@ -148,12 +170,18 @@ static int run(int N, const char *dir, int reps)
         qsort(t, (size_t)reps, sizeof *t, cmp_d);
         qsort(tc, (size_t)reps, sizeof *tc, cmp_d);
         printf("N %5d  C %5d  S_d %4d  L %5d  recover_modes median %.3f s "
-               "(min %.3f, %d runs)  cpu %.3f s  ortho M %.1e K %.1e\n", N,
+               "(min %.3f, %d runs)  cpu %.3f s  ortho M %.1e K %.1e%s\n", N,
                C, Sd, r.L, t[reps / 2], t[0], reps, tc[reps / 2],
-               r.ortho_mass, r.ortho_stiff);
+               r.ortho_mass, r.ortho_stiff,
+               refused ? "  (refused after the solve: see stderr)" : "");
         fflush(stdout);
-        recover_free(&r);
     }
+    if (refused) {
+        free(Mt);
+        free(Kt);
+    }
+    if (!hard)
+        recover_free(&r);
     free(t);
     free(tc);
     free(lam);

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """recover_peer.py - the peer beside bench_recover: scipy.linalg.eig on the
-same Appendix C pencils (Kt v = lambda Mt v, right eigenvectors, i.e. the
-LAPACK job gmss runs, through the older driver: scipy 1.10 calls dggev,
-gmss dggev3), median time over REPS runs, and how far
+same Appendix C pencils (Kt v = lambda Mt v, right eigenvectors: QZ,
+scipy 1.10 calls dggev), and the standard problem (Mt^-1 Kt) v = lambda v
+(lu_solve then dgeev, what gmss solves since issue 20), median times over
+REPS runs, and how far
 its real roots are from the LV roots gmss recovered.
 
 usage: /usr/bin/python3 -I bench/recover_peer.py [DIR [REPS [SIZES]]]
@@ -45,12 +46,19 @@ def main():
         mt = raw[:n * n].reshape((n, n), order="F")
         kt = raw[n * n:2 * n * n].reshape((n, n), order="F")
         lam_lv = raw[2 * n * n:]
-        times, cpu = [], []
+        times, cpu, stimes, scpu = [], [], [], []
         for _ in range(reps):
             t0, c0 = time.perf_counter(), time.process_time()
             w, v = scipy.linalg.eig(kt, mt)
             times.append(time.perf_counter() - t0)
             cpu.append(time.process_time() - c0)
+            # the standard problem (Mt^-1 Kt) v = lambda v: LU solve, then
+            # dgeev (the limit issue 20 names, and what gmss now solves)
+            t0, c0 = time.perf_counter(), time.process_time()
+            ws, vs = scipy.linalg.eig(
+                scipy.linalg.lu_solve(scipy.linalg.lu_factor(mt), kt))
+            stimes.append(time.perf_counter() - t0)
+            scpu.append(time.process_time() - c0)
         # every recovered LV root must be a root of the pencil: distance of
         # each to the nearest scipy root, relative to max(|lambda|, 1), and
         # in units of the first-order rounding bound of a root of a
@@ -75,6 +83,10 @@ def main():
               "diff %.1e (%.2f x rounding bound)"
               % (n, c, sd, statistics.median(times), min(times), reps,
                  statistics.median(cpu), worst, worst_b))
+        print("N %5d  scipy standard eig(lu_solve(Mt, Kt)) median %.3f s "
+              "(min %.3f)  cpu %.3f s"
+              % (n, statistics.median(stimes), min(stimes),
+                 statistics.median(scpu)))
 
 
 if __name__ == "__main__":

@@ -476,6 +476,11 @@ static int classify_roots(gm_recovery *r, const double *att,
      * root for twins).  The attachment is not used here: at a dummy double
      * root (every composite mode kept) the eigenvectors of the pair are an
      * arbitrary basis and |v_d|^2 / |v^T Mt v| of any mode can be large. */
+    /* d_taken[d]: dummy mode d has a unit (was a scan of unit_d for every
+     * (u, d): O(S_d^4), 0.2 CPU-s at S_d = 201; same greedy order) */
+    char *d_taken = calloc((size_t)Sd + 1, 1);
+    if (!d_taken)
+        return -1;
     for (int u = 0; u < nunit; u++)
         unit_d[u] = -1;
     for (int step = 0; step < nunit; step++) {
@@ -485,10 +490,7 @@ static int classify_roots(gm_recovery *r, const double *att,
             if (unit_d[u] >= 0)
                 continue;
             for (int d = 0; d < Sd; d++) {
-                int taken = 0;
-                for (int v = 0; v < nunit && !taken; v++)
-                    taken = unit_d[v] == d;
-                if (taken)
+                if (d_taken[d])
                     continue;
                 double w2 = r->omega_d[d] * r->omega_d[d];
                 double c = fabs(rt[unit_a[u]].lambda_re - w2) / w2;
@@ -502,10 +504,12 @@ static int classify_roots(gm_recovery *r, const double *att,
             }
         }
         unit_d[bu] = bd;
+        d_taken[bd] = 1;
         rt[unit_a[bu]].dummy = bd;
         if (unit_b[bu] >= 0)
             rt[unit_b[bu]].dummy = bd;
     }
+    free(d_taken);
     for (int u = 0; u < nunit; u++) {
         int a = unit_a[u], b = unit_b[u], d = unit_d[u];
         double fd = r->omega_d[d] / TWO_PI;
