@@ -875,6 +875,54 @@ static void canon_basis(gm_recovery *out, size_t sni)
     }
 }
 
+/* Y = Mt X for ncol columns (X, Y: N x ncol, leading dimension N) from
+ * Mt's structure (method §2, recover_pencil_build):
+ *   Mt = [ I - phi_ci dM phi_ic   -phi_ci m_id ]     dM = M_iid - M0,
+ *        [ -m_di phi_ic              -I_Sd     ]
+ * i.e. W = phi_ic X_c, Z = dM W + m_id X_d, Y_c = X_c - phi_ci Z,
+ * Y_d = -m_di W - X_d: O(N n_i) a column instead of O(N^2) (issue 20: the
+ * product M~ VR was 3.5 GFlop at N = 1200).  Same product to rounding
+ * (the dense Mt is built from the same terms).  Returns 1 when out of
+ * memory (nothing written). */
+static int mt_apply(const gm_recover_input *in, int ncol, const double *X,
+                    double *Y)
+{
+    gm_lapack_int ni = in->ni, C = in->C, Sd = in->Sd, N = C + Sd,
+                  nc = ncol;
+    if (ncol <= 0)
+        return 0;
+    double dM[36];
+    for (int k = 0; k < ni * ni; k++)
+        dM[k] = in->M_iid[k] - (in->M0 ? in->M0[k] : 0);
+    double *W = gm_calloc_array((size_t)ni * ncol, sizeof *W);
+    double *Z = gm_calloc_array((size_t)ni * ncol, sizeof *Z);
+    if (!W || !Z) {
+        free(W);
+        free(Z);
+        return 1;
+    }
+    const double one = 1, zero = 0, mone = -1;
+    dgemm_("N", "N", &ni, &nc, &C, &one, in->phi_ic, &ni, X, &N, &zero, W,
+           &ni, 1, 1);
+    dgemm_("N", "N", &ni, &nc, &ni, &one, dM, &ni, W, &ni, &zero, Z, &ni, 1,
+           1);
+    if (Sd > 0)
+        dgemm_("T", "N", &ni, &nc, &Sd, &one, in->m_di, &Sd, X + C, &N, &one,
+               Z, &ni, 1, 1);
+    for (size_t j = 0; j < (size_t)ncol; j++)
+        for (size_t i = 0; i < (size_t)N; i++)
+            Y[i + (size_t)N * j] = (i < (size_t)C ? 1 : -1) *
+                                   X[i + (size_t)N * j];
+    dgemm_("T", "N", &C, &nc, &ni, &mone, in->phi_ic, &ni, Z, &ni, &one, Y,
+           &N, 1, 1);
+    if (Sd > 0)
+        dgemm_("N", "N", &Sd, &nc, &ni, &mone, in->m_di, &Sd, W, &ni, &one,
+               Y + C, &N, 1, 1);
+    free(W);
+    free(Z);
+    return 0;
+}
+
 /* A backward error of a Ritz pair (x, theta) of the pencil,
  * |Kt x - theta Mt x| / ((|Kt| + |theta| |Mt|) |x|) (2-norm of the residual,
  * 1-norms of the matrices), at most this is an eigenpair to the accuracy of
@@ -1111,8 +1159,10 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
      * normalisation reuse its columns */
     const double one = 1, zero = 0;
     double *MVR = A;
-    dgemm_("N", "N", &N, &N, &N, &one, out->Mt, &N, VR, &N, &zero, MVR, &N,
-           1, 1);
+    if (mt_apply(in, N, VR, MVR)) {
+        rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)", N);
+        goto done;
+    }
     /* A repeated real root (an exactly repeated LV pair of an axisymmetric
      * model) can come out of QZ as a complex pair with a rounding-size
      * imaginary part.  A truly complex root of the real symmetric pencil
@@ -1390,10 +1440,13 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
         lmax = fmax(lmax, out->Omega[l] * out->Omega[l]);
     double *G = B;
     for (int pass = 0; pass < 2; pass++) {
-        if (pass == 0)
-            dgemm_("N", "N", &N, &L, &N, &one, out->Mt, &N, out->V, &N, &zero,
-                   MV, &N, 1, 1);
-        else
+        if (pass == 0) {
+            if (mt_apply(in, L, out->V, MV)) {
+                rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory "
+                                "(L %d)", L);
+                goto done;
+            }
+        } else
             for (int l = 0; l < L; l++)
                 for (int i = 0; i < N; i++)
                     MV[i + (size_t)N * l] = out->Kt[i * ((size_t)N + 1)] *
