@@ -2,7 +2,14 @@
  * the exact 2-DOF peak, 1 and 2 threads, median of 5 runs; and, with
  * --grid FILE, the paper/exact validity grid of doc/pair-bounds.md as CSV.
  *
- *   bench_pair [--pairs N] [--grid FILE]
+ *   bench_pair [--pairs N] [--exact-pairs N] [--grid FILE]
+ *
+ * For each figure: wall rate (pairs / wall second) and CPU rate (pairs /
+ * CPU second of the process, all threads: on a shared, loaded machine the
+ * steadier figure).  The paper form is also run through the reference
+ * root path pair_peak_paper_scan (one call a pair, the code before issue
+ * 20) in the same invocation: its rate and the largest relative difference
+ * of the two are printed, so the speed-up is a ratio of the same run.
  *
  * Pairs are spread log-uniformly over R in [0.5, 2], mu in [1e-4, 1] with
  * xi1 = xi2 cycling through 0.005, 0.02, 0.05 (the issue's validity grid). */
@@ -100,35 +107,58 @@ static int grid(FILE *f, int nR, int nmu)
     return 0;
 }
 
-static double median_rate(gm_pair_form form, size_t n, const double *R,
-                          const double *mu, const double *xi, int threads,
-                          double *out)
+static double cpu_s(void)
 {
-    double rate[RUNS];
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* form 0/1: pair_peak_batch; form 2: pair_peak_paper_scan one by one.
+ * Median wall and CPU rates of RUNS runs into *wall, *cpu. */
+static void median_rate(int form, size_t n, const double *R, const double *mu,
+                        const double *xi, int threads, double *out,
+                        double *wall, double *cpu)
+{
+    double rate[RUNS], crate[RUNS];
     for (int r = 0; r < RUNS; r++) {
         gm_err e;
-        double t0 = now_s();
-        if (pair_peak_batch(form, n, R, mu, xi, xi, threads, out, &e)) {
+        double t0 = now_s(), c0 = cpu_s();
+        if (form == 2) {
+            for (size_t k = 0; k < n; k++)
+                if (pair_peak_paper_scan(R[k], mu[k], xi[k], xi[k], &out[k],
+                                         &e)) {
+                    fprintf(stderr, "scan pair %zu: %s\n", k, e.msg);
+                    exit(1);
+                }
+        } else if (pair_peak_batch((gm_pair_form)form, n, R, mu, xi, xi,
+                                   threads, out, &e)) {
             fprintf(stderr, "batch: %s\n", e.msg);
             exit(1);
         }
         rate[r] = n / (now_s() - t0);
+        crate[r] = n / (cpu_s() - c0);
     }
     qsort(rate, RUNS, sizeof rate[0], cmp_d);
-    return rate[RUNS / 2];
+    qsort(crate, RUNS, sizeof crate[0], cmp_d);
+    *wall = rate[RUNS / 2];
+    *cpu = crate[RUNS / 2];
 }
 
 int main(int argc, char **argv)
 {
-    size_t n = 20000;
+    size_t n = 1000000, nx = 20000;
     const char *grid_file = NULL;
     for (int a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--pairs") && a + 1 < argc)
             n = (size_t)strtoul(argv[++a], NULL, 10);
+        else if (!strcmp(argv[a], "--exact-pairs") && a + 1 < argc)
+            nx = (size_t)strtoul(argv[++a], NULL, 10);
         else if (!strcmp(argv[a], "--grid") && a + 1 < argc)
             grid_file = argv[++a];
         else {
-            fprintf(stderr, "usage: %s [--pairs N] [--grid FILE]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--pairs N] [--exact-pairs N] "
+                            "[--grid FILE]\n", argv[0]);
             return 2;
         }
     }
@@ -146,8 +176,10 @@ int main(int argc, char **argv)
         printf("fine grid 121 x 49 x 3 (summary only):\n");
         return grid(NULL, 121, 49);
     }
-    if (n == 0)
+    if (n == 0 || nx == 0)
         return 2;
+    if (nx > n)
+        nx = n;
     double *R = malloc(n * sizeof *R), *mu = malloc(n * sizeof *mu);
     double *xi = malloc(n * sizeof *xi), *out = malloc(n * sizeof *out);
     if (!R || !mu || !xi || !out)
@@ -162,16 +194,40 @@ int main(int argc, char **argv)
         mu[k] = 1e-4 * pow(1e4, u2);
         xi[k] = XIS[k % 3];
     }
-    printf("pairs: %zu, R in [0.5,2], mu in [1e-4,1], xi1 = xi2 in "
-           "{0.005,0.02,0.05}; median of %d runs\n",
-           n, RUNS);
-    for (int f = 0; f < 2; f++) {
-        gm_pair_form form = f ? GM_PAIR_EXACT : GM_PAIR_PAPER;
-        for (int t = 1; t <= 2; t++)
-            printf("%-6s %d thread%s: %12.0f pairs/s\n",
-                   f ? "exact" : "paper", t, t > 1 ? "s" : "",
-                   median_rate(form, n, R, mu, xi, t, out));
+    printf("pairs: %zu (exact form: the first %zu), R in [0.5,2], mu in "
+           "[1e-4,1], xi1 = xi2 in {0.005,0.02,0.05}; median of %d runs\n",
+           n, nx, RUNS);
+    double *ref = malloc(n * sizeof *ref);
+    if (!ref)
+        return 1;
+    double w, c, w1 = 0, c1 = 0;
+    median_rate(2, n, R, mu, xi, 1, ref, &w, &c);
+    printf("paper  reference (scan, 1 thread): %11.0f pairs/s wall %11.0f "
+           "pairs/s cpu\n", w, c);
+    double cref = c;
+    for (int t = 1; t <= 2; t++) {
+        median_rate(0, n, R, mu, xi, t, out, &w, &c);
+        if (t == 1)
+            w1 = w, c1 = c;
+        printf("paper  %d thread%s:                %11.0f pairs/s wall "
+               "%11.0f pairs/s cpu  (%.1fx the reference cpu rate%s)\n", t,
+               t > 1 ? "s" : " ", w, c, c / cref,
+               t > 1 ? "" : "");
+        if (t == 2)
+            printf("paper  2 threads / 1 thread: wall %.2fx, cpu %.2fx\n",
+                   w / w1, c / c1);
     }
+    double dmax = 0;
+    for (size_t k = 0; k < n; k++)
+        dmax = fmax(dmax, fabs(out[k] / ref[k] - 1));
+    printf("paper  largest |batch / reference - 1| over the %zu pairs: "
+           "%.3g\n", n, dmax);
+    for (int t = 1; t <= 2; t++) {
+        median_rate(1, nx, R, mu, xi, t, out, &w, &c);
+        printf("exact  %d thread%s:                %11.0f pairs/s wall "
+               "%11.0f pairs/s cpu\n", t, t > 1 ? "s" : " ", w, c);
+    }
+    free(ref);
     free(R);
     free(mu);
     free(xi);
