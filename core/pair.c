@@ -48,6 +48,11 @@
  * The sampling recurrence is re-seeded from the direct formula every
  * PAIR_EXACT_RESYNC samples so that its rounding cannot accumulate. */
 #define PAIR_EXACT_GOLDEN_RTOL 1e-9
+/* Newton refinement (tried first): at most this many steps, stopping at a
+ * step below the same PAIR_EXACT_GOLDEN_RTOL of the sample step (the
+ * convergence is quadratic, so the peak time is then far more accurate than
+ * golden section's bracket) */
+#define PAIR_EXACT_NEWTON_MAXIT 12
 #define PAIR_EXACT_RESYNC 4096
 #define PAIR_EXACT_ENV_EVERY 16 /* samples between envelope (stop) checks */
 
@@ -758,6 +763,56 @@ static double exact_envelope(const exact_sys *s, double t)
     return env;
 }
 
+/* x2, x2' and x2'' at t: with E12' = E2 + p1 E12 and E12'' = p2 E2 + p1 E12'
+ * (from E12 = (e^{p1 t} - e^{p2 t})/(p1 - p2), without dividing by it). */
+static void exact_x2_d(const exact_sys *s, double t, double *x, double *dx,
+                       double *ddx)
+{
+    double complex E2, E12;
+    exact_terms(s, t, &E2, &E12);
+    double complex d1 = E2 + s->p1 * E12;
+    double complex d2 = s->p2 * E2 + s->p1 * d1;
+    *x = 2.0 * creal(s->h1 * E12 + s->h12 * E2);
+    *dx = 2.0 * creal(s->h1 * d1 + s->h12 * s->p2 * E2);
+    *ddx = 2.0 * creal(s->h1 * d2 + s->h12 * s->p2 * s->p2 * E2);
+}
+
+/* Newton on x2'(t) = 0 in (lo, hi) from the vertex of the parabola through
+ * the three samples f0, f1, f2 at lo, (lo + hi)/2, hi (issue 20: 3-5
+ * evaluations where golden section needs ~45).  Returns 0 and the peak
+ * |x2| at *t_at when a step below tol was reached inside the bracket with
+ * x2'' of the sign of a maximum of |x2|; 1 otherwise (the caller then
+ * uses golden section). */
+static int exact_refine_newton(const exact_sys *s, double lo, double hi,
+                               double f0, double f1, double f2, double tol,
+                               double *v, double *t_at)
+{
+    double h = 0.5 * (hi - lo), den = f0 - 2.0 * f1 + f2;
+    double t = lo + h;
+    if (den < 0.0) { /* |x2| samples: a maximum at the vertex */
+        double off = 0.5 * h * (f0 - f2) / den;
+        if (fabs(off) < h)
+            t += off;
+    }
+    for (int it = 0; it < PAIR_EXACT_NEWTON_MAXIT; it++) {
+        double x, dx, ddx;
+        exact_x2_d(s, t, &x, &dx, &ddx);
+        /* a maximum of |x2|: x2'' opposite to x2 */
+        if (!(x * ddx < 0.0))
+            return 1;
+        double step = -dx / ddx, tn = t + step;
+        if (!(tn > lo && tn < hi))
+            return 1;
+        t = tn;
+        if (fabs(step) <= tol) {
+            *v = fabs(exact_x2(s, t));
+            *t_at = t;
+            return 0;
+        }
+    }
+    return 1;
+}
+
 /* Golden-section maximisation of |x2| on [lo, hi]. */
 static double exact_refine(const exact_sys *s, double lo, double hi,
                            double tol, double *t_at)
@@ -817,8 +872,10 @@ static int exact_search(const exact_sys *s, double R, double mu,
         /* sampled local maximum at t_{n-1} */
         if (n >= 2 && xm1 >= xm2 && xm1 >= xn &&
             xm1 >= PAIR_EXACT_CANDIDATE_RATIO * best) {
-            double ta;
-            double v = exact_refine(s, t - 2.0 * h, t, tol, &ta);
+            double ta, v;
+            if (exact_refine_newton(s, t - 2.0 * h, t, xm2, xm1, xn, tol, &v,
+                                    &ta))
+                v = exact_refine(s, t - 2.0 * h, t, tol, &ta);
             if (xm1 > v) { /* cannot happen for a unimodal bracket */
                 v = xm1;
                 ta = t - h;
