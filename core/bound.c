@@ -1439,6 +1439,63 @@ static int pair_one(const bctx *c, gm_bound_form form, int32_t s, int32_t l,
                      Q, e);
 }
 
+/* Row s of Q for the paper form in one pair_peak_batch call (issue 20:
+ * its vectorised blocks instead of one pair at a time), with pair_one's
+ * arithmetic in pair_one's order, so the same bits.  w holds 6 L doubles
+ * and L ints.  Returns 1, with Q's row unspecified, when any pair of the
+ * row fails a check or the batch fails: the caller then runs pair_one on
+ * the row, which gives the message. */
+static int pairs_row_paper(const bctx *c, int32_t s, double alpha,
+                           const int32_t *local_l, double *Q, double *w,
+                           int32_t *idx)
+{
+    int32_t L = c->L, S = c->S, n = 0;
+    double *R = w, *mu = w + L, *x1 = w + 2 * (size_t)L,
+           *x2 = w + 3 * (size_t)L, *coef = w + 4 * (size_t)L,
+           *pk = w + 5 * (size_t)L;
+    double omega2 = c->sc->omega[s], xi2 = c->sc->xi[s];
+    for (int32_t l = 0; l < L; l++) {
+        size_t k = s + (size_t)S * l;
+        if (c->rigid[l]) { /* [R-D], the rigid-body subspace as one term */
+            Q[k] = l == c->rig0 ? c->Qrig[s] : 0;
+            continue;
+        }
+        if (col_lumped(c, l)) {
+            Q[k] = 0;
+            continue;
+        }
+        double a = alpha;
+        if (local_l && local_l[s] == l)
+            a = c->sc->omega[s] / par_w1(c, s, l); /* R = 1 */
+        double msl = c->msl[k], opM = par_opM(c, s, l);
+        double M_l = opM - 1, omega1 = a * par_w1(c, s, l);
+        double v0 = par_w1v0(c, s, l) / omega1;
+        /* pair_q_sl's checks; anything else is pair_one's to report */
+        if (!isfinite(msl) || msl < 0.0 || !isfinite(M_l) ||
+            !(1.0 + M_l > 0.0) || !isfinite(omega2) || omega2 <= 0.0 ||
+            !isfinite(v0) || v0 < 0.0)
+            return 1;
+        if (msl == 0.0) { /* mode s does not see mode l */
+            Q[k] = 0.0;
+            continue;
+        }
+        idx[n] = l;
+        R[n] = omega1 / omega2;
+        mu[n] = msl / opM;
+        x1[n] = par_xi1(c, s, l);
+        x2[n] = xi2;
+        /* sqrt(m_sl)/(1 + M_l) (v0/w2) peak, pair_q_sl's order */
+        coef[n] = sqrt(msl) / (1.0 + M_l) * (v0 / omega2);
+        n++;
+    }
+    if (n > 0 && pair_peak_batch(GM_PAIR_PAPER, (size_t)n, R, mu, x1, x2, 1,
+                                 pk, NULL) != GMSS_OK)
+        return 1;
+    for (int32_t j = 0; j < n; j++)
+        Q[s + (size_t)S * idx[j]] = coef[j] * pk[j];
+    return 0;
+}
+
 /* Q (S x L) for one form at global scale alpha; Da the srs-coupled spectra
  * at that alpha (NULL: c->D); local_l/Dloc the local tuning (NULL: none). */
 static int pairs_fill(const bctx *c, gm_bound_form form, double alpha,
@@ -1449,25 +1506,40 @@ static int pairs_fill(const bctx *c, gm_bound_form form, double alpha,
     const double *D = Da ? Da : c->D;
     first_err fe = {-1, {0, {0}}};
 #ifdef _OPENMP
-#pragma omp parallel for num_threads(c->nth) schedule(dynamic, 4)
+#pragma omp parallel num_threads(c->nth)
 #endif
-    for (int32_t s = 0; s < S; s++) {
-        gm_err le;
-        gm_err_clear(&le);
-        for (int32_t l = 0; l < L; l++) {
-            size_t k = s + (size_t)S * l;
-            double a = alpha, Dl = c->rigid[l] ? c->D[k] : D[k];
-            if (local_l && local_l[s] == l) {
-                a = c->sc->omega[s] / par_w1(c, s, l); /* R = 1 */
-                Dl = Dloc ? Dloc[s] : 0;
-            }
-            if (pair_one(c, form, s, l, a, Dl, &Q[k], &le)) {
-                gm_err_prefix(&le, "bound: pair (spacecraft mode %d, LV mode "
-                              "%d): ", s + 1, l + 1);
-                first_err_note(&fe, s, &le);
-                break;
+    {
+        /* per-thread work rows of the batched paper form (NULL: one pair
+         * at a time, as for the other forms) */
+        double *w = form == GM_BFORM_PAPER
+                        ? malloc(6 * (size_t)L * sizeof *w + 1)
+                        : NULL;
+        int32_t *idx = w ? malloc((size_t)L * sizeof *idx + 1) : NULL;
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic, 4)
+#endif
+        for (int32_t s = 0; s < S; s++) {
+            if (w && idx && !pairs_row_paper(c, s, alpha, local_l, Q, w, idx))
+                continue;
+            gm_err le;
+            gm_err_clear(&le);
+            for (int32_t l = 0; l < L; l++) {
+                size_t k = s + (size_t)S * l;
+                double a = alpha, Dl = c->rigid[l] ? c->D[k] : D[k];
+                if (local_l && local_l[s] == l) {
+                    a = c->sc->omega[s] / par_w1(c, s, l); /* R = 1 */
+                    Dl = Dloc ? Dloc[s] : 0;
+                }
+                if (pair_one(c, form, s, l, a, Dl, &Q[k], &le)) {
+                    gm_err_prefix(&le, "bound: pair (spacecraft mode %d, LV "
+                                  "mode %d): ", s + 1, l + 1);
+                    first_err_note(&fe, s, &le);
+                    break;
+                }
             }
         }
+        free(w);
+        free(idx);
     }
     if (fe.err.status) {
         if (e)
