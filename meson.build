@@ -75,7 +75,7 @@ core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
                 'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit', 'cb']
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
-              'h5msc_write', 'job', 'report']
+              'h5msc_write', 'job', 'report', 'cbread']
 plugin_modules = ['gmss', 'run']
 
 lib_sources = []

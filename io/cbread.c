@@ -1,0 +1,795 @@
+/* cbread.c — a Craig–Bampton spacecraft from NASTRAN matrices (cbread.h). */
+#include "cbread.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "detect.h"
+
+/* ---- row lists -------------------------------------------------------- */
+
+static int parse_int(const char *s, const char *end, long *v)
+{
+    if (s == end)
+        return -1;
+    long a = 0;
+    for (const char *p = s; p < end; p++) {
+        if (!isdigit((unsigned char)*p) || a > 999999999L)
+            return -1;
+        a = a * 10 + (*p - '0');
+    }
+    *v = a;
+    return 0;
+}
+
+int gm_cb_parse_rows(const char *spec, int32_t n, int32_t *rows, int32_t cap,
+                     int32_t *count, gm_err *e)
+{
+    *count = 0;
+    if (!spec || !*spec)
+        return gm_err_set(e, GMSS_E_FORMAT, "empty b-set row list");
+    const char *p = spec;
+    while (*p) {
+        while (*p == ' ' || *p == '\t')
+            p++;
+        const char *t = p;
+        while (*p && *p != ',')
+            p++;
+        const char *te = p;
+        while (te > t && (te[-1] == ' ' || te[-1] == '\t'))
+            te--;
+        const char *dash = memchr(t, '-', (size_t)(te - t));
+        long a, b;
+        int bad = dash ? parse_int(t, dash, &a) || parse_int(dash + 1, te, &b)
+                       : parse_int(t, te, &a);
+        if (!dash)
+            b = a;
+        if (bad)
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "b-set row list '%s': '%.*s' is not a row "
+                              "number or a range FIRST-LAST (1-based rows "
+                              "of K and M)",
+                              spec, (int)(te - t), t);
+        if (a < 1 || b > n || a > b)
+            return gm_err_set(e, GMSS_E_ARG,
+                              "b-set row list '%s': '%.*s' is outside the "
+                              "matrices' rows 1..%d%s",
+                              spec, (int)(te - t), t, n,
+                              a > b ? " (or its range is reversed)" : "");
+        for (long r = a; r <= b; r++) {
+            for (int32_t k = 0; k < *count; k++)
+                if (rows[k] == r - 1)
+                    return gm_err_set(e, GMSS_E_ARG,
+                                      "b-set row list '%s': row %ld is "
+                                      "given twice",
+                                      spec, r);
+            if (*count >= cap)
+                return gm_err_set(e, GMSS_E_LIMIT,
+                                  "b-set row list '%s': more than %d rows",
+                                  spec, cap);
+            rows[(*count)++] = (int32_t)(r - 1);
+        }
+        if (*p == ',')
+            p++;
+    }
+    return GMSS_OK;
+}
+
+/* ---- matrices ----------------------------------------------------------- */
+
+static int read_mat_file(const char *path, const char *what, gm_file *f,
+                         const gm_log *log, gm_err *e)
+{
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_shapes = 0;
+    o.want_elements = 0;
+    if (log)
+        o.log = *log;
+    if (gm_read_any(path, &o, f, e))
+        return gm_err_prefix(e, "%s: ", what);
+    if (strcmp(f->format, "op4") != 0 && strcmp(f->format, "punch") != 0)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: %s is a %s file: a CB matrix comes as OP4 or "
+                          "as punch / bulk-data DMIG",
+                          what, path, f->format);
+    return GMSS_OK;
+}
+
+static const gm_matrix *pick(const gm_file *f, const char *const *names,
+                             const char *path, const char *what, gm_err *e)
+{
+    const gm_matrix *a = NULL;
+    /* the 1 x 1 placeholders EXTSEOUT writes for absent matrices do not
+       count */
+    int nreal = 0;
+    for (int32_t k = 0; k < f->nmatrix; k++)
+        if (f->matrix[k].nrow > 1 || f->matrix[k].ncol > 1) {
+            nreal++;
+            a = &f->matrix[k];
+        }
+    if (nreal == 1)
+        return a;
+    a = NULL;
+    for (int i = 0; names[i] && !a; i++)
+        for (int32_t k = 0; k < f->nmatrix; k++)
+            if (strcasecmp(f->matrix[k].name, names[i]) == 0) {
+                if (a) {
+                    gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: %s holds two matrices named %s", what,
+                               path, names[i]);
+                    return NULL;
+                }
+                a = &f->matrix[k];
+            }
+    if (a)
+        return a;
+    char list[256] = "", want[96] = "";
+    size_t n = 0;
+    for (int32_t k = 0; k < f->nmatrix && n + 12 < sizeof list; k++)
+        n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", k ? ", " : "",
+                              f->matrix[k].name);
+    n = 0;
+    for (int i = 0; names[i]; i++)
+        n += (size_t)snprintf(want + n, sizeof want - n, "%s%s",
+                              i ? ", " : "", names[i]);
+    gm_err_set(e, GMSS_E_FORMAT,
+               "%s: %s holds %d matrices (%s) and none is named %s: give a "
+               "file with one matrix or one of these names",
+               what, path, f->nmatrix, list, want);
+    return NULL;
+}
+
+/* ---- label files ---------------------------------------------------------
+ * CSV, '#' comment lines and blank lines skipped, a header line naming the
+ * columns, then one line per OTM row (doc/formats-text.md). */
+
+typedef struct lblfile {
+    FILE *fp;
+    const char *path;
+    long line;
+    char buf[GM_CBREAD_MAX_LINE + 2];
+    char *field[4];
+    int nfield;
+} lblfile;
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    char *t = s + strlen(s);
+    while (t > s && (t[-1] == ' ' || t[-1] == '\t' || t[-1] == '\r' ||
+                     t[-1] == '\n'))
+        *--t = 0;
+    return s;
+}
+
+/* next data line split into fields; 1 = got one, 0 = end, <0 error */
+static int lbl_next(lblfile *l, gm_err *e)
+{
+    for (;;) {
+        if (!fgets(l->buf, sizeof l->buf, l->fp)) {
+            if (ferror(l->fp))
+                return gm_err_set(e, GMSS_E_IO, "%s: read error after line "
+                                  "%ld", l->path, l->line);
+            return 0;
+        }
+        l->line++;
+        size_t len = strlen(l->buf);
+        if (len > GM_CBREAD_MAX_LINE && l->buf[len - 1] != '\n')
+            return gm_err_set(e, GMSS_E_LIMIT,
+                              "%s:%ld: line longer than %d characters",
+                              l->path, l->line, GM_CBREAD_MAX_LINE);
+        if (memchr(l->buf, 0, len) || len != strlen(l->buf))
+            return gm_err_set(e, GMSS_E_FORMAT, "%s:%ld: a NUL byte (not a "
+                              "text file)", l->path, l->line);
+        char *s = trim(l->buf);
+        if (!*s || *s == '#')
+            continue;
+        l->nfield = 0;
+        for (char *p = s;;) {
+            char *c = strchr(p, ',');
+            if (c)
+                *c = 0;
+            if (l->nfield >= 4)
+                return gm_err_set(e, GMSS_E_FORMAT,
+                                  "%s:%ld: more than 3 fields", l->path,
+                                  l->line);
+            l->field[l->nfield++] = trim(p);
+            if (!c)
+                break;
+            p = c + 1;
+        }
+        return 1;
+    }
+}
+
+static int lbl_int(const lblfile *l, int k, const char *what, long lo,
+                   long hi, int32_t *out, gm_err *e)
+{
+    const char *s = l->field[k];
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (!*s || *end || errno || v < lo || v > hi)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s:%ld: %s '%s' is not an integer in %ld..%ld",
+                          l->path, l->line, what, s, lo, hi);
+    *out = (int32_t)v;
+    return GMSS_OK;
+}
+
+/* Read the label file of an OTM of p rows; elem: element,type,component
+ * (text component), else grid,component (1..6, 0 scalar). */
+static int read_labels(const char *path, int elem, int32_t p, int32_t *id,
+                       int32_t *comp, char (*type)[GM_NAME_MAX],
+                       char (*cname)[GM_NAME_MAX], gm_err *e)
+{
+    lblfile l;
+    memset(&l, 0, sizeof l);
+    l.path = path;
+    l.fp = fopen(path, "r");
+    if (!l.fp)
+        return gm_err_set(e, GMSS_E_IO, "%s: %s", path, strerror(errno));
+    int s = lbl_next(&l, e);
+    const char *hdr = elem ? "element,type,component" : "grid,component";
+    if (s == 0)
+        s = gm_err_set(e, GMSS_E_FORMAT, "%s: empty (a header '%s' and one "
+                       "line per OTM row are needed)", path, hdr);
+    if (s > 0) {
+        int ok = l.nfield == (elem ? 3 : 2) &&
+                 strcasecmp(l.field[0], elem ? "element" : "grid") == 0 &&
+                 strcasecmp(l.field[1], elem ? "type" : "component") == 0 &&
+                 (!elem || strcasecmp(l.field[2], "component") == 0);
+        s = ok ? GMSS_OK
+               : gm_err_set(e, GMSS_E_FORMAT,
+                            "%s:%ld: the header must be '%s' (CB row labels, "
+                            "doc/formats-text.md)",
+                            path, l.line, hdr);
+    }
+    int32_t r = 0;
+    while (!s) {
+        int g = lbl_next(&l, e);
+        if (g < 0) {
+            s = g;
+            break;
+        }
+        if (g == 0)
+            break;
+        if (r >= p) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s:%ld: more label lines than the OTM's %d rows",
+                           path, l.line, p);
+            break;
+        }
+        if (l.nfield != (elem ? 3 : 2)) {
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s:%ld: %d fields, %d expected "
+                           "(%s)", path, l.line, l.nfield, elem ? 3 : 2, hdr);
+            break;
+        }
+        if (elem) {
+            s = lbl_int(&l, 0, "element id", 1, 999999999, &id[r], e);
+            if (!s && (!*l.field[1] || strlen(l.field[1]) >= GM_NAME_MAX ||
+                       !*l.field[2] || strlen(l.field[2]) >= GM_NAME_MAX))
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s:%ld: element type and component must be "
+                               "1..%d characters",
+                               path, l.line, GM_NAME_MAX - 1);
+            if (!s) {
+                snprintf(type[r], GM_NAME_MAX, "%s", l.field[1]);
+                for (char *c = type[r]; *c; c++)
+                    *c = (char)toupper((unsigned char)*c);
+                snprintf(cname[r], GM_NAME_MAX, "%s", l.field[2]);
+            }
+        } else {
+            s = lbl_int(&l, 0, "grid id", 1, 999999999, &id[r], e);
+            if (!s)
+                s = lbl_int(&l, 1, "component", 0, 6, &comp[r], e);
+        }
+        r++;
+    }
+    if (!s && r != p)
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "%s: %d label lines for an OTM of %d rows", path, r, p);
+    fclose(l.fp);
+    return s;
+}
+
+/* ---- the modeset ---------------------------------------------------------- */
+
+static int32_t etype_code(const char *t)
+{
+    static const struct {
+        const char *n;
+        int32_t c;
+    } map[] = {{"CROD", 1},   {"CBEAM", 2},   {"CTUBE", 3},   {"CONROD", 10},
+               {"CELAS1", 11}, {"CELAS2", 12}, {"CELAS3", 13}, {"CELAS4", 14},
+               {"CQUAD4", 33}, {"CBAR", 34},   {"CTRIA3", 74}, {"CBUSH", 102}};
+    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+        if (strcmp(map[i].n, t) == 0 || strcmp(map[i].n + 1, t) == 0)
+            return map[i].c;
+    return 0;
+}
+
+typedef struct lrow {
+    int32_t id, comp, row;
+} lrow;
+
+static int lrow_cmp(const void *a, const void *b)
+{
+    const lrow *x = a, *y = b;
+    if (x->id != y->id)
+        return x->id < y->id ? -1 : 1;
+    if (x->comp != y->comp)
+        return x->comp < y->comp ? -1 : 1;
+    return (x->row > y->row) - (x->row < y->row);
+}
+
+static const char *cname6[] = {"", "T1", "T2", "T3", "R1", "R2", "R3"};
+
+/* points and shapes from the displacement OTM */
+static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
+                        int32_t p, const int32_t *grid, const int32_t *comp,
+                        const double *modal, const double *bnd, gm_err *e)
+{
+    int32_t S = out->cb.S, nb = out->cb.nb;
+    lrow *lr = gm_calloc_array((size_t)p, sizeof *lr);
+    int32_t *rowpt = gm_calloc_array((size_t)p, sizeof *rowpt);
+    if (!lr || !rowpt) {
+        free(lr);
+        free(rowpt);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int32_t r = 0; r < p; r++)
+        lr[r] = (lrow){grid[r], comp[r], r};
+    qsort(lr, (size_t)p, sizeof *lr, lrow_cmp);
+    int s = GMSS_OK;
+    int32_t np = 0;
+    for (int32_t k = 0; k < p && !s; k++) {
+        if (k > 0 && lr[k].id == lr[k - 1].id && lr[k].comp == lr[k - 1].comp)
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: OTM rows %d and %d are both grid %d "
+                           "component %d",
+                           lpath, lr[k - 1].row + 1, lr[k].row + 1, lr[k].id,
+                           lr[k].comp);
+        if (k == 0 || lr[k].id != lr[k - 1].id)
+            np++;
+    }
+    if (!s) {
+        m->npoint = np;
+        m->point = gm_calloc_array((size_t)np, sizeof *m->point);
+        m->shape = gm_calloc_array((size_t)S * np * 6, sizeof *m->shape);
+        out->phi_R_pt = gm_calloc_array((size_t)np * 6 * nb, sizeof(double));
+        if (!m->point || !m->shape || !out->phi_R_pt)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int32_t k = 0, pt = -1; k < p && !s;) {
+        int32_t id = lr[k].id, k0 = k;
+        pt++;
+        unsigned have = 0;
+        while (k < p && lr[k].id == id) {
+            have |= 1u << lr[k].comp;
+            rowpt[lr[k].row] = pt;
+            k++;
+        }
+        m->point[pt].id = id;
+        m->point[pt].cd = -1;
+        if (have == 1u) {
+            m->point[pt].kind = GM_POINT_SCALAR;
+        } else if (have == 0x7Eu) {
+            m->point[pt].kind = GM_POINT_GRID;
+        } else {
+            char miss[32] = "";
+            size_t n = 0;
+            for (int c = 1; c <= 6; c++)
+                if (!(have & (1u << c)))
+                    n += (size_t)snprintf(miss + n, sizeof miss - n, " %s",
+                                          cname6[c]);
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: grid %d (OTM row %d) %s%s: gmss bounds "
+                           "displacements and accelerations per grid, T1..R3 "
+                           "(a scalar point has component 0 only)",
+                           lpath, id, lr[k0].row + 1,
+                           have & 1u ? "mixes component 0 with grid components"
+                                     : "lacks components",
+                           have & 1u ? "" : miss);
+        }
+    }
+    for (int32_t r = 0; r < p && !s; r++) {
+        int32_t pt = rowpt[r], c = comp[r] > 0 ? comp[r] - 1 : 0;
+        for (int32_t k = 0; k < S; k++)
+            m->shape[((size_t)k * m->npoint + pt) * 6 + c] =
+                modal[r + (size_t)p * k];
+        for (int32_t i = 0; i < nb; i++)
+            out->phi_R_pt[((size_t)pt * 6 + c) * nb + i] =
+                bnd[r + (size_t)p * i];
+    }
+    free(lr);
+    free(rowpt);
+    return s;
+}
+
+/* element results from the element force OTM */
+static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
+                       int32_t p, const int32_t *eid,
+                       char (*type)[GM_NAME_MAX], char (*cname)[GM_NAME_MAX],
+                       const double *modal, gm_err *e)
+{
+    int32_t S = out->cb.S;
+    unsigned char *done = gm_calloc_array((size_t)p, 1);
+    lrow *lr = gm_calloc_array((size_t)p, sizeof *lr);
+    if (!done || !lr) {
+        free(done);
+        free(lr);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    int s = GMSS_OK;
+    for (int32_t r0 = 0; r0 < p && !s; r0++) {
+        if (done[r0])
+            continue;
+        const char *ty = type[r0];
+        /* components of this type: first-appearance order */
+        char(*comps)[GM_NAME_MAX] = NULL;
+        int32_t nc = 0, nr = 0;
+        for (int32_t r = r0; r < p; r++)
+            if (strcmp(type[r], ty) == 0) {
+                int32_t c = 0;
+                while (c < nc && strcmp(comps[c], cname[r]) != 0)
+                    c++;
+                if (c == nc) {
+                    void *g = realloc(comps, (size_t)(nc + 1) * sizeof *comps);
+                    if (!g) {
+                        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+                        break;
+                    }
+                    comps = g;
+                    snprintf(comps[nc++], GM_NAME_MAX, "%s", cname[r]);
+                }
+                lr[nr++] = (lrow){eid[r], c, r};
+                done[r] = 1;
+            }
+        if (s) {
+            free(comps);
+            break;
+        }
+        qsort(lr, (size_t)nr, sizeof *lr, lrow_cmp);
+        int32_t ni = 0;
+        for (int32_t k = 0; k < nr && !s; k++) {
+            if (k > 0 && lr[k].id == lr[k - 1].id &&
+                lr[k].comp == lr[k - 1].comp)
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: OTM rows %d and %d are both %s element "
+                               "%d component %s",
+                               lpath, lr[k - 1].row + 1, lr[k].row + 1, ty,
+                               lr[k].id, comps[lr[k].comp]);
+            if (k == 0 || lr[k].id != lr[k - 1].id)
+                ni++;
+        }
+        if (!s && (int64_t)ni * nc != nr) {
+            /* find an element lacking a component */
+            for (int32_t k = 0; k < nr;) {
+                int32_t k0 = k;
+                while (k < nr && lr[k].id == lr[k0].id)
+                    k++;
+                if (k - k0 != nc) {
+                    int32_t c = 0;
+                    for (int32_t q = k0; q < k && lr[q].comp == c; q++)
+                        c++;
+                    s = gm_err_set(e, GMSS_E_FORMAT,
+                                   "%s: %s element %d (OTM row %d) has no "
+                                   "component %s, which other %s elements "
+                                   "have (every element of a type needs the "
+                                   "same components)",
+                                   lpath, ty, lr[k0].id, lr[k0].row + 1,
+                                   comps[c], ty);
+                    break;
+                }
+            }
+        }
+        gm_elemres *er = s ? NULL : gm_modeset_add_elemres(m, e);
+        if (!s && !er)
+            s = e->status;
+        if (!s) {
+            snprintf(er->table, sizeof er->table, "%s", out->lname);
+            snprintf(er->etype, sizeof er->etype, "%s", ty);
+            er->etype_code = etype_code(ty);
+            er->kind = GM_RES_FORCE;
+            er->ncomp = nc;
+            er->comp = comps;
+            comps = NULL;
+            er->nitem = ni;
+            er->nmode = S;
+            er->eid = gm_calloc_array((size_t)ni, sizeof *er->eid);
+            er->sub = gm_calloc_array((size_t)ni, sizeof *er->sub);
+            er->value =
+                gm_calloc_array((size_t)S * ni * nc, sizeof *er->value);
+            if (!er->eid || !er->sub || !er->value)
+                s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            for (int32_t k = 0, it = -1; k < nr && !s; k++) {
+                if (k == 0 || lr[k].id != lr[k - 1].id)
+                    er->eid[++it] = lr[k].id;
+                for (int32_t md = 0; md < S; md++)
+                    er->value[((size_t)md * ni + it) * nc + lr[k].comp] =
+                        modal[lr[k].row + (size_t)p * md];
+            }
+        }
+        free(comps);
+    }
+    free(done);
+    free(lr);
+    return s;
+}
+
+/* ---- load ------------------------------------------------------------------ */
+
+void gm_cb_model_free(gm_cb_model *m)
+{
+    if (!m)
+        return;
+    cb_free(&m->cb);
+    free(m->b_grid);
+    free(m->b_comp);
+    free(m->phi_R_pt);
+    gm_file_free(&m->modes);
+    memset(m, 0, sizeof *m);
+    gm_file_init(&m->modes);
+}
+
+static const char *const names_k[] = {"KAA", "KXX", "KGG", NULL};
+static const char *const names_m[] = {"MAA", "MXX", "MGG", NULL};
+static const char *const names_d[] = {"MUG1", "DTM", NULL};
+static const char *const names_l[] = {"MEF1", "LTM", NULL};
+
+int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
+{
+    memset(out, 0, sizeof *out);
+    gm_file_init(&out->modes);
+    if (!sp || !sp->k_path || !sp->m_path || !sp->dtm_path || !sp->dtm_rows)
+        return gm_err_set(e, GMSS_E_ARG, "gm_cb_load: the CB stiffness, "
+                          "mass, displacement OTM and its row labels are "
+                          "needed");
+    gm_file fk, fm, fd, fl;
+    gm_file_init(&fk);
+    gm_file_init(&fm);
+    gm_file_init(&fd);
+    gm_file_init(&fl);
+    int32_t *rows = NULL, *dgrid = NULL, *dcomp = NULL, *leid = NULL;
+    char(*ltype)[GM_NAME_MAX] = NULL, (*lcomp)[GM_NAME_MAX] = NULL;
+    double *dmod = NULL, *dbnd = NULL, *lmod = NULL, *lbnd = NULL;
+    const gm_matrix *K = NULL, *M = NULL, *D = NULL, *L = NULL;
+    int s = read_mat_file(sp->k_path, "CB stiffness", &fk, &sp->log, e);
+    if (!s)
+        s = read_mat_file(sp->m_path, "CB mass", &fm, &sp->log, e);
+    if (s)
+        goto done;
+    if (!(K = pick(&fk, names_k, sp->k_path, "CB stiffness", e)) ||
+        !(M = pick(&fm, names_m, sp->m_path, "CB mass", e))) {
+        s = e->status;
+        goto done;
+    }
+    snprintf(out->kname, sizeof out->kname, "%s", K->name);
+    snprintf(out->mname, sizeof out->mname, "%s", M->name);
+    int32_t n = K->nrow;
+    if (K->ncol != n || M->nrow != n || M->ncol != n) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "CB stiffness %s (%s) is %d x %d and mass %s (%s) "
+                       "%d x %d: both square, of the same a-set",
+                       K->name, sp->k_path, K->nrow, K->ncol, M->name,
+                       sp->m_path, M->nrow, M->ncol);
+        goto done;
+    }
+    /* DOF labels: DMIG's; both matrices' must agree */
+    const gm_matrix *lab = K->row_grid ? K : (M->row_grid ? M : NULL);
+    if (K->row_grid && M->row_grid)
+        for (int32_t r = 0; r < n; r++)
+            if (K->row_grid[r] != M->row_grid[r] ||
+                K->row_comp[r] != M->row_comp[r]) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "CB matrices' rows differ: row %d is grid %d "
+                               "component %d in %s (%s) but grid %d "
+                               "component %d in %s (%s)",
+                               r + 1, K->row_grid[r], K->row_comp[r],
+                               K->name, sp->k_path, M->row_grid[r],
+                               M->row_comp[r], M->name, sp->m_path);
+                goto done;
+            }
+    rows = gm_calloc_array((size_t)n, sizeof *rows);
+    out->b_grid = gm_calloc_array((size_t)n, sizeof *out->b_grid);
+    out->b_comp = gm_calloc_array((size_t)n, sizeof *out->b_comp);
+    if (!rows || !out->b_grid || !out->b_comp) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    int32_t nb = 0;
+    if (lab) {
+        out->labelled = 1;
+        for (int32_t r = 0; r < n; r++) {
+            int32_t c = lab->row_comp[r];
+            if (c >= 1 && c <= 6) {
+                out->b_grid[nb] = lab->row_grid[r];
+                out->b_comp[nb] = c;
+                rows[nb++] = r;
+            } else if (c != 0) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: matrix %s row %d: grid %d component %d is "
+                               "neither a b-set grid component 1..6 nor a "
+                               "q-set scalar point (component 0)",
+                               lab == K ? sp->k_path : sp->m_path, lab->name,
+                               r + 1, lab->row_grid[r], c);
+                goto done;
+            }
+        }
+        if (sp->bset) {
+            int32_t *r2 = gm_calloc_array((size_t)n, sizeof *r2), n2 = 0;
+            if (!r2) {
+                s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+                goto done;
+            }
+            s = gm_cb_parse_rows(sp->bset, n, r2, n, &n2, e);
+            int same = !s && n2 == nb;
+            for (int32_t k = 0; same && k < nb; k++) {
+                int hit = 0;
+                for (int32_t q = 0; q < nb; q++)
+                    hit |= r2[q] == rows[k];
+                same = hit;
+            }
+            free(r2);
+            if (s)
+                goto done;
+            if (!same) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "b-set row list '%s' is not the %d rows the "
+                               "DMIG labels of %s give as grid components "
+                               "(first: row %d, grid %d component %d)",
+                               sp->bset, nb, sp->k_path,
+                               nb ? rows[0] + 1 : 0, out->b_grid[0],
+                               out->b_comp[0]);
+                goto done;
+            }
+        }
+        if (nb == 0) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: matrix %s has no grid rows (components "
+                           "1..6): no b-set",
+                           sp->k_path, lab->name);
+            goto done;
+        }
+    } else {
+        if (!sp->bset) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: matrix %s (%d x %d) carries no DOF labels "
+                           "(OP4): name its b-set rows (spacecraft_cb_bset, "
+                           "e.g. '1-6')",
+                           sp->k_path, K->name, n, n);
+            goto done;
+        }
+        if ((s = gm_cb_parse_rows(sp->bset, n, rows, n, &nb, e))) {
+            gm_err_prefix(e, "%s: ", sp->k_path);
+            goto done;
+        }
+        for (int32_t i = 0; i < nb; i++)
+            out->b_comp[i] = nb == 6 ? i + 1 : 0;
+    }
+    char kn[1200], mn[1200];
+    snprintf(kn, sizeof kn, "%s", sp->k_path);
+    snprintf(mn, sizeof mn, "%s", sp->m_path);
+    gm_cb_input in = {K, M, nb, rows, kn, mn};
+    if ((s = cb_compute(&in, &out->cb, e)))
+        goto done;
+    int32_t S = out->cb.S;
+    /* displacement OTM */
+    if ((s = read_mat_file(sp->dtm_path, "displacement OTM", &fd, &sp->log,
+                           e)))
+        goto done;
+    if (!(D = pick(&fd, names_d, sp->dtm_path, "displacement OTM", e))) {
+        s = e->status;
+        goto done;
+    }
+    snprintf(out->dname, sizeof out->dname, "%s", D->name);
+    int32_t pd = D->nrow;
+    dgrid = gm_calloc_array((size_t)pd, sizeof *dgrid);
+    dcomp = gm_calloc_array((size_t)pd, sizeof *dcomp);
+    dmod = gm_calloc_array((size_t)pd * S, sizeof *dmod);
+    dbnd = gm_calloc_array((size_t)pd * nb, sizeof *dbnd);
+    if (!dgrid || !dcomp || !dmod || !dbnd) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    if ((s = cb_otm_modal(&out->cb, D, sp->dtm_path, dmod, dbnd, e)) ||
+        (s = read_labels(sp->dtm_rows, 0, pd, dgrid, dcomp, NULL, NULL, e)))
+        goto done;
+    gm_modeset *m = gm_file_add_set(&out->modes, e);
+    if (!m) {
+        s = e->status;
+        goto done;
+    }
+    m->subcase = 1;
+    snprintf(m->title, sizeof m->title, "Craig-Bampton %s/%s", K->name,
+             M->name);
+    snprintf(m->source_table, sizeof m->source_table, "%s", D->name);
+    m->nmode = S;
+    m->mode = gm_calloc_array((size_t)S, sizeof *m->mode);
+    if (!m->mode) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int32_t k = 0; k < S; k++) {
+        gm_mode *md = &m->mode[k];
+        md->id = k + 1;
+        md->order = k + 1;
+        md->eigenvalue = out->cb.lambda[k];
+        md->radians = out->cb.omega[k];
+        md->cycles = out->cb.omega[k] / 6.283185307179586476925286766559;
+        md->genmass = 1.0;
+        md->genstiff = out->cb.lambda[k];
+    }
+    if ((s = build_points(out, m, sp->dtm_rows, pd, dgrid, dcomp, dmod, dbnd,
+                          e)))
+        goto done;
+    snprintf(out->modes.path, sizeof out->modes.path, "%s", sp->dtm_path);
+    snprintf(out->modes.format, sizeof out->modes.format, "%s", "op4");
+    snprintf(out->modes.variant, sizeof out->modes.variant, "%s", "CB");
+    /* element force OTM */
+    if (sp->ltm_path) {
+        if (!sp->ltm_rows) {
+            s = gm_err_set(e, GMSS_E_ARG, "element force OTM %s: its row "
+                           "labels (element,type,component) are needed",
+                           sp->ltm_path);
+            goto done;
+        }
+        if ((s = read_mat_file(sp->ltm_path, "element force OTM", &fl,
+                               &sp->log, e)))
+            goto done;
+        if (!(L = pick(&fl, names_l, sp->ltm_path, "element force OTM", e))) {
+            s = e->status;
+            goto done;
+        }
+        snprintf(out->lname, sizeof out->lname, "%s", L->name);
+        int32_t pl = L->nrow;
+        leid = gm_calloc_array((size_t)pl, sizeof *leid);
+        ltype = gm_calloc_array((size_t)pl, sizeof *ltype);
+        lcomp = gm_calloc_array((size_t)pl, sizeof *lcomp);
+        lmod = gm_calloc_array((size_t)pl * S, sizeof *lmod);
+        lbnd = gm_calloc_array((size_t)pl * nb, sizeof *lbnd);
+        if (!leid || !ltype || !lcomp || !lmod || !lbnd) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            goto done;
+        }
+        if ((s = cb_otm_modal(&out->cb, L, sp->ltm_path, lmod, lbnd, e)) ||
+            (s = read_labels(sp->ltm_rows, 1, pl, leid, NULL, ltype, lcomp,
+                             e)) ||
+            (s = build_elems(out, m, sp->ltm_rows, pl, leid, ltype, lcomp,
+                             lmod, e)))
+            goto done;
+        double bmax = 0, qmax = 0;
+        for (size_t k = 0; k < (size_t)pl * nb; k++)
+            bmax = fmax(bmax, fabs(lbnd[k]));
+        for (size_t k = 0; k < (size_t)pl * S; k++)
+            qmax = fmax(qmax, fabs(lmod[k]));
+        out->ltm_b_rel = qmax > 0 ? bmax / qmax : (bmax > 0 ? INFINITY : 0);
+    }
+done:
+    free(rows);
+    free(dgrid);
+    free(dcomp);
+    free(leid);
+    free(ltype);
+    free(lcomp);
+    free(dmod);
+    free(dbnd);
+    free(lmod);
+    free(lbnd);
+    gm_file_free(&fk);
+    gm_file_free(&fm);
+    gm_file_free(&fd);
+    gm_file_free(&fl);
+    if (s)
+        gm_cb_model_free(out);
+    return s;
+}

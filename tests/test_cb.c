@@ -1,0 +1,644 @@
+/* test_cb.c — core/cb and io/cbread: a Craig–Bampton spacecraft from
+ * NASTRAN-style matrices (doc/craig-bampton.md).
+ *
+ *   closed form   a 6 + 2 CB model in punch DMIG (q-set = SPOINTs,
+ *                 component 0, the case issue 17 found refused) whose
+ *                 q-set is a spring chain, not modal: λ = k (3 ∓ √5)/2,
+ *                 m_si = Xᵀ M_qb by hand;
+ *   the sample    the project's new spacecraft frame (core/sample) reduced
+ *                 to CB form here (T = [I 0; φ_R Φ], KAA = Tᵀ K T,
+ *                 MAA = Tᵀ M T, the q-set scrambled by a random rotation so
+ *                 that the eigen-solution has work to do), written as
+ *                 binary OP4 with the fixture writer, DTM = T and MEF1 =
+ *                 the CBAR forces of T's columns (sample_cbar_force), row
+ *                 labels as CSV: ω_s, m_si, M_ii, shapes and modal forces
+ *                 against the sample's own tables and modes (dsygvd on the
+ *                 physical K_oo, M_oo);
+ *   bad files     each refused with the file, matrix, row or value named;
+ *   peer          pyYeti (PYTHONPATH=/tmp/pyyeti_py, its NASTRAN EXTSEOUT
+ *                 test data, never copied here): tests/peer_check_cb.py
+ *                 compares what gmss read and computed from outboard.op4
+ *                 and inboard.op4 with pyYeti's op4 reader and cbcheck;
+ *                 skipped when absent.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cb.h"
+#include "cbread.h"
+#include "check.h"
+#include "fixture_op4.h"
+#include "fixture_punch.h"
+#include "op4.h"
+#include "sample.h"
+
+#define TWO_PI_ 6.283185307179586476925286766559
+
+static char tmpdir[] = "/tmp/gmss_test_cb_XXXXXX";
+
+static void path_in(char *buf, size_t cap, const char *name)
+{
+    snprintf(buf, cap, "%s/%s", tmpdir, name);
+}
+
+static int write_text(const char *name, const char *text)
+{
+    char p[512];
+    path_in(p, sizeof p, name);
+    FILE *f = fopen(p, "w");
+    if (!f)
+        return -1;
+    fputs(text, f);
+    return fclose(f);
+}
+
+/* ---- closed form through DMIG ------------------------------------------- */
+
+#define CF_K 4.0
+static const double cf_mb[6] = {2, 2, 2, 1, 1, 1};
+
+static int write_cf_dmig(const char *name, int bad_comp)
+{
+    /* K: q-set chain k [2 -1; -1 1] on SPOINTs 1995001/2; M: b-set
+       diag(cf_mb) on grid 7, M_qq = I, M(q1, T1) = 0.5, M(q2, T2) = 0.25 */
+    /* K_bb = 0 written as explicit zero terms so that K has the a-set's
+       8 rows (a DMIG matrix has the DOFs its terms name) */
+    int kgj[9] = {7, 7, 7, 7, 7, 7, 1995001, 1995002, 1995002};
+    int kcj[9] = {1, 2, 3, 4, 5, 6, 0, 0, 0};
+    int kgi[9] = {7, 7, 7, 7, 7, 7, 1995001, 1995001, 1995002};
+    int kci[9] = {1, 2, 3, 4, 5, 6, 0, 0, 0};
+    double ka[9] = {0, 0, 0, 0, 0, 0, 2 * CF_K, -CF_K, CF_K};
+    int mgj[10], mcj[10], mgi[10], mci[10];
+    double ma[10];
+    int t = 0;
+    for (int c = 1; c <= 6; c++) {
+        mgj[t] = 7; mcj[t] = c; mgi[t] = 7; mci[t] = c; ma[t++] = cf_mb[c - 1];
+    }
+    mgj[t] = 1995001; mcj[t] = 0; mgi[t] = 7; mci[t] = 1; ma[t++] = 0.5;
+    mgj[t] = 1995001; mcj[t] = 0; mgi[t] = 1995001; mci[t] = 0; ma[t++] = 1;
+    mgj[t] = 1995002; mcj[t] = 0; mgi[t] = 7; mci[t] = 2; ma[t++] = 0.25;
+    mgj[t] = 1995002; mcj[t] = 0; mgi[t] = 1995002; mci[t] = 0; ma[t++] = 1;
+    if (bad_comp)
+        mci[0] = 0; /* grid 7 component 0: neither b-set nor SPOINT-like */
+    fx_dmig d[2] = {
+        {"KAA", 6, 2, FX_DMIG_LARGE, 9, kgj, kcj, kgi, kci, ka},
+        {"MAA", 6, 2, FX_DMIG_LARGE, t, mgj, mcj, mgi, mci, ma},
+    };
+    char p[512];
+    path_in(p, sizeof p, name);
+    return fx_punch_write(p, NULL, 0, d, 2);
+}
+
+static void test_closed_form(void)
+{
+    char pk[512], pd[512], pl[512];
+    CHECK(write_cf_dmig("cf.pch", 0) == 0, "closed form: DMIG written");
+    path_in(pk, sizeof pk, "cf.pch");
+    /* DTM: rows = grid 7 T1..R3 then SPOINT 1995001 (1 per a-set row) */
+    int n = 8;
+    double dtm[7 * 8];
+    memset(dtm, 0, sizeof dtm);
+    /* a-set order of the DMIG reader: (grid, comp) sorted: 7/1..6 then
+       1995001, 1995002 — identity on the b-set, q1 into row 7 */
+    for (int i = 0; i < 6; i++)
+        dtm[i + 7 * i] = 1;
+    dtm[6 + 7 * 6] = 1;
+    fx_op4_matrix m = {"MUG1", 7, n, 2, dtm};
+    fx_op4_opts o = {1, 0, 0, 2, FX_OP4_DENSE};
+    path_in(pd, sizeof pd, "cf_dtm.op4");
+    CHECK(fx_op4_write(pd, &m, 1, &o) == 0, "closed form: DTM written");
+    write_text("cf_dtm.csv", "# closed form\ngrid,component\n7,1\n7,2\n7,3\n"
+                             "7,4\n7,5\n7,6\n1995001,0\n");
+    path_in(pl, sizeof pl, "cf_dtm.csv");
+    gm_cb_spec sp;
+    memset(&sp, 0, sizeof sp);
+    sp.k_path = pk;
+    sp.m_path = pk;
+    sp.dtm_path = pd;
+    sp.dtm_rows = pl;
+    gm_cb_model cm;
+    gm_err e;
+    gm_err_clear(&e);
+    int s = gm_cb_load(&sp, &cm, &e);
+    CHECK(s == GMSS_OK, "closed form: DMIG with SPOINT q-set read (%s)",
+          e.msg);
+    if (s)
+        return;
+    const gm_cb *c = &cm.cb;
+    CHECK(cm.labelled && c->nb == 6 && c->nq == 2,
+          "closed form: b-set 6 from the labels, q-set 2 (%d, %d)", c->nb,
+          c->nq);
+    CHECK(cm.b_grid[0] == 7 && cm.b_comp[5] == 6,
+          "closed form: b-set grid 7 T1..R3");
+    double r5 = sqrt(5.0);
+    double lam[2] = {CF_K * (3 - r5) / 2, CF_K * (3 + r5) / 2};
+    for (int k = 0; k < 2; k++) {
+        CHECK_REL(c->lambda[k], lam[k], 1e-14, "closed form: lambda_%d", k + 1);
+        /* x for [2 -1; -1 1] x = mu x: x2 = (2 - mu) x1, unit norm */
+        double mu = lam[k] / CF_K, x1 = 1, x2 = 2 - mu,
+               nn = sqrt(x1 * x1 + x2 * x2);
+        x1 /= nn;
+        x2 /= nn;
+        if (fabs(x2) > fabs(x1) ? x2 < 0 : x1 < 0) {
+            x1 = -x1;
+            x2 = -x2;
+        }
+        CHECK_REL(c->m_si[k + 2 * 0], 0.5 * x1, 1e-13,
+                  "closed form: m_%d,T1 = 0.5 x1", k + 1);
+        CHECK_REL(c->m_si[k + 2 * 1], 0.25 * x2, 1e-13,
+                  "closed form: m_%d,T2 = 0.25 x2", k + 1);
+        CHECK_ABS(c->m_si[k + 2 * 2], 0, 0, "closed form: m_%d,T3 = 0", k + 1);
+        /* the DTM's SPOINT row recovers q1 = x1 of each mode */
+        const gm_modeset *ms = &cm.modes.set[0];
+        int sp1 = gm_modeset_point_index(ms, 1995001);
+        CHECK(sp1 >= 0 && ms->point[sp1].kind == GM_POINT_SCALAR,
+              "closed form: SPOINT 1995001 a scalar point of the shapes");
+        if (sp1 >= 0)
+            CHECK_REL(ms->shape[((size_t)k * ms->npoint + sp1) * 6], x1,
+                      1e-13, "closed form: mode %d shape at q1", k + 1);
+    }
+    for (int i = 0; i < 6; i++)
+        CHECK_REL(c->M_bb[i + 6 * i], cf_mb[i], 0, "closed form: M_ii(%d,%d)",
+                  i + 1, i + 1);
+    CHECK(c->kbb_hz == 0 && c->q_modal == 0,
+          "closed form: K_bb = 0 (determinate), q-set not modal");
+    CHECK_REL(c->effmass_frac[0], 0.25 / 2, 1e-13,
+              "closed form: effective mass T1 = 0.5^2 / 2 (complete q-set)");
+    gm_cb_model_free(&cm);
+
+    /* a grid row of component 0 */
+    CHECK(write_cf_dmig("cf_bad.pch", 1) == 0, "closed form: bad DMIG written");
+    char pb[512];
+    path_in(pb, sizeof pb, "cf_bad.pch");
+    sp.k_path = pk;
+    sp.m_path = pb;
+    gm_err_clear(&e);
+    s = gm_cb_load(&sp, &cm, &e);
+    CHECK(s == GMSS_E_FORMAT, "bad: K and M of different a-sets (M with an extra grid 7 component 0 row) refused: %s",
+          e.msg);
+}
+
+/* ---- the sample's new spacecraft as CB OP4 ---------------------------- */
+
+/* a random orthogonal S x S (Gram-Schmidt of a fixed pseudo-random
+ * matrix) */
+static void rotation(int S, double *Q)
+{
+    unsigned long x = 12345;
+    for (int k = 0; k < S * S; k++) {
+        x = x * 6364136223846793005UL + 1442695040888963407UL;
+        Q[k] = (double)(x >> 11) / 9007199254740992.0 - 0.5;
+    }
+    for (int j = 0; j < S; j++) {
+        for (int i = 0; i < j; i++) {
+            double d = 0;
+            for (int r = 0; r < S; r++)
+                d += Q[r + S * i] * Q[r + S * j];
+            for (int r = 0; r < S; r++)
+                Q[r + S * j] -= d * Q[r + S * i];
+        }
+        double nn = 0;
+        for (int r = 0; r < S; r++)
+            nn += Q[r + S * j] * Q[r + S * j];
+        nn = sqrt(nn);
+        for (int r = 0; r < S; r++)
+            Q[r + S * j] /= nn;
+    }
+}
+
+/* C = A^T B (A: n x p, B: n x q, column-major) */
+static void atb(int n, int p, int q, const double *A, const double *B,
+                double *C)
+{
+    for (int j = 0; j < q; j++)
+        for (int i = 0; i < p; i++) {
+            double a = 0;
+            for (int r = 0; r < n; r++)
+                a += A[r + (size_t)n * i] * B[r + (size_t)n * j];
+            C[i + (size_t)p * j] = a;
+        }
+}
+
+static double col_of(const gm_table *t, int row, const char *name)
+{
+    for (int c = 0; c < t->ncol; c++)
+        if (strcmp(t->colname[c], name) == 0)
+            return t->data[(size_t)row * t->ncol + c];
+    return NAN;
+}
+
+static void test_sample(void)
+{
+    gm_sample smp;
+    gm_err e;
+    gm_err_clear(&e);
+    if (sample_build(NULL, &smp, &e)) {
+        CHECK(0, "sample built: %s", e.msg);
+        return;
+    }
+    const gm_cantilever *ct = &smp.sc_cant;
+    const gm_stick *sc = &smp.newsc;
+    int n = sc->ndof, S = ct->nmode, no = ct->no;
+    CHECK(n == 66 && S == 60 && no == 60, "sample: 66 DOFs, 60 modes");
+    double *T = calloc((size_t)n * n, sizeof *T);
+    double *T2 = calloc((size_t)n * n, sizeof *T2);
+    double *Q = calloc((size_t)S * S, sizeof *Q);
+    double *W = calloc((size_t)n * n, sizeof *W);
+    double *KA = calloc((size_t)n * n, sizeof *KA);
+    double *MA = calloc((size_t)n * n, sizeof *MA);
+    /* T: columns [b 0..5; q 6..65], rows physical DOFs (node-major) */
+    for (int i = 0; i < 6; i++) {
+        T[i + (size_t)n * i] = 1;
+        for (int r = 0; r < no; r++)
+            T[ct->idof_o[r] + (size_t)n * i] = ct->phi_R[r + (size_t)no * i];
+    }
+    for (int k = 0; k < S; k++)
+        for (int r = 0; r < no; r++)
+            T[ct->idof_o[r] + (size_t)n * (6 + k)] = ct->phi[r + (size_t)no * k];
+    rotation(S, Q);
+    memcpy(T2, T, (size_t)n * 6 * sizeof *T2);
+    for (int j = 0; j < S; j++)
+        for (int r = 0; r < n; r++) {
+            double a = 0;
+            for (int k = 0; k < S; k++)
+                a += T[r + (size_t)n * (6 + k)] * Q[k + (size_t)S * j];
+            T2[r + (size_t)n * (6 + j)] = a;
+        }
+    /* KAA = T2' K T2, MAA = T2' M T2 (then symmetrised: the product's
+       rounding leaves ~1e-16 asymmetry, which NASTRAN never writes) */
+    for (int pass = 0; pass < 2; pass++) {
+        const double *A = pass ? sc->M : sc->K;
+        double *out = pass ? MA : KA;
+        for (int j = 0; j < n; j++)
+            for (int r = 0; r < n; r++) {
+                double a = 0;
+                for (int k = 0; k < n; k++)
+                    a += A[r + (size_t)n * k] * T2[k + (size_t)n * j];
+                W[r + (size_t)n * j] = a;
+            }
+        atb(n, n, n, T2, W, out);
+        for (int j = 0; j < n; j++)
+            for (int r = j + 1; r < n; r++) {
+                double v = 0.5 * (out[r + (size_t)n * j] + out[j + (size_t)n * r]);
+                out[r + (size_t)n * j] = out[j + (size_t)n * r] = v;
+            }
+    }
+    /* CB form: the K_bq terms are rounding; NASTRAN writes exact zeros */
+    for (int i = 0; i < 6; i++)
+        for (int j = 6; j < n; j++)
+            KA[i + (size_t)n * j] = KA[j + (size_t)n * i] = 0;
+    /* MEF1: CBAR forces of each column of T2 */
+    int ne = GM_SAMPLE_SC_ELEMS, pl = ne * 8;
+    double *LT = calloc((size_t)pl * n, sizeof *LT);
+    for (int j = 0; j < n; j++)
+        for (int el = 0; el < ne; el++) {
+            const gm_sample_elem *se = &smp.sc_elem[el];
+            double ue[12], f[8];
+            for (int q = 0; q < 6; q++) {
+                ue[q] = T2[se->a * 6 + q + (size_t)n * j];
+                ue[6 + q] = T2[se->b * 6 + q + (size_t)n * j];
+            }
+            sample_cbar_force(se, ue, f);
+            for (int q = 0; q < 8; q++)
+                LT[el * 8 + q + (size_t)pl * j] = f[q];
+        }
+    fx_op4_opts o = {1, 0, 0, 2, FX_OP4_DENSE};
+    fx_op4_matrix mk[2] = {{"KAA", n, n, 6, KA}, {"MAA", n, n, 6, MA}};
+    fx_op4_matrix md = {"MUG1", n, n, 2, T2};
+    fx_op4_matrix ml = {"MEF1", pl, n, 2, LT};
+    char pk[512], pd[512], pl_[512], rd[512], rl[512];
+    path_in(pk, sizeof pk, "sc_cb.op4");
+    path_in(pd, sizeof pd, "sc_mug1.op4");
+    path_in(pl_, sizeof pl_, "sc_mef1.op4");
+    CHECK(fx_op4_write(pk, mk, 2, &o) == 0 && fx_op4_write(pd, &md, 1, &o) == 0 &&
+              fx_op4_write(pl_, &ml, 1, &o) == 0,
+          "sample: KAA, MAA (one file), MUG1, MEF1 written as binary OP4");
+    /* labels */
+    path_in(rd, sizeof rd, "sc_mug1.csv");
+    path_in(rl, sizeof rl, "sc_mef1.csv");
+    FILE *f = fopen(rd, "w");
+    fprintf(f, "grid,component\n");
+    for (int r = 0; r < n; r++)
+        fprintf(f, "%d,%d\n",
+                r / 6 == 0 ? GM_SAMPLE_LV_GRID0 + smp.lv_iface_node
+                           : GM_SAMPLE_SC_GRID0 - 1 + r / 6,
+                r % 6 + 1);
+    fclose(f);
+    static const char *const cn[8] = {"BM1A", "BM2A", "BM1B", "BM2B",
+                                      "TS1",  "TS2",  "AF",   "TRQ"};
+    f = fopen(rl, "w");
+    fprintf(f, "element,type,component\n");
+    for (int r = 0; r < pl; r++)
+        fprintf(f, "%d,CBAR,%s\n", smp.sc_elem[r / 8].eid, cn[r % 8]);
+    fclose(f);
+
+    gm_cb_spec sp;
+    memset(&sp, 0, sizeof sp);
+    sp.k_path = pk;
+    sp.m_path = pk;
+    sp.bset = "1-6";
+    sp.dtm_path = pd;
+    sp.dtm_rows = rd;
+    sp.ltm_path = pl_;
+    sp.ltm_rows = rl;
+    gm_cb_model cm;
+    gm_err_clear(&e);
+    int s = gm_cb_load(&sp, &cm, &e);
+    CHECK(s == GMSS_OK, "sample: CB OP4 route read (%s)", e.msg);
+    if (!s) {
+        const gm_cb *c = &cm.cb;
+        CHECK(c->S == 60 && !c->q_modal && !cm.labelled,
+              "sample: 60 modes, the rotated q-set not modal (M_qq dev "
+              "%.3g)", c->mqq_dev);
+        /* the sample's tables (dsygvd on the physical K_oo, M_oo) */
+        const gm_table *tab = &smp.sc_modes_tab;
+        double df = 0, dm = 0, mbig = 0;
+        static const char *const mc[6] = {"m_T1", "m_T2", "m_T3",
+                                          "m_R1", "m_R2", "m_R3"};
+        int sgn[60];
+        for (int k = 0; k < S; k++) {
+            double fr = col_of(tab, k, "freq_hz");
+            df = fmax(df, fabs(c->omega[k] / TWO_PI_ / fr - 1));
+            /* sign of the mode against the sample's (largest m_si) */
+            int ib = 0;
+            for (int i = 1; i < 6; i++)
+                if (fabs(col_of(tab, k, mc[i])) > fabs(col_of(tab, k, mc[ib])))
+                    ib = i;
+            sgn[k] = (c->m_si[k + S * ib] < 0) == (col_of(tab, k, mc[ib]) < 0)
+                         ? 1
+                         : -1;
+            for (int i = 0; i < 6; i++) {
+                double w = col_of(tab, k, mc[i]);
+                dm = fmax(dm, fabs(sgn[k] * c->m_si[k + S * i] - w));
+                mbig = fmax(mbig, fabs(w));
+            }
+        }
+        CHECK(df < 1e-10, "sample: 60 frequencies = the sample's table "
+              "within 1e-10 (largest %.3g)", df);
+        CHECK(dm < 1e-9 * mbig, "sample: m_si = the table's within 1e-9 of "
+              "the largest (%.3g)", dm / mbig);
+        double dM = 0, Mbig = 0;
+        for (int i = 0; i < 6; i++)
+            for (int j = 0; j < 6; j++) {
+                double w = smp.sc_mass.data[i * smp.sc_mass.ncol + j];
+                dM = fmax(dM, fabs(c->M_bb[i + 6 * j] - w));
+                Mbig = fmax(Mbig, fabs(w));
+            }
+        CHECK(dM < 1e-12 * Mbig, "sample: M_ii = M_bb = the sample's rigid "
+              "mass (%.3g relative)", dM / Mbig);
+        double mass = c->M_bb[0];
+        CHECK_REL(c->effmass_frac[0], 1.0, 1e-10,
+                  "sample: complete q-set: effective mass T1 = 100%% of %.6g",
+                  mass);
+        /* shapes and forces per mode vs the sample's modes */
+        const gm_modeset *ms = &cm.modes.set[0], *ref = &smp.sc_modes;
+        double ds = 0, sbig = 0, dfc = 0, fbig = 0;
+        int pts = ms->npoint == ref->npoint;
+        for (int p = 0; pts && p < ms->npoint; p++)
+            pts = ms->point[p].id == ref->point[p].id;
+        CHECK(pts, "sample: the DTM's 11 grids = the modes' points");
+        const gm_elemres *er = ms->nelemres == 1 ? &ms->elemres[0] : NULL;
+        const gm_elemres *rr = &ref->elemres[0];
+        CHECK(er && er->nitem == rr->nitem && er->ncomp == 8 &&
+                  er->etype_code == 34 && strcmp(er->comp[6], "AF") == 0,
+              "sample: one CBAR block of 10 elements x 8 components");
+        for (int k = 0; pts && k < S; k++) {
+            for (int j = 0; j < ms->npoint * 6; j++) {
+                double w = ref->shape[(size_t)k * ref->npoint * 6 + j];
+                ds = fmax(ds, fabs(sgn[k] * ms->shape[(size_t)k * ms->npoint * 6 + j] - w));
+                sbig = fmax(sbig, fabs(w));
+            }
+            for (int j = 0; er && j < rr->nitem * 8; j++) {
+                double w = rr->value[(size_t)k * rr->nitem * 8 + j];
+                dfc = fmax(dfc, fabs(sgn[k] * er->value[(size_t)k * er->nitem * 8 + j] - w));
+                fbig = fmax(fbig, fabs(w));
+            }
+        }
+        CHECK(ds < 1e-9 * sbig, "sample: shapes DTM_q X = the sample's "
+              "modes (%.3g relative)", ds / sbig);
+        CHECK(dfc < 1e-9 * fbig, "sample: modal CBAR forces MEF1_q X = the "
+              "sample's (%.3g relative)", dfc / fbig);
+        CHECK(cm.ltm_b_rel < 1e-9, "sample: MEF1_b (rigid motion) loads "
+              "nothing: %.3g", cm.ltm_b_rel);
+        /* phi_R at the points: the interface grid identity, a deck grid
+           the geometric rigid motion (T1 row of R3: -dy) */
+        int nd = 1;
+        for (int q = 2; q < GM_SAMPLE_SC_NODES; q++)
+            if (fabs(smp.sc_xyz[q][1]) > fabs(smp.sc_xyz[nd][1]))
+                nd = q;
+        int p5 = gm_modeset_point_index(ms, GM_SAMPLE_SC_GRID0 - 1 + nd);
+        double dy = smp.sc_xyz[nd][1] - smp.sc_xyz[0][1];
+        CHECK(p5 >= 0 && fabs(dy) > 0.1, "sample: grid %d (dy %.3g) in the "
+              "shapes", GM_SAMPLE_SC_GRID0 - 1 + nd, dy);
+        if (p5 >= 0)
+            CHECK_REL(cm.phi_R_pt[((size_t)p5 * 6 + 0) * 6 + 5], -dy, 1e-9,
+                      "sample: phi_R(%d T1, R3) = -dy (rigid motion)",
+                      GM_SAMPLE_SC_GRID0 - 1 + nd);
+        gm_cb_model_free(&cm);
+    }
+
+    /* ---- bad inputs on the same files ---------------------------------- */
+    struct {
+        const char *bset, *drows, *lrows, *want;
+        int status;
+    } bad[] = {
+        {NULL, NULL, NULL, "carries no DOF labels", GMSS_E_FORMAT},
+        {"7-12", NULL, NULL, "not in Craig-Bampton form", GMSS_E_FORMAT},
+        {"1-6,6", NULL, NULL, "given twice", GMSS_E_ARG},
+        {"1-67", NULL, NULL, "outside the matrices' rows", GMSS_E_ARG},
+        {"1-x", NULL, NULL, "is not a row number", GMSS_E_FORMAT},
+        {"1-6", "grid,component\n116,1\n", NULL, "1 label lines for an OTM of 66",
+         GMSS_E_FORMAT},
+        {"1-6", "grid,comp\n", NULL, "the header must be", GMSS_E_FORMAT},
+        {"1-6", "", "element,type,component\n3001,CBAR,AF\n",
+         "1 label lines for an OTM of 80", GMSS_E_FORMAT},
+    };
+    for (size_t b = 0; b < sizeof bad / sizeof bad[0]; b++) {
+        char dr[512], lr[512];
+        sp.bset = bad[b].bset;
+        sp.dtm_rows = rd;
+        sp.ltm_rows = rl;
+        if (bad[b].drows && *bad[b].drows) {
+            write_text("bad_d.csv", bad[b].drows);
+            path_in(dr, sizeof dr, "bad_d.csv");
+            sp.dtm_rows = dr;
+        }
+        if (bad[b].lrows) {
+            write_text("bad_l.csv", bad[b].lrows);
+            path_in(lr, sizeof lr, "bad_l.csv");
+            sp.ltm_rows = lr;
+        }
+        gm_err_clear(&e);
+        s = gm_cb_load(&sp, &cm, &e);
+        CHECK(s == bad[b].status && strstr(e.msg, bad[b].want),
+              "bad %zu refused (%d): %s", b, s, e.msg);
+    }
+    /* a DTM label file whose grid lacks R3 (66 lines, 116 R3 -> 999 R3) */
+    {
+        f = fopen(rd, "w");
+        fprintf(f, "grid,component\n");
+        for (int r = 0; r < n; r++)
+            fprintf(f, "%d,%d\n",
+                    r == 5 ? 999
+                    : r / 6 == 0 ? 116
+                                 : 300 + r / 6,
+                    r % 6 + 1);
+        fclose(f);
+        sp.bset = "1-6";
+        sp.dtm_rows = rd;
+        sp.ltm_rows = rl;
+        gm_err_clear(&e);
+        s = gm_cb_load(&sp, &cm, &e);
+        CHECK(s == GMSS_E_FORMAT && strstr(e.msg, "grid 116") &&
+                  strstr(e.msg, "R3"),
+              "bad: grid 116 without R3 named: %s", e.msg);
+    }
+    /* an asymmetric mass and a q-set with a rigid mode */
+    {
+        MA[7 + (size_t)n * 8] += 1e-3;
+        KA[6 + (size_t)n * 6] = -1;
+        fx_op4_matrix m2[2] = {{"KAA", n, n, 6, KA}, {"MAA", n, n, 6, MA}};
+        char p2[512];
+        path_in(p2, sizeof p2, "sc_bad.op4");
+        fx_op4_write(p2, m2, 2, &o);
+        sp.k_path = pk;
+        sp.m_path = p2;
+        gm_err_clear(&e);
+        s = gm_cb_load(&sp, &cm, &e);
+        CHECK(s == GMSS_E_FORMAT && strstr(e.msg, "not symmetric") &&
+                  strstr(e.msg, "row 9") && strstr(e.msg, "column 8"),
+              "bad: asymmetric MAA named with row and column: %s", e.msg);
+        MA[7 + (size_t)n * 8] -= 1e-3;
+        fx_op4_write(p2, m2, 2, &o);
+        sp.k_path = p2;
+        sp.m_path = pk;
+        gm_err_clear(&e);
+        s = gm_cb_load(&sp, &cm, &e);
+        CHECK(s == GMSS_E_FORMAT && strstr(e.msg, "q-set eigenvalue 1"),
+              "bad: a negative q-set stiffness is a rigid mode: %s", e.msg);
+    }
+    free(T);
+    free(T2);
+    free(Q);
+    free(W);
+    free(KA);
+    free(MA);
+    free(LT);
+    sample_free(&smp);
+}
+
+/* ---- pyYeti's EXTSEOUT data: gmss's numbers to a file, the peer checks */
+
+static void test_peer(void)
+{
+    const char *py = getenv("GMSS_PYYETI");
+    if (!py)
+        py = "/tmp/pyyeti_py";
+    const char *root = getenv("GMSS_SOURCE_ROOT");
+    char dir[1024], probe[1200], checker[1200];
+    snprintf(dir, sizeof dir, "%s/pyyeti/tests/nas2cam_extseout", py);
+    snprintf(probe, sizeof probe, "%s/outboard.op4", dir);
+    snprintf(checker, sizeof checker, "%s/tests/peer_check_cb.py",
+             root ? root : ".");
+    if (access(probe, R_OK) != 0 || access("/usr/bin/python3", X_OK) != 0 ||
+        access(checker, R_OK) != 0) {
+        printf("# SKIP peer: %s or tests/peer_check_cb.py absent\n", probe);
+        return;
+    }
+    static const char *const models[] = {"outboard", "inboard"};
+    char out[512];
+    path_in(out, sizeof out, "peer.txt");
+    FILE *f = fopen(out, "w");
+    for (int mi = 0; mi < 2; mi++) {
+        char p[1200];
+        snprintf(p, sizeof p, "%s/%s.op4", dir, models[mi]);
+        gm_file fl;
+        gm_err e;
+        gm_err_clear(&e);
+        int s = gm_op4_read(p, NULL, &fl, &e);
+        CHECK(s == GMSS_OK, "peer: %s read (%s)", models[mi], e.msg);
+        if (s)
+            continue;
+        const gm_matrix *K = NULL, *M = NULL, *D = NULL;
+        for (int k = 0; k < fl.nmatrix; k++) {
+            if (strcmp(fl.matrix[k].name, "KXX") == 0)
+                K = &fl.matrix[k];
+            if (strcmp(fl.matrix[k].name, "MXX") == 0)
+                M = &fl.matrix[k];
+            if (strcmp(fl.matrix[k].name, "MUG1") == 0)
+                D = &fl.matrix[k];
+        }
+        CHECK(K && M && D, "peer: %s holds KXX, MXX, MUG1", models[mi]);
+        if (!K || !M || !D) {
+            gm_file_free(&fl);
+            continue;
+        }
+        /* b-set: the 4 boundary grids' 24 DOFs first (EXTSEOUT a-set
+           order; pyYeti's test uses the same) */
+        int32_t rows[24], nb = 0;
+        gm_cb_parse_rows("1-24", K->nrow, rows, 24, &nb, &e);
+        gm_cb_input in = {K, M, nb, rows, p, p};
+        gm_cb c;
+        s = cb_compute(&in, &c, &e);
+        CHECK(s == GMSS_OK, "peer: %s CB solved (%s)", models[mi], e.msg);
+        if (s) {
+            gm_file_free(&fl);
+            continue;
+        }
+        CHECK(c.q_modal, "peer: %s q-set modal (NASTRAN's CB)", models[mi]);
+        /* a 4-grid b-set is redundant: K_bb is not zero (its free-free
+           frequencies are NAN when M_bb is singular: inboard's is) */
+        CHECK(!(c.kbb_hz < 1e-3), "peer: %s 4-grid b-set not determinate "
+              "(K_bb free-free up to %.4g Hz)", models[mi], c.kbb_hz);
+        double *dm = calloc((size_t)D->nrow * c.S, sizeof *dm);
+        s = cb_otm_modal(&c, D, "MUG1", dm, NULL, &e);
+        CHECK(s == GMSS_OK, "peer: %s MUG1 in modal form (%s)", models[mi],
+              e.msg);
+        fprintf(f, "model %s %s %d %d\n", models[mi], p, c.nb, c.S);
+        for (int k = 0; k < c.S; k++)
+            fprintf(f, "freq %d %.17g\n", k, c.omega[k] / TWO_PI_);
+        for (int k = 0; k < c.S; k++)
+            for (int i = 0; i < c.nb; i++)
+                fprintf(f, "msi %d %d %.17g\n", k, i, c.m_si[k + c.S * i]);
+        for (int i = 0; i < c.nb; i++)
+            for (int j = 0; j < c.nb; j++)
+                fprintf(f, "mbb %d %d %.17g\n", i, j, c.M_bb[i + c.nb * j]);
+        for (int k = 0; k < c.S; k++)
+            for (int r = 0; r < D->nrow; r++)
+                fprintf(f, "dtm %d %d %.17g\n", r, k, dm[r + (size_t)D->nrow * k]);
+        free(dm);
+        cb_free(&c);
+        gm_file_free(&fl);
+    }
+    fclose(f);
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "PYTHONPATH=%s /usr/bin/python3 %s %s", py,
+             checker, out);
+    fflush(stdout);
+    int rc = system(cmd);
+    CHECK(rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) == 0,
+          "peer: pyYeti agrees (op4 reader, cbcheck cb_frq and effective "
+          "masses, M_bb, MUG1 columns): exit %d",
+          rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1);
+}
+
+int main(void)
+{
+    if (!mkdtemp(tmpdir)) {
+        printf("Bail out! mkdtemp\n");
+        return 1;
+    }
+    test_closed_form();
+    test_sample();
+    test_peer();
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
+    if (system(cmd) != 0)
+        printf("# could not remove %s\n", tmpdir);
+    return check_done();
+}
