@@ -122,6 +122,14 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_LTM, SEC_INPUTS, "spacecraft_ltm", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_LTM_SUBCASES, SEC_INPUTS, "spacecraft_ltm_subcases", T_INTLIST, 1, 99999999, 0, NULL},
     {JOB_K_SPACECRAFT_LTM_ACCEL, SEC_INPUTS, "spacecraft_ltm_accel", T_REAL, -1e30, 1e30, 0, NULL},
+    {JOB_K_SPACECRAFT_CB_K, SEC_INPUTS, "spacecraft_cb_k", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_CB_M, SEC_INPUTS, "spacecraft_cb_m", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_CB_BSET, SEC_INPUTS, "spacecraft_cb_bset", T_TEXT, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_OTM_DISP, SEC_INPUTS, "spacecraft_otm_disp", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_OTM_DISP_ROWS, SEC_INPUTS, "spacecraft_otm_disp_rows", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_OTM_FORCE, SEC_INPUTS, "spacecraft_otm_force", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_OTM_FORCE_ROWS, SEC_INPUTS, "spacecraft_otm_force_rows", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL, 0, 1, OPEN_HI, NULL},
     {JOB_K_GPWG_CHECK, SEC_INPUTS, "gpwg_check", T_ENUM, 0, 0, 0, names_gpwg},
 
     {JOB_K_M0, SEC_RECOVERY, "m0", T_M0, 0, 0, 0, names_m0},
@@ -619,6 +627,14 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
                             "for)");
         j->ltm_accel = dv;
         break;
+    case JOB_K_SPACECRAFT_CB_K: return set_path(c, k->name, &j->spacecraft_cb_k, v, 1);
+    case JOB_K_SPACECRAFT_CB_M: return set_path(c, k->name, &j->spacecraft_cb_m, v, 1);
+    case JOB_K_SPACECRAFT_CB_BSET: return set_str(c, &j->spacecraft_cb_bset, dup_str(v));
+    case JOB_K_SPACECRAFT_OTM_DISP: return set_path(c, k->name, &j->spacecraft_otm_disp, v, 1);
+    case JOB_K_SPACECRAFT_OTM_DISP_ROWS: return set_path(c, k->name, &j->spacecraft_otm_disp_rows, v, 1);
+    case JOB_K_SPACECRAFT_OTM_FORCE: return set_path(c, k->name, &j->spacecraft_otm_force, v, 1);
+    case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return set_path(c, k->name, &j->spacecraft_otm_force_rows, v, 1);
+    case JOB_K_SPACECRAFT_DAMPING: j->spacecraft_damping = dv; break;
     case JOB_K_M0:
         if (ev >= 0) {
             j->m0 = ev == 0 ? JOB_M0_ZERO : JOB_M0_DUMMY;
@@ -946,6 +962,7 @@ static char *read_line(char *str, int num, void *stream)
 static void job_defaults(gm_job *j)
 {
     j->composite_damping = -1;
+    j->spacecraft_damping = -1;
     j->interface_components = 0x3f;
     j->n_interface = 6;
     j->m0 = JOB_M0_DUMMY;
@@ -1077,11 +1094,65 @@ static int job_check(job_ctx *c)
     if (require(c, JOB_K_COMPOSITE_MODES, "the composite LV + dummy modes") ||
         require(c, JOB_K_INTERFACE_GRID, "the interface grid id") ||
         require(c, JOB_K_DUMMY_MODES, "the dummy's modal table") ||
-        require(c, JOB_K_DUMMY_RIGID_MASS, "the dummy's rigid mass") ||
-        require(c, JOB_K_SPACECRAFT_MODES, "the new spacecraft's modes") ||
-        require(c, JOB_K_SPACECRAFT_TABLE, "the new spacecraft's modal table"))
+        require(c, JOB_K_DUMMY_RIGID_MASS, "the dummy's rigid mass"))
         return c->e->status;
-    if (!L[JOB_K_SPACECRAFT_RIGID_MASS] &&
+    /* the Craig-Bampton route (doc/craig-bampton.md) replaces the modes
+       file, its table and the rigid mass */
+    int cb = L[JOB_K_SPACECRAFT_CB_K] || L[JOB_K_SPACECRAFT_CB_M];
+    static const job_key cb_only[] = {
+        JOB_K_SPACECRAFT_CB_BSET, JOB_K_SPACECRAFT_OTM_DISP,
+        JOB_K_SPACECRAFT_OTM_DISP_ROWS, JOB_K_SPACECRAFT_OTM_FORCE,
+        JOB_K_SPACECRAFT_OTM_FORCE_ROWS, JOB_K_SPACECRAFT_DAMPING};
+    static const job_key not_cb[] = {
+        JOB_K_SPACECRAFT_MODES, JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_K,
+        JOB_K_SPACECRAFT_M, JOB_K_SPACECRAFT_LTM};
+    if (!cb) {
+        for (size_t i = 0; i < sizeof cb_only / sizeof cb_only[0]; i++)
+            if (L[cb_only[i]])
+                return key_fail(c, cb_only[i], GMSS_E_ARG, "applies only "
+                                "to a Craig-Bampton spacecraft "
+                                "(spacecraft_cb_k, spacecraft_cb_m)");
+    } else {
+        if (!L[JOB_K_SPACECRAFT_CB_K] || !L[JOB_K_SPACECRAFT_CB_M])
+            return key_fail(c, L[JOB_K_SPACECRAFT_CB_K]
+                                   ? JOB_K_SPACECRAFT_CB_K
+                                   : JOB_K_SPACECRAFT_CB_M,
+                            GMSS_E_ARG, "spacecraft_cb_k and "
+                            "spacecraft_cb_m go together");
+        for (size_t i = 0; i < sizeof not_cb / sizeof not_cb[0]; i++)
+            if (L[not_cb[i]])
+                return key_fail(c, not_cb[i], GMSS_E_ARG, "does not apply "
+                                "to a Craig-Bampton spacecraft (its modes, "
+                                "masses and recovery come from "
+                                "spacecraft_cb_k, spacecraft_cb_m and the "
+                                "OTMs)");
+        if (require(c, JOB_K_SPACECRAFT_OTM_DISP, "the CB spacecraft's "
+                    "displacement OTM (MUG1 / DTM)") ||
+            require(c, JOB_K_SPACECRAFT_OTM_DISP_ROWS, "the row labels of "
+                    "spacecraft_otm_disp (CSV grid,component)"))
+            return c->e->status;
+        if (!!L[JOB_K_SPACECRAFT_OTM_FORCE] !=
+            !!L[JOB_K_SPACECRAFT_OTM_FORCE_ROWS])
+            return key_fail(c, L[JOB_K_SPACECRAFT_OTM_FORCE]
+                                   ? JOB_K_SPACECRAFT_OTM_FORCE
+                                   : JOB_K_SPACECRAFT_OTM_FORCE_ROWS,
+                            GMSS_E_ARG, "spacecraft_otm_force and "
+                            "spacecraft_otm_force_rows go together");
+        if (!!L[JOB_K_SPACECRAFT_TABLE] == !!L[JOB_K_SPACECRAFT_DAMPING])
+            return key_fail(c, L[JOB_K_SPACECRAFT_TABLE]
+                                   ? JOB_K_SPACECRAFT_DAMPING
+                                   : JOB_K_SPACECRAFT_TABLE,
+                            L[JOB_K_SPACECRAFT_TABLE] ? GMSS_E_ARG
+                                                      : GMSS_E_FORMAT,
+                            "a Craig-Bampton spacecraft takes its damping "
+                            "from exactly one of spacecraft_table (its zeta "
+                            "column) and spacecraft_damping");
+    }
+    if (!cb &&
+        (require(c, JOB_K_SPACECRAFT_MODES, "the new spacecraft's modes") ||
+         require(c, JOB_K_SPACECRAFT_TABLE, "the new spacecraft's modal table")))
+        return c->e->status;
+    if (!cb && !L[JOB_K_SPACECRAFT_RIGID_MASS] &&
         !(L[JOB_K_SPACECRAFT_K] && L[JOB_K_SPACECRAFT_M]))
         return key_fail(c, JOB_K_SPACECRAFT_RIGID_MASS, GMSS_E_FORMAT,
                         "required key missing (give the rigid mass, or "
@@ -1466,7 +1537,10 @@ void job_free(gm_job *job)
         &job->composite_table, &job->dummy_modes, &job->dummy_rigid_mass,
         &job->spacecraft_modes, &job->spacecraft_table,
         &job->spacecraft_rigid_mass, &job->spacecraft_k, &job->spacecraft_m,
-        &job->spacecraft_ltm,
+        &job->spacecraft_ltm, &job->spacecraft_cb_k, &job->spacecraft_cb_m,
+        &job->spacecraft_cb_bset, &job->spacecraft_otm_disp,
+        &job->spacecraft_otm_disp_rows, &job->spacecraft_otm_force,
+        &job->spacecraft_otm_force_rows,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
         &job->weights_sc_table,
         &job->out_dir, &job->basename, &job->tidy_notes,
@@ -1615,6 +1689,18 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
         return b;
     }
     case JOB_K_SPACECRAFT_LTM_ACCEL: fmt_real(b, cap, j->ltm_accel); return b;
+    case JOB_K_SPACECRAFT_CB_K: return j->spacecraft_cb_k;
+    case JOB_K_SPACECRAFT_CB_M: return j->spacecraft_cb_m;
+    case JOB_K_SPACECRAFT_CB_BSET: return j->spacecraft_cb_bset;
+    case JOB_K_SPACECRAFT_OTM_DISP: return j->spacecraft_otm_disp;
+    case JOB_K_SPACECRAFT_OTM_DISP_ROWS: return j->spacecraft_otm_disp_rows;
+    case JOB_K_SPACECRAFT_OTM_FORCE: return j->spacecraft_otm_force;
+    case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return j->spacecraft_otm_force_rows;
+    case JOB_K_SPACECRAFT_DAMPING:
+        if (j->spacecraft_damping < 0)
+            return NULL;
+        fmt_real(b, cap, j->spacecraft_damping);
+        return b;
     case JOB_K_M0: return j->m0 == JOB_M0_FILE ? j->m0_path : job_m0_name(j->m0);
     case JOB_K_RECOVERED_DAMPING: return names_rdamp[j->recovered_damping];
     case JOB_K_LV_DAMPING:

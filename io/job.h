@@ -11,7 +11,10 @@
  *               spacecraft_subcase, spacecraft_table, spacecraft_rigid_mass,
  *               spacecraft_k, spacecraft_m, spacecraft_ltm,
  *               spacecraft_ltm_subcases, spacecraft_ltm_accel,
- *               gpwg_check
+ *               spacecraft_cb_k, spacecraft_cb_m, spacecraft_cb_bset,
+ *               spacecraft_otm_disp, spacecraft_otm_disp_rows,
+ *               spacecraft_otm_force, spacecraft_otm_force_rows,
+ *               spacecraft_damping, gpwg_check
  *   [event NAME] qddot, q, qdot            (one section per event, >= 1)
  *   [recovery]  m0, recovered_damping, lv_damping, route, rigid_threshold_hz
  *   [srs]       damping, points, pad_periods
@@ -161,6 +164,10 @@ typedef enum job_key {
     JOB_K_SPACECRAFT_RIGID_MASS, JOB_K_SPACECRAFT_K, JOB_K_SPACECRAFT_M,
     JOB_K_SPACECRAFT_LTM, JOB_K_SPACECRAFT_LTM_SUBCASES,
     JOB_K_SPACECRAFT_LTM_ACCEL,
+    JOB_K_SPACECRAFT_CB_K, JOB_K_SPACECRAFT_CB_M, JOB_K_SPACECRAFT_CB_BSET,
+    JOB_K_SPACECRAFT_OTM_DISP, JOB_K_SPACECRAFT_OTM_DISP_ROWS,
+    JOB_K_SPACECRAFT_OTM_FORCE, JOB_K_SPACECRAFT_OTM_FORCE_ROWS,
+    JOB_K_SPACECRAFT_DAMPING,
     JOB_K_GPWG_CHECK,
     JOB_K_M0, JOB_K_RECOVERED_DAMPING, JOB_K_LV_DAMPING, JOB_K_ROUTE,
     JOB_K_RIGID_THRESHOLD_HZ,
@@ -215,6 +222,15 @@ typedef struct gm_job {
                                   file holds the response to the inertial
                                   loads -M phi_R ltm_accel, so LTM_static =
                                   -(file) / ltm_accel */
+    /* a Craig-Bampton spacecraft (doc/craig-bampton.md) instead of
+       spacecraft_modes: CB stiffness and mass (OP4 or DMIG), the b-set row
+       list (OP4), the displacement OTM with its row labels (required) and
+       the element force OTM with its labels (optional); NULL = not given */
+    char *spacecraft_cb_k, *spacecraft_cb_m;
+    char *spacecraft_cb_bset;  /* row list text, e.g. "1-6" */
+    char *spacecraft_otm_disp, *spacecraft_otm_disp_rows;
+    char *spacecraft_otm_force, *spacecraft_otm_force_rows;
+    double spacecraft_damping; /* xi_s of every CB mode; < 0: the table's */
     job_gpwg_check gpwg_check; /* M_ii vs the modes file's OGPWG */
 
     size_t n_events;           /* >= 1 */
