@@ -21,6 +21,7 @@
 #include <hdf5.h>
 
 #include "bound.h"
+#include "cbread.h"
 #include "cgw.h"
 #include "csv.h"
 #include "csv_write.h"
@@ -2476,9 +2477,185 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
     return GMSS_OK;
 }
 
+/* A Craig-Bampton spacecraft (doc/craig-bampton.md; io/cbread, core/cb):
+ * its modes are the q-set eigen-solution of the CB matrices, omega_s,
+ * m_si and M_ii come from them, the shapes and modal element forces from
+ * the OTMs (in st->scf as a modes file would give them), phi_R at the
+ * output points from the displacement OTM's b-set columns.  The b-set must
+ * be the interface grid's T1..R3 and statically determinate. */
+#define RUN_CB_KBB_RATIO 1e-3 /* b-set free-free frequency over the lowest
+                                 CB mode: above, K_bb is not rigid */
+static int spacecraft_cb(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    gm_cb_spec sp;
+    memset(&sp, 0, sizeof sp);
+    sp.k_path = c->spacecraft_cb_k;
+    sp.m_path = c->spacecraft_cb_m;
+    sp.bset = c->spacecraft_cb_bset;
+    sp.dtm_path = c->spacecraft_otm_disp;
+    sp.dtm_rows = c->spacecraft_otm_disp_rows;
+    sp.ltm_path = c->spacecraft_otm_force;
+    sp.ltm_rows = c->spacecraft_otm_force_rows;
+    sp.log = *st->log;
+    gm_cb_model cm;
+    int s = gm_cb_load(&sp, &cm, e);
+    if (s)
+        return gm_err_prefix(e, "Craig-Bampton spacecraft: ");
+    const gm_cb *cb = &cm.cb;
+    int S = cb->S;
+    if (cb->nb != 6) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "Craig-Bampton spacecraft %s: a b-set of %d rows: "
+                       "the interface is one grid, its 6 DOFs T1..R3",
+                       c->spacecraft_cb_k, cb->nb);
+        goto done;
+    }
+    for (int i = 0; i < 6 && cm.labelled; i++)
+        if (cm.b_grid[i] != c->interface_grid || cm.b_comp[i] != i + 1) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "Craig-Bampton spacecraft %s: b-set row %d is "
+                           "grid %d component %d, not interface grid %d "
+                           "component %d",
+                           c->spacecraft_cb_k, cb->idof_b[i] + 1,
+                           cm.b_grid[i], cm.b_comp[i], c->interface_grid,
+                           i + 1);
+            goto done;
+        }
+    double f1 = cb->omega[0] / TWO_PI;
+    if (!(cb->kbb_hz <= RUN_CB_KBB_RATIO * f1)) {
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "Craig-Bampton spacecraft %s: the b-set is not a "
+                       "statically determinate interface: %s (the lowest "
+                       "CB mode is %.6g Hz)",
+                       c->spacecraft_cb_k,
+                       isnan(cb->kbb_hz)
+                           ? "M_bb is not positive definite"
+                           : "K_bb is not zero (free-free b-set frequencies "
+                             "up to the value below)",
+                       f1);
+        if (!isnan(cb->kbb_hz))
+            gm_err_prefix(e, "[K_bb free-free up to %.6g Hz] ", cb->kbb_hz);
+        goto done;
+    }
+    st->scf = cm.modes;
+    gm_file_init(&cm.modes);
+    gm_modeset *m = &st->scf.set[0];
+    st->scm = m;
+    st->S = S;
+    st->omega_s = gm_calloc_array((size_t)S, sizeof(double));
+    st->xi_s = gm_calloc_array((size_t)S, sizeof(double));
+    st->m_si = gm_calloc_array((size_t)S * 6, sizeof(double));
+    if (!st->omega_s || !st->xi_s || !st->m_si) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int k = 0; k < S; k++) {
+        st->omega_s[k] = cb->omega[k];
+        st->xi_s[k] = c->spacecraft_damping;
+        for (int i = 0; i < 6; i++)
+            st->m_si[k + (size_t)S * i] = cb->m_si[k + (size_t)S * i];
+    }
+    for (int i = 0; i < 36; i++)
+        st->M_ii[i] = cb->M_bb[i];
+    /* damping (and a check) from the table: mode k = row "mode" k+1 */
+    double dmpf = 0, mbig = 0;
+    st->have_tab_mpf = 0;
+    if (c->spacecraft_table) {
+        gm_file tf;
+        if ((s = read_table(c->spacecraft_table, "spacecraft table", &tf, e)))
+            goto done;
+        const gm_table *t = &tf.series[0];
+        int jm, jf, jz, jmi[6];
+        s = need_col(t, c->spacecraft_table, "mode", &jm, e);
+        if (!s)
+            s = need_col(t, c->spacecraft_table, "freq_hz", &jf, e);
+        if (!s)
+            s = need_col(t, c->spacecraft_table, "zeta", &jz, e);
+        if (!s && col_index(t, "m_T1") >= 0) {
+            s = need_mpf_cols(t, c->spacecraft_table, jmi, e);
+            st->have_tab_mpf = !s;
+        }
+        for (int k = 0; k < S && !s; k++) {
+            const double *row = NULL;
+            for (int32_t r = 0; r < t->nrow && !row; r++)
+                if ((int)t->data[(size_t)r * t->ncol + jm] == k + 1)
+                    row = t->data + (size_t)r * t->ncol;
+            double f = cb->omega[k] / TWO_PI;
+            if (!row || !(fabs(row[jf] - f) <= 1e-5 * f)) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: %s for Craig-Bampton mode %d (%.9g Hz "
+                               "from %s)",
+                               c->spacecraft_table,
+                               row ? "another frequency" : "no row", k + 1, f,
+                               c->spacecraft_cb_k);
+                if (row)
+                    gm_err_prefix(e, "[the table says %.9g Hz] ", row[jf]);
+                break;
+            }
+            st->xi_s[k] = row[jz];
+            /* signs of modes are arbitrary: compare effective masses */
+            for (int i = 0; i < 6 && st->have_tab_mpf; i++) {
+                double a = st->m_si[k + (size_t)S * i], b = row[jmi[i]];
+                dmpf = fmax(dmpf, fabs(a * a - b * b));
+                mbig = fmax(mbig, b * b);
+            }
+        }
+        gm_file_free(&tf);
+        if (s)
+            goto done;
+    }
+    st->have_tab_mass = c->spacecraft_rigid_mass != NULL;
+    if (st->have_tab_mass) {
+        double Mt[36];
+        if ((s = read_rigid_mass(c->spacecraft_rigid_mass,
+                                 "spacecraft rigid mass", Mt, e)))
+            goto done;
+        if (Mt[0] > 0 && fabs(st->M_ii[0] / Mt[0] - 1) > 1e-3) {
+            s = gm_err_set(e, GMSS_E_ARG,
+                           "the mass from the Craig-Bampton M_bb (%.9g, %s) "
+                           "and from %s (%.9g) differ by a factor %.6g: the "
+                           "decks do not match (units or models)",
+                           st->M_ii[0], c->spacecraft_cb_m,
+                           c->spacecraft_rigid_mass, Mt[0],
+                           st->M_ii[0] / Mt[0]);
+            goto done;
+        }
+    }
+    st->phi_R_pt = cm.phi_R_pt;
+    cm.phi_R_pt = NULL;
+    st->phi_R_src = "CB OTM";
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "Craig-Bampton spacecraft (%s %s, %s %s; b-set %s): %d modes "
+            "(q-set %s), mass %.9g, effective mass T1 %.6g%% of it; "
+            "shapes %s at %d points, %d element-result blocks; vs the table's "
+            "effective masses %.3g relative",
+            c->spacecraft_cb_k, cm.kname, c->spacecraft_cb_m, cm.mname,
+            cm.labelled ? "from the DMIG labels" : c->spacecraft_cb_bset, S,
+            cb->q_modal ? "modal" : "not modal: solved", st->M_ii[0],
+            100 * cb->effmass_frac[0], cm.dname, m->npoint, m->nelemres,
+            st->have_tab_mpf ? dmpf / fmax(mbig, 1e-300) : NAN);
+    jb_printf(&st->js,
+              "\"spacecraft_cb\":{\"modes\":%d,\"q_modal\":%d,\"mass\":%.12g,"
+              "\"kbb_hz\":%.6g,\"kbq_rel\":%.3e,\"effmass_frac\":[",
+              S, cb->q_modal, st->M_ii[0], cb->kbb_hz, cb->kbq_rel);
+    for (int i = 0; i < 6; i++)
+        jb_printf(&st->js, "%s%.9g", i ? "," : "", cb->effmass_frac[i]);
+    jb_printf(&st->js, "],\"force_otm_b_rel\":%.3e},", cm.ltm_b_rel);
+done:
+    gm_cb_model_free(&cm);
+    return s;
+}
+
+static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e);
+
 static int load_spacecraft(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
+    if (c->spacecraft_cb_k) {
+        int s = spacecraft_cb(st, e);
+        return s ? s : spacecraft_finish(st, st->scm, e);
+    }
     gm_read_opts o;
     gm_read_opts_default(&o);
     o.want_matrices = 0;
@@ -2610,6 +2787,15 @@ static int load_spacecraft(run_state *st, gm_err *e)
         return gm_err_prefix(e, "spacecraft from K and M (method §1): ");
     if (!st->phi_R_pt && (s = spacecraft_rigid_geometry(st, m, e)))
         return s;
+    return spacecraft_finish(st, m, e);
+}
+
+/* load_spacecraft's end, for both routes: the LTM run, the OGPWG check,
+ * the summary. */
+static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e)
+{
+    const gm_job *c = st->c;
+    int s, S = st->S;
     if (c->spacecraft_ltm && (s = spacecraft_ltm(st, m, e)))
         return s;
     if ((s = spacecraft_gpwg(st, m, e)))
@@ -3864,6 +4050,10 @@ static int report_provenance(gm_report *r, const run_state *st, gm_err *e)
     prov_add(p, "dummy_rigid_mass", c->dummy_rigid_mass);
     prov_add(p, "spacecraft_modes", c->spacecraft_modes);
     prov_add(p, "spacecraft_table", c->spacecraft_table);
+    prov_add(p, "spacecraft_cb_k", c->spacecraft_cb_k);
+    prov_add(p, "spacecraft_cb_m", c->spacecraft_cb_m);
+    prov_add(p, "spacecraft_otm_disp", c->spacecraft_otm_disp);
+    prov_add(p, "spacecraft_otm_force", c->spacecraft_otm_force);
     prov_add(p, "spacecraft_rigid_mass", c->spacecraft_rigid_mass);
     prov_add(p, "spacecraft_k", c->spacecraft_k);
     prov_add(p, "spacecraft_m", c->spacecraft_m);
