@@ -35,7 +35,9 @@
 #include "fixture_op4.h"
 #include "fixture_punch.h"
 #include "op4.h"
+#include "detect.h"
 #include "sample.h"
+#include "sample_write.h"
 
 #define TWO_PI_ 6.283185307179586476925286766559
 
@@ -181,6 +183,174 @@ static void test_closed_form(void)
     s = gm_cb_load(&sp, &cm, &e);
     CHECK(s == GMSS_E_FORMAT, "bad: K and M of different a-sets (M with an extra grid 7 component 0 row) refused: %s",
           e.msg);
+}
+
+
+/* ---- the sample run through both routes ------------------------------- */
+
+static int sh(const char *cmd)
+{
+    fflush(stdout);
+    int rc = system(cmd);
+    return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/* samples/sample.ini into DIR/NAME.ini: HDF5 output only, basename NAME,
+ * truncation off (the modal bounds; the punch route has no phi_R),
+ * without the LTM run; cb: the spacecraft_modes / rigid_mass lines
+ * replaced by the CB keys (cbkeys). */
+static int job_variant(const char *dir, const char *name, const char *cbkeys)
+{
+    const char *root = getenv("GMSS_SOURCE_ROOT");
+    char src[1024], dst[1024], line[512];
+    snprintf(src, sizeof src, "%s/samples/sample.ini", root ? root : ".");
+    snprintf(dst, sizeof dst, "%s/%s.ini", dir, name);
+    FILE *in = fopen(src, "r"), *out = fopen(dst, "w");
+    if (!in || !out) {
+        if (in)
+            fclose(in);
+        if (out)
+            fclose(out);
+        return -1;
+    }
+    while (fgets(line, sizeof line, in)) {
+        if (!strncmp(line, "spacecraft_ltm", 14))
+            continue;
+        if (cbkeys && (!strncmp(line, "spacecraft_modes", 16) ||
+                       !strncmp(line, "spacecraft_rigid_mass", 21))) {
+            if (!strncmp(line, "spacecraft_modes", 16))
+                fputs(cbkeys, out);
+            continue;
+        }
+        if (!strncmp(line, "op2 =", 5) || !strncmp(line, "punch =", 7) ||
+            !strncmp(line, "html =", 6))
+            continue;
+        if (!strncmp(line, "basename", 8)) {
+            fprintf(out, "basename = %s\nop2 = no\npunch = no\nhtml = no\n",
+                    name);
+            continue;
+        }
+        fputs(line, out);
+        if (!strncmp(line, "[bounds]", 8))
+            fputs("truncation = off\n", out);
+    }
+    fclose(in);
+    return fclose(out);
+}
+
+static double vmax(const double *a, size_t n)
+{
+    double m = 0;
+    for (size_t k = 0; k < n; k++)
+        if (!isnan(a[k]))
+            m = fmax(m, fabs(a[k]));
+    return m;
+}
+
+static void run_routes(const gm_sample *smp, const char *kpath,
+                       const char *dpath, const char *drows,
+                       const char *lpath, const char *lrows)
+{
+    const char *exe = getenv("GMSS_EXE");
+    if (!exe || access(exe, X_OK) != 0 || !getenv("GMSS_SOURCE_ROOT")) {
+        printf("# SKIP run routes: GMSS_EXE / GMSS_SOURCE_ROOT not set\n");
+        return;
+    }
+    char dir[600], cbkeys[4096], cmd[2048];
+    snprintf(dir, sizeof dir, "%s/run", tmpdir);
+    gm_err e;
+    gm_err_clear(&e);
+    if (mkdir(dir, 0700) != 0 || sample_write(smp, dir, &e) != GMSS_OK) {
+        CHECK(0, "run: sample written (%s)", e.msg);
+        return;
+    }
+    snprintf(cbkeys, sizeof cbkeys,
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_cb_bset = 1-6\nspacecraft_otm_disp = %s\n"
+             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_force = %s\n"
+             "spacecraft_otm_force_rows = %s\n",
+             kpath, kpath, dpath, drows, lpath, lrows);
+    CHECK(job_variant(dir, "ref", NULL) == 0 &&
+              job_variant(dir, "cb", cbkeys) == 0,
+          "run: jobs written (today's route: punch shapes + tables; CB OP4)");
+    int rc[2];
+    for (int k = 0; k < 2; k++) {
+        snprintf(cmd, sizeof cmd, "'%s' run %s/%s.ini --quiet >%s/%s.log 2>&1",
+                 exe, dir, k ? "cb" : "ref", dir, k ? "cb" : "ref");
+        rc[k] = sh(cmd);
+        CHECK(rc[k] == 0, "run: gmss run %s.ini exit %d", k ? "cb" : "ref",
+              rc[k]);
+        if (rc[k]) {
+            snprintf(cmd, sizeof cmd, "sed 's/^/# /' %s/%s.log | tail -5",
+                     dir, k ? "cb" : "ref");
+            sh(cmd);
+        }
+    }
+    if (rc[0] || rc[1])
+        return;
+    gm_file f[2];
+    for (int k = 0; k < 2; k++) {
+        char p[700];
+        snprintf(p, sizeof p, "%s/%s.h5", dir, k ? "cb" : "ref");
+        gm_read_opts o;
+        gm_read_opts_default(&o);
+        o.want_results = 1;
+        gm_err_clear(&e);
+        int s = gm_read_any(p, &o, &f[k], &e);
+        CHECK(s == GMSS_OK && f[k].results, "run: %s read back (%s)", p,
+              e.msg);
+        if (s || !f[k].results) {
+            if (k)
+                gm_file_free(&f[0]);
+            if (!s)
+                gm_file_free(&f[k]);
+            return;
+        }
+    }
+    const gm_results *a = f[0].results, *b = f[1].results;
+    int same = a->nset == b->nset && a->nset > 0;
+    double dg = 0, de = 0;
+    long ng = 0, ne = 0;
+    for (int32_t s = 0; same && s < a->nset; s++) {
+        const gm_resultset *x = &a->set[s], *y = &b->set[s];
+        same = x->ngridres == y->ngridres && x->nelemres == y->nelemres;
+        for (int32_t g = 0; same && g < x->ngridres; g++) {
+            const gm_gridres *p = &x->gridres[g], *q = &y->gridres[g];
+            same = p->quantity == q->quantity && p->npoint == q->npoint;
+            for (int32_t i = 0; same && i < p->npoint; i++)
+                same = p->point[i].id == q->point[i].id;
+            size_t nv = (size_t)p->npoint * 6;
+            double big = vmax(p->value, same ? nv : 0);
+            for (size_t v = 0; same && v < nv; v++) {
+                dg = fmax(dg, fabs(p->value[v] - q->value[v]) / big);
+                ng++;
+            }
+        }
+        for (int32_t r = 0; same && r < x->nelemres; r++) {
+            const gm_elemres *p = &x->elemres[r], *q = &y->elemres[r];
+            same = p->nitem == q->nitem && p->ncomp == q->ncomp;
+            for (int64_t i = 0; same && i < p->nitem; i++)
+                same = p->eid[i] == q->eid[i];
+            size_t nv = (size_t)p->nitem * p->ncomp;
+            double big = vmax(p->value, same ? nv : 0);
+            for (size_t v = 0; same && v < nv; v++) {
+                if (isnan(p->value[v]) != isnan(q->value[v]))
+                    same = 0;
+                else if (!isnan(p->value[v]))
+                    de = fmax(de, fabs(p->value[v] - q->value[v]) / big);
+                ne++;
+            }
+        }
+    }
+    CHECK(same, "run: the same %d bound cases, grids and elements in both "
+          "outputs", a->nset);
+    /* the punch route's shapes carry 9 digits (GM_SAMPLE_PUNCH_DIGITS) */
+    CHECK(same && dg < 1e-7 && de < 1e-7,
+          "run: CB route = today's route: %ld grid bounds within %.2g, %ld "
+          "element bounds within %.2g of each quantity's largest",
+          ng, dg, ne, de);
+    gm_file_free(&f[0]);
+    gm_file_free(&f[1]);
 }
 
 /* ---- the sample's new spacecraft as CB OP4 ---------------------------- */
@@ -440,6 +610,7 @@ static void test_sample(void)
                       "sample: phi_R(%d T1, R3) = -dy (rigid motion)",
                       GM_SAMPLE_SC_GRID0 - 1 + nd);
         gm_cb_model_free(&cm);
+        run_routes(&smp, pk, pd, rd, pl_, rl);
     }
 
     /* ---- bad inputs on the same files ---------------------------------- */
