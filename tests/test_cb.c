@@ -34,6 +34,7 @@
 #include "check.h"
 #include "fixture_op4.h"
 #include "fixture_punch.h"
+#include "job.h"
 #include "op4.h"
 #include "detect.h"
 #include "sample.h"
@@ -351,6 +352,53 @@ static void run_routes(const gm_sample *smp, const char *kpath,
           ng, dg, ne, de);
     gm_file_free(&f[0]);
     gm_file_free(&f[1]);
+
+    /* the job keys' rules (io/job.c) */
+    char base[2048], k1[4096];
+    snprintf(base, sizeof base,
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_cb_bset = 1-6\n", kpath, kpath);
+    struct {
+        const char *extra, *want;
+        int status;
+    } jb[] = {
+        {"", "spacecraft_otm_disp: required key missing", GMSS_E_FORMAT},
+        {"@spacecraft_modes = newsc_modes.pch\n",
+         "spacecraft_modes: does not apply to a Craig-Bampton", GMSS_E_ARG},
+        {"@spacecraft_damping = 0.02\n", "exactly one of spacecraft_table",
+         GMSS_E_ARG},
+        {"@spacecraft_otm_force = newsc_modes.csv\n",
+         "spacecraft_otm_force and spacecraft_otm_force_rows go together",
+         GMSS_E_ARG},
+        {"#spacecraft_modes = newsc_modes.pch\nspacecraft_damping = 0.02\n",
+         "spacecraft_damping: applies only to a Craig-Bampton", GMSS_E_ARG},
+        {"#spacecraft_cb_m = newsc_modes.csv\n",
+         "spacecraft_cb_m: spacecraft_cb_k and spacecraft_cb_m go together",
+         GMSS_E_ARG},
+    };
+    for (size_t t = 0; t < sizeof jb / sizeof jb[0]; t++) {
+        const char *x = jb[t].extra;
+        if (*x == '#') /* not a CB job: only the extra lines */
+            snprintf(k1, sizeof k1, "%s", x + 1);
+        else if (*x == '@') /* the complete CB keys and the extra */
+            snprintf(k1, sizeof k1, "%sspacecraft_otm_disp = %s\n"
+                     "spacecraft_otm_disp_rows = %s\n%s", base, dpath,
+                     drows, x + 1);
+        else
+            snprintf(k1, sizeof k1, "%s%s", base, x);
+        char jp[700];
+        snprintf(jp, sizeof jp, "%s/j%zu.ini", dir, t);
+        char name[32];
+        snprintf(name, sizeof name, "j%zu", t);
+        job_variant(dir, name, k1);
+        gm_job j;
+        gm_err_clear(&e);
+        int s = job_load(jp, &j, &e);
+        CHECK(s == jb[t].status && strstr(e.msg, jb[t].want),
+              "job %zu refused (%d): %s", t, s, e.msg);
+        if (s == GMSS_OK)
+            job_free(&j);
+    }
 }
 
 /* ---- the sample's new spacecraft as CB OP4 ---------------------------- */
