@@ -526,6 +526,95 @@ static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
     return s;
 }
 
+/* Two labelled (DMIG) matrices on their union of DOFs: a DMIG matrix
+ * has the rows its terms name, so a stiffness without K_bb terms (zero
+ * for a determinate b-set) has fewer rows than the mass.  ka / ma receive
+ * copies on the union ((grid, component) ascending, as the DMIG reader
+ * sorts); the original row and column labels must be the same pairs. */
+static int lab_key_cmp(int32_t g1, int32_t c1, int32_t g2, int32_t c2)
+{
+    if (g1 != g2)
+        return g1 < g2 ? -1 : 1;
+    return (c1 > c2) - (c1 < c2);
+}
+
+static int remap_union(const gm_matrix *K, const gm_matrix *M, gm_matrix *ka,
+                       gm_matrix *ma, gm_err *e)
+{
+    int32_t nk = K->nrow, nm = M->nrow, nu = 0;
+    int32_t *ug = gm_calloc_array((size_t)nk + nm, sizeof *ug);
+    int32_t *uc = gm_calloc_array((size_t)nk + nm, sizeof *uc);
+    if (!ug || !uc) {
+        free(ug);
+        free(uc);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int32_t i = 0, j = 0; i < nk || j < nm;) {
+        int c = i >= nk   ? 1
+                : j >= nm ? -1
+                          : lab_key_cmp(K->row_grid[i], K->row_comp[i],
+                                        M->row_grid[j], M->row_comp[j]);
+        const gm_matrix *A = c <= 0 ? K : M;
+        int32_t r = c <= 0 ? i : j;
+        ug[nu] = A->row_grid[r];
+        uc[nu++] = A->row_comp[r];
+        if (c <= 0)
+            i++;
+        if (c >= 0)
+            j++;
+    }
+    int s = GMSS_OK;
+    const gm_matrix *src[2] = {K, M};
+    gm_matrix *dst[2] = {ka, ma};
+    for (int w = 0; w < 2 && !s; w++) {
+        const gm_matrix *A = src[w];
+        gm_matrix *B = dst[w];
+        memset(B, 0, sizeof *B);
+        snprintf(B->name, sizeof B->name, "%s", A->name);
+        B->nrow = B->ncol = nu;
+        B->form = A->form;
+        B->precision = A->precision;
+        B->nnz = A->nnz;
+        int32_t *map = gm_calloc_array((size_t)A->nrow + 1, sizeof *map);
+        B->colptr = gm_calloc_array((size_t)nu + 1, sizeof *B->colptr);
+        B->rowind = gm_calloc_array((size_t)A->nnz + 1, sizeof *B->rowind);
+        B->val = gm_calloc_array((size_t)A->nnz + 1, sizeof *B->val);
+        B->row_grid = gm_calloc_array((size_t)nu, sizeof *B->row_grid);
+        B->row_comp = gm_calloc_array((size_t)nu, sizeof *B->row_comp);
+        if (!map || !B->colptr || !B->rowind || !B->val || !B->row_grid ||
+            !B->row_comp) {
+            free(map);
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            break;
+        }
+        memcpy(B->row_grid, ug, (size_t)nu * sizeof *ug);
+        memcpy(B->row_comp, uc, (size_t)nu * sizeof *uc);
+        for (int32_t r = 0, u = 0; r < A->nrow; r++) {
+            while (lab_key_cmp(ug[u], uc[u], A->row_grid[r], A->row_comp[r]))
+                u++;
+            map[r] = u;
+        }
+        /* columns: A's column c is union column map[c] (a square DMIG's
+           columns are its rows) */
+        int64_t nz = 0;
+        for (int32_t u = 0, c = 0; u < nu; u++) {
+            B->colptr[u] = nz;
+            if (c < A->ncol && map[c] == u) {
+                for (int64_t q = A->colptr[c]; q < A->colptr[c + 1]; q++) {
+                    B->rowind[nz] = map[A->rowind[q]];
+                    B->val[nz++] = A->val[q];
+                }
+                c++;
+            }
+        }
+        B->colptr[nu] = nz;
+        free(map);
+    }
+    free(ug);
+    free(uc);
+    return s;
+}
+
 /* ---- load ------------------------------------------------------------------ */
 
 void gm_cb_model_free(gm_cb_model *m)
@@ -563,6 +652,9 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     char(*ltype)[GM_NAME_MAX] = NULL, (*lcomp)[GM_NAME_MAX] = NULL;
     double *dmod = NULL, *dbnd = NULL, *lmod = NULL, *lbnd = NULL;
     const gm_matrix *K = NULL, *M = NULL, *D = NULL, *L = NULL;
+    gm_matrix ku, mu;
+    memset(&ku, 0, sizeof ku);
+    memset(&mu, 0, sizeof mu);
     int s = read_mat_file(sp->k_path, "CB stiffness", &fk, &sp->log, e);
     if (!s)
         s = read_mat_file(sp->m_path, "CB mass", &fm, &sp->log, e);
@@ -575,6 +667,19 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     }
     snprintf(out->kname, sizeof out->kname, "%s", K->name);
     snprintf(out->mname, sizeof out->mname, "%s", M->name);
+    /* DMIG K and M naming different DOF sets: both on the union */
+    int same_rows = K->nrow == M->nrow;
+    for (int32_t r = 0; same_rows && K->row_grid && M->row_grid && r < K->nrow;
+         r++)
+        same_rows = K->row_grid[r] == M->row_grid[r] &&
+                    K->row_comp[r] == M->row_comp[r];
+    if (K->row_grid && M->row_grid && K->nrow == K->ncol &&
+        M->nrow == M->ncol && !same_rows) {
+        if ((s = remap_union(K, M, &ku, &mu, e)))
+            goto done;
+        K = &ku;
+        M = &mu;
+    }
     int32_t n = K->nrow;
     if (K->ncol != n || M->nrow != n || M->ncol != n) {
         s = gm_err_set(e, GMSS_E_FORMAT,
@@ -785,6 +890,8 @@ done:
     free(dbnd);
     free(lmod);
     free(lbnd);
+    gm_matrix_free(&ku);
+    gm_matrix_free(&mu);
     gm_file_free(&fk);
     gm_file_free(&fm);
     gm_file_free(&fd);

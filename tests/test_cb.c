@@ -65,7 +65,7 @@ static int write_text(const char *name, const char *text)
 #define CF_K 4.0
 static const double cf_mb[6] = {2, 2, 2, 1, 1, 1};
 
-static int write_cf_dmig(const char *name, int bad_comp)
+static int write_cf_dmig(const char *name, int bad_comp, int kbb_terms)
 {
     /* K: q-set chain k [2 -1; -1 1] on SPOINTs 1995001/2; M: b-set
        diag(cf_mb) on grid 7, M_qq = I, M(q1, T1) = 0.5, M(q2, T2) = 0.25 */
@@ -89,7 +89,9 @@ static int write_cf_dmig(const char *name, int bad_comp)
     if (bad_comp)
         mci[0] = 0; /* grid 7 component 0: neither b-set nor SPOINT-like */
     fx_dmig d[2] = {
-        {"KAA", 6, 2, FX_DMIG_LARGE, 9, kgj, kcj, kgi, kci, ka},
+        {"KAA", 6, 2, FX_DMIG_LARGE, kbb_terms ? 9 : 3, kgj + 6 * !kbb_terms,
+         kcj + 6 * !kbb_terms, kgi + 6 * !kbb_terms, kci + 6 * !kbb_terms,
+         ka + 6 * !kbb_terms},
         {"MAA", 6, 2, FX_DMIG_LARGE, t, mgj, mcj, mgi, mci, ma},
     };
     char p[512];
@@ -100,7 +102,7 @@ static int write_cf_dmig(const char *name, int bad_comp)
 static void test_closed_form(void)
 {
     char pk[512], pd[512], pl[512];
-    CHECK(write_cf_dmig("cf.pch", 0) == 0, "closed form: DMIG written");
+    CHECK(write_cf_dmig("cf.pch", 0, 1) == 0, "closed form: DMIG written");
     path_in(pk, sizeof pk, "cf.pch");
     /* DTM: rows = grid 7 T1..R3 then SPOINT 1995001 (1 per a-set row) */
     int n = 8;
@@ -174,15 +176,33 @@ static void test_closed_form(void)
               "closed form: effective mass T1 = 0.5^2 / 2 (complete q-set)");
     gm_cb_model_free(&cm);
 
+    /* KAA without its K_bb = 0 terms (what a DMIG of a determinate CB
+       stiffness may hold): 2 rows, put on MAA's 8 */
+    CHECK(write_cf_dmig("cf_nokbb.pch", 0, 0) == 0,
+          "closed form: DMIG without K_bb terms written");
+    char pn[512];
+    path_in(pn, sizeof pn, "cf_nokbb.pch");
+    sp.k_path = pn;
+    sp.m_path = pn;
+    gm_err_clear(&e);
+    s = gm_cb_load(&sp, &cm, &e);
+    CHECK(s == GMSS_OK && cm.cb.nq == 2 && cm.cb.nb == 6,
+          "closed form: KAA of 2 rows on MAA's 8 (%s)", e.msg);
+    if (!s) {
+        CHECK_REL(cm.cb.lambda[0], lam[0], 1e-14,
+                  "closed form without K_bb terms: lambda_1");
+        gm_cb_model_free(&cm);
+    }
+
     /* a grid row of component 0 */
-    CHECK(write_cf_dmig("cf_bad.pch", 1) == 0, "closed form: bad DMIG written");
+    CHECK(write_cf_dmig("cf_bad.pch", 1, 1) == 0, "closed form: bad DMIG written");
     char pb[512];
     path_in(pb, sizeof pb, "cf_bad.pch");
     sp.k_path = pk;
     sp.m_path = pb;
     gm_err_clear(&e);
     s = gm_cb_load(&sp, &cm, &e);
-    CHECK(s == GMSS_E_FORMAT, "bad: K and M of different a-sets (M with an extra grid 7 component 0 row) refused: %s",
+    CHECK(s == GMSS_E_FORMAT, "bad: M with a term at grid 7 component 0 (a q-set row without stiffness or with a non-definite mass) refused: %s",
           e.msg);
 }
 
