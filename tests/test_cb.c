@@ -373,6 +373,44 @@ static void run_routes(const gm_sample *smp, const char *kpath,
     gm_file_free(&f[0]);
     gm_file_free(&f[1]);
 
+    /* gmss verify through both routes: the exact coupled transient's
+       interface acceleration peaks (6 printed digits) */
+    double pk6[2][6];
+    int vok = 1;
+    for (int k = 0; k < 2 && vok; k++) {
+        const char *nm = k ? "cb" : "ref";
+        snprintf(cmd, sizeof cmd,
+                 "'%s' verify %s/%s.ini --json --quiet --force >%s/%s.json "
+                 "2>/dev/null",
+                 exe, dir, nm, dir, nm);
+        int r = sh(cmd);
+        char jp[700];
+        snprintf(jp, sizeof jp, "%s/%s.json", dir, nm);
+        FILE *jf = fopen(jp, "r");
+        static char js[1 << 20];
+        size_t nread = jf ? fread(js, 1, sizeof js - 1, jf) : 0;
+        if (jf)
+            fclose(jf);
+        js[nread] = 0;
+        const char *q = strstr(js, "\"interface_accel_peak\":[");
+        vok = r == 0 && q;
+        for (int i = 0; vok && i < 6; i++) {
+            q = strchr(q, i ? ',' : '[') + 1;
+            pk6[k][i] = strtod(q, NULL);
+        }
+        CHECK(vok, "run: gmss verify %s.ini exit %d, interface peaks found", nm,
+              r);
+    }
+    if (vok) {
+        double d = 0;
+        for (int i = 0; i < 6; i++)
+            d = fmax(d, fabs(pk6[1][i] - pk6[0][i]) / fabs(pk6[0][i]));
+        CHECK(d < 1e-5, "run: verify's exact coupled transient: interface "
+              "acceleration peaks of the CB route = today's (T1 %.6g vs "
+              "%.6g; largest difference %.2g relative, 6 digits printed)",
+              pk6[1][0], pk6[0][0], d);
+    }
+
     /* the job keys' rules (io/job.c) */
     char base[2048], k1[4096];
     snprintf(base, sizeof base,
