@@ -353,6 +353,10 @@ done:
     return s;
 }
 
+/* OTM rows per dense block of the modal product (a block of 2048 rows of
+ * a 300-mode q-set is 4.9 MB) */
+#define CB_OTM_BLOCK 2048
+
 int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
                  double *modal, double *bnd, gm_err *e)
 {
@@ -368,41 +372,74 @@ int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
                           "in their order",
                           on, otm->name, otm->ncol, n, nb, nq);
     int32_t p = otm->nrow;
-    /* column -> q-set position or -(b-set position) - 1 */
+    /* column -> q-set position or -(b-set position) - 1; every entry
+       checked, and the columns' rows ascending (for the row blocks) */
     int32_t *where = gm_calloc_array((size_t)n, sizeof *where);
-    if (!where)
+    int64_t *cur = gm_calloc_array((size_t)n, sizeof *cur);
+    int32_t pb = p < CB_OTM_BLOCK ? (p > 0 ? p : 1) : CB_OTM_BLOCK;
+    double *B = modal ? gm_calloc_array((size_t)pb * nq, sizeof *B) : NULL;
+    if (!where || !cur || (modal && !B)) {
+        free(where);
+        free(cur);
+        free(B);
         return gm_err_set(e, GMSS_E_NOMEM, "cb_otm_modal: out of memory");
+    }
     for (int32_t j = 0; j < nq; j++)
         where[cb->idof_q[j]] = j;
     for (int32_t i = 0; i < nb; i++)
         where[cb->idof_b[i]] = -i - 1;
+    int s = GMSS_OK;
+    for (int32_t c = 0; c < n && !s; c++) {
+        cur[c] = otm->colptr[c];
+        for (int64_t q = otm->colptr[c]; q < otm->colptr[c + 1]; q++) {
+            int32_t r = otm->rowind[q];
+            double v = otm->val[q];
+            if (r < 0 || r >= p || !isfinite(v) ||
+                (q > otm->colptr[c] && r < otm->rowind[q - 1])) {
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: matrix %s row %d column %d: %s %g", on,
+                               otm->name, r + 1, c + 1,
+                               r < 0 || r >= p ? "row outside the matrix"
+                               : !isfinite(v)  ? "non-finite value"
+                                               : "rows not ascending, value",
+                               v);
+                break;
+            }
+        }
+    }
     if (modal)
         memset(modal, 0, (size_t)p * S * sizeof *modal);
     if (bnd)
         memset(bnd, 0, (size_t)p * nb * sizeof *bnd);
-    for (int32_t c = 0; c < n; c++) {
-        int32_t w = where[c];
-        for (int64_t q = otm->colptr[c]; q < otm->colptr[c + 1]; q++) {
-            int32_t r = otm->rowind[q];
-            double v = otm->val[q];
-            if (r < 0 || r >= p || !isfinite(v)) {
-                free(where);
-                return gm_err_set(e, GMSS_E_FORMAT,
-                                  "%s: matrix %s row %d column %d: %s %g",
-                                  on, otm->name, r + 1, c + 1,
-                                  r < 0 || r >= p ? "row outside the matrix"
-                                                  : "non-finite value",
-                                  v);
+    /* row blocks: B = OTM(r0.., q-set) dense, modal(r0.., :) = B X */
+    for (int32_t r0 = 0; !s && r0 < p; r0 += pb) {
+        int32_t r1 = r0 + pb < p ? r0 + pb : p, m = r1 - r0;
+        if (B)
+            memset(B, 0, (size_t)pb * nq * sizeof *B);
+        for (int32_t c = 0; c < n; c++) {
+            int32_t w = where[c];
+            int64_t q = cur[c], qe = otm->colptr[c + 1];
+            for (; q < qe && otm->rowind[q] < r1; q++) {
+                int32_t r = otm->rowind[q];
+                if (w < 0) {
+                    if (bnd)
+                        bnd[r + (size_t)p * (-w - 1)] += otm->val[q];
+                } else if (B) {
+                    B[(r - r0) + (size_t)pb * w] += otm->val[q];
+                }
             }
-            if (w < 0) {
-                if (bnd)
-                    bnd[r + (size_t)p * (-w - 1)] += v;
-            } else if (modal) {
-                for (int32_t k = 0; k < S; k++)
-                    modal[r + (size_t)p * k] += v * cb->X[w + (size_t)nq * k];
-            }
+            cur[c] = q;
+        }
+        if (B && S > 0) {
+            gm_lapack_int mm = m, nn = S, kk = nq, lda = pb, ldb = nq,
+                          ldc = p;
+            double one = 1, zero = 0;
+            dgemm_("N", "N", &mm, &nn, &kk, &one, B, &lda, cb->X, &ldb, &zero,
+                   modal + r0, &ldc, 1, 1);
         }
     }
     free(where);
-    return GMSS_OK;
+    free(cur);
+    free(B);
+    return s;
 }

@@ -60,6 +60,100 @@ static int write_text(const char *name, const char *text)
     return fclose(f);
 }
 
+
+/* dense column-major nrow x ncol into CSC (zeros left out) */
+static void dense_to_csc(int nrow, int ncol, const double *A, gm_matrix *m)
+{
+    memset(m, 0, sizeof *m);
+    m->nrow = nrow;
+    m->ncol = ncol;
+    m->form = 2;
+    m->colptr = calloc((size_t)ncol + 1, sizeof *m->colptr);
+    int64_t nnz = 0;
+    for (size_t k = 0; k < (size_t)nrow * ncol; k++)
+        nnz += A[k] != 0;
+    m->rowind = malloc((size_t)(nnz ? nnz : 1) * sizeof *m->rowind);
+    m->val = malloc((size_t)(nnz ? nnz : 1) * sizeof *m->val);
+    nnz = 0;
+    for (int c = 0; c < ncol; c++) {
+        m->colptr[c] = nnz;
+        for (int r = 0; r < nrow; r++)
+            if (A[r + (size_t)nrow * c] != 0) {
+                m->rowind[nnz] = r;
+                m->val[nnz++] = A[r + (size_t)nrow * c];
+            }
+    }
+    m->colptr[ncol] = nnz;
+    m->nnz = nnz;
+}
+
+/* ---- cb_otm_modal over several row blocks against a plain loop -------- */
+
+static void test_otm_blocks(void)
+{
+    /* a 6 + 40 CB model: K_qq diagonal, M_qq = I + a small symmetric
+       coupling (not modal), M_bb = I */
+    int nb = 6, nq = 40, n = nb + nq, p = 5000;
+    double *K = calloc((size_t)n * n, sizeof *K), *M = calloc((size_t)n * n, sizeof *M);
+    unsigned long x = 777;
+#define RND() (x = x * 6364136223846793005UL + 1442695040888963407UL, \
+               (double)(x >> 11) / 9007199254740992.0 - 0.5)
+    for (int i = 0; i < n; i++)
+        M[i + n * i] = 1;
+    for (int j = nb; j < n; j++) {
+        K[j + n * j] = 100.0 * (j - nb + 1) * (j - nb + 1);
+        for (int i = nb; i < j; i++)
+            M[i + n * j] = M[j + n * i] = 0.01 * RND();
+        for (int i = 0; i < nb; i++)
+            M[i + n * j] = M[j + n * i] = 0.1 * RND();
+    }
+    gm_matrix Km, Mm, O;
+    dense_to_csc(n, n, K, &Km);
+    dense_to_csc(n, n, M, &Mm);
+    double *A = calloc((size_t)p * n, sizeof *A);
+    for (size_t k = 0; k < (size_t)p * n; k++)
+        A[k] = (k % 7 == 3) ? 0 : RND();
+#undef RND
+    dense_to_csc(p, n, A, &O);
+    int32_t rows[6] = {0, 1, 2, 3, 4, 5};
+    gm_cb_input in = {&Km, &Mm, nb, rows, "K", "M"};
+    gm_cb c;
+    gm_err e;
+    gm_err_clear(&e);
+    int s = cb_compute(&in, &c, &e);
+    CHECK(s == GMSS_OK && !c.q_modal, "blocks: 6 + 40 model solved (%s)",
+          e.msg);
+    if (!s) {
+        double *mod = calloc((size_t)p * c.S, sizeof *mod);
+        double *bd = calloc((size_t)p * nb, sizeof *bd);
+        s = cb_otm_modal(&c, &O, "OTM", mod, bd, &e);
+        double d = 0, big = 0, db = 0;
+        for (int r = 0; r < p; r++) {
+            for (int k = 0; k < c.S; k++) {
+                double w = 0;
+                for (int j = 0; j < nq; j++)
+                    w += A[r + (size_t)p * (nb + j)] * c.X[j + (size_t)nq * k];
+                d = fmax(d, fabs(mod[r + (size_t)p * k] - w));
+                big = fmax(big, fabs(w));
+            }
+            for (int i = 0; i < nb; i++)
+                db = fmax(db, fabs(bd[r + (size_t)p * i] - A[r + (size_t)p * i]));
+        }
+        CHECK(s == GMSS_OK && d < 1e-13 * big && db == 0,
+              "blocks: %d rows in blocks of 2048: OTM_q X = the plain sum "
+              "(%.3g relative), OTM_b exact", p, d / big);
+        free(mod);
+        free(bd);
+        cb_free(&c);
+    }
+    gm_matrix_free(&Km);
+    gm_matrix_free(&Mm);
+    gm_matrix_free(&O);
+    free(K);
+    free(M);
+    free(A);
+}
+
 /* ---- closed form through DMIG ------------------------------------------- */
 
 #define CF_K 4.0
@@ -911,6 +1005,7 @@ int main(void)
         return 1;
     }
     test_closed_form();
+    test_otm_blocks();
     test_sample();
     test_peer();
     char cmd[256];
