@@ -377,11 +377,34 @@ int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
     int32_t *where = gm_calloc_array((size_t)n, sizeof *where);
     int64_t *cur = gm_calloc_array((size_t)n, sizeof *cur);
     int32_t pb = p < CB_OTM_BLOCK ? (p > 0 ? p : 1) : CB_OTM_BLOCK;
-    double *B = modal ? gm_calloc_array((size_t)pb * nq, sizeof *B) : NULL;
-    if (!where || !cur || (modal && !B)) {
+    /* X a signed permutation (NASTRAN's modal q-set): mode of each q-set
+       coordinate and its sign, no product needed */
+    int32_t *qmode = gm_calloc_array((size_t)nq, sizeof *qmode);
+    double *qsign = gm_calloc_array((size_t)nq, sizeof *qsign);
+    int perm = qmode && qsign;
+    for (int32_t k = 0; perm && k < S; k++) {
+        int nz = 0;
+        for (int32_t j = 0; j < nq; j++) {
+            double v = cb->X[j + (size_t)nq * k];
+            if (v == 0)
+                continue;
+            if ((v != 1 && v != -1) || nz++ || qsign[j] != 0) {
+                perm = 0;
+                break;
+            }
+            qmode[j] = k;
+            qsign[j] = v;
+        }
+        perm &= nz == 1;
+    }
+    double *B = modal && !perm ? gm_calloc_array((size_t)pb * nq, sizeof *B)
+                               : NULL;
+    if (!where || !cur || !qmode || !qsign || (modal && !perm && !B)) {
         free(where);
         free(cur);
         free(B);
+        free(qmode);
+        free(qsign);
         return gm_err_set(e, GMSS_E_NOMEM, "cb_otm_modal: out of memory");
     }
     for (int32_t j = 0; j < nq; j++)
@@ -426,6 +449,8 @@ int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
                         bnd[r + (size_t)p * (-w - 1)] += otm->val[q];
                 } else if (B) {
                     B[(r - r0) + (size_t)pb * w] += otm->val[q];
+                } else if (modal) {
+                    modal[r + (size_t)p * qmode[w]] += qsign[w] * otm->val[q];
                 }
             }
             cur[c] = q;
@@ -441,5 +466,7 @@ int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
     free(where);
     free(cur);
     free(B);
+    free(qmode);
+    free(qsign);
     return s;
 }
