@@ -304,12 +304,13 @@ if get_option('fuzz')
     # HDF5 checking child on to the sanitizer, so the fuzzer reports them.
     c_args : ['-fsanitize=fuzzer-no-link,address,undefined',
               '-DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION'])
-  foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job']
+  foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job', 'cbread']
     src = 'tests' / 'fuzz' / 'fuzz_' + h + '.c'
     if fs.exists(src)
       # the structured modes of fuzz_h5msc / fuzz_op4 write their files
       # with the fixture writers (tests/fuzz/README.md)
       fx = h in ['h5msc', 'op4'] ? files('tests' / 'fixture_' + h + '.c') : []
+      fx += h == 'cbread' ? files('tests' / 'fixture_op4.c') : []
       executable('fuzz_' + h, files(src) + fx,
         include_directories : [inc, include_directories('tests')],
         dependencies : deps, link_with : fuzz_lib,
