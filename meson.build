@@ -72,10 +72,10 @@ inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 # ---- sources ---------------------------------------------------------------
 # Modules are listed by name; a module is one .c with one .h.
 core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
-                'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit']
+                'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit', 'cb']
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
-              'h5msc_write', 'h5run_write', 'job', 'report']
+              'h5msc_write', 'h5run_write', 'job', 'report', 'cbread']
 # The job runner is run.c (the driver) and one file per stage, sharing the
 # private header plugin/run_priv.h (doc/layout.md).
 plugin_modules = ['gmss', 'run', 'run_summary', 'run_inputs', 'run_event',
@@ -310,12 +310,13 @@ if get_option('fuzz')
     # HDF5 checking child on to the sanitizer, so the fuzzer reports them.
     c_args : ['-fsanitize=fuzzer-no-link,address,undefined',
               '-DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION'])
-  foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job']
+  foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job', 'cbread']
     src = 'tests' / 'fuzz' / 'fuzz_' + h + '.c'
     if fs.exists(src)
       # the structured modes of fuzz_h5msc / fuzz_op4 write their files
       # with the fixture writers (tests/fuzz/README.md)
       fx = h in ['h5msc', 'op4'] ? files('tests' / 'fixture_' + h + '.c') : []
+      fx += h == 'cbread' ? files('tests' / 'fixture_op4.c') : []
       executable('fuzz_' + h, files(src) + fx,
         include_directories : [inc, include_directories('tests')],
         dependencies : deps, link_with : fuzz_lib,

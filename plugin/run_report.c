@@ -193,6 +193,10 @@ static int report_provenance(gm_report *r, const run_state *st, gm_err *e)
     prov_add(p, "dummy_rigid_mass", c->dummy_rigid_mass);
     prov_add(p, "spacecraft_modes", c->spacecraft_modes);
     prov_add(p, "spacecraft_table", c->spacecraft_table);
+    prov_add(p, "spacecraft_cb_k", c->spacecraft_cb_k);
+    prov_add(p, "spacecraft_cb_m", c->spacecraft_cb_m);
+    prov_add(p, "spacecraft_otm_disp", c->spacecraft_otm_disp);
+    prov_add(p, "spacecraft_otm_force", c->spacecraft_otm_force);
     prov_add(p, "spacecraft_rigid_mass", c->spacecraft_rigid_mass);
     prov_add(p, "spacecraft_k", c->spacecraft_k);
     prov_add(p, "spacecraft_m", c->spacecraft_m);
