@@ -656,13 +656,14 @@ static int spacecraft_cb(run_state *st, gm_err *e)
             cb->q_modal ? "modal" : "not modal: solved", st->M_ii[0],
             100 * cb->effmass_frac[0], cm.dname, m->npoint, m->nelemres,
             st->have_tab_mpf ? dmpf / fmax(mbig, 1e-300) : NAN);
-    run_jb_printf(&st->js,
-              "\"spacecraft_cb\":{\"modes\":%d,\"q_modal\":%d,\"mass\":%.12g,"
-              "\"kbb_hz\":%.6g,\"kbq_rel\":%.3e,\"effmass_frac\":[",
-              S, cb->q_modal, st->M_ii[0], cb->kbb_hz, cb->kbq_rel);
-    for (int i = 0; i < 6; i++)
-        run_jb_printf(&st->js, "%s%.9g", i ? "," : "", cb->effmass_frac[i]);
-    run_jb_printf(&st->js, "],\"force_otm_b_rel\":%.3e},", cm.ltm_b_rel);
+    json_t *jc = run_js_obj(st, st->js, "spacecraft_cb");
+    run_js_set(st, jc, "modes", json_integer(S));
+    run_js_set(st, jc, "q_modal", json_integer(cb->q_modal));
+    run_js_set(st, jc, "mass", run_js_num("%.12g", st->M_ii[0]));
+    run_js_set(st, jc, "kbb_hz", run_js_num("%.6g", cb->kbb_hz));
+    run_js_set(st, jc, "kbq_rel", run_js_num("%.3e", cb->kbq_rel));
+    run_js_set(st, jc, "effmass_frac", run_js_nums("%.9g", cb->effmass_frac, 6));
+    run_js_set(st, jc, "force_otm_b_rel", run_js_num("%.3e", cm.ltm_b_rel));
 done:
     gm_cb_model_free(&cm);
     return s;
