@@ -224,7 +224,7 @@ if py3_debian.found()
   install_data(files('python/gmss/__init__.py',
       'python/gmss/_lib.py', 'python/gmss/errors.py',
       'python/gmss/session.py', 'python/gmss/file.py',
-      'python/gmss/analysis.py'),
+      'python/gmss/analysis.py', 'python/gmss/campaign.py'),
     install_dir : py_site / 'gmss')
   py_env = environment()
   py_env.set('GMSS_SHARED', shared_dir)
@@ -255,6 +255,13 @@ if py3_debian.found()
   endif
   test('python', py3_debian, args : [files('tests/test_python.py')],
     env : py_env, timeout : 300, workdir : meson.project_build_root(),
+    depends : [libgmss, gmss_exe])
+  # campaigns (doc/campaign.md): 6 sample jobs serially, on a Dask
+  # LocalCluster of 2 workers (skipped without python3-distributed) and as
+  # a Slurm array (a private local Slurm when it starts, else the tasks as
+  # the array runs them)
+  test('campaign', py3_debian, args : [files('tests/test_campaign.py')],
+    env : py_env, timeout : 900, workdir : meson.project_build_root(),
     depends : [libgmss, gmss_exe])
 endif
 

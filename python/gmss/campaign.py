@@ -464,7 +464,9 @@ def run_task(job_ini, threads=1):
     rec = {"id": jid, "ini": job_ini, "pid": os.getpid(),
            "host": os.uname().nodename}
     try:
-        with gmss.Session(log_level=2) as s, blas_threads(threads):
+        # errors only on the log: every warning is in the summary
+        # (warning_list), and the record counts them
+        with gmss.Session(log_level=1) as s, blas_threads(threads):
             summary = gmss.run_job(job_ini, session=s)
         rec.update(status="ok", warnings=summary.get("warnings", 0))
     except gmss.GmssError as exc:
@@ -683,12 +685,13 @@ def build_index(c, write=True):
     jobs = c.jobs()
     missing = []
     for j in jobs:
-        ok = os.path.isfile(j.h5)
-        if ok and os.path.isfile(j.summary):
-            with open(j.summary, encoding="utf-8") as f:
-                ok = json.load(f).get("status") == "ok"
-        elif ok:
-            ok = False
+        ok = os.path.isfile(j.h5) and os.path.isfile(j.summary)
+        if ok:
+            try:
+                with open(j.summary, encoding="utf-8") as f:
+                    ok = json.load(f).get("status") == "ok"
+            except ValueError:      # empty or cut: the task died
+                ok = False
         if not ok:
             missing.append(j.id)
     if missing:
@@ -851,8 +854,10 @@ def main(argv=None):
             bad = [r for r in recs if r["status"] != "ok"]
             for r in bad:
                 print(f"{r['id']}: {r['error']}", file=sys.stderr)
+            warned = sum(1 for r in recs if r.get("warnings"))
             print(f"{len(recs) - len(bad)} of {len(recs)} jobs ok in "
-                  f"{time.perf_counter() - t0:.1f} s")
+                  f"{time.perf_counter() - t0:.1f} s; {warned} with "
+                  "warnings (each job's ID.summary.json: warning_list)")
             if bad:
                 return 1
             rows = build_index(c)
