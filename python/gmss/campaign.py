@@ -454,13 +454,13 @@ def run_task(job_ini, threads=1):
     (gmss.run_job), with OpenBLAS at `threads` threads
     (:func:`blas_threads`), and write its summary beside it as
     ``ID.summary.json``.  Returns a small record: id, status ('ok' or
-    'error'), seconds, warnings, error text.  Never raises for a failed
+    'error'), seconds, cpu_seconds, warnings, error text.  Never raises for a failed
     job (the record says so): one bad job must not stop a campaign."""
     import gmss
     jid = os.path.splitext(os.path.basename(job_ini))[0]
     summary_path = os.path.join(os.path.dirname(job_ini),
                                 jid + ".summary.json")
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     rec = {"id": jid, "ini": job_ini, "pid": os.getpid(),
            "host": os.uname().nodename}
     try:
@@ -473,7 +473,10 @@ def run_task(job_ini, threads=1):
         summary = getattr(exc, "summary", None) or {"status": "error"}
         summary.setdefault("error", str(exc))
         rec.update(status="error", error=str(exc))
+    # wall and CPU seconds of the job (the calling thread's CPU: the
+    # job's own with threads = 1)
     rec["seconds"] = time.perf_counter() - t0
+    rec["cpu_seconds"] = time.thread_time() - c0
     _write_atomic(summary_path, json.dumps(summary) + "\n")
     return rec
 
