@@ -91,7 +91,9 @@ composite_table = default/composite_modes.csv
 interface_grid = 116
 dummy_modes = default/dummy_modes.csv
 dummy_rigid_mass = default/dummy_rigid_mass.csv
-recovery.lv_damping = 0.02
+; a damping table (a file named by an option: relative to the campaign,
+; written relative to each job), 2 % at every frequency
+recovery.lv_damping = lv_damping_2pct.csv
 
 [spacecraft base]
 spacecraft_modes = default/newsc_modes.pch
@@ -280,6 +282,8 @@ class CampaignTest(unittest.TestCase):
             d = os.path.join(cls.tmp, v)
             os.mkdir(d)
             gmss.sample_write(d, variant=v)
+        with open(os.path.join(cls.tmp, "lv_damping_2pct.csv"), "w") as f:
+            f.write("freq_hz,zeta\n0,0.02\n1000,0.02\n")
         cls.serial = write_campaign(cls.tmp, "serial")
         t0 = time.perf_counter()
         cls.serial_records = campaign.run_serial(cls.serial)
@@ -311,6 +315,9 @@ class CampaignTest(unittest.TestCase):
                          EXPECTED_JOBS)
         with open(os.path.join(self.serial.directory, "jobs.txt")) as f:
             self.assertEqual(f.read().split("\n")[:-1], [j.ini for j in jobs])
+        with open(jobs[4].ini) as f:          # d2: the table, relative
+            self.assertIn("lv_damping = ../../../lv_damping_2pct.csv\n",
+                          f.read())
         for r in self.serial_records:
             self.assertEqual(r["status"], "ok", r)
 

@@ -55,6 +55,7 @@ import os
 import shlex
 import sys
 import time
+import uuid
 
 __all__ = ["Campaign", "Job", "CampaignError", "load", "expand",
            "run_serial", "run_dask", "run_task", "slurm_script",
@@ -81,6 +82,11 @@ PATH_KEYS = {"composite_modes", "composite_table", "dummy_modes",
              "dummy_rigid_mass", "spacecraft_modes", "spacecraft_table",
              "spacecraft_rigid_mass", "spacecraft_k", "spacecraft_m",
              "spacecraft_ltm", "qddot", "q", "qdot"}
+#: option keys whose value may be a file (doc/job-file.md), and the
+#: keywords that are not files.
+OPTION_PATH_KEYS = {"m0": ("zero", "dummy"), "lv_damping": (),
+                    "weights": (), "weights_sc": (),
+                    "initial_state": ("auto", "rest", "first-sample")}
 #: option sections copied into every job (and SECTION.KEY overrides).
 OPTION_SECTIONS = ("job", "recovery", "srs", "bounds")
 #: keys of [campaign].
@@ -272,6 +278,14 @@ def load(path):
         return p if os.path.isabs(p) else os.path.normpath(
             os.path.join(base, p))
 
+    def maybe_path(k, v):
+        # a value that is a number or a keyword stays; else it is a file
+        # relative to the campaign (the job reader checks it exists)
+        if k in OPTION_PATH_KEYS and v not in OPTION_PATH_KEYS[k] \
+                and not _numeric(v):
+            return absolute(v)
+        return v
+
     head = dict(cp["campaign"]) if cp.has_section("campaign") else {}
     _check_keys(f"{path}: [campaign]", head, CAMPAIGN_KEYS)
     name = head.get("name", os.path.splitext(os.path.basename(path))[0])
@@ -296,7 +310,7 @@ def load(path):
         if sec == "campaign":
             continue
         if sec in OPTION_SECTIONS:
-            c.options[sec] = kv
+            c.options[sec] = {k: maybe_path(k, v) for k, v in kv.items()}
             continue
         if kind not in ("lv", "spacecraft", "event") or not pname:
             raise CampaignError(
@@ -311,11 +325,12 @@ def load(path):
                     raise CampaignError(
                         f"{path}: [{sec}] {k}: {s!r} is not one of "
                         f"{', '.join(OPTION_SECTIONS)}")
-                options.setdefault(s, {})[key] = v
+                options.setdefault(s, {})[key] = maybe_path(key, v)
             elif kind == "event" and k == "lv":
                 lv = _split_list(v)
             else:
-                inputs[k] = absolute(v) if k in PATH_KEYS else v
+                inputs[k] = absolute(v) if k in PATH_KEYS \
+                    else maybe_path(k, v)
         try:
             if kind == "lv":
                 c.add_lv(pname, inputs, options)
@@ -344,7 +359,7 @@ def _job_text(c, job):
         f"{job.spacecraft}, event {job.event}")
 
     def value(k, v):
-        if k in PATH_KEYS or (k == "initial_state" and os.path.isabs(v)):
+        if k in PATH_KEYS or (k in OPTION_PATH_KEYS and os.path.isabs(v)):
             v = os.path.relpath(v, job.dir)
             if v == os.path.basename(v) and _numeric(v):
                 v = "./" + v
@@ -512,6 +527,7 @@ def run_dask(c, workers=2, client=None, check=True):
                             "apt-get install python3-distributed)") \
             from None
     jobs = c.jobs()
+    token = uuid.uuid4().hex[:8]       # keys unique per call on a cluster
     own = client is None
     cluster = None
     if own:
@@ -523,9 +539,9 @@ def run_dask(c, workers=2, client=None, check=True):
             dashboard_address=None, silence_logs=40, env=env)
         client = distributed.Client(cluster)
     try:
+        keys = [f"gmss-{c.name}-{j.id}-{token}" for j in jobs]
         futures = client.map(run_task, [j.ini for j in jobs],
-                             threads=c.threads, pure=False,
-                             key=[f"gmss-{c.name}-{j.id}" for j in jobs])
+                             threads=c.threads, pure=False, key=keys)
         records = client.gather(futures)
     finally:
         if own:
@@ -547,6 +563,9 @@ def slurm_script(c, gmss=None, max_parallel=None, partition=None,
     jobs = c.jobs()
     exe = gmss or c.gmss or os.environ.get("GMSS_EXE") or "gmss"
     d = c.directory
+    if any(ch.isspace() for ch in d):
+        raise CampaignError(f"{d}: a blank in the campaign directory "
+                            "cannot be written on an #SBATCH line")
     os.makedirs(os.path.join(d, "logs"), exist_ok=True)
     arr = f"0-{len(jobs) - 1}" + (f"%{max_parallel}" if max_parallel else "")
     head = ["#!/bin/bash",
