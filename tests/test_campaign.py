@@ -19,7 +19,8 @@ References, none of them gmss.campaign's own output:
 Slurm: a private single-node Slurm (munged, slurmctld, slurmd on
 127.0.0.1, ports above 40000, every file in a temporary directory) is
 started when the binaries are there and we are root; if it is not up
-within SLURM_START_S, the generated script is run once per task exactly
+within SLURM_START_S (or GMSS_CAMPAIGN_SLURM=off), the generated script
+is run once per task exactly
 as the array would (SLURM_ARRAY_TASK_ID and the other array variables
 set, same script, same working directory), and the test says which.
 """
@@ -161,6 +162,9 @@ class LocalSlurm:
         self.why = ""
 
     def start(self):
+        if os.environ.get("GMSS_CAMPAIGN_SLURM") == "off":
+            self.why = "GMSS_CAMPAIGN_SLURM=off"
+            return False
         tools = ["munged", "mungekey", "slurmctld", "slurmd", "sbatch",
                  "sinfo"]
         missing = [t for t in tools if not shutil.which(t)

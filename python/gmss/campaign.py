@@ -562,6 +562,8 @@ def slurm_script(c, gmss=None, max_parallel=None, partition=None,
     array), and ``DIR/submit.sh`` submitting both; return the paths."""
     jobs = c.jobs()
     exe = gmss or c.gmss or os.environ.get("GMSS_EXE") or "gmss"
+    if os.sep in exe:               # the tasks run in their job's directory
+        exe = os.path.abspath(exe)
     d = c.directory
     if any(ch.isspace() for ch in d):
         raise CampaignError(f"{d}: a blank in the campaign directory "
@@ -608,8 +610,17 @@ def slurm_script(c, gmss=None, max_parallel=None, partition=None,
     _write_atomic(script, "\n".join(head + [""] + body) + "\n")
     os.chmod(script, 0o755)
     py = sys.executable or "/usr/bin/python3"
-    env = [f"export {k}={q(os.environ[k])}" for k in
-           ("PYTHONPATH", "GMSS_LIBRARY") if os.environ.get(k)]
+    # the package and library of this process, as absolute paths (the
+    # index job runs in DIR)
+    env = []
+    if os.environ.get("PYTHONPATH"):
+        pp = os.pathsep.join(os.path.abspath(x) for x in
+                             os.environ["PYTHONPATH"].split(os.pathsep) if x)
+        env.append(f"export PYTHONPATH={q(pp)}")
+    lib = os.environ.get("GMSS_LIBRARY")
+    if lib:
+        lib = os.path.abspath(lib) if os.sep in lib else lib
+        env.append(f"export GMSS_LIBRARY={q(lib)}")
     idx = os.path.join(d, "index.sbatch")
     _write_atomic(idx, "\n".join([
         "#!/bin/bash", f"#SBATCH --job-name=gmss-{c.name}-index",
