@@ -2092,6 +2092,7 @@ void bound_diag_free(gm_bound_diag *d)
     free(d->eff_cum_pct);
     free(d->term_col);
     free(d->skipped);
+    free(d->Q_floor);
     for (int32_t c = 0; c < d->ncase && d->cd; c++) {
         gm_bound_case_diag *k = &d->cd[c];
         free(k->Q_sl);
@@ -2446,6 +2447,84 @@ static void set_titles(const bctx *c, const gm_bound_case_diag *cd,
                                   : "relative to the interface");
 }
 
+/* ======================================================================
+ * Issue 16: the base-drive floor (bound.h opts.base_floor).  New functions
+ * only; bound_run calls floor_compute once after prepare() and
+ * floor_apply after each case's combination over l.
+ * ====================================================================== */
+
+/* Qf[s] = D(omega_s, xi_s) of a_s(t) = sum_l g_sl Qdd_l(t), g_sl =
+ * Psi_l^T m_is: the relative-displacement SRS of m_si^T Rdd_i(t), the
+ * M0-loaded LV's interface acceleration projected on mode s (CGW-15). */
+static int floor_compute(const bctx *c, double *Qf, int32_t *nunder,
+                         gm_err *e)
+{
+    int32_t L = c->L, S = c->S;
+    int64_t nt = c->lv->nt;
+    first_err fe = {-1, {0, {0}}};
+    int32_t nu = 0;
+#ifdef _OPENMP
+#pragma omp parallel num_threads(c->nth) reduction(+ : nu)
+#endif
+    {
+        double *buf = malloc((size_t)nt * sizeof *buf);
+        double *g = malloc((size_t)L * sizeof *g);
+        gm_err le;
+        gm_err_clear(&le);
+        if (!buf || !g) {
+            gm_err_set(&le, GMSS_E_NOMEM, "bound: out of memory (base-drive "
+                       "floor)");
+            first_err_note(&fe, 0, &le);
+        }
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic, 1)
+#endif
+        for (int32_t s = 0; s < S; s++) {
+            if (!buf || !g)
+                continue;
+            for (int32_t l = 0; l < L; l++)
+                g[l] = g_sl(c, s, l);
+            for (int64_t k = 0; k < nt; k++)
+                buf[k] = 0;
+            for (int32_t l = 0; l < L; l++) {
+                if (g[l] == 0)
+                    continue;
+                const double *p = c->lv->Qdd + (int64_t)l * c->lv->ld_mode;
+                for (int64_t k = 0; k < nt; k++)
+                    buf[k] += g[l] * p[k * c->lv->ld_time];
+            }
+            int32_t n1 = 0;
+            if (srs_points(buf, nt, c->lv->dt, 1, &c->f_s[s], &c->sc->xi[s],
+                           GM_SRS_RELDISP, 1.0, &Qf[s], &n1, &le)) {
+                gm_err_prefix(&le, "bound: base-drive floor, spacecraft mode "
+                              "%d: ", s + 1);
+                first_err_note(&fe, s, &le);
+            }
+            nu += n1;
+        }
+        free(buf);
+        free(g);
+    }
+    *nunder += nu;
+    if (fe.err.status) {
+        if (e)
+            *e = fe.err;
+        return fe.err.status;
+    }
+    return GMSS_OK;
+}
+
+/* Q_s = max(Q_s, Qf[s]) for one case; counts the modes raised. */
+static void floor_apply(int32_t S, const double *Qf, gm_bound_case_diag *cd)
+{
+    cd->nfloor = 0;
+    for (int32_t s = 0; s < S; s++)
+        if (Qf[s] > cd->Q_s[s]) {
+            cd->Q_s[s] = Qf[s];
+            cd->nfloor++;
+        }
+}
+
 int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
               const gm_bound_case *cases, const gm_bound_opts *o_in,
               gm_results *out, gm_bound_diag *diag, gm_err *e)
@@ -2505,6 +2584,16 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         goto fail;
     diag_fill(&c, &d);
     diag_warn(&d, &o_in->log);
+    if (o_in->base_floor) {
+        int32_t nu = 0;
+        d.Q_floor = calloc((size_t)S, sizeof *d.Q_floor);
+        if (!d.Q_floor) {
+            st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
+            goto fail;
+        }
+        if ((st = floor_compute(&c, d.Q_floor, &nu, e)))
+            goto fail;
+    }
     rdd_warn(&d, ncase, cases, o_in->rdd_rule,
              o_in->truncation &&
                  ((o_in->want_grids && sc->phi_R_pt) ||
@@ -2555,6 +2644,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         }
         if (!st)
             st = case_combine(&c, cd, e);
+        if (!st && d.Q_floor)
+            floor_apply(S, d.Q_floor, cd);
         if (!st && cd->cs.tune == GM_TUNE_GLOBAL)
             gm_logf(&o_in->log, GMSS_LOG_INFO, "bound: case %d (%s): global "
                     "tuning design alpha %.4f", k + 1,

@@ -319,6 +319,15 @@ typedef struct gm_bound_opts {
        Called on the calling thread, outside parallel regions. */
     int (*progress)(void *user, const char *what, double fraction);
     void *progress_user;
+    /* Base-drive floor (issue 16; job [bounds] base_floor): nonzero =
+       after the combination over l, every case's
+           Q_s = max(Q_s, Q_s,floor),
+           Q_s,floor = D(omega_s, xi_s) of m_si^T Rdd_i(t),
+       Rdd_i(t) = sum_l Psi_il Qdd_l(t) the interface acceleration of the
+       LV loaded by M0 (every LV mode, rigid and elastic): the peak of
+       q_s driven as a base-excited oscillator by that acceleration
+       (CGW-15, the uncoupled base drive).  0 (default): no floor. */
+    int32_t base_floor;
 } gm_bound_opts;
 
 /* Per-case diagnostics. */
@@ -349,6 +358,8 @@ typedef struct gm_bound_case_diag {
     double trunc_load_max;    /* largest member-load correction term */
     double trunc_acc_rel;     /* the same relative to the largest bound of */
     double trunc_load_rel;    /*   its kind (0 when no bound) */
+    int32_t nfloor;           /* spacecraft modes whose Q_s the base-drive
+                                 floor raised (opts.base_floor) */
 } gm_bound_case_diag;
 
 typedef struct gm_bound_diag {
@@ -396,6 +407,8 @@ typedef struct gm_bound_diag {
                                  xi1, A_peak, w1v0, v0) of rigid modes and
                                  cluster members describe the delivered
                                  basis and are not used by the bound */
+    double *Q_floor;          /* [S] the base-drive floor Q_s,floor
+                                 (opts.base_floor), NULL without it */
 } gm_bound_diag;
 
 /* Defaults above into o. */

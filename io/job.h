@@ -17,7 +17,8 @@
  *   [srs]       damping, points, pad_periods
  *   [bounds]    form, v0, tuning, alpha_min, alpha_max, alpha_step,
  *               local_tolerance, combine_lv, combine_sc, weights,
- *               weights_sc, truncation, interface_acc, threads
+ *               weights_sc, truncation, interface_acc, base_floor,
+ *               threads
  *   [outputs]   dir, basename, op2, punch, hdf5, html, force
  *
  * Checking is complete at load time: unknown sections and keys, repeated
@@ -168,7 +169,7 @@ typedef enum job_key {
     JOB_K_FORM, JOB_K_V0, JOB_K_TUNING, JOB_K_ALPHA_MIN, JOB_K_ALPHA_MAX,
     JOB_K_ALPHA_STEP, JOB_K_LOCAL_TOLERANCE, JOB_K_COMBINE_LV,
     JOB_K_COMBINE_SC, JOB_K_WEIGHTS, JOB_K_WEIGHTS_SC, JOB_K_TRUNCATION,
-    JOB_K_INTERFACE_ACC, JOB_K_THREADS,
+    JOB_K_INTERFACE_ACC, JOB_K_BASE_FLOOR, JOB_K_THREADS,
     JOB_K_DIR, JOB_K_BASENAME, JOB_K_OP2, JOB_K_PUNCH, JOB_K_HDF5,
     JOB_K_HTML, JOB_K_FORCE,
     JOB_K_COUNT
@@ -251,6 +252,7 @@ typedef struct gm_job {
                                   spacecraft modes [R-40] */
     int truncation;            /* 1 on, 0 off */
     job_iface_acc interface_acc; /* Rdd_i of the truncation corrections */
+    int base_floor;            /* 1: Q_s >= the base-drive floor (bound.h) */
     int threads;               /* 0 = all cores */
 
     /* [outputs] */

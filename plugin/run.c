@@ -2961,6 +2961,7 @@ static int stage_bound(run_state *st, gm_err *e)
     o.rdd_rule = c->interface_acc == JOB_IFACE_ACC_PEAK  ? GM_RDD_PEAK
                  : c->interface_acc == JOB_IFACE_ACC_MAX ? GM_RDD_MAX
                                                          : GM_RDD_J41;
+    o.base_floor = c->base_floor;
     o.subcase0 = st->res.nset + 1;
     o.event = st->ev->name;
     o.max_threads = st->threads;
@@ -3049,13 +3050,13 @@ static int stage_bound(run_state *st, gm_err *e)
                   "\"tuning\":\"%s\",\"alpha\":%.6g,\"max_Q_s\":%.6g,"
                   "\"trunc_acc_max\":%.6g,\"trunc_acc_rel\":%.6g,"
                   "\"trunc_load_max\":%.6g,\"trunc_load_rel\":%.6g,"
-                  "\"Q_s\":[",
+                  "\"floor_raised\":%d,\"Q_s\":[",
                   k ? "," : "", bound_form_name(cd->cs.form),
                   bound_comb_name(cd->cs.lv_rule),
                   bound_comb_name(cd->cs.sc_rule),
                   bound_tune_name(cd->cs.tune), cd->alpha, qmax,
                   cd->trunc_acc_max, cd->trunc_acc_rel, cd->trunc_load_max,
-                  cd->trunc_load_rel);
+                  cd->trunc_load_rel, d->Q_floor ? cd->nfloor : 0);
         for (int q = 0; q < d->S; q++)
             jb_printf(&st->js, "%s%.9g", q ? "," : "", cd->Q_s[q]);
         jb_printf(&st->js, "]");
