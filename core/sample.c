@@ -1254,6 +1254,7 @@ const char *sample_variant_name(int variant)
     case GM_SAMPLE_OFFSET: return "offset";
     case GM_SAMPLE_INERTIA: return "inertia";
     case GM_SAMPLE_RESONANT: return "resonant";
+    case GM_SAMPLE_TRUNCATED: return "truncated";
     default: return NULL;
     }
 }
@@ -1374,12 +1375,30 @@ static int roll_inertia(const gm_sample_opts *o, double fr, double *I,
     return rc;
 }
 
+/* TRUNCATED (sample.h): keep the lowest ceil(KEEP x S) modes of the
+ * written modeset and its table.  Both are mode-major ([mode][point][6],
+ * [mode][item][comp], one table row per mode), so the first K modes are a
+ * prefix: only the counts change (the arrays keep their allocation). */
+static void truncate_written_modes(gm_sample *s)
+{
+    gm_modeset *m = &s->sc_modes;
+    int32_t K = (int32_t)ceil(GM_SAMPLE_TRUNCATED_KEEP * m->nmode);
+    if (K < 1 || K >= m->nmode)
+        return;
+    m->nmode = K;
+    for (int32_t b = 0; b < m->nelemres; b++)
+        m->elemres[b].nmode = K;
+    if (s->sc_modes_tab.nrow > K)
+        s->sc_modes_tab.nrow = K;
+}
+
 static int variant_setup(gm_sample_opts *o, variant_mods *v, gm_err *e)
 {
     v->fm = v->fk = v->fr = 1;
     v->offset = o->variant == GM_SAMPLE_OFFSET;
     if (o->variant == GM_SAMPLE_DEFAULT || o->variant == GM_SAMPLE_OFFSET ||
-        o->variant == GM_SAMPLE_CUTOFF) /* cut-off: the event only */
+        o->variant == GM_SAMPLE_CUTOFF || /* cut-off: the event only */
+        o->variant == GM_SAMPLE_TRUNCATED) /* truncated: what is written */
         return GMSS_OK;
     if (o->variant == GM_SAMPLE_INERTIA) {
         /* M_ii(R1,R1) = a + fr b (roll inertias scale, the translational
@@ -1586,7 +1605,8 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
     if (!sample_variant_name(o->variant))
         return gm_err_set(e, GMSS_E_ARG, "sample_build: unknown variant %d "
                           "(0 default, 1 heavy, 2 tuned, 3 cutoff, 4 "
-                          "offset, 5 inertia, 6 resonant)", o->variant);
+                          "offset, 5 inertia, 6 resonant, 7 truncated)",
+                          o->variant);
     out->opts = *o;
     variant_mods vm;
     int rc = variant_setup(&out->opts, &vm, e);
@@ -1635,6 +1655,8 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
             out->tuned_sc_hz = sm >= 0 ? freq_hz(out->sc_cant.lambda[sm]) : NAN;
         }
     }
+    if (!rc && o->variant == GM_SAMPLE_TRUNCATED)
+        truncate_written_modes(out);
     if (rc) {
         sample_free(out);
         return rc;

@@ -103,9 +103,17 @@ typedef enum gm_sample_variant {
     GM_SAMPLE_CUTOFF = 3,
     GM_SAMPLE_OFFSET = 4,
     GM_SAMPLE_INERTIA = 5,
-    GM_SAMPLE_RESONANT = 6
+    GM_SAMPLE_RESONANT = 6,
+    GM_SAMPLE_TRUNCATED = 7
 } gm_sample_variant;
-#define GM_SAMPLE_NVARIANT 7
+#define GM_SAMPLE_NVARIANT 8
+/* TRUNCATED: the default problem whose written new-SC modes (pch, op2,
+ * newsc_modes.csv) are the lowest ceil(this x S) only (issue 16: a
+ * truncated spacecraft with truncation corrections).  Everything else —
+ * the LTM run, the references (ref_coupled_*), the rigid mass — is the
+ * full spacecraft's, as an analyst's truncated modal run would sit beside
+ * a complete static LTM run and M_ii. */
+#define GM_SAMPLE_TRUNCATED_KEEP 0.2
 /* Time of the engine cut-off of the CUTOFF variant, s. */
 #define GM_SAMPLE_CUTOFF_T 0.1
 #define GM_SAMPLE_HEAVY_MASS_RATIO 0.1
@@ -115,8 +123,8 @@ typedef enum gm_sample_variant {
 #define GM_SAMPLE_RESONANT_OSC 0.05
 #define GM_SAMPLE_RESONANT_LAT 0.02
 
-/* "default", "heavy", "tuned", "cutoff", "offset", "inertia", "resonant"
- * (NULL for an unknown value). */
+/* "default", "heavy", "tuned", "cutoff", "offset", "inertia", "resonant",
+ * "truncated" (NULL for an unknown value). */
 const char *sample_variant_name(int variant);
 /* The variant of a name (case-insensitive), -1 if unknown. */
 int sample_variant_parse(const char *name);

@@ -182,7 +182,10 @@ typedef enum gmss_param {
         gravity off the axis); 5 = "inertia": its roll inertia 10x the
         launch vehicle's about the interface; 6 = "resonant": the event's
         thrust and lateral oscillations exactly on LV + M0 modes (those
-        nearest the default event's oscillations), sustained. */
+        nearest the default event's oscillations), sustained; 7 =
+        "truncated": the default problem with only the lowest 20 % of the
+        new spacecraft's modes written (modes files and table; its LTM run
+        and the references stay those of the full spacecraft). */
     GMSS_PARAM_SAMPLE_VARIANT = 5,
 
     /** Reading: only this subcase (0 = all, the default). */
