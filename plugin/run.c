@@ -3222,6 +3222,7 @@ typedef struct vsum {
     double min, median, max;
     int nworst;
     vitem worst[VERIFY_NWORST];
+    vitem *all;        /* [n] every item, ascending ratio (the CSV) */
 } vsum;
 
 static int vitem_cmp(const void *a, const void *b)
@@ -3280,6 +3281,12 @@ static int vsum_add(run_state *st, int ev, const gm_bound_case_diag *cd,
     }
     v->nworst = n < VERIFY_NWORST ? n : VERIFY_NWORST;
     memcpy(v->worst, it, (size_t)v->nworst * sizeof *it);
+    if (n > 0) {
+        v->all = malloc((size_t)n * sizeof *it);
+        if (!v->all)
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        memcpy(v->all, it, (size_t)n * sizeof *it);
+    }
     if (kind == VK_QS)
         return GMSS_OK; /* its JSON keeps the layout of the first version */
     jb_printf(&st->js, ",\"%s\":{\"items\":%d,\"below_1\":%d,"
@@ -3472,6 +3479,120 @@ static int verify_case_items(run_state *st, int ev, int k,
     return s;
 }
 
+/* Issue 16: the spacecraft modes that matter.  A mode carries a share
+ * max_i m_si^2 / M_ii(i,i) of the spacecraft's rigid mass in its most
+ * participating interface direction (the effective mass [J-9] over the
+ * rigid mass); the goal of issue 16 asks q_s >= 1 x the exact peak for
+ * every mode at or above VERIFY_MASS_FRAC (0.5 %). */
+#define VERIFY_MASS_FRAC 0.005
+
+static double verify_mass_frac(const run_state *st, int s)
+{
+    double f = 0;
+    for (int i = 0; i < st->ni; i++) {
+        double m = st->m_si_i[(size_t)s + (size_t)st->S * i],
+               M = st->M_ii_i[i + st->ni * i];
+        if (M > 0)
+            f = fmax(f, m * m / M);
+    }
+    return f;
+}
+
+/* Every compared item of event ev, all cases, to
+ * BASENAME_EVENT_verify.csv: bound, exact coupled peak and ratio at full
+ * precision (%.17g), the q_s rows with their mass share (above). */
+static int verify_csv(run_state *st, int ev, gm_err *e)
+{
+    char suffix[96], final[2 * GM_ERR_MSG_MAX], tmp[2 * GM_ERR_MSG_MAX];
+    snprintf(suffix, sizeof suffix, "_%s_verify.csv",
+             st->c->events[ev].name);
+    int s = out_path(st, suffix, final, sizeof final, e);
+    if (!s)
+        s = out_reserve(st, final, tmp, sizeof tmp, e);
+    if (s)
+        return s;
+    gm_textout w;
+    if ((s = gm_textout_open(&w, tmp, e)))
+        return s;
+    fprintf(w.fp, "event,subcase,form,lv_rule,sc_rule,tuning,alpha,kind,"
+                  "item,id,sub,component,bound,exact_peak,ratio,"
+                  "mode_hz,mass_share\n");
+    for (int j = 0; j < st->nvs; j++) {
+        const vsum *v = &st->vs[j];
+        if (v->event != ev)
+            continue;
+        for (int a = 0; a < v->n && v->all; a++) {
+            const vitem *it = &v->all[a];
+            char lab[96], comp[GM_NAME_MAX + 8] = "";
+            vitem_label(st, v->kind, it, lab, sizeof lab);
+            if (v->kind == VK_MEMBER)
+                snprintf(comp, sizeof comp, "%s",
+                         st->scm->elemres[it->blk].comp[it->comp]);
+            else if (v->kind != VK_QS)
+                snprintf(comp, sizeof comp, "%s", comp_names[it->comp]);
+            fprintf(w.fp, "%s,%d,%s,%s,%s,%s,%.17g,%s,\"%s\",%d,%d,%s,"
+                          "%.17g,%.17g,%.17g,",
+                    st->c->events[ev].name, v->subcase,
+                    bound_form_name(v->cs.form),
+                    bound_comb_name(v->cs.lv_rule),
+                    bound_comb_name(v->cs.sc_rule),
+                    bound_tune_name(v->cs.tune), v->alpha, vk_name[v->kind],
+                    lab, (int)it->id, (int)it->sub, comp, it->bound,
+                    it->peak, it->ratio);
+            if (v->kind == VK_QS)
+                fprintf(w.fp, "%.9g,%.9g\n", st->omega_s[it->blk] / TWO_PI,
+                        verify_mass_frac(st, it->blk));
+            else
+                fprintf(w.fp, ",\n");
+        }
+    }
+    return gm_textout_commit(&w, e);
+}
+
+/* The q_s ratios (it[n], ascending) of the modes carrying at least
+ * VERIFY_MASS_FRAC of the spacecraft's mass: JSON "q_s_massive" and a log
+ * line; returns how many of them are below 1. */
+static int verify_massive(run_state *st, const gm_bound_case_diag *cd,
+                          const ratio_item *it, int n)
+{
+    int m = 0, below = 0, first = -1, last = -1, mid = -1;
+    for (int a = 0; a < n; a++)
+        if (verify_mass_frac(st, it[a].s) >= VERIFY_MASS_FRAC) {
+            m++;
+            below += it[a].r < 1.0;
+            if (first < 0)
+                first = a;
+            last = a;
+        }
+    for (int a = 0, k = 0; a < n && m > 0; a++) /* upper median */
+        if (verify_mass_frac(st, it[a].s) >= VERIFY_MASS_FRAC && k++ == m / 2)
+            mid = a;
+    jb_printf(&st->js, ",\"q_s_massive\":{\"mass_share_min\":%g,"
+              "\"modes\":%d,\"below_1\":%d", VERIFY_MASS_FRAC, m, below);
+    if (m > 0) {
+        jb_printf(&st->js, ",\"min\":%.4g,\"median\":%.4g,\"max\":%.4g,"
+                  "\"worst\":[", it[first].r, it[mid].r, it[last].r);
+        for (int a = 0, k = 0; a < n && k < VERIFY_NWORST; a++)
+            if (verify_mass_frac(st, it[a].s) >= VERIFY_MASS_FRAC)
+                jb_printf(&st->js, "%s{\"mode\":%d,\"hz\":%.6g,"
+                          "\"mass_share\":%.4g,\"ratio\":%.4g}",
+                          k++ ? "," : "", st->scm->mode[it[a].s].id,
+                          st->omega_s[it[a].s] / TWO_PI,
+                          verify_mass_frac(st, it[a].s), it[a].r);
+        jb_printf(&st->js, "]");
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "  verify %s / LV %s / SC %s: q_s of the %d modes with >= "
+                "%.1f %% of the spacecraft's mass: min %.3g (mode %d), "
+                "median %.3g, max %.3g; %d below 1",
+                bound_form_name(cd->cs.form), bound_comb_name(cd->cs.lv_rule),
+                bound_comb_name(cd->cs.sc_rule), m, 100 * VERIFY_MASS_FRAC,
+                it[first].r, st->scm->mode[it[first].s].id, it[mid].r,
+                it[last].r, below);
+    }
+    jb_printf(&st->js, "}");
+    return below;
+}
+
 static int stage_verify(run_state *st, gm_err *e)
 {
     const gm_recovery *r = &st->rec;
@@ -3623,6 +3744,7 @@ static int stage_verify(run_state *st, gm_err *e)
                           a ? "," : "", st->scm->mode[it[a].s].id,
                           st->omega_s[it[a].s] / TWO_PI, it[a].r);
             jb_printf(&st->js, "]");
+            verify_massive(st, cd, it, n);
             gm_logf(st->log, GMSS_LOG_INFO,
                     "  verify %s / LV %s / SC %s: bound / exact coupled "
                     "transient peak of q_s: min %.3g (mode %d), median "
@@ -3670,6 +3792,8 @@ static int stage_verify(run_state *st, gm_err *e)
     free(peak_q);
     free(it);
     free(vpeak);
+    if (!s)
+        s = verify_csv(st, ev_index, e);
     return s;
 }
 
@@ -5118,6 +5242,8 @@ static void state_free(run_state *st)
     free(st->phi_R_i);
     ltm_free(st);
     free(st->ref_qs);
+    for (int j = 0; j < st->nvs; j++)
+        free(st->vs[j].all);
     free(st->vs);
     free(st->wr_ratio);
     free(st->wr_W);
