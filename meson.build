@@ -159,7 +159,7 @@ foreach f : ['fixture_op2', 'fixture_punch', 'fixture_h5msc', 'fixture_op4']
 endforeach
 
 unit_tests = core_modules + io_modules + ['cli', 'run', 'abi_host', 'peer_data',
-  'concurrency', 'fds', 'limits']
+  'concurrency', 'fds', 'limits', 'conservatism']
 have_op2_test = false
 foreach t : unit_tests
   src = 'tests' / 'test_' + t + '.c'

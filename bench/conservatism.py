@@ -1,24 +1,36 @@
 #!/usr/bin/python3 -I
 """conservatism.py — issues 6 and 16: bound / exact coupled-transient peak on
-six generated problems x three pair forms x three LV combination rules x two
-spacecraft combination rules, written into doc/conservatism.md.
+eight generated problems x three pair forms x three LV combination rules x
+two spacecraft combination rules, with and without the base-drive floor,
+relative and absolute accelerations, written into doc/conservatism.md.
 
 Only the gmss CLI is called (no library internals, no peers):
 
   for each problem (sample variant default, heavy, tuned, offset, inertia,
-  resonant):
+  resonant, cutoff, truncated):
     gmss demo --variant V DIR --verbose        writes the problem + sample.ini
-    DIR/conservatism.ini = sample.ini with
-        [bounds] form = paper,exact,srs-coupled
-                 combine_lv = abs,rss,qs+rss   combine_sc = abs,rss
-                 tuning = none (the job default, written out)
-    gmss verify DIR/conservatism.ini --json    bound + exact transient
+    three jobs = sample.ini with [bounds] tuning = none and
+      rel:        spacecraft_modes = newsc_modes.pch (no geometry: relative
+                  accelerations), form = paper,exact,srs-coupled,
+                  combine_lv = abs,rss,qs+rss, combine_sc = abs,rss,
+                  base_floor = off
+      abs:        spacecraft_modes = newsc_modes.op2 (geometry: the
+                  truncation data, absolute accelerations), combine_lv =
+                  abs,rss, combine_sc = abs,rss, the three forms,
+                  base_floor = off
+      abs+floor:  abs with [bounds] base_floor = on
+    gmss verify JOB --json                     bound + exact transient; every
+                                               item in BASENAME_EVENT_verify.csv
+  The truncated problem's bounds (12 of 60 modes, truncation corrections)
+  are compared with the DEFAULT problem's exact peaks (the full 60-mode
+  spacecraft, same event): the truncated run's own transient has 12 modes.
 
 Usage: bench/conservatism.py [--gmss PATH] [--work DIR] [--out FILE]
 Defaults: ./build/gmss, a temporary directory, doc/conservatism.md (paths
 relative to the source root = the parent of this file's directory).
-Standard library only; deterministic (the runs are).
+Standard library only; deterministic (the runs are).  Run it with nice.
 """
+import csv
 import json
 import os
 import re
@@ -40,17 +52,35 @@ PROBLEMS = [
                 "10x the LV's"),
     ("resonant", "resonant: the thrust and lateral oscillations exactly on "
                  "LV + M0 modes, sustained (5 % and 2 % of the plateau)"),
+    ("cutoff", "cutoff: an engine cut-off event that starts from the "
+               "steady-thrust equilibrium (not at rest)"),
+    ("truncated", "truncated: the default problem with the lowest 20 % of "
+                  "the spacecraft's modes (12 of 60, up to 39.6 Hz) and the "
+                  "truncation corrections (LTM run, geometry); compared "
+                  "with the default problem's full 60-mode exact peaks"),
 ]
-SC_RULES = "abs,rss"
-FORMS = ["paper", "exact", "srs-coupled"]
-RULES = ["ABS", "RSS", "QS+RSS"]
-KINDS = [("q_s", "q_s"), ("members", "member loads"),
-         ("displacements", "displacements"),
+JOBS = [
+    ("rel", {"spacecraft_modes": "newsc_modes.pch",
+             "form": "paper,exact,srs-coupled",
+             "combine_lv": "abs,rss,qs+rss", "combine_sc": "abs,rss"},
+     "base_floor = off"),
+    ("abs", {"spacecraft_modes": "newsc_modes.op2",
+             "form": "paper,exact,srs-coupled",
+             "combine_lv": "abs,rss", "combine_sc": "abs,rss"},
+     "base_floor = off"),
+    ("abs+floor", {"spacecraft_modes": "newsc_modes.op2",
+                   "form": "paper,exact,srs-coupled",
+                   "combine_lv": "abs,rss", "combine_sc": "abs,rss"},
+     "base_floor = on"),
+]
+KINDS = [("q_s", "q_s"), ("q_s_massive", "q_s (≥ 0.5 % mass)"),
+         ("members", "member loads"), ("displacements", "displacements"),
          ("accelerations", "accelerations")]
+MASS_SHARE = 0.005
 # CBAR force columns as the punch reader names them (V1..V8, file order)
 CBAR = {"V1": "BM1A", "V2": "BM2A", "V3": "BM1B", "V4": "BM2B", "V5": "TS1",
         "V6": "TS2", "V7": "AF", "V8": "TRQ"}
-NWORST_DOC = 5
+NWORST_DOC = 3
 MARKER = "<!-- hand-written analysis below: kept by bench/conservatism.py -->"
 
 
@@ -63,35 +93,65 @@ def run(cmd):
     return p.stdout, p.stderr
 
 
-def job_text(sample_ini):
+def job_text(sample_ini, name, keys, extra):
     t = open(sample_ini).read()
-    repl = {"form": "paper,exact,srs-coupled", "combine_lv": "abs,rss,qs+rss",
-            "combine_sc": SC_RULES, "tuning": "none", "basename": "conservatism",
-            "html": "yes", "hdf5": "yes", "op2": "no", "punch": "no"}
+    repl = {"tuning": "none", "basename": "cons_" + name.replace("+", "_"),
+            "html": "no", "hdf5": "yes", "op2": "no", "punch": "no"}
+    repl.update(keys)
     for k, v in repl.items():
         t, n = re.subn(r"(?m)^%s\s*=.*$" % re.escape(k), "%s = %s" % (k, v), t)
         if n != 1:
             sys.exit("conservatism.py: %s: key %s found %d times" %
                      (sample_ini, k, n))
+    if extra:
+        t = t.replace("[bounds]\n", "[bounds]\n%s\n" % extra, 1)
     return t
 
 
-def item_name(kind, w):
-    if kind == "q_s":
-        return "mode %d (%.4g Hz)" % (w["mode"], w["hz"])
-    s = w["item"]
+def read_items(path):
+    """{(form, lv, sc): {kind: {item: (bound, peak, share)}}}"""
+    out = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            key = (r["form"], r["lv_rule"], r["sc_rule"])
+            share = float(r["mass_share"]) if r["mass_share"] else None
+            out.setdefault(key, {}).setdefault(r["kind"], {})[r["item"]] = (
+                float(r["bound"]), float(r["exact_peak"]), share)
+    return out
+
+
+def stats(items, ref=None, massive=False):
+    """ratios of one kind: [(ratio, item)] ascending; with ref (the same
+    kind's items of another run), bound / ref peak."""
+    rs = []
+    for it, (b, pk, share) in items.items():
+        if massive and not (share is not None and share >= MASS_SHARE):
+            continue
+        if ref is not None:
+            if it not in ref:
+                continue
+            pk = ref[it][1]
+        if pk > 0:
+            rs.append((b / pk, it))
+    rs.sort()
+    return rs
+
+
+def fmt(rs):
+    if not rs:
+        return "-"
+    n = len(rs)
+    return "%.3g / %.3g / %.3g (%d/%d)" % (rs[0][0], rs[n // 2][0],
+                                          rs[-1][0],
+                                          sum(1 for r in rs if r[0] < 1), n)
+
+
+def item_name(kind, s):
     if kind == "members":
         parts = s.split()
         if len(parts) == 3 and parts[2] in CBAR:
             s = "CBAR %s %s" % (parts[1], CBAR[parts[2]])
     return s.replace("grid ", "")
-
-
-def fmt_stat(d, nkey):
-    if not d or d.get(nkey, 0) == 0:
-        return "-"
-    return "%.3g / %.3g / %.3g (%d/%d)" % (d["min"], d["median"], d["max"],
-                                          d["below_1"], d[nkey])
 
 
 def main():
@@ -125,18 +185,27 @@ def main():
         info = {"variant": variant, "what": what,
                 "mass_scale": float(m.group(2)) if m else float("nan"),
                 "stiff_scale": float(m.group(3)) if m else float("nan"),
-                "mass_ratio": float(m.group(4)) if m else float("nan")}
-        job = os.path.join(d, "conservatism.ini")
-        with open(job, "w") as f:
-            f.write(job_text(os.path.join(d, "sample.ini")))
-        t0 = time.time()
-        js, vlog = run([gmss, "verify", job, "--json"])
-        info["seconds"] = time.time() - t0
-        summary = json.loads(js)
-        if summary.get("status") != "ok":
-            sys.exit("conservatism.py: %s: %s" % (job, summary.get("error")))
-        info["summary"] = summary
-        info["warnings"] = [l for l in vlog.splitlines() if "warning" in l]
+                "mass_ratio": float(m.group(4)) if m else float("nan"),
+                "jobs": {}, "seconds": 0.0, "warnings": set()}
+        for name, keys, extra in JOBS:
+            job = os.path.join(d, "cons_%s.ini" % name.replace("+", "_"))
+            with open(job, "w") as f:
+                f.write(job_text(os.path.join(d, "sample.ini"), name, keys,
+                                 extra))
+            t0 = time.time()
+            js, vlog = run([gmss, "verify", job, "--json"])
+            info["seconds"] += time.time() - t0
+            summary = json.loads(js)
+            if summary.get("status") != "ok":
+                sys.exit("conservatism.py: %s: %s" % (job,
+                                                      summary.get("error")))
+            ev = summary["events"][0]
+            csvp = os.path.join(d, "cons_%s_%s_verify.csv" %
+                                (name.replace("+", "_"), ev["event"]))
+            info["jobs"][name] = {"summary": summary,
+                                  "items": read_items(csvp)}
+            info["warnings"].update(l.strip() for l in vlog.splitlines()
+                                    if "warning" in l)
         results.append(info)
         sys.stderr.write("%s: verify %.1f s\n" % (variant, info["seconds"]))
     write_doc(out, results, version)
@@ -151,75 +220,87 @@ def write_doc(path, results, version):
     w("")
     w("Generated by `bench/conservatism.py` (%s) — re-run it to reproduce; "
       "every number below is from that run. Each problem is written by "
-      "`gmss demo --variant V`, its job is the sample's job with `[bounds] "
-      "form = paper,exact,srs-coupled`, `combine_lv = abs,rss,qs+rss`, "
-      "`combine_sc = abs,rss` and `tuning = none` (the job default: no "
-      "frequency tuning, alpha = 1), and `gmss verify` compares every bound "
-      "with the peak of the same quantity in the exact coupled transient "
-      "(method §9; `doc/verification.md`)." % version)
+      "`gmss demo --variant V`; its jobs are the sample's job with "
+      "`tuning = none` and: **rel** — the punch spacecraft (no geometry, "
+      "accelerations relative to the interface), `form = "
+      "paper,exact,srs-coupled`, `combine_lv = abs,rss,qs+rss`, `combine_sc "
+      "= abs,rss`; **abs** — the OP2 spacecraft with geometry (truncation "
+      "data: accelerations absolute), LV rules ABS and RSS; **abs+floor** — "
+      "abs with `base_floor = on` (doc/bounds.md, \"Base-drive floor\"). "
+      "`gmss verify` compares every bound with the peak of the same "
+      "quantity in the exact coupled transient (method §9; "
+      "`doc/verification.md`); the numbers here are read from its "
+      "`BASENAME_EVENT_verify.csv` (every item, full precision)." % version)
     w("")
-    w("Quantities (the transient side; the bound side is method §8 with "
-      "the SC rule of the row):")
-    w("")
-    w("- **q_s**: max |q_s(t)| for the 60 spacecraft modes;")
-    w("- **member loads**: the 80 CBAR force components (10 elements x "
-      "BM1A BM2A BM1B BM2B TS1 TS2 AF TRQ), Σ_s (C_ab φ_bs) q_s(t);")
-    w("- **displacements**: T1..R3 at the 10 spacecraft grids, Σ_s φ_bs "
-      "q_s(t) (relative to the interface);")
-    w("- **accelerations**: the same DOFs, Σ_s φ_bs q̈_s(t), relative to "
-      "the interface like the bound ω_s² φ_bs Q_s (the run has no "
-      "truncation data, so the bound is the relative one).")
-    w("")
-    w("Cells are `min / median / max (items below 1 / items)` of bound / "
-      "exact peak. Items whose exact peak is below 1e-9 of the largest of "
-      "their kind and component are left out (the 6 interface DOFs of grid "
-      "116, where both are 0). A ratio below 1 means the bound is not a "
-      "bound for that item.")
+    w("Quantities: **q_s** every spacecraft mode; **q_s (≥ 0.5 %% mass)** "
+      "the modes with max_i m_si²/M_ii(i,i) ≥ %g (the issue-16 goal); "
+      "**member loads** the 80 CBAR force components; **displacements** "
+      "T1..R3 at the spacecraft grids (relative to the interface); "
+      "**accelerations** the same DOFs, relative in *rel*, absolute (with "
+      "the interface grid's own motion) in *abs*. Cells are `min / median "
+      "/ max (items below 1 / items)` of bound / exact peak. Items whose "
+      "exact peak is below 1e-9 of the largest of their kind and component "
+      "are left out. A ratio below 1 means the bound is not a bound for "
+      "that item." % MASS_SHARE)
+    ref_items = None
     for r in results:
-        s = r["summary"]
-        ev = s["events"][0]
-        v = ev["verify"]
         w("")
         w("## %s — %s" % (r["variant"], r["what"]))
         w("")
+        s0 = r["jobs"]["rel"]["summary"]
+        v = s0["events"][0]["verify"]
         w("New-SC mass x %.6g, stiffness x %.6g; mass ratio "
-          "‖M_ii‖_F/‖M_RR‖_F = %.4g; spacecraft mass %.6g kg. Exact "
-          "coupled interface acceleration peaks T1..R3: %s. gmss verify "
-          "took %.1f s." % (r["mass_scale"], r["stiff_scale"],
-                            r["mass_ratio"], s["spacecraft"]["mass"],
-                            ", ".join("%.4g" % a
-                                      for a in v["interface_accel_peak"]),
-                            r["seconds"]))
+          "‖M_ii‖_F/‖M_RR‖_F = %.4g; spacecraft mass %.6g kg, %d modes. "
+          "Exact coupled interface acceleration peaks T1..R3: %s. The three "
+          "gmss verify runs took %.1f s." % (
+              r["mass_scale"], r["stiff_scale"], r["mass_ratio"],
+              s0["spacecraft"]["mass"], s0["spacecraft"]["modes"],
+              ", ".join("%.4g" % a for a in v["interface_accel_peak"]),
+              r["seconds"]))
+        if r["variant"] == "default":
+            ref_items = {k: r["jobs"][k]["items"] for k in r["jobs"]}
+        use_ref = r["variant"] == "truncated" and ref_items is not None
+        if use_ref:
+            w("")
+            w("Ratios: this run's bounds over the **default** problem's "
+              "exact peaks (all 60 modes); q_s over the 12 kept modes.")
         w("")
-        w("| form | LV rule | SC rule | q_s | member loads | displacements "
-          "| accelerations |")
-        w("|---|---|---|---|---|---|---|")
-        for c in v["cases"]:
-            w("| %s | %s | %s | %s | %s | %s | %s |" % (
-                c["form"], c["lv"], c.get("sc", "?"), fmt_stat(c, "modes"),
-                fmt_stat(c.get("members"), "items"),
-                fmt_stat(c.get("displacements"), "items"),
-                fmt_stat(c.get("accelerations"), "items")))
+        w("| job | form | LV rule | SC rule | " +
+          " | ".join(k[1] for k in KINDS) + " |")
+        w("|---|---|---|---|" + "---|" * len(KINDS))
+        worst_rows = []
+        for name, _, _ in JOBS:
+            items = r["jobs"][name]["items"]
+            for key in items:
+                cells = []
+                wc = []
+                for kind, _ in KINDS:
+                    k2 = "q_s" if kind == "q_s_massive" else kind
+                    it = items[key].get(k2, {})
+                    ref = None
+                    if use_ref:
+                        ref = ref_items[name].get(key, {}).get(k2, {})
+                    rs = stats(it, ref, kind == "q_s_massive")
+                    cells.append(fmt(rs))
+                    wc.append("; ".join("%s: %.3g" % (item_name(k2, x[1]),
+                                                      x[0])
+                                        for x in rs[:NWORST_DOC]) or "-")
+                w("| %s | %s | %s | %s | %s |" % (name, key[0], key[1],
+                                                  key[2], " | ".join(cells)))
+                worst_rows.append((name, key, wc))
         w("")
         w("Worst %d items per quantity (ratio):" % NWORST_DOC)
         w("")
-        w("| form | LV rule | SC rule | q_s | member loads | displacements "
-          "| accelerations |")
-        w("|---|---|---|---|---|---|---|")
-        for c in v["cases"]:
-            cells = []
-            for key, _ in KINDS:
-                d = c if key == "q_s" else c.get(key, {})
-                ws = d.get("worst", [])[:NWORST_DOC]
-                cells.append("; ".join("%s: %.3g" % (item_name(key, x),
-                                                     x["ratio"]) for x in ws)
-                             or "-")
-            w("| %s | %s | %s | %s |" % (c["form"], c["lv"], c.get("sc", "?"),
-                                         " | ".join(cells)))
+        w("| job | form | LV rule | SC rule | " +
+          " | ".join(k[1] for k in KINDS) + " |")
+        w("|---|---|---|---|" + "---|" * len(KINDS))
+        for name, key, wc in worst_rows:
+            w("| %s | %s | %s | %s | %s |" % (name, key[0], key[1], key[2],
+                                              " | ".join(wc)))
         if r["warnings"]:
             w("")
-            w("Warnings of the run: " + " ".join(
-                "`%s`" % x.strip() for x in sorted(set(r["warnings"]))))
+            w("Warnings of the runs: " + " ".join(
+                "`%s`" % x for x in sorted(r["warnings"])))
     w("")
     # the hand-written analysis after MARKER is kept from the existing file
     tail = ""

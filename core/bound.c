@@ -2353,8 +2353,13 @@ static void diag_warn(const gm_bound_diag *d, const gm_log *log)
                 d->ni);
     if (d->mass_ratio > GM_BOUND_MASS_RATIO_WARN)
         gm_logf(log, GMSS_LOG_WARNING, "bound: mass ratio ||M_ii||/||M_RR|| "
-                "= %.3g above %.2g: the small-mass assumption [R-10] is "
-                "strained", d->mass_ratio, GM_BOUND_MASS_RATIO_WARN);
+                "= %.3g above %.2g: beyond the small-mass assumption [R-10] "
+                "and the range where the bounds were measured to bound "
+                "(every member load and displacement bounded up to 0.0238; "
+                "at 0.1 member loads fell to 0.93 and displacements to 0.35 "
+                "of the exact coupled peaks, doc/conservatism.md): these "
+                "numbers are not guaranteed bounds, run gmss verify",
+                d->mass_ratio, GM_BOUND_MASS_RATIO_WARN);
     for (int32_t i = 0; i < d->ni; i++)
         if (d->eff_frac[i] < GM_BOUND_EFFMASS_WARN)
             gm_logf(log, GMSS_LOG_WARNING, "bound: effective mass of the "

@@ -142,9 +142,15 @@
 #define GM_BOUND_LOCAL_TOL 0.10
 #define GM_BOUND_MAX_TUNE_STEPS 100001
 /* §10 warnings: effective-mass sum per direction below this fraction of
- * diag(M_ii); mass ratio ||M_ii,new||_F / ||M_RR||_F above this [R-10]. */
+ * diag(M_ii); mass ratio ||M_ii,new||_F / ||M_RR||_F above this [R-10].
+ * The mass-ratio limit is measured (issue 16, doc/conservatism.md): the
+ * recommended analysis bounded every member load and displacement up to
+ * a ratio of 0.0238 (the sample's inertia variant) and did not at 0.1
+ * (the heavy variant: member loads down to 0.93, displacements to 0.35 of
+ * the exact coupled peaks); 0.05 is about the geometric mean of the two,
+ * sqrt(0.0238 x 0.1) = 0.049.  Between them nothing is measured. */
 #define GM_BOUND_EFFMASS_WARN 0.90
-#define GM_BOUND_MASS_RATIO_WARN 0.1
+#define GM_BOUND_MASS_RATIO_WARN 0.05
 /* M_RR from the rigid-body LV modes: a Cholesky pivot of Psi_R Psi_R^T
  * below this fraction of its largest diagonal means the rigid-body modes do
  * not move some interface component (the ratio is then not computed). */

@@ -965,12 +965,20 @@ static void job_defaults(gm_job *j)
     j->alpha_max = 1.1;
     j->alpha_step = 0.005;
     j->local_tolerance = 0.10;
-    j->combine_lv = JOB_COMBINE_RSS;
-    j->combine_sc = JOB_COMBINE_RSS;
+    /* the recommended analysis (issue 16, doc/conservatism.md): ABS over
+       LV modes and over spacecraft modes, the only rules measured to bound
+       every member load and displacement on the problems where the method
+       holds (RSS over s left up to 30 % of member loads below 1) */
+    j->combine_lv = JOB_COMBINE_ABS;
+    j->combine_sc = JOB_COMBINE_ABS;
     j->weight = -1;
     j->weight_sc = -1;
     j->truncation = 1;
     j->interface_acc = JOB_IFACE_ACC_MAX;
+    j->base_floor = 1; /* the recommended analysis (issue 16): measured to
+                          lift the tuned problem's displacements (0.68 ->
+                          1.24) and the heavy one's member loads (0.949 ->
+                          1.37) above 1 under ABS / ABS */
     j->ltm_accel = 1;
     j->gpwg_check = JOB_GPWG_WARN;
     j->units = JOB_UNITS_UNSTATED;

@@ -3639,15 +3639,17 @@ static void cli19_runs(const char *ddir)
         const char *vc = strstr(out_, "\"verify\":{");
         vc = vc ? strstr(vc, "\"cases\":[") : NULL;
         char want[160];
-        snprintf(want, sizeof want, "modal q_s      min %.3g  median %.3g  "
-                 "max %.3g  (%.0f of 60 below 1)",
+        double vb = vc ? num_after(vc, "\"below_1\":") : NAN;
+        /* the table row of gmss_cli.c print_ratio */
+        snprintf(want, sizeof want, "%-20s %6.0f %7.0f%s %9.3g %9.3g %9.3g",
+                 "modal q_s", 60.0, vb, vb > 0 ? "!" : " ",
                  vc ? num_after(vc, "\"min\":") : NAN,
                  vc ? num_after(vc, "\"median\":") : NAN,
-                 vc ? num_after(vc, "\"max\":") : NAN,
-                 vc ? num_after(vc, "\"below_1\":") : NAN);
+                 vc ? num_after(vc, "\"max\":") : NAN);
         CHECK(rc == 0 && rj == 0 && count_of(vt, "modal q_s ") == 4 &&
                   count_of(vt, "member loads ") == 4 &&
-                  count_of(vt, "accelerations  min") == 4 &&
+                  count_of(vt, "q_s (>= 0.5 % mass)") == 4 &&
+                  count_of(vt, "accelerations       ") == 4 &&
                   strstr(vt, want) && strlen(vt) < 8000,
               "verify: per case the q_s / member / displacement / "
               "acceleration ratios, the first as its JSON entry ('%s')",

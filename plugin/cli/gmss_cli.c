@@ -919,18 +919,21 @@ static const char *jstr(const json_t *o, const char *key)
     return s ? s : "";
 }
 
-/* "min 0.0476, median 0.511, max 5.57 (37 of 60 below 1)" of one verify
- * entry (q_s: the case itself, "modes"; the others: "items"). */
-static void print_ratio(const char *what, const json_t *o, const char *nkey)
+/* One row of the verification table: quantity, items, below 1, min,
+ * median, max of one verify entry (q_s: the case itself, "modes"; the
+ * others: "items"); the case column only on its first row. */
+static void print_ratio(const char *casename, const char *what,
+                        const json_t *o, const char *nkey)
 {
     if (!json_is_object(o))
         return;
     double n = jnum(o, nkey);
     if (!(n > 0))
         return;
-    printf("        %-14s min %.3g  median %.3g  max %.3g  (%.0f of %.0f "
-           "below 1)\n", what, jnum(o, "min"), jnum(o, "median"),
-           jnum(o, "max"), jnum(o, "below_1"), n);
+    double below = jnum(o, "below_1");
+    printf("      %-34s %-20s %6.0f %7.0f%s %9.3g %9.3g %9.3g\n", casename,
+           what, n, below, below > 0 ? "!" : " ", jnum(o, "min"),
+           jnum(o, "median"), jnum(o, "max"));
 }
 
 /* Short summary of a run from its JSON summary: what was read, the
@@ -1014,17 +1017,25 @@ static void print_summary(const cli *c, const char *summary)
         const json_t *vf = json_object_get(ev, "verify");
         const json_t *vc = json_object_get(vf, "cases");
         if (json_array_size(vc))
-            printf("    verification: bound / exact coupled transient peak\n");
+            printf("    verification: bound / exact coupled transient peak "
+                   "(! = items below 1: not bounds; every item in "
+                   "BASENAME_%s_verify.csv)\n"
+                   "      %-34s %-20s %6s %8s %9s %9s %9s\n", jstr(ev, "event"),
+                   "case (form / LV / SC / tuning)", "quantity", "items",
+                   "below 1", "min", "median", "max");
         for (size_t k = 0; k < json_array_size(vc); k++) {
             const json_t *cs = json_array_get(vc, k);
-            printf("      %s / LV %s / SC %s / tuning %s\n", jstr(cs, "form"),
-                   jstr(cs, "lv"), jstr(cs, "sc"), jstr(cs, "tuning"));
-            print_ratio("modal q_s", cs, "modes");
-            print_ratio("member loads", json_object_get(cs, "members"),
+            char nm[96];
+            snprintf(nm, sizeof nm, "%s / %s / %s / %s", jstr(cs, "form"),
+                     jstr(cs, "lv"), jstr(cs, "sc"), jstr(cs, "tuning"));
+            print_ratio(nm, "modal q_s", cs, "modes");
+            print_ratio("", "q_s (>= 0.5 % mass)",
+                        json_object_get(cs, "q_s_massive"), "modes");
+            print_ratio("", "member loads", json_object_get(cs, "members"),
                         "items");
-            print_ratio("displacements",
+            print_ratio("", "displacements",
                         json_object_get(cs, "displacements"), "items");
-            print_ratio("accelerations",
+            print_ratio("", "accelerations",
                         json_object_get(cs, "accelerations"), "items");
         }
     }
