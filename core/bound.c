@@ -2356,9 +2356,11 @@ static void diag_warn(const gm_bound_diag *d, const gm_log *log)
                 "= %.3g above %.2g: beyond the small-mass assumption [R-10] "
                 "and the range where the bounds were measured to bound "
                 "(every member load and displacement bounded up to 0.0238; "
-                "at 0.1 member loads fell to 0.93 and displacements to 0.35 "
-                "of the exact coupled peaks, doc/conservatism.md): these "
-                "numbers are not guaranteed bounds, run gmss verify",
+                "at 0.1 displacements fell to 0.73 and q_s to 0.55 of the "
+                "exact coupled peaks with the recommended analysis, member "
+                "loads to 0.95 without the base-drive floor, "
+                "doc/conservatism.md): these numbers are not guaranteed "
+                "bounds, run gmss verify",
                 d->mass_ratio, GM_BOUND_MASS_RATIO_WARN);
     for (int32_t i = 0; i < d->ni; i++)
         if (d->eff_frac[i] < GM_BOUND_EFFMASS_WARN)
@@ -2519,6 +2521,40 @@ static int floor_compute(const bctx *c, double *Qf, int32_t *nunder,
     return GMSS_OK;
 }
 
+/* The CG offset of the spacecraft from its axis (bound.h
+ * GM_BOUND_CG_OFFSET_WARN) into d, and its warning. */
+static void cg_warn(const gm_bound_sc *sc, gm_bound_diag *d,
+                    const gm_log *log)
+{
+    d->cg_offset = d->cg_height = NAN;
+    const double *M = sc->M_ii;
+    if (sc->ni != 6 || !(M[0] > 0))
+        return;
+    double m = M[0];
+    /* M(T_a, R_b) = m [[0, z, -y], [-z, 0, x], [y, -x, 0]] (column-major,
+       M[a + 6 b]) */
+    double r[3] = {M[1 + 6 * 5] / m, -M[0 + 6 * 5] / m, M[0 + 6 * 4] / m};
+    int k = 0;
+    for (int j = 1; j < 3; j++)
+        if (fabs(r[j]) > fabs(r[k]))
+            k = j;
+    double h = fabs(r[k]), dd = 0;
+    for (int j = 0; j < 3; j++)
+        if (j != k)
+            dd += r[j] * r[j];
+    d->cg_height = h;
+    d->cg_offset = sqrt(dd);
+    if (h > 0 && d->cg_offset > GM_BOUND_CG_OFFSET_WARN * h)
+        gm_logf(log, GMSS_LOG_WARNING, "bound: the spacecraft's centre of "
+                "gravity is %.3g off its axis at a height of %.3g (ratio "
+                "%.3g above %.3g, from M_ii): on such a spacecraft the "
+                "relative-acceleration bounds were measured below the exact "
+                "coupled peaks (0.63 at a ratio of 0.30, doc/conservatism.md)"
+                ": the acceleration bounds of this run are not guaranteed "
+                "bounds, run gmss verify", d->cg_offset, h,
+                d->cg_offset / h, GM_BOUND_CG_OFFSET_WARN);
+}
+
 /* Q_s = max(Q_s, Qf[s]) for one case; counts the modes raised. */
 static void floor_apply(int32_t S, const double *Qf, gm_bound_case_diag *cd)
 {
@@ -2589,6 +2625,7 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         goto fail;
     diag_fill(&c, &d);
     diag_warn(&d, &o_in->log);
+    cg_warn(sc, &d, &o_in->log);
     if (o_in->base_floor) {
         int32_t nu = 0;
         d.Q_floor = calloc((size_t)S, sizeof *d.Q_floor);

@@ -146,11 +146,22 @@
  * The mass-ratio limit is measured (issue 16, doc/conservatism.md): the
  * recommended analysis bounded every member load and displacement up to
  * a ratio of 0.0238 (the sample's inertia variant) and did not at 0.1
- * (the heavy variant: member loads down to 0.93, displacements to 0.35 of
- * the exact coupled peaks); 0.05 is about the geometric mean of the two,
+ * (the heavy variant: displacements down to 0.73 of the exact coupled
+ * peaks, 0.36 without the base-drive floor); 0.05 is about the geometric mean of the two,
  * sqrt(0.0238 x 0.1) = 0.049.  Between them nothing is measured. */
 #define GM_BOUND_EFFMASS_WARN 0.90
 #define GM_BOUND_MASS_RATIO_WARN 0.05
+/* Issue 16: the spacecraft's centre of gravity off its axis.  From M_ii
+ * (6-component interface) the CG r = (M(T2,R3), -M(T1,R3), M(T1,R2)) / m
+ * about the interface; its height h = the largest |r_k| (the axis the
+ * spacecraft stands on), its offset d = the distance of r from that
+ * axis.  d / h above this is a warning: measured, the relative-
+ * acceleration bounds fell to 0.63 of the exact coupled peaks at
+ * d / h = 0.30 (the sample's offset variant, 0.69 m at 2.28 m) and were
+ * bounds at 0.019 (the sample, 0.042 m at 2.21 m); 0.075 is about the
+ * geometric mean, sqrt(0.019 x 0.30) = 0.076.  Nothing is measured
+ * between. */
+#define GM_BOUND_CG_OFFSET_WARN 0.075
 /* M_RR from the rigid-body LV modes: a Cholesky pivot of Psi_R Psi_R^T
  * below this fraction of its largest diagonal means the rigid-body modes do
  * not move some interface component (the ratio is then not computed). */
@@ -415,6 +426,8 @@ typedef struct gm_bound_diag {
                                  basis and are not used by the bound */
     double *Q_floor;          /* [S] the base-drive floor Q_s,floor
                                  (opts.base_floor), NULL without it */
+    double cg_offset, cg_height; /* GM_BOUND_CG_OFFSET_WARN's d and h, m
+                                 (NAN unless n_i = 6 and M_ii(T1,T1) > 0) */
 } gm_bound_diag;
 
 /* Defaults above into o. */

@@ -160,6 +160,10 @@ static void problem(const char *variant, int want_items)
     rc = run(args);
     CHECK(rc == 0, "%s: gmss verify of the default job (%d: %.300s)",
           variant, rc, err_);
+    CHECK(!strstr(err_, "mass ratio ||M_ii||") &&
+              !strstr(err_, "centre of gravity"),
+          "%s: where the bounds hold, neither the mass-ratio nor the "
+          "centre-of-gravity warning", variant);
     snprintf(path, sizeof path, "%s/rec_thrust_verify.csv", dir);
     static const char *const kinds[] = {"members", "displacements",
                                         "accelerations"};
@@ -207,5 +211,21 @@ int main(void)
     snprintf(args, sizeof args, "rm -rf '%s'", dir);
     if (system(args) != 0)
         fprintf(stderr, "could not remove %s\n", dir);
+
+    /* the offset spacecraft (CG 0.69 m off the axis at 2.28 m: relative
+       accelerations measured down to 0.63) gets the CG warning */
+    char od[] = "/tmp/gmss_cons_XXXXXX";
+    CHECK(mkdtemp(od) != NULL, "offset: scratch dir");
+    snprintf(args, sizeof args, "demo '%s' --variant offset --json", od);
+    rc = run(args);
+    CHECK(rc == 0 && strstr(err_, "centre of gravity is 0.689 off its axis "
+                                  "at a height of 2.28") &&
+              strstr(out_, "acceleration bounds of this run are not "
+                           "guaranteed"),
+          "offset: the centre-of-gravity warning with its figures, on "
+          "stderr and in the summary (%d: %.600s)", rc, err_);
+    snprintf(args, sizeof args, "rm -rf '%s'", od);
+    if (system(args) != 0)
+        fprintf(stderr, "could not remove %s\n", od);
     return check_done();
 }
