@@ -794,9 +794,40 @@ static void test_variants(const gm_sample *s0)
     sample_opts_default(&o);
     o.variant = GM_SAMPLE_NVARIANT;
     gm_sample bad;
-    CHECK(sample_build(&o, &bad, &e) == GMSS_E_ARG &&
-              strstr(e.msg, "variant 7"),
-          "unknown variant refused, named (%s)", e.msg);
+    {
+        char want[32];
+        snprintf(want, sizeof want, "variant %d", GM_SAMPLE_NVARIANT);
+        CHECK(sample_build(&o, &bad, &e) == GMSS_E_ARG &&
+                  strstr(e.msg, want),
+              "unknown variant refused, named (%s)", e.msg);
+    }
+    /* truncated (issue 16): the written modes are the lowest 20 % of the
+       full spacecraft's, the references and the LTM run stay complete */
+    {
+        sample_opts_default(&o);
+        o.variant = GM_SAMPLE_TRUNCATED;
+        gm_sample tr;
+        int rc = sample_build(&o, &tr, &e);
+        int S = s0->sc_modes.nmode, K = (S + 4) / 5; /* ceil(0.2 S) */
+        int same = rc == 0 && tr.sc_modes.nmode == K &&
+                   tr.sc_modes_tab.nrow == K &&
+                   tr.ref_qs_peaks.nrow == s0->ref_qs_peaks.nrow &&
+                   tr.sc_ltm.nset == s0->sc_ltm.nset;
+        for (int k = 0; same && k < K; k++)
+            same = tr.sc_modes.mode[k].eigenvalue ==
+                   s0->sc_modes.mode[k].eigenvalue;
+        for (int b = 0; same && b < tr.sc_modes.nelemres; b++)
+            same = tr.sc_modes.elemres[b].nmode == K;
+        CHECK(same && sample_variant_parse("truncated") ==
+                          GM_SAMPLE_TRUNCATED,
+              "truncated variant: %d of %d modes written (the first %d of "
+              "the default's), %d reference q_s rows, the LTM run's %d "
+              "subcases (%s)", rc ? -1 : tr.sc_modes.nmode, S, K,
+              rc ? -1 : tr.ref_qs_peaks.nrow, rc ? -1 : tr.sc_ltm.nset,
+              rc ? e.msg : "ok");
+        if (rc == 0)
+            sample_free(&tr);
+    }
 
     /* default: the mass ratio of the documented sample, for the doc */
     double lvx[GM_SAMPLE_LV_NODES][3], Mrr[36], Mii[36];
