@@ -92,7 +92,7 @@ typedef struct kstat {
     char worst[128];
 } kstat;
 
-/* Ratios of one kind from the verify CSV (columns as plugin/run.c
+/* Ratios of one kind from the verify CSV (columns as plugin/run_verify.c
  * verify_csv writes them); *ncase = distinct (form, lv, sc) keys. */
 static int csv_kind(const char *path, const char *kind, kstat *k,
                     int *ncase, char *case0, size_t cap)
