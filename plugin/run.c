@@ -85,6 +85,8 @@ static void state_free(run_state *st)
     free(st->phi_R_i);
     run_ltm_free(st);
     free(st->ref_qs);
+    for (int j = 0; j < st->nvs; j++)
+        free(st->vs[j].all);
     free(st->vs);
     free(st->wr_ratio);
     free(st->wr_W);

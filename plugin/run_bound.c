@@ -323,6 +323,7 @@ int run_stage_bound(run_state *st, gm_err *e)
     o.rdd_rule = c->interface_acc == JOB_IFACE_ACC_PEAK  ? GM_RDD_PEAK
                  : c->interface_acc == JOB_IFACE_ACC_MAX ? GM_RDD_MAX
                                                          : GM_RDD_J41;
+    o.base_floor = c->base_floor;
     o.subcase0 = st->res.nset + 1;
     o.event = st->ev->name;
     o.max_threads = st->threads;
@@ -418,6 +419,8 @@ int run_stage_bound(run_state *st, gm_err *e)
         run_js_set(st, jk, "trunc_load_rel",
                    run_js_num("%.6g", cd->trunc_load_rel));
         run_js_set(st, jk, "Q_s", run_js_nums("%.9g", cd->Q_s, d->S));
+        run_js_set(st, jk, "floor_raised",
+                   json_integer(d->Q_floor ? cd->nfloor : 0));
         if (st->ref_qs) {
             /* conservatism: bound / exact coupled-transient peak of q_s */
             double *ratio = gm_calloc_array((size_t)d->S, sizeof(double));

@@ -184,6 +184,7 @@ typedef struct vsum {
     double min, median, max;
     int nworst;
     vitem worst[VERIFY_NWORST];
+    vitem *all;        /* [n] every item, ascending ratio (the CSV) */
 } vsum;
 
 /* ---- functions shared between the run files, by the file that defines

@@ -919,18 +919,21 @@ static const char *jstr(const json_t *o, const char *key)
     return s ? s : "";
 }
 
-/* "min 0.0476, median 0.511, max 5.57 (37 of 60 below 1)" of one verify
- * entry (q_s: the case itself, "modes"; the others: "items"). */
-static void print_ratio(const char *what, const json_t *o, const char *nkey)
+/* One row of the verification table: quantity, items, below 1, min,
+ * median, max of one verify entry (q_s: the case itself, "modes"; the
+ * others: "items"); the case column only on its first row. */
+static void print_ratio(const char *casename, const char *what,
+                        const json_t *o, const char *nkey)
 {
     if (!json_is_object(o))
         return;
     double n = jnum(o, nkey);
     if (!(n > 0))
         return;
-    printf("        %-14s min %.3g  median %.3g  max %.3g  (%.0f of %.0f "
-           "below 1)\n", what, jnum(o, "min"), jnum(o, "median"),
-           jnum(o, "max"), jnum(o, "below_1"), n);
+    double below = jnum(o, "below_1");
+    printf("      %-34s %-20s %6.0f %7.0f%s %9.3g %9.3g %9.3g\n", casename,
+           what, n, below, below > 0 ? "!" : " ", jnum(o, "min"),
+           jnum(o, "median"), jnum(o, "max"));
 }
 
 /* Short summary of a run from its JSON summary: what was read, the
@@ -1014,17 +1017,25 @@ static void print_summary(const cli *c, const char *summary)
         const json_t *vf = json_object_get(ev, "verify");
         const json_t *vc = json_object_get(vf, "cases");
         if (json_array_size(vc))
-            printf("    verification: bound / exact coupled transient peak\n");
+            printf("    verification: bound / exact coupled transient peak "
+                   "(! = items below 1: not bounds; every item in "
+                   "BASENAME_%s_verify.csv)\n"
+                   "      %-34s %-20s %6s %8s %9s %9s %9s\n", jstr(ev, "event"),
+                   "case (form / LV / SC / tuning)", "quantity", "items",
+                   "below 1", "min", "median", "max");
         for (size_t k = 0; k < json_array_size(vc); k++) {
             const json_t *cs = json_array_get(vc, k);
-            printf("      %s / LV %s / SC %s / tuning %s\n", jstr(cs, "form"),
-                   jstr(cs, "lv"), jstr(cs, "sc"), jstr(cs, "tuning"));
-            print_ratio("modal q_s", cs, "modes");
-            print_ratio("member loads", json_object_get(cs, "members"),
+            char nm[96];
+            snprintf(nm, sizeof nm, "%s / %s / %s / %s", jstr(cs, "form"),
+                     jstr(cs, "lv"), jstr(cs, "sc"), jstr(cs, "tuning"));
+            print_ratio(nm, "modal q_s", cs, "modes");
+            print_ratio("", "q_s (>= 0.5 % mass)",
+                        json_object_get(cs, "q_s_massive"), "modes");
+            print_ratio("", "member loads", json_object_get(cs, "members"),
                         "items");
-            print_ratio("displacements",
+            print_ratio("", "displacements",
                         json_object_get(cs, "displacements"), "items");
-            print_ratio("accelerations",
+            print_ratio("", "accelerations",
                         json_object_get(cs, "accelerations"), "items");
         }
     }
@@ -1416,15 +1427,15 @@ static int cmd_demo(int argc, char **argv)
         case OPT_VARIANT: {
             static const char *const vn[] = {"default", "heavy", "tuned",
                                              "cutoff", "offset", "inertia",
-                                             "resonant"};
+                                             "resonant", "truncated"};
             variant = -1;
             for (int k = 0; k < (int)(sizeof vn / sizeof vn[0]); k++)
                 if (strcmp(optarg, vn[k]) == 0)
                     variant = k;
             if (variant < 0)
                 return usage_error("demo", "--variant '%s': use default, "
-                                   "heavy, tuned, cutoff, offset, inertia "
-                                   "or resonant", optarg);
+                                   "heavy, tuned, cutoff, offset, inertia, "
+                                   "resonant or truncated", optarg);
             break;
         }
         default: {
@@ -1591,7 +1602,7 @@ static const command commands_[] = {
      "when it succeeded with warnings.\n",
      cmd_verify},
     {"demo", "gmss demo [DIR] [--variant default|heavy|tuned|cutoff|offset|"
-             "inertia|resonant] [--json] [--verbose] [--quiet] [--strict]",
+             "inertia|resonant|truncated] [--json] [--verbose] [--quiet] [--strict]",
      "Write the built-in sample problem (a launch vehicle stick model with a\n"
      "dummy and a new spacecraft, generated from physics) and its job file\n"
      "into DIR (default ./gmss-demo, created if absent), then run the job:\n"
@@ -1603,7 +1614,9 @@ static const command commands_[] = {
      "a mass ratio ||M_ii||/||M_RR|| of 0.1; --variant tuned: its main axial\n"
      "mode 1 % above the LV + M0 mode the thrust drives\n"
      "(doc/conservatism.md); --variant cutoff: an engine cut-off event that\n"
-     "starts from the steady-thrust equilibrium, not at rest.\n",
+     "starts from the steady-thrust equilibrium, not at rest; --variant\n"
+     "truncated: the default problem with the lowest 20 % of the new\n"
+     "spacecraft's modes written (its LTM run complete).\n",
      cmd_demo},
     {"help", "gmss help [COMMAND]", "Show the commands, or one command's help.\n",
      cmd_help},
