@@ -1815,17 +1815,41 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
     int32_t S = c->S, ni = c->ni;
     size_t NP = (size_t)m->npoint;
     int trunc = c->o->truncation && c->sc->phi_R_pt;
+    int trunc_d = c->o->truncation && c->sc->dtm_static;
     /* truncation residual G[p][k][i] = phi_R - sum_s phi_s m_si [J-40] */
     double *G = NULL;
+    /* displacement residual H[p][k][i] = DTM_static - sum_s phi_s m_si /
+       omega_s^2 (issue 16; the displacement form of the member-load term
+       of method §8) */
+    double *H = NULL;
     gm_point *pts = calloc((size_t)np, sizeof *pts);
     if (!pts)
         return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
     for (int32_t p = 0; p < np; p++)
         pts[p] = m->point[pidx[p]];
+    if (trunc_d) {
+        H = calloc((size_t)np * 6 * ni, sizeof *H);
+        if (!H) {
+            free(pts);
+            return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
+        }
+        for (int32_t p = 0; p < np; p++)
+            for (int k = 0; k < 6; k++)
+                for (int32_t i = 0; i < ni; i++) {
+                    size_t pk = (size_t)pidx[p] * 6 + k;
+                    double v = c->sc->dtm_static[pk * ni + i];
+                    for (int32_t s = 0; s < S; s++)
+                        v -= gm_shape_at(m, s * NP * 6 + pk) *
+                             c->sc->m_si[s + (size_t)S * i] /
+                             (c->sc->omega[s] * c->sc->omega[s]);
+                    H[((size_t)p * 6 + k) * ni + i] = v;
+                }
+    }
     if (trunc) {
         G = calloc((size_t)np * 6 * ni, sizeof *G);
         if (!G) {
             free(pts);
+            free(H);
             return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
         }
         for (int32_t p = 0; p < np; p++)
@@ -1853,7 +1877,7 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
             (st = copy_points(ga, GM_QTY_ACCELERATION, np, pts, e)))
             break;
         const double *q = qm + (size_t)S * cc;
-        double amax = 0, tmax = 0;
+        double amax = 0, tmax = 0, dmax = 0, hmax = 0;
         for (int32_t p = 0; p < np; p++)
             for (int k = 0; k < 6; k++) {
                 size_t pk = (size_t)pidx[p] * 6 + k;
@@ -1880,16 +1904,25 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                 if (trunc)
                     t = trunc_term(ni, G + ((size_t)p * 6 + k) * ni, 1,
                                    Rdd[cc], absr[cc]);
-                gd->value[(size_t)p * 6 + k] = sd;
+                double h = 0;
+                if (trunc_d)
+                    h = trunc_term(ni, H + ((size_t)p * 6 + k) * ni, 1,
+                                   Rdd[cc], absr[cc]);
+                gd->value[(size_t)p * 6 + k] = sd + h;
                 ga->value[(size_t)p * 6 + k] = sa + t;
                 amax = fmax(amax, sa + t);
+                dmax = fmax(dmax, sd + h);
+                hmax = fmax(hmax, h);
                 if (oset) /* at interface DOFs the term is Rdd_i itself */
                     tmax = fmax(tmax, t);
             }
         cd[cc].trunc_acc_max = tmax;
         cd[cc].trunc_acc_rel = amax > 0 ? tmax / amax : 0;
+        cd[cc].trunc_disp_max = hmax;
+        cd[cc].trunc_disp_rel = dmax > 0 ? hmax / dmax : 0;
     }
     free(G);
+    free(H);
     free(pts);
     return st;
 }
@@ -2462,7 +2495,7 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         return st;
     if (!out)
         return gm_err_set(e, GMSS_E_ARG, "bound: NULL output");
-    if (sc->ltm_static || sc->phi_R_pt) {
+    if (sc->ltm_static || sc->phi_R_pt || sc->dtm_static) {
         if (!sc->modes)
             return gm_err_set(e, GMSS_E_ARG, "bound: truncation data "
                               "without the spacecraft modeset");
@@ -2743,7 +2776,12 @@ int bound_add_static(const gm_bound_sc *sc, int truncation,
             for (int k = 0; k < 6; k++) {
                 size_t pk = (size_t)pm * 6 + k;
                 double v = 0;
-                if (disp)
+                if (disp && truncation && sc->dtm_static)
+                    /* the full static displacement -DTM_static Rdd0, the
+                       truncated modes' quasi-static part included */
+                    for (int32_t i = 0; i < ni; i++)
+                        v -= sc->dtm_static[pk * (size_t)ni + i] * Rdd0[i];
+                else if (disp)
                     for (int32_t q = 0; q < S; q++)
                         v += gm_shape_at(m, (size_t)q * NP * 6 + pk) *
                              q_s0[q];
@@ -2755,4 +2793,89 @@ int bound_add_static(const gm_bound_sc *sc, int truncation,
         }
     }
     return GMSS_OK;
+}
+
+/* ======================================================================
+ * Issue 16: the interface force and moment as bounded items (bound.h
+ * bound_interface_force; derivation in doc/bounds.md).
+ * ====================================================================== */
+
+void bound_case_rdd(const gm_bound_diag *d, gm_bound_rdd rule, int32_t k,
+                    double *Rdd)
+{
+    rdd_of_case(d, rule, d->cd[k].cs.lv_rule, Rdd);
+}
+
+int bound_interface_force(const gm_bound_sc *sc, const gm_bound_opts *o,
+                          gm_bound_comb sc_rule, const double *Q_s,
+                          const double *M_res, const double *Rdd, double *F,
+                          double *F_modal, double *F_res, gm_err *e)
+{
+    if (!sc || !Q_s || !M_res || !Rdd || !F || !sc->omega || !sc->m_si ||
+        sc->S < 0 || sc->ni < 1 || sc->ni > GM_PAIR_MAX_NI)
+        return gm_err_set(e, GMSS_E_ARG, "bound interface force: NULL "
+                          "argument or bad sizes");
+    if (sc_rule != GM_COMB_ABS && sc_rule != GM_COMB_RSS &&
+        sc_rule != GM_COMB_WEIGHTED)
+        return gm_err_set(e, GMSS_E_ARG, "bound interface force: rule %s "
+                          "over spacecraft modes", bound_comb_name(sc_rule));
+    int32_t S = sc->S, ni = sc->ni;
+    int absr = sc_rule == GM_COMB_ABS;
+    for (int32_t i = 0; i < ni; i++) {
+        if (!isfinite(Rdd[i]))
+            return gm_err_set(e, GMSS_E_ARG, "bound interface force: "
+                              "Rdd[%d] = %g", i, Rdd[i]);
+        for (int32_t j = 0; j < ni; j++)
+            if (!isfinite(M_res[i + ni * j]))
+                return gm_err_set(e, GMSS_E_ARG, "bound interface force: "
+                                  "M_res(%d,%d) = %g", i + 1, j + 1,
+                                  M_res[i + ni * j]);
+    }
+    double fm[GM_PAIR_MAX_NI] = {0};
+    for (int32_t s = 0; s < S; s++) {
+        double W = 1;
+        if (sc_rule == GM_COMB_WEIGHTED) {
+            if (!o)
+                return gm_err_set(e, GMSS_E_ARG, "bound interface force: "
+                                  "WEIGHTED without options");
+            int st = bound_weight_eval(&o->w_sc, sc->omega[s] / TWO_PI, 0,
+                                       &W, e);
+            if (st)
+                return gm_err_prefix(e, "bound interface force: spacecraft "
+                                     "weighting, mode %d: ", s + 1);
+        }
+        double w = sc->omega[s], x = sc->xi ? sc->xi[s] : 0;
+        if (!isfinite(Q_s[s]) || !(w > 0) || !isfinite(w))
+            return gm_err_set(e, GMSS_E_ARG, "bound interface force: "
+                              "spacecraft mode %d: Q_s %g, omega %g", s + 1,
+                              Q_s[s], w);
+        /* |omega^2 q + 2 xi omega qd| for a harmonic q of amplitude Q_s */
+        double amp = w * w * sqrt(1 + 4 * x * x) * W * Q_s[s];
+        for (int32_t a = 0; a < ni; a++) {
+            double v = sc->m_si[s + (size_t)S * a] * amp;
+            fm[a] += absr ? fabs(v) : v * v;
+        }
+    }
+    for (int32_t a = 0; a < ni; a++) {
+        double mod = absr ? fm[a] : sqrt(fm[a]);
+        /* || M_res,ab Rdd_b ||_b: row a of M_res (symmetric) */
+        double res = trunc_term(ni, M_res + a, (size_t)ni, Rdd, absr);
+        F[a] = mod + res;
+        if (F_modal)
+            F_modal[a] = mod;
+        if (F_res)
+            F_res[a] = res;
+    }
+    return GMSS_OK;
+}
+
+void bound_interface_add_static(int32_t ni, const double *M_ii,
+                                const double *Rdd0, double *F)
+{
+    for (int32_t a = 0; a < ni; a++) {
+        double v = 0;
+        for (int32_t b = 0; b < ni; b++)
+            v += M_ii[a + (size_t)ni * b] * Rdd0[b];
+        F[a] += fabs(v);
+    }
 }

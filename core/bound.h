@@ -262,6 +262,15 @@ typedef struct gm_bound_sc {
      *             NULL array or NULL entry = none for that block. */
     const double *phi_R_pt;
     const double *const *ltm_static;
+    /* optional (issue 16): dtm_static [npoint][6][ni] (row-major, the
+     * layout of phi_R_pt) the static displacements of every point of
+     * `modes` under unit interface accelerations (§1.4 u_static =
+     * K_oo^-1 M phi_R, the sign of sum_s phi_s m_si / omega_s^2; gmss run:
+     * the displacements of the [inputs] spacecraft_ltm run).  With
+     * opts.truncation the displacement bound gets
+     *     + || (dtm_static - sum_s phi_bs m_si / omega_s^2) Rdd_i ||_i
+     * (the truncated modes' quasi-static displacement).  NULL = none. */
+    const double *dtm_static;
     /* optional geometry copied into gm_results for viewers */
     const gm_grid *grid;
     int32_t ngrid;
@@ -349,6 +358,9 @@ typedef struct gm_bound_case_diag {
     double trunc_load_max;    /* largest member-load correction term */
     double trunc_acc_rel;     /* the same relative to the largest bound of */
     double trunc_load_rel;    /*   its kind (0 when no bound) */
+    double trunc_disp_max;    /* largest displacement correction term
+                                 (sc->dtm_static), and relative to the */
+    double trunc_disp_rel;    /*   largest displacement bound */
 } gm_bound_case_diag;
 
 typedef struct gm_bound_diag {
@@ -479,6 +491,51 @@ int64_t bound_pad_samples(double pad_periods, double f_lowest_hz, double dt);
 int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
               const gm_bound_case *cases, const gm_bound_opts *o,
               gm_results *out, gm_bound_diag *diag, gm_err *e);
+
+/* ---- issue 16: the interface force and moment as bounded items --------
+ *
+ * The force F_i(t) the launch vehicle exerts on the spacecraft at the
+ * interface (n_i components in the interface frame; the spacecraft exerts
+ * -F_i(t) on the LV, same peak):
+ *     F_i = M_ii Rdd_i + sum_s m_is qdd_s                 (Newton, [R-4])
+ * The spacecraft's modal equation qdd_s + 2 xi_s omega_s qd_s +
+ * omega_s^2 q_s = -m_si Rdd_i removes qdd_s and with it the cancellation
+ * between the two terms (a spacecraft mode's own mass m_is m_si is in
+ * both):
+ *     F_i = M_res Rdd_i - sum_s m_is (omega_s^2 q_s + 2 xi_s omega_s qd_s)
+ * M_res = M_ii - sum_s m_is m_si [R-7].  The bound, per component a:
+ *     F_a <= C_s( |m_as| omega_s^2 sqrt(1 + 4 xi_s^2) W_s Q_s )
+ *            + || M_res,ab Rdd_b ||_b
+ * C_s the case's rule over spacecraft modes (ABS, RSS, WEIGHTED with W_s
+ * = W(f_s)), ||.||_b RSS (ABS when the SC rule is ABS) with the case's
+ * Rdd_i of the truncation corrections (opts.rdd_rule).  sqrt(1 + 4 xi^2)
+ * is the amplitude of omega^2 q + 2 xi omega qd for a harmonic q of
+ * amplitude Q_s.  The residual part is present whether or not truncation
+ * corrections are on (it is the rigidly carried mass of the modes left
+ * out; 0 when every mode is kept).
+ *   Q_s   [S]  the case's Q_s BEFORE any static part (bound_add_static
+ *              adds |q_s0| to cd->Q_s: call this first)
+ *   Rdd   [ni] the case's interface acceleration (bound_case_rdd)
+ *   F, F_modal, F_res [ni] the bound and its two parts (F_modal, F_res may
+ *              be NULL).
+ * Errors: GMSS_E_ARG (NULL, sizes, non-finite input, a weight table that
+ * does not cover f_s). */
+int bound_interface_force(const gm_bound_sc *sc, const gm_bound_opts *o,
+                          gm_bound_comb sc_rule, const double *Q_s,
+                          const double *M_res, const double *Rdd, double *F,
+                          double *F_modal, double *F_res, gm_err *e);
+
+/* The interface acceleration Rdd_i [ni] bound_run used for case k's
+ * truncation corrections (opts.rdd_rule over d's [J-41] values and the
+ * M0-loaded peak). */
+void bound_case_rdd(const gm_bound_diag *d, gm_bound_rdd rule, int32_t k,
+                    double *Rdd);
+
+/* The static part of the interface force of an event that starts loaded:
+ * F[a] += |(M_ii Rdd0)_a| (the quasi-static state has qdd_s = 0, so F_i0 =
+ * M_ii Rdd0 exactly, the truncated modes included). */
+void bound_interface_add_static(int32_t ni, const double *M_ii,
+                                const double *Rdd0, double *F);
 
 /* ---- issue 15: the static part of an event that starts loaded ----------
  *

@@ -1621,3 +1621,29 @@ done:
     free(pky);
     return st;
 }
+
+/* ---------------------------------------------------------------------- */
+/* Issue 16: interface force map (transient.h)                            */
+
+int gm_tr_interface_force_map(const gm_tr_coupled *cp, double *Ca,
+                              size_t ldc, size_t r0, gm_err *err)
+{
+    if (!cp || !Ca || !cp->M_ii || !cp->Psi || (cp->S > 0 && !cp->m_si) ||
+        cp->ni < 1 || cp->ni > 6 || ldc < r0 + cp->ni ||
+        cp->ldpsi < cp->ni || (cp->S > 0 && cp->ldmsi < cp->S))
+        return gm_err_set(err, GMSS_E_ARG, "interface force map: NULL "
+                          "argument or bad sizes (ni %zu, ldc %zu, row %zu)",
+                          cp ? cp->ni : 0, ldc, r0);
+    size_t L = cp->L, S = cp->S, ni = cp->ni;
+    for (size_t a = 0; a < ni; a++) {
+        for (size_t l = 0; l < L; l++) {
+            double v = 0;
+            for (size_t b = 0; b < ni; b++)
+                v += cp->M_ii[a + ni * b] * cp->Psi[b + cp->ldpsi * l];
+            Ca[r0 + a + ldc * l] = v;
+        }
+        for (size_t s = 0; s < S; s++)
+            Ca[r0 + a + ldc * (L + s)] = cp->m_si[s + cp->ldmsi * a];
+    }
+    return GMSS_OK;
+}

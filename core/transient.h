@@ -316,4 +316,19 @@ int gm_tr_coupled_run_ex(const gm_tr_coupled *cp, double dt, size_t nt,
                          double *peak_Ri, const gm_tr_outputs *phys,
                          gm_tr_method method, gm_tr_info *info, gm_err *err);
 
+/* Issue 16: the interface force as an output of the coupled run.  The
+ * force the launch vehicle exerts on the spacecraft at the interface (n_i
+ * components in the interface frame; the spacecraft exerts its negative
+ * on the LV) is Newton's law for the spacecraft,
+ *     F_i(t) = M_ii Rdd_i(t) + sum_s m_is qdd_s(t),   Rdd_i = Psi Q''
+ * ([R-4]; doc/bounds.md "Interface force"), linear in the accelerations
+ * of the coupled coordinates x = {Q; q}: rows r0 .. r0 + ni - 1 of the
+ * output map Ca (p x (L + S), ldc >= r0 + ni) are set to
+ *     Ca(r0 + a, l)     = (M_ii Psi)_{a l}
+ *     Ca(r0 + a, L + s) = m_si(s, a)
+ * (every other entry of those rows is left alone: the caller zeroes Ca).
+ * Errors: GMSS_E_ARG (NULL, ldc too small, bad sizes). */
+int gm_tr_interface_force_map(const gm_tr_coupled *cp, double *Ca,
+                              size_t ldc, size_t r0, gm_err *err);
+
 #endif

@@ -1514,6 +1514,86 @@ static void test_bad(void)
           "bad: negative omega_s -> GMSS_E_ARG: %s", e.msg);
 }
 
+/* f. Issue 16: the interface force output (gm_tr_interface_force_map) on
+ * one spacecraft mode on a rigid LV (one rigid-body mode, Psi = psi,
+ * M0 = 0), a step of modal force F0 at the interface from rest.
+ * Closed form (doc/bounds.md "Interface force"): with A = 1 + psi^2 M_ii,
+ * B = 1 + psi^2 M_res (M_res = M_ii - m^2), omega_c^2 = omega^2 A / B,
+ *   q(t)   = -(m psi F0 / (A omega^2)) (1 - cos omega_c t)
+ *   Rdd(t) = psi (F0 + psi m omega^2 q) / B
+ *   F_i(t) = F0 / psi - Rdd / psi^2       (momentum of the LV: its rigid
+ *            mass at the interface is 1/psi^2, the applied force F0/psi)
+ * The last line is the LV's own equation, not the spacecraft's
+ * M_ii Rdd + m qdd the map encodes: an independent check.  Also checked
+ * against M_ii Rdd + m qdd with qdd = -(m psi F0 / B) cos omega_c t. */
+static void test_interface_force(void)
+{
+    const double psi = 0.05, Mii = 40.0, m = 3.0, om = 2 * PI * 7.0;
+    const double F0 = 2.0, dt = 1e-3;
+    const size_t nt = 2001;
+    double Om = 0, xl = 0, xs = 0;
+    gm_tr_coupled cp;
+    memset(&cp, 0, sizeof cp);
+    cp.S = 1;
+    cp.L = 1;
+    cp.ni = 1;
+    cp.omega_s = &om;
+    cp.xi_s = &xs;
+    cp.m_si = &m;
+    cp.ldmsi = 1;
+    cp.M_ii = &Mii;
+    cp.Omega_l = &Om;
+    cp.xi_l = &xl;
+    cp.Psi = &psi;
+    cp.ldpsi = 1;
+    double *F = malloc(nt * sizeof *F);
+    for (size_t k = 0; k < nt; k++)
+        F[k] = F0;
+    double Ca[2] = {0, 0}, pk = 0, pRi = 0;
+    gm_err e = {0};
+    int st = gm_tr_interface_force_map(&cp, Ca, 1, 0, &e);
+    CHECK(st == 0 && fabs(Ca[0] - Mii * psi) < 1e-15 && Ca[1] == m,
+          "interface force map: [M_ii Psi, m_is] (%g %g; %s)", Ca[0], Ca[1],
+          st ? e.msg : "ok");
+    gm_tr_outputs out;
+    memset(&out, 0, sizeof out);
+    out.p = 1;
+    out.Ca = Ca;
+    out.ldc = 1;
+    out.peak_y = &pk;
+    st = gm_tr_coupled_run(&cp, dt, nt, F, 1, NULL, NULL, NULL, NULL, &pRi,
+                           &out, &e);
+    CHECK(st == 0, "interface force: coupled run (%s)", st ? e.msg : "ok");
+    double A = 1 + psi * psi * Mii, B = 1 + psi * psi * (Mii - m * m);
+    double wc = om * sqrt(A / B), want = 0, want2 = 0, wantR = 0;
+    for (size_t k = 0; k < nt; k++) {
+        double t = (double)k * dt, c = cos(wc * t);
+        double q = -(m * psi * F0 / (A * om * om)) * (1 - c);
+        double R = psi * (F0 + psi * m * om * om * q) / B;
+        double qdd = -(m * psi * F0 / B) * c;
+        want = fmax(want, fabs(F0 / psi - R / (psi * psi)));
+        want2 = fmax(want2, fabs(Mii * R + m * qdd));
+        wantR = fmax(wantR, fabs(R));
+    }
+    CHECK(fabs(pk - want) <= 1e-9 * want && fabs(want2 - want) <= 1e-9 * want
+              && fabs(pRi - wantR) <= 1e-9 * wantR,
+          "interface force, one SC mode on a rigid LV, step: peak %.12g, "
+          "closed form from the LV's momentum %.12g (rel %.1e), from "
+          "M_ii Rdd + m qdd %.12g; Rdd peak %.9g vs %.9g", pk, want,
+          fabs(pk - want) / want, want2, pRi, wantR);
+    /* the small-mass limit (m^2 psi^2 = 0.0225 here): the peak ->
+       (M_res + 2 m^2) Rdd_0, Rdd_0 = psi F0 / A the rigid acceleration of
+       the whole: the residual mass's load plus the mode's 2x overshoot
+       (the undamped form of the bound of doc/bounds.md) */
+    double lim = (Mii - m * m + 2 * m * m) * psi * F0 / A;
+    CHECK(fabs(want - lim) < 0.02 * lim, "interface force near the small-"
+          "mass limit (M_res + 2 m^2) Rdd_0: %.6g vs %.6g", want, lim);
+    st = gm_tr_interface_force_map(&cp, Ca, 0, 0, &e);
+    CHECK(st == GMSS_E_ARG, "interface force map: ldc too small refused "
+          "(%s)", e.msg);
+    free(F);
+}
+
 int main(void)
 {
     test_expm();
@@ -1524,5 +1604,6 @@ int main(void)
     test_modal_all_rigid();
     test_modal_fallback();
     test_bad();
+    test_interface_force();
     return check_done();
 }
