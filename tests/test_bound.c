@@ -14,6 +14,7 @@
 #include "pair.h"
 #include "sample.h"
 #include "srs.h"
+#include "transient.h"
 #include "stick.h"
 
 #ifndef M_PI
@@ -887,6 +888,7 @@ static void test_bad_input(void)
 typedef struct lvm0 {
     int n;
     double *Om, *xi, *Psi, *Qdd; /* Qdd time-major [l + n k] */
+    double *F;                   /* modal forcing, time-major [l + n k] */
 } lvm0;
 
 static int lv_m0_build(const gm_sample *s, lvm0 *o)
@@ -913,6 +915,7 @@ static int lv_m0_build(const gm_sample *s, lvm0 *o)
     o->xi = malloc((size_t)n * sizeof *o->xi);
     o->Psi = malloc((size_t)6 * n * sizeof *o->Psi);
     o->Qdd = malloc((size_t)n * nt * sizeof *o->Qdd);
+    o->F = malloc((size_t)n * nt * sizeof *o->F);
     double *f = malloc((size_t)nt * sizeof *f);
     double *q = malloc((size_t)nt * sizeof *q);
     double *qd = malloc((size_t)nt * sizeof *qd);
@@ -932,8 +935,10 @@ static int lv_m0_build(const gm_sample *s, lvm0 *o)
         }
         sample_sdof_foh(o->Om[l], s->opts.zeta, s->opts.dt, nt, f, 1, q, qd,
                         qdd, 1);
-        for (long k = 0; k < nt; k++)
+        for (long k = 0; k < nt; k++) {
             o->Qdd[l + (size_t)n * k] = qdd[k];
+            o->F[l + (size_t)n * k] = f[k];
+        }
     }
     free(f);
     free(q);
@@ -951,6 +956,7 @@ static void lv_m0_free(lvm0 *o)
     free(o->xi);
     free(o->Psi);
     free(o->Qdd);
+    free(o->F);
 }
 
 /* Static transformation of the new SC by dense LAPACK: u_static =
@@ -1016,6 +1022,42 @@ static void sample_phiR_pt(const gm_sample *s, double *phiR)
         P[0 * 6 + 4] = d[2];  P[2 * 6 + 4] = -d[0];
         P[0 * 6 + 5] = -d[1]; P[1 * 6 + 5] = d[0];
     }
+}
+
+/* Issue 16: static displacements of the new SC under unit interface
+ * accelerations by dense LAPACK, u_static = K_oo^-1 (M_oo phi_R + M_oi)
+ * (method §1.4, the sign of sum_s phi_s m_si / omega_s^2), in the layout
+ * of gm_bound_sc.dtm_static: [point][6][ni = 6], interface point 0. */
+static int sample_dtm(const gm_sample *s, double *dtm)
+{
+    const gm_cantilever *c = &s->sc_cant;
+    const gm_stick *sc = &s->newsc;
+    int no = c->no, n = sc->ndof;
+    double *K = malloc((size_t)no * no * sizeof *K);
+    double *B = malloc((size_t)no * 6 * sizeof *B);
+    int *ip = malloc((size_t)no * sizeof *ip);
+    for (int j = 0; j < no; j++)
+        for (int i = 0; i < no; i++)
+            K[i + (size_t)no * j] = sc->K[c->idof_o[i] + (size_t)n * c->idof_o[j]];
+    for (int a = 0; a < 6; a++)
+        for (int i = 0; i < no; i++) {
+            double v = sc->M[c->idof_o[i] + (size_t)n * a];
+            for (int j = 0; j < no; j++)
+                v += sc->M[c->idof_o[i] + (size_t)n * c->idof_o[j]] *
+                     c->phi_R[j + (size_t)no * a];
+            B[i + (size_t)no * a] = v;
+        }
+    int six = 6, info;
+    dgesv_(&no, &six, K, &no, ip, B, &no, &info);
+    memset(dtm, 0, (size_t)GM_SAMPLE_SC_NODES * 36 * sizeof *dtm);
+    if (!info)
+        for (int a = 0; a < 6; a++)
+            for (int i = 0; i < no; i++)
+                dtm[(size_t)c->idof_o[i] * 6 + a] = B[i + (size_t)no * a];
+    free(K);
+    free(B);
+    free(ip);
+    return info;
 }
 
 static void test_sample(void)
@@ -1165,6 +1207,190 @@ static void test_sample(void)
             bound_diag_free(&dt);
             gm_results_free(&rt);
             free(mst);
+        }
+        /* Issue 16: displacement truncation correction and interface
+         * force bounds against the exact coupled transient with ALL 60
+         * modes (core/transient, the LV + M0 modes of lv_m0_build: an
+         * independent solution of the coupled equations, no bound
+         * ingredient in it). */
+        {
+            int NP = GM_SAMPLE_SC_NODES, ND = NP * 6, St = 20;
+            int L = lm.n;
+            size_t N = (size_t)L + (size_t)S, P = (size_t)ND + 6;
+            double *dtm = malloc((size_t)NP * 36 * sizeof *dtm);
+            double *Cx = calloc(P * N, sizeof *Cx);
+            double *Ca = calloc(P * N, sizeof *Ca);
+            double *pk = calloc(P, sizeof *pk);
+            CHECK(sample_dtm(&s, dtm) == 0, "dense static displacements");
+            for (int q = 0; q < S; q++)
+                for (int j = 0; j < ND; j++)
+                    Cx[j + P * ((size_t)L + q)] =
+                        gm_shape_at(&s.sc_modes, (size_t)q * ND + j);
+            gm_tr_coupled cp;
+            memset(&cp, 0, sizeof cp);
+            cp.S = (size_t)S;
+            cp.L = (size_t)L;
+            cp.ni = 6;
+            cp.omega_s = om;
+            cp.xi_s = xs;
+            cp.m_si = s.sc_cant.m_di;
+            cp.ldmsi = (size_t)S;
+            cp.M_ii = s.sc_cant.M_ii;
+            cp.Omega_l = lm.Om;
+            cp.xi_l = lm.xi;
+            cp.Psi = lm.Psi;
+            cp.ldpsi = 6;
+            cp.M0 = s.dummy_cant.M_ii;
+            int rc = gm_tr_interface_force_map(&cp, Ca, P, (size_t)ND, &e);
+            gm_tr_outputs out;
+            memset(&out, 0, sizeof out);
+            out.p = P;
+            out.Cx = Cx;
+            out.Ca = Ca;
+            out.ldc = P;
+            out.peak_y = pk;
+            if (!rc)
+                rc = gm_tr_coupled_run(&cp, s.opts.dt,
+                                       (size_t)s.event_force.nrow, lm.F,
+                                       (size_t)L, NULL, NULL, NULL, NULL,
+                                       NULL, &out, &e);
+            CHECK(rc == 0, "exact coupled transient, all 60 modes, with the "
+                  "interface force rows (%s)", rc ? e.msg : "ok");
+            /* all 60 modes: the displacement correction vanishes */
+            gm_bound_sc sd = sc;
+            sd.dtm_static = dtm;
+            gm_results ra = {0};
+            gm_bound_diag da;
+            int rca = bound_run(&lv, &sd, 1, &cs[1], &o, &ra, &da, &e);
+            CHECK(rca == 0 && da.cd[0].trunc_disp_rel < 1e-8,
+                  "all 60 modes: displacement correction %.2g of the bound "
+                  "(identity DTM_static = sum_s phi_s m_si / w_s^2)",
+                  rca ? -1.0 : da.cd[0].trunc_disp_rel);
+            /* interface force bounds, all modes, every case above */
+            static const char *const cn[6] = {"T1", "T2", "T3", "R1", "R2",
+                                              "R3"};
+            printf("# interface force bound / exact coupled peak (all 60 "
+                   "modes; exact peaks");
+            for (int a = 0; a < 6; a++)
+                printf(" %s %.5g", cn[a], pk[ND + a]);
+            printf(")\n");
+            int ifok = rc == 0;
+            for (int c = 0; c < nc && !rc; c++) {
+                double Rdd[6], F[6], Fm[6], Fr[6];
+                bound_case_rdd(&d, o.rdd_rule, c, Rdd);
+                int q = bound_interface_force(&sc, &o, cs[c].sc_rule,
+                                              d.cd[c].Q_s, d.M_res, Rdd, F,
+                                              Fm, Fr, &e);
+                ifok &= q == 0;
+                printf("# %-12s LV %-7s SC %-4s", bound_form_name(cs[c].form),
+                       bound_comb_name(cs[c].lv_rule),
+                       bound_comb_name(cs[c].sc_rule));
+                for (int a = 0; a < 6 && !q; a++) {
+                    printf(" %s %.3g", cn[a], F[a] / pk[ND + a]);
+                    ifok &= isfinite(F[a]) && F[a] > 0 &&
+                            fabs(Fr[a]) < 1e-9 * F[a]; /* M_res = 0 */
+                }
+                printf("\n");
+            }
+            CHECK(ifok, "interface force bounds of %d cases finite, > 0, no "
+                  "residual part with all modes (M_res = 0)", nc);
+            /* 20 of 60 modes, paper RSS / RSS: without and with DTM */
+            gm_modeset mt = s.sc_modes;
+            gm_elemres et = s.sc_modes.elemres[0];
+            mt.nmode = St;
+            et.nmode = St;
+            mt.elemres = &et;
+            double *mst = malloc((size_t)St * 6 * sizeof *mst);
+            for (int i = 0; i < 6; i++)
+                for (int k = 0; k < St; k++)
+                    mst[k + St * i] = s.sc_cant.m_di[k + (size_t)S * i];
+            gm_bound_sc s0 = sc, s1 = sc;
+            s0.S = s1.S = St;
+            s0.m_si = s1.m_si = mst;
+            s0.modes = s1.modes = &mt;
+            s1.dtm_static = dtm;
+            gm_results r0 = {0}, r1 = {0};
+            gm_bound_diag d0, d1;
+            int q0 = bound_run(&lv, &s0, 1, &cs[1], &o, &r0, &d0, &e);
+            int q1 = q0 ? q0 : bound_run(&lv, &s1, 1, &cs[1], &o, &r1, &d1, &e);
+            CHECK(q0 == 0 && q1 == 0, "20 modes: bounds without and with "
+                  "DTM_static (%s)", e.msg);
+            if (!q0 && !q1 && !rc) {
+                const double *b0 = r0.set[0].gridres[0].value;
+                const double *b1 = r1.set[0].gridres[0].value;
+                double Rdd[6];
+                bound_case_rdd(&d1, o.rdd_rule, 0, Rdd);
+                /* the wiring: b1 - b0 = || (DTM - sum_20 phi m / w^2) Rdd ||
+                   by hand (RSS rule over s: RSS over i) */
+                double wire = 0, cmax[6] = {0};
+                for (int j = 0; j < ND; j++)
+                    cmax[j % 6] = fmax(cmax[j % 6], pk[j]);
+                double mn0 = INFINITY, mn1 = INFINITY;
+                int n0 = 0, n1 = 0, nn = 0;
+                for (int j = 0; j < ND; j++) {
+                    double h2 = 0;
+                    for (int i = 0; i < 6; i++) {
+                        double h = dtm[(size_t)j * 6 + i];
+                        for (int k = 0; k < St; k++)
+                            h -= gm_shape_at(&s.sc_modes, (size_t)k * ND + j) *
+                                 mst[k + St * i] / (om[k] * om[k]);
+                        h2 += h * h * Rdd[i] * Rdd[i];
+                    }
+                    wire = fmax(wire, fabs(b1[j] - b0[j] - sqrt(h2)));
+                    if (!(pk[j] > 1e-9 * cmax[j % 6]))
+                        continue; /* interface DOFs: no displacement */
+                    nn++;
+                    mn0 = fmin(mn0, b0[j] / pk[j]);
+                    mn1 = fmin(mn1, b1[j] / pk[j]);
+                    n0 += b0[j] / pk[j] < 1;
+                    n1 += b1[j] / pk[j] < 1;
+                }
+                CHECK(wire < 1e-12 * d1.cd[0].trunc_disp_max / fmax(
+                          d1.cd[0].trunc_disp_rel, 1e-300) + 1e-300,
+                      "20 modes: displacement bound with DTM - without = "
+                      "||(DTM - sum phi m/w^2) Rdd|| by hand (largest "
+                      "difference %.2g; correction %.3g = %.3g of the "
+                      "largest bound)", wire, d1.cd[0].trunc_disp_max,
+                      d1.cd[0].trunc_disp_rel);
+                printf("# displacements, 20 of 60 modes (paper RSS/RSS) vs "
+                       "the exact transient with all 60: %d items; without "
+                       "DTM min %.3g, %d below 1; with DTM min %.3g, %d "
+                       "below 1\n", nn, mn0, n0, mn1, n1);
+                CHECK(mn1 > mn0 && n1 < n0, "20 modes: the DTM correction "
+                      "raises the smallest displacement ratio (%.3g -> "
+                      "%.3g) and lowers the count below 1 (%d -> %d of %d)",
+                      mn0, mn1, n0, n1, nn);
+                /* interface force, 20 modes: consistent vs separate */
+                double F[6], Fm[6], Fr[6];
+                int q = bound_interface_force(&s1, &o, GM_COMB_RSS,
+                                              d1.cd[0].Q_s, d1.M_res, Rdd,
+                                              F, Fm, Fr, &e);
+                CHECK(q == 0, "20 modes: interface force bound (%s)",
+                      q ? e.msg : "ok");
+                printf("# interface force, 20 modes, paper RSS/RSS: bound / "
+                       "exact (all 60) [modal part, residual part; the "
+                       "separate |M_ii Rdd| + ||m w^2 Q||]:\n");
+                for (int a = 0; a < 6 && !q; a++) {
+                    double sep = Fm[a];
+                    for (int b = 0; b < 6; b++)
+                        sep += fabs(s.sc_cant.M_ii[a + 6 * b] * Rdd[b]);
+                    printf("#   %s %.3g [%.4g, %.4g; separate %.3g]\n", cn[a],
+                           F[a] / pk[ND + a], Fm[a], Fr[a],
+                           sep / pk[ND + a]);
+                }
+                bound_diag_free(&d0);
+                bound_diag_free(&d1);
+            }
+            gm_results_free(&r0);
+            gm_results_free(&r1);
+            if (!rca)
+                bound_diag_free(&da);
+            gm_results_free(&ra);
+            free(mst);
+            free(dtm);
+            free(Cx);
+            free(Ca);
+            free(pk);
         }
         /* interface acceleration = Rdd_i at the interface point */
         CHECK_REL(r.set[1].gridres[1].value[0], d.Rdd_rss[0], 1e-9,
@@ -2406,6 +2632,103 @@ static void test_near_degenerate(void)
           "value whatever the basis (%.1e)", worst_in);
 }
 
+/* Issue 16: the interface force bound on one spacecraft mode on a rigid
+ * LV (n_i = 1) under a step interface acceleration R''(t) = c (sample 0 =
+ * 0: a ramp over the first dt).  Closed forms:
+ *   Q_s     = (|m c| / w^2)(1 + D),  D = exp(-pi xi / sqrt(1 - xi^2))
+ *   bound   = m^2 w^2 sqrt(1 + 4 xi^2) Q_s + |M_res| c
+ *           = m^2 c (1 + D) sqrt(1 + 4 xi^2) + M_res c
+ *   exact   (the spacecraft of vanishing mass on the given motion):
+ *           F(t) = M_ii c + m qdd(t), qdd of the SDOF under -m c from rest,
+ *           peak = M_res c + m^2 c max_t (y + 2 xi y'/w), y = 1 -
+ *           e^{-xi w t}(cos w_d t + xi/sqrt(1-xi^2) sin w_d t)
+ * Checked: the bound = its closed form (1e-5: the ramp), bound >= exact,
+ * and bound / exact - 1 below 1e-3 (the sqrt(1 + 4 xi^2) cover of the
+ * damping force); M_res from two modes of which one is kept. */
+static void test_interface_force_bound(void)
+{
+    enum { NT = 40001 };
+    const double dt = 1e-4, c = 3.0, om = TWO_PI * 6.0, x = 0.03;
+    const double m = 2.0, mres = 5.0, Mii = m * m + mres;
+    double Om = 0, xl = 0.02, psi = 1.0;
+    double *a = malloc(NT * sizeof *a);
+    for (long k = 0; k < NT; k++)
+        a[k] = k ? c : 0.0;
+    gm_bound_lv lv = {0};
+    lv.L = 1;
+    lv.ni = 1;
+    lv.Omega = &Om;
+    lv.xi = &xl;
+    lv.Psi = &psi;
+    lv.nt = NT;
+    lv.dt = dt;
+    lv.Qdd = a;
+    lv.ld_mode = 1;
+    lv.ld_time = 1;
+    double w = om, xs = x, msi = m;
+    gm_bound_sc sc = {0};
+    sc.S = 1;
+    sc.ni = 1;
+    sc.omega = &w;
+    sc.xi = &xs;
+    sc.m_si = &msi;
+    sc.M_ii = &Mii;
+    gm_bound_opts o;
+    bound_opts_default(&o);
+    o.want_members = 0;
+    o.want_grids = 0;
+    o.rigid_expected = 1;
+    gm_bound_case cs[2] = {
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_RSS, GM_COMB_RSS},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_ABS}};
+    gm_results r = {0};
+    gm_bound_diag d;
+    gm_err e = {0};
+    int st = bound_run(&lv, &sc, 2, cs, &o, &r, &d, &e);
+    CHECK(st == 0, "interface force bound: bound_run (%s)", st ? e.msg : "ok");
+    if (st) {
+        free(a);
+        return;
+    }
+    double D = exp(-M_PI * x / sqrt(1 - x * x));
+    double want = m * m * c * (1 + D) * sqrt(1 + 4 * x * x) + mres * c;
+    /* exact, analytic, sampled at 1e-5 s over 2 s */
+    double wd = w * sqrt(1 - x * x), ex = 0;
+    for (long k = 0; k <= 200000; k++) {
+        double t = k * 1e-5, E = exp(-x * w * t);
+        double y = 1 - E * (cos(wd * t) + x / sqrt(1 - x * x) * sin(wd * t));
+        double yd = E * (w / sqrt(1 - x * x)) * sin(wd * t);
+        ex = fmax(ex, fabs(mres * c + m * m * c * (y + 2 * x * yd / w)));
+    }
+    for (int k = 0; k < 2; k++) {
+        double Rdd, F, Fm, Fr;
+        bound_case_rdd(&d, o.rdd_rule, k, &Rdd);
+        int q = bound_interface_force(&sc, &o, cs[k].sc_rule, d.cd[k].Q_s,
+                                      d.M_res, &Rdd, &F, &Fm, &Fr, &e);
+        CHECK(q == 0 && fabs(Rdd - c) < 1e-12 && fabs(d.M_res[0] - mres) <
+                  1e-12 && fabs(F - want) < 1e-5 * want && F >= ex &&
+                  F / ex - 1 < 1e-3,
+              "interface force, SC rule %s: bound %.8g = closed form %.8g "
+              "(rel %.1e); exact peak %.8g, bound / exact %.6f; parts modal "
+              "%.6g, residual %.6g (M_res %.6g x Rdd %.6g)",
+              bound_comb_name(cs[k].sc_rule), F, want, fabs(F - want) / want,
+              ex, F / ex, Fm, Fr, d.M_res[0], Rdd);
+    }
+    /* the separate bounds (|M_ii Rdd| + |m| max|qdd|, max|qdd| = |m| c
+       (1 + D)) over-predict by the mode's own mass counted twice */
+    double sep = Mii * c + m * m * c * (1 + D);
+    printf("# interface force, one mode on a rigid LV: separate bounds "
+           "%.5g, consistent %.5g, exact %.5g\n", sep, want, ex);
+    double Fb;
+    int qb = bound_interface_force(&sc, &o, GM_COMB_QSRSS, d.cd[0].Q_s,
+                                   d.M_res, &c, &Fb, NULL, NULL, &e);
+    CHECK(qb == GMSS_E_ARG, "interface force: QS+RSS over spacecraft modes "
+          "refused (%s)", e.msg);
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    free(a);
+}
+
 int main(void)
 {
     test_kernels();
@@ -2416,6 +2739,7 @@ int main(void)
     test_v0_routes();
     test_v0_padding();
     test_sample();
+    test_interface_force_bound();
     test_robust();
     test_interface_acc();
     test_rdd_rigid_basis();
