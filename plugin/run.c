@@ -173,6 +173,14 @@ typedef struct run_state {
        method §1.4): (nitem*ncomp) x ni column-major, NULL = none */
     double **ltm_i;
     int ltm_nalloc, ltm_nblk, ltm_nmiss;
+    /* issue 16: DTM_static, the displacements of the same static run at
+       every point of scm, [point][k = T1..R3][a < ni] (gm_bound_sc
+       dtm_static); NULL = none */
+    double *dtm_i;
+    /* issue 16: interface force bounds per result set of res (all events):
+       RUN_IFACE_COLS doubles a row (run_iface_row) */
+    double *iface;
+    int niface;
     /* bounds over all events */
     gm_results res;
     gm_bound_diag diag;   /* of the last event */
@@ -2059,6 +2067,8 @@ static int spacecraft_rigid_geometry(run_state *st, const gm_modeset *m,
 
 static void ltm_free(run_state *st)
 {
+    free(st->dtm_i);
+    st->dtm_i = NULL;
     for (int b = 0; st->ltm_i && b < st->ltm_nalloc; b++)
         free(st->ltm_i[b]);
     free(st->ltm_i);
@@ -2199,6 +2209,108 @@ static int ltm_fill(const run_state *st, const gm_elemres *r,
     free(cmap);
     free(keys);
     return s;
+}
+
+/* Issue 16: DTM_static from the displacements of the LTM run's subcases
+ * rs[0 .. ni-1] at every point of m (the same sign rule as LTM_static:
+ * -(file) / spacecraft_ltm_accel = K_oo^-1 M phi_R).  No displacements in
+ * the file: no DTM (an info line); some point of m missing: no DTM (a
+ * warning naming it); a different output system or a non-finite value:
+ * an error. */
+typedef struct dtm_key {
+    int32_t id, idx;
+} dtm_key;
+
+static int dtm_key_cmp(const void *a, const void *b)
+{
+    int32_t x = ((const dtm_key *)a)->id, y = ((const dtm_key *)b)->id;
+    return (x > y) - (x < y);
+}
+
+static int ltm_dtm(run_state *st, const gm_modeset *m,
+                   const gm_resultset *const *rs, gm_err *e)
+{
+    const char *path = st->c->spacecraft_ltm;
+    int ni = st->ni, nhave = 0;
+    const gm_gridres *g[6] = {NULL};
+    for (int a = 0; a < ni; a++) {
+        for (int32_t j = 0; j < rs[a]->ngridres; j++)
+            if (rs[a]->gridres[j].quantity == GM_QTY_DISPLACEMENT)
+                g[a] = &rs[a]->gridres[j];
+        nhave += g[a] != NULL;
+    }
+    if (!gm_modeset_has_shapes(m) || nhave == 0) {
+        gm_logf(st->log, GMSS_LOG_INFO, "truncation data: %s has no "
+                "displacements: no displacement truncation correction "
+                "(DTM_static)", path);
+        return GMSS_OK;
+    }
+    if (nhave < ni) {
+        gm_logf(st->log, GMSS_LOG_WARNING, "spacecraft_ltm: %s: only %d of "
+                "the %d static subcases have displacements: no displacement "
+                "truncation correction (DTM_static)", path, nhave, ni);
+        return GMSS_OK;
+    }
+    size_t np = (size_t)m->npoint;
+    double *dtm = gm_calloc_array(np * 6 * (size_t)ni + 1, sizeof(double));
+    int s = dtm ? GMSS_OK : gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    double sc = -1.0 / st->c->ltm_accel; /* inertial loads -M phi_R a */
+    int missing = 0;
+    for (int a = 0; a < ni && !s && !missing; a++) {
+        const gm_gridres *gr = g[a];
+        dtm_key *keys = gm_calloc_array((size_t)gr->npoint + 1, sizeof *keys);
+        if (!keys) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            break;
+        }
+        for (int32_t q = 0; q < gr->npoint; q++)
+            keys[q] = (dtm_key){gr->point[q].id, q};
+        qsort(keys, (size_t)gr->npoint, sizeof *keys, dtm_key_cmp);
+        for (size_t p = 0; p < np && !s; p++) {
+            dtm_key k = {m->point[p].id, 0};
+            const dtm_key *h = bsearch(&k, keys, (size_t)gr->npoint,
+                                       sizeof *keys, dtm_key_cmp);
+            if (!h) {
+                gm_logf(st->log, GMSS_LOG_WARNING, "spacecraft_ltm: %s: "
+                        "subcase %d has no displacement of grid %d (a point "
+                        "of the modal results %s): no displacement "
+                        "truncation correction (DTM_static)", path,
+                        rs[a]->subcase, k.id, st->c->spacecraft_modes);
+                missing = 1;
+                break;
+            }
+            int cdm = m->point[p].cd, cdl = gr->point[h->idx].cd;
+            if (cdm >= 0 && cdl >= 0 && cdm != cdl) {
+                s = gm_err_set(e, GMSS_E_FORMAT, "spacecraft_ltm: %s: "
+                               "subcase %d: grid %d's displacements are in "
+                               "system %d, its mode shapes in %s in system "
+                               "%d", path, rs[a]->subcase, k.id, cdl,
+                               st->c->spacecraft_modes, cdm);
+                break;
+            }
+            for (int c = 0; c < 6; c++) {
+                double v = gr->value[(size_t)h->idx * 6 + (size_t)c];
+                if (!isfinite(v)) {
+                    s = gm_err_set(e, GMSS_E_NUMERIC, "spacecraft_ltm: %s: "
+                                   "subcase %d: grid %d %s displacement is "
+                                   "%g (a static result must be finite)",
+                                   path, rs[a]->subcase, k.id, comp_names[c],
+                                   v);
+                    break;
+                }
+                dtm[(p * 6 + (size_t)c) * (size_t)ni + (size_t)a] = sc * v;
+            }
+        }
+        free(keys);
+    }
+    if (s || missing) {
+        free(dtm);
+        return s;
+    }
+    st->dtm_i = dtm;
+    gm_logf(st->log, GMSS_LOG_INFO, "truncation data: DTM_static from the "
+            "displacements of %s at all %zu points", path, np);
+    return GMSS_OK;
 }
 
 /* [inputs] spacecraft_ltm: the static element results of the cantilevered
@@ -2345,6 +2457,8 @@ static int spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e)
                                 c->interface_grid, comp_names[q],
                                 gr->value[(size_t)p * 6 + q]);
         }
+    if (!s) /* issue 16: the same run's displacements */
+        s = ltm_dtm(st, m, rs, e);
     if (!s) {
         st->ltm_nblk = nb - nmiss;
         st->ltm_nmiss = nmiss;
@@ -2622,8 +2736,9 @@ static int load_spacecraft(run_state *st, gm_err *e)
         for (int a = 0; a < st->ni; a++)
             jb_printf(&st->js, "%s%d", a ? "," : "", c->ltm_subcases[a]);
         jb_printf(&st->js, "],\"ltm_accel\":%.9g,\"ltm_blocks\":%d,"
-                  "\"ltm_blocks_missing\":%d},",
-                  c->ltm_accel, st->ltm_nblk, st->ltm_nmiss);
+                  "\"ltm_blocks_missing\":%d,\"dtm_static\":%s},",
+                  c->ltm_accel, st->ltm_nblk, st->ltm_nmiss,
+                  st->dtm_i ? "true" : "false");
     } else {
         jb_printf(&st->js, "\"ltm_static\":\"none\"},");
     }
@@ -2797,6 +2912,68 @@ static void coupled_desc(const run_state *st, double *Om, gm_tr_coupled *cp)
                                              : GM_TR_START_REST;
 }
 
+/* ---- issue 16: interface force and moment bounds ---------------------------
+ * One row per result set of st->res (every event): subcase, event (0-based),
+ * then per interface component T1..R3 (NaN outside interface_components)
+ * the bound, its modal part and its residual-mass part (core/bound.h
+ * bound_interface_force; doc/bounds.md "Interface force"). */
+#define RUN_IFACE_COLS 20
+enum { RUN_IFACE_BOUND = 2, RUN_IFACE_MODAL = 8, RUN_IFACE_RES = 14 };
+
+static int run_iface_bounds(run_state *st, const gm_bound_sc *sc,
+                            const gm_bound_opts *o, gm_err *e)
+{
+    const gm_bound_diag *d = &st->diag;
+    int n = st->res.nset;
+    double *p = realloc(st->iface, (size_t)n * RUN_IFACE_COLS * sizeof *p);
+    if (!p)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    st->iface = p;
+    for (int r = st->niface; r < n; r++)
+        for (int c = 0; c < RUN_IFACE_COLS; c++)
+            p[(size_t)r * RUN_IFACE_COLS + c] = NAN;
+    st->niface = n;
+    for (int k = 0; k < d->ncase; k++) {
+        double *row = p + (size_t)(n - d->ncase + k) * RUN_IFACE_COLS;
+        double Rdd[6], F[6], Fm[6], Fr[6];
+        bound_case_rdd(d, o->rdd_rule, k, Rdd);
+        int s = bound_interface_force(sc, o, d->cd[k].cs.sc_rule,
+                                      d->cd[k].Q_s, d->M_res, Rdd, F, Fm, Fr,
+                                      e);
+        if (s)
+            return gm_err_prefix(e, "bounds (event %s), case %d: ",
+                                 st->ev->name, k + 1);
+        row[0] = st->res.set[n - d->ncase + k].subcase;
+        row[1] = (double)(st->ev - st->c->events);
+        for (int a = 0; a < st->ni; a++) {
+            row[RUN_IFACE_BOUND + st->icomp[a]] = F[a];
+            row[RUN_IFACE_MODAL + st->icomp[a]] = Fm[a];
+            row[RUN_IFACE_RES + st->icomp[a]] = Fr[a];
+        }
+    }
+    return GMSS_OK;
+}
+
+static void jb_iface(run_state *st, const double *row)
+{
+    static const char *const nm[3] = {"interface_force",
+                                      "interface_force_modal",
+                                      "interface_force_residual"};
+    static const int col[3] = {RUN_IFACE_BOUND, RUN_IFACE_MODAL,
+                               RUN_IFACE_RES};
+    for (int q = 0; q < 3; q++) {
+        jb_printf(&st->js, ",\"%s\":[", nm[q]);
+        for (int c = 0; c < 6; c++) {
+            double v = row[col[q] + c];
+            if (isfinite(v))
+                jb_printf(&st->js, "%s%.6g", c ? "," : "", v);
+            else
+                jb_printf(&st->js, "%snull", c ? "," : "");
+        }
+        jb_printf(&st->js, "]");
+    }
+}
+
 /* Issue 15, an event that starts in a quasi-static state: the exact static
  * response of the coupled system under the initial loads F_l(0) added to
  * every case's bounds (core/bound.c bound_add_static; doc/bounds.md). */
@@ -2834,6 +3011,16 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
         s = bound_add_static(sc, st->c->truncation, x0 + L, Rdd0, rs,
                              &d->cd[k], &am, e);
         mmax = fmax(mmax, am);
+        /* issue 16: the static interface force M_ii Rdd0 (exact) */
+        int ir = st->res.nset - d->ncase + k;
+        if (!s && st->iface && ir >= 0 && ir < st->niface) {
+            double *row = st->iface + (size_t)ir * RUN_IFACE_COLS, F[6];
+            for (int a = 0; a < ni; a++)
+                F[a] = row[RUN_IFACE_BOUND + st->icomp[a]];
+            bound_interface_add_static(ni, st->M_ii_i, Rdd0, F);
+            for (int a = 0; a < ni; a++)
+                row[RUN_IFACE_BOUND + st->icomp[a]] = F[a];
+        }
     }
     if (!s) {
         char lb[256];
@@ -2903,6 +3090,7 @@ static int stage_bound(run_state *st, gm_err *e)
     sc.modes = st->scm;
     sc.phi_R_pt = st->phi_R_i;
     sc.ltm_static = (const double *const *)st->ltm_i;
+    sc.dtm_static = st->dtm_i;
     sc.grid = st->scf.grid;
     sc.ngrid = st->scf.ngrid;
     gm_bound_opts o;
@@ -2979,6 +3167,10 @@ static int stage_bound(run_state *st, gm_err *e)
                       c->weights_sc_table);
     if (s)
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+    /* issue 16: interface force bounds from the dynamic Q_s, before the
+       static part adds |q_s0| to Q_s */
+    if ((s = run_iface_bounds(st, &sc, &o, e)))
+        return s;
     if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
         return s;
     const gm_bound_diag *d = &st->diag;
@@ -3049,13 +3241,20 @@ static int stage_bound(run_state *st, gm_err *e)
                   "\"tuning\":\"%s\",\"alpha\":%.6g,\"max_Q_s\":%.6g,"
                   "\"trunc_acc_max\":%.6g,\"trunc_acc_rel\":%.6g,"
                   "\"trunc_load_max\":%.6g,\"trunc_load_rel\":%.6g,"
-                  "\"Q_s\":[",
+                  "\"trunc_disp_max\":%.6g,\"trunc_disp_rel\":%.6g",
                   k ? "," : "", bound_form_name(cd->cs.form),
                   bound_comb_name(cd->cs.lv_rule),
                   bound_comb_name(cd->cs.sc_rule),
                   bound_tune_name(cd->cs.tune), cd->alpha, qmax,
                   cd->trunc_acc_max, cd->trunc_acc_rel, cd->trunc_load_max,
-                  cd->trunc_load_rel);
+                  cd->trunc_load_rel, cd->trunc_disp_max,
+                  cd->trunc_disp_rel);
+        {
+            int ir = st->res.nset - d->ncase + k;
+            if (st->iface && ir >= 0 && ir < st->niface)
+                jb_iface(st, st->iface + (size_t)ir * RUN_IFACE_COLS);
+        }
+        jb_printf(&st->js, ",\"Q_s\":[");
         for (int q = 0; q < d->S; q++)
             jb_printf(&st->js, "%s%.9g", q ? "," : "", cd->Q_s[q]);
         jb_printf(&st->js, "]");
@@ -3196,12 +3395,20 @@ static int ratio_cmp(const void *a, const void *b)
  *                            (truncation on) the absolute acceleration
  *                            phi_bR Psi_il Q_l''(t) + sum_s phi_bs q_s''(t),
  *                            the quantity the corrected bound bounds
+ *   interface force (issue 16) M_ii Psi Q''(t) + sum_s m_is q_s''(t), the
+ *                            spacecraft's Newton law (transient.h
+ *                            gm_tr_interface_force_map), every interface
+ *                            component
+ *   displacement, with DTM_static (truncation on): minus (DTM_static -
+ *                            sum_s phi_s m_si/omega_s^2) Psi Q''(t), as
+ *                            the member loads
  * Items with no bound (NaN: non-linear components; label columns) are not
  * counted; an item whose exact peak is below VERIFY_NEGLIGIBLE x the largest
  * peak of its kind and component is counted as negligible, not as a ratio. */
-enum { VK_QS = 0, VK_MEMBER = 1, VK_DISP = 2, VK_ACCEL = 3, VK_N = 4 };
+enum { VK_QS = 0, VK_MEMBER = 1, VK_DISP = 2, VK_ACCEL = 3, VK_IFACE = 4,
+       VK_N = 5 };
 static const char *const vk_name[VK_N] = {"q_s", "members", "displacements",
-                                          "accelerations"};
+                                          "accelerations", "interface_force"};
 #define VERIFY_NWORST 20
 #define VERIFY_NEGLIGIBLE 1e-9
 /* Largest output map p x (L + S) doubles the run builds (two of them). */
@@ -3245,7 +3452,10 @@ static void vitem_label(const run_state *st, int kind, const vitem *it,
         else
             snprintf(buf, cap, "%s %d %s", er->etype, (int)it->id,
                      er->comp[it->comp]);
-    } else
+    } else if (kind == VK_IFACE)
+        snprintf(buf, cap, "interface %s %s", it->comp < 3 ? "force"
+                 : "moment", comp_names[it->comp]);
+    else
         snprintf(buf, cap, "grid %d %s", (int)it->id, comp_names[it->comp]);
 }
 
@@ -3315,7 +3525,8 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
             if (bound_comp_nonlinear(m->elemres[b].comp[c]) == 0)
                 nm += (size_t)m->elemres[b].nitem;
     size_t ng = gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
-    size_t p = nm + 2 * ng;
+    /* issue 16: the ni interface force rows last */
+    size_t p = nm + 2 * ng + (size_t)st->ni;
     *p_out = 0;
     *nmem = nm;
     *Cx = *Ca = NULL;
@@ -3361,11 +3572,22 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
             }
     }
     int absacc = st->c->truncation && st->phi_R_pt;
+    const double *dtm = st->c->truncation ? st->dtm_i : NULL;
     for (size_t k = 0; k < ng; k++) {
         for (size_t q = 0; q < S; q++) {
             double ph = gm_shape_at(m, q * ng + k);
             (*Cx)[nm + k + p * (L + q)] = ph;       /* displacement */
             (*Ca)[nm + ng + k + p * (L + q)] = ph;  /* acceleration */
+        }
+        /* issue 16: with DTM_static the truncated modes' quasi-static
+           displacement -(DTM_static - sum_s phi_s m_si / omega_s^2) R_i'' */
+        for (size_t a = 0; dtm && a < ni; a++) {
+            double rl = dtm[k * ni + a];
+            for (size_t q = 0; q < S; q++)
+                rl -= gm_shape_at(m, q * ng + k) * st->m_si_i[q + S * a] /
+                      (st->omega_s[q] * st->omega_s[q]);
+            for (size_t l = 0; l < L; l++)
+                (*Ca)[nm + k + p * l] -= rl * st->Psi_i[a + ni * l];
         }
         /* rigid-body part of the absolute acceleration: phi_bR u_i'' with
            u_i'' = Psi Q'' (Psi 6 x L, zero rows outside the interface) */
@@ -3376,6 +3598,24 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
                      st->rec.Psi[(size_t)i + 6 * l];
             (*Ca)[nm + ng + k + p * l] = v;
         }
+    }
+    /* issue 16: the interface force F_i = M_ii Psi Q'' + m_is q'' */
+    gm_tr_coupled cp;
+    memset(&cp, 0, sizeof cp);
+    cp.S = S;
+    cp.L = L;
+    cp.ni = ni;
+    cp.m_si = st->m_si_i;
+    cp.ldmsi = S;
+    cp.M_ii = st->M_ii_i;
+    cp.Psi = st->Psi_i;
+    cp.ldpsi = ni;
+    int s = gm_tr_interface_force_map(&cp, *Ca, p, nm + 2 * ng, e);
+    if (s) {
+        free(*Cx);
+        free(*Ca);
+        *Cx = *Ca = NULL;
+        return s;
     }
     *p_out = p;
     return GMSS_OK;
@@ -3388,7 +3628,7 @@ static int verify_case_items(run_state *st, int ev, int k,
 {
     const gm_modeset *m = st->scm;
     const gm_bound_case_diag *cd = &st->diag.cd[k];
-    size_t ng = (p - nm) / 2;
+    size_t nif = (size_t)st->ni, ng = (p - nm - nif) / 2;
     vitem *it = gm_calloc_array(p > 0 ? p : 1, sizeof *it);
     double *gmax = gm_calloc_array(GM_MAX_COMPS, sizeof(double));
     if (!it || !gmax) {
@@ -3465,6 +3705,31 @@ static int verify_case_items(run_state *st, int ev, int k,
             }
         }
         s = vsum_add(st, ev, cd, rs->subcase, kind, it, n, negl, e);
+    }
+    /* issue 16: interface force and moment components; negligible below
+       VERIFY_NEGLIGIBLE of the largest force (moment) peak */
+    const double *row = NULL;
+    for (int r = 0; st->iface && r < st->niface; r++)
+        if ((int)st->iface[(size_t)r * RUN_IFACE_COLS] == rs->subcase)
+            row = st->iface + (size_t)r * RUN_IFACE_COLS;
+    if (!s && row) {
+        const double *pk = peak_y + nm + 2 * ng;
+        double fmx[2] = {0, 0};
+        for (size_t a = 0; a < nif; a++)
+            fmx[st->icomp[a] >= 3] = fmax(fmx[st->icomp[a] >= 3], pk[a]);
+        int n = 0, negl = 0;
+        for (size_t a = 0; a < nif; a++) {
+            int c = st->icomp[a];
+            double bd = row[RUN_IFACE_BOUND + c];
+            if (!isfinite(bd))
+                continue;
+            if (!(pk[a] > VERIFY_NEGLIGIBLE * fmx[c >= 3])) {
+                negl++;
+                continue;
+            }
+            it[n++] = (vitem){bd, pk[a], bd / pk[a], 0, 0, 0, c};
+        }
+        s = vsum_add(st, ev, cd, rs->subcase, VK_IFACE, it, n, negl, e);
     }
     free(it);
     free(gmax);
@@ -5116,6 +5381,7 @@ static void state_free(run_state *st)
     free(st->Psi_i);
     free(st->phi_R_i);
     ltm_free(st);
+    free(st->iface);
     free(st->ref_qs);
     free(st->vs);
     free(st->wr_ratio);
