@@ -4166,7 +4166,7 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     int64_t dimS[1] = {S};
     double *psiT = gm_calloc_array((size_t)L * 6, sizeof(double));
     int na = 0;
-    gm_h5_array a[8 + 2 * GM_BOUND_MAX_CASES + 2];
+    gm_h5_array a[8 + 2 * GM_BOUND_MAX_CASES + 2 + 1];
     char qname[GM_BOUND_MAX_CASES][64], sname[GM_BOUND_MAX_CASES][64];
     double *qT[GM_BOUND_MAX_CASES];
     memset(qT, 0, sizeof qT);
@@ -4230,6 +4230,21 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
                                 "bound of each spacecraft modal coordinate",
                                 0, NULL, NULL};
     }
+    /* issue 16: interface force and moment bounds, every result set */
+    int64_t dimIF[2] = {st->niface, RUN_IFACE_COLS};
+    if (!s && st->iface && st->niface > 0)
+        a[na++] = (gm_h5_array){
+            "/GMSS/BOUND/INTERFACE_FORCE", 2, dimIF, st->iface,
+            "model force (T1..T3), force x length (R1..R3)",
+            "bound of the force and moment the spacecraft exerts on the LV "
+            "at the interface (the negative of M_ii Rdd_i + sum_s m_is "
+            "qdd_s, same peak), one row per bound result set; columns: "
+            "subcase, event (0-based), bound T1..R3, its modal part "
+            "C_s(|m_is| omega_s^2 sqrt(1+4 xi_s^2) Q_s) T1..R3, its "
+            "residual-mass part ||M_res Rdd_i|| T1..R3 (NaN outside "
+            "interface_components); the static part of an event that "
+            "starts loaded, |M_ii Rdd0|, is in the bound only",
+            0, NULL, NULL};
     /* issue 6: conservatism of every bounded quantity (gmss verify) */
     double *vsumv = NULL, *vworst = NULL;
     int64_t dimVS[2] = {st->nvs, 10}, dimVW[3] = {st->nvs, VERIFY_NWORST, 6};
@@ -4268,7 +4283,8 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
             "bound / exact coupled-transient peak per event, bound case and "
             "quantity; columns: event (1-based), subcase, kind (0 q_s, 1 "
             "member-load components, 2 grid displacements, 3 grid "
-            "accelerations relative to the interface), items compared, "
+            "accelerations relative to the interface, 4 interface force "
+            "and moment components), items compared, "
             "items below 1, items with a negligible exact peak, min, median "
             "(upper for even counts), max, design alpha",
             0, NULL, NULL};
@@ -4446,6 +4462,95 @@ static int vs_cell(void *user, size_t row, size_t col, char *buf, size_t cap)
         return it->ratio < 1 ? REPORT_CELL_BAD : 0; /* not a bound */
     }
     return 0;
+}
+
+/* ---- report: interface force and moment bounds (issue 16) ---------------- */
+typedef struct if_rows {
+    const run_state *st;
+    int n;
+    int (*row)[2]; /* (iface row, component) */
+} if_rows;
+
+static int if_cell(void *user, size_t row, size_t col, char *buf, size_t cap)
+{
+    const if_rows *t = user;
+    const run_state *st = t->st;
+    const double *R = st->iface + (size_t)t->row[row][0] * RUN_IFACE_COLS;
+    int c = t->row[row][1], sub = (int)R[0];
+    const gm_resultset *rs = NULL;
+    for (int32_t k = 0; k < st->res.nset; k++)
+        if (st->res.set[k].subcase == sub)
+            rs = &st->res.set[k];
+    switch (col) {
+    case 0: snprintf(buf, cap, "%s", st->c->events[(int)R[1]].name); break;
+    case 1: snprintf(buf, cap, "%d: %s", sub, rs ? rs->subtitle : ""); break;
+    case 2: snprintf(buf, cap, "%s %s", c < 3 ? "force" : "moment",
+                     comp_names[c]); break;
+    case 3: snprintf(buf, cap, "%.5g", R[RUN_IFACE_BOUND + c]); break;
+    case 4: snprintf(buf, cap, "%.5g", R[RUN_IFACE_MODAL + c]); break;
+    case 5: snprintf(buf, cap, "%.5g", R[RUN_IFACE_RES + c]); break;
+    default: {
+        /* bound / exact from gmss verify, when it ran */
+        for (int j = 0; j < st->nvs; j++) {
+            const vsum *v = &st->vs[j];
+            if (v->kind != VK_IFACE || v->subcase != sub)
+                continue;
+            for (int w = 0; w < v->nworst; w++)
+                if (v->worst[w].comp == c) {
+                    snprintf(buf, cap, "%.4g", v->worst[w].ratio);
+                    return v->worst[w].ratio < 1 ? REPORT_CELL_BAD : 0;
+                }
+        }
+        snprintf(buf, cap, "-");
+    }
+    }
+    return 0;
+}
+
+static int report_interface(gm_report *r, run_state *st, gm_err *e)
+{
+    if (!st->iface || st->niface == 0)
+        return GMSS_OK;
+    if_rows tt = {st, 0, NULL}, *t = &tt;
+    t->row = gm_calloc_array((size_t)st->niface * 6, sizeof *t->row);
+    if (!t->row)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int q = 0; q < st->niface; q++)
+        for (int a = 0; a < st->ni; a++) {
+            int c = st->icomp[a];
+            if (isfinite(st->iface[(size_t)q * RUN_IFACE_COLS +
+                                   RUN_IFACE_BOUND + c])) {
+                t->row[t->n][0] = q;
+                t->row[t->n][1] = c;
+                t->n++;
+            }
+        }
+    int s = report_section(r, "Interface force and moment bounds", e);
+    if (!s)
+        s = report_paragraph(r,
+            "The force and moment the spacecraft exerts on the launch "
+            "vehicle at the interface, in the interface frame (doc/bounds.md "
+            "\"Interface force\"): from the spacecraft's Newton law F_i = "
+            "M_ii Rdd_i + sum_s m_is qdd_s with the modal equations "
+            "substituted, F_i = M_res Rdd_i - sum_s m_is (omega_s^2 q_s + 2 "
+            "xi_s omega_s qd_s), bounded per component by the case's rule "
+            "over spacecraft modes of |m_is| omega_s^2 sqrt(1 + 4 xi_s^2) "
+            "Q_s (modal part) plus ||M_res Rdd_i|| (residual-mass part, the "
+            "interface acceleration of the truncation corrections; 0 when "
+            "every mode is kept).  Bounding M_ii Rdd_i and sum_s m_is qdd_s "
+            "separately counts each mode's own mass twice.  The last column "
+            "is bound / exact coupled-transient peak from gmss verify (red "
+            "below 1: not a bound).", e);
+    static const char *const head[7] = {
+        "event", "case (subcase: form / rules / tuning)", "component",
+        "bound", "modal part", "residual-mass part",
+        "bound / exact peak (1)"};
+    if (!s)
+        s = report_table_fn(r, "interface force (model force units) and "
+                            "moment (force x length) bounds", 7, head,
+                            (size_t)t->n, if_cell, t, e);
+    free(t->row);
+    return s;
 }
 
 static int report_conservatism(gm_report *r, run_state *st, gm_err *e)
@@ -5270,6 +5375,8 @@ static int write_report(run_state *st, const char *path, gm_err *e)
     }
     if (!s && d->ncase > 0)
         s = report_top_responses(r, st, e);
+    if (!s) /* issue 16 */
+        s = report_interface(r, st, e);
     /* issue 6: conservatism of every bounded quantity (gmss verify) */
     if (!s && st->nvs > 0)
         s = report_conservatism(r, st, e);
