@@ -2671,12 +2671,15 @@ static void truncation_checks(void)
             fputs("freq_hz,weight\n5,0.4\n20,1.6\n", f);
             fclose(f);
         }
-        const char *const edits[9] = {
+        /* no LTM run: the hand sum has no displacement truncation
+           correction (DTM_static, issue 16) */
+        const char *const edits[10] = {
             "[inputs]|spacecraft_modes|newsc_2.op2", "[bounds]|form|paper",
             "[bounds]|combine_lv|rss", "[bounds]|combine_sc|weighted",
             "[bounds]|weights_sc|wsc.csv", "[outputs]|op2|no",
-            "[outputs]|punch|no", "[outputs]|html|no", "[outputs]|hdf5|yes"};
-        rt_variant(dir, "tr_wsc", edits, 9, job, sizeof job);
+            "[outputs]|punch|no", "[outputs]|html|no", "[outputs]|hdf5|yes",
+            "[inputs]|spacecraft_ltm|-"};
+        rt_variant(dir, "tr_wsc", edits, 10, job, sizeof job);
         snprintf(args, sizeof args, "run '%s' --json", job);
         rc = run(args);
         CHECK(rc == 0, "combine_sc = weighted, weights_sc = FILE runs (%s)",
@@ -2930,6 +2933,22 @@ static int ltm_verify_below(const char *json, int k)
     return q ? (int)num_after(q, "\"below_1\":") : -1;
 }
 
+/* Issue 16: the number after `key` in verify's entry `kind` (e.g.
+ * "\"displacements\":{") of case k (NAN when absent). */
+static double ltm_verify_num(const char *json, int k, const char *kind,
+                             const char *key)
+{
+    const char *q = strstr(json, "\"verify\":");
+    q = q ? strstr(q, "\"cases\":[") : NULL;
+    for (int j = 0; q && j <= k; j++)
+        q = strstr(q + 1, "{\"form\":");
+    const char *nx = q ? strstr(q + 1, "{\"form\":") : NULL;
+    q = q ? strstr(q, kind) : NULL;
+    if (!q || (nx && q > nx))
+        return NAN;
+    return num_after(q, key);
+}
+
 /* The 6 numbers of the array after key (e.g. "\"j41_rss\":[") in json. */
 static int ltm_array6(const char *json, const char *key, double *v)
 {
@@ -2974,6 +2993,12 @@ static void ltm_checks(void)
     double tl[4][2], tlr[4];
     int below_v[4][2], below_p[4][2], nitem[4][2];
     double rmin[4][2], rdd20[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
+    /* issue 16: displacement correction (DTM_static from the same LTM
+       run's displacements) and interface force per run */
+    double tdr[4][2], dmin[4][2], ifmin[4][2], ifres20[6];
+    int below_d[4][2];
+    for (int i = 0; i < 6; i++)
+        ifres20[i] = NAN;
     for (int t = 0; t < 4; t++) {
         snprintf(path, sizeof path, "%s/newsc_%d.op2", dir, keep[t]);
         CHECK(tr_write_modes(&sm, keep[t], path) == 0,
@@ -2999,6 +3024,20 @@ static void ltm_checks(void)
             if (w)
                 tlr[t] = tr_case_num(out_, 0, "\"trunc_load_rel\":");
             below_v[t][w] = ltm_verify_below(out_, 0);
+            tdr[t][w] = tr_case_num(out_, 0, "\"trunc_disp_rel\":");
+            below_d[t][w] = (int)ltm_verify_num(out_, 0,
+                                                "\"displacements\":{",
+                                                "\"below_1\":");
+            dmin[t][w] = ltm_verify_num(out_, 0, "\"displacements\":{",
+                                        "\"min\":");
+            ifmin[t][w] = ltm_verify_num(out_, 0, "\"interface_force\":{",
+                                         "\"min\":");
+            if (keep[t] == 20 && w == 1) {
+                const char *q = strstr(out_, "\"cases\":[");
+                q = q ? strstr(q, "\"interface_force_residual\":[") : NULL;
+                if (q)
+                    ltm_array6(q, "\"interface_force_residual\":[", ifres20);
+            }
             if (keep[t] == 20 && w == 1) {
                 double j41[6], pk[6];
                 const char *ia = strstr(out_, "\"interface_acc\":{");
@@ -3021,6 +3060,94 @@ static void ltm_checks(void)
     }
     CHECK(tl[0][0] == 0 && tl[3][0] == 0, "without spacecraft_ltm: no "
           "member-load correction");
+    /* issue 16: the displacement correction from the LTM run's
+       displacements; verify's reference is then the mode-acceleration
+       displacement of the kept-mode transient */
+    for (int t = 0; t < 4; t++)
+        printf("# %d modes: displacement correction %.3g of the largest "
+               "bound; verify displacements below 1: %d without, %d with "
+               "(min %.3g -> %.3g); interface force min ratio %.4g / %.4g\n",
+               keep[t], tdr[t][1], below_d[t][0], below_d[t][1], dmin[t][0],
+               dmin[t][1], ifmin[t][0], ifmin[t][1]);
+    CHECK(tdr[0][0] == 0 && tdr[3][0] == 0 && tdr[3][1] < 1e-9 &&
+              tdr[1][1] > 1e-3 && tdr[0][1] > 1e-3,
+          "displacement correction: none without spacecraft_ltm, %.2g of "
+          "the bound with all 60 modes (DTM_static = sum_s phi_s m_si / "
+          "omega_s^2), %.3g / %.3g with 10 / 20 modes", tdr[3][1],
+          tdr[0][1], tdr[1][1]);
+    /* by hand, 20 modes: the displacement bounds with the LTM run minus
+       without = ||(DTM_static - sum_s phi_s m_si / omega_s^2) Rdd_i||
+       (RSS), DTM_static = -(the sample LTM run's displacements); the
+       interface force's residual part = ||M_res Rdd_i||, M_res = M_ii -
+       sum_{s<=20} m_is m_si */
+    {
+        gm_read_opts ro;
+        gm_read_opts_default(&ro);
+        ro.want_results = 1;
+        gm_file f0, f1;
+        gm_file_init(&f0);
+        gm_file_init(&f1);
+        snprintf(path, sizeof path, "%s/ltm_20_0.h5", dir);
+        int r0 = gm_read_any(path, &ro, &f0, &e);
+        snprintf(path, sizeof path, "%s/ltm_20_1.h5", dir);
+        int r1 = gm_read_any(path, &ro, &f1, &e);
+        const gm_resultset *s0 =
+            r0 == 0 && f0.results ? gm_results_find_set(f0.results, 1) : NULL;
+        const gm_resultset *s1 =
+            r1 == 0 && f1.results ? gm_results_find_set(f1.results, 1) : NULL;
+        const gm_gridres *g0 = NULL, *g1 = NULL;
+        for (int32_t j = 0; s0 && j < s0->ngridres; j++)
+            if (s0->gridres[j].quantity == GM_QTY_DISPLACEMENT)
+                g0 = &s0->gridres[j];
+        for (int32_t j = 0; s1 && j < s1->ngridres; j++)
+            if (s1->gridres[j].quantity == GM_QTY_DISPLACEMENT)
+                g1 = &s1->gridres[j];
+        const gm_cantilever *cc = &sm.sc_cant;
+        const gm_gridres *lt[6];
+        for (int a = 0; a < 6; a++)
+            lt[a] = &sm.sc_ltm.set[a].gridres[0];
+        int S = 20, Sall = cc->nmode, np = sm.sc_modes.npoint, n = 0;
+        size_t ND = (size_t)np * 6;
+        double worst = g0 && g1 && g0->npoint == np && g1->npoint == np &&
+                               !isnan(rdd20[0])
+                           ? 0 : INFINITY, tmax = 0;
+        for (size_t k = 0; worst < INFINITY && k < ND; k++) {
+            double t2 = 0;
+            for (int a = 0; a < 6; a++) {
+                double h = -lt[a]->value[k];
+                for (int q = 0; q < S; q++)
+                    h -= gm_shape_at(&sm.sc_modes, (size_t)q * ND + k) *
+                         cc->m_di[q + (size_t)Sall * a] / cc->lambda[q];
+                t2 += h * rdd20[a] * h * rdd20[a];
+            }
+            double t = sqrt(t2), d = g1->value[k] - g0->value[k];
+            tmax = fmax(tmax, t);
+            worst = fmax(worst, fabs(d - t));
+            n++;
+        }
+        CHECK(n == 66 && worst <= 1e-6 * tmax,
+              "20 modes: all %d displacement bounds with LTM - without = the "
+              "hand ||(DTM_static - sum_s phi_s m_si/omega_s^2) Rdd_i|| "
+              "(largest difference %.3g of %.6g)", n, worst, tmax);
+        double wr = 0, rmax = 0;
+        for (int a = 0; a < 6; a++) {
+            double v2 = 0;
+            for (int b = 0; b < 6; b++) {
+                double M = cc->M_ii[a + 6 * b];
+                for (int q = 0; q < S; q++)
+                    M -= cc->m_di[q + (size_t)Sall * a] *
+                         cc->m_di[q + (size_t)Sall * b];
+                v2 += M * rdd20[b] * M * rdd20[b];
+            }
+            wr = fmax(wr, fabs(ifres20[a] - sqrt(v2)) / sqrt(v2));
+            rmax = fmax(rmax, sqrt(v2));
+        }
+        CHECK(wr < 1e-5, "20 modes: interface force residual part = the hand "
+              "||M_res Rdd_i|| per component (largest relative difference "
+              "%.2g; largest %.6g)", wr, rmax);
+        gm_file_free(&f0);
+        gm_file_free(&f1);
+    }
     /* by hand, 20 modes: every member bound with the LTM run minus the one
        without = sqrt(sum_i ((LTM_static - sum_s C phi_s m_si /
        omega_s^2) Rdd_i)^2), LTM_static = -(the sample's LTM run), m_si and
