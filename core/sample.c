@@ -1254,6 +1254,7 @@ const char *sample_variant_name(int variant)
     case GM_SAMPLE_OFFSET: return "offset";
     case GM_SAMPLE_INERTIA: return "inertia";
     case GM_SAMPLE_RESONANT: return "resonant";
+    case GM_SAMPLE_TRUNCATED: return "truncated";
     default: return NULL;
     }
 }
@@ -1379,7 +1380,8 @@ static int variant_setup(gm_sample_opts *o, variant_mods *v, gm_err *e)
     v->fm = v->fk = v->fr = 1;
     v->offset = o->variant == GM_SAMPLE_OFFSET;
     if (o->variant == GM_SAMPLE_DEFAULT || o->variant == GM_SAMPLE_OFFSET ||
-        o->variant == GM_SAMPLE_CUTOFF) /* cut-off: the event only */
+        o->variant == GM_SAMPLE_CUTOFF || /* cut-off: the event only */
+        o->variant == GM_SAMPLE_TRUNCATED) /* the delivered modes only */
         return GMSS_OK;
     if (o->variant == GM_SAMPLE_INERTIA) {
         /* M_ii(R1,R1) = a + fr b (roll inertias scale, the translational
@@ -1586,7 +1588,8 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
     if (!sample_variant_name(o->variant))
         return gm_err_set(e, GMSS_E_ARG, "sample_build: unknown variant %d "
                           "(0 default, 1 heavy, 2 tuned, 3 cutoff, 4 "
-                          "offset, 5 inertia, 6 resonant)", o->variant);
+                          "offset, 5 inertia, 6 resonant, 7 truncated)",
+                          o->variant);
     out->opts = *o;
     variant_mods vm;
     int rc = variant_setup(&out->opts, &vm, e);
@@ -1622,6 +1625,19 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
                           e);
     if (!rc)
         rc = build_ref_coupled(out, nt, e);
+    out->sc_nkept = out->sc_cant.nmode;
+    if (!rc && o->variant == GM_SAMPLE_TRUNCATED) {
+        /* issue 16: deliver the lowest 20 % of the new SC's modes; the
+           arrays keep their size (freed by pointer), only the counts of
+           what is written shrink; everything else stays all-mode */
+        int keep = (int)ceil(GM_SAMPLE_TRUNCATED_FRACTION *
+                             out->sc_cant.nmode);
+        out->sc_nkept = keep;
+        out->sc_modes.nmode = keep;
+        for (int32_t b = 0; b < out->sc_modes.nelemres; b++)
+            out->sc_modes.elemres[b].nmode = keep;
+        out->sc_modes_tab.nrow = keep;
+    }
     if (!rc) {
         out->mass_ratio = frob6(out->sc_cant.M_ii) / frob6(out->lv_Mrr);
         if (o->variant == GM_SAMPLE_TUNED) {

@@ -95,7 +95,14 @@
  *            frequencies among the modes whose interface T1 (thrust) / T2
  *            (lateral) shape is at least 10 % of the largest, with
  *            GM_SAMPLE_RESONANT_OSC / _LAT of the plateau, sustained over
- *            the whole event (a forced resonance, not an impulse). */
+ *            the whole event (a forced resonance, not an impulse).
+ *   TRUNCATED the default models; only the new spacecraft's modes as
+ *            DELIVERED (sc_modes, sc_modes_tab: newsc_modes.*) are cut to
+ *            the lowest GM_SAMPLE_TRUNCATED_FRACTION of them (12 of 60,
+ *            up to 39.6 Hz), its rigid mass, LTM run and every reference
+ *            (the physical coupled transient: all DOF) unchanged: a
+ *            truncated spacecraft whose truncation corrections can be
+ *            measured against the exact all-mode response (issue 16). */
 typedef enum gm_sample_variant {
     GM_SAMPLE_DEFAULT = 0,
     GM_SAMPLE_HEAVY = 1,
@@ -103,9 +110,13 @@ typedef enum gm_sample_variant {
     GM_SAMPLE_CUTOFF = 3,
     GM_SAMPLE_OFFSET = 4,
     GM_SAMPLE_INERTIA = 5,
-    GM_SAMPLE_RESONANT = 6
+    GM_SAMPLE_RESONANT = 6,
+    GM_SAMPLE_TRUNCATED = 7
 } gm_sample_variant;
-#define GM_SAMPLE_NVARIANT 7
+#define GM_SAMPLE_NVARIANT 8
+/* TRUNCATED: the fraction of the new spacecraft's modes delivered (rounded
+ * up), the issue's "20 % of its modes". */
+#define GM_SAMPLE_TRUNCATED_FRACTION 0.2
 /* Time of the engine cut-off of the CUTOFF variant, s. */
 #define GM_SAMPLE_CUTOFF_T 0.1
 #define GM_SAMPLE_HEAVY_MASS_RATIO 0.1
@@ -115,8 +126,8 @@ typedef enum gm_sample_variant {
 #define GM_SAMPLE_RESONANT_OSC 0.05
 #define GM_SAMPLE_RESONANT_LAT 0.02
 
-/* "default", "heavy", "tuned", "cutoff", "offset", "inertia", "resonant"
- * (NULL for an unknown value). */
+/* "default", "heavy", "tuned", "cutoff", "offset", "inertia", "resonant",
+ * "truncated" (NULL for an unknown value). */
 const char *sample_variant_name(int variant);
 /* The variant of a name (case-insensitive), -1 if unknown. */
 int sample_variant_parse(const char *name);
@@ -252,6 +263,8 @@ typedef struct gm_sample {
     double sc_roll_scale;     /* INERTIA: factor on the roll inertias and the
                                  tube's GJ (1 otherwise) */
     double mass_ratio;        /* ||sc M_ii||_F / ||lv_Mrr||_F (every variant) */
+    int sc_nkept;             /* new-SC modes in sc_modes / sc_modes_tab
+                                 (TRUNCATED: the lowest 20 %; else all) */
     int tuned_sc_mode;        /* TUNED: 1-based SC mode placed (0 otherwise) */
     int tuned_lv_mode;        /* TUNED: 1-based row of ref_lv_m0_dummy */
     double tuned_sc_hz, tuned_lv_hz; /* their frequencies after tuning */

@@ -794,8 +794,10 @@ static void test_variants(const gm_sample *s0)
     sample_opts_default(&o);
     o.variant = GM_SAMPLE_NVARIANT;
     gm_sample bad;
-    CHECK(sample_build(&o, &bad, &e) == GMSS_E_ARG &&
-              strstr(e.msg, "variant 7"),
+    char vmsg[32];
+    snprintf(vmsg, sizeof vmsg, "variant %d", GM_SAMPLE_NVARIANT);
+    int vrc = sample_build(&o, &bad, &e);
+    CHECK(vrc == GMSS_E_ARG && strstr(e.msg, vmsg),
           "unknown variant refused, named (%s)", e.msg);
 
     /* default: the mass ratio of the documented sample, for the doc */
@@ -978,6 +980,38 @@ static void test_variants(const gm_sample *s0)
         CHECK(hit_a && hit_l && v.opts.osc_amp == GM_SAMPLE_RESONANT_OSC,
               "resonant: both oscillations on LV + M0 modes (%.6g, %.6g Hz)",
               v.opts.osc_hz, v.opts.lat_hz);
+        sample_free(&v);
+    }
+    /* issue 16: truncated — the lowest 20 % of the new SC's modes
+       delivered, the rigid mass, the LTM run and the references all-mode:
+       the delivered modes' effective masses fall short of M_ii, and the
+       delivered shapes are the default sample's first 12 */
+    sample_opts_default(&o);
+    o.variant = GM_SAMPLE_TRUNCATED;
+    gm_err_clear(&e);
+    rc = sample_build(&o, &v, &e);
+    CHECK(rc == 0, "truncated variant builds (%s)", e.msg);
+    if (!rc) {
+        int keep = v.sc_nkept, S = v.sc_cant.nmode, same = 1;
+        double eff = 0;
+        for (int k = 0; k < keep; k++)
+            eff += v.sc_cant.m_di[k] * v.sc_cant.m_di[k];
+        size_t nsh = (size_t)keep * (size_t)v.sc_modes.npoint * 6;
+        for (size_t j = 0; j < nsh; j++)
+            same &= v.sc_modes.shape[j] == s0->sc_modes.shape[j];
+        printf("# truncated: %d of %d modes delivered (up to %.4g Hz), "
+               "axial effective mass %.4g of %.6g kg\n", keep, S,
+               v.sc_modes.mode[keep - 1].cycles, eff, v.sc_cant.M_ii[0]);
+        CHECK(keep == 12 && S == 60 && v.sc_modes.nmode == keep &&
+                  v.sc_modes.elemres[0].nmode == keep &&
+                  v.sc_modes_tab.nrow == keep && same &&
+                  v.ref_qs_peaks.nrow == S && v.sc_ltm.nset == 6 &&
+                  v.sc_mass.data[1] == s0->sc_mass.data[1] &&
+                  eff < 0.99 * v.sc_cant.M_ii[0],
+              "truncated: %d of %d modes delivered (the default's shapes), "
+              "rigid mass, LTM run and references of all %d; T1 effective "
+              "mass of the delivered modes %.4g of %.6g", keep, S, S, eff,
+              v.sc_cant.M_ii[0]);
         sample_free(&v);
     }
 }

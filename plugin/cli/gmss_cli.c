@@ -1416,15 +1416,15 @@ static int cmd_demo(int argc, char **argv)
         case OPT_VARIANT: {
             static const char *const vn[] = {"default", "heavy", "tuned",
                                              "cutoff", "offset", "inertia",
-                                             "resonant"};
+                                             "resonant", "truncated"};
             variant = -1;
             for (int k = 0; k < (int)(sizeof vn / sizeof vn[0]); k++)
                 if (strcmp(optarg, vn[k]) == 0)
                     variant = k;
             if (variant < 0)
                 return usage_error("demo", "--variant '%s': use default, "
-                                   "heavy, tuned, cutoff, offset, inertia "
-                                   "or resonant", optarg);
+                                   "heavy, tuned, cutoff, offset, inertia, "
+                                   "resonant or truncated", optarg);
             break;
         }
         default: {
@@ -1591,7 +1591,8 @@ static const command commands_[] = {
      "when it succeeded with warnings.\n",
      cmd_verify},
     {"demo", "gmss demo [DIR] [--variant default|heavy|tuned|cutoff|offset|"
-             "inertia|resonant] [--json] [--verbose] [--quiet] [--strict]",
+             "inertia|resonant|truncated] [--json] [--verbose] [--quiet] "
+             "[--strict]",
      "Write the built-in sample problem (a launch vehicle stick model with a\n"
      "dummy and a new spacecraft, generated from physics) and its job file\n"
      "into DIR (default ./gmss-demo, created if absent), then run the job:\n"
@@ -1603,7 +1604,10 @@ static const command commands_[] = {
      "a mass ratio ||M_ii||/||M_RR|| of 0.1; --variant tuned: its main axial\n"
      "mode 1 % above the LV + M0 mode the thrust drives\n"
      "(doc/conservatism.md); --variant cutoff: an engine cut-off event that\n"
-     "starts from the steady-thrust equilibrium, not at rest.\n",
+     "starts from the steady-thrust equilibrium, not at rest; --variant\n"
+     "truncated: only the lowest 20 % of the new spacecraft's modes are\n"
+     "delivered (its rigid mass and LTM run complete: truncation\n"
+     "corrections, doc/bounds.md).\n",
      cmd_demo},
     {"help", "gmss help [COMMAND]", "Show the commands, or one command's help.\n",
      cmd_help},

@@ -182,7 +182,10 @@ typedef enum gmss_param {
         gravity off the axis); 5 = "inertia": its roll inertia 10x the
         launch vehicle's about the interface; 6 = "resonant": the event's
         thrust and lateral oscillations exactly on LV + M0 modes (those
-        nearest the default event's oscillations), sustained. */
+        nearest the default event's oscillations), sustained; 7 =
+        "truncated": only the lowest 20 % of the new spacecraft's modes
+        delivered (12 of 60), its rigid mass, LTM run and the references
+        complete (issue 16). */
     GMSS_PARAM_SAMPLE_VARIANT = 5,
 
     /** Reading: only this subcase (0 = all, the default). */
