@@ -2945,11 +2945,24 @@ static int run_iface_bounds(run_state *st, const gm_bound_sc *sc,
                                  st->ev->name, k + 1);
         row[0] = st->res.set[n - d->ncase + k].subcase;
         row[1] = (double)(st->ev - st->c->events);
+        char lb[320];
+        size_t nl = 0;
+        lb[0] = '\0';
         for (int a = 0; a < st->ni; a++) {
             row[RUN_IFACE_BOUND + st->icomp[a]] = F[a];
             row[RUN_IFACE_MODAL + st->icomp[a]] = Fm[a];
             row[RUN_IFACE_RES + st->icomp[a]] = Fr[a];
+            if (nl < sizeof lb)
+                nl += (size_t)snprintf(lb + nl, sizeof lb - nl, "%s%s %.4g",
+                                       a ? ", " : "",
+                                       comp_names[st->icomp[a]], F[a]);
         }
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s, %s / LV %s / SC "
+                "%s: interface force and moment (modal part + residual mass "
+                "||M_res Rdd_i||): %s", st->ev->name,
+                bound_form_name(d->cd[k].cs.form),
+                bound_comb_name(d->cd[k].cs.lv_rule),
+                bound_comb_name(d->cd[k].cs.sc_rule), lb);
     }
     return GMSS_OK;
 }
@@ -4592,7 +4605,8 @@ static int report_conservatism(gm_report *r, run_state *st, gm_err *e)
         "first-order-hold integration, same forcing): spacecraft modal "
         "coordinates q_s; member-load components sum_s (C_ab phi_bs) q_s(t) "
         "over the kept modes%s; grid displacements sum_s phi_bs q_s(t) relative "
-        "to the interface; %s.  A ratio below 1 means the bound is NOT a bound "
+        "to the interface%s; %s; the interface force and moment M_ii Rdd_i(t) + "
+        "sum_s m_is qdd_s(t).  A ratio below 1 means the bound is NOT a bound "
         "for that item.  Items whose exact peak is below 1e-9 of the largest "
         "of their kind and component are left out as negligible; components "
         "without a bound (non-linear, labels) are not counted.  The median is "
@@ -4602,6 +4616,11 @@ static int report_conservatism(gm_report *r, run_state *st, gm_err *e)
               "Psi Q''(t), the quasi-static part of the truncated modes "
               "(LTM_static from [inputs] spacecraft_ltm, so the bounds carry "
               "the member-load truncation correction of method section 8)"
+            : "",
+        st->dtm_i && st->c->truncation
+            ? " minus (DTM_static - sum_s phi_bs m_si / omega_s^2) Psi "
+              "Q''(t) (DTM_static from the displacements of [inputs] "
+              "spacecraft_ltm)"
             : "",
         acc);
     if (!s)
