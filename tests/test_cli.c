@@ -2856,6 +2856,8 @@ static int ltm_write(const gm_sample *sm, const char *path, int nset,
         sets[k].gridres = &gr[k];
         if (move_iface == 3 && k == 1)
             sets[k].nelemres = 0;
+        if (move_iface == 5) /* issue 16: element results only */
+            sets[k].ngridres = 0;
     }
     int32_t eid2[GM_SAMPLE_SC_ELEMS];
     if (move_iface == 4 && nset > 0) {
@@ -3069,6 +3071,27 @@ static void ltm_checks(void)
                "(min %.3g -> %.3g); interface force min ratio %.4g / %.4g\n",
                keep[t], tdr[t][1], below_d[t][0], below_d[t][1], dmin[t][0],
                dmin[t][1], ifmin[t][0], ifmin[t][1]);
+    /* an LTM run without displacements: the member-load correction as
+       before, no displacement correction, said in the summary */
+    {
+        snprintf(path, sizeof path, "%s/ltm_nodisp.op2", dir);
+        CHECK(ltm_write(&sm, path, 6, 0, 5, 0) == 0, "LTM run without "
+              "displacements written");
+        const char *const edits[4] = {
+            "[inputs]|spacecraft_modes|newsc_20.op2",
+            "[inputs]|spacecraft_ltm|ltm_nodisp.op2", "[bounds]|form|paper",
+            "[bounds]|combine_lv|rss"};
+        rt_variant(dir, "ltm_nodisp", edits, 4, job, sizeof job);
+        snprintf(args, sizeof args, "bound '%s' --json", job);
+        int rc = run(args);
+        double dr = tr_case_num(out_, 0, "\"trunc_disp_max\":");
+        double lr = tr_case_num(out_, 0, "\"trunc_load_rel\":");
+        CHECK(rc == 0 && strstr(out_, "\"dtm_static\":false") && dr == 0 &&
+                  lr > 1e-3,
+              "LTM run without displacements: dtm_static false, no "
+              "displacement correction (%g), the member-load one kept "
+              "(%.3g of the bound) (%s)", dr, lr, err_);
+    }
     CHECK(tdr[0][0] == 0 && tdr[3][0] == 0 && tdr[3][1] < 1e-9 &&
               tdr[1][1] > 1e-3 && tdr[0][1] > 1e-3,
           "displacement correction: none without spacecraft_ltm, %.2g of "
