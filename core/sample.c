@@ -1394,23 +1394,6 @@ static int roll_inertia(const gm_sample_opts *o, double fr, double *I,
     return rc;
 }
 
-/* TRUNCATED (sample.h): keep the lowest ceil(KEEP x S) modes of the
- * written modeset and its table.  Both are mode-major ([mode][point][6],
- * [mode][item][comp], one table row per mode), so the first K modes are a
- * prefix: only the counts change (the arrays keep their allocation). */
-static void truncate_written_modes(gm_sample *s)
-{
-    gm_modeset *m = &s->sc_modes;
-    int32_t K = (int32_t)ceil(GM_SAMPLE_TRUNCATED_KEEP * m->nmode);
-    if (K < 1 || K >= m->nmode)
-        return;
-    m->nmode = K;
-    for (int32_t b = 0; b < m->nelemres; b++)
-        m->elemres[b].nmode = K;
-    if (s->sc_modes_tab.nrow > K)
-        s->sc_modes_tab.nrow = K;
-}
-
 static int variant_setup(gm_sample_opts *o, variant_mods *v, gm_err *e)
 {
     v->fm = v->fk = v->fr = 1;
@@ -1661,6 +1644,19 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
                           e);
     if (!rc)
         rc = build_ref_coupled(out, nt, e);
+    out->sc_nkept = out->sc_cant.nmode;
+    if (!rc && o->variant == GM_SAMPLE_TRUNCATED) {
+        /* issue 16: deliver the lowest 20 % of the new SC's modes; the
+           arrays keep their size (freed by pointer), only the counts of
+           what is written shrink; everything else stays all-mode */
+        int keep = (int)ceil(GM_SAMPLE_TRUNCATED_FRACTION *
+                             out->sc_cant.nmode);
+        out->sc_nkept = keep;
+        out->sc_modes.nmode = keep;
+        for (int32_t b = 0; b < out->sc_modes.nelemres; b++)
+            out->sc_modes.elemres[b].nmode = keep;
+        out->sc_modes_tab.nrow = keep;
+    }
     if (!rc) {
         out->mass_ratio = frob6(out->sc_cant.M_ii) / frob6(out->lv_Mrr);
         if (o->variant == GM_SAMPLE_TUNED) {
@@ -1674,8 +1670,6 @@ int sample_build(const gm_sample_opts *o, gm_sample *out, gm_err *e)
             out->tuned_sc_hz = sm >= 0 ? freq_hz(out->sc_cant.lambda[sm]) : NAN;
         }
     }
-    if (!rc && o->variant == GM_SAMPLE_TRUNCATED)
-        truncate_written_modes(out);
     if (rc) {
         sample_free(out);
         return rc;

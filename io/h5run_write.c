@@ -19,7 +19,7 @@ int h5run_write(const char *path, const gm_h5run *in, gm_err *e)
     int64_t dimS[1] = {S};
     double *psiT = gm_calloc_array((size_t)L * 6, sizeof(double));
     int na = 0;
-    gm_h5_array a[8 + 2 * GM_BOUND_MAX_CASES + 2];
+    gm_h5_array a[8 + 2 * GM_BOUND_MAX_CASES + 2 + 1];
     char qname[GM_BOUND_MAX_CASES][64], sname[GM_BOUND_MAX_CASES][64];
     double *qT[GM_BOUND_MAX_CASES];
     memset(qT, 0, sizeof qT);
@@ -55,6 +55,21 @@ int h5run_write(const char *path, const gm_h5run *in, gm_err *e)
     a[na++] = (gm_h5_array){"/GMSS/BOUND/ONE_PLUS_ML", 1, dimL, d->one_plus_Ml,
                             "1", "1 + M_l per LV mode (section 5)", 0, NULL,
                             NULL};
+    /* issue 16: interface force and moment bounds, every result set */
+    int64_t dimIF[2] = {in->niface, in->ncol_iface};
+    if (in->iface && in->niface > 0)
+        a[na++] = (gm_h5_array){
+            "/GMSS/BOUND/INTERFACE_FORCE", 2, dimIF, in->iface,
+            "model force (T1..T3), force x length (R1..R3)",
+            "bound of the force and moment the spacecraft exerts on the LV "
+            "at the interface (the negative of M_ii Rdd_i + sum_s m_is "
+            "qdd_s, same peak), one row per bound result set; columns: "
+            "subcase, event (0-based), bound T1..R3, its modal part "
+            "C_s(|m_is| omega_s^2 sqrt(1+4 xi_s^2) Q_s) T1..R3, its "
+            "residual-mass part ||M_res Rdd_i|| T1..R3 (NaN outside "
+            "interface_components); the static part of an event that "
+            "starts loaded, |M_ii Rdd0|, is in the bound only",
+            0, NULL, NULL};
     int s = GMSS_OK;
     for (int k = 0; k < d->ncase && !s; k++) {
         const gm_bound_case_diag *cd = &d->cd[k];
@@ -90,7 +105,8 @@ int h5run_write(const char *path, const gm_h5run *in, gm_err *e)
             "bound / exact coupled-transient peak per event, bound case and "
             "quantity; columns: event (1-based), subcase, kind (0 q_s, 1 "
             "member-load components, 2 grid displacements, 3 grid "
-            "accelerations relative to the interface), items compared, "
+            "accelerations relative to the interface, 4 interface force "
+            "and moment components), items compared, "
             "items below 1, items with a negligible exact peak, min, median "
             "(upper for even counts), max, design alpha",
             0, NULL, NULL};

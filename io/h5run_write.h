@@ -5,6 +5,7 @@
  *   /GMSS/V0/A_PEAK, F_PEAK, V0              the v0 of each LV mode
  *   /GMSS/BOUND/ONE_PLUS_ML                  1 + M_l per LV mode
  *   /GMSS/BOUND/CASEk/Q_SL, Q_S              each bound case's pair bounds
+ *   /GMSS/BOUND/INTERFACE_FORCE              interface force bounds (issue 16)
  *   /GMSS/VERIFY/SUMMARY, WORST              conservatism (gmss verify)
  *   /GMSS/JOB, /GMSS/VERSION                 the effective job, the writer
  *
@@ -40,6 +41,10 @@ typedef struct gm_h5run {
     const char *job_text;      /* /GMSS/JOB */
     const char *version;       /* /GMSS/VERSION */
     const gm_results *res;     /* the bound result sets (MSC layout) */
+    /* issue 16: /GMSS/BOUND/INTERFACE_FORCE, niface rows of ncol_iface
+       (subcase, event, bound T1..R3, modal part, residual part); 0: none */
+    int niface, ncol_iface;
+    const double *iface;
     gm_log log;
 } gm_h5run;
 

@@ -83,6 +83,7 @@ static void state_free(run_state *st)
     free(st->m_si_i);
     free(st->Psi_i);
     free(st->phi_R_i);
+    free(st->iface);
     run_ltm_free(st);
     free(st->ref_qs);
     for (int j = 0; j < st->nvs; j++)

@@ -160,6 +160,66 @@ void run_coupled_desc(const run_state *st, double *Om, gm_tr_coupled *cp)
                                              : GM_TR_START_REST;
 }
 
+/* ---- issue 16: interface force and moment bounds (core/bound.h
+ * bound_interface_force; doc/bounds.md "Interface force") -------------- */
+static int run_iface_bounds(run_state *st, const gm_bound_sc *sc,
+                            const gm_bound_opts *o, gm_err *e)
+{
+    const gm_bound_diag *d = &st->diag;
+    int n = st->res.nset;
+    double *p = realloc(st->iface, (size_t)n * RUN_IFACE_COLS * sizeof *p);
+    if (!p)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    st->iface = p;
+    for (int r = st->niface; r < n; r++)
+        for (int c = 0; c < RUN_IFACE_COLS; c++)
+            p[(size_t)r * RUN_IFACE_COLS + c] = NAN;
+    st->niface = n;
+    for (int k = 0; k < d->ncase; k++) {
+        double *row = p + (size_t)(n - d->ncase + k) * RUN_IFACE_COLS;
+        double Rdd[6], F[6], Fm[6], Fr[6];
+        bound_case_rdd(d, o->rdd_rule, k, Rdd);
+        int s = bound_interface_force(sc, o, d->cd[k].cs.sc_rule,
+                                      d->cd[k].Q_s, d->M_res, Rdd, F, Fm, Fr,
+                                      e);
+        if (s)
+            return gm_err_prefix(e, "bounds (event %s), case %d: ",
+                                 st->ev->name, k + 1);
+        row[0] = st->res.set[n - d->ncase + k].subcase;
+        row[1] = (double)(st->ev - st->c->events);
+        char lb[320];
+        size_t nl = 0;
+        lb[0] = '\0';
+        for (int a = 0; a < st->ni; a++) {
+            row[RUN_IFACE_BOUND + st->icomp[a]] = F[a];
+            row[RUN_IFACE_MODAL + st->icomp[a]] = Fm[a];
+            row[RUN_IFACE_RES + st->icomp[a]] = Fr[a];
+            if (nl < sizeof lb)
+                nl += (size_t)snprintf(lb + nl, sizeof lb - nl, "%s%s %.4g",
+                                       a ? ", " : "",
+                                       run_comp_names[st->icomp[a]], F[a]);
+        }
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s, %s / LV %s / SC "
+                "%s: interface force and moment (modal part + residual mass "
+                "||M_res Rdd_i||): %s", st->ev->name,
+                bound_form_name(d->cd[k].cs.form),
+                bound_comb_name(d->cd[k].cs.lv_rule),
+                bound_comb_name(d->cd[k].cs.sc_rule), lb);
+    }
+    return GMSS_OK;
+}
+
+static void js_iface(run_state *st, json_t *jcase, const double *row)
+{
+    static const char *const nm[3] = {"interface_force",
+                                      "interface_force_modal",
+                                      "interface_force_residual"};
+    static const int col[3] = {RUN_IFACE_BOUND, RUN_IFACE_MODAL,
+                               RUN_IFACE_RES};
+    for (int q = 0; q < 3; q++)
+        run_js_set(st, jcase, nm[q], run_js_nums("%.6g", row + col[q], 6));
+}
+
 /* Issue 15, an event that starts in a quasi-static state: the exact static
  * response of the coupled system under the initial loads F_l(0) added to
  * every case's bounds (core/bound.c bound_add_static; doc/bounds.md). */
@@ -197,6 +257,16 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
         s = bound_add_static(sc, st->c->truncation, x0 + L, Rdd0, rs,
                              &d->cd[k], &am, e);
         mmax = fmax(mmax, am);
+        /* issue 16: the static interface force M_ii Rdd0 (exact) */
+        int ir = st->res.nset - d->ncase + k;
+        if (!s && st->iface && ir >= 0 && ir < st->niface) {
+            double *row = st->iface + (size_t)ir * RUN_IFACE_COLS, F[6];
+            for (int a = 0; a < ni; a++)
+                F[a] = row[RUN_IFACE_BOUND + st->icomp[a]];
+            bound_interface_add_static(ni, st->M_ii_i, Rdd0, F);
+            for (int a = 0; a < ni; a++)
+                row[RUN_IFACE_BOUND + st->icomp[a]] = F[a];
+        }
     }
     if (!s) {
         char lb[256];
@@ -265,6 +335,7 @@ int run_stage_bound(run_state *st, gm_err *e)
     sc.modes = st->scm;
     sc.phi_R_pt = st->phi_R_i;
     sc.ltm_static = (const double *const *)st->ltm_i;
+    sc.dtm_static = st->dtm_i;
     sc.grid = st->scf.grid;
     sc.ngrid = st->scf.ngrid;
     gm_bound_opts o;
@@ -342,6 +413,10 @@ int run_stage_bound(run_state *st, gm_err *e)
                       c->weights_sc_table);
     if (s)
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+    /* issue 16: interface force bounds from the dynamic Q_s, before the
+       static part adds |q_s0| to Q_s */
+    if ((s = run_iface_bounds(st, &sc, &o, e)))
+        return s;
     if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
         return s;
     const gm_bound_diag *d = &st->diag;
@@ -418,6 +493,15 @@ int run_stage_bound(run_state *st, gm_err *e)
                    run_js_num("%.6g", cd->trunc_load_max));
         run_js_set(st, jk, "trunc_load_rel",
                    run_js_num("%.6g", cd->trunc_load_rel));
+        run_js_set(st, jk, "trunc_disp_max",
+                   run_js_num("%.6g", cd->trunc_disp_max));
+        run_js_set(st, jk, "trunc_disp_rel",
+                   run_js_num("%.6g", cd->trunc_disp_rel));
+        {
+            int ir = st->res.nset - d->ncase + k;
+            if (st->iface && ir >= 0 && ir < st->niface)
+                js_iface(st, jk, st->iface + (size_t)ir * RUN_IFACE_COLS);
+        }
         run_js_set(st, jk, "Q_s", run_js_nums("%.9g", cd->Q_s, d->S));
         run_js_set(st, jk, "floor_raised",
                    json_integer(d->Q_floor ? cd->nfloor : 0));

@@ -5,6 +5,8 @@
 
 void run_ltm_free(run_state *st)
 {
+    free(st->dtm_i);
+    st->dtm_i = NULL;
     for (int b = 0; st->ltm_i && b < st->ltm_nalloc; b++)
         free(st->ltm_i[b]);
     free(st->ltm_i);
@@ -145,6 +147,108 @@ static int ltm_fill(const run_state *st, const gm_elemres *r,
     free(cmap);
     free(keys);
     return s;
+}
+
+/* Issue 16: DTM_static from the displacements of the LTM run's subcases
+ * rs[0 .. ni-1] at every point of m (the same sign rule as LTM_static:
+ * -(file) / spacecraft_ltm_accel = K_oo^-1 M phi_R).  No displacements in
+ * the file: no DTM (an info line); some point of m missing: no DTM (a
+ * warning naming it); a different output system or a non-finite value:
+ * an error. */
+typedef struct dtm_key {
+    int32_t id, idx;
+} dtm_key;
+
+static int dtm_key_cmp(const void *a, const void *b)
+{
+    int32_t x = ((const dtm_key *)a)->id, y = ((const dtm_key *)b)->id;
+    return (x > y) - (x < y);
+}
+
+static int ltm_dtm(run_state *st, const gm_modeset *m,
+                   const gm_resultset *const *rs, gm_err *e)
+{
+    const char *path = st->c->spacecraft_ltm;
+    int ni = st->ni, nhave = 0;
+    const gm_gridres *g[6] = {NULL};
+    for (int a = 0; a < ni; a++) {
+        for (int32_t j = 0; j < rs[a]->ngridres; j++)
+            if (rs[a]->gridres[j].quantity == GM_QTY_DISPLACEMENT)
+                g[a] = &rs[a]->gridres[j];
+        nhave += g[a] != NULL;
+    }
+    if (!gm_modeset_has_shapes(m) || nhave == 0) {
+        gm_logf(st->log, GMSS_LOG_INFO, "truncation data: %s has no "
+                "displacements: no displacement truncation correction "
+                "(DTM_static)", path);
+        return GMSS_OK;
+    }
+    if (nhave < ni) {
+        gm_logf(st->log, GMSS_LOG_WARNING, "spacecraft_ltm: %s: only %d of "
+                "the %d static subcases have displacements: no displacement "
+                "truncation correction (DTM_static)", path, nhave, ni);
+        return GMSS_OK;
+    }
+    size_t np = (size_t)m->npoint;
+    double *dtm = gm_calloc_array(np * 6 * (size_t)ni + 1, sizeof(double));
+    int s = dtm ? GMSS_OK : gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    double sc = -1.0 / st->c->ltm_accel; /* inertial loads -M phi_R a */
+    int missing = 0;
+    for (int a = 0; a < ni && !s && !missing; a++) {
+        const gm_gridres *gr = g[a];
+        dtm_key *keys = gm_calloc_array((size_t)gr->npoint + 1, sizeof *keys);
+        if (!keys) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            break;
+        }
+        for (int32_t q = 0; q < gr->npoint; q++)
+            keys[q] = (dtm_key){gr->point[q].id, q};
+        qsort(keys, (size_t)gr->npoint, sizeof *keys, dtm_key_cmp);
+        for (size_t p = 0; p < np && !s; p++) {
+            dtm_key k = {m->point[p].id, 0};
+            const dtm_key *h = bsearch(&k, keys, (size_t)gr->npoint,
+                                       sizeof *keys, dtm_key_cmp);
+            if (!h) {
+                gm_logf(st->log, GMSS_LOG_WARNING, "spacecraft_ltm: %s: "
+                        "subcase %d has no displacement of grid %d (a point "
+                        "of the modal results %s): no displacement "
+                        "truncation correction (DTM_static)", path,
+                        rs[a]->subcase, k.id, st->c->spacecraft_modes);
+                missing = 1;
+                break;
+            }
+            int cdm = m->point[p].cd, cdl = gr->point[h->idx].cd;
+            if (cdm >= 0 && cdl >= 0 && cdm != cdl) {
+                s = gm_err_set(e, GMSS_E_FORMAT, "spacecraft_ltm: %s: "
+                               "subcase %d: grid %d's displacements are in "
+                               "system %d, its mode shapes in %s in system "
+                               "%d", path, rs[a]->subcase, k.id, cdl,
+                               st->c->spacecraft_modes, cdm);
+                break;
+            }
+            for (int c = 0; c < 6; c++) {
+                double v = gr->value[(size_t)h->idx * 6 + (size_t)c];
+                if (!isfinite(v)) {
+                    s = gm_err_set(e, GMSS_E_NUMERIC, "spacecraft_ltm: %s: "
+                                   "subcase %d: grid %d %s displacement is "
+                                   "%g (a static result must be finite)",
+                                   path, rs[a]->subcase, k.id, run_comp_names[c],
+                                   v);
+                    break;
+                }
+                dtm[(p * 6 + (size_t)c) * (size_t)ni + (size_t)a] = sc * v;
+            }
+        }
+        free(keys);
+    }
+    if (s || missing) {
+        free(dtm);
+        return s;
+    }
+    st->dtm_i = dtm;
+    gm_logf(st->log, GMSS_LOG_INFO, "truncation data: DTM_static from the "
+            "displacements of %s at all %zu points", path, np);
+    return GMSS_OK;
 }
 
 /* [inputs] spacecraft_ltm: the static element results of the cantilevered
@@ -291,6 +395,8 @@ int run_spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e)
                                 c->interface_grid, run_comp_names[q],
                                 gr->value[(size_t)p * 6 + q]);
         }
+    if (!s) /* issue 16: the same run's displacements */
+        s = ltm_dtm(st, m, rs, e);
     if (!s) {
         st->ltm_nblk = nb - nmiss;
         st->ltm_nmiss = nmiss;

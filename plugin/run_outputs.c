@@ -183,6 +183,9 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     in.unit_vel = u_vel;
     in.version = GMSS_VERSION_STRING_RUN;
     in.res = &st->res;
+    in.niface = st->niface; /* issue 16 */
+    in.ncol_iface = RUN_IFACE_COLS;
+    in.iface = st->iface;
     in.log = *st->log;
     int s = GMSS_OK;
     /* issue 6: conservatism of every bounded quantity (gmss verify) */

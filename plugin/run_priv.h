@@ -117,6 +117,14 @@ typedef struct run_state {
        method §1.4): (nitem*ncomp) x ni column-major, NULL = none */
     double **ltm_i;
     int ltm_nalloc, ltm_nblk, ltm_nmiss;
+    /* issue 16: DTM_static, the displacements of the same static run at
+       every point of scm, [point][k = T1..R3][a < ni] (gm_bound_sc
+       dtm_static); NULL = none */
+    double *dtm_i;
+    /* issue 16: interface force bounds per result set of res (all events):
+       RUN_IFACE_COLS doubles a row (run_iface_bounds in run_bound.c) */
+    double *iface;
+    int niface;
     /* bounds over all events */
     gm_results res;
     gm_bound_diag diag;   /* of the last event */
@@ -164,10 +172,23 @@ typedef struct run_state {
  *                            (truncation on) the absolute acceleration
  *                            phi_bR Psi_il Q_l''(t) + sum_s phi_bs q_s''(t),
  *                            the quantity the corrected bound bounds
+ *   interface force (issue 16) M_ii Psi Q''(t) + sum_s m_is q_s''(t), the
+ *                            spacecraft's Newton law (transient.h
+ *                            gm_tr_interface_force_map), every interface
+ *                            component
+ *   displacement, with DTM_static (truncation on): minus (DTM_static -
+ *                            sum_s phi_s m_si/omega_s^2) Psi Q''(t), as
+ *                            the member loads
  * Items with no bound (NaN: non-linear components; label columns) are not
  * counted; an item whose exact peak is below VERIFY_NEGLIGIBLE x the largest
  * peak of its kind and component is counted as negligible, not as a ratio. */
-enum { VK_QS = 0, VK_MEMBER = 1, VK_DISP = 2, VK_ACCEL = 3, VK_N = 4 };
+enum { VK_QS = 0, VK_MEMBER = 1, VK_DISP = 2, VK_ACCEL = 3, VK_IFACE = 4,
+       VK_N = 5 };
+/* issue 16: the interface force rows of run_state.iface: subcase, event
+   (0-based), then per component T1..R3 (NaN outside the interface) the
+   bound, its modal part, its residual-mass part */
+#define RUN_IFACE_COLS 20
+enum { RUN_IFACE_BOUND = 2, RUN_IFACE_MODAL = 8, RUN_IFACE_RES = 14 };
 #define VERIFY_NWORST 20
 
 typedef struct vitem {
@@ -298,5 +319,7 @@ void run_dominant_lv_text(const run_state *st,
                           const char *prefix, char *buf, size_t cap);
 int run_report_conservatism(gm_report *r, run_state *st, gm_err *e);
 int run_report_top_responses(gm_report *r, run_state *st, gm_err *e);
+/* issue 16: the interface force and moment bounds section */
+int run_report_interface(gm_report *r, run_state *st, gm_err *e);
 
 #endif

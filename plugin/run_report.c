@@ -765,6 +765,8 @@ int run_write_report(run_state *st, const char *path, gm_err *e)
     }
     if (!s && d->ncase > 0)
         s = run_report_top_responses(r, st, e);
+    if (!s) /* issue 16 */
+        s = run_report_interface(r, st, e);
     /* issue 6: conservatism of every bounded quantity (gmss verify) */
     if (!s && st->nvs > 0)
         s = run_report_conservatism(r, st, e);

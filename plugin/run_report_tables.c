@@ -143,7 +143,8 @@ int run_report_conservatism(gm_report *r, run_state *st, gm_err *e)
         "first-order-hold integration, same forcing): spacecraft modal "
         "coordinates q_s; member-load components sum_s (C_ab phi_bs) q_s(t) "
         "over the kept modes%s; grid displacements sum_s phi_bs q_s(t) relative "
-        "to the interface; %s.  A ratio below 1 means the bound is NOT a bound "
+        "to the interface%s; %s; the interface force and moment M_ii Rdd_i(t) + "
+        "sum_s m_is qdd_s(t).  A ratio below 1 means the bound is NOT a bound "
         "for that item.  Items whose exact peak is below 1e-9 of the largest "
         "of their kind and component are left out as negligible; components "
         "without a bound (non-linear, labels) are not counted.  The median is "
@@ -153,6 +154,11 @@ int run_report_conservatism(gm_report *r, run_state *st, gm_err *e)
               "Psi Q''(t), the quasi-static part of the truncated modes "
               "(LTM_static from [inputs] spacecraft_ltm, so the bounds carry "
               "the member-load truncation correction of method section 8)"
+            : "",
+        st->dtm_i && st->c->truncation
+            ? " minus (DTM_static - sum_s phi_bs m_si / omega_s^2) Psi "
+              "Q''(t) (DTM_static from the displacements of [inputs] "
+              "spacecraft_ltm)"
             : "",
         acc);
     if (!s)
@@ -421,5 +427,94 @@ int run_report_top_responses(gm_report *r, run_state *st, gm_err *e)
                               rtop_cell, &rr[k], e);
     }
     free(rr);
+    return s;
+}
+
+/* ---- report: interface force and moment bounds (issue 16) ---------------- */
+typedef struct if_rows {
+    const run_state *st;
+    int n;
+    int (*row)[2]; /* (iface row, component) */
+} if_rows;
+
+static int if_cell(void *user, size_t row, size_t col, char *buf, size_t cap)
+{
+    const if_rows *t = user;
+    const run_state *st = t->st;
+    const double *R = st->iface + (size_t)t->row[row][0] * RUN_IFACE_COLS;
+    int c = t->row[row][1], sub = (int)R[0];
+    const gm_resultset *rs = NULL;
+    for (int32_t k = 0; k < st->res.nset; k++)
+        if (st->res.set[k].subcase == sub)
+            rs = &st->res.set[k];
+    switch (col) {
+    case 0: snprintf(buf, cap, "%s", st->c->events[(int)R[1]].name); break;
+    case 1: snprintf(buf, cap, "%d: %s", sub, rs ? rs->subtitle : ""); break;
+    case 2: snprintf(buf, cap, "%s %s", c < 3 ? "force" : "moment",
+                     run_comp_names[c]); break;
+    case 3: snprintf(buf, cap, "%.5g", R[RUN_IFACE_BOUND + c]); break;
+    case 4: snprintf(buf, cap, "%.5g", R[RUN_IFACE_MODAL + c]); break;
+    case 5: snprintf(buf, cap, "%.5g", R[RUN_IFACE_RES + c]); break;
+    default: {
+        /* bound / exact from gmss verify, when it ran */
+        for (int j = 0; j < st->nvs; j++) {
+            const vsum *v = &st->vs[j];
+            if (v->kind != VK_IFACE || v->subcase != sub)
+                continue;
+            for (int w = 0; w < v->nworst; w++)
+                if (v->worst[w].comp == c) {
+                    snprintf(buf, cap, "%.4g", v->worst[w].ratio);
+                    return v->worst[w].ratio < 1 ? REPORT_CELL_BAD : 0;
+                }
+        }
+        snprintf(buf, cap, "-");
+    }
+    }
+    return 0;
+}
+
+int run_report_interface(gm_report *r, run_state *st, gm_err *e)
+{
+    if (!st->iface || st->niface == 0)
+        return GMSS_OK;
+    if_rows tt = {st, 0, NULL}, *t = &tt;
+    t->row = gm_calloc_array((size_t)st->niface * 6, sizeof *t->row);
+    if (!t->row)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int q = 0; q < st->niface; q++)
+        for (int a = 0; a < st->ni; a++) {
+            int c = st->icomp[a];
+            if (isfinite(st->iface[(size_t)q * RUN_IFACE_COLS +
+                                   RUN_IFACE_BOUND + c])) {
+                t->row[t->n][0] = q;
+                t->row[t->n][1] = c;
+                t->n++;
+            }
+        }
+    int s = report_section(r, "Interface force and moment bounds", e);
+    if (!s)
+        s = report_paragraph(r,
+            "The force and moment the spacecraft exerts on the launch "
+            "vehicle at the interface, in the interface frame (doc/bounds.md "
+            "\"Interface force\"): from the spacecraft's Newton law F_i = "
+            "M_ii Rdd_i + sum_s m_is qdd_s with the modal equations "
+            "substituted, F_i = M_res Rdd_i - sum_s m_is (omega_s^2 q_s + 2 "
+            "xi_s omega_s qd_s), bounded per component by the case's rule "
+            "over spacecraft modes of |m_is| omega_s^2 sqrt(1 + 4 xi_s^2) "
+            "Q_s (modal part) plus ||M_res Rdd_i|| (residual-mass part, the "
+            "interface acceleration of the truncation corrections; 0 when "
+            "every mode is kept).  Bounding M_ii Rdd_i and sum_s m_is qdd_s "
+            "separately counts each mode's own mass twice.  The last column "
+            "is bound / exact coupled-transient peak from gmss verify (red "
+            "below 1: not a bound).", e);
+    static const char *const head[7] = {
+        "event", "case (subcase: form / rules / tuning)", "component",
+        "bound", "modal part", "residual-mass part",
+        "bound / exact peak (1)"};
+    if (!s)
+        s = report_table_fn(r, "interface force (model force units) and "
+                            "moment (force x length) bounds", 7, head,
+                            (size_t)t->n, if_cell, t, e);
+    free(t->row);
     return s;
 }

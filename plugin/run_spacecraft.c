@@ -833,6 +833,7 @@ static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e)
         run_js_set(st, jt, "ltm_accel", run_js_num("%.9g", c->ltm_accel));
         run_js_set(st, jt, "ltm_blocks", json_integer(st->ltm_nblk));
         run_js_set(st, jt, "ltm_blocks_missing", json_integer(st->ltm_nmiss));
+        run_js_set(st, jt, "dtm_static", json_boolean(st->dtm_i != NULL));
     } else {
         run_js_set(st, jt, "ltm_static", run_js_str("none"));
     }

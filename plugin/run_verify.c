@@ -4,7 +4,8 @@
 #include "run_priv.h"
 
 const char *const run_vk_name[VK_N] = {"q_s", "members", "displacements",
-                                       "accelerations"};
+                                       "accelerations",
+                                       "interface_force"};
 
 #define VERIFY_NEGLIGIBLE 1e-9
 /* Largest output map p x (L + S) doubles the run builds (two of them). */
@@ -86,7 +87,10 @@ void run_vitem_label(const run_state *st, int kind, const vitem *it,
         else
             snprintf(buf, cap, "%s %d %s", er->etype, (int)it->id,
                      er->comp[it->comp]);
-    } else
+    } else if (kind == VK_IFACE)
+        snprintf(buf, cap, "interface %s %s", it->comp < 3 ? "force"
+                 : "moment", run_comp_names[it->comp]);
+    else
         snprintf(buf, cap, "grid %d %s", (int)it->id, run_comp_names[it->comp]);
 }
 
@@ -167,7 +171,8 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
             if (bound_comp_nonlinear(m->elemres[b].comp[c]) == 0)
                 nm += (size_t)m->elemres[b].nitem;
     size_t ng = gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
-    size_t p = nm + 2 * ng;
+    /* issue 16: the ni interface force rows last */
+    size_t p = nm + 2 * ng + (size_t)st->ni;
     *p_out = 0;
     *nmem = nm;
     *Cx = *Ca = NULL;
@@ -213,11 +218,22 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
             }
     }
     int absacc = st->c->truncation && st->phi_R_pt;
+    const double *dtm = st->c->truncation ? st->dtm_i : NULL;
     for (size_t k = 0; k < ng; k++) {
         for (size_t q = 0; q < S; q++) {
             double ph = gm_shape_at(m, q * ng + k);
             (*Cx)[nm + k + p * (L + q)] = ph;       /* displacement */
             (*Ca)[nm + ng + k + p * (L + q)] = ph;  /* acceleration */
+        }
+        /* issue 16: with DTM_static the truncated modes' quasi-static
+           displacement -(DTM_static - sum_s phi_s m_si / omega_s^2) R_i'' */
+        for (size_t a = 0; dtm && a < ni; a++) {
+            double rl = dtm[k * ni + a];
+            for (size_t q = 0; q < S; q++)
+                rl -= gm_shape_at(m, q * ng + k) * st->m_si_i[q + S * a] /
+                      (st->omega_s[q] * st->omega_s[q]);
+            for (size_t l = 0; l < L; l++)
+                (*Ca)[nm + k + p * l] -= rl * st->Psi_i[a + ni * l];
         }
         /* rigid-body part of the absolute acceleration: phi_bR u_i'' with
            u_i'' = Psi Q'' (Psi 6 x L, zero rows outside the interface) */
@@ -228,6 +244,24 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
                      st->rec.Psi[(size_t)i + 6 * l];
             (*Ca)[nm + ng + k + p * l] = v;
         }
+    }
+    /* issue 16: the interface force F_i = M_ii Psi Q'' + m_is q'' */
+    gm_tr_coupled cp;
+    memset(&cp, 0, sizeof cp);
+    cp.S = S;
+    cp.L = L;
+    cp.ni = ni;
+    cp.m_si = st->m_si_i;
+    cp.ldmsi = S;
+    cp.M_ii = st->M_ii_i;
+    cp.Psi = st->Psi_i;
+    cp.ldpsi = ni;
+    int s = gm_tr_interface_force_map(&cp, *Ca, p, nm + 2 * ng, e);
+    if (s) {
+        free(*Cx);
+        free(*Ca);
+        *Cx = *Ca = NULL;
+        return s;
     }
     *p_out = p;
     return GMSS_OK;
@@ -240,7 +274,7 @@ static int verify_case_items(run_state *st, int ev, int k,
 {
     const gm_modeset *m = st->scm;
     const gm_bound_case_diag *cd = &st->diag.cd[k];
-    size_t ng = (p - nm) / 2;
+    size_t nif = (size_t)st->ni, ng = (p - nm - nif) / 2;
     vitem *it = gm_calloc_array(p > 0 ? p : 1, sizeof *it);
     double *gmax = gm_calloc_array(GM_MAX_COMPS, sizeof(double));
     if (!it || !gmax) {
@@ -318,6 +352,32 @@ static int verify_case_items(run_state *st, int ev, int k,
             }
         }
         s = vsum_add(st, ev, cd, rs->subcase, kind, it, n, negl, jcase, e);
+    }
+    /* issue 16: interface force and moment components; negligible below
+       VERIFY_NEGLIGIBLE of the largest force (moment) peak */
+    const double *row = NULL;
+    for (int r = 0; st->iface && r < st->niface; r++)
+        if ((int)st->iface[(size_t)r * RUN_IFACE_COLS] == rs->subcase)
+            row = st->iface + (size_t)r * RUN_IFACE_COLS;
+    if (!s && row) {
+        const double *pk = peak_y + nm + 2 * ng;
+        double fmx[2] = {0, 0};
+        for (size_t a = 0; a < nif; a++)
+            fmx[st->icomp[a] >= 3] = fmax(fmx[st->icomp[a] >= 3], pk[a]);
+        int n = 0, negl = 0;
+        for (size_t a = 0; a < nif; a++) {
+            int c = st->icomp[a];
+            double bd = row[RUN_IFACE_BOUND + c];
+            if (!isfinite(bd))
+                continue;
+            if (!(pk[a] > VERIFY_NEGLIGIBLE * fmx[c >= 3])) {
+                negl++;
+                continue;
+            }
+            it[n++] = (vitem){bd, pk[a], bd / pk[a], 0, 0, 0, c};
+        }
+        s = vsum_add(st, ev, cd, rs->subcase, VK_IFACE, it, n, negl, jcase,
+                     e);
     }
     free(it);
     free(gmax);

@@ -1615,8 +1615,9 @@ static const command commands_[] = {
      "mode 1 % above the LV + M0 mode the thrust drives\n"
      "(doc/conservatism.md); --variant cutoff: an engine cut-off event that\n"
      "starts from the steady-thrust equilibrium, not at rest; --variant\n"
-     "truncated: the default problem with the lowest 20 % of the new\n"
-     "spacecraft's modes written (its LTM run complete).\n",
+     "truncated: only the lowest 20 % of the new spacecraft's modes are\n"
+     "delivered (its rigid mass and LTM run complete: truncation\n"
+     "corrections, doc/bounds.md).\n",
      cmd_demo},
     {"help", "gmss help [COMMAND]", "Show the commands, or one command's help.\n",
      cmd_help},
