@@ -62,8 +62,15 @@ endif
 cholmod_dep = declare_dependency(dependencies : cholmod_lib,
   compile_args : ['-I/usr/include/suitesparse'])
 openmp_dep = dependency('openmp', required : false)
+# MATLAB .mat histories (v5 and v7.3) in io/history.c (issue 17): Debian's
+# libmatio, the reference C reader of the format (its v7.3 files are HDF5,
+# through the same libhdf5)
+matio_dep = dependency('matio', required : false)
+if not matio_dep.found()
+  error('libmatio not found: apt-get install libmatio-dev')
+endif
 
-deps = [m_dep, thread_dep, dl_dep, hdf5_dep, inih_dep, nettle_dep, cholmod_dep, openmp_dep] + lapack_deps
+deps = [m_dep, thread_dep, dl_dep, hdf5_dep, inih_dep, nettle_dep, cholmod_dep, matio_dep, openmp_dep] + lapack_deps
 # zlib (brought by HDF5): test_isolate provokes a crash inside it
 zlib_dep = dependency('zlib', required : false)
 
@@ -72,10 +79,11 @@ inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 # ---- sources ---------------------------------------------------------------
 # Modules are listed by name; a module is one .c with one .h.
 core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
-                'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit']
+                'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit',
+                'resample']
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
-              'h5msc_write', 'job', 'report']
+              'h5msc_write', 'job', 'report', 'history']
 plugin_modules = ['gmss', 'run']
 
 lib_sources = []
