@@ -382,6 +382,7 @@ typedef struct mat_ctx {
     const gm_history_spec *sp;
     gm_history *h;
     gm_err *e;
+    int mat73;      /* the header says v7.3 (HDF5) */
 } mat_ctx;
 
 /* One variable of the open file: a real 2-D double / single matrix into a
@@ -434,6 +435,79 @@ static int mat_get(const gm_history_spec *sp, mat_t *mat, const char *name,
     return s;
 }
 
+/* The top-level element tags of a v5 file, before libmatio reads it: a
+ * variable whose declared size runs past the end of the file is a
+ * truncated file.  (libmatio 1.5.23 reads such a variable without an error
+ * and hands back zeros or garbage for the missing part: measured in
+ * tests/test_history.c, a file cut at 50 % read "successfully".) */
+static int mat5_check_tags(const gm_history_spec *sp, gm_err *e)
+{
+    FILE *f = fopen(sp->path, "rb");
+    if (!f)
+        return gm_err_set(e, GMSS_E_IO, "%s: %s: cannot open", sp->what,
+                          sp->path);
+    unsigned char hd[128];
+    int s = GMSS_OK;
+    int64_t size = -1;
+    if (fread(hd, 1, sizeof hd, f) != sizeof hd || fseek(f, 0, SEEK_END) ||
+        (size = (int64_t)ftell(f)) < 128) {
+        fclose(f);
+        return gm_err_set(e, GMSS_E_FORMAT, "%s: %s: a .mat v5 file shorter "
+                          "than its 128-byte header", sp->what, sp->path);
+    }
+    int big = hd[126] == 'M' && hd[127] == 'I';
+    if (!big && !(hd[126] == 'I' && hd[127] == 'M')) {
+        fclose(f);
+        return gm_err_set(e, GMSS_E_FORMAT, "%s: %s: .mat v5 header: endian "
+                          "indicator at byte 126 is 0x%02x%02x, not 'IM' or "
+                          "'MI'", sp->what, sp->path, hd[126], hd[127]);
+    }
+    int64_t off = 128;
+    for (int n = 1; !s && off < size; n++) {
+        unsigned char tg[8];
+        if (fseek(f, (long)off, SEEK_SET) || size - off < 8 ||
+            fread(tg, 1, 8, f) != 8) {
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: truncated .mat file: "
+                           "element %d at byte %lld has no complete tag "
+                           "(the file ends at byte %lld)", sp->what, sp->path,
+                           n, (long long)off, (long long)size);
+            break;
+        }
+        uint32_t ty, nb;
+        if (big) {
+            ty = (uint32_t)tg[0] << 24 | (uint32_t)tg[1] << 16 |
+                 (uint32_t)tg[2] << 8 | tg[3];
+            nb = (uint32_t)tg[4] << 24 | (uint32_t)tg[5] << 16 |
+                 (uint32_t)tg[6] << 8 | tg[7];
+        } else {
+            ty = (uint32_t)tg[3] << 24 | (uint32_t)tg[2] << 16 |
+                 (uint32_t)tg[1] << 8 | tg[0];
+            nb = (uint32_t)tg[7] << 24 | (uint32_t)tg[6] << 16 |
+                 (uint32_t)tg[5] << 8 | tg[4];
+        }
+        if (ty != 14 && ty != 15) { /* miMATRIX, miCOMPRESSED */
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: .mat element %d at "
+                           "byte %lld has data type %u (a variable is "
+                           "miMATRIX 14 or miCOMPRESSED 15): damaged file",
+                           sp->what, sp->path, n, (long long)off, ty);
+            break;
+        }
+        if ((int64_t)nb > size - off - 8) {
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: truncated .mat file: "
+                           "element %d (variable) at byte %lld declares %u "
+                           "bytes, but the file ends %lld bytes after its "
+                           "tag", sp->what, sp->path, n, (long long)off, nb,
+                           (long long)(size - off - 8));
+            break;
+        }
+        off += 8 + (int64_t)nb;
+        if (ty == 14)
+            off = (off + 7) / 8 * 8;
+    }
+    fclose(f);
+    return s;
+}
+
 /* The whole .mat read (in the checking child, then in the caller). */
 static int mat_read_here(void *p)
 {
@@ -450,9 +524,23 @@ static int mat_read_here(void *p)
     mat_msg[0] = 0;
     int s = GMSS_OK;
     char names[512] = "";
-    char dname[64] = "", tname[64] = "";
+    mat_t *mat = NULL;
     double *t = NULL;
-    mat_t *mat = Mat_Open(sp->path, MAT_ACC_RDONLY);
+    char dname[64] = "", tname[64] = "";
+    if (c->mat73) {
+        /* HDF5 refuses a truncated file (its end-of-file address) at open;
+           libmatio would then show no variables at all */
+        hid_t fid = H5Fopen(sp->path, H5F_ACC_RDONLY, H5P_DEFAULT);
+        if (fid < 0) {
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: a .mat v7.3 file that "
+                           "HDF5 cannot open (truncated or damaged)",
+                           sp->what, sp->path);
+            goto out;
+        }
+        H5Fclose(fid);
+    } else if ((s = mat5_check_tags(sp, e)))
+        goto out;
+    mat = Mat_Open(sp->path, MAT_ACC_RDONLY);
     if (!mat) {
         s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: not a readable MATLAB .mat "
                        "file (damaged or truncated?%s%s)", sp->what, sp->path,
@@ -483,6 +571,13 @@ static int mat_read_here(void *p)
             snprintf(dname, sizeof dname, "%s", n);
         }
         Mat_VarFree(v);
+    }
+    if (nvar == 0) {
+        s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: no variable libmatio can "
+                       "read (empty, truncated or damaged file%s%s)",
+                       sp->what, sp->path, mat_msg[0] ? "; libmatio: " : "",
+                       mat_msg);
+        goto out;
     }
     if (sp->time_var)
         snprintf(tname, sizeof tname, "%s", sp->time_var);
@@ -561,10 +656,10 @@ static int mat_check_child(void *p)
     return s;
 }
 
-static int read_mat(const gm_history_spec *sp, int64_t size, gm_history *h,
-                    gm_err *e)
+static int read_mat(const gm_history_spec *sp, int64_t size, int mat73,
+                    gm_history *h, gm_err *e)
 {
-    mat_ctx c = {sp, h, e};
+    mat_ctx c = {sp, h, e, mat73};
     gm_h5_lock();
     if (gm_h5msc_isolated()) {
         unsigned limit = HIST_MAT_CHECK_SECONDS +
@@ -635,9 +730,9 @@ int gm_history_read(const gm_history_spec *sp, const gm_read_opts *o,
     fclose(f);
     int s;
     if (n >= 10 && memcmp(head, "MATLAB 5.0", 10) == 0)
-        s = read_mat(sp, size, h, e);
+        s = read_mat(sp, size, 0, h, e);
     else if (n >= 10 && memcmp(head, "MATLAB 7.3", 10) == 0)
-        s = read_mat(sp, size, h, e);
+        s = read_mat(sp, size, 1, h, e);
     else {
         const char *fmt = NULL;
         s = gm_detect_format(sp->path, &fmt, e);

@@ -1,0 +1,418 @@
+/* test_history.c — event histories from CSV, OP4 and .mat (io/history.h)
+ * and their resampling (core/resample.h).
+ *
+ * Resampling is checked against closed forms: a cubic polynomial (which the
+ * not-a-knot spline reproduces exactly) and sinusoids at 4, 5, 10 samples
+ * per cycle (against the stated bound (5/384)(w h)^4).  The readers are
+ * checked on gmss's own sample (core/sample.h): its event_qddot.csv read
+ * through today's CSV route, written as binary OP4 (the test's fixture
+ * writer) and as .mat v5 / v7.3 (libmatio), read back: the same values to
+ * the last bit (the CSV carries 17 significant digits; OP4 and .mat carry
+ * the doubles themselves).  Bad files: wrong shapes, NaN, non-monotonic
+ * time, truncated .mat, ambiguous variables. */
+#include <hdf5.h>
+#include <math.h>
+#include <matio.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "check.h"
+#include "fixture_op4.h"
+#include "history.h"
+#include "resample.h"
+#include "sample.h"
+#include "sample_write.h"
+
+static char dir[64];
+
+static void path_in(char *buf, size_t n, const char *name)
+{
+    snprintf(buf, n, "%s/%s", dir, name);
+}
+
+/* ---- resampling ----------------------------------------------------------- */
+
+static void test_resample(void)
+{
+    gm_err e;
+    int32_t r = 0;
+    CHECK(gm_resample_factor(1e-3, 150, 10, &r, &e) == 0 && r == 2,
+          "factor: 1 kHz, 150 Hz, 10 per cycle -> 2 (got %d)", r);
+    CHECK(gm_resample_factor(1e-3, 100, 10, &r, &e) == 0 && r == 1,
+          "factor: exactly 10 per cycle -> 1 (got %d)", r);
+    CHECK(gm_resample_factor(1e-2, 1000, 10, &r, &e) == GMSS_E_LIMIT &&
+              strstr(e.msg, "too coarse"),
+          "factor above %d refused (%s)", GM_RESAMPLE_MAX_FACTOR, e.msg);
+
+    /* a cubic polynomial: reproduced exactly (not-a-knot) */
+    enum { N = 40, R = 7, C = 2 };
+    double h = 0.013, x[C * N];
+    for (int k = 0; k < N; k++) {
+        double t = k * h;
+        x[0 + C * k] = 2 - 3 * t + 0.5 * t * t - 4 * t * t * t;
+        x[1 + C * k] = 1e3 * t * t * t;
+    }
+    int64_t n2 = gm_resample_length(N, R);
+    double *y = malloc(sizeof(double) * C * (size_t)n2);
+    CHECK(gm_resample_cubic(C, N, x, R, y, &e) == 0, "cubic resample");
+    double err = 0, keep = 0;
+    for (int64_t j = 0; j < n2; j++) {
+        double t = (double)j * h / R;
+        double w0 = 2 - 3 * t + 0.5 * t * t - 4 * t * t * t, w1 = 1e3 * t * t * t;
+        err = fmax(err, fmax(fabs(y[C * j] - w0), fabs(y[1 + C * j] - w1)));
+        if (j % R == 0)
+            keep = fmax(keep, fabs(y[C * j] - x[C * (j / R)]));
+    }
+    CHECK(err < 1e-12, "a cubic is reproduced exactly: max error %.3g", err);
+    CHECK(keep == 0, "original samples kept bit for bit");
+    free(y);
+
+    /* sinusoids: the interior error against (5/384)(w h)^4 */
+    const double ppcs[] = {10, 5, 4};
+    for (int q = 0; q < 3; q++) {
+        int nt = 400, rr = 16;
+        double f = 3.0, hh = 1 / (ppcs[q] * f), w = 2 * 3.14159265358979323846 * f, ph = 0.37;
+        double *s = malloc(sizeof(double) * (size_t)nt);
+        for (int k = 0; k < nt; k++)
+            s[k] = sin(w * k * hh + ph);
+        int64_t m = gm_resample_length(nt, rr);
+        double *o = malloc(sizeof(double) * (size_t)m);
+        gm_resample_cubic(1, nt, s, rr, o, &e);
+        double ein = 0, eall = 0;
+        for (int64_t j = 0; j < m; j++) {
+            double d = fabs(o[j] - sin(w * (double)j * hh / rr + ph));
+            eall = fmax(eall, d);
+            if (j >= 2 * rr && j <= m - 1 - 2 * rr)
+                ein = fmax(ein, d);
+        }
+        double b = gm_resample_err_bound(w * hh);
+        CHECK(ein <= b, "sin at %g samples per cycle: interior error %.3g <= "
+              "(5/384)(w h)^4 = %.3g", ppcs[q], ein, b);
+        CHECK(eall <= 4 * b, "sin at %g samples per cycle: error with the end "
+              "intervals %.3g <= 4 x bound (%.3g)", ppcs[q], eall, 4 * b);
+        printf("# sin, %g samples/cycle: max error interior %.3g, ends %.3g, "
+               "bound %.3g\n", ppcs[q], ein, eall, b);
+        free(s);
+        free(o);
+    }
+
+    double bad[8] = {0, 1, 2, NAN, 4, 5, 6, 7};
+    double out[64];
+    CHECK(gm_resample_cubic(2, 4, bad, 2, out, &e) == GMSS_E_ARG &&
+              strstr(e.msg, "signal 2 sample 2"),
+          "NaN named by signal and sample (%s)", e.msg);
+    CHECK(gm_resample_cubic(1, 3, bad, 2, out, &e) == GMSS_E_ARG,
+          "fewer than 4 samples refused (%s)", e.msg);
+}
+
+/* ---- writers of the test files -------------------------------------------- */
+
+static int write_mat(const char *path, enum mat_ft ver, const char *name,
+                     const double *a, size_t nr, size_t nc, const char *tname,
+                     const double *t, int trow)
+{
+    mat_t *m = Mat_CreateVer(path, NULL, ver);
+    if (!m)
+        return -1;
+    size_t d[2] = {nr, nc};
+    matvar_t *v = Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, d,
+                                (void *)a, MAT_F_DONT_COPY_DATA);
+    int rc = v ? Mat_VarWrite(m, v, MAT_COMPRESSION_NONE) : -1;
+    Mat_VarFree(v);
+    if (!rc && tname) {
+        size_t dt[2] = {trow ? 1 : nc, trow ? nc : 1};
+        v = Mat_VarCreate(tname, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dt,
+                          (void *)t, MAT_F_DONT_COPY_DATA);
+        rc = v ? Mat_VarWrite(m, v, MAT_COMPRESSION_ZLIB) : -1;
+        Mat_VarFree(v);
+    }
+    Mat_Close(m);
+    return rc;
+}
+
+static int write_op4(const char *path, const char *name, const double *a,
+                     int nr, int nc, const char *tname, const double *t)
+{
+    fx_op4_matrix mx[2] = {{name, nr, nc, 2, a},
+                           {tname, 1, nc, 2, t}};
+    fx_op4_opts o = {1, 0, 0, 2, FX_OP4_DENSE};
+    return fx_op4_write(path, mx, tname ? 2 : 1, &o);
+}
+
+static int same(const gm_history *a, const gm_history *b)
+{
+    if (a->nmode != b->nmode || a->nt != b->nt || a->dt != b->dt ||
+        a->t0 != b->t0)
+        return 0;
+    /* == (not memcmp): OP4's dense columns leave out the leading and
+       trailing zeros, so a -0 of the CSV comes back as +0 */
+    for (size_t i = 0; i < (size_t)a->nmode * a->nt; i++)
+        if (!(a->x[i] == b->x[i]))
+            return 0;
+    return 1;
+}
+
+/* ---- the sample through every route ------------------------------------------ */
+
+static void test_routes(void)
+{
+    gm_err e;
+    gm_sample_opts so;
+    sample_opts_default(&so);
+    gm_sample s;
+    if (sample_build(&so, &s, &e) || sample_write(&s, dir, &e)) {
+        CHECK(0, "sample: %s", e.msg);
+        return;
+    }
+    sample_free(&s);
+    char csv[256], op4[256], m5[256], m73[256], p[256];
+    path_in(csv, sizeof csv, "event_qddot.csv");
+    gm_history hc, h;
+    gm_history_spec sp = {csv, "event thrust: accelerations", NULL, NULL, 0,
+                          0};
+    /* the CSV's column count is the composite's */
+    FILE *f = fopen(csv, "r");
+    char line[1 << 14];
+    int C = -1;
+    while (f && fgets(line, sizeof line, f))
+        if (line[0] != '#') {
+            C = 0;
+            for (char *c = line; *c; c++)
+                C += *c == ',';
+            break;
+        }
+    if (f)
+        fclose(f);
+    sp.nmode = C;
+    int rc = gm_history_read(&sp, NULL, &hc, &e);
+    CHECK(rc == 0 && hc.nmode == C && hc.nt > 1000,
+          "CSV route: %d modes x %d samples, dt %g (%s)", hc.nmode, hc.nt,
+          hc.dt, rc ? e.msg : "");
+    if (rc)
+        return;
+    int nt = hc.nt;
+    double *t = malloc(sizeof(double) * (size_t)nt);
+    for (int k = 0; k < nt; k++)
+        t[k] = hc.t0 + k * hc.dt;
+    /* the CSV's own times, for a bit-exact time comparison, come from the
+       route's t0 and dt: all routes carry t0, dt */
+    path_in(op4, sizeof op4, "qdd.op4");
+    path_in(m5, sizeof m5, "qdd5.mat");
+    path_in(m73, sizeof m73, "qdd73.mat");
+    CHECK(write_op4(op4, "QDD", hc.x, C, nt, "TIME", t) == 0, "OP4 written");
+    CHECK(write_mat(m5, MAT_FT_MAT5, "qdd", hc.x, (size_t)C, (size_t)nt,
+                    "t", t, 1) == 0, ".mat v5 written");
+    int have73 = write_mat(m73, MAT_FT_MAT73, "qdd", hc.x, (size_t)C,
+                           (size_t)nt, "time", t, 0) == 0;
+    CHECK(have73, ".mat v7.3 written (libmatio built with HDF5)");
+
+    const char *files[3] = {op4, m5, m73};
+    const char *fmt[3] = {"op4", "mat5", "mat73"};
+    for (int i = 0; i < 3; i++) {
+        sp.path = files[i];
+        rc = gm_history_read(&sp, NULL, &h, &e);
+        CHECK(rc == 0 && strcmp(h.format, fmt[i]) == 0,
+              "%s route read (%s, time from %s) %s", fmt[i], h.format,
+              h.time_src, rc ? e.msg : "");
+        if (!rc) {
+            CHECK_REL(h.dt, hc.dt, 1e-12, "%s: dt", fmt[i]);
+            h.dt = hc.dt; /* dt from the end points of the written times */
+            CHECK(same(&h, &hc), "%s: every value equals the CSV route's "
+                  "bit for bit (%d x %d)", fmt[i], h.nmode, h.nt);
+        }
+        gm_history_free(&h);
+    }
+    /* sample_rate instead of a time vector; and both, disagreeing */
+    path_in(p, sizeof p, "qdd_norate.op4");
+    write_op4(p, "QDD", hc.x, C, nt, NULL, NULL);
+    sp.path = p;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "no time vector") &&
+              strstr(e.msg, "sample_rate"),
+          "no time, no sample_rate: error (%s)", e.msg);
+    sp.sample_rate = 1 / hc.dt;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == 0 && fabs(h.dt - hc.dt) < 1e-15 && same(&(gm_history){
+              h.nmode, h.nt, hc.t0, hc.dt, h.x, "", "", ""}, &hc),
+          "sample_rate %g Hz: the same history (%s)", sp.sample_rate,
+          rc ? e.msg : h.time_src);
+    gm_history_free(&h);
+    sp.path = op4;
+    sp.sample_rate = 1.01 / hc.dt;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_ARG && strstr(e.msg, "disagrees"),
+          "sample_rate against the time vector: error (%s)", e.msg);
+    sp.sample_rate = 0;
+
+    /* keep the lowest composite modes */
+    gm_history hk;
+    sp.path = m5;
+    gm_history_read(&sp, NULL, &hk, &e);
+    int32_t keep[3] = {0, 2, 5};
+    rc = gm_history_keep(&hk, keep, 3, &e);
+    int ok = rc == 0 && hk.nmode == 3;
+    for (int k = 0; ok && k < nt; k++)
+        for (int i = 0; i < 3; i++)
+            ok = ok && hk.x[i + 3 * k] == hc.x[keep[i] + C * k];
+    CHECK(ok, "keep modes 1, 3, 6: the rows kept in order");
+    gm_history_free(&hk);
+
+    /* ---- bad files ---- */
+    /* transposed */
+    double *tr = malloc(sizeof(double) * (size_t)C * nt);
+    for (int k = 0; k < nt; k++)
+        for (int c = 0; c < C; c++)
+            tr[k + (size_t)nt * c] = hc.x[c + (size_t)C * k];
+    path_in(p, sizeof p, "qdd_tr.mat");
+    write_mat(p, MAT_FT_MAT5, "qdd", tr, (size_t)nt, (size_t)C, "t", t, 1);
+    sp.path = p;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "'qdd'") &&
+              strstr(e.msg, "transpose") && strstr(e.msg, p),
+          "transposed .mat: error naming file, variable, transpose (%s)",
+          e.msg);
+    /* wrong mode count */
+    path_in(p, sizeof p, "qdd_short.op4");
+    write_op4(p, "QDD", hc.x, C - 1, nt, "TIME", t);
+    sp.path = p;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "'QDD'") &&
+              strstr(e.msg, "modes"),
+          "OP4 with C-1 rows: error (%s)", e.msg);
+    /* NaN */
+    memcpy(tr, hc.x, sizeof(double) * (size_t)C * nt);
+    tr[3 + (size_t)C * 100] = NAN;
+    path_in(p, sizeof p, "qdd_nan.mat");
+    write_mat(p, MAT_FT_MAT5, "qdd", tr, (size_t)C, (size_t)nt, "t", t, 1);
+    sp.path = p;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "composite mode 4") &&
+              strstr(e.msg, "time step 101") && strstr(e.msg, "nan"),
+          "NaN in .mat: file, variable, mode and step named (%s)", e.msg);
+    /* time not increasing */
+    double *tb = malloc(sizeof(double) * (size_t)nt);
+    memcpy(tb, t, sizeof(double) * (size_t)nt);
+    tb[50] = tb[48];
+    path_in(p, sizeof p, "qdd_tback.op4");
+    write_op4(p, "QDD", hc.x, C, nt, "TIME", tb);
+    sp.path = p;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "not increasing") &&
+              strstr(e.msg, "sample 51") && strstr(e.msg, "TIME"),
+          "time going back in OP4: sample and matrix named (%s)", e.msg);
+    /* time with a gap */
+    memcpy(tb, t, sizeof(double) * (size_t)nt);
+    for (int k = 200; k < nt; k++)
+        tb[k] += hc.dt;
+    path_in(p, sizeof p, "qdd_tgap.mat");
+    write_mat(p, MAT_FT_MAT5, "qdd", hc.x, (size_t)C, (size_t)nt, "t", tb, 0);
+    sp.path = p;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "uniformly") &&
+              strstr(e.msg, "sample 200"),
+          "a missing sample in the time vector named (%s)", e.msg);
+    /* two candidates */
+    path_in(p, sizeof p, "qdd_two.op4");
+    {
+        fx_op4_matrix mx[2] = {{"QDD", C, nt, 2, hc.x}, {"QD", C, nt, 2, hc.x}};
+        fx_op4_opts o = {1, 0, 0, 2, FX_OP4_DENSE};
+        fx_op4_write(p, mx, 2, &o);
+    }
+    sp.path = p;
+    sp.sample_rate = 1 / hc.dt;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "several") &&
+              strstr(e.msg, "QD "),
+          "two matrices, none named: error listing them (%s)", e.msg);
+    sp.var = "qd";
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == 0 && strcmp(h.var, "QD") == 0,
+          "var = qd picks QD (OP4 names in any case) %s", rc ? e.msg : "");
+    gm_history_free(&h);
+    sp.var = "nosuch";
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "no matrix 'nosuch'"),
+          "a missing matrix named (%s)", e.msg);
+    sp.var = NULL;
+    sp.sample_rate = 0;
+    /* truncated .mat, v5 and v7.3 */
+    const char *mats[2] = {m5, m73};
+    for (int i = 0; i < 2; i++) {
+        if (i == 1 && !have73)
+            break;
+        FILE *in = fopen(mats[i], "rb");
+        fseek(in, 0, SEEK_END);
+        long len = ftell(in);
+        fseek(in, 0, SEEK_SET);
+        unsigned char *buf = malloc((size_t)len);
+        size_t got = fread(buf, 1, (size_t)len, in);
+        fclose(in);
+        const double cut[3] = {0.5, 0.9, 0.999};
+        for (int c = 0; c < 3; c++) {
+            path_in(p, sizeof p, "qdd_cut.mat");
+            FILE *o = fopen(p, "wb");
+            fwrite(buf, 1, (size_t)(got * cut[c]), o);
+            fclose(o);
+            sp.path = p;
+            rc = gm_history_read(&sp, NULL, &h, &e);
+            CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, p) &&
+                      strstr(e.msg, "truncated"),
+                  "%s cut to %.1f %%: error naming the file (%s)",
+                  i ? "v7.3" : "v5", 100 * cut[c], e.msg);
+            gm_history_free(&h);
+        }
+        free(buf);
+    }
+    /* an integer class variable */
+    path_in(p, sizeof p, "qdd_int.mat");
+    {
+        mat_t *m = Mat_CreateVer(p, NULL, MAT_FT_MAT5);
+        size_t d[2] = {(size_t)C, 4};
+        int32_t *iv = calloc((size_t)C * 4, sizeof *iv);
+        matvar_t *v = Mat_VarCreate("qdd", MAT_C_INT32, MAT_T_INT32, 2, d, iv,
+                                    0);
+        Mat_VarWrite(m, v, MAT_COMPRESSION_NONE);
+        Mat_VarFree(v);
+        Mat_Close(m);
+        free(iv);
+    }
+    sp.path = p;
+    sp.sample_rate = 100;
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "class int32"),
+          "an int32 variable refused by class (%s)", e.msg);
+    sp.sample_rate = 0;
+    /* an HDF5 file that is not a .mat */
+    path_in(p, sizeof p, "plain.h5");
+    hid_t fid = H5Fcreate(p, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (fid >= 0) {
+        H5Fclose(fid);
+        sp.path = p;
+        rc = gm_history_read(&sp, NULL, &h, &e);
+        CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "MSC HDF5"),
+              "an MSC HDF5 file refused so (%s)", e.msg);
+    }
+    free(tb);
+    free(tr);
+    free(t);
+    gm_history_free(&hc);
+}
+
+int main(void)
+{
+    snprintf(dir, sizeof dir, "/tmp/gmss_test_history_XXXXXX");
+    if (!mkdtemp(dir)) {
+        perror("mkdtemp");
+        return 1;
+    }
+    test_resample();
+    test_routes();
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    if (system(cmd) != 0)
+        fprintf(stderr, "could not remove %s\n", dir);
+    return check_done();
+}
