@@ -99,6 +99,7 @@ static const char *const names_sc[] = {"spacecraft", NULL};
 static const char *const names_m0[] = {"zero", "dummy", NULL};
 static const char *const names_units[] = {"SI", "kg-mm-s", "lbf-in-s",
                                           NULL};
+static const char *const names_resample[] = {"no", "cubic", NULL};
 
 /* The order here is the order of job_print_effective. */
 static const keydef keys[] = {
@@ -123,6 +124,10 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_LTM_SUBCASES, SEC_INPUTS, "spacecraft_ltm_subcases", T_INTLIST, 1, 99999999, 0, NULL},
     {JOB_K_SPACECRAFT_LTM_ACCEL, SEC_INPUTS, "spacecraft_ltm_accel", T_REAL, -1e30, 1e30, 0, NULL},
     {JOB_K_GPWG_CHECK, SEC_INPUTS, "gpwg_check", T_ENUM, 0, 0, 0, names_gpwg},
+    /* issue 17 (histories) */
+    {JOB_K_COMPOSITE_KEEP_MODES, SEC_INPUTS, "composite_keep_modes", T_INT, 1, 1000000, 0, NULL},
+    {JOB_K_COMPOSITE_KEEP_BELOW_HZ, SEC_INPUTS, "composite_keep_below_hz", T_REAL, 0, 1e9, OPEN_LO, NULL},
+    {JOB_K_HISTORY_RESAMPLE, SEC_INPUTS, "history_resample", T_ENUM, 0, 0, 0, names_resample},
 
     {JOB_K_M0, SEC_RECOVERY, "m0", T_M0, 0, 0, 0, names_m0},
     {JOB_K_RECOVERED_DAMPING, SEC_RECOVERY, "recovered_damping", T_ENUM, 0, 0, 0, names_rdamp},
@@ -160,8 +165,10 @@ static const keydef keys[] = {
 #define NKEYS (sizeof keys / sizeof keys[0])
 
 static const char *const event_keys[] = {"qddot", "q", "qdot",
-                                         "initial_state", NULL};
-#define NEVKEYS 4
+                                         "initial_state", "qddot_var",
+                                         "q_var", "qdot_var", "time_var",
+                                         "sample_rate", NULL};
+#define NEVKEYS 9
 
 /* Output files: job key, extension. */
 static const struct { job_key id; const char *ext; } outputs[] = {
@@ -180,8 +187,8 @@ typedef struct job_ctx {
     sec_id cur_sec;
     gm_job_event *cur_event;
     int sec_line[SEC_COUNT];   /* first header line of each section */
-    int event_line[NEVKEYS * JOB_MAX_EVENTS]; /* per event: qddot, q, qdot,
-                                                 initial_state lines */
+    int event_line[NEVKEYS * JOB_MAX_EVENTS]; /* per event: the line of
+                                                 each of event_keys */
     const gm_job_overrides *ov; /* [outputs] overrides, NULL none */
 } job_ctx;
 
@@ -593,6 +600,9 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     switch (k->id) {
     case JOB_K_TITLE: return set_str(c, &j->title, dup_str(v));
     case JOB_K_UNITS: j->units = (job_units)ev; break;
+    case JOB_K_COMPOSITE_KEEP_MODES: j->composite_keep_modes = (int)iv; break;
+    case JOB_K_COMPOSITE_KEEP_BELOW_HZ: j->composite_keep_below_hz = dv; break;
+    case JOB_K_HISTORY_RESAMPLE: j->history_resample = (job_resample)ev; break;
     case JOB_K_COMPOSITE_MODES: return set_path(c, k->name, &j->composite_modes, v, 1);
     case JOB_K_COMPOSITE_SUBCASE: j->composite_subcase = (int)iv; break;
     case JOB_K_COMPOSITE_TABLE: return set_path(c, k->name, &j->composite_table, v, 1);
@@ -748,6 +758,31 @@ static int on_event_key(job_ctx *c, const char *name, const char *value)
             ev->initial_state = JOB_INIT_FILE;
             return set_path(c, name, &ev->initial_state_path, value, 1);
         }
+        return GMSS_OK;
+    }
+    if (i >= 4 && i <= 7) { /* issue 17: *_var, time_var */
+        char *dst = i == 4 ? ev->qddot_var : i == 5 ? ev->q_var
+                  : i == 6 ? ev->qdot_var : ev->time_var;
+        size_t n = strlen(value);
+        int ok = n >= 1 && n <= JOB_VAR_NAME_MAX && isalpha((unsigned char)value[0]);
+        for (size_t k = 0; ok && k < n; k++)
+            ok = isalnum((unsigned char)value[k]) || value[k] == '_';
+        if (!ok)
+            return ctx_fail(c, GMSS_E_FORMAT, name, "'%s' is not a matrix or "
+                            "variable name (1..%d letters, digits and _, a "
+                            "letter first)", value, JOB_VAR_NAME_MAX);
+        memcpy(dst, value, n + 1);
+        return GMSS_OK;
+    }
+    if (i == 8) { /* sample_rate, Hz */
+        double r;
+        if (parse_real(value, &r) != 0)
+            return ctx_fail(c, GMSS_E_FORMAT, name, "'%s' is not a number "
+                            "(samples per second, Hz)", value);
+        if (!(r > 0) || r > 1e9)
+            return ctx_fail(c, GMSS_E_ARG, name, "%.10g is outside (0, 1e9] "
+                            "Hz", r);
+        ev->sample_rate = r;
         return GMSS_OK;
     }
     char **slot = i == 0 ? &ev->qddot : i == 1 ? &ev->q : &ev->qdot;
@@ -1153,7 +1188,24 @@ static int job_check(job_ctx *c)
                             "histories of qddot alone: with q and qdot given "
                             "the initial state is their first samples "
                             "(initial_state = first-sample or auto)");
+        /* issue 17: a variable name needs its history */
+        size_t base = NEVKEYS * i;
+        if (x->q_var[0] && !x->q) {
+            c->lineno = c->event_line[base + 5];
+            return ctx_fail(c, GMSS_E_ARG, "q_var", "names a variable of the "
+                            "q history, but the event gives no q");
+        }
+        if (x->qdot_var[0] && !x->qdot) {
+            c->lineno = c->event_line[base + 6];
+            return ctx_fail(c, GMSS_E_ARG, "qdot_var", "names a variable of "
+                            "the qdot history, but the event gives no qdot");
+        }
     }
+    if (L[JOB_K_COMPOSITE_KEEP_MODES] && L[JOB_K_COMPOSITE_KEEP_BELOW_HZ])
+        return key_fail(c, JOB_K_COMPOSITE_KEEP_BELOW_HZ, GMSS_E_ARG,
+                        "give composite_keep_modes (line %d) or "
+                        "composite_keep_below_hz, not both",
+                        L[JOB_K_COMPOSITE_KEEP_MODES]);
 
     /* recovery */
     if (j->recovered_damping == JOB_RDAMP_TABLE && !L[JOB_K_LV_DAMPING])
@@ -1659,6 +1711,17 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_TRUNCATION: return j->truncation ? "on" : "off";
     case JOB_K_INTERFACE_ACC: return names_iface_acc[j->interface_acc];
     case JOB_K_GPWG_CHECK: return names_gpwg[j->gpwg_check];
+    case JOB_K_COMPOSITE_KEEP_MODES:
+        if (!j->composite_keep_modes)
+            return NULL;
+        snprintf(b, cap, "%d", j->composite_keep_modes);
+        return b;
+    case JOB_K_COMPOSITE_KEEP_BELOW_HZ:
+        if (!(j->composite_keep_below_hz > 0))
+            return NULL;
+        fmt_real(b, cap, j->composite_keep_below_hz);
+        return b;
+    case JOB_K_HISTORY_RESAMPLE: return names_resample[j->history_resample];
     case JOB_K_THREADS: snprintf(b, cap, "%d", j->threads); return b;
     case JOB_K_DIR: return j->out_dir;
     case JOB_K_BASENAME: return j->basename;
@@ -1752,6 +1815,24 @@ size_t job_print_effective(const gm_job *job, char *buf, size_t cap)
                                    job_initial_state_name(x->initial_state),
                                    x->initial_state_line ? ""
                                                          : " ; (default)");
+                    /* issue 17 */
+                    const char *vn[4] = {"qddot_var", "q_var", "qdot_var",
+                                         "time_var"};
+                    const char *vv[4] = {x->qddot_var, x->q_var, x->qdot_var,
+                                         x->time_var};
+                    for (int a = 0; a < 4; a++)
+                        if (vv[a][0])
+                            out_printf(&o, "%s = %s\n", vn[a], vv[a]);
+                        else
+                            out_printf(&o, "; %s = (none) (default)\n",
+                                       vn[a]);
+                    if (x->sample_rate > 0) {
+                        char rb2[64];
+                        fmt_real(rb2, sizeof rb2, x->sample_rate);
+                        out_printf(&o, "sample_rate = %s\n", rb2);
+                    } else
+                        out_printf(&o, "; sample_rate = (none) (default: "
+                                   "the file's time)\n");
                 }
             }
             cur = k->sec;

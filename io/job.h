@@ -11,8 +11,10 @@
  *               spacecraft_subcase, spacecraft_table, spacecraft_rigid_mass,
  *               spacecraft_k, spacecraft_m, spacecraft_ltm,
  *               spacecraft_ltm_subcases, spacecraft_ltm_accel,
- *               gpwg_check
- *   [event NAME] qddot, q, qdot            (one section per event, >= 1)
+ *               gpwg_check, composite_keep_modes,
+ *               composite_keep_below_hz, history_resample
+ *   [event NAME] qddot, q, qdot, initial_state, qddot_var, q_var,
+ *               qdot_var, time_var, sample_rate (one per event, >= 1)
  *   [recovery]  m0, recovered_damping, lv_damping, route, rigid_threshold_hz
  *   [srs]       damping, points, pad_periods
  *   [bounds]    form, v0, tuning, alpha_min, alpha_max, alpha_step,
@@ -49,6 +51,9 @@
 #define JOB_MAX_EVENTS 64
 /* Event names: 1..JOB_EVENT_NAME_MAX characters of [A-Za-z0-9_.-]. */
 #define JOB_EVENT_NAME_MAX 31
+/* Matrix / variable names in [event] *_var keys: 1..63 characters of
+ * [A-Za-z0-9_], a letter first (MATLAB's rule; OP4 names are 8). */
+#define JOB_VAR_NAME_MAX 63
 /* Most tuning factors a global sweep may evaluate. */
 #define JOB_MAX_ALPHA_STEPS 10000
 
@@ -92,6 +97,15 @@ typedef enum job_dim {
     JOB_DIM_FORCE, JOB_DIM_MOMENT, JOB_DIM_STRESS, JOB_DIM_MASS,
     JOB_DIM_INERTIA
 } job_dim;
+
+/* [inputs] history_resample (issue 17, core/resample.h). */
+typedef enum job_resample {
+    JOB_RESAMPLE_NO = 0,   /* histories as delivered; under-sampled spectra
+                              are warned about (default) */
+    JOB_RESAMPLE_CUBIC     /* not-a-knot cubic spline at dt / r so the
+                              highest spectrum frequency gets
+                              GM_SRS_MIN_PPC samples per cycle */
+} job_resample;
 
 typedef enum job_gpwg_check {
     JOB_GPWG_WARN = 0,     /* compare M_ii with the file's OGPWG, warn */
@@ -145,6 +159,13 @@ typedef struct gm_job_event {
     char *qddot;      /* required */
     char *q;          /* NULL when not given */
     char *qdot;       /* NULL when not given */
+    /* issue 17 (io/history.h): the matrix / variable of each history in an
+       OP4 or .mat file ("" = the file's only one), the time vector's
+       ("" = one named time or t), the sample rate in Hz (0 = from the
+       file's time) */
+    char qddot_var[JOB_VAR_NAME_MAX + 1], q_var[JOB_VAR_NAME_MAX + 1];
+    char qdot_var[JOB_VAR_NAME_MAX + 1], time_var[JOB_VAR_NAME_MAX + 1];
+    double sample_rate;
     int line;         /* line of the section header */
     job_initial_state initial_state;
     char *initial_state_path; /* JOB_INIT_FILE only */
@@ -162,6 +183,9 @@ typedef enum job_key {
     JOB_K_SPACECRAFT_LTM, JOB_K_SPACECRAFT_LTM_SUBCASES,
     JOB_K_SPACECRAFT_LTM_ACCEL,
     JOB_K_GPWG_CHECK,
+    /* issue 17 (histories) */
+    JOB_K_COMPOSITE_KEEP_MODES, JOB_K_COMPOSITE_KEEP_BELOW_HZ,
+    JOB_K_HISTORY_RESAMPLE,
     JOB_K_M0, JOB_K_RECOVERED_DAMPING, JOB_K_LV_DAMPING, JOB_K_ROUTE,
     JOB_K_RIGID_THRESHOLD_HZ,
     JOB_K_SRS_DAMPING, JOB_K_SRS_POINTS, JOB_K_SRS_PAD_PERIODS,
@@ -216,6 +240,11 @@ typedef struct gm_job {
                                   loads -M phi_R ltm_accel, so LTM_static =
                                   -(file) / ltm_accel */
     job_gpwg_check gpwg_check; /* M_ii vs the modes file's OGPWG */
+    /* issue 17: the composite modes kept (the lowest N by frequency, or
+       those below a frequency; 0 = all) and the resampling of histories */
+    int composite_keep_modes;
+    double composite_keep_below_hz;
+    job_resample history_resample;
 
     size_t n_events;           /* >= 1 */
     gm_job_event *events;
