@@ -26,12 +26,14 @@
 #include "csv_write.h"
 #include "detect.h"
 #include "h5msc_write.h"
+#include "history.h"
 #include "modeset.h"
 #include "op2_write.h"
 #include "outfile.h"
 #include "punch_write.h"
 #include "recover.h"
 #include "report.h"
+#include "resample.h"
 #include "scmodal.h"
 #include "srs.h"
 #include "transient.h"
@@ -134,6 +136,10 @@ typedef struct run_state {
     double M_iid_i[36], M0_i[36], M_ii_i[36];
     /* composite */
     int C;
+    /* issue 17: C_file modes in the composite file, keep_c[k] the file
+       index of kept mode k (composite_keep_*; NULL: all kept) */
+    int C_file;
+    int32_t *keep_c;
     double *phi_ic; /* 6 x C */
     double *omega_c, *xi_c;
     /* dummy */
@@ -399,6 +405,8 @@ static int read_curve(const char *path, const char *what, const char *xname,
 
 /* ---- inputs ------------------------------------------------------------------ */
 
+static int keep_composite(run_state *st, gm_err *e); /* issue 17 */
+
 static int load_composite(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -538,6 +546,7 @@ static int load_composite(run_state *st, gm_err *e)
             "composite: %d modes from %s (%s), interface grid %d", C,
             c->composite_modes, f.format, c->interface_grid);
     jb_printf(&st->js, "\"composite_modes\":%d,", C);
+    s = keep_composite(st, e); /* issue 17 */
 done:
     free(lam);
     free(gmass);
@@ -600,63 +609,178 @@ static int load_dummy(run_state *st, gm_err *e)
     return GMSS_OK;
 }
 
-/* One history file into C x nt column-major (time column stripped). */
+/* One history file into C x nt column-major (io/history.h: CSV, OP4,
+ * .mat; issue 17), the kept composite modes only. */
 static int load_history(run_state *st, const char *path, const char *what,
                         double **out, gm_err *e)
 {
-    gm_file tf;
-    int s = read_table(path, what, &tf, e);
-    if (s)
+    const gm_job_event *ev = st->ev;
+    char wb[160];
+    snprintf(wb, sizeof wb, "%s", what);
+    const char *var = out == &st->qdd_c ? ev->qddot_var
+                      : out == &st->qd_c ? ev->qdot_var : ev->q_var;
+    gm_history_spec sp = {path, wb, var[0] ? var : NULL,
+                          ev->time_var[0] ? ev->time_var : NULL,
+                          ev->sample_rate, st->C_file ? st->C_file : st->C};
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.log = *st->log;
+    gm_history h;
+    int s = gm_history_read(&sp, &o, &h, e);
+    if (!s && st->keep_c)
+        s = gm_history_keep(&h, st->keep_c, st->C, e);
+    if (s) {
+        gm_history_free(&h);
         return s;
-    const gm_table *t = &tf.series[0];
-    if (t->ncol < 1 || strcasecmp(t->colname[0], "time") != 0) {
-        gm_file_free(&tf);
-        return gm_err_set(e, GMSS_E_FORMAT,
-                          "%s: %s: the first column must be 'time'", what,
-                          path);
     }
-    if (t->ncol - 1 != st->C) {
-        s = gm_err_set(e, GMSS_E_FORMAT,
-                       "%s: %s has %d modal columns but the composite has %d "
-                       "modes",
-                       what, path, t->ncol - 1, st->C);
-        gm_file_free(&tf);
-        return s;
-    }
-    if (t->nrow < 2) {
-        gm_file_free(&tf);
-        return gm_err_set(e, GMSS_E_FORMAT, "%s: %s has fewer than 2 samples",
-                          what, path);
-    }
-    if ((s = gm_csv_check_uniform_time(t, GM_CSV_DT_RTOL, e))) {
-        gm_file_free(&tf);
-        return gm_err_prefix(e, "%s: %s: ", what, path);
-    }
-    double dt = (t->data[(size_t)(t->nrow - 1) * t->ncol] - t->data[0]) /
-                (t->nrow - 1);
     if (st->nt == 0) {
-        st->nt = t->nrow;
-        st->dt = dt;
-    } else if (st->nt != t->nrow || fabs(st->dt - dt) > 1e-9 * dt) {
+        st->nt = h.nt;
+        st->dt = h.dt;
+    } else if (st->nt != h.nt || fabs(st->dt - h.dt) > 1e-9 * h.dt) {
         s = gm_err_set(e, GMSS_E_FORMAT,
                        "%s: %s has %d samples at dt %.9g, the accelerations "
                        "%d at %.9g",
-                       what, path, t->nrow, dt, st->nt, st->dt);
-        gm_file_free(&tf);
+                       what, path, h.nt, h.dt, st->nt, st->dt);
+        gm_history_free(&h);
         return s;
     }
-    int C = st->C, nt = st->nt;
-    double *a = gm_calloc_array((size_t)C * nt, sizeof(double));
-    if (!a) {
-        gm_file_free(&tf);
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory (%d x %d history)",
-                          C, nt);
+    if (strcmp(h.format, "csv") != 0)
+        gm_logf(st->log, GMSS_LOG_INFO, "%s: %s (%s '%s', time from %s): %d "
+                "modes x %d samples at dt %.9g s", what, path, h.format,
+                h.var, h.time_src, h.nmode, h.nt, h.dt);
+    *out = h.x;
+    h.x = NULL;
+    return GMSS_OK;
+}
+
+/* [inputs] history_resample (issue 17, core/resample.h): the event's
+ * histories at dt / r so the highest spectrum frequency -- the top 2 Omega_l
+ * of the v0 bands, the spacecraft frequencies (over alpha_min under global
+ * tuning), the composite ones with v0 = interface -- gets GM_SRS_MIN_PPC
+ * samples per cycle. */
+static int resample_event(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    if (c->history_resample != JOB_RESAMPLE_CUBIC)
+        return GMSS_OK;
+    double fmax = 0;
+    for (int l = 0; l < st->rec.L; l++)
+        fmax = fmax > 2 * st->rec.Omega[l] ? fmax : 2 * st->rec.Omega[l];
+    double a = c->tuning == JOB_TUNING_GLOBAL ? c->alpha_min : 1;
+    for (int k = 0; k < st->S && st->omega_s; k++)
+        fmax = fmax > st->omega_s[k] / a ? fmax : st->omega_s[k] / a;
+    for (int k = 0; c->v0 == JOB_V0_INTERFACE && k < st->C; k++)
+        fmax = fmax > 2 * st->omega_c[k] ? fmax : 2 * st->omega_c[k];
+    fmax /= TWO_PI;
+    if (!(fmax > 0))
+        return GMSS_OK;
+    int32_t r = 1;
+    int s = gm_resample_factor(st->dt, fmax, GM_SRS_MIN_PPC, &r, e);
+    if (s)
+        return gm_err_prefix(e, "event %s: history_resample: ", st->ev->name);
+    if (r == 1) {
+        gm_logf(st->log, GMSS_LOG_INFO, "event %s: history_resample: dt %.9g "
+                "s already gives %.3g samples per cycle at %.6g Hz: not "
+                "resampled", st->ev->name, st->dt, 1 / (st->dt * fmax), fmax);
+        return GMSS_OK;
     }
-    for (int k = 0; k < nt; k++)
-        for (int cc = 0; cc < C; cc++)
-            a[cc + (size_t)C * k] = t->data[(size_t)k * t->ncol + 1 + cc];
-    gm_file_free(&tf);
-    *out = a;
+    int64_t n2 = gm_resample_length(st->nt, r);
+    if (n2 > INT32_MAX)
+        return gm_err_set(e, GMSS_E_LIMIT, "event %s: history_resample: %lld "
+                          "samples", st->ev->name, (long long)n2);
+    double **h[3] = {&st->qdd_c, &st->qd_c, &st->q_c};
+    for (int i = 0; i < 3; i++) {
+        if (!*h[i])
+            continue;
+        double *y = gm_calloc_array((size_t)st->C * (size_t)n2,
+                                    sizeof(double));
+        if (!y)
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory (%d x %lld "
+                              "resampled history)", st->C, (long long)n2);
+        if ((s = gm_resample_cubic(st->C, st->nt, *h[i], r, y, e))) {
+            free(y);
+            return gm_err_prefix(e, "event %s: ", st->ev->name);
+        }
+        free(*h[i]);
+        *h[i] = y;
+    }
+    double wh = TWO_PI * fmax * st->dt;
+    double eb = gm_resample_err_bound(wh);
+    if (eb > GM_RESAMPLE_WARN_ERR)
+        gm_logf(st->log, GMSS_LOG_WARNING, "event %s: history_resample: the "
+                "delivered step %.9g s gives %.3g samples per cycle at the "
+                "highest spectrum frequency %.6g Hz: history content near "
+                "that frequency is interpolated with an error up to %.2g of "
+                "its amplitude (core/resample.h); deliver the histories at a "
+                "finer step if they carry content there", st->ev->name,
+                st->dt, 1 / (st->dt * fmax), fmax, eb);
+    gm_logf(st->log, GMSS_LOG_INFO, "event %s: history_resample = cubic: dt "
+            "%.9g s -> %.9g s (x %d, %d -> %lld samples) for %d samples per "
+            "cycle at %.6g Hz; spline error at that frequency <= %.2g of its "
+            "amplitude on the delivered step (core/resample.h)",
+            st->ev->name, st->dt, st->dt / r, r, st->nt, (long long)n2,
+            GM_SRS_MIN_PPC, fmax, eb);
+    jb_printf(&st->js, "\"resampled\":{\"factor\":%d,\"dt_in\":%.9g,"
+              "\"dt\":%.9g,\"f_max_hz\":%.9g},", r, st->dt, st->dt / r,
+              fmax);
+    st->nt = (int)n2;
+    st->dt /= r;
+    return GMSS_OK;
+}
+
+/* [inputs] composite_keep_modes / composite_keep_below_hz (issue 17): keep
+ * the lowest N composite modes by frequency, or those below a frequency,
+ * in file order; the histories keep the same rows (load_history). */
+static int keep_composite(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    int C = st->C, n = 0;
+    if (!c->composite_keep_modes && !(c->composite_keep_below_hz > 0))
+        return GMSS_OK;
+    int32_t *keep = gm_calloc_array((size_t)C, sizeof(int32_t));
+    if (!keep)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int k = 0; k < C; k++) {
+        int in;
+        if (c->composite_keep_modes) {
+            int below = 0; /* modes strictly lower, ties by file order */
+            for (int j = 0; j < C; j++)
+                below += st->omega_c[j] < st->omega_c[k] ||
+                         (st->omega_c[j] == st->omega_c[k] && j < k);
+            in = below < c->composite_keep_modes;
+        } else
+            in = st->omega_c[k] / TWO_PI < c->composite_keep_below_hz;
+        if (in)
+            keep[n++] = k;
+    }
+    if (n == 0) {
+        free(keep);
+        return gm_err_set(e, GMSS_E_ARG, "[inputs] composite_keep_below_hz "
+                          "= %.6g Hz keeps none of the %d composite modes "
+                          "(the lowest is %.6g Hz)", c->composite_keep_below_hz,
+                          C, st->omega_c[0] / TWO_PI);
+    }
+    if (n == C) {
+        gm_logf(st->log, GMSS_LOG_INFO, "composite: all %d modes kept", C);
+        free(keep);
+        return GMSS_OK;
+    }
+    for (int i = 0; i < n; i++) {
+        int k = keep[i];
+        memmove(st->phi_ic + 6 * (size_t)i, st->phi_ic + 6 * (size_t)k,
+                6 * sizeof(double));
+        st->omega_c[i] = st->omega_c[k];
+        st->xi_c[i] = st->xi_c[k];
+    }
+    st->C_file = C;
+    st->C = n;
+    st->keep_c = keep;
+    gm_logf(st->log, GMSS_LOG_INFO, "composite: %d of %d modes kept (%s), up "
+            "to %.6g Hz; the histories keep the same rows", n, C,
+            c->composite_keep_modes ? "composite_keep_modes"
+                                    : "composite_keep_below_hz",
+            st->omega_c[n - 1] / TWO_PI);
+    jb_printf(&st->js, "\"composite_modes_kept\":%d,", n);
     return GMSS_OK;
 }
 
@@ -678,7 +802,7 @@ static int read_initial_file(run_state *st, const char *path, double *q0,
         gm_file_free(&tf);
         return gm_err_prefix(e, "%s: ", what);
     }
-    int C = st->C;
+    int C = st->C_file ? st->C_file : st->C; /* issue 17: file modes */
     char *seen = gm_calloc_array((size_t)C + 1, 1);
     if (!seen) {
         gm_file_free(&tf);
@@ -699,8 +823,17 @@ static int read_initial_file(run_state *st, const char *path, double *q0,
                            (int)m, row[jq], row[jv]);
         else {
             seen[(int)m] = 1;
-            q0[(int)m - 1] = row[jq];
-            qd0[(int)m - 1] = row[jv];
+            int i = (int)m - 1; /* its index among the kept modes */
+            if (st->keep_c) {
+                int j = 0;
+                while (j < st->C && st->keep_c[j] != i)
+                    j++;
+                i = j < st->C ? j : -1;
+            }
+            if (i >= 0) {
+                q0[i] = row[jq];
+                qd0[i] = row[jv];
+            }
         }
     }
     for (int c = 1; !s && c <= C; c++)
@@ -5100,6 +5233,7 @@ static void state_free_event(run_state *st)
 static void state_free(run_state *st)
 {
     state_free_event(st);
+    free(st->keep_c);
     free(st->phi_ic);
     free(st->omega_c);
     free(st->xi_c);
@@ -5253,7 +5387,9 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         if (!s) {
             jb_printf(&st.js, "%s{", ev ? "," : "");
             jb_str(&st.js, "event", st.ev->name);
-            s = event_initial_state(&st, e); /* issue 15 */
+            s = resample_event(&st, e); /* issue 17 */
+            if (!s)
+                s = event_initial_state(&st, e); /* issue 15 */
         }
         if (!s)
             s = stage_accel(&st, e);
