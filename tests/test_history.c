@@ -401,6 +401,300 @@ static void test_routes(void)
     gm_history_free(&hc);
 }
 
+/* ---- the whole run through each route (the gmss command) ----------------- */
+
+static char *slurp(const char *path, size_t *n)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long len = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *p = malloc((size_t)len + 1);
+    size_t got = fread(p, 1, (size_t)len, f);
+    p[got] = 0;
+    fclose(f);
+    if (n)
+        *n = got;
+    return p;
+}
+
+static int same_file(const char *a, const char *b)
+{
+    size_t na, nb;
+    char *x = slurp(a, &na), *y = slurp(b, &nb);
+    int ok = x && y && na == nb && memcmp(x, y, na) == 0;
+    free(x);
+    free(y);
+    return ok;
+}
+
+/* samples/sample.ini with basename NAME, the [event thrust] lines replaced
+ * by ev and extra [inputs] lines inp, into DIR/NAME.ini. */
+static int make_job(const char *src, const char *name, const char *ev,
+                    const char *inp)
+{
+    char *t = slurp(src, NULL);
+    if (!t)
+        return -1;
+    char out[512];
+    snprintf(out, sizeof out, "%s/%s.ini", dir, name);
+    FILE *f = fopen(out, "w");
+    for (char *l = strtok(t, "\n"); l; l = strtok(NULL, "\n")) {
+        if (!strncmp(l, "qddot =", 7) || !strncmp(l, "q =", 3) ||
+            !strncmp(l, "qdot =", 6) || !strncmp(l, "composite_modes =", 17))
+            continue;
+        if (!strncmp(l, "basename =", 10)) {
+            fprintf(f, "basename = %s\n", name);
+            continue;
+        }
+        fprintf(f, "%s\n", l);
+        if (!strcmp(l, "[event thrust]"))
+            fprintf(f, "%s\n", ev);
+        if (!strcmp(l, "[inputs]"))
+            fprintf(f, "%s\n", inp);
+    }
+    fclose(f);
+    free(t);
+    return 0;
+}
+
+static int gmss(const char *exe, const char *cmd, const char *name,
+                const char *redir)
+{
+    char c[1024];
+    snprintf(c, sizeof c, "cd '%s' && '%s' %s --json %s.ini > %s.json 2> "
+             "%s.err%s", dir, exe, cmd, name, name, name, redir ? redir : "");
+    return system(c);
+}
+
+/* The Q_s values of every case in a summary, in order, into q (at most
+ * cap); returns how many. */
+static int summary_qs(const char *name, double *q, int cap)
+{
+    char p[512];
+    snprintf(p, sizeof p, "%s/%s.json", dir, name);
+    char *t = slurp(p, NULL);
+    int n = 0;
+    for (char *s = t; s && (s = strstr(s, "\"Q_s\":[")) != NULL;) {
+        s += 7;
+        while (*s && *s != ']' && n < cap) {
+            char *end;
+            q[n++] = strtod(s, &end);
+            s = *end == ',' ? end + 1 : end;
+        }
+    }
+    free(t);
+    return n;
+}
+
+static int file_has(const char *name, const char *ext, const char *what)
+{
+    char p[512];
+    snprintf(p, sizeof p, "%s/%s.%s", dir, name, ext);
+    char *t = slurp(p, NULL);
+    int r = t && strstr(t, what) != NULL;
+    free(t);
+    return r;
+}
+
+static void test_runs(void)
+{
+    const char *exe = getenv("GMSS_EXE"), *root = getenv("GMSS_SOURCE_ROOT");
+    if (!exe || !root) {
+        printf("# GMSS_EXE / GMSS_SOURCE_ROOT not set: the runs skipped\n");
+        return;
+    }
+    char src[512], a[512], b[512];
+    snprintf(src, sizeof src, "%s/samples/sample.ini", root);
+    gm_err e;
+    /* the three CSV histories, as the CSV route reads them */
+    const char *csvs[3] = {"event_qddot.csv", "event_qdot.csv",
+                           "event_q.csv"};
+    gm_history h[3];
+    int C = 0;
+    for (int i = 0; i < 3; i++) {
+        char p[512];
+        path_in(p, sizeof p, csvs[i]);
+        gm_history_spec sp = {p, "run", NULL, NULL, 0, 102};
+        if (gm_history_read(&sp, NULL, &h[i], &e)) {
+            CHECK(0, "runs: %s", e.msg);
+            return;
+        }
+        C = h[i].nmode;
+    }
+    int nt = h[0].nt;
+    double *t = malloc(sizeof(double) * (size_t)nt);
+    for (int k = 0; k < nt; k++)
+        t[k] = h[0].t0 + k * h[0].dt;
+    char op4[512], m5[512], m73[512];
+    path_in(op4, sizeof op4, "all.op4");
+    path_in(m5, sizeof m5, "all5.mat");
+    path_in(m73, sizeof m73, "all73.mat");
+    fx_op4_matrix mx[4] = {{"QDD", C, nt, 2, h[0].x}, {"QD", C, nt, 2, h[1].x},
+                           {"Q", C, nt, 2, h[2].x}, {"TIME", 1, nt, 2, t}};
+    fx_op4_opts oo = {1, 1, 0, 2, FX_OP4_DENSE}; /* big-endian binary */
+    CHECK(fx_op4_write(op4, mx, 4, &oo) == 0, "runs: OP4 with QDD, QD, Q, "
+          "TIME written");
+    for (int v = 0; v < 2; v++) {
+        mat_t *m = Mat_CreateVer(v ? m73 : m5, NULL,
+                                 v ? MAT_FT_MAT73 : MAT_FT_MAT5);
+        const char *nm[4] = {"qdd", "qd", "q", "t"};
+        for (int i = 0; i < 4 && m; i++) {
+            size_t d[2] = {i < 3 ? (size_t)C : 1, (size_t)nt};
+            matvar_t *mv = Mat_VarCreate(nm[i], MAT_C_DOUBLE, MAT_T_DOUBLE, 2,
+                                         d, i < 3 ? h[i].x : t,
+                                         MAT_F_DONT_COPY_DATA);
+            Mat_VarWrite(m, mv, MAT_COMPRESSION_ZLIB);
+            Mat_VarFree(mv);
+        }
+        if (m)
+            Mat_Close(m);
+    }
+    const char *cm = "composite_modes = composite_modes.pch";
+    make_job(src, "r_csv", "qddot = event_qddot.csv\nq = event_q.csv\n"
+             "qdot = event_qdot.csv", cm);
+    make_job(src, "r_op4", "qddot = all.op4\nq = all.op4\nqdot = all.op4\n"
+             "qddot_var = QDD\nq_var = Q\nqdot_var = QD", cm);
+    make_job(src, "r_mat5", "qddot = all5.mat\nq = all5.mat\n"
+             "qdot = all5.mat\nqddot_var = qdd\nq_var = q\nqdot_var = qd", cm);
+    make_job(src, "r_mat73", "qddot = all73.mat\nq = all73.mat\n"
+             "qdot = all73.mat\nqddot_var = qdd\nq_var = q\nqdot_var = qd\n"
+             "time_var = t", cm);
+    const char *routes[4] = {"r_csv", "r_op4", "r_mat5", "r_mat73"};
+    for (int i = 0; i < 4; i++) {
+        int rc = gmss(exe, "recover", routes[i], NULL);
+        CHECK(rc == 0, "runs: gmss recover %s.ini: rc %d", routes[i], rc);
+        if (i == 0)
+            continue;
+        snprintf(a, sizeof a, "%s/r_csv_thrust_qddot.csv", dir);
+        snprintf(b, sizeof b, "%s/%s_thrust_qddot.csv", dir, routes[i]);
+        CHECK(same_file(a, b), "runs: %s: the recovered Qdd_l(t) file "
+              "equals the CSV route's byte for byte", routes[i]);
+    }
+
+    /* composite_keep_modes = 99 against the files rewritten by hand with
+       the first 99 modes (the sample's modes are in ascending order; a
+       mode is 39 punch lines).  Fewer than 99 of the sample's 102: the
+       recovery refuses roots below f_trust (1/3 of the top composite
+       frequency; 96 modes: 2 roots below 138 Hz), as it should */
+    int N = 99;
+    {
+        char p[512], q[512];
+        path_in(p, sizeof p, "composite_modes.pch");
+        path_in(q, sizeof q, "cut_modes.pch");
+        char *txt = slurp(p, NULL);
+        FILE *f = fopen(q, "w");
+        int line = 0;
+        for (char *c = txt; *c && line < 39 * N; c++) {
+            fputc(*c, f);
+            line += *c == '\n';
+        }
+        fclose(f);
+        free(txt);
+        for (int i = 0; i < 3; i++) {
+            path_in(p, sizeof p, csvs[i]);
+            snprintf(q, sizeof q, "%s/cut_%s", dir, csvs[i]);
+            txt = slurp(p, NULL);
+            f = fopen(q, "w");
+            for (char *l = strtok(txt, "\n"); l; l = strtok(NULL, "\n")) {
+                if (l[0] == '#')
+                    continue;
+                int col = 0;
+                for (char *c = l; *c; c++) {
+                    if (*c == ',' && ++col > N)
+                        break;
+                    fputc(*c, f);
+                }
+                fputc('\n', f);
+            }
+            fclose(f);
+            free(txt);
+        }
+    }
+    make_job(src, "k_cut", "qddot = cut_event_qddot.csv\n"
+             "q = cut_event_q.csv\nqdot = cut_event_qdot.csv",
+             "composite_modes = cut_modes.pch");
+    make_job(src, "k_key", "qddot = event_qddot.csv\nq = event_q.csv\n"
+             "qdot = event_qdot.csv",
+             "composite_modes = composite_modes.pch\n"
+             "composite_keep_modes = 99");
+    /* between mode N and N + 1 of the sample (read from its table) */
+    double f40 = 0, f41 = 0;
+    {
+        char p[512];
+        path_in(p, sizeof p, "composite_modes.csv");
+        char *txt = slurp(p, NULL);
+        for (char *l = strtok(txt, "\n"); l; l = strtok(NULL, "\n")) {
+            int m = atoi(l);
+            const char *c = strchr(l, ',');
+            if (c && m == N)
+                f40 = atof(c + 1);
+            if (c && m == N + 1)
+                f41 = atof(c + 1);
+        }
+        free(txt);
+    }
+    char inp[256];
+    snprintf(inp, sizeof inp, "composite_modes = composite_modes.pch\n"
+             "composite_keep_below_hz = %.9g", (f40 + f41) / 2);
+    make_job(src, "k_hz", "qddot = all.op4\nq = all.op4\nqdot = all.op4\n"
+             "qddot_var = QDD\nq_var = Q\nqdot_var = QD", inp);
+    const char *ks[3] = {"k_cut", "k_key", "k_hz"};
+    for (int i = 0; i < 3; i++) {
+        int rc = gmss(exe, "recover", ks[i], NULL);
+        CHECK(rc == 0, "keep: gmss recover %s.ini: rc %d", ks[i], rc);
+    }
+    for (int i = 1; i < 3; i++)
+        for (int w = 0; w < 2; w++) {
+            const char *suf = w ? "thrust_qddot.csv" : "recovered_modes.csv";
+            snprintf(a, sizeof a, "%s/k_cut_%s", dir, suf);
+            snprintf(b, sizeof b, "%s/%s_%s", dir, ks[i], suf);
+            CHECK(same_file(a, b), "keep: %s (%s) equals the run on files "
+                  "cut by hand to %d modes, byte for byte: %s", ks[i],
+                  i == 1 ? "composite_keep_modes = 99"
+                         : "composite_keep_below_hz between modes 99, 100",
+                  N, suf);
+        }
+    CHECK(file_has("k_key", "json", "\"composite_modes_kept\":99"),
+          "keep: the summary says 99 kept");
+
+    /* resampling on request: the sample at dt 2e-4 s leaves spectrum
+       points under 10 samples per cycle (the bound warns); with
+       history_resample = cubic the warning is gone and no Q_s drops */
+    make_job(src, "s_no", "qddot = event_qddot.csv\nq = event_q.csv\n"
+             "qdot = event_qdot.csv", cm);
+    make_job(src, "s_cubic", "qddot = event_qddot.csv\nq = event_q.csv\n"
+             "qdot = event_qdot.csv", "composite_modes = "
+             "composite_modes.pch\nhistory_resample = cubic");
+    CHECK(gmss(exe, "bound", "s_no", NULL) == 0 &&
+              gmss(exe, "bound", "s_cubic", NULL) == 0,
+          "resample: gmss bound without and with history_resample");
+    CHECK(file_has("s_no", "err", "fewer than 10 samples per cycle") &&
+              !file_has("s_cubic", "err", "fewer than 10 samples per cycle"),
+          "resample: the under-sampling warning without, none with");
+    CHECK(file_has("s_cubic", "json", "\"resampled\":{\"factor\":4"),
+          "resample: dt 2e-4 s upsampled by 4 (the summary's resampled)");
+    double q0[256], q1[256];
+    int n0 = summary_qs("s_no", q0, 256), n1 = summary_qs("s_cubic", q1, 256);
+    double lo = 1e9, hi = 0;
+    for (int i = 0; i < n0 && n0 == n1; i++)
+        if (q0[i] > 0) {
+            lo = fmin(lo, q1[i] / q0[i]);
+            hi = fmax(hi, q1[i] / q0[i]);
+        }
+    /* not one-sided: the spline between samples is another input than the
+       straight lines the spectra's ramp-invariant recursion assumes */
+    CHECK(n0 > 0 && n0 == n1 && lo > 0.99 && hi < 1.01,
+          "resample: %d Q_s, resampled / delivered in [%.7f, %.7f]: all "
+          "within 1 %%", n0, lo, hi);
+    printf("# resample: Q_s resampled / delivered in [%.9f, %.9f]\n", lo, hi);
+    free(t);
+    for (int i = 0; i < 3; i++)
+        gm_history_free(&h[i]);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "/tmp/gmss_test_history_XXXXXX");
@@ -410,6 +704,7 @@ int main(void)
     }
     test_resample();
     test_routes();
+    test_runs();
     char cmd[128];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     if (system(cmd) != 0)
