@@ -22,6 +22,7 @@
 #include "check.h"
 #include "fixture_op4.h"
 #include "history.h"
+#include "job.h"
 #include "resample.h"
 #include "sample.h"
 #include "sample_write.h"
@@ -695,6 +696,74 @@ static void test_runs(void)
         gm_history_free(&h[i]);
 }
 
+/* ---- the job keys (io/job.c) ------------------------------------------------ */
+
+static int parse_job(const char *extra_inputs, const char *ev, gm_job *j,
+                     gm_err *e)
+{
+    char text[4096];
+    snprintf(text, sizeof text,
+             "[inputs]\ncomposite_modes = composite_modes.pch\n"
+             "composite_damping = 0.01\ninterface_grid = 116\n"
+             "dummy_modes = dummy_modes.csv\n"
+             "dummy_rigid_mass = dummy_rigid_mass.csv\n"
+             "spacecraft_modes = newsc_modes.pch\n"
+             "spacecraft_table = newsc_modes.csv\n"
+             "spacecraft_rigid_mass = newsc_rigid_mass.csv\n%s\n"
+             "[event thrust]\nqddot = event_qddot.csv\n%s\n"
+             "[recovery]\nlv_damping = 0.01\n[outputs]\nforce = yes\n",
+             extra_inputs, ev);
+    return job_parse_string(text, "h.ini", dir, j, e);
+}
+
+static void test_job_keys(void)
+{
+    gm_job j;
+    gm_err e;
+    int rc = parse_job("composite_keep_modes = 50\nhistory_resample = cubic",
+                       "qddot_var = QDD\ntime_var = TIME\nsample_rate = 1000",
+                       &j, &e);
+    CHECK(rc == 0 && j.composite_keep_modes == 50 &&
+              j.history_resample == JOB_RESAMPLE_CUBIC &&
+              strcmp(j.events[0].qddot_var, "QDD") == 0 &&
+              strcmp(j.events[0].time_var, "TIME") == 0 &&
+              j.events[0].sample_rate == 1000,
+          "job: the history keys read (%s)", rc ? e.msg : "ok");
+    if (!rc) {
+        size_t n = job_print_effective(&j, NULL, 0);
+        char *eff = malloc(n + 1);
+        job_print_effective(&j, eff, n + 1);
+        gm_job k;
+        int r2 = job_parse_string(eff, "eff.ini", "/", &k, &e);
+        CHECK(r2 == 0 && k.composite_keep_modes == 50 &&
+                  k.history_resample == JOB_RESAMPLE_CUBIC &&
+                  strcmp(k.events[0].qddot_var, "QDD") == 0 &&
+                  k.events[0].sample_rate == 1000 && !k.events[0].q_var[0],
+              "job: the effective settings read back the same (%s)",
+              r2 ? e.msg : "ok");
+        if (!r2)
+            job_free(&k);
+        free(eff);
+        job_free(&j);
+    }
+    rc = parse_job("composite_keep_modes = 50\ncomposite_keep_below_hz = 100",
+                   "", &j, &e);
+    CHECK(rc == GMSS_E_ARG && strstr(e.msg, "not both"),
+          "job: both keep keys refused (%s)", e.msg);
+    rc = parse_job("", "q_var = Q", &j, &e);
+    CHECK(rc == GMSS_E_ARG && strstr(e.msg, "no q"),
+          "job: q_var without q refused (%s)", e.msg);
+    rc = parse_job("", "qddot_var = 1x", &j, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "qddot_var"),
+          "job: a bad variable name refused (%s)", e.msg);
+    rc = parse_job("", "sample_rate = 0", &j, &e);
+    CHECK(rc == GMSS_E_ARG && strstr(e.msg, "sample_rate"),
+          "job: sample_rate 0 refused (%s)", e.msg);
+    rc = parse_job("history_resample = fft", "", &j, &e);
+    CHECK(rc != 0 && strstr(e.msg, "history_resample"),
+          "job: history_resample = fft refused (%s)", e.msg);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "/tmp/gmss_test_history_XXXXXX");
@@ -704,6 +773,7 @@ int main(void)
     }
     test_resample();
     test_routes();
+    test_job_keys();
     test_runs();
     char cmd[128];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
