@@ -279,7 +279,7 @@ test('report_render', find_program('sh'),
 
 # ---- benchmarks (not run by `meson test`) ---------------------------------
 foreach b : ['bench_op2', 'bench_srs', 'bench_recover', 'bench_pair',
-             'bench_transient', 'bench_bound', 'bench_modes']
+             'bench_transient', 'bench_bound', 'bench_modes', 'bench_history']
   if fs.exists('bench' / b + '.c')
     executable(b, files('bench' / b + '.c') + fixture_sources,
       include_directories : inc, dependencies : deps,
