@@ -105,6 +105,8 @@ static const char *const names_resample[] = {"no", "cubic", NULL};
 static const keydef keys[] = {
     {JOB_K_TITLE, SEC_JOB, "title", T_TEXT, 0, 0, 0, NULL},
     {JOB_K_UNITS, SEC_JOB, "units", T_ENUM, 0, 0, 0, names_units},
+    /* issue 17 (units) */
+    {JOB_K_WTMASS, SEC_JOB, "wtmass", T_REAL, 0, 1, OPEN_LO, NULL},
 
     {JOB_K_COMPOSITE_MODES, SEC_INPUTS, "composite_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_COMPOSITE_SUBCASE, SEC_INPUTS, "composite_subcase", T_INT, 0, 99999999, 0, NULL},
@@ -603,6 +605,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_COMPOSITE_KEEP_MODES: j->composite_keep_modes = (int)iv; break;
     case JOB_K_COMPOSITE_KEEP_BELOW_HZ: j->composite_keep_below_hz = dv; break;
     case JOB_K_HISTORY_RESAMPLE: j->history_resample = (job_resample)ev; break;
+    case JOB_K_WTMASS: j->wtmass = dv; break;
     case JOB_K_COMPOSITE_MODES: return set_path(c, k->name, &j->composite_modes, v, 1);
     case JOB_K_COMPOSITE_SUBCASE: j->composite_subcase = (int)iv; break;
     case JOB_K_COMPOSITE_TABLE: return set_path(c, k->name, &j->composite_table, v, 1);
@@ -1007,6 +1010,7 @@ static void job_defaults(gm_job *j)
     j->ltm_accel = 1;
     j->gpwg_check = JOB_GPWG_WARN;
     j->units = JOB_UNITS_UNSTATED;
+    j->wtmass = 1;
     j->threads = 0;
     j->op2 = 1;
     j->punch = 0;
@@ -1201,6 +1205,20 @@ static int job_check(job_ctx *c)
                             "the qdot history, but the event gives no qdot");
         }
     }
+    /* issue 17 (units): an LTM acceleration that is 1 g of another unit
+       system than the declared one */
+    if (j->units != JOB_UNITS_UNSTATED && L[JOB_K_SPACECRAFT_LTM_ACCEL])
+        for (int u = JOB_UNITS_SI; u <= JOB_UNITS_LBF_IN_S; u++) {
+            double g = job_units_g((job_units)u), a = fabs(j->ltm_accel);
+            if (u != (int)j->units && fabs(a - g) <= 1e-3 * g)
+                return key_fail(c, JOB_K_SPACECRAFT_LTM_ACCEL, GMSS_E_ARG,
+                                "%.10g is 1 g in %s (%.10g), but [job] units "
+                                "= %s, where 1 g is %.10g: the LTM run and "
+                                "the declared units disagree",
+                                j->ltm_accel, names_units[u], g,
+                                names_units[j->units],
+                                job_units_g(j->units));
+        }
     if (L[JOB_K_COMPOSITE_KEEP_MODES] && L[JOB_K_COMPOSITE_KEEP_BELOW_HZ])
         return key_fail(c, JOB_K_COMPOSITE_KEEP_BELOW_HZ, GMSS_E_ARG,
                         "give composite_keep_modes (line %d) or "
@@ -1722,6 +1740,7 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
         fmt_real(b, cap, j->composite_keep_below_hz);
         return b;
     case JOB_K_HISTORY_RESAMPLE: return names_resample[j->history_resample];
+    case JOB_K_WTMASS: fmt_real(b, cap, j->wtmass); return b;
     case JOB_K_THREADS: snprintf(b, cap, "%d", j->threads); return b;
     case JOB_K_DIR: return j->out_dir;
     case JOB_K_BASENAME: return j->basename;
@@ -1854,6 +1873,17 @@ size_t job_print_effective(const gm_job *job, char *buf, size_t cap)
     if (have_loc)
         gm_numloc_end(&nl);
     return o.len;
+}
+
+double job_units_g(job_units u)
+{
+    /* 9.80665 m/s^2 exactly; 386.0886 in/s^2 = 9.80665 / 0.0254 */
+    switch (u) {
+    case JOB_UNITS_SI: return 9.80665;
+    case JOB_UNITS_KG_MM_S: return 9806.65;
+    case JOB_UNITS_LBF_IN_S: return 9.80665 / 0.0254;
+    default: return 0;
+    }
 }
 
 const char *job_units_name(job_units u)

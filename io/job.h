@@ -4,7 +4,7 @@
  * The format, every key with its type, default and meaning, is
  * doc/job-file.md; samples/sample.ini is a complete example.  In short:
  *
- *   [job]       title, units
+ *   [job]       title, units, wtmass
  *   [inputs]    composite_modes, composite_subcase, composite_table,
  *               composite_damping, interface_grid, interface_components,
  *               dummy_modes, dummy_rigid_mass, spacecraft_modes,
@@ -90,6 +90,10 @@ typedef enum job_units {
     JOB_UNITS_KG_MM_S,       /* kg, mm, s: force kg mm/s^2 = mN, kPa */
     JOB_UNITS_LBF_IN_S       /* lbf s^2/in, in, s: lbf, psi */
 } job_units;
+
+/* Standard gravity in the unit system u (9.80665 m/s^2, 9806.65 mm/s^2,
+ * 386.0886 in/s^2), 0 for JOB_UNITS_UNSTATED. */
+double job_units_g(job_units u);
 
 /* Physical dimensions a unit label is asked for (job_unit). */
 typedef enum job_dim {
@@ -185,7 +189,7 @@ typedef enum job_key {
     JOB_K_GPWG_CHECK,
     /* issue 17 (histories) */
     JOB_K_COMPOSITE_KEEP_MODES, JOB_K_COMPOSITE_KEEP_BELOW_HZ,
-    JOB_K_HISTORY_RESAMPLE,
+    JOB_K_HISTORY_RESAMPLE, JOB_K_WTMASS,
     JOB_K_M0, JOB_K_RECOVERED_DAMPING, JOB_K_LV_DAMPING, JOB_K_ROUTE,
     JOB_K_RIGID_THRESHOLD_HZ,
     JOB_K_SRS_DAMPING, JOB_K_SRS_POINTS, JOB_K_SRS_PAD_PERIODS,
@@ -209,6 +213,10 @@ typedef struct gm_job {
     /* [job] */
     char *title;               /* default: the job file's base name */
     job_units units;           /* default JOB_UNITS_UNSTATED */
+    double wtmass;             /* [job] wtmass (issue 17): NASTRAN's
+                                  PARAM,WTMASS of the decks, 1 default; the
+                                  OGPWG (weight units) is multiplied by it
+                                  before the comparison with M_ii */
 
     /* [inputs] */
     char *composite_modes;     /* OP2 / HDF5 / punch: required */
