@@ -2563,6 +2563,10 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
     const double origin[3] = {0, 0, 0};
     double Mg[36];
     scm_gpwg_move(g->mo, gr ? gr->x : origin, gi->x, Mg);
+    /* issue 17: OGPWG is in the deck's input (weight) units; PARAM,WTMASS
+       scales the mass the modes see ([job] wtmass) */
+    for (int k = 0; k < 36; k++)
+        Mg[k] *= c->wtmass;
     int32_t ia = 0, ib = 0;
     double d = scm_rigid_mass_diff(st->M_ii, Mg, &ia, &ib);
     int km = c->spacecraft_k && c->spacecraft_m;
@@ -2584,6 +2588,20 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
               (int)g->ref_point, km ? "K/M" : "table", Mg[0], d,
               comp_names[ia], comp_names[ib], a, b, RUN_GPWG_TOL);
     if (!(d <= RUN_GPWG_TOL)) {
+        /* issue 17: a mass ratio of 1 / g of a unit system is a WTMASS */
+        double ratio = st->M_ii[0] / Mg[0];
+        for (int u = JOB_UNITS_SI; u <= JOB_UNITS_LBF_IN_S && Mg[0] > 0;
+             u++) {
+            double w = 1 / job_units_g((job_units)u);
+            if (fabs(ratio - w) <= 1e-3 * w)
+                gm_logf(st->log, GMSS_LOG_WARNING, "M_ii / OGPWG mass = "
+                        "%.6g = 1 / %.7g (1 g in %s): the deck's masses are "
+                        "weights scaled by PARAM,WTMASS; give [job] wtmass "
+                        "= %.6g (now %g) so that the OGPWG is compared in "
+                        "mass units", ratio * c->wtmass,
+                        job_units_g((job_units)u), job_units_name(u),
+                        ratio * c->wtmass, c->wtmass);
+        }
         if (c->gpwg_check == JOB_GPWG_ERROR)
             return gm_err_set(e, GMSS_E_ARG,
                               "[inputs] gpwg_check = error: the spacecraft's "
@@ -3861,7 +3879,11 @@ static void result_titles(run_state *st)
             t += 5;
         snprintf(ev, sizeof ev, "%s", t);
         snprintf(sub, sizeof sub, "%s", rs->subtitle);
-        snprintf(rs->subtitle, sizeof rs->subtitle, "%s: %s", ev, sub);
+        /* issue 17: the unit system at the end of every result set's
+           SUBTITLE (OP2, punch and HDF5 carry it; the LABEL is full) */
+        snprintf(rs->subtitle, sizeof rs->subtitle, "%s: %s / UNITS %s", ev,
+                 sub, st->c->units == JOB_UNITS_UNSTATED
+                          ? "NOT STATED" : job_units_name(st->c->units));
         snprintf(rs->title, sizeof rs->title, "%s", st->c->title);
     }
 }
@@ -5307,6 +5329,7 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     jb_printf(&st.js, "{");
     jb_str(&st.js, "job", job->source ? job->source : "");
     jb_str(&st.js, "title", job->title ? job->title : "");
+    jb_str(&st.js, "units", job_units_name(job->units)); /* issue 17 */
 
     for (int q = 0; q < 6; q++)
         if (job->interface_components & (1u << q))
