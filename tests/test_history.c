@@ -444,8 +444,17 @@ static int make_job(const char *src, const char *name, const char *ev,
     FILE *f = fopen(out, "w");
     for (char *l = strtok(t, "\n"); l; l = strtok(NULL, "\n")) {
         if (!strncmp(l, "qddot =", 7) || !strncmp(l, "q =", 3) ||
-            !strncmp(l, "qdot =", 6) || !strncmp(l, "composite_modes =", 17))
+            !strncmp(l, "qdot =", 6))
             continue;
+        /* a key inp sets again */
+        const char *eq = strstr(l, " =");
+        if (eq && eq > l) {
+            char key[80];
+            snprintf(key, sizeof key, "%.*s =", (int)(eq - l), l);
+            const char *hit = strstr(inp, key);
+            if (hit && (hit == inp || hit[-1] == '\n'))
+                continue;
+        }
         if (!strncmp(l, "basename =", 10)) {
             fprintf(f, "basename = %s\n", name);
             continue;
@@ -494,8 +503,11 @@ static int file_has(const char *name, const char *ext, const char *what)
 {
     char p[512];
     snprintf(p, sizeof p, "%s/%s.%s", dir, name, ext);
-    char *t = slurp(p, NULL);
-    int r = t && strstr(t, what) != NULL;
+    size_t n = 0, w = strlen(what);
+    char *t = slurp(p, &n);
+    int r = 0; /* binary files (HDF5) hold NULs: no strstr */
+    for (size_t i = 0; t && !r && i + w <= n; i++)
+        r = memcmp(t + i, what, w) == 0;
     free(t);
     return r;
 }
@@ -691,6 +703,59 @@ static void test_runs(void)
           "resample: %d Q_s, resampled / delivered in [%.7f, %.7f]: all "
           "within 1 %%", n0, lo, hi);
     printf("# resample: Q_s resampled / delivered in [%.9f, %.9f]\n", lo, hi);
+
+    /* units: in the summary and in every result set's SUBTITLE; wtmass
+       scales the OGPWG before the M_ii comparison (the spacecraft from
+       its OP2, which carries an OGPWG) */
+    const char *sco = "composite_modes = composite_modes.pch\n"
+                      "spacecraft_modes = newsc_modes.op2";
+    make_job(src, "u_si", "qddot = event_qddot.csv\nq = event_q.csv\n"
+             "qdot = event_qdot.csv", sco);
+    make_job(src, "u_w", "qddot = event_qddot.csv\nq = event_q.csv\n"
+             "qdot = event_qdot.csv", sco);
+    for (int i = 0; i < 2; i++) { /* [job] lines after the title */
+        char p[512];
+        snprintf(p, sizeof p, "%s/%s.ini", dir, i ? "u_w" : "u_si");
+        char *txt = slurp(p, NULL);
+        FILE *f = fopen(p, "w");
+        char *l = strstr(txt, "\n[inputs]");
+        fwrite(txt, 1, (size_t)(l - txt), f);
+        fprintf(f, "\nunits = SI\n%s%s", i ? "wtmass = 0.5\n" : "", l);
+        fclose(f);
+        free(txt);
+    }
+    int r1 = gmss(exe, "run", "u_si", NULL), r2 = gmss(exe, "bound", "u_w",
+                                                    NULL);
+    CHECK(r1 == 0 && r2 == 0, "units: gmss run / bound with units = SI "
+          "(wtmass 0.5): rc %d %d", r1, r2);
+    if (r1 || r2) {
+        char c[600];
+        snprintf(c, sizeof c, "tail -n 3 '%s'/u_si.err '%s'/u_w.err | sed "
+                 "'s/^/# /'", dir, dir);
+        if (system(c) != 0)
+            printf("# (no error files)\n");
+    }
+    CHECK(file_has("u_si", "json", "\"units\":\"SI\"") &&
+              file_has("u_si", "pch", "/ UNITS SI") &&
+              file_has("u_si", "h5", "/ UNITS SI") &&
+              file_has("r_csv", "json", "\"units\":\"model units, not "
+                       "stated\""),
+          "units: the summary and the punch / HDF5 subtitles state SI; "
+          "unstated says so");
+    double g1 = 0, g2 = 0;
+    for (int i = 0; i < 2; i++) {
+        char p[512];
+        snprintf(p, sizeof p, "%s/%s.json", dir, i ? "u_w" : "u_si");
+        char *txt = slurp(p, NULL), *q = txt ? strstr(txt, "\"ogpwg_entry\":")
+                                             : NULL;
+        if (q)
+            *(i ? &g2 : &g1) = strtod(q + 14, NULL);
+        free(txt);
+    }
+    CHECK(g1 > 0 && fabs(g2 - 0.5 * g1) <= 1e-8 * g1 &&
+              file_has("u_w", "err", "differs from the grid point weight"),
+          "units: wtmass 0.5 halves the OGPWG compared (%.9g -> %.9g) and "
+          "the mismatch is warned", g1, g2);
     free(t);
     for (int i = 0; i < 3; i++)
         gm_history_free(&h[i]);
@@ -759,6 +824,38 @@ static void test_job_keys(void)
     rc = parse_job("", "sample_rate = 0", &j, &e);
     CHECK(rc == GMSS_E_ARG && strstr(e.msg, "sample_rate"),
           "job: sample_rate 0 refused (%s)", e.msg);
+    /* units (issue 17 item 5) */
+    char text[2048];
+    snprintf(text, sizeof text, "[job]\nunits = SI\nwtmass = 0.00259\n");
+    {
+        char t2[4096];
+        snprintf(t2, sizeof t2, "[job]\nunits = SI\nwtmass = 0.00259\n"
+                 "[inputs]\ncomposite_modes = composite_modes.pch\n"
+                 "composite_damping = 0.01\ninterface_grid = 116\n"
+                 "dummy_modes = dummy_modes.csv\n"
+                 "dummy_rigid_mass = dummy_rigid_mass.csv\n"
+                 "spacecraft_modes = newsc_modes.pch\n"
+                 "spacecraft_table = newsc_modes.csv\n"
+                 "spacecraft_rigid_mass = newsc_rigid_mass.csv\n"
+                 "spacecraft_ltm = newsc_ltm.pch\n"
+                 "spacecraft_ltm_accel = %s\n"
+                 "[event thrust]\nqddot = event_qddot.csv\n"
+                 "[recovery]\nlv_damping = 0.01\n", "386.0886");
+        rc = job_parse_string(t2, "u.ini", dir, &j, &e);
+        CHECK(rc == GMSS_E_ARG && strstr(e.msg, "1 g in lbf-in-s") &&
+                  strstr(e.msg, "units = SI"),
+              "job: units = SI with spacecraft_ltm_accel = 386.0886 (1 g in "
+              "lbf-in-s) refused (%s)", e.msg);
+        char *w = strstr(t2, "386.0886");
+        memcpy(w, "9.806650", 8);
+        rc = job_parse_string(t2, "u.ini", dir, &j, &e);
+        CHECK(rc == 0 && j.wtmass == 0.00259 && j.units == JOB_UNITS_SI,
+              "job: units = SI, wtmass, ltm_accel 9.80665 read (%s)",
+              rc ? e.msg : "ok");
+        if (!rc)
+            job_free(&j);
+    }
+    (void)text;
     rc = parse_job("history_resample = fft", "", &j, &e);
     CHECK(rc != 0 && strstr(e.msg, "history_resample"),
           "job: history_resample = fft refused (%s)", e.msg);
