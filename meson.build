@@ -312,7 +312,7 @@ if get_option('fuzz')
     # HDF5 checking child on to the sanitizer, so the fuzzer reports them.
     c_args : ['-fsanitize=fuzzer-no-link,address,undefined',
               '-DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION'])
-  foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job']
+  foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job', 'history']
     src = 'tests' / 'fuzz' / 'fuzz_' + h + '.c'
     if fs.exists(src)
       # the structured modes of fuzz_h5msc / fuzz_op4 write their files
