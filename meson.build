@@ -62,6 +62,12 @@ endif
 cholmod_dep = declare_dependency(dependencies : cholmod_lib,
   compile_args : ['-I/usr/include/suitesparse'])
 openmp_dep = dependency('openmp', required : false)
+# zlib (brought by HDF5): test_isolate provokes a crash inside it, and
+# io/history.c inflates compressed .mat v5 variables to check their sizes
+zlib_dep = dependency('zlib', required : false)
+if not zlib_dep.found()
+  error('zlib not found: apt-get install zlib1g-dev')
+endif
 # MATLAB .mat histories (v5 and v7.3) in io/history.c (issue 17): Debian's
 # libmatio, the reference C reader of the format (its v7.3 files are HDF5,
 # through the same libhdf5)
@@ -70,9 +76,7 @@ if not matio_dep.found()
   error('libmatio not found: apt-get install libmatio-dev')
 endif
 
-deps = [m_dep, thread_dep, dl_dep, hdf5_dep, inih_dep, nettle_dep, cholmod_dep, matio_dep, openmp_dep] + lapack_deps
-# zlib (brought by HDF5): test_isolate provokes a crash inside it
-zlib_dep = dependency('zlib', required : false)
+deps = [m_dep, thread_dep, dl_dep, hdf5_dep, inih_dep, nettle_dep, cholmod_dep, matio_dep, zlib_dep, openmp_dep] + lapack_deps
 
 inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 

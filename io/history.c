@@ -11,6 +11,7 @@
 #include <strings.h>
 
 #include <matio.h>
+#include <zlib.h>
 
 #include "csv.h"
 #include "detect.h"
@@ -22,6 +23,14 @@
  * HDF5 reader's): a read that takes longer is not a read of a history. */
 #define HIST_MAT_CHECK_SECONDS 30u
 #define HIST_MAT_CHECK_BYTES_PER_SECOND (50u << 20)
+
+/* Most values one .mat variable may declare (2^28 doubles = 2 GiB): a
+ * damaged dimension is refused before libmatio allocates it. */
+#define HIST_MAT_MAX_VALUES ((uint64_t)1 << 28)
+
+/* Bytes of a v5 variable's header kept for the check (flags, dims, name,
+ * the real part's tag): MATLAB names are at most 63 characters. */
+#define HIST_MAT5_HEAD 512
 
 /* Two time definitions (time vector and sample_rate) agree when their steps
  * differ by less than this fraction of the step: printed times of 7-9
@@ -435,6 +444,168 @@ static int mat_get(const gm_history_spec *sp, mat_t *mat, const char *name,
     return s;
 }
 
+static uint32_t rd32(const unsigned char *p, int big)
+{
+    return big ? (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 |
+                     (uint32_t)p[2] << 8 | p[3]
+               : (uint32_t)p[3] << 24 | (uint32_t)p[2] << 16 |
+                     (uint32_t)p[1] << 8 | p[0];
+}
+
+/* The header of a miMATRIX body h[0..n) (n >= what is kept): for a real
+ * double / single / integer array, the real part's data element must hold
+ * exactly prod(dims) values of its stored type.  libmatio 1.5.23 does not
+ * check this: a file whose dims say 3 x 67108876 and whose data hold 36
+ * values is read without an error, 1.6 GB allocated and mostly left as it
+ * was (found by fuzz_history). */
+static int mat5_check_matrix(const gm_history_spec *sp, const unsigned char *h,
+                             size_t n, uint64_t body_len, int big, int el,
+                             gm_err *e)
+{
+#define M5FAIL(...) gm_err_set(e, GMSS_E_FORMAT, __VA_ARGS__)
+    size_t at = 0;
+    uint32_t ty[4], nb[4];
+    size_t dat[4];
+    for (int k = 0; k < 4; k++) {
+        if (at + 8 > n || at + 8 > body_len)
+            return M5FAIL("%s: %s: damaged .mat file: variable %d (element "
+                          "%d) ends inside its header", sp->what, sp->path,
+                          el, el);
+        uint32_t w0 = rd32(h + at, big), w1 = rd32(h + at + 4, big);
+        if (w0 >> 16) { /* small data element: count, type in one word */
+            ty[k] = w0 & 0xffff;
+            nb[k] = w0 >> 16;
+            dat[k] = at + 4;
+            at += 8;
+        } else {
+            ty[k] = w0;
+            nb[k] = w1;
+            dat[k] = at + 8;
+            if ((uint64_t)at + 8 + nb[k] > body_len)
+                return M5FAIL("%s: %s: truncated or damaged .mat file: "
+                              "variable %d: a part declares %u bytes beyond "
+                              "the variable's %llu", sp->what, sp->path, el,
+                              nb[k], (unsigned long long)body_len);
+            at += 8 + ((size_t)nb[k] + 7) / 8 * 8;
+        }
+        if (k == 0) { /* array flags: the class decides what follows */
+            if (dat[0] + 8 > n)
+                return M5FAIL("%s: %s: damaged .mat file: variable %d: array "
+                              "flags", sp->what, sp->path, el);
+            uint32_t cls = rd32(h + dat[0], big) & 0xff;
+            if (cls < MAT_C_DOUBLE || cls > MAT_C_UINT64)
+                return GMSS_OK; /* not numeric: refused by class later */
+        }
+    }
+    /* ty/nb: 0 flags, 1 dims, 2 name, 3 real part */
+    if (ty[1] != 5 || nb[1] < 8 || nb[1] % 4 || dat[1] + nb[1] > n)
+        return M5FAIL("%s: %s: damaged .mat file: variable %d: dimensions "
+                      "element of type %u, %u bytes", sp->what, sp->path, el,
+                      ty[1], nb[1]);
+    uint64_t prod = 1;
+    char dims[96] = "";
+    size_t du = 0;
+    for (uint32_t d = 0; d < nb[1] / 4; d++) {
+        int32_t v = (int32_t)rd32(h + dat[1] + 4 * d, big);
+        if (v < 0)
+            return M5FAIL("%s: %s: damaged .mat file: variable %d: dimension "
+                          "%u is %d", sp->what, sp->path, el, d + 1, v);
+        if (du < sizeof dims)
+            du += (size_t)snprintf(dims + du, sizeof dims - du, "%s%d",
+                                   d ? " x " : "", v);
+        prod = v == 0 ? 0 : prod > HIST_MAT_MAX_VALUES ? prod : prod * (uint64_t)v;
+    }
+    if (prod > HIST_MAT_MAX_VALUES)
+        return gm_err_set(e, GMSS_E_LIMIT, "%s: %s: variable %d is %s: more "
+                          "than %llu values", sp->what, sp->path, el, dims,
+                          (unsigned long long)HIST_MAT_MAX_VALUES);
+    static const int size[] = {0, 1, 1, 2, 2, 4, 4, 4, 0, 8, 0, 0, 8, 8};
+    uint32_t t = ty[3];
+    int vs = t < sizeof size / sizeof size[0] ? size[t] : 0;
+    if (!vs)
+        return M5FAIL("%s: %s: damaged .mat file: variable %d (%s): its data "
+                      "element has type %u", sp->what, sp->path, el, dims, t);
+    if ((uint64_t)nb[3] != prod * (uint64_t)vs)
+        return M5FAIL("%s: %s: truncated or damaged .mat file: variable %d "
+                      "is %s (%llu values) but its data element holds %u "
+                      "bytes (%llu values of %d bytes)", sp->what, sp->path,
+                      el, dims, (unsigned long long)prod, nb[3],
+                      (unsigned long long)(nb[3] / (uint32_t)vs), vs);
+#undef M5FAIL
+    return GMSS_OK;
+}
+
+/* A compressed v5 element (miCOMPRESSED) at byte off, nb bytes: inflated
+ * (the output counted, its first HIST_MAT5_HEAD bytes kept), it must be
+ * one whole miMATRIX element, checked as an uncompressed one. */
+static int mat5_check_compressed(const gm_history_spec *sp, FILE *f,
+                                 int64_t off, uint32_t nb, int big, int el,
+                                 gm_err *e)
+{
+    unsigned char in[1 << 16], out[1 << 16], head[HIST_MAT5_HEAD + 8];
+    size_t nhead = 0;
+    uint64_t total = 0;
+    z_stream z;
+    memset(&z, 0, sizeof z);
+    if (inflateInit(&z) != Z_OK)
+        return gm_err_set(e, GMSS_E_NOMEM, "zlib: inflateInit");
+    int zr = Z_OK, s = GMSS_OK;
+    uint32_t left = nb;
+    if (fseek(f, (long)(off + 8), SEEK_SET))
+        left = 0;
+    while (zr != Z_STREAM_END && left > 0) {
+        size_t want = left < sizeof in ? left : sizeof in;
+        size_t got = fread(in, 1, want, f);
+        if (got == 0)
+            break;
+        left -= (uint32_t)got;
+        z.next_in = in;
+        z.avail_in = (uInt)got;
+        while (z.avail_in > 0 && zr != Z_STREAM_END) {
+            z.next_out = out;
+            z.avail_out = sizeof out;
+            zr = inflate(&z, Z_NO_FLUSH);
+            if (zr != Z_OK && zr != Z_STREAM_END && zr != Z_BUF_ERROR)
+                break;
+            size_t produced = sizeof out - z.avail_out;
+            if (nhead < sizeof head) {
+                size_t c = sizeof head - nhead < produced ? sizeof head - nhead
+                                                          : produced;
+                memcpy(head + nhead, out, c);
+                nhead += c;
+            }
+            total += produced;
+            if (total > 8 * HIST_MAT_MAX_VALUES + (1u << 20))
+                break;
+            if (zr == Z_BUF_ERROR && produced == 0)
+                break;
+        }
+        if (zr != Z_OK && zr != Z_STREAM_END && zr != Z_BUF_ERROR)
+            break;
+    }
+    inflateEnd(&z);
+    if (zr != Z_STREAM_END)
+        s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: truncated or damaged .mat "
+                       "file: the compressed variable %d at byte %lld does "
+                       "not inflate to its end (zlib: %s; %llu bytes out)",
+                       sp->what, sp->path, el, (long long)off,
+                       z.msg ? z.msg : zr == Z_BUF_ERROR ? "input ends early"
+                                                         : "error",
+                       (unsigned long long)total);
+    else if (nhead < 8 || rd32(head, big) != 14 ||
+             (uint64_t)rd32(head + 4, big) + 8 > total)
+        s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: truncated or damaged .mat "
+                       "file: compressed variable %d inflates to %llu bytes, "
+                       "not one whole variable (type %u, %u bytes)", sp->what,
+                       sp->path, el, (unsigned long long)total,
+                       nhead >= 4 ? rd32(head, big) : 0,
+                       nhead >= 8 ? rd32(head + 4, big) : 0);
+    else
+        s = mat5_check_matrix(sp, head + 8, nhead - 8, rd32(head + 4, big),
+                              big, el, e);
+    return s;
+}
+
 /* The top-level element tags of a v5 file, before libmatio reads it: a
  * variable whose declared size runs past the end of the file is a
  * truncated file.  (libmatio 1.5.23 reads such a variable without an error
@@ -499,6 +670,18 @@ static int mat5_check_tags(const gm_history_spec *sp, gm_err *e)
                            "tag", sp->what, sp->path, n, (long long)off, nb,
                            (long long)(size - off - 8));
             break;
+        }
+        if (ty == 15)
+            s = mat5_check_compressed(sp, f, off, nb, big, n, e);
+        else {
+            unsigned char head[HIST_MAT5_HEAD];
+            size_t want = nb < sizeof head ? nb : sizeof head;
+            if (fseek(f, (long)(off + 8), SEEK_SET) ||
+                fread(head, 1, want, f) != want)
+                s = gm_err_set(e, GMSS_E_IO, "%s: %s: cannot read byte %lld",
+                               sp->what, sp->path, (long long)off + 8);
+            else
+                s = mat5_check_matrix(sp, head, want, nb, big, n, e);
         }
         off += 8 + (int64_t)nb;
         if (ty == 14)

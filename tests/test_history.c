@@ -367,6 +367,39 @@ static void test_routes(void)
         }
         free(buf);
     }
+    /* dims that claim more than the data hold (found by fuzz_history:
+       libmatio allocates the claimed 1.6 GB and reads without an error) */
+    {
+        FILE *in = fopen(m5, "rb");
+        fseek(in, 0, SEEK_END);
+        long len = ftell(in);
+        fseek(in, 0, SEEK_SET);
+        unsigned char *buf = malloc((size_t)len);
+        size_t got = fread(buf, 1, (size_t)len, in);
+        fclose(in);
+        /* element 1 at 128: tag 8, flags 16, dims tag 8, rows, cols */
+        unsigned char *cols = buf + 128 + 8 + 16 + 8 + 4;
+        for (int v = 0; v < 2; v++) {
+            /* 10000 columns: beyond the data; 67108876: beyond the limit */
+            cols[0] = v ? 0x0c : 0x10;
+            cols[1] = v ? 0 : 0x27;
+            cols[2] = 0;
+            cols[3] = v ? 0x04 : 0;
+            path_in(p, sizeof p, "qdd_dims.mat");
+            FILE *o = fopen(p, "wb");
+            fwrite(buf, 1, got, o);
+            fclose(o);
+            sp.path = p;
+            rc = gm_history_read(&sp, NULL, &h, &e);
+            CHECK(v ? rc == GMSS_E_LIMIT && strstr(e.msg, "102 x 67108876")
+                    : rc == GMSS_E_FORMAT && strstr(e.msg, "102 x 10000") &&
+                          strstr(e.msg, "holds 4080816 bytes"),
+                  "dims %s the data refused before libmatio reads (%s)",
+                  v ? "beyond the value limit" : "beyond", e.msg);
+            gm_history_free(&h);
+        }
+        free(buf);
+    }
     /* an integer class variable */
     path_in(p, sizeof p, "qdd_int.mat");
     {
@@ -672,6 +705,31 @@ static void test_runs(void)
         }
     CHECK(file_has("k_key", "json", "\"composite_modes_kept\":99"),
           "keep: the summary says 99 kept");
+    /* an initial_state file numbers the file's modes (1..102): with 99
+       kept, its rows of modes 100..102 are read and ignored; the sample
+       starts at rest, so zeros equal initial_state = rest */
+    {
+        char p[512];
+        path_in(p, sizeof p, "init0.csv");
+        FILE *f = fopen(p, "w");
+        fprintf(f, "mode,q0,qd0\n");
+        for (int m = 1; m <= 102; m++)
+            fprintf(f, "%d,0,0\n", m);
+        fclose(f);
+    }
+    make_job(src, "k_init", "qddot = event_qddot.csv\ninitial_state = "
+             "init0.csv", "composite_modes = composite_modes.pch\n"
+             "composite_keep_modes = 99");
+    make_job(src, "k_rest", "qddot = event_qddot.csv\ninitial_state = rest",
+             "composite_modes = composite_modes.pch\n"
+             "composite_keep_modes = 99");
+    int ri = gmss(exe, "recover", "k_init", NULL),
+        rr = gmss(exe, "recover", "k_rest", NULL);
+    snprintf(a, sizeof a, "%s/k_init_thrust_qddot.csv", dir);
+    snprintf(b, sizeof b, "%s/k_rest_thrust_qddot.csv", dir);
+    CHECK(ri == 0 && rr == 0 && same_file(a, b), "keep: an initial_state "
+          "file of the 102 file modes (zeros) with 99 kept equals "
+          "initial_state = rest (rc %d %d)", ri, rr);
 
     /* resampling on request: the sample at dt 2e-4 s leaves spectrum
        points under 10 samples per cycle (the bound warns); with
