@@ -361,6 +361,15 @@ done:
 
 /* ---- MATLAB .mat (libmatio) --------------------------------------------- */
 
+static const char *mat_class_name(enum matio_classes c)
+{
+    static const char *const n[] = {
+        "empty", "cell", "struct", "object", "char", "sparse", "double",
+        "single", "int8", "uint8", "int16", "uint16", "int32", "uint32",
+        "int64", "uint64", "function", "opaque"};
+    return (unsigned)c < sizeof n / sizeof n[0] ? n[c] : "unknown";
+}
+
 /* matio reports its errors through a process-wide log function: gmss's
  * keeps the last message of the calling thread, for the error it raises,
  * and prints nothing (matio's default prints on stderr). */
@@ -376,15 +385,6 @@ static void mat_log(int level, char *msg)
 static void mat_init(void)
 {
     Mat_LogInitFunc("gmss", mat_log);
-}
-
-static const char *mat_class_name(enum matio_classes c)
-{
-    static const char *const n[] = {
-        "empty", "cell", "struct", "object", "char", "sparse", "double",
-        "single", "int8", "uint8", "int16", "uint16", "int32", "uint32",
-        "int64", "uint64", "function", "opaque"};
-    return (unsigned)c < sizeof n / sizeof n[0] ? n[c] : "unknown";
 }
 
 typedef struct mat_ctx {
@@ -464,7 +464,7 @@ static int mat5_check_matrix(const gm_history_spec *sp, const unsigned char *h,
 {
 #define M5FAIL(...) gm_err_set(e, GMSS_E_FORMAT, __VA_ARGS__)
     size_t at = 0;
-    uint32_t ty[4], nb[4];
+    uint32_t ty[4], nb[4], cls = 0;
     size_t dat[4];
     for (int k = 0; k < 4; k++) {
         if (at + 8 > n || at + 8 > body_len)
@@ -489,14 +489,25 @@ static int mat5_check_matrix(const gm_history_spec *sp, const unsigned char *h,
             at += 8 + ((size_t)nb[k] + 7) / 8 * 8;
         }
         if (k == 0) { /* array flags: the class decides what follows */
-            if (dat[0] + 8 > n)
+            if (ty[0] != 6 || nb[0] != 8 || dat[0] + 8 > n)
                 return M5FAIL("%s: %s: damaged .mat file: variable %d: array "
-                              "flags", sp->what, sp->path, el);
-            uint32_t cls = rd32(h + dat[0], big) & 0xff;
-            if (cls < MAT_C_DOUBLE || cls > MAT_C_UINT64)
-                return GMSS_OK; /* not numeric: refused by class later */
+                              "flags element of type %u, %u bytes", sp->what,
+                              sp->path, el, ty[0], nb[0]);
+            cls = rd32(h + dat[0], big) & 0xff;
+            /* cells, structs, objects, sparse, function handles: libmatio
+               reads their nested elements (and allocates by their dims)
+               before gmss could look; a history file holds matrices */
+            if (cls != MAT_C_CHAR && (cls < MAT_C_DOUBLE || cls > MAT_C_UINT64))
+                return M5FAIL("%s: %s: variable %d is of class %s: gmss reads "
+                              ".mat files holding numeric matrices (and "
+                              "text) only", sp->what, sp->path, el,
+                              mat_class_name((enum matio_classes)cls));
         }
+        if (k == 1 && cls == MAT_C_CHAR)
+            break; /* text: its dims and size checked above */
     }
+    if (cls == MAT_C_CHAR)
+        return GMSS_OK;
     /* ty/nb: 0 flags, 1 dims, 2 name, 3 real part */
     if (ty[1] != 5 || nb[1] < 8 || nb[1] % 4 || dat[1] + nb[1] > n)
         return M5FAIL("%s: %s: damaged .mat file: variable %d: dimensions "
