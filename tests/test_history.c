@@ -419,6 +419,35 @@ static void test_routes(void)
     CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "class int32"),
           "an int32 variable refused by class (%s)", e.msg);
     sp.sample_rate = 0;
+    /* a cell array beside the history (libmatio would read its nested
+       elements, and allocate by their dims, before gmss could look) */
+    path_in(p, sizeof p, "qdd_cell.mat");
+    {
+        mat_t *m = Mat_CreateVer(p, NULL, MAT_FT_MAT5);
+        size_t d1[2] = {1, 1}, d2[2] = {(size_t)C, 4};
+        double *z = calloc((size_t)C * 4, sizeof *z);
+        matvar_t *in = Mat_VarCreate("x", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, d1,
+                                     z, 0);
+        matvar_t *cells[2] = {in, NULL};
+        matvar_t *cv = Mat_VarCreate("notes", MAT_C_CELL, MAT_T_CELL, 2, d1,
+                                     cells, 0);
+        matvar_t *qv = Mat_VarCreate("qdd", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, d2,
+                                     z, 0);
+        Mat_VarWrite(m, qv, MAT_COMPRESSION_NONE);
+        Mat_VarWrite(m, cv, MAT_COMPRESSION_NONE);
+        Mat_VarFree(qv);
+        Mat_VarFree(cv);
+        Mat_Close(m);
+        free(z);
+    }
+    sp.path = p;
+    sp.sample_rate = 100;
+    sp.var = "qdd";
+    rc = gm_history_read(&sp, NULL, &h, &e);
+    CHECK(rc == GMSS_E_FORMAT && strstr(e.msg, "variable 2 is of class cell"),
+          "a cell variable in the file refused by class (%s)", e.msg);
+    sp.var = NULL;
+    sp.sample_rate = 0;
     /* an HDF5 file that is not a .mat */
     path_in(p, sizeof p, "plain.h5");
     hid_t fid = H5Fcreate(p, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
