@@ -35,6 +35,11 @@
  * spline only invents the signal between samples. */
 #define GM_RESAMPLE_MAX_FACTOR 64
 
+/* Above this relative error bound at the highest spectrum frequency the
+ * run warns that the delivered step is too coarse for content there (5 %:
+ * the SRS peak error of 10 samples per cycle without resampling). */
+#define GM_RESAMPLE_WARN_ERR 0.05
+
 /* Relative interpolation error bound of the interior of the spline for a
  * sinusoid of circular frequency w sampled at h: (5/384) (w h)^4. */
 double gm_resample_err_bound(double w_h);
