@@ -62,20 +62,33 @@ endif
 cholmod_dep = declare_dependency(dependencies : cholmod_lib,
   compile_args : ['-I/usr/include/suitesparse'])
 openmp_dep = dependency('openmp', required : false)
-
-deps = [m_dep, thread_dep, dl_dep, hdf5_dep, inih_dep, nettle_dep, cholmod_dep, openmp_dep] + lapack_deps
-# zlib (brought by HDF5): test_isolate provokes a crash inside it
+# zlib (brought by HDF5): test_isolate provokes a crash inside it, and
+# io/history.c inflates compressed .mat v5 variables to check their sizes
 zlib_dep = dependency('zlib', required : false)
+if not zlib_dep.found()
+  error('zlib not found: apt-get install zlib1g-dev')
+endif
+# MATLAB .mat histories (v5 and v7.3) in io/history.c (issue 17): Debian's
+# libmatio, the reference C reader of the format (its v7.3 files are HDF5,
+# through the same libhdf5)
+matio_dep = dependency('matio', required : false)
+if not matio_dep.found()
+  error('libmatio not found: apt-get install libmatio-dev')
+endif
+
+deps = [m_dep, thread_dep, dl_dep, hdf5_dep, inih_dep, nettle_dep, cholmod_dep, matio_dep, zlib_dep, openmp_dep] + lapack_deps
 
 inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 
 # ---- sources ---------------------------------------------------------------
 # Modules are listed by name; a module is one .c with one .h.
 core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
-                'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit', 'cb']
+                'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit', 'cb',
+                'resample']
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
-              'h5msc_write', 'h5run_write', 'job', 'report', 'cbread']
+              'h5msc_write', 'h5run_write', 'job', 'report', 'cbread',
+              'history']
 # The job runner is run.c (the driver) and one file per stage, sharing the
 # private header plugin/run_priv.h (doc/layout.md).
 plugin_modules = ['gmss', 'run', 'run_summary', 'run_inputs', 'run_event',
@@ -284,7 +297,7 @@ test('report_render', find_program('sh'),
 
 # ---- benchmarks (not run by `meson test`) ---------------------------------
 foreach b : ['bench_op2', 'bench_srs', 'bench_recover', 'bench_pair',
-             'bench_transient', 'bench_bound', 'bench_modes']
+             'bench_transient', 'bench_bound', 'bench_modes', 'bench_history']
   if fs.exists('bench' / b + '.c')
     executable(b, files('bench' / b + '.c') + fixture_sources,
       include_directories : inc, dependencies : deps,
@@ -317,7 +330,8 @@ if get_option('fuzz')
     # HDF5 checking child on to the sanitizer, so the fuzzer reports them.
     c_args : ['-fsanitize=fuzzer-no-link,address,undefined',
               '-DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION'])
-  foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job', 'cbread']
+  foreach h : ['op2', 'punch', 'h5msc', 'op4', 'csv', 'job', 'cbread',
+                'history']
     src = 'tests' / 'fuzz' / 'fuzz_' + h + '.c'
     if fs.exists(src)
       # the structured modes of fuzz_h5msc / fuzz_op4 write their files

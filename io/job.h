@@ -4,7 +4,7 @@
  * The format, every key with its type, default and meaning, is
  * doc/job-file.md; samples/sample.ini is a complete example.  In short:
  *
- *   [job]       title, units
+ *   [job]       title, units, wtmass
  *   [inputs]    composite_modes, composite_subcase, composite_table,
  *               composite_damping, interface_grid, interface_components,
  *               dummy_modes, dummy_rigid_mass, spacecraft_modes,
@@ -14,8 +14,10 @@
  *               spacecraft_cb_k, spacecraft_cb_m, spacecraft_cb_bset,
  *               spacecraft_otm_disp, spacecraft_otm_disp_rows,
  *               spacecraft_otm_force, spacecraft_otm_force_rows,
- *               spacecraft_damping, gpwg_check
- *   [event NAME] qddot, q, qdot            (one section per event, >= 1)
+ *               spacecraft_damping, gpwg_check, composite_keep_modes,
+ *               composite_keep_below_hz, history_resample
+ *   [event NAME] qddot, q, qdot, initial_state, qddot_var, q_var,
+ *               qdot_var, time_var, sample_rate (one per event, >= 1)
  *   [recovery]  m0, recovered_damping, lv_damping, route, rigid_threshold_hz
  *   [srs]       damping, points, pad_periods
  *   [bounds]    form, v0, tuning, alpha_min, alpha_max, alpha_step,
@@ -53,6 +55,9 @@
 #define JOB_MAX_EVENTS 64
 /* Event names: 1..JOB_EVENT_NAME_MAX characters of [A-Za-z0-9_.-]. */
 #define JOB_EVENT_NAME_MAX 31
+/* Matrix / variable names in [event] *_var keys: 1..63 characters of
+ * [A-Za-z0-9_], a letter first (MATLAB's rule; OP4 names are 8). */
+#define JOB_VAR_NAME_MAX 63
 /* Most tuning factors a global sweep may evaluate. */
 #define JOB_MAX_ALPHA_STEPS 10000
 
@@ -90,12 +95,25 @@ typedef enum job_units {
     JOB_UNITS_LBF_IN_S       /* lbf s^2/in, in, s: lbf, psi */
 } job_units;
 
+/* Standard gravity in the unit system u (9.80665 m/s^2, 9806.65 mm/s^2,
+ * 386.0886 in/s^2), 0 for JOB_UNITS_UNSTATED. */
+double job_units_g(job_units u);
+
 /* Physical dimensions a unit label is asked for (job_unit). */
 typedef enum job_dim {
     JOB_DIM_LENGTH = 0, JOB_DIM_VELOCITY, JOB_DIM_ACCELERATION,
     JOB_DIM_FORCE, JOB_DIM_MOMENT, JOB_DIM_STRESS, JOB_DIM_MASS,
     JOB_DIM_INERTIA
 } job_dim;
+
+/* [inputs] history_resample (issue 17, core/resample.h). */
+typedef enum job_resample {
+    JOB_RESAMPLE_NO = 0,   /* histories as delivered; under-sampled spectra
+                              are warned about (default) */
+    JOB_RESAMPLE_CUBIC     /* not-a-knot cubic spline at dt / r so the
+                              highest spectrum frequency gets
+                              GM_SRS_MIN_PPC samples per cycle */
+} job_resample;
 
 typedef enum job_gpwg_check {
     JOB_GPWG_WARN = 0,     /* compare M_ii with the file's OGPWG, warn */
@@ -149,6 +167,13 @@ typedef struct gm_job_event {
     char *qddot;      /* required */
     char *q;          /* NULL when not given */
     char *qdot;       /* NULL when not given */
+    /* issue 17 (io/history.h): the matrix / variable of each history in an
+       OP4 or .mat file ("" = the file's only one), the time vector's
+       ("" = one named time or t), the sample rate in Hz (0 = from the
+       file's time) */
+    char qddot_var[JOB_VAR_NAME_MAX + 1], q_var[JOB_VAR_NAME_MAX + 1];
+    char qdot_var[JOB_VAR_NAME_MAX + 1], time_var[JOB_VAR_NAME_MAX + 1];
+    double sample_rate;
     int line;         /* line of the section header */
     job_initial_state initial_state;
     char *initial_state_path; /* JOB_INIT_FILE only */
@@ -170,6 +195,9 @@ typedef enum job_key {
     JOB_K_SPACECRAFT_OTM_FORCE, JOB_K_SPACECRAFT_OTM_FORCE_ROWS,
     JOB_K_SPACECRAFT_DAMPING,
     JOB_K_GPWG_CHECK,
+    /* issue 17 (histories) */
+    JOB_K_COMPOSITE_KEEP_MODES, JOB_K_COMPOSITE_KEEP_BELOW_HZ,
+    JOB_K_HISTORY_RESAMPLE, JOB_K_WTMASS,
     JOB_K_M0, JOB_K_RECOVERED_DAMPING, JOB_K_LV_DAMPING, JOB_K_ROUTE,
     JOB_K_RIGID_THRESHOLD_HZ,
     JOB_K_SRS_DAMPING, JOB_K_SRS_POINTS, JOB_K_SRS_PAD_PERIODS,
@@ -193,6 +221,10 @@ typedef struct gm_job {
     /* [job] */
     char *title;               /* default: the job file's base name */
     job_units units;           /* default JOB_UNITS_UNSTATED */
+    double wtmass;             /* [job] wtmass (issue 17): NASTRAN's
+                                  PARAM,WTMASS of the decks, 1 default; the
+                                  OGPWG (weight units) is multiplied by it
+                                  before the comparison with M_ii */
 
     /* [inputs] */
     char *composite_modes;     /* OP2 / HDF5 / punch: required */
@@ -233,6 +265,11 @@ typedef struct gm_job {
     char *spacecraft_otm_force, *spacecraft_otm_force_rows;
     double spacecraft_damping; /* xi_s of every CB mode; < 0: the table's */
     job_gpwg_check gpwg_check; /* M_ii vs the modes file's OGPWG */
+    /* issue 17: the composite modes kept (the lowest N by frequency, or
+       those below a frequency; 0 = all) and the resampling of histories */
+    int composite_keep_modes;
+    double composite_keep_below_hz;
+    job_resample history_resample;
 
     size_t n_events;           /* >= 1 */
     gm_job_event *events;

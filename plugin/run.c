@@ -68,6 +68,7 @@ static void state_free_event(run_state *st)
 static void state_free(run_state *st)
 {
     state_free_event(st);
+    free(st->keep_c);
     free(st->phi_ic);
     free(st->omega_c);
     free(st->xi_c);
@@ -146,6 +147,7 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         st.js_fail = 1;
     run_js_set(&st, st.js, "job", run_js_str(job->source));
     run_js_set(&st, st.js, "title", run_js_str(job->title));
+    run_js_set(&st, st.js, "units", run_js_str(job_units_name(job->units))); /* issue 17 */
 
     for (int q = 0; q < 6; q++)
         if (job->interface_components & (1u << q))
@@ -227,7 +229,9 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         if (!s) {
             st.jev = run_js_add_obj(&st, jevents);
             run_js_set(&st, st.jev, "event", run_js_str(st.ev->name));
-            s = run_event_initial_state(&st, e); /* issue 15 */
+            s = run_resample_event(&st, e); /* issue 17 */
+            if (!s)
+                s = run_event_initial_state(&st, e); /* issue 15 */
         }
         if (!s)
             s = run_stage_accel(&st, e);

@@ -281,6 +281,7 @@ int run_load_composite(run_state *st, gm_err *e)
             "composite: %d modes from %s (%s), interface grid %d", C,
             c->composite_modes, f.format, c->interface_grid);
     run_js_set(st, st->js, "composite_modes", json_integer(C));
+    s = run_keep_composite(st, e); /* issue 17 */
 done:
     free(lam);
     free(gmass);
@@ -509,4 +510,60 @@ int run_load_ref_qs(run_state *st, gm_err *e)
                 st->ref_qs[k] = t->data[(size_t)r * t->ncol + jp];
     gm_file_free(&tf);
     return s;
+}
+
+/* [inputs] composite_keep_modes / composite_keep_below_hz (issue 17): keep
+ * the lowest N composite modes by frequency, or those below a frequency,
+ * in file order; the histories keep the same rows (load_history). */
+int run_keep_composite(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    int C = st->C, n = 0;
+    if (!c->composite_keep_modes && !(c->composite_keep_below_hz > 0))
+        return GMSS_OK;
+    int32_t *keep = gm_calloc_array((size_t)C, sizeof(int32_t));
+    if (!keep)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int k = 0; k < C; k++) {
+        int in;
+        if (c->composite_keep_modes) {
+            int below = 0; /* modes strictly lower, ties by file order */
+            for (int j = 0; j < C; j++)
+                below += st->omega_c[j] < st->omega_c[k] ||
+                         (st->omega_c[j] == st->omega_c[k] && j < k);
+            in = below < c->composite_keep_modes;
+        } else
+            in = st->omega_c[k] / TWO_PI < c->composite_keep_below_hz;
+        if (in)
+            keep[n++] = k;
+    }
+    if (n == 0) {
+        free(keep);
+        return gm_err_set(e, GMSS_E_ARG, "[inputs] composite_keep_below_hz "
+                          "= %.6g Hz keeps none of the %d composite modes "
+                          "(the lowest is %.6g Hz)", c->composite_keep_below_hz,
+                          C, st->omega_c[0] / TWO_PI);
+    }
+    if (n == C) {
+        gm_logf(st->log, GMSS_LOG_INFO, "composite: all %d modes kept", C);
+        free(keep);
+        return GMSS_OK;
+    }
+    for (int i = 0; i < n; i++) {
+        int k = keep[i];
+        memmove(st->phi_ic + 6 * (size_t)i, st->phi_ic + 6 * (size_t)k,
+                6 * sizeof(double));
+        st->omega_c[i] = st->omega_c[k];
+        st->xi_c[i] = st->xi_c[k];
+    }
+    st->C_file = C;
+    st->C = n;
+    st->keep_c = keep;
+    gm_logf(st->log, GMSS_LOG_INFO, "composite: %d of %d modes kept (%s), up "
+            "to %.6g Hz; the histories keep the same rows", n, C,
+            c->composite_keep_modes ? "composite_keep_modes"
+                                    : "composite_keep_below_hz",
+            st->omega_c[n - 1] / TWO_PI);
+    run_js_set(st, st->js, "composite_modes_kept", json_integer(n));
+    return GMSS_OK;
 }

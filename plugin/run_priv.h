@@ -78,6 +78,10 @@ typedef struct run_state {
     double M_iid_i[36], M0_i[36], M_ii_i[36];
     /* composite */
     int C;
+    /* issue 17: C_file modes in the composite file, keep_c[k] the file
+       index of kept mode k (composite_keep_*; NULL: all kept) */
+    int C_file;
+    int32_t *keep_c;
     double *phi_ic; /* 6 x C */
     double *omega_c, *xi_c;
     /* dummy */
@@ -254,6 +258,8 @@ int run_read_curve(const char *path, const char *what, const char *xname,
                    double **y, gm_err *e);
 int run_load_composite(run_state *st, gm_err *e);
 int run_load_dummy(run_state *st, gm_err *e);
+/* [inputs] composite_keep_modes / _below_hz (issue 17) */
+int run_keep_composite(run_state *st, gm_err *e);
 int run_load_m0(run_state *st, gm_err *e);
 int run_pack_interface(run_state *st, int with_sc, gm_err *e);
 int run_load_ref_qs(run_state *st, gm_err *e);
@@ -262,6 +268,8 @@ int run_load_ref_qs(run_state *st, gm_err *e);
 int run_load_history(run_state *st, const char *path, const char *what,
                      double **out, gm_err *e);
 int run_event_initial_state(run_state *st, gm_err *e);
+/* [inputs] history_resample (issue 17): the event's histories at dt / r */
+int run_resample_event(run_state *st, gm_err *e);
 
 /* ---- run_recover.c ---- */
 int run_stage_recover(run_state *st, gm_err *e);

@@ -57,7 +57,11 @@ void run_result_titles(run_state *st)
             t += 5;
         snprintf(ev, sizeof ev, "%s", t);
         snprintf(sub, sizeof sub, "%s", rs->subtitle);
-        snprintf(rs->subtitle, sizeof rs->subtitle, "%s: %s", ev, sub);
+        /* issue 17: the unit system at the end of every result set's
+           SUBTITLE (OP2, punch and HDF5 carry it; the LABEL is full) */
+        snprintf(rs->subtitle, sizeof rs->subtitle, "%s: %s / UNITS %s", ev,
+                 sub, st->c->units == JOB_UNITS_UNSTATED
+                          ? "NOT STATED" : job_units_name(st->c->units));
         snprintf(rs->title, sizeof rs->title, "%s", st->c->title);
     }
 }

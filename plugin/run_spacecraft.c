@@ -447,6 +447,10 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
     const double origin[3] = {0, 0, 0};
     double Mg[36];
     scm_gpwg_move(g->mo, gr ? gr->x : origin, gi->x, Mg);
+    /* issue 17: OGPWG is in the deck's input (weight) units; PARAM,WTMASS
+       scales the mass the modes see ([job] wtmass) */
+    for (int k = 0; k < 36; k++)
+        Mg[k] *= c->wtmass;
     int32_t ia = 0, ib = 0;
     double d = scm_rigid_mass_diff(st->M_ii, Mg, &ia, &ib);
     int km = c->spacecraft_k && c->spacecraft_m;
@@ -473,6 +477,21 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
     run_js_set(st, jg, "ogpwg_entry", run_js_num("%.9g", b));
     run_js_set(st, jg, "tolerance", run_js_num("%g", RUN_GPWG_TOL));
     if (!(d <= RUN_GPWG_TOL)) {
+        /* issue 17: a mass ratio of 1 / g of a unit system is a WTMASS */
+        double ratio = st->M_ii[0] / Mg[0];
+        for (int u = JOB_UNITS_SI; u <= JOB_UNITS_LBF_IN_S && Mg[0] > 0;
+             u++) {
+            double w = 1 / job_units_g((job_units)u);
+            if (fabs(ratio - w) <= 1e-3 * w)
+                gm_logf(st->log, GMSS_LOG_WARNING, "M_ii / OGPWG mass = "
+                        "%.6g = 1 / %.7g (1 g in %s): the deck's masses are "
+                        "weights scaled by PARAM,WTMASS; give [job] wtmass "
+                        "= %.6g (now %g) so that the OGPWG is compared in "
+                        "mass units", ratio * c->wtmass,
+                        job_units_g((job_units)u),
+                        job_units_name((job_units)u), ratio * c->wtmass,
+                        c->wtmass);
+        }
         if (c->gpwg_check == JOB_GPWG_ERROR)
             return gm_err_set(e, GMSS_E_ARG,
                               "[inputs] gpwg_check = error: the spacecraft's "
