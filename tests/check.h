@@ -83,6 +83,17 @@ static inline void check_skip_all(const char *why)
     exit(0);
 }
 
+/* 1 when the test runs under valgrind (its preload library is in
+ * LD_PRELOAD).  The long campaigns then run a subset of their cases: the
+ * same code paths with fewer parameter values (valgrind looks for memory
+ * errors; the plain and ASan runs check every case), which keeps CI under
+ * its 20 minutes. */
+static inline int check_under_valgrind(void)
+{
+    const char *p = getenv("LD_PRELOAD");
+    return p && strstr(p, "vgpreload") != NULL;
+}
+
 /* Path of ../shared beside the source root (env GMSS_SHARED), or NULL when
  * that folder is absent. */
 static inline const char *check_shared_dir(void)

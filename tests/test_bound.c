@@ -2386,8 +2386,9 @@ static void test_basis_invariance(void)
             inv_free(&z0);
             continue;
         }
+        int nseed = check_under_valgrind() ? 1 : 3; /* check.h */
         for (int kind = 0; kind < 2; kind++)
-            for (int k = 0; k < 3; k++) {
+            for (int k = 0; k < nseed; k++) {
                 inv_prob z;
                 inv_build(&z, ni, 7 + (unsigned long long)ni);
                 unsigned long long r = seeds[k] + 31 * kind;

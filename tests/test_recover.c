@@ -1467,6 +1467,8 @@ static void test_truncation_campaign(void)
     static const double mult[] = {2, 3, 4, 5, 6, 8, 10, 12, 15, 20};
     const int nmult = (int)(sizeof mult / sizeof mult[0]);
     int n_acc = 0, n_acc_roots = 0, n_ref = 0, n_bad = 0, n_case = 0;
+    /* under valgrind (check.h) every third cut-off of each model */
+    const int kstep = check_under_valgrind() ? 3 : 1;
     double worst_acc = 0;
     printf("# truncation campaign: model | cut = k x fd1 | M0 | C, S_d | "
            "outcome | roots below cut/3 | worst error there\n");
@@ -1479,7 +1481,7 @@ static void test_truncation_campaign(void)
         }
         double fd1 = HZ(c.od[0]);
         double *mdi = malloc(sizeof(double) * c.nd * c.ni);
-        for (int k = 0; k < nmult; k++)
+        for (int k = (int)(mi % (size_t)kstep); k < nmult; k += kstep)
             for (int rig = 0; rig < 2; rig++) {
                 double fcut = mult[k] * fd1;
                 int C = 0, Sd = 0;
@@ -1553,9 +1555,9 @@ static void test_truncation_campaign(void)
            n_acc_roots, worst_acc, n_ref, n_bad);
     CHECK(n_bad == 0, "campaign: no recovery accepted with a root below "
           "cut/3 more than 2 %% off (%d)", n_bad);
-    CHECK(n_acc_roots >= 100, "campaign: the accepted recoveries cover %d "
-          "roots below cut/3 (>= 100: the check is not passed by refusing)",
-          n_acc_roots);
+    CHECK(n_acc_roots >= 100 / kstep, "campaign: the accepted recoveries "
+          "cover %d roots below cut/3 (>= %d: the check is not passed by "
+          "refusing)", n_acc_roots, 100 / kstep);
 }
 
 /* ==== issue 15: an event that does not start at rest =====================
@@ -1821,7 +1823,8 @@ int main(void)
     test_accel();
     test_errors();
     test_sample_accel(2e-4);
-    test_sample_accel(1e-4);
+    if (!check_under_valgrind()) /* check.h: the same paths at 2e-4 */
+        test_sample_accel(1e-4);
     test_robust_repeated();
     test_robust_unsorted();
     test_robust_wd_equal();
