@@ -158,7 +158,7 @@ foreach f : ['fixture_op2', 'fixture_punch', 'fixture_h5msc', 'fixture_op4']
   endif
 endforeach
 
-unit_tests = core_modules + io_modules + ['cli', 'run', 'abi_host', 'peer_data',
+unit_tests = core_modules + io_modules + ['cli', 'run', 'abi_host', 'peer_data', 'multipoint',
   'concurrency', 'fds', 'limits']
 have_op2_test = false
 foreach t : unit_tests

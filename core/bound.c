@@ -1032,7 +1032,11 @@ static int prepare(bctx *c, int any_srs, gm_bound_diag *d, gm_err *e)
             nrig += (c->rigid[l] = lv->rigid[l] != 0);
     else
         nrig = bound_rigid_detect(L, lv->Omega, o->rigid_hz, c->rigid);
-    int32_t want = o->rigid_expected < 0 ? ni : o->rigid_expected;
+    /* default: n_i, at most 6 (a body in 3-D has 6 rigid-body motions; a
+     * multi-point interface of n_i > 6 DOFs still has 6) */
+    int32_t want = o->rigid_expected >= 0 ? o->rigid_expected
+                   : ni < GM_BOUND_RIGID_MAX ? ni
+                                             : GM_BOUND_RIGID_MAX;
     if (nrig != want) {
         if (o->rigid_strict)
             return gm_err_set(e, GMSS_E_ARG, "bound: %d rigid-body LV modes "
@@ -2190,10 +2194,13 @@ static void rdd_warn(gm_bound_diag *d, int32_t ncase,
         any_rss |= cases[k].lv_rule != GM_COMB_ABS;
     const double *j = any_rss ? d->Rdd_rss : d->Rdd_abs;
     d->Rdd_below = 0;
+    memset(d->Rdd_below_i, 0, sizeof d->Rdd_below_i);
     for (int32_t i = 0; i < d->ni; i++) {
         if (!(j[i] < d->Rdd_peak[i]))
             continue;
-        d->Rdd_below |= 1 << i;
+        d->Rdd_below_i[i] = 1;
+        if (i < 31)
+            d->Rdd_below |= (int32_t)1 << i;
         gm_logf(log, used ? GMSS_LOG_WARNING : GMSS_LOG_INFO,
                 "bound: interface acceleration component %d%s%s: the "
                 "[J-41] bound ||Psi_il omega1 v0l||_l (%s over l) = %.6g is "

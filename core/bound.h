@@ -128,6 +128,11 @@
  * means (the sample LV's lateral pairs are 2 % apart).  Accepted range of
  * opts.degen_rel: 0 (no clusters) .. GM_BOUND_DEGEN_MAX. */
 #define GM_BOUND_DEGEN_REL 1e-6
+
+/* Rigid-body motions of a body in 3-D: the default count of rigid-body LV
+ * modes is n_i up to this (a multi-point interface of n_i > 6 DOFs moves
+ * rigidly in 6 combinations of them, issue 17). */
+#define GM_BOUND_RIGID_MAX 6
 #define GM_BOUND_DEGEN_MAX 1e-2
 /* v0 spectrum: coarse log points over [lo, hi] Omega_l (method: >= 50), then
  * refinement rounds of GM_BOUND_V0_RPTS points between the neighbours of
@@ -277,7 +282,7 @@ typedef struct gm_bound_case {
 
 typedef struct gm_bound_opts {
     double rigid_hz;          /* GM_BOUND_RIGID_HZ */
-    int32_t rigid_expected;   /* -1 (default): = ni */
+    int32_t rigid_expected;   /* -1 (default): min(ni, GM_BOUND_RIGID_MAX) */
     int32_t rigid_strict;     /* 1 (default): count mismatch is an error;
                                  0: a warning through log */
     double xi_v0;             /* SRS damping of the v0 spectra; < 0
@@ -381,7 +386,10 @@ typedef struct gm_bound_diag {
                                  case uses in component i (Rdd_rss when a
                                  case combines over l by another rule than
                                  ABS, else Rdd_abs) is below Rdd_peak[i]
-                                 (a warning through log names both) */
+                                 (a warning through log names both); bits
+                                 0 .. 30 only, Rdd_below_i for every i */
+    uint8_t Rdd_below_i[GM_PAIR_MAX_NI]; /* 1: as a bit of Rdd_below, for
+                                 each of the ni components */
     int32_t nskipped;         /* non-linear components given no bound */
     char (*skipped)[2 * GM_NAME_MAX]; /* "CQUAD4 VONMISES1" ... */
     int32_t ncase;

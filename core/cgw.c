@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "pair.h" /* GM_PAIR_MAX_NI */
+
 static double *zalloc(size_t n)
 {
     return n ? calloc(n, sizeof(double)) : NULL;
@@ -22,11 +24,11 @@ static int check_args(const gm_tr_coupled *cp, const gm_cgw_input *in,
         return gm_err_set(err, GMSS_E_ARG,
                           "cgw: the payload has no modes (S = 0): nothing "
                           "to correct");
-    if (cp->L == 0 || cp->ni == 0 || cp->ni > 6)
+    if (cp->L == 0 || cp->ni == 0 || cp->ni > GM_PAIR_MAX_NI)
         return gm_err_set(err, GMSS_E_ARG,
-                          "cgw: need L >= 1 LV modes and 1..6 interface DOF "
+                          "cgw: need L >= 1 LV modes and 1..%d interface DOF "
                           "(L = %zu, ni = %zu)",
-                          cp->L, cp->ni);
+                          GM_PAIR_MAX_NI, cp->L, cp->ni);
     size_t n = cp->L + cp->S +
                (out->peak_V2 || out->peak_V2dd ? cp->S : 0);
     if (n > GM_TR_MAX_N)

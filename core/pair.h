@@ -37,8 +37,14 @@
 
 #include "error.h"
 
-/* Largest interface set the method allows (one grid, 6 components). */
-#define GM_PAIR_MAX_NI 6
+/* Largest interface set n_i (issue 17: several interface grids, any
+ * component subset per grid; n_i = the sum of their components).  The
+ * method's equations hold for any n_i; 36 = six grids of six components
+ * (or twelve of three), the same limit as scmodal's GM_SCM_MAX_NI, so
+ * every interface scm_compute can reduce can be bounded.  Every core
+ * module taking n_i (recover, bound, pair, transient, cgw, v0fit) accepts
+ * 1 .. GM_PAIR_MAX_NI. */
+#define GM_PAIR_MAX_NI 36
 
 /* Exact peak search: samples per period of the fastest damped mode.  With
  * 24 samples the sample nearest a local peak sits within pi/24 of it in

@@ -9,6 +9,7 @@
 
 #include "lapack.h"
 #include "modeset.h" /* gm_calloc_array */
+#include "pair.h"    /* GM_PAIR_MAX_NI */
 
 /* not in lapack.h */
 double dlange_(const char *norm, const gm_lapack_int *m,
@@ -82,6 +83,8 @@ void recover_free(gm_recovery *r)
     free(r->m_di);
     free(r->M_iid);
     free(r->M0);
+    free(r->K_bbd);
+    free(r->K0);
     memset(r, 0, sizeof *r);
 }
 
@@ -122,13 +125,16 @@ static int check_sym(const double *a, int n, const char *what, gm_err *e)
     return GMSS_OK;
 }
 
-static int check_input(const gm_recover_input *in, gm_err *e)
+static int check_input(const gm_recover_input *in,
+                       const gm_recover_boundary *bd, gm_err *e)
 {
+    const double *K_bbd = bd ? bd->K_bbd : NULL, *K0 = bd ? bd->K0 : NULL;
     if (!in)
         return gm_err_set(e, GMSS_E_ARG, "recover: NULL input");
-    if (in->ni < 1 || in->ni > 6 || in->C < 1 || in->Sd < 0)
-        return gm_err_set(e, GMSS_E_ARG, "recover: dimensions n_i %d (1..6), "
-                          "C %d (>= 1), S_d %d (>= 0)", in->ni, in->C, in->Sd);
+    if (in->ni < 1 || in->ni > GM_PAIR_MAX_NI || in->C < 1 || in->Sd < 0)
+        return gm_err_set(e, GMSS_E_ARG, "recover: dimensions n_i %d (1..%d), "
+                          "C %d (>= 1), S_d %d (>= 0)", in->ni, GM_PAIR_MAX_NI,
+                          in->C, in->Sd);
     if ((long)in->C + in->Sd > GM_RECOVER_MAX_N)
         return gm_err_set(e, GMSS_E_LIMIT, "recover: C + S_d = %ld above "
                           "GM_RECOVER_MAX_N %d", (long)in->C + in->Sd,
@@ -143,7 +149,9 @@ static int check_input(const gm_recover_input *in, gm_err *e)
         (rc = check_finite(in->M_iid, ni * ni, "M_ii,d", e)) ||
         (Sd && (rc = check_finite(in->omega_d, Sd, "omega_d", e))) ||
         (Sd && (rc = check_finite(in->m_di, Sd * ni, "m_di", e))) ||
-        (in->M0 && (rc = check_finite(in->M0, ni * ni, "M0", e))))
+        (in->M0 && (rc = check_finite(in->M0, ni * ni, "M0", e))) ||
+        (K_bbd && (rc = check_finite(K_bbd, ni * ni, "K_bb,d", e))) ||
+        (K0 && (rc = check_finite(K0, ni * ni, "K0", e))))
         return rc;
     for (size_t c = 0; c < C; c++)
         if (in->omega_c[c] < 0)
@@ -155,7 +163,9 @@ static int check_input(const gm_recover_input *in, gm_err *e)
                               "(cantilevered dummy modes are elastic, > 0)",
                               d, in->omega_d[d]);
     if ((rc = check_sym(in->M_iid, in->ni, "M_ii,d", e)) ||
-        (in->M0 && (rc = check_sym(in->M0, in->ni, "M0", e))))
+        (in->M0 && (rc = check_sym(in->M0, in->ni, "M0", e))) ||
+        (K_bbd && (rc = check_sym(K_bbd, in->ni, "K_bb,d", e))) ||
+        (K0 && (rc = check_sym(K0, in->ni, "K0", e))))
         return rc;
     return GMSS_OK;
 }
@@ -163,7 +173,15 @@ static int check_input(const gm_recover_input *in, gm_err *e)
 int recover_pencil_build(const gm_recover_input *in, double *Mt, double *Kt,
                          gm_err *e)
 {
-    int rc = check_input(in, e);
+    return recover_pencil_build_ex(in, NULL, Mt, Kt, e);
+}
+
+int recover_pencil_build_ex(const gm_recover_input *in,
+                            const gm_recover_boundary *bd, double *Mt,
+                            double *Kt, gm_err *e)
+{
+    const double *K_bbd = bd ? bd->K_bbd : NULL, *K0 = bd ? bd->K0 : NULL;
+    int rc = check_input(in, bd, e);
     if (rc)
         return rc;
     if (!Mt || !Kt)
@@ -172,7 +190,7 @@ int recover_pencil_build(const gm_recover_input *in, double *Mt, double *Kt,
     size_t N = (size_t)C + Sd;
     memset(Mt, 0, N * N * sizeof *Mt);
     memset(Kt, 0, N * N * sizeof *Kt);
-    double dM[36];
+    double dM[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI];
     for (int k = 0; k < ni * ni; k++)
         dM[k] = in->M_iid[k] - (in->M0 ? in->M0[k] : 0);
     /* t = dM phi_ic (ni x C), then Mt_cc = I - phi_ci t */
@@ -211,6 +229,39 @@ int recover_pencil_build(const gm_recover_input *in, double *Mt, double *Kt,
         Kt[c * (N + 1)] = in->omega_c[c] * in->omega_c[c];
     for (int d = 0; d < Sd; d++)
         Kt[(C + d) * (N + 1)] = -in->omega_d[d] * in->omega_d[d];
+    if (K_bbd || K0) {
+        /* multi-point interface (issue 17): the dummy's boundary stiffness
+         * out, K0 in: Kt_cc -= phi_ci (K_bb,d - K0) phi_ic */
+        double dK[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI];
+        for (int k = 0; k < ni * ni; k++)
+            dK[k] = (K_bbd ? K_bbd[k] : 0) - (K0 ? K0[k] : 0);
+        double *t = gm_calloc_array((size_t)ni * C, sizeof *t);
+        if (!t)
+            return gm_err_set(e, GMSS_E_NOMEM, "recover_pencil_build: out "
+                              "of memory");
+        for (int c = 0; c < C; c++)
+            for (int a = 0; a < ni; a++) {
+                double s = 0;
+                for (int b = 0; b < ni; b++)
+                    s += dK[a + ni * b] * in->phi_ic[b + (size_t)ni * c];
+                t[a + (size_t)ni * c] = s;
+            }
+        /* the rigid-body composite modes (omega_c = 0) move the interface
+         * rigidly, which a boundary stiffness does not resist: their rows
+         * and columns of the term are exactly 0 (computed, they would be
+         * rounding that turns the zero roots into tiny complex pairs) */
+        for (int c2 = 0; c2 < C; c2++)
+            for (int c1 = 0; c1 < C; c1++) {
+                if (in->omega_c[c1] == 0 || in->omega_c[c2] == 0)
+                    continue;
+                double s = 0;
+                for (int a = 0; a < ni; a++)
+                    s += in->phi_ic[a + (size_t)ni * c1] *
+                         t[a + (size_t)ni * c2];
+                Kt[c1 + N * c2] -= s;
+            }
+        free(t);
+    }
     return GMSS_OK;
 }
 
@@ -609,18 +660,32 @@ static int classify_roots(gm_recovery *r, const double *att,
  * the interface directions those m_d do not span get the flexibility of
  * the kept composite modes above half the top frequency.  Then
  * trunc_est = |lambda^2 f^T R f / (v^T Mt v)| / (2 lambda). */
-static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
-                           const double *VR, const double *MVR,
-                           const int *col, gm_err *e)
+/* Workspace of trunc_estimates for n_i = ni (nu = ni (ni + 1) / 2 unknowns
+ * of the symmetric R): AtA nu x nu, Atb, row, ev, x [nu], the dsyev work
+ * 64 nu, R and B ni x ni.  On the heap: nu^2 is 441 doubles at n_i = 6 but
+ * 443556 at GM_PAIR_MAX_NI = 36. */
+static size_t trunc_ws_size(int ni)
+{
+    size_t nu = (size_t)ni * (ni + 1) / 2;
+    return nu * nu + 4 * nu + 64 * nu + 2 * (size_t)ni * ni;
+}
+
+static int trunc_estimates_ws(const gm_recover_input *in, gm_recovery *r,
+                              const double *VR, const double *MVR,
+                              const int *col, double *ws, gm_err *e)
 {
     int ni = in->ni, C = in->C, Sd = in->Sd, N = C + Sd, nu = ni * (ni + 1) / 2;
     double wmax = 0;
     for (int c = 0; c < C; c++)
         wmax = fmax(wmax, in->omega_c[c]);
-    double AtA[21 * 21] = {0}, Atb[21] = {0}, R[36] = {0}, B[36];
+    /* ws is zeroed (calloc) */
+    double *AtA = ws, *Atb = AtA + (size_t)nu * nu, *row = Atb + nu,
+           *ev = row + nu, *x = ev + nu, *wk = x + nu, *R = wk + 64 * nu,
+           *B = R + ni * ni;
     int nb = 0;
     for (int d = 0; d < Sd; d++) {
-        double L = in->omega_d[d] * in->omega_d[d], md[6], rhs[6] = {0};
+        double L = in->omega_d[d] * in->omega_d[d], md[GM_PAIR_MAX_NI],
+               rhs[GM_PAIR_MAX_NI] = {0};
         if (!(in->omega_d[d] <= wmax / 2))
             continue;
         int skip = 0;
@@ -640,15 +705,22 @@ static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
         if (skip)
             continue;
         for (int a = 0; a < ni; a++) {
-            double row[21];
             for (int p = 0, j = 0; p < ni; p++)
                 for (int q = p; q < ni; q++, j++)
                     row[j] = (p == a ? md[q] : 0) +
                              (q == a && p != q ? md[p] : 0);
-            for (int i = 0; i < nu; i++) {
+            /* row has at most n_i nonzeros (those of R's row / column a):
+             * only they add to AtA (the skipped products are exact zeros,
+             * so the sums are the same to the bit) */
+            int nz[GM_PAIR_MAX_NI], nnz = 0;
+            for (int i = 0; i < nu; i++)
+                if (row[i] != 0)
+                    nz[nnz++] = i;
+            for (int ii = 0; ii < nnz; ii++) {
+                int i = nz[ii];
                 Atb[i] += row[i] * rhs[a];
-                for (int j = 0; j < nu; j++)
-                    AtA[i + nu * j] += row[i] * row[j];
+                for (int jj = 0; jj < nnz; jj++)
+                    AtA[i + nu * nz[jj]] += row[i] * row[nz[jj]];
             }
         }
         /* orthonormal basis of span{m_d}: modified Gram-Schmidt */
@@ -666,8 +738,7 @@ static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
         }
     }
     /* minimum-norm least squares through the eigen-decomposition of AtA */
-    gm_lapack_int n_ = nu, lw = 64 * 21, info = 0;
-    double ev[21], wk[64 * 21], x[21] = {0};
+    gm_lapack_int n_ = nu, lw = 64 * nu, info = 0;
     dsyev_("V", "L", &n_, AtA, &n_, ev, wk, &lw, &info, 1, 1);
     if (info)
         return gm_err_set(e, GMSS_E_NUMERIC, "recover: residual flexibility "
@@ -688,7 +759,8 @@ static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
     if (info)
         return gm_err_set(e, GMSS_E_NUMERIC, "recover: residual flexibility "
                           "fit: dsyev info %d", (int)info);
-    double Rp[36] = {0}, Rb[36] = {0};
+    double Rp[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI] = {0},
+           Rb[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI] = {0};
     for (int k = 0; k < ni; k++)
         for (int a = 0; a < ni; a++)
             for (int b = 0; b < ni; b++)
@@ -699,7 +771,7 @@ static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
     for (int c = 0; c < C; c++) {
         if (!(in->omega_c[c] > wmax / 2))
             continue;
-        double w2 = in->omega_c[c] * in->omega_c[c], q[6];
+        double w2 = in->omega_c[c] * in->omega_c[c], q[GM_PAIR_MAX_NI];
         for (int a = 0; a < ni; a++)
             q[a] = in->phi_ic[a + (size_t)ni * c];
         for (int b = 0; b < nb; b++) {
@@ -713,7 +785,7 @@ static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
     }
     for (int k = 0; k < ni * ni; k++)
         Rp[k] += Rb[k];
-    double dM[36];
+    double dM[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI];
     for (int k = 0; k < ni * ni; k++)
         dM[k] = in->M_iid[k] - (in->M0 ? in->M0[k] : 0);
     r->trunc_est_max = 0;
@@ -728,7 +800,8 @@ static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
             continue;
         }
         const double *v = VR + (size_t)N * col[k];
-        double g = dot(N, v, MVR + (size_t)N * col[k]), u[6], f[6];
+        double g = dot(N, v, MVR + (size_t)N * col[k]), u[GM_PAIR_MAX_NI],
+               f[GM_PAIR_MAX_NI];
         for (int a = 0; a < ni; a++) {
             u[a] = 0;
             for (int c = 0; c < C; c++)
@@ -757,6 +830,19 @@ static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
     return GMSS_OK;
 }
 
+static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
+                           const double *VR, const double *MVR,
+                           const int *col, gm_err *e)
+{
+    double *ws = gm_calloc_array(trunc_ws_size(in->ni), sizeof *ws);
+    if (!ws)
+        return gm_err_set(e, GMSS_E_NOMEM, "recover: residual flexibility "
+                          "fit: out of memory (n_i %d)", in->ni);
+    int rc = trunc_estimates_ws(in, r, VR, MVR, col, ws, e);
+    free(ws);
+    return rc;
+}
+
 /* ---- canonical basis of repeated LV modes (issue 15) -----------------------
  * Inside the rigid-body subspace, and inside a cluster of repeated elastic
  * roots, the eigensolver's basis is arbitrary (the sample's changed with
@@ -775,7 +861,8 @@ static int trunc_estimates(const gm_recover_input *in, gm_recovery *r,
 static void canon_block(gm_recovery *out, size_t sni, int l0, int n)
 {
     int ni = out->ni, N = out->N;
-    double A[6 * 6], Q[6 * 6], nrm = 0; /* A = Psi_B^T, n x ni (ld n) */
+    /* A = Psi_B^T, n x ni (ld n) */
+    double A[6 * GM_PAIR_MAX_NI], Q[6 * 6], nrm = 0;
     if (n < 1 || n > 6) /* larger clusters: left as solved (rare) */
         return;
     for (int j = 0; j < ni; j++)
@@ -873,13 +960,21 @@ static void canon_basis(gm_recovery *out, size_t sni)
 
 int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
 {
+    return recover_modes_ex(in, NULL, out, e);
+}
+
+int recover_modes_ex(const gm_recover_input *in,
+                     const gm_recover_boundary *bd, gm_recovery *out,
+                     gm_err *e)
+{
+    const double *K_bbd = bd ? bd->K_bbd : NULL, *K0 = bd ? bd->K0 : NULL;
     if (!out)
         return gm_err_set(e, GMSS_E_ARG, "recover_modes: NULL output");
     memset(out, 0, sizeof *out);
     if (in && in->Sd > in->C) /* before any array is read */
         return gm_err_set(e, GMSS_E_ARG, "recover: S_d %d > C %d: cannot "
                           "recover L = C - S_d modes", in->Sd, in->C);
-    int rc = check_input(in, e);
+    int rc = check_input(in, bd, e);
     if (rc)
         return rc;
     int ni = in->ni, C = in->C, Sd = in->Sd, N = C + Sd;
@@ -896,6 +991,11 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
     out->m_di = dup_array(in->m_di, (size_t)Sd * sni);
     out->M_iid = dup_array(in->M_iid, sni * sni);
     out->M0 = dup_array(in->M0, sni * sni); /* zeros when NULL */
+    out->Kt_full = K_bbd || K0;
+    if (K_bbd)
+        out->K_bbd = dup_array(K_bbd, sni * sni);
+    if (K0)
+        out->K0 = dup_array(K0, sni * sni);
     out->root = gm_calloc_array((size_t)N, sizeof *out->root);
     double *A = gm_calloc_array(NN, sizeof(double));
     double *B = gm_calloc_array(NN, sizeof(double));
@@ -909,11 +1009,11 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
     int *units = NULL;
     if (!out->Mt || !out->Kt || !out->phi_ic || !out->omega_c ||
         !out->omega_d || !out->m_di || !out->M_iid || !out->M0 ||
-        !out->root || !A || !B || !VR || !ar || !ai || !be || !col) {
+        (K_bbd && !out->K_bbd) || (K0 && !out->K0) || !out->root || !A || !B || !VR || !ar || !ai || !be || !col) {
         rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)", N);
         goto done;
     }
-    rc = recover_pencil_build(in, out->Mt, out->Kt, e);
+    rc = recover_pencil_build_ex(in, bd, out->Mt, out->Kt, e);
     if (rc)
         goto done;
     double rcond = 0;
@@ -1221,6 +1321,9 @@ int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e)
         if (pass == 0)
             dgemm_("N", "N", &N, &L, &N, &one, out->Mt, &N, out->V, &N, &zero,
                    MV, &N, 1, 1);
+        else if (out->Kt_full) /* multi-point: Kt not diagonal */
+            dgemm_("N", "N", &N, &L, &N, &one, out->Kt, &N, out->V, &N,
+                   &zero, MV, &N, 1, 1);
         else
             for (int l = 0; l < L; l++)
                 for (int i = 0; i < N; i++)
@@ -1658,8 +1761,14 @@ int recover_accel_pencil_start(const gm_recovery *r, int nt, double dt,
                 u[i] += r->V[i + (size_t)N * l] * q0;
         }
     memcpy(a, F_c, (size_t)C * sizeof(double));
-    for (int i = 0; i < N; i++)
-        a[i] -= r->Kt[i * ((size_t)N + 1)] * u[i]; /* Kt is diagonal */
+    if (r->Kt_full) { /* multi-point: Kt not diagonal */
+        matvec(N, r->Kt, u, rhs);
+        for (int i = 0; i < N; i++)
+            a[i] -= rhs[i];
+    } else {
+        for (int i = 0; i < N; i++)
+            a[i] -= r->Kt[i * ((size_t)N + 1)] * u[i]; /* Kt is diagonal */
+    }
     dgetrs_("N", &N, &nrhs, M0f, &N, ipm, a, &N, &info, 1);
     for (int k = 0;; k++) {
         for (int l = 0; l < L; l++) /* Qdd = V^T Mt q'' = W^T a  [C-14] */
@@ -1672,9 +1781,17 @@ int recover_accel_pencil_start(const gm_recovery *r, int nt, double dt,
             t2[i] = u[i] + dt * v[i] + dt * dt / 4 * a[i];   /* u* */
         }
         matvec(N, Ct, t1, rhs);
-        for (int i = 0; i < N; i++)
-            fn[i] = (i < C ? F_c[i + (size_t)C * (k + 1)] : 0) - rhs[i] -
-                    r->Kt[i * ((size_t)N + 1)] * t2[i]; /* Kt is diagonal */
+        if (r->Kt_full) { /* multi-point: Kt not diagonal */
+            for (int i = 0; i < N; i++)
+                fn[i] = (i < C ? F_c[i + (size_t)C * (k + 1)] : 0) - rhs[i];
+            matvec(N, r->Kt, t2, rhs);
+            for (int i = 0; i < N; i++)
+                fn[i] -= rhs[i];
+        } else {
+            for (int i = 0; i < N; i++)
+                fn[i] = (i < C ? F_c[i + (size_t)C * (k + 1)] : 0) - rhs[i] -
+                        r->Kt[i * ((size_t)N + 1)] * t2[i]; /* diagonal */
+        }
         dgetrs_("N", &N, &nrhs, S, &N, ipiv, fn, &N, &info, 1);
         for (int i = 0; i < N; i++) {
             u[i] = t2[i] + dt * dt / 4 * fn[i];
@@ -1711,7 +1828,7 @@ static int dummy_response(const gm_recovery *r, const double *xi_d, int nt,
     }
     int rc = GMSS_OK;
     for (int k = 0; k < nt; k++) {
-        double ui[6];
+        double ui[GM_PAIR_MAX_NI];
         for (int i = 0; i < ni; i++) { /* interface accel phi_ic qdd_c */
             double s = 0;
             for (int c = 0; c < C; c++)

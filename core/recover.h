@@ -14,6 +14,13 @@
  *   Mt = [ I_C - phi_ci (M_iid - M0) phi_ic    -phi_ci m_id ]
  *        [ -m_di phi_ic                         -I_Sd        ]
  *   Kt = diag(omega_c^2, -omega_d^2)
+ * and, for a multi-point interface with the boundary stiffnesses K_bbd,
+ * K0 of gm_recover_input (issue 17),
+ *   Kt_cc = diag(omega_c^2) - phi_ci (K_bbd - K0) phi_ic
+ * (not diagonal then: gm_recovery.Kt_full).  The anti-resonances zeta_d
+ * and the truncation estimates of steps 3 and 4 use the composite
+ * receptance without that term (exact again when K_bbd = K0 = 0);
+ * doc/recovery.md, "Multi-point interfaces".
  * is symmetric and indefinite; all N roots come from LAPACK dggev and are
  * classified (recover_modes; doc/recovery.md "Roots and their
  * classification" says why, with the campaign that checks it):
@@ -127,6 +134,22 @@ typedef struct gm_recover_input {
     const double *M0;       /* ni x ni, or NULL for 0 */
 } gm_recover_input;
 
+/* Multi-point interfaces (issue 17; recover_modes_ex; NULL or both NULL
+ * = 0, the statically determinate case of the paper, where they vanish):
+ *   K_bbd  ni x ni the dummy's boundary stiffness, the Craig-Bampton
+ *          reduction K_ii + K_io phi_R (phi_R = -K_oo^-1 K_oi) of its
+ *          K to the interface DOFs.  Zero when phi_R are rigid-body
+ *          motions (n_i <= 6, determinate); for a redundant interface
+ *          (n_i > 6, several grids) the dummy stiffens the interface
+ *          by it and the recovery must remove it like M_ii,d;
+ *   K0     ni x ni the boundary stiffness the recovered LV modes
+ *          carry (the new spacecraft's K_bb with M0 = its M_ii: the LV
+ *          loaded by the spacecraft's static condensation). */
+typedef struct gm_recover_boundary {
+    const double *K_bbd;
+    const double *K0;
+} gm_recover_boundary;
+
 /* root classes */
 enum {
     GM_ROOT_LV = 0,        /* a recovered LV mode */
@@ -184,6 +207,8 @@ typedef struct gm_recovery {
     /* the pencil and copies of the inputs the transient routes need */
     double *Mt, *Kt;      /* N x N */
     double *phi_ic, *omega_c, *omega_d, *m_di, *M_iid, *M0; /* copies */
+    double *K_bbd, *K0;   /* copies, NULL when not given */
+    int Kt_full;          /* 1: Kt has the K_bbd - K0 block (not diagonal) */
     double rcond_Mt;      /* reciprocal 1-norm condition estimate of Mt
                              (LU, dgecon); set whenever Mt was built */
     double f_trust_hz;    /* GM_RECOVER_TRUST_FRAC x top composite Hz */
@@ -199,6 +224,10 @@ typedef struct gm_recovery {
  * symmetric). */
 int recover_pencil_build(const gm_recover_input *in, double *Mt, double *Kt,
                          gm_err *e);
+/* ... with the boundary stiffnesses (bd may be NULL). */
+int recover_pencil_build_ex(const gm_recover_input *in,
+                            const gm_recover_boundary *bd, double *Mt,
+                            double *Kt, gm_err *e);
 
 /* Build, solve (dggev), classify, normalise, and fill `out` (see the file
  * comment).  On GMSS_E_NUMERIC from classification, out->root/out->nroot
@@ -209,6 +238,13 @@ int recover_pencil_build(const gm_recover_input *in, double *Mt, double *Kt,
  * root with negative lambda below -GM_RECOVER_RIGID_OMEGA^2),
  * GMSS_E_NOMEM. */
 int recover_modes(const gm_recover_input *in, gm_recovery *out, gm_err *e);
+
+/* recover_modes with the boundary stiffnesses of a multi-point interface
+ * (bd may be NULL: recover_modes).  Same outputs and errors, plus
+ * GMSS_E_ARG for a non-finite or non-symmetric K_bbd / K0. */
+int recover_modes_ex(const gm_recover_input *in,
+                     const gm_recover_boundary *bd, gm_recovery *out,
+                     gm_err *e);
 
 /* Release every array of r and zero it (r may be NULL). */
 void recover_free(gm_recovery *r);

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "lapack.h"
+#include "pair.h" /* GM_PAIR_MAX_NI */
 
 /* BLAS/LAPACK routines not in lapack.h. */
 void dgemv_(const char *trans, const gm_lapack_int *m, const gm_lapack_int *n,
@@ -1233,11 +1234,11 @@ static int check_coupled(const gm_tr_coupled *cp, gm_err *err)
     if (!cp)
         return gm_err_set(err, GMSS_E_ARG, "coupled: NULL description");
     size_t S = cp->S, L = cp->L, ni = cp->ni;
-    if (L == 0 || ni == 0 || ni > 6)
+    if (L == 0 || ni == 0 || ni > GM_PAIR_MAX_NI)
         return gm_err_set(err, GMSS_E_ARG,
-                          "coupled: need L >= 1 LV modes and 1..6 interface "
+                          "coupled: need L >= 1 LV modes and 1..%d interface "
                           "DOF (L = %zu, ni = %zu)",
-                          L, ni);
+                          GM_PAIR_MAX_NI, L, ni);
     if (S + L > GM_TR_MAX_N)
         return gm_err_set(err, GMSS_E_LIMIT,
                           "coupled: S + L = %zu exceeds the limit %d", S + L,
@@ -1295,7 +1296,7 @@ int gm_tr_coupled_build(const gm_tr_coupled *cp, double *M, double *C,
                           ld, ldb, N);
     /* Dm = M_ii - M0: the spacecraft's rigid mass not already in the LV
      * modes; W = Dm Psi (ni x L) */
-    double Dm[36], *W = alloc_doubles(ni * L);
+    double Dm[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI], *W = alloc_doubles(ni * L);
     if (!W)
         return gm_err_set(err, GMSS_E_NOMEM, "coupled: out of memory");
     for (size_t j = 0; j < ni; j++)

@@ -14,6 +14,7 @@
 
 #include "lapack.h"
 #include "modeset.h"
+#include "pair.h" /* GM_PAIR_MAX_NI */
 #include "srs.h"
 
 #define TWO_PI 6.283185307179586476925
@@ -230,7 +231,7 @@ static int check_input(const gm_v0fit_input *in, gm_err *e)
 {
     if (!in || !in->omega || !in->xi || !in->phi || !in->acc)
         return gm_err_set(e, GMSS_E_ARG, "v0fit: NULL argument");
-    if (in->N < 1 || in->ni < 1 || in->ni > 6 || in->nt < 2 ||
+    if (in->N < 1 || in->ni < 1 || in->ni > GM_PAIR_MAX_NI || in->nt < 2 ||
         !(in->dt > 0) || !isfinite(in->dt) || in->nfreq < 0 ||
         in->nfreq == 1 || in->nfreq > GM_V0FIT_MAX_NFREQ)
         return gm_err_set(e, GMSS_E_ARG, "v0fit: bad sizes (N %d, n_i %d, "

@@ -490,9 +490,10 @@ static void test_bad_input(void)
                             &p, &e);
     CHECK(st == GMSS_E_ARG && strstr(e.msg, "Omega_l") != NULL,
           "Omega_l < 0: %s", e.msg);
-    st = pair_params_derive(10.0, 0.01, 7, &Psi, &Mr, NULL, &m, 5.0, 0.02,
-                            &p, &e);
-    CHECK(st == GMSS_E_ARG, "n_i = 7");
+    st = pair_params_derive(10.0, 0.01, GM_PAIR_MAX_NI + 1, &Psi, &Mr, NULL,
+                            &m, 5.0, 0.02, &p, &e);
+    CHECK(st == GMSS_E_ARG, "n_i = GM_PAIR_MAX_NI + 1 = %d refused",
+          GM_PAIR_MAX_NI + 1);
     st = pair_peak_exact(1.0, 0.1, -0.02, 0.02, &out, NULL, &e);
     CHECK(st == GMSS_E_ARG && out == 42.0 && strstr(e.msg, "xi1") != NULL,
           "exact: negative xi1, output untouched: %s", e.msg);

@@ -10,6 +10,7 @@
 
 #include "check.h"
 #include "srs.h"
+#include "pair.h"
 #include "v0fit.h"
 
 #ifndef M_PI
@@ -318,9 +319,10 @@ static void test_bad(void)
     CHECK(st == GMSS_E_ARG && strstr(e.msg, "no mode can be fitted"),
           "no interface shape: error (%s)", e.msg);
     phi[1] = 1;
-    in.ni = 7;
+    in.ni = GM_PAIR_MAX_NI + 1; /* refused before any array is read */
     st = v0fit_run(&in, &f, &e);
-    CHECK(st == GMSS_E_ARG, "n_i = 7 refused (%s)", e.msg);
+    CHECK(st == GMSS_E_ARG && strstr(e.msg, "n_i"),
+          "n_i = GM_PAIR_MAX_NI + 1 refused (%s)", e.msg);
     in.ni = 1;
     xi[0] = 1.5;
     st = v0fit_run(&in, &f, &e);

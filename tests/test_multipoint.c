@@ -1,0 +1,676 @@
+/* test_multipoint.c — multi-point interfaces (issue 17 item 2): Appendix C
+ * recovery, the coupled solver and the bound for an interface of several
+ * grids (n_i > 6, any component subset per grid) against a 4-grid model
+ * whose exact solution is computed in physical coordinates.
+ *
+ * Model (3-D frames of Euler-Bernoulli beams, assembled here in physical
+ * DOFs, 6 per node, lumped mass as core/stick: m/2 on each translation and
+ * m L^2/24 on each rotation of each end node):
+ *   LV   a free-free rectangular tower, 4 columns at (+-1.0, +-0.7) m,
+ *        5 levels z = 0, 2, .., 8 m, ring beams at every level and one
+ *        diagonal per face and bay; one column heavier (no repeated
+ *        frequencies).  20 nodes, 120 DOFs.  The 4 top corners are the
+ *        interface grids G1..G4.
+ *   SC   a spacecraft on the 4 grids: 4 interface nodes (the grids), 4
+ *        deck nodes at z = 9.2 m reached by two legs from each grid, a
+ *        deck ring, and a top node at (0.15, 0.10, 10.5) m with a point
+ *        mass, on 4 struts.  9 nodes, 54 DOFs; the legs' half-element
+ *        masses on the grids are the spacecraft's.  Two of them: the
+ *        dummy (stiff, light) and the new spacecraft.
+ * The spacecraft is attached by merging its interface DOFs with the LV's:
+ * every component in the interface set; a component not in the set stays
+ * the spacecraft's own DOF (a pin for rotations left out).
+ *
+ * References, all in physical coordinates (dense dsygvd):
+ *   composite  LV + dummy, every mode: phi_ic, omega_c (the input);
+ *   dummy      cantilevered at the interface DOFs (stick_cantilever:
+ *              constraint modes phi_R = -K_oo^-1 K_oi, M_ii,d and m_di —
+ *              for n_i > 6 phi_R is the Craig-Bampton boundary set, not a
+ *              rigid-body motion);
+ *   LV + M0    the LV with M0 (the new spacecraft's M_ii, n_i x n_i)
+ *              added on its interface DOFs: the modes Appendix C recovers;
+ *   coupled    LV + new spacecraft under an LV base force: the exact
+ *              transient by modal superposition of the physical coupled
+ *              modes (undamped, exact first-order hold per mode).
+ */
+#include "check.h"
+#include "bound.h"
+#include "recover.h"
+#include "stick.h"
+#include "transient.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+/* Relative frequency agreement of the recovered LV + M0 modes with the
+ * direct eigen-solution (issue 17: <= 1e-8).  QZ on the pencil and dsygvd
+ * both work to ~1e-13 on this model; 1e-8 is the issue's requirement. */
+#define MP_FREQ_RTOL 1e-8
+/* Interface shapes: eigenvector error ~ eps ||K|| / (lambda gap); the
+ * closest elastic pair of this model is 0.1 % apart in frequency and the
+ * stiffness spans ~1e7 in lambda, so up to ~1e-7 (measured 6e-9 .. 9e-8);
+ * 1e-6 of the largest interface entry of the mode. */
+#define MP_SHAPE_RTOL 1e-6
+/* Without the boundary stiffnesses (the paper's pencil, K_bbd = K0 = 0)
+ * the recovery is wrong for this redundant interface: measured 15 % in
+ * frequency; the check wants more than 1 %. */
+#define MP_NO_KBB_MIN_ERR 1e-2
+/* Coupled transient, gmss's modal coupled solver (recovered LV modes +
+ * cantilevered spacecraft) against the physical one: both exact for the
+ * same piecewise-linear forcing, so only rounding separates them
+ * (measured ~1e-10); 1e-7 of the largest peak of the quantity. */
+#define MP_TRAN_RTOL 1e-7
+
+/* ---- a 3-D frame in physical DOFs ----------------------------------------- */
+
+#define MP_MAXN 32 /* nodes */
+
+typedef struct frame {
+    int nn, n;            /* nodes, DOFs (6 nn) */
+    double xyz[MP_MAXN][3];
+    double *K, *M;        /* n x n column-major */
+} frame;
+
+typedef struct section {
+    double EA, EI, GJ, rhoA; /* circular: EIy = EIz = EI */
+} section;
+
+static void frame_init(frame *f, int nn)
+{
+    memset(f, 0, sizeof *f);
+    f->nn = nn;
+    f->n = 6 * nn;
+    f->K = calloc((size_t)f->n * f->n, sizeof *f->K);
+    f->M = calloc((size_t)f->n * f->n, sizeof *f->M);
+}
+
+static void frame_free(frame *f)
+{
+    free(f->K);
+    free(f->M);
+    memset(f, 0, sizeof *f);
+}
+
+/* Beam a-b: local stiffness (x along the beam; EIy = EIz, so any pair of
+ * transverse axes), rotated to the global axes, and the lumped mass. */
+static void frame_beam(frame *f, int a, int b, section s)
+{
+    double d[3], L = 0;
+    for (int k = 0; k < 3; k++) {
+        d[k] = f->xyz[b][k] - f->xyz[a][k];
+        L += d[k] * d[k];
+    }
+    L = sqrt(L);
+    double ex[3] = {d[0] / L, d[1] / L, d[2] / L}, v[3] = {0, 0, 1};
+    if (fabs(ex[2]) > 0.9)
+        v[0] = 1, v[2] = 0;
+    double vx = v[0] * ex[0] + v[1] * ex[1] + v[2] * ex[2], ey[3], ez[3];
+    for (int k = 0; k < 3; k++)
+        ey[k] = v[k] - vx * ex[k];
+    double ny = sqrt(ey[0] * ey[0] + ey[1] * ey[1] + ey[2] * ey[2]);
+    for (int k = 0; k < 3; k++)
+        ey[k] /= ny;
+    ez[0] = ex[1] * ey[2] - ex[2] * ey[1];
+    ez[1] = ex[2] * ey[0] - ex[0] * ey[2];
+    ez[2] = ex[0] * ey[1] - ex[1] * ey[0];
+    double k[12][12] = {{0}};
+    double ka = s.EA / L, kt = s.GJ / L, EI = s.EI;
+    double b1 = 12 * EI / (L * L * L), b2 = 6 * EI / (L * L), b3 = 4 * EI / L,
+           b4 = 2 * EI / L;
+    k[0][0] = k[6][6] = ka, k[0][6] = -ka;
+    k[3][3] = k[9][9] = kt, k[3][9] = -kt;
+    /* x-y plane: uy (1, 7), rz (5, 11) */
+    k[1][1] = k[7][7] = b1, k[1][7] = -b1;
+    k[1][5] = k[1][11] = b2, k[5][7] = k[7][11] = -b2;
+    k[5][5] = k[11][11] = b3, k[5][11] = b4;
+    /* x-z plane: uz (2, 8), ry (4, 10) */
+    k[2][2] = k[8][8] = b1, k[2][8] = -b1;
+    k[2][4] = k[2][10] = -b2, k[4][8] = k[8][10] = b2;
+    k[4][4] = k[10][10] = b3, k[4][10] = b4;
+    for (int i = 0; i < 12; i++)
+        for (int j = 0; j < i; j++)
+            k[i][j] = k[j][i];
+    /* T: local = R global per 3-block, rows of R = ex, ey, ez */
+    double R[3][3];
+    for (int c = 0; c < 3; c++)
+        R[0][c] = ex[c], R[1][c] = ey[c], R[2][c] = ez[c];
+    double T[12][12] = {{0}}, kg[12][12];
+    for (int blk = 0; blk < 4; blk++)
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++)
+                T[3 * blk + r][3 * blk + c] = R[r][c];
+    double kT[12][12];
+    for (int i = 0; i < 12; i++)
+        for (int j = 0; j < 12; j++) {
+            double t = 0;
+            for (int m = 0; m < 12; m++)
+                t += k[i][m] * T[m][j];
+            kT[i][j] = t;
+        }
+    for (int i = 0; i < 12; i++)
+        for (int j = 0; j < 12; j++) {
+            double t = 0;
+            for (int m = 0; m < 12; m++)
+                t += T[m][i] * kT[m][j];
+            kg[i][j] = t;
+        }
+    int dof[12];
+    for (int c = 0; c < 6; c++)
+        dof[c] = 6 * a + c, dof[6 + c] = 6 * b + c;
+    size_t n = (size_t)f->n;
+    for (int i = 0; i < 12; i++)
+        for (int j = 0; j < 12; j++)
+            f->K[dof[i] + n * dof[j]] += kg[i][j];
+    double m = s.rhoA * L;
+    for (int e = 0; e < 2; e++)
+        for (int c = 0; c < 6; c++) {
+            int q = (e ? b : a) * 6 + c;
+            f->M[q + n * q] += c < 3 ? m / 2 : m * L * L / 24;
+        }
+}
+
+static void frame_mass(frame *f, int node, double m, double J)
+{
+    size_t n = (size_t)f->n;
+    for (int c = 0; c < 6; c++) {
+        int q = 6 * node + c;
+        f->M[q + n * q] += c < 3 ? m : J;
+    }
+}
+
+/* LV tower: node(c, k) = 4 k + c, corners c = 0..3 at (+a,+b) (-a,+b)
+ * (-a,-b) (+a,-b), levels k = 0..4 at z = 2 k.  Top corners 16..19. */
+#define LV_A 1.0
+#define LV_B 0.7
+#define LV_TOP(g) (16 + (g))
+
+static void build_lv(frame *f)
+{
+    static const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+    frame_init(f, 20);
+    for (int k = 0; k < 5; k++)
+        for (int c = 0; c < 4; c++) {
+            f->xyz[4 * k + c][0] = sx[c] * LV_A;
+            f->xyz[4 * k + c][1] = sy[c] * LV_B;
+            f->xyz[4 * k + c][2] = 2.0 * k;
+        }
+    section col = {2e9, 5e6, 4e6, 200}, heavy = {2e9, 5e6, 4e6, 260},
+            ring = {8e8, 2e6, 1.6e6, 80}, diag = {5e8, 1e6, 8e5, 50};
+    for (int k = 0; k < 5; k++)
+        for (int c = 0; c < 4; c++) {
+            int p = 4 * k + c, q = 4 * k + (c + 1) % 4;
+            frame_beam(f, p, q, ring);
+            if (k < 4) {
+                frame_beam(f, p, p + 4, c == 0 ? heavy : col);
+                frame_beam(f, p, q + 4, diag);
+            }
+        }
+}
+
+/* Spacecraft on the 4 top corners: nodes 0..3 the interface grids, 4..7
+ * the deck, 8 the top.  ks scales the stiffness, ms the beam mass, mt the
+ * top mass. */
+static void build_sc(frame *f, double ks, double ms, double mt)
+{
+    static const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+    frame_init(f, 9);
+    for (int c = 0; c < 4; c++) {
+        f->xyz[c][0] = sx[c] * LV_A;
+        f->xyz[c][1] = sy[c] * LV_B;
+        f->xyz[c][2] = 8.0;
+        f->xyz[4 + c][0] = 0.6 * sx[c] * LV_A;
+        f->xyz[4 + c][1] = 0.6 * sy[c] * LV_B;
+        f->xyz[4 + c][2] = 9.2;
+    }
+    f->xyz[8][0] = 0.15, f->xyz[8][1] = 0.10, f->xyz[8][2] = 10.5;
+    section leg = {ks * 5e8, ks * 1e6, ks * 8e5, ms * 50},
+            deck = {ks * 4e8, ks * 8e5, ks * 6e5, ms * 40},
+            strut = {ks * 3e8, ks * 6e5, ks * 5e5, ms * 30};
+    for (int c = 0; c < 4; c++) {
+        frame_beam(f, c, 4 + c, leg);
+        frame_beam(f, c, 4 + (c + 1) % 4, leg);
+        frame_beam(f, 4 + c, 4 + (c + 1) % 4, deck);
+        frame_beam(f, 4 + c, 8, strut);
+    }
+    frame_mass(f, 8, mt, 0.05 * mt);
+}
+
+/* ---- interface set and coupling ------------------------------------------ */
+
+typedef struct iset {
+    const char *name;
+    int comps[4];  /* per grid: bit q = component q + 1 */
+    int ni;
+    int lv_dof[6 * 4], sc_dof[6 * 4]; /* grid-major, components ascending */
+} iset;
+
+static void iset_fill(iset *s)
+{
+    s->ni = 0;
+    for (int g = 0; g < 4; g++)
+        for (int q = 0; q < 6; q++)
+            if (s->comps[g] & (1 << q)) {
+                s->lv_dof[s->ni] = 6 * LV_TOP(g) + q;
+                s->sc_dof[s->ni] = 6 * g + q;
+                s->ni++;
+            }
+}
+
+/* LV + spacecraft: the spacecraft DOFs in the set merge with the LV's;
+ * map[j] = composite index of spacecraft DOF j. */
+static int couple(const frame *lv, const frame *sc, const iset *is,
+                  double **Kc, double **Mc, int *map)
+{
+    int n = lv->n;
+    for (int j = 0; j < sc->n; j++) {
+        map[j] = -1;
+        for (int a = 0; a < is->ni; a++)
+            if (is->sc_dof[a] == j)
+                map[j] = is->lv_dof[a];
+        if (map[j] < 0)
+            map[j] = n++;
+    }
+    *Kc = calloc((size_t)n * n, sizeof **Kc);
+    *Mc = calloc((size_t)n * n, sizeof **Mc);
+    for (int j = 0; j < lv->n; j++)
+        for (int i = 0; i < lv->n; i++) {
+            (*Kc)[i + (size_t)n * j] = lv->K[i + (size_t)lv->n * j];
+            (*Mc)[i + (size_t)n * j] = lv->M[i + (size_t)lv->n * j];
+        }
+    for (int j = 0; j < sc->n; j++)
+        for (int i = 0; i < sc->n; i++) {
+            (*Kc)[map[i] + (size_t)n * map[j]] += sc->K[i + (size_t)sc->n * j];
+            (*Mc)[map[i] + (size_t)n * map[j]] += sc->M[i + (size_t)sc->n * j];
+        }
+    return n;
+}
+
+static int cantilever(const frame *sc, const iset *is, gm_cantilever *ct)
+{
+    gm_stick s = {.dim = 3, .ndn = 6, .nnode = sc->nn, .ndof = sc->n,
+                  .K = sc->K, .M = sc->M};
+    gm_err e = {0};
+    int rc = stick_cantilever(&s, is->ni, is->sc_dof, sc->n - is->ni, ct, &e);
+    if (rc)
+        printf("# cantilever: %s\n", e.msg);
+    return rc;
+}
+
+/* Craig-Bampton boundary stiffness K_bb = K_ii + K_io phi_R (ni x ni):
+ * zero for a statically determinate interface, not for 4 grids. */
+static void boundary_stiffness(const frame *sc, const iset *is,
+                               const gm_cantilever *ct, double *Kbb)
+{
+    int ni = is->ni, no = ct->no;
+    size_t n = (size_t)sc->n;
+    for (int b = 0; b < ni; b++)
+        for (int a = 0; a < ni; a++) {
+            double s = sc->K[is->sc_dof[a] + n * is->sc_dof[b]];
+            for (int o = 0; o < no; o++)
+                s += sc->K[is->sc_dof[a] + n * ct->idof_o[o]] *
+                     ct->phi_R[o + (size_t)no * b];
+            Kbb[a + ni * b] = s;
+        }
+    for (int b = 0; b < ni; b++) /* symmetric to rounding: make it exact */
+        for (int a = 0; a < b; a++)
+            Kbb[a + ni * b] = Kbb[b + ni * a] =
+                0.5 * (Kbb[a + ni * b] + Kbb[b + ni * a]);
+}
+
+static int eigen(int n, const double *K, const double *M, double *lam,
+                 double *phi)
+{
+    gm_err e = {0};
+    int rc = stick_eigen(n, K, M, lam, phi, &e);
+    if (rc)
+        printf("# eigen: %s\n", e.msg);
+    return rc;
+}
+
+/* LV base forcing: a thrust ramp on T3 of the 4 base nodes and a lateral
+ * Gaussian gust on T1/T2 of base node 0 (N) at time t, into f[n]. */
+static void base_force(double t, int n, double *f)
+{
+    memset(f, 0, sizeof(double) * (size_t)n);
+    double ramp = 4e5 * fmin(t / 0.03, 1.0), z = (t - 0.05) / 0.008;
+    for (int c = 0; c < 4; c++)
+        f[6 * c + 2] = ramp * (1 + 0.1 * c);
+    f[0] = 3e4 * exp(-0.5 * z * z);
+    f[1] = -2e4 * exp(-0.5 * z * z);
+}
+
+/* ---- the check of one interface set --------------------------------------- */
+
+static void check_set(iset *is)
+{
+    iset_fill(is);
+    int ni = is->ni;
+    frame lv, dum, sc;
+    build_lv(&lv);
+    build_sc(&dum, 3.0, 0.4, 150);
+    build_sc(&sc, 1.0, 1.0, 420);
+    gm_cantilever cd = {0}, cs = {0};
+    gm_recovery r = {0};
+    double *Kc = NULL, *Mc = NULL, *lam_c = NULL, *phi_c = NULL,
+           *omega_c = NULL, *phi_ic = NULL, *omega_d = NULL;
+    int mapd[54], C = 0;
+    gm_err e = {0};
+    if (cantilever(&dum, is, &cd) || cantilever(&sc, is, &cs)) {
+        CHECK(0, "%s: cantilevered dummy and spacecraft", is->name);
+        goto done;
+    }
+    /* the composite: LV + dummy, every mode */
+    C = couple(&lv, &dum, is, &Kc, &Mc, mapd);
+    lam_c = malloc(sizeof(double) * C);
+    phi_c = malloc(sizeof(double) * (size_t)C * C);
+    omega_c = malloc(sizeof(double) * C);
+    phi_ic = malloc(sizeof(double) * (size_t)ni * C);
+    omega_d = malloc(sizeof(double) * cd.nmode);
+    if (eigen(C, Kc, Mc, lam_c, phi_c)) {
+        CHECK(0, "%s: composite eigen-solution", is->name);
+        goto done;
+    }
+    int nrig_c = 0;
+    for (int c = 0; c < C; c++) {
+        double w = sqrt(fmax(lam_c[c], 0));
+        omega_c[c] = w < GM_RECOVER_RIGID_OMEGA ? 0 : w;
+        nrig_c += omega_c[c] == 0;
+        for (int a = 0; a < ni; a++)
+            phi_ic[a + (size_t)ni * c] = phi_c[is->lv_dof[a] + (size_t)C * c];
+    }
+    CHECK(nrig_c == 6, "%s: the composite has 6 rigid-body modes (%d)",
+          is->name, nrig_c);
+    for (int d = 0; d < cd.nmode; d++)
+        omega_d[d] = sqrt(cd.lambda[d]);
+    double Kbbd[24 * 24], Kbbs[24 * 24], kmax = 0, kdiag = 0;
+    boundary_stiffness(&dum, is, &cd, Kbbd);
+    boundary_stiffness(&sc, is, &cs, Kbbs);
+    for (int a = 0; a < ni * ni; a++)
+        kmax = fmax(kmax, fabs(Kbbs[a]));
+    for (int a = 0; a < ni; a++)
+        kdiag = fmax(kdiag, sc.K[is->sc_dof[a] * (size_t)(sc.n + 1)]);
+    /* a redundant interface: the boundary stiffness is not small */
+    CHECK(kmax > 1e-3 * kdiag, "%s: the spacecraft's boundary stiffness "
+          "K_bb is %.3g of its largest interface stiffness (redundant "
+          "interface)", is->name, kmax / kdiag);
+
+    /* the paper's pencil (no boundary stiffness) on this redundant
+     * interface, against the direct free LV */
+    {
+        gm_recover_input in = {.ni = ni, .C = C, .Sd = cd.nmode,
+                               .phi_ic = phi_ic, .omega_c = omega_c,
+                               .omega_d = omega_d, .m_di = cd.m_di,
+                               .M_iid = cd.M_ii};
+        double *lam = malloc(sizeof(double) * lv.n);
+        double *phi = malloc(sizeof(double) * (size_t)lv.n * lv.n);
+        int rc = recover_modes(&in, &r, &e), ok = 0;
+        double fe = 0;
+        if (rc == 0 && r.L == lv.n && eigen(lv.n, lv.K, lv.M, lam, phi) == 0) {
+            ok = 1;
+            for (int l = 6; l < lv.n; l++)
+                fe = fmax(fe, fabs(r.Omega[l] / sqrt(lam[l]) - 1));
+        }
+        CHECK(!ok || fe > MP_NO_KBB_MIN_ERR, "%s: without K_bb,d the "
+              "recovered free-LV frequencies are off by %.3g (rc %d): the "
+              "boundary stiffness must be removed", is->name, fe, rc);
+        free(lam);
+        free(phi);
+    }
+    /* recovery with M0 = 0 (the free LV) and M0 = the new spacecraft's
+     * M_ii (its Craig-Bampton boundary mass) against the direct modes of
+     * LV + M0 */
+    for (int pass = 0; pass < 2; pass++) {
+        const double *M0 = pass ? cs.M_ii : NULL, *K0 = pass ? Kbbs : NULL;
+        gm_recover_input in = {.ni = ni, .C = C, .Sd = cd.nmode,
+                               .phi_ic = phi_ic, .omega_c = omega_c,
+                               .omega_d = omega_d, .m_di = cd.m_di,
+                               .M_iid = cd.M_ii, .M0 = M0};
+        gm_recover_boundary bd = {.K_bbd = Kbbd, .K0 = K0};
+        recover_free(&r);
+        int rc = recover_modes_ex(&in, &bd, &r, &e);
+        CHECK(rc == 0 && r.L == lv.n, "%s, M0 %s: recovered %d LV modes "
+              "from %d composite and %d dummy modes (want %d; rc %d %s)",
+              is->name, pass ? "M_ii" : "0", r.L, C, cd.nmode, lv.n, rc,
+              rc ? e.msg : "");
+        if (rc || r.L != lv.n)
+            continue;
+        int n = lv.n;
+        double *M = malloc(sizeof(double) * (size_t)n * n);
+        double *K = malloc(sizeof(double) * (size_t)n * n);
+        double *lam = malloc(sizeof(double) * n);
+        double *phi = malloc(sizeof(double) * (size_t)n * n);
+        memcpy(M, lv.M, sizeof(double) * (size_t)n * n);
+        memcpy(K, lv.K, sizeof(double) * (size_t)n * n);
+        for (int b = 0; b < ni && M0; b++)
+            for (int a = 0; a < ni; a++) {
+                M[is->lv_dof[a] + (size_t)n * is->lv_dof[b]] +=
+                    M0[a + (size_t)ni * b];
+                K[is->lv_dof[a] + (size_t)n * is->lv_dof[b]] +=
+                    K0[a + (size_t)ni * b];
+            }
+        if (eigen(n, K, M, lam, phi) == 0) {
+            double fe = 0, se = 0, gap = INFINITY;
+            int nrig = 0;
+            for (int l = 0; l < n; l++) {
+                if (sqrt(fmax(lam[l], 0)) < GM_RECOVER_RIGID_OMEGA) {
+                    nrig += r.Omega[l] < GM_RECOVER_RIGID_OMEGA;
+                    continue;
+                }
+                double w = sqrt(lam[l]);
+                fe = fmax(fe, fabs(r.Omega[l] - w) / w);
+                if (l + 1 < n)
+                    gap = fmin(gap, (sqrt(lam[l + 1]) - w) / w);
+                double dp = 0, big = 0, err = 0;
+                for (int a = 0; a < ni; a++) {
+                    double p = phi[is->lv_dof[a] + (size_t)n * l];
+                    dp += p * r.Psi[a + (size_t)ni * l];
+                    big = fmax(big, fabs(p));
+                }
+                for (int a = 0; a < ni; a++)
+                    err = fmax(err, fabs(r.Psi[a + (size_t)ni * l] -
+                                         (dp < 0 ? -1 : 1) *
+                                             phi[is->lv_dof[a] +
+                                                 (size_t)n * l]));
+                se = fmax(se, err / big);
+            }
+            CHECK(nrig == 6, "%s, M0 %s: 6 rigid-body LV modes recovered "
+                  "(%d) for the %d-DOF interface", is->name,
+                  pass ? "M_ii" : "0", nrig, ni);
+            CHECK(fe <= MP_FREQ_RTOL, "%s, M0 %s: %d elastic LV + M0 "
+                  "frequencies %.4g .. %.4g Hz equal the direct ones to "
+                  "%.2e (<= %.0e; closest pair %.2g apart)", is->name,
+                  pass ? "M_ii" : "0", n - 6, sqrt(lam[6]) / (2 * PI),
+                  sqrt(lam[n - 1]) / (2 * PI), fe, MP_FREQ_RTOL, gap);
+            CHECK(se <= MP_SHAPE_RTOL, "%s, M0 %s: interface shapes Psi at "
+                  "the %d DOFs of 4 grids equal the direct ones to %.2e "
+                  "(<= %.0e)", is->name, pass ? "M_ii" : "0", ni, se,
+                  MP_SHAPE_RTOL);
+            /* the rigid-body block, basis-free: Psi_R Psi_R^T */
+            double pe = 0, pb = 0;
+            for (int a = 0; a < ni; a++)
+                for (int b = 0; b < ni; b++) {
+                    double x = 0, y = 0;
+                    for (int l = 0; l < 6; l++) {
+                        x += r.Psi[a + (size_t)ni * l] *
+                             r.Psi[b + (size_t)ni * l];
+                        y += phi[is->lv_dof[a] + (size_t)n * l] *
+                             phi[is->lv_dof[b] + (size_t)n * l];
+                    }
+                    pe = fmax(pe, fabs(x - y));
+                    pb = fmax(pb, fabs(y));
+                }
+            CHECK(pe <= MP_SHAPE_RTOL * pb, "%s, M0 %s: rigid-body "
+                  "subspace Psi_R Psi_R^T equals the direct one to %.2e of "
+                  "%.3g", is->name, pass ? "M_ii" : "0", pe, pb);
+        } else {
+            CHECK(0, "%s: direct LV + M0 eigen-solution", is->name);
+        }
+        free(M);
+        free(K);
+        free(lam);
+        free(phi);
+    }
+    if (r.L != lv.n)
+        goto done;
+    {
+        /* Coupled transient: gmss (recovered LV + M0 modes, the new
+         * spacecraft cantilevered) against LV + spacecraft in physical
+         * coordinates, undamped, under the base force. */
+        const int nt = 1500;
+        const double dt = 1e-4;
+        int L = r.L, S = cs.nmode, n = lv.n;
+        double *f = malloc(sizeof(double) * C);
+        double *F_c = malloc(sizeof(double) * (size_t)C * nt);
+        double *F_l = malloc(sizeof(double) * (size_t)L * nt);
+        double *xi_l = calloc((size_t)L, sizeof *xi_l);
+        double *xi_s = calloc((size_t)S, sizeof *xi_s);
+        double *om_s = malloc(sizeof(double) * S);
+        double *pk_q = malloc(sizeof(double) * S);
+        double *pk_R = malloc(sizeof(double) * ni);
+        for (int k = 0; k < nt; k++) {
+            base_force(k * dt, n, f);
+            for (int c = 0; c < C; c++) {
+                double s = 0;
+                for (int j = 0; j < n; j++)
+                    s += phi_c[j + (size_t)C * c] * f[j];
+                F_c[c + (size_t)C * k] = s; /* [C-1] phi_c^T f */
+            }
+        }
+        recover_forcing(&r, nt, F_c, F_l); /* */
+        for (int s = 0; s < S; s++)
+            om_s[s] = sqrt(cs.lambda[s]);
+        gm_tr_coupled cp = {.S = (size_t)S, .L = (size_t)L, .ni = (size_t)ni,
+                            .omega_s = om_s, .xi_s = xi_s, .m_si = cs.m_di,
+                            .ldmsi = (size_t)S, .M_ii = cs.M_ii,
+                            .Omega_l = r.Omega, .xi_l = xi_l, .Psi = r.Psi,
+                            .ldpsi = (size_t)ni, .M0 = cs.M_ii};
+        int rc = gm_tr_coupled_run(&cp, dt, (size_t)nt, F_l, (size_t)L,
+                                   NULL, pk_q, NULL, NULL, pk_R, NULL, &e);
+        CHECK(rc == 0, "%s: gmss coupled transient, L %d + S %d (%s)",
+              is->name, L, S, rc ? e.msg : "ok");
+        /* physical: LV + new spacecraft, every mode */
+        double *Kp = NULL, *Mp = NULL;
+        int maps[54];
+        int np = couple(&lv, &sc, is, &Kp, &Mp, maps);
+        double *lam = malloc(sizeof(double) * np);
+        double *phi = malloc(sizeof(double) * (size_t)np * np);
+        double *u = calloc((size_t)np * nt, sizeof *u);
+        double *udd = calloc((size_t)np * nt, sizeof *udd);
+        double *fm = malloc(sizeof(double) * nt), *qm = malloc(sizeof(double) * nt),
+               *am = malloc(sizeof(double) * nt);
+        if (rc == 0 && eigen(np, Kp, Mp, lam, phi) == 0) {
+            for (int m = 0; m < np; m++) {
+                double w = sqrt(fmax(lam[m], 0));
+                if (w < GM_RECOVER_RIGID_OMEGA)
+                    w = 0;
+                for (int k = 0; k < nt; k++) {
+                    base_force(k * dt, n, f);
+                    double s = 0;
+                    for (int j = 0; j < n; j++)
+                        s += phi[j + (size_t)np * m] * f[j];
+                    fm[k] = s;
+                }
+                recover_sdof_ramp(w, 0, dt, nt, fm, 0, 0, qm, NULL, am, &e);
+                for (int k = 0; k < nt; k++)
+                    for (int j = 0; j < np; j++) {
+                        u[j + (size_t)np * k] += phi[j + (size_t)np * m] * qm[k];
+                        udd[j + (size_t)np * k] += phi[j + (size_t)np * m] * am[k];
+                    }
+            }
+            /* interface accelerations per grid and component */
+            double eR = 0, bR = 0;
+            for (int a = 0; a < ni; a++) {
+                double p = 0;
+                for (int k = 0; k < nt; k++)
+                    p = fmax(p, fabs(udd[is->lv_dof[a] + (size_t)np * k]));
+                eR = fmax(eR, fabs(p - pk_R[a]));
+                bR = fmax(bR, p);
+            }
+            CHECK(eR <= MP_TRAN_RTOL * bR, "%s: interface acceleration "
+                  "peaks at the %d DOFs of 4 grids, gmss coupled = physical "
+                  "to %.2e of %.4g", is->name, ni, eR, bR);
+            /* spacecraft modal coordinates q_s = phi_s^T M_oo (u_o -
+             * phi_R u_i) of the physical response */
+            int no = cs.no;
+            double *w = malloc(sizeof(double) * no);
+            double eq = 0, bq = 0;
+            double *pq = calloc((size_t)S, sizeof *pq);
+            for (int k = 0; k < nt; k++) {
+                const double *uk = u + (size_t)np * k;
+                for (int o = 0; o < no; o++) {
+                    double x = uk[maps[cs.idof_o[o]]];
+                    for (int a = 0; a < ni; a++)
+                        x -= cs.phi_R[o + (size_t)no * a] * uk[is->lv_dof[a]];
+                    w[o] = x;
+                }
+                for (int s = 0; s < S; s++) {
+                    double q = 0;
+                    for (int o = 0; o < no; o++) {
+                        double Mw = 0;
+                        for (int o2 = 0; o2 < no; o2++)
+                            Mw += sc.M[cs.idof_o[o] +
+                                       (size_t)sc.n * cs.idof_o[o2]] * w[o2];
+                        q += cs.phi[o + (size_t)no * s] * Mw;
+                    }
+                    pq[s] = fmax(pq[s], fabs(q));
+                }
+            }
+            for (int s = 0; s < S; s++) {
+                eq = fmax(eq, fabs(pq[s] - pk_q[s]));
+                bq = fmax(bq, pq[s]);
+            }
+            CHECK(eq <= MP_TRAN_RTOL * bq, "%s: spacecraft modal peaks "
+                  "|q_s|, %d modes, gmss coupled = physical to %.2e of %.4g",
+                  is->name, S, eq, bq);
+            free(w);
+            free(pq);
+        } else {
+            CHECK(0, "%s: physical coupled transient", is->name);
+        }
+        free(Kp);
+        free(Mp);
+        free(lam);
+        free(phi);
+        free(u);
+        free(udd);
+        free(fm);
+        free(qm);
+        free(am);
+        free(f);
+        free(F_c);
+        free(F_l);
+        free(xi_l);
+        free(xi_s);
+        free(om_s);
+        free(pk_q);
+        free(pk_R);
+    }
+done:
+    recover_free(&r);
+    cantilever_free(&cd);
+    cantilever_free(&cs);
+    frame_free(&lv);
+    frame_free(&dum);
+    frame_free(&sc);
+    free(Kc);
+    free(Mc);
+    free(lam_c);
+    free(phi_c);
+    free(omega_c);
+    free(phi_ic);
+    free(omega_d);
+}
+
+int main(void)
+{
+    /* 4 grids x 123456: n_i = 24 */
+    iset full = {.name = "4 grids 123456", .comps = {63, 63, 63, 63}};
+    check_set(&full);
+    /* G1 123456, G2..G4 123 (pinned): n_i = 15 */
+    iset mixed = {.name = "G1 123456, G2-G4 123", .comps = {63, 7, 7, 7}};
+    check_set(&mixed);
+    return check_done();
+}
