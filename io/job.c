@@ -29,6 +29,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+
+#include "pair.h" /* GM_PAIR_MAX_NI */
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -66,7 +68,8 @@ typedef enum ktype {
     T_M0,            /* zero | dummy | FILE */
     T_REAL_OR_FILE,  /* a number in range, or a FILE */
     T_REAL_OR_WORD,  /* names[0] (e.g. "spacecraft"), or a number in range */
-    T_INTLIST        /* comma list of 1..6 distinct integers in [lo, hi] */
+    T_INTLIST,       /* comma list of 1..6 distinct integers in [lo, hi] */
+    T_GRIDLIST       /* comma list of grid[:digits 1..6], ids in [lo, hi] */
 } ktype;
 
 /* open: bit 0 = lower bound excluded, bit 1 = upper bound excluded */
@@ -111,6 +114,7 @@ static const keydef keys[] = {
     {JOB_K_COMPOSITE_DAMPING, SEC_INPUTS, "composite_damping", T_REAL, 0, 1, OPEN_HI, NULL},
     {JOB_K_INTERFACE_GRID, SEC_INPUTS, "interface_grid", T_INT, 1, 999999999, 0, NULL},
     {JOB_K_INTERFACE_COMPONENTS, SEC_INPUTS, "interface_components", T_COMPS, 0, 0, 0, NULL},
+    {JOB_K_INTERFACE_GRIDS, SEC_INPUTS, "interface_grids", T_GRIDLIST, 1, 999999999, 0, NULL},
     {JOB_K_DUMMY_MODES, SEC_INPUTS, "dummy_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_RIGID_MASS, SEC_INPUTS, "dummy_rigid_mass", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_MODES, SEC_INPUTS, "spacecraft_modes", T_INFILE, 0, 0, 0, NULL},
@@ -575,6 +579,61 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         j->n_ltm_subcases = n;
         break;
     }
+    case T_GRIDLIST: {
+        /* G[:comps], ...: comps 0 = interface_components (job_check) */
+        int n = 0;
+        for (const char *p = v; p;) {
+            size_t len;
+            const char *s = list_next(&p, &len);
+            char item[48];
+            if (len == 0 || len >= sizeof item)
+                return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s': %s item "
+                                "in the list", v, len == 0 ? "empty" : "a long");
+            memcpy(item, s, len);
+            item[len] = '\0';
+            unsigned comps = 0;
+            char *colon = strchr(item, ':');
+            if (colon) {
+                *colon = '\0';
+                const char *d = colon + 1;
+                while (*d == ' ' || *d == '\t')
+                    d++;
+                if (!*d)
+                    return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s': grid "
+                                    "%s has ':' but no components", v, item);
+                for (; *d; d++) {
+                    if (*d == ' ' || *d == '\t')
+                        continue;
+                    if (*d < '1' || *d > '6')
+                        return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s': "
+                                        "grid %s: components are digits "
+                                        "1..6 (e.g. 101:123)", v, item);
+                    if (comps & (1u << (*d - '1')))
+                        return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s': "
+                                        "grid %s: component %c is listed "
+                                        "twice", v, item, *d);
+                    comps |= 1u << (*d - '1');
+                }
+                for (char *t = colon - 1; t >= item && (*t == ' ' ||
+                                                        *t == '\t'); t--)
+                    *t = '\0';
+            }
+            int rc = parse_int_key(c, k, item, &iv);
+            if (rc)
+                return rc;
+            if (n >= JOB_MAX_INTERFACE_GRIDS)
+                return ctx_fail(c, GMSS_E_LIMIT, k->name, "'%s': more than "
+                                "%d grids", v, JOB_MAX_INTERFACE_GRIDS);
+            for (int a = 0; a < n; a++)
+                if (j->interface_grid_ids[a] == (int)iv)
+                    return ctx_fail(c, GMSS_E_ARG, k->name, "grid %lld is "
+                                    "listed twice", iv);
+            j->interface_grid_ids[n] = (int)iv;
+            j->interface_grid_comps[n++] = comps;
+        }
+        j->n_interface_grids = n;
+        break;
+    }
     case T_REAL_OR_WORD:
         ev = name_index(k->names, v, strlen(v));
         if (ev < 0) {
@@ -602,6 +661,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
         j->interface_components = sv;
         j->n_interface = (int)strlen(v);
         break;
+    case JOB_K_INTERFACE_GRIDS: break; /* stored above */
     case JOB_K_DUMMY_MODES: return set_path(c, k->name, &j->dummy_modes, v, 1);
     case JOB_K_DUMMY_RIGID_MASS: return set_path(c, k->name, &j->dummy_rigid_mass, v, 1);
     case JOB_K_SPACECRAFT_MODES: return set_path(c, k->name, &j->spacecraft_modes, v, 1);
@@ -1074,8 +1134,45 @@ static int job_check(job_ctx *c)
     gm_job *j = c->job;
     const int *L = j->line;
 
+    if (L[JOB_K_INTERFACE_GRID] && L[JOB_K_INTERFACE_GRIDS])
+        return key_fail(c, JOB_K_INTERFACE_GRIDS, GMSS_E_ARG, "contradicts "
+                        "interface_grid (line %d): give the interface as "
+                        "one or the other", L[JOB_K_INTERFACE_GRID]);
+    if (L[JOB_K_INTERFACE_GRIDS]) {
+        /* grids without ':comps' take interface_components; n_i = the sum */
+        int ni = 0;
+        for (int g = 0; g < j->n_interface_grids; g++) {
+            if (!j->interface_grid_comps[g])
+                j->interface_grid_comps[g] = j->interface_components;
+            for (int q = 0; q < 6; q++)
+                ni += (j->interface_grid_comps[g] >> q) & 1u;
+        }
+        if (ni > GM_PAIR_MAX_NI)
+            return key_fail(c, JOB_K_INTERFACE_GRIDS, GMSS_E_LIMIT, "%d "
+                            "grids with n_i = %d interface DOFs, at most %d",
+                            j->n_interface_grids, ni, GM_PAIR_MAX_NI);
+        j->interface_grid = j->interface_grid_ids[0];
+        j->n_interface = ni;
+        if (j->n_interface_grids == 1) {
+            /* one grid: exactly interface_grid + interface_components */
+            j->interface_components = j->interface_grid_comps[0];
+        } else {
+            /* The core modules take a multi-point interface (recover,
+             * bound, transient: doc/recovery.md "Multi-point
+             * interfaces"); the runner does not read one yet (the shapes
+             * at several grids, the dummy's and the spacecraft's boundary
+             * stiffness, n_i x n_i masses): refuse rather than run one
+             * grid. */
+            return key_fail(c, JOB_K_INTERFACE_GRIDS, GMSS_E_ARG, "%d "
+                            "grids (n_i = %d): gmss run does not take a "
+                            "multi-point interface yet (the core modules "
+                            "do; doc/job-file.md, interface_grids)",
+                            j->n_interface_grids, ni);
+        }
+    }
     if (require(c, JOB_K_COMPOSITE_MODES, "the composite LV + dummy modes") ||
-        require(c, JOB_K_INTERFACE_GRID, "the interface grid id") ||
+        (!L[JOB_K_INTERFACE_GRIDS] &&
+         require(c, JOB_K_INTERFACE_GRID, "the interface grid id")) ||
         require(c, JOB_K_DUMMY_MODES, "the dummy's modal table") ||
         require(c, JOB_K_DUMMY_RIGID_MASS, "the dummy's rigid mass") ||
         require(c, JOB_K_SPACECRAFT_MODES, "the new spacecraft's modes") ||
@@ -1585,7 +1682,29 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
             return NULL;
         fmt_real(b, cap, j->composite_damping);
         return b;
-    case JOB_K_INTERFACE_GRID: snprintf(b, cap, "%d", j->interface_grid); return b;
+    case JOB_K_INTERFACE_GRID:
+        if (j->n_interface_grids > 0)
+            return NULL; /* given as interface_grids */
+        snprintf(b, cap, "%d", j->interface_grid);
+        return b;
+    case JOB_K_INTERFACE_GRIDS: {
+        if (j->n_interface_grids == 0)
+            return NULL;
+        size_t n = 0;
+        b[0] = '\0';
+        for (int g = 0; g < j->n_interface_grids && n + 16 < cap; g++) {
+            int w = snprintf(b + n, cap - n, "%s%d:", g ? ", " : "",
+                             j->interface_grid_ids[g]);
+            if (w < 0 || (size_t)w >= cap - n)
+                break;
+            n += (size_t)w;
+            for (int q = 0; q < 6 && n + 1 < cap; q++)
+                if (j->interface_grid_comps[g] & (1u << q))
+                    b[n++] = (char)('1' + q);
+            b[n] = '\0';
+        }
+        return b;
+    }
     case JOB_K_INTERFACE_COMPONENTS: {
         size_t n = 0;
         for (int i = 0; i < 6 && n + 1 < cap; i++)

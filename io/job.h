@@ -151,11 +151,16 @@ typedef struct gm_job_event {
     int initial_state_line;   /* 0 when not given (auto) */
 } gm_job_event;
 
+/* Most grids in interface_grids (each has >= 1 component, and n_i is at
+ * most GM_PAIR_MAX_NI = 36, core/pair.h). */
+#define JOB_MAX_INTERFACE_GRIDS 36
+
 /* Identifiers of every key, for gm_job.line[] (where it was set). */
 typedef enum job_key {
     JOB_K_TITLE = 0, JOB_K_UNITS,
     JOB_K_COMPOSITE_MODES, JOB_K_COMPOSITE_SUBCASE, JOB_K_COMPOSITE_TABLE,
     JOB_K_COMPOSITE_DAMPING, JOB_K_INTERFACE_GRID, JOB_K_INTERFACE_COMPONENTS,
+    JOB_K_INTERFACE_GRIDS,
     JOB_K_DUMMY_MODES, JOB_K_DUMMY_RIGID_MASS, JOB_K_SPACECRAFT_MODES,
     JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_TABLE,
     JOB_K_SPACECRAFT_RIGID_MASS, JOB_K_SPACECRAFT_K, JOB_K_SPACECRAFT_M,
@@ -193,7 +198,18 @@ typedef struct gm_job {
     double composite_damping;  /* < 0 when not given */
     int interface_grid;        /* required, 1..999999999 */
     unsigned interface_components; /* bit c-1 set for component c (1..6) */
-    int n_interface;           /* number of components set */
+    int n_interface;           /* n_i: number of interface DOFs (the
+                                  components set; with interface_grids
+                                  the sum over the grids) */
+    /* interface_grids = G1[:comps], G2[:comps], ... (issue 17, a
+     * multi-point interface): the grids in the order given, each with its
+     * component set (bit c-1 for component c; interface_components where
+     * a grid has no ':comps').  n_interface_grids = 0 when the key is not
+     * given (then interface_grid / interface_components hold the one
+     * grid); interface_grid = the first grid when it is. */
+    int n_interface_grids;
+    int interface_grid_ids[JOB_MAX_INTERFACE_GRIDS];
+    unsigned interface_grid_comps[JOB_MAX_INTERFACE_GRIDS];
     char *dummy_modes;         /* CSV: required */
     char *dummy_rigid_mass;    /* CSV 6x6: required */
     char *spacecraft_modes;    /* OP2 / HDF5 / punch: required */

@@ -407,6 +407,17 @@ static const ecase cases[] = {
     {1, "interface_components = 1237\n", NULL, GMSS_E_FORMAT, "interface_components", 0, "digits 1..6"},
     {1, "interface_components = 112\n", NULL, GMSS_E_FORMAT, "interface_components", 0, "listed twice"},
     {1, "interface_grid = 0\n", "interface_grid", GMSS_E_ARG, "interface_grid = 0", 0, "outside [1, 999999999]"},
+    /* issue 17: interface_grids = G[:comps], ... */
+    {1, "interface_grids = 116\n", NULL, GMSS_E_ARG, "interface_grids", 0, "contradicts interface_grid (line"},
+    {1, "interface_grids = 101:123, 102:123, 103 : 123, 104:1 2 3\n", "interface_grid", GMSS_E_ARG, "interface_grids", 0, "4 grids (n_i = 12): gmss run does not take a multi-point interface yet"},
+    {1, "interface_grids = 101:1237\n", "interface_grid", GMSS_E_FORMAT, "interface_grids", 0, "grid 101: components are digits 1..6"},
+    {1, "interface_grids = 101:121\n", "interface_grid", GMSS_E_FORMAT, "interface_grids", 0, "grid 101: component 1 is listed twice"},
+    {1, "interface_grids = 101, 102:12, 101:3\n", "interface_grid", GMSS_E_ARG, "interface_grids", 0, "grid 101 is listed twice"},
+    {1, "interface_grids = 101:\n", "interface_grid", GMSS_E_FORMAT, "interface_grids", 0, "grid 101 has ':' but no components"},
+    {1, "interface_grids = 0:123\n", "interface_grid", GMSS_E_ARG, "interface_grids", 0, "0 is outside [1, 999999999]"},
+    {1, "interface_grids = x:123\n", "interface_grid", GMSS_E_FORMAT, "interface_grids", 0, "'x' is not an integer"},
+    {1, "interface_grids = 101,,102\n", "interface_grid", GMSS_E_FORMAT, "interface_grids", 0, "empty item"},
+    {1, "interface_grids = 1, 2, 3, 4, 5, 6, 7\n", "interface_grid", GMSS_E_LIMIT, "interface_grids", 0, "7 grids with n_i = 42 interface DOFs, at most 36"},
     {1, "spacecraft_k = k.op4\n", NULL, GMSS_E_ARG, "spacecraft_k", 0, "go together"},
     {1, "spacecraft_ltm = nofile.op2\n", NULL, GMSS_E_IO, "spacecraft_ltm", 0, "[inputs] spacecraft_ltm: input file"},
     {1, "spacecraft_ltm_subcases = 1,2,3,4,5,6\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "applies only with spacecraft_ltm"},
@@ -618,6 +629,61 @@ static void test_errors(void)
 }
 
 /* issue 19: [job] units carried as a label, its effective line */
+/* interface_grids with one grid is interface_grid + interface_components
+ * (issue 17); the effective settings write it back and read it again. */
+static void test_interface_grids(void)
+{
+    char dir[512];
+    snprintf(dir, sizeof dir, "%s/err", tmp); /* test_errors' files */
+    static const struct {
+        const char *add;
+        unsigned comps;
+        int ni;
+        const char *eff;
+    } tc[] = {
+        {"interface_grids = 116 : 621\n", 0x23, 3, "interface_grids = 116:126\n"},
+        {"interface_components = 35\ninterface_grids = 116\n", 0x14, 2,
+         "interface_grids = 116:35\n"},
+        {"interface_grids = 116\n", 0x3f, 6, "interface_grids = 116:123456\n"},
+    };
+    for (size_t i = 0; i < sizeof tc / sizeof tc[0]; i++) {
+        ecase c = {1, tc[i].add, "interface_grid", GMSS_E_OK_MARK, NULL, -1,
+                   NULL};
+        char text[8192], eff[8192];
+        build_case(&c, text, sizeof text);
+        gm_job j, j2;
+        gm_err e;
+        int rc = job_parse_string(text, "job.ini", dir, &j, &e);
+        CHECK(rc == GMSS_OK, "interface_grids case %zu parses (%s)", i,
+              rc ? e.msg : "ok");
+        if (rc)
+            continue;
+        CHECK(j.interface_grid == 116 && j.n_interface_grids == 1 &&
+                  j.interface_grid_ids[0] == 116 &&
+                  j.interface_components == tc[i].comps &&
+                  j.interface_grid_comps[0] == tc[i].comps &&
+                  j.n_interface == tc[i].ni,
+              "'%.*s': grid %d, components 0x%x, n_i %d (want 116, 0x%x, "
+              "%d)", (int)strcspn(tc[i].add, "\n"), tc[i].add,
+              j.interface_grid, j.interface_components, j.n_interface,
+              tc[i].comps, tc[i].ni);
+        job_print_effective(&j, eff, sizeof eff);
+        CHECK(strstr(eff, tc[i].eff) != NULL &&
+                  strstr(eff, "; interface_grid = (none)") != NULL,
+              "effective settings write '%.*s' and no interface_grid",
+              (int)strcspn(tc[i].eff, "\n"), tc[i].eff);
+        rc = job_parse_string(eff, "eff.ini", dir, &j2, &e);
+        CHECK(rc == GMSS_OK && j2.interface_grid == 116 &&
+                  j2.interface_components == tc[i].comps &&
+                  j2.n_interface == tc[i].ni,
+              "the effective settings read back to the same interface (%s)",
+              rc ? e.msg : "ok");
+        if (rc == GMSS_OK)
+            job_free(&j2);
+        job_free(&j);
+    }
+}
+
 static void test_units(void)
 {
     static const struct {
@@ -702,6 +768,7 @@ int main(void)
     test_sample();
     test_load_file();
     test_errors();
+    test_interface_grids();
     test_units();
     rm_tree(tmp);
     return check_done();
