@@ -58,6 +58,8 @@
  * the recovery is wrong for this redundant interface: measured 15 % in
  * frequency; the check wants more than 1 %. */
 #define MP_NO_KBB_MIN_ERR 1e-2
+/* Modal damping of the bound check (LV and spacecraft). */
+#define MP_ZETA 0.02
 /* Coupled transient, gmss's modal coupled solver (recovered LV modes +
  * cantilevered spacecraft) against the physical one: both exact for the
  * same piecewise-linear forcing, so only rounding separates them
@@ -629,6 +631,89 @@ static void check_set(iset *is)
             free(pq);
         } else {
             CHECK(0, "%s: physical coupled transient", is->name);
+        }
+        /* The bound (paper form with the job's default RSS, paper and
+         * srs-coupled with ABS; no tuning, v0 from the SRS) on this 4-grid
+         * interface, against the exact coupled peaks of q_s with 2 %
+         * damping on both sides. */
+        if (rc == 0) {
+            double *Qdd = malloc(sizeof(double) * (size_t)L * nt);
+            double *pk_q2 = malloc(sizeof(double) * S);
+            double fz[1] = {0}, xz[1] = {MP_ZETA};
+            for (int s = 0; s < S; s++)
+                xi_s[s] = MP_ZETA;
+            int st = recover_damping_table(&r, 1, fz, xz, &e);
+            if (!st)
+                st = recover_accel_forcing(&r, nt, dt, F_c, Qdd, &e);
+            if (!st) {
+                cp.xi_l = r.xi;
+                cp.xi_s = xi_s;
+                st = gm_tr_coupled_run(&cp, dt, (size_t)nt, F_l, (size_t)L,
+                                       NULL, pk_q2, NULL, NULL, NULL, NULL,
+                                       &e);
+            }
+            gm_bound_lv blv = {.L = L, .ni = ni, .Omega = r.Omega,
+                               .xi = r.xi, .Psi = r.Psi, .M0 = cs.M_ii,
+                               .nt = nt, .dt = dt, .Qdd = Qdd, .ld_mode = 1,
+                               .ld_time = L};
+            gm_bound_sc bsc = {.S = S, .ni = ni, .omega = om_s, .xi = xi_s,
+                               .m_si = cs.m_di, .M_ii = cs.M_ii};
+            gm_bound_opts o;
+            bound_opts_default(&o);
+            o.want_grids = o.want_members = 0;
+            gm_bound_case bc[3] = {
+                {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_RSS, GM_COMB_RSS},
+                {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_ABS},
+                {GM_BFORM_SRS_COUPLED, GM_TUNE_NONE, GM_COMB_ABS,
+                 GM_COMB_ABS}};
+            gm_results res = {0};
+            gm_bound_diag dg;
+            memset(&dg, 0, sizeof dg);
+            if (!st)
+                st = bound_run(&blv, &bsc, 3, bc, &o, &res, &dg, &e);
+            CHECK(st == 0, "%s: bound_run on the %d-DOF interface, %d "
+                  "rigid-body LV modes (%s)", is->name, ni, st ? -1 :
+                  dg.nrigid, st ? e.msg : "ok");
+            if (!st) {
+                /* modes that carry response: exact above 1e-3 of the
+                 * largest */
+                /* modes that carry response: exact above 1e-3 of the
+                 * largest.  Case 0 (the job defaults, RSS) is reported, not
+                 * checked: RSS is no bound (0.62 / 0.59 here); the ABS
+                 * cases are. */
+                static const char *const cname[3] = {
+                    "paper RSS/RSS (job default)", "paper ABS/ABS",
+                    "srs-coupled ABS/ABS"};
+                double big = 0;
+                for (int s = 0; s < S; s++)
+                    big = fmax(big, pk_q2[s]);
+                for (int k = 0; k < 3; k++) {
+                    double rmin = INFINITY, rmax = 0;
+                    int smin = -1;
+                    for (int s = 0; s < S; s++) {
+                        if (!(pk_q2[s] > 1e-3 * big))
+                            continue;
+                        double q = dg.cd[k].Q_s[s] / pk_q2[s];
+                        if (q < rmin)
+                            rmin = q, smin = s;
+                        rmax = fmax(rmax, q);
+                    }
+                    if (k == 0)
+                        printf("# %s: %s: bound / exact %.4g (mode %d, "
+                               "%.4g Hz) .. %.4g (not a bound with RSS)\n",
+                               is->name, cname[k], rmin, smin + 1,
+                               smin >= 0 ? om_s[smin] / (2 * PI) : 0, rmax);
+                    else
+                        CHECK(rmin >= 1, "%s: %s: bound / exact >= 1 for "
+                              "every responding spacecraft mode: %.4g "
+                              "(mode %d) .. %.4g", is->name, cname[k], rmin,
+                              smin + 1, rmax);
+                }
+            }
+            bound_diag_free(&dg);
+            gm_results_free(&res);
+            free(Qdd);
+            free(pk_q2);
         }
         free(Kp);
         free(Mp);
