@@ -322,6 +322,71 @@ static void boundary_stiffness(const frame *sc, const iset *is,
                 0.5 * (Kbb[a + ni * b] + Kbb[b + ni * a]);
 }
 
+/* The recovered rigid-body modes Psi_R (the first 6 columns of Psi, ni x 6)
+ * against the geometric rigid-body transformation T (ni x 6) of the
+ * interface DOFs about the origin, u = t + theta x r at each grid: the
+ * largest |(I - T (T^T T)^-1 T^T) Psi_R| over the largest |Psi_R|. */
+static double rigid_span_resid(const iset *is, const frame *lv,
+                               const double *Psi)
+{
+    int ni = is->ni;
+    double T[24 * 6] = {0}, A[36] = {0}, big = 0, worst = 0;
+    for (int a = 0; a < ni; a++) {
+        int node = is->lv_dof[a] / 6, q = is->lv_dof[a] % 6;
+        const double *x = lv->xyz[node];
+        double *t = T + a; /* T[a + ni * k] */
+        if (q < 3) {
+            t[ni * q] = 1;
+            /* (theta x r)_q */
+            int q1 = (q + 1) % 3, q2 = (q + 2) % 3;
+            t[ni * (3 + q1)] = x[q2];
+            t[ni * (3 + q2)] = -x[q1];
+        } else {
+            t[ni * q] = 1;
+        }
+    }
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 6; j++)
+            for (int a = 0; a < ni; a++)
+                A[i + 6 * j] += T[a + ni * i] * T[a + ni * j];
+    /* Cholesky of T^T T (lower, in place) */
+    for (int j = 0; j < 6; j++) {
+        for (int k = 0; k < j; k++)
+            A[j + 6 * j] -= A[j + 6 * k] * A[j + 6 * k];
+        A[j + 6 * j] = sqrt(A[j + 6 * j]);
+        for (int i = j + 1; i < 6; i++) {
+            for (int k = 0; k < j; k++)
+                A[i + 6 * j] -= A[i + 6 * k] * A[j + 6 * k];
+            A[i + 6 * j] /= A[j + 6 * j];
+        }
+    }
+    for (int l = 0; l < 6; l++) {
+        const double *p = Psi + (size_t)ni * l;
+        double b[6] = {0};
+        for (int i = 0; i < 6; i++)
+            for (int a = 0; a < ni; a++)
+                b[i] += T[a + ni * i] * p[a];
+        for (int i = 0; i < 6; i++) { /* L y = b */
+            for (int k = 0; k < i; k++)
+                b[i] -= A[i + 6 * k] * b[k];
+            b[i] /= A[i + 6 * i];
+        }
+        for (int i = 5; i >= 0; i--) { /* L^T x = y */
+            for (int k = i + 1; k < 6; k++)
+                b[i] -= A[k + 6 * i] * b[k];
+            b[i] /= A[i + 6 * i];
+        }
+        for (int a = 0; a < ni; a++) {
+            double r = p[a];
+            for (int i = 0; i < 6; i++)
+                r -= T[a + ni * i] * b[i];
+            worst = fmax(worst, fabs(r));
+            big = fmax(big, fabs(p[a]));
+        }
+    }
+    return big > 0 ? worst / big : INFINITY;
+}
+
 static int eigen(int n, const double *K, const double *M, double *lam,
                  double *phi)
 {
@@ -507,6 +572,12 @@ static void check_set(iset *is)
             CHECK(pe <= MP_SHAPE_RTOL * pb, "%s, M0 %s: rigid-body "
                   "subspace Psi_R Psi_R^T equals the direct one to %.2e of "
                   "%.3g", is->name, pass ? "M_ii" : "0", pe, pb);
+            double gres = rigid_span_resid(is, &lv, r.Psi);
+            CHECK(gres <= MP_SHAPE_RTOL, "%s, M0 %s: the 6 rigid-body LV "
+                  "modes move the %d interface DOFs as 6 combinations of "
+                  "the geometric rigid-body transformation of the 4 grids "
+                  "(residual %.2e of |Psi_R|)", is->name,
+                  pass ? "M_ii" : "0", ni, gres);
         } else {
             CHECK(0, "%s: direct LV + M0 eigen-solution", is->name);
         }
