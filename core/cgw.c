@@ -29,6 +29,10 @@ static int check_args(const gm_tr_coupled *cp, const gm_cgw_input *in,
                           "cgw: need L >= 1 LV modes and 1..%d interface DOF "
                           "(L = %zu, ni = %zu)",
                           GM_PAIR_MAX_NI, cp->L, cp->ni);
+    if (cp->K_bb || cp->K0)
+        return gm_err_set(err, GMSS_E_ARG,
+                          "cgw: a boundary stiffness K_bb / K0 (multi-point "
+                          "interface) is not in the CGW equations");
     size_t n = cp->L + cp->S +
                (out->peak_V2 || out->peak_V2dd ? cp->S : 0);
     if (n > GM_TR_MAX_N)

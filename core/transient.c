@@ -1278,6 +1278,14 @@ static int check_coupled(const gm_tr_coupled *cp, gm_err *err)
         st = check_finite(cp->M0, ni, ni, ni, "coupled: M0", err);
     if (!st && cp->M0)
         st = check_symmetric(cp->M0, ni, ni, "coupled: M0", err);
+    if (!st && cp->K_bb)
+        st = check_finite(cp->K_bb, ni, ni, ni, "coupled: K_bb", err);
+    if (!st && cp->K_bb)
+        st = check_symmetric(cp->K_bb, ni, ni, "coupled: K_bb", err);
+    if (!st && cp->K0)
+        st = check_finite(cp->K0, ni, ni, ni, "coupled: K0", err);
+    if (!st && cp->K0)
+        st = check_symmetric(cp->K0, ni, ni, "coupled: K0", err);
     return st;
 }
 
@@ -1347,6 +1355,34 @@ int gm_tr_coupled_build(const gm_tr_coupled *cp, double *M, double *C,
             C[(L + s) + ld * (L + s)] = 2.0 * cp->xi_s[s] * w;
         if (K)
             K[(L + s) + ld * (L + s)] = w * w;
+    }
+    if (K && (cp->K_bb || cp->K0)) {
+        /* issue 17: K_QQ += Psi^T (K_bb - K0) Psi over the elastic LV
+         * modes (rigid rows and columns stay exactly 0) */
+        double *G = alloc_doubles(ni * L);
+        if (!G)
+            return gm_err_set(err, GMSS_E_NOMEM, "coupled: out of memory");
+        for (size_t j = 0; j < ni; j++)
+            for (size_t i = 0; i < ni; i++)
+                Dm[i + ni * j] = (cp->K_bb ? cp->K_bb[i + ni * j] : 0.0) -
+                                 (cp->K0 ? cp->K0[i + ni * j] : 0.0);
+        gemm('N', 'N', ni, L, ni, 1.0, Dm, ni, cp->Psi, cp->ldpsi, 0.0, G,
+             ni);
+        for (size_t b = 0; b < L; b++)
+            for (size_t a = 0; a <= b; a++) {
+                if (cp->Omega_l[a] == 0.0 || cp->Omega_l[b] == 0.0)
+                    continue;
+                double s1 = 0.0, s2 = 0.0;
+                for (size_t i = 0; i < ni; i++) {
+                    s1 += cp->Psi[i + cp->ldpsi * a] * G[i + ni * b];
+                    s2 += cp->Psi[i + cp->ldpsi * b] * G[i + ni * a];
+                }
+                double v = 0.5 * (s1 + s2);
+                K[a + ld * b] += v;
+                if (a != b)
+                    K[b + ld * a] += v;
+            }
+        free(G);
     }
     if (B)
         for (size_t j = 0; j < L; j++)

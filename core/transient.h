@@ -250,6 +250,15 @@ typedef struct gm_tr_coupled {
                     default of a zeroed struct) or GM_TR_START_STATIC: the
                     quasi-static equilibrium under the first forcing sample
                     F(:, 0) (gm_tr_coupled_static) */
+    /* Multi-point interface (issue 17; NULL = 0, the determinate case):
+     * K_bb ni x ni the spacecraft's Craig-Bampton boundary stiffness
+     * K_ii + K_io phi_R, K0 ni x ni the boundary stiffness already in the
+     * LV modes (recover_modes_ex's K0).  K_QQ gains
+     * Psi^T (K_bb - K0) Psi, its rows and columns of rigid-body LV modes
+     * (Omega_l = 0) exactly 0 (a boundary stiffness does not resist a
+     * rigid motion).  gm_cgw_run refuses them. */
+    const double *K_bb;
+    const double *K0;
 } gm_tr_coupled;
 
 /* gm_tr_coupled.start */

@@ -624,6 +624,43 @@ static void check_set(iset *is)
                                    NULL, pk_q, NULL, NULL, pk_R, NULL, &e);
         CHECK(rc == 0, "%s: gmss coupled transient, L %d + S %d (%s)",
               is->name, L, S, rc ? e.msg : "ok");
+        /* the same from the FREE LV (recovered with M0 = K0 = 0): the
+         * spacecraft's M_ii and its boundary stiffness K_bb enter the
+         * coupled equations (gm_tr_coupled.K_bb) */
+        double *pk_R0 = calloc((size_t)ni, sizeof *pk_R0);
+        int rc0;
+        {
+            gm_recover_input in0 = {.ni = ni, .C = C, .Sd = cd.nmode,
+                                    .phi_ic = phi_ic, .omega_c = omega_c,
+                                    .omega_d = omega_d, .m_di = cd.m_di,
+                                    .M_iid = cd.M_ii};
+            gm_recover_boundary bd0 = {.K_bbd = Kbbd};
+            gm_recovery r0 = {0};
+            rc0 = recover_modes_ex(&in0, &bd0, &r0, &e);
+            if (!rc0 && r0.L == L) {
+                double *F0 = malloc(sizeof(double) * (size_t)L * nt);
+                double *Om0 = malloc(sizeof(double) * L);
+                recover_forcing(&r0, nt, F_c, F0);
+                for (int l = 0; l < L; l++) /* as plugin/run.c */
+                    Om0[l] = r0.Omega[l] < GM_RECOVER_RIGID_OMEGA
+                                 ? 0.0 : r0.Omega[l];
+                gm_tr_coupled cp0 = cp;
+                cp0.Omega_l = Om0;
+                cp0.Psi = r0.Psi;
+                cp0.M0 = NULL;
+                cp0.K_bb = Kbbs;
+                rc0 = gm_tr_coupled_run(&cp0, dt, (size_t)nt, F0, (size_t)L,
+                                        NULL, NULL, NULL, NULL, pk_R0, NULL,
+                                        &e);
+                free(F0);
+                free(Om0);
+            } else if (!rc0) {
+                rc0 = -1;
+            }
+            recover_free(&r0);
+        }
+        CHECK(rc0 == 0, "%s: gmss coupled transient from the free LV with "
+              "the spacecraft's K_bb (%s)", is->name, rc0 ? e.msg : "ok");
         /* physical: LV + new spacecraft, every mode */
         double *Kp = NULL, *Mp = NULL;
         int maps[54];
@@ -665,6 +702,16 @@ static void check_set(iset *is)
             CHECK(eR <= MP_TRAN_RTOL * bR, "%s: interface acceleration "
                   "peaks at the %d DOFs of 4 grids, gmss coupled = physical "
                   "to %.2e of %.4g", is->name, ni, eR, bR);
+            double eR0 = 0;
+            for (int a = 0; a < ni; a++) {
+                double p = 0;
+                for (int k = 0; k < nt; k++)
+                    p = fmax(p, fabs(udd[is->lv_dof[a] + (size_t)np * k]));
+                eR0 = fmax(eR0, fabs(p - pk_R0[a]));
+            }
+            CHECK(rc0 == 0 && eR0 <= MP_TRAN_RTOL * bR, "%s: ... and from "
+                  "the free LV + K_bb in the coupled equations: = physical "
+                  "to %.2e of %.4g", is->name, eR0, bR);
             /* spacecraft modal coordinates q_s = phi_s^T M_oo (u_o -
              * phi_R u_i) of the physical response */
             int no = cs.no;
@@ -803,6 +850,7 @@ static void check_set(iset *is)
         free(om_s);
         free(pk_q);
         free(pk_R);
+        free(pk_R0);
     }
 done:
     recover_free(&r);
