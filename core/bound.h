@@ -128,12 +128,13 @@
  * means (the sample LV's lateral pairs are 2 % apart).  Accepted range of
  * opts.degen_rel: 0 (no clusters) .. GM_BOUND_DEGEN_MAX. */
 #define GM_BOUND_DEGEN_REL 1e-6
+#define GM_BOUND_DEGEN_MAX 1e-2
 
 /* Rigid-body motions of a body in 3-D: the default count of rigid-body LV
  * modes is n_i up to this (a multi-point interface of n_i > 6 DOFs moves
  * rigidly in 6 combinations of them, issue 17). */
 #define GM_BOUND_RIGID_MAX 6
-#define GM_BOUND_DEGEN_MAX 1e-2
+
 /* v0 spectrum: coarse log points over [lo, hi] Omega_l (method: >= 50), then
  * refinement rounds of GM_BOUND_V0_RPTS points between the neighbours of
  * the maximum (each round narrows the bracket by (RPTS-1)/2 = 8x). */

@@ -220,8 +220,8 @@ typedef struct gm_recovery {
 
 /* Build Mt and Kt (caller-allocated N x N each, N = C + Sd) exactly as
  * [C-9], [C-10] / method.md §2.  Errors: GMSS_E_ARG (dimensions < 0, ni not
- * 1..6, NULL arrays, non-finite entries, negative omega, M_iid or M0 not
- * symmetric). */
+ * 1..GM_PAIR_MAX_NI, NULL arrays, non-finite entries, negative omega, M_iid
+ * or M0 not symmetric). */
 int recover_pencil_build(const gm_recover_input *in, double *Mt, double *Kt,
                          gm_err *e);
 /* ... with the boundary stiffnesses (bd may be NULL). */

@@ -228,7 +228,8 @@ int gm_tr_lti2_run_ex(const gm_tr_system *sys, double dt, size_t nt,
 /* Inputs (unit modal mass in both substructures):
  *   S, omega_s [S] (rad/s, > 0), xi_s [S]      new spacecraft's cantilevered
  *                                              modes
- *   ni (1..6), m_si  S x ni (ldmsi >= S)       participation factors
+ *   ni (1..GM_PAIR_MAX_NI = 36)                interface DOFs (pair.h)
+ *   m_si  S x ni (ldmsi >= S)                  participation factors
  *                                              phi_s^T M phi_R
  *   M_ii  ni x ni (ld ni)                      spacecraft rigid mass about i
  *   L, Omega_l [L] (rad/s, >= 0), xi_l [L]     modes of the LV loaded by M0

@@ -71,7 +71,8 @@
 
 typedef struct gm_v0fit_input {
     int32_t N;            /* modes of the structure the histories belong to */
-    int32_t ni;           /* interface DOFs with histories, 1..6 */
+    int32_t ni;           /* interface DOFs with histories, 1 ..
+                             GM_PAIR_MAX_NI (pair.h) */
     const double *omega;  /* [N] rad/s, >= 0 */
     const double *xi;     /* [N] in [0, 1) */
     const double *phi;    /* ni x N (ld ni): interface shapes phi_in */
@@ -110,8 +111,9 @@ typedef struct gm_v0fit {
 } gm_v0fit;
 
 /* Steps 1 and 2 above.  out is overwritten (v0fit_free it in every case).
- * Errors: GMSS_E_ARG — NULL, sizes (N < 1, ni not 1..6, nt < 2, dt <= 0,
- * nfreq > GM_V0FIT_MAX_NFREQ, f_lo >= f_hi), non-finite or out-of-range
+ * Errors: GMSS_E_ARG — NULL, sizes (N < 1, ni not 1..GM_PAIR_MAX_NI,
+ * nt < 2, dt <= 0, nfreq > GM_V0FIT_MAX_NFREQ, f_lo >= f_hi), non-finite
+ * or out-of-range
  * omega / xi / phi / xi_srs, a non-finite history sample (names the DOF
  * and the sample), no mode that can be fitted, a given spectrum that is
  * 0 at every grid point (nothing to envelope); GMSS_E_LIMIT (N above

@@ -63,8 +63,12 @@
 /* Coupled transient, gmss's modal coupled solver (recovered LV modes +
  * cantilevered spacecraft) against the physical one: both exact for the
  * same piecewise-linear forcing, so only rounding separates them
- * (measured ~1e-10); 1e-7 of the largest peak of the quantity. */
-#define MP_TRAN_RTOL 1e-7
+ * (measured 3e-10 .. 5e-8 of the largest peak, depending on the thread
+ * count); 1e-6 of the largest peak of the quantity. */
+#define MP_TRAN_RTOL 1e-6
+/* The free-LV route without the spacecraft's K_bb in the coupled
+ * equations: measured 1.7 % off (2.67 of 158); the check wants 0.1 %. */
+#define MP_NO_KBB_TRAN_MIN 1e-3
 
 /* ---- a 3-D frame in physical DOFs ----------------------------------------- */
 
@@ -628,6 +632,7 @@ static void check_set(iset *is)
          * spacecraft's M_ii and its boundary stiffness K_bb enter the
          * coupled equations (gm_tr_coupled.K_bb) */
         double *pk_R0 = calloc((size_t)ni, sizeof *pk_R0);
+        double *pk_R1 = calloc((size_t)ni, sizeof *pk_R1);
         int rc0;
         {
             gm_recover_input in0 = {.ni = ni, .C = C, .Sd = cd.nmode,
@@ -652,6 +657,11 @@ static void check_set(iset *is)
                 rc0 = gm_tr_coupled_run(&cp0, dt, (size_t)nt, F0, (size_t)L,
                                         NULL, NULL, NULL, NULL, pk_R0, NULL,
                                         &e);
+                cp0.K_bb = NULL; /* the same without the boundary stiffness */
+                if (!rc0)
+                    rc0 = gm_tr_coupled_run(&cp0, dt, (size_t)nt, F0,
+                                            (size_t)L, NULL, NULL, NULL, NULL,
+                                            pk_R1, NULL, &e);
                 free(F0);
                 free(Om0);
             } else if (!rc0) {
@@ -702,16 +712,20 @@ static void check_set(iset *is)
             CHECK(eR <= MP_TRAN_RTOL * bR, "%s: interface acceleration "
                   "peaks at the %d DOFs of 4 grids, gmss coupled = physical "
                   "to %.2e of %.4g", is->name, ni, eR, bR);
-            double eR0 = 0;
+            double eR0 = 0, eR1 = 0;
             for (int a = 0; a < ni; a++) {
                 double p = 0;
                 for (int k = 0; k < nt; k++)
                     p = fmax(p, fabs(udd[is->lv_dof[a] + (size_t)np * k]));
                 eR0 = fmax(eR0, fabs(p - pk_R0[a]));
+                eR1 = fmax(eR1, fabs(p - pk_R1[a]));
             }
             CHECK(rc0 == 0 && eR0 <= MP_TRAN_RTOL * bR, "%s: ... and from "
                   "the free LV + K_bb in the coupled equations: = physical "
                   "to %.2e of %.4g", is->name, eR0, bR);
+            CHECK(rc0 == 0 && eR1 > MP_NO_KBB_TRAN_MIN * bR, "%s: without "
+                  "K_bb in the coupled equations the free-LV route is off "
+                  "by %.3g of %.4g (the term matters)", is->name, eR1, bR);
             /* spacecraft modal coordinates q_s = phi_s^T M_oo (u_o -
              * phi_R u_i) of the physical response */
             int no = cs.no;
@@ -851,6 +865,7 @@ static void check_set(iset *is)
         free(pk_q);
         free(pk_R);
         free(pk_R0);
+        free(pk_R1);
     }
 done:
     recover_free(&r);

@@ -667,8 +667,9 @@ static void test_errors(void)
     EXPECT_RC(recover_modes(&b, &r, &e), GMSS_E_ARG, "S_d > C refused");
     recover_free(&r);
     b = in;
-    b.ni = 7;
-    CHECK(recover_modes(&b, &r, &e) == GMSS_E_ARG, "n_i = 7 refused");
+    b.ni = GM_PAIR_MAX_NI + 1; /* refused before any array is read */
+    CHECK(recover_modes(&b, &r, &e) == GMSS_E_ARG, "n_i = GM_PAIR_MAX_NI + "
+          "1 = %d refused", GM_PAIR_MAX_NI + 1);
     recover_free(&r);
     b = in;
     double phin[3] = {1, NAN, 0.2};
