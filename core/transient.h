@@ -228,7 +228,8 @@ int gm_tr_lti2_run_ex(const gm_tr_system *sys, double dt, size_t nt,
 /* Inputs (unit modal mass in both substructures):
  *   S, omega_s [S] (rad/s, > 0), xi_s [S]      new spacecraft's cantilevered
  *                                              modes
- *   ni (1..6), m_si  S x ni (ldmsi >= S)       participation factors
+ *   ni (1..GM_PAIR_MAX_NI = 36)                interface DOFs (pair.h)
+ *   m_si  S x ni (ldmsi >= S)                  participation factors
  *                                              phi_s^T M phi_R
  *   M_ii  ni x ni (ld ni)                      spacecraft rigid mass about i
  *   L, Omega_l [L] (rad/s, >= 0), xi_l [L]     modes of the LV loaded by M0
@@ -250,6 +251,15 @@ typedef struct gm_tr_coupled {
                     default of a zeroed struct) or GM_TR_START_STATIC: the
                     quasi-static equilibrium under the first forcing sample
                     F(:, 0) (gm_tr_coupled_static) */
+    /* Multi-point interface (issue 17; NULL = 0, the determinate case):
+     * K_bb ni x ni the spacecraft's Craig-Bampton boundary stiffness
+     * K_ii + K_io phi_R, K0 ni x ni the boundary stiffness already in the
+     * LV modes (recover_modes_ex's K0).  K_QQ gains
+     * Psi^T (K_bb - K0) Psi, its rows and columns of rigid-body LV modes
+     * (Omega_l = 0) exactly 0 (a boundary stiffness does not resist a
+     * rigid motion).  gm_cgw_run refuses them. */
+    const double *K_bb;
+    const double *K0;
 } gm_tr_coupled;
 
 /* gm_tr_coupled.start */
