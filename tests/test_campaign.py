@@ -358,7 +358,9 @@ class CampaignTest(unittest.TestCase):
         cases = None
         tables = [h5_tables(j.h5) for j in jobs]
         with h5py.File(jobs[0].h5, "r") as f:
-            subs = [s.decode().split(": ", 1)[1]
+            # the subtitle ends with the job's units (" / UNITS ..."),
+            # which the index leaves out of the case
+            subs = [s.decode().split(": ", 1)[1].split(" / UNITS ")[0]
                     for s in f["GMSS/RESULT_SETS"]["SUBTITLE"]]
             cases = subs
         self.assertEqual(len(cases), 4)

@@ -107,6 +107,8 @@ JOB_OUTPUTS = {"op2": "no", "punch": "no", "hdf5": "yes", "html": "no"}
 #: Case subtitles in the result sets: "BOUND EVENT: CASE" (the run's
 #: result set SUBTITLE, doc/formats-hdf5.md); the index keys on CASE.
 SUBTITLE_PREFIX = "BOUND "
+#: what the run appends to every subtitle: " / UNITS SI" (doc/job-file.md)
+UNITS_SUFFIX = " / UNITS "
 
 #: HDF5 component columns of nodal results, in T1..R3 order.
 NODAL_COLUMNS = ("X", "Y", "Z", "RX", "RY", "RZ")
@@ -660,7 +662,12 @@ def read_job_bounds(h5_path):
                 raise CampaignError(f"{h5_path}: /GMSS/RESULT_SETS: "
                                     f"subtitle {sub!r} is not 'BOUND "
                                     "EVENT: CASE'")
-            case_of[int(r["DOMAIN_ID"])] = sub.split(": ", 1)[1]
+            case = sub.split(": ", 1)[1]
+            # the job's units close the subtitle (" / UNITS SI"): a job
+            # property, not part of the case
+            if UNITS_SUFFIX in case:
+                case = case.rsplit(UNITS_SUFFIX, 1)[0]
+            case_of[int(r["DOMAIN_ID"])] = case
         for k, case in enumerate(case_of[d] for d in sorted(case_of)):
             qs = f[f"GMSS/BOUND/CASE{k + 1}/Q_S"][()]
             for s, v in enumerate(qs, 1):
