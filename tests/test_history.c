@@ -38,7 +38,7 @@ static void path_in(char *buf, size_t n, const char *name)
 
 static void test_resample(void)
 {
-    gm_err e;
+    gm_err e = {0};
     int32_t r = 0;
     CHECK(gm_resample_factor(1e-3, 150, 10, &r, &e) == 0 && r == 2,
           "factor: 1 kHz, 150 Hz, 10 per cycle -> 2 (got %d)", r);
