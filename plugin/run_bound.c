@@ -284,6 +284,40 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
         run_js_set(st, jp, "interface_acc", run_js_nums("%.6g", Rdd0, ni));
         run_js_set(st, jp, "q_s_max", run_js_num("%.6g", qmax));
         run_js_set(st, jp, "member_max", run_js_num("%.6g", mmax));
+        /* issue 16: relative accelerations of an event that starts loaded.
+           The relative-acceleration bound is the pseudo-acceleration
+           sum_s omega_s^2 |phi_s| Q_s (core/bound.c); the relative
+           acceleration is sum_s phi_s qdd_s with qdd_s = -(omega_s^2 q_s +
+           2 xi_s omega_s qd_s) - m_si Rdd_i(t): the interface term
+           sum_s phi_s m_si Rdd_i(t) is not in the bound.  Released from a
+           loaded state the coupled interface acceleration is large (the
+           sample's cut-off: grid 306 T3 exact 3.76, its pseudo-accelerations
+           with the exact q_s peaks at most 1.76, the interface term up to
+           4.69; the bound 2.14, 0.57 of the exact peak, doc/conservatism.md)
+           and the M0-loaded interface acceleration the run has does not
+           bound it (T3 0.31 vs the coupled 1.58), so this is a warning, not
+           a correction.  Absolute accelerations (rigid-body data,
+           truncation on) add phi_R Rdd_i and bounded on the cut-off. */
+        int absacc = st->c->truncation && sc->phi_R_pt;
+        if (!absacc && gm_modeset_has_shapes(sc->modes)) {
+            int amax = 0;
+            for (int a = 1; a < ni; a++)
+                if (fabs(Rdd0[a]) > fabs(Rdd0[amax]))
+                    amax = a;
+            gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s starts in "
+                    "a quasi-static state (steady interface acceleration "
+                    "%s %.4g at t = 0) and the acceleration bounds are "
+                    "relative to the interface: they omit the interface "
+                    "term sum_s phi_s m_si Rdd_i(t), which the release of "
+                    "the initial load drives; on such an event they were "
+                    "measured below the exact coupled peaks (0.57 at grid "
+                    "306 T3 on the sample's cut-off with the recommended "
+                    "analysis, doc/conservatism.md): the relative-"
+                    "acceleration bounds of this event are not guaranteed "
+                    "bounds; give the rigid-body data for absolute "
+                    "accelerations, or run gmss verify", st->ev->name,
+                    run_comp_names[st->icomp[amax]], Rdd0[amax]);
+        }
     }
     free(Fl0);
     free(Om);

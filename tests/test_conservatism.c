@@ -161,9 +161,10 @@ static void problem(const char *variant, int want_items)
     CHECK(rc == 0, "%s: gmss verify of the default job (%d: %.300s)",
           variant, rc, err_);
     CHECK(!strstr(err_, "mass ratio ||M_ii||") &&
-              !strstr(err_, "centre of gravity"),
-          "%s: where the bounds hold, neither the mass-ratio nor the "
-          "centre-of-gravity warning", variant);
+              !strstr(err_, "centre of gravity") &&
+              !strstr(err_, "starts in a quasi-static state"),
+          "%s: where the bounds hold, neither the mass-ratio, the "
+          "centre-of-gravity nor the loaded-start warning", variant);
     snprintf(path, sizeof path, "%s/rec_thrust_verify.csv", dir);
     static const char *const kinds[] = {"members", "displacements",
                                         "accelerations"};
@@ -227,5 +228,26 @@ int main(void)
     snprintf(args, sizeof args, "rm -rf '%s'", od);
     if (system(args) != 0)
         fprintf(stderr, "could not remove %s\n", od);
+
+    /* the engine cut-off (starts from the steady-thrust state; relative
+       accelerations measured down to 0.57 of the exact coupled peak at
+       grid 306 T3, doc/conservatism.md) gets the loaded-start warning with
+       the steady interface acceleration it starts from (T1 13.87: the
+       sample's exact coupled transient, ref_coupled_iface_accel.csv, peaks
+       at 13.874 in T1, its steady-thrust state before the cut-off) */
+    char cd[] = "/tmp/gmss_cons_XXXXXX";
+    CHECK(mkdtemp(cd) != NULL, "cutoff: scratch dir");
+    snprintf(args, sizeof args, "demo '%s' --variant cutoff --json", cd);
+    rc = run(args);
+    CHECK(rc == 0 && strstr(err_, "event thrust starts in a quasi-static "
+                                  "state (steady interface acceleration "
+                                  "T1 13.87 at t = 0)") &&
+              strstr(out_, "relative-acceleration bounds of this event are "
+                           "not guaranteed"),
+          "cutoff: the loaded-start warning with its figure, on stderr and "
+          "in the summary (%d: %.600s)", rc, err_);
+    snprintf(args, sizeof args, "rm -rf '%s'", cd);
+    if (system(args) != 0)
+        fprintf(stderr, "could not remove %s\n", cd);
     return check_done();
 }
