@@ -2739,7 +2739,12 @@ int main(void)
     test_bad_input();
     test_v0_routes();
     test_v0_padding();
-    test_sample();
+    if (check_under_valgrind()) /* check.h: the plain and ASan runs */
+        printf("# the sample's 11 bound cases skipped under valgrind (the "
+               "plain and ASan runs check them; the synthetic cases and the "
+               "interface-force sample run cover the same code)\n");
+    else
+        test_sample();
     test_interface_force_bound();
     test_robust();
     test_interface_acc();

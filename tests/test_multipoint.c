@@ -887,7 +887,11 @@ int main(void)
 {
     /* 4 grids x 123456: n_i = 24 */
     iset full = {.name = "4 grids 123456", .comps = {63, 63, 63, 63}};
-    check_set(&full);
+    if (check_under_valgrind()) /* check.h: the mixed set runs the same code */
+        printf("# the 4 x 123456 set skipped under valgrind (plain and ASan "
+               "runs check it)\n");
+    else
+        check_set(&full);
     /* G1 123456, G2..G4 123 (pinned): n_i = 15 */
     iset mixed = {.name = "G1 123456, G2-G4 123", .comps = {63, 7, 7, 7}};
     check_set(&mixed);
