@@ -873,22 +873,16 @@ static void test_cli_verify(void)
     CHECK(system(cmd) == 0, "scratch directory removed");
 }
 
-/* Valgrind runs the client with its preload library (LD_PRELOAD holds
- * "vgpreload"): the sample part (two 96 + 60 mode coupled solves per time
- * step size) takes most of an hour there; the plain and ASan runs cover
- * it, and every code path of core/cgw.c runs in the parts before it. */
-static int under_valgrind(void)
-{
-    const char *p = getenv("LD_PRELOAD");
-    return p && strstr(p, "vgpreload") != NULL;
-}
-
+/* Valgrind (check_under_valgrind, check.h): the sample part (two 96 + 60
+ * mode coupled solves per time step size) takes most of an hour there;
+ * the plain and ASan runs cover it, and every code path of core/cgw.c
+ * runs in the parts before it. */
 int main(void)
 {
     test_errors();
     test_closed_form();
     test_stick();
-    if (under_valgrind()) {
+    if (check_under_valgrind()) {
         printf("# sample part skipped under valgrind (plain and ASan runs "
                "cover it)\n");
     } else {

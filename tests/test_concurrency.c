@@ -492,18 +492,13 @@ static int write_job(const char *src, const char *dir, int j)
     return fclose(out);
 }
 
-/* Valgrind runs the client with its preload library: the full-session
- * part would take minutes there; ASan, TSan and the plain run cover it. */
-static int under_valgrind(void)
-{
-    const char *p = getenv("LD_PRELOAD");
-    return p && strstr(p, "vgpreload");
-}
+/* Under valgrind (check_under_valgrind, check.h) the full-session part
+ * would take minutes; ASan, TSan and the plain run cover it. */
 
 static void full_sessions(void)
 {
     const char *root = getenv("GMSS_SOURCE_ROOT");
-    if (under_valgrind() || !root) {
+    if (check_under_valgrind() || !root) {
         printf("# full sessions skipped (%s)\n",
                root ? "under valgrind" : "GMSS_SOURCE_ROOT not set");
         return;
@@ -592,7 +587,7 @@ int main(void)
      * in this process (GMSS_HDF5_ISOLATE=0), so memcheck checks the reader
      * itself; the checking child is tested in the plain, ASan and TSan
      * runs. */
-    if (under_valgrind()) {
+    if (check_under_valgrind()) {
         setenv("GMSS_HDF5_ISOLATE", "0", 1);
         printf("# under valgrind: HDF5 read without the checking child\n");
     }

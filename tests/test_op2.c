@@ -1284,8 +1284,7 @@ static void test_address_limit(void)
     printf("ok %d - read under an address-space limit # SKIP a sanitizer "
            "reserves the address space\n", ++check_n_);
 #else
-    const char *pre = getenv("LD_PRELOAD");
-    if (pre && strstr(pre, "vgpreload")) { /* valgrind's own memory */
+    if (check_under_valgrind()) { /* valgrind's own memory */
         printf("ok %d - read under an address-space limit # SKIP under "
                "valgrind\n", ++check_n_);
         return;
