@@ -163,18 +163,6 @@ static int attr_str(hid_t obj, const char *name, const char *v)
     return rc ? -1 : 0;
 }
 
-/* H5Dwrite of nrow rows of the compound types mt (memory) and ft (file)
- * with a transfer buffer sized to them (io/h5xfer.h). */
-static herr_t h5w_write(hid_t d, hid_t mt, hid_t ft, size_t nrow,
-                        const void *buf)
-{
-    size_t ms = H5Tget_size(mt), fs = H5Tget_size(ft);
-    hid_t xf = gm_h5_xfer(nrow ? nrow : 1, ms > fs ? ms : fs);
-    herr_t rc = H5Dwrite(d, mt, H5S_ALL, H5S_ALL, xf, buf);
-    gm_h5_xfer_close(xf);
-    return rc;
-}
-
 static hid_t lcpl_create(void)
 {
     hid_t l = H5Pcreate(H5P_LINK_CREATE);
@@ -205,7 +193,7 @@ static int hw_table(hw *w, const char *dpath, const h5fld *f, int nf,
     hid_t d = H5Dcreate2(w->fid, dpath, ft, sp, lcpl, dcpl, H5P_DEFAULT);
     if (d < 0)
         hw_fail(w, GMSS_E_IO, "%s: cannot create the dataset", dpath);
-    else if (h5w_write(d, mt, ft, (size_t)nrow, buf) < 0)
+    else if (gm_h5_write_rows(d, mt, ft, (size_t)nrow, buf) < 0)
         hw_fail(w, GMSS_E_IO, "%s: writing %lld rows failed", dpath,
                 (long long)nrow);
     else if (attr_i64(d, "version", version))
@@ -253,7 +241,7 @@ static int hw_index(hw *w, const char *dpath, int64_t nrow, int ns,
     snprintf(ipath, sizeof ipath, "/INDEX%s", dpath);
     hid_t d = H5Dcreate2(w->fid, ipath, ft, sp, lcpl, H5P_DEFAULT,
                          H5P_DEFAULT);
-    if (d < 0 || h5w_write(d, mt, ft, (size_t)nrun, run) < 0)
+    if (d < 0 || gm_h5_write_rows(d, mt, ft, (size_t)nrun, run) < 0)
         hw_fail(w, GMSS_E_IO, "%s: cannot write the index", ipath);
     if (d >= 0)
         H5Dclose(d);
@@ -1004,7 +992,8 @@ static int write_results(const char *path, const gm_results *r,
         hid_t d = b && groot == GMSS_OK
                   ? H5Dcreate2(w.fid, "/GMSS/RESULT_SETS", ct, sp, H5P_DEFAULT,
                                H5P_DEFAULT, H5P_DEFAULT) : -1;
-        if (!rc && (d < 0 || h5w_write(d, ct, ct, (size_t)r->nset, b) < 0
+        if (!rc && (d < 0
+                    || gm_h5_write_rows(d, ct, ct, (size_t)r->nset, b) < 0
                     || attr_str(d, "description", "title, subtitle and label "
                                 "of every result set (subcase, domain)")))
             rc = hw_fail(&w, GMSS_E_IO, "/GMSS/RESULT_SETS: cannot write");

@@ -46,4 +46,16 @@ static inline void gm_h5_xfer_close(hid_t x)
         H5Pclose(x);
 }
 
+/* H5Dwrite of nrow rows of the compound types mt (memory) and ft (file)
+ * through a transfer list sized to them. */
+static inline herr_t gm_h5_write_rows(hid_t d, hid_t mt, hid_t ft,
+                                      size_t nrow, const void *buf)
+{
+    size_t ms = H5Tget_size(mt), fs = H5Tget_size(ft);
+    hid_t xf = gm_h5_xfer(nrow ? nrow : 1, ms > fs ? ms : fs);
+    herr_t rc = H5Dwrite(d, mt, H5S_ALL, H5S_ALL, xf, buf);
+    gm_h5_xfer_close(xf);
+    return rc;
+}
+
 #endif

@@ -325,11 +325,8 @@ static int write_table(wr *w, const char *path, const fld *f, int nf,
     H5Pset_deflate(dcpl, 1);
     hid_t d = H5Dcreate2(w->fid, path, ft, sp, lcpl, dcpl, H5P_DEFAULT);
     int rc = 0;
-    size_t ms = H5Tget_size(mt), fs = H5Tget_size(ft);
-    hid_t xf = gm_h5_xfer(nrow > 0 ? (size_t)nrow : 1, ms > fs ? ms : fs);
-    herr_t wrc = d < 0 ? -1 : H5Dwrite(d, mt, H5S_ALL, H5S_ALL, xf, buf);
-    gm_h5_xfer_close(xf);
-    if (wrc < 0) {
+    if (d < 0 || gm_h5_write_rows(d, mt, ft, nrow > 0 ? (size_t)nrow : 0,
+                                  buf) < 0) {
         snprintf(w->why, w->whylen, "writing %s failed", path);
         rc = -1;
     }
