@@ -5,7 +5,7 @@
 /* ======================================================================
  * The srs stage (gmss srs JOB.ini, GM_RUN_TO_SRS): the modal shock spectra
  * of the recovered Qdd_l(t) that give v0l (method §3, §4), written as CSV,
- * and the run stops there.  The numbers are the ones stage_bound uses:
+ * and the run stops there.  The numbers are the ones run_stage_bound uses:
  * the same grid [1/2, 2] Omega_l with [srs] points log points, the same
  * padding ([srs] pad_periods periods of the band's lowest frequency),
  * bound_v0_peak_pad's refined peak and pair_params_derive's omega1, xi1
