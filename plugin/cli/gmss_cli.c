@@ -752,6 +752,34 @@ static int cmd_info(int argc, char **argv)
     return 0;
 }
 
+/* The options of `modes` and `convert`: one flag (flag_opt: --csv or
+ * --force), --subcase N (N >= 0), -q/--quiet and the common ones.  Returns
+ * -1 when the command goes on (optind at its first operand), else the exit
+ * code (--help, --version or a usage error). */
+static int opts_flag_subcase(int argc, char **argv, const char *cmd,
+                             const struct option *lo, int flag_opt, int *flag,
+                             int32_t *subcase, int *quiet)
+{
+    int opt;
+    opts_begin();
+    while ((opt = getopt_long(argc, argv, ":hVq", lo, NULL)) != -1) {
+        if (opt == flag_opt)
+            *flag = 1;
+        else if (opt == 'q')
+            *quiet = 1;
+        else if (opt == OPT_SUBCASE) {
+            if (parse_i32(optarg, subcase) || *subcase < 0)
+                return usage_error(cmd, "--subcase needs a number >= 0 "
+                                   "(got '%s')", optarg);
+        } else {
+            int rc = opt_common(opt, cmd, argv);
+            if (rc >= 0)
+                return rc;
+        }
+    }
+    return -1;
+}
+
 /* ---- gmss modes ------------------------------------------------------------ */
 
 static int cmd_modes(int argc, char **argv)
@@ -761,23 +789,11 @@ static int cmd_modes(int argc, char **argv)
         {"subcase", required_argument, NULL, OPT_SUBCASE},
         {"quiet", no_argument, NULL, 'q'}, {0, 0, 0, 0}};
     int32_t subcase = 0;
-    int csv = 0, quiet = 0, opt;
-    opts_begin();
-    while ((opt = getopt_long(argc, argv, ":hVq", lo, NULL)) != -1) {
-        if (opt == OPT_CSV)
-            csv = 1;
-        else if (opt == 'q')
-            quiet = 1;
-        else if (opt == OPT_SUBCASE) {
-            if (parse_i32(optarg, &subcase) || subcase < 0)
-                return usage_error("modes", "--subcase needs a number >= 0 "
-                                   "(got '%s')", optarg);
-        } else {
-            int rc = opt_common(opt, "modes", argv);
-            if (rc >= 0)
-                return rc;
-        }
-    }
+    int csv = 0, quiet = 0;
+    int orc = opts_flag_subcase(argc, argv, "modes", lo, OPT_CSV, &csv,
+                                &subcase, &quiet);
+    if (orc >= 0)
+        return orc;
     if (optind >= argc)
         return usage_error("modes", "%s", "missing FILE");
     if (argc - optind > 1)
@@ -1348,24 +1364,12 @@ static int cmd_convert(int argc, char **argv)
         COMMON_OPTS, {"force", no_argument, NULL, OPT_FORCE},
         {"subcase", required_argument, NULL, OPT_SUBCASE},
         {"quiet", no_argument, NULL, 'q'}, {0, 0, 0, 0}};
-    int force = 0, quiet = 0, opt;
+    int force = 0, quiet = 0;
     int32_t subcase = 0;
-    opts_begin();
-    while ((opt = getopt_long(argc, argv, ":hVq", lo, NULL)) != -1) {
-        if (opt == OPT_FORCE)
-            force = 1;
-        else if (opt == 'q')
-            quiet = 1;
-        else if (opt == OPT_SUBCASE) {
-            if (parse_i32(optarg, &subcase) || subcase < 0)
-                return usage_error("convert", "--subcase needs a number >= "
-                                   "0 (got '%s')", optarg);
-        } else {
-            int rc = opt_common(opt, "convert", argv);
-            if (rc >= 0)
-                return rc;
-        }
-    }
+    int orc = opts_flag_subcase(argc, argv, "convert", lo, OPT_FORCE, &force,
+                                &subcase, &quiet);
+    if (orc >= 0)
+        return orc;
     if (argc - optind < 2)
         return usage_error("convert", "%s", "needs IN and OUT");
     if (argc - optind > 2)
