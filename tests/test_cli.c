@@ -4024,6 +4024,13 @@ int main(void)
     exe = getenv("GMSS_EXE");
     if (!exe)
         check_skip_all("GMSS_EXE not set (run through meson test)");
+    /* every check here is on a gmss child process (popen/system), which
+       valgrind does not follow (no --trace-children): under valgrind this
+       would re-run the commands natively for nothing.  The ASan + UBSan
+       stage runs them with an instrumented gmss (GMSS_EXE). */
+    if (check_under_valgrind())
+        check_skip_all("the checks run gmss as a child process, which "
+                       "valgrind does not trace; the ASan stage covers them");
 
     /* usage and help */
     CHECK(run("--version") == 0 && strstr(out_, "gmss ") == out_,
