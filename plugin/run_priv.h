@@ -110,6 +110,9 @@ typedef struct run_state {
     double *omega_s, *xi_s, *m_si; /* m_si S x 6 */
     double M_ii[36];
     int have_tab_mpf, have_tab_mass; /* the tables' m_si / M_ii were read */
+    const char *M_ii_src, *m_si_src; /* issue 17: where M_ii and m_si came
+                                        from (a path / "MEFFMASS RBMASSS"
+                                        ...), for the log and the summary */
     int iface_cd_comp;     /* output system of the interface grid in the
                               composite modes file (-1 unknown) */
     /* truncation data (method §8): the rigid-body motion of every point of
