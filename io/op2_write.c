@@ -962,6 +962,56 @@ static int ow_ogpwg(ow *w, const gm_gpwg *g)
     return w->status;
 }
 
+/* An OUTPUT2 DMAP matrix: trailer 101 ncol nrow form type, then one
+ * column record (-k 1 1) per column, each a sequence of strings: a block
+ * [row (1-based), values] whose word-count marker counts the values in
+ * words of the value precision (io/op2.c op2_h_matrix reads them).  Type 2
+ * (real double) in any word size: the digits of a double are kept. */
+static int ow_matrix(ow *w, const gm_matrix *a)
+{
+    if (a->nrow <= 0 || a->ncol < 0 || !a->colptr || (a->nnz > 0 && (!a->rowind || !a->val)))
+        return ow_fail(w, GMSS_E_ARG, "matrix %s: bad dimensions %d x %d",
+                       a->name, (int)a->nrow, (int)a->ncol);
+    for (int32_t j = 0; j < a->ncol; j++)
+        for (int64_t p = a->colptr[j]; p < a->colptr[j + 1]; p++) {
+            if (a->rowind[p] < 0 || a->rowind[p] >= a->nrow
+                || (p > a->colptr[j] && a->rowind[p] <= a->rowind[p - 1]))
+                return ow_fail(w, GMSS_E_ARG, "matrix %s column %d: row "
+                               "index %d out of range or order", a->name,
+                               (int)j + 1, (int)a->rowind[p] + 1);
+            if (!isfinite(a->val[p]))
+                return ow_fail(w, GMSS_E_ARG, "matrix %s row %d column %d: "
+                               "value not finite", a->name,
+                               (int)a->rowind[p] + 1, (int)j + 1);
+        }
+    int64_t tr[7] = { 101, a->ncol, a->nrow, 2, 2, 0, 0 };
+    ow_table_begin(w, a->name, tr);
+    int64_t k = -3;
+    for (int32_t j = 0; j < a->ncol; j++) {
+        ow_group(w, k--, 1);
+        for (int64_t p = a->colptr[j]; p < a->colptr[j + 1];) {
+            int64_t q = p + 1;
+            while (q < a->colptr[j + 1] && a->rowind[q] == a->rowind[q - 1] + 1)
+                q++;
+            int64_t n = q - p;
+            ow_marker(w, w->wb == 8 ? n : 2 * n);
+            ow_len(w, (int32_t)(w->wb + n * 8));
+            ow_word_int(w, a->rowind[p] + 1);
+            for (int64_t i = p; i < q; i++) {
+                unsigned char b[8];
+                uint64_t u;
+                memcpy(&u, &a->val[i], 8);
+                gm_put_u64(b, u, w->big);
+                ow_raw(w, b, 8);
+            }
+            ow_len(w, (int32_t)(w->wb + n * 8));
+            p = q;
+        }
+    }
+    ow_table_end(w, k);
+    return w->status;
+}
+
 /* LAMA: one (header, data) pair per set; 7 words per mode. */
 static int ow_lama(ow *w, const gm_modeset *sets, int32_t nset)
 {
@@ -1149,6 +1199,8 @@ int op2_write_modesets(const char *path, const gm_modeset *sets, int32_t nset,
         rc = ow_geom1(&w, grid, ngrid);
     if (!rc && o->gpwg && o->gpwg->present)
         rc = ow_ogpwg(&w, o->gpwg);
+    for (int32_t k = 0; !rc && o->matrix && k < o->nmatrix; k++)
+        rc = ow_matrix(&w, &o->matrix[k]);
     if (!rc && nset > 0)
         rc = ow_lama(&w, sets, nset);
     if (!rc)

@@ -29,6 +29,9 @@
  *               generator: approach code 1, table code 13, word 3 the
  *               reference point; one 78-word record MO(36, row-major)
  *               S(9) [mass, c.g. x y z] x 3 I(S)(9) I(Q)(3) Q(9)
+ *   matrices    (op2_write_modesets, opts.matrix) OUTPUT2 DMAP matrices:
+ *               trailer 101 ncol nrow form 2 type 2, one column record
+ *               (-k 1 1) per column holding strings [row, values]
  *   mode sets (op2_write_modesets): LAMA (7 words per mode), OUGV1
  *               eigenvectors (table code 7, approach 21), OEF1X / OES1X1 /
  *               OSTR1X per mode (approach 21, word 5 mode, word 6 eigenvalue)
@@ -138,6 +141,11 @@ typedef struct gm_op2_write_opts {
                                generator: reference point in header word 3,
                                78 words MO S mass/c.g. I(S) I(Q) Q, the
                                layout io/op2.c reads) after GEOM1 */
+    const gm_matrix *matrix; /* op2_write_modesets: nmatrix OUTPUT2 DMAP */
+    int32_t nmatrix;        /* matrices after OGPWG (the MEFFMASS ones:
+                               MPFACS, MEFMASS, RBMASSS, io/meff.h), form 2,
+                               real double precision (type 2) as column
+                               strings of consecutive nonzeros */
 } gm_op2_write_opts;
 
 /* Defaults: little-endian, 4-byte words, MSC label, header, geometry,
