@@ -136,7 +136,7 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_OTM_DISP_ROWS, SEC_INPUTS, "spacecraft_otm_disp_rows", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE, SEC_INPUTS, "spacecraft_otm_force", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE_ROWS, SEC_INPUTS, "spacecraft_otm_force_rows", T_INFILE, 0, 0, 0, NULL},
-    {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL, 0, 1, OPEN_HI, NULL},
+    {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL_OR_FILE, 0, 1, OPEN_HI, NULL},
     {JOB_K_GPWG_CHECK, SEC_INPUTS, "gpwg_check", T_ENUM, 0, 0, 0, names_gpwg},
     /* issue 17 (histories) */
     {JOB_K_COMPOSITE_KEEP_MODES, SEC_INPUTS, "composite_keep_modes", T_INT, 1, 1000000, 0, NULL},
@@ -708,7 +708,21 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_SPACECRAFT_OTM_DISP_ROWS: return set_path(c, k->name, &j->spacecraft_otm_disp_rows, v, 1);
     case JOB_K_SPACECRAFT_OTM_FORCE: return set_path(c, k->name, &j->spacecraft_otm_force, v, 1);
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return set_path(c, k->name, &j->spacecraft_otm_force_rows, v, 1);
-    case JOB_K_SPACECRAFT_DAMPING: j->spacecraft_damping = dv; break;
+    case JOB_K_SPACECRAFT_DAMPING:
+        /* issue 17: one ratio, or a CSV freq_hz,zeta evaluated at f_s */
+        if (is_number) {
+            j->spacecraft_damping = dv;
+            free(j->spacecraft_damping_table);
+            j->spacecraft_damping_table = NULL;
+            break;
+        }
+        if (!path_exists(j, v))
+            return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is neither a "
+                            "damping ratio (a fraction of critical, e.g. "
+                            "0.01 for 1 %%) nor an existing CSV table "
+                            "freq_hz,zeta", v);
+        j->spacecraft_damping = -1;
+        return set_path(c, k->name, &j->spacecraft_damping_table, v, 1);
     case JOB_K_M0:
         if (ev >= 0) {
             j->m0 = ev == 0 ? JOB_M0_ZERO : JOB_M0_DUMMY;
@@ -1063,6 +1077,7 @@ static void job_defaults(gm_job *j)
 {
     j->composite_damping = -1;
     j->spacecraft_damping = -1;
+    j->spacecraft_damping_table = NULL;
     j->interface_components = 0x3f;
     j->n_interface = 6;
     j->m0 = JOB_M0_DUMMY;
@@ -1248,7 +1263,7 @@ static int job_check(job_ctx *c)
     static const job_key cb_only[] = {
         JOB_K_SPACECRAFT_CB_BSET, JOB_K_SPACECRAFT_OTM_DISP,
         JOB_K_SPACECRAFT_OTM_DISP_ROWS, JOB_K_SPACECRAFT_OTM_FORCE,
-        JOB_K_SPACECRAFT_OTM_FORCE_ROWS, JOB_K_SPACECRAFT_DAMPING};
+        JOB_K_SPACECRAFT_OTM_FORCE_ROWS};
     static const job_key not_cb[] = {
         JOB_K_SPACECRAFT_MODES, JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_K,
         JOB_K_SPACECRAFT_M, JOB_K_SPACECRAFT_LTM};
@@ -1295,14 +1310,28 @@ static int job_check(job_ctx *c)
                             "column) and spacecraft_damping");
     }
     if (!cb &&
-        (require(c, JOB_K_SPACECRAFT_MODES, "the new spacecraft's modes") ||
-         require(c, JOB_K_SPACECRAFT_TABLE, "the new spacecraft's modal table")))
+        require(c, JOB_K_SPACECRAFT_MODES, "the new spacecraft's modes"))
         return c->e->status;
-    if (!cb && !L[JOB_K_SPACECRAFT_RIGID_MASS] &&
-        !(L[JOB_K_SPACECRAFT_K] && L[JOB_K_SPACECRAFT_M]))
-        return key_fail(c, JOB_K_SPACECRAFT_RIGID_MASS, GMSS_E_FORMAT,
-                        "required key missing (give the rigid mass, or "
-                        "spacecraft_k and spacecraft_m)");
+    /* issue 17 item 3: the modal table is one route; without it the
+       frequencies and generalized masses come from the modes file (LAMA),
+       m_si from its MEFFMASS (MPFACS) or from spacecraft_k / _m, M_ii from
+       spacecraft_rigid_mass, MEFFMASS RBMASSS, the OGPWG or K / M (the
+       run says which, doc/job-file.md "Tables from NASTRAN output"), and
+       the damping from spacecraft_damping */
+    if (!cb && !!L[JOB_K_SPACECRAFT_TABLE] == !!L[JOB_K_SPACECRAFT_DAMPING])
+        return key_fail(c, L[JOB_K_SPACECRAFT_TABLE]
+                               ? JOB_K_SPACECRAFT_DAMPING
+                               : JOB_K_SPACECRAFT_TABLE,
+                        L[JOB_K_SPACECRAFT_TABLE] ? GMSS_E_ARG
+                                                  : GMSS_E_FORMAT,
+                        L[JOB_K_SPACECRAFT_TABLE]
+                            ? "the spacecraft's damping comes from exactly "
+                              "one of spacecraft_table (its zeta column) "
+                              "and spacecraft_damping"
+                            : "required key missing (the new spacecraft's "
+                              "modal table, or spacecraft_damping with the "
+                              "frequencies, generalized masses and MEFFMASS "
+                              "of a NASTRAN modes file)");
     if (!!L[JOB_K_SPACECRAFT_K] != !!L[JOB_K_SPACECRAFT_M]) {
         job_key k = L[JOB_K_SPACECRAFT_K] ? JOB_K_SPACECRAFT_K
                                           : JOB_K_SPACECRAFT_M;
@@ -1719,6 +1748,7 @@ void job_free(gm_job *job)
         &job->spacecraft_otm_disp_rows, &job->spacecraft_otm_force,
         &job->spacecraft_otm_force_rows,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
+        &job->spacecraft_damping_table,
         &job->weights_sc_table,
         &job->out_dir, &job->basename, &job->tidy_notes,
     };
@@ -1896,6 +1926,8 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_SPACECRAFT_OTM_FORCE: return j->spacecraft_otm_force;
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return j->spacecraft_otm_force_rows;
     case JOB_K_SPACECRAFT_DAMPING:
+        if (j->spacecraft_damping_table)
+            return j->spacecraft_damping_table;
         if (j->spacecraft_damping < 0)
             return NULL;
         fmt_real(b, cap, j->spacecraft_damping);

@@ -254,8 +254,9 @@ typedef struct gm_job {
     char *dummy_rigid_mass;    /* CSV 6x6: required */
     char *spacecraft_modes;    /* OP2 / HDF5 / punch: required */
     int spacecraft_subcase;    /* 0 = the file's only subcase */
-    char *spacecraft_table;    /* CSV: required */
-    char *spacecraft_rigid_mass; /* CSV 6x6: required unless K and M given */
+    char *spacecraft_table;    /* CSV, or NULL with spacecraft_damping */
+    char *spacecraft_rigid_mass; /* CSV 6x6 or NULL: then M_ii from K / M,
+                                    MEFFMASS RBMASSS or the OGPWG */
     char *spacecraft_k;        /* matrix file (OP4/OP2/punch DMIG) or NULL */
     char *spacecraft_m;        /* given together with spacecraft_k */
     /* LTM_static (method §1.4, §8): static element results of the
@@ -279,7 +280,10 @@ typedef struct gm_job {
     char *spacecraft_cb_bset;  /* row list text, e.g. "1-6" */
     char *spacecraft_otm_disp, *spacecraft_otm_disp_rows;
     char *spacecraft_otm_force, *spacecraft_otm_force_rows;
-    double spacecraft_damping; /* xi_s of every CB mode; < 0: the table's */
+    double spacecraft_damping; /* xi_s of every mode (CB, or a modes file
+                                  without spacecraft_table); < 0: the
+                                  table's, or spacecraft_damping_table */
+    char *spacecraft_damping_table; /* CSV freq_hz,zeta at f_s, or NULL */
     job_gpwg_check gpwg_check; /* M_ii vs the modes file's OGPWG */
     /* issue 17: the composite modes kept (the lowest N by frequency, or
        those below a frequency; 0 = all) and the resampling of histories */

@@ -93,6 +93,8 @@ static int same_job(const gm_job *a, const gm_job *b)
         a->spacecraft_subcase == b->spacecraft_subcase &&
         same_str(a->spacecraft_table, b->spacecraft_table) &&
         same_str(a->spacecraft_rigid_mass, b->spacecraft_rigid_mass) &&
+        same_str(a->spacecraft_damping_table, b->spacecraft_damping_table) &&
+        a->spacecraft_damping == b->spacecraft_damping &&
         same_str(a->spacecraft_k, b->spacecraft_k) &&
         same_str(a->spacecraft_m, b->spacecraft_m) &&
         same_str(a->spacecraft_ltm, b->spacecraft_ltm) &&
@@ -430,7 +432,13 @@ static const ecase cases[] = {
     {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,3,4,5,6,7\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "more than 6"},
     {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_accel = 0\n", NULL, GMSS_E_ARG, "spacecraft_ltm_accel", 0, "must not be 0"},
     {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_accel = -9.80665\ninterface_components = 135\nspacecraft_ltm_subcases = 11, 13 ,15\n", "title", GMSS_E_OK_MARK, NULL, -1, NULL},
-    {1, "", "spacecraft_rigid_mass", GMSS_E_FORMAT, "[inputs]", 0, "spacecraft_rigid_mass: required key missing"},
+    /* issue 17: spacecraft_rigid_mass may be left out (M_ii from the
+       modes file's MEFFMASS RBMASSS / OGPWG or K / M, checked when the run
+       reads it), and spacecraft_table for spacecraft_damping: the runs of
+       tests/test_meff.c load such jobs */
+    {1, "", "spacecraft_table", GMSS_E_FORMAT, "[inputs]", 0, "spacecraft_table: required key missing (the new spacecraft's modal table, or spacecraft_damping"},
+    {1, "spacecraft_damping = 0.02\n", NULL, GMSS_E_ARG, "spacecraft_damping", 0, "exactly one of spacecraft_table (its zeta column) and spacecraft_damping"},
+    {1, "spacecraft_damping = 2%\n", "spacecraft_table", GMSS_E_FORMAT, "spacecraft_damping", 0, "'2%' is neither a damping ratio"},
     {1, "", "composite_modes", GMSS_E_FORMAT, "[inputs]", 0, "[inputs] composite_modes: required key missing"},
     {1, "dummy_modes = missing.csv\n", "dummy_modes", GMSS_E_IO, "missing.csv", 0, "[inputs] dummy_modes: input file"},
     {1, "dummy_modes = .\n", "dummy_modes", GMSS_E_IO, "dummy_modes = .", 0, "not a regular file"},
