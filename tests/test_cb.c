@@ -523,7 +523,8 @@ static void run_routes(const gm_sample *smp, const char *kpath,
          "spacecraft_otm_force and spacecraft_otm_force_rows go together",
          GMSS_E_ARG},
         {"#spacecraft_modes = newsc_modes.pch\nspacecraft_damping = 0.02\n",
-         "spacecraft_damping: applies only to a Craig-Bampton", GMSS_E_ARG},
+         "spacecraft_damping: the spacecraft's damping comes from exactly "
+         "one of spacecraft_table", GMSS_E_ARG}, /* issue 17: not CB-only */
         {"#spacecraft_cb_m = newsc_modes.csv\n",
          "spacecraft_cb_m: spacecraft_cb_k and spacecraft_cb_m go together",
          GMSS_E_ARG},
