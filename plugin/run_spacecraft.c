@@ -4,6 +4,9 @@
 #include "run_priv.h"
 
 #include "cbread.h"
+#include "meff.h"
+
+static int spacecraft_damping(run_state *st, gm_err *e);
 
 /* ---- the new spacecraft ---------------------------------------------------- */
 
@@ -401,6 +404,13 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
 {
     const gm_job *c = st->c;
     const gm_gpwg *g = &st->scf.gpwg;
+    if (st->M_ii_src && strcmp(st->M_ii_src, "OGPWG") == 0) {
+        json_t *jg = run_js_obj(st, st->js, "gpwg");
+        run_js_set(st, jg, "present", json_integer(1));
+        run_js_set(st, jg, "checked", json_integer(0));
+        run_js_set(st, jg, "M_ii_from", run_js_str("OGPWG"));
+        return GMSS_OK;
+    }
     if (c->gpwg_check == JOB_GPWG_OFF || !g->present) {
         json_t *jg = run_js_obj(st, st->js, "gpwg");
         run_js_set(st, jg, "present", json_integer(g->present ? 1 : 0));
@@ -454,7 +464,9 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
     int32_t ia = 0, ib = 0;
     double d = scm_rigid_mass_diff(st->M_ii, Mg, &ia, &ib);
     int km = c->spacecraft_k && c->spacecraft_m;
-    const char *src = km ? c->spacecraft_m : c->spacecraft_rigid_mass;
+    const char *src = km ? c->spacecraft_m
+                      : st->M_ii_src ? st->M_ii_src
+                                     : c->spacecraft_rigid_mass;
     double a = st->M_ii[ia + 6 * ib], b = Mg[ia + 6 * ib];
     gm_logf(st->log, GMSS_LOG_INFO,
             "OGPWG of %s (reference point %d) moved to the interface grid "
@@ -467,7 +479,8 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
     run_js_set(st, jg, "present", json_integer(1));
     run_js_set(st, jg, "checked", json_integer(1));
     run_js_set(st, jg, "reference_point", json_integer((int)g->ref_point));
-    run_js_set(st, jg, "M_ii_from", run_js_str(km ? "K/M" : "table"));
+    run_js_set(st, jg, "M_ii_from",
+               run_js_str(km ? "K/M" : st->M_ii_src ? st->M_ii_src : "table"));
     run_js_set(st, jg, "mass", run_js_num("%.9g", Mg[0]));
     run_js_set(st, jg, "max_rel_diff", run_js_num("%.3e", d));
     json_t *je = run_js_arr(st, jg, "entry");
@@ -592,12 +605,13 @@ static int spacecraft_cb(run_state *st, gm_err *e)
     }
     for (int k = 0; k < S; k++) {
         st->omega_s[k] = cb->omega[k];
-        st->xi_s[k] = c->spacecraft_damping;
         for (int i = 0; i < 6; i++)
             st->m_si[k + (size_t)S * i] = cb->m_si[k + (size_t)S * i];
     }
     for (int i = 0; i < 36; i++)
         st->M_ii[i] = cb->M_bb[i];
+    if (!c->spacecraft_table && (s = spacecraft_damping(st, e)))
+        goto done;
     /* damping (and a check) from the table: mode k = row "mode" k+1 */
     double dmpf = 0, mbig = 0;
     st->have_tab_mpf = 0;
@@ -688,7 +702,296 @@ done:
     return s;
 }
 
+/* ---- issue 17 item 3: the spacecraft's tables from NASTRAN output ---- */
+
+/* xi_s of every mode from [inputs] spacecraft_damping: one ratio, or the
+ * CSV freq_hz,zeta linear in frequency at f_s = omega_s / 2 pi and
+ * constant beyond its ends (as lv_damping). */
+static int spacecraft_damping(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    if (!c->spacecraft_damping_table) {
+        for (int k = 0; k < st->S; k++)
+            st->xi_s[k] = c->spacecraft_damping;
+        return GMSS_OK;
+    }
+    double *f = NULL, *z = NULL;
+    int n = 0;
+    int s = run_read_curve(c->spacecraft_damping_table,
+                           "[inputs] spacecraft_damping", "freq_hz", "zeta", 0,
+                           &n, &f, &z, e);
+    for (int k = 0; !s && k < n; k++)
+        if (!(z[k] >= 0 && z[k] < 1))
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "[inputs] spacecraft_damping: %s: row %d: zeta "
+                           "%.9g outside [0, 1)",
+                           c->spacecraft_damping_table, k + 1, z[k]);
+    for (int k = 0; !s && k < st->S; k++) {
+        double x = st->omega_s[k] / TWO_PI;
+        double y = z[0];
+        if (x >= f[n - 1])
+            y = z[n - 1];
+        else
+            for (int r = 0; r + 1 < n; r++)
+                if (x >= f[r] && x < f[r + 1]) {
+                    y = z[r] + (z[r + 1] - z[r]) * (x - f[r]) / (f[r + 1] - f[r]);
+                    break;
+                }
+        st->xi_s[k] = y;
+    }
+    if (!s)
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "spacecraft damping: table %s (%d rows, %.4g .. %.4g Hz, "
+                "linear, constant beyond its ends)",
+                c->spacecraft_damping_table, n, f[0], f[n - 1]);
+    free(f);
+    free(z);
+    return s;
+}
+
+/* Shape k of m and its modal element results scaled to unit modal mass
+ * (generalized mass g): shapes and modal member forces scale together. */
+static void spacecraft_unit_mass(gm_modeset *m, int k, double g)
+{
+    if (!(fabs(g - 1.0) > 0))
+        return;
+    double sc = 1.0 / sqrt(g);
+    double *sh = m->shape + (size_t)k * m->npoint * 6;
+    for (size_t j = 0; j < (size_t)m->npoint * 6; j++)
+        sh[j] *= sc;
+    for (int32_t b = 0; b < m->nelemres; b++) {
+        gm_elemres *er = &m->elemres[b];
+        double *v = er->value + (size_t)k * er->nitem * er->ncomp;
+        for (size_t j = 0; j < (size_t)er->nitem * er->ncomp; j++)
+            v[j] *= sc;
+    }
+}
+
+/* The transformation T (io/meff.h) from the MEFFMASS reference point to
+ * the interface grid: the reference point is PARAM,GRDPNT, which is the
+ * OGPWG's reference point when the file has an OGPWG (0 = the basic
+ * origin), and the basic origin without one (NASTRAN's default).  Needs
+ * the interface grid (and a reference grid) in the file's geometry in the
+ * basic system and the interface grid's output system basic (MEFFMASS rows
+ * are basic T1..R3).  Else an error saying what is missing. */
+static int spacecraft_meff_T(run_state *st, const gm_modeset *m, double T[36],
+                             gm_err *e)
+{
+    const gm_job *c = st->c;
+    const gm_gpwg *g = &st->scf.gpwg;
+    int32_t ref = g->present ? g->ref_point : 0;
+    const gm_grid *gi = NULL, *gr = NULL;
+    for (int32_t k = 0; k < st->scf.ngrid; k++) {
+        if (st->scf.grid[k].id == c->interface_grid)
+            gi = &st->scf.grid[k];
+        if (ref > 0 && st->scf.grid[k].id == ref)
+            gr = &st->scf.grid[k];
+    }
+    int pi = gm_modeset_point_index(m, c->interface_grid);
+    const char *why = NULL;
+    int bad = 0;
+    if (ref < 0)
+        why = "the OGPWG's reference point is negative", bad = ref;
+    else if (!gi)
+        why = "the interface grid is not in its geometry (GEOM1 / BGPDT)",
+        bad = c->interface_grid;
+    else if (ref > 0 && !gr)
+        why = "the reference point (the OGPWG's) is not in its geometry",
+        bad = ref;
+    else if (gi->cp != 0 || (gr && gr->cp != 0))
+        why = "a grid is not given in the basic system (cp)",
+        bad = gi->cp ? gi->id : gr->id;
+    else if (pi >= 0 && m->point[pi].cd > 0)
+        why = "the interface grid's output system is not basic (cd)",
+        bad = m->point[pi].cd;
+    if (why)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "spacecraft modes %s: the MEFFMASS participation "
+                          "factors / rigid mass are about reference point %d "
+                          "and cannot be moved to the interface grid %d: %s "
+                          "(%d); give spacecraft_table and "
+                          "spacecraft_rigid_mass, or spacecraft_k and "
+                          "spacecraft_m",
+                          c->spacecraft_modes, (int)ref, c->interface_grid,
+                          why, bad);
+    const double origin[3] = {0, 0, 0};
+    gm_meff_transform(gr ? gr->x : origin, gi->x, T);
+    return GMSS_OK;
+}
+
+/* Largest relative misfit accepted between MEFFMASS's effective masses
+ * MEFMASS and Gamma^2 m of its own participation factors: both are single
+ * precision in NASTRAN's OP2 (7 digits); 1e-5 of the direction's largest
+ * effective mass leaves room for their rounding and catches a table of
+ * another run. */
+#define RUN_MEFF_SELF_TOL 1e-5
+
+/* Without spacecraft_table: frequency and generalized mass of every mode
+ * from the modes file (LAMA; without LAMA the eigenvalue of the record
+ * headers gives the frequency and the generalized mass is missing, an
+ * error), xi_s from spacecraft_damping, m_si from MEFFMASS MPFACS moved to
+ * the interface (m_si = Gamma_s sqrt(m_s), io/meff.h; method §1, J-9), or
+ * from spacecraft_k / spacecraft_m (spacecraft_km, later). */
+static int spacecraft_lama(run_state *st, gm_modeset *m, const gm_meff *mf,
+                           gm_err *e)
+{
+    const gm_job *c = st->c;
+    int S = st->S;
+    int km = c->spacecraft_k && c->spacecraft_m;
+    for (int k = 0; k < S; k++) {
+        const gm_mode *md = &m->mode[k];
+        double f = md->cycles > 0 ? md->cycles
+                   : md->eigenvalue > 0 ? sqrt(md->eigenvalue) / TWO_PI
+                                        : NAN;
+        if (!(f > 0))
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "spacecraft modes %s: mode %d has no positive "
+                              "frequency (cycles %g, eigenvalue %g; "
+                              "cantilevered modes): without spacecraft_table "
+                              "the frequencies come from the file's LAMA",
+                              c->spacecraft_modes, md->id, md->cycles,
+                              md->eigenvalue);
+        double g = md->genmass;
+        if (isnan(g) || !(g > 0))
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "spacecraft mode %d: generalized mass %s in %s "
+                              "(no LAMA?) and no spacecraft_table: shapes are "
+                              "never assumed unit-mass",
+                              md->id, isnan(g) ? "missing" : "not positive",
+                              c->spacecraft_modes);
+        st->omega_s[k] = TWO_PI * f;
+        if (mf->mpf)
+            for (int i = 0; i < 6; i++)
+                st->m_si[k + (size_t)S * i] = mf->mpf[i + 6 * k] * sqrt(g);
+        /* MEFMASS = Gamma^2 m, when written, must agree */
+        for (int i = 0; mf->mpf && mf->eff && i < 6; i++) {
+            double big = 0;
+            for (int q = 0; q < S; q++)
+                big = fmax(big, fabs(mf->eff[i + 6 * q]));
+            double want = mf->mpf[i + 6 * k] * mf->mpf[i + 6 * k] * g;
+            if (fabs(mf->eff[i + 6 * k] - want) > RUN_MEFF_SELF_TOL * big)
+                return gm_err_set(e, GMSS_E_FORMAT,
+                                  "spacecraft modes %s: MEFFMASS of mode %d "
+                                  "%s: effective mass (MEFMASS) %.9g but "
+                                  "participation factor (MPFACS) %.9g and "
+                                  "generalized mass %.9g give %.9g (tolerance "
+                                  "%g of the largest, %.9g): the tables are "
+                                  "not of one run",
+                                  c->spacecraft_modes, md->id,
+                                  run_comp_names[i], mf->eff[i + 6 * k],
+                                  mf->mpf[i + 6 * k], g, want,
+                                  RUN_MEFF_SELF_TOL, big);
+        }
+        spacecraft_unit_mass(m, k, g);
+    }
+    if (mf->mpf) {
+        double T[36];
+        int s = spacecraft_meff_T(st, m, T, e);
+        if (s)
+            return s;
+        for (int k = 0; k < S; k++) {
+            double a[6], b[6];
+            for (int i = 0; i < 6; i++)
+                a[i] = st->m_si[k + (size_t)S * i];
+            gm_meff_move_mpf(T, a, b);
+            for (int i = 0; i < 6; i++)
+                st->m_si[k + (size_t)S * i] = b[i];
+        }
+        st->have_tab_mpf = 1; /* K / M, when given, are compared with them */
+        st->m_si_src = "MEFFMASS MPFACS";
+    } else if (!km) {
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "spacecraft modes %s: no MEFFMASS participation "
+                          "factors (matrix MPFACS; request MEFFMASS(PLOT) "
+                          "with PARAM,POST) and no spacecraft_k / "
+                          "spacecraft_m to compute m_si = phi_s^T M phi_R "
+                          "from: give spacecraft_table",
+                          c->spacecraft_modes);
+    }
+    return spacecraft_damping(st, e);
+}
+
+/* Largest difference accepted between two sources of M_ii (table, MEFFMASS
+ * RBMASSS, OGPWG) before a warning: the 0.1 % of the OGPWG check. */
+#define RUN_MII_SRC_TOL 1e-3
+
+/* M_ii when spacecraft_rigid_mass is absent: MEFFMASS RBMASSS moved to the
+ * interface, else the OGPWG moved there (times [job] wtmass), else none
+ * here (K and M give it later, or an error).  With the table's M_ii and an
+ * RBMASSS both, they are compared (issue 17 item 5: a warning with the
+ * numbers above RUN_MII_SRC_TOL). */
+static int spacecraft_mii(run_state *st, const gm_modeset *m,
+                          const gm_meff *mf, gm_err *e)
+{
+    const gm_job *c = st->c;
+    int km = c->spacecraft_k && c->spacecraft_m;
+    double Mr[36];
+    if (mf->have_rbmass) {
+        double T[36];
+        int s = spacecraft_meff_T(st, m, T, e);
+        if (s)
+            return s;
+        gm_meff_move_mass(T, mf->rbmass, Mr);
+    }
+    if (st->have_tab_mass) {
+        st->M_ii_src = c->spacecraft_rigid_mass;
+        if (mf->have_rbmass) {
+            int32_t ia = 0, ib = 0;
+            double d = scm_rigid_mass_diff(Mr, st->M_ii, &ia, &ib);
+            gm_logf(st->log, d <= RUN_MII_SRC_TOL ? GMSS_LOG_INFO
+                                                  : GMSS_LOG_WARNING,
+                    "the spacecraft's M_ii (%s) and the MEFFMASS rigid mass "
+                    "(RBMASSS of %s, moved to grid %d) differ by %.3g of the "
+                    "diagonal at %s,%s: %.9g vs %.9g (tolerance %g; mass "
+                    "%.9g vs %.9g)%s",
+                    c->spacecraft_rigid_mass, c->spacecraft_modes,
+                    c->interface_grid, d, run_comp_names[ia],
+                    run_comp_names[ib], st->M_ii[ia + 6 * ib],
+                    Mr[ia + 6 * ib], RUN_MII_SRC_TOL, st->M_ii[0], Mr[0],
+                    d <= RUN_MII_SRC_TOL ? "" : ": the decks may not match "
+                    "(units, WTMASS, or another model)");
+        }
+        return GMSS_OK;
+    }
+    if (mf->have_rbmass) {
+        memcpy(st->M_ii, Mr, sizeof Mr);
+        st->have_tab_mass = 1; /* K / M, when given, are compared */
+        st->M_ii_src = "MEFFMASS RBMASSS";
+        return GMSS_OK;
+    }
+    if (km)
+        return GMSS_OK;
+    const gm_gpwg *g = &st->scf.gpwg;
+    if (g->present) {
+        double T[36], Mo[36];
+        int s = spacecraft_meff_T(st, m, T, e);
+        if (s)
+            return gm_err_prefix(e, "M_ii from the OGPWG: ");
+        /* OGPWG's MO is row-major; symmetric, so either order */
+        for (int i = 0; i < 6; i++)
+            for (int j = 0; j < 6; j++)
+                Mo[i + 6 * j] = g->mo[6 * i + j] * c->wtmass;
+        gm_meff_move_mass(T, Mo, st->M_ii);
+        st->have_tab_mass = 1;
+        st->M_ii_src = "OGPWG";
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "the spacecraft's M_ii from the OGPWG of %s (reference point "
+                "%d, times wtmass %g, moved to grid %d): mass %.9g",
+                c->spacecraft_modes, (int)g->ref_point, c->wtmass,
+                c->interface_grid, st->M_ii[0]);
+        return GMSS_OK;
+    }
+    return gm_err_set(e, GMSS_E_FORMAT,
+                      "the spacecraft's rigid mass M_ii: no "
+                      "spacecraft_rigid_mass, no spacecraft_k / spacecraft_m, "
+                      "and %s has neither a MEFFMASS rigid mass (RBMASSS) nor "
+                      "a grid point weight generator (OGPWG)",
+                      c->spacecraft_modes);
+}
+
 static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e);
+static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
+                           gm_err *e);
 
 int run_load_spacecraft(run_state *st, gm_err *e)
 {
@@ -699,7 +1002,8 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     }
     gm_read_opts o;
     gm_read_opts_default(&o);
-    o.want_matrices = 0;
+    /* without the modal table: MEFFMASS's matrices (io/meff.h) */
+    o.want_matrices = c->spacecraft_table == NULL;
     o.subcase = c->spacecraft_subcase;
     o.log = *st->log;
     o.threads = st->threads;
@@ -727,6 +1031,18 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     if (!st->omega_s || !st->xi_s || !st->m_si)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
 
+    gm_meff mf;
+    if ((s = gm_meff_get(&st->scf, c->spacecraft_modes, S, &mf, e)))
+        return gm_err_prefix(e, "spacecraft modes: ");
+    st->m_si_src = c->spacecraft_table;
+    if (!c->spacecraft_table) {
+        s = spacecraft_lama(st, m, &mf, e);
+        if (!s)
+            s = spacecraft_mass(st, m, &mf, e);
+        gm_meff_free(&mf);
+        return s;
+    }
+    gm_meff_free(&mf);
     gm_file tf;
     if ((s = run_read_table(c->spacecraft_table, "spacecraft table", &tf, e)))
         return s;
@@ -790,27 +1106,31 @@ int run_load_spacecraft(run_state *st, gm_err *e)
         st->xi_s[k] = row[jz];
         for (int i = 0; i < 6; i++)
             st->m_si[k + (size_t)S * i] = st->have_tab_mpf ? row[jmi[i]] : 0;
-        /* unit modal mass: shapes and modal member forces scale together */
-        if (fabs(g - 1.0) > 0) {
-            double sc = 1.0 / sqrt(g);
-            double *sh = m->shape + (size_t)k * m->npoint * 6;
-            for (size_t j = 0; j < (size_t)m->npoint * 6; j++)
-                sh[j] *= sc;
-            for (int32_t b = 0; b < m->nelemres; b++) {
-                gm_elemres *er = &m->elemres[b];
-                double *v = er->value + (size_t)k * er->nitem * er->ncomp;
-                for (size_t j = 0; j < (size_t)er->nitem * er->ncomp; j++)
-                    v[j] *= sc;
-            }
-        }
+        spacecraft_unit_mass(m, k, g);
     }
     gm_file_free(&tf);
     if (s)
         return s;
+    gm_meff none;
+    memset(&none, 0, sizeof none);
+    return spacecraft_mass(st, m, &none, e);
+}
+
+/* run_load_spacecraft of a modes file, after omega_s, xi_s, m_si: M_ii
+ * (the table's, MEFFMASS's, the OGPWG's or K / M's), the interface
+ * systems, K / M, phi_R, the finish. */
+static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
+                           gm_err *e)
+{
+    const gm_job *c = st->c;
+    int s;
+    int km = c->spacecraft_k && c->spacecraft_m;
     st->have_tab_mass = c->spacecraft_rigid_mass != NULL;
     if (st->have_tab_mass &&
         (s = run_read_rigid_mass(c->spacecraft_rigid_mass,
                                  "spacecraft rigid mass", st->M_ii, e)))
+        return s;
+    if ((s = spacecraft_mii(st, m, mf, e)))
         return s;
     /* coordinate systems of the interface grid in the two decks (what the
        files say; -1 = the format does not say) */
