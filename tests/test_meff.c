@@ -1,0 +1,540 @@
+/* test_meff.c — the spacecraft's tables from NASTRAN output (issue 17 item
+ * 3, io/meff.c, plugin/run_spacecraft.c): MEFFMASS matrices written and
+ * read back, the participation factors and rigid mass moved to the
+ * interface, and the same problem through the CSV route and through an
+ * OP2 with LAMA + MEFFMASS + OGPWG and no CSV giving the same bounds.
+ *
+ * Independent references: the participation factors about the basic
+ * origin are summed here over the sample frame's node masses,
+ * Gamma_s = sum_n D_n^T M_n phi_s,n (D_n the rigid motion of node n for a
+ * unit motion of the origin), not computed by the code under test; moved
+ * to the interface they must equal the sample generator's m_si (from its
+ * cantilever eigen-solution, newsc_modes.csv).  The rigid mass is the
+ * generator's own OGPWG sum (sample_gpwg), moved to the interface against
+ * the cantilever's M_ii (newsc_rigid_mass.csv).  The real NX file
+ * femap_exhaust/modal_example.op2 (../shared, skipped when absent): its
+ * MEFF table against the values pyNastran reads (peer-data facts,
+ * tests/peer_check_meff.py prints them).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "check.h"
+#include "detect.h"
+#include "meff.h"
+#include "op2.h"
+#include "op2_write.h"
+#include "sample.h"
+#include "sample_write.h"
+#include "scmodal.h"
+
+static const char *exe;
+static char out_[1 << 21], err_[1 << 16];
+
+static int run(const char *args)
+{
+    char cmd[8192], op[64], ep[64];
+    snprintf(op, sizeof op, "/tmp/gmss_meff_out_%d", (int)getpid());
+    snprintf(ep, sizeof ep, "/tmp/gmss_meff_err_%d", (int)getpid());
+    snprintf(cmd, sizeof cmd, "'%s' %s >%s 2>%s </dev/null", exe, args, op,
+             ep);
+    int rc = system(cmd);
+    const char *paths[2] = {op, ep};
+    char *bufs[2] = {out_, err_};
+    size_t caps[2] = {sizeof out_, sizeof err_};
+    for (int k = 0; k < 2; k++) {
+        bufs[k][0] = '\0';
+        FILE *f = fopen(paths[k], "r");
+        if (f) {
+            size_t n = fread(bufs[k], 1, caps[k] - 1, f);
+            bufs[k][n] = '\0';
+            fclose(f);
+        }
+        unlink(paths[k]);
+    }
+    if (rc == -1 || !WIFEXITED(rc))
+        return -1;
+    return WEXITSTATUS(rc);
+}
+
+/* Q_s of case k (0-based) of a summary, n values at most */
+static int case_qs(const char *json, int k, double *q, int nmax)
+{
+    const char *p = strstr(json, "\"cases\":[");
+    for (int j = 0; p && j <= k; j++)
+        p = strstr(p + 1, "{\"form\":");
+    p = p ? strstr(p, "\"Q_s\":[") : NULL;
+    if (!p)
+        return -1;
+    p += 7;
+    int n = 0;
+    while (n < nmax && *p && *p != ']') {
+        char *end;
+        q[n++] = strtod(p, &end);
+        p = *end == ',' ? end + 1 : end;
+    }
+    return n;
+}
+
+static int col(const gm_table *t, const char *name)
+{
+    for (int j = 0; j < t->ncol; j++)
+        if (strcmp(t->colname[j], name) == 0)
+            return j;
+    return -1;
+}
+
+/* dense 6 x n column-major into a CSC gm_matrix named name */
+static void mk_matrix(gm_matrix *a, const char *name, int nrow, int ncol,
+                      const double *d)
+{
+    memset(a, 0, sizeof *a);
+    snprintf(a->name, sizeof a->name, "%s", name);
+    a->nrow = nrow;
+    a->ncol = ncol;
+    a->form = 2;
+    a->precision = 8;
+    a->colptr = calloc((size_t)ncol + 1, sizeof *a->colptr);
+    a->rowind = calloc((size_t)nrow * ncol, sizeof *a->rowind);
+    a->val = calloc((size_t)nrow * ncol, sizeof *a->val);
+    int64_t p = 0;
+    for (int j = 0; j < ncol; j++) {
+        for (int i = 0; i < nrow; i++)
+            if (d[i + (size_t)nrow * j] != 0) {
+                a->rowind[p] = i;
+                a->val[p++] = d[i + (size_t)nrow * j];
+            }
+        a->colptr[j + 1] = p;
+    }
+    a->nnz = p;
+}
+
+static void free_matrix(gm_matrix *a)
+{
+    free(a->colptr);
+    free(a->rowind);
+    free(a->val);
+}
+
+static int write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    fputs(text, f);
+    return fclose(f);
+}
+
+/* The sample's new spacecraft as OP2 with the MEFFMASS matrices given */
+static int write_meff_op2(const gm_sample *sm, const char *path,
+                          const gm_matrix *mats, int nmat, int gpwg)
+{
+    gm_grid g[GM_SAMPLE_SC_NODES];
+    memset(g, 0, sizeof g);
+    for (int k = 0; k < GM_SAMPLE_SC_NODES; k++) {
+        g[k].id = sm->sc_modes.point[k].id;
+        memcpy(g[k].x, sm->sc_xyz[k], sizeof g[k].x);
+    }
+    gm_op2_write_opts o;
+    op2_write_opts_default(&o);
+    o.force = 1;
+    o.gpwg = gpwg ? &sm->sc_gpwg : NULL;
+    o.matrix = mats;
+    o.nmatrix = nmat;
+    gm_err e;
+    gm_err_clear(&e);
+    int rc = op2_write_modesets(path, &sm->sc_modes, 1, g, GM_SAMPLE_SC_NODES,
+                                &o, &e);
+    if (rc)
+        printf("# write %s: %s\n", path, e.msg);
+    return rc;
+}
+
+static const char *job_common =
+    "[job]\ntitle = meff\n"
+    "[inputs]\ncomposite_modes = composite_modes.pch\n"
+    "composite_table = composite_modes.csv\ninterface_grid = 116\n"
+    "dummy_modes = dummy_modes.csv\ndummy_rigid_mass = dummy_rigid_mass.csv\n"
+    "%s"
+    "[event thrust]\nqddot = event_qddot.csv\nq = event_q.csv\n"
+    "qdot = event_qdot.csv\n"
+    "[recovery]\nlv_damping = 0.01\n"
+    "[bounds]\nform = paper,srs-coupled\ncombine_lv = rss,qs+rss\n"
+    "combine_sc = rss\n"
+    "[outputs]\nbasename = %s\nop2 = no\nhdf5 = no\nhtml = no\npunch = yes\n"
+    "force = yes\n";
+
+static int write_job(const char *dir, const char *name, const char *inputs)
+{
+    char path[1024], text[4096];
+    snprintf(path, sizeof path, "%s/%s.ini", dir, name);
+    snprintf(text, sizeof text, job_common, inputs, name);
+    return write_text(path, text);
+}
+
+/* gmss bound DIR/NAME.ini --json; Q_s of every case into q[case][s] */
+#define NCASE_MAX 8
+static int run_job(const char *dir, const char *name, double q[][128],
+                   int *ncase, int *S)
+{
+    char args[2048];
+    snprintf(args, sizeof args, "bound '%s/%s.ini' --json", dir, name);
+    int rc = run(args);
+    *ncase = 0;
+    *S = 0;
+    for (int k = 0; rc == 0 && k < NCASE_MAX; k++) {
+        int n = case_qs(out_, k, q[k], 128);
+        if (n <= 0)
+            break;
+        *S = n;
+        (*ncase)++;
+    }
+    return rc;
+}
+
+static double qs_diff(double a[][128], double b[][128], int ncase, int S)
+{
+    double d = 0;
+    for (int k = 0; k < ncase; k++) {
+        double big = 0;
+        for (int s = 0; s < S; s++)
+            big = fmax(big, fabs(a[k][s]));
+        for (int s = 0; s < S; s++)
+            d = fmax(d, fabs(a[k][s] - b[k][s]) / big);
+    }
+    return d;
+}
+
+static void peer_meff(void)
+{
+    const char *shared = getenv("GMSS_SHARED");
+    char path[4096];
+    snprintf(path, sizeof path, "%s/peer-data/femap_exhaust/modal_example.op2",
+             shared ? shared : "../shared");
+    if (access(path, R_OK) != 0) {
+        printf("# skip: %s absent (peer data)\n", path);
+        return;
+    }
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_matrices = 1;
+    o.want_shapes = 0;
+    gm_file f;
+    gm_err e;
+    gm_err_clear(&e);
+    int rc = gm_op2_read(path, &o, &f, &e);
+    const gm_matrix *a = NULL;
+    for (int32_t k = 0; rc == 0 && k < f.nmatrix; k++)
+        if (strcmp(f.matrix[k].name, "MEFF") == 0)
+            a = &f.matrix[k];
+    CHECK(rc == 0 && a && a->nrow == 10 && a->ncol == 6,
+          "peer NX modal_example.op2: table MEFF read as a 10 x 6 matrix "
+          "(rc %d %s; %d x %d)", rc, e.msg, a ? a->nrow : -1,
+          a ? a->ncol : -1);
+    if (a) {
+        double d[60] = {0};
+        for (int j = 0; j < a->ncol; j++)
+            for (int64_t p = a->colptr[j]; p < a->colptr[j + 1]; p++)
+                d[a->rowind[p] + 10 * j] = a->val[p];
+        /* pyNastran 1.4 (tests/peer_check_meff.py): row 1 and the column
+           sums, float32 */
+        static const double row1[6] = {9.169619e-02, 1.773481e+00,
+                                       4.447159e-03, 1.941663e+03,
+                                       6.073748e+01, 1.090467e+03};
+        static const double sums[6] = {22.283947, 25.303741, 23.96801,
+                                       3870.2373, 16147.454, 11815.976};
+        double dr = 0, ds = 0;
+        for (int j = 0; j < 6; j++) {
+            double s = 0;
+            for (int i = 0; i < 10; i++)
+                s += d[i + 10 * j];
+            dr = fmax(dr, fabs(d[10 * j] - row1[j]) / row1[j]);
+            ds = fmax(ds, fabs(s - sums[j]) / sums[j]);
+        }
+        CHECK(dr < 1e-6 && ds < 1e-6, "peer MEFF: row 1 and the column sums "
+              "equal pyNastran's to %.2g / %.2g (float32: 1e-6)", dr, ds);
+        gm_meff mf;
+        rc = gm_meff_get(&f, path, 10, &mf, &e);
+        CHECK(rc == 0 && !mf.mpf && !mf.eff && !mf.have_rbmass,
+              "peer: no MPFACS / MEFMASS / RBMASSS there, MEFF not taken "
+              "for participation factors (rc %d)", rc);
+        gm_meff_free(&mf);
+    }
+    gm_file_free(&f);
+}
+
+int main(void)
+{
+    exe = getenv("GMSS_EXE");
+    peer_meff();
+    if (!exe)
+        check_skip_all("GMSS_EXE not set (run through meson test)");
+    char dir[] = "/tmp/gmss_meff_XXXXXX";
+    CHECK(mkdtemp(dir) != NULL, "scratch dir");
+    gm_sample sm;
+    gm_err e;
+    gm_err_clear(&e);
+    int rc = sample_build(NULL, &sm, &e);
+    CHECK(rc == 0, "sample built (%s)", e.msg);
+    if (rc)
+        return check_done();
+    rc = sample_write(&sm, dir, &e);
+    CHECK(rc == 0, "sample written (%s)", e.msg);
+
+    /* 1. participation factors about the basic origin, by node sums */
+    const gm_modeset *m = &sm.sc_modes;
+    const gm_table *tab = &sm.sc_modes_tab;
+    int S = m->nmode;
+    const gm_stick *st = &sm.newsc;
+    double *G = calloc((size_t)6 * S, sizeof *G);
+    double *E = calloc((size_t)6 * S, sizeof *E);
+    for (int s = 0; s < S; s++)
+        for (int n = 0; n < GM_SAMPLE_SC_NODES; n++) {
+            int pi = gm_modeset_point_index(m, m->point[n].id);
+            const double *x = sm.sc_xyz[n];
+            /* D_n: unit motion of the origin -> node n: u = t + th x d */
+            double D[36] = {0};
+            for (int k = 0; k < 6; k++)
+                D[k + 6 * k] = 1;
+            D[0 + 6 * 4] = x[2];
+            D[0 + 6 * 5] = -x[1];
+            D[1 + 6 * 3] = -x[2];
+            D[1 + 6 * 5] = x[0];
+            D[2 + 6 * 3] = x[1];
+            D[2 + 6 * 4] = -x[0];
+            double phi[6], Mp[6];
+            for (int c = 0; c < 6; c++)
+                phi[c] = gm_shape_at(m, ((size_t)s * m->npoint + pi) * 6 + c);
+            if (n == 0)
+                continue; /* the interface node is massless and fixed */
+            int nd = n;   /* newsc node n = sc_xyz[n] = point n */
+            for (int a = 0; a < 6; a++) {
+                Mp[a] = 0;
+                for (int b = 0; b < 6; b++)
+                    Mp[a] += st->M[stick_dof(st, nd, a) +
+                                   (size_t)st->ndof * stick_dof(st, nd, b)] *
+                             phi[b];
+            }
+            for (int j = 0; j < 6; j++)
+                for (int a = 0; a < 6; a++)
+                    G[j + 6 * s] += D[a + 6 * j] * Mp[a];
+        }
+    for (int k = 0; k < 6 * S; k++)
+        E[k] = G[k] * G[k];
+    /* moved to grid 116 by the code, against the generator's m_si */
+    double T[36], d = 0, big = 0;
+    const double origin[3] = {0, 0, 0};
+    gm_meff_transform(origin, sm.sc_xyz[0], T);
+    int jm = col(tab, "m_T1");
+    for (int s = 0; s < S && jm >= 0; s++) {
+        double b[6];
+        gm_meff_move_mpf(T, G + 6 * s, b);
+        for (int i = 0; i < 6; i++) {
+            double want = tab->data[(size_t)s * tab->ncol + jm + i];
+            d = fmax(d, fabs(b[i] - want));
+            big = fmax(big, fabs(want));
+        }
+    }
+    CHECK(jm >= 0 && d <= 1e-9 * big,
+          "MPFACS about the origin (node sums) moved to grid 116 = the "
+          "generator's m_si (cantilever eigen-solution) to %.3g of the "
+          "largest %.6g", d / big, big);
+    /* the OGPWG (about the origin) moved to 116: the cantilever's M_ii;
+       and gm_meff_move_mass agrees with scm_gpwg_move */
+    double Mo[36], M1[36], M2[36];
+    for (int k = 0; k < 36; k++)
+        Mo[k] = sm.sc_gpwg.mo[k]; /* symmetric */
+    gm_meff_move_mass(T, Mo, M1);
+    scm_gpwg_move(sm.sc_gpwg.mo, origin, sm.sc_xyz[0], M2);
+    double dm = 0, dM = 0, Mbig = 0;
+    for (int k = 0; k < 36; k++) {
+        dm = fmax(dm, fabs(M1[k] - M2[k]));
+        dM = fmax(dM, fabs(M1[k] - sm.sc_mass.data[k]));
+        Mbig = fmax(Mbig, fabs(M2[k]));
+    }
+    CHECK(dm <= 1e-12 * Mbig && dM <= 1e-9 * Mbig,
+          "RBMASSS-style move: T^T MO T = scm_gpwg_move to %.2g, = the "
+          "cantilever's M_ii to %.2g (of %.6g)", dm / Mbig, dM / Mbig, Mbig);
+
+    /* 2. the OP2 with MEFFMASS: written, read back exactly (type 2) */
+    gm_matrix mats[3];
+    mk_matrix(&mats[0], "MPFACS", 6, S, G);
+    mk_matrix(&mats[1], "MEFMASS", 6, S, E);
+    mk_matrix(&mats[2], "RBMASSS", 6, 6, Mo);
+    char p_meff[1024], p_nompf[1024], p_short[1024], p_bad[1024];
+    snprintf(p_meff, sizeof p_meff, "%s/newsc_meff.op2", dir);
+    snprintf(p_nompf, sizeof p_nompf, "%s/newsc_nompf.op2", dir);
+    snprintf(p_short, sizeof p_short, "%s/newsc_short.op2", dir);
+    snprintf(p_bad, sizeof p_bad, "%s/newsc_badeff.op2", dir);
+    CHECK(write_meff_op2(&sm, p_meff, mats, 3, 1) == 0,
+          "newsc_meff.op2 written: LAMA, shapes, OGPWG, MPFACS, MEFMASS, "
+          "RBMASSS");
+    {
+        gm_read_opts o;
+        gm_read_opts_default(&o);
+        o.want_matrices = 1;
+        gm_file f;
+        rc = gm_read_any(p_meff, &o, &f, &e);
+        gm_meff mf;
+        int r2 = rc ? rc : gm_meff_get(&f, p_meff, S, &mf, &e);
+        double dd = 0;
+        for (int k = 0; !r2 && k < 6 * S; k++)
+            dd = fmax(dd, fabs(mf.mpf[k] - G[k]) + fabs(mf.eff[k] - E[k]));
+        for (int k = 0; !r2 && k < 36; k++)
+            dd = fmax(dd, fabs(mf.rbmass[k] - Mo[k]));
+        CHECK(rc == 0 && r2 == 0 && mf.mpf && mf.eff && mf.have_rbmass &&
+                  dd == 0,
+              "read back: MPFACS 6 x %d, MEFMASS, RBMASSS exact (%g; %s)", S,
+              dd, e.msg);
+        if (!r2)
+            gm_meff_free(&mf);
+        /* a 6 x (S-1) MPFACS: the error names the file and the shapes */
+        r2 = gm_meff_get(&f, p_meff, S + 1, &mf, &e);
+        CHECK(r2 == GMSS_E_FORMAT &&
+                  strstr(e.msg, "newsc_meff.op2: matrix MPFACS (MEFFMASS "
+                                "participation factors) is 6 x 60; expected "
+                                "6 x 61"),
+              "MPFACS of another mode count: %s", e.msg);
+        gm_file_free(&f);
+    }
+    CHECK(write_meff_op2(&sm, p_nompf, &mats[2], 1, 0) == 0,
+          "newsc_nompf.op2 written (RBMASSS only, no OGPWG)");
+    gm_matrix shortm;
+    mk_matrix(&shortm, "MPFACS", 6, S - 1, G);
+    gm_matrix badm[2] = {mats[0], mats[1]};
+    double *E2 = malloc((size_t)6 * S * sizeof *E2);
+    memcpy(E2, E, (size_t)6 * S * sizeof *E2);
+    E2[0 + 6 * 3] *= 1.01; /* mode 4 T1 */
+    gm_matrix eff2;
+    mk_matrix(&eff2, "MEFMASS", 6, S, E2);
+    badm[1] = eff2;
+    CHECK(write_meff_op2(&sm, p_short, &shortm, 1, 1) == 0 &&
+              write_meff_op2(&sm, p_bad, badm, 2, 1) == 0,
+          "the bad variants written");
+
+    /* 3. damping table: the sample's zeta at its frequencies */
+    char p_damp[1024], text[1 << 14];
+    snprintf(p_damp, sizeof p_damp, "%s/sc_damping.csv", dir);
+    int jf = col(tab, "freq_hz"), jz = col(tab, "zeta");
+    size_t at = (size_t)snprintf(text, sizeof text, "freq_hz,zeta\n");
+    for (int s = 0; s < S && jf >= 0 && jz >= 0; s++)
+        at += (size_t)snprintf(text + at, sizeof text - at, "%.12g,%.12g\n",
+                               tab->data[(size_t)s * tab->ncol + jf],
+                               tab->data[(size_t)s * tab->ncol + jz]);
+    CHECK(jf >= 0 && jz >= 0 && write_text(p_damp, text) == 0,
+          "spacecraft damping table written (%d rows)", S);
+
+    /* 4. the same problem: CSV route vs OP2 route */
+    static double qa[NCASE_MAX][128], qb[NCASE_MAX][128], qc[NCASE_MAX][128];
+    int na = 0, nb = 0, nc = 0, Sa = 0, Sb = 0, Sc = 0;
+    CHECK(write_job(dir, "csv_route",
+                    "spacecraft_modes = newsc_modes.op2\n"
+                    "spacecraft_table = newsc_modes.csv\n"
+                    "spacecraft_rigid_mass = newsc_rigid_mass.csv\n") == 0 &&
+              write_job(dir, "op2_route",
+                        "spacecraft_modes = newsc_meff.op2\n"
+                        "spacecraft_damping = sc_damping.csv\n") == 0 &&
+              write_job(dir, "ogpwg_route",
+                        "spacecraft_modes = newsc_modes.op2\n"
+                        "spacecraft_table = newsc_modes.csv\n") == 0,
+          "jobs written");
+    rc = run_job(dir, "csv_route", qa, &na, &Sa);
+    CHECK(rc == 0 && na >= 2 && Sa == S, "CSV route: %d cases of %d modes "
+          "(rc %d: %.300s)", na, Sa, rc, err_);
+    rc = run_job(dir, "op2_route", qb, &nb, &Sb);
+    CHECK(rc == 0 && nb == na && Sb == Sa,
+          "OP2 route (LAMA + MEFFMASS + OGPWG, no CSV for the spacecraft): "
+          "%d cases (rc %d: %.400s)", nb, rc, err_);
+    CHECK(strstr(out_, "\"M_ii_from\":\"MEFFMASS RBMASSS\"") &&
+              strstr(out_, "\"checked\":1"),
+          "OP2 route: M_ii from RBMASSS, compared with the OGPWG");
+    if (nb == na && Sb == Sa) {
+        double dq = qs_diff(qa, qb, na, Sa);
+        /* LAMA frequencies are float32 (7 digits), the CSV's 10 */
+        CHECK(dq <= 1e-5, "OP2 route Q_s = CSV route Q_s to %.3g of each "
+              "case's largest (float32 LAMA: <= 1e-5)", dq);
+    }
+    rc = run_job(dir, "ogpwg_route", qc, &nc, &Sc);
+    CHECK(rc == 0 && nc == na && Sc == Sa &&
+              strstr(out_, "\"M_ii_from\":\"OGPWG\""),
+          "table route without spacecraft_rigid_mass: M_ii from the OGPWG "
+          "(rc %d: %.300s)", rc, err_);
+    if (nc == na && Sc == Sa) {
+        double dq = qs_diff(qa, qc, na, Sa);
+        CHECK(dq <= 1e-6, "OGPWG M_ii route Q_s = CSV route's to %.3g "
+              "(float32 OGPWG)", dq);
+    }
+
+    /* 5. errors and the M_ii comparison (issue 17 item 5) */
+    struct {
+        const char *name, *inputs, *want;
+        int rc;
+    } bad[] = {
+        {"no_mpf", "spacecraft_modes = newsc_nompf.op2\n"
+                   "spacecraft_damping = 0.01\n",
+         "no MEFFMASS participation factors (matrix MPFACS", 1},
+        {"short_mpf", "spacecraft_modes = newsc_short.op2\n"
+                      "spacecraft_damping = 0.01\n",
+         "matrix MPFACS (MEFFMASS participation factors) is 6 x 59; "
+         "expected 6 x 60", 1},
+        {"bad_eff", "spacecraft_modes = newsc_badeff.op2\n"
+                    "spacecraft_damping = 0.01\n",
+         "MEFFMASS of mode 4 T1: effective mass (MEFMASS)", 1},
+        {"no_mass", "spacecraft_modes = newsc_modes.pch\n"
+                    "spacecraft_table = newsc_modes.csv\n",
+         "the spacecraft's rigid mass M_ii: no spacecraft_rigid_mass", 1},
+        {"both_damp", "spacecraft_modes = newsc_meff.op2\n"
+                      "spacecraft_table = newsc_modes.csv\n"
+                      "spacecraft_damping = 0.01\n",
+         "exactly one of spacecraft_table (its zeta column) and "
+         "spacecraft_damping", 2},
+    };
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        int qn = 0, qS = 0;
+        static double qq[NCASE_MAX][128];
+        write_job(dir, bad[k].name, bad[k].inputs);
+        rc = run_job(dir, bad[k].name, qq, &qn, &qS);
+        CHECK(rc != 0 && strstr(err_, bad[k].want),
+              "%s: refused (rc %d), naming it: %.400s", bad[k].name, rc,
+              err_);
+    }
+    /* a table rigid mass twice the model's beside the MEFFMASS one */
+    {
+        char p2[1024];
+        snprintf(p2, sizeof p2, "%s/rigid_x2.csv", dir);
+        size_t n = (size_t)snprintf(text, sizeof text, "T1,T2,T3,R1,R2,R3\n");
+        for (int i = 0; i < 6; i++)
+            for (int j = 0; j < 6; j++)
+                n += (size_t)snprintf(text + n, sizeof text - n, "%.12g%s",
+                                      2 * sm.sc_mass.data[i * 6 + j],
+                                      j < 5 ? "," : "\n");
+        write_text(p2, text);
+        write_job(dir, "mass_x2", "spacecraft_modes = newsc_meff.op2\n"
+                                  "spacecraft_damping = 0.01\n"
+                                  "spacecraft_rigid_mass = rigid_x2.csv\n");
+        int qn = 0, qS = 0;
+        static double qq[NCASE_MAX][128];
+        rc = run_job(dir, "mass_x2", qq, &qn, &qS);
+        CHECK(strstr(err_, "and the MEFFMASS rigid mass (RBMASSS of") &&
+                  strstr(err_, "the decks may not match"),
+              "a table M_ii 2x the MEFFMASS one is warned with both numbers "
+              "(rc %d): %.500s", rc, err_);
+    }
+
+    free(G);
+    free(E);
+    free(E2);
+    for (int k = 0; k < 3; k++)
+        free_matrix(&mats[k]);
+    free_matrix(&shortm);
+    free_matrix(&eff2);
+    sample_free(&sm);
+    char cmd[1200];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    CHECK(system(cmd) == 0, "scratch removed");
+    return check_done();
+}
