@@ -16,6 +16,8 @@
  * MEFF table against the values pyNastran reads (peer-data facts,
  * tests/peer_check_meff.py prints them).
  */
+#define _DEFAULT_SOURCE 1
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -400,6 +402,43 @@ int main(void)
                                 "6 x 61"),
               "MPFACS of another mode count: %s", e.msg);
         gm_file_free(&f);
+    }
+    /* pyNastran reads the written matrices (optional: GMSS_PYNASTRAN) */
+    {
+        const char *pn = getenv("GMSS_PYNASTRAN");
+        const char *src = getenv("GMSS_SOURCE_ROOT");
+        char p_exp[1024];
+        snprintf(p_exp, sizeof p_exp, "%s/newsc_meff.expect", dir);
+        FILE *f = fopen(p_exp, "w");
+        const double *vals[3] = {G, E, Mo};
+        int ncols[3] = {S, S, 6};
+        for (int k = 0; f && k < 3; k++) {
+            fprintf(f, "%s 6 %d", mats[k].name, ncols[k]);
+            for (int q = 0; q < 6 * ncols[k]; q++)
+                fprintf(f, " %.17g", vals[k][q]);
+            fprintf(f, "\n");
+        }
+        if (f)
+            fclose(f);
+        if (!pn || !*pn || !src) {
+            printf("ok %d - pyNastran reads the MEFFMASS matrices # SKIP "
+                   "GMSS_PYNASTRAN not set\n", ++check_n_);
+        } else {
+            char cmd[4096], line[1024];
+            snprintf(cmd, sizeof cmd,
+                     "PYTHONPATH='%s' /usr/bin/python3 "
+                     "'%s/tests/peer_check_meff.py' '%s' '%s' 2>&1",
+                     pn, src, p_meff, p_exp);
+            FILE *p = popen(cmd, "r");
+            int ok = 0;
+            while (p && fgets(line, sizeof line, p)) {
+                printf("# %s", line);
+                ok = strncmp(line, "PEER OK", 7) == 0;
+            }
+            int st2 = p ? pclose(p) : -1;
+            CHECK(ok && st2 == 0, "pyNastran reads MPFACS, MEFMASS and "
+                  "RBMASSS of newsc_meff.op2 as written (1e-12)");
+        }
     }
     CHECK(write_meff_op2(&sm, p_nompf, &mats[2], 1, 0) == 0,
           "newsc_nompf.op2 written (RBMASSS only, no OGPWG)");
