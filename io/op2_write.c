@@ -985,7 +985,19 @@ static int ow_matrix(ow *w, const gm_matrix *a)
                                (int)a->rowind[p] + 1, (int)j + 1);
         }
     int64_t tr[7] = { 101, a->ncol, a->nrow, 2, 2, 0, 0 };
-    ow_table_begin(w, a->name, tr);
+    /* name, -1, trailer, and the -2 record of a matrix: name, 170, 170
+       (doc/formats-op2.md, "DMAP matrices"; pyNastran reads that form) */
+    ow_begin(w, 2);
+    ow_name(w, a->name);
+    ow_marker(w, -1);
+    ow_begin(w, 7);
+    for (int i = 0; i < 7; i++)
+        ow_i(w, tr[i]);
+    ow_group(w, -2, 0);
+    ow_begin(w, 4);
+    ow_name(w, a->name);
+    ow_i(w, 170);
+    ow_i(w, 170);
     int64_t k = -3;
     for (int32_t j = 0; j < a->ncol; j++) {
         ow_group(w, k--, 1);
