@@ -479,8 +479,13 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
     run_js_set(st, jg, "present", json_integer(1));
     run_js_set(st, jg, "checked", json_integer(1));
     run_js_set(st, jg, "reference_point", json_integer((int)g->ref_point));
+    /* "table" for spacecraft_rigid_mass; else "MEFFMASS RBMASSS" */
     run_js_set(st, jg, "M_ii_from",
-               run_js_str(km ? "K/M" : st->M_ii_src ? st->M_ii_src : "table"));
+               run_js_str(km ? "K/M"
+                          : !st->M_ii_src ||
+                                  st->M_ii_src == c->spacecraft_rigid_mass
+                              ? "table"
+                              : st->M_ii_src));
     run_js_set(st, jg, "mass", run_js_num("%.9g", Mg[0]));
     run_js_set(st, jg, "max_rel_diff", run_js_num("%.3e", d));
     json_t *je = run_js_arr(st, jg, "entry");
