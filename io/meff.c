@@ -112,6 +112,48 @@ void gm_meff_transform(const double ref_xyz[3], const double p_xyz[3],
     T[2 + 6 * 4] = -d[0];
 }
 
+int gm_meff_to_grid(const gm_file *f, const gm_modeset *m, const char *path,
+                    int32_t grid, double T[36], gm_err *e)
+{
+    const gm_gpwg *g = &f->gpwg;
+    int32_t ref = g->present ? g->ref_point : 0;
+    const gm_grid *gi = NULL, *gr = NULL;
+    for (int32_t k = 0; k < f->ngrid; k++) {
+        if (f->grid[k].id == grid)
+            gi = &f->grid[k];
+        if (ref > 0 && f->grid[k].id == ref)
+            gr = &f->grid[k];
+    }
+    int pi = m ? gm_modeset_point_index(m, grid) : -1;
+    const char *why = NULL;
+    int bad = 0;
+    if (ref < 0) {
+        why = "the OGPWG's reference point is negative";
+        bad = ref;
+    } else if (!gi) {
+        why = "the interface grid is not in its geometry (GEOM1 / BGPDT)";
+        bad = grid;
+    } else if (ref > 0 && !gr) {
+        why = "the reference point (the OGPWG's) is not in its geometry";
+        bad = ref;
+    } else if (gi->cp != 0 || (gr && gr->cp != 0)) {
+        why = "a grid is not given in the basic system (cp)";
+        bad = gi->cp ? gi->id : gr->id;
+    } else if (pi >= 0 && m->point[pi].cd > 0) {
+        why = "the interface grid's output system is not basic (cd)";
+        bad = m->point[pi].cd;
+    }
+    if (why)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: the MEFFMASS participation factors / rigid "
+                          "mass (or OGPWG) are about reference point %d and "
+                          "cannot be moved to the interface grid %d: %s (%d)",
+                          path, (int)ref, (int)grid, why, bad);
+    const double origin[3] = {0, 0, 0};
+    gm_meff_transform(gr ? gr->x : origin, gi->x, T);
+    return GMSS_OK;
+}
+
 void gm_meff_move_mpf(const double T[36], const double in[6], double out[6])
 {
     for (int j = 0; j < 6; j++) {

@@ -55,6 +55,16 @@ void gm_meff_free(gm_meff *m);
 void gm_meff_transform(const double ref_xyz[3], const double p_xyz[3],
                        double T[36]);
 
+/* T from the MEFFMASS reference point of file f to grid `grid`: the
+ * reference point is PARAM,GRDPNT, i.e. the OGPWG's reference point when f
+ * has an OGPWG (0 = the basic origin), else the basic origin (NASTRAN's
+ * default).  Needs the grid (and a reference grid) in f's geometry in the
+ * basic system and, when m has the grid, its output system basic (MEFFMASS
+ * rows are basic T1..R3).  Else GMSS_E_FORMAT naming path, the reference
+ * point, the grid and what is missing; what names the caller's tables. */
+int gm_meff_to_grid(const gm_file *f, const gm_modeset *m, const char *path,
+                    int32_t grid, double T[36], gm_err *e);
+
 /* out (6) = T^T in (6): participation factors about p from those about
  * the reference point. */
 void gm_meff_move_mpf(const double T[36], const double in[6], double out[6]);
