@@ -783,45 +783,13 @@ static int spacecraft_meff_T(run_state *st, const gm_modeset *m, double T[36],
                              gm_err *e)
 {
     const gm_job *c = st->c;
-    const gm_gpwg *g = &st->scf.gpwg;
-    int32_t ref = g->present ? g->ref_point : 0;
-    const gm_grid *gi = NULL, *gr = NULL;
-    for (int32_t k = 0; k < st->scf.ngrid; k++) {
-        if (st->scf.grid[k].id == c->interface_grid)
-            gi = &st->scf.grid[k];
-        if (ref > 0 && st->scf.grid[k].id == ref)
-            gr = &st->scf.grid[k];
-    }
-    int pi = gm_modeset_point_index(m, c->interface_grid);
-    const char *why = NULL;
-    int bad = 0;
-    if (ref < 0)
-        why = "the OGPWG's reference point is negative", bad = ref;
-    else if (!gi)
-        why = "the interface grid is not in its geometry (GEOM1 / BGPDT)",
-        bad = c->interface_grid;
-    else if (ref > 0 && !gr)
-        why = "the reference point (the OGPWG's) is not in its geometry",
-        bad = ref;
-    else if (gi->cp != 0 || (gr && gr->cp != 0))
-        why = "a grid is not given in the basic system (cp)",
-        bad = gi->cp ? gi->id : gr->id;
-    else if (pi >= 0 && m->point[pi].cd > 0)
-        why = "the interface grid's output system is not basic (cd)",
-        bad = m->point[pi].cd;
-    if (why)
-        return gm_err_set(e, GMSS_E_FORMAT,
-                          "spacecraft modes %s: the MEFFMASS participation "
-                          "factors / rigid mass are about reference point %d "
-                          "and cannot be moved to the interface grid %d: %s "
-                          "(%d); give spacecraft_table and "
-                          "spacecraft_rigid_mass, or spacecraft_k and "
-                          "spacecraft_m",
-                          c->spacecraft_modes, (int)ref, c->interface_grid,
-                          why, bad);
-    const double origin[3] = {0, 0, 0};
-    gm_meff_transform(gr ? gr->x : origin, gi->x, T);
-    return GMSS_OK;
+    int s = gm_meff_to_grid(&st->scf, m, c->spacecraft_modes,
+                            c->interface_grid, T, e);
+    if (s)
+        gm_err_prefix(e, "spacecraft modes: [give spacecraft_table and "
+                      "spacecraft_rigid_mass, or spacecraft_k and "
+                      "spacecraft_m] ");
+    return s;
 }
 
 /* Largest relative misfit accepted between MEFFMASS's effective masses
