@@ -120,6 +120,7 @@ static const keydef keys[] = {
     {JOB_K_INTERFACE_GRIDS, SEC_INPUTS, "interface_grids", T_GRIDLIST, 1, 999999999, 0, NULL},
     {JOB_K_DUMMY_MODES, SEC_INPUTS, "dummy_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_RIGID_MASS, SEC_INPUTS, "dummy_rigid_mass", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_DUMMY_DAMPING, SEC_INPUTS, "dummy_damping", T_REAL, 0, 1, OPEN_HI, NULL},
     {JOB_K_SPACECRAFT_MODES, SEC_INPUTS, "spacecraft_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_SUBCASE, SEC_INPUTS, "spacecraft_subcase", T_INT, 0, 99999999, 0, NULL},
     {JOB_K_SPACECRAFT_TABLE, SEC_INPUTS, "spacecraft_table", T_INFILE, 0, 0, 0, NULL},
@@ -686,6 +687,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_INTERFACE_GRIDS: break; /* stored above */
     case JOB_K_DUMMY_MODES: return set_path(c, k->name, &j->dummy_modes, v, 1);
     case JOB_K_DUMMY_RIGID_MASS: return set_path(c, k->name, &j->dummy_rigid_mass, v, 1);
+    case JOB_K_DUMMY_DAMPING: j->dummy_damping = dv; break;
     case JOB_K_SPACECRAFT_MODES: return set_path(c, k->name, &j->spacecraft_modes, v, 1);
     case JOB_K_SPACECRAFT_SUBCASE: j->spacecraft_subcase = (int)iv; break;
     case JOB_K_SPACECRAFT_TABLE: return set_path(c, k->name, &j->spacecraft_table, v, 1);
@@ -1078,6 +1080,7 @@ static void job_defaults(gm_job *j)
     j->composite_damping = -1;
     j->spacecraft_damping = -1;
     j->spacecraft_damping_table = NULL;
+    j->dummy_damping = -1;
     j->interface_components = 0x3f;
     j->n_interface = 6;
     j->m0 = JOB_M0_DUMMY;
@@ -1254,8 +1257,7 @@ static int job_check(job_ctx *c)
     if (require(c, JOB_K_COMPOSITE_MODES, "the composite LV + dummy modes") ||
         (!L[JOB_K_INTERFACE_GRIDS] &&
          require(c, JOB_K_INTERFACE_GRID, "the interface grid id")) ||
-        require(c, JOB_K_DUMMY_MODES, "the dummy's modal table") ||
-        require(c, JOB_K_DUMMY_RIGID_MASS, "the dummy's rigid mass"))
+        require(c, JOB_K_DUMMY_MODES, "the dummy's modal table"))
         return c->e->status;
     /* the Craig-Bampton route (doc/craig-bampton.md) replaces the modes
        file, its table and the rigid mass */
@@ -1899,6 +1901,11 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     }
     case JOB_K_DUMMY_MODES: return j->dummy_modes;
     case JOB_K_DUMMY_RIGID_MASS: return j->dummy_rigid_mass;
+    case JOB_K_DUMMY_DAMPING:
+        if (j->dummy_damping < 0)
+            return NULL;
+        fmt_real(b, cap, j->dummy_damping);
+        return b;
     case JOB_K_SPACECRAFT_MODES: return j->spacecraft_modes;
     case JOB_K_SPACECRAFT_SUBCASE: snprintf(b, cap, "%d", j->spacecraft_subcase); return b;
     case JOB_K_SPACECRAFT_TABLE: return j->spacecraft_table;

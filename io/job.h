@@ -190,7 +190,8 @@ typedef enum job_key {
     JOB_K_COMPOSITE_MODES, JOB_K_COMPOSITE_SUBCASE, JOB_K_COMPOSITE_TABLE,
     JOB_K_COMPOSITE_DAMPING, JOB_K_INTERFACE_GRID, JOB_K_INTERFACE_COMPONENTS,
     JOB_K_INTERFACE_GRIDS,
-    JOB_K_DUMMY_MODES, JOB_K_DUMMY_RIGID_MASS, JOB_K_SPACECRAFT_MODES,
+    JOB_K_DUMMY_MODES, JOB_K_DUMMY_RIGID_MASS, JOB_K_DUMMY_DAMPING,
+    JOB_K_SPACECRAFT_MODES,
     JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_TABLE,
     JOB_K_SPACECRAFT_RIGID_MASS, JOB_K_SPACECRAFT_K, JOB_K_SPACECRAFT_M,
     JOB_K_SPACECRAFT_LTM, JOB_K_SPACECRAFT_LTM_SUBCASES,
@@ -251,7 +252,10 @@ typedef struct gm_job {
     int interface_grid_ids[JOB_MAX_INTERFACE_GRIDS];
     unsigned interface_grid_comps[JOB_MAX_INTERFACE_GRIDS];
     char *dummy_modes;         /* CSV: required */
-    char *dummy_rigid_mass;    /* CSV 6x6: required */
+    char *dummy_rigid_mass;    /* CSV 6x6, or NULL: then from the dummy's
+                                  NASTRAN modes file (RBMASSS / OGPWG) */
+    double dummy_damping;      /* xi_d for a NASTRAN dummy_modes file (its
+                                  CSV has a zeta column); < 0 not given */
     char *spacecraft_modes;    /* OP2 / HDF5 / punch: required */
     int spacecraft_subcase;    /* 0 = the file's only subcase */
     char *spacecraft_table;    /* CSV, or NULL with spacecraft_damping */
