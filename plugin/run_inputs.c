@@ -4,6 +4,9 @@
  * these files share are in run_priv.h. */
 #include "run_priv.h"
 
+#include "detect.h"
+#include "meff.h"
+
 /* Complex eigenvectors (the reader kept their real parts) are not the
  * normal modes the method needs: GMSS_E_FORMAT naming what and path. */
 int run_need_real_modes(const gm_modeset *m, const char *what,
@@ -290,9 +293,139 @@ done:
     return s;
 }
 
+/* issue 17 item 3: the dummy's table from a NASTRAN modes file (OP2 with
+ * LAMA and MEFFMASS, as the spacecraft's, plugin/run_spacecraft.c):
+ * omega_d from LAMA, m_di = Gamma_d sqrt(m_d) from MPFACS moved to the
+ * interface grid (io/meff.h; J-9 m_di = phi_d^T M phi_R), xi_d from
+ * [inputs] dummy_damping, M_ii,d from dummy_rigid_mass, else RBMASSS, else
+ * the OGPWG (times wtmass), moved to the interface. */
+static int dummy_from_nastran(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    if (c->dummy_damping < 0)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "[inputs] dummy_damping: required with a NASTRAN "
+                          "dummy_modes file (%s has no damping; a CSV "
+                          "dummy_modes has its zeta column)", c->dummy_modes);
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_matrices = 1;
+    o.want_shapes = 0;
+    o.want_elements = 0;
+    o.log = *st->log;
+    gm_file f;
+    int s = gm_read_any(c->dummy_modes, &o, &f, e);
+    if (s) {
+        gm_file_free(&f);
+        return gm_err_prefix(e, "dummy modes: ");
+    }
+    gm_modeset *m = f.nset == 1 ? &f.set[0] : NULL;
+    gm_meff mf;
+    memset(&mf, 0, sizeof mf);
+    double T[36];
+    if (!m || m->nmode < 1)
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "dummy modes %s: %d mode sets (one subcase of "
+                       "cantilevered modes expected)", c->dummy_modes,
+                       (int)f.nset);
+    if (!s)
+        s = gm_meff_get(&f, c->dummy_modes, m->nmode, &mf, e);
+    if (!s && !mf.mpf)
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "dummy modes %s: no MEFFMASS participation factors "
+                       "(matrix MPFACS): give the dummy's CSV table "
+                       "(mode, freq_hz, eigenvalue, zeta, m_T1 .. m_R3)",
+                       c->dummy_modes);
+    if (!s)
+        s = gm_meff_to_grid(&f, NULL, c->dummy_modes, c->interface_grid, T,
+                            e);
+    int Sd = s ? 0 : m->nmode;
+    if (!s) {
+        st->Sd = Sd;
+        st->omega_d = gm_calloc_array((size_t)Sd, sizeof(double));
+        st->xi_d = gm_calloc_array((size_t)Sd, sizeof(double));
+        st->m_di = gm_calloc_array((size_t)Sd * 6, sizeof(double));
+        if (!st->omega_d || !st->xi_d || !st->m_di)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int d = 0; d < Sd && !s; d++) {
+        const gm_mode *md = &m->mode[d];
+        double fr = md->cycles, g = md->genmass;
+        if (!(fr > 0) || isnan(g) || !(g > 0)) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "dummy modes %s: mode %d: frequency %g Hz, "
+                           "generalized mass %g (LAMA; cantilevered modes "
+                           "need both positive)",
+                           c->dummy_modes, md->id, fr, g);
+            break;
+        }
+        st->omega_d[d] = TWO_PI * fr;
+        st->xi_d[d] = c->dummy_damping;
+        double a[6], b[6];
+        for (int i = 0; i < 6; i++)
+            a[i] = mf.mpf[i + 6 * d] * sqrt(g);
+        gm_meff_move_mpf(T, a, b);
+        for (int i = 0; i < 6; i++)
+            st->m_di[d + (size_t)Sd * i] = b[i];
+    }
+    const char *msrc = c->dummy_rigid_mass;
+    if (!s && c->dummy_rigid_mass)
+        s = run_read_rigid_mass(c->dummy_rigid_mass, "dummy rigid mass",
+                                st->M_iid, e);
+    else if (!s && mf.have_rbmass) {
+        gm_meff_move_mass(T, mf.rbmass, st->M_iid);
+        msrc = "MEFFMASS RBMASSS";
+    } else if (!s && f.gpwg.present) {
+        double Mo[36];
+        for (int i = 0; i < 6; i++)
+            for (int j = 0; j < 6; j++)
+                Mo[i + 6 * j] = f.gpwg.mo[6 * i + j] * c->wtmass;
+        gm_meff_move_mass(T, Mo, st->M_iid);
+        msrc = "OGPWG";
+    } else if (!s)
+        s = gm_err_set(e, GMSS_E_FORMAT,
+                       "the dummy's rigid mass M_ii,d: no dummy_rigid_mass "
+                       "and %s has neither a MEFFMASS rigid mass (RBMASSS) "
+                       "nor an OGPWG", c->dummy_modes);
+    if (!s)
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "dummy from %s: %d cantilevered modes (LAMA %.4g .. %.4g "
+                "Hz), m_di from MEFFMASS MPFACS, damping %g, rigid mass "
+                "%.9g from %s", c->dummy_modes, Sd, st->omega_d[0] / TWO_PI,
+                st->omega_d[Sd - 1] / TWO_PI, c->dummy_damping, st->M_iid[0],
+                msrc);
+    gm_meff_free(&mf);
+    gm_file_free(&f);
+    if (s)
+        return s;
+    run_js_set(st, st->js, "dummy_modes", json_integer(Sd));
+    run_js_set(st, st->js, "dummy_mass", run_js_num("%.9g", st->M_iid[0]));
+    run_js_set(st, st->js, "dummy_tables",
+               run_js_str(msrc == c->dummy_rigid_mass ? "MEFFMASS MPFACS + table"
+                                                      : msrc));
+    return GMSS_OK;
+}
+
 int run_load_dummy(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
+    const char *fmt = NULL;
+    gm_err de;
+    gm_err_clear(&de);
+    if (gm_detect_format(c->dummy_modes, &fmt, &de) == GMSS_OK && fmt &&
+        strcmp(fmt, "csv") != 0)
+        return dummy_from_nastran(st, e);
+    if (c->dummy_damping >= 0)
+        return gm_err_set(e, GMSS_E_ARG,
+                          "[inputs] dummy_damping: applies to a NASTRAN "
+                          "dummy_modes file; the CSV %s has its zeta column",
+                          c->dummy_modes);
+    if (!c->dummy_rigid_mass)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "[inputs] dummy_rigid_mass: required with the CSV "
+                          "dummy_modes %s (a NASTRAN dummy_modes file can "
+                          "give it: MEFFMASS RBMASSS or OGPWG)",
+                          c->dummy_modes);
     gm_file tf;
     int s = run_read_table(c->dummy_modes, "dummy modes", &tf, e);
     if (s)
