@@ -508,6 +508,111 @@ int main(void)
               "(float32 OGPWG)", dq);
     }
 
+    /* 4b. the dummy from an OP2 too: LAMA (its 6 modes, no shapes), grid
+     * 116, MPFACS and RBMASSS about the basic origin (the CSV's m_di and
+     * M_ii,d moved there with the transform checked in 1.), no CSV for the
+     * dummy; the spacecraft as in op2_route: the only CSV left are the
+     * composite's table and the histories */
+    {
+        const gm_table *dt = &sm.dummy_modes;
+        int Sd = dt->nrow, df = col(dt, "freq_hz"), dm0 = col(dt, "m_T1");
+        gm_modeset dset;
+        memset(&dset, 0, sizeof dset);
+        dset.subcase = 1;
+        dset.nmode = Sd;
+        dset.mode = calloc((size_t)Sd, sizeof *dset.mode);
+        snprintf(dset.title, sizeof dset.title, "DUMMY CANTILEVERED");
+        double *Gd = calloc((size_t)6 * Sd, sizeof *Gd);
+        double Tb[36], Md[36], Mdo[36];
+        gm_meff_transform(sm.iface_xyz, origin, Tb); /* 116 -> origin */
+        for (int d = 0; d < Sd && df >= 0 && dm0 >= 0; d++) {
+            double f = dt->data[(size_t)d * dt->ncol + df];
+            dset.mode[d].id = d + 1;
+            dset.mode[d].order = d + 1;
+            dset.mode[d].cycles = f;
+            dset.mode[d].radians = 2 * M_PI * f;
+            dset.mode[d].eigenvalue = pow(2 * M_PI * f, 2);
+            dset.mode[d].genmass = 1;
+            dset.mode[d].genstiff = dset.mode[d].eigenvalue;
+            gm_meff_move_mpf(Tb, dt->data + (size_t)d * dt->ncol + dm0,
+                             Gd + 6 * d);
+        }
+        for (int k = 0; k < 36; k++)
+            Md[k] = sm.dummy_mass.data[k];
+        gm_meff_move_mass(Tb, Md, Mdo);
+        gm_matrix dm[2];
+        mk_matrix(&dm[0], "MPFACS", 6, Sd, Gd);
+        mk_matrix(&dm[1], "RBMASSS", 6, 6, Mdo);
+        gm_grid g1;
+        memset(&g1, 0, sizeof g1);
+        g1.id = 116;
+        memcpy(g1.x, sm.iface_xyz, sizeof g1.x);
+        gm_op2_write_opts o;
+        op2_write_opts_default(&o);
+        o.force = 1;
+        o.matrix = dm;
+        o.nmatrix = 2;
+        char p_dum[1024];
+        snprintf(p_dum, sizeof p_dum, "%s/dummy_meff.op2", dir);
+        gm_err_clear(&e);
+        rc = op2_write_modesets(p_dum, &dset, 1, &g1, 1, &o, &e);
+        CHECK(rc == 0, "dummy_meff.op2 written: LAMA of %d modes, grid 116, "
+              "MPFACS, RBMASSS (%s)", Sd, e.msg);
+        int jz = col(dt, "zeta");
+        char in[512];
+        snprintf(in, sizeof in,
+                 "dummy_modes = dummy_meff.op2\ndummy_damping = %.12g\n",
+                 jz >= 0 ? dt->data[jz] : 0.0);
+        /* job_common names the CSV dummy: a job of its own */
+        char path[1024], jt[4096];
+        snprintf(path, sizeof path, "%s/no_csv.ini", dir);
+        snprintf(jt, sizeof jt,
+                 "[job]\ntitle = meff\n[inputs]\n"
+                 "composite_modes = composite_modes.pch\n"
+                 "composite_table = composite_modes.csv\n"
+                 "interface_grid = 116\n%s"
+                 "spacecraft_modes = newsc_meff.op2\n"
+                 "spacecraft_damping = sc_damping.csv\n"
+                 "[event thrust]\nqddot = event_qddot.csv\nq = event_q.csv\n"
+                 "qdot = event_qdot.csv\n[recovery]\nlv_damping = 0.01\n"
+                 "[bounds]\nform = paper,srs-coupled\n"
+                 "combine_lv = rss,qs+rss\ncombine_sc = rss\n"
+                 "[outputs]\nbasename = no_csv\nop2 = no\nhdf5 = no\n"
+                 "html = no\npunch = yes\nforce = yes\n", in);
+        write_text(path, jt);
+        static double qd[NCASE_MAX][128];
+        int nd = 0, Sdd = 0;
+        rc = run_job(dir, "no_csv", qd, &nd, &Sdd);
+        CHECK(rc == 0 && nd == na && Sdd == Sa &&
+                  strstr(out_, "\"dummy_tables\":\"MEFFMASS RBMASSS\""),
+              "dummy and spacecraft from OP2 (no dummy / spacecraft CSV): "
+              "%d cases (rc %d: %.400s)", nd, rc, err_);
+        /* the constant dummy damping: the sample's is one value */
+        int same_z = 1;
+        for (int d = 1; d < Sd && jz >= 0; d++)
+            same_z &= dt->data[(size_t)d * dt->ncol + jz] == dt->data[jz];
+        if (nd == na && Sdd == Sa) {
+            double dq = qs_diff(qa, qd, na, Sa);
+            CHECK(same_z && dq <= 1e-5, "no-CSV route Q_s = CSV route Q_s "
+                  "to %.3g (float32 LAMA of both; dummy zeta constant %d)",
+                  dq, same_z);
+        }
+        /* a CSV dummy with dummy_damping: refused, not ignored */
+        write_job(dir, "csv_dd", "dummy_damping = 0.02\n"
+                                 "spacecraft_modes = newsc_meff.op2\n"
+                                 "spacecraft_damping = 0.01\n");
+        int qn = 0, qS = 0;
+        static double qq[NCASE_MAX][128];
+        rc = run_job(dir, "csv_dd", qq, &qn, &qS);
+        CHECK(rc != 0 && strstr(err_, "dummy_damping: applies to a NASTRAN "
+                                      "dummy_modes file"),
+              "dummy_damping with a CSV dummy refused: %.300s", err_);
+        free_matrix(&dm[0]);
+        free_matrix(&dm[1]);
+        free(Gd);
+        free(dset.mode);
+    }
+
     /* 5. errors and the M_ii comparison (issue 17 item 5) */
     struct {
         const char *name, *inputs, *want;
