@@ -24,6 +24,7 @@
  */
 #include "fuzz_input.h"
 
+#include "meff.h"
 #include "op2.h"
 #include "op2_records.h"
 
@@ -170,6 +171,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     rc3 = read_op2(path, 1, 0, &f3, &e3);
     unsetenv("GMSS_OP2_PREDICT");
     same_or_abort(rc1, &e1, &f1, rc3, &e3, &f3);
+    /* issue 17: the MEFFMASS matrices (MPFACS, MEFMASS, RBMASSS) of
+       whatever was read, for the first set's mode count and one other:
+       a clean status, never a crash */
+    if (rc1 == 0) {
+        int32_t nm = f1.nset ? f1.set[0].nmode : 0;
+        for (int k = 0; k < 2; k++) {
+            gm_meff mf;
+            gm_err em;
+            gm_err_clear(&em);
+            int rm = gm_meff_get(&f1, path, k ? nm + 1 : nm, &mf, &em);
+            if (rm == 0)
+                gm_meff_free(&mf);
+            else if (rm != GMSS_E_FORMAT && rm != GMSS_E_NOMEM)
+                abort();
+        }
+    }
     gm_file_free(&f1);
     gm_file_free(&f3);
     (void)read_op2(path, 0, 1, &f1, &e1);
