@@ -7,7 +7,8 @@
  *   [job]       title, units, wtmass
  *   [inputs]    composite_modes, composite_subcase, composite_table,
  *               composite_damping, interface_grid, interface_components,
- *               dummy_modes, dummy_rigid_mass, spacecraft_modes,
+ *               dummy_modes, dummy_rigid_mass, dummy_damping,
+ *               spacecraft_modes,
  *               spacecraft_subcase, spacecraft_table, spacecraft_rigid_mass,
  *               spacecraft_k, spacecraft_m, spacecraft_ltm,
  *               spacecraft_ltm_subcases, spacecraft_ltm_accel,

@@ -94,6 +94,7 @@ static int same_job(const gm_job *a, const gm_job *b)
         same_str(a->spacecraft_table, b->spacecraft_table) &&
         same_str(a->spacecraft_rigid_mass, b->spacecraft_rigid_mass) &&
         same_str(a->spacecraft_damping_table, b->spacecraft_damping_table) &&
+        a->dummy_damping == b->dummy_damping &&
         a->spacecraft_damping == b->spacecraft_damping &&
         same_str(a->spacecraft_k, b->spacecraft_k) &&
         same_str(a->spacecraft_m, b->spacecraft_m) &&
