@@ -1160,6 +1160,13 @@ static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e)
     run_js_set(st, js, "points", json_integer(m->npoint));
     run_js_set(st, js, "element_blocks", json_integer(nblk));
     run_js_set(st, js, "mass", run_js_num("%.9g", st->M_ii[0]));
+    /* issue 17: where m_si came from (the table's path, "MEFFMASS
+       MPFACS", K/M or the Craig-Bampton matrices) */
+    run_js_set(st, js, "m_si_from",
+               run_js_str(c->spacecraft_cb_k ? "Craig-Bampton"
+                          : c->spacecraft_k && c->spacecraft_m ? "K/M"
+                          : st->m_si_src ? st->m_si_src
+                                         : "table"));
     return GMSS_OK;
 }
 

@@ -488,9 +488,11 @@ int main(void)
     CHECK(rc == 0 && nb == na && Sb == Sa,
           "OP2 route (LAMA + MEFFMASS + OGPWG, no CSV for the spacecraft): "
           "%d cases (rc %d: %.400s)", nb, rc, err_);
-    CHECK(strstr(out_, "\"M_ii_from\":\"MEFFMASS RBMASSS\"") &&
+    CHECK(strstr(out_, "\"m_si_from\":\"MEFFMASS MPFACS\"") &&
+              strstr(out_, "\"M_ii_from\":\"MEFFMASS RBMASSS\"") &&
               strstr(out_, "\"checked\":1"),
-          "OP2 route: M_ii from RBMASSS, compared with the OGPWG");
+          "OP2 route: m_si from MPFACS, M_ii from RBMASSS, compared with "
+          "the OGPWG (summary)");
     if (nb == na && Sb == Sa) {
         double dq = qs_diff(qa, qb, na, Sa);
         /* LAMA frequencies are float32 (7 digits), the CSV's 10 */
