@@ -7,7 +7,8 @@
  *   [job]       title, units, wtmass
  *   [inputs]    composite_modes, composite_subcase, composite_table,
  *               composite_damping, interface_grid, interface_components,
- *               dummy_modes, dummy_rigid_mass, spacecraft_modes,
+ *               dummy_modes, dummy_rigid_mass, dummy_damping,
+ *               spacecraft_modes,
  *               spacecraft_subcase, spacecraft_table, spacecraft_rigid_mass,
  *               spacecraft_k, spacecraft_m, spacecraft_ltm,
  *               spacecraft_ltm_subcases, spacecraft_ltm_accel,
@@ -190,7 +191,8 @@ typedef enum job_key {
     JOB_K_COMPOSITE_MODES, JOB_K_COMPOSITE_SUBCASE, JOB_K_COMPOSITE_TABLE,
     JOB_K_COMPOSITE_DAMPING, JOB_K_INTERFACE_GRID, JOB_K_INTERFACE_COMPONENTS,
     JOB_K_INTERFACE_GRIDS,
-    JOB_K_DUMMY_MODES, JOB_K_DUMMY_RIGID_MASS, JOB_K_SPACECRAFT_MODES,
+    JOB_K_DUMMY_MODES, JOB_K_DUMMY_RIGID_MASS, JOB_K_DUMMY_DAMPING,
+    JOB_K_SPACECRAFT_MODES,
     JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_TABLE,
     JOB_K_SPACECRAFT_RIGID_MASS, JOB_K_SPACECRAFT_K, JOB_K_SPACECRAFT_M,
     JOB_K_SPACECRAFT_LTM, JOB_K_SPACECRAFT_LTM_SUBCASES,
@@ -251,11 +253,15 @@ typedef struct gm_job {
     int interface_grid_ids[JOB_MAX_INTERFACE_GRIDS];
     unsigned interface_grid_comps[JOB_MAX_INTERFACE_GRIDS];
     char *dummy_modes;         /* CSV: required */
-    char *dummy_rigid_mass;    /* CSV 6x6: required */
+    char *dummy_rigid_mass;    /* CSV 6x6, or NULL: then from the dummy's
+                                  NASTRAN modes file (RBMASSS / OGPWG) */
+    double dummy_damping;      /* xi_d for a NASTRAN dummy_modes file (its
+                                  CSV has a zeta column); < 0 not given */
     char *spacecraft_modes;    /* OP2 / HDF5 / punch: required */
     int spacecraft_subcase;    /* 0 = the file's only subcase */
-    char *spacecraft_table;    /* CSV: required */
-    char *spacecraft_rigid_mass; /* CSV 6x6: required unless K and M given */
+    char *spacecraft_table;    /* CSV, or NULL with spacecraft_damping */
+    char *spacecraft_rigid_mass; /* CSV 6x6 or NULL: then M_ii from K / M,
+                                    MEFFMASS RBMASSS or the OGPWG */
     char *spacecraft_k;        /* matrix file (OP4/OP2/punch DMIG) or NULL */
     char *spacecraft_m;        /* given together with spacecraft_k */
     /* LTM_static (method §1.4, §8): static element results of the
@@ -279,7 +285,10 @@ typedef struct gm_job {
     char *spacecraft_cb_bset;  /* row list text, e.g. "1-6" */
     char *spacecraft_otm_disp, *spacecraft_otm_disp_rows;
     char *spacecraft_otm_force, *spacecraft_otm_force_rows;
-    double spacecraft_damping; /* xi_s of every CB mode; < 0: the table's */
+    double spacecraft_damping; /* xi_s of every mode (CB, or a modes file
+                                  without spacecraft_table); < 0: the
+                                  table's, or spacecraft_damping_table */
+    char *spacecraft_damping_table; /* CSV freq_hz,zeta at f_s, or NULL */
     job_gpwg_check gpwg_check; /* M_ii vs the modes file's OGPWG */
     /* issue 17: the composite modes kept (the lowest N by frequency, or
        those below a frequency; 0 = all) and the resampling of histories */
