@@ -205,6 +205,9 @@ typedef struct job_ctx {
     int event_line[NEVKEYS * JOB_MAX_EVENTS]; /* per event: the line of
                                                  each of event_keys */
     const gm_job_overrides *ov; /* [outputs] overrides, NULL none */
+    int options_only;          /* job_parse_options: [recovery], [srs],
+                                  [bounds] only; 1 without, 2 with their
+                                  cross-key checks (check_options) */
 } job_ctx;
 
 static int ctx_fail(job_ctx *c, int status, const char *key, const char *fmt,
@@ -961,6 +964,11 @@ static int on_header(job_ctx *c, const char *line, size_t n)
     c->cur_event = NULL;
     if (id == SEC_NONE && len >= 5 && memcmp(s, "event", 5) == 0 &&
         (len == 5 || s[5] == ' ' || s[5] == '\t')) {
+        if (c->options_only)
+            return ctx_fail(c, GMSS_E_ARG, NULL, "'[%.*s]': stage options "
+                            "are the keys of [recovery], [srs] and [bounds] "
+                            "only (a history is a gmss_history)", (int)len,
+                            s);
         const char *nm = s + 5;
         while (nm < t && (*nm == ' ' || *nm == '\t'))
             nm++;
@@ -1005,6 +1013,11 @@ static int on_header(job_ctx *c, const char *line, size_t n)
     if (c->sec_line[id])
         return ctx_fail(c, GMSS_E_FORMAT, NULL, "section [%s] appears twice "
                         "(first at line %d)", sec_names[id], c->sec_line[id]);
+    if (c->options_only && id != SEC_RECOVERY && id != SEC_SRS &&
+        id != SEC_BOUNDS)
+        return ctx_fail(c, GMSS_E_ARG, NULL, "section [%s]: stage options "
+                        "are the keys of [recovery], [srs] and [bounds] "
+                        "only", sec_names[id]);
     c->sec_line[id] = c->lineno;
     c->cur_sec = id;
     return GMSS_OK;
@@ -1192,6 +1205,91 @@ static int apply_overrides(job_ctx *c)
     }
     if (ov->force >= 0)
         j->force = ov->force != 0;
+    return GMSS_OK;
+}
+
+/* The cross-key checks of [recovery] and [bounds] (also those of the
+ * stage options, job_parse_options). */
+static int check_options(job_ctx *c)
+{
+    gm_job *j = c->job;
+    const int *L = j->line;
+
+    /* recovery */
+    if (j->recovered_damping == JOB_RDAMP_TABLE && !L[JOB_K_LV_DAMPING])
+        return key_fail(c, L[JOB_K_RECOVERED_DAMPING] ? JOB_K_RECOVERED_DAMPING
+                                                      : JOB_K_LV_DAMPING,
+                        GMSS_E_FORMAT, "recovered_damping = table needs "
+                        "lv_damping (a damping ratio or a CSV table)");
+    if (j->recovered_damping == JOB_RDAMP_ENERGY && L[JOB_K_LV_DAMPING])
+        return key_fail(c, JOB_K_LV_DAMPING, GMSS_E_ARG, "not used with "
+                        "recovered_damping = energy (line %d)",
+                        L[JOB_K_RECOVERED_DAMPING]);
+
+    /* bounds */
+    if ((j->forms & JOB_FORM_SRS_COUPLED) && !(j->forms & JOB_FORM_PAPER))
+        return key_fail(c, JOB_K_FORM, GMSS_E_ARG, "srs-coupled is reported "
+                        "beside the paper form, never instead of it (method "
+                        "5b): list paper too");
+    static const job_key alpha_keys[] = {JOB_K_ALPHA_MIN, JOB_K_ALPHA_MAX,
+                                         JOB_K_ALPHA_STEP};
+    for (size_t i = 0; i < 3; i++)
+        if (j->tuning != JOB_TUNING_GLOBAL && L[alpha_keys[i]])
+            return key_fail(c, alpha_keys[i], GMSS_E_ARG, "applies only to "
+                            "tuning = global, not tuning = %s",
+                            job_tuning_name(j->tuning));
+    if (j->tuning != JOB_TUNING_LOCAL && L[JOB_K_LOCAL_TOLERANCE])
+        return key_fail(c, JOB_K_LOCAL_TOLERANCE, GMSS_E_ARG, "applies only "
+                        "to tuning = local, not tuning = %s",
+                        job_tuning_name(j->tuning));
+    if (j->tuning == JOB_TUNING_GLOBAL) {
+        if (!(j->alpha_min < j->alpha_max))
+            return key_fail(c, L[JOB_K_ALPHA_MAX] ? JOB_K_ALPHA_MAX
+                                                  : JOB_K_ALPHA_MIN,
+                            GMSS_E_ARG, "alpha_min %.10g must be below "
+                            "alpha_max %.10g", j->alpha_min, j->alpha_max);
+        double steps = (j->alpha_max - j->alpha_min) / j->alpha_step + 1;
+        if (steps > JOB_MAX_ALPHA_STEPS)
+            return key_fail(c, JOB_K_ALPHA_STEP, GMSS_E_LIMIT, "%.10g gives "
+                            "%.0f tuning factors, more than %d",
+                            j->alpha_step, floor(steps), JOB_MAX_ALPHA_STEPS);
+        if (j->alpha_step > j->alpha_max - j->alpha_min)
+            return key_fail(c, JOB_K_ALPHA_STEP, GMSS_E_ARG, "%.10g is larger "
+                            "than the range alpha_max - alpha_min = %.10g",
+                            j->alpha_step, j->alpha_max - j->alpha_min);
+    }
+    /* weights: W_l over LV modes [R-37] (a constant, or a table of
+       f_l / f_s) and, when weights_sc is not given and weights is a
+       constant, W_s over spacecraft modes too; weights_sc: W_s(f_s)
+       [R-40] (a constant or a table of f_s) */
+    int lv_w = (j->combine_lv & JOB_COMBINE_WEIGHTED) != 0;
+    int sc_w = (j->combine_sc & JOB_COMBINE_WEIGHTED) != 0;
+    if (lv_w && !L[JOB_K_WEIGHTS])
+        return key_fail(c, JOB_K_COMBINE_LV, GMSS_E_ARG, "'weighted' needs "
+                        "weights (a constant or a CSV table freq_ratio, "
+                        "weight) in [bounds]");
+    if (sc_w && !L[JOB_K_WEIGHTS_SC] && j->weights_table)
+        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted': the "
+                        "table of weights (line %d) is W_l(f_l / f_s) over LV "
+                        "modes [R-37], which has no meaning over spacecraft "
+                        "modes; give weights_sc (a constant, or a CSV table "
+                        "freq_hz, weight: W_s(f_s) [R-40])",
+                        L[JOB_K_WEIGHTS]);
+    if (sc_w && !L[JOB_K_WEIGHTS_SC] && !L[JOB_K_WEIGHTS])
+        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted' needs "
+                        "weights_sc (a constant or a CSV table freq_hz, "
+                        "weight) or a constant weights in [bounds]");
+    if (L[JOB_K_WEIGHTS] && !lv_w && !(sc_w && !L[JOB_K_WEIGHTS_SC]))
+        return key_fail(c, JOB_K_WEIGHTS, GMSS_E_ARG, "not used: %s",
+                        sc_w ? "combine_lv does not list 'weighted' and "
+                               "weights_sc gives the weighting over "
+                               "spacecraft modes"
+                             : "neither combine_lv nor combine_sc lists "
+                               "'weighted'");
+    if (L[JOB_K_WEIGHTS_SC] && !sc_w)
+        return key_fail(c, JOB_K_WEIGHTS_SC, GMSS_E_ARG, "not used: "
+                        "combine_sc does not list 'weighted'");
+
     return GMSS_OK;
 }
 
@@ -1403,80 +1501,8 @@ static int job_check(job_ctx *c)
                         "composite_keep_below_hz, not both",
                         L[JOB_K_COMPOSITE_KEEP_MODES]);
 
-    /* recovery */
-    if (j->recovered_damping == JOB_RDAMP_TABLE && !L[JOB_K_LV_DAMPING])
-        return key_fail(c, L[JOB_K_RECOVERED_DAMPING] ? JOB_K_RECOVERED_DAMPING
-                                                      : JOB_K_LV_DAMPING,
-                        GMSS_E_FORMAT, "recovered_damping = table needs "
-                        "lv_damping (a damping ratio or a CSV table)");
-    if (j->recovered_damping == JOB_RDAMP_ENERGY && L[JOB_K_LV_DAMPING])
-        return key_fail(c, JOB_K_LV_DAMPING, GMSS_E_ARG, "not used with "
-                        "recovered_damping = energy (line %d)",
-                        L[JOB_K_RECOVERED_DAMPING]);
-
-    /* bounds */
-    if ((j->forms & JOB_FORM_SRS_COUPLED) && !(j->forms & JOB_FORM_PAPER))
-        return key_fail(c, JOB_K_FORM, GMSS_E_ARG, "srs-coupled is reported "
-                        "beside the paper form, never instead of it (method "
-                        "5b): list paper too");
-    static const job_key alpha_keys[] = {JOB_K_ALPHA_MIN, JOB_K_ALPHA_MAX,
-                                         JOB_K_ALPHA_STEP};
-    for (size_t i = 0; i < 3; i++)
-        if (j->tuning != JOB_TUNING_GLOBAL && L[alpha_keys[i]])
-            return key_fail(c, alpha_keys[i], GMSS_E_ARG, "applies only to "
-                            "tuning = global, not tuning = %s",
-                            job_tuning_name(j->tuning));
-    if (j->tuning != JOB_TUNING_LOCAL && L[JOB_K_LOCAL_TOLERANCE])
-        return key_fail(c, JOB_K_LOCAL_TOLERANCE, GMSS_E_ARG, "applies only "
-                        "to tuning = local, not tuning = %s",
-                        job_tuning_name(j->tuning));
-    if (j->tuning == JOB_TUNING_GLOBAL) {
-        if (!(j->alpha_min < j->alpha_max))
-            return key_fail(c, L[JOB_K_ALPHA_MAX] ? JOB_K_ALPHA_MAX
-                                                  : JOB_K_ALPHA_MIN,
-                            GMSS_E_ARG, "alpha_min %.10g must be below "
-                            "alpha_max %.10g", j->alpha_min, j->alpha_max);
-        double steps = (j->alpha_max - j->alpha_min) / j->alpha_step + 1;
-        if (steps > JOB_MAX_ALPHA_STEPS)
-            return key_fail(c, JOB_K_ALPHA_STEP, GMSS_E_LIMIT, "%.10g gives "
-                            "%.0f tuning factors, more than %d",
-                            j->alpha_step, floor(steps), JOB_MAX_ALPHA_STEPS);
-        if (j->alpha_step > j->alpha_max - j->alpha_min)
-            return key_fail(c, JOB_K_ALPHA_STEP, GMSS_E_ARG, "%.10g is larger "
-                            "than the range alpha_max - alpha_min = %.10g",
-                            j->alpha_step, j->alpha_max - j->alpha_min);
-    }
-    /* weights: W_l over LV modes [R-37] (a constant, or a table of
-       f_l / f_s) and, when weights_sc is not given and weights is a
-       constant, W_s over spacecraft modes too; weights_sc: W_s(f_s)
-       [R-40] (a constant or a table of f_s) */
-    int lv_w = (j->combine_lv & JOB_COMBINE_WEIGHTED) != 0;
-    int sc_w = (j->combine_sc & JOB_COMBINE_WEIGHTED) != 0;
-    if (lv_w && !L[JOB_K_WEIGHTS])
-        return key_fail(c, JOB_K_COMBINE_LV, GMSS_E_ARG, "'weighted' needs "
-                        "weights (a constant or a CSV table freq_ratio, "
-                        "weight) in [bounds]");
-    if (sc_w && !L[JOB_K_WEIGHTS_SC] && j->weights_table)
-        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted': the "
-                        "table of weights (line %d) is W_l(f_l / f_s) over LV "
-                        "modes [R-37], which has no meaning over spacecraft "
-                        "modes; give weights_sc (a constant, or a CSV table "
-                        "freq_hz, weight: W_s(f_s) [R-40])",
-                        L[JOB_K_WEIGHTS]);
-    if (sc_w && !L[JOB_K_WEIGHTS_SC] && !L[JOB_K_WEIGHTS])
-        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted' needs "
-                        "weights_sc (a constant or a CSV table freq_hz, "
-                        "weight) or a constant weights in [bounds]");
-    if (L[JOB_K_WEIGHTS] && !lv_w && !(sc_w && !L[JOB_K_WEIGHTS_SC]))
-        return key_fail(c, JOB_K_WEIGHTS, GMSS_E_ARG, "not used: %s",
-                        sc_w ? "combine_lv does not list 'weighted' and "
-                               "weights_sc gives the weighting over "
-                               "spacecraft modes"
-                             : "neither combine_lv nor combine_sc lists "
-                               "'weighted'");
-    if (L[JOB_K_WEIGHTS_SC] && !sc_w)
-        return key_fail(c, JOB_K_WEIGHTS_SC, GMSS_E_ARG, "not used: "
-                        "combine_sc does not list 'weighted'");
+    if (check_options(c) != GMSS_OK)
+        return c->e->status;
 
     /* outputs */
     if (c->ov && apply_overrides(c) != GMSS_OK)
@@ -1542,11 +1568,13 @@ static char *stem_of(const char *name)
 }
 
 static int parse_text(const char *text, size_t len, gm_job *job,
-                      const gm_job_overrides *ov, gm_err *e)
+                      const gm_job_overrides *ov, int options_only,
+                      gm_err *e)
 {
     job_ctx c;
     memset(&c, 0, sizeof c);
     c.ov = ov;
+    c.options_only = options_only;
     c.job = job;
     c.e = e;
     c.text = text;
@@ -1581,7 +1609,8 @@ static int parse_text(const char *text, size_t len, gm_job *job,
         }
     }
     if (!ctx_failed(&c))
-        job_check(&c);
+        (void)(options_only == 1 ? GMSS_OK
+               : options_only ? check_options(&c) : job_check(&c));
     gm_numloc_end(&nl);
     if (ctx_failed(&c))
         return e->status;
@@ -1630,7 +1659,30 @@ int job_parse_string(const char *text, const char *name, const char *base_dir,
     gm_err_clear(e);
     int rc = job_begin(job, name, base_dir ? base_dir : ".", e);
     if (rc == GMSS_OK)
-        rc = parse_text(text, strlen(text), job, NULL, e);
+        rc = parse_text(text, strlen(text), job, NULL, 0, e);
+    if (rc != GMSS_OK)
+        job_free(job);
+    return rc;
+}
+
+int job_parse_options(const char *text, const char *name,
+                      const char *base_dir, int checks, gm_job *job,
+                      gm_err *e)
+{
+    if (!job)
+        return gm_err_set(e, GMSS_E_ARG, "job_parse_options: NULL job");
+    memset(job, 0, sizeof *job);
+    if (!text || !name)
+        return gm_err_set(e, GMSS_E_ARG, "job_parse_options: NULL %s",
+                          text ? "name" : "text");
+    gm_err local;
+    gm_err_clear(&local);
+    if (!e)
+        e = &local;
+    gm_err_clear(e);
+    int rc = job_begin(job, name, base_dir ? base_dir : ".", e);
+    if (rc == GMSS_OK)
+        rc = parse_text(text, strlen(text), job, NULL, checks ? 2 : 1, e);
     if (rc != GMSS_OK)
         job_free(job);
     return rc;
@@ -1698,7 +1750,7 @@ int job_load_overrides(const char *path, const gm_job_overrides *ov,
 
     int rc = job_begin(job, path, dir, e);
     if (rc == GMSS_OK)
-        rc = parse_text(text, size, job, ov, e);
+        rc = parse_text(text, size, job, ov, 0, e);
     free(text);
     if (rc != GMSS_OK)
         job_free(job);

@@ -368,6 +368,17 @@ int job_load_overrides(const char *path, const gm_job_overrides *ov,
 int job_parse_string(const char *text, const char *name, const char *base_dir,
                      gm_job *job, gm_err *e);
 
+/* Only the option sections [recovery], [srs] and [bounds] (the stage
+ * options of plugin/stages.c, issue 18): the same keys, values and
+ * defaults as in a job file and, when checks is nonzero, the same
+ * cross-key checks of those sections (a key set alone is checked with
+ * checks 0: a rule between two keys holds once both are set); any other
+ * section, an event, is GMSS_E_ARG.  The job's inputs, events and outputs
+ * stay empty (n_events 0, no paths but the options' own tables). */
+int job_parse_options(const char *text, const char *name,
+                      const char *base_dir, int checks, gm_job *job,
+                      gm_err *e);
+
 /* Free everything a job owns and zero it (NULL and a zeroed job are fine). */
 void job_free(gm_job *job);
 
