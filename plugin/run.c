@@ -175,25 +175,8 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
         s = run_load_spacecraft(&st, e);
     if (!s && bounds && st.refs->qs_peaks)
         s = run_load_ref_qs(&st, e);
-    if (!s && bounds && job->weights_table)
-        s = run_read_curve(job->weights_table, "[bounds] weights", "freq_ratio",
-                           "weight", 0, &st.nwr, &st.wr_ratio, &st.wr_W, e);
-    for (int k = 0; !s && k < st.nwr; k++)
-        if (!(st.wr_W[k] >= 0))
-            s = gm_err_set(e, GMSS_E_FORMAT,
-                           "[bounds] weights: %s: row %d: weight %.9g must be "
-                           ">= 0",
-                           job->weights_table, k + 1, st.wr_W[k]);
-    if (!s && bounds && job->weights_sc_table)
-        s = run_read_curve(job->weights_sc_table, "[bounds] weights_sc",
-                           "freq_hz", "weight", 0, &st.nws, &st.ws_f, &st.ws_W,
-                           e);
-    for (int k = 0; !s && k < st.nws; k++)
-        if (!(st.ws_W[k] >= 0))
-            s = gm_err_set(e, GMSS_E_FORMAT,
-                           "[bounds] weights_sc: %s: row %d: weight %.9g must "
-                           "be >= 0",
-                           job->weights_sc_table, k + 1, st.ws_W[k]);
+    if (!s && bounds)
+        s = run_load_weights(&st, e);
     if (!s && bounds)
         s = run_make_cases(&st, e);
     if (!s)

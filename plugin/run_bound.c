@@ -49,6 +49,34 @@ int run_make_cases(run_state *st, gm_err *e)
     return GMSS_OK;
 }
 
+/* [bounds] weights = FILE and weights_sc = FILE: the curves W(f_l / f_s)
+ * and W_s(f_s) (run_execute and the bound stage of plugin/stages.c). */
+int run_load_weights(run_state *st, gm_err *e)
+{
+    const gm_job *job = st->c;
+    int s = GMSS_OK;
+    if (job->weights_table)
+        s = run_read_curve(job->weights_table, "[bounds] weights", "freq_ratio",
+                           "weight", 0, &st->nwr, &st->wr_ratio, &st->wr_W, e);
+    for (int k = 0; !s && k < st->nwr; k++)
+        if (!(st->wr_W[k] >= 0))
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "[bounds] weights: %s: row %d: weight %.9g must be "
+                           ">= 0",
+                           job->weights_table, k + 1, st->wr_W[k]);
+    if (!s && job->weights_sc_table)
+        s = run_read_curve(job->weights_sc_table, "[bounds] weights_sc",
+                           "freq_hz", "weight", 0, &st->nws, &st->ws_f,
+                           &st->ws_W, e);
+    for (int k = 0; !s && k < st->nws; k++)
+        if (!(st->ws_W[k] >= 0))
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "[bounds] weights_sc: %s: row %d: weight %.9g must "
+                           "be >= 0",
+                           job->weights_sc_table, k + 1, st->ws_W[k]);
+    return s;
+}
+
 /* v0 = interface: the physical interface accelerations of the composite
  * analysis, u_i(t) = phi_ic qdd_c(t), and the composite modes they belong
  * to; v0n fitted so that their synthesised spectrum envelopes the given
@@ -299,7 +327,7 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
            a correction.  Absolute accelerations (rigid-body data,
            truncation on) add phi_R Rdd_i and bounded on the cut-off. */
         int absacc = st->c->truncation && sc->phi_R_pt;
-        if (!absacc && gm_modeset_has_shapes(sc->modes)) {
+        if (!absacc && sc->modes && gm_modeset_has_shapes(sc->modes)) {
             int amax = 0;
             for (int a = 1; a < ni; a++)
                 if (fabs(Rdd0[a]) > fabs(Rdd0[amax]))
@@ -423,7 +451,11 @@ int run_stage_bound(run_state *st, gm_err *e)
         o.v0_rule = GM_V0_GIVEN;
         o.w1v0_given = w1v0;
     }
-    o.want_members = st->scm->nelemres > 0;
+    /* a spacecraft from arrays (plugin/stages.c) has no modes file: its
+       modal bounds only */
+    o.want_members = st->scm && st->scm->nelemres > 0;
+    if (!st->scm)
+        o.want_grids = 0;
     o.truncation = c->truncation;
     o.rdd_rule = c->interface_acc == JOB_IFACE_ACC_PEAK  ? GM_RDD_PEAK
                  : c->interface_acc == JOB_IFACE_ACC_MAX ? GM_RDD_MAX

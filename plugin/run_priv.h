@@ -278,6 +278,14 @@ int run_stage_accel(run_state *st, gm_err *e);
 int run_stage_write_recovery(run_state *st, int first_event, gm_err *e);
 
 /* ---- run_srs.c ---- */
+/* The v0 table (one row per LV mode: mode, freq_hz, rigid, one_plus_M_l,
+ * omega1_hz, xi1, srs_damping, A_peak, f_peak_hz, omega1_v0, v0) and the
+ * coarse spectra (mode, freq_hz, pseudo_acc) of the event's Qdd, the
+ * damping used, the largest A_peak and the count of under-sampled
+ * spectrum points; the tables are the caller's
+ * (gm_table_free).  run_stage_srs and plugin/stages.c gmss_srs. */
+int run_srs_v0(run_state *st, gm_table *tv, gm_table *tc, int *nrig,
+               double *xv, double *Amax, int32_t *nunder, gm_err *e);
 int run_stage_srs(run_state *st, gm_err *e);
 
 /* ---- run_spacecraft.c ---- */
@@ -289,6 +297,7 @@ int run_spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e);
 
 /* ---- run_bound.c ---- */
 int run_make_cases(run_state *st, gm_err *e);
+int run_load_weights(run_state *st, gm_err *e);
 void run_coupled_desc(const run_state *st, double *Om, gm_tr_coupled *cp);
 int run_stage_bound(run_state *st, gm_err *e);
 

@@ -15,7 +15,9 @@
 /* One event: BASENAME_EVENT_srs.csv (mode, freq_hz, pseudo_acc: the coarse
  * band of every elastic LV mode) and BASENAME_EVENT_v0.csv (one row per
  * LV mode). */
-int run_stage_srs(run_state *st, gm_err *e)
+int run_srs_v0(run_state *st, gm_table *tv_out, gm_table *tc_out,
+               int *nrig_out, double *xv_out, double *Amax_out,
+               int32_t *nunder_out, gm_err *e)
 {
     const gm_job *c = st->c;
     const gm_recovery *r = &st->rec;
@@ -159,6 +161,35 @@ int run_stage_srs(run_state *st, gm_err *e)
                 "srs: %d spectrum points have fewer than %d samples per "
                 "cycle (dt %.6g s): resample the LV histories",
                 nunder, GM_SRS_MIN_PPC, st->dt);
+    *tv_out = tv;
+    *tc_out = tc;
+    memset(&tv, 0, sizeof tv);
+    memset(&tc, 0, sizeof tc);
+    *nrig_out = nrig;
+    *xv_out = xv;
+    *Amax_out = Amax;
+    *nunder_out = nunder;
+done:
+    free(rigid);
+    free(h);
+    free(f);
+    free(a);
+    gm_table_free(&tc);
+    gm_table_free(&tv);
+    return s;
+}
+
+/* One event: the tables of run_srs_v0 written as CSV. */
+int run_stage_srs(run_state *st, gm_err *e)
+{
+    const gm_job *c = st->c;
+    int L = st->rec.L, npts = c->srs_points, nrig = 0;
+    int32_t nunder = 0;
+    double xv = 0, Amax = 0;
+    gm_table tc, tv;
+    int s = run_srs_v0(st, &tv, &tc, &nrig, &xv, &Amax, &nunder, e);
+    if (s)
+        return s;
     char pc[2 * GM_ERR_MSG_MAX], pv[2 * GM_ERR_MSG_MAX], suffix[96];
     snprintf(suffix, sizeof suffix, "_%s_srs.csv", st->ev->name);
     s = run_out_path(st, suffix, pc, sizeof pc, e);
@@ -208,10 +239,6 @@ int run_stage_srs(run_state *st, gm_err *e)
     run_js_set(st, js, "srs_curves", run_js_str(tc.nrow > 0 ? pc : ""));
     run_js_set(st, js, "srs_v0", run_js_str(pv));
 done:
-    free(rigid);
-    free(h);
-    free(f);
-    free(a);
     gm_table_free(&tc);
     gm_table_free(&tv);
     return s;
