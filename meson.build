@@ -94,7 +94,7 @@ io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 
 plugin_modules = ['gmss', 'run', 'run_summary', 'run_inputs', 'run_event',
                   'run_recover', 'run_srs', 'run_spacecraft', 'run_ltm',
                   'run_bound', 'run_verify', 'run_outputs', 'run_report',
-                  'run_report_tables']
+                  'run_report_tables', 'stages']
 
 lib_sources = []
 foreach m : core_modules
@@ -211,6 +211,15 @@ if have_op2_test
     test(v[0], op2_test_exe, env : venv, protocol : 'tap',
       timeout : 300, workdir : meson.project_build_root())
   endforeach
+endif
+
+# The analysis as stages (issue 18) through the public ABI only, against
+# gmss_run_job on the sample (tests/test_stages.c; doc/stages.md).
+if fs.exists('tests/test_stages.c')
+  stages_exe = executable('test_stages', files('tests/test_stages.c'),
+    include_directories : inc, dependencies : deps, link_with : libgmss)
+  test('stages', stages_exe, env : test_env, protocol : 'tap',
+    timeout : 300, workdir : meson.project_build_root())
 endif
 
 # A host built against the FIRST release's header (tests/abi_v1/gmss.h)

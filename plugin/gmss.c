@@ -25,6 +25,7 @@
 #include "sample_ini.h"
 #include "sample_write.h"
 #include "srs.h"
+#include "stages.h"
 
 #define STR_(x) #x
 #define STR(x) STR_(x)
@@ -1777,6 +1778,33 @@ GMSS_API gmss_status gmss_session_set_outputs(gmss_session *s,
 
 /* ---- the entry table ------------------------------------------------------ */
 
+/* ---- for plugin/stages.c (stages.h) ------------------------------------------ */
+
+gmss_status stg_fail_err(const gm_err *e) { return fail_err(e); }
+
+gmss_status stg_fail(gmss_status st, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(last_error_, sizeof last_error_, fmt, ap);
+    va_end(ap);
+    return st;
+}
+
+gm_log stg_session_log(gmss_session *s)
+{
+    if (!s) {
+        gm_log none = {NULL, NULL};
+        return none;
+    }
+    return session_log(s);
+}
+
+int stg_session_threads(const gmss_session *s)
+{
+    return s ? (int)s->threads : -1;
+}
+
 static const gmss_api api_ = {
     .struct_size = sizeof(gmss_api),
     .abi_version = GMSS_ABI_VERSION,
@@ -1835,7 +1863,44 @@ static const gmss_api api_ = {
     .shape_point_copy = gmss_shape_point_copy,
     .elemres_copy = gmss_elemres_copy,
     .resultset_grid_copy = gmss_resultset_grid_copy,
-    .resultset_elem_copy = gmss_resultset_elem_copy,
+    .resultset_elem_copy = gmss_resultset_elem_copy,    .options_create = gmss_options_create,
+    .options_destroy = gmss_options_destroy,
+    .options_set = gmss_options_set,
+    .lvmodes_create = gmss_lvmodes_create,
+    .lvmodes_from_job = gmss_lvmodes_from_job,
+    .lvmodes_destroy = gmss_lvmodes_destroy,
+    .lvmodes_info = gmss_lvmodes_info,
+    .lvmodes_copy = gmss_lvmodes_copy,
+    .history_create = gmss_history_create,
+    .history_from_job = gmss_history_from_job,
+    .history_destroy = gmss_history_destroy,
+    .history_set_initial_state = gmss_history_set_initial_state,
+    .history_info = gmss_history_info,
+    .history_copy = gmss_history_copy,
+    .spacecraft_create = gmss_spacecraft_create,
+    .spacecraft_from_job = gmss_spacecraft_from_job,
+    .spacecraft_destroy = gmss_spacecraft_destroy,
+    .spacecraft_info = gmss_spacecraft_info,
+    .spacecraft_copy = gmss_spacecraft_copy,
+    .recover = gmss_recover,
+    .recovery_destroy = gmss_recovery_destroy,
+    .recovery_info = gmss_recovery_info,
+    .recovery_copy = gmss_recovery_copy,
+    .accelerations = gmss_accelerations,
+    .accels_destroy = gmss_accels_destroy,
+    .accels_info = gmss_accels_info,
+    .accels_copy = gmss_accels_copy,
+    .srs = gmss_srs,
+    .spectra_destroy = gmss_spectra_destroy,
+    .spectra_info = gmss_spectra_info,
+    .spectra_column = gmss_spectra_column,
+    .spectra_copy = gmss_spectra_copy,
+    .bound = gmss_bound,
+    .bounds_destroy = gmss_bounds_destroy,
+    .bounds_info = gmss_bounds_info,
+    .bounds_case = gmss_bounds_case,
+    .bounds_qs_copy = gmss_bounds_qs_copy,
+    .bounds_iface_copy = gmss_bounds_iface_copy,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

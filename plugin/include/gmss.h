@@ -769,6 +769,266 @@ GMSS_API gmss_status gmss_session_set_outputs(gmss_session *s,
                                               const char *basename,
                                               int force);
 
+/* ---- the analysis as stages (issue 18) -----------------------------------
+ * The chain gmss_run_job runs, one stage at a time, on objects a host
+ * builds from its own arrays or from a job file's deliveries:
+ *
+ *   gmss_lvmodes    the LV side: composite (LV + dummy) modes omega_c, xi_c
+ *                   and interface rows phi_ic, the dummy's modes omega_d,
+ *                   xi_d, m_di and rigid mass M_iid, the retained mass M0
+ *   gmss_history    one event: composite modal accelerations qdd_c(t)
+ *                   (optionally q_c, qd_c) at a uniform step dt
+ *   gmss_spacecraft the new spacecraft: omega_s, xi_s, m_si, M_ii (from a
+ *                   job also its shapes, element results and LTM, for the
+ *                   member and grid bounds the job would write)
+ *   gmss_options    the job file's [recovery], [srs] and [bounds] keys,
+ *                   same names, values, defaults and checks
+ *
+ *   gmss_recover        lvmodes            -> gmss_recovery (Appendix C)
+ *   gmss_accelerations  recovery + history -> gmss_accels (Qdd_l(t))
+ *   gmss_srs            accels + spacecraft -> gmss_spectra (v0, method §3-4)
+ *   gmss_bound          accels + spacecraft -> gmss_bounds (Q_s per case)
+ *
+ * These stages ARE the runner's: gmss_run_job calls the same internal
+ * functions (plugin/run_*.c) on the same numbers, so a host calling the
+ * stages on the arrays of a job's deliveries gets the job's numbers bit
+ * for bit (tests/test_stages.c; doc/stages.md).
+ *
+ * Arrays are C row-major and COPIED at creation (the caller's buffers are
+ * never kept).  Frequencies are circular, rad/s (omega), as the method
+ * writes them; 6 x 6 matrices are row-major [6][6]; interface rows have the
+ * six components T1 T2 T3 R1 R2 R3 of the interface grid.  A result object
+ * keeps a reference to the objects it was computed from: any object may be
+ * destroyed in any order (destroy = release).  Every destroy accepts NULL.
+ * An object may be read from several threads at once; a stage only reads
+ * its inputs.  Log lines and progress go to the session's callbacks; a
+ * NULL session is allowed (no log; threads from the options).
+ */
+
+typedef struct gmss_lvmodes gmss_lvmodes;
+typedef struct gmss_history gmss_history;
+typedef struct gmss_spacecraft gmss_spacecraft;
+typedef struct gmss_options gmss_options;
+typedef struct gmss_recovery gmss_recovery;
+typedef struct gmss_accels gmss_accels;
+typedef struct gmss_spectra gmss_spectra;
+typedef struct gmss_bounds gmss_bounds;
+
+/**
+ * Stage options, defaults those of a job file (doc/job-file.md).  Note the
+ * job file's rule that recovered_damping = table (the default) needs
+ * [recovery] lv_damping: set it (e.g. "0.01") before gmss_recover.
+ */
+GMSS_API gmss_status gmss_options_create(gmss_options **out);
+GMSS_API void gmss_options_destroy(gmss_options *o);
+/**
+ * Set one key of [section] ("recovery", "srs" or "bounds") to the text
+ * value, exactly as in a job file ("form", "paper,srs-coupled").  The key
+ * and its value are checked here as the job parser checks them (names,
+ * ranges, tables that must exist); on an error nothing changes and the
+ * message names the key.  The rules between keys (alpha_min only with
+ * tuning = global, lv_damping with recovered_damping = table, ...) are
+ * checked when a stage runs, since keys are set one at a time.  A key set
+ * again takes its new value.  A table value (lv_damping, weights) is a
+ * path, relative to the working directory.
+ * Errors: GMSS_E_ARG (NULL, unknown section), GMSS_E_FORMAT / GMSS_E_ARG
+ * (the job parser's: unknown key, bad value), GMSS_E_IO (a table missing).
+ */
+GMSS_API gmss_status gmss_options_set(gmss_options *o, const char *section,
+                                      const char *key, const char *value);
+
+/**
+ * An LV mode set from arrays (copied):
+ *   C composite modes: omega_c[C] (rad/s, >= 0), xi_c[C] in [0, 1),
+ *     phi_ic[C][6] the interface rows of the mass-normalised shapes;
+ *   Sd dummy modes: omega_d[Sd] (rad/s, > 0), xi_d[Sd], m_di[Sd][6] the
+ *     modal participation phi_d^T M phi_R; M_iid[6][6] its rigid mass;
+ *   M0[6][6] the retained mass, or NULL: the [recovery] m0 option decides
+ *     (dummy, the default: M0 = M_iid; zero); an explicit M0 and an
+ *     explicit m0 option together are GMSS_E_ARG at gmss_recover;
+ *   components: the interface components used, as the job's
+ *     interface_components ("123456", "3"); NULL = all six.
+ * Errors: GMSS_E_ARG (NULL array, C or Sd 0, a NaN / Inf / negative
+ * frequency, damping outside [0, 1), a bad component string), NOMEM.
+ */
+GMSS_API gmss_status gmss_lvmodes_create(
+    size_t C, const double *omega_c, const double *xi_c,
+    const double *phi_ic, size_t Sd, const double *omega_d,
+    const double *xi_d, const double *m_di, const double *M_iid,
+    const double *M0, const char *components, gmss_lvmodes **out);
+/** The LV mode set a job file's [inputs] and [recovery] m0 deliver, read
+    by the runner's own readers (composite modes and table, dummy tables,
+    M0). */
+GMSS_API gmss_status gmss_lvmodes_from_job(gmss_session *s,
+                                           const char *job_path,
+                                           gmss_lvmodes **out);
+GMSS_API void gmss_lvmodes_destroy(gmss_lvmodes *lv);
+/** Sizes: composite modes C, dummy modes Sd, has_m0 1 when an explicit
+    M0 is held; components the bit set (bit c-1 for component c). */
+GMSS_API gmss_status gmss_lvmodes_info(const gmss_lvmodes *lv, size_t *C,
+                                       size_t *Sd, int *has_m0,
+                                       unsigned *components);
+/** Bulk copy in the layout of gmss_lvmodes_create; any array may be NULL;
+    cap_c >= C (omega_c, xi_c) and 6 C (phi_ic), cap_d likewise for Sd;
+    M_iid, M0 take 36 (M0 zero when none is held). */
+GMSS_API gmss_status gmss_lvmodes_copy(const gmss_lvmodes *lv, size_t cap_c,
+                                       double *omega_c, double *xi_c,
+                                       double *phi_ic, size_t cap_d,
+                                       double *omega_d, double *xi_d,
+                                       double *m_di, double *M_iid,
+                                       double *M0);
+
+/**
+ * An event history from arrays (copied): nt >= 2 samples at step dt > 0 of
+ * nmode composite modal accelerations qdd[nt][nmode] (row k = time k dt);
+ * qd, q the same shape or both NULL (then the initial state is decided
+ * from qdd alone, as in a job file; gmss_history_set_initial_state).
+ * name labels messages (NULL: "event").  Errors: GMSS_E_ARG (NULL, sizes,
+ * a NaN / Inf sample, only one of q and qd).
+ */
+GMSS_API gmss_status gmss_history_create(const char *name, size_t nt,
+                                         size_t nmode, double dt,
+                                         const double *qdd, const double *qd,
+                                         const double *q,
+                                         gmss_history **out);
+/** Event `event` (0-based, the job's order) of a job file: its histories
+    read by the runner's readers (OP4, .mat, CSV; composite_keep_* as the
+    job says), its initial_state setting kept. */
+GMSS_API gmss_status gmss_history_from_job(gmss_session *s,
+                                           const char *job_path,
+                                           size_t event, gmss_history **out);
+GMSS_API void gmss_history_destroy(gmss_history *h);
+/** [event] initial_state: "auto" (default), "rest" or "first-sample". */
+GMSS_API gmss_status gmss_history_set_initial_state(gmss_history *h,
+                                                    const char *value);
+/** nt, nmode, dt and the name (borrowed). */
+GMSS_API gmss_status gmss_history_info(const gmss_history *h, size_t *nt,
+                                       size_t *nmode, double *dt,
+                                       const char **name);
+/** qdd, qd, q into [nt][nmode] buffers of cap doubles each (NULL: not
+    copied); GMSS_E_NOTFOUND when qd or q is asked for and not held. */
+GMSS_API gmss_status gmss_history_copy(const gmss_history *h, size_t cap,
+                                       double *qdd, double *qd, double *q);
+
+/**
+ * A modal spacecraft from arrays (copied): S modes omega_s[S] (rad/s, > 0),
+ * xi_s[S] in [0, 1), m_si[S][6] = phi_s^T M phi_R (unit modal masses) and
+ * M_ii[6][6] its rigid mass about the interface.  Without shapes: gmss_bound
+ * gives the modal bounds Q_s and the interface force, no member or grid
+ * bounds.  Errors: GMSS_E_ARG (NULL, S 0, NaN, range), NOMEM.
+ */
+GMSS_API gmss_status gmss_spacecraft_create(size_t S, const double *omega_s,
+                                            const double *xi_s,
+                                            const double *m_si,
+                                            const double *M_ii,
+                                            gmss_spacecraft **out);
+/** The new spacecraft a job file delivers (modes or Craig-Bampton, its
+    tables, LTM), read by the runner's readers. */
+GMSS_API gmss_status gmss_spacecraft_from_job(gmss_session *s,
+                                              const char *job_path,
+                                              gmss_spacecraft **out);
+GMSS_API void gmss_spacecraft_destroy(gmss_spacecraft *sc);
+/** S; has_shapes 1 when shapes / element results are held (from a job). */
+GMSS_API gmss_status gmss_spacecraft_info(const gmss_spacecraft *sc,
+                                          size_t *S, int *has_shapes);
+/** Bulk copy in the layout of gmss_spacecraft_create (cap >= S, 6 S). */
+GMSS_API gmss_status gmss_spacecraft_copy(const gmss_spacecraft *sc,
+                                          size_t cap, double *omega_s,
+                                          double *xi_s, double *m_si,
+                                          double *M_ii);
+
+/**
+ * Appendix C: the LV modes loaded by M0 recovered from the composite and
+ * dummy modes (core/recover.c through the runner's stage), their damping
+ * by [recovery] recovered_damping / lv_damping.  opts NULL: defaults
+ * (which need lv_damping: GMSS_E_FORMAT naming it).
+ * Errors: GMSS_E_ARG (NULL, M0 given twice), the recovery's
+ * (GMSS_E_NUMERIC with the root table's reason).
+ */
+GMSS_API gmss_status gmss_recover(gmss_session *s, const gmss_lvmodes *lv,
+                                  const gmss_options *opts,
+                                  gmss_recovery **out);
+GMSS_API void gmss_recovery_destroy(gmss_recovery *r);
+/** L recovered modes, the Appendix C root count and the orthogonality
+    residuals max|V'M~V - I|, max off-diagonal |V'K~V| (method §10). */
+GMSS_API gmss_status gmss_recovery_info(const gmss_recovery *r, size_t *L,
+                                        size_t *nroot, double *ortho_mass,
+                                        double *ortho_stiff);
+/** Omega[L] (rad/s), xi[L], Psi[L][6] the interface shapes [C-11] (zero
+    in components outside the interface); cap >= L (6 L for Psi). */
+GMSS_API gmss_status gmss_recovery_copy(const gmss_recovery *r, size_t cap,
+                                        double *Omega, double *xi,
+                                        double *Psi);
+
+/**
+ * The modal accelerations Qdd_l(t) of the recovered modes for one event
+ * ([recovery] route; the initial state as the history says, issue 15).
+ * The history's nmode must be the LV mode set's C.
+ */
+GMSS_API gmss_status gmss_accelerations(gmss_session *s,
+                                        const gmss_recovery *r,
+                                        const gmss_history *h,
+                                        const gmss_options *opts,
+                                        gmss_accels **out);
+GMSS_API void gmss_accels_destroy(gmss_accels *a);
+/** nt, L, dt; start 0 = from rest, 1 = a quasi-static initial state. */
+GMSS_API gmss_status gmss_accels_info(const gmss_accels *a, size_t *nt,
+                                      size_t *L, double *dt, int *start);
+/** Qdd[nt][L] (cap >= nt L). */
+GMSS_API gmss_status gmss_accels_copy(const gmss_accels *a, size_t cap,
+                                      double *Qdd);
+
+/**
+ * The v0 of every LV mode from the shock spectra of its Qdd_l (method §3,
+ * §4; [srs] damping, points, pad_periods): the table gmss srs writes as
+ * BASENAME_EVENT_v0.csv, one row per LV mode, columns named by
+ * gmss_spectra_column.
+ */
+GMSS_API gmss_status gmss_srs(gmss_session *s, const gmss_accels *a,
+                              const gmss_spacecraft *sc,
+                              const gmss_options *opts, gmss_spectra **out);
+GMSS_API void gmss_spectra_destroy(gmss_spectra *sp);
+/** Rows (L) and columns of the v0 table. */
+GMSS_API gmss_status gmss_spectra_info(const gmss_spectra *sp, size_t *nrow,
+                                       size_t *ncol);
+/** Name of column j (borrowed): mode, freq_hz, rigid, one_plus_M_l,
+    omega1_hz, xi1, srs_damping, A_peak, f_peak_hz, omega1_v0, v0. */
+GMSS_API gmss_status gmss_spectra_column(const gmss_spectra *sp, size_t j,
+                                         const char **name);
+/** The table [nrow][ncol] row-major (cap >= nrow ncol). */
+GMSS_API gmss_status gmss_spectra_copy(const gmss_spectra *sp, size_t cap,
+                                       double *table);
+
+/**
+ * The bounds of the new spacecraft on the recovered LV for one event: one
+ * case per form x combination rule of [bounds] (the job's cases, in the
+ * job's order), the default analysis when opts is NULL.  The LV mode set
+ * of the recovery and the spacecraft must use the same interface
+ * components.
+ */
+GMSS_API gmss_status gmss_bound(gmss_session *s, const gmss_accels *a,
+                                const gmss_spacecraft *sc,
+                                const gmss_options *opts, gmss_bounds **out);
+GMSS_API void gmss_bounds_destroy(gmss_bounds *b);
+/** Cases, spacecraft modes S, LV modes L. */
+GMSS_API gmss_status gmss_bounds_info(const gmss_bounds *b, size_t *ncase,
+                                      size_t *S, size_t *L);
+/** Case k: its form, LV and spacecraft combination rules and tuning as the
+    job file names them (borrowed, static) and the tuning factor alpha. */
+GMSS_API gmss_status gmss_bounds_case(const gmss_bounds *b, size_t k,
+                                      const char **form, const char **lv,
+                                      const char **sc, const char **tuning,
+                                      double *alpha);
+/** Q_s[S], the bound on every spacecraft modal coordinate of case k
+    (cap >= S). */
+GMSS_API gmss_status gmss_bounds_qs_copy(const gmss_bounds *b, size_t k,
+                                         size_t cap, double *Q_s);
+/** The interface force and moment bound of case k, T1..R3 (NaN outside
+    the interface): total, modal part, residual-mass part (each 6). */
+GMSS_API gmss_status gmss_bounds_iface_copy(const gmss_bounds *b, size_t k,
+                                            double F[6], double F_modal[6],
+                                            double F_res[6]);
+
 /* ---- plugin entry table ------------------------------------------------- */
 
 /**
@@ -873,6 +1133,79 @@ typedef struct gmss_api {
     gmss_status (*resultset_elem_copy)(const gmss_file *, size_t, size_t,
                                        size_t, int32_t *, int32_t *, size_t,
                                        double *);
+    /* the analysis as stages (issue 18) */
+    gmss_status (*options_create)(gmss_options **);
+    void (*options_destroy)(gmss_options *);
+    gmss_status (*options_set)(gmss_options *, const char *, const char *,
+                               const char *);
+    gmss_status (*lvmodes_create)(size_t, const double *, const double *,
+                                  const double *, size_t, const double *,
+                                  const double *, const double *,
+                                  const double *, const double *,
+                                  const char *, gmss_lvmodes **);
+    gmss_status (*lvmodes_from_job)(gmss_session *, const char *,
+                                    gmss_lvmodes **);
+    void (*lvmodes_destroy)(gmss_lvmodes *);
+    gmss_status (*lvmodes_info)(const gmss_lvmodes *, size_t *, size_t *,
+                                int *, unsigned *);
+    gmss_status (*lvmodes_copy)(const gmss_lvmodes *, size_t, double *,
+                                double *, double *, size_t, double *,
+                                double *, double *, double *, double *);
+    gmss_status (*history_create)(const char *, size_t, size_t, double,
+                                  const double *, const double *,
+                                  const double *, gmss_history **);
+    gmss_status (*history_from_job)(gmss_session *, const char *, size_t,
+                                    gmss_history **);
+    void (*history_destroy)(gmss_history *);
+    gmss_status (*history_set_initial_state)(gmss_history *, const char *);
+    gmss_status (*history_info)(const gmss_history *, size_t *, size_t *,
+                                double *, const char **);
+    gmss_status (*history_copy)(const gmss_history *, size_t, double *,
+                                double *, double *);
+    gmss_status (*spacecraft_create)(size_t, const double *, const double *,
+                                     const double *, const double *,
+                                     gmss_spacecraft **);
+    gmss_status (*spacecraft_from_job)(gmss_session *, const char *,
+                                       gmss_spacecraft **);
+    void (*spacecraft_destroy)(gmss_spacecraft *);
+    gmss_status (*spacecraft_info)(const gmss_spacecraft *, size_t *, int *);
+    gmss_status (*spacecraft_copy)(const gmss_spacecraft *, size_t, double *,
+                                   double *, double *, double *);
+    gmss_status (*recover)(gmss_session *, const gmss_lvmodes *,
+                           const gmss_options *, gmss_recovery **);
+    void (*recovery_destroy)(gmss_recovery *);
+    gmss_status (*recovery_info)(const gmss_recovery *, size_t *, size_t *,
+                                 double *, double *);
+    gmss_status (*recovery_copy)(const gmss_recovery *, size_t, double *,
+                                 double *, double *);
+    gmss_status (*accelerations)(gmss_session *, const gmss_recovery *,
+                                 const gmss_history *, const gmss_options *,
+                                 gmss_accels **);
+    void (*accels_destroy)(gmss_accels *);
+    gmss_status (*accels_info)(const gmss_accels *, size_t *, size_t *,
+                               double *, int *);
+    gmss_status (*accels_copy)(const gmss_accels *, size_t, double *);
+    gmss_status (*srs)(gmss_session *, const gmss_accels *,
+                       const gmss_spacecraft *, const gmss_options *,
+                       gmss_spectra **);
+    void (*spectra_destroy)(gmss_spectra *);
+    gmss_status (*spectra_info)(const gmss_spectra *, size_t *, size_t *);
+    gmss_status (*spectra_column)(const gmss_spectra *, size_t,
+                                  const char **);
+    gmss_status (*spectra_copy)(const gmss_spectra *, size_t, double *);
+    gmss_status (*bound)(gmss_session *, const gmss_accels *,
+                         const gmss_spacecraft *, const gmss_options *,
+                         gmss_bounds **);
+    void (*bounds_destroy)(gmss_bounds *);
+    gmss_status (*bounds_info)(const gmss_bounds *, size_t *, size_t *,
+                               size_t *);
+    gmss_status (*bounds_case)(const gmss_bounds *, size_t, const char **,
+                               const char **, const char **, const char **,
+                               double *);
+    gmss_status (*bounds_qs_copy)(const gmss_bounds *, size_t, size_t,
+                                  double *);
+    gmss_status (*bounds_iface_copy)(const gmss_bounds *, size_t, double[6],
+                                     double[6], double[6]);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
