@@ -252,7 +252,8 @@ if py3_debian.found()
   install_data(files('python/gmss/__init__.py',
       'python/gmss/_lib.py', 'python/gmss/errors.py',
       'python/gmss/session.py', 'python/gmss/file.py',
-      'python/gmss/analysis.py', 'python/gmss/campaign.py'),
+      'python/gmss/analysis.py', 'python/gmss/campaign.py',
+      'python/gmss/stages.py'),
     install_dir : py_site / 'gmss')
   py_env = environment()
   py_env.set('GMSS_SHARED', shared_dir)

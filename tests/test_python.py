@@ -40,6 +40,10 @@ PEER = os.path.join(SHARED, "peer-data") if SHARED else ""
 # Single-precision files hold floats: two readers of the same float agree
 # exactly, a float against a double of the same value to float rounding.
 FLOAT_RTOL = 2.0 ** -23
+# pyYeti's SolveUnc against the sample generator's exact integration of
+# the same piecewise-linear force: both exact for that forcing, so only
+# round-off differs: measured 7.1e-10 on Q_s (test_pyyeti_solveunc)
+PYYETI_RTOL = 1e-8
 
 
 def punch_line(out, content):
@@ -419,6 +423,144 @@ class PeerData(unittest.TestCase):
         self.assertEqual(np.abs(phi[0]).max(), 1.0)
         tables = {(b.table, b.etype) for b in f.element_results()}
         self.assertIn(("OEF1X", "CBAR"), tables)
+
+
+class Stages(unittest.TestCase):
+    """The analysis as stages on numpy arrays (gmss.LVModes ... gmss.bound)
+    against the sample job run through gmss_run_job: the same numbers,
+    bitwise (the stages are the runner's functions; doc/stages.md), read
+    from the run's HDF5 with h5py (an independent reader)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory(prefix="gmss_py_stages_")
+        d = cls.dir.name
+        cls.s = gmss.Session(threads=2)
+        gmss.sample_write(d, session=cls.s)
+        src = os.environ.get("GMSS_SOURCE_ROOT", "")
+        with open(os.path.join(src, "samples", "sample.ini")) as fi, \
+                open(os.path.join(d, "sample.ini"), "w") as fo:
+            fo.write(fi.read())
+        cls.job = os.path.join(d, "sample.ini")
+        gmss.run_job(cls.job, session=cls.s)
+        # the sample job's [recovery], [srs], [bounds]
+        cls.opts = gmss.Options(
+            recovery={"m0": "dummy", "recovered_damping": "table",
+                      "lv_damping": 0.01, "route": "forcing"},
+            srs={"damping": "spacecraft", "points": 50},
+            bounds={"form": ["paper", "srs-coupled"], "v0": "srs",
+                    "tuning": "none", "combine_lv": "rss,qs+rss",
+                    "combine_sc": "rss"})
+        lv0 = gmss.LVModes.from_job(cls.job, session=cls.s)
+        cls.lva = lv0.arrays()
+        cls.sca = gmss.Spacecraft.from_job(cls.job, session=cls.s).arrays()
+        cls.ha = gmss.History.from_job(cls.job, 0, session=cls.s).arrays()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.s.close()
+        cls.dir.cleanup()
+
+    def h5(self, name):
+        try:
+            import h5py
+        except ImportError:
+            self.skipTest("h5py is not importable (apt-get install "
+                          "python3-h5py)")
+        with h5py.File(os.path.join(self.dir.name, "gmss_sample.h5"),
+                       "r") as f:
+            return f[name][()]
+
+    def stages(self, ha=None):
+        a = self.lva
+        lv = gmss.LVModes(a["omega_c"], a["xi_c"], a["phi_ic"],
+                          a["omega_d"], a["xi_d"], a["m_di"], a["M_iid"],
+                          M0=a["M0"])
+        c = self.sca
+        sc = gmss.Spacecraft(c["omega_s"], c["xi_s"], c["m_si"], c["M_ii"])
+        h = ha or self.ha
+        ev = gmss.History(h["qdd"], h["dt"], qd=h["qd"], q=h["q"],
+                          name="thrust")
+        rec = gmss.recover(lv, self.opts, session=self.s)
+        acc = gmss.accelerations(rec, ev, self.opts, session=self.s)
+        return rec, acc, sc
+
+    def test_stages_equal_the_job_bitwise(self):
+        rec, acc, sc = self.stages()
+        np.testing.assert_array_equal(
+            rec.omega / (2 * math.pi), self.h5("/GMSS/RECOVERY/FREQUENCY"))
+        np.testing.assert_array_equal(rec.psi, self.h5("/GMSS/RECOVERY/PSI"))
+        b = gmss.bound(acc, sc, self.opts, session=self.s)
+        self.assertEqual([(c["form"], c["lv"]) for c in b.cases],
+                         [("paper", "RSS"), ("paper", "QS+RSS"),
+                          ("srs-coupled", "RSS"), ("srs-coupled", "QS+RSS")])
+        for k in range(4):
+            np.testing.assert_array_equal(
+                b.q_s[k], self.h5(f"/GMSS/BOUND/CASE{k + 1}/Q_S"))
+        v0 = gmss.spectra(acc, sc, self.opts, session=self.s)
+        self.assertEqual(v0.columns[-1], "v0")
+        self.assertEqual(v0.table.shape, (rec.omega.size, 11))
+
+    def test_arrays_in_and_out(self):
+        rec, acc, sc = self.stages()
+        self.assertEqual(acc.qdd.shape, (self.ha["qdd"].shape[0],
+                                         rec.omega.size))
+        self.assertTrue(acc.qdd.flags["C_CONTIGUOUS"])
+        # Fortran-ordered and float32 input arrays are converted, not
+        # refused; a wrong shape is a ValueError naming the array
+        a = self.lva
+        with self.assertRaises(ValueError) as cm:
+            gmss.LVModes(a["omega_c"], a["xi_c"], a["phi_ic"][:, :5],
+                         a["omega_d"], a["xi_d"], a["m_di"], a["M_iid"])
+        self.assertIn("phi_ic", str(cm.exception))
+
+    def test_errors_carry_the_message(self):
+        lv = gmss.LVModes(**{k: v for k, v in self.lva.items()})
+        with self.assertRaises(gmss.FormatError) as cm:
+            gmss.recover(lv)  # the defaults need lv_damping
+        self.assertIn("lv_damping", str(cm.exception))
+        with self.assertRaises(gmss.FormatError) as cm:
+            gmss.Options(bounds={"frm": "paper"})
+        self.assertIn("unknown key", str(cm.exception))
+        with self.assertRaises(gmss.ArgumentError) as cm:
+            gmss.History(np.zeros((1, 3)), 0.1)
+        self.assertIn("samples", str(cm.exception))
+
+    def test_pyyeti_solveunc_to_gmss(self):
+        """pyYeti's coupled-loads workflow handed straight to gmss: the
+        composite modal equations integrated by pyYeti's ode.SolveUnc under
+        the sample's engine force, its modal accelerations (and velocities,
+        displacements) given to gmss as arrays.  Reference: the job run on
+        the sample's own histories (integrated exactly by gmss's sample
+        generator), to PYYETI_RTOL (1e-8) relative on every Q_s (two exact integrators
+        of the same piecewise-linear forcing)."""
+        try:
+            from pyyeti import ode
+        except ImportError:
+            self.skipTest("pyYeti is not importable (PYTHONPATH="
+                          "/tmp/pyyeti_py)")
+        d = self.dir.name
+        force = np.loadtxt(os.path.join(d, "event_force.csv"),
+                           delimiter=",", comments="#", skiprows=3)
+        t, F = force[:, 0], force[:, 1:4]
+        with gmss.File(os.path.join(d, "composite_modes.pch")) as f:
+            pts = f.points()
+            phi = f.shapes()              # (C, npoint, 6), unit modal mass
+        p101 = int(np.searchsorted(pts["id"], 101))
+        self.assertEqual(pts["id"][p101], 101)
+        om, xi = self.lva["omega_c"], self.lva["xi_c"]
+        P = phi[:, p101, :3] @ F.T          # modal forces (C, nt)
+        dt = t[1] - t[0]
+        ts = ode.SolveUnc(np.ones_like(om), 2 * xi * om, om ** 2, dt)
+        sol = ts.tsolve(P)
+        ha = {"qdd": np.ascontiguousarray(sol.a.T), "qd": sol.v.T,
+              "q": sol.d.T, "dt": dt}
+        rec, acc, sc = self.stages(ha)
+        b = gmss.bound(acc, sc, self.opts, session=self.s)
+        for k in range(4):
+            np.testing.assert_allclose(
+                b.q_s[k], self.h5(f"/GMSS/BOUND/CASE{k + 1}/Q_S"),
+                rtol=PYYETI_RTOL)
 
 
 if __name__ == "__main__":

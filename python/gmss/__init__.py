@@ -15,6 +15,9 @@ verification) from job files, and read the bound result sets back.
         print(rs.subtitle, rs.grid("acceleration").values.max())
 
 The library is loaded by soname (libgmss.so.1) or from $GMSS_LIBRARY.
+The analysis also runs stage by stage on numpy arrays (gmss.LVModes,
+gmss.History, gmss.Spacecraft; gmss.recover, gmss.accelerations,
+gmss.spectra, gmss.bound: the job runner's own functions, doc/stages.md).
 Errors raise :class:`GmssError` subclasses carrying gmss's message.
 See doc/python.md.
 """
@@ -28,6 +31,9 @@ from .session import LOG_NOTICE, PARAMS, Session, logger
 from .file import (CSCMatrix, ElementBlock, File, FileFormat, GridResult,
                    ResultSet, Series, Table, read)
 from .analysis import convert, demo, run_job, sample_write, srs
+from .stages import (Accelerations, Bounds, History, LVModes, Options,
+                     Recovery, Spacecraft, Spectra, accelerations, bound,
+                     recover, spectra)
 
 __all__ = [
     "File", "read", "Session", "run_job", "demo", "convert", "srs",
@@ -37,6 +43,10 @@ __all__ = [
     "StateError", "CancelledError", "InternalError", "FileFormat", "Table",
     "ElementBlock", "GridResult", "ResultSet", "Series", "CSCMatrix",
     "PARAMS", "LOG_NOTICE", "logger", "library_path",
+    # the analysis as stages (issue 18; doc/stages.md)
+    "Options", "LVModes", "History", "Spacecraft", "Recovery",
+    "Accelerations", "Spectra", "Bounds", "recover", "accelerations",
+    "spectra", "bound",
 ]
 
 #: Version of this package (the gmss release it was built with).

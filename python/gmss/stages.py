@@ -1,0 +1,429 @@
+"""The analysis as stages (gmss.h "the analysis as stages", doc/stages.md).
+
+Objects built from numpy arrays (or read from a job file's deliveries) and
+the stages the job runner runs, one at a time::
+
+    import gmss
+    lv = gmss.LVModes(omega_c, xi_c, phi_ic, omega_d, xi_d, m_di, M_iid)
+    ev = gmss.History(qdd, dt, name="liftoff")          # qdd: (nt, C)
+    sc = gmss.Spacecraft(omega_s, xi_s, m_si, M_ii)
+    opts = gmss.Options(recovery={"lv_damping": 0.01},
+                        bounds={"form": "paper,srs-coupled"})
+    rec = gmss.recover(lv, opts)          # rec.omega, rec.xi, rec.psi
+    acc = gmss.accelerations(rec, ev, opts)   # acc.qdd: (nt, L)
+    v0 = gmss.spectra(acc, sc, opts)          # v0.table, v0.columns
+    b = gmss.bound(acc, sc, opts)             # b.q_s: (ncase, S)
+
+Frequencies are circular (rad/s), matrices [6][6] row-major, arrays C
+order float64.  The library copies every array it is given (so a numpy
+array that is already float64 and C-contiguous is passed without a copy
+on the Python side); results are copied once, straight into new numpy
+arrays.  Errors raise :class:`gmss.GmssError` subclasses with gmss's
+message.  The stages are the job runner's own functions: the numbers are
+those ``gmss run`` gives for the same inputs.
+"""
+
+import ctypes
+from ctypes import (POINTER, c_char_p, c_double, c_int, c_size_t, c_uint,
+                    c_void_p)
+
+import numpy as np
+
+from . import _lib
+from ._lib import check, lib, text
+
+__all__ = ["Options", "LVModes", "History", "Spacecraft", "Recovery",
+           "Accelerations", "Spectra", "Bounds", "recover", "accelerations",
+           "spectra", "bound"]
+
+_S, _P = c_int, c_void_p
+_PP = POINTER(c_void_p)
+_SZ = POINTER(c_size_t)
+_D = c_void_p  # double * (numpy data pointers)
+_CS = POINTER(c_char_p)
+
+_PROTOTYPES = {
+    "gmss_options_create": (_S, [_PP]),
+    "gmss_options_destroy": (None, [_P]),
+    "gmss_options_set": (_S, [_P, c_char_p, c_char_p, c_char_p]),
+    "gmss_lvmodes_create": (_S, [c_size_t, _D, _D, _D, c_size_t, _D, _D, _D,
+                                 _D, _D, c_char_p, _PP]),
+    "gmss_lvmodes_from_job": (_S, [_P, c_char_p, _PP]),
+    "gmss_lvmodes_destroy": (None, [_P]),
+    "gmss_lvmodes_info": (_S, [_P, _SZ, _SZ, POINTER(c_int),
+                               POINTER(c_uint)]),
+    "gmss_lvmodes_copy": (_S, [_P, c_size_t, _D, _D, _D, c_size_t, _D, _D,
+                               _D, _D, _D]),
+    "gmss_history_create": (_S, [c_char_p, c_size_t, c_size_t, c_double, _D,
+                                 _D, _D, _PP]),
+    "gmss_history_from_job": (_S, [_P, c_char_p, c_size_t, _PP]),
+    "gmss_history_destroy": (None, [_P]),
+    "gmss_history_set_initial_state": (_S, [_P, c_char_p]),
+    "gmss_history_info": (_S, [_P, _SZ, _SZ, POINTER(c_double), _CS]),
+    "gmss_history_copy": (_S, [_P, c_size_t, _D, _D, _D]),
+    "gmss_spacecraft_create": (_S, [c_size_t, _D, _D, _D, _D, _PP]),
+    "gmss_spacecraft_from_job": (_S, [_P, c_char_p, _PP]),
+    "gmss_spacecraft_destroy": (None, [_P]),
+    "gmss_spacecraft_info": (_S, [_P, _SZ, POINTER(c_int)]),
+    "gmss_spacecraft_copy": (_S, [_P, c_size_t, _D, _D, _D, _D]),
+    "gmss_recover": (_S, [_P, _P, _P, _PP]),
+    "gmss_recovery_destroy": (None, [_P]),
+    "gmss_recovery_info": (_S, [_P, _SZ, _SZ, POINTER(c_double),
+                                POINTER(c_double)]),
+    "gmss_recovery_copy": (_S, [_P, c_size_t, _D, _D, _D]),
+    "gmss_accelerations": (_S, [_P, _P, _P, _P, _PP]),
+    "gmss_accels_destroy": (None, [_P]),
+    "gmss_accels_info": (_S, [_P, _SZ, _SZ, POINTER(c_double),
+                              POINTER(c_int)]),
+    "gmss_accels_copy": (_S, [_P, c_size_t, _D]),
+    "gmss_srs": (_S, [_P, _P, _P, _P, _PP]),
+    "gmss_spectra_destroy": (None, [_P]),
+    "gmss_spectra_info": (_S, [_P, _SZ, _SZ]),
+    "gmss_spectra_column": (_S, [_P, c_size_t, _CS]),
+    "gmss_spectra_copy": (_S, [_P, c_size_t, _D]),
+    "gmss_bound": (_S, [_P, _P, _P, _P, _PP]),
+    "gmss_bounds_destroy": (None, [_P]),
+    "gmss_bounds_info": (_S, [_P, _SZ, _SZ, _SZ]),
+    "gmss_bounds_case": (_S, [_P, c_size_t, _CS, _CS, _CS, _CS,
+                              POINTER(c_double)]),
+    "gmss_bounds_qs_copy": (_S, [_P, c_size_t, c_size_t, _D]),
+    "gmss_bounds_iface_copy": (_S, [_P, c_size_t, _D, _D, _D]),
+}
+
+for _name, (_res, _args) in _PROTOTYPES.items():
+    _fn = getattr(lib, _name)  # AttributeError: a library older than this
+    _fn.restype = _res
+    _fn.argtypes = _args
+
+
+def _call(name, *args):
+    check(getattr(lib, name)(*args), name)
+
+
+def _arr(x, shape, what):
+    """x as a C-contiguous float64 array of `shape` (no copy when it is one
+    already); its data pointer for the library, which copies it."""
+    a = np.ascontiguousarray(x, dtype=np.float64)
+    if a.shape != tuple(shape):
+        raise ValueError(f"gmss: {what} has shape {a.shape}, expected "
+                         f"{tuple(shape)}")
+    return a
+
+
+def _ptr(a):
+    return None if a is None else a.ctypes.data_as(c_void_p)
+
+
+def _session_handle(session):
+    return None if session is None else session.handle
+
+
+class _Object(_lib.Handle):
+    """A stage object: its handle in self._h, released on close / del."""
+
+    def __init__(self):
+        self._h = c_void_p()
+
+
+class Options(_Object):
+    """The job file's [recovery], [srs] and [bounds] keys (doc/job-file.md),
+    same names, values, defaults and checks: ``Options(recovery={"m0":
+    "dummy", "lv_damping": 0.01}, bounds={"form": "paper"})``.  Values are
+    converted with str(); lists and tuples are joined with ','."""
+
+    _DESTROY = "gmss_options_destroy"
+
+    def __init__(self, recovery=None, srs=None, bounds=None):
+        super().__init__()
+        _call("gmss_options_create", ctypes.byref(self._h))
+        for sec, kv in (("recovery", recovery), ("srs", srs),
+                        ("bounds", bounds)):
+            for k, v in (kv or {}).items():
+                self.set(sec, k, v)
+
+    def set(self, section, key, value):
+        """Set one key ("bounds", "combine_lv", "rss,qs+rss"); raises with
+        the job parser's message on a bad key or value (nothing changes)."""
+        if isinstance(value, (list, tuple)):
+            value = ",".join(str(v) for v in value)
+        _call("gmss_options_set", self.handle, section.encode(),
+              key.encode(), str(value).encode())
+        return self
+
+
+class LVModes(_Object):
+    """An LV mode set: composite modes omega_c (C,) rad/s, xi_c (C,),
+    interface rows phi_ic (C, 6); dummy modes omega_d (Sd,), xi_d (Sd,),
+    m_di (Sd, 6) and rigid mass M_iid (6, 6); M0 (6, 6) or None (the
+    [recovery] m0 option decides: dummy = M_iid by default); components as
+    the job's interface_components ("123456")."""
+
+    _DESTROY = "gmss_lvmodes_destroy"
+
+    def __init__(self, omega_c, xi_c, phi_ic, omega_d, xi_d, m_di, M_iid,
+                 M0=None, components=None, _handle=None):
+        super().__init__()
+        if _handle is not None:
+            self._h = _handle
+            return
+        C = np.size(omega_c)
+        Sd = np.size(omega_d)
+        a = [_arr(omega_c, (C,), "omega_c"), _arr(xi_c, (C,), "xi_c"),
+             _arr(phi_ic, (C, 6), "phi_ic"), _arr(omega_d, (Sd,), "omega_d"),
+             _arr(xi_d, (Sd,), "xi_d"), _arr(m_di, (Sd, 6), "m_di"),
+             _arr(M_iid, (6, 6), "M_iid"),
+             None if M0 is None else _arr(M0, (6, 6), "M0")]
+        _call("gmss_lvmodes_create", C, _ptr(a[0]), _ptr(a[1]), _ptr(a[2]),
+              Sd, _ptr(a[3]), _ptr(a[4]), _ptr(a[5]), _ptr(a[6]),
+              _ptr(a[7]), None if components is None else
+              str(components).encode(), ctypes.byref(self._h))
+
+    @classmethod
+    def from_job(cls, job_path, session=None):
+        """The LV mode set a job file delivers (the runner's readers)."""
+        h = c_void_p()
+        _call("gmss_lvmodes_from_job", _session_handle(session),
+              str(job_path).encode(), ctypes.byref(h))
+        return cls(None, None, None, None, None, None, None, _handle=h)
+
+    def arrays(self):
+        """dict of the arrays (the layout of the constructor); M0 None when
+        the set holds none."""
+        C, Sd, m0 = c_size_t(), c_size_t(), c_int()
+        _call("gmss_lvmodes_info", self.handle, ctypes.byref(C),
+              ctypes.byref(Sd), ctypes.byref(m0), None)
+        C, Sd = C.value, Sd.value
+        out = {"omega_c": np.empty(C), "xi_c": np.empty(C),
+               "phi_ic": np.empty((C, 6)), "omega_d": np.empty(Sd),
+               "xi_d": np.empty(Sd), "m_di": np.empty((Sd, 6)),
+               "M_iid": np.empty((6, 6)), "M0": np.empty((6, 6))}
+        _call("gmss_lvmodes_copy", self.handle, 6 * C,
+              *(_ptr(out[k]) for k in ("omega_c", "xi_c", "phi_ic")),
+              6 * Sd, *(_ptr(out[k]) for k in ("omega_d", "xi_d", "m_di",
+                                               "M_iid", "M0")))
+        if not m0.value:
+            out["M0"] = None
+        return out
+
+
+class History(_Object):
+    """One event: composite modal accelerations qdd (nt, C) at step dt
+    (row k = time k dt), optionally qd and q of the same shape (both or
+    neither); initial_state "auto" (default), "rest" or "first-sample"."""
+
+    _DESTROY = "gmss_history_destroy"
+
+    def __init__(self, qdd, dt, qd=None, q=None, name="event",
+                 initial_state=None, _handle=None):
+        super().__init__()
+        if _handle is None:
+            a = np.ascontiguousarray(qdd, dtype=np.float64)
+            if a.ndim != 2:
+                raise ValueError(f"gmss: qdd must be (nt, C), not {a.shape}")
+            b = None if qd is None else _arr(qd, a.shape, "qd")
+            c = None if q is None else _arr(q, a.shape, "q")
+            _call("gmss_history_create", str(name).encode(), a.shape[0],
+                  a.shape[1], float(dt), _ptr(a), _ptr(b), _ptr(c),
+                  ctypes.byref(self._h))
+        else:
+            self._h = _handle
+        if initial_state is not None:
+            _call("gmss_history_set_initial_state", self.handle,
+                  initial_state.encode())
+
+    @classmethod
+    def from_job(cls, job_path, event=0, session=None):
+        """Event `event` (0-based) of a job file (the runner's readers)."""
+        h = c_void_p()
+        _call("gmss_history_from_job", _session_handle(session),
+              str(job_path).encode(), int(event), ctypes.byref(h))
+        return cls(None, None, _handle=h)
+
+    def info(self):
+        """(nt, C, dt, name)."""
+        nt, C, dt, nm = c_size_t(), c_size_t(), c_double(), c_char_p()
+        _call("gmss_history_info", self.handle, ctypes.byref(nt),
+              ctypes.byref(C), ctypes.byref(dt), ctypes.byref(nm))
+        return nt.value, C.value, dt.value, text(nm.value)
+
+    def arrays(self):
+        """dict qdd, qd, q (nt, C) (qd, q None when not held), dt, name."""
+        nt, C, dt, name = self.info()
+        out = {"qdd": np.empty((nt, C)), "dt": dt, "name": name}
+        _call("gmss_history_copy", self.handle, nt * C, _ptr(out["qdd"]),
+              None, None)
+        for k in ("qd", "q"):
+            a = np.empty((nt, C))
+            args = [None, _ptr(a), None] if k == "qd" else [None, None,
+                                                            _ptr(a)]
+            st = lib.gmss_history_copy(self.handle, nt * C, *args)
+            out[k] = a if st == 0 else None
+        return out
+
+
+class Spacecraft(_Object):
+    """A modal spacecraft: omega_s (S,) rad/s, xi_s (S,), m_si (S, 6),
+    M_ii (6, 6).  From a job (:meth:`from_job`) it also holds its shapes,
+    element results and LTM."""
+
+    _DESTROY = "gmss_spacecraft_destroy"
+
+    def __init__(self, omega_s, xi_s, m_si, M_ii, _handle=None):
+        super().__init__()
+        if _handle is not None:
+            self._h = _handle
+            return
+        S = np.size(omega_s)
+        a = [_arr(omega_s, (S,), "omega_s"), _arr(xi_s, (S,), "xi_s"),
+             _arr(m_si, (S, 6), "m_si"), _arr(M_ii, (6, 6), "M_ii")]
+        _call("gmss_spacecraft_create", S, *(_ptr(x) for x in a),
+              ctypes.byref(self._h))
+
+    @classmethod
+    def from_job(cls, job_path, session=None):
+        """The new spacecraft a job file delivers."""
+        h = c_void_p()
+        _call("gmss_spacecraft_from_job", _session_handle(session),
+              str(job_path).encode(), ctypes.byref(h))
+        return cls(None, None, None, None, _handle=h)
+
+    def arrays(self):
+        """dict omega_s, xi_s, m_si, M_ii."""
+        S, sh = c_size_t(), c_int()
+        _call("gmss_spacecraft_info", self.handle, ctypes.byref(S),
+              ctypes.byref(sh))
+        S = S.value
+        out = {"omega_s": np.empty(S), "xi_s": np.empty(S),
+               "m_si": np.empty((S, 6)), "M_ii": np.empty((6, 6))}
+        _call("gmss_spacecraft_copy", self.handle, 6 * S,
+              *(_ptr(out[k]) for k in ("omega_s", "xi_s", "m_si", "M_ii")))
+        return out
+
+
+class Recovery(_Object):
+    """Appendix C result: omega (L,) rad/s, xi (L,), psi (L, 6) the
+    interface shapes [C-11], nroot, ortho_mass, ortho_stiff."""
+
+    _DESTROY = "gmss_recovery_destroy"
+
+    def __init__(self, handle):
+        super().__init__()
+        self._h = handle
+        L, nr, om, os_ = c_size_t(), c_size_t(), c_double(), c_double()
+        _call("gmss_recovery_info", handle, ctypes.byref(L),
+              ctypes.byref(nr), ctypes.byref(om), ctypes.byref(os_))
+        L = L.value
+        self.nroot, self.ortho_mass, self.ortho_stiff = (nr.value, om.value,
+                                                         os_.value)
+        self.omega, self.xi, self.psi = (np.empty(L), np.empty(L),
+                                         np.empty((L, 6)))
+        _call("gmss_recovery_copy", handle, 6 * L, _ptr(self.omega),
+              _ptr(self.xi), _ptr(self.psi))
+
+    @property
+    def freq_hz(self):
+        """omega / 2 pi."""
+        return self.omega / (2 * np.pi)
+
+
+class Accelerations(_Object):
+    """Modal accelerations of the recovered modes: qdd (nt, L), dt, start
+    (0 rest, 1 quasi-static initial state)."""
+
+    _DESTROY = "gmss_accels_destroy"
+
+    def __init__(self, handle):
+        super().__init__()
+        self._h = handle
+        nt, L, dt, st = c_size_t(), c_size_t(), c_double(), c_int()
+        _call("gmss_accels_info", handle, ctypes.byref(nt), ctypes.byref(L),
+              ctypes.byref(dt), ctypes.byref(st))
+        self.dt, self.start = dt.value, st.value
+        self.qdd = np.empty((nt.value, L.value))
+        _call("gmss_accels_copy", handle, self.qdd.size, _ptr(self.qdd))
+
+
+class Spectra(_Object):
+    """The v0 table of gmss srs: table (L, ncol), columns (names)."""
+
+    _DESTROY = "gmss_spectra_destroy"
+
+    def __init__(self, handle):
+        super().__init__()
+        self._h = handle
+        nr, nc = c_size_t(), c_size_t()
+        _call("gmss_spectra_info", handle, ctypes.byref(nr), ctypes.byref(nc))
+        self.columns = []
+        for j in range(nc.value):
+            nm = c_char_p()
+            _call("gmss_spectra_column", handle, j, ctypes.byref(nm))
+            self.columns.append(text(nm.value))
+        self.table = np.empty((nr.value, nc.value))
+        _call("gmss_spectra_copy", handle, self.table.size, _ptr(self.table))
+
+    def __getitem__(self, name):
+        """A column by name, e.g. spectra["v0"]."""
+        return self.table[:, self.columns.index(name)]
+
+
+class Bounds(_Object):
+    """Bounds of one event: q_s (ncase, S), cases (dicts form, lv, sc,
+    tuning, alpha), iface (ncase, 3, 6): interface force bound, modal
+    part, residual-mass part."""
+
+    _DESTROY = "gmss_bounds_destroy"
+
+    def __init__(self, handle):
+        super().__init__()
+        self._h = handle
+        nc, S, L = c_size_t(), c_size_t(), c_size_t()
+        _call("gmss_bounds_info", handle, ctypes.byref(nc), ctypes.byref(S),
+              ctypes.byref(L))
+        n, S = nc.value, S.value
+        self.q_s = np.empty((n, S))
+        self.iface = np.full((n, 3, 6), np.nan)
+        self.cases = []
+        for k in range(n):
+            s = [c_char_p() for _ in range(4)]
+            a = c_double()
+            _call("gmss_bounds_case", handle, k, *(ctypes.byref(x) for x in s),
+                  ctypes.byref(a))
+            self.cases.append({"form": text(s[0].value),
+                               "lv": text(s[1].value),
+                               "sc": text(s[2].value),
+                               "tuning": text(s[3].value), "alpha": a.value})
+            row = self.q_s[k]
+            _call("gmss_bounds_qs_copy", handle, k, S, _ptr(row))
+            f = self.iface[k]
+            lib.gmss_bounds_iface_copy(handle, k, _ptr(f[0]), _ptr(f[1]),
+                                       _ptr(f[2]))
+
+
+def _stage(name, cls, session, *args):
+    h = c_void_p()
+    _call(name, _session_handle(session),
+          *(None if a is None else a.handle for a in args), ctypes.byref(h))
+    return cls(h)
+
+
+def recover(lv, options=None, session=None):
+    """Appendix C recovery of the LV + M0 modes (:class:`Recovery`)."""
+    return _stage("gmss_recover", Recovery, session, lv, options)
+
+
+def accelerations(recovery, history, options=None, session=None):
+    """Modal accelerations of the recovered modes for one event
+    (:class:`Accelerations`)."""
+    return _stage("gmss_accelerations", Accelerations, session, recovery,
+                  history, options)
+
+
+def spectra(accels, spacecraft, options=None, session=None):
+    """v0 of every LV mode from its shock spectrum (:class:`Spectra`)."""
+    return _stage("gmss_srs", Spectra, session, accels, spacecraft, options)
+
+
+def bound(accels, spacecraft, options=None, session=None):
+    """Bounds of the spacecraft's modal responses per case
+    (:class:`Bounds`)."""
+    return _stage("gmss_bound", Bounds, session, accels, spacecraft, options)
