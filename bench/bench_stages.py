@@ -1,16 +1,17 @@
 #!/usr/bin/python3
 """bench_stages.py -- Python overhead per stage call (issue 18: goal
-< 1 ms).  On the sample problem, each stage is timed through the package
-(gmss.recover, gmss.accelerations, gmss.spectra, gmss.bound: argument
-handling, the call, the result's arrays copied into numpy) and through a
-bare ctypes call of the same C entry point with prepared handles (the
-library's own time plus ctypes' call); the overhead is the difference of
-the medians.  Run from a build tree:
+< 1 ms).  On the sample problem each stage runs through the package
+(gmss.recover, gmss.accelerations, gmss.spectra, gmss.bound); the time
+spent inside the stage's C entry point (gmss_recover, ...) is measured in
+the same call (the package's call hook wrapped), and the overhead is the
+rest: argument checks and conversion, ctypes, the result's getters and its
+numpy arrays.  Measuring both in the same call keeps the machine's load
+out of the difference (two separate medians of a loaded 2-core machine
+differed by more than the overhead).  Run from a build tree:
 
-    GMSS_LIBRARY=build/libgmss.so.1 PYTHONPATH=python \\
+    GMSS_LIBRARY=build/libgmss.so.1 PYTHONPATH=python \
         /usr/bin/python3 bench/bench_stages.py [REPEATS]
 """
-import ctypes
 import logging
 import os
 import sys
@@ -18,19 +19,8 @@ import tempfile
 import time
 
 import gmss
-from gmss._lib import lib
 
 logging.getLogger("gmss").setLevel(logging.ERROR)
-
-
-def median(fn, n):
-    ts = []
-    for _ in range(n):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    ts.sort()
-    return ts[n // 2]
 
 
 def main():
@@ -52,36 +42,45 @@ def main():
         rec = gmss.recover(lv, opts, session=s)
         acc = gmss.accelerations(rec, ev, opts, session=s)
 
-        def raw(name, destroy, *args):
-            h = ctypes.c_void_p()
-            st = getattr(lib, name)(s.handle, *(a.handle for a in args),
-                                    ctypes.byref(h))
-            assert st == 0, gmss._lib.text(lib.gmss_last_error())
-            getattr(lib, destroy)(h)
+        stage_c = {"gmss_recover", "gmss_accelerations", "gmss_srs",
+                   "gmss_bound"}
+        inside = [0.0]
+        call0 = gmss.stages._call
 
-        rows = [
-            ("recover", lambda: gmss.recover(lv, opts, session=s),
-             lambda: raw("gmss_recover", "gmss_recovery_destroy", lv, opts)),
-            ("accelerations",
-             lambda: gmss.accelerations(rec, ev, opts, session=s),
-             lambda: raw("gmss_accelerations", "gmss_accels_destroy", rec,
-                         ev, opts)),
-            ("spectra", lambda: gmss.spectra(acc, sc, opts, session=s),
-             lambda: raw("gmss_srs", "gmss_spectra_destroy", acc, sc, opts)),
-            ("bound", lambda: gmss.bound(acc, sc, opts, session=s),
-             lambda: raw("gmss_bound", "gmss_bounds_destroy", acc, sc,
-                         opts)),
-        ]
+        def timed_call(name, *args):
+            if name not in stage_c:
+                return call0(name, *args)
+            t0 = time.perf_counter()
+            try:
+                return call0(name, *args)
+            finally:
+                inside[0] += time.perf_counter() - t0
+
+        gmss.stages._call = timed_call
+        rows = [("recover", lambda: gmss.recover(lv, opts, session=s)),
+                ("accelerations",
+                 lambda: gmss.accelerations(rec, ev, opts, session=s)),
+                ("spectra", lambda: gmss.spectra(acc, sc, opts, session=s)),
+                ("bound", lambda: gmss.bound(acc, sc, opts, session=s))]
         print(f"# sample: C {ha['qdd'].shape[1]} composite modes, "
               f"{rec.omega.size} LV modes, {ha['qdd'].shape[0]} samples, "
               f"S {sc.arrays()['omega_s'].size}; medians of {n}")
-        print(f"{'stage':<14} {'package ms':>11} {'bare C ms':>10} "
+        print(f"{'stage':<14} {'call ms':>9} {'in C ms':>9} "
               f"{'overhead ms':>12}")
-        for name, pkg, bare in rows:
-            a = median(pkg, n)
-            b = median(bare, n)
-            print(f"{name:<14} {1e3 * a:11.3f} {1e3 * b:10.3f} "
-                  f"{1e3 * (a - b):12.3f}")
+        for name, fn in rows:
+            tot, cin, over = [], [], []
+            for _ in range(n):
+                inside[0] = 0.0
+                t0 = time.perf_counter()
+                fn()
+                t = time.perf_counter() - t0
+                tot.append(t)
+                cin.append(inside[0])
+                over.append(t - inside[0])
+            med = [sorted(x)[n // 2] for x in (tot, cin, over)]
+            print(f"{name:<14} {1e3 * med[0]:9.3f} {1e3 * med[1]:9.3f} "
+                  f"{1e3 * med[2]:12.3f}")
+        gmss.stages._call = call0
         s.close()
 
 
