@@ -207,7 +207,8 @@ typedef struct job_ctx {
     const gm_job_overrides *ov; /* [outputs] overrides, NULL none */
     int options_only;          /* job_parse_options: [recovery], [srs],
                                   [bounds] only; 1 without, 2 with their
-                                  cross-key checks (check_options) */
+                                  cross-key checks (check_options), 4
+                                  without the recovered damping's */
 } job_ctx;
 
 static int ctx_fail(job_ctx *c, int status, const char *key, const char *fmt,
@@ -1215,13 +1216,16 @@ static int check_options(job_ctx *c)
     gm_job *j = c->job;
     const int *L = j->line;
 
-    /* recovery */
-    if (j->recovered_damping == JOB_RDAMP_TABLE && !L[JOB_K_LV_DAMPING])
+    /* recovery (not for a stage after the recovery, job_parse_options
+       checks = 2: its damping is the recovery's) */
+    if (c->options_only == 4)
+        ;
+    else if (j->recovered_damping == JOB_RDAMP_TABLE && !L[JOB_K_LV_DAMPING])
         return key_fail(c, L[JOB_K_RECOVERED_DAMPING] ? JOB_K_RECOVERED_DAMPING
                                                       : JOB_K_LV_DAMPING,
                         GMSS_E_FORMAT, "recovered_damping = table needs "
                         "lv_damping (a damping ratio or a CSV table)");
-    if (j->recovered_damping == JOB_RDAMP_ENERGY && L[JOB_K_LV_DAMPING])
+    else if (j->recovered_damping == JOB_RDAMP_ENERGY && L[JOB_K_LV_DAMPING])
         return key_fail(c, JOB_K_LV_DAMPING, GMSS_E_ARG, "not used with "
                         "recovered_damping = energy (line %d)",
                         L[JOB_K_RECOVERED_DAMPING]);
@@ -1682,7 +1686,8 @@ int job_parse_options(const char *text, const char *name,
     gm_err_clear(e);
     int rc = job_begin(job, name, base_dir ? base_dir : ".", e);
     if (rc == GMSS_OK)
-        rc = parse_text(text, strlen(text), job, NULL, checks ? 2 : 1, e);
+        rc = parse_text(text, strlen(text), job, NULL,
+                        checks == 2 ? 4 : checks ? 2 : 1, e);
     if (rc != GMSS_OK)
         job_free(job);
     return rc;

@@ -372,7 +372,9 @@ int job_parse_string(const char *text, const char *name, const char *base_dir,
  * options of plugin/stages.c, issue 18): the same keys, values and
  * defaults as in a job file and, when checks is nonzero, the same
  * cross-key checks of those sections (a key set alone is checked with
- * checks 0: a rule between two keys holds once both are set); any other
+ * checks 0: a rule between two keys holds once both are set; checks 2:
+ * all but the recovered damping's, for the stages after the recovery,
+ * whose damping is the recovery's); any other
  * section, an event, is GMSS_E_ARG.  The job's inputs, events and outputs
  * stay empty (n_events 0, no paths but the options' own tables). */
 int job_parse_options(const char *text, const char *name,
