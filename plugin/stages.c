@@ -159,8 +159,8 @@ static char *options_text(const char *lines, char **out_ini);
 /* The options a stage runs with: o's keys (the defaults when o is NULL)
  * parsed and checked as a job file's [recovery], [srs] and [bounds] into
  * *job (job_free by the caller); NULL after an error. */
-static const gm_job *stage_options(const gmss_options *o, gm_job *job,
-                                   gm_err *e)
+static const gm_job *stage_options_(const gmss_options *o, int recovery,
+                                    gm_job *job, gm_err *e)
 {
     memset(job, 0, sizeof *job);
     char *ini = NULL;
@@ -168,10 +168,14 @@ static const gm_job *stage_options(const gmss_options *o, gm_job *job,
         gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         return NULL;
     }
-    int s = job_parse_options(ini, "stage options", NULL, 1, job, e);
+    /* the stages after the recovery: its damping rule is the recovery's
+       (recovered_damping = table needs lv_damping) */
+    int s = job_parse_options(ini, "stage options", NULL, recovery ? 1 : 2,
+                              job, e);
     free(ini);
     return s ? NULL : job;
 }
+#define stage_options(o, job, e) stage_options_(o, 0, job, e)
 
 /* A throw-away summary object for the stages' JSON keys (the runner's
  * stages write them; a host reads the numbers through the getters). */
@@ -1012,7 +1016,7 @@ GMSS_API gmss_status gmss_recover(gmss_session *s, const gmss_lvmodes *lv,
     gm_err e;
     gm_err_clear(&e);
     gm_job tmp;
-    const gm_job *o = stage_options(opts, &tmp, &e);
+    const gm_job *o = stage_options_(opts, 1, &tmp, &e);
     if (!o)
         return stg_fail_err(&e);
     gm_job job = *o; /* shallow: m0 is the stage's own */

@@ -7,8 +7,8 @@
  * difference is a bug (no tolerance).  Plus an independent reference (the
  * sample's direct eigen-solution of LV + M0 against the recovered
  * frequencies) and the argument errors. */
-#include "gmss.h"
 #include "check.h"
+#include "gmss.h"
 
 #include <hdf5.h>
 #include <math.h>
@@ -34,16 +34,14 @@ static gmss_status gst_;
         CHECK(cond, __VA_ARGS__);                                             \
     } while (0)
 
-
-static int same(double a, double b)
-{
+static int same(double a, double b) {
     return (isnan(a) && isnan(b)) || memcmp(&a, &b, sizeof a) == 0;
 }
 
 /* count of elements of x[n] and y[n] that differ bitwise; *first the
  * first index */
-static size_t ndiff(const double *x, const double *y, size_t n, size_t *first)
-{
+static size_t ndiff(const double *x, const double *y, size_t n,
+                    size_t *first) {
     size_t d = 0;
     *first = 0;
     for (size_t k = 0; k < n; k++)
@@ -52,13 +50,13 @@ static size_t ndiff(const double *x, const double *y, size_t n, size_t *first)
     return d;
 }
 
-static long h5_read(const char *path, const char *name, double *out, size_t n)
-{
+static long h5_read(const char *path, const char *name, double *out,
+                    size_t n) {
     hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0)
         return -1;
     long cnt = -1;
-    H5E_BEGIN_TRY { 
+    H5E_BEGIN_TRY {
         hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
         if (d >= 0) {
             hid_t sp = H5Dget_space(d);
@@ -70,15 +68,15 @@ static long h5_read(const char *path, const char *name, double *out, size_t n)
             H5Sclose(sp);
             H5Dclose(d);
         }
-    } H5E_END_TRY;
+    }
+    H5E_END_TRY;
     H5Fclose(f);
     return cnt;
 }
 
 /* a CSV the run wrote, through the ABI's reader: rows, cols, data copy */
 static double *csv_read(gmss_session *s, const char *path, int32_t *nrow,
-                        int32_t *ncol)
-{
+                        int32_t *ncol) {
     gmss_file *f = NULL;
     if (gmss_file_read(s, path, &f) != GMSS_OK)
         return NULL;
@@ -95,8 +93,7 @@ static double *csv_read(gmss_session *s, const char *path, int32_t *nrow,
     return copy;
 }
 
-static int copy_file(const char *from, const char *to)
-{
+static int copy_file(const char *from, const char *to) {
     FILE *a = fopen(from, "rb"), *b = a ? fopen(to, "wb") : NULL;
     int ok = a && b;
     char buf[4096];
@@ -111,18 +108,17 @@ static int copy_file(const char *from, const char *to)
 }
 
 static void set_opt(gmss_options *o, const char *sec, const char *k,
-                    const char *v)
-{
+                    const char *v) {
     gmss_status st = gmss_options_set(o, sec, k, v);
     CHECK(st == GMSS_OK, "options [%s] %s = %s (%s)", sec, k, v,
           gmss_last_error());
 }
 
 /* the options of samples/sample.ini's [recovery], [srs], [bounds] */
-static gmss_options *sample_options(void)
-{
+static gmss_options *sample_options(void) {
     gmss_options *o = NULL;
-    CHECK_CALL(gst_ = gmss_options_create(&o), gst_ == GMSS_OK, "options created");
+    CHECK_CALL(gst_ = gmss_options_create(&o), gst_ == GMSS_OK,
+               "options created");
     set_opt(o, "recovery", "m0", "dummy");
     set_opt(o, "recovery", "recovered_damping", "table");
     set_opt(o, "recovery", "lv_damping", "0.01");
@@ -137,16 +133,14 @@ static gmss_options *sample_options(void)
     return o;
 }
 
-static int err_is(gmss_status got, gmss_status want)
-{
+static int err_is(gmss_status got, gmss_status want) {
     return got == want && gmss_last_error()[0] != '\0';
 }
 
 static void argument_errors(gmss_session *s, gmss_lvmodes *lv,
                             gmss_spacecraft *sc, gmss_history *h,
                             gmss_recovery *rec, gmss_accels *acc,
-                            gmss_bounds *b)
-{
+                            gmss_bounds *b) {
     double w[6] = {1, 1, 1, 1, 1, 1}, z[6] = {0}, M[36] = {0};
     gmss_lvmodes *lx = NULL;
     gmss_history *hx = NULL;
@@ -156,106 +150,139 @@ static void argument_errors(gmss_session *s, gmss_lvmodes *lv,
     gmss_bounds *bx = NULL;
     gmss_options *o = NULL;
     CHECK_CALL(gst_ = gmss_lvmodes_create(1, NULL, z, z, 1, w, z, z, M, NULL,
-                                     NULL, &lx), err_is(gst_, GMSS_E_ARG) && !lx,
-          "lvmodes_create: NULL omega_c is GMSS_E_ARG (%s)",
-          gmss_last_error());
-    CHECK_CALL(gst_ = gmss_lvmodes_create(0, w, z, z, 1, w, z, z, M, NULL, NULL,
-                                     &lx), err_is(gst_, GMSS_E_ARG),
-          "lvmodes_create: C = 0 is GMSS_E_ARG (%s)", gmss_last_error());
+                                          NULL, &lx),
+               err_is(gst_, GMSS_E_ARG) && !lx,
+               "lvmodes_create: NULL omega_c is GMSS_E_ARG (%s)",
+               gmss_last_error());
+    CHECK_CALL(
+        gst_ = gmss_lvmodes_create(0, w, z, z, 1, w, z, z, M, NULL, NULL, &lx),
+        err_is(gst_, GMSS_E_ARG), "lvmodes_create: C = 0 is GMSS_E_ARG (%s)",
+        gmss_last_error());
     double bad[1] = {NAN};
-    CHECK_CALL(gst_ = gmss_lvmodes_create(1, bad, z, z, 1, w, z, z, M, NULL, NULL,
-                                     &lx), err_is(gst_, GMSS_E_ARG) &&
-              strstr(gmss_last_error(), "composite mode 1"),
-          "lvmodes_create: a NaN frequency named (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_lvmodes_create(1, w, z, z, 1, w, z, z, M, NULL, "127",
-                                     &lx), err_is(gst_, GMSS_E_ARG) &&
-              strstr(gmss_last_error(), "'7'"),
-          "lvmodes_create: component 7 refused (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_history_create("e", 1, 1, 0.1, w, NULL, NULL, &hx), err_is(gst_,
-                 GMSS_E_ARG),
-          "history_create: one sample is GMSS_E_ARG (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_history_create("e", 2, 1, 0.1, w, w, NULL, &hx), err_is(gst_,
-                 GMSS_E_ARG),
-          "history_create: qd without q is GMSS_E_ARG (%s)",
-          gmss_last_error());
-    CHECK_CALL(gst_ = gmss_history_create("e", 2, 1, -1, w, NULL, NULL, &hx), err_is(gst_,
-                 GMSS_E_ARG),
-          "history_create: dt < 0 is GMSS_E_ARG (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_spacecraft_create(1, z, z, z, M, &sx), err_is(gst_, GMSS_E_ARG),
-          "spacecraft_create: omega_s = 0 is GMSS_E_ARG (%s)",
-          gmss_last_error());
+    CHECK_CALL(gst_ = gmss_lvmodes_create(1, bad, z, z, 1, w, z, z, M, NULL,
+                                          NULL, &lx),
+               err_is(gst_, GMSS_E_ARG) &&
+                   strstr(gmss_last_error(), "composite mode 1"),
+               "lvmodes_create: a NaN frequency named (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_lvmodes_create(1, w, z, z, 1, w, z, z, M, NULL,
+                                          "127", &lx),
+               err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "'7'"),
+               "lvmodes_create: component 7 refused (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_history_create("e", 1, 1, 0.1, w, NULL, NULL, &hx),
+               err_is(gst_, GMSS_E_ARG),
+               "history_create: one sample is GMSS_E_ARG (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_history_create("e", 2, 1, 0.1, w, w, NULL, &hx),
+               err_is(gst_, GMSS_E_ARG),
+               "history_create: qd without q is GMSS_E_ARG (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_history_create("e", 2, 1, -1, w, NULL, NULL, &hx),
+               err_is(gst_, GMSS_E_ARG),
+               "history_create: dt < 0 is GMSS_E_ARG (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_spacecraft_create(1, z, z, z, M, &sx),
+               err_is(gst_, GMSS_E_ARG),
+               "spacecraft_create: omega_s = 0 is GMSS_E_ARG (%s)",
+               gmss_last_error());
     /* a history of the wrong mode count */
-    CHECK_CALL(gst_ = gmss_history_create("short", 2, 1, 0.1, w, NULL, NULL, &hx), gst_ == GMSS_OK, "a 1-mode history");
-    CHECK_CALL(gst_ = gmss_accelerations(s, rec, hx, NULL, &ax), err_is(gst_, GMSS_E_ARG) &&
-              strstr(gmss_last_error(), "1 modes") && !ax,
-          "accelerations: a history of 1 mode on the sample LV is "
-          "GMSS_E_ARG (%s)", gmss_last_error());
+    CHECK_CALL(gst_ =
+                   gmss_history_create("short", 2, 1, 0.1, w, NULL, NULL, &hx),
+               gst_ == GMSS_OK, "a 1-mode history");
+    CHECK_CALL(gst_ = gmss_accelerations(s, rec, hx, NULL, &ax),
+               err_is(gst_, GMSS_E_ARG) &&
+                   strstr(gmss_last_error(), "1 modes") && !ax,
+               "accelerations: a history of 1 mode on the sample LV is "
+               "GMSS_E_ARG (%s)",
+               gmss_last_error());
     gmss_history_destroy(hx);
-    CHECK_CALL(gst_ = gmss_recover(s, NULL, NULL, &rx), err_is(gst_, GMSS_E_ARG),
-          "recover: NULL mode set (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_recover(s, lv, NULL, &rx), err_is(gst_, GMSS_E_FORMAT) &&
-              strstr(gmss_last_error(), "lv_damping"),
-          "recover with the defaults: the job file's rule, lv_damping "
-          "needed (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_bound(s, acc, NULL, NULL, &bx), err_is(gst_, GMSS_E_ARG),
-          "bound: NULL spacecraft (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_srs(s, NULL, sc, NULL, NULL), err_is(gst_, GMSS_E_ARG),
-          "srs: NULL accelerations (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_recover(s, NULL, NULL, &rx),
+               err_is(gst_, GMSS_E_ARG), "recover: NULL mode set (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_recover(s, lv, NULL, &rx),
+               err_is(gst_, GMSS_E_FORMAT) &&
+                   strstr(gmss_last_error(), "lv_damping"),
+               "recover with the defaults: the job file's rule, lv_damping "
+               "needed (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_bound(s, acc, NULL, NULL, &bx),
+               err_is(gst_, GMSS_E_ARG), "bound: NULL spacecraft (%s)",
+               gmss_last_error());
+    /* the default analysis after a recovery: no lv_damping needed there */
+    CHECK_CALL(gst_ = gmss_bound(s, acc, sc, NULL, &bx), gst_ == GMSS_OK,
+               "bound with the default options (NULL) runs (%s)",
+               gmss_last_error());
+    gmss_bounds_destroy(bx);
+    bx = NULL;
+    CHECK_CALL(gst_ = gmss_srs(s, NULL, sc, NULL, NULL),
+               err_is(gst_, GMSS_E_ARG), "srs: NULL accelerations (%s)",
+               gmss_last_error());
     /* options */
     CHECK_CALL(gst_ = gmss_options_create(&o), gst_ == GMSS_OK, "options");
-    CHECK_CALL(gst_ = gmss_options_set(o, "inputs", "interface_grid", "1"), err_is(gst_,
-                 GMSS_E_ARG), "options: [inputs] refused (%s)",
-          gmss_last_error());
-    CHECK_CALL(gst_ = gmss_options_set(o, "bounds", "frm", "paper"), err_is(gst_,
-                 GMSS_E_FORMAT) && strstr(gmss_last_error(), "unknown key"),
-          "options: an unknown key named as the job parser names it (%s)",
-          gmss_last_error());
-    CHECK_CALL(gst_ = gmss_options_set(o, "srs", "points", "3"), err_is(gst_, GMSS_E_ARG) ||
-              err_is(gmss_options_set(o, "srs", "points", "3"),
-                     GMSS_E_FORMAT),
-          "options: points = 3 out of range (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_options_set(o, "inputs", "interface_grid", "1"),
+               err_is(gst_, GMSS_E_ARG), "options: [inputs] refused (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_options_set(o, "bounds", "frm", "paper"),
+               err_is(gst_, GMSS_E_FORMAT) &&
+                   strstr(gmss_last_error(), "unknown key"),
+               "options: an unknown key named as the job parser names it (%s)",
+               gmss_last_error());
+    CHECK_CALL(
+        gst_ = gmss_options_set(o, "srs", "points", "3"),
+        err_is(gst_, GMSS_E_ARG) ||
+            err_is(gmss_options_set(o, "srs", "points", "3"), GMSS_E_FORMAT),
+        "options: points = 3 out of range (%s)", gmss_last_error());
     /* a rule between keys holds when the stage runs (the keys are set one
        at a time) */
     set_opt(o, "bounds", "alpha_min", "0.8");
     set_opt(o, "recovery", "lv_damping", "0.01");
-    CHECK_CALL(gst_ = gmss_recover(s, lv, o, &rx), err_is(gst_, GMSS_E_ARG) &&
-              strstr(gmss_last_error(), "alpha_min") &&
-              strstr(gmss_last_error(), "tuning") && !rx,
-          "options: alpha_min without tuning = global, the job's cross-key "
-          "rule, at the stage (%s)", gmss_last_error());
+    CHECK_CALL(
+        gst_ = gmss_recover(s, lv, o, &rx),
+        err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "alpha_min") &&
+            strstr(gmss_last_error(), "tuning") && !rx,
+        "options: alpha_min without tuning = global, the job's cross-key "
+        "rule, at the stage (%s)",
+        gmss_last_error());
     set_opt(o, "bounds", "tuning", "global");
     set_opt(o, "bounds", "alpha_min", "0.95");
-    CHECK_CALL(gst_ = gmss_recover(s, lv, o, &rx), gst_ == GMSS_OK,
-          "options: with tuning = global the same options recover (%s); a "
-          "key set again takes its new value", gmss_last_error());
+    CHECK_CALL(
+        gst_ = gmss_recover(s, lv, o, &rx), gst_ == GMSS_OK,
+        "options: with tuning = global the same options recover (%s); a "
+        "key set again takes its new value",
+        gmss_last_error());
     gmss_recovery_destroy(rx);
     rx = NULL;
-    CHECK_CALL(gst_ = gmss_options_set(o, "bounds", "form", "paper\n[x]"), err_is(gst_,
-                 GMSS_E_ARG), "options: a line break refused (%s)",
-          gmss_last_error());
+    CHECK_CALL(gst_ = gmss_options_set(o, "bounds", "form", "paper\n[x]"),
+               err_is(gst_, GMSS_E_ARG), "options: a line break refused (%s)",
+               gmss_last_error());
     /* an M0 held and an m0 option */
-    CHECK_CALL(gst_ = gmss_lvmodes_create(1, w, z, z, 1, w, z, z, M, M, NULL, &lx), gst_ == GMSS_OK, "a 1-mode LV with its M0");
+    CHECK_CALL(
+        gst_ = gmss_lvmodes_create(1, w, z, z, 1, w, z, z, M, M, NULL, &lx),
+        gst_ == GMSS_OK, "a 1-mode LV with its M0");
     set_opt(o, "recovery", "m0", "zero");
-    CHECK_CALL(gst_ = gmss_recover(s, lx, o, &rx), err_is(gst_, GMSS_E_ARG) &&
-              strstr(gmss_last_error(), "M0"),
-          "recover: M0 given twice (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_recover(s, lx, o, &rx),
+               err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "M0"),
+               "recover: M0 given twice (%s)", gmss_last_error());
     gmss_lvmodes_destroy(lx);
     gmss_options_destroy(o);
     /* getters: capacities and ranges */
     double small[4];
-    CHECK_CALL(gst_ = gmss_recovery_copy(rec, 4, small, NULL, NULL), err_is(gst_, GMSS_E_ARG)
-              && strstr(gmss_last_error(), "capacity 4"),
-          "recovery_copy: capacity too small named (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_accels_copy(acc, 4, small), err_is(gst_, GMSS_E_ARG),
-          "accels_copy: capacity too small (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_bounds_qs_copy(b, 99, 4, small), err_is(gst_, GMSS_E_ARG) &&
-              strstr(gmss_last_error(), "case 99"),
-          "bounds_qs_copy: case out of range (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_history_set_initial_state(h, "sideways"), err_is(gst_,
-                 GMSS_E_ARG), "history: unknown initial_state (%s)",
-          gmss_last_error());
-    CHECK_CALL(gst_ = gmss_lvmodes_info(NULL, NULL, NULL, NULL, NULL), err_is(gst_,
-                 GMSS_E_ARG), "lvmodes_info: NULL (%s)", gmss_last_error());
+    CHECK_CALL(
+        gst_ = gmss_recovery_copy(rec, 4, small, NULL, NULL),
+        err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "capacity 4"),
+        "recovery_copy: capacity too small named (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_accels_copy(acc, 4, small),
+               err_is(gst_, GMSS_E_ARG),
+               "accels_copy: capacity too small (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_bounds_qs_copy(b, 99, 4, small),
+               err_is(gst_, GMSS_E_ARG) &&
+                   strstr(gmss_last_error(), "case 99"),
+               "bounds_qs_copy: case out of range (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_history_set_initial_state(h, "sideways"),
+               err_is(gst_, GMSS_E_ARG), "history: unknown initial_state (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_lvmodes_info(NULL, NULL, NULL, NULL, NULL),
+               err_is(gst_, GMSS_E_ARG), "lvmodes_info: NULL (%s)",
+               gmss_last_error());
     /* destroy accepts NULL */
     gmss_lvmodes_destroy(NULL);
     gmss_history_destroy(NULL);
@@ -268,8 +295,7 @@ static void argument_errors(gmss_session *s, gmss_lvmodes *lv,
     CHECK(1, "every destroy accepts NULL");
 }
 
-int main(void)
-{
+int main(void) {
     const char *root = getenv("GMSS_SOURCE_ROOT");
     if (!root)
         check_skip_all("GMSS_SOURCE_ROOT not set (run through meson test)");
@@ -278,8 +304,8 @@ int main(void)
     gmss_session *s = NULL;
     CHECK_CALL(gst_ = gmss_session_create(&s), gst_ == GMSS_OK, "session");
     gmss_session_set_param(s, GMSS_PARAM_THREADS, 2);
-    CHECK_CALL(gst_ = gmss_sample_write(s, dir), gst_ == GMSS_OK, "sample written (%s)",
-          gmss_last_error());
+    CHECK_CALL(gst_ = gmss_sample_write(s, dir), gst_ == GMSS_OK,
+               "sample written (%s)", gmss_last_error());
     snprintf(ini, sizeof ini, "%s/samples/sample.ini", root);
     snprintf(job, sizeof job, "%s/sample.ini", dir);
     CHECK(copy_file(ini, job) == 0, "sample.ini copied");
@@ -287,16 +313,17 @@ int main(void)
     /* 1. the job: the whole chain, then gmss srs's tables */
     const char *sum = NULL;
     gmss_status st = gmss_run_job(s, job, &sum);
-    CHECK(st == GMSS_OK, "gmss_run_job on the sample (%s)",
-          gmss_last_error());
+    CHECK(st == GMSS_OK, "gmss_run_job on the sample (%s)", gmss_last_error());
     enum { LMAX = 400, SMAX = 400, NTMAX = 20000, NCASE = 4 };
     static double fhz[LMAX], xi[LMAX], psi[6 * LMAX], qs[NCASE][SMAX];
     snprintf(p, sizeof p, "%s/gmss_sample.h5", dir);
     long L = h5_read(p, "/GMSS/RECOVERY/FREQUENCY", fhz, LMAX);
     long Lx = h5_read(p, "/GMSS/RECOVERY/DAMPING", xi, LMAX);
     long Lp = h5_read(p, "/GMSS/RECOVERY/PSI", psi, 6 * LMAX);
-    CHECK(L > 0 && Lx == L && Lp == 6 * L, "job: %ld recovered modes in "
-          "/GMSS/RECOVERY", L);
+    CHECK(L > 0 && Lx == L && Lp == 6 * L,
+          "job: %ld recovered modes in "
+          "/GMSS/RECOVERY",
+          L);
     long S = -1;
     for (int k = 0; k < NCASE; k++) {
         char nm[64];
@@ -309,8 +336,8 @@ int main(void)
     snprintf(p, sizeof p, "%s/gmss_sample_thrust_qddot.csv", dir);
     double *qcsv = csv_read(s, p, &nr, &nc);
     CHECK(qcsv && nc == L + 1, "job: %s, %d x %d", p, nr, nc);
-    CHECK_CALL(gst_ = gmss_session_set_param(s, GMSS_PARAM_RUN_STOP, 3), gst_ == GMSS_OK,
-          "run stop: srs");
+    CHECK_CALL(gst_ = gmss_session_set_param(s, GMSS_PARAM_RUN_STOP, 3),
+               gst_ == GMSS_OK, "run stop: srs");
     st = gmss_run_job(s, job, &sum);
     CHECK(st == GMSS_OK, "gmss_run_job (srs) on the sample (%s)",
           gmss_last_error());
@@ -325,11 +352,11 @@ int main(void)
     gmss_spacecraft *sc0 = NULL, *sc = NULL;
     gmss_history *h0 = NULL, *h = NULL;
     CHECK_CALL(gst_ = gmss_lvmodes_from_job(s, job, &lv0), gst_ == GMSS_OK,
-          "lvmodes_from_job (%s)", gmss_last_error());
+               "lvmodes_from_job (%s)", gmss_last_error());
     CHECK_CALL(gst_ = gmss_spacecraft_from_job(s, job, &sc0), gst_ == GMSS_OK,
-          "spacecraft_from_job (%s)", gmss_last_error());
+               "spacecraft_from_job (%s)", gmss_last_error());
     CHECK_CALL(gst_ = gmss_history_from_job(s, job, 0, &h0), gst_ == GMSS_OK,
-          "history_from_job (%s)", gmss_last_error());
+               "history_from_job (%s)", gmss_last_error());
     if (!lv0 || !sc0 || !h0 || L <= 0 || S <= 0 || !qcsv || !vcsv)
         return check_done();
     size_t C = 0, Sd = 0, Ss = 0, nt = 0, nm = 0;
@@ -344,7 +371,8 @@ int main(void)
               shapes == 1 && nm == C && (long)nt == nr &&
               strcmp(hname, "thrust") == 0,
           "objects: C %zu, Sd %zu, S %zu (shapes %d), history %s %zu x %zu "
-          "at dt %g", C, Sd, Ss, shapes, hname, nt, nm, dt);
+          "at dt %g",
+          C, Sd, Ss, shapes, hname, nt, nm, dt);
     double *omc = malloc(C * sizeof *omc), *xic = malloc(C * sizeof *xic),
            *phic = malloc(6 * C * sizeof *phic),
            *omd = malloc(Sd * sizeof *omd), *xid = malloc(Sd * sizeof *xid),
@@ -354,19 +382,21 @@ int main(void)
     double *qdd = malloc(nt * nm * sizeof *qdd),
            *qd = malloc(nt * nm * sizeof *qd),
            *q = malloc(nt * nm * sizeof *q);
-    CHECK_CALL(gst_ = gmss_lvmodes_copy(lv0, C * 6, omc, xic, phic, Sd * 6, omd, xid,
-                            mdi, Miid, M0), gst_ == GMSS_OK &&
-              gmss_spacecraft_copy(sc0, Ss * 6, oms, xis, msi, Mii) ==
-                  GMSS_OK &&
-              gmss_history_copy(h0, nt * nm, qdd, qd, q) == GMSS_OK,
-          "bulk copies of the three objects (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_lvmodes_create(C, omc, xic, phic, Sd, omd, xid, mdi, Miid,
-                              NULL, "123456", &lv), gst_ == GMSS_OK &&
-              gmss_spacecraft_create(Ss, oms, xis, msi, Mii, &sc) ==
-                  GMSS_OK &&
-              gmss_history_create("thrust", nt, nm, dt, qdd, qd, q, &h) ==
-                  GMSS_OK,
-          "objects from the arrays (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_lvmodes_copy(lv0, C * 6, omc, xic, phic, Sd * 6,
+                                        omd, xid, mdi, Miid, M0),
+               gst_ == GMSS_OK &&
+                   gmss_spacecraft_copy(sc0, Ss * 6, oms, xis, msi, Mii) ==
+                       GMSS_OK &&
+                   gmss_history_copy(h0, nt * nm, qdd, qd, q) == GMSS_OK,
+               "bulk copies of the three objects (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_lvmodes_create(C, omc, xic, phic, Sd, omd, xid, mdi,
+                                          Miid, NULL, "123456", &lv),
+               gst_ == GMSS_OK &&
+                   gmss_spacecraft_create(Ss, oms, xis, msi, Mii, &sc) ==
+                       GMSS_OK &&
+                   gmss_history_create("thrust", nt, nm, dt, qdd, qd, q, &h) ==
+                       GMSS_OK,
+               "objects from the arrays (%s)", gmss_last_error());
     /* the arrays are copied: scribbling on them changes nothing below */
     memset(omc, 0, C * sizeof *omc);
     memset(qdd, 0, nt * nm * sizeof *qdd);
@@ -378,12 +408,12 @@ int main(void)
     gmss_accels *acc = NULL;
     gmss_spectra *sp = NULL;
     gmss_bounds *b = NULL;
-    CHECK_CALL(gst_ = gmss_recover(s, lv, o, &rec), gst_ == GMSS_OK, "recover (%s)",
-          gmss_last_error());
+    CHECK_CALL(gst_ = gmss_recover(s, lv, o, &rec), gst_ == GMSS_OK,
+               "recover (%s)", gmss_last_error());
     CHECK_CALL(gst_ = gmss_accelerations(s, rec, h, o, &acc), gst_ == GMSS_OK,
-          "accelerations (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_srs(s, acc, sc, o, &sp), gst_ == GMSS_OK, "srs (%s)",
-          gmss_last_error());
+               "accelerations (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_srs(s, acc, sc, o, &sp), gst_ == GMSS_OK,
+               "srs (%s)", gmss_last_error());
     st = gmss_bound(s, acc, sc, o, &b);
     CHECK(st == GMSS_OK, "bound (%s: %s)", gmss_status_name(st),
           gmss_last_error());
@@ -397,20 +427,24 @@ int main(void)
           nroot, om_, os_);
     double *Om = malloc(Lr * sizeof *Om), *xr = malloc(Lr * sizeof *xr),
            *Ps = malloc(6 * Lr * sizeof *Ps), *f = malloc(Lr * sizeof *f);
-    CHECK_CALL(gst_ = gmss_recovery_copy(rec, 6 * Lr, Om, xr, Ps), gst_ == GMSS_OK,
-          "recovery_copy");
+    CHECK_CALL(gst_ = gmss_recovery_copy(rec, 6 * Lr, Om, xr, Ps),
+               gst_ == GMSS_OK, "recovery_copy");
     for (size_t l = 0; l < Lr; l++)
         f[l] = Om[l] / TWO_PI;
     size_t first, d;
     d = ndiff(f, fhz, Lr, &first);
-    CHECK(d == 0, "recovered frequencies: %zu of %zu differ from the job's "
+    CHECK(d == 0,
+          "recovered frequencies: %zu of %zu differ from the job's "
           "/GMSS/RECOVERY/FREQUENCY bitwise (first: mode %zu, %.17g vs "
-          "%.17g)", d, Lr, first + 1, f[first], fhz[first]);
+          "%.17g)",
+          d, Lr, first + 1, f[first], fhz[first]);
     d = ndiff(xr, xi, Lr, &first);
     CHECK(d == 0, "recovered damping: %zu differ bitwise", d);
     d = ndiff(Ps, psi, 6 * Lr, &first);
-    CHECK(d == 0, "recovered interface shapes Psi: %zu of %zu differ "
-          "bitwise", d, 6 * Lr);
+    CHECK(d == 0,
+          "recovered interface shapes Psi: %zu of %zu differ "
+          "bitwise",
+          d, 6 * Lr);
 
     /* the independent reference: the direct eigen-solution of LV + M0 */
     int32_t rr = 0, rc_ = 0;
@@ -433,38 +467,41 @@ int main(void)
     }
     CHECK(nel >= 80 && worst <= FREQ_REF_RTOL,
           "stages vs the direct eigen-solution of LV + M0: %d elastic "
-          "modes, largest relative frequency error %.3e (<= %.0e)", nel,
-          worst, FREQ_REF_RTOL);
+          "modes, largest relative frequency error %.3e (<= %.0e)",
+          nel, worst, FREQ_REF_RTOL);
 
     size_t ntA = 0, LA = 0;
     int start = -1;
     gmss_accels_info(acc, &ntA, &LA, NULL, &start);
     double *Q = malloc(ntA * LA * sizeof *Q),
            *Qj = malloc(ntA * LA * sizeof *Qj);
-    CHECK_CALL(gst_ = gmss_accels_copy(acc, ntA * LA, Q), gst_ == GMSS_OK && (long)ntA == nr &&
-              LA == Lr, "accels_copy: %zu x %zu, start %d", ntA, LA, start);
+    CHECK_CALL(gst_ = gmss_accels_copy(acc, ntA * LA, Q),
+               gst_ == GMSS_OK && (long)ntA == nr && LA == Lr,
+               "accels_copy: %zu x %zu, start %d", ntA, LA, start);
     for (size_t k = 0; k < ntA; k++)
         for (size_t l = 0; l < LA; l++)
             Qj[k * LA + l] = qcsv[k * (size_t)nc + 1 + l];
     d = ndiff(Q, Qj, ntA * LA, &first);
-    CHECK(d == 0, "modal accelerations Qdd: %zu of %zu differ from the "
+    CHECK(d == 0,
+          "modal accelerations Qdd: %zu of %zu differ from the "
           "job's _thrust_qddot.csv bitwise (first [%zu][%zu] %.17g vs "
-          "%.17g)", d, ntA * LA, first / LA, first % LA, Q[first],
-          Qj[first]);
+          "%.17g)",
+          d, ntA * LA, first / LA, first % LA, Q[first], Qj[first]);
 
     size_t vrow = 0, vcol = 0;
     gmss_spectra_info(sp, &vrow, &vcol);
     double *V = malloc(vrow * vcol * sizeof *V + 1);
     const char *cn = NULL;
-    CHECK_CALL(gst_ = gmss_spectra_copy(sp, vrow * vcol, V), gst_ == GMSS_OK &&
-              (long)vrow == vr && (long)vcol == vc &&
-              gmss_spectra_column(sp, 10, &cn) == GMSS_OK &&
-              strcmp(cn, "v0") == 0,
-          "spectra: %zu x %zu, column 10 %s", vrow, vcol, cn ? cn : "?");
+    CHECK_CALL(gst_ = gmss_spectra_copy(sp, vrow * vcol, V),
+               gst_ == GMSS_OK && (long)vrow == vr && (long)vcol == vc &&
+                   gmss_spectra_column(sp, 10, &cn) == GMSS_OK &&
+                   strcmp(cn, "v0") == 0,
+               "spectra: %zu x %zu, column 10 %s", vrow, vcol, cn ? cn : "?");
     d = ndiff(V, vcsv, vrow * vcol, &first);
-    CHECK(d == 0, "v0 table: %zu of %zu differ from the job's "
-          "_thrust_v0.csv (gmss srs) bitwise (first row %zu col %zu)", d,
-          vrow * vcol, first / (vcol ? vcol : 1) + 1,
+    CHECK(d == 0,
+          "v0 table: %zu of %zu differ from the job's "
+          "_thrust_v0.csv (gmss srs) bitwise (first row %zu col %zu)",
+          d, vrow * vcol, first / (vcol ? vcol : 1) + 1,
           first % (vcol ? vcol : 1));
 
     size_t ncase = 0, Sb = 0, Lb = 0;
@@ -484,35 +521,41 @@ int main(void)
               "case %zu: %s / LV %s / SC %s, tuning %s, alpha %g", k + 1,
               fm ? fm : "?", lr ? lr : "?", sr ? sr : "?", tu ? tu : "?",
               alpha);
-        CHECK_CALL(gst_ = gmss_bounds_qs_copy(b, k, (size_t)S, Qs), gst_ == GMSS_OK,
-              "qs_copy case %zu", k + 1);
+        CHECK_CALL(gst_ = gmss_bounds_qs_copy(b, k, (size_t)S, Qs),
+                   gst_ == GMSS_OK, "qs_copy case %zu", k + 1);
         d = ndiff(Qs, qs[k], (size_t)S, &first);
-        CHECK(d == 0, "case %zu: Q_s of %zu of %ld modes differ from the "
+        CHECK(d == 0,
+              "case %zu: Q_s of %zu of %ld modes differ from the "
               "job's /GMSS/BOUND/CASE%zu/Q_S bitwise (first mode %zu: "
-              "%.17g vs %.17g)", k + 1, d, S, k + 1, first + 1, Qs[first],
-              qs[k][first]);
+              "%.17g vs %.17g)",
+              k + 1, d, S, k + 1, first + 1, Qs[first], qs[k][first]);
     }
     double F[6], Fm[6], Fr[6];
-    CHECK_CALL(gst_ = gmss_bounds_iface_copy(b, 0, F, Fm, Fr),
-               gst_ == GMSS_OK && F[2] > 0 && F[2] >= Fm[2],
-          "interface force bound of case 1: T3 %.6g (modal %.6g, residual "
-          "%.6g)", F[2], Fm[2], Fr[2]);
+    CHECK_CALL(
+        gst_ = gmss_bounds_iface_copy(b, 0, F, Fm, Fr),
+        gst_ == GMSS_OK && F[2] > 0 && F[2] >= Fm[2],
+        "interface force bound of case 1: T3 %.6g (modal %.6g, residual "
+        "%.6g)",
+        F[2], Fm[2], Fr[2]);
 
     /* 4. the objects read from the job (the spacecraft with its shapes,
      * element results and LTM) give the same Q_s */
     gmss_recovery *rec0 = NULL;
     gmss_accels *acc0 = NULL;
     gmss_bounds *b0 = NULL;
-    CHECK_CALL(gst_ = gmss_recover(s, lv0, o, &rec0), gst_ == GMSS_OK &&
-              gmss_accelerations(s, rec0, h0, o, &acc0) == GMSS_OK &&
-              gmss_bound(s, acc0, sc0, o, &b0) == GMSS_OK,
-          "the stages on the objects read from the job (%s)",
-          gmss_last_error());
+    CHECK_CALL(gst_ = gmss_recover(s, lv0, o, &rec0),
+               gst_ == GMSS_OK &&
+                   gmss_accelerations(s, rec0, h0, o, &acc0) == GMSS_OK &&
+                   gmss_bound(s, acc0, sc0, o, &b0) == GMSS_OK,
+               "the stages on the objects read from the job (%s)",
+               gmss_last_error());
     for (size_t k = 0; b0 && k < NCASE; k++) {
         gmss_bounds_qs_copy(b0, k, (size_t)S, Qs);
         d = ndiff(Qs, qs[k], (size_t)S, &first);
-        CHECK(d == 0, "from the job's objects, case %zu: %zu Q_s differ "
-              "bitwise", k + 1, d);
+        CHECK(d == 0,
+              "from the job's objects, case %zu: %zu Q_s differ "
+              "bitwise",
+              k + 1, d);
     }
     /* release order: results first or last, both fine (references) */
     gmss_lvmodes_destroy(lv0);
@@ -533,10 +576,29 @@ int main(void)
     gmss_spacecraft_destroy(sc);
     gmss_history_destroy(h);
     gmss_session_destroy(s);
-    free(omc); free(xic); free(phic); free(omd); free(xid); free(mdi);
-    free(oms); free(xis); free(msi); free(qdd); free(qd); free(q);
-    free(Om); free(xr); free(Ps); free(f); free(Q); free(Qj); free(V);
-    free(Qs); free(qcsv); free(vcsv); free(ref);
+    free(omc);
+    free(xic);
+    free(phic);
+    free(omd);
+    free(xid);
+    free(mdi);
+    free(oms);
+    free(xis);
+    free(msi);
+    free(qdd);
+    free(qd);
+    free(q);
+    free(Om);
+    free(xr);
+    free(Ps);
+    free(f);
+    free(Q);
+    free(Qj);
+    free(V);
+    free(Qs);
+    free(qcsv);
+    free(vcsv);
+    free(ref);
     char cmd[700];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     if (system(cmd) != 0)
