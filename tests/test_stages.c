@@ -540,22 +540,27 @@ int main(void) {
 
     /* 4. the objects read from the job (the spacecraft with its shapes,
      * element results and LTM) give the same Q_s */
+    /* (under valgrind the plain and ASan runs do this part: it repeats
+       the bound of part 3 on the job's spacecraft, shapes and LTM
+       included, several minutes under memcheck) */
     gmss_recovery *rec0 = NULL;
     gmss_accels *acc0 = NULL;
     gmss_bounds *b0 = NULL;
-    CHECK_CALL(gst_ = gmss_recover(s, lv0, o, &rec0),
-               gst_ == GMSS_OK &&
-                   gmss_accelerations(s, rec0, h0, o, &acc0) == GMSS_OK &&
-                   gmss_bound(s, acc0, sc0, o, &b0) == GMSS_OK,
-               "the stages on the objects read from the job (%s)",
-               gmss_last_error());
-    for (size_t k = 0; b0 && k < NCASE; k++) {
-        gmss_bounds_qs_copy(b0, k, (size_t)S, Qs);
-        d = ndiff(Qs, qs[k], (size_t)S, &first);
-        CHECK(d == 0,
-              "from the job's objects, case %zu: %zu Q_s differ "
-              "bitwise",
-              k + 1, d);
+    if (!check_under_valgrind()) {
+        CHECK_CALL(gst_ = gmss_recover(s, lv0, o, &rec0),
+                   gst_ == GMSS_OK &&
+                       gmss_accelerations(s, rec0, h0, o, &acc0) == GMSS_OK &&
+                       gmss_bound(s, acc0, sc0, o, &b0) == GMSS_OK,
+                   "the stages on the objects read from the job (%s)",
+                   gmss_last_error());
+        for (size_t k = 0; b0 && k < NCASE; k++) {
+            gmss_bounds_qs_copy(b0, k, (size_t)S, Qs);
+            d = ndiff(Qs, qs[k], (size_t)S, &first);
+            CHECK(d == 0,
+                  "from the job's objects, case %zu: %zu Q_s differ "
+                  "bitwise",
+                  k + 1, d);
+        }
     }
     /* release order: results first or last, both fine (references) */
     gmss_lvmodes_destroy(lv0);
