@@ -799,10 +799,13 @@ GMSS_API gmss_status gmss_session_set_outputs(gmss_session *s,
  * writes them; 6 x 6 matrices are row-major [6][6]; interface rows have the
  * six components T1 T2 T3 R1 R2 R3 of the interface grid.  A result object
  * keeps a reference to the objects it was computed from: any object may be
- * destroyed in any order (destroy = release).  Every destroy accepts NULL.
- * An object may be read from several threads at once; a stage only reads
- * its inputs.  Log lines and progress go to the session's callbacks; a
- * NULL session is allowed (no log; threads from the options).
+ * destroyed in any order (destroy = release, the counts are atomic).
+ * Every destroy accepts NULL.  Objects do not change after creation and a
+ * stage only reads its inputs (it works on its own copies of what the
+ * runner's functions modify); concurrent stages on shared inputs are not
+ * yet covered by a test.  Log lines go to the session's log callback (the
+ * stages report no progress); a NULL session is allowed (no log; threads
+ * from the options' [bounds] threads).
  */
 
 typedef struct gmss_lvmodes gmss_lvmodes;
