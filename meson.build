@@ -94,7 +94,7 @@ io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 
 plugin_modules = ['gmss', 'run', 'run_summary', 'run_inputs', 'run_event',
                   'run_recover', 'run_srs', 'run_spacecraft', 'run_ltm',
                   'run_bound', 'run_verify', 'run_outputs', 'run_report',
-                  'run_report_tables']
+                  'run_report_tables', 'stages']
 
 lib_sources = []
 foreach m : core_modules
@@ -213,6 +213,15 @@ if have_op2_test
   endforeach
 endif
 
+# The analysis as stages (issue 18) through the public ABI only, against
+# gmss_run_job on the sample (tests/test_stages.c; doc/stages.md).
+if fs.exists('tests/test_stages.c')
+  stages_exe = executable('test_stages', files('tests/test_stages.c'),
+    include_directories : inc, dependencies : deps, link_with : libgmss)
+  test('stages', stages_exe, env : test_env, protocol : 'tap',
+    timeout : 300, workdir : meson.project_build_root())
+endif
+
 # A host built against the FIRST release's header (tests/abi_v1/gmss.h)
 # drives today's plugin through dlopen() only: no link to gmss at all.
 if fs.exists('tests/test_abi_v1.c')
@@ -243,7 +252,8 @@ if py3_debian.found()
   install_data(files('python/gmss/__init__.py',
       'python/gmss/_lib.py', 'python/gmss/errors.py',
       'python/gmss/session.py', 'python/gmss/file.py',
-      'python/gmss/analysis.py', 'python/gmss/campaign.py'),
+      'python/gmss/analysis.py', 'python/gmss/campaign.py',
+      'python/gmss/stages.py'),
     install_dir : py_site / 'gmss')
   py_env = environment()
   py_env.set('GMSS_SHARED', shared_dir)
