@@ -7,6 +7,7 @@
  *                        [--reps 3] [--dense-steps 2000] [--lsim-max 200]
  *                        [--dir /tmp]
  *                        [--peer bench/transient_peer.py | --no-peer]
+ *                        [--dump FILE]
  *
  * The system is synthetic and deterministic: S = L = (S+L)/2, 6 interface
  * DOF, 6 rigid-body LV modes, LV modes 2..200 Hz (xi 1 %), spacecraft modes
@@ -22,7 +23,12 @@
  *     its peaks with gmss's; its peak RSS comes from /usr/bin/time;
  *   - scipy.signal.lsim once for N <= --lsim-max;
  *   - the dense Van Loan path (GM_TR_DENSE) and the modal path on the first
- *     --dense-steps samples, peaks compared.
+ *     --dense-steps samples, peaks compared;
+ *   - --dump FILE appends gmss's peaks (Q, q, Q'', R_i'' of the last
+ *     full-length run, "%.17g" one a line, after a "# N nt" line) so that
+ *     two builds can be compared number by number;
+ *   - the 1-minute load average (/proc/loadavg) before and after each
+ *     size: the machine is shared, wall times mean little without it.
  */
 #include <math.h>
 #include <stdio.h>
@@ -219,6 +225,36 @@ static int write_bin(const char *path, const sysdata *d, size_t nt,
     return rc;
 }
 
+/* 1-minute load average, NAN if unknown */
+static double loadavg1(void)
+{
+    FILE *f = fopen("/proc/loadavg", "r");
+    double v = NAN;
+    if (f) {
+        if (fscanf(f, "%lf", &v) != 1)
+            v = NAN;
+        fclose(f);
+    }
+    return v;
+}
+
+static int dump_peaks(const char *path, size_t N, size_t nt,
+                      const sysdata *d, const double *pQ, const double *pq,
+                      const double *pQdd, const double *pRi)
+{
+    FILE *f = fopen(path, "a");
+    if (!f)
+        return -1;
+    fprintf(f, "# N %zu nt %zu: Q (%zu), q (%zu), Qdd (%zu), Ri (%zu)\n", N,
+            nt, d->L, d->S, d->L, d->ni);
+    const double *v[4] = {pQ, pq, pQdd, pRi};
+    size_t c[4] = {d->L, d->S, d->L, d->ni};
+    for (int k = 0; k < 4; k++)
+        for (size_t i = 0; i < c[k]; i++)
+            fprintf(f, "%.17g\n", v[k][i]);
+    return fclose(f) == 0 ? 0 : -1;
+}
+
 static double maxrss_mb(void)
 {
     struct rusage ru;
@@ -283,7 +319,8 @@ int main(int argc, char **argv)
     size_t sizes[8] = {200, 500, 1000}, nsz = 3, steps = 100000;
     int reps = 3;
     size_t lsim_max = 200, dense_steps = 2000, peer_steps = 0;
-    const char *dir = "/tmp", *peer = "bench/transient_peer.py";
+    const char *dir = "/tmp", *peer = "bench/transient_peer.py",
+               *dump = NULL;
     for (int a = 1; a < argc; a++) {
         if (!strcmp(argv[a], "--sizes") && a + 1 < argc) {
             nsz = 0;
@@ -309,11 +346,14 @@ int main(int argc, char **argv)
             peer = argv[++a];
         else if (!strcmp(argv[a], "--no-peer"))
             peer = NULL;
+        else if (!strcmp(argv[a], "--dump") && a + 1 < argc)
+            dump = argv[++a];
         else {
             fprintf(stderr, "usage: %s [--sizes 200,500,1000] [--steps N] "
                             "[--reps R] [--dense-steps N] [--peer-steps N] "
                             "[--lsim-max N] "
-                            "[--dir DIR] [--peer PY | --no-peer]\n",
+                            "[--dir DIR] [--peer PY | --no-peer] "
+                            "[--dump FILE]\n",
                     argv[0]);
             return 2;
         }
@@ -346,7 +386,7 @@ int main(int argc, char **argv)
                *pQdd = malloc(L * sizeof *pQdd), pRi[6];
         double *dQ = malloc(L * sizeof *dQ), *dq = malloc(S * sizeof *dq),
                *dQdd = malloc(L * sizeof *dQdd), dRi[6];
-        double rss0 = maxrss_mb();
+        double rss0 = maxrss_mb(), load0 = loadavg1();
         gm_tr_info info;
         /* setup alone: 2 samples */
         double t_setup;
@@ -401,8 +441,15 @@ int main(int argc, char **argv)
                 npeer++;
             }
         }
-        double rss1 = maxrss_mb();
+        double rss1 = maxrss_mb(), load1 = loadavg1();
+        if (dump && dump_peaks(dump, N, nt, &d, pQ, pq, pQdd, pRi)) {
+            fprintf(stderr, "bench_transient: cannot write %s\n", dump);
+            return 1;
+        }
         double med = median(tg, reps), cmed = median(cg, reps);
+        printf("load  N=%zu: 1-minute load average %.2f before the runs, "
+               "%.2f after (2 cores)\n",
+               N, load0, load1);
         printf("gmss  N=%zu (S=%zu L=%zu) steps=%zu: median %.3f s wall, "
                "%.3f s CPU (setup %.3f s, %.1f us/step); RSS high-water "
                "%.0f MB before the runs (forcing %.0f MB), %.0f MB after\n",

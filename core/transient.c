@@ -437,6 +437,10 @@ typedef struct lti_prep {
     const double *Bz;  /* 2n x m (ld 2n); rows n.. = M^-1 B */
     const double *Dz;  /* p x 2n: y = Dz z + Df f */
     const double *Df;  /* p x m, used when out->Ca */
+    /* Rows [xlo, xhi) of x and [alo, ahi) of x'' whose peaks the caller
+     * reads (gm_tr_coupled_run_ex asks only for those it returns); the
+     * modal path computes only these rows, the dense path all of them. */
+    size_t xlo, xhi, alo, ahi;
 } lti_prep;
 
 /* ---------------------------------------------------------------------- */
@@ -612,6 +616,7 @@ typedef struct modal_sys {
     double *T;                /* 2n x 2n, ld 2n */
     double *P;                /* (r + 2nf) x m: u = P f  ([G; Vb^-1 D^-1 Bzf]) */
     double complex *mu, *g0, *g1; /* [2nf] (a pair stored at its first) */
+    double complex *lam;      /* [2nf] eigenvalue (a pair at its first) */
     unsigned char *kind;      /* [2nf]: 0 real, 1 first of a pair, 2 second */
     double *w0;               /* [2n] initial w */
     double rcond;
@@ -624,6 +629,7 @@ static void modal_free(modal_sys *ms)
     free(ms->mu);
     free(ms->g0);
     free(ms->g1);
+    free(ms->lam);
     free(ms->kind);
     free(ms->w0);
     memset(ms, 0, sizeof *ms);
@@ -653,6 +659,7 @@ static int modal_setup(const gm_tr_system *sys, double dt, const double *x0,
     ms->mu = calloc(f2 + 1, sizeof *ms->mu);
     ms->g0 = calloc(f2 + 1, sizeof *ms->g0);
     ms->g1 = calloc(f2 + 1, sizeof *ms->g1);
+    ms->lam = calloc(f2 + 1, sizeof *ms->lam);
     ms->kind = calloc(f2 + 1, 1);
     /* X = M_rr^-1 [M_rf, B_r] (r x (nf + m)) */
     Mrr = alloc_doubles(r * r + 1);
@@ -662,7 +669,7 @@ static int modal_setup(const gm_tr_system *sys, double dt, const double *x0,
     Bzf = alloc_doubles(f2 * m + 1);
     y0 = alloc_doubles(f2 + 1);
     if (!ms->T || !ms->P || !ms->w0 || !ms->mu || !ms->g0 || !ms->g1 ||
-        !ms->kind || !Mrr || !X || !Ms || !Af || !Bzf || !y0) {
+        !ms->lam || !ms->kind || !Mrr || !X || !Ms || !Af || !Bzf || !y0) {
         st = gm_err_set(err, GMSS_E_NOMEM,
                         "transient: cannot allocate the modal system "
                         "(n = %zu)",
@@ -821,10 +828,12 @@ static int modal_setup(const gm_tr_system *sys, double dt, const double *x0,
             if (wi[c] != 0.0 && c + 1 < f2) {
                 ms->kind[c] = 1;
                 ms->kind[c + 1] = 2;
+                ms->lam[c] = wr[c] + wi[c] * I;
                 foh_scalar((wr[c] + wi[c] * I) * dt, dt, &ms->mu[c],
                            &ms->g0[c], &ms->g1[c]);
                 c++;
             } else {
+                ms->lam[c] = wr[c];
                 foh_scalar(wr[c] * dt, dt, &ms->mu[c], &ms->g0[c],
                            &ms->g1[c]);
             }
@@ -934,6 +943,39 @@ static void modal_step(const modal_sys *ms, double dt, const double *w,
     }
 }
 
+/* The rates w' = Lambda_w w + u of nb samples (W, U, Y with leading
+ * dimensions nw, nu, nw): a' = a_dot, a_dot' = G f (the rigid rows of u),
+ * xi' = lambda xi + u per mode (a pair as its complex zeta = xi_c -
+ * i xi_{c+1}).  Then z' = T w' exactly, so x'' = T_v w' (rows n.. of T):
+ * no separate M^-1 B f product. */
+static void modal_rates(const modal_sys *ms, const double *W,
+                        const double *U, size_t nu, size_t nb, double *Y)
+{
+    size_t r = ms->r, f2 = 2 * ms->nf, nw = ms->nw;
+    for (size_t j = 0; j < nb; j++) {
+        const double *w = W + nw * j, *u = U + nu * j;
+        double *y = Y + nw * j;
+        for (size_t i = 0; i < r; i++) {
+            y[i] = w[r + i];
+            y[r + i] = u[i];
+        }
+        const double *xi = w + 2 * r, *ue = u + r;
+        double *yx = y + 2 * r;
+        for (size_t c = 0; c < f2; c++) {
+            if (ms->kind[c] == 1) {
+                double lr = creal(ms->lam[c]), li = cimag(ms->lam[c]);
+                /* zeta' = lambda zeta + (u_c - i u_{c+1}), zeta = p - iq */
+                double pr = xi[c], qi = -xi[c + 1];
+                yx[c] = lr * pr - li * qi + ue[c];
+                yx[c + 1] = -(lr * qi + li * pr) + ue[c + 1];
+                c++;
+            } else {
+                yx[c] = creal(ms->lam[c]) * xi[c] + ue[c];
+            }
+        }
+    }
+}
+
 static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
                       double dt, size_t nt,
                       const double *F, size_t ldf, const double *x0,
@@ -951,17 +993,21 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
     *rcond = ms.rcond;
     *nrigid = ms.r;
     size_t nu = ms.r + 2 * ms.nf;
-    int want_a = out && out->peak_a;
+    /* only the rows the caller reads (pr->xlo.. / pr->alo..) */
+    size_t xlo = pr->xlo, nx = pr->xhi > xlo ? pr->xhi - xlo : 0;
+    size_t alo = pr->alo, na = pr->ahi > alo ? pr->ahi - alo : 0;
+    int want_x = out && out->peak_x && nx > 0;
+    int want_a = out && out->peak_a && na > 0;
     int want_y = p > 0 && (out->peak_y || out->nh > 0);
-    /* Oa = [-M^-1K -M^-1C] T (n x 2n), Oy = Dz T (p x 2n); blocks W (2n b),
-     * U (nu (b+1)), Xb (n b), Yb (p b), w next (2n) */
-    double *Oa = want_a ? alloc_doubles(n * n2) : NULL,
-           *Oy = want_y ? alloc_doubles(p * n2) : NULL,
+    /* Oy = Dz T (p x 2n); blocks W (2n b), U (nu (b+1)), the rates Wd
+     * (2n b, for x''), Xb (n b), Yb (p b), w next (2n) */
+    double *Oy = want_y ? alloc_doubles(p * n2) : NULL,
            *W = alloc_doubles(n2 * b), *U = alloc_doubles(nu * (b + 1) + 1),
+           *Wd = want_a ? alloc_doubles(n2 * b) : NULL,
            *Xb = alloc_doubles(n * b), *Yb = want_y ? alloc_doubles(p * b)
                                                      : NULL,
            *wn = alloc_doubles(n2);
-    if ((want_a && !Oa) || (want_y && (!Oy || !Yb)) || !W || !U || !Xb ||
+    if ((want_a && !Wd) || (want_y && (!Oy || !Yb)) || !W || !U || !Xb ||
         !wn) {
         st = gm_err_set(err, GMSS_E_NOMEM,
                         "transient: cannot allocate the modal output maps "
@@ -969,11 +1015,8 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
                         n, p);
         goto done;
     }
-    if (want_a)
-        gemm('N', 'N', n, n2, n2, 1.0, pr->A + n, n2, ms.T, n2, 0.0, Oa, n);
     if (want_y)
         gemm('N', 'N', p, n2, n2, 1.0, pr->Dz, p, ms.T, n2, 0.0, Oy, p);
-    const double *MiB = pr->Bz + n; /* ld n2 */
 
     memcpy(W, ms.w0, n2 * sizeof *W);
     peaks_reset(out, n, p);
@@ -995,19 +1038,21 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
                                 i % n2, k0 + i / n2);
                 goto done;
             }
-        if (out && out->peak_x) { /* x = T_x w */
-            gemm('N', 'N', n, nb, n2, 1.0, ms.T, n2, W, n2, 0.0, Xb, n);
-            peak_update(Xb, n, n, nb, k0, out->peak_x, out->peak_k_x);
+        if (want_x) { /* x = T_x w */
+            gemm('N', 'N', nx, nb, n2, 1.0, ms.T + xlo, n2, W, n2, 0.0, Xb,
+                 nx);
+            peak_update(Xb, nx, nx, nb, k0, out->peak_x + xlo,
+                        out->peak_k_x ? out->peak_k_x + xlo : NULL);
         }
         if (out && out->peak_v) { /* x' = T_v w */
             gemm('N', 'N', n, nb, n2, 1.0, ms.T + n, n2, W, n2, 0.0, Xb, n);
             peak_update(Xb, n, n, nb, k0, out->peak_v, NULL);
         }
-        if (want_a) { /* x'' = Oa w + M^-1 B f */
-            gemm('N', 'N', n, nb, n2, 1.0, Oa, n, W, n2, 0.0, Xb, n);
-            gemm('N', 'N', n, nb, m, 1.0, MiB, n2, F + ldf * k0, ldf, 1.0,
-                 Xb, n);
-            peak_update(Xb, n, n, nb, k0, out->peak_a, NULL);
+        if (want_a) { /* x'' = T_v w' (z' = T w'), w' = Lambda_w w + u */
+            modal_rates(&ms, W, U, nu, nb, Wd);
+            gemm('N', 'N', na, nb, n2, 1.0, ms.T + n + alo, n2, Wd, n2, 0.0,
+                 Xb, na);
+            peak_update(Xb, na, na, nb, k0, out->peak_a + alo, NULL);
         }
         if (want_y) { /* y = Oy w + Df f */
             gemm('N', 'N', p, nb, n2, 1.0, Oy, p, W, n2, 0.0, Yb, p);
@@ -1022,7 +1067,7 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
     st = GMSS_OK;
 done:
     modal_free(&ms);
-    free(Oa);
+    free(Wd);
     free(Oy);
     free(W);
     free(U);
@@ -1043,10 +1088,13 @@ int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
                              NULL, err);
 }
 
-int gm_tr_lti2_run_ex(const gm_tr_system *sys, double dt, size_t nt,
-                      const double *F, size_t ldf, const double *x0,
-                      const double *v0, const gm_tr_outputs *out,
-                      gm_tr_method method, gm_tr_info *info, gm_err *err)
+/* gm_tr_lti2_run_ex; rows (NULL = all) = {xlo, xhi, alo, ahi}: the rows of
+ * x and x'' whose peaks the caller reads (lti_prep). */
+static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
+                         const double *F, size_t ldf, const double *x0,
+                         const double *v0, const gm_tr_outputs *out,
+                         gm_tr_method method, const size_t *rows,
+                         gm_tr_info *info, gm_err *err)
 {
     if (info) {
         memset(info, 0, sizeof *info);
@@ -1191,7 +1239,13 @@ int gm_tr_lti2_run_ex(const gm_tr_system *sys, double dt, size_t nt,
     }
 
     lti_prep pr = {.n = n, .m = m, .p = p, .A = A, .Bz = Bz, .Dz = Dz,
-                   .Df = Df};
+                   .Df = Df, .xlo = 0, .xhi = n, .alo = 0, .ahi = n};
+    if (rows) {
+        pr.xlo = rows[0] < n ? rows[0] : n;
+        pr.xhi = rows[1] < n ? rows[1] : n;
+        pr.alo = rows[2] < n ? rows[2] : n;
+        pr.ahi = rows[3] < n ? rows[3] : n;
+    }
     if (method != GM_TR_DENSE) {
         char why[160] = "";
         double rcond = 0.0;
@@ -1224,6 +1278,15 @@ done:
     free(Dz);
     free(Df);
     return st;
+}
+
+int gm_tr_lti2_run_ex(const gm_tr_system *sys, double dt, size_t nt,
+                      const double *F, size_t ldf, const double *x0,
+                      const double *v0, const gm_tr_outputs *out,
+                      gm_tr_method method, gm_tr_info *info, gm_err *err)
+{
+    return lti2_run_rows(sys, dt, nt, F, ldf, x0, v0, out, method, NULL,
+                         info, err);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1610,8 +1673,14 @@ int gm_tr_coupled_run_ex(const gm_tr_coupled *cp, double dt, size_t nt,
             goto done;
         }
     }
-    st = gm_tr_lti2_run_ex(&sys, dt, nt, F, ldf, x0, NULL, &o, method, info,
-                           err);
+    /* only the rows of x = {Q; q} and x'' whose peaks are returned */
+    int all_x = phys && (phys->peak_x || phys->peak_k_x),
+        all_a = phys && phys->peak_a;
+    size_t xa_rows[4] = {all_x || peak_Q ? 0 : L, all_x || peak_q ? N : L,
+                         all_a || peak_Qdd ? 0 : L,
+                         all_a || peak_qdd ? N : L};
+    st = lti2_run_rows(&sys, dt, nt, F, ldf, x0, NULL, &o, method, xa_rows,
+                       info, err);
     free(x0);
     if (st) {
         gm_err_prefix(err, "coupled (S = %zu, L = %zu): ", S, L);
