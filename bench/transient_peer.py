@@ -20,8 +20,9 @@ METHOD
          Van Loan FOH map (scipy.linalg.expm), the elastic block
          diagonalised (scipy.linalg.eig) and advanced one complex mode at a
          time (conjugate pairs once); forcing projection and outputs
-         (x, x'', R_i'' = Psi Q'') by matrix products over blocks of 2048
-         samples.  Memory O(N^2) + blocks.
+         (x, Q'' and R_i'' = Psi Q'': the rows whose peaks are compared,
+         as gmss computes them; q'' is not asked of either) by matrix
+         products over blocks of 2048 samples.  Memory O(N^2) + blocks.
   lsim   scipy.signal.lsim(..., interp=True) itself (dense Van Loan FOH,
          stores the whole state history: nt x 2N doubles); peaks of Q, q.
   dense  lsim's recursion x_{k+1} = Ad x_k + Bd0 u_k + Bd1 u_{k+1} in a
@@ -146,10 +147,12 @@ def run_schur(N, S, L, ni, dt, M, C, K, Psi, U):
     lam_s = lam[sel]
     P2s = P2[sel]
     mu, g0, g1 = scalar_foh(lam_s, dt)
-    # outputs: rows x (N), a (N); a = Arow z + MiB f
-    Oz = np.zeros((n2, n2))
+    # outputs: rows x (N), a of the LV coordinates Q (L); a = Arow z + MiB f
+    no = N + L
+    MiB = MiB[:L]
+    Oz = np.zeros((no, n2))
     Oz[:N, :N] = np.eye(N)
-    Oz[N:, :] = Ao[N:, :]
+    Oz[N:, :] = Ao[N:N + L, :]
     Oz = Oz * dsc[None, :]
     O1 = Oz @ W[:, :s]
     O2 = (Oz @ W[:, s:]) @ (V2[:, sel] * fac)
@@ -157,7 +160,7 @@ def run_schur(N, S, L, ni, dt, M, C, K, Psi, U):
 
     y1 = np.zeros(s)
     eta = np.zeros(lam_s.size, dtype=complex)
-    peak = np.zeros(n2)
+    peak = np.zeros(no)
     peak_ri = np.zeros(ni)
     for k0 in range(0, nt, BLOCK):
         nb = min(BLOCK, nt - k0)
