@@ -945,6 +945,35 @@ static void test_coupled_case(const char *name, const double *M0, int start)
         printf("# coupled %s: modal vs dense max rel. peak diff %.3g "
                "(rcond %.3g)\n",
                name, worst, inf[1].rcond);
+        /* issue 20: the modal path computes only the rows of x and x''
+         * whose peaks are asked for (x: Q and/or q, x'': Q'' and/or q'');
+         * each subset against the dense path's full answer r[0] */
+        for (int sub = 0; sub < 3; sub++) {
+            double s[5][NLVD + NO];
+            double *ptr[5] = {NULL, NULL, NULL, NULL, NULL};
+            if (sub == 0) /* q and Q'' only */
+                ptr[1] = s[1], ptr[2] = s[2];
+            else if (sub == 1) /* Q and q'' only */
+                ptr[0] = s[0], ptr[3] = s[3];
+            else /* R_i'' only: no x row, no x'' row */
+                ptr[4] = s[4];
+            gm_tr_info is;
+            gm_err_clear(&e);
+            int s5 = gm_tr_coupled_run_ex(&cp, dt, nt, F, NLVD, ptr[0],
+                                          ptr[1], ptr[2], ptr[3], ptr[4],
+                                          NULL, GM_TR_MODAL, &is, &e);
+            CHECK(s5 == GMSS_OK && is.method == GM_TR_MODAL,
+                  "coupled %s: subset %d status %d %s", name, sub, s5,
+                  e.msg);
+            double dsub = 0;
+            for (int o = 0; o < 5; o++)
+                if (ptr[o])
+                    dsub = fmax(dsub, reldiff(s[o], r[0][o], len[o]));
+            CHECK(dsub < 1e-10,
+                  "coupled %s: modal path, only %s: peaks vs dense %.3g",
+                  name,
+                  sub == 0 ? "q, Q''" : sub == 1 ? "Q, q''" : "R_i''", dsub);
+        }
     }
 
     /* physical reference: Newmark at dt/16, dt/32, dt/64, from rest or
