@@ -617,6 +617,7 @@ typedef struct modal_sys {
     double *P;                /* (r + 2nf) x m: u = P f  ([G; Vb^-1 D^-1 Bzf]) */
     double complex *mu, *g0, *g1; /* [2nf] (a pair stored at its first) */
     double complex *lam;      /* [2nf] eigenvalue (a pair at its first) */
+    double *cf;               /* [6 x 2nf] re, im of mu, g0, g1 */
     unsigned char *kind;      /* [2nf]: 0 real, 1 first of a pair, 2 second */
     double *w0;               /* [2n] initial w */
     double rcond;
@@ -630,6 +631,7 @@ static void modal_free(modal_sys *ms)
     free(ms->g0);
     free(ms->g1);
     free(ms->lam);
+    free(ms->cf);
     free(ms->kind);
     free(ms->w0);
     memset(ms, 0, sizeof *ms);
@@ -660,6 +662,7 @@ static int modal_setup(const gm_tr_system *sys, double dt, const double *x0,
     ms->g0 = calloc(f2 + 1, sizeof *ms->g0);
     ms->g1 = calloc(f2 + 1, sizeof *ms->g1);
     ms->lam = calloc(f2 + 1, sizeof *ms->lam);
+    ms->cf = calloc(6 * (f2 + 1), sizeof *ms->cf);
     ms->kind = calloc(f2 + 1, 1);
     /* X = M_rr^-1 [M_rf, B_r] (r x (nf + m)) */
     Mrr = alloc_doubles(r * r + 1);
@@ -669,7 +672,7 @@ static int modal_setup(const gm_tr_system *sys, double dt, const double *x0,
     Bzf = alloc_doubles(f2 * m + 1);
     y0 = alloc_doubles(f2 + 1);
     if (!ms->T || !ms->P || !ms->w0 || !ms->mu || !ms->g0 || !ms->g1 ||
-        !ms->lam || !ms->kind || !Mrr || !X || !Ms || !Af || !Bzf || !y0) {
+        !ms->lam || !ms->cf || !ms->kind || !Mrr || !X || !Ms || !Af || !Bzf || !y0) {
         st = gm_err_set(err, GMSS_E_NOMEM,
                         "transient: cannot allocate the modal system "
                         "(n = %zu)",
@@ -838,6 +841,13 @@ static int modal_setup(const gm_tr_system *sys, double dt, const double *x0,
                            &ms->g1[c]);
             }
         }
+        for (size_t c = 0; c < f2; c++) {
+            double complex v[3] = {ms->mu[c], ms->g0[c], ms->g1[c]};
+            for (int q = 0; q < 3; q++) {
+                ms->cf[6 * c + 2 * q] = creal(v[q]);
+                ms->cf[6 * c + 2 * q + 1] = cimag(v[q]);
+            }
+        }
         /* Vb <- D Vb */
         for (size_t c = 0; c < f2; c++)
             for (size_t a = 0; a < f2; a++)
@@ -911,7 +921,13 @@ done:
     return st;
 }
 
-/* One exact step w -> wn of the modal coordinates (u = P f at both ends). */
+/* One exact step w -> wn of the modal coordinates (u = P f at both ends).
+ * A pair (c, c+1) is zeta = xi_c - i xi_{c+1} with
+ * zeta' = lambda zeta + (u_c - i u_{c+1}), so
+ * zeta_{k+1} = mu zeta_k + g0 (u_c - i u_{c+1})_k + g1 (...)_{k+1},
+ * written out in real arithmetic on the coefficients ms->cf (mu, g0, g1 as
+ * re, im pairs: the same products as the complex form, no complex
+ * multiplication's NaN/inf recovery branch in the inner loop). */
 static void modal_step(const modal_sys *ms, double dt, const double *w,
                        const double *uk, const double *uk1, double *wn)
 {
@@ -925,20 +941,16 @@ static void modal_step(const modal_sys *ms, double dt, const double *w,
     const double *xi = w + 2 * r, *ua = uk + r, *ub = uk1 + r;
     double *xn = wn + 2 * r;
     for (size_t c = 0; c < f2; c++) {
+        const double *k = ms->cf + 6 * c; /* mu, g0, g1: re, im */
         if (ms->kind[c] == 1) {
-            /* z = p xi_c + q xi_{c+1} with v = p + iq: zeta = xi_c -
-             * i xi_{c+1} follows zeta' = lambda zeta + (u_c - i u_{c+1}) */
-            double complex z = xi[c] - xi[c + 1] * I,
-                           a = ua[c] - ua[c + 1] * I,
-                           b = ub[c] - ub[c + 1] * I;
-            double complex zn = ms->mu[c] * z + ms->g0[c] * a +
-                                ms->g1[c] * b;
-            xn[c] = creal(zn);
-            xn[c + 1] = -cimag(zn);
+            double p = xi[c], q = xi[c + 1];
+            xn[c] = k[0] * p + k[1] * q + k[2] * ua[c] + k[3] * ua[c + 1] +
+                    k[4] * ub[c] + k[5] * ub[c + 1];
+            xn[c + 1] = k[0] * q - k[1] * p + k[2] * ua[c + 1] -
+                        k[3] * ua[c] + k[4] * ub[c + 1] - k[5] * ub[c];
             c++;
         } else {
-            xn[c] = creal(ms->mu[c]) * xi[c] + creal(ms->g0[c]) * ua[c] +
-                    creal(ms->g1[c]) * ub[c];
+            xn[c] = k[0] * xi[c] + k[2] * ua[c] + k[4] * ub[c];
         }
     }
 }
@@ -1029,7 +1041,13 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
         for (size_t j = 0; j + 1 < nuc; j++)
             modal_step(&ms, dt, W + n2 * j, U + nu * j, U + nu * (j + 1),
                        j + 1 < nb ? W + n2 * (j + 1) : wn);
-        for (size_t i = 0; i < n2 * nb; i++)
+        /* a non-finite coordinate stays non-finite (each is mu w + finite
+         * terms, mu != 0 or inf * 0 = NaN), so the block's last sample
+         * tells; the first bad sample is then looked up for the message */
+        int bad = 0;
+        for (size_t i = n2 * (nb - 1); i < n2 * nb && !bad; i++)
+            bad = !isfinite(W[i]);
+        for (size_t i = 0; bad && i < n2 * nb; i++)
             if (!isfinite(W[i])) {
                 st = gm_err_set(err, GMSS_E_NUMERIC,
                                 "transient: modal coordinate %zu became "
