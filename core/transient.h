@@ -182,8 +182,8 @@ int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
  *                lambda_j eta_j + u_j(t) advances by its own scalar FOH map
  *                eta_{k+1} = e^{lambda dt} eta_k + g0_j u_k + g1_j u_{k+1}
  *                (O(n) per step).  The forcing projection and every output
- *                (x, x', x'', y) are dgemm over blocks of GM_TR_BLOCK
- *                samples.  Not applicable (GMSS_E_NUMERIC when forced) when
+ *                (x, x', y, and x'' = T_v w' from the modal rates w') are
+ *                dgemm over blocks of GM_TR_BLOCK samples.  Not applicable (GMSS_E_NUMERIC when forced) when
  *                dgeev fails or the eigenvector matrix has a reciprocal
  *                1-norm condition number (dgetrf + dgecon) below
  *                GM_TR_EIG_RCOND_MIN: a defective or nearly defective
@@ -216,7 +216,7 @@ typedef struct gm_tr_info {
  * optional report *info.  Same arguments, outputs and errors; plus
  * GMSS_E_NUMERIC when GM_TR_MODAL is forced and not applicable.
  * Memory, modal path: O(n^2 + n m + p n) (the transformation, the output
- * maps composed with it) plus (2n + n + p + 2n) GM_TR_BLOCK doubles. */
+ * maps composed with it) plus (2n + 2n + 2n + n + p) GM_TR_BLOCK doubles. */
 int gm_tr_lti2_run_ex(const gm_tr_system *sys, double dt, size_t nt,
                       const double *F, size_t ldf, const double *x0,
                       const double *v0, const gm_tr_outputs *out,
@@ -319,7 +319,10 @@ int gm_tr_coupled_run(const gm_tr_coupled *cp, double dt, size_t nt,
 
 /* gm_tr_coupled_run with a choice of integrator and an optional report
  * (see gm_tr_lti2_run_ex).  The LV rigid-body modes (Omega_l = 0) are
- * exactly the coordinates the modal path splits off. */
+ * exactly the coordinates the modal path splits off.  The modal path forms
+ * only the rows of x = {Q; q} and x'' whose peaks are asked for (a NULL
+ * peak_Q / peak_q / peak_Qdd / peak_qdd skips its rows unless phys asks
+ * for peak_x, peak_k_x or peak_a of all coordinates). */
 int gm_tr_coupled_run_ex(const gm_tr_coupled *cp, double dt, size_t nt,
                          const double *F, size_t ldf, double *peak_Q,
                          double *peak_q, double *peak_Qdd, double *peak_qdd,
