@@ -2730,6 +2730,142 @@ static void test_interface_force_bound(void)
     free(a);
 }
 
+/* Base-drive floor (doc/bounds.md "Base-drive floor", opts.base_floor)
+ * against closed forms: two elastic LV modes whose Qdd_l(t) are steps of
+ * amplitude A_l (sampled: 0 at t = 0, A_l after), interface shapes Psi_il,
+ * two spacecraft modes.  The floor of mode s is the relative-displacement
+ * SRS at (omega_s, xi_s) of a_s(t) = sum_l g_sl Qdd_l(t), g_sl = Psi_l^T
+ * m_is: a step of amplitude a_s = sum_l g_sl A_l, whose SDOF peak is
+ *     |a_s| / omega_s^2 (1 + exp(-pi xi / sqrt(1 - xi^2)))
+ * (the first overshoot of a damped oscillator under a suddenly applied
+ * load).  Part (b): half-sine pulses Qdd_l = A_l sin(pi t / T_l) of
+ * different durations, the reference an RK4 SDOF integration of a_s(t)
+ * (rk4_sdof_peak, not the SRS kernel).  Then Q_s with the floor must be
+ * max(Q_s without it, floor), and nfloor the count of modes raised. */
+static void test_base_floor(void)
+{
+    enum { L2 = 2, NI = 2, S2 = 3, NT = 20001 };
+    const double dt = 1e-4;
+    double Om[L2] = {TWO_PI * 3, TWO_PI * 4.5}, xl[L2] = {0.02, 0.02};
+    double Psi[NI * L2] = {0.8, -0.5, 0.3, 1.1}; /* ni x L, ld ni */
+    double A[L2] = {2.0, -0.7}, Tp[L2] = {0.011, 0.037};
+    double om[S2] = {TWO_PI * 7, TWO_PI * 19, TWO_PI * 55};
+    double xs[S2] = {0.03, 0.03, 0.03};
+    double msi[S2 * NI] = {0.4, -0.2, 0.05, 0.1, 0.6, -0.3}, Mii[NI * NI];
+    for (int i = 0; i < NI; i++)
+        for (int j = 0; j < NI; j++) {
+            double v = i == j ? 3.0 : 0.0;
+            for (int s = 0; s < S2; s++)
+                v += msi[s + S2 * i] * msi[s + S2 * j];
+            Mii[i + NI * j] = v;
+        }
+    double *a = calloc((size_t)NT * L2, sizeof *a);
+    double *h = malloc((size_t)NT * sizeof *h);
+    for (int part = 0; part < 2; part++) {
+        for (long k = 0; k < NT; k++)
+            for (int l = 0; l < L2; l++) {
+                double t = k * dt;
+                a[l + L2 * k] = part == 0 ? (k ? A[l] : 0.0)
+                                : t <= Tp[l] ? A[l] * sin(M_PI * t / Tp[l])
+                                             : 0.0;
+            }
+        gm_bound_lv lv = {0};
+        lv.L = L2;
+        lv.ni = NI;
+        lv.Omega = Om;
+        lv.xi = xl;
+        lv.Psi = Psi;
+        lv.nt = NT;
+        lv.dt = dt;
+        lv.Qdd = a;
+        lv.ld_mode = 1;
+        lv.ld_time = L2;
+        gm_bound_sc sc = {0};
+        sc.S = S2;
+        sc.ni = NI;
+        sc.omega = om;
+        sc.xi = xs;
+        sc.m_si = msi;
+        sc.M_ii = Mii;
+        gm_bound_case cs[2] = {
+            {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_ABS},
+            {GM_BFORM_SRS_COUPLED, GM_TUNE_NONE, GM_COMB_RSS, GM_COMB_RSS}};
+        gm_bound_diag d[2];
+        gm_results r[2] = {{0}, {0}};
+        int st[2];
+        for (int fl = 0; fl < 2; fl++) {
+            gm_bound_opts o;
+            bound_opts_default(&o);
+            o.rigid_expected = 0;
+            o.want_members = o.want_grids = 0;
+            o.base_floor = fl;
+            gm_err e;
+            gm_err_clear(&e);
+            st[fl] = bound_run(&lv, &sc, 2, cs, &o, &r[fl], &d[fl], &e);
+            CHECK(st[fl] == 0, "base floor %s, floor %s: bound runs (%s)",
+                  part ? "(b)" : "(a)", fl ? "on" : "off", e.msg);
+        }
+        if (!st[0] && !st[1]) {
+            CHECK(d[0].Q_floor == NULL && d[1].Q_floor != NULL,
+                  "base floor %s: Q_floor only with the floor",
+                  part ? "(b)" : "(a)");
+            for (int s = 0; s < S2 && d[1].Q_floor; s++) {
+                double g[L2], as = 0, want;
+                for (int l = 0; l < L2; l++) {
+                    g[l] = 0;
+                    for (int i = 0; i < NI; i++)
+                        g[l] += Psi[i + NI * l] * msi[s + S2 * i];
+                    as += g[l] * A[l];
+                }
+                if (part == 0) {
+                    double x = xs[s];
+                    want = fabs(as) / (om[s] * om[s]) *
+                           (1 + exp(-M_PI * x / sqrt(1 - x * x)));
+                } else {
+                    for (long k = 0; k < NT; k++) {
+                        double v = 0;
+                        for (int l = 0; l < L2; l++)
+                            v += g[l] * a[l + L2 * k];
+                        h[k] = v;
+                    }
+                    want = rk4_sdof_peak(h, NT, dt, om[s], xs[s], 4);
+                }
+                /* the step is sampled (a ramp over the first dt) and
+                   the SRS peak taken at samples: O((omega dt)^2) below
+                   the continuous closed form (8e-5 at 55 Hz) */
+                double wdt = om[s] * dt;
+                CHECK_REL(d[1].Q_floor[s], want,
+                          part ? 1e-6 : fmax(1e-5, wdt * wdt / 4),
+                          "base floor %s, spacecraft mode %d (%.0f Hz): "
+                          "Q_floor = %s of m_si^T Psi Qdd",
+                          part ? "(b)" : "(a)", s + 1, om[s] / TWO_PI,
+                          part ? "RK4 SDOF peak" : "step closed form");
+            }
+            for (int k = 0; k < 2 && d[1].Q_floor; k++) {
+                int raised = 0, ok = 1;
+                for (int s = 0; s < S2; s++) {
+                    double q0 = d[0].cd[k].Q_s[s], qf = d[1].Q_floor[s];
+                    ok &= d[1].cd[k].Q_s[s] == fmax(q0, qf);
+                    raised += qf > q0;
+                }
+                CHECK(ok && d[1].cd[k].nfloor == raised &&
+                          d[0].cd[k].nfloor == 0,
+                      "base floor %s, case %d: Q_s = max(Q_s without the "
+                      "floor, floor), %d of %d modes raised (nfloor %d)",
+                      part ? "(b)" : "(a)", k + 1, raised, S2,
+                      d[1].cd[k].nfloor);
+            }
+        }
+        for (int fl = 0; fl < 2; fl++) {
+            if (!st[fl])
+                bound_diag_free(&d[fl]);
+            gm_results_free(&r[fl]);
+        }
+    }
+    free(h);
+    free(a);
+}
+
 int main(void)
 {
     test_kernels();
@@ -2752,5 +2888,6 @@ int main(void)
     test_basis_invariance();
     test_rigid_term();
     test_near_degenerate();
+    test_base_floor();
     return check_done();
 }
