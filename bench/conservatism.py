@@ -12,11 +12,11 @@ Only the gmss CLI is called (no library internals, no peers):
     three jobs = sample.ini with [bounds] tuning = none and
       rel:        spacecraft_modes = newsc_modes.pch (no geometry: relative
                   accelerations), form = paper,exact,srs-coupled,
-                  combine_lv = abs,rss,qs+rss, combine_sc = abs,rss,
+                  combine_lv = abs,rss,qs+rss, combine_sc = abs,rss,cqc,dsc,
                   base_floor = off
       abs:        spacecraft_modes = newsc_modes.op2 (geometry: the
                   truncation data, absolute accelerations), combine_lv =
-                  abs,rss, combine_sc = abs,rss, the three forms,
+                  abs,rss, combine_sc = abs,rss,cqc,dsc, the three forms,
                   base_floor = off
       abs+floor:  abs with [bounds] base_floor = on
     gmss verify JOB --json                     bound + exact transient; every
@@ -25,7 +25,7 @@ Only the gmss CLI is called (no library internals, no peers):
   are compared with the DEFAULT problem's exact peaks (the full 60-mode
   spacecraft, same event): the truncated run's own transient has 12 modes.
 
-Usage: bench/conservatism.py [--gmss PATH] [--work DIR] [--out FILE]
+Usage: bench/conservatism.py [--gmss PATH] [--work DIR] [--out FILE] [--problems V1,V2,...]
 Defaults: ./build/gmss, a temporary directory, doc/conservatism.md (paths
 relative to the source root = the parent of this file's directory).
 Standard library only; deterministic (the runs are).  Run it with nice.
@@ -62,15 +62,15 @@ PROBLEMS = [
 JOBS = [
     ("rel", {"spacecraft_modes": "newsc_modes.pch",
              "form": "paper,exact,srs-coupled",
-             "combine_lv": "abs,rss,qs+rss", "combine_sc": "abs,rss"},
+             "combine_lv": "abs,rss,qs+rss", "combine_sc": "abs,rss,cqc,dsc"},
      "base_floor = off"),
     ("abs", {"spacecraft_modes": "newsc_modes.op2",
              "form": "paper,exact,srs-coupled",
-             "combine_lv": "abs,rss", "combine_sc": "abs,rss"},
+             "combine_lv": "abs,rss", "combine_sc": "abs,rss,cqc,dsc"},
      "base_floor = off"),
     ("abs+floor", {"spacecraft_modes": "newsc_modes.op2",
                    "form": "paper,exact,srs-coupled",
-                   "combine_lv": "abs,rss", "combine_sc": "abs,rss"},
+                   "combine_lv": "abs,rss", "combine_sc": "abs,rss,cqc,dsc"},
      "base_floor = on"),
 ]
 KINDS = [("q_s", "q_s"), ("q_s_massive", "q_s (≥ 0.5 % mass)"),
@@ -167,6 +167,9 @@ def main():
             work = args.pop(0)
         elif a == "--out":
             out = args.pop(0)
+        elif a == "--problems":  # a comma list of variants (default: all)
+            keep = args.pop(0).split(",")
+            PROBLEMS[:] = [p for p in PROBLEMS if p[0] in keep]
         else:
             sys.exit(__doc__)
     tmp = None
@@ -225,7 +228,7 @@ def write_doc(path, results, version):
       "spacecraft (no geometry, "
       "accelerations relative to the interface), `form = "
       "paper,exact,srs-coupled`, `combine_lv = abs,rss,qs+rss`, `combine_sc "
-      "= abs,rss`; **abs** — the OP2 spacecraft with geometry (truncation "
+      "= abs,rss,cqc,dsc`; **abs** — the OP2 spacecraft with geometry (truncation "
       "data: accelerations absolute), LV rules ABS and RSS, `base_floor = "
       "off`; **abs+floor** — "
       "abs with `base_floor = on` (doc/bounds.md, \"Base-drive floor\"). "

@@ -63,6 +63,8 @@ const char *bound_comb_name(gm_bound_comb c)
     case GM_COMB_RSS: return "RSS";
     case GM_COMB_WEIGHTED: return "WEIGHTED";
     case GM_COMB_QSRSS: return "QS+RSS";
+    case GM_COMB_CQC: return "CQC";
+    case GM_COMB_DSC: return "DSC";
     }
     return "?";
 }
@@ -250,9 +252,81 @@ double bound_combine(gm_bound_comb rule, size_t n, const double *q,
             else
                 s += v * v;
             break;
+        case GM_COMB_CQC: /* over spacecraft modes only: */
+        case GM_COMB_DSC: /*   bound_combine_corr */
+            s += v * v;
+            break;
         }
     }
     return rule == GM_COMB_ABS ? s : qs + sqrt(s);
+}
+
+/* Issue 16: correlated double sums over spacecraft modes (bound.h
+ * GM_COMB_CQC / GM_COMB_DSC). */
+double bound_rho_cqc(double wi, double xi, double wj, double xj)
+{
+    /* Der Kiureghian, A. (1981), "A response spectrum method for random
+     * vibration analysis of MDF systems", Earthquake Eng. Struct. Dyn. 9,
+     * eq. for rho_ij of white-noise input (the CQC coefficient). */
+    if (wi == wj && xi == xj)
+        return 1;
+    double r = wj / wi;
+    double num = 8 * sqrt(xi * xj) * (xi + r * xj) * r * sqrt(r);
+    double den = (1 - r * r) * (1 - r * r) + 4 * xi * xj * r * (1 + r * r) +
+                 4 * (xi * xi + xj * xj) * r * r;
+    if (!(den > 0))
+        return 1; /* r = 1 with both dampings 0: one frequency */
+    double rho = num / den;
+    return rho > 1 ? 1 : rho;
+}
+
+double bound_rho_dsc(double wi, double xi, double wj, double xj, double sd)
+{
+    /* Rosenblueth, E. and Elorduy, J. (1969), "Responses of linear systems
+     * to certain transient disturbances", Proc. 4th WCEE: the double-sum
+     * rule's rho = 1 / (1 + eps^2), the damping raised by 2 / (w sd) for a
+     * motion of duration sd. */
+    double wpi = wi * sqrt(1 - xi * xi), wpj = wj * sqrt(1 - xj * xj);
+    double xpi = xi + 2 / (wi * sd), xpj = xj + 2 / (wj * sd);
+    double eps = (wpi - wpj) / (xpi * wi + xpj * wj);
+    return 1 / (1 + eps * eps);
+}
+
+double bound_combine_corr(size_t n, const double *r, const double *rho)
+{
+    double s = 0;
+    for (size_t i = 0; i < n; i++) {
+        double ai = fabs(r[i]);
+        if (ai == 0)
+            continue;
+        s += ai * ai;
+        const double *col = rho + n * i;
+        double t = 0;
+        for (size_t j = i + 1; j < n; j++)
+            t += col[j] * fabs(r[j]);
+        s += 2 * ai * t;
+    }
+    return sqrt(s);
+}
+
+/* The S x S correlation matrix of rule CQC or DSC for the spacecraft
+ * modes (column-major, symmetric), or NULL out of memory. */
+static double *corr_matrix(gm_bound_comb rule, int32_t S, const double *w,
+                           const double *x, double sd)
+{
+    double *R = malloc((size_t)S * (size_t)S * sizeof *R);
+    if (!R)
+        return NULL;
+    for (int32_t i = 0; i < S; i++) {
+        R[i + (size_t)S * i] = 1;
+        for (int32_t j = i + 1; j < S; j++) {
+            double v = rule == GM_COMB_CQC
+                           ? bound_rho_cqc(w[i], x[i], w[j], x[j])
+                           : bound_rho_dsc(w[i], x[i], w[j], x[j], sd);
+            R[i + (size_t)S * j] = R[j + (size_t)S * i] = v;
+        }
+    }
+    return R;
 }
 
 /* ======================================================================
@@ -718,12 +792,21 @@ static int check_inputs(const gm_bound_lv *lv, const gm_bound_sc *sc,
         if ((unsigned)k->form > GM_BFORM_SRS_COUPLED ||
             (unsigned)k->tune > GM_TUNE_GLOBAL ||
             (unsigned)k->lv_rule > GM_COMB_QSRSS ||
-            (unsigned)k->sc_rule > GM_COMB_WEIGHTED)
+            (unsigned)k->sc_rule > GM_COMB_DSC ||
+            k->sc_rule == GM_COMB_QSRSS)
             return gm_err_set(e, GMSS_E_ARG, "bound: case %d: form %d, "
                               "tuning %d, LV rule %d, spacecraft rule %d "
-                              "(QS+RSS applies over LV modes only)", c + 1,
+                              "(QS+RSS applies over LV modes only, CQC and "
+                              "DSC over spacecraft modes only)", c + 1,
                               (int)k->form, (int)k->tune, (int)k->lv_rule,
                               (int)k->sc_rule);
+        if ((k->sc_rule == GM_COMB_CQC || k->sc_rule == GM_COMB_DSC) &&
+            sc->S > GM_BOUND_CORR_MAX_MODES)
+            return gm_err_set(e, GMSS_E_LIMIT, "bound: case %d: %s over %d "
+                              "spacecraft modes: at most %d (an S x S "
+                              "correlation matrix)", c + 1,
+                              bound_comb_name(k->sc_rule), (int)sc->S,
+                              GM_BOUND_CORR_MAX_MODES);
     }
     int st;
     if ((st = weight_check("LV", &o->w_lv, e)) ||
@@ -762,6 +845,10 @@ static int check_inputs(const gm_bound_lv *lv, const gm_bound_sc *sc,
                           o->rigid_hz, o->v0_lo, o->v0_hi, o->v0_npts,
                           o->local_tol, o->v0_pad_periods, o->degen_rel,
                           GM_BOUND_DEGEN_MAX);
+    if (!(o->dsc_duration >= 0) || !isfinite(o->dsc_duration))
+        return gm_err_set(e, GMSS_E_ARG, "bound: options: DSC duration "
+                          "%.6g s (finite, >= 0; 0 = the record)",
+                          o->dsc_duration);
     return GMSS_OK;
 }
 
@@ -1884,6 +1971,7 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
 /* Grid bounds of every case into sets[c]. */
 static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                        const double *qm, const int *absr,
+                       const double *const *rho,
                        const double (*Rdd)[GM_PAIR_MAX_NI], int32_t np,
                        const int32_t *pidx, gm_resultset *sets, gm_err *e)
 {
@@ -1899,14 +1987,20 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
        of method §8) */
     double *H = NULL;
     gm_point *pts = calloc((size_t)np, sizeof *pts);
-    if (!pts)
+    /* CQC / DSC: the per-mode terms of one DOF (displacement, acceleration) */
+    double *xd = malloc(2 * (size_t)S * sizeof *xd), *xa = xd + S;
+    if (!pts || !xd) {
+        free(pts);
+        free(xd);
         return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
+    }
     for (int32_t p = 0; p < np; p++)
         pts[p] = m->point[pidx[p]];
     if (trunc_d) {
         H = calloc((size_t)np * 6 * ni, sizeof *H);
         if (!H) {
             free(pts);
+            free(xd);
             return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
         }
         for (int32_t p = 0; p < np; p++)
@@ -1925,6 +2019,7 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
         G = calloc((size_t)np * 6 * ni, sizeof *G);
         if (!G) {
             free(pts);
+            free(xd);
             free(H);
             return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
         }
@@ -1964,7 +2059,10 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                     oset |= ph != 0;
                     ph *= q[s];
                     double w2 = c->sc->omega[s] * c->sc->omega[s];
-                    if (absr[cc]) {
+                    if (rho[cc]) {
+                        xd[s] = ph;
+                        xa[s] = w2 * ph;
+                    } else if (absr[cc]) {
                         sd += fabs(ph);
                         sa += fabs(w2 * ph);
                     } else {
@@ -1972,7 +2070,10 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                         sa += w2 * w2 * ph * ph;
                     }
                 }
-                if (!absr[cc]) {
+                if (rho[cc]) {
+                    sd = bound_combine_corr((size_t)S, xd, rho[cc]);
+                    sa = bound_combine_corr((size_t)S, xa, rho[cc]);
+                } else if (!absr[cc]) {
                     sd = sqrt(sd);
                     sa = sqrt(sa);
                 }
@@ -2000,13 +2101,15 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
     free(G);
     free(H);
     free(pts);
+    free(xd);
     return st;
 }
 
 /* Element bounds of one elemres block for every case. */
 static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                        gm_bound_case_diag *cd, const double *qm,
-                       const int *absr, const double (*Rdd)[GM_PAIR_MAX_NI],
+                       const int *absr, const double *const *rho,
+                       const double (*Rdd)[GM_PAIR_MAX_NI],
                        gm_resultset *sets, gm_err *e)
 {
     const gm_elemres *r = &c->sc->modes->elemres[b];
@@ -2095,7 +2198,8 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
     {
         double *acc = malloc((size_t)ncase * BOUND_ROW_BLOCK * sizeof *acc);
         double *tl = calloc((size_t)ncase * 2, sizeof *tl);
-        if (!acc || !tl) {
+        double *xr = malloc((size_t)S * sizeof *xr); /* CQC / DSC terms */
+        if (!acc || !tl || !xr) {
 #ifdef _OPENMP
 #pragma omp atomic write
 #endif
@@ -2105,7 +2209,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
 #pragma omp for schedule(dynamic)
 #endif
         for (size_t bk = 0; bk < nblk; bk++) {
-            if (!acc || !tl)
+            if (!acc || !tl || !xr)
                 continue;
             size_t r0 = bk * BOUND_ROW_BLOCK;
             size_t n = nrow - r0 < BOUND_ROW_BLOCK ? nrow - r0
@@ -2116,7 +2220,9 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                 for (int32_t cc = 0; cc < ncase; cc++) {
                     double q = qm[(size_t)S * cc + s];
                     double *a = acc + (size_t)cc * BOUND_ROW_BLOCK;
-                    if (absr[cc]) {
+                    if (rho[cc]) {
+                        continue; /* per row below */
+                    } else if (absr[cc]) {
                         double qa = fabs(q);
                         for (size_t k = 0; k < n; k++)
                             a[k] += fabs(F[k]) * qa;
@@ -2142,7 +2248,15 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                         ov[k] = r->value[row]; /* label: mode 1 */
                         continue;
                     }
-                    double v = absr[cc] ? a[k] : sqrt(a[k]);
+                    double v;
+                    if (rho[cc]) {
+                        for (int32_t s = 0; s < S; s++)
+                            xr[s] = r->value[(size_t)s * nrow + row] *
+                                    qm[(size_t)S * cc + s];
+                        v = bound_combine_corr((size_t)S, xr, rho[cc]);
+                    } else {
+                        v = absr[cc] ? a[k] : sqrt(a[k]);
+                    }
                     if (Rl) {
                         double t = trunc_term(ni, Rl + row, nrow, Rdd[cc],
                                               absr[cc]);
@@ -2164,6 +2278,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
             }
         free(acc);
         free(tl);
+        free(xr);
     }
     for (int32_t cc = 0; cc < ncase; cc++) {
         cd[cc].trunc_load_max = fmax(cd[cc].trunc_load_max, tmax[cc]);
@@ -2723,6 +2838,7 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     int32_t np = 0, *pidx = NULL;
     double *qm = NULL;
     int *absr = NULL;
+    double **rho = NULL, *rho_cqc = NULL, *rho_dsc = NULL;
     double(*Rdd)[GM_PAIR_MAX_NI] = NULL;
     if ((st = diag_alloc(&d, c.L, S, c.ni, ncase, e)))
         goto fail;
@@ -2814,9 +2930,28 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     qm = gm_calloc_array((size_t)S * ncase, sizeof *qm);
     absr = calloc((size_t)ncase, sizeof *absr);
     Rdd = calloc((size_t)ncase, sizeof *Rdd);
-    if (!qm || !absr || !Rdd) {
+    rho = calloc((size_t)ncase, sizeof *rho);
+    if (!qm || !absr || !Rdd || !rho) {
         st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
         goto fail;
+    }
+    /* CQC / DSC over spacecraft modes: one S x S matrix per rule */
+    d.dsc_duration = o_in->dsc_duration > 0 ? o_in->dsc_duration
+                                            : (double)(lv->nt - 1) * lv->dt;
+    for (int32_t k = 0; k < ncase; k++) {
+        gm_bound_comb r = d.cd[k].cs.sc_rule;
+        double **R = r == GM_COMB_CQC ? &rho_cqc
+                     : r == GM_COMB_DSC ? &rho_dsc : NULL;
+        if (!R)
+            continue;
+        if (!*R &&
+            !(*R = corr_matrix(r, S, sc->omega, sc->xi, d.dsc_duration))) {
+            st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory (%s "
+                            "correlation matrix of %d modes)",
+                            bound_comb_name(r), (int)S);
+            goto fail;
+        }
+        rho[k] = *R;
     }
     for (int32_t k = 0; k < ncase && !st; k++) {
         st = sc_multipliers(&c, &d.cd[k], qm + (size_t)S * k, &absr[k], e);
@@ -2831,12 +2966,14 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         }
     if (o_in->want_grids &&
         (st = grid_bounds(&c, ncase, d.cd, qm, absr,
+                          (const double *const *)rho,
                           (const double(*)[GM_PAIR_MAX_NI])Rdd, np, pidx,
                           res.set, e)))
         goto fail;
     if (o_in->want_members) {
         for (int32_t b = 0; b < sc->modes->nelemres && !st; b++)
             st = elem_bounds(&c, b, ncase, d.cd, qm, absr,
+                             (const double *const *)rho,
                              (const double(*)[GM_PAIR_MAX_NI])Rdd, res.set,
                              e);
         if (!st)
@@ -2882,6 +3019,9 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     free(qm);
     free(absr);
     free(Rdd);
+    free(rho);
+    free(rho_cqc);
+    free(rho_dsc);
     ctx_free(&c);
     if (diag)
         *diag = d;
@@ -2894,6 +3034,9 @@ fail:
     free(qm);
     free(absr);
     free(Rdd);
+    free(rho);
+    free(rho_cqc);
+    free(rho_dsc);
     ctx_free(&c);
     bound_diag_free(&d);
     gm_results_free(&res);
@@ -3027,49 +3170,90 @@ int bound_interface_force(const gm_bound_sc *sc, const gm_bound_opts *o,
         sc->S < 0 || sc->ni < 1 || sc->ni > GM_PAIR_MAX_NI)
         return gm_err_set(e, GMSS_E_ARG, "bound interface force: NULL "
                           "argument or bad sizes");
+    int corr = sc_rule == GM_COMB_CQC || sc_rule == GM_COMB_DSC;
     if (sc_rule != GM_COMB_ABS && sc_rule != GM_COMB_RSS &&
-        sc_rule != GM_COMB_WEIGHTED)
+        sc_rule != GM_COMB_WEIGHTED && !corr)
         return gm_err_set(e, GMSS_E_ARG, "bound interface force: rule %s "
                           "over spacecraft modes", bound_comb_name(sc_rule));
+    if (sc_rule == GM_COMB_DSC && !(o && o->dsc_duration > 0 &&
+                                    isfinite(o->dsc_duration)))
+        return gm_err_set(e, GMSS_E_ARG, "bound interface force: DSC needs "
+                          "the event duration (opts.dsc_duration > 0, "
+                          "diag.dsc_duration of the bound run)");
     int32_t S = sc->S, ni = sc->ni;
+    if (corr && S > GM_BOUND_CORR_MAX_MODES)
+        return gm_err_set(e, GMSS_E_LIMIT, "bound interface force: %s over "
+                          "%d spacecraft modes: at most %d",
+                          bound_comb_name(sc_rule), (int)S,
+                          GM_BOUND_CORR_MAX_MODES);
     int absr = sc_rule == GM_COMB_ABS;
-    for (int32_t i = 0; i < ni; i++) {
+    double *rho = NULL, *term = NULL;
+    if (corr && S > 0) {
+        rho = corr_matrix(sc_rule, S, sc->omega, sc->xi, o ? o->dsc_duration
+                                                           : 0);
+        term = malloc((size_t)S * ni * sizeof *term);
+        if (!rho || !term) {
+            free(rho);
+            free(term);
+            return gm_err_set(e, GMSS_E_NOMEM, "bound interface force: out "
+                              "of memory (%s, %d modes)",
+                              bound_comb_name(sc_rule), (int)S);
+        }
+    }
+    int st = GMSS_OK;
+    for (int32_t i = 0; i < ni && !st; i++) {
         if (!isfinite(Rdd[i]))
-            return gm_err_set(e, GMSS_E_ARG, "bound interface force: "
-                              "Rdd[%d] = %g", i, Rdd[i]);
-        for (int32_t j = 0; j < ni; j++)
+            st = gm_err_set(e, GMSS_E_ARG, "bound interface force: "
+                            "Rdd[%d] = %g", i, Rdd[i]);
+        for (int32_t j = 0; j < ni && !st; j++)
             if (!isfinite(M_res[i + ni * j]))
-                return gm_err_set(e, GMSS_E_ARG, "bound interface force: "
-                                  "M_res(%d,%d) = %g", i + 1, j + 1,
-                                  M_res[i + ni * j]);
+                st = gm_err_set(e, GMSS_E_ARG, "bound interface force: "
+                                "M_res(%d,%d) = %g", i + 1, j + 1,
+                                M_res[i + ni * j]);
     }
     double fm[GM_PAIR_MAX_NI] = {0};
-    for (int32_t s = 0; s < S; s++) {
+    for (int32_t s = 0; s < S && !st; s++) {
         double W = 1;
         if (sc_rule == GM_COMB_WEIGHTED) {
-            if (!o)
-                return gm_err_set(e, GMSS_E_ARG, "bound interface force: "
-                                  "WEIGHTED without options");
-            int st = bound_weight_eval(&o->w_sc, sc->omega[s] / TWO_PI, 0,
-                                       &W, e);
-            if (st)
-                return gm_err_prefix(e, "bound interface force: spacecraft "
-                                     "weighting, mode %d: ", s + 1);
+            if (!o) {
+                st = gm_err_set(e, GMSS_E_ARG, "bound interface force: "
+                                "WEIGHTED without options");
+                break;
+            }
+            st = bound_weight_eval(&o->w_sc, sc->omega[s] / TWO_PI, 0, &W,
+                                   e);
+            if (st) {
+                gm_err_prefix(e, "bound interface force: spacecraft "
+                              "weighting, mode %d: ", s + 1);
+                break;
+            }
         }
         double w = sc->omega[s], x = sc->xi ? sc->xi[s] : 0;
-        if (!isfinite(Q_s[s]) || !(w > 0) || !isfinite(w))
-            return gm_err_set(e, GMSS_E_ARG, "bound interface force: "
-                              "spacecraft mode %d: Q_s %g, omega %g", s + 1,
-                              Q_s[s], w);
+        if (!isfinite(Q_s[s]) || !(w > 0) || !isfinite(w)) {
+            st = gm_err_set(e, GMSS_E_ARG, "bound interface force: "
+                            "spacecraft mode %d: Q_s %g, omega %g", s + 1,
+                            Q_s[s], w);
+            break;
+        }
         /* |omega^2 q + 2 xi omega qd| for a harmonic q of amplitude Q_s */
         double amp = w * w * sqrt(1 + 4 * x * x) * W * Q_s[s];
         for (int32_t a = 0; a < ni; a++) {
             double v = sc->m_si[s + (size_t)S * a] * amp;
-            fm[a] += absr ? fabs(v) : v * v;
+            if (term)
+                term[s + (size_t)S * a] = v;
+            else
+                fm[a] += absr ? fabs(v) : v * v;
         }
     }
+    if (st) {
+        free(rho);
+        free(term);
+        return st;
+    }
     for (int32_t a = 0; a < ni; a++) {
-        double mod = absr ? fm[a] : sqrt(fm[a]);
+        double mod = term ? bound_combine_corr((size_t)S, term + (size_t)S * a,
+                                               rho)
+                     : absr ? fm[a] : sqrt(fm[a]);
         /* || M_res,ab Rdd_b ||_b: row a of M_res (symmetric) */
         double res = trunc_term(ni, M_res + a, (size_t)ni, Rdd, absr);
         F[a] = mod + res;
@@ -3078,6 +3262,8 @@ int bound_interface_force(const gm_bound_sc *sc, const gm_bound_opts *o,
         if (F_res)
             F_res[a] = res;
     }
+    free(rho);
+    free(term);
     return GMSS_OK;
 }
 

@@ -194,8 +194,23 @@ typedef enum gm_bound_comb {
     GM_COMB_ABS = 0,
     GM_COMB_RSS = 1,
     GM_COMB_WEIGHTED = 2,
-    GM_COMB_QSRSS = 3   /* over LV modes only */
+    GM_COMB_QSRSS = 3,  /* over LV modes only */
+    /* Correlated double sums over spacecraft modes only (issue 16):
+     *     R = sqrt( sum_i sum_j rho_ij |r_i| |r_j| )
+     * r_i the mode-i term of the response (F_as Q_s, phi_bs Q_s, ...),
+     * rho_ii = 1; rho_ij = 0 gives RSS, 1 gives ABS.  The terms enter in
+     * absolute value: Q_s are bounds without a sign (the phase of q_s at
+     * its peak is not known), and every rho_ij >= 0 here, so R lies
+     * between RSS and ABS (doc/bounds.md, "CQC and double sum"). */
+    GM_COMB_CQC = 4,    /* Der Kiureghian's rho (bound_rho_cqc) */
+    GM_COMB_DSC = 5     /* Rosenblueth's double sum, event duration
+                           (bound_rho_dsc) */
 } gm_bound_comb;
+
+/* Largest spacecraft mode count for CQC / DSC: the S x S correlation
+ * matrix is held per rule (4096^2 doubles = 128 MiB) and every bounded
+ * item costs S^2 operations. */
+#define GM_BOUND_CORR_MAX_MODES 4096
 
 /* A weighting W.  n1 == 0: the constant `constant`.  Otherwise a table,
  * bilinear in frequency, axis 1 = spacecraft frequency f_s (Hz), axis 2 =
@@ -360,6 +375,11 @@ typedef struct gm_bound_opts {
        q_s driven as a base-excited oscillator by that acceleration
        (CGW-15, the uncoupled base drive).  0 (default): no floor. */
     int32_t base_floor;
+    /* DSC (GM_COMB_DSC): the duration s of the strong motion in
+       Rosenblueth's xi'_i = xi_i + 2 / (omega_i s), seconds; 0 (default):
+       the LV record's length (nt - 1) dt (diag.dsc_duration holds the
+       value used).  Finite, >= 0. */
+    double dsc_duration;
 } gm_bound_opts;
 
 /* Per-case diagnostics. */
@@ -449,6 +469,8 @@ typedef struct gm_bound_diag {
                                  (opts.base_floor), NULL without it */
     double cg_offset, cg_height; /* GM_BOUND_CG_OFFSET_WARN's d and h, m
                                  (NAN unless n_i = 6 and M_ii(T1,T1) > 0) */
+    double dsc_duration;      /* s of the DSC rule actually used (opts
+                                 value, or the record length) */
 } gm_bound_diag;
 
 /* Defaults above into o. */
@@ -482,6 +504,23 @@ int bound_weight_eval(const gm_bound_weight *w, double f1_hz, double f2_hz,
  * WEIGHTED with weights wt[k] (stride inc; required for WEIGHTED only). */
 double bound_combine(gm_bound_comb rule, size_t n, const double *q,
                      size_t inc, const double *wt, const int32_t *rigid);
+
+/* Modal correlation coefficients of the correlated rules (issue 16), for
+ * modes i, j of circular frequencies w (> 0) and dampings x (>= 0):
+ * CQC, Der Kiureghian (1981), r = wj / wi:
+ *   rho = 8 sqrt(xi xj) (xi + r xj) r^(3/2) /
+ *         ((1 - r^2)^2 + 4 xi xj r (1 + r^2) + 4 (xi^2 + xj^2) r^2)
+ *   (1 for equal w and x, also when both dampings are 0);
+ * DSC, Rosenblueth & Elorduy (1969), event duration sd > 0:
+ *   rho = 1 / (1 + eps^2),  eps = (w'i - w'j) / (x'i wi + x'j wj),
+ *   w' = w sqrt(1 - x^2),  x' = x + 2 / (w sd).
+ * Both are in [0, 1] and symmetric in (i, j). */
+double bound_rho_cqc(double wi, double xi, double wj, double xj);
+double bound_rho_dsc(double wi, double xi, double wj, double xj, double sd);
+
+/* sqrt( sum_i sum_j rho[i + n j] |r_i| |r_j| ) over n terms r (stride 1),
+ * rho n x n symmetric with unit diagonal. */
+double bound_combine_corr(size_t n, const double *r, const double *rho);
 
 /* v0 spectrum peak of one modal acceleration history (step 2 above):
  * acc[nt] at dt, LV mode frequency Omega (rad/s, > 0), damping xi, grid

@@ -1060,6 +1060,189 @@ static int sample_dtm(const gm_sample *s, double *dtm)
     return info;
 }
 
+/* CQC and the double sum over spacecraft modes (issue 16; bound.h
+ * GM_COMB_CQC / GM_COMB_DSC) against hand-computed values. */
+static void test_corr_rules(void)
+{
+    /* Der Kiureghian's rho at r = 0.9, xi = 5 %: 8 (0.05) (0.05 + 0.045)
+       0.9^1.5 / ((1 - 0.81)^2 + 4 (0.0025) 0.9 (1.81) + 4 (0.005) 0.81)
+       = 0.0324535 / 0.0686090 = 0.473028 */
+    CHECK_REL(bound_rho_cqc(1, 0.05, 0.9, 0.05), 0.473027683, 1e-8,
+              "CQC rho(r = 0.9, xi = 0.05) by hand");
+    CHECK_REL(bound_rho_cqc(0.9, 0.05, 1, 0.05), 0.473027683, 1e-8,
+              "CQC rho symmetric (r = 1/0.9)");
+    CHECK(bound_rho_cqc(3, 0.02, 3, 0.02) == 1 &&
+              bound_rho_cqc(3, 0, 3, 0) == 1 && bound_rho_cqc(3, 0, 4, 0) == 0,
+          "CQC rho = 1 for one mode (also undamped), 0 undamped apart");
+    /* well separated: r = 10, xi = 2 %: rho = 1.1355e-4 */
+    CHECK_REL(bound_rho_cqc(1, 0.02, 10, 0.02), 1.13549832e-4, 1e-7,
+              "CQC rho(r = 10, xi = 0.02) by hand");
+    /* Rosenblueth: w 10 and 9 rad/s, xi 5 %, s = 5 s: w' = 9.98749,
+       8.98874; xi' = 0.09, 0.094444; eps = 0.99875 / 1.75 = 0.570714;
+       rho = 1 / (1 + eps^2) = 0.754310 */
+    CHECK_REL(bound_rho_dsc(10, 0.05, 9, 0.05, 5), 0.754310345, 1e-8,
+              "DSC rho(10, 9 rad/s, xi 0.05, 5 s) by hand");
+    CHECK_REL(bound_rho_dsc(10, 0.02, 100, 0.02, 2), 2.17391304e-3, 1e-8,
+              "DSC rho(10, 100 rad/s, xi 0.02, 2 s) by hand");
+    CHECK(bound_rho_dsc(10, 0.02, 10, 0.02, 1) == 1, "DSC rho = 1 for "
+          "equal modes");
+    /* the double sum of two terms 3, -4: rho 0 -> 5 (RSS), 1 -> 7 (ABS:
+       Q_s carry no sign) */
+    double r2[2] = {3, -4}, R0[4] = {1, 0, 0, 1}, R1[4] = {1, 1, 1, 1};
+    double rw = bound_rho_cqc(1, 0.02, 10, 0.02);
+    double Rw[4] = {1, rw, rw, 1};
+    CHECK_REL(bound_combine_corr(2, r2, R0), 5, 1e-15, "rho 0: RSS");
+    CHECK_REL(bound_combine_corr(2, r2, R1), 7, 1e-15, "rho 1: ABS");
+    CHECK_REL(bound_combine_corr(2, r2, Rw), sqrt(25 + 24 * rw), 1e-15,
+              "two modes a decade apart: sqrt(9 + 16 + 2 rho 12)");
+    CHECK(fabs(bound_combine_corr(2, r2, Rw) / 5 - 1) < 1e-4,
+          "two modes a decade apart: CQC within 1e-4 of RSS");
+    /* interface force (bound_interface_force): two coincident modes add
+       like ABS under CQC and DSC, two far apart like RSS */
+    double om[3] = {TWO_PI * 20, TWO_PI * 20, TWO_PI * 200};
+    double xs[3] = {0.02, 0.02, 0.02}, msi[3] = {0.3, -0.5, 0.2};
+    double Q[3] = {1e-4, 2e-4, 1e-6}, Mres = 0, Rdd = 0;
+    gm_bound_sc sc = {0};
+    sc.S = 3;
+    sc.ni = 1;
+    sc.omega = om;
+    sc.xi = xs;
+    sc.m_si = msi;
+    gm_bound_opts o;
+    bound_opts_default(&o);
+    double t[3];
+    for (int s = 0; s < 3; s++)
+        t[s] = fabs(msi[s]) * om[s] * om[s] * sqrt(1 + 4 * xs[s] * xs[s]) *
+               Q[s];
+    double r13 = bound_rho_cqc(om[0], xs[0], om[2], xs[2]);
+    double want = sqrt((t[0] + t[1]) * (t[0] + t[1]) + t[2] * t[2] +
+                       2 * r13 * t[2] * (t[0] + t[1]));
+    double F = 0;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = bound_interface_force(&sc, &o, GM_COMB_CQC, Q, &Mres, &Rdd, &F,
+                                   NULL, NULL, &e);
+    CHECK(st == 0, "interface force CQC (%s)", e.msg);
+    CHECK_REL(F, want, 1e-13, "interface force CQC = sqrt((t1 + t2)^2 + "
+              "t3^2 + 2 rho13 t3 (t1 + t2)) by hand");
+    st = bound_interface_force(&sc, &o, GM_COMB_DSC, Q, &Mres, &Rdd, &F,
+                               NULL, NULL, &e);
+    CHECK(st == GMSS_E_ARG, "interface force DSC without a duration: an "
+          "error (%s)", e.msg);
+    o.dsc_duration = 3;
+    st = bound_interface_force(&sc, &o, GM_COMB_DSC, Q, &Mres, &Rdd, &F,
+                               NULL, NULL, &e);
+    double d13 = bound_rho_dsc(om[0], xs[0], om[2], xs[2], 3);
+    want = sqrt((t[0] + t[1]) * (t[0] + t[1]) + t[2] * t[2] +
+                2 * d13 * t[2] * (t[0] + t[1]));
+    CHECK(st == 0, "interface force DSC (%s)", e.msg);
+    CHECK_REL(F, want, 1e-13, "interface force DSC by hand");
+}
+
+/* CQC / DSC through bound_run on the sample (60 modes, every mode kept so
+ * the truncation terms vanish): every member-load and displacement bound
+ * equals sqrt(sum_ij rho_ij |C_i Q_i| |C_j Q_j|) from the case's own Q_s
+ * and the modeset, with rho from the formulas of the text (computed here,
+ * not with bound_rho_*), and lies between the RSS and the ABS bound. */
+static double hand_rho(int dsc, double wi, double xi, double wj, double xj,
+                       double sd)
+{
+    if (dsc) {
+        double a = wi * sqrt(1 - xi * xi) - wj * sqrt(1 - xj * xj);
+        double b = (xi + 2 / (wi * sd)) * wi + (xj + 2 / (wj * sd)) * wj;
+        return 1 / (1 + (a / b) * (a / b));
+    }
+    if (wi == wj && xi == xj)
+        return 1;
+    double r = wj / wi;
+    return 8 * sqrt(xi * xj) * (xi + r * xj) * pow(r, 1.5) /
+           (pow(1 - r * r, 2) + 4 * xi * xj * r * (1 + r * r) +
+            4 * (xi * xi + xj * xj) * r * r);
+}
+
+static void corr_sample_check(const gm_bound_lv *lv, const gm_bound_sc *sc,
+                              const gm_bound_opts *o_in)
+{
+    gm_bound_opts o = *o_in;
+    gm_bound_case cs[4] = {
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_RSS},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_ABS},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_CQC},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_DSC}};
+    gm_results r = {0};
+    gm_bound_diag d;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = bound_run(lv, sc, 4, cs, &o, &r, &d, &e);
+    CHECK(st == 0, "sample CQC / DSC: bound runs (%s)", e.msg);
+    if (st)
+        return;
+    const gm_modeset *m = sc->modes;
+    const gm_elemres *er = &m->elemres[0];
+    int S = sc->S;
+    size_t nrow = (size_t)er->nitem * er->ncomp, NP = (size_t)m->npoint;
+    double sd = (double)(lv->nt - 1) * lv->dt;
+    CHECK_REL(d.dsc_duration, sd, 1e-15, "DSC duration = the record, %.4g s",
+              sd);
+    double *x = malloc((size_t)S * sizeof *x);
+    for (int k = 2; k < 4; k++) {
+        double *R = malloc((size_t)S * S * sizeof *R);
+        for (int i = 0; i < S; i++)
+            for (int j = 0; j < S; j++)
+                R[i + S * j] = hand_rho(k == 3, sc->omega[i], sc->xi[i],
+                                        sc->omega[j], sc->xi[j], sd);
+        const double *Q = d.cd[k].Q_s;
+        double worst = 0, lo = 1e300, hi = 0;
+        int order = 1, nb = 0;
+        for (size_t row = 0; row < nrow; row++) {
+            double got = r.set[k].elemres[0].value[row];
+            if (!isfinite(got) || bound_comp_nonlinear(
+                                      er->comp[row % (size_t)er->ncomp]))
+                continue;
+            double s2 = 0;
+            for (int i = 0; i < S; i++)
+                for (int j = 0; j < S; j++)
+                    s2 += R[i + S * j] *
+                          fabs(er->value[(size_t)i * nrow + row] * Q[i]) *
+                          fabs(er->value[(size_t)j * nrow + row] * Q[j]);
+            double want = sqrt(s2);
+            if (want > 0)
+                worst = fmax(worst, fabs(got - want) / want);
+            double vr = r.set[0].elemres[0].value[row];
+            double va = r.set[1].elemres[0].value[row];
+            order &= got >= vr * (1 - 1e-12) && got <= va * (1 + 1e-12);
+            if (vr > 0) {
+                lo = fmin(lo, got / vr);
+                hi = fmax(hi, got / vr);
+            }
+            nb++;
+        }
+        for (size_t p = 0; p < NP; p++)
+            for (int c = 0; c < 6; c++) {
+                double s2 = 0;
+                for (int i = 0; i < S; i++)
+                    x[i] = fabs(gm_shape_at(m, (size_t)i * NP * 6 + p * 6 +
+                                               c) * Q[i]);
+                for (int i = 0; i < S; i++)
+                    for (int j = 0; j < S; j++)
+                        s2 += R[i + S * j] * x[i] * x[j];
+                double want = sqrt(s2);
+                double got = r.set[k].gridres[0].value[p * 6 + c];
+                if (want > 0)
+                    worst = fmax(worst, fabs(got - want) / want);
+                nb++;
+            }
+        CHECK(worst < 1e-9 && order,
+              "sample %s: %d member loads and displacements = the double sum "
+              "by hand (worst rel %.1e), RSS <= it <= ABS; members %.3g .. "
+              "%.3g x RSS", k == 2 ? "CQC" : "DSC", nb, worst, lo, hi);
+        free(R);
+    }
+    free(x);
+    bound_diag_free(&d);
+    gm_results_free(&r);
+}
+
 static void test_sample(void)
 {
     gm_sample s;
@@ -1208,6 +1391,7 @@ static void test_sample(void)
             gm_results_free(&rt);
             free(mst);
         }
+        corr_sample_check(&lv, &sc, &o);
         /* Issue 16: displacement truncation correction and interface
          * force bounds against the exact coupled transient with ALL 60
          * modes (core/transient, the LV + M0 modes of lv_m0_build: an
@@ -2889,5 +3073,6 @@ int main(void)
     test_rigid_term();
     test_near_degenerate();
     test_base_floor();
+    test_corr_rules();
     return check_done();
 }
