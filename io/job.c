@@ -97,7 +97,9 @@ static const char *const names_form[] = {"paper", "exact", "srs-coupled",
                                          NULL};
 static const char *const names_clv[] = {"abs", "rss", "weighted", "qs+rss",
                                         NULL};
-static const char *const names_csc[] = {"abs", "rss", "weighted", NULL};
+/* index = bit: JOB_COMBINE_CQC, JOB_COMBINE_DSC are bits 3, 4 of combine_sc */
+static const char *const names_csc[] = {"abs", "rss", "weighted", "cqc",
+                                        "dsc", NULL};
 static const char *const names_sc[] = {"spacecraft", NULL};
 static const char *const names_m0[] = {"zero", "dummy", NULL};
 static const char *const names_units[] = {"SI", "kg-mm-s", "lbf-in-s",

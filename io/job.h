@@ -143,7 +143,11 @@ enum {
     JOB_COMBINE_ABS = 1u << 0,
     JOB_COMBINE_RSS = 1u << 1,
     JOB_COMBINE_WEIGHTED = 1u << 2,
-    JOB_COMBINE_QS_RSS = 1u << 3   /* combine_lv only */
+    JOB_COMBINE_QS_RSS = 1u << 3,  /* combine_lv only */
+    /* combine_sc only (issue 16; the bits QS_RSS and above have in
+       combine_lv are not used there) */
+    JOB_COMBINE_CQC = 1u << 3,
+    JOB_COMBINE_DSC = 1u << 4
 };
 
 /* [event NAME] initial_state (issue 15): the state of the composite modes
