@@ -17,6 +17,14 @@ int run_make_cases(run_state *st, gm_err *e)
                  {JOB_COMBINE_RSS, GM_COMB_RSS},
                  {JOB_COMBINE_WEIGHTED, GM_COMB_WEIGHTED},
                  {JOB_COMBINE_QS_RSS, GM_COMB_QSRSS}};
+    static const struct {
+        unsigned bit;
+        gm_bound_comb r;
+    } sc_rules[] = {{JOB_COMBINE_ABS, GM_COMB_ABS},
+                    {JOB_COMBINE_RSS, GM_COMB_RSS},
+                    {JOB_COMBINE_WEIGHTED, GM_COMB_WEIGHTED},
+                    {JOB_COMBINE_CQC, GM_COMB_CQC},
+                    {JOB_COMBINE_DSC, GM_COMB_DSC}};
     gm_bound_tune tune = st->c->tuning == JOB_TUNING_GLOBAL  ? GM_TUNE_GLOBAL
                          : st->c->tuning == JOB_TUNING_LOCAL ? GM_TUNE_LOCAL
                                                              : GM_TUNE_NONE;
@@ -27,8 +35,8 @@ int run_make_cases(run_state *st, gm_err *e)
         for (size_t b = 0; b < 4; b++) {
             if (!(st->c->combine_lv & rules[b].bit))
                 continue;
-            for (size_t d = 0; d < 3; d++) {
-                if (!(st->c->combine_sc & rules[d].bit))
+            for (size_t d = 0; d < 5; d++) {
+                if (!(st->c->combine_sc & sc_rules[d].bit))
                     continue;
                 if (st->ncase >= GM_BOUND_MAX_CASES)
                     return gm_err_set(e, GMSS_E_LIMIT,
@@ -39,7 +47,7 @@ int run_make_cases(run_state *st, gm_err *e)
                 cs->form = forms[a].f;
                 cs->tune = tune;
                 cs->lv_rule = rules[b].r;
-                cs->sc_rule = rules[d].r;
+                cs->sc_rule = sc_rules[d].r;
             }
         }
     }
@@ -179,7 +187,9 @@ static int run_iface_bounds(run_state *st, const gm_bound_sc *sc,
         double *row = p + (size_t)(n - d->ncase + k) * RUN_IFACE_COLS;
         double Rdd[6], F[6], Fm[6], Fr[6];
         bound_case_rdd(d, o->rdd_rule, k, Rdd);
-        int s = bound_interface_force(sc, o, d->cd[k].cs.sc_rule,
+        gm_bound_opts ok = *o; /* DSC: the duration bound_run used */
+        ok.dsc_duration = d->dsc_duration;
+        int s = bound_interface_force(sc, &ok, d->cd[k].cs.sc_rule,
                                       d->cd[k].Q_s, d->M_res, Rdd, F, Fm, Fr,
                                       e);
         if (s)
