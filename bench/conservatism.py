@@ -75,7 +75,8 @@ JOBS = [
 ]
 KINDS = [("q_s", "q_s"), ("q_s_massive", "q_s (≥ 0.5 % mass)"),
          ("members", "member loads"), ("displacements", "displacements"),
-         ("accelerations", "accelerations")]
+         ("accelerations", "accelerations"),
+         ("interface_force", "interface forces")]
 MASS_SHARE = 0.005
 # CBAR force columns as the punch reader names them (V1..V8, file order)
 CBAR = {"V1": "BM1A", "V2": "BM2A", "V3": "BM1B", "V4": "BM2B", "V5": "TS1",
@@ -242,7 +243,9 @@ def write_doc(path, results, version):
       "**member loads** the 80 CBAR force components; **displacements** "
       "T1..R3 at the spacecraft grids (relative to the interface); "
       "**accelerations** the same DOFs, relative in *rel*, absolute (with "
-      "the interface grid's own motion) in *abs*. Cells are `min / median "
+      "the interface grid's own motion) in *abs*; **interface forces** "
+      "the spacecraft's 6 interface force and moment components "
+      "(doc/bounds.md \"Interface force and moment\"). Cells are `min / median "
       "/ max (items below 1 / items)` of bound / exact peak. Items whose "
       "exact peak is below 1e-9 of the largest of their kind and component "
       "are left out. A ratio below 1 means the bound is not a bound for "

@@ -2589,12 +2589,37 @@ static void diag_warn(const gm_bound_diag *d, const gm_log *log)
                 "doc/conservatism.md): these numbers are not guaranteed "
                 "bounds, run gmss verify",
                 d->mass_ratio, GM_BOUND_MASS_RATIO_WARN);
+    int32_t nlow = 0, ilow = 0;
     for (int32_t i = 0; i < d->ni; i++)
-        if (d->eff_frac[i] < GM_BOUND_EFFMASS_WARN)
+        if (d->eff_frac[i] < GM_BOUND_EFFMASS_WARN) {
             gm_logf(log, GMSS_LOG_WARNING, "bound: effective mass of the "
                     "kept spacecraft modes in interface direction %d is "
                     "%.1f %% of M_ii (below %.0f %%)", i + 1,
                     100 * d->eff_frac[i], 100 * GM_BOUND_EFFMASS_WARN);
+            if (!nlow++ || d->eff_frac[i] < d->eff_frac[ilow])
+                ilow = i;
+        }
+    /* Issue 16: what a truncated spacecraft's bounds do not guarantee, with
+       the figures measured on `gmss demo --variant truncated` against the
+       all-mode exact coupled peaks (doc/conservatism.md, "truncated") */
+    if (nlow)
+        gm_logf(log, GMSS_LOG_WARNING, "bound: truncated spacecraft (the "
+                "kept modes carry %.1f %% of M_ii in direction %d, below "
+                "%.0f %% in %d direction(s)): the modes left out respond "
+                "dynamically where the truncation corrections are "
+                "quasi-static, so the MEMBER LOADS, DISPLACEMENTS, "
+                "ACCELERATIONS and INTERFACE FORCES of this run are not "
+                "guaranteed bounds. Measured on the sample cut to its 12 "
+                "lowest of 60 modes (15.8 %% of the T1 mass, LTM run "
+                "given), against the all-mode exact coupled peaks: member "
+                "loads down to 0.063, displacements to 0.26, accelerations "
+                "to 0.059 with the recommended analysis (paper, ABS, ABS, "
+                "floor); the interface force T2 down to 0.707 under RSS "
+                "over LV and spacecraft modes (1.54 with the recommended "
+                "analysis; doc/conservatism.md). Deliver the modes up to "
+                "the event's frequencies, or check against the full model",
+                100 * d->eff_frac[ilow], ilow + 1,
+                100 * GM_BOUND_EFFMASS_WARN, nlow);
 }
 
 /* Skipped (non-linear) component names, "ETYPE COMP", unique. */

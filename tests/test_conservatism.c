@@ -162,9 +162,11 @@ static void problem(const char *variant, int want_items)
           variant, rc, err_);
     CHECK(!strstr(err_, "mass ratio ||M_ii||") &&
               !strstr(err_, "centre of gravity") &&
-              !strstr(err_, "starts in a quasi-static state"),
+              !strstr(err_, "starts in a quasi-static state") &&
+              !strstr(err_, "truncated spacecraft"),
           "%s: where the bounds hold, neither the mass-ratio, the "
-          "centre-of-gravity nor the loaded-start warning", variant);
+          "centre-of-gravity, the loaded-start nor the truncation warning",
+          variant);
     snprintf(path, sizeof path, "%s/rec_thrust_verify.csv", dir);
     static const char *const kinds[] = {"members", "displacements",
                                         "accelerations"};
@@ -249,5 +251,42 @@ int main(void)
     snprintf(args, sizeof args, "rm -rf '%s'", cd);
     if (system(args) != 0)
         fprintf(stderr, "could not remove %s\n", cd);
+
+    /* the truncated spacecraft (12 of 60 modes: member loads measured down
+       to 0.063, displacements 0.26 of the all-mode exact peaks with the
+       recommended analysis, the interface force T2 0.707 under RSS,
+       doc/conservatism.md) gets a warning naming the item classes that are
+       not guaranteed, with the figures: stderr, summary, HTML report */
+    char td[] = "/tmp/gmss_cons_XXXXXX", path[600];
+    CHECK(mkdtemp(td) != NULL, "truncated: scratch dir");
+    snprintf(args, sizeof args, "demo '%s' --variant truncated --json", td);
+    rc = run(args);
+    static const char tw[] = "MEMBER LOADS, DISPLACEMENTS, ACCELERATIONS "
+                             "and INTERFACE FORCES of this run are not "
+                             "guaranteed bounds";
+    CHECK(rc == 0 && strstr(err_, "truncated spacecraft (the kept modes "
+                                  "carry 15.8 % of M_ii in direction 1") &&
+              strstr(err_, tw) && strstr(err_, "member loads down to "
+                                               "0.063") &&
+              strstr(err_, "interface force T2 down to 0.707") &&
+              strstr(out_, tw),
+          "truncated: the truncation warning names member loads, "
+          "displacements, accelerations, interface forces with the "
+          "figures, on stderr and in the summary (%d: %.900s)", rc, err_);
+    snprintf(path, sizeof path, "%s/gmss_sample.html", td);
+    FILE *hf = fopen(path, "rb");
+    int in_report = 0;
+    if (hf) {
+        static char html[1 << 22];
+        size_t n = fread(html, 1, sizeof html - 1, hf);
+        html[n] = '\0';
+        in_report = strstr(html, tw) != NULL;
+        fclose(hf);
+    }
+    CHECK(in_report, "truncated: the truncation warning in the HTML report "
+          "(%s)", path);
+    snprintf(args, sizeof args, "rm -rf '%s'", td);
+    if (system(args) != 0)
+        fprintf(stderr, "could not remove %s\n", td);
     return check_done();
 }
