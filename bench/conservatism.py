@@ -99,8 +99,14 @@ def job_text(sample_ini, name, keys, extra):
     repl = {"tuning": "none", "basename": "cons_" + name.replace("+", "_"),
             "html": "no", "hdf5": "yes", "op2": "no", "punch": "no"}
     repl.update(keys)
+    # [bounds] keys the sample job leaves to the defaults (form,
+    # combine_lv, combine_sc since session 10) are added to its section
+    bounds_keys = ("form", "combine_lv", "combine_sc", "tuning")
     for k, v in repl.items():
         t, n = re.subn(r"(?m)^%s\s*=.*$" % re.escape(k), "%s = %s" % (k, v), t)
+        if n == 0 and k in bounds_keys and t.count("[bounds]\n") == 1:
+            t = t.replace("[bounds]\n", "[bounds]\n%s = %s\n" % (k, v), 1)
+            n = 1
         if n != 1:
             sys.exit("conservatism.py: %s: key %s found %d times" %
                      (sample_ini, k, n))
