@@ -12,11 +12,11 @@ Only the gmss CLI is called (no library internals, no peers):
     three jobs = sample.ini with [bounds] tuning = none and
       rel:        spacecraft_modes = newsc_modes.pch (no geometry: relative
                   accelerations), form = paper,exact,srs-coupled,
-                  combine_lv = abs,rss,qs+rss, combine_sc = abs,rss,
+                  combine_lv = abs,rss,qs+rss, combine_sc = abs,rss,cqc,dsc,
                   base_floor = off
       abs:        spacecraft_modes = newsc_modes.op2 (geometry: the
                   truncation data, absolute accelerations), combine_lv =
-                  abs,rss, combine_sc = abs,rss, the three forms,
+                  abs,rss, combine_sc = abs,rss,cqc,dsc, the three forms,
                   base_floor = off
       abs+floor:  abs with [bounds] base_floor = on
     gmss verify JOB --json                     bound + exact transient; every
@@ -25,7 +25,7 @@ Only the gmss CLI is called (no library internals, no peers):
   are compared with the DEFAULT problem's exact peaks (the full 60-mode
   spacecraft, same event): the truncated run's own transient has 12 modes.
 
-Usage: bench/conservatism.py [--gmss PATH] [--work DIR] [--out FILE]
+Usage: bench/conservatism.py [--gmss PATH] [--work DIR] [--out FILE] [--problems V1,V2,...]
 Defaults: ./build/gmss, a temporary directory, doc/conservatism.md (paths
 relative to the source root = the parent of this file's directory).
 Standard library only; deterministic (the runs are).  Run it with nice.
@@ -62,20 +62,21 @@ PROBLEMS = [
 JOBS = [
     ("rel", {"spacecraft_modes": "newsc_modes.pch",
              "form": "paper,exact,srs-coupled",
-             "combine_lv": "abs,rss,qs+rss", "combine_sc": "abs,rss"},
+             "combine_lv": "abs,rss,qs+rss", "combine_sc": "abs,rss,cqc,dsc"},
      "base_floor = off"),
     ("abs", {"spacecraft_modes": "newsc_modes.op2",
              "form": "paper,exact,srs-coupled",
-             "combine_lv": "abs,rss", "combine_sc": "abs,rss"},
+             "combine_lv": "abs,rss", "combine_sc": "abs,rss,cqc,dsc"},
      "base_floor = off"),
     ("abs+floor", {"spacecraft_modes": "newsc_modes.op2",
                    "form": "paper,exact,srs-coupled",
-                   "combine_lv": "abs,rss", "combine_sc": "abs,rss"},
+                   "combine_lv": "abs,rss", "combine_sc": "abs,rss,cqc,dsc"},
      "base_floor = on"),
 ]
 KINDS = [("q_s", "q_s"), ("q_s_massive", "q_s (≥ 0.5 % mass)"),
          ("members", "member loads"), ("displacements", "displacements"),
-         ("accelerations", "accelerations")]
+         ("accelerations", "accelerations"),
+         ("interface_force", "interface forces")]
 MASS_SHARE = 0.005
 # CBAR force columns as the punch reader names them (V1..V8, file order)
 CBAR = {"V1": "BM1A", "V2": "BM2A", "V3": "BM1B", "V4": "BM2B", "V5": "TS1",
@@ -98,8 +99,14 @@ def job_text(sample_ini, name, keys, extra):
     repl = {"tuning": "none", "basename": "cons_" + name.replace("+", "_"),
             "html": "no", "hdf5": "yes", "op2": "no", "punch": "no"}
     repl.update(keys)
+    # [bounds] keys the sample job leaves to the defaults (form,
+    # combine_lv, combine_sc since session 10) are added to its section
+    bounds_keys = ("form", "combine_lv", "combine_sc", "tuning")
     for k, v in repl.items():
         t, n = re.subn(r"(?m)^%s\s*=.*$" % re.escape(k), "%s = %s" % (k, v), t)
+        if n == 0 and k in bounds_keys and t.count("[bounds]\n") == 1:
+            t = t.replace("[bounds]\n", "[bounds]\n%s = %s\n" % (k, v), 1)
+            n = 1
         if n != 1:
             sys.exit("conservatism.py: %s: key %s found %d times" %
                      (sample_ini, k, n))
@@ -167,6 +174,9 @@ def main():
             work = args.pop(0)
         elif a == "--out":
             out = args.pop(0)
+        elif a == "--problems":  # a comma list of variants (default: all)
+            keep = args.pop(0).split(",")
+            PROBLEMS[:] = [p for p in PROBLEMS if p[0] in keep]
         else:
             sys.exit(__doc__)
     tmp = None
@@ -225,7 +235,7 @@ def write_doc(path, results, version):
       "spacecraft (no geometry, "
       "accelerations relative to the interface), `form = "
       "paper,exact,srs-coupled`, `combine_lv = abs,rss,qs+rss`, `combine_sc "
-      "= abs,rss`; **abs** — the OP2 spacecraft with geometry (truncation "
+      "= abs,rss,cqc,dsc`; **abs** — the OP2 spacecraft with geometry (truncation "
       "data: accelerations absolute), LV rules ABS and RSS, `base_floor = "
       "off`; **abs+floor** — "
       "abs with `base_floor = on` (doc/bounds.md, \"Base-drive floor\"). "
@@ -239,7 +249,9 @@ def write_doc(path, results, version):
       "**member loads** the 80 CBAR force components; **displacements** "
       "T1..R3 at the spacecraft grids (relative to the interface); "
       "**accelerations** the same DOFs, relative in *rel*, absolute (with "
-      "the interface grid's own motion) in *abs*. Cells are `min / median "
+      "the interface grid's own motion) in *abs*; **interface forces** "
+      "the spacecraft's 6 interface force and moment components "
+      "(doc/bounds.md \"Interface force and moment\"). Cells are `min / median "
       "/ max (items below 1 / items)` of bound / exact peak. Items whose "
       "exact peak is below 1e-9 of the largest of their kind and component "
       "are left out. A ratio below 1 means the bound is not a bound for "
