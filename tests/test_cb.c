@@ -41,6 +41,20 @@
 #include "sample_write.h"
 
 #define TWO_PI_ 6.283185307179586476925286766559
+/* DMIG* (large field) carries K and M to 10 significant digits
+   (%16.9E): half a unit of the 10th digit, relative */
+#define RUN_DMIG_DIGIT 5e-10
+/* The rotated q-set's K_qq entries are all of the size of λ_max, so that
+   rounding is an absolute error ~RUN_DMIG_DIGIT λ_max in every λ_s: the
+   lowest mode's frequency moves by ~RUN_DMIG_DIGIT κ / 2 (κ = λ_max /
+   λ_min), and a bound by at most a few times that (the spectra's slope):
+   the tolerance is RUN_DMIG_SLOPE RUN_DMIG_DIGIT κ */
+#define RUN_DMIG_SLOPE 1.0
+/* A DMIG of every digit (free field %.17G) is the OP4's matrices
+   exactly: what differs is the order of operations in the readers'
+   assembly (the union of DOFs), rounding ~1e-13 through the q-set
+   eigen-solution; 1e-9 */
+#define RUN_DMIG_FULL_TOL 1e-9
 
 static char tmpdir[] = "/tmp/gmss_test_cb_XXXXXX";
 
@@ -362,70 +376,35 @@ static double vmax(const double *a, size_t n)
     return m;
 }
 
-static void run_routes(const gm_sample *smp, const char *kpath,
-                       const char *dpath, const char *drows,
-                       const char *lpath, const char *lrows)
+/* Largest differences between two runs' HDF5 result sets (each bound
+ * over its quantity's largest); 1 when the cases, grids and elements are
+ * the same in both. */
+static int compare_h5(const char *pa, const char *pb, double *dg, double *de,
+                      long *ng, long *ne, int *nset)
 {
-    const char *exe = getenv("GMSS_EXE");
-    if (!exe || access(exe, X_OK) != 0 || !getenv("GMSS_SOURCE_ROOT")) {
-        printf("# SKIP run routes: GMSS_EXE / GMSS_SOURCE_ROOT not set\n");
-        return;
-    }
-    char dir[600], cbkeys[4096], cmd[2048];
-    snprintf(dir, sizeof dir, "%s/run", tmpdir);
-    gm_err e;
-    gm_err_clear(&e);
-    if (mkdir(dir, 0700) != 0 || sample_write(smp, dir, &e) != GMSS_OK) {
-        CHECK(0, "run: sample written (%s)", e.msg);
-        return;
-    }
-    snprintf(cbkeys, sizeof cbkeys,
-             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
-             "spacecraft_cb_bset = 1-6\nspacecraft_otm_disp = %s\n"
-             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_force = %s\n"
-             "spacecraft_otm_force_rows = %s\n",
-             kpath, kpath, dpath, drows, lpath, lrows);
-    CHECK(job_variant(dir, "ref", NULL) == 0 &&
-              job_variant(dir, "cb", cbkeys) == 0,
-          "run: jobs written (today's route: punch shapes + tables; CB OP4)");
-    int rc[2];
-    for (int k = 0; k < 2; k++) {
-        snprintf(cmd, sizeof cmd, "'%s' run %s/%s.ini --quiet >%s/%s.log 2>&1",
-                 exe, dir, k ? "cb" : "ref", dir, k ? "cb" : "ref");
-        rc[k] = sh(cmd);
-        CHECK(rc[k] == 0, "run: gmss run %s.ini exit %d", k ? "cb" : "ref",
-              rc[k]);
-        if (rc[k]) {
-            snprintf(cmd, sizeof cmd, "sed 's/^/# /' %s/%s.log | tail -5",
-                     dir, k ? "cb" : "ref");
-            sh(cmd);
-        }
-    }
-    if (rc[0] || rc[1])
-        return;
     gm_file f[2];
+    gm_err e;
     for (int k = 0; k < 2; k++) {
-        char p[700];
-        snprintf(p, sizeof p, "%s/%s.h5", dir, k ? "cb" : "ref");
         gm_read_opts o;
         gm_read_opts_default(&o);
         o.want_results = 1;
         gm_err_clear(&e);
-        int s = gm_read_any(p, &o, &f[k], &e);
-        CHECK(s == GMSS_OK && f[k].results, "run: %s read back (%s)", p,
-              e.msg);
+        int s = gm_read_any(k ? pb : pa, &o, &f[k], &e);
+        CHECK(s == GMSS_OK && f[k].results, "run: %s read back (%s)",
+              k ? pb : pa, e.msg);
         if (s || !f[k].results) {
             if (k)
                 gm_file_free(&f[0]);
             if (!s)
                 gm_file_free(&f[k]);
-            return;
+            return 0;
         }
     }
     const gm_results *a = f[0].results, *b = f[1].results;
     int same = a->nset == b->nset && a->nset > 0;
-    double dg = 0, de = 0;
-    long ng = 0, ne = 0;
+    *dg = *de = 0;
+    *ng = *ne = 0;
+    *nset = a->nset;
     for (int32_t s = 0; same && s < a->nset; s++) {
         const gm_resultset *x = &a->set[s], *y = &b->set[s];
         same = x->ngridres == y->ngridres && x->nelemres == y->nelemres;
@@ -437,8 +416,8 @@ static void run_routes(const gm_sample *smp, const char *kpath,
             size_t nv = (size_t)p->npoint * 6;
             double big = vmax(p->value, same ? nv : 0);
             for (size_t v = 0; same && v < nv; v++) {
-                dg = fmax(dg, fabs(p->value[v] - q->value[v]) / big);
-                ng++;
+                *dg = fmax(*dg, fabs(p->value[v] - q->value[v]) / big);
+                (*ng)++;
             }
         }
         for (int32_t r = 0; same && r < x->nelemres; r++) {
@@ -452,20 +431,96 @@ static void run_routes(const gm_sample *smp, const char *kpath,
                 if (isnan(p->value[v]) != isnan(q->value[v]))
                     same = 0;
                 else if (!isnan(p->value[v]))
-                    de = fmax(de, fabs(p->value[v] - q->value[v]) / big);
-                ne++;
+                    *de = fmax(*de, fabs(p->value[v] - q->value[v]) / big);
+                (*ne)++;
             }
         }
     }
+    gm_file_free(&f[0]);
+    gm_file_free(&f[1]);
+    return same;
+}
+
+/* gmss run of the sample through today's route (ref), the CB OP4 route
+ * (cb: kpath with the row list 1-6) and, when dmig is given, the CB
+ * DMIG route (the same matrices as labelled DMIG, the q-set as SPOINTs,
+ * no row list: issue 17's refused case). */
+static void run_routes(const gm_sample *smp, const char *kpath,
+                       const char *dpath, const char *drows,
+                       const char *lpath, const char *lrows,
+                       const char *dmig)
+{
+    const char *exe = getenv("GMSS_EXE");
+    if (!exe || access(exe, X_OK) != 0 || !getenv("GMSS_SOURCE_ROOT")) {
+        printf("# SKIP run routes: GMSS_EXE / GMSS_SOURCE_ROOT not set\n");
+        return;
+    }
+    char dir[600], cbkeys[4096], dmkeys[4096], cmd[2048];
+    snprintf(dir, sizeof dir, "%s/run", tmpdir);
+    gm_err e;
+    gm_err_clear(&e);
+    if (mkdir(dir, 0700) != 0 || sample_write(smp, dir, &e) != GMSS_OK) {
+        CHECK(0, "run: sample written (%s)", e.msg);
+        return;
+    }
+    snprintf(cbkeys, sizeof cbkeys,
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_cb_bset = 1-6\nspacecraft_otm_disp = %s\n"
+             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_force = %s\n"
+             "spacecraft_otm_force_rows = %s\n",
+             kpath, kpath, dpath, drows, lpath, lrows);
+    snprintf(dmkeys, sizeof dmkeys,
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_otm_disp = %s\n"
+             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_force = %s\n"
+             "spacecraft_otm_force_rows = %s\n",
+             dmig, dmig, dpath, drows, lpath, lrows);
+    static const char *const nm3[3] = {"ref", "cb", "dmig"};
+    int nrun = dmig ? 3 : 2;
+    CHECK(job_variant(dir, "ref", NULL) == 0 &&
+              job_variant(dir, "cb", cbkeys) == 0 &&
+              (!dmig || job_variant(dir, "dmig", dmkeys) == 0),
+          "run: jobs written (today's route: punch shapes + tables; CB OP4%s)",
+          dmig ? "; CB DMIG" : "");
+    int rc[3] = {0, 0, 0};
+    for (int k = 0; k < nrun; k++) {
+        snprintf(cmd, sizeof cmd, "'%s' run %s/%s.ini --quiet >%s/%s.log 2>&1",
+                 exe, dir, nm3[k], dir, nm3[k]);
+        rc[k] = sh(cmd);
+        CHECK(rc[k] == 0, "run: gmss run %s.ini exit %d", nm3[k], rc[k]);
+        if (rc[k]) {
+            snprintf(cmd, sizeof cmd, "sed 's/^/# /' %s/%s.log | tail -5",
+                     dir, nm3[k]);
+            sh(cmd);
+        }
+    }
+    if (rc[0] || rc[1])
+        return;
+    char ha[700], hb[700], hc[700];
+    snprintf(ha, sizeof ha, "%s/ref.h5", dir);
+    snprintf(hb, sizeof hb, "%s/cb.h5", dir);
+    snprintf(hc, sizeof hc, "%s/dmig.h5", dir);
+    double dg, de;
+    long ng, ne;
+    int nset;
+    int same = compare_h5(ha, hb, &dg, &de, &ng, &ne, &nset);
     CHECK(same, "run: the same %d bound cases, grids and elements in both "
-          "outputs", a->nset);
+          "outputs", nset);
     /* the punch route's shapes carry 9 digits (GM_SAMPLE_PUNCH_DIGITS) */
     CHECK(same && dg < 1e-7 && de < 1e-7,
           "run: CB route = today's route: %ld grid bounds within %.2g, %ld "
           "element bounds within %.2g of each quantity's largest",
           ng, dg, ne, de);
-    gm_file_free(&f[0]);
-    gm_file_free(&f[1]);
+    if (dmig && rc[2] == 0) {
+        /* DMIG* large field: %16.9E, 10 significant digits of K and M; the
+           OP4 carries all 17 */
+        same = compare_h5(hb, hc, &dg, &de, &ng, &ne, &nset);
+        CHECK(same && dg < RUN_DMIG_FULL_TOL && de < RUN_DMIG_FULL_TOL,
+              "run: CB DMIG route (free field, 17 digits; SPOINT q-set, "
+              "b-set from the labels) = the CB OP4 route: %d cases, %ld grid "
+              "bounds within %.2g, %ld element bounds within %.2g of each "
+              "quantity's largest", nset, ng, dg, ne, de);
+    }
 
     /* gmss verify through both routes: the exact coupled transient's
        interface acceleration peaks (6 printed digits) */
@@ -688,6 +743,53 @@ static void test_sample(void)
     CHECK(fx_op4_write(pk, mk, 2, &o) == 0 && fx_op4_write(pd, &md, 1, &o) == 0 &&
               fx_op4_write(pl_, &ml, 1, &o) == 0,
           "sample: KAA, MAA (one file), MUG1, MEF1 written as binary OP4");
+    /* the same KAA, MAA as labelled DMIG* (punch bulk data, symmetric
+       form 6, upper triangle by column, as EXTSEOUT writes them): the
+       b-set at the interface grid T1..R3, the q-set as SPOINTs
+       1995001.. (component 0) */
+    char pdm[512], pdf[512];
+    path_in(pdm, sizeof pdm, "sc_cb_dmig.pch");
+    path_in(pdf, sizeof pdf, "sc_cb_dmigf.pch");
+    {
+        size_t cap = (size_t)n * (n + 1) / 2;
+        int *lab = calloc((size_t)8 * cap, sizeof *lab);
+        double *va = calloc(2 * cap, sizeof *va);
+        int ig = GM_SAMPLE_LV_GRID0 + smp.lv_iface_node, nt[2] = {0, 0};
+        for (int pass = 0; pass < 2; pass++) {
+            const double *A = pass ? MA : KA;
+            int *gj = lab + (size_t)4 * cap * pass, *cj = gj + cap,
+                *gi = cj + cap, *ci = gi + cap;
+            double *a = va + cap * pass;
+            for (int j = 0; j < n; j++)
+                for (int r = 0; r <= j; r++) {
+                    double v = A[r + (size_t)n * j];
+                    if (v == 0 && r != j)
+                        continue;
+                    int t = nt[pass]++;
+                    gj[t] = j < 6 ? ig : 1995001 + j - 6;
+                    cj[t] = j < 6 ? j + 1 : 0;
+                    gi[t] = r < 6 ? ig : 1995001 + r - 6;
+                    ci[t] = r < 6 ? r + 1 : 0;
+                    a[t] = v;
+                }
+        }
+        fx_dmig dm[2], df[2];
+        for (int pass = 0; pass < 2; pass++) {
+            int *gj = lab + (size_t)4 * cap * pass;
+            fx_dmig d = {pass ? "MAA" : "KAA", 6, 2, FX_DMIG_LARGE, nt[pass],
+                         gj, gj + cap, gj + 2 * cap, gj + 3 * cap,
+                         va + cap * pass};
+            dm[pass] = df[pass] = d;
+            df[pass].field = FX_DMIG_FREE; /* %.17G: every digit */
+        }
+        CHECK(ig < 1995001 && fx_punch_write(pdm, NULL, 0, dm, 2) == 0 &&
+                  fx_punch_write(pdf, NULL, 0, df, 2) == 0,
+              "sample: KAA, MAA written as DMIG* (10 digits) and free-field "
+              "DMIG (17 digits) (%d, %d terms; b-set grid %d, q-set SPOINTs "
+              "1995001-%d)", nt[0], nt[1], ig, 1995000 + S);
+        free(lab);
+        free(va);
+    }
     /* labels */
     path_in(rd, sizeof rd, "sc_mug1.csv");
     path_in(rl, sizeof rl, "sc_mef1.csv");
@@ -809,8 +911,31 @@ static void test_sample(void)
             CHECK_REL(cm.phi_R_pt[((size_t)p5 * 6 + 0) * 6 + 5], -dy, 1e-9,
                       "sample: phi_R(%d T1, R3) = -dy (rigid motion)",
                       GM_SAMPLE_SC_GRID0 - 1 + nd);
+        double kappa = c->lambda[S - 1] / c->lambda[0];
+        /* the DMIG route read directly: b-set from the labels, the same
+           frequencies to its 10 digits */
+        gm_cb_spec sd = sp;
+        sd.k_path = sd.m_path = pdm;
+        sd.bset = NULL;
+        gm_cb_model cd;
+        gm_err_clear(&e);
+        int sdm = gm_cb_load(&sd, &cd, &e);
+        CHECK(sdm == GMSS_OK, "sample: CB DMIG route read (%s)", e.msg);
+        if (!sdm) {
+            double dw = 0;
+            for (int k = 0; k < S && cd.cb.S == S; k++)
+                dw = fmax(dw, fabs(cd.cb.omega[k] / c->omega[k] - 1));
+            CHECK(cd.labelled && cd.cb.nb == 6 && cd.cb.S == S &&
+                      cd.b_grid[0] == GM_SAMPLE_LV_GRID0 + smp.lv_iface_node &&
+                      cd.b_comp[5] == 6 &&
+                      dw < RUN_DMIG_SLOPE * RUN_DMIG_DIGIT * kappa,
+                  "sample: DMIG: b-set grid %d T1..R3 from the labels, %d "
+                  "q-set SPOINTs, frequencies = the OP4 route's within %.2g",
+                  cd.b_grid[0], cd.cb.nq, dw);
+            gm_cb_model_free(&cd);
+        }
         gm_cb_model_free(&cm);
-        run_routes(&smp, pk, pd, rd, pl_, rl);
+        run_routes(&smp, pk, pd, rd, pl_, rl, pdf);
     }
 
     /* ---- bad inputs on the same files ---------------------------------- */
