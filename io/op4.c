@@ -17,6 +17,7 @@
  * checked against the record and the matrix; only the CSC column pointer
  * array is sized from the header's column count (bounded by GM_OP4_MAX_DIM).
  */
+#define _DEFAULT_SOURCE /* madvise MADV_HUGEPAGE (gm_hint_hugepages) */
 #include "op4.h"
 
 #include <ctype.h>
@@ -24,6 +25,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 #include "bytes.h"
 #include "csv.h"
@@ -41,8 +43,11 @@ typedef struct mat_build {
     int32_t last_col;     /* 0-based column of the last value, -1 none */
     int32_t last_row;     /* 0-based row of the last value in last_col */
     int64_t n, cap;
-    int32_t *col, *row;
-    double *val;
+    int32_t *row;         /* [cap] rows of the entries, CSC order */
+    double *val;          /* [cap] */
+    int32_t *ccol;        /* [ccap] the columns that have entries, ascending */
+    int64_t *cstart;      /* [ccap] index of each one's first entry */
+    int64_t nc, ccap;
     int sparse_seen, dense_seen;
     int64_t ncolval;      /* columns that received at least one value */
 } mat_build;
@@ -63,12 +68,58 @@ static int rows_fit(int64_t r0, int64_t n, int64_t nrow)
 
 static void build_free(mat_build *b)
 {
-    free(b->col);
     free(b->row);
     free(b->val);
-    b->col = b->row = NULL;
+    free(b->ccol);
+    free(b->cstart);
+    b->row = b->ccol = NULL;
     b->val = NULL;
-    b->n = b->cap = 0;
+    b->cstart = NULL;
+    b->n = b->cap = b->nc = b->ccap = 0;
+}
+
+/* A kept value opens column col (0-based, after every column so far): its
+ * first entry is entry n.  One pair per non-empty column, not a column
+ * index per entry: the CSC column pointers are built from these. */
+static int build_open_col(mat_build *b, int64_t col, const char *path,
+                          gm_err *e)
+{
+    if (b->nc == b->ccap) {
+        int64_t nc = b->ccap ? 2 * b->ccap : 64;
+        int32_t *c = realloc(b->ccol, (size_t)nc * sizeof *c);
+        if (c)
+            b->ccol = c;
+        int64_t *t = realloc(b->cstart, (size_t)nc * sizeof *t);
+        if (t)
+            b->cstart = t;
+        if (!c || !t)
+            return gm_err_set(e, GMSS_E_NOMEM, "%s: out of memory reading "
+                              "matrix %s", path, b->name);
+        b->ccap = nc;
+    }
+    b->ccol[b->nc] = (int32_t)col;
+    b->cstart[b->nc] = b->n;
+    b->nc++;
+    return GMSS_OK;
+}
+
+static int build_reserve(mat_build *b, int64_t add, const char *path,
+                         gm_err *e);
+
+void gm_hint_hugepages(void *p, size_t bytes)
+{
+#ifdef MADV_HUGEPAGE
+    const uintptr_t huge = (uintptr_t)1 << 21;
+    if (!p || bytes < GM_HUGEPAGE_MIN_BYTES)
+        return;
+    uintptr_t a = ((uintptr_t)p + huge - 1) & ~(huge - 1),
+              b = ((uintptr_t)p + bytes) & ~(huge - 1);
+    if (b > a)
+        (void)madvise((void *)a, b - a, MADV_HUGEPAGE); /* a hint only */
+#else
+    (void)p;
+    (void)bytes;
+#endif
 }
 
 /* Append value v at 0-based (row, col); where says where it came from. */
@@ -95,29 +146,18 @@ static int build_push(mat_build *b, int64_t row, int64_t col, double v,
                           "repeated", path, where, b->name,
                           (long long)row + 1, (long long)col + 1,
                           b->last_row + 1, b->last_col + 1);
-    if (col != b->last_col)
+    const int newcol = col != b->last_col;
+    if (newcol)
         b->ncolval++;
     b->last_col = (int32_t)col;
     b->last_row = (int32_t)row;
     if (!b->keep)
         return GMSS_OK;
-    if (b->n == b->cap) {
-        int64_t nc = b->cap ? 2 * b->cap : 256;
-        int32_t *c = realloc(b->col, (size_t)nc * sizeof *c);
-        if (c)
-            b->col = c;
-        int32_t *r = realloc(b->row, (size_t)nc * sizeof *r);
-        if (r)
-            b->row = r;
-        double *x = realloc(b->val, (size_t)nc * sizeof *x);
-        if (x)
-            b->val = x;
-        if (!c || !r || !x)
-            return gm_err_set(e, GMSS_E_NOMEM, "%s: out of memory reading "
-                              "matrix %s", path, b->name);
-        b->cap = nc;
-    }
-    b->col[b->n] = (int32_t)col;
+    int st = build_reserve(b, 1, path, e);
+    if (!st && newcol)
+        st = build_open_col(b, col, path, e);
+    if (st)
+        return st;
     b->row[b->n] = (int32_t)row;
     b->val[b->n] = v;
     b->n++;
@@ -166,19 +206,30 @@ static int build_finish(mat_build *b, gm_file *out, int precision,
     a->precision = precision;
     a->nnz = b->n;
     a->colptr = gm_calloc_array((size_t)b->ncol + 1, sizeof *a->colptr);
-    a->rowind = gm_calloc_array((size_t)(b->n ? b->n : 1), sizeof *a->rowind);
-    a->val = gm_calloc_array((size_t)(b->n ? b->n : 1), sizeof *a->val);
+    if (b->n) { /* the build's row and value arrays become the matrix's
+                   (entries arrive in CSC order): no copy */
+        int32_t *r = realloc(b->row, (size_t)b->n * sizeof *r);
+        double *x = realloc(b->val, (size_t)b->n * sizeof *x);
+        if (r)
+            b->row = r;
+        if (x)
+            b->val = x;
+        a->rowind = b->row;
+        a->val = b->val;
+        b->row = NULL;
+        b->val = NULL;
+    } else {
+        a->rowind = gm_calloc_array(1, sizeof *a->rowind);
+        a->val = gm_calloc_array(1, sizeof *a->val);
+    }
     if (!a->colptr || !a->rowind || !a->val)
         return gm_err_set(e, GMSS_E_NOMEM, "%s: out of memory for matrix %s",
                           path, b->name);
-    for (int64_t k = 0; k < b->n; k++)
-        a->colptr[b->col[k] + 1]++;
+    for (int64_t t = 0; t < b->nc; t++)
+        a->colptr[b->ccol[t] + 1] =
+            (t + 1 < b->nc ? b->cstart[t + 1] : b->n) - b->cstart[t];
     for (int64_t j = 0; j < b->ncol; j++)
         a->colptr[j + 1] += a->colptr[j];
-    if (b->n) {
-        memcpy(a->rowind, b->row, (size_t)b->n * sizeof *a->rowind);
-        memcpy(a->val, b->val, (size_t)b->n * sizeof *a->val);
-    }
     return GMSS_OK;
 }
 
@@ -232,7 +283,15 @@ typedef struct binfile {
     int big;
     int w;              /* word bytes, 4 or 8 */
     const char *path;
+    const gm_map *map;  /* for gm_map_pread of long value runs */
 } binfile;
+
+/* Value runs of at least this many bytes that need no byte swap are
+ * copied with pread(2) straight into the matrix's value array instead of
+ * through the mapping: the mapping's page faults were most of the cost of
+ * a 1e5 x 306 OTM (as for OP2 eigenvectors, doc/formats-op2.md); a
+ * shorter run (a few hundred values) is not worth the system call. */
+#define OP4_PREAD_MIN_BYTES 16384
 
 static int64_t bin_int(const binfile *f, int64_t off)
 {
@@ -269,11 +328,89 @@ static int bin_record(const binfile *f, int64_t off, int64_t *body,
     return GMSS_OK;
 }
 
-/* Decode nv values from data (value bytes vb) into column col from row r0. */
+/* Make room for add more entries (the arrays grow by doubling, at
+ * least to n + add). */
+static int build_reserve(mat_build *b, int64_t add, const char *path,
+                         gm_err *e)
+{
+    if (b->cap - b->n >= add)
+        return GMSS_OK;
+    int64_t nc = b->cap ? 2 * b->cap : 256;
+    if (nc < b->n + add)
+        nc = b->n + add;
+    int32_t *r = realloc(b->row, (size_t)nc * sizeof *r);
+    if (r)
+        b->row = r;
+    double *x = realloc(b->val, (size_t)nc * sizeof *x);
+    if (x)
+        b->val = x;
+    if (!r || !x)
+        return gm_err_set(e, GMSS_E_NOMEM, "%s: out of memory reading "
+                          "matrix %s", path, b->name);
+    b->cap = nc; /* no gm_hint_hugepages here: measured slower (1.9 s
+                    against 1.45 s CPU for a 1e5 x 306 OTM: the arrays
+                    grow by realloc) */
+    return GMSS_OK;
+}
+
+/* Decode nv values from data (value bytes vb) into column col from row r0.
+ * The run of values is checked as a whole (rows, column order) and
+ * decoded straight into the build arrays; only a run that fails a check
+ * goes value by value through build_push, which names the offending
+ * value's byte offset (formatting that offset per value cost most of a
+ * 1e5 x 306 read: doc/craig-bampton.md "Cost"). */
 static int bin_values(const binfile *f, mat_build *b, int64_t data,
                       int64_t nv, int vb, int64_t r0, int64_t col,
                       gm_err *e)
 {
+    if (b->ncomp == 2 || nv <= 0)
+        return GMSS_OK;
+    int fast = col >= 0 && col < b->ncol && rows_fit(r0, nv, b->nrow) &&
+               (col > b->last_col || (col == b->last_col && r0 > b->last_row));
+    if (fast && b->keep) {
+        int st = build_reserve(b, nv, f->path, e);
+        if (st)
+            return st;
+        double *v = b->val + b->n;
+        const unsigned char *p = f->p + data;
+        if (vb == 8 && !f->big && f->map && f->map->fd >= 0 &&
+            nv * 8 >= OP4_PREAD_MIN_BYTES) {
+            int st2 = gm_map_pread(f->map, data, nv * 8, v, e);
+            if (st2)
+                return st2;
+        } else if (vb == 8 && !f->big)
+            memcpy(v, p, (size_t)nv * 8);
+        else
+            for (int64_t k = 0; k < nv; k++)
+                v[k] = vb == 4 ? (double)gm_get_f32(p + k * 4, f->big)
+                               : gm_get_f64(p + k * 8, f->big);
+        int finite = 1;
+        for (int64_t k = 0; k < nv; k++)
+            finite &= isfinite(v[k]);
+        if (finite && col != b->last_col &&
+            (st = build_open_col(b, col, f->path, e)))
+            return st;
+        if (finite) {
+            int32_t *rr = b->row + b->n;
+            for (int64_t k = 0; k < nv; k++)
+                rr[k] = (int32_t)(r0 + k);
+        }
+        fast = finite;
+    } else if (fast) {
+        const unsigned char *p = f->p + data;
+        for (int64_t k = 0; fast && k < nv; k++)
+            fast = isfinite(vb == 4 ? (double)gm_get_f32(p + k * 4, f->big)
+                                    : gm_get_f64(p + k * 8, f->big));
+    }
+    if (fast) {
+        if (col != b->last_col)
+            b->ncolval++;
+        b->last_col = (int32_t)col;
+        b->last_row = (int32_t)(r0 + nv - 1);
+        if (b->keep)
+            b->n += nv;
+        return GMSS_OK;
+    }
     for (int64_t k = 0; k < nv; k++) {
         int64_t at = data + k * vb;
         double v = vb == 4 ? (double)gm_get_f32(f->p + at, f->big)
@@ -454,7 +591,7 @@ static int bin_detect(const unsigned char *p, int64_t n, int *big, int *w)
 static int read_binary(const gm_map *m, int big, int w, gm_file *out,
                        int keep, const gm_log *log, int *nreal, gm_err *e)
 {
-    binfile f = { m->p, m->size, big, w, m->path };
+    binfile f = { m->p, m->size, big, w, m->path, m };
     snprintf(out->variant, sizeof out->variant, "binary");
     out->big_endian = big;
     out->word_bytes = w;

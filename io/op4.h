@@ -25,6 +25,7 @@
 #ifndef GM_OP4_H
 #define GM_OP4_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "modeset.h"
@@ -53,5 +54,16 @@ int gm_op4_sniff(const unsigned char *p, int64_t n);
  * GMSS_E_NOMEM. */
 int gm_op4_read(const char *path, const gm_read_opts *o, gm_file *out,
                 gm_err *e);
+
+/* Arrays at least this large get the hint below. */
+#define GM_HUGEPAGE_MIN_BYTES ((size_t)8 << 20)
+
+/* Ask the kernel (madvise MADV_HUGEPAGE, Linux; nothing elsewhere) to back
+ * the 2 MiB-aligned part of p[0..bytes) with transparent huge pages, for
+ * large arrays written once (OP4 values, modal OTMs): on the measured
+ * virtual machine first-touch page faults of 4 KiB pages were a quarter
+ * to a third of reading a 1e5 x 306 OTM (doc/craig-bampton.md, "Cost").
+ * A hint only: values and results do not depend on it. */
+void gm_hint_hugepages(void *p, size_t bytes);
 
 #endif
