@@ -412,8 +412,13 @@ int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
     for (int32_t i = 0; i < nb; i++)
         where[cb->idof_b[i]] = -i - 1;
     int s = GMSS_OK;
+    /* full: every column holds every row once (a dense OTM, what OUTPUT4
+       writes for MUG1 / MEF1): every output entry is then assigned once
+       and the outputs need no zeroing pass first */
+    int full = 1;
     for (int32_t c = 0; c < n && !s; c++) {
         cur[c] = otm->colptr[c];
+        full &= otm->colptr[c + 1] - otm->colptr[c] == p;
         for (int64_t q = otm->colptr[c]; q < otm->colptr[c + 1]; q++) {
             int32_t r = otm->rowind[q];
             double v = otm->val[q];
@@ -428,15 +433,20 @@ int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
                                v);
                 break;
             }
+            full &= q == otm->colptr[c] || r > otm->rowind[q - 1];
         }
     }
-    if (modal)
+    /* the product (dgemm, beta 0) writes every modal entry itself */
+    if (modal && perm && !full)
         memset(modal, 0, (size_t)p * S * sizeof *modal);
-    if (bnd)
+    if (bnd && !full)
         memset(bnd, 0, (size_t)p * nb * sizeof *bnd);
     /* row blocks: B = OTM(r0.., q-set) dense, modal(r0.., :) = B X */
-    for (int32_t r0 = 0; !s && r0 < p; r0 += pb) {
-        int32_t r1 = r0 + pb < p ? r0 + pb : p, m = r1 - r0;
+    /* without a product (X a signed permutation) one block: each
+       column in one pass */
+    const int32_t step = B ? pb : (p > 0 ? p : 1);
+    for (int32_t r0 = 0; !s && r0 < p; r0 += step) {
+        int32_t r1 = r0 + step < p ? r0 + step : p, m = r1 - r0;
         if (B)
             memset(B, 0, (size_t)pb * nq * sizeof *B);
         for (int32_t c = 0; c < n; c++) {
@@ -445,10 +455,15 @@ int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
             for (; q < qe && otm->rowind[q] < r1; q++) {
                 int32_t r = otm->rowind[q];
                 if (w < 0) {
-                    if (bnd)
+                    if (bnd && full)
+                        bnd[r + (size_t)p * (-w - 1)] = otm->val[q];
+                    else if (bnd)
                         bnd[r + (size_t)p * (-w - 1)] += otm->val[q];
                 } else if (B) {
                     B[(r - r0) + (size_t)pb * w] += otm->val[q];
+                } else if (modal && full) {
+                    if (qsign[w] != 0) /* a q-set row no mode uses */
+                        modal[r + (size_t)p * qmode[w]] = qsign[w] * otm->val[q];
                 } else if (modal) {
                     modal[r + (size_t)p * qmode[w]] += qsign[w] * otm->val[q];
                 }

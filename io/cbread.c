@@ -11,6 +11,7 @@
 #include <strings.h>
 
 #include "detect.h"
+#include "op4.h"
 
 /* ---- row lists -------------------------------------------------------- */
 
@@ -365,6 +366,7 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
         m->npoint = np;
         m->point = gm_calloc_array((size_t)np, sizeof *m->point);
         m->shape = gm_calloc_array((size_t)S * np * 6, sizeof *m->shape);
+        gm_hint_hugepages(m->shape, (size_t)S * np * 6 * sizeof *m->shape);
         out->phi_R_pt = gm_calloc_array((size_t)np * 6 * nb, sizeof(double));
         if (!m->point || !m->shape || !out->phi_R_pt)
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
@@ -401,15 +403,20 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
                            have & 1u ? "" : miss);
         }
     }
-    for (int32_t r = 0; r < p && !s; r++) {
-        int32_t pt = rowpt[r], c = comp[r] > 0 ? comp[r] - 1 : 0;
-        for (int32_t k = 0; k < S; k++)
-            m->shape[((size_t)k * m->npoint + pt) * 6 + c] =
-                modal[r + (size_t)p * k];
-        for (int32_t i = 0; i < nb; i++)
-            out->phi_R_pt[((size_t)pt * 6 + c) * nb + i] =
-                bnd[r + (size_t)p * i];
+    /* mode (column) outer: modal is read in order and shape written
+       nearly in order (row outer strode npoint * 6 values a write: most
+       of the assembly's time at 1e5 rows) */
+    for (int32_t k = 0; k < S && !s; k++) {
+        double *sh = m->shape + (size_t)k * m->npoint * 6;
+        const double *mo = modal + (size_t)p * k;
+        for (int32_t r = 0; r < p; r++)
+            sh[(size_t)rowpt[r] * 6 + (comp[r] > 0 ? comp[r] - 1 : 0)] = mo[r];
     }
+    for (int32_t i = 0; i < nb && !s; i++)
+        for (int32_t r = 0; r < p; r++)
+            out->phi_R_pt[((size_t)rowpt[r] * 6 +
+                           (comp[r] > 0 ? comp[r] - 1 : 0)) * nb + i] =
+                bnd[r + (size_t)p * i];
     free(lr);
     free(rowpt);
     return s;
@@ -509,14 +516,22 @@ static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
             er->sub = gm_calloc_array((size_t)ni, sizeof *er->sub);
             er->value =
                 gm_calloc_array((size_t)S * ni * nc, sizeof *er->value);
+            gm_hint_hugepages(er->value,
+                              (size_t)S * ni * nc * sizeof *er->value);
             if (!er->eid || !er->sub || !er->value)
                 s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-            for (int32_t k = 0, it = -1; k < nr && !s; k++) {
+            for (int32_t k = 0, it = -1; k < nr && !s; k++)
                 if (k == 0 || lr[k].id != lr[k - 1].id)
                     er->eid[++it] = lr[k].id;
-                for (int32_t md = 0; md < S; md++)
-                    er->value[((size_t)md * ni + it) * nc + lr[k].comp] =
-                        modal[lr[k].row + (size_t)p * md];
+            /* mode outer (as build_points) */
+            for (int32_t md = 0; md < S && !s; md++) {
+                double *v = er->value + (size_t)md * ni * nc;
+                const double *mo = modal + (size_t)p * md;
+                for (int32_t k = 0, it = -1; k < nr; k++) {
+                    if (k == 0 || lr[k].id != lr[k - 1].id)
+                        it++;
+                    v[(size_t)it * nc + lr[k].comp] = mo[lr[k].row];
+                }
             }
         }
         free(comps);
@@ -801,6 +816,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     dgrid = gm_calloc_array((size_t)pd, sizeof *dgrid);
     dcomp = gm_calloc_array((size_t)pd, sizeof *dcomp);
     dmod = gm_calloc_array((size_t)pd * S, sizeof *dmod);
+    gm_hint_hugepages(dmod, (size_t)pd * S * sizeof *dmod);
     dbnd = gm_calloc_array((size_t)pd * nb, sizeof *dbnd);
     if (!dgrid || !dcomp || !dmod || !dbnd) {
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
@@ -861,6 +877,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         ltype = gm_calloc_array((size_t)pl, sizeof *ltype);
         lcomp = gm_calloc_array((size_t)pl, sizeof *lcomp);
         lmod = gm_calloc_array((size_t)pl * S, sizeof *lmod);
+        gm_hint_hugepages(lmod, (size_t)pl * S * sizeof *lmod);
         lbnd = gm_calloc_array((size_t)pl * nb, sizeof *lbnd);
         if (!leid || !ltype || !lcomp || !lmod || !lbnd) {
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
