@@ -297,7 +297,8 @@ test('report_render', find_program('sh'),
 
 # ---- benchmarks (not run by `meson test`) ---------------------------------
 foreach b : ['bench_op2', 'bench_srs', 'bench_recover', 'bench_pair',
-             'bench_transient', 'bench_bound', 'bench_modes', 'bench_history']
+             'bench_transient', 'bench_bound', 'bench_modes', 'bench_history',
+             'bench_cb']
   if fs.exists('bench' / b + '.c')
     executable(b, files('bench' / b + '.c') + fixture_sources,
       include_directories : inc, dependencies : deps,
