@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "lapack.h"
+#include "massive.h"
 #include "srs.h"
 
 #ifdef _OPENMP
@@ -2202,6 +2203,7 @@ void bound_diag_free(gm_bound_diag *d)
     free(d->term_col);
     free(d->skipped);
     free(d->Q_floor);
+    free(d->Q_massive);
     for (int32_t c = 0; c < d->ncase && d->cd; c++) {
         gm_bound_case_diag *k = &d->cd[c];
         free(k->Q_sl);
@@ -2678,6 +2680,40 @@ static void floor_apply(int32_t S, const double *Qf, gm_bound_case_diag *cd)
         }
 }
 
+/* The massive-mode floor (massive.h MF-1/MF-2, opts.massive_floor) into
+ * d->Q_massive; a line per mode in the log at debug level. */
+static int massive_compute(const bctx *c, gm_bound_diag *d, gm_err *e)
+{
+    int32_t S = c->S;
+    d->Q_massive = calloc((size_t)S, sizeof *d->Q_massive);
+    if (!d->Q_massive)
+        return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory (massive-"
+                          "mode floor)");
+    gm_massive_opts mo = {c->o->massive_beta, c->o->massive_keep_lower,
+                          c->o->massive_detune, c->o->massive_start_static,
+                          c->nth};
+    int st = c->o->massive_cp && c->o->massive_F
+                 ? gm_massive_floor_exact(c->o->massive_cp, c->lv->dt,
+                                          c->lv->nt, c->o->massive_F,
+                                          c->o->massive_detune, c->nth,
+                                          d->Q_massive, e)
+                 : gm_massive_floor(c->lv, c->sc, &mo, d->Q_massive, e);
+    if (st)
+        gm_err_prefix(e, "bound: ");
+    return st;
+}
+
+/* Q_s = max(Q_s, Qm[s]) for one case; counts the modes raised. */
+static void massive_apply(int32_t S, const double *Qm, gm_bound_case_diag *cd)
+{
+    cd->nmassive = 0;
+    for (int32_t s = 0; s < S; s++)
+        if (Qm[s] > cd->Q_s[s]) {
+            cd->Q_s[s] = Qm[s];
+            cd->nmassive++;
+        }
+}
+
 int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
               const gm_bound_case *cases, const gm_bound_opts *o_in,
               gm_results *out, gm_bound_diag *diag, gm_err *e)
@@ -2748,6 +2784,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         if ((st = floor_compute(&c, d.Q_floor, &nu, e)))
             goto fail;
     }
+    if (o_in->massive_floor && (st = massive_compute(&c, &d, e)))
+        goto fail;
     rdd_warn(&d, ncase, cases, o_in->rdd_rule,
              o_in->truncation &&
                  ((o_in->want_grids && sc->phi_R_pt) ||
@@ -2800,6 +2838,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
             st = case_combine(&c, cd, e);
         if (!st && d.Q_floor)
             floor_apply(S, d.Q_floor, cd);
+        if (!st && d.Q_massive)
+            massive_apply(S, d.Q_massive, cd);
         if (!st && cd->cs.tune == GM_TUNE_GLOBAL)
             gm_logf(&o_in->log, GMSS_LOG_INFO, "bound: case %d (%s): global "
                     "tuning design alpha %.4f", k + 1,

@@ -128,6 +128,11 @@
  * means (the sample LV's lateral pairs are 2 % apart).  Accepted range of
  * opts.degen_rel: 0 (no clusters) .. GM_BOUND_DEGEN_MAX. */
 #define GM_BOUND_DEGEN_REL 1e-6
+
+/* Massive-mode floor (massive.h, opts.massive_beta): the band of
+ * spacecraft modes kept as coordinates with mode s, [omega_s / beta,
+ * omega_s beta].  Chosen by measurement (doc/conservatism.md). */
+#define GM_BOUND_MASSIVE_BETA 1.0
 #define GM_BOUND_DEGEN_MAX 1e-2
 
 /* Rigid-body motions of a body in 3-D: the default count of rigid-body LV
@@ -360,6 +365,24 @@ typedef struct gm_bound_opts {
        q_s driven as a base-excited oscillator by that acceleration
        (CGW-15, the uncoupled base drive).  0 (default): no floor. */
     int32_t base_floor;
+    /* Massive-mode floor (issue 16; job [bounds] massive_floor, massive.h
+       MF-1/MF-2): nonzero = after the combination over l (and the
+       base-drive floor), every case's Q_s = max(Q_s, Q_s,massive), the
+       peak of q_s in the coupled equations of the LV + M0 modes with the
+       spacecraft modes of the band [omega_s / beta, omega_s beta] kept,
+       those below released, those above rigid.  massive_beta: beta (>= 1;
+       0 = every mode, the exact coupled transient).  massive_start_static:
+       start from the quasi-static state under the first sample (an event
+       that starts loaded). */
+    int32_t massive_floor;
+    double massive_beta;
+    int32_t massive_keep_lower;
+    double massive_detune;
+    /* the exact system and forcing of gmss verify (massive.h
+       gm_massive_floor_exact; NULL: the Qdd form MF-1 with massive_beta) */
+    const struct gm_tr_coupled *massive_cp;
+    const double *massive_F;
+    int32_t massive_start_static;
 } gm_bound_opts;
 
 /* Per-case diagnostics. */
@@ -392,6 +415,8 @@ typedef struct gm_bound_case_diag {
     double trunc_load_rel;    /*   its kind (0 when no bound) */
     int32_t nfloor;           /* spacecraft modes whose Q_s the base-drive
                                  floor raised (opts.base_floor) */
+    int32_t nmassive;         /* spacecraft modes whose Q_s the massive-mode
+                                 floor raised (opts.massive_floor) */
     double trunc_disp_max;    /* largest displacement correction term
                                  (sc->dtm_static), and relative to the */
     double trunc_disp_rel;    /*   largest displacement bound */
@@ -447,6 +472,8 @@ typedef struct gm_bound_diag {
                                  basis and are not used by the bound */
     double *Q_floor;          /* [S] the base-drive floor Q_s,floor
                                  (opts.base_floor), NULL without it */
+    double *Q_massive;        /* [S] the massive-mode floor Q_s,massive
+                                 (opts.massive_floor), NULL without it */
     double cg_offset, cg_height; /* GM_BOUND_CG_OFFSET_WARN's d and h, m
                                  (NAN unless n_i = 6 and M_ii(T1,T1) > 0) */
 } gm_bound_diag;

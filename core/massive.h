@@ -1,0 +1,79 @@
+/* massive.h — issue 16: the residual-mass coupled floor of the spacecraft
+ * modal coordinates q_s (doc/bounds.md "Massive-mode floor").
+ *
+ * The pair bounds and the base-drive floor (bound.h opts.base_floor) drive
+ * each spacecraft mode by the interface acceleration of the LV loaded by
+ * the rigid mass M0.  A high spacecraft mode carrying much of the
+ * spacecraft's mass (the sample's mode 50, 746 Hz, 11 % of the T3 mass)
+ * is driven by the COUPLED interface acceleration, which carries its own
+ * feedback and that of the modes near it: both bounds stayed at 0.07 -
+ * 0.25 of its exact coupled peak (doc/conservatism.md).
+ *
+ * The floor solves, for every spacecraft mode s, the coupled equations
+ * (transient.h, the coupled modal equations) of the LV + M0 modes with
+ *   - the band B(s) = { s' : omega_s / beta <= omega_s' <= omega_s beta }
+ *     of spacecraft modes kept as coordinates (s itself always),
+ *   - the modes below the band (omega_s' < omega_s / beta) decoupled: at
+ *     omega_s they move with their own resonance, not with the interface,
+ *     and their effective mass m_is' m_s'i leaves the interface,
+ *   - the modes above it rigid: their effective mass stays in
+ *       M_ii(s) = M_ii - sum_{omega_s' < omega_s / beta} m_is' m_s'i
+ *     (the spacecraft's apparent mass at omega_s, [R-7] with the lower
+ *     modes released),
+ * as the response y = x - {Q_u; 0} to the uncoupled LV + M0 interface
+ * acceleration Rdd_u(t) = Psi Qdd_u(t) (the bound's own input, lv->Qdd):
+ *   M y'' + C y' + K y = -[Psi^T (M_ii(s) - M0); m_B i] Rdd_u(t)   (MF-1)
+ * with M, C, K those of gm_tr_coupled_build for (L + |B(s)|) coordinates;
+ * the q_s of the coupled system is y_s (the uncoupled q is 0).
+ *   Q_s,massive = max_t |y_s(t)|                                  (MF-2)
+ * With every spacecraft mode in the band (beta = 0 here: "all") MF-1 is
+ * the exact coupled transient of gmss verify, rewritten about the
+ * uncoupled response (tests/test_bound.c checks it against
+ * gm_tr_coupled_run from the modal forcing).
+ *
+ * Initial state: at rest, or (start_static) the quasi-static state of
+ * MF-1 under Rdd_u(0) (gm_tr_static_state), for an event that starts
+ * loaded.
+ *
+ * Cost: one exact transient of L + |B(s)| coordinates per mode (the modal
+ * path of gm_tr_lti2_run_ex), run over the modes in parallel (OpenMP).
+ */
+#ifndef GM_MASSIVE_H
+#define GM_MASSIVE_H
+#include "bound.h"
+#include "error.h"
+
+typedef struct gm_massive_opts {
+    double beta;      /* band half-width ratio >= 1; 0 = every mode in the
+                         band (the exact coupled transient) */
+    int keep_lower;   /* 1: every mode below the band is kept too (the
+                         band is [0, omega_s beta]) */
+    double detune;    /* tuning envelope: the peak over the spacecraft's
+                         frequencies x {1, 1 - detune, 1 + detune}; 0 =
+                         nominal only */
+    int start_static; /* 1: start from the quasi-static state under
+                         Rdd_u(0); 0: at rest */
+    int max_threads;  /* 0: OpenMP default, 1: serial, n: cap */
+} gm_massive_opts;
+
+/* Qm[s] (S) = MF-2 for every spacecraft mode.  lv->Qdd is the M0-loaded
+ * LV's modal acceleration (bound.h gm_bound_lv).  Errors: GMSS_E_ARG (NULL,
+ * sizes, beta < 1 and not 0, a coupled mass matrix not positive definite:
+ * the m_si inconsistent with M_ii), GMSS_E_NUMERIC, GMSS_E_NOMEM; the
+ * message names the spacecraft mode. */
+int gm_massive_floor(const gm_bound_lv *lv, const gm_bound_sc *sc,
+                     const gm_massive_opts *mo, double *Qm, gm_err *e);
+
+/* The default rule (beta = 0 with the forcing): Qm[s] = max over alpha in
+ * {1, 1 - detune, 1 + detune} of the peak |q_s| of the exact coupled
+ * transient gm_tr_coupled_run(cp with omega_s x alpha, F) — the system and
+ * forcing gmss verify integrates (cp and F exactly as it builds them, so
+ * that alpha = 1 is the same computation).  cp->S == S, F: L x nt (ld L)
+ * the LV + M0 modal forcing [R-24].  Errors: as gm_tr_coupled_run, the
+ * message naming alpha. */
+#include "transient.h"
+int gm_massive_floor_exact(const gm_tr_coupled *cp, double dt, int64_t nt,
+                           const double *F, double detune, int max_threads,
+                           double *Qm, gm_err *e);
+
+#endif
