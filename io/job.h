@@ -209,7 +209,7 @@ typedef enum job_key {
     JOB_K_FORM, JOB_K_V0, JOB_K_TUNING, JOB_K_ALPHA_MIN, JOB_K_ALPHA_MAX,
     JOB_K_ALPHA_STEP, JOB_K_LOCAL_TOLERANCE, JOB_K_COMBINE_LV,
     JOB_K_COMBINE_SC, JOB_K_WEIGHTS, JOB_K_WEIGHTS_SC, JOB_K_TRUNCATION,
-    JOB_K_INTERFACE_ACC, JOB_K_BASE_FLOOR, JOB_K_THREADS,
+    JOB_K_INTERFACE_ACC, JOB_K_BASE_FLOOR, JOB_K_MASSIVE_FLOOR, JOB_K_THREADS,
     JOB_K_DIR, JOB_K_BASENAME, JOB_K_OP2, JOB_K_PUNCH, JOB_K_HDF5,
     JOB_K_HTML, JOB_K_FORCE,
     JOB_K_COUNT
@@ -322,6 +322,8 @@ typedef struct gm_job {
     int truncation;            /* 1 on, 0 off */
     job_iface_acc interface_acc; /* Rdd_i of the truncation corrections */
     int base_floor;            /* 1: Q_s >= the base-drive floor (bound.h) */
+    int massive_floor;         /* 1: Q_s >= the massive-mode floor
+                                  (core/massive.h) */
     int threads;               /* 0 = all cores */
 
     /* [outputs] */
