@@ -11,6 +11,7 @@
 #include "bound.h"
 #include "check.h"
 #include "lapack.h"
+#include "massive.h"
 #include "pair.h"
 #include "sample.h"
 #include "srs.h"
@@ -2730,6 +2731,149 @@ static void test_interface_force_bound(void)
     free(a);
 }
 
+/* Issue 16, core/massive.h: MF-1 with every spacecraft mode in the band
+ * (beta = 0) is the exact coupled transient rewritten about the uncoupled
+ * LV + M0 response.  Reference: gm_tr_coupled_run driven by the modal
+ * forcing F_l(t) itself (the other arrangement of the same equations);
+ * the uncoupled Qdd_u(t) is integrated here from F_l by the general LTI
+ * integrator.  MF-1 takes Qdd_u piecewise linear between samples, F_l is;
+ * the difference is the interpolation error of a sampled response,
+ * ~ (omega dt)^2 / 12 at the highest frequency present (60 Hz: 3e-5). */
+#define MASSIVE_TOL_INTERP 1e-4
+static void test_massive_floor(void)
+{
+    enum { L = 3, S = 3, NT = 16000 };
+    const double dt = 5e-5;
+    const double Om[L] = {0.0, 2 * M_PI * 12.0, 2 * M_PI * 40.0};
+    const double xl[L] = {0.0, 0.01, 0.02};
+    const double Psi[L] = {0.9, 0.6, -0.4}; /* ni = 1 */
+    const double M0 = 0.5, M_ii = 0.8;
+    const double ws[S] = {2 * M_PI * 11.0, 2 * M_PI * 35.0,
+                          2 * M_PI * 60.0};
+    const double xs[S] = {0.01, 0.015, 0.02};
+    const double msi[S] = {0.5, 0.35, 0.4}; /* sum m^2 = 0.5125 < M_ii */
+    double *F = calloc((size_t)L * NT, sizeof *F);
+    double *Qdd = calloc((size_t)L * NT, sizeof *Qdd);
+    CHECK(F && Qdd, "massive: memory");
+    if (!F || !Qdd) {
+        free(F);
+        free(Qdd);
+        return;
+    }
+    for (int k = 0; k < NT; k++) { /* a ramp with an oscillation near 12 Hz */
+        double t = k * dt, r = fmin(t / 0.05, 1.0);
+        F[0 + L * k] = r;
+        F[1 + L * k] = r * (0.3 + 0.2 * sin(2 * M_PI * 11.5 * t));
+        F[2 + L * k] = 0.1 * r * sin(2 * M_PI * 37.0 * t);
+    }
+    /* the uncoupled LV + M0 modes: Qdd_u from F (B = I, Ca = I) */
+    double Mm[L * L] = {0}, Cm[L * L] = {0}, Km[L * L] = {0}, Ia[L * L] = {0};
+    for (int l = 0; l < L; l++) {
+        Mm[l * (L + 1)] = Ia[l * (L + 1)] = 1;
+        Cm[l * (L + 1)] = 2 * xl[l] * Om[l];
+        Km[l * (L + 1)] = Om[l] * Om[l];
+    }
+    gm_tr_system sys = {L, L, Mm, Cm, Km, L, NULL, L};
+    size_t rows[L] = {0, 1, 2};
+    double pk[L];
+    gm_tr_outputs out;
+    memset(&out, 0, sizeof out);
+    out.p = L;
+    out.Ca = Ia;
+    out.ldc = L;
+    out.peak_y = pk;
+    out.nh = L;
+    out.hist_rows = rows;
+    out.hist = Qdd;
+    out.ldh = L;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = gm_tr_lti2_run_ex(&sys, dt, NT, F, L, NULL, NULL, &out,
+                               GM_TR_AUTO, NULL, &e);
+    CHECK(st == 0, "massive: uncoupled LV + M0 transient: %s", e.msg);
+    /* the reference: the exact coupled transient from the forcing */
+    gm_tr_coupled cp;
+    memset(&cp, 0, sizeof cp);
+    cp.S = S;
+    cp.L = L;
+    cp.ni = 1;
+    cp.omega_s = ws;
+    cp.xi_s = xs;
+    cp.m_si = msi;
+    cp.ldmsi = S;
+    cp.M_ii = &M_ii;
+    cp.Omega_l = Om;
+    cp.xi_l = xl;
+    cp.Psi = Psi;
+    cp.ldpsi = 1;
+    cp.M0 = &M0;
+    double ref[S] = {0};
+    st = gm_tr_coupled_run(&cp, dt, NT, F, L, NULL, ref, NULL, NULL, NULL,
+                           NULL, &e);
+    CHECK(st == 0, "massive: coupled reference transient: %s", e.msg);
+    gm_bound_lv lv;
+    memset(&lv, 0, sizeof lv);
+    lv.L = L;
+    lv.ni = 1;
+    lv.Omega = Om;
+    lv.xi = xl;
+    lv.Psi = Psi;
+    lv.M0 = &M0;
+    lv.nt = NT;
+    lv.dt = dt;
+    lv.Qdd = Qdd;
+    lv.ld_mode = 1;
+    lv.ld_time = L;
+    gm_bound_sc sc;
+    memset(&sc, 0, sizeof sc);
+    sc.S = S;
+    sc.ni = 1;
+    sc.omega = ws;
+    sc.xi = xs;
+    sc.m_si = msi;
+    sc.M_ii = &M_ii;
+    gm_massive_opts mo = {0, 0, 0, 0, 1};
+    double Qm[S], Q1[S], Qe[S], Qt[S];
+    st = gm_massive_floor(&lv, &sc, &mo, Qm, &e);
+    CHECK(st == 0, "massive: MF-1, every mode: %s", e.msg);
+    for (int s = 0; s < S; s++)
+        CHECK_REL(Qm[s], ref[s], MASSIVE_TOL_INTERP,
+                  "massive: MF-1 (every mode) = the exact coupled q_%d peak",
+                  s + 1);
+    /* the exact form at alpha = 1 is the reference computation itself */
+    st = gm_massive_floor_exact(&cp, dt, NT, F, 0, 1, Qe, &e);
+    CHECK(st == 0, "massive: exact form: %s", e.msg);
+    for (int s = 0; s < S; s++)
+        CHECK(Qe[s] == ref[s], "massive: exact form q_%d %.17g = %.17g",
+              s + 1, Qe[s], ref[s]);
+    /* the envelope over omega_s x {0.9, 1, 1.1}: at least the nominal,
+       and above it for mode 1 (11 Hz, 1 % under the 11.5 Hz oscillation:
+       detuned coupled frequencies move it onto the forcing) */
+    st = gm_massive_floor_exact(&cp, dt, NT, F, 0.1, 1, Qt, &e);
+    CHECK(st == 0, "massive: envelope: %s", e.msg);
+    for (int s = 0; s < S; s++)
+        CHECK(Qt[s] >= Qe[s], "massive: envelope q_%d %.6g >= nominal %.6g",
+              s + 1, Qt[s], Qe[s]);
+    /* one mode alone (beta = 1) on the residual mass misses the others'
+       feedback: it differs from the coupled peak (the reason the default
+       keeps every mode, doc/bounds.md "Massive-mode floor") */
+    mo.beta = 1;
+    st = gm_massive_floor(&lv, &sc, &mo, Q1, &e);
+    CHECK(st == 0, "massive: MF-1, one mode per band: %s", e.msg);
+    double dmax = 0;
+    for (int s = 0; s < S; s++)
+        dmax = fmax(dmax, fabs(Q1[s] / ref[s] - 1));
+    CHECK(dmax > 10 * MASSIVE_TOL_INTERP, "massive: one mode alone differs "
+          "from the coupled peaks (largest relative difference %.3g)", dmax);
+    /* errors name the value */
+    mo.beta = 0.5;
+    st = gm_massive_floor(&lv, &sc, &mo, Q1, &e);
+    CHECK(st == GMSS_E_ARG && strstr(e.msg, "beta 0.5"),
+          "massive: beta 0.5 refused (%d: %s)", st, e.msg);
+    free(F);
+    free(Qdd);
+}
+
 int main(void)
 {
     test_kernels();
@@ -2752,5 +2896,6 @@ int main(void)
     test_basis_invariance();
     test_rigid_term();
     test_near_degenerate();
+    test_massive_floor();
     return check_done();
 }
