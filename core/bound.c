@@ -2838,8 +2838,15 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
             st = case_combine(&c, cd, e);
         if (!st && d.Q_floor)
             floor_apply(S, d.Q_floor, cd);
-        if (!st && d.Q_massive)
+        if (!st && d.Q_massive) {
             massive_apply(S, d.Q_massive, cd);
+            gm_logf(&o_in->log, GMSS_LOG_INFO, "bound: case %d (%s): the "
+                    "massive-mode floor (the exact coupled transient, "
+                    "spacecraft frequencies x 1, %.3g, %.3g) raised %d of "
+                    "%d modes", k + 1, bound_form_name(cd->cs.form),
+                    1 - o_in->massive_detune, 1 + o_in->massive_detune,
+                    cd->nmassive, S);
+        }
         if (!st && cd->cs.tune == GM_TUNE_GLOBAL)
             gm_logf(&o_in->log, GMSS_LOG_INFO, "bound: case %d (%s): global "
                     "tuning design alpha %.4f", k + 1,

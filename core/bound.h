@@ -129,10 +129,16 @@
  * opts.degen_rel: 0 (no clusters) .. GM_BOUND_DEGEN_MAX. */
 #define GM_BOUND_DEGEN_REL 1e-6
 
-/* Massive-mode floor (massive.h, opts.massive_beta): the band of
- * spacecraft modes kept as coordinates with mode s, [omega_s / beta,
- * omega_s beta].  Chosen by measurement (doc/conservatism.md). */
-#define GM_BOUND_MASSIVE_BETA 1.0
+/* Massive-mode floor (massive.h gm_massive_floor_exact, job [bounds]
+ * massive_floor): the tuning envelope of the exact coupled transient, the
+ * spacecraft's frequencies x {1, 1 - d, 1 + d}.  d = 0.1 is the method's
+ * own tuning range (GM_BOUND_TUNE_LO .. GM_BOUND_TUNE_HI).  Measured
+ * (doc/conservatism.md "Massive-mode floor"): the nominal transient alone
+ * (d = 0) leaves the sample's modes 35 and 36 at 0.977 of the sample's
+ * physical-model transient (the recovered LV's damping and truncation,
+ * doc/verification.md); d = 0.1 lifts every mode with >= 0.5 % of the
+ * mass to >= 1.007 of it. */
+#define GM_BOUND_MASSIVE_DETUNE 0.1
 #define GM_BOUND_DEGEN_MAX 1e-2
 
 /* Rigid-body motions of a body in 3-D: the default count of rigid-body LV

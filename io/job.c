@@ -1096,6 +1096,9 @@ static void job_defaults(gm_job *j)
                           lift the tuned problem's displacements (0.68 ->
                           1.24) and the heavy one's member loads (0.949 ->
                           1.37) above 1 under ABS / ABS */
+    j->massive_floor = 1; /* issue 16: measured to bound q_s of every mode
+                             with >= 0.5 % of the mass on 7 problems
+                             (doc/conservatism.md "Massive-mode floor") */
     j->ltm_accel = 1;
     j->gpwg_check = JOB_GPWG_WARN;
     j->units = JOB_UNITS_UNSTATED;

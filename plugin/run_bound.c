@@ -429,15 +429,41 @@ int run_stage_bound(run_state *st, gm_err *e)
                  : c->interface_acc == JOB_IFACE_ACC_MAX ? GM_RDD_MAX
                                                          : GM_RDD_J41;
     o.base_floor = c->base_floor;
+    o.massive_floor = c->massive_floor;
+    o.massive_detune = GM_BOUND_MASSIVE_DETUNE;
     o.subcase0 = st->res.nset + 1;
     o.event = st->ev->name;
     o.max_threads = st->threads;
     o.log = *st->log;
     o.progress = run_bound_progress_bridge;
     o.progress_user = st;
+    /* issue 16: the massive-mode floor integrates the coupled system of
+       gmss verify (run_verify.c run_stage_verify: the same cp and F_l) */
+    gm_tr_coupled mcp;
+    double *mF = NULL, *mOm = NULL;
+    if (o.massive_floor) {
+        size_t L = (size_t)st->rec.L;
+        mF = gm_calloc_array(L * (size_t)st->nt, sizeof(double));
+        mOm = gm_calloc_array(L, sizeof(double));
+        if (!mF || !mOm) {
+            free(mF);
+            free(mOm);
+            free(w1v0);
+            free(dQdd);
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        }
+        recover_forcing(&st->rec, st->nt, st->F_c, mF); /* */
+        run_coupled_desc(st, mOm, &mcp);
+        if (st->start != GM_START_STATIC)
+            mcp.Omega_l = st->rec.Omega; /* as run_stage_verify */
+        o.massive_cp = &mcp;
+        o.massive_F = mF;
+    }
     bound_diag_free(&st->diag);
     int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
                       &st->diag, e);
+    free(mF);
+    free(mOm);
     free(w1v0);
     free(dQdd);
     if (s && st->nwr > 0 && strstr(e->msg, "f_l/f_s"))
@@ -539,6 +565,8 @@ int run_stage_bound(run_state *st, gm_err *e)
         run_js_set(st, jk, "Q_s", run_js_nums("%.9g", cd->Q_s, d->S));
         run_js_set(st, jk, "floor_raised",
                    json_integer(d->Q_floor ? cd->nfloor : 0));
+        run_js_set(st, jk, "massive_raised",
+                   json_integer(d->Q_massive ? cd->nmassive : 0));
         if (st->ref_qs) {
             /* conservatism: bound / exact coupled-transient peak of q_s */
             double *ratio = gm_calloc_array((size_t)d->S, sizeof(double));
