@@ -1,7 +1,10 @@
 /* test_conservatism.c — issue 16: the recommended analysis (what a job gets
  * when it names no form, rule or floor) bounds, on two generated problems,
  * every member load, displacement and relative acceleration of the exact
- * coupled transient; the mass-ratio warning fires where it does not.
+ * coupled transient, and q_s of every spacecraft mode with >= 0.5 % of the
+ * mass (the massive-mode floor, core/massive.h; on the sample also over
+ * the physical-model transient's peaks); the mass-ratio warning fires
+ * where it does not.
  *
  * Reference: `gmss verify`'s exact coupled transient (core/transient: the
  * coupled S + L modal equations of the recovered LV and the new spacecraft,
@@ -67,7 +70,8 @@ static int write_default_job(const char *dir)
         return -1;
     }
     static const char *const drop[] = {"form", "combine_lv", "combine_sc",
-                                       "tuning", "base_floor", "basename",
+                                       "tuning", "base_floor",
+                                       "massive_floor", "basename",
                                        "op2", "punch", "html"};
     while (fgets(line, sizeof line, f)) {
         int skip = 0;
@@ -94,8 +98,8 @@ typedef struct kstat {
 
 /* Ratios of one kind from the verify CSV (columns as plugin/run_verify.c
  * verify_csv writes them); *ncase = distinct (form, lv, sc) keys. */
-static int csv_kind(const char *path, const char *kind, kstat *k,
-                    int *ncase, char *case0, size_t cap)
+static int csv_kind(const char *path, const char *kind, double min_share,
+                    kstat *k, int *ncase, char *case0, size_t cap)
 {
     FILE *f = fopen(path, "r");
     if (!f)
@@ -133,6 +137,9 @@ static int csv_kind(const char *path, const char *kind, kstat *k,
             (*ncase)++;
         if (strcmp(fld[7], kind) != 0)
             continue;
+        /* mass_share (column 17): max_i m_si^2 / M_ii(i,i) of a mode */
+        if (min_share > 0 && (nf < 17 || strtod(fld[16], NULL) < min_share))
+            continue;
         double r = strtod(fld[14], NULL);
         k->n++;
         k->below += r < 1.0;
@@ -144,6 +151,74 @@ static int csv_kind(const char *path, const char *kind, kstat *k,
     *ncase += case0[0] ? 1 : 0;
     fclose(f);
     return 0;
+}
+
+/* issue 16 (tests "massive modes"): the share of the spacecraft's mass
+ * above which a mode's q_s must be bounded (bench/conservatism.py
+ * MASS_SHARE) */
+#define MASSIVE_SHARE 0.005
+
+/* The sample's own reference, an exact transient of the PHYSICAL assembled
+ * LV + spacecraft (ref_coupled_qs_peaks.csv: mode,freq_hz,peak_abs_q,...;
+ * shares nothing with the recovered modes): the q_s bounds of the massive
+ * modes (verify CSV column 13) over its peaks.  Measured 1.0073 at the
+ * smallest (mode 44, 469.8 Hz); without the +-10 % envelope 0.977 (modes
+ * 35, 36: the recovered LV's assigned damping and truncation,
+ * doc/verification.md). */
+static void check_physical_qs(const char *dir, const char *vcsv)
+{
+    char rp[600], line[2048];
+    snprintf(rp, sizeof rp, "%s/ref_coupled_qs_peaks.csv", dir);
+    FILE *f = fopen(rp, "r");
+    CHECK(f != NULL, "default: the physical-model reference %s", rp);
+    if (!f)
+        return;
+    double ref[256] = {0};
+    while (fgets(line, sizeof line, f)) {
+        int m;
+        double hz, pk;
+        if (sscanf(line, "%d,%lf,%lf", &m, &hz, &pk) == 3 && m >= 1 &&
+            m < 256)
+            ref[m] = pk;
+    }
+    fclose(f);
+    f = fopen(vcsv, "r");
+    CHECK(f != NULL, "default: %s", vcsv);
+    if (!f)
+        return;
+    int n = 0, below = 0, worst = 0;
+    double rmin = INFINITY;
+    while (fgets(line, sizeof line, f)) {
+        char *fld[20];
+        int nf = 0, inq = 0;
+        fld[nf++] = line;
+        for (char *p = line; *p && nf < 20; p++) {
+            if (*p == '"')
+                inq = !inq;
+            else if (*p == ',' && !inq) {
+                *p = '\0';
+                fld[nf++] = p + 1;
+            }
+        }
+        if (nf < 17 || strcmp(fld[7], "q_s") != 0 ||
+            strtod(fld[16], NULL) < MASSIVE_SHARE)
+            continue;
+        int m = atoi(fld[9]);
+        if (m < 1 || m >= 256 || !(ref[m] > 0))
+            continue;
+        double r = strtod(fld[12], NULL) / ref[m];
+        n++;
+        below += r < 1.0;
+        if (r < rmin) {
+            rmin = r;
+            worst = m;
+        }
+    }
+    fclose(f);
+    CHECK(n >= 30 && below == 0,
+          "default: q_s bounds of the %d massive modes over the physical-"
+          "model transient's peaks: %d below 1, smallest %.4f (mode %d)", n,
+          below, rmin, worst);
 }
 
 static void problem(const char *variant, int want_items)
@@ -172,7 +247,7 @@ static void problem(const char *variant, int want_items)
         kstat k;
         int ncase = 0;
         char c0[128];
-        int st = csv_kind(path, kinds[q], &k, &ncase, c0, sizeof c0);
+        int st = csv_kind(path, kinds[q], 0, &k, &ncase, c0, sizeof c0);
         /* the recommended analysis: one case, paper / ABS / ABS */
         CHECK(st == 0 && ncase == 1 && strcmp(c0, "paper/ABS/ABS") == 0,
               "%s: the job defaults give one case, paper / ABS / ABS (%d "
@@ -182,6 +257,23 @@ static void problem(const char *variant, int want_items)
               "bound / exact peak %.4g (%s)", variant, kinds[q], k.n,
               k.below, k.min, k.worst);
     }
+    /* issue 16: q_s of every mode with >= 0.5 % of the spacecraft's mass in
+       some direction (the massive-mode floor, doc/bounds.md; before it the
+       sample's mode 50, 746 Hz, was at 0.075 and inertia's mode 31 at
+       0.027) */
+    {
+        kstat k;
+        int ncase = 0;
+        char c0[128];
+        int st = csv_kind(path, "q_s", MASSIVE_SHARE, &k, &ncase, c0,
+                          sizeof c0);
+        CHECK(st == 0 && k.n >= 30 && k.below == 0 && k.min >= 1.0,
+              "%s: q_s of every mode with >= 0.5 %% of the mass bounded: %d "
+              "modes, %d below 1, smallest bound / exact peak %.4g (%s)",
+              variant, k.n, k.below, k.min, k.worst);
+    }
+    if (!strcmp(variant, "default"))
+        check_physical_qs(dir, path);
     snprintf(args, sizeof args, "rm -rf '%s'", dir);
     if (system(args) != 0)
         fprintf(stderr, "could not remove %s\n", dir);
