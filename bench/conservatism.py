@@ -9,7 +9,7 @@ Only the gmss CLI is called (no library internals, no peers):
   for each problem (sample variant default, heavy, tuned, offset, inertia,
   resonant, cutoff, truncated):
     gmss demo --variant V DIR --verbose        writes the problem + sample.ini
-    three jobs = sample.ini with [bounds] tuning = none and
+    four jobs = sample.ini with [bounds] tuning = none and
       rel:        spacecraft_modes = newsc_modes.pch (no geometry: relative
                   accelerations), form = paper,exact,srs-coupled,
                   combine_lv = abs,rss,qs+rss, combine_sc = abs,rss,
@@ -19,6 +19,8 @@ Only the gmss CLI is called (no library internals, no peers):
                   abs,rss, combine_sc = abs,rss, the three forms,
                   base_floor = off
       abs+floor:  abs with [bounds] base_floor = on
+      abs+floor+massive: abs+floor with [bounds] massive_floor = on (the
+                  job default; the jobs above set massive_floor = off)
     gmss verify JOB --json                     bound + exact transient; every
                                                item in BASENAME_EVENT_verify.csv
   The truncated problem's bounds (12 of 60 modes, truncation corrections)
@@ -63,15 +65,20 @@ JOBS = [
     ("rel", {"spacecraft_modes": "newsc_modes.pch",
              "form": "paper,exact,srs-coupled",
              "combine_lv": "abs,rss,qs+rss", "combine_sc": "abs,rss"},
-     "base_floor = off"),
+     "base_floor = off\nmassive_floor = off"),
     ("abs", {"spacecraft_modes": "newsc_modes.op2",
              "form": "paper,exact,srs-coupled",
              "combine_lv": "abs,rss", "combine_sc": "abs,rss"},
-     "base_floor = off"),
+     "base_floor = off\nmassive_floor = off"),
     ("abs+floor", {"spacecraft_modes": "newsc_modes.op2",
                    "form": "paper,exact,srs-coupled",
                    "combine_lv": "abs,rss", "combine_sc": "abs,rss"},
-     "base_floor = on"),
+     "base_floor = on\nmassive_floor = off"),
+    # issue 16, the massive-mode floor (doc/bounds.md): the job default
+    ("abs+floor+massive", {"spacecraft_modes": "newsc_modes.op2",
+                           "form": "paper,exact,srs-coupled",
+                           "combine_lv": "abs,rss", "combine_sc": "abs,rss"},
+     "base_floor = on\nmassive_floor = on"),
 ]
 KINDS = [("q_s", "q_s"), ("q_s_massive", "q_s (≥ 0.5 % mass)"),
          ("members", "member loads"), ("displacements", "displacements"),
@@ -228,7 +235,10 @@ def write_doc(path, results, version):
       "= abs,rss`; **abs** — the OP2 spacecraft with geometry (truncation "
       "data: accelerations absolute), LV rules ABS and RSS, `base_floor = "
       "off`; **abs+floor** — "
-      "abs with `base_floor = on` (doc/bounds.md, \"Base-drive floor\"). "
+      "abs with `base_floor = on` (doc/bounds.md, \"Base-drive floor\"); "
+      "**abs+floor+massive** — abs+floor with `massive_floor = on` "
+      "(doc/bounds.md, \"Massive-mode floor\"; the job default). The "
+      "jobs before it set `massive_floor = off`. "
       "`gmss verify` compares every bound with the peak of the same "
       "quantity in the exact coupled transient (method §9; "
       "`doc/verification.md`); the numbers here are read from its "
@@ -253,7 +263,7 @@ def write_doc(path, results, version):
         v = s0["events"][0]["verify"]
         w("New-SC mass x %.6g, stiffness x %.6g; mass ratio "
           "‖M_ii‖_F/‖M_RR‖_F = %.4g; spacecraft mass %.6g kg, %d modes. "
-          "Exact coupled interface acceleration peaks T1..R3: %s. The three "
+          "Exact coupled interface acceleration peaks T1..R3: %s. The four "
           "gmss verify runs took %.1f s." % (
               r["mass_scale"], r["stiff_scale"], r["mass_ratio"],
               s0["spacecraft"]["mass"], s0["spacecraft"]["modes"],
