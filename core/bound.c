@@ -2689,6 +2689,13 @@ static int massive_compute(const bctx *c, gm_bound_diag *d, gm_err *e)
     if (!d->Q_massive)
         return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory (massive-"
                           "mode floor)");
+    const gm_tr_coupled *cp = c->o->massive_cp;
+    if (cp && (cp->S != (size_t)S || cp->L != (size_t)c->L ||
+               cp->ni != (size_t)c->ni))
+        return gm_err_set(e, GMSS_E_ARG, "bound: massive-mode floor: the "
+                          "coupled system has %zu LV x %zu spacecraft modes "
+                          "x %zu interface DOFs, the bound %d x %d x %d",
+                          cp->L, cp->S, cp->ni, c->L, S, c->ni);
     gm_massive_opts mo = {c->o->massive_beta, c->o->massive_keep_lower,
                           c->o->massive_detune, c->o->massive_start_static,
                           c->nth};

@@ -42,6 +42,7 @@
 #define GM_MASSIVE_H
 #include "bound.h"
 #include "error.h"
+#include "transient.h"
 
 typedef struct gm_massive_opts {
     double beta;      /* band half-width ratio >= 1; 0 = every mode in the
@@ -71,7 +72,6 @@ int gm_massive_floor(const gm_bound_lv *lv, const gm_bound_sc *sc,
  * that alpha = 1 is the same computation).  cp->S == S, F: L x nt (ld L)
  * the LV + M0 modal forcing [R-24].  Errors: as gm_tr_coupled_run, the
  * message naming alpha. */
-#include "transient.h"
 int gm_massive_floor_exact(const gm_tr_coupled *cp, double dt, int64_t nt,
                            const double *F, double detune, int max_threads,
                            double *Qm, gm_err *e);
