@@ -9,8 +9,14 @@
  * feedback and that of the modes near it: both bounds stayed at 0.07 -
  * 0.25 of its exact coupled peak (doc/conservatism.md).
  *
- * The floor solves, for every spacecraft mode s, the coupled equations
- * (transient.h, the coupled modal equations) of the LV + M0 modes with
+ * The default rule (gm_massive_floor_exact, MF-3; doc/bounds.md): the peak
+ * of q_s in the exact coupled transient of the LV + M0 modes and ALL the
+ * spacecraft's modes, from the LV + M0 modal forcing [R-24], over the
+ * spacecraft's frequencies x {1, 1 - detune, 1 + detune}.
+ *
+ * The measured alternative kept for the record (gm_massive_floor, MF-1):
+ * for every spacecraft mode s, the coupled equations of the LV + M0 modes
+ * with
  *   - the band B(s) = { s' : omega_s / beta <= omega_s' <= omega_s beta }
  *     of spacecraft modes kept as coordinates (s itself always),
  *   - the modes below the band (omega_s' < omega_s / beta) decoupled: at
@@ -29,14 +35,18 @@
  * With every spacecraft mode in the band (beta = 0 here: "all") MF-1 is
  * the exact coupled transient of gmss verify, rewritten about the
  * uncoupled response (tests/test_bound.c checks it against
- * gm_tr_coupled_run from the modal forcing).
+ * gm_tr_coupled_run from the modal forcing; the sampled Qdd_u, linear
+ * between samples, costs ~ (omega dt)^2 / 12).  It does not bound the
+ * sample's 746 Hz mode with any band that releases the lower modes
+ * (0.095): their feedback is what drives it (doc/bounds.md).
  *
  * Initial state: at rest, or (start_static) the quasi-static state of
  * MF-1 under Rdd_u(0) (gm_tr_static_state), for an event that starts
  * loaded.
  *
- * Cost: one exact transient of L + |B(s)| coordinates per mode (the modal
- * path of gm_tr_lti2_run_ex), run over the modes in parallel (OpenMP).
+ * Cost: MF-3 one coupled transient of L + S coordinates per alpha; MF-1
+ * one of L + |B(s)| per mode (the modal path of gm_tr_lti2_run_ex); run
+ * in parallel (OpenMP).
  */
 #ifndef GM_MASSIVE_H
 #define GM_MASSIVE_H
