@@ -1,4 +1,4 @@
-/* massive.h — issue 16: the residual-mass coupled floor of the spacecraft
+/* massive.h — issue 16: the massive-mode floor of the spacecraft
  * modal coordinates q_s (doc/bounds.md "Massive-mode floor").
  *
  * The pair bounds and the base-drive floor (bound.h opts.base_floor) drive
@@ -6,7 +6,7 @@
  * the rigid mass M0.  A high spacecraft mode carrying much of the
  * spacecraft's mass (the sample's mode 50, 746 Hz, 11 % of the T3 mass)
  * is driven by the COUPLED interface acceleration, which carries its own
- * feedback and that of the modes near it: both bounds stayed at 0.07 -
+ * feedback and that of the lower modes: both bounds stayed at 0.07 -
  * 0.25 of its exact coupled peak (doc/conservatism.md).
  *
  * The default rule (gm_massive_floor_exact, MF-3; doc/bounds.md): the peak
