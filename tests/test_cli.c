@@ -1636,13 +1636,14 @@ static void routes_checks(void)
             fputs("freq_ratio,weight\n0,0.5\n1000,0.5\n", f);
             fclose(f);
         }
-        /* base_floor off: the floor (a max, the job default since issue
-           16) is not linear in W */
+        /* base_floor and massive_floor off: the floors (maxima, job
+           defaults since issue 16) are not linear in W */
         static const char *const ew[] = {"[bounds]|combine_lv|rss,weighted",
                                          "[bounds]|form|paper",
                                          "[bounds]|weights|wtab.csv",
-                                         "[bounds]|base_floor|off"};
-        rt_variant(dir, "rt_wtab", ew, 4, job, sizeof job);
+                                         "[bounds]|base_floor|off",
+                                         "[bounds]|massive_floor|off"};
+        rt_variant(dir, "rt_wtab", ew, 5, job, sizeof job);
         snprintf(args, sizeof args, "bound '%s' --json", job);
         int rc = run(args);
         CHECK(rc == 0, "weights = FILE runs (%s)", err_);
