@@ -2710,6 +2710,40 @@ static int massive_compute(const bctx *c, gm_bound_diag *d, gm_err *e)
     return st;
 }
 
+/* Without the massive-mode floor: a warning naming how many modes carry
+ * >= GM_BOUND_MASSIVE_SHARE of the spacecraft's mass in some direction
+ * (max_i m_si^2 / M_ii(i,i)), whose q_s bounds were measured far below
+ * their exact coupled peaks without it. */
+static void massive_warn(const gm_bound_sc *sc, const gm_log *log)
+{
+    int32_t n = 0, worst = -1;
+    double wshare = 0;
+    for (int32_t s = 0; s < sc->S; s++) {
+        double sh = 0;
+        for (int32_t i = 0; i < sc->ni; i++) {
+            double Mi = sc->M_ii[i + sc->ni * i];
+            double m = sc->m_si[s + (size_t)sc->S * i];
+            if (Mi > 0)
+                sh = fmax(sh, m * m / Mi);
+        }
+        if (sh >= GM_BOUND_MASSIVE_SHARE) {
+            n++;
+            if (sh > wshare) {
+                wshare = sh;
+                worst = s;
+            }
+        }
+    }
+    if (n > 0)
+        gm_logf(log, GMSS_LOG_WARNING, "bound: massive_floor = off: the q_s "
+                "bounds of the %d spacecraft modes with >= %.3g %% of the "
+                "spacecraft's mass in some direction (the largest mode %d, "
+                "%.1f %%) are not guaranteed bounds (measured down to 0.027 "
+                "of their exact coupled peaks without the massive-mode "
+                "floor, doc/conservatism.md)", n,
+                100 * GM_BOUND_MASSIVE_SHARE, worst + 1, 100 * wshare);
+}
+
 /* Q_s = max(Q_s, Qm[s]) for one case; counts the modes raised. */
 static void massive_apply(int32_t S, const double *Qm, gm_bound_case_diag *cd)
 {
@@ -2793,6 +2827,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     }
     if (o_in->massive_floor && (st = massive_compute(&c, &d, e)))
         goto fail;
+    if (!o_in->massive_floor)
+        massive_warn(sc, &o_in->log);
     rdd_warn(&d, ncase, cases, o_in->rdd_rule,
              o_in->truncation &&
                  ((o_in->want_grids && sc->phi_R_pt) ||

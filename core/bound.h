@@ -139,6 +139,11 @@
  * doc/verification.md); d = 0.1 lifts every mode with >= 0.5 % of the
  * mass to >= 1.007 of it. */
 #define GM_BOUND_MASSIVE_DETUNE 0.1
+/* The share of the spacecraft's mass in some direction, max_i m_si^2 /
+ * M_ii(i,i), from which a mode counts as massive (issue 16's goal: q_s of
+ * every such mode bounded); without the massive-mode floor the run warns
+ * about them. */
+#define GM_BOUND_MASSIVE_SHARE 0.005
 #define GM_BOUND_DEGEN_MAX 1e-2
 
 /* Rigid-body motions of a body in 3-D: the default count of rigid-body LV

@@ -272,8 +272,34 @@ static void problem(const char *variant, int want_items)
               "modes, %d below 1, smallest bound / exact peak %.4g (%s)",
               variant, k.n, k.below, k.min, k.worst);
     }
-    if (!strcmp(variant, "default"))
+    CHECK(!strstr(err_, "massive_floor = off"),
+          "%s: no massive-mode warning with the floor on", variant);
+    if (!strcmp(variant, "default")) {
         check_physical_qs(dir, path);
+        /* without the floor the run says which q_s are not bounds */
+        char jp[600], jo[600], line[1024];
+        snprintf(jp, sizeof jp, "%s/rec.ini", dir);
+        snprintf(jo, sizeof jo, "%s/rec_off.ini", dir);
+        FILE *f = fopen(jp, "r"), *g = fopen(jo, "w");
+        CHECK(f && g, "default: %s written", jo);
+        while (f && g && fgets(line, sizeof line, f)) {
+            fputs(line, g);
+            if (strncmp(line, "[bounds]", 8) == 0)
+                fputs("massive_floor = off\n", g);
+        }
+        if (f)
+            fclose(f);
+        if (g)
+            fclose(g);
+        snprintf(jp, sizeof jp, "%s", jo);
+        snprintf(args, sizeof args, "bound '%s' --quiet --force", jp);
+        rc = run(args);
+        CHECK(rc == 0 && strstr(err_, "massive_floor = off: the q_s bounds "
+                                      "of the 36 spacecraft modes with >= "
+                                      "0.5 % of the spacecraft's mass"),
+              "default: massive_floor = off warns with the count (%d: "
+              "%.400s)", rc, err_);
+    }
     snprintf(args, sizeof args, "rm -rf '%s'", dir);
     if (system(args) != 0)
         fprintf(stderr, "could not remove %s\n", dir);
