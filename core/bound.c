@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "lapack.h"
+#include "massive.h"
 #include "srs.h"
 
 #ifdef _OPENMP
@@ -2317,6 +2318,7 @@ void bound_diag_free(gm_bound_diag *d)
     free(d->term_col);
     free(d->skipped);
     free(d->Q_floor);
+    free(d->Q_massive);
     for (int32_t c = 0; c < d->ncase && d->cd; c++) {
         gm_bound_case_diag *k = &d->cd[c];
         free(k->Q_sl);
@@ -2818,6 +2820,81 @@ static void floor_apply(int32_t S, const double *Qf, gm_bound_case_diag *cd)
         }
 }
 
+/* The massive-mode floor (massive.h MF-1/MF-2, opts.massive_floor) into
+ * d->Q_massive; a line per mode in the log at debug level. */
+static int massive_compute(const bctx *c, gm_bound_diag *d, gm_err *e)
+{
+    int32_t S = c->S;
+    d->Q_massive = calloc((size_t)S, sizeof *d->Q_massive);
+    if (!d->Q_massive)
+        return gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory (massive-"
+                          "mode floor)");
+    const gm_tr_coupled *cp = c->o->massive_cp;
+    if (cp && (cp->S != (size_t)S || cp->L != (size_t)c->L ||
+               cp->ni != (size_t)c->ni))
+        return gm_err_set(e, GMSS_E_ARG, "bound: massive-mode floor: the "
+                          "coupled system has %zu LV x %zu spacecraft modes "
+                          "x %zu interface DOFs, the bound %d x %d x %d",
+                          cp->L, cp->S, cp->ni, c->L, S, c->ni);
+    gm_massive_opts mo = {c->o->massive_beta, c->o->massive_keep_lower,
+                          c->o->massive_detune, c->o->massive_start_static,
+                          c->nth};
+    int st = c->o->massive_cp && c->o->massive_F
+                 ? gm_massive_floor_exact(c->o->massive_cp, c->lv->dt,
+                                          c->lv->nt, c->o->massive_F,
+                                          c->o->massive_detune, c->nth,
+                                          d->Q_massive, e)
+                 : gm_massive_floor(c->lv, c->sc, &mo, d->Q_massive, e);
+    if (st)
+        gm_err_prefix(e, "bound: ");
+    return st;
+}
+
+/* Without the massive-mode floor: a warning naming how many modes carry
+ * >= GM_BOUND_MASSIVE_SHARE of the spacecraft's mass in some direction
+ * (max_i m_si^2 / M_ii(i,i)), whose q_s bounds were measured far below
+ * their exact coupled peaks without it. */
+static void massive_warn(const gm_bound_sc *sc, const gm_log *log)
+{
+    int32_t n = 0, worst = -1;
+    double wshare = 0;
+    for (int32_t s = 0; s < sc->S; s++) {
+        double sh = 0;
+        for (int32_t i = 0; i < sc->ni; i++) {
+            double Mi = sc->M_ii[i + sc->ni * i];
+            double m = sc->m_si[s + (size_t)sc->S * i];
+            if (Mi > 0)
+                sh = fmax(sh, m * m / Mi);
+        }
+        if (sh >= GM_BOUND_MASSIVE_SHARE) {
+            n++;
+            if (sh > wshare) {
+                wshare = sh;
+                worst = s;
+            }
+        }
+    }
+    if (n > 0)
+        gm_logf(log, GMSS_LOG_WARNING, "bound: massive_floor = off: the q_s "
+                "bounds of the %d spacecraft modes with >= %.3g %% of the "
+                "spacecraft's mass in some direction (the largest mode %d, "
+                "%.1f %%) are not guaranteed bounds (measured down to 0.027 "
+                "of their exact coupled peaks without the massive-mode "
+                "floor, doc/conservatism.md)", n,
+                100 * GM_BOUND_MASSIVE_SHARE, worst + 1, 100 * wshare);
+}
+
+/* Q_s = max(Q_s, Qm[s]) for one case; counts the modes raised. */
+static void massive_apply(int32_t S, const double *Qm, gm_bound_case_diag *cd)
+{
+    cd->nmassive = 0;
+    for (int32_t s = 0; s < S; s++)
+        if (Qm[s] > cd->Q_s[s]) {
+            cd->Q_s[s] = Qm[s];
+            cd->nmassive++;
+        }
+}
+
 int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
               const gm_bound_case *cases, const gm_bound_opts *o_in,
               gm_results *out, gm_bound_diag *diag, gm_err *e)
@@ -2889,6 +2966,10 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         if ((st = floor_compute(&c, d.Q_floor, &nu, e)))
             goto fail;
     }
+    if (o_in->massive_floor && (st = massive_compute(&c, &d, e)))
+        goto fail;
+    if (!o_in->massive_floor)
+        massive_warn(sc, &o_in->log);
     rdd_warn(&d, ncase, cases, o_in->rdd_rule,
              o_in->truncation &&
                  ((o_in->want_grids && sc->phi_R_pt) ||
@@ -2941,6 +3022,15 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
             st = case_combine(&c, cd, e);
         if (!st && d.Q_floor)
             floor_apply(S, d.Q_floor, cd);
+        if (!st && d.Q_massive) {
+            massive_apply(S, d.Q_massive, cd);
+            gm_logf(&o_in->log, GMSS_LOG_INFO, "bound: case %d (%s): the "
+                    "massive-mode floor (the exact coupled transient, "
+                    "spacecraft frequencies x 1, %.3g, %.3g) raised %d of "
+                    "%d modes", k + 1, bound_form_name(cd->cs.form),
+                    1 - o_in->massive_detune, 1 + o_in->massive_detune,
+                    cd->nmassive, S);
+        }
         if (!st && cd->cs.tune == GM_TUNE_GLOBAL)
             gm_logf(&o_in->log, GMSS_LOG_INFO, "bound: case %d (%s): global "
                     "tuning design alpha %.4f", k + 1,
