@@ -472,10 +472,21 @@ static int verify_massive(run_state *st, const gm_bound_case_diag *cd,
     for (int a = 0, k = 0; a < n && m > 0; a++) /* upper median */
         if (verify_mass_frac(st, it[a].s) >= VERIFY_MASS_FRAC && k++ == m / 2)
             mid = a;
+    /* a mode whose bound is the massive-mode floor (massive.h) is the
+       tuning envelope of this same coupled transient (alpha = 1 is it, bit
+       for bit): its ratio is >= 1 by construction, so the comparison is no
+       independent check of it (doc/bounds.md "Massive-mode floor") */
+    const double *Qm = st->diag.Q_massive;
+    int by_floor = 0;
+    for (int a = 0; a < n && Qm; a++)
+        if (verify_mass_frac(st, it[a].s) >= VERIFY_MASS_FRAC &&
+            cd->Q_s[it[a].s] <= Qm[it[a].s])
+            by_floor++;
     json_t *jm = run_js_obj(st, jcase, "q_s_massive");
     run_js_set(st, jm, "mass_share_min", run_js_num("%g", VERIFY_MASS_FRAC));
     run_js_set(st, jm, "modes", json_integer(m));
     run_js_set(st, jm, "below_1", json_integer(below));
+    run_js_set(st, jm, "set_by_massive_floor", json_integer(by_floor));
     if (m > 0) {
         run_js_set(st, jm, "min", run_js_num("%.4g", it[first].r));
         run_js_set(st, jm, "median", run_js_num("%.4g", it[mid].r));
@@ -501,6 +512,14 @@ static int verify_massive(run_state *st, const gm_bound_case_diag *cd,
                 bound_comb_name(cd->cs.sc_rule), m, 100 * VERIFY_MASS_FRAC,
                 it[first].r, st->scm->mode[it[first].s].id, it[mid].r,
                 it[last].r, below);
+        if (by_floor)
+            gm_logf(st->log, GMSS_LOG_INFO,
+                    "  verify: %d of these %d bounds are set by the "
+                    "massive-mode floor, the tuning envelope of this same "
+                    "coupled transient: their ratios are >= 1 by "
+                    "construction, not an independent check (the sample's "
+                    "physical-model peaks are, doc/conservatism.md)",
+                    by_floor, m);
     }
     return below;
 }
