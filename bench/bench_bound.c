@@ -3,6 +3,7 @@
  *
  *   bench_bound [--sc 300] [--lv 500] [--steps 41] [--elems 100000]
  *               [--comps 8] [--nt 3000] [--threads 0] [--form paper|exact]
+ *               [--store float|double] [--genmass 1]
  *
  * Prints: pair-bound throughput (one untuned pass over every (s, l) pair,
  * no responses), then the full bound (global tuning over --steps alphas,
@@ -12,6 +13,15 @@
  * the peak resident set (getrusage ru_maxrss).  Run with --steps 1 and
  * --steps 41 in separate processes to see that memory does not grow with
  * the number of tuning steps.
+ *
+ * --store float (default) keeps the modal element forces as floats, as a
+ * 32-bit OP2 holds them and as gmss run keeps them (gm_elemres_narrow: the
+ * generated values are integers, exact in float); --store double keeps
+ * them as doubles (CSV / punch input with more than float precision).
+ * --genmass g != 1 rescales each mode by 1/sqrt(g) as gmss run does for
+ * unit modal mass (gm_elemres_scale_mode).  --dump FILE writes the
+ * element bounds of the three cases (binary doubles) to compare the two
+ * storages bit for bit.
  */
 #include <math.h>
 #include <stdio.h>
@@ -64,6 +74,9 @@ int main(int argc, char **argv)
     int S = 300, L = 500, steps = 41, comps = 8, threads = 0;
     long elems = 100000, nt = 3000;
     gm_bound_form form = GM_BFORM_PAPER;
+    int store32 = 1;
+    double genmass = 1;
+    const char *dump = NULL;
     for (int a = 1; a + 1 < argc; a += 2) {
         if (!strcmp(argv[a], "--sc"))
             S = atoi(argv[a + 1]);
@@ -79,6 +92,12 @@ int main(int argc, char **argv)
             nt = atol(argv[a + 1]);
         else if (!strcmp(argv[a], "--threads"))
             threads = atoi(argv[a + 1]);
+        else if (!strcmp(argv[a], "--store"))
+            store32 = strcmp(argv[a + 1], "double") != 0;
+        else if (!strcmp(argv[a], "--genmass"))
+            genmass = atof(argv[a + 1]);
+        else if (!strcmp(argv[a], "--dump"))
+            dump = argv[a + 1];
         else if (!strcmp(argv[a], "--form"))
             form = !strcmp(argv[a + 1], "exact") ? GM_BFORM_EXACT
                                                  : GM_BFORM_PAPER;
@@ -87,7 +106,8 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    if (S < 1 || L < 7 || steps < 1 || comps < 1 || elems < 0 || nt < 2) {
+    if (S < 1 || L < 7 || steps < 1 || comps < 1 || elems < 0 || nt < 2 ||
+        !(genmass > 0)) {
         fprintf(stderr, "bad sizes\n");
         return 2;
     }
@@ -153,13 +173,31 @@ int main(int argc, char **argv)
     size_t nrow = (size_t)elems * comps;
     double t0 = now();
     size_t nval = (size_t)S * nrow;
-    er.value = malloc((nval ? nval : 1) * sizeof *er.value);
-    if (!er.value) {
+    if (store32)
+        er.value32 = malloc((nval ? nval : 1) * sizeof *er.value32);
+    else
+        er.value = malloc((nval ? nval : 1) * sizeof *er.value);
+    if (!er.value && !er.value32) {
         fprintf(stderr, "cannot allocate %zu element values\n", S * nrow);
         return 1;
     }
-    for (size_t k = 0; k < (size_t)S * nrow; k++)
-        er.value[k] = (double)(lcg(&seed) & 0xffff) - 32768.0;
+    for (size_t k = 0; k < (size_t)S * nrow; k++) {
+        double v = (double)(lcg(&seed) & 0xffff) - 32768.0;
+        if (store32)
+            er.value32[k] = (float)v; /* exact: |v| <= 2^15 */
+        else
+            er.value[k] = v;
+    }
+    if (genmass != 1) {
+        gm_err e0;
+        gm_err_clear(&e0);
+        for (int s = 0; s < S; s++)
+            if (gm_elemres_scale_mode(&er, s, 1.0 / sqrt(genmass), &e0)) {
+                fprintf(stderr, "%s\n", e0.msg);
+                return 1;
+            }
+    }
+    double fbytes = (double)nval * (store32 ? 4 : 8);
     double *ltm = malloc((nrow ? nrow : 1) * ni * sizeof *ltm);
     for (size_t k = 0; k < nrow * ni; k++)
         ltm[k] = urand(&seed);
@@ -198,10 +236,10 @@ int main(int argc, char **argv)
     gm_err e;
     gm_err_clear(&e);
     printf("bench_bound: S %d x L %d pairs, %s form, %d tuning steps, %ld "
-           "elements x %d components (%.0f MiB of modal element forces, "
-           "generated in %.2f s), %ld samples per LV history\n", S, L,
-           bound_form_name(form), steps, elems, comps,
-           (double)S * nrow * 8 / 1048576.0, tgen, nt);
+           "elements x %d components (%.0f MiB of modal element forces as "
+           "%s, generated in %.2f s), %ld samples per LV history\n", S, L,
+           bound_form_name(form), steps, elems, comps, fbytes / 1048576.0,
+           store32 ? "float" : "double", tgen, nt);
 
     /* pair throughput: one untuned pass, no responses */
     {
@@ -244,7 +282,19 @@ int main(int argc, char **argv)
            (double)d.cd[0].ncurve * S * L / b, d.cd[0].alpha, nrow);
     printf("peak RSS: %.1f MiB (%.1f MiB before the full bound; input "
            "element forces %.1f MiB)\n", maxrss_mib(), rss0,
-           (double)S * nrow * 8 / 1048576.0);
+           fbytes / 1048576.0);
+    if (dump) {
+        FILE *f = fopen(dump, "wb");
+        for (int k = 0; f && k < r.nset; k++)
+            for (int b = 0; b < r.set[k].nelemres; b++)
+                fwrite(r.set[k].elemres[b].value, sizeof(double),
+                       (size_t)r.set[k].elemres[b].nitem *
+                           (size_t)r.set[k].elemres[b].ncomp, f);
+        if (!f || fclose(f)) {
+            fprintf(stderr, "cannot write %s\n", dump);
+            return 1;
+        }
+    }
     bound_diag_free(&d);
     gm_results_free(&r);
     ms.elemres = NULL;

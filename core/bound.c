@@ -32,6 +32,18 @@
  * accumulators of every case for a block stay in cache). */
 #define BOUND_ROW_BLOCK 2048
 
+/* Modal element force of mode s, row k (nrow = nitem * ncomp): the double
+ * array, or the float one times its mode factor (gm_elemres_at without the
+ * division; the same double bit for bit). */
+static inline double er_val(const gm_elemres *r, size_t s, size_t nrow,
+                            size_t k)
+{
+    if (r->value)
+        return r->value[s * nrow + k];
+    double v = (double)r->value32[s * nrow + k];
+    return r->scale32 ? v * r->scale32[s] : v;
+}
+
 /* ======================================================================
  * Names, component classes
  * ====================================================================== */
@@ -1823,7 +1835,8 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
                               "results");
         for (int32_t b = 0; b < m->nelemres; b++) {
             const gm_elemres *r = &m->elemres[b];
-            if (r->nmode != c->S || !r->value || r->nitem < 0 ||
+            if (r->nmode != c->S || (!r->value && !r->value32) ||
+                r->nitem < 0 ||
                 r->ncomp < 1)
                 return gm_err_set(e, GMSS_E_ARG, "bound: element results "
                                   "%s %s: forces for %d modes, spacecraft "
@@ -1833,7 +1846,7 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
             size_t nrow = (size_t)r->nitem * (size_t)r->ncomp;
             for (int32_t s = 0; s < c->S; s++)
                 for (size_t k = 0; k < nrow; k++)
-                    if (!isfinite(r->value[s * nrow + k]) &&
+                    if (!isfinite(er_val(r, (size_t)s, nrow, k)) &&
                         !bound_comp_nonlinear(r->comp[k % r->ncomp]))
                         return gm_err_set(e, GMSS_E_ARG, "bound: element "
                                           "results %s %s: spacecraft mode "
@@ -2043,8 +2056,30 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                                         (c->sc->omega[s] * c->sc->omega[s]);
         gm_lapack_int M = (gm_lapack_int)nrow, N = ni, K = S;
         double mone = -1, one = 1;
-        dgemm_("N", "N", &M, &N, &K, &mone, r->value, &M, Gm, &K, &one, Rl,
-               &M, 1, 1);
+        if (r->value) {
+            dgemm_("N", "N", &M, &N, &K, &mone, r->value, &M, Gm, &K, &one,
+                   Rl, &M, 1, 1);
+        } else { /* float forces: widened a row block at a time */
+            double *Fd = gm_calloc_array((size_t)BOUND_ROW_BLOCK * (size_t)S,
+                                         sizeof *Fd);
+            if (!Fd) {
+                free(Gm);
+                st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
+                goto out;
+            }
+            for (size_t r0 = 0; r0 < nrow; r0 += BOUND_ROW_BLOCK) {
+                size_t n = nrow - r0 < BOUND_ROW_BLOCK ? nrow - r0
+                                                       : BOUND_ROW_BLOCK;
+                for (int32_t s = 0; s < S; s++)
+                    for (size_t k = 0; k < n; k++)
+                        Fd[k + n * (size_t)s] =
+                            er_val(r, (size_t)s, nrow, r0 + k);
+                gm_lapack_int Mb = (gm_lapack_int)n;
+                dgemm_("N", "N", &Mb, &N, &K, &mone, Fd, &Mb, Gm, &K, &one,
+                       Rl + r0, &M, 1, 1);
+            }
+            free(Fd);
+        }
         free(Gm);
     }
     for (int32_t cc = 0; cc < ncase; cc++) {
@@ -2112,6 +2147,25 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                                                    : BOUND_ROW_BLOCK;
             memset(acc, 0, (size_t)ncase * BOUND_ROW_BLOCK * sizeof *acc);
             for (int32_t s = 0; s < S; s++) {
+                if (!r->value) { /* float forces times the mode factor */
+                    const float *F = r->value32 + (size_t)s * nrow + r0;
+                    double f = r->scale32 ? r->scale32[s] : 1.0;
+                    for (int32_t cc = 0; cc < ncase; cc++) {
+                        double q = qm[(size_t)S * cc + s];
+                        double *a = acc + (size_t)cc * BOUND_ROW_BLOCK;
+                        if (absr[cc]) {
+                            double qa = fabs(q);
+                            for (size_t k = 0; k < n; k++)
+                                a[k] += fabs((double)F[k] * f) * qa;
+                        } else {
+                            for (size_t k = 0; k < n; k++) {
+                                double v = ((double)F[k] * f) * q;
+                                a[k] += v * v;
+                            }
+                        }
+                    }
+                    continue;
+                }
                 const double *F = r->value + (size_t)s * nrow + r0;
                 for (int32_t cc = 0; cc < ncase; cc++) {
                     double q = qm[(size_t)S * cc + s];
@@ -2139,7 +2193,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                         continue;
                     }
                     if (cl == 2) {
-                        ov[k] = r->value[row]; /* label: mode 1 */
+                        ov[k] = er_val(r, 0, nrow, row); /* label: mode 1 */
                         continue;
                     }
                     double v = absr[cc] ? a[k] : sqrt(a[k]);
@@ -2961,7 +3015,7 @@ int bound_add_static(const gm_bound_sc *sc, int truncation,
                     v -= ltm[row + nrow * (size_t)i] * Rdd0[i];
             else
                 for (int32_t q = 0; q < S; q++)
-                    v += r->value[(size_t)q * nrow + row] * q_s0[q];
+                    v += er_val(r, (size_t)q, nrow, row) * q_s0[q];
             o->value[row] += fabs(v);
             amax = fmax(amax, fabs(v));
         }

@@ -1,6 +1,7 @@
 /* modeset.c — see modeset.h. */
 #include "modeset.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -39,7 +40,59 @@ void gm_elemres_free(gm_elemres *r)
     free(r->eid);
     free(r->sub);
     free(r->value);
+    free(r->value32);
+    free(r->scale32);
     memset(r, 0, sizeof *r);
+}
+
+int gm_elemres_narrow(gm_elemres *r)
+{
+    if (!r->value || r->nitem <= 0 || r->ncomp <= 0 || r->nmode <= 0)
+        return 0;
+    size_t n = (size_t)r->nmode * (size_t)r->nitem * (size_t)r->ncomp;
+    for (size_t i = 0; i < n; i++) {
+        double v = r->value[i];
+        if (isfinite(v) && (fabs(v) > FLT_MAX || (double)(float)v != v))
+            return 0; /* more than float precision: stays double */
+    }
+    /* float i goes to bytes [4i, 4i+4), below double i+1's bytes: reading
+       double i before writing float i never clobbers an unread value */
+    unsigned char *b = (unsigned char *)r->value;
+    for (size_t i = 0; i < n; i++) {
+        double v;
+        memcpy(&v, b + i * sizeof v, sizeof v);
+        float f = (float)v;
+        memcpy(b + i * sizeof f, &f, sizeof f);
+    }
+    void *p = realloc(r->value, n * sizeof(float));
+    r->value32 = p ? p : (float *)(void *)r->value; /* a failed shrink keeps
+                                                       the larger block */
+    r->value = NULL;
+    return 1;
+}
+
+int gm_elemres_scale_mode(gm_elemres *r, int32_t k, double f, gm_err *e)
+{
+    size_t nrow = (size_t)r->nitem * (size_t)r->ncomp;
+    if (r->value) {
+        double *v = r->value + (size_t)k * nrow;
+        for (size_t j = 0; j < nrow; j++)
+            v[j] *= f;
+        return GMSS_OK;
+    }
+    if (!r->value32)
+        return GMSS_OK;
+    if (!r->scale32) {
+        r->scale32 = gm_calloc_array((size_t)r->nmode, sizeof *r->scale32);
+        if (!r->scale32)
+            return gm_err_set(e, GMSS_E_NOMEM, "element results %s %s: out "
+                              "of memory for %d mode factors", r->table,
+                              r->etype, r->nmode);
+        for (int32_t q = 0; q < r->nmode; q++)
+            r->scale32[q] = 1.0;
+    }
+    r->scale32[k] *= f;
+    return GMSS_OK;
 }
 
 void gm_modeset_free(gm_modeset *m)

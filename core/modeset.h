@@ -13,6 +13,8 @@
  *                                           use component 0, the rest are 0)
  *   gm_modeset.shape32 the same, in single precision (see gm_shape_at)
  *   gm_elemres.value   [nmode][nitem][ncomp]
+ *   gm_elemres.value32 the same, in single precision times a per-mode
+ *                      factor (see gm_elemres_at, gm_elemres_narrow)
  *   gm_table.data      [nrow][ncol]
  *   gm_matrix          compressed sparse column (dense input is stored with
  *                      every entry present)
@@ -71,6 +73,14 @@ typedef struct gm_elemres {
     int32_t *sub;                 /* [nitem] */
     int32_t nmode;                /* = owning modeset's nmode, mode order */
     double *value;                /* [nmode][nitem][ncomp] */
+    float *value32;               /* the same as floats, when every value
+                                     was exactly a float (gm_elemres_narrow:
+                                     the spacecraft's forces from a 32-bit
+                                     OP2); at most one of value and value32
+                                     is set.  Read through gm_elemres_at */
+    double *scale32;              /* [nmode] with value32: mode k's values
+                                     are (double)value32[..] * scale32[k]
+                                     (unit modal mass); NULL = 1 */
 } gm_elemres;
 
 /* One subcase's modes. */
@@ -292,6 +302,36 @@ const double *gm_shape_mode(const gm_modeset *m, int32_t k, double *buf);
  * converts shape32 and frees it; nothing to do when the shapes are double
  * already or absent.  GMSS_E_NOMEM (m unchanged) when out of memory. */
 int gm_modeset_widen(gm_modeset *m, gm_err *e);
+
+/* Element results: value32 keeps forces that are exact floats (as a 32-bit
+ * OP2 holds them) in half the memory; a per-mode factor scale32 stands for
+ * an in-place rescaling (gm_elemres_scale_mode).  A value read through
+ * gm_elemres_at is (double)value32[i] * scale32[k], the same double, bit
+ * for bit, as value[i] would hold after value[i] *= scale (widening is
+ * exact, the one product is the same product).  Flat index i = (k * nitem
+ * + item) * ncomp + comp for mode k. */
+static inline double gm_elemres_at(const gm_elemres *r, size_t i)
+{
+    if (r->value)
+        return r->value[i];
+    double v = (double)r->value32[i];
+    if (r->scale32)
+        v *= r->scale32[i / ((size_t)r->nitem * (size_t)r->ncomp)];
+    return v;
+}
+
+/* Keep r's values as floats when every one of them is exactly a float
+ * (finite within float range, or NaN / infinite): converted in place and
+ * the array shrunk, so the peak is the double array the reader made.
+ * Returns 1 when narrowed, 0 when r stays double (a value with more than
+ * float precision, e.g. a CSV or punch input, or already narrowed, or no
+ * values). */
+int gm_elemres_narrow(gm_elemres *r);
+
+/* Multiply mode k's values by f: in place for double values, into
+ * scale32[k] for float values.  GMSS_E_NOMEM (r unchanged) when the
+ * scale array cannot be made. */
+int gm_elemres_scale_mode(gm_elemres *r, int32_t k, double f, gm_err *e);
 
 /* Overflow-checked allocation of n*size bytes (NULL on overflow / failure). */
 void *gm_calloc_array(size_t n, size_t size);
