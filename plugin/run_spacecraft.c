@@ -718,6 +718,12 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     /* scaled to unit modal mass in place below: double precision */
     if (gm_modeset_widen(m, e))
         return gm_err_prefix(e, "spacecraft modes: ");
+    /* modal element forces that are exact floats (a 32-bit OP2) kept as
+       floats, half the memory; the unit-modal-mass factor below goes into
+       a per-mode factor, so every value read is the same double
+       (doc/bounds.md "Element-force storage") */
+    for (int32_t b = 0; b < m->nelemres; b++)
+        gm_elemres_narrow(&m->elemres[b]);
     st->scm = m;
     int S = m->nmode;
     st->S = S;
@@ -796,12 +802,10 @@ int run_load_spacecraft(run_state *st, gm_err *e)
             double *sh = m->shape + (size_t)k * m->npoint * 6;
             for (size_t j = 0; j < (size_t)m->npoint * 6; j++)
                 sh[j] *= sc;
-            for (int32_t b = 0; b < m->nelemres; b++) {
-                gm_elemres *er = &m->elemres[b];
-                double *v = er->value + (size_t)k * er->nitem * er->ncomp;
-                for (size_t j = 0; j < (size_t)er->nitem * er->ncomp; j++)
-                    v[j] *= sc;
-            }
+            for (int32_t b = 0; b < m->nelemres && !s; b++)
+                s = gm_elemres_scale_mode(&m->elemres[b], k, sc, e);
+            if (s)
+                break;
         }
     }
     gm_file_free(&tf);
