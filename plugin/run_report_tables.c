@@ -260,9 +260,9 @@ static double rtop_T(const run_state *st, int kind, const rtop *t, int q)
     if (kind == RT_FORCE || kind == RT_STRESS) {
         const gm_elemres *er = &m->elemres[t->blk];
         size_t nrow = (size_t)er->nitem * (size_t)er->ncomp;
-        return er->value[(size_t)q * nrow
-                         + (size_t)t->row * (size_t)er->ncomp
-                         + (size_t)t->comp];
+        return gm_elemres_at(er, (size_t)q * nrow
+                                     + (size_t)t->row * (size_t)er->ncomp
+                                     + (size_t)t->comp);
     }
     double ph = gm_shape_at(m, ((size_t)q * (size_t)m->npoint
                                 + (size_t)t->row) * 6 + (size_t)t->comp);

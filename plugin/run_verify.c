@@ -199,7 +199,7 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
                     continue;
                 size_t row = (size_t)i * (size_t)er->ncomp + (size_t)c;
                 for (size_t q = 0; q < S; q++) /* modal member force */
-                    (*Cx)[r + p * (L + q)] = er->value[q * nrow + row];
+                    (*Cx)[r + p * (L + q)] = gm_elemres_at(er, q * nrow + row);
                 /* with LTM_static the quasi-static part of the truncated
                    modes (mode acceleration): q_s'' + omega_s^2 q_s =
                    -m_si R_i'' gives -(LTM_static - sum_s C phi_s m_si /
@@ -208,7 +208,7 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
                 for (size_t a = 0; ltm && a < ni; a++) {
                     double rl = ltm[row + nrow * a];
                     for (size_t q = 0; q < S; q++)
-                        rl -= er->value[q * nrow + row] *
+                        rl -= gm_elemres_at(er, q * nrow + row) *
                               st->m_si_i[q + S * a] /
                               (st->omega_s[q] * st->omega_s[q]);
                     for (size_t l = 0; l < L; l++)
