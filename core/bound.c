@@ -2029,7 +2029,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                             ? c->sc->ltm_static[b] : NULL;
     int st = GMSS_OK;
     char *cls = calloc((size_t)nc, 1);
-    double *Rl = NULL;
+    double *Gm = NULL; /* S x ni: m_si / omega_s^2 */
     gm_elemres **outs = calloc((size_t)ncase, sizeof *outs);
     if (!cls || !outs) {
         st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
@@ -2038,49 +2038,19 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
     for (int32_t k = 0; k < nc; k++)
         cls[k] = (char)bound_comp_nonlinear(r->comp[k]);
     if (ltm && nrow > 0) {
-        /* Rl = LTM_static - F diag(1/omega^2) m_si  [J-43], by dgemm:
-         * F is nrow x S column-major (value[s][row]). */
-        Rl = gm_calloc_array(nrow * (size_t)ni, sizeof *Rl);
-        double *Gm = calloc((size_t)S * ni, sizeof *Gm);
-        if (!Rl || !Gm || nrow > (size_t)INT32_MAX) {
-            free(Gm);
-            st = gm_err_set(e, Rl && Gm ? GMSS_E_LIMIT : GMSS_E_NOMEM,
-                            "bound: truncation data for %s %s (%zu rows)",
-                            r->table, r->etype, nrow);
+        /* Rl = LTM_static - F diag(1/omega^2) m_si  [J-43], a row block
+         * at a time in the loop below (no nrow x ni copy: the element
+         * forces are the memory, see doc/bounds.md) */
+        Gm = gm_calloc_array((size_t)S * (size_t)ni, sizeof *Gm);
+        if (!Gm) {
+            st = gm_err_set(e, GMSS_E_NOMEM, "bound: truncation data for "
+                            "%s %s (%zu rows)", r->table, r->etype, nrow);
             goto out;
         }
-        memcpy(Rl, ltm, nrow * (size_t)ni * sizeof *Rl);
         for (int32_t i = 0; i < ni; i++)
             for (int32_t s = 0; s < S; s++)
                 Gm[s + (size_t)S * i] = c->sc->m_si[s + (size_t)S * i] /
                                         (c->sc->omega[s] * c->sc->omega[s]);
-        gm_lapack_int M = (gm_lapack_int)nrow, N = ni, K = S;
-        double mone = -1, one = 1;
-        if (r->value) {
-            dgemm_("N", "N", &M, &N, &K, &mone, r->value, &M, Gm, &K, &one,
-                   Rl, &M, 1, 1);
-        } else { /* float forces: widened a row block at a time */
-            double *Fd = gm_calloc_array((size_t)BOUND_ROW_BLOCK * (size_t)S,
-                                         sizeof *Fd);
-            if (!Fd) {
-                free(Gm);
-                st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
-                goto out;
-            }
-            for (size_t r0 = 0; r0 < nrow; r0 += BOUND_ROW_BLOCK) {
-                size_t n = nrow - r0 < BOUND_ROW_BLOCK ? nrow - r0
-                                                       : BOUND_ROW_BLOCK;
-                for (int32_t s = 0; s < S; s++)
-                    for (size_t k = 0; k < n; k++)
-                        Fd[k + n * (size_t)s] =
-                            er_val(r, (size_t)s, nrow, r0 + k);
-                gm_lapack_int Mb = (gm_lapack_int)n;
-                dgemm_("N", "N", &Mb, &N, &K, &mone, Fd, &Mb, Gm, &K, &one,
-                       Rl + r0, &M, 1, 1);
-            }
-            free(Fd);
-        }
-        free(Gm);
     }
     for (int32_t cc = 0; cc < ncase; cc++) {
         gm_elemres *o = gm_resultset_add_elemres(&sets[cc], e);
@@ -2130,7 +2100,10 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
     {
         double *acc = malloc((size_t)ncase * BOUND_ROW_BLOCK * sizeof *acc);
         double *tl = calloc((size_t)ncase * 2, sizeof *tl);
-        if (!acc || !tl) {
+        double *Rl = Gm ? malloc((size_t)BOUND_ROW_BLOCK * (size_t)ni *
+                                 sizeof *Rl)
+                        : NULL;
+        if (!acc || !tl || (Gm && !Rl)) {
 #ifdef _OPENMP
 #pragma omp atomic write
 #endif
@@ -2140,12 +2113,32 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
 #pragma omp for schedule(dynamic)
 #endif
         for (size_t bk = 0; bk < nblk; bk++) {
-            if (!acc || !tl)
+            if (!acc || !tl || (Gm && !Rl))
                 continue;
             size_t r0 = bk * BOUND_ROW_BLOCK;
             size_t n = nrow - r0 < BOUND_ROW_BLOCK ? nrow - r0
                                                    : BOUND_ROW_BLOCK;
             memset(acc, 0, (size_t)ncase * BOUND_ROW_BLOCK * sizeof *acc);
+            if (Rl) { /* this block's rows of Rl, n x ni (ld n) [J-43] */
+                for (int32_t i = 0; i < ni; i++)
+                    memcpy(Rl + n * (size_t)i, ltm + r0 + nrow * (size_t)i,
+                           n * sizeof *Rl);
+                for (int32_t s = 0; s < S; s++)
+                    for (int32_t i = 0; i < ni; i++) {
+                        double g = Gm[s + (size_t)S * i];
+                        double *R = Rl + n * (size_t)i;
+                        if (r->value) {
+                            const double *F = r->value + (size_t)s * nrow + r0;
+                            for (size_t k = 0; k < n; k++)
+                                R[k] -= F[k] * g;
+                        } else {
+                            const float *F = r->value32 + (size_t)s * nrow + r0;
+                            double f = r->scale32 ? r->scale32[s] : 1.0;
+                            for (size_t k = 0; k < n; k++)
+                                R[k] -= ((double)F[k] * f) * g;
+                        }
+                    }
+            }
             for (int32_t s = 0; s < S; s++) {
                 if (!r->value) { /* float forces times the mode factor */
                     const float *F = r->value32 + (size_t)s * nrow + r0;
@@ -2198,7 +2191,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                     }
                     double v = absr[cc] ? a[k] : sqrt(a[k]);
                     if (Rl) {
-                        double t = trunc_term(ni, Rl + row, nrow, Rdd[cc],
+                        double t = trunc_term(ni, Rl + k, n, Rdd[cc],
                                               absr[cc]);
                         v += t;
                         tl[2 * cc] = fmax(tl[2 * cc], t);
@@ -2218,6 +2211,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
             }
         free(acc);
         free(tl);
+        free(Rl);
     }
     for (int32_t cc = 0; cc < ncase; cc++) {
         cd[cc].trunc_load_max = fmax(cd[cc].trunc_load_max, tmax[cc]);
@@ -2231,7 +2225,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                         "bounds)");
 out:
     free(cls);
-    free(Rl);
+    free(Gm);
     free(outs);
     return st;
 }
