@@ -88,13 +88,13 @@ core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
               'h5msc_write', 'h5run_write', 'job', 'report', 'cbread',
-              'history']
+              'history', 'meff']
 # The job runner is run.c (the driver) and one file per stage, sharing the
 # private header plugin/run_priv.h (doc/layout.md).
 plugin_modules = ['gmss', 'run', 'run_summary', 'run_inputs', 'run_event',
                   'run_recover', 'run_srs', 'run_spacecraft', 'run_ltm',
                   'run_bound', 'run_verify', 'run_outputs', 'run_report',
-                  'run_report_tables']
+                  'run_report_tables', 'stages']
 
 lib_sources = []
 foreach m : core_modules
@@ -213,6 +213,15 @@ if have_op2_test
   endforeach
 endif
 
+# The analysis as stages (issue 18) through the public ABI only, against
+# gmss_run_job on the sample (tests/test_stages.c; doc/stages.md).
+if fs.exists('tests/test_stages.c')
+  stages_exe = executable('test_stages', files('tests/test_stages.c'),
+    include_directories : inc, dependencies : deps, link_with : libgmss)
+  test('stages', stages_exe, env : test_env, protocol : 'tap',
+    timeout : 300, workdir : meson.project_build_root())
+endif
+
 # A host built against the FIRST release's header (tests/abi_v1/gmss.h)
 # drives today's plugin through dlopen() only: no link to gmss at all.
 if fs.exists('tests/test_abi_v1.c')
@@ -243,7 +252,8 @@ if py3_debian.found()
   install_data(files('python/gmss/__init__.py',
       'python/gmss/_lib.py', 'python/gmss/errors.py',
       'python/gmss/session.py', 'python/gmss/file.py',
-      'python/gmss/analysis.py', 'python/gmss/campaign.py'),
+      'python/gmss/analysis.py', 'python/gmss/campaign.py',
+      'python/gmss/stages.py'),
     install_dir : py_site / 'gmss')
   py_env = environment()
   py_env.set('GMSS_SHARED', shared_dir)

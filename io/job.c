@@ -120,6 +120,7 @@ static const keydef keys[] = {
     {JOB_K_INTERFACE_GRIDS, SEC_INPUTS, "interface_grids", T_GRIDLIST, 1, 999999999, 0, NULL},
     {JOB_K_DUMMY_MODES, SEC_INPUTS, "dummy_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_RIGID_MASS, SEC_INPUTS, "dummy_rigid_mass", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_DUMMY_DAMPING, SEC_INPUTS, "dummy_damping", T_REAL, 0, 1, OPEN_HI, NULL},
     {JOB_K_SPACECRAFT_MODES, SEC_INPUTS, "spacecraft_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_SUBCASE, SEC_INPUTS, "spacecraft_subcase", T_INT, 0, 99999999, 0, NULL},
     {JOB_K_SPACECRAFT_TABLE, SEC_INPUTS, "spacecraft_table", T_INFILE, 0, 0, 0, NULL},
@@ -136,7 +137,7 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_OTM_DISP_ROWS, SEC_INPUTS, "spacecraft_otm_disp_rows", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE, SEC_INPUTS, "spacecraft_otm_force", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE_ROWS, SEC_INPUTS, "spacecraft_otm_force_rows", T_INFILE, 0, 0, 0, NULL},
-    {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL, 0, 1, OPEN_HI, NULL},
+    {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL_OR_FILE, 0, 1, OPEN_HI, NULL},
     {JOB_K_GPWG_CHECK, SEC_INPUTS, "gpwg_check", T_ENUM, 0, 0, 0, names_gpwg},
     /* issue 17 (histories) */
     {JOB_K_COMPOSITE_KEEP_MODES, SEC_INPUTS, "composite_keep_modes", T_INT, 1, 1000000, 0, NULL},
@@ -205,6 +206,10 @@ typedef struct job_ctx {
     int event_line[NEVKEYS * JOB_MAX_EVENTS]; /* per event: the line of
                                                  each of event_keys */
     const gm_job_overrides *ov; /* [outputs] overrides, NULL none */
+    int options_only;          /* job_parse_options: [recovery], [srs],
+                                  [bounds] only; 1 without, 2 with their
+                                  cross-key checks (check_options), 4
+                                  without the recovered damping's */
 } job_ctx;
 
 static int ctx_fail(job_ctx *c, int status, const char *key, const char *fmt,
@@ -686,6 +691,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_INTERFACE_GRIDS: break; /* stored above */
     case JOB_K_DUMMY_MODES: return set_path(c, k->name, &j->dummy_modes, v, 1);
     case JOB_K_DUMMY_RIGID_MASS: return set_path(c, k->name, &j->dummy_rigid_mass, v, 1);
+    case JOB_K_DUMMY_DAMPING: j->dummy_damping = dv; break;
     case JOB_K_SPACECRAFT_MODES: return set_path(c, k->name, &j->spacecraft_modes, v, 1);
     case JOB_K_SPACECRAFT_SUBCASE: j->spacecraft_subcase = (int)iv; break;
     case JOB_K_SPACECRAFT_TABLE: return set_path(c, k->name, &j->spacecraft_table, v, 1);
@@ -708,7 +714,21 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_SPACECRAFT_OTM_DISP_ROWS: return set_path(c, k->name, &j->spacecraft_otm_disp_rows, v, 1);
     case JOB_K_SPACECRAFT_OTM_FORCE: return set_path(c, k->name, &j->spacecraft_otm_force, v, 1);
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return set_path(c, k->name, &j->spacecraft_otm_force_rows, v, 1);
-    case JOB_K_SPACECRAFT_DAMPING: j->spacecraft_damping = dv; break;
+    case JOB_K_SPACECRAFT_DAMPING:
+        /* issue 17: one ratio, or a CSV freq_hz,zeta evaluated at f_s */
+        if (is_number) {
+            j->spacecraft_damping = dv;
+            free(j->spacecraft_damping_table);
+            j->spacecraft_damping_table = NULL;
+            break;
+        }
+        if (!path_exists(j, v))
+            return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is neither a "
+                            "damping ratio (a fraction of critical, e.g. "
+                            "0.01 for 1 %%) nor an existing CSV table "
+                            "freq_hz,zeta", v);
+        j->spacecraft_damping = -1;
+        return set_path(c, k->name, &j->spacecraft_damping_table, v, 1);
     case JOB_K_M0:
         if (ev >= 0) {
             j->m0 = ev == 0 ? JOB_M0_ZERO : JOB_M0_DUMMY;
@@ -961,6 +981,11 @@ static int on_header(job_ctx *c, const char *line, size_t n)
     c->cur_event = NULL;
     if (id == SEC_NONE && len >= 5 && memcmp(s, "event", 5) == 0 &&
         (len == 5 || s[5] == ' ' || s[5] == '\t')) {
+        if (c->options_only)
+            return ctx_fail(c, GMSS_E_ARG, NULL, "'[%.*s]': stage options "
+                            "are the keys of [recovery], [srs] and [bounds] "
+                            "only (a history is a gmss_history)", (int)len,
+                            s);
         const char *nm = s + 5;
         while (nm < t && (*nm == ' ' || *nm == '\t'))
             nm++;
@@ -1005,6 +1030,11 @@ static int on_header(job_ctx *c, const char *line, size_t n)
     if (c->sec_line[id])
         return ctx_fail(c, GMSS_E_FORMAT, NULL, "section [%s] appears twice "
                         "(first at line %d)", sec_names[id], c->sec_line[id]);
+    if (c->options_only && id != SEC_RECOVERY && id != SEC_SRS &&
+        id != SEC_BOUNDS)
+        return ctx_fail(c, GMSS_E_ARG, NULL, "section [%s]: stage options "
+                        "are the keys of [recovery], [srs] and [bounds] "
+                        "only", sec_names[id]);
     c->sec_line[id] = c->lineno;
     c->cur_sec = id;
     return GMSS_OK;
@@ -1063,6 +1093,8 @@ static void job_defaults(gm_job *j)
 {
     j->composite_damping = -1;
     j->spacecraft_damping = -1;
+    j->spacecraft_damping_table = NULL;
+    j->dummy_damping = -1;
     j->interface_components = 0x3f;
     j->n_interface = 6;
     j->m0 = JOB_M0_DUMMY;
@@ -1195,6 +1227,94 @@ static int apply_overrides(job_ctx *c)
     return GMSS_OK;
 }
 
+/* The cross-key checks of [recovery] and [bounds] (also those of the
+ * stage options, job_parse_options). */
+static int check_options(job_ctx *c)
+{
+    gm_job *j = c->job;
+    const int *L = j->line;
+
+    /* recovery (not for a stage after the recovery, job_parse_options
+       checks = 2: its damping is the recovery's) */
+    if (c->options_only == 4)
+        ;
+    else if (j->recovered_damping == JOB_RDAMP_TABLE && !L[JOB_K_LV_DAMPING])
+        return key_fail(c, L[JOB_K_RECOVERED_DAMPING] ? JOB_K_RECOVERED_DAMPING
+                                                      : JOB_K_LV_DAMPING,
+                        GMSS_E_FORMAT, "recovered_damping = table needs "
+                        "lv_damping (a damping ratio or a CSV table)");
+    else if (j->recovered_damping == JOB_RDAMP_ENERGY && L[JOB_K_LV_DAMPING])
+        return key_fail(c, JOB_K_LV_DAMPING, GMSS_E_ARG, "not used with "
+                        "recovered_damping = energy (line %d)",
+                        L[JOB_K_RECOVERED_DAMPING]);
+
+    /* bounds */
+    if ((j->forms & JOB_FORM_SRS_COUPLED) && !(j->forms & JOB_FORM_PAPER))
+        return key_fail(c, JOB_K_FORM, GMSS_E_ARG, "srs-coupled is reported "
+                        "beside the paper form, never instead of it (method "
+                        "5b): list paper too");
+    static const job_key alpha_keys[] = {JOB_K_ALPHA_MIN, JOB_K_ALPHA_MAX,
+                                         JOB_K_ALPHA_STEP};
+    for (size_t i = 0; i < 3; i++)
+        if (j->tuning != JOB_TUNING_GLOBAL && L[alpha_keys[i]])
+            return key_fail(c, alpha_keys[i], GMSS_E_ARG, "applies only to "
+                            "tuning = global, not tuning = %s",
+                            job_tuning_name(j->tuning));
+    if (j->tuning != JOB_TUNING_LOCAL && L[JOB_K_LOCAL_TOLERANCE])
+        return key_fail(c, JOB_K_LOCAL_TOLERANCE, GMSS_E_ARG, "applies only "
+                        "to tuning = local, not tuning = %s",
+                        job_tuning_name(j->tuning));
+    if (j->tuning == JOB_TUNING_GLOBAL) {
+        if (!(j->alpha_min < j->alpha_max))
+            return key_fail(c, L[JOB_K_ALPHA_MAX] ? JOB_K_ALPHA_MAX
+                                                  : JOB_K_ALPHA_MIN,
+                            GMSS_E_ARG, "alpha_min %.10g must be below "
+                            "alpha_max %.10g", j->alpha_min, j->alpha_max);
+        double steps = (j->alpha_max - j->alpha_min) / j->alpha_step + 1;
+        if (steps > JOB_MAX_ALPHA_STEPS)
+            return key_fail(c, JOB_K_ALPHA_STEP, GMSS_E_LIMIT, "%.10g gives "
+                            "%.0f tuning factors, more than %d",
+                            j->alpha_step, floor(steps), JOB_MAX_ALPHA_STEPS);
+        if (j->alpha_step > j->alpha_max - j->alpha_min)
+            return key_fail(c, JOB_K_ALPHA_STEP, GMSS_E_ARG, "%.10g is larger "
+                            "than the range alpha_max - alpha_min = %.10g",
+                            j->alpha_step, j->alpha_max - j->alpha_min);
+    }
+    /* weights: W_l over LV modes [R-37] (a constant, or a table of
+       f_l / f_s) and, when weights_sc is not given and weights is a
+       constant, W_s over spacecraft modes too; weights_sc: W_s(f_s)
+       [R-40] (a constant or a table of f_s) */
+    int lv_w = (j->combine_lv & JOB_COMBINE_WEIGHTED) != 0;
+    int sc_w = (j->combine_sc & JOB_COMBINE_WEIGHTED) != 0;
+    if (lv_w && !L[JOB_K_WEIGHTS])
+        return key_fail(c, JOB_K_COMBINE_LV, GMSS_E_ARG, "'weighted' needs "
+                        "weights (a constant or a CSV table freq_ratio, "
+                        "weight) in [bounds]");
+    if (sc_w && !L[JOB_K_WEIGHTS_SC] && j->weights_table)
+        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted': the "
+                        "table of weights (line %d) is W_l(f_l / f_s) over LV "
+                        "modes [R-37], which has no meaning over spacecraft "
+                        "modes; give weights_sc (a constant, or a CSV table "
+                        "freq_hz, weight: W_s(f_s) [R-40])",
+                        L[JOB_K_WEIGHTS]);
+    if (sc_w && !L[JOB_K_WEIGHTS_SC] && !L[JOB_K_WEIGHTS])
+        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted' needs "
+                        "weights_sc (a constant or a CSV table freq_hz, "
+                        "weight) or a constant weights in [bounds]");
+    if (L[JOB_K_WEIGHTS] && !lv_w && !(sc_w && !L[JOB_K_WEIGHTS_SC]))
+        return key_fail(c, JOB_K_WEIGHTS, GMSS_E_ARG, "not used: %s",
+                        sc_w ? "combine_lv does not list 'weighted' and "
+                               "weights_sc gives the weighting over "
+                               "spacecraft modes"
+                             : "neither combine_lv nor combine_sc lists "
+                               "'weighted'");
+    if (L[JOB_K_WEIGHTS_SC] && !sc_w)
+        return key_fail(c, JOB_K_WEIGHTS_SC, GMSS_E_ARG, "not used: "
+                        "combine_sc does not list 'weighted'");
+
+    return GMSS_OK;
+}
+
 static int job_check(job_ctx *c)
 {
     gm_job *j = c->job;
@@ -1239,8 +1359,7 @@ static int job_check(job_ctx *c)
     if (require(c, JOB_K_COMPOSITE_MODES, "the composite LV + dummy modes") ||
         (!L[JOB_K_INTERFACE_GRIDS] &&
          require(c, JOB_K_INTERFACE_GRID, "the interface grid id")) ||
-        require(c, JOB_K_DUMMY_MODES, "the dummy's modal table") ||
-        require(c, JOB_K_DUMMY_RIGID_MASS, "the dummy's rigid mass"))
+        require(c, JOB_K_DUMMY_MODES, "the dummy's modal table"))
         return c->e->status;
     /* the Craig-Bampton route (doc/craig-bampton.md) replaces the modes
        file, its table and the rigid mass */
@@ -1248,7 +1367,7 @@ static int job_check(job_ctx *c)
     static const job_key cb_only[] = {
         JOB_K_SPACECRAFT_CB_BSET, JOB_K_SPACECRAFT_OTM_DISP,
         JOB_K_SPACECRAFT_OTM_DISP_ROWS, JOB_K_SPACECRAFT_OTM_FORCE,
-        JOB_K_SPACECRAFT_OTM_FORCE_ROWS, JOB_K_SPACECRAFT_DAMPING};
+        JOB_K_SPACECRAFT_OTM_FORCE_ROWS};
     static const job_key not_cb[] = {
         JOB_K_SPACECRAFT_MODES, JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_K,
         JOB_K_SPACECRAFT_M, JOB_K_SPACECRAFT_LTM};
@@ -1295,14 +1414,28 @@ static int job_check(job_ctx *c)
                             "column) and spacecraft_damping");
     }
     if (!cb &&
-        (require(c, JOB_K_SPACECRAFT_MODES, "the new spacecraft's modes") ||
-         require(c, JOB_K_SPACECRAFT_TABLE, "the new spacecraft's modal table")))
+        require(c, JOB_K_SPACECRAFT_MODES, "the new spacecraft's modes"))
         return c->e->status;
-    if (!cb && !L[JOB_K_SPACECRAFT_RIGID_MASS] &&
-        !(L[JOB_K_SPACECRAFT_K] && L[JOB_K_SPACECRAFT_M]))
-        return key_fail(c, JOB_K_SPACECRAFT_RIGID_MASS, GMSS_E_FORMAT,
-                        "required key missing (give the rigid mass, or "
-                        "spacecraft_k and spacecraft_m)");
+    /* issue 17 item 3: the modal table is one route; without it the
+       frequencies and generalized masses come from the modes file (LAMA),
+       m_si from its MEFFMASS (MPFACS) or from spacecraft_k / _m, M_ii from
+       spacecraft_rigid_mass, MEFFMASS RBMASSS, the OGPWG or K / M (the
+       run says which, doc/job-file.md "Tables from NASTRAN output"), and
+       the damping from spacecraft_damping */
+    if (!cb && !!L[JOB_K_SPACECRAFT_TABLE] == !!L[JOB_K_SPACECRAFT_DAMPING])
+        return key_fail(c, L[JOB_K_SPACECRAFT_TABLE]
+                               ? JOB_K_SPACECRAFT_DAMPING
+                               : JOB_K_SPACECRAFT_TABLE,
+                        L[JOB_K_SPACECRAFT_TABLE] ? GMSS_E_ARG
+                                                  : GMSS_E_FORMAT,
+                        L[JOB_K_SPACECRAFT_TABLE]
+                            ? "the spacecraft's damping comes from exactly "
+                              "one of spacecraft_table (its zeta column) "
+                              "and spacecraft_damping"
+                            : "required key missing (the new spacecraft's "
+                              "modal table, or spacecraft_damping with the "
+                              "frequencies, generalized masses and MEFFMASS "
+                              "of a NASTRAN modes file)");
     if (!!L[JOB_K_SPACECRAFT_K] != !!L[JOB_K_SPACECRAFT_M]) {
         job_key k = L[JOB_K_SPACECRAFT_K] ? JOB_K_SPACECRAFT_K
                                           : JOB_K_SPACECRAFT_M;
@@ -1403,80 +1536,8 @@ static int job_check(job_ctx *c)
                         "composite_keep_below_hz, not both",
                         L[JOB_K_COMPOSITE_KEEP_MODES]);
 
-    /* recovery */
-    if (j->recovered_damping == JOB_RDAMP_TABLE && !L[JOB_K_LV_DAMPING])
-        return key_fail(c, L[JOB_K_RECOVERED_DAMPING] ? JOB_K_RECOVERED_DAMPING
-                                                      : JOB_K_LV_DAMPING,
-                        GMSS_E_FORMAT, "recovered_damping = table needs "
-                        "lv_damping (a damping ratio or a CSV table)");
-    if (j->recovered_damping == JOB_RDAMP_ENERGY && L[JOB_K_LV_DAMPING])
-        return key_fail(c, JOB_K_LV_DAMPING, GMSS_E_ARG, "not used with "
-                        "recovered_damping = energy (line %d)",
-                        L[JOB_K_RECOVERED_DAMPING]);
-
-    /* bounds */
-    if ((j->forms & JOB_FORM_SRS_COUPLED) && !(j->forms & JOB_FORM_PAPER))
-        return key_fail(c, JOB_K_FORM, GMSS_E_ARG, "srs-coupled is reported "
-                        "beside the paper form, never instead of it (method "
-                        "5b): list paper too");
-    static const job_key alpha_keys[] = {JOB_K_ALPHA_MIN, JOB_K_ALPHA_MAX,
-                                         JOB_K_ALPHA_STEP};
-    for (size_t i = 0; i < 3; i++)
-        if (j->tuning != JOB_TUNING_GLOBAL && L[alpha_keys[i]])
-            return key_fail(c, alpha_keys[i], GMSS_E_ARG, "applies only to "
-                            "tuning = global, not tuning = %s",
-                            job_tuning_name(j->tuning));
-    if (j->tuning != JOB_TUNING_LOCAL && L[JOB_K_LOCAL_TOLERANCE])
-        return key_fail(c, JOB_K_LOCAL_TOLERANCE, GMSS_E_ARG, "applies only "
-                        "to tuning = local, not tuning = %s",
-                        job_tuning_name(j->tuning));
-    if (j->tuning == JOB_TUNING_GLOBAL) {
-        if (!(j->alpha_min < j->alpha_max))
-            return key_fail(c, L[JOB_K_ALPHA_MAX] ? JOB_K_ALPHA_MAX
-                                                  : JOB_K_ALPHA_MIN,
-                            GMSS_E_ARG, "alpha_min %.10g must be below "
-                            "alpha_max %.10g", j->alpha_min, j->alpha_max);
-        double steps = (j->alpha_max - j->alpha_min) / j->alpha_step + 1;
-        if (steps > JOB_MAX_ALPHA_STEPS)
-            return key_fail(c, JOB_K_ALPHA_STEP, GMSS_E_LIMIT, "%.10g gives "
-                            "%.0f tuning factors, more than %d",
-                            j->alpha_step, floor(steps), JOB_MAX_ALPHA_STEPS);
-        if (j->alpha_step > j->alpha_max - j->alpha_min)
-            return key_fail(c, JOB_K_ALPHA_STEP, GMSS_E_ARG, "%.10g is larger "
-                            "than the range alpha_max - alpha_min = %.10g",
-                            j->alpha_step, j->alpha_max - j->alpha_min);
-    }
-    /* weights: W_l over LV modes [R-37] (a constant, or a table of
-       f_l / f_s) and, when weights_sc is not given and weights is a
-       constant, W_s over spacecraft modes too; weights_sc: W_s(f_s)
-       [R-40] (a constant or a table of f_s) */
-    int lv_w = (j->combine_lv & JOB_COMBINE_WEIGHTED) != 0;
-    int sc_w = (j->combine_sc & JOB_COMBINE_WEIGHTED) != 0;
-    if (lv_w && !L[JOB_K_WEIGHTS])
-        return key_fail(c, JOB_K_COMBINE_LV, GMSS_E_ARG, "'weighted' needs "
-                        "weights (a constant or a CSV table freq_ratio, "
-                        "weight) in [bounds]");
-    if (sc_w && !L[JOB_K_WEIGHTS_SC] && j->weights_table)
-        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted': the "
-                        "table of weights (line %d) is W_l(f_l / f_s) over LV "
-                        "modes [R-37], which has no meaning over spacecraft "
-                        "modes; give weights_sc (a constant, or a CSV table "
-                        "freq_hz, weight: W_s(f_s) [R-40])",
-                        L[JOB_K_WEIGHTS]);
-    if (sc_w && !L[JOB_K_WEIGHTS_SC] && !L[JOB_K_WEIGHTS])
-        return key_fail(c, JOB_K_COMBINE_SC, GMSS_E_ARG, "'weighted' needs "
-                        "weights_sc (a constant or a CSV table freq_hz, "
-                        "weight) or a constant weights in [bounds]");
-    if (L[JOB_K_WEIGHTS] && !lv_w && !(sc_w && !L[JOB_K_WEIGHTS_SC]))
-        return key_fail(c, JOB_K_WEIGHTS, GMSS_E_ARG, "not used: %s",
-                        sc_w ? "combine_lv does not list 'weighted' and "
-                               "weights_sc gives the weighting over "
-                               "spacecraft modes"
-                             : "neither combine_lv nor combine_sc lists "
-                               "'weighted'");
-    if (L[JOB_K_WEIGHTS_SC] && !sc_w)
-        return key_fail(c, JOB_K_WEIGHTS_SC, GMSS_E_ARG, "not used: "
-                        "combine_sc does not list 'weighted'");
+    if (check_options(c) != GMSS_OK)
+        return c->e->status;
 
     /* outputs */
     if (c->ov && apply_overrides(c) != GMSS_OK)
@@ -1542,11 +1603,13 @@ static char *stem_of(const char *name)
 }
 
 static int parse_text(const char *text, size_t len, gm_job *job,
-                      const gm_job_overrides *ov, gm_err *e)
+                      const gm_job_overrides *ov, int options_only,
+                      gm_err *e)
 {
     job_ctx c;
     memset(&c, 0, sizeof c);
     c.ov = ov;
+    c.options_only = options_only;
     c.job = job;
     c.e = e;
     c.text = text;
@@ -1581,7 +1644,8 @@ static int parse_text(const char *text, size_t len, gm_job *job,
         }
     }
     if (!ctx_failed(&c))
-        job_check(&c);
+        (void)(options_only == 1 ? GMSS_OK
+               : options_only ? check_options(&c) : job_check(&c));
     gm_numloc_end(&nl);
     if (ctx_failed(&c))
         return e->status;
@@ -1630,7 +1694,31 @@ int job_parse_string(const char *text, const char *name, const char *base_dir,
     gm_err_clear(e);
     int rc = job_begin(job, name, base_dir ? base_dir : ".", e);
     if (rc == GMSS_OK)
-        rc = parse_text(text, strlen(text), job, NULL, e);
+        rc = parse_text(text, strlen(text), job, NULL, 0, e);
+    if (rc != GMSS_OK)
+        job_free(job);
+    return rc;
+}
+
+int job_parse_options(const char *text, const char *name,
+                      const char *base_dir, int checks, gm_job *job,
+                      gm_err *e)
+{
+    if (!job)
+        return gm_err_set(e, GMSS_E_ARG, "job_parse_options: NULL job");
+    memset(job, 0, sizeof *job);
+    if (!text || !name)
+        return gm_err_set(e, GMSS_E_ARG, "job_parse_options: NULL %s",
+                          text ? "name" : "text");
+    gm_err local;
+    gm_err_clear(&local);
+    if (!e)
+        e = &local;
+    gm_err_clear(e);
+    int rc = job_begin(job, name, base_dir ? base_dir : ".", e);
+    if (rc == GMSS_OK)
+        rc = parse_text(text, strlen(text), job, NULL,
+                        checks == 2 ? 4 : checks ? 2 : 1, e);
     if (rc != GMSS_OK)
         job_free(job);
     return rc;
@@ -1698,7 +1786,7 @@ int job_load_overrides(const char *path, const gm_job_overrides *ov,
 
     int rc = job_begin(job, path, dir, e);
     if (rc == GMSS_OK)
-        rc = parse_text(text, size, job, ov, e);
+        rc = parse_text(text, size, job, ov, 0, e);
     free(text);
     if (rc != GMSS_OK)
         job_free(job);
@@ -1719,6 +1807,7 @@ void job_free(gm_job *job)
         &job->spacecraft_otm_disp_rows, &job->spacecraft_otm_force,
         &job->spacecraft_otm_force_rows,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
+        &job->spacecraft_damping_table,
         &job->weights_sc_table,
         &job->out_dir, &job->basename, &job->tidy_notes,
     };
@@ -1869,6 +1958,11 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     }
     case JOB_K_DUMMY_MODES: return j->dummy_modes;
     case JOB_K_DUMMY_RIGID_MASS: return j->dummy_rigid_mass;
+    case JOB_K_DUMMY_DAMPING:
+        if (j->dummy_damping < 0)
+            return NULL;
+        fmt_real(b, cap, j->dummy_damping);
+        return b;
     case JOB_K_SPACECRAFT_MODES: return j->spacecraft_modes;
     case JOB_K_SPACECRAFT_SUBCASE: snprintf(b, cap, "%d", j->spacecraft_subcase); return b;
     case JOB_K_SPACECRAFT_TABLE: return j->spacecraft_table;
@@ -1896,6 +1990,8 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_SPACECRAFT_OTM_FORCE: return j->spacecraft_otm_force;
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return j->spacecraft_otm_force_rows;
     case JOB_K_SPACECRAFT_DAMPING:
+        if (j->spacecraft_damping_table)
+            return j->spacecraft_damping_table;
         if (j->spacecraft_damping < 0)
             return NULL;
         fmt_real(b, cap, j->spacecraft_damping);
