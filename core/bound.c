@@ -33,6 +33,18 @@
  * accumulators of every case for a block stay in cache). */
 #define BOUND_ROW_BLOCK 2048
 
+/* Modal element force of mode s, row k (nrow = nitem * ncomp): the double
+ * array, or the float one times its mode factor (gm_elemres_at without the
+ * division; the same double bit for bit). */
+static inline double er_val(const gm_elemres *r, size_t s, size_t nrow,
+                            size_t k)
+{
+    if (r->value)
+        return r->value[s * nrow + k];
+    double v = (double)r->value32[s * nrow + k];
+    return r->scale32 ? v * r->scale32[s] : v;
+}
+
 /* ======================================================================
  * Names, component classes
  * ====================================================================== */
@@ -1911,7 +1923,8 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
                               "results");
         for (int32_t b = 0; b < m->nelemres; b++) {
             const gm_elemres *r = &m->elemres[b];
-            if (r->nmode != c->S || !r->value || r->nitem < 0 ||
+            if (r->nmode != c->S || (!r->value && !r->value32) ||
+                r->nitem < 0 ||
                 r->ncomp < 1)
                 return gm_err_set(e, GMSS_E_ARG, "bound: element results "
                                   "%s %s: forces for %d modes, spacecraft "
@@ -1921,7 +1934,7 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
             size_t nrow = (size_t)r->nitem * (size_t)r->ncomp;
             for (int32_t s = 0; s < c->S; s++)
                 for (size_t k = 0; k < nrow; k++)
-                    if (!isfinite(r->value[s * nrow + k]) &&
+                    if (!isfinite(er_val(r, (size_t)s, nrow, k)) &&
                         !bound_comp_nonlinear(r->comp[k % r->ncomp]))
                         return gm_err_set(e, GMSS_E_ARG, "bound: element "
                                           "results %s %s: spacecraft mode "
@@ -2120,7 +2133,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                             ? c->sc->ltm_static[b] : NULL;
     int st = GMSS_OK;
     char *cls = calloc((size_t)nc, 1);
-    double *Rl = NULL;
+    double *Gm = NULL; /* S x ni: m_si / omega_s^2 */
     gm_elemres **outs = calloc((size_t)ncase, sizeof *outs);
     if (!cls || !outs) {
         st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
@@ -2129,27 +2142,19 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
     for (int32_t k = 0; k < nc; k++)
         cls[k] = (char)bound_comp_nonlinear(r->comp[k]);
     if (ltm && nrow > 0) {
-        /* Rl = LTM_static - F diag(1/omega^2) m_si  [J-43], by dgemm:
-         * F is nrow x S column-major (value[s][row]). */
-        Rl = gm_calloc_array(nrow * (size_t)ni, sizeof *Rl);
-        double *Gm = calloc((size_t)S * ni, sizeof *Gm);
-        if (!Rl || !Gm || nrow > (size_t)INT32_MAX) {
-            free(Gm);
-            st = gm_err_set(e, Rl && Gm ? GMSS_E_LIMIT : GMSS_E_NOMEM,
-                            "bound: truncation data for %s %s (%zu rows)",
-                            r->table, r->etype, nrow);
+        /* Rl = LTM_static - F diag(1/omega^2) m_si  [J-43], a row block
+         * at a time in the loop below (no nrow x ni copy: the element
+         * forces are the memory, see doc/bounds.md) */
+        Gm = gm_calloc_array((size_t)S * (size_t)ni, sizeof *Gm);
+        if (!Gm) {
+            st = gm_err_set(e, GMSS_E_NOMEM, "bound: truncation data for "
+                            "%s %s (%zu rows)", r->table, r->etype, nrow);
             goto out;
         }
-        memcpy(Rl, ltm, nrow * (size_t)ni * sizeof *Rl);
         for (int32_t i = 0; i < ni; i++)
             for (int32_t s = 0; s < S; s++)
                 Gm[s + (size_t)S * i] = c->sc->m_si[s + (size_t)S * i] /
                                         (c->sc->omega[s] * c->sc->omega[s]);
-        gm_lapack_int M = (gm_lapack_int)nrow, N = ni, K = S;
-        double mone = -1, one = 1;
-        dgemm_("N", "N", &M, &N, &K, &mone, r->value, &M, Gm, &K, &one, Rl,
-               &M, 1, 1);
-        free(Gm);
     }
     for (int32_t cc = 0; cc < ncase; cc++) {
         gm_elemres *o = gm_resultset_add_elemres(&sets[cc], e);
@@ -2200,7 +2205,10 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
         double *acc = malloc((size_t)ncase * BOUND_ROW_BLOCK * sizeof *acc);
         double *tl = calloc((size_t)ncase * 2, sizeof *tl);
         double *xr = malloc((size_t)S * sizeof *xr); /* CQC / DSC terms */
-        if (!acc || !tl || !xr) {
+        double *Rl = Gm ? malloc((size_t)BOUND_ROW_BLOCK * (size_t)ni *
+                                 sizeof *Rl)
+                        : NULL;
+        if (!acc || !tl || !xr || (Gm && !Rl)) {
 #ifdef _OPENMP
 #pragma omp atomic write
 #endif
@@ -2210,13 +2218,54 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
 #pragma omp for schedule(dynamic)
 #endif
         for (size_t bk = 0; bk < nblk; bk++) {
-            if (!acc || !tl || !xr)
+            if (!acc || !tl || !xr || (Gm && !Rl))
                 continue;
             size_t r0 = bk * BOUND_ROW_BLOCK;
             size_t n = nrow - r0 < BOUND_ROW_BLOCK ? nrow - r0
                                                    : BOUND_ROW_BLOCK;
             memset(acc, 0, (size_t)ncase * BOUND_ROW_BLOCK * sizeof *acc);
+            if (Rl) { /* this block's rows of Rl, n x ni (ld n) [J-43] */
+                for (int32_t i = 0; i < ni; i++)
+                    memcpy(Rl + n * (size_t)i, ltm + r0 + nrow * (size_t)i,
+                           n * sizeof *Rl);
+                for (int32_t s = 0; s < S; s++)
+                    for (int32_t i = 0; i < ni; i++) {
+                        double g = Gm[s + (size_t)S * i];
+                        double *R = Rl + n * (size_t)i;
+                        if (r->value) {
+                            const double *F = r->value + (size_t)s * nrow + r0;
+                            for (size_t k = 0; k < n; k++)
+                                R[k] -= F[k] * g;
+                        } else {
+                            const float *F = r->value32 + (size_t)s * nrow + r0;
+                            double f = r->scale32 ? r->scale32[s] : 1.0;
+                            for (size_t k = 0; k < n; k++)
+                                R[k] -= ((double)F[k] * f) * g;
+                        }
+                    }
+            }
             for (int32_t s = 0; s < S; s++) {
+                if (!r->value) { /* float forces times the mode factor */
+                    const float *F = r->value32 + (size_t)s * nrow + r0;
+                    double f = r->scale32 ? r->scale32[s] : 1.0;
+                    for (int32_t cc = 0; cc < ncase; cc++) {
+                        double q = qm[(size_t)S * cc + s];
+                        double *a = acc + (size_t)cc * BOUND_ROW_BLOCK;
+                        if (rho[cc]) {
+                            continue; /* per row below */
+                        } else if (absr[cc]) {
+                            double qa = fabs(q);
+                            for (size_t k = 0; k < n; k++)
+                                a[k] += fabs((double)F[k] * f) * qa;
+                        } else {
+                            for (size_t k = 0; k < n; k++) {
+                                double v = ((double)F[k] * f) * q;
+                                a[k] += v * v;
+                            }
+                        }
+                    }
+                    continue;
+                }
                 const double *F = r->value + (size_t)s * nrow + r0;
                 for (int32_t cc = 0; cc < ncase; cc++) {
                     double q = qm[(size_t)S * cc + s];
@@ -2246,20 +2295,20 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                         continue;
                     }
                     if (cl == 2) {
-                        ov[k] = r->value[row]; /* label: mode 1 */
+                        ov[k] = er_val(r, 0, nrow, row); /* label: mode 1 */
                         continue;
                     }
                     double v;
                     if (rho[cc]) {
                         for (int32_t s = 0; s < S; s++)
-                            xr[s] = r->value[(size_t)s * nrow + row] *
+                            xr[s] = er_val(r, (size_t)s, nrow, row) *
                                     qm[(size_t)S * cc + s];
                         v = bound_combine_corr((size_t)S, xr, rho[cc]);
                     } else {
                         v = absr[cc] ? a[k] : sqrt(a[k]);
                     }
                     if (Rl) {
-                        double t = trunc_term(ni, Rl + row, nrow, Rdd[cc],
+                        double t = trunc_term(ni, Rl + k, n, Rdd[cc],
                                               absr[cc]);
                         v += t;
                         tl[2 * cc] = fmax(tl[2 * cc], t);
@@ -2280,6 +2329,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
         free(acc);
         free(tl);
         free(xr);
+        free(Rl);
     }
     for (int32_t cc = 0; cc < ncase; cc++) {
         cd[cc].trunc_load_max = fmax(cd[cc].trunc_load_max, tmax[cc]);
@@ -2293,7 +2343,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                         "bounds)");
 out:
     free(cls);
-    free(Rl);
+    free(Gm);
     free(outs);
     return st;
 }
@@ -3219,7 +3269,7 @@ int bound_add_static(const gm_bound_sc *sc, int truncation,
                     v -= ltm[row + nrow * (size_t)i] * Rdd0[i];
             else
                 for (int32_t q = 0; q < S; q++)
-                    v += r->value[(size_t)q * nrow + row] * q_s0[q];
+                    v += er_val(r, (size_t)q, nrow, row) * q_s0[q];
             o->value[row] += fabs(v);
             amax = fmax(amax, fabs(v));
         }

@@ -755,21 +755,23 @@ static int spacecraft_damping(run_state *st, gm_err *e)
 }
 
 /* Shape k of m and its modal element results scaled to unit modal mass
- * (generalized mass g): shapes and modal member forces scale together. */
-static void spacecraft_unit_mass(gm_modeset *m, int k, double g)
+ * (generalized mass g): shapes and modal member forces scale together
+ * (float element forces through their per-mode factor,
+ * gm_elemres_scale_mode).  GMSS_E_NOMEM from that factor's array. */
+static int spacecraft_unit_mass(gm_modeset *m, int k, double g, gm_err *e)
 {
     if (!(fabs(g - 1.0) > 0))
-        return;
+        return GMSS_OK;
     double sc = 1.0 / sqrt(g);
     double *sh = m->shape + (size_t)k * m->npoint * 6;
     for (size_t j = 0; j < (size_t)m->npoint * 6; j++)
         sh[j] *= sc;
     for (int32_t b = 0; b < m->nelemres; b++) {
-        gm_elemres *er = &m->elemres[b];
-        double *v = er->value + (size_t)k * er->nitem * er->ncomp;
-        for (size_t j = 0; j < (size_t)er->nitem * er->ncomp; j++)
-            v[j] *= sc;
+        int s = gm_elemres_scale_mode(&m->elemres[b], k, sc, e);
+        if (s)
+            return s;
     }
+    return GMSS_OK;
 }
 
 /* The transformation T (io/meff.h) from the MEFFMASS reference point to
@@ -855,7 +857,9 @@ static int spacecraft_lama(run_state *st, gm_modeset *m, const gm_meff *mf,
                                   mf->mpf[i + 6 * k], g, want,
                                   RUN_MEFF_SELF_TOL, big);
         }
-        spacecraft_unit_mass(m, k, g);
+        int su = spacecraft_unit_mass(m, k, g, e);
+        if (su)
+            return su;
     }
     if (mf->mpf) {
         double T[36];
@@ -995,6 +999,12 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     /* scaled to unit modal mass in place below: double precision */
     if (gm_modeset_widen(m, e))
         return gm_err_prefix(e, "spacecraft modes: ");
+    /* modal element forces that are exact floats (a 32-bit OP2) kept as
+       floats, half the memory; the unit-modal-mass factor below goes into
+       a per-mode factor, so every value read is the same double
+       (doc/bounds.md "Element-force storage") */
+    for (int32_t b = 0; b < m->nelemres; b++)
+        gm_elemres_narrow(&m->elemres[b]);
     st->scm = m;
     int S = m->nmode;
     st->S = S;
@@ -1079,7 +1089,8 @@ int run_load_spacecraft(run_state *st, gm_err *e)
         st->xi_s[k] = row[jz];
         for (int i = 0; i < 6; i++)
             st->m_si[k + (size_t)S * i] = st->have_tab_mpf ? row[jmi[i]] : 0;
-        spacecraft_unit_mass(m, k, g);
+        if ((s = spacecraft_unit_mass(m, k, g, e)))
+            break;
     }
     gm_file_free(&tf);
     if (s)
