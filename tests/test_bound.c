@@ -1244,6 +1244,69 @@ static void corr_sample_check(const gm_bound_lv *lv, const gm_bound_sc *sc,
     gm_results_free(&r);
 }
 
+/* The same four cases with the spacecraft's forces held as floats
+ * (gm_elemres_narrow, what gmss run does for a 32-bit OP2): the forces
+ * rounded to float first, then bound_run on the double array and on the
+ * narrowed one must agree bit for bit in every case, CQC / DSC included
+ * (session 10: their per-row sum read the double array, NULL when
+ * narrowed). */
+static void corr_float_check(const gm_bound_lv *lv, const gm_bound_sc *sc,
+                             const gm_bound_opts *o)
+{
+    gm_bound_case cs[4] = {
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_RSS},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_ABS},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_CQC},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_DSC}};
+    gm_modeset m = *sc->modes;  /* shallow: only elemres[0] is replaced */
+    gm_elemres er = m.elemres[0];
+    size_t nval = (size_t)er.nmode * (size_t)er.nitem * (size_t)er.ncomp;
+    er.value = malloc(nval * sizeof *er.value);
+    if (!er.value) {
+        CHECK(0, "float storage: out of memory");
+        return;
+    }
+    for (size_t i = 0; i < nval; i++)
+        er.value[i] = (double)(float)m.elemres[0].value[i];
+    er.value32 = NULL;
+    er.scale32 = NULL;
+    m.elemres = &er;
+    m.nelemres = 1;
+    gm_bound_sc sc2 = *sc;
+    sc2.modes = &m;
+    gm_results r[2] = {{0}, {0}};
+    gm_bound_diag d[2];
+    gm_err e;
+    gm_err_clear(&e);
+    int st0 = bound_run(lv, &sc2, 4, cs, o, &r[0], &d[0], &e), st = st0;
+    int narrowed = st0 == 0 && gm_elemres_narrow(&er) == 1;
+    if (narrowed)
+        st = bound_run(lv, &sc2, 4, cs, o, &r[1], &d[1], &e);
+    CHECK(narrowed && st == 0, "float storage: narrowed and bound runs (%s)",
+          e.msg);
+    if (narrowed && st == 0) {
+        size_t nrow = (size_t)er.nitem * (size_t)er.ncomp, ndiff = 0;
+        for (int k = 0; k < 4; k++)
+            for (size_t row = 0; row < nrow; row++) {
+                double a = r[0].set[k].elemres[0].value[row];
+                double b = r[1].set[k].elemres[0].value[row];
+                ndiff += !(a == b || (isnan(a) && isnan(b)));
+            }
+        CHECK(ndiff == 0, "float storage: RSS, ABS, CQC, DSC member bounds "
+              "equal the double array's bit for bit (%zu of %zu differ)",
+              ndiff, 4 * nrow);
+        bound_diag_free(&d[1]);
+        gm_results_free(&r[1]);
+    }
+    if (st0 == 0) {
+        bound_diag_free(&d[0]);
+        gm_results_free(&r[0]);
+    }
+    free(er.value);
+    free(er.value32);
+    free(er.scale32);
+}
+
 static void test_sample(void)
 {
     gm_sample s;
@@ -1393,6 +1456,7 @@ static void test_sample(void)
             free(mst);
         }
         corr_sample_check(&lv, &sc, &o);
+        corr_float_check(&lv, &sc, &o);
         /* Issue 16: displacement truncation correction and interface
          * force bounds against the exact coupled transient with ALL 60
          * modes (core/transient, the LV + M0 modes of lv_m0_build: an
