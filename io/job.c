@@ -99,7 +99,8 @@ static const char *const names_clv[] = {"abs", "rss", "weighted", "qs+rss",
                                         NULL};
 static const char *const names_csc[] = {"abs", "rss", "weighted", NULL};
 static const char *const names_sc[] = {"spacecraft", NULL};
-static const char *const names_m0[] = {"zero", "dummy", NULL};
+static const char *const names_m0[] = {"zero", "dummy", "spacecraft",
+                                       NULL};
 static const char *const names_units[] = {"SI", "kg-mm-s", "lbf-in-s",
                                           NULL};
 static const char *const names_resample[] = {"no", "cubic", NULL};
@@ -118,6 +119,8 @@ static const keydef keys[] = {
     {JOB_K_INTERFACE_GRID, SEC_INPUTS, "interface_grid", T_INT, 1, 999999999, 0, NULL},
     {JOB_K_INTERFACE_COMPONENTS, SEC_INPUTS, "interface_components", T_COMPS, 0, 0, 0, NULL},
     {JOB_K_INTERFACE_GRIDS, SEC_INPUTS, "interface_grids", T_GRIDLIST, 1, 999999999, 0, NULL},
+    {JOB_K_DUMMY_BOUNDARY_STIFFNESS, SEC_INPUTS, "dummy_boundary_stiffness", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS, SEC_INPUTS, "spacecraft_boundary_stiffness", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_MODES, SEC_INPUTS, "dummy_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_RIGID_MASS, SEC_INPUTS, "dummy_rigid_mass", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_MODES, SEC_INPUTS, "spacecraft_modes", T_INFILE, 0, 0, 0, NULL},
@@ -686,6 +689,8 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_INTERFACE_GRIDS: break; /* stored above */
     case JOB_K_DUMMY_MODES: return set_path(c, k->name, &j->dummy_modes, v, 1);
     case JOB_K_DUMMY_RIGID_MASS: return set_path(c, k->name, &j->dummy_rigid_mass, v, 1);
+    case JOB_K_DUMMY_BOUNDARY_STIFFNESS: return set_path(c, k->name, &j->dummy_boundary_stiffness, v, 1);
+    case JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS: return set_path(c, k->name, &j->spacecraft_boundary_stiffness, v, 1);
     case JOB_K_SPACECRAFT_MODES: return set_path(c, k->name, &j->spacecraft_modes, v, 1);
     case JOB_K_SPACECRAFT_SUBCASE: j->spacecraft_subcase = (int)iv; break;
     case JOB_K_SPACECRAFT_TABLE: return set_path(c, k->name, &j->spacecraft_table, v, 1);
@@ -711,7 +716,9 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_SPACECRAFT_DAMPING: j->spacecraft_damping = dv; break;
     case JOB_K_M0:
         if (ev >= 0) {
-            j->m0 = ev == 0 ? JOB_M0_ZERO : JOB_M0_DUMMY;
+            j->m0 = ev == 0   ? JOB_M0_ZERO
+                    : ev == 1 ? JOB_M0_DUMMY
+                              : JOB_M0_SPACECRAFT;
             free(j->m0_path);
             j->m0_path = NULL;
             break;
@@ -1195,6 +1202,80 @@ static int apply_overrides(job_ctx *c)
     return GMSS_OK;
 }
 
+/* issue 17: a multi-point interface (interface_grids with more than one
+ * grid; doc/job-file.md "Multi-point interfaces").  The runner takes it
+ * through the modal-table route: composite shapes at every grid, the
+ * dummy's and the spacecraft's tables with one participation column per
+ * interface DOF, n_i x n_i rigid masses and the boundary stiffnesses
+ * K_bb of both.  What it does not take is refused here, by key. */
+static int job_check_multipoint(job_ctx *c)
+{
+    gm_job *j = c->job;
+    const int *L = j->line;
+    static const job_key mp_only[] = {JOB_K_DUMMY_BOUNDARY_STIFFNESS,
+                                      JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS};
+    if (j->n_interface_grids <= 1) {
+        for (size_t i = 0; i < 2; i++)
+            if (L[mp_only[i]])
+                return key_fail(c, mp_only[i], GMSS_E_ARG, "applies only to "
+                                "a multi-point interface (interface_grids "
+                                "with several grids): one grid is statically "
+                                "determinate and its K_bb is 0");
+        if (j->m0 == JOB_M0_SPACECRAFT)
+            return key_fail(c, JOB_K_M0, GMSS_E_ARG, "spacecraft applies "
+                            "only to a multi-point interface (interface_grids "
+                            "with several grids)");
+        return GMSS_OK;
+    }
+    static const struct {
+        job_key k;
+        const char *why;
+    } refused[] = {
+        {JOB_K_SPACECRAFT_K, "the K/M route of the new spacecraft"},
+        {JOB_K_SPACECRAFT_M, "the K/M route of the new spacecraft"},
+        {JOB_K_SPACECRAFT_CB_K, "a Craig-Bampton spacecraft"},
+        {JOB_K_SPACECRAFT_CB_M, "a Craig-Bampton spacecraft"},
+        {JOB_K_SPACECRAFT_LTM, "LTM_static"},
+    };
+    for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)
+        if (L[refused[i].k])
+            return key_fail(c, refused[i].k, GMSS_E_ARG, "%s is not taken "
+                            "with a multi-point interface (%d grids) yet: "
+                            "give the spacecraft as modes + spacecraft_table "
+                            "+ spacecraft_rigid_mass + "
+                            "spacecraft_boundary_stiffness "
+                            "(doc/job-file.md, interface_grids)",
+                            refused[i].why, j->n_interface_grids);
+    if (require(c, JOB_K_DUMMY_BOUNDARY_STIFFNESS, "a multi-point interface "
+                "needs the dummy's boundary stiffness K_bb,d = K_ii + K_io "
+                "phi_R (n_i x n_i)") ||
+        require(c, JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS, "a multi-point "
+                "interface needs the new spacecraft's boundary stiffness "
+                "K_bb = K_ii + K_io phi_R (n_i x n_i)") ||
+        require(c, JOB_K_SPACECRAFT_RIGID_MASS, "a multi-point interface "
+                "needs the new spacecraft's n_i x n_i M_ii"))
+        return c->e->status;
+    if (!L[JOB_K_M0])
+        j->m0 = JOB_M0_SPACECRAFT;
+    if (j->m0 == JOB_M0_FILE)
+        return key_fail(c, JOB_K_M0, GMSS_E_ARG, "a file M0 has no boundary "
+                        "stiffness K0 to go with it: with a multi-point "
+                        "interface m0 is spacecraft (the default), dummy or "
+                        "zero");
+    if (L[JOB_K_TRUNCATION] && j->truncation)
+        return key_fail(c, JOB_K_TRUNCATION, GMSS_E_ARG, "on needs the new "
+                        "spacecraft's constraint modes phi_R at every point, "
+                        "which the table route of a multi-point interface "
+                        "does not have: set truncation = off");
+    j->truncation = 0;
+    if (L[JOB_K_GPWG_CHECK] && j->gpwg_check != JOB_GPWG_OFF)
+        return key_fail(c, JOB_K_GPWG_CHECK, GMSS_E_ARG, "the OGPWG check "
+                        "compares a 6 x 6 mass about one grid; a multi-point "
+                        "interface has none: set gpwg_check = off");
+    j->gpwg_check = JOB_GPWG_OFF;
+    return GMSS_OK;
+}
+
 static int job_check(job_ctx *c)
 {
     gm_job *j = c->job;
@@ -1219,22 +1300,9 @@ static int job_check(job_ctx *c)
                             j->n_interface_grids, ni, GM_PAIR_MAX_NI);
         j->interface_grid = j->interface_grid_ids[0];
         j->n_interface = ni;
-        if (j->n_interface_grids == 1) {
+        if (j->n_interface_grids == 1)
             /* one grid: exactly interface_grid + interface_components */
             j->interface_components = j->interface_grid_comps[0];
-        } else {
-            /* The core modules take a multi-point interface (recover,
-             * bound, transient: doc/recovery.md "Multi-point
-             * interfaces"); the runner does not read one yet (the shapes
-             * at several grids, the dummy's and the spacecraft's boundary
-             * stiffness, n_i x n_i masses): refuse rather than run one
-             * grid. */
-            return key_fail(c, JOB_K_INTERFACE_GRIDS, GMSS_E_ARG, "%d "
-                            "grids (n_i = %d): gmss run does not take a "
-                            "multi-point interface yet (the core modules "
-                            "do; doc/job-file.md, interface_grids)",
-                            j->n_interface_grids, ni);
-        }
     }
     if (require(c, JOB_K_COMPOSITE_MODES, "the composite LV + dummy modes") ||
         (!L[JOB_K_INTERFACE_GRIDS] &&
@@ -1402,6 +1470,9 @@ static int job_check(job_ctx *c)
                         "give composite_keep_modes (line %d) or "
                         "composite_keep_below_hz, not both",
                         L[JOB_K_COMPOSITE_KEEP_MODES]);
+
+    if (job_check_multipoint(c))
+        return c->e->status;
 
     /* recovery */
     if (j->recovered_damping == JOB_RDAMP_TABLE && !L[JOB_K_LV_DAMPING])
@@ -1712,6 +1783,7 @@ void job_free(gm_job *job)
     char **strs[] = {
         &job->source, &job->base_dir, &job->title, &job->composite_modes,
         &job->composite_table, &job->dummy_modes, &job->dummy_rigid_mass,
+        &job->dummy_boundary_stiffness, &job->spacecraft_boundary_stiffness,
         &job->spacecraft_modes, &job->spacecraft_table,
         &job->spacecraft_rigid_mass, &job->spacecraft_k, &job->spacecraft_m,
         &job->spacecraft_ltm, &job->spacecraft_cb_k, &job->spacecraft_cb_m,
@@ -1754,7 +1826,10 @@ int job_output_path(const gm_job *job, const char *ext, char *buf, size_t cap,
 
 const char *job_m0_name(job_m0 v)
 {
-    return v == JOB_M0_ZERO ? "zero" : v == JOB_M0_DUMMY ? "dummy" : "file";
+    return v == JOB_M0_ZERO         ? "zero"
+           : v == JOB_M0_DUMMY      ? "dummy"
+           : v == JOB_M0_SPACECRAFT ? "spacecraft"
+                                    : "file";
 }
 
 const char *job_route_name(job_route v)
@@ -1869,6 +1944,8 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     }
     case JOB_K_DUMMY_MODES: return j->dummy_modes;
     case JOB_K_DUMMY_RIGID_MASS: return j->dummy_rigid_mass;
+    case JOB_K_DUMMY_BOUNDARY_STIFFNESS: return j->dummy_boundary_stiffness;
+    case JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS: return j->spacecraft_boundary_stiffness;
     case JOB_K_SPACECRAFT_MODES: return j->spacecraft_modes;
     case JOB_K_SPACECRAFT_SUBCASE: snprintf(b, cap, "%d", j->spacecraft_subcase); return b;
     case JOB_K_SPACECRAFT_TABLE: return j->spacecraft_table;

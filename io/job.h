@@ -64,7 +64,10 @@
 typedef enum job_m0 {
     JOB_M0_ZERO = 0,   /* recover the unloaded LV (M0 = 0) */
     JOB_M0_DUMMY,      /* M0 = the dummy's rigid mass M_ii,d (default) */
-    JOB_M0_FILE        /* M0 read from gm_job.m0_path (n_i x n_i CSV) */
+    JOB_M0_FILE,       /* M0 read from gm_job.m0_path (n_i x n_i CSV) */
+    JOB_M0_SPACECRAFT  /* issue 17, a multi-point interface: M0 = the new
+                          spacecraft's M_ii and K0 = its boundary
+                          stiffness K_bb (the default there) */
 } job_m0;
 
 typedef enum job_recovered_damping {
@@ -189,7 +192,8 @@ typedef enum job_key {
     JOB_K_TITLE = 0, JOB_K_UNITS,
     JOB_K_COMPOSITE_MODES, JOB_K_COMPOSITE_SUBCASE, JOB_K_COMPOSITE_TABLE,
     JOB_K_COMPOSITE_DAMPING, JOB_K_INTERFACE_GRID, JOB_K_INTERFACE_COMPONENTS,
-    JOB_K_INTERFACE_GRIDS,
+    JOB_K_INTERFACE_GRIDS, JOB_K_DUMMY_BOUNDARY_STIFFNESS,
+    JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS,
     JOB_K_DUMMY_MODES, JOB_K_DUMMY_RIGID_MASS, JOB_K_SPACECRAFT_MODES,
     JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_TABLE,
     JOB_K_SPACECRAFT_RIGID_MASS, JOB_K_SPACECRAFT_K, JOB_K_SPACECRAFT_M,
@@ -255,6 +259,13 @@ typedef struct gm_job {
     char *spacecraft_modes;    /* OP2 / HDF5 / punch: required */
     int spacecraft_subcase;    /* 0 = the file's only subcase */
     char *spacecraft_table;    /* CSV: required */
+    /* issue 17, a multi-point interface: the Craig-Bampton boundary
+     * stiffnesses K_bb = K_ii + K_io phi_R (n_i x n_i CSV, the layout of
+     * the rigid masses) of the dummy and of the new spacecraft; required
+     * with more than one interface grid, refused with one (statically
+     * determinate: K_bb = 0) */
+    char *dummy_boundary_stiffness;
+    char *spacecraft_boundary_stiffness;
     char *spacecraft_rigid_mass; /* CSV 6x6: required unless K and M given */
     char *spacecraft_k;        /* matrix file (OP4/OP2/punch DMIG) or NULL */
     char *spacecraft_m;        /* given together with spacecraft_k */
