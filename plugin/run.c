@@ -84,6 +84,8 @@ static void state_free(run_state *st)
     free(st->m_si_i);
     free(st->Psi_i);
     free(st->phi_R_i);
+    free(st->K_bbd);
+    free(st->K_bbs);
     free(st->iface);
     run_ltm_free(st);
     free(st->ref_qs);
@@ -149,9 +151,7 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     run_js_set(&st, st.js, "title", run_js_str(job->title));
     run_js_set(&st, st.js, "units", run_js_str(job_units_name(job->units))); /* issue 17 */
 
-    for (int q = 0; q < 6; q++)
-        if (job->interface_components & (1u << q))
-            st.icomp[st.ni++] = q;
+    run_interface_dofs(&st); /* issue 17: one grid or several */
     int s = GMSS_OK;
     if (st.ni < 1)
         s = gm_err_set(e, GMSS_E_ARG, "%s: interface_components: none",
@@ -171,7 +171,10 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     if (!s && job->m0 == JOB_M0_FILE)
         s = run_load_m0(&st, e);
     int bounds = stop != GM_RUN_TO_RECOVERY && stop != GM_RUN_TO_SRS;
-    if (!s && (bounds || stop == GM_RUN_TO_SRS))
+    /* m0 = spacecraft (a multi-point interface): the recovery needs it */
+    int with_sc = bounds || stop == GM_RUN_TO_SRS ||
+                  job->m0 == JOB_M0_SPACECRAFT;
+    if (!s && with_sc)
         s = run_load_spacecraft(&st, e);
     if (!s && bounds && st.refs->qs_peaks)
         s = run_load_ref_qs(&st, e);
@@ -197,7 +200,7 @@ int run_execute(const gm_job *job, const gm_run_refs *refs, int threads,
     if (!s && bounds)
         s = run_make_cases(&st, e);
     if (!s)
-        s = run_pack_interface(&st, bounds || stop == GM_RUN_TO_SRS, e);
+        s = run_pack_interface(&st, with_sc, e);
     if (!s)
         s = stage(&st, "recover", 0.1, e);
     if (!s)

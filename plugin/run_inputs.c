@@ -4,6 +4,8 @@
  * these files share are in run_priv.h. */
 #include "run_priv.h"
 
+#include "lapack.h"
+
 /* Complex eigenvectors (the reader kept their real parts) are not the
  * normal modes the method needs: GMSS_E_FORMAT naming what and path. */
 int run_need_real_modes(const gm_modeset *m, const char *what,
@@ -140,6 +142,177 @@ int run_read_curve(const char *path, const char *what, const char *xname,
     return s;
 }
 
+/* ---- the interface DOFs (issue 17) ----------------------------------------- */
+
+/* Smallest eigenvalue accepted in an interface mass or boundary stiffness,
+ * relative to the largest: a rigid mass and a Craig-Bampton K_bb are
+ * positive semi-definite (K_bb has the rigid-body motions as null space,
+ * its zero eigenvalues carry rounding of ~1e-15 of the largest); an
+ * eigenvalue below -1e-9 of the largest is a matrix of another problem,
+ * not rounding. */
+#define RUN_PSD_RTOL 1e-9
+/* Symmetry of the same matrices: |A_ab - A_ba| over the largest entry. */
+#define RUN_SYM_RTOL 1e-9
+
+void run_interface_dofs(run_state *st)
+{
+    const gm_job *c = st->c;
+    st->ni = 0;
+    if (c->n_interface_grids > 1) {
+        st->ngrid = c->n_interface_grids;
+        for (int g = 0; g < c->n_interface_grids; g++)
+            for (int q = 0; q < 6; q++)
+                if (c->interface_grid_comps[g] & (1u << q) &&
+                    st->ni < RUN_MAX_NI) {
+                    st->dof_grid[st->ni] = c->interface_grid_ids[g];
+                    st->dof_comp[st->ni] = q;
+                    st->icomp[st->ni] = st->ni;
+                    st->ni++;
+                }
+        st->n6 = st->ni;
+        return;
+    }
+    st->ngrid = 1;
+    st->n6 = 6;
+    for (int q = 0; q < 6; q++)
+        if (c->interface_components & (1u << q)) {
+            st->dof_grid[st->ni] = c->interface_grid;
+            st->dof_comp[st->ni] = q;
+            st->icomp[st->ni++] = q;
+        }
+}
+
+double run_iface_mass(const run_state *st, const double *M)
+{
+    if (st->ngrid == 1)
+        return M[0];
+    /* a unit T1 translation of every grid (rotations 0) is a rigid motion:
+       the mass it moves is 1^T M_T1,T1 1; it needs T1 at every grid */
+    int nt1 = 0;
+    double m = 0;
+    for (int a = 0; a < st->ni; a++) {
+        if (st->dof_comp[a] != 0)
+            continue;
+        nt1++;
+        for (int b = 0; b < st->ni; b++)
+            if (st->dof_comp[b] == 0)
+                m += M[a + st->n6 * b];
+    }
+    return nt1 == st->ngrid ? m : NAN;
+}
+
+const char *run_dof_name(const run_state *st, int a, char *buf, size_t cap)
+{
+    if (st->ngrid > 1)
+        snprintf(buf, cap, "%d_%s", st->dof_grid[a],
+                 run_comp_names[st->dof_comp[a]]);
+    else
+        snprintf(buf, cap, "%s", run_comp_names[st->icomp[a]]);
+    return buf;
+}
+
+int run_need_iface_mpf_cols(const run_state *st, const gm_table *t,
+                            const char *path, int *jm, gm_err *e)
+{
+    if (st->ngrid == 1)
+        return run_need_mpf_cols(t, path, jm, e);
+    for (int a = 0; a < st->ni; a++) {
+        char nm[48], dn[32];
+        snprintf(nm, sizeof nm, "m_%s", run_dof_name(st, a, dn, sizeof dn));
+        int s = run_need_col(t, path, nm, &jm[a], e);
+        if (s)
+            return gm_err_prefix(e, "multi-point interface, participation "
+                                 "of DOF %d of %d: ", a + 1, st->ni);
+    }
+    return GMSS_OK;
+}
+
+/* The eigenvalues of the symmetric n x n A (lam ascending): 0 or
+ * GMSS_E_NOMEM / GMSS_E_NUMERIC. */
+static int sym_eigenvalues(int n, const double *A, double *lam, gm_err *e)
+{
+    gm_lapack_int nn = n, lwork = -1, info = 0;
+    double wq = 0;
+    double *W = gm_calloc_array((size_t)n * n, sizeof *W);
+    if (!W)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    memcpy(W, A, sizeof *W * (size_t)n * n);
+    dsyev_("N", "L", &nn, W, &nn, lam, &wq, &lwork, &info, 1, 1);
+    lwork = (gm_lapack_int)wq + 1;
+    double *work = gm_calloc_array((size_t)lwork, sizeof *work);
+    if (!work) {
+        free(W);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    dsyev_("N", "L", &nn, W, &nn, lam, work, &lwork, &info, 1, 1);
+    free(W);
+    free(work);
+    return info ? gm_err_set(e, GMSS_E_NUMERIC, "dsyev info %d", (int)info)
+                : GMSS_OK;
+}
+
+int run_read_iface_matrix(const run_state *st, const char *path,
+                          const char *what, double *M, gm_err *e)
+{
+    if (st->ngrid == 1)
+        return run_read_rigid_mass(path, what, M, e);
+    int ni = st->ni;
+    gm_file tf;
+    int s = run_read_table(path, what, &tf, e);
+    if (s)
+        return s;
+    const gm_table *t = &tf.series[0];
+    if (t->nrow != ni || t->ncol < ni)
+        s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: a multi-point interface "
+                       "of n_i = %d DOFs needs %d rows x %d columns (the "
+                       "interface DOFs in interface_grids order), found %d x "
+                       "%d", what, path, ni, ni, ni, t->nrow, t->ncol);
+    /* the last n_i columns, named GRID_COMP (117_T1) in interface order:
+       a table of another component subset or grid order is refused */
+    for (int b = 0; !s && b < ni; b++) {
+        char dn[32];
+        const char *have = t->colname[t->ncol - ni + b];
+        if (strcasecmp(have, run_dof_name(st, b, dn, sizeof dn)) != 0)
+            s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: column %d is '%s', "
+                           "expected '%s' (interface DOF %d of %d: grid %d "
+                           "component %s, interface_grids order)", what, path,
+                           (int)(t->ncol - ni + b) + 1, have, dn, b + 1, ni,
+                           st->dof_grid[b], run_comp_names[st->dof_comp[b]]);
+    }
+    double big = 0;
+    for (int r = 0; !s && r < ni; r++)
+        for (int q = 0; q < ni; q++) {
+            double v = t->data[(size_t)r * t->ncol + (size_t)(t->ncol - ni + q)];
+            if (!isfinite(v))
+                s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: row %d column %d "
+                               "is not finite", what, path, r + 1, q + 1);
+            M[r + ni * q] = v;
+            big = fmax(big, fabs(v));
+        }
+    gm_file_free(&tf);
+    char da[32], db[32];
+    for (int a = 0; !s && a < ni; a++)
+        for (int b = 0; !s && b < a; b++)
+            if (fabs(M[a + ni * b] - M[b + ni * a]) > RUN_SYM_RTOL * big)
+                s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: not symmetric: "
+                               "(%s, %s) = %.9g but (%s, %s) = %.9g", what,
+                               path, run_dof_name(st, a, da, sizeof da),
+                               run_dof_name(st, b, db, sizeof db),
+                               M[a + ni * b], db, da, M[b + ni * a]);
+    double lam[RUN_MAX_NI];
+    if (!s && (s = sym_eigenvalues(ni, M, lam, e)))
+        return gm_err_prefix(e, "%s: %s: ", what, path);
+    if (!s && lam[0] < -RUN_PSD_RTOL * fmax(fabs(lam[ni - 1]), fabs(lam[0])))
+        s = gm_err_set(e, GMSS_E_FORMAT, "%s: %s: not positive "
+                       "semi-definite: eigenvalue %.9g (largest %.9g)", what,
+                       path, lam[0], lam[ni - 1]);
+    for (int a = 0; !s && a < ni; a++) /* exactly symmetric for the core */
+        for (int b = 0; b < a; b++)
+            M[a + ni * b] = M[b + ni * a] =
+                0.5 * (M[a + ni * b] + M[b + ni * a]);
+    return s;
+}
+
 /* ---- inputs ------------------------------------------------------------------ */
 
 int run_load_composite(run_state *st, gm_err *e)
@@ -178,10 +351,23 @@ int run_load_composite(run_state *st, gm_err *e)
                        c->composite_modes, c->interface_grid);
         goto done;
     }
+    /* issue 17: a multi-point interface, the point of every DOF's grid */
+    int dof_pt[RUN_MAX_NI];
+    for (int a = 0; a < st->ni && st->ngrid > 1; a++) {
+        dof_pt[a] = gm_modeset_point_index(m, st->dof_grid[a]);
+        if (dof_pt[a] < 0) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "composite modes: %s has no shape at the "
+                           "interface grid %d (interface_grids)",
+                           c->composite_modes, st->dof_grid[a]);
+            goto done;
+        }
+        st->dof_cd[a] = m->point[dof_pt[a]].cd;
+    }
     int C = m->nmode;
     st->C = C;
     st->iface_cd_comp = m->point[p].cd;
-    st->phi_ic = gm_calloc_array((size_t)6 * C, sizeof(double));
+    st->phi_ic = gm_calloc_array((size_t)st->n6 * C, sizeof(double));
     st->omega_c = gm_calloc_array((size_t)C, sizeof(double));
     st->xi_c = gm_calloc_array((size_t)C, sizeof(double));
     gmass = gm_calloc_array((size_t)C, sizeof(double));
@@ -270,16 +456,25 @@ int run_load_composite(run_state *st, gm_err *e)
         }
         double sc = 1.0 / sqrt(gmass[k]);
         double sh[6];
-        gm_shape_copy(m, ((size_t)k * m->npoint + (size_t)p) * 6, 6, sh);
-        for (int i = 0; i < 6; i++)
-            st->phi_ic[i + 6 * (size_t)k] = sh[i] * sc;
+        if (st->ngrid > 1) {
+            for (int a = 0; a < st->ni; a++)
+                st->phi_ic[a + (size_t)st->n6 * k] =
+                    gm_shape_at(m, ((size_t)k * m->npoint +
+                                    (size_t)dof_pt[a]) * 6 +
+                                       (size_t)st->dof_comp[a]) * sc;
+        } else {
+            gm_shape_copy(m, ((size_t)k * m->npoint + (size_t)p) * 6, 6, sh);
+            for (int i = 0; i < 6; i++)
+                st->phi_ic[i + 6 * (size_t)k] = sh[i] * sc;
+        }
         st->omega_c[k] = lam[k] > 0 ? sqrt(lam[k]) : 0.0;
         if (st->omega_c[k] < TWO_PI * RUN_RIGID_HZ)
             st->omega_c[k] = 0.0;
     }
     gm_logf(st->log, GMSS_LOG_INFO,
-            "composite: %d modes from %s (%s), interface grid %d", C,
-            c->composite_modes, f.format, c->interface_grid);
+            "composite: %d modes from %s (%s), interface grid%s %d%s", C,
+            c->composite_modes, f.format, st->ngrid > 1 ? "s" : "",
+            c->interface_grid, st->ngrid > 1 ? " ..." : "");
     run_js_set(st, st->js, "composite_modes", json_integer(C));
     s = run_keep_composite(st, e); /* issue 17 */
 done:
@@ -298,12 +493,12 @@ int run_load_dummy(run_state *st, gm_err *e)
     if (s)
         return s;
     const gm_table *t = &tf.series[0];
-    int jf, jz, jm[6];
+    int jf, jz, jm[RUN_MAX_NI];
     s = run_need_col(t, c->dummy_modes, "freq_hz", &jf, e);
     if (!s)
         s = run_need_col(t, c->dummy_modes, "zeta", &jz, e);
     if (!s)
-        s = run_need_mpf_cols(t, c->dummy_modes, jm, e);
+        s = run_need_iface_mpf_cols(st, t, c->dummy_modes, jm, e);
     if (s) {
         gm_file_free(&tf);
         return s;
@@ -312,7 +507,7 @@ int run_load_dummy(run_state *st, gm_err *e)
     st->Sd = Sd;
     st->omega_d = gm_calloc_array((size_t)Sd, sizeof(double));
     st->xi_d = gm_calloc_array((size_t)Sd, sizeof(double));
-    st->m_di = gm_calloc_array((size_t)Sd * 6, sizeof(double));
+    st->m_di = gm_calloc_array((size_t)Sd * st->n6, sizeof(double));
     if (!st->omega_d || !st->xi_d || !st->m_di) {
         gm_file_free(&tf);
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
@@ -328,19 +523,30 @@ int run_load_dummy(run_state *st, gm_err *e)
         }
         st->omega_d[d] = TWO_PI * row[jf];
         st->xi_d[d] = row[jz];
-        for (int i = 0; i < 6; i++)
+        for (int i = 0; i < st->n6; i++)
             st->m_di[d + (size_t)Sd * i] = row[jm[i]];
     }
     gm_file_free(&tf);
 
-    s = run_read_rigid_mass(c->dummy_rigid_mass, "dummy rigid mass", st->M_iid,
-                            e);
+    s = run_read_iface_matrix(st, c->dummy_rigid_mass, "dummy rigid mass",
+                              st->M_iid, e);
     if (s)
         return s;
+    if (st->ngrid > 1) { /* issue 17 */
+        st->K_bbd = gm_calloc_array((size_t)st->ni * st->ni, sizeof(double));
+        if (!st->K_bbd)
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        if ((s = run_read_iface_matrix(st, c->dummy_boundary_stiffness,
+                                       "dummy boundary stiffness", st->K_bbd,
+                                       e)))
+            return s;
+    }
     gm_logf(st->log, GMSS_LOG_INFO,
-            "dummy: %d cantilevered modes, rigid mass %.6g", Sd, st->M_iid[0]);
+            "dummy: %d cantilevered modes, rigid mass %.6g", Sd,
+            run_iface_mass(st, st->M_iid));
     run_js_set(st, st->js, "dummy_modes", json_integer(Sd));
-    run_js_set(st, st->js, "dummy_mass", run_js_num("%.9g", st->M_iid[0]));
+    run_js_set(st, st->js, "dummy_mass",
+               run_js_num("%.9g", run_iface_mass(st, st->M_iid)));
     return GMSS_OK;
 }
 
@@ -392,7 +598,7 @@ static void pack_sq(const run_state *st, const double *A, double *out)
 {
     for (int a = 0; a < st->ni; a++)
         for (int b = 0; b < st->ni; b++)
-            out[a + st->ni * b] = A[st->icomp[a] + 6 * st->icomp[b]];
+            out[a + st->ni * b] = A[st->icomp[a] + st->n6 * st->icomp[b]];
 }
 
 /* n x ni columns of the chosen components of an n x 6 matrix (malloc'd). */
@@ -411,7 +617,8 @@ static double *pack_rows(const run_state *st, const double *A, size_t n)
     double *out = gm_calloc_array(n * (size_t)st->ni + 1, sizeof *out);
     for (size_t c = 0; out && c < n; c++)
         for (int a = 0; a < st->ni; a++)
-            out[(size_t)a + (size_t)st->ni * c] = A[st->icomp[a] + 6 * c];
+            out[(size_t)a + (size_t)st->ni * c] =
+                A[st->icomp[a] + (size_t)st->n6 * c];
     return out;
 }
 
@@ -426,7 +633,7 @@ static double *pack_rows(const run_state *st, const double *A, size_t n)
 int run_pack_interface(run_state *st, int with_sc, gm_err *e)
 {
     int ni = st->ni;
-    if (ni < 6) {
+    if (st->ngrid == 1 && ni < 6) {
         int keep = 0;
         for (int d = 0; d < st->Sd; d++) {
             double fmax_ = 0;
@@ -469,8 +676,15 @@ int run_pack_interface(run_state *st, int with_sc, gm_err *e)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     pack_sq(st, st->M_iid, st->M_iid_i);
     pack_sq(st, st->M0, st->M0_i);
+    /* issue 17: the boundary stiffness the recovered LV modes carry, with
+       their M0 (doc/recovery.md "Multi-point interfaces") */
+    st->K0 = st->c->m0 == JOB_M0_DUMMY        ? st->K_bbd
+             : st->c->m0 == JOB_M0_SPACECRAFT ? st->K_bbs
+                                              : NULL;
     if (with_sc) {
         pack_sq(st, st->M_ii, st->M_ii_i);
+        if (st->c->m0 == JOB_M0_SPACECRAFT)
+            memcpy(st->M0_i, st->M_ii_i, sizeof st->M0_i);
         st->m_si_i = pack_cols(st, st->m_si, (size_t)st->S);
         if (!st->m_si_i)
             return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
@@ -551,8 +765,9 @@ int run_keep_composite(run_state *st, gm_err *e)
     }
     for (int i = 0; i < n; i++) {
         int k = keep[i];
-        memmove(st->phi_ic + 6 * (size_t)i, st->phi_ic + 6 * (size_t)k,
-                6 * sizeof(double));
+        memmove(st->phi_ic + (size_t)st->n6 * i,
+                st->phi_ic + (size_t)st->n6 * k,
+                (size_t)st->n6 * sizeof(double));
         st->omega_c[i] = st->omega_c[k];
         st->xi_c[i] = st->xi_c[k];
     }

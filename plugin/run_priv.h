@@ -52,6 +52,11 @@
  * threshold, never one relative to the largest eigenvalue). */
 #define RUN_RIGID_HZ 0.01
 
+/* Largest interface the runner takes (issue 17: any grids, any
+ * components, n_i <= the core's limit) and its square. */
+#define RUN_MAX_NI GM_PAIR_MAX_NI
+#define RUN_MAX_NI2 (RUN_MAX_NI * RUN_MAX_NI)
+
 /* ---- the run's state, shared by every stage ------------------------------ */
 
 typedef struct run_state {
@@ -73,22 +78,35 @@ typedef struct run_state {
        6-component storage; the *_i copies hold the chosen components only
        (ni rows / columns) for the core calls (pack_interface) */
     int ni;
-    int icomp[6];
+    int icomp[RUN_MAX_NI];
     double *phi_ic_i, *m_di_i, *m_si_i, *Psi_i, *phi_R_i;
-    double M_iid_i[36], M0_i[36], M_ii_i[36];
+    double M_iid_i[RUN_MAX_NI2], M0_i[RUN_MAX_NI2], M_ii_i[RUN_MAX_NI2];
+    /* issue 17, a multi-point interface (ngrid > 1): the storage width n6
+       is n_i (only the chosen components are read, icomp[a] = a); with
+       one grid n6 = 6.  dof_grid[a], dof_comp[a] (0..5): the grid and
+       component of interface DOF a, either case.  K_bbd, K_bbs (n_i x
+       n_i, NULL with one grid): the boundary stiffnesses K_ii + K_io
+       phi_R of the dummy and of the new spacecraft; K0 = the one the
+       recovered LV modes carry (NULL = 0) */
+    int ngrid, n6;
+    int dof_grid[RUN_MAX_NI], dof_comp[RUN_MAX_NI];
+    int dof_cd[RUN_MAX_NI]; /* output system of the DOF's grid in the
+                               composite modes file (ngrid > 1) */
+    double *K_bbd, *K_bbs;
+    const double *K0;
     /* composite */
     int C;
     /* issue 17: C_file modes in the composite file, keep_c[k] the file
        index of kept mode k (composite_keep_*; NULL: all kept) */
     int C_file;
     int32_t *keep_c;
-    double *phi_ic; /* 6 x C */
+    double *phi_ic; /* n6 x C */
     double *omega_c, *xi_c;
     /* dummy */
     int Sd;
-    double *omega_d, *xi_d, *m_di; /* m_di Sd x 6 */
-    double M_iid[36];
-    double M0[36];
+    double *omega_d, *xi_d, *m_di; /* m_di Sd x n6 */
+    double M_iid[RUN_MAX_NI2];  /* n6 x n6 */
+    double M0[RUN_MAX_NI2];
     /* event */
     int nt;
     double dt;
@@ -107,8 +125,8 @@ typedef struct run_state {
     gm_file scf;
     gm_modeset *scm;   /* into scf */
     int S;
-    double *omega_s, *xi_s, *m_si; /* m_si S x 6 */
-    double M_ii[36];
+    double *omega_s, *xi_s, *m_si; /* m_si S x n6 */
+    double M_ii[RUN_MAX_NI2];
     int have_tab_mpf, have_tab_mass; /* the tables' m_si / M_ii were read */
     int iface_cd_comp;     /* output system of the interface grid in the
                               composite modes file (-1 unknown) */
@@ -262,6 +280,22 @@ int run_load_dummy(run_state *st, gm_err *e);
 int run_keep_composite(run_state *st, gm_err *e);
 int run_load_m0(run_state *st, gm_err *e);
 int run_pack_interface(run_state *st, int with_sc, gm_err *e);
+/* issue 17: ni, n6, icomp, dof_grid, dof_comp from the job's interface */
+void run_interface_dofs(run_state *st);
+/* The mass of an n6 x n6 interface mass M: M[0] with one grid, the mass
+ * a unit T1 translation of every grid moves with several (NaN when a grid
+ * has no T1) */
+double run_iface_mass(const run_state *st, const double *M);
+/* "T1" (one grid) or "117_T1" (several): the name of interface DOF a */
+const char *run_dof_name(const run_state *st, int a, char *buf, size_t cap);
+/* the participation columns m_T1 .. m_R3 (one grid) or m_117_T1 ... */
+int run_need_iface_mpf_cols(const run_state *st, const gm_table *t,
+                            const char *path, int *jm, gm_err *e);
+/* an n6 x n6 interface matrix: the 6 x 6 rigid mass (one grid) or the
+ * n_i x n_i table of a multi-point interface, columns GRID_COMP, checked
+ * symmetric and positive semi-definite */
+int run_read_iface_matrix(const run_state *st, const char *path,
+                          const char *what, double *M, gm_err *e);
 int run_load_ref_qs(run_state *st, gm_err *e);
 
 /* ---- run_event.c ---- */
