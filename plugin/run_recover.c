@@ -22,14 +22,18 @@ int run_stage_recover(run_state *st, gm_err *e)
                            st->phi_ic_i, st->omega_c, st->omega_d,
                            st->m_di_i,   st->M_iid_i,
                            st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i};
-    int s = recover_modes(&in, &st->rec, e);
+    /* issue 17: a multi-point interface with the boundary stiffnesses
+       (generalised [C-10], doc/recovery.md "Multi-point interfaces") */
+    gm_recover_boundary bd = {.K_bbd = st->K_bbd, .K0 = st->K0};
+    int s = st->ngrid > 1 ? recover_modes_ex(&in, &bd, &st->rec, e)
+                          : recover_modes(&in, &st->rec, e);
     if (!s) {
         /* Psi of the chosen components for the core calls; st->rec.Psi
-           becomes 6 x L, rows of components outside the interface zero
-           (what the output stage writes) */
-        int L = st->rec.L, ni = st->ni;
+           becomes n6 x L (6 x L with one grid), rows of components
+           outside the interface zero (what the output stage writes) */
+        int L = st->rec.L, ni = st->ni, n6 = st->n6;
         st->Psi_i = st->rec.Psi;
-        st->rec.Psi = gm_calloc_array((size_t)6 * L + 1, sizeof(double));
+        st->rec.Psi = gm_calloc_array((size_t)n6 * L + 1, sizeof(double));
         if (!st->rec.Psi) {
             st->rec.Psi = st->Psi_i;
             st->Psi_i = NULL;
@@ -37,7 +41,7 @@ int run_stage_recover(run_state *st, gm_err *e)
         }
         for (int l = 0; l < L; l++)
             for (int a = 0; a < ni; a++)
-                st->rec.Psi[st->icomp[a] + 6 * (size_t)l] =
+                st->rec.Psi[st->icomp[a] + (size_t)n6 * l] =
                     st->Psi_i[a + (size_t)ni * l];
     }
     size_t need = recover_root_table(&st->rec, NULL, 0);
@@ -80,6 +84,21 @@ int run_stage_recover(run_state *st, gm_err *e)
     json_t *jr = run_js_obj(st, st->js, "recovery");
     run_js_set(st, jr, "m0", run_js_str(job_m0_name(st->c->m0)));
     run_js_set(st, jr, "lv_modes", json_integer(st->rec.L));
+    if (st->ngrid > 1) { /* issue 17: a multi-point interface */
+        char dn[32];
+        json_t *ji = run_js_obj(st, jr, "interface");
+        json_t *jg = run_js_arr(st, ji, "grids");
+        for (int g = 0; g < st->c->n_interface_grids; g++)
+            run_js_add(st, jg, json_integer(st->c->interface_grid_ids[g]));
+        json_t *jd = run_js_arr(st, ji, "dofs");
+        for (int a = 0; a < st->ni; a++)
+            run_js_add(st, jd, run_js_str(run_dof_name(st, a, dn, sizeof dn)));
+        run_js_set(st, ji, "n_i", json_integer(st->ni));
+        run_js_set(st, ji, "K0",
+                   run_js_str(!st->K0                ? "0"
+                              : st->K0 == st->K_bbs ? "spacecraft K_bb"
+                                                    : "dummy K_bb,d"));
+    }
     run_js_set(st, jr, "roots", json_integer(st->rec.nroot));
     run_js_set(st, jr, "spurious_complex", json_integer(ncls[1]));
     run_js_set(st, jr, "spurious_null_mass", json_integer(ncls[2]));
@@ -294,11 +313,14 @@ int run_stage_write_recovery(run_state *st, int first_event, gm_err *e)
     gm_table t;
     int s;
     if (first_event) {
+        /* psi_T1 .. psi_R3 (one grid) or psi_117_T1 ... (issue 17, a
+           multi-point interface: the n_i DOFs in interface_grids order) */
+        int n6 = st->n6, nc = 3 + n6;
         memset(&t, 0, sizeof t);
-        t.ncol = 9;
+        t.ncol = nc;
         t.nrow = L;
-        t.colname = gm_calloc_array(9, sizeof *t.colname);
-        t.data = gm_calloc_array((size_t)L * 9, sizeof(double));
+        t.colname = gm_calloc_array((size_t)nc, sizeof *t.colname);
+        t.data = gm_calloc_array((size_t)L * nc, sizeof(double));
         if (!t.colname || !t.data) {
             gm_table_free(&t);
             return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
@@ -306,16 +328,19 @@ int run_stage_write_recovery(run_state *st, int first_event, gm_err *e)
         static const char *const head[3] = {"mode", "freq_hz", "zeta"};
         for (int j = 0; j < 3; j++)
             snprintf(t.colname[j], sizeof t.colname[j], "%s", head[j]);
-        for (int i = 0; i < 6; i++)
+        for (int i = 0; i < n6; i++) {
+            char dn[32];
             snprintf(t.colname[3 + i], sizeof t.colname[3 + i], "psi_%s",
-                     run_comp_names[i]);
+                     st->ngrid > 1 ? run_dof_name(st, i, dn, sizeof dn)
+                                   : run_comp_names[i]);
+        }
         for (int l = 0; l < L; l++) {
-            double *row = t.data + (size_t)l * 9;
+            double *row = t.data + (size_t)l * nc;
             row[0] = l + 1;
             row[1] = r->Omega[l] / TWO_PI;
             row[2] = r->xi ? r->xi[l] : 0;
-            for (int i = 0; i < 6; i++)
-                row[3 + i] = r->Psi[i + (size_t)6 * l];
+            for (int i = 0; i < n6; i++)
+                row[3 + i] = r->Psi[i + (size_t)n6 * l];
         }
         s = write_csv_output(st, "_recovered_modes.csv", &t,
                              "gmss: LV modes loaded by M0, recovered by "
