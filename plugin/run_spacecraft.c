@@ -606,14 +606,14 @@ static int spacecraft_cb(run_state *st, gm_err *e)
         if ((s = run_read_table(c->spacecraft_table, "spacecraft table", &tf, e)))
             goto done;
         const gm_table *t = &tf.series[0];
-        int jm, jf, jz, jmi[6];
+        int jm, jf, jz, jmi[RUN_MAX_NI];
         s = run_need_col(t, c->spacecraft_table, "mode", &jm, e);
         if (!s)
             s = run_need_col(t, c->spacecraft_table, "freq_hz", &jf, e);
         if (!s)
             s = run_need_col(t, c->spacecraft_table, "zeta", &jz, e);
         if (!s && run_col_index(t, "m_T1") >= 0) {
-            s = run_need_mpf_cols(t, c->spacecraft_table, jmi, e);
+            s = run_need_iface_mpf_cols(st, t, c->spacecraft_table, jmi, e);
             st->have_tab_mpf = !s;
         }
         for (int k = 0; k < S && !s; k++) {
@@ -689,6 +689,7 @@ done:
 }
 
 static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e);
+static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e);
 
 int run_load_spacecraft(run_state *st, gm_err *e)
 {
@@ -723,7 +724,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     st->S = S;
     st->omega_s = gm_calloc_array((size_t)S, sizeof(double));
     st->xi_s = gm_calloc_array((size_t)S, sizeof(double));
-    st->m_si = gm_calloc_array((size_t)S * 6, sizeof(double));
+    st->m_si = gm_calloc_array((size_t)S * st->n6, sizeof(double));
     if (!st->omega_s || !st->xi_s || !st->m_si)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
 
@@ -731,7 +732,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     if ((s = run_read_table(c->spacecraft_table, "spacecraft table", &tf, e)))
         return s;
     const gm_table *t = &tf.series[0];
-    int jm, jf, jz, jmi[6];
+    int jm, jf, jz, jmi[RUN_MAX_NI];
     int jg = run_col_index(t, "genmass");
     s = run_need_col(t, c->spacecraft_table, "mode", &jm, e);
     if (!s)
@@ -743,7 +744,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     int km = c->spacecraft_k && c->spacecraft_m;
     st->have_tab_mpf = 0;
     if (!s && (!km || run_col_index(t, "m_T1") >= 0)) {
-        s = run_need_mpf_cols(t, c->spacecraft_table, jmi, e);
+        s = run_need_iface_mpf_cols(st, t, c->spacecraft_table, jmi, e);
         st->have_tab_mpf = !s;
     }
     for (int k = 0; k < S && !s; k++) {
@@ -788,7 +789,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
         }
         st->omega_s[k] = TWO_PI * f;
         st->xi_s[k] = row[jz];
-        for (int i = 0; i < 6; i++)
+        for (int i = 0; i < st->n6; i++)
             st->m_si[k + (size_t)S * i] = st->have_tab_mpf ? row[jmi[i]] : 0;
         /* unit modal mass: shapes and modal member forces scale together */
         if (fabs(g - 1.0) > 0) {
@@ -809,9 +810,11 @@ int run_load_spacecraft(run_state *st, gm_err *e)
         return s;
     st->have_tab_mass = c->spacecraft_rigid_mass != NULL;
     if (st->have_tab_mass &&
-        (s = run_read_rigid_mass(c->spacecraft_rigid_mass,
-                                 "spacecraft rigid mass", st->M_ii, e)))
+        (s = run_read_iface_matrix(st, c->spacecraft_rigid_mass,
+                                   "spacecraft rigid mass", st->M_ii, e)))
         return s;
+    if (st->ngrid > 1) /* issue 17: a multi-point interface */
+        return spacecraft_multipoint(st, m, e);
     /* coordinate systems of the interface grid in the two decks (what the
        files say; -1 = the format does not say) */
     int pi = gm_modeset_point_index(m, c->interface_grid);
@@ -828,6 +831,42 @@ int run_load_spacecraft(run_state *st, gm_err *e)
         return gm_err_prefix(e, "spacecraft from K and M (method §1): ");
     if (!st->phi_R_pt && (s = spacecraft_rigid_geometry(st, m, e)))
         return s;
+    return spacecraft_finish(st, m, e);
+}
+
+/* issue 17, a multi-point interface (modal-table route): the grids'
+ * output systems against the composite's, the boundary stiffness K_bb,
+ * no truncation data (phi_R at every point is not a rigid-body motion
+ * there and the table route has none). */
+static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
+{
+    const gm_job *c = st->c;
+    for (int a = 0; a < st->ni; a++) {
+        int pi = gm_modeset_point_index(m, st->dof_grid[a]);
+        if (pi >= 0 && m->point[pi].cd >= 0 && st->dof_cd[a] >= 0 &&
+            m->point[pi].cd != st->dof_cd[a])
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "interface grid %d: output coordinate system "
+                              "%d in %s but %d in %s: the decks do not match "
+                              "(give both in the same system)",
+                              st->dof_grid[a], m->point[pi].cd,
+                              c->spacecraft_modes, st->dof_cd[a],
+                              c->composite_modes);
+    }
+    st->K_bbs = gm_calloc_array((size_t)st->ni * st->ni, sizeof(double));
+    if (!st->K_bbs)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    int s = run_read_iface_matrix(st, c->spacecraft_boundary_stiffness,
+                                  "spacecraft boundary stiffness", st->K_bbs,
+                                  e);
+    if (s)
+        return s;
+    gm_logf(st->log, GMSS_LOG_WARNING,
+            "multi-point interface (%d grids, n_i = %d): no truncation "
+            "corrections (the new spacecraft's constraint modes phi_R at "
+            "every point are not in the modal-table route); grid "
+            "accelerations are relative to the interface motion",
+            st->ngrid, st->ni);
     return spacecraft_finish(st, m, e);
 }
 
@@ -861,12 +900,12 @@ static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e)
             "new spacecraft: %d cantilevered modes (%.4g .. %.4g Hz), %d "
             "points, %d element-result blocks, mass %.6g",
             S, st->omega_s[0] / TWO_PI, st->omega_s[S - 1] / TWO_PI,
-            m->npoint, nblk, st->M_ii[0]);
+            m->npoint, nblk, run_iface_mass(st, st->M_ii));
     json_t *js = run_js_obj(st, st->js, "spacecraft");
     run_js_set(st, js, "modes", json_integer(S));
     run_js_set(st, js, "points", json_integer(m->npoint));
     run_js_set(st, js, "element_blocks", json_integer(nblk));
-    run_js_set(st, js, "mass", run_js_num("%.9g", st->M_ii[0]));
+    run_js_set(st, js, "mass", run_js_num("%.9g", run_iface_mass(st, st->M_ii)));
     return GMSS_OK;
 }
 
