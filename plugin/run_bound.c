@@ -156,6 +156,10 @@ void run_coupled_desc(const run_state *st, double *Om, gm_tr_coupled *cp)
     cp->Psi = st->Psi_i;
     cp->ldpsi = (size_t)st->ni;
     cp->M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
+    /* issue 17, a multi-point interface: Psi^T (K_bb - K0) Psi in K_QQ
+       (0 with m0 = spacecraft; NULL with one grid) */
+    cp->K_bb = st->K_bbs;
+    cp->K0 = st->K0;
     cp->start = st->start == GM_START_STATIC ? GM_TR_START_STATIC
                                              : GM_TR_START_REST;
 }
@@ -236,7 +240,7 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
     if (!Fl0 || !Om || !x0 || !a0)
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     gm_tr_coupled cp;
-    double Rdd0[6] = {0, 0, 0, 0, 0, 0};
+    double Rdd0[RUN_MAX_NI] = {0};
     if (!s) {
         recover_forcing(r, 1, st->F_c, Fl0); /* F_l(0) */
         run_coupled_desc(st, Om, &cp);
@@ -260,7 +264,8 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
         /* issue 16: the static interface force M_ii Rdd0 (exact) */
         int ir = st->res.nset - d->ncase + k;
         if (!s && st->iface && ir >= 0 && ir < st->niface) {
-            double *row = st->iface + (size_t)ir * RUN_IFACE_COLS, F[6];
+            double *row = st->iface + (size_t)ir * RUN_IFACE_COLS,
+                   F[RUN_MAX_NI];
             for (int a = 0; a < ni; a++)
                 F[a] = row[RUN_IFACE_BOUND + st->icomp[a]];
             bound_interface_add_static(ni, st->M_ii_i, Rdd0, F);
@@ -269,12 +274,12 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
         }
     }
     if (!s) {
-        char lb[256];
+        char lb[1024], dn[32];
         size_t n = 0;
         for (int a = 0; a < ni && n < sizeof lb; a++)
             n += (size_t)snprintf(lb + n, sizeof lb - n, "%s%s %.4g",
-                                  a ? ", " : "", run_comp_names[st->icomp[a]],
-                                  Rdd0[a]);
+                                  a ? ", " : "",
+                                  run_dof_name(st, a, dn, sizeof dn), Rdd0[a]);
         gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s: static part of "
                 "the initial state added (|static| + dynamic bound of the "
                 "change from it): steady interface acceleration %s; largest "
@@ -316,7 +321,7 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
                     "acceleration bounds of this event are not guaranteed "
                     "bounds; give the rigid-body data for absolute "
                     "accelerations, or run gmss verify", st->ev->name,
-                    run_comp_names[st->icomp[amax]], Rdd0[amax]);
+                    run_dof_name(st, amax, dn, sizeof dn), Rdd0[amax]);
         }
     }
     free(Fl0);
@@ -332,6 +337,16 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
 int run_stage_bound(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
+    /* issue 17: the bound's coupled equations [R-2 .. R-9] hold for LV
+       modes that carry the new spacecraft's M_ii and K_bb; other LV modes
+       would need Psi^T (K_bb - K0) Psi, which the bound does not have */
+    if (st->ngrid > 1 && c->m0 != JOB_M0_SPACECRAFT)
+        return gm_err_set(e, GMSS_E_ARG, "bounds (event %s): a multi-point "
+                          "interface (%d grids) is bounded from LV modes "
+                          "loaded by the new spacecraft's M_ii and boundary "
+                          "stiffness K_bb ([recovery] m0 = spacecraft, the "
+                          "default there), not m0 = %s", st->ev->name,
+                          st->ngrid, job_m0_name(c->m0));
     gm_bound_lv lv;
     memset(&lv, 0, sizeof lv);
     lv.L = st->rec.L;
@@ -375,7 +390,7 @@ int run_stage_bound(run_state *st, gm_err *e)
     gm_bound_opts o;
     bound_opts_default(&o);
     o.rigid_hz = c->rigid_threshold_hz;
-    if (st->ni < 6) {
+    if (st->ni < 6 || st->ngrid > 1) {
         /* a component subset of a 3-D interface: the LV still has the
            composite's rigid-body modes (the recovery keeps their number),
            not ni of them */
@@ -449,7 +464,14 @@ int run_stage_bound(run_state *st, gm_err *e)
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
     /* issue 16: interface force bounds from the dynamic Q_s, before the
        static part adds |q_s0| to Q_s */
-    if ((s = run_iface_bounds(st, &sc, &o, e)))
+    if (st->ngrid > 1) {
+        /* issue 17: the interface force rows hold T1..R3 of one grid; the
+           force per grid of a redundant interface is not M_ii Rdd_i of a
+           rigid body: not computed, said so */
+        gm_logf(st->log, GMSS_LOG_NOTICE, "bounds, event %s: no interface "
+                "force bounds for a multi-point interface (%d grids): not "
+                "computed by this version", st->ev->name, st->ngrid);
+    } else if ((s = run_iface_bounds(st, &sc, &o, e)))
         return s;
     if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
         return s;
@@ -464,7 +486,7 @@ int run_stage_bound(run_state *st, gm_err *e)
        §8): the [J-41] values and the peak of the M0-loaded interface
        acceleration sum_l Psi_il Qdd_l(t), per interface component */
     {
-        const char *const *cn = run_comp_names;
+        char dn[32];
         static const char *const rn[3] = {"j41", "peak", "max"};
         const double *ar[4] = {d->Rdd_rss, d->Rdd_abs, d->Rdd_peak,
                                d->Rdd_peak_t};
@@ -474,18 +496,20 @@ int run_stage_bound(run_state *st, gm_err *e)
         run_js_set(st, ji, "rule", run_js_str(rn[c->interface_acc]));
         json_t *jc = run_js_arr(st, ji, "components");
         for (int a = 0; a < d->ni; a++)
-            run_js_add(st, jc, run_js_str(cn[st->icomp[a]]));
+            run_js_add(st, jc, run_js_str(run_dof_name(st, a, dn, sizeof dn)));
         for (int q = 0; q < 4; q++)
             run_js_set(st, ji, an[q], run_js_nums("%.6g", ar[q], d->ni));
         json_t *jb = run_js_arr(st, ji, "j41_below_peak");
         for (int a = 0; a < d->ni; a++)
-            if (d->Rdd_below & (1 << a))
-                run_js_add(st, jb, run_js_str(cn[st->icomp[a]]));
-        char lb[512];
+            if (d->Rdd_below_i[a])
+                run_js_add(st, jb,
+                           run_js_str(run_dof_name(st, a, dn, sizeof dn)));
+        char lb[2048];
         size_t n = 0;
         for (int a = 0; a < d->ni && n < sizeof lb; a++)
             n += (size_t)snprintf(lb + n, sizeof lb - n, "%s%s %.4g / %.4g",
-                                  a ? ", " : "", cn[st->icomp[a]],
+                                  a ? ", " : "",
+                                  run_dof_name(st, a, dn, sizeof dn),
                                   d->Rdd_rss[a], d->Rdd_peak[a]);
         gm_logf(st->log, GMSS_LOG_INFO,
                 "bounds, event %s: interface acceleration of the truncation "

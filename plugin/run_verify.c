@@ -511,7 +511,7 @@ int run_stage_verify(run_state *st, gm_err *e)
     int L = r->L, S = st->S, nt = st->nt;
     double *F_l = gm_calloc_array((size_t)L * nt, sizeof(double));
     double *peak_q = gm_calloc_array((size_t)S, sizeof(double));
-    double peak_Ri[6] = {0, 0, 0, 0, 0, 0}, peak_ni[6] = {0, 0, 0, 0, 0, 0};
+    double peak_Ri[RUN_MAX_NI] = {0}, peak_ni[RUN_MAX_NI] = {0};
     ratio_item *it = gm_calloc_array((size_t)S, sizeof(ratio_item));
     if (!F_l || !peak_q || !it) {
         free(F_l);
@@ -562,6 +562,8 @@ int run_stage_verify(run_state *st, gm_err *e)
     cp.Psi = st->Psi_i;
     cp.ldpsi = (size_t)st->ni;
     cp.M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
+    cp.K_bb = st->K_bbs; /* issue 17: a multi-point interface */
+    cp.K0 = st->K0;
     s = run_span_progress(st, "exact coupled transient", 0.0, e);
     /* issue 15: a quasi-static start begins in the coupled system's static
        equilibrium under F_l(0), the new spacecraft included */
@@ -576,7 +578,7 @@ int run_stage_verify(run_state *st, gm_err *e)
         s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
                               peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL,
                               e);
-    for (int a = 0; a < st->ni; a++) /* 6 components, zero outside i */
+    for (int a = 0; a < st->ni; a++) /* n6 components, zero outside i */
         peak_Ri[st->icomp[a]] = peak_ni[a];
     free(F_l);
     free(vCx);
@@ -603,7 +605,23 @@ int run_stage_verify(run_state *st, gm_err *e)
     json_t *jv = run_js_obj(st, st->jev, "verify");
     run_js_set(st, jv, "start", run_js_str(recover_start_name(st->start)));
     run_js_set(st, jv, "interface_accel_peak",
-               run_js_nums("%.6g", peak_Ri, 6));
+               run_js_nums("%.6g", peak_Ri, st->n6));
+    if (st->ngrid > 1) { /* issue 17: per grid, the DOFs by name */
+        char dn[32];
+        json_t *jd = run_js_arr(st, jv, "interface_dofs");
+        for (int a = 0; a < st->ni; a++)
+            run_js_add(st, jd, run_js_str(run_dof_name(st, a, dn, sizeof dn)));
+        char lb[2048];
+        size_t n = 0;
+        for (int a = 0; a < st->ni && n < sizeof lb; a++)
+            n += (size_t)snprintf(lb + n, sizeof lb - n, "%s%s %.4g",
+                                  a ? ", " : "",
+                                  run_dof_name(st, a, dn, sizeof dn),
+                                  peak_ni[a]);
+        gm_logf(st->log, GMSS_LOG_INFO, "exact coupled transient, event %s: "
+                "interface acceleration peaks per grid: %s", st->ev->name,
+                lb);
+    }
     if (st->start == GM_START_STATIC)
         gm_logf(st->log, GMSS_LOG_WARNING, "event %s: the Chen-Garba-Wada "
                 "reduced transient (core/cgw) starts from rest: for this "
@@ -612,7 +630,11 @@ int run_stage_verify(run_state *st, gm_err *e)
                 "coupled transient above starts in the static equilibrium)",
                 st->ev->name);
     s = run_span_progress(st, "reduced transient (CGW)", 0.6, e);
-    if (!s)
+    if (!s && st->ngrid > 1)
+        gm_logf(st->log, GMSS_LOG_NOTICE, "event %s: no Chen-Garba-Wada "
+                "reduced transient for a multi-point interface (its "
+                "equations have no boundary stiffness K_bb)", st->ev->name);
+    else if (!s)
         s = verify_cgw(st, &cp, peak_Ri, jv, e);
     free(Om0); /* cp.Omega_l of a static start: used up to here */
     if (s) {
