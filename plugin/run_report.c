@@ -384,17 +384,23 @@ int run_write_report(run_state *st, const char *path, gm_err *e)
                  run_ulab(st, JOB_DIM_MASS), run_ulab(st, JOB_DIM_INERTIA));
         const char *const head[3] = {"direction", mh,
                                      "effective mass, all modes %"};
-        char store[6][3][48];
-        const char *cells[18];
+        /* issue 17: one row per stored interface DOF (T1..R3 with one
+           grid, the n_i DOFs of a multi-point interface) */
+        int n6 = st->n6;
+        char store[RUN_MAX_NI][3][48];
+        const char *cells[3 * RUN_MAX_NI];
         /* eff_frac is per interface component a (ni of them), T1..R3 =
            st->icomp[a]: the components not in the interface have none */
-        for (int i = 0; i < 6; i++) {
+        for (int i = 0; i < n6; i++) {
             int a = -1;
             for (int q = 0; q < d->ni; q++)
                 if (st->icomp[q] == i)
                     a = q;
-            snprintf(store[i][0], 48, "%s", run_comp_names[i]);
-            snprintf(store[i][1], 48, "%.6g", st->M_ii[i + 6 * i]);
+            char dn[32];
+            snprintf(store[i][0], 48, "%s",
+                     st->ngrid > 1 ? run_dof_name(st, i, dn, sizeof dn)
+                                   : run_comp_names[i]);
+            snprintf(store[i][1], 48, "%.6g", st->M_ii[i + n6 * i]);
             if (a >= 0)
                 snprintf(store[i][2], 48, "%.2f", 100 * d->eff_frac[a]);
             else
@@ -404,7 +410,7 @@ int run_write_report(run_state *st, const char *path, gm_err *e)
         }
         s = report_table(r, "Rigid mass about the interface and the sum of "
                             "the modal effective masses",
-                         3, head, 6, cells, e);
+                         3, head, n6, cells, e);
     }
     if (!s) {
         if (d->M_RR_src)
@@ -589,12 +595,12 @@ int run_write_report(run_state *st, const char *path, gm_err *e)
             }
         fhi = fmin(fhi, 1 / (REPORT_SRS_MIN_SPC * st->dt));
         double *ia = NULL, *iy = NULL, *ifx = NULL;
-        report_series iser[6];
-        char inames[6][32];
+        report_series iser[RUN_MAX_NI];
+        char inames[RUN_MAX_NI][32];
         int ni = 0;
         if (!s && isfinite(flo) && fhi > flo && st->nt > 1) {
             ia = gm_calloc_array((size_t)st->nt, sizeof(double));
-            iy = gm_calloc_array((size_t)6 * NF, sizeof(double));
+            iy = gm_calloc_array((size_t)RUN_MAX_NI * NF, sizeof(double));
             ifx = gm_calloc_array((size_t)NF, sizeof(double));
             if (!ia || !iy || !ifx)
                 s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
@@ -610,7 +616,7 @@ int run_write_report(run_state *st, const char *path, gm_err *e)
                 for (int k = 0; k < st->nt; k++) {
                     double acc = 0;
                     for (int l = 0; l < L; l++)
-                        acc += st->rec.Psi[i + (size_t)6 * l] *
+                        acc += st->rec.Psi[i + (size_t)st->n6 * l] *
                                st->Qdd[l + (size_t)L * k];
                     ia[k] = acc;
                 }
@@ -620,7 +626,9 @@ int run_write_report(run_state *st, const char *path, gm_err *e)
                            NULL, &nunder, e);
                 if (s)
                     break;
-                snprintf(inames[ni], sizeof inames[ni], "%s", run_comp_names[i]);
+                char dn[32];
+                snprintf(inames[ni], sizeof inames[ni], "%s",
+                         run_dof_name(st, a, dn, sizeof dn));
                 iser[ni] = (report_series){inames[ni], NF, ifx,
                                            iy + (size_t)ni * NF};
                 ni++;
