@@ -15,9 +15,11 @@ int h5run_write(const char *path, const gm_h5run *in, gm_err *e)
     const gm_bound_diag *d = in->diag;
     const gm_recovery *rec = in->rec;
     int L = rec->L, S = in->S;
-    int64_t dimL[1] = {L}, dimPsi[2] = {L, 6}, dimQ[2] = {L, S};
+    /* issue 17: rows of rec->Psi (6, or n_i of a multi-point interface) */
+    int np = in->npsi > 0 ? in->npsi : 6;
+    int64_t dimL[1] = {L}, dimPsi[2] = {L, np}, dimQ[2] = {L, S};
     int64_t dimS[1] = {S};
-    double *psiT = gm_calloc_array((size_t)L * 6, sizeof(double));
+    double *psiT = gm_calloc_array((size_t)L * np + 1, sizeof(double));
     int na = 0;
     gm_h5_array a[8 + 2 * GM_BOUND_MAX_CASES + 2 + 1];
     char qname[GM_BOUND_MAX_CASES][64], sname[GM_BOUND_MAX_CASES][64];
@@ -26,8 +28,8 @@ int h5run_write(const char *path, const gm_h5run *in, gm_err *e)
     if (!psiT)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     for (int l = 0; l < L; l++)
-        for (int i = 0; i < 6; i++)
-            psiT[(size_t)l * 6 + i] = rec->Psi[i + (size_t)6 * l];
+        for (int i = 0; i < np; i++)
+            psiT[(size_t)l * np + i] = rec->Psi[i + (size_t)np * l];
     double *fhz = gm_calloc_array((size_t)L, sizeof(double));
     if (!fhz) {
         free(psiT);
@@ -41,8 +43,12 @@ int h5run_write(const char *path, const gm_h5run *in, gm_err *e)
                             "1", "damping of the recovered modes", 0, NULL,
                             NULL};
     a[na++] = (gm_h5_array){"/GMSS/RECOVERY/PSI", 2, dimPsi, psiT, "1",
-                            "interface shapes Psi_il [C-11], row = LV mode, "
-                            "columns T1..R3",
+                            np == 6 && !in->multipoint
+                                ? "interface shapes Psi_il [C-11], row = LV "
+                                  "mode, columns T1..R3"
+                                : "interface shapes Psi_il [C-11], row = LV "
+                                  "mode, columns the interface DOFs in "
+                                  "interface_grids order (multi-point)",
                             0, NULL, NULL};
     a[na++] = (gm_h5_array){"/GMSS/V0/A_PEAK", 1, dimL, d->A_peak,
                             in->unit_acc,

@@ -28,7 +28,7 @@
 #define GM_H5RUN_VW_COLS 6
 
 typedef struct gm_h5run {
-    const gm_recovery *rec;    /* L, Omega, xi, Psi (6 x L) */
+    const gm_recovery *rec;    /* L, Omega, xi, Psi (npsi x L) */
     const gm_bound_diag *diag; /* A_peak, f_peak_hz, v0, one_plus_Ml, the
                                   cases' Q_sl (S x L) and Q_s (S) */
     int S;                     /* spacecraft modes */
@@ -45,6 +45,9 @@ typedef struct gm_h5run {
        (subcase, event, bound T1..R3, modal part, residual part); 0: none */
     int niface, ncol_iface;
     const double *iface;
+    /* issue 17: rows of rec->Psi (0 = 6, T1..R3); multipoint nonzero: the
+       rows are the n_i DOFs of interface_grids, grid by grid */
+    int npsi, multipoint;
     gm_log log;
 } gm_h5run;
 

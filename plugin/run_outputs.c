@@ -174,6 +174,8 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     gm_h5run in;
     memset(&in, 0, sizeof in);
     in.rec = &st->rec;
+    in.npsi = st->n6; /* issue 17 */
+    in.multipoint = st->ngrid > 1;
     in.diag = &st->diag;
     in.S = st->S;
     char u_acc[64], u_vel[64]; /* [job] units, a label (issue 19) */
