@@ -3,7 +3,8 @@
  * grids (n_i > 6, any component subset per grid) against a 4-grid model
  * whose exact solution is computed in physical coordinates.
  *
- * Model (3-D frames of Euler-Bernoulli beams, assembled here in physical
+ * Model (core/sample_mp.c, shared with the job fixture; 3-D frames of
+ * Euler-Bernoulli beams, assembled in physical
  * DOFs, 6 per node, lumped mass as core/stick: m/2 on each translation and
  * m L^2/24 on each rotation of each end node):
  *   LV   a free-free rectangular tower, 4 columns at (+-1.0, +-0.7) m,
@@ -36,6 +37,7 @@
 #include "check.h"
 #include "bound.h"
 #include "recover.h"
+#include "sample_mp.h"
 #include "stick.h"
 #include "transient.h"
 
@@ -70,260 +72,38 @@
  * equations: measured 1.7 % off (2.67 of 158); the check wants 0.1 %. */
 #define MP_NO_KBB_TRAN_MIN 1e-3
 
-/* ---- a 3-D frame in physical DOFs ----------------------------------------- */
+/* ---- the model: core/sample_mp (shared with the job fixture) ------------ */
 
-#define MP_MAXN 32 /* nodes */
-
-typedef struct frame {
-    int nn, n;            /* nodes, DOFs (6 nn) */
-    double xyz[MP_MAXN][3];
-    double *K, *M;        /* n x n column-major */
-} frame;
-
-typedef struct section {
-    double EA, EI, GJ, rhoA; /* circular: EIy = EIz = EI */
-} section;
-
-static void frame_init(frame *f, int nn)
-{
-    memset(f, 0, sizeof *f);
-    f->nn = nn;
-    f->n = 6 * nn;
-    f->K = calloc((size_t)f->n * f->n, sizeof *f->K);
-    f->M = calloc((size_t)f->n * f->n, sizeof *f->M);
-}
-
-static void frame_free(frame *f)
-{
-    free(f->K);
-    free(f->M);
-    memset(f, 0, sizeof *f);
-}
-
-/* Beam a-b: local stiffness (x along the beam; EIy = EIz, so any pair of
- * transverse axes), rotated to the global axes, and the lumped mass. */
-static void frame_beam(frame *f, int a, int b, section s)
-{
-    double d[3], L = 0;
-    for (int k = 0; k < 3; k++) {
-        d[k] = f->xyz[b][k] - f->xyz[a][k];
-        L += d[k] * d[k];
-    }
-    L = sqrt(L);
-    double ex[3] = {d[0] / L, d[1] / L, d[2] / L}, v[3] = {0, 0, 1};
-    if (fabs(ex[2]) > 0.9)
-        v[0] = 1, v[2] = 0;
-    double vx = v[0] * ex[0] + v[1] * ex[1] + v[2] * ex[2], ey[3], ez[3];
-    for (int k = 0; k < 3; k++)
-        ey[k] = v[k] - vx * ex[k];
-    double ny = sqrt(ey[0] * ey[0] + ey[1] * ey[1] + ey[2] * ey[2]);
-    for (int k = 0; k < 3; k++)
-        ey[k] /= ny;
-    ez[0] = ex[1] * ey[2] - ex[2] * ey[1];
-    ez[1] = ex[2] * ey[0] - ex[0] * ey[2];
-    ez[2] = ex[0] * ey[1] - ex[1] * ey[0];
-    double k[12][12] = {{0}};
-    double ka = s.EA / L, kt = s.GJ / L, EI = s.EI;
-    double b1 = 12 * EI / (L * L * L), b2 = 6 * EI / (L * L), b3 = 4 * EI / L,
-           b4 = 2 * EI / L;
-    k[0][0] = k[6][6] = ka, k[0][6] = -ka;
-    k[3][3] = k[9][9] = kt, k[3][9] = -kt;
-    /* x-y plane: uy (1, 7), rz (5, 11) */
-    k[1][1] = k[7][7] = b1, k[1][7] = -b1;
-    k[1][5] = k[1][11] = b2, k[5][7] = k[7][11] = -b2;
-    k[5][5] = k[11][11] = b3, k[5][11] = b4;
-    /* x-z plane: uz (2, 8), ry (4, 10) */
-    k[2][2] = k[8][8] = b1, k[2][8] = -b1;
-    k[2][4] = k[2][10] = -b2, k[4][8] = k[8][10] = b2;
-    k[4][4] = k[10][10] = b3, k[4][10] = b4;
-    for (int i = 0; i < 12; i++)
-        for (int j = 0; j < i; j++)
-            k[i][j] = k[j][i];
-    /* T: local = R global per 3-block, rows of R = ex, ey, ez */
-    double R[3][3];
-    for (int c = 0; c < 3; c++)
-        R[0][c] = ex[c], R[1][c] = ey[c], R[2][c] = ez[c];
-    double T[12][12] = {{0}}, kg[12][12];
-    for (int blk = 0; blk < 4; blk++)
-        for (int r = 0; r < 3; r++)
-            for (int c = 0; c < 3; c++)
-                T[3 * blk + r][3 * blk + c] = R[r][c];
-    double kT[12][12];
-    for (int i = 0; i < 12; i++)
-        for (int j = 0; j < 12; j++) {
-            double t = 0;
-            for (int m = 0; m < 12; m++)
-                t += k[i][m] * T[m][j];
-            kT[i][j] = t;
-        }
-    for (int i = 0; i < 12; i++)
-        for (int j = 0; j < 12; j++) {
-            double t = 0;
-            for (int m = 0; m < 12; m++)
-                t += T[m][i] * kT[m][j];
-            kg[i][j] = t;
-        }
-    int dof[12];
-    for (int c = 0; c < 6; c++)
-        dof[c] = 6 * a + c, dof[6 + c] = 6 * b + c;
-    size_t n = (size_t)f->n;
-    for (int i = 0; i < 12; i++)
-        for (int j = 0; j < 12; j++)
-            f->K[dof[i] + n * dof[j]] += kg[i][j];
-    double m = s.rhoA * L;
-    for (int e = 0; e < 2; e++)
-        for (int c = 0; c < 6; c++) {
-            int q = (e ? b : a) * 6 + c;
-            f->M[q + n * q] += c < 3 ? m / 2 : m * L * L / 24;
-        }
-}
-
-static void frame_mass(frame *f, int node, double m, double J)
-{
-    size_t n = (size_t)f->n;
-    for (int c = 0; c < 6; c++) {
-        int q = 6 * node + c;
-        f->M[q + n * q] += c < 3 ? m : J;
-    }
-}
-
-/* LV tower: node(c, k) = 4 k + c, corners c = 0..3 at (+a,+b) (-a,+b)
- * (-a,-b) (+a,-b), levels k = 0..4 at z = 2 k.  Top corners 16..19. */
-#define LV_A 1.0
-#define LV_B 0.7
-#define LV_TOP(g) (16 + (g))
+typedef gm_mp_frame frame;
+typedef gm_mp_iset iset;
+#define LV_TOP(g) GM_MP_LV_TOP(g)
+#define iset_fill gm_mp_iset_fill
+#define couple gm_mp_couple
+#define boundary_stiffness gm_mp_boundary_stiffness
+#define base_force gm_mp_base_force
+#define frame_free gm_mp_frame_free
 
 static void build_lv(frame *f)
 {
-    static const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
-    frame_init(f, 20);
-    for (int k = 0; k < 5; k++)
-        for (int c = 0; c < 4; c++) {
-            f->xyz[4 * k + c][0] = sx[c] * LV_A;
-            f->xyz[4 * k + c][1] = sy[c] * LV_B;
-            f->xyz[4 * k + c][2] = 2.0 * k;
-        }
-    section col = {2e9, 5e6, 4e6, 200}, heavy = {2e9, 5e6, 4e6, 260},
-            ring = {8e8, 2e6, 1.6e6, 80}, diag = {5e8, 1e6, 8e5, 50};
-    for (int k = 0; k < 5; k++)
-        for (int c = 0; c < 4; c++) {
-            int p = 4 * k + c, q = 4 * k + (c + 1) % 4;
-            frame_beam(f, p, q, ring);
-            if (k < 4) {
-                frame_beam(f, p, p + 4, c == 0 ? heavy : col);
-                frame_beam(f, p, q + 4, diag);
-            }
-        }
+    gm_err e = {0};
+    if (gm_mp_build_lv(f, &e))
+        printf("# build_lv: %s\n", e.msg), exit(1);
 }
 
-/* Spacecraft on the 4 top corners: nodes 0..3 the interface grids, 4..7
- * the deck, 8 the top.  ks scales the stiffness, ms the beam mass, mt the
- * top mass. */
 static void build_sc(frame *f, double ks, double ms, double mt)
 {
-    static const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
-    frame_init(f, 9);
-    for (int c = 0; c < 4; c++) {
-        f->xyz[c][0] = sx[c] * LV_A;
-        f->xyz[c][1] = sy[c] * LV_B;
-        f->xyz[c][2] = 8.0;
-        f->xyz[4 + c][0] = 0.6 * sx[c] * LV_A;
-        f->xyz[4 + c][1] = 0.6 * sy[c] * LV_B;
-        f->xyz[4 + c][2] = 9.2;
-    }
-    f->xyz[8][0] = 0.15, f->xyz[8][1] = 0.10, f->xyz[8][2] = 10.5;
-    section leg = {ks * 5e8, ks * 1e6, ks * 8e5, ms * 50},
-            deck = {ks * 4e8, ks * 8e5, ks * 6e5, ms * 40},
-            strut = {ks * 3e8, ks * 6e5, ks * 5e5, ms * 30};
-    for (int c = 0; c < 4; c++) {
-        frame_beam(f, c, 4 + c, leg);
-        frame_beam(f, c, 4 + (c + 1) % 4, leg);
-        frame_beam(f, 4 + c, 4 + (c + 1) % 4, deck);
-        frame_beam(f, 4 + c, 8, strut);
-    }
-    frame_mass(f, 8, mt, 0.05 * mt);
-}
-
-/* ---- interface set and coupling ------------------------------------------ */
-
-typedef struct iset {
-    const char *name;
-    int comps[4];  /* per grid: bit q = component q + 1 */
-    int ni;
-    int lv_dof[6 * 4], sc_dof[6 * 4]; /* grid-major, components ascending */
-} iset;
-
-static void iset_fill(iset *s)
-{
-    s->ni = 0;
-    for (int g = 0; g < 4; g++)
-        for (int q = 0; q < 6; q++)
-            if (s->comps[g] & (1 << q)) {
-                s->lv_dof[s->ni] = 6 * LV_TOP(g) + q;
-                s->sc_dof[s->ni] = 6 * g + q;
-                s->ni++;
-            }
-}
-
-/* LV + spacecraft: the spacecraft DOFs in the set merge with the LV's;
- * map[j] = composite index of spacecraft DOF j. */
-static int couple(const frame *lv, const frame *sc, const iset *is,
-                  double **Kc, double **Mc, int *map)
-{
-    int n = lv->n;
-    for (int j = 0; j < sc->n; j++) {
-        map[j] = -1;
-        for (int a = 0; a < is->ni; a++)
-            if (is->sc_dof[a] == j)
-                map[j] = is->lv_dof[a];
-        if (map[j] < 0)
-            map[j] = n++;
-    }
-    *Kc = calloc((size_t)n * n, sizeof **Kc);
-    *Mc = calloc((size_t)n * n, sizeof **Mc);
-    for (int j = 0; j < lv->n; j++)
-        for (int i = 0; i < lv->n; i++) {
-            (*Kc)[i + (size_t)n * j] = lv->K[i + (size_t)lv->n * j];
-            (*Mc)[i + (size_t)n * j] = lv->M[i + (size_t)lv->n * j];
-        }
-    for (int j = 0; j < sc->n; j++)
-        for (int i = 0; i < sc->n; i++) {
-            (*Kc)[map[i] + (size_t)n * map[j]] += sc->K[i + (size_t)sc->n * j];
-            (*Mc)[map[i] + (size_t)n * map[j]] += sc->M[i + (size_t)sc->n * j];
-        }
-    return n;
+    gm_err e = {0};
+    if (gm_mp_build_sc(f, ks, ms, mt, &e))
+        printf("# build_sc: %s\n", e.msg), exit(1);
 }
 
 static int cantilever(const frame *sc, const iset *is, gm_cantilever *ct)
 {
-    gm_stick s = {.dim = 3, .ndn = 6, .nnode = sc->nn, .ndof = sc->n,
-                  .K = sc->K, .M = sc->M};
     gm_err e = {0};
-    int rc = stick_cantilever(&s, is->ni, is->sc_dof, sc->n - is->ni, ct, &e);
+    int rc = gm_mp_cantilever(sc, is, ct, &e);
     if (rc)
         printf("# cantilever: %s\n", e.msg);
     return rc;
-}
-
-/* Craig-Bampton boundary stiffness K_bb = K_ii + K_io phi_R (ni x ni):
- * zero for a statically determinate interface, not for 4 grids. */
-static void boundary_stiffness(const frame *sc, const iset *is,
-                               const gm_cantilever *ct, double *Kbb)
-{
-    int ni = is->ni, no = ct->no;
-    size_t n = (size_t)sc->n;
-    for (int b = 0; b < ni; b++)
-        for (int a = 0; a < ni; a++) {
-            double s = sc->K[is->sc_dof[a] + n * is->sc_dof[b]];
-            for (int o = 0; o < no; o++)
-                s += sc->K[is->sc_dof[a] + n * ct->idof_o[o]] *
-                     ct->phi_R[o + (size_t)no * b];
-            Kbb[a + ni * b] = s;
-        }
-    for (int b = 0; b < ni; b++) /* symmetric to rounding: make it exact */
-        for (int a = 0; a < b; a++)
-            Kbb[a + ni * b] = Kbb[b + ni * a] =
-                0.5 * (Kbb[a + ni * b] + Kbb[b + ni * a]);
 }
 
 /* The recovered rigid-body modes Psi_R (the first 6 columns of Psi, ni x 6)
@@ -401,18 +181,6 @@ static int eigen(int n, const double *K, const double *M, double *lam,
     return rc;
 }
 
-/* LV base forcing: a thrust ramp on T3 of the 4 base nodes and a lateral
- * Gaussian gust on T1/T2 of base node 0 (N) at time t, into f[n]. */
-static void base_force(double t, int n, double *f)
-{
-    memset(f, 0, sizeof(double) * (size_t)n);
-    double ramp = 4e5 * fmin(t / 0.03, 1.0), z = (t - 0.05) / 0.008;
-    for (int c = 0; c < 4; c++)
-        f[6 * c + 2] = ramp * (1 + 0.1 * c);
-    f[0] = 3e4 * exp(-0.5 * z * z);
-    f[1] = -2e4 * exp(-0.5 * z * z);
-}
-
 /* ---- the check of one interface set --------------------------------------- */
 
 static void check_set(iset *is)
@@ -421,8 +189,8 @@ static void check_set(iset *is)
     int ni = is->ni;
     frame lv, dum, sc;
     build_lv(&lv);
-    build_sc(&dum, 3.0, 0.4, 150);
-    build_sc(&sc, 1.0, 1.0, 420);
+    build_sc(&dum, GM_MP_DUMMY_KS, GM_MP_DUMMY_MS, GM_MP_DUMMY_MT);
+    build_sc(&sc, GM_MP_SC_KS, GM_MP_SC_MS, GM_MP_SC_MT);
     gm_cantilever cd = {0}, cs = {0};
     gm_recovery r = {0};
     double *Kc = NULL, *Mc = NULL, *lam_c = NULL, *phi_c = NULL,
