@@ -256,7 +256,11 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
     cp.M_ii = st->M_ii_i;
     cp.Psi = st->Psi_i;
     cp.ldpsi = ni;
-    int s = gm_tr_interface_force_map(&cp, *Ca, p, nm + 2 * ng, e);
+    /* issue 17: no interface force bounds for a multi-point interface
+       (run_bound.c): its rows stay 0 and are not compared */
+    int s = st->ngrid > 1 ? GMSS_OK
+                          : gm_tr_interface_force_map(&cp, *Ca, p,
+                                                      nm + 2 * ng, e);
     if (s) {
         free(*Cx);
         free(*Ca);
