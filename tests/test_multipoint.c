@@ -42,8 +42,19 @@
 #include "transient.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "csv.h"
+#include "csv_write.h"
+#include "modeset.h"
+#include "h5msc_write.h"
+
+#define RUN_JOB_MAXNI 36
 
 #define PI 3.14159265358979323846
 
@@ -651,6 +662,742 @@ done:
     free(omega_d);
 }
 
+/* ---- the multi-point job (gmss run / verify end to end) ------------------- *
+ * The mixed set's model written as the files a job reads, by the project's
+ * own writers (h5msc_write: composite and spacecraft modes in MSC's HDF5,
+ * doubles; csv_write: tables at 17 digits), and run through `gmss verify`:
+ *   job A (damping 1e-9, i.e. none): the recovered LV + M0 + K0 modes and
+ *     interface shapes against the direct physical eigen-solution, and the
+ *     exact coupled transient's interface accelerations per grid against
+ *     the physical integration of LV + spacecraft;
+ *   job B (2 % damping, the default analysis with ABS cases beside): its
+ *     Q_s against this test's own core chain on the same data
+ *     (recover_modes_ex, recover_accel_forcing, bound_run), and the
+ *     bound / exact ratios of gmss verify printed. */
+
+/* Grid ids of the job: interface grids G1..G4 = 101..104, the other
+ * spacecraft nodes 201..205. */
+static int sc_node_id(int node) { return node < 4 ? 101 + node : 197 + node; }
+
+static const char *const cnm[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+
+static void dof_name(const iset *is, int a, char *b, size_t cap)
+{
+    snprintf(b, cap, "%d_%s", 101 + is->sc_dof[a] / 6, cnm[is->sc_dof[a] % 6]);
+}
+
+/* A CSV table: ncol named columns, nrow rows (row-major data). */
+static int put_table(const char *dir, const char *name, int ncol, int nrow,
+                     char (*names)[GM_NAME_MAX], const double *data)
+{
+    gm_table t;
+    memset(&t, 0, sizeof t);
+    t.ncol = ncol;
+    t.nrow = nrow;
+    t.colname = calloc((size_t)ncol, sizeof *t.colname);
+    t.data = malloc(sizeof(double) * (size_t)ncol * nrow);
+    for (int j = 0; j < ncol; j++)
+        snprintf(t.colname[j], sizeof t.colname[j], "%s", names[j]);
+    memcpy(t.data, data, sizeof(double) * (size_t)ncol * nrow);
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    gm_err e = {0};
+    int rc = csv_write_table(&t, path, "gmss test_multipoint job fixture", &e);
+    if (rc)
+        printf("# %s: %s\n", name, e.msg);
+    gm_table_free(&t);
+    return rc;
+}
+
+/* An n_i x n_i interface matrix with columns GRID_COMP. */
+static int put_iface(const char *dir, const char *name, const iset *is,
+                     const double *A)
+{
+    int ni = is->ni;
+    char (*nm)[GM_NAME_MAX] = calloc((size_t)ni, sizeof *nm);
+    double *d = malloc(sizeof(double) * (size_t)ni * ni);
+    for (int a = 0; a < ni; a++) {
+        dof_name(is, a, nm[a], sizeof nm[a]);
+        for (int b = 0; b < ni; b++)
+            d[(size_t)a * ni + b] = A[a + (size_t)ni * b];
+    }
+    int rc = put_table(dir, name, ni, ni, nm, d);
+    free(nm);
+    free(d);
+    return rc;
+}
+
+/* A mode set: nmode modes of eigenvalues lam, npoint grids ids[], shapes
+ * sh[(k npoint + p) 6 + q], unit modal mass, as MSC HDF5 (doubles: a
+ * punch file's 11 digits were measured to move the recovered interface
+ * shapes by 8e-5 through the near-repeated pairs of this model). */
+static int put_modes(const char *dir, const char *name, int nmode,
+                     const double *lam, int npoint, const int *ids,
+                     const double *sh, const char *label)
+{
+    gm_modeset m;
+    memset(&m, 0, sizeof m);
+    m.subcase = 1;
+    snprintf(m.title, sizeof m.title, "GMSS MULTI-POINT FIXTURE");
+    m.nmode = nmode;
+    m.mode = calloc((size_t)nmode, sizeof *m.mode);
+    m.npoint = npoint;
+    m.point = calloc((size_t)npoint, sizeof *m.point);
+    m.shape = malloc(sizeof(double) * (size_t)nmode * npoint * 6);
+    for (int k = 0; k < nmode; k++) {
+        double w = sqrt(fabs(lam[k])); /* as NASTRAN: sqrt |lambda| */
+        m.mode[k] = (gm_mode){k + 1, k + 1, lam[k], w, w / (2 * PI), 1.0,
+                              lam[k]};
+    }
+    for (int p = 0; p < npoint; p++)
+        m.point[p] = (gm_point){ids[p], GM_POINT_GRID, 0};
+    memcpy(m.shape, sh, sizeof(double) * (size_t)nmode * npoint * 6);
+    (void)label;
+    gm_h5_write_opts o;
+    h5msc_write_opts_default(&o);
+    o.force = 1;
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    gm_err e = {0};
+    int rc = h5msc_write_modesets(path, &m, 1, NULL, 0, &o, &e);
+    if (rc)
+        printf("# %s: %s\n", name, e.msg);
+    free(m.mode);
+    free(m.point);
+    free(m.shape);
+    return rc;
+}
+
+/* Histories: time + one column per composite mode, nt rows. */
+static int put_hist(const char *dir, const char *name, int C, int nt,
+                    double dt, const double *x /* C x nt */)
+{
+    char (*nm)[GM_NAME_MAX] = calloc((size_t)C + 1, sizeof *nm);
+    double *d = malloc(sizeof(double) * (size_t)(C + 1) * nt);
+    snprintf(nm[0], sizeof nm[0], "time");
+    for (int c = 0; c < C; c++)
+        snprintf(nm[c + 1], sizeof nm[c + 1], "mode_%d", c + 1);
+    for (int k = 0; k < nt; k++) {
+        d[(size_t)k * (C + 1)] = k * dt;
+        for (int c = 0; c < C; c++)
+            d[(size_t)k * (C + 1) + c + 1] = x[c + (size_t)C * k];
+    }
+    int rc = put_table(dir, name, C + 1, nt, nm, d);
+    free(nm);
+    free(d);
+    return rc;
+}
+
+/* Job fixture: time steps and step of the event (the core checks' base
+ * force; 0.12 s holds the thrust ramp and the gust). */
+#define MP_JOB_NT 1200
+#define MP_JOB_DT 1e-4
+/* "No damping" of job A: lv_damping must be in (0, 1) (the pair bounds
+ * divide by it); 1e-9 moves a peak by ~xi omega t <= 1e-9 x 2e3 x 0.12 =
+ * 2.4e-7 of itself, below MP_TRAN_RTOL. */
+#define MP_JOB_ZETA_NONE 1e-9
+/* Job B's Q_s against the core chain on exact doubles: the job reads the
+ * shapes from punch files with 10 digits (relative rounding 5e-11) and the
+ * eigenvalues and histories at 17; measured agreement is reported; 1e-6
+ * of the largest Q_s of the case allows the rounding to be amplified
+ * 1e4-fold through the recovery and the spectra. */
+#define MP_JOB_BOUND_RTOL 1e-6
+/* The run summary prints the interface acceleration peaks as %.6g: half a
+ * unit of the 6th digit is up to 5e-6 of the value. */
+#define MP_JOB_SUMMARY_RTOL 5e-6
+
+/* Run the gmss command with args (shell-quoted by the caller), its stdout
+ * (the --json summary) into a malloc'd string; the exit status. */
+static int gmss_json(const char *exe, const char *args, char **out)
+{
+    char cmd[2048];
+    snprintf(cmd, sizeof cmd, "'%s' %s 2>/dev/null </dev/null", exe, args);
+    FILE *p = popen(cmd, "r");
+    size_t cap = 1 << 16, n = 0;
+    char *b = malloc(cap);
+    if (!p) {
+        *out = b, b[0] = '\0';
+        return -1;
+    }
+    for (size_t r; (r = fread(b + n, 1, cap - n - 1, p)) > 0;) {
+        n += r;
+        if (cap - n < 4096)
+            b = realloc(b, cap *= 2);
+    }
+    b[n] = '\0';
+    *out = b;
+    int rc = pclose(p);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+static int write_job(const char *dir, const char *name, double zeta_lv,
+                     const char *sc_table, const char *bounds)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    fprintf(f,
+            "[job]\ntitle = gmss multi-point fixture (4 grids)\n"
+            "[inputs]\n"
+            "composite_modes = composite.h5\n"
+            "composite_table = composite.csv\n"
+            "interface_grids = 101:123456, 102:123, 103:123, 104:123\n"
+            "dummy_modes = dummy_modes.csv\n"
+            "dummy_rigid_mass = dummy_mass.csv\n"
+            "dummy_boundary_stiffness = dummy_kbb.csv\n"
+            "spacecraft_modes = sc.h5\n"
+            "spacecraft_table = %s\n"
+            "spacecraft_rigid_mass = sc_mass.csv\n"
+            "spacecraft_boundary_stiffness = sc_kbb.csv\n"
+            "[event base]\n"
+            "qddot = ev_qdd.csv\nqdot = ev_qd.csv\nq = ev_q.csv\n"
+            "[recovery]\nlv_damping = %.17g\n"
+            "[bounds]\n%s"
+            "[outputs]\nbasename = %.*s\nop2 = no\nhdf5 = yes\nhtml = yes\n"
+            "force = yes\n",
+            sc_table, zeta_lv, bounds, (int)(strlen(name) - 4), name);
+    return fclose(f);
+}
+
+/* The recovered-modes CSV of a job: L rows, freq_hz and psi_GRID_COMP. */
+static int read_recovered(const char *path, const iset *is, int L,
+                          double *fhz, double *psi)
+{
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    gm_file f;
+    gm_err e = {0};
+    if (gm_csv_read(path, &o, &f, &e)) {
+        printf("# %s: %s\n", path, e.msg);
+        return -1;
+    }
+    const gm_table *t = &f.series[0];
+    int rc = t->nrow == L ? 0 : -1, jf = -1, jp[24];
+    for (int j = 0; j < t->ncol; j++)
+        if (!strcmp(t->colname[j], "freq_hz"))
+            jf = j;
+    for (int a = 0; a < is->ni; a++) {
+        char nm[48], dn[32];
+        dof_name(is, a, dn, sizeof dn);
+        snprintf(nm, sizeof nm, "psi_%s", dn);
+        jp[a] = -1;
+        for (int j = 0; j < t->ncol; j++)
+            if (!strcmp(t->colname[j], nm))
+                jp[a] = j;
+        rc |= jp[a] < 0;
+    }
+    rc |= jf < 0;
+    for (int l = 0; !rc && l < L; l++) {
+        fhz[l] = t->data[(size_t)l * t->ncol + jf];
+        for (int a = 0; a < is->ni; a++)
+            psi[a + (size_t)is->ni * l] = t->data[(size_t)l * t->ncol + jp[a]];
+    }
+    gm_file_free(&f);
+    return rc;
+}
+
+/* The numbers of the JSON array after the first "key":[ at or after from;
+ * n read (at most cap), -1 when absent. */
+static int json_nums(const char *from, const char *key, double *x, int cap)
+{
+    char k[64];
+    snprintf(k, sizeof k, "\"%s\":[", key);
+    const char *p = from ? strstr(from, k) : NULL;
+    if (!p)
+        return -1;
+    p += strlen(k);
+    int n = 0;
+    while (*p && *p != ']' && n < cap) {
+        char *end;
+        x[n] = strtod(p, &end);
+        if (end == p) { /* null */
+            x[n] = NAN;
+            end = (char *)p + strcspn(p, ",]");
+        }
+        n++;
+        p = end;
+        if (*p == ',')
+            p++;
+    }
+    return n;
+}
+
+/* The string value of the last "key":"..." before end (from start). */
+static void json_str_before(const char *start, const char *end,
+                            const char *key, char *buf, size_t cap)
+{
+    char k[64];
+    snprintf(k, sizeof k, "\"%s\":\"", key);
+    const char *best = NULL;
+    for (const char *p = strstr(start, k); p && p < end; p = strstr(p + 1, k))
+        best = p;
+    buf[0] = '\0';
+    if (best) {
+        best += strlen(k);
+        size_t n = strcspn(best, "\"");
+        snprintf(buf, cap, "%.*s", (int)(n < cap ? n : cap - 1), best);
+    }
+}
+
+/* Job A: recovered modes vs the direct LV + M0 + K0 eigen-solution, and
+ * gmss verify's interface acceleration peaks per grid vs the physical
+ * integration of LV + spacecraft. */
+static void check_job_a(const char *exe, const char *dir, const iset *is,
+                        const frame *lv, const frame *sc,
+                        const gm_cantilever *cs, const double *Kbbs, int nt,
+                        double dt)
+{
+    int ni = is->ni, n = lv->n, L = n;
+    char args[1024], path[600], *js = NULL;
+    snprintf(args, sizeof args, "verify '%s/job_a.ini' --json", dir);
+    int rc = gmss_json(exe, args, &js);
+    CHECK(rc == 0 && strstr(js, "\"verify\""), "job A: gmss verify on the "
+          "4-grid interface (n_i %d) exits %d", ni, rc);
+    double *fhz = malloc(sizeof(double) * L);
+    double *psi = malloc(sizeof(double) * (size_t)ni * L);
+    double *M = malloc(sizeof(double) * (size_t)n * n);
+    double *K = malloc(sizeof(double) * (size_t)n * n);
+    double *lam = malloc(sizeof(double) * n);
+    double *phi = malloc(sizeof(double) * (size_t)n * n);
+    snprintf(path, sizeof path, "%s/job_a_recovered_modes.csv", dir);
+    int rr = rc == 0 ? read_recovered(path, is, L, fhz, psi) : -1;
+    CHECK(rr == 0, "job A: %d recovered modes with psi at the %d DOFs in %s",
+          L, ni, path);
+    memcpy(M, lv->M, sizeof(double) * (size_t)n * n);
+    memcpy(K, lv->K, sizeof(double) * (size_t)n * n);
+    for (int b = 0; b < ni; b++)
+        for (int a = 0; a < ni; a++) {
+            M[is->lv_dof[a] + (size_t)n * is->lv_dof[b]] +=
+                cs->M_ii[a + (size_t)ni * b];
+            K[is->lv_dof[a] + (size_t)n * is->lv_dof[b]] +=
+                Kbbs[a + (size_t)ni * b];
+        }
+    if (rr == 0 && eigen(n, K, M, lam, phi) == 0) {
+        double fe = 0, se = 0;
+        for (int l = 0; l < n; l++) {
+            double w = sqrt(fmax(lam[l], 0));
+            if (w < GM_RECOVER_RIGID_OMEGA)
+                continue;
+            fe = fmax(fe, fabs(2 * PI * fhz[l] - w) / w);
+            double dp = 0, big = 0, err = 0;
+            for (int a = 0; a < ni; a++) {
+                double p = phi[is->lv_dof[a] + (size_t)n * l];
+                dp += p * psi[a + (size_t)ni * l];
+                big = fmax(big, fabs(p));
+            }
+            for (int a = 0; a < ni; a++)
+                err = fmax(err, fabs(psi[a + (size_t)ni * l] -
+                                     (dp < 0 ? -1 : 1) *
+                                         phi[is->lv_dof[a] + (size_t)n * l]));
+            se = fmax(se, err / big);
+        }
+        CHECK(fe <= MP_FREQ_RTOL, "job A: the job's %d elastic LV + M0 + K0 "
+              "frequencies equal the direct physical ones to %.2e (<= %.0e)",
+              n - 6, fe, MP_FREQ_RTOL);
+        CHECK(se <= MP_SHAPE_RTOL, "job A: the job's interface shapes "
+              "psi_GRID_COMP equal the direct ones to %.2e (<= %.0e)", se,
+              MP_SHAPE_RTOL);
+    }
+    /* physical LV + spacecraft, undamped, every mode */
+    double *Kp = NULL, *Mp = NULL;
+    int maps[54];
+    int np = couple(lv, sc, is, &Kp, &Mp, maps);
+    double *lp = malloc(sizeof(double) * np);
+    double *pp = malloc(sizeof(double) * (size_t)np * np);
+    double *udd = calloc((size_t)ni * nt, sizeof *udd);
+    double *f = malloc(sizeof(double) * np), *fm = malloc(sizeof(double) * nt),
+           *am = malloc(sizeof(double) * nt);
+    double pk[RUN_JOB_MAXNI], pj[RUN_JOB_MAXNI];
+    int npk = rc == 0 ? json_nums(strstr(js, "\"verify\":{"),
+                                  "interface_accel_peak", pj, RUN_JOB_MAXNI)
+                      : -1;
+    CHECK(npk == ni, "job A: the verify summary has %d interface "
+          "acceleration peaks (want one per DOF, %d)", npk, ni);
+    gm_err e = {0};
+    if (npk == ni && eigen(np, Kp, Mp, lp, pp) == 0) {
+        for (int m = 0; m < np; m++) {
+            double w = sqrt(fmax(lp[m], 0));
+            if (w < GM_RECOVER_RIGID_OMEGA)
+                w = 0;
+            for (int k = 0; k < nt; k++) {
+                gm_mp_base_force(k * dt, np, f);
+                double s = 0;
+                for (int j = 0; j < n; j++)
+                    s += pp[j + (size_t)np * m] * f[j];
+                fm[k] = s;
+            }
+            recover_sdof_ramp(w, 0, dt, nt, fm, 0, 0, NULL, NULL, am, &e);
+            for (int k = 0; k < nt; k++)
+                for (int a = 0; a < ni; a++)
+                    udd[a + (size_t)ni * k] +=
+                        pp[is->lv_dof[a] + (size_t)np * m] * am[k];
+        }
+        double err = 0, big = 0, q = 0;
+        int worst = 0;
+        for (int a = 0; a < ni; a++) {
+            pk[a] = 0;
+            for (int k = 0; k < nt; k++)
+                pk[a] = fmax(pk[a], fabs(udd[a + (size_t)ni * k]));
+            big = fmax(big, pk[a]);
+        }
+        for (int a = 0; a < ni; a++) {
+            /* the summary prints %.6g: up to MP_JOB_SUMMARY_RTOL of the
+               value is its rounding, on top of MP_TRAN_RTOL */
+            double d = fabs(pj[a] - pk[a]),
+                   tol = MP_TRAN_RTOL * big + MP_JOB_SUMMARY_RTOL * pk[a];
+            if (d / tol > q)
+                q = d / tol, err = d, worst = a;
+        }
+        char dn[32];
+        dof_name(is, worst, dn, sizeof dn);
+        CHECK(q <= 1, "job A: gmss verify's exact coupled transient = the "
+              "physical integration of LV + spacecraft: interface "
+              "acceleration peaks at the %d DOFs of 4 grids, worst %s %.6g "
+              "vs %.9g (%.2e; allowed %.0e of %.4g + the summary's 6 digits)",
+              ni, dn, pj[worst], pk[worst], err, MP_TRAN_RTOL, big);
+    }
+    free(js);
+    free(fhz);
+    free(psi);
+    free(M);
+    free(K);
+    free(lam);
+    free(phi);
+    free(Kp);
+    free(Mp);
+    free(lp);
+    free(pp);
+    free(udd);
+    free(f);
+    free(fm);
+    free(am);
+}
+
+/* Job B (2 % damping): its Q_s against the core chain on the same model,
+ * and gmss verify's bound / exact ratios of q_s printed. */
+static void check_job_b(const char *exe, const char *dir, const iset *is,
+                        int C, const double *phi_ic, const double *omega_c,
+                        const gm_cantilever *cd, const gm_cantilever *cs,
+                        const double *Kbbd, const double *Kbbs, int nt,
+                        double dt, const double *F_c)
+{
+    int ni = is->ni, S = cs->nmode;
+    char args[1024], *js = NULL;
+    snprintf(args, sizeof args, "verify '%s/job_b.ini' --json", dir);
+    int rc = gmss_json(exe, args, &js);
+    CHECK(rc == 0 && strstr(js, "\"cases\""), "job B: gmss verify, 2 %% "
+          "damping, exits %d", rc);
+    /* the job's cases, in order: form / lv / sc and Q_s */
+    gm_bound_case cs_[GM_BOUND_MAX_CASES];
+    double *Qj = malloc(sizeof(double) * (size_t)S * GM_BOUND_MAX_CASES);
+    int nc = 0;
+    const char *p = rc == 0 ? strstr(js, "\"cases\":[") : NULL;
+    while (p && nc < GM_BOUND_MAX_CASES) {
+        const char *qp = strstr(p, "\"Q_s\":[");
+        if (!qp || json_nums(qp, "Q_s", Qj + (size_t)S * nc, S) != S)
+            break;
+        char fo[32], lr[32], sr[32];
+        json_str_before(p, qp, "form", fo, sizeof fo);
+        json_str_before(p, qp, "lv", lr, sizeof lr);
+        json_str_before(p, qp, "sc", sr, sizeof sr);
+        cs_[nc] = (gm_bound_case){
+            !strcmp(fo, "srs-coupled") ? GM_BFORM_SRS_COUPLED
+                                       : GM_BFORM_PAPER,
+            GM_TUNE_NONE, !strcasecmp(lr, "abs") ? GM_COMB_ABS : GM_COMB_RSS,
+            !strcasecmp(sr, "abs") ? GM_COMB_ABS : GM_COMB_RSS};
+        nc++;
+        p = qp + 6;
+    }
+    CHECK(nc == 8, "job B: %d bound cases in the summary (paper, "
+          "srs-coupled x RSS, ABS x RSS, ABS: 8)", nc);
+    /* the core chain: recovery with the boundary stiffnesses, M0 = M_ii
+       and K0 = K_bb of the spacecraft, 2 % damping, forcing route */
+    double *omega_d = malloc(sizeof(double) * cd->nmode);
+    for (int d = 0; d < cd->nmode; d++)
+        omega_d[d] = sqrt(cd->lambda[d]);
+    gm_recover_input in = {.ni = ni, .C = C, .Sd = cd->nmode,
+                           .phi_ic = phi_ic, .omega_c = omega_c,
+                           .omega_d = omega_d, .m_di = cd->m_di,
+                           .M_iid = cd->M_ii, .M0 = cs->M_ii};
+    gm_recover_boundary bd = {.K_bbd = Kbbd, .K0 = Kbbs};
+    gm_recovery r = {0};
+    gm_err e = {0};
+    double fz[1] = {1}, xz[1] = {MP_ZETA};
+    int st = recover_modes_ex(&in, &bd, &r, &e);
+    int L = r.L;
+    double *Qdd = st ? NULL : malloc(sizeof(double) * (size_t)L * nt);
+    double *om_s = malloc(sizeof(double) * S), *xi_s = malloc(sizeof(double) * S);
+    for (int s = 0; s < S; s++)
+        om_s[s] = sqrt(cs->lambda[s]), xi_s[s] = MP_ZETA;
+    if (!st)
+        st = recover_damping_table(&r, 1, fz, xz, &e);
+    if (!st)
+        st = recover_accel_forcing(&r, nt, dt, F_c, Qdd, &e);
+    gm_results res = {0};
+    gm_bound_diag dg;
+    memset(&dg, 0, sizeof dg);
+    if (!st && nc > 0) {
+        gm_bound_lv blv = {.L = L, .ni = ni, .Omega = r.Omega, .xi = r.xi,
+                           .Psi = r.Psi, .M0 = cs->M_ii, .nt = nt, .dt = dt,
+                           .Qdd = Qdd, .ld_mode = 1, .ld_time = L};
+        gm_bound_sc bsc = {.S = S, .ni = ni, .omega = om_s, .xi = xi_s,
+                           .m_si = cs->m_di, .M_ii = cs->M_ii};
+        gm_bound_opts o; /* as the job's defaults (plugin/run_bound.c) */
+        bound_opts_default(&o);
+        o.rigid_hz = 0.01;
+        o.rigid_expected = 6;
+        o.xi_v0 = -1;
+        o.v0_npts = 50;
+        o.v0_pad_periods = 1;
+        o.rdd_rule = GM_RDD_MAX;
+        o.base_floor = 1;
+        o.truncation = 0;
+        o.want_grids = o.want_members = 0;
+        st = bound_run(&blv, &bsc, nc, cs_, &o, &res, &dg, &e);
+    }
+    CHECK(st == 0, "job B: the core chain (recover_modes_ex, "
+          "recover_accel_forcing, bound_run) on the same model (%s)",
+          st ? e.msg : "ok");
+    for (int k = 0; !st && k < nc; k++) {
+        double err = 0, big = 0;
+        for (int s = 0; s < S; s++) {
+            big = fmax(big, dg.cd[k].Q_s[s]);
+            err = fmax(err, fabs(Qj[(size_t)S * k + s] - dg.cd[k].Q_s[s]));
+        }
+        CHECK(err <= MP_JOB_BOUND_RTOL * big, "job B case %d (%s / LV %s / "
+              "SC %s): the job's Q_s of %d spacecraft modes = the core "
+              "chain's to %.2e of %.4g (<= %.0e; the summary prints 9 "
+              "digits)", k + 1, bound_form_name(cs_[k].form),
+              bound_comb_name(cs_[k].lv_rule),
+              bound_comb_name(cs_[k].sc_rule), S, err, big,
+              MP_JOB_BOUND_RTOL);
+    }
+    /* bound / exact of q_s per case from gmss verify (the default analysis
+       is paper RSS / RSS: no bound by construction; ABS is) */
+    const char *vq = rc == 0 ? strstr(js, "\"verify\":{") : NULL;
+    for (int k = 0; vq && k < nc; k++) {
+        const char *mp = strstr(vq, "\"modes\":");
+        if (!mp)
+            break;
+        double mn[1] = {NAN}, md = NAN, mx = NAN;
+        const char *a = strstr(mp, "\"min\":"), *b = strstr(mp, "\"median\":"),
+                   *c = strstr(mp, "\"max\":");
+        if (a && b && c) {
+            mn[0] = strtod(a + 6, NULL);
+            md = strtod(b + 9, NULL);
+            mx = strtod(c + 6, NULL);
+        }
+        char fo[32], lr[32], sr[32];
+        json_str_before(vq, mp, "form", fo, sizeof fo);
+        json_str_before(vq, mp, "lv", lr, sizeof lr);
+        json_str_before(vq, mp, "sc", sr, sizeof sr);
+        if (fo[0]) /* the q_s entry of a case (the others name none) */
+            printf("# job B, gmss verify, %s / LV %s / SC %s: bound / exact "
+                   "of q_s min %.4g median %.4g max %.4g\n", fo, lr, sr,
+                   mn[0], md, mx);
+        vq = mp + 8;
+    }
+    bound_diag_free(&dg);
+    gm_results_free(&res);
+    recover_free(&r);
+    free(Qdd);
+    free(om_s);
+    free(xi_s);
+    free(omega_d);
+    free(Qj);
+    free(js);
+}
+
+static void check_job(void)
+{
+    const char *exe = getenv("GMSS_EXE");
+    if (!exe || !*exe) {
+        printf("# GMSS_EXE not set: the multi-point job checks skipped\n");
+        return;
+    }
+    iset is = {.name = "job", .comps = {63, 7, 7, 7}};
+    iset_fill(&is);
+    int ni = is.ni, nt = MP_JOB_NT;
+    double dt = MP_JOB_DT;
+    frame lv, dum, sc;
+    build_lv(&lv);
+    build_sc(&dum, GM_MP_DUMMY_KS, GM_MP_DUMMY_MS, GM_MP_DUMMY_MT);
+    build_sc(&sc, GM_MP_SC_KS, GM_MP_SC_MS, GM_MP_SC_MT);
+    gm_cantilever cd = {0}, cs = {0};
+    gm_err e = {0};
+    double Kbbd[24 * 24], Kbbs[24 * 24];
+    char dir[] = "/tmp/gmss_mp_XXXXXX";
+    double *Kc = NULL, *Mc = NULL;
+    int mapd[54];
+    if (cantilever(&dum, &is, &cd) || cantilever(&sc, &is, &cs) ||
+        !mkdtemp(dir)) {
+        CHECK(0, "job fixture: cantilevered dummy and spacecraft, directory");
+        goto out0;
+    }
+    boundary_stiffness(&dum, &is, &cd, Kbbd);
+    boundary_stiffness(&sc, &is, &cs, Kbbs);
+    int C = couple(&lv, &dum, &is, &Kc, &Mc, mapd), S = cs.nmode,
+        Sd = cd.nmode, n = lv.n;
+    double *lam_c = malloc(sizeof(double) * C);
+    double *phi_c = malloc(sizeof(double) * (size_t)C * C);
+    double *omega_c = malloc(sizeof(double) * C);
+    double *phi_ic = malloc(sizeof(double) * (size_t)ni * C);
+    double *sh = calloc((size_t)(C > S ? C : S) * 9 * 6, sizeof *sh);
+    double *F_c = malloc(sizeof(double) * (size_t)C * nt);
+    double *q = malloc(sizeof(double) * (size_t)C * nt);
+    double *qd = malloc(sizeof(double) * (size_t)C * nt);
+    double *qdd = malloc(sizeof(double) * (size_t)C * nt);
+    double *f = malloc(sizeof(double) * C);
+    double *x = malloc(sizeof(double) * nt), *v = malloc(sizeof(double) * nt),
+           *acc = malloc(sizeof(double) * nt), *fm = malloc(sizeof(double) * nt);
+    int rc = eigen(C, Kc, Mc, lam_c, phi_c);
+    /* composite modes at the 4 grids, all 6 components */
+    static const int gid[4] = {101, 102, 103, 104};
+    for (int k = 0; !rc && k < C; k++) {
+        double w = sqrt(fmax(lam_c[k], 0));
+        omega_c[k] = w < GM_RECOVER_RIGID_OMEGA ? 0 : w;
+        for (int g = 0; g < 4; g++)
+            for (int c = 0; c < 6; c++)
+                sh[((size_t)k * 4 + g) * 6 + c] =
+                    phi_c[6 * LV_TOP(g) + c + (size_t)C * k];
+        for (int a = 0; a < ni; a++)
+            phi_ic[a + (size_t)ni * k] = phi_c[is.lv_dof[a] + (size_t)C * k];
+    }
+    if (!rc)
+        rc = put_modes(dir, "composite.h5", C, lam_c, 4, gid, sh,
+                       "COMPOSITE LV + DUMMY FREE-FREE");
+    char (*nm)[GM_NAME_MAX] = calloc((size_t)ni + 5, sizeof *nm);
+    double *row = calloc((size_t)(ni + 5) * (C > S ? C : S) + 1, sizeof *row);
+    if (!rc) { /* composite table */
+        snprintf(nm[0], sizeof nm[0], "mode");
+        snprintf(nm[1], sizeof nm[1], "genmass");
+        snprintf(nm[2], sizeof nm[2], "eigenvalue");
+        snprintf(nm[3], sizeof nm[3], "zeta");
+        for (int k = 0; k < C; k++) {
+            double *r = row + (size_t)4 * k;
+            r[0] = k + 1, r[1] = 1, r[2] = lam_c[k], r[3] = 0;
+        }
+        rc = put_table(dir, "composite.csv", 4, C, nm, row);
+    }
+    /* modal tables: mode, freq_hz, zeta, genmass, m_GRID_COMP */
+    for (int pass = 0; !rc && pass < 3; pass++) {
+        int N = pass == 0 ? Sd : S;
+        const double *lam = pass == 0 ? cd.lambda : cs.lambda;
+        const double *m = pass == 0 ? cd.m_di : cs.m_di;
+        double z = pass == 2 ? MP_ZETA : 0;
+        snprintf(nm[0], sizeof nm[0], "mode");
+        snprintf(nm[1], sizeof nm[1], "freq_hz");
+        snprintf(nm[2], sizeof nm[2], "zeta");
+        snprintf(nm[3], sizeof nm[3], "genmass");
+        for (int a = 0; a < ni; a++) {
+            char dn[32];
+            dof_name(&is, a, dn, sizeof dn);
+            snprintf(nm[4 + a], sizeof nm[4 + a], "m_%s", dn);
+        }
+        for (int k = 0; k < N; k++) {
+            double *r = row + (size_t)(4 + ni) * k;
+            r[0] = k + 1, r[1] = sqrt(lam[k]) / (2 * PI), r[2] = z, r[3] = 1;
+            for (int a = 0; a < ni; a++)
+                r[4 + a] = m[k + (size_t)N * a];
+        }
+        static const char *const tn[3] = {"dummy_modes.csv", "sc_a.csv",
+                                          "sc_b.csv"};
+        rc = put_table(dir, tn[pass], 4 + ni, N, nm, row);
+    }
+    if (!rc)
+        rc = put_iface(dir, "dummy_mass.csv", &is, cd.M_ii) ||
+             put_iface(dir, "dummy_kbb.csv", &is, Kbbd) ||
+             put_iface(dir, "sc_mass.csv", &is, cs.M_ii) ||
+             put_iface(dir, "sc_kbb.csv", &is, Kbbs);
+    if (!rc) { /* the spacecraft's cantilevered modes at its 9 nodes */
+        int ids[9];
+        for (int p = 0; p < 9; p++)
+            ids[p] = sc_node_id(p);
+        memset(sh, 0, sizeof(double) * (size_t)S * 9 * 6);
+        for (int k = 0; k < S; k++)
+            for (int o = 0; o < cs.no; o++)
+                sh[(size_t)k * 54 + cs.idof_o[o]] =
+                    cs.phi[o + (size_t)cs.no * k];
+        rc = put_modes(dir, "sc.h5", S, cs.lambda, 9, ids, sh,
+                       "NEW SPACECRAFT CANTILEVERED AT 4 GRIDS");
+    }
+    /* the event: the composite's exact undamped modal response to the
+       base force (piecewise linear between samples), q, qd, qdd */
+    for (int k = 0; !rc && k < nt; k++) {
+        gm_mp_base_force(k * dt, n, f);
+        for (int c = 0; c < C; c++) {
+            double s = 0;
+            for (int j = 0; j < n; j++)
+                s += phi_c[j + (size_t)C * c] * f[j];
+            F_c[c + (size_t)C * k] = s; /* [C-1] */
+        }
+    }
+    for (int c = 0; !rc && c < C; c++) {
+        for (int k = 0; k < nt; k++)
+            fm[k] = F_c[c + (size_t)C * k];
+        rc = recover_sdof_ramp(omega_c[c], 0, dt, nt, fm, 0, 0, x, v, acc, &e);
+        for (int k = 0; k < nt; k++) {
+            q[c + (size_t)C * k] = x[k];
+            qd[c + (size_t)C * k] = v[k];
+            qdd[c + (size_t)C * k] = acc[k];
+        }
+    }
+    if (!rc)
+        rc = put_hist(dir, "ev_qdd.csv", C, nt, dt, qdd) ||
+             put_hist(dir, "ev_qd.csv", C, nt, dt, qd) ||
+             put_hist(dir, "ev_q.csv", C, nt, dt, q);
+    static const char bounds_b[] = "form = paper,srs-coupled\n"
+                                   "combine_lv = rss,abs\n"
+                                   "combine_sc = rss,abs\n";
+    if (!rc)
+        rc = write_job(dir, "job_a.ini", MP_JOB_ZETA_NONE, "sc_a.csv",
+                       "truncation = off\n") ||
+             write_job(dir, "job_b.ini", MP_ZETA, "sc_b.csv", bounds_b);
+    CHECK(rc == 0, "job fixture written to %s (C %d composite, Sd %d dummy, "
+          "S %d spacecraft modes, n_i %d at 4 grids, %d samples)", dir, C, Sd,
+          S, ni, nt);
+    if (rc)
+        goto out1;
+    check_job_a(exe, dir, &is, &lv, &sc, &cs, Kbbs, nt, dt);
+    check_job_b(exe, dir, &is, C, phi_ic, omega_c, &cd, &cs, Kbbd, Kbbs, nt,
+                dt, F_c);
+    if (!getenv("GMSS_MP_KEEP")) {
+        char cmd[600];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+        if (system(cmd) != 0)
+            printf("# could not remove %s\n", dir);
+    } else {
+        printf("# job fixture kept in %s (GMSS_MP_KEEP)\n", dir);
+    }
+out1:
+    free(nm);
+    free(row);
+    free(lam_c);
+    free(phi_c);
+    free(omega_c);
+    free(phi_ic);
+    free(sh);
+    free(F_c);
+    free(q);
+    free(qd);
+    free(qdd);
+    free(f);
+    free(x);
+    free(v);
+    free(acc);
+    free(fm);
+out0:
+    free(Kc);
+    free(Mc);
+    cantilever_free(&cd);
+    cantilever_free(&cs);
+    frame_free(&lv);
+    frame_free(&dum);
+    frame_free(&sc);
+}
+
 int main(void)
 {
     /* 4 grids x 123456: n_i = 24 */
@@ -663,5 +1410,11 @@ int main(void)
     /* G1 123456, G2..G4 123 (pinned): n_i = 15 */
     iset mixed = {.name = "G1 123456, G2-G4 123", .comps = {63, 7, 7, 7}};
     check_set(&mixed);
+    /* the same model through gmss verify, end to end (two jobs) */
+    if (check_under_valgrind())
+        printf("# the multi-point jobs skipped under valgrind (plain and "
+               "ASan runs check them)\n");
+    else
+        check_job();
     return check_done();
 }
