@@ -1210,6 +1210,127 @@ static void check_job_b(const char *exe, const char *dir, const iset *is,
     free(js);
 }
 
+/* Run the gmss command, its stderr into buf; the exit status. */
+static int gmss_stderr(const char *exe, const char *args, char *buf,
+                       size_t cap)
+{
+    char cmd[2048];
+    snprintf(cmd, sizeof cmd, "'%s' %s 2>&1 >/dev/null </dev/null", exe, args);
+    FILE *p = popen(cmd, "r");
+    buf[0] = '\0';
+    if (!p)
+        return -1;
+    size_t n = fread(buf, 1, cap - 1, p);
+    buf[n] = '\0';
+    int rc = pclose(p);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/* dir/to = dir/from with the first occurrence of old replaced by new. */
+static int text_variant(const char *dir, const char *from, const char *to,
+                        const char *old, const char *new_)
+{
+    char p[600], buf[8192];
+    snprintf(p, sizeof p, "%s/%s", dir, from);
+    FILE *f = fopen(p, "r");
+    if (!f)
+        return -1;
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    char *at = strstr(buf, old);
+    if (!at)
+        return -1;
+    snprintf(p, sizeof p, "%s/%s", dir, to);
+    if (!(f = fopen(p, "w")))
+        return -1;
+    fprintf(f, "%.*s%s%s", (int)(at - buf), buf, new_, at + strlen(old));
+    return fclose(f);
+}
+
+/* dir/to = the n_i x n_i table dir/from with entry (r, c) set to v and,
+ * when swap >= 0, the names of columns swap and swap + 1 exchanged. */
+static int matrix_variant(const char *dir, const char *from, const char *to,
+                          int r, int c, double v, int swap)
+{
+    char p[600];
+    snprintf(p, sizeof p, "%s/%s", dir, from);
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    gm_file f;
+    gm_err e = {0};
+    if (gm_csv_read(p, &o, &f, &e))
+        return -1;
+    gm_table *t = &f.series[0];
+    if (r >= 0)
+        t->data[(size_t)r * t->ncol + c] = v;
+    if (swap >= 0) {
+        char tmp[GM_NAME_MAX];
+        memcpy(tmp, t->colname[swap], sizeof tmp);
+        memcpy(t->colname[swap], t->colname[swap + 1], sizeof tmp);
+        memcpy(t->colname[swap + 1], tmp, sizeof tmp);
+    }
+    snprintf(p, sizeof p, "%s/%s", dir, to);
+    int rc = csv_write_table(t, p, "gmss test_multipoint: a bad table", &e);
+    gm_file_free(&f);
+    return rc;
+}
+
+/* Bad multi-point inputs: each a clear error naming the file and the
+ * value, never a run. */
+static void check_job_errors(const char *exe, const char *dir)
+{
+    static const struct {
+        const char *what, *old, *new_, *want;
+    } tc[] = {
+        {"a grid missing from the composite shapes",
+         "104:123\n", "104:123, 105:1\n",
+         "has no shape at the interface grid 105 (interface_grids)"},
+        {"a component subset the tables do not have",
+         "102:123,", "102:12,",
+         "a multi-point interface of n_i = 14 DOFs needs 14 rows x 14 "
+         "columns"},
+        {"a non-symmetric dummy K_bb",
+         "dummy_kbb.csv", "bad_kbb.csv",
+         "dummy boundary stiffness: "},
+        {"an indefinite spacecraft M_ii",
+         "sc_mass.csv", "bad_mass.csv",
+         "not positive semi-definite: eigenvalue -"},
+        {"dummy mass columns in another order",
+         "dummy_mass.csv", "bad_order.csv",
+         "column 10 is '103_T2', expected '103_T1' (interface DOF 10 of 15: "
+         "grid 103 component T1"},
+        {"bounds from LV modes that do not carry the spacecraft's K_bb",
+         "[recovery]\n", "[recovery]\nm0 = dummy\n",
+         "bounded from LV modes loaded by the new spacecraft's M_ii and "
+         "boundary stiffness K_bb"},
+    };
+    /* K_bb,d(101_T1, 101_T2) set to 1e6 (K(2,1) is 1.76e7); M_ii(1,1) =
+       -50 (the spacecraft's is 420 + legs); the names of the columns 10 and
+       11 (103_T1, 103_T2) exchanged */
+    int rc = matrix_variant(dir, "dummy_kbb.csv", "bad_kbb.csv", 0, 1, 1e6,
+                            -1) ||
+             matrix_variant(dir, "sc_mass.csv", "bad_mass.csv", 0, 0, -50,
+                            -1) ||
+             matrix_variant(dir, "dummy_mass.csv", "bad_order.csv", -1, 0, 0,
+                            9);
+    CHECK(rc == 0, "bad-input variants of the multi-point job written");
+    for (size_t k = 0; !rc && k < sizeof tc / sizeof tc[0]; k++) {
+        char name[32], args[1024], err[8192];
+        snprintf(name, sizeof name, "bad_%zu.ini", k);
+        int w = text_variant(dir, "job_b.ini", name, tc[k].old, tc[k].new_);
+        snprintf(args, sizeof args, "run '%s/%s'", dir, name);
+        int st = w ? -2 : gmss_stderr(exe, args, err, sizeof err);
+        char *nl = strrchr(err, '\n');
+        if (nl && !nl[1])
+            *nl = '\0';
+        const char *last = strrchr(err, '\n');
+        CHECK(st == 1 && strstr(err, tc[k].want) != NULL, "multi-point job "
+              "with %s: exit %d (want 1), '%s'", tc[k].what, st,
+              last ? last + 1 : err);
+    }
+}
+
 static void check_job(void)
 {
     const char *exe = getenv("GMSS_EXE");
@@ -1363,6 +1484,7 @@ static void check_job(void)
     check_job_a(exe, dir, &is, &lv, &sc, &cs, Kbbs, nt, dt);
     check_job_b(exe, dir, &is, C, phi_ic, omega_c, &cd, &cs, Kbbd, Kbbs, nt,
                 dt, F_c);
+    check_job_errors(exe, dir);
     if (!getenv("GMSS_MP_KEEP")) {
         char cmd[600];
         snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
