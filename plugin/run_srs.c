@@ -37,7 +37,7 @@ int run_stage_srs(run_state *st, gm_err *e)
     }
     /* residual mass: M_res = M_ii - sum_s m_si m_si^T */
     int ni = st->ni;
-    double Mres[36], m_is[6];
+    double Mres[RUN_MAX_NI2], m_is[RUN_MAX_NI]; /* n_i <= RUN_MAX_NI (issue 17) */
     for (int j = 0; j < ni; j++)
         for (int i = 0; i < ni; i++) {
             double v = st->M_ii_i[i + ni * j];
