@@ -1315,6 +1315,17 @@ static void check_job_errors(const char *exe, const char *dir)
              matrix_variant(dir, "dummy_mass.csv", "bad_order.csv", -1, 0, 0,
                             9);
     CHECK(rc == 0, "bad-input variants of the multi-point job written");
+    /* the other commands on the good job: gmss recover (no spacecraft
+       needed but m0 = spacecraft loads it) and gmss srs (n_i-sized
+       residual mass) */
+    static const char *const cmd[2] = {"recover", "srs"};
+    for (int k = 0; k < 2; k++) {
+        char args[1024], err[8192];
+        snprintf(args, sizeof args, "%s '%s/job_b.ini'", cmd[k], dir);
+        int st = gmss_stderr(exe, args, err, sizeof err);
+        CHECK(st == 0, "gmss %s on the multi-point job: exit %d%s%.300s",
+              cmd[k], st, st ? ": " : "", st ? err : "");
+    }
     for (size_t k = 0; !rc && k < sizeof tc / sizeof tc[0]; k++) {
         char name[32], args[1024], err[8192];
         snprintf(name, sizeof name, "bad_%zu.ini", k);
