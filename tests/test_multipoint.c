@@ -830,7 +830,8 @@ static int gmss_json(const char *exe, const char *args, char **out)
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-static int write_job(const char *dir, const char *name, double zeta_lv,
+static int write_job(const char *dir, const char *name, const char *grids,
+                     double zeta_lv,
                      const char *sc_table, const char *bounds)
 {
     char path[512];
@@ -843,7 +844,7 @@ static int write_job(const char *dir, const char *name, double zeta_lv,
             "[inputs]\n"
             "composite_modes = composite.h5\n"
             "composite_table = composite.csv\n"
-            "interface_grids = 101:123456, 102:123, 103:123, 104:123\n"
+            "interface_grids = %s\n"
             "dummy_modes = dummy_modes.csv\n"
             "dummy_rigid_mass = dummy_mass.csv\n"
             "dummy_boundary_stiffness = dummy_kbb.csv\n"
@@ -857,7 +858,7 @@ static int write_job(const char *dir, const char *name, double zeta_lv,
             "[bounds]\n%s"
             "[outputs]\nbasename = %.*s\nop2 = no\nhdf5 = yes\nhtml = yes\n"
             "force = yes\n",
-            sc_table, zeta_lv, bounds, (int)(strlen(name) - 4), name);
+            grids, sc_table, zeta_lv, bounds, (int)(strlen(name) - 4), name);
     return fclose(f);
 }
 
@@ -1342,15 +1343,28 @@ static void check_job_errors(const char *exe, const char *dir)
     }
 }
 
-static void check_job(void)
+static void check_job(const int comps[4], int with_errors)
 {
     const char *exe = getenv("GMSS_EXE");
     if (!exe || !*exe) {
         printf("# GMSS_EXE not set: the multi-point job checks skipped\n");
         return;
     }
-    iset is = {.name = "job", .comps = {63, 7, 7, 7}};
+    iset is = {.name = "job", .comps = {comps[0], comps[1], comps[2],
+                                        comps[3]}};
     iset_fill(&is);
+    char grids[128];
+    size_t gl = 0;
+    for (int g = 0; g < 4; g++) {
+        gl += (size_t)snprintf(grids + gl, sizeof grids - gl, "%s%d:",
+                               g ? ", " : "", 101 + g);
+        for (int q = 0; q < 6; q++)
+            if (comps[g] & (1 << q))
+                gl += (size_t)snprintf(grids + gl, sizeof grids - gl, "%d",
+                                       q + 1);
+    }
+    printf("# multi-point job: interface_grids = %s (n_i %d)\n", grids,
+           is.ni);
     int ni = is.ni, nt = MP_JOB_NT;
     double dt = MP_JOB_DT;
     frame lv, dum, sc;
@@ -1484,9 +1498,10 @@ static void check_job(void)
                                    "combine_lv = rss,abs\n"
                                    "combine_sc = rss,abs\n";
     if (!rc)
-        rc = write_job(dir, "job_a.ini", MP_JOB_ZETA_NONE, "sc_a.csv",
+        rc = write_job(dir, "job_a.ini", grids, MP_JOB_ZETA_NONE, "sc_a.csv",
                        "truncation = off\n") ||
-             write_job(dir, "job_b.ini", MP_ZETA, "sc_b.csv", bounds_b);
+             write_job(dir, "job_b.ini", grids, MP_ZETA, "sc_b.csv",
+                       bounds_b);
     CHECK(rc == 0, "job fixture written to %s (C %d composite, Sd %d dummy, "
           "S %d spacecraft modes, n_i %d at 4 grids, %d samples)", dir, C, Sd,
           S, ni, nt);
@@ -1495,7 +1510,8 @@ static void check_job(void)
     check_job_a(exe, dir, &is, &lv, &sc, &cs, Kbbs, nt, dt);
     check_job_b(exe, dir, &is, C, phi_ic, omega_c, &cd, &cs, Kbbd, Kbbs, nt,
                 dt, F_c);
-    check_job_errors(exe, dir);
+    if (with_errors) /* the messages name the mixed set's DOFs */
+        check_job_errors(exe, dir);
     if (!getenv("GMSS_MP_KEEP")) {
         char cmd[600];
         snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
@@ -1547,7 +1563,11 @@ int main(void)
     if (check_under_valgrind())
         printf("# the multi-point jobs skipped under valgrind (plain and "
                "ASan runs check them)\n");
-    else
-        check_job();
+    else    {
+        static const int mixed_c[4] = {63, 7, 7, 7}, full_c[4] = {63, 63, 63,
+                                                                    63};
+        check_job(mixed_c, 1);
+        check_job(full_c, 0);
+    }
     return check_done();
 }
