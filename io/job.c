@@ -123,6 +123,7 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS, SEC_INPUTS, "spacecraft_boundary_stiffness", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_MODES, SEC_INPUTS, "dummy_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_RIGID_MASS, SEC_INPUTS, "dummy_rigid_mass", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_DUMMY_DAMPING, SEC_INPUTS, "dummy_damping", T_REAL, 0, 1, OPEN_HI, NULL},
     {JOB_K_SPACECRAFT_MODES, SEC_INPUTS, "spacecraft_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_SUBCASE, SEC_INPUTS, "spacecraft_subcase", T_INT, 0, 99999999, 0, NULL},
     {JOB_K_SPACECRAFT_TABLE, SEC_INPUTS, "spacecraft_table", T_INFILE, 0, 0, 0, NULL},
@@ -139,7 +140,7 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_OTM_DISP_ROWS, SEC_INPUTS, "spacecraft_otm_disp_rows", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE, SEC_INPUTS, "spacecraft_otm_force", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE_ROWS, SEC_INPUTS, "spacecraft_otm_force_rows", T_INFILE, 0, 0, 0, NULL},
-    {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL, 0, 1, OPEN_HI, NULL},
+    {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL_OR_FILE, 0, 1, OPEN_HI, NULL},
     {JOB_K_GPWG_CHECK, SEC_INPUTS, "gpwg_check", T_ENUM, 0, 0, 0, names_gpwg},
     /* issue 17 (histories) */
     {JOB_K_COMPOSITE_KEEP_MODES, SEC_INPUTS, "composite_keep_modes", T_INT, 1, 1000000, 0, NULL},
@@ -691,6 +692,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_DUMMY_RIGID_MASS: return set_path(c, k->name, &j->dummy_rigid_mass, v, 1);
     case JOB_K_DUMMY_BOUNDARY_STIFFNESS: return set_path(c, k->name, &j->dummy_boundary_stiffness, v, 1);
     case JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS: return set_path(c, k->name, &j->spacecraft_boundary_stiffness, v, 1);
+    case JOB_K_DUMMY_DAMPING: j->dummy_damping = dv; break;
     case JOB_K_SPACECRAFT_MODES: return set_path(c, k->name, &j->spacecraft_modes, v, 1);
     case JOB_K_SPACECRAFT_SUBCASE: j->spacecraft_subcase = (int)iv; break;
     case JOB_K_SPACECRAFT_TABLE: return set_path(c, k->name, &j->spacecraft_table, v, 1);
@@ -713,7 +715,21 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_SPACECRAFT_OTM_DISP_ROWS: return set_path(c, k->name, &j->spacecraft_otm_disp_rows, v, 1);
     case JOB_K_SPACECRAFT_OTM_FORCE: return set_path(c, k->name, &j->spacecraft_otm_force, v, 1);
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return set_path(c, k->name, &j->spacecraft_otm_force_rows, v, 1);
-    case JOB_K_SPACECRAFT_DAMPING: j->spacecraft_damping = dv; break;
+    case JOB_K_SPACECRAFT_DAMPING:
+        /* issue 17: one ratio, or a CSV freq_hz,zeta evaluated at f_s */
+        if (is_number) {
+            j->spacecraft_damping = dv;
+            free(j->spacecraft_damping_table);
+            j->spacecraft_damping_table = NULL;
+            break;
+        }
+        if (!path_exists(j, v))
+            return ctx_fail(c, GMSS_E_FORMAT, k->name, "'%s' is neither a "
+                            "damping ratio (a fraction of critical, e.g. "
+                            "0.01 for 1 %%) nor an existing CSV table "
+                            "freq_hz,zeta", v);
+        j->spacecraft_damping = -1;
+        return set_path(c, k->name, &j->spacecraft_damping_table, v, 1);
     case JOB_K_M0:
         if (ev >= 0) {
             j->m0 = ev == 0   ? JOB_M0_ZERO
@@ -1070,6 +1086,8 @@ static void job_defaults(gm_job *j)
 {
     j->composite_damping = -1;
     j->spacecraft_damping = -1;
+    j->spacecraft_damping_table = NULL;
+    j->dummy_damping = -1;
     j->interface_components = 0x3f;
     j->n_interface = 6;
     j->m0 = JOB_M0_DUMMY;
@@ -1253,7 +1271,9 @@ static int job_check_multipoint(job_ctx *c)
                 "interface needs the new spacecraft's boundary stiffness "
                 "K_bb = K_ii + K_io phi_R (n_i x n_i)") ||
         require(c, JOB_K_SPACECRAFT_RIGID_MASS, "a multi-point interface "
-                "needs the new spacecraft's n_i x n_i M_ii"))
+                "needs the new spacecraft's n_i x n_i M_ii") ||
+        require(c, JOB_K_SPACECRAFT_TABLE, "a multi-point interface takes "
+                "the new spacecraft's modal table with m_GRID_COMP columns"))
         return c->e->status;
     if (!L[JOB_K_M0])
         j->m0 = JOB_M0_SPACECRAFT;
@@ -1307,8 +1327,7 @@ static int job_check(job_ctx *c)
     if (require(c, JOB_K_COMPOSITE_MODES, "the composite LV + dummy modes") ||
         (!L[JOB_K_INTERFACE_GRIDS] &&
          require(c, JOB_K_INTERFACE_GRID, "the interface grid id")) ||
-        require(c, JOB_K_DUMMY_MODES, "the dummy's modal table") ||
-        require(c, JOB_K_DUMMY_RIGID_MASS, "the dummy's rigid mass"))
+        require(c, JOB_K_DUMMY_MODES, "the dummy's modal table"))
         return c->e->status;
     /* the Craig-Bampton route (doc/craig-bampton.md) replaces the modes
        file, its table and the rigid mass */
@@ -1316,7 +1335,7 @@ static int job_check(job_ctx *c)
     static const job_key cb_only[] = {
         JOB_K_SPACECRAFT_CB_BSET, JOB_K_SPACECRAFT_OTM_DISP,
         JOB_K_SPACECRAFT_OTM_DISP_ROWS, JOB_K_SPACECRAFT_OTM_FORCE,
-        JOB_K_SPACECRAFT_OTM_FORCE_ROWS, JOB_K_SPACECRAFT_DAMPING};
+        JOB_K_SPACECRAFT_OTM_FORCE_ROWS};
     static const job_key not_cb[] = {
         JOB_K_SPACECRAFT_MODES, JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_K,
         JOB_K_SPACECRAFT_M, JOB_K_SPACECRAFT_LTM};
@@ -1363,14 +1382,28 @@ static int job_check(job_ctx *c)
                             "column) and spacecraft_damping");
     }
     if (!cb &&
-        (require(c, JOB_K_SPACECRAFT_MODES, "the new spacecraft's modes") ||
-         require(c, JOB_K_SPACECRAFT_TABLE, "the new spacecraft's modal table")))
+        require(c, JOB_K_SPACECRAFT_MODES, "the new spacecraft's modes"))
         return c->e->status;
-    if (!cb && !L[JOB_K_SPACECRAFT_RIGID_MASS] &&
-        !(L[JOB_K_SPACECRAFT_K] && L[JOB_K_SPACECRAFT_M]))
-        return key_fail(c, JOB_K_SPACECRAFT_RIGID_MASS, GMSS_E_FORMAT,
-                        "required key missing (give the rigid mass, or "
-                        "spacecraft_k and spacecraft_m)");
+    /* issue 17 item 3: the modal table is one route; without it the
+       frequencies and generalized masses come from the modes file (LAMA),
+       m_si from its MEFFMASS (MPFACS) or from spacecraft_k / _m, M_ii from
+       spacecraft_rigid_mass, MEFFMASS RBMASSS, the OGPWG or K / M (the
+       run says which, doc/job-file.md "Tables from NASTRAN output"), and
+       the damping from spacecraft_damping */
+    if (!cb && !!L[JOB_K_SPACECRAFT_TABLE] == !!L[JOB_K_SPACECRAFT_DAMPING])
+        return key_fail(c, L[JOB_K_SPACECRAFT_TABLE]
+                               ? JOB_K_SPACECRAFT_DAMPING
+                               : JOB_K_SPACECRAFT_TABLE,
+                        L[JOB_K_SPACECRAFT_TABLE] ? GMSS_E_ARG
+                                                  : GMSS_E_FORMAT,
+                        L[JOB_K_SPACECRAFT_TABLE]
+                            ? "the spacecraft's damping comes from exactly "
+                              "one of spacecraft_table (its zeta column) "
+                              "and spacecraft_damping"
+                            : "required key missing (the new spacecraft's "
+                              "modal table, or spacecraft_damping with the "
+                              "frequencies, generalized masses and MEFFMASS "
+                              "of a NASTRAN modes file)");
     if (!!L[JOB_K_SPACECRAFT_K] != !!L[JOB_K_SPACECRAFT_M]) {
         job_key k = L[JOB_K_SPACECRAFT_K] ? JOB_K_SPACECRAFT_K
                                           : JOB_K_SPACECRAFT_M;
@@ -1791,6 +1824,7 @@ void job_free(gm_job *job)
         &job->spacecraft_otm_disp_rows, &job->spacecraft_otm_force,
         &job->spacecraft_otm_force_rows,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
+        &job->spacecraft_damping_table,
         &job->weights_sc_table,
         &job->out_dir, &job->basename, &job->tidy_notes,
     };
@@ -1946,6 +1980,11 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_DUMMY_RIGID_MASS: return j->dummy_rigid_mass;
     case JOB_K_DUMMY_BOUNDARY_STIFFNESS: return j->dummy_boundary_stiffness;
     case JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS: return j->spacecraft_boundary_stiffness;
+    case JOB_K_DUMMY_DAMPING:
+        if (j->dummy_damping < 0)
+            return NULL;
+        fmt_real(b, cap, j->dummy_damping);
+        return b;
     case JOB_K_SPACECRAFT_MODES: return j->spacecraft_modes;
     case JOB_K_SPACECRAFT_SUBCASE: snprintf(b, cap, "%d", j->spacecraft_subcase); return b;
     case JOB_K_SPACECRAFT_TABLE: return j->spacecraft_table;
@@ -1973,6 +2012,8 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_SPACECRAFT_OTM_FORCE: return j->spacecraft_otm_force;
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return j->spacecraft_otm_force_rows;
     case JOB_K_SPACECRAFT_DAMPING:
+        if (j->spacecraft_damping_table)
+            return j->spacecraft_damping_table;
         if (j->spacecraft_damping < 0)
             return NULL;
         fmt_real(b, cap, j->spacecraft_damping);
