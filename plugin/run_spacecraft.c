@@ -218,7 +218,7 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
                        st->M_ii[0], out.M_ii[0] / st->M_ii[0]);
         goto done;
     }
-    memcpy(st->M_ii, out.M_ii, sizeof st->M_ii);
+    memcpy(st->M_ii, out.M_ii, 36 * sizeof *st->M_ii); /* 6 x 6: one grid */
     memcpy(st->m_si, out.m_si, (size_t)S * 6 * sizeof *st->m_si);
     /* phi_R = -K_oo^-1 K_oi per point for the truncation corrections
        (method §1.1, §8): interface DOFs the identity; a point of the
