@@ -218,7 +218,7 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
                        st->M_ii[0], out.M_ii[0] / st->M_ii[0]);
         goto done;
     }
-    memcpy(st->M_ii, out.M_ii, sizeof st->M_ii);
+    memcpy(st->M_ii, out.M_ii, 36 * sizeof *st->M_ii); /* 6 x 6: one grid */
     memcpy(st->m_si, out.m_si, (size_t)S * 6 * sizeof *st->m_si);
     /* phi_R = -K_oo^-1 K_oi per point for the truncation corrections
        (method §1.1, §8): interface DOFs the identity; a point of the
@@ -625,14 +625,14 @@ static int spacecraft_cb(run_state *st, gm_err *e)
         if ((s = run_read_table(c->spacecraft_table, "spacecraft table", &tf, e)))
             goto done;
         const gm_table *t = &tf.series[0];
-        int jm, jf, jz, jmi[6];
+        int jm, jf, jz, jmi[RUN_MAX_NI];
         s = run_need_col(t, c->spacecraft_table, "mode", &jm, e);
         if (!s)
             s = run_need_col(t, c->spacecraft_table, "freq_hz", &jf, e);
         if (!s)
             s = run_need_col(t, c->spacecraft_table, "zeta", &jz, e);
         if (!s && run_col_index(t, "m_T1") >= 0) {
-            s = run_need_mpf_cols(t, c->spacecraft_table, jmi, e);
+            s = run_need_iface_mpf_cols(st, t, c->spacecraft_table, jmi, e);
             st->have_tab_mpf = !s;
         }
         for (int k = 0; k < S && !s; k++) {
@@ -967,6 +967,7 @@ static int spacecraft_mii(run_state *st, const gm_modeset *m,
 }
 
 static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e);
+static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e);
 static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
                            gm_err *e);
 
@@ -1010,7 +1011,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     st->S = S;
     st->omega_s = gm_calloc_array((size_t)S, sizeof(double));
     st->xi_s = gm_calloc_array((size_t)S, sizeof(double));
-    st->m_si = gm_calloc_array((size_t)S * 6, sizeof(double));
+    st->m_si = gm_calloc_array((size_t)S * st->n6, sizeof(double));
     if (!st->omega_s || !st->xi_s || !st->m_si)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
 
@@ -1030,7 +1031,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     if ((s = run_read_table(c->spacecraft_table, "spacecraft table", &tf, e)))
         return s;
     const gm_table *t = &tf.series[0];
-    int jm, jf, jz, jmi[6];
+    int jm, jf, jz, jmi[RUN_MAX_NI];
     int jg = run_col_index(t, "genmass");
     s = run_need_col(t, c->spacecraft_table, "mode", &jm, e);
     if (!s)
@@ -1042,7 +1043,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     int km = c->spacecraft_k && c->spacecraft_m;
     st->have_tab_mpf = 0;
     if (!s && (!km || run_col_index(t, "m_T1") >= 0)) {
-        s = run_need_mpf_cols(t, c->spacecraft_table, jmi, e);
+        s = run_need_iface_mpf_cols(st, t, c->spacecraft_table, jmi, e);
         st->have_tab_mpf = !s;
     }
     for (int k = 0; k < S && !s; k++) {
@@ -1087,7 +1088,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
         }
         st->omega_s[k] = TWO_PI * f;
         st->xi_s[k] = row[jz];
-        for (int i = 0; i < 6; i++)
+        for (int i = 0; i < st->n6; i++)
             st->m_si[k + (size_t)S * i] = st->have_tab_mpf ? row[jmi[i]] : 0;
         if ((s = spacecraft_unit_mass(m, k, g, e)))
             break;
@@ -1111,9 +1112,11 @@ static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
     int km = c->spacecraft_k && c->spacecraft_m;
     st->have_tab_mass = c->spacecraft_rigid_mass != NULL;
     if (st->have_tab_mass &&
-        (s = run_read_rigid_mass(c->spacecraft_rigid_mass,
-                                 "spacecraft rigid mass", st->M_ii, e)))
+        (s = run_read_iface_matrix(st, c->spacecraft_rigid_mass,
+                                   "spacecraft rigid mass", st->M_ii, e)))
         return s;
+    if (st->ngrid > 1) /* issue 17: a multi-point interface */
+        return spacecraft_multipoint(st, m, e);
     if ((s = spacecraft_mii(st, m, mf, e)))
         return s;
     /* coordinate systems of the interface grid in the two decks (what the
@@ -1132,6 +1135,42 @@ static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
         return gm_err_prefix(e, "spacecraft from K and M (method §1): ");
     if (!st->phi_R_pt && (s = spacecraft_rigid_geometry(st, m, e)))
         return s;
+    return spacecraft_finish(st, m, e);
+}
+
+/* issue 17, a multi-point interface (modal-table route): the grids'
+ * output systems against the composite's, the boundary stiffness K_bb,
+ * no truncation data (phi_R at every point is not a rigid-body motion
+ * there and the table route has none). */
+static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
+{
+    const gm_job *c = st->c;
+    for (int a = 0; a < st->ni; a++) {
+        int pi = gm_modeset_point_index(m, st->dof_grid[a]);
+        if (pi >= 0 && m->point[pi].cd >= 0 && st->dof_cd[a] >= 0 &&
+            m->point[pi].cd != st->dof_cd[a])
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "interface grid %d: output coordinate system "
+                              "%d in %s but %d in %s: the decks do not match "
+                              "(give both in the same system)",
+                              st->dof_grid[a], m->point[pi].cd,
+                              c->spacecraft_modes, st->dof_cd[a],
+                              c->composite_modes);
+    }
+    st->K_bbs = gm_calloc_array((size_t)st->ni * st->ni, sizeof(double));
+    if (!st->K_bbs)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    int s = run_read_iface_matrix(st, c->spacecraft_boundary_stiffness,
+                                  "spacecraft boundary stiffness", st->K_bbs,
+                                  e);
+    if (s)
+        return s;
+    gm_logf(st->log, GMSS_LOG_WARNING,
+            "multi-point interface (%d grids, n_i = %d): no truncation "
+            "corrections (the new spacecraft's constraint modes phi_R at "
+            "every point are not in the modal-table route); grid "
+            "accelerations are relative to the interface motion",
+            st->ngrid, st->ni);
     return spacecraft_finish(st, m, e);
 }
 
@@ -1165,12 +1204,12 @@ static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e)
             "new spacecraft: %d cantilevered modes (%.4g .. %.4g Hz), %d "
             "points, %d element-result blocks, mass %.6g",
             S, st->omega_s[0] / TWO_PI, st->omega_s[S - 1] / TWO_PI,
-            m->npoint, nblk, st->M_ii[0]);
+            m->npoint, nblk, run_iface_mass(st, st->M_ii));
     json_t *js = run_js_obj(st, st->js, "spacecraft");
     run_js_set(st, js, "modes", json_integer(S));
     run_js_set(st, js, "points", json_integer(m->npoint));
     run_js_set(st, js, "element_blocks", json_integer(nblk));
-    run_js_set(st, js, "mass", run_js_num("%.9g", st->M_ii[0]));
+    run_js_set(st, js, "mass", run_js_num("%.9g", run_iface_mass(st, st->M_ii)));
     /* issue 17: where m_si came from (the table's path, "MEFFMASS
        MPFACS", K/M or the Craig-Bampton matrices) */
     run_js_set(st, js, "m_si_from",

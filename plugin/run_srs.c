@@ -39,7 +39,7 @@ int run_srs_v0(run_state *st, gm_table *tv_out, gm_table *tc_out,
     }
     /* residual mass: M_res = M_ii - sum_s m_si m_si^T */
     int ni = st->ni;
-    double Mres[36], m_is[6];
+    double Mres[RUN_MAX_NI2], m_is[RUN_MAX_NI]; /* n_i <= RUN_MAX_NI (issue 17) */
     for (int j = 0; j < ni; j++)
         for (int i = 0; i < ni; i++) {
             double v = st->M_ii_i[i + ni * j];

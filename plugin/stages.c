@@ -148,10 +148,15 @@ static int parse_components(const char *s, unsigned *out)
 
 static void set_comps(run_state *st, unsigned comps)
 {
+    /* one interface grid: 6-component storage (run_interface_dofs) */
+    st->ngrid = 1;
+    st->n6 = 6;
     st->ni = 0;
     for (int q = 0; q < 6; q++)
-        if (comps & (1u << q))
+        if (comps & (1u << q)) {
+            st->dof_comp[st->ni] = q;
             st->icomp[st->ni++] = q;
+        }
 }
 
 static char *options_text(const char *lines, char **out_ini);
@@ -422,10 +427,14 @@ static int job_state(gmss_session *s, const char *job_path, gm_job *job,
     int r = job_load(job_path, job, e);
     if (r)
         return r;
+    if (job->n_interface_grids > 1)
+        return gm_err_set(e, GMSS_E_UNSUPPORTED, "%s: interface_grids: the "
+                          "stage objects take one interface grid (6 x 6 "
+                          "masses); a multi-point interface (%d grids) runs "
+                          "through gmss_run_job", job->source,
+                          job->n_interface_grids);
     state_begin(st, job, log, s);
-    for (int q = 0; q < 6; q++)
-        if (job->interface_components & (1u << q))
-            st->icomp[st->ni++] = q;
+    set_comps(st, job->interface_components);
     if (st->ni < 1)
         return gm_err_set(e, GMSS_E_ARG, "%s: interface_components: none",
                           job->source);
@@ -923,11 +932,11 @@ static int stage_state(run_state *st, const gmss_lvmodes *lv,
     st->m_di = dup_doubles(lv->m_di, 6 * (size_t)lv->Sd);
     if (!st->omega_d || !st->xi_d || !st->m_di)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    memcpy(st->M_iid, lv->M_iid, sizeof st->M_iid);
+    memcpy(st->M_iid, lv->M_iid, sizeof lv->M_iid); /* 6 x 6 */
     if (lv->m0_kind == JOB_M0_FILE)
-        memcpy(st->M0, lv->M0, sizeof st->M0);
+        memcpy(st->M0, lv->M0, sizeof lv->M0);
     else
-        memcpy(st->M0, lv->M_iid, sizeof st->M0); /* m0 = dummy */
+        memcpy(st->M0, lv->M_iid, sizeof lv->M_iid); /* m0 = dummy */
     if (sc) {
         if (sc->comps && sc->comps != lv->comps)
             return gm_err_set(e, GMSS_E_ARG, "the spacecraft was read for "
@@ -939,7 +948,7 @@ static int stage_state(run_state *st, const gmss_lvmodes *lv,
         st->omega_s = ss->omega_s;
         st->xi_s = ss->xi_s;
         st->m_si = ss->m_si;
-        memcpy(st->M_ii, ss->M_ii, sizeof st->M_ii);
+        memcpy(st->M_ii, ss->M_ii, 36 * sizeof *st->M_ii); /* 6 x 6 */
         st->scf = ss->scf; /* borrowed: never freed here */
         st->scm = ss->scm;
         st->phi_R_pt = ss->phi_R_pt;
