@@ -544,6 +544,30 @@ int run_stage_bound(run_state *st, gm_err *e)
     if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
         return s;
     const gm_bound_diag *d = &st->diag;
+    /* The absolute accelerations of the interface grid itself are the
+       interface acceleration the truncation term carries (core/bound.c:
+       at interface DOFs the term is Rdd_i), the M0-loaded LV's, not the
+       coupled one: measured far below the exact coupled peaks on every
+       problem of doc/conservatism.md (3.4e-9 in R1, 0.023 in R2, 0.055 in
+       T3 on the sample; the coupled T3 peak is 18 x the M0-loaded one).
+       The method has no bound of the coupled interface acceleration, so
+       this is a warning, not a correction. */
+    if (c->truncation && sc.phi_R_pt && st->ngrid == 1 && st->scm)
+        for (int32_t p = 0; p < st->scm->npoint; p++)
+            if (st->scm->point[p].id == c->interface_grid) {
+                gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s: the "
+                        "absolute-acceleration bounds of the interface grid "
+                        "%d are the M0-loaded LV's interface acceleration, "
+                        "not the coupled one, which the method does not "
+                        "bound: they are not bounds (measured down to "
+                        "3.4e-9 of the exact coupled peaks, 0.055 in T3, on "
+                        "the sample; doc/conservatism.md); the other "
+                        "grids' absolute accelerations carry the same term "
+                        "phi_R Rdd_i (measured bounded on those problems "
+                        "except a truncated spacecraft)", st->ev->name,
+                        (int)c->interface_grid);
+                break;
+            }
     gm_logf(st->log, GMSS_LOG_INFO,
             "bounds, event %s: %d cases, %d LV modes (%d rigid) x %d "
             "spacecraft modes, %d interface components; effective mass "

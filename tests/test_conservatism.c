@@ -307,6 +307,64 @@ static void problem(const char *variant, int want_items)
         fprintf(stderr, "could not remove %s\n", dir);
 }
 
+/* The interface grid's own absolute accelerations (the OP2 spacecraft
+ * with geometry: accelerations absolute) are the M0-loaded interface
+ * acceleration, not bounds: the run says so, and the verify CSV shows the
+ * warning is true (the grid's smallest ratio below 1) while it stays
+ * silent with relative accelerations (the punch spacecraft, above). */
+static void interface_grid_warning(void)
+{
+    char dir[] = "/tmp/gmss_cons_XXXXXX", args[1024], path[600];
+    CHECK(mkdtemp(dir) != NULL, "interface grid: scratch dir");
+    snprintf(args, sizeof args, "demo '%s' --quiet", dir);
+    int rc = run(args);
+    CHECK(rc == 0 && write_default_job(dir) == 0,
+          "interface grid: demo and job (%d)", rc);
+    snprintf(args, sizeof args, "sed -i 's/^spacecraft_modes = .*/"
+             "spacecraft_modes = newsc_modes.op2/' '%s/rec.ini'", dir);
+    CHECK(system(args) == 0, "interface grid: the OP2 spacecraft named");
+    snprintf(args, sizeof args, "verify '%s/rec.ini' --json --quiet", dir);
+    rc = run(args);
+    const char *w = "absolute-acceleration bounds of the interface grid 116 "
+                    "are the M0-loaded LV's interface acceleration";
+    CHECK(rc == 0 && strstr(err_, w) && strstr(out_, w),
+          "interface grid: the warning on stderr and in the summary (%d: "
+          "%.300s)", rc, err_);
+    snprintf(path, sizeof path, "%s/rec_thrust_verify.csv", dir);
+    FILE *f = fopen(path, "r");
+    char line[2048];
+    double gmin = INFINITY, omin = INFINITY;
+    while (f && fgets(line, sizeof line, f)) {
+        /* kind column 8, "item" column 9, ratio column 15 */
+        char *fld[20];
+        int nf = 0, inq = 0;
+        fld[nf++] = line;
+        for (char *q = line; *q && nf < 20; q++) {
+            if (*q == '"')
+                inq = !inq;
+            else if (*q == ',' && !inq) {
+                *q = '\0';
+                fld[nf++] = q + 1;
+            }
+        }
+        if (nf < 15 || strcmp(fld[7], "accelerations") != 0)
+            continue;
+        double r = strtod(fld[14], NULL);
+        if (strstr(fld[8], "116 "))
+            gmin = fmin(gmin, r);
+        else
+            omin = fmin(omin, r);
+    }
+    if (f)
+        fclose(f);
+    CHECK(gmin < 1 && omin >= 1,
+          "interface grid: its absolute accelerations below 1 (smallest "
+          "%.3g), every other grid's bounded (smallest %.3g)", gmin, omin);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    if (system(args) != 0)
+        fprintf(stderr, "could not remove %s\n", dir);
+}
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -322,6 +380,7 @@ int main(void)
     /* 80 CBAR components; 60 grid DOFs (10 grids x 6) */
     problem("default", 60);
     problem("inertia", 60);
+    interface_grid_warning();
 
     /* where the method is measured not to bound (mass ratio 0.1: member
        loads 0.949, displacements 0.358 of the exact peaks with paper ABS /
