@@ -336,14 +336,20 @@ int main(void) {
     snprintf(p, sizeof p, "%s/gmss_sample_thrust_qddot.csv", dir);
     double *qcsv = csv_read(s, p, &nr, &nc);
     CHECK(qcsv && nc == L + 1, "job: %s, %d x %d", p, nr, nc);
-    CHECK_CALL(gst_ = gmss_session_set_param(s, GMSS_PARAM_RUN_STOP, 3),
-               gst_ == GMSS_OK, "run stop: srs");
-    st = gmss_run_job(s, job, &sum);
-    CHECK(st == GMSS_OK, "gmss_run_job (srs) on the sample (%s)",
-          gmss_last_error());
-    snprintf(p, sizeof p, "%s/gmss_sample_thrust_v0.csv", dir);
-    double *vcsv = csv_read(s, p, &vr, &vc);
-    CHECK(vcsv && vr == L && vc == 11, "job: %s, %d x %d", p, vr, vc);
+    /* gmss srs's v0 table: a second run of the job (under valgrind the
+       plain and ASan runs compare it; the stage's spectra still run) */
+    const int vg = check_under_valgrind();
+    double *vcsv = NULL;
+    if (!vg) {
+        CHECK_CALL(gst_ = gmss_session_set_param(s, GMSS_PARAM_RUN_STOP, 3),
+                   gst_ == GMSS_OK, "run stop: srs");
+        st = gmss_run_job(s, job, &sum);
+        CHECK(st == GMSS_OK, "gmss_run_job (srs) on the sample (%s)",
+              gmss_last_error());
+        snprintf(p, sizeof p, "%s/gmss_sample_thrust_v0.csv", dir);
+        vcsv = csv_read(s, p, &vr, &vc);
+        CHECK(vcsv && vr == L && vc == 11, "job: %s, %d x %d", p, vr, vc);
+    }
     gmss_session_set_param(s, GMSS_PARAM_RUN_STOP, 0);
 
     /* 2. the same deliveries as objects (the runner's readers), their
@@ -357,7 +363,7 @@ int main(void) {
                "spacecraft_from_job (%s)", gmss_last_error());
     CHECK_CALL(gst_ = gmss_history_from_job(s, job, 0, &h0), gst_ == GMSS_OK,
                "history_from_job (%s)", gmss_last_error());
-    if (!lv0 || !sc0 || !h0 || L <= 0 || S <= 0 || !qcsv || !vcsv)
+    if (!lv0 || !sc0 || !h0 || L <= 0 || S <= 0 || !qcsv || (!vcsv && !vg))
         return check_done();
     size_t C = 0, Sd = 0, Ss = 0, nt = 0, nm = 0;
     int has_m0 = -1, shapes = -1;
@@ -493,16 +499,19 @@ int main(void) {
     double *V = malloc(vrow * vcol * sizeof *V + 1);
     const char *cn = NULL;
     CHECK_CALL(gst_ = gmss_spectra_copy(sp, vrow * vcol, V),
-               gst_ == GMSS_OK && (long)vrow == vr && (long)vcol == vc &&
+               gst_ == GMSS_OK && (vg || ((long)vrow == vr &&
+                                          (long)vcol == vc)) &&
                    gmss_spectra_column(sp, 10, &cn) == GMSS_OK &&
                    strcmp(cn, "v0") == 0,
                "spectra: %zu x %zu, column 10 %s", vrow, vcol, cn ? cn : "?");
-    d = ndiff(V, vcsv, vrow * vcol, &first);
-    CHECK(d == 0,
-          "v0 table: %zu of %zu differ from the job's "
-          "_thrust_v0.csv (gmss srs) bitwise (first row %zu col %zu)",
-          d, vrow * vcol, first / (vcol ? vcol : 1) + 1,
-          first % (vcol ? vcol : 1));
+    if (vcsv) {
+        d = ndiff(V, vcsv, vrow * vcol, &first);
+        CHECK(d == 0,
+              "v0 table: %zu of %zu differ from the job's "
+              "_thrust_v0.csv (gmss srs) bitwise (first row %zu col %zu)",
+              d, vrow * vcol, first / (vcol ? vcol : 1) + 1,
+              first % (vcol ? vcol : 1));
+    }
 
     size_t ncase = 0, Sb = 0, Lb = 0;
     gmss_bounds_info(b, &ncase, &Sb, &Lb);
@@ -546,7 +555,7 @@ int main(void) {
     gmss_recovery *rec0 = NULL;
     gmss_accels *acc0 = NULL;
     gmss_bounds *b0 = NULL;
-    if (!check_under_valgrind()) {
+    if (!vg) {
         CHECK_CALL(gst_ = gmss_recover(s, lv0, o, &rec0),
                    gst_ == GMSS_OK &&
                        gmss_accelerations(s, rec0, h0, o, &acc0) == GMSS_OK &&
