@@ -1,6 +1,5 @@
 /* bench_recover.c — time the Appendix C recovery (recover_modes: pencil
- * build, the eigen-solution of all C + S_d roots (doc/recovery.md),
- * classification, normalisation,
+ * build, dggev3 on all C + S_d roots, classification, normalisation,
  * orthogonality check) for pencils of N = C + S_d = 300, 600, 1200.
  *
  * The pencils come from planar stick models made with core/stick: an LV
@@ -171,11 +170,9 @@ static int run(int N, const char *dir, int reps)
         qsort(t, (size_t)reps, sizeof *t, cmp_d);
         qsort(tc, (size_t)reps, sizeof *tc, cmp_d);
         printf("N %5d  C %5d  S_d %4d  L %5d  recover_modes median %.3f s "
-               "(min %.3f, %d runs)  cpu %.3f s  ortho M %.1e K %.1e  "
-               "Mt^-1 Kt by %s%s\n", N,
+               "(min %.3f, %d runs)  cpu %.3f s  ortho M %.1e K %.1e%s\n", N,
                C, Sd, r.L, t[reps / 2], t[0], reps, tc[reps / 2],
                r.ortho_mass, r.ortho_stiff,
-               r.std_form == 0 ? "low rank" : r.std_form == 1 ? "LU" : "QZ",
                refused ? "  (refused after the solve: see stderr)" : "");
         fflush(stdout);
     }

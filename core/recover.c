@@ -2,7 +2,6 @@
  * modal-acceleration routes of method.md §2; see recover.h. */
 #include "recover.h"
 
-#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -1119,100 +1118,6 @@ static int split_ritz(int N, const double *Kt, int full, double knorm,
     return 1;
 }
 
-/* The residual of the low-rank inverse (mt_inv_kt) is accepted when
- * |Mt A - Kt|_1 <= this * N * eps * |Mt|_1 |A|_1: the backward error LU
- * with partial pivoting guarantees in practice (its growth ~1 on Mt, which
- * is I / -I plus rank 2 n_i); a larger one (an ill-conditioned capacitance
- * matrix) falls back to the LU of Mt.  The sample and the bench pencils
- * give <= 0.05 (doc/recovery.md). */
-#define RECOVER_WOODBURY_RTOL 1.0
-
-static double norm1(gm_lapack_int N, const double *A)
-{
-    double m = 0;
-    for (size_t j = 0; j < (size_t)N; j++) {
-        double c = 0;
-        for (size_t i = 0; i < (size_t)N; i++)
-            c += fabs(A[i + (size_t)N * j]);
-        m = fmax(m, c);
-    }
-    return m;
-}
-
-/* A = Mt^-1 Kt without an N^3 factorisation: Mt = J - U B U^T [C-10]
- * (J = diag(I_C, -I_Sd), U = blockdiag(phi_ci, m_di), B = [dM I; I 0],
- * dM = M_iid - M0: rank 2 n_i), so by Sherman-Morrison-Woodbury
- *   Mt^-1 = J + P Cap^-1 P^T,  P = J U,  Cap = B^-1 - U^T J U
- *         = [-phi_ic phi_ci, I; I, m_id m_di - dM]   (2 n_i square),
- *   A = J Kt + P (Cap^-1 (P^T Kt)):  O(N^2 n_i) in place of the LU's
- * (8/3) N^3 (issue 20).  The result is checked, |Mt A - Kt| by mt_apply
- * against RECOVER_WOODBURY_RTOL; returns 0 accepted, 1 not (Cap singular
- * or the residual too large: the caller does the LU), -1 out of memory.
- * R is N x N work space. */
-static int mt_inv_kt(const gm_recover_input *in, const double *Mt,
-                     const double *Kt, double *A, double *R)
-{
-    gm_lapack_int ni = in->ni, C = in->C, Sd = in->Sd, N = C + Sd,
-                  r = 2 * ni, info = 0;
-    double Cap[4 * GM_PAIR_MAX_NI * GM_PAIR_MAX_NI];
-    gm_lapack_int ipiv[2 * GM_PAIR_MAX_NI];
-    if (N < r)
-        return 1; /* W below would not fit in R; the LU is cheap then */
-    double *P = gm_calloc_array((size_t)N * (size_t)r, sizeof *P);
-    if (!P)
-        return -1;
-    for (int a = 0; a < ni; a++) {
-        for (int c = 0; c < C; c++)
-            P[c + (size_t)N * a] = in->phi_ic[a + (size_t)ni * c];
-        for (int d = 0; d < Sd; d++)
-            P[C + d + (size_t)N * (ni + a)] = -in->m_di[d + (size_t)Sd * a];
-    }
-    for (int b = 0; b < ni; b++)
-        for (int a = 0; a < ni; a++) {
-            double pp = 0, mm = 0;
-            for (int c = 0; c < C; c++)
-                pp += in->phi_ic[a + (size_t)ni * c] *
-                      in->phi_ic[b + (size_t)ni * c];
-            for (int d = 0; d < Sd; d++)
-                mm += in->m_di[d + (size_t)Sd * a] *
-                      in->m_di[d + (size_t)Sd * b];
-            double dM = in->M_iid[a + ni * b] -
-                        (in->M0 ? in->M0[a + ni * b] : 0);
-            Cap[a + r * b] = -pp;
-            Cap[ni + a + r * (ni + b)] = mm - dM;
-            Cap[a + r * (ni + b)] = a == b;
-            Cap[ni + a + r * b] = a == b;
-        }
-    /* W = Cap^-1 (P^T Kt), r x N */
-    const double one = 1, zero = 0;
-    double *W = R; /* r x N, inside the N x N work array */
-    dgemm_("T", "N", &r, &N, &N, &one, P, &N, Kt, &N, &zero, W, &r, 1, 1);
-    dgesv_(&r, &N, Cap, &r, ipiv, W, &r, &info);
-    int st = 0;
-    if (info != 0) {
-        st = 1;
-        goto out;
-    }
-    for (size_t j = 0; j < (size_t)N; j++)
-        for (size_t i = 0; i < (size_t)N; i++)
-            A[i + (size_t)N * j] =
-                (i < (size_t)C ? 1 : -1) * Kt[i + (size_t)N * j];
-    dgemm_("N", "N", &N, &N, &r, &one, P, &N, W, &r, &one, A, &N, 1, 1);
-    /* the check: R = Mt A - Kt */
-    if (mt_apply(in, N, A, R)) {
-        st = -1;
-        goto out;
-    }
-    for (size_t k = 0; k < (size_t)N * (size_t)N; k++)
-        R[k] -= Kt[k];
-    double res = norm1(N, R), an = norm1(N, A), mn = norm1(N, Mt);
-    if (!(res <= RECOVER_WOODBURY_RTOL * N * DBL_EPSILON * mn * an))
-        st = 1;
-out:
-    free(P);
-    return st;
-}
-
 /* The eigen-solution of Kt v = lambda Mt v, all N roots and right vectors,
  * into ar, ai, be (lambda = (ar + i ai) / be, dggev's convention) and VR
  * (dggev's layout: a complex pair (j, j+1) is VR_j +- i VR_{j+1}).
@@ -1231,36 +1136,27 @@ out:
  * against dggev3 and against the direct eigen-solutions of
  * tests/test_recover.c.  If dgetrf or dgeev fails, dggev3 on the pencil
  * (QZ) decides, and *qz says so.  A and B are N x N work arrays. */
-static int pencil_eig(const gm_recover_input *in, gm_lapack_int N,
-                      const double *Mt, const double *Kt, double *A,
-                      double *B, double *ar, double *ai, double *be,
-                      double *VR, int *qz, int *lu, gm_err *e)
+static int pencil_eig(gm_lapack_int N, const double *Mt, const double *Kt,
+                      double *A, double *B, double *ar, double *ai,
+                      double *be, double *VR, int *qz, gm_err *e)
 {
     size_t NN = (size_t)N * N;
     gm_lapack_int info = 0, lwork = -1, one_i = 1;
     double wq = 0, dummy = 0, *work = NULL;
-    *qz = 0;
-    *lu = 0;
-    int wb = mt_inv_kt(in, Mt, Kt, A, B);
-    if (wb < 0)
+    gm_lapack_int *ipiv = gm_calloc_array((size_t)N, sizeof *ipiv);
+    if (!ipiv)
         return gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)",
                           (int)N);
-    if (wb > 0) { /* the LU of Mt decides */
-        gm_lapack_int *ipiv = gm_calloc_array((size_t)N, sizeof *ipiv);
-        if (!ipiv)
-            return gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N "
-                              "%d)", (int)N);
-        *lu = 1;
-        memcpy(B, Mt, NN * sizeof(double));
-        dgetrf_(&N, &N, B, &N, ipiv, &info);
-        if (info == 0) {
-            /* the whole Kt: diagonal [C-10] (zeros off it), or full for a
-               multi-point interface (the boundary stiffness term) */
-            memcpy(A, Kt, NN * sizeof(double));
-            dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
-        }
-        free(ipiv);
+    *qz = 0;
+    memcpy(B, Mt, NN * sizeof(double));
+    dgetrf_(&N, &N, B, &N, ipiv, &info);
+    if (info == 0) {
+        /* the whole Kt: diagonal [C-10] (zeros off it), or full for a
+           multi-point interface (the boundary stiffness term) */
+        memcpy(A, Kt, NN * sizeof(double));
+        dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
     }
+    free(ipiv);
     if (info == 0) {
         dgeev_("N", "V", &N, A, &N, ar, ai, &dummy, &one_i, VR, &N, &wq,
                &lwork, &info, 1, 1);
@@ -1376,12 +1272,10 @@ int recover_modes_ex(const gm_recover_input *in,
         goto done;
     }
     /* Kt v = lambda Mt v (A, B are work space here, free afterwards) */
-    int used_qz = 0, used_lu = 0;
-    rc = pencil_eig(in, N, out->Mt, out->Kt, A, B, ar, ai, be, VR, &used_qz,
-                    &used_lu, e);
+    int used_qz = 0;
+    rc = pencil_eig(N, out->Mt, out->Kt, A, B, ar, ai, be, VR, &used_qz, e);
     if (rc)
         goto done;
-    out->std_form = used_qz ? 2 : used_lu;
     /* MVR = Mt VR in one product (A is free again): every g below and the
      * normalisation reuse its columns */
     const double one = 1, zero = 0;

@@ -216,10 +216,6 @@ typedef struct gm_recovery {
                              f_trust */
     int n_untrusted_flag; /* LV roots above f_trust with trunc_est above
                              GM_RECOVER_TRUNC_TOL (reported, not refused) */
-    int std_form;         /* how the roots were found: 0 Mt^-1 Kt by the
-                             low-rank inverse, 1 by the LU of Mt (its
-                             residual check failed), 2 QZ on the pencil
-                             (dgeev failed) — doc/recovery.md */
 } gm_recovery;
 
 /* Build Mt and Kt (caller-allocated N x N each, N = C + Sd) exactly as

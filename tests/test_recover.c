@@ -315,10 +315,6 @@ static void test_exact(void)
         int rc = recover_modes(&in, &r, &e);
         CHECK(rc == 0 && r.L == 63, "15 dummy modes, M0 %s: 63 LV modes "
               "(%s)", pass ? "rigid" : "0", rc ? e.msg : "ok");
-        CHECK(rc || r.std_form == 0, "15 dummy modes, M0 %s: Mt^-1 Kt by "
-              "the low-rank inverse (std_form %d; the roots below are "
-              "checked against the direct eigen-solution)",
-              pass ? "rigid" : "0", r.std_form);
         if (rc) {
             recover_free(&r);
             continue;
@@ -1305,9 +1301,8 @@ static void test_robust_singular(void)
         int rc = recover_modes(&in, &r, &e);
         double err = rc == 0 && r.L == 2
                          ? fabs(r.Omega[1] * r.Omega[1] / 12 - 1) : NAN;
-        printf("# heavy dummy rho %.1e: rcond %.2e, rc %d, err %.2e, "
-               "std_form %d (%.90s)\n", rho, r.rcond_Mt, rc, err,
-               r.std_form, rc ? e.msg : "");
+        printf("# heavy dummy rho %.1e: rcond %.2e, rc %d, err %.2e (%.90s)\n",
+               rho, r.rcond_Mt, rc, err, rc ? e.msg : "");
         double tol = fmax(1e-12, 1e-15 / r.rcond_Mt);
         int want_err = r.rcond_Mt < GM_RECOVER_RCOND_MIN;
         CHECK(want_err || rc ? rc == GMSS_E_NUMERIC && strstr(e.msg, "rcond")
@@ -1332,9 +1327,8 @@ static void test_robust_singular(void)
         double want = 8 * (0.5 + 1 / eps);
         double err = rc == 0 && r.L == 2
                          ? fabs(r.Omega[1] * r.Omega[1] / want - 1) : NAN;
-        printf("# M0 -> -m2, eps %.1e: rcond %.2e, rc %d, err %.2e, "
-               "std_form %d (%.90s)\n", eps, r.rcond_Mt, rc, err,
-               r.std_form, rc ? e.msg : "");
+        printf("# M0 -> -m2, eps %.1e: rcond %.2e, rc %d, err %.2e (%.90s)\n",
+               eps, r.rcond_Mt, rc, err, rc ? e.msg : "");
         double tol = fmax(1e-12, 1e-15 / r.rcond_Mt);
         int want_err = r.rcond_Mt < GM_RECOVER_RCOND_MIN;
         CHECK(want_err || rc ? rc == GMSS_E_NUMERIC && strstr(e.msg, "rcond")
