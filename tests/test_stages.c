@@ -299,6 +299,13 @@ int main(void) {
     const char *root = getenv("GMSS_SOURCE_ROOT");
     if (!root)
         check_skip_all("GMSS_SOURCE_ROOT not set (run through meson test)");
+    /* under valgrind the sample job and the stage chain took 6 minutes
+       (CI of 778c453: 369 s, the valgrind stage's last and longest test):
+       the plain and the ASan + UBSan runs check this file; the runner the
+       stages call is valgrinded by test_run */
+    if (check_under_valgrind())
+        check_skip_all("6 minutes under valgrind: the plain and ASan runs "
+                       "check the stages, test_run the runner they call");
     char dir[] = "/tmp/gmss_stages_XXXXXX", job[600], p[700], ini[600];
     CHECK(mkdtemp(dir) != NULL, "scratch dir");
     gmss_session *s = NULL;
