@@ -13,6 +13,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 static int check_n_ = 0, check_failed_ = 0;
 
@@ -88,6 +90,39 @@ static inline void check_skip_all(const char *why)
  * same code paths with fewer parameter values (valgrind looks for memory
  * errors; the plain and ASan runs check every case), which keeps CI under
  * its 20 minutes. */
+/* Run `EXE ARGS` (args a shell-quoted string, stdin from /dev/null),
+ * capture stdout into out[outcap] and stderr into err[errcap] (cut to the
+ * buffers, NUL-terminated) through /tmp/gmss_TAG_{out,err}_PID; returns the
+ * exit status, -1 when the command did not exit.  The end-to-end tests'
+ * run(). */
+static inline int check_run_cmd(const char *exe, const char *args,
+                                const char *tag, char *out, size_t outcap,
+                                char *err, size_t errcap)
+{
+    char cmd[8192], op[96], ep[96];
+    snprintf(op, sizeof op, "/tmp/gmss_%s_out_%d", tag, (int)getpid());
+    snprintf(ep, sizeof ep, "/tmp/gmss_%s_err_%d", tag, (int)getpid());
+    snprintf(cmd, sizeof cmd, "'%s' %s >%s 2>%s </dev/null", exe, args, op,
+             ep);
+    int rc = system(cmd);
+    const char *paths[2] = {op, ep};
+    char *bufs[2] = {out, err};
+    size_t caps[2] = {outcap, errcap};
+    for (int k = 0; k < 2; k++) {
+        bufs[k][0] = '\0';
+        FILE *f = fopen(paths[k], "r");
+        if (f) {
+            size_t n = fread(bufs[k], 1, caps[k] - 1, f);
+            bufs[k][n] = '\0';
+            fclose(f);
+        }
+        unlink(paths[k]);
+    }
+    if (rc == -1 || !WIFEXITED(rc))
+        return -1;
+    return WEXITSTATUS(rc);
+}
+
 static inline int check_under_valgrind(void)
 {
     const char *p = getenv("LD_PRELOAD");

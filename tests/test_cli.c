@@ -35,30 +35,8 @@ static char out_[1 << 20], err_[1 << 14]; /* verify summaries are long */
  * return the exit status (or -1). */
 static int run(const char *args)
 {
-    char cmd[4096], op[64], ep[64];
-    snprintf(op, sizeof op, "/tmp/gmss_cli_out_%d", (int)getpid());
-    snprintf(ep, sizeof ep, "/tmp/gmss_cli_err_%d", (int)getpid());
-    snprintf(cmd, sizeof cmd, "'%s' %s >%s 2>%s </dev/null", exe, args, op,
-             ep);
-    int rc = system(cmd);
-    out_[0] = err_[0] = '\0';
-    FILE *f = fopen(op, "r");
-    if (f) {
-        size_t n = fread(out_, 1, sizeof out_ - 1, f);
-        out_[n] = '\0';
-        fclose(f);
-    }
-    f = fopen(ep, "r");
-    if (f) {
-        size_t n = fread(err_, 1, sizeof err_ - 1, f);
-        err_[n] = '\0';
-        fclose(f);
-    }
-    unlink(op);
-    unlink(ep);
-    if (rc == -1 || !WIFEXITED(rc))
-        return -1;
-    return WEXITSTATUS(rc);
+    return check_run_cmd(exe, args, "cli", out_, sizeof out_, err_,
+                         sizeof err_);
 }
 
 /* A small punch file, values chosen by hand: 2 modes, grids 10 and 20. */

@@ -39,28 +39,8 @@ static char out_[1 << 21], err_[1 << 16];
 
 static int run(const char *args)
 {
-    char cmd[8192], op[64], ep[64];
-    snprintf(op, sizeof op, "/tmp/gmss_meff_out_%d", (int)getpid());
-    snprintf(ep, sizeof ep, "/tmp/gmss_meff_err_%d", (int)getpid());
-    snprintf(cmd, sizeof cmd, "'%s' %s >%s 2>%s </dev/null", exe, args, op,
-             ep);
-    int rc = system(cmd);
-    const char *paths[2] = {op, ep};
-    char *bufs[2] = {out_, err_};
-    size_t caps[2] = {sizeof out_, sizeof err_};
-    for (int k = 0; k < 2; k++) {
-        bufs[k][0] = '\0';
-        FILE *f = fopen(paths[k], "r");
-        if (f) {
-            size_t n = fread(bufs[k], 1, caps[k] - 1, f);
-            bufs[k][n] = '\0';
-            fclose(f);
-        }
-        unlink(paths[k]);
-    }
-    if (rc == -1 || !WIFEXITED(rc))
-        return -1;
-    return WEXITSTATUS(rc);
+    return check_run_cmd(exe, args, "meff", out_, sizeof out_, err_,
+                         sizeof err_);
 }
 
 /* Q_s of case k (0-based) of a summary, n values at most */
