@@ -168,6 +168,16 @@ test_env.set('GMSS_BUILD_ROOT', meson.project_build_root())
 test_env.set('GMSS_PLUGIN', libgmss.full_path())
 test_env.set('GMSS_EXE', gmss_exe.full_path())
 test_env.set('OMP_NUM_THREADS', '2')
+# OpenBLAS on one thread in the tests: its idle worker threads spin
+# (sched_yield) between calls, and with two tests at a time on two cores
+# that spinning took half the CPU of every gmss run (sample run 0.83 s user
+# with 1 thread, 1.8-2.0 s with 2, load 15).  Numerical results do not
+# depend on it beyond rounding; test_cli's demo_threads_checks runs the
+# demo with OPENBLAS_NUM_THREADS=1 and =2 explicitly and compares them.
+# gmss's own OpenMP loops keep 2 threads; OMP_WAIT_POLICY=passive stops
+# their idle spinning too.
+test_env.set('OPENBLAS_NUM_THREADS', '1')
+test_env.set('OMP_WAIT_POLICY', 'passive')
 
 # Fixture writers the tests own (small OP2 / punch / HDF5 / OP4 files).
 fixture_sources = []
@@ -179,6 +189,14 @@ endforeach
 
 unit_tests = core_modules + io_modules + ['cli', 'run', 'abi_host', 'peer_data',
   'multipoint', 'concurrency', 'fds', 'limits', 'conservatism']
+# The longest tests start first (meson runs higher priorities first), so
+# the two test slots are not left waiting on one long test at the end of a
+# stage.  Order from the CI of 778c453: plain cli 137 s, outfile 41,
+# concurrency 38, conservatism 27, history 24; under valgrind bound 117,
+# multipoint 103, recover 79, h5msc 63, sample 62, history 61, v0fit 54.
+long_tests = {'cli' : 20, 'bound' : 12, 'multipoint' : 12, 'recover' : 10,
+  'outfile' : 10, 'concurrency' : 9, 'conservatism' : 9, 'h5msc' : 8,
+  'history' : 8, 'sample' : 8, 'v0fit' : 7, 'cb' : 6, 'cgw' : 5, 'meff' : 5}
 have_op2_test = false
 foreach t : unit_tests
   src = 'tests' / 'test_' + t + '.c'
@@ -190,7 +208,7 @@ foreach t : unit_tests
     # (244 s before issue 19's checks, 301-308 s after, on the shared
     # 2-core machine at load 12-17)
     test(t, exe, env : test_env, protocol : 'tap',
-      timeout : t == 'cli' ? 900 : 300,
+      timeout : t == 'cli' ? 900 : 300, priority : long_tests.get(t, 0),
       workdir : meson.project_build_root())
     if t == 'op2'
       op2_test_exe = exe
@@ -219,7 +237,7 @@ if fs.exists('tests/test_stages.c')
   stages_exe = executable('test_stages', files('tests/test_stages.c'),
     include_directories : inc, dependencies : deps, link_with : libgmss)
   test('stages', stages_exe, env : test_env, protocol : 'tap',
-    timeout : 300, workdir : meson.project_build_root())
+    timeout : 300, priority : 9, workdir : meson.project_build_root())
 endif
 
 # A host built against the FIRST release's header (tests/abi_v1/gmss.h)
@@ -260,6 +278,8 @@ if py3_debian.found()
   py_env.set('GMSS_SOURCE_ROOT', meson.project_source_root())
   py_env.set('GMSS_EXE', gmss_exe.full_path())
   py_env.set('OMP_NUM_THREADS', '2')
+  py_env.set('OPENBLAS_NUM_THREADS', '1') # as test_env, above
+  py_env.set('OMP_WAIT_POLICY', 'passive')
   py_env.set('GMSS_LIBRARY', libgmss.full_path())
   py_env.set('PYTHONPATH', meson.project_source_root() / 'python')
   # A sanitizer build's library needs its runtime loaded first: preloaded
@@ -290,8 +310,8 @@ if py3_debian.found()
   # a Slurm array (a private local Slurm when it starts, else the tasks as
   # the array runs them)
   test('campaign', py3_debian, args : [files('tests/test_campaign.py')],
-    env : py_env, timeout : 900, workdir : meson.project_build_root(),
-    depends : [libgmss, gmss_exe])
+    env : py_env, timeout : 900, priority : 15,
+    workdir : meson.project_build_root(), depends : [libgmss, gmss_exe])
 endif
 
 # The HTML report as headless Chromium renders it (tests/report_render.sh,
@@ -303,6 +323,7 @@ endif
 test('report_render', find_program('sh'),
   args : [files('tests/report_render.sh')],
   env : test_env, protocol : 'tap', timeout : 900, suite : 'render',
+  priority : 8,
   workdir : meson.project_build_root(), depends : [gmss_exe])
 
 # ---- benchmarks (not run by `meson test`) ---------------------------------
