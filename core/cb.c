@@ -485,3 +485,61 @@ int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
     free(qsign);
     return s;
 }
+
+/* Static response of an OTM to unit boundary accelerations (method §1.4,
+ * the mode-acceleration form of §8): the reduced model's q-set static
+ * solution under the inertial loads of the b-set accelerating,
+ * q_static = K_qq⁻¹ M_qb = X Λ⁻¹ Xᵀ M_qb = X Λ⁻¹ m_si, so
+ * stat = OTM_q q_static = modal Λ⁻¹ m_si over every mode (p × nb), the sign
+ * of Σ_s C φ_s m_si / ω_s² (doc/bounds.md, "Member-load truncation
+ * correction in the run"). */
+int cb_otm_static(const gm_cb *cb, const double *modal, int32_t p,
+                  double *stat, gm_err *e)
+{
+    if (!cb || !modal || !stat || p < 0)
+        return gm_err_set(e, GMSS_E_ARG, "cb_otm_static: bad arguments");
+    int32_t S = cb->S, nb = cb->nb;
+    if (p == 0 || nb == 0)
+        return GMSS_OK;
+    double *W = gm_calloc_array((size_t)S * nb + 1, sizeof *W);
+    if (!W)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int32_t i = 0; i < nb; i++)
+        for (int32_t k = 0; k < S; k++)
+            W[k + (size_t)S * i] = cb->m_si[k + (size_t)S * i] / cb->lambda[k];
+    if (S == 0) {
+        memset(stat, 0, (size_t)p * nb * sizeof *stat);
+    } else {
+        gm_lapack_int mm = p, nn = nb, kk = S, lda = p, ldb = S, ldc = p;
+        double one = 1, zero = 0;
+        dgemm_("N", "N", &mm, &nn, &kk, &one, modal, &lda, W, &ldb, &zero,
+               stat, &ldc, 1, 1);
+    }
+    free(W);
+    return GMSS_OK;
+}
+
+/* Keep the lowest `keep` modes (the run's spacecraft_cb_keep_modes): S,
+ * m_si (repacked S × nb) and effmass_frac (over the kept modes); lambda,
+ * omega and X keep their first `keep` entries / columns. */
+int cb_keep_modes(gm_cb *cb, int32_t keep, gm_err *e)
+{
+    if (!cb || keep < 1)
+        return gm_err_set(e, GMSS_E_ARG, "cb_keep_modes: keep %d", keep);
+    int32_t S = cb->S, nb = cb->nb;
+    if (keep >= S)
+        return GMSS_OK;
+    /* column i moves from k + S i to k + keep i: ascending i, each
+       destination at or before its source */
+    for (int32_t i = 0; i < nb; i++)
+        memmove(cb->m_si + (size_t)keep * i, cb->m_si + (size_t)S * i,
+                (size_t)keep * sizeof *cb->m_si);
+    cb->S = keep;
+    for (int32_t i = 0; i < nb; i++) {
+        double sum = 0, d = cb->M_bb[i + (size_t)nb * i];
+        for (int32_t k = 0; k < keep; k++)
+            sum += cb->m_si[k + (size_t)keep * i] * cb->m_si[k + (size_t)keep * i];
+        cb->effmass_frac[i] = d > 0 ? sum / d : NAN;
+    }
+    return GMSS_OK;
+}

@@ -73,7 +73,8 @@ typedef struct gm_cb_input {
 } gm_cb_input;
 
 typedef struct gm_cb {
-    int32_t n, nb, nq, S;     /* S = nq: every q-set coordinate is a mode */
+    int32_t n, nb, nq, S;     /* S = nq: every q-set coordinate is a mode
+                                 (S < nq after cb_keep_modes) */
     int32_t *idof_b;          /* [nb] copy of the input */
     int32_t *idof_q;          /* [nq] the other rows, ascending */
     double *lambda;           /* [S] ascending, (rad/s)² */
@@ -114,6 +115,19 @@ int cb_compute(const gm_cb_input *in, gm_cb *out, gm_err *e);
  * non-finite entry: row and column named), GMSS_E_NOMEM. */
 int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
                  double *modal, double *bnd, gm_err *e);
+
+/* The OTM's static response to unit boundary accelerations (method §1.4):
+ * stat[r + p*i] = Σ_s modal[r + p*s] m_si[s, i] / λ_s over all S modes
+ * (modal from cb_otm_modal, p × S): OTM_q K_qq⁻¹ M_qb, the reduced model's
+ * LTM_static / DTM_static (sign of Σ_s C φ_s m_si / ω_s²).  Call it before
+ * cb_keep_modes.  Errors: GMSS_E_ARG, GMSS_E_NOMEM. */
+int cb_otm_static(const gm_cb *cb, const double *modal, int32_t p,
+                  double *stat, gm_err *e);
+
+/* Keep the `keep` lowest modes: S becomes keep (≤ nq), m_si is repacked
+ * S × nb, effmass_frac is over the kept modes.  keep ≥ S: no change.
+ * Errors: GMSS_E_ARG (keep < 1). */
+int cb_keep_modes(gm_cb *cb, int32_t keep, gm_err *e);
 
 void cb_free(gm_cb *cb);
 

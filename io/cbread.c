@@ -337,7 +337,8 @@ static const char *cname6[] = {"", "T1", "T2", "T3", "R1", "R2", "R3"};
 /* points and shapes from the displacement OTM */
 static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
                         int32_t p, const int32_t *grid, const int32_t *comp,
-                        const double *modal, const double *bnd, gm_err *e)
+                        const double *modal, const double *bnd,
+                        const double *stat, gm_err *e)
 {
     int32_t S = out->cb.S, nb = out->cb.nb;
     lrow *lr = gm_calloc_array((size_t)p, sizeof *lr);
@@ -368,7 +369,8 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
         m->shape = gm_calloc_array((size_t)S * np * 6, sizeof *m->shape);
         gm_hint_hugepages(m->shape, (size_t)S * np * 6 * sizeof *m->shape);
         out->phi_R_pt = gm_calloc_array((size_t)np * 6 * nb, sizeof(double));
-        if (!m->point || !m->shape || !out->phi_R_pt)
+        out->dtm_static = gm_calloc_array((size_t)np * 6 * nb, sizeof(double));
+        if (!m->point || !m->shape || !out->phi_R_pt || !out->dtm_static)
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     }
     for (int32_t k = 0, pt = -1; k < p && !s;) {
@@ -413,10 +415,12 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
             sh[(size_t)rowpt[r] * 6 + (comp[r] > 0 ? comp[r] - 1 : 0)] = mo[r];
     }
     for (int32_t i = 0; i < nb && !s; i++)
-        for (int32_t r = 0; r < p; r++)
-            out->phi_R_pt[((size_t)rowpt[r] * 6 +
-                           (comp[r] > 0 ? comp[r] - 1 : 0)) * nb + i] =
-                bnd[r + (size_t)p * i];
+        for (int32_t r = 0; r < p; r++) {
+            size_t at = ((size_t)rowpt[r] * 6 +
+                         (size_t)(comp[r] > 0 ? comp[r] - 1 : 0)) * nb + i;
+            out->phi_R_pt[at] = bnd[r + (size_t)p * i];
+            out->dtm_static[at] = stat[r + (size_t)p * i];
+        }
     free(lr);
     free(rowpt);
     return s;
@@ -426,9 +430,9 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
 static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
                        int32_t p, const int32_t *eid,
                        char (*type)[GM_NAME_MAX], char (*cname)[GM_NAME_MAX],
-                       const double *modal, gm_err *e)
+                       const double *modal, const double *stat, gm_err *e)
 {
-    int32_t S = out->cb.S;
+    int32_t S = out->cb.S, nb = out->cb.nb;
     unsigned char *done = gm_calloc_array((size_t)p, 1);
     lrow *lr = gm_calloc_array((size_t)p, sizeof *lr);
     if (!done || !lr) {
@@ -523,6 +527,31 @@ static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
             for (int32_t k = 0, it = -1; k < nr && !s; k++)
                 if (k == 0 || lr[k].id != lr[k - 1].id)
                     er->eid[++it] = lr[k].id;
+            /* the block's static response (cb_otm_static), rows
+               item*ncomp + comp, one column per b-set row */
+            size_t nrow = (size_t)ni * nc;
+            double **g = s ? NULL
+                           : realloc(out->ltm_static,
+                                     ((size_t)out->nltm + 1) * sizeof *g);
+            if (!s && !g)
+                s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            if (!s) {
+                out->ltm_static = g;
+                g[out->nltm] = gm_calloc_array(nrow * nb + 1, sizeof **g);
+                if (!g[out->nltm])
+                    s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+                else
+                    out->nltm++;
+            }
+            for (int32_t i = 0; i < nb && !s; i++) {
+                double *v = out->ltm_static[out->nltm - 1] + nrow * i;
+                for (int32_t k = 0, it = -1; k < nr; k++) {
+                    if (k == 0 || lr[k].id != lr[k - 1].id)
+                        it++;
+                    v[(size_t)it * nc + lr[k].comp] =
+                        stat[lr[k].row + (size_t)p * i];
+                }
+            }
             /* mode outer (as build_points) */
             for (int32_t md = 0; md < S && !s; md++) {
                 double *v = er->value + (size_t)md * ni * nc;
@@ -640,6 +669,10 @@ void gm_cb_model_free(gm_cb_model *m)
     free(m->b_grid);
     free(m->b_comp);
     free(m->phi_R_pt);
+    free(m->dtm_static);
+    for (int32_t b = 0; m->ltm_static && b < m->nltm; b++)
+        free(m->ltm_static[b]);
+    free(m->ltm_static);
     gm_file_free(&m->modes);
     memset(m, 0, sizeof *m);
     gm_file_init(&m->modes);
@@ -666,6 +699,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     int32_t *rows = NULL, *dgrid = NULL, *dcomp = NULL, *leid = NULL;
     char(*ltype)[GM_NAME_MAX] = NULL, (*lcomp)[GM_NAME_MAX] = NULL;
     double *dmod = NULL, *dbnd = NULL, *lmod = NULL, *lbnd = NULL;
+    double *dstat = NULL, *lstat = NULL;
     const gm_matrix *K = NULL, *M = NULL, *D = NULL, *L = NULL;
     gm_matrix ku, mu;
     memset(&ku, 0, sizeof ku);
@@ -812,19 +846,64 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         goto done;
     }
     snprintf(out->dname, sizeof out->dname, "%s", D->name);
-    int32_t pd = D->nrow;
+    int32_t pd = D->nrow, pl = 0;
     dgrid = gm_calloc_array((size_t)pd, sizeof *dgrid);
     dcomp = gm_calloc_array((size_t)pd, sizeof *dcomp);
     dmod = gm_calloc_array((size_t)pd * S, sizeof *dmod);
     gm_hint_hugepages(dmod, (size_t)pd * S * sizeof *dmod);
     dbnd = gm_calloc_array((size_t)pd * nb, sizeof *dbnd);
-    if (!dgrid || !dcomp || !dmod || !dbnd) {
+    dstat = gm_calloc_array((size_t)pd * nb + 1, sizeof *dstat);
+    if (!dgrid || !dcomp || !dmod || !dbnd || !dstat) {
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         goto done;
     }
     if ((s = cb_otm_modal(&out->cb, D, sp->dtm_path, dmod, dbnd, e)) ||
-        (s = read_labels(sp->dtm_rows, 0, pd, dgrid, dcomp, NULL, NULL, e)))
+        (s = read_labels(sp->dtm_rows, 0, pd, dgrid, dcomp, NULL, NULL, e)) ||
+        (s = cb_otm_static(&out->cb, dmod, pd, dstat, e)))
         goto done;
+    /* element force OTM */
+    if (sp->ltm_path) {
+        if (!sp->ltm_rows) {
+            s = gm_err_set(e, GMSS_E_ARG, "element force OTM %s: its row "
+                           "labels (element,type,component) are needed",
+                           sp->ltm_path);
+            goto done;
+        }
+        if ((s = read_mat_file(sp->ltm_path, "element force OTM", &fl,
+                               &sp->log, e)))
+            goto done;
+        if (!(L = pick(&fl, names_l, sp->ltm_path, "element force OTM", e))) {
+            s = e->status;
+            goto done;
+        }
+        snprintf(out->lname, sizeof out->lname, "%s", L->name);
+        pl = L->nrow;
+        leid = gm_calloc_array((size_t)pl, sizeof *leid);
+        ltype = gm_calloc_array((size_t)pl, sizeof *ltype);
+        lcomp = gm_calloc_array((size_t)pl, sizeof *lcomp);
+        lmod = gm_calloc_array((size_t)pl * S, sizeof *lmod);
+        gm_hint_hugepages(lmod, (size_t)pl * S * sizeof *lmod);
+        lbnd = gm_calloc_array((size_t)pl * nb, sizeof *lbnd);
+        lstat = gm_calloc_array((size_t)pl * nb + 1, sizeof *lstat);
+        if (!leid || !ltype || !lcomp || !lmod || !lbnd || !lstat) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            goto done;
+        }
+        if ((s = cb_otm_modal(&out->cb, L, sp->ltm_path, lmod, lbnd, e)) ||
+            (s = read_labels(sp->ltm_rows, 1, pl, leid, NULL, ltype, lcomp,
+                             e)) ||
+            (s = cb_otm_static(&out->cb, lmod, pl, lstat, e)))
+            goto done;
+    }
+    /* the modes kept (spacecraft_cb_keep_modes): every mode is in the
+       static parts above, the lowest keep_modes go on as modes; the
+       modal arrays' first S columns are theirs */
+    out->S_all = S;
+    if (sp->keep_modes > 0 && sp->keep_modes < S) {
+        if ((s = cb_keep_modes(&out->cb, sp->keep_modes, e)))
+            goto done;
+        S = out->cb.S;
+    }
     gm_modeset *m = gm_file_add_set(&out->modes, e);
     if (!m) {
         s = e->status;
@@ -851,43 +930,14 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         md->genstiff = out->cb.lambda[k];
     }
     if ((s = build_points(out, m, sp->dtm_rows, pd, dgrid, dcomp, dmod, dbnd,
-                          e)))
+                          dstat, e)))
         goto done;
     snprintf(out->modes.path, sizeof out->modes.path, "%s", sp->dtm_path);
     snprintf(out->modes.format, sizeof out->modes.format, "%s", "op4");
     snprintf(out->modes.variant, sizeof out->modes.variant, "%s", "CB");
-    /* element force OTM */
     if (sp->ltm_path) {
-        if (!sp->ltm_rows) {
-            s = gm_err_set(e, GMSS_E_ARG, "element force OTM %s: its row "
-                           "labels (element,type,component) are needed",
-                           sp->ltm_path);
-            goto done;
-        }
-        if ((s = read_mat_file(sp->ltm_path, "element force OTM", &fl,
-                               &sp->log, e)))
-            goto done;
-        if (!(L = pick(&fl, names_l, sp->ltm_path, "element force OTM", e))) {
-            s = e->status;
-            goto done;
-        }
-        snprintf(out->lname, sizeof out->lname, "%s", L->name);
-        int32_t pl = L->nrow;
-        leid = gm_calloc_array((size_t)pl, sizeof *leid);
-        ltype = gm_calloc_array((size_t)pl, sizeof *ltype);
-        lcomp = gm_calloc_array((size_t)pl, sizeof *lcomp);
-        lmod = gm_calloc_array((size_t)pl * S, sizeof *lmod);
-        gm_hint_hugepages(lmod, (size_t)pl * S * sizeof *lmod);
-        lbnd = gm_calloc_array((size_t)pl * nb, sizeof *lbnd);
-        if (!leid || !ltype || !lcomp || !lmod || !lbnd) {
-            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-            goto done;
-        }
-        if ((s = cb_otm_modal(&out->cb, L, sp->ltm_path, lmod, lbnd, e)) ||
-            (s = read_labels(sp->ltm_rows, 1, pl, leid, NULL, ltype, lcomp,
-                             e)) ||
-            (s = build_elems(out, m, sp->ltm_rows, pl, leid, ltype, lcomp,
-                             lmod, e)))
+        if ((s = build_elems(out, m, sp->ltm_rows, pl, leid, ltype, lcomp,
+                             lmod, lstat, e)))
             goto done;
         double bmax = 0, qmax = 0;
         for (size_t k = 0; k < (size_t)pl * nb; k++)
@@ -907,6 +957,8 @@ done:
     free(dbnd);
     free(lmod);
     free(lbnd);
+    free(dstat);
+    free(lstat);
     gm_matrix_free(&ku);
     gm_matrix_free(&mu);
     gm_file_free(&fk);

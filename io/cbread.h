@@ -46,6 +46,8 @@ typedef struct gm_cb_spec {
     const char *dtm_rows;          /* its row labels: CSV grid,component */
     const char *ltm_path;          /* element force OTM or NULL */
     const char *ltm_rows;          /* CSV element,type,component */
+    int32_t keep_modes;            /* keep the N lowest CB modes (0 = all);
+                                      every mode is in the static parts */
     gm_log log;
 } gm_cb_spec;
 
@@ -61,6 +63,17 @@ typedef struct gm_cb_model {
     gm_file modes;           /* set[0]: the modeset described above */
     double *phi_R_pt;        /* [npoint][6][nb]: DTM_b at each point and
                                 component (0 where the OTM has no row) */
+    int32_t S_all;           /* the q-set's modes (cb.S = the kept ones) */
+    double *dtm_static;      /* [npoint][6][nb]: the displacement OTM's
+                                static response to unit b-set
+                                accelerations, DTM_q K_qq⁻¹ M_qb over all
+                                S_all modes (cb_otm_static; 0 where the OTM
+                                has no row) */
+    double **ltm_static;     /* [modes.set[0].nelemres] (nitem*ncomp) × nb
+                                column-major, rows item*ncomp + comp: the
+                                element force OTM's MEF1_q K_qq⁻¹ M_qb over
+                                all S_all modes (NULL without a force OTM) */
+    int32_t nltm;            /* blocks allocated in ltm_static */
     double ltm_b_rel;        /* max |MEF1_b| / max |MEF1_q X| (0 when no
                                 force OTM): element forces of a unit
                                 boundary motion, 0 for a determinate
