@@ -142,6 +142,7 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_OTM_DISP_ROWS, SEC_INPUTS, "spacecraft_otm_disp_rows", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE, SEC_INPUTS, "spacecraft_otm_force", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE_ROWS, SEC_INPUTS, "spacecraft_otm_force_rows", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_CB_KEEP_MODES, SEC_INPUTS, "spacecraft_cb_keep_modes", T_INT, 1, 1000000, 0, NULL},
     {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL_OR_FILE, 0, 1, OPEN_HI, NULL},
     {JOB_K_GPWG_CHECK, SEC_INPUTS, "gpwg_check", T_ENUM, 0, 0, 0, names_gpwg},
     /* issue 17 (histories) */
@@ -682,6 +683,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_TITLE: return set_str(c, &j->title, dup_str(v));
     case JOB_K_UNITS: j->units = (job_units)ev; break;
     case JOB_K_COMPOSITE_KEEP_MODES: j->composite_keep_modes = (int)iv; break;
+    case JOB_K_SPACECRAFT_CB_KEEP_MODES: j->spacecraft_cb_keep_modes = (int)iv; break;
     case JOB_K_COMPOSITE_KEEP_BELOW_HZ: j->composite_keep_below_hz = dv; break;
     case JOB_K_HISTORY_RESAMPLE: j->history_resample = (job_resample)ev; break;
     case JOB_K_WTMASS: j->wtmass = dv; break;
@@ -1443,7 +1445,7 @@ static int job_check(job_ctx *c)
     static const job_key cb_only[] = {
         JOB_K_SPACECRAFT_CB_BSET, JOB_K_SPACECRAFT_OTM_DISP,
         JOB_K_SPACECRAFT_OTM_DISP_ROWS, JOB_K_SPACECRAFT_OTM_FORCE,
-        JOB_K_SPACECRAFT_OTM_FORCE_ROWS};
+        JOB_K_SPACECRAFT_OTM_FORCE_ROWS, JOB_K_SPACECRAFT_CB_KEEP_MODES};
     static const job_key not_cb[] = {
         JOB_K_SPACECRAFT_MODES, JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_K,
         JOB_K_SPACECRAFT_M, JOB_K_SPACECRAFT_LTM};
@@ -2126,6 +2128,11 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_BASE_FLOOR: return j->base_floor ? "on" : "off";
     case JOB_K_MASSIVE_FLOOR: return j->massive_floor ? "on" : "off";
     case JOB_K_GPWG_CHECK: return names_gpwg[j->gpwg_check];
+    case JOB_K_SPACECRAFT_CB_KEEP_MODES:
+        if (!j->spacecraft_cb_keep_modes)
+            return NULL;
+        snprintf(b, cap, "%d", j->spacecraft_cb_keep_modes);
+        return b;
     case JOB_K_COMPOSITE_KEEP_MODES:
         if (!j->composite_keep_modes)
             return NULL;
