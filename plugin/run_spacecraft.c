@@ -543,6 +543,51 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
  * be the interface grid's T1..R3 and statically determinate. */
 #define RUN_CB_KBB_RATIO 1e-3 /* b-set free-free frequency over the lowest
                                  CB mode: above, K_bb is not rigid */
+
+/* The truncation data of a CB spacecraft from its own matrices (method
+ * §1.4; doc/craig-bampton.md): LTM_static and DTM_static are the OTMs'
+ * static responses to unit interface accelerations over every q-set mode
+ * (io/cbread cb_otm_static), in the run's interface components; the modes
+ * kept (spacecraft_cb_keep_modes) are the bound's modes, so the
+ * truncation terms carry the modes left out. */
+static int spacecraft_cb_static(run_state *st, gm_cb_model *cm, gm_err *e)
+{
+    const gm_modeset *m = st->scm;
+    int ni = st->ni, nb = cm->cb.nb;
+    size_t np = (size_t)m->npoint;
+    st->dtm_i = gm_calloc_array(np * 6 * (size_t)ni + 1, sizeof(double));
+    if (!st->dtm_i)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (size_t p = 0; p < np * 6; p++)
+        for (int a = 0; a < ni; a++)
+            st->dtm_i[p * (size_t)ni + (size_t)a] =
+                cm->dtm_static[p * (size_t)nb + (size_t)st->icomp[a]];
+    if (!cm->ltm_static || cm->nltm != m->nelemres)
+        return GMSS_OK;
+    int nblk = m->nelemres;
+    st->ltm_i = gm_calloc_array((size_t)nblk + 1, sizeof *st->ltm_i);
+    if (!st->ltm_i)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    st->ltm_nalloc = nblk;
+    for (int b = 0; b < nblk; b++) {
+        size_t nrow = (size_t)m->elemres[b].nitem * (size_t)m->elemres[b].ncomp;
+        st->ltm_i[b] = gm_calloc_array(nrow * (size_t)ni + 1, sizeof(double));
+        if (!st->ltm_i[b])
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        for (int a = 0; a < ni; a++)
+            memcpy(st->ltm_i[b] + nrow * (size_t)a,
+                   cm->ltm_static[b] + nrow * (size_t)st->icomp[a],
+                   nrow * sizeof(double));
+    }
+    st->ltm_nblk = nblk;
+    st->ltm_nmiss = 0;
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "truncation data: LTM_static and DTM_static from the "
+            "Craig-Bampton matrices (all %d q-set modes; %d kept as modes)",
+            cm->S_all, cm->cb.S);
+    return GMSS_OK;
+}
+
 static int spacecraft_cb(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -555,6 +600,7 @@ static int spacecraft_cb(run_state *st, gm_err *e)
     sp.dtm_rows = c->spacecraft_otm_disp_rows;
     sp.ltm_path = c->spacecraft_otm_force;
     sp.ltm_rows = c->spacecraft_otm_force_rows;
+    sp.keep_modes = c->spacecraft_cb_keep_modes;
     sp.log = *st->log;
     gm_cb_model cm;
     int s = gm_cb_load(&sp, &cm, e);
@@ -684,6 +730,8 @@ static int spacecraft_cb(run_state *st, gm_err *e)
     st->phi_R_pt = cm.phi_R_pt;
     cm.phi_R_pt = NULL;
     st->phi_R_src = "CB OTM";
+    if ((s = spacecraft_cb_static(st, &cm, e)))
+        goto done;
     gm_logf(st->log, GMSS_LOG_INFO,
             "Craig-Bampton spacecraft (%s %s, %s %s; b-set %s): %d modes "
             "(q-set %s), mass %.9g, effective mass T1 %.6g%% of it; "
@@ -696,6 +744,7 @@ static int spacecraft_cb(run_state *st, gm_err *e)
             st->have_tab_mpf ? dmpf / fmax(mbig, 1e-300) : NAN);
     json_t *jc = run_js_obj(st, st->js, "spacecraft_cb");
     run_js_set(st, jc, "modes", json_integer(S));
+    run_js_set(st, jc, "q_set_modes", json_integer(cm.S_all));
     run_js_set(st, jc, "q_modal", json_integer(cb->q_modal));
     run_js_set(st, jc, "mass", run_js_num("%.12g", st->M_ii[0]));
     run_js_set(st, jc, "kbb_hz", run_js_num("%.6g", cb->kbb_hz));
@@ -1188,9 +1237,12 @@ static int spacecraft_finish(run_state *st, gm_modeset *m, gm_err *e)
     run_js_set(st, jt, "phi_R",
                run_js_str(st->phi_R_src ? st->phi_R_src : "none"));
     if (st->ltm_i) {
-        run_js_set(st, jt, "ltm_static", run_js_str(c->spacecraft_ltm));
+        /* a CB spacecraft's come from its matrices (spacecraft_cb_static) */
+        run_js_set(st, jt, "ltm_static",
+                   run_js_str(c->spacecraft_ltm ? c->spacecraft_ltm
+                                                : "Craig-Bampton"));
         json_t *ju = run_js_arr(st, jt, "ltm_subcases");
-        for (int a = 0; a < st->ni; a++)
+        for (int a = 0; a < st->ni && c->spacecraft_ltm; a++)
             run_js_add(st, ju, json_integer(c->ltm_subcases[a]));
         run_js_set(st, jt, "ltm_accel", run_js_num("%.9g", c->ltm_accel));
         run_js_set(st, jt, "ltm_blocks", json_integer(st->ltm_nblk));
