@@ -35,6 +35,7 @@
 #include "fixture_op4.h"
 #include "fixture_punch.h"
 #include "job.h"
+#include "op2_write.h"
 #include "op4.h"
 #include "detect.h"
 #include "sample.h"
@@ -328,7 +329,16 @@ static int sh(const char *cmd)
  * truncation off (the modal bounds; the punch route has no phi_R),
  * without the LTM run; cb: the spacecraft_modes / rigid_mass lines
  * replaced by the CB keys (cbkeys). */
+static int job_variant_t(const char *dir, const char *name,
+                         const char *cbkeys, int trunc);
 static int job_variant(const char *dir, const char *name, const char *cbkeys)
+{
+    return job_variant_t(dir, name, cbkeys, 0);
+}
+
+/* trunc: the job's truncation default (on) kept */
+static int job_variant_t(const char *dir, const char *name,
+                         const char *cbkeys, int trunc)
 {
     const char *root = getenv("GMSS_SOURCE_ROOT");
     char src[1024], dst[1024], line[512];
@@ -360,7 +370,7 @@ static int job_variant(const char *dir, const char *name, const char *cbkeys)
             continue;
         }
         fputs(line, out);
-        if (!strncmp(line, "[bounds]", 8))
+        if (!strncmp(line, "[bounds]", 8) && !trunc)
             fputs("truncation = off\n", out);
     }
     fclose(in);
@@ -607,6 +617,226 @@ static void run_routes(const gm_sample *smp, const char *kpath,
         if (s == GMSS_OK)
             job_free(&j);
     }
+}
+
+/* ---- the CB model's own truncation data (LTM_static, DTM_static) ------
+ * Reference: the sample's LTM run (core/sample build_ltm: the static
+ * solution u_o = -K_oo^-1 (M_oo phi_R + M_oi) e_j by dense LU on the
+ * physical frame's K_oo, CBAR forces of u by sample_cbar_force; not the
+ * modes), subcase j = T1..R3, file sign -(LTM_static).  The CB model's
+ * LTM_static = MEF1_q X Lambda^-1 m_si of the rotated q-set's dsygvd: a
+ * different algorithm on different matrices; equal because the sample's
+ * 60 modes are its complete o-set. */
+#define CB_STATIC_TOL 1e-9 /* of the largest static value: the LU and the
+                              eigen-solution each round at ~1e-13 of the
+                              static response; 1e-9 leaves room for the
+                              rotated q-set's conditioning (kappa ~3e4) */
+static void cb_static_checks(const gm_sample *smp, const gm_cb_spec *sp0)
+{
+    static const int keeps[2] = {0, 20};
+    double msi60[60 * 6];
+    for (int t = 0; t < 2; t++) {
+        gm_cb_spec sp = *sp0;
+        sp.keep_modes = keeps[t];
+        gm_cb_model cm;
+        gm_err e;
+        gm_err_clear(&e);
+        int s = gm_cb_load(&sp, &cm, &e);
+        CHECK(s == GMSS_OK, "static: CB read, keep %d (%s)", keeps[t], e.msg);
+        if (s)
+            continue;
+        const gm_modeset *m = &cm.modes.set[0];
+        int S = cm.cb.S, want = keeps[t] ? keeps[t] : 60;
+        CHECK(cm.S_all == 60 && S == want && m->nmode == want &&
+                  m->nelemres == 1 && cm.nltm == 1 && m->elemres[0].nmode == want,
+              "static: keep %d: %d of %d q-set modes kept as modes (%d in "
+              "the shapes and element block)", keeps[t], S, cm.S_all,
+              m->nmode);
+        double dl = 0, lbig = 0, dd = 0, dbig = 0;
+        int nmatch = 0;
+        const gm_elemres *r = &m->elemres[0];
+        size_t nrow = (size_t)r->nitem * r->ncomp;
+        for (int j = 0; j < 6 && m->nelemres == 1 && cm.nltm == 1; j++) {
+            const gm_resultset *rs = gm_results_find_set(&smp->sc_ltm, j + 1);
+            if (!rs || rs->nelemres < 1 || rs->ngridres < 1)
+                continue;
+            const gm_elemres *x = &rs->elemres[0];
+            for (int64_t i = 0; i < r->nitem; i++) {
+                int64_t ix = -1;
+                for (int64_t q = 0; q < x->nitem && ix < 0; q++)
+                    if (x->eid[q] == r->eid[i])
+                        ix = q;
+                for (int32_t c = 0; c < r->ncomp && ix >= 0; c++) {
+                    int32_t cx = -1;
+                    for (int32_t q = 0; q < x->ncomp && cx < 0; q++)
+                        if (!strcmp(x->comp[q], r->comp[c]))
+                            cx = q;
+                    if (cx < 0)
+                        continue;
+                    double ref = -gm_elemres_at(x, (size_t)ix * x->ncomp + cx);
+                    double v = cm.ltm_static[0][(size_t)i * r->ncomp + c +
+                                                nrow * j];
+                    dl = fmax(dl, fabs(v - ref));
+                    lbig = fmax(lbig, fabs(ref));
+                    nmatch++;
+                }
+            }
+            const gm_gridres *g = &rs->gridres[0];
+            for (int32_t q = 0; q < g->npoint; q++) {
+                int32_t pt = gm_modeset_point_index(m, g->point[q].id);
+                for (int c = 0; c < 6 && pt >= 0; c++) {
+                    double ref = -g->value[(size_t)q * 6 + c];
+                    double v = cm.dtm_static[((size_t)pt * 6 + c) * 6 + j];
+                    dd = fmax(dd, fabs(v - ref));
+                    dbig = fmax(dbig, fabs(ref));
+                }
+            }
+        }
+        CHECK(nmatch == 6 * (int)nrow && dl < CB_STATIC_TOL * lbig,
+              "static: keep %d: LTM_static of the CB matrices = the sample's "
+              "LTM run (LU of the physical K_oo): %d values, largest "
+              "difference %.3g of %.6g N", keeps[t], nmatch, dl, lbig);
+        CHECK(dbig > 0 && dd < CB_STATIC_TOL * dbig,
+              "static: keep %d: DTM_static = the LTM run's displacements: "
+              "%.3g of %.3g m", keeps[t], dd, dbig);
+        if (t == 0)
+            memcpy(msi60, cm.cb.m_si, sizeof msi60);
+        double dm = 0;
+        for (int i = 0; i < 6 && t == 1; i++)
+            for (int k = 0; k < S; k++)
+                dm = fmax(dm, fabs(cm.cb.m_si[k + (size_t)S * i] -
+                                   msi60[k + (size_t)60 * i]));
+        if (t == 1)
+            CHECK(dm == 0 && cm.cb.effmass_frac[0] < 1 - 1e-6,
+                  "static: keep 20: m_si = the first 20 rows of the full set "
+                  "(difference %.3g), effective mass T1 %.6f of M_bb", dm,
+                  cm.cb.effmass_frac[0]);
+        gm_cb_model_free(&cm);
+    }
+}
+
+/* gmss run of the sample with truncation on: the modes route with the
+ * lowest 20 modes (8-byte OP2 with geometry: phi_R from the geometry) and
+ * the sample's LTM run (8-byte OP2: LTM_static and DTM_static) against the
+ * CB route keeping 20 of its 60 modes (spacecraft_cb_keep_modes = 20: the
+ * truncation data from the CB matrices, no LTM run). */
+#define CB_TRUNC_RUN_TOL 1e-8 /* of each quantity's largest bound: both
+                                 files carry 16 digits; the two static
+                                 solutions agree to 2e-13 (above) */
+static void run_trunc_routes(const gm_sample *smp, const char *kpath,
+                             const char *dpath, const char *drows,
+                             const char *lpath, const char *lrows)
+{
+    const char *exe = getenv("GMSS_EXE");
+    if (!exe || access(exe, X_OK) != 0 || !getenv("GMSS_SOURCE_ROOT")) {
+        printf("# SKIP truncation routes: GMSS_EXE / GMSS_SOURCE_ROOT not "
+               "set\n");
+        return;
+    }
+    char dir[600], keys[2][4096], cmd[2048], path[800];
+    snprintf(dir, sizeof dir, "%s/trunc", tmpdir);
+    gm_err e;
+    gm_err_clear(&e);
+    if (mkdir(dir, 0700) != 0 || sample_write(smp, dir, &e) != GMSS_OK) {
+        CHECK(0, "trunc: sample written (%s)", e.msg);
+        return;
+    }
+    /* the modes 1..20 and the LTM run with the frame's geometry */
+    gm_grid g[GM_SAMPLE_SC_NODES];
+    memset(g, 0, sizeof g);
+    for (int k = 0; k < GM_SAMPLE_SC_NODES; k++) {
+        g[k].id = k == 0 ? GM_SAMPLE_LV_GRID0 + smp->lv_iface_node
+                         : GM_SAMPLE_SC_GRID0 + k - 1;
+        memcpy(g[k].x, smp->sc_xyz[k], sizeof g[k].x);
+    }
+    gm_modeset ms = smp->sc_modes;
+    gm_elemres er[4];
+    int nkeep = 20, okw = ms.nelemres <= 4;
+    for (int32_t b = 0; okw && b < ms.nelemres; b++) {
+        er[b] = ms.elemres[b];
+        er[b].nmode = nkeep;
+    }
+    ms.elemres = er;
+    ms.nmode = nkeep;
+    gm_op2_write_opts o;
+    op2_write_opts_default(&o);
+    o.word_bytes = 8;
+    o.force = 1;
+    snprintf(path, sizeof path, "%s/newsc_20.op2", dir);
+    okw = okw && op2_write_modesets(path, &ms, 1, g, GM_SAMPLE_SC_NODES, &o,
+                                    &e) == GMSS_OK;
+    gm_results r = smp->sc_ltm;
+    r.grid = g;
+    r.ngrid = GM_SAMPLE_SC_NODES;
+    snprintf(path, sizeof path, "%s/ltm.op2", dir);
+    okw = okw && op2_write_results(path, &r, &o, &e) == GMSS_OK;
+    CHECK(okw, "trunc: modes 1..20 and the LTM run written as 8-byte OP2 "
+          "(%s)", e.msg);
+    if (!okw)
+        return;
+    snprintf(keys[0], sizeof keys[0],
+             "spacecraft_modes = newsc_20.op2\nspacecraft_rigid_mass = "
+             "newsc_rigid_mass.csv\nspacecraft_ltm = ltm.op2\n");
+    snprintf(keys[1], sizeof keys[1],
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_cb_bset = 1-6\nspacecraft_otm_disp = %s\n"
+             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_force = %s\n"
+             "spacecraft_otm_force_rows = %s\nspacecraft_cb_keep_modes = 20\n",
+             kpath, kpath, dpath, drows, lpath, lrows);
+    static const char *const nm[2] = {"mref", "mcb"};
+    int rc[2];
+    static char js[2][1 << 20];
+    for (int k = 0; k < 2; k++) {
+        CHECK(job_variant_t(dir, nm[k], keys[k], 1) == 0, "trunc: job %s "
+              "written", nm[k]);
+        snprintf(cmd, sizeof cmd, "'%s' run %s/%s.ini --json --quiet "
+                 ">%s/%s.json 2>%s/%s.log", exe, dir, nm[k], dir, nm[k], dir,
+                 nm[k]);
+        rc[k] = sh(cmd);
+        CHECK(rc[k] == 0, "trunc: gmss run %s.ini exit %d", nm[k], rc[k]);
+        snprintf(path, sizeof path, "%s/%s.json", dir, nm[k]);
+        FILE *jf = fopen(path, "r");
+        size_t nread = jf ? fread(js[k], 1, sizeof js[k] - 1, jf) : 0;
+        if (jf)
+            fclose(jf);
+        js[k][nread] = 0;
+        if (rc[k]) {
+            snprintf(cmd, sizeof cmd, "sed 's/^/# /' %s/%s.log | tail -5",
+                     dir, nm[k]);
+            sh(cmd);
+        }
+    }
+    if (rc[0] || rc[1])
+        return;
+    CHECK(strstr(js[0], "\"ltm_static\":\"") &&
+              strstr(js[0], "ltm.op2\",\"ltm_subcases\":[1,2,3,4,5,6]") &&
+              strstr(js[1], "\"ltm_static\":\"Craig-Bampton\",\"ltm_subcases\":[]") &&
+              strstr(js[0], "\"dtm_static\":true") &&
+              strstr(js[1], "\"dtm_static\":true") &&
+              strstr(js[1], "\"q_set_modes\":60"),
+          "trunc: truncation_data: LTM_static and DTM_static from ltm.op2 / "
+          "from the Craig-Bampton matrices (60 q-set modes)");
+    /* the first case's member-load correction, both routes */
+    double tl[2];
+    for (int k = 0; k < 2; k++) {
+        const char *q = strstr(js[k], "\"trunc_load_max\":");
+        tl[k] = q ? strtod(q + 17, NULL) : NAN;
+    }
+    CHECK(tl[0] > 1e3 && fabs(tl[1] - tl[0]) <= 1e-6 * tl[0],
+          "trunc: first case's member-load correction %.9g N (LTM run) vs "
+          "%.9g N (CB, 20 of 60 modes kept)", tl[0], tl[1]);
+    char ha[700], hb[700];
+    snprintf(ha, sizeof ha, "%s/mref.h5", dir);
+    snprintf(hb, sizeof hb, "%s/mcb.h5", dir);
+    double dg, de;
+    long ng, ne;
+    int nset;
+    int same = compare_h5(ha, hb, &dg, &de, &ng, &ne, &nset);
+    CHECK(same && dg < CB_TRUNC_RUN_TOL && de < CB_TRUNC_RUN_TOL,
+          "trunc: CB route keeping 20 modes = the modes route with 20 modes "
+          "and the LTM run, truncation on: %d cases, %ld grid bounds within "
+          "%.2g, %ld element bounds within %.2g of each quantity's largest",
+          nset, ng, dg, ne, de);
 }
 
 /* ---- the sample's new spacecraft as CB OP4 ---------------------------- */
@@ -936,6 +1166,8 @@ static void test_sample(void)
             gm_cb_model_free(&cd);
         }
         gm_cb_model_free(&cm);
+        cb_static_checks(&smp, &sp);
+        run_trunc_routes(&smp, pk, pd, rd, pl_, rl);
         run_routes(&smp, pk, pd, rd, pl_, rl, pdf);
     }
 
