@@ -50,6 +50,9 @@ typedef struct mat_build {
     int64_t nc, ccap;
     int sparse_seen, dense_seen;
     int64_t ncolval;      /* columns that received at least one value */
+    double *dense;        /* gm_op4_read_dense: nrow x ncol column-major,
+                             the values decoded straight into place (no
+                             CSC); NULL for the CSC reader */
 } mat_build;
 
 /* Columns a matrix may have beyond those the file gives values for: the
@@ -72,6 +75,8 @@ static void build_free(mat_build *b)
     free(b->val);
     free(b->ccol);
     free(b->cstart);
+    free(b->dense);
+    b->dense = NULL;
     b->row = b->ccol = NULL;
     b->val = NULL;
     b->cstart = NULL;
@@ -284,6 +289,9 @@ typedef struct binfile {
     int w;              /* word bytes, 4 or 8 */
     const char *path;
     const gm_map *map;  /* for gm_map_pread of long value runs */
+    gm_op4_dense **dm;  /* gm_op4_read_dense: the dense matrices (else
+                           NULL) */
+    int32_t *ndm;
 } binfile;
 
 /* Value runs of at least this many bytes that need no byte swap are
@@ -368,10 +376,10 @@ static int bin_values(const binfile *f, mat_build *b, int64_t data,
     int fast = col >= 0 && col < b->ncol && rows_fit(r0, nv, b->nrow) &&
                (col > b->last_col || (col == b->last_col && r0 > b->last_row));
     if (fast && b->keep) {
-        int st = build_reserve(b, nv, f->path, e);
+        int st = b->dense ? GMSS_OK : build_reserve(b, nv, f->path, e);
         if (st)
             return st;
-        double *v = b->val + b->n;
+        double *v = b->dense ? b->dense + col * b->nrow + r0 : b->val + b->n;
         const unsigned char *p = f->p + data;
         if (vb == 8 && !f->big && f->map && f->map->fd >= 0 &&
             nv * 8 >= OP4_PREAD_MIN_BYTES) {
@@ -387,10 +395,10 @@ static int bin_values(const binfile *f, mat_build *b, int64_t data,
         int finite = 1;
         for (int64_t k = 0; k < nv; k++)
             finite &= isfinite(v[k]);
-        if (finite && col != b->last_col &&
+        if (finite && !b->dense && col != b->last_col &&
             (st = build_open_col(b, col, f->path, e)))
             return st;
-        if (finite) {
+        if (finite && !b->dense) {
             int32_t *rr = b->row + b->n;
             for (int64_t k = 0; k < nv; k++)
                 rr[k] = (int32_t)(r0 + k);
@@ -407,10 +415,15 @@ static int bin_values(const binfile *f, mat_build *b, int64_t data,
             b->ncolval++;
         b->last_col = (int32_t)col;
         b->last_row = (int32_t)(r0 + nv - 1);
-        if (b->keep)
+        if (b->keep && !b->dense)
             b->n += nv;
         return GMSS_OK;
     }
+    /* value by value: the failing value named (dense: checked by
+       build_push without a CSC entry, then put in place) */
+    const int keep = b->keep;
+    if (b->dense)
+        b->keep = 0;
     for (int64_t k = 0; k < nv; k++) {
         int64_t at = data + k * vb;
         double v = vb == 4 ? (double)gm_get_f32(f->p + at, f->big)
@@ -418,9 +431,14 @@ static int bin_values(const binfile *f, mat_build *b, int64_t data,
         char where[48];
         snprintf(where, sizeof where, "byte offset %lld", (long long)at);
         int st = build_push(b, r0 + k, col, v, f->path, where, e);
-        if (st)
+        if (st) {
+            b->keep = keep;
             return st;
+        }
+        if (b->dense)
+            b->dense[col * b->nrow + r0 + k] = v;
     }
+    b->keep = keep;
     return GMSS_OK;
 }
 
@@ -455,6 +473,23 @@ static int bin_matrix(const binfile *f, int64_t *off, gm_file *out, int keep,
     const int wper = vb / w;            /* words per real number */
     const int nc = b.ncomp;             /* real numbers per value */
     *off = body + len + 4;
+    if (f->dm && keep && nc == 1) {
+        if (b.nrow * b.ncol > GM_OP4_DENSE_MAX_VALUES)
+            return gm_err_set(e, GMSS_E_LIMIT,
+                              "%s: byte offset %lld: matrix %s is %lld x "
+                              "%lld: above %lld values for a dense read",
+                              f->path, (long long)start, b.name,
+                              (long long)b.nrow, (long long)b.ncol,
+                              (long long)GM_OP4_DENSE_MAX_VALUES);
+        size_t bytes = (size_t)(b.nrow * b.ncol) * sizeof(double);
+        b.dense = gm_calloc_array((size_t)(b.nrow * b.ncol) + 1,
+                                  sizeof(double));
+        if (!b.dense)
+            return gm_err_set(e, GMSS_E_NOMEM, "%s: out of memory for the "
+                              "%lld x %lld matrix %s", f->path,
+                              (long long)b.nrow, (long long)b.ncol, b.name);
+        gm_hint_hugepages(b.dense, bytes);
+    }
 
     for (;;) {
         const int64_t roff = *off;
@@ -563,7 +598,27 @@ static int bin_matrix(const binfile *f, int64_t *off, gm_file *out, int keep,
             at += (hw + L) * w;
         }
     }
-    st = build_finish(&b, out, vb, start, *off - start, f->path, e);
+    if (b.dense) { /* inventory only in out, the values to f->dm */
+        b.keep = 0;
+        st = build_finish(&b, out, vb, start, *off - start, f->path, e);
+        gm_op4_dense *g = st ? NULL
+                             : realloc(*f->dm, ((size_t)*f->ndm + 1) * sizeof *g);
+        if (!st && !g)
+            st = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        if (!st) {
+            *f->dm = g;
+            gm_op4_dense *d = &g[(*f->ndm)++];
+            memset(d, 0, sizeof *d);
+            snprintf(d->name, sizeof d->name, "%s", b.name);
+            d->nrow = (int32_t)b.nrow;
+            d->ncol = (int32_t)b.ncol;
+            d->precision = vb;
+            d->val = b.dense;
+            b.dense = NULL;
+        }
+    } else {
+        st = build_finish(&b, out, vb, start, *off - start, f->path, e);
+    }
 fail:
     build_free(&b);
     return st;
@@ -589,9 +644,10 @@ static int bin_detect(const unsigned char *p, int64_t n, int *big, int *w)
 }
 
 static int read_binary(const gm_map *m, int big, int w, gm_file *out,
-                       int keep, const gm_log *log, int *nreal, gm_err *e)
+                       int keep, const gm_log *log, int *nreal,
+                       gm_op4_dense **dm, int32_t *ndm, gm_err *e)
 {
-    binfile f = { m->p, m->size, big, w, m->path, m };
+    binfile f = { m->p, m->size, big, w, m->path, m, dm, ndm };
     snprintf(out->variant, sizeof out->variant, "binary");
     out->big_endian = big;
     out->word_bytes = w;
@@ -1041,8 +1097,8 @@ int gm_op4_sniff(const unsigned char *p, int64_t n)
     return text_header_like(p, n);
 }
 
-int gm_op4_read(const char *path, const gm_read_opts *o, gm_file *out,
-                gm_err *e)
+static int op4_read(const char *path, const gm_read_opts *o, gm_file *out,
+                    gm_op4_dense **dm, int32_t *ndm, gm_err *e)
 {
     if (!path || !out)
         return gm_err_set(e, GMSS_E_ARG, "gm_op4_read: NULL argument");
@@ -1065,7 +1121,7 @@ int gm_op4_read(const char *path, const gm_read_opts *o, gm_file *out,
     int big, w, nreal = 0;
     const int keep = o->want_matrices != 0;
     if (bin_detect(m.p, m.size, &big, &w)) {
-        st = read_binary(&m, big, w, out, keep, &o->log, &nreal, e);
+        st = read_binary(&m, big, w, out, keep, &o->log, &nreal, dm, ndm, e);
     } else if (text_header_like(m.p, m.size)) {
         gm_numloc loc;
         st = gm_numloc_begin(&loc, e);
@@ -1091,5 +1147,76 @@ int gm_op4_read(const char *path, const gm_read_opts *o, gm_file *out,
                         "reads real OP4 matrices only", path, out->ntable);
     if (st)
         gm_file_free(out);
+    return st;
+}
+
+int gm_op4_read(const char *path, const gm_read_opts *o, gm_file *out,
+                gm_err *e)
+{
+    return op4_read(path, o, out, NULL, NULL, e);
+}
+
+void gm_op4_dense_free(gm_op4_dense *dm, int32_t n)
+{
+    for (int32_t k = 0; dm && k < n; k++)
+        free(dm[k].val);
+    free(dm);
+}
+
+int gm_op4_read_dense(const char *path, const gm_log *log, gm_file *out,
+                      gm_op4_dense **dm, int32_t *ndm, gm_err *e)
+{
+    if (!dm || !ndm)
+        return gm_err_set(e, GMSS_E_ARG, "gm_op4_read_dense: NULL argument");
+    *dm = NULL;
+    *ndm = 0;
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_matrices = 1;
+    if (log)
+        o.log = *log;
+    int st = op4_read(path, &o, out, dm, ndm, e);
+    /* a text file went through the CSC reader: its matrices made dense */
+    for (int32_t k = 0; !st && k < out->nmatrix; k++) {
+        const gm_matrix *a = &out->matrix[k];
+        if ((int64_t)a->nrow * a->ncol > GM_OP4_DENSE_MAX_VALUES) {
+            st = gm_err_set(e, GMSS_E_LIMIT, "%s: matrix %s is %d x %d: "
+                            "above %lld values for a dense read", path,
+                            a->name, a->nrow, a->ncol,
+                            (long long)GM_OP4_DENSE_MAX_VALUES);
+            break;
+        }
+        gm_op4_dense *g = realloc(*dm, ((size_t)*ndm + 1) * sizeof *g);
+        if (!g) {
+            st = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            break;
+        }
+        *dm = g;
+        gm_op4_dense *d = &g[*ndm];
+        memset(d, 0, sizeof *d);
+        snprintf(d->name, sizeof d->name, "%s", a->name);
+        d->nrow = a->nrow;
+        d->ncol = a->ncol;
+        d->precision = a->precision;
+        d->val = gm_calloc_array((size_t)a->nrow * a->ncol + 1, sizeof(double));
+        if (!d->val) {
+            st = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            break;
+        }
+        (*ndm)++;
+        for (int32_t c = 0; c < a->ncol; c++)
+            for (int64_t q = a->colptr[c]; q < a->colptr[c + 1]; q++)
+                d->val[(size_t)c * a->nrow + a->rowind[q]] += a->val[q];
+    }
+    for (int32_t k = 0; !st && k < out->nmatrix; k++)
+        gm_matrix_free(&out->matrix[k]);
+    if (!st)
+        out->nmatrix = 0;
+    if (st) {
+        gm_op4_dense_free(*dm, *ndm);
+        *dm = NULL;
+        *ndm = 0;
+        gm_file_free(out);
+    }
     return st;
 }

@@ -55,6 +55,32 @@ int gm_op4_sniff(const unsigned char *p, int64_t n);
 int gm_op4_read(const char *path, const gm_read_opts *o, gm_file *out,
                 gm_err *e);
 
+/* A matrix read dense (gm_op4_read_dense): nrow x ncol column-major. */
+typedef struct gm_op4_dense {
+    char name[GM_NAME_MAX];
+    int32_t nrow, ncol;
+    int32_t precision;      /* bytes of one value in the file (4 or 8) */
+    double *val;            /* [nrow * ncol]; rows the file does not write
+                               are 0 */
+} gm_op4_dense;
+
+/* Largest matrix gm_op4_read_dense takes: 1.5e9 values, 12 GB. */
+#define GM_OP4_DENSE_MAX_VALUES 1500000000LL
+
+/* Read every real matrix of the OP4 file at path dense, for the output
+ * transformation matrices of a Craig-Bampton model (io/cbread.c): a
+ * binary file's value runs are decoded (long little-endian double runs
+ * pread(2)) straight into the dense array, no CSC and no row indices; a
+ * text file goes through the CSC reader and is made dense.  The checks,
+ * errors and messages are gm_op4_read's (each bad value with its byte
+ * offset), plus GMSS_E_LIMIT above GM_OP4_DENSE_MAX_VALUES.  out receives
+ * the inventory (tables) and notices but no matrices; *dm (*ndm entries,
+ * file order) the matrices; free with gm_op4_dense_free.  On failure out
+ * and *dm are freed and empty. */
+int gm_op4_read_dense(const char *path, const gm_log *log, gm_file *out,
+                      gm_op4_dense **dm, int32_t *ndm, gm_err *e);
+void gm_op4_dense_free(gm_op4_dense *dm, int32_t n);
+
 /* Arrays at least this large get the hint below. */
 #define GM_HUGEPAGE_MIN_BYTES ((size_t)8 << 20)
 
