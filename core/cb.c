@@ -543,3 +543,135 @@ int cb_keep_modes(gm_cb *cb, int32_t keep, gm_err *e)
     }
     return GMSS_OK;
 }
+
+/* X a signed permutation (NASTRAN's modal q-set): src[s] the q-set
+ * position of mode s and sg[s] its sign; 0 when X is not one. */
+static int x_signed_perm(const gm_cb *cb, int32_t *src, double *sg)
+{
+    int32_t nq = cb->nq, S = cb->S;
+    for (int32_t k = 0; k < S; k++) {
+        int nz = 0;
+        for (int32_t j = 0; j < nq; j++) {
+            double v = cb->X[j + (size_t)nq * k];
+            if (v == 0)
+                continue;
+            if ((v != 1 && v != -1) || nz++)
+                return 0;
+            src[k] = j;
+            sg[k] = v;
+        }
+        if (nz != 1)
+            return 0;
+    }
+    return 1;
+}
+
+int cb_otm_modal_dense(const gm_cb *cb, double **otm, int32_t p,
+                       int32_t ncol, const char *name, const char *mname,
+                       double *bnd, gm_err *e)
+{
+    if (!cb || !otm || !*otm || p < 0)
+        return gm_err_set(e, GMSS_E_ARG, "cb_otm_modal_dense: bad arguments");
+    const char *on = nm(name, "OTM");
+    int32_t n = cb->n, nq = cb->nq, nb = cb->nb, S = cb->S;
+    if (ncol != n)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "%s: matrix %s has %d columns, the CB model %d "
+                          "(b-set %d + q-set %d): an output transformation "
+                          "matrix has one column per a-set row of K and M, "
+                          "in their order",
+                          on, nm(mname, "?"), ncol, n, nb, nq);
+    double *A = *otm;
+    size_t pp = (size_t)p;
+    for (int32_t i = 0; bnd && i < nb; i++)
+        memcpy(bnd + pp * i, A + pp * cb->idof_b[i], pp * sizeof *A);
+    int32_t *src = gm_calloc_array((size_t)S + 1, sizeof *src);
+    double *sg = gm_calloc_array((size_t)S + 1, sizeof *sg);
+    if (!src || !sg) {
+        free(src);
+        free(sg);
+        return gm_err_set(e, GMSS_E_NOMEM, "cb_otm_modal_dense: out of memory");
+    }
+    int s = GMSS_OK;
+    if (x_signed_perm(cb, src, sg)) {
+        /* in place: column s <- sg[s] * column idof_q[src[s]].  A column
+           is overwritten only once no later move reads it: a move whose
+           destination nobody still needs goes first (chains), the rest
+           are cycles, done through one saved column */
+        int32_t *from = gm_calloc_array((size_t)S + 1, sizeof *from);
+        int32_t *need = gm_calloc_array((size_t)n + 1, sizeof *need);
+        unsigned char *done = gm_calloc_array((size_t)S + 1, 1);
+        double *tmp = gm_calloc_array(pp + 1, sizeof *tmp);
+        if (!from || !need || !done || !tmp)
+            s = gm_err_set(e, GMSS_E_NOMEM, "cb_otm_modal_dense: out of memory");
+        for (int32_t k = 0; !s && k < S; k++) {
+            from[k] = cb->idof_q[src[k]];
+            if (from[k] != k)
+                need[from[k]]++;
+        }
+        for (int32_t k0 = 0; !s && k0 < S; k0++) {
+            /* follow the chain from a destination no pending move reads */
+            for (int32_t k = k0; k < S && !done[k] && need[k] == 0;) {
+                double *d = A + pp * k;
+                const double *a = A + pp * from[k];
+                for (size_t r = 0; r < pp; r++)
+                    d[r] = sg[k] * a[r];
+                done[k] = 1;
+                int32_t c = from[k];
+                if (c != k)
+                    need[c]--;
+                k = c; /* its column is free now, if it is a destination */
+            }
+        }
+        for (int32_t k0 = 0; !s && k0 < S; k0++) {
+            if (done[k0])
+                continue;
+            /* a cycle k0 <- from[k0] <- ... <- k0: save k0's column */
+            memcpy(tmp, A + pp * k0, pp * sizeof *tmp);
+            int32_t k = k0;
+            for (;;) {
+                double *d = A + pp * k;
+                int32_t c = from[k];
+                const double *a = c == k0 ? tmp : A + pp * c;
+                for (size_t r = 0; r < pp; r++)
+                    d[r] = sg[k] * a[r];
+                done[k] = 1;
+                if (c == k0)
+                    break;
+                k = c;
+            }
+        }
+        free(from);
+        free(need);
+        free(done);
+        free(tmp);
+    } else if (S > 0 && p > 0) {
+        /* modal = OTM_q X, row blocks of the q-set columns (dgemm) */
+        double *modal = gm_calloc_array(pp * S, sizeof *modal);
+        int32_t pb = p < CB_OTM_BLOCK ? p : CB_OTM_BLOCK;
+        double *B = gm_calloc_array((size_t)pb * nq, sizeof *B);
+        if (!modal || !B) {
+            free(modal);
+            s = gm_err_set(e, GMSS_E_NOMEM, "cb_otm_modal_dense: out of memory");
+        }
+        for (int32_t r0 = 0; !s && r0 < p; r0 += pb) {
+            int32_t m = r0 + pb < p ? pb : p - r0;
+            for (int32_t j = 0; j < nq; j++)
+                memcpy(B + (size_t)pb * j, A + pp * cb->idof_q[j] + r0,
+                       (size_t)m * sizeof *B);
+            gm_lapack_int mm = m, nn = S, kk = nq, lda = pb, ldb = nq,
+                          ldc = p;
+            double one = 1, zero = 0;
+            dgemm_("N", "N", &mm, &nn, &kk, &one, B, &lda, cb->X, &ldb, &zero,
+                   modal + r0, &ldc, 1, 1);
+        }
+        free(B);
+        if (!s) {
+            free(A);
+            *otm = modal;
+        }
+    }
+    free(src);
+    free(sg);
+    return s;
+}

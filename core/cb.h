@@ -116,6 +116,18 @@ int cb_compute(const gm_cb_input *in, gm_cb *out, gm_err *e);
 int cb_otm_modal(const gm_cb *cb, const gm_matrix *otm, const char *name,
                  double *modal, double *bnd, gm_err *e);
 
+/* The same for a dense OTM (*otm: p × ncol column-major, as
+ * gm_op4_read_dense gives it; entries checked finite by the reader): bnd
+ * (p × nb, may be NULL) is filled first, then *otm becomes the modal part
+ * p × S (its first p·S values): in place when X is a signed permutation
+ * (NASTRAN's modal q-set: columns moved and signed, no product, no second
+ * array), else a new array OTM_q X (dgemm in row blocks) and the old one
+ * freed.  mname names the matrix in messages.  Errors: GMSS_E_FORMAT
+ * (ncol ≠ n), GMSS_E_ARG, GMSS_E_NOMEM (*otm then unchanged). */
+int cb_otm_modal_dense(const gm_cb *cb, double **otm, int32_t p,
+                       int32_t ncol, const char *name, const char *mname,
+                       double *bnd, gm_err *e);
+
 /* The OTM's static response to unit boundary accelerations (method §1.4):
  * stat[r + p*i] = Σ_s modal[r + p*s] m_si[s, i] / λ_s over all S modes
  * (modal from cb_otm_modal, p × S): OTM_q K_qq⁻¹ M_qb, the reduced model's

@@ -337,10 +337,11 @@ static const char *cname6[] = {"", "T1", "T2", "T3", "R1", "R2", "R3"};
 /* points and shapes from the displacement OTM */
 static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
                         int32_t p, const int32_t *grid, const int32_t *comp,
-                        const double *modal, const double *bnd,
+                        double **modalp, const double *bnd,
                         const double *stat, gm_err *e)
 {
     int32_t S = out->cb.S, nb = out->cb.nb;
+    const double *modal = *modalp;
     lrow *lr = gm_calloc_array((size_t)p, sizeof *lr);
     int32_t *rowpt = gm_calloc_array((size_t)p, sizeof *rowpt);
     if (!lr || !rowpt) {
@@ -366,11 +367,9 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
     if (!s) {
         m->npoint = np;
         m->point = gm_calloc_array((size_t)np, sizeof *m->point);
-        m->shape = gm_calloc_array((size_t)S * np * 6, sizeof *m->shape);
-        gm_hint_hugepages(m->shape, (size_t)S * np * 6 * sizeof *m->shape);
         out->phi_R_pt = gm_calloc_array((size_t)np * 6 * nb, sizeof(double));
         out->dtm_static = gm_calloc_array((size_t)np * 6 * nb, sizeof(double));
-        if (!m->point || !m->shape || !out->phi_R_pt || !out->dtm_static)
+        if (!m->point || !out->phi_R_pt || !out->dtm_static)
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     }
     for (int32_t k = 0, pt = -1; k < p && !s;) {
@@ -405,10 +404,25 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
                            have & 1u ? "" : miss);
         }
     }
+    /* rows already in the shapes' order (grids ascending, T1..R3 each,
+       no scalar point: what OUTPUT4 of MUG1 with sorted labels gives):
+       the modal array is the shapes, [mode][point][6], no copy */
+    int ident = !s && (int64_t)p == (int64_t)np * 6;
+    for (int32_t r = 0; ident && r < p; r++)
+        ident = comp[r] > 0 && rowpt[r] * 6 + comp[r] - 1 == r;
+    if (ident) {
+        m->shape = *modalp;
+        *modalp = NULL;
+    } else if (!s) {
+        m->shape = gm_calloc_array((size_t)S * np * 6, sizeof *m->shape);
+        gm_hint_hugepages(m->shape, (size_t)S * np * 6 * sizeof *m->shape);
+        if (!m->shape)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
     /* mode (column) outer: modal is read in order and shape written
        nearly in order (row outer strode npoint * 6 values a write: most
        of the assembly's time at 1e5 rows) */
-    for (int32_t k = 0; k < S && !s; k++) {
+    for (int32_t k = 0; k < S && !s && !ident; k++) {
         double *sh = m->shape + (size_t)k * m->npoint * 6;
         const double *mo = modal + (size_t)p * k;
         for (int32_t r = 0; r < p; r++)
@@ -430,8 +444,9 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
 static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
                        int32_t p, const int32_t *eid,
                        char (*type)[GM_NAME_MAX], char (*cname)[GM_NAME_MAX],
-                       const double *modal, const double *stat, gm_err *e)
+                       double **modalp, const double *stat, gm_err *e)
 {
+    const double *modal = *modalp;
     int32_t S = out->cb.S, nb = out->cb.nb;
     unsigned char *done = gm_calloc_array((size_t)p, 1);
     lrow *lr = gm_calloc_array((size_t)p, sizeof *lr);
@@ -518,10 +533,24 @@ static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
             er->nmode = S;
             er->eid = gm_calloc_array((size_t)ni, sizeof *er->eid);
             er->sub = gm_calloc_array((size_t)ni, sizeof *er->sub);
-            er->value =
-                gm_calloc_array((size_t)S * ni * nc, sizeof *er->value);
-            gm_hint_hugepages(er->value,
-                              (size_t)S * ni * nc * sizeof *er->value);
+            /* one block of every row, rows already in its order
+               (elements ascending, components in label order): the
+               modal array is the block's values, no copy */
+            int ident = nr == p && *modalp;
+            for (int32_t k = 0, it = -1; ident && k < nr; k++) {
+                if (k == 0 || lr[k].id != lr[k - 1].id)
+                    it++;
+                ident = (int64_t)it * nc + lr[k].comp == lr[k].row;
+            }
+            if (ident) {
+                er->value = *modalp;
+                *modalp = NULL;
+            } else {
+                er->value =
+                    gm_calloc_array((size_t)S * ni * nc, sizeof *er->value);
+                gm_hint_hugepages(er->value,
+                                  (size_t)S * ni * nc * sizeof *er->value);
+            }
             if (!er->eid || !er->sub || !er->value)
                 s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
             for (int32_t k = 0, it = -1; k < nr && !s; k++)
@@ -553,7 +582,7 @@ static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
                 }
             }
             /* mode outer (as build_points) */
-            for (int32_t md = 0; md < S && !s; md++) {
+            for (int32_t md = 0; md < S && !s && !ident; md++) {
                 double *v = er->value + (size_t)md * ni * nc;
                 const double *mo = modal + (size_t)p * md;
                 for (int32_t k = 0, it = -1; k < nr; k++) {
@@ -659,6 +688,96 @@ static int remap_union(const gm_matrix *K, const gm_matrix *M, gm_matrix *ka,
     return s;
 }
 
+/* An OTM as a dense p × n column-major array (*val, owned by the caller):
+ * an OP4 file through gm_op4_read_dense (the values decoded straight into
+ * place, no CSC: doc/craig-bampton.md "Cost"), a punch / DMIG file through
+ * the CSC reader, made dense here.  The matrix is picked as pick() does;
+ * name receives its name. */
+static int read_otm(const char *path, const char *what,
+                    const char *const *names, const gm_log *log,
+                    double **val, int32_t *nrow, int32_t *ncol,
+                    char name[GM_NAME_MAX], gm_err *e)
+{
+    *val = NULL;
+    unsigned char head[64];
+    size_t nh = 0;
+    FILE *fp = fopen(path, "rb");
+    if (fp) {
+        nh = fread(head, 1, sizeof head, fp);
+        fclose(fp);
+    }
+    gm_file f;
+    gm_file_init(&f);
+    int s;
+    if (nh > 0 && gm_op4_sniff(head, (int64_t)nh)) {
+        gm_op4_dense *dm = NULL;
+        int32_t ndm = 0;
+        if ((s = gm_op4_read_dense(path, log, &f, &dm, &ndm, e)))
+            return gm_err_prefix(e, "%s: ", what);
+        /* pick() on the matrices' names and sizes */
+        gm_file t;
+        gm_file_init(&t);
+        t.matrix = gm_calloc_array((size_t)ndm + 1, sizeof *t.matrix);
+        t.nmatrix = ndm;
+        const gm_matrix *a = NULL;
+        if (!t.matrix) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        } else {
+            for (int32_t k = 0; k < ndm; k++) {
+                snprintf(t.matrix[k].name, sizeof t.matrix[k].name, "%s",
+                         dm[k].name);
+                t.matrix[k].nrow = dm[k].nrow;
+                t.matrix[k].ncol = dm[k].ncol;
+            }
+            a = pick(&t, names, path, what, e);
+            s = a ? GMSS_OK : e->status;
+        }
+        if (a) {
+            gm_op4_dense *d = &dm[a - t.matrix];
+            *val = d->val;
+            d->val = NULL;
+            *nrow = d->nrow;
+            *ncol = d->ncol;
+            snprintf(name, GM_NAME_MAX, "%s", d->name);
+        }
+        free(t.matrix);
+        gm_op4_dense_free(dm, ndm);
+        gm_file_free(&f);
+        return s;
+    }
+    if ((s = read_mat_file(path, what, &f, log, e)))
+        return s;
+    const gm_matrix *a = pick(&f, names, path, what, e);
+    s = a ? GMSS_OK : e->status;
+    double *v = a ? gm_calloc_array((size_t)a->nrow * a->ncol + 1, sizeof *v)
+                  : NULL;
+    if (a && !v)
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int32_t c = 0; v && !s && c < a->ncol; c++)
+        for (int64_t q = a->colptr[c]; q < a->colptr[c + 1] && !s; q++) {
+            int32_t r = a->rowind[q];
+            if (r < 0 || r >= a->nrow || !isfinite(a->val[q]))
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: matrix %s row %d column %d: %s %g", path,
+                               a->name, r + 1, c + 1,
+                               r < 0 || r >= a->nrow ? "row outside the matrix"
+                                                     : "non-finite value",
+                               a->val[q]);
+            else
+                v[(size_t)c * a->nrow + r] += a->val[q];
+        }
+    if (!s) {
+        *val = v;
+        *nrow = a->nrow;
+        *ncol = a->ncol;
+        snprintf(name, GM_NAME_MAX, "%s", a->name);
+    } else {
+        free(v);
+    }
+    gm_file_free(&f);
+    return s;
+}
+
 /* ---- load ------------------------------------------------------------------ */
 
 void gm_cb_model_free(gm_cb_model *m)
@@ -700,7 +819,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     char(*ltype)[GM_NAME_MAX] = NULL, (*lcomp)[GM_NAME_MAX] = NULL;
     double *dmod = NULL, *dbnd = NULL, *lmod = NULL, *lbnd = NULL;
     double *dstat = NULL, *lstat = NULL;
-    const gm_matrix *K = NULL, *M = NULL, *D = NULL, *L = NULL;
+    const gm_matrix *K = NULL, *M = NULL;
     gm_matrix ku, mu;
     memset(&ku, 0, sizeof ku);
     memset(&mu, 0, sizeof mu);
@@ -837,27 +956,21 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     if ((s = cb_compute(&in, &out->cb, e)))
         goto done;
     int32_t S = out->cb.S;
-    /* displacement OTM */
-    if ((s = read_mat_file(sp->dtm_path, "displacement OTM", &fd, &sp->log,
-                           e)))
+    /* displacement OTM: dense, then its modal part in place */
+    int32_t pd = 0, pl = 0, dnc = 0, lnc = 0;
+    if ((s = read_otm(sp->dtm_path, "displacement OTM", names_d, &sp->log,
+                      &dmod, &pd, &dnc, out->dname, e)))
         goto done;
-    if (!(D = pick(&fd, names_d, sp->dtm_path, "displacement OTM", e))) {
-        s = e->status;
-        goto done;
-    }
-    snprintf(out->dname, sizeof out->dname, "%s", D->name);
-    int32_t pd = D->nrow, pl = 0;
     dgrid = gm_calloc_array((size_t)pd, sizeof *dgrid);
     dcomp = gm_calloc_array((size_t)pd, sizeof *dcomp);
-    dmod = gm_calloc_array((size_t)pd * S, sizeof *dmod);
-    gm_hint_hugepages(dmod, (size_t)pd * S * sizeof *dmod);
     dbnd = gm_calloc_array((size_t)pd * nb, sizeof *dbnd);
     dstat = gm_calloc_array((size_t)pd * nb + 1, sizeof *dstat);
-    if (!dgrid || !dcomp || !dmod || !dbnd || !dstat) {
+    if (!dgrid || !dcomp || !dbnd || !dstat) {
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         goto done;
     }
-    if ((s = cb_otm_modal(&out->cb, D, sp->dtm_path, dmod, dbnd, e)) ||
+    if ((s = cb_otm_modal_dense(&out->cb, &dmod, pd, dnc, sp->dtm_path,
+                                out->dname, dbnd, e)) ||
         (s = read_labels(sp->dtm_rows, 0, pd, dgrid, dcomp, NULL, NULL, e)) ||
         (s = cb_otm_static(&out->cb, dmod, pd, dstat, e)))
         goto done;
@@ -869,27 +982,20 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
                            sp->ltm_path);
             goto done;
         }
-        if ((s = read_mat_file(sp->ltm_path, "element force OTM", &fl,
-                               &sp->log, e)))
+        if ((s = read_otm(sp->ltm_path, "element force OTM", names_l,
+                          &sp->log, &lmod, &pl, &lnc, out->lname, e)))
             goto done;
-        if (!(L = pick(&fl, names_l, sp->ltm_path, "element force OTM", e))) {
-            s = e->status;
-            goto done;
-        }
-        snprintf(out->lname, sizeof out->lname, "%s", L->name);
-        pl = L->nrow;
         leid = gm_calloc_array((size_t)pl, sizeof *leid);
         ltype = gm_calloc_array((size_t)pl, sizeof *ltype);
         lcomp = gm_calloc_array((size_t)pl, sizeof *lcomp);
-        lmod = gm_calloc_array((size_t)pl * S, sizeof *lmod);
-        gm_hint_hugepages(lmod, (size_t)pl * S * sizeof *lmod);
         lbnd = gm_calloc_array((size_t)pl * nb, sizeof *lbnd);
         lstat = gm_calloc_array((size_t)pl * nb + 1, sizeof *lstat);
-        if (!leid || !ltype || !lcomp || !lmod || !lbnd || !lstat) {
+        if (!leid || !ltype || !lcomp || !lbnd || !lstat) {
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
             goto done;
         }
-        if ((s = cb_otm_modal(&out->cb, L, sp->ltm_path, lmod, lbnd, e)) ||
+        if ((s = cb_otm_modal_dense(&out->cb, &lmod, pl, lnc, sp->ltm_path,
+                                    out->lname, lbnd, e)) ||
             (s = read_labels(sp->ltm_rows, 1, pl, leid, NULL, ltype, lcomp,
                              e)) ||
             (s = cb_otm_static(&out->cb, lmod, pl, lstat, e)))
@@ -912,7 +1018,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     m->subcase = 1;
     snprintf(m->title, sizeof m->title, "Craig-Bampton %s/%s", K->name,
              M->name);
-    snprintf(m->source_table, sizeof m->source_table, "%s", D->name);
+    snprintf(m->source_table, sizeof m->source_table, "%s", out->dname);
     m->nmode = S;
     m->mode = gm_calloc_array((size_t)S, sizeof *m->mode);
     if (!m->mode) {
@@ -929,22 +1035,22 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         md->genmass = 1.0;
         md->genstiff = out->cb.lambda[k];
     }
-    if ((s = build_points(out, m, sp->dtm_rows, pd, dgrid, dcomp, dmod, dbnd,
+    if ((s = build_points(out, m, sp->dtm_rows, pd, dgrid, dcomp, &dmod, dbnd,
                           dstat, e)))
         goto done;
     snprintf(out->modes.path, sizeof out->modes.path, "%s", sp->dtm_path);
     snprintf(out->modes.format, sizeof out->modes.format, "%s", "op4");
     snprintf(out->modes.variant, sizeof out->modes.variant, "%s", "CB");
     if (sp->ltm_path) {
-        if ((s = build_elems(out, m, sp->ltm_rows, pl, leid, ltype, lcomp,
-                             lmod, lstat, e)))
-            goto done;
         double bmax = 0, qmax = 0;
         for (size_t k = 0; k < (size_t)pl * nb; k++)
             bmax = fmax(bmax, fabs(lbnd[k]));
         for (size_t k = 0; k < (size_t)pl * S; k++)
             qmax = fmax(qmax, fabs(lmod[k]));
         out->ltm_b_rel = qmax > 0 ? bmax / qmax : (bmax > 0 ? INFINITY : 0);
+        if ((s = build_elems(out, m, sp->ltm_rows, pl, leid, ltype, lcomp,
+                             &lmod, lstat, e)))
+            goto done;
     }
 done:
     free(rows);
