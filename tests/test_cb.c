@@ -157,6 +157,22 @@ static void test_otm_blocks(void)
         CHECK(s == GMSS_OK && d < 1e-13 * big && db == 0,
               "blocks: %d rows in blocks of 2048: OTM_q X = the plain sum "
               "(%.3g relative), OTM_b exact", p, d / big);
+        /* the dense route (a copy of A: consumed) */
+        double *Ad = malloc(sizeof *Ad * (size_t)p * n);
+        memcpy(Ad, A, sizeof *Ad * (size_t)p * n);
+        memset(bd, 0, sizeof *bd * (size_t)p * nb);
+        gm_err_clear(&e);
+        s = cb_otm_modal_dense(&c, &Ad, p, n, "OTM", "A", bd, &e);
+        double d2 = 0, db2 = 0;
+        for (size_t k = 0; s == GMSS_OK && k < (size_t)p * c.S; k++)
+            d2 = fmax(d2, fabs(Ad[k] - mod[k]));
+        for (int r = 0; r < p; r++)
+            for (int i = 0; i < nb; i++)
+                db2 = fmax(db2, fabs(bd[r + (size_t)p * i] - A[r + (size_t)p * i]));
+        CHECK(s == GMSS_OK && d2 < 1e-13 * big && db2 == 0,
+              "blocks: dense route (dgemm, not modal) = the CSC route within "
+              "%.3g relative, OTM_b exact (%s)", d2 / big, e.msg);
+        free(Ad);
         free(mod);
         free(bd);
         cb_free(&c);
@@ -164,6 +180,96 @@ static void test_otm_blocks(void)
     gm_matrix_free(&Km);
     gm_matrix_free(&Mm);
     gm_matrix_free(&O);
+    free(K);
+    free(M);
+    free(A);
+}
+
+/* ---- cb_otm_modal_dense in place: a modal q-set out of order ------------
+ * K_qq diagonal with the frequencies scrambled, M_qq = I (X a
+ * permutation), the b-set rows scattered among the q-set: the in-place
+ * column moves meet chains and cycles.  Reference: mode s is the q-set
+ * coordinate of the s-th smallest K_qq, its column of the OTM. */
+static void test_otm_dense_perm(void)
+{
+    int nb = 6, nq = 37, n = nb + nq, p = 301;
+    static const int32_t brow[6] = {3, 10, 11, 20, 30, 42};
+    unsigned long x = 4242;
+#define RND() (x = x * 6364136223846793005UL + 1442695040888963407UL, \
+               (double)(x >> 11) / 9007199254740992.0 - 0.5)
+    int isb[64] = {0}, perm[64];
+    for (int i = 0; i < nb; i++)
+        isb[brow[i]] = 1;
+    for (int j = 0; j < nq; j++)
+        perm[j] = j;
+    for (int j = nq - 1; j > 0; j--) {
+        int k = (int)((RND() + 0.5) * (j + 1)) % (j + 1), t = perm[j];
+        perm[j] = perm[k];
+        perm[k] = t;
+    }
+    double *K = calloc((size_t)n * n, sizeof *K), *M = calloc((size_t)n * n, sizeof *M);
+    int qrow[64], jq = 0;
+    for (int r = 0; r < n; r++)
+        if (!isb[r])
+            qrow[jq++] = r;
+    for (int i = 0; i < nb; i++)
+        M[brow[i] + (size_t)n * brow[i]] = 10;
+    for (int j = 0; j < nq; j++) {
+        int r = qrow[j];
+        K[r + (size_t)n * r] = 100.0 * (perm[j] + 1) * (perm[j] + 1);
+        M[r + (size_t)n * r] = 1;
+        for (int i = 0; i < nb; i++)
+            M[r + (size_t)n * brow[i]] = M[brow[i] + (size_t)n * r] = 0.3 * RND();
+    }
+    double *A = calloc((size_t)p * n, sizeof *A);
+    for (size_t k = 0; k < (size_t)p * n; k++)
+        A[k] = RND();
+#undef RND
+    gm_matrix Km, Mm;
+    dense_to_csc(n, n, K, &Km);
+    dense_to_csc(n, n, M, &Mm);
+    gm_cb_input in = {&Km, &Mm, nb, brow, "K", "M"};
+    gm_cb c;
+    gm_err e;
+    gm_err_clear(&e);
+    int s = cb_compute(&in, &c, &e);
+    CHECK(s == GMSS_OK && c.q_modal && c.S == nq,
+          "dense perm: 6 + 37 modal q-set out of order solved (%s)", e.msg);
+    if (!s) {
+        double *Ad = malloc(sizeof *Ad * (size_t)p * n);
+        memcpy(Ad, A, sizeof *Ad * (size_t)p * n);
+        double *bd = calloc((size_t)p * nb, sizeof *bd);
+        double *keep = Ad;
+        s = cb_otm_modal_dense(&c, &Ad, p, n, "OTM", "A", bd, &e);
+        double d = 0, db = 0;
+        int ncyc = 0;
+        for (int k = 0; k < nq; k++) {
+            int j = 0;
+            while (perm[j] != k)
+                j++;
+            ncyc += qrow[j] != k;
+            for (int r = 0; s == GMSS_OK && r < p; r++)
+                d = fmax(d, fabs(Ad[r + (size_t)p * k] - A[r + (size_t)p * qrow[j]]));
+        }
+        for (int r = 0; r < p; r++)
+            for (int i = 0; i < nb; i++)
+                db = fmax(db, fabs(bd[r + (size_t)p * i] - A[r + (size_t)p * brow[i]]));
+        CHECK(s == GMSS_OK && Ad == keep && d == 0 && db == 0 && ncyc > nq / 2,
+              "dense perm: in place (%s), every mode's column = the OTM "
+              "column of its q-set coordinate exactly (%d of %d moved), "
+              "OTM_b exact (%s)", Ad == keep ? "same array" : "new array",
+              ncyc, nq, e.msg);
+        /* a wrong column count */
+        gm_err_clear(&e);
+        s = cb_otm_modal_dense(&c, &Ad, p, n - 1, "OTM", "A", bd, &e);
+        CHECK(s == GMSS_E_FORMAT && strstr(e.msg, "42 columns"),
+              "dense perm: column count named: %s", e.msg);
+        free(Ad);
+        free(bd);
+        cb_free(&c);
+    }
+    gm_matrix_free(&Km);
+    gm_matrix_free(&Mm);
     free(K);
     free(M);
     free(A);
@@ -1364,6 +1470,7 @@ int main(void)
     }
     test_closed_form();
     test_otm_blocks();
+    test_otm_dense_perm();
     test_sample();
     test_peer();
     char cmd[256];
