@@ -142,6 +142,8 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_OTM_DISP_ROWS, SEC_INPUTS, "spacecraft_otm_disp_rows", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE, SEC_INPUTS, "spacecraft_otm_force", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_FORCE_ROWS, SEC_INPUTS, "spacecraft_otm_force_rows", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_OTM_ACCEL, SEC_INPUTS, "spacecraft_otm_accel", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_OTM_ACCEL_ROWS, SEC_INPUTS, "spacecraft_otm_accel_rows", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_CB_KEEP_MODES, SEC_INPUTS, "spacecraft_cb_keep_modes", T_INT, 1, 1000000, 0, NULL},
     {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL_OR_FILE, 0, 1, OPEN_HI, NULL},
     {JOB_K_GPWG_CHECK, SEC_INPUTS, "gpwg_check", T_ENUM, 0, 0, 0, names_gpwg},
@@ -724,6 +726,8 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_SPACECRAFT_OTM_DISP_ROWS: return set_path(c, k->name, &j->spacecraft_otm_disp_rows, v, 1);
     case JOB_K_SPACECRAFT_OTM_FORCE: return set_path(c, k->name, &j->spacecraft_otm_force, v, 1);
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return set_path(c, k->name, &j->spacecraft_otm_force_rows, v, 1);
+    case JOB_K_SPACECRAFT_OTM_ACCEL: return set_path(c, k->name, &j->spacecraft_otm_accel, v, 1);
+    case JOB_K_SPACECRAFT_OTM_ACCEL_ROWS: return set_path(c, k->name, &j->spacecraft_otm_accel_rows, v, 1);
     case JOB_K_SPACECRAFT_DAMPING:
         /* issue 17: one ratio, or a CSV freq_hz,zeta evaluated at f_s */
         if (is_number) {
@@ -1445,7 +1449,8 @@ static int job_check(job_ctx *c)
     static const job_key cb_only[] = {
         JOB_K_SPACECRAFT_CB_BSET, JOB_K_SPACECRAFT_OTM_DISP,
         JOB_K_SPACECRAFT_OTM_DISP_ROWS, JOB_K_SPACECRAFT_OTM_FORCE,
-        JOB_K_SPACECRAFT_OTM_FORCE_ROWS, JOB_K_SPACECRAFT_CB_KEEP_MODES};
+        JOB_K_SPACECRAFT_OTM_FORCE_ROWS, JOB_K_SPACECRAFT_CB_KEEP_MODES,
+        JOB_K_SPACECRAFT_OTM_ACCEL, JOB_K_SPACECRAFT_OTM_ACCEL_ROWS};
     static const job_key not_cb[] = {
         JOB_K_SPACECRAFT_MODES, JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_K,
         JOB_K_SPACECRAFT_M, JOB_K_SPACECRAFT_LTM};
@@ -1481,6 +1486,13 @@ static int job_check(job_ctx *c)
                                    : JOB_K_SPACECRAFT_OTM_FORCE_ROWS,
                             GMSS_E_ARG, "spacecraft_otm_force and "
                             "spacecraft_otm_force_rows go together");
+        if (!!L[JOB_K_SPACECRAFT_OTM_ACCEL] !=
+            !!L[JOB_K_SPACECRAFT_OTM_ACCEL_ROWS])
+            return key_fail(c, L[JOB_K_SPACECRAFT_OTM_ACCEL]
+                                   ? JOB_K_SPACECRAFT_OTM_ACCEL
+                                   : JOB_K_SPACECRAFT_OTM_ACCEL_ROWS,
+                            GMSS_E_ARG, "spacecraft_otm_accel and "
+                            "spacecraft_otm_accel_rows go together");
         if (!!L[JOB_K_SPACECRAFT_TABLE] == !!L[JOB_K_SPACECRAFT_DAMPING])
             return key_fail(c, L[JOB_K_SPACECRAFT_TABLE]
                                    ? JOB_K_SPACECRAFT_DAMPING
@@ -1886,7 +1898,8 @@ void job_free(gm_job *job)
         &job->spacecraft_ltm, &job->spacecraft_cb_k, &job->spacecraft_cb_m,
         &job->spacecraft_cb_bset, &job->spacecraft_otm_disp,
         &job->spacecraft_otm_disp_rows, &job->spacecraft_otm_force,
-        &job->spacecraft_otm_force_rows,
+        &job->spacecraft_otm_force_rows, &job->spacecraft_otm_accel,
+        &job->spacecraft_otm_accel_rows,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
         &job->spacecraft_damping_table,
         &job->weights_sc_table,
@@ -2075,6 +2088,8 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_SPACECRAFT_OTM_DISP_ROWS: return j->spacecraft_otm_disp_rows;
     case JOB_K_SPACECRAFT_OTM_FORCE: return j->spacecraft_otm_force;
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return j->spacecraft_otm_force_rows;
+    case JOB_K_SPACECRAFT_OTM_ACCEL: return j->spacecraft_otm_accel;
+    case JOB_K_SPACECRAFT_OTM_ACCEL_ROWS: return j->spacecraft_otm_accel_rows;
     case JOB_K_SPACECRAFT_DAMPING:
         if (j->spacecraft_damping_table)
             return j->spacecraft_damping_table;

@@ -208,7 +208,8 @@ typedef enum job_key {
     JOB_K_SPACECRAFT_CB_K, JOB_K_SPACECRAFT_CB_M, JOB_K_SPACECRAFT_CB_BSET,
     JOB_K_SPACECRAFT_OTM_DISP, JOB_K_SPACECRAFT_OTM_DISP_ROWS,
     JOB_K_SPACECRAFT_OTM_FORCE, JOB_K_SPACECRAFT_OTM_FORCE_ROWS,
-    JOB_K_SPACECRAFT_CB_KEEP_MODES,
+    JOB_K_SPACECRAFT_CB_KEEP_MODES, JOB_K_SPACECRAFT_OTM_ACCEL,
+    JOB_K_SPACECRAFT_OTM_ACCEL_ROWS,
     JOB_K_SPACECRAFT_DAMPING,
     JOB_K_GPWG_CHECK,
     /* issue 17 (histories) */
@@ -301,6 +302,7 @@ typedef struct gm_job {
     char *spacecraft_cb_bset;  /* row list text, e.g. "1-6" */
     char *spacecraft_otm_disp, *spacecraft_otm_disp_rows;
     char *spacecraft_otm_force, *spacecraft_otm_force_rows;
+    char *spacecraft_otm_accel, *spacecraft_otm_accel_rows; /* ATM + labels */
     int spacecraft_cb_keep_modes; /* the N lowest CB modes kept, the rest
                                      in LTM_static / DTM_static; 0 = all */
     double spacecraft_damping; /* xi_s of every mode (CB, or a modes file
