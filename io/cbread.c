@@ -778,6 +778,143 @@ static int read_otm(const char *path, const char *what,
     return s;
 }
 
+/* Agreement of an acceleration OTM's row with the displacement OTM's row
+ * of the same grid component: both are that DOF's row of the CB
+ * transformation u = Φ_b u_b + Φ_q q (ü = Φ_b ü_b + Φ_q q̈); 16-digit
+ * OP4 of the same matrix agree exactly, 8-digit text to ~1e-8. */
+#define GM_CB_ATM_RTOL 1e-7
+
+/* The acceleration OTM's rows merged into the displacement OTM's arrays
+ * (modal p × S, bnd and stat p × nb, labels): rows both have must agree
+ * (GM_CB_ATM_RTOL of the largest |modal|), the others are appended. */
+static int merge_atm(gm_cb_model *out, const char *apath, int32_t *pd,
+                     double **dmod, double **dbnd, double **dstat,
+                     int32_t **dgrid, int32_t **dcomp, int32_t pa,
+                     const double *amod, const double *abnd,
+                     const double *astat, const int32_t *agrid,
+                     const int32_t *acomp, gm_err *e)
+{
+    int32_t S = out->cb.S, nb = out->cb.nb, p = *pd;
+    lrow *lr = gm_calloc_array((size_t)p + 1, sizeof *lr);
+    int32_t *match = gm_calloc_array((size_t)pa + 1, sizeof *match);
+    if (!lr || !match) {
+        free(lr);
+        free(match);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int32_t r = 0; r < p; r++)
+        lr[r] = (lrow){(*dgrid)[r], (*dcomp)[r], r};
+    qsort(lr, (size_t)p, sizeof *lr, lrow_cmp);
+    double big = 0;
+    for (size_t k = 0; k < (size_t)p * S; k++)
+        big = fmax(big, fabs((*dmod)[k]));
+    for (size_t k = 0; k < (size_t)pa * S; k++)
+        big = fmax(big, fabs(amod[k]));
+    int s = GMSS_OK;
+    int32_t nnew = 0;
+    double dev = 0;
+    for (int32_t r = 0; r < pa && !s; r++) {
+        int32_t lo = 0, hi = p - 1, d = -1;
+        while (lo <= hi && d < 0) {
+            int32_t mid = lo + (hi - lo) / 2;
+            int c = lab_key_cmp(lr[mid].id, lr[mid].comp, agrid[r], acomp[r]);
+            if (c == 0)
+                d = lr[mid].row;
+            else if (c < 0)
+                lo = mid + 1;
+            else
+                hi = mid - 1;
+        }
+        match[r] = d;
+        if (d < 0) {
+            nnew++;
+            continue;
+        }
+        double dr = 0;
+        for (int32_t k = 0; k < S; k++)
+            dr = fmax(dr, fabs(amod[r + (size_t)pa * k] -
+                               (*dmod)[d + (size_t)p * k]));
+        for (int32_t i = 0; i < nb; i++)
+            dr = fmax(dr, fabs(abnd[r + (size_t)pa * i] -
+                               (*dbnd)[d + (size_t)p * i]));
+        dev = fmax(dev, big > 0 ? dr / big : dr);
+        if (dr > GM_CB_ATM_RTOL * big)
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: acceleration OTM %s row %d (grid %d "
+                           "component %d) differs from the displacement "
+                           "OTM's row %d of that DOF by %.6g (largest modal "
+                           "value %.6g, tolerance %g of it): an acceleration "
+                           "OTM is the CB transformation's rows, columns "
+                           "[b-set; q-set] as K and M (pyYeti ATM), the "
+                           "same numbers as the displacement OTM's",
+                           apath, out->aname, r + 1, agrid[r], acomp[r],
+                           d + 1, dr, big, GM_CB_ATM_RTOL);
+    }
+    int32_t p2 = p + nnew;
+    double *m2 = NULL, *b2 = NULL, *s2 = NULL;
+    int32_t *g2 = NULL, *c2 = NULL;
+    if (!s) {
+        m2 = gm_calloc_array((size_t)p2 * S + 1, sizeof *m2);
+        b2 = gm_calloc_array((size_t)p2 * nb + 1, sizeof *b2);
+        s2 = gm_calloc_array((size_t)p2 * nb + 1, sizeof *s2);
+        g2 = gm_calloc_array((size_t)p2 + 1, sizeof *g2);
+        c2 = gm_calloc_array((size_t)p2 + 1, sizeof *c2);
+        if (!m2 || !b2 || !s2 || !g2 || !c2)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    if (!s) {
+        for (int32_t k = 0; k < S; k++) {
+            double *to = m2 + (size_t)p2 * k;
+            memcpy(to, *dmod + (size_t)p * k, (size_t)p * sizeof *to);
+            for (int32_t r = 0, q = p; r < pa; r++)
+                if (match[r] < 0)
+                    to[q++] = amod[r + (size_t)pa * k];
+        }
+        for (int32_t i = 0; i < nb; i++) {
+            memcpy(b2 + (size_t)p2 * i, *dbnd + (size_t)p * i,
+                   (size_t)p * sizeof *b2);
+            memcpy(s2 + (size_t)p2 * i, *dstat + (size_t)p * i,
+                   (size_t)p * sizeof *s2);
+            for (int32_t r = 0, q = p; r < pa; r++)
+                if (match[r] < 0) {
+                    b2[q + (size_t)p2 * i] = abnd[r + (size_t)pa * i];
+                    s2[q + (size_t)p2 * i] = astat[r + (size_t)pa * i];
+                    q++;
+                }
+        }
+        memcpy(g2, *dgrid, (size_t)p * sizeof *g2);
+        memcpy(c2, *dcomp, (size_t)p * sizeof *c2);
+        for (int32_t r = 0, q = p; r < pa; r++)
+            if (match[r] < 0) {
+                g2[q] = agrid[r];
+                c2[q++] = acomp[r];
+            }
+        free(*dmod);
+        free(*dbnd);
+        free(*dstat);
+        free(*dgrid);
+        free(*dcomp);
+        *dmod = m2;
+        *dbnd = b2;
+        *dstat = s2;
+        *dgrid = g2;
+        *dcomp = c2;
+        *pd = p2;
+        out->atm_rows = pa;
+        out->atm_new_rows = nnew;
+        out->atm_dev = dev;
+    } else {
+        free(m2);
+        free(b2);
+        free(s2);
+        free(g2);
+        free(c2);
+    }
+    free(lr);
+    free(match);
+    return s;
+}
+
 /* ---- load ------------------------------------------------------------------ */
 
 void gm_cb_model_free(gm_cb_model *m)
@@ -801,6 +938,7 @@ static const char *const names_k[] = {"KAA", "KXX", "KGG", NULL};
 static const char *const names_m[] = {"MAA", "MXX", "MGG", NULL};
 static const char *const names_d[] = {"MUG1", "DTM", NULL};
 static const char *const names_l[] = {"MEF1", "LTM", NULL};
+static const char *const names_a[] = {"ATM", NULL};
 
 int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
 {
@@ -974,6 +1112,43 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         (s = read_labels(sp->dtm_rows, 0, pd, dgrid, dcomp, NULL, NULL, e)) ||
         (s = cb_otm_static(&out->cb, dmod, pd, dstat, e)))
         goto done;
+    /* acceleration OTM: its rows join the displacement OTM's */
+    if (sp->atm_path) {
+        double *amod = NULL, *abnd = NULL, *astat = NULL;
+        int32_t *agrid = NULL, *acomp = NULL, pa = 0, anc = 0;
+        if (!sp->atm_rows)
+            s = gm_err_set(e, GMSS_E_ARG, "acceleration OTM %s: its row "
+                           "labels (grid,component) are needed", sp->atm_path);
+        if (!s)
+            s = read_otm(sp->atm_path, "acceleration OTM", names_a, &sp->log,
+                         &amod, &pa, &anc, out->aname, e);
+        if (!s) {
+            abnd = gm_calloc_array((size_t)pa * nb + 1, sizeof *abnd);
+            astat = gm_calloc_array((size_t)pa * nb + 1, sizeof *astat);
+            agrid = gm_calloc_array((size_t)pa + 1, sizeof *agrid);
+            acomp = gm_calloc_array((size_t)pa + 1, sizeof *acomp);
+            if (!abnd || !astat || !agrid || !acomp)
+                s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        }
+        if (!s)
+            s = cb_otm_modal_dense(&out->cb, &amod, pa, anc, sp->atm_path,
+                                   out->aname, abnd, e);
+        if (!s)
+            s = read_labels(sp->atm_rows, 0, pa, agrid, acomp, NULL, NULL, e);
+        if (!s)
+            s = cb_otm_static(&out->cb, amod, pa, astat, e);
+        if (!s)
+            s = merge_atm(out, sp->atm_path, &pd, &dmod, &dbnd, &dstat,
+                          &dgrid, &dcomp, pa, amod, abnd, astat, agrid,
+                          acomp, e);
+        free(amod);
+        free(abnd);
+        free(astat);
+        free(agrid);
+        free(acomp);
+        if (s)
+            goto done;
+    }
     /* element force OTM */
     if (sp->ltm_path) {
         if (!sp->ltm_rows) {

@@ -46,6 +46,11 @@ typedef struct gm_cb_spec {
     const char *dtm_rows;          /* its row labels: CSV grid,component */
     const char *ltm_path;          /* element force OTM or NULL */
     const char *ltm_rows;          /* CSV element,type,component */
+    const char *atm_path;          /* acceleration OTM (pyYeti ATM: the
+                                      CB transformation's rows of the
+                                      acceleration output DOFs, columns
+                                      [b-set; q-set]) or NULL */
+    const char *atm_rows;          /* its row labels: CSV grid,component */
     int32_t keep_modes;            /* keep the N lowest CB modes (0 = all);
                                       every mode is in the static parts */
     gm_log log;
@@ -59,7 +64,12 @@ typedef struct gm_cb_model {
                                 0, component 1..6 by position when
                                 nb = 6, else 0) */
     char kname[GM_NAME_MAX], mname[GM_NAME_MAX];
-    char dname[GM_NAME_MAX], lname[GM_NAME_MAX];
+    char dname[GM_NAME_MAX], lname[GM_NAME_MAX], aname[GM_NAME_MAX];
+    int32_t atm_rows, atm_new_rows; /* the acceleration OTM's rows, and
+                                       those not in the displacement OTM
+                                       (added to the points) */
+    double atm_dev;          /* max |ATM row − DTM row| over the rows both
+                                have, relative to the largest |DTM_q X| */
     gm_file modes;           /* set[0]: the modeset described above */
     double *phi_R_pt;        /* [npoint][6][nb]: DTM_b at each point and
                                 component (0 where the OTM has no row) */
