@@ -601,6 +601,8 @@ static int spacecraft_cb(run_state *st, gm_err *e)
     sp.ltm_path = c->spacecraft_otm_force;
     sp.ltm_rows = c->spacecraft_otm_force_rows;
     sp.keep_modes = c->spacecraft_cb_keep_modes;
+    sp.atm_path = c->spacecraft_otm_accel;
+    sp.atm_rows = c->spacecraft_otm_accel_rows;
     sp.log = *st->log;
     gm_cb_model cm;
     int s = gm_cb_load(&sp, &cm, e);
@@ -751,6 +753,11 @@ static int spacecraft_cb(run_state *st, gm_err *e)
     run_js_set(st, jc, "kbq_rel", run_js_num("%.3e", cb->kbq_rel));
     run_js_set(st, jc, "effmass_frac", run_js_nums("%.9g", cb->effmass_frac, 6));
     run_js_set(st, jc, "force_otm_b_rel", run_js_num("%.3e", cm.ltm_b_rel));
+    if (c->spacecraft_otm_accel) {
+        run_js_set(st, jc, "accel_otm_rows", json_integer(cm.atm_rows));
+        run_js_set(st, jc, "accel_otm_new_rows", json_integer(cm.atm_new_rows));
+        run_js_set(st, jc, "accel_otm_dev", run_js_num("%.3e", cm.atm_dev));
+    }
 done:
     gm_cb_model_free(&cm);
     return s;
