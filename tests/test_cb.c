@@ -831,7 +831,8 @@ static void cb_static_checks(const gm_sample *smp, const gm_cb_spec *sp0)
                                  solutions agree to 2e-13 (above) */
 static void run_trunc_routes(const gm_sample *smp, const char *kpath,
                              const char *dpath, const char *drows,
-                             const char *lpath, const char *lrows)
+                             const char *lpath, const char *lrows,
+                             const char *const atm[4])
 {
     const char *exe = getenv("GMSS_EXE");
     if (!exe || access(exe, X_OK) != 0 || !getenv("GMSS_SOURCE_ROOT")) {
@@ -839,7 +840,7 @@ static void run_trunc_routes(const gm_sample *smp, const char *kpath,
                "set\n");
         return;
     }
-    char dir[600], keys[2][4096], cmd[2048], path[800];
+    char dir[600], keys[3][4096], cmd[2048], path[800];
     snprintf(dir, sizeof dir, "%s/trunc", tmpdir);
     gm_err e;
     gm_err_clear(&e);
@@ -889,10 +890,19 @@ static void run_trunc_routes(const gm_sample *smp, const char *kpath,
              "spacecraft_otm_disp_rows = %s\nspacecraft_otm_force = %s\n"
              "spacecraft_otm_force_rows = %s\nspacecraft_cb_keep_modes = 20\n",
              kpath, kpath, dpath, drows, lpath, lrows);
-    static const char *const nm[2] = {"mref", "mcb"};
-    int rc[2];
-    static char js[2][1 << 20];
-    for (int k = 0; k < 2; k++) {
+    /* the same with the output DOFs split into MUG1 and ATM: phi_R of
+       the ATM-only grids from its b-set columns */
+    snprintf(keys[2], sizeof keys[2],
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_cb_bset = 1-6\nspacecraft_otm_disp = %s\n"
+             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_accel = %s\n"
+             "spacecraft_otm_accel_rows = %s\nspacecraft_otm_force = %s\n"
+             "spacecraft_otm_force_rows = %s\nspacecraft_cb_keep_modes = 20\n",
+             kpath, kpath, atm[0], atm[1], atm[2], atm[3], lpath, lrows);
+    static const char *const nm[3] = {"mref", "mcb", "matm"};
+    int rc[3];
+    static char js[3][1 << 20];
+    for (int k = 0; k < 3; k++) {
         CHECK(job_variant_t(dir, nm[k], keys[k], 1) == 0, "trunc: job %s "
               "written", nm[k]);
         snprintf(cmd, sizeof cmd, "'%s' run %s/%s.ini --json --quiet "
@@ -912,7 +922,7 @@ static void run_trunc_routes(const gm_sample *smp, const char *kpath,
             sh(cmd);
         }
     }
-    if (rc[0] || rc[1])
+    if (rc[0] || rc[1] || rc[2])
         return;
     CHECK(strstr(js[0], "\"ltm_static\":\"") &&
               strstr(js[0], "ltm.op2\",\"ltm_subcases\":[1,2,3,4,5,6]") &&
@@ -943,6 +953,73 @@ static void run_trunc_routes(const gm_sample *smp, const char *kpath,
           "and the LTM run, truncation on: %d cases, %ld grid bounds within "
           "%.2g, %ld element bounds within %.2g of each quantity's largest",
           nset, ng, dg, ne, de);
+    snprintf(hb, sizeof hb, "%s/matm.h5", dir);
+    same = compare_h5(ha, hb, &dg, &de, &ng, &ne, &nset);
+    CHECK(same && dg < CB_TRUNC_RUN_TOL && de < CB_TRUNC_RUN_TOL,
+          "trunc: CB with MUG1 (116, 301..305) + ATM (304..310), 20 of 60 "
+          "modes = the modes route, truncation on (absolute accelerations "
+          "with phi_R from the ATM's b-set columns): %d cases, %ld grid "
+          "bounds within %.2g, %ld element bounds within %.2g",
+          nset, ng, dg, ne, de);
+}
+
+/* gmss run of the sample's CB model with its output DOFs split between a
+ * displacement OTM (grids 116, 301..305) and an acceleration OTM (pyYeti
+ * ATM, grids 304..310; 304 and 305 in both): the same bounds as the run
+ * with every grid in the displacement OTM (run_routes' cb.h5, itself =
+ * the modes route), after run_routes. */
+#define CB_ATM_RUN_TOL 1e-12 /* the same rows, the same arithmetic up to
+                                the dgemm blocks' row positions */
+static void run_atm_route(const char *kpath, const char *dpath,
+                          const char *drows, const char *apath,
+                          const char *arows, const char *lpath,
+                          const char *lrows)
+{
+    const char *exe = getenv("GMSS_EXE");
+    if (!exe || access(exe, X_OK) != 0 || !getenv("GMSS_SOURCE_ROOT")) {
+        printf("# SKIP ATM route: GMSS_EXE / GMSS_SOURCE_ROOT not set\n");
+        return;
+    }
+    char dir[600], keys[4096], cmd[2048], path[800];
+    snprintf(dir, sizeof dir, "%s/run", tmpdir);
+    snprintf(keys, sizeof keys,
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_cb_bset = 1-6\nspacecraft_otm_disp = %s\n"
+             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_accel = %s\n"
+             "spacecraft_otm_accel_rows = %s\nspacecraft_otm_force = %s\n"
+             "spacecraft_otm_force_rows = %s\n",
+             kpath, kpath, dpath, drows, apath, arows, lpath, lrows);
+    CHECK(job_variant(dir, "atm", keys) == 0, "atm: job written");
+    snprintf(cmd, sizeof cmd, "'%s' run %s/atm.ini --json --quiet "
+             ">%s/atm.json 2>%s/atm.log", exe, dir, dir, dir);
+    int rc = sh(cmd);
+    CHECK(rc == 0, "atm: gmss run atm.ini exit %d", rc);
+    if (rc) {
+        snprintf(cmd, sizeof cmd, "sed 's/^/# /' %s/atm.log | tail -5", dir);
+        sh(cmd);
+        return;
+    }
+    static char js[1 << 20];
+    snprintf(path, sizeof path, "%s/atm.json", dir);
+    FILE *jf = fopen(path, "r");
+    size_t nread = jf ? fread(js, 1, sizeof js - 1, jf) : 0;
+    if (jf)
+        fclose(jf);
+    js[nread] = 0;
+    CHECK(strstr(js, "\"accel_otm_rows\":42,\"accel_otm_new_rows\":30"),
+          "atm: summary: 42 ATM rows, 30 of them new points' (grids "
+          "306..310)");
+    char ha[700], hb[700];
+    snprintf(ha, sizeof ha, "%s/cb.h5", dir);
+    snprintf(hb, sizeof hb, "%s/atm.h5", dir);
+    double dg, de;
+    long ng, ne;
+    int nset;
+    int same = compare_h5(ha, hb, &dg, &de, &ng, &ne, &nset);
+    CHECK(same && dg < CB_ATM_RUN_TOL && de < CB_ATM_RUN_TOL,
+          "atm: DTM (6 grids) + ATM (7 grids, 2 shared) = the DTM of all 11 "
+          "grids: %d cases, %ld grid bounds within %.2g, %ld element bounds "
+          "within %.2g", nset, ng, dg, ne, de);
 }
 
 /* ---- the sample's new spacecraft as CB OP4 ---------------------------- */
@@ -1145,6 +1222,52 @@ static void test_sample(void)
     for (int r = 0; r < pl; r++)
         fprintf(f, "%d,CBAR,%s\n", smp.sc_elem[r / 8].eid, cn[r % 8]);
     fclose(f);
+    /* the output DOFs split: a displacement OTM of nodes 0..5 (grids 116,
+       301..305) and an acceleration OTM of nodes 4..10 (304..310) */
+    char pds[512], rds[512], pat[512], rat[512], pab[512];
+    path_in(pds, sizeof pds, "sc_mug1_part.op4");
+    path_in(rds, sizeof rds, "sc_mug1_part.csv");
+    path_in(pat, sizeof pat, "sc_atm.op4");
+    path_in(rat, sizeof rat, "sc_atm.csv");
+    path_in(pab, sizeof pab, "sc_atm_bad.op4");
+    {
+        int nd = 36, na = n - 24;
+        double *Dp = calloc((size_t)nd * n, sizeof *Dp);
+        double *Ap = calloc((size_t)na * n, sizeof *Ap);
+        for (int j = 0; j < n; j++) {
+            for (int r = 0; r < nd; r++)
+                Dp[r + (size_t)nd * j] = T2[r + (size_t)n * j];
+            for (int r = 0; r < na; r++)
+                Ap[r + (size_t)na * j] = T2[24 + r + (size_t)n * j];
+        }
+        fx_op4_matrix mdp = {"MUG1", nd, n, 2, Dp};
+        fx_op4_matrix map_ = {"ATM", na, n, 2, Ap};
+        int okw = fx_op4_write(pds, &mdp, 1, &o) == 0 &&
+                  fx_op4_write(pat, &map_, 1, &o) == 0;
+        Ap[5 + (size_t)na * 20] += 1e-3; /* row 6: grid 304 R3 (shared) */
+        okw = okw && fx_op4_write(pab, &map_, 1, &o) == 0;
+        FILE *g1 = fopen(rds, "w"), *g2 = fopen(rat, "w");
+        if (g1 && g2) {
+            fprintf(g1, "grid,component\n");
+            fprintf(g2, "grid,component\n");
+            for (int r = 0; r < n; r++) {
+                int gid = r / 6 == 0 ? GM_SAMPLE_LV_GRID0 + smp.lv_iface_node
+                                     : GM_SAMPLE_SC_GRID0 - 1 + r / 6;
+                if (r < nd)
+                    fprintf(g1, "%d,%d\n", gid, r % 6 + 1);
+                if (r >= 24)
+                    fprintf(g2, "%d,%d\n", gid, r % 6 + 1);
+            }
+        }
+        okw = okw && g1 && g2;
+        if (g1)
+            fclose(g1);
+        if (g2)
+            fclose(g2);
+        CHECK(okw, "sample: a 36-row MUG1 and a 42-row ATM written");
+        free(Dp);
+        free(Ap);
+    }
 
     gm_cb_spec sp;
     memset(&sp, 0, sizeof sp);
@@ -1273,8 +1396,58 @@ static void test_sample(void)
         }
         gm_cb_model_free(&cm);
         cb_static_checks(&smp, &sp);
-        run_trunc_routes(&smp, pk, pd, rd, pl_, rl);
+        {
+            /* the ATM route read directly: the same points, shapes and
+               phi_R as the full MUG1's */
+            gm_cb_spec sa = sp;
+            sa.dtm_path = pds;
+            sa.dtm_rows = rds;
+            sa.atm_path = pat;
+            sa.atm_rows = rat;
+            gm_cb_model ca, cf;
+            gm_err_clear(&e);
+            int sa1 = gm_cb_load(&sa, &ca, &e);
+            CHECK(sa1 == GMSS_OK, "atm: read (%s)", e.msg);
+            gm_err_clear(&e);
+            int sf = gm_cb_load(&sp, &cf, &e);
+            if (!sa1 && !sf) {
+                const gm_modeset *a = &ca.modes.set[0], *b = &cf.modes.set[0];
+                int same = a->npoint == b->npoint && a->nmode == b->nmode;
+                for (int32_t q = 0; same && q < a->npoint; q++)
+                    same = a->point[q].id == b->point[q].id;
+                double dsh = 0, dph = 0, dst = 0;
+                size_t ns = same ? (size_t)a->nmode * a->npoint * 6 : 0;
+                for (size_t k = 0; k < ns; k++)
+                    dsh = fmax(dsh, fabs(a->shape[k] - b->shape[k]));
+                for (size_t k = 0; same && k < (size_t)a->npoint * 36; k++) {
+                    dph = fmax(dph, fabs(ca.phi_R_pt[k] - cf.phi_R_pt[k]));
+                    dst = fmax(dst, fabs(ca.dtm_static[k] - cf.dtm_static[k]));
+                }
+                CHECK(same && ca.atm_rows == 42 && ca.atm_new_rows == 30 &&
+                          ca.atm_dev == 0 && dsh < 1e-14 && dph == 0 &&
+                          dst < 1e-18,
+                      "atm: MUG1 (116, 301..305) + ATM (304..310): %d "
+                      "points as the full MUG1's, shapes within %.3g, "
+                      "phi_R %.3g, DTM_static %.3g; shared rows differ by "
+                      "%.3g", a->npoint, dsh, dph, dst, ca.atm_dev);
+            }
+            if (!sa1)
+                gm_cb_model_free(&ca);
+            if (!sf)
+                gm_cb_model_free(&cf);
+            sa.atm_path = pab;
+            gm_err_clear(&e);
+            sa1 = gm_cb_load(&sa, &ca, &e);
+            CHECK(sa1 == GMSS_E_FORMAT && strstr(e.msg, "row 6 (grid 304 "
+                  "component 6) differs from the displacement OTM's row 30"),
+                  "atm: a shared row that differs is named: %s", e.msg);
+            if (!sa1)
+                gm_cb_model_free(&ca);
+        }
+        const char *const atmf[4] = {pds, rds, pat, rat};
+        run_trunc_routes(&smp, pk, pd, rd, pl_, rl, atmf);
         run_routes(&smp, pk, pd, rd, pl_, rl, pdf);
+        run_atm_route(pk, pds, rds, pat, rat, pl_, rl);
     }
 
     /* ---- bad inputs on the same files ---------------------------------- */
