@@ -113,6 +113,31 @@ static void test_variants(void)
                         CHECK(st == 0, "%s: read (%s)", what, e.msg);
                         if (st)
                             continue;
+                        {
+                            /* the dense reader: the values written, zeros
+                               elsewhere */
+                            gm_file fd;
+                            gm_op4_dense *dm = NULL;
+                            int32_t ndm = 0;
+                            gm_err_clear(&e);
+                            int sd = gm_op4_read_dense(path, NULL, &fd, &dm,
+                                                       &ndm, &e);
+                            int ok = sd == 0 && ndm == 2 && fd.nmatrix == 0 &&
+                                     fd.ntable == 2 &&
+                                     !strcmp(dm[0].name, "AMAT") &&
+                                     dm[0].nrow == 5 && dm[0].ncol == 4 &&
+                                     dm[1].nrow == 3 && dm[1].ncol == 3;
+                            for (int k = 0; ok && k < 20; k++)
+                                ok = dm[0].val[k] == A[k];
+                            for (int k = 0; ok && k < 9; k++)
+                                ok = dm[1].val[k] == B[k];
+                            CHECK(ok, "%s: dense read = the values written "
+                                  "(%s)", what, e.msg);
+                            if (!sd) {
+                                gm_op4_dense_free(dm, ndm);
+                                gm_file_free(&fd);
+                            }
+                        }
                         CHECK(f.nmatrix == 2 && f.ntable == 2,
                               "%s: two matrices", what);
                         if (f.nmatrix == 2) {
@@ -350,6 +375,15 @@ static void test_hand_binary(void)
     CHECK(st == GMSS_E_FORMAT && strstr(e.msg, "NaN")
               && strstr(e.msg, "byte offset 48"),
           "binary NaN: %s", e.msg);
+    {
+        gm_op4_dense *dm = NULL;
+        int32_t ndm = 0;
+        gm_err_clear(&e);
+        st = gm_op4_read_dense(path, NULL, &f, &dm, &ndm, &e);
+        CHECK(st == GMSS_E_FORMAT && strstr(e.msg, "NaN")
+                  && strstr(e.msg, "byte offset 48") && !dm && ndm == 0,
+              "binary NaN, dense read: %s", e.msg);
+    }
 
     /* a header claiming 2e9 rows */
     memcpy(bad, buf, n);
