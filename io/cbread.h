@@ -15,7 +15,8 @@
  *             labelled b-set rows.
  * Matrices are picked by name: the file's only matrix, else the only one
  * named (any case) as listed per role: K: KAA, KXX, KGG; M: MAA, MXX,
- * MGG; displacement OTM: MUG1, DTM; element force OTM: MEF1, LTM.
+ * MGG; displacement OTM: MUG1, DTM; element force OTM: MEF1, LTM;
+ * acceleration OTM: ATM.
  *
  * What comes out (gm_cb_model): core/cb.h's gm_cb (ω_s, X, m_si, M_bb),
  * and a gm_file holding one gm_modeset built from the OTMs, as a modes
@@ -26,7 +27,14 @@
  * ascending element id, components in their row-label order, every
  * element of a type with the same components) valued MEF1_q X.  The
  * displacement OTM's b-set columns, φ_R at the output points, go into
- * phi_R_pt.
+ * phi_R_pt.  An acceleration OTM (pyYeti ATM, optional) adds its rows to
+ * the displacement OTM's (rows both have must agree).  The truncation
+ * data of the CB model itself: dtm_static and ltm_static, the OTMs'
+ * static responses to unit b-set accelerations over every q-set mode
+ * (core/cb.h cb_otm_static); keep_modes keeps the lowest modes as modes.
+ * OTMs are read dense (OP4: gm_op4_read_dense) and turned into the modal
+ * arrays, shapes and element values in place where their layout allows
+ * (doc/craig-bampton.md, "Cost").
  */
 #ifndef GM_CBREAD_H
 #define GM_CBREAD_H
