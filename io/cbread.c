@@ -3,6 +3,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -696,7 +697,7 @@ static int remap_union(const gm_matrix *K, const gm_matrix *M, gm_matrix *ka,
 static int read_otm(const char *path, const char *what,
                     const char *const *names, const gm_log *log,
                     double **val, int32_t *nrow, int32_t *ncol,
-                    char name[GM_NAME_MAX], gm_err *e)
+                    char name[GM_NAME_MAX], int32_t *prec, gm_err *e)
 {
     *val = NULL;
     unsigned char head[64];
@@ -738,6 +739,7 @@ static int read_otm(const char *path, const char *what,
             d->val = NULL;
             *nrow = d->nrow;
             *ncol = d->ncol;
+            *prec = d->precision;
             snprintf(name, GM_NAME_MAX, "%s", d->name);
         }
         free(t.matrix);
@@ -770,6 +772,7 @@ static int read_otm(const char *path, const char *what,
         *val = v;
         *nrow = a->nrow;
         *ncol = a->ncol;
+        *prec = a->precision;
         snprintf(name, GM_NAME_MAX, "%s", a->name);
     } else {
         free(v);
@@ -913,6 +916,32 @@ static int merge_atm(gm_cb_model *out, const char *apath, int32_t *pd,
     free(lr);
     free(match);
     return s;
+}
+
+/* The shapes as floats when every value is exactly one (as
+ * gm_elemres_narrow does for element values): in place, then shrunk. */
+static void shapes_narrow(gm_modeset *m)
+{
+    size_t n = (size_t)m->nmode * (size_t)m->npoint * 6;
+    if (!m->shape || n == 0)
+        return;
+    for (size_t i = 0; i < n; i++) {
+        double v = m->shape[i];
+        if (!isfinite(v) || fabs(v) > FLT_MAX || (double)(float)v != v)
+            return;
+    }
+    /* float i goes to bytes [4i, 4i+4), below double i+1's: reading
+       double i before writing float i clobbers nothing unread */
+    unsigned char *b = (unsigned char *)m->shape;
+    for (size_t i = 0; i < n; i++) {
+        double v;
+        memcpy(&v, b + i * sizeof v, sizeof v);
+        float f = (float)v;
+        memcpy(b + i * sizeof f, &f, sizeof f);
+    }
+    void *p = realloc(m->shape, n * sizeof(float));
+    m->shape32 = p ? p : (float *)(void *)m->shape;
+    m->shape = NULL;
 }
 
 /* ---- load ------------------------------------------------------------------ */
@@ -1095,9 +1124,9 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         goto done;
     int32_t S = out->cb.S;
     /* displacement OTM: dense, then its modal part in place */
-    int32_t pd = 0, pl = 0, dnc = 0, lnc = 0;
+    int32_t pd = 0, pl = 0, dnc = 0, lnc = 0, dprec = 8, lprec = 8, aprec = 4;
     if ((s = read_otm(sp->dtm_path, "displacement OTM", names_d, &sp->log,
-                      &dmod, &pd, &dnc, out->dname, e)))
+                      &dmod, &pd, &dnc, out->dname, &dprec, e)))
         goto done;
     dgrid = gm_calloc_array((size_t)pd, sizeof *dgrid);
     dcomp = gm_calloc_array((size_t)pd, sizeof *dcomp);
@@ -1121,7 +1150,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
                            "labels (grid,component) are needed", sp->atm_path);
         if (!s)
             s = read_otm(sp->atm_path, "acceleration OTM", names_a, &sp->log,
-                         &amod, &pa, &anc, out->aname, e);
+                         &amod, &pa, &anc, out->aname, &aprec, e);
         if (!s) {
             abnd = gm_calloc_array((size_t)pa * nb + 1, sizeof *abnd);
             astat = gm_calloc_array((size_t)pa * nb + 1, sizeof *astat);
@@ -1158,7 +1187,8 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
             goto done;
         }
         if ((s = read_otm(sp->ltm_path, "element force OTM", names_l,
-                          &sp->log, &lmod, &pl, &lnc, out->lname, e)))
+                          &sp->log, &lmod, &pl, &lnc, out->lname, &lprec,
+                          e)))
             goto done;
         leid = gm_calloc_array((size_t)pl, sizeof *leid);
         ltype = gm_calloc_array((size_t)pl, sizeof *ltype);
@@ -1213,6 +1243,11 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     if ((s = build_points(out, m, sp->dtm_rows, pd, dgrid, dcomp, &dmod, dbnd,
                           dstat, e)))
         goto done;
+    /* single-precision OTMs: values that are still exactly floats (a modal
+       q-set: columns moved and signed, no product) are kept as floats,
+       as a 32-bit OP2's are (gm_modeset.shape32, gm_elemres.value32) */
+    if (dprec == 4 && aprec == 4)
+        shapes_narrow(m);
     snprintf(out->modes.path, sizeof out->modes.path, "%s", sp->dtm_path);
     snprintf(out->modes.format, sizeof out->modes.format, "%s", "op4");
     snprintf(out->modes.variant, sizeof out->modes.variant, "%s", "CB");
@@ -1226,6 +1261,8 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         if ((s = build_elems(out, m, sp->ltm_rows, pl, leid, ltype, lcomp,
                              &lmod, lstat, e)))
             goto done;
+        for (int32_t b = 0; lprec == 4 && b < m->nelemres; b++)
+            gm_elemres_narrow(&m->elemres[b]);
     }
 done:
     free(rows);
