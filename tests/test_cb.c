@@ -1397,6 +1397,99 @@ static void test_sample(void)
         gm_cb_model_free(&cm);
         cb_static_checks(&smp, &sp);
         {
+            /* single-precision OTMs of a modal q-set (T's own columns:
+               K_qq = diag, M_qq = I exactly, as NASTRAN writes a modal
+               q-set): the modal part is the file's floats moved, no
+               product, so the shapes and CBAR values stay floats
+               (shape32, value32) and equal the file's exactly */
+            double *K1 = calloc((size_t)n * n, sizeof *K1);
+            double *M1 = calloc((size_t)n * n, sizeof *M1);
+            for (int pass = 0; pass < 2; pass++) {
+                const double *Aq = pass ? sc->M : sc->K;
+                double *o1 = pass ? M1 : K1;
+                for (int j = 0; j < n; j++)
+                    for (int r = 0; r < n; r++) {
+                        double a = 0;
+                        for (int k = 0; k < n; k++)
+                            a += Aq[r + (size_t)n * k] * T[k + (size_t)n * j];
+                        W[r + (size_t)n * j] = a;
+                    }
+                atb(n, n, n, T, W, o1);
+            }
+            for (int j = 0; j < n; j++) /* symmetric M_bq */
+                for (int r = j + 1; r < n; r++) {
+                    double v = 0.5 * (M1[r + (size_t)n * j] + M1[j + (size_t)n * r]);
+                    M1[r + (size_t)n * j] = M1[j + (size_t)n * r] = v;
+                }
+            for (int j = 0; j < n; j++) /* exact zeros, M_qq = I */
+                for (int r = 0; r < n; r++) {
+                    if (r != j || r < 6)
+                        K1[r + (size_t)n * j] = 0;
+                    if (r >= 6 && j >= 6)
+                        M1[r + (size_t)n * j] = r == j;
+                }
+            double *LT1 = calloc((size_t)pl * n, sizeof *LT1);
+            for (int j = 0; j < n; j++)
+                for (int el = 0; el < ne; el++) {
+                    const gm_sample_elem *se = &smp.sc_elem[el];
+                    double ue[12], f8[8];
+                    for (int q = 0; q < 6; q++) {
+                        ue[q] = T[se->a * 6 + q + (size_t)n * j];
+                        ue[6 + q] = T[se->b * 6 + q + (size_t)n * j];
+                    }
+                    sample_cbar_force(se, ue, f8);
+                    for (int q = 0; q < 8; q++)
+                        LT1[el * 8 + q + (size_t)pl * j] = f8[q];
+                }
+            fx_op4_opts o1 = {1, 0, 0, 1, FX_OP4_DENSE}; /* RS */
+            fx_op4_matrix mk1[2] = {{"KAA", n, n, 6, K1}, {"MAA", n, n, 6, M1}};
+            fx_op4_matrix md1 = {"MUG1", n, n, 2, T};
+            fx_op4_matrix ml1 = {"MEF1", pl, n, 2, LT1};
+            char pk1[512], pd1[512], pl1[512];
+            path_in(pk1, sizeof pk1, "sc_cb_modal.op4");
+            path_in(pd1, sizeof pd1, "sc_mug1_rs.op4");
+            path_in(pl1, sizeof pl1, "sc_mef1_rs.op4");
+            int okw = fx_op4_write(pk1, mk1, 2, &o) == 0 &&
+                      fx_op4_write(pd1, &md1, 1, &o1) == 0 &&
+                      fx_op4_write(pl1, &ml1, 1, &o1) == 0;
+            gm_cb_spec s1 = sp;
+            s1.k_path = s1.m_path = pk1;
+            s1.dtm_path = pd1;
+            s1.ltm_path = pl1;
+            gm_cb_model c1;
+            gm_err_clear(&e);
+            int st1 = okw ? gm_cb_load(&s1, &c1, &e) : -1;
+            CHECK(st1 == GMSS_OK, "float: modal CB with single-precision "
+                  "MUG1 / MEF1 read (%s)", e.msg);
+            if (!st1) {
+                const gm_modeset *a = &c1.modes.set[0];
+                const gm_elemres *r1 = a->nelemres ? &a->elemres[0] : NULL;
+                int exact = c1.cb.q_modal && a->shape32 && !a->shape &&
+                            r1 && r1->value32 && !r1->value &&
+                            a->npoint * 6 == n && r1->nitem * r1->ncomp == pl;
+                for (int k = 0; exact && k < c1.cb.S; k++)
+                    for (int r = 0; exact && r < n; r++)
+                        exact = a->shape32[(size_t)k * n + r] ==
+                                (float)T[r + (size_t)n * (6 + k)];
+                for (int k = 0; exact && k < c1.cb.S; k++)
+                    for (int r = 0; exact && r < pl; r++)
+                        exact = r1->value32[(size_t)k * pl + r] ==
+                                (float)LT1[r + (size_t)pl * (6 + k)];
+                int xperm = 1;
+                for (size_t k = 0; k < (size_t)c1.cb.nq * c1.cb.S; k++)
+                    xperm &= c1.cb.X[k] == 0 || fabs(c1.cb.X[k]) == 1;
+                CHECK(exact, "float: q-set modal (%d, X a signed permutation "
+                      "%d), shapes (%s) and CBAR values (%s) kept as floats, "
+                      "equal to the file's floats (%d modes)",
+                      c1.cb.q_modal, xperm, a->shape32 ? "float" : "double",
+                      r1 && r1->value32 ? "float" : "double", c1.cb.S);
+                gm_cb_model_free(&c1);
+            }
+            free(K1);
+            free(M1);
+            free(LT1);
+        }
+        {
             /* the ATM route read directly: the same points, shapes and
                phi_R as the full MUG1's */
             gm_cb_spec sa = sp;
