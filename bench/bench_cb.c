@@ -15,7 +15,9 @@
  * when PYTHONPATH reaches pyYeti (doc/craig-bampton.md, "Cost").
  * reuse: read the files an earlier run wrote into DIR.
  * The q-set is modal (K_qq = diag(ω²), M_qq = I, what NASTRAN writes), so
- * the OTMs are scattered, not multiplied (core/cb.c cb_otm_modal). */
+ * the dense OTMs' columns are moved in place, not multiplied, and become
+ * the shapes and the element block without a copy (core/cb.c
+ * cb_otm_modal_dense, io/cbread.c; doc/craig-bampton.md "Cost"). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
