@@ -3,6 +3,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -337,9 +338,11 @@ static const char *cname6[] = {"", "T1", "T2", "T3", "R1", "R2", "R3"};
 /* points and shapes from the displacement OTM */
 static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
                         int32_t p, const int32_t *grid, const int32_t *comp,
-                        const double *modal, const double *bnd, gm_err *e)
+                        double **modalp, const double *bnd,
+                        const double *stat, gm_err *e)
 {
     int32_t S = out->cb.S, nb = out->cb.nb;
+    const double *modal = *modalp;
     lrow *lr = gm_calloc_array((size_t)p, sizeof *lr);
     int32_t *rowpt = gm_calloc_array((size_t)p, sizeof *rowpt);
     if (!lr || !rowpt) {
@@ -365,10 +368,9 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
     if (!s) {
         m->npoint = np;
         m->point = gm_calloc_array((size_t)np, sizeof *m->point);
-        m->shape = gm_calloc_array((size_t)S * np * 6, sizeof *m->shape);
-        gm_hint_hugepages(m->shape, (size_t)S * np * 6 * sizeof *m->shape);
         out->phi_R_pt = gm_calloc_array((size_t)np * 6 * nb, sizeof(double));
-        if (!m->point || !m->shape || !out->phi_R_pt)
+        out->dtm_static = gm_calloc_array((size_t)np * 6 * nb, sizeof(double));
+        if (!m->point || !out->phi_R_pt || !out->dtm_static)
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     }
     for (int32_t k = 0, pt = -1; k < p && !s;) {
@@ -403,20 +405,37 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
                            have & 1u ? "" : miss);
         }
     }
+    /* rows already in the shapes' order (grids ascending, T1..R3 each,
+       no scalar point: what OUTPUT4 of MUG1 with sorted labels gives):
+       the modal array is the shapes, [mode][point][6], no copy */
+    int ident = !s && (int64_t)p == (int64_t)np * 6;
+    for (int32_t r = 0; ident && r < p; r++)
+        ident = comp[r] > 0 && rowpt[r] * 6 + comp[r] - 1 == r;
+    if (ident) {
+        m->shape = *modalp;
+        *modalp = NULL;
+    } else if (!s) {
+        m->shape = gm_calloc_array((size_t)S * np * 6, sizeof *m->shape);
+        gm_hint_hugepages(m->shape, (size_t)S * np * 6 * sizeof *m->shape);
+        if (!m->shape)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
     /* mode (column) outer: modal is read in order and shape written
        nearly in order (row outer strode npoint * 6 values a write: most
        of the assembly's time at 1e5 rows) */
-    for (int32_t k = 0; k < S && !s; k++) {
+    for (int32_t k = 0; k < S && !s && !ident; k++) {
         double *sh = m->shape + (size_t)k * m->npoint * 6;
         const double *mo = modal + (size_t)p * k;
         for (int32_t r = 0; r < p; r++)
             sh[(size_t)rowpt[r] * 6 + (comp[r] > 0 ? comp[r] - 1 : 0)] = mo[r];
     }
     for (int32_t i = 0; i < nb && !s; i++)
-        for (int32_t r = 0; r < p; r++)
-            out->phi_R_pt[((size_t)rowpt[r] * 6 +
-                           (comp[r] > 0 ? comp[r] - 1 : 0)) * nb + i] =
-                bnd[r + (size_t)p * i];
+        for (int32_t r = 0; r < p; r++) {
+            size_t at = ((size_t)rowpt[r] * 6 +
+                         (size_t)(comp[r] > 0 ? comp[r] - 1 : 0)) * nb + i;
+            out->phi_R_pt[at] = bnd[r + (size_t)p * i];
+            out->dtm_static[at] = stat[r + (size_t)p * i];
+        }
     free(lr);
     free(rowpt);
     return s;
@@ -426,9 +445,10 @@ static int build_points(gm_cb_model *out, gm_modeset *m, const char *lpath,
 static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
                        int32_t p, const int32_t *eid,
                        char (*type)[GM_NAME_MAX], char (*cname)[GM_NAME_MAX],
-                       const double *modal, gm_err *e)
+                       double **modalp, const double *stat, gm_err *e)
 {
-    int32_t S = out->cb.S;
+    const double *modal = *modalp;
+    int32_t S = out->cb.S, nb = out->cb.nb;
     unsigned char *done = gm_calloc_array((size_t)p, 1);
     lrow *lr = gm_calloc_array((size_t)p, sizeof *lr);
     if (!done || !lr) {
@@ -514,17 +534,56 @@ static int build_elems(gm_cb_model *out, gm_modeset *m, const char *lpath,
             er->nmode = S;
             er->eid = gm_calloc_array((size_t)ni, sizeof *er->eid);
             er->sub = gm_calloc_array((size_t)ni, sizeof *er->sub);
-            er->value =
-                gm_calloc_array((size_t)S * ni * nc, sizeof *er->value);
-            gm_hint_hugepages(er->value,
-                              (size_t)S * ni * nc * sizeof *er->value);
+            /* one block of every row, rows already in its order
+               (elements ascending, components in label order): the
+               modal array is the block's values, no copy */
+            int ident = nr == p && *modalp;
+            for (int32_t k = 0, it = -1; ident && k < nr; k++) {
+                if (k == 0 || lr[k].id != lr[k - 1].id)
+                    it++;
+                ident = (int64_t)it * nc + lr[k].comp == lr[k].row;
+            }
+            if (ident) {
+                er->value = *modalp;
+                *modalp = NULL;
+            } else {
+                er->value =
+                    gm_calloc_array((size_t)S * ni * nc, sizeof *er->value);
+                gm_hint_hugepages(er->value,
+                                  (size_t)S * ni * nc * sizeof *er->value);
+            }
             if (!er->eid || !er->sub || !er->value)
                 s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
             for (int32_t k = 0, it = -1; k < nr && !s; k++)
                 if (k == 0 || lr[k].id != lr[k - 1].id)
                     er->eid[++it] = lr[k].id;
+            /* the block's static response (cb_otm_static), rows
+               item*ncomp + comp, one column per b-set row */
+            size_t nrow = (size_t)ni * nc;
+            double **g = s ? NULL
+                           : realloc(out->ltm_static,
+                                     ((size_t)out->nltm + 1) * sizeof *g);
+            if (!s && !g)
+                s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            if (!s) {
+                out->ltm_static = g;
+                g[out->nltm] = gm_calloc_array(nrow * nb + 1, sizeof **g);
+                if (!g[out->nltm])
+                    s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+                else
+                    out->nltm++;
+            }
+            for (int32_t i = 0; i < nb && !s; i++) {
+                double *v = out->ltm_static[out->nltm - 1] + nrow * i;
+                for (int32_t k = 0, it = -1; k < nr; k++) {
+                    if (k == 0 || lr[k].id != lr[k - 1].id)
+                        it++;
+                    v[(size_t)it * nc + lr[k].comp] =
+                        stat[lr[k].row + (size_t)p * i];
+                }
+            }
             /* mode outer (as build_points) */
-            for (int32_t md = 0; md < S && !s; md++) {
+            for (int32_t md = 0; md < S && !s && !ident; md++) {
                 double *v = er->value + (size_t)md * ni * nc;
                 const double *mo = modal + (size_t)p * md;
                 for (int32_t k = 0, it = -1; k < nr; k++) {
@@ -630,6 +689,261 @@ static int remap_union(const gm_matrix *K, const gm_matrix *M, gm_matrix *ka,
     return s;
 }
 
+/* An OTM as a dense p × n column-major array (*val, owned by the caller):
+ * an OP4 file through gm_op4_read_dense (the values decoded straight into
+ * place, no CSC: doc/craig-bampton.md "Cost"), a punch / DMIG file through
+ * the CSC reader, made dense here.  The matrix is picked as pick() does;
+ * name receives its name. */
+static int read_otm(const char *path, const char *what,
+                    const char *const *names, const gm_log *log,
+                    double **val, int32_t *nrow, int32_t *ncol,
+                    char name[GM_NAME_MAX], int32_t *prec, gm_err *e)
+{
+    *val = NULL;
+    unsigned char head[64];
+    size_t nh = 0;
+    FILE *fp = fopen(path, "rb");
+    if (fp) {
+        nh = fread(head, 1, sizeof head, fp);
+        fclose(fp);
+    }
+    gm_file f;
+    gm_file_init(&f);
+    int s;
+    if (nh > 0 && gm_op4_sniff(head, (int64_t)nh)) {
+        gm_op4_dense *dm = NULL;
+        int32_t ndm = 0;
+        if ((s = gm_op4_read_dense(path, log, &f, &dm, &ndm, e)))
+            return gm_err_prefix(e, "%s: ", what);
+        /* pick() on the matrices' names and sizes */
+        gm_file t;
+        gm_file_init(&t);
+        t.matrix = gm_calloc_array((size_t)ndm + 1, sizeof *t.matrix);
+        t.nmatrix = ndm;
+        const gm_matrix *a = NULL;
+        if (!t.matrix) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        } else {
+            for (int32_t k = 0; k < ndm; k++) {
+                snprintf(t.matrix[k].name, sizeof t.matrix[k].name, "%s",
+                         dm[k].name);
+                t.matrix[k].nrow = dm[k].nrow;
+                t.matrix[k].ncol = dm[k].ncol;
+            }
+            a = pick(&t, names, path, what, e);
+            s = a ? GMSS_OK : e->status;
+        }
+        if (a) {
+            gm_op4_dense *d = &dm[a - t.matrix];
+            *val = d->val;
+            d->val = NULL;
+            *nrow = d->nrow;
+            *ncol = d->ncol;
+            *prec = d->precision;
+            snprintf(name, GM_NAME_MAX, "%s", d->name);
+        }
+        free(t.matrix);
+        gm_op4_dense_free(dm, ndm);
+        gm_file_free(&f);
+        return s;
+    }
+    if ((s = read_mat_file(path, what, &f, log, e)))
+        return s;
+    const gm_matrix *a = pick(&f, names, path, what, e);
+    s = a ? GMSS_OK : e->status;
+    double *v = a ? gm_calloc_array((size_t)a->nrow * a->ncol + 1, sizeof *v)
+                  : NULL;
+    if (a && !v)
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int32_t c = 0; v && !s && c < a->ncol; c++)
+        for (int64_t q = a->colptr[c]; q < a->colptr[c + 1] && !s; q++) {
+            int32_t r = a->rowind[q];
+            if (r < 0 || r >= a->nrow || !isfinite(a->val[q]))
+                s = gm_err_set(e, GMSS_E_FORMAT,
+                               "%s: matrix %s row %d column %d: %s %g", path,
+                               a->name, r + 1, c + 1,
+                               r < 0 || r >= a->nrow ? "row outside the matrix"
+                                                     : "non-finite value",
+                               a->val[q]);
+            else
+                v[(size_t)c * a->nrow + r] += a->val[q];
+        }
+    if (!s) {
+        *val = v;
+        *nrow = a->nrow;
+        *ncol = a->ncol;
+        *prec = a->precision;
+        snprintf(name, GM_NAME_MAX, "%s", a->name);
+    } else {
+        free(v);
+    }
+    gm_file_free(&f);
+    return s;
+}
+
+/* Agreement of an acceleration OTM's row with the displacement OTM's row
+ * of the same grid component: both are that DOF's row of the CB
+ * transformation u = Φ_b u_b + Φ_q q (ü = Φ_b ü_b + Φ_q q̈); 16-digit
+ * OP4 of the same matrix agree exactly, 8-digit text to ~1e-8. */
+#define GM_CB_ATM_RTOL 1e-7
+
+/* The acceleration OTM's rows merged into the displacement OTM's arrays
+ * (modal p × S, bnd and stat p × nb, labels): rows both have must agree
+ * (GM_CB_ATM_RTOL of the largest |modal|), the others are appended. */
+static int merge_atm(gm_cb_model *out, const char *apath, int32_t *pd,
+                     double **dmod, double **dbnd, double **dstat,
+                     int32_t **dgrid, int32_t **dcomp, int32_t pa,
+                     const double *amod, const double *abnd,
+                     const double *astat, const int32_t *agrid,
+                     const int32_t *acomp, gm_err *e)
+{
+    int32_t S = out->cb.S, nb = out->cb.nb, p = *pd;
+    lrow *lr = gm_calloc_array((size_t)p + 1, sizeof *lr);
+    int32_t *match = gm_calloc_array((size_t)pa + 1, sizeof *match);
+    if (!lr || !match) {
+        free(lr);
+        free(match);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int32_t r = 0; r < p; r++)
+        lr[r] = (lrow){(*dgrid)[r], (*dcomp)[r], r};
+    qsort(lr, (size_t)p, sizeof *lr, lrow_cmp);
+    double big = 0;
+    for (size_t k = 0; k < (size_t)p * S; k++)
+        big = fmax(big, fabs((*dmod)[k]));
+    for (size_t k = 0; k < (size_t)pa * S; k++)
+        big = fmax(big, fabs(amod[k]));
+    int s = GMSS_OK;
+    int32_t nnew = 0;
+    double dev = 0;
+    for (int32_t r = 0; r < pa && !s; r++) {
+        int32_t lo = 0, hi = p - 1, d = -1;
+        while (lo <= hi && d < 0) {
+            int32_t mid = lo + (hi - lo) / 2;
+            int c = lab_key_cmp(lr[mid].id, lr[mid].comp, agrid[r], acomp[r]);
+            if (c == 0)
+                d = lr[mid].row;
+            else if (c < 0)
+                lo = mid + 1;
+            else
+                hi = mid - 1;
+        }
+        match[r] = d;
+        if (d < 0) {
+            nnew++;
+            continue;
+        }
+        double dr = 0;
+        for (int32_t k = 0; k < S; k++)
+            dr = fmax(dr, fabs(amod[r + (size_t)pa * k] -
+                               (*dmod)[d + (size_t)p * k]));
+        for (int32_t i = 0; i < nb; i++)
+            dr = fmax(dr, fabs(abnd[r + (size_t)pa * i] -
+                               (*dbnd)[d + (size_t)p * i]));
+        dev = fmax(dev, big > 0 ? dr / big : dr);
+        if (dr > GM_CB_ATM_RTOL * big)
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "%s: acceleration OTM %s row %d (grid %d "
+                           "component %d) differs from the displacement "
+                           "OTM's row %d of that DOF by %.6g (largest modal "
+                           "value %.6g, tolerance %g of it): an acceleration "
+                           "OTM is the CB transformation's rows, columns "
+                           "[b-set; q-set] as K and M (pyYeti ATM), the "
+                           "same numbers as the displacement OTM's",
+                           apath, out->aname, r + 1, agrid[r], acomp[r],
+                           d + 1, dr, big, GM_CB_ATM_RTOL);
+    }
+    int32_t p2 = p + nnew;
+    double *m2 = NULL, *b2 = NULL, *s2 = NULL;
+    int32_t *g2 = NULL, *c2 = NULL;
+    if (!s) {
+        m2 = gm_calloc_array((size_t)p2 * S + 1, sizeof *m2);
+        b2 = gm_calloc_array((size_t)p2 * nb + 1, sizeof *b2);
+        s2 = gm_calloc_array((size_t)p2 * nb + 1, sizeof *s2);
+        g2 = gm_calloc_array((size_t)p2 + 1, sizeof *g2);
+        c2 = gm_calloc_array((size_t)p2 + 1, sizeof *c2);
+        if (!m2 || !b2 || !s2 || !g2 || !c2)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    if (!s) {
+        for (int32_t k = 0; k < S; k++) {
+            double *to = m2 + (size_t)p2 * k;
+            memcpy(to, *dmod + (size_t)p * k, (size_t)p * sizeof *to);
+            for (int32_t r = 0, q = p; r < pa; r++)
+                if (match[r] < 0)
+                    to[q++] = amod[r + (size_t)pa * k];
+        }
+        for (int32_t i = 0; i < nb; i++) {
+            memcpy(b2 + (size_t)p2 * i, *dbnd + (size_t)p * i,
+                   (size_t)p * sizeof *b2);
+            memcpy(s2 + (size_t)p2 * i, *dstat + (size_t)p * i,
+                   (size_t)p * sizeof *s2);
+            for (int32_t r = 0, q = p; r < pa; r++)
+                if (match[r] < 0) {
+                    b2[q + (size_t)p2 * i] = abnd[r + (size_t)pa * i];
+                    s2[q + (size_t)p2 * i] = astat[r + (size_t)pa * i];
+                    q++;
+                }
+        }
+        memcpy(g2, *dgrid, (size_t)p * sizeof *g2);
+        memcpy(c2, *dcomp, (size_t)p * sizeof *c2);
+        for (int32_t r = 0, q = p; r < pa; r++)
+            if (match[r] < 0) {
+                g2[q] = agrid[r];
+                c2[q++] = acomp[r];
+            }
+        free(*dmod);
+        free(*dbnd);
+        free(*dstat);
+        free(*dgrid);
+        free(*dcomp);
+        *dmod = m2;
+        *dbnd = b2;
+        *dstat = s2;
+        *dgrid = g2;
+        *dcomp = c2;
+        *pd = p2;
+        out->atm_rows = pa;
+        out->atm_new_rows = nnew;
+        out->atm_dev = dev;
+    } else {
+        free(m2);
+        free(b2);
+        free(s2);
+        free(g2);
+        free(c2);
+    }
+    free(lr);
+    free(match);
+    return s;
+}
+
+/* The shapes as floats when every value is exactly one (as
+ * gm_elemres_narrow does for element values): in place, then shrunk. */
+static void shapes_narrow(gm_modeset *m)
+{
+    size_t n = (size_t)m->nmode * (size_t)m->npoint * 6;
+    if (!m->shape || n == 0)
+        return;
+    for (size_t i = 0; i < n; i++) {
+        double v = m->shape[i];
+        if (!isfinite(v) || fabs(v) > FLT_MAX || (double)(float)v != v)
+            return;
+    }
+    /* float i goes to bytes [4i, 4i+4), below double i+1's: reading
+       double i before writing float i clobbers nothing unread */
+    unsigned char *b = (unsigned char *)m->shape;
+    for (size_t i = 0; i < n; i++) {
+        double v;
+        memcpy(&v, b + i * sizeof v, sizeof v);
+        float f = (float)v;
+        memcpy(b + i * sizeof f, &f, sizeof f);
+    }
+    void *p = realloc(m->shape, n * sizeof(float));
+    m->shape32 = p ? p : (float *)(void *)m->shape;
+    m->shape = NULL;
+}
+
 /* ---- load ------------------------------------------------------------------ */
 
 void gm_cb_model_free(gm_cb_model *m)
@@ -640,6 +954,10 @@ void gm_cb_model_free(gm_cb_model *m)
     free(m->b_grid);
     free(m->b_comp);
     free(m->phi_R_pt);
+    free(m->dtm_static);
+    for (int32_t b = 0; m->ltm_static && b < m->nltm; b++)
+        free(m->ltm_static[b]);
+    free(m->ltm_static);
     gm_file_free(&m->modes);
     memset(m, 0, sizeof *m);
     gm_file_init(&m->modes);
@@ -649,6 +967,7 @@ static const char *const names_k[] = {"KAA", "KXX", "KGG", NULL};
 static const char *const names_m[] = {"MAA", "MXX", "MGG", NULL};
 static const char *const names_d[] = {"MUG1", "DTM", NULL};
 static const char *const names_l[] = {"MEF1", "LTM", NULL};
+static const char *const names_a[] = {"ATM", NULL};
 
 int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
 {
@@ -666,7 +985,8 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     int32_t *rows = NULL, *dgrid = NULL, *dcomp = NULL, *leid = NULL;
     char(*ltype)[GM_NAME_MAX] = NULL, (*lcomp)[GM_NAME_MAX] = NULL;
     double *dmod = NULL, *dbnd = NULL, *lmod = NULL, *lbnd = NULL;
-    const gm_matrix *K = NULL, *M = NULL, *D = NULL, *L = NULL;
+    double *dstat = NULL, *lstat = NULL;
+    const gm_matrix *K = NULL, *M = NULL;
     gm_matrix ku, mu;
     memset(&ku, 0, sizeof ku);
     memset(&mu, 0, sizeof mu);
@@ -803,28 +1123,98 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     if ((s = cb_compute(&in, &out->cb, e)))
         goto done;
     int32_t S = out->cb.S;
-    /* displacement OTM */
-    if ((s = read_mat_file(sp->dtm_path, "displacement OTM", &fd, &sp->log,
-                           e)))
+    /* displacement OTM: dense, then its modal part in place */
+    int32_t pd = 0, pl = 0, dnc = 0, lnc = 0, dprec = 8, lprec = 8, aprec = 4;
+    if ((s = read_otm(sp->dtm_path, "displacement OTM", names_d, &sp->log,
+                      &dmod, &pd, &dnc, out->dname, &dprec, e)))
         goto done;
-    if (!(D = pick(&fd, names_d, sp->dtm_path, "displacement OTM", e))) {
-        s = e->status;
-        goto done;
-    }
-    snprintf(out->dname, sizeof out->dname, "%s", D->name);
-    int32_t pd = D->nrow;
     dgrid = gm_calloc_array((size_t)pd, sizeof *dgrid);
     dcomp = gm_calloc_array((size_t)pd, sizeof *dcomp);
-    dmod = gm_calloc_array((size_t)pd * S, sizeof *dmod);
-    gm_hint_hugepages(dmod, (size_t)pd * S * sizeof *dmod);
     dbnd = gm_calloc_array((size_t)pd * nb, sizeof *dbnd);
-    if (!dgrid || !dcomp || !dmod || !dbnd) {
+    dstat = gm_calloc_array((size_t)pd * nb + 1, sizeof *dstat);
+    if (!dgrid || !dcomp || !dbnd || !dstat) {
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         goto done;
     }
-    if ((s = cb_otm_modal(&out->cb, D, sp->dtm_path, dmod, dbnd, e)) ||
-        (s = read_labels(sp->dtm_rows, 0, pd, dgrid, dcomp, NULL, NULL, e)))
+    if ((s = cb_otm_modal_dense(&out->cb, &dmod, pd, dnc, sp->dtm_path,
+                                out->dname, dbnd, e)) ||
+        (s = read_labels(sp->dtm_rows, 0, pd, dgrid, dcomp, NULL, NULL, e)) ||
+        (s = cb_otm_static(&out->cb, dmod, pd, dstat, e)))
         goto done;
+    /* acceleration OTM: its rows join the displacement OTM's */
+    if (sp->atm_path) {
+        double *amod = NULL, *abnd = NULL, *astat = NULL;
+        int32_t *agrid = NULL, *acomp = NULL, pa = 0, anc = 0;
+        if (!sp->atm_rows)
+            s = gm_err_set(e, GMSS_E_ARG, "acceleration OTM %s: its row "
+                           "labels (grid,component) are needed", sp->atm_path);
+        if (!s)
+            s = read_otm(sp->atm_path, "acceleration OTM", names_a, &sp->log,
+                         &amod, &pa, &anc, out->aname, &aprec, e);
+        if (!s) {
+            abnd = gm_calloc_array((size_t)pa * nb + 1, sizeof *abnd);
+            astat = gm_calloc_array((size_t)pa * nb + 1, sizeof *astat);
+            agrid = gm_calloc_array((size_t)pa + 1, sizeof *agrid);
+            acomp = gm_calloc_array((size_t)pa + 1, sizeof *acomp);
+            if (!abnd || !astat || !agrid || !acomp)
+                s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        }
+        if (!s)
+            s = cb_otm_modal_dense(&out->cb, &amod, pa, anc, sp->atm_path,
+                                   out->aname, abnd, e);
+        if (!s)
+            s = read_labels(sp->atm_rows, 0, pa, agrid, acomp, NULL, NULL, e);
+        if (!s)
+            s = cb_otm_static(&out->cb, amod, pa, astat, e);
+        if (!s)
+            s = merge_atm(out, sp->atm_path, &pd, &dmod, &dbnd, &dstat,
+                          &dgrid, &dcomp, pa, amod, abnd, astat, agrid,
+                          acomp, e);
+        free(amod);
+        free(abnd);
+        free(astat);
+        free(agrid);
+        free(acomp);
+        if (s)
+            goto done;
+    }
+    /* element force OTM */
+    if (sp->ltm_path) {
+        if (!sp->ltm_rows) {
+            s = gm_err_set(e, GMSS_E_ARG, "element force OTM %s: its row "
+                           "labels (element,type,component) are needed",
+                           sp->ltm_path);
+            goto done;
+        }
+        if ((s = read_otm(sp->ltm_path, "element force OTM", names_l,
+                          &sp->log, &lmod, &pl, &lnc, out->lname, &lprec,
+                          e)))
+            goto done;
+        leid = gm_calloc_array((size_t)pl, sizeof *leid);
+        ltype = gm_calloc_array((size_t)pl, sizeof *ltype);
+        lcomp = gm_calloc_array((size_t)pl, sizeof *lcomp);
+        lbnd = gm_calloc_array((size_t)pl * nb, sizeof *lbnd);
+        lstat = gm_calloc_array((size_t)pl * nb + 1, sizeof *lstat);
+        if (!leid || !ltype || !lcomp || !lbnd || !lstat) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            goto done;
+        }
+        if ((s = cb_otm_modal_dense(&out->cb, &lmod, pl, lnc, sp->ltm_path,
+                                    out->lname, lbnd, e)) ||
+            (s = read_labels(sp->ltm_rows, 1, pl, leid, NULL, ltype, lcomp,
+                             e)) ||
+            (s = cb_otm_static(&out->cb, lmod, pl, lstat, e)))
+            goto done;
+    }
+    /* the modes kept (spacecraft_cb_keep_modes): every mode is in the
+       static parts above, the lowest keep_modes go on as modes; the
+       modal arrays' first S columns are theirs */
+    out->S_all = S;
+    if (sp->keep_modes > 0 && sp->keep_modes < S) {
+        if ((s = cb_keep_modes(&out->cb, sp->keep_modes, e)))
+            goto done;
+        S = out->cb.S;
+    }
     gm_modeset *m = gm_file_add_set(&out->modes, e);
     if (!m) {
         s = e->status;
@@ -833,7 +1223,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     m->subcase = 1;
     snprintf(m->title, sizeof m->title, "Craig-Bampton %s/%s", K->name,
              M->name);
-    snprintf(m->source_table, sizeof m->source_table, "%s", D->name);
+    snprintf(m->source_table, sizeof m->source_table, "%s", out->dname);
     m->nmode = S;
     m->mode = gm_calloc_array((size_t)S, sizeof *m->mode);
     if (!m->mode) {
@@ -850,51 +1240,29 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         md->genmass = 1.0;
         md->genstiff = out->cb.lambda[k];
     }
-    if ((s = build_points(out, m, sp->dtm_rows, pd, dgrid, dcomp, dmod, dbnd,
-                          e)))
+    if ((s = build_points(out, m, sp->dtm_rows, pd, dgrid, dcomp, &dmod, dbnd,
+                          dstat, e)))
         goto done;
+    /* single-precision OTMs: values that are still exactly floats (a modal
+       q-set: columns moved and signed, no product) are kept as floats,
+       as a 32-bit OP2's are (gm_modeset.shape32, gm_elemres.value32) */
+    if (dprec == 4 && aprec == 4)
+        shapes_narrow(m);
     snprintf(out->modes.path, sizeof out->modes.path, "%s", sp->dtm_path);
     snprintf(out->modes.format, sizeof out->modes.format, "%s", "op4");
     snprintf(out->modes.variant, sizeof out->modes.variant, "%s", "CB");
-    /* element force OTM */
     if (sp->ltm_path) {
-        if (!sp->ltm_rows) {
-            s = gm_err_set(e, GMSS_E_ARG, "element force OTM %s: its row "
-                           "labels (element,type,component) are needed",
-                           sp->ltm_path);
-            goto done;
-        }
-        if ((s = read_mat_file(sp->ltm_path, "element force OTM", &fl,
-                               &sp->log, e)))
-            goto done;
-        if (!(L = pick(&fl, names_l, sp->ltm_path, "element force OTM", e))) {
-            s = e->status;
-            goto done;
-        }
-        snprintf(out->lname, sizeof out->lname, "%s", L->name);
-        int32_t pl = L->nrow;
-        leid = gm_calloc_array((size_t)pl, sizeof *leid);
-        ltype = gm_calloc_array((size_t)pl, sizeof *ltype);
-        lcomp = gm_calloc_array((size_t)pl, sizeof *lcomp);
-        lmod = gm_calloc_array((size_t)pl * S, sizeof *lmod);
-        gm_hint_hugepages(lmod, (size_t)pl * S * sizeof *lmod);
-        lbnd = gm_calloc_array((size_t)pl * nb, sizeof *lbnd);
-        if (!leid || !ltype || !lcomp || !lmod || !lbnd) {
-            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-            goto done;
-        }
-        if ((s = cb_otm_modal(&out->cb, L, sp->ltm_path, lmod, lbnd, e)) ||
-            (s = read_labels(sp->ltm_rows, 1, pl, leid, NULL, ltype, lcomp,
-                             e)) ||
-            (s = build_elems(out, m, sp->ltm_rows, pl, leid, ltype, lcomp,
-                             lmod, e)))
-            goto done;
         double bmax = 0, qmax = 0;
         for (size_t k = 0; k < (size_t)pl * nb; k++)
             bmax = fmax(bmax, fabs(lbnd[k]));
         for (size_t k = 0; k < (size_t)pl * S; k++)
             qmax = fmax(qmax, fabs(lmod[k]));
         out->ltm_b_rel = qmax > 0 ? bmax / qmax : (bmax > 0 ? INFINITY : 0);
+        if ((s = build_elems(out, m, sp->ltm_rows, pl, leid, ltype, lcomp,
+                             &lmod, lstat, e)))
+            goto done;
+        for (int32_t b = 0; lprec == 4 && b < m->nelemres; b++)
+            gm_elemres_narrow(&m->elemres[b]);
     }
 done:
     free(rows);
@@ -907,6 +1275,8 @@ done:
     free(dbnd);
     free(lmod);
     free(lbnd);
+    free(dstat);
+    free(lstat);
     gm_matrix_free(&ku);
     gm_matrix_free(&mu);
     gm_file_free(&fk);

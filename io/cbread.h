@@ -15,7 +15,8 @@
  *             labelled b-set rows.
  * Matrices are picked by name: the file's only matrix, else the only one
  * named (any case) as listed per role: K: KAA, KXX, KGG; M: MAA, MXX,
- * MGG; displacement OTM: MUG1, DTM; element force OTM: MEF1, LTM.
+ * MGG; displacement OTM: MUG1, DTM; element force OTM: MEF1, LTM;
+ * acceleration OTM: ATM.
  *
  * What comes out (gm_cb_model): core/cb.h's gm_cb (ω_s, X, m_si, M_bb),
  * and a gm_file holding one gm_modeset built from the OTMs, as a modes
@@ -26,7 +27,14 @@
  * ascending element id, components in their row-label order, every
  * element of a type with the same components) valued MEF1_q X.  The
  * displacement OTM's b-set columns, φ_R at the output points, go into
- * phi_R_pt.
+ * phi_R_pt.  An acceleration OTM (pyYeti ATM, optional) adds its rows to
+ * the displacement OTM's (rows both have must agree).  The truncation
+ * data of the CB model itself: dtm_static and ltm_static, the OTMs'
+ * static responses to unit b-set accelerations over every q-set mode
+ * (core/cb.h cb_otm_static); keep_modes keeps the lowest modes as modes.
+ * OTMs are read dense (OP4: gm_op4_read_dense) and turned into the modal
+ * arrays, shapes and element values in place where their layout allows
+ * (doc/craig-bampton.md, "Cost").
  */
 #ifndef GM_CBREAD_H
 #define GM_CBREAD_H
@@ -46,6 +54,13 @@ typedef struct gm_cb_spec {
     const char *dtm_rows;          /* its row labels: CSV grid,component */
     const char *ltm_path;          /* element force OTM or NULL */
     const char *ltm_rows;          /* CSV element,type,component */
+    const char *atm_path;          /* acceleration OTM (pyYeti ATM: the
+                                      CB transformation's rows of the
+                                      acceleration output DOFs, columns
+                                      [b-set; q-set]) or NULL */
+    const char *atm_rows;          /* its row labels: CSV grid,component */
+    int32_t keep_modes;            /* keep the N lowest CB modes (0 = all);
+                                      every mode is in the static parts */
     gm_log log;
 } gm_cb_spec;
 
@@ -57,10 +72,26 @@ typedef struct gm_cb_model {
                                 0, component 1..6 by position when
                                 nb = 6, else 0) */
     char kname[GM_NAME_MAX], mname[GM_NAME_MAX];
-    char dname[GM_NAME_MAX], lname[GM_NAME_MAX];
+    char dname[GM_NAME_MAX], lname[GM_NAME_MAX], aname[GM_NAME_MAX];
+    int32_t atm_rows, atm_new_rows; /* the acceleration OTM's rows, and
+                                       those not in the displacement OTM
+                                       (added to the points) */
+    double atm_dev;          /* max |ATM row − DTM row| over the rows both
+                                have, relative to the largest |DTM_q X| */
     gm_file modes;           /* set[0]: the modeset described above */
     double *phi_R_pt;        /* [npoint][6][nb]: DTM_b at each point and
                                 component (0 where the OTM has no row) */
+    int32_t S_all;           /* the q-set's modes (cb.S = the kept ones) */
+    double *dtm_static;      /* [npoint][6][nb]: the displacement OTM's
+                                static response to unit b-set
+                                accelerations, DTM_q K_qq⁻¹ M_qb over all
+                                S_all modes (cb_otm_static; 0 where the OTM
+                                has no row) */
+    double **ltm_static;     /* [modes.set[0].nelemres] (nitem*ncomp) × nb
+                                column-major, rows item*ncomp + comp: the
+                                element force OTM's MEF1_q K_qq⁻¹ M_qb over
+                                all S_all modes (NULL without a force OTM) */
+    int32_t nltm;            /* blocks allocated in ltm_static */
     double ltm_b_rel;        /* max |MEF1_b| / max |MEF1_q X| (0 when no
                                 force OTM): element forces of a unit
                                 boundary motion, 0 for a determinate

@@ -35,6 +35,7 @@
 #include "fixture_op4.h"
 #include "fixture_punch.h"
 #include "job.h"
+#include "op2_write.h"
 #include "op4.h"
 #include "detect.h"
 #include "sample.h"
@@ -156,6 +157,22 @@ static void test_otm_blocks(void)
         CHECK(s == GMSS_OK && d < 1e-13 * big && db == 0,
               "blocks: %d rows in blocks of 2048: OTM_q X = the plain sum "
               "(%.3g relative), OTM_b exact", p, d / big);
+        /* the dense route (a copy of A: consumed) */
+        double *Ad = malloc(sizeof *Ad * (size_t)p * n);
+        memcpy(Ad, A, sizeof *Ad * (size_t)p * n);
+        memset(bd, 0, sizeof *bd * (size_t)p * nb);
+        gm_err_clear(&e);
+        s = cb_otm_modal_dense(&c, &Ad, p, n, "OTM", "A", bd, &e);
+        double d2 = 0, db2 = 0;
+        for (size_t k = 0; s == GMSS_OK && k < (size_t)p * c.S; k++)
+            d2 = fmax(d2, fabs(Ad[k] - mod[k]));
+        for (int r = 0; r < p; r++)
+            for (int i = 0; i < nb; i++)
+                db2 = fmax(db2, fabs(bd[r + (size_t)p * i] - A[r + (size_t)p * i]));
+        CHECK(s == GMSS_OK && d2 < 1e-13 * big && db2 == 0,
+              "blocks: dense route (dgemm, not modal) = the CSC route within "
+              "%.3g relative, OTM_b exact (%s)", d2 / big, e.msg);
+        free(Ad);
         free(mod);
         free(bd);
         cb_free(&c);
@@ -163,6 +180,96 @@ static void test_otm_blocks(void)
     gm_matrix_free(&Km);
     gm_matrix_free(&Mm);
     gm_matrix_free(&O);
+    free(K);
+    free(M);
+    free(A);
+}
+
+/* ---- cb_otm_modal_dense in place: a modal q-set out of order ------------
+ * K_qq diagonal with the frequencies scrambled, M_qq = I (X a
+ * permutation), the b-set rows scattered among the q-set: the in-place
+ * column moves meet chains and cycles.  Reference: mode s is the q-set
+ * coordinate of the s-th smallest K_qq, its column of the OTM. */
+static void test_otm_dense_perm(void)
+{
+    int nb = 6, nq = 37, n = nb + nq, p = 301;
+    static const int32_t brow[6] = {3, 10, 11, 20, 30, 42};
+    unsigned long x = 4242;
+#define RND() (x = x * 6364136223846793005UL + 1442695040888963407UL, \
+               (double)(x >> 11) / 9007199254740992.0 - 0.5)
+    int isb[64] = {0}, perm[64];
+    for (int i = 0; i < nb; i++)
+        isb[brow[i]] = 1;
+    for (int j = 0; j < nq; j++)
+        perm[j] = j;
+    for (int j = nq - 1; j > 0; j--) {
+        int k = (int)((RND() + 0.5) * (j + 1)) % (j + 1), t = perm[j];
+        perm[j] = perm[k];
+        perm[k] = t;
+    }
+    double *K = calloc((size_t)n * n, sizeof *K), *M = calloc((size_t)n * n, sizeof *M);
+    int qrow[64], jq = 0;
+    for (int r = 0; r < n; r++)
+        if (!isb[r])
+            qrow[jq++] = r;
+    for (int i = 0; i < nb; i++)
+        M[brow[i] + (size_t)n * brow[i]] = 10;
+    for (int j = 0; j < nq; j++) {
+        int r = qrow[j];
+        K[r + (size_t)n * r] = 100.0 * (perm[j] + 1) * (perm[j] + 1);
+        M[r + (size_t)n * r] = 1;
+        for (int i = 0; i < nb; i++)
+            M[r + (size_t)n * brow[i]] = M[brow[i] + (size_t)n * r] = 0.3 * RND();
+    }
+    double *A = calloc((size_t)p * n, sizeof *A);
+    for (size_t k = 0; k < (size_t)p * n; k++)
+        A[k] = RND();
+#undef RND
+    gm_matrix Km, Mm;
+    dense_to_csc(n, n, K, &Km);
+    dense_to_csc(n, n, M, &Mm);
+    gm_cb_input in = {&Km, &Mm, nb, brow, "K", "M"};
+    gm_cb c;
+    gm_err e;
+    gm_err_clear(&e);
+    int s = cb_compute(&in, &c, &e);
+    CHECK(s == GMSS_OK && c.q_modal && c.S == nq,
+          "dense perm: 6 + 37 modal q-set out of order solved (%s)", e.msg);
+    if (!s) {
+        double *Ad = malloc(sizeof *Ad * (size_t)p * n);
+        memcpy(Ad, A, sizeof *Ad * (size_t)p * n);
+        double *bd = calloc((size_t)p * nb, sizeof *bd);
+        double *keep = Ad;
+        s = cb_otm_modal_dense(&c, &Ad, p, n, "OTM", "A", bd, &e);
+        double d = 0, db = 0;
+        int ncyc = 0;
+        for (int k = 0; k < nq; k++) {
+            int j = 0;
+            while (perm[j] != k)
+                j++;
+            ncyc += qrow[j] != k;
+            for (int r = 0; s == GMSS_OK && r < p; r++)
+                d = fmax(d, fabs(Ad[r + (size_t)p * k] - A[r + (size_t)p * qrow[j]]));
+        }
+        for (int r = 0; r < p; r++)
+            for (int i = 0; i < nb; i++)
+                db = fmax(db, fabs(bd[r + (size_t)p * i] - A[r + (size_t)p * brow[i]]));
+        CHECK(s == GMSS_OK && Ad == keep && d == 0 && db == 0 && ncyc > nq / 2,
+              "dense perm: in place (%s), every mode's column = the OTM "
+              "column of its q-set coordinate exactly (%d of %d moved), "
+              "OTM_b exact (%s)", Ad == keep ? "same array" : "new array",
+              ncyc, nq, e.msg);
+        /* a wrong column count */
+        gm_err_clear(&e);
+        s = cb_otm_modal_dense(&c, &Ad, p, n - 1, "OTM", "A", bd, &e);
+        CHECK(s == GMSS_E_FORMAT && strstr(e.msg, "42 columns"),
+              "dense perm: column count named: %s", e.msg);
+        free(Ad);
+        free(bd);
+        cb_free(&c);
+    }
+    gm_matrix_free(&Km);
+    gm_matrix_free(&Mm);
     free(K);
     free(M);
     free(A);
@@ -328,7 +435,16 @@ static int sh(const char *cmd)
  * truncation off (the modal bounds; the punch route has no phi_R),
  * without the LTM run; cb: the spacecraft_modes / rigid_mass lines
  * replaced by the CB keys (cbkeys). */
+static int job_variant_t(const char *dir, const char *name,
+                         const char *cbkeys, int trunc);
 static int job_variant(const char *dir, const char *name, const char *cbkeys)
+{
+    return job_variant_t(dir, name, cbkeys, 0);
+}
+
+/* trunc: the job's truncation default (on) kept */
+static int job_variant_t(const char *dir, const char *name,
+                         const char *cbkeys, int trunc)
 {
     const char *root = getenv("GMSS_SOURCE_ROOT");
     char src[1024], dst[1024], line[512];
@@ -360,7 +476,7 @@ static int job_variant(const char *dir, const char *name, const char *cbkeys)
             continue;
         }
         fputs(line, out);
-        if (!strncmp(line, "[bounds]", 8))
+        if (!strncmp(line, "[bounds]", 8) && !trunc)
             fputs("truncation = off\n", out);
     }
     fclose(in);
@@ -609,6 +725,303 @@ static void run_routes(const gm_sample *smp, const char *kpath,
     }
 }
 
+/* ---- the CB model's own truncation data (LTM_static, DTM_static) ------
+ * Reference: the sample's LTM run (core/sample build_ltm: the static
+ * solution u_o = -K_oo^-1 (M_oo phi_R + M_oi) e_j by dense LU on the
+ * physical frame's K_oo, CBAR forces of u by sample_cbar_force; not the
+ * modes), subcase j = T1..R3, file sign -(LTM_static).  The CB model's
+ * LTM_static = MEF1_q X Lambda^-1 m_si of the rotated q-set's dsygvd: a
+ * different algorithm on different matrices; equal because the sample's
+ * 60 modes are its complete o-set. */
+#define CB_STATIC_TOL 1e-9 /* of the largest static value: the LU and the
+                              eigen-solution each round at ~1e-13 of the
+                              static response; 1e-9 leaves room for the
+                              rotated q-set's conditioning (kappa ~3e4) */
+static void cb_static_checks(const gm_sample *smp, const gm_cb_spec *sp0)
+{
+    static const int keeps[2] = {0, 20};
+    double msi60[60 * 6];
+    for (int t = 0; t < 2; t++) {
+        gm_cb_spec sp = *sp0;
+        sp.keep_modes = keeps[t];
+        gm_cb_model cm;
+        gm_err e;
+        gm_err_clear(&e);
+        int s = gm_cb_load(&sp, &cm, &e);
+        CHECK(s == GMSS_OK, "static: CB read, keep %d (%s)", keeps[t], e.msg);
+        if (s)
+            continue;
+        const gm_modeset *m = &cm.modes.set[0];
+        int S = cm.cb.S, want = keeps[t] ? keeps[t] : 60;
+        CHECK(cm.S_all == 60 && S == want && m->nmode == want &&
+                  m->nelemres == 1 && cm.nltm == 1 && m->elemres[0].nmode == want,
+              "static: keep %d: %d of %d q-set modes kept as modes (%d in "
+              "the shapes and element block)", keeps[t], S, cm.S_all,
+              m->nmode);
+        double dl = 0, lbig = 0, dd = 0, dbig = 0;
+        int nmatch = 0;
+        const gm_elemres *r = &m->elemres[0];
+        size_t nrow = (size_t)r->nitem * r->ncomp;
+        for (int j = 0; j < 6 && m->nelemres == 1 && cm.nltm == 1; j++) {
+            const gm_resultset *rs = gm_results_find_set(&smp->sc_ltm, j + 1);
+            if (!rs || rs->nelemres < 1 || rs->ngridres < 1)
+                continue;
+            const gm_elemres *x = &rs->elemres[0];
+            for (int64_t i = 0; i < r->nitem; i++) {
+                int64_t ix = -1;
+                for (int64_t q = 0; q < x->nitem && ix < 0; q++)
+                    if (x->eid[q] == r->eid[i])
+                        ix = q;
+                for (int32_t c = 0; c < r->ncomp && ix >= 0; c++) {
+                    int32_t cx = -1;
+                    for (int32_t q = 0; q < x->ncomp && cx < 0; q++)
+                        if (!strcmp(x->comp[q], r->comp[c]))
+                            cx = q;
+                    if (cx < 0)
+                        continue;
+                    double ref = -gm_elemres_at(x, (size_t)ix * x->ncomp + cx);
+                    double v = cm.ltm_static[0][(size_t)i * r->ncomp + c +
+                                                nrow * j];
+                    dl = fmax(dl, fabs(v - ref));
+                    lbig = fmax(lbig, fabs(ref));
+                    nmatch++;
+                }
+            }
+            const gm_gridres *g = &rs->gridres[0];
+            for (int32_t q = 0; q < g->npoint; q++) {
+                int32_t pt = gm_modeset_point_index(m, g->point[q].id);
+                for (int c = 0; c < 6 && pt >= 0; c++) {
+                    double ref = -g->value[(size_t)q * 6 + c];
+                    double v = cm.dtm_static[((size_t)pt * 6 + c) * 6 + j];
+                    dd = fmax(dd, fabs(v - ref));
+                    dbig = fmax(dbig, fabs(ref));
+                }
+            }
+        }
+        CHECK(nmatch == 6 * (int)nrow && dl < CB_STATIC_TOL * lbig,
+              "static: keep %d: LTM_static of the CB matrices = the sample's "
+              "LTM run (LU of the physical K_oo): %d values, largest "
+              "difference %.3g of %.6g N", keeps[t], nmatch, dl, lbig);
+        CHECK(dbig > 0 && dd < CB_STATIC_TOL * dbig,
+              "static: keep %d: DTM_static = the LTM run's displacements: "
+              "%.3g of %.3g m", keeps[t], dd, dbig);
+        if (t == 0)
+            memcpy(msi60, cm.cb.m_si, sizeof msi60);
+        double dm = 0;
+        for (int i = 0; i < 6 && t == 1; i++)
+            for (int k = 0; k < S; k++)
+                dm = fmax(dm, fabs(cm.cb.m_si[k + (size_t)S * i] -
+                                   msi60[k + (size_t)60 * i]));
+        if (t == 1)
+            CHECK(dm == 0 && cm.cb.effmass_frac[0] < 1 - 1e-6,
+                  "static: keep 20: m_si = the first 20 rows of the full set "
+                  "(difference %.3g), effective mass T1 %.6f of M_bb", dm,
+                  cm.cb.effmass_frac[0]);
+        gm_cb_model_free(&cm);
+    }
+}
+
+/* gmss run of the sample with truncation on: the modes route with the
+ * lowest 20 modes (8-byte OP2 with geometry: phi_R from the geometry) and
+ * the sample's LTM run (8-byte OP2: LTM_static and DTM_static) against the
+ * CB route keeping 20 of its 60 modes (spacecraft_cb_keep_modes = 20: the
+ * truncation data from the CB matrices, no LTM run). */
+#define CB_TRUNC_RUN_TOL 1e-8 /* of each quantity's largest bound: both
+                                 files carry 16 digits; the two static
+                                 solutions agree to 2e-13 (above) */
+static void run_trunc_routes(const gm_sample *smp, const char *kpath,
+                             const char *dpath, const char *drows,
+                             const char *lpath, const char *lrows,
+                             const char *const atm[4])
+{
+    const char *exe = getenv("GMSS_EXE");
+    if (!exe || access(exe, X_OK) != 0 || !getenv("GMSS_SOURCE_ROOT")) {
+        printf("# SKIP truncation routes: GMSS_EXE / GMSS_SOURCE_ROOT not "
+               "set\n");
+        return;
+    }
+    char dir[600], keys[3][4096], cmd[2048], path[800];
+    snprintf(dir, sizeof dir, "%s/trunc", tmpdir);
+    gm_err e;
+    gm_err_clear(&e);
+    if (mkdir(dir, 0700) != 0 || sample_write(smp, dir, &e) != GMSS_OK) {
+        CHECK(0, "trunc: sample written (%s)", e.msg);
+        return;
+    }
+    /* the modes 1..20 and the LTM run with the frame's geometry */
+    gm_grid g[GM_SAMPLE_SC_NODES];
+    memset(g, 0, sizeof g);
+    for (int k = 0; k < GM_SAMPLE_SC_NODES; k++) {
+        g[k].id = k == 0 ? GM_SAMPLE_LV_GRID0 + smp->lv_iface_node
+                         : GM_SAMPLE_SC_GRID0 + k - 1;
+        memcpy(g[k].x, smp->sc_xyz[k], sizeof g[k].x);
+    }
+    gm_modeset ms = smp->sc_modes;
+    gm_elemres er[4];
+    int nkeep = 20, okw = ms.nelemres <= 4;
+    for (int32_t b = 0; okw && b < ms.nelemres; b++) {
+        er[b] = ms.elemres[b];
+        er[b].nmode = nkeep;
+    }
+    ms.elemres = er;
+    ms.nmode = nkeep;
+    gm_op2_write_opts o;
+    op2_write_opts_default(&o);
+    o.word_bytes = 8;
+    o.force = 1;
+    snprintf(path, sizeof path, "%s/newsc_20.op2", dir);
+    okw = okw && op2_write_modesets(path, &ms, 1, g, GM_SAMPLE_SC_NODES, &o,
+                                    &e) == GMSS_OK;
+    gm_results r = smp->sc_ltm;
+    r.grid = g;
+    r.ngrid = GM_SAMPLE_SC_NODES;
+    snprintf(path, sizeof path, "%s/ltm.op2", dir);
+    okw = okw && op2_write_results(path, &r, &o, &e) == GMSS_OK;
+    CHECK(okw, "trunc: modes 1..20 and the LTM run written as 8-byte OP2 "
+          "(%s)", e.msg);
+    if (!okw)
+        return;
+    snprintf(keys[0], sizeof keys[0],
+             "spacecraft_modes = newsc_20.op2\nspacecraft_rigid_mass = "
+             "newsc_rigid_mass.csv\nspacecraft_ltm = ltm.op2\n");
+    snprintf(keys[1], sizeof keys[1],
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_cb_bset = 1-6\nspacecraft_otm_disp = %s\n"
+             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_force = %s\n"
+             "spacecraft_otm_force_rows = %s\nspacecraft_cb_keep_modes = 20\n",
+             kpath, kpath, dpath, drows, lpath, lrows);
+    /* the same with the output DOFs split into MUG1 and ATM: phi_R of
+       the ATM-only grids from its b-set columns */
+    snprintf(keys[2], sizeof keys[2],
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_cb_bset = 1-6\nspacecraft_otm_disp = %s\n"
+             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_accel = %s\n"
+             "spacecraft_otm_accel_rows = %s\nspacecraft_otm_force = %s\n"
+             "spacecraft_otm_force_rows = %s\nspacecraft_cb_keep_modes = 20\n",
+             kpath, kpath, atm[0], atm[1], atm[2], atm[3], lpath, lrows);
+    static const char *const nm[3] = {"mref", "mcb", "matm"};
+    int rc[3];
+    static char js[3][1 << 20];
+    for (int k = 0; k < 3; k++) {
+        CHECK(job_variant_t(dir, nm[k], keys[k], 1) == 0, "trunc: job %s "
+              "written", nm[k]);
+        snprintf(cmd, sizeof cmd, "'%s' run %s/%s.ini --json --quiet "
+                 ">%s/%s.json 2>%s/%s.log", exe, dir, nm[k], dir, nm[k], dir,
+                 nm[k]);
+        rc[k] = sh(cmd);
+        CHECK(rc[k] == 0, "trunc: gmss run %s.ini exit %d", nm[k], rc[k]);
+        snprintf(path, sizeof path, "%s/%s.json", dir, nm[k]);
+        FILE *jf = fopen(path, "r");
+        size_t nread = jf ? fread(js[k], 1, sizeof js[k] - 1, jf) : 0;
+        if (jf)
+            fclose(jf);
+        js[k][nread] = 0;
+        if (rc[k]) {
+            snprintf(cmd, sizeof cmd, "sed 's/^/# /' %s/%s.log | tail -5",
+                     dir, nm[k]);
+            sh(cmd);
+        }
+    }
+    if (rc[0] || rc[1] || rc[2])
+        return;
+    CHECK(strstr(js[0], "\"ltm_static\":\"") &&
+              strstr(js[0], "ltm.op2\",\"ltm_subcases\":[1,2,3,4,5,6]") &&
+              strstr(js[1], "\"ltm_static\":\"Craig-Bampton\",\"ltm_subcases\":[]") &&
+              strstr(js[0], "\"dtm_static\":true") &&
+              strstr(js[1], "\"dtm_static\":true") &&
+              strstr(js[1], "\"q_set_modes\":60"),
+          "trunc: truncation_data: LTM_static and DTM_static from ltm.op2 / "
+          "from the Craig-Bampton matrices (60 q-set modes)");
+    /* the first case's member-load correction, both routes */
+    double tl[2];
+    for (int k = 0; k < 2; k++) {
+        const char *q = strstr(js[k], "\"trunc_load_max\":");
+        tl[k] = q ? strtod(q + 17, NULL) : NAN;
+    }
+    CHECK(tl[0] > 1e3 && fabs(tl[1] - tl[0]) <= 1e-6 * tl[0],
+          "trunc: first case's member-load correction %.9g N (LTM run) vs "
+          "%.9g N (CB, 20 of 60 modes kept)", tl[0], tl[1]);
+    char ha[700], hb[700];
+    snprintf(ha, sizeof ha, "%s/mref.h5", dir);
+    snprintf(hb, sizeof hb, "%s/mcb.h5", dir);
+    double dg, de;
+    long ng, ne;
+    int nset;
+    int same = compare_h5(ha, hb, &dg, &de, &ng, &ne, &nset);
+    CHECK(same && dg < CB_TRUNC_RUN_TOL && de < CB_TRUNC_RUN_TOL,
+          "trunc: CB route keeping 20 modes = the modes route with 20 modes "
+          "and the LTM run, truncation on: %d cases, %ld grid bounds within "
+          "%.2g, %ld element bounds within %.2g of each quantity's largest",
+          nset, ng, dg, ne, de);
+    snprintf(hb, sizeof hb, "%s/matm.h5", dir);
+    same = compare_h5(ha, hb, &dg, &de, &ng, &ne, &nset);
+    CHECK(same && dg < CB_TRUNC_RUN_TOL && de < CB_TRUNC_RUN_TOL,
+          "trunc: CB with MUG1 (116, 301..305) + ATM (304..310), 20 of 60 "
+          "modes = the modes route, truncation on (absolute accelerations "
+          "with phi_R from the ATM's b-set columns): %d cases, %ld grid "
+          "bounds within %.2g, %ld element bounds within %.2g",
+          nset, ng, dg, ne, de);
+}
+
+/* gmss run of the sample's CB model with its output DOFs split between a
+ * displacement OTM (grids 116, 301..305) and an acceleration OTM (pyYeti
+ * ATM, grids 304..310; 304 and 305 in both): the same bounds as the run
+ * with every grid in the displacement OTM (run_routes' cb.h5, itself =
+ * the modes route), after run_routes. */
+#define CB_ATM_RUN_TOL 1e-12 /* the same rows, the same arithmetic up to
+                                the dgemm blocks' row positions */
+static void run_atm_route(const char *kpath, const char *dpath,
+                          const char *drows, const char *apath,
+                          const char *arows, const char *lpath,
+                          const char *lrows)
+{
+    const char *exe = getenv("GMSS_EXE");
+    if (!exe || access(exe, X_OK) != 0 || !getenv("GMSS_SOURCE_ROOT")) {
+        printf("# SKIP ATM route: GMSS_EXE / GMSS_SOURCE_ROOT not set\n");
+        return;
+    }
+    char dir[600], keys[4096], cmd[2048], path[800];
+    snprintf(dir, sizeof dir, "%s/run", tmpdir);
+    snprintf(keys, sizeof keys,
+             "spacecraft_cb_k = %s\nspacecraft_cb_m = %s\n"
+             "spacecraft_cb_bset = 1-6\nspacecraft_otm_disp = %s\n"
+             "spacecraft_otm_disp_rows = %s\nspacecraft_otm_accel = %s\n"
+             "spacecraft_otm_accel_rows = %s\nspacecraft_otm_force = %s\n"
+             "spacecraft_otm_force_rows = %s\n",
+             kpath, kpath, dpath, drows, apath, arows, lpath, lrows);
+    CHECK(job_variant(dir, "atm", keys) == 0, "atm: job written");
+    snprintf(cmd, sizeof cmd, "'%s' run %s/atm.ini --json --quiet "
+             ">%s/atm.json 2>%s/atm.log", exe, dir, dir, dir);
+    int rc = sh(cmd);
+    CHECK(rc == 0, "atm: gmss run atm.ini exit %d", rc);
+    if (rc) {
+        snprintf(cmd, sizeof cmd, "sed 's/^/# /' %s/atm.log | tail -5", dir);
+        sh(cmd);
+        return;
+    }
+    static char js[1 << 20];
+    snprintf(path, sizeof path, "%s/atm.json", dir);
+    FILE *jf = fopen(path, "r");
+    size_t nread = jf ? fread(js, 1, sizeof js - 1, jf) : 0;
+    if (jf)
+        fclose(jf);
+    js[nread] = 0;
+    CHECK(strstr(js, "\"accel_otm_rows\":42,\"accel_otm_new_rows\":30"),
+          "atm: summary: 42 ATM rows, 30 of them new points' (grids "
+          "306..310)");
+    char ha[700], hb[700];
+    snprintf(ha, sizeof ha, "%s/cb.h5", dir);
+    snprintf(hb, sizeof hb, "%s/atm.h5", dir);
+    double dg, de;
+    long ng, ne;
+    int nset;
+    int same = compare_h5(ha, hb, &dg, &de, &ng, &ne, &nset);
+    CHECK(same && dg < CB_ATM_RUN_TOL && de < CB_ATM_RUN_TOL,
+          "atm: DTM (6 grids) + ATM (7 grids, 2 shared) = the DTM of all 11 "
+          "grids: %d cases, %ld grid bounds within %.2g, %ld element bounds "
+          "within %.2g", nset, ng, dg, ne, de);
+}
+
 /* ---- the sample's new spacecraft as CB OP4 ---------------------------- */
 
 /* a random orthogonal S x S (Gram-Schmidt of a fixed pseudo-random
@@ -809,6 +1222,52 @@ static void test_sample(void)
     for (int r = 0; r < pl; r++)
         fprintf(f, "%d,CBAR,%s\n", smp.sc_elem[r / 8].eid, cn[r % 8]);
     fclose(f);
+    /* the output DOFs split: a displacement OTM of nodes 0..5 (grids 116,
+       301..305) and an acceleration OTM of nodes 4..10 (304..310) */
+    char pds[512], rds[512], pat[512], rat[512], pab[512];
+    path_in(pds, sizeof pds, "sc_mug1_part.op4");
+    path_in(rds, sizeof rds, "sc_mug1_part.csv");
+    path_in(pat, sizeof pat, "sc_atm.op4");
+    path_in(rat, sizeof rat, "sc_atm.csv");
+    path_in(pab, sizeof pab, "sc_atm_bad.op4");
+    {
+        int nd = 36, na = n - 24;
+        double *Dp = calloc((size_t)nd * n, sizeof *Dp);
+        double *Ap = calloc((size_t)na * n, sizeof *Ap);
+        for (int j = 0; j < n; j++) {
+            for (int r = 0; r < nd; r++)
+                Dp[r + (size_t)nd * j] = T2[r + (size_t)n * j];
+            for (int r = 0; r < na; r++)
+                Ap[r + (size_t)na * j] = T2[24 + r + (size_t)n * j];
+        }
+        fx_op4_matrix mdp = {"MUG1", nd, n, 2, Dp};
+        fx_op4_matrix map_ = {"ATM", na, n, 2, Ap};
+        int okw = fx_op4_write(pds, &mdp, 1, &o) == 0 &&
+                  fx_op4_write(pat, &map_, 1, &o) == 0;
+        Ap[5 + (size_t)na * 20] += 1e-3; /* row 6: grid 304 R3 (shared) */
+        okw = okw && fx_op4_write(pab, &map_, 1, &o) == 0;
+        FILE *g1 = fopen(rds, "w"), *g2 = fopen(rat, "w");
+        if (g1 && g2) {
+            fprintf(g1, "grid,component\n");
+            fprintf(g2, "grid,component\n");
+            for (int r = 0; r < n; r++) {
+                int gid = r / 6 == 0 ? GM_SAMPLE_LV_GRID0 + smp.lv_iface_node
+                                     : GM_SAMPLE_SC_GRID0 - 1 + r / 6;
+                if (r < nd)
+                    fprintf(g1, "%d,%d\n", gid, r % 6 + 1);
+                if (r >= 24)
+                    fprintf(g2, "%d,%d\n", gid, r % 6 + 1);
+            }
+        }
+        okw = okw && g1 && g2;
+        if (g1)
+            fclose(g1);
+        if (g2)
+            fclose(g2);
+        CHECK(okw, "sample: a 36-row MUG1 and a 42-row ATM written");
+        free(Dp);
+        free(Ap);
+    }
 
     gm_cb_spec sp;
     memset(&sp, 0, sizeof sp);
@@ -936,7 +1395,152 @@ static void test_sample(void)
             gm_cb_model_free(&cd);
         }
         gm_cb_model_free(&cm);
+        cb_static_checks(&smp, &sp);
+        {
+            /* single-precision OTMs of a modal q-set (T's own columns:
+               K_qq = diag, M_qq = I exactly, as NASTRAN writes a modal
+               q-set): the modal part is the file's floats moved, no
+               product, so the shapes and CBAR values stay floats
+               (shape32, value32) and equal the file's exactly */
+            double *K1 = calloc((size_t)n * n, sizeof *K1);
+            double *M1 = calloc((size_t)n * n, sizeof *M1);
+            for (int pass = 0; pass < 2; pass++) {
+                const double *Aq = pass ? sc->M : sc->K;
+                double *o1 = pass ? M1 : K1;
+                for (int j = 0; j < n; j++)
+                    for (int r = 0; r < n; r++) {
+                        double a = 0;
+                        for (int k = 0; k < n; k++)
+                            a += Aq[r + (size_t)n * k] * T[k + (size_t)n * j];
+                        W[r + (size_t)n * j] = a;
+                    }
+                atb(n, n, n, T, W, o1);
+            }
+            for (int j = 0; j < n; j++) /* symmetric M_bq */
+                for (int r = j + 1; r < n; r++) {
+                    double v = 0.5 * (M1[r + (size_t)n * j] + M1[j + (size_t)n * r]);
+                    M1[r + (size_t)n * j] = M1[j + (size_t)n * r] = v;
+                }
+            for (int j = 0; j < n; j++) /* exact zeros, M_qq = I */
+                for (int r = 0; r < n; r++) {
+                    if (r != j || r < 6)
+                        K1[r + (size_t)n * j] = 0;
+                    if (r >= 6 && j >= 6)
+                        M1[r + (size_t)n * j] = r == j;
+                }
+            double *LT1 = calloc((size_t)pl * n, sizeof *LT1);
+            for (int j = 0; j < n; j++)
+                for (int el = 0; el < ne; el++) {
+                    const gm_sample_elem *se = &smp.sc_elem[el];
+                    double ue[12], f8[8];
+                    for (int q = 0; q < 6; q++) {
+                        ue[q] = T[se->a * 6 + q + (size_t)n * j];
+                        ue[6 + q] = T[se->b * 6 + q + (size_t)n * j];
+                    }
+                    sample_cbar_force(se, ue, f8);
+                    for (int q = 0; q < 8; q++)
+                        LT1[el * 8 + q + (size_t)pl * j] = f8[q];
+                }
+            fx_op4_opts o1 = {1, 0, 0, 1, FX_OP4_DENSE}; /* RS */
+            fx_op4_matrix mk1[2] = {{"KAA", n, n, 6, K1}, {"MAA", n, n, 6, M1}};
+            fx_op4_matrix md1 = {"MUG1", n, n, 2, T};
+            fx_op4_matrix ml1 = {"MEF1", pl, n, 2, LT1};
+            char pk1[512], pd1[512], pl1[512];
+            path_in(pk1, sizeof pk1, "sc_cb_modal.op4");
+            path_in(pd1, sizeof pd1, "sc_mug1_rs.op4");
+            path_in(pl1, sizeof pl1, "sc_mef1_rs.op4");
+            int okw = fx_op4_write(pk1, mk1, 2, &o) == 0 &&
+                      fx_op4_write(pd1, &md1, 1, &o1) == 0 &&
+                      fx_op4_write(pl1, &ml1, 1, &o1) == 0;
+            gm_cb_spec s1 = sp;
+            s1.k_path = s1.m_path = pk1;
+            s1.dtm_path = pd1;
+            s1.ltm_path = pl1;
+            gm_cb_model c1;
+            gm_err_clear(&e);
+            int st1 = okw ? gm_cb_load(&s1, &c1, &e) : -1;
+            CHECK(st1 == GMSS_OK, "float: modal CB with single-precision "
+                  "MUG1 / MEF1 read (%s)", e.msg);
+            if (!st1) {
+                const gm_modeset *a = &c1.modes.set[0];
+                const gm_elemres *r1 = a->nelemres ? &a->elemres[0] : NULL;
+                int exact = c1.cb.q_modal && a->shape32 && !a->shape &&
+                            r1 && r1->value32 && !r1->value &&
+                            a->npoint * 6 == n && r1->nitem * r1->ncomp == pl;
+                for (int k = 0; exact && k < c1.cb.S; k++)
+                    for (int r = 0; exact && r < n; r++)
+                        exact = a->shape32[(size_t)k * n + r] ==
+                                (float)T[r + (size_t)n * (6 + k)];
+                for (int k = 0; exact && k < c1.cb.S; k++)
+                    for (int r = 0; exact && r < pl; r++)
+                        exact = r1->value32[(size_t)k * pl + r] ==
+                                (float)LT1[r + (size_t)pl * (6 + k)];
+                int xperm = 1;
+                for (size_t k = 0; k < (size_t)c1.cb.nq * c1.cb.S; k++)
+                    xperm &= c1.cb.X[k] == 0 || fabs(c1.cb.X[k]) == 1;
+                CHECK(exact, "float: q-set modal (%d, X a signed permutation "
+                      "%d), shapes (%s) and CBAR values (%s) kept as floats, "
+                      "equal to the file's floats (%d modes)",
+                      c1.cb.q_modal, xperm, a->shape32 ? "float" : "double",
+                      r1 && r1->value32 ? "float" : "double", c1.cb.S);
+                gm_cb_model_free(&c1);
+            }
+            free(K1);
+            free(M1);
+            free(LT1);
+        }
+        {
+            /* the ATM route read directly: the same points, shapes and
+               phi_R as the full MUG1's */
+            gm_cb_spec sa = sp;
+            sa.dtm_path = pds;
+            sa.dtm_rows = rds;
+            sa.atm_path = pat;
+            sa.atm_rows = rat;
+            gm_cb_model ca, cf;
+            gm_err_clear(&e);
+            int sa1 = gm_cb_load(&sa, &ca, &e);
+            CHECK(sa1 == GMSS_OK, "atm: read (%s)", e.msg);
+            gm_err_clear(&e);
+            int sf = gm_cb_load(&sp, &cf, &e);
+            if (!sa1 && !sf) {
+                const gm_modeset *a = &ca.modes.set[0], *b = &cf.modes.set[0];
+                int same = a->npoint == b->npoint && a->nmode == b->nmode;
+                for (int32_t q = 0; same && q < a->npoint; q++)
+                    same = a->point[q].id == b->point[q].id;
+                double dsh = 0, dph = 0, dst = 0;
+                size_t ns = same ? (size_t)a->nmode * a->npoint * 6 : 0;
+                for (size_t k = 0; k < ns; k++)
+                    dsh = fmax(dsh, fabs(a->shape[k] - b->shape[k]));
+                for (size_t k = 0; same && k < (size_t)a->npoint * 36; k++) {
+                    dph = fmax(dph, fabs(ca.phi_R_pt[k] - cf.phi_R_pt[k]));
+                    dst = fmax(dst, fabs(ca.dtm_static[k] - cf.dtm_static[k]));
+                }
+                CHECK(same && ca.atm_rows == 42 && ca.atm_new_rows == 30 &&
+                          ca.atm_dev == 0 && dsh < 1e-14 && dph == 0 &&
+                          dst < 1e-18,
+                      "atm: MUG1 (116, 301..305) + ATM (304..310): %d "
+                      "points as the full MUG1's, shapes within %.3g, "
+                      "phi_R %.3g, DTM_static %.3g; shared rows differ by "
+                      "%.3g", a->npoint, dsh, dph, dst, ca.atm_dev);
+            }
+            if (!sa1)
+                gm_cb_model_free(&ca);
+            if (!sf)
+                gm_cb_model_free(&cf);
+            sa.atm_path = pab;
+            gm_err_clear(&e);
+            sa1 = gm_cb_load(&sa, &ca, &e);
+            CHECK(sa1 == GMSS_E_FORMAT && strstr(e.msg, "row 6 (grid 304 "
+                  "component 6) differs from the displacement OTM's row 30"),
+                  "atm: a shared row that differs is named: %s", e.msg);
+            if (!sa1)
+                gm_cb_model_free(&ca);
+        }
+        const char *const atmf[4] = {pds, rds, pat, rat};
+        run_trunc_routes(&smp, pk, pd, rd, pl_, rl, atmf);
         run_routes(&smp, pk, pd, rd, pl_, rl, pdf);
+        run_atm_route(pk, pds, rds, pat, rat, pl_, rl);
     }
 
     /* ---- bad inputs on the same files ---------------------------------- */
@@ -1132,6 +1736,7 @@ int main(void)
     }
     test_closed_form();
     test_otm_blocks();
+    test_otm_dense_perm();
     test_sample();
     test_peer();
     char cmd[256];
