@@ -239,6 +239,7 @@ void scm_free(gm_scmodal *m)
     free(m->M_res);
     free(m->u_static);
     free(m->ltm_static);
+    free(m->K_bb);
     memset(m, 0, sizeof *m);
 }
 
@@ -507,6 +508,32 @@ int scm_compute(const gm_scm_input *in, gm_scmodal *out, gm_err *e)
                 v += Phi[r + (size_t)n * a] * Y[r + (size_t)n * b];
             out->M_ii[a + ni * b] = v;
         }
+    /* K_bb = [phi_R; I]^T K [phi_R; I] = K_ii + K_io phi_R (the K_oo
+       phi_R + K_oi term is 0 by the solve): the Craig-Bampton boundary
+       stiffness, issue 17 (doc/recovery.md "Multi-point interfaces") */
+    {
+        double *YK = malloc((size_t)n * ni * sizeof *YK);
+        out->K_bb = calloc((size_t)ni * ni, sizeof *out->K_bb);
+        if (!YK || !out->K_bb) {
+            free(YK);
+            st = gm_err_set(e, GMSS_E_NOMEM, "scmodal: out of memory");
+            goto done;
+        }
+        sym_mult(in->K, &sk, ni, Phi, YK);
+        for (int32_t b = 0; b < ni; b++)
+            for (int32_t a = 0; a < ni; a++) {
+                double v = 0;
+                for (int32_t r = 0; r < n; r++)
+                    v += Phi[r + (size_t)n * a] * YK[r + (size_t)n * b];
+                out->K_bb[a + ni * b] = v;
+            }
+        for (int32_t b = 0; b < ni; b++)
+            for (int32_t a = 0; a < b; a++) {
+                double v = 0.5 * (out->K_bb[a + ni * b] + out->K_bb[b + ni * a]);
+                out->K_bb[a + ni * b] = out->K_bb[b + ni * a] = v;
+            }
+        free(YK);
+    }
     if (in->gpwg_mo) {
         int ok = ni == 6 && in->dof_comp && in->ref_xyz && in->gpwg_ref_xyz;
         for (int a = 0; ok && a < 6; a++)

@@ -16,6 +16,10 @@
  *              non-determinate interface is an error unless accepted
  *     M_ii     = [phi_R; I]^T M [phi_R; I]      (interface-DOF mass included)
  *              checked against OGPWG mass properties when given
+ *     K_bb     = [phi_R; I]^T K [phi_R; I]      = K_ii + K_io phi_R, the
+ *              Craig-Bampton boundary stiffness (Guyan condensation at the
+ *              interface): 0 for a statically determinate interface, not
+ *              for a redundant one (several grids, issue 17)
  *     m_si     = phi_s^T (M_oo phi_R + M_oi)    = phi_s^T M [phi_R; I]
  *     effective masses m_si^2 per direction, cumulative % of diag(M_ii)
  *              (seed 004 Table 12), M_res = M_ii - sum_s m_is m_si [R-7]
@@ -119,6 +123,8 @@ typedef struct gm_scmodal {
     double *u_static;       /* no x ni */
     int64_t ltm_p;
     double *ltm_static;     /* p x ni column-major, NULL without a map */
+    double *K_bb;           /* ni x ni boundary stiffness, symmetrised
+                               ((A + A^T) / 2 of the product) */
 } gm_scmodal;
 
 /* Effective-mass table from modal data (either route):

@@ -10,6 +10,7 @@
 #include "check.h"
 #include "lapack.h"
 #include "sample.h"
+#include "sample_mp.h"
 #include "scmodal.h"
 #include "stick.h"
 
@@ -498,8 +499,163 @@ static void test_gpwg_move(void)
     CHECK(scm_rigid_mass_diff(B, B, NULL, NULL) == 0, "equal matrices: 0");
 }
 
+/* Issue 17: a redundant interface of several grids (core/sample_mp's
+ * 4-grid spacecraft frame, 54 DOFs) through CHOLMOD against the dense
+ * LAPACK cantilever of core/stick (the modal-table route's numbers):
+ * phi_R, M_ii, m_si, u_static and the boundary stiffness K_bb = K_ii +
+ * K_io phi_R (n_i x n_i).  Both are double-precision solves of the same
+ * K_oo: measured agreement 1e-15 (4 grids) .. 3e-13 (one grid); the
+ * checks want GM_TEST_MP_RTOL.  One grid of it (6 DOFs, determinate):
+ * K_bb is rounding only, relative to the largest K entry. */
+#define GM_TEST_MP_RTOL 1e-9
+static void test_multigrid(void)
+{
+    static const struct {
+        const char *name;
+        int comps[GM_MP_NGRID];
+    } sets[] = {{"4 x 123456", {63, 63, 63, 63}},
+                {"G1 123456, G2-G4 123", {63, 7, 7, 7}},
+                {"G1 123456 only", {63, 0, 0, 0}}};
+    gm_mp_frame sc;
+    gm_err e;
+    gm_err_clear(&e);
+    if (gm_mp_build_sc(&sc, GM_MP_SC_KS, GM_MP_SC_MS, GM_MP_SC_MT, &e)) {
+        CHECK(0, "gm_mp_build_sc (%s)", e.msg);
+        gm_mp_frame_free(&sc);
+        return;
+    }
+    int n = sc.n;
+    gm_matrix K, M;
+    dense_to_csc(n, sc.K, 1, &K); /* one triangle, as DMIG form 6 */
+    dense_to_csc(n, sc.M, 0, &M);
+    double *xyz = malloc((size_t)n * 3 * sizeof *xyz);
+    int32_t *comp = malloc((size_t)n * sizeof *comp);
+    for (int r = 0; r < n; r++) {
+        memcpy(xyz + 3 * r, sc.xyz[r / 6], 3 * sizeof *xyz);
+        comp[r] = r % 6 + 1;
+    }
+    double kbig = 0;
+    for (size_t k = 0; k < (size_t)n * n; k++)
+        kbig = fmax(kbig, fabs(sc.K[k]));
+    for (size_t t = 0; t < sizeof sets / sizeof sets[0]; t++) {
+        gm_mp_iset is = {.name = sets[t].name};
+        memcpy(is.comps, sets[t].comps, sizeof is.comps);
+        gm_mp_iset_fill(&is);
+        int ni = is.ni;
+        gm_cantilever ct = {0};
+        if (gm_mp_cantilever(&sc, &is, &ct, &e)) {
+            CHECK(0, "%s: dense cantilever (%s)", is.name, e.msg);
+            cantilever_free(&ct);
+            continue;
+        }
+        double Kbb[GM_MP_MAXNI * GM_MP_MAXNI];
+        gm_mp_boundary_stiffness(&sc, &is, &ct, Kbb);
+        int32_t idof[GM_MP_MAXNI];
+        for (int a = 0; a < ni; a++)
+            idof[a] = is.sc_dof[a];
+        int S = ct.nmode;
+        gm_scm_input in = {0};
+        in.K = &K;
+        in.M = &M;
+        in.ni = ni;
+        in.idof_i = idof;
+        in.dof_xyz = xyz;
+        in.dof_comp = comp;
+        in.ref_xyz = sc.xyz[0];
+        in.S = S;
+        in.phi_s = ct.phi;
+        in.ldphi = ct.no;
+        gm_scmodal out;
+        int rc = scm_compute(&in, &out, &e);
+        if (ni > 6)
+            CHECK(rc == GMSS_E_ARG && strstr(e.msg, "redundant"),
+                  "%s: n_i %d refused unless accepted: '%s'", is.name, ni,
+                  e.msg);
+        scm_free(&out);
+        in.accept_nondeterminate = 1;
+        gm_err_clear(&e);
+        rc = scm_compute(&in, &out, &e);
+        CHECK(rc == 0, "%s: scm_compute, n_i %d (%s)", is.name, ni,
+              rc ? e.msg : "ok");
+        if (rc) {
+            scm_free(&out);
+            cantilever_free(&ct);
+            continue;
+        }
+        /* the idof_o of both are the ascending o-set */
+        int same_o = out.no == ct.no;
+        for (int o = 0; same_o && o < ct.no; o++)
+            same_o = out.idof_o[o] == ct.idof_o[o];
+        CHECK(same_o, "%s: o-set %d DOFs in the same order", is.name, out.no);
+        double sk = 0;
+        double dR = maxdiff((size_t)ct.no * ni, out.phi_R, ct.phi_R, NULL);
+        double dM = maxdiff((size_t)ni * ni, out.M_ii, ct.M_ii, NULL);
+        double dm = maxdiff((size_t)S * ni, out.m_si, ct.m_di, NULL);
+        double dK = maxdiff((size_t)ni * ni, out.K_bb, Kbb, &sk);
+        printf("# %s: n_i %d, S %d: phi_R %.2e, M_ii %.2e, m_si %.2e, K_bb "
+               "%.2e (largest %.4g, %.3g of the largest K entry); "
+               "determinate %d\n", is.name, ni, S, dR, dM, dm, dK, sk,
+               sk / kbig, out.determinate);
+        CHECK(dR <= GM_TEST_MP_RTOL && dM <= GM_TEST_MP_RTOL &&
+                  dm <= GM_TEST_MP_RTOL,
+              "%s: phi_R, M_ii, m_si = the dense cantilever's (%.2e, %.2e, "
+              "%.2e relative)", is.name, dR, dM, dm);
+        if (ni > 6)
+            CHECK(dK <= GM_TEST_MP_RTOL && sk > 1e-3 * kbig &&
+                      out.determinate == 0,
+                  "%s: K_bb = K_ii + K_io phi_R of the dense solve (%.2e "
+                  "relative), not 0 (%.3g of the largest K entry), not "
+                  "determinate", is.name, dK, sk / kbig);
+        else
+        {
+            double kb = 0;
+            for (int k = 0; k < ni * ni; k++)
+                kb = fmax(kb, fabs(out.K_bb[k]));
+            CHECK(kb <= GM_TEST_MP_RTOL * kbig && out.determinate == 1,
+                  "%s: K_bb of a determinate interface is rounding (%.2e of "
+                  "the largest K entry), determinate", is.name, kb / kbig);
+        }
+        /* u_static = K_oo^-1 M [phi_R; I] by a dense solve here */
+        {
+            int no = ct.no;
+            double *Koo = malloc((size_t)no * no * sizeof *Koo);
+            double *B = calloc((size_t)no * ni, sizeof *B);
+            for (int j = 0; j < no; j++)
+                for (int i = 0; i < no; i++)
+                    Koo[i + (size_t)no * j] =
+                        sc.K[ct.idof_o[i] + (size_t)n * ct.idof_o[j]];
+            for (int a = 0; a < ni; a++)
+                for (int i = 0; i < no; i++) {
+                    double v = sc.M[ct.idof_o[i] + (size_t)n * idof[a]];
+                    for (int j = 0; j < no; j++)
+                        v += sc.M[ct.idof_o[i] + (size_t)n * ct.idof_o[j]] *
+                             ct.phi_R[j + (size_t)no * a];
+                    B[i + (size_t)no * a] = v;
+                }
+            gm_lapack_int nn = no, nr = ni, info = 0;
+            gm_lapack_int *ip = malloc((size_t)no * sizeof *ip);
+            dgesv_(&nn, &nr, Koo, &nn, ip, B, &nn, &info);
+            free(ip);
+            double du = info ? 1 : maxdiff((size_t)no * ni, out.u_static, B,
+                                           NULL);
+            CHECK(info == 0 && du <= GM_TEST_MP_RTOL, "%s: u_static = dense "
+                  "K_oo^-1 M [phi_R; I] (%.2e relative)", is.name, du);
+            free(Koo);
+            free(B);
+        }
+        scm_free(&out);
+        cantilever_free(&ct);
+    }
+    free(xyz);
+    free(comp);
+    gm_matrix_free(&K);
+    gm_matrix_free(&M);
+    gm_mp_frame_free(&sc);
+}
+
 int main(void)
 {
+    test_multigrid();
     test_gpwg_move();
     test_tables();
     test_rigid_point();
