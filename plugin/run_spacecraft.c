@@ -55,6 +55,11 @@ static int read_km(const char *path, const char *what, char letter,
  * with them when the tables give them.  DOF rows: the matrices' own labels
  * (punch DMIG), or — OP4 and OP2 matrices carry none — the modes file's
  * points in order, T1..R3 each. */
+/* Several grids (issue 17): the tables given with K and M (M_ii, m_si,
+ * K_bb) are compared entry by entry, relative to the largest K/M entry;
+ * above this a warning (the 0.1 % the run allows between two sources of
+ * M_ii; a table written with 9 digits from the same model is ~1e-9). */
+#define RUN_KM_TAB_TOL 1e-3
 static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -124,22 +129,31 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
             cp[r] = r % 6;
         }
     }
-    int32_t idof_i[6];
-    int ni = 0, pi = gm_modeset_point_index(m, c->interface_grid);
-    for (int q = 0; q < 6; q++)
-        for (int r = 0; r < n; r++)
-            if (pt[r] == pi && cp[r] == q)
-                idof_i[ni++] = r;
-    if (pi < 0 || ni != 6) {
-        s = gm_err_set(e, GMSS_E_FORMAT,
-                       "the matrices have %d of the 6 DOFs of the interface "
-                       "grid %d%s",
-                       ni, c->interface_grid,
-                       pi < 0 ? " (the grid is missing from the shapes)" : "");
-        goto done;
+    /* the interface DOFs: the grid's T1..R3 (one grid), or issue 17's
+       n_i DOFs grid by grid (several: dof_grid / dof_comp) */
+    int mp = st->ngrid > 1, nit = mp ? st->ni : 6;
+    int32_t idof_i[RUN_MAX_NI];
+    int pi = gm_modeset_point_index(m, c->interface_grid);
+    for (int a = 0; a < nit; a++) {
+        int g = mp ? st->dof_grid[a] : c->interface_grid;
+        int q = mp ? st->dof_comp[a] : a;
+        int pa = mp ? gm_modeset_point_index(m, g) : pi;
+        idof_i[a] = -1;
+        for (int r = 0; pa >= 0 && r < n && idof_i[a] < 0; r++)
+            if (pt[r] == pa && cp[r] == q)
+                idof_i[a] = r;
+        if (idof_i[a] < 0) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "the matrices lack interface DOF %d of %d, grid "
+                           "%d component %s%s",
+                           a + 1, nit, g, run_comp_names[q],
+                           pa < 0 ? " (the grid is missing from the shapes)"
+                                  : "");
+            goto done;
+        }
     }
     /* o-set shapes, ascending DOF order (scmodal's idof_o) */
-    int no = n - 6;
+    int no = n - nit;
     phi = gm_calloc_array((size_t)no * S, sizeof *phi);
     if (!phi) {
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
@@ -149,7 +163,7 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
         int o = 0;
         for (int r = 0; r < n; r++) {
             int isi = 0;
-            for (int q = 0; q < 6; q++)
+            for (int q = 0; q < nit; q++)
                 isi |= idof_i[q] == r;
             if (isi)
                 continue;
@@ -160,7 +174,7 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
     /* geometry for the determinacy check when the modes file has grids in
        the basic system */
     double ref[3] = {0, 0, 0};
-    int geo = st->scf.ngrid > 0;
+    int geo = st->scf.ngrid > 0 && !mp; /* several grids: redundant */
     xyz = gm_calloc_array((size_t)n * 3, sizeof *xyz);
     dcomp = gm_calloc_array((size_t)n, sizeof *dcomp);
     for (int r = 0; geo && xyz && dcomp && r < n; r++) {
@@ -181,8 +195,9 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
     memset(&in, 0, sizeof in);
     in.K = K;
     in.M = M;
-    in.ni = 6;
+    in.ni = nit;
     in.idof_i = idof_i;
+    in.accept_nondeterminate = mp; /* issue 17: K_bb carries it */
     if (geo && xyz && dcomp) {
         in.dof_xyz = xyz;
         in.dof_comp = dcomp;
@@ -197,85 +212,137 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
         goto done;
     }
     /* compare with the tables, then replace */
-    double dM = 0, Mbig = 0, dm = 0, mbig = 0;
-    for (int k = 0; k < 36; k++) {
+    double dM = 0, Mbig = 0, dm = 0, mbig = 0, dK = 0, Kbig = 0;
+    for (int k = 0; k < nit * nit; k++) {
         dM = fmax(dM, fabs(out.M_ii[k] - st->M_ii[k]));
         Mbig = fmax(Mbig, fabs(out.M_ii[k]));
     }
-    for (size_t k = 0; k < (size_t)S * 6; k++) {
+    for (size_t k = 0; k < (size_t)S * nit; k++) {
         dm = fmax(dm, fabs(out.m_si[k] - st->m_si[k]));
         mbig = fmax(mbig, fabs(out.m_si[k]));
     }
+    for (int k = 0; mp && st->K_bbs && k < nit * nit; k++) {
+        dK = fmax(dK, fabs(out.K_bb[k] - st->K_bbs[k]));
+        Kbig = fmax(Kbig, fabs(out.K_bb[k]));
+    }
     double rM = st->have_tab_mass ? dM / fmax(Mbig, 1e-300) : NAN;
     double rm = st->have_tab_mpf ? dm / fmax(mbig, 1e-300) : NAN;
-    if (st->have_tab_mass && st->M_ii[0] > 0 &&
-        fabs(out.M_ii[0] / st->M_ii[0] - 1) > 1e-3) {
+    double rK = mp && st->K_bbs ? dK / fmax(Kbig, 1e-300) : NAN;
+    double mkm = run_iface_mass(st, out.M_ii), mtab = run_iface_mass(st, st->M_ii);
+    if (st->have_tab_mass && mtab > 0 && fabs(mkm / mtab - 1) > 1e-3) {
         s = gm_err_set(e, GMSS_E_ARG,
                        "the mass from K and M (%.9g, %s) and from %s (%.9g) "
                        "differ by a factor %.6g: the decks do not match "
                        "(units or models)",
-                       out.M_ii[0], c->spacecraft_m, c->spacecraft_rigid_mass,
-                       st->M_ii[0], out.M_ii[0] / st->M_ii[0]);
+                       mkm, c->spacecraft_m, c->spacecraft_rigid_mass,
+                       mtab, mkm / mtab);
         goto done;
     }
-    memcpy(st->M_ii, out.M_ii, 36 * sizeof *st->M_ii); /* 6 x 6: one grid */
-    memcpy(st->m_si, out.m_si, (size_t)S * 6 * sizeof *st->m_si);
+    /* issue 17: the tables of a multi-point interface given with K and M
+       are compared entry by entry; above RUN_KM_TAB_TOL a warning */
+    if (mp && (rM > RUN_KM_TAB_TOL || rm > RUN_KM_TAB_TOL ||
+               rK > RUN_KM_TAB_TOL))
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "spacecraft from K and M (%s, %s) and the tables differ: "
+                "M_ii %.3g (%s), m_si %.3g (%s), K_bb %.3g (%s) of the "
+                "largest entry (tolerance %g; nan = no table): the K/M "
+                "values are used; the decks may not match",
+                c->spacecraft_k, c->spacecraft_m, rM,
+                c->spacecraft_rigid_mass ? c->spacecraft_rigid_mass : "-", rm,
+                c->spacecraft_table ? c->spacecraft_table : "-", rK,
+                c->spacecraft_boundary_stiffness
+                    ? c->spacecraft_boundary_stiffness : "-",
+                RUN_KM_TAB_TOL);
+    /* M_ii is n6 x n6 = nit x nit in either case */
+    memcpy(st->M_ii, out.M_ii, (size_t)nit * nit * sizeof *st->M_ii);
+    memcpy(st->m_si, out.m_si, (size_t)S * nit * sizeof *st->m_si);
+    if (mp) {
+        free(st->K_bbs);
+        st->K_bbs = out.K_bb; /* n_i x n_i, symmetric */
+        out.K_bb = NULL;
+    }
     /* phi_R = -K_oo^-1 K_oi per point for the truncation corrections
        (method §1.1, §8): interface DOFs the identity; a point of the
        shapes with DOFs the matrices lack gets none (then the geometry is
-       tried) */
+       tried).  Layout [point][T1..R3][w]: w = 6 with one grid (the
+       interface grid's T1..R3, packed to the chosen components later),
+       w = n_i with several (issue 17: already the interface DOFs, the
+       layout of gm_bound_sc.phi_R_pt; run_pack_interface copies it).
+       Several grids also get DTM_static from u_static = K_oo^-1 M [phi_R;
+       I] (method §1.4; 0 at the interface DOFs): the truncated modes'
+       quasi-static displacement of the bound (issue 16's dtm_static). */
+    size_t w = (size_t)(mp ? nit : 6);
     free(st->phi_R_pt);
-    st->phi_R_pt = gm_calloc_array((size_t)m->npoint * 36, sizeof(double));
+    st->phi_R_pt = gm_calloc_array((size_t)m->npoint * 6 * w, sizeof(double));
     unsigned char *got = gm_calloc_array((size_t)m->npoint * 6, 1);
-    if (!st->phi_R_pt || !got) {
+    double *dtm = mp ? gm_calloc_array((size_t)m->npoint * 6 * w,
+                                       sizeof(double))
+                     : NULL;
+    if (!st->phi_R_pt || !got || (mp && !dtm)) {
         free(got);
+        free(dtm);
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         goto done;
     }
-    for (int q = 0; q < 6; q++) {
-        st->phi_R_pt[((size_t)pi * 6 + q) * 6 + q] = 1;
-        got[(size_t)pi * 6 + q] = 1;
+    for (int a = 0; a < nit; a++) {
+        size_t k = (size_t)pt[idof_i[a]] * 6 + (size_t)cp[idof_i[a]];
+        st->phi_R_pt[k * w + (size_t)a] = 1;
+        got[k] = 1;
     }
     for (int o = 0; o < out.no; o++) {
         int r = out.idof_o[o];
-        for (int a = 0; a < 6; a++)
-            st->phi_R_pt[((size_t)pt[r] * 6 + cp[r]) * 6 + a] =
-                out.phi_R[o + (size_t)out.no * a];
-        got[(size_t)pt[r] * 6 + cp[r]] = 1;
+        size_t k = (size_t)pt[r] * 6 + (size_t)cp[r];
+        for (int a = 0; a < nit; a++) {
+            st->phi_R_pt[k * w + (size_t)a] = out.phi_R[o + (size_t)out.no * a];
+            if (dtm)
+                dtm[k * w + (size_t)a] = out.u_static[o + (size_t)out.no * a];
+        }
+        got[k] = 1;
     }
     for (size_t k = 0; k < (size_t)m->npoint * 6; k++)
         if (!got[k] && m->point[k / 6].kind == GM_POINT_GRID) {
-            gm_logf(st->log, GMSS_LOG_INFO,
+            gm_logf(st->log, mp ? GMSS_LOG_WARNING : GMSS_LOG_INFO,
                     "truncation data: grid %d component %s is not in the "
                     "matrices: phi_R from K and M not used",
                     m->point[k / 6].id, run_comp_names[k % 6]);
             free(st->phi_R_pt);
             st->phi_R_pt = NULL;
+            free(dtm);
+            dtm = NULL;
             break;
         }
     free(got);
     if (st->phi_R_pt)
         st->phi_R_src = "K/M";
+    if (dtm) {
+        free(st->dtm_i);
+        st->dtm_i = dtm;
+    }
     gm_logf(st->log, GMSS_LOG_INFO,
             "spacecraft from K and M (%s, %s; %d DOFs, %s): mass %.9g; "
             "interface %s (phi_R vs geometric %.3g relative); largest "
             "|phi_s' M phi_s - 1| %.3g; vs the tables: M_ii %.3g, m_si %.3g "
-            "relative",
+            "relative%s",
             c->spacecraft_k, c->spacecraft_m, n,
             lab ? "DOF labels of the matrix" : "rows = the modes file's points",
-            out.M_ii[0],
+            mkm,
             out.determinate == 1   ? "statically determinate"
             : out.determinate == 0 ? "NOT determinate (accepted)"
                                    : "not checked (no basic-system grids)",
-            out.rigid_diff_rel, out.genmass_maxdev, rM, rm);
+            out.rigid_diff_rel, out.genmass_maxdev, rM, rm,
+            mp ? " (several grids: redundant by design, K_bb from K and M)"
+               : "");
     json_t *jk = run_js_obj(st, st->js, "spacecraft_km");
     run_js_set(st, jk, "dofs", json_integer(n));
-    run_js_set(st, jk, "mass", run_js_num("%.12g", out.M_ii[0]));
+    run_js_set(st, jk, "mass", run_js_num("%.12g", mkm));
     run_js_set(st, jk, "determinate", json_integer(out.determinate));
     run_js_set(st, jk, "genmass_maxdev",
                run_js_num("%.3e", out.genmass_maxdev));
     run_js_set(st, jk, "M_ii_vs_table", run_js_num("%.3e", isnan(rM) ? -1.0 : rM));
     run_js_set(st, jk, "m_si_vs_table", run_js_num("%.3e", isnan(rm) ? -1.0 : rm));
+    if (mp)
+        run_js_set(st, jk, "K_bb_vs_table",
+                   run_js_num("%.3e", isnan(rK) ? -1.0 : rK));
 done:
     scm_free(&out);
     free(pt);
@@ -1042,7 +1109,10 @@ int run_load_spacecraft(run_state *st, gm_err *e)
        §1); the table's, when present, are compared */
     int km = c->spacecraft_k && c->spacecraft_m;
     st->have_tab_mpf = 0;
-    if (!s && (!km || run_col_index(t, "m_T1") >= 0)) {
+    char mp0[48] = "m_T1", dn0[32];
+    if (st->ngrid > 1) /* issue 17: the first DOF's column, m_101_T1 */
+        snprintf(mp0, sizeof mp0, "m_%s", run_dof_name(st, 0, dn0, sizeof dn0));
+    if (!s && (!km || run_col_index(t, mp0) >= 0)) {
         s = run_need_iface_mpf_cols(st, t, c->spacecraft_table, jmi, e);
         st->have_tab_mpf = !s;
     }
@@ -1138,13 +1208,17 @@ static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
     return spacecraft_finish(st, m, e);
 }
 
-/* issue 17, a multi-point interface (modal-table route): the grids'
- * output systems against the composite's, the boundary stiffness K_bb,
- * no truncation data (phi_R at every point is not a rigid-body motion
- * there and the table route has none). */
+/* issue 17, a multi-point interface: the grids' output systems against
+ * the composite's, the boundary stiffness K_bb.  Modal-table route: K_bb
+ * from spacecraft_boundary_stiffness, no truncation data (phi_R at every
+ * point is not a rigid-body motion there and the tables have none).  K/M
+ * route (spacecraft_k / spacecraft_m): M_ii, m_si, K_bb, phi_R at every
+ * point and DTM_static from the matrices (spacecraft_km), the tables
+ * compared when given. */
 static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
 {
     const gm_job *c = st->c;
+    int km = c->spacecraft_k && c->spacecraft_m;
     for (int a = 0; a < st->ni; a++) {
         int pi = gm_modeset_point_index(m, st->dof_grid[a]);
         if (pi >= 0 && m->point[pi].cd >= 0 && st->dof_cd[a] >= 0 &&
@@ -1157,20 +1231,38 @@ static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
                               c->spacecraft_modes, st->dof_cd[a],
                               c->composite_modes);
     }
-    st->K_bbs = gm_calloc_array((size_t)st->ni * st->ni, sizeof(double));
-    if (!st->K_bbs)
-        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-    int s = run_read_iface_matrix(st, c->spacecraft_boundary_stiffness,
+    int s = GMSS_OK;
+    if (c->spacecraft_boundary_stiffness) {
+        st->K_bbs = gm_calloc_array((size_t)st->ni * st->ni, sizeof(double));
+        if (!st->K_bbs)
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        s = run_read_iface_matrix(st, c->spacecraft_boundary_stiffness,
                                   "spacecraft boundary stiffness", st->K_bbs,
                                   e);
-    if (s)
-        return s;
-    gm_logf(st->log, GMSS_LOG_WARNING,
-            "multi-point interface (%d grids, n_i = %d): no truncation "
-            "corrections (the new spacecraft's constraint modes phi_R at "
-            "every point are not in the modal-table route); grid "
-            "accelerations are relative to the interface motion",
-            st->ngrid, st->ni);
+        if (s)
+            return s;
+    }
+    if (km && (s = spacecraft_km(st, m, e)))
+        return gm_err_prefix(e, "spacecraft from K and M (method §1, %d "
+                             "grids): ", st->ngrid);
+    if (!st->K_bbs) /* job_check_multipoint requires one or the other */
+        return gm_err_set(e, GMSS_E_ARG, "multi-point interface: no "
+                          "boundary stiffness of the new spacecraft");
+    if (!st->phi_R_pt)
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "multi-point interface (%d grids, n_i = %d): no truncation "
+                "corrections (%s); grid accelerations are relative to the "
+                "interface motion", st->ngrid, st->ni,
+                km ? "phi_R from K and M not complete: see above"
+                   : "the new spacecraft's constraint modes phi_R at every "
+                     "point are not in the modal-table route: give "
+                     "spacecraft_k / spacecraft_m");
+    else
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "multi-point interface (%d grids, n_i = %d): truncation data "
+                "from K and M: phi_R (Guyan constraint modes) and DTM_static "
+                "at every point of %s", st->ngrid, st->ni,
+                c->spacecraft_modes);
     return spacecraft_finish(st, m, e);
 }
 
