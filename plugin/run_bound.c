@@ -552,22 +552,29 @@ int run_stage_bound(run_state *st, gm_err *e)
        T3 on the sample; the coupled T3 peak is 18 x the M0-loaded one).
        The method has no bound of the coupled interface acceleration, so
        this is a warning, not a correction. */
-    if (c->truncation && sc.phi_R_pt && st->ngrid == 1 && st->scm)
-        for (int32_t p = 0; p < st->scm->npoint; p++)
-            if (st->scm->point[p].id == c->interface_grid) {
-                gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s: the "
-                        "absolute-acceleration bounds of the interface grid "
-                        "%d are the M0-loaded LV's interface acceleration, "
-                        "not the coupled one, which the method does not "
-                        "bound: they are not bounds (measured down to "
-                        "3.4e-9 of the exact coupled peaks, 0.055 in T3, on "
-                        "the sample; doc/conservatism.md); the other "
-                        "grids' absolute accelerations carry the same term "
-                        "phi_R Rdd_i (measured bounded on those problems "
-                        "except a truncated spacecraft)", st->ev->name,
-                        (int)c->interface_grid);
+    /* issue 17: with several grids (K/M route) the same holds for each
+       (a warning per grid) */
+    for (int32_t p = 0; c->truncation && sc.phi_R_pt && st->scm &&
+                        p < st->scm->npoint; p++) {
+        int isg = st->ngrid == 1 && st->scm->point[p].id == c->interface_grid;
+        for (int a = 0; st->ngrid > 1 && a < st->ni; a++)
+            isg |= st->scm->point[p].id == st->dof_grid[a];
+        if (isg) {
+            gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s: the "
+                    "absolute-acceleration bounds of the interface grid "
+                    "%d are the M0-loaded LV's interface acceleration, "
+                    "not the coupled one, which the method does not "
+                    "bound: they are not bounds (measured down to "
+                    "3.4e-9 of the exact coupled peaks, 0.055 in T3, on "
+                    "the sample; doc/conservatism.md); the other "
+                    "grids' absolute accelerations carry the same term "
+                    "phi_R Rdd_i (measured bounded on those problems "
+                    "except a truncated spacecraft)", st->ev->name,
+                    (int)st->scm->point[p].id);
+            if (st->ngrid == 1)
                 break;
-            }
+        }
+    }
     gm_logf(st->log, GMSS_LOG_INFO,
             "bounds, event %s: %d cases, %d LV modes (%d rigid) x %d "
             "spacecraft modes, %d interface components; effective mass "

@@ -833,10 +833,12 @@ int run_pack_interface(run_state *st, int with_sc, gm_err *e)
             st->phi_R_i = gm_calloc_array(np * 6 * (size_t)ni, sizeof(double));
             if (!st->phi_R_i)
                 return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            /* issue 17: several grids hold [point][6][n_i] already */
             for (size_t pk = 0; pk < np * 6; pk++)
                 for (int a = 0; a < ni; a++)
                     st->phi_R_i[pk * (size_t)ni + (size_t)a] =
-                        st->phi_R_pt[pk * 6 + (size_t)st->icomp[a]];
+                        st->ngrid > 1 ? st->phi_R_pt[pk * (size_t)ni + (size_t)a]
+                                      : st->phi_R_pt[pk * 6 + (size_t)st->icomp[a]];
         }
     }
     return GMSS_OK;

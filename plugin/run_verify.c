@@ -239,9 +239,13 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
            u_i'' = Psi Q'' (Psi 6 x L, zero rows outside the interface) */
         for (size_t l = 0; absacc && l < L; l++) {
             double v = 0;
-            for (int i = 0; i < 6; i++)
-                v += st->phi_R_pt[k * 6 + (size_t)i] *
-                     st->rec.Psi[(size_t)i + 6 * l];
+            if (st->ngrid > 1) /* issue 17: [point][6][n_i], Psi n_i x L */
+                for (size_t a = 0; a < ni; a++)
+                    v += st->phi_R_i[k * ni + a] * st->Psi_i[a + ni * l];
+            else
+                for (int i = 0; i < 6; i++)
+                    v += st->phi_R_pt[k * 6 + (size_t)i] *
+                         st->rec.Psi[(size_t)i + 6 * l];
             (*Ca)[nm + ng + k + p * l] = v;
         }
     }
