@@ -1357,8 +1357,6 @@ static int job_check_multipoint(job_ctx *c)
         job_key k;
         const char *why;
     } refused[] = {
-        {JOB_K_SPACECRAFT_K, "the K/M route of the new spacecraft"},
-        {JOB_K_SPACECRAFT_M, "the K/M route of the new spacecraft"},
         {JOB_K_SPACECRAFT_CB_K, "a Craig-Bampton spacecraft"},
         {JOB_K_SPACECRAFT_CB_M, "a Craig-Bampton spacecraft"},
         {JOB_K_SPACECRAFT_LTM, "LTM_static"},
@@ -1369,19 +1367,27 @@ static int job_check_multipoint(job_ctx *c)
                             "with a multi-point interface (%d grids) yet: "
                             "give the spacecraft as modes + spacecraft_table "
                             "+ spacecraft_rigid_mass + "
-                            "spacecraft_boundary_stiffness "
+                            "spacecraft_boundary_stiffness, or modes + "
+                            "spacecraft_table + spacecraft_k / spacecraft_m "
                             "(doc/job-file.md, interface_grids)",
                             refused[i].why, j->n_interface_grids);
+    /* the K/M route (issue 17): M_ii, m_si, K_bb and phi_R at every point
+       come from the matrices; the tables, when given, are compared */
+    int km = L[JOB_K_SPACECRAFT_K] && L[JOB_K_SPACECRAFT_M];
     if (require(c, JOB_K_DUMMY_BOUNDARY_STIFFNESS, "a multi-point interface "
                 "needs the dummy's boundary stiffness K_bb,d = K_ii + K_io "
                 "phi_R (n_i x n_i)") ||
-        require(c, JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS, "a multi-point "
-                "interface needs the new spacecraft's boundary stiffness "
-                "K_bb = K_ii + K_io phi_R (n_i x n_i)") ||
-        require(c, JOB_K_SPACECRAFT_RIGID_MASS, "a multi-point interface "
-                "needs the new spacecraft's n_i x n_i M_ii") ||
+        (!km && require(c, JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS, "a "
+                        "multi-point interface needs the new spacecraft's "
+                        "boundary stiffness K_bb = K_ii + K_io phi_R (n_i x "
+                        "n_i), or spacecraft_k / spacecraft_m")) ||
+        (!km && require(c, JOB_K_SPACECRAFT_RIGID_MASS, "a multi-point "
+                        "interface needs the new spacecraft's n_i x n_i "
+                        "M_ii, or spacecraft_k / spacecraft_m")) ||
         require(c, JOB_K_SPACECRAFT_TABLE, "a multi-point interface takes "
-                "the new spacecraft's modal table with m_GRID_COMP columns"))
+                "the new spacecraft's modal table (mode, freq_hz, zeta; "
+                "m_GRID_COMP columns unless spacecraft_k / spacecraft_m give "
+                "them)"))
         return c->e->status;
     if (!L[JOB_K_M0])
         j->m0 = JOB_M0_SPACECRAFT;
@@ -1390,12 +1396,14 @@ static int job_check_multipoint(job_ctx *c)
                         "stiffness K0 to go with it: with a multi-point "
                         "interface m0 is spacecraft (the default), dummy or "
                         "zero");
-    if (L[JOB_K_TRUNCATION] && j->truncation)
+    if (!km && L[JOB_K_TRUNCATION] && j->truncation)
         return key_fail(c, JOB_K_TRUNCATION, GMSS_E_ARG, "on needs the new "
                         "spacecraft's constraint modes phi_R at every point, "
                         "which the table route of a multi-point interface "
-                        "does not have: set truncation = off");
-    j->truncation = 0;
+                        "does not have: give spacecraft_k / spacecraft_m, or "
+                        "set truncation = off");
+    if (!km)
+        j->truncation = 0;
     if (L[JOB_K_GPWG_CHECK] && j->gpwg_check != JOB_GPWG_OFF)
         return key_fail(c, JOB_K_GPWG_CHECK, GMSS_E_ARG, "the OGPWG check "
                         "compares a 6 x 6 mass about one grid; a multi-point "
