@@ -53,6 +53,7 @@
 #include "csv_write.h"
 #include "modeset.h"
 #include "h5msc_write.h"
+#include "fixture_op4.h"
 
 #define RUN_JOB_MAXNI 36
 
@@ -1080,6 +1081,253 @@ static void check_job_a(const char *exe, const char *dir, const iset *is,
     free(am);
 }
 
+/* The K/M route (issue 17 item 1) and its truncation data (item 2): the
+ * tables the K/M route gives must equal the dense cantilever's written in
+ * the fixture (%.17g): CHOLMOD against LAPACK on the same matrices,
+ * measured ~1e-15 (tests/test_scmodal.c); 1e-9 allows either to lose six
+ * digits more. */
+#define MP_KM_TAB_RTOL 1e-9
+
+/* The fields of a CSV line (quoted fields allowed, no embedded quotes):
+ * up to cap pointers into line, which is modified; the count. */
+static int csv_fields(char *line, char **f, int cap)
+{
+    int n = 0;
+    char *p = line;
+    while (n < cap) {
+        if (*p == '"') {
+            f[n++] = ++p;
+            while (*p && *p != '"')
+                p++;
+            if (*p)
+                *p++ = '\0';
+        } else {
+            f[n++] = p;
+        }
+        while (*p && *p != ',' && *p != '\n')
+            p++;
+        if (*p != ',') {
+            *p = '\0';
+            break;
+        }
+        *p++ = '\0';
+    }
+    return n;
+}
+
+/* Exact peaks of BASENAME_base_verify.csv for `kind` (displacements,
+ * accelerations) at the 9 spacecraft nodes x 6: pk[node * 6 + comp], NAN
+ * where the file has none; the number of rows read. */
+static int verify_peaks(const char *path, const char *kind, double *pk)
+{
+    for (int k = 0; k < 54; k++)
+        pk[k] = NAN;
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    char line[1024], *fl[20];
+    int nrow = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (csv_fields(line, fl, 20) < 14 || strcmp(fl[7], kind) != 0)
+            continue;
+        int id = atoi(fl[9]), node = -1, q = -1;
+        for (int p = 0; p < 9; p++)
+            if (sc_node_id(p) == id)
+                node = p;
+        for (int c = 0; c < 6; c++)
+            if (!strcmp(fl[11], cnm[c]))
+                q = c;
+        if (node < 0 || q < 0)
+            continue;
+        pk[node * 6 + q] = strtod(fl[13], NULL);
+        nrow++;
+    }
+    fclose(f);
+    return nrow;
+}
+
+static int text_variant(const char *dir, const char *from, const char *to,
+                        const char *old, const char *new_);
+
+static double json_num_after(const char *js, const char *key)
+{
+    const char *p = js ? strstr(js, key) : NULL;
+    return p ? strtod(p + strlen(key), NULL) : NAN;
+}
+
+static void check_job_km(const char *exe, const char *dir, const iset *is,
+                         const frame *lv, const frame *sc,
+                         const gm_cantilever *cs, int nt, double dt)
+{
+    int ni = is->ni, n = sc->n;
+    char path[600], args[1024];
+    /* the new spacecraft's own K and M, OP4 (no DOF labels: rows = the
+       points of sc.h5 in order, T1..R3 each) */
+    fx_op4_matrix mk[1] = {{"KAA", n, n, 6, sc->K}};
+    fx_op4_matrix mm[1] = {{"MAA", n, n, 6, sc->M}};
+    fx_op4_opts oo = {1, 0, 0, 2, FX_OP4_NONBIGMAT};
+    char pk_[600], pm_[600];
+    snprintf(pk_, sizeof pk_, "%s/sc_k.op4", dir);
+    snprintf(pm_, sizeof pm_, "%s/sc_m.op4", dir);
+    int rc = fx_op4_write(pk_, mk, 1, &oo) || fx_op4_write(pm_, mm, 1, &oo);
+    /* job D: job A + K and M, the tables kept (compared); job C: job A
+       with K and M instead of sc_mass.csv / sc_kbb.csv, truncation on */
+    static const char kmlines[] = "spacecraft_k = sc_k.op4\n"
+                                  "spacecraft_m = sc_m.op4\n";
+    char withkm[256];
+    snprintf(withkm, sizeof withkm, "spacecraft_boundary_stiffness = "
+             "sc_kbb.csv\n%s", kmlines);
+    rc = rc || text_variant(dir, "job_a.ini", "km_t1.ini",
+                            "spacecraft_boundary_stiffness = sc_kbb.csv\n",
+                            withkm) ||
+         text_variant(dir, "km_t1.ini", "job_d.ini", "basename = job_a",
+                      "basename = job_d") ||
+         text_variant(dir, "job_a.ini", "km_t2.ini",
+                      "spacecraft_rigid_mass = sc_mass.csv\n"
+                      "spacecraft_boundary_stiffness = sc_kbb.csv\n",
+                      kmlines) ||
+         text_variant(dir, "km_t2.ini", "km_t3.ini", "truncation = off",
+                      "truncation = on") ||
+         text_variant(dir, "km_t3.ini", "job_c.ini", "basename = job_a",
+                      "basename = job_c");
+    CHECK(rc == 0, "K/M jobs: sc_k.op4, sc_m.op4 (%d DOFs), job_c.ini and "
+          "job_d.ini written", n);
+    if (rc)
+        return;
+    char *js = NULL;
+    snprintf(args, sizeof args, "run '%s/job_d.ini' --json", dir);
+    rc = gmss_json(exe, args, &js);
+    double rM = json_num_after(js, "\"M_ii_vs_table\":"),
+           rm = json_num_after(js, "\"m_si_vs_table\":"),
+           rK = json_num_after(js, "\"K_bb_vs_table\":");
+    CHECK(rc == 0 && strstr(js, "\"m_si_from\":\"K/M\"") && rM >= 0 &&
+              rM <= MP_KM_TAB_RTOL && rm >= 0 && rm <= MP_KM_TAB_RTOL &&
+              rK >= 0 && rK <= MP_KM_TAB_RTOL,
+          "job D (n_i %d): M_ii, m_si, K_bb from K and M = the tables of "
+          "the dense cantilever to %.2e, %.2e, %.2e (<= %.0e; exit %d)", ni,
+          rM, rm, rK, MP_KM_TAB_RTOL, rc);
+    free(js);
+    js = NULL;
+    snprintf(args, sizeof args, "verify '%s/job_c.ini' --json", dir);
+    rc = gmss_json(exe, args, &js);
+    CHECK(rc == 0 && js && strstr(js, "\"phi_R\":\"K/M\""), "job C: gmss "
+          "verify from K and M alone (no M_ii / K_bb tables), truncation "
+          "on, phi_R from K/M: exit %d", rc);
+    double pj[RUN_JOB_MAXNI];
+    int npk = rc == 0 ? json_nums(strstr(js, "\"verify\":{"),
+                                  "interface_accel_peak", pj, RUN_JOB_MAXNI)
+                      : -1;
+    free(js);
+    double vacc[54], vdis[54];
+    snprintf(path, sizeof path, "%s/job_c_base_verify.csv", dir);
+    int na = rc == 0 ? verify_peaks(path, "accelerations", vacc) : -1;
+    int nd = rc == 0 ? verify_peaks(path, "displacements", vdis) : -1;
+    CHECK(npk == ni && na > 0 && nd > 0, "job C: %d interface peaks, %d "
+          "acceleration and %d displacement rows in %s", npk, na, nd, path);
+    if (npk != ni || na <= 0 || nd <= 0)
+        return;
+    /* physical LV + spacecraft, undamped, every mode: absolute
+       accelerations and displacements relative to the interface motion,
+       u_o - phi_R u_i (phi_R of the dense cantilever), at the 54 DOFs */
+    double *Kp = NULL, *Mp = NULL;
+    int maps[54];
+    int np = couple(lv, sc, is, &Kp, &Mp, maps), nl = lv->n;
+    double *lp = malloc(sizeof(double) * np);
+    double *pp = malloc(sizeof(double) * (size_t)np * np);
+    double *udd = calloc((size_t)n * nt, sizeof *udd);
+    double *u = calloc((size_t)n * nt, sizeof *u);
+    double *f = malloc(sizeof(double) * np), *fm = malloc(sizeof(double) * nt),
+           *am = malloc(sizeof(double) * nt), *xm = malloc(sizeof(double) * nt);
+    gm_err e = {0};
+    if (eigen(np, Kp, Mp, lp, pp) == 0) {
+        for (int m = 0; m < np; m++) {
+            double w = sqrt(fmax(lp[m], 0));
+            if (w < GM_RECOVER_RIGID_OMEGA)
+                w = 0;
+            for (int k = 0; k < nt; k++) {
+                gm_mp_base_force(k * dt, np, f);
+                double s = 0;
+                for (int j = 0; j < nl; j++)
+                    s += pp[j + (size_t)np * m] * f[j];
+                fm[k] = s;
+            }
+            recover_sdof_ramp(w, 0, dt, nt, fm, 0, 0, xm, NULL, am, &e);
+            for (int k = 0; k < nt; k++)
+                for (int j = 0; j < n; j++) {
+                    double ph = pp[maps[j] + (size_t)np * m];
+                    udd[j + (size_t)n * k] += ph * am[k];
+                    u[j + (size_t)n * k] += ph * xm[k];
+                }
+        }
+        double pa[54] = {0}, pd[54] = {0}, biga = 0, bigd = 0;
+        for (int k = 0; k < nt; k++) {
+            const double *uk = u + (size_t)n * k;
+            for (int j = 0; j < n; j++) {
+                pa[j] = fmax(pa[j], fabs(udd[j + (size_t)n * k]));
+                double rel = 0; /* interface DOFs: 0 */
+                for (int o = 0; o < cs->no; o++)
+                    if (cs->idof_o[o] == j) {
+                        rel = uk[j];
+                        for (int a = 0; a < ni; a++)
+                            rel -= cs->phi_R[o + (size_t)cs->no * a] *
+                                   uk[is->sc_dof[a]];
+                    }
+                pd[j] = fmax(pd[j], fabs(rel));
+            }
+        }
+        for (int j = 0; j < n; j++)
+            biga = fmax(biga, pa[j]), bigd = fmax(bigd, pd[j]);
+        double qa = 0, qd = 0;
+        int wa = 0, wd = 0, miss = 0;
+        for (int j = 0; j < n; j++) {
+            /* the interface DOFs' relative displacements are 0: no rows */
+            int isi = 0;
+            for (int a = 0; a < ni; a++)
+                isi |= is->sc_dof[a] == j;
+            if (isnan(vacc[j]) || (isnan(vdis[j]) && !isi)) {
+                miss++;
+                continue;
+            }
+            double da = fabs(vacc[j] - pa[j]) / (MP_TRAN_RTOL * biga),
+                   dd = isi && isnan(vdis[j])
+                            ? 0
+                            : fabs(vdis[j] - pd[j]) / (MP_TRAN_RTOL * bigd);
+            if (da > qa)
+                qa = da, wa = j;
+            if (dd > qd)
+                qd = dd, wd = j;
+        }
+        printf("# job C: absolute accelerations worst %d_%s %.9g vs %.9g "
+               "(largest %.4g); relative displacements worst %d_%s %.9g vs "
+               "%.9g (largest %.4g)\n", sc_node_id(wa / 6), cnm[wa % 6],
+               vacc[wa], pa[wa], biga, sc_node_id(wd / 6), cnm[wd % 6],
+               vdis[wd], pd[wd], bigd);
+        CHECK(miss == 0 && qa <= 1, "job C: gmss verify's absolute grid "
+              "accelerations phi_R Psi Q'' + phi_s q_s'' (phi_R from K and "
+              "M at every point) = the physical LV + spacecraft at the 54 "
+              "DOFs of 9 grids: worst %d_%s off %.2e of the largest %.4g "
+              "(<= %.0e; %d missing)", sc_node_id(wa / 6), cnm[wa % 6],
+              qa * MP_TRAN_RTOL, biga, MP_TRAN_RTOL, miss);
+        CHECK(miss == 0 && qd <= 1, "job C: its relative displacements "
+              "(DTM_static from K and M; every mode kept, so the residual "
+              "term is 0) = the physical u_o - phi_R u_i: worst %d_%s off "
+              "%.2e of the largest %.4g (<= %.0e)", sc_node_id(wd / 6),
+              cnm[wd % 6], qd * MP_TRAN_RTOL, bigd, MP_TRAN_RTOL);
+    } else {
+        CHECK(0, "job C: physical coupled eigen-solution");
+    }
+    free(Kp);
+    free(Mp);
+    free(lp);
+    free(pp);
+    free(udd);
+    free(u);
+    free(f);
+    free(fm);
+    free(am);
+    free(xm);
+}
+
 /* Job B (2 % damping): its Q_s against the core chain on the same model,
  * and gmss verify's bound / exact ratios of q_s printed. */
 static void check_job_b(const char *exe, const char *dir, const iset *is,
@@ -1305,6 +1553,10 @@ static void check_job_errors(const char *exe, const char *dir)
          "dummy_mass.csv", "bad_order.csv",
          "column 10 is '103_T2', expected '103_T1' (interface DOF 10 of 15: "
          "grid 103 component T1"},
+        {"truncation on in the modal-table route (no phi_R per point)",
+         "massive_floor = off\n", "massive_floor = off\ntruncation = on\n",
+         "which the table route of a multi-point interface does not have: "
+         "give spacecraft_k / spacecraft_m, or set truncation = off"},
         {"bounds from LV modes that do not carry the spacecraft's K_bb",
          "[recovery]\n", "[recovery]\nm0 = dummy\n",
          "bounded from LV modes loaded by the new spacecraft's M_ii and "
@@ -1514,6 +1766,7 @@ static void check_job(const int comps[4], int with_errors)
     check_job_a(exe, dir, &is, &lv, &sc, &cs, Kbbs, nt, dt);
     check_job_b(exe, dir, &is, C, phi_ic, omega_c, &cd, &cs, Kbbd, Kbbs, nt,
                 dt, F_c);
+    check_job_km(exe, dir, &is, &lv, &sc, &cs, nt, dt);
     if (with_errors) /* the messages name the mixed set's DOFs */
         check_job_errors(exe, dir);
     if (!getenv("GMSS_MP_KEEP")) {
