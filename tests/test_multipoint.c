@@ -54,6 +54,7 @@
 #include "modeset.h"
 #include "h5msc_write.h"
 #include "fixture_op4.h"
+#include "scmodal.h"
 
 #define RUN_JOB_MAXNI 36
 
@@ -1155,6 +1156,127 @@ static double json_num_after(const char *js, const char *key)
     return p ? strtod(p + strlen(key), NULL) : NAN;
 }
 
+/* Issue 17 item 3, what the interface force of a redundant interface is:
+ * with the spacecraft in Craig-Bampton form, u = [phi_R; I] u_b + [phi_s;
+ * 0] q, the force the LV exerts on it at the n_i boundary DOFs is
+ *     F_b = M_ii u_b'' + m_is q'' + K_bb u_b            (K_bq = 0)
+ * (one grid: K_bb = 0, the method's M_ii R_i'' + m_is q_s'' [R-6]).  On
+ * the physical coupled transient (every mode, u and u'' at the 54
+ * spacecraft DOFs) the identity is checked against the spacecraft's own
+ * equations at its interface rows, F = (M u'' + K u)_b, and the share of
+ * the K_bb u_b term is printed: it needs the coupled interface
+ * displacement, which the method does not bound (doc/recovery.md).  The
+ * resultant about grid 101, T^T F (T the n_i x 6 rigid-body motions), has
+ * no K_bb term: T^T K_bb = 0.  Rounding: the rigid drift of u (~1 m) in K u
+ * (|K| ~ 1e9) leaves ~1e-7 N of forces ~1e5 N; 1e-8 of the largest. */
+#define MP_IFORCE_RTOL 1e-8
+static void iface_force_check(const iset *is, const frame *sc,
+                              const gm_cantilever *cs, int nt,
+                              const double *u, const double *udd)
+{
+    int ni = is->ni, n = sc->n, no = cs->no, S = cs->nmode;
+    double Kbb[GM_MP_MAXNI * GM_MP_MAXNI], T[GM_MP_MAXNI * 6];
+    boundary_stiffness(sc, is, cs, Kbb);
+    for (int a = 0; a < ni; a++) { /* T(a, j): DOF a under rigid motion j */
+        static const int32_t all6[6] = {1, 2, 3, 4, 5, 6};
+        double G[36];
+        gm_err e = {0};
+        scm_rigid_point(sc->xyz[is->sc_dof[a] / 6], sc->xyz[0], 6, all6, G,
+                        &e);
+        for (int j = 0; j < 6; j++)
+            T[a + ni * j] = G[(is->sc_dof[a] % 6) * 6 + j];
+    }
+    double *q = malloc(sizeof(double) * S), *qdd = malloc(sizeof(double) * S);
+    double pF[GM_MP_MAXNI] = {0}, pK[GM_MP_MAXNI] = {0}, err = 0, big = 0,
+           rerr = 0, rbig = 0, kbig = 0;
+    for (int k = 0; k < nt; k++) {
+        const double *uk = u + (size_t)n * k, *ak = udd + (size_t)n * k;
+        /* q = phi_s^T M_oo (u_o - phi_R u_b), every cantilevered mode */
+        double r[GM_MP_MAXN * 6], ra[GM_MP_MAXN * 6], mr[GM_MP_MAXN * 6],
+            mra[GM_MP_MAXN * 6];
+        for (int o = 0; o < no; o++) {
+            int j = cs->idof_o[o];
+            r[o] = uk[j];
+            ra[o] = ak[j];
+            for (int b = 0; b < ni; b++) {
+                r[o] -= cs->phi_R[o + (size_t)no * b] * uk[is->sc_dof[b]];
+                ra[o] -= cs->phi_R[o + (size_t)no * b] * ak[is->sc_dof[b]];
+            }
+        }
+        for (int o = 0; o < no; o++) {
+            mr[o] = mra[o] = 0;
+            for (int o2 = 0; o2 < no; o2++) {
+                double m = sc->M[cs->idof_o[o] + (size_t)n * cs->idof_o[o2]];
+                mr[o] += m * r[o2];
+                mra[o] += m * ra[o2];
+            }
+        }
+        for (int s_ = 0; s_ < S; s_++) {
+            double v = 0, va = 0;
+            for (int o = 0; o < no; o++) {
+                v += cs->phi[o + (size_t)no * s_] * mr[o];
+                va += cs->phi[o + (size_t)no * s_] * mra[o];
+            }
+            q[s_] = v;
+            qdd[s_] = va;
+        }
+        double F[GM_MP_MAXNI], Fk[GM_MP_MAXNI];
+        for (int a = 0; a < ni; a++) {
+            int r = is->sc_dof[a];
+            double f = 0, fc = 0, fk = 0;
+            for (int j = 0; j < n; j++)
+                f += sc->M[r + (size_t)n * j] * ak[j] +
+                     sc->K[r + (size_t)n * j] * uk[j];
+            for (int b = 0; b < ni; b++) {
+                fc += cs->M_ii[a + (size_t)ni * b] * ak[is->sc_dof[b]];
+                fk += Kbb[a + (size_t)ni * b] * uk[is->sc_dof[b]];
+            }
+            for (int s_ = 0; s_ < S; s_++)
+                fc += cs->m_di[s_ + (size_t)S * a] * qdd[s_];
+            F[a] = f;
+            Fk[a] = fk;
+            err = fmax(err, fabs(f - fc - fk));
+            big = fmax(big, fabs(f));
+            pF[a] = fmax(pF[a], fabs(f));
+            pK[a] = fmax(pK[a], fabs(fk));
+        }
+        for (int j = 0; j < 6; j++) {
+            double rf = 0, rk = 0;
+            for (int a = 0; a < ni; a++) {
+                rf += T[a + ni * j] * F[a];
+                rk += T[a + ni * j] * Fk[a];
+                kbig = fmax(kbig, fabs(Fk[a]));
+            }
+            rerr = fmax(rerr, fabs(rk));
+            rbig = fmax(rbig, fabs(rf));
+        }
+    }
+    double smin = 1e300, smax = 0;
+    int amax = 0;
+    for (int a = 0; a < ni; a++) {
+        double sh = pF[a] > 0 ? pK[a] / pF[a] : 0;
+        smin = fmin(smin, sh);
+        if (sh > smax)
+            smax = sh, amax = a;
+    }
+    char dn[32];
+    dof_name(is, amax, dn, sizeof dn);
+    printf("# %s: interface force per DOF, peak |K_bb u_b| / peak |F|: "
+           "%.3g .. %.3g (at %s); resultant about 101: |T^T K_bb u_b| "
+           "%.2e of the largest resultant %.4g\n", is->name, smin, smax, dn,
+           rerr / rbig, rbig);
+    CHECK(err <= MP_IFORCE_RTOL * big, "%s: the interface force at the %d "
+          "DOFs of 4 grids, (M u'' + K u)_b of the physical transient, = "
+          "M_ii u_b'' + m_is q'' + K_bb u_b (Craig-Bampton) to %.2e of %.4g",
+          is->name, ni, err / big, big);
+    CHECK(smax > 0.1 && rerr <= MP_IFORCE_RTOL * fmax(rbig, kbig),
+          "%s: the K_bb u_b term is up to %.3g of a DOF's peak force (the "
+          "rigid-body form M_ii R'' + m_is q'' alone is wrong per grid) but "
+          "0 in the resultant (%.2e)", is->name, smax, rerr / rbig);
+    free(q);
+    free(qdd);
+}
+
 static void check_job_km(const char *exe, const char *dir, const iset *is,
                          const frame *lv, const frame *sc,
                          const gm_cantilever *cs, int nt, double dt)
@@ -1195,7 +1317,9 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
     if (rc)
         return;
     char *js = NULL;
-    snprintf(args, sizeof args, "run '%s/job_d.ini' --json", dir);
+    /* gmss recover loads the spacecraft too (m0 = spacecraft): the
+       cheapest command that shows the comparison */
+    snprintf(args, sizeof args, "recover '%s/job_d.ini' --json", dir);
     rc = gmss_json(exe, args, &js);
     double rM = json_num_after(js, "\"M_ii_vs_table\":"),
            rm = json_num_after(js, "\"m_si_vs_table\":"),
@@ -1313,6 +1437,7 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
               "term is 0) = the physical u_o - phi_R u_i: worst %d_%s off "
               "%.2e of the largest %.4g (<= %.0e)", sc_node_id(wd / 6),
               cnm[wd % 6], qd * MP_TRAN_RTOL, bigd, MP_TRAN_RTOL);
+        iface_force_check(is, sc, cs, nt, u, udd);
     } else {
         CHECK(0, "job C: physical coupled eigen-solution");
     }
