@@ -1119,10 +1119,13 @@ static int csv_fields(char *line, char **f, int cap)
 /* Exact peaks of BASENAME_base_verify.csv for `kind` (displacements,
  * accelerations) at the 9 spacecraft nodes x 6: pk[node * 6 + comp], NAN
  * where the file has none; the number of rows read. */
-static int verify_peaks(const char *path, const char *kind, double *pk)
+static int verify_peaks(const char *path, const char *kind, double *pk,
+                        double *bd)
 {
     for (int k = 0; k < 54; k++)
         pk[k] = NAN;
+    for (int k = 0; bd && k < 54; k++)
+        bd[k] = NAN;
     FILE *f = fopen(path, "r");
     if (!f)
         return -1;
@@ -1141,6 +1144,8 @@ static int verify_peaks(const char *path, const char *kind, double *pk)
         if (node < 0 || q < 0)
             continue;
         pk[node * 6 + q] = strtod(fl[13], NULL);
+        if (bd)
+            bd[node * 6 + q] = strtod(fl[12], NULL);
         nrow++;
     }
     fclose(f);
@@ -1277,6 +1282,104 @@ static void iface_force_check(const iset *is, const frame *sc,
     free(qdd);
 }
 
+/* Job E: job C with the spacecraft truncated to its MP_TRUNC_S lowest
+ * cantilevered modes (modes file and table cut; K and M whole), truncation
+ * on: the bounds of gmss verify (paper ABS / ABS, the job's one case) at the
+ * non-interface spacecraft DOFs against the peaks of the physical LV +
+ * spacecraft with every mode (pa absolute accelerations, pd displacements
+ * relative to the interface).  The corrections (phi_R R_i'' and
+ * ||(DTM_static - sum_s phi_s m_si / omega_s^2) R_i''||) carry the cut
+ * modes' quasi-static part only, so they are not bounds of the cut
+ * modes' dynamics: measured min bound / physical, displacements 1.005
+ * (n_i 15) and 0.898 (n_i 24), absolute accelerations 0.93 and 0.66; with
+ * truncation off the displacement bounds are 0.08 of the physical peaks
+ * (the cut modes carry ~90 % of the displacement).  The check: the
+ * residual term lifts the displacement bound from below MP_TRUNC_OFF_MAX
+ * to above MP_TRUNC_ON_MIN of the physical peak (the DTM_static of
+ * several grids is wired and carries the cut modes' static part; a
+ * wrong layout or sign leaves it near the "off" value). */
+#define MP_TRUNC_S 8
+#define MP_TRUNC_OFF_MAX 0.2
+#define MP_TRUNC_ON_MIN 0.8
+static void check_job_trunc(const char *exe, const char *dir, const iset *is,
+                            const gm_cantilever *cs, const double *pa,
+                            const double *pd)
+{
+    int St = MP_TRUNC_S, ni = is->ni;
+    int ids[9];
+    for (int p = 0; p < 9; p++)
+        ids[p] = sc_node_id(p);
+    double *sh = calloc((size_t)St * 54, sizeof *sh);
+    for (int k = 0; k < St; k++)
+        for (int o = 0; o < cs->no; o++)
+            sh[(size_t)k * 54 + cs->idof_o[o]] = cs->phi[o + (size_t)cs->no * k];
+    char nm[4][GM_NAME_MAX] = {"mode", "freq_hz", "zeta", "genmass"};
+    double row[4 * MP_TRUNC_S];
+    for (int k = 0; k < St; k++) {
+        row[4 * k] = k + 1;
+        row[4 * k + 1] = sqrt(cs->lambda[k]) / (2 * PI);
+        row[4 * k + 2] = 0;
+        row[4 * k + 3] = 1;
+    }
+    int rc = put_modes(dir, "sc_t.h5", St, cs->lambda, 9, ids, sh,
+                       "TRUNCATED") ||
+             put_table(dir, "sc_t.csv", 4, St, nm, row) ||
+             text_variant(dir, "job_c.ini", "km_t4.ini", "sc.h5", "sc_t.h5") ||
+             text_variant(dir, "km_t4.ini", "km_t5.ini", "sc_a.csv",
+                          "sc_t.csv") ||
+             text_variant(dir, "km_t5.ini", "job_e.ini", "basename = job_c",
+                          "basename = job_e") ||
+             text_variant(dir, "job_e.ini", "job_f.ini", "truncation = on",
+                          "truncation = off") ||
+             text_variant(dir, "job_f.ini", "job_f2.ini", "basename = job_e",
+                          "basename = job_f");
+    free(sh);
+    CHECK(rc == 0, "job E: the spacecraft cut to %d of %d modes written", St,
+          cs->nmode);
+    if (rc)
+        return;
+    double rmin[2][2] = {{1e300, 1e300}, {1e300, 1e300}};
+    for (int pass = 0; pass < 2; pass++) {
+        char args[1024], path[600];
+        snprintf(args, sizeof args, "verify '%s/%s' --json", dir,
+                 pass ? "job_f2.ini" : "job_e.ini");
+        char *js = NULL;
+        int r = gmss_json(exe, args, &js);
+        free(js);
+        snprintf(path, sizeof path, "%s/%s_base_verify.csv", dir,
+                 pass ? "job_f" : "job_e");
+        double pk[54], ba[54], bd[54];
+        int na = r == 0 ? verify_peaks(path, "accelerations", pk, ba) : -1;
+        int nd = r == 0 ? verify_peaks(path, "displacements", pk, bd) : -1;
+        CHECK(r == 0 && na > 0 && nd > 0, "job %s (%d modes, truncation "
+              "%s): gmss verify exit %d, %d / %d rows", pass ? "F" : "E", St,
+              pass ? "off" : "on", r, na, nd);
+        for (int j = 0; j < 54; j++) {
+            int isi = 0;
+            for (int a = 0; a < ni; a++)
+                isi |= is->sc_dof[a] == j;
+            if (isi || j < 24) /* the interface grids' nodes */
+                continue;
+            if (!isnan(ba[j]) && pa[j] > 0)
+                rmin[pass][0] = fmin(rmin[pass][0], ba[j] / pa[j]);
+            if (!isnan(bd[j]) && pd[j] > 0)
+                rmin[pass][1] = fmin(rmin[pass][1], bd[j] / pd[j]);
+        }
+    }
+    printf("# %s, spacecraft cut to %d modes, paper ABS/ABS bound / "
+           "physical peak at the deck and top grids: truncation on: "
+           "absolute accelerations >= %.4g, displacements >= %.4g; off "
+           "(relative accelerations, no residual): %.4g, %.4g\n", is->name,
+           St, rmin[0][0], rmin[0][1], rmin[1][0], rmin[1][1]);
+    CHECK(rmin[0][1] >= MP_TRUNC_ON_MIN && rmin[1][1] <= MP_TRUNC_OFF_MAX,
+          "job E (%s, %d of %d modes): the displacement bounds at the deck "
+          "and top grids / the physical peaks with every mode: min %.4g "
+          "with the DTM_static residual (>= %g), %.4g without (<= %g); not "
+          "bounds of a cut spacecraft (doc/recovery.md)", is->name, St,
+          cs->nmode, rmin[0][1], MP_TRUNC_ON_MIN, rmin[1][1],
+          MP_TRUNC_OFF_MAX);
+}
+
 static void check_job_km(const char *exe, const char *dir, const iset *is,
                          const frame *lv, const frame *sc,
                          const gm_cantilever *cs, int nt, double dt)
@@ -1344,8 +1447,8 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
     free(js);
     double vacc[54], vdis[54];
     snprintf(path, sizeof path, "%s/job_c_base_verify.csv", dir);
-    int na = rc == 0 ? verify_peaks(path, "accelerations", vacc) : -1;
-    int nd = rc == 0 ? verify_peaks(path, "displacements", vdis) : -1;
+    int na = rc == 0 ? verify_peaks(path, "accelerations", vacc, NULL) : -1;
+    int nd = rc == 0 ? verify_peaks(path, "displacements", vdis, NULL) : -1;
     CHECK(npk == ni && na > 0 && nd > 0, "job C: %d interface peaks, %d "
           "acceleration and %d displacement rows in %s", npk, na, nd, path);
     if (npk != ni || na <= 0 || nd <= 0)
@@ -1438,6 +1541,7 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
               "%.2e of the largest %.4g (<= %.0e)", sc_node_id(wd / 6),
               cnm[wd % 6], qd * MP_TRAN_RTOL, bigd, MP_TRAN_RTOL);
         iface_force_check(is, sc, cs, nt, u, udd);
+        check_job_trunc(exe, dir, is, cs, pa, pd);
     } else {
         CHECK(0, "job C: physical coupled eigen-solution");
     }
