@@ -139,9 +139,17 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
         int q = mp ? st->dof_comp[a] : a;
         int pa = mp ? gm_modeset_point_index(m, g) : pi;
         idof_i[a] = -1;
-        for (int r = 0; pa >= 0 && r < n && idof_i[a] < 0; r++)
-            if (pt[r] == pa && cp[r] == q)
+        int nrow = 0;
+        for (int r = 0; pa >= 0 && r < n; r++)
+            if (pt[r] == pa && cp[r] == q && nrow++ == 0)
                 idof_i[a] = r;
+        if (nrow > 1) {
+            s = gm_err_set(e, GMSS_E_FORMAT,
+                           "interface DOF %d of %d, grid %d component %s, is "
+                           "%d rows of the matrices (each DOF once)",
+                           a + 1, nit, g, run_comp_names[q], nrow);
+            goto done;
+        }
         if (idof_i[a] < 0) {
             s = gm_err_set(e, GMSS_E_FORMAT,
                            "the matrices lack interface DOF %d of %d, grid "
