@@ -155,11 +155,14 @@ int run_report_conservatism(gm_report *r, run_state *st, gm_err *e)
               "(LTM_static from [inputs] spacecraft_ltm, so the bounds carry "
               "the member-load truncation correction of method section 8)"
             : "",
-        st->dtm_i && st->c->truncation
+        !(st->dtm_i && st->c->truncation) ? ""
+        : st->c->spacecraft_ltm
             ? " minus (DTM_static - sum_s phi_bs m_si / omega_s^2) Psi "
               "Q''(t) (DTM_static from the displacements of [inputs] "
               "spacecraft_ltm)"
-            : "",
+            : " minus (DTM_static - sum_s phi_bs m_si / omega_s^2) Psi "
+              "Q''(t) (DTM_static = K_oo^-1 M phi_R from the spacecraft's K "
+              "and M, a multi-point interface)",
         acc);
     if (!s)
         s = report_paragraph(r, para, e);
