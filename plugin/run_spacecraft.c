@@ -49,17 +49,20 @@ static int read_km(const char *path, const char *what, char letter,
     return GMSS_OK;
 }
 
-/* spacecraft_k / spacecraft_m: phi_R, M_ii and m_si from the matrices
- * (core/scmodal, CHOLMOD) with the mode shapes of the modes file (unit
- * modal mass by now) on the o-set; replace the tables' values, compared
- * with them when the tables give them.  DOF rows: the matrices' own labels
- * (punch DMIG), or — OP4 and OP2 matrices carry none — the modes file's
- * points in order, T1..R3 each. */
 /* Several grids (issue 17): the tables given with K and M (M_ii, m_si,
  * K_bb) are compared entry by entry, relative to the largest K/M entry;
  * above this a warning (the 0.1 % the run allows between two sources of
  * M_ii; a table written with 9 digits from the same model is ~1e-9). */
 #define RUN_KM_TAB_TOL 1e-3
+
+/* spacecraft_k / spacecraft_m: phi_R, M_ii and m_si from the matrices
+ * (core/scmodal, CHOLMOD) with the mode shapes of the modes file (unit
+ * modal mass by now) on the o-set; replace the tables' values, compared
+ * with them when the tables give them.  DOF rows: the matrices' own labels
+ * (punch DMIG), or — OP4 and OP2 matrices carry none — the modes file's
+ * points in order, T1..R3 each.  Several grids (issue 17): the n_i
+ * interface DOFs of interface_grids, also K_bb (into st->K_bbs) and
+ * phi_R / DTM_static at every point in the [point][6][n_i] layout. */
 static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
 {
     const gm_job *c = st->c;
