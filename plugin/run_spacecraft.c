@@ -232,8 +232,9 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
         dm = fmax(dm, fabs(out.m_si[k] - st->m_si[k]));
         mbig = fmax(mbig, fabs(out.m_si[k]));
     }
-    for (int k = 0; mp && st->K_bbs && k < nit * nit; k++) {
-        dK = fmax(dK, fabs(out.K_bb[k] - st->K_bbs[k]));
+    for (int k = 0; mp && k < nit * nit; k++) {
+        if (st->K_bbs)
+            dK = fmax(dK, fabs(out.K_bb[k] - st->K_bbs[k]));
         Kbig = fmax(Kbig, fabs(out.K_bb[k]));
     }
     double rM = st->have_tab_mass ? dM / fmax(Mbig, 1e-300) : NAN;
@@ -337,12 +338,19 @@ static int spacecraft_km(run_state *st, const gm_modeset *m, gm_err *e)
             c->spacecraft_k, c->spacecraft_m, n,
             lab ? "DOF labels of the matrix" : "rows = the modes file's points",
             mkm,
-            out.determinate == 1   ? "statically determinate"
+            mp                     ? "of several grids, redundant by design"
+            : out.determinate == 1 ? "statically determinate"
             : out.determinate == 0 ? "NOT determinate (accepted)"
                                    : "not checked (no basic-system grids)",
             out.rigid_diff_rel, out.genmass_maxdev, rM, rm,
-            mp ? " (several grids: redundant by design, K_bb from K and M)"
-               : "");
+            mp ? "; K_bb from K and M" : "");
+    if (mp)
+        gm_logf(st->log, GMSS_LOG_INFO, "spacecraft from K and M: boundary "
+                "stiffness K_bb (%d x %d), largest entry %.9g; vs %s: %.3g "
+                "relative", nit, nit, Kbig,
+                c->spacecraft_boundary_stiffness
+                    ? c->spacecraft_boundary_stiffness : "no table",
+                rK);
     json_t *jk = run_js_obj(st, st->js, "spacecraft_km");
     run_js_set(st, jk, "dofs", json_integer(n));
     run_js_set(st, jk, "mass", run_js_num("%.12g", mkm));
