@@ -180,7 +180,6 @@ static const gm_job *stage_options_(const gmss_options *o, int recovery,
     free(ini);
     return s ? NULL : job;
 }
-#define stage_options(o, job, e) stage_options_(o, 0, job, e)
 
 /* A throw-away summary object for the stages' JSON keys (the runner's
  * stages write them; a host reads the numbers through the getters). */
@@ -206,6 +205,52 @@ static void state_end_json(run_state *st)
     json_decref(st->js);
     json_decref(st->jev);
     st->js = st->jev = NULL;
+}
+
+/* What every stage entry point holds while it runs: the error, the parsed
+ * options (opts, job_free'd by stage_end), the job the run_state points at
+ * (a shallow copy of opts a stage may adjust: gmss_recover's m0), the
+ * run_state and the session's log. */
+typedef struct stage_ctx {
+    gm_err e;
+    gm_job opts;
+    gm_job job;
+    run_state st;
+    gm_log log;
+} stage_ctx;
+
+static void stage_state_free(run_state *st);
+
+/* The prologue of every stage: fn's n arguments arg[] (named name[], in
+ * the order the message names the first NULL one) must not be NULL; the
+ * options parsed (recovery: the gmss_recover rules, checks = 1 of
+ * job_parse_options) and x->st begun on them.  Not GMSS_OK: the status,
+ * the thread's last error set, nothing to free. */
+static gmss_status stage_begin(stage_ctx *x, const char *fn,
+                               const void *const *arg,
+                               const char *const *name, int n,
+                               gmss_session *s, const gmss_options *o,
+                               int recovery)
+{
+    for (int k = 0; k < n; k++)
+        if (!arg[k])
+            return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn, name[k]);
+    gm_err_clear(&x->e);
+    if (!stage_options_(o, recovery, &x->opts, &x->e))
+        return stg_fail_err(&x->e);
+    x->job = x->opts;
+    state_begin(&x->st, &x->job, &x->log, s);
+    return GMSS_OK;
+}
+
+/* The epilogue: frees what stage_begin and stage_state made (a stage frees
+ * what it made itself and no result took first); rc nonzero: x->e becomes
+ * the thread's last error. */
+static gmss_status stage_end(stage_ctx *x, int rc)
+{
+    stage_state_free(&x->st);
+    job_free(&x->opts);
+    return rc ? stg_fail_err(&x->e) : GMSS_OK;
 }
 
 /* ---- options ------------------------------------------------------------------ */
@@ -1019,48 +1064,41 @@ GMSS_API gmss_status gmss_recover(gmss_session *s, const gmss_lvmodes *lv,
                                   const gmss_options *opts,
                                   gmss_recovery **out)
 {
-    if (!out || !lv)
-        return stg_fail(GMSS_E_ARG, "gmss_recover: NULL %s",
-                        out ? "LV mode set" : "out");
-    gm_err e;
-    gm_err_clear(&e);
-    gm_job tmp;
-    const gm_job *o = stage_options_(opts, 1, &tmp, &e);
-    if (!o)
-        return stg_fail_err(&e);
-    gm_job job = *o; /* shallow: m0 is the stage's own */
-    int m0 = 0, r = effective_m0(lv, o, &m0, &e);
-    job.m0 = (job_m0)m0;
-    run_state st;
-    gm_log log;
-    state_begin(&st, &job, &log, s);
+    stage_ctx x;
+    const void *arg[] = {out, lv};
+    static const char *const nm[] = {"out", "LV mode set"};
+    gmss_status b = stage_begin(&x, "gmss_recover", arg, nm, 2, s, opts, 1);
+    if (b)
+        return b;
+    run_state *st = &x.st;
+    /* x.job is a shallow copy of the options: m0 is the stage's own */
+    int m0 = 0, r = effective_m0(lv, &x.opts, &m0, &x.e);
+    x.job.m0 = (job_m0)m0;
     if (!r)
-        r = stage_state(&st, lv, NULL, &e);
+        r = stage_state(st, lv, NULL, &x.e);
     if (!r)
-        r = run_stage_recover(&st, &e);
+        r = run_stage_recover(st, &x.e);
     gmss_recovery *rc = r ? NULL : calloc(1, sizeof *rc);
     if (!r && !rc)
-        r = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+        r = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
     if (!r) {
         ref_init(&rc->ref);
-        rc->rec = st.rec;
-        rc->Psi_i = st.Psi_i;
-        memset(&st.rec, 0, sizeof st.rec);
-        st.Psi_i = NULL;
-        rc->ni = st.ni;
-        memcpy(rc->icomp, st.icomp, sizeof rc->icomp);
-        memcpy(rc->M0_i, st.M0_i, sizeof rc->M0_i);
+        rc->rec = st->rec;
+        rc->Psi_i = st->Psi_i;
+        memset(&st->rec, 0, sizeof st->rec);
+        st->Psi_i = NULL;
+        rc->ni = st->ni;
+        memcpy(rc->icomp, st->icomp, sizeof rc->icomp);
+        memcpy(rc->M0_i, st->M0_i, sizeof rc->M0_i);
         rc->m0 = m0;
-        rc->rigid_threshold_hz = o->rigid_threshold_hz;
+        rc->rigid_threshold_hz = x.opts.rigid_threshold_hz;
         ref_take(&lv->ref);
         rc->lv = (gmss_lvmodes *)lv;
         *out = rc;
     }
-    recover_free(&st.rec);
-    free(st.Psi_i);
-    stage_state_free(&st);
-    job_free(&tmp);
-    return r ? stg_fail_err(&e) : GMSS_OK;
+    recover_free(&st->rec);
+    free(st->Psi_i);
+    return stage_end(&x, r);
 }
 
 GMSS_API gmss_status gmss_recovery_info(const gmss_recovery *r, size_t *L,
@@ -1138,60 +1176,56 @@ GMSS_API gmss_status gmss_accelerations(gmss_session *s,
                                         const gmss_options *opts,
                                         gmss_accels **out)
 {
-    if (!out || !r || !h)
-        return stg_fail(GMSS_E_ARG, "gmss_accelerations: NULL %s",
-                        !out ? "out" : !r ? "recovery" : "history");
+    stage_ctx x;
+    const void *arg[] = {out, r, h};
+    static const char *const nm[] = {"out", "recovery", "history"};
+    gmss_status b =
+        stage_begin(&x, "gmss_accelerations", arg, nm, 3, s, opts, 0);
+    if (b)
+        return b;
+    run_state *st = &x.st;
+    int rc = GMSS_OK;
     if (h->C != r->lv->C)
-        return stg_fail(GMSS_E_ARG, "gmss_accelerations: history %s has %d "
-                        "modes, the LV mode set %d composite modes",
+        rc = gm_err_set(&x.e, GMSS_E_ARG, "gmss_accelerations: history %s "
+                        "has %d modes, the LV mode set %d composite modes",
                         h->ev.name, h->C, r->lv->C);
-    if (h->ev.initial_state == JOB_INIT_FILE)
-        return stg_fail(GMSS_E_UNSUPPORTED, "gmss_accelerations: history %s: "
-                        "initial_state = file is not taken by the stages: "
-                        "give q and qd (their first samples)", h->ev.name);
-    gm_err e;
-    gm_err_clear(&e);
-    gm_job tmp;
-    const gm_job *o = stage_options(opts, &tmp, &e);
-    if (!o)
-        return stg_fail_err(&e);
-    gm_job job = *o;
-    run_state st;
-    gm_log log;
-    state_begin(&st, &job, &log, s);
-    int rc = recovered_state(&st, &job, r, NULL, &e);
-    st.ev = &h->ev;
-    st.nt = h->nt;
-    st.dt = h->dt;
-    st.qdd_c = h->qdd;
-    st.qd_c = h->qd;
-    st.q_c = h->q;
+    else if (h->ev.initial_state == JOB_INIT_FILE)
+        rc = gm_err_set(&x.e, GMSS_E_UNSUPPORTED, "gmss_accelerations: "
+                        "history %s: initial_state = file is not taken by "
+                        "the stages: give q and qd (their first samples)",
+                        h->ev.name);
     if (!rc)
-        rc = run_event_initial_state(&st, &e); /* issue 15 */
+        rc = recovered_state(st, &x.job, r, NULL, &x.e);
+    st->ev = &h->ev;
+    st->nt = h->nt;
+    st->dt = h->dt;
+    st->qdd_c = h->qdd;
+    st->qd_c = h->qd;
+    st->q_c = h->q;
     if (!rc)
-        rc = run_stage_accel(&st, &e);
+        rc = run_event_initial_state(st, &x.e); /* issue 15 */
+    if (!rc)
+        rc = run_stage_accel(st, &x.e);
     gmss_accels *a = rc ? NULL : calloc(1, sizeof *a);
     if (!rc && !a)
-        rc = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+        rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
     if (!rc) {
         ref_init(&a->ref);
-        a->nt = st.nt;
-        a->dt = st.dt;
-        a->start = st.start;
-        a->F_c = st.F_c;
-        a->Qdd = st.Qdd;
-        st.F_c = st.Qdd = NULL;
+        a->nt = st->nt;
+        a->dt = st->dt;
+        a->start = st->start;
+        a->F_c = st->F_c;
+        a->Qdd = st->Qdd;
+        st->F_c = st->Qdd = NULL;
         ref_take(&r->ref);
         a->r = (gmss_recovery *)r;
         ref_take(&h->ref);
         a->h = (gmss_history *)h;
         *out = a;
     }
-    free(st.F_c);
-    free(st.Qdd);
-    stage_state_free(&st);
-    job_free(&tmp);
-    return rc ? stg_fail_err(&e) : GMSS_OK;
+    free(st->F_c);
+    free(st->Qdd);
+    return stage_end(&x, rc);
 }
 
 GMSS_API gmss_status gmss_accels_info(const gmss_accels *a, size_t *nt,
@@ -1255,32 +1289,26 @@ GMSS_API gmss_status gmss_srs(gmss_session *s, const gmss_accels *a,
                               const gmss_spacecraft *sc,
                               const gmss_options *opts, gmss_spectra **out)
 {
-    if (!out || !a || !sc)
-        return stg_fail(GMSS_E_ARG, "gmss_srs: NULL %s",
-                        !out ? "out" : !a ? "accelerations" : "spacecraft");
-    gm_err e;
-    gm_err_clear(&e);
-    gm_job tmp;
-    const gm_job *o = stage_options(opts, &tmp, &e);
-    if (!o)
-        return stg_fail_err(&e);
-    gm_job job = *o;
-    run_state st;
-    gm_log log;
-    state_begin(&st, &job, &log, s);
+    stage_ctx x;
+    const void *arg[] = {out, a, sc};
+    static const char *const nm[] = {"out", "accelerations", "spacecraft"};
+    gmss_status b = stage_begin(&x, "gmss_srs", arg, nm, 3, s, opts, 0);
+    if (b)
+        return b;
+    run_state *st = &x.st;
     gm_table tv, tc;
     memset(&tv, 0, sizeof tv);
     memset(&tc, 0, sizeof tc);
     int nrig = 0;
     int32_t nunder = 0;
     double xv = 0, Amax = 0;
-    int rc = accel_state(&st, &job, a, sc, &e);
+    int rc = accel_state(st, &x.job, a, sc, &x.e);
     if (!rc)
-        rc = run_srs_v0(&st, &tv, &tc, &nrig, &xv, &Amax, &nunder, &e);
+        rc = run_srs_v0(st, &tv, &tc, &nrig, &xv, &Amax, &nunder, &x.e);
     gm_table_free(&tc);
     gmss_spectra *sp = rc ? NULL : calloc(1, sizeof *sp);
     if (!rc && !sp)
-        rc = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+        rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
     if (!rc) {
         ref_init(&sp->ref);
         sp->tv = tv;
@@ -1288,9 +1316,7 @@ GMSS_API gmss_status gmss_srs(gmss_session *s, const gmss_accels *a,
         *out = sp;
     }
     gm_table_free(&tv);
-    stage_state_free(&st);
-    job_free(&tmp);
-    return rc ? stg_fail_err(&e) : GMSS_OK;
+    return stage_end(&x, rc);
 }
 
 GMSS_API gmss_status gmss_spectra_info(const gmss_spectra *sp, size_t *nrow,
@@ -1348,48 +1374,40 @@ GMSS_API gmss_status gmss_bound(gmss_session *s, const gmss_accels *a,
                                 const gmss_spacecraft *sc,
                                 const gmss_options *opts, gmss_bounds **out)
 {
-    if (!out || !a || !sc)
-        return stg_fail(GMSS_E_ARG, "gmss_bound: NULL %s",
-                        !out ? "out" : !a ? "accelerations" : "spacecraft");
-    gm_err e;
-    gm_err_clear(&e);
-    gm_job tmp;
-    const gm_job *o = stage_options(opts, &tmp, &e);
-    if (!o)
-        return stg_fail_err(&e);
-    gm_job job = *o;
-    run_state st;
-    gm_log log;
-    state_begin(&st, &job, &log, s);
-    int rc = accel_state(&st, &job, a, sc, &e);
+    stage_ctx x;
+    const void *arg[] = {out, a, sc};
+    static const char *const nm[] = {"out", "accelerations", "spacecraft"};
+    gmss_status b = stage_begin(&x, "gmss_bound", arg, nm, 3, s, opts, 0);
+    if (b)
+        return b;
+    run_state *st = &x.st;
+    int rc = accel_state(st, &x.job, a, sc, &x.e);
     if (!rc)
-        rc = run_load_weights(&st, &e);
+        rc = run_load_weights(st, &x.e);
     if (!rc)
-        rc = run_make_cases(&st, &e);
+        rc = run_make_cases(st, &x.e);
     if (!rc)
-        rc = run_stage_bound(&st, &e);
-    gmss_bounds *b = rc ? NULL : calloc(1, sizeof *b);
-    if (!rc && !b)
-        rc = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+        rc = run_stage_bound(st, &x.e);
+    gmss_bounds *bd = rc ? NULL : calloc(1, sizeof *bd);
+    if (!rc && !bd)
+        rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
     if (!rc) {
-        ref_init(&b->ref);
-        b->res = st.res;
-        b->diag = st.diag;
-        b->iface = st.iface;
-        b->niface = st.niface;
-        b->ni = st.ni;
-        memcpy(b->icomp, st.icomp, sizeof b->icomp);
-        memset(&st.res, 0, sizeof st.res);
-        memset(&st.diag, 0, sizeof st.diag);
-        st.iface = NULL;
-        *out = b;
+        ref_init(&bd->ref);
+        bd->res = st->res;
+        bd->diag = st->diag;
+        bd->iface = st->iface;
+        bd->niface = st->niface;
+        bd->ni = st->ni;
+        memcpy(bd->icomp, st->icomp, sizeof bd->icomp);
+        memset(&st->res, 0, sizeof st->res);
+        memset(&st->diag, 0, sizeof st->diag);
+        st->iface = NULL;
+        *out = bd;
     }
-    gm_results_free(&st.res);
-    bound_diag_free(&st.diag);
-    free(st.iface);
-    stage_state_free(&st);
-    job_free(&tmp);
-    return rc ? stg_fail_err(&e) : GMSS_OK;
+    gm_results_free(&st->res);
+    bound_diag_free(&st->diag);
+    free(st->iface);
+    return stage_end(&x, rc);
 }
 
 GMSS_API gmss_status gmss_bounds_info(const gmss_bounds *b, size_t *ncase,
