@@ -343,6 +343,25 @@ extern const char *const run_vk_name[VK_N];
 void run_vitem_label(const run_state *st, int kind, const vitem *it,
                      char *buf, size_t cap);
 int run_stage_verify(run_state *st, gm_err *e);
+/* The computing half of run_stage_verify (also plugin/stages.c
+ * gmss_verify): the exact coupled transient of the event (method §9).
+ * peak_q[S] max_t |q_s(t)|; peak_ni[ni] the interface accelerations, DOF
+ * order; vp output rows (members: the vnm first, the linear components of
+ * every element-result block in order; then displacement and acceleration
+ * of every point x 6; then the ni interface force rows; only the last with
+ * no modeset) and vpeak[vp] their peaks (NULL when vp = 0); cp the coupled
+ * system integrated, Om0 its Omega_l with a static start.  Free with
+ * run_vpeaks_free. */
+typedef struct run_vpeaks {
+    double *peak_q;
+    double peak_ni[RUN_MAX_NI];
+    size_t vp, vnm;
+    double *vpeak;
+    gm_tr_coupled cp;
+    double *Om0;
+} run_vpeaks;
+int run_verify_transient(run_state *st, run_vpeaks *v, gm_err *e);
+void run_vpeaks_free(run_vpeaks *v);
 
 /* ---- run_outputs.c ---- */
 int run_out_path(const run_state *st, const char *suffix, char *buf,

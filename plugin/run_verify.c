@@ -166,11 +166,14 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
     const gm_modeset *m = st->scm;
     size_t L = (size_t)st->rec.L, S = (size_t)st->S, N = L + S;
     size_t nm = 0;
-    for (int32_t b = 0; b < m->nelemres; b++)
+    /* no modeset (a spacecraft from arrays, plugin/stages.c): the
+       interface force rows only */
+    int32_t nblk = m ? m->nelemres : 0;
+    for (int32_t b = 0; b < nblk; b++)
         for (int32_t c = 0; c < m->elemres[b].ncomp; c++)
             if (bound_comp_nonlinear(m->elemres[b].comp[c]) == 0)
                 nm += (size_t)m->elemres[b].nitem;
-    size_t ng = gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
+    size_t ng = m && gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
     /* issue 16: the ni interface force rows last */
     size_t p = nm + 2 * ng + (size_t)st->ni;
     *p_out = 0;
@@ -188,7 +191,7 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
                           "the %zu x %zu output maps", p, N);
     }
     size_t r = 0, ni = (size_t)st->ni;
-    for (int32_t b = 0; b < m->nelemres; b++) {
+    for (int32_t b = 0; b < nblk; b++) {
         const gm_elemres *er = &m->elemres[b];
         size_t nrow = (size_t)er->nitem * (size_t)er->ncomp;
         const double *ltm =
@@ -528,37 +531,45 @@ static int verify_massive(run_state *st, const gm_bound_case_diag *cd,
     return below;
 }
 
-int run_stage_verify(run_state *st, gm_err *e)
+void run_vpeaks_free(run_vpeaks *v)
 {
+    free(v->peak_q);
+    free(v->vpeak);
+    free(v->Om0);
+    memset(v, 0, sizeof *v);
+}
+
+int run_verify_transient(run_state *st, run_vpeaks *v, gm_err *e)
+{
+    memset(v, 0, sizeof *v);
     const gm_recovery *r = &st->rec;
     int L = r->L, S = st->S, nt = st->nt;
     double *F_l = gm_calloc_array((size_t)L * nt, sizeof(double));
-    double *peak_q = gm_calloc_array((size_t)S, sizeof(double));
-    double peak_Ri[RUN_MAX_NI] = {0}, peak_ni[RUN_MAX_NI] = {0};
-    ratio_item *it = gm_calloc_array((size_t)S, sizeof(ratio_item));
-    if (!F_l || !peak_q || !it) {
+    v->peak_q = gm_calloc_array((size_t)S, sizeof(double));
+    if (!F_l || !v->peak_q) {
         free(F_l);
-        free(peak_q);
-        free(it);
+        run_vpeaks_free(v);
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     }
     recover_forcing(r, nt, st->F_c, F_l); /* */
     /* conservatism of member loads, displacements, accelerations (issue 6):
        their exact peaks through output maps of the coupled coordinates */
     size_t vp = 0, vnm = 0;
-    double *vCx = NULL, *vCa = NULL, *vpeak = NULL;
+    double *vCx = NULL, *vCa = NULL;
     int s = verify_maps(st, &vp, &vnm, &vCx, &vCa, e);
-    if (!s && vp > 0 && !(vpeak = gm_calloc_array(vp, sizeof(double))))
+    if (!s && vp > 0 && !(v->vpeak = gm_calloc_array(vp, sizeof(double))))
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     if (s) {
         free(F_l);
-        free(peak_q);
-        free(it);
+        run_vpeaks_free(v);
         free(vCx);
         free(vCa);
         return s;
     }
-    if (vp == 0 && (st->scm->nelemres > 0 || gm_modeset_has_shapes(st->scm)))
+    v->vp = vp;
+    v->vnm = vnm;
+    if (vp == 0 && st->scm &&
+        (st->scm->nelemres > 0 || gm_modeset_has_shapes(st->scm)))
         gm_logf(st->log, GMSS_LOG_WARNING,
                 "verification: member loads and grid responses not compared "
                 "(the output map would exceed %.0f values); q_s only",
@@ -569,50 +580,66 @@ int run_stage_verify(run_state *st, gm_err *e)
     phys.Cx = vCx;
     phys.Ca = vCa;
     phys.ldc = vp;
-    phys.peak_y = vpeak;
-    gm_tr_coupled cp;
-    memset(&cp, 0, sizeof cp);
-    cp.S = (size_t)S;
-    cp.L = (size_t)L;
-    cp.ni = (size_t)st->ni;
-    cp.omega_s = st->omega_s;
-    cp.xi_s = st->xi_s;
-    cp.m_si = st->m_si_i;
-    cp.ldmsi = (size_t)S;
-    cp.M_ii = st->M_ii_i;
-    cp.Omega_l = r->Omega;
-    cp.xi_l = r->xi;
-    cp.Psi = st->Psi_i;
-    cp.ldpsi = (size_t)st->ni;
-    cp.M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
-    cp.K_bb = st->K_bbs; /* issue 17: a multi-point interface */
-    cp.K0 = st->K0;
+    phys.peak_y = v->vpeak;
+    gm_tr_coupled *cp = &v->cp;
+    memset(cp, 0, sizeof *cp);
+    cp->S = (size_t)S;
+    cp->L = (size_t)L;
+    cp->ni = (size_t)st->ni;
+    cp->omega_s = st->omega_s;
+    cp->xi_s = st->xi_s;
+    cp->m_si = st->m_si_i;
+    cp->ldmsi = (size_t)S;
+    cp->M_ii = st->M_ii_i;
+    cp->Omega_l = r->Omega;
+    cp->xi_l = r->xi;
+    cp->Psi = st->Psi_i;
+    cp->ldpsi = (size_t)st->ni;
+    cp->M0 = st->c->m0 == JOB_M0_ZERO ? NULL : st->M0_i;
+    cp->K_bb = st->K_bbs; /* issue 17: a multi-point interface */
+    cp->K0 = st->K0;
     s = run_span_progress(st, "exact coupled transient", 0.0, e);
     /* issue 15: a quasi-static start begins in the coupled system's static
        equilibrium under F_l(0), the new spacecraft included */
-    double *Om0 = NULL;
     if (!s && st->start == GM_START_STATIC) {
-        if (!(Om0 = gm_calloc_array((size_t)L, sizeof(double))))
+        if (!(v->Om0 = gm_calloc_array((size_t)L, sizeof(double))))
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         else
-            run_coupled_desc(st, Om0, &cp);
+            run_coupled_desc(st, v->Om0, cp);
     }
     if (!s)
-        s = gm_tr_coupled_run(&cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
-                              peak_q, NULL, NULL, peak_ni, vp ? &phys : NULL,
-                              e);
-    for (int a = 0; a < st->ni; a++) /* n6 components, zero outside i */
-        peak_Ri[st->icomp[a]] = peak_ni[a];
+        s = gm_tr_coupled_run(cp, st->dt, (size_t)nt, F_l, (size_t)L, NULL,
+                              v->peak_q, NULL, NULL, v->peak_ni,
+                              vp ? &phys : NULL, e);
     free(F_l);
     free(vCx);
     free(vCa);
     if (s) {
-        free(peak_q);
-        free(it);
-        free(vpeak);
-        free(Om0);
+        run_vpeaks_free(v);
         return gm_err_prefix(e, "verification transient (event %s): ",
                              st->ev->name);
+    }
+    return GMSS_OK;
+}
+
+int run_stage_verify(run_state *st, gm_err *e)
+{
+    int S = st->S, L = st->rec.L, nt = st->nt;
+    run_vpeaks vk;
+    int s = run_verify_transient(st, &vk, e);
+    if (s)
+        return s;
+    double *peak_q = vk.peak_q, *vpeak = vk.vpeak, *Om0 = vk.Om0;
+    const double *peak_ni = vk.peak_ni;
+    size_t vp = vk.vp, vnm = vk.vnm;
+    gm_tr_coupled cp = vk.cp;
+    double peak_Ri[RUN_MAX_NI] = {0};
+    for (int a = 0; a < st->ni; a++) /* n6 components, zero outside i */
+        peak_Ri[st->icomp[a]] = peak_ni[a];
+    ratio_item *it = gm_calloc_array((size_t)S, sizeof(ratio_item));
+    if (!it) {
+        run_vpeaks_free(&vk);
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     }
     int ev_index = (int)(st->ev - st->c->events);
     gm_logf(st->log, GMSS_LOG_INFO,
