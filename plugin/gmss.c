@@ -1901,6 +1901,20 @@ static const gmss_api api_ = {
     .bounds_case = gmss_bounds_case,
     .bounds_qs_copy = gmss_bounds_qs_copy,
     .bounds_iface_copy = gmss_bounds_iface_copy,
+    .bounds_resultset = gmss_bounds_resultset,
+    .bounds_grid_info = gmss_bounds_grid_info,
+    .bounds_grid_copy = gmss_bounds_grid_copy,
+    .bounds_elem_info = gmss_bounds_elem_info,
+    .bounds_elem_component = gmss_bounds_elem_component,
+    .bounds_elem_copy = gmss_bounds_elem_copy,
+    .verify = gmss_verify,
+    .verification_destroy = gmss_verification_destroy,
+    .verification_info = gmss_verification_info,
+    .verification_peaks_copy = gmss_verification_peaks_copy,
+    .verification_qs_ratio_copy = gmss_verification_qs_ratio_copy,
+    .verification_rows_copy = gmss_verification_rows_copy,
+    .verification_row_label = gmss_verification_row_label,
+    .verification_rows_case_copy = gmss_verification_rows_case_copy,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

@@ -91,6 +91,26 @@ struct gmss_bounds {
     gm_bound_diag diag;
     double *iface;
     int niface, ni, icomp[6];
+    /* what gmss_verify integrates again: the inputs (references) and the
+       options the bound ran with */
+    gmss_accels *a;
+    gmss_spacecraft *sc;
+    gmss_options opts;
+};
+
+/* gmss_verify's result: the exact coupled transient's peaks (run_vpeaks)
+ * and, per case of the bound, bound / exact peak */
+struct gmss_verification {
+    stg_ref ref;
+    gmss_bounds *b;
+    int S, ncase;
+    double *peak_q;        /* [S] */
+    double peak_acc[6];    /* interface accelerations T1..R3, 0 outside */
+    size_t nrow, nmem;     /* output rows (run_vpeaks vp, vnm) */
+    double *peak;          /* [nrow] */
+    int32_t *kind, *id, *sub, *blk, *comp; /* [nrow] row labels */
+    double *qs_ratio;      /* [ncase][S] */
+    double *bound, *ratio; /* [ncase][nrow] */
 };
 
 /* ---- helpers ------------------------------------------------------------------ */
@@ -1366,6 +1386,9 @@ GMSS_API void gmss_bounds_destroy(gmss_bounds *b)
         gm_results_free(&b->res);
         bound_diag_free(&b->diag);
         free(b->iface);
+        free(b->opts.text);
+        gmss_accels_destroy(b->a);
+        gmss_spacecraft_destroy(b->sc);
         free(b);
     }
 }
@@ -1389,8 +1412,14 @@ GMSS_API gmss_status gmss_bound(gmss_session *s, const gmss_accels *a,
     if (!rc)
         rc = run_stage_bound(st, &x.e);
     gmss_bounds *bd = rc ? NULL : calloc(1, sizeof *bd);
-    if (!rc && !bd)
+    char *otext = rc ? NULL : strdup(opts ? opts->text : "");
+    if (!rc && (!bd || !otext)) {
+        free(bd);
+        free(otext);
         rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
+    }
+    if (!rc)
+        bd->opts.text = otext;
     if (!rc) {
         ref_init(&bd->ref);
         bd->res = st->res;
@@ -1402,6 +1431,10 @@ GMSS_API gmss_status gmss_bound(gmss_session *s, const gmss_accels *a,
         memset(&st->res, 0, sizeof st->res);
         memset(&st->diag, 0, sizeof st->diag);
         st->iface = NULL;
+        ref_take(&a->ref);
+        bd->a = (gmss_accels *)a;
+        ref_take(&sc->ref);
+        bd->sc = (gmss_spacecraft *)sc;
         *out = bd;
     }
     gm_results_free(&st->res);
@@ -1488,5 +1521,486 @@ GMSS_API gmss_status gmss_bounds_iface_copy(const gmss_bounds *b, size_t k,
         if (F_res)
             F_res[c] = row[RUN_IFACE_RES + c];
     }
+    return GMSS_OK;
+}
+
+/* ---- result sets of the bounds: member loads and grid responses --------- */
+
+/* the result set of case k (the bound's sets are its cases, in order) */
+static const gm_resultset *bounds_set(const char *fn, const gmss_bounds *b,
+                                      size_t k, gmss_status *st)
+{
+    *st = GMSS_E_ARG;
+    if (case_check(fn, b, k))
+        return NULL;
+    int n = b->res.nset, nc = b->diag.ncase;
+    if (n < nc) {
+        *st = stg_fail(GMSS_E_NOTFOUND, "%s: no result set of case %zu", fn,
+                       k);
+        return NULL;
+    }
+    *st = GMSS_OK;
+    return &b->res.set[n - nc + (int)k];
+}
+
+GMSS_API gmss_status gmss_bounds_resultset(const gmss_bounds *b, size_t k,
+                                           int32_t *subcase, size_t *ngrid,
+                                           size_t *nelem)
+{
+    gmss_status st;
+    const gm_resultset *rs = bounds_set("gmss_bounds_resultset", b, k, &st);
+    if (!rs)
+        return st;
+    if (subcase)
+        *subcase = rs->subcase;
+    if (ngrid)
+        *ngrid = (size_t)rs->ngridres;
+    if (nelem)
+        *nelem = (size_t)rs->nelemres;
+    return GMSS_OK;
+}
+
+static const gm_gridres *bounds_grid(const char *fn, const gmss_bounds *b,
+                                     size_t k, size_t g, gmss_status *st)
+{
+    const gm_resultset *rs = bounds_set(fn, b, k, st);
+    if (!rs)
+        return NULL;
+    *st = GMSS_E_ARG;
+    if (g >= (size_t)rs->ngridres) {
+        stg_fail(GMSS_E_ARG, "%s: grid quantity %zu of %d (case %zu)", fn, g,
+                 rs->ngridres, k);
+        return NULL;
+    }
+    *st = GMSS_OK;
+    return &rs->gridres[g];
+}
+
+GMSS_API gmss_status gmss_bounds_grid_info(const gmss_bounds *b, size_t k,
+                                           size_t g, int32_t *quantity,
+                                           size_t *npoint)
+{
+    gmss_status st;
+    const gm_gridres *gr = bounds_grid("gmss_bounds_grid_info", b, k, g, &st);
+    if (!gr)
+        return st;
+    if (quantity)
+        *quantity = gr->quantity;
+    if (npoint)
+        *npoint = (size_t)gr->npoint;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_bounds_grid_copy(const gmss_bounds *b, size_t k,
+                                           size_t g, size_t point_cap,
+                                           int32_t *id, size_t value_cap,
+                                           double *values)
+{
+    static const char fn[] = "gmss_bounds_grid_copy";
+    gmss_status st;
+    const gm_gridres *gr = bounds_grid(fn, b, k, g, &st);
+    if (!gr)
+        return st;
+    size_t np = (size_t)gr->npoint;
+    if (id && point_cap < np)
+        return stg_fail(GMSS_E_ARG, "%s: id needs %zu entries, capacity %zu",
+                        fn, np, point_cap);
+    if (values && cap_check(fn, "values", value_cap, 6 * np))
+        return GMSS_E_ARG;
+    for (size_t j = 0; id && j < np; j++)
+        id[j] = gr->point[j].id;
+    if (values)
+        memcpy(values, gr->value, 6 * np * sizeof *values);
+    return GMSS_OK;
+}
+
+static const gm_elemres *bounds_elem(const char *fn, const gmss_bounds *b,
+                                     size_t k, size_t blk, gmss_status *st)
+{
+    const gm_resultset *rs = bounds_set(fn, b, k, st);
+    if (!rs)
+        return NULL;
+    *st = GMSS_E_ARG;
+    if (blk >= (size_t)rs->nelemres) {
+        stg_fail(GMSS_E_ARG, "%s: element block %zu of %d (case %zu)", fn,
+                 blk, rs->nelemres, k);
+        return NULL;
+    }
+    *st = GMSS_OK;
+    return &rs->elemres[blk];
+}
+
+GMSS_API gmss_status gmss_bounds_elem_info(const gmss_bounds *b, size_t k,
+                                           size_t blk, const char **etype,
+                                           int32_t *ncomp, int64_t *nitem)
+{
+    gmss_status st;
+    const gm_elemres *er = bounds_elem("gmss_bounds_elem_info", b, k, blk,
+                                       &st);
+    if (!er)
+        return st;
+    if (etype)
+        *etype = er->etype;
+    if (ncomp)
+        *ncomp = er->ncomp;
+    if (nitem)
+        *nitem = er->nitem;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_bounds_elem_component(const gmss_bounds *b,
+                                                size_t k, size_t blk,
+                                                int32_t comp,
+                                                const char **name)
+{
+    static const char fn[] = "gmss_bounds_elem_component";
+    gmss_status st;
+    const gm_elemres *er = bounds_elem(fn, b, k, blk, &st);
+    if (!er)
+        return st;
+    if (!name)
+        return stg_fail(GMSS_E_ARG, "%s: NULL name", fn);
+    if (comp < 0 || comp >= er->ncomp)
+        return stg_fail(GMSS_E_ARG, "%s: component %d of %d", fn, (int)comp,
+                        (int)er->ncomp);
+    *name = er->comp[comp];
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_bounds_elem_copy(const gmss_bounds *b, size_t k,
+                                           size_t blk, size_t item_cap,
+                                           int32_t *eid, int32_t *sub,
+                                           size_t value_cap, double *values)
+{
+    static const char fn[] = "gmss_bounds_elem_copy";
+    gmss_status st;
+    const gm_elemres *er = bounds_elem(fn, b, k, blk, &st);
+    if (!er)
+        return st;
+    size_t ni = (size_t)er->nitem, nv = ni * (size_t)er->ncomp;
+    if ((eid || sub) && item_cap < ni)
+        return stg_fail(GMSS_E_ARG, "%s: eid / sub need %zu entries, "
+                        "capacity %zu", fn, ni, item_cap);
+    if (values && cap_check(fn, "values", value_cap, nv))
+        return GMSS_E_ARG;
+    if (eid)
+        memcpy(eid, er->eid, ni * sizeof *eid);
+    if (sub)
+        memcpy(sub, er->sub, ni * sizeof *sub);
+    for (size_t j = 0; values && j < nv; j++)
+        values[j] = gm_elemres_at(er, j); /* nmode = 1: one bound a row */
+    return GMSS_OK;
+}
+
+/* ---- verify: the exact coupled transient ---------------------------------- */
+
+static void verification_free(gmss_verification *v)
+{
+    free(v->peak_q);
+    free(v->peak);
+    free(v->kind);
+    free(v->id);
+    free(v->sub);
+    free(v->blk);
+    free(v->comp);
+    free(v->qs_ratio);
+    free(v->bound);
+    free(v->ratio);
+    gmss_bounds_destroy(v->b);
+    free(v);
+}
+
+GMSS_API void gmss_verification_destroy(gmss_verification *v)
+{
+    if (v && ref_drop(&v->ref))
+        verification_free(v);
+}
+
+/* The labels of the output rows of run_verify_transient (verify_maps'
+ * order) and, per case, the bound of every row: the case's result set as
+ * run_verify.c's verify_case_items pairs them (NaN where there is none). */
+static int verification_rows(gmss_verification *v, const run_state *st,
+                             gm_err *e)
+{
+    size_t nr = v->nrow, nc = (size_t)v->ncase;
+    const gm_modeset *m = st->scm;
+    size_t ng = m && gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
+    size_t nif = (size_t)st->ni;
+    v->kind = gm_calloc_array(nr ? nr : 1, sizeof *v->kind);
+    v->id = gm_calloc_array(nr ? nr : 1, sizeof *v->id);
+    v->sub = gm_calloc_array(nr ? nr : 1, sizeof *v->sub);
+    v->blk = gm_calloc_array(nr ? nr : 1, sizeof *v->blk);
+    v->comp = gm_calloc_array(nr ? nr : 1, sizeof *v->comp);
+    v->bound = gm_calloc_array(nr * nc > 0 ? nr * nc : 1, sizeof *v->bound);
+    v->ratio = gm_calloc_array(nr * nc > 0 ? nr * nc : 1, sizeof *v->ratio);
+    if (!v->kind || !v->id || !v->sub || !v->blk || !v->comp || !v->bound ||
+        !v->ratio)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    if (nr == 0)
+        return GMSS_OK;
+    if (v->nmem + 2 * ng + nif != nr)
+        return gm_err_set(e, GMSS_E_INTERNAL, "gmss_verify: %zu output rows, "
+                          "expected %zu members + 2 x %zu grid + %zu "
+                          "interface rows", nr, v->nmem, ng, nif);
+    size_t r = 0;
+    for (int32_t b = 0; m && b < m->nelemres; b++) {
+        const gm_elemres *er = &m->elemres[b];
+        for (int64_t i = 0; i < er->nitem; i++)
+            for (int32_t c = 0; c < er->ncomp; c++) {
+                if (bound_comp_nonlinear(er->comp[c]) != 0)
+                    continue;
+                v->kind[r] = GMSS_ITEM_MEMBER;
+                v->id[r] = er->eid[i];
+                v->sub[r] = er->sub[i];
+                v->blk[r] = b;
+                v->comp[r] = c;
+                r++;
+            }
+    }
+    for (int q = 0; q < 2; q++)
+        for (size_t j = 0; j < ng; j++, r++) {
+            v->kind[r] = q ? GMSS_ITEM_ACCELERATION : GMSS_ITEM_DISPLACEMENT;
+            v->id[r] = m->point[j / 6].id;
+            v->comp[r] = (int32_t)(j % 6);
+            v->blk[r] = -1;
+        }
+    for (size_t a = 0; a < nif; a++, r++) {
+        v->kind[r] = GMSS_ITEM_INTERFACE_FORCE;
+        v->comp[r] = st->icomp[a];
+        v->blk[r] = -1;
+    }
+    const gmss_bounds *bd = v->b;
+    for (size_t k = 0; k < nc; k++) {
+        double *bo = v->bound + k * nr, *ra = v->ratio + k * nr;
+        for (size_t j = 0; j < nr; j++)
+            bo[j] = NAN;
+        const gm_resultset *rs =
+            bd->res.nset >= bd->diag.ncase
+                ? &bd->res.set[bd->res.nset - bd->diag.ncase + (int)k]
+                : NULL;
+        /* members: the bound blocks in the modeset's block order */
+        r = 0;
+        for (int32_t b = 0; m && b < m->nelemres; b++) {
+            const gm_elemres *er = &m->elemres[b];
+            const gm_elemres *bb =
+                rs && rs->nelemres == m->nelemres ? &rs->elemres[b] : NULL;
+            int same = bb && bb->nitem == er->nitem && bb->ncomp == er->ncomp;
+            for (int64_t i = 0; i < er->nitem; i++)
+                for (int32_t c = 0; c < er->ncomp; c++) {
+                    if (bound_comp_nonlinear(er->comp[c]) != 0)
+                        continue;
+                    if (same)
+                        bo[r] = gm_elemres_at(bb, (size_t)i * (size_t)bb->ncomp
+                                                      + (size_t)c);
+                    r++;
+                }
+        }
+        /* grid displacements and accelerations */
+        for (int q = 0; rs && q < 2 && ng > 0; q++) {
+            int qty = q ? GM_QTY_ACCELERATION : GM_QTY_DISPLACEMENT;
+            const gm_gridres *g = NULL;
+            for (int32_t j = 0; j < rs->ngridres; j++)
+                if (rs->gridres[j].quantity == qty)
+                    g = &rs->gridres[j];
+            for (int32_t j = 0; g && j < g->npoint; j++) {
+                int32_t pi = gm_modeset_point_index(m, g->point[j].id);
+                if (pi < 0)
+                    continue;
+                for (int c = 0; c < 6; c++)
+                    bo[v->nmem + (q ? ng : 0) + (size_t)pi * 6 + (size_t)c] =
+                        g->value[(size_t)j * 6 + (size_t)c];
+            }
+        }
+        /* interface force components */
+        const double *row = NULL;
+        for (int i = 0; rs && bd->iface && i < bd->niface; i++)
+            if ((int)bd->iface[(size_t)i * RUN_IFACE_COLS] == rs->subcase)
+                row = bd->iface + (size_t)i * RUN_IFACE_COLS;
+        for (size_t a = 0; row && a < nif; a++)
+            bo[v->nmem + 2 * ng + a] = row[RUN_IFACE_BOUND + st->icomp[a]];
+        for (size_t j = 0; j < nr; j++)
+            ra[j] = isfinite(bo[j]) && v->peak[j] > 0 ? bo[j] / v->peak[j]
+                                                      : NAN;
+    }
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verify(gmss_session *s, const gmss_bounds *b,
+                                 gmss_verification **out)
+{
+    stage_ctx x;
+    const void *arg[] = {out, b};
+    static const char *const nm[] = {"out", "bounds"};
+    gmss_status bs =
+        stage_begin(&x, "gmss_verify", arg, nm, 2, s, b ? &b->opts : NULL, 0);
+    if (bs)
+        return bs;
+    run_state *st = &x.st;
+    int rc = accel_state(st, &x.job, b->a, b->sc, &x.e);
+    /* the bound's results, borrowed (run_stage_verify's inputs) */
+    st->diag = b->diag;
+    st->iface = b->iface;
+    st->niface = b->niface;
+    run_vpeaks vk;
+    memset(&vk, 0, sizeof vk);
+    if (!rc)
+        rc = run_verify_transient(st, &vk, &x.e);
+    gmss_verification *v = rc ? NULL : calloc(1, sizeof *v);
+    if (!rc && !v)
+        rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
+    if (!rc) {
+        ref_init(&v->ref);
+        ref_take(&b->ref);
+        v->b = (gmss_bounds *)b;
+        v->S = st->S;
+        v->ncase = b->diag.ncase;
+        v->peak_q = vk.peak_q;
+        vk.peak_q = NULL;
+        for (int a = 0; a < st->ni; a++) /* T1..R3, zero outside i */
+            v->peak_acc[st->icomp[a]] = vk.peak_ni[a];
+        v->nrow = vk.vp;
+        v->nmem = vk.vnm;
+        v->peak = vk.vpeak;
+        vk.vpeak = NULL;
+        size_t S = (size_t)v->S, nc = (size_t)v->ncase;
+        v->qs_ratio = gm_calloc_array(S * nc > 0 ? S * nc : 1, sizeof(double));
+        if (!v->qs_ratio)
+            rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
+        /* bound / exact peak as run_stage_verify divides them (a mode the
+           transient does not move, peak 0: NaN, not compared there) */
+        for (size_t k = 0; !rc && k < nc; k++)
+            for (size_t q = 0; q < S; q++)
+                v->qs_ratio[k * S + q] =
+                    v->peak_q[q] > 0 ? b->diag.cd[k].Q_s[q] / v->peak_q[q]
+                                     : NAN;
+        if (!rc)
+            rc = verification_rows(v, st, &x.e);
+        if (rc) {
+            verification_free(v);
+            v = NULL;
+        } else
+            *out = v;
+    }
+    run_vpeaks_free(&vk);
+    memset(&st->diag, 0, sizeof st->diag);
+    st->iface = NULL;
+    return stage_end(&x, rc);
+}
+
+GMSS_API gmss_status gmss_verification_info(const gmss_verification *v,
+                                            size_t *S, size_t *nrow,
+                                            size_t *ncase)
+{
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "gmss_verification_info: NULL "
+                        "verification");
+    if (S)
+        *S = (size_t)v->S;
+    if (nrow)
+        *nrow = v->nrow;
+    if (ncase)
+        *ncase = (size_t)v->ncase;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_peaks_copy(const gmss_verification *v,
+                                                  size_t cap, double *peak_q,
+                                                  double iface_accel[6])
+{
+    static const char fn[] = "gmss_verification_peaks_copy";
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "%s: NULL verification", fn);
+    if (peak_q && cap_check(fn, "peak_q", cap, (size_t)v->S))
+        return GMSS_E_ARG;
+    if (peak_q)
+        memcpy(peak_q, v->peak_q, (size_t)v->S * sizeof *peak_q);
+    if (iface_accel)
+        memcpy(iface_accel, v->peak_acc, sizeof v->peak_acc);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_qs_ratio_copy(
+    const gmss_verification *v, size_t k, size_t cap, double *ratio)
+{
+    static const char fn[] = "gmss_verification_qs_ratio_copy";
+    if (!v || !ratio)
+        return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn,
+                        v ? "ratio" : "verification");
+    if (k >= (size_t)v->ncase)
+        return stg_fail(GMSS_E_ARG, "%s: case %zu of %d (0-based)", fn, k,
+                        v->ncase);
+    if (cap_check(fn, "ratio", cap, (size_t)v->S))
+        return GMSS_E_ARG;
+    memcpy(ratio, v->qs_ratio + k * (size_t)v->S,
+           (size_t)v->S * sizeof *ratio);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_rows_copy(const gmss_verification *v,
+                                                 size_t cap, int32_t *kind,
+                                                 int32_t *id, int32_t *sub,
+                                                 double *peak)
+{
+    static const char fn[] = "gmss_verification_rows_copy";
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "%s: NULL verification", fn);
+    if ((kind || id || sub || peak) && cap < v->nrow)
+        return stg_fail(GMSS_E_ARG, "%s: each array needs %zu entries, "
+                        "capacity %zu", fn, v->nrow, cap);
+    size_t n = v->nrow;
+    if (kind && n)
+        memcpy(kind, v->kind, n * sizeof *kind);
+    if (id && n)
+        memcpy(id, v->id, n * sizeof *id);
+    if (sub && n)
+        memcpy(sub, v->sub, n * sizeof *sub);
+    if (peak && n)
+        memcpy(peak, v->peak, n * sizeof *peak);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_row_label(const gmss_verification *v,
+                                                 size_t j, const char **etype,
+                                                 const char **component)
+{
+    static const char fn[] = "gmss_verification_row_label";
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "%s: NULL verification", fn);
+    if (j >= v->nrow)
+        return stg_fail(GMSS_E_ARG, "%s: row %zu of %zu", fn, j, v->nrow);
+    const gm_modeset *m = v->b->sc->st.scm;
+    if (v->kind[j] == GMSS_ITEM_MEMBER) {
+        const gm_elemres *er = &m->elemres[v->blk[j]];
+        if (etype)
+            *etype = er->etype;
+        if (component)
+            *component = er->comp[v->comp[j]];
+    } else {
+        if (etype)
+            *etype = "";
+        if (component)
+            *component = run_comp_names[v->comp[j]];
+    }
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_rows_case_copy(
+    const gmss_verification *v, size_t k, size_t cap, double *bound,
+    double *ratio)
+{
+    static const char fn[] = "gmss_verification_rows_case_copy";
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "%s: NULL verification", fn);
+    if (k >= (size_t)v->ncase)
+        return stg_fail(GMSS_E_ARG, "%s: case %zu of %d (0-based)", fn, k,
+                        v->ncase);
+    size_t n = v->nrow;
+    if ((bound || ratio) && cap < n)
+        return stg_fail(GMSS_E_ARG, "%s: each array needs %zu doubles, "
+                        "capacity %zu", fn, n, cap);
+    if (bound && n)
+        memcpy(bound, v->bound + k * n, n * sizeof *bound);
+    if (ratio && n)
+        memcpy(ratio, v->ratio + k * n, n * sizeof *ratio);
     return GMSS_OK;
 }

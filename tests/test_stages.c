@@ -24,6 +24,12 @@
  * a 96-mode model); 1e-8 leaves margin and still catches any wrong mode. */
 #define FREQ_REF_RTOL 1e-8
 #define RIGID_HZ 0.01
+/* The exact coupled transient through the recovered LV modes against the
+ * sample's physical-model transient (ref_coupled_iface_accel.csv: all 156
+ * modes of the assembled LV + new spacecraft, an independent integration):
+ * the recovered route truncates to 96 LV + 60 spacecraft modes and carries
+ * the recovered damping; test_cli holds the job's T1 peak to the same 3 %. */
+#define IFACE_REF_RTOL 0.03
 
 /* CHECK formats its message before it evaluates the condition: a call
  * whose result the message shows runs first */
@@ -295,6 +301,159 @@ static void argument_errors(gmss_session *s, gmss_lvmodes *lv,
     CHECK(1, "every destroy accepts NULL");
 }
 
+/* one row of the job's BASENAME_EVENT_verify.csv (gmss verify) */
+typedef struct vcsv_row {
+    int subcase, id, sub;
+    char kind[24], comp[24];
+    double bound, peak, ratio;
+} vcsv_row;
+
+/* The rows of a verify CSV (malloc'd, *n of them), NULL when unreadable.
+ * Columns: event,subcase,form,lv_rule,sc_rule,tuning,alpha,kind,item,id,
+ * sub,component,bound,exact_peak,ratio,mode_hz,mass_share (item quoted). */
+static vcsv_row *verify_csv_read(const char *path, size_t *n) {
+    FILE *f = fopen(path, "r");
+    *n = 0;
+    if (!f)
+        return NULL;
+    size_t cap = 256;
+    vcsv_row *v = malloc(cap * sizeof *v);
+    char line[2048];
+    while (v && fgets(line, sizeof line, f)) {
+        char *fld[20];
+        int nf = 0, inq = 0;
+        fld[nf++] = line;
+        for (char *p = line; *p && nf < 20; p++) {
+            if (*p == '"')
+                inq = !inq;
+            else if (*p == ',' && !inq) {
+                *p = '\0';
+                fld[nf++] = p + 1;
+            }
+        }
+        if (nf < 15 || strcmp(fld[0], "event") == 0)
+            continue;
+        if (*n == cap) {
+            vcsv_row *w = realloc(v, 2 * cap * sizeof *v);
+            if (!w)
+                break;
+            v = w;
+            cap *= 2;
+        }
+        vcsv_row *r = &v[(*n)++];
+        r->subcase = atoi(fld[1]);
+        snprintf(r->kind, sizeof r->kind, "%s", fld[7]);
+        r->id = atoi(fld[9]);
+        r->sub = atoi(fld[10]);
+        snprintf(r->comp, sizeof r->comp, "%s", fld[11]);
+        r->bound = strtod(fld[12], NULL);
+        r->peak = strtod(fld[13], NULL);
+        r->ratio = strtod(fld[14], NULL);
+    }
+    fclose(f);
+    return v;
+}
+
+static const char *const item_kind[5] = {"q_s", "members", "displacements",
+                                         "accelerations", "interface_force"};
+
+/* Every row of the job's verify CSV against the verification v of the
+ * same analysis (sc_ids: the spacecraft's mode ids are 1..S in order, as
+ * the sample's; Q_s from bo, the bounds v verified): bound, exact peak
+ * and ratio bitwise.  Rows of a kind v
+ * does not have (members / grids of a spacecraft from arrays) are skipped
+ * and counted in *skipped; returns the rows compared. */
+static size_t verify_compare(const gmss_verification *v,
+                             const gmss_bounds *bo, const vcsv_row *rows,
+                             size_t nrows, size_t *skipped, size_t *nbad,
+                             char *what, size_t wcap) {
+    size_t S = 0, nr = 0, nc = 0, cmp = 0;
+    *skipped = *nbad = 0;
+    what[0] = '\0';
+    gmss_verification_info(v, &S, &nr, &nc);
+    double *pq = malloc((S + 1) * sizeof *pq),
+           *qr = malloc((S + 1) * sizeof *qr),
+           *qs = malloc((S + 1) * sizeof *qs),
+           *pk = malloc((nr + 1) * sizeof *pk),
+           *bd = malloc((nr + 1) * sizeof *bd),
+           *ra = malloc((nr + 1) * sizeof *ra);
+    int32_t *kd = malloc((nr + 1) * sizeof *kd),
+            *id = malloc((nr + 1) * sizeof *id),
+            *sb = malloc((nr + 1) * sizeof *sb);
+    gmss_verification_peaks_copy(v, S, pq, NULL);
+    gmss_verification_rows_copy(v, nr, kd, id, sb, pk);
+    for (size_t k = 0; k < nc; k++) {
+        gmss_verification_qs_ratio_copy(v, k, S, qr);
+        gmss_bounds_qs_copy(bo, k, S, qs);
+        gmss_verification_rows_case_copy(v, k, nr, bd, ra);
+        for (size_t i = 0; i < nrows; i++) {
+            const vcsv_row *w = &rows[i];
+            if ((size_t)w->subcase != k + 1)
+                continue;
+            double b = NAN, p = NAN, r = NAN;
+            int found = 0;
+            if (strcmp(w->kind, "q_s") == 0) {
+                if (w->id >= 1 && (size_t)w->id <= S) {
+                    p = pq[w->id - 1];
+                    r = qr[w->id - 1];
+                    b = qs[w->id - 1];
+                    found = 1;
+                }
+            } else
+                for (size_t j = 0; j < nr && !found; j++) {
+                    const char *et = NULL, *cn = NULL;
+                    if (strcmp(item_kind[kd[j]], w->kind) != 0 ||
+                        id[j] != w->id || sb[j] != w->sub ||
+                        gmss_verification_row_label(v, j, &et, &cn) !=
+                            GMSS_OK ||
+                        strcmp(cn, w->comp) != 0)
+                        continue;
+                    found = 1;
+                    b = bd[j];
+                    p = pk[j];
+                    r = ra[j];
+                }
+            if (!found) {
+                ++*skipped;
+                continue;
+            }
+            cmp++;
+            if (!same(b, w->bound) || !same(p, w->peak) ||
+                !same(r, w->ratio)) {
+                if ((*nbad)++ == 0)
+                    snprintf(what, wcap, "case %zu %s %d/%d %s: bound %.17g "
+                             "/ %.17g, peak %.17g / %.17g, ratio %.17g / "
+                             "%.17g", k + 1, w->kind, w->id, w->sub,
+                             w->comp, b, w->bound, p, w->peak, r, w->ratio);
+            }
+        }
+    }
+    free(pq);
+    free(qr);
+    free(qs);
+    free(pk);
+    free(bd);
+    free(ra);
+    free(kd);
+    free(id);
+    free(sb);
+    return cmp;
+}
+
+/* peak of component comp (1..6) in the sample's ref_coupled_iface_accel.csv */
+static double ref_iface_peak(const char *dir, int comp) {
+    char p[700], line[256];
+    snprintf(p, sizeof p, "%s/ref_coupled_iface_accel.csv", dir);
+    FILE *f = fopen(p, "r");
+    double want = NAN;
+    while (f && fgets(line, sizeof line, f))
+        if (atoi(line) == comp && strchr(line, ','))
+            want = strtod(strchr(line, ',') + 1, NULL);
+    if (f)
+        fclose(f);
+    return want;
+}
+
 int main(void) {
     const char *root = getenv("GMSS_SOURCE_ROOT");
     if (!root)
@@ -317,9 +476,12 @@ int main(void) {
     snprintf(job, sizeof job, "%s/sample.ini", dir);
     CHECK(copy_file(ini, job) == 0, "sample.ini copied");
 
-    /* 1. the job: the whole chain, then gmss srs's tables */
+    /* 1. the job: the whole chain with its verification (gmss verify),
+       then gmss srs's tables */
     const char *sum = NULL;
+    gmss_session_set_param(s, GMSS_PARAM_VERIFY, 1);
     gmss_status st = gmss_run_job(s, job, &sum);
+    gmss_session_set_param(s, GMSS_PARAM_VERIFY, 0);
     CHECK(st == GMSS_OK, "gmss_run_job on the sample (%s)", gmss_last_error());
     enum { LMAX = 400, SMAX = 400, NTMAX = 20000, NCASE = 4 };
     static double fhz[LMAX], xi[LMAX], psi[6 * LMAX], qs[NCASE][SMAX];
@@ -578,6 +740,80 @@ int main(void) {
                   k + 1, d);
         }
     }
+    /* 5. the verify stage: the job's verification (gmss verify's
+     * _thrust_verify.csv, %.17g) bitwise, on the objects from the job
+     * (members, grids, interface force) and from arrays (q_s, interface) */
+    size_t nvr = 0;
+    snprintf(p, sizeof p, "%s/gmss_sample_thrust_verify.csv", dir);
+    vcsv_row *vrows = verify_csv_read(p, &nvr);
+    CHECK(vrows && nvr > 1000, "job: %s, %zu rows", p, nvr);
+    gmss_verification *v = NULL, *v0 = NULL;
+    CHECK_CALL(gst_ = gmss_verify(s, b, &v), gst_ == GMSS_OK,
+               "verify on the stages from arrays (%s)", gmss_last_error());
+    if (b0)
+        CHECK_CALL(gst_ = gmss_verify(s, b0, &v0), gst_ == GMSS_OK,
+                   "verify on the stages from the job's objects (%s)",
+                   gmss_last_error());
+    char what[512];
+    size_t skip = 0, bad = 0, ncmp = 0;
+    if (v && vrows) {
+        size_t vS = 0, vn = 0, vc = 0;
+        gmss_verification_info(v, &vS, &vn, &vc);
+        CHECK((long)vS == S && vn == 6 && vc == NCASE,
+              "verification from arrays: S %zu, %zu rows (the interface "
+              "force: no shapes, no element results), %zu cases",
+              vS, vn, vc);
+        ncmp = verify_compare(v, b, vrows, nvr, &skip, &bad, what, sizeof what);
+        CHECK(ncmp == NCASE * (size_t)(S + 6) && bad == 0,
+              "verify from arrays: %zu q_s and interface force rows of the "
+              "job's verify CSV compared, %zu differ bitwise %s (%zu member "
+              "/ grid rows not in a spacecraft from arrays)",
+              ncmp, bad, what, skip);
+        double acc[6];
+        gmss_verification_peaks_copy(v, 0, NULL, acc);
+        double want = ref_iface_peak(dir, 1);
+        CHECK_REL(acc[0], want, IFACE_REF_RTOL,
+                  "verify stage: T1 interface acceleration peak vs the "
+                  "physical-model coupled transient (%.6g vs %.6g)", acc[0],
+                  want);
+    }
+    if (v0 && vrows) {
+        ncmp = verify_compare(v0, b0, vrows, nvr, &skip, &bad, what, sizeof what);
+        CHECK(ncmp == nvr && skip == 0 && bad == 0,
+              "verify from the job's objects: %zu of %zu rows of the job's "
+              "verify CSV (q_s, members, displacements, accelerations, "
+              "interface force) compared, %zu differ bitwise %s",
+              ncmp, nvr, bad, what);
+        double a0[6], a1[6];
+        gmss_verification_peaks_copy(v0, 0, NULL, a0);
+        if (v) {
+            gmss_verification_peaks_copy(v, 0, NULL, a1);
+            d = ndiff(a0, a1, 6, &first);
+            CHECK(d == 0, "interface acceleration peaks: from arrays and "
+                  "from the job's objects bitwise equal (%zu differ)", d);
+        }
+    }
+    {
+        gmss_verification *vx = NULL;
+        double small[2];
+        CHECK_CALL(gst_ = gmss_verify(s, NULL, &vx),
+                   err_is(gst_, GMSS_E_ARG) && !vx &&
+                       strstr(gmss_last_error(), "bounds"),
+                   "verify: NULL bounds is GMSS_E_ARG (%s)",
+                   gmss_last_error());
+        CHECK_CALL(gst_ = gmss_verification_rows_case_copy(v0 ? v0 : v, 0, 2,
+                                                           small, NULL),
+                   err_is(gst_, GMSS_E_ARG) &&
+                       strstr(gmss_last_error(), "capacity 2"),
+                   "verification_rows_case_copy: capacity 2 is GMSS_E_ARG "
+                   "naming it (%s)", gmss_last_error());
+        CHECK_CALL(gst_ = gmss_verification_qs_ratio_copy(v, NCASE, 2, small),
+                   err_is(gst_, GMSS_E_ARG), "verification: case %d of %d "
+                   "is GMSS_E_ARG (%s)", NCASE, NCASE, gmss_last_error());
+    }
+    gmss_verification_destroy(v0);
+    free(vrows);
+
     /* release order: results first or last, both fine (references) */
     gmss_lvmodes_destroy(lv0);
     gmss_history_destroy(h0);
@@ -587,8 +823,9 @@ int main(void) {
     gmss_bounds_destroy(b0);
 
     argument_errors(s, lv, sc, h, rec, acc, b);
-
     gmss_bounds_destroy(b);
+
+    gmss_verification_destroy(v); /* after its bounds' destroy: a reference */
     gmss_spectra_destroy(sp);
     gmss_accels_destroy(acc);
     gmss_recovery_destroy(rec);

@@ -816,6 +816,7 @@ typedef struct gmss_recovery gmss_recovery;
 typedef struct gmss_accels gmss_accels;
 typedef struct gmss_spectra gmss_spectra;
 typedef struct gmss_bounds gmss_bounds;
+typedef struct gmss_verification gmss_verification;
 
 /**
  * Stage options, defaults those of a job file (doc/job-file.md).  Note the
@@ -1032,6 +1033,105 @@ GMSS_API gmss_status gmss_bounds_iface_copy(const gmss_bounds *b, size_t k,
                                             double F[6], double F_modal[6],
                                             double F_res[6]);
 
+/* The member-load and grid bounds of case k: the result set the job writes
+ * for the case (OP2 / punch / HDF5 subcase), present when the spacecraft
+ * has shapes or element results (one read from a job); a spacecraft from
+ * arrays has none (ngrid = nelem = 0).  Strings are borrowed from b. */
+
+/** Case k's result set: its subcase, grid quantities and element blocks. */
+GMSS_API gmss_status gmss_bounds_resultset(const gmss_bounds *b, size_t k,
+                                           int32_t *subcase, size_t *ngrid,
+                                           size_t *nelem);
+/** Grid quantity g of case k: GMSS_QUANTITY_* and its number of points. */
+GMSS_API gmss_status gmss_bounds_grid_info(const gmss_bounds *b, size_t k,
+                                           size_t g, int32_t *quantity,
+                                           size_t *npoint);
+/** Grid quantity g of case k: the grid ids id[npoint] (ascending; capacity
+    point_cap) and the bounds values[npoint][6] T1..R3 (capacity value_cap,
+    at least 6 npoint).  Either array may be NULL. */
+GMSS_API gmss_status gmss_bounds_grid_copy(const gmss_bounds *b, size_t k,
+                                           size_t g, size_t point_cap,
+                                           int32_t *id, size_t value_cap,
+                                           double *values);
+/** Element block blk of case k: element type ("CBAR"), components per row,
+    rows. */
+GMSS_API gmss_status gmss_bounds_elem_info(const gmss_bounds *b, size_t k,
+                                           size_t blk, const char **etype,
+                                           int32_t *ncomp, int64_t *nitem);
+/** Name of component comp of element block blk of case k ("BM1A"). */
+GMSS_API gmss_status gmss_bounds_elem_component(const gmss_bounds *b,
+                                                size_t k, size_t blk,
+                                                int32_t comp,
+                                                const char **name);
+/** Element block blk of case k: eid[nitem], sub[nitem] (capacity item_cap
+    each; sub 0 when an element has one row) and the member-load bounds
+    values[nitem][ncomp] (capacity value_cap; NaN where a component has no
+    bound: not linear in the modal coordinates).  Any array may be NULL. */
+GMSS_API gmss_status gmss_bounds_elem_copy(const gmss_bounds *b, size_t k,
+                                           size_t blk, size_t item_cap,
+                                           int32_t *eid, int32_t *sub,
+                                           size_t value_cap, double *values);
+
+/**
+ * The exact coupled transient of a bound's own inputs (method §9, `gmss
+ * verify`): the spacecraft's modes coupled to the recovered LV modes,
+ * driven by the event's LV forcing, integrated exactly (core/transient);
+ * its peaks against the bounds of every case.  The accelerations, the
+ * spacecraft and the options are those gmss_bound ran with (b holds
+ * them).  The peaks are those `gmss verify` compares on the same job, bit
+ * for bit (the same runner function, run_verify_transient).  Output rows:
+ * the linear member-load components of every element block, then the
+ * displacement and the acceleration of every grid of the spacecraft's
+ * shapes (x 6 components), then the interface force components (every
+ * spacecraft; the first two only for a spacecraft with element results /
+ * shapes, one read from a job).
+ */
+GMSS_API gmss_status gmss_verify(gmss_session *s, const gmss_bounds *b,
+                                 gmss_verification **out);
+GMSS_API void gmss_verification_destroy(gmss_verification *v);
+
+/** Kinds of the output rows of a verification. */
+#define GMSS_ITEM_MEMBER 1
+#define GMSS_ITEM_DISPLACEMENT 2
+#define GMSS_ITEM_ACCELERATION 3
+#define GMSS_ITEM_INTERFACE_FORCE 4
+
+/** Spacecraft modes S, output rows, cases (those of the bound). */
+GMSS_API gmss_status gmss_verification_info(const gmss_verification *v,
+                                            size_t *S, size_t *nrow,
+                                            size_t *ncase);
+/** The exact peaks max_t |q_s(t)| of every spacecraft modal coordinate
+    (peak_q[S], cap >= S) and of the interface accelerations T1..R3 (0
+    outside the interface components).  Either may be NULL. */
+GMSS_API gmss_status gmss_verification_peaks_copy(const gmss_verification *v,
+                                                  size_t cap, double *peak_q,
+                                                  double iface_accel[6]);
+/** Q_s / exact peak of every mode for case k (cap >= S); NaN for a mode
+    the transient leaves at rest (peak 0: `gmss verify` does not compare
+    it). */
+GMSS_API gmss_status gmss_verification_qs_ratio_copy(
+    const gmss_verification *v, size_t k, size_t cap, double *ratio);
+/** The output rows (cap >= nrow each, any array NULL): kind
+    (GMSS_ITEM_*), id (element id / grid id / 0 for the interface), sub
+    (an element's sub-location, else 0) and the exact peak. */
+GMSS_API gmss_status gmss_verification_rows_copy(const gmss_verification *v,
+                                                 size_t cap, int32_t *kind,
+                                                 int32_t *id, int32_t *sub,
+                                                 double *peak);
+/** Row j's element type ("" for a grid / interface row) and component
+    name ("BM1A", "T1" .. "R3"), borrowed from v. */
+GMSS_API gmss_status gmss_verification_row_label(const gmss_verification *v,
+                                                 size_t j, const char **etype,
+                                                 const char **component);
+/** Case k: the bound of every row (NaN where the case has none) and bound /
+    exact peak (NaN where the bound is not finite or the peak is 0); cap >=
+    nrow each, either NULL.  `gmss verify` counts a row whose peak is below
+    1e-9 of the largest of its kind and component as negligible, not as a
+    ratio: its ratio here is the plain quotient. */
+GMSS_API gmss_status gmss_verification_rows_case_copy(
+    const gmss_verification *v, size_t k, size_t cap, double *bound,
+    double *ratio);
+
 /* ---- plugin entry table ------------------------------------------------- */
 
 /**
@@ -1209,6 +1309,37 @@ typedef struct gmss_api {
                                   double *);
     gmss_status (*bounds_iface_copy)(const gmss_bounds *, size_t, double[6],
                                      double[6], double[6]);
+    /* session 11: member / grid bounds, the verify stage */
+    gmss_status (*bounds_resultset)(const gmss_bounds *, size_t, int32_t *,
+                                    size_t *, size_t *);
+    gmss_status (*bounds_grid_info)(const gmss_bounds *, size_t, size_t,
+                                    int32_t *, size_t *);
+    gmss_status (*bounds_grid_copy)(const gmss_bounds *, size_t, size_t,
+                                    size_t, int32_t *, size_t, double *);
+    gmss_status (*bounds_elem_info)(const gmss_bounds *, size_t, size_t,
+                                    const char **, int32_t *, int64_t *);
+    gmss_status (*bounds_elem_component)(const gmss_bounds *, size_t, size_t,
+                                         int32_t, const char **);
+    gmss_status (*bounds_elem_copy)(const gmss_bounds *, size_t, size_t,
+                                    size_t, int32_t *, int32_t *, size_t,
+                                    double *);
+    gmss_status (*verify)(gmss_session *, const gmss_bounds *,
+                          gmss_verification **);
+    void (*verification_destroy)(gmss_verification *);
+    gmss_status (*verification_info)(const gmss_verification *, size_t *,
+                                     size_t *, size_t *);
+    gmss_status (*verification_peaks_copy)(const gmss_verification *, size_t,
+                                           double *, double[6]);
+    gmss_status (*verification_qs_ratio_copy)(const gmss_verification *,
+                                              size_t, size_t, double *);
+    gmss_status (*verification_rows_copy)(const gmss_verification *, size_t,
+                                          int32_t *, int32_t *, int32_t *,
+                                          double *);
+    gmss_status (*verification_row_label)(const gmss_verification *, size_t,
+                                          const char **, const char **);
+    gmss_status (*verification_rows_case_copy)(const gmss_verification *,
+                                               size_t, size_t, double *,
+                                               double *);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
