@@ -440,6 +440,123 @@ static size_t verify_compare(const gmss_verification *v,
     return cmp;
 }
 
+/* The member-load and grid bounds of the bounds object bo against the
+ * job's result sets in its HDF5 (read back by the library's MSC-HDF5
+ * reader): same subcases, points, elements, components and values,
+ * bitwise.  Returns the values compared; *nbad those that differ. */
+static size_t bounds_sets_compare(gmss_session *s, const gmss_bounds *bo,
+                                  const char *h5, size_t *nbad, char *what,
+                                  size_t wcap) {
+    gmss_file *f = NULL;
+    size_t ncase = 0, nset = 0, cmp = 0;
+    *nbad = 0;
+    what[0] = '\0';
+    if (gmss_file_read(s, h5, &f) != GMSS_OK ||
+        gmss_resultset_count(f, &nset) != GMSS_OK) {
+        snprintf(what, wcap, "%s: %s", h5, gmss_last_error());
+        *nbad = 1;
+        gmss_file_destroy(f);
+        return 0;
+    }
+    gmss_bounds_info(bo, &ncase, NULL, NULL);
+#define BAD(...)                                                              \
+    do {                                                                      \
+        if ((*nbad)++ == 0)                                                   \
+            snprintf(what, wcap, __VA_ARGS__);                                \
+    } while (0)
+    for (size_t k = 0; k < ncase; k++) {
+        int32_t sc = 0, fsc = -1;
+        size_t ng = 0, ne = 0, fng = 0, fne = 0, idx = 0;
+        gmss_bounds_resultset(bo, k, &sc, &ng, &ne);
+        for (idx = 0; idx < nset; idx++) {
+            gmss_resultset_info(f, idx, &fsc, NULL, NULL, NULL, &fng, &fne);
+            if (fsc == sc)
+                break;
+        }
+        if (idx == nset || fng != ng || fne != ne || ng + ne == 0) {
+            BAD("case %zu: subcase %d (%zu grid quantities, %zu element "
+                "blocks) not in the HDF5 as such", k + 1, sc, ng, ne);
+            continue;
+        }
+        for (size_t g = 0; g < ng; g++) {
+            int32_t q = 0, fq = 0;
+            size_t np = 0, fnp = 0;
+            const double *fv = NULL;
+            gmss_bounds_grid_info(bo, k, g, &q, &np);
+            gmss_resultset_grid(f, idx, g, &fq, &fnp, &fv);
+            int32_t *id = malloc((np + 1) * sizeof *id),
+                    *fid = malloc((np + 1) * sizeof *fid);
+            double *v = malloc((6 * np + 1) * sizeof *v);
+            if (q != fq || np != fnp || !fv ||
+                gmss_bounds_grid_copy(bo, k, g, np, id, 6 * np, v) !=
+                    GMSS_OK ||
+                gmss_resultset_grid_points(f, idx, g, np, fid, NULL) !=
+                    GMSS_OK)
+                BAD("case %zu grid quantity %zu: %d / %d, %zu / %zu points",
+                    k + 1, g, q, fq, np, fnp);
+            else {
+                for (size_t j = 0; j < np; j++)
+                    if (id[j] != fid[j])
+                        BAD("case %zu grid %zu: id %d / %d", k + 1, j, id[j],
+                            fid[j]);
+                for (size_t j = 0; j < 6 * np; j++, cmp++)
+                    if (!same(v[j], fv[j]))
+                        BAD("case %zu quantity %d grid %d comp %zu: %.17g / "
+                            "%.17g", k + 1, q, id[j / 6], j % 6 + 1, v[j],
+                            fv[j]);
+            }
+            free(id);
+            free(fid);
+            free(v);
+        }
+        for (size_t blk = 0; blk < ne; blk++) {
+            int32_t nc = 0, fnc = 0;
+            int64_t ni = 0, fni = 0;
+            const int32_t *feid = NULL, *fsub = NULL;
+            const double *fv = NULL;
+            gmss_bounds_elem_info(bo, k, blk, NULL, &nc, &ni);
+            gmss_resultset_elem(f, idx, blk, NULL, NULL, NULL, &fnc, &fni,
+                                &feid, &fsub, &fv);
+            size_t n = (size_t)ni, nv = n * (size_t)(nc > 0 ? nc : 0);
+            int32_t *eid = malloc((n + 1) * sizeof *eid),
+                    *sub = malloc((n + 1) * sizeof *sub);
+            double *v = malloc((nv + 1) * sizeof *v);
+            if (nc != fnc || ni != fni || !fv ||
+                gmss_bounds_elem_copy(bo, k, blk, n, eid, sub, nv, v) !=
+                    GMSS_OK) {
+                BAD("case %zu block %zu: %d / %d components, %lld / %lld "
+                    "rows", k + 1, blk, nc, fnc, (long long)ni,
+                    (long long)fni);
+            } else {
+                for (int32_t c = 0; c < nc; c++) {
+                    const char *a = NULL, *b = NULL;
+                    gmss_bounds_elem_component(bo, k, blk, c, &a);
+                    gmss_resultset_elem_component(f, idx, blk, c, &b);
+                    if (!a || !b || strcmp(a, b) != 0)
+                        BAD("case %zu block %zu component %d: %s / %s",
+                            k + 1, blk, c, a ? a : "?", b ? b : "?");
+                }
+                for (size_t i = 0; i < n; i++)
+                    if (eid[i] != feid[i] || sub[i] != fsub[i])
+                        BAD("case %zu block %zu row %zu: element %d/%d vs "
+                            "%d/%d", k + 1, blk, i, eid[i], sub[i], feid[i],
+                            fsub[i]);
+                for (size_t j = 0; j < nv; j++, cmp++)
+                    if (!same(v[j], fv[j]))
+                        BAD("case %zu block %zu element %d comp %zu: %.17g "
+                            "/ %.17g", k + 1, blk, eid[j / (size_t)nc],
+                            j % (size_t)nc, v[j], fv[j]);
+            }
+            free(eid);
+            free(sub);
+            free(v);
+        }
+    }
+#undef BAD
+    gmss_file_destroy(f);
+    return cmp;
+}
+
 /* peak of component comp (1..6) in the sample's ref_coupled_iface_accel.csv */
 static double ref_iface_peak(const char *dir, int comp) {
     char p[700], line[256];
@@ -740,6 +857,31 @@ int main(void) {
                   k + 1, d);
         }
     }
+    /* 4b. the member-load and grid bounds of the stages on the job's
+     * objects: the result sets of the job's HDF5, bitwise; none from the
+     * spacecraft from arrays */
+    if (b0) {
+        size_t nbad = 0;
+        char w[512];
+        snprintf(p, sizeof p, "%s/gmss_sample.h5", dir);
+        size_t ncv = bounds_sets_compare(s, b0, p, &nbad, w, sizeof w);
+        /* the sample's 10 grids x 6 x 2 quantities alone are 120 a case */
+        CHECK(ncv > 4 * 120 && nbad == 0,
+              "member-load and grid bounds of the 4 cases: %zu values "
+              "against the job's HDF5 result sets, %zu differ bitwise %s",
+              ncv, nbad, w);
+        size_t ng = 9, ne = 9;
+        int32_t sc1 = 0;
+        CHECK_CALL(gst_ = gmss_bounds_resultset(b, 0, &sc1, &ng, &ne),
+                   gst_ == GMSS_OK && ng == 0 && ne == 0 && sc1 == 1,
+                   "bounds from arrays: result set of subcase %d holds no "
+                   "member / grid bounds (%zu, %zu)", sc1, ng, ne);
+        CHECK_CALL(gst_ = gmss_bounds_elem_copy(b, 0, 0, 0, NULL, NULL, 0,
+                                                NULL),
+                   err_is(gst_, GMSS_E_ARG), "bounds_elem_copy: block 0 of "
+                   "none is GMSS_E_ARG (%s)", gmss_last_error());
+    }
+
     /* 5. the verify stage: the job's verification (gmss verify's
      * _thrust_verify.csv, %.17g) bitwise, on the objects from the job
      * (members, grids, interface force) and from arrays (q_s, interface) */
