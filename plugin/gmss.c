@@ -1915,6 +1915,13 @@ static const gmss_api api_ = {
     .verification_rows_copy = gmss_verification_rows_copy,
     .verification_row_label = gmss_verification_row_label,
     .verification_rows_case_copy = gmss_verification_rows_case_copy,
+    .spacecraft_set_shapes = gmss_spacecraft_set_shapes,
+    .spacecraft_add_elements = gmss_spacecraft_add_elements,
+    .spacecraft_rows_info = gmss_spacecraft_rows_info,
+    .spacecraft_shapes_copy = gmss_spacecraft_shapes_copy,
+    .spacecraft_elem_info = gmss_spacecraft_elem_info,
+    .spacecraft_elem_component = gmss_spacecraft_elem_component,
+    .spacecraft_elem_copy = gmss_spacecraft_elem_copy,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

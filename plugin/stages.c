@@ -2004,3 +2004,274 @@ GMSS_API gmss_status gmss_verification_rows_case_copy(
         memcpy(ratio, v->ratio + k * n, n * sizeof *ratio);
     return GMSS_OK;
 }
+
+/* ---- recovery rows of a spacecraft: shapes at grids, element forces ------- */
+
+/* The spacecraft's modeset (arrays): created on first use, modes 1..S
+ * with the spacecraft's frequencies, unit generalized mass (the rows are
+ * given at unit modal mass, the normalisation of m_si). */
+static gm_modeset *sc_modeset(gmss_spacecraft *sc, gm_err *e)
+{
+    run_state *st = &sc->st;
+    if (st->scm)
+        return st->scm;
+    gm_modeset *m = gm_file_add_set(&st->scf, e);
+    if (!m)
+        return NULL;
+    m->subcase = 1;
+    snprintf(m->source_table, sizeof m->source_table, "ARRAYS");
+    m->mode = gm_calloc_array((size_t)st->S, sizeof *m->mode);
+    if (!m->mode) {
+        gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        return NULL;
+    }
+    m->nmode = st->S;
+    for (int k = 0; k < st->S; k++) {
+        double w = st->omega_s[k];
+        m->mode[k] = (gm_mode){k + 1, k + 1, w * w, w, w / TWO_PI, 1.0,
+                               w * w};
+    }
+    st->scm = m;
+    return m;
+}
+
+/* rows may be added to a spacecraft from arrays that no result holds */
+static int sc_rows_check(const char *fn, const gmss_spacecraft *sc)
+{
+    if (!sc)
+        return stg_fail(GMSS_E_ARG, "%s: NULL spacecraft", fn);
+    if (sc->job.source)
+        return stg_fail(GMSS_E_ARG, "%s: the spacecraft was read from %s, "
+                        "with its own shapes and element results", fn,
+                        sc->job.source);
+    if (atomic_load((atomic_int *)&sc->ref.n) > 1)
+        return stg_fail(GMSS_E_ARG, "%s: a result computed from this "
+                        "spacecraft holds it: add rows before the stages "
+                        "use it", fn);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_set_shapes(gmss_spacecraft *sc,
+                                                size_t npoint,
+                                                const int32_t *grid,
+                                                const double *shapes)
+{
+    static const char fn[] = "gmss_spacecraft_set_shapes";
+    if (sc_rows_check(fn, sc))
+        return GMSS_E_ARG;
+    if (!grid || !shapes)
+        return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn,
+                        grid ? "shapes" : "grid");
+    if (npoint < 1 || npoint > GM_MAX_POINTS)
+        return stg_fail(GMSS_E_ARG, "%s: %zu points (need 1 .. %d)", fn,
+                        npoint, GM_MAX_POINTS);
+    if (sc->st.scm && gm_modeset_has_shapes(sc->st.scm))
+        return stg_fail(GMSS_E_ARG, "%s: the spacecraft has its shapes "
+                        "already", fn);
+    for (size_t j = 0; j < npoint; j++)
+        if (grid[j] < 1 || (j > 0 && grid[j] <= grid[j - 1]))
+            return stg_fail(GMSS_E_ARG, "%s: grid[%zu] = %d (ids > 0, "
+                            "strictly ascending)", fn, j, (int)grid[j]);
+    size_t S = (size_t)sc->st.S, n = S * npoint * 6, bad;
+    if (!all_finite(shapes, n, &bad))
+        return stg_fail(GMSS_E_ARG, "%s: shapes[%zu][%zu][%zu] = %g (mode "
+                        "%zu, grid %d)", fn, bad / (6 * npoint),
+                        bad / 6 % npoint, bad % 6, shapes[bad],
+                        bad / (6 * npoint) + 1, (int)grid[bad / 6 % npoint]);
+    gm_err e;
+    gm_err_clear(&e);
+    gm_modeset *m = sc_modeset(sc, &e);
+    if (!m)
+        return stg_fail_err(&e);
+    gm_point *pt = gm_calloc_array(npoint, sizeof *pt);
+    double *sh = dup_doubles(shapes, n);
+    if (!pt || !sh) {
+        free(pt);
+        free(sh);
+        return stg_fail(GMSS_E_NOMEM, "%s: out of memory", fn);
+    }
+    for (size_t j = 0; j < npoint; j++)
+        pt[j] = (gm_point){grid[j], GM_POINT_GRID, 0};
+    m->point = pt;
+    m->npoint = (int32_t)npoint;
+    m->shape = sh;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_add_elements(
+    gmss_spacecraft *sc, const char *etype, size_t ncomp,
+    const char *const *comp, size_t nitem, const int32_t *eid,
+    const int32_t *sub, const double *values)
+{
+    static const char fn[] = "gmss_spacecraft_add_elements";
+    if (sc_rows_check(fn, sc))
+        return GMSS_E_ARG;
+    if (!etype || !comp || !eid || !values)
+        return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn,
+                        !etype ? "etype" : !comp ? "comp"
+                                       : !eid    ? "eid"
+                                                 : "values");
+    if (!*etype || strlen(etype) >= GM_NAME_MAX)
+        return stg_fail(GMSS_E_ARG, "%s: element type \"%s\": 1 .. %d "
+                        "characters", fn, etype, GM_NAME_MAX - 1);
+    if (ncomp < 1 || ncomp > GM_MAX_COMPS || nitem < 1 ||
+        nitem > (size_t)INT32_MAX)
+        return stg_fail(GMSS_E_ARG, "%s: %s: %zu components, %zu rows (need "
+                        "1 .. %d components, >= 1 row)", fn, etype, ncomp,
+                        nitem, GM_MAX_COMPS);
+    for (size_t c = 0; c < ncomp; c++)
+        if (!comp[c] || !*comp[c] || strlen(comp[c]) >= GM_NAME_MAX)
+            return stg_fail(GMSS_E_ARG, "%s: %s: component %zu name \"%s\" "
+                            "(1 .. %d characters)", fn, etype, c,
+                            comp[c] ? comp[c] : "(NULL)", GM_NAME_MAX - 1);
+    size_t S = (size_t)sc->st.S;
+    if (S > SIZE_MAX / sizeof(double) / nitem / ncomp)
+        return stg_fail(GMSS_E_ARG, "%s: %s: %zu x %zu x %zu values", fn,
+                        etype, S, nitem, ncomp);
+    size_t n = S * nitem * ncomp, bad;
+    if (!all_finite(values, n, &bad))
+        return stg_fail(GMSS_E_ARG, "%s: %s: values[%zu][%zu][%zu] = %g "
+                        "(mode %zu, element %d)", fn, etype,
+                        bad / (nitem * ncomp), bad / ncomp % nitem,
+                        bad % ncomp, values[bad], bad / (nitem * ncomp) + 1,
+                        (int)eid[bad / ncomp % nitem]);
+    gm_err e;
+    gm_err_clear(&e);
+    gm_modeset *m = sc_modeset(sc, &e);
+    gm_elemres *er = m ? gm_modeset_add_elemres(m, &e) : NULL;
+    if (!er)
+        return stg_fail_err(&e);
+    snprintf(er->table, sizeof er->table, "ARRAYS");
+    snprintf(er->etype, sizeof er->etype, "%s", etype);
+    er->kind = GM_RES_FORCE;
+    er->ncomp = (int32_t)ncomp;
+    er->nitem = (int64_t)nitem;
+    er->nmode = (int32_t)S;
+    er->comp = gm_calloc_array(ncomp, sizeof *er->comp);
+    er->eid = gm_calloc_array(nitem, sizeof *er->eid);
+    er->sub = gm_calloc_array(nitem, sizeof *er->sub);
+    er->value = dup_doubles(values, n);
+    if (!er->comp || !er->eid || !er->sub || !er->value) {
+        gm_elemres_free(er);
+        m->nelemres--;
+        return stg_fail(GMSS_E_NOMEM, "%s: out of memory", fn);
+    }
+    for (size_t c = 0; c < ncomp; c++)
+        snprintf(er->comp[c], GM_NAME_MAX, "%s", comp[c]);
+    memcpy(er->eid, eid, nitem * sizeof *eid);
+    if (sub)
+        memcpy(er->sub, sub, nitem * sizeof *sub);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_rows_info(const gmss_spacecraft *sc,
+                                               size_t *npoint, size_t *nelem)
+{
+    if (!sc)
+        return stg_fail(GMSS_E_ARG, "gmss_spacecraft_rows_info: NULL "
+                        "spacecraft");
+    const gm_modeset *m = sc->st.scm;
+    if (npoint)
+        *npoint = m && gm_modeset_has_shapes(m) ? (size_t)m->npoint : 0;
+    if (nelem)
+        *nelem = m ? (size_t)m->nelemres : 0;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_shapes_copy(const gmss_spacecraft *sc,
+                                                 size_t point_cap,
+                                                 int32_t *grid,
+                                                 size_t value_cap,
+                                                 double *shapes)
+{
+    static const char fn[] = "gmss_spacecraft_shapes_copy";
+    if (!sc)
+        return stg_fail(GMSS_E_ARG, "%s: NULL spacecraft", fn);
+    const gm_modeset *m = sc->st.scm;
+    if (!m || !gm_modeset_has_shapes(m))
+        return stg_fail(GMSS_E_NOTFOUND, "%s: the spacecraft has no shapes",
+                        fn);
+    size_t np = (size_t)m->npoint, n = (size_t)sc->st.S * np * 6;
+    if (grid && point_cap < np)
+        return stg_fail(GMSS_E_ARG, "%s: grid needs %zu entries, capacity "
+                        "%zu", fn, np, point_cap);
+    if (shapes && cap_check(fn, "shapes", value_cap, n))
+        return GMSS_E_ARG;
+    for (size_t j = 0; grid && j < np; j++)
+        grid[j] = m->point[j].id;
+    if (shapes)
+        gm_shape_copy(m, 0, n, shapes);
+    return GMSS_OK;
+}
+
+static const gm_elemres *sc_elem(const char *fn, const gmss_spacecraft *sc,
+                                 size_t blk)
+{
+    if (!sc) {
+        stg_fail(GMSS_E_ARG, "%s: NULL spacecraft", fn);
+        return NULL;
+    }
+    const gm_modeset *m = sc->st.scm;
+    int n = m ? m->nelemres : 0;
+    if (blk >= (size_t)n) {
+        stg_fail(GMSS_E_ARG, "%s: element block %zu of %d", fn, blk, n);
+        return NULL;
+    }
+    return &m->elemres[blk];
+}
+
+GMSS_API gmss_status gmss_spacecraft_elem_info(const gmss_spacecraft *sc,
+                                               size_t blk, const char **etype,
+                                               int32_t *ncomp, int64_t *nitem)
+{
+    const gm_elemres *er = sc_elem("gmss_spacecraft_elem_info", sc, blk);
+    if (!er)
+        return GMSS_E_ARG;
+    if (etype)
+        *etype = er->etype;
+    if (ncomp)
+        *ncomp = er->ncomp;
+    if (nitem)
+        *nitem = er->nitem;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_elem_component(
+    const gmss_spacecraft *sc, size_t blk, int32_t comp, const char **name)
+{
+    static const char fn[] = "gmss_spacecraft_elem_component";
+    const gm_elemres *er = sc_elem(fn, sc, blk);
+    if (!er)
+        return GMSS_E_ARG;
+    if (!name || comp < 0 || comp >= er->ncomp)
+        return stg_fail(GMSS_E_ARG, "%s: %s component %d of %d", fn,
+                        name ? "" : "NULL name,", (int)comp, (int)er->ncomp);
+    *name = er->comp[comp];
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_elem_copy(const gmss_spacecraft *sc,
+                                               size_t blk, size_t item_cap,
+                                               int32_t *eid, int32_t *sub,
+                                               size_t value_cap,
+                                               double *values)
+{
+    static const char fn[] = "gmss_spacecraft_elem_copy";
+    const gm_elemres *er = sc_elem(fn, sc, blk);
+    if (!er)
+        return GMSS_E_ARG;
+    size_t ni = (size_t)er->nitem;
+    size_t nv = (size_t)sc->st.S * ni * (size_t)er->ncomp;
+    if ((eid || sub) && item_cap < ni)
+        return stg_fail(GMSS_E_ARG, "%s: eid / sub need %zu entries, "
+                        "capacity %zu", fn, ni, item_cap);
+    if (values && cap_check(fn, "values", value_cap, nv))
+        return GMSS_E_ARG;
+    if (eid)
+        memcpy(eid, er->eid, ni * sizeof *eid);
+    if (sub)
+        memcpy(sub, er->sub, ni * sizeof *sub);
+    for (size_t j = 0; values && j < nv; j++)
+        values[j] = gm_elemres_at(er, j);
+    return GMSS_OK;
+}

@@ -30,6 +30,9 @@
  * the recovered route truncates to 96 LV + 60 spacecraft modes and carries
  * the recovered damping; test_cli holds the job's T1 peak to the same 3 %. */
 #define IFACE_REF_RTOL 0.03
+/* The same for the member forces (ref_coupled_member_peaks.csv, 80 CBAR
+ * components): measured 0.0227 at worst (CBAR 3007 BM2B) */
+#define MEMBER_REF_RTOL 0.03
 
 /* CHECK formats its message before it evaluates the condition: a call
  * whose result the message shows runs first */
@@ -557,6 +560,71 @@ static size_t bounds_sets_compare(gmss_session *s, const gmss_bounds *bo,
     return cmp;
 }
 
+/* Two bounds objects of the same analysis: Q_s and every member-load and
+ * grid bound of every case bitwise; returns the values compared. */
+static size_t bounds_pair_compare(const gmss_bounds *x, const gmss_bounds *y,
+                                  size_t *nbad) {
+    size_t nx = 0, ny = 0, Sx = 0, Sy = 0, cmp = 0;
+    *nbad = 0;
+    gmss_bounds_info(x, &nx, &Sx, NULL);
+    gmss_bounds_info(y, &ny, &Sy, NULL);
+    if (nx != ny || Sx != Sy) {
+        *nbad = 1;
+        return 0;
+    }
+    double *a = malloc(Sx * sizeof *a), *b = malloc(Sx * sizeof *b);
+    for (size_t k = 0; k < nx; k++) {
+        gmss_bounds_qs_copy(x, k, Sx, a);
+        gmss_bounds_qs_copy(y, k, Sx, b);
+        for (size_t q = 0; q < Sx; q++, cmp++)
+            *nbad += !same(a[q], b[q]);
+        size_t gx = 0, gy = 0, ex = 0, ey = 0;
+        gmss_bounds_resultset(x, k, NULL, &gx, &ex);
+        gmss_bounds_resultset(y, k, NULL, &gy, &ey);
+        if (gx != gy || ex != ey) {
+            ++*nbad;
+            continue;
+        }
+        for (size_t g = 0; g < gx; g++) {
+            size_t px = 0, py = 0;
+            gmss_bounds_grid_info(x, k, g, NULL, &px);
+            gmss_bounds_grid_info(y, k, g, NULL, &py);
+            double *u = malloc((6 * px + 1) * sizeof *u),
+                   *w = malloc((6 * px + 1) * sizeof *w);
+            if (px != py ||
+                gmss_bounds_grid_copy(x, k, g, 0, NULL, 6 * px, u) ||
+                gmss_bounds_grid_copy(y, k, g, 0, NULL, 6 * px, w))
+                ++*nbad;
+            else
+                for (size_t j = 0; j < 6 * px; j++, cmp++)
+                    *nbad += !same(u[j], w[j]);
+            free(u);
+            free(w);
+        }
+        for (size_t e = 0; e < ex; e++) {
+            int32_t cx = 0, cy = 0;
+            int64_t ix = 0, iy = 0;
+            gmss_bounds_elem_info(x, k, e, NULL, &cx, &ix);
+            gmss_bounds_elem_info(y, k, e, NULL, &cy, &iy);
+            size_t n = (size_t)ix * (size_t)(cx > 0 ? cx : 0);
+            double *u = malloc((n + 1) * sizeof *u),
+                   *w = malloc((n + 1) * sizeof *w);
+            if (cx != cy || ix != iy ||
+                gmss_bounds_elem_copy(x, k, e, 0, NULL, NULL, n, u) ||
+                gmss_bounds_elem_copy(y, k, e, 0, NULL, NULL, n, w))
+                ++*nbad;
+            else
+                for (size_t j = 0; j < n; j++, cmp++)
+                    *nbad += !same(u[j], w[j]);
+            free(u);
+            free(w);
+        }
+    }
+    free(a);
+    free(b);
+    return cmp;
+}
+
 /* peak of component comp (1..6) in the sample's ref_coupled_iface_accel.csv */
 static double ref_iface_peak(const char *dir, int comp) {
     char p[700], line[256];
@@ -881,6 +949,166 @@ int main(void) {
                    err_is(gst_, GMSS_E_ARG), "bounds_elem_copy: block 0 of "
                    "none is GMSS_E_ARG (%s)", gmss_last_error());
     }
+
+    /* 4c. a spacecraft from arrays with recovery rows (the job's
+     * spacecraft's shapes and element forces through the getters, at unit
+     * modal mass) gives the member-load and grid bounds and their exact
+     * peaks of the job's spacecraft, bitwise; truncation off for both (a
+     * spacecraft from arrays has no LTM_static / rigid-body geometry) */
+    gmss_spacecraft *scr = NULL;
+    gmss_bounds *br = NULL, *bj = NULL;
+    gmss_verification *vr_ = NULL, *vj = NULL;
+    gmss_options *ot = sample_options();
+    set_opt(ot, "bounds", "truncation", "off");
+    {
+        size_t np = 0, ne = 0;
+        gmss_spacecraft_rows_info(sc0, &np, &ne);
+        CHECK(np > 0 && ne > 0, "the job's spacecraft: shapes at %zu points, "
+              "%zu element blocks", np, ne);
+        double *o2 = malloc(Ss * sizeof *o2), *x2 = malloc(Ss * sizeof *x2),
+               *m2 = malloc(6 * Ss * sizeof *m2), M2[36];
+        int32_t *grid = malloc((np + 1) * sizeof *grid);
+        double *shp = malloc((Ss * np * 6 + 1) * sizeof *shp);
+        gmss_spacecraft_copy(sc0, 6 * Ss, o2, x2, m2, M2);
+        CHECK_CALL(gst_ = gmss_spacecraft_create(Ss, o2, x2, m2, M2, &scr),
+                   gst_ == GMSS_OK &&
+                       gmss_spacecraft_shapes_copy(sc0, np, grid,
+                                                   Ss * np * 6, shp) ==
+                           GMSS_OK &&
+                       gmss_spacecraft_set_shapes(scr, np, grid, shp) ==
+                           GMSS_OK,
+                   "spacecraft from arrays with the job's shapes (%s)",
+                   gmss_last_error());
+        for (size_t blk = 0; scr && blk < ne; blk++) {
+            const char *et = NULL;
+            int32_t nc = 0;
+            int64_t ni = 0;
+            gmss_spacecraft_elem_info(sc0, blk, &et, &nc, &ni);
+            const char *cn[64];
+            for (int32_t c = 0; c < nc && c < 64; c++)
+                gmss_spacecraft_elem_component(sc0, blk, c, &cn[c]);
+            size_t nv = Ss * (size_t)ni * (size_t)nc;
+            int32_t *eid = malloc(((size_t)ni + 1) * sizeof *eid),
+                    *sb = malloc(((size_t)ni + 1) * sizeof *sb);
+            double *val = malloc((nv + 1) * sizeof *val);
+            CHECK_CALL(gst_ = gmss_spacecraft_elem_copy(sc0, blk, (size_t)ni,
+                                                        eid, sb, nv, val),
+                       gst_ == GMSS_OK && nc <= 64 &&
+                           gmss_spacecraft_add_elements(
+                               scr, et, (size_t)nc, cn, (size_t)ni, eid, sb,
+                               val) == GMSS_OK,
+                       "element block %zu (%s, %lld rows x %d) from the "
+                       "job's spacecraft into the one from arrays (%s)",
+                       blk, et ? et : "?", (long long)ni, nc,
+                       gmss_last_error());
+            free(eid);
+            free(sb);
+            free(val);
+        }
+        /* scribbled: copied at creation */
+        memset(shp, 0, Ss * np * 6 * sizeof *shp);
+        free(o2);
+        free(x2);
+        free(m2);
+        free(grid);
+        free(shp);
+    }
+    CHECK_CALL(gst_ = gmss_bound(s, acc, scr, ot, &br),
+               gst_ == GMSS_OK && gmss_bound(s, acc, sc0, ot, &bj) == GMSS_OK,
+               "bound (truncation off) on the spacecraft from arrays with "
+               "rows and on the job's (%s)", gmss_last_error());
+    if (br && bj) {
+        size_t nb = 0, nv = bounds_pair_compare(br, bj, &nb);
+        CHECK(nv > 4 * (size_t)(S + 120) && nb == 0,
+              "spacecraft from arrays with rows vs the job's spacecraft: "
+              "%zu Q_s, member-load and grid bounds, %zu differ bitwise",
+              nv, nb);
+        CHECK_CALL(gst_ = gmss_verify(s, br, &vr_),
+                   gst_ == GMSS_OK && gmss_verify(s, bj, &vj) == GMSS_OK,
+                   "verify on both (%s)", gmss_last_error());
+        CHECK_CALL(gst_ = gmss_spacecraft_set_shapes(scr, 1, (int32_t[]){1},
+                                                     Qs),
+                   err_is(gst_, GMSS_E_ARG) &&
+                       strstr(gmss_last_error(), "holds it"),
+                   "set_shapes after a stage used the spacecraft is "
+                   "GMSS_E_ARG (%s)", gmss_last_error());
+    }
+    if (vr_ && vj) {
+        size_t n1 = 0, n2 = 0;
+        gmss_verification_info(vr_, NULL, &n1, NULL);
+        gmss_verification_info(vj, NULL, &n2, NULL);
+        double *p1 = malloc((n1 + 1) * sizeof *p1),
+               *p2 = malloc((n2 + 1) * sizeof *p2);
+        int32_t *k1 = malloc((n1 + 1) * sizeof *k1),
+                *k2 = malloc((n2 + 1) * sizeof *k2);
+        gmss_verification_rows_copy(vr_, n1, k1, NULL, NULL, p1);
+        gmss_verification_rows_copy(vj, n2, k2, NULL, NULL, p2);
+        size_t nd = n1 == n2 ? ndiff(p1, p2, n1, &first) : 1;
+        for (size_t j = 0; n1 == n2 && j < n1; j++)
+            nd += k1[j] != k2[j];
+        CHECK(n1 > 100 && n1 == n2 && nd == 0,
+              "verify: %zu / %zu output rows (members, grids, interface), "
+              "the exact peaks of the spacecraft from arrays with rows and "
+              "of the job's: %zu differ bitwise", n1, n2, nd);
+        /* independent: the member peaks against the physical-model
+           transient's (ref_coupled_member_peaks.csv, per CBAR component) */
+        int32_t *i1 = malloc((n1 + 1) * sizeof *i1);
+        gmss_verification_rows_copy(vr_, n1, NULL, i1, NULL, NULL);
+        snprintf(p, sizeof p, "%s/ref_coupled_member_peaks.csv", dir);
+        FILE *rf = fopen(p, "r");
+        char line[1024], hdr[1024] = "";
+        double worst = 0;
+        int nref = 0, worst_eid = 0;
+        char worst_c[32] = "";
+        while (rf && fgets(line, sizeof line, rf)) {
+            if (line[0] == '#')
+                continue;
+            if (!hdr[0]) {
+                snprintf(hdr, sizeof hdr, "%s", line);
+                continue;
+            }
+            int eid = atoi(line);
+            char *q = strchr(line, ','), *h = strchr(hdr, ',');
+            for (; q && h; q = strchr(q + 1, ','), h = strchr(h + 1, ',')) {
+                double want = strtod(q + 1, NULL);
+                char cname[32] = "";
+                if (sscanf(h + 1, "peak_%31[^,\r\n]", cname) != 1)
+                    continue;
+                for (size_t r = 0; r < n1; r++) {
+                    const char *cn = NULL;
+                    if (k1[r] != GMSS_ITEM_MEMBER || i1[r] != eid ||
+                        gmss_verification_row_label(vr_, r, NULL, &cn) ||
+                        strcmp(cn, cname) != 0)
+                        continue;
+                    double rel = fabs(p1[r] - want) / want;
+                    nref++;
+                    if (rel > worst) {
+                        worst = rel;
+                        worst_eid = eid;
+                        snprintf(worst_c, sizeof worst_c, "%s", cname);
+                    }
+                }
+            }
+        }
+        if (rf)
+            fclose(rf);
+        CHECK(nref >= 80 && worst <= MEMBER_REF_RTOL,
+              "verify stage: %d member peaks of the spacecraft from arrays "
+              "vs the physical-model coupled transient: largest relative "
+              "difference %.3g (CBAR %d %s; <= %.2g)", nref, worst,
+              worst_eid, worst_c, MEMBER_REF_RTOL);
+        free(i1);
+        free(p1);
+        free(p2);
+        free(k1);
+        free(k2);
+    }
+    gmss_verification_destroy(vr_);
+    gmss_verification_destroy(vj);
+    gmss_bounds_destroy(br);
+    gmss_bounds_destroy(bj);
+    gmss_spacecraft_destroy(scr);
+    gmss_options_destroy(ot);
 
     /* 5. the verify stage: the job's verification (gmss verify's
      * _thrust_verify.csv, %.17g) bitwise, on the objects from the job

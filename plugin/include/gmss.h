@@ -928,6 +928,59 @@ GMSS_API gmss_status gmss_spacecraft_create(size_t S, const double *omega_s,
                                             gmss_spacecraft **out);
 /** The new spacecraft a job file delivers (modes or Craig-Bampton, its
     tables, LTM), read by the runner's readers. */
+/**
+ * Recovery rows of a spacecraft from arrays (gmss_spacecraft_create), so
+ * that gmss_bound gives member-load and grid bounds and gmss_verify their
+ * exact peaks: per mode, at unit modal mass (the normalisation of m_si),
+ * the shapes at grids and the modal element forces.  Copied.  Only before
+ * a stage has used the spacecraft (a result holding it: GMSS_E_ARG) and
+ * not on one read from a job (it has its own).  With truncation on (the
+ * default) the bounds of a spacecraft from arrays carry no truncation
+ * terms: it has no LTM_static / DTM_static and no rigid-body geometry
+ * (set [bounds] truncation = off to say so; doc/stages.md).
+ *
+ * set_shapes: npoint grid ids (> 0, strictly ascending) and
+ * shapes[S][npoint][6] T1..R3, once.  add_elements: one block of element
+ * type etype ("CBAR"), ncomp component names comp[] ("BM1A", ...; a
+ * component that is not linear in the modal coordinates, e.g. von Mises,
+ * gets no bound, NaN), nitem rows eid[] / sub[] (sub NULL: all 0) and the
+ * modal forces values[S][nitem][ncomp]; blocks in the order added.
+ */
+GMSS_API gmss_status gmss_spacecraft_set_shapes(gmss_spacecraft *sc,
+                                                size_t npoint,
+                                                const int32_t *grid,
+                                                const double *shapes);
+GMSS_API gmss_status gmss_spacecraft_add_elements(
+    gmss_spacecraft *sc, const char *etype, size_t ncomp,
+    const char *const *comp, size_t nitem, const int32_t *eid,
+    const int32_t *sub, const double *values);
+/** Points with shapes (0: none) and element blocks of a spacecraft (from
+    arrays or from a job: its modes file's, at unit modal mass). */
+GMSS_API gmss_status gmss_spacecraft_rows_info(const gmss_spacecraft *sc,
+                                               size_t *npoint, size_t *nelem);
+/** grid[npoint] (capacity point_cap) and shapes[S][npoint][6] (capacity
+    value_cap); GMSS_E_NOTFOUND without shapes. */
+GMSS_API gmss_status gmss_spacecraft_shapes_copy(const gmss_spacecraft *sc,
+                                                 size_t point_cap,
+                                                 int32_t *grid,
+                                                 size_t value_cap,
+                                                 double *shapes);
+/** Element block blk: type, components per row, rows. */
+GMSS_API gmss_status gmss_spacecraft_elem_info(const gmss_spacecraft *sc,
+                                               size_t blk, const char **etype,
+                                               int32_t *ncomp,
+                                               int64_t *nitem);
+/** Name of component comp of element block blk (borrowed). */
+GMSS_API gmss_status gmss_spacecraft_elem_component(
+    const gmss_spacecraft *sc, size_t blk, int32_t comp, const char **name);
+/** Element block blk: eid[nitem], sub[nitem] (capacity item_cap) and the
+    modal forces values[S][nitem][ncomp] (capacity value_cap). */
+GMSS_API gmss_status gmss_spacecraft_elem_copy(const gmss_spacecraft *sc,
+                                               size_t blk, size_t item_cap,
+                                               int32_t *eid, int32_t *sub,
+                                               size_t value_cap,
+                                               double *values);
+
 GMSS_API gmss_status gmss_spacecraft_from_job(gmss_session *s,
                                               const char *job_path,
                                               gmss_spacecraft **out);
@@ -1340,6 +1393,23 @@ typedef struct gmss_api {
     gmss_status (*verification_rows_case_copy)(const gmss_verification *,
                                                size_t, size_t, double *,
                                                double *);
+    gmss_status (*spacecraft_set_shapes)(gmss_spacecraft *, size_t,
+                                         const int32_t *, const double *);
+    gmss_status (*spacecraft_add_elements)(gmss_spacecraft *, const char *,
+                                           size_t, const char *const *,
+                                           size_t, const int32_t *,
+                                           const int32_t *, const double *);
+    gmss_status (*spacecraft_rows_info)(const gmss_spacecraft *, size_t *,
+                                        size_t *);
+    gmss_status (*spacecraft_shapes_copy)(const gmss_spacecraft *, size_t,
+                                          int32_t *, size_t, double *);
+    gmss_status (*spacecraft_elem_info)(const gmss_spacecraft *, size_t,
+                                        const char **, int32_t *, int64_t *);
+    gmss_status (*spacecraft_elem_component)(const gmss_spacecraft *, size_t,
+                                             int32_t, const char **);
+    gmss_status (*spacecraft_elem_copy)(const gmss_spacecraft *, size_t,
+                                        size_t, int32_t *, int32_t *, size_t,
+                                        double *);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
