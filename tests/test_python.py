@@ -442,7 +442,8 @@ class Stages(unittest.TestCase):
                 open(os.path.join(d, "sample.ini"), "w") as fo:
             fo.write(fi.read())
         cls.job = os.path.join(d, "sample.ini")
-        gmss.run_job(cls.job, session=cls.s)
+        # with its verification: BASENAME_EVENT_verify.csv (gmss verify)
+        gmss.run_job(cls.job, session=cls.s, verify=True)
         # the sample job's [recovery], [srs], [bounds]
         cls.opts = gmss.Options(
             recovery={"m0": "dummy", "recovered_damping": "table",
@@ -525,6 +526,98 @@ class Stages(unittest.TestCase):
         with self.assertRaises(gmss.ArgumentError) as cm:
             gmss.History(np.zeros((1, 3)), 0.1)
         self.assertIn("samples", str(cm.exception))
+
+    def job_objects(self):
+        lv = gmss.LVModes.from_job(self.job, session=self.s)
+        sc = gmss.Spacecraft.from_job(self.job, session=self.s)
+        ev = gmss.History.from_job(self.job, 0, session=self.s)
+        rec = gmss.recover(lv, self.opts, session=self.s)
+        acc = gmss.accelerations(rec, ev, self.opts, session=self.s)
+        return acc, sc
+
+    def test_verify_equals_gmss_verify_bitwise(self):
+        """gmss.verify on the job's objects: every row of the job's
+        _thrust_verify.csv (bound, exact peak, ratio at %.17g, which
+        round-trips) bitwise; its bounds' member and grid result sets equal
+        the job's HDF5 result sets read by gmss.File."""
+        import csv
+        acc, sc = self.job_objects()
+        b = gmss.bound(acc, sc, self.opts, session=self.s)
+        v = gmss.verify(b, session=self.s)
+        rows = {}
+        for j in range(len(v.kind)):
+            rows[(v.kind[j], int(v.id[j]), int(v.sub[j]),
+                  v.component[j])] = j
+        kinds = {"members": "member", "displacements": "displacement",
+                 "accelerations": "acceleration",
+                 "interface_force": "interface_force"}
+        n = 0
+        with open(os.path.join(self.dir.name,
+                               "gmss_sample_thrust_verify.csv")) as f:
+            for r in csv.DictReader(f):
+                k = int(r["subcase"]) - 1
+                if r["kind"] == "q_s":
+                    s_ = int(r["id"]) - 1     # the sample's modes are 1..S
+                    got = (b.q_s[k, s_], v.peak_q[s_], v.qs_ratio[k, s_])
+                else:
+                    j = rows[(kinds[r["kind"]], int(r["id"]), int(r["sub"]),
+                              r["component"])]
+                    got = (v.bound[k, j], v.peak[j], v.ratio[k, j])
+                want = (float(r["bound"]), float(r["exact_peak"]),
+                        float(r["ratio"]))
+                self.assertEqual(got, want, r)
+                n += 1
+        self.assertGreater(n, 1000)
+        with gmss.File(os.path.join(self.dir.name, "gmss_sample.h5")) as f:
+            fsets = {rs.subcase: rs for rs in f.result_sets}
+        for rs in b.result_sets:
+            ref = fsets[rs.subcase]
+            for q in ("displacement", "acceleration"):
+                np.testing.assert_array_equal(rs.grid(q).ids, ref.grid(q).ids)
+                np.testing.assert_array_equal(rs.grid(q).values,
+                                              ref.grid(q).values)
+            self.assertEqual(len(rs.elements), len(ref.elements))
+            for e, r in zip(rs.elements, ref.elements):
+                self.assertEqual(e.components, r.components)
+                np.testing.assert_array_equal(e.eid, r.eid)
+                np.testing.assert_array_equal(e.values, r.values)
+
+    def test_spacecraft_rows_from_arrays(self):
+        """The job's spacecraft's recovery rows (Spacecraft.rows) into a
+        spacecraft from arrays: the same member-load and grid bounds and
+        exact peaks, bitwise (truncation off for both: no LTM from
+        arrays)."""
+        acc, sc0 = self.job_objects()
+        a, r = sc0.arrays(), sc0.rows()
+        sc = gmss.Spacecraft(a["omega_s"], a["xi_s"], a["m_si"], a["M_ii"])
+        sc.set_shapes(r["grid"], r["shapes"])
+        for e in r["elements"]:
+            sc.add_elements(e.etype, e.components, e.eid, e.values, e.sub)
+        self.assertEqual(len(sc.rows()["elements"]), len(r["elements"]))
+        opts = gmss.Options(
+            recovery={"m0": "dummy", "lv_damping": 0.01},
+            srs={"damping": "spacecraft", "points": 50},
+            bounds={"form": ["paper", "srs-coupled"], "v0": "srs",
+                    "tuning": "none", "combine_lv": "rss,qs+rss",
+                    "combine_sc": "rss", "truncation": "off"})
+        b1 = gmss.bound(acc, sc, opts, session=self.s)
+        b2 = gmss.bound(acc, sc0, opts, session=self.s)
+        np.testing.assert_array_equal(b1.q_s, b2.q_s)
+        for x, y in zip(b1.result_sets, b2.result_sets):
+            self.assertTrue(x.grids and x.elements)
+            for g, h in zip(x.grids, y.grids):
+                np.testing.assert_array_equal(g.values, h.values)
+            for e, f in zip(x.elements, y.elements):
+                np.testing.assert_array_equal(e.values, f.values)
+        v1 = gmss.verify(b1, session=self.s)
+        v2 = gmss.verify(b2, session=self.s)
+        self.assertEqual(v1.kind, v2.kind)
+        self.assertIn("member", v1.kind)
+        np.testing.assert_array_equal(v1.peak, v2.peak)
+        np.testing.assert_array_equal(v1.ratio, v2.ratio)
+        with self.assertRaises(gmss.ArgumentError) as cm:
+            sc.set_shapes(r["grid"], r["shapes"])  # a result holds it
+        self.assertIn("holds it", str(cm.exception))
 
     def test_pyyeti_solveunc_to_gmss(self):
         """pyYeti's coupled-loads workflow handed straight to gmss: the

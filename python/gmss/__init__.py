@@ -17,7 +17,8 @@ verification) from job files, and read the bound result sets back.
 The library is loaded by soname (libgmss.so.1) or from $GMSS_LIBRARY.
 The analysis also runs stage by stage on numpy arrays (gmss.LVModes,
 gmss.History, gmss.Spacecraft; gmss.recover, gmss.accelerations,
-gmss.spectra, gmss.bound: the job runner's own functions, doc/stages.md).
+gmss.spectra, gmss.bound, gmss.verify: the job runner's own functions,
+doc/stages.md).
 Errors raise :class:`GmssError` subclasses carrying gmss's message.
 See doc/python.md.
 """
@@ -32,8 +33,8 @@ from .file import (CSCMatrix, ElementBlock, File, FileFormat, GridResult,
                    ResultSet, Series, Table, read)
 from .analysis import convert, demo, run_job, sample_write, srs
 from .stages import (Accelerations, Bounds, History, LVModes, Options,
-                     Recovery, Spacecraft, Spectra, accelerations, bound,
-                     recover, spectra)
+                     Recovery, Spacecraft, Spectra, Verification,
+                     accelerations, bound, recover, spectra, verify)
 
 __all__ = [
     "File", "read", "Session", "run_job", "demo", "convert", "srs",
@@ -45,8 +46,8 @@ __all__ = [
     "PARAMS", "LOG_NOTICE", "logger", "library_path",
     # the analysis as stages (issue 18; doc/stages.md)
     "Options", "LVModes", "History", "Spacecraft", "Recovery",
-    "Accelerations", "Spectra", "Bounds", "recover", "accelerations",
-    "spectra", "bound",
+    "Accelerations", "Spectra", "Bounds", "Verification", "recover",
+    "accelerations", "spectra", "bound", "verify",
 ]
 
 #: Version of this package (the gmss release it was built with).

@@ -13,6 +13,11 @@ the stages the job runner runs, one at a time::
     acc = gmss.accelerations(rec, ev, opts)   # acc.qdd: (nt, L)
     v0 = gmss.spectra(acc, sc, opts)          # v0.table, v0.columns
     b = gmss.bound(acc, sc, opts)             # b.q_s: (ncase, S)
+    v = gmss.verify(b)                        # v.peak_q, v.ratio ...
+
+A spacecraft from arrays takes recovery rows (:meth:`Spacecraft.set_shapes`,
+:meth:`Spacecraft.add_elements`) for member-load and grid bounds
+(:attr:`Bounds.result_sets`) and their exact peaks (:class:`Verification`).
 
 Frequencies are circular (rad/s), matrices [6][6] row-major, arrays C
 order float64.  The library copies every array it is given (so a numpy
@@ -24,17 +29,18 @@ those ``gmss run`` gives for the same inputs.
 """
 
 import ctypes
-from ctypes import (POINTER, c_char_p, c_double, c_int, c_size_t, c_uint,
-                    c_void_p)
+from ctypes import (POINTER, c_char_p, c_double, c_int, c_int32, c_int64,
+                    c_size_t, c_uint, c_void_p)
 
 import numpy as np
 
 from . import _lib
 from ._lib import check, lib, text
+from .file import QUANTITIES, ElementBlock, GridResult, ResultSet
 
 __all__ = ["Options", "LVModes", "History", "Spacecraft", "Recovery",
-           "Accelerations", "Spectra", "Bounds", "recover", "accelerations",
-           "spectra", "bound"]
+           "Accelerations", "Spectra", "Bounds", "Verification", "recover",
+           "accelerations", "spectra", "bound", "verify"]
 
 _S, _P = c_int, c_void_p
 _PP = POINTER(c_void_p)
@@ -88,6 +94,37 @@ _PROTOTYPES = {
                               POINTER(c_double)]),
     "gmss_bounds_qs_copy": (_S, [_P, c_size_t, c_size_t, _D]),
     "gmss_bounds_iface_copy": (_S, [_P, c_size_t, _D, _D, _D]),
+    "gmss_bounds_resultset": (_S, [_P, c_size_t, POINTER(c_int32), _SZ,
+                                   _SZ]),
+    "gmss_bounds_grid_info": (_S, [_P, c_size_t, c_size_t, POINTER(c_int32),
+                                   _SZ]),
+    "gmss_bounds_grid_copy": (_S, [_P, c_size_t, c_size_t, c_size_t, _D,
+                                   c_size_t, _D]),
+    "gmss_bounds_elem_info": (_S, [_P, c_size_t, c_size_t, _CS,
+                                   POINTER(c_int32), POINTER(c_int64)]),
+    "gmss_bounds_elem_component": (_S, [_P, c_size_t, c_size_t, c_int32,
+                                        _CS]),
+    "gmss_bounds_elem_copy": (_S, [_P, c_size_t, c_size_t, c_size_t, _D, _D,
+                                   c_size_t, _D]),
+    "gmss_verify": (_S, [_P, _P, _PP]),
+    "gmss_verification_destroy": (None, [_P]),
+    "gmss_verification_info": (_S, [_P, _SZ, _SZ, _SZ]),
+    "gmss_verification_peaks_copy": (_S, [_P, c_size_t, _D, _D]),
+    "gmss_verification_qs_ratio_copy": (_S, [_P, c_size_t, c_size_t, _D]),
+    "gmss_verification_rows_copy": (_S, [_P, c_size_t, _D, _D, _D, _D]),
+    "gmss_verification_row_label": (_S, [_P, c_size_t, _CS, _CS]),
+    "gmss_verification_rows_case_copy": (_S, [_P, c_size_t, c_size_t, _D,
+                                              _D]),
+    "gmss_spacecraft_set_shapes": (_S, [_P, c_size_t, _D, _D]),
+    "gmss_spacecraft_add_elements": (_S, [_P, c_char_p, c_size_t, _CS,
+                                          c_size_t, _D, _D, _D]),
+    "gmss_spacecraft_rows_info": (_S, [_P, _SZ, _SZ]),
+    "gmss_spacecraft_shapes_copy": (_S, [_P, c_size_t, _D, c_size_t, _D]),
+    "gmss_spacecraft_elem_info": (_S, [_P, c_size_t, _CS, POINTER(c_int32),
+                                       POINTER(c_int64)]),
+    "gmss_spacecraft_elem_component": (_S, [_P, c_size_t, c_int32, _CS]),
+    "gmss_spacecraft_elem_copy": (_S, [_P, c_size_t, c_size_t, _D, _D,
+                                       c_size_t, _D]),
 }
 
 for _name, (_res, _args) in _PROTOTYPES.items():
@@ -112,6 +149,15 @@ def _arr(x, shape, what):
 
 def _ptr(a):
     return None if a is None else a.ctypes.data_as(c_void_p)
+
+
+def _i32(x, n, what):
+    """x as a C-contiguous int32 array of n entries."""
+    a = np.ascontiguousarray(x, dtype=np.int32)
+    if a.shape != (n,):
+        raise ValueError(f"gmss: {what} has shape {a.shape}, expected "
+                         f"({n},)")
+    return a
 
 
 def _session_handle(session):
@@ -299,6 +345,73 @@ class Spacecraft(_Object):
               *(_ptr(out[k]) for k in ("omega_s", "xi_s", "m_si", "M_ii")))
         return out
 
+    def _S(self):
+        S = c_size_t()
+        _call("gmss_spacecraft_info", self.handle, ctypes.byref(S), None)
+        return S.value
+
+    def set_shapes(self, grid, shapes):
+        """Recovery rows of a spacecraft from arrays: the mode shapes at
+        unit modal mass (the normalisation of m_si) at grid ids `grid`
+        (npoint,) ascending, shapes (S, npoint, 6) T1..R3.  Before any
+        stage uses the spacecraft; gives grid bounds and their exact
+        peaks."""
+        g = np.ascontiguousarray(grid, dtype=np.int32).ravel()
+        a = _arr(shapes, (self._S(), g.size, 6), "shapes")
+        _call("gmss_spacecraft_set_shapes", self.handle, g.size, _ptr(g),
+              _ptr(a))
+        return self
+
+    def add_elements(self, etype, components, eid, values, sub=None):
+        """One element block: element type ("CBAR"), component names, ids
+        eid (nitem,), sub-locations sub (nitem,) or None (all 0) and the
+        modal forces at unit modal mass values (S, nitem, ncomp).  Gives
+        member-load bounds and their exact peaks."""
+        comps = [str(c).encode() for c in components]
+        e = np.ascontiguousarray(eid, dtype=np.int32).ravel()
+        sb = None if sub is None else _i32(sub, e.size, "sub")
+        a = _arr(values, (self._S(), e.size, len(comps)), "values")
+        names = (c_char_p * max(len(comps), 1))(*comps)
+        _call("gmss_spacecraft_add_elements", self.handle,
+              str(etype).encode(), len(comps), names, e.size, _ptr(e),
+              _ptr(sb), _ptr(a))
+        return self
+
+    def rows(self):
+        """The recovery rows (from a job: its modes file's, at unit modal
+        mass): dict grid (npoint,) and shapes (S, npoint, 6) (None without
+        shapes) and elements, a list of :class:`gmss.ElementBlock` (values
+        (S, nitem, ncomp))."""
+        S = self._S()
+        np_, ne = c_size_t(), c_size_t()
+        _call("gmss_spacecraft_rows_info", self.handle, ctypes.byref(np_),
+              ctypes.byref(ne))
+        out = {"grid": None, "shapes": None, "elements": []}
+        if np_.value:
+            g = np.empty(np_.value, dtype=np.int32)
+            sh = np.empty((S, np_.value, 6))
+            _call("gmss_spacecraft_shapes_copy", self.handle, g.size, _ptr(g),
+                  sh.size, _ptr(sh))
+            out["grid"], out["shapes"] = g, sh
+        for b in range(ne.value):
+            et, nc, ni = c_char_p(), c_int32(), c_int64()
+            _call("gmss_spacecraft_elem_info", self.handle, b,
+                  ctypes.byref(et), ctypes.byref(nc), ctypes.byref(ni))
+            comps = []
+            for c in range(nc.value):
+                nm = c_char_p()
+                _call("gmss_spacecraft_elem_component", self.handle, b, c,
+                      ctypes.byref(nm))
+                comps.append(text(nm.value))
+            eid = np.empty(ni.value, dtype=np.int32)
+            sub = np.empty(ni.value, dtype=np.int32)
+            v = np.empty((S, ni.value, nc.value))
+            _call("gmss_spacecraft_elem_copy", self.handle, b, eid.size,
+                  _ptr(eid), _ptr(sub), v.size, _ptr(v))
+            out["elements"].append(ElementBlock(None, text(et.value), "force",
+                                                comps, eid, sub, v))
+        return out
+
 
 class Recovery(_Object):
     """Appendix C result: omega (L,) rad/s, xi (L,), psi (L, 6) the
@@ -398,6 +511,102 @@ class Bounds(_Object):
             lib.gmss_bounds_iface_copy(handle, k, _ptr(f[0]), _ptr(f[1]),
                                        _ptr(f[2]))
 
+    @property
+    def result_sets(self):
+        """The member-load and grid bounds of every case, as the job writes
+        them (one :class:`gmss.ResultSet` a case: subcase, grids
+        :class:`gmss.GridResult` with values (npoint, 6), elements
+        :class:`gmss.ElementBlock` with values (nitem, ncomp), NaN where a
+        component has no bound).  Empty for a spacecraft from arrays
+        without recovery rows.  Point kinds, titles and element tables are
+        not held by the stage (None / "")."""
+        out = []
+        for k in range(len(self.cases)):
+            sc, ng, ne = c_int32(), c_size_t(), c_size_t()
+            _call("gmss_bounds_resultset", self.handle, k, ctypes.byref(sc),
+                  ctypes.byref(ng), ctypes.byref(ne))
+            grids, elems = [], []
+            for g in range(ng.value):
+                q, n = c_int32(), c_size_t()
+                _call("gmss_bounds_grid_info", self.handle, k, g,
+                      ctypes.byref(q), ctypes.byref(n))
+                ids = np.empty(n.value, dtype=np.int32)
+                v = np.empty((n.value, 6))
+                _call("gmss_bounds_grid_copy", self.handle, k, g, ids.size,
+                      _ptr(ids), v.size, _ptr(v))
+                grids.append(GridResult(QUANTITIES.get(q.value, q.value),
+                                        ids, None, v))
+            for b in range(ne.value):
+                et, nc, ni = c_char_p(), c_int32(), c_int64()
+                _call("gmss_bounds_elem_info", self.handle, k, b,
+                      ctypes.byref(et), ctypes.byref(nc), ctypes.byref(ni))
+                comps = []
+                for c in range(nc.value):
+                    nm = c_char_p()
+                    _call("gmss_bounds_elem_component", self.handle, k, b, c,
+                          ctypes.byref(nm))
+                    comps.append(text(nm.value))
+                eid = np.empty(ni.value, dtype=np.int32)
+                sub = np.empty(ni.value, dtype=np.int32)
+                v = np.empty((ni.value, nc.value))
+                _call("gmss_bounds_elem_copy", self.handle, k, b, eid.size,
+                      _ptr(eid), _ptr(sub), v.size, _ptr(v))
+                elems.append(ElementBlock(None, text(et.value), None, comps,
+                                          eid, sub, v))
+            out.append(ResultSet(sc.value, "", "", "", grids, elems))
+        return out
+
+
+#: kinds of the output rows of a :class:`Verification` (GMSS_ITEM_*)
+ITEM_KINDS = {1: "member", 2: "displacement", 3: "acceleration",
+              4: "interface_force"}
+
+
+class Verification(_Object):
+    """The exact coupled transient of a bound's inputs (`gmss verify`'s
+    peaks, bit for bit): peak_q (S,) max |q_s(t)|, iface_accel (6,) the
+    interface acceleration peaks T1..R3 (0 outside the interface), qs_ratio
+    (ncase, S) Q_s / peak (NaN for a mode at rest); the output rows
+    (members, grid displacements and accelerations, interface force):
+    kind (nrow,) names ("member", ...), id, sub (int32), etype and
+    component (names), peak (nrow,); bound and ratio (ncase, nrow) (NaN
+    where a case has no bound or the peak is 0)."""
+
+    _DESTROY = "gmss_verification_destroy"
+
+    def __init__(self, handle):
+        super().__init__()
+        self._h = handle
+        S, nr, nc = c_size_t(), c_size_t(), c_size_t()
+        _call("gmss_verification_info", handle, ctypes.byref(S),
+              ctypes.byref(nr), ctypes.byref(nc))
+        S, nr, nc = S.value, nr.value, nc.value
+        self.peak_q, self.iface_accel = np.empty(S), np.empty(6)
+        _call("gmss_verification_peaks_copy", handle, S, _ptr(self.peak_q),
+              _ptr(self.iface_accel))
+        self.qs_ratio = np.empty((nc, S))
+        for k in range(nc):
+            _call("gmss_verification_qs_ratio_copy", handle, k, S,
+                  _ptr(self.qs_ratio[k]))
+        kind = np.empty(nr, dtype=np.int32)
+        self.id = np.empty(nr, dtype=np.int32)
+        self.sub = np.empty(nr, dtype=np.int32)
+        self.peak = np.empty(nr)
+        _call("gmss_verification_rows_copy", handle, nr, _ptr(kind),
+              _ptr(self.id), _ptr(self.sub), _ptr(self.peak))
+        self.kind = [ITEM_KINDS.get(int(x), int(x)) for x in kind]
+        self.etype, self.component = [], []
+        for j in range(nr):
+            et, cn = c_char_p(), c_char_p()
+            _call("gmss_verification_row_label", handle, j, ctypes.byref(et),
+                  ctypes.byref(cn))
+            self.etype.append(text(et.value))
+            self.component.append(text(cn.value))
+        self.bound, self.ratio = np.empty((nc, nr)), np.empty((nc, nr))
+        for k in range(nc):
+            _call("gmss_verification_rows_case_copy", handle, k, nr,
+                  _ptr(self.bound[k]), _ptr(self.ratio[k]))
+
 
 def _stage(name, cls, session, *args):
     h = c_void_p()
@@ -427,3 +636,10 @@ def bound(accels, spacecraft, options=None, session=None):
     """Bounds of the spacecraft's modal responses per case
     (:class:`Bounds`)."""
     return _stage("gmss_bound", Bounds, session, accels, spacecraft, options)
+
+
+def verify(bounds, session=None):
+    """The exact coupled transient of the bound's own inputs (its
+    accelerations, spacecraft and options) against its bounds
+    (:class:`Verification`; method §9, `gmss verify`)."""
+    return _stage("gmss_verify", Verification, session, bounds)
