@@ -535,25 +535,16 @@ class Stages(unittest.TestCase):
         acc = gmss.accelerations(rec, ev, self.opts, session=self.s)
         return acc, sc
 
-    def test_verify_equals_gmss_verify_bitwise(self):
-        """gmss.verify on the job's objects: every row of the job's
-        _thrust_verify.csv (bound, exact peak, ratio at %.17g, which
-        round-trips) bitwise; its bounds' member and grid result sets equal
-        the job's HDF5 result sets read by gmss.File."""
+    def verify_vs_csv(self, b, v, path):
+        """Every row of a job's verify CSV against b, v: (rows, differing)."""
         import csv
-        acc, sc = self.job_objects()
-        b = gmss.bound(acc, sc, self.opts, session=self.s)
-        v = gmss.verify(b, session=self.s)
-        rows = {}
-        for j in range(len(v.kind)):
-            rows[(v.kind[j], int(v.id[j]), int(v.sub[j]),
-                  v.component[j])] = j
+        rows = {(v.kind[j], int(v.id[j]), int(v.sub[j]), v.component[j]): j
+                for j in range(len(v.kind))}
         kinds = {"members": "member", "displacements": "displacement",
                  "accelerations": "acceleration",
                  "interface_force": "interface_force"}
-        n = 0
-        with open(os.path.join(self.dir.name,
-                               "gmss_sample_thrust_verify.csv")) as f:
+        n, bad = 0, []
+        with open(path) as f:
             for r in csv.DictReader(f):
                 k = int(r["subcase"]) - 1
                 if r["kind"] == "q_s":
@@ -565,8 +556,48 @@ class Stages(unittest.TestCase):
                     got = (v.bound[k, j], v.peak[j], v.ratio[k, j])
                 want = (float(r["bound"]), float(r["exact_peak"]),
                         float(r["ratio"]))
-                self.assertEqual(got, want, r)
                 n += 1
+                if got != want:
+                    bad.append((r, got))
+        return n, bad
+
+    def test_verify_quasi_static_start(self):
+        """The sample's engine cut-off (issue 15: the event starts in the
+        quasi-static equilibrium under the steady thrust; the transient
+        starts from the coupled static state): gmss.verify on the job's
+        objects equals that job's _thrust_verify.csv bitwise."""
+        with tempfile.TemporaryDirectory(prefix="gmss_py_cut_") as d:
+            s = gmss.Session(threads=2, sample_variant=3)
+            gmss.sample_write(d, session=s)
+            job = os.path.join(d, "sample.ini")
+            with open(self.job) as fi, open(job, "w") as fo:
+                fo.write(fi.read())
+            gmss.run_job(job, session=s, verify=True)
+            lv = gmss.LVModes.from_job(job, session=s)
+            sc = gmss.Spacecraft.from_job(job, session=s)
+            ev = gmss.History.from_job(job, 0, session=s)
+            rec = gmss.recover(lv, self.opts, session=s)
+            acc = gmss.accelerations(rec, ev, self.opts, session=s)
+            self.assertEqual(acc.start, 1)
+            b = gmss.bound(acc, sc, self.opts, session=s)
+            v = gmss.verify(b, session=s)
+            n, bad = self.verify_vs_csv(
+                b, v, os.path.join(d, "gmss_sample_thrust_verify.csv"))
+            s.close()
+        self.assertGreater(n, 1000)
+        self.assertEqual(bad, [])
+
+    def test_verify_equals_gmss_verify_bitwise(self):
+        """gmss.verify on the job's objects: every row of the job's
+        _thrust_verify.csv (bound, exact peak, ratio at %.17g, which
+        round-trips) bitwise; its bounds' member and grid result sets equal
+        the job's HDF5 result sets read by gmss.File."""
+        acc, sc = self.job_objects()
+        b = gmss.bound(acc, sc, self.opts, session=self.s)
+        v = gmss.verify(b, session=self.s)
+        n, bad = self.verify_vs_csv(
+            b, v, os.path.join(self.dir.name, "gmss_sample_thrust_verify.csv"))
+        self.assertEqual(bad, [])
         self.assertGreater(n, 1000)
         with gmss.File(os.path.join(self.dir.name, "gmss_sample.h5")) as f:
             fsets = {rs.subcase: rs for rs in f.result_sets}
