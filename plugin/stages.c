@@ -1405,6 +1405,14 @@ GMSS_API gmss_status gmss_bound(gmss_session *s, const gmss_accels *a,
         return b;
     run_state *st = &x.st;
     int rc = accel_state(st, &x.job, a, sc, &x.e);
+    /* as the runner's reader says it of a modes file without geometry
+       (run_spacecraft.c spacecraft_rigid_geometry) */
+    if (!rc && !sc->job.source && sc->st.scm && x.job.truncation)
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "truncation data: none (a spacecraft from arrays carries no "
+                "LTM_static, DTM_static or rigid-body geometry): the bounds "
+                "are relative accelerations and member loads without the "
+                "corrections of method §8");
     if (!rc)
         rc = run_load_weights(st, &x.e);
     if (!rc)

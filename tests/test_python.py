@@ -640,6 +640,13 @@ class Stages(unittest.TestCase):
                 np.testing.assert_array_equal(g.values, h.values)
             for e, f in zip(x.elements, y.elements):
                 np.testing.assert_array_equal(e.values, f.values)
+        # truncation on (the default): said, as the job's reader says it
+        # of a modes file without geometry (no LTM / rigid-body data)
+        with gmss.Session(threads=2, log_level=4) as si, \
+                self.assertLogs("gmss", level="INFO") as lg:
+            gmss.bound(acc, sc, self.opts, session=si)
+        self.assertTrue(any("truncation data: none (a spacecraft from arrays"
+                            in m for m in lg.output), lg.output[:3])
         v1 = gmss.verify(b1, session=self.s)
         v2 = gmss.verify(b2, session=self.s)
         self.assertEqual(v1.kind, v2.kind)
