@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """bench_stages.py -- Python overhead per stage call (issue 18: goal
 < 1 ms).  On the sample problem each stage runs through the package
-(gmss.recover, gmss.accelerations, gmss.spectra, gmss.bound); the time
+(gmss.recover, gmss.accelerations, gmss.spectra, gmss.bound,
+gmss.verify on the spacecraft from arrays and on the job's, whose 218
+output rows carry labels); the time
 spent inside the stage's C entry point (gmss_recover, ...) is measured in
 the same call (the package's call hook wrapped), and the overhead is the
 rest: argument checks and conversion, ctypes, the result's getters and its
@@ -41,9 +43,12 @@ def main():
         ev = gmss.History(ha["qdd"], ha["dt"], qd=ha["qd"], q=ha["q"])
         rec = gmss.recover(lv, opts, session=s)
         acc = gmss.accelerations(rec, ev, opts, session=s)
+        b = gmss.bound(acc, sc, opts, session=s)
+        bj = gmss.bound(acc, gmss.Spacecraft.from_job(job, session=s), opts,
+                        session=s)
 
         stage_c = {"gmss_recover", "gmss_accelerations", "gmss_srs",
-                   "gmss_bound"}
+                   "gmss_bound", "gmss_verify"}
         inside = [0.0]
         call0 = gmss.stages._call
 
@@ -61,7 +66,9 @@ def main():
                 ("accelerations",
                  lambda: gmss.accelerations(rec, ev, opts, session=s)),
                 ("spectra", lambda: gmss.spectra(acc, sc, opts, session=s)),
-                ("bound", lambda: gmss.bound(acc, sc, opts, session=s))]
+                ("bound", lambda: gmss.bound(acc, sc, opts, session=s)),
+                ("verify", lambda: gmss.verify(b, session=s)),
+                ("verify (rows)", lambda: gmss.verify(bj, session=s))]
         print(f"# sample: C {ha['qdd'].shape[1]} composite modes, "
               f"{rec.omega.size} LV modes, {ha['qdd'].shape[0]} samples, "
               f"S {sc.arrays()['omega_s'].size}; medians of {n}")
