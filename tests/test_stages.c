@@ -146,164 +146,6 @@ static int err_is(gmss_status got, gmss_status want) {
     return got == want && gmss_last_error()[0] != '\0';
 }
 
-static void argument_errors(gmss_session *s, gmss_lvmodes *lv,
-                            gmss_spacecraft *sc, gmss_history *h,
-                            gmss_recovery *rec, gmss_accels *acc,
-                            gmss_bounds *b) {
-    double w[6] = {1, 1, 1, 1, 1, 1}, z[6] = {0}, M[36] = {0};
-    gmss_lvmodes *lx = NULL;
-    gmss_history *hx = NULL;
-    gmss_spacecraft *sx = NULL;
-    gmss_recovery *rx = NULL;
-    gmss_accels *ax = NULL;
-    gmss_bounds *bx = NULL;
-    gmss_options *o = NULL;
-    CHECK_CALL(gst_ = gmss_lvmodes_create(1, NULL, z, z, 1, w, z, z, M, NULL,
-                                          NULL, &lx),
-               err_is(gst_, GMSS_E_ARG) && !lx,
-               "lvmodes_create: NULL omega_c is GMSS_E_ARG (%s)",
-               gmss_last_error());
-    CHECK_CALL(
-        gst_ = gmss_lvmodes_create(0, w, z, z, 1, w, z, z, M, NULL, NULL, &lx),
-        err_is(gst_, GMSS_E_ARG), "lvmodes_create: C = 0 is GMSS_E_ARG (%s)",
-        gmss_last_error());
-    double bad[1] = {NAN};
-    CHECK_CALL(gst_ = gmss_lvmodes_create(1, bad, z, z, 1, w, z, z, M, NULL,
-                                          NULL, &lx),
-               err_is(gst_, GMSS_E_ARG) &&
-                   strstr(gmss_last_error(), "composite mode 1"),
-               "lvmodes_create: a NaN frequency named (%s)",
-               gmss_last_error());
-    CHECK_CALL(gst_ = gmss_lvmodes_create(1, w, z, z, 1, w, z, z, M, NULL,
-                                          "127", &lx),
-               err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "'7'"),
-               "lvmodes_create: component 7 refused (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_history_create("e", 1, 1, 0.1, w, NULL, NULL, &hx),
-               err_is(gst_, GMSS_E_ARG),
-               "history_create: one sample is GMSS_E_ARG (%s)",
-               gmss_last_error());
-    CHECK_CALL(gst_ = gmss_history_create("e", 2, 1, 0.1, w, w, NULL, &hx),
-               err_is(gst_, GMSS_E_ARG),
-               "history_create: qd without q is GMSS_E_ARG (%s)",
-               gmss_last_error());
-    CHECK_CALL(gst_ = gmss_history_create("e", 2, 1, -1, w, NULL, NULL, &hx),
-               err_is(gst_, GMSS_E_ARG),
-               "history_create: dt < 0 is GMSS_E_ARG (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_spacecraft_create(1, z, z, z, M, &sx),
-               err_is(gst_, GMSS_E_ARG),
-               "spacecraft_create: omega_s = 0 is GMSS_E_ARG (%s)",
-               gmss_last_error());
-    /* a history of the wrong mode count */
-    CHECK_CALL(gst_ =
-                   gmss_history_create("short", 2, 1, 0.1, w, NULL, NULL, &hx),
-               gst_ == GMSS_OK, "a 1-mode history");
-    CHECK_CALL(gst_ = gmss_accelerations(s, rec, hx, NULL, &ax),
-               err_is(gst_, GMSS_E_ARG) &&
-                   strstr(gmss_last_error(), "1 modes") && !ax,
-               "accelerations: a history of 1 mode on the sample LV is "
-               "GMSS_E_ARG (%s)",
-               gmss_last_error());
-    gmss_history_destroy(hx);
-    CHECK_CALL(gst_ = gmss_recover(s, NULL, NULL, &rx),
-               err_is(gst_, GMSS_E_ARG), "recover: NULL mode set (%s)",
-               gmss_last_error());
-    CHECK_CALL(gst_ = gmss_recover(s, lv, NULL, &rx),
-               err_is(gst_, GMSS_E_FORMAT) &&
-                   strstr(gmss_last_error(), "lv_damping"),
-               "recover with the defaults: the job file's rule, lv_damping "
-               "needed (%s)",
-               gmss_last_error());
-    CHECK_CALL(gst_ = gmss_bound(s, acc, NULL, NULL, &bx),
-               err_is(gst_, GMSS_E_ARG), "bound: NULL spacecraft (%s)",
-               gmss_last_error());
-    /* the default analysis after a recovery: no lv_damping needed there */
-    CHECK_CALL(gst_ = gmss_bound(s, acc, sc, NULL, &bx), gst_ == GMSS_OK,
-               "bound with the default options (NULL) runs (%s)",
-               gmss_last_error());
-    gmss_bounds_destroy(bx);
-    bx = NULL;
-    CHECK_CALL(gst_ = gmss_srs(s, NULL, sc, NULL, NULL),
-               err_is(gst_, GMSS_E_ARG), "srs: NULL accelerations (%s)",
-               gmss_last_error());
-    /* options */
-    CHECK_CALL(gst_ = gmss_options_create(&o), gst_ == GMSS_OK, "options");
-    CHECK_CALL(gst_ = gmss_options_set(o, "inputs", "interface_grid", "1"),
-               err_is(gst_, GMSS_E_ARG), "options: [inputs] refused (%s)",
-               gmss_last_error());
-    CHECK_CALL(gst_ = gmss_options_set(o, "bounds", "frm", "paper"),
-               err_is(gst_, GMSS_E_FORMAT) &&
-                   strstr(gmss_last_error(), "unknown key"),
-               "options: an unknown key named as the job parser names it (%s)",
-               gmss_last_error());
-    CHECK_CALL(
-        gst_ = gmss_options_set(o, "srs", "points", "3"),
-        err_is(gst_, GMSS_E_ARG) ||
-            err_is(gmss_options_set(o, "srs", "points", "3"), GMSS_E_FORMAT),
-        "options: points = 3 out of range (%s)", gmss_last_error());
-    /* a rule between keys holds when the stage runs (the keys are set one
-       at a time) */
-    set_opt(o, "bounds", "alpha_min", "0.8");
-    set_opt(o, "recovery", "lv_damping", "0.01");
-    CHECK_CALL(
-        gst_ = gmss_recover(s, lv, o, &rx),
-        err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "alpha_min") &&
-            strstr(gmss_last_error(), "tuning") && !rx,
-        "options: alpha_min without tuning = global, the job's cross-key "
-        "rule, at the stage (%s)",
-        gmss_last_error());
-    set_opt(o, "bounds", "tuning", "global");
-    set_opt(o, "bounds", "alpha_min", "0.95");
-    CHECK_CALL(
-        gst_ = gmss_recover(s, lv, o, &rx), gst_ == GMSS_OK,
-        "options: with tuning = global the same options recover (%s); a "
-        "key set again takes its new value",
-        gmss_last_error());
-    gmss_recovery_destroy(rx);
-    rx = NULL;
-    CHECK_CALL(gst_ = gmss_options_set(o, "bounds", "form", "paper\n[x]"),
-               err_is(gst_, GMSS_E_ARG), "options: a line break refused (%s)",
-               gmss_last_error());
-    /* an M0 held and an m0 option */
-    CHECK_CALL(
-        gst_ = gmss_lvmodes_create(1, w, z, z, 1, w, z, z, M, M, NULL, &lx),
-        gst_ == GMSS_OK, "a 1-mode LV with its M0");
-    set_opt(o, "recovery", "m0", "zero");
-    CHECK_CALL(gst_ = gmss_recover(s, lx, o, &rx),
-               err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "M0"),
-               "recover: M0 given twice (%s)", gmss_last_error());
-    gmss_lvmodes_destroy(lx);
-    gmss_options_destroy(o);
-    /* getters: capacities and ranges */
-    double small[4];
-    CHECK_CALL(
-        gst_ = gmss_recovery_copy(rec, 4, small, NULL, NULL),
-        err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "capacity 4"),
-        "recovery_copy: capacity too small named (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_accels_copy(acc, 4, small),
-               err_is(gst_, GMSS_E_ARG),
-               "accels_copy: capacity too small (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_bounds_qs_copy(b, 99, 4, small),
-               err_is(gst_, GMSS_E_ARG) &&
-                   strstr(gmss_last_error(), "case 99"),
-               "bounds_qs_copy: case out of range (%s)", gmss_last_error());
-    CHECK_CALL(gst_ = gmss_history_set_initial_state(h, "sideways"),
-               err_is(gst_, GMSS_E_ARG), "history: unknown initial_state (%s)",
-               gmss_last_error());
-    CHECK_CALL(gst_ = gmss_lvmodes_info(NULL, NULL, NULL, NULL, NULL),
-               err_is(gst_, GMSS_E_ARG), "lvmodes_info: NULL (%s)",
-               gmss_last_error());
-    /* destroy accepts NULL */
-    gmss_lvmodes_destroy(NULL);
-    gmss_history_destroy(NULL);
-    gmss_spacecraft_destroy(NULL);
-    gmss_options_destroy(NULL);
-    gmss_recovery_destroy(NULL);
-    gmss_accels_destroy(NULL);
-    gmss_spectra_destroy(NULL);
-    gmss_bounds_destroy(NULL);
-    CHECK(1, "every destroy accepts NULL");
-}
-
 /* one row of the job's BASENAME_EVENT_verify.csv (gmss verify) */
 typedef struct vcsv_row {
     int subcase, id, sub;
@@ -637,6 +479,164 @@ static double ref_iface_peak(const char *dir, int comp) {
     if (f)
         fclose(f);
     return want;
+}
+
+static void argument_errors(gmss_session *s, gmss_lvmodes *lv,
+                            gmss_spacecraft *sc, gmss_history *h,
+                            gmss_recovery *rec, gmss_accels *acc,
+                            gmss_bounds *b) {
+    double w[6] = {1, 1, 1, 1, 1, 1}, z[6] = {0}, M[36] = {0};
+    gmss_lvmodes *lx = NULL;
+    gmss_history *hx = NULL;
+    gmss_spacecraft *sx = NULL;
+    gmss_recovery *rx = NULL;
+    gmss_accels *ax = NULL;
+    gmss_bounds *bx = NULL;
+    gmss_options *o = NULL;
+    CHECK_CALL(gst_ = gmss_lvmodes_create(1, NULL, z, z, 1, w, z, z, M, NULL,
+                                          NULL, &lx),
+               err_is(gst_, GMSS_E_ARG) && !lx,
+               "lvmodes_create: NULL omega_c is GMSS_E_ARG (%s)",
+               gmss_last_error());
+    CHECK_CALL(
+        gst_ = gmss_lvmodes_create(0, w, z, z, 1, w, z, z, M, NULL, NULL, &lx),
+        err_is(gst_, GMSS_E_ARG), "lvmodes_create: C = 0 is GMSS_E_ARG (%s)",
+        gmss_last_error());
+    double bad[1] = {NAN};
+    CHECK_CALL(gst_ = gmss_lvmodes_create(1, bad, z, z, 1, w, z, z, M, NULL,
+                                          NULL, &lx),
+               err_is(gst_, GMSS_E_ARG) &&
+                   strstr(gmss_last_error(), "composite mode 1"),
+               "lvmodes_create: a NaN frequency named (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_lvmodes_create(1, w, z, z, 1, w, z, z, M, NULL,
+                                          "127", &lx),
+               err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "'7'"),
+               "lvmodes_create: component 7 refused (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_history_create("e", 1, 1, 0.1, w, NULL, NULL, &hx),
+               err_is(gst_, GMSS_E_ARG),
+               "history_create: one sample is GMSS_E_ARG (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_history_create("e", 2, 1, 0.1, w, w, NULL, &hx),
+               err_is(gst_, GMSS_E_ARG),
+               "history_create: qd without q is GMSS_E_ARG (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_history_create("e", 2, 1, -1, w, NULL, NULL, &hx),
+               err_is(gst_, GMSS_E_ARG),
+               "history_create: dt < 0 is GMSS_E_ARG (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_spacecraft_create(1, z, z, z, M, &sx),
+               err_is(gst_, GMSS_E_ARG),
+               "spacecraft_create: omega_s = 0 is GMSS_E_ARG (%s)",
+               gmss_last_error());
+    /* a history of the wrong mode count */
+    CHECK_CALL(gst_ =
+                   gmss_history_create("short", 2, 1, 0.1, w, NULL, NULL, &hx),
+               gst_ == GMSS_OK, "a 1-mode history");
+    CHECK_CALL(gst_ = gmss_accelerations(s, rec, hx, NULL, &ax),
+               err_is(gst_, GMSS_E_ARG) &&
+                   strstr(gmss_last_error(), "1 modes") && !ax,
+               "accelerations: a history of 1 mode on the sample LV is "
+               "GMSS_E_ARG (%s)",
+               gmss_last_error());
+    gmss_history_destroy(hx);
+    CHECK_CALL(gst_ = gmss_recover(s, NULL, NULL, &rx),
+               err_is(gst_, GMSS_E_ARG), "recover: NULL mode set (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_recover(s, lv, NULL, &rx),
+               err_is(gst_, GMSS_E_FORMAT) &&
+                   strstr(gmss_last_error(), "lv_damping"),
+               "recover with the defaults: the job file's rule, lv_damping "
+               "needed (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_bound(s, acc, NULL, NULL, &bx),
+               err_is(gst_, GMSS_E_ARG), "bound: NULL spacecraft (%s)",
+               gmss_last_error());
+    /* the default analysis after a recovery: no lv_damping needed there */
+    CHECK_CALL(gst_ = gmss_bound(s, acc, sc, NULL, &bx), gst_ == GMSS_OK,
+               "bound with the default options (NULL) runs (%s)",
+               gmss_last_error());
+    gmss_bounds_destroy(bx);
+    bx = NULL;
+    CHECK_CALL(gst_ = gmss_srs(s, NULL, sc, NULL, NULL),
+               err_is(gst_, GMSS_E_ARG), "srs: NULL accelerations (%s)",
+               gmss_last_error());
+    /* options */
+    CHECK_CALL(gst_ = gmss_options_create(&o), gst_ == GMSS_OK, "options");
+    CHECK_CALL(gst_ = gmss_options_set(o, "inputs", "interface_grid", "1"),
+               err_is(gst_, GMSS_E_ARG), "options: [inputs] refused (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_options_set(o, "bounds", "frm", "paper"),
+               err_is(gst_, GMSS_E_FORMAT) &&
+                   strstr(gmss_last_error(), "unknown key"),
+               "options: an unknown key named as the job parser names it (%s)",
+               gmss_last_error());
+    CHECK_CALL(
+        gst_ = gmss_options_set(o, "srs", "points", "3"),
+        err_is(gst_, GMSS_E_ARG) ||
+            err_is(gmss_options_set(o, "srs", "points", "3"), GMSS_E_FORMAT),
+        "options: points = 3 out of range (%s)", gmss_last_error());
+    /* a rule between keys holds when the stage runs (the keys are set one
+       at a time) */
+    set_opt(o, "bounds", "alpha_min", "0.8");
+    set_opt(o, "recovery", "lv_damping", "0.01");
+    CHECK_CALL(
+        gst_ = gmss_recover(s, lv, o, &rx),
+        err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "alpha_min") &&
+            strstr(gmss_last_error(), "tuning") && !rx,
+        "options: alpha_min without tuning = global, the job's cross-key "
+        "rule, at the stage (%s)",
+        gmss_last_error());
+    set_opt(o, "bounds", "tuning", "global");
+    set_opt(o, "bounds", "alpha_min", "0.95");
+    CHECK_CALL(
+        gst_ = gmss_recover(s, lv, o, &rx), gst_ == GMSS_OK,
+        "options: with tuning = global the same options recover (%s); a "
+        "key set again takes its new value",
+        gmss_last_error());
+    gmss_recovery_destroy(rx);
+    rx = NULL;
+    CHECK_CALL(gst_ = gmss_options_set(o, "bounds", "form", "paper\n[x]"),
+               err_is(gst_, GMSS_E_ARG), "options: a line break refused (%s)",
+               gmss_last_error());
+    /* an M0 held and an m0 option */
+    CHECK_CALL(
+        gst_ = gmss_lvmodes_create(1, w, z, z, 1, w, z, z, M, M, NULL, &lx),
+        gst_ == GMSS_OK, "a 1-mode LV with its M0");
+    set_opt(o, "recovery", "m0", "zero");
+    CHECK_CALL(gst_ = gmss_recover(s, lx, o, &rx),
+               err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "M0"),
+               "recover: M0 given twice (%s)", gmss_last_error());
+    gmss_lvmodes_destroy(lx);
+    gmss_options_destroy(o);
+    /* getters: capacities and ranges */
+    double small[4];
+    CHECK_CALL(
+        gst_ = gmss_recovery_copy(rec, 4, small, NULL, NULL),
+        err_is(gst_, GMSS_E_ARG) && strstr(gmss_last_error(), "capacity 4"),
+        "recovery_copy: capacity too small named (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_accels_copy(acc, 4, small),
+               err_is(gst_, GMSS_E_ARG),
+               "accels_copy: capacity too small (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_bounds_qs_copy(b, 99, 4, small),
+               err_is(gst_, GMSS_E_ARG) &&
+                   strstr(gmss_last_error(), "case 99"),
+               "bounds_qs_copy: case out of range (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_history_set_initial_state(h, "sideways"),
+               err_is(gst_, GMSS_E_ARG), "history: unknown initial_state (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_lvmodes_info(NULL, NULL, NULL, NULL, NULL),
+               err_is(gst_, GMSS_E_ARG), "lvmodes_info: NULL (%s)",
+               gmss_last_error());
+    /* destroy accepts NULL */
+    gmss_lvmodes_destroy(NULL);
+    gmss_history_destroy(NULL);
+    gmss_spacecraft_destroy(NULL);
+    gmss_options_destroy(NULL);
+    gmss_recovery_destroy(NULL);
+    gmss_accels_destroy(NULL);
+    gmss_spectra_destroy(NULL);
+    gmss_bounds_destroy(NULL);
+    CHECK(1, "every destroy accepts NULL");
 }
 
 int main(void) {
@@ -1193,9 +1193,8 @@ int main(void) {
     gmss_bounds_destroy(b0);
 
     argument_errors(s, lv, sc, h, rec, acc, b);
-    gmss_bounds_destroy(b);
 
-    gmss_verification_destroy(v); /* after its bounds' destroy: a reference */
+    gmss_bounds_destroy(b);
     gmss_spectra_destroy(sp);
     gmss_accels_destroy(acc);
     gmss_recovery_destroy(rec);
@@ -1203,6 +1202,7 @@ int main(void) {
     gmss_lvmodes_destroy(lv);
     gmss_spacecraft_destroy(sc);
     gmss_history_destroy(h);
+    gmss_verification_destroy(v); /* after its bounds' destroy: a reference */
     gmss_session_destroy(s);
     free(omc);
     free(xic);
