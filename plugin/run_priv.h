@@ -338,11 +338,7 @@ int run_load_weights(run_state *st, gm_err *e);
 void run_coupled_desc(const run_state *st, double *Om, gm_tr_coupled *cp);
 int run_stage_bound(run_state *st, gm_err *e);
 
-/* ---- run_verify.c ---- */
-extern const char *const run_vk_name[VK_N];
-void run_vitem_label(const run_state *st, int kind, const vitem *it,
-                     char *buf, size_t cap);
-int run_stage_verify(run_state *st, gm_err *e);
+/* ---- run_verify.c: the verify stage's computing half ---- */
 /* The computing half of run_stage_verify (also plugin/stages.c
  * gmss_verify): the exact coupled transient of the event (method §9).
  * peak_q[S] max_t |q_s(t)|; peak_ni[ni] the interface accelerations, DOF
@@ -362,6 +358,14 @@ typedef struct run_vpeaks {
 } run_vpeaks;
 int run_verify_transient(run_state *st, run_vpeaks *v, gm_err *e);
 void run_vpeaks_free(run_vpeaks *v);
+
+/* ---- run_verify.c ---- */
+extern const char *const run_vk_name[VK_N];
+void run_vitem_label(const run_state *st, int kind, const vitem *it,
+                     char *buf, size_t cap);
+int run_stage_verify(run_state *st, gm_err *e);
+int run_verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
+                    double **Cx, double **Ca, gm_err *e);
 
 /* ---- run_outputs.c ---- */
 int run_out_path(const run_state *st, const char *suffix, char *buf,

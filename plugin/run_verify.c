@@ -160,8 +160,8 @@ static int vsum_add(run_state *st, int ev, const gm_bound_case_diag *cd,
  * the spacecraft modeset.  Returns the row count; *Cx, *Ca p x (L+S)
  * (ld p), allocated here (NULL and 0 rows when the map would exceed
  * VERIFY_MAX_MAP: the caller warns). */
-static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
-                       double **Cx, double **Ca, gm_err *e)
+int run_verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
+                    double **Cx, double **Ca, gm_err *e)
 {
     const gm_modeset *m = st->scm;
     size_t L = (size_t)st->rec.L, S = (size_t)st->S, N = L + S;
@@ -556,7 +556,7 @@ int run_verify_transient(run_state *st, run_vpeaks *v, gm_err *e)
        their exact peaks through output maps of the coupled coordinates */
     size_t vp = 0, vnm = 0;
     double *vCx = NULL, *vCa = NULL;
-    int s = verify_maps(st, &vp, &vnm, &vCx, &vCa, e);
+    int s = run_verify_maps(st, &vp, &vnm, &vCx, &vCa, e);
     if (!s && vp > 0 && !(v->vpeak = gm_calloc_array(vp, sizeof(double))))
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     if (s) {
