@@ -91,6 +91,26 @@ struct gmss_bounds {
     gm_bound_diag diag;
     double *iface;
     int niface, ni, icomp[6];
+    /* what gmss_verify integrates again: the inputs (references) and the
+       options the bound ran with */
+    gmss_accels *a;
+    gmss_spacecraft *sc;
+    gmss_options opts;
+};
+
+/* gmss_verify's result: the exact coupled transient's peaks (run_vpeaks)
+ * and, per case of the bound, bound / exact peak */
+struct gmss_verification {
+    stg_ref ref;
+    gmss_bounds *b;
+    int S, ncase;
+    double *peak_q;        /* [S] */
+    double peak_acc[6];    /* interface accelerations T1..R3, 0 outside */
+    size_t nrow, nmem;     /* output rows (run_vpeaks vp, vnm) */
+    double *peak;          /* [nrow] */
+    int32_t *kind, *id, *sub, *blk, *comp; /* [nrow] row labels */
+    double *qs_ratio;      /* [ncase][S] */
+    double *bound, *ratio; /* [ncase][nrow] */
 };
 
 /* ---- helpers ------------------------------------------------------------------ */
@@ -180,7 +200,6 @@ static const gm_job *stage_options_(const gmss_options *o, int recovery,
     free(ini);
     return s ? NULL : job;
 }
-#define stage_options(o, job, e) stage_options_(o, 0, job, e)
 
 /* A throw-away summary object for the stages' JSON keys (the runner's
  * stages write them; a host reads the numbers through the getters). */
@@ -206,6 +225,52 @@ static void state_end_json(run_state *st)
     json_decref(st->js);
     json_decref(st->jev);
     st->js = st->jev = NULL;
+}
+
+/* What every stage entry point holds while it runs: the error, the parsed
+ * options (opts, job_free'd by stage_end), the job the run_state points at
+ * (a shallow copy of opts a stage may adjust: gmss_recover's m0), the
+ * run_state and the session's log. */
+typedef struct stage_ctx {
+    gm_err e;
+    gm_job opts;
+    gm_job job;
+    run_state st;
+    gm_log log;
+} stage_ctx;
+
+static void stage_state_free(run_state *st);
+
+/* The prologue of every stage: fn's n arguments arg[] (named name[], in
+ * the order the message names the first NULL one) must not be NULL; the
+ * options parsed (recovery: the gmss_recover rules, checks = 1 of
+ * job_parse_options) and x->st begun on them.  Not GMSS_OK: the status,
+ * the thread's last error set, nothing to free. */
+static gmss_status stage_begin(stage_ctx *x, const char *fn,
+                               const void *const *arg,
+                               const char *const *name, int n,
+                               gmss_session *s, const gmss_options *o,
+                               int recovery)
+{
+    for (int k = 0; k < n; k++)
+        if (!arg[k])
+            return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn, name[k]);
+    gm_err_clear(&x->e);
+    if (!stage_options_(o, recovery, &x->opts, &x->e))
+        return stg_fail_err(&x->e);
+    x->job = x->opts;
+    state_begin(&x->st, &x->job, &x->log, s);
+    return GMSS_OK;
+}
+
+/* The epilogue: frees what stage_begin and stage_state made (a stage frees
+ * what it made itself and no result took first); rc nonzero: x->e becomes
+ * the thread's last error. */
+static gmss_status stage_end(stage_ctx *x, int rc)
+{
+    stage_state_free(&x->st);
+    job_free(&x->opts);
+    return rc ? stg_fail_err(&x->e) : GMSS_OK;
 }
 
 /* ---- options ------------------------------------------------------------------ */
@@ -1019,48 +1084,41 @@ GMSS_API gmss_status gmss_recover(gmss_session *s, const gmss_lvmodes *lv,
                                   const gmss_options *opts,
                                   gmss_recovery **out)
 {
-    if (!out || !lv)
-        return stg_fail(GMSS_E_ARG, "gmss_recover: NULL %s",
-                        out ? "LV mode set" : "out");
-    gm_err e;
-    gm_err_clear(&e);
-    gm_job tmp;
-    const gm_job *o = stage_options_(opts, 1, &tmp, &e);
-    if (!o)
-        return stg_fail_err(&e);
-    gm_job job = *o; /* shallow: m0 is the stage's own */
-    int m0 = 0, r = effective_m0(lv, o, &m0, &e);
-    job.m0 = (job_m0)m0;
-    run_state st;
-    gm_log log;
-    state_begin(&st, &job, &log, s);
+    stage_ctx x;
+    const void *arg[] = {out, lv};
+    static const char *const nm[] = {"out", "LV mode set"};
+    gmss_status b = stage_begin(&x, "gmss_recover", arg, nm, 2, s, opts, 1);
+    if (b)
+        return b;
+    run_state *st = &x.st;
+    /* x.job is a shallow copy of the options: m0 is the stage's own */
+    int m0 = 0, r = effective_m0(lv, &x.opts, &m0, &x.e);
+    x.job.m0 = (job_m0)m0;
     if (!r)
-        r = stage_state(&st, lv, NULL, &e);
+        r = stage_state(st, lv, NULL, &x.e);
     if (!r)
-        r = run_stage_recover(&st, &e);
+        r = run_stage_recover(st, &x.e);
     gmss_recovery *rc = r ? NULL : calloc(1, sizeof *rc);
     if (!r && !rc)
-        r = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+        r = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
     if (!r) {
         ref_init(&rc->ref);
-        rc->rec = st.rec;
-        rc->Psi_i = st.Psi_i;
-        memset(&st.rec, 0, sizeof st.rec);
-        st.Psi_i = NULL;
-        rc->ni = st.ni;
-        memcpy(rc->icomp, st.icomp, sizeof rc->icomp);
-        memcpy(rc->M0_i, st.M0_i, sizeof rc->M0_i);
+        rc->rec = st->rec;
+        rc->Psi_i = st->Psi_i;
+        memset(&st->rec, 0, sizeof st->rec);
+        st->Psi_i = NULL;
+        rc->ni = st->ni;
+        memcpy(rc->icomp, st->icomp, sizeof rc->icomp);
+        memcpy(rc->M0_i, st->M0_i, sizeof rc->M0_i);
         rc->m0 = m0;
-        rc->rigid_threshold_hz = o->rigid_threshold_hz;
+        rc->rigid_threshold_hz = x.opts.rigid_threshold_hz;
         ref_take(&lv->ref);
         rc->lv = (gmss_lvmodes *)lv;
         *out = rc;
     }
-    recover_free(&st.rec);
-    free(st.Psi_i);
-    stage_state_free(&st);
-    job_free(&tmp);
-    return r ? stg_fail_err(&e) : GMSS_OK;
+    recover_free(&st->rec);
+    free(st->Psi_i);
+    return stage_end(&x, r);
 }
 
 GMSS_API gmss_status gmss_recovery_info(const gmss_recovery *r, size_t *L,
@@ -1138,60 +1196,56 @@ GMSS_API gmss_status gmss_accelerations(gmss_session *s,
                                         const gmss_options *opts,
                                         gmss_accels **out)
 {
-    if (!out || !r || !h)
-        return stg_fail(GMSS_E_ARG, "gmss_accelerations: NULL %s",
-                        !out ? "out" : !r ? "recovery" : "history");
+    stage_ctx x;
+    const void *arg[] = {out, r, h};
+    static const char *const nm[] = {"out", "recovery", "history"};
+    gmss_status b =
+        stage_begin(&x, "gmss_accelerations", arg, nm, 3, s, opts, 0);
+    if (b)
+        return b;
+    run_state *st = &x.st;
+    int rc = GMSS_OK;
     if (h->C != r->lv->C)
-        return stg_fail(GMSS_E_ARG, "gmss_accelerations: history %s has %d "
-                        "modes, the LV mode set %d composite modes",
+        rc = gm_err_set(&x.e, GMSS_E_ARG, "gmss_accelerations: history %s "
+                        "has %d modes, the LV mode set %d composite modes",
                         h->ev.name, h->C, r->lv->C);
-    if (h->ev.initial_state == JOB_INIT_FILE)
-        return stg_fail(GMSS_E_UNSUPPORTED, "gmss_accelerations: history %s: "
-                        "initial_state = file is not taken by the stages: "
-                        "give q and qd (their first samples)", h->ev.name);
-    gm_err e;
-    gm_err_clear(&e);
-    gm_job tmp;
-    const gm_job *o = stage_options(opts, &tmp, &e);
-    if (!o)
-        return stg_fail_err(&e);
-    gm_job job = *o;
-    run_state st;
-    gm_log log;
-    state_begin(&st, &job, &log, s);
-    int rc = recovered_state(&st, &job, r, NULL, &e);
-    st.ev = &h->ev;
-    st.nt = h->nt;
-    st.dt = h->dt;
-    st.qdd_c = h->qdd;
-    st.qd_c = h->qd;
-    st.q_c = h->q;
+    else if (h->ev.initial_state == JOB_INIT_FILE)
+        rc = gm_err_set(&x.e, GMSS_E_UNSUPPORTED, "gmss_accelerations: "
+                        "history %s: initial_state = file is not taken by "
+                        "the stages: give q and qd (their first samples)",
+                        h->ev.name);
     if (!rc)
-        rc = run_event_initial_state(&st, &e); /* issue 15 */
+        rc = recovered_state(st, &x.job, r, NULL, &x.e);
+    st->ev = &h->ev;
+    st->nt = h->nt;
+    st->dt = h->dt;
+    st->qdd_c = h->qdd;
+    st->qd_c = h->qd;
+    st->q_c = h->q;
     if (!rc)
-        rc = run_stage_accel(&st, &e);
+        rc = run_event_initial_state(st, &x.e); /* issue 15 */
+    if (!rc)
+        rc = run_stage_accel(st, &x.e);
     gmss_accels *a = rc ? NULL : calloc(1, sizeof *a);
     if (!rc && !a)
-        rc = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+        rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
     if (!rc) {
         ref_init(&a->ref);
-        a->nt = st.nt;
-        a->dt = st.dt;
-        a->start = st.start;
-        a->F_c = st.F_c;
-        a->Qdd = st.Qdd;
-        st.F_c = st.Qdd = NULL;
+        a->nt = st->nt;
+        a->dt = st->dt;
+        a->start = st->start;
+        a->F_c = st->F_c;
+        a->Qdd = st->Qdd;
+        st->F_c = st->Qdd = NULL;
         ref_take(&r->ref);
         a->r = (gmss_recovery *)r;
         ref_take(&h->ref);
         a->h = (gmss_history *)h;
         *out = a;
     }
-    free(st.F_c);
-    free(st.Qdd);
-    stage_state_free(&st);
-    job_free(&tmp);
-    return rc ? stg_fail_err(&e) : GMSS_OK;
+    free(st->F_c);
+    free(st->Qdd);
+    return stage_end(&x, rc);
 }
 
 GMSS_API gmss_status gmss_accels_info(const gmss_accels *a, size_t *nt,
@@ -1255,32 +1309,26 @@ GMSS_API gmss_status gmss_srs(gmss_session *s, const gmss_accels *a,
                               const gmss_spacecraft *sc,
                               const gmss_options *opts, gmss_spectra **out)
 {
-    if (!out || !a || !sc)
-        return stg_fail(GMSS_E_ARG, "gmss_srs: NULL %s",
-                        !out ? "out" : !a ? "accelerations" : "spacecraft");
-    gm_err e;
-    gm_err_clear(&e);
-    gm_job tmp;
-    const gm_job *o = stage_options(opts, &tmp, &e);
-    if (!o)
-        return stg_fail_err(&e);
-    gm_job job = *o;
-    run_state st;
-    gm_log log;
-    state_begin(&st, &job, &log, s);
+    stage_ctx x;
+    const void *arg[] = {out, a, sc};
+    static const char *const nm[] = {"out", "accelerations", "spacecraft"};
+    gmss_status b = stage_begin(&x, "gmss_srs", arg, nm, 3, s, opts, 0);
+    if (b)
+        return b;
+    run_state *st = &x.st;
     gm_table tv, tc;
     memset(&tv, 0, sizeof tv);
     memset(&tc, 0, sizeof tc);
     int nrig = 0;
     int32_t nunder = 0;
     double xv = 0, Amax = 0;
-    int rc = accel_state(&st, &job, a, sc, &e);
+    int rc = accel_state(st, &x.job, a, sc, &x.e);
     if (!rc)
-        rc = run_srs_v0(&st, &tv, &tc, &nrig, &xv, &Amax, &nunder, &e);
+        rc = run_srs_v0(st, &tv, &tc, &nrig, &xv, &Amax, &nunder, &x.e);
     gm_table_free(&tc);
     gmss_spectra *sp = rc ? NULL : calloc(1, sizeof *sp);
     if (!rc && !sp)
-        rc = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+        rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
     if (!rc) {
         ref_init(&sp->ref);
         sp->tv = tv;
@@ -1288,9 +1336,7 @@ GMSS_API gmss_status gmss_srs(gmss_session *s, const gmss_accels *a,
         *out = sp;
     }
     gm_table_free(&tv);
-    stage_state_free(&st);
-    job_free(&tmp);
-    return rc ? stg_fail_err(&e) : GMSS_OK;
+    return stage_end(&x, rc);
 }
 
 GMSS_API gmss_status gmss_spectra_info(const gmss_spectra *sp, size_t *nrow,
@@ -1340,6 +1386,9 @@ GMSS_API void gmss_bounds_destroy(gmss_bounds *b)
         gm_results_free(&b->res);
         bound_diag_free(&b->diag);
         free(b->iface);
+        free(b->opts.text);
+        gmss_accels_destroy(b->a);
+        gmss_spacecraft_destroy(b->sc);
         free(b);
     }
 }
@@ -1348,48 +1397,58 @@ GMSS_API gmss_status gmss_bound(gmss_session *s, const gmss_accels *a,
                                 const gmss_spacecraft *sc,
                                 const gmss_options *opts, gmss_bounds **out)
 {
-    if (!out || !a || !sc)
-        return stg_fail(GMSS_E_ARG, "gmss_bound: NULL %s",
-                        !out ? "out" : !a ? "accelerations" : "spacecraft");
-    gm_err e;
-    gm_err_clear(&e);
-    gm_job tmp;
-    const gm_job *o = stage_options(opts, &tmp, &e);
-    if (!o)
-        return stg_fail_err(&e);
-    gm_job job = *o;
-    run_state st;
-    gm_log log;
-    state_begin(&st, &job, &log, s);
-    int rc = accel_state(&st, &job, a, sc, &e);
+    stage_ctx x;
+    const void *arg[] = {out, a, sc};
+    static const char *const nm[] = {"out", "accelerations", "spacecraft"};
+    gmss_status b = stage_begin(&x, "gmss_bound", arg, nm, 3, s, opts, 0);
+    if (b)
+        return b;
+    run_state *st = &x.st;
+    int rc = accel_state(st, &x.job, a, sc, &x.e);
+    /* as the runner's reader says it of a modes file without geometry
+       (run_spacecraft.c spacecraft_rigid_geometry) */
+    if (!rc && !sc->job.source && sc->st.scm && x.job.truncation)
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "truncation data: none (a spacecraft from arrays carries no "
+                "LTM_static, DTM_static or rigid-body geometry): the bounds "
+                "are relative accelerations and member loads without the "
+                "corrections of method §8");
     if (!rc)
-        rc = run_load_weights(&st, &e);
+        rc = run_load_weights(st, &x.e);
     if (!rc)
-        rc = run_make_cases(&st, &e);
+        rc = run_make_cases(st, &x.e);
     if (!rc)
-        rc = run_stage_bound(&st, &e);
-    gmss_bounds *b = rc ? NULL : calloc(1, sizeof *b);
-    if (!rc && !b)
-        rc = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
-    if (!rc) {
-        ref_init(&b->ref);
-        b->res = st.res;
-        b->diag = st.diag;
-        b->iface = st.iface;
-        b->niface = st.niface;
-        b->ni = st.ni;
-        memcpy(b->icomp, st.icomp, sizeof b->icomp);
-        memset(&st.res, 0, sizeof st.res);
-        memset(&st.diag, 0, sizeof st.diag);
-        st.iface = NULL;
-        *out = b;
+        rc = run_stage_bound(st, &x.e);
+    gmss_bounds *bd = rc ? NULL : calloc(1, sizeof *bd);
+    char *otext = rc ? NULL : strdup(opts ? opts->text : "");
+    if (!rc && (!bd || !otext)) {
+        free(bd);
+        free(otext);
+        rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
     }
-    gm_results_free(&st.res);
-    bound_diag_free(&st.diag);
-    free(st.iface);
-    stage_state_free(&st);
-    job_free(&tmp);
-    return rc ? stg_fail_err(&e) : GMSS_OK;
+    if (!rc)
+        bd->opts.text = otext;
+    if (!rc) {
+        ref_init(&bd->ref);
+        bd->res = st->res;
+        bd->diag = st->diag;
+        bd->iface = st->iface;
+        bd->niface = st->niface;
+        bd->ni = st->ni;
+        memcpy(bd->icomp, st->icomp, sizeof bd->icomp);
+        memset(&st->res, 0, sizeof st->res);
+        memset(&st->diag, 0, sizeof st->diag);
+        st->iface = NULL;
+        ref_take(&a->ref);
+        bd->a = (gmss_accels *)a;
+        ref_take(&sc->ref);
+        bd->sc = (gmss_spacecraft *)sc;
+        *out = bd;
+    }
+    gm_results_free(&st->res);
+    bound_diag_free(&st->diag);
+    free(st->iface);
+    return stage_end(&x, rc);
 }
 
 GMSS_API gmss_status gmss_bounds_info(const gmss_bounds *b, size_t *ncase,
@@ -1470,5 +1529,757 @@ GMSS_API gmss_status gmss_bounds_iface_copy(const gmss_bounds *b, size_t k,
         if (F_res)
             F_res[c] = row[RUN_IFACE_RES + c];
     }
+    return GMSS_OK;
+}
+
+/* ---- result sets of the bounds: member loads and grid responses --------- */
+
+/* the result set of case k (the bound's sets are its cases, in order) */
+static const gm_resultset *bounds_set(const char *fn, const gmss_bounds *b,
+                                      size_t k, gmss_status *st)
+{
+    *st = GMSS_E_ARG;
+    if (case_check(fn, b, k))
+        return NULL;
+    int n = b->res.nset, nc = b->diag.ncase;
+    if (n < nc) {
+        *st = stg_fail(GMSS_E_NOTFOUND, "%s: no result set of case %zu", fn,
+                       k);
+        return NULL;
+    }
+    *st = GMSS_OK;
+    return &b->res.set[n - nc + (int)k];
+}
+
+GMSS_API gmss_status gmss_bounds_resultset(const gmss_bounds *b, size_t k,
+                                           int32_t *subcase, size_t *ngrid,
+                                           size_t *nelem)
+{
+    gmss_status st;
+    const gm_resultset *rs = bounds_set("gmss_bounds_resultset", b, k, &st);
+    if (!rs)
+        return st;
+    if (subcase)
+        *subcase = rs->subcase;
+    if (ngrid)
+        *ngrid = (size_t)rs->ngridres;
+    if (nelem)
+        *nelem = (size_t)rs->nelemres;
+    return GMSS_OK;
+}
+
+static const gm_gridres *bounds_grid(const char *fn, const gmss_bounds *b,
+                                     size_t k, size_t g, gmss_status *st)
+{
+    const gm_resultset *rs = bounds_set(fn, b, k, st);
+    if (!rs)
+        return NULL;
+    *st = GMSS_E_ARG;
+    if (g >= (size_t)rs->ngridres) {
+        stg_fail(GMSS_E_ARG, "%s: grid quantity %zu of %d (case %zu)", fn, g,
+                 rs->ngridres, k);
+        return NULL;
+    }
+    *st = GMSS_OK;
+    return &rs->gridres[g];
+}
+
+GMSS_API gmss_status gmss_bounds_grid_info(const gmss_bounds *b, size_t k,
+                                           size_t g, int32_t *quantity,
+                                           size_t *npoint)
+{
+    gmss_status st;
+    const gm_gridres *gr = bounds_grid("gmss_bounds_grid_info", b, k, g, &st);
+    if (!gr)
+        return st;
+    if (quantity)
+        *quantity = gr->quantity;
+    if (npoint)
+        *npoint = (size_t)gr->npoint;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_bounds_grid_copy(const gmss_bounds *b, size_t k,
+                                           size_t g, size_t point_cap,
+                                           int32_t *id, size_t value_cap,
+                                           double *values)
+{
+    static const char fn[] = "gmss_bounds_grid_copy";
+    gmss_status st;
+    const gm_gridres *gr = bounds_grid(fn, b, k, g, &st);
+    if (!gr)
+        return st;
+    size_t np = (size_t)gr->npoint;
+    if (id && point_cap < np)
+        return stg_fail(GMSS_E_ARG, "%s: id needs %zu entries, capacity %zu",
+                        fn, np, point_cap);
+    if (values && cap_check(fn, "values", value_cap, 6 * np))
+        return GMSS_E_ARG;
+    for (size_t j = 0; id && j < np; j++)
+        id[j] = gr->point[j].id;
+    if (values)
+        memcpy(values, gr->value, 6 * np * sizeof *values);
+    return GMSS_OK;
+}
+
+static const gm_elemres *bounds_elem(const char *fn, const gmss_bounds *b,
+                                     size_t k, size_t blk, gmss_status *st)
+{
+    const gm_resultset *rs = bounds_set(fn, b, k, st);
+    if (!rs)
+        return NULL;
+    *st = GMSS_E_ARG;
+    if (blk >= (size_t)rs->nelemres) {
+        stg_fail(GMSS_E_ARG, "%s: element block %zu of %d (case %zu)", fn,
+                 blk, rs->nelemres, k);
+        return NULL;
+    }
+    *st = GMSS_OK;
+    return &rs->elemres[blk];
+}
+
+GMSS_API gmss_status gmss_bounds_elem_info(const gmss_bounds *b, size_t k,
+                                           size_t blk, const char **etype,
+                                           int32_t *ncomp, int64_t *nitem)
+{
+    gmss_status st;
+    const gm_elemres *er = bounds_elem("gmss_bounds_elem_info", b, k, blk,
+                                       &st);
+    if (!er)
+        return st;
+    if (etype)
+        *etype = er->etype;
+    if (ncomp)
+        *ncomp = er->ncomp;
+    if (nitem)
+        *nitem = er->nitem;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_bounds_elem_component(const gmss_bounds *b,
+                                                size_t k, size_t blk,
+                                                int32_t comp,
+                                                const char **name)
+{
+    static const char fn[] = "gmss_bounds_elem_component";
+    gmss_status st;
+    const gm_elemres *er = bounds_elem(fn, b, k, blk, &st);
+    if (!er)
+        return st;
+    if (!name)
+        return stg_fail(GMSS_E_ARG, "%s: NULL name", fn);
+    if (comp < 0 || comp >= er->ncomp)
+        return stg_fail(GMSS_E_ARG, "%s: component %d of %d", fn, (int)comp,
+                        (int)er->ncomp);
+    *name = er->comp[comp];
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_bounds_elem_copy(const gmss_bounds *b, size_t k,
+                                           size_t blk, size_t item_cap,
+                                           int32_t *eid, int32_t *sub,
+                                           size_t value_cap, double *values)
+{
+    static const char fn[] = "gmss_bounds_elem_copy";
+    gmss_status st;
+    const gm_elemres *er = bounds_elem(fn, b, k, blk, &st);
+    if (!er)
+        return st;
+    size_t ni = (size_t)er->nitem, nv = ni * (size_t)er->ncomp;
+    if ((eid || sub) && item_cap < ni)
+        return stg_fail(GMSS_E_ARG, "%s: eid / sub need %zu entries, "
+                        "capacity %zu", fn, ni, item_cap);
+    if (values && cap_check(fn, "values", value_cap, nv))
+        return GMSS_E_ARG;
+    if (eid)
+        memcpy(eid, er->eid, ni * sizeof *eid);
+    if (sub)
+        memcpy(sub, er->sub, ni * sizeof *sub);
+    for (size_t j = 0; values && j < nv; j++)
+        values[j] = gm_elemres_at(er, j); /* nmode = 1: one bound a row */
+    return GMSS_OK;
+}
+
+/* ---- verify: the exact coupled transient ---------------------------------- */
+
+static void verification_free(gmss_verification *v)
+{
+    free(v->peak_q);
+    free(v->peak);
+    free(v->kind);
+    free(v->id);
+    free(v->sub);
+    free(v->blk);
+    free(v->comp);
+    free(v->qs_ratio);
+    free(v->bound);
+    free(v->ratio);
+    gmss_bounds_destroy(v->b);
+    free(v);
+}
+
+GMSS_API void gmss_verification_destroy(gmss_verification *v)
+{
+    if (v && ref_drop(&v->ref))
+        verification_free(v);
+}
+
+/* The labels of the output rows of run_verify_transient (verify_maps'
+ * order) and, per case, the bound of every row: the case's result set as
+ * run_verify.c's verify_case_items pairs them (NaN where there is none). */
+static int verification_rows(gmss_verification *v, const run_state *st,
+                             gm_err *e)
+{
+    size_t nr = v->nrow, nc = (size_t)v->ncase;
+    const gm_modeset *m = st->scm;
+    size_t ng = m && gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
+    size_t nif = (size_t)st->ni;
+    v->kind = gm_calloc_array(nr ? nr : 1, sizeof *v->kind);
+    v->id = gm_calloc_array(nr ? nr : 1, sizeof *v->id);
+    v->sub = gm_calloc_array(nr ? nr : 1, sizeof *v->sub);
+    v->blk = gm_calloc_array(nr ? nr : 1, sizeof *v->blk);
+    v->comp = gm_calloc_array(nr ? nr : 1, sizeof *v->comp);
+    v->bound = gm_calloc_array(nr * nc > 0 ? nr * nc : 1, sizeof *v->bound);
+    v->ratio = gm_calloc_array(nr * nc > 0 ? nr * nc : 1, sizeof *v->ratio);
+    if (!v->kind || !v->id || !v->sub || !v->blk || !v->comp || !v->bound ||
+        !v->ratio)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    if (nr == 0)
+        return GMSS_OK;
+    if (v->nmem + 2 * ng + nif != nr)
+        return gm_err_set(e, GMSS_E_INTERNAL, "gmss_verify: %zu output rows, "
+                          "expected %zu members + 2 x %zu grid + %zu "
+                          "interface rows", nr, v->nmem, ng, nif);
+    size_t r = 0;
+    for (int32_t b = 0; m && b < m->nelemres; b++) {
+        const gm_elemres *er = &m->elemres[b];
+        for (int64_t i = 0; i < er->nitem; i++)
+            for (int32_t c = 0; c < er->ncomp; c++) {
+                if (bound_comp_nonlinear(er->comp[c]) != 0)
+                    continue;
+                v->kind[r] = GMSS_ITEM_MEMBER;
+                v->id[r] = er->eid[i];
+                v->sub[r] = er->sub[i];
+                v->blk[r] = b;
+                v->comp[r] = c;
+                r++;
+            }
+    }
+    for (int q = 0; q < 2; q++)
+        for (size_t j = 0; j < ng; j++, r++) {
+            v->kind[r] = q ? GMSS_ITEM_ACCELERATION : GMSS_ITEM_DISPLACEMENT;
+            v->id[r] = m->point[j / 6].id;
+            v->comp[r] = (int32_t)(j % 6);
+            v->blk[r] = -1;
+        }
+    for (size_t a = 0; a < nif; a++, r++) {
+        v->kind[r] = GMSS_ITEM_INTERFACE_FORCE;
+        v->comp[r] = st->icomp[a];
+        v->blk[r] = -1;
+    }
+    const gmss_bounds *bd = v->b;
+    for (size_t k = 0; k < nc; k++) {
+        double *bo = v->bound + k * nr, *ra = v->ratio + k * nr;
+        for (size_t j = 0; j < nr; j++)
+            bo[j] = NAN;
+        const gm_resultset *rs =
+            bd->res.nset >= bd->diag.ncase
+                ? &bd->res.set[bd->res.nset - bd->diag.ncase + (int)k]
+                : NULL;
+        /* members: the bound blocks in the modeset's block order */
+        r = 0;
+        for (int32_t b = 0; m && b < m->nelemres; b++) {
+            const gm_elemres *er = &m->elemres[b];
+            const gm_elemres *bb =
+                rs && rs->nelemres == m->nelemres ? &rs->elemres[b] : NULL;
+            int same = bb && bb->nitem == er->nitem && bb->ncomp == er->ncomp;
+            for (int64_t i = 0; i < er->nitem; i++)
+                for (int32_t c = 0; c < er->ncomp; c++) {
+                    if (bound_comp_nonlinear(er->comp[c]) != 0)
+                        continue;
+                    if (same)
+                        bo[r] = gm_elemres_at(bb, (size_t)i * (size_t)bb->ncomp
+                                                      + (size_t)c);
+                    r++;
+                }
+        }
+        /* grid displacements and accelerations */
+        for (int q = 0; rs && q < 2 && ng > 0; q++) {
+            int qty = q ? GM_QTY_ACCELERATION : GM_QTY_DISPLACEMENT;
+            const gm_gridres *g = NULL;
+            for (int32_t j = 0; j < rs->ngridres; j++)
+                if (rs->gridres[j].quantity == qty)
+                    g = &rs->gridres[j];
+            for (int32_t j = 0; g && j < g->npoint; j++) {
+                int32_t pi = gm_modeset_point_index(m, g->point[j].id);
+                if (pi < 0)
+                    continue;
+                for (int c = 0; c < 6; c++)
+                    bo[v->nmem + (q ? ng : 0) + (size_t)pi * 6 + (size_t)c] =
+                        g->value[(size_t)j * 6 + (size_t)c];
+            }
+        }
+        /* interface force components */
+        const double *row = NULL;
+        for (int i = 0; rs && bd->iface && i < bd->niface; i++)
+            if ((int)bd->iface[(size_t)i * RUN_IFACE_COLS] == rs->subcase)
+                row = bd->iface + (size_t)i * RUN_IFACE_COLS;
+        for (size_t a = 0; row && a < nif; a++)
+            bo[v->nmem + 2 * ng + a] = row[RUN_IFACE_BOUND + st->icomp[a]];
+        for (size_t j = 0; j < nr; j++)
+            ra[j] = isfinite(bo[j]) && v->peak[j] > 0 ? bo[j] / v->peak[j]
+                                                      : NAN;
+    }
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verify(gmss_session *s, const gmss_bounds *b,
+                                 gmss_verification **out)
+{
+    stage_ctx x;
+    const void *arg[] = {out, b};
+    static const char *const nm[] = {"out", "bounds"};
+    gmss_status bs =
+        stage_begin(&x, "gmss_verify", arg, nm, 2, s, b ? &b->opts : NULL, 0);
+    if (bs)
+        return bs;
+    run_state *st = &x.st;
+    int rc = accel_state(st, &x.job, b->a, b->sc, &x.e);
+    /* the bound's results, borrowed (run_stage_verify's inputs) */
+    st->diag = b->diag;
+    st->iface = b->iface;
+    st->niface = b->niface;
+    run_vpeaks vk;
+    memset(&vk, 0, sizeof vk);
+    if (!rc)
+        rc = run_verify_transient(st, &vk, &x.e);
+    gmss_verification *v = rc ? NULL : calloc(1, sizeof *v);
+    if (!rc && !v)
+        rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
+    if (!rc) {
+        ref_init(&v->ref);
+        ref_take(&b->ref);
+        v->b = (gmss_bounds *)b;
+        v->S = st->S;
+        v->ncase = b->diag.ncase;
+        v->peak_q = vk.peak_q;
+        vk.peak_q = NULL;
+        for (int a = 0; a < st->ni; a++) /* T1..R3, zero outside i */
+            v->peak_acc[st->icomp[a]] = vk.peak_ni[a];
+        v->nrow = vk.vp;
+        v->nmem = vk.vnm;
+        v->peak = vk.vpeak;
+        vk.vpeak = NULL;
+        size_t S = (size_t)v->S, nc = (size_t)v->ncase;
+        v->qs_ratio = gm_calloc_array(S * nc > 0 ? S * nc : 1, sizeof(double));
+        if (!v->qs_ratio)
+            rc = gm_err_set(&x.e, GMSS_E_NOMEM, "out of memory");
+        /* bound / exact peak as run_stage_verify divides them (a mode the
+           transient does not move, peak 0: NaN, not compared there) */
+        for (size_t k = 0; !rc && k < nc; k++)
+            for (size_t q = 0; q < S; q++)
+                v->qs_ratio[k * S + q] =
+                    v->peak_q[q] > 0 ? b->diag.cd[k].Q_s[q] / v->peak_q[q]
+                                     : NAN;
+        if (!rc)
+            rc = verification_rows(v, st, &x.e);
+        if (rc) {
+            verification_free(v);
+            v = NULL;
+        } else
+            *out = v;
+    }
+    run_vpeaks_free(&vk);
+    memset(&st->diag, 0, sizeof st->diag);
+    st->iface = NULL;
+    return stage_end(&x, rc);
+}
+
+GMSS_API gmss_status gmss_verification_info(const gmss_verification *v,
+                                            size_t *S, size_t *nrow,
+                                            size_t *ncase)
+{
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "gmss_verification_info: NULL "
+                        "verification");
+    if (S)
+        *S = (size_t)v->S;
+    if (nrow)
+        *nrow = v->nrow;
+    if (ncase)
+        *ncase = (size_t)v->ncase;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_peaks_copy(const gmss_verification *v,
+                                                  size_t cap, double *peak_q,
+                                                  double iface_accel[6])
+{
+    static const char fn[] = "gmss_verification_peaks_copy";
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "%s: NULL verification", fn);
+    if (peak_q && cap_check(fn, "peak_q", cap, (size_t)v->S))
+        return GMSS_E_ARG;
+    if (peak_q)
+        memcpy(peak_q, v->peak_q, (size_t)v->S * sizeof *peak_q);
+    if (iface_accel)
+        memcpy(iface_accel, v->peak_acc, sizeof v->peak_acc);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_qs_ratio_copy(
+    const gmss_verification *v, size_t k, size_t cap, double *ratio)
+{
+    static const char fn[] = "gmss_verification_qs_ratio_copy";
+    if (!v || !ratio)
+        return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn,
+                        v ? "ratio" : "verification");
+    if (k >= (size_t)v->ncase)
+        return stg_fail(GMSS_E_ARG, "%s: case %zu of %d (0-based)", fn, k,
+                        v->ncase);
+    if (cap_check(fn, "ratio", cap, (size_t)v->S))
+        return GMSS_E_ARG;
+    memcpy(ratio, v->qs_ratio + k * (size_t)v->S,
+           (size_t)v->S * sizeof *ratio);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_rows_copy(const gmss_verification *v,
+                                                 size_t cap, int32_t *kind,
+                                                 int32_t *id, int32_t *sub,
+                                                 double *peak)
+{
+    static const char fn[] = "gmss_verification_rows_copy";
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "%s: NULL verification", fn);
+    if ((kind || id || sub || peak) && cap < v->nrow)
+        return stg_fail(GMSS_E_ARG, "%s: each array needs %zu entries, "
+                        "capacity %zu", fn, v->nrow, cap);
+    size_t n = v->nrow;
+    if (kind && n)
+        memcpy(kind, v->kind, n * sizeof *kind);
+    if (id && n)
+        memcpy(id, v->id, n * sizeof *id);
+    if (sub && n)
+        memcpy(sub, v->sub, n * sizeof *sub);
+    if (peak && n)
+        memcpy(peak, v->peak, n * sizeof *peak);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_row_label(const gmss_verification *v,
+                                                 size_t j, const char **etype,
+                                                 const char **component)
+{
+    static const char fn[] = "gmss_verification_row_label";
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "%s: NULL verification", fn);
+    if (j >= v->nrow)
+        return stg_fail(GMSS_E_ARG, "%s: row %zu of %zu", fn, j, v->nrow);
+    const gm_modeset *m = v->b->sc->st.scm;
+    if (v->kind[j] == GMSS_ITEM_MEMBER) {
+        const gm_elemres *er = &m->elemres[v->blk[j]];
+        if (etype)
+            *etype = er->etype;
+        if (component)
+            *component = er->comp[v->comp[j]];
+    } else {
+        if (etype)
+            *etype = "";
+        if (component)
+            *component = run_comp_names[v->comp[j]];
+    }
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_rows_case_copy(
+    const gmss_verification *v, size_t k, size_t cap, double *bound,
+    double *ratio)
+{
+    static const char fn[] = "gmss_verification_rows_case_copy";
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "%s: NULL verification", fn);
+    if (k >= (size_t)v->ncase)
+        return stg_fail(GMSS_E_ARG, "%s: case %zu of %d (0-based)", fn, k,
+                        v->ncase);
+    size_t n = v->nrow;
+    if ((bound || ratio) && cap < n)
+        return stg_fail(GMSS_E_ARG, "%s: each array needs %zu doubles, "
+                        "capacity %zu", fn, n, cap);
+    if (bound && n)
+        memcpy(bound, v->bound + k * n, n * sizeof *bound);
+    if (ratio && n)
+        memcpy(ratio, v->ratio + k * n, n * sizeof *ratio);
+    return GMSS_OK;
+}
+
+/* ---- recovery rows of a spacecraft: shapes at grids, element forces ------- */
+
+/* The spacecraft's modeset (arrays): created on first use, modes 1..S
+ * with the spacecraft's frequencies, unit generalized mass (the rows are
+ * given at unit modal mass, the normalisation of m_si). */
+static gm_modeset *sc_modeset(gmss_spacecraft *sc, gm_err *e)
+{
+    run_state *st = &sc->st;
+    if (st->scm)
+        return st->scm;
+    gm_modeset *m = gm_file_add_set(&st->scf, e);
+    if (!m)
+        return NULL;
+    m->subcase = 1;
+    snprintf(m->source_table, sizeof m->source_table, "ARRAYS");
+    m->mode = gm_calloc_array((size_t)st->S, sizeof *m->mode);
+    if (!m->mode) {
+        gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        return NULL;
+    }
+    m->nmode = st->S;
+    for (int k = 0; k < st->S; k++) {
+        double w = st->omega_s[k];
+        m->mode[k] = (gm_mode){k + 1, k + 1, w * w, w, w / TWO_PI, 1.0,
+                               w * w};
+    }
+    st->scm = m;
+    return m;
+}
+
+/* rows may be added to a spacecraft from arrays that no result holds */
+static int sc_rows_check(const char *fn, const gmss_spacecraft *sc)
+{
+    if (!sc)
+        return stg_fail(GMSS_E_ARG, "%s: NULL spacecraft", fn);
+    if (sc->job.source)
+        return stg_fail(GMSS_E_ARG, "%s: the spacecraft was read from %s, "
+                        "with its own shapes and element results", fn,
+                        sc->job.source);
+    if (atomic_load((atomic_int *)&sc->ref.n) > 1)
+        return stg_fail(GMSS_E_ARG, "%s: a result computed from this "
+                        "spacecraft holds it: add rows before the stages "
+                        "use it", fn);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_set_shapes(gmss_spacecraft *sc,
+                                                size_t npoint,
+                                                const int32_t *grid,
+                                                const double *shapes)
+{
+    static const char fn[] = "gmss_spacecraft_set_shapes";
+    if (sc_rows_check(fn, sc))
+        return GMSS_E_ARG;
+    if (!grid || !shapes)
+        return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn,
+                        grid ? "shapes" : "grid");
+    if (npoint < 1 || npoint > GM_MAX_POINTS)
+        return stg_fail(GMSS_E_ARG, "%s: %zu points (need 1 .. %d)", fn,
+                        npoint, GM_MAX_POINTS);
+    if (sc->st.scm && gm_modeset_has_shapes(sc->st.scm))
+        return stg_fail(GMSS_E_ARG, "%s: the spacecraft has its shapes "
+                        "already", fn);
+    for (size_t j = 0; j < npoint; j++)
+        if (grid[j] < 1 || (j > 0 && grid[j] <= grid[j - 1]))
+            return stg_fail(GMSS_E_ARG, "%s: grid[%zu] = %d (ids > 0, "
+                            "strictly ascending)", fn, j, (int)grid[j]);
+    size_t S = (size_t)sc->st.S, n = S * npoint * 6, bad;
+    if (!all_finite(shapes, n, &bad))
+        return stg_fail(GMSS_E_ARG, "%s: shapes[%zu][%zu][%zu] = %g (mode "
+                        "%zu, grid %d)", fn, bad / (6 * npoint),
+                        bad / 6 % npoint, bad % 6, shapes[bad],
+                        bad / (6 * npoint) + 1, (int)grid[bad / 6 % npoint]);
+    gm_err e;
+    gm_err_clear(&e);
+    gm_modeset *m = sc_modeset(sc, &e);
+    if (!m)
+        return stg_fail_err(&e);
+    gm_point *pt = gm_calloc_array(npoint, sizeof *pt);
+    double *sh = dup_doubles(shapes, n);
+    if (!pt || !sh) {
+        free(pt);
+        free(sh);
+        return stg_fail(GMSS_E_NOMEM, "%s: out of memory", fn);
+    }
+    for (size_t j = 0; j < npoint; j++)
+        pt[j] = (gm_point){grid[j], GM_POINT_GRID, 0};
+    m->point = pt;
+    m->npoint = (int32_t)npoint;
+    m->shape = sh;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_add_elements(
+    gmss_spacecraft *sc, const char *etype, size_t ncomp,
+    const char *const *comp, size_t nitem, const int32_t *eid,
+    const int32_t *sub, const double *values)
+{
+    static const char fn[] = "gmss_spacecraft_add_elements";
+    if (sc_rows_check(fn, sc))
+        return GMSS_E_ARG;
+    if (!etype || !comp || !eid || !values)
+        return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn,
+                        !etype ? "etype" : !comp ? "comp"
+                                       : !eid    ? "eid"
+                                                 : "values");
+    if (!*etype || strlen(etype) >= GM_NAME_MAX)
+        return stg_fail(GMSS_E_ARG, "%s: element type \"%s\": 1 .. %d "
+                        "characters", fn, etype, GM_NAME_MAX - 1);
+    if (ncomp < 1 || ncomp > GM_MAX_COMPS || nitem < 1 ||
+        nitem > (size_t)INT32_MAX)
+        return stg_fail(GMSS_E_ARG, "%s: %s: %zu components, %zu rows (need "
+                        "1 .. %d components, >= 1 row)", fn, etype, ncomp,
+                        nitem, GM_MAX_COMPS);
+    for (size_t c = 0; c < ncomp; c++)
+        if (!comp[c] || !*comp[c] || strlen(comp[c]) >= GM_NAME_MAX)
+            return stg_fail(GMSS_E_ARG, "%s: %s: component %zu name \"%s\" "
+                            "(1 .. %d characters)", fn, etype, c,
+                            comp[c] ? comp[c] : "(NULL)", GM_NAME_MAX - 1);
+    size_t S = (size_t)sc->st.S;
+    if (S > SIZE_MAX / sizeof(double) / nitem / ncomp)
+        return stg_fail(GMSS_E_ARG, "%s: %s: %zu x %zu x %zu values", fn,
+                        etype, S, nitem, ncomp);
+    size_t n = S * nitem * ncomp, bad;
+    if (!all_finite(values, n, &bad))
+        return stg_fail(GMSS_E_ARG, "%s: %s: values[%zu][%zu][%zu] = %g "
+                        "(mode %zu, element %d)", fn, etype,
+                        bad / (nitem * ncomp), bad / ncomp % nitem,
+                        bad % ncomp, values[bad], bad / (nitem * ncomp) + 1,
+                        (int)eid[bad / ncomp % nitem]);
+    gm_err e;
+    gm_err_clear(&e);
+    gm_modeset *m = sc_modeset(sc, &e);
+    gm_elemres *er = m ? gm_modeset_add_elemres(m, &e) : NULL;
+    if (!er)
+        return stg_fail_err(&e);
+    snprintf(er->table, sizeof er->table, "ARRAYS");
+    snprintf(er->etype, sizeof er->etype, "%s", etype);
+    er->kind = GM_RES_FORCE;
+    er->ncomp = (int32_t)ncomp;
+    er->nitem = (int64_t)nitem;
+    er->nmode = (int32_t)S;
+    er->comp = gm_calloc_array(ncomp, sizeof *er->comp);
+    er->eid = gm_calloc_array(nitem, sizeof *er->eid);
+    er->sub = gm_calloc_array(nitem, sizeof *er->sub);
+    er->value = dup_doubles(values, n);
+    if (!er->comp || !er->eid || !er->sub || !er->value) {
+        gm_elemres_free(er);
+        m->nelemres--;
+        return stg_fail(GMSS_E_NOMEM, "%s: out of memory", fn);
+    }
+    for (size_t c = 0; c < ncomp; c++)
+        snprintf(er->comp[c], GM_NAME_MAX, "%s", comp[c]);
+    memcpy(er->eid, eid, nitem * sizeof *eid);
+    if (sub)
+        memcpy(er->sub, sub, nitem * sizeof *sub);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_rows_info(const gmss_spacecraft *sc,
+                                               size_t *npoint, size_t *nelem)
+{
+    if (!sc)
+        return stg_fail(GMSS_E_ARG, "gmss_spacecraft_rows_info: NULL "
+                        "spacecraft");
+    const gm_modeset *m = sc->st.scm;
+    if (npoint)
+        *npoint = m && gm_modeset_has_shapes(m) ? (size_t)m->npoint : 0;
+    if (nelem)
+        *nelem = m ? (size_t)m->nelemres : 0;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_shapes_copy(const gmss_spacecraft *sc,
+                                                 size_t point_cap,
+                                                 int32_t *grid,
+                                                 size_t value_cap,
+                                                 double *shapes)
+{
+    static const char fn[] = "gmss_spacecraft_shapes_copy";
+    if (!sc)
+        return stg_fail(GMSS_E_ARG, "%s: NULL spacecraft", fn);
+    const gm_modeset *m = sc->st.scm;
+    if (!m || !gm_modeset_has_shapes(m))
+        return stg_fail(GMSS_E_NOTFOUND, "%s: the spacecraft has no shapes",
+                        fn);
+    size_t np = (size_t)m->npoint, n = (size_t)sc->st.S * np * 6;
+    if (grid && point_cap < np)
+        return stg_fail(GMSS_E_ARG, "%s: grid needs %zu entries, capacity "
+                        "%zu", fn, np, point_cap);
+    if (shapes && cap_check(fn, "shapes", value_cap, n))
+        return GMSS_E_ARG;
+    for (size_t j = 0; grid && j < np; j++)
+        grid[j] = m->point[j].id;
+    if (shapes)
+        gm_shape_copy(m, 0, n, shapes);
+    return GMSS_OK;
+}
+
+static const gm_elemres *sc_elem(const char *fn, const gmss_spacecraft *sc,
+                                 size_t blk)
+{
+    if (!sc) {
+        stg_fail(GMSS_E_ARG, "%s: NULL spacecraft", fn);
+        return NULL;
+    }
+    const gm_modeset *m = sc->st.scm;
+    int n = m ? m->nelemres : 0;
+    if (blk >= (size_t)n) {
+        stg_fail(GMSS_E_ARG, "%s: element block %zu of %d", fn, blk, n);
+        return NULL;
+    }
+    return &m->elemres[blk];
+}
+
+GMSS_API gmss_status gmss_spacecraft_elem_info(const gmss_spacecraft *sc,
+                                               size_t blk, const char **etype,
+                                               int32_t *ncomp, int64_t *nitem)
+{
+    const gm_elemres *er = sc_elem("gmss_spacecraft_elem_info", sc, blk);
+    if (!er)
+        return GMSS_E_ARG;
+    if (etype)
+        *etype = er->etype;
+    if (ncomp)
+        *ncomp = er->ncomp;
+    if (nitem)
+        *nitem = er->nitem;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_elem_component(
+    const gmss_spacecraft *sc, size_t blk, int32_t comp, const char **name)
+{
+    static const char fn[] = "gmss_spacecraft_elem_component";
+    const gm_elemres *er = sc_elem(fn, sc, blk);
+    if (!er)
+        return GMSS_E_ARG;
+    if (!name || comp < 0 || comp >= er->ncomp)
+        return stg_fail(GMSS_E_ARG, "%s: %s component %d of %d", fn,
+                        name ? "" : "NULL name,", (int)comp, (int)er->ncomp);
+    *name = er->comp[comp];
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_elem_copy(const gmss_spacecraft *sc,
+                                               size_t blk, size_t item_cap,
+                                               int32_t *eid, int32_t *sub,
+                                               size_t value_cap,
+                                               double *values)
+{
+    static const char fn[] = "gmss_spacecraft_elem_copy";
+    const gm_elemres *er = sc_elem(fn, sc, blk);
+    if (!er)
+        return GMSS_E_ARG;
+    size_t ni = (size_t)er->nitem;
+    size_t nv = (size_t)sc->st.S * ni * (size_t)er->ncomp;
+    if ((eid || sub) && item_cap < ni)
+        return stg_fail(GMSS_E_ARG, "%s: eid / sub need %zu entries, "
+                        "capacity %zu", fn, ni, item_cap);
+    if (values && cap_check(fn, "values", value_cap, nv))
+        return GMSS_E_ARG;
+    if (eid)
+        memcpy(eid, er->eid, ni * sizeof *eid);
+    if (sub)
+        memcpy(sub, er->sub, ni * sizeof *sub);
+    for (size_t j = 0; values && j < nv; j++)
+        values[j] = gm_elemres_at(er, j);
     return GMSS_OK;
 }

@@ -24,6 +24,15 @@
  * a 96-mode model); 1e-8 leaves margin and still catches any wrong mode. */
 #define FREQ_REF_RTOL 1e-8
 #define RIGID_HZ 0.01
+/* The exact coupled transient through the recovered LV modes against the
+ * sample's physical-model transient (ref_coupled_iface_accel.csv: all 156
+ * modes of the assembled LV + new spacecraft, an independent integration):
+ * the recovered route truncates to 96 LV + 60 spacecraft modes and carries
+ * the recovered damping; test_cli holds the job's T1 peak to the same 3 %. */
+#define IFACE_REF_RTOL 0.03
+/* The same for the member forces (ref_coupled_member_peaks.csv, 80 CBAR
+ * components): measured 0.0227 at worst (CBAR 3007 BM2B) */
+#define MEMBER_REF_RTOL 0.03
 
 /* CHECK formats its message before it evaluates the condition: a call
  * whose result the message shows runs first */
@@ -135,6 +144,341 @@ static gmss_options *sample_options(void) {
 
 static int err_is(gmss_status got, gmss_status want) {
     return got == want && gmss_last_error()[0] != '\0';
+}
+
+/* one row of the job's BASENAME_EVENT_verify.csv (gmss verify) */
+typedef struct vcsv_row {
+    int subcase, id, sub;
+    char kind[24], comp[24];
+    double bound, peak, ratio;
+} vcsv_row;
+
+/* The rows of a verify CSV (malloc'd, *n of them), NULL when unreadable.
+ * Columns: event,subcase,form,lv_rule,sc_rule,tuning,alpha,kind,item,id,
+ * sub,component,bound,exact_peak,ratio,mode_hz,mass_share (item quoted). */
+static vcsv_row *verify_csv_read(const char *path, size_t *n) {
+    FILE *f = fopen(path, "r");
+    *n = 0;
+    if (!f)
+        return NULL;
+    size_t cap = 256;
+    vcsv_row *v = malloc(cap * sizeof *v);
+    char line[2048];
+    while (v && fgets(line, sizeof line, f)) {
+        char *fld[20];
+        int nf = 0, inq = 0;
+        fld[nf++] = line;
+        for (char *p = line; *p && nf < 20; p++) {
+            if (*p == '"')
+                inq = !inq;
+            else if (*p == ',' && !inq) {
+                *p = '\0';
+                fld[nf++] = p + 1;
+            }
+        }
+        if (nf < 15 || strcmp(fld[0], "event") == 0)
+            continue;
+        if (*n == cap) {
+            vcsv_row *w = realloc(v, 2 * cap * sizeof *v);
+            if (!w)
+                break;
+            v = w;
+            cap *= 2;
+        }
+        vcsv_row *r = &v[(*n)++];
+        r->subcase = atoi(fld[1]);
+        snprintf(r->kind, sizeof r->kind, "%s", fld[7]);
+        r->id = atoi(fld[9]);
+        r->sub = atoi(fld[10]);
+        snprintf(r->comp, sizeof r->comp, "%s", fld[11]);
+        r->bound = strtod(fld[12], NULL);
+        r->peak = strtod(fld[13], NULL);
+        r->ratio = strtod(fld[14], NULL);
+    }
+    fclose(f);
+    return v;
+}
+
+static const char *const item_kind[5] = {"q_s", "members", "displacements",
+                                         "accelerations", "interface_force"};
+
+/* Every row of the job's verify CSV against the verification v of the
+ * same analysis (sc_ids: the spacecraft's mode ids are 1..S in order, as
+ * the sample's; Q_s from bo, the bounds v verified): bound, exact peak
+ * and ratio bitwise.  Rows of a kind v
+ * does not have (members / grids of a spacecraft from arrays) are skipped
+ * and counted in *skipped; returns the rows compared. */
+static size_t verify_compare(const gmss_verification *v,
+                             const gmss_bounds *bo, const vcsv_row *rows,
+                             size_t nrows, size_t *skipped, size_t *nbad,
+                             char *what, size_t wcap) {
+    size_t S = 0, nr = 0, nc = 0, cmp = 0;
+    *skipped = *nbad = 0;
+    what[0] = '\0';
+    gmss_verification_info(v, &S, &nr, &nc);
+    double *pq = malloc((S + 1) * sizeof *pq),
+           *qr = malloc((S + 1) * sizeof *qr),
+           *qs = malloc((S + 1) * sizeof *qs),
+           *pk = malloc((nr + 1) * sizeof *pk),
+           *bd = malloc((nr + 1) * sizeof *bd),
+           *ra = malloc((nr + 1) * sizeof *ra);
+    int32_t *kd = malloc((nr + 1) * sizeof *kd),
+            *id = malloc((nr + 1) * sizeof *id),
+            *sb = malloc((nr + 1) * sizeof *sb);
+    gmss_verification_peaks_copy(v, S, pq, NULL);
+    gmss_verification_rows_copy(v, nr, kd, id, sb, pk);
+    for (size_t k = 0; k < nc; k++) {
+        gmss_verification_qs_ratio_copy(v, k, S, qr);
+        gmss_bounds_qs_copy(bo, k, S, qs);
+        gmss_verification_rows_case_copy(v, k, nr, bd, ra);
+        for (size_t i = 0; i < nrows; i++) {
+            const vcsv_row *w = &rows[i];
+            if ((size_t)w->subcase != k + 1)
+                continue;
+            double b = NAN, p = NAN, r = NAN;
+            int found = 0;
+            if (strcmp(w->kind, "q_s") == 0) {
+                if (w->id >= 1 && (size_t)w->id <= S) {
+                    p = pq[w->id - 1];
+                    r = qr[w->id - 1];
+                    b = qs[w->id - 1];
+                    found = 1;
+                }
+            } else
+                for (size_t j = 0; j < nr && !found; j++) {
+                    const char *et = NULL, *cn = NULL;
+                    if (strcmp(item_kind[kd[j]], w->kind) != 0 ||
+                        id[j] != w->id || sb[j] != w->sub ||
+                        gmss_verification_row_label(v, j, &et, &cn) !=
+                            GMSS_OK ||
+                        strcmp(cn, w->comp) != 0)
+                        continue;
+                    found = 1;
+                    b = bd[j];
+                    p = pk[j];
+                    r = ra[j];
+                }
+            if (!found) {
+                ++*skipped;
+                continue;
+            }
+            cmp++;
+            if (!same(b, w->bound) || !same(p, w->peak) ||
+                !same(r, w->ratio)) {
+                if ((*nbad)++ == 0)
+                    snprintf(what, wcap, "case %zu %s %d/%d %s: bound %.17g "
+                             "/ %.17g, peak %.17g / %.17g, ratio %.17g / "
+                             "%.17g", k + 1, w->kind, w->id, w->sub,
+                             w->comp, b, w->bound, p, w->peak, r, w->ratio);
+            }
+        }
+    }
+    free(pq);
+    free(qr);
+    free(qs);
+    free(pk);
+    free(bd);
+    free(ra);
+    free(kd);
+    free(id);
+    free(sb);
+    return cmp;
+}
+
+/* The member-load and grid bounds of the bounds object bo against the
+ * job's result sets in its HDF5 (read back by the library's MSC-HDF5
+ * reader): same subcases, points, elements, components and values,
+ * bitwise.  Returns the values compared; *nbad those that differ. */
+static size_t bounds_sets_compare(gmss_session *s, const gmss_bounds *bo,
+                                  const char *h5, size_t *nbad, char *what,
+                                  size_t wcap) {
+    gmss_file *f = NULL;
+    size_t ncase = 0, nset = 0, cmp = 0;
+    *nbad = 0;
+    what[0] = '\0';
+    if (gmss_file_read(s, h5, &f) != GMSS_OK ||
+        gmss_resultset_count(f, &nset) != GMSS_OK) {
+        snprintf(what, wcap, "%s: %s", h5, gmss_last_error());
+        *nbad = 1;
+        gmss_file_destroy(f);
+        return 0;
+    }
+    gmss_bounds_info(bo, &ncase, NULL, NULL);
+#define BAD(...)                                                              \
+    do {                                                                      \
+        if ((*nbad)++ == 0)                                                   \
+            snprintf(what, wcap, __VA_ARGS__);                                \
+    } while (0)
+    for (size_t k = 0; k < ncase; k++) {
+        int32_t sc = 0, fsc = -1;
+        size_t ng = 0, ne = 0, fng = 0, fne = 0, idx = 0;
+        gmss_bounds_resultset(bo, k, &sc, &ng, &ne);
+        for (idx = 0; idx < nset; idx++) {
+            gmss_resultset_info(f, idx, &fsc, NULL, NULL, NULL, &fng, &fne);
+            if (fsc == sc)
+                break;
+        }
+        if (idx == nset || fng != ng || fne != ne || ng + ne == 0) {
+            BAD("case %zu: subcase %d (%zu grid quantities, %zu element "
+                "blocks) not in the HDF5 as such", k + 1, sc, ng, ne);
+            continue;
+        }
+        for (size_t g = 0; g < ng; g++) {
+            int32_t q = 0, fq = 0;
+            size_t np = 0, fnp = 0;
+            const double *fv = NULL;
+            gmss_bounds_grid_info(bo, k, g, &q, &np);
+            gmss_resultset_grid(f, idx, g, &fq, &fnp, &fv);
+            int32_t *id = malloc((np + 1) * sizeof *id),
+                    *fid = malloc((np + 1) * sizeof *fid);
+            double *v = malloc((6 * np + 1) * sizeof *v);
+            if (q != fq || np != fnp || !fv ||
+                gmss_bounds_grid_copy(bo, k, g, np, id, 6 * np, v) !=
+                    GMSS_OK ||
+                gmss_resultset_grid_points(f, idx, g, np, fid, NULL) !=
+                    GMSS_OK)
+                BAD("case %zu grid quantity %zu: %d / %d, %zu / %zu points",
+                    k + 1, g, q, fq, np, fnp);
+            else {
+                for (size_t j = 0; j < np; j++)
+                    if (id[j] != fid[j])
+                        BAD("case %zu grid %zu: id %d / %d", k + 1, j, id[j],
+                            fid[j]);
+                for (size_t j = 0; j < 6 * np; j++, cmp++)
+                    if (!same(v[j], fv[j]))
+                        BAD("case %zu quantity %d grid %d comp %zu: %.17g / "
+                            "%.17g", k + 1, q, id[j / 6], j % 6 + 1, v[j],
+                            fv[j]);
+            }
+            free(id);
+            free(fid);
+            free(v);
+        }
+        for (size_t blk = 0; blk < ne; blk++) {
+            int32_t nc = 0, fnc = 0;
+            int64_t ni = 0, fni = 0;
+            const int32_t *feid = NULL, *fsub = NULL;
+            const double *fv = NULL;
+            gmss_bounds_elem_info(bo, k, blk, NULL, &nc, &ni);
+            gmss_resultset_elem(f, idx, blk, NULL, NULL, NULL, &fnc, &fni,
+                                &feid, &fsub, &fv);
+            size_t n = (size_t)ni, nv = n * (size_t)(nc > 0 ? nc : 0);
+            int32_t *eid = malloc((n + 1) * sizeof *eid),
+                    *sub = malloc((n + 1) * sizeof *sub);
+            double *v = malloc((nv + 1) * sizeof *v);
+            if (nc != fnc || ni != fni || !fv ||
+                gmss_bounds_elem_copy(bo, k, blk, n, eid, sub, nv, v) !=
+                    GMSS_OK) {
+                BAD("case %zu block %zu: %d / %d components, %lld / %lld "
+                    "rows", k + 1, blk, nc, fnc, (long long)ni,
+                    (long long)fni);
+            } else {
+                for (int32_t c = 0; c < nc; c++) {
+                    const char *a = NULL, *b = NULL;
+                    gmss_bounds_elem_component(bo, k, blk, c, &a);
+                    gmss_resultset_elem_component(f, idx, blk, c, &b);
+                    if (!a || !b || strcmp(a, b) != 0)
+                        BAD("case %zu block %zu component %d: %s / %s",
+                            k + 1, blk, c, a ? a : "?", b ? b : "?");
+                }
+                for (size_t i = 0; i < n; i++)
+                    if (eid[i] != feid[i] || sub[i] != fsub[i])
+                        BAD("case %zu block %zu row %zu: element %d/%d vs "
+                            "%d/%d", k + 1, blk, i, eid[i], sub[i], feid[i],
+                            fsub[i]);
+                for (size_t j = 0; j < nv; j++, cmp++)
+                    if (!same(v[j], fv[j]))
+                        BAD("case %zu block %zu element %d comp %zu: %.17g "
+                            "/ %.17g", k + 1, blk, eid[j / (size_t)nc],
+                            j % (size_t)nc, v[j], fv[j]);
+            }
+            free(eid);
+            free(sub);
+            free(v);
+        }
+    }
+#undef BAD
+    gmss_file_destroy(f);
+    return cmp;
+}
+
+/* Two bounds objects of the same analysis: Q_s and every member-load and
+ * grid bound of every case bitwise; returns the values compared. */
+static size_t bounds_pair_compare(const gmss_bounds *x, const gmss_bounds *y,
+                                  size_t *nbad) {
+    size_t nx = 0, ny = 0, Sx = 0, Sy = 0, cmp = 0;
+    *nbad = 0;
+    gmss_bounds_info(x, &nx, &Sx, NULL);
+    gmss_bounds_info(y, &ny, &Sy, NULL);
+    if (nx != ny || Sx != Sy) {
+        *nbad = 1;
+        return 0;
+    }
+    double *a = malloc(Sx * sizeof *a), *b = malloc(Sx * sizeof *b);
+    for (size_t k = 0; k < nx; k++) {
+        gmss_bounds_qs_copy(x, k, Sx, a);
+        gmss_bounds_qs_copy(y, k, Sx, b);
+        for (size_t q = 0; q < Sx; q++, cmp++)
+            *nbad += !same(a[q], b[q]);
+        size_t gx = 0, gy = 0, ex = 0, ey = 0;
+        gmss_bounds_resultset(x, k, NULL, &gx, &ex);
+        gmss_bounds_resultset(y, k, NULL, &gy, &ey);
+        if (gx != gy || ex != ey) {
+            ++*nbad;
+            continue;
+        }
+        for (size_t g = 0; g < gx; g++) {
+            size_t px = 0, py = 0;
+            gmss_bounds_grid_info(x, k, g, NULL, &px);
+            gmss_bounds_grid_info(y, k, g, NULL, &py);
+            double *u = malloc((6 * px + 1) * sizeof *u),
+                   *w = malloc((6 * px + 1) * sizeof *w);
+            if (px != py ||
+                gmss_bounds_grid_copy(x, k, g, 0, NULL, 6 * px, u) ||
+                gmss_bounds_grid_copy(y, k, g, 0, NULL, 6 * px, w))
+                ++*nbad;
+            else
+                for (size_t j = 0; j < 6 * px; j++, cmp++)
+                    *nbad += !same(u[j], w[j]);
+            free(u);
+            free(w);
+        }
+        for (size_t e = 0; e < ex; e++) {
+            int32_t cx = 0, cy = 0;
+            int64_t ix = 0, iy = 0;
+            gmss_bounds_elem_info(x, k, e, NULL, &cx, &ix);
+            gmss_bounds_elem_info(y, k, e, NULL, &cy, &iy);
+            size_t n = (size_t)ix * (size_t)(cx > 0 ? cx : 0);
+            double *u = malloc((n + 1) * sizeof *u),
+                   *w = malloc((n + 1) * sizeof *w);
+            if (cx != cy || ix != iy ||
+                gmss_bounds_elem_copy(x, k, e, 0, NULL, NULL, n, u) ||
+                gmss_bounds_elem_copy(y, k, e, 0, NULL, NULL, n, w))
+                ++*nbad;
+            else
+                for (size_t j = 0; j < n; j++, cmp++)
+                    *nbad += !same(u[j], w[j]);
+            free(u);
+            free(w);
+        }
+    }
+    free(a);
+    free(b);
+    return cmp;
+}
+
+/* peak of component comp (1..6) in the sample's ref_coupled_iface_accel.csv */
+static double ref_iface_peak(const char *dir, int comp) {
+    char p[700], line[256];
+    snprintf(p, sizeof p, "%s/ref_coupled_iface_accel.csv", dir);
+    FILE *f = fopen(p, "r");
+    double want = NAN;
+    while (f && fgets(line, sizeof line, f))
+        if (atoi(line) == comp && strchr(line, ','))
+            want = strtod(strchr(line, ',') + 1, NULL);
+    if (f)
+        fclose(f);
+    return want;
 }
 
 static void argument_errors(gmss_session *s, gmss_lvmodes *lv,
@@ -317,9 +661,12 @@ int main(void) {
     snprintf(job, sizeof job, "%s/sample.ini", dir);
     CHECK(copy_file(ini, job) == 0, "sample.ini copied");
 
-    /* 1. the job: the whole chain, then gmss srs's tables */
+    /* 1. the job: the whole chain with its verification (gmss verify),
+       then gmss srs's tables */
     const char *sum = NULL;
+    gmss_session_set_param(s, GMSS_PARAM_VERIFY, 1);
     gmss_status st = gmss_run_job(s, job, &sum);
+    gmss_session_set_param(s, GMSS_PARAM_VERIFY, 0);
     CHECK(st == GMSS_OK, "gmss_run_job on the sample (%s)", gmss_last_error());
     enum { LMAX = 400, SMAX = 400, NTMAX = 20000, NCASE = 4 };
     static double fhz[LMAX], xi[LMAX], psi[6 * LMAX], qs[NCASE][SMAX];
@@ -578,6 +925,265 @@ int main(void) {
                   k + 1, d);
         }
     }
+    /* 4b. the member-load and grid bounds of the stages on the job's
+     * objects: the result sets of the job's HDF5, bitwise; none from the
+     * spacecraft from arrays */
+    if (b0) {
+        size_t nbad = 0;
+        char w[512];
+        snprintf(p, sizeof p, "%s/gmss_sample.h5", dir);
+        size_t ncv = bounds_sets_compare(s, b0, p, &nbad, w, sizeof w);
+        /* the sample's 10 grids x 6 x 2 quantities alone are 120 a case */
+        CHECK(ncv > 4 * 120 && nbad == 0,
+              "member-load and grid bounds of the 4 cases: %zu values "
+              "against the job's HDF5 result sets, %zu differ bitwise %s",
+              ncv, nbad, w);
+        size_t ng = 9, ne = 9;
+        int32_t sc1 = 0;
+        CHECK_CALL(gst_ = gmss_bounds_resultset(b, 0, &sc1, &ng, &ne),
+                   gst_ == GMSS_OK && ng == 0 && ne == 0 && sc1 == 1,
+                   "bounds from arrays: result set of subcase %d holds no "
+                   "member / grid bounds (%zu, %zu)", sc1, ng, ne);
+        CHECK_CALL(gst_ = gmss_bounds_elem_copy(b, 0, 0, 0, NULL, NULL, 0,
+                                                NULL),
+                   err_is(gst_, GMSS_E_ARG), "bounds_elem_copy: block 0 of "
+                   "none is GMSS_E_ARG (%s)", gmss_last_error());
+    }
+
+    /* 4c. a spacecraft from arrays with recovery rows (the job's
+     * spacecraft's shapes and element forces through the getters, at unit
+     * modal mass) gives the member-load and grid bounds and their exact
+     * peaks of the job's spacecraft, bitwise; truncation off for both (a
+     * spacecraft from arrays has no LTM_static / rigid-body geometry) */
+    gmss_spacecraft *scr = NULL;
+    gmss_bounds *br = NULL, *bj = NULL;
+    gmss_verification *vr_ = NULL, *vj = NULL;
+    gmss_options *ot = sample_options();
+    set_opt(ot, "bounds", "truncation", "off");
+    {
+        size_t np = 0, ne = 0;
+        gmss_spacecraft_rows_info(sc0, &np, &ne);
+        CHECK(np > 0 && ne > 0, "the job's spacecraft: shapes at %zu points, "
+              "%zu element blocks", np, ne);
+        double *o2 = malloc(Ss * sizeof *o2), *x2 = malloc(Ss * sizeof *x2),
+               *m2 = malloc(6 * Ss * sizeof *m2), M2[36];
+        int32_t *grid = malloc((np + 1) * sizeof *grid);
+        double *shp = malloc((Ss * np * 6 + 1) * sizeof *shp);
+        gmss_spacecraft_copy(sc0, 6 * Ss, o2, x2, m2, M2);
+        CHECK_CALL(gst_ = gmss_spacecraft_create(Ss, o2, x2, m2, M2, &scr),
+                   gst_ == GMSS_OK &&
+                       gmss_spacecraft_shapes_copy(sc0, np, grid,
+                                                   Ss * np * 6, shp) ==
+                           GMSS_OK &&
+                       gmss_spacecraft_set_shapes(scr, np, grid, shp) ==
+                           GMSS_OK,
+                   "spacecraft from arrays with the job's shapes (%s)",
+                   gmss_last_error());
+        for (size_t blk = 0; scr && blk < ne; blk++) {
+            const char *et = NULL;
+            int32_t nc = 0;
+            int64_t ni = 0;
+            gmss_spacecraft_elem_info(sc0, blk, &et, &nc, &ni);
+            const char *cn[64];
+            for (int32_t c = 0; c < nc && c < 64; c++)
+                gmss_spacecraft_elem_component(sc0, blk, c, &cn[c]);
+            size_t nv = Ss * (size_t)ni * (size_t)nc;
+            int32_t *eid = malloc(((size_t)ni + 1) * sizeof *eid),
+                    *sb = malloc(((size_t)ni + 1) * sizeof *sb);
+            double *val = malloc((nv + 1) * sizeof *val);
+            CHECK_CALL(gst_ = gmss_spacecraft_elem_copy(sc0, blk, (size_t)ni,
+                                                        eid, sb, nv, val),
+                       gst_ == GMSS_OK && nc <= 64 &&
+                           gmss_spacecraft_add_elements(
+                               scr, et, (size_t)nc, cn, (size_t)ni, eid, sb,
+                               val) == GMSS_OK,
+                       "element block %zu (%s, %lld rows x %d) from the "
+                       "job's spacecraft into the one from arrays (%s)",
+                       blk, et ? et : "?", (long long)ni, nc,
+                       gmss_last_error());
+            free(eid);
+            free(sb);
+            free(val);
+        }
+        /* scribbled: copied at creation */
+        memset(shp, 0, Ss * np * 6 * sizeof *shp);
+        free(o2);
+        free(x2);
+        free(m2);
+        free(grid);
+        free(shp);
+    }
+    CHECK_CALL(gst_ = gmss_bound(s, acc, scr, ot, &br),
+               gst_ == GMSS_OK && gmss_bound(s, acc, sc0, ot, &bj) == GMSS_OK,
+               "bound (truncation off) on the spacecraft from arrays with "
+               "rows and on the job's (%s)", gmss_last_error());
+    if (br && bj) {
+        size_t nb = 0, nv = bounds_pair_compare(br, bj, &nb);
+        CHECK(nv > 4 * (size_t)(S + 120) && nb == 0,
+              "spacecraft from arrays with rows vs the job's spacecraft: "
+              "%zu Q_s, member-load and grid bounds, %zu differ bitwise",
+              nv, nb);
+        CHECK_CALL(gst_ = gmss_verify(s, br, &vr_),
+                   gst_ == GMSS_OK && gmss_verify(s, bj, &vj) == GMSS_OK,
+                   "verify on both (%s)", gmss_last_error());
+        CHECK_CALL(gst_ = gmss_spacecraft_set_shapes(scr, 1, (int32_t[]){1},
+                                                     Qs),
+                   err_is(gst_, GMSS_E_ARG) &&
+                       strstr(gmss_last_error(), "holds it"),
+                   "set_shapes after a stage used the spacecraft is "
+                   "GMSS_E_ARG (%s)", gmss_last_error());
+    }
+    if (vr_ && vj) {
+        size_t n1 = 0, n2 = 0;
+        gmss_verification_info(vr_, NULL, &n1, NULL);
+        gmss_verification_info(vj, NULL, &n2, NULL);
+        double *p1 = malloc((n1 + 1) * sizeof *p1),
+               *p2 = malloc((n2 + 1) * sizeof *p2);
+        int32_t *k1 = malloc((n1 + 1) * sizeof *k1),
+                *k2 = malloc((n2 + 1) * sizeof *k2);
+        gmss_verification_rows_copy(vr_, n1, k1, NULL, NULL, p1);
+        gmss_verification_rows_copy(vj, n2, k2, NULL, NULL, p2);
+        size_t nd = n1 == n2 ? ndiff(p1, p2, n1, &first) : 1;
+        for (size_t j = 0; n1 == n2 && j < n1; j++)
+            nd += k1[j] != k2[j];
+        CHECK(n1 > 100 && n1 == n2 && nd == 0,
+              "verify: %zu / %zu output rows (members, grids, interface), "
+              "the exact peaks of the spacecraft from arrays with rows and "
+              "of the job's: %zu differ bitwise", n1, n2, nd);
+        /* independent: the member peaks against the physical-model
+           transient's (ref_coupled_member_peaks.csv, per CBAR component) */
+        int32_t *i1 = malloc((n1 + 1) * sizeof *i1);
+        gmss_verification_rows_copy(vr_, n1, NULL, i1, NULL, NULL);
+        snprintf(p, sizeof p, "%s/ref_coupled_member_peaks.csv", dir);
+        FILE *rf = fopen(p, "r");
+        char line[1024], hdr[1024] = "";
+        double worst = 0;
+        int nref = 0, worst_eid = 0;
+        char worst_c[32] = "";
+        while (rf && fgets(line, sizeof line, rf)) {
+            if (line[0] == '#')
+                continue;
+            if (!hdr[0]) {
+                snprintf(hdr, sizeof hdr, "%s", line);
+                continue;
+            }
+            int eid = atoi(line);
+            char *q = strchr(line, ','), *h = strchr(hdr, ',');
+            for (; q && h; q = strchr(q + 1, ','), h = strchr(h + 1, ',')) {
+                double want = strtod(q + 1, NULL);
+                char cname[32] = "";
+                if (sscanf(h + 1, "peak_%31[^,\r\n]", cname) != 1)
+                    continue;
+                for (size_t r = 0; r < n1; r++) {
+                    const char *cn = NULL;
+                    if (k1[r] != GMSS_ITEM_MEMBER || i1[r] != eid ||
+                        gmss_verification_row_label(vr_, r, NULL, &cn) ||
+                        strcmp(cn, cname) != 0)
+                        continue;
+                    double rel = fabs(p1[r] - want) / want;
+                    nref++;
+                    if (rel > worst) {
+                        worst = rel;
+                        worst_eid = eid;
+                        snprintf(worst_c, sizeof worst_c, "%s", cname);
+                    }
+                }
+            }
+        }
+        if (rf)
+            fclose(rf);
+        CHECK(nref >= 80 && worst <= MEMBER_REF_RTOL,
+              "verify stage: %d member peaks of the spacecraft from arrays "
+              "vs the physical-model coupled transient: largest relative "
+              "difference %.3g (CBAR %d %s; <= %.2g)", nref, worst,
+              worst_eid, worst_c, MEMBER_REF_RTOL);
+        free(i1);
+        free(p1);
+        free(p2);
+        free(k1);
+        free(k2);
+    }
+    gmss_verification_destroy(vr_);
+    gmss_verification_destroy(vj);
+    gmss_bounds_destroy(br);
+    gmss_bounds_destroy(bj);
+    gmss_spacecraft_destroy(scr);
+    gmss_options_destroy(ot);
+
+    /* 5. the verify stage: the job's verification (gmss verify's
+     * _thrust_verify.csv, %.17g) bitwise, on the objects from the job
+     * (members, grids, interface force) and from arrays (q_s, interface) */
+    size_t nvr = 0;
+    snprintf(p, sizeof p, "%s/gmss_sample_thrust_verify.csv", dir);
+    vcsv_row *vrows = verify_csv_read(p, &nvr);
+    CHECK(vrows && nvr > 1000, "job: %s, %zu rows", p, nvr);
+    gmss_verification *v = NULL, *v0 = NULL;
+    CHECK_CALL(gst_ = gmss_verify(s, b, &v), gst_ == GMSS_OK,
+               "verify on the stages from arrays (%s)", gmss_last_error());
+    if (b0)
+        CHECK_CALL(gst_ = gmss_verify(s, b0, &v0), gst_ == GMSS_OK,
+                   "verify on the stages from the job's objects (%s)",
+                   gmss_last_error());
+    char what[512];
+    size_t skip = 0, bad = 0, ncmp = 0;
+    if (v && vrows) {
+        size_t vS = 0, vn = 0, vc = 0;
+        gmss_verification_info(v, &vS, &vn, &vc);
+        CHECK((long)vS == S && vn == 6 && vc == NCASE,
+              "verification from arrays: S %zu, %zu rows (the interface "
+              "force: no shapes, no element results), %zu cases",
+              vS, vn, vc);
+        ncmp = verify_compare(v, b, vrows, nvr, &skip, &bad, what, sizeof what);
+        CHECK(ncmp == NCASE * (size_t)(S + 6) && bad == 0,
+              "verify from arrays: %zu q_s and interface force rows of the "
+              "job's verify CSV compared, %zu differ bitwise %s (%zu member "
+              "/ grid rows not in a spacecraft from arrays)",
+              ncmp, bad, what, skip);
+        double acc[6];
+        gmss_verification_peaks_copy(v, 0, NULL, acc);
+        double want = ref_iface_peak(dir, 1);
+        CHECK_REL(acc[0], want, IFACE_REF_RTOL,
+                  "verify stage: T1 interface acceleration peak vs the "
+                  "physical-model coupled transient (%.6g vs %.6g)", acc[0],
+                  want);
+    }
+    if (v0 && vrows) {
+        ncmp = verify_compare(v0, b0, vrows, nvr, &skip, &bad, what, sizeof what);
+        CHECK(ncmp == nvr && skip == 0 && bad == 0,
+              "verify from the job's objects: %zu of %zu rows of the job's "
+              "verify CSV (q_s, members, displacements, accelerations, "
+              "interface force) compared, %zu differ bitwise %s",
+              ncmp, nvr, bad, what);
+        double a0[6], a1[6];
+        gmss_verification_peaks_copy(v0, 0, NULL, a0);
+        if (v) {
+            gmss_verification_peaks_copy(v, 0, NULL, a1);
+            d = ndiff(a0, a1, 6, &first);
+            CHECK(d == 0, "interface acceleration peaks: from arrays and "
+                  "from the job's objects bitwise equal (%zu differ)", d);
+        }
+    }
+    {
+        gmss_verification *vx = NULL;
+        double small[2];
+        CHECK_CALL(gst_ = gmss_verify(s, NULL, &vx),
+                   err_is(gst_, GMSS_E_ARG) && !vx &&
+                       strstr(gmss_last_error(), "bounds"),
+                   "verify: NULL bounds is GMSS_E_ARG (%s)",
+                   gmss_last_error());
+        CHECK_CALL(gst_ = gmss_verification_rows_case_copy(v0 ? v0 : v, 0, 2,
+                                                           small, NULL),
+                   err_is(gst_, GMSS_E_ARG) &&
+                       strstr(gmss_last_error(), "capacity 2"),
+                   "verification_rows_case_copy: capacity 2 is GMSS_E_ARG "
+                   "naming it (%s)", gmss_last_error());
+        CHECK_CALL(gst_ = gmss_verification_qs_ratio_copy(v, NCASE, 2, small),
+                   err_is(gst_, GMSS_E_ARG), "verification: case %d of %d "
+                   "is GMSS_E_ARG (%s)", NCASE, NCASE, gmss_last_error());
+    }
+    gmss_verification_destroy(v0);
+    free(vrows);
+
     /* release order: results first or last, both fine (references) */
     gmss_lvmodes_destroy(lv0);
     gmss_history_destroy(h0);
@@ -596,6 +1202,7 @@ int main(void) {
     gmss_lvmodes_destroy(lv);
     gmss_spacecraft_destroy(sc);
     gmss_history_destroy(h);
+    gmss_verification_destroy(v); /* after its bounds' destroy: a reference */
     gmss_session_destroy(s);
     free(omc);
     free(xic);
