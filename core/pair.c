@@ -55,6 +55,13 @@
 #define PAIR_EXACT_NEWTON_MAXIT 12
 #define PAIR_EXACT_RESYNC 4096
 #define PAIR_EXACT_ENV_EVERY 16 /* samples between envelope (stop) checks */
+/* Exact form's modes by factoring the quartic (exact_quartic_roots): Newton
+ * steps at most (from the mu = 0 factors it takes 3-6 on the benchmark's
+ * pairs; a stalled one, near a coalescence, falls back to dgeev), and the
+ * backward error accepted, in ulps of each coefficient's terms (LAPACK's
+ * dgeev attains a normwise backward error of a few ulps too). */
+#define PAIR_QUARTIC_MAXIT 30
+#define PAIR_QUARTIC_BACKWARD_TOL 8.0
 
 /* ---- argument checks ---------------------------------------------------- */
 
@@ -666,8 +673,83 @@ static int exact_check(double R, double mu, double xi1, double xi2,
     return GMSS_OK;
 }
 
-static int exact_modes(double R, double mu, double xi1, double xi2,
-                       exact_sys *s, gm_err *e)
+/* The characteristic polynomial D(s) of [B-3] (see above) as
+ * s^4 + C3 s^3 + C2 s^2 + C1 s + C0, with a = 2 xi1 R, b = R^2, c = 2 xi2:
+ * D = (s^2 + a s + b)(s^2 + c s + 1) + mu s^2 (c s + 1). */
+typedef struct exact_quartic {
+    double C3, C2, C1, C0;
+} exact_quartic;
+
+static exact_quartic exact_charpoly(double R, double mu, double xi1,
+                                    double xi2)
+{
+    double a = 2.0 * xi1 * R, b = R * R, c = 2.0 * xi2;
+    exact_quartic q = {a + c * (1.0 + mu), b + 1.0 + a * c + mu, a + b * c,
+                       b};
+    return q;
+}
+
+/* The two underdamped pairs as the real quadratic factors
+ * D = (s^2 + b1 s + c1)(s^2 + b2 s + c2) (issue 20: dgeev on the 4 x 4
+ * state matrix was ~35 % of an exact pair's time).  Newton on the two
+ * unknowns (b1, c1) with b2 = C3 - b1, c2 = C0/c1, from the uncoupled
+ * factors (mu = 0: s^2 + 2 xi1 R s + R^2 and s^2 + 2 xi2 s + 1, exact
+ * there).  Accepted only when every coefficient of the product equals D's
+ * to PAIR_QUARTIC_BACKWARD_TOL ulps of its terms' magnitudes (a backward
+ * error as small as dgeev's) and both factors have complex roots with
+ * Re < 0; else returns 1 and the caller uses dgeev.  Near a coalescence of
+ * the two pairs the Jacobian is singular, Newton stalls and dgeev decides. */
+static int exact_quartic_roots(double R, double mu, double xi1, double xi2,
+                               double complex *p1, double complex *p2)
+{
+    exact_quartic q = exact_charpoly(R, mu, xi1, xi2);
+    double b1 = 2.0 * xi1 * R, c1 = R * R;
+    if (mu != 0.0) {
+        int ok = 0;
+        for (int it = 0; it < PAIR_QUARTIC_MAXIT; it++) {
+            double b2 = q.C3 - b1, c2 = q.C0 / c1;
+            double F1 = c1 + c2 + b1 * b2 - q.C2;
+            double F2 = b1 * c2 + b2 * c1 - q.C1;
+            double J11 = b2 - b1, J12 = 1.0 - c2 / c1;
+            double J21 = c2 - c1, J22 = b2 - b1 * c2 / c1;
+            double det = J11 * J22 - J12 * J21;
+            if (!(fabs(det) > 0.0) || !isfinite(det))
+                return 1;
+            double db = (F1 * J22 - F2 * J12) / det;
+            double dc = (J11 * F2 - J21 * F1) / det;
+            b1 -= db;
+            c1 -= dc;
+            if (!(c1 > 0.0))
+                return 1;
+            if (fabs(db) <= 4.0 * DBL_EPSILON * fabs(b1) &&
+                fabs(dc) <= 4.0 * DBL_EPSILON * c1) {
+                ok = 1;
+                break;
+            }
+        }
+        if (!ok)
+            return 1;
+    }
+    double b2 = q.C3 - b1, c2 = q.C0 / c1;
+    /* backward error of the factorisation, coefficient by coefficient */
+    const double tol = PAIR_QUARTIC_BACKWARD_TOL * DBL_EPSILON;
+    if (fabs(c1 + c2 + b1 * b2 - q.C2) >
+            tol * (c1 + c2 + fabs(b1 * b2) + fabs(q.C2)) ||
+        fabs(b1 * c2 + b2 * c1 - q.C1) >
+            tol * (fabs(b1 * c2) + fabs(b2 * c1) + fabs(q.C1)) ||
+        fabs(c1 * c2 - q.C0) > tol * fabs(q.C0))
+        return 1;
+    double w1 = c1 - 0.25 * b1 * b1, w2 = c2 - 0.25 * b2 * b2;
+    if (!(b1 > 0.0 && b2 > 0.0 && w1 > 0.0 && w2 > 0.0))
+        return 1;
+    *p1 = -0.5 * b1 + I * sqrt(w1);
+    *p2 = -0.5 * b2 + I * sqrt(w2);
+    return 0;
+}
+
+static int exact_modes_dgeev(double R, double mu, double xi1, double xi2,
+                             double complex *p1, double complex *p2,
+                             gm_err *e)
 {
     /* state y = (x1, x2, x1', x2'), y' = A y, column-major */
     double A[16] = {0};
@@ -708,6 +790,20 @@ static int exact_modes(double R, double mu, double xi1, double xi2,
                           "pair exact: %d underdamped mode pairs (need 2) at "
                           "R = %.17g, mu = %.17g, xi1 = %.17g, xi2 = %.17g",
                           nup, R, mu, xi1, xi2);
+    *p1 = up[0];
+    *p2 = up[1];
+    return GMSS_OK;
+}
+
+static int exact_modes(double R, double mu, double xi1, double xi2,
+                       exact_sys *s, gm_err *e)
+{
+    double complex up[2];
+    if (exact_quartic_roots(R, mu, xi1, xi2, &up[0], &up[1])) {
+        int st = exact_modes_dgeev(R, mu, xi1, xi2, &up[0], &up[1], e);
+        if (st)
+            return st;
+    }
     s->p1 = up[0];
     s->p2 = up[1];
     s->d = s->p1 - s->p2;
