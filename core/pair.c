@@ -61,6 +61,7 @@
  * backward error accepted, in ulps of each coefficient's terms (LAPACK's
  * dgeev attains a normwise backward error of a few ulps too). */
 #define PAIR_QUARTIC_MAXIT 30
+#define PAIR_QUARTIC_STEP_TOL (4.0 * DBL_EPSILON)
 #define PAIR_QUARTIC_BACKWARD_TOL 8.0
 
 /* ---- argument checks ---------------------------------------------------- */
@@ -705,9 +706,21 @@ static int exact_quartic_roots(double R, double mu, double xi1, double xi2,
     exact_quartic q = exact_charpoly(R, mu, xi1, xi2);
     double b1 = 2.0 * xi1 * R, c1 = R * R;
     if (mu != 0.0) {
-        int ok = 0;
+        /* start: the undamped coupled frequencies, w^4 - (R^2 + 1 + mu) w^2
+         * + R^2 = 0 (apart by >= sqrt(mu) even at R = 1, where the mu = 0
+         * factors coincide and the Jacobian is singular), and b1, b2 from
+         * b1 + b2 = C3, c2 b1 + c1 b2 = C1 */
+        double sw = R * R + 1.0 + mu;
+        double disc = sqrt(fmax(0.0, (sw - 2.0 * R) * (sw + 2.0 * R)));
+        double w2hi = 0.5 * (sw + disc), w2lo = R * R / w2hi;
+        c1 = R >= 1.0 ? w2hi : w2lo; /* the branch of the x1 mode */
+        double c2 = R >= 1.0 ? w2lo : w2hi;
+        b1 = (q.C1 - c1 * q.C3) / (c2 - c1);
+        if (!(b1 > 0.0 && b1 < q.C3))
+            b1 = 0.5 * q.C3;
         for (int it = 0; it < PAIR_QUARTIC_MAXIT; it++) {
-            double b2 = q.C3 - b1, c2 = q.C0 / c1;
+            double b2 = q.C3 - b1;
+            c2 = q.C0 / c1;
             double F1 = c1 + c2 + b1 * b2 - q.C2;
             double F2 = b1 * c2 + b2 * c1 - q.C1;
             double J11 = b2 - b1, J12 = 1.0 - c2 / c1;
@@ -719,16 +732,12 @@ static int exact_quartic_roots(double R, double mu, double xi1, double xi2,
             double dc = (J11 * F2 - J21 * F1) / det;
             b1 -= db;
             c1 -= dc;
-            if (!(c1 > 0.0))
+            if (!(c1 > 0.0) || !isfinite(b1))
                 return 1;
-            if (fabs(db) <= 4.0 * DBL_EPSILON * fabs(b1) &&
-                fabs(dc) <= 4.0 * DBL_EPSILON * c1) {
-                ok = 1;
-                break;
-            }
+            if (fabs(db) <= PAIR_QUARTIC_STEP_TOL * fabs(b1) &&
+                fabs(dc) <= PAIR_QUARTIC_STEP_TOL * c1)
+                break; /* the backward check below decides */
         }
-        if (!ok)
-            return 1;
     }
     double b2 = q.C3 - b1, c2 = q.C0 / c1;
     /* backward error of the factorisation, coefficient by coefficient */
@@ -803,6 +812,15 @@ static int exact_modes(double R, double mu, double xi1, double xi2,
         int st = exact_modes_dgeev(R, mu, xi1, xi2, &up[0], &up[1], e);
         if (st)
             return st;
+    }
+    /* p2 the slower-decaying mode, so Re (p1 - p2) <= 0: E12 = e^{p2 t} t
+     * phi1((p1 - p2) t) then never overflows in phi1 (with the faster
+     * mode as p2, e^{p2 t} underflows to 0 while phi1 overflows: NaN at
+     * mu = 1e4, R = 0.05, where the quartic returns that order) */
+    if (creal(up[0]) > creal(up[1])) {
+        double complex tmp = up[0];
+        up[0] = up[1];
+        up[1] = tmp;
     }
     s->p1 = up[0];
     s->p2 = up[1];
