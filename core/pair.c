@@ -60,6 +60,17 @@
  * pairs; a stalled one, near a coalescence, falls back to dgeev), and the
  * backward error accepted, in ulps of each coefficient's terms (LAPACK's
  * dgeev attains a normwise backward error of a few ulps too). */
+/* Candidate refinement by the Taylor series at the sampled maximum
+ * (exact_refine_taylor): terms until the bound of the next is below
+ * PAIR_TAYLOR_RTOL of the value there (1e-17: below the double rounding of
+ * the value, 1.1e-16), at most PAIR_TAYLOR_MAXTERMS (with rho = max|p| h =
+ * 2 pi/24 for light damping it takes ~14; a mode damped near critical
+ * makes rho larger, and beyond the cap the direct formula is used).  At
+ * most PAIR_EXACT_CANDIDATES candidates wait for refinement (a full list is
+ * refined there and then). */
+#define PAIR_TAYLOR_RTOL 1e-17
+#define PAIR_TAYLOR_MAXTERMS 40
+#define PAIR_EXACT_CANDIDATES 32
 #define PAIR_QUARTIC_MAXIT 30
 #define PAIR_QUARTIC_STEP_TOL (4.0 * DBL_EPSILON)
 #define PAIR_QUARTIC_BACKWARD_TOL 8.0
@@ -648,6 +659,9 @@ typedef struct exact_sys {
     double complex c1, c2;    /* residues (only when |d| > 0) */
     double a1, a2;            /* Re p1, Re p2 (< 0) */
     double wfast;             /* max Im p */
+    /* moduli for the stop rule (exact_envelope), once per pair */
+    double ah1, ah12, ac1, ac2, dabs, alpha;
+    double r1, r2; /* |p1|, |p2| */
 } exact_sys;
 
 /* (e^z - 1)/z without cancellation; e^z - 1 = expm1(x) cos y - 2 sin^2(y/2)
@@ -841,6 +855,14 @@ static int exact_modes(double R, double mu, double xi1, double xi2,
     s->a1 = creal(s->p1);
     s->a2 = creal(s->p2);
     s->wfast = fmax(cimag(s->p1), cimag(s->p2));
+    s->ah1 = cabs(s->h1);
+    s->ah12 = cabs(s->h12);
+    s->ac1 = cabs(s->c1);
+    s->ac2 = cabs(s->c2);
+    s->dabs = cabs(s->d);
+    s->alpha = fmax(s->a1, s->a2);
+    s->r1 = cabs(s->p1);
+    s->r2 = cabs(s->p2);
     return GMSS_OK;
 }
 
@@ -862,18 +884,18 @@ static double exact_x2(const exact_sys *s, double t)
  * |E12(t)| <= t e^{alpha t} (alpha = max Re p; the integral form of the
  * divided difference) and <= (e^{a1 t} + e^{a2 t})/|p1 - p2|; the residue
  * form gives 2(|c1| e^{a1 t} + |c2| e^{a2 t}).  The smallest applies. */
-static double exact_envelope(const exact_sys *s, double t)
+static double exact_envelope(const exact_sys *s, double t, double e1,
+                             double e2)
 {
-    double alpha = fmax(s->a1, s->a2);
-    double ts = fmax(t, -1.0 / alpha);
-    double e1 = exp(s->a1 * t), e2 = exp(s->a2 * t);
-    double b12 = ts * exp(alpha * ts);
-    double dabs = cabs(s->d);
-    if (dabs > 0.0)
-        b12 = fmin(b12, (e1 + e2) / dabs);
-    double env = 2.0 * (cabs(s->h1) * b12 + cabs(s->h12) * e2);
-    if (dabs > 0.0)
-        env = fmin(env, 2.0 * (cabs(s->c1) * e1 + cabs(s->c2) * e2));
+    /* e1 = e^{a1 t}, e2 = e^{a2 t}; alpha = max(a1, a2), so e^{alpha t} =
+     * max(e1, e2) for t >= -1/alpha and t e^{alpha t} peaks at -1/alpha */
+    double b12 = t >= -1.0 / s->alpha ? t * fmax(e1, e2)
+                                      : -1.0 / (s->alpha * PAIR_E);
+    if (s->dabs > 0.0)
+        b12 = fmin(b12, (e1 + e2) / s->dabs);
+    double env = 2.0 * (s->ah1 * b12 + s->ah12 * e2);
+    if (s->dabs > 0.0)
+        env = fmin(env, 2.0 * (s->ac1 * e1 + s->ac2 * e2));
     return env;
 }
 
@@ -957,17 +979,169 @@ static double exact_refine(const exact_sys *s, double lo, double hi,
     return fd;
 }
 
+/* Refinement of a candidate by its Taylor series (issue 20: the direct
+ * formula costs a cexp, a phi1 and a complex division an evaluation, and
+ * Newton took ~3.5 of them a candidate).  At t0 (the sampled maximum, its
+ * bracket [t0 - h, t0 + h]) with U = h1 E12(t0), V = h1 E2(t0),
+ * W = h12 E2(t0), and u = (t - t0)/h in [-1, 1]:
+ *     x2(t0 + u h) = sum_k c_k u^k,
+ *     c_k = 2 Re(A_k U + G_k V + B_k W),  A_k = (p1 h)^k/k!,
+ *     B_k = (p2 h)^k/k!,  G_k = h^k e_k/k!,  e_k = (p1^k - p2^k)/(p1 - p2)
+ * (x2^(k) = 2 Re(h1 E12^(k) + h12 p2^k E2) and E12^(k) = p1^k E12 + e_k E2,
+ * from E12' = E2 + p1 E12; e_{k+1} = p1 e_k + p2^k divides by nothing).
+ * Terms are added until the bound 2 rho^k/k! (|U| + |W| + k |V|/r) of
+ * |c_k| (r = max|p|, rho = r h) is below PAIR_TAYLOR_RTOL |c_0| with
+ * k >= 2 rho (the tail then at most doubles it); the series is cut at
+ * PAIR_TAYLOR_MAXTERMS (then 1: the caller uses the direct formula).  Then
+ * Newton on P'(u) = 0 from the parabola's vertex, as exact_refine_newton:
+ * a step below tol / h inside (-1, 1) with P P'' < 0 (a maximum of |x2|),
+ * else 1. */
+static int exact_refine_taylor(const exact_sys *s, double t0, double h,
+                               double f0, double f1, double f2, double tol,
+                               double *v, double *t_at)
+{
+    double complex E2, E12;
+    exact_terms(s, t0, &E2, &E12);
+    double complex U = s->h1 * E12, V = s->h1 * E2, W = s->h12 * E2;
+    const double Ur = creal(U), Ui = cimag(U), Vr = creal(V), Vi = cimag(V);
+    const double Wr = creal(W), Wi = cimag(W);
+    const double P1r = creal(s->p1) * h, P1i = cimag(s->p1) * h;
+    const double P2r = creal(s->p2) * h, P2i = cimag(s->p2) * h;
+    double r = fmax(s->r1, s->r2), rho = r * h;
+    double aU = cabs(U), aV = cabs(V), aW = cabs(W);
+    double c[PAIR_TAYLOR_MAXTERMS];
+    /* A, B, G of the comment above, as real pairs */
+    double Ar = 1.0, Ai = 0.0, Br = 1.0, Bi = 0.0, Gr = 0.0, Gi = 0.0;
+    double bound = 1.0; /* rho^k / k! */
+    int K = 0;
+    for (int k = 0;; k++) {
+        if (k == PAIR_TAYLOR_MAXTERMS)
+            return 1;
+        c[k] = 2.0 * (Ar * Ur - Ai * Ui + Gr * Vr - Gi * Vi + Br * Wr -
+                      Bi * Wi);
+        K = k + 1;
+        double ck_bound = 2.0 * bound * (aU + aW + k * aV / r);
+        if (k > 0 && k >= 2.0 * rho &&
+            ck_bound <= PAIR_TAYLOR_RTOL * fabs(c[0]))
+            break;
+        double inv = 1.0 / (k + 1);
+        double gr = (P1r * Gr - P1i * Gi + Br * h) * inv;
+        double gi = (P1r * Gi + P1i * Gr + Bi * h) * inv;
+        double ar = (Ar * P1r - Ai * P1i) * inv;
+        double ai = (Ar * P1i + Ai * P1r) * inv;
+        double br = (Br * P2r - Bi * P2i) * inv;
+        double bi = (Br * P2i + Bi * P2r) * inv;
+        Gr = gr, Gi = gi, Ar = ar, Ai = ai, Br = br, Bi = bi;
+        bound *= rho * inv;
+    }
+    double den = f0 - 2.0 * f1 + f2, u = 0.0;
+    if (den < 0.0) { /* |x2| samples at u = -1, 0, 1: the vertex */
+        double off = 0.5 * (f0 - f2) / den;
+        if (fabs(off) < 1.0)
+            u = off;
+    }
+    const double utol = tol / h;
+    for (int it = 0; it < PAIR_EXACT_NEWTON_MAXIT; it++) {
+        double x = c[K - 1], dx = 0.0, ddx = 0.0;
+        for (int k = K - 2; k >= 0; k--) { /* Horner, with derivatives */
+            ddx = ddx * u + 2.0 * dx;
+            dx = dx * u + x;
+            x = x * u + c[k];
+        }
+        if (!(x * ddx < 0.0))
+            return 1;
+        double step = -dx / ddx, un = u + step;
+        if (!(un > -1.0 && un < 1.0))
+            return 1;
+        u = un;
+        if (fabs(step) <= utol) {
+            double xv = c[K - 1];
+            for (int k = K - 2; k >= 0; k--)
+                xv = xv * u + c[k];
+            *v = fabs(xv);
+            *t_at = t0 + u * h;
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* One candidate: the sampled local maximum f1 at t0 = n h, its neighbours
+ * f0, f2; the refined peak into *v, *ta (never below f1). */
+static void exact_refine_one(const exact_sys *s, double t0, double h,
+                             double f0, double f1, double f2, double tol,
+                             double *v, double *ta)
+{
+    if (exact_refine_taylor(s, t0, h, f0, f1, f2, tol, v, ta) &&
+        exact_refine_newton(s, t0 - h, t0 + h, f0, f1, f2, tol, v, ta))
+        *v = exact_refine(s, t0 - h, t0 + h, tol, ta);
+    if (f1 > *v) { /* cannot happen for a unimodal bracket */
+        *v = f1;
+        *ta = t0;
+    }
+}
+
+/* The sampled local maxima that may hold the peak: those within
+ * PAIR_EXACT_CANDIDATE_RATIO of the largest sample so far, refined once
+ * the search has ended, largest first, each only while its sample is
+ * within the ratio of the best refined peak (issue 20: the beat's rising
+ * lobes were each refined as they came, ~3.4 a pair).  A full list is
+ * refined there and then (the peak is the largest refined value either
+ * way). */
+typedef struct exact_cands {
+    int n;
+    double f0[PAIR_EXACT_CANDIDATES], f1[PAIR_EXACT_CANDIDATES],
+        f2[PAIR_EXACT_CANDIDATES], t0[PAIR_EXACT_CANDIDATES];
+} exact_cands;
+
+static void exact_cands_flush(const exact_sys *s, exact_cands *c, double h,
+                              double tol, double *best, double *t_best)
+{
+    while (c->n > 0) {
+        int m = 0;
+        for (int i = 1; i < c->n; i++)
+            if (c->f1[i] > c->f1[m])
+                m = i;
+        if (c->f1[m] >= PAIR_EXACT_CANDIDATE_RATIO * *best) {
+            double v, ta;
+            exact_refine_one(s, c->t0[m], h, c->f0[m], c->f1[m], c->f2[m],
+                             tol, &v, &ta);
+            if (v > *best) {
+                *best = v;
+                *t_best = ta;
+            }
+        }
+        c->n--;
+        c->f0[m] = c->f0[c->n];
+        c->f1[m] = c->f1[c->n];
+        c->f2[m] = c->f2[c->n];
+        c->t0[m] = c->t0[c->n];
+    }
+}
+
 static int exact_search(const exact_sys *s, double R, double mu,
                         double *peak, double *t_peak, gm_err *e)
 {
     const double h = 2.0 * M_PI / (PAIR_EXACT_SAMPLES_PER_PERIOD * s->wfast);
     const double tol = PAIR_EXACT_GOLDEN_RTOL * h;
     const double complex z1 = cexp(s->p1 * h), z2 = cexp(s->p2 * h);
+    const double q1 = exp(s->a1 * h), q2 = exp(s->a2 * h);
     double complex E2h, E12h;
     exact_terms(s, h, &E2h, &E12h);
+    (void)E2h;
 
-    double best = 0.0, t_best = 0.0;
-    double complex E2 = 1.0, E12 = 0.0; /* at t = 0 */
+    exact_cands cand;
+    cand.n = 0;
+    double best = 0.0, t_best = 0.0; /* best refined peak */
+    double smax = 0.0;               /* largest sample (a lower bound) */
+    /* E2 = e^{p2 t}, E12 at t = 0, and the constants, as real pairs */
+    double e2r = 1.0, e2i = 0.0, e12r = 0.0, e12i = 0.0;
+    const double z1r = creal(z1), z1i = cimag(z1);
+    const double z2r = creal(z2), z2i = cimag(z2);
+    const double hr = creal(E12h), hi = cimag(E12h);
+    const double h1r = creal(s->h1), h1i = cimag(s->h1);
+    const double h12r = creal(s->h12), h12i = cimag(s->h12);
+    double en1 = 1.0 / (q1 * q1), en2 = 1.0 / (q2 * q2); /* e^{a (t-2h)} */
     double xm2 = 0.0, xm1 = 0.0;       /* |x2| at t_{n-2}, t_{n-1} */
     for (long n = 1;; n++) {
         if (n > PAIR_EXACT_MAX_SAMPLES)
@@ -977,36 +1151,58 @@ static int exact_search(const exact_sys *s, double R, double mu,
                               (long)PAIR_EXACT_MAX_SAMPLES, R, mu);
         double t = n * h;
         if (n % PAIR_EXACT_RESYNC == 0) {
-            exact_terms(s, t, &E2, &E12);
+            double complex E2c, E12c;
+            exact_terms(s, t, &E2c, &E12c);
+            e2r = creal(E2c), e2i = cimag(E2c);
+            e12r = creal(E12c), e12i = cimag(E12c);
+            en1 = exp(s->a1 * (t - 2.0 * h));
+            en2 = exp(s->a2 * (t - 2.0 * h));
         } else {
-            E12 = z1 * E12 + E2 * E12h; /* E12(t + h) */
-            E2 = z2 * E2;
+            /* E12(t + h) = z1 E12 + E2 E12(h), E2(t + h) = z2 E2, in real
+             * arithmetic (C's complex product checks for NaN/Inf: 2x) */
+            double nr = z1r * e12r - z1i * e12i + e2r * hr - e2i * hi;
+            double ni = z1r * e12i + z1i * e12r + e2r * hi + e2i * hr;
+            double mr = z2r * e2r - z2i * e2i, mi = z2r * e2i + z2i * e2r;
+            e12r = nr, e12i = ni, e2r = mr, e2i = mi;
+            en1 *= q1;
+            en2 *= q2;
         }
-        double xn = fabs(2.0 * creal(s->h1 * E12 + s->h12 * E2));
+        double xn = fabs(2.0 * (h1r * e12r - h1i * e12i + h12r * e2r -
+                                h12i * e2i));
         /* sampled local maximum at t_{n-1} */
         if (n >= 2 && xm1 >= xm2 && xm1 >= xn &&
-            xm1 >= PAIR_EXACT_CANDIDATE_RATIO * best) {
-            double ta, v;
-            if (exact_refine_newton(s, t - 2.0 * h, t, xm2, xm1, xn, tol, &v,
-                                    &ta))
-                v = exact_refine(s, t - 2.0 * h, t, tol, &ta);
-            if (xm1 > v) { /* cannot happen for a unimodal bracket */
-                v = xm1;
-                ta = t - h;
+            xm1 >= PAIR_EXACT_CANDIDATE_RATIO * fmax(smax, best)) {
+            if (xm1 > smax) {
+                smax = xm1;
+                int k = 0; /* drop the candidates now out of the ratio */
+                for (int i = 0; i < cand.n; i++)
+                    if (cand.f1[i] >= PAIR_EXACT_CANDIDATE_RATIO * smax) {
+                        cand.f0[k] = cand.f0[i];
+                        cand.f1[k] = cand.f1[i];
+                        cand.f2[k] = cand.f2[i];
+                        cand.t0[k] = cand.t0[i];
+                        k++;
+                    }
+                cand.n = k;
             }
-            if (v > best) {
-                best = v;
-                t_best = ta;
-            }
+            if (cand.n == PAIR_EXACT_CANDIDATES)
+                exact_cands_flush(s, &cand, h, tol, &best, &t_best);
+            cand.f0[cand.n] = xm2;
+            cand.f1[cand.n] = xm1;
+            cand.f2[cand.n] = xn;
+            cand.t0[cand.n] = t - h;
+            cand.n++;
         }
         xm2 = xm1;
         xm1 = xn;
-        /* no later |x2| can exceed best once the envelope from t_{n-2} on
-         * is below it (every local maximum before t_{n-2} has been seen) */
-        if (n % PAIR_EXACT_ENV_EVERY == 0 && best > 0.0 &&
-            exact_envelope(s, t - 2.0 * h) <= best)
+        /* no later |x2| can exceed the peak once the envelope from t_{n-2}
+         * on is below a value |x2| takes (every local maximum before
+         * t_{n-2} has been seen): the largest sample or refined peak */
+        if (n % PAIR_EXACT_ENV_EVERY == 0 && fmax(smax, best) > 0.0 &&
+            exact_envelope(s, t - 2.0 * h, en1, en2) <= fmax(smax, best))
             break;
     }
+    exact_cands_flush(s, &cand, h, tol, &best, &t_best);
     *peak = best;
     if (t_peak)
         *t_peak = t_best;
