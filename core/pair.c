@@ -54,7 +54,7 @@
  * golden section's bracket) */
 #define PAIR_EXACT_NEWTON_MAXIT 12
 #define PAIR_EXACT_RESYNC 4096
-#define PAIR_EXACT_ENV_EVERY 16 /* samples between envelope (stop) checks */
+#define PAIR_EXACT_ENV_EVERY 4 /* samples between envelope (stop) checks */
 /* Exact form's modes by factoring the quartic (exact_quartic_roots): Newton
  * steps at most (from the mu = 0 factors it takes 3-6 on the benchmark's
  * pairs; a stalled one, near a coalescence, falls back to dgeev), and the
@@ -69,6 +69,10 @@
  * most PAIR_EXACT_CANDIDATES candidates wait for refinement (a full list is
  * refined there and then). */
 #define PAIR_TAYLOR_RTOL 1e-17
+/* phi1(z) = 1 + z/2 below this |z| (next term z^2/6 < 1e-200; keeps
+ * pair_cdiv's |z|^2 far from underflow) */
+#define PAIR_PHI1_TINY 1e-100
+#define PAIR_TAYLOR_NEWTON_RTOL 1e-10
 #define PAIR_TAYLOR_MAXTERMS 40
 #define PAIR_EXACT_CANDIDATES 32
 #define PAIR_QUARTIC_MAXIT 30
@@ -664,17 +668,33 @@ typedef struct exact_sys {
     double r1, r2; /* |p1|, |p2| */
 } exact_sys;
 
+/* |z| for the bounds of the stop rule and the Taylor series (hypot's care
+ * for overflow is not needed at these magnitudes and cost ~8 % of a pair) */
+static inline double pair_mag(double complex z)
+{
+    return sqrt(creal(z) * creal(z) + cimag(z) * cimag(z));
+}
+
+/* x / y as x conj(y) / |y|^2 (C's division scales against overflow, a
+ * library call; the moduli here are far from the range's ends) */
+static inline double complex pair_cdiv(double complex x, double complex y)
+{
+    double yr = creal(y), yi = cimag(y), inv = 1.0 / (yr * yr + yi * yi);
+    double xr = creal(x), xi = cimag(x);
+    return (xr * yr + xi * yi) * inv + I * ((xi * yr - xr * yi) * inv);
+}
+
 /* (e^z - 1)/z without cancellation; e^z - 1 = expm1(x) cos y - 2 sin^2(y/2)
  * + i e^x sin y for z = x + iy. */
 static double complex phi1(double complex z)
 {
     double x = creal(z), y = cimag(z);
-    if (x == 0.0 && y == 0.0)
-        return 1.0;
+    if (fabs(x) + fabs(y) < PAIR_PHI1_TINY) /* (e^z - 1)/z = 1 + z/2 + ... */
+        return 1.0 + 0.5 * z;
     double s = sin(0.5 * y);
     double complex em1 =
         (expm1(x) * cos(y) - 2.0 * s * s) + I * (exp(x) * sin(y));
-    return em1 / z;
+    return pair_cdiv(em1, z);
 }
 
 static int exact_check(double R, double mu, double xi1, double xi2,
@@ -843,26 +863,26 @@ static int exact_modes(double R, double mu, double xi1, double xi2,
     double complex sig = conj(s->p1 + s->p2), pi = conj(s->p1 * s->p2);
     double complex Q1 = (s->p1 - conj(s->p1)) * (s->p1 - conj(s->p2));
     double complex Q2 = (s->p2 - conj(s->p1)) * (s->p2 - conj(s->p2));
-    s->h1 = (a * s->p1 + b) / Q1;
-    s->h12 = (a * (pi - s->p1 * s->p2) + b * (sig - s->p1 - s->p2)) /
-             (Q1 * Q2);
+    s->h1 = pair_cdiv(a * s->p1 + b, Q1);
+    s->h12 = pair_cdiv(a * (pi - s->p1 * s->p2) + b * (sig - s->p1 - s->p2),
+                       Q1 * Q2);
     if (cabs(s->d) > 0.0) {
-        s->c1 = s->h1 / s->d;
-        s->c2 = -((a * s->p2 + b) / Q2) / s->d;
+        s->c1 = pair_cdiv(s->h1, s->d);
+        s->c2 = -pair_cdiv(pair_cdiv(a * s->p2 + b, Q2), s->d);
     } else {
         s->c1 = s->c2 = 0.0;
     }
     s->a1 = creal(s->p1);
     s->a2 = creal(s->p2);
     s->wfast = fmax(cimag(s->p1), cimag(s->p2));
-    s->ah1 = cabs(s->h1);
-    s->ah12 = cabs(s->h12);
-    s->ac1 = cabs(s->c1);
-    s->ac2 = cabs(s->c2);
+    s->ah1 = pair_mag(s->h1);
+    s->ah12 = pair_mag(s->h12);
+    s->ac1 = pair_mag(s->c1);
+    s->ac2 = pair_mag(s->c2);
     s->dabs = cabs(s->d);
     s->alpha = fmax(s->a1, s->a2);
-    s->r1 = cabs(s->p1);
-    s->r2 = cabs(s->p2);
+    s->r1 = pair_mag(s->p1);
+    s->r2 = pair_mag(s->p2);
     return GMSS_OK;
 }
 
@@ -889,14 +909,18 @@ static double exact_envelope(const exact_sys *s, double t, double e1,
 {
     /* e1 = e^{a1 t}, e2 = e^{a2 t}; alpha = max(a1, a2), so e^{alpha t} =
      * max(e1, e2) for t >= -1/alpha and t e^{alpha t} peaks at -1/alpha */
-    double b12 = t >= -1.0 / s->alpha ? t * fmax(e1, e2)
+    double b12 = t >= -1.0 / s->alpha ? t * (e1 > e2 ? e1 : e2)
                                       : -1.0 / (s->alpha * PAIR_E);
-    if (s->dabs > 0.0)
-        b12 = fmin(b12, (e1 + e2) / s->dabs);
+    if (s->dabs > 0.0) {
+        double b = (e1 + e2) / s->dabs;
+        b12 = b < b12 ? b : b12;
+    }
     double env = 2.0 * (s->ah1 * b12 + s->ah12 * e2);
-    if (s->dabs > 0.0)
-        env = fmin(env, 2.0 * (s->ac1 * e1 + s->ac2 * e2));
-    return env;
+    if (s->dabs > 0.0) {
+        double r = 2.0 * (s->ac1 * e1 + s->ac2 * e2);
+        env = r < env ? r : env;
+    }
+    return env; /* finite inputs: the ternaries are fmin/fmax */
 }
 
 /* x2, x2' and x2'' at t: with E12' = E2 + p1 E12 and E12'' = p2 E2 + p1 E12'
@@ -993,9 +1017,21 @@ static double exact_refine(const exact_sys *s, double lo, double hi,
  * |c_k| (r = max|p|, rho = r h) is below PAIR_TAYLOR_RTOL |c_0| with
  * k >= 2 rho (the tail then at most doubles it); the series is cut at
  * PAIR_TAYLOR_MAXTERMS (then 1: the caller uses the direct formula).  Then
- * Newton on P'(u) = 0 from the parabola's vertex, as exact_refine_newton:
+ * Newton on P'(u) = 0 from the parabola's vertex, as exact_refine_newton,
+ * on the series cut where its terms are below PAIR_TAYLOR_NEWTON_RTOL (the
+ * root then moves by ~1e-9 of h, and |x2| at a maximum by its square: far
+ * below rounding; the value is the full series'):
  * a step below tol / h inside (-1, 1) with P P'' < 0 (a maximum of |x2|),
  * else 1. */
+/* 1/k for the Taylor recurrences (no division in their loop) */
+static const double pair_inv_int[PAIR_TAYLOR_MAXTERMS + 1] = {
+    0.0,      1.0,      1.0 / 2,  1.0 / 3,  1.0 / 4,  1.0 / 5,  1.0 / 6,
+    1.0 / 7,  1.0 / 8,  1.0 / 9,  1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13,
+    1.0 / 14, 1.0 / 15, 1.0 / 16, 1.0 / 17, 1.0 / 18, 1.0 / 19, 1.0 / 20,
+    1.0 / 21, 1.0 / 22, 1.0 / 23, 1.0 / 24, 1.0 / 25, 1.0 / 26, 1.0 / 27,
+    1.0 / 28, 1.0 / 29, 1.0 / 30, 1.0 / 31, 1.0 / 32, 1.0 / 33, 1.0 / 34,
+    1.0 / 35, 1.0 / 36, 1.0 / 37, 1.0 / 38, 1.0 / 39, 1.0 / 40};
+
 static int exact_refine_taylor(const exact_sys *s, double t0, double h,
                                double f0, double f1, double f2, double tol,
                                double *v, double *t_at)
@@ -1008,23 +1044,26 @@ static int exact_refine_taylor(const exact_sys *s, double t0, double h,
     const double P1r = creal(s->p1) * h, P1i = cimag(s->p1) * h;
     const double P2r = creal(s->p2) * h, P2i = cimag(s->p2) * h;
     double r = fmax(s->r1, s->r2), rho = r * h;
-    double aU = cabs(U), aV = cabs(V), aW = cabs(W);
+    const double aUW = pair_mag(U) + pair_mag(W), aVr = pair_mag(V) / r;
     double c[PAIR_TAYLOR_MAXTERMS];
     /* A, B, G of the comment above, as real pairs */
     double Ar = 1.0, Ai = 0.0, Br = 1.0, Bi = 0.0, Gr = 0.0, Gi = 0.0;
     double bound = 1.0; /* rho^k / k! */
-    int K = 0;
+    int K = 0, KN = 0;
     for (int k = 0;; k++) {
         if (k == PAIR_TAYLOR_MAXTERMS)
             return 1;
         c[k] = 2.0 * (Ar * Ur - Ai * Ui + Gr * Vr - Gi * Vi + Br * Wr -
                       Bi * Wi);
         K = k + 1;
-        double ck_bound = 2.0 * bound * (aU + aW + k * aV / r);
+        double ck_bound = 2.0 * bound * (aUW + k * aVr);
+        if (KN == 0 && k > 0 && k >= 2.0 * rho &&
+            ck_bound <= PAIR_TAYLOR_NEWTON_RTOL * fabs(c[0]))
+            KN = K;
         if (k > 0 && k >= 2.0 * rho &&
             ck_bound <= PAIR_TAYLOR_RTOL * fabs(c[0]))
             break;
-        double inv = 1.0 / (k + 1);
+        double inv = pair_inv_int[k + 1];
         double gr = (P1r * Gr - P1i * Gi + Br * h) * inv;
         double gi = (P1r * Gi + P1i * Gr + Bi * h) * inv;
         double ar = (Ar * P1r - Ai * P1i) * inv;
@@ -1042,8 +1081,8 @@ static int exact_refine_taylor(const exact_sys *s, double t0, double h,
     }
     const double utol = tol / h;
     for (int it = 0; it < PAIR_EXACT_NEWTON_MAXIT; it++) {
-        double x = c[K - 1], dx = 0.0, ddx = 0.0;
-        for (int k = K - 2; k >= 0; k--) { /* Horner, with derivatives */
+        double x = c[KN - 1], dx = 0.0, ddx = 0.0;
+        for (int k = KN - 2; k >= 0; k--) { /* Horner, with derivatives */
             ddx = ddx * u + 2.0 * dx;
             dx = dx * u + x;
             x = x * u + c[k];
@@ -1126,9 +1165,7 @@ static int exact_search(const exact_sys *s, double R, double mu,
     const double tol = PAIR_EXACT_GOLDEN_RTOL * h;
     const double complex z1 = cexp(s->p1 * h), z2 = cexp(s->p2 * h);
     const double q1 = exp(s->a1 * h), q2 = exp(s->a2 * h);
-    double complex E2h, E12h;
-    exact_terms(s, h, &E2h, &E12h);
-    (void)E2h;
+    const double complex E12h = z2 * h * phi1(s->d * h); /* E12(h) */
 
     exact_cands cand;
     cand.n = 0;
@@ -1171,7 +1208,7 @@ static int exact_search(const exact_sys *s, double R, double mu,
                                 h12i * e2i));
         /* sampled local maximum at t_{n-1} */
         if (n >= 2 && xm1 >= xm2 && xm1 >= xn &&
-            xm1 >= PAIR_EXACT_CANDIDATE_RATIO * fmax(smax, best)) {
+            xm1 >= PAIR_EXACT_CANDIDATE_RATIO * (smax > best ? smax : best)) {
             if (xm1 > smax) {
                 smax = xm1;
                 int k = 0; /* drop the candidates now out of the ratio */
@@ -1198,8 +1235,9 @@ static int exact_search(const exact_sys *s, double R, double mu,
         /* no later |x2| can exceed the peak once the envelope from t_{n-2}
          * on is below a value |x2| takes (every local maximum before
          * t_{n-2} has been seen): the largest sample or refined peak */
-        if (n % PAIR_EXACT_ENV_EVERY == 0 && fmax(smax, best) > 0.0 &&
-            exact_envelope(s, t - 2.0 * h, en1, en2) <= fmax(smax, best))
+        double lower = smax > best ? smax : best;
+        if (n % PAIR_EXACT_ENV_EVERY == 0 && lower > 0.0 &&
+            exact_envelope(s, t - 2.0 * h, en1, en2) <= lower)
             break;
     }
     exact_cands_flush(s, &cand, h, tol, &best, &t_best);
