@@ -693,6 +693,118 @@ static void test_newton_vs_scan(void)
     CHECK(same, "paper batch of %d (blocks, 2 threads) == single calls", n);
 }
 
+/* ---- issue 20, session 11: the exact search's fast paths -----------------
+ * pair_peak_exact now factors the quartic instead of calling dgeev, defers
+ * and refines candidates by a Taylor series at the sampled maximum, and
+ * tracks the stop rule's exponentials by recurrence.  Checked here against
+ * what none of that uses: the direct closed form (pair_exact_response, one
+ * cexp per time) evaluated (a) at the returned t_peak — the value must be
+ * the peak to rounding and a maximum of |x2| — and (b) densely, 64 points
+ * per period of the fastest mode, out to 20 e-folds of the slowest mode's
+ * decay (at most PAIR_DENSE_T_MAX): no sample may exceed the peak (the stop rule missed nothing) and
+ * the best sample is within the sampling loss cos(pi/64) of it.  The roots
+ * themselves are checked against the RK4 of [B-1] above (test_against_rk4,
+ * test_robust), which uses neither.  The grid includes mu = 0 (uncoupled
+ * factors, no Newton), R = 1 with mu = 1e-10 (near the coalescence), unequal
+ * dampings, and mu = 1e4 at R = 0.05 (a slow mode with Re p = -2.5e-8 and a
+ * fast one at -50: with the fast mode as p2 the closed form was NaN). */
+#define PAIR_EXACT_TPEAK_RTOL 1e-13 /* value at t_peak: rounding of x2 */
+/* horizon cap of the dense scan (time 2 pi = one spacecraft period): the
+ * lightest damping here decays 20 e-folds by ~1e3 except at mu = 10 with
+ * xi2 = 0.005 (it then covers 2.6 e-folds, ~7 % left of the envelope, still
+ * far past every peak the search returns) */
+#define PAIR_DENSE_T_MAX 1500.0
+/* and of its samples (test time; at R = 20 the horizon is then ~130, 180
+ * of the stiff mode's periods and 20 of the spacecraft's) */
+#define PAIR_DENSE_MAX_SAMPLES 30000L
+
+static double dense_max(double R, double mu, double xi1, double xi2,
+                        double t_end)
+{
+    enum { NB = 4096 };
+    double tau[NB], x[NB], wmax = fmax(1.0, R) * sqrt(1.0 + mu) * 1.2;
+    double dt = 2.0 * 3.14159265358979 / (64.0 * wmax), best = 0.0;
+    long n = (long)(t_end / dt) + 1;
+    if (n > PAIR_DENSE_MAX_SAMPLES)
+        n = PAIR_DENSE_MAX_SAMPLES;
+    for (long k0 = 0; k0 < n; k0 += NB) {
+        int m = (int)(n - k0 < NB ? n - k0 : NB);
+        for (int i = 0; i < m; i++)
+            tau[i] = (k0 + i) * dt;
+        if (pair_exact_response(R, mu, xi1, xi2, (size_t)m, tau, x, NULL))
+            return NAN;
+        for (int i = 0; i < m; i++)
+            best = fmax(best, fabs(x[i]));
+    }
+    return best;
+}
+
+static void test_exact_fast(void)
+{
+    static const double Rs[] = {0.05, 0.3, 0.8, 0.97, 1.0, 1.03, 1.25, 3.0,
+                                20.0};
+    static const double mus[] = {0.0, 1e-10, 1e-4, 0.01, 0.3, 1.0, 10.0};
+    static const double xs[][2] = {{0.02, 0.02}, {0.005, 0.05}, {0.1, 0.01}};
+    int n = 0, bad_val = 0, bad_max = 0, bad_dense = 0, bad_st = 0;
+    double worst_val = 0, worst_dense = 0, worst_loss = 0;
+    for (size_t i = 0; i < sizeof Rs / sizeof Rs[0]; i++)
+        for (size_t j = 0; j < sizeof mus / sizeof mus[0]; j++)
+            for (size_t x = 0; x < sizeof xs / sizeof xs[0]; x++) {
+                double R = Rs[i], mu = mus[j], x1 = xs[x][0], x2 = xs[x][1];
+                double pk, tp;
+                gm_err e;
+                if (pair_peak_exact(R, mu, x1, x2, &pk, &tp, &e)) {
+                    bad_st++;
+                    printf("# exact fast R %g mu %g xi %g/%g: %s\n", R, mu,
+                           x1, x2, e.msg);
+                    continue;
+                }
+                n++;
+                double tt[3] = {tp, tp * (1 - 1e-6), tp * (1 + 1e-6)}, v[3];
+                pair_exact_response(R, mu, x1, x2, 3, tt, v, NULL);
+                double dv = fabs(fabs(v[0]) / pk - 1);
+                worst_val = fmax(worst_val, dv);
+                if (dv > PAIR_EXACT_TPEAK_RTOL)
+                    bad_val++;
+                if (fabs(v[1]) > pk * (1 + PAIR_EXACT_TPEAK_RTOL) ||
+                    fabs(v[2]) > pk * (1 + PAIR_EXACT_TPEAK_RTOL))
+                    bad_max++;
+                double t_end = 20.0 / fmin(x1 * R, x2 / (1.0 + mu));
+                if (t_end > PAIR_DENSE_T_MAX)
+                    t_end = PAIR_DENSE_T_MAX;
+                double dm = dense_max(R, mu, x1, x2, fmax(t_end, 2 * tp));
+                double over = dm / pk - 1;
+                worst_dense = fmax(worst_dense, over);
+                worst_loss = fmin(worst_loss, over);
+                if (!(over <= PAIR_EXACT_TPEAK_RTOL) ||
+                    !(over >= cos(3.14159265358979 / 64) - 1 - 1e-3))
+                    bad_dense++;
+            }
+    {
+        double pk, tp;
+        gm_err e;
+        int st = pair_peak_exact(0.05, 1e4, 0.005, 0.005, &pk, &tp, &e);
+        CHECK(st == 0 && isfinite(pk) && pk > 0,
+              "exact at R = 0.05, mu = 1e4 (slow mode Re p = -2.5e-8): ok, "
+              "peak %.6g at %.6g%s%s", pk, tp, st ? ": " : "",
+              st ? e.msg : "");
+        double tt = tp, v = NAN;
+        pair_exact_response(0.05, 1e4, 0.005, 0.005, 1, &tt, &v, NULL);
+        CHECK_REL(fabs(v), pk, PAIR_EXACT_TPEAK_RTOL,
+                  "exact at R = 0.05, mu = 1e4: x2(t_peak) = peak");
+    }
+    CHECK(bad_st == 0 && n > 150, "exact fast: %d grid points ok, %d "
+          "failed", n, bad_st);
+    CHECK(bad_val == 0, "exact fast: |x2(t_peak)| = peak to %g (worst "
+          "%.3g, %d beyond)", PAIR_EXACT_TPEAK_RTOL, worst_val, bad_val);
+    CHECK(bad_max == 0, "exact fast: t_peak is a maximum of |x2| (%d not)",
+          bad_max);
+    CHECK(bad_dense == 0, "exact fast: dense direct samples out to 20 "
+          "e-folds never above the peak (worst %+.3g) and within the "
+          "sampling loss of it (worst %+.3g); %d beyond", worst_dense,
+          worst_loss, bad_dense);
+}
+
 int main(void)
 {
     test_table();
@@ -707,5 +819,6 @@ int main(void)
     test_batch();
     test_newton_vs_scan();
     test_robust();
+    test_exact_fast();
     return check_done();
 }
