@@ -421,6 +421,14 @@ static int paper_check(double R, double mu, double xi1, double xi2,
  * pair's value does not depend on the batch it is in. */
 #define PAIR_BLOCK 64
 #define PAIR_BLOCK_NEWTON 3
+/* The block's series forms take arguments up to 3e-2 (the scalar path's
+ * PAIR_SMALL_ARG is 1e-2): first omitted terms t^13/13 of atan and d^11/11!
+ * of sin are below 4e-20 relative there.  With 1e-2, 7.7 % of the
+ * benchmark's lanes (all at xi = 0.05, where theta moves the root furthest
+ * from x0) failed the first step's test and went to the scalar path, ~20 %
+ * of the batch's time; with 3e-2 none do, and 3 steps still end below
+ * PAIR_TAU_XTOL. */
+#define PAIR_BLOCK_SMALL_ARG 3e-2
 
 #ifdef _OPENMP
 #define PAIR_SIMD _Pragma("omp simd")
@@ -439,6 +447,48 @@ static int paper_check(double R, double mu, double xi1, double xi2,
 #define PAIR_CLONES
 #endif
 
+
+/* atan2(y, x) for y > 0, branch-free so that it vectorises (issue 20: the
+ * library atan2 of the starting phase was 21 % of the paper batch).  With
+ * t = min(y, |x|)/max(y, |x|) in [0, 1], reduced to |w| <= tan(pi/8) by
+ * atan t = pi/4 + atan((t - 1)/(t + 1)) above tan(pi/8), atan w = w +
+ * w z g(z), z = w^2, g a degree-11 polynomial: the Chebyshev fit of
+ * (atan w - w)/(w z) on z in [0, tan^2(pi/8)] (mpmath.chebyfit at 40
+ * digits, fit error 1.2e-18), then pi/2 - r for y > |x| and pi - r for
+ * x < 0.  Within 2.0 ulp of glibc's atan2 on 2e7 random arguments; the
+ * Newton steps after it are what make the root exact, and (cos x0, sin x0)
+ * are taken from (B0, A0) directly, so the 2 ulp only move the start. */
+static const double pair_atan_g[12] = {
+    1.62857568552210279e-02, -3.45705619814277443e-02, 4.55159322062654928e-02,
+    -5.23045427065024424e-02, 5.87892899783477516e-02, -6.66642488573825492e-02,
+    7.69229637503214270e-02, -9.09090875350087729e-02, 1.11111111051554468e-01,
+    -1.42857142856598285e-01, 1.99999999999998040e-01, -3.33333333333333315e-01};
+
+static inline double pair_atan2_pos(double y, double x)
+{
+    const double tan_pi8 = 0.41421356237309504880;
+    double ax = fabs(x);
+    int swap = y > ax;
+    double num = swap ? ax : y, den = swap ? y : ax;
+    double t = num / den;
+    int red = t > tan_pi8;
+    double w = red ? (t - 1.0) / (t + 1.0) : t, off = red ? M_PI / 4 : 0.0;
+    double z = w * w, g = pair_atan_g[0];
+    for (int k = 1; k < 12; k++)
+        g = g * z + pair_atan_g[k];
+    double r = off + (w + w * (z * g));
+    r = swap ? M_PI / 2 - r : r;
+    return x < 0.0 ? M_PI - r : r;
+}
+
+PAIR_CLONES
+static void paper_block_atan2(int n, const double *A0, const double *B0,
+                              double *x)
+{
+    PAIR_SIMD
+    for (int k = 0; k < n; k++)
+        x[k] = pair_atan2_pos(A0[k], B0[k]);
+}
 
 /* PAIR_BLOCK_NEWTON Newton steps of paper_tau_newton for n lanes of one
  * root, series forms only; x in: the phase x0, out: tau. */
@@ -460,10 +510,10 @@ static void paper_block_newton(int n, const double *theta, const double *beta,
             double f = A * ck - B * sk, g = B * ck + A * sk;
             double r2 = A * A + B * B;
             good = g > 0.0 ? good : 0.0;
-            good = fabs(f) < PAIR_SMALL_ARG * g ? good : 0.0;
+            good = fabs(f) < PAIR_BLOCK_SMALL_ARG * g ? good : 0.0;
             double t = -f / g;
             dx = -pair_atan_series(t) * r2 / (r2 + th * th);
-            good = fabs(dx) < PAIR_SMALL_ARG ? good : 0.0;
+            good = fabs(dx) < PAIR_BLOCK_SMALL_ARG ? good : 0.0;
             double sd, cd;
             pair_sincos_series(dx, &sd, &cd);
             double cn = ck * cd - sk * sd;
@@ -532,8 +582,7 @@ static void paper_block(int n, const double *R, const double *mu,
         sn[k + n] = A2 / n2;
         ok[k] = ok[k + n] = in ? 1.0 : 0.0;
     }
-    for (int k = 0; k < 2 * n; k++)
-        x[k] = atan2(A0[k], B0[k]); /* x0 = psi(0) */
+    paper_block_atan2(2 * n, A0, B0, x); /* x0 = psi(0) */
     for (int q = 0; q < 2; q++)
         paper_block_newton(n, theta, beta, q ? rho2 : rho1, A0 + q * n,
                            B0 + q * n, x + q * n, c + q * n, sn + q * n,
