@@ -49,8 +49,9 @@
 /* Exact peak search: samples per period of the fastest damped mode.  With
  * 24 samples the sample nearest a local peak sits within pi/24 of it in
  * phase, so it reads at least cos(pi/24) = 0.991 of the peak; every sampled
- * local maximum above PAIR_EXACT_CANDIDATE_RATIO of the best refined peak is
- * refined (0.95: six times the sinusoid's worst-case sampling loss, covering
+ * local maximum above PAIR_EXACT_CANDIDATE_RATIO of the largest sample and
+ * of the best refined peak is refined (0.95: six times the sinusoid's
+ * worst-case sampling loss, covering
  * the sharper tops of two-frequency signals). */
 #define PAIR_EXACT_SAMPLES_PER_PERIOD 24
 #define PAIR_EXACT_CANDIDATE_RATIO 0.95
@@ -133,12 +134,15 @@ int pair_peak_a5(double R, double mu, double xi1, double xi2, double *peak,
  * mu >= 0 (mu = 0 is the clean limit: x2 is then the SDOF (1, xi2) driven by
  * the base acceleration -x1'' of the free decay of x1), xi1, xi2 finite in
  * (0, 1) (both > 0 so the response decays and its peak exists).  The complex
- * modes come from LAPACK dgeev on the 4 x 4 state matrix; x2(t) is the
- * closed-form modal superposition written as a divided difference so that it
- * stays exact when two modes coalesce; the peak is found by sampling
+ * modes come from factoring the characteristic quartic into two real
+ * quadratics (Newton, accepted at a backward error of a few ulps), else from
+ * LAPACK dgeev on the 4 x 4 state matrix; x2(t) is the closed-form modal
+ * superposition written as a divided difference so that it stays exact when
+ * two modes coalesce; the peak is found by sampling
  * PAIR_EXACT_SAMPLES_PER_PERIOD points per shortest period until a rigorous
- * envelope of |x2| drops below the best peak found, each candidate sample
- * refined by golden-section search.  Errors: GMSS_E_ARG on bad input,
+ * envelope of |x2| drops below the largest value found, the candidate
+ * samples then refined by Newton on their Taylor series (doc/pair-bounds.md).
+ * Errors: GMSS_E_ARG on bad input,
  * GMSS_E_NUMERIC when dgeev fails or the modes are not two underdamped
  * complex pairs, GMSS_E_LIMIT when the search would exceed
  * PAIR_EXACT_MAX_SAMPLES samples. */
