@@ -291,30 +291,31 @@ static double dot(int n, const double *a, const double *b)
 }
 
 /* 1-norm reciprocal condition number of Mt; *rcond = 0 if exactly singular */
-static int pencil_rcond(int N, const double *Mt, double *rcond, gm_err *e)
+/* rcond of Mt (1-norm, dgecon) from its LU, which is left in LU (N x N)
+ * and ipiv for pencil_eig (issue 20: the standard form factored Mt a second
+ * time, ~0.04 CPU-s at N = 1200).  A singular U gives rcond = 0. */
+static int pencil_rcond(int N, const double *Mt, double *rcond, double *LU,
+                        gm_lapack_int *ipiv, gm_err *e)
 {
     size_t NN = (size_t)N * N;
-    double *A = dup_array(Mt, NN);
     double *work = gm_calloc_array(4 * (size_t)N, sizeof *work);
-    gm_lapack_int *ipiv = gm_calloc_array((size_t)N, sizeof *ipiv);
     gm_lapack_int *iwork = gm_calloc_array((size_t)N, sizeof *iwork);
     int rc = GMSS_OK;
-    if (!A || !work || !ipiv || !iwork) {
+    if (!work || !iwork) {
         rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)", N);
         goto done;
     }
-    double anorm = dlange_("1", &N, &N, A, &N, work, 1);
+    memcpy(LU, Mt, NN * sizeof(double));
+    double anorm = dlange_("1", &N, &N, LU, &N, work, 1);
     gm_lapack_int info = 0;
-    dgetrf_(&N, &N, A, &N, ipiv, &info);
+    dgetrf_(&N, &N, LU, &N, ipiv, &info);
     if (info > 0) {
         *rcond = 0;
         goto done;
     }
-    dgecon_("1", &N, A, &N, &anorm, rcond, work, iwork, &info, 1);
+    dgecon_("1", &N, LU, &N, &anorm, rcond, work, iwork, &info, 1);
 done:
-    free(A);
     free(work);
-    free(ipiv);
     free(iwork);
     return rc;
 }
@@ -1137,26 +1138,19 @@ static int split_ritz(int N, const double *Kt, int full, double knorm,
  * tests/test_recover.c.  If dgetrf or dgeev fails, dggev3 on the pencil
  * (QZ) decides, and *qz says so.  A and B are N x N work arrays. */
 static int pencil_eig(gm_lapack_int N, const double *Mt, const double *Kt,
-                      double *A, double *B, double *ar, double *ai,
-                      double *be, double *VR, int *qz, gm_err *e)
+                      double *A, double *B, const gm_lapack_int *ipiv,
+                      double *ar, double *ai, double *be, double *VR, int *qz,
+                      gm_err *e)
 {
     size_t NN = (size_t)N * N;
     gm_lapack_int info = 0, lwork = -1, one_i = 1;
     double wq = 0, dummy = 0, *work = NULL;
-    gm_lapack_int *ipiv = gm_calloc_array((size_t)N, sizeof *ipiv);
-    if (!ipiv)
-        return gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)",
-                          (int)N);
     *qz = 0;
-    memcpy(B, Mt, NN * sizeof(double));
-    dgetrf_(&N, &N, B, &N, ipiv, &info);
-    if (info == 0) {
-        /* the whole Kt: diagonal [C-10] (zeros off it), or full for a
-           multi-point interface (the boundary stiffness term) */
-        memcpy(A, Kt, NN * sizeof(double));
-        dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
-    }
-    free(ipiv);
+    /* B, ipiv: the LU of Mt from pencil_rcond (nonsingular, or the pencil
+       was refused before).  The whole Kt: diagonal [C-10] (zeros off it),
+       or full for a multi-point interface (the boundary stiffness term) */
+    memcpy(A, Kt, NN * sizeof(double));
+    dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
     if (info == 0) {
         dgeev_("N", "V", &N, A, &N, ar, ai, &dummy, &one_i, VR, &N, &wq,
                &lwork, &info, 1, 1);
@@ -1248,6 +1242,7 @@ int recover_modes_ex(const gm_recover_input *in,
     double *work = NULL, *MV = NULL, *attc = NULL, *atts = NULL,
            *zeta = NULL;
     int *units = NULL;
+    gm_lapack_int *ipiv = NULL;
     if (!out->Mt || !out->Kt || !out->phi_ic || !out->omega_c ||
         !out->omega_d || !out->m_di || !out->M_iid || !out->M0 ||
         (K_bbd && !out->K_bbd) || (K0 && !out->K0) || !out->root || !A || !B || !VR || !ar || !ai || !be || !col) {
@@ -1258,7 +1253,12 @@ int recover_modes_ex(const gm_recover_input *in,
     if (rc)
         goto done;
     double rcond = 0;
-    rc = pencil_rcond(N, out->Mt, &rcond, e);
+    ipiv = gm_calloc_array((size_t)N, sizeof *ipiv);
+    if (!ipiv) {
+        rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)", N);
+        goto done;
+    }
+    rc = pencil_rcond(N, out->Mt, &rcond, B, ipiv, e);
     if (rc)
         goto done;
     out->rcond_Mt = rcond;
@@ -1273,7 +1273,8 @@ int recover_modes_ex(const gm_recover_input *in,
     }
     /* Kt v = lambda Mt v (A, B are work space here, free afterwards) */
     int used_qz = 0;
-    rc = pencil_eig(N, out->Mt, out->Kt, A, B, ar, ai, be, VR, &used_qz, e);
+    rc = pencil_eig(N, out->Mt, out->Kt, A, B, ipiv, ar, ai, be, VR,
+                    &used_qz, e);
     if (rc)
         goto done;
     /* MVR = Mt VR in one product (A is free again): every g below and the
@@ -1605,6 +1606,7 @@ done:
     free(atts);
     free(zeta);
     free(units);
+    free(ipiv);
     if (rc) {
         /* keep the root table for the diagnostics, drop the rest */
         gm_root *root = out->root;
