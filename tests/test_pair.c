@@ -769,6 +769,10 @@ static void test_exact_fast(void)
                 if (fabs(v[1]) > pk * (1 + PAIR_EXACT_TPEAK_RTOL) ||
                     fabs(v[2]) > pk * (1 + PAIR_EXACT_TPEAK_RTOL))
                     bad_max++;
+                /* under valgrind every 4th point gets the dense scan (the
+                 * same code paths; the scan is 97 % of this test's time) */
+                if (check_under_valgrind() && n % 4 != 1)
+                    continue;
                 double t_end = 20.0 / fmin(x1 * R, x2 / (1.0 + mu));
                 if (t_end > PAIR_DENSE_T_MAX)
                     t_end = PAIR_DENSE_T_MAX;
