@@ -54,7 +54,30 @@
  * golden section's bracket) */
 #define PAIR_EXACT_NEWTON_MAXIT 12
 #define PAIR_EXACT_RESYNC 4096
-#define PAIR_EXACT_ENV_EVERY 16 /* samples between envelope (stop) checks */
+#define PAIR_EXACT_ENV_EVERY 4 /* samples between envelope (stop) checks */
+/* Exact form's modes by factoring the quartic (exact_quartic_roots): Newton
+ * steps at most (from the mu = 0 factors it takes 3-6 on the benchmark's
+ * pairs; a stalled one, near a coalescence, falls back to dgeev), and the
+ * backward error accepted, in ulps of each coefficient's terms (LAPACK's
+ * dgeev attains a normwise backward error of a few ulps too). */
+/* Candidate refinement by the Taylor series at the sampled maximum
+ * (exact_refine_taylor): terms until the bound of the next is below
+ * PAIR_TAYLOR_RTOL of the value there (1e-17: below the double rounding of
+ * the value, 1.1e-16), at most PAIR_TAYLOR_MAXTERMS (with rho = max|p| h =
+ * 2 pi/24 for light damping it takes ~14; a mode damped near critical
+ * makes rho larger, and beyond the cap the direct formula is used).  At
+ * most PAIR_EXACT_CANDIDATES candidates wait for refinement (a full list is
+ * refined there and then). */
+#define PAIR_TAYLOR_RTOL 1e-17
+/* phi1(z) = 1 + z/2 below this |z| (next term z^2/6 < 1e-200; keeps
+ * pair_cdiv's |z|^2 far from underflow) */
+#define PAIR_PHI1_TINY 1e-100
+#define PAIR_TAYLOR_NEWTON_RTOL 1e-10
+#define PAIR_TAYLOR_MAXTERMS 40
+#define PAIR_EXACT_CANDIDATES 32
+#define PAIR_QUARTIC_MAXIT 30
+#define PAIR_QUARTIC_STEP_TOL (4.0 * DBL_EPSILON)
+#define PAIR_QUARTIC_BACKWARD_TOL 8.0
 
 /* ---- argument checks ---------------------------------------------------- */
 
@@ -398,6 +421,14 @@ static int paper_check(double R, double mu, double xi1, double xi2,
  * pair's value does not depend on the batch it is in. */
 #define PAIR_BLOCK 64
 #define PAIR_BLOCK_NEWTON 3
+/* The block's series forms take arguments up to 3e-2 (the scalar path's
+ * PAIR_SMALL_ARG is 1e-2): first omitted terms t^13/13 of atan and d^11/11!
+ * of sin are below 4e-20 relative there.  With 1e-2, 7.7 % of the
+ * benchmark's lanes (all at xi = 0.05, where theta moves the root furthest
+ * from x0) failed the first step's test and went to the scalar path, ~20 %
+ * of the batch's time; with 3e-2 none do, and 3 steps still end below
+ * PAIR_TAU_XTOL. */
+#define PAIR_BLOCK_SMALL_ARG 3e-2
 
 #ifdef _OPENMP
 #define PAIR_SIMD _Pragma("omp simd")
@@ -416,6 +447,48 @@ static int paper_check(double R, double mu, double xi1, double xi2,
 #define PAIR_CLONES
 #endif
 
+
+/* atan2(y, x) for y > 0, branch-free so that it vectorises (issue 20: the
+ * library atan2 of the starting phase was 21 % of the paper batch).  With
+ * t = min(y, |x|)/max(y, |x|) in [0, 1], reduced to |w| <= tan(pi/8) by
+ * atan t = pi/4 + atan((t - 1)/(t + 1)) above tan(pi/8), atan w = w +
+ * w z g(z), z = w^2, g a degree-11 polynomial: the Chebyshev fit of
+ * (atan w - w)/(w z) on z in [0, tan^2(pi/8)] (mpmath.chebyfit at 40
+ * digits, fit error 1.2e-18), then pi/2 - r for y > |x| and pi - r for
+ * x < 0.  Within 2.0 ulp of glibc's atan2 on 2e7 random arguments; the
+ * Newton steps after it are what make the root exact, and (cos x0, sin x0)
+ * are taken from (B0, A0) directly, so the 2 ulp only move the start. */
+static const double pair_atan_g[12] = {
+    1.62857568552210279e-02, -3.45705619814277443e-02, 4.55159322062654928e-02,
+    -5.23045427065024424e-02, 5.87892899783477516e-02, -6.66642488573825492e-02,
+    7.69229637503214270e-02, -9.09090875350087729e-02, 1.11111111051554468e-01,
+    -1.42857142856598285e-01, 1.99999999999998040e-01, -3.33333333333333315e-01};
+
+static inline double pair_atan2_pos(double y, double x)
+{
+    const double tan_pi8 = 0.41421356237309504880;
+    double ax = fabs(x);
+    int swap = y > ax;
+    double num = swap ? ax : y, den = swap ? y : ax;
+    double t = num / den;
+    int red = t > tan_pi8;
+    double w = red ? (t - 1.0) / (t + 1.0) : t, off = red ? M_PI / 4 : 0.0;
+    double z = w * w, g = pair_atan_g[0];
+    for (int k = 1; k < 12; k++)
+        g = g * z + pair_atan_g[k];
+    double r = off + (w + w * (z * g));
+    r = swap ? M_PI / 2 - r : r;
+    return x < 0.0 ? M_PI - r : r;
+}
+
+PAIR_CLONES
+static void paper_block_atan2(int n, const double *A0, const double *B0,
+                              double *x)
+{
+    PAIR_SIMD
+    for (int k = 0; k < n; k++)
+        x[k] = pair_atan2_pos(A0[k], B0[k]);
+}
 
 /* PAIR_BLOCK_NEWTON Newton steps of paper_tau_newton for n lanes of one
  * root, series forms only; x in: the phase x0, out: tau. */
@@ -437,10 +510,10 @@ static void paper_block_newton(int n, const double *theta, const double *beta,
             double f = A * ck - B * sk, g = B * ck + A * sk;
             double r2 = A * A + B * B;
             good = g > 0.0 ? good : 0.0;
-            good = fabs(f) < PAIR_SMALL_ARG * g ? good : 0.0;
+            good = fabs(f) < PAIR_BLOCK_SMALL_ARG * g ? good : 0.0;
             double t = -f / g;
             dx = -pair_atan_series(t) * r2 / (r2 + th * th);
-            good = fabs(dx) < PAIR_SMALL_ARG ? good : 0.0;
+            good = fabs(dx) < PAIR_BLOCK_SMALL_ARG ? good : 0.0;
             double sd, cd;
             pair_sincos_series(dx, &sd, &cd);
             double cn = ck * cd - sk * sd;
@@ -509,8 +582,7 @@ static void paper_block(int n, const double *R, const double *mu,
         sn[k + n] = A2 / n2;
         ok[k] = ok[k + n] = in ? 1.0 : 0.0;
     }
-    for (int k = 0; k < 2 * n; k++)
-        x[k] = atan2(A0[k], B0[k]); /* x0 = psi(0) */
+    paper_block_atan2(2 * n, A0, B0, x); /* x0 = psi(0) */
     for (int q = 0; q < 2; q++)
         paper_block_newton(n, theta, beta, q ? rho2 : rho1, A0 + q * n,
                            B0 + q * n, x + q * n, c + q * n, sn + q * n,
@@ -640,19 +712,38 @@ typedef struct exact_sys {
     double complex c1, c2;    /* residues (only when |d| > 0) */
     double a1, a2;            /* Re p1, Re p2 (< 0) */
     double wfast;             /* max Im p */
+    /* moduli for the stop rule (exact_envelope), once per pair */
+    double ah1, ah12, ac1, ac2, dabs, alpha;
+    double r1, r2; /* |p1|, |p2| */
 } exact_sys;
+
+/* |z| for the bounds of the stop rule and the Taylor series (hypot's care
+ * for overflow is not needed at these magnitudes and cost ~8 % of a pair) */
+static inline double pair_mag(double complex z)
+{
+    return sqrt(creal(z) * creal(z) + cimag(z) * cimag(z));
+}
+
+/* x / y as x conj(y) / |y|^2 (C's division scales against overflow, a
+ * library call; the moduli here are far from the range's ends) */
+static inline double complex pair_cdiv(double complex x, double complex y)
+{
+    double yr = creal(y), yi = cimag(y), inv = 1.0 / (yr * yr + yi * yi);
+    double xr = creal(x), xi = cimag(x);
+    return (xr * yr + xi * yi) * inv + I * ((xi * yr - xr * yi) * inv);
+}
 
 /* (e^z - 1)/z without cancellation; e^z - 1 = expm1(x) cos y - 2 sin^2(y/2)
  * + i e^x sin y for z = x + iy. */
 static double complex phi1(double complex z)
 {
     double x = creal(z), y = cimag(z);
-    if (x == 0.0 && y == 0.0)
-        return 1.0;
+    if (fabs(x) + fabs(y) < PAIR_PHI1_TINY) /* (e^z - 1)/z = 1 + z/2 + ... */
+        return 1.0 + 0.5 * z;
     double s = sin(0.5 * y);
     double complex em1 =
         (expm1(x) * cos(y) - 2.0 * s * s) + I * (exp(x) * sin(y));
-    return em1 / z;
+    return pair_cdiv(em1, z);
 }
 
 static int exact_check(double R, double mu, double xi1, double xi2,
@@ -666,8 +757,91 @@ static int exact_check(double R, double mu, double xi1, double xi2,
     return GMSS_OK;
 }
 
-static int exact_modes(double R, double mu, double xi1, double xi2,
-                       exact_sys *s, gm_err *e)
+/* The characteristic polynomial D(s) of [B-3] (see above) as
+ * s^4 + C3 s^3 + C2 s^2 + C1 s + C0, with a = 2 xi1 R, b = R^2, c = 2 xi2:
+ * D = (s^2 + a s + b)(s^2 + c s + 1) + mu s^2 (c s + 1). */
+typedef struct exact_quartic {
+    double C3, C2, C1, C0;
+} exact_quartic;
+
+static exact_quartic exact_charpoly(double R, double mu, double xi1,
+                                    double xi2)
+{
+    double a = 2.0 * xi1 * R, b = R * R, c = 2.0 * xi2;
+    exact_quartic q = {a + c * (1.0 + mu), b + 1.0 + a * c + mu, a + b * c,
+                       b};
+    return q;
+}
+
+/* The two underdamped pairs as the real quadratic factors
+ * D = (s^2 + b1 s + c1)(s^2 + b2 s + c2) (issue 20: dgeev on the 4 x 4
+ * state matrix was ~35 % of an exact pair's time).  Newton on the two
+ * unknowns (b1, c1) with b2 = C3 - b1, c2 = C0/c1, from the uncoupled
+ * factors (mu = 0: s^2 + 2 xi1 R s + R^2 and s^2 + 2 xi2 s + 1, exact
+ * there).  Accepted only when every coefficient of the product equals D's
+ * to PAIR_QUARTIC_BACKWARD_TOL ulps of its terms' magnitudes (a backward
+ * error as small as dgeev's) and both factors have complex roots with
+ * Re < 0; else returns 1 and the caller uses dgeev.  Near a coalescence of
+ * the two pairs the Jacobian is singular, Newton stalls and dgeev decides. */
+static int exact_quartic_roots(double R, double mu, double xi1, double xi2,
+                               double complex *p1, double complex *p2)
+{
+    exact_quartic q = exact_charpoly(R, mu, xi1, xi2);
+    double b1 = 2.0 * xi1 * R, c1 = R * R;
+    if (mu != 0.0) {
+        /* start: the undamped coupled frequencies, w^4 - (R^2 + 1 + mu) w^2
+         * + R^2 = 0 (apart by >= sqrt(mu) even at R = 1, where the mu = 0
+         * factors coincide and the Jacobian is singular), and b1, b2 from
+         * b1 + b2 = C3, c2 b1 + c1 b2 = C1 */
+        double sw = R * R + 1.0 + mu;
+        double disc = sqrt(fmax(0.0, (sw - 2.0 * R) * (sw + 2.0 * R)));
+        double w2hi = 0.5 * (sw + disc), w2lo = R * R / w2hi;
+        c1 = R >= 1.0 ? w2hi : w2lo; /* the branch of the x1 mode */
+        double c2 = R >= 1.0 ? w2lo : w2hi;
+        b1 = (q.C1 - c1 * q.C3) / (c2 - c1);
+        if (!(b1 > 0.0 && b1 < q.C3))
+            b1 = 0.5 * q.C3;
+        for (int it = 0; it < PAIR_QUARTIC_MAXIT; it++) {
+            double b2 = q.C3 - b1;
+            c2 = q.C0 / c1;
+            double F1 = c1 + c2 + b1 * b2 - q.C2;
+            double F2 = b1 * c2 + b2 * c1 - q.C1;
+            double J11 = b2 - b1, J12 = 1.0 - c2 / c1;
+            double J21 = c2 - c1, J22 = b2 - b1 * c2 / c1;
+            double det = J11 * J22 - J12 * J21;
+            if (!(fabs(det) > 0.0) || !isfinite(det))
+                return 1;
+            double db = (F1 * J22 - F2 * J12) / det;
+            double dc = (J11 * F2 - J21 * F1) / det;
+            b1 -= db;
+            c1 -= dc;
+            if (!(c1 > 0.0) || !isfinite(b1))
+                return 1;
+            if (fabs(db) <= PAIR_QUARTIC_STEP_TOL * fabs(b1) &&
+                fabs(dc) <= PAIR_QUARTIC_STEP_TOL * c1)
+                break; /* the backward check below decides */
+        }
+    }
+    double b2 = q.C3 - b1, c2 = q.C0 / c1;
+    /* backward error of the factorisation, coefficient by coefficient */
+    const double tol = PAIR_QUARTIC_BACKWARD_TOL * DBL_EPSILON;
+    if (fabs(c1 + c2 + b1 * b2 - q.C2) >
+            tol * (c1 + c2 + fabs(b1 * b2) + fabs(q.C2)) ||
+        fabs(b1 * c2 + b2 * c1 - q.C1) >
+            tol * (fabs(b1 * c2) + fabs(b2 * c1) + fabs(q.C1)) ||
+        fabs(c1 * c2 - q.C0) > tol * fabs(q.C0))
+        return 1;
+    double w1 = c1 - 0.25 * b1 * b1, w2 = c2 - 0.25 * b2 * b2;
+    if (!(b1 > 0.0 && b2 > 0.0 && w1 > 0.0 && w2 > 0.0))
+        return 1;
+    *p1 = -0.5 * b1 + I * sqrt(w1);
+    *p2 = -0.5 * b2 + I * sqrt(w2);
+    return 0;
+}
+
+static int exact_modes_dgeev(double R, double mu, double xi1, double xi2,
+                             double complex *p1, double complex *p2,
+                             gm_err *e)
 {
     /* state y = (x1, x2, x1', x2'), y' = A y, column-major */
     double A[16] = {0};
@@ -708,6 +882,29 @@ static int exact_modes(double R, double mu, double xi1, double xi2,
                           "pair exact: %d underdamped mode pairs (need 2) at "
                           "R = %.17g, mu = %.17g, xi1 = %.17g, xi2 = %.17g",
                           nup, R, mu, xi1, xi2);
+    *p1 = up[0];
+    *p2 = up[1];
+    return GMSS_OK;
+}
+
+static int exact_modes(double R, double mu, double xi1, double xi2,
+                       exact_sys *s, gm_err *e)
+{
+    double complex up[2];
+    if (exact_quartic_roots(R, mu, xi1, xi2, &up[0], &up[1])) {
+        int st = exact_modes_dgeev(R, mu, xi1, xi2, &up[0], &up[1], e);
+        if (st)
+            return st;
+    }
+    /* p2 the slower-decaying mode, so Re (p1 - p2) <= 0: E12 = e^{p2 t} t
+     * phi1((p1 - p2) t) then never overflows in phi1 (with the faster
+     * mode as p2, e^{p2 t} underflows to 0 while phi1 overflows: NaN at
+     * mu = 1e4, R = 0.05, where the quartic returns that order) */
+    if (creal(up[0]) > creal(up[1])) {
+        double complex tmp = up[0];
+        up[0] = up[1];
+        up[1] = tmp;
+    }
     s->p1 = up[0];
     s->p2 = up[1];
     s->d = s->p1 - s->p2;
@@ -715,18 +912,26 @@ static int exact_modes(double R, double mu, double xi1, double xi2,
     double complex sig = conj(s->p1 + s->p2), pi = conj(s->p1 * s->p2);
     double complex Q1 = (s->p1 - conj(s->p1)) * (s->p1 - conj(s->p2));
     double complex Q2 = (s->p2 - conj(s->p1)) * (s->p2 - conj(s->p2));
-    s->h1 = (a * s->p1 + b) / Q1;
-    s->h12 = (a * (pi - s->p1 * s->p2) + b * (sig - s->p1 - s->p2)) /
-             (Q1 * Q2);
+    s->h1 = pair_cdiv(a * s->p1 + b, Q1);
+    s->h12 = pair_cdiv(a * (pi - s->p1 * s->p2) + b * (sig - s->p1 - s->p2),
+                       Q1 * Q2);
     if (cabs(s->d) > 0.0) {
-        s->c1 = s->h1 / s->d;
-        s->c2 = -((a * s->p2 + b) / Q2) / s->d;
+        s->c1 = pair_cdiv(s->h1, s->d);
+        s->c2 = -pair_cdiv(pair_cdiv(a * s->p2 + b, Q2), s->d);
     } else {
         s->c1 = s->c2 = 0.0;
     }
     s->a1 = creal(s->p1);
     s->a2 = creal(s->p2);
     s->wfast = fmax(cimag(s->p1), cimag(s->p2));
+    s->ah1 = pair_mag(s->h1);
+    s->ah12 = pair_mag(s->h12);
+    s->ac1 = pair_mag(s->c1);
+    s->ac2 = pair_mag(s->c2);
+    s->dabs = cabs(s->d);
+    s->alpha = fmax(s->a1, s->a2);
+    s->r1 = pair_mag(s->p1);
+    s->r2 = pair_mag(s->p2);
     return GMSS_OK;
 }
 
@@ -748,19 +953,23 @@ static double exact_x2(const exact_sys *s, double t)
  * |E12(t)| <= t e^{alpha t} (alpha = max Re p; the integral form of the
  * divided difference) and <= (e^{a1 t} + e^{a2 t})/|p1 - p2|; the residue
  * form gives 2(|c1| e^{a1 t} + |c2| e^{a2 t}).  The smallest applies. */
-static double exact_envelope(const exact_sys *s, double t)
+static double exact_envelope(const exact_sys *s, double t, double e1,
+                             double e2)
 {
-    double alpha = fmax(s->a1, s->a2);
-    double ts = fmax(t, -1.0 / alpha);
-    double e1 = exp(s->a1 * t), e2 = exp(s->a2 * t);
-    double b12 = ts * exp(alpha * ts);
-    double dabs = cabs(s->d);
-    if (dabs > 0.0)
-        b12 = fmin(b12, (e1 + e2) / dabs);
-    double env = 2.0 * (cabs(s->h1) * b12 + cabs(s->h12) * e2);
-    if (dabs > 0.0)
-        env = fmin(env, 2.0 * (cabs(s->c1) * e1 + cabs(s->c2) * e2));
-    return env;
+    /* e1 = e^{a1 t}, e2 = e^{a2 t}; alpha = max(a1, a2), so e^{alpha t} =
+     * max(e1, e2) for t >= -1/alpha and t e^{alpha t} peaks at -1/alpha */
+    double b12 = t >= -1.0 / s->alpha ? t * (e1 > e2 ? e1 : e2)
+                                      : -1.0 / (s->alpha * PAIR_E);
+    if (s->dabs > 0.0) {
+        double b = (e1 + e2) / s->dabs;
+        b12 = b < b12 ? b : b12;
+    }
+    double env = 2.0 * (s->ah1 * b12 + s->ah12 * e2);
+    if (s->dabs > 0.0) {
+        double r = 2.0 * (s->ac1 * e1 + s->ac2 * e2);
+        env = r < env ? r : env;
+    }
+    return env; /* finite inputs: the ternaries are fmin/fmax */
 }
 
 /* x2, x2' and x2'' at t: with E12' = E2 + p1 E12 and E12'' = p2 E2 + p1 E12'
@@ -843,17 +1052,182 @@ static double exact_refine(const exact_sys *s, double lo, double hi,
     return fd;
 }
 
+/* Refinement of a candidate by its Taylor series (issue 20: the direct
+ * formula costs a cexp, a phi1 and a complex division an evaluation, and
+ * Newton took ~3.5 of them a candidate).  At t0 (the sampled maximum, its
+ * bracket [t0 - h, t0 + h]) with U = h1 E12(t0), V = h1 E2(t0),
+ * W = h12 E2(t0), and u = (t - t0)/h in [-1, 1]:
+ *     x2(t0 + u h) = sum_k c_k u^k,
+ *     c_k = 2 Re(A_k U + G_k V + B_k W),  A_k = (p1 h)^k/k!,
+ *     B_k = (p2 h)^k/k!,  G_k = h^k e_k/k!,  e_k = (p1^k - p2^k)/(p1 - p2)
+ * (x2^(k) = 2 Re(h1 E12^(k) + h12 p2^k E2) and E12^(k) = p1^k E12 + e_k E2,
+ * from E12' = E2 + p1 E12; e_{k+1} = p1 e_k + p2^k divides by nothing).
+ * Terms are added until the bound 2 rho^k/k! (|U| + |W| + k |V|/r) of
+ * |c_k| (r = max|p|, rho = r h) is below PAIR_TAYLOR_RTOL |c_0| with
+ * k >= 2 rho (the tail then at most doubles it); the series is cut at
+ * PAIR_TAYLOR_MAXTERMS (then 1: the caller uses the direct formula).  Then
+ * Newton on P'(u) = 0 from the parabola's vertex, as exact_refine_newton,
+ * on the series cut where its terms are below PAIR_TAYLOR_NEWTON_RTOL (the
+ * root then moves by ~1e-9 of h, and |x2| at a maximum by its square: far
+ * below rounding; the value is the full series'):
+ * a step below tol / h inside (-1, 1) with P P'' < 0 (a maximum of |x2|),
+ * else 1. */
+/* 1/k for the Taylor recurrences (no division in their loop) */
+static const double pair_inv_int[PAIR_TAYLOR_MAXTERMS + 1] = {
+    0.0,      1.0,      1.0 / 2,  1.0 / 3,  1.0 / 4,  1.0 / 5,  1.0 / 6,
+    1.0 / 7,  1.0 / 8,  1.0 / 9,  1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13,
+    1.0 / 14, 1.0 / 15, 1.0 / 16, 1.0 / 17, 1.0 / 18, 1.0 / 19, 1.0 / 20,
+    1.0 / 21, 1.0 / 22, 1.0 / 23, 1.0 / 24, 1.0 / 25, 1.0 / 26, 1.0 / 27,
+    1.0 / 28, 1.0 / 29, 1.0 / 30, 1.0 / 31, 1.0 / 32, 1.0 / 33, 1.0 / 34,
+    1.0 / 35, 1.0 / 36, 1.0 / 37, 1.0 / 38, 1.0 / 39, 1.0 / 40};
+
+static int exact_refine_taylor(const exact_sys *s, double t0, double h,
+                               double f0, double f1, double f2, double tol,
+                               double *v, double *t_at)
+{
+    double complex E2, E12;
+    exact_terms(s, t0, &E2, &E12);
+    double complex U = s->h1 * E12, V = s->h1 * E2, W = s->h12 * E2;
+    const double Ur = creal(U), Ui = cimag(U), Vr = creal(V), Vi = cimag(V);
+    const double Wr = creal(W), Wi = cimag(W);
+    const double P1r = creal(s->p1) * h, P1i = cimag(s->p1) * h;
+    const double P2r = creal(s->p2) * h, P2i = cimag(s->p2) * h;
+    double r = fmax(s->r1, s->r2), rho = r * h;
+    const double aUW = pair_mag(U) + pair_mag(W), aVr = pair_mag(V) / r;
+    double c[PAIR_TAYLOR_MAXTERMS];
+    /* A, B, G of the comment above, as real pairs */
+    double Ar = 1.0, Ai = 0.0, Br = 1.0, Bi = 0.0, Gr = 0.0, Gi = 0.0;
+    double bound = 1.0; /* rho^k / k! */
+    int K = 0, KN = 0;
+    for (int k = 0;; k++) {
+        if (k == PAIR_TAYLOR_MAXTERMS)
+            return 1;
+        c[k] = 2.0 * (Ar * Ur - Ai * Ui + Gr * Vr - Gi * Vi + Br * Wr -
+                      Bi * Wi);
+        K = k + 1;
+        double ck_bound = 2.0 * bound * (aUW + k * aVr);
+        if (KN == 0 && k > 0 && k >= 2.0 * rho &&
+            ck_bound <= PAIR_TAYLOR_NEWTON_RTOL * fabs(c[0]))
+            KN = K;
+        if (k > 0 && k >= 2.0 * rho &&
+            ck_bound <= PAIR_TAYLOR_RTOL * fabs(c[0]))
+            break;
+        double inv = pair_inv_int[k + 1];
+        double gr = (P1r * Gr - P1i * Gi + Br * h) * inv;
+        double gi = (P1r * Gi + P1i * Gr + Bi * h) * inv;
+        double ar = (Ar * P1r - Ai * P1i) * inv;
+        double ai = (Ar * P1i + Ai * P1r) * inv;
+        double br = (Br * P2r - Bi * P2i) * inv;
+        double bi = (Br * P2i + Bi * P2r) * inv;
+        Gr = gr, Gi = gi, Ar = ar, Ai = ai, Br = br, Bi = bi;
+        bound *= rho * inv;
+    }
+    double den = f0 - 2.0 * f1 + f2, u = 0.0;
+    if (den < 0.0) { /* |x2| samples at u = -1, 0, 1: the vertex */
+        double off = 0.5 * (f0 - f2) / den;
+        if (fabs(off) < 1.0)
+            u = off;
+    }
+    const double utol = tol / h;
+    for (int it = 0; it < PAIR_EXACT_NEWTON_MAXIT; it++) {
+        double x = c[KN - 1], dx = 0.0, ddx = 0.0;
+        for (int k = KN - 2; k >= 0; k--) { /* Horner, with derivatives */
+            ddx = ddx * u + 2.0 * dx;
+            dx = dx * u + x;
+            x = x * u + c[k];
+        }
+        if (!(x * ddx < 0.0))
+            return 1;
+        double step = -dx / ddx, un = u + step;
+        if (!(un > -1.0 && un < 1.0))
+            return 1;
+        u = un;
+        if (fabs(step) <= utol) {
+            double xv = c[K - 1];
+            for (int k = K - 2; k >= 0; k--)
+                xv = xv * u + c[k];
+            *v = fabs(xv);
+            *t_at = t0 + u * h;
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* One candidate: the sampled local maximum f1 at t0 = n h, its neighbours
+ * f0, f2; the refined peak into *v, *ta (never below f1). */
+static void exact_refine_one(const exact_sys *s, double t0, double h,
+                             double f0, double f1, double f2, double tol,
+                             double *v, double *ta)
+{
+    if (exact_refine_taylor(s, t0, h, f0, f1, f2, tol, v, ta) &&
+        exact_refine_newton(s, t0 - h, t0 + h, f0, f1, f2, tol, v, ta))
+        *v = exact_refine(s, t0 - h, t0 + h, tol, ta);
+    if (f1 > *v) { /* cannot happen for a unimodal bracket */
+        *v = f1;
+        *ta = t0;
+    }
+}
+
+/* The sampled local maxima that may hold the peak: those within
+ * PAIR_EXACT_CANDIDATE_RATIO of the largest sample so far, refined once
+ * the search has ended, largest first, each only while its sample is
+ * within the ratio of the best refined peak (issue 20: the beat's rising
+ * lobes were each refined as they came, ~3.4 a pair).  A full list is
+ * refined there and then (the peak is the largest refined value either
+ * way). */
+typedef struct exact_cands {
+    int n;
+    double f0[PAIR_EXACT_CANDIDATES], f1[PAIR_EXACT_CANDIDATES],
+        f2[PAIR_EXACT_CANDIDATES], t0[PAIR_EXACT_CANDIDATES];
+} exact_cands;
+
+static void exact_cands_flush(const exact_sys *s, exact_cands *c, double h,
+                              double tol, double *best, double *t_best)
+{
+    while (c->n > 0) {
+        int m = 0;
+        for (int i = 1; i < c->n; i++)
+            if (c->f1[i] > c->f1[m])
+                m = i;
+        if (c->f1[m] >= PAIR_EXACT_CANDIDATE_RATIO * *best) {
+            double v, ta;
+            exact_refine_one(s, c->t0[m], h, c->f0[m], c->f1[m], c->f2[m],
+                             tol, &v, &ta);
+            if (v > *best) {
+                *best = v;
+                *t_best = ta;
+            }
+        }
+        c->n--;
+        c->f0[m] = c->f0[c->n];
+        c->f1[m] = c->f1[c->n];
+        c->f2[m] = c->f2[c->n];
+        c->t0[m] = c->t0[c->n];
+    }
+}
+
 static int exact_search(const exact_sys *s, double R, double mu,
                         double *peak, double *t_peak, gm_err *e)
 {
     const double h = 2.0 * M_PI / (PAIR_EXACT_SAMPLES_PER_PERIOD * s->wfast);
     const double tol = PAIR_EXACT_GOLDEN_RTOL * h;
     const double complex z1 = cexp(s->p1 * h), z2 = cexp(s->p2 * h);
-    double complex E2h, E12h;
-    exact_terms(s, h, &E2h, &E12h);
+    const double q1 = exp(s->a1 * h), q2 = exp(s->a2 * h);
+    const double complex E12h = z2 * h * phi1(s->d * h); /* E12(h) */
 
-    double best = 0.0, t_best = 0.0;
-    double complex E2 = 1.0, E12 = 0.0; /* at t = 0 */
+    exact_cands cand;
+    cand.n = 0;
+    double best = 0.0, t_best = 0.0; /* best refined peak */
+    double smax = 0.0;               /* largest sample (a lower bound) */
+    /* E2 = e^{p2 t}, E12 at t = 0, and the constants, as real pairs */
+    double e2r = 1.0, e2i = 0.0, e12r = 0.0, e12i = 0.0;
+    const double z1r = creal(z1), z1i = cimag(z1);
+    const double z2r = creal(z2), z2i = cimag(z2);
+    const double hr = creal(E12h), hi = cimag(E12h);
+    const double h1r = creal(s->h1), h1i = cimag(s->h1);
+    const double h12r = creal(s->h12), h12i = cimag(s->h12);
+    double en1 = 1.0 / (q1 * q1), en2 = 1.0 / (q2 * q2); /* e^{a (t-2h)} */
     double xm2 = 0.0, xm1 = 0.0;       /* |x2| at t_{n-2}, t_{n-1} */
     for (long n = 1;; n++) {
         if (n > PAIR_EXACT_MAX_SAMPLES)
@@ -863,36 +1237,59 @@ static int exact_search(const exact_sys *s, double R, double mu,
                               (long)PAIR_EXACT_MAX_SAMPLES, R, mu);
         double t = n * h;
         if (n % PAIR_EXACT_RESYNC == 0) {
-            exact_terms(s, t, &E2, &E12);
+            double complex E2c, E12c;
+            exact_terms(s, t, &E2c, &E12c);
+            e2r = creal(E2c), e2i = cimag(E2c);
+            e12r = creal(E12c), e12i = cimag(E12c);
+            en1 = exp(s->a1 * (t - 2.0 * h));
+            en2 = exp(s->a2 * (t - 2.0 * h));
         } else {
-            E12 = z1 * E12 + E2 * E12h; /* E12(t + h) */
-            E2 = z2 * E2;
+            /* E12(t + h) = z1 E12 + E2 E12(h), E2(t + h) = z2 E2, in real
+             * arithmetic (C's complex product checks for NaN/Inf: 2x) */
+            double nr = z1r * e12r - z1i * e12i + e2r * hr - e2i * hi;
+            double ni = z1r * e12i + z1i * e12r + e2r * hi + e2i * hr;
+            double mr = z2r * e2r - z2i * e2i, mi = z2r * e2i + z2i * e2r;
+            e12r = nr, e12i = ni, e2r = mr, e2i = mi;
+            en1 *= q1;
+            en2 *= q2;
         }
-        double xn = fabs(2.0 * creal(s->h1 * E12 + s->h12 * E2));
+        double xn = fabs(2.0 * (h1r * e12r - h1i * e12i + h12r * e2r -
+                                h12i * e2i));
         /* sampled local maximum at t_{n-1} */
         if (n >= 2 && xm1 >= xm2 && xm1 >= xn &&
-            xm1 >= PAIR_EXACT_CANDIDATE_RATIO * best) {
-            double ta, v;
-            if (exact_refine_newton(s, t - 2.0 * h, t, xm2, xm1, xn, tol, &v,
-                                    &ta))
-                v = exact_refine(s, t - 2.0 * h, t, tol, &ta);
-            if (xm1 > v) { /* cannot happen for a unimodal bracket */
-                v = xm1;
-                ta = t - h;
+            xm1 >= PAIR_EXACT_CANDIDATE_RATIO * (smax > best ? smax : best)) {
+            if (xm1 > smax) {
+                smax = xm1;
+                int k = 0; /* drop the candidates now out of the ratio */
+                for (int i = 0; i < cand.n; i++)
+                    if (cand.f1[i] >= PAIR_EXACT_CANDIDATE_RATIO * smax) {
+                        cand.f0[k] = cand.f0[i];
+                        cand.f1[k] = cand.f1[i];
+                        cand.f2[k] = cand.f2[i];
+                        cand.t0[k] = cand.t0[i];
+                        k++;
+                    }
+                cand.n = k;
             }
-            if (v > best) {
-                best = v;
-                t_best = ta;
-            }
+            if (cand.n == PAIR_EXACT_CANDIDATES)
+                exact_cands_flush(s, &cand, h, tol, &best, &t_best);
+            cand.f0[cand.n] = xm2;
+            cand.f1[cand.n] = xm1;
+            cand.f2[cand.n] = xn;
+            cand.t0[cand.n] = t - h;
+            cand.n++;
         }
         xm2 = xm1;
         xm1 = xn;
-        /* no later |x2| can exceed best once the envelope from t_{n-2} on
-         * is below it (every local maximum before t_{n-2} has been seen) */
-        if (n % PAIR_EXACT_ENV_EVERY == 0 && best > 0.0 &&
-            exact_envelope(s, t - 2.0 * h) <= best)
+        /* no later |x2| can exceed the peak once the envelope from t_{n-2}
+         * on is below a value |x2| takes (every local maximum before
+         * t_{n-2} has been seen): the largest sample or refined peak */
+        double lower = smax > best ? smax : best;
+        if (n % PAIR_EXACT_ENV_EVERY == 0 && lower > 0.0 &&
+            exact_envelope(s, t - 2.0 * h, en1, en2) <= lower)
             break;
     }
+    exact_cands_flush(s, &cand, h, tol, &best, &t_best);
     *peak = best;
     if (t_peak)
         *t_peak = t_best;
