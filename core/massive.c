@@ -229,20 +229,36 @@ int gm_massive_floor_exact(const gm_tr_coupled *cp, double dt, int64_t nt,
                            const double *F, double detune, int max_threads,
                            double *Qm, gm_err *e)
 {
+    return gm_massive_floor_exact_ex(cp, dt, nt, F, detune, max_threads,
+                                     NULL, Qm, NULL, e);
+}
+
+int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
+                              const double *F, double detune, int max_threads,
+                              const gm_massive_map *map, double *Qm,
+                              double *Ym, gm_err *e)
+{
     if (!cp || !F || !Qm || !cp->omega_s || cp->S < 1 || nt < 1)
         return gm_err_set(e, GMSS_E_ARG, "massive floor: NULL argument or "
                           "no spacecraft mode");
     if (!(detune >= 0 && detune < 1))
         return gm_err_set(e, GMSS_E_ARG, "massive floor: detune %g (0 .. 1)",
                           detune);
+    size_t p = map ? map->p : 0;
+    if (map && (!Ym || (p > 0 && (map->ldc < p || (!map->Cx && !map->Ca)))))
+        return gm_err_set(e, GMSS_E_ARG, "response floor: bad output map "
+                          "(%zu rows, ld %zu)", p, map->ldc);
     size_t S = cp->S;
     double alpha[3] = {1.0, 1.0 - detune, 1.0 + detune};
     int na = detune > 0 ? 3 : 1;
     double *w = malloc((size_t)na * S * sizeof *w);
     double *pk = calloc((size_t)na * S, sizeof *pk);
-    if (!w || !pk) {
+    /* RF-1: the peaks of the output rows y = Cx x + Ca x'' per alpha */
+    double *py = p > 0 ? calloc((size_t)na * p, sizeof *py) : NULL;
+    if (!w || !pk || (p > 0 && !py)) {
         free(w);
         free(pk);
+        free(py);
         return gm_err_set(e, GMSS_E_NOMEM, "massive floor: out of memory");
     }
     int bad = -1;
@@ -257,11 +273,20 @@ int gm_massive_floor_exact(const gm_tr_coupled *cp, double dt, int64_t nt,
         for (size_t s = 0; s < S; s++)
             wk[s] = alpha[k] * cp->omega_s[s];
         ck.omega_s = wk;
+        gm_tr_outputs ph;
+        memset(&ph, 0, sizeof ph);
+        if (p > 0) {
+            ph.p = p;
+            ph.Cx = map->Cx;
+            ph.Ca = map->Ca;
+            ph.ldc = map->ldc;
+            ph.peak_y = py + p * (size_t)k;
+        }
         gm_err le;
         gm_err_clear(&le);
         if (gm_tr_coupled_run(&ck, dt, (size_t)nt, F, cp->L, NULL,
-                              pk + S * (size_t)k, NULL, NULL, NULL, NULL,
-                              &le)) {
+                              pk + S * (size_t)k, NULL, NULL, NULL,
+                              p > 0 ? &ph : NULL, &le)) {
             gm_err_prefix(&le, "massive floor, spacecraft frequencies x "
                           "%.4g: ", alpha[k]);
 #ifdef _OPENMP
@@ -281,8 +306,15 @@ int gm_massive_floor_exact(const gm_tr_coupled *cp, double dt, int64_t nt,
             if (pk[s + S * (size_t)k] > Qm[s])
                 Qm[s] = pk[s + S * (size_t)k];
     }
+    for (size_t r = 0; r < p; r++) { /* RF-2: the envelope over alpha */
+        Ym[r] = 0;
+        for (int k = 0; k < na; k++)
+            if (py[r + p * (size_t)k] > Ym[r])
+                Ym[r] = py[r + p * (size_t)k];
+    }
     free(w);
     free(pk);
+    free(py);
     if (bad >= 0) {
         if (e)
             *e = fe;

@@ -86,4 +86,25 @@ int gm_massive_floor_exact(const gm_tr_coupled *cp, double dt, int64_t nt,
                            const double *F, double detune, int max_threads,
                            double *Qm, gm_err *e);
 
+/* The response floor (issue 16, doc/bounds.md "Response floor"): the same
+ * coupled transients as gm_massive_floor_exact, recording besides q_s the
+ * peaks of p linear outputs of the coupled coordinates x = {Q; q}
+ *   y_r(t) = Cx(r,:) x(t) + Ca(r,:) x''(t)                       (RF-1)
+ * (member loads, displacements, accelerations, interface forces: the maps
+ * gmss verify builds), and their envelope over alpha
+ *   Y_r = max_alpha max_t |y_r(t)|                                (RF-2)
+ * Cx, Ca p x (L + S) (ld ldc >= p), either may be NULL. */
+typedef struct gm_massive_map {
+    size_t p;
+    const double *Cx, *Ca;
+    size_t ldc;
+} gm_massive_map;
+
+/* gm_massive_floor_exact, plus (map not NULL) Ym[p] = RF-2.  Errors: as
+ * gm_massive_floor_exact; GMSS_E_ARG for a bad map. */
+int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
+                              const double *F, double detune, int max_threads,
+                              const gm_massive_map *map, double *Qm,
+                              double *Ym, gm_err *e);
+
 #endif
