@@ -2890,10 +2890,11 @@ static int massive_compute(const bctx *c, gm_bound_diag *d, gm_err *e)
                           c->o->massive_detune, c->o->massive_start_static,
                           c->nth};
     int st = c->o->massive_cp && c->o->massive_F
-                 ? gm_massive_floor_exact(c->o->massive_cp, c->lv->dt,
-                                          c->lv->nt, c->o->massive_F,
-                                          c->o->massive_detune, c->nth,
-                                          d->Q_massive, e)
+                 ? gm_massive_floor_exact_ex(c->o->massive_cp, c->lv->dt,
+                                             c->lv->nt, c->o->massive_F,
+                                             c->o->massive_detune, c->nth,
+                                             c->o->massive_map, d->Q_massive,
+                                             c->o->massive_Y, e)
                  : gm_massive_floor(c->lv, c->sc, &mo, d->Q_massive, e);
     if (st)
         gm_err_prefix(e, "bound: ");

@@ -414,6 +414,14 @@ typedef struct gm_bound_opts {
     const struct gm_tr_coupled *massive_cp;
     const double *massive_F;
     int32_t massive_start_static;
+    /* Response floor (issue 16; job [bounds] response_floor, massive.h
+       gm_massive_floor_exact_ex RF-1/RF-2): with massive_cp and
+       massive_map (not NULL), the massive-mode floor's transients also
+       record the peaks of massive_map's outputs; their envelope over the
+       detuning goes to massive_Y[massive_map->p] (caller's memory).  The
+       caller applies it (max(rule bound, envelope)). */
+    const struct gm_massive_map *massive_map;
+    double *massive_Y;
 } gm_bound_opts;
 
 /* Per-case diagnostics. */
