@@ -174,6 +174,7 @@ static const keydef keys[] = {
     {JOB_K_INTERFACE_ACC, SEC_BOUNDS, "interface_acc", T_ENUM, 0, 0, 0, names_iface_acc},
     {JOB_K_BASE_FLOOR, SEC_BOUNDS, "base_floor", T_BOOL, 0, 0, 0, NULL},
     {JOB_K_MASSIVE_FLOOR, SEC_BOUNDS, "massive_floor", T_BOOL, 0, 0, 0, NULL},
+    {JOB_K_RESPONSE_FLOOR, SEC_BOUNDS, "response_floor", T_BOOL, 0, 0, 0, NULL},
     {JOB_K_THREADS, SEC_BOUNDS, "threads", T_INT, 0, 1024, 0, NULL},
 
     {JOB_K_DIR, SEC_OUTPUTS, "dir", T_OUTDIR, 0, 0, 0, NULL},
@@ -817,6 +818,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_INTERFACE_ACC: j->interface_acc = (job_iface_acc)ev; break;
     case JOB_K_BASE_FLOOR: j->base_floor = bv; break;
     case JOB_K_MASSIVE_FLOOR: j->massive_floor = bv; break;
+    case JOB_K_RESPONSE_FLOOR: j->response_floor = bv; break;
     case JOB_K_GPWG_CHECK: j->gpwg_check = (job_gpwg_check)ev; break;
     case JOB_K_THREADS: j->threads = (int)iv; break;
     case JOB_K_DIR: {
@@ -2125,6 +2127,7 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_INTERFACE_ACC: return names_iface_acc[j->interface_acc];
     case JOB_K_BASE_FLOOR: return j->base_floor ? "on" : "off";
     case JOB_K_MASSIVE_FLOOR: return j->massive_floor ? "on" : "off";
+    case JOB_K_RESPONSE_FLOOR: return j->response_floor ? "on" : "off";
     case JOB_K_GPWG_CHECK: return names_gpwg[j->gpwg_check];
     case JOB_K_COMPOSITE_KEEP_MODES:
         if (!j->composite_keep_modes)

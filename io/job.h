@@ -219,7 +219,8 @@ typedef enum job_key {
     JOB_K_FORM, JOB_K_V0, JOB_K_TUNING, JOB_K_ALPHA_MIN, JOB_K_ALPHA_MAX,
     JOB_K_ALPHA_STEP, JOB_K_LOCAL_TOLERANCE, JOB_K_COMBINE_LV,
     JOB_K_COMBINE_SC, JOB_K_WEIGHTS, JOB_K_WEIGHTS_SC, JOB_K_TRUNCATION,
-    JOB_K_INTERFACE_ACC, JOB_K_BASE_FLOOR, JOB_K_MASSIVE_FLOOR, JOB_K_THREADS,
+    JOB_K_INTERFACE_ACC, JOB_K_BASE_FLOOR, JOB_K_MASSIVE_FLOOR, JOB_K_RESPONSE_FLOOR,
+    JOB_K_THREADS,
     JOB_K_DIR, JOB_K_BASENAME, JOB_K_OP2, JOB_K_PUNCH, JOB_K_HDF5,
     JOB_K_HTML, JOB_K_FORCE,
     JOB_K_COUNT
@@ -348,6 +349,11 @@ typedef struct gm_job {
     int base_floor;            /* 1: Q_s >= the base-drive floor (bound.h) */
     int massive_floor;         /* 1: Q_s >= the massive-mode floor
                                   (core/massive.h) */
+    int response_floor;        /* 1: every member load, displacement,
+                                  acceleration and interface force bound >=
+                                  the massive-mode floor's transients'
+                                  peaks (core/massive.h RF-2); needs
+                                  massive_floor */
     int threads;               /* 0 = all cores */
 
     /* [outputs] */
