@@ -89,6 +89,7 @@ static void state_free(run_state *st)
     free(st->iface);
     run_ltm_free(st);
     free(st->ref_qs);
+    free(st->resp_Y);
     for (int j = 0; j < st->nvs; j++)
         free(st->vs[j].all);
     free(st->vs);

@@ -157,6 +157,10 @@ typedef struct run_state {
     gm_bound_case cases[GM_BOUND_MAX_CASES];
     int ncase;
     double *ref_qs;        /* [S] reference peaks, NULL none */
+    /* issue 16, [bounds] response_floor (run_bound.c): the envelope RF-2
+       of the last event, rows as run_verify_maps; NULL without it */
+    double *resp_Y;
+    size_t resp_p;
     /* verification: conservatism summaries (event x case x kind) */
     struct vsum *vs;
     int nvs;
@@ -343,6 +347,8 @@ extern const char *const run_vk_name[VK_N];
 void run_vitem_label(const run_state *st, int kind, const vitem *it,
                      char *buf, size_t cap);
 int run_stage_verify(run_state *st, gm_err *e);
+int run_verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
+                    double **Cx, double **Ca, gm_err *e);
 
 /* ---- run_outputs.c ---- */
 int run_out_path(const run_state *st, const char *suffix, char *buf,

@@ -160,8 +160,8 @@ static int vsum_add(run_state *st, int ev, const gm_bound_case_diag *cd,
  * the spacecraft modeset.  Returns the row count; *Cx, *Ca p x (L+S)
  * (ld p), allocated here (NULL and 0 rows when the map would exceed
  * VERIFY_MAX_MAP: the caller warns). */
-static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
-                       double **Cx, double **Ca, gm_err *e)
+int run_verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
+                    double **Cx, double **Ca, gm_err *e)
 {
     const gm_modeset *m = st->scm;
     size_t L = (size_t)st->rec.L, S = (size_t)st->S, N = L + S;
@@ -271,6 +271,27 @@ static int verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
     return GMSS_OK;
 }
 
+/* Issue 16: items whose bound is the response floor (run_bound.c
+ * resp_apply) are the envelope of the same coupled transient this stage
+ * integrates (alpha = 1 is it): their ratio is >= 1 by construction, no
+ * independent check.  Counted in the JSON and said in the log. */
+static void verify_by_resp(run_state *st, json_t *jcase, int kind, int nby,
+                           int n)
+{
+    if (!st->resp_Y)
+        return;
+    json_t *jk = json_object_get(jcase, run_vk_name[kind]);
+    if (jk)
+        run_js_set(st, jk, "set_by_response_floor", json_integer(nby));
+    if (nby > 0)
+        gm_logf(st->log, GMSS_LOG_NOTICE, "verification, event %s: %d of %d "
+                "%s bounds are the response floor (the tuning envelope of "
+                "this same coupled transient): their ratios are >= 1 by "
+                "construction, not an independent check (doc/bounds.md "
+                "\"Response floor\")", st->ev->name, nby, n,
+                run_vk_name[kind]);
+}
+
 /* Items of one case against the transient's peaks; JSON and vsum entries. */
 static int verify_case_items(run_state *st, int ev, int k,
                              const gm_resultset *rs, size_t p, size_t nm,
@@ -291,7 +312,7 @@ static int verify_case_items(run_state *st, int ev, int k,
        modeset's block order (bound.h) */
     if (nm > 0 && rs->nelemres == m->nelemres) {
         size_t r = 0;
-        int n = 0, negl = 0;
+        int n = 0, negl = 0, nby = 0;
         for (int32_t b = 0; b < m->nelemres; b++) {
             const gm_elemres *er = &m->elemres[b], *bb = &rs->elemres[b];
             int same = bb->nitem == er->nitem && bb->ncomp == er->ncomp;
@@ -309,6 +330,7 @@ static int verify_case_items(run_state *st, int ev, int k,
                 for (int32_t c = 0; c < er->ncomp; c++) {
                     if (bound_comp_nonlinear(er->comp[c]) != 0)
                         continue;
+                    double ry = st->resp_Y ? st->resp_Y[r] : NAN;
                     double pk = peak_y[r++];
                     double bd = same ? bb->value[(size_t)i * bb->ncomp + c]
                                      : NAN;
@@ -318,12 +340,15 @@ static int verify_case_items(run_state *st, int ev, int k,
                         negl++;
                         continue;
                     }
+                    nby += bd <= ry;
                     it[n++] = (vitem){bd, pk, bd / pk, er->eid[i],
                                       er->sub[i], b, c};
                 }
         }
         s = vsum_add(st, ev, cd, rs->subcase, VK_MEMBER, it, n, negl, jcase,
                      e);
+        if (!s)
+            verify_by_resp(st, jcase, VK_MEMBER, nby, n);
     }
     /* grid displacements and accelerations */
     for (int kind = VK_DISP; !s && kind <= VK_ACCEL && ng > 0; kind++) {
@@ -338,7 +363,10 @@ static int verify_case_items(run_state *st, int ev, int k,
         double cmax[6] = {0, 0, 0, 0, 0, 0};
         for (size_t q = 0; q < ng; q++)
             cmax[q % 6] = fmax(cmax[q % 6], pk[q]);
-        int n = 0, negl = 0;
+        int n = 0, negl = 0, nby = 0;
+        const double *ry = st->resp_Y
+                               ? st->resp_Y + nm + (kind == VK_ACCEL ? ng : 0)
+                               : NULL;
         for (int32_t j = 0; j < g->npoint; j++) {
             int32_t pi = gm_modeset_point_index(m, g->point[j].id);
             if (pi < 0)
@@ -352,10 +380,13 @@ static int verify_case_items(run_state *st, int ev, int k,
                     negl++;
                     continue;
                 }
+                nby += ry && bd <= ry[(size_t)pi * 6 + c];
                 it[n++] = (vitem){bd, y, bd / y, g->point[j].id, 0, 0, c};
             }
         }
         s = vsum_add(st, ev, cd, rs->subcase, kind, it, n, negl, jcase, e);
+        if (!s)
+            verify_by_resp(st, jcase, kind, nby, n);
     }
     /* issue 16: interface force and moment components; negligible below
        VERIFY_NEGLIGIBLE of the largest force (moment) peak */
@@ -368,7 +399,7 @@ static int verify_case_items(run_state *st, int ev, int k,
         double fmx[2] = {0, 0};
         for (size_t a = 0; a < nif; a++)
             fmx[st->icomp[a] >= 3] = fmax(fmx[st->icomp[a] >= 3], pk[a]);
-        int n = 0, negl = 0;
+        int n = 0, negl = 0, nby = 0;
         for (size_t a = 0; a < nif; a++) {
             int c = st->icomp[a];
             double bd = row[RUN_IFACE_BOUND + c];
@@ -378,10 +409,13 @@ static int verify_case_items(run_state *st, int ev, int k,
                 negl++;
                 continue;
             }
+            nby += st->resp_Y && bd <= st->resp_Y[nm + 2 * ng + a];
             it[n++] = (vitem){bd, pk[a], bd / pk[a], 0, 0, 0, c};
         }
         s = vsum_add(st, ev, cd, rs->subcase, VK_IFACE, it, n, negl, jcase,
                      e);
+        if (!s)
+            verify_by_resp(st, jcase, VK_IFACE, nby, n);
     }
     free(it);
     free(gmax);
@@ -547,7 +581,7 @@ int run_stage_verify(run_state *st, gm_err *e)
        their exact peaks through output maps of the coupled coordinates */
     size_t vp = 0, vnm = 0;
     double *vCx = NULL, *vCa = NULL, *vpeak = NULL;
-    int s = verify_maps(st, &vp, &vnm, &vCx, &vCa, e);
+    int s = run_verify_maps(st, &vp, &vnm, &vCx, &vCa, e);
     if (!s && vp > 0 && !(vpeak = gm_calloc_array(vp, sizeof(double))))
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     if (s) {
