@@ -2,6 +2,8 @@
  * run's state and the functions these files share are in run_priv.h. */
 #include "run_priv.h"
 
+#include "massive.h"
+
 int run_make_cases(run_state *st, gm_err *e)
 {
     static const struct {
@@ -249,6 +251,81 @@ static int run_iface_bounds(run_state *st, const gm_bound_sc *sc,
                 bound_comb_name(d->cd[k].cs.sc_rule), lb);
     }
     return GMSS_OK;
+}
+
+/* ---- issue 16: the response floor (doc/bounds.md "Response floor") ----
+ * Every member load, displacement, acceleration and interface force bound
+ * of this event's cases = max(rule bound, Y_r), Y the envelope RF-2 of the
+ * massive-mode floor's transients (core/massive.h) over the output rows of
+ * run_verify_maps.  Y at alpha = 1 is the exact coupled peak gmss verify
+ * computes, so these items are >= 1 x verify BY CONSTRUCTION: verify
+ * counts them (set_by_response_floor) and says so.  nr[4]: the items
+ * raised per kind (members, displacements, accelerations, interface). */
+static void resp_apply(run_state *st, size_t nm, int nr[4])
+{
+    const gm_modeset *m = st->scm;
+    const double *Y = st->resp_Y;
+    size_t ng = gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
+    int ncase = st->diag.ncase;
+    nr[0] = nr[1] = nr[2] = nr[3] = 0;
+    for (int k = 0; k < ncase; k++) {
+        gm_resultset *rs = &st->res.set[st->res.nset - ncase + k];
+        if (nm > 0 && rs->nelemres == m->nelemres) {
+            size_t r = 0;
+            for (int32_t b = 0; b < m->nelemres; b++) {
+                const gm_elemres *er = &m->elemres[b];
+                gm_elemres *bb = &rs->elemres[b];
+                int same = bb->nitem == er->nitem && bb->ncomp == er->ncomp &&
+                           bb->value;
+                for (int64_t i = 0; i < er->nitem; i++)
+                    for (int32_t c = 0; c < er->ncomp; c++) {
+                        if (bound_comp_nonlinear(er->comp[c]) != 0)
+                            continue;
+                        double y = Y[r++];
+                        double *v = same ? &bb->value[(size_t)i * bb->ncomp +
+                                                      (size_t)c]
+                                         : NULL;
+                        if (v && isfinite(*v) && y > *v) {
+                            *v = y;
+                            nr[0]++;
+                        }
+                    }
+            }
+        }
+        for (int32_t j = 0; ng > 0 && j < rs->ngridres; j++) {
+            gm_gridres *g = &rs->gridres[j];
+            int acc = g->quantity == GM_QTY_ACCELERATION;
+            if (!acc && g->quantity != GM_QTY_DISPLACEMENT)
+                continue;
+            const double *y = Y + nm + (acc ? ng : 0);
+            for (int32_t q = 0; q < g->npoint; q++) {
+                int32_t pi = gm_modeset_point_index(m, g->point[q].id);
+                if (pi < 0)
+                    continue;
+                for (int c = 0; c < 6; c++) {
+                    double *v = &g->value[(size_t)q * 6 + (size_t)c];
+                    double yy = y[(size_t)pi * 6 + (size_t)c];
+                    if (isfinite(*v) && yy > *v) {
+                        *v = yy;
+                        nr[1 + acc]++;
+                    }
+                }
+            }
+        }
+        for (int r = 0; st->ngrid == 1 && st->iface && r < st->niface; r++) {
+            double *row = st->iface + (size_t)r * RUN_IFACE_COLS;
+            if ((int)row[0] != rs->subcase)
+                continue;
+            for (int a = 0; a < st->ni; a++) {
+                double *v = &row[RUN_IFACE_BOUND + st->icomp[a]];
+                double yy = Y[nm + 2 * ng + (size_t)a];
+                if (isfinite(*v) && yy > *v) {
+                    *v = yy;
+                    nr[3]++;
+                }
+            }
+        }
+    }
 }
 
 static void js_iface(run_state *st, json_t *jcase, const double *row)
@@ -516,6 +593,51 @@ int run_stage_bound(run_state *st, gm_err *e)
         o.massive_cp = &mcp;
         o.massive_F = mF;
     }
+    /* issue 16: the response floor records the verify maps' outputs in
+       the same transients (resp_apply) */
+    size_t rnm = 0;
+    double *rCx = NULL, *rCa = NULL;
+    gm_massive_map rmap;
+    free(st->resp_Y);
+    st->resp_Y = NULL;
+    st->resp_p = 0;
+    if (c->response_floor && !o.massive_floor) {
+        free(mF);
+        free(mOm);
+        free(w1v0);
+        free(dQdd);
+        return gm_err_set(e, GMSS_E_ARG, "[bounds] response_floor = on needs "
+                          "massive_floor = on (it records the massive-mode "
+                          "floor's transients)");
+    }
+    if (c->response_floor && st->scm) {
+        size_t rp = 0;
+        int s0 = run_verify_maps(st, &rp, &rnm, &rCx, &rCa, e);
+        if (!s0 && rp > 0 &&
+            !(st->resp_Y = gm_calloc_array(rp, sizeof(double))))
+            s0 = gm_err_set(e, GMSS_E_NOMEM, "out of memory (response "
+                            "floor, %zu rows)", rp);
+        if (s0) {
+            free(rCx);
+            free(rCa);
+            free(mF);
+            free(mOm);
+            free(w1v0);
+            free(dQdd);
+            return gm_err_prefix(e, "bounds (event %s): response floor: ",
+                                 st->ev->name);
+        }
+        if (rp == 0)
+            gm_logf(st->log, GMSS_LOG_WARNING, "bounds, event %s: "
+                    "response_floor = on: the output map is too large (or "
+                    "empty): no response floor", st->ev->name);
+        st->resp_p = rp;
+        rmap = (gm_massive_map){rp, rCx, rCa, rp};
+        if (rp > 0) {
+            o.massive_map = &rmap;
+            o.massive_Y = st->resp_Y;
+        }
+    }
     bound_diag_free(&st->diag);
     int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
                       &st->diag, e);
@@ -523,6 +645,8 @@ int run_stage_bound(run_state *st, gm_err *e)
     free(mOm);
     free(w1v0);
     free(dQdd);
+    free(rCx);
+    free(rCa);
     if (s && st->nwr > 0 && strstr(e->msg, "f_l/f_s"))
         gm_err_prefix(e, "[bounds] weights: table %s: ", c->weights_table);
     else if (s && st->nws > 0 && strstr(e->msg, "weight"))
@@ -544,6 +668,23 @@ int run_stage_bound(run_state *st, gm_err *e)
     if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
         return s;
     const gm_bound_diag *d = &st->diag;
+    if (st->resp_Y) {
+        int nr[4];
+        resp_apply(st, rnm, nr);
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s: the response "
+                "floor (the massive-mode floor's coupled transients, "
+                "spacecraft frequencies x 1, %.3g, %.3g) raised %d member "
+                "loads, %d displacements, %d accelerations, %d interface "
+                "forces over %d cases; those items are the exact coupled "
+                "peaks gmss verify compares with (>= 1 x verify by "
+                "construction)", st->ev->name, 1 - o.massive_detune,
+                1 + o.massive_detune, nr[0], nr[1], nr[2], nr[3], d->ncase);
+        json_t *jr = run_js_obj(st, st->jev, "response_floor");
+        run_js_set(st, jr, "members", json_integer(nr[0]));
+        run_js_set(st, jr, "displacements", json_integer(nr[1]));
+        run_js_set(st, jr, "accelerations", json_integer(nr[2]));
+        run_js_set(st, jr, "interface_force", json_integer(nr[3]));
+    }
     /* The absolute accelerations of the interface grid itself are the
        interface acceleration the truncation term carries (core/bound.c:
        at interface DOFs the term is Rdd_i), the M0-loaded LV's, not the
