@@ -65,21 +65,39 @@ JOBS = [
     ("rel", {"spacecraft_modes": "newsc_modes.pch",
              "form": "paper,exact,srs-coupled",
              "combine_lv": "abs,rss,qs+rss", "combine_sc": "abs,rss,cqc,dsc"},
-     "base_floor = off\nmassive_floor = off"),
+     "base_floor = off\nmassive_floor = off\nresponse_floor = off"),
     ("abs", {"spacecraft_modes": "newsc_modes.op2",
              "form": "paper,exact,srs-coupled",
              "combine_lv": "abs,rss", "combine_sc": "abs,rss,cqc,dsc"},
-     "base_floor = off\nmassive_floor = off"),
+     "base_floor = off\nmassive_floor = off\nresponse_floor = off"),
     ("abs+floor", {"spacecraft_modes": "newsc_modes.op2",
                    "form": "paper,exact,srs-coupled",
                    "combine_lv": "abs,rss", "combine_sc": "abs,rss,cqc,dsc"},
-     "base_floor = on\nmassive_floor = off"),
+     "base_floor = on\nmassive_floor = off\nresponse_floor = off"),
     # issue 16, the massive-mode floor (doc/bounds.md): the job default
     ("abs+floor+massive", {"spacecraft_modes": "newsc_modes.op2",
                            "form": "paper,exact,srs-coupled",
                            "combine_lv": "abs,rss", "combine_sc": "abs,rss,cqc,dsc"},
-     "base_floor = on\nmassive_floor = on"),
+     "base_floor = on\nmassive_floor = on\nresponse_floor = off"),
+    # issue 16, session 11: the response floor (doc/bounds.md "Response
+    # floor"): every member load, displacement, acceleration and interface
+    # force >= the massive-mode floor's transients' peaks
+    ("abs+floors+response", {"spacecraft_modes": "newsc_modes.op2",
+                             "form": "paper,srs-coupled",
+                             "combine_lv": "abs,rss",
+                             "combine_sc": "abs,rss,cqc,dsc"},
+     "base_floor = on\nmassive_floor = on\nresponse_floor = on"),
+    ("abs+massive+response", {"spacecraft_modes": "newsc_modes.op2",
+                              "form": "paper,srs-coupled",
+                              "combine_lv": "abs,rss",
+                              "combine_sc": "abs,rss,cqc,dsc"},
+     "base_floor = off\nmassive_floor = on\nresponse_floor = on"),
 ]
+# the jobs whose bounds are also compared with the sample generator's
+# physical references (ref_coupled_*.csv: the assembled physical model's
+# own exact transient, no recovered LV modes): the independent evidence
+PHYS_JOBS = ("abs+floor+massive", "abs+floors+response",
+             "abs+massive+response")
 KINDS = [("q_s", "q_s"), ("q_s_massive", "q_s (≥ 0.5 % mass)"),
          ("members", "member loads"), ("displacements", "displacements"),
          ("accelerations", "accelerations"),
@@ -134,6 +152,69 @@ def read_items(path):
     return out
 
 
+def read_phys(d):
+    """The sample generator's physical references of problem dir d (the
+    assembled model's exact coupled transient, samples/README.md):
+    ({(eid, comp): peak}, {comp 1..6: peak}, {mode: peak}, interface grid)
+    or None when absent."""
+    try:
+        mem, acc, qs = {}, {}, {}
+        with open(os.path.join(d, "ref_coupled_member_peaks.csv")) as f:
+            rows = [l for l in f if not l.startswith("#")]
+        for r in csv.DictReader(rows):
+            for k, v in r.items():
+                if k.startswith("peak_"):
+                    mem[(int(r["eid"]), k[5:])] = float(v)
+        with open(os.path.join(d, "ref_coupled_iface_accel.csv")) as f:
+            rows = [l for l in f if not l.startswith("#")]
+        for r in csv.DictReader(rows):
+            acc[int(r["comp"])] = float(r["peak_abs_accel"])
+        with open(os.path.join(d, "ref_coupled_qs_peaks.csv")) as f:
+            rows = [l for l in f if not l.startswith("#")]
+        for r in csv.DictReader(rows):
+            qs[int(r["mode"])] = float(r["peak_abs_q"])
+        ig = int(re.search(r"(?m)^interface_grid\s*=\s*(\d+)",
+                           open(os.path.join(d, "sample.ini")).read()).group(1))
+        return mem, acc, qs, ig
+    except (OSError, KeyError, ValueError, AttributeError):
+        return None
+
+
+def phys_ratios(d, csvp):
+    """{(form, lv, sc): {"members": [(ratio, item)], "iface_acc": [...],
+    "q_s_massive": [...]}}: bounds of the verify CSV over the physical
+    references (None without them)."""
+    ph = read_phys(d)
+    if ph is None:
+        return None
+    mem, acc, qs, ig = ph
+    comps = ["T1", "T2", "T3", "R1", "R2", "R3"]
+    out = {}
+    with open(csvp) as f:
+        for r in csv.DictReader(f):
+            key = (r["form"], r["lv_rule"], r["sc_rule"])
+            o = out.setdefault(key, {"members": [], "iface_acc": [],
+                                     "q_s_massive": []})
+            b = float(r["bound"])
+            if r["kind"] == "members":
+                pk = mem.get((int(r["id"]), r["component"]))
+                if pk:
+                    o["members"].append((b / pk, r["item"]))
+            elif r["kind"] == "accelerations" and int(r["id"]) == ig:
+                pk = acc.get(comps.index(r["component"]) + 1)
+                if pk:
+                    o["iface_acc"].append((b / pk, r["item"]))
+            elif (r["kind"] == "q_s" and r["mass_share"] and
+                  float(r["mass_share"]) >= MASS_SHARE):
+                pk = qs.get(int(r["id"]))
+                if pk:
+                    o["q_s_massive"].append((b / pk, r["item"]))
+    for o in out.values():
+        for v in o.values():
+            v.sort()
+    return out
+
+
 def stats(items, ref=None, massive=False):
     """ratios of one kind: [(ratio, item)] ascending; with ref (the same
     kind's items of another run), bound / ref peak."""
@@ -184,6 +265,9 @@ def main():
         elif a == "--problems":  # a comma list of variants (default: all)
             keep = args.pop(0).split(",")
             PROBLEMS[:] = [p for p in PROBLEMS if p[0] in keep]
+        elif a == "--jobs":  # a comma list of job names (default: all)
+            keepj = args.pop(0).split(",")
+            JOBS[:] = [j for j in JOBS if j[0] in keepj]
         else:
             sys.exit(__doc__)
     tmp = None
@@ -220,7 +304,8 @@ def main():
             csvp = os.path.join(d, "cons_%s_%s_verify.csv" %
                                 (name.replace("+", "_"), ev["event"]))
             info["jobs"][name] = {"summary": summary,
-                                  "items": read_items(csvp)}
+                                  "items": read_items(csvp),
+                                  "phys": phys_ratios(d, csvp)}
             info["warnings"].update(l.strip() for l in vlog.splitlines()
                                     if "warning" in l)
         results.append(info)
@@ -228,6 +313,91 @@ def main():
     write_doc(out, results, version)
     if tmp:
         tmp.cleanup()
+
+
+def write_summary(w, results):
+    """Issue 16: where the member-load medians come from, and the
+    candidates over all problems (generated)."""
+    probs = [r for r in results if r["variant"] != "truncated"]
+    if not probs:
+        return
+
+    def med(r, job, key, kind="members"):
+        it = r["jobs"].get(job, {}).get("items", {}).get(key, {})
+        rs = stats(it.get("q_s" if kind == "q_s_massive" else kind, {}),
+                   None, kind == "q_s_massive")
+        return rs[len(rs) // 2][0] if rs else float("nan")
+
+    w("")
+    w("## Where the member-load medians come from (generated)")
+    w("")
+    w("Median of bound / exact peak over the member loads, paper form. "
+      "*none*: job *abs* (no floor); *+base*: *abs+floor*; *+both*: "
+      "*abs+floor+massive*. The factor of ABS over LV modes is ABS/ABS "
+      "over RSS/ABS, that of ABS over spacecraft modes ABS/ABS over "
+      "ABS/RSS, that of the floors *+both* over *none*.")
+    w("")
+    w("| problem | ABS/ABS none | RSS/ABS none | ABS/RSS none | RSS/RSS none "
+      "| ABS/ABS +base | ABS/ABS +both | RSS/RSS +both | LV ABS factor | "
+      "SC ABS factor | floors factor (ABS/ABS) | floors factor (RSS/RSS) |")
+    w("|---|" + "---|" * 11)
+    for r in probs:
+        a = {k: med(r, j, ("paper",) + k2) for k, (j, k2) in {
+            "aa": ("abs", ("ABS", "ABS")), "ra": ("abs", ("RSS", "ABS")),
+            "ar": ("abs", ("ABS", "RSS")), "rr": ("abs", ("RSS", "RSS")),
+            "aab": ("abs+floor", ("ABS", "ABS")),
+            "aam": ("abs+floor+massive", ("ABS", "ABS")),
+            "rrm": ("abs+floor+massive", ("RSS", "RSS"))}.items()}
+        w("| %s | %s |" % (r["variant"], " | ".join("%.3g" % x for x in (
+            a["aa"], a["ra"], a["ar"], a["rr"], a["aab"], a["aam"],
+            a["rrm"], a["aa"] / a["ra"], a["aa"] / a["ar"],
+            a["aam"] / a["aa"], a["rrm"] / a["rr"]))))
+    cands = []
+    for name in PHYS_JOBS:
+        keys = []
+        for r in probs:
+            for k in r["jobs"].get(name, {}).get("items", {}):
+                if k not in keys:
+                    keys.append(k)
+        cands += [(name, k) for k in keys]
+    if not cands:
+        return
+    w("")
+    w("## Candidates for the recommended analysis over the problems "
+      "(generated)")
+    w("")
+    w("Per problem: member-load median of bound / `gmss verify` peak; "
+      "then the items below 1 against verify over q_s (≥ 0.5 %% mass), "
+      "member loads, displacements, accelerations and interface forces; "
+      "then the smallest member-load ratio against the physical model "
+      "(`ref_coupled_member_peaks.csv`). Problems: %s." %
+      ", ".join(r["variant"] for r in probs))
+    w("")
+    w("| job | form | LV | SC | " + " | ".join(r["variant"] for r in probs) +
+      " | largest median |")
+    w("|---|---|---|---|" + "---|" * (len(probs) + 1))
+    for name, key in cands:
+        cells, worst = [], 0.0
+        for r in probs:
+            jb = r["jobs"].get(name)
+            if not jb or key not in jb["items"]:
+                cells.append("-")
+                continue
+            m = med(r, name, key)
+            worst = max(worst, m)
+            below = 0
+            for kind in ("q_s_massive", "members", "displacements",
+                         "accelerations", "interface_force"):
+                k2 = "q_s" if kind == "q_s_massive" else kind
+                below += sum(1 for x in stats(jb["items"][key].get(k2, {}),
+                                              None, kind == "q_s_massive")
+                             if x[0] < 1)
+            pm = "-"
+            if jb["phys"] and key in jb["phys"] and jb["phys"][key]["members"]:
+                pm = "%.3g" % jb["phys"][key]["members"][0][0]
+            cells.append("%.3g; %d; %s" % (m, below, pm))
+        w("| %s | %s | %s | %s | %s | %.3g |" % (name, key[0], key[1], key[2],
+                                                " | ".join(cells), worst))
 
 
 def write_doc(path, results, version):
@@ -271,7 +441,7 @@ def write_doc(path, results, version):
         w("")
         w("## %s — %s" % (r["variant"], r["what"]))
         w("")
-        s0 = r["jobs"]["rel"]["summary"]
+        s0 = r["jobs"][JOBS[0][0]]["summary"]
         v = s0["events"][0]["verify"]
         w("New-SC mass x %.6g, stiffness x %.6g; mass ratio "
           "‖M_ii‖_F/‖M_RR‖_F = %.4g; spacecraft mass %.6g kg, %d modes. "
@@ -321,10 +491,28 @@ def write_doc(path, results, version):
         for name, key, wc in worst_rows:
             w("| %s | %s | %s | %s | %s |" % (name, key[0], key[1], key[2],
                                               " | ".join(wc)))
+        prow = [(name, key, r["jobs"][name]["phys"][key])
+                for name in PHYS_JOBS if name in r["jobs"] and
+                r["jobs"][name]["phys"] for key in r["jobs"][name]["phys"]]
+        if prow and not use_ref:
+            w("")
+            w("Against the physical model (the generator's "
+              "`ref_coupled_*.csv`: the assembled model's own exact coupled "
+              "transient, no recovered LV modes — independent of `gmss "
+              "verify` and of the response floor):")
+            w("")
+            w("| job | form | LV rule | SC rule | q_s (≥ 0.5 % mass) | "
+              "member loads | interface grid absolute accelerations |")
+            w("|---|---|---|---|---|---|---|")
+            for name, key, o in prow:
+                w("| %s | %s | %s | %s | %s | %s | %s |" % (
+                    name, key[0], key[1], key[2], fmt(o["q_s_massive"]),
+                    fmt(o["members"]), fmt(o["iface_acc"])))
         if r["warnings"]:
             w("")
             w("Warnings of the runs: " + " ".join(
                 "`%s`" % x for x in sorted(r["warnings"])))
+    write_summary(w, results)
     w("")
     # the hand-written analysis after MARKER is kept from the existing file
     tail = ""
