@@ -1125,23 +1125,32 @@ static void job_defaults(gm_job *j)
     j->alpha_max = 1.1;
     j->alpha_step = 0.005;
     j->local_tolerance = 0.10;
-    /* the recommended analysis (issue 16, doc/conservatism.md): ABS over
-       LV modes and over spacecraft modes, the only rules measured to bound
-       every member load and displacement on the problems where the method
-       holds (RSS over s left up to 30 % of member loads below 1) */
+    /* the recommended analysis (issue 16, session 11, doc/conservatism.md
+       "The recommended analysis"): ABS over LV modes (RSS over l left q_s
+       of massive modes below the physical model's peaks, the sample's
+       mode 6 at 0.991), RSS over spacecraft modes with the response floor
+       (every member load, displacement, acceleration and interface force
+       >= the coupled transient's envelope: 0 items below 1 x verify on 7
+       problems, member loads >= 1.02 x the physical model; member-load
+       medians 2.16 default, 2.19 inertia, 2.56 offset, 2.71 cutoff, 5.94
+       tuned, 9.25 resonant against ABS / ABS's 5.01 .. 23.2) */
     j->combine_lv = JOB_COMBINE_ABS;
-    j->combine_sc = JOB_COMBINE_ABS;
+    j->combine_sc = JOB_COMBINE_RSS;
     j->weight = -1;
     j->weight_sc = -1;
     j->truncation = 1;
     j->interface_acc = JOB_IFACE_ACC_MAX;
-    j->base_floor = 1; /* the recommended analysis (issue 16): measured to
-                          lift the tuned problem's displacements (0.68 ->
-                          1.24) and the heavy one's member loads (0.949 ->
-                          1.37) above 1 under ABS / ABS */
+    j->base_floor = 0; /* issue 16, session 11: off in the recommended
+                          analysis: with the response floor it only raised
+                          the member-load medians (paper ABS / RSS: 2.16 ->
+                          2.62 default, 5.94 -> 9.53 tuned, 19.3 -> 61.3
+                          heavy); it stays available by name */
     j->massive_floor = 1; /* issue 16: measured to bound q_s of every mode
                              with >= 0.5 % of the mass on 7 problems
                              (doc/conservatism.md "Massive-mode floor") */
+    j->response_floor = 1; /* issue 16, session 11: doc/bounds.md
+                              "Response floor" (>= verify by construction;
+                              the physical model is the evidence) */
     j->ltm_accel = 1;
     j->gpwg_check = JOB_GPWG_WARN;
     j->units = JOB_UNITS_UNSTATED;
