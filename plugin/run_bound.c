@@ -419,7 +419,10 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
            a correction.  Absolute accelerations (rigid-body data,
            truncation on) add phi_R Rdd_i and bounded on the cut-off. */
         int absacc = st->c->truncation && sc->phi_R_pt;
-        if (!absacc && sc->modes && gm_modeset_has_shapes(sc->modes)) {
+        /* with the response floor these bounds are >= the coupled
+           transient envelope (resp_apply): no warning */
+        if (!absacc && !st->resp_Y && sc->modes &&
+            gm_modeset_has_shapes(sc->modes)) {
             int amax = 0;
             for (int a = 1; a < ni; a++)
                 if (fabs(Rdd0[a]) > fabs(Rdd0[amax]))
@@ -601,16 +604,11 @@ int run_stage_bound(run_state *st, gm_err *e)
     free(st->resp_Y);
     st->resp_Y = NULL;
     st->resp_p = 0;
-    if (c->response_floor && !o.massive_floor) {
-        free(mF);
-        free(mOm);
-        free(w1v0);
-        free(dQdd);
-        return gm_err_set(e, GMSS_E_ARG, "[bounds] response_floor = on needs "
-                          "massive_floor = on (it records the massive-mode "
-                          "floor's transients)");
-    }
-    if (c->response_floor && st->scm) {
+    if (c->response_floor && !o.massive_floor)
+        gm_logf(st->log, GMSS_LOG_NOTICE, "bounds, event %s: no response "
+                "floor: it records the massive-mode floor's transients, and "
+                "massive_floor = off", st->ev->name);
+    if (c->response_floor && o.massive_floor && st->scm) {
         size_t rp = 0;
         int s0 = run_verify_maps(st, &rp, &rnm, &rCx, &rCa, e);
         if (!s0 && rp > 0 &&
@@ -692,8 +690,12 @@ int run_stage_bound(run_state *st, gm_err *e)
        problem of doc/conservatism.md (3.4e-9 in R1, 0.023 in R2, 0.055 in
        T3 on the sample; the coupled T3 peak is 18 x the M0-loaded one).
        The method has no bound of the coupled interface acceleration, so
-       this is a warning, not a correction. */
-    if (c->truncation && sc.phi_R_pt && st->ngrid == 1 && st->scm)
+       this is a warning, not a correction.  With the response floor
+       (above) they are the envelope of the coupled transient: no warning
+       (measured 1.01 - 1.91 x the sample's physical-model peaks,
+       doc/conservatism.md). */
+    if (!st->resp_Y && c->truncation && sc.phi_R_pt && st->ngrid == 1 &&
+        st->scm)
         for (int32_t p = 0; p < st->scm->npoint; p++)
             if (st->scm->point[p].id == c->interface_grid) {
                 gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s: the "
