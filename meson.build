@@ -125,6 +125,11 @@ python3 = find_program('python3')
 sample_ini_h = custom_target('sample_ini_h',
   input : ['samples/sample.ini', 'plugin/embed.py'], output : 'sample_ini.h',
   command : [python3, '@INPUT1@', '@INPUT0@', '@OUTPUT@', 'gm_sample_ini'])
+# samples/sample_seed.ini: the sample with the seed's rules (issue 16)
+sample_seed_ini_h = custom_target('sample_seed_ini_h',
+  input : ['samples/sample_seed.ini', 'plugin/embed.py'],
+  output : 'sample_seed_ini.h',
+  command : [python3, '@INPUT1@', '@INPUT0@', '@OUTPUT@', 'gm_sample_seed_ini'])
 
 version_script = meson.current_source_dir() / 'plugin' / 'gmss.map'
 lib_link_args = ['-Wl,--version-script=' + version_script,
@@ -144,7 +149,7 @@ jansson_dep = dependency('jansson', required : false)
 if not jansson_dep.found()
   error('libjansson not found: apt-get install libjansson-dev')
 endif
-libgmss = shared_library('gmss', plugin_sources + [sample_ini_h],
+libgmss = shared_library('gmss', plugin_sources + [sample_ini_h, sample_seed_ini_h],
   include_directories : inc, dependencies : deps + [jansson_dep],
   link_whole : gmss_internal,
   version : '1.0.0', soversion : '1',

@@ -23,6 +23,7 @@
 #include "run.h"
 #include "sample.h"
 #include "sample_ini.h"
+#include "sample_seed_ini.h"
 #include "sample_write.h"
 #include "srs.h"
 #include "stages.h"
@@ -1281,6 +1282,16 @@ static gmss_status demo_impl(gmss_session *s, const char *dir,
     if (gm_textout_open(&w, path, &e))
         return fail_err(&e);
     fputs(gm_sample_ini, w.fp);
+    if (gm_textout_commit(&w, &e))
+        return fail_err(&e);
+    /* issue 16: the seed's rules beside it (samples/sample_seed.ini) */
+    char sp[4096];
+    n = snprintf(sp, sizeof sp, "%s/sample_seed.ini", dir);
+    if (n < 0 || (size_t)n >= sizeof sp)
+        return fail(GMSS_E_ARG, "gmss_demo: directory name too long");
+    if (gm_textout_open(&w, sp, &e))
+        return fail_err(&e);
+    fputs(gm_sample_seed_ini, w.fp);
     if (gm_textout_commit(&w, &e))
         return fail_err(&e);
     gm_job job;
