@@ -168,10 +168,42 @@ static void test_sample(void)
     snprintf(want, sizeof want, "%s/event_qdot.csv", dir);
     CHECK(j.n_events == 1 && strcmp(j.events[0].qdot, want) == 0,
           "event qdot path");
-    CHECK(j.forms == (JOB_FORM_PAPER | JOB_FORM_SRS_COUPLED),
-          "form = paper,srs-coupled");
-    CHECK(j.combine_lv == (JOB_COMBINE_RSS | JOB_COMBINE_QS_RSS) &&
-          j.combine_sc == JOB_COMBINE_RSS, "combine lists");
+    /* issue 16 (session 11): the sample names no form or rule, so it runs
+       the recommended analysis of doc/job-file.md: paper, ABS over LV
+       modes, RSS over spacecraft modes, the massive-mode and response
+       floors on, the base-drive floor off */
+    CHECK(j.forms == JOB_FORM_PAPER && j.line[JOB_K_FORM] == 0,
+          "form defaults to paper");
+    CHECK(j.combine_lv == JOB_COMBINE_ABS &&
+              j.combine_sc == JOB_COMBINE_RSS &&
+              j.line[JOB_K_COMBINE_LV] == 0 && j.line[JOB_K_COMBINE_SC] == 0,
+          "combine_lv = abs, combine_sc = rss by default");
+    CHECK(j.base_floor == 0 && j.massive_floor == 1 && j.response_floor == 1,
+          "floors: base off, massive and response on by default");
+    {
+        /* the seed's rules stay available: samples/sample_seed.ini */
+        char sp[512];
+        snprintf(sp, sizeof sp, "%s/samples/sample_seed.ini",
+                 src ? src : "..");
+        char *st = read_text(sp); /* read_text's buffer is the sample's:
+                                     keep a copy of it */
+        st = st ? strdup(st) : NULL;
+        read_text(p);
+        gm_job js;
+        gm_err es;
+        int rs = st ? job_parse_string(st, "sample_seed.ini", dir, &js, &es)
+                    : -1;
+        CHECK(rs == GMSS_OK &&
+                  js.forms == (JOB_FORM_PAPER | JOB_FORM_SRS_COUPLED) &&
+                  js.combine_lv == (JOB_COMBINE_RSS | JOB_COMBINE_QS_RSS) &&
+                  js.combine_sc == JOB_COMBINE_RSS && js.base_floor == 1 &&
+                  js.massive_floor == 1 && js.response_floor == 0,
+              "sample_seed.ini: paper,srs-coupled x rss,qs+rss x rss, the "
+              "session-10 floors (%s)", rs ? (st ? es.msg : sp) : "ok");
+        if (rs == GMSS_OK)
+            job_free(&js);
+        free(st);
+    }
     CHECK(j.lv_damping == 0.01 && !j.lv_damping_table, "lv_damping 0.01");
     CHECK(j.m0 == JOB_M0_DUMMY && j.route == JOB_ROUTE_FORCING &&
           j.srs_damping_spacecraft && j.srs_points == 50,
@@ -214,8 +246,10 @@ static void test_sample(void)
               != NULL, "alpha_min shown as not used");
     CHECK(strstr(eff, "; spacecraft_k = (none) (default)") != NULL,
           "absent optional input shown");
-    CHECK(strstr(eff, "\nform = paper,srs-coupled\n") != NULL,
-          "list printed");
+    CHECK(strstr(eff, "\nform = paper ; (default)\n") != NULL &&
+              strstr(eff, "\ncombine_sc = rss ; (default)\n") != NULL &&
+              strstr(eff, "\nresponse_floor = on ; (default)\n") != NULL,
+          "the recommended analysis printed as defaults");
     CHECK(strstr(eff, "\n[event thrust]\nqddot = ") != NULL,
           "event section printed");
     char small[16];

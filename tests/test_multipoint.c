@@ -1500,7 +1500,11 @@ static void check_job(const int comps[4], int with_errors)
              put_hist(dir, "ev_q.csv", C, nt, dt, q);
     static const char bounds_b[] = "form = paper,srs-coupled\n"
                                    "combine_lv = rss,abs\n"
-                                   "combine_sc = rss,abs\n";
+                                   "combine_sc = rss,abs\n"
+                                   /* the core chain below has the
+                                      base-drive floor (off by default
+                                      since session 11) */
+                                   "base_floor = on\n";
     if (!rc)
         rc = write_job(dir, "job_a.ini", grids, MP_JOB_ZETA_NONE, "sc_a.csv",
                        "truncation = off\n") ||
