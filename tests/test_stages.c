@@ -114,7 +114,8 @@ static void set_opt(gmss_options *o, const char *sec, const char *k,
           gmss_last_error());
 }
 
-/* the options of samples/sample.ini's [recovery], [srs], [bounds] */
+/* the options of samples/sample_seed.ini's [recovery], [srs], [bounds]
+ * (the seed's rules; sample.ini runs the recommended analysis, one case) */
 static gmss_options *sample_options(void) {
     gmss_options *o = NULL;
     CHECK_CALL(gst_ = gmss_options_create(&o), gst_ == GMSS_OK,
@@ -130,6 +131,9 @@ static gmss_options *sample_options(void) {
     set_opt(o, "bounds", "tuning", "none");
     set_opt(o, "bounds", "combine_lv", "rss,qs+rss");
     set_opt(o, "bounds", "combine_sc", "rss");
+    set_opt(o, "bounds", "base_floor", "on");
+    set_opt(o, "bounds", "massive_floor", "on");
+    set_opt(o, "bounds", "response_floor", "off");
     return o;
 }
 
@@ -313,9 +317,9 @@ int main(void) {
     gmss_session_set_param(s, GMSS_PARAM_THREADS, 2);
     CHECK_CALL(gst_ = gmss_sample_write(s, dir), gst_ == GMSS_OK,
                "sample written (%s)", gmss_last_error());
-    snprintf(ini, sizeof ini, "%s/samples/sample.ini", root);
+    snprintf(ini, sizeof ini, "%s/samples/sample_seed.ini", root);
     snprintf(job, sizeof job, "%s/sample.ini", dir);
-    CHECK(copy_file(ini, job) == 0, "sample.ini copied");
+    CHECK(copy_file(ini, job) == 0, "sample_seed.ini copied");
 
     /* 1. the job: the whole chain, then gmss srs's tables */
     const char *sum = NULL;
