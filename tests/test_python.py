@@ -232,10 +232,11 @@ class Sample(unittest.TestCase):
         cls.stages = []
         cls.s.progress = lambda st, fr: cls.stages.append((st, fr)) and False
         gmss.sample_write(d, session=cls.s)
-        # the job the demo writes (samples/sample.ini, built into the
-        # library): gmss demo would also run the verification (slower)
+        # the seed's job the demo writes (samples/sample_seed.ini, built
+        # into the library; its 4 cases: sample.ini runs the recommended
+        # analysis, one case): gmss demo would also run the verification
         src = os.environ.get("GMSS_SOURCE_ROOT", "")
-        with open(os.path.join(src, "samples", "sample.ini")) as fi, \
+        with open(os.path.join(src, "samples", "sample_seed.ini")) as fi, \
                 open(os.path.join(d, "sample.ini"), "w") as fo:
             fo.write(fi.read())
         cls.summary = gmss.run_job(os.path.join(d, "sample.ini"),
@@ -438,19 +439,20 @@ class Stages(unittest.TestCase):
         cls.s = gmss.Session(threads=2)
         gmss.sample_write(d, session=cls.s)
         src = os.environ.get("GMSS_SOURCE_ROOT", "")
-        with open(os.path.join(src, "samples", "sample.ini")) as fi, \
+        with open(os.path.join(src, "samples", "sample_seed.ini")) as fi, \
                 open(os.path.join(d, "sample.ini"), "w") as fo:
             fo.write(fi.read())
         cls.job = os.path.join(d, "sample.ini")
         gmss.run_job(cls.job, session=cls.s)
-        # the sample job's [recovery], [srs], [bounds]
+        # the seed job's [recovery], [srs], [bounds]
         cls.opts = gmss.Options(
             recovery={"m0": "dummy", "recovered_damping": "table",
                       "lv_damping": 0.01, "route": "forcing"},
             srs={"damping": "spacecraft", "points": 50},
             bounds={"form": ["paper", "srs-coupled"], "v0": "srs",
                     "tuning": "none", "combine_lv": "rss,qs+rss",
-                    "combine_sc": "rss"})
+                    "combine_sc": "rss", "base_floor": "on",
+                    "massive_floor": "on", "response_floor": "off"})
         lv0 = gmss.LVModes.from_job(cls.job, session=cls.s)
         cls.lva = lv0.arrays()
         cls.sca = gmss.Spacecraft.from_job(cls.job, session=cls.s).arrays()
