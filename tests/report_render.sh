@@ -79,6 +79,11 @@ t0=$(date +%s)
 ok $? "gmss demo wrote the sample and its report"
 report="$out/demo/gmss_sample.html"
 [ -s "$report" ]; ok $? "demo report $report"
+# issue 16: the demo's sample.ini runs the recommended analysis (one case,
+# nothing below 1); the checks below pin the seed job's 4 cases and its
+# ratios below 1: its verify run rewrites the same report
+"$exe" verify "$out/demo/sample_seed.ini" >>"$out/demo.log" 2>&1
+ok $? "gmss verify of the seed job (samples/sample_seed.ini) rewrote the report"
 
 # the same job with a 3-step global tuning, the report only, and a title
 # that must be shown as text
@@ -87,7 +92,7 @@ sed -e 's/^tuning = none$/tuning = global\nalpha_min = 0.99\nalpha_max = 1.01\na
     -e 's/^title = .*/title = Tuned <script>alert(1)<\/script> \& co\nunits = SI/' \
     -e 's/^basename = .*/basename = tuned/' \
     -e 's/^op2 = yes$/op2 = no/' -e 's/^hdf5 = yes$/hdf5 = no/' \
-    -e 's/^punch = yes$/punch = no/' "$out/demo/sample.ini" >"$tuned"
+    -e 's/^punch = yes$/punch = no/' "$out/demo/sample_seed.ini" >"$tuned"
 "$exe" run "$tuned" >"$out/tuned.log" 2>&1
 ok $? "gmss run of the job with tuning = global (3 factors)"
 [ -s "$out/demo/tuned.html" ]; ok $? "tuned report written"
