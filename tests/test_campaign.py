@@ -76,6 +76,9 @@ form = paper, srs-coupled
 v0 = srs
 combine_lv = rss, qs+rss
 combine_sc = rss
+base_floor = on
+massive_floor = on
+response_floor = off
 
 [lv d1]
 composite_modes = default/composite_modes.pch
@@ -326,10 +329,11 @@ class CampaignTest(unittest.TestCase):
             self.assertEqual(r["status"], "ok", r)
 
     def test_job_equals_sample_job(self):
-        # the sample's own job file (samples/sample.ini, the one `gmss
-        # demo` writes), one thread as the campaign's jobs, outputs
-        # elsewhere: run by the gmss command
-        src = os.path.join(SOURCE, "samples", "sample.ini")
+        # the sample's seed job file (samples/sample_seed.ini, which `gmss
+        # demo` writes beside sample.ini: the campaign's [bounds] are its
+        # seed rules and floors), one thread as the campaign's jobs,
+        # outputs elsewhere: run by the gmss command
+        src = os.path.join(SOURCE, "samples", "sample_seed.ini")
         with open(src) as f:
             text = f.read()
         self.assertIn("combine_sc = rss\n", text)

@@ -782,7 +782,9 @@ static int write_bad_job(const char *ddir, const char *name,
                          const char *from, const char *to)
 {
     char p[700];
-    snprintf(p, sizeof p, "%s/sample.ini", ddir);
+    /* the seed's job (samples/sample_seed.ini: it names the form, the
+       rules and the tuning these variants replace) */
+    snprintf(p, sizeof p, "%s/sample_seed.ini", ddir);
     FILE *f = fopen(p, "r");
     if (!f)
         return -1;
@@ -1393,7 +1395,9 @@ static int rt_variant(const char *dir, const char *base,
     char src[700], line[512], sec[16][64], key[16][64];
     const char *val[16];
     int there[16] = {0};
-    snprintf(src, sizeof src, "%s/sample.ini", dir);
+    /* the seed's job: the rules and floors these checks were computed
+       with (sample.ini runs the recommended analysis since session 11) */
+    snprintf(src, sizeof src, "%s/sample_seed.ini", dir);
     snprintf(path, cap, "%s/%s.ini", dir, base);
     for (int k = 0; k < nedit && k < 16; k++) {
         sscanf(edits[k], "%63[^|]|%63[^|]", sec[k], key[k]);
@@ -3668,13 +3672,14 @@ static void cli19_peer(const char *shared)
 }
 
 /* A run: the summary for people, --json, --strict, the overrides, the
- * progress line.  ddir holds the demo (sample.ini, force = yes). */
+ * progress line.  ddir holds the demo (sample.ini, force = yes); the
+ * checks pin the seed job's 4 cases (sample_seed.ini). */
 static void cli19_runs(const char *ddir)
 {
     char args[2048], job[700], p[800];
     /* the summary for people: short, every case's largest Q_s as the JSON
        summary's Q_s array has it, every warning, every file written */
-    snprintf(args, sizeof args, "run --json --strict '%s/sample.ini'", ddir);
+    snprintf(args, sizeof args, "run --json --strict '%s/sample_seed.ini'", ddir);
     int rc = run(args);
     int rc_json = rc;
     static char js[1 << 17];
@@ -3690,7 +3695,7 @@ static void cli19_runs(const char *ddir)
     CHECK(rc_json == 3 && strstr(js, "\"status\":\"ok\""),
           "run --json --strict with %d warnings: exit status 3 (%d)", nw,
           rc_json);
-    snprintf(args, sizeof args, "run '%s/sample.ini' --strict", ddir);
+    snprintf(args, sizeof args, "run '%s/sample_seed.ini' --strict", ddir);
     rc = run(args);
     CHECK(rc == 3 && strstr(err_, "--strict"),
           "run --strict: exit status 3, said on stderr (%d)", rc);
@@ -3755,18 +3760,18 @@ static void cli19_runs(const char *ddir)
               nwr);
     }
     /* --strict: a stage without warnings stays 0 */
-    snprintf(args, sizeof args, "recover '%s/sample.ini' --strict", ddir);
+    snprintf(args, sizeof args, "recover '%s/sample_seed.ini' --strict", ddir);
     rc = run(args);
     CHECK(rc == 0 && strstr(out_, "warnings  none"),
           "recover --strict without warnings: exit 0 (%d: %s)", rc, err_);
     /* verify: the bound / exact-transient ratios of each case, as the JSON
        summary's verify entries have them */
-    snprintf(args, sizeof args, "verify '%s/sample.ini' -q", ddir);
+    snprintf(args, sizeof args, "verify '%s/sample_seed.ini' -q", ddir);
     rc = run(args);
     {
         static char vt[1 << 13];
         snprintf(vt, sizeof vt, "%s", out_);
-        snprintf(args, sizeof args, "verify '%s/sample.ini' -q --json", ddir);
+        snprintf(args, sizeof args, "verify '%s/sample_seed.ini' -q --json", ddir);
         int rj = run(args);
         const char *vc = strstr(out_, "\"verify\":{");
         vc = vc ? strstr(vc, "\"cases\":[") : NULL;

@@ -49,7 +49,8 @@ static int write_default_job(const char *dir)
     }
     static const char *const drop[] = {"form", "combine_lv", "combine_sc",
                                        "tuning", "base_floor",
-                                       "massive_floor", "basename",
+                                       "massive_floor", "response_floor",
+                                       "basename",
                                        "op2", "punch", "html"};
     while (fgets(line, sizeof line, f)) {
         int skip = 0;
@@ -199,6 +200,110 @@ static void check_physical_qs(const char *dir, const char *vcsv)
           below, rmin, worst);
 }
 
+/* Issue 16, the response floor (doc/bounds.md "Response floor"): its
+ * items are >= 1 x gmss verify by construction (the envelope of the same
+ * coupled transient), so the check that can fail is against the sample's
+ * PHYSICAL assembled-model transient (the generator's
+ * ref_coupled_member_peaks.csv: eid,peak_BM1A..peak_TRQ; and
+ * ref_coupled_iface_accel.csv: comp,peak_abs_accel,... the interface
+ * grid's absolute acceleration), which shares nothing with the recovered
+ * LV modes.  Every member-load bound of every case over its physical peak
+ * (and, with grid = the interface grid, that grid's acceleration bounds)
+ * >= 1; *n_out the items compared, *rmin_out the smallest ratio. */
+static void check_physical_members(const char *tag, const char *dir,
+                                   const char *vcsv, int grid, int *n_out,
+                                   double *rmin_out)
+{
+    static const char *const cbar[8] = {"BM1A", "BM2A", "BM1B", "BM2B",
+                                        "TS1",  "TS2",  "AF",   "TRQ"};
+    static const char *const dof[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+    char rp[600], line[2048];
+    enum { NE = 64 };
+    int eid[NE];
+    double pk[NE][8], acc[6] = {0, 0, 0, 0, 0, 0};
+    int ne = 0;
+    snprintf(rp, sizeof rp, "%s/ref_coupled_member_peaks.csv", dir);
+    FILE *f = fopen(rp, "r");
+    CHECK(f != NULL, "%s: the physical-model reference %s", tag, rp);
+    while (f && fgets(line, sizeof line, f))
+        if (ne < NE && sscanf(line, "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf",
+                              &eid[ne], &pk[ne][0], &pk[ne][1], &pk[ne][2],
+                              &pk[ne][3], &pk[ne][4], &pk[ne][5], &pk[ne][6],
+                              &pk[ne][7]) == 9)
+            ne++;
+    if (f)
+        fclose(f);
+    snprintf(rp, sizeof rp, "%s/ref_coupled_iface_accel.csv", dir);
+    f = fopen(rp, "r");
+    CHECK(f != NULL, "%s: the physical-model reference %s", tag, rp);
+    while (f && fgets(line, sizeof line, f)) {
+        int c;
+        double a;
+        if (sscanf(line, "%d,%lf", &c, &a) == 2 && c >= 1 && c <= 6)
+            acc[c - 1] = a;
+    }
+    if (f)
+        fclose(f);
+    f = fopen(vcsv, "r");
+    CHECK(f != NULL, "%s: %s", tag, vcsv);
+    int n = 0, na = 0, below = 0;
+    double rmin = INFINITY, amin = INFINITY;
+    char worst[160] = "";
+    while (f && fgets(line, sizeof line, f)) {
+        char *fld[20];
+        int nf = 0, inq = 0;
+        fld[nf++] = line;
+        for (char *q = line; *q && nf < 20; q++) {
+            if (*q == '"')
+                inq = !inq;
+            else if (*q == ',' && !inq) {
+                *q = '\0';
+                fld[nf++] = q + 1;
+            }
+        }
+        if (nf < 15)
+            continue;
+        int id = atoi(fld[9]);
+        double b = strtod(fld[12], NULL), ref = 0;
+        if (strcmp(fld[7], "members") == 0) {
+            for (int e = 0; e < ne; e++)
+                if (eid[e] == id)
+                    for (int c = 0; c < 8; c++)
+                        if (strcmp(fld[11], cbar[c]) == 0)
+                            ref = pk[e][c];
+        } else if (grid > 0 && strcmp(fld[7], "accelerations") == 0 &&
+                   id == grid) {
+            for (int c = 0; c < 6; c++)
+                if (strcmp(fld[11], dof[c]) == 0)
+                    ref = acc[c];
+            if (ref > 0) {
+                na++;
+                amin = fmin(amin, b / ref);
+            }
+        }
+        if (!(ref > 0))
+            continue;
+        double r = b / ref;
+        n++;
+        below += r < 1.0;
+        if (r < rmin) {
+            rmin = r;
+            snprintf(worst, sizeof worst, "%s %s/%s/%s", fld[8], fld[2],
+                     fld[3], fld[4]);
+        }
+    }
+    if (f)
+        fclose(f);
+    CHECK(n >= 80 && below == 0 && (grid <= 0 || na >= 6),
+          "%s: member-load%s bounds over the physical-model transient's "
+          "peaks: %d items (%d interface grid accelerations, smallest "
+          "%.4g), %d below 1, smallest %.4f (%s)", tag,
+          grid > 0 ? " and interface grid acceleration" : "", n, na, amin,
+          below, rmin, worst);
+    *n_out = n;
+    *rmin_out = rmin;
+}
+
 static void problem(const char *variant, int want_items)
 {
     char dir[] = "/tmp/gmss_cons_XXXXXX", args[1024], path[600];
@@ -228,9 +333,11 @@ static void problem(const char *variant, int want_items)
         int ncase = 0;
         char c0[128];
         int st = csv_kind(path, kinds[q], 0, &k, &ncase, c0, sizeof c0);
-        /* the recommended analysis: one case, paper / ABS / ABS */
-        CHECK(st == 0 && ncase == 1 && strcmp(c0, "paper/ABS/ABS") == 0,
-              "%s: the job defaults give one case, paper / ABS / ABS (%d "
+        /* the recommended analysis (session 11): one case, paper / ABS
+           over LV modes / RSS over spacecraft modes, with the response
+           floor */
+        CHECK(st == 0 && ncase == 1 && strcmp(c0, "paper/ABS/RSS") == 0,
+              "%s: the job defaults give one case, paper / ABS / RSS (%d "
               "cases, first %s)", variant, ncase, c0);
         CHECK(k.n >= want_items && k.below == 0 && k.min >= 1.0,
               "%s: every %s bounded: %d items, %d below 1, smallest "
@@ -254,6 +361,14 @@ static void problem(const char *variant, int want_items)
     }
     CHECK(!strstr(err_, "massive_floor = off"),
           "%s: no massive-mode warning with the floor on", variant);
+    /* the response floor's items are >= 1 x verify by construction: the
+       independent check is the physical model (measured: members >= 1.08
+       on default, 1.02 on inertia, doc/conservatism.md) */
+    {
+        int n = 0;
+        double rmin = 0;
+        check_physical_members(variant, dir, path, -1, &n, &rmin);
+    }
     if (!strcmp(variant, "default")) {
         check_physical_qs(dir, path);
         /* without the floor the run says which q_s are not bounds */
@@ -301,14 +416,34 @@ static void interface_grid_warning(void)
     snprintf(args, sizeof args, "sed -i 's/^spacecraft_modes = .*/"
              "spacecraft_modes = newsc_modes.op2/' '%s/rec.ini'", dir);
     CHECK(system(args) == 0, "interface grid: the OP2 spacecraft named");
-    snprintf(args, sizeof args, "verify '%s/rec.ini' --json --quiet", dir);
-    rc = run(args);
     const char *w = "absolute-acceleration bounds of the interface grid 116 "
                     "are the M0-loaded LV's interface acceleration";
+    /* the defaults (the response floor on): the interface grid's absolute
+       accelerations are the coupled envelope, no warning; >= 1 x verify
+       by construction, and over the physical model's interface
+       acceleration (ref_coupled_iface_accel.csv, measured 1.01 at the
+       smallest, T3) and its member loads (1.08) >= 1 */
+    snprintf(args, sizeof args, "verify '%s/rec.ini' --json --quiet", dir);
+    rc = run(args);
+    CHECK(rc == 0 && !strstr(err_, w) &&
+              strstr(out_, "\"set_by_response_floor\""),
+          "interface grid: with the response floor no warning, the verify "
+          "summary counts the items it set (%d: %.300s)", rc, err_);
+    snprintf(path, sizeof path, "%s/rec_thrust_verify.csv", dir);
+    {
+        int n = 0;
+        double rmin = 0;
+        check_physical_members("interface grid", dir, path, 116, &n, &rmin);
+    }
+    /* response_floor = off: the warning, and it is true */
+    snprintf(args, sizeof args, "sed -i 's/^\\[bounds\\]/[bounds]\\n"
+             "response_floor = off/' '%s/rec.ini'", dir);
+    CHECK(system(args) == 0, "interface grid: response_floor = off");
+    snprintf(args, sizeof args, "verify '%s/rec.ini' --json --quiet", dir);
+    rc = run(args);
     CHECK(rc == 0 && strstr(err_, w) && strstr(out_, w),
           "interface grid: the warning on stderr and in the summary (%d: "
           "%.300s)", rc, err_);
-    snprintf(path, sizeof path, "%s/rec_thrust_verify.csv", dir);
     FILE *f = fopen(path, "r");
     char line[2048];
     double gmin = INFINITY, omin = INFINITY;
@@ -402,6 +537,15 @@ int main(void)
     char cd[] = "/tmp/gmss_cons_XXXXXX";
     CHECK(mkdtemp(cd) != NULL, "cutoff: scratch dir");
     snprintf(args, sizeof args, "demo '%s' --variant cutoff --json", cd);
+    rc = run(args);
+    /* the demo's job runs the recommended analysis: with the response
+       floor the relative accelerations are the coupled envelope, no
+       warning; the seed's job (response floor off) warns */
+    CHECK(rc == 0 && !strstr(err_, "relative-acceleration bounds of this "
+                                   "event are not guaranteed"),
+          "cutoff: no loaded-start acceleration warning with the response "
+          "floor (%d)", rc);
+    snprintf(args, sizeof args, "run '%s/sample_seed.ini' --json", cd);
     rc = run(args);
     CHECK(rc == 0 && strstr(err_, "event thrust starts in a quasi-static "
                                   "state (steady interface acceleration "
