@@ -9,7 +9,7 @@ Only the gmss CLI is called (no library internals, no peers):
   for each problem (sample variant default, heavy, tuned, offset, inertia,
   resonant, cutoff, truncated):
     gmss demo --variant V DIR --verbose        writes the problem + sample.ini
-    four jobs = sample.ini with [bounds] tuning = none and
+    six jobs = sample.ini with [bounds] tuning = none and
       rel:        spacecraft_modes = newsc_modes.pch (no geometry: relative
                   accelerations), form = paper,exact,srs-coupled,
                   combine_lv = abs,rss,qs+rss, combine_sc = abs,rss,cqc,dsc,
@@ -20,7 +20,12 @@ Only the gmss CLI is called (no library internals, no peers):
                   base_floor = off
       abs+floor:  abs with [bounds] base_floor = on
       abs+floor+massive: abs+floor with [bounds] massive_floor = on (the
-                  job default; the jobs above set massive_floor = off)
+                  session-10 default; the jobs above set massive_floor = off)
+      abs+floors+response: abs+floor+massive with response_floor = on
+      abs+massive+response: the same with base_floor = off (its paper /
+                  ABS / RSS case is the job default since session 11)
+    the bounds of the last three also over the generator's physical
+    references (ref_coupled_*.csv)
     gmss verify JOB --json                     bound + exact transient; every
                                                item in BASENAME_EVENT_verify.csv
   The truncated problem's bounds (12 of 60 modes, truncation corrections)
@@ -370,7 +375,9 @@ def write_summary(w, results):
       "then the items below 1 against verify over q_s (≥ 0.5 %% mass), "
       "member loads, displacements, accelerations and interface forces; "
       "then the smallest member-load ratio against the physical model "
-      "(`ref_coupled_member_peaks.csv`). Problems: %s." %
+      "(`ref_coupled_member_peaks.csv`); then how many member loads "
+      "the response floor set (ratio 1 x verify or more by construction; "
+      "`-`: no response floor). Problems: %s." %
       ", ".join(r["variant"] for r in probs))
     w("")
     w("| job | form | LV | SC | " + " | ".join(r["variant"] for r in probs) +
@@ -395,7 +402,13 @@ def write_summary(w, results):
             pm = "-"
             if jb["phys"] and key in jb["phys"] and jb["phys"][key]["members"]:
                 pm = "%.3g" % jb["phys"][key]["members"][0][0]
-            cells.append("%.3g; %d; %s" % (m, below, pm))
+            nby = "-"
+            for cs in jb["summary"]["events"][0].get("verify", {}).get(
+                    "cases", []):
+                if (cs.get("form"), cs.get("lv"), cs.get("sc")) == key and \
+                        "set_by_response_floor" in cs.get("members", {}):
+                    nby = "%d" % cs["members"]["set_by_response_floor"]
+            cells.append("%.3g; %d; %s; %s" % (m, below, pm, nby))
         w("| %s | %s | %s | %s | %s | %.3g |" % (name, key[0], key[1], key[2],
                                                 " | ".join(cells), worst))
 
@@ -417,8 +430,13 @@ def write_doc(path, results, version):
       "off`; **abs+floor** — "
       "abs with `base_floor = on` (doc/bounds.md, \"Base-drive floor\"); "
       "**abs+floor+massive** — abs+floor with `massive_floor = on` "
-      "(doc/bounds.md, \"Massive-mode floor\"; the job default). The "
-      "jobs before it set `massive_floor = off`. "
+      "(doc/bounds.md, \"Massive-mode floor\"; the job default of "
+      "session 10); **abs+floors+response** — abs+floor+massive with "
+      "`response_floor = on` (doc/bounds.md, \"Response floor\"), forms "
+      "paper and srs-coupled; **abs+massive+response** — the same with "
+      "`base_floor = off` (its paper / ABS / RSS row is the job default "
+      "since session 11). The jobs before them set `massive_floor = off` "
+      "or `response_floor = off`. "
       "`gmss verify` compares every bound with the peak of the same "
       "quantity in the exact coupled transient (method §9; "
       "`doc/verification.md`); the numbers here are read from its "
@@ -445,12 +463,12 @@ def write_doc(path, results, version):
         v = s0["events"][0]["verify"]
         w("New-SC mass x %.6g, stiffness x %.6g; mass ratio "
           "‖M_ii‖_F/‖M_RR‖_F = %.4g; spacecraft mass %.6g kg, %d modes. "
-          "Exact coupled interface acceleration peaks T1..R3: %s. The four "
+          "Exact coupled interface acceleration peaks T1..R3: %s. The %d "
           "gmss verify runs took %.1f s." % (
               r["mass_scale"], r["stiff_scale"], r["mass_ratio"],
               s0["spacecraft"]["mass"], s0["spacecraft"]["modes"],
               ", ".join("%.4g" % a for a in v["interface_accel_peak"]),
-              r["seconds"]))
+              len(r["jobs"]), r["seconds"]))
         if r["variant"] == "default":
             ref_items = {k: r["jobs"][k]["items"] for k in r["jobs"]}
         use_ref = r["variant"] == "truncated" and ref_items is not None
