@@ -627,8 +627,12 @@ int run_stage_bound(run_state *st, gm_err *e)
         }
         if (rp == 0)
             gm_logf(st->log, GMSS_LOG_WARNING, "bounds, event %s: "
-                    "response_floor = on: the output map is too large (or "
-                    "empty): no response floor", st->ev->name);
+                    "response_floor = on: the output map of the member "
+                    "loads and grid responses is too large (or empty): no "
+                    "response floor, so their bounds are the combination "
+                    "rule's alone (RSS over spacecraft modes, the default, "
+                    "was measured below the exact peaks without it, "
+                    "doc/conservatism.md)", st->ev->name);
         st->resp_p = rp;
         rmap = (gm_massive_map){rp, rCx, rCa, rp};
         if (rp > 0) {
