@@ -3238,6 +3238,43 @@ static void test_massive_floor(void)
     for (int s = 0; s < S; s++)
         CHECK(Qt[s] >= Qe[s], "massive: envelope q_%d %.6g >= nominal %.6g",
               s + 1, Qt[s], Qe[s]);
+    /* issue 16, the response floor (massive.h RF-1/RF-2): the same three
+       transients record outputs through a map.  Rows s = 2 q_s (Cx) must
+       give twice the envelope of q_s (recorded on another path, peak_q);
+       row S = Q_1'' (Ca) at least the nominal run's peak of Q_1''
+       (gm_tr_coupled_run's peak_Qdd) */
+    {
+        enum { P = S + 1 };
+        size_t N = (size_t)L + S;
+        double *Cx = calloc(P * N, sizeof *Cx), *Ca = calloc(P * N,
+                                                            sizeof *Ca);
+        double Y[P], Qx[S], pq1[L];
+        for (int s = 0; s < S; s++)
+            Cx[s + P * ((size_t)L + s)] = 2.0;
+        Ca[S + P * 0] = 1.0;
+        gm_massive_map map = {P, Cx, Ca, P};
+        st = gm_massive_floor_exact_ex(&cp, dt, NT, F, 0.1, 1, &map, Qx, Y,
+                                       &e);
+        CHECK(st == 0, "response floor: map run: %s", e.msg);
+        for (int s = 0; s < S; s++) {
+            CHECK(Qx[s] == Qt[s], "response floor: q_%d envelope unchanged "
+                  "by the map (%.17g, %.17g)", s + 1, Qx[s], Qt[s]);
+            CHECK_REL(Y[s], 2 * Qt[s], 1e-12, "response floor: row 2 q_%d = "
+                      "twice the q_s envelope", s + 1);
+        }
+        st = gm_tr_coupled_run(&cp, dt, NT, F, L, NULL, NULL, pq1, NULL,
+                               NULL, NULL, &e);
+        CHECK(st == 0 && Y[S] >= pq1[0] * (1 - 1e-12) && pq1[0] > 0,
+              "response floor: row Q_1'' envelope %.6g >= the nominal peak "
+              "%.6g", Y[S], pq1[0]);
+        map.ldc = P - 1;
+        st = gm_massive_floor_exact_ex(&cp, dt, NT, F, 0.1, 1, &map, Qx, Y,
+                                       &e);
+        CHECK(st == GMSS_E_ARG && strstr(e.msg, "bad output map"),
+              "response floor: ld < rows refused (%d: %s)", st, e.msg);
+        free(Cx);
+        free(Ca);
+    }
     /* one mode alone (beta = 1) on the residual mass misses the others'
        feedback: it differs from the coupled peak (the reason the default
        keeps every mode, doc/bounds.md "Massive-mode floor") */
