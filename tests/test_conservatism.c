@@ -12,7 +12,14 @@
  * bound's pair model, compared item by item through the verify CSV
  * (BASENAME_EVENT_verify.csv, every item at full precision).  The
  * transient itself is checked against the sample's physical-model
- * transient in test_cli / doc/verification.md. */
+ * transient in test_cli / doc/verification.md.
+ *
+ * Since session 11 the recommended analysis is paper / ABS / RSS with the
+ * response floor (doc/bounds.md "Response floor"): the items that floor
+ * sets are >= 1 x verify by construction, so every member-load bound and
+ * the interface grid's absolute accelerations are also checked against
+ * the PHYSICAL model's peaks (ref_coupled_member_peaks.csv,
+ * ref_coupled_iface_accel.csv), which share nothing with the recovery. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
