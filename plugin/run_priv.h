@@ -157,6 +157,10 @@ typedef struct run_state {
     gm_bound_case cases[GM_BOUND_MAX_CASES];
     int ncase;
     double *ref_qs;        /* [S] reference peaks, NULL none */
+    /* issue 16, [bounds] response_floor (run_bound.c): the envelope RF-2
+       of the last event, rows as run_verify_maps; NULL without it */
+    double *resp_Y;
+    size_t resp_p;
     /* verification: conservatism summaries (event x case x kind) */
     struct vsum *vs;
     int nvs;

@@ -1039,6 +1039,7 @@ static void stage_state_free(run_state *st)
     free(st->wr_W);
     free(st->ws_f);
     free(st->ws_W);
+    free(st->resp_Y); /* the response floor's envelope (run_bound.c) */
     for (int w = 0; w < st->nwarn; w++)
         free(st->warn[w]);
     free(st->warn);

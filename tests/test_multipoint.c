@@ -1327,7 +1327,15 @@ static void check_job_trunc(const char *exe, const char *dir, const iset *is,
              text_variant(dir, "job_c.ini", "km_t4.ini", "sc.h5", "sc_t.h5") ||
              text_variant(dir, "km_t4.ini", "km_t5.ini", "sc_a.csv",
                           "sc_t.csv") ||
-             text_variant(dir, "km_t5.ini", "job_e.ini", "basename = job_c",
+             /* the paper ABS / ABS rules the check was measured with
+                and the base-drive floor on (session 11's defaults, RSS over
+                spacecraft modes and no base floor, give displacements 0.49
+                / 0.37 of the physical peaks: a cut spacecraft is not
+                bounded either way, doc/recovery.md) */
+             text_variant(dir, "km_t5.ini", "km_t6.ini", "truncation = on",
+                          "truncation = on\ncombine_lv = abs\n"
+                          "combine_sc = abs\nbase_floor = on") ||
+             text_variant(dir, "km_t6.ini", "job_e.ini", "basename = job_c",
                           "basename = job_e") ||
              text_variant(dir, "job_e.ini", "job_f.ini", "truncation = on",
                           "truncation = off") ||
@@ -1981,7 +1989,11 @@ static void check_job(const int comps[4], int with_errors)
              put_hist(dir, "ev_q.csv", C, nt, dt, q);
     static const char bounds_b[] = "form = paper,srs-coupled\n"
                                    "combine_lv = rss,abs\n"
-                                   "combine_sc = rss,abs\n";
+                                   "combine_sc = rss,abs\n"
+                                   /* the core chain below has the
+                                      base-drive floor (off by default
+                                      since session 11) */
+                                   "base_floor = on\n";
     if (!rc)
         rc = write_job(dir, "job_a.ini", grids, MP_JOB_ZETA_NONE, "sc_a.csv",
                        "truncation = off\n") ||
