@@ -312,6 +312,65 @@ static int rtop_cell(void *user, size_t row, size_t col, char *buf,
     return 0;
 }
 
+/* The S x S correlation matrix (row-major = column-major: symmetric) of
+ * SC rule CQC or DSC for the spacecraft modes, as the bound builds it
+ * (core/bound.c corr_matrix: bound_rho_cqc / bound_rho_dsc on omega_s,
+ * xi_s and the DSC duration the bound used), or NULL out of memory. */
+static double *report_rho(const run_state *st, gm_bound_comb rule)
+{
+    size_t S = (size_t)st->S;
+    double *R = gm_calloc_array(S > 0 ? S * S : 1, sizeof *R);
+    if (!R)
+        return NULL;
+    const double *w = st->omega_s, *x = st->xi_s;
+    for (size_t i = 0; i < S; i++) {
+        R[i + S * i] = 1;
+        for (size_t j = i + 1; j < S; j++)
+            R[i + S * j] = R[j + S * i] =
+                rule == GM_COMB_CQC
+                    ? bound_rho_cqc(w[i], x[i], w[j], x[j])
+                    : bound_rho_dsc(w[i], x[i], w[j], x[j],
+                                    st->diag.dsc_duration);
+    }
+    return R;
+}
+
+/* The dominance share of the spacecraft mode that carries most of a bound
+ * combined from the S terms r_q = |T_q| Q_q (*qbest that mode, -1 when
+ * every term is 0).  Each mode's share of the combined quantity:
+ *   ABS          r_q / sum_p r_p
+ *   RSS          r_q^2 / sum_p r_p^2
+ *   CQC / DSC    r_q sum_p rho_qp r_p / sum_q sum_p rho_qp r_q r_p
+ * the last being mode q's row of the double sum R^2 (its own term rho_qq
+ * r_q^2 = r_q^2 and half of every cross term it takes part in).  The
+ * shares of all modes add up to 1 under every rule, and the CQC / DSC
+ * share is the ABS share when every rho = 1 and the RSS share when rho = I
+ * (the two limits of the double sum, core/bound.h).  Before session 11
+ * CQC / DSC rows were given the ABS share (doc/report.md). */
+static double report_dominance(int S, const double *r, int squares,
+                               const double *rho, int *qbest)
+{
+    double sum = 0, best = 0;
+    *qbest = -1;
+    for (int q = 0; q < S; q++) {
+        double part = r[q];
+        if (rho) {
+            double row = 0;
+            const double *col = rho + (size_t)S * (size_t)q;
+            for (int p = 0; p < S && r[q] > 0; p++)
+                row += col[p] * r[p];
+            part = r[q] * row;
+        } else if (squares)
+            part = r[q] * r[q];
+        sum += part;
+        if (part > best) {
+            best = part;
+            *qbest = q;
+        }
+    }
+    return sum > 0 ? best / sum : 0;
+}
+
 int run_report_top_responses(gm_report *r, run_state *st, gm_err *e)
 {
     const gm_bound_diag *d = &st->diag;
@@ -367,35 +426,46 @@ int run_report_top_responses(gm_report *r, run_state *st, gm_err *e)
         }
     }
     /* the spacecraft mode behind each ranked row, once per row */
-    for (int k = 0; k < RT_N; k++)
-        for (int i = 0; i < rr[k].n; i++) {
+    double *term = calloc((size_t)(st->S > 0 ? st->S : 1), sizeof *term);
+    double *rho[2] = {NULL, NULL}; /* CQC, DSC: S x S, built when used */
+    int s = term ? GMSS_OK : gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int k = 0; k < RT_N && !s; k++)
+        for (int i = 0; i < rr[k].n && !s; i++) {
             rtop *t = &rr[k].top[i];
             const gm_bound_case_diag *cd = &d->cd[t->ccase];
-            int sq = cd->cs.sc_rule == GM_COMB_RSS;
-            double sum = 0, best = 0;
-            t->qbest = -1;
-            for (int q = 0; q < st->S; q++) {
-                double term = fabs(rtop_T(st, k, t, q)) * cd->Q_s[q];
-                if (sq)
-                    term *= term;
-                sum += term;
-                if (term > best) {
-                    best = term;
-                    t->qbest = q;
+            for (int q = 0; q < st->S; q++)
+                term[q] = fabs(rtop_T(st, k, t, q)) * cd->Q_s[q];
+            gm_bound_comb rule = cd->cs.sc_rule;
+            const double *R = NULL;
+            if (rule == GM_COMB_CQC || rule == GM_COMB_DSC) {
+                int w = rule == GM_COMB_DSC;
+                if (!rho[w] && !(rho[w] = report_rho(st, rule))) {
+                    s = gm_err_set(e, GMSS_E_NOMEM, "out of memory (%s "
+                                   "correlation matrix of %d modes)",
+                                   bound_comb_name(rule), st->S);
+                    break;
                 }
+                R = rho[w];
             }
-            t->share = sum > 0 ? best / sum : 0;
+            t->share = report_dominance(st->S, term, rule == GM_COMB_RSS, R,
+                                        &t->qbest);
         }
-    char cap[512];
+    free(term);
+    free(rho[0]);
+    free(rho[1]);
+    char cap[768];
     snprintf(cap, sizeof cap, "Each row: the bound, the spacecraft mode s "
              "whose term |T_s| Q_s carries the largest share of it (of the "
-             "sum of the terms, or of their squares under the SC RSS rule; "
+             "sum of the terms; of their squares under the SC RSS rule; "
+             "under CQC / DSC the mode's row of the double sum, "
+             "|T_s| Q_s sum_r rho_sr |T_r| Q_r over the whole double sum; "
              "T_s is the mode's member result, phi_s or omega_s^2 phi_s), "
              "and the LV mode l with the largest share of that mode's "
              "Q_s^2.  Event %s, all %d cases; the full result sets are in "
              "the OP2, HDF5 and punch outputs.", st->ev ? st->ev->name : "",
              d->ncase);
-    int s = report_section(r, "Largest response bounds and the pairs "
+    if (!s)
+        s = report_section(r, "Largest response bounds and the pairs "
                            "behind them", e);
     if (!s)
         s = report_paragraph(r, cap, e);
