@@ -9,9 +9,11 @@
  * With GMSS_REPORT_OUT=path the full report is (also) written there and
  * kept, for tests/report_render.sh to render it in a browser. */
 #include "check.h"
+#include "punch.h"
 #include "report.h"
 
 #include <ctype.h>
+#include <math.h>
 #include <dirent.h>
 #include <errno.h>
 #include <sys/stat.h>
@@ -596,6 +598,249 @@ static void test_full(void)
     report_discard(NULL);
 }
 
+
+/* ---- the run report's dominance share under CQC / DSC (session 11) ----
+ * plugin/run_report_tables.c gives each ranked member bound the spacecraft
+ * mode with the largest share of the combined terms r_s = |T_s| Q_s.
+ * Until session 11 a CQC or DSC row got the ABS share r_s / sum r (only
+ * RSS squared the terms).  The share now is mode s's row of the double
+ * sum, r_s sum_p rho_sp r_p / sum_s sum_p rho_sp r_s r_p.  Checked here
+ * against the sample run (gmss demo, then gmss run with combine_sc = abs,
+ * rss, cqc, dsc): the report's CSV rows against shares computed here from
+ * the spacecraft's own files (newsc_modes.pch member forces T_s,
+ * newsc_modes.csv frequencies and damping), the run summary's Q_s per case
+ * and rho written out below from the published formulas (Der Kiureghian
+ * 1981; Rosenblueth & Elorduy 1969), not from core/bound.c. */
+
+/* Der Kiureghian's CQC correlation of modes i, j (circular frequencies,
+ * damping ratios) */
+static double ref_rho_cqc(double wi, double zi, double wj, double zj)
+{
+    double r = wj / wi;
+    double num = 8 * sqrt(zi * zj) * (zi + r * zj) * pow(r, 1.5);
+    double den = (1 - r * r) * (1 - r * r) +
+                 4 * zi * zj * r * (1 + r * r) +
+                 4 * (zi * zi + zj * zj) * r * r;
+    return num / den;
+}
+
+/* Rosenblueth's double-sum correlation for a motion of duration sd */
+static double ref_rho_dsc(double wi, double zi, double wj, double zj,
+                          double sd)
+{
+    double zpi = zi + 2 / (wi * sd), zpj = zj + 2 / (wj * sd);
+    double eps = (wi * sqrt(1 - zi * zi) - wj * sqrt(1 - zj * zj)) /
+                 (zpi * wi + zpj * wj);
+    return 1 / (1 + eps * eps);
+}
+
+#define DOM_MAX_S 200
+
+/* *nq Q_s values of case `icase` (0-based) of the run summary text js */
+static int summary_qs(const char *js, int icase, double *q, int cap)
+{
+    const char *p = js;
+    for (int k = 0; k <= icase && p; k++) {
+        p = strstr(p, "\"Q_s\":[");
+        if (p && k < icase)
+            p++;
+    }
+    if (!p)
+        return -1;
+    p += strlen("\"Q_s\":[");
+    int n = 0;
+    while (*p && *p != ']' && n < cap) {
+        char *end;
+        q[n++] = strtod(p, &end);
+        if (end == p)
+            return -1;
+        p = end;
+        if (*p == ',')
+            p++;
+    }
+    return n;
+}
+
+static void test_dominance_share(void)
+{
+    const char *exe = getenv("GMSS_EXE");
+    if (!exe || !*exe || check_under_valgrind()) {
+        CHECK(1, "# SKIP dominance share: %s",
+              exe ? "under valgrind (the gmss child is not traced)"
+                  : "GMSS_EXE not set");
+        return;
+    }
+    char dir[300], args[900], out[256], err[4096];
+    snprintf(dir, sizeof dir, "%s/dominance", tmp);
+    snprintf(args, sizeof args, "demo '%s' --quiet", dir);
+    int rc = check_run_cmd(exe, args, "report_dom", out, sizeof out, err,
+                           sizeof err);
+    CHECK(rc == 0, "gmss demo writes the sample (%d: %s)", rc, err);
+    if (rc)
+        return;
+    /* the job: one form, LV RSS, every SC rule (same Q_s in each case) */
+    char path[400];
+    snprintf(path, sizeof path, "%s/sample.ini", dir);
+    char *ini = slurp(path, NULL);
+    CHECK(ini != NULL, "read %s", path);
+    if (!ini)
+        return;
+    FILE *f = fopen(path, "w");
+    for (char *line = strtok(ini, "\n"); f && line;
+         line = strtok(NULL, "\n")) {
+        if (strncmp(line, "combine_sc", 10) == 0)
+            fputs("combine_sc = abs,rss,cqc,dsc\n", f);
+        else if (strncmp(line, "combine_lv", 10) == 0)
+            fputs("combine_lv = rss\n", f);
+        else if (strncmp(line, "form ", 5) == 0)
+            fputs("form = paper\n", f);
+        else
+            fprintf(f, "%s\n", line);
+    }
+    free(ini);
+    CHECK(f && fclose(f) == 0, "job rewritten");
+    static char js[1 << 17];
+    snprintf(args, sizeof args, "run '%s' --json --quiet --force", path);
+    rc = check_run_cmd(exe, args, "report_dom", js, sizeof js, err,
+                       sizeof err);
+    CHECK(rc == 0, "gmss run with combine_sc = abs,rss,cqc,dsc (%d: %s)", rc,
+          err);
+    if (rc)
+        return;
+    static const char *const rules[4] = {"ABS", "RSS", "CQC", "DSC"};
+    double Q[4][DOM_MAX_S];
+    int S = -1;
+    for (int k = 0; k < 4; k++) {
+        int n = summary_qs(js, k, Q[k], DOM_MAX_S);
+        CHECK(n > 0 && (S < 0 || n == S), "summary case %d: %d Q_s", k + 1,
+              n);
+        S = n;
+    }
+    /* the spacecraft's table: freq_hz (col 2), zeta (col 4) */
+    double w[DOM_MAX_S], z[DOM_MAX_S];
+    int ns = 0;
+    snprintf(path, sizeof path, "%s/newsc_modes.csv", dir);
+    FILE *t = fopen(path, "r");
+    char line[1024];
+    while (t && fgets(line, sizeof line, t) && ns < DOM_MAX_S) {
+        int mode;
+        double fhz, eig, zeta;
+        if (sscanf(line, "%d,%lf,%lf,%lf", &mode, &fhz, &eig, &zeta) == 4) {
+            w[ns] = 6.283185307179586477 * fhz;
+            z[ns++] = zeta;
+        }
+    }
+    if (t)
+        fclose(t);
+    CHECK(ns == S, "newsc_modes.csv: %d modes, summary %d", ns, S);
+    /* the DSC duration the bound takes by default: the event record,
+       (nt - 1) dt of event_qddot.csv */
+    snprintf(path, sizeof path, "%s/event_qddot.csv", dir);
+    t = fopen(path, "r");
+    double t0 = NAN, t1 = NAN;
+    static char big[1 << 14];
+    while (t && fgets(big, sizeof big, t)) {
+        char *end;
+        double v = strtod(big, &end);
+        if (end != big && *end == ',') {
+            if (isnan(t0))
+                t0 = v;
+            t1 = v;
+        }
+    }
+    if (t)
+        fclose(t);
+    double sd = t1 - t0;
+    CHECK(sd > 0, "event record %.6g s", sd);
+    /* the member forces per mode */
+    gm_file pf;
+    gm_err e;
+    gm_err_clear(&e);
+    snprintf(path, sizeof path, "%s/newsc_modes.pch", dir);
+    rc = gm_punch_read(path, NULL, &pf, &e);
+    CHECK(rc == 0 && pf.nset >= 1 && pf.set[0].nmode == S &&
+              pf.set[0].nelemres >= 1,
+          "newsc_modes.pch read (%s)", e.msg);
+    if (rc || S <= 0 || ns != S || !(sd > 0) || pf.set[0].nmode != S) {
+        if (!rc)
+            gm_file_free(&pf);
+        return;
+    }
+    const gm_elemres *er = &pf.set[0].elemres[0];
+    /* the report's ranked member loads */
+    snprintf(path, sizeof path, "%s/gmss_sample_top_member_loads.csv", dir);
+    t = fopen(path, "r");
+    CHECK(t != NULL, "%s", path);
+    int nrow = 0, seen[4] = {0};
+    while (t && fgets(line, sizeof line, t)) {
+        char rule[8], et[16], comp[16];
+        int eid, mode, pct;
+        double bound, fhz;
+        const char *sc = strstr(line, "/ SC ");
+        if (!sc || sscanf(sc, "/ SC %7s", rule) != 1)
+            continue;
+        const char *q2 = strstr(line, "\",\"");
+        if (!q2 || sscanf(q2 + 3, "%15s %d %15[^\"]\",\"%lf\",\"%d (%lf Hz), "
+                          "%d %%", et, &eid, comp, &bound, &mode, &fhz,
+                          &pct) != 7)
+            continue;
+        int k = 0;
+        while (k < 4 && strcmp(rules[k], rule))
+            k++;
+        int it = -1, c = -1;
+        for (int64_t i = 0; i < er->nitem; i++)
+            if (er->eid[i] == eid)
+                it = (int)i;
+        for (int j = 0; j < er->ncomp; j++)
+            if (strcmp(er->comp[j], comp) == 0)
+                c = j;
+        CHECK(k < 4 && it >= 0 && c >= 0, "row %s %d %s (rule %s) found in "
+              "newsc_modes.pch", et, eid, comp, rule);
+        if (k == 4 || it < 0 || c < 0)
+            continue;
+        double r[DOM_MAX_S], part[DOM_MAX_S], sum = 0;
+        size_t nrw = (size_t)er->nitem * (size_t)er->ncomp;
+        for (int s = 0; s < S; s++)
+            r[s] = fabs(gm_elemres_at(er, (size_t)s * nrw +
+                                              (size_t)it * er->ncomp + c)) *
+                   Q[k][s];
+        for (int s = 0; s < S; s++) {
+            if (k == 0)
+                part[s] = r[s];
+            else if (k == 1)
+                part[s] = r[s] * r[s];
+            else {
+                double row = 0;
+                for (int p = 0; p < S; p++)
+                    row += (p == s ? 1
+                            : k == 2 ? ref_rho_cqc(w[s], z[s], w[p], z[p])
+                                     : ref_rho_dsc(w[s], z[s], w[p], z[p],
+                                                   sd)) * r[p];
+                part[s] = r[s] * row;
+            }
+            sum += part[s];
+        }
+        int best = 0;
+        for (int s = 1; s < S; s++)
+            if (part[s] > part[best])
+                best = s;
+        double want = 100 * part[best] / sum;
+        /* the CSV shows the share to 1 % ("%.0f"); the summary's Q_s
+           carry 9 digits: 0.6 of a percent point covers the rounding */
+        CHECK(mode == best + 1 && fabs(pct - want) <= 0.6,
+              "%s %d %s, SC %s: dominant mode %d, %d %% in the report; "
+              "mode %d, %.2f %% from the files", et, eid, comp, rule, mode,
+              pct, best + 1, want);
+        seen[k]++;
+        nrow++;
+    }
+    if (t)
+        fclose(t);
+    CHECK(seen[2] > 0 && seen[3] > 0, "CQC rows %d, DSC rows %d checked "
+          "(of %d)", seen[2], seen[3], nrow);
+    gm_file_free(&pf);
+}
+
 int main(void)
 {
     snprintf(tmp, sizeof tmp, "/tmp/gmss_test_report_XXXXXX");
@@ -606,6 +851,7 @@ int main(void)
     test_escape();
     test_full();
     test_issue19();
+    test_dominance_share();
     const char *keep = getenv("GMSS_REPORT_OUT");
     if (keep && *keep) {
         gm_err e;
