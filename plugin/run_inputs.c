@@ -254,11 +254,54 @@ static int sym_eigenvalues(int n, const double *A, double *lam, gm_err *e)
                 : GMSS_OK;
 }
 
+int run_check_rigid_mass(const char *what, const char *src, int n,
+                         const double *M, gm_err *e)
+{
+    double big = 0;
+    for (int k = 0; k < n * n; k++) {
+        if (!isfinite(M[k]))
+            return gm_err_set(e, GMSS_E_FORMAT, "%s: %s: row %d column %d "
+                              "is %g", what, src, k % n + 1, k / n + 1, M[k]);
+        big = fmax(big, fabs(M[k]));
+    }
+    for (int a = 0; a < n; a++) {
+        if (M[a + n * a] < 0)
+            return gm_err_set(e, GMSS_E_FORMAT, "%s: %s: diagonal %d (%s) = "
+                              "%.9g is negative: a rigid mass is positive "
+                              "semi-definite", what, src, a + 1,
+                              n == 6 ? run_comp_names[a] : "", M[a + n * a]);
+        for (int b = 0; b < a; b++)
+            if (fabs(M[a + n * b] - M[b + n * a]) > RUN_SYM_RTOL * big)
+                return gm_err_set(e, GMSS_E_FORMAT, "%s: %s: not symmetric: "
+                                  "row %d column %d = %.9g but row %d column "
+                                  "%d = %.9g (tolerance %g of the largest "
+                                  "entry)", what, src, a + 1, b + 1,
+                                  M[a + n * b], b + 1, a + 1, M[b + n * a],
+                                  RUN_SYM_RTOL);
+    }
+    double lam[RUN_MAX_NI];
+    if (n > RUN_MAX_NI)
+        return gm_err_set(e, GMSS_E_ARG, "%s: %d DOFs (at most %d)", what, n,
+                          RUN_MAX_NI);
+    int s = sym_eigenvalues(n, M, lam, e);
+    if (s)
+        return gm_err_prefix(e, "%s: %s: ", what, src);
+    if (lam[0] < -RUN_PSD_RTOL * fmax(fabs(lam[n - 1]), fabs(lam[0])))
+        return gm_err_set(e, GMSS_E_FORMAT, "%s: %s: not positive "
+                          "semi-definite: eigenvalue %.9g (largest %.9g)",
+                          what, src, lam[0], lam[n - 1]);
+    return GMSS_OK;
+}
+
 int run_read_iface_matrix(const run_state *st, const char *path,
                           const char *what, double *M, gm_err *e)
 {
-    if (st->ngrid == 1)
-        return run_read_rigid_mass(path, what, M, e);
+    if (st->ngrid == 1) {
+        /* session 11: checked as the multi-point table is (a T1 mass of
+           -1625 used to run without a word) */
+        int s = run_read_rigid_mass(path, what, M, e);
+        return s ? s : run_check_rigid_mass(what, path, 6, M, e);
+    }
     int ni = st->ni;
     gm_file tf;
     int s = run_read_table(path, what, &tf, e);
@@ -582,6 +625,11 @@ static int dummy_from_nastran(run_state *st, gm_err *e)
                        "the dummy's rigid mass M_ii,d: no dummy_rigid_mass "
                        "and %s has neither a MEFFMASS rigid mass (RBMASSS) "
                        "nor an OGPWG", c->dummy_modes);
+    /* session 11: whichever source, a rigid mass (a T1 mass of -1625 in
+       dummy_rigid_mass changed the bounds without a word) */
+    if (!s)
+        s = run_check_rigid_mass("the dummy's rigid mass M_ii,d", msrc,
+                                 6, st->M_iid, e);
     if (!s)
         gm_logf(st->log, GMSS_LOG_INFO,
                 "dummy from %s: %d cantilevered modes (LAMA %.4g .. %.4g "

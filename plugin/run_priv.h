@@ -299,6 +299,11 @@ int run_need_iface_mpf_cols(const run_state *st, const gm_table *t,
  * symmetric and positive semi-definite */
 int run_read_iface_matrix(const run_state *st, const char *path,
                           const char *what, double *M, gm_err *e);
+/* n x n rigid mass M (column-major) from src: finite, non-negative
+ * diagonal, symmetric and positive semi-definite (RUN_SYM_RTOL,
+ * RUN_PSD_RTOL), else GMSS_E_FORMAT naming what, src and the entry */
+int run_check_rigid_mass(const char *what, const char *src, int n,
+                         const double *M, gm_err *e);
 int run_load_ref_qs(run_state *st, gm_err *e);
 
 /* ---- run_event.c ---- */
