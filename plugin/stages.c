@@ -121,6 +121,25 @@ static int all_finite(const double *x, size_t n, size_t *bad)
     return 1;
 }
 
+/* A caller's 6 x 6 rigid mass M (row-major, finite): symmetric and
+ * positive semi-definite as a job's rigid-mass table must be
+ * (run_check_rigid_mass), else GMSS_E_ARG naming fn and the array. */
+static int rigid_mass_arg(const char *fn, const char *name, const double *M)
+{
+    double Mc[36];
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 6; j++)
+            Mc[i + 6 * j] = M[6 * i + j];
+    gm_err e;
+    gm_err_clear(&e);
+    char what[96];
+    snprintf(what, sizeof what, "%s: %s", fn, name);
+    if (run_check_rigid_mass(what, "the caller's array", 6, Mc, &e) == 0)
+        return GMSS_OK;
+    stg_fail_err(&e);
+    return GMSS_E_ARG;
+}
+
 /* "123456" (the job's interface_components) -> bit c-1 per component */
 static int parse_components(const char *s, unsigned *out)
 {
@@ -387,6 +406,11 @@ GMSS_API gmss_status gmss_lvmodes_create(
                         bad / 6, bad % 6, M0[bad]);
     unsigned comps = 0;
     if (parse_components(components, &comps))
+        return GMSS_E_ARG;
+    /* session 11: M_ii,d and M0 are rigid masses (symmetric, positive
+       semi-definite), as the job's tables are checked */
+    if (rigid_mass_arg("gmss_lvmodes_create", "M_iid", M_iid) ||
+        (M0 && rigid_mass_arg("gmss_lvmodes_create", "M0", M0)))
         return GMSS_E_ARG;
     gmss_lvmodes *lv = calloc(1, sizeof *lv);
     if (!lv)
@@ -815,6 +839,8 @@ GMSS_API gmss_status gmss_spacecraft_create(size_t S, const double *omega_s,
     if (!all_finite(M_ii, 36, &bad))
         return stg_fail(GMSS_E_ARG, "%s: M_ii[%zu][%zu] = %g", fn, bad / 6,
                         bad % 6, M_ii[bad]);
+    if (rigid_mass_arg(fn, "M_ii", M_ii))
+        return GMSS_E_ARG;
     gmss_spacecraft *sc = calloc(1, sizeof *sc);
     if (!sc)
         return stg_fail(GMSS_E_NOMEM, "%s: out of memory", fn);
