@@ -295,6 +295,303 @@ static void argument_errors(gmss_session *s, gmss_lvmodes *lv,
     CHECK(1, "every destroy accepts NULL");
 }
 
+/* ---- session 11: an audit of the stage ABI against bad arguments ------
+ * Every entry point with NULL, zero / huge sizes (the size checks must
+ * come before any array is read: ASan catches an over-read), NaN / Inf,
+ * matrices that are no rigid mass, mismatched objects, buffers too small,
+ * out-of-range indices; and objects released before the results made
+ * from them (reference counts: ASan catches a use after free).  Each bad
+ * call must be a GMSS_E_* status with a message and leave *out NULL. */
+#define AUDIT_BAD(call, want, ...)                                            \
+    CHECK_CALL(gst_ = (call), err_is(gst_, want), __VA_ARGS__)
+
+static void stage_audit(gmss_session *s, const gmss_lvmodes *lv,
+                        const gmss_spacecraft *sc, const gmss_history *h,
+                        const gmss_options *o, const gmss_bounds *b_ref,
+                        const gmss_spectra *sp_ref) {
+    size_t C = 0, Sd = 0, S = 0, nt = 0, nm = 0;
+    double dt = 0;
+    gmss_lvmodes_info(lv, &C, &Sd, NULL, NULL);
+    gmss_spacecraft_info(sc, &S, NULL);
+    gmss_history_info(h, &nt, &nm, &dt, NULL);
+    double *oc = malloc(C * sizeof *oc), *xc = malloc(C * sizeof *xc),
+           *pc = malloc(6 * C * sizeof *pc), *od = malloc(Sd * sizeof *od),
+           *xd = malloc(Sd * sizeof *xd), *md = malloc(6 * Sd * sizeof *md),
+           *os = malloc(S * sizeof *os), *xs = malloc(S * sizeof *xs),
+           *ms = malloc(6 * S * sizeof *ms), *qdd = malloc(nt * nm * 8),
+           Mid[36], Mii[36], A[36];
+    CHECK(oc && xc && pc && od && xd && md && os && xs && ms && qdd &&
+              gmss_lvmodes_copy(lv, 6 * C, oc, xc, pc, 6 * Sd, od, xd, md,
+                                Mid, NULL) == GMSS_OK &&
+              gmss_spacecraft_copy(sc, 6 * S, os, xs, ms, Mii) == GMSS_OK &&
+              gmss_history_copy(h, nt * nm, qdd, NULL, NULL) == GMSS_OK,
+          "audit: arrays of the sample's objects");
+    gmss_lvmodes *lx = NULL;
+    gmss_history *hx = NULL;
+    gmss_spacecraft *sx = NULL;
+    /* sizes: rejected before any array is read (1-element arrays here) */
+    double one[1] = {1}, zero36[36] = {0};
+    AUDIT_BAD(gmss_lvmodes_create(SIZE_MAX, one, one, one, 1, one, one, one,
+                                  zero36, NULL, NULL, &lx),
+              GMSS_E_ARG, "audit: lvmodes C = SIZE_MAX (%s)",
+              gmss_last_error());
+    AUDIT_BAD(gmss_lvmodes_create(1, one, one, one, (size_t)INT32_MAX, one,
+                                  one, one, zero36, NULL, NULL, &lx),
+              GMSS_E_ARG, "audit: lvmodes Sd = INT32_MAX (%s)",
+              gmss_last_error());
+    AUDIT_BAD(gmss_history_create("e", SIZE_MAX / 4, 8, 0.1, one, NULL, NULL,
+                                  &hx),
+              GMSS_E_ARG, "audit: history nt x nmode overflows (%s)",
+              gmss_last_error());
+    AUDIT_BAD(gmss_spacecraft_create(SIZE_MAX, one, one, one, zero36, &sx),
+              GMSS_E_ARG, "audit: spacecraft S = SIZE_MAX (%s)",
+              gmss_last_error());
+    AUDIT_BAD(gmss_spacecraft_create(0, one, one, one, zero36, &sx),
+              GMSS_E_ARG, "audit: spacecraft S = 0 (%s)", gmss_last_error());
+    /* NaN / Inf, ranges, named */
+    double keep = pc[6 * (C - 1) + 5];
+    pc[6 * (C - 1) + 5] = INFINITY;
+    AUDIT_BAD(gmss_lvmodes_create(C, oc, xc, pc, Sd, od, xd, md, Mid, NULL,
+                                  NULL, &lx),
+              GMSS_E_ARG, "audit: phi_ic Inf in the last entry (%s)",
+              gmss_last_error());
+    pc[6 * (C - 1) + 5] = keep;
+    keep = xc[0];
+    xc[0] = NAN;
+    AUDIT_BAD(gmss_lvmodes_create(C, oc, xc, pc, Sd, od, xd, md, Mid, NULL,
+                                  NULL, &lx),
+              GMSS_E_ARG, "audit: xi_c NaN (%s)", gmss_last_error());
+    xc[0] = keep;
+    keep = od[Sd - 1];
+    od[Sd - 1] = -od[Sd - 1];
+    AUDIT_BAD(gmss_lvmodes_create(C, oc, xc, pc, Sd, od, xd, md, Mid, NULL,
+                                  NULL, &lx),
+              GMSS_E_ARG, "audit: a negative dummy frequency (%s)",
+              gmss_last_error());
+    od[Sd - 1] = keep;
+    /* rigid masses that are none (session 11: accepted before; a negative
+       T1 mass ran the recovery and the bound without a word) */
+    memcpy(A, Mid, sizeof A);
+    A[0] = -A[0];
+    AUDIT_BAD(gmss_lvmodes_create(C, oc, xc, pc, Sd, od, xd, md, A, NULL,
+                                  NULL, &lx),
+              GMSS_E_ARG,
+              "audit: M_iid with a negative T1 mass refused at creation, "
+              "named: %s", gmss_last_error());
+    CHECK(strstr(gmss_last_error(), "M_iid") &&
+              strstr(gmss_last_error(), "negative"),
+          "audit: the message names M_iid and the negative diagonal");
+    memcpy(A, Mid, sizeof A);
+    A[1] += 0.01 * Mid[0];
+    AUDIT_BAD(gmss_lvmodes_create(C, oc, xc, pc, Sd, od, xd, md, A, NULL,
+                                  NULL, &lx),
+              GMSS_E_ARG, "audit: M_iid not symmetric (%s)",
+              gmss_last_error());
+    /* M0 symmetric with a positive diagonal but indefinite: [1 2; 2 1] */
+    memset(A, 0, sizeof A);
+    for (int k = 0; k < 6; k++)
+        A[7 * k] = 1;
+    A[1] = A[6] = 2;
+    AUDIT_BAD(gmss_lvmodes_create(C, oc, xc, pc, Sd, od, xd, md, Mid, A,
+                                  NULL, &lx),
+              GMSS_E_ARG, "audit: an indefinite M0 (eigenvalue -1) (%s)",
+              gmss_last_error());
+    CHECK(strstr(gmss_last_error(), "semi-definite") && !lx,
+          "audit: ... named not positive semi-definite, no object");
+    memcpy(A, Mii, sizeof A);
+    A[35] = -1;
+    AUDIT_BAD(gmss_spacecraft_create(S, os, xs, ms, A, &sx), GMSS_E_ARG,
+              "audit: spacecraft M_ii with R3 = -1 (%s)", gmss_last_error());
+    memcpy(A, Mii, sizeof A);
+    A[6 * 0 + 4] += 1;
+    AUDIT_BAD(gmss_spacecraft_create(S, os, xs, ms, A, &sx), GMSS_E_ARG,
+              "audit: spacecraft M_ii not symmetric (%s)", gmss_last_error());
+    keep = ms[6 * (S - 1)];
+    ms[6 * (S - 1)] = NAN;
+    AUDIT_BAD(gmss_spacecraft_create(S, os, xs, ms, Mii, &sx), GMSS_E_ARG,
+              "audit: m_si NaN (%s)", gmss_last_error());
+    ms[6 * (S - 1)] = keep;
+    keep = xs[0];
+    xs[0] = 1;
+    AUDIT_BAD(gmss_spacecraft_create(S, os, xs, ms, Mii, &sx), GMSS_E_ARG,
+              "audit: xi_s = 1 (%s)", gmss_last_error());
+    xs[0] = keep;
+    /* histories */
+    keep = qdd[nt * nm - 1];
+    qdd[nt * nm - 1] = NAN;
+    AUDIT_BAD(gmss_history_create("e", nt, nm, dt, qdd, NULL, NULL, &hx),
+              GMSS_E_ARG, "audit: a NaN in the last sample (%s)",
+              gmss_last_error());
+    CHECK(strstr(gmss_last_error(), "sample") && !hx,
+          "audit: ... the sample named");
+    qdd[nt * nm - 1] = keep;
+    AUDIT_BAD(gmss_history_create("e", nt, nm, INFINITY, qdd, NULL, NULL,
+                                  &hx),
+              GMSS_E_ARG, "audit: dt = Inf (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_history_create("", nt, nm, dt, qdd, NULL, NULL, &hx),
+              GMSS_E_ARG, "audit: empty name (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_history_create("a_name_of_thirty_two_characters_",
+                                  nt, nm, dt, qdd, NULL, NULL, &hx),
+              GMSS_E_ARG, "audit: a 32-character name (%s)",
+              gmss_last_error());
+    CHECK_CALL(gst_ = gmss_history_create("e", nt, nm, dt, qdd, NULL, NULL,
+                                          &hx),
+               gst_ == GMSS_OK, "audit: a history without q / qd");
+    double small[8];
+    AUDIT_BAD(gmss_history_copy(hx, 8, small, NULL, NULL),
+              GMSS_E_ARG, "audit: history_copy of qdd into 8 doubles (%s)",
+              gmss_last_error());
+    double *buf = malloc(nt * nm * sizeof *buf);
+    AUDIT_BAD(gmss_history_copy(hx, nt * nm, NULL, buf, NULL),
+              GMSS_E_NOTFOUND, "audit: history_copy of a qd not held (%s)",
+              gmss_last_error());
+    free(buf);
+    AUDIT_BAD(gmss_history_set_initial_state(hx, "first-sample"),
+              GMSS_E_ARG, "audit: first-sample without q / qd (%s)",
+              gmss_last_error());
+    AUDIT_BAD(gmss_history_set_initial_state(NULL, "rest"), GMSS_E_ARG,
+              "audit: initial_state of NULL (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_history_info(NULL, NULL, NULL, NULL, NULL), GMSS_E_ARG,
+              "audit: history_info NULL (%s)", gmss_last_error());
+    /* capacities of the bulk getters */
+    AUDIT_BAD(gmss_lvmodes_copy(lv, 6 * C - 1, NULL, NULL, small, 0, NULL,
+                                NULL, NULL, NULL, NULL),
+              GMSS_E_ARG, "audit: lvmodes_copy phi_ic one short (%s)",
+              gmss_last_error());
+    AUDIT_BAD(gmss_lvmodes_copy(lv, 0, NULL, NULL, NULL, 6 * Sd - 1, NULL,
+                                NULL, small, NULL, NULL),
+              GMSS_E_ARG, "audit: lvmodes_copy m_di one short (%s)",
+              gmss_last_error());
+    AUDIT_BAD(gmss_spacecraft_copy(sc, 6 * S - 1, NULL, NULL, small, NULL),
+              GMSS_E_ARG, "audit: spacecraft_copy m_si one short (%s)",
+              gmss_last_error());
+    AUDIT_BAD(gmss_spacecraft_copy(NULL, 0, NULL, NULL, NULL, NULL),
+              GMSS_E_ARG, "audit: spacecraft_copy NULL (%s)",
+              gmss_last_error());
+    size_t nrow = 0, ncol = 0, ncase = 0;
+    gmss_spectra_info(sp_ref, &nrow, &ncol);
+    gmss_bounds_info(b_ref, &ncase, NULL, NULL);
+    AUDIT_BAD(gmss_spectra_copy(sp_ref, nrow * ncol - 1, small), GMSS_E_ARG,
+              "audit: spectra_copy one short (%s)", gmss_last_error());
+    const char *cn = NULL;
+    AUDIT_BAD(gmss_spectra_column(sp_ref, ncol, &cn), GMSS_E_ARG,
+              "audit: spectra_column %zu of %zu (%s)", ncol, ncol,
+              gmss_last_error());
+    AUDIT_BAD(gmss_spectra_column(sp_ref, 0, NULL), GMSS_E_ARG,
+              "audit: spectra_column NULL name (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_spectra_info(NULL, NULL, NULL), GMSS_E_ARG,
+              "audit: spectra_info NULL (%s)", gmss_last_error());
+    double F[6];
+    AUDIT_BAD(gmss_bounds_iface_copy(b_ref, ncase, F, F, F), GMSS_E_ARG,
+              "audit: iface_copy case %zu of %zu (%s)", ncase, ncase,
+              gmss_last_error());
+    AUDIT_BAD(gmss_bounds_iface_copy(b_ref, SIZE_MAX, F, F, F), GMSS_E_ARG,
+              "audit: iface_copy case SIZE_MAX (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_bounds_case(b_ref, ncase, NULL, NULL, NULL, NULL, NULL),
+              GMSS_E_ARG, "audit: bounds_case out of range (%s)",
+              gmss_last_error());
+    AUDIT_BAD(gmss_bounds_qs_copy(b_ref, 0, S, NULL), GMSS_E_ARG,
+              "audit: qs_copy NULL (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_bounds_qs_copy(b_ref, 0, S - 1, small), GMSS_E_ARG,
+              "audit: qs_copy one short (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_accels_copy(NULL, 0, small), GMSS_E_ARG,
+              "audit: accels_copy NULL (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_recovery_copy(NULL, 0, NULL, NULL, NULL), GMSS_E_ARG,
+              "audit: recovery_copy NULL (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_recovery_info(NULL, NULL, NULL, NULL, NULL), GMSS_E_ARG,
+              "audit: recovery_info NULL (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_options_create(NULL), GMSS_E_ARG,
+              "audit: options_create NULL (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_options_set(NULL, "srs", "points", "50"), GMSS_E_ARG,
+              "audit: options_set NULL (%s)", gmss_last_error());
+    /* stages: NULL out, mismatched objects */
+    gmss_recovery *rx = NULL;
+    gmss_accels *ax = NULL;
+    gmss_bounds *bx = NULL;
+    gmss_spectra *spx = NULL;
+    AUDIT_BAD(gmss_recover(s, lv, o, NULL), GMSS_E_ARG,
+              "audit: recover NULL out (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_accelerations(s, NULL, h, o, &ax), GMSS_E_ARG,
+              "audit: accelerations NULL recovery (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_srs(s, NULL, sc, o, &spx), GMSS_E_ARG,
+              "audit: srs NULL accelerations (%s)", gmss_last_error());
+    AUDIT_BAD(gmss_bound(s, NULL, sc, o, &bx), GMSS_E_ARG,
+              "audit: bound NULL accelerations (%s)", gmss_last_error());
+    CHECK(!ax && !spx && !bx, "audit: no object after an error");
+    /* release before use: each input destroyed as soon as the next stage
+       holds it; the results must be those of the sample's chain bit for
+       bit (ASan: no use after free) */
+    CHECK_CALL(gst_ = gmss_lvmodes_create(C, oc, xc, pc, Sd, od, xd, md, Mid,
+                                          NULL, NULL, &lx),
+               gst_ == GMSS_OK, "audit: LV from arrays (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_recover(s, lx, o, &rx), gst_ == GMSS_OK,
+               "audit: recover (%s)", gmss_last_error());
+    gmss_lvmodes_destroy(lx);
+    lx = NULL;
+    gmss_history_destroy(hx);
+    hx = NULL;
+    double *qd = malloc(nt * nm * sizeof *qd), *q = malloc(nt * nm * 8);
+    CHECK_CALL(gst_ = gmss_history_copy(h, nt * nm, NULL, qd, q),
+               gst_ == GMSS_OK &&
+                   gmss_history_create("thrust", nt, nm, dt, qdd, qd, q,
+                                       &hx) == GMSS_OK,
+               "audit: the history again, with q and qd (%s)",
+               gmss_last_error());
+    free(qd);
+    free(q);
+    CHECK_CALL(gst_ = gmss_accelerations(s, rx, hx, o, &ax), gst_ == GMSS_OK,
+               "audit: accelerations after the LV mode set was released "
+               "(%s)", gmss_last_error());
+    gmss_recovery_destroy(rx);
+    gmss_history_destroy(hx);
+    hx = NULL;
+    CHECK_CALL(gst_ = gmss_spacecraft_create(S, os, xs, ms, Mii, &sx),
+               gst_ == GMSS_OK, "audit: spacecraft (%s)", gmss_last_error());
+    CHECK_CALL(gst_ = gmss_bound(s, ax, sx, o, &bx), gst_ == GMSS_OK &&
+                   gmss_srs(s, ax, sx, o, &spx) == GMSS_OK,
+               "audit: bound and srs after the recovery and the history "
+               "were released (%s)", gmss_last_error());
+    gmss_spacecraft_destroy(sx);
+    gmss_accels_destroy(ax);
+    size_t nc2 = 0, S2 = 0;
+    gmss_bounds_info(bx, &nc2, &S2, NULL);
+    CHECK(nc2 == ncase && S2 == S, "audit: %zu cases of %zu modes", nc2, S2);
+    double *q1 = malloc(S * sizeof *q1), *q2 = malloc(S * sizeof *q2);
+    size_t d = 0;
+    for (size_t k = 0; bx && k < ncase && nc2 == ncase; k++) {
+        gmss_bounds_qs_copy(bx, k, S, q1);
+        gmss_bounds_qs_copy(b_ref, k, S, q2);
+        size_t first;
+        d += ndiff(q1, q2, S, &first);
+    }
+    CHECK(d == 0, "audit: Q_s of every case bit for bit those of the "
+          "sample's chain (%zu differ)", d);
+    double *t1 = malloc(nrow * ncol * sizeof *t1),
+           *t2 = malloc(nrow * ncol * sizeof *t2);
+    size_t first = 0;
+    CHECK(spx && gmss_spectra_copy(spx, nrow * ncol, t1) == GMSS_OK &&
+              gmss_spectra_copy(sp_ref, nrow * ncol, t2) == GMSS_OK &&
+              ndiff(t1, t2, nrow * ncol, &first) == 0,
+          "audit: the v0 table bit for bit");
+    gmss_bounds_destroy(bx);
+    gmss_spectra_destroy(spx);
+    free(q1);
+    free(q2);
+    free(t1);
+    free(t2);
+    free(oc);
+    free(xc);
+    free(pc);
+    free(od);
+    free(xd);
+    free(md);
+    free(os);
+    free(xs);
+    free(ms);
+    free(qdd);
+}
+
 int main(void) {
     const char *root = getenv("GMSS_SOURCE_ROOT");
     if (!root)
@@ -587,6 +884,7 @@ int main(void) {
     gmss_bounds_destroy(b0);
 
     argument_errors(s, lv, sc, h, rec, acc, b);
+    stage_audit(s, lv, sc, h, o, b, sp);
 
     gmss_bounds_destroy(b);
     gmss_spectra_destroy(sp);
