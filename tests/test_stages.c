@@ -592,6 +592,73 @@ static void stage_audit(gmss_session *s, const gmss_lvmodes *lv,
     free(qdd);
 }
 
+/* session 11: the job's rigid-mass tables through the stage readers: a
+ * negative T1 mass in dummy_rigid_mass and a non-symmetric
+ * spacecraft_rigid_mass are GMSS_E_FORMAT naming the file (before: the
+ * first ran the recovery and the bound without a word) */
+static void stage_audit_job(gmss_session *s, const char *dir,
+                            const char *job) {
+    char p[700], q[700], jb[700];
+    static const char *const row6[6] = {
+        "-1625,0,0,0,0,0\n", "0,1625,0,0,0,0\n", "0,0,1625,0,0,0\n",
+        "0,0,0,100,0,0\n",   "0,0,0,0,100,0\n",  "0,0,0,0,0,100\n"};
+    snprintf(p, sizeof p, "%s/neg_mass.csv", dir);
+    FILE *f = fopen(p, "w");
+    if (f) {
+        fputs("T1,T2,T3,R1,R2,R3\n", f);
+        for (int k = 0; k < 6; k++)
+            fputs(row6[k], f);
+        fclose(f);
+    }
+    snprintf(q, sizeof q, "%s/asym_mass.csv", dir);
+    f = fopen(q, "w");
+    if (f) {
+        fputs("T1,T2,T3,R1,R2,R3\n1625,0,0,0,0,5\n", f);
+        for (int k = 1; k < 6; k++)
+            fputs(row6[k], f);
+        fclose(f);
+    }
+    /* the sample job with one table replaced: a copy of its text */
+    FILE *in = fopen(job, "r");
+    char line[1024];
+    for (int v = 0; v < 2 && in; v++) {
+        snprintf(jb, sizeof jb, "%s/audit%d.ini", dir, v);
+        FILE *out = fopen(jb, "w");
+        rewind(in);
+        while (out && fgets(line, sizeof line, in)) {
+            if (v == 0 && strncmp(line, "dummy_rigid_mass", 16) == 0)
+                fprintf(out, "dummy_rigid_mass = neg_mass.csv\n");
+            else if (v == 1 && strncmp(line, "spacecraft_rigid_mass", 21) == 0)
+                fprintf(out, "spacecraft_rigid_mass = asym_mass.csv\n");
+            else
+                fputs(line, out);
+        }
+        if (out)
+            fclose(out);
+        gmss_lvmodes *lx = NULL;
+        gmss_spacecraft *sx = NULL;
+        if (v == 0)
+            CHECK_CALL(gst_ = gmss_lvmodes_from_job(s, jb, &lx),
+                       err_is(gst_, GMSS_E_FORMAT) &&
+                           strstr(gmss_last_error(), "neg_mass.csv") &&
+                           strstr(gmss_last_error(), "(T1) = -1625 is "
+                                                     "negative") && !lx,
+                       "audit: dummy_rigid_mass with T1 = -1625: %s",
+                       gmss_last_error());
+        else
+            CHECK_CALL(gst_ = gmss_spacecraft_from_job(s, jb, &sx),
+                       err_is(gst_, GMSS_E_FORMAT) &&
+                           strstr(gmss_last_error(), "asym_mass.csv") &&
+                           strstr(gmss_last_error(), "not symmetric") && !sx,
+                       "audit: spacecraft_rigid_mass not symmetric: %s",
+                       gmss_last_error());
+        gmss_lvmodes_destroy(lx);
+        gmss_spacecraft_destroy(sx);
+    }
+    if (in)
+        fclose(in);
+}
+
 int main(void) {
     const char *root = getenv("GMSS_SOURCE_ROOT");
     if (!root)
@@ -885,6 +952,7 @@ int main(void) {
 
     argument_errors(s, lv, sc, h, rec, acc, b);
     stage_audit(s, lv, sc, h, o, b, sp);
+    stage_audit_job(s, dir, job);
 
     gmss_bounds_destroy(b);
     gmss_spectra_destroy(sp);
