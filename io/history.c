@@ -428,7 +428,9 @@ static int mat_get(const gm_history_spec *sp, mat_t *mat, const char *name,
                        sp->what, sp->path, kind, name, v->dims[0], v->dims[1]);
     if (!s) {
         size_t n = v->dims[0] * v->dims[1];
-        double *d = malloc(sizeof(double) * (n ? n : 1));
+        /* n < 2^62 (both dims <= INT32_MAX), but 8 n may wrap: the
+           overflow-checked allocation (session 11 audit) */
+        double *d = gm_calloc_array(n ? n : 1, sizeof(double));
         if (!d)
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory (%zu values)", n);
         else if (v->class_type == MAT_C_DOUBLE)
