@@ -31,7 +31,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
         "dummy_rigid_mass.csv", "newsc_modes.pch", "newsc_modes.csv",
         "newsc_rigid_mass.csv", "event_qddot.csv", "event_q.csv",
         "event_qdot.csv", "m0.csv", "k.op4", "m.op4", "modes.op2",
-        "modes.h5", "damping.csv",
+        "modes.h5", "damping.csv", "kbb_dummy.csv", "kbb_sc.csv",
     };
     snprintf(base, sizeof base, "/dev/shm/gmss_fuzz_job_XXXXXX");
     if (!mkdtemp(base)) {

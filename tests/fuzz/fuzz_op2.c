@@ -25,6 +25,7 @@
 #include "fuzz_input.h"
 
 #include "meff.h"
+#include <math.h>
 #include "op2.h"
 #include "op2_records.h"
 
@@ -181,8 +182,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             gm_err em;
             gm_err_clear(&em);
             int rm = gm_meff_get(&f1, path, k ? nm + 1 : nm, &mf, &em);
-            if (rm == 0)
+            if (rm == 0) {
+                /* session 11: the move to an interface grid (the file's
+                   first grid, else id 1), whose T must be finite */
+                double T[36];
+                int32_t g = f1.ngrid ? f1.grid[0].id : 1;
+                gm_err_clear(&em);
+                int rt = gm_meff_to_grid(&f1, f1.nset ? &f1.set[0] : NULL,
+                                         path, g, T, &em);
+                if (rt == 0) {
+                    for (int q = 0; q < 36; q++)
+                        if (!isfinite(T[q]))
+                            abort();
+                } else if (rt != GMSS_E_FORMAT || !em.msg[0])
+                    abort();
                 gm_meff_free(&mf);
+            }
             else if (rm != GMSS_E_FORMAT && rm != GMSS_E_NOMEM)
                 abort();
         }

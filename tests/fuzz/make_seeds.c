@@ -3,7 +3,8 @@
  * well-formed files of every variant the readers know.
  *
  *   make_seeds DIR      writes DIR/op2/, DIR/punch/, DIR/h5msc/, DIR/op4/,
- *                       DIR/csv/ (directories created when missing)
+ *                       DIR/csv/, DIR/cbread/, DIR/history/, DIR/job/
+ *                       (directories created when missing)
  *
  * Seeds are deliberately small (a few modes and points) so that the fuzzer
  * spends its time on structure, not on long arrays.  Exit status 0 when
@@ -11,6 +12,7 @@
  */
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
@@ -291,6 +293,161 @@ static void csv_seeds(const char *dir)
     }
 }
 
+
+/* the bytes of file `src` behind one selector byte `sel`, into dst (the
+ * harnesses whose first input byte picks a mode: fuzz_cbread) */
+static void write_prefixed(const char *dst, unsigned char sel,
+                           const char *src)
+{
+    FILE *f = fopen(src, "rb");
+    unsigned char buf[65536];
+    size_t n = f ? fread(buf + 1, 1, sizeof buf - 1, f) : 0;
+    if (f)
+        fclose(f);
+    remove(src);
+    if (!n) {
+        failed(src, "cannot read back");
+        return;
+    }
+    buf[0] = sel;
+    write_blob(dst, buf, n + 1);
+}
+
+/* fuzz_cbread (session 11): a 6 + 2 Craig-Bampton K and M as punch DMIG
+ * with the q-set on SPOINTs (tests/test_cb.c's closed form: small, large
+ * and free fields), the same as binary OP4 KAA / MAA, and a row-label CSV
+ * of the odd-byte mode */
+static void cbread_seeds(const char *dir)
+{
+    int kgj[9] = {7, 7, 7, 7, 7, 7, 1995001, 1995002, 1995002};
+    int kcj[9] = {1, 2, 3, 4, 5, 6, 0, 0, 0};
+    int kgi[9] = {7, 7, 7, 7, 7, 7, 1995001, 1995001, 1995002};
+    int kci[9] = {1, 2, 3, 4, 5, 6, 0, 0, 0};
+    double ka[9] = {0, 0, 0, 0, 0, 0, 8, -4, 4};
+    int mgj[10], mcj[10], mgi[10], mci[10];
+    double ma[10];
+    int t = 0;
+    for (int c = 1; c <= 6; c++) {
+        mgj[t] = 7; mcj[t] = c; mgi[t] = 7; mci[t] = c;
+        ma[t++] = c <= 3 ? 2 : 1;
+    }
+    mgj[t] = 1995001; mcj[t] = 0; mgi[t] = 7; mci[t] = 1; ma[t++] = 0.5;
+    mgj[t] = 1995001; mcj[t] = 0; mgi[t] = 1995001; mci[t] = 0; ma[t++] = 1;
+    mgj[t] = 1995002; mcj[t] = 0; mgi[t] = 7; mci[t] = 2; ma[t++] = 0.25;
+    mgj[t] = 1995002; mcj[t] = 0; mgi[t] = 1995002; mci[t] = 0; ma[t++] = 1;
+    static const char *const fname[3] = {"small", "large", "free"};
+    char tmpf[1024], path[1024], name[64];
+    for (int fld = FX_DMIG_SMALL; fld <= FX_DMIG_FREE; fld++) {
+        fx_dmig d[2] = {
+            {"KAA", 6, 2, fld, 9, kgj, kcj, kgi, kci, ka},
+            {"MAA", 6, 2, fld, t, mgj, mcj, mgi, mci, ma},
+        };
+        snprintf(tmpf, sizeof tmpf, "%s/.cb_tmp.pch", dir);
+        if (fx_punch_write(tmpf, NULL, 0, d, 2) != 0) {
+            failed(tmpf, "fx_punch_write");
+            continue;
+        }
+        snprintf(name, sizeof name, "dmig_spoint_%s.bin", fname[fld]);
+        subdir(path, sizeof path, dir, "cbread", name);
+        write_prefixed(path, 0, tmpf);
+    }
+    double K[64] = {0}, M[64] = {0};
+    for (int i = 0; i < 8; i++)
+        M[i + 8 * i] = 1;
+    K[6 + 8 * 6] = 8;
+    K[7 + 8 * 7] = 4;
+    K[6 + 8 * 7] = K[7 + 8 * 6] = -4;
+    M[6 + 8 * 0] = M[0 + 8 * 6] = 0.5;
+    fx_op4_matrix km[2] = {{"KAA", 8, 8, 6, K}, {"MAA", 8, 8, 6, M}};
+    fx_op4_opts o = {1, 0, 0, 2, FX_OP4_DENSE};
+    snprintf(tmpf, sizeof tmpf, "%s/.cb_tmp.op4", dir);
+    if (fx_op4_write(tmpf, km, 2, &o) != 0)
+        failed(tmpf, "fx_op4_write");
+    else {
+        subdir(path, sizeof path, dir, "cbread", "op4_kaa_maa.bin");
+        write_prefixed(path, 0, tmpf);
+    }
+    static const char lab[] = "\001# rows\ngrid,component\n7,1\n7,2\n7,3\n"
+                              "7,4\n7,5\n7,6\n1995001,0\n";
+    subdir(path, sizeof path, dir, "cbread", "labels.bin");
+    write_blob(path, lab, sizeof lab - 1);
+}
+
+/* fuzz_history (session 11): a 3-mode history as CSV (with a time
+ * column), as a text OP4 matrix (3 x 5) and as a MATLAB v5 .mat (one
+ * 3 x 4 double variable, written byte by byte: 128-byte header, one
+ * miMATRIX element with flags, dimensions, name and real part) */
+static void history_seeds(const char *dir)
+{
+    char path[1024];
+    static const char csv[] = "time,q1,q2,q3\n0,0,0,0\n0.01,1,-2,3\n"
+                              "0.02,0.5,1e-3,-4\n0.03,0,0,1\n";
+    subdir(path, sizeof path, dir, "history", "hist.csv");
+    write_blob(path, csv, sizeof csv - 1);
+    double a[15];
+    for (int k = 0; k < 15; k++)
+        a[k] = (k % 4) - 1.5 * (k % 3);
+    fx_op4_matrix m = {"QDD", 3, 5, 2, a};
+    fx_op4_opts o = {0, 0, 0, 2, FX_OP4_DENSE};
+    subdir(path, sizeof path, dir, "history", "hist_text.op4");
+    if (fx_op4_write(path, &m, 1, &o) != 0)
+        failed(path, "fx_op4_write");
+    unsigned char mat[128 + 8 + 152];
+    memset(mat, ' ', 116);
+    memcpy(mat, "MATLAB 5.0 MAT-file, gmss fuzz seed", 35);
+    memset(mat + 116, 0, 8);
+    mat[124] = 0x00; mat[125] = 0x01; /* version 0x0100, little endian */
+    mat[126] = 'I'; mat[127] = 'M';
+    unsigned char *p = mat + 128;
+    uint32_t w[] = {14, 152,        /* miMATRIX, bytes */
+                    6, 8, 6, 0,     /* array flags: mxDOUBLE_CLASS */
+                    5, 8, 3, 4,     /* dimensions 3 x 4 */
+                    1, 3};          /* name: miINT8, 3 bytes */
+    for (size_t k = 0; k < sizeof w / sizeof w[0]; k++)
+        for (int b = 0; b < 4; b++)
+            *p++ = (unsigned char)(w[k] >> (8 * b));
+    memcpy(p, "qdd\0\0\0\0\0", 8);
+    p += 8;
+    uint32_t rt[2] = {9, 96}; /* miDOUBLE, 12 values */
+    for (int k = 0; k < 2; k++)
+        for (int b = 0; b < 4; b++)
+            *p++ = (unsigned char)(rt[k] >> (8 * b));
+    for (int k = 0; k < 12; k++) {
+        double v = 0.25 * k - 1;
+        memcpy(p, &v, 8); /* the seed machine is little endian (x86) */
+        p += 8;
+    }
+    subdir(path, sizeof path, dir, "history", "hist_v5.mat");
+    write_blob(path, mat, (size_t)(p - mat));
+}
+
+/* fuzz_job (session 11): a multi-point interface job (issue 17), whose
+ * interface_grids list, its per-grid components and the keys it refuses
+ * are the parser's newest; the input names are those fuzz_job's scratch
+ * directory holds (samples/sample.ini's) */
+static void job_seeds(const char *dir)
+{
+    static const char mp[] =
+        "[job]\ntitle = multi-point seed\n[inputs]\n"
+        "composite_modes = composite_modes.pch\n"
+        "composite_table = composite_modes.csv\n"
+        "interface_grids = 101:123456, 102 : 1 2 3, 103:3\n"
+        "dummy_modes = dummy_modes.csv\n"
+        "dummy_rigid_mass = dummy_rigid_mass.csv\n"
+        "dummy_boundary_stiffness = kbb_dummy.csv\n"
+        "spacecraft_boundary_stiffness = kbb_sc.csv\n"
+        "spacecraft_modes = newsc_modes.pch\n"
+        "spacecraft_table = newsc_modes.csv\n"
+        "spacecraft_rigid_mass = newsc_rigid_mass.csv\n"
+        "[event a]\nqddot = event_qddot.csv\n"
+        "[recovery]\nm0 = dummy\nlv_damping = 0.01\n"
+        "[bounds]\nform = paper\ncombine_lv = rss,qs+rss\n"
+        "combine_sc = rss,cqc,dsc\n[outputs]\nop2 = no\n";
+    char path[1024];
+    subdir(path, sizeof path, dir, "job", "multipoint.ini");
+    write_blob(path, mp, sizeof mp - 1);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 2) {
@@ -307,5 +464,8 @@ int main(int argc, char **argv)
     op4_seeds(argv[1]);
     recipe_seeds(argv[1]);
     csv_seeds(argv[1]);
+    cbread_seeds(argv[1]);
+    history_seeds(argv[1]);
+    job_seeds(argv[1]);
     return failures ? 1 : 0;
 }
