@@ -186,16 +186,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 /* session 11: the move to an interface grid (the file's
                    first grid, else id 1), whose T must be finite */
                 double T[36];
-                int32_t g = f1.ngrid ? f1.grid[0].id : 1;
-                gm_err_clear(&em);
-                int rt = gm_meff_to_grid(&f1, f1.nset ? &f1.set[0] : NULL,
-                                         path, g, T, &em);
-                if (rt == 0) {
-                    for (int q = 0; q < 36; q++)
-                        if (!isfinite(T[q]))
-                            abort();
-                } else if (rt != GMSS_E_FORMAT || !em.msg[0])
-                    abort();
+                int32_t g = f1.ngrid ? f1.grid[f1.ngrid - 1].id : 1;
+                for (int wm = 0; wm < 2; wm++) { /* with / without modes */
+                    gm_err_clear(&em);
+                    int rt = gm_meff_to_grid(
+                        &f1, wm && f1.nset ? &f1.set[0] : NULL, path, g, T,
+                        &em);
+                    if (rt == 0) {
+                        for (int q = 0; q < 36; q++)
+                            if (!isfinite(T[q]))
+                                abort();
+                    } else if (rt != GMSS_E_FORMAT || !em.msg[0])
+                        abort();
+                }
                 gm_meff_free(&mf);
             }
             else if (rm != GMSS_E_FORMAT && rm != GMSS_E_NOMEM)

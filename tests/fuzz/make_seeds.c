@@ -137,6 +137,38 @@ static void op2_seeds(const char *dir)
         if (fixture_op2_write(path, k == 1, k == 2 ? 8 : 4, &v, &e) != 0)
             failed(path, e.msg);
     }
+    /* session 11: the MEFFMASS matrices (io/meff.c) as the file's DMAP
+     * matrix, with GEOM1 grids 10 / 20 / 30 for gm_meff_to_grid: MPFACS and
+     * MEFMASS 6 x 2 (the two modes), RBMASSS 6 x 6 symmetric */
+    static const int32_t mgid[3] = { 10, 20, 30 };
+    static const double mgx[9] = { 0, 0, 0, 1, 0, 0, 2, 0.5, 0 };
+    static const double mpf[12] = { 0.5, 0.1, 0, 0, 0.2, -0.3,
+                                    -0.2, 0.4, 0.1, 0.05, 0, 0.7 };
+    static double mef[12], rb[36];
+    for (int k = 0; k < 12; k++)
+        mef[k] = mpf[k] * mpf[k] * gmass[k / 6];
+    for (int i = 0; i < 6; i++)
+        rb[i + 6 * i] = i < 3 ? 4 : 2;
+    rb[1 + 6 * 5] = rb[5 + 6 * 1] = 3;
+    rb[2 + 6 * 4] = rb[4 + 6 * 2] = -3;
+    const struct { const char *name; int nc; const double *a; } mm[3] = {
+        { "MPFACS", 2, mpf }, { "MEFMASS", 2, mef }, { "RBMASSS", 6, rb } };
+    for (int k = 0; k < 3; k++) {
+        v = m;
+        v.ngrid = 3;
+        v.grid_id = mgid;
+        v.grid_x = mgx;
+        v.mat_name = mm[k].name;
+        v.mat_nrow = 6;
+        v.mat_ncol = mm[k].nc;
+        v.mat_type = k == 2 ? 2 : 1;
+        v.mat_dense = mm[k].a;
+        v.unknown_table = NULL;
+        snprintf(name, sizeof name, "meff_%s.op2", mm[k].name);
+        subdir(path, sizeof path, dir, "op2", name);
+        if (fixture_op2_write(path, 0, 4, &v, &e) != 0)
+            failed(path, e.msg);
+    }
 }
 
 static void punch_seeds(const char *dir)
