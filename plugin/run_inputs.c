@@ -254,6 +254,16 @@ static int sym_eigenvalues(int n, const double *A, double *lam, gm_err *e)
                 : GMSS_OK;
 }
 
+/* Tolerance of run_check_rigid_mass (symmetry over the largest entry, a
+ * negative eigenvalue over the largest): 1e-6, the recovery's own symmetry
+ * tolerance (RECOVER_SYM_TOL) and MEFFMASS's (GM_MEFF_SYM_TOL), so a table
+ * that passed the recovery before still passes, and float32 sources
+ * (RBMASSS, OGPWG, tables printed from them, rounding ~1e-7) with a zero
+ * inertia are not refused; a sign error or a matrix of another problem is
+ * far beyond it.  (The multi-point tables keep RUN_SYM_RTOL / RUN_PSD_RTOL,
+ * as since issue 17.) */
+#define RUN_RIGID_MASS_RTOL 1e-6
+
 int run_check_rigid_mass(const char *what, const char *src, int n,
                          const double *M, gm_err *e)
 {
@@ -271,13 +281,13 @@ int run_check_rigid_mass(const char *what, const char *src, int n,
                               "semi-definite", what, src, a + 1,
                               n == 6 ? run_comp_names[a] : "", M[a + n * a]);
         for (int b = 0; b < a; b++)
-            if (fabs(M[a + n * b] - M[b + n * a]) > RUN_SYM_RTOL * big)
+            if (fabs(M[a + n * b] - M[b + n * a]) > RUN_RIGID_MASS_RTOL * big)
                 return gm_err_set(e, GMSS_E_FORMAT, "%s: %s: not symmetric: "
                                   "row %d column %d = %.9g but row %d column "
                                   "%d = %.9g (tolerance %g of the largest "
                                   "entry)", what, src, a + 1, b + 1,
                                   M[a + n * b], b + 1, a + 1, M[b + n * a],
-                                  RUN_SYM_RTOL);
+                                  RUN_RIGID_MASS_RTOL);
     }
     double lam[RUN_MAX_NI];
     if (n > RUN_MAX_NI)
@@ -286,7 +296,7 @@ int run_check_rigid_mass(const char *what, const char *src, int n,
     int s = sym_eigenvalues(n, M, lam, e);
     if (s)
         return gm_err_prefix(e, "%s: %s: ", what, src);
-    if (lam[0] < -RUN_PSD_RTOL * fmax(fabs(lam[n - 1]), fabs(lam[0])))
+    if (lam[0] < -RUN_RIGID_MASS_RTOL * fmax(fabs(lam[n - 1]), fabs(lam[0])))
         return gm_err_set(e, GMSS_E_FORMAT, "%s: %s: not positive "
                           "semi-definite: eigenvalue %.9g (largest %.9g)",
                           what, src, lam[0], lam[n - 1]);

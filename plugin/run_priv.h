@@ -300,8 +300,8 @@ int run_need_iface_mpf_cols(const run_state *st, const gm_table *t,
 int run_read_iface_matrix(const run_state *st, const char *path,
                           const char *what, double *M, gm_err *e);
 /* n x n rigid mass M (column-major) from src: finite, non-negative
- * diagonal, symmetric and positive semi-definite (RUN_SYM_RTOL,
- * RUN_PSD_RTOL), else GMSS_E_FORMAT naming what, src and the entry */
+ * diagonal, symmetric and positive semi-definite (to RUN_RIGID_MASS_RTOL,
+ * 1e-6), else GMSS_E_FORMAT naming what, src and the entry */
 int run_check_rigid_mass(const char *what, const char *src, int n,
                          const double *M, gm_err *e);
 int run_load_ref_qs(run_state *st, gm_err *e);
