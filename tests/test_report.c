@@ -680,11 +680,14 @@ static void test_dominance_share(void)
         return;
     /* the job: one form, LV RSS, every SC rule (same Q_s in each case) */
     char path[400];
-    snprintf(path, sizeof path, "%s/sample.ini", dir);
+    /* the seed job names form / combine_lv / combine_sc (the sample job
+       runs the defaults and names none): its rules rewritten, as sample.ini */
+    snprintf(path, sizeof path, "%s/sample_seed.ini", dir);
     char *ini = slurp(path, NULL);
     CHECK(ini != NULL, "read %s", path);
     if (!ini)
         return;
+    snprintf(path, sizeof path, "%s/sample.ini", dir);
     FILE *f = fopen(path, "w");
     for (char *line = strtok(ini, "\n"); f && line;
          line = strtok(NULL, "\n")) {
