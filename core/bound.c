@@ -1986,7 +1986,8 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
 static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                        const double *qm, const int *absr,
                        const double *const *rho,
-                       const double (*Rdd)[GM_PAIR_MAX_NI], int32_t np,
+                       const double (*Rdd)[GM_PAIR_MAX_NI],
+                       const double (*Rif)[GM_PAIR_MAX_NI], int32_t np,
                        const int32_t *pidx, gm_resultset *sets, gm_err *e)
 {
     const gm_modeset *m = c->sc->modes;
@@ -2092,9 +2093,10 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                     sa = sqrt(sa);
                 }
                 double t = 0;
-                if (trunc)
+                if (trunc) /* Rif at interface DOFs: Rdd_i itself, not the
+                              dynamic residual's (bound_case_rdd) */
                     t = trunc_term(ni, G + ((size_t)p * 6 + k) * ni, 1,
-                                   Rdd[cc], absr[cc]);
+                                   oset ? Rdd[cc] : Rif[cc], absr[cc]);
                 double h = 0;
                 if (trunc_d)
                     h = trunc_term(ni, H + ((size_t)p * 6 + k) * ni, 1,
@@ -2442,6 +2444,91 @@ static void rdd_peak(const gm_bound_lv *lv, const int32_t *only, double *pk,
                 tk[i] = (double)k * lv->dt;
             }
     }
+}
+
+/* Truncated spacecraft: the dynamic residual (doc/bounds.md "Truncated
+ * spacecraft: dynamic residual").  The truncation corrections of method §8
+ * treat every mode left out as quasi-static, q_s = -m_si Rdd_i / omega_s^2;
+ * a mode left out responds as an oscillator driven by -m_si Rdd_i(t), whose
+ * peak is m_si D(omega_s) = m_si A(omega_s) / omega_s^2 (A the pseudo-
+ * acceleration spectrum of Rdd_i(t)).  Every mode left out lies above the
+ * highest kept one (the kept modes are the lowest), so the largest A over
+ * f >= f_S is what any of them can see; the residuals are multiplied by it
+ * instead of the peak (bound_case_rdd takes the larger).  Rdd_i(t) is the
+ * M0-loaded interface acceleration sum_l Psi_il Qdd_l(t) (rdd_peak's); the
+ * damping the smallest of the kept modes' (the modes left out have none
+ * given).  The scan runs from f_S to the Nyquist frequency, log-spaced. */
+#define RDD_DYN_XI_MIN 1e-3   /* step floor: an undamped spacecraft still
+                                 gets a finite grid (4000 points at most) */
+#define RDD_DYN_STEP 0.5      /* frequency step / f = 0.5 xi: the half-power
+                                 band of a peak is 2 xi f wide, so a peak
+                                 falls within 1/4 of its band of a point */
+#define RDD_DYN_MAX_FREQ 4000 /* points of the scan, at most */
+static int rdd_dyn_compute(const bctx *c, gm_bound_diag *d, gm_err *e)
+{
+    const gm_bound_lv *lv = c->lv;
+    const gm_bound_sc *sc = c->sc;
+    int32_t ni = c->ni, L = c->L, S = c->S;
+    for (int32_t i = 0; i < ni; i++)
+        d->Rdd_dyn[i] = d->Rdd_dyn_f[i] = 0;
+    d->Rdd_dyn_xi = d->Rdd_dyn_f0 = 0;
+    if (S < 1 || lv->nt < 2 || !(lv->dt > 0))
+        return GMSS_OK;
+    double wmax = 0, xi = 1;
+    for (int32_t s = 0; s < S; s++) {
+        wmax = fmax(wmax, sc->omega[s]);
+        xi = fmin(xi, sc->xi[s]);
+    }
+    double f0 = wmax / (2 * M_PI), fN = 0.5 / lv->dt;
+    d->Rdd_dyn_xi = xi;
+    d->Rdd_dyn_f0 = f0;
+    if (!(f0 > 0) || f0 >= fN)
+        return GMSS_OK; /* no oscillator above the kept modes to scan */
+    double step = RDD_DYN_STEP * fmax(xi, RDD_DYN_XI_MIN);
+    double nf = ceil(log(fN / f0) / log1p(step)) + 1;
+    int32_t nfreq = nf > RDD_DYN_MAX_FREQ ? RDD_DYN_MAX_FREQ : (int32_t)nf;
+    int64_t nt = lv->nt;
+    int64_t npad = gm_srs_default_pad(f0, lv->dt);
+    if (npad < 0)
+        return gm_err_set(e, (int)npad, "bound: dynamic residual: padding "
+                          "for %g Hz at dt %g s", f0, lv->dt);
+    double *a = gm_calloc_array((size_t)ni * (size_t)nt, sizeof *a);
+    double *fr = gm_calloc_array((size_t)nfreq, sizeof *fr);
+    double *A = gm_calloc_array((size_t)ni * (size_t)nfreq, sizeof *A);
+    int st = GMSS_OK;
+    if (!a || !fr || !A) {
+        st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory (dynamic "
+                        "residual, %d x %lld samples)", (int)ni,
+                        (long long)nt);
+        goto out;
+    }
+    for (int64_t k = 0; k < nt; k++)
+        for (int32_t l = 0; l < L; l++) {
+            double q = lv->Qdd[(int64_t)l * lv->ld_mode + k * lv->ld_time];
+            const double *P = lv->Psi + (size_t)ni * l;
+            for (int32_t i = 0; i < ni; i++)
+                a[(size_t)i * (size_t)nt + (size_t)k] += P[i] * q;
+        }
+    for (int32_t j = 0; j < nfreq; j++)
+        fr[j] = fmin(f0 * exp((double)j * log(fN / f0) /
+                              (double)(nfreq > 1 ? nfreq - 1 : 1)), fN);
+    st = gm_srs_batch(a, nt, ni, nt, lv->dt, npad, fr, nfreq, xi,
+                      GM_SRS_PSEUDO, NULL, A, NULL, nfreq, NULL, NULL, 1, e);
+    if (st) {
+        gm_err_prefix(e, "bound: dynamic residual: ");
+        goto out;
+    }
+    for (int32_t i = 0; i < ni; i++)
+        for (int32_t j = 0; j < nfreq; j++)
+            if (A[(size_t)i * nfreq + j] > d->Rdd_dyn[i]) {
+                d->Rdd_dyn[i] = A[(size_t)i * nfreq + j];
+                d->Rdd_dyn_f[i] = fr[j];
+            }
+out:
+    free(a);
+    free(fr);
+    free(A);
+    return st;
 }
 
 /* Rdd_i of the truncation corrections for one case, by opts.rdd_rule. */
@@ -2992,6 +3079,7 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     int *absr = NULL;
     double **rho = NULL, *rho_cqc = NULL, *rho_dsc = NULL;
     double(*Rdd)[GM_PAIR_MAX_NI] = NULL;
+    double(*Rif)[GM_PAIR_MAX_NI] = NULL; /* Rdd_i at interface DOFs */
     if ((st = diag_alloc(&d, c.L, S, c.ni, ncase, e)))
         goto fail;
     if ((st = check_responses(&c, &np, &pidx, e)))
@@ -3004,6 +3092,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         (st = prepare(&c, any_srs, &d, e)))
         goto fail;
     diag_fill(&c, &d);
+    if ((st = rdd_dyn_compute(&c, &d, e)))
+        goto fail;
     diag_warn(&d, &o_in->log);
     cg_warn(sc, &d, &o_in->log);
     if (o_in->base_floor) {
@@ -3095,8 +3185,9 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     qm = gm_calloc_array((size_t)S * ncase, sizeof *qm);
     absr = calloc((size_t)ncase, sizeof *absr);
     Rdd = calloc((size_t)ncase, sizeof *Rdd);
+    Rif = calloc((size_t)ncase, sizeof *Rif);
     rho = calloc((size_t)ncase, sizeof *rho);
-    if (!qm || !absr || !Rdd || !rho) {
+    if (!qm || !absr || !Rdd || !Rif || !rho) {
         st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
         goto fail;
     }
@@ -3120,7 +3211,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     }
     for (int32_t k = 0; k < ncase && !st; k++) {
         st = sc_multipliers(&c, &d.cd[k], qm + (size_t)S * k, &absr[k], e);
-        rdd_of_case(&d, o_in->rdd_rule, d.cd[k].cs.lv_rule, Rdd[k]);
+        rdd_of_case(&d, o_in->rdd_rule, d.cd[k].cs.lv_rule, Rif[k]);
+        bound_case_rdd(&d, o_in->rdd_rule, k, Rdd[k]); /* + dynamic */
     }
     if (st)
         goto fail;
@@ -3132,7 +3224,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     if (o_in->want_grids &&
         (st = grid_bounds(&c, ncase, d.cd, qm, absr,
                           (const double *const *)rho,
-                          (const double(*)[GM_PAIR_MAX_NI])Rdd, np, pidx,
+                          (const double(*)[GM_PAIR_MAX_NI])Rdd,
+                          (const double(*)[GM_PAIR_MAX_NI])Rif, np, pidx,
                           res.set, e)))
         goto fail;
     if (o_in->want_members) {
@@ -3184,6 +3277,7 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     free(qm);
     free(absr);
     free(Rdd);
+    free(Rif);
     free(rho);
     free(rho_cqc);
     free(rho_dsc);
@@ -3199,6 +3293,7 @@ fail:
     free(qm);
     free(absr);
     free(Rdd);
+    free(Rif);
     free(rho);
     free(rho_cqc);
     free(rho_dsc);
@@ -3324,6 +3419,8 @@ void bound_case_rdd(const gm_bound_diag *d, gm_bound_rdd rule, int32_t k,
                     double *Rdd)
 {
     rdd_of_case(d, rule, d->cd[k].cs.lv_rule, Rdd);
+    for (int32_t i = 0; i < d->ni; i++) /* the dynamic residual */
+        Rdd[i] = fmax(Rdd[i], d->Rdd_dyn[i]);
 }
 
 int bound_interface_force(const gm_bound_sc *sc, const gm_bound_opts *o,

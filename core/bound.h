@@ -479,6 +479,16 @@ typedef struct gm_bound_diag {
     double Rdd_peak[GM_PAIR_MAX_NI];  /* max_t |sum_l Psi_il Qdd_l(t)|: the
                                  M0-loaded LV's interface acceleration */
     double Rdd_peak_t[GM_PAIR_MAX_NI];/* its time, s */
+    double Rdd_dyn[GM_PAIR_MAX_NI];   /* max over oscillators f >= f_S (the
+                                 highest kept spacecraft frequency) of the
+                                 pseudo-acceleration spectrum of that
+                                 Rdd_i(t), damping Rdd_dyn_xi: what a mode
+                                 left out can see, dynamically (doc/bounds.md
+                                 "Truncated spacecraft: dynamic residual");
+                                 0 when not computed */
+    double Rdd_dyn_f[GM_PAIR_MAX_NI]; /* the oscillator frequency of it, Hz */
+    double Rdd_dyn_xi;        /* the damping used: min xi_s of the kept modes */
+    double Rdd_dyn_f0;        /* f_S, Hz: the lowest oscillator of the scan */
     int32_t Rdd_below;        /* bit i set: the smallest [J-41] value a
                                  case uses in component i (Rdd_rss when a
                                  case combines over l by another rule than
@@ -644,8 +654,9 @@ int bound_interface_force(const gm_bound_sc *sc, const gm_bound_opts *o,
                           double *F_modal, double *F_res, gm_err *e);
 
 /* The interface acceleration Rdd_i [ni] bound_run used for case k's
- * truncation corrections (opts.rdd_rule over d's [J-41] values and the
- * M0-loaded peak). */
+ * truncation corrections: opts.rdd_rule over d's [J-41] values and the
+ * M0-loaded peak, raised to d->Rdd_dyn (the modes left out respond
+ * dynamically, doc/bounds.md "Truncated spacecraft: dynamic residual"). */
 void bound_case_rdd(const gm_bound_diag *d, gm_bound_rdd rule, int32_t k,
                     double *Rdd);
 
