@@ -2459,11 +2459,13 @@ static void rdd_peak(const gm_bound_lv *lv, const int32_t *only, double *pk,
  * damping the smallest of the kept modes' (the modes left out have none
  * given).  The scan runs from f_S to the Nyquist frequency, log-spaced. */
 #define RDD_DYN_XI_MIN 1e-3   /* step floor: an undamped spacecraft still
-                                 gets a finite grid (4000 points at most) */
-#define RDD_DYN_STEP 0.5      /* frequency step / f = 0.5 xi: the half-power
+                                 gets a finite grid (RDD_DYN_MAX_FREQ) */
+#define RDD_DYN_STEP 0.2      /* frequency step / f = 0.2 xi: the half-power
                                  band of a peak is 2 xi f wide, so a peak
-                                 falls within 1/4 of its band of a point */
-#define RDD_DYN_MAX_FREQ 4000 /* points of the scan, at most */
+                                 lies within 0.1 xi f of a point, where the
+                                 oscillator's amplification is within 0.5 %
+                                 of its peak (1 / sqrt(1 + 0.1^2)) */
+#define RDD_DYN_MAX_FREQ 8000 /* points of the scan, at most */
 static int rdd_dyn_compute(const bctx *c, gm_bound_diag *d, gm_err *e)
 {
     const gm_bound_lv *lv = c->lv;
