@@ -591,6 +591,12 @@ int run_stage_bound(run_state *st, gm_err *e)
             run_js_add(st, jc, run_js_str(run_dof_name(st, a, dn, sizeof dn)));
         for (int q = 0; q < 4; q++)
             run_js_set(st, ji, an[q], run_js_nums("%.6g", ar[q], d->ni));
+        /* the dynamic residual's (core/bound.c rdd_dyn_compute): the
+           truncation residuals use max(rule, dyn) */
+        run_js_set(st, ji, "dyn", run_js_nums("%.6g", d->Rdd_dyn, d->ni));
+        run_js_set(st, ji, "dyn_hz", run_js_nums("%.6g", d->Rdd_dyn_f, d->ni));
+        run_js_set(st, ji, "dyn_from_hz", run_js_num("%.6g", d->Rdd_dyn_f0));
+        run_js_set(st, ji, "dyn_xi", run_js_num("%.6g", d->Rdd_dyn_xi));
         json_t *jb = run_js_arr(st, ji, "j41_below_peak");
         for (int a = 0; a < d->ni; a++)
             if (d->Rdd_below_i[a])
