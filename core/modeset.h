@@ -184,7 +184,11 @@ typedef struct gm_file {
  * quantities are [npoint][6] in each point's output system; element
  * quantities reuse gm_elemres with nmode = 1 (value [nitem][ncomp]), the
  * same element types and component layouts as the spacecraft run wrote. */
-enum { GM_QTY_DISPLACEMENT = 1, GM_QTY_VELOCITY = 2, GM_QTY_ACCELERATION = 3 };
+enum { GM_QTY_DISPLACEMENT = 1, GM_QTY_VELOCITY = 2, GM_QTY_ACCELERATION = 3,
+       /* single-point constraint force (OP2 OQG1 table code 3, punch
+        * $SPCF): the interface force / moment bounds at the interface grid
+        * (issue 16); T1..R3 = forces and moments */
+       GM_QTY_SPCFORCE = 4 };
 
 typedef struct gm_gridres {
     int32_t quantity;        /* GM_QTY_* */

@@ -1467,11 +1467,14 @@ static int op2_static_grid(op2 *r, op2_table *t, const op2_pair *p)
 {
     int32_t qty = p->tcode == 1 ? GM_QTY_DISPLACEMENT
                   : p->tcode == 10 ? GM_QTY_VELOCITY
-                  : p->tcode == 11 ? GM_QTY_ACCELERATION : 0;
+                  : p->tcode == 11 ? GM_QTY_ACCELERATION
+                  : p->tcode == 3 && strcmp(t->name, "OQG1") == 0
+                      ? GM_QTY_SPCFORCE : 0;
     if (!qty || p->format != 1 || op2_is_sort2(t->name, p->tcode))
         return op2_notice_once(r, "skipped %s subcase %lld (static, table "
                                "code %lld, format %lld: gmss reads real SORT1 "
-                               "displacement / velocity / acceleration)",
+                               "displacement / velocity / acceleration / SPC "
+                               "force)",
                                t->name, (long long)p->subcase,
                                (long long)p->tcode, (long long)p->format);
     if (p->num_wide != 8)
@@ -2300,6 +2303,33 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
     free(done);
     free(next);
     free(sel);
+    free(ps.v);
+    return rc;
+}
+
+/* OQG1 (issue 16): static SPC forces (table code 3) as a result set's
+ * GM_QTY_SPCFORCE, read only for result sets (gm_read_opts.want_results);
+ * any other (modal, transient, ...) OQG1 subcase is skipped with a notice. */
+static int op2_h_spcf(op2 *r, op2_table *t)
+{
+    op2_pairs ps;
+    int rc = op2_read_pairs(r, t, &ps);
+    if (!rc)
+        rc = op2_pairs_check(r, &ps);
+    for (int64_t i = 0; !rc && i < ps.n; i++) {
+        const op2_pair *p = &ps.v[i];
+        if (p->approach / 10 == OP2_AN_STATICS && p->tcode == 3) {
+            if (op2_wanted_subcase(r, p->subcase))
+                rc = op2_static_grid(r, t, p);
+        } else {
+            rc = op2_notice_once(r, "skipped %s subcase %lld (analysis code "
+                                 "%lld, table code %lld: gmss reads static "
+                                 "SPC forces)", t->name,
+                                 (long long)p->subcase,
+                                 (long long)(p->approach / 10),
+                                 (long long)p->tcode);
+        }
+    }
     free(ps.v);
     return rc;
 }
@@ -3156,6 +3186,9 @@ static int op2_table_dispatch(op2 *r, op2_table *t)
     } else if (r->o.want_results && op2_is_one_of(nm, op2_strain_tables)) {
         what = "element strains";
         rc = op2_h_elem(r, t, GM_RES_STRAIN);
+    } else if (r->o.want_results && strcmp(nm, "OQG1") == 0) {
+        what = "SPC forces";
+        rc = op2_h_spcf(r, t);
     } else if (strcmp(nm, "OGPWG") == 0) {
         what = "grid point weight generator";
         rc = op2_h_ogpwg(r, t);

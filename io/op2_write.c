@@ -252,6 +252,7 @@ int gm_elem_comp_no_bound(const gm_elemres *r, int32_t k)
 #define OW_AN_STATICS 1
 #define OW_AN_MODES 2
 #define OW_TC_DISP 1
+#define OW_TC_SPCF 3 /* OQG1: SPC forces */
 #define OW_TC_OEF 4
 #define OW_TC_OES 5
 #define OW_TC_LAMA 6
@@ -777,7 +778,8 @@ static int ow_close(ow *w, gm_outfile *of, int rc)
     return gm_outfile_commit(of, w->e);
 }
 
-/* OUGV1 of one grid quantity over every set that has it. */
+/* OUGV1 (OQG1 for SPC forces) of one grid quantity over every set that
+ * has it. */
 static int ow_grid_table(ow *w, const gm_results *r, int32_t qty,
                          int64_t tcode)
 {
@@ -789,7 +791,7 @@ static int ow_grid_table(ow *w, const gm_results *r, int32_t qty,
     if (!any)
         return GMSS_OK;
     static const char *const qn[] = { "", "displacement", "velocity",
-                                      "acceleration" };
+                                      "acceleration", "SPC force" };
     int64_t np_max = 0;
     for (int32_t s = 0; s < r->nset; s++)
         for (int32_t g = 0; g < r->set[s].ngridres; g++) {
@@ -803,7 +805,7 @@ static int ow_grid_table(ow *w, const gm_results *r, int32_t qty,
                 np_max = gr->npoint;
         }
     int64_t tr[7] = { 101, 0, np_max * 8, 0, 0, 0, 1 };
-    ow_table_begin(w, "OUGV1", tr);
+    ow_table_begin(w, qty == GM_QTY_SPCFORCE ? "OQG1" : "OUGV1", tr);
     int64_t k = -3;
     for (int32_t s = 0; s < r->nset; s++) {
         const gm_resultset *rs = &r->set[s];
@@ -898,7 +900,7 @@ int op2_write_results(const char *path, const gm_results *r,
                                   (int)r->set[s].subcase);
         for (int32_t g = 0; g < r->set[s].ngridres; g++) {
             int32_t q = r->set[s].gridres[g].quantity;
-            if (q < GM_QTY_DISPLACEMENT || q > GM_QTY_ACCELERATION)
+            if (q < GM_QTY_DISPLACEMENT || q > GM_QTY_SPCFORCE)
                 return gm_err_set(e, GMSS_E_ARG, "write %s: subcase %d: grid "
                                   "quantity %d unknown", path ? path : "(null)",
                                   (int)r->set[s].subcase, (int)q);
@@ -920,6 +922,8 @@ int op2_write_results(const char *path, const gm_results *r,
         rc = ow_grid_table(&w, r, GM_QTY_VELOCITY, OW_TC_VELO);
     if (!rc)
         rc = ow_grid_table(&w, r, GM_QTY_ACCELERATION, OW_TC_ACCE);
+    if (!rc) /* issue 16: the interface force bounds */
+        rc = ow_grid_table(&w, r, GM_QTY_SPCFORCE, OW_TC_SPCF);
     if (!rc)
         rc = ow_result_elems(&w, r, GM_RES_FORCE, e);
     if (!rc)

@@ -152,7 +152,7 @@ typedef struct dmig_build {
 } dmig_build;
 
 enum { RT_NONE = 0, RT_EIGVEC, RT_DISP, RT_FORCE, RT_OTHER, RT_VELO,
-       RT_ACCE, RT_STRESS, RT_STRAIN };
+       RT_ACCE, RT_STRESS, RT_STRAIN, RT_SPCF };
 
 struct sblk;
 
@@ -564,7 +564,8 @@ static sblk *find_sblk(punch_state *s)
     int kind = rtype_static_kind(s->rtype);
     int32_t qty = s->rtype == RT_DISP ? GM_QTY_DISPLACEMENT
                   : s->rtype == RT_VELO ? GM_QTY_VELOCITY
-                  : s->rtype == RT_ACCE ? GM_QTY_ACCELERATION : 0;
+                  : s->rtype == RT_ACCE ? GM_QTY_ACCELERATION
+                  : s->rtype == RT_SPCF ? GM_QTY_SPCFORCE : 0;
     for (int64_t i = 0; i < s->nsb; i++) {
         sblk *b = &s->sb[i];
         if (b->subcase == s->subcase && b->kind == kind && b->qty == qty
@@ -669,8 +670,8 @@ static int flush_static(punch_state *s)
 
 static int assemble_static(punch_state *s)
 {
-    static const char *const qn[4] = { "", "DISPLACEMENTS", "VELOCITY",
-                                       "ACCELERATION" };
+    static const char *const qn[5] = { "", "DISPLACEMENTS", "VELOCITY",
+                                       "ACCELERATION", "SPCF" };
     static const char *const kn[4] = { "", "ELEMENT FORCES",
                                        "ELEMENT STRESSES", "ELEMENT STRAINS" };
     for (int64_t i = 0; i < s->nsb; i++) {
@@ -751,7 +752,8 @@ static int open_block(punch_state *s, int64_t line)
     s->block_static = 0;
     char msg[160];
     int stat_type = s->rtype == RT_DISP || s->rtype == RT_VELO
-                    || s->rtype == RT_ACCE || s->rtype == RT_FORCE
+                    || s->rtype == RT_ACCE || s->rtype == RT_SPCF
+                    || s->rtype == RT_FORCE
                     || s->rtype == RT_STRESS || s->rtype == RT_STRAIN;
     if (!s->has_eig && stat_type && s->o->want_results) {
         if (s->o->subcase && s->subcase != s->o->subcase)
@@ -784,7 +786,8 @@ static int open_block(punch_state *s, int64_t line)
     /* the types read for result sets only are skipped as before */
     int other = s->rtype == RT_NONE || s->rtype == RT_OTHER
                 || s->rtype == RT_VELO || s->rtype == RT_ACCE
-                || s->rtype == RT_STRESS || s->rtype == RT_STRAIN;
+                || s->rtype == RT_SPCF || s->rtype == RT_STRESS
+                || s->rtype == RT_STRAIN;
     if (other) {
         snprintf(msg, sizeof msg, "result block '%s' skipped (gmss reads "
                  "EIGENVECTOR, modal DISPLACEMENTS and ELEMENT FORCES)",
@@ -1097,11 +1100,13 @@ static int dollar_line(punch_state *s, const char *l, size_t n, int64_t line)
         snprintf(s->rname, sizeof s->rname, "ELEMENT FORCES");
     } else if (was_label && s->in_result
                && (starts(l, n, "$VELOCITY") || starts(l, n, "$ACCELERATION")
+                   || starts(l, n, "$SPCF")
                    || starts(l, n, "$ELEMENT STRESSES")
                    || starts(l, n, "$ELEMENT STRAINS"))) {
         /* read for result sets; otherwise skipped like any other block */
         s->rtype = starts(l, n, "$VELOCITY") ? RT_VELO
                    : starts(l, n, "$ACCELERATION") ? RT_ACCE
+                   : starts(l, n, "$SPCF") ? RT_SPCF
                    : starts(l, n, "$ELEMENT STRESSES") ? RT_STRESS
                                                         : RT_STRAIN;
         const char *a = l + 1;

@@ -278,6 +278,7 @@ static const char *qty_block(int32_t q)
     case GM_QTY_DISPLACEMENT: return "$DISPLACEMENTS";
     case GM_QTY_VELOCITY: return "$VELOCITY";
     case GM_QTY_ACCELERATION: return "$ACCELERATION";
+    case GM_QTY_SPCFORCE: return "$SPCF"; /* issue 16: interface forces */
     }
     return NULL;
 }

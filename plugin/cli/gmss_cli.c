@@ -584,8 +584,8 @@ static void info_resultsets(const gmss_file *f)
     gmss_resultset_count(f, &nrs);
     if (nrs == 0)
         return;
-    static const char *const qn[4] = {"?", "displacement", "velocity",
-                                      "acceleration"};
+    static const char *const qn[5] = {"?", "displacement", "velocity",
+                                      "acceleration", "SPC force"};
     printf("result sets (bound cases): %zu\n", nrs);
     for (size_t i = 0; i < nrs; i++) {
         int32_t sc = 0;
@@ -602,7 +602,7 @@ static void info_resultsets(const gmss_file *f)
             int32_t q = 0;
             size_t np = 0;
             gmss_resultset_grid(f, i, g, &q, &np, NULL);
-            printf("    %-12s %zu points\n", q >= 1 && q <= 3 ? qn[q] : qn[0],
+            printf("    %-12s %zu points\n", q >= 1 && q <= 4 ? qn[q] : qn[0],
                    np);
         }
         if (nel)

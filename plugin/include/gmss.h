@@ -421,6 +421,10 @@ GMSS_API gmss_status gmss_elemres_values(const gmss_file *f, int32_t subcase,
 #define GMSS_QUANTITY_DISPLACEMENT 1
 #define GMSS_QUANTITY_VELOCITY 2
 #define GMSS_QUANTITY_ACCELERATION 3
+/** Single-point constraint force (OP2 OQG1, punch $SPCF): in the bound
+ * files gmss writes, the interface force and moment bounds T1..R3 at the
+ * interface grid (one point). */
+#define GMSS_QUANTITY_SPCFORCE 4
 
 /** Number of result sets (0 for a file of mode sets only). */
 GMSS_API gmss_status gmss_resultset_count(const gmss_file *f, size_t *n);

@@ -30,7 +30,8 @@ size in bytes (-1 unknown), description."""
 
 GridResult = namedtuple("GridResult", "quantity ids kinds values")
 GridResult.__doc__ = """A grid quantity of a result set: quantity
-("displacement", "velocity", "acceleration"), point ids and kinds
+("displacement", "velocity", "acceleration", "spc_force": the interface
+force bounds), point ids and kinds
 (int32 arrays, ascending ids), values float64 (npoint, 6) T1 T2 T3 R1 R2 R3
 in each point's output system."""
 
@@ -45,7 +46,8 @@ POINT_DTYPE = np.dtype([("id", "i4"), ("kind", "i4"), ("cd", "i4")])
 GRID_DTYPE = np.dtype([("id", "i4"), ("cp", "i4"), ("cd", "i4"),
                        ("x", "f8", (3,))])
 
-QUANTITIES = {1: "displacement", 2: "velocity", 3: "acceleration"}
+QUANTITIES = {1: "displacement", 2: "velocity", 3: "acceleration",
+              4: "spc_force"}
 RESULT_KINDS = {1: "force", 2: "stress", 3: "strain"}
 COMPONENTS = ("T1", "T2", "T3", "R1", "R2", "R3")
 
