@@ -246,6 +246,100 @@ static int write_h5(run_state *st, const char *path, gm_err *e)
     return s;
 }
 
+/* Issue 16: the interface force and moment bounds (run_state.iface) as a
+ * result-set grid quantity GM_QTY_SPCFORCE at the interface grid, for the
+ * OP2 (OQG1) and punch ($SPCF) writers: a shallow copy of st->res whose
+ * sets each get one more gm_gridres (the bound case's row of st->iface, the
+ * same numbers as /GMSS/BOUND/INTERFACE_FORCE of the HDF5 output).  Only
+ * with one interface grid and all six components bounded (a row with a NaN
+ * component is left out with a warning: no value is written as a bound it
+ * is not).  iface_results_free releases what this allocated, never the
+ * data shared with st->res. */
+typedef struct iface_out {
+    gm_results res;     /* shallow: set[] new, gridres[] new per set */
+    gm_point *pt;       /* [nset] */
+    double *val;        /* [nset * 6] */
+    int own;            /* 0: res is st->res itself (nothing added) */
+    int nadded;
+} iface_out;
+
+static void iface_results_free(iface_out *io)
+{
+    for (int32_t s = 0; io->own && s < io->res.nset; s++)
+        free(io->res.set[s].gridres);
+    if (io->own)
+        free(io->res.set);
+    free(io->pt);
+    free(io->val);
+    memset(io, 0, sizeof *io);
+}
+
+static int iface_results(run_state *st, iface_out *io, gm_err *e)
+{
+    memset(io, 0, sizeof *io);
+    const gm_results *r = &st->res;
+    io->res = *r; /* st->res itself until the sets are copied */
+    if (r->nset == 0 || !st->iface || st->niface == 0)
+        return GMSS_OK;
+    if (st->ngrid > 1) {
+        gm_logf(st->log, GMSS_LOG_INFO, "outputs: the interface force "
+                "bounds of a multi-point interface are in the HDF5 output "
+                "only (no SPC-force table in OP2 / punch)");
+        return GMSS_OK;
+    }
+    io->res.set = calloc((size_t)r->nset, sizeof *io->res.set);
+    io->own = 1;
+    io->pt = calloc((size_t)r->nset, sizeof *io->pt);
+    io->val = calloc((size_t)r->nset * 6, sizeof *io->val);
+    if (!io->res.set || !io->pt || !io->val) {
+        io->res.nset = 0;
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    }
+    for (int32_t s = 0; s < r->nset; s++) {
+        gm_resultset *rs = &io->res.set[s];
+        *rs = r->set[s];
+        rs->gridres = NULL;
+        const double *row = NULL;
+        for (int k = 0; k < st->niface && !row; k++)
+            if (st->iface[(size_t)k * RUN_IFACE_COLS] == r->set[s].subcase)
+                row = st->iface + (size_t)k * RUN_IFACE_COLS;
+        int ok = row != NULL;
+        for (int c = 0; ok && c < 6; c++)
+            ok = isfinite(row[RUN_IFACE_BOUND + c]);
+        rs->gridres = calloc((size_t)r->set[s].ngridres + 1,
+                             sizeof *rs->gridres);
+        if (!rs->gridres) {
+            io->res.nset = s; /* the sets before this one own theirs */
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        }
+        if (r->set[s].ngridres)
+            memcpy(rs->gridres, r->set[s].gridres,
+                   (size_t)r->set[s].ngridres * sizeof *rs->gridres);
+        if (!ok) {
+            if (row)
+                gm_logf(st->log, GMSS_LOG_WARNING, "outputs: subcase %d: "
+                        "the interface force bounds are not in the OP2 / "
+                        "punch output (not every component T1..R3 of grid "
+                        "%d is bounded: interface_components); the HDF5 "
+                        "output has them", (int)r->set[s].subcase,
+                        (int)st->c->interface_grid);
+            continue;
+        }
+        io->pt[s].id = st->c->interface_grid;
+        io->pt[s].kind = GM_POINT_GRID;
+        io->pt[s].cd = -1;
+        memcpy(io->val + (size_t)s * 6, row + RUN_IFACE_BOUND,
+               6 * sizeof(double));
+        gm_gridres *g = &rs->gridres[rs->ngridres++];
+        g->quantity = GM_QTY_SPCFORCE;
+        g->npoint = 1;
+        g->point = &io->pt[s];
+        g->value = io->val + (size_t)s * 6;
+        io->nadded++;
+    }
+    return GMSS_OK;
+}
+
 /* One entry {"key":"path"} of the summary's output list (the final name:
  * the file is there when the run ends with status ok). */
 static void output_listed(run_state *st, const char *key, const char *path,
@@ -256,12 +350,30 @@ static void output_listed(run_state *st, const char *key, const char *path,
 
 /* The result files and the report, each onto its reserved temporary; they
  * and the CSV side outputs move onto their names in outs_commit. */
+static int run_stage_files(run_state *st, const iface_out *io, json_t *list,
+                           gm_err *e);
+
 int run_stage_outputs(run_state *st, gm_err *e)
+{
+    int s;
+    json_t *list = run_js_arr(st, st->js, "outputs");
+    run_result_titles(st); /* issue 19: the job's title in every result file */
+    iface_out io; /* issue 16: the interface force bounds, OP2 and punch */
+    memset(&io, 0, sizeof io);
+    s = st->c->op2 || st->c->punch ? iface_results(st, &io, e) : GMSS_OK;
+    if (!s)
+        s = run_stage_files(st, &io, list, e);
+    iface_results_free(&io);
+    return s;
+}
+
+/* The result files and the report (run_stage_outputs); io: the result sets
+ * with the interface force bounds for OP2 and punch. */
+static int run_stage_files(run_state *st, const iface_out *io, json_t *list,
+                           gm_err *e)
 {
     char path[2 * GM_ERR_MSG_MAX], final[2 * GM_ERR_MSG_MAX];
     int s = GMSS_OK;
-    json_t *list = run_js_arr(st, st->js, "outputs");
-    run_result_titles(st); /* issue 19: the job's title in every result file */
     if (st->c->op2) {
         gm_op2_write_opts o;
         op2_write_opts_default(&o);
@@ -271,7 +383,7 @@ int run_stage_outputs(run_state *st, gm_err *e)
         if (!s)
             s = run_out_reserve(st, final, path, sizeof path, e);
         if (!s)
-            s = op2_write_results(path, &st->res, &o, e);
+            s = op2_write_results(path, &io->res, &o, e);
         if (s)
             return gm_err_prefix(e, "OP2 output %s: ", final);
         output_listed(st, "op2", final, list);
@@ -294,7 +406,7 @@ int run_stage_outputs(run_state *st, gm_err *e)
         punch_write_opts_default(&po);
         po.log = *st->log; /* issue 19: blocks left out are warned about */
         if (!s)
-            s = punch_write_results(&st->res, path, &po, e);
+            s = punch_write_results(&io->res, path, &po, e);
         if (s)
             return gm_err_prefix(e, "punch output %s: ", final);
         output_listed(st, "punch", final, list);
