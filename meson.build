@@ -285,6 +285,12 @@ if py3_debian.found()
   test('python', py3_debian, args : [files('tests/test_python.py')],
     env : py_env, timeout : 300, workdir : meson.project_build_root(),
     depends : [libgmss, gmss_exe])
+  # issue 16: the interface force bounds in OP2 (OQG1) / punch ($SPCF) =
+  # the HDF5 ones, by gmss's readers and pyNastran (skipped when absent)
+  test('iface_results', py3_debian,
+    args : [files('tests/test_iface_results.py')], env : py_env,
+    timeout : 300, workdir : meson.project_build_root(), protocol : 'tap',
+    depends : [libgmss, gmss_exe])
   # campaigns (doc/campaign.md): 6 sample jobs serially, on a Dask
   # LocalCluster of 2 workers (skipped without python3-distributed) and as
   # a Slurm array (a private local Slurm when it starts, else the tasks as

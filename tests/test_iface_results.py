@@ -1,0 +1,144 @@
+"""test_iface_results.py — issue 16: the interface force and moment bounds
+as result sets in the OP2 (OQG1, SPC forces) and punch ($SPCF) outputs.
+
+`gmss demo` runs the sample job (OP2, HDF5, punch and report on; one
+interface grid 116, components 123456).  Every bound case's 6 interface
+force / moment bounds are read back
+
+  - from the HDF5 output, /GMSS/BOUND/INTERFACE_FORCE (h5py): the reference;
+  - from the OP2 with gmss's own reader (python/gmss File.result_sets,
+    quantity "spc_force"): the float32 of the HDF5 values, exactly (the
+    run's OP2 is 4-byte);
+  - from the punch with gmss's own reader: within the punch's 6 digits
+    after the point (PUNCH_REL);
+  - from the OP2 with pyNastran (OP2.spc_forces), when it is there
+    (GMSS_PYNASTRAN or /tmp/pynastran; skipped otherwise): float32 exactly.
+
+TAP output; environment as tests/test_python.py (GMSS_EXE, GMSS_LIBRARY,
+PYTHONPATH = python/).
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+n_ok = 0
+n_fail = 0
+n_test = 0
+# the punch writes %13.6E (7 significant digits): a value is within half a
+# unit of its 7th digit, 5e-7 of it; 1e-6 leaves room for the rounding of
+# the reference itself
+PUNCH_REL = 1e-6
+
+
+def check(cond, what):
+    global n_ok, n_fail, n_test
+    n_test += 1
+    if cond:
+        n_ok += 1
+        print(f"ok {n_test} - {what}")
+    else:
+        n_fail += 1
+        print(f"not ok {n_test} - {what}")
+
+
+def skip(what, why):
+    global n_test
+    n_test += 1
+    print(f"ok {n_test} - {what} # SKIP {why}")
+
+
+def main():
+    try:
+        import h5py
+    except ImportError:
+        print("1..0 # SKIP h5py absent")
+        return 0
+    import gmss
+    exe = os.environ.get("GMSS_EXE", "gmss")
+    with tempfile.TemporaryDirectory(prefix="gmss_iface_") as d:
+        r = subprocess.run([exe, "demo", d], capture_output=True, text=True)
+        check(r.returncode == 0, f"gmss demo ran (exit {r.returncode}: "
+              f"{r.stderr[-300:]!r})")
+        if r.returncode:
+            return 1
+        with h5py.File(os.path.join(d, "gmss_sample.h5"), "r") as h:
+            ifc = np.array(h["/GMSS/BOUND/INTERFACE_FORCE"])
+        ref = {int(row[0]): row[2:8] for row in ifc}
+        check(len(ref) >= 1 and all(np.all(np.isfinite(v)) and
+                                    np.all(v > 0) for v in ref.values()),
+              f"HDF5: {len(ref)} bound cases with 6 positive interface force "
+              f"bounds each")
+
+        def from_gmss(path):
+            f = gmss.File(path)
+            out = {}
+            for rs in f.result_sets:
+                g = rs.grid("spc_force")
+                out[rs.subcase] = (list(g.ids), np.array(g.values))
+            return out
+
+        op2 = from_gmss(os.path.join(d, "gmss_sample.op2"))
+        ids_ok = all(v[0] == [116] for v in op2.values())
+        exact = all(sc in op2 and np.array_equal(
+            op2[sc][1][0], np.float32(ref[sc]).astype(np.float64))
+            for sc in ref)
+        check(set(op2) == set(ref) and ids_ok and exact,
+              f"OP2 (gmss reader): OQG1 of every bound case ({len(op2)}) at "
+              f"grid 116 = the float32 of the HDF5 values, exactly "
+              f"(e.g. subcase {min(ref)}: {op2.get(min(ref), ([], []))[1]} "
+              f"vs {ref[min(ref)]})")
+        pch = from_gmss(os.path.join(d, "gmss_sample.pch"))
+        worst = max(float(np.max(np.abs(pch[sc][1][0] - ref[sc]) /
+                                 np.abs(ref[sc])))
+                    for sc in ref if sc in pch) if pch else float("inf")
+        check(set(pch) == set(ref) and
+              all(v[0] == [116] for v in pch.values()) and
+              worst <= PUNCH_REL,
+              f"punch (gmss reader): $SPCF of every bound case at grid 116 "
+              f"= the HDF5 values within {PUNCH_REL:g} (worst {worst:.2g})")
+
+        pn = os.environ.get("GMSS_PYNASTRAN") or (
+            "/tmp/pynastran:/tmp/cpylog" if os.path.isdir("/tmp/pynastran")
+            else "")
+        if not pn:
+            skip("pyNastran reads the OQG1", "pyNastran absent")
+        else:
+            code = (
+                "import sys, numpy as np\n"
+                "from pyNastran.op2.op2 import read_op2\n"
+                "m = read_op2(sys.argv[1], debug=None, log=None)\n"
+                "for sc, res in sorted(m.spc_forces.items()):\n"
+                "    sc = sc if np.ndim(sc) == 0 else sc[0]\n"
+                "    print(int(sc), int(res.node_gridtype[0, 0]), "
+                "' '.join(repr(float(x)) for x in res.data[0, 0, :6]))\n")
+            env = dict(os.environ)
+            env["PYTHONPATH"] = pn
+            env.pop("LD_PRELOAD", None)
+            p = subprocess.run(["/usr/bin/python3", "-c", code,
+                                os.path.join(d, "gmss_sample.op2")],
+                               capture_output=True, text=True, env=env)
+            got = {}
+            for line in p.stdout.splitlines():
+                w = line.split()
+                if len(w) == 8:
+                    got[int(w[0])] = (int(w[1]), np.array(w[2:], float))
+            if p.returncode != 0 and "No module named" in p.stderr:
+                skip("pyNastran reads the OQG1", "pyNastran not importable")
+            else:
+                ok = set(got) == set(ref) and all(
+                    got[sc][0] == 116 and np.array_equal(
+                        got[sc][1], np.float32(ref[sc]).astype(np.float64))
+                    for sc in ref)
+                check(ok, f"pyNastran: spc_forces of every bound case at "
+                      f"grid 116 = the float32 of the HDF5 values (exit "
+                      f"{p.returncode}, {len(got)} subcases: "
+                      f"{p.stderr[-300:]!r})")
+    print(f"1..{n_test}")
+    return 1 if n_fail else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
