@@ -2746,19 +2746,23 @@ static void diag_warn(const gm_bound_diag *d, const gm_log *log)
     if (nlow)
         gm_logf(log, GMSS_LOG_WARNING, "bound: truncated spacecraft (the "
                 "kept modes carry %.1f %% of M_ii in direction %d, below "
-                "%.0f %% in %d direction(s)): the modes left out respond "
-                "dynamically where the truncation corrections are "
-                "quasi-static, so the MEMBER LOADS, DISPLACEMENTS, "
+                "%.0f %% in %d direction(s)): the truncation corrections "
+                "amplify the modes left out by the event's spectrum above "
+                "the highest kept mode (the dynamic residual) but miss the "
+                "coupled lateral and rocking interface motion the M0-loaded "
+                "LV does not have, so the MEMBER LOADS, DISPLACEMENTS, "
                 "ACCELERATIONS and INTERFACE FORCES of this run are not "
                 "guaranteed bounds. Measured on the sample cut to its 12 "
                 "lowest of 60 modes (15.8 %% of the T1 mass, LTM run "
                 "given), against the all-mode exact coupled peaks: member "
-                "loads down to 0.063, displacements to 0.26, accelerations "
-                "to 0.059 with the recommended analysis (paper, ABS, ABS, "
-                "floor); the interface force T2 down to 0.707 under RSS "
-                "over LV and spacecraft modes (1.54 with the recommended "
-                "analysis; doc/conservatism.md). Deliver the modes up to "
-                "the event's frequencies, or check against the full model",
+                "loads down to 0.20 (1 of 80 below 1), accelerations off "
+                "the interface grid to 0.19, displacements bounded (1.23) "
+                "with the recommended analysis (paper, ABS, ABS, floors); "
+                "under RSS over LV and spacecraft modes member loads to "
+                "0.175 (4 of 80), displacements 1.07, interface forces 2.51 "
+                "(quasi-static residual before: 0.063, 0.26, 0.707; "
+                "doc/bounds.md). Deliver the modes up to the event's "
+                "frequencies, or check against the full model",
                 100 * d->eff_frac[ilow], ilow + 1,
                 100 * GM_BOUND_EFFMASS_WARN, nlow);
 }

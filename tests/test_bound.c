@@ -2084,6 +2084,105 @@ static void rdd_log_fn(void *user, int level, const char *msg)
     }
 }
 
+/* The dynamic residual (core/bound.c rdd_dyn_compute; doc/bounds.md
+ * "Truncated spacecraft: dynamic residual"), closed form: one rigid LV mode
+ * with Qdd = 1 from t = 0 (a step of the interface acceleration Psi = 0.8)
+ * and a spacecraft whose highest kept mode is at f_S = 10 Hz, xi = 0.05.
+ * An oscillator at any f >= f_S driven by the step peaks at
+ *     omega^2 z_max = 0.8 (1 + exp(-pi xi / sqrt(1 - xi^2)))
+ * (the step overshoot), and the 5 s record lets the oscillation decay
+ * (xi omega T >= 15.7) before the release at its end, so that is the
+ * scan's maximum; sampled at 100 points per cycle at 10 Hz the peak
+ * between samples is missed by at most 1 - cos(pi / 100) = 4.9e-4.  The
+ * residual (phi_R - phi m) at point 2 multiplies it: the acceleration bound
+ * there = omega^2 phi Q_s + 0.7 A. */
+static void test_rdd_dyn(void)
+{
+    enum { NT = 5001 };
+    static double a[NT];
+    const double dt = 1e-3;
+    for (int k = 0; k < NT; k++)
+        a[k] = 1.0;
+    double Om[1] = {0}, xl[1] = {0.02}, Psi[1] = {0.8};
+    gm_bound_lv lv = {0};
+    lv.L = 1;
+    lv.ni = 1;
+    lv.Omega = Om;
+    lv.xi = xl;
+    lv.Psi = Psi;
+    lv.nt = NT;
+    lv.dt = dt;
+    lv.Qdd = a;
+    lv.ld_mode = 1;
+    lv.ld_time = 1;
+    double om = TWO_PI * 10, xs = 0.05, msi = 0.5, Mii = 1.0;
+    gm_modeset m;
+    memset(&m, 0, sizeof m);
+    m.nmode = 1;
+    m.mode = calloc(1, sizeof *m.mode);
+    m.npoint = 2;
+    m.point = calloc(2, sizeof *m.point);
+    m.point[0] = (gm_point){1, GM_POINT_GRID, 0};
+    m.point[1] = (gm_point){2, GM_POINT_GRID, 0};
+    m.shape = calloc(12, sizeof *m.shape);
+    m.shape[6 + 0] = 0.6;
+    double phiR[2 * 6] = {0};
+    phiR[0] = 1;
+    phiR[6] = 1;
+    gm_bound_sc sc = {0};
+    sc.S = 1;
+    sc.ni = 1;
+    sc.omega = &om;
+    sc.xi = &xs;
+    sc.m_si = &msi;
+    sc.M_ii = &Mii;
+    sc.modes = &m;
+    sc.phi_R_pt = phiR;
+    const gm_bound_case cs[1] = {
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_ABS}};
+    gm_bound_opts o;
+    bound_opts_default(&o);
+    o.want_members = 0;
+    o.base_floor = 0;
+    o.massive_floor = 0;
+    gm_results r = {0};
+    gm_bound_diag d;
+    gm_err e = {0};
+    int st = bound_run(&lv, &sc, 1, cs, &o, &r, &d, &e);
+    CHECK(st == 0, "dynamic residual: bound_run runs (%s)", st ? e.msg : "ok");
+    if (st == 0) {
+        const double pi = acos(-1.0);
+        const double want = 0.8 * (1 + exp(-pi * xs / sqrt(1 - xs * xs)));
+        const double miss = 1 - cos(pi / 100); /* sampling, at 10 Hz */
+        CHECK(d.Rdd_dyn[0] <= want * (1 + 1e-12) &&
+                  d.Rdd_dyn[0] >= want * (1 - miss),
+              "Rdd_dyn = 0.8 (1 + exp(-pi xi/sqrt(1-xi^2))) = %.6g (the step "
+              "overshoot), got %.6g at %.4g Hz", want, d.Rdd_dyn[0],
+              d.Rdd_dyn_f[0]);
+        CHECK(fabs(d.Rdd_dyn_f0 - 10) < 1e-12,
+              "the scan starts at f_S = 10 Hz (%.12g)", d.Rdd_dyn_f0);
+        CHECK(d.Rdd_dyn_xi == xs, "with the kept modes' damping (%g)",
+              d.Rdd_dyn_xi);
+        CHECK_REL(d.Rdd_peak[0], 0.8, 1e-14, "the peak is 0.8 (the step)");
+        const gm_gridres *ga = NULL;
+        for (int32_t q = 0; q < r.set[0].ngridres; q++)
+            if (r.set[0].gridres[q].quantity == GM_QTY_ACCELERATION)
+                ga = &r.set[0].gridres[q];
+        double rj = fmax(d.Rdd_abs[0], d.Rdd_peak[0]); /* interface_acc max */
+        CHECK(ga && fabs(ga->value[0] - rj) <= 1e-12 * rj,
+              "at the interface DOF the bound stays Rdd of the rule, %.6g "
+              "(got %.6g)", rj, ga ? ga->value[0] : NAN);
+        double w2 =
+            om * om * 0.6 * d.cd[0].Q_s[0] + 0.7 * fmax(rj, d.Rdd_dyn[0]);
+        CHECK(ga && fabs(ga->value[6] - w2) <= 1e-12 * w2,
+              "at point 2 = omega^2 phi Q_s + 0.7 Rdd_dyn = %.6g (got %.6g)",
+              w2, ga ? ga->value[6] : NAN);
+        bound_diag_free(&d);
+        gm_results_free(&r);
+    }
+    gm_modeset_free(&m);
+}
+
 static void test_interface_acc(void)
 {
     enum { NT = 1001 };
@@ -2137,7 +2236,7 @@ static void test_interface_acc(void)
     for (int gi = 0; gi < 2; gi++) {
         double g = gv[gi], w1v0[2] = {0, g};
         double j41[2] = {sqrt(0.64 + 0.25 * g * g), 0.8 + 0.5 * g};
-        double acc1[3][2], acc2[3][2], qs[3][2];
+        double acc1[3][2], acc2[3][2], qs[3][2], dyn[3][2];
         for (int rule = 0; rule < 3; rule++) {
             gm_bound_opts o;
             bound_opts_default(&o);
@@ -2179,6 +2278,7 @@ static void test_interface_acc(void)
                 acc1[rule][c] = ga ? ga->value[0] : NAN;
                 acc2[rule][c] = ga ? ga->value[6] : NAN;
                 qs[rule][c] = d.cd[c].Q_s[0];
+                dyn[rule][c] = d.Rdd_dyn[0]; /* test_rdd_dyn checks it */
             }
             bound_diag_free(&d);
             gm_results_free(&r);
@@ -2189,11 +2289,14 @@ static void test_interface_acc(void)
                 CHECK_REL(acc1[rule][c], want[rule], 1e-13,
                           "g = %g, LV %s, rule %d: acceleration bound at the "
                           "interface = Rdd", g, c ? "ABS" : "RSS", rule);
+                /* the residual's Rdd: the rule's raised to the dynamic
+                   residual's (doc/bounds.md "Truncated spacecraft") */
                 CHECK_REL(acc2[rule][c],
-                          om * om * 0.6 * qs[rule][c] + 0.7 * want[rule],
+                          om * om * 0.6 * qs[rule][c] +
+                              0.7 * fmax(want[rule], dyn[rule][c]),
                           1e-12, "g = %g, LV %s, rule %d: at point 2 = "
-                          "omega^2 phi Q_s + 0.7 Rdd", g, c ? "ABS" : "RSS",
-                          rule);
+                          "omega^2 phi Q_s + 0.7 max(Rdd, Rdd_dyn %.6g)", g,
+                          c ? "ABS" : "RSS", rule, dyn[rule][c]);
             }
         }
     }
@@ -2892,9 +2995,11 @@ static void test_near_degenerate(void)
  *           F(t) = M_ii c + m qdd(t), qdd of the SDOF under -m c from rest,
  *           peak = M_res c + m^2 c max_t (y + 2 xi y'/w), y = 1 -
  *           e^{-xi w t}(cos w_d t + xi/sqrt(1-xi^2) sin w_d t)
- * Checked: the bound = its closed form (1e-5: the ramp), bound >= exact,
- * and bound / exact - 1 below 1e-3 (the sqrt(1 + 4 xi^2) cover of the
- * damping force); M_res from two modes of which one is kept. */
+ * Checked: the bound = its closed form (1e-4: the ramp), with the residual
+ * mass times the dynamic residual's Rdd c (1 + D) (since session 11; the
+ * modal part alone is within 1e-3 of its exact share, the sqrt(1 + 4 xi^2)
+ * cover of the damping force), bound >= exact; M_res from two modes of
+ * which one is kept. */
 static void test_interface_force_bound(void)
 {
     enum { NT = 40001 };
@@ -2941,7 +3046,13 @@ static void test_interface_force_bound(void)
         return;
     }
     double D = exp(-M_PI * x / sqrt(1 - x * x));
-    double want = m * m * c * (1 + D) * sqrt(1 + 4 * x * x) + mres * c;
+    /* the residual mass's Rdd is the dynamic residual's (doc/bounds.md
+       "Truncated spacecraft: dynamic residual"): an oscillator at any
+       f >= 6 Hz under the step c peaks at c (1 + D), D of the kept mode's
+       damping x; the modes left out are taken as dynamic, so a truly rigid
+       residual mass (this one) is over-bounded by the factor 1 + D */
+    double rdd_dyn = c * (1 + D);
+    double want = m * m * c * (1 + D) * sqrt(1 + 4 * x * x) + mres * rdd_dyn;
     /* exact, analytic, sampled at 1e-5 s over 2 s */
     double wd = w * sqrt(1 - x * x), ex = 0;
     for (long k = 0; k <= 200000; k++) {
@@ -2955,9 +3066,11 @@ static void test_interface_force_bound(void)
         bound_case_rdd(&d, o.rdd_rule, k, &Rdd);
         int q = bound_interface_force(&sc, &o, cs[k].sc_rule, d.cd[k].Q_s,
                                       d.M_res, &Rdd, &F, &Fm, &Fr, &e);
-        CHECK(q == 0 && fabs(Rdd - c) < 1e-12 && fabs(d.M_res[0] - mres) <
-                  1e-12 && fabs(F - want) < 1e-5 * want && F >= ex &&
-                  F / ex - 1 < 1e-3,
+        /* 1e-4: the step is a ramp over the first 1e-4 s (sampled) */
+        CHECK(q == 0 && fabs(Rdd - rdd_dyn) < 1e-4 * rdd_dyn &&
+                  fabs(d.M_res[0] - mres) < 1e-12 &&
+                  fabs(F - want) < 1e-4 * want && F >= ex &&
+                  fabs(F / ex - want / ex) < 1e-3,
               "interface force, SC rule %s: bound %.8g = closed form %.8g "
               "(rel %.1e); exact peak %.8g, bound / exact %.6f; parts modal "
               "%.6g, residual %.6g (M_res %.6g x Rdd %.6g)",
@@ -3276,6 +3389,7 @@ int main(void)
     test_interface_force_bound();
     test_robust();
     test_interface_acc();
+    test_rdd_dyn();
     test_rdd_rigid_basis();
     test_basis_invariance();
     test_rigid_term();

@@ -3023,12 +3023,15 @@ static void ltm_checks(void)
                     ltm_array6(q, "\"interface_force_residual\":[", ifres20);
             }
             if (keep[t] == 20 && w == 1) {
-                double j41[6], pk[6];
+                double j41[6], pk[6], dyn[6];
                 const char *ia = strstr(out_, "\"interface_acc\":{");
                 int okp = ia && !ltm_array6(ia, "\"j41_rss\":[", j41) &&
-                          !ltm_array6(ia, "\"peak_m0\":[", pk);
-                for (int i = 0; i < 6; i++) /* interface_acc = max */
-                    rdd20[i] = okp ? fmax(j41[i], pk[i]) : NAN;
+                          !ltm_array6(ia, "\"peak_m0\":[", pk) &&
+                          !ltm_array6(ia, "\"dyn\":[", dyn);
+                /* interface_acc = max, raised to the dynamic residual's
+                   (doc/bounds.md "Truncated spacecraft: dynamic residual") */
+                for (int i = 0; i < 6; i++)
+                    rdd20[i] = okp ? fmax(fmax(j41[i], pk[i]), dyn[i]) : NAN;
             }
             snprintf(path, sizeof path, "%s/%s.h5", dir, base);
             below_p[t][w] = ltm_below_physical(&sm, path, &nitem[t][w],
@@ -3157,7 +3160,8 @@ static void ltm_checks(void)
        without = sqrt(sum_i ((LTM_static - sum_s C phi_s m_si /
        omega_s^2) Rdd_i)^2), LTM_static = -(the sample's LTM run), m_si and
        omega_s the sample's dsygvd modes, Rdd_i the summary's interface
-       acceleration (the larger of [J-41] RSS and the M0-loaded peak) */
+       acceleration (the larger of [J-41] RSS, the M0-loaded peak and the
+       dynamic residual's, doc/bounds.md) */
     {
         gm_read_opts ro;
         gm_read_opts_default(&ro);

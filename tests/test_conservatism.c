@@ -415,10 +415,11 @@ int main(void)
         fprintf(stderr, "could not remove %s\n", cd);
 
     /* the truncated spacecraft (12 of 60 modes: member loads measured down
-       to 0.063, displacements 0.26 of the all-mode exact peaks with the
-       recommended analysis, the interface force T2 0.707 under RSS,
-       doc/conservatism.md) gets a warning naming the item classes that are
-       not guaranteed, with the figures: stderr, summary, HTML report */
+       to 0.20, accelerations off the interface grid 0.19 of the all-mode
+       exact peaks with the recommended analysis and the dynamic residual,
+       doc/bounds.md "Truncated spacecraft") gets a warning naming the item
+       classes that are not guaranteed, with the figures: stderr, summary,
+       HTML report */
     char td[] = "/tmp/gmss_cons_XXXXXX", path[600];
     CHECK(mkdtemp(td) != NULL, "truncated: scratch dir");
     snprintf(args, sizeof args, "demo '%s' --variant truncated --json", td);
@@ -429,8 +430,8 @@ int main(void)
     CHECK(rc == 0 && strstr(err_, "truncated spacecraft (the kept modes "
                                   "carry 15.8 % of M_ii in direction 1") &&
               strstr(err_, tw) && strstr(err_, "member loads down to "
-                                               "0.063") &&
-              strstr(err_, "interface force T2 down to 0.707") &&
+                                               "0.20 (1 of 80") &&
+              strstr(err_, "accelerations off the interface grid to 0.19") &&
               strstr(out_, tw),
           "truncated: the truncation warning names member loads, "
           "displacements, accelerations, interface forces with the "

@@ -64,6 +64,23 @@ def main():
               f"{r.stderr[-300:]!r})")
         if r.returncode:
             return 1
+        # pyNastran reads OP2 subtitle characters 68.. as MSC's "ADAPTIVITY
+        # INDEX=" and refuses any other text there; the sample's subtitles
+        # ("BOUND thrust: SRS-COUPLED / LV RSS / SC RSS / TUNING NONE /
+        # UNITS NOT STATED") are longer, so this job keeps them short: paper
+        # form only, units SI (same interface force rows otherwise)
+        ini = os.path.join(d, "sample.ini")
+        with open(ini) as f:
+            txt = f.read()
+        txt = txt.replace("[job]\n", "[job]\nunits = SI\n", 1)
+        txt = txt.replace("form = paper,srs-coupled", "form = paper", 1)
+        with open(ini, "w") as f:
+            f.write(txt)
+        r = subprocess.run([exe, "run", ini], capture_output=True, text=True)
+        check(r.returncode == 0, f"gmss run of the sample job, paper form, "
+              f"units SI (exit {r.returncode}: {r.stderr[-300:]!r})")
+        if r.returncode:
+            return 1
         with h5py.File(os.path.join(d, "gmss_sample.h5"), "r") as h:
             ifc = np.array(h["/GMSS/BOUND/INTERFACE_FORCE"])
         ref = {int(row[0]): row[2:8] for row in ifc}
@@ -88,8 +105,9 @@ def main():
         check(set(op2) == set(ref) and ids_ok and exact,
               f"OP2 (gmss reader): OQG1 of every bound case ({len(op2)}) at "
               f"grid 116 = the float32 of the HDF5 values, exactly "
-              f"(e.g. subcase {min(ref)}: {op2.get(min(ref), ([], []))[1]} "
-              f"vs {ref[min(ref)]})")
+              f"(e.g. subcase {min(ref)}: "
+              f"{np.array2string(op2.get(min(ref), ([], np.zeros((1, 6))))[1][0], max_line_width=10**6)} "
+              f"vs {np.array2string(ref[min(ref)], max_line_width=10**6)})")
         pch = from_gmss(os.path.join(d, "gmss_sample.pch"))
         worst = max(float(np.max(np.abs(pch[sc][1][0] - ref[sc]) /
                                  np.abs(ref[sc])))
@@ -135,7 +153,7 @@ def main():
                 check(ok, f"pyNastran: spc_forces of every bound case at "
                       f"grid 116 = the float32 of the HDF5 values (exit "
                       f"{p.returncode}, {len(got)} subcases: "
-                      f"{p.stderr[-300:]!r})")
+                      f"{p.stderr[-300:]!r})".replace("\n", " "))
     print(f"1..{n_test}")
     return 1 if n_fail else 0
 
