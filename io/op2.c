@@ -2308,29 +2308,30 @@ static int op2_h_eigvec(op2 *r, op2_table *t)
 }
 
 /* OQG1 (issue 16): static SPC forces (table code 3) as a result set's
- * GM_QTY_SPCFORCE, read only for result sets (gm_read_opts.want_results);
- * any other (modal, transient, ...) OQG1 subcase is skipped with a notice. */
+ * GM_QTY_SPCFORCE, read only for result sets (gm_read_opts.want_results).
+ * A table with none (modal, transient, ... SPC forces) is a skipped table,
+ * noticed as any table gmss does not read. */
 static int op2_h_spcf(op2 *r, op2_table *t)
 {
     op2_pairs ps;
+    int nread = 0;
     int rc = op2_read_pairs(r, t, &ps);
     if (!rc)
         rc = op2_pairs_check(r, &ps);
     for (int64_t i = 0; !rc && i < ps.n; i++) {
         const op2_pair *p = &ps.v[i];
-        if (p->approach / 10 == OP2_AN_STATICS && p->tcode == 3) {
-            if (op2_wanted_subcase(r, p->subcase))
-                rc = op2_static_grid(r, t, p);
-        } else {
-            rc = op2_notice_once(r, "skipped %s subcase %lld (analysis code "
-                                 "%lld, table code %lld: gmss reads static "
-                                 "SPC forces)", t->name,
-                                 (long long)p->subcase,
-                                 (long long)(p->approach / 10),
-                                 (long long)p->tcode);
+        if (p->approach / 10 == OP2_AN_STATICS && p->tcode == 3 &&
+            op2_wanted_subcase(r, p->subcase)) {
+            rc = op2_static_grid(r, t, p);
+            nread++;
         }
     }
     free(ps.v);
+    if (!rc && nread == 0) {
+        t->what = "skipped";
+        rc = op2_notice_once(r, "skipped table %s (not read by gmss)",
+                             t->name);
+    }
     return rc;
 }
 
