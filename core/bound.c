@@ -1986,7 +1986,8 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
 static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                        const double *qm, const int *absr,
                        const double *const *rho,
-                       const double (*Rdd)[GM_PAIR_MAX_NI], int32_t np,
+                       const double (*Rdd)[GM_PAIR_MAX_NI],
+                       const double (*Rif)[GM_PAIR_MAX_NI], int32_t np,
                        const int32_t *pidx, gm_resultset *sets, gm_err *e)
 {
     const gm_modeset *m = c->sc->modes;
@@ -2092,9 +2093,10 @@ static int grid_bounds(const bctx *c, int32_t ncase, gm_bound_case_diag *cd,
                     sa = sqrt(sa);
                 }
                 double t = 0;
-                if (trunc)
+                if (trunc) /* Rif at interface DOFs: Rdd_i itself, not the
+                              dynamic residual's (bound_case_rdd) */
                     t = trunc_term(ni, G + ((size_t)p * 6 + k) * ni, 1,
-                                   Rdd[cc], absr[cc]);
+                                   oset ? Rdd[cc] : Rif[cc], absr[cc]);
                 double h = 0;
                 if (trunc_d)
                     h = trunc_term(ni, H + ((size_t)p * 6 + k) * ni, 1,
@@ -2444,6 +2446,93 @@ static void rdd_peak(const gm_bound_lv *lv, const int32_t *only, double *pk,
     }
 }
 
+/* Truncated spacecraft: the dynamic residual (doc/bounds.md "Truncated
+ * spacecraft: dynamic residual").  The truncation corrections of method §8
+ * treat every mode left out as quasi-static, q_s = -m_si Rdd_i / omega_s^2;
+ * a mode left out responds as an oscillator driven by -m_si Rdd_i(t), whose
+ * peak is m_si D(omega_s) = m_si A(omega_s) / omega_s^2 (A the pseudo-
+ * acceleration spectrum of Rdd_i(t)).  Every mode left out lies above the
+ * highest kept one (the kept modes are the lowest), so the largest A over
+ * f >= f_S is what any of them can see; the residuals are multiplied by it
+ * instead of the peak (bound_case_rdd takes the larger).  Rdd_i(t) is the
+ * M0-loaded interface acceleration sum_l Psi_il Qdd_l(t) (rdd_peak's); the
+ * damping the smallest of the kept modes' (the modes left out have none
+ * given).  The scan runs from f_S to the Nyquist frequency, log-spaced. */
+#define RDD_DYN_XI_MIN 1e-3   /* step floor: an undamped spacecraft still
+                                 gets a finite grid (RDD_DYN_MAX_FREQ) */
+#define RDD_DYN_STEP 0.2      /* frequency step / f = 0.2 xi: the half-power
+                                 band of a peak is 2 xi f wide, so a peak
+                                 lies within 0.1 xi f of a point, where the
+                                 oscillator's amplification is within 0.5 %
+                                 of its peak (1 / sqrt(1 + 0.1^2)) */
+#define RDD_DYN_MAX_FREQ 8000 /* points of the scan, at most */
+static int rdd_dyn_compute(const bctx *c, gm_bound_diag *d, gm_err *e)
+{
+    const gm_bound_lv *lv = c->lv;
+    const gm_bound_sc *sc = c->sc;
+    int32_t ni = c->ni, L = c->L, S = c->S;
+    for (int32_t i = 0; i < ni; i++)
+        d->Rdd_dyn[i] = d->Rdd_dyn_f[i] = 0;
+    d->Rdd_dyn_xi = d->Rdd_dyn_f0 = 0;
+    if (S < 1 || lv->nt < 2 || !(lv->dt > 0))
+        return GMSS_OK;
+    double wmax = 0, xi = 1;
+    for (int32_t s = 0; s < S; s++) {
+        wmax = fmax(wmax, sc->omega[s]);
+        xi = fmin(xi, sc->xi[s]);
+    }
+    double f0 = wmax / (2 * M_PI), fN = 0.5 / lv->dt;
+    d->Rdd_dyn_xi = xi;
+    d->Rdd_dyn_f0 = f0;
+    if (!(f0 > 0) || f0 >= fN)
+        return GMSS_OK; /* no oscillator above the kept modes to scan */
+    double step = RDD_DYN_STEP * fmax(xi, RDD_DYN_XI_MIN);
+    double nf = ceil(log(fN / f0) / log1p(step)) + 1;
+    int32_t nfreq = nf > RDD_DYN_MAX_FREQ ? RDD_DYN_MAX_FREQ : (int32_t)nf;
+    int64_t nt = lv->nt;
+    int64_t npad = gm_srs_default_pad(f0, lv->dt);
+    if (npad < 0)
+        return gm_err_set(e, (int)npad, "bound: dynamic residual: padding "
+                          "for %g Hz at dt %g s", f0, lv->dt);
+    double *a = gm_calloc_array((size_t)ni * (size_t)nt, sizeof *a);
+    double *fr = gm_calloc_array((size_t)nfreq, sizeof *fr);
+    double *A = gm_calloc_array((size_t)ni * (size_t)nfreq, sizeof *A);
+    int st = GMSS_OK;
+    if (!a || !fr || !A) {
+        st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory (dynamic "
+                        "residual, %d x %lld samples)", (int)ni,
+                        (long long)nt);
+        goto out;
+    }
+    for (int64_t k = 0; k < nt; k++)
+        for (int32_t l = 0; l < L; l++) {
+            double q = lv->Qdd[(int64_t)l * lv->ld_mode + k * lv->ld_time];
+            const double *P = lv->Psi + (size_t)ni * l;
+            for (int32_t i = 0; i < ni; i++)
+                a[(size_t)i * (size_t)nt + (size_t)k] += P[i] * q;
+        }
+    for (int32_t j = 0; j < nfreq; j++)
+        fr[j] = fmin(f0 * exp((double)j * log(fN / f0) /
+                              (double)(nfreq > 1 ? nfreq - 1 : 1)), fN);
+    st = gm_srs_batch(a, nt, ni, nt, lv->dt, npad, fr, nfreq, xi,
+                      GM_SRS_PSEUDO, NULL, A, NULL, nfreq, NULL, NULL, 1, e);
+    if (st) {
+        gm_err_prefix(e, "bound: dynamic residual: ");
+        goto out;
+    }
+    for (int32_t i = 0; i < ni; i++)
+        for (int32_t j = 0; j < nfreq; j++)
+            if (A[(size_t)i * nfreq + j] > d->Rdd_dyn[i]) {
+                d->Rdd_dyn[i] = A[(size_t)i * nfreq + j];
+                d->Rdd_dyn_f[i] = fr[j];
+            }
+out:
+    free(a);
+    free(fr);
+    free(A);
+    return st;
+}
+
 /* Rdd_i of the truncation corrections for one case, by opts.rdd_rule. */
 static void rdd_of_case(const gm_bound_diag *d, gm_bound_rdd rule,
                         gm_bound_comb lv_rule, double *out)
@@ -2657,19 +2746,23 @@ static void diag_warn(const gm_bound_diag *d, const gm_log *log)
     if (nlow)
         gm_logf(log, GMSS_LOG_WARNING, "bound: truncated spacecraft (the "
                 "kept modes carry %.1f %% of M_ii in direction %d, below "
-                "%.0f %% in %d direction(s)): the modes left out respond "
-                "dynamically where the truncation corrections are "
-                "quasi-static, so the MEMBER LOADS, DISPLACEMENTS, "
+                "%.0f %% in %d direction(s)): the truncation corrections "
+                "amplify the modes left out by the event's spectrum above "
+                "the highest kept mode (the dynamic residual) but miss the "
+                "coupled lateral and rocking interface motion the M0-loaded "
+                "LV does not have, so the MEMBER LOADS, DISPLACEMENTS, "
                 "ACCELERATIONS and INTERFACE FORCES of this run are not "
                 "guaranteed bounds. Measured on the sample cut to its 12 "
                 "lowest of 60 modes (15.8 %% of the T1 mass, LTM run "
                 "given), against the all-mode exact coupled peaks: member "
-                "loads down to 0.063, displacements to 0.26, accelerations "
-                "to 0.059 with the recommended analysis (paper, ABS, ABS, "
-                "floor); the interface force T2 down to 0.707 under RSS "
-                "over LV and spacecraft modes (1.54 with the recommended "
-                "analysis; doc/conservatism.md). Deliver the modes up to "
-                "the event's frequencies, or check against the full model",
+                "loads down to 0.20 (1 of 80 below 1), accelerations off "
+                "the interface grid to 0.19, displacements bounded (1.23) "
+                "with the recommended analysis (paper, ABS, ABS, floors); "
+                "under RSS over LV and spacecraft modes member loads to "
+                "0.175 (4 of 80), displacements 1.07, interface forces 2.51 "
+                "(quasi-static residual before: 0.063, 0.26, 0.707; "
+                "doc/bounds.md). Deliver the modes up to the event's "
+                "frequencies, or check against the full model",
                 100 * d->eff_frac[ilow], ilow + 1,
                 100 * GM_BOUND_EFFMASS_WARN, nlow);
 }
@@ -2993,6 +3086,7 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     int *absr = NULL;
     double **rho = NULL, *rho_cqc = NULL, *rho_dsc = NULL;
     double(*Rdd)[GM_PAIR_MAX_NI] = NULL;
+    double(*Rif)[GM_PAIR_MAX_NI] = NULL; /* Rdd_i at interface DOFs */
     if ((st = diag_alloc(&d, c.L, S, c.ni, ncase, e)))
         goto fail;
     if ((st = check_responses(&c, &np, &pidx, e)))
@@ -3005,6 +3099,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         (st = prepare(&c, any_srs, &d, e)))
         goto fail;
     diag_fill(&c, &d);
+    if ((st = rdd_dyn_compute(&c, &d, e)))
+        goto fail;
     diag_warn(&d, &o_in->log);
     cg_warn(sc, &d, &o_in->log);
     if (o_in->base_floor) {
@@ -3096,8 +3192,9 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     qm = gm_calloc_array((size_t)S * ncase, sizeof *qm);
     absr = calloc((size_t)ncase, sizeof *absr);
     Rdd = calloc((size_t)ncase, sizeof *Rdd);
+    Rif = calloc((size_t)ncase, sizeof *Rif);
     rho = calloc((size_t)ncase, sizeof *rho);
-    if (!qm || !absr || !Rdd || !rho) {
+    if (!qm || !absr || !Rdd || !Rif || !rho) {
         st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory");
         goto fail;
     }
@@ -3121,7 +3218,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     }
     for (int32_t k = 0; k < ncase && !st; k++) {
         st = sc_multipliers(&c, &d.cd[k], qm + (size_t)S * k, &absr[k], e);
-        rdd_of_case(&d, o_in->rdd_rule, d.cd[k].cs.lv_rule, Rdd[k]);
+        rdd_of_case(&d, o_in->rdd_rule, d.cd[k].cs.lv_rule, Rif[k]);
+        bound_case_rdd(&d, o_in->rdd_rule, k, Rdd[k]); /* + dynamic */
     }
     if (st)
         goto fail;
@@ -3133,7 +3231,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     if (o_in->want_grids &&
         (st = grid_bounds(&c, ncase, d.cd, qm, absr,
                           (const double *const *)rho,
-                          (const double(*)[GM_PAIR_MAX_NI])Rdd, np, pidx,
+                          (const double(*)[GM_PAIR_MAX_NI])Rdd,
+                          (const double(*)[GM_PAIR_MAX_NI])Rif, np, pidx,
                           res.set, e)))
         goto fail;
     if (o_in->want_members) {
@@ -3185,6 +3284,7 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     free(qm);
     free(absr);
     free(Rdd);
+    free(Rif);
     free(rho);
     free(rho_cqc);
     free(rho_dsc);
@@ -3200,6 +3300,7 @@ fail:
     free(qm);
     free(absr);
     free(Rdd);
+    free(Rif);
     free(rho);
     free(rho_cqc);
     free(rho_dsc);
@@ -3325,6 +3426,8 @@ void bound_case_rdd(const gm_bound_diag *d, gm_bound_rdd rule, int32_t k,
                     double *Rdd)
 {
     rdd_of_case(d, rule, d->cd[k].cs.lv_rule, Rdd);
+    for (int32_t i = 0; i < d->ni; i++) /* the dynamic residual */
+        Rdd[i] = fmax(Rdd[i], d->Rdd_dyn[i]);
 }
 
 int bound_interface_force(const gm_bound_sc *sc, const gm_bound_opts *o,
