@@ -22,7 +22,13 @@ import subprocess
 import sys
 import tempfile
 
-import numpy as np
+if "vgpreload" in os.environ.get("LD_PRELOAD", ""):
+    # as tests/test_python.py: memcheck over the interpreter checks nothing
+    # of gmss; the C tests (op2_write, punch_write, cli) run under valgrind
+    print("1..0 # SKIP under valgrind")
+    sys.exit(0)
+
+import numpy as np  # noqa: E402
 
 n_ok = 0
 n_fail = 0
