@@ -3099,7 +3099,14 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
         (st = prepare(&c, any_srs, &d, e)))
         goto fail;
     diag_fill(&c, &d);
-    if ((st = rdd_dyn_compute(&c, &d, e)))
+    /* the dynamic residual's scan (an SRS over up to RDD_DYN_MAX_FREQ
+       frequencies) only where a term uses it (bound.h iface_residual) */
+    int any_ltm = 0;
+    for (int32_t b = 0; sc->ltm_static && sc->modes &&
+                        b < sc->modes->nelemres; b++)
+        any_ltm |= sc->ltm_static[b] != NULL;
+    if ((o_in->iface_residual || sc->phi_R_pt || sc->dtm_static || any_ltm) &&
+        (st = rdd_dyn_compute(&c, &d, e)))
         goto fail;
     diag_warn(&d, &o_in->log);
     cg_warn(sc, &d, &o_in->log);

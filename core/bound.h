@@ -422,6 +422,13 @@ typedef struct gm_bound_opts {
        caller applies it (max(rule bound, envelope)). */
     const struct gm_massive_map *massive_map;
     double *massive_Y;
+    /* 1: the caller bounds the interface force's residual-mass term with
+       bound_case_rdd (the runner does, run_bound.c), so the dynamic
+       residual (diag Rdd_dyn) is computed even when the spacecraft has no
+       truncation data; 0: it is computed only when phi_R_pt, dtm_static
+       or ltm_static are given, the only terms of gm_bound_run that use
+       it (0 otherwise, with the same bounds). */
+    int32_t iface_residual;
 } gm_bound_opts;
 
 /* Per-case diagnostics. */

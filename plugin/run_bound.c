@@ -562,6 +562,7 @@ int run_stage_bound(run_state *st, gm_err *e)
     if (!st->scm)
         o.want_grids = 0;
     o.truncation = c->truncation;
+    o.iface_residual = 1; /* run_interface_force uses bound_case_rdd */
     o.rdd_rule = c->interface_acc == JOB_IFACE_ACC_PEAK  ? GM_RDD_PEAK
                  : c->interface_acc == JOB_IFACE_ACC_MAX ? GM_RDD_MAX
                                                          : GM_RDD_J41;

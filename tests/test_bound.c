@@ -3030,6 +3030,7 @@ static void test_interface_force_bound(void)
     sc.M_ii = &Mii;
     gm_bound_opts o;
     bound_opts_default(&o);
+    o.iface_residual = 1; /* bound_case_rdd below, as the runner */
     o.want_members = 0;
     o.want_grids = 0;
     o.rigid_expected = 1;
