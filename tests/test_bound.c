@@ -2724,7 +2724,11 @@ static void test_basis_invariance(void)
 {
     static const int nis[2] = {3, 6};
     static const unsigned long long seeds[3] = {11, 2027, 987654321};
-    for (int a = 0; a < 2; a++) {
+    /* under valgrind (check.h) the 3-rigid-mode set only: the 6-mode one
+       runs the same code with a larger rigid subspace (the plain and ASan
+       runs check both; ~25 s of valgrind time, session 11) */
+    int nset = check_under_valgrind() ? 1 : 2;
+    for (int a = 0; a < nset; a++) {
         int ni = nis[a];
         inv_prob z0;
         inv_build(&z0, ni, 7 + (unsigned long long)ni);
