@@ -3101,11 +3101,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     diag_fill(&c, &d);
     /* the dynamic residual's scan (an SRS over up to RDD_DYN_MAX_FREQ
        frequencies) only where a term uses it (bound.h iface_residual) */
-    int any_ltm = 0;
-    for (int32_t b = 0; sc->ltm_static && sc->modes &&
-                        b < sc->modes->nelemres; b++)
-        any_ltm |= sc->ltm_static[b] != NULL;
-    if ((o_in->iface_residual || sc->phi_R_pt || sc->dtm_static || any_ltm) &&
+    if ((o_in->iface_residual || sc->ltm_static || sc->phi_R_pt ||
+         sc->dtm_static) &&
         (st = rdd_dyn_compute(&c, &d, e)))
         goto fail;
     diag_warn(&d, &o_in->log);
