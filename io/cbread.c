@@ -969,6 +969,153 @@ static const char *const names_d[] = {"MUG1", "DTM", NULL};
 static const char *const names_l[] = {"MEF1", "LTM", NULL};
 static const char *const names_a[] = {"ATM", NULL};
 
+void cb_otm_free(gm_cb_otm *o)
+{
+    if (!o)
+        return;
+    free(o->val);
+    free(o->id);
+    free(o->comp);
+    free(o->type);
+    free(o->cname);
+    memset(o, 0, sizeof *o);
+}
+
+int gm_cb_assemble(const gm_cb_input *in, gm_cb_otm *dtm, gm_cb_otm *atm,
+                   gm_cb_otm *ltm, int32_t keep_modes, gm_cb_model *out,
+                   gm_err *e)
+{
+    if (!in || !dtm || !dtm->val || !dtm->id || !dtm->comp || !out ||
+        (atm && (!atm->val || !atm->id || !atm->comp)) ||
+        (ltm && (!ltm->val || !ltm->id || !ltm->type || !ltm->cname)))
+        return gm_err_set(e, GMSS_E_ARG, "gm_cb_assemble: NULL argument");
+    int32_t *dgrid = NULL, *dcomp = NULL;
+    double *dbnd = NULL, *lbnd = NULL, *dstat = NULL, *lstat = NULL;
+    int32_t nb = in->nb, pd = dtm->p, pl = ltm ? ltm->p : 0;
+    int s;
+    if ((s = cb_compute(in, &out->cb, e)))
+        goto done;
+    int32_t S = out->cb.S;
+    snprintf(out->dname, sizeof out->dname, "%s", dtm->name);
+    /* displacement OTM: its modal part in place; the labels are copied
+       (an acceleration OTM's rows join them) */
+    dgrid = gm_calloc_array((size_t)pd + 1, sizeof *dgrid);
+    dcomp = gm_calloc_array((size_t)pd + 1, sizeof *dcomp);
+    dbnd = gm_calloc_array((size_t)pd * nb + 1, sizeof *dbnd);
+    dstat = gm_calloc_array((size_t)pd * nb + 1, sizeof *dstat);
+    if (!dgrid || !dcomp || !dbnd || !dstat) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    memcpy(dgrid, dtm->id, (size_t)pd * sizeof *dgrid);
+    memcpy(dcomp, dtm->comp, (size_t)pd * sizeof *dcomp);
+    if ((s = cb_otm_modal_dense(&out->cb, &dtm->val, pd, dtm->ncol,
+                                dtm->path, out->dname, dbnd, e)) ||
+        (s = cb_otm_static(&out->cb, dtm->val, pd, dstat, e)))
+        goto done;
+    /* acceleration OTM: its rows join the displacement OTM's */
+    if (atm) {
+        double *abnd = NULL, *astat = NULL;
+        int32_t pa = atm->p;
+        snprintf(out->aname, sizeof out->aname, "%s", atm->name);
+        abnd = gm_calloc_array((size_t)pa * nb + 1, sizeof *abnd);
+        astat = gm_calloc_array((size_t)pa * nb + 1, sizeof *astat);
+        if (!abnd || !astat)
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        if (!s)
+            s = cb_otm_modal_dense(&out->cb, &atm->val, pa, atm->ncol,
+                                   atm->path, out->aname, abnd, e);
+        if (!s)
+            s = cb_otm_static(&out->cb, atm->val, pa, astat, e);
+        if (!s)
+            s = merge_atm(out, atm->path, &pd, &dtm->val, &dbnd, &dstat,
+                          &dgrid, &dcomp, pa, atm->val, abnd, astat, atm->id,
+                          atm->comp, e);
+        free(abnd);
+        free(astat);
+        if (s)
+            goto done;
+    }
+    /* element force OTM */
+    if (ltm) {
+        snprintf(out->lname, sizeof out->lname, "%s", ltm->name);
+        lbnd = gm_calloc_array((size_t)pl * nb + 1, sizeof *lbnd);
+        lstat = gm_calloc_array((size_t)pl * nb + 1, sizeof *lstat);
+        if (!lbnd || !lstat) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            goto done;
+        }
+        if ((s = cb_otm_modal_dense(&out->cb, &ltm->val, pl, ltm->ncol,
+                                    ltm->path, out->lname, lbnd, e)) ||
+            (s = cb_otm_static(&out->cb, ltm->val, pl, lstat, e)))
+            goto done;
+    }
+    /* the modes kept (spacecraft_cb_keep_modes): every mode is in the
+       static parts above, the lowest keep_modes go on as modes; the
+       modal arrays' first S columns are theirs */
+    out->S_all = S;
+    if (keep_modes > 0 && keep_modes < S) {
+        if ((s = cb_keep_modes(&out->cb, keep_modes, e)))
+            goto done;
+        S = out->cb.S;
+    }
+    gm_modeset *m = gm_file_add_set(&out->modes, e);
+    if (!m) {
+        s = e->status;
+        goto done;
+    }
+    m->subcase = 1;
+    snprintf(m->title, sizeof m->title, "Craig-Bampton %s/%s",
+             in->K->name, in->M->name);
+    snprintf(m->source_table, sizeof m->source_table, "%s", out->dname);
+    m->nmode = S;
+    m->mode = gm_calloc_array((size_t)S, sizeof *m->mode);
+    if (!m->mode) {
+        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        goto done;
+    }
+    for (int32_t k = 0; k < S; k++) {
+        gm_mode *md = &m->mode[k];
+        md->id = k + 1;
+        md->order = k + 1;
+        md->eigenvalue = out->cb.lambda[k];
+        md->radians = out->cb.omega[k];
+        md->cycles = out->cb.omega[k] / 6.283185307179586476925286766559;
+        md->genmass = 1.0;
+        md->genstiff = out->cb.lambda[k];
+    }
+    if ((s = build_points(out, m, dtm->rows_name, pd, dgrid, dcomp, &dtm->val,
+                          dbnd, dstat, e)))
+        goto done;
+    /* single-precision OTMs: values that are still exactly floats (a modal
+       q-set: columns moved and signed, no product) are kept as floats,
+       as a 32-bit OP2's are (gm_modeset.shape32, gm_elemres.value32) */
+    if (dtm->prec == 4 && (!atm || atm->prec == 4))
+        shapes_narrow(m);
+    snprintf(out->modes.path, sizeof out->modes.path, "%s", dtm->path);
+    if (ltm) {
+        double bmax = 0, qmax = 0;
+        for (size_t k = 0; k < (size_t)pl * nb; k++)
+            bmax = fmax(bmax, fabs(lbnd[k]));
+        for (size_t k = 0; k < (size_t)pl * S; k++)
+            qmax = fmax(qmax, fabs(ltm->val[k]));
+        out->ltm_b_rel = qmax > 0 ? bmax / qmax : (bmax > 0 ? INFINITY : 0);
+        if ((s = build_elems(out, m, ltm->rows_name, pl, ltm->id, ltm->type,
+                             ltm->cname, &ltm->val, lstat, e)))
+            goto done;
+        for (int32_t b = 0; ltm->prec == 4 && b < m->nelemres; b++)
+            gm_elemres_narrow(&m->elemres[b]);
+    }
+done:
+    free(dgrid);
+    free(dcomp);
+    free(dbnd);
+    free(lbnd);
+    free(dstat);
+    free(lstat);
+    return s;
+}
+
 int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
 {
     memset(out, 0, sizeof *out);
@@ -982,10 +1129,11 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     gm_file_init(&fm);
     gm_file_init(&fd);
     gm_file_init(&fl);
-    int32_t *rows = NULL, *dgrid = NULL, *dcomp = NULL, *leid = NULL;
-    char(*ltype)[GM_NAME_MAX] = NULL, (*lcomp)[GM_NAME_MAX] = NULL;
-    double *dmod = NULL, *dbnd = NULL, *lmod = NULL, *lbnd = NULL;
-    double *dstat = NULL, *lstat = NULL;
+    int32_t *rows = NULL;
+    gm_cb_otm dtm, atm, ltm;
+    memset(&dtm, 0, sizeof dtm);
+    memset(&atm, 0, sizeof atm);
+    memset(&ltm, 0, sizeof ltm);
     const gm_matrix *K = NULL, *M = NULL;
     gm_matrix ku, mu;
     memset(&ku, 0, sizeof ku);
@@ -1116,70 +1264,45 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         for (int32_t i = 0; i < nb; i++)
             out->b_comp[i] = nb == 6 ? i + 1 : 0;
     }
-    char kn[1200], mn[1200];
-    snprintf(kn, sizeof kn, "%s", sp->k_path);
-    snprintf(mn, sizeof mn, "%s", sp->m_path);
-    gm_cb_input in = {K, M, nb, rows, kn, mn};
-    if ((s = cb_compute(&in, &out->cb, e)))
-        goto done;
-    int32_t S = out->cb.S;
-    /* displacement OTM: dense, then its modal part in place */
-    int32_t pd = 0, pl = 0, dnc = 0, lnc = 0, dprec = 8, lprec = 8, aprec = 4;
+    /* the OTMs and their labels, then the model from them */
+    dtm.path = sp->dtm_path;
+    dtm.rows_name = sp->dtm_rows;
     if ((s = read_otm(sp->dtm_path, "displacement OTM", names_d, &sp->log,
-                      &dmod, &pd, &dnc, out->dname, &dprec, e)))
+                      &dtm.val, &dtm.p, &dtm.ncol, dtm.name, &dtm.prec, e)))
         goto done;
-    dgrid = gm_calloc_array((size_t)pd, sizeof *dgrid);
-    dcomp = gm_calloc_array((size_t)pd, sizeof *dcomp);
-    dbnd = gm_calloc_array((size_t)pd * nb, sizeof *dbnd);
-    dstat = gm_calloc_array((size_t)pd * nb + 1, sizeof *dstat);
-    if (!dgrid || !dcomp || !dbnd || !dstat) {
+    dtm.id = gm_calloc_array((size_t)dtm.p + 1, sizeof *dtm.id);
+    dtm.comp = gm_calloc_array((size_t)dtm.p + 1, sizeof *dtm.comp);
+    if (!dtm.id || !dtm.comp) {
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         goto done;
     }
-    if ((s = cb_otm_modal_dense(&out->cb, &dmod, pd, dnc, sp->dtm_path,
-                                out->dname, dbnd, e)) ||
-        (s = read_labels(sp->dtm_rows, 0, pd, dgrid, dcomp, NULL, NULL, e)) ||
-        (s = cb_otm_static(&out->cb, dmod, pd, dstat, e)))
+    if ((s = read_labels(sp->dtm_rows, 0, dtm.p, dtm.id, dtm.comp, NULL,
+                         NULL, e)))
         goto done;
-    /* acceleration OTM: its rows join the displacement OTM's */
     if (sp->atm_path) {
-        double *amod = NULL, *abnd = NULL, *astat = NULL;
-        int32_t *agrid = NULL, *acomp = NULL, pa = 0, anc = 0;
+        atm.path = sp->atm_path;
+        atm.rows_name = sp->atm_rows;
         if (!sp->atm_rows)
             s = gm_err_set(e, GMSS_E_ARG, "acceleration OTM %s: its row "
                            "labels (grid,component) are needed", sp->atm_path);
         if (!s)
             s = read_otm(sp->atm_path, "acceleration OTM", names_a, &sp->log,
-                         &amod, &pa, &anc, out->aname, &aprec, e);
+                         &atm.val, &atm.p, &atm.ncol, atm.name, &atm.prec, e);
         if (!s) {
-            abnd = gm_calloc_array((size_t)pa * nb + 1, sizeof *abnd);
-            astat = gm_calloc_array((size_t)pa * nb + 1, sizeof *astat);
-            agrid = gm_calloc_array((size_t)pa + 1, sizeof *agrid);
-            acomp = gm_calloc_array((size_t)pa + 1, sizeof *acomp);
-            if (!abnd || !astat || !agrid || !acomp)
+            atm.id = gm_calloc_array((size_t)atm.p + 1, sizeof *atm.id);
+            atm.comp = gm_calloc_array((size_t)atm.p + 1, sizeof *atm.comp);
+            if (!atm.id || !atm.comp)
                 s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         }
         if (!s)
-            s = cb_otm_modal_dense(&out->cb, &amod, pa, anc, sp->atm_path,
-                                   out->aname, abnd, e);
-        if (!s)
-            s = read_labels(sp->atm_rows, 0, pa, agrid, acomp, NULL, NULL, e);
-        if (!s)
-            s = cb_otm_static(&out->cb, amod, pa, astat, e);
-        if (!s)
-            s = merge_atm(out, sp->atm_path, &pd, &dmod, &dbnd, &dstat,
-                          &dgrid, &dcomp, pa, amod, abnd, astat, agrid,
-                          acomp, e);
-        free(amod);
-        free(abnd);
-        free(astat);
-        free(agrid);
-        free(acomp);
+            s = read_labels(sp->atm_rows, 0, atm.p, atm.id, atm.comp, NULL,
+                            NULL, e);
         if (s)
             goto done;
     }
-    /* element force OTM */
     if (sp->ltm_path) {
+        ltm.path = sp->ltm_path;
+        ltm.rows_name = sp->ltm_rows;
         if (!sp->ltm_rows) {
             s = gm_err_set(e, GMSS_E_ARG, "element force OTM %s: its row "
                            "labels (element,type,component) are needed",
@@ -1187,96 +1310,35 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
             goto done;
         }
         if ((s = read_otm(sp->ltm_path, "element force OTM", names_l,
-                          &sp->log, &lmod, &pl, &lnc, out->lname, &lprec,
-                          e)))
+                          &sp->log, &ltm.val, &ltm.p, &ltm.ncol, ltm.name,
+                          &ltm.prec, e)))
             goto done;
-        leid = gm_calloc_array((size_t)pl, sizeof *leid);
-        ltype = gm_calloc_array((size_t)pl, sizeof *ltype);
-        lcomp = gm_calloc_array((size_t)pl, sizeof *lcomp);
-        lbnd = gm_calloc_array((size_t)pl * nb, sizeof *lbnd);
-        lstat = gm_calloc_array((size_t)pl * nb + 1, sizeof *lstat);
-        if (!leid || !ltype || !lcomp || !lbnd || !lstat) {
+        ltm.id = gm_calloc_array((size_t)ltm.p + 1, sizeof *ltm.id);
+        ltm.type = gm_calloc_array((size_t)ltm.p + 1, sizeof *ltm.type);
+        ltm.cname = gm_calloc_array((size_t)ltm.p + 1, sizeof *ltm.cname);
+        if (!ltm.id || !ltm.type || !ltm.cname) {
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
             goto done;
         }
-        if ((s = cb_otm_modal_dense(&out->cb, &lmod, pl, lnc, sp->ltm_path,
-                                    out->lname, lbnd, e)) ||
-            (s = read_labels(sp->ltm_rows, 1, pl, leid, NULL, ltype, lcomp,
-                             e)) ||
-            (s = cb_otm_static(&out->cb, lmod, pl, lstat, e)))
+        if ((s = read_labels(sp->ltm_rows, 1, ltm.p, ltm.id, NULL, ltm.type,
+                             ltm.cname, e)))
             goto done;
     }
-    /* the modes kept (spacecraft_cb_keep_modes): every mode is in the
-       static parts above, the lowest keep_modes go on as modes; the
-       modal arrays' first S columns are theirs */
-    out->S_all = S;
-    if (sp->keep_modes > 0 && sp->keep_modes < S) {
-        if ((s = cb_keep_modes(&out->cb, sp->keep_modes, e)))
-            goto done;
-        S = out->cb.S;
-    }
-    gm_modeset *m = gm_file_add_set(&out->modes, e);
-    if (!m) {
-        s = e->status;
-        goto done;
-    }
-    m->subcase = 1;
-    snprintf(m->title, sizeof m->title, "Craig-Bampton %s/%s", K->name,
-             M->name);
-    snprintf(m->source_table, sizeof m->source_table, "%s", out->dname);
-    m->nmode = S;
-    m->mode = gm_calloc_array((size_t)S, sizeof *m->mode);
-    if (!m->mode) {
-        s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
-        goto done;
-    }
-    for (int32_t k = 0; k < S; k++) {
-        gm_mode *md = &m->mode[k];
-        md->id = k + 1;
-        md->order = k + 1;
-        md->eigenvalue = out->cb.lambda[k];
-        md->radians = out->cb.omega[k];
-        md->cycles = out->cb.omega[k] / 6.283185307179586476925286766559;
-        md->genmass = 1.0;
-        md->genstiff = out->cb.lambda[k];
-    }
-    if ((s = build_points(out, m, sp->dtm_rows, pd, dgrid, dcomp, &dmod, dbnd,
-                          dstat, e)))
-        goto done;
-    /* single-precision OTMs: values that are still exactly floats (a modal
-       q-set: columns moved and signed, no product) are kept as floats,
-       as a 32-bit OP2's are (gm_modeset.shape32, gm_elemres.value32) */
-    if (dprec == 4 && aprec == 4)
-        shapes_narrow(m);
-    snprintf(out->modes.path, sizeof out->modes.path, "%s", sp->dtm_path);
-    snprintf(out->modes.format, sizeof out->modes.format, "%s", "op4");
-    snprintf(out->modes.variant, sizeof out->modes.variant, "%s", "CB");
-    if (sp->ltm_path) {
-        double bmax = 0, qmax = 0;
-        for (size_t k = 0; k < (size_t)pl * nb; k++)
-            bmax = fmax(bmax, fabs(lbnd[k]));
-        for (size_t k = 0; k < (size_t)pl * S; k++)
-            qmax = fmax(qmax, fabs(lmod[k]));
-        out->ltm_b_rel = qmax > 0 ? bmax / qmax : (bmax > 0 ? INFINITY : 0);
-        if ((s = build_elems(out, m, sp->ltm_rows, pl, leid, ltype, lcomp,
-                             &lmod, lstat, e)))
-            goto done;
-        for (int32_t b = 0; lprec == 4 && b < m->nelemres; b++)
-            gm_elemres_narrow(&m->elemres[b]);
+    char kn[1200], mn[1200];
+    snprintf(kn, sizeof kn, "%s", sp->k_path);
+    snprintf(mn, sizeof mn, "%s", sp->m_path);
+    gm_cb_input in = {K, M, nb, rows, kn, mn};
+    s = gm_cb_assemble(&in, &dtm, sp->atm_path ? &atm : NULL,
+                       sp->ltm_path ? &ltm : NULL, sp->keep_modes, out, e);
+    if (!s) {
+        snprintf(out->modes.format, sizeof out->modes.format, "%s", "op4");
+        snprintf(out->modes.variant, sizeof out->modes.variant, "%s", "CB");
     }
 done:
     free(rows);
-    free(dgrid);
-    free(dcomp);
-    free(leid);
-    free(ltype);
-    free(lcomp);
-    free(dmod);
-    free(dbnd);
-    free(lmod);
-    free(lbnd);
-    free(dstat);
-    free(lstat);
+    cb_otm_free(&dtm);
+    cb_otm_free(&atm);
+    cb_otm_free(&ltm);
     gm_matrix_free(&ku);
     gm_matrix_free(&mu);
     gm_file_free(&fk);

@@ -114,6 +114,40 @@ int gm_cb_parse_rows(const char *spec, int32_t n, int32_t *rows, int32_t cap,
  * element missing a component of its type), plus cb_compute's. */
 int gm_cb_load(const gm_cb_spec *spec, gm_cb_model *out, gm_err *e);
 
+/* An output transformation matrix in memory, for gm_cb_assemble: val
+ * p × ncol column-major (ncol = the a-set), owned by the holder; prec 4
+ * or 8 (bytes per value in its source: 4 keeps exact-float modal values
+ * as floats); path names the source in messages (a file, or "the
+ * caller's arrays"), rows_name its row labels' source; per row id (grid
+ * or element id) and comp (grid component 0..6; displacement and
+ * acceleration OTMs), or type and cname (element type, upper case, and
+ * component name; element force OTM).  cb_otm_free frees every array. */
+typedef struct gm_cb_otm {
+    const char *path, *rows_name;
+    char name[GM_NAME_MAX];
+    double *val;
+    int32_t p, ncol, prec;
+    int32_t *id, *comp;
+    char (*type)[GM_NAME_MAX], (*cname)[GM_NAME_MAX];
+} gm_cb_otm;
+
+void cb_otm_free(gm_cb_otm *o);
+
+/* The model from matrices and OTMs in memory, the second half of
+ * gm_cb_load (which reads the files and calls it; issue 18: the stages
+ * build a Craig-Bampton spacecraft from a host's arrays through it, so
+ * both give the same numbers): cb_compute(in), the OTMs' modal parts and
+ * static responses, the acceleration OTM's rows merged, keep_modes, the
+ * mode set, points, shapes and element blocks.  out must be zeroed with
+ * out->modes initialised (gm_file_init); kname, mname, labelled, b_grid
+ * and b_comp are the caller's to fill.  The OTMs' val arrays are consumed
+ * (moved into the model or replaced; the holder still frees what is left
+ * with cb_otm_free); atm and ltm may be NULL.  On failure out holds what
+ * was built: free it with gm_cb_model_free.  Errors: gm_cb_load's. */
+int gm_cb_assemble(const gm_cb_input *in, gm_cb_otm *dtm, gm_cb_otm *atm,
+                   gm_cb_otm *ltm, int32_t keep_modes, gm_cb_model *out,
+                   gm_err *e);
+
 void gm_cb_model_free(gm_cb_model *m);
 
 #endif
