@@ -337,6 +337,13 @@ int run_stage_srs(run_state *st, gm_err *e);
 /* ---- run_spacecraft.c ---- */
 int run_load_spacecraft(run_state *st, gm_err *e);
 
+/* ---- run_spacecraft.c: a Craig-Bampton spacecraft (also plugin/stages.c) */
+#define RUN_CB_KBB_RATIO 1e-3 /* b-set free-free frequency over the lowest
+                                 CB mode: above, K_bb is not rigid */
+struct gm_cb_model; /* io/cbread.h */
+int run_spacecraft_cb_static(run_state *st, struct gm_cb_model *cm,
+                             gm_err *e);
+
 /* ---- run_ltm.c ---- */
 void run_ltm_free(run_state *st);
 int run_spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e);

@@ -627,16 +627,17 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
  * the OTMs (in st->scf as a modes file would give them), phi_R at the
  * output points from the displacement OTM's b-set columns.  The b-set must
  * be the interface grid's T1..R3 and statically determinate. */
-#define RUN_CB_KBB_RATIO 1e-3 /* b-set free-free frequency over the lowest
-                                 CB mode: above, K_bb is not rigid */
+/* RUN_CB_KBB_RATIO: run_priv.h (the stages' CB spacecraft from arrays
+   checks the same) */
 
 /* The truncation data of a CB spacecraft from its own matrices (method
  * §1.4; doc/craig-bampton.md): LTM_static and DTM_static are the OTMs'
  * static responses to unit interface accelerations over every q-set mode
  * (io/cbread cb_otm_static), in the run's interface components; the modes
  * kept (spacecraft_cb_keep_modes) are the bound's modes, so the
- * truncation terms carry the modes left out. */
-static int spacecraft_cb_static(run_state *st, gm_cb_model *cm, gm_err *e)
+ * truncation terms carry the modes left out.  Also the stages' CB
+ * spacecraft from arrays (plugin/stages.c). */
+int run_spacecraft_cb_static(run_state *st, gm_cb_model *cm, gm_err *e)
 {
     const gm_modeset *m = st->scm;
     int ni = st->ni, nb = cm->cb.nb;
@@ -818,7 +819,7 @@ static int spacecraft_cb(run_state *st, gm_err *e)
     st->phi_R_pt = cm.phi_R_pt;
     cm.phi_R_pt = NULL;
     st->phi_R_src = "CB OTM";
-    if ((s = spacecraft_cb_static(st, &cm, e)))
+    if ((s = run_spacecraft_cb_static(st, &cm, e)))
         goto done;
     gm_logf(st->log, GMSS_LOG_INFO,
             "Craig-Bampton spacecraft (%s %s, %s %s; b-set %s): %d modes "
