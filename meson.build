@@ -239,7 +239,8 @@ endif
 # The analysis as stages (issue 18) through the public ABI only, against
 # gmss_run_job on the sample (tests/test_stages.c; doc/stages.md).
 if fs.exists('tests/test_stages.c')
-  stages_exe = executable('test_stages', files('tests/test_stages.c'),
+  stages_exe = executable('test_stages', files('tests/test_stages.c',
+    'tests/fixture_op4.c'),
     include_directories : inc, dependencies : deps, link_with : libgmss)
   test('stages', stages_exe, env : test_env, protocol : 'tap',
     timeout : 300, priority : 9, workdir : meson.project_build_root())

@@ -1933,6 +1933,13 @@ static const gmss_api api_ = {
     .spacecraft_elem_info = gmss_spacecraft_elem_info,
     .spacecraft_elem_component = gmss_spacecraft_elem_component,
     .spacecraft_elem_copy = gmss_spacecraft_elem_copy,
+    /* session 12 (stages3) */
+    .spacecraft_create_cb = gmss_spacecraft_create_cb,
+    .spacecraft_set_truncation = gmss_spacecraft_set_truncation,
+    .spacecraft_set_ltm_static = gmss_spacecraft_set_ltm_static,
+    .spacecraft_truncation_info = gmss_spacecraft_truncation_info,
+    .spacecraft_truncation_copy = gmss_spacecraft_truncation_copy,
+    .spacecraft_ltm_static_copy = gmss_spacecraft_ltm_static_copy,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

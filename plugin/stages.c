@@ -8,7 +8,9 @@
  * numbers.  doc/stages.md describes the objects and the rules. */
 #include "run_priv.h"
 #include "stages.h"
+#include "cbread.h"
 
+#include <ctype.h>
 #include <stdatomic.h>
 
 /* ---- reference counts ------------------------------------------------------
@@ -58,6 +60,9 @@ struct gmss_spacecraft {
                      scf / scm, phi_R_pt, ltm_i, dtm_i */
     gm_job job;   /* from a job (NULL members otherwise) */
     unsigned comps; /* 0: any (from arrays) */
+    int cb;         /* a Craig-Bampton model from arrays: rows and
+                       truncation data its own */
+    int trunc;      /* gmss_spacecraft_set_truncation was called */
 };
 
 struct gmss_recovery {
@@ -1434,7 +1439,8 @@ GMSS_API gmss_status gmss_bound(gmss_session *s, const gmss_accels *a,
     int rc = accel_state(st, &x.job, a, sc, &x.e);
     /* as the runner's reader says it of a modes file without geometry
        (run_spacecraft.c spacecraft_rigid_geometry) */
-    if (!rc && !sc->job.source && sc->st.scm && x.job.truncation)
+    if (!rc && !sc->job.source && sc->st.scm && x.job.truncation &&
+        !sc->st.phi_R_pt && !sc->st.ltm_i && !sc->st.dtm_i)
         gm_logf(st->log, GMSS_LOG_INFO,
                 "truncation data: none (a spacecraft from arrays carries no "
                 "LTM_static, DTM_static or rigid-body geometry): the bounds "
@@ -2042,6 +2048,21 @@ GMSS_API gmss_status gmss_verification_rows_case_copy(
 
 /* ---- recovery rows of a spacecraft: shapes at grids, element forces ------- */
 
+/* st->ltm_i with n entries (new ones NULL: no LTM_static for the block) */
+static int ltm_grow(run_state *st, int n, gm_err *e)
+{
+    if (st->ltm_i && st->ltm_nalloc >= n)
+        return GMSS_OK;
+    double **g = realloc(st->ltm_i, ((size_t)n + 1) * sizeof *g);
+    if (!g)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int b = st->ltm_i ? st->ltm_nalloc : 0; b <= n; b++)
+        g[b] = NULL;
+    st->ltm_i = g;
+    st->ltm_nalloc = n;
+    return GMSS_OK;
+}
+
 /* The spacecraft's modeset (arrays): created on first use, modes 1..S
  * with the spacecraft's frequencies, unit generalized mass (the rows are
  * given at unit modal mass, the normalisation of m_si). */
@@ -2079,6 +2100,9 @@ static int sc_rows_check(const char *fn, const gmss_spacecraft *sc)
         return stg_fail(GMSS_E_ARG, "%s: the spacecraft was read from %s, "
                         "with its own shapes and element results", fn,
                         sc->job.source);
+    if (sc->cb)
+        return stg_fail(GMSS_E_ARG, "%s: a Craig-Bampton spacecraft has its "
+                        "rows and truncation data from its OTMs", fn);
     if (atomic_load((atomic_int *)&sc->ref.n) > 1)
         return stg_fail(GMSS_E_ARG, "%s: a result computed from this "
                         "spacecraft holds it: add rows before the stages "
@@ -2176,6 +2200,13 @@ GMSS_API gmss_status gmss_spacecraft_add_elements(
     gm_elemres *er = m ? gm_modeset_add_elemres(m, &e) : NULL;
     if (!er)
         return stg_fail_err(&e);
+    /* a block LTM_static may come for (gmss_spacecraft_set_ltm_static):
+       the LTM table has one entry a block */
+    if (sc->st.ltm_i && ltm_grow(&sc->st, m->nelemres, &e)) {
+        gm_elemres_free(er);
+        m->nelemres--;
+        return stg_fail_err(&e);
+    }
     snprintf(er->table, sizeof er->table, "ARRAYS");
     snprintf(er->etype, sizeof er->etype, "%s", etype);
     er->kind = GM_RES_FORCE;
@@ -2308,5 +2339,447 @@ GMSS_API gmss_status gmss_spacecraft_elem_copy(const gmss_spacecraft *sc,
         memcpy(sub, er->sub, ni * sizeof *sub);
     for (size_t j = 0; values && j < nv; j++)
         values[j] = gm_elemres_at(er, j);
+    return GMSS_OK;
+}
+
+/* ---- session 12: a Craig-Bampton spacecraft from arrays ------------------ */
+
+static unsigned popcount6(unsigned m)
+{
+    unsigned n = 0;
+    for (int q = 0; q < 6; q++)
+        n += (m >> q) & 1u;
+    return n;
+}
+
+/* A row-major [n][n] caller array as the CSC matrix the readers give
+ * (its nonzeros; cb_compute densifies them again, adding to zero, so the
+ * dense matrix is the caller's value for value). */
+static int csc_from_rows(const char *name, size_t n, const double *A,
+                         gm_matrix *out, gm_err *e)
+{
+    memset(out, 0, sizeof *out);
+    snprintf(out->name, sizeof out->name, "%s", name);
+    out->nrow = out->ncol = (int32_t)n;
+    out->form = 6;
+    out->precision = 8;
+    size_t nnz = 0;
+    for (size_t k = 0; k < n * n; k++)
+        nnz += A[k] != 0;
+    out->colptr = gm_calloc_array(n + 1, sizeof *out->colptr);
+    out->rowind = gm_calloc_array(nnz + 1, sizeof *out->rowind);
+    out->val = gm_calloc_array(nnz + 1, sizeof *out->val);
+    if (!out->colptr || !out->rowind || !out->val)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    size_t q = 0;
+    for (size_t c = 0; c < n; c++) {
+        out->colptr[c] = (int64_t)q;
+        for (size_t r = 0; r < n; r++)
+            if (A[r * n + c] != 0) {
+                out->rowind[q] = (int32_t)r;
+                out->val[q++] = A[r * n + c];
+            }
+    }
+    out->colptr[n] = (int64_t)q;
+    out->nnz = (int64_t)q;
+    return GMSS_OK;
+}
+
+/* One OTM of a gmss_cb_spec: [p][n] row-major into the p x n column-major
+ * array gm_cb_assemble takes, its labels checked as read_labels checks a
+ * label file's (ids 1..999999999, components 0..6; element types and
+ * component names 1..GM_NAME_MAX-1 characters, types upper case). */
+static int cb_otm_arg(const char *fn, const char *what, size_t p, size_t n,
+                      const double *v, const int32_t *id, const int32_t *comp,
+                      const char *const *type, const char *const *cname,
+                      gm_cb_otm *o, gm_err *e)
+{
+    memset(o, 0, sizeof *o);
+    if (!v || !id || (type ? !cname : !comp))
+        return gm_err_set(e, GMSS_E_ARG, "%s: the %s OTM: NULL values or "
+                          "row labels", fn, what);
+    if (p > (size_t)INT32_MAX || p > SIZE_MAX / sizeof(double) / n)
+        return gm_err_set(e, GMSS_E_ARG, "%s: the %s OTM: %zu rows", fn,
+                          what, p);
+    size_t bad;
+    if (!all_finite(v, p * n, &bad))
+        return gm_err_set(e, GMSS_E_FORMAT, "%s: the %s OTM: row %zu column "
+                          "%zu = %g is not finite", fn, what, bad / n + 1,
+                          bad % n + 1, v[bad]);
+    o->p = (int32_t)p;
+    o->ncol = (int32_t)n;
+    o->prec = 8;
+    o->val = gm_calloc_array(p * n + 1, sizeof *o->val);
+    o->id = gm_calloc_array(p + 1, sizeof *o->id);
+    o->comp = gm_calloc_array(p + 1, sizeof *o->comp);
+    if (type) {
+        o->type = gm_calloc_array(p + 1, sizeof *o->type);
+        o->cname = gm_calloc_array(p + 1, sizeof *o->cname);
+    }
+    if (!o->val || !o->id || !o->comp || (type && (!o->type || !o->cname)))
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (size_t r = 0; r < p; r++)
+        for (size_t c = 0; c < n; c++)
+            o->val[r + p * c] = v[r * n + c];
+    for (size_t r = 0; r < p; r++) {
+        if (id[r] < 1 || id[r] > 999999999)
+            return gm_err_set(e, GMSS_E_ARG, "%s: the %s OTM: row %zu: %s "
+                              "id %d (1 .. 999999999)", fn, what, r + 1,
+                              type ? "element" : "grid", (int)id[r]);
+        o->id[r] = id[r];
+        if (!type) {
+            if (comp[r] < 0 || comp[r] > 6)
+                return gm_err_set(e, GMSS_E_ARG, "%s: the %s OTM: row %zu: "
+                                  "grid %d component %d (0 .. 6)", fn, what,
+                                  r + 1, (int)id[r], (int)comp[r]);
+            o->comp[r] = comp[r];
+            continue;
+        }
+        if (!type[r] || !*type[r] || strlen(type[r]) >= GM_NAME_MAX ||
+            !cname[r] || !*cname[r] || strlen(cname[r]) >= GM_NAME_MAX)
+            return gm_err_set(e, GMSS_E_ARG, "%s: the %s OTM: row %zu "
+                              "(element %d): element type and component "
+                              "must be 1..%d characters", fn, what, r + 1,
+                              (int)id[r], GM_NAME_MAX - 1);
+        snprintf(o->type[r], GM_NAME_MAX, "%s", type[r]);
+        for (char *c = o->type[r]; *c; c++)
+            *c = (char)toupper((unsigned char)*c);
+        snprintf(o->cname[r], GM_NAME_MAX, "%s", cname[r]);
+    }
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_create_cb(const gmss_cb_spec *sp,
+                                               gmss_spacecraft **out)
+{
+    static const char fn[] = "gmss_spacecraft_create_cb";
+    if (!sp || !out)
+        return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn, sp ? "out" : "spec");
+    if (sp->struct_size < sizeof(gmss_cb_spec))
+        return stg_fail(GMSS_E_ARG, "%s: spec->struct_size %zu is less "
+                        "than sizeof(gmss_cb_spec) %zu", fn, sp->struct_size,
+                        sizeof(gmss_cb_spec));
+    if (!sp->K || !sp->M || !sp->bset)
+        return stg_fail(GMSS_E_ARG, "%s: NULL %s", fn,
+                        !sp->K ? "K" : !sp->M ? "M" : "bset");
+    if (sp->nb != 6)
+        return stg_fail(GMSS_E_ARG, "%s: a b-set of %zu rows: the interface "
+                        "is one grid, its 6 DOFs T1..R3", fn, sp->nb);
+    if (sp->n <= sp->nb || sp->n > GM_CB_MAX_N)
+        return stg_fail(sp->n > GM_CB_MAX_N ? GMSS_E_LIMIT : GMSS_E_ARG,
+                        "%s: n = %zu a-set rows (need %zu .. %d: the b-set "
+                        "and at least one q-set row)", fn, sp->n, sp->nb + 1,
+                        GM_CB_MAX_N);
+    if (sp->ndisp < 1 || !sp->disp_otm)
+        return stg_fail(GMSS_E_ARG, "%s: the displacement OTM is required "
+                        "(ndisp %zu)", fn, sp->ndisp);
+    unsigned comps;
+    if (parse_components(sp->components, &comps))
+        return GMSS_E_ARG;
+    size_t n = sp->n, nq = n - sp->nb;
+    size_t S = sp->keep_modes > 0 && sp->keep_modes < nq ? sp->keep_modes
+                                                         : nq;
+    for (size_t k = 0; k < S; k++) {
+        double z = sp->xi_s ? sp->xi_s[k] : sp->zeta;
+        if (!(z >= 0 && z < 1))
+            return stg_fail(GMSS_E_ARG, "%s: %s%zu] = %.9g (need 0 <= xi "
+                            "< 1)", fn, sp->xi_s ? "xi_s[" : "zeta (mode [",
+                            k, z);
+        if (!sp->xi_s)
+            break;
+    }
+    gm_err e;
+    gm_err_clear(&e);
+    gm_matrix K, M;
+    gm_cb_otm d, a, l;
+    memset(&a, 0, sizeof a);
+    memset(&l, 0, sizeof l);
+    gm_cb_model cm;
+    memset(&cm, 0, sizeof cm);
+    gm_file_init(&cm.modes);
+    int32_t rows[6];
+    int rc = csc_from_rows("K", n, sp->K, &K, &e);
+    if (!rc)
+        rc = csc_from_rows("M", n, sp->M, &M, &e);
+    if (!rc)
+        rc = cb_otm_arg(fn, "displacement", sp->ndisp, n, sp->disp_otm,
+                        sp->disp_grid, sp->disp_comp, NULL, NULL, &d, &e);
+    else
+        memset(&d, 0, sizeof d);
+    if (!rc && sp->naccel)
+        rc = cb_otm_arg(fn, "acceleration", sp->naccel, n, sp->accel_otm,
+                        sp->accel_grid, sp->accel_comp, NULL, NULL, &a, &e);
+    if (!rc && sp->nforce)
+        rc = cb_otm_arg(fn, "element force", sp->nforce, n, sp->force_otm,
+                        sp->force_eid, NULL, sp->force_type, sp->force_comp,
+                        &l, &e);
+    d.path = "gmss_cb_spec disp_otm";
+    d.rows_name = "gmss_cb_spec disp_grid / disp_comp";
+    snprintf(d.name, sizeof d.name, "MUG1");
+    a.path = "gmss_cb_spec accel_otm";
+    a.rows_name = "gmss_cb_spec accel_grid / accel_comp";
+    snprintf(a.name, sizeof a.name, "ATM");
+    l.path = "gmss_cb_spec force_otm";
+    l.rows_name = "gmss_cb_spec force_eid / force_type / force_comp";
+    snprintf(l.name, sizeof l.name, "MEF1");
+    for (int i = 0; i < 6; i++)
+        rows[i] = sp->bset[i] >= 0 && (size_t)sp->bset[i] < n
+                      ? sp->bset[i]
+                      : -1;
+    for (int i = 0; !rc && i < 6; i++)
+        if (rows[i] < 0)
+            rc = gm_err_set(&e, GMSS_E_ARG, "%s: bset[%d] = %d (rows "
+                            "0 .. %zu)", fn, i, (int)sp->bset[i], n - 1);
+    if (!rc) {
+        cm.b_grid = gm_calloc_array(n, sizeof *cm.b_grid);
+        cm.b_comp = gm_calloc_array(n, sizeof *cm.b_comp);
+        if (!cm.b_grid || !cm.b_comp)
+            rc = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+        for (int i = 0; !rc && i < 6; i++)
+            cm.b_comp[i] = i + 1;
+        snprintf(cm.kname, sizeof cm.kname, "K");
+        snprintf(cm.mname, sizeof cm.mname, "M");
+    }
+    if (!rc) {
+        gm_cb_input in = {&K, &M, 6, rows, "gmss_cb_spec K",
+                          "gmss_cb_spec M"};
+        rc = gm_cb_assemble(&in, &d, sp->naccel ? &a : NULL,
+                            sp->nforce ? &l : NULL, (int32_t)sp->keep_modes,
+                            &cm, &e);
+    }
+    /* the run's checks of a CB spacecraft (run_spacecraft.c spacecraft_cb) */
+    if (!rc) {
+        double f1 = cm.cb.omega[0] / TWO_PI;
+        if (!(cm.cb.kbb_hz <= RUN_CB_KBB_RATIO * f1))
+            rc = gm_err_set(&e, GMSS_E_FORMAT,
+                            "%s: the b-set is not a statically determinate "
+                            "interface: %s %.6g Hz (the lowest CB mode is "
+                            "%.6g Hz)", fn,
+                            isnan(cm.cb.kbb_hz)
+                                ? "M_bb is not positive definite"
+                                : "K_bb is not zero: free-free b-set "
+                                  "frequencies up to",
+                            cm.cb.kbb_hz, f1);
+    }
+    gmss_spacecraft *sc = rc ? NULL : calloc(1, sizeof *sc);
+    if (!rc && !sc)
+        rc = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+    if (!rc) {
+        ref_init(&sc->ref);
+        sc->cb = 1;
+        sc->comps = comps;
+        run_state *st = &sc->st;
+        set_comps(st, comps);
+        st->scf = cm.modes;
+        gm_file_init(&cm.modes);
+        st->scm = &st->scf.set[0];
+        int32_t Sk = cm.cb.S;
+        st->S = Sk;
+        st->omega_s = gm_calloc_array((size_t)Sk, sizeof(double));
+        st->xi_s = gm_calloc_array((size_t)Sk, sizeof(double));
+        st->m_si = gm_calloc_array((size_t)Sk * 6, sizeof(double));
+        if (!st->omega_s || !st->xi_s || !st->m_si)
+            rc = gm_err_set(&e, GMSS_E_NOMEM, "out of memory");
+        for (int32_t k = 0; !rc && k < Sk; k++) {
+            st->omega_s[k] = cm.cb.omega[k];
+            st->xi_s[k] = sp->xi_s ? sp->xi_s[k] : sp->zeta;
+            for (int i = 0; i < 6; i++)
+                st->m_si[k + (size_t)Sk * i] = cm.cb.m_si[k + (size_t)Sk * i];
+        }
+        for (int i = 0; !rc && i < 36; i++)
+            st->M_ii[i] = cm.cb.M_bb[i];
+        if (!rc) {
+            st->phi_R_pt = cm.phi_R_pt;
+            cm.phi_R_pt = NULL;
+            st->phi_R_src = "CB arrays";
+            rc = run_spacecraft_cb_static(st, &cm, &e);
+        }
+        if (rc) {
+            spacecraft_free(sc);
+            sc = NULL;
+        }
+    }
+    gm_matrix_free(&K);
+    gm_matrix_free(&M);
+    cb_otm_free(&d);
+    cb_otm_free(&a);
+    cb_otm_free(&l);
+    gm_cb_model_free(&cm);
+    if (rc)
+        return stg_fail_err(&e);
+    *out = sc;
+    return GMSS_OK;
+}
+
+/* ---- session 12: truncation data of a spacecraft from arrays ------------- */
+
+GMSS_API gmss_status gmss_spacecraft_set_truncation(gmss_spacecraft *sc,
+                                                    const char *components,
+                                                    const double *phi_R,
+                                                    const double *dtm_static)
+{
+    static const char fn[] = "gmss_spacecraft_set_truncation";
+    if (sc_rows_check(fn, sc))
+        return GMSS_E_ARG;
+    if (sc->trunc)
+        return stg_fail(GMSS_E_ARG, "%s: the spacecraft has its truncation "
+                        "data already", fn);
+    const gm_modeset *m = sc->st.scm;
+    if (!m || !gm_modeset_has_shapes(m))
+        return stg_fail(GMSS_E_ARG, "%s: give the shapes first "
+                        "(gmss_spacecraft_set_shapes: the points the "
+                        "truncation data are at)", fn);
+    unsigned comps;
+    if (parse_components(components, &comps))
+        return GMSS_E_ARG;
+    size_t np = (size_t)m->npoint, ni = popcount6(comps), bad;
+    if (phi_R && !all_finite(phi_R, np * 36, &bad))
+        return stg_fail(GMSS_E_ARG, "%s: phi_R[%zu][%zu][%zu] = %g (grid "
+                        "%d)", fn, bad / 36, bad / 6 % 6, bad % 6, phi_R[bad],
+                        (int)m->point[bad / 36].id);
+    if (dtm_static && !all_finite(dtm_static, np * 6 * ni, &bad))
+        return stg_fail(GMSS_E_ARG, "%s: dtm_static[%zu][%zu][%zu] = %g "
+                        "(grid %d)", fn, bad / (6 * ni), bad / ni % 6,
+                        bad % ni, dtm_static[bad],
+                        (int)m->point[bad / (6 * ni)].id);
+    double *pr = phi_R ? dup_doubles(phi_R, np * 36) : NULL;
+    double *dt = dtm_static ? dup_doubles(dtm_static, np * 6 * ni) : NULL;
+    if ((phi_R && !pr) || (dtm_static && !dt)) {
+        free(pr);
+        free(dt);
+        return stg_fail(GMSS_E_NOMEM, "%s: out of memory", fn);
+    }
+    sc->st.phi_R_pt = pr;
+    sc->st.phi_R_src = pr ? "arrays" : NULL;
+    sc->st.dtm_i = dt;
+    sc->comps = comps;
+    set_comps(&sc->st, comps);
+    sc->trunc = 1;
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_set_ltm_static(gmss_spacecraft *sc,
+                                                    size_t blk,
+                                                    const double *ltm_static)
+{
+    static const char fn[] = "gmss_spacecraft_set_ltm_static";
+    if (sc_rows_check(fn, sc))
+        return GMSS_E_ARG;
+    if (!sc->trunc)
+        return stg_fail(GMSS_E_ARG, "%s: call gmss_spacecraft_set_truncation "
+                        "first (the interface components of LTM_static)",
+                        fn);
+    if (!ltm_static)
+        return stg_fail(GMSS_E_ARG, "%s: NULL ltm_static", fn);
+    gm_modeset *m = sc->st.scm;
+    int nb = m ? m->nelemres : 0;
+    if (blk >= (size_t)nb)
+        return stg_fail(GMSS_E_ARG, "%s: element block %zu of %d (add the "
+                        "elements first)", fn, blk, nb);
+    run_state *st = &sc->st;
+    if (st->ltm_i && blk < (size_t)st->ltm_nalloc && st->ltm_i[blk])
+        return stg_fail(GMSS_E_ARG, "%s: element block %zu has its "
+                        "LTM_static already", fn, blk);
+    const gm_elemres *er = &m->elemres[blk];
+    size_t nrow = (size_t)er->nitem * (size_t)er->ncomp;
+    size_t ni = (size_t)st->ni, n = nrow * ni, bad;
+    if (!all_finite(ltm_static, n, &bad))
+        return stg_fail(GMSS_E_ARG, "%s: block %zu (%s): ltm_static[%zu][%zu]"
+                        "[%zu] = %g (element %d)", fn, blk, er->etype,
+                        bad / nrow, bad % nrow / (size_t)er->ncomp,
+                        bad % (size_t)er->ncomp, ltm_static[bad],
+                        (int)er->eid[bad % nrow / (size_t)er->ncomp]);
+    gm_err e;
+    gm_err_clear(&e);
+    if (ltm_grow(st, nb, &e))
+        return stg_fail_err(&e);
+    /* [ni][nitem][ncomp] is the runner's (nitem*ncomp) x ni column-major */
+    st->ltm_i[blk] = dup_doubles(ltm_static, n);
+    if (!st->ltm_i[blk])
+        return stg_fail(GMSS_E_NOMEM, "%s: out of memory", fn);
+    int have = 0;
+    for (int b = 0; b < st->ltm_nalloc; b++)
+        have += st->ltm_i[b] != NULL;
+    st->ltm_nblk = have;
+    st->ltm_nmiss = nb - have;
+    return GMSS_OK;
+}
+
+/* interface components of a spacecraft's truncation data: its job's, its
+ * CB spec's or set_truncation's (0: none) */
+static size_t sc_trunc_ni(const gmss_spacecraft *sc)
+{
+    if (sc->job.source || sc->cb || sc->trunc)
+        return (size_t)sc->st.ni;
+    return 0;
+}
+
+GMSS_API gmss_status gmss_spacecraft_truncation_info(
+    const gmss_spacecraft *sc, int *has_phi_R, int *has_dtm, size_t *nltm,
+    size_t *ni)
+{
+    if (!sc)
+        return stg_fail(GMSS_E_ARG, "gmss_spacecraft_truncation_info: NULL "
+                        "spacecraft");
+    const run_state *st = &sc->st;
+    size_t have = 0;
+    for (int b = 0; st->ltm_i && b < st->ltm_nalloc; b++)
+        have += st->ltm_i[b] != NULL;
+    if (has_phi_R)
+        *has_phi_R = st->phi_R_pt != NULL && st->scm != NULL;
+    if (has_dtm)
+        *has_dtm = st->dtm_i != NULL && st->scm != NULL;
+    if (nltm)
+        *nltm = have;
+    if (ni)
+        *ni = sc_trunc_ni(sc);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_truncation_copy(
+    const gmss_spacecraft *sc, size_t phi_cap, double *phi_R, size_t dtm_cap,
+    double *dtm_static)
+{
+    static const char fn[] = "gmss_spacecraft_truncation_copy";
+    if (!sc)
+        return stg_fail(GMSS_E_ARG, "%s: NULL spacecraft", fn);
+    const run_state *st = &sc->st;
+    size_t np = st->scm ? (size_t)st->scm->npoint : 0,
+           ni = sc_trunc_ni(sc);
+    if ((phi_R && (!st->phi_R_pt || !np)) ||
+        (dtm_static && (!st->dtm_i || !np)))
+        return stg_fail(GMSS_E_NOTFOUND, "%s: the spacecraft holds no %s", fn,
+                        phi_R && (!st->phi_R_pt || !np) ? "phi_R"
+                                                        : "DTM_static");
+    if (st->ngrid > 1)
+        return stg_fail(GMSS_E_ARG, "%s: a multi-point interface's "
+                        "truncation data are not in this layout", fn);
+    if ((phi_R && cap_check(fn, "phi_R", phi_cap, np * 36)) ||
+        (dtm_static && cap_check(fn, "dtm_static", dtm_cap, np * 6 * ni)))
+        return GMSS_E_ARG;
+    if (phi_R)
+        memcpy(phi_R, st->phi_R_pt, np * 36 * sizeof *phi_R);
+    if (dtm_static)
+        memcpy(dtm_static, st->dtm_i, np * 6 * ni * sizeof *dtm_static);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_spacecraft_ltm_static_copy(
+    const gmss_spacecraft *sc, size_t blk, size_t cap, double *ltm_static)
+{
+    static const char fn[] = "gmss_spacecraft_ltm_static_copy";
+    const gm_elemres *er = sc_elem(fn, sc, blk);
+    if (!er)
+        return GMSS_E_ARG;
+    const run_state *st = &sc->st;
+    if (!st->ltm_i || blk >= (size_t)st->ltm_nalloc || !st->ltm_i[blk])
+        return stg_fail(GMSS_E_NOTFOUND, "%s: element block %zu (%s) has no "
+                        "LTM_static", fn, blk, er->etype);
+    size_t n = (size_t)er->nitem * (size_t)er->ncomp * sc_trunc_ni(sc);
+    if (!ltm_static)
+        return stg_fail(GMSS_E_ARG, "%s: NULL ltm_static", fn);
+    if (cap_check(fn, "ltm_static", cap, n))
+        return GMSS_E_ARG;
+    memcpy(ltm_static, st->ltm_i[blk], n * sizeof *ltm_static);
     return GMSS_OK;
 }

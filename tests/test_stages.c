@@ -8,6 +8,7 @@
  * sample's direct eigen-solution of LV + M0 against the recovered
  * frequencies) and the argument errors. */
 #include "check.h"
+#include "fixture_op4.h"
 #include "gmss.h"
 
 #include <hdf5.h>
@@ -33,6 +34,13 @@
 /* The same for the member forces (ref_coupled_member_peaks.csv, 80 CBAR
  * components): measured 0.0227 at worst (CBAR 3007 BM2B) */
 #define MEMBER_REF_RTOL 0.03
+/* session 12: the CB spacecraft from arrays (all 60 modes, the sample's
+   complete q-set) against the modal route with its LTM run, truncation
+   on: the same shapes and modes, only the static parts differ (a modal sum
+   over the complete set vs the LTM run's physical static solution, read
+   from the sample's punch file): measured 2.7e-8 of each quantity's
+   largest (session 12) */
+#define CB_MODAL_RTOL 1e-7
 
 /* CHECK formats its message before it evaluates the condition: a call
  * whose result the message shows runs first */
@@ -1007,6 +1015,650 @@ static void stage_audit_job(gmss_session *s, const char *dir,
         fclose(in);
 }
 
+/* ---- session 12 (stages3): truncation data and a Craig-Bampton
+ * spacecraft from arrays ---------------------------------------------- */
+
+/* A spacecraft from arrays with sc0's modes and recovery rows (the
+ * getters); with_trunc: also its truncation data (phi_R, DTM_static,
+ * LTM_static through the truncation getters) */
+static gmss_spacecraft *sc_copy_rows(const gmss_spacecraft *sc0,
+                                     int with_trunc) {
+    size_t S = 0, np = 0, ne = 0, ni = 0, nltm = 0;
+    int hp = 0, hd = 0;
+    gmss_spacecraft_info(sc0, &S, NULL);
+    gmss_spacecraft_rows_info(sc0, &np, &ne);
+    gmss_spacecraft_truncation_info(sc0, &hp, &hd, &nltm, &ni);
+    double *o = malloc(S * sizeof *o), *x = malloc(S * sizeof *x),
+           *m = malloc(6 * S * sizeof *m), M[36];
+    int32_t *grid = malloc((np + 1) * sizeof *grid);
+    double *shp = malloc((S * np * 6 + 1) * sizeof *shp);
+    gmss_spacecraft *sc = NULL;
+    int ok = gmss_spacecraft_copy(sc0, 6 * S, o, x, m, M) == GMSS_OK &&
+             gmss_spacecraft_create(S, o, x, m, M, &sc) == GMSS_OK &&
+             gmss_spacecraft_shapes_copy(sc0, np, grid, S * np * 6, shp) ==
+                 GMSS_OK &&
+             gmss_spacecraft_set_shapes(sc, np, grid, shp) == GMSS_OK;
+    if (ok && with_trunc) {
+        double *phi = malloc((np * 36 + 1) * sizeof *phi);
+        double *dtm = malloc((np * 6 * ni + 1) * sizeof *dtm);
+        ok = gmss_spacecraft_truncation_copy(sc0, hp ? np * 36 : 0,
+                                             hp ? phi : NULL,
+                                             hd ? np * 6 * ni : 0,
+                                             hd ? dtm : NULL) == GMSS_OK &&
+             gmss_spacecraft_set_truncation(sc, ni == 6 ? "123456" : NULL,
+                                            hp ? phi : NULL,
+                                            hd ? dtm : NULL) == GMSS_OK;
+        free(phi);
+        free(dtm);
+    }
+    for (size_t blk = 0; ok && blk < ne; blk++) {
+        const char *et = NULL, *cn[64];
+        int32_t nc = 0;
+        int64_t nit = 0;
+        gmss_spacecraft_elem_info(sc0, blk, &et, &nc, &nit);
+        for (int32_t c = 0; c < nc && c < 64; c++)
+            gmss_spacecraft_elem_component(sc0, blk, c, &cn[c]);
+        size_t nv = S * (size_t)nit * (size_t)nc;
+        size_t nl = ni * (size_t)nit * (size_t)nc;
+        int32_t *eid = malloc(((size_t)nit + 1) * sizeof *eid),
+                *sb = malloc(((size_t)nit + 1) * sizeof *sb);
+        double *val = malloc((nv + 1) * sizeof *val),
+               *ltm = malloc((nl + 1) * sizeof *ltm);
+        ok = nc <= 64 &&
+             gmss_spacecraft_elem_copy(sc0, blk, (size_t)nit, eid, sb, nv,
+                                       val) == GMSS_OK &&
+             gmss_spacecraft_add_elements(sc, et, (size_t)nc, cn,
+                                          (size_t)nit, eid, sb,
+                                          val) == GMSS_OK;
+        gmss_status g = ok && with_trunc
+                            ? gmss_spacecraft_ltm_static_copy(sc0, blk, nl,
+                                                              ltm)
+                            : GMSS_E_NOTFOUND;
+        if (g == GMSS_OK)
+            ok = gmss_spacecraft_set_ltm_static(sc, blk, ltm) == GMSS_OK;
+        free(eid);
+        free(sb);
+        free(val);
+        free(ltm);
+    }
+    free(o);
+    free(x);
+    free(m);
+    free(grid);
+    free(shp);
+    if (!ok) {
+        fprintf(stderr, "# sc_copy_rows: %s\n", gmss_last_error());
+        gmss_spacecraft_destroy(sc);
+        return NULL;
+    }
+    return sc;
+}
+
+/* largest |x - y| of two bounds' member-load and grid bounds, relative
+ * to each case's largest |y| (NAN when their shapes differ) */
+static double bounds_pair_rel(const gmss_bounds *x, const gmss_bounds *y) {
+    size_t nx = 0, ny = 0;
+    gmss_bounds_info(x, &nx, NULL, NULL);
+    gmss_bounds_info(y, &ny, NULL, NULL);
+    if (nx != ny)
+        return NAN;
+    double worst = 0;
+    for (size_t k = 0; k < nx; k++) {
+        size_t gx = 0, ex = 0, gy = 0, ey = 0;
+        gmss_bounds_resultset(x, k, NULL, &gx, &ex);
+        gmss_bounds_resultset(y, k, NULL, &gy, &ey);
+        if (gx != gy || ex != ey)
+            return NAN;
+        for (size_t e = 0; e < ex; e++) {
+            int32_t nc = 0;
+            int64_t ni = 0;
+            gmss_bounds_elem_info(x, k, e, NULL, &nc, &ni);
+            size_t n = (size_t)ni * (size_t)nc;
+            double *u = malloc((n + 1) * sizeof *u),
+                   *w = malloc((n + 1) * sizeof *w), big = 0, d = 0;
+            if (gmss_bounds_elem_copy(x, k, e, 0, NULL, NULL, n, u) ||
+                gmss_bounds_elem_copy(y, k, e, 0, NULL, NULL, n, w))
+                d = NAN;
+            for (size_t j = 0; j < n; j++)
+                if (isfinite(w[j])) {
+                    big = fmax(big, fabs(w[j]));
+                    d = fmax(d, fabs(u[j] - w[j]));
+                }
+            worst = fmax(worst, big > 0 ? d / big : d);
+            free(u);
+            free(w);
+        }
+        for (size_t g = 0; g < gx; g++) {
+            size_t np = 0;
+            gmss_bounds_grid_info(x, k, g, NULL, &np);
+            double *u = malloc((6 * np + 1) * sizeof *u),
+                   *w = malloc((6 * np + 1) * sizeof *w), big = 0, d = 0;
+            if (gmss_bounds_grid_copy(x, k, g, 0, NULL, 6 * np, u) ||
+                gmss_bounds_grid_copy(y, k, g, 0, NULL, 6 * np, w))
+                d = NAN;
+            for (size_t j = 0; j < 6 * np; j++) {
+                big = fmax(big, fabs(w[j]));
+                d = fmax(d, fabs(u[j] - w[j]));
+            }
+            worst = fmax(worst, big > 0 ? d / big : d);
+            free(u);
+            free(w);
+        }
+    }
+    return worst;
+}
+
+static void stages3_truncation(gmss_session *s, const gmss_accels *acc,
+                               const gmss_spacecraft *sc0) {
+    int hp = -1, hd = -1;
+    size_t nltm = 0, ni = 0, np = 0, ne = 0;
+    gmss_spacecraft_truncation_info(sc0, &hp, &hd, &nltm, &ni);
+    gmss_spacecraft_rows_info(sc0, &np, &ne);
+    CHECK(hp == 1 && hd == 1 && nltm == ne && ne > 0 && ni == 6,
+          "the job's spacecraft: truncation data phi_R %d, DTM_static %d, "
+          "LTM_static in %zu of %zu element blocks, %zu interface "
+          "components", hp, hd, nltm, ne, ni);
+    gmss_spacecraft *st = sc_copy_rows(sc0, 1), *sn = sc_copy_rows(sc0, 0);
+    CHECK(st && sn, "spacecraft from arrays with the job's rows, with and "
+          "without its truncation data (%s)", gmss_last_error());
+    if (!st || !sn) {
+        gmss_spacecraft_destroy(st);
+        gmss_spacecraft_destroy(sn);
+        return;
+    }
+    {
+        int hp2 = -1, hd2 = -1;
+        size_t nl2 = 0, ni2 = 0;
+        gmss_spacecraft_truncation_info(st, &hp2, &hd2, &nl2, &ni2);
+        CHECK(hp2 == hp && hd2 == hd && nl2 == nltm && ni2 == ni,
+              "truncation_info of the spacecraft from arrays = the job's "
+              "(%d %d %zu %zu)", hp2, hd2, nl2, ni2);
+    }
+    gmss_options *o = sample_options(); /* truncation = on (default) */
+    gmss_bounds *bt = NULL, *bj = NULL, *bn = NULL;
+    CHECK_CALL(gst_ = gmss_bound(s, acc, st, o, &bt),
+               gst_ == GMSS_OK && gmss_bound(s, acc, sc0, o, &bj) == GMSS_OK &&
+                   gmss_bound(s, acc, sn, o, &bn) == GMSS_OK,
+               "bound, truncation on: spacecraft from arrays with truncation "
+               "data, the job's, from arrays without (%s)", gmss_last_error());
+    if (bt && bj && bn) {
+        size_t nb = 0, nv = bounds_pair_compare(bt, bj, &nb);
+        CHECK(nv > 4 * 120 && nb == 0,
+              "truncation on: the spacecraft from arrays with the job's "
+              "truncation data vs the job's spacecraft: %zu Q_s, member-load "
+              "and grid bounds, %zu differ bitwise", nv, nb);
+        size_t nb2 = 0;
+        bounds_pair_compare(bn, bj, &nb2);
+        CHECK(nb2 > 0, "without the truncation data the same spacecraft "
+              "gives other bounds (%zu of %zu values differ: the data are "
+              "used)", nb2, nv);
+        gmss_verification *vt = NULL, *vj = NULL;
+        CHECK_CALL(gst_ = gmss_verify(s, bt, &vt),
+                   gst_ == GMSS_OK && gmss_verify(s, bj, &vj) == GMSS_OK,
+                   "verify, truncation on, both (%s)", gmss_last_error());
+        if (vt && vj) {
+            size_t n1 = 0, n2 = 0, nd = 0;
+            gmss_verification_info(vt, NULL, &n1, NULL);
+            gmss_verification_info(vj, NULL, &n2, NULL);
+            double *p1 = malloc((n1 + 1) * sizeof *p1),
+                   *p2 = malloc((n2 + 1) * sizeof *p2);
+            gmss_verification_rows_copy(vt, n1, NULL, NULL, NULL, p1);
+            gmss_verification_rows_copy(vj, n2, NULL, NULL, NULL, p2);
+            size_t first = 0;
+            nd = n1 == n2 ? ndiff(p1, p2, n1, &first) : 1;
+            CHECK(n1 > 100 && nd == 0,
+                  "verify, truncation on: %zu output rows' exact peaks of "
+                  "the spacecraft from arrays = the job's, %zu differ "
+                  "bitwise", n1, nd);
+            free(p1);
+            free(p2);
+        }
+        gmss_verification_destroy(vt);
+        gmss_verification_destroy(vj);
+    }
+    /* errors */
+    double z[36] = {0};
+    CHECK_CALL(gst_ = gmss_spacecraft_set_truncation((gmss_spacecraft *)sc0,
+                                                     NULL, NULL, NULL),
+               err_is(gst_, GMSS_E_ARG) &&
+                   strstr(gmss_last_error(), "read from"),
+               "set_truncation on the job's spacecraft is GMSS_E_ARG (%s)",
+               gmss_last_error());
+    CHECK_CALL(gst_ = gmss_spacecraft_set_truncation(st, NULL, z, NULL),
+               err_is(gst_, GMSS_E_ARG), "set_truncation on a spacecraft a "
+               "result holds (or twice) is GMSS_E_ARG (%s)",
+               gmss_last_error());
+    {
+        double om = 10, xi = 0.01, msi[6] = {1, 0, 0, 0, 0, 0};
+        double Mi[36] = {0};
+        for (int i = 0; i < 6; i++)
+            Mi[7 * i] = 2;
+        gmss_spacecraft *x = NULL;
+        gmss_spacecraft_create(1, &om, &xi, msi, Mi, &x);
+        CHECK_CALL(gst_ = gmss_spacecraft_set_truncation(x, NULL, z, NULL),
+                   err_is(gst_, GMSS_E_ARG) &&
+                       strstr(gmss_last_error(), "shapes first"),
+                   "set_truncation before the shapes is GMSS_E_ARG (%s)",
+                   gmss_last_error());
+        double sh[6] = {1, 0, 0, 0, 0, 0}, nanv[36];
+        for (int i = 0; i < 36; i++)
+            nanv[i] = i == 9 ? NAN : 0;
+        gmss_spacecraft_set_shapes(x, 1, (int32_t[]){7}, sh);
+        CHECK_CALL(gst_ = gmss_spacecraft_set_ltm_static(x, 0, z),
+                   err_is(gst_, GMSS_E_ARG) &&
+                       strstr(gmss_last_error(), "set_truncation first"),
+                   "set_ltm_static before set_truncation is GMSS_E_ARG (%s)",
+                   gmss_last_error());
+        CHECK_CALL(gst_ = gmss_spacecraft_set_truncation(x, NULL, nanv, NULL),
+                   err_is(gst_, GMSS_E_ARG) &&
+                       strstr(gmss_last_error(), "phi_R[0][1][3]"),
+                   "a NaN in phi_R is GMSS_E_ARG naming it (%s)",
+                   gmss_last_error());
+        CHECK_CALL(gst_ = gmss_spacecraft_set_truncation(x, "123", z, NULL),
+                   gst_ == GMSS_OK, "set_truncation in components 123 (%s)",
+                   gmss_last_error());
+        gmss_bounds *bx = NULL;
+        CHECK_CALL(gst_ = gmss_bound(s, acc, x, o, &bx),
+                   err_is(gst_, GMSS_E_ARG) && !bx &&
+                       strstr(gmss_last_error(), "interface components"),
+                   "truncation data in components 123 with an LV mode set "
+                   "of 123456 is GMSS_E_ARG (%s)", gmss_last_error());
+        gmss_spacecraft_destroy(x);
+    }
+    gmss_bounds_destroy(bt);
+    gmss_bounds_destroy(bj);
+    gmss_bounds_destroy(bn);
+    gmss_options_destroy(o);
+    gmss_spacecraft_destroy(st);
+    gmss_spacecraft_destroy(sn);
+}
+
+/* The job's spacecraft (its modes, shapes at unit modal mass, element
+ * forces, phi_R from its geometry) written as the Craig-Bampton model
+ * whose q-set is those modes: K = diag(0_6, omega_s^2), M = [M_ii m_si^T;
+ * m_si I], MUG1 = [phi_R | shapes], MEF1 = [0 | modal forces] (a rigid
+ * motion loads no member).  *spec gets the arrays (row-major), the files
+ * (binary OP4, the fixture writer; label CSVs) go into dir. */
+typedef struct cbfix {
+    size_t n, nd, nf;
+    double *K, *M, *D, *F;
+    int32_t *dg, *dc, *fe;
+    char (*ft)[16], (*fc)[16];
+    const char **ftp, **fcp;
+    double *xi;
+} cbfix;
+
+static void cbfix_free(cbfix *c) {
+    free(c->K);
+    free(c->M);
+    free(c->D);
+    free(c->F);
+    free(c->dg);
+    free(c->dc);
+    free(c->fe);
+    free(c->ft);
+    free(c->fc);
+    free(c->ftp);
+    free(c->fcp);
+    free(c->xi);
+}
+
+static int cb_fixture(const gmss_spacecraft *sc0, const char *dir,
+                      cbfix *c, gmss_cb_spec *sp) {
+    memset(c, 0, sizeof *c);
+    size_t S = 0, np = 0, ne = 0;
+    gmss_spacecraft_info(sc0, &S, NULL);
+    gmss_spacecraft_rows_info(sc0, &np, &ne);
+    size_t n = 6 + S, nd = 6 * np, nf = 0;
+    for (size_t b = 0; b < ne; b++) {
+        int32_t nc = 0;
+        int64_t ni = 0;
+        gmss_spacecraft_elem_info(sc0, b, NULL, &nc, &ni);
+        nf += (size_t)nc * (size_t)ni;
+    }
+    double *om = malloc(S * sizeof *om), *msi = malloc(6 * S * sizeof *msi),
+           Mii[36];
+    c->xi = malloc(S * sizeof *c->xi);
+    c->n = n;
+    c->nd = nd;
+    c->nf = nf;
+    c->K = calloc(n * n, sizeof *c->K);
+    c->M = calloc(n * n, sizeof *c->M);
+    c->D = calloc(nd * n, sizeof *c->D);
+    c->F = calloc(nf * n + 1, sizeof *c->F);
+    c->dg = malloc(nd * sizeof *c->dg);
+    c->dc = malloc(nd * sizeof *c->dc);
+    c->fe = malloc((nf + 1) * sizeof *c->fe);
+    c->ft = calloc(nf + 1, sizeof *c->ft);
+    c->fc = calloc(nf + 1, sizeof *c->fc);
+    c->ftp = calloc(nf + 1, sizeof *c->ftp);
+    c->fcp = calloc(nf + 1, sizeof *c->fcp);
+    int32_t *grid = malloc(np * sizeof *grid);
+    double *shp = malloc(S * np * 6 * sizeof *shp),
+           *phi = malloc(np * 36 * sizeof *phi);
+    int ok = gmss_spacecraft_copy(sc0, 6 * S, om, c->xi, msi, Mii) == 0 &&
+             gmss_spacecraft_shapes_copy(sc0, np, grid, S * np * 6, shp) ==
+                 0 &&
+             gmss_spacecraft_truncation_copy(sc0, np * 36, phi, 0, NULL) ==
+                 0;
+    for (size_t i = 0; i < 6; i++)
+        for (size_t j = 0; j < 6; j++)
+            c->M[i * n + j] = Mii[6 * i + j];
+    for (size_t k = 0; k < S; k++) {
+        c->K[(6 + k) * n + 6 + k] = om[k] * om[k];
+        c->M[(6 + k) * n + 6 + k] = 1;
+        for (size_t i = 0; i < 6; i++)
+            c->M[(6 + k) * n + i] = c->M[i * n + 6 + k] = msi[6 * k + i];
+    }
+    for (size_t p = 0; p < np; p++)
+        for (size_t q = 0; q < 6; q++) {
+            size_t r = 6 * p + q;
+            c->dg[r] = grid[p];
+            c->dc[r] = (int32_t)q + 1;
+            for (size_t i = 0; i < 6; i++)
+                c->D[r * n + i] = phi[36 * p + 6 * q + i];
+            for (size_t k = 0; k < S; k++)
+                c->D[r * n + 6 + k] = shp[(k * np + p) * 6 + q];
+        }
+    size_t r0 = 0;
+    for (size_t b = 0; ok && b < ne; b++) {
+        const char *et = NULL;
+        int32_t nc = 0;
+        int64_t ni = 0;
+        gmss_spacecraft_elem_info(sc0, b, &et, &nc, &ni);
+        size_t nv = S * (size_t)ni * (size_t)nc;
+        int32_t *eid = malloc(((size_t)ni + 1) * sizeof *eid);
+        double *val = malloc((nv + 1) * sizeof *val);
+        ok = gmss_spacecraft_elem_copy(sc0, b, (size_t)ni, eid, NULL, nv,
+                                       val) == 0;
+        for (size_t it = 0; ok && it < (size_t)ni; it++)
+            for (int32_t cc = 0; cc < nc; cc++) {
+                size_t r = r0 + it * (size_t)nc + (size_t)cc;
+                const char *cn = NULL;
+                gmss_spacecraft_elem_component(sc0, b, cc, &cn);
+                c->fe[r] = eid[it];
+                snprintf(c->ft[r], 16, "%s", et);
+                snprintf(c->fc[r], 16, "%s", cn);
+                c->ftp[r] = c->ft[r];
+                c->fcp[r] = c->fc[r];
+                for (size_t k = 0; k < S; k++)
+                    c->F[r * n + 6 + k] =
+                        val[(k * (size_t)ni + it) * (size_t)nc + (size_t)cc];
+            }
+        r0 += (size_t)ni * (size_t)nc;
+        free(eid);
+        free(val);
+    }
+    /* the files: column-major for the OP4 writer */
+    double *cm = malloc((n * (nd > nf ? nd : nf) + n * n + 1) * sizeof *cm),
+           *cm2 = malloc((n * n + 1) * sizeof *cm2);
+    char pth[700];
+    fx_op4_opts oo = {1, 0, 0, 2, FX_OP4_DENSE};
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++) {
+            cm[i + n * j] = c->K[i * n + j];
+            cm2[i + n * j] = c->M[i * n + j];
+        }
+    fx_op4_matrix km[2] = {{"KAA", (int)n, (int)n, 6, cm},
+                           {"MAA", (int)n, (int)n, 6, cm2}};
+    snprintf(pth, sizeof pth, "%s/cb_kaa.op4", dir);
+    ok = ok && fx_op4_write(pth, km, 2, &oo) == 0;
+    for (size_t r = 0; r < nd; r++)
+        for (size_t j = 0; j < n; j++)
+            cm[r + nd * j] = c->D[r * n + j];
+    fx_op4_matrix md = {"MUG1", (int)nd, (int)n, 2, cm};
+    snprintf(pth, sizeof pth, "%s/cb_mug1.op4", dir);
+    ok = ok && fx_op4_write(pth, &md, 1, &oo) == 0;
+    for (size_t r = 0; r < nf; r++)
+        for (size_t j = 0; j < n; j++)
+            cm[r + nf * j] = c->F[r * n + j];
+    fx_op4_matrix mf = {"MEF1", (int)nf, (int)n, 2, cm};
+    snprintf(pth, sizeof pth, "%s/cb_mef1.op4", dir);
+    ok = ok && fx_op4_write(pth, &mf, 1, &oo) == 0;
+    snprintf(pth, sizeof pth, "%s/cb_mug1.csv", dir);
+    FILE *f = fopen(pth, "w");
+    if (f) {
+        fprintf(f, "grid,component\n");
+        for (size_t r = 0; r < nd; r++)
+            fprintf(f, "%d,%d\n", c->dg[r], c->dc[r]);
+        ok = fclose(f) == 0 && ok;
+    }
+    snprintf(pth, sizeof pth, "%s/cb_mef1.csv", dir);
+    FILE *g = fopen(pth, "w");
+    if (g) {
+        fprintf(g, "element,type,component\n");
+        for (size_t r = 0; r < nf; r++)
+            fprintf(g, "%d,%s,%s\n", c->fe[r], c->ft[r], c->fc[r]);
+        ok = fclose(g) == 0 && ok;
+    }
+    ok = ok && f && g;
+    static const int32_t bset[6] = {0, 1, 2, 3, 4, 5};
+    memset(sp, 0, sizeof *sp);
+    sp->struct_size = sizeof *sp;
+    sp->n = n;
+    sp->K = c->K;
+    sp->M = c->M;
+    sp->nb = 6;
+    sp->bset = bset;
+    sp->xi_s = c->xi;
+    sp->ndisp = nd;
+    sp->disp_otm = c->D;
+    sp->disp_grid = c->dg;
+    sp->disp_comp = c->dc;
+    sp->nforce = nf;
+    sp->force_otm = c->F;
+    sp->force_eid = c->fe;
+    sp->force_type = c->ftp;
+    sp->force_comp = c->fcp;
+    free(om);
+    free(msi);
+    free(grid);
+    free(shp);
+    free(phi);
+    free(cm);
+    free(cm2);
+    return ok;
+}
+
+/* A variant of the job: its spacecraft_modes line replaced by sc_lines,
+ * its spacecraft_ltm kept (keep_ltm) or dropped, outputs named base */
+static int job_variant(const char *job, const char *out_path,
+                       const char *sc_lines, const char *base, int drop_ltm) {
+    FILE *in = fopen(job, "r"), *out = fopen(out_path, "w");
+    char line[1024];
+    int ok = in && out;
+    while (ok && fgets(line, sizeof line, in)) {
+        if (strncmp(line, "spacecraft_modes", 16) == 0) {
+            fprintf(out, "%s\n", sc_lines);
+            continue;
+        }
+        if (drop_ltm && strncmp(line, "spacecraft_ltm", 14) == 0)
+            continue;
+        if (strncmp(line, "basename", 8) == 0) {
+            fprintf(out, "basename = %s\n", base);
+            continue;
+        }
+        fputs(line, out);
+    }
+    if (in)
+        fclose(in);
+    if (out)
+        ok = fclose(out) == 0 && ok;
+    return ok;
+}
+
+/* samples/sample_seed.ini with the spacecraft as the CB files of
+ * cb_fixture (its table for the damping, its rigid mass compared),
+ * keeping keep modes, outputs named gmss_cb<keep> */
+static int cb_job(const char *job, const char *cbjob, int keep) {
+    char lines[1024], base[32];
+    snprintf(lines, sizeof lines,
+             "spacecraft_cb_k = cb_kaa.op4\n"
+             "spacecraft_cb_m = cb_kaa.op4\n"
+             "spacecraft_cb_bset = 1-6\n"
+             "spacecraft_otm_disp = cb_mug1.op4\n"
+             "spacecraft_otm_disp_rows = cb_mug1.csv\n"
+             "spacecraft_otm_force = cb_mef1.op4\n"
+             "spacecraft_otm_force_rows = cb_mef1.csv%s%.0d",
+             keep ? "\nspacecraft_cb_keep_modes = " : "", keep);
+    snprintf(base, sizeof base, "gmss_cb%d", keep);
+    return job_variant(job, cbjob, lines, base, 1);
+}
+
+static void stages3_cb(gmss_session *s, const gmss_accels *acc,
+                       const gmss_spacecraft *sc0, const char *dir,
+                       const char *job) {
+    cbfix fx;
+    gmss_cb_spec sp;
+    int ok = cb_fixture(sc0, dir, &fx, &sp);
+    CHECK(ok, "the job's spacecraft as a CB model: K, M %zu x %zu, MUG1 "
+          "%zu rows, MEF1 %zu rows, as arrays and binary OP4 files",
+          fx.n, fx.n, fx.nd, fx.nf);
+    gmss_options *o = sample_options(); /* truncation on */
+    for (int pass = 0; ok && pass < 2; pass++) {
+        int keep = pass ? 20 : 0;
+        char cbj[700], h5[700];
+        snprintf(cbj, sizeof cbj, "%s/cb%d.ini", dir, keep);
+        snprintf(h5, sizeof h5, "%s/gmss_cb%d.h5", dir, keep);
+        CHECK(cb_job(job, cbj, keep), "CB job %s written", cbj);
+        const char *sum = NULL;
+        CHECK_CALL(gst_ = gmss_run_job(s, cbj, &sum), gst_ == GMSS_OK,
+                   "gmss_run_job: the sample with the CB spacecraft, keep "
+                   "%d (%s)", keep, gmss_last_error());
+        sp.keep_modes = (size_t)keep;
+        gmss_spacecraft *sa = NULL, *sj = NULL;
+        CHECK_CALL(gst_ = gmss_spacecraft_create_cb(&sp, &sa),
+                   gst_ == GMSS_OK, "spacecraft_create_cb, keep %d (%s)",
+                   keep, gmss_last_error());
+        CHECK_CALL(gst_ = gmss_spacecraft_from_job(s, cbj, &sj),
+                   gst_ == GMSS_OK, "spacecraft_from_job of the CB job (%s)",
+                   gmss_last_error());
+        if (!sa || !sj) {
+            gmss_spacecraft_destroy(sa);
+            gmss_spacecraft_destroy(sj);
+            continue;
+        }
+        size_t Sa = 0, Sj = 0, npa = 0, nea = 0, npj = 0, nej = 0, nla = 0,
+               nlj = 0;
+        int hpa = 0, hda = 0;
+        gmss_spacecraft_info(sa, &Sa, NULL);
+        gmss_spacecraft_info(sj, &Sj, NULL);
+        gmss_spacecraft_rows_info(sa, &npa, &nea);
+        gmss_spacecraft_rows_info(sj, &npj, &nej);
+        gmss_spacecraft_truncation_info(sa, &hpa, &hda, &nla, NULL);
+        gmss_spacecraft_truncation_info(sj, NULL, NULL, &nlj, NULL);
+        CHECK(Sa == Sj && Sa == (keep ? 20u : fx.n - 6) && npa == npj &&
+                  nea == nej && hpa == 1 && hda == 1 && nla == nea &&
+                  nlj == nla,
+              "CB from arrays: %zu modes, %zu points, %zu element blocks, "
+              "phi_R, DTM_static, LTM_static in %zu blocks; as the job's",
+              Sa, npa, nea, nla);
+        /* the modal quantities bitwise */
+        {
+            double *a1 = malloc(8 * Sa * sizeof *a1), *a2 =
+                malloc(8 * Sa * sizeof *a2), M1[36], M2[36];
+            gmss_spacecraft_copy(sa, 6 * Sa, a1, a1 + Sa, a1 + 2 * Sa, M1);
+            gmss_spacecraft_copy(sj, 6 * Sa, a2, a2 + Sa, a2 + 2 * Sa, M2);
+            size_t first = 0, d = ndiff(a1, a2, 8 * Sa, &first) +
+                                 ndiff(M1, M2, 36, &first);
+            CHECK(d == 0, "CB from arrays vs the job's CB route: omega_s, "
+                  "xi_s, m_si, M_ii bitwise (%zu differ)", d);
+            free(a1);
+            free(a2);
+        }
+        gmss_bounds *ba = NULL, *bj = NULL;
+        CHECK_CALL(gst_ = gmss_bound(s, acc, sa, o, &ba),
+                   gst_ == GMSS_OK && gmss_bound(s, acc, sj, o, &bj) == 0,
+                   "bound (truncation on) on both (%s)", gmss_last_error());
+        if (ba && bj) {
+            size_t nb = 0, nv = bounds_pair_compare(ba, bj, &nb);
+            CHECK(nv > 4 * 120 && nb == 0,
+                  "keep %d: the CB spacecraft from arrays vs the CB job's: "
+                  "%zu Q_s, member-load and grid bounds, %zu differ "
+                  "bitwise", keep, nv, nb);
+            char w[512];
+            size_t nbad = 0, ncv = bounds_sets_compare(s, ba, h5, &nbad, w,
+                                                       sizeof w);
+            CHECK(ncv > 4 * 120 && nbad == 0,
+                  "keep %d: member-load and grid bounds of the CB "
+                  "spacecraft from arrays vs the CB job's HDF5 (%s): %zu "
+                  "values, %zu differ bitwise %s", keep, h5, ncv, nbad, w);
+        }
+        if (ba && !keep) {
+            /* independent: the modal route with the LTM run (a physical
+               static solution) vs the CB model's own static part over its
+               complete q-set (a modal sum) */
+            gmss_bounds *b0 = NULL;
+            if (gmss_bound(s, acc, sc0, o, &b0) == GMSS_OK) {
+                double rel = bounds_pair_rel(ba, b0);
+                CHECK(rel <= CB_MODAL_RTOL,
+                      "CB from arrays (all %zu modes) vs the modal route "
+                      "with its LTM run, truncation on: member-load and "
+                      "grid bounds within %.3g of each quantity's largest "
+                      "(<= %g)", Sa, rel, CB_MODAL_RTOL);
+            }
+            gmss_bounds_destroy(b0);
+        }
+        gmss_bounds_destroy(ba);
+        gmss_bounds_destroy(bj);
+        if (!keep) {
+            CHECK_CALL(gst_ = gmss_spacecraft_set_shapes(
+                           sa, 1, (int32_t[]){1}, fx.D),
+                       err_is(gst_, GMSS_E_ARG) &&
+                           strstr(gmss_last_error(), "Craig-Bampton"),
+                       "set_shapes on a CB spacecraft is GMSS_E_ARG (%s)",
+                       gmss_last_error());
+        }
+        gmss_spacecraft_destroy(sa);
+        gmss_spacecraft_destroy(sj);
+    }
+    /* bad specs */
+    if (ok) {
+        gmss_spacecraft *x = NULL;
+        gmss_cb_spec b = sp;
+        b.struct_size = 8;
+        CHECK_CALL(gst_ = gmss_spacecraft_create_cb(&b, &x),
+                   err_is(gst_, GMSS_E_ARG) && !x &&
+                       strstr(gmss_last_error(), "struct_size"),
+                   "create_cb: struct_size 8 is GMSS_E_ARG (%s)",
+                   gmss_last_error());
+        b = sp;
+        b.keep_modes = 0;
+        double keep = fx.K[(fx.n - 1) * fx.n + 3];
+        fx.K[(fx.n - 1) * fx.n + 3] = fx.K[3 * fx.n + fx.n - 1] = 1e3;
+        /* K_bq (symmetric): not CB form */
+        CHECK_CALL(gst_ = gmss_spacecraft_create_cb(&b, &x),
+                   err_is(gst_, GMSS_E_FORMAT) && !x &&
+                       strstr(gmss_last_error(), "Craig-Bampton form"),
+                   "create_cb: a K_bq term is GMSS_E_FORMAT (%s)",
+                   gmss_last_error());
+        fx.K[(fx.n - 1) * fx.n + 3] = fx.K[3 * fx.n + fx.n - 1] = keep;
+        int32_t g = fx.dc[7];
+        fx.dc[7] = 9;
+        CHECK_CALL(gst_ = gmss_spacecraft_create_cb(&b, &x),
+                   err_is(gst_, GMSS_E_ARG) && !x &&
+                       strstr(gmss_last_error(), "row 8"),
+                   "create_cb: component 9 in disp_comp is GMSS_E_ARG "
+                   "naming the row (%s)", gmss_last_error());
+        fx.dc[7] = g;
+        double v = fx.D[5];
+        fx.D[5] = NAN;
+        CHECK_CALL(gst_ = gmss_spacecraft_create_cb(&b, &x),
+                   err_is(gst_, GMSS_E_FORMAT) && !x &&
+                       strstr(gmss_last_error(), "row 1 column 6"),
+                   "create_cb: a NaN in the displacement OTM is "
+                   "GMSS_E_FORMAT naming it (%s)", gmss_last_error());
+        fx.D[5] = v;
+        b.nb = 3;
+        CHECK_CALL(gst_ = gmss_spacecraft_create_cb(&b, &x),
+                   err_is(gst_, GMSS_E_ARG) && !x,
+                   "create_cb: a b-set of 3 rows is GMSS_E_ARG (%s)",
+                   gmss_last_error());
+    }
+    gmss_options_destroy(o);
+    cbfix_free(&fx);
+}
+
 int main(void) {
     const char *root = getenv("GMSS_SOURCE_ROOT");
     if (!root)
@@ -1477,6 +2129,27 @@ int main(void) {
     gmss_bounds_destroy(bj);
     gmss_spacecraft_destroy(scr);
     gmss_options_destroy(ot);
+
+    /* 4d, 4e (session 12): truncation data and a Craig-Bampton spacecraft
+     * from arrays against the job's routes */
+    {
+        /* the spacecraft of the sample's OP2 modes file, which carries the
+           geometry (phi_R) besides the LTM run's LTM_static / DTM_static */
+        char gjob[700];
+        gmss_spacecraft *scg = NULL;
+        snprintf(gjob, sizeof gjob, "%s/sample_op2.ini", dir);
+        CHECK(job_variant(job, gjob, "spacecraft_modes = newsc_modes.op2",
+                          "op2v", 0),
+              "job variant %s: the spacecraft from newsc_modes.op2", gjob);
+        CHECK_CALL(gst_ = gmss_spacecraft_from_job(s, gjob, &scg),
+                   gst_ == GMSS_OK, "spacecraft_from_job of %s (%s)", gjob,
+                   gmss_last_error());
+        if (scg) {
+            stages3_truncation(s, acc, scg);
+            stages3_cb(s, acc, scg, dir, job);
+        }
+        gmss_spacecraft_destroy(scg);
+    }
 
     /* 5. the verify stage: the job's verification (gmss verify's
      * _thrust_verify.csv, %.17g) bitwise, on the objects from the job

@@ -938,10 +938,12 @@ GMSS_API gmss_status gmss_spacecraft_create(size_t S, const double *omega_s,
  * exact peaks: per mode, at unit modal mass (the normalisation of m_si),
  * the shapes at grids and the modal element forces.  Copied.  Only before
  * a stage has used the spacecraft (a result holding it: GMSS_E_ARG) and
- * not on one read from a job (it has its own).  With truncation on (the
- * default) the bounds of a spacecraft from arrays carry no truncation
- * terms: it has no LTM_static / DTM_static and no rigid-body geometry
- * (set [bounds] truncation = off to say so; doc/stages.md).
+ * not on one read from a job or a Craig-Bampton one (they have their
+ * own).  With truncation on (the default) the bounds of a spacecraft from
+ * arrays carry no truncation terms unless it is given LTM_static /
+ * DTM_static and its rigid-body geometry phi_R
+ * (gmss_spacecraft_set_truncation, gmss_spacecraft_set_ltm_static;
+ * doc/stages.md).
  *
  * set_shapes: npoint grid ids (> 0, strictly ascending) and
  * shapes[S][npoint][6] T1..R3, once.  add_elements: one block of element
@@ -988,6 +990,121 @@ GMSS_API gmss_status gmss_spacecraft_elem_copy(const gmss_spacecraft *sc,
 GMSS_API gmss_status gmss_spacecraft_from_job(gmss_session *s,
                                               const char *job_path,
                                               gmss_spacecraft **out);
+/* ---- session 12 (stages3): a Craig-Bampton spacecraft and truncation
+ * data from arrays (issue 18; doc/stages.md) ---- */
+
+/**
+ * A Craig-Bampton spacecraft from arrays: what a job's
+ * spacecraft_cb_k / _m / _bset / spacecraft_otm_disp / _force / _accel
+ * (and their row labels) give it, as the caller's arrays (copied).  Set
+ * struct_size = sizeof(gmss_cb_spec); members a host does not know are
+ * zero.  All arrays row-major (C order):
+ *
+ *   n            a-set rows of K and M (b-set + q-set)
+ *   K, M         [n][n] the CB stiffness and mass (KAA / MAA), symmetric
+ *   nb, bset     the b-set: nb = 6 rows (0-based) of K and M, the
+ *                interface grid's T1..R3 in that order; every other row
+ *                is q-set
+ *   components   the interface components the truncation data are kept
+ *                in ("123456"; NULL: all six): the LV mode set must have
+ *                the same (as a job's spacecraft has its job's)
+ *   keep_modes   keep the N lowest CB modes as modes (0: all); every
+ *                q-set mode is in LTM_static / DTM_static
+ *                (spacecraft_cb_keep_modes)
+ *   xi_s, zeta   damping of the kept modes: xi_s[S] (S = keep_modes or
+ *                n - nb), or NULL: zeta for every mode
+ *   ndisp, disp_otm[ndisp][n], disp_grid[ndisp], disp_comp[ndisp]
+ *                the displacement OTM (MUG1, required), per row a grid id
+ *                and component 1..6 (0: a scalar point)
+ *   naccel, accel_otm[naccel][n], accel_grid, accel_comp
+ *                an acceleration OTM (pyYeti ATM; naccel 0: none)
+ *   nforce, force_otm[nforce][n], force_eid[nforce], force_type[nforce],
+ *   force_comp[nforce]
+ *                the element force OTM (MEF1; nforce 0: none), per row an
+ *                element id, its type ("CBAR") and component ("BM1A")
+ */
+typedef struct gmss_cb_spec {
+    size_t struct_size;
+    size_t n;
+    const double *K, *M;
+    size_t nb;
+    const int32_t *bset;
+    const char *components;
+    size_t keep_modes;
+    const double *xi_s;
+    double zeta;
+    size_t ndisp;
+    const double *disp_otm;
+    const int32_t *disp_grid, *disp_comp;
+    size_t naccel;
+    const double *accel_otm;
+    const int32_t *accel_grid, *accel_comp;
+    size_t nforce;
+    const double *force_otm;
+    const int32_t *force_eid;
+    const char *const *force_type, *const *force_comp;
+} gmss_cb_spec;
+
+/**
+ * The spacecraft of a gmss_cb_spec, computed by the job's Craig-Bampton
+ * route (io/cbread gm_cb_assemble, core/cb; doc/craig-bampton.md): the
+ * q-set eigen-solution, omega_s, m_si = X^T M_qb, M_ii = M_bb, shapes and
+ * modal element forces from the OTMs, phi_R from the displacement OTM's
+ * b-set columns, LTM_static / DTM_static from the matrices, with the
+ * job's checks (CB form, symmetry, a statically determinate b-set, ...).
+ * Equal arrays give the job's numbers bitwise.  Errors: GMSS_E_ARG (NULL,
+ * struct_size, sizes, nb not 6, a label out of range), GMSS_E_FORMAT (the
+ * model: naming the matrix, row and column), GMSS_E_NOMEM.
+ */
+GMSS_API gmss_status gmss_spacecraft_create_cb(const gmss_cb_spec *spec,
+                                               gmss_spacecraft **out);
+
+/**
+ * Truncation data of a spacecraft from arrays (method §1.4, §8): with
+ * them and [bounds] truncation = on (the default) its member-load and
+ * grid bounds carry the truncation corrections a job's spacecraft with
+ * an LTM run and geometry gets.  After gmss_spacecraft_set_shapes (the
+ * points) and before a stage uses the spacecraft; once; not on a
+ * spacecraft from a job or a Craig-Bampton one (they have their own).
+ * components: the interface components of the arrays ("123456"; NULL:
+ * all); ni = their number.
+ *   phi_R[npoint][6][6]      rigid-body motion of each point (T1..R3) for
+ *                            unit motions of the six interface components
+ *                            (NULL: none)
+ *   dtm_static[npoint][6][ni] static displacements of each point under
+ *                            the inertial loads of unit interface
+ *                            accelerations (NULL: none)
+ */
+GMSS_API gmss_status gmss_spacecraft_set_truncation(gmss_spacecraft *sc,
+                                                    const char *components,
+                                                    const double *phi_R,
+                                                    const double *dtm_static);
+/** LTM_static of element block blk (in the order added):
+    ltm_static[ni][nitem][ncomp], the element forces of the same static
+    responses.  After gmss_spacecraft_set_truncation (its components) and
+    gmss_spacecraft_add_elements; a block without it gets no member-load
+    correction (as a job's block its LTM run lacks). */
+GMSS_API gmss_status gmss_spacecraft_set_ltm_static(gmss_spacecraft *sc,
+                                                    size_t blk,
+                                                    const double *ltm_static);
+/** What truncation data a spacecraft holds (from arrays, a job or a CB
+    model): phi_R (1/0), DTM_static (1/0), element blocks with
+    LTM_static, and ni, the interface components they are in (0: none
+    set). */
+GMSS_API gmss_status gmss_spacecraft_truncation_info(
+    const gmss_spacecraft *sc, int *has_phi_R, int *has_dtm, size_t *nltm,
+    size_t *ni);
+/** phi_R[npoint][6][6] (capacity phi_cap) and dtm_static[npoint][6][ni]
+    (capacity dtm_cap), layouts of gmss_spacecraft_set_truncation; NULL:
+    not copied; GMSS_E_NOTFOUND when one asked for is not held. */
+GMSS_API gmss_status gmss_spacecraft_truncation_copy(
+    const gmss_spacecraft *sc, size_t phi_cap, double *phi_R, size_t dtm_cap,
+    double *dtm_static);
+/** LTM_static of element block blk into ltm_static[ni][nitem][ncomp]
+    (capacity cap); GMSS_E_NOTFOUND when the block has none. */
+GMSS_API gmss_status gmss_spacecraft_ltm_static_copy(
+    const gmss_spacecraft *sc, size_t blk, size_t cap, double *ltm_static);
+
 GMSS_API void gmss_spacecraft_destroy(gmss_spacecraft *sc);
 /** S; has_shapes 1 when shapes / element results are held (from a job). */
 GMSS_API gmss_status gmss_spacecraft_info(const gmss_spacecraft *sc,
@@ -1414,6 +1531,21 @@ typedef struct gmss_api {
     gmss_status (*spacecraft_elem_copy)(const gmss_spacecraft *, size_t,
                                         size_t, int32_t *, int32_t *, size_t,
                                         double *);
+    /* session 12 (stages3): a Craig-Bampton spacecraft and truncation
+       data from arrays (a separate block: check struct_size first) */
+    gmss_status (*spacecraft_create_cb)(const gmss_cb_spec *,
+                                        gmss_spacecraft **);
+    gmss_status (*spacecraft_set_truncation)(gmss_spacecraft *, const char *,
+                                             const double *, const double *);
+    gmss_status (*spacecraft_set_ltm_static)(gmss_spacecraft *, size_t,
+                                             const double *);
+    gmss_status (*spacecraft_truncation_info)(const gmss_spacecraft *, int *,
+                                              int *, size_t *, size_t *);
+    gmss_status (*spacecraft_truncation_copy)(const gmss_spacecraft *,
+                                              size_t, double *, size_t,
+                                              double *);
+    gmss_status (*spacecraft_ltm_static_copy)(const gmss_spacecraft *,
+                                              size_t, size_t, double *);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
