@@ -659,6 +659,184 @@ class Stages(unittest.TestCase):
             sc.set_shapes(r["grid"], r["shapes"])  # a result holds it
         self.assertIn("holds it", str(cm.exception))
 
+    # ---- session 12: truncation data and a Craig-Bampton spacecraft from
+    # arrays, against the job's routes ----
+
+    def variant(self, name, sc_lines, base, drop_ltm=False):
+        """The seed job with its spacecraft_modes line replaced."""
+        out = os.path.join(self.dir.name, name)
+        with open(self.job) as fi, open(out, "w") as fo:
+            for line in fi:
+                if line.startswith("spacecraft_modes"):
+                    fo.write(sc_lines + "\n")
+                elif drop_ltm and line.startswith("spacecraft_ltm"):
+                    continue
+                elif line.startswith("basename"):
+                    fo.write(f"basename = {base}\n")
+                else:
+                    fo.write(line)
+        return out
+
+    def op2_spacecraft(self):
+        """The sample's spacecraft from its OP2 modes file, which carries
+        the geometry (phi_R) besides the LTM run's LTM_static / DTM_static."""
+        j = self.variant("py_op2.ini", "spacecraft_modes = newsc_modes.op2",
+                         "py_op2")
+        return gmss.Spacecraft.from_job(j, session=self.s)
+
+    def assert_bounds_equal(self, b1, b2):
+        np.testing.assert_array_equal(b1.q_s, b2.q_s)
+        n = 0
+        for x, y in zip(b1.result_sets, b2.result_sets):
+            self.assertTrue(x.grids and x.elements)
+            for g, h in zip(x.grids, y.grids):
+                np.testing.assert_array_equal(g.values, h.values)
+                n += g.values.size
+            for e, f in zip(x.elements, y.elements):
+                np.testing.assert_array_equal(e.values, f.values)
+                n += e.values.size
+        return n
+
+    def test_truncation_from_arrays(self):
+        """The job's spacecraft's truncation data (Spacecraft.truncation)
+        into a spacecraft from arrays (set_truncation): with truncation on
+        the same member-load and grid bounds and exact peaks, bitwise."""
+        acc, _ = self.job_objects()
+        sc0 = self.op2_spacecraft()
+        a, r, t = sc0.arrays(), sc0.rows(), sc0.truncation()
+        self.assertEqual(t["ni"], 6)
+        self.assertIsNotNone(t["phi_R"])
+        self.assertIsNotNone(t["dtm_static"])
+        self.assertTrue(all(x is not None for x in t["ltm_static"]))
+        sc = gmss.Spacecraft(a["omega_s"], a["xi_s"], a["m_si"], a["M_ii"])
+        sc.set_shapes(r["grid"], r["shapes"])
+        for e in r["elements"]:
+            sc.add_elements(e.etype, e.components, e.eid, e.values, e.sub)
+        sc.set_truncation(t["phi_R"], t["dtm_static"], t["ltm_static"])
+        t2 = sc.truncation()
+        np.testing.assert_array_equal(t2["phi_R"], t["phi_R"])
+        np.testing.assert_array_equal(t2["ltm_static"][0],
+                                      t["ltm_static"][0])
+        b1 = gmss.bound(acc, sc, self.opts, session=self.s)
+        b2 = gmss.bound(acc, sc0, self.opts, session=self.s)
+        self.assertGreater(self.assert_bounds_equal(b1, b2), 800)
+        v1 = gmss.verify(b1, session=self.s)
+        v2 = gmss.verify(b2, session=self.s)
+        np.testing.assert_array_equal(v1.peak, v2.peak)
+        with self.assertRaises(gmss.ArgumentError) as cm:
+            sc0.set_truncation(t["phi_R"])
+        self.assertIn("read from", str(cm.exception))
+
+    @staticmethod
+    def write_op4(path, mats):
+        """Binary OUTPUT4 (little-endian, 4-byte words, real double, dense
+        columns: NASTRAN's layout, doc/formats-text.md "OP4"): every double
+        as written, so a reader gets the arrays back bitwise."""
+        import struct
+        with open(path, "wb") as f:
+            def rec(body):
+                f.write(struct.pack("<i", len(body)) + body +
+                        struct.pack("<i", len(body)))
+            for name, a, form in mats:
+                nrow, ncol = a.shape
+                rec(struct.pack("<4i", ncol, nrow, form, 2) +
+                    name.ljust(8).encode())
+                for j in range(ncol):
+                    nz = np.nonzero(a[:, j])[0]
+                    if nz.size == 0:
+                        continue
+                    v = np.ascontiguousarray(a[nz[0]:nz[-1] + 1, j],
+                                             dtype="<f8")
+                    rec(struct.pack("<3i", j + 1, int(nz[0]) + 1, 2 * v.size)
+                        + v.tobytes())
+                rec(struct.pack("<3i", ncol + 1, 1, 1) +
+                    struct.pack("<d", 1.0))
+
+    def test_craig_bampton_from_arrays(self):
+        """The sample's spacecraft as a Craig-Bampton model (q-set = its
+        modes: K = diag(0, omega^2), M = [M_ii m^T; m I], MUG1 = [phi_R |
+        shapes], MEF1 = [0 | modal forces]) as numpy arrays and as binary
+        OP4 files of a CB job: Spacecraft.craig_bampton gives the CB job's
+        spacecraft's bounds bitwise (keep 20 modes: the truncation terms
+        carry the other 40), and, with every mode, the modal route's with
+        its LTM run to 1e-7 (measured 2.7e-8 in test_stages)."""
+        acc, _ = self.job_objects()
+        sc0 = self.op2_spacecraft()
+        a, r, t = sc0.arrays(), sc0.rows(), sc0.truncation()
+        S, npt = a["omega_s"].size, r["grid"].size
+        n = 6 + S
+        K = np.zeros((n, n))
+        K[6:, 6:] = np.diag(a["omega_s"] ** 2)
+        M = np.zeros((n, n))
+        M[:6, :6] = a["M_ii"]
+        M[6:, :6] = a["m_si"]
+        M[:6, 6:] = a["m_si"].T
+        M[6:, 6:] = np.eye(S)
+        D = np.zeros((6 * npt, n))
+        D[:, :6] = t["phi_R"].reshape(6 * npt, 6)
+        D[:, 6:] = r["shapes"].reshape(S, 6 * npt).T
+        dg = np.repeat(r["grid"], 6)
+        dc = np.tile(np.arange(1, 7), npt)
+        (e,) = r["elements"]
+        nf = e.eid.size * len(e.components)
+        F = np.zeros((nf, n))
+        F[:, 6:] = e.values.reshape(S, nf).T
+        fe = np.repeat(e.eid, len(e.components))
+        ft = [e.etype] * nf
+        fc = list(e.components) * e.eid.size
+        d = self.dir.name
+        self.write_op4(os.path.join(d, "py_cb.op4"),
+                       [("KAA", K, 6), ("MAA", M, 6)])
+        self.write_op4(os.path.join(d, "py_mug1.op4"), [("MUG1", D, 2)])
+        self.write_op4(os.path.join(d, "py_mef1.op4"), [("MEF1", F, 2)])
+        with open(os.path.join(d, "py_mug1.csv"), "w") as f:
+            f.write("grid,component\n")
+            f.writelines(f"{g},{c}\n" for g, c in zip(dg, dc))
+        with open(os.path.join(d, "py_mef1.csv"), "w") as f:
+            f.write("element,type,component\n")
+            f.writelines(f"{i},{ty},{c}\n" for i, ty, c in zip(fe, ft, fc))
+        keys = ("spacecraft_cb_k = py_cb.op4\nspacecraft_cb_m = py_cb.op4\n"
+                "spacecraft_cb_bset = 1-6\n"
+                "spacecraft_otm_disp = py_mug1.op4\n"
+                "spacecraft_otm_disp_rows = py_mug1.csv\n"
+                "spacecraft_otm_force = py_mef1.op4\n"
+                "spacecraft_otm_force_rows = py_mef1.csv\n"
+                "spacecraft_cb_keep_modes = 20")
+        j = self.variant("py_cb.ini", keys, "py_cb", drop_ltm=True)
+        scj = gmss.Spacecraft.from_job(j, session=self.s)
+        sca = gmss.Spacecraft.craig_bampton(
+            K, M, np.arange(6), D, dg, dc, force_otm=F, force_eid=fe,
+            force_type=ft, force_comp=fc, keep_modes=20,
+            xi_s=a["xi_s"][:20])
+        for k in ("omega_s", "xi_s", "m_si", "M_ii"):
+            np.testing.assert_array_equal(sca.arrays()[k], scj.arrays()[k])
+        self.assertEqual(sca.arrays()["omega_s"].size, 20)
+        ta, tj = sca.truncation(), scj.truncation()
+        np.testing.assert_array_equal(ta["dtm_static"], tj["dtm_static"])
+        np.testing.assert_array_equal(ta["ltm_static"][0],
+                                      tj["ltm_static"][0])
+        b1 = gmss.bound(acc, sca, self.opts, session=self.s)
+        b2 = gmss.bound(acc, scj, self.opts, session=self.s)
+        self.assertGreater(self.assert_bounds_equal(b1, b2), 800)
+        # every mode: the CB model's static part (a modal sum over the
+        # complete q-set) vs the modal route's LTM run
+        sc_all = gmss.Spacecraft.craig_bampton(
+            K, M, np.arange(6), D, dg, dc, force_otm=F, force_eid=fe,
+            force_type=ft, force_comp=fc, xi_s=a["xi_s"])
+        b3 = gmss.bound(acc, sc_all, self.opts, session=self.s)
+        b0 = gmss.bound(acc, sc0, self.opts, session=self.s)
+        for x, y in zip(b3.result_sets, b0.result_sets):
+            for g, h in zip(x.grids + x.elements, y.grids + y.elements):
+                ok = np.isfinite(h.values)
+                big = np.abs(h.values[ok]).max()
+                self.assertLessEqual(
+                    np.abs(g.values[ok] - h.values[ok]).max(), 1e-7 * big)
+        with self.assertRaises(gmss.FormatError) as cm:
+            K2 = K.copy()
+            K2[3, n - 1] = K2[n - 1, 3] = 1e3
+            gmss.Spacecraft.craig_bampton(K2, M, np.arange(6), D, dg, dc)
+        self.assertIn("Craig-Bampton form", str(cm.exception))
+
     def test_pyyeti_solveunc_to_gmss(self):
         """pyYeti's coupled-loads workflow handed straight to gmss: the
         composite modal equations integrated by pyYeti's ode.SolveUnc under

@@ -17,7 +17,10 @@ the stages the job runner runs, one at a time::
 
 A spacecraft from arrays takes recovery rows (:meth:`Spacecraft.set_shapes`,
 :meth:`Spacecraft.add_elements`) for member-load and grid bounds
-(:attr:`Bounds.result_sets`) and their exact peaks (:class:`Verification`).
+(:attr:`Bounds.result_sets`) and their exact peaks (:class:`Verification`),
+and truncation data (:meth:`Spacecraft.set_truncation`: phi_R, DTM_static,
+LTM_static) for their truncation corrections; a Craig-Bampton spacecraft
+comes from its matrices and OTMs (:meth:`Spacecraft.craig_bampton`).
 
 Frequencies are circular (rad/s), matrices [6][6] row-major, arrays C
 order float64.  The library copies every array it is given (so a numpy
@@ -47,6 +50,7 @@ _PP = POINTER(c_void_p)
 _SZ = POINTER(c_size_t)
 _D = c_void_p  # double * (numpy data pointers)
 _CS = POINTER(c_char_p)
+_E_NOTFOUND = -8  # gmss.h GMSS_E_NOTFOUND
 
 _PROTOTYPES = {
     "gmss_options_create": (_S, [_PP]),
@@ -125,7 +129,32 @@ _PROTOTYPES = {
     "gmss_spacecraft_elem_component": (_S, [_P, c_size_t, c_int32, _CS]),
     "gmss_spacecraft_elem_copy": (_S, [_P, c_size_t, c_size_t, _D, _D,
                                        c_size_t, _D]),
+    # session 12: a Craig-Bampton spacecraft and truncation data from arrays
+    "gmss_spacecraft_create_cb": (_S, [_P, _PP]),
+    "gmss_spacecraft_set_truncation": (_S, [_P, c_char_p, _D, _D]),
+    "gmss_spacecraft_set_ltm_static": (_S, [_P, c_size_t, _D]),
+    "gmss_spacecraft_truncation_info": (_S, [_P, POINTER(c_int),
+                                             POINTER(c_int), _SZ, _SZ]),
+    "gmss_spacecraft_truncation_copy": (_S, [_P, c_size_t, _D, c_size_t,
+                                             _D]),
+    "gmss_spacecraft_ltm_static_copy": (_S, [_P, c_size_t, c_size_t, _D]),
 }
+
+
+class _CBSpec(ctypes.Structure):
+    """gmss.h gmss_cb_spec (struct_size first; members in its order)."""
+
+    _fields_ = [("struct_size", c_size_t), ("n", c_size_t),
+                ("K", c_void_p), ("M", c_void_p), ("nb", c_size_t),
+                ("bset", c_void_p), ("components", c_char_p),
+                ("keep_modes", c_size_t), ("xi_s", c_void_p),
+                ("zeta", c_double), ("ndisp", c_size_t),
+                ("disp_otm", c_void_p), ("disp_grid", c_void_p),
+                ("disp_comp", c_void_p), ("naccel", c_size_t),
+                ("accel_otm", c_void_p), ("accel_grid", c_void_p),
+                ("accel_comp", c_void_p), ("nforce", c_size_t),
+                ("force_otm", c_void_p), ("force_eid", c_void_p),
+                ("force_type", c_void_p), ("force_comp", c_void_p)]
 
 for _name, (_res, _args) in _PROTOTYPES.items():
     _fn = getattr(lib, _name)  # AttributeError: a library older than this
@@ -376,6 +405,163 @@ class Spacecraft(_Object):
               str(etype).encode(), len(comps), names, e.size, _ptr(e),
               _ptr(sb), _ptr(a))
         return self
+
+    @classmethod
+    def craig_bampton(cls, K, M, bset, disp_otm, disp_grid, disp_comp,
+                      force_otm=None, force_eid=None, force_type=None,
+                      force_comp=None, accel_otm=None, accel_grid=None,
+                      accel_comp=None, keep_modes=0, xi_s=None, zeta=0.0,
+                      components=None):
+        """A Craig-Bampton spacecraft from arrays (gmss_spacecraft_create_cb;
+        doc/craig-bampton.md): what a job's spacecraft_cb_k / _m / _bset and
+        spacecraft_otm_* give, computed by the job's own CB route, so equal
+        arrays give the job's numbers bitwise.
+
+        K, M (n, n): the CB stiffness and mass (KAA / MAA); bset: the 6
+        0-based rows of the b-set, the interface grid's T1..R3 in order
+        (pyYeti's ``bset`` minus nothing: 0-based); disp_otm (p, n) the
+        displacement OTM (MUG1 / pyYeti DTM) with disp_grid (p,) and
+        disp_comp (p,) (1..6, 0 for a scalar point); force_otm (pf, n) the
+        element force OTM (MEF1 / pyYeti LTM) with force_eid (pf,),
+        force_type (pf strings, "CBAR") and force_comp (pf strings,
+        "BM1A"); accel_otm (pa, n) an acceleration OTM (pyYeti ATM) with
+        accel_grid / accel_comp.  keep_modes: the N lowest CB modes kept
+        as modes (0 all; every mode is in LTM_static / DTM_static);
+        xi_s: the kept modes' damping (S,) or None for zeta on every mode;
+        components: the interface components ("123456", None all).  The
+        spacecraft has its shapes, element blocks, phi_R and truncation
+        data (:meth:`rows`, :meth:`truncation`)."""
+        Ka = np.ascontiguousarray(K, dtype=np.float64)
+        n = Ka.shape[0] if Ka.ndim == 2 else -1
+        Ka = _arr(Ka, (n, n), "K")
+        Ma = _arr(M, (n, n), "M")
+        b = np.ascontiguousarray(bset, dtype=np.int32).ravel()
+        keep = []  # every array the spec points to lives until the call
+        sp = _CBSpec()
+        sp.struct_size = ctypes.sizeof(_CBSpec)
+        sp.n = n
+        sp.K, sp.M = _ptr(Ka), _ptr(Ma)
+        sp.nb, sp.bset = b.size, _ptr(b)
+        sp.components = None if components is None else \
+            str(components).encode()
+        sp.keep_modes = int(keep_modes)
+        nq = n - b.size
+        S = keep_modes if 0 < keep_modes < nq else nq
+        if xi_s is not None:
+            x = _arr(xi_s, (S,), "xi_s")
+            keep.append(x)
+            sp.xi_s = _ptr(x)
+        sp.zeta = float(zeta)
+
+        def otm(v, what):
+            a = np.ascontiguousarray(v, dtype=np.float64)
+            if a.ndim != 2 or a.shape[1] != n:
+                raise ValueError(f"gmss: {what} has shape {a.shape}, "
+                                 f"expected (rows, {n})")
+            keep.append(a)
+            return a
+
+        d = otm(disp_otm, "disp_otm")
+        dg = _i32(disp_grid, d.shape[0], "disp_grid")
+        dc = _i32(disp_comp, d.shape[0], "disp_comp")
+        keep += [dg, dc]
+        sp.ndisp, sp.disp_otm = d.shape[0], _ptr(d)
+        sp.disp_grid, sp.disp_comp = _ptr(dg), _ptr(dc)
+        if accel_otm is not None:
+            a = otm(accel_otm, "accel_otm")
+            ag = _i32(accel_grid, a.shape[0], "accel_grid")
+            ac = _i32(accel_comp, a.shape[0], "accel_comp")
+            keep += [ag, ac]
+            sp.naccel, sp.accel_otm = a.shape[0], _ptr(a)
+            sp.accel_grid, sp.accel_comp = _ptr(ag), _ptr(ac)
+        if force_otm is not None:
+            f = otm(force_otm, "force_otm")
+            pf = f.shape[0]
+            fe = _i32(force_eid, pf, "force_eid")
+            ft = [str(t).encode() for t in force_type]
+            fc = [str(c).encode() for c in force_comp]
+            if len(ft) != pf or len(fc) != pf:
+                raise ValueError(f"gmss: force_type / force_comp need {pf} "
+                                 f"entries, got {len(ft)} / {len(fc)}")
+            tp = (c_char_p * max(pf, 1))(*ft)
+            cp = (c_char_p * max(pf, 1))(*fc)
+            keep += [fe, tp, cp]
+            sp.nforce, sp.force_otm = pf, _ptr(f)
+            sp.force_eid = _ptr(fe)
+            sp.force_type = ctypes.cast(tp, c_void_p)
+            sp.force_comp = ctypes.cast(cp, c_void_p)
+        h = c_void_p()
+        _call("gmss_spacecraft_create_cb", ctypes.byref(sp), ctypes.byref(h))
+        return cls(None, None, None, None, _handle=h)
+
+    def set_truncation(self, phi_R=None, dtm_static=None, ltm_static=None,
+                       components=None):
+        """Truncation data of a spacecraft from arrays (method §1.4, §8),
+        after :meth:`set_shapes` (and :meth:`add_elements` for LTM_static):
+        with them, [bounds] truncation = on (the default) corrects its
+        member-load and grid bounds as a job's spacecraft with an LTM run
+        and geometry is.  phi_R (npoint, 6, 6): the rigid-body motion of
+        each point for unit interface motions; dtm_static (npoint, 6, ni):
+        the static displacements under unit interface accelerations;
+        ltm_static: a list, per element block, of (ni, nitem, ncomp)
+        arrays or None (that block uncorrected); components: the
+        interface components of the arrays ("123456", None all; ni their
+        number)."""
+        np_, ne = c_size_t(), c_size_t()
+        _call("gmss_spacecraft_rows_info", self.handle, ctypes.byref(np_),
+              ctypes.byref(ne))
+        ni = 6 if components is None else len(str(components))
+        pr = None if phi_R is None else _arr(phi_R, (np_.value, 6, 6),
+                                             "phi_R")
+        dt = None if dtm_static is None else _arr(
+            dtm_static, (np_.value, 6, ni), "dtm_static")
+        _call("gmss_spacecraft_set_truncation", self.handle,
+              None if components is None else str(components).encode(),
+              _ptr(pr), _ptr(dt))
+        blocks = self.rows()["elements"] if ltm_static is not None else []
+        for b, v in enumerate(ltm_static or []):
+            if v is None:
+                continue
+            if b >= len(blocks):
+                raise ValueError(f"gmss: ltm_static has {len(ltm_static)} "
+                                 f"blocks, the spacecraft {len(blocks)}")
+            eb = blocks[b]
+            a = _arr(v, (ni, len(eb.eid), len(eb.components)),
+                     f"ltm_static[{b}]")
+            _call("gmss_spacecraft_set_ltm_static", self.handle, b, _ptr(a))
+        return self
+
+    def truncation(self):
+        """The truncation data a spacecraft holds (from arrays, a job or a
+        CB model): dict phi_R (npoint, 6, 6) or None, dtm_static
+        (npoint, 6, ni) or None, ltm_static (a list per element block of
+        (ni, nitem, ncomp) or None) and ni."""
+        hp, hd, nl, ni = c_int(), c_int(), c_size_t(), c_size_t()
+        _call("gmss_spacecraft_truncation_info", self.handle,
+              ctypes.byref(hp), ctypes.byref(hd), ctypes.byref(nl),
+              ctypes.byref(ni))
+        rows = self.rows()
+        npt = 0 if rows["grid"] is None else rows["grid"].size
+        ni = ni.value
+        out = {"phi_R": None, "dtm_static": None, "ltm_static": [],
+               "ni": ni}
+        if hp.value:
+            out["phi_R"] = np.empty((npt, 6, 6))
+        if hd.value:
+            out["dtm_static"] = np.empty((npt, 6, ni))
+        if hp.value or hd.value:
+            pr, dt = out["phi_R"], out["dtm_static"]
+            _call("gmss_spacecraft_truncation_copy", self.handle,
+                  0 if pr is None else pr.size, _ptr(pr),
+                  0 if dt is None else dt.size, _ptr(dt))
+        for b, eb in enumerate(rows["elements"]):
+            a = np.empty((ni, len(eb.eid), len(eb.components)))
+            st = lib.gmss_spacecraft_ltm_static_copy(self.handle, b, a.size,
+                                                     _ptr(a))
+            if st not in (0, _E_NOTFOUND):
+                check(st, "gmss_spacecraft_ltm_static_copy")
+            out["ltm_static"].append(a if st == 0 else None)
+        return out
 
     def rows(self):
         """The recovery rows (from a job: its modes file's, at unit modal
