@@ -2492,6 +2492,9 @@ GMSS_API gmss_status gmss_spacecraft_create_cb(const gmss_cb_spec *sp,
     gm_err_clear(&e);
     gm_matrix K, M;
     gm_cb_otm d, a, l;
+    memset(&K, 0, sizeof K);
+    memset(&M, 0, sizeof M);
+    memset(&d, 0, sizeof d);
     memset(&a, 0, sizeof a);
     memset(&l, 0, sizeof l);
     gm_cb_model cm;
@@ -2504,8 +2507,6 @@ GMSS_API gmss_status gmss_spacecraft_create_cb(const gmss_cb_spec *sp,
     if (!rc)
         rc = cb_otm_arg(fn, "displacement", sp->ndisp, n, sp->disp_otm,
                         sp->disp_grid, sp->disp_comp, NULL, NULL, &d, &e);
-    else
-        memset(&d, 0, sizeof d);
     if (!rc && sp->naccel)
         rc = cb_otm_arg(fn, "acceleration", sp->naccel, n, sp->accel_otm,
                         sp->accel_grid, sp->accel_comp, NULL, NULL, &a, &e);
