@@ -13,6 +13,7 @@
 
 #include <hdf5.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -1150,6 +1151,23 @@ static double bounds_pair_rel(const gmss_bounds *x, const gmss_bounds *y) {
 
 static void stages3_truncation(gmss_session *s, const gmss_accels *acc,
                                const gmss_spacecraft *sc0) {
+    /* the entry table's session-12 block, through its members */
+    const gmss_api *api = gmss_plugin_entry();
+    CHECK(api->struct_size >= offsetof(gmss_api, spacecraft_ltm_static_copy) +
+                                  sizeof api->spacecraft_ltm_static_copy &&
+              api->spacecraft_create_cb == gmss_spacecraft_create_cb &&
+              api->spacecraft_set_truncation ==
+                  gmss_spacecraft_set_truncation &&
+              api->spacecraft_set_ltm_static ==
+                  gmss_spacecraft_set_ltm_static &&
+              api->spacecraft_truncation_info ==
+                  gmss_spacecraft_truncation_info &&
+              api->spacecraft_truncation_copy ==
+                  gmss_spacecraft_truncation_copy &&
+              api->spacecraft_ltm_static_copy ==
+                  gmss_spacecraft_ltm_static_copy,
+          "gmss_api (%zu bytes): the six session-12 entries are the "
+          "functions", api->struct_size);
     int hp = -1, hd = -1;
     size_t nltm = 0, ni = 0, np = 0, ne = 0;
     gmss_spacecraft_truncation_info(sc0, &hp, &hd, &nltm, &ni);
