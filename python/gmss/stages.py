@@ -419,7 +419,7 @@ class Spacecraft(_Object):
 
         K, M (n, n): the CB stiffness and mass (KAA / MAA); bset: the 6
         0-based rows of the b-set, the interface grid's T1..R3 in order
-        (pyYeti's ``bset`` minus nothing: 0-based); disp_otm (p, n) the
+        (numpy / pyYeti indexing); disp_otm (p, n) the
         displacement OTM (MUG1 / pyYeti DTM) with disp_grid (p,) and
         disp_comp (p,) (1..6, 0 for a scalar point); force_otm (pf, n) the
         element force OTM (MEF1 / pyYeti LTM) with force_eid (pf,),
