@@ -1603,6 +1603,46 @@ static void stages3_cb(gmss_session *s, const gmss_accels *acc,
                   "values, %zu differ bitwise %s", keep, h5, ncv, nbad, w);
         }
         if (ba && !keep) {
+            /* an acceleration OTM (pyYeti ATM) from arrays: the MUG1 rows
+               split into a displacement OTM of the first 6 points and an
+               ATM of the points from the 5th on (two shared): its rows
+               join the displacement OTM's, so the same spacecraft */
+            gmss_cb_spec sx = sp;
+            size_t nd = 36 < fx.nd ? 36 : fx.nd, a0 = 24;
+            sx.ndisp = nd;
+            sx.naccel = fx.nd - a0;
+            /* its own copy of the rows (the bad-row check below changes
+               one of the ATM's, not the MUG1's) */
+            double *atm = malloc((fx.nd - a0) * fx.n * sizeof *atm);
+            memcpy(atm, fx.D + a0 * fx.n, (fx.nd - a0) * fx.n * sizeof *atm);
+            sx.accel_otm = atm;
+            sx.accel_grid = fx.dg + a0;
+            sx.accel_comp = fx.dc + a0;
+            gmss_spacecraft *sx_sc = NULL;
+            gmss_bounds *bx = NULL;
+            CHECK_CALL(gst_ = gmss_spacecraft_create_cb(&sx, &sx_sc),
+                       gst_ == GMSS_OK &&
+                           gmss_bound(s, acc, sx_sc, o, &bx) == GMSS_OK,
+                       "CB from arrays with MUG1 rows 1..%zu and an ATM of "
+                       "rows %zu..%zu (%s)", nd, a0 + 1, fx.nd,
+                       gmss_last_error());
+            if (bx) {
+                size_t nb = 0, nv = bounds_pair_compare(bx, ba, &nb);
+                CHECK(nv > 4 * 120 && nb == 0,
+                      "CB from arrays, the output rows split into MUG1 and "
+                      "ATM: %zu Q_s, member-load and grid bounds = the "
+                      "whole MUG1's, %zu differ bitwise", nv, nb);
+            }
+            gmss_bounds_destroy(bx);
+            gmss_spacecraft_destroy(sx_sc);
+            sx_sc = NULL;
+            atm[5 * fx.n + 20] += 1e-3; /* the 5th point's R3, shared */
+            CHECK_CALL(gst_ = gmss_spacecraft_create_cb(&sx, &sx_sc),
+                       err_is(gst_, GMSS_E_FORMAT) && !sx_sc &&
+                           strstr(gmss_last_error(), "acceleration OTM"),
+                       "an ATM row off by 1e-3 from the shared MUG1 row is "
+                       "GMSS_E_FORMAT naming both (%s)", gmss_last_error());
+            free(atm);
             /* independent: the modal route with the LTM run (a physical
                static solution) vs the CB model's own static part over its
                complete q-set (a modal sum) */
