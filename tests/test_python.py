@@ -44,6 +44,13 @@ FLOAT_RTOL = 2.0 ** -23
 # the same piecewise-linear force: both exact for that forcing, so only
 # round-off differs: measured 7.1e-10 on Q_s (test_pyyeti_solveunc)
 PYYETI_RTOL = 1e-8
+# A Craig-Bampton spacecraft whose q-set is rotated by an orthogonal
+# matrix against the same model with its modal q-set: the eigen-solution
+# (dsygvd) and the OTM products add round-off of order cond * eps; the
+# sample's lambda_max / lambda_min is ~1e5 (doc/craig-bampton.md: 1.5e-5
+# allowed for 10-digit text); measured: omega_s 4.0e-13, Q_s 1.0e-10
+# relative, member / grid bounds 9.0e-13 of each quantity's largest
+CB_ROTATED_RTOL = 1e-8
 
 
 def punch_line(out, content):
@@ -831,6 +838,30 @@ class Stages(unittest.TestCase):
                 big = np.abs(h.values[ok]).max()
                 self.assertLessEqual(
                     np.abs(g.values[ok] - h.values[ok]).max(), 1e-7 * big)
+        # the q-set rotated by an orthogonal Q (not modal any more: the
+        # q-set eigen-solution and OTM_q X by dgemm): the same modes up to
+        # sign and round-off, so the same bounds to CB_ROTATED_RTOL
+        Q, _ = np.linalg.qr(np.random.default_rng(18).standard_normal((S, S)))
+        T = np.eye(n)
+        T[6:, 6:] = Q
+        Kr, Mr = T.T @ K @ T, T.T @ M @ T
+        Kr, Mr = (Kr + Kr.T) / 2, (Mr + Mr.T) / 2
+        Kr[:6, 6:] = Kr[6:, :6] = 0  # exact CB form, as NASTRAN writes it
+        sc_rot = gmss.Spacecraft.craig_bampton(
+            Kr, Mr, np.arange(6), D @ T, dg, dc, force_otm=F @ T,
+            force_eid=fe, force_type=ft, force_comp=fc, xi_s=a["xi_s"])
+        np.testing.assert_allclose(sc_rot.arrays()["omega_s"],
+                                   sc_all.arrays()["omega_s"],
+                                   rtol=CB_ROTATED_RTOL)
+        b4 = gmss.bound(acc, sc_rot, self.opts, session=self.s)
+        np.testing.assert_allclose(b4.q_s, b3.q_s, rtol=CB_ROTATED_RTOL)
+        for x, y in zip(b4.result_sets, b3.result_sets):
+            for g, h in zip(x.grids + x.elements, y.grids + y.elements):
+                ok = np.isfinite(h.values)
+                big = np.abs(h.values[ok]).max()
+                self.assertLessEqual(
+                    np.abs(g.values[ok] - h.values[ok]).max(),
+                    CB_ROTATED_RTOL * big)
         with self.assertRaises(gmss.FormatError) as cm:
             K2 = K.copy()
             K2[3, n - 1] = K2[n - 1, 3] = 1e3
