@@ -191,6 +191,10 @@ foreach f : ['fixture_op2', 'fixture_punch', 'fixture_h5msc', 'fixture_op4']
     fixture_sources += files('tests' / f + '.c')
   endif
 endforeach
+# compiled once for every test and bench (as sources of each executable
+# they were 189 of the build's 291 compilations)
+gmss_fixtures = static_library('gmss_fixtures', fixture_sources,
+  include_directories : inc, dependencies : deps)
 
 unit_tests = core_modules + io_modules + ['cli', 'run', 'abi_host', 'peer_data',
   'multipoint', 'concurrency', 'fds', 'limits', 'conservatism']
@@ -206,9 +210,9 @@ have_op2_test = false
 foreach t : unit_tests
   src = 'tests' / 'test_' + t + '.c'
   if fs.exists(src)
-    exe = executable('test_' + t, [files(src)] + fixture_sources,
+    exe = executable('test_' + t, files(src),
       include_directories : inc, dependencies : deps + [dl_dep, zlib_dep],
-      link_with : gmss_internal)
+      link_with : [gmss_fixtures, gmss_internal])
     # the end-to-end command test runs the whole chain dozens of times
     # (244 s before issue 19's checks, 301-308 s after, on the shared
     # 2-core machine at load 12-17)
@@ -342,17 +346,17 @@ foreach b : ['bench_op2', 'bench_srs', 'bench_recover', 'bench_pair',
              'bench_transient', 'bench_bound', 'bench_modes', 'bench_history',
              'bench_cb']
   if fs.exists('bench' / b + '.c')
-    executable(b, files('bench' / b + '.c') + fixture_sources,
+    executable(b, files('bench' / b + '.c'),
       include_directories : inc, dependencies : deps,
-      link_with : gmss_internal)
+      link_with : [gmss_fixtures, gmss_internal])
   endif
 endforeach
 
 # the bulk getters through the public ABI (bench/bench_bulk.py drives it)
 if fs.exists('bench/bench_bulk.c')
-  executable('bench_bulk', files('bench/bench_bulk.c') + fixture_sources,
+  executable('bench_bulk', files('bench/bench_bulk.c'),
     include_directories : inc, dependencies : deps,
-    link_with : [libgmss, gmss_internal])
+    link_with : [gmss_fixtures, libgmss, gmss_internal])
 endif
 
 # gmss's reading of a result file as JSON, for tests/sweep/op2_sweep.py
