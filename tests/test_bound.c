@@ -2940,7 +2940,13 @@ static void test_near_degenerate(void)
     double ref[2][INV_S] = {{0}}, worst_in = 0;
     printf("# near-degenerate pair (3.1 Hz): Q_s / Q_s(exact degenerate), "
            "min .. max over the basis angle 0, 30, 60 deg\n");
+    /* under valgrind (check.h) the reference and the checked split (5e-7)
+     * only: the printed splits run the same code (~35 % of test_bound's
+     * valgrind time, session 12) */
+    const int vg = check_under_valgrind();
     for (int k = -1; k < 4; k++) {
+        if (vg && k >= 0 && k < 3)
+            continue;
         double lo[2] = {INFINITY, INFINITY}, hi[2] = {0, 0};
         for (int t = 0; t < (k < 0 ? 1 : 3); t++) {
             inv_prob z;

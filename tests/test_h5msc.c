@@ -607,9 +607,15 @@ static void test_mutations(void)
                                 (int64_t)INT32_MAX + 1};
         int nok = 0, nbad = 0, nall = 0;
         char first_bad[300] = "";
+        /* under valgrind (check.h) the first three values on the first row
+         * only: each edit is a new file (~0.1 s plain); the plain and ASan
+         * runs take all 6 values on both rows */
+        const int vg = check_under_valgrind();
+        const size_t nval = vg ? 3 : sizeof vals / sizeof vals[0];
+        const int row_step = vg ? 10 : 9;
         for (size_t i = 0; i < sizeof ints / sizeof ints[0]; i++)
-            for (size_t v = 0; v < sizeof vals / sizeof vals[0]; v++)
-                for (int row = 0; row < 10; row += 9) {
+            for (size_t v = 0; v < nval; v++)
+                for (int row = 0; row < 10; row += row_step) {
                     char path[512], why[256];
                     tmp_path(path, sizeof path, "edit.h5");
                     fx_h5_edit ed = {ints[i].table, row, ints[i].field, 0, 0,
@@ -637,7 +643,7 @@ static void test_mutations(void)
                     gm_file_free(&f);
                     unlink(path);
                 }
-        CHECK(nall > 130 && nok + nbad == nall,
+        CHECK(nall > (vg ? 30 : 130) && nok + nbad == nall,
               "%d extreme-integer edits: %d read, %d clean errors naming the "
               "file, none else (%s)", nall, nok, nbad, first_bad);
     }

@@ -377,7 +377,10 @@ static void check_set(iset *is)
         /* Coupled transient: gmss (recovered LV + M0 modes, the new
          * spacecraft cantilevered) against LV + spacecraft in physical
          * coordinates, undamped, under the base force. */
-        const int nt = 1500;
+        /* 0.15 s; under valgrind 0.08 s (check.h), which still holds the
+         * ramp (to 0.03 s) and the pulse (0.05 s, sigma 0.008 s): the same
+         * code on about half the steps */
+        const int nt = check_under_valgrind() ? 800 : 1500;
         const double dt = 1e-4;
         int L = r.L, S = cs.nmode, n = lv.n;
         double *f = malloc(sizeof(double) * C);
