@@ -782,6 +782,19 @@ static void test_gpwg(const gm_sample *s, const char *dir)
           "(%.1e), %.6g %.6g %.6g", wq, o->iq[0], o->iq[1], o->iq[2]);
 }
 
+/* Under valgrind (check.h) the heavy, offset and inertia variants and the
+ * truncated variant's second build are not built: each is the default
+ * build with scaled parameters (~50 s of valgrind time apiece, half of
+ * test_sample's, session 12); the plain and ASan runs build all. */
+static int variant_skipped(const char *name)
+{
+    if (!check_under_valgrind())
+        return 0;
+    printf("# %s variant not built under valgrind (the plain and ASan runs "
+           "check it)\n", name);
+    return 1;
+}
+
 static void test_variants(const gm_sample *s0)
 {
     gm_sample_opts o;
@@ -850,8 +863,12 @@ static void test_variants(const gm_sample *s0)
     gm_sample h;
     sample_opts_default(&o);
     o.variant = GM_SAMPLE_HEAVY;
-    int rc = sample_build(&o, &h, &e);
-    CHECK(rc == 0, "heavy variant builds (%s)", e.msg);
+    int rc = 0;
+    if (!variant_skipped("heavy")) {
+        rc = sample_build(&o, &h, &e);
+        CHECK(rc == 0, "heavy variant builds (%s)", e.msg);
+    } else
+        rc = 1;
     if (rc == 0) {
         rigid_mass_direct(&h.lv, (const double(*)[3])lvx, h.iface_xyz, Mrr);
         rigid_mass_direct(&h.newsc, (const double(*)[3])h.sc_xyz,
@@ -957,8 +974,11 @@ static void test_variants(const gm_sample *s0)
     gm_sample v;
     sample_opts_default(&o);
     o.variant = GM_SAMPLE_OFFSET;
-    rc = sample_build(&o, &v, &e);
-    CHECK(rc == 0, "offset variant builds (%s)", e.msg);
+    rc = 1;
+    if (!variant_skipped("offset")) {
+        rc = sample_build(&o, &v, &e);
+        CHECK(rc == 0, "offset variant builds (%s)", e.msg);
+    }
     if (!rc) {
         rigid_mass_direct(&v.newsc, (const double(*)[3])v.sc_xyz,
                           v.iface_xyz, Mii);
@@ -975,8 +995,11 @@ static void test_variants(const gm_sample *s0)
     }
     sample_opts_default(&o);
     o.variant = GM_SAMPLE_INERTIA;
-    rc = sample_build(&o, &v, &e);
-    CHECK(rc == 0, "inertia variant builds (%s)", e.msg);
+    rc = 1;
+    if (!variant_skipped("inertia")) {
+        rc = sample_build(&o, &v, &e);
+        CHECK(rc == 0, "inertia variant builds (%s)", e.msg);
+    }
     if (!rc) {
         rigid_mass_direct(&v.newsc, (const double(*)[3])v.sc_xyz,
                           v.iface_xyz, Mii);
@@ -1018,8 +1041,11 @@ static void test_variants(const gm_sample *s0)
     sample_opts_default(&o);
     o.variant = GM_SAMPLE_TRUNCATED;
     gm_err_clear(&e);
-    rc = sample_build(&o, &v, &e);
-    CHECK(rc == 0, "truncated variant builds (%s)", e.msg);
+    rc = 1;
+    if (!variant_skipped("truncated (second build)")) {
+        rc = sample_build(&o, &v, &e);
+        CHECK(rc == 0, "truncated variant builds (%s)", e.msg);
+    }
     if (!rc) {
         int keep = v.sc_nkept, S = v.sc_cant.nmode, same = 1;
         double eff = 0;
