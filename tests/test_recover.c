@@ -1768,8 +1768,12 @@ static void test_sample_cutoff(void)
     if (!st)
         st = gm_tr_coupled_run(&cp, dt, (size_t)nt, Fl, (size_t)n, NULL, pq,
                                NULL, NULL, pRi, NULL, &e);
+    /* under valgrind (check.h) the rest start is not run: the same solver
+     * from another initial state, ~45 % of this test's valgrind time
+     * (session 12); the plain and ASan runs check it */
+    const int vg_rest = check_under_valgrind();
     cp.start = GM_TR_START_REST;
-    if (!st)
+    if (!st && !vg_rest)
         st = gm_tr_coupled_run(&cp, dt, (size_t)nt, Fl, (size_t)n, NULL,
                                pq_rest, NULL, NULL, pRi_rest, NULL, &e);
     CHECK(st == 0, "cut-off: coupled transients ran (%s)", e.msg);
@@ -1784,10 +1788,11 @@ static void test_sample_cutoff(void)
                       "the static equilibrium: interface %s peak vs the "
                       "physical model", cn[i]);
     }
-    if (!st) {
+    if (!st && !vg_rest)
         CHECK(pRi_rest[0] / smp.ref_iface_accel.data[1] > 1.3,
               "cut-off: from rest the interface T1 peak is %.3g x the "
               "physical one", pRi_rest[0] / smp.ref_iface_accel.data[1]);
+    if (!st) {
         /* q_s of the modes carrying >= 1 % of the largest peak */
         double qmax = 0, wq = 0, wq_rest = 0;
         int nq = 0;
