@@ -243,9 +243,10 @@ endif
 # The analysis as stages (issue 18) through the public ABI only, against
 # gmss_run_job on the sample (tests/test_stages.c; doc/stages.md).
 if fs.exists('tests/test_stages.c')
-  stages_exe = executable('test_stages', files('tests/test_stages.c',
-    'tests/fixture_op4.c'),
-    include_directories : inc, dependencies : deps, link_with : libgmss)
+  # gmss_fixtures for the OP4 writer of its CB files (fixture_op4)
+  stages_exe = executable('test_stages', files('tests/test_stages.c'),
+    include_directories : inc, dependencies : deps,
+    link_with : [gmss_fixtures, libgmss])
   test('stages', stages_exe, env : test_env, protocol : 'tap',
     timeout : 300, priority : 9, workdir : meson.project_build_root())
 endif
