@@ -877,7 +877,7 @@ static int write_results(const char *path, const gm_results *r,
                                   "nmode %d (result sets hold one value per "
                                   "component)", path ? path : "",
                                   (int)rs->subcase, er->etype, (int)er->nmode);
-            if (er->nitem > 0 && (!er->eid || !er->value))
+            if (er->nitem > 0 && (!er->eid || !gm_elemres_has_values(er)))
                 return gm_err_set(e, GMSS_E_ARG, "write %s: subcase %d %s: "
                                   "NULL arrays", path ? path : "",
                                   (int)rs->subcase, er->etype);
@@ -1069,7 +1069,7 @@ static int write_modesets(const char *path, const gm_modeset *sets,
                                   "%d modes, the set has %d", path ? path : "",
                                   (int)m->subcase, er->etype, (int)er->nmode,
                                   (int)m->nmode);
-            if (er->nitem > 0 && (!er->eid || !er->value))
+            if (er->nitem > 0 && (!er->eid || !gm_elemres_has_values(er)))
                 return gm_err_set(e, GMSS_E_ARG, "write %s: subcase %d %s: "
                                   "NULL arrays", path ? path : "",
                                   (int)m->subcase, er->etype);

@@ -191,15 +191,26 @@ double gm_elem_map_value(const gm_elem_map *m, const gm_elemres *r, int32_t k,
 {
     const gm_elem_layout *L = m->L;
     size_t per = (size_t)r->nitem * (size_t)r->ncomp;
-    const double *v = r->value + (size_t)k * per;
+    size_t v = (size_t)k * per; /* mode k's first value; values read
+                                   through gm_elemres_at (float storage) */
     if (m->h5_form) {
         if (m->src[c] < 0)
             return NAN;
-        return v[(size_t)el * (size_t)r->ncomp + (size_t)m->src[c]
-                 + (size_t)s];
+        return gm_elemres_at(r, v + (size_t)el * (size_t)r->ncomp
+                                    + (size_t)m->src[c] + (size_t)s);
     }
-    return v[((size_t)el * (size_t)L->nsub + (size_t)s) * (size_t)r->ncomp
-             + (size_t)c];
+    return gm_elemres_at(r, v + ((size_t)el * (size_t)L->nsub + (size_t)s)
+                                    * (size_t)r->ncomp + (size_t)c);
+}
+
+const double *gm_elemres_span(const gm_elemres *r, size_t i0, size_t n,
+                              double *buf)
+{
+    if (r->value)
+        return r->value + i0;
+    for (size_t j = 0; j < n; j++)
+        buf[j] = gm_elemres_at(r, i0 + j);
+    return buf;
 }
 
 int32_t gm_elem_map_eid(const gm_elem_map *m, const gm_elemres *r, int64_t el)
@@ -848,7 +859,7 @@ static int ow_result_elems(ow *w, const gm_results *r, int kind, gm_err *e)
                                "a result set holds one value per component",
                                (int)r->set[s].subcase, er->table, er->etype,
                                (int)er->nmode);
-            if ((!er->eid || !er->value) && er->nitem > 0)
+            if ((!er->eid || !gm_elemres_has_values(er)) && er->nitem > 0)
                 return ow_fail(w, GMSS_E_ARG, "subcase %d %s: NULL arrays",
                                (int)r->set[s].subcase, er->etype);
             int u = ow_usable(w, er, r->set[s].subcase, &m, 0, e);
@@ -1147,7 +1158,7 @@ static int ow_mode_elems(ow *w, const gm_modeset *sets, int32_t nset,
                                "element results, the set has %d",
                                (int)sets[s].subcase, er->table, er->etype,
                                (int)er->nmode, (int)sets[s].nmode);
-            if ((!er->eid || !er->value) && er->nitem > 0)
+            if ((!er->eid || !gm_elemres_has_values(er)) && er->nitem > 0)
                 return ow_fail(w, GMSS_E_ARG, "subcase %d %s: NULL arrays",
                                (int)sets[s].subcase, er->etype);
             gm_elem_map m;

@@ -99,6 +99,19 @@ int gm_elem_map_make(const gm_elemres *r, gm_elem_map *m, gm_err *e);
 double gm_elem_map_value(const gm_elem_map *m, const gm_elemres *r, int32_t k,
                          int64_t el, int32_t s, int32_t c);
 
+/* Whether r holds its values, as doubles (value) or as floats (value32,
+ * gm_elemres_narrow): the writers read them through gm_elemres_at. */
+static inline int gm_elemres_has_values(const gm_elemres *r)
+{
+    return r->value != NULL || r->value32 != NULL;
+}
+
+/* Values i0 .. i0+n-1 of r (flat index, core/modeset.h) as doubles: a
+ * pointer into r->value, or buf (n doubles, the caller's) filled through
+ * gm_elemres_at when r is float-stored. */
+const double *gm_elemres_span(const gm_elemres *r, size_t i0, size_t n,
+                              double *buf);
+
 /* Element id of element el. */
 int32_t gm_elem_map_eid(const gm_elem_map *m, const gm_elemres *r, int64_t el);
 

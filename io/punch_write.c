@@ -194,14 +194,14 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
                               "element result %s kind %d", path, er->etype,
                               (int)er->kind);
         if (er->nmode != m->nmode || er->ncomp < 1 || er->nitem < 0 ||
-            (er->nitem > 0 && (!er->eid || !er->value)))
+            (er->nitem > 0 && (!er->eid || !gm_elemres_has_values(er))))
             return gm_err_set(e, GMSS_E_ARG, "punch write %s: element result "
                               "%s has %d modes / %d components (modeset %d "
                               "modes)", path, er->etype, (int)er->nmode,
                               (int)er->ncomp, (int)m->nmode);
         size_t nv = (size_t)er->nmode * (size_t)er->nitem * er->ncomp;
         for (size_t k = 0; k < nv; k++)
-            if (!isfinite(er->value[k]))
+            if (!isfinite(gm_elemres_at(er, k)))
                 return gm_err_set(e, GMSS_E_ARG, "punch write %s: %s element "
                                   "%d mode %d is not finite", path, er->etype,
                                   (int)er->eid[(k / er->ncomp) % er->nitem],
@@ -254,11 +254,12 @@ int punch_write_modeset(const gm_modeset *m, const char *path,
             pch_line(&p, "$EIGENVALUE =%15.7E  MODE =%6d",
                      m->mode[k].eigenvalue, (int)m->mode[k].id);
             for (int64_t i = 0; i < er->nitem; i++) {
-                const double *v =
-                    er->value + ((size_t)k * er->nitem + i) * er->ncomp;
+                size_t v = ((size_t)k * er->nitem + i) * er->ncomp;
                 for (int32_t c = 0; c < er->ncomp; c += 3) {
                     int nv = er->ncomp - c < 3 ? er->ncomp - c : 3;
-                    pch_values(&p, vals, sizeof vals, v + c, nv);
+                    double b3[3]; /* float storage: widened here */
+                    pch_values(&p, vals, sizeof vals,
+                               gm_elemres_span(er, v + c, (size_t)nv, b3), nv);
                     if (c == 0)
                         pch_line(&p, "%10d        %s", (int)er->eid[i], vals);
                     else
@@ -327,9 +328,13 @@ int punch_write_results(const gm_results *r, const char *path,
                                   "holds one value per item)", path,
                                   (int)rs->subcase, er->etype,
                                   (int)er->nmode);
+            if (er->nitem > 0 && (!er->eid || !gm_elemres_has_values(er)))
+                return gm_err_set(e, GMSS_E_ARG, "punch write %s: subcase %d: "
+                                  "%s result with NULL arrays", path,
+                                  (int)rs->subcase, er->etype);
             for (size_t k = 0; k < (size_t)er->nitem * er->ncomp; k++)
-                if (!isfinite(er->value[k])
-                    && !(isnan(er->value[k])
+                if (!isfinite(gm_elemres_at(er, k))
+                    && !(isnan(gm_elemres_at(er, k))
                          && gm_elem_comp_no_bound(er,
                                                   (int32_t)(k % er->ncomp))))
                     return gm_err_set(e, GMSS_E_ARG, "punch write %s: subcase "
@@ -340,7 +345,7 @@ int punch_write_results(const gm_results *r, const char *path,
                                       (int)er->eid[k / er->ncomp],
                                       (int)(k % er->ncomp) + 1,
                                       er->comp ? er->comp[k % er->ncomp] : "?",
-                                      isnan(er->value[k]) ? "NaN"
+                                      isnan(gm_elemres_at(er, k)) ? "NaN"
                                                           : "infinite");
         }
     }
@@ -388,10 +393,12 @@ int punch_write_results(const gm_results *r, const char *path,
                      (int)rs->subcase);
             pch_line(&p, "$ELEMENT TYPE =%12d  %s", (int)er->etype_code, name);
             for (int64_t i = 0; i < er->nitem; i++) {
-                const double *v = er->value + (size_t)i * er->ncomp;
+                size_t v = (size_t)i * er->ncomp;
                 for (int32_t c = 0; c < er->ncomp; c += 3) {
                     int nv = er->ncomp - c < 3 ? er->ncomp - c : 3;
-                    pch_values(&p, vals, sizeof vals, v + c, nv);
+                    double b3[3]; /* float storage: widened here */
+                    pch_values(&p, vals, sizeof vals,
+                               gm_elemres_span(er, v + c, (size_t)nv, b3), nv);
                     if (c == 0)
                         pch_line(&p, "%10d        %s", (int)er->eid[i], vals);
                     else

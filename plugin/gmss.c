@@ -297,6 +297,54 @@ GMSS_API gmss_status gmss_session_set_progress(gmss_session *s,
 
 /* ---- files ---------------------------------------------------------------- */
 
+/* Element blocks whose values are float-stored (gm_elemres.value32, as
+ * gm_elemres_narrow leaves a 32-bit OP2's forces) made double: the
+ * pointer getters (gmss_elemres_values, gmss_resultset_elem) hand out
+ * const double *, which must never be NULL for a block that has values.
+ * No reader narrows today (gmss run does, on its own copy); this keeps the
+ * getters right if one does.  GMSS_E_NOMEM (the block unchanged). */
+static int elemres_widen(gm_elemres *r, gm_err *e)
+{
+    if (r->value || !r->value32)
+        return GMSS_OK;
+    size_t n = (size_t)r->nmode * (size_t)r->nitem * (size_t)r->ncomp;
+    double *v = gm_calloc_array(n ? n : 1, sizeof *v);
+    if (!v)
+        return gm_err_set(e, GMSS_E_NOMEM, "element results %s %s: out of "
+                          "memory for %zu values", r->table, r->etype, n);
+    for (size_t i = 0; i < n; i++)
+        v[i] = gm_elemres_at(r, i);
+    free(r->value32);
+    free(r->scale32);
+    r->value32 = NULL;
+    r->scale32 = NULL;
+    r->value = v;
+    return GMSS_OK;
+}
+
+static int file_widen_elems(gm_file *f, gm_err *e)
+{
+    for (int32_t s = 0; s < f->nset; s++)
+        for (int32_t b = 0; b < f->set[s].nelemres; b++)
+            if (elemres_widen(&f->set[s].elemres[b], e))
+                return e->status;
+    for (int32_t s = 0; f->results && s < f->results->nset; s++)
+        for (int32_t b = 0; b < f->results->set[s].nelemres; b++)
+            if (elemres_widen(&f->results->set[s].elemres[b], e))
+                return e->status;
+    return GMSS_OK;
+}
+
+/* A block with values but no double array (float-stored, not widened):
+ * the pointer getters refuse it rather than return NULL as the values. */
+static gmss_status need_double_values(const gm_elemres *r, const char *fn)
+{
+    if (r->value || (size_t)r->nitem * (size_t)r->ncomp == 0 || r->nmode == 0)
+        return GMSS_OK;
+    return fail(GMSS_E_UNSUPPORTED, "%s: %s %s: values held as floats; "
+                "read them with the _copy getter", fn, r->table, r->etype);
+}
+
 GMSS_API gmss_status gmss_file_read(gmss_session *s, const char *path,
                                     gmss_file **out)
 {
@@ -318,6 +366,8 @@ GMSS_API gmss_status gmss_file_read(gmss_session *s, const char *path,
     ro.want_results = 1; /* result sets too (gmss_resultset_*) */
     ro.threads = (int32_t)s->threads; /* the session's thread cap */
     int st = gm_read_any(path, &ro, &h->f, &e);
+    if (!st && (st = file_widen_elems(&h->f, &e)))
+        gm_file_free(&h->f);
     if (st) {
         free(h);
         return fail_err(&e);
@@ -682,8 +732,12 @@ GMSS_API gmss_status gmss_elemres_values(const gmss_file *h, int32_t subcase,
         *eid = r->eid;
     if (sub)
         *sub = r->sub;
+    if (values && (st = need_double_values(r, "gmss_elemres_values")))
+        return st;
     if (values)
-        *values = r->value + mode_index * (size_t)r->nitem * (size_t)r->ncomp;
+        *values = r->value ? r->value + mode_index * (size_t)r->nitem
+                                            * (size_t)r->ncomp
+                           : NULL;
     return GMSS_OK;
 }
 
@@ -796,6 +850,8 @@ GMSS_API gmss_status gmss_resultset_elem(const gmss_file *h, size_t idx,
     if (st)
         return st;
     const gm_elemres *er = &r->elemres[b];
+    if (values && (st = need_double_values(er, "gmss_resultset_elem")))
+        return st;
     if (table)
         *table = er->table;
     if (etype)
@@ -925,8 +981,11 @@ static gmss_status elem_block_copy(const gm_elemres *r, size_t nmode,
         memcpy(eid, r->eid, nitem * sizeof *eid);
     if (sub && nitem)
         memcpy(sub, r->sub, nitem * sizeof *sub);
-    if (values && nval)
+    if (values && nval && r->value)
         memcpy(values, r->value, nval * sizeof *values);
+    else if (values && nval) /* float-stored: each value widened */
+        for (size_t i = 0; i < nval; i++)
+            values[i] = gm_elemres_at(r, i);
     return GMSS_OK;
 }
 

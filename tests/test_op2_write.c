@@ -36,6 +36,7 @@
 #include "op2.h"
 #include "op2_write.h"
 #include "punch.h"
+#include "punch_write.h"
 #include "results_compare.h"
 
 static char tmpdir[] = "/tmp/gmss_test_op2_write_XXXXXX";
@@ -1308,6 +1309,123 @@ static void rm_tree(void)
     rmdir(tmpdir);
 }
 
+/* ---- float-stored element blocks (gm_elemres.value32) ------------------
+ * gmss run keeps a 32-bit OP2's element forces as floats
+ * (gm_elemres_narrow) with a per-mode factor (gm_elemres_scale_mode); the
+ * writers must read such a block through gm_elemres_at, as they read a
+ * double one.  The reference is a second copy of the same sets kept
+ * double, with every value rounded to a float and scaled in double here:
+ * the OP2 (32-bit and 64-bit), punch and HDF5 writers must write the
+ * float-stored sets to files that read back as that reference.  (Before
+ * session 12 every writer refused them: "NULL arrays".) */
+static void fs_round(gm_results *r, int narrow)
+{
+    gm_err e;
+    gm_err_clear(&e);
+    for (int32_t s = 0; s < r->nset; s++)
+        for (int32_t b = 0; b < r->set[s].nelemres; b++) {
+            gm_elemres *er = &r->set[s].elemres[b];
+            size_t n = (size_t)er->nmode * (size_t)er->nitem
+                       * (size_t)er->ncomp;
+            for (size_t i = 0; i < n; i++)
+                er->value[i] = (double)(float)er->value[i];
+            /* a factor on every other block (GRID words stay integers) */
+            double f = b % 2 == 0 ? 1.0
+                       : er->ncomp > 0 && strcmp(er->comp[0], "GRID") == 0
+                           ? 2.0 : 0.375;
+            if (narrow) {
+                gm_elemres_narrow(er);
+                if (f != 1.0)
+                    gm_elemres_scale_mode(er, 0, f, &e);
+            } else if (f != 1.0) {
+                for (size_t i = 0; i < n; i++)
+                    er->value[i] *= f;
+            }
+        }
+}
+
+static void test_float_stored(void)
+{
+    gm_results fl, ref;
+    rt_make(&fl, 1);
+    rt_make(&ref, 1);
+    fs_round(&fl, 1);
+    fs_round(&ref, 0);
+    int nfl = 0, nsc = 0;
+    for (int32_t s = 0; s < fl.nset; s++)
+        for (int32_t b = 0; b < fl.set[s].nelemres; b++) {
+            nfl += !fl.set[s].elemres[b].value
+                   && fl.set[s].elemres[b].value32;
+            nsc += fl.set[s].elemres[b].scale32 != NULL;
+        }
+    CHECK(nfl > 5 && nsc > 2, "float storage: %d blocks narrowed, %d with a "
+          "mode factor", nfl, nsc);
+    gm_err e;
+    gm_err_clear(&e);
+    char path[512], why[512];
+    gm_read_opts ro;
+    gm_read_opts_default(&ro);
+    ro.want_results = 1;
+    rt_stats st;
+    for (int wb = 4; wb <= 8; wb += 4) {
+        gm_op2_write_opts o;
+        op2_write_opts_default(&o);
+        o.word_bytes = wb;
+        path_in(path, sizeof path, wb == 4 ? "fs32.op2" : "fs64.op2");
+        int rc = op2_write_results(path, &fl, &o, &e);
+        gm_file f;
+        memset(&f, 0, sizeof f);
+        if (!rc)
+            rc = gm_op2_read(path, &ro, &f, &e);
+        int bad = rc ? 1 : rt_compare(&ref, f.results,
+                                      wb == 4 ? RT_F32 : RT_F64, 0, &st, why,
+                                      sizeof why);
+        CHECK(rc == GMSS_OK && bad == 0 && st.values > 500,
+              "float-stored blocks: %d-bit OP2 written and read back as the "
+              "double reference (%ld values; rc %d %s %s)", wb * 8, st.values,
+              rc, e.msg, bad ? why : "");
+        gm_file_free(&f);
+    }
+    /* punch (no sub-rows: see test_punch_write.c) and HDF5 */
+    gm_results fl0, ref0;
+    rt_make(&fl0, 0);
+    rt_make(&ref0, 0);
+    fs_round(&fl0, 1);
+    fs_round(&ref0, 0);
+    gm_punch_write_opts po;
+    punch_write_opts_default(&po);
+    po.digits = 6;
+    path_in(path, sizeof path, "fs.pch");
+    int rc = punch_write_results(&fl0, path, &po, &e);
+    gm_file f;
+    memset(&f, 0, sizeof f);
+    if (!rc)
+        rc = gm_punch_read(path, &ro, &f, &e);
+    int bad = rc ? 1 : rt_compare(&ref0, f.results, RT_PUNCH, po.digits, &st,
+                                  why, sizeof why);
+    CHECK(rc == GMSS_OK && bad == 0 && st.values > 400,
+          "float-stored blocks: punch written and read back as the double "
+          "reference (%ld values; rc %d %s %s)", st.values, rc, e.msg,
+          bad ? why : "");
+    gm_file_free(&f);
+    path_in(path, sizeof path, "fs.h5");
+    rc = h5msc_write_results(path, &fl, NULL, &e);
+    memset(&f, 0, sizeof f);
+    if (!rc)
+        rc = gm_h5msc_read(path, &ro, &f, &e);
+    bad = rc ? 1 : rt_compare(&ref, f.results, RT_EXACT, 0, &st, why,
+                              sizeof why);
+    CHECK(rc == GMSS_OK && bad == 0 && st.values > 400,
+          "float-stored blocks: HDF5 written and read back as the double "
+          "reference, exactly (%ld values; rc %d %s %s)", st.values, rc,
+          e.msg, bad ? why : "");
+    gm_file_free(&f);
+    gm_results_free(&fl);
+    gm_results_free(&ref);
+    gm_results_free(&fl0);
+    gm_results_free(&ref0);
+}
+
 int main(void)
 {
     if (!mkdtemp(tmpdir)) {
@@ -1316,6 +1434,7 @@ int main(void)
     }
     test_results();
     test_results_roundtrip();
+    test_float_stored();
     test_modesets();
     test_convert_h5();
     test_convert_punch();
