@@ -26,6 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
 
 #include "bytes.h"
 #include "csv.h"
@@ -481,6 +482,18 @@ static int bin_matrix(const binfile *f, int64_t *off, gm_file *out, int keep,
                               f->path, (long long)start, b.name,
                               (long long)b.nrow, (long long)b.ncol,
                               (long long)GM_OP4_DENSE_MAX_VALUES);
+        const int64_t cap = gm_op4_dense_cap(f->size - start);
+        if (b.nrow * b.ncol > cap)
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "%s: byte offset %lld: matrix %s claims %lld x "
+                              "%lld = %lld values, more than the %lld bytes "
+                              "left in the file can hold for a dense read "
+                              "(at most %lld: %d values a byte, "
+                              "GM_OP4_DENSE_PER_BYTE)", f->path,
+                              (long long)start, b.name, (long long)b.nrow,
+                              (long long)b.ncol, (long long)(b.nrow * b.ncol),
+                              (long long)(f->size - start), (long long)cap,
+                              GM_OP4_DENSE_PER_BYTE);
         size_t bytes = (size_t)(b.nrow * b.ncol) * sizeof(double);
         b.dense = gm_calloc_array((size_t)(b.nrow * b.ncol) + 1,
                                   sizeof(double));
@@ -1176,7 +1189,13 @@ int gm_op4_read_dense(const char *path, const gm_log *log, gm_file *out,
     if (log)
         o.log = *log;
     int st = op4_read(path, &o, out, dm, ndm, e);
-    /* a text file went through the CSC reader: its matrices made dense */
+    /* a text file went through the CSC reader: its matrices made dense,
+       the allocation held against the file's size as the binary route's
+       (gm_op4_dense_cap; the whole file, the CSC reader having checked
+       every record) */
+    struct stat sb;
+    int64_t fbytes = !st && out->nmatrix && stat(path, &sb) == 0
+                         ? (int64_t)sb.st_size : 0;
     for (int32_t k = 0; !st && k < out->nmatrix; k++) {
         const gm_matrix *a = &out->matrix[k];
         if ((int64_t)a->nrow * a->ncol > GM_OP4_DENSE_MAX_VALUES) {
@@ -1184,6 +1203,18 @@ int gm_op4_read_dense(const char *path, const gm_log *log, gm_file *out,
                             "above %lld values for a dense read", path,
                             a->name, a->nrow, a->ncol,
                             (long long)GM_OP4_DENSE_MAX_VALUES);
+            break;
+        }
+        if ((int64_t)a->nrow * a->ncol > gm_op4_dense_cap(fbytes)) {
+            st = gm_err_set(e, GMSS_E_FORMAT, "%s: matrix %s is %d x %d = "
+                            "%lld values with %lld stored, more than the "
+                            "file's %lld bytes can hold for a dense read (at "
+                            "most %lld: %d values a byte, "
+                            "GM_OP4_DENSE_PER_BYTE)", path, a->name, a->nrow,
+                            a->ncol, (long long)a->nrow * a->ncol,
+                            (long long)a->nnz, (long long)fbytes,
+                            (long long)gm_op4_dense_cap(fbytes),
+                            GM_OP4_DENSE_PER_BYTE);
             break;
         }
         gm_op4_dense *g = realloc(*dm, ((size_t)*ndm + 1) * sizeof *g);

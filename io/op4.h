@@ -67,13 +67,35 @@ typedef struct gm_op4_dense {
 /* Largest matrix gm_op4_read_dense takes: 1.5e9 values, 12 GB. */
 #define GM_OP4_DENSE_MAX_VALUES 1500000000LL
 
+/* A dense read allocates the header's nrow x ncol values before it reads
+ * one, so the header's claim is first held against the file: at most
+ * GM_OP4_DENSE_PER_BYTE values for each byte from the matrix's header to
+ * the end of the file (a value the file writes takes 4 to 8 bytes binary,
+ * about 16 text; 64 a byte leaves room for a matrix with 1 value in 512
+ * written, the rest zero rows or empty columns), and never less than
+ * GM_OP4_DENSE_FLOOR values (32 MB), so a small matrix is never refused.
+ * A 100-byte file can thus ask for 32 MB, not the 12 GB of the cap. */
+#define GM_OP4_DENSE_PER_BYTE 64
+#define GM_OP4_DENSE_FLOOR (1LL << 22)
+
+/* The most values a dense read allocates for a matrix whose header has
+ * bytes bytes of file from its start to the end of the file. */
+static inline int64_t gm_op4_dense_cap(int64_t bytes)
+{
+    int64_t cap = bytes > GM_OP4_DENSE_MAX_VALUES / GM_OP4_DENSE_PER_BYTE
+                      ? GM_OP4_DENSE_MAX_VALUES
+                      : bytes * GM_OP4_DENSE_PER_BYTE;
+    return cap < GM_OP4_DENSE_FLOOR ? GM_OP4_DENSE_FLOOR : cap;
+}
+
 /* Read every real matrix of the OP4 file at path dense, for the output
  * transformation matrices of a Craig-Bampton model (io/cbread.c): a
  * binary file's value runs are decoded (long little-endian double runs
  * pread(2)) straight into the dense array, no CSC and no row indices; a
  * text file goes through the CSC reader and is made dense.  The checks,
  * errors and messages are gm_op4_read's (each bad value with its byte
- * offset), plus GMSS_E_LIMIT above GM_OP4_DENSE_MAX_VALUES.  out receives
+ * offset), plus GMSS_E_LIMIT above GM_OP4_DENSE_MAX_VALUES and
+ * GMSS_E_FORMAT above gm_op4_dense_cap of the bytes the file has left.  out receives
  * the inventory (tables) and notices but no matrices; *dm (*ndm entries,
  * file order) the matrices; free with gm_op4_dense_free.  On failure out
  * and *dm are freed and empty. */

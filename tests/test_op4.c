@@ -683,6 +683,91 @@ static void test_inventory_only(void)
     gm_file_free(&f);
 }
 
+/* A dense read allocates the header's nrow x ncol before any value: the
+ * claim is held against the file (gm_op4_dense_cap, op4.h).  The hand
+ * binary file of test_hand_binary (108 bytes) with its header made to claim
+ * 100000 x 10000 (1e9 values, 8 GB; under GM_OP4_DENSE_MAX_VALUES) and a
+ * closing record to match: refused, naming the claim and the bytes, before
+ * the allocation (the old reader allocated 8 GB and returned a matrix of
+ * zeros with 3 values).  The same file claiming 1000 x 1000 (under the
+ * floor) reads, its 3 values in place.  The text route: a 3-line file
+ * claiming 200000 x 2000 likewise. */
+static void test_dense_claims(void)
+{
+    unsigned char buf[128];
+    size_t n = 0;
+#define W32(v) (gm_put_u32(buf + n, (uint32_t)(v), 1), n += 4)
+#define F32(x)                                                              \
+    do {                                                                    \
+        float f_ = (x);                                                     \
+        uint32_t u_;                                                        \
+        memcpy(&u_, &f_, 4);                                                \
+        W32(u_);                                                            \
+    } while (0)
+    W32(24); W32(10000); W32(100000); W32(2); W32(1);
+    memcpy(buf + n, "HUGE    ", 8); n += 8;
+    W32(24);
+    W32(20); W32(1); W32(1); W32(2); F32(1.0f); F32(2.0f); W32(20);
+    W32(16); W32(2); W32(2); W32(1); F32(3.0f); W32(16);
+    W32(16); W32(10001); W32(1); W32(1); F32(1.0f); W32(16);
+#undef W32
+#undef F32
+    char path[128];
+    path_in(path, sizeof path, "hand.bin");
+    write_bytes(path, buf, n);
+    gm_file f;
+    gm_err e;
+    gm_err_clear(&e);
+    gm_op4_dense *dm = NULL;
+    int32_t ndm = 0;
+    int st = gm_op4_read_dense(path, NULL, &f, &dm, &ndm, &e);
+    CHECK(st == GMSS_E_FORMAT && strstr(e.msg, "100000 x 10000")
+              && strstr(e.msg, "108 bytes") && strstr(e.msg, "byte offset 0")
+              && !dm && ndm == 0,
+          "dense read: a 108-byte file claiming 1e9 values refused before "
+          "the allocation (rc %d: %s)", st, e.msg);
+    gm_file_free(&f);
+    st = gm_op4_read(path, NULL, &f, &e);
+    CHECK(st == GMSS_OK && f.nmatrix == 1 && f.matrix[0].nnz == 3,
+          "the CSC read of the same file (allocates by content) reads its "
+          "3 values (rc %d: %s)", st, e.msg);
+    gm_file_free(&f);
+
+    gm_put_u32(buf + 4, 1000, 1);
+    gm_put_u32(buf + 8, 1000, 1);
+    gm_put_u32(buf + 88, 1001, 1);
+    write_bytes(path, buf, n);
+    gm_err_clear(&e);
+    st = gm_op4_read_dense(path, NULL, &f, &dm, &ndm, &e);
+    CHECK(st == GMSS_OK && ndm == 1 && dm[0].nrow == 1000
+              && dm[0].ncol == 1000 && dm[0].val[0] == 1.0
+              && dm[0].val[1] == 2.0 && dm[0].val[1001] == 3.0
+              && dm[0].val[2] == 0.0,
+          "dense read: the same file claiming 1000 x 1000 (under the "
+          "floor of %lld values) reads, values in place (rc %d: %s)",
+          (long long)GM_OP4_DENSE_FLOOR, st, e.msg);
+    gm_op4_dense_free(dm, ndm);
+    dm = NULL;
+    ndm = 0;
+    gm_file_free(&f);
+
+    const char *txt =
+        "    2000  200000       2       2TXT     1P,5D16.9\n"
+        "       1       1       1\n"
+        " 1.000000000D+00\n"
+        "    2001       1       1\n"
+        " 1.000000000D+00\n";
+    path_in(path, sizeof path, "hand.op4");
+    write_bytes(path, txt, strlen(txt));
+    gm_err_clear(&e);
+    st = gm_op4_read_dense(path, NULL, &f, &dm, &ndm, &e);
+    CHECK(st == GMSS_E_FORMAT && strstr(e.msg, "200000 x 2000")
+              && strstr(e.msg, "bytes") && !dm && ndm == 0,
+          "dense read of a text file: 4e8 values from a %zu-byte file "
+          "refused (rc %d: %s)", strlen(txt), st, e.msg);
+    gm_file_free(&f);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "/tmp/gmss_op4_XXXXXX");
@@ -693,6 +778,7 @@ int main(void)
     test_short_lines();
     test_short_values();
     test_hand_binary();
+    test_dense_claims();
     test_word8_extremes();
     test_bad_text();
     test_inventory_only();

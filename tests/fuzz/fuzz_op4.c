@@ -15,7 +15,9 @@
  *    overflows of `row + nv - 1` and `L - 1` of issue 21).
  *
  * Either way the file goes through the sniffer and gm_op4_read with
- * everything requested, and once more asking for eigenvalues only.  The
+ * everything requested, and once more asking for eigenvalues only, and
+ * through gm_op4_read_dense (session 12), whose matrices must equal the
+ * CSC read's entry for entry when both succeed.  The
  * harness aborts on a failure without a message and on a success whose
  * matrices are not well-formed CSC (column pointers from 0 to nnz, never
  * decreasing; every row index inside the matrix): gmss_matrix_csc hands
@@ -103,6 +105,56 @@ static void check_csc(const gm_file *f)
     }
 }
 
+/* The dense route (gm_op4_read_dense, what io/cbread.c reads OTMs with)
+ * against the CSC read of the same file: when both succeed, the same real
+ * matrices with the same values, entry for entry (zeros where the CSC
+ * matrix has no entry).  The CSC read f is the one with everything asked
+ * for. */
+static void check_dense(const char *path, const gm_file *csc, int csc_rc)
+{
+    gm_file f;
+    gm_err e;
+    gm_err_clear(&e);
+    gm_op4_dense *dm = NULL;
+    int32_t ndm = 0;
+    int rc = gm_op4_read_dense(path, NULL, &f, &dm, &ndm, &e);
+    fuzz_check_read(rc, &e);
+    if (rc == GMSS_OK) {
+        if (f.nmatrix != 0)
+            abort(); /* the matrices go to dm only */
+        for (int32_t k = 0; k < ndm; k++)
+            if (!dm[k].val || dm[k].nrow < 0 || dm[k].ncol < 0)
+                abort();
+    }
+    if (rc == GMSS_OK && csc_rc == GMSS_OK) {
+        if (ndm != csc->nmatrix)
+            abort();
+        for (int32_t k = 0; k < ndm; k++) {
+            const gm_matrix *a = &csc->matrix[k];
+            const gm_op4_dense *d = &dm[k];
+            if (a->nrow != d->nrow || a->ncol != d->ncol
+                || strcmp(a->name, d->name) != 0)
+                abort();
+            size_t nv = (size_t)d->nrow * (size_t)d->ncol, got = 0;
+            for (int32_t j = 0; j < a->ncol; j++)
+                for (int64_t q = a->colptr[j]; q < a->colptr[j + 1]; q++) {
+                    if (d->val[(size_t)j * (size_t)d->nrow
+                               + (size_t)a->rowind[q]] != a->val[q])
+                        abort();
+                    got++;
+                }
+            size_t nz = 0;
+            for (size_t i = 0; i < nv; i++)
+                nz += d->val[i] != 0.0;
+            if (nz > got)
+                abort(); /* a value the CSC read does not have */
+        }
+    }
+    gm_op4_dense_free(dm, ndm);
+    if (rc == GMSS_OK)
+        gm_file_free(&f);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char path[64];
@@ -133,6 +185,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fuzz_check_read(rc, &e);
         if (rc == GMSS_OK)
             check_csc(&f);
+        if (pass == 0)
+            check_dense(path, &f, rc);
         gm_file_free(&f);
     }
     close(fd);
