@@ -291,6 +291,7 @@ typedef struct ow {
     int skip;                /* skip_unsupported */
     int allow_no_bound;      /* result sets: NaN allowed where no bound */
     gm_log log;
+    int fit_noted;           /* the "title shortened" notice given */
 } ow;
 
 static void ow_raw(ow *w, const void *p, size_t n)
@@ -500,6 +501,43 @@ typedef struct ow_hdr {
     const char *title, *subtitle, *label;
 } ow_hdr;
 
+/* TITLE, SUBTITLE and LABEL are 128 characters each in the header, but
+ * MSC Nastran writes the case control's text only in the first columns and
+ * uses the rest: SUBTITLE columns 68-99 hold "ADAPTIVITY INDEX=" and
+ * 100-128 "SUPERELEMENT n", LABEL columns 66-128 the subcase text
+ * ("SUBCASE n").  pyNastran (op2_common.py _read_title_helper /
+ * read_title_helper) reads them that way and refuses a file whose
+ * SUBTITLE has other text in columns 68+ or whose LABEL has more than 55
+ * characters from column 66.  The writer keeps each text within MSC's
+ * columns; a longer text is cut, its last three kept characters replaced
+ * by "...", and a notice says so (the HDF5, punch and report keep the
+ * whole text; doc/formats-writers.md). */
+#define OW_TITLE_CHARS    128
+#define OW_SUBTITLE_CHARS 67
+#define OW_LABEL_CHARS    65
+
+/* src (NULL = empty) into t[129], blank-padded to 128 characters, its text
+ * at most width characters (cut with "..." when longer): 1 when cut. */
+static int ow_fit(char t[129], const char *src, int width)
+{
+    const char *s = src ? src : "";
+    size_t n = strlen(s);
+    int cut = n > (size_t)width;
+    snprintf(t, 129, "%-128.128s", "");
+    if (!cut) {
+        memcpy(t, s, n);
+        return 0;
+    }
+    size_t k = (size_t)width - 3;
+    while (k > 0 && ((unsigned char)s[k] & 0xC0) == 0x80)
+        k--; /* not inside a UTF-8 character */
+    while (k > 0 && s[k - 1] == ' ')
+        k--; /* no blank before the dots */
+    memcpy(t, s, k);
+    memcpy(t + k, "...", 3);
+    return 1;
+}
+
 /* The 146-word results header record (words 1-based): 1 approach code,
  * 2 table code, 3 element type, 4 subcase, 5 mode / load set, 6 eigenvalue,
  * 7 mode cycle, 9 format code (1 real), 10 num_wide, 11 s_code, 51-82
@@ -521,12 +559,22 @@ static void ow_results_header(ow *w, const ow_hdr *h)
     for (int i = 11; i < 50; i++)
         ow_i(w, 0);        /* 13 acoustic flag, 23 thermal: 0 */
     char t[129];
-    snprintf(t, sizeof t, "%-128.128s", h->title ? h->title : "");
+    int cut = ow_fit(t, h->title, OW_TITLE_CHARS);
     ow_text(w, t, 32);
-    snprintf(t, sizeof t, "%-128.128s", h->subtitle ? h->subtitle : "");
+    cut |= ow_fit(t, h->subtitle, OW_SUBTITLE_CHARS) << 1;
     ow_text(w, t, 32);
-    snprintf(t, sizeof t, "%-128.128s", h->label ? h->label : "");
+    cut |= ow_fit(t, h->label, OW_LABEL_CHARS) << 2;
     ow_text(w, t, 32);
+    if (cut && !w->fit_noted) { /* one notice a file */
+        w->fit_noted = 1;
+        gm_logf(&w->log, GMSS_LOG_NOTICE, "write %s: subcase %lld (the "
+                "first):%s%s%s shortened to the columns MSC's OP2 uses "
+                "(TITLE %d, SUBTITLE %d, LABEL %d characters; '...' marks "
+                "the cut)", w->path, (long long)h->subcase,
+                cut & 1 ? " TITLE" : "", cut & 2 ? " SUBTITLE" : "",
+                cut & 4 ? " LABEL" : "", OW_TITLE_CHARS, OW_SUBTITLE_CHARS,
+                OW_LABEL_CHARS);
+    }
 }
 
 /* GEOM1 with one GRID record: key 4501 45 1, then id cp x1 x2 x3 cd ps
@@ -736,6 +784,7 @@ static int ow_open(ow *w, gm_outfile *of, const char *path,
     memcpy(w->date, o->date, sizeof w->date);
     w->skip = o->skip_unsupported;
     w->log = o->log;
+    w->fit_noted = 0;
     if (o->word_bytes != 4 && o->word_bytes != 8)
         return gm_err_set(e, GMSS_E_ARG, "write %s: word_bytes %d (4 or 8)",
                           path, o->word_bytes);

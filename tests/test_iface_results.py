@@ -56,6 +56,75 @@ def skip(what, why):
     print(f"ok {n_test} - {what} # SKIP {why}")
 
 
+# MSC's OP2 header columns (io/op2_write.c OW_*_CHARS): pyNastran reads
+# SUBTITLE columns 68.. as "ADAPTIVITY INDEX=" / "SUPERELEMENT n" and LABEL
+# columns 66.. as the subcase text
+OP2_COLS = {"title": 128, "subtitle": 67, "label": 65}
+
+
+def op2_cut(text, width):
+    """text as the OP2 writer must store it: whole when it fits, else its
+    first width - 3 characters (trailing blanks dropped) and '...'"""
+    if len(text) <= width:
+        return text
+    return text[:width - 3].rstrip() + "..."
+
+
+def demo_titles(d, pn):
+    """session 12: the demo's default sample job has subtitles longer than
+    67 characters ("BOUND thrust: SRS-COUPLED / LV RSS / SC RSS / TUNING
+    NONE / UNITS NOT STATED"); pyNastran refused its OP2.  Now the OP2
+    holds them cut to MSC's columns, the HDF5 whole."""
+    import h5py
+    with h5py.File(os.path.join(d, "gmss_sample.h5"), "r") as h:
+        rs = h["/GMSS/RESULT_SETS"]
+        full = {int(sc): {k: rs[k.upper()][i].decode().rstrip()
+                          for k in OP2_COLS}
+                for i, sc in enumerate(rs["SUBCASE"])}
+    longest = max(len(v["subtitle"]) for v in full.values())
+    check(longest > OP2_COLS["subtitle"],
+          f"HDF5: the demo's subtitles are whole (longest {longest} "
+          f"characters, more than the OP2's {OP2_COLS['subtitle']})")
+    if not pn:
+        skip("pyNastran reads the demo's OP2", "pyNastran absent")
+        return
+    code = (
+        "import sys, json, numpy as np\n"
+        "from pyNastran.op2.op2 import read_op2\n"
+        "m = read_op2(sys.argv[1], debug=None, log=None)\n"
+        "out = {}\n"
+        "for sc, res in m.spc_forces.items():\n"
+        "    sc = sc if np.ndim(sc) == 0 else sc[0]\n"
+        "    out[int(sc)] = {'title': res.title, 'subtitle': res.subtitle,\n"
+        "                    'label': res.label}\n"
+        "print(json.dumps(out))\n")
+    env = dict(os.environ)
+    env["PYTHONPATH"] = pn
+    env.pop("LD_PRELOAD", None)
+    p = subprocess.run(["/usr/bin/python3", "-c", code,
+                        os.path.join(d, "gmss_sample.op2")],
+                       capture_output=True, text=True, env=env)
+    if p.returncode != 0 and "No module named" in p.stderr:
+        skip("pyNastran reads the demo's OP2", "pyNastran not importable")
+        return
+    import json
+    try:
+        got = {int(k): v for k, v in json.loads(p.stdout).items()}
+    except ValueError:
+        got = {}
+    check(p.returncode == 0 and set(got) == set(full),
+          f"pyNastran reads the demo's default OP2 (long subtitles): "
+          f"{len(got)} of {len(full)} bound cases (exit {p.returncode}: "
+          f"{p.stderr[-300:]!r})".replace("\n", " "))
+    bad = [(sc, k, got[sc][k], full[sc][k]) for sc in got if sc in full
+           for k in OP2_COLS
+           if got[sc][k] != op2_cut(full[sc][k], OP2_COLS[k])]
+    check(got and not bad,
+          f"pyNastran: every case's title, subtitle and label = the HDF5's "
+          f"cut to MSC's columns (title 128, subtitle 67, label 65, '...' "
+          f"at a cut){': ' + repr(bad[:2]) if bad else ''}")
+
+
 def main():
     try:
         import h5py
@@ -70,11 +139,13 @@ def main():
               f"{r.stderr[-300:]!r})")
         if r.returncode:
             return 1
-        # pyNastran reads OP2 subtitle characters 68.. as MSC's "ADAPTIVITY
-        # INDEX=" and refuses any other text there; the sample's subtitles
-        # ("BOUND thrust: SRS-COUPLED / LV RSS / SC RSS / TUNING NONE /
-        # UNITS NOT STATED") are longer, so this job keeps them short: paper
-        # form only, units SI (same interface force rows otherwise)
+        pn = os.environ.get("GMSS_PYNASTRAN") or (
+            "/tmp/pynastran:/tmp/cpylog" if os.path.isdir("/tmp/pynastran")
+            else "")
+        demo_titles(d, pn)
+        # the run below keeps the subtitles short (paper form only, units
+        # SI; same interface force rows otherwise) so that its OP2 read
+        # by pyNastran also held them whole before session 12
         ini = os.path.join(d, "sample.ini")
         with open(ini) as f:
             txt = f.read()
@@ -124,9 +195,6 @@ def main():
               f"punch (gmss reader): $SPCF of every bound case at grid 116 "
               f"= the HDF5 values within {PUNCH_REL:g} (worst {worst:.2g})")
 
-        pn = os.environ.get("GMSS_PYNASTRAN") or (
-            "/tmp/pynastran:/tmp/cpylog" if os.path.isdir("/tmp/pynastran")
-            else "")
         if not pn:
             skip("pyNastran reads the OQG1", "pyNastran absent")
         else:
