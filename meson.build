@@ -240,7 +240,8 @@ endif
 # gmss_run_job on the sample (tests/test_stages.c; doc/stages.md).
 if fs.exists('tests/test_stages.c')
   stages_exe = executable('test_stages', files('tests/test_stages.c'),
-    include_directories : inc, dependencies : deps, link_with : libgmss)
+    include_directories : inc, dependencies : deps + [jansson_dep],
+    link_with : libgmss)
   test('stages', stages_exe, env : test_env, protocol : 'tap',
     timeout : 300, priority : 9, workdir : meson.project_build_root())
 endif

@@ -1992,6 +1992,7 @@ static const gmss_api api_ = {
     .spacecraft_elem_info = gmss_spacecraft_elem_info,
     .spacecraft_elem_component = gmss_spacecraft_elem_component,
     .spacecraft_elem_copy = gmss_spacecraft_elem_copy,
+    .verification_floors_copy = gmss_verification_floors_copy,
 };
 
 GMSS_API const gmss_api *gmss_plugin_entry(void) { return &api_; }

@@ -91,6 +91,10 @@ struct gmss_bounds {
     gm_bound_diag diag;
     double *iface;
     int niface, ni, icomp[6];
+    double *resp_Y;  /* [resp_p] the response floor's envelope of every
+                        verify output row (run_bound.c), NULL without one:
+                        gmss_verify flags the bounds it set */
+    size_t resp_p;
     /* what gmss_verify integrates again: the inputs (references) and the
        options the bound ran with */
     gmss_accels *a;
@@ -111,6 +115,9 @@ struct gmss_verification {
     int32_t *kind, *id, *sub, *blk, *comp; /* [nrow] row labels */
     double *qs_ratio;      /* [ncase][S] */
     double *bound, *ratio; /* [ncase][nrow] */
+    int32_t *by_resp;      /* [ncase][nrow] 1: the bound is the response
+                              floor (>= 1 x the peak by construction) */
+    int32_t *by_massive;   /* [ncase][S] 1: Q_s is the massive-mode floor */
 };
 
 /* ---- helpers ------------------------------------------------------------------ */
@@ -1413,6 +1420,7 @@ GMSS_API void gmss_bounds_destroy(gmss_bounds *b)
         gm_results_free(&b->res);
         bound_diag_free(&b->diag);
         free(b->iface);
+        free(b->resp_Y);
         free(b->opts.text);
         gmss_accels_destroy(b->a);
         gmss_spacecraft_destroy(b->sc);
@@ -1463,6 +1471,9 @@ GMSS_API gmss_status gmss_bound(gmss_session *s, const gmss_accels *a,
         bd->niface = st->niface;
         bd->ni = st->ni;
         memcpy(bd->icomp, st->icomp, sizeof bd->icomp);
+        bd->resp_Y = st->resp_Y; /* kept for gmss_verify's flags */
+        bd->resp_p = st->resp_Y ? st->resp_p : 0;
+        st->resp_Y = NULL;
         memset(&st->res, 0, sizeof st->res);
         memset(&st->diag, 0, sizeof st->diag);
         st->iface = NULL;
@@ -1741,6 +1752,8 @@ static void verification_free(gmss_verification *v)
     free(v->qs_ratio);
     free(v->bound);
     free(v->ratio);
+    free(v->by_resp);
+    free(v->by_massive);
     gmss_bounds_destroy(v->b);
     free(v);
 }
@@ -1749,6 +1762,38 @@ GMSS_API void gmss_verification_destroy(gmss_verification *v)
 {
     if (v && ref_drop(&v->ref))
         verification_free(v);
+}
+
+/* Which bounds are a floor of this same coupled transient (session 12):
+ * a row whose bound is at or below the response floor's envelope
+ * (resp_Y, run_bound.c resp_apply raised it to that envelope), a mode whose
+ * Q_s is at or below the massive-mode floor (diag.Q_massive): their ratios
+ * are >= 1 by construction, no independent check.  The tests are
+ * run_verify.c's (verify_case_items, verify_qs), which count the same
+ * items into the job's JSON (set_by_response_floor, set_by_massive_floor)
+ * over the rows it compares. */
+static int verification_floors(gmss_verification *v, gm_err *e)
+{
+    size_t nr = v->nrow, nc = (size_t)v->ncase, S = (size_t)v->S;
+    const gmss_bounds *bd = v->b;
+    v->by_resp = gm_calloc_array(nr * nc > 0 ? nr * nc : 1, sizeof *v->by_resp);
+    v->by_massive = gm_calloc_array(S * nc > 0 ? S * nc : 1,
+                                    sizeof *v->by_massive);
+    if (!v->by_resp || !v->by_massive)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    if (bd->resp_Y && bd->resp_p != nr)
+        return gm_err_set(e, GMSS_E_INTERNAL, "gmss_verify: the response "
+                          "floor of the bound has %zu rows, the "
+                          "verification %zu", bd->resp_p, nr);
+    for (size_t k = 0; k < nc; k++) {
+        const double *bo = v->bound + k * nr;
+        for (size_t j = 0; bd->resp_Y && j < nr; j++)
+            v->by_resp[k * nr + j] = isfinite(bo[j]) && bo[j] <= bd->resp_Y[j];
+        const double *Qm = bd->diag.Q_massive, *Qs = bd->diag.cd[k].Q_s;
+        for (size_t q = 0; Qm && q < S; q++)
+            v->by_massive[k * S + q] = Qs[q] <= Qm[q];
+    }
+    return GMSS_OK;
 }
 
 /* The labels of the output rows of run_verify_transient (verify_maps'
@@ -1857,7 +1902,7 @@ static int verification_rows(gmss_verification *v, const run_state *st,
             ra[j] = isfinite(bo[j]) && v->peak[j] > 0 ? bo[j] / v->peak[j]
                                                       : NAN;
     }
-    return GMSS_OK;
+    return verification_floors(v, e);
 }
 
 GMSS_API gmss_status gmss_verify(gmss_session *s, const gmss_bounds *b,
@@ -2037,6 +2082,32 @@ GMSS_API gmss_status gmss_verification_rows_case_copy(
         memcpy(bound, v->bound + k * n, n * sizeof *bound);
     if (ratio && n)
         memcpy(ratio, v->ratio + k * n, n * sizeof *ratio);
+    return GMSS_OK;
+}
+
+GMSS_API gmss_status gmss_verification_floors_copy(
+    const gmss_verification *v, size_t k, size_t row_cap,
+    int32_t *by_response_floor, size_t mode_cap, int32_t *by_massive_floor)
+{
+    static const char fn[] = "gmss_verification_floors_copy";
+    if (!v)
+        return stg_fail(GMSS_E_ARG, "%s: NULL verification", fn);
+    if (k >= (size_t)v->ncase)
+        return stg_fail(GMSS_E_ARG, "%s: case %zu of %d (0-based)", fn, k,
+                        v->ncase);
+    size_t n = v->nrow, S = (size_t)v->S;
+    if (by_response_floor && row_cap < n)
+        return stg_fail(GMSS_E_ARG, "%s: by_response_floor needs %zu "
+                        "entries, capacity %zu", fn, n, row_cap);
+    if (by_massive_floor && mode_cap < S)
+        return stg_fail(GMSS_E_ARG, "%s: by_massive_floor needs %zu "
+                        "entries, capacity %zu", fn, S, mode_cap);
+    if (by_response_floor && n)
+        memcpy(by_response_floor, v->by_resp + k * n,
+               n * sizeof *by_response_floor);
+    if (by_massive_floor && S)
+        memcpy(by_massive_floor, v->by_massive + k * S,
+               S * sizeof *by_massive_floor);
     return GMSS_OK;
 }
 

@@ -11,6 +11,7 @@
 #include "gmss.h"
 
 #include <hdf5.h>
+#include <jansson.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -1007,6 +1008,201 @@ static void stage_audit_job(gmss_session *s, const char *dir,
         fclose(in);
 }
 
+/* ---- session 12: which verify ratios are >= 1 by construction ----------
+ * gmss_verification_floors_copy flags the bounds that are a floor of the
+ * same coupled transient gmss_verify integrates (the response floor's
+ * envelope, the massive-mode floor's Q_s).  The seed job with
+ * response_floor = on, run with its verification: the run summary's
+ * set_by_response_floor (members, displacements, accelerations, interface
+ * force) and set_by_massive_floor of every case are the flags summed here
+ * over the rows gmss verify compares, selected by this test from the
+ * verification's own peaks and bounds: a finite bound and a peak above
+ * 1e-9 of the largest of its block and component (grid: kind and
+ * component; interface: forces, moments), and for Q_s the modes the
+ * transient moves whose mass share max_i m_si^2 / M_ii(i,i) is at least
+ * 0.5 % (from the spacecraft's m_si and M_ii, gmss_spacecraft_copy).
+ * Before session 12 a host had no way to tell them apart. */
+#define FLOORS_NEGLIGIBLE 1e-9 /* run_verify.c VERIFY_NEGLIGIBLE */
+#define FLOORS_MASS_FRAC 0.005 /* run_verify.c VERIFY_MASS_FRAC */
+
+static json_int_t js_count(json_t *jcase, const char *kind, const char *key)
+{
+    json_t *o = json_object_get(jcase, kind);
+    json_t *n = o ? json_object_get(o, key) : NULL;
+    return json_is_integer(n) ? json_integer_value(n) : -1;
+}
+
+static void floors_job(gmss_session *s, const char *dir, const char *job)
+{
+    char job2[700], line[1024];
+    snprintf(job2, sizeof job2, "%s/sample_rf.ini", dir);
+    FILE *in = fopen(job, "r"), *out = fopen(job2, "w");
+    int swapped = 0;
+    while (in && out && fgets(line, sizeof line, in)) {
+        if (strncmp(line, "response_floor = off", 20) == 0) {
+            fputs("response_floor = on\n", out);
+            swapped++;
+        } else
+            fputs(line, out);
+    }
+    if (in)
+        fclose(in);
+    if (out)
+        fclose(out);
+    CHECK(swapped == 1, "floors: the seed job with response_floor = on");
+    if (swapped != 1)
+        return;
+    const char *sum = NULL;
+    gmss_session_set_param(s, GMSS_PARAM_VERIFY, 1);
+    gmss_status st = gmss_run_job(s, job2, &sum);
+    gmss_session_set_param(s, GMSS_PARAM_VERIFY, 0);
+    json_error_t je;
+    json_t *js = st == GMSS_OK && sum ? json_loads(sum, 0, &je) : NULL;
+    json_t *jcases = json_object_get(
+        json_object_get(json_array_get(json_object_get(js, "events"), 0),
+                        "verify"),
+        "cases");
+    CHECK(st == GMSS_OK && json_array_size(jcases) == 4,
+          "floors: the job ran with its verification, %zu cases in the "
+          "summary (%s)", json_array_size(jcases), gmss_last_error());
+    gmss_lvmodes *lv = NULL;
+    gmss_spacecraft *sc = NULL;
+    gmss_history *h = NULL;
+    gmss_recovery *rec = NULL;
+    gmss_accels *acc = NULL;
+    gmss_bounds *b = NULL;
+    gmss_verification *v = NULL;
+    gmss_options *o = sample_options();
+    set_opt(o, "bounds", "response_floor", "on");
+    CHECK_CALL(gst_ = gmss_lvmodes_from_job(s, job2, &lv),
+               gst_ == GMSS_OK &&
+                   gmss_spacecraft_from_job(s, job2, &sc) == GMSS_OK &&
+                   gmss_history_from_job(s, job2, 0, &h) == GMSS_OK &&
+                   gmss_recover(s, lv, o, &rec) == GMSS_OK &&
+                   gmss_accelerations(s, rec, h, o, &acc) == GMSS_OK &&
+                   gmss_bound(s, acc, sc, o, &b) == GMSS_OK &&
+                   gmss_verify(s, b, &v) == GMSS_OK,
+               "floors: the stages on the job's objects, response floor "
+               "on, and their verification (%s)", gmss_last_error());
+    size_t S = 0, nr = 0, nc = 0;
+    if (v)
+        gmss_verification_info(v, &S, &nr, &nc);
+    int32_t *kind = malloc((nr + 1) * sizeof *kind),
+            *fr = malloc((nr + 1) * sizeof *fr),
+            *fm = malloc((S + 1) * sizeof *fm);
+    double *peak = malloc((nr + 1) * sizeof *peak),
+           *bound = malloc((nr + 1) * sizeof *bound),
+           *gmax = malloc((nr + 1) * sizeof *gmax),
+           *pq = malloc((S + 1) * sizeof *pq), *om = malloc((S + 1) * 8),
+           *xi = malloc((S + 1) * 8), *msi = malloc((6 * S + 1) * 8), Mii[36];
+    const char **et = malloc((nr + 1) * sizeof *et),
+               **cn = malloc((nr + 1) * sizeof *cn);
+    int ok = v && nc == 4 && nr > 100 && jcases && kind && fr && fm && peak
+             && bound && gmax && pq && om && xi && msi && et && cn
+             && gmss_verification_rows_copy(v, nr, kind, NULL, NULL, peak)
+                    == GMSS_OK
+             && gmss_verification_peaks_copy(v, S, pq, NULL) == GMSS_OK
+             && gmss_spacecraft_copy(sc, 6 * S, om, xi, msi, Mii) == GMSS_OK;
+    for (size_t j = 0; ok && j < nr; j++)
+        ok = gmss_verification_row_label(v, j, &et[j], &cn[j]) == GMSS_OK;
+    /* the largest peak of every row's group (member: type and component;
+       grid: kind and component; interface: forces or moments) */
+    for (size_t j = 0; ok && j < nr; j++) {
+        gmax[j] = 0;
+        for (size_t i = 0; i < nr; i++) {
+            int same = kind[i] == kind[j];
+            if (same && kind[j] == GMSS_ITEM_INTERFACE_FORCE)
+                same = (cn[i][0] == 'R') == (cn[j][0] == 'R');
+            else if (same)
+                same = strcmp(et[i], et[j]) == 0 && strcmp(cn[i], cn[j]) == 0;
+            if (same)
+                gmax[j] = fmax(gmax[j], peak[i]);
+        }
+    }
+    static const char *const kname[5] = {"", "members", "displacements",
+                                         "accelerations", "interface_force"};
+    int bad = 0, nflag = 0, nmflag = 0;
+    long jresp = 0, jmass = 0; /* the summary's counts, all cases */
+    char why[400] = "";
+    for (size_t k = 0; ok && k < nc; k++) {
+        CHECK_CALL(gst_ = gmss_verification_floors_copy(v, k, nr, fr, S, fm),
+                   gst_ == GMSS_OK, "floors_copy case %zu", k + 1);
+        gmss_verification_rows_case_copy(v, k, nr, bound, NULL);
+        int cnt[5] = {0, 0, 0, 0, 0};
+        for (size_t j = 0; j < nr; j++) {
+            nflag += fr[j];
+            if (isfinite(bound[j]) && peak[j] > FLOORS_NEGLIGIBLE * gmax[j]
+                && kind[j] >= 1 && kind[j] <= 4)
+                cnt[kind[j]] += fr[j];
+        }
+        json_t *jc = json_array_get(jcases, k);
+        for (int q = 1; q <= 4; q++) {
+            json_int_t want = js_count(jc, kname[q], "set_by_response_floor");
+            jresp += (long)want;
+            if (want != cnt[q]) {
+                bad++;
+                snprintf(why, sizeof why, "case %zu %s: %d flagged, the "
+                         "summary %lld", k + 1, kname[q], cnt[q],
+                         (long long)want);
+            }
+        }
+        int cm = 0;
+        for (size_t q = 0; q < S; q++) {
+            double share = 0;
+            for (int i = 0; i < 6; i++)
+                if (Mii[i * 6 + i] > 0)
+                    share = fmax(share, msi[q * 6 + i] * msi[q * 6 + i]
+                                            / Mii[i * 6 + i]);
+            nmflag += fm[q];
+            cm += fm[q] && pq[q] > 0 && share >= FLOORS_MASS_FRAC;
+        }
+        json_int_t want = js_count(jc, "q_s_massive", "set_by_massive_floor");
+        jmass += (long)want;
+        if (want != cm) {
+            bad++;
+            snprintf(why, sizeof why, "case %zu q_s: %d flagged, the "
+                     "summary %lld", k + 1, cm, (long long)want);
+        }
+    }
+    CHECK(ok && bad == 0 && jresp > 0 && jmass > 0,
+          "floors: response-floor flags (%d rows over the cases) and "
+          "massive-floor flags (%d modes), summed over the compared rows "
+          "and modes, equal the summary's set_by_response_floor (%ld over "
+          "the cases and kinds) and set_by_massive_floor (%ld) of every "
+          "case and kind %s", nflag, nmflag, jresp, jmass, why);
+    if (v) {
+        CHECK_CALL(gst_ = gmss_verification_floors_copy(v, nc, nr, fr, S, fm),
+                   err_is(gst_, GMSS_E_ARG), "floors_copy: case %zu of %zu "
+                   "is GMSS_E_ARG (%s)", nc, nc, gmss_last_error());
+        CHECK_CALL(gst_ = gmss_verification_floors_copy(v, 0, 2, fr, 0, NULL),
+                   err_is(gst_, GMSS_E_ARG)
+                       && strstr(gmss_last_error(), "capacity 2"),
+                   "floors_copy: row capacity 2 is GMSS_E_ARG naming it (%s)",
+                   gmss_last_error());
+    }
+    json_decref(js);
+    free(kind);
+    free(fr);
+    free(fm);
+    free(peak);
+    free(bound);
+    free(gmax);
+    free(pq);
+    free(om);
+    free(xi);
+    free(msi);
+    free(et);
+    free(cn);
+    gmss_verification_destroy(v);
+    gmss_bounds_destroy(b);
+    gmss_accels_destroy(acc);
+    gmss_recovery_destroy(rec);
+    gmss_history_destroy(h);
+    gmss_spacecraft_destroy(sc);
+    gmss_lvmodes_destroy(lv);
+    gmss_options_destroy(o);
+}
+
 int main(void) {
     const char *root = getenv("GMSS_SOURCE_ROOT");
     if (!root)
@@ -1563,6 +1759,7 @@ int main(void) {
     argument_errors(s, lv, sc, h, rec, acc, b);
     stage_audit(s, lv, sc, h, o, b, sp);
     stage_audit_job(s, dir, job);
+    floors_job(s, dir, job);
 
     gmss_bounds_destroy(b);
     gmss_spectra_destroy(sp);

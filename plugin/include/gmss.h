@@ -1188,6 +1188,21 @@ GMSS_API gmss_status gmss_verification_row_label(const gmss_verification *v,
 GMSS_API gmss_status gmss_verification_rows_case_copy(
     const gmss_verification *v, size_t k, size_t cap, double *bound,
     double *ratio);
+/** Case k: which bounds are a floor made of this same coupled transient,
+    so that their ratio is >= 1 by construction and no independent check
+    (session 12).  by_response_floor[j] (row_cap >= nrow) is 1 when row j's
+    bound is the response floor (`response_floor = on`: the member load,
+    displacement, acceleration or interface force bound is at or below the
+    envelope of the massive-mode floor's coupled transients, doc/bounds.md
+    "Response floor"), else 0 (always 0 without a response floor);
+    by_massive_floor[s] (mode_cap >= S) is 1 when Q_s of mode s is the
+    massive-mode floor (doc/bounds.md "Massive-mode floor").  Either array
+    may be NULL.  Summed over the rows and modes `gmss verify` compares
+    (not negligible; modes of at least 0.5 % mass share), these are the
+    run summary's "set_by_response_floor" and "set_by_massive_floor". */
+GMSS_API gmss_status gmss_verification_floors_copy(
+    const gmss_verification *v, size_t k, size_t row_cap,
+    int32_t *by_response_floor, size_t mode_cap, int32_t *by_massive_floor);
 
 /* ---- plugin entry table ------------------------------------------------- */
 
@@ -1414,6 +1429,10 @@ typedef struct gmss_api {
     gmss_status (*spacecraft_elem_copy)(const gmss_spacecraft *, size_t,
                                         size_t, int32_t *, int32_t *, size_t,
                                         double *);
+    /* session 12 */
+    gmss_status (*verification_floors_copy)(const gmss_verification *,
+                                            size_t, size_t, int32_t *,
+                                            size_t, int32_t *);
 } gmss_api;
 
 /** The entry table (static storage, never NULL). */
