@@ -245,7 +245,7 @@ endif
 if fs.exists('tests/test_stages.c')
   # gmss_fixtures for the OP4 writer of its CB files (fixture_op4)
   stages_exe = executable('test_stages', files('tests/test_stages.c'),
-    include_directories : inc, dependencies : deps,
+    include_directories : inc, dependencies : deps + [jansson_dep],
     link_with : [gmss_fixtures, libgmss])
   test('stages', stages_exe, env : test_env, protocol : 'tap',
     timeout : 300, priority : 9, workdir : meson.project_build_root())
