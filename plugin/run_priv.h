@@ -31,6 +31,7 @@
 #include "csv_write.h"
 #include "detect.h"
 #include "h5run_write.h"
+#include "iface.h"
 #include "modeset.h"
 #include "op2_write.h"
 #include "outfile.h"
@@ -94,6 +95,13 @@ typedef struct run_state {
                                composite modes file (ngrid > 1) */
     double *K_bbd, *K_bbs;
     const double *K0;
+    /* issue 17: the interface force of several grids is bounded as its
+       resultant about the first interface grid if_ref_grid (core/iface.h):
+       T_if (n_i x 6) the interface DOFs' rigid-body motions about it, from
+       the spacecraft file's geometry; have_T_if 0 = none (no interface
+       force bounds) */
+    double T_if[RUN_MAX_NI * 6];
+    int have_T_if, if_ref_grid;
     /* composite */
     int C;
     /* issue 17: C_file modes in the composite file, keep_c[k] the file
@@ -218,6 +226,17 @@ enum { VK_QS = 0, VK_MEMBER = 1, VK_DISP = 2, VK_ACCEL = 3, VK_IFACE = 4,
    bound, its modal part, its residual-mass part */
 #define RUN_IFACE_COLS 20
 enum { RUN_IFACE_BOUND = 2, RUN_IFACE_MODAL = 8, RUN_IFACE_RES = 14 };
+/* issue 17: the interface force items (rows of the run_verify_maps
+   output and components of an iface row): the n_i components with one
+   grid, the 6 resultant components about if_ref_grid with several */
+static inline int run_iface_n(const run_state *st)
+{
+    return st->ngrid > 1 ? 6 : st->ni;
+}
+static inline int run_iface_comp(const run_state *st, int a)
+{
+    return st->ngrid > 1 ? a : st->icomp[a];
+}
 #define VERIFY_NWORST 20
 
 typedef struct vitem {

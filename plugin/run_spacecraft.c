@@ -1283,6 +1283,61 @@ static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
     return spacecraft_finish(st, m, e);
 }
 
+/* issue 17: the rigid-body motions T_if (n_i x 6) of the interface DOFs
+ * about the first interface grid, from the spacecraft modes file's grid
+ * geometry (OP2 GEOM1 / BGPDT, HDF5 GRID), for the resultant interface
+ * force (core/iface.h).  Needs every interface grid in the geometry in the
+ * basic system (cp 0) with its output system basic (cd 0), as the
+ * one-grid geometric phi_R; otherwise no T_if, and the log says which
+ * grid stopped it (the run then has no interface force bounds). */
+static void spacecraft_iface_resultant(run_state *st, const gm_modeset *m)
+{
+    const gm_job *c = st->c;
+    char why[240];
+    why[0] = '\0';
+    double xyz[RUN_MAX_NI * 3];
+    st->have_T_if = 0;
+    st->if_ref_grid = st->dof_grid[0];
+    for (int a = 0; a < st->ni && !why[0]; a++) {
+        const gm_grid *g = NULL;
+        for (int32_t k = 0; k < st->scf.ngrid && !g; k++)
+            if (st->scf.grid[k].id == st->dof_grid[a])
+                g = &st->scf.grid[k];
+        int pi = gm_modeset_point_index(m, st->dof_grid[a]);
+        int cd = pi >= 0 && m->point[pi].cd >= 0 ? m->point[pi].cd
+                 : g                             ? g->cd
+                                                 : 0;
+        if (!g)
+            snprintf(why, sizeof why, "interface grid %d is not in its "
+                     "grid geometry", st->dof_grid[a]);
+        else if (g->cp != 0 || cd != 0 || st->dof_cd[a] > 0)
+            snprintf(why, sizeof why, "interface grid %d uses coordinate "
+                     "systems cp %d / cd %d (%d in %s; only the basic "
+                     "system is supported)", g->id, g->cp, cd,
+                     st->dof_cd[a], c->composite_modes);
+        else
+            memcpy(xyz + 3 * a, g->x, sizeof g->x);
+    }
+    gm_err e2;
+    gm_err_clear(&e2);
+    if (!why[0] && iface_rigid_transform(st->ni, xyz, st->dof_comp,
+                                         xyz /* DOF 0: the first grid */,
+                                         st->T_if, &e2))
+        snprintf(why, sizeof why, "%s", e2.msg);
+    if (why[0]) {
+        gm_logf(st->log, GMSS_LOG_WARNING, "multi-point interface (%d "
+                "grids): no interface force bounds: the resultant about grid "
+                "%d needs the interface grids' positions from %s: %s",
+                st->ngrid, st->if_ref_grid, c->spacecraft_modes, why);
+        return;
+    }
+    st->have_T_if = 1;
+    gm_logf(st->log, GMSS_LOG_INFO, "multi-point interface (%d grids): the "
+            "interface force is bounded as its resultant force and moment "
+            "about grid %d (grid geometry of %s; doc/recovery.md)",
+            st->ngrid, st->if_ref_grid, c->spacecraft_modes);
+}
+
 /* issue 17, a multi-point interface: the grids' output systems against
  * the composite's, the boundary stiffness K_bb.  Modal-table route: K_bb
  * from spacecraft_boundary_stiffness, no truncation data (phi_R at every
@@ -1320,6 +1375,7 @@ static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
     if (km && (s = spacecraft_km(st, m, e)))
         return gm_err_prefix(e, "spacecraft from K and M (method §1, %d "
                              "grids): ", st->ngrid);
+    spacecraft_iface_resultant(st, m);
     if (!st->K_bbs) /* job_check_multipoint requires one or the other */
         return gm_err_set(e, GMSS_E_ARG, "multi-point interface: no "
                           "boundary stiffness of the new spacecraft");
