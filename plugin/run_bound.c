@@ -219,13 +219,18 @@ static int run_iface_bounds(run_state *st, const gm_bound_sc *sc,
     st->niface = n;
     for (int k = 0; k < d->ncase; k++) {
         double *row = p + (size_t)(n - d->ncase + k) * RUN_IFACE_COLS;
-        double Rdd[6], F[6], Fm[6], Fr[6];
+        double Rdd[RUN_MAX_NI], F[6], Fm[6], Fr[6];
         bound_case_rdd(d, o->rdd_rule, k, Rdd);
         gm_bound_opts ok = *o; /* DSC: the duration bound_run used */
         ok.dsc_duration = d->dsc_duration;
-        int s = bound_interface_force(sc, &ok, d->cd[k].cs.sc_rule,
-                                      d->cd[k].Q_s, d->M_res, Rdd, F, Fm, Fr,
-                                      e);
+        /* issue 17: several grids, the resultant about if_ref_grid */
+        int s = st->ngrid > 1
+                    ? iface_resultant_bound(sc, &ok, d->cd[k].cs.sc_rule,
+                                            d->cd[k].Q_s, d->M_res, st->T_if,
+                                            Rdd, F, Fm, Fr, e)
+                    : bound_interface_force(sc, &ok, d->cd[k].cs.sc_rule,
+                                            d->cd[k].Q_s, d->M_res, Rdd, F,
+                                            Fm, Fr, e);
         if (s)
             return gm_err_prefix(e, "bounds (event %s), case %d: ",
                                  st->ev->name, k + 1);
@@ -234,18 +239,23 @@ static int run_iface_bounds(run_state *st, const gm_bound_sc *sc,
         char lb[320];
         size_t nl = 0;
         lb[0] = '\0';
-        for (int a = 0; a < st->ni; a++) {
-            row[RUN_IFACE_BOUND + st->icomp[a]] = F[a];
-            row[RUN_IFACE_MODAL + st->icomp[a]] = Fm[a];
-            row[RUN_IFACE_RES + st->icomp[a]] = Fr[a];
+        for (int a = 0; a < run_iface_n(st); a++) {
+            int q = run_iface_comp(st, a);
+            row[RUN_IFACE_BOUND + q] = F[a];
+            row[RUN_IFACE_MODAL + q] = Fm[a];
+            row[RUN_IFACE_RES + q] = Fr[a];
             if (nl < sizeof lb)
                 nl += (size_t)snprintf(lb + nl, sizeof lb - nl, "%s%s %.4g",
-                                       a ? ", " : "",
-                                       run_comp_names[st->icomp[a]], F[a]);
+                                       a ? ", " : "", run_comp_names[q],
+                                       F[a]);
         }
+        char about[64] = "";
+        if (st->ngrid > 1)
+            snprintf(about, sizeof about, ", resultant about grid %d",
+                     st->if_ref_grid);
         gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s, %s / LV %s / SC "
-                "%s: interface force and moment (modal part + residual mass "
-                "||M_res Rdd_i||): %s", st->ev->name,
+                "%s: interface force and moment%s (modal part + residual "
+                "mass ||M_res Rdd_i||): %s", st->ev->name, about,
                 bound_form_name(d->cd[k].cs.form),
                 bound_comb_name(d->cd[k].cs.lv_rule),
                 bound_comb_name(d->cd[k].cs.sc_rule), lb);
@@ -312,12 +322,12 @@ static void resp_apply(run_state *st, size_t nm, int nr[4])
                 }
             }
         }
-        for (int r = 0; st->ngrid == 1 && st->iface && r < st->niface; r++) {
+        for (int r = 0; st->iface && r < st->niface; r++) {
             double *row = st->iface + (size_t)r * RUN_IFACE_COLS;
             if ((int)row[0] != rs->subcase)
                 continue;
-            for (int a = 0; a < st->ni; a++) {
-                double *v = &row[RUN_IFACE_BOUND + st->icomp[a]];
+            for (int a = 0; a < run_iface_n(st); a++) {
+                double *v = &row[RUN_IFACE_BOUND + run_iface_comp(st, a)];
                 double yy = Y[nm + 2 * ng + (size_t)a];
                 if (isfinite(*v) && yy > *v) {
                     *v = yy;
@@ -381,11 +391,15 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
         if (!s && st->iface && ir >= 0 && ir < st->niface) {
             double *row = st->iface + (size_t)ir * RUN_IFACE_COLS,
                    F[RUN_MAX_NI];
-            for (int a = 0; a < ni; a++)
-                F[a] = row[RUN_IFACE_BOUND + st->icomp[a]];
-            bound_interface_add_static(ni, st->M_ii_i, Rdd0, F);
-            for (int a = 0; a < ni; a++)
-                row[RUN_IFACE_BOUND + st->icomp[a]] = F[a];
+            int nf = run_iface_n(st);
+            for (int a = 0; a < nf; a++)
+                F[a] = row[RUN_IFACE_BOUND + run_iface_comp(st, a)];
+            if (st->ngrid > 1) /* issue 17: the resultant's, T^T M_ii Rdd0 */
+                iface_resultant_add_static(ni, st->M_ii_i, st->T_if, Rdd0, F);
+            else
+                bound_interface_add_static(ni, st->M_ii_i, Rdd0, F);
+            for (int a = 0; a < nf; a++)
+                row[RUN_IFACE_BOUND + run_iface_comp(st, a)] = F[a];
         }
     }
     if (!s) {
@@ -659,13 +673,14 @@ int run_stage_bound(run_state *st, gm_err *e)
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
     /* issue 16: interface force bounds from the dynamic Q_s, before the
        static part adds |q_s0| to Q_s */
-    if (st->ngrid > 1) {
-        /* issue 17: the interface force rows hold T1..R3 of one grid; the
-           force per grid of a redundant interface is not M_ii Rdd_i of a
-           rigid body: not computed, said so */
+    if (st->ngrid > 1 && !st->have_T_if) {
+        /* issue 17: the force per grid of a redundant interface is not
+           M_ii Rdd_i of a rigid body (its K_bb u_b term is not bounded);
+           its resultant needs the grids' positions (run_spacecraft.c
+           spacecraft_iface_resultant said why there are none) */
         gm_logf(st->log, GMSS_LOG_NOTICE, "bounds, event %s: no interface "
-                "force bounds for a multi-point interface (%d grids): not "
-                "computed by this version", st->ev->name, st->ngrid);
+                "force bounds for the multi-point interface (%d grids): no "
+                "grid geometry for its resultant", st->ev->name, st->ngrid);
     } else if ((s = run_iface_bounds(st, &sc, &o, e)))
         return s;
     if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))

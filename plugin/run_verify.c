@@ -87,7 +87,11 @@ void run_vitem_label(const run_state *st, int kind, const vitem *it,
         else
             snprintf(buf, cap, "%s %d %s", er->etype, (int)it->id,
                      er->comp[it->comp]);
-    } else if (kind == VK_IFACE)
+    } else if (kind == VK_IFACE && st->ngrid > 1) /* issue 17 */
+        snprintf(buf, cap, "interface resultant %s %s about grid %d",
+                 it->comp < 3 ? "force" : "moment", run_comp_names[it->comp],
+                 st->if_ref_grid);
+    else if (kind == VK_IFACE)
         snprintf(buf, cap, "interface %s %s", it->comp < 3 ? "force"
                  : "moment", run_comp_names[it->comp]);
     else
@@ -174,8 +178,9 @@ int run_verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
             if (bound_comp_nonlinear(m->elemres[b].comp[c]) == 0)
                 nm += (size_t)m->elemres[b].nitem;
     size_t ng = m && gm_modeset_has_shapes(m) ? (size_t)m->npoint * 6 : 0;
-    /* issue 16: the ni interface force rows last */
-    size_t p = nm + 2 * ng + (size_t)st->ni;
+    /* issue 16: the ni interface force rows last (issue 17: the 6
+       resultant components with several grids) */
+    size_t p = nm + 2 * ng + (size_t)run_iface_n(st);
     *p_out = 0;
     *nmem = nm;
     *Cx = *Ca = NULL;
@@ -263,11 +268,15 @@ int run_verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
     cp.M_ii = st->M_ii_i;
     cp.Psi = st->Psi_i;
     cp.ldpsi = ni;
-    /* issue 17: no interface force bounds for a multi-point interface
-       (run_bound.c): its rows stay 0 and are not compared */
-    int s = st->ngrid > 1 ? GMSS_OK
-                          : gm_tr_interface_force_map(&cp, *Ca, p,
-                                                      nm + 2 * ng, e);
+    /* issue 17: a multi-point interface, its resultant about if_ref_grid
+       T^T (M_ii Psi Q'' + m_is q'') (T^T K_bb = 0, core/iface.h); without
+       the grids' geometry no bounds (run_bound.c): the rows stay 0 and
+       are not compared */
+    int s = st->ngrid > 1
+                ? (st->have_T_if ? iface_resultant_map(&cp, st->T_if, *Ca, p,
+                                                       nm + 2 * ng, e)
+                                 : GMSS_OK)
+                : gm_tr_interface_force_map(&cp, *Ca, p, nm + 2 * ng, e);
     if (s) {
         free(*Cx);
         free(*Ca);
@@ -306,7 +315,7 @@ static int verify_case_items(run_state *st, int ev, int k,
 {
     const gm_modeset *m = st->scm;
     const gm_bound_case_diag *cd = &st->diag.cd[k];
-    size_t nif = (size_t)st->ni, ng = (p - nm - nif) / 2;
+    size_t nif = (size_t)run_iface_n(st), ng = (p - nm - nif) / 2;
     vitem *it = gm_calloc_array(p > 0 ? p : 1, sizeof *it);
     double *gmax = gm_calloc_array(GM_MAX_COMPS, sizeof(double));
     if (!it || !gmax) {
@@ -404,11 +413,13 @@ static int verify_case_items(run_state *st, int ev, int k,
     if (!s && row) {
         const double *pk = peak_y + nm + 2 * ng;
         double fmx[2] = {0, 0};
-        for (size_t a = 0; a < nif; a++)
-            fmx[st->icomp[a] >= 3] = fmax(fmx[st->icomp[a] >= 3], pk[a]);
+        for (size_t a = 0; a < nif; a++) {
+            int c = run_iface_comp(st, (int)a);
+            fmx[c >= 3] = fmax(fmx[c >= 3], pk[a]);
+        }
         int n = 0, negl = 0, nby = 0;
         for (size_t a = 0; a < nif; a++) {
-            int c = st->icomp[a];
+            int c = run_iface_comp(st, (int)a);
             double bd = row[RUN_IFACE_BOUND + c];
             if (!isfinite(bd))
                 continue;
@@ -417,7 +428,8 @@ static int verify_case_items(run_state *st, int ev, int k,
                 continue;
             }
             nby += st->resp_Y && bd <= st->resp_Y[nm + 2 * ng + a];
-            it[n++] = (vitem){bd, pk[a], bd / pk[a], 0, 0, 0, c};
+            it[n++] = (vitem){bd, pk[a], bd / pk[a],
+                              st->ngrid > 1 ? st->if_ref_grid : 0, 0, 0, c};
         }
         s = vsum_add(st, ev, cd, rs->subcase, VK_IFACE, it, n, negl, jcase,
                      e);
