@@ -281,12 +281,8 @@ static int iface_results(run_state *st, iface_out *io, gm_err *e)
     io->res = *r; /* st->res itself until the sets are copied */
     if (r->nset == 0 || !st->iface || st->niface == 0)
         return GMSS_OK;
-    if (st->ngrid > 1) {
-        gm_logf(st->log, GMSS_LOG_INFO, "outputs: the interface force "
-                "bounds of a multi-point interface are in the HDF5 output "
-                "only (no SPC-force table in OP2 / punch)");
-        return GMSS_OK;
-    }
+    /* issue 17: several grids, the resultant about if_ref_grid (run_bound.c) */
+    int32_t gref = st->ngrid > 1 ? st->if_ref_grid : st->c->interface_grid;
     io->res.set = calloc((size_t)r->nset, sizeof *io->res.set);
     io->own = 1;
     io->pt = calloc((size_t)r->nset, sizeof *io->pt);
@@ -322,10 +318,10 @@ static int iface_results(run_state *st, iface_out *io, gm_err *e)
                         "punch output (not every component T1..R3 of grid "
                         "%d is bounded: interface_components); the HDF5 "
                         "output has them", (int)r->set[s].subcase,
-                        (int)st->c->interface_grid);
+                        (int)gref);
             continue;
         }
-        io->pt[s].id = st->c->interface_grid;
+        io->pt[s].id = gref;
         io->pt[s].kind = GM_POINT_GRID;
         io->pt[s].cd = -1;
         memcpy(io->val + (size_t)s * 6, row + RUN_IFACE_BOUND,

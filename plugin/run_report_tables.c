@@ -555,8 +555,8 @@ int run_report_interface(gm_report *r, run_state *st, gm_err *e)
     if (!t->row)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     for (int q = 0; q < st->niface; q++)
-        for (int a = 0; a < st->ni; a++) {
-            int c = st->icomp[a];
+        for (int a = 0; a < run_iface_n(st); a++) {
+            int c = run_iface_comp(st, a); /* issue 17: the resultant's */
             if (isfinite(st->iface[(size_t)q * RUN_IFACE_COLS +
                                    RUN_IFACE_BOUND + c])) {
                 t->row[t->n][0] = q;
@@ -580,6 +580,16 @@ int run_report_interface(gm_report *r, run_state *st, gm_err *e)
             "separately counts each mode's own mass twice.  The last column "
             "is bound / exact coupled-transient peak from gmss verify (red "
             "below 1: not a bound).", e);
+    if (!s && st->ngrid > 1) { /* issue 17 */
+        char para[400];
+        snprintf(para, sizeof para, "Multi-point interface (%d grids): the "
+                 "rows are the resultant force and moment about grid %d, "
+                 "T^T F_b with T the interface DOFs' rigid-body motions about "
+                 "it (the per-grid forces carry K_bb u_b, which the method "
+                 "does not bound; doc/recovery.md).", st->ngrid,
+                 st->if_ref_grid);
+        s = report_paragraph(r, para, e);
+    }
     static const char *const head[7] = {
         "event", "case (subcase: form / rules / tuning)", "component",
         "bound", "modal part", "residual-mass part",
