@@ -1408,11 +1408,7 @@ static int job_check_multipoint(job_ctx *c)
         return c->e->status;
     if (!L[JOB_K_M0])
         j->m0 = JOB_M0_SPACECRAFT;
-    if (j->m0 == JOB_M0_FILE)
-        return key_fail(c, JOB_K_M0, GMSS_E_ARG, "a file M0 has no boundary "
-                        "stiffness K0 to go with it: with a multi-point "
-                        "interface m0 is spacecraft (the default), dummy or "
-                        "zero");
+    /* m0 = FILE (issue 17): an n_i x n_i M0, K0 = 0 (run_load_m0) */
     if (!km && L[JOB_K_TRUNCATION] && j->truncation)
         return key_fail(c, JOB_K_TRUNCATION, GMSS_E_ARG, "on needs the new "
                         "spacecraft's constraint modes phi_R at every point, "

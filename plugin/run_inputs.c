@@ -754,6 +754,12 @@ int run_load_dummy(run_state *st, gm_err *e)
 int run_load_m0(run_state *st, gm_err *e)
 {
     const char *path = st->c->m0_path;
+    /* issue 17, several grids: n_i x n_i, columns GRID_COMP, symmetric and
+       positive semi-definite (run_read_iface_matrix, the check of the
+       other interface tables); the LV modes carry no boundary stiffness
+       with it (K0 = 0, run_pack_interface) */
+    if (st->ngrid > 1)
+        return run_read_iface_matrix(st, path, "[recovery] m0", st->M0, e);
     int s = run_read_rigid_mass(path, "[recovery] m0", st->M0, e);
     if (s)
         return s;
