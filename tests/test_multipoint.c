@@ -50,6 +50,7 @@
 #include <unistd.h>
 
 #include "csv.h"
+#include "detect.h"
 #include "csv_write.h"
 #include "modeset.h"
 #include "h5msc_write.h"
@@ -735,7 +736,7 @@ static int put_iface(const char *dir, const char *name, const iset *is,
  * shapes by 8e-5 through the near-repeated pairs of this model). */
 static int put_modes(const char *dir, const char *name, int nmode,
                      const double *lam, int npoint, const int *ids,
-                     const double *sh, const char *label)
+                     const double *sh, const char *label, const frame *geo)
 {
     gm_modeset m;
     memset(&m, 0, sizeof m);
@@ -761,7 +762,15 @@ static int put_modes(const char *dir, const char *name, int nmode,
     char path[512];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     gm_err e = {0};
-    int rc = h5msc_write_modesets(path, &m, 1, NULL, 0, &o, &e);
+    /* issue 17: the grid geometry (HDF5 INPUT/NODE/GRID, basic system)
+       when geo is given: node p of geo is point p */
+    gm_grid g[GM_MP_MAXN];
+    for (int p = 0; geo && p < npoint; p++) {
+        g[p] = (gm_grid){ids[p], 0, 0, 0, {0, 0, 0}};
+        memcpy(g[p].x, geo->xyz[p], sizeof g[p].x);
+    }
+    int rc = h5msc_write_modesets(path, &m, 1, geo ? g : NULL,
+                                  geo ? npoint : 0, &o, &e);
     if (rc)
         printf("# %s: %s\n", name, e.msg);
     free(m.mode);
@@ -951,6 +960,138 @@ static void json_str_before(const char *start, const char *end,
 /* Job A: recovered modes vs the direct LV + M0 + K0 eigen-solution, and
  * gmss verify's interface acceleration peaks per grid vs the physical
  * integration of LV + spacecraft. */
+/* Issue 17: the resultant interface force and moment about grid 101 (the
+ * first interface grid) of a multi-point interface, gmss's bounded item
+ * there (core/iface.h).  Physical reference, independent of the
+ * Craig-Bampton form gmss uses (M_ii u_b'' + m_is q'' + K_bb u_b at the
+ * boundary, T^T on the left): Newton's law for the whole free spacecraft,
+ * the resultant of the forces the LV exerts on it is its momentum rate,
+ *     R(t) = T_sc^T M_sc u_sc''(t)          (T_sc^T K_sc = 0)
+ * with T_sc (54 x 6) the rigid-body motions of its 54 DOFs about grid 101
+ * and u_sc'' the physical coupled transient's accelerations.  Both sides
+ * are exact for the same piecewise-linear forcing; only rounding separates
+ * them: the accelerations agree to MP_TRAN_RTOL-scale differences of ~5e-8
+ * of the largest (above), and the resultant sums 54 of them, so
+ * MP_IFRES_RTOL of the largest force (moment) peak.  The verify CSV
+ * (%.17g) gives gmss's exact peak (and its bound, printed here; job B
+ * checks the bounds). */
+#define MP_IFRES_RTOL 1e-7
+static int csv_fields(char *line, char **f, int cap);
+/* the physical resultant peaks of the current set (job E compares with
+   them): force T1..T3, moment R1..R3 */
+static double mp_phys_res[6];
+static void iface_resultant_check(const char *dir, const char *base,
+                                  const iset *is, const frame *sc, int nt,
+                                  const double *usc)
+{
+    double W[6 * 54]; /* T_sc^T M_sc, 6 x 54 */
+    double T[54 * 6];
+    static const int32_t all6[6] = {1, 2, 3, 4, 5, 6};
+    for (int d = 0; d < sc->n; d++) {
+        double G[36];
+        gm_err e = {0};
+        scm_rigid_point(sc->xyz[d / 6], sc->xyz[0], 6, all6, G, &e);
+        for (int j = 0; j < 6; j++)
+            T[d + 54 * j] = G[(d % 6) * 6 + j];
+    }
+    for (int j = 0; j < 6; j++)
+        for (int d = 0; d < sc->n; d++) {
+            double v = 0;
+            for (int d2 = 0; d2 < sc->n; d2++)
+                v += T[d2 + 54 * j] * sc->M[d2 + (size_t)sc->n * d];
+            W[j + 6 * d] = v;
+        }
+    double pr[6] = {0};
+    for (int k = 0; k < nt; k++)
+        for (int j = 0; j < 6; j++) {
+            double v = 0;
+            for (int d = 0; d < sc->n; d++)
+                v += W[j + 6 * d] * usc[d + (size_t)54 * k];
+            pr[j] = fmax(pr[j], fabs(v));
+        }
+    memcpy(mp_phys_res, pr, sizeof pr);
+    double big[2] = {fmax(pr[0], fmax(pr[1], pr[2])),
+                     fmax(pr[3], fmax(pr[4], pr[5]))};
+    char path[600], line[1024], *fl[20];
+    snprintf(path, sizeof path, "%s/%s_base_verify.csv", dir, base);
+    FILE *f = fopen(path, "r");
+    int nrow = 0, nbad = 0, nabs = 0;
+    double err = 0, rmin = 1e300, rmin_rss = 1e300;
+    int wj = 0;
+    while (f && fgets(line, sizeof line, f)) {
+        if (csv_fields(line, fl, 20) < 15 ||
+            strcmp(fl[7], "interface_force") != 0)
+            continue;
+        int j = -1;
+        for (int c = 0; c < 6; c++)
+            if (!strcmp(fl[11], cnm[c]))
+                j = c;
+        if (j < 0 || atoi(fl[9]) != 101) {
+            nbad++;
+            continue;
+        }
+        double bd = strtod(fl[12], NULL), ex = strtod(fl[13], NULL);
+        double d = fabs(ex - pr[j]) / big[j >= 3];
+        if (d > err)
+            err = d, wj = j;
+        int absr = !strcasecmp(fl[4], "abs");
+        if (absr) {
+            rmin = fmin(rmin, bd / pr[j]);
+            nabs++;
+        } else {
+            rmin_rss = fmin(rmin_rss, bd / pr[j]);
+        }
+        nrow++;
+    }
+    if (f)
+        fclose(f);
+    printf("# %s (%s): physical resultant peaks about 101: force %.6g %.6g "
+           "%.6g, moment %.6g %.6g %.6g\n", base, is->name, pr[0], pr[1],
+           pr[2], pr[3], pr[4], pr[5]);
+    CHECK(nrow >= 6 && nbad == 0 && err <= MP_IFRES_RTOL,
+          "%s: gmss verify's exact coupled peaks of the resultant interface "
+          "force and moment about grid 101 (%d rows of %s) = the physical "
+          "spacecraft's momentum rate T^T M u'' to %.2e of the largest "
+          "force / moment peak (worst %s; <= %.0e)", base, nrow, path, err,
+          cnm[wj], MP_IFRES_RTOL);
+    /* job A is undamped (its Q_s are not bounds: 39 of 39 below 1) */
+    printf("# %s: resultant bound / physical peak (undamped: printed), SC "
+           "ABS min %.4g (%d items), SC RSS min %.4g\n", base,
+           nabs ? rmin : NAN, nabs, rmin_rss < 1e300 ? rmin_rss : NAN);
+}
+
+/* Issue 17: job B (2 % damping, 8 cases), the resultant bounds against
+ * gmss verify's exact coupled peaks (equal to the physical resultant to
+ * ~1e-8 in job A, same map): with ABS over LV and SC modes every item is
+ * >= 1 (the Q_s of those cases are, min 1.118 / 1.085); the other rules
+ * are printed (RSS over spacecraft modes is no bound on this model, as
+ * its Q_s are not). */
+static void iface_resultant_bounds(const char *dir, const char *base)
+{
+    char path[600], line[1024], *fl[20];
+    snprintf(path, sizeof path, "%s/%s_base_verify.csv", dir, base);
+    FILE *f = fopen(path, "r");
+    double mn[2][2] = {{1e300, 1e300}, {1e300, 1e300}}; /* [lv][sc] abs */
+    int n[2][2] = {{0, 0}, {0, 0}};
+    while (f && fgets(line, sizeof line, f)) {
+        if (csv_fields(line, fl, 20) < 15 ||
+            strcmp(fl[7], "interface_force") != 0)
+            continue;
+        int la = !strcasecmp(fl[3], "abs"), sa = !strcasecmp(fl[4], "abs");
+        mn[la][sa] = fmin(mn[la][sa], strtod(fl[14], NULL));
+        n[la][sa]++;
+    }
+    if (f)
+        fclose(f);
+    printf("# %s: resultant bound / exact, min: LV RSS / SC RSS %.4g, RSS / "
+           "ABS %.4g, ABS / RSS %.4g (%d, %d, %d items)\n", base, mn[0][0],
+           mn[0][1], mn[1][0], n[0][0], n[0][1], n[1][0]);
+    CHECK(n[1][1] >= 12 && mn[1][1] >= 1, "%s: the resultant interface "
+          "force and moment bounds with ABS / ABS (2 forms x 6) are >= the "
+          "exact coupled peaks: min %.4g over %d items", base, mn[1][1],
+          n[1][1]);
+}
+
 static void check_job_a(const char *exe, const char *dir, const iset *is,
                         const frame *lv, const frame *sc,
                         const gm_cantilever *cs, const double *Kbbs, int nt,
@@ -1014,6 +1155,9 @@ static void check_job_a(const char *exe, const char *dir, const iset *is,
     double *lp = malloc(sizeof(double) * np);
     double *pp = malloc(sizeof(double) * (size_t)np * np);
     double *udd = calloc((size_t)ni * nt, sizeof *udd);
+    /* issue 17: the accelerations of the 54 spacecraft DOFs, for the
+       resultant interface force */
+    double *usc = calloc((size_t)54 * nt, sizeof *usc);
     double *f = malloc(sizeof(double) * np), *fm = malloc(sizeof(double) * nt),
            *am = malloc(sizeof(double) * nt);
     double pk[RUN_JOB_MAXNI], pj[RUN_JOB_MAXNI];
@@ -1036,10 +1180,14 @@ static void check_job_a(const char *exe, const char *dir, const iset *is,
                 fm[k] = s;
             }
             recover_sdof_ramp(w, 0, dt, nt, fm, 0, 0, NULL, NULL, am, &e);
-            for (int k = 0; k < nt; k++)
+            for (int k = 0; k < nt; k++) {
                 for (int a = 0; a < ni; a++)
                     udd[a + (size_t)ni * k] +=
                         pp[is->lv_dof[a] + (size_t)np * m] * am[k];
+                for (int d = 0; d < sc->n; d++)
+                    usc[d + (size_t)54 * k] +=
+                        pp[maps[d] + (size_t)np * m] * am[k];
+            }
         }
         double err = 0, big = 0, q = 0;
         int worst = 0;
@@ -1064,7 +1212,9 @@ static void check_job_a(const char *exe, const char *dir, const iset *is,
               "acceleration peaks at the %d DOFs of 4 grids, worst %s %.6g "
               "vs %.9g (%.2e; allowed %.0e of %.4g + the summary's 6 digits)",
               ni, dn, pj[worst], pk[worst], err, MP_TRAN_RTOL, big);
+        iface_resultant_check(dir, "job_a", is, sc, nt, usc);
     }
+    free(usc);
     free(js);
     free(fhz);
     free(psi);
@@ -1302,8 +1452,8 @@ static void iface_force_check(const iset *is, const frame *sc,
 #define MP_TRUNC_OFF_MAX 0.2
 #define MP_TRUNC_ON_MIN 0.8
 static void check_job_trunc(const char *exe, const char *dir, const iset *is,
-                            const gm_cantilever *cs, const double *pa,
-                            const double *pd)
+                            const frame *sc, const gm_cantilever *cs,
+                            const double *pa, const double *pd)
 {
     int St = MP_TRUNC_S, ni = is->ni;
     int ids[9];
@@ -1322,7 +1472,7 @@ static void check_job_trunc(const char *exe, const char *dir, const iset *is,
         row[4 * k + 3] = 1;
     }
     int rc = put_modes(dir, "sc_t.h5", St, cs->lambda, 9, ids, sh,
-                       "TRUNCATED") ||
+                       "TRUNCATED", sc) ||
              put_table(dir, "sc_t.csv", 4, St, nm, row) ||
              text_variant(dir, "job_c.ini", "km_t4.ini", "sc.h5", "sc_t.h5") ||
              text_variant(dir, "km_t4.ini", "km_t5.ini", "sc_a.csv",
@@ -1346,7 +1496,9 @@ static void check_job_trunc(const char *exe, const char *dir, const iset *is,
           cs->nmode);
     if (rc)
         return;
-    double rmin[2][2] = {{1e300, 1e300}, {1e300, 1e300}};
+    double rmin[2][2] = {{1e300, 1e300}, {1e300, 1e300}},
+           rres[2] = {1e300, 1e300};
+    int nres[2] = {0, 0};
     for (int pass = 0; pass < 2; pass++) {
         char args[1024], path[600];
         snprintf(args, sizeof args, "verify '%s/%s' --json", dir,
@@ -1362,6 +1514,23 @@ static void check_job_trunc(const char *exe, const char *dir, const iset *is,
         CHECK(r == 0 && na > 0 && nd > 0, "job %s (%d modes, truncation "
               "%s): gmss verify exit %d, %d / %d rows", pass ? "F" : "E", St,
               pass ? "off" : "on", r, na, nd);
+        /* issue 17: the resultant interface force of the cut spacecraft
+           against the physical one with every mode (job A's model) */
+        FILE *f = r == 0 ? fopen(path, "r") : NULL;
+        char line[1024], *fl[20];
+        while (f && fgets(line, sizeof line, f)) {
+            if (csv_fields(line, fl, 20) < 15 ||
+                strcmp(fl[7], "interface_force") != 0)
+                continue;
+            for (int c = 0; c < 6; c++)
+                if (!strcmp(fl[11], cnm[c]) && mp_phys_res[c] > 0) {
+                    rres[pass] = fmin(rres[pass],
+                                      strtod(fl[12], NULL) / mp_phys_res[c]);
+                    nres[pass]++;
+                }
+        }
+        if (f)
+            fclose(f);
         for (int j = 0; j < 54; j++) {
             int isi = 0;
             for (int a = 0; a < ni; a++)
@@ -1386,6 +1555,14 @@ static void check_job_trunc(const char *exe, const char *dir, const iset *is,
           "bounds of a cut spacecraft (doc/recovery.md)", is->name, St,
           cs->nmode, rmin[0][1], MP_TRUNC_ON_MIN, rmin[1][1],
           MP_TRUNC_OFF_MAX);
+    /* the residual-mass part ||T^T M_res Rdd|| carries the cut modes'
+       mass (M_res = M_ii - sum of the 8 kept modes' m_is m_si), with or
+       without truncation corrections */
+    CHECK(nres[0] == 6 && nres[1] == 6 && rres[0] >= 1 && rres[1] >= 1,
+          "job E / F (%s, %d of %d modes): the resultant interface force "
+          "and moment bounds (paper ABS/ABS) / the physical resultant peaks "
+          "with every mode: min %.4g (truncation on), %.4g (off)", is->name,
+          St, cs->nmode, rres[0], rres[1]);
 }
 
 static void check_job_km(const char *exe, const char *dir, const iset *is,
@@ -1549,7 +1726,7 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
               "%.2e of the largest %.4g (<= %.0e)", sc_node_id(wd / 6),
               cnm[wd % 6], qd * MP_TRAN_RTOL, bigd, MP_TRAN_RTOL);
         iface_force_check(is, sc, cs, nt, u, udd);
-        check_job_trunc(exe, dir, is, cs, pa, pd);
+        check_job_trunc(exe, dir, is, sc, cs, pa, pd);
     } else {
         CHECK(0, "job C: physical coupled eigen-solution");
     }
@@ -1689,6 +1866,8 @@ static void check_job_b(const char *exe, const char *dir, const iset *is,
                    mn[0], md, mx);
         vq = mp + 8;
     }
+    if (rc == 0)
+        iface_resultant_bounds(dir, "job_b");
     bound_diag_free(&dg);
     gm_results_free(&res);
     recover_free(&r);
@@ -1836,6 +2015,159 @@ static void check_job_errors(const char *exe, const char *dir)
     }
 }
 
+/* Issue 17: [recovery] m0 = FILE with several grids.  The file is the
+ * spacecraft's n_i x n_i M_ii (sc_mass.csv); the LV modes then carry that
+ * rigid mass and no boundary stiffness (K0 = 0): gmss recover's
+ * frequencies against the direct eigen-solution of the physical LV with
+ * M_ii added on its interface DOFs (MP_FREQ_RTOL, as job A).  The same
+ * job's bounds are refused (their coupled equations need K0 = K_bb), and
+ * an indefinite file is an error naming it. */
+static void check_job_m0(const char *exe, const char *dir, const iset *is,
+                         const frame *lv, const gm_cantilever *cs)
+{
+    int ni = is->ni, n = lv->n, L = n;
+    int rc = text_variant(dir, "job_a.ini", "m0_file.ini", "[recovery]\n",
+                          "[recovery]\nm0 = sc_mass.csv\n") ||
+             text_variant(dir, "m0_file.ini", "m0_file_bad.ini",
+                          "m0 = sc_mass.csv", "m0 = bad_mass.csv");
+    CHECK(rc == 0, "m0 = FILE job variants written");
+    if (rc)
+        return;
+    char args[1024], err[8192], path[600];
+    snprintf(args, sizeof args, "recover '%s/m0_file.ini'", dir);
+    int st = gmss_stderr(exe, args, err, sizeof err);
+    CHECK(st == 0, "gmss recover, m0 = FILE (the spacecraft's M_ii, n_i %d) "
+          "with 4 grids: exit %d%s%.300s", ni, st, st ? ": " : "",
+          st ? err : "");
+    double *fhz = malloc(sizeof(double) * L);
+    double *psi = malloc(sizeof(double) * (size_t)ni * L);
+    double *M = malloc(sizeof(double) * (size_t)n * n);
+    double *K = malloc(sizeof(double) * (size_t)n * n);
+    double *lam = malloc(sizeof(double) * n);
+    double *phi = malloc(sizeof(double) * (size_t)n * n);
+    snprintf(path, sizeof path, "%s/job_a_recovered_modes.csv", dir);
+    int rr = st == 0 ? read_recovered(path, is, L, fhz, psi) : -1;
+    memcpy(M, lv->M, sizeof(double) * (size_t)n * n);
+    memcpy(K, lv->K, sizeof(double) * (size_t)n * n);
+    for (int b = 0; b < ni; b++)
+        for (int a = 0; a < ni; a++)
+            M[is->lv_dof[a] + (size_t)n * is->lv_dof[b]] +=
+                cs->M_ii[a + (size_t)ni * b];
+    if (rr == 0 && eigen(n, K, M, lam, phi) == 0) {
+        double fe = 0, fk = 0;
+        for (int l = 0; l < n; l++) {
+            double w = sqrt(fmax(lam[l], 0));
+            if (w < GM_RECOVER_RIGID_OMEGA)
+                continue;
+            fe = fmax(fe, fabs(2 * PI * fhz[l] - w) / w);
+        }
+        CHECK(fe <= MP_FREQ_RTOL, "m0 = FILE: the %d elastic recovered "
+              "frequencies = the LV + M0 (no K0) direct ones to %.2e (<= "
+              "%.0e)", n - 6, fe, MP_FREQ_RTOL);
+        (void)fk;
+    } else {
+        CHECK(0, "m0 = FILE: %d recovered modes in %s", L, path);
+    }
+    snprintf(args, sizeof args, "run '%s/m0_file.ini'", dir);
+    st = gmss_stderr(exe, args, err, sizeof err);
+    const char *ep = strstr(err, "error: ");
+    CHECK(st == 1 && strstr(err, "not m0 = file"), "m0 = FILE, gmss run: "
+          "the bounds are refused (exit %d: '%.300s')", st, ep ? ep : err);
+    snprintf(args, sizeof args, "recover '%s/m0_file_bad.ini'", dir);
+    st = gmss_stderr(exe, args, err, sizeof err);
+    CHECK(st == 1 && strstr(err, "[recovery] m0: ") &&
+              strstr(err, "bad_mass.csv") &&
+              strstr(err, "not positive semi-definite"),
+          "m0 = an indefinite file: exit %d, '%.300s'", st, err);
+    free(fhz);
+    free(psi);
+    free(M);
+    free(K);
+    free(lam);
+    free(phi);
+}
+
+/* Issue 17: the resultant bounds as result sets, OP2 OQG1 and punch $SPCF
+ * at the reference grid 101, as the one-grid interface force is written.
+ * Job B with op2 and punch on, through gmss verify; read back with gmss's
+ * readers (gm_read_any, result sets) and compared with the verify CSV's
+ * bounds (%.17g, per subcase and component): the OP2 holds float32
+ * (rounding <= 6e-8 of the value), the punch %13.6E (5e-7). */
+#define MP_OUT_OP2_RTOL 1e-7
+#define MP_OUT_PCH_RTOL 1e-6
+static void check_job_outputs(const char *exe, const char *dir)
+{
+    int rc = text_variant(dir, "job_b.ini", "job_o1.ini", "op2 = no",
+                          "op2 = yes\npunch = yes") ||
+             text_variant(dir, "job_o1.ini", "job_o.ini", "basename = job_b",
+                          "basename = job_o");
+    char args[1024], err[8192], path[600], line[1024], *fl[20];
+    snprintf(args, sizeof args, "verify '%s/job_o.ini'", dir);
+    int st = rc ? -2 : gmss_stderr(exe, args, err, sizeof err);
+    CHECK(st == 0, "job B with op2 and punch: gmss verify exit %d", st);
+    if (st)
+        return;
+    /* the bounds: [subcase][component], subcases 1..8 */
+    double ref[9][6];
+    for (int k = 0; k < 9 * 6; k++)
+        ref[k / 6][k % 6] = NAN;
+    snprintf(path, sizeof path, "%s/job_o_base_verify.csv", dir);
+    FILE *f = fopen(path, "r");
+    while (f && fgets(line, sizeof line, f)) {
+        if (csv_fields(line, fl, 20) < 15 ||
+            strcmp(fl[7], "interface_force") != 0)
+            continue;
+        int sc = atoi(fl[1]);
+        for (int c = 0; c < 6 && sc >= 1 && sc <= 8; c++)
+            if (!strcmp(fl[11], cnm[c]))
+                ref[sc][c] = strtod(fl[12], NULL);
+    }
+    if (f)
+        fclose(f);
+    static const char *const ext[2] = {"op2", "pch"};
+    static const double tol[2] = {MP_OUT_OP2_RTOL, MP_OUT_PCH_RTOL};
+    for (int k = 0; k < 2; k++) {
+        snprintf(path, sizeof path, "%s/job_o.%s", dir, ext[k]);
+        gm_read_opts o;
+        gm_read_opts_default(&o);
+        o.want_results = 1;
+        gm_file gf;
+        gm_err e = {0};
+        int r = gm_read_any(path, &o, &gf, &e);
+        int nset = 0, nval = 0, bad_id = 0;
+        double worst = 0;
+        for (int32_t q = 0; !r && gf.results && q < gf.results->nset; q++) {
+            const gm_resultset *rs = &gf.results->set[q];
+            for (int32_t j = 0; j < rs->ngridres; j++) {
+                const gm_gridres *g = &rs->gridres[j];
+                if (g->quantity != GM_QTY_SPCFORCE)
+                    continue;
+                nset++;
+                if (g->npoint != 1 || g->point[0].id != 101 ||
+                    rs->subcase < 1 || rs->subcase > 8) {
+                    bad_id++;
+                    continue;
+                }
+                for (int c = 0; c < 6; c++, nval++) {
+                    double want = ref[rs->subcase][c];
+                    worst = fmax(worst, isfinite(want)
+                                            ? fabs(g->value[c] - want) /
+                                                  fabs(want)
+                                            : INFINITY);
+                }
+            }
+        }
+        CHECK(r == 0 && nset == 8 && bad_id == 0 && nval == 48 &&
+                  worst <= tol[k],
+              "job B, %s (gmss reader): %d SPC-force result sets at grid "
+              "101 (%d elsewhere), their %d values = the resultant bounds "
+              "of the verify CSV to %.2g (<= %.0e)%s%s", ext[k], nset,
+              bad_id, nval, worst, tol[k], r ? ": " : "", r ? e.msg : "");
+        if (!r)
+            gm_file_free(&gf);
+    }
+}
+
 static void check_job(const int comps[4], int with_errors)
 {
     const char *exe = getenv("GMSS_EXE");
@@ -1906,7 +2238,7 @@ static void check_job(const int comps[4], int with_errors)
     }
     if (!rc)
         rc = put_modes(dir, "composite.h5", C, lam_c, 4, gid, sh,
-                       "COMPOSITE LV + DUMMY FREE-FREE");
+                       "COMPOSITE LV + DUMMY FREE-FREE", NULL);
     char (*nm)[GM_NAME_MAX] = calloc((size_t)ni + 5, sizeof *nm);
     double *row = calloc((size_t)(ni + 5) * (C > S ? C : S) + 1, sizeof *row);
     if (!rc) { /* composite table */
@@ -1960,7 +2292,7 @@ static void check_job(const int comps[4], int with_errors)
                 sh[(size_t)k * 54 + cs.idof_o[o]] =
                     cs.phi[o + (size_t)cs.no * k];
         rc = put_modes(dir, "sc.h5", S, cs.lambda, 9, ids, sh,
-                       "NEW SPACECRAFT CANTILEVERED AT 4 GRIDS");
+                       "NEW SPACECRAFT CANTILEVERED AT 4 GRIDS", &sc);
     }
     /* the event: the composite's exact undamped modal response to the
        base force (piecewise linear between samples), q, qd, qdd */
@@ -2008,8 +2340,11 @@ static void check_job(const int comps[4], int with_errors)
     check_job_b(exe, dir, &is, C, phi_ic, omega_c, &cd, &cs, Kbbd, Kbbs, nt,
                 dt, F_c);
     check_job_km(exe, dir, &is, &lv, &sc, &cs, nt, dt);
-    if (with_errors) /* the messages name the mixed set's DOFs */
+    if (with_errors) { /* the messages name the mixed set's DOFs */
         check_job_errors(exe, dir);
+        check_job_m0(exe, dir, &is, &lv, &cs); /* after: bad_mass.csv */
+        check_job_outputs(exe, dir);
+    }
     if (!getenv("GMSS_MP_KEEP")) {
         char cmd[600];
         snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
