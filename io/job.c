@@ -1376,8 +1376,21 @@ static int job_check_multipoint(job_ctx *c)
     } refused[] = {
         {JOB_K_SPACECRAFT_CB_K, "a Craig-Bampton spacecraft"},
         {JOB_K_SPACECRAFT_CB_M, "a Craig-Bampton spacecraft"},
-        {JOB_K_SPACECRAFT_LTM, "LTM_static"},
     };
+    /* issue 17: an LTM run's subcases are GRAV (rigid-body inertia loads
+       -M phi_R a e_j); a redundant interface's phi_R are elastic
+       constraint modes, whose loads no GRAV card applies */
+    if (L[JOB_K_SPACECRAFT_LTM])
+        return key_fail(c, JOB_K_SPACECRAFT_LTM, GMSS_E_ARG, "an LTM run "
+                        "is not taken with a multi-point interface (%d "
+                        "grids): its static subcases are rigid-body inertia "
+                        "loads (GRAV), but the LTM of a redundant interface "
+                        "needs the loads of the spacecraft's elastic "
+                        "constraint modes -M [phi_R; I] e_j, one per "
+                        "interface DOF; give spacecraft_k / spacecraft_m "
+                        "(displacement truncation data from the matrices; "
+                        "doc/recovery.md \"LTM_static with several grids\")",
+                        j->n_interface_grids);
     for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)
         if (L[refused[i].k])
             return key_fail(c, refused[i].k, GMSS_E_ARG, "%s is not taken "

@@ -448,7 +448,7 @@ static const ecase cases[] = {
     {1, "interface_grids = 116\n", NULL, GMSS_E_ARG, "interface_grids", 0, "contradicts interface_grid (line"},
     {1, "interface_grids = 101:123, 102:123, 103 : 123, 104:1 2 3\n", "interface_grid", GMSS_E_FORMAT, "[inputs]", 0, "required key missing (a multi-point interface needs the dummy's boundary stiffness"},
     {1, "interface_grids = 101:123, 102:123\ndummy_boundary_stiffness = d.csv\n", "interface_grid", GMSS_E_FORMAT, "[inputs]", 0, "required key missing (a multi-point interface needs the new spacecraft's boundary stiffness"},
-    {1, "interface_grids = 101:123, 102:123\ndummy_boundary_stiffness = d.csv\nspacecraft_boundary_stiffness = d.csv\nspacecraft_ltm = d.csv\n", "interface_grid", GMSS_E_ARG, "spacecraft_ltm", 0, "LTM_static is not taken with a multi-point interface (2 grids) yet"},
+    {1, "interface_grids = 101:123, 102:123\ndummy_boundary_stiffness = d.csv\nspacecraft_boundary_stiffness = d.csv\nspacecraft_ltm = d.csv\n", "interface_grid", GMSS_E_ARG, "spacecraft_ltm", 0, "an LTM run is not taken with a multi-point interface (2 grids): its static subcases are rigid-body inertia loads (GRAV)"},
     {1, "dummy_boundary_stiffness = d.csv\n", NULL, GMSS_E_ARG, "dummy_boundary_stiffness", 0, "applies only to a multi-point interface"},
     {3, "m0 = spacecraft\n", NULL, GMSS_E_ARG, "m0", 0, "spacecraft applies only to a multi-point interface"},
     {1, "interface_grids = 101:1237\n", "interface_grid", GMSS_E_FORMAT, "interface_grids", 0, "grid 101: components are digits 1..6"},

@@ -1973,6 +1973,11 @@ static void check_job_errors(const char *exe, const char *dir)
          "massive_floor = off\n", "massive_floor = off\ntruncation = on\n",
          "which the table route of a multi-point interface does not have: "
          "give spacecraft_k / spacecraft_m, or set truncation = off"},
+        {"an LTM run (GRAV subcases) with several grids",
+         "spacecraft_table = sc_b.csv\n",
+         "spacecraft_table = sc_b.csv\nspacecraft_ltm = sc.h5\n",
+         "an LTM run is not taken with a multi-point interface (4 grids): "
+         "its static subcases are rigid-body inertia loads (GRAV)"},
         {"bounds from LV modes that do not carry the spacecraft's K_bb",
          "[recovery]\n", "[recovery]\nm0 = dummy\n",
          "bounded from LV modes loaded by the new spacecraft's M_ii and "
