@@ -347,6 +347,9 @@ static void js_iface(run_state *st, json_t *jcase, const double *row)
                                RUN_IFACE_RES};
     for (int q = 0; q < 3; q++)
         run_js_set(st, jcase, nm[q], run_js_nums("%.6g", row + col[q], 6));
+    if (st->ngrid > 1) /* issue 17: the resultant about this grid */
+        run_js_set(st, jcase, "interface_force_about_grid",
+                   json_integer(st->if_ref_grid));
 }
 
 /* Issue 15, an event that starts in a quasi-static state: the exact static
