@@ -1866,8 +1866,12 @@ static void check_job_b(const char *exe, const char *dir, const iset *is,
                    mn[0], md, mx);
         vq = mp + 8;
     }
-    if (rc == 0)
+    if (rc == 0) {
+        CHECK(strstr(js, "\"interface_force_about_grid\":101") != NULL,
+              "job B: the summary's cases say the interface force is the "
+              "resultant about grid 101");
         iface_resultant_bounds(dir, "job_b");
+    }
     bound_diag_free(&dg);
     gm_results_free(&res);
     recover_free(&r);
