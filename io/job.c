@@ -123,6 +123,7 @@ static const keydef keys[] = {
     {JOB_K_INTERFACE_GRIDS, SEC_INPUTS, "interface_grids", T_GRIDLIST, 1, 999999999, 0, NULL},
     {JOB_K_DUMMY_BOUNDARY_STIFFNESS, SEC_INPUTS, "dummy_boundary_stiffness", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS, SEC_INPUTS, "spacecraft_boundary_stiffness", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_INTERFACE_RESULTANT_GRID, SEC_INPUTS, "interface_resultant_grid", T_INT, 1, 999999999, 0, NULL},
     {JOB_K_DUMMY_MODES, SEC_INPUTS, "dummy_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_RIGID_MASS, SEC_INPUTS, "dummy_rigid_mass", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_DAMPING, SEC_INPUTS, "dummy_damping", T_REAL, 0, 1, OPEN_HI, NULL},
@@ -695,6 +696,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_COMPOSITE_TABLE: return set_path(c, k->name, &j->composite_table, v, 1);
     case JOB_K_COMPOSITE_DAMPING: j->composite_damping = dv; break;
     case JOB_K_INTERFACE_GRID: j->interface_grid = (int)iv; break;
+    case JOB_K_INTERFACE_RESULTANT_GRID: j->interface_resultant_grid = (int)iv; break;
     case JOB_K_INTERFACE_COMPONENTS:
         j->interface_components = sv;
         j->n_interface = (int)strlen(v);
@@ -1364,6 +1366,11 @@ static int job_check_multipoint(job_ctx *c)
                                 "a multi-point interface (interface_grids "
                                 "with several grids): one grid is statically "
                                 "determinate and its K_bb is 0");
+        if (L[JOB_K_INTERFACE_RESULTANT_GRID])
+            return key_fail(c, JOB_K_INTERFACE_RESULTANT_GRID, GMSS_E_ARG,
+                            "applies only to a multi-point interface "
+                            "(interface_grids with several grids): one "
+                            "grid's interface force is taken at that grid");
         if (j->m0 == JOB_M0_SPACECRAFT)
             return key_fail(c, JOB_K_M0, GMSS_E_ARG, "spacecraft applies "
                             "only to a multi-point interface (interface_grids "
@@ -1422,6 +1429,9 @@ static int job_check_multipoint(job_ctx *c)
     if (!L[JOB_K_M0])
         j->m0 = JOB_M0_SPACECRAFT;
     /* m0 = FILE (issue 17): an n_i x n_i M0, K0 = 0 (run_load_m0) */
+    /* the resultant interface force about the first grid by default */
+    if (!L[JOB_K_INTERFACE_RESULTANT_GRID])
+        j->interface_resultant_grid = j->interface_grid_ids[0];
     if (!km && L[JOB_K_TRUNCATION] && j->truncation)
         return key_fail(c, JOB_K_TRUNCATION, GMSS_E_ARG, "on needs the new "
                         "spacecraft's constraint modes phi_R at every point, "
@@ -2049,6 +2059,11 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
         if (j->composite_damping < 0)
             return NULL;
         fmt_real(b, cap, j->composite_damping);
+        return b;
+    case JOB_K_INTERFACE_RESULTANT_GRID:
+        if (j->n_interface_grids <= 1)
+            return NULL;
+        snprintf(b, cap, "%d", j->interface_resultant_grid);
         return b;
     case JOB_K_INTERFACE_GRID:
         if (j->n_interface_grids > 0)

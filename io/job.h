@@ -198,7 +198,7 @@ typedef enum job_key {
     JOB_K_COMPOSITE_MODES, JOB_K_COMPOSITE_SUBCASE, JOB_K_COMPOSITE_TABLE,
     JOB_K_COMPOSITE_DAMPING, JOB_K_INTERFACE_GRID, JOB_K_INTERFACE_COMPONENTS,
     JOB_K_INTERFACE_GRIDS, JOB_K_DUMMY_BOUNDARY_STIFFNESS,
-    JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS,
+    JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS, JOB_K_INTERFACE_RESULTANT_GRID,
     JOB_K_DUMMY_MODES, JOB_K_DUMMY_RIGID_MASS, JOB_K_DUMMY_DAMPING,
     JOB_K_SPACECRAFT_MODES,
     JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_TABLE,
@@ -263,6 +263,10 @@ typedef struct gm_job {
     int n_interface_grids;
     int interface_grid_ids[JOB_MAX_INTERFACE_GRIDS];
     unsigned interface_grid_comps[JOB_MAX_INTERFACE_GRIDS];
+    /* the grid the resultant interface force of several grids is taken
+     * about (session 12): 0 until job_check sets the default, the first
+     * grid of interface_grids; only with several grids */
+    int interface_resultant_grid;
     char *dummy_modes;         /* CSV: required */
     char *dummy_rigid_mass;    /* CSV 6x6, or NULL: then from the dummy's
                                   NASTRAN modes file (RBMASSS / OGPWG) */

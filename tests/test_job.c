@@ -451,6 +451,7 @@ static const ecase cases[] = {
     {1, "interface_grids = 101:123, 102:123\ndummy_boundary_stiffness = d.csv\nspacecraft_boundary_stiffness = d.csv\nspacecraft_ltm = d.csv\n", "interface_grid", GMSS_E_ARG, "spacecraft_ltm", 0, "an LTM run is not taken with a multi-point interface (2 grids): its static subcases are rigid-body inertia loads (GRAV)"},
     {1, "dummy_boundary_stiffness = d.csv\n", NULL, GMSS_E_ARG, "dummy_boundary_stiffness", 0, "applies only to a multi-point interface"},
     {3, "m0 = spacecraft\n", NULL, GMSS_E_ARG, "m0", 0, "spacecraft applies only to a multi-point interface"},
+    {1, "interface_resultant_grid = 205\n", NULL, GMSS_E_ARG, "interface_resultant_grid", 0, "applies only to a multi-point interface"},
     {1, "interface_grids = 101:1237\n", "interface_grid", GMSS_E_FORMAT, "interface_grids", 0, "grid 101: components are digits 1..6"},
     {1, "interface_grids = 101:121\n", "interface_grid", GMSS_E_FORMAT, "interface_grids", 0, "grid 101: component 1 is listed twice"},
     {1, "interface_grids = 101, 102:12, 101:3\n", "interface_grid", GMSS_E_ARG, "interface_grids", 0, "grid 101 is listed twice"},
