@@ -1284,20 +1284,38 @@ static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
 }
 
 /* issue 17: the rigid-body motions T_if (n_i x 6) of the interface DOFs
- * about the first interface grid, from the spacecraft modes file's grid
+ * about the reference grid ([inputs] interface_resultant_grid, default the
+ * first interface grid), from the spacecraft modes file's grid
  * geometry (OP2 GEOM1 / BGPDT, HDF5 GRID), for the resultant interface
  * force (core/iface.h).  Needs every interface grid in the geometry in the
  * basic system (cp 0) with its output system basic (cd 0), as the
  * one-grid geometric phi_R; otherwise no T_if, and the log says which
  * grid stopped it (the run then has no interface force bounds). */
-static void spacecraft_iface_resultant(run_state *st, const gm_modeset *m)
+static int spacecraft_iface_resultant(run_state *st, const gm_modeset *m,
+                                      gm_err *e)
 {
     const gm_job *c = st->c;
     char why[240];
     why[0] = '\0';
-    double xyz[RUN_MAX_NI * 3];
+    double xyz[RUN_MAX_NI * 3], ref[3] = {0, 0, 0};
     st->have_T_if = 0;
-    st->if_ref_grid = st->dof_grid[0];
+    st->if_ref_grid = c->interface_resultant_grid > 0
+                          ? c->interface_resultant_grid
+                          : st->dof_grid[0];
+    const gm_grid *gr = NULL;
+    for (int32_t k = 0; k < st->scf.ngrid && !gr; k++)
+        if (st->scf.grid[k].id == st->if_ref_grid)
+            gr = &st->scf.grid[k];
+    if (!gr)
+        snprintf(why, sizeof why, "the reference grid %d "
+                 "(interface_resultant_grid) is not in its grid geometry",
+                 st->if_ref_grid);
+    else if (gr->cp != 0)
+        snprintf(why, sizeof why, "the reference grid %d is given in "
+                 "coordinate system %d (only the basic system is supported)",
+                 gr->id, gr->cp);
+    else
+        memcpy(ref, gr->x, sizeof ref);
     for (int a = 0; a < st->ni && !why[0]; a++) {
         const gm_grid *g = NULL;
         for (int32_t k = 0; k < st->scf.ngrid && !g; k++)
@@ -1320,22 +1338,28 @@ static void spacecraft_iface_resultant(run_state *st, const gm_modeset *m)
     }
     gm_err e2;
     gm_err_clear(&e2);
-    if (!why[0] && iface_rigid_transform(st->ni, xyz, st->dof_comp,
-                                         xyz /* DOF 0: the first grid */,
+    if (!why[0] && iface_rigid_transform(st->ni, xyz, st->dof_comp, ref,
                                          st->T_if, &e2))
         snprintf(why, sizeof why, "%s", e2.msg);
+    if (why[0] && c->line[JOB_K_INTERFACE_RESULTANT_GRID])
+        return gm_err_set(e, GMSS_E_ARG, "[inputs] interface_resultant_grid "
+                          "= %d (line %d): the resultant about it needs the "
+                          "grids' positions from %s: %s", st->if_ref_grid,
+                          c->line[JOB_K_INTERFACE_RESULTANT_GRID],
+                          c->spacecraft_modes, why);
     if (why[0]) {
         gm_logf(st->log, GMSS_LOG_WARNING, "multi-point interface (%d "
                 "grids): no interface force bounds: the resultant about grid "
                 "%d needs the interface grids' positions from %s: %s",
                 st->ngrid, st->if_ref_grid, c->spacecraft_modes, why);
-        return;
+        return GMSS_OK;
     }
     st->have_T_if = 1;
     gm_logf(st->log, GMSS_LOG_INFO, "multi-point interface (%d grids): the "
             "interface force is bounded as its resultant force and moment "
             "about grid %d (grid geometry of %s; doc/recovery.md)",
             st->ngrid, st->if_ref_grid, c->spacecraft_modes);
+    return GMSS_OK;
 }
 
 /* issue 17, a multi-point interface: the grids' output systems against
@@ -1375,7 +1399,8 @@ static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
     if (km && (s = spacecraft_km(st, m, e)))
         return gm_err_prefix(e, "spacecraft from K and M (method §1, %d "
                              "grids): ", st->ngrid);
-    spacecraft_iface_resultant(st, m);
+    if ((s = spacecraft_iface_resultant(st, m, e)))
+        return s;
     if (!st->K_bbs) /* job_check_multipoint requires one or the other */
         return gm_err_set(e, GMSS_E_ARG, "multi-point interface: no "
                           "boundary stiffness of the new spacecraft");
