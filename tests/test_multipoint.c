@@ -977,12 +977,15 @@ static void json_str_before(const char *start, const char *end,
  * checks the bounds). */
 #define MP_IFRES_RTOL 1e-7
 static int csv_fields(char *line, char **f, int cap);
+static int text_variant(const char *dir, const char *from, const char *to,
+                        const char *old, const char *new_);
 /* the physical resultant peaks of the current set (job E compares with
    them): force T1..T3, moment R1..R3 */
 static double mp_phys_res[6];
 static void iface_resultant_check(const char *dir, const char *base,
                                   const iset *is, const frame *sc, int nt,
-                                  const double *usc)
+                                  const double *usc, int ref_node,
+                                  int ref_id)
 {
     double W[6 * 54]; /* T_sc^T M_sc, 6 x 54 */
     double T[54 * 6];
@@ -990,7 +993,7 @@ static void iface_resultant_check(const char *dir, const char *base,
     for (int d = 0; d < sc->n; d++) {
         double G[36];
         gm_err e = {0};
-        scm_rigid_point(sc->xyz[d / 6], sc->xyz[0], 6, all6, G, &e);
+        scm_rigid_point(sc->xyz[d / 6], sc->xyz[ref_node], 6, all6, G, &e);
         for (int j = 0; j < 6; j++)
             T[d + 54 * j] = G[(d % 6) * 6 + j];
     }
@@ -1009,9 +1012,24 @@ static void iface_resultant_check(const char *dir, const char *base,
                 v += W[j + 6 * d] * usc[d + (size_t)54 * k];
             pr[j] = fmax(pr[j], fabs(v));
         }
-    memcpy(mp_phys_res, pr, sizeof pr);
+    if (ref_id == 101)
+        memcpy(mp_phys_res, pr, sizeof pr);
+    /* the moment is a sum of forces x lever arms (up to lev, the farthest
+       spacecraft node from the reference): about a point where the
+       moments cancel (the top node 205: 2.8e4 against forces of 2.3e5 at
+       ~2 m) its rounding is that of the terms, so moments are compared
+       to the larger of their peak and the largest force x lev */
+    double lev = 0;
+    for (int p = 0; p < sc->nn; p++) {
+        double r2 = 0;
+        for (int q = 0; q < 3; q++)
+            r2 += (sc->xyz[p][q] - sc->xyz[ref_node][q]) *
+                  (sc->xyz[p][q] - sc->xyz[ref_node][q]);
+        lev = fmax(lev, sqrt(r2));
+    }
     double big[2] = {fmax(pr[0], fmax(pr[1], pr[2])),
                      fmax(pr[3], fmax(pr[4], pr[5]))};
+    big[1] = fmax(big[1], big[0] * lev);
     char path[600], line[1024], *fl[20];
     snprintf(path, sizeof path, "%s/%s_base_verify.csv", dir, base);
     FILE *f = fopen(path, "r");
@@ -1026,7 +1044,7 @@ static void iface_resultant_check(const char *dir, const char *base,
         for (int c = 0; c < 6; c++)
             if (!strcmp(fl[11], cnm[c]))
                 j = c;
-        if (j < 0 || atoi(fl[9]) != 101) {
+        if (j < 0 || atoi(fl[9]) != ref_id) {
             nbad++;
             continue;
         }
@@ -1045,15 +1063,16 @@ static void iface_resultant_check(const char *dir, const char *base,
     }
     if (f)
         fclose(f);
-    printf("# %s (%s): physical resultant peaks about 101: force %.6g %.6g "
-           "%.6g, moment %.6g %.6g %.6g\n", base, is->name, pr[0], pr[1],
-           pr[2], pr[3], pr[4], pr[5]);
+    printf("# %s (%s): physical resultant peaks about %d: force %.6g %.6g "
+           "%.6g, moment %.6g %.6g %.6g\n", base, is->name, ref_id, pr[0],
+           pr[1], pr[2], pr[3], pr[4], pr[5]);
     CHECK(nrow >= 6 && nbad == 0 && err <= MP_IFRES_RTOL,
           "%s: gmss verify's exact coupled peaks of the resultant interface "
-          "force and moment about grid 101 (%d rows of %s) = the physical "
+          "force and moment about grid %d (%d rows of %s) = the physical "
           "spacecraft's momentum rate T^T M u'' to %.2e of the largest "
-          "force / moment peak (worst %s; <= %.0e)", base, nrow, path, err,
-          cnm[wj], MP_IFRES_RTOL);
+          "force peak / of max(moment peak, force peak x %.3g m) (worst "
+          "%s; <= %.0e)", base, ref_id, nrow, path, err, lev, cnm[wj],
+          MP_IFRES_RTOL);
     /* job A is undamped (its Q_s are not bounds: 39 of 39 below 1) */
     printf("# %s: resultant bound / physical peak (undamped: printed), SC "
            "ABS min %.4g (%d items), SC RSS min %.4g\n", base,
@@ -1212,7 +1231,21 @@ static void check_job_a(const char *exe, const char *dir, const iset *is,
               "acceleration peaks at the %d DOFs of 4 grids, worst %s %.6g "
               "vs %.9g (%.2e; allowed %.0e of %.4g + the summary's 6 digits)",
               ni, dn, pj[worst], pk[worst], err, MP_TRAN_RTOL, big);
-        iface_resultant_check(dir, "job_a", is, sc, nt, usc);
+        iface_resultant_check(dir, "job_a", is, sc, nt, usc, 0, 101);
+        /* about the top node 205 ([inputs] interface_resultant_grid) */
+        char *jr = NULL;
+        int wr = text_variant(dir, "job_a.ini", "job_r1.ini", "[inputs]\n",
+                              "[inputs]\ninterface_resultant_grid = 205\n") ||
+                 text_variant(dir, "job_r1.ini", "job_r.ini",
+                              "basename = job_a", "basename = job_r");
+        snprintf(args, sizeof args, "verify '%s/job_r.ini' --json", dir);
+        int rr2 = wr ? -2 : gmss_json(exe, args, &jr);
+        CHECK(rr2 == 0 && strstr(jr, "\"interface_force_about_grid\":205"),
+              "job A about grid 205 (interface_resultant_grid): gmss verify "
+              "exit %d", rr2);
+        free(jr);
+        if (rr2 == 0)
+            iface_resultant_check(dir, "job_r", is, sc, nt, usc, 8, 205);
     }
     free(usc);
     free(js);
@@ -1982,6 +2015,10 @@ static void check_job_errors(const char *exe, const char *dir)
          "spacecraft_table = sc_b.csv\nspacecraft_ltm = sc.h5\n",
          "an LTM run is not taken with a multi-point interface (4 grids): "
          "its static subcases are rigid-body inertia loads (GRAV)"},
+        {"a resultant about a grid the geometry does not have",
+         "[inputs]\n", "[inputs]\ninterface_resultant_grid = 999\n",
+         "interface_resultant_grid = 999 (line 4): the resultant about it "
+         "needs the grids' positions from "},
         {"bounds from LV modes that do not carry the spacecraft's K_bb",
          "[recovery]\n", "[recovery]\nm0 = dummy\n",
          "bounded from LV modes loaded by the new spacecraft's M_ii and "
