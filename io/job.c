@@ -123,6 +123,7 @@ static const keydef keys[] = {
     {JOB_K_INTERFACE_GRIDS, SEC_INPUTS, "interface_grids", T_GRIDLIST, 1, 999999999, 0, NULL},
     {JOB_K_DUMMY_BOUNDARY_STIFFNESS, SEC_INPUTS, "dummy_boundary_stiffness", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_BOUNDARY_STIFFNESS, SEC_INPUTS, "spacecraft_boundary_stiffness", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_INTERFACE_RESULTANT_GRID, SEC_INPUTS, "interface_resultant_grid", T_INT, 1, 999999999, 0, NULL},
     {JOB_K_DUMMY_MODES, SEC_INPUTS, "dummy_modes", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_RIGID_MASS, SEC_INPUTS, "dummy_rigid_mass", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_DUMMY_DAMPING, SEC_INPUTS, "dummy_damping", T_REAL, 0, 1, OPEN_HI, NULL},
@@ -695,6 +696,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_COMPOSITE_TABLE: return set_path(c, k->name, &j->composite_table, v, 1);
     case JOB_K_COMPOSITE_DAMPING: j->composite_damping = dv; break;
     case JOB_K_INTERFACE_GRID: j->interface_grid = (int)iv; break;
+    case JOB_K_INTERFACE_RESULTANT_GRID: j->interface_resultant_grid = (int)iv; break;
     case JOB_K_INTERFACE_COMPONENTS:
         j->interface_components = sv;
         j->n_interface = (int)strlen(v);
@@ -1364,6 +1366,11 @@ static int job_check_multipoint(job_ctx *c)
                                 "a multi-point interface (interface_grids "
                                 "with several grids): one grid is statically "
                                 "determinate and its K_bb is 0");
+        if (L[JOB_K_INTERFACE_RESULTANT_GRID])
+            return key_fail(c, JOB_K_INTERFACE_RESULTANT_GRID, GMSS_E_ARG,
+                            "applies only to a multi-point interface "
+                            "(interface_grids with several grids): one "
+                            "grid's interface force is taken at that grid");
         if (j->m0 == JOB_M0_SPACECRAFT)
             return key_fail(c, JOB_K_M0, GMSS_E_ARG, "spacecraft applies "
                             "only to a multi-point interface (interface_grids "
@@ -1376,8 +1383,21 @@ static int job_check_multipoint(job_ctx *c)
     } refused[] = {
         {JOB_K_SPACECRAFT_CB_K, "a Craig-Bampton spacecraft"},
         {JOB_K_SPACECRAFT_CB_M, "a Craig-Bampton spacecraft"},
-        {JOB_K_SPACECRAFT_LTM, "LTM_static"},
     };
+    /* issue 17: an LTM run's subcases are GRAV (rigid-body inertia loads
+       -M phi_R a e_j); a redundant interface's phi_R are elastic
+       constraint modes, whose loads no GRAV card applies */
+    if (L[JOB_K_SPACECRAFT_LTM])
+        return key_fail(c, JOB_K_SPACECRAFT_LTM, GMSS_E_ARG, "an LTM run "
+                        "is not taken with a multi-point interface (%d "
+                        "grids): its static subcases are rigid-body inertia "
+                        "loads (GRAV), but the LTM of a redundant interface "
+                        "needs the loads of the spacecraft's elastic "
+                        "constraint modes -M [phi_R; I] e_j, one per "
+                        "interface DOF; give spacecraft_k / spacecraft_m "
+                        "(displacement truncation data from the matrices; "
+                        "doc/recovery.md \"LTM_static with several grids\")",
+                        j->n_interface_grids);
     for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)
         if (L[refused[i].k])
             return key_fail(c, refused[i].k, GMSS_E_ARG, "%s is not taken "
@@ -1408,11 +1428,10 @@ static int job_check_multipoint(job_ctx *c)
         return c->e->status;
     if (!L[JOB_K_M0])
         j->m0 = JOB_M0_SPACECRAFT;
-    if (j->m0 == JOB_M0_FILE)
-        return key_fail(c, JOB_K_M0, GMSS_E_ARG, "a file M0 has no boundary "
-                        "stiffness K0 to go with it: with a multi-point "
-                        "interface m0 is spacecraft (the default), dummy or "
-                        "zero");
+    /* m0 = FILE (issue 17): an n_i x n_i M0, K0 = 0 (run_load_m0) */
+    /* the resultant interface force about the first grid by default */
+    if (!L[JOB_K_INTERFACE_RESULTANT_GRID])
+        j->interface_resultant_grid = j->interface_grid_ids[0];
     if (!km && L[JOB_K_TRUNCATION] && j->truncation)
         return key_fail(c, JOB_K_TRUNCATION, GMSS_E_ARG, "on needs the new "
                         "spacecraft's constraint modes phi_R at every point, "
@@ -2040,6 +2059,11 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
         if (j->composite_damping < 0)
             return NULL;
         fmt_real(b, cap, j->composite_damping);
+        return b;
+    case JOB_K_INTERFACE_RESULTANT_GRID:
+        if (j->n_interface_grids <= 1)
+            return NULL;
+        snprintf(b, cap, "%d", j->interface_resultant_grid);
         return b;
     case JOB_K_INTERFACE_GRID:
         if (j->n_interface_grids > 0)
