@@ -142,6 +142,35 @@ typedef struct gm_gpwg {
     double q[9];
 } gm_gpwg;
 
+/* The run's PARAM entries from the OP2's PVT0 table (io/op2.c,
+ * doc/formats-op2.md "PVT0"): what gmss needs of them -- PARAM,GRDPNT, the
+ * reference point of MEFFMASS and the grid point weight generator
+ * (io/meff.h), WTMASS -- plus the first GM_PVT0_MAX entries for the
+ * inventory.  present 0: the file has no PVT0 (HDF5, punch, an OP2 written
+ * without it). */
+#define GM_PVT0_MAX 64
+enum { GM_PARAM_INT = 1, GM_PARAM_REAL = 2, GM_PARAM_CHAR = 3,
+       GM_PARAM_COMPLEX = 5, GM_PARAM_LOGICAL = 7 };
+typedef struct gm_param {
+    char name[9];        /* blank-stripped, e.g. "GRDPNT" */
+    int32_t type;        /* GM_PARAM_* */
+    int64_t i;           /* INT, LOGICAL */
+    double r[2];         /* REAL (r[0]), COMPLEX */
+    char s[9];           /* CHAR, blank-stripped */
+} gm_param;
+typedef struct gm_pvt0 {
+    int32_t present;     /* the file has a PVT0 table */
+    int32_t complete;    /* every entry was decoded (else a notice says at
+                            which byte decoding stopped) */
+    int32_t has_grdpnt;  /* PARAM,GRDPNT among the decoded entries */
+    int32_t grdpnt;      /* its value (-1 NASTRAN's default: none) */
+    int32_t has_wtmass;
+    double wtmass;
+    int32_t nparam;      /* entries kept in param (all when <= GM_PVT0_MAX) */
+    int32_t nall;        /* entries decoded */
+    gm_param param[GM_PVT0_MAX];
+} gm_pvt0;
+
 /* A numeric table (CSV time histories, small tables). */
 typedef struct gm_table {
     char name[GM_NAME_MAX];
@@ -170,6 +199,7 @@ typedef struct gm_file {
     int32_t nmatrix; gm_matrix *matrix;
     int32_t ngrid;   gm_grid *grid;
     gm_gpwg gpwg;
+    gm_pvt0 pvt0;           /* OP2 PVT0 (PARAM entries); present 0: none */
     int32_t nseries; gm_table *series;
     int32_t nnotice; char **notice;   /* skipped types etc., in file order */
     /* Result sets (static subcases: bounds written by gmss, SOL 101

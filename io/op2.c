@@ -2926,6 +2926,141 @@ static int op2_h_bgpdt(op2 *r, op2_table *t)
     return GMSS_OK;
 }
 
+/* ---- 3e'. PVT0 (the run's PARAM entries) ------------------------------ */
+
+/* PVT0 data record (doc/formats-op2.md "PVT0"; facts read with pyNastran
+ * on the peer files): entries of name (2 words, 8 characters), type code
+ * (1 word), value: 1 integer and 7 logical (1 word), 2 real (1 word: a
+ * float in 32-bit files, a double in 64-bit ones), 3 characters (2
+ * words), 5 complex (2 words).  The other type codes (4 double, 6 complex
+ * double) appear in no file gmss has seen: decoding stops there with a
+ * notice and gm_pvt0.complete 0, never a guess at their width. */
+#define OP2_PVT0_MAX_WORDS 5   /* widest entry decoded: name, type, 2 words */
+
+/* A PARAM name: 1..8 of A-Z 0-9 _ , starting with a letter. */
+static int op2_param_name_ok(const char *s)
+{
+    if (!((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z')))
+        return 0;
+    for (const char *p = s; *p; p++)
+        if (!((*p >= 'A' && *p <= 'Z') || (*p >= 'a' && *p <= 'z') ||
+              (*p >= '0' && *p <= '9') || *p == '_'))
+            return 0;
+    return 1;
+}
+
+static int op2_pvt0_stop(op2 *r, op2_table *t, int64_t off, const char *why,
+                         const char *name, long long v)
+{
+    r->f->pvt0.complete = 0;
+    return op2_notice_once(r, "%s: PVT0 entry %d at byte %lld: %s (%s %lld); "
+                           "the parameters after it are not read",
+                           t->name, (int)r->f->pvt0.nall + 1, (long long)off,
+                           why, name, v);
+}
+
+static int op2_pvt0_record(op2 *r, op2_table *t, const op2_rec *rec)
+{
+    gm_pvt0 *pv = &r->f->pvt0;
+    unsigned char scratch[OP2_PVT0_MAX_WORDS * 8];
+    op2_rd d;
+    op2_rd_init(&d, r, rec);
+    const int wb = r->wb;
+    while (d.left > 0) {
+        int64_t off;
+        if (d.left < 3 * wb)
+            return op2_pvt0_stop(r, t, rec->off, "the record ends inside an "
+                                 "entry's name and type", "bytes left",
+                                 (long long)d.left);
+        const unsigned char *q = op2_rd_take(&d, 3 * (int64_t)wb, scratch,
+                                             &off);
+        if (!q)
+            return r->e->status;
+        gm_param p;
+        memset(&p, 0, sizeof p);
+        op2_name(r, q, 2 * wb, p.name, sizeof p.name);
+        int64_t type = op2_int(r, q + 2 * wb);
+        if (!op2_param_name_ok(p.name))
+            return op2_pvt0_stop(r, t, off, "not a PARAM name", "type",
+                                 (long long)type);
+        int nval = type == GM_PARAM_INT || type == GM_PARAM_LOGICAL ||
+                           type == GM_PARAM_REAL ? 1
+                   : type == GM_PARAM_CHAR || type == GM_PARAM_COMPLEX ? 2
+                   : 0;
+        if (!nval)
+            return op2_pvt0_stop(r, t, off, "type code not decoded", p.name,
+                                 (long long)type);
+        if (d.left < nval * wb)
+            return op2_pvt0_stop(r, t, off, "the record ends inside the "
+                                 "value", p.name, (long long)type);
+        int64_t voff;
+        q = op2_rd_take(&d, nval * (int64_t)wb, scratch, &voff);
+        if (!q)
+            return r->e->status;
+        p.type = (int32_t)type;
+        if (type == GM_PARAM_INT || type == GM_PARAM_LOGICAL) {
+            p.i = op2_int(r, q);
+        } else if (type == GM_PARAM_CHAR) {
+            op2_name(r, q, 2 * wb, p.s, sizeof p.s);
+        } else {
+            for (int c = 0; c < nval; c++) {
+                p.r[c] = op2_flt(r, q + c * wb);
+                if (!isfinite(p.r[c]))
+                    return op2_pvt0_stop(r, t, voff, "value not finite",
+                                         p.name, (long long)type);
+            }
+        }
+        if (strcmp(p.name, "GRDPNT") == 0) {
+            if (type != GM_PARAM_INT)
+                return op2_pvt0_stop(r, t, off, "GRDPNT is not an integer",
+                                     "type", (long long)type);
+            int32_t g = -1;
+            if (op2_to_i32(r, p.i, voff, "PVT0 PARAM,GRDPNT", &g))
+                return r->e->status;
+            pv->has_grdpnt = 1;
+            pv->grdpnt = g;
+        } else if (strcmp(p.name, "WTMASS") == 0 && type == GM_PARAM_REAL) {
+            pv->has_wtmass = 1;
+            pv->wtmass = p.r[0];
+        }
+        if (pv->nparam < GM_PVT0_MAX)
+            pv->param[pv->nparam++] = p;
+        pv->nall++;
+    }
+    return GMSS_OK;
+}
+
+/* PVT0: the -2 record names the subtable ("PVT"), the records after it
+ * hold the entries.  A second PVT0 table (none seen) is read like the
+ * first: its GRDPNT, if any, replaces the first's. */
+static int op2_h_pvt0(op2 *r, op2_table *t)
+{
+    op2_walk w = { t->body, -2 };
+    op2_rec rec;
+    int rc;
+    gm_pvt0 *pv = &r->f->pvt0;
+    if (!pv->present) {
+        pv->present = 1;
+        pv->complete = 1;
+        pv->grdpnt = -1;
+    }
+    while ((rc = op2_walk_next(r, &w, &rec)) > 0) {
+        t->nrec++;
+        if (rec.k == -2 || rec.nbytes == 0 || !pv->complete)
+            continue;
+        if (rec.mismatch)
+            return op2_fail(r, GMSS_E_FORMAT, rec.off, "PVT0 record %d: "
+                            "word-count marker disagrees with the block "
+                            "length", (int)rec.k);
+        if ((rc = op2_pvt0_record(r, t, &rec)))
+            return rc;
+    }
+    if (rc < 0)
+        return rc;
+    t->end = w.pos;
+    return GMSS_OK;
+}
+
 /* ---- 3f. DMAP matrices (OUTPUT2) ------------------------------------- */
 
 /* Trailer words: 101 ncol nrow form type ...  A matrix has a NASTRAN form
@@ -3193,6 +3328,9 @@ static int op2_table_dispatch(op2 *r, op2_table *t)
     } else if (strcmp(nm, "OGPWG") == 0) {
         what = "grid point weight generator";
         rc = op2_h_ogpwg(r, t);
+    } else if (strcmp(nm, "PVT0") == 0) {
+        what = "run parameters (PARAM entries)";
+        rc = op2_h_pvt0(r, t);
     } else if (strcmp(nm, "GEOM1") == 0 || strcmp(nm, "GEOM1S") == 0) {
         what = "grid geometry";
         rc = op2_h_geom1(r, t);

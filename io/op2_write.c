@@ -966,6 +966,53 @@ static int ow_ogpwg(ow *w, const gm_gpwg *g)
     return w->status;
 }
 
+/* PVT0: name, -1, trailer 101 nwords, the -2 subtable name record, one
+ * -3 record of the entries (io/op2_write.h). */
+static int ow_pvt0(ow *w, const gm_pvt0 *pv)
+{
+    int64_t nw = 0;
+    for (int32_t k = 0; k < pv->nparam; k++) {
+        const gm_param *p = &pv->param[k];
+        int nval = p->type == GM_PARAM_CHAR || p->type == GM_PARAM_COMPLEX
+                       ? 2
+                   : p->type == GM_PARAM_INT || p->type == GM_PARAM_REAL ||
+                           p->type == GM_PARAM_LOGICAL
+                       ? 1
+                       : 0;
+        if (!nval || !p->name[0] || strlen(p->name) > 8)
+            return ow_fail(w, GMSS_E_ARG, "PVT0 entry %d (%s): type %d or "
+                           "name not writable", (int)k + 1, p->name,
+                           (int)p->type);
+        for (int c = 0; c < 2; c++)
+            if (ow_check(w, p->r[c], "PVT0 (entry, word)", k + 1, c + 1,
+                         p->name))
+                return w->status;
+        nw += 3 + nval;
+    }
+    int64_t tr[7] = { 101, nw, 0, 0, 0, 0, 0 };
+    ow_table_begin(w, "PVT0", tr);
+    if (nw > 0) {
+        ow_group(w, -3, 0);
+        ow_begin(w, nw);
+        for (int32_t k = 0; k < pv->nparam; k++) {
+            const gm_param *p = &pv->param[k];
+            ow_name(w, p->name);
+            ow_i(w, p->type);
+            if (p->type == GM_PARAM_CHAR)
+                ow_name(w, p->s);
+            else if (p->type == GM_PARAM_REAL)
+                ow_f(w, p->r[0]);
+            else if (p->type == GM_PARAM_COMPLEX) {
+                ow_f(w, p->r[0]);
+                ow_f(w, p->r[1]);
+            } else
+                ow_i(w, p->i);
+        }
+    }
+    ow_table_end(w, nw > 0 ? -4 : -3);
+    return w->status;
+}
+
 /* An OUTPUT2 DMAP matrix: trailer 101 ncol nrow form type, then one
  * column record (-k 1 1) per column, each a sequence of strings: a block
  * [row (1-based), values] whose word-count marker counts the values in
@@ -1211,7 +1258,9 @@ int op2_write_modesets(const char *path, const gm_modeset *sets, int32_t nset,
     int rc = ow_open(&w, &of, path, o, e);
     if (rc)
         return rc;
-    if (o->geometry && ngrid > 0)
+    if (o->pvt0 && o->pvt0->present)
+        rc = ow_pvt0(&w, o->pvt0);
+    if (!rc && o->geometry && ngrid > 0)
         rc = ow_geom1(&w, grid, ngrid);
     if (!rc && o->gpwg && o->gpwg->present)
         rc = ow_ogpwg(&w, o->gpwg);

@@ -29,6 +29,10 @@
  *               generator: approach code 1, table code 13, word 3 the
  *               reference point; one 78-word record MO(36, row-major)
  *               S(9) [mass, c.g. x y z] x 3 I(S)(9) I(Q)(3) Q(9)
+ *   PVT0        (op2_write_modesets, opts.pvt0) the run's PARAM entries:
+ *               trailer 101 nwords, a -3 record of name (2 words) type
+ *               (1 word) value (1 word: int / logical / real; 2: char,
+ *               complex), the layout io/op2.c and pyNastran read
  *   matrices    (op2_write_modesets, opts.matrix) OUTPUT2 DMAP matrices:
  *               trailer 101 ncol nrow form 2 type 2, one column record
  *               (-k 1 1) per column holding strings [row, values]
@@ -146,6 +150,10 @@ typedef struct gm_op2_write_opts {
                                MPFACS, MEFMASS, RBMASSS, io/meff.h), form 2,
                                real double precision (type 2) as column
                                strings of consecutive nonzeros */
+    const gm_pvt0 *pvt0;    /* op2_write_modesets: when non-NULL (and
+                               present), a PVT0 table of its param[0 ..
+                               nparam) (PARAM,GRDPNT: the MEFFMASS reference
+                               point, io/meff.h) before GEOM1 */
 } gm_op2_write_opts;
 
 /* Defaults: little-endian, 4-byte words, MSC label, header, geometry,
