@@ -112,11 +112,68 @@ void gm_meff_transform(const double ref_xyz[3], const double p_xyz[3],
     T[2 + 6 * 4] = -d[0];
 }
 
-int gm_meff_to_grid(const gm_file *f, const gm_modeset *m, const char *path,
-                    int32_t grid, double T[36], gm_err *e)
+int gm_meff_ref_point(const gm_file *f, const char *path, int32_t *ref,
+                      int *known, gm_err *e)
 {
+    const gm_pvt0 *pv = &f->pvt0;
     const gm_gpwg *g = &f->gpwg;
-    int32_t ref = g->present ? g->ref_point : 0;
+    *ref = 0;
+    *known = 0;
+    if (pv->present && pv->has_grdpnt) {
+        int32_t gp = pv->grdpnt;
+        if (gp < -1)
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "%s: PVT0 PARAM,GRDPNT,%d is neither a grid id "
+                              "nor 0 / -1 (the basic origin)", path, (int)gp);
+        *ref = gp > 0 ? gp : 0;
+        if (g->present && g->ref_point != *ref)
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "%s: PVT0 PARAM,GRDPNT,%d (the MEFFMASS "
+                              "reference point) but the OGPWG is about "
+                              "point %d: the file contradicts itself", path,
+                              (int)gp, (int)g->ref_point);
+        *known = 1;
+        return GMSS_OK;
+    }
+    if (pv->present && pv->complete) {
+        /* no PARAM,GRDPNT: NASTRAN's default -1, MEFFMASS about the basic
+           origin */
+        if (g->present && g->ref_point != 0)
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "%s: PVT0 has no PARAM,GRDPNT (MEFFMASS about "
+                              "the basic origin) but the OGPWG is about "
+                              "point %d: which point the MEFFMASS output is "
+                              "about is not clear", path, (int)g->ref_point);
+        *known = 1;
+        return GMSS_OK;
+    }
+    if (g->present) {
+        /* the OGPWG is computed about PARAM,GRDPNT */
+        if (g->ref_point < 0)
+            return gm_err_set(e, GMSS_E_FORMAT,
+                              "%s: the OGPWG's reference point %d is "
+                              "negative", path, (int)g->ref_point);
+        *ref = g->ref_point;
+        *known = 1;
+    }
+    return GMSS_OK;
+}
+
+int gm_meff_to_grid(const gm_file *f, const gm_modeset *m, const char *path,
+                    int32_t grid, double T[36], const gm_log *log, gm_err *e)
+{
+    int32_t ref;
+    int known;
+    int s = gm_meff_ref_point(f, path, &ref, &known, e);
+    if (s)
+        return s;
+    if (!known)
+        gm_logf(log, GMSS_LOG_WARNING,
+                "%s: the MEFFMASS reference point is not stated (no PVT0 "
+                "PARAM,GRDPNT, no OGPWG): the participation factors / rigid "
+                "mass are taken about the basic origin (NASTRAN's default) "
+                "and moved to the interface grid %d",
+                path, (int)grid);
     const gm_grid *gi = NULL, *gr = NULL;
     for (int32_t k = 0; k < f->ngrid; k++) {
         if (f->grid[k].id == grid)
@@ -127,27 +184,30 @@ int gm_meff_to_grid(const gm_file *f, const gm_modeset *m, const char *path,
     int pi = m ? gm_modeset_point_index(m, grid) : -1;
     const char *why = NULL;
     int bad = 0;
-    if (ref < 0) {
-        why = "the OGPWG's reference point is negative";
-        bad = ref;
+    if (pi >= 0 && m->point[pi].cd > 0) {
+        why = "the interface grid's output system is not basic (cd)";
+        bad = m->point[pi].cd;
+    } else if (ref == grid) {
+        /* about the interface grid already: T = I, no geometry needed */
+        const double here[3] = {0, 0, 0};
+        gm_meff_transform(here, here, T);
+        return GMSS_OK;
     } else if (!gi) {
         why = "the interface grid is not in its geometry (GEOM1 / BGPDT)";
         bad = grid;
     } else if (ref > 0 && !gr) {
-        why = "the reference point (the OGPWG's) is not in its geometry";
+        why = "the reference point (PARAM,GRDPNT) is not in its geometry";
         bad = ref;
     } else if (gi->cp != 0 || (gr && gr->cp != 0)) {
         why = "a grid is not given in the basic system (cp)";
         bad = gi->cp ? gi->id : gr->id;
-    } else if (pi >= 0 && m->point[pi].cd > 0) {
-        why = "the interface grid's output system is not basic (cd)";
-        bad = m->point[pi].cd;
     }
     if (why)
         return gm_err_set(e, GMSS_E_FORMAT,
                           "%s: the MEFFMASS participation factors / rigid "
-                          "mass (or OGPWG) are about reference point %d and "
-                          "cannot be moved to the interface grid %d: %s (%d)",
+                          "mass (or OGPWG) are about reference point %d "
+                          "(PARAM,GRDPNT) and cannot be moved to the "
+                          "interface grid %d: %s (%d)",
                           path, (int)ref, (int)grid, why, bad);
     const double origin[3] = {0, 0, 0};
     gm_meff_transform(gr ? gr->x : origin, gi->x, T);

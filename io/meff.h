@@ -55,15 +55,25 @@ void gm_meff_free(gm_meff *m);
 void gm_meff_transform(const double ref_xyz[3], const double p_xyz[3],
                        double T[36]);
 
-/* T from the MEFFMASS reference point of file f to grid `grid`: the
- * reference point is PARAM,GRDPNT, i.e. the OGPWG's reference point when f
- * has an OGPWG (0 = the basic origin), else the basic origin (NASTRAN's
- * default).  Needs the grid (and a reference grid) in f's geometry in the
- * basic system and, when m has the grid, its output system basic (MEFFMASS
- * rows are basic T1..R3).  Else GMSS_E_FORMAT naming path, the reference
- * point, the grid and what is missing; what names the caller's tables. */
+/* The MEFFMASS reference point of file f (read from path): PARAM,GRDPNT.
+ * From the OP2's PVT0 when it has one (GRDPNT > 0 a grid, 0 or -1 / not
+ * set: the basic origin, NASTRAN's default), else the OGPWG's reference
+ * point (the weight generator runs about GRDPNT), else unknown: *ref 0,
+ * *known 0 (the caller warns).  *ref 0 = the basic origin.  A PVT0 GRDPNT
+ * the OGPWG contradicts, GRDPNT < -1 or a negative OGPWG point:
+ * GMSS_E_FORMAT naming the file and both points. */
+int gm_meff_ref_point(const gm_file *f, const char *path, int32_t *ref,
+                      int *known, gm_err *e);
+
+/* T from the MEFFMASS reference point of file f (gm_meff_ref_point; a
+ * warning to log when it is not stated) to grid `grid`.  The reference
+ * point the grid itself: T = I.  Else needs the grid (and a reference
+ * grid) in f's geometry in the basic system.  When m has the grid, its
+ * output system must be basic (MEFFMASS rows are basic T1..R3).  Else
+ * GMSS_E_FORMAT naming path, the reference point, the grid and what is
+ * missing. */
 int gm_meff_to_grid(const gm_file *f, const gm_modeset *m, const char *path,
-                    int32_t grid, double T[36], gm_err *e);
+                    int32_t grid, double T[36], const gm_log *log, gm_err *e);
 
 /* out (6) = T^T in (6): participation factors about p from those about
  * the reference point. */

@@ -586,7 +586,7 @@ static int dummy_from_nastran(run_state *st, gm_err *e)
                        c->dummy_modes);
     if (!s)
         s = gm_meff_to_grid(&f, NULL, c->dummy_modes, c->interface_grid, T,
-                            e);
+                            st->log, e);
     int Sd = s ? 0 : m->nmode;
     if (!s) {
         st->Sd = Sd;

@@ -917,9 +917,9 @@ static int spacecraft_unit_mass(gm_modeset *m, int k, double g, gm_err *e)
 }
 
 /* The transformation T (io/meff.h) from the MEFFMASS reference point to
- * the interface grid: the reference point is PARAM,GRDPNT, which is the
- * OGPWG's reference point when the file has an OGPWG (0 = the basic
- * origin), and the basic origin without one (NASTRAN's default).  Needs
+ * the interface grid: the reference point is PARAM,GRDPNT, from the
+ * OP2's PVT0, else the OGPWG's reference point, else the basic origin with
+ * a warning (gm_meff_ref_point).  Needs
  * the interface grid (and a reference grid) in the file's geometry in the
  * basic system and the interface grid's output system basic (MEFFMASS rows
  * are basic T1..R3).  Else an error saying what is missing. */
@@ -928,7 +928,7 @@ static int spacecraft_meff_T(run_state *st, const gm_modeset *m, double T[36],
 {
     const gm_job *c = st->c;
     int s = gm_meff_to_grid(&st->scf, m, c->spacecraft_modes,
-                            c->interface_grid, T, e);
+                            c->interface_grid, T, st->log, e);
     if (s)
         gm_err_prefix(e, "spacecraft modes: [give spacecraft_table and "
                       "spacecraft_rigid_mass, or spacecraft_k and "
