@@ -20,7 +20,11 @@ writer, not from the writer's output), one line per matrix:
     NAME NROW NCOL v(1,1) v(2,1) ... v(NROW,1) v(1,2) ...   (column-major)
 
 each compared with pyNastran's reading (relative 1e-12: the writer writes
-real double precision, type 2).  Prints "PEER OK" at the end when
+real double precision, type 2), and lines
+
+    PARAM NAME VALUE
+
+compared with pyNastran's PVT0 parameters (model.params).  Prints "PEER OK" at the end when
 everything matched; exit status 1 otherwise.
 """
 import sys
@@ -37,6 +41,29 @@ def dense(mat):
     return np.asarray(d.toarray() if hasattr(d, "toarray") else d, dtype=float)
 
 
+def check_param(model, name, want):
+    """PARAM name of the PVT0 table (pyNastran's op2.params) against the
+    expected value: an int, a float (relative 1e-6: float32 words) or a
+    string."""
+    if name not in model.params:
+        print("MISSING PARAM %s (pyNastran read: %s)"
+              % (name, sorted(model.params)))
+        return False
+    got = model.params[name].values[0]
+    try:
+        w = int(want)
+        ok = isinstance(got, int) and got == w
+    except ValueError:
+        try:
+            w = float(want)
+            ok = isinstance(got, float) and abs(got - w) <= 1e-6 * abs(w)
+        except ValueError:
+            ok = got == want
+    print("PARAM %s: pyNastran %r, expected %s%s"
+          % (name, got, want, "" if ok else "  MISMATCH"))
+    return ok
+
+
 def main(argv):
     if len(argv) not in (2, 3):
         print(__doc__)
@@ -51,6 +78,8 @@ def main(argv):
                 print("%s %d x %d" % (name, d.shape[0], d.shape[1]))
                 print("  row 1:", d[0])
                 print("  column sums:", d.sum(axis=0))
+        for name, p in model.params.items():
+            print("PARAM %s %r" % (name, p.values))
         for title, ev in model.eigenvalues.items():
             print("LAMA %r cycles" % title, np.asarray(ev.cycles))
             print("LAMA generalized mass", np.asarray(ev.generalized_mass))
@@ -60,6 +89,9 @@ def main(argv):
         for line in f:
             w = line.split()
             if not w:
+                continue
+            if w[0] == "PARAM":
+                ok &= check_param(model, w[1], w[2])
                 continue
             name, nrow, ncol = w[0], int(w[1]), int(w[2])
             want = np.array([float(x) for x in w[3:]]).reshape(ncol, nrow).T

@@ -111,6 +111,36 @@ static int write_text(const char *path, const char *text)
     return fclose(f);
 }
 
+/* The sample's new spacecraft as OP2 with the MEFFMASS matrices given,
+ * a PVT0 table when pv (non-NULL), GEOM1 unless no_geom */
+static int write_meff_op2x(const gm_sample *sm, const char *path,
+                           const gm_matrix *mats, int nmat,
+                           const gm_gpwg *gpwg, const gm_pvt0 *pv,
+                           int no_geom)
+{
+    gm_grid g[GM_SAMPLE_SC_NODES];
+    memset(g, 0, sizeof g);
+    for (int k = 0; k < GM_SAMPLE_SC_NODES; k++) {
+        g[k].id = sm->sc_modes.point[k].id;
+        memcpy(g[k].x, sm->sc_xyz[k], sizeof g[k].x);
+    }
+    gm_op2_write_opts o;
+    op2_write_opts_default(&o);
+    o.force = 1;
+    o.gpwg = gpwg;
+    o.matrix = mats;
+    o.nmatrix = nmat;
+    o.pvt0 = pv;
+    o.geometry = !no_geom;
+    gm_err e;
+    gm_err_clear(&e);
+    int rc = op2_write_modesets(path, &sm->sc_modes, 1, g, GM_SAMPLE_SC_NODES,
+                                &o, &e);
+    if (rc)
+        printf("# write %s: %s\n", path, e.msg);
+    return rc;
+}
+
 /* The sample's new spacecraft as OP2 with the MEFFMASS matrices given */
 static int write_meff_op2(const gm_sample *sm, const char *path,
                           const gm_matrix *mats, int nmat, int gpwg)
@@ -249,36 +279,22 @@ static void peer_meff(void)
     gm_file_free(&f);
 }
 
-int main(void)
+/* Participation factors about the point ref (basic) by node sums over the
+ * sample spacecraft's node masses: Gamma_s = sum_n D_n^T M_n phi_s,n, D_n
+ * the rigid motion of node n for a unit motion of ref (G [6 * S]). */
+static void node_gamma(const gm_sample *sm, const double ref[3], double *G)
 {
-    exe = getenv("GMSS_EXE");
-    peer_meff();
-    if (!exe)
-        check_skip_all("GMSS_EXE not set (run through meson test)");
-    char dir[] = "/tmp/gmss_meff_XXXXXX";
-    CHECK(mkdtemp(dir) != NULL, "scratch dir");
-    gm_sample sm;
-    gm_err e;
-    gm_err_clear(&e);
-    int rc = sample_build(NULL, &sm, &e);
-    CHECK(rc == 0, "sample built (%s)", e.msg);
-    if (rc)
-        return check_done();
-    rc = sample_write(&sm, dir, &e);
-    CHECK(rc == 0, "sample written (%s)", e.msg);
-
-    /* 1. participation factors about the basic origin, by node sums */
-    const gm_modeset *m = &sm.sc_modes;
-    const gm_table *tab = &sm.sc_modes_tab;
+    const gm_modeset *m = &sm->sc_modes;
+    const gm_stick *st = &sm->newsc;
     int S = m->nmode;
-    const gm_stick *st = &sm.newsc;
-    double *G = calloc((size_t)6 * S, sizeof *G);
-    double *E = calloc((size_t)6 * S, sizeof *E);
+    memset(G, 0, (size_t)6 * S * sizeof *G);
     for (int s = 0; s < S; s++)
         for (int n = 0; n < GM_SAMPLE_SC_NODES; n++) {
             int pi = gm_modeset_point_index(m, m->point[n].id);
-            const double *x = sm.sc_xyz[n];
-            /* D_n: unit motion of the origin -> node n: u = t + th x d */
+            double x[3];
+            for (int c = 0; c < 3; c++)
+                x[c] = sm->sc_xyz[n][c] - ref[c];
+            /* D_n: unit motion of ref -> node n: u = t + th x d */
             double D[36] = {0};
             for (int k = 0; k < 6; k++)
                 D[k + 6 * k] = 1;
@@ -305,11 +321,179 @@ int main(void)
                 for (int a = 0; a < 6; a++)
                     G[j + 6 * s] += D[a + 6 * j] * Mp[a];
         }
+}
+
+static const gm_param *find_param(const gm_pvt0 *pv, const char *name)
+{
+    for (int32_t k = 0; k < pv->nparam; k++)
+        if (strcmp(pv->param[k].name, name) == 0)
+            return &pv->param[k];
+    return NULL;
+}
+
+/* PVT0 of the real files against pyNastran 1.4's reading
+ * (op2.params, tests/peer_check_meff.py --params prints them): the PARAM
+ * entries, in file order, and the MEFFMASS reference point they give. */
+static void peer_pvt0(void)
+{
+    const char *shared = getenv("GMSS_SHARED");
+    static const struct {
+        const char *file;
+        int nparam;
+        const char *text; /* NAME=value ..., pyNastran's values */
+        int has_grdpnt, grdpnt;
+    } F[] = {
+        {"femap_exhaust/modal_example.op2", 7,
+         "AUTOSPC=YES GRDPNT=100000 K6ROT=10 OGEOM=NO POST=-1 RESCOMP=0 "
+         "WTMASS=0.00259", 1, 100000},
+        {"beam_modes/beam_modes_m1.op2", 6,
+         "AUTOSPC=YES GRDPNT=0 K6ROT=100 OUGCORD=GLOBAL POST=-1 POSTEXT=YES",
+         1, 0},
+        {"beam_modes/beam_modes_m2.op2", 6,
+         "AUTOSPC=YES GRDPNT=0 K6ROT=100 OUGCORD=GLOBAL POST=-2 POSTEXT=YES",
+         1, 0},
+        {"elements/modes_elements.op2", 3, "AUTOSPC=NO POST=-1 PRTMAXIM=YES",
+         0, -1},
+        {"sol_101_elements/mode_solid_shell_bar.op2", -1, "", 0, -1},
+    };
+    for (size_t i = 0; i < sizeof F / sizeof F[0]; i++) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/peer-data/%s",
+                 shared ? shared : "../shared", F[i].file);
+        if (access(path, R_OK) != 0) {
+            printf("ok %d - PVT0 of %s # SKIP absent (peer data)\n",
+                   ++check_n_, F[i].file);
+            continue;
+        }
+        gm_read_opts o;
+        gm_read_opts_default(&o);
+        o.want_shapes = 0;
+        o.want_elements = 0;
+        gm_file f;
+        gm_err e;
+        gm_err_clear(&e);
+        int rc = gm_op2_read(path, &o, &f, &e);
+        const gm_pvt0 *pv = &f.pvt0;
+        char got[512] = "";
+        size_t n = 0;
+        for (int32_t k = 0; rc == 0 && k < pv->nparam; k++) {
+            const gm_param *p = &pv->param[k];
+            n += (size_t)snprintf(got + n, sizeof got - n, "%s%s=", k ? " " : "",
+                                  p->name);
+            if (p->type == GM_PARAM_CHAR)
+                n += (size_t)snprintf(got + n, sizeof got - n, "%s", p->s);
+            else if (p->type == GM_PARAM_REAL)
+                n += (size_t)snprintf(got + n, sizeof got - n, "%.6g",
+                                      p->r[0]);
+            else
+                n += (size_t)snprintf(got + n, sizeof got - n, "%lld",
+                                      (long long)p->i);
+        }
+        if (F[i].nparam < 0) {
+            CHECK(rc == 0 && !pv->present, "%s: no PVT0 table, none read "
+                  "(rc %d %s)", F[i].file, rc, e.msg);
+        } else {
+            CHECK(rc == 0 && pv->present && pv->complete &&
+                      pv->nparam == F[i].nparam && pv->nall == F[i].nparam &&
+                      strcmp(got, F[i].text) == 0 &&
+                      pv->has_grdpnt == F[i].has_grdpnt &&
+                      pv->grdpnt == F[i].grdpnt,
+                  "%s: PVT0 = pyNastran's: %s (got %s; GRDPNT %d %d; rc %d "
+                  "%s)", F[i].file, F[i].text, got, pv->has_grdpnt,
+                  pv->grdpnt, rc, e.msg);
+        }
+        if (rc == 0 && i == 0) {
+            /* NX WTMASS is a float32: 0.00259 to 7 digits; the OGPWG of
+               this file is about the same point */
+            const gm_param *w = find_param(pv, "WTMASS");
+            CHECK(w && pv->has_wtmass &&
+                      fabs(pv->wtmass - 0.002589999930933118) < 1e-15 &&
+                      f.gpwg.present && f.gpwg.ref_point == 100000,
+                  "modal_example: WTMASS %.17g (pyNastran "
+                  "0.002589999930933118), OGPWG about %d", pv->wtmass,
+                  f.gpwg.ref_point);
+            int32_t ref = -5;
+            int known = 0;
+            rc = gm_meff_ref_point(&f, path, &ref, &known, &e);
+            CHECK(rc == 0 && ref == 100000 && known,
+                  "modal_example: MEFFMASS reference point = GRDPNT 100000 "
+                  "(rc %d, %d, known %d)", rc, ref, known);
+            /* the interface at the reference point: T = I */
+            double T[36];
+            rc = gm_meff_to_grid(&f, NULL, path, 100000, T, NULL, &e);
+            int ident = rc == 0;
+            for (int k = 0; ident && k < 36; k++)
+                ident = T[k] == (k % 7 == 0 ? 1.0 : 0.0);
+            CHECK(ident, "modal_example: interface grid 100000 = GRDPNT: "
+                  "T = I (rc %d %s)", rc, e.msg);
+            /* grid 17366: T = [I -[d]x; 0 I], d = x(100000) - x(17366)
+               from pyNastran's GEOM1 (read_op2_geom, float32) */
+            static const double x0[3] = {-92.67849731445312,
+                                         15.496600151062012,
+                                         -34.905399322509766};
+            static const double x1[3] = {-71.08219909667969,
+                                         19.01919937133789,
+                                         -24.16360092163086};
+            double d[3] = {x0[0] - x1[0], x0[1] - x1[1], x0[2] - x1[2]};
+            rc = gm_meff_to_grid(&f, NULL, path, 17366, T, NULL, &e);
+            double dT = fabs(T[0 + 6 * 4] - d[2]) + fabs(T[0 + 6 * 5] + d[1])
+                        + fabs(T[1 + 6 * 3] + d[2]) + fabs(T[1 + 6 * 5] - d[0])
+                        + fabs(T[2 + 6 * 3] - d[1]) + fabs(T[2 + 6 * 4] + d[0]);
+            CHECK(rc == 0 && dT < 1e-12, "modal_example: MEFFMASS moved from "
+                  "GRDPNT 100000 to grid 17366 with pyNastran's coordinates "
+                  "(|dT| %.2g; rc %d %s)", dT, rc, e.msg);
+            /* a grid the file does not have: refused, both ids named */
+            rc = gm_meff_to_grid(&f, NULL, path, 99999999, T, NULL, &e);
+            CHECK(rc == GMSS_E_FORMAT &&
+                      strstr(e.msg, "about reference point 100000 "
+                                    "(PARAM,GRDPNT) and cannot be moved to "
+                                    "the interface grid 99999999: the "
+                                    "interface grid is not in its geometry"),
+                  "modal_example: interface grid 99999999 refused: %s", e.msg);
+        }
+        if (rc == 0 && i == 3) {
+            int32_t ref = -5;
+            int known = 0;
+            rc = gm_meff_ref_point(&f, path, &ref, &known, &e);
+            CHECK(rc == 0 && ref == 0 && known && !f.gpwg.present,
+                  "modes_elements: PVT0 without GRDPNT: MEFFMASS about the "
+                  "basic origin, stated (rc %d, %d, %d)", rc, ref, known);
+        }
+        gm_file_free(&f);
+    }
+}
+
+int main(void)
+{
+    exe = getenv("GMSS_EXE");
+    peer_meff();
+    peer_pvt0();
+    if (!exe)
+        check_skip_all("GMSS_EXE not set (run through meson test)");
+    char dir[] = "/tmp/gmss_meff_XXXXXX";
+    CHECK(mkdtemp(dir) != NULL, "scratch dir");
+    gm_sample sm;
+    gm_err e;
+    gm_err_clear(&e);
+    int rc = sample_build(NULL, &sm, &e);
+    CHECK(rc == 0, "sample built (%s)", e.msg);
+    if (rc)
+        return check_done();
+    rc = sample_write(&sm, dir, &e);
+    CHECK(rc == 0, "sample written (%s)", e.msg);
+
+    /* 1. participation factors about the basic origin, by node sums */
+    const gm_modeset *m = &sm.sc_modes;
+    const gm_table *tab = &sm.sc_modes_tab;
+    int S = m->nmode;
+    double *G = calloc((size_t)6 * S, sizeof *G);
+    double *E = calloc((size_t)6 * S, sizeof *E);
+    const double origin[3] = {0, 0, 0};
+    node_gamma(&sm, origin, G);
     for (int k = 0; k < 6 * S; k++)
         E[k] = G[k] * G[k];
     /* moved to grid 116 by the code, against the generator's m_si */
     double T[36], d = 0, big = 0;
-    const double origin[3] = {0, 0, 0};
     gm_meff_transform(origin, sm.sc_xyz[0], T);
     int jm = col(tab, "m_T1");
     for (int s = 0; s < S && jm >= 0; s++) {
@@ -593,6 +777,195 @@ int main(void)
         free_matrix(&dm[1]);
         free(Gd);
         free(dset.mode);
+    }
+
+    /* 4c. PARAM,GRDPNT (issue 17): MEFFMASS about spacecraft grid 305,
+     * stated by the file's PVT0 and no OGPWG.  Independent reference: the
+     * participation factors summed over the node masses about grid 305
+     * (node_gamma), the rigid mass the generator's OGPWG moved there by
+     * scm_gpwg_move; the run must move them to 116 and equal the CSV
+     * route.  The same matrices without PVT0 (what gmss took about the
+     * basic origin, silently, before PVT0 was read) now give a warning. */
+    {
+        int n305 = -1;
+        for (int n = 0; n < GM_SAMPLE_SC_NODES; n++)
+            if (m->point[n].id == 305)
+                n305 = n;
+        CHECK(n305 > 0, "sample spacecraft grid 305 found (point %d)", n305);
+        double *G5 = calloc((size_t)6 * S, sizeof *G5);
+        double *E5 = calloc((size_t)6 * S, sizeof *E5);
+        double M5[36];
+        node_gamma(&sm, sm.sc_xyz[n305 > 0 ? n305 : 0], G5);
+        for (int k = 0; k < 6 * S; k++)
+            E5[k] = G5[k] * G5[k];
+        scm_gpwg_move(sm.sc_gpwg.mo, origin, sm.sc_xyz[n305 > 0 ? n305 : 0],
+                      M5);
+        gm_matrix m5[3];
+        mk_matrix(&m5[0], "MPFACS", 6, S, G5);
+        mk_matrix(&m5[1], "MEFMASS", 6, S, E5);
+        mk_matrix(&m5[2], "RBMASSS", 6, 6, M5);
+        gm_pvt0 pv;
+        memset(&pv, 0, sizeof pv);
+        pv.present = 1;
+        const char *cnames[4] = {"POST", "GRDPNT", "WTMASS", "AUTOSPC"};
+        for (int k = 0; k < 4; k++)
+            snprintf(pv.param[k].name, sizeof pv.param[k].name, "%s",
+                     cnames[k]);
+        pv.param[0].type = GM_PARAM_INT;
+        pv.param[0].i = -1;
+        pv.param[1].type = GM_PARAM_INT;
+        pv.param[1].i = 305;
+        pv.param[2].type = GM_PARAM_REAL;
+        pv.param[2].r[0] = 1.0;
+        pv.param[3].type = GM_PARAM_CHAR;
+        snprintf(pv.param[3].s, sizeof pv.param[3].s, "YES");
+        pv.nparam = 4;
+        gm_pvt0 pv999 = pv;
+        pv999.param[1].i = 999;
+        gm_pvt0 pv116 = pv;
+        pv116.param[1].i = 116;
+        /* about grid 116 (for GRDPNT 116 without geometry): node sums
+           about 116, the generator's OGPWG moved there */
+        double *G6 = calloc((size_t)6 * S, sizeof *G6);
+        double *E6 = calloc((size_t)6 * S, sizeof *E6);
+        double M6[36];
+        node_gamma(&sm, sm.sc_xyz[0], G6);
+        for (int k = 0; k < 6 * S; k++)
+            E6[k] = G6[k] * G6[k];
+        scm_gpwg_move(sm.sc_gpwg.mo, origin, sm.sc_xyz[0], M6);
+        gm_matrix m6[3];
+        mk_matrix(&m6[0], "MPFACS", 6, S, G6);
+        mk_matrix(&m6[1], "MEFMASS", 6, S, E6);
+        mk_matrix(&m6[2], "RBMASSS", 6, 6, M6);
+        gm_gpwg g0 = sm.sc_gpwg; /* about the origin: ref_point 0 */
+        g0.ref_point = 0;
+        char q5[1024], q5n[1024], q5g[1024], q9[1024], q16[1024];
+        snprintf(q5, sizeof q5, "%s/newsc_grd305.op2", dir);
+        snprintf(q5n, sizeof q5n, "%s/newsc_grd305_nopvt0.op2", dir);
+        snprintf(q5g, sizeof q5g, "%s/newsc_grd305_ogpwg0.op2", dir);
+        snprintf(q9, sizeof q9, "%s/newsc_grd999.op2", dir);
+        snprintf(q16, sizeof q16, "%s/newsc_grd116.op2", dir);
+        CHECK(write_meff_op2x(&sm, q5, m5, 3, NULL, &pv, 0) == 0 &&
+                  write_meff_op2x(&sm, q5n, m5, 3, NULL, NULL, 0) == 0 &&
+                  write_meff_op2x(&sm, q5g, m5, 3, &g0, &pv, 0) == 0 &&
+                  write_meff_op2x(&sm, q9, m5, 3, NULL, &pv999, 0) == 0 &&
+                  write_meff_op2x(&sm, q16, m6, 3, NULL, &pv116, 1) == 0,
+              "GRDPNT files written (PVT0 GRDPNT 305 / none / with an "
+              "OGPWG about 0 / 999 / 116 without geometry)");
+        /* read back: PVT0 as written */
+        {
+            gm_read_opts o;
+            gm_read_opts_default(&o);
+            gm_file f;
+            rc = gm_read_any(q5, &o, &f, &e);
+            const gm_pvt0 *r5 = &f.pvt0;
+            CHECK(rc == 0 && r5->present && r5->complete &&
+                      r5->nparam == 4 && r5->has_grdpnt &&
+                      r5->grdpnt == 305 && r5->has_wtmass &&
+                      r5->wtmass == 1.0 &&
+                      strcmp(r5->param[3].s, "YES") == 0 &&
+                      r5->param[0].i == -1,
+                  "newsc_grd305.op2 read back: PVT0 POST -1, GRDPNT 305, "
+                  "WTMASS 1, AUTOSPC YES (rc %d %s)", rc, e.msg);
+            gm_file_free(&f);
+        }
+        /* pyNastran reads the written PVT0 (optional: GMSS_PYNASTRAN) */
+        {
+            const char *pn = getenv("GMSS_PYNASTRAN");
+            const char *src = getenv("GMSS_SOURCE_ROOT");
+            char p_exp[1024];
+            snprintf(p_exp, sizeof p_exp, "%s/newsc_grd305.expect", dir);
+            write_text(p_exp, "PARAM POST -1\nPARAM GRDPNT 305\n"
+                              "PARAM WTMASS 1.0\nPARAM AUTOSPC YES\n");
+            if (!pn || !*pn || !src) {
+                printf("ok %d - pyNastran reads the PVT0 # SKIP "
+                       "GMSS_PYNASTRAN not set\n", ++check_n_);
+            } else {
+                char cmd[4096], line[1024];
+                snprintf(cmd, sizeof cmd,
+                         "PYTHONPATH='%s' /usr/bin/python3 "
+                         "'%s/tests/peer_check_meff.py' '%s' '%s' 2>&1",
+                         pn, src, q5, p_exp);
+                FILE *p = popen(cmd, "r");
+                int ok = 0;
+                while (p && fgets(line, sizeof line, p)) {
+                    printf("# %s", line);
+                    ok = strncmp(line, "PEER OK", 7) == 0;
+                }
+                int st2 = p ? pclose(p) : -1;
+                CHECK(ok && st2 == 0, "pyNastran reads PVT0 POST, GRDPNT, "
+                      "WTMASS, AUTOSPC of newsc_grd305.op2 as written");
+            }
+        }
+        static double q1[NCASE_MAX][128], q2[NCASE_MAX][128];
+        int n1 = 0, S1 = 0, n2 = 0, S2 = 0;
+        write_job(dir, "grd305", "spacecraft_modes = newsc_grd305.op2\n"
+                                 "spacecraft_damping = sc_damping.csv\n");
+        rc = run_job(dir, "grd305", q1, &n1, &S1);
+        CHECK(rc == 0 && n1 == na && S1 == Sa &&
+                  strstr(out_, "\"m_si_from\":\"MEFFMASS MPFACS\"") &&
+                  !strstr(err_, "reference point is not stated"),
+              "PVT0 GRDPNT 305: the run takes MEFFMASS about 305 (rc %d: "
+              "%.300s)", rc, err_);
+        if (n1 == na && S1 == Sa) {
+            double dq = qs_diff(qa, q1, na, Sa);
+            CHECK(dq <= 1e-5, "GRDPNT 305 route Q_s = CSV route Q_s to "
+                  "%.3g (float32 LAMA: <= 1e-5)", dq);
+        }
+        write_job(dir, "grd305n", "spacecraft_modes = "
+                                  "newsc_grd305_nopvt0.op2\n"
+                                  "spacecraft_damping = sc_damping.csv\n");
+        rc = run_job(dir, "grd305n", q2, &n2, &S2);
+        CHECK(strstr(err_, "newsc_grd305_nopvt0.op2: the MEFFMASS reference "
+                           "point is not stated (no PVT0 PARAM,GRDPNT, no "
+                           "OGPWG)"),
+              "no PVT0, no OGPWG: taken about the basic origin with a "
+              "warning (rc %d): %.300s", rc, err_);
+        if (rc == 0 && n2 == na && S2 == Sa) {
+            double dq = qs_diff(qa, q2, na, Sa);
+            CHECK(dq > 1e-3, "... and those Q_s are off the CSV route's by "
+                  "%.3g: what the warning is for", dq);
+        }
+        write_job(dir, "grd116", "spacecraft_modes = newsc_grd116.op2\n"
+                                 "spacecraft_damping = sc_damping.csv\n");
+        rc = run_job(dir, "grd116", q2, &n2, &S2);
+        CHECK(rc == 0 && n2 == na && S2 == Sa &&
+                  !strstr(err_, "reference point is not stated"),
+              "PVT0 GRDPNT 116 = the interface, no GEOM1: run (rc %d: "
+              "%.300s)", rc, err_);
+        if (rc == 0 && n2 == na && S2 == Sa) {
+            double dq = qs_diff(qa, q2, na, Sa);
+            CHECK(dq <= 1e-5, "GRDPNT 116 route Q_s = CSV route Q_s to %.3g "
+                  "(T = I; float32 LAMA: <= 1e-5)", dq);
+        }
+        struct {
+            const char *name, *file, *want;
+        } bad5[] = {
+            {"grd305g", "newsc_grd305_ogpwg0.op2",
+             "newsc_grd305_ogpwg0.op2: PVT0 PARAM,GRDPNT,305 (the MEFFMASS "
+             "reference point) but the OGPWG is about point 0"},
+            {"grd999", "newsc_grd999.op2",
+             "about reference point 999 (PARAM,GRDPNT) and cannot be moved "
+             "to the interface grid 116: the reference point (PARAM,GRDPNT) "
+             "is not in its geometry (999)"},
+        };
+        for (size_t k = 0; k < sizeof bad5 / sizeof bad5[0]; k++) {
+            char in[512];
+            snprintf(in, sizeof in, "spacecraft_modes = %s\n"
+                     "spacecraft_damping = sc_damping.csv\n", bad5[k].file);
+            write_job(dir, bad5[k].name, in);
+            rc = run_job(dir, bad5[k].name, q2, &n2, &S2);
+            CHECK(rc != 0 && strstr(err_, bad5[k].want),
+                  "%s refused (rc %d): %.400s", bad5[k].name, rc, err_);
+        }
+        for (int k = 0; k < 3; k++) {
+            free_matrix(&m5[k]);
+            free_matrix(&m6[k]);
+        }
+        free(G5);
+        free(E5);
+        free(G6);
+        free(E6);
     }
 
     /* 5. errors and the M_ii comparison (issue 17 item 5) */
