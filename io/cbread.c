@@ -12,6 +12,7 @@
 #include <strings.h>
 
 #include "detect.h"
+#include "dti.h"
 #include "op4.h"
 
 /* ---- row lists -------------------------------------------------------- */
@@ -228,11 +229,17 @@ static int lbl_int(const lblfile *l, int k, const char *what, long lo,
 }
 
 /* Read the label file of an OTM of p rows; elem: element,type,component
- * (text component), else grid,component (1..6, 0 scalar). */
-static int read_labels(const char *path, int elem, int32_t p, int32_t *id,
-                       int32_t *comp, char (*type)[GM_NAME_MAX],
-                       char (*cname)[GM_NAME_MAX], gm_err *e)
+ * (text component), else grid,component (1..6, 0 scalar).  dti: the DTI
+ * table whose record 2 labels this OTM when path is an EXTSEOUT punch
+ * (io/dti.h: TUG1 for MUG1, TEF1 for MEF1), NULL: CSV only. */
+static int read_labels(const char *path, const char *dti, int elem,
+                       int32_t p, int32_t *id, int32_t *comp,
+                       char (*type)[GM_NAME_MAX], char (*cname)[GM_NAME_MAX],
+                       gm_err *e)
 {
+    if (dti && gm_dti_is_punch(path))
+        return gm_dti_otm_labels(path, dti, elem, p, id, comp, type, cname,
+                                 e);
     lblfile l;
     memset(&l, 0, sizeof l);
     l.path = path;
@@ -1138,7 +1145,8 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
     }
     if ((s = cb_otm_modal_dense(&out->cb, &dmod, pd, dnc, sp->dtm_path,
                                 out->dname, dbnd, e)) ||
-        (s = read_labels(sp->dtm_rows, 0, pd, dgrid, dcomp, NULL, NULL, e)) ||
+        (s = read_labels(sp->dtm_rows, "TUG1", 0, pd, dgrid, dcomp, NULL,
+                         NULL, e)) ||
         (s = cb_otm_static(&out->cb, dmod, pd, dstat, e)))
         goto done;
     /* acceleration OTM: its rows join the displacement OTM's */
@@ -1163,7 +1171,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
             s = cb_otm_modal_dense(&out->cb, &amod, pa, anc, sp->atm_path,
                                    out->aname, abnd, e);
         if (!s)
-            s = read_labels(sp->atm_rows, 0, pa, agrid, acomp, NULL, NULL, e);
+            s = read_labels(sp->atm_rows, NULL, 0, pa, agrid, acomp, NULL, NULL, e);
         if (!s)
             s = cb_otm_static(&out->cb, amod, pa, astat, e);
         if (!s)
@@ -1201,7 +1209,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         }
         if ((s = cb_otm_modal_dense(&out->cb, &lmod, pl, lnc, sp->ltm_path,
                                     out->lname, lbnd, e)) ||
-            (s = read_labels(sp->ltm_rows, 1, pl, leid, NULL, ltype, lcomp,
+            (s = read_labels(sp->ltm_rows, "TEF1", 1, pl, leid, NULL, ltype, lcomp,
                              e)) ||
             (s = cb_otm_static(&out->cb, lmod, pl, lstat, e)))
             goto done;
