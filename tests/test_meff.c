@@ -869,6 +869,93 @@ int main(void)
                   "WTMASS 1, AUTOSPC YES (rc %d %s)", rc, e.msg);
             gm_file_free(&f);
         }
+        /* PVT0 in 64-bit words (MSC and NX name layouts) read back; a
+         * type code gmss does not decode (4, patched into the GRDPNT
+         * entry) stops decoding with a notice, GRDPNT is then unknown and
+         * the reference point not stated */
+        for (int v = 0; v < 2; v++) {
+            char q64[1024];
+            snprintf(q64, sizeof q64, "%s/newsc_grd305_w8_%d.op2", dir, v);
+            gm_grid g[GM_SAMPLE_SC_NODES];
+            memset(g, 0, sizeof g);
+            for (int k = 0; k < GM_SAMPLE_SC_NODES; k++) {
+                g[k].id = sm.sc_modes.point[k].id;
+                memcpy(g[k].x, sm.sc_xyz[k], sizeof g[k].x);
+            }
+            gm_op2_write_opts o;
+            op2_write_opts_default(&o);
+            o.force = 1;
+            o.word_bytes = 8;
+            o.nx = v;
+            o.pvt0 = &pv;
+            gm_err_clear(&e);
+            rc = op2_write_modesets(q64, &sm.sc_modes, 1, g,
+                                    GM_SAMPLE_SC_NODES, &o, &e);
+            gm_read_opts ro;
+            gm_read_opts_default(&ro);
+            ro.want_shapes = 0;
+            gm_file f;
+            int r2 = rc ? rc : gm_read_any(q64, &ro, &f, &e);
+            const gm_pvt0 *r5 = &f.pvt0;
+            CHECK(r2 == 0 && r5->present && r5->complete &&
+                      r5->nparam == 4 && r5->grdpnt == 305 &&
+                      strcmp(r5->param[0].name, "POST") == 0 &&
+                      r5->param[0].i == -1 &&
+                      strcmp(r5->param[3].name, "AUTOSPC") == 0 &&
+                      strcmp(r5->param[3].s, "YES") == 0 &&
+                      r5->wtmass == 1.0,
+                  "64-bit %s OP2: PVT0 read back (POST -1, GRDPNT 305, "
+                  "WTMASS 1, AUTOSPC YES; rc %d %s)", v ? "NX" : "MSC", r2,
+                  e.msg);
+            if (!r2)
+                gm_file_free(&f);
+        }
+        {
+            FILE *fp = fopen(q5, "rb");
+            static unsigned char buf[1 << 20];
+            size_t nb = fp ? fread(buf, 1, sizeof buf, fp) : 0;
+            if (fp)
+                fclose(fp);
+            long at = -1;
+            for (size_t i = 0; i + 12 <= nb && at < 0; i++)
+                if (memcmp(buf + i, "GRDPNT  ", 8) == 0)
+                    at = (long)i + 8;
+            if (at >= 0) {
+                buf[at] = 4; /* little-endian type word: 1 -> 4 */
+                char qp[1024];
+                snprintf(qp, sizeof qp, "%s/newsc_grd305_type4.op2", dir);
+                fp = fopen(qp, "wb");
+                if (fp) {
+                    fwrite(buf, 1, nb, fp);
+                    fclose(fp);
+                }
+                gm_read_opts ro;
+                gm_read_opts_default(&ro);
+                ro.want_shapes = 0;
+                gm_file f;
+                gm_err_clear(&e);
+                int r2 = gm_read_any(qp, &ro, &f, &e);
+                int noted = 0;
+                for (int32_t k = 0; !r2 && k < f.nnotice; k++)
+                    noted |= strstr(f.notice[k], "PVT0 entry 2 at byte") &&
+                             strstr(f.notice[k], "type code not decoded "
+                                                 "(GRDPNT 4)");
+                int32_t ref = -5;
+                int known = 1;
+                int r3 = r2 ? r2 : gm_meff_ref_point(&f, qp, &ref, &known,
+                                                     &e);
+                CHECK(r2 == 0 && noted && f.pvt0.present &&
+                          !f.pvt0.complete && f.pvt0.nparam == 1 &&
+                          !f.pvt0.has_grdpnt && r3 == 0 && !known &&
+                          ref == 0,
+                      "PVT0 type code 4 at GRDPNT: decoding stops with a "
+                      "notice, 1 entry kept, the reference point not "
+                      "stated (rc %d %d, known %d)", r2, r3, known);
+                if (!r2)
+                    gm_file_free(&f);
+            } else
+                CHECK(0, "GRDPNT entry found in %s", q5);
+        }
         /* pyNastran reads the written PVT0 (optional: GMSS_PYNASTRAN) */
         {
             const char *pn = getenv("GMSS_PYNASTRAN");
