@@ -93,6 +93,7 @@ typedef struct op2 {
     int64_t skipped_sub; int32_t nskipped_sub;
     struct op2_pend *pend; int32_t npend;
     int grids_from_geom1;
+    char pvt0_what[96];     /* PVT0's inventory line (op2_h_pvt0) */
 } op2;
 
 /* One logical record: (marker n>0, block)+ pieces. */
@@ -3058,6 +3059,13 @@ static int op2_h_pvt0(op2 *r, op2_table *t)
     if (rc < 0)
         return rc;
     t->end = w.pos;
+    char gp[32] = "no GRDPNT";
+    if (pv->has_grdpnt)
+        snprintf(gp, sizeof gp, "GRDPNT %d", (int)pv->grdpnt);
+    snprintf(r->pvt0_what, sizeof r->pvt0_what, "run parameters: %d PARAM "
+             "entries%s, %s", (int)pv->nall, pv->complete ? "" : " (part)",
+             gp);
+    t->what = r->pvt0_what;
     return GMSS_OK;
 }
 

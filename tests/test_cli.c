@@ -3642,8 +3642,9 @@ static void cli19_peer(const char *shared)
     snprintf(args, sizeof args, "modes '%s'", path);
     CHECK(run(args) == 0, "modes %s", path);
     char want[128], want2[128];
+    /* PVT0 is read since session 12 (the run's PARAM entries) */
     snprintf(want, sizeof want, "gmss: notice: skipped %d tables gmss does "
-             "not read: PVT0, ", ntab);
+             "not read: CASECC, ", ntab);
     snprintf(want2, sizeof want2, "gmss: notice: skipped %d element types "
              "gmss does not read", ntype);
     CHECK(ntab >= 10 && ntype >= 10 && strstr(err_, want) &&
