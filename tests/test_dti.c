@@ -173,38 +173,59 @@ static void test_written(void)
           "TEF1 of an element type without a layout refused: %s", e.msg);
 }
 
-/* pyYeti's rddtipch of (file, name) into ids / dofs; returns the row
- * count, -1 when pyYeti fails (prints why) */
-static int pyyeti_dti(const char *py, const char *file, const char *name,
-                      int32_t *id, int32_t *dof, int cap)
+/* pyYeti's rddtipch of every (file, name) pair, run once (one Python
+ * start): its output lines "k id dof" (k the pair) or "k ERR why" */
+#define PEER_CAP 4096
+#define PEER_MAXPAIR 16
+typedef struct peer_rows {
+    int n;            /* -1: pyYeti failed */
+    int32_t *id, *dof;
+} peer_rows;
+
+static int pyyeti_dti_all(const char *py, const char *const *file,
+                          const char *const *name, int npair, peer_rows *out)
 {
-    char cmd[4096];
-    snprintf(cmd, sizeof cmd,
-             "PYTHONPATH='%s' /usr/bin/python3 -c \"import sys\n"
-             "from pyyeti.nastran import bulk\n"
-             "for i, d in bulk.rddtipch(sys.argv[1], sys.argv[2]).tolist():\n"
-             "    print(i, d)\" '%s' '%s' 2>&1",
-             py, file, name);
+    char cmd[16384];
+    size_t at = (size_t)snprintf(
+        cmd, sizeof cmd,
+        "PYTHONPATH='%s' /usr/bin/python3 -c \"import sys\n"
+        "from pyyeti.nastran import bulk\n"
+        "a = sys.argv[1:]\n"
+        "for k in range(len(a) // 2):\n"
+        "    for i, d in bulk.rddtipch(a[2 * k], a[2 * k + 1]).tolist():\n"
+        "        print(k, i, d)\"",
+        py);
+    for (int k = 0; k < npair && at < sizeof cmd; k++)
+        at += (size_t)snprintf(cmd + at, sizeof cmd - at, " '%s' '%s'",
+                               file[k], name[k]);
+    if (at >= sizeof cmd - 8)
+        return -1;
+    snprintf(cmd + at, sizeof cmd - at, " 2>&1");
+    for (int k = 0; k < npair; k++) {
+        out[k].n = 0;
+        out[k].id = calloc(PEER_CAP, sizeof *out[k].id);
+        out[k].dof = calloc(PEER_CAP, sizeof *out[k].dof);
+    }
     FILE *p = popen(cmd, "r");
     if (!p)
         return -1;
     char line[512];
-    int n = 0, bad = 0;
+    int bad = 0;
     while (fgets(line, sizeof line, p)) {
-        long a, b;
-        if (sscanf(line, "%ld %ld", &a, &b) == 2 && n < cap) {
-            id[n] = (int32_t)a;
-            dof[n++] = (int32_t)b;
+        long k, a, b;
+        if (sscanf(line, "%ld %ld %ld", &k, &a, &b) == 3 && k >= 0 &&
+            k < npair && out[k].n < PEER_CAP && out[k].id && out[k].dof) {
+            out[k].id[out[k].n] = (int32_t)a;
+            out[k].dof[out[k].n++] = (int32_t)b;
         } else {
             bad = 1;
             printf("# pyYeti: %s", line);
         }
     }
     int st = pclose(p);
-    return bad || st != 0 ? -1 : n;
+    return bad || st != 0 ? -1 : 0;
 }
 
-#define PEER_CAP 4096
 
 static void test_pyyeti(void)
 {
@@ -234,15 +255,26 @@ static void test_pyyeti(void)
         {"nas2cam_extseout/outboard.pch", "TUG1",
          "DTI TUG1 entry 7: type 2 id 1995002 with 6 rows"},
     };
-    static int32_t pid[PEER_CAP], pdof[PEER_CAP], gid[PEER_CAP],
-        gcomp[PEER_CAP];
+    static int32_t gid[PEER_CAP], gcomp[PEER_CAP];
     static char gtype[PEER_CAP][GM_NAME_MAX], gcn[PEER_CAP][GM_NAME_MAX];
     static const char *const bar[8] = {"BM1A", "BM2A", "BM1B", "BM2B",
                                        "TS1",  "TS2",  "AF",   "TRQ"};
-    for (size_t k = 0; k < sizeof F / sizeof F[0]; k++) {
-        char path[1200];
-        snprintf(path, sizeof path, "%s/%s", dir, F[k].file);
-        int n = pyyeti_dti(py, path, F[k].name, pid, pdof, PEER_CAP);
+    enum { NF = sizeof F / sizeof F[0] };
+    static char paths[NF][1200];
+    const char *pf[NF], *pn[NF];
+    for (size_t k = 0; k < NF; k++) {
+        snprintf(paths[k], sizeof paths[k], "%s/%s", dir, F[k].file);
+        pf[k] = paths[k];
+        pn[k] = F[k].name;
+    }
+    peer_rows pr[NF];
+    int prc = pyyeti_dti_all(py, pf, pn, (int)NF, pr);
+    CHECK(prc == 0, "pyYeti rddtipch read the %d (punch, DTI) pairs",
+          (int)NF);
+    for (size_t k = 0; k < NF; k++) {
+        const char *path = paths[k];
+        int n = prc == 0 ? pr[k].n : -1;
+        const int32_t *pid = pr[k].id, *pdof = pr[k].dof;
         CHECK(n > 0, "pyYeti rddtipch %s %s: %d rows", F[k].file, F[k].name,
               n);
         if (n <= 0)
@@ -280,21 +312,23 @@ static void test_pyyeti(void)
     snprintf(pch, sizeof pch, "%s/nas2cam_extseout/inboard.pch", dir);
     path_in(dcsv, sizeof dcsv, "inboard_mug1.csv");
     path_in(lcsv, sizeof lcsv, "inboard_mef1.csv");
-    int nd = pyyeti_dti(py, pch, "TUG1", pid, pdof, PEER_CAP);
+    /* pairs 0 and 1: inboard.pch TUG1, TEF1 */
+    int nd = prc == 0 ? pr[0].n : -1, nl = prc == 0 ? pr[1].n : -1;
     FILE *f = fopen(dcsv, "w");
     if (f) {
         fprintf(f, "grid,component\n");
         for (int r = 0; r < nd; r++)
-            fprintf(f, "%d,%d\n", pid[r], pdof[r]);
+            fprintf(f, "%d,%d\n", pr[0].id[r], pr[0].dof[r]);
         fclose(f);
     }
-    int nl = pyyeti_dti(py, pch, "TEF1", pid, pdof, PEER_CAP);
     f = fopen(lcsv, "w");
     if (f) {
         fprintf(f, "element,type,component\n");
         for (int r = 0; r < nl; r++)
-            fprintf(f, "%d,CBAR,%s\n", pid[r],
-                    pdof[r] >= 1 && pdof[r] <= 8 ? bar[pdof[r] - 1] : "?");
+            fprintf(f, "%d,CBAR,%s\n", pr[1].id[r],
+                    pr[1].dof[r] >= 1 && pr[1].dof[r] <= 8
+                        ? bar[pr[1].dof[r] - 1]
+                        : "?");
         fclose(f);
     }
     gm_cb_spec sp;
@@ -347,6 +381,10 @@ static void test_pyyeti(void)
         gm_cb_model_free(&a);
     if (sb == 0)
         gm_cb_model_free(&b);
+    for (size_t k = 0; k < NF; k++) {
+        free(pr[k].id);
+        free(pr[k].dof);
+    }
 }
 
 int main(void)

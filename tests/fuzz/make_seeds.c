@@ -403,6 +403,18 @@ static void cbread_seeds(const char *dir)
                               "7,4\n7,5\n7,6\n1995001,0\n";
     subdir(path, sizeof path, dir, "cbread", "labels.bin");
     write_blob(path, lab, sizeof lab - 1);
+    /* the same 7 rows as an EXTSEOUT punch's DTI TUG1 record 2 (session
+       12, io/dti.c): grid 7 (6 rows), scalar point 1995001 (1 row) */
+    static const char dti[] =
+        "\001$ EXTSEOUT punch\n"
+        "DTI     TUG1    2\n"
+        "        TYPE    ID      COMP    ROW     TYPE    ID      COMP    ROW\n"
+        "        1       7       6       1       2       1995001 1       7\n"
+        "        ENDREC\n"
+        "DTI     TEF1    2\n"
+        "        34      3       8       1       ENDREC\n";
+    subdir(path, sizeof path, dir, "cbread", "labels_dti.bin");
+    write_blob(path, dti, sizeof dti - 1);
 }
 
 /* fuzz_history (session 11): a 3-mode history as CSV (with a time
