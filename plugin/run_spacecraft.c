@@ -927,8 +927,11 @@ static int spacecraft_meff_T(run_state *st, const gm_modeset *m, double T[36],
                              gm_err *e)
 {
     const gm_job *c = st->c;
+    /* the unstated-reference-point warning once: when m_si came from
+       MEFFMASS, its move gave it */
+    int again = st->m_si_src && strcmp(st->m_si_src, "MEFFMASS MPFACS") == 0;
     int s = gm_meff_to_grid(&st->scf, m, c->spacecraft_modes,
-                            c->interface_grid, T, st->log, e);
+                            c->interface_grid, T, again ? NULL : st->log, e);
     if (s)
         gm_err_prefix(e, "spacecraft modes: [give spacecraft_table and "
                       "spacecraft_rigid_mass, or spacecraft_k and "

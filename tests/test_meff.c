@@ -1003,11 +1003,13 @@ int main(void)
                                   "newsc_grd305_nopvt0.op2\n"
                                   "spacecraft_damping = sc_damping.csv\n");
         rc = run_job(dir, "grd305n", q2, &n2, &S2);
-        CHECK(strstr(err_, "newsc_grd305_nopvt0.op2: the MEFFMASS reference "
-                           "point is not stated (no PVT0 PARAM,GRDPNT, no "
-                           "OGPWG)"),
-              "no PVT0, no OGPWG: taken about the basic origin with a "
-              "warning (rc %d): %.300s", rc, err_);
+        const char *wn = "newsc_grd305_nopvt0.op2: the MEFFMASS reference "
+                         "point is not stated (no PVT0 PARAM,GRDPNT, no "
+                         "OGPWG)";
+        const char *w1 = strstr(err_, wn);
+        CHECK(w1 && !strstr(w1 + 1, wn),
+              "no PVT0, no OGPWG: taken about the basic origin with one "
+              "warning (m_si and M_ii both moved) (rc %d): %.300s", rc, err_);
         if (rc == 0 && n2 == na && S2 == Sa) {
             double dq = qs_diff(qa, q2, na, Sa);
             CHECK(dq > 1e-3, "... and those Q_s are off the CSV route's by "
@@ -1120,7 +1122,9 @@ int main(void)
     free_matrix(&eff2);
     sample_free(&sm);
     char cmd[1200];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    CHECK(system(cmd) == 0, "scratch removed");
+    /* GMSS_TEST_KEEP: leave the files for a look (or another build) */
+    snprintf(cmd, sizeof cmd, getenv("GMSS_TEST_KEEP") ? "echo '# kept %s'"
+                                                      : "rm -rf '%s'", dir);
+    CHECK(system(cmd) == 0, "scratch removed (or kept)");
     return check_done();
 }
