@@ -191,7 +191,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     gm_err_clear(&em);
                     int rt = gm_meff_to_grid(
                         &f1, wm && f1.nset ? &f1.set[0] : NULL, path, g, T,
-                        &em);
+                        NULL, &em);
                     if (rt == 0) {
                         for (int q = 0; q < 36; q++)
                             if (!isfinite(T[q]))
