@@ -12,6 +12,7 @@
 #include <strings.h>
 
 #include "detect.h"
+#include "dti.h"
 #include "op4.h"
 
 /* ---- row lists -------------------------------------------------------- */
@@ -228,11 +229,17 @@ static int lbl_int(const lblfile *l, int k, const char *what, long lo,
 }
 
 /* Read the label file of an OTM of p rows; elem: element,type,component
- * (text component), else grid,component (1..6, 0 scalar). */
-static int read_labels(const char *path, int elem, int32_t p, int32_t *id,
-                       int32_t *comp, char (*type)[GM_NAME_MAX],
-                       char (*cname)[GM_NAME_MAX], gm_err *e)
+ * (text component), else grid,component (1..6, 0 scalar).  dti: the DTI
+ * table whose record 2 labels this OTM when path is an EXTSEOUT punch
+ * (io/dti.h: TUG1 for MUG1, TEF1 for MEF1), NULL: CSV only. */
+static int read_labels(const char *path, const char *dti, int elem,
+                       int32_t p, int32_t *id, int32_t *comp,
+                       char (*type)[GM_NAME_MAX], char (*cname)[GM_NAME_MAX],
+                       gm_err *e)
 {
+    if (dti && gm_dti_is_punch(path))
+        return gm_dti_otm_labels(path, dti, elem, p, id, comp, type, cname,
+                                 e);
     lblfile l;
     memset(&l, 0, sizeof l);
     l.path = path;
@@ -1276,7 +1283,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         goto done;
     }
-    if ((s = read_labels(sp->dtm_rows, 0, dtm.p, dtm.id, dtm.comp, NULL,
+    if ((s = read_labels(sp->dtm_rows, "TUG1", 0, dtm.p, dtm.id, dtm.comp, NULL,
                          NULL, e)))
         goto done;
     if (sp->atm_path) {
@@ -1295,7 +1302,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
                 s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         }
         if (!s)
-            s = read_labels(sp->atm_rows, 0, atm.p, atm.id, atm.comp, NULL,
+            s = read_labels(sp->atm_rows, NULL, 0, atm.p, atm.id, atm.comp, NULL,
                             NULL, e);
         if (s)
             goto done;
@@ -1320,7 +1327,7 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
             s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
             goto done;
         }
-        if ((s = read_labels(sp->ltm_rows, 1, ltm.p, ltm.id, NULL, ltm.type,
+        if ((s = read_labels(sp->ltm_rows, "TEF1", 1, ltm.p, ltm.id, NULL, ltm.type,
                              ltm.cname, e)))
             goto done;
     }
