@@ -84,7 +84,7 @@ inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 # Modules are listed by name; a module is one .c with one .h.
 core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
                 'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit', 'cb', 'massive',
-                'resample', 'sample_mp']
+                'resample', 'sample_mp', 'peakscreen']
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'op2_write',
               'h5msc_write', 'h5run_write', 'job', 'report', 'cbread',

@@ -7,7 +7,7 @@
  *                        [--reps 3] [--dense-steps 2000] [--lsim-max 200]
  *                        [--dir /tmp]
  *                        [--peer bench/transient_peer.py | --no-peer]
- *                        [--dump FILE]
+ *                        [--dump FILE] [--compare64]
  *
  * The system is synthetic and deterministic: S = L = (S+L)/2, 6 interface
  * DOF, 6 rigid-body LV modes, LV modes 2..200 Hz (xi 1 %), spacecraft modes
@@ -27,6 +27,9 @@
  *   - --dump FILE appends gmss's peaks (Q, q, Q'', R_i'' of the last
  *     full-length run, "%.17g" one a line, after a "# N nt" line) so that
  *     two builds can be compared number by number;
+ *   - --compare64: after each gmss run, the same run with
+ *     GM_TR_MODAL64 (every output product in double, no single-precision
+ *     screening, core/peakscreen.h), timed, peaks compared;
  *   - the 1-minute load average (/proc/loadavg) before and after each
  *     size: the machine is shared, wall times mean little without it.
  */
@@ -317,7 +320,7 @@ static double rel_peak_diff(const double *a, const double *b, size_t n)
 int main(int argc, char **argv)
 {
     size_t sizes[8] = {200, 500, 1000}, nsz = 3, steps = 100000;
-    int reps = 3;
+    int reps = 3, cmp64 = 0;
     size_t lsim_max = 200, dense_steps = 2000, peer_steps = 0;
     const char *dir = "/tmp", *peer = "bench/transient_peer.py",
                *dump = NULL;
@@ -344,6 +347,8 @@ int main(int argc, char **argv)
             dir = argv[++a];
         else if (!strcmp(argv[a], "--peer") && a + 1 < argc)
             peer = argv[++a];
+        else if (!strcmp(argv[a], "--compare64"))
+            cmp64 = 1;
         else if (!strcmp(argv[a], "--no-peer"))
             peer = NULL;
         else if (!strcmp(argv[a], "--dump") && a + 1 < argc)
@@ -353,7 +358,7 @@ int main(int argc, char **argv)
                             "[--reps R] [--dense-steps N] [--peer-steps N] "
                             "[--lsim-max N] "
                             "[--dir DIR] [--peer PY | --no-peer] "
-                            "[--dump FILE]\n",
+                            "[--dump FILE] [--compare64]\n",
                     argv[0]);
             return 2;
         }
@@ -395,6 +400,7 @@ int main(int argc, char **argv)
             return 1;
         char path[4096];
         snprintf(path, sizeof path, "%s/transient_%zu.bin", dir, N);
+        double t64[99], c64[99];
         double tg[99], tp[99], cg[99], cp[99], tk[99], ck[99], sp[99],
                prss = NAN;
         size_t pks = peer_steps >= 2 && peer_steps < nt ? peer_steps : nt;
@@ -407,11 +413,31 @@ int main(int argc, char **argv)
                 return 1;
             printf("gmss  N=%zu steps=%zu run %d: %.3f s wall, %.3f s CPU "
                    "(%s path, %zu rigid coordinates, eigenvector rcond "
-                   "%.3g)\n",
+                   "%.3g; screened outputs: %zu values recomputed in "
+                   "double, %zu rows x blocks by dgemm)\n",
                    N, nt, r + 1, tg[r], cg[r],
                    info.method == GM_TR_MODAL ? "modal" : "dense",
-                   info.nrigid, info.rcond);
+                   info.nrigid, info.rcond, info.n_recomputed,
+                   info.n_fallback);
             fflush(stdout);
+            if (cmp64) { /* the modal path with double outputs, same run */
+                gm_tr_info i64;
+                if (run_once(&d, nt, GM_TR_MODAL64, dQ, dq, dQdd, dRi,
+                             &t64[r], &c64[r], &i64))
+                    return 1;
+                double d64 = fmax(fmax(rel_peak_diff(pQ, dQ, L),
+                                       rel_peak_diff(pq, dq, S)),
+                                  fmax(rel_peak_diff(pQdd, dQdd, L),
+                                       rel_peak_diff(pRi, dRi, 6)));
+                printf("gmss  N=%zu steps=%zu run %d, GM_TR_MODAL64 (every "
+                       "output in double): %.3f s wall, %.3f s CPU; max "
+                       "rel. peak diff vs screened (Q %.2e, q %.2e, Q'' "
+                       "%.2e, R_i'' %.2e) %.2e\n",
+                       N, nt, r + 1, t64[r], c64[r], rel_peak_diff(pQ, dQ, L),
+                       rel_peak_diff(pq, dq, S), rel_peak_diff(pQdd, dQdd, L),
+                       rel_peak_diff(pRi, dRi, 6), d64);
+                fflush(stdout);
+            }
             if (peer) {
                 if (pks < nt) { /* gmss on the peer's shorter run too */
                     if (run_once(&d, pks, GM_TR_AUTO, kQ, kq, kQdd, kRi,
@@ -456,6 +482,12 @@ int main(int argc, char **argv)
                N, S, L, nt, med, cmed, t_setup,
                1e6 * fmax(med - t_setup, 0.0) / (double)nt, rss0,
                (double)(L * nt) * 8.0 / 1048576.0, rss1);
+        if (cmp64)
+            printf("gmss  N=%zu steps=%zu GM_TR_MODAL64 (double outputs): "
+                   "median %.3f s wall, %.3f s CPU; screened / double CPU "
+                   "%.3f\n",
+                   N, nt, median(t64, reps), median(c64, reps),
+                   cmed / median(c64, reps));
         if (npeer) {
             double ps = median(sp, npeer), pt = median(tp, npeer),
                    pc = median(cp, npeer);

@@ -11,6 +11,7 @@
 
 #include "lapack.h"
 #include "pair.h" /* GM_PAIR_MAX_NI */
+#include "peakscreen.h"
 
 /* BLAS/LAPACK routines not in lapack.h. */
 void dgemv_(const char *trans, const gm_lapack_int *m, const gm_lapack_int *n,
@@ -992,8 +993,8 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
                       double dt, size_t nt,
                       const double *F, size_t ldf, const double *x0,
                       const double *v0, const gm_tr_outputs *out,
-                      double *rcond, size_t *nrigid, char *why,
-                      size_t whylen, gm_err *err)
+                      int screen, double *rcond, size_t *nrigid,
+                      size_t *nscr, char *why, size_t whylen, gm_err *err)
 {
     size_t n = pr->n, m = pr->m, p = pr->p, n2 = 2 * n, b = GM_TR_BLOCK;
     modal_sys ms;
@@ -1005,6 +1006,13 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
     *rcond = ms.rcond;
     *nrigid = ms.r;
     size_t nu = ms.r + 2 * ms.nf;
+    gm_ps_map psx, psa, psy;
+    gm_ps_block pbw, pbd;
+    memset(&psx, 0, sizeof psx);
+    memset(&psa, 0, sizeof psa);
+    memset(&psy, 0, sizeof psy);
+    memset(&pbw, 0, sizeof pbw);
+    memset(&pbd, 0, sizeof pbd);
     /* only the rows the caller reads (pr->xlo.. / pr->alo..) */
     size_t xlo = pr->xlo, nx = pr->xhi > xlo ? pr->xhi - xlo : 0;
     size_t alo = pr->alo, na = pr->ahi > alo ? pr->ahi - alo : 0;
@@ -1029,6 +1037,19 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
     }
     if (want_y)
         gemm('N', 'N', p, n2, n2, 1.0, pr->Dz, p, ms.T, n2, 0.0, Oy, p);
+    /* issue 20: peaks of x, x'' and y screened in single precision, exact
+     * in double (core/peakscreen.h); y's histories need every sample in
+     * double, so y is screened only without them */
+    int scr_x = screen && want_x, scr_a = screen && want_a,
+        scr_y = screen && want_y && out->peak_y && out->nh == 0;
+    if ((scr_x && gm_ps_map_init(&psx, nx, n2, ms.T + xlo, n2, b, err)) ||
+        (scr_a && gm_ps_map_init(&psa, na, n2, ms.T + n + alo, n2, b, err)) ||
+        (scr_y && gm_ps_map_init(&psy, p, n2, Oy, p, b, err)) ||
+        ((scr_x || scr_y) && gm_ps_block_init(&pbw, n2, b, err)) ||
+        (scr_a && gm_ps_block_init(&pbd, n2, b, err))) {
+        st = GMSS_E_NOMEM;
+        goto done;
+    }
 
     memcpy(W, ms.w0, n2 * sizeof *W);
     peaks_reset(out, n, p);
@@ -1056,7 +1077,12 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
                                 i % n2, k0 + i / n2);
                 goto done;
             }
-        if (want_x) { /* x = T_x w */
+        if (scr_x || scr_y)
+            gm_ps_block_set(&pbw, W, n2, nb);
+        if (scr_x) { /* x = T_x w, screened */
+            gm_ps_peaks(&psx, &pbw, W, n2, NULL, 0, k0, out->peak_x + xlo,
+                        out->peak_k_x ? out->peak_k_x + xlo : NULL);
+        } else if (want_x) { /* x = T_x w */
             gemm('N', 'N', nx, nb, n2, 1.0, ms.T + xlo, n2, W, n2, 0.0, Xb,
                  nx);
             peak_update(Xb, nx, nx, nb, k0, out->peak_x + xlo,
@@ -1068,11 +1094,23 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
         }
         if (want_a) { /* x'' = T_v w' (z' = T w'), w' = Lambda_w w + u */
             modal_rates(&ms, W, U, nu, nb, Wd);
-            gemm('N', 'N', na, nb, n2, 1.0, ms.T + n + alo, n2, Wd, n2, 0.0,
-                 Xb, na);
-            peak_update(Xb, na, na, nb, k0, out->peak_a + alo, NULL);
+            if (scr_a) {
+                gm_ps_block_set(&pbd, Wd, n2, nb);
+                gm_ps_peaks(&psa, &pbd, Wd, n2, NULL, 0, k0,
+                            out->peak_a + alo, NULL);
+            } else {
+                gemm('N', 'N', na, nb, n2, 1.0, ms.T + n + alo, n2, Wd, n2,
+                     0.0, Xb, na);
+                peak_update(Xb, na, na, nb, k0, out->peak_a + alo, NULL);
+            }
         }
-        if (want_y) { /* y = Oy w + Df f */
+        if (scr_y) { /* y = Oy w + Df f, Oy w screened */
+            if (out->Ca)
+                gemm('N', 'N', p, nb, m, 1.0, pr->Df, p, F + ldf * k0, ldf,
+                     0.0, Yb, p);
+            gm_ps_peaks(&psy, &pbw, W, n2, out->Ca ? Yb : NULL, p, k0,
+                        out->peak_y, out->peak_k_y);
+        } else if (want_y) { /* y = Oy w + Df f */
             gemm('N', 'N', p, nb, n2, 1.0, Oy, p, W, n2, 0.0, Yb, p);
             if (out->Ca)
                 gemm('N', 'N', p, nb, m, 1.0, pr->Df, p, F + ldf * k0, ldf,
@@ -1084,6 +1122,13 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
     }
     st = GMSS_OK;
 done:
+    nscr[0] = psx.n_recomputed + psa.n_recomputed + psy.n_recomputed;
+    nscr[1] = psx.n_fallback + psa.n_fallback + psy.n_fallback;
+    gm_ps_map_free(&psx);
+    gm_ps_map_free(&psa);
+    gm_ps_map_free(&psy);
+    gm_ps_block_free(&pbw);
+    gm_ps_block_free(&pbd);
     modal_free(&ms);
     free(Wd);
     free(Oy);
@@ -1119,7 +1164,7 @@ static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
         info->method = GM_TR_DENSE;
     }
     if (method != GM_TR_AUTO && method != GM_TR_DENSE &&
-        method != GM_TR_MODAL)
+        method != GM_TR_MODAL && method != GM_TR_MODAL64)
         return gm_err_set(err, GMSS_E_ARG,
                           "transient: unknown method %d", (int)method);
     if (!sys || !sys->M || !sys->K || !F)
@@ -1268,18 +1313,23 @@ static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
         char why[160] = "";
         double rcond = 0.0;
         size_t nrigid = 0;
-        st = modal_path(sys, &pr, dt, nt, F, ldf, x0, v0, out, &rcond,
-                        &nrigid, why, sizeof why, err);
+        size_t nscr[2] = {0, 0};
+        st = modal_path(sys, &pr, dt, nt, F, ldf, x0, v0, out,
+                        method != GM_TR_MODAL64, &rcond, &nrigid, nscr, why,
+                        sizeof why, err);
         if (info) {
             info->rcond = rcond;
             info->nrigid = nrigid;
+            info->n_recomputed = nscr[0];
+            info->n_fallback = nscr[1];
         }
         if (st != GM_TR_NOT_MODAL) {
             if (info && st == GMSS_OK)
-                info->method = GM_TR_MODAL;
+                info->method = method == GM_TR_MODAL64 ? GM_TR_MODAL64
+                                                       : GM_TR_MODAL;
             goto done;
         }
-        if (method == GM_TR_MODAL) {
+        if (method == GM_TR_MODAL || method == GM_TR_MODAL64) {
             st = gm_err_set(err, GMSS_E_NUMERIC,
                             "transient: modal path not applicable: %s", why);
             goto done;

@@ -190,11 +190,19 @@ int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
  *                system (critical damping, a repeated root with one
  *                eigenvector, a rigid-body mode not on a coordinate).
  *   GM_TR_AUTO   GM_TR_MODAL when applicable, else GM_TR_DENSE.
+ *   GM_TR_MODAL64  GM_TR_MODAL with every output product in double
+ *                precision (issue 20: GM_TR_MODAL and GM_TR_AUTO form the
+ *                peaks of x, x'' and y, when no history of y is asked for,
+ *                in single precision screened by a rigorous error bound
+ *                and recompute in double the samples that can hold a peak,
+ *                core/peakscreen.h: the same double-precision peaks up to
+ *                the rounding of the summation order).  For comparisons.
  * gm_tr_lti2_run and gm_tr_coupled_run use GM_TR_AUTO. */
 typedef enum gm_tr_method {
     GM_TR_AUTO = 0,
     GM_TR_DENSE = 1,
-    GM_TR_MODAL = 2
+    GM_TR_MODAL = 2,
+    GM_TR_MODAL64 = 3
 } gm_tr_method;
 
 /* Below this reciprocal condition number of the (balanced, unit-column)
@@ -210,6 +218,9 @@ typedef struct gm_tr_info {
                             coordinate */
     size_t nrigid;       /* coordinates split off as double integrators */
     char why_dense[160]; /* GM_TR_AUTO fell back: the reason, else "" */
+    /* modal path, screened outputs (core/peakscreen.h): values recomputed
+     * in double, and blocks of output rows formed by dgemm instead */
+    size_t n_recomputed, n_fallback;
 } gm_tr_info;
 
 /* gm_tr_lti2_run with a choice of integrator (see gm_tr_method) and an

@@ -175,9 +175,15 @@ static void test_sdof(void)
                       ramp ? "ramp" : "step", xi);
             CHECK_REL(pa, paw, 1e-12, "SDOF %s xi=%g: peak |x''|",
                       ramp ? "ramp" : "step", xi);
-            CHECK(py[0] == px && py[1] == pv && fabs(py[2] - pa) <= 1e-13 * pa,
-                  "SDOF %s xi=%g: output rows reproduce the DOF peaks",
-                  ramp ? "ramp" : "step", xi);
+            /* the peak of x is screened in single precision and
+             * recomputed in double by a dot product, y's row by dgemm
+             * (histories): equal up to the summation order (issue 20) */
+            CHECK(fabs(py[0] - px) <= 4 * DBL_EPSILON * px && py[1] == pv &&
+                      fabs(py[2] - pa) <= 1e-13 * pa,
+                  "SDOF %s xi=%g: output rows reproduce the DOF peaks "
+                  "(x %.3g, a %.3g relative)",
+                  ramp ? "ramp" : "step", xi, (py[0] - px) / px,
+                  (py[2] - pa) / pa);
         }
     free(F);
     free(H);
