@@ -15,6 +15,10 @@ void sgemm_(const char *transa, const char *transb, const gm_lapack_int *m,
             const float *alpha, const float *a, const gm_lapack_int *lda,
             const float *b, const gm_lapack_int *ldb, const float *beta,
             float *c, const gm_lapack_int *ldc, size_t, size_t);
+void dgemv_(const char *trans, const gm_lapack_int *m, const gm_lapack_int *n,
+            const double *alpha, const double *a, const gm_lapack_int *lda,
+            const double *x, const gm_lapack_int *incx, const double *beta,
+            double *y, const gm_lapack_int *incy, size_t);
 double ddot_(const gm_lapack_int *n, const double *x,
              const gm_lapack_int *incx, const double *y,
              const gm_lapack_int *incy);
@@ -41,6 +45,7 @@ void gm_ps_map_free(gm_ps_map *mp)
     free(mp->hi);
     free(mp->Xd);
     free(mp->thr);
+    free(mp->yref);
     free(mp->cnt);
     free(mp->dense);
     free(mp->Ag);
@@ -64,10 +69,11 @@ int gm_ps_map_init(gm_ps_map *mp, size_t rows, size_t n, const double *A,
     mp->Xd = malloc((ng * cap + 1) * sizeof *mp->Xd);
     mp->Ag = malloc((ng * n + 1) * sizeof *mp->Ag);
     mp->cnt = malloc((rows + 1) * sizeof *mp->cnt);
+    mp->yref = malloc((rows + 1) * sizeof *mp->yref);
     mp->dense = malloc((rows + 1) * sizeof *mp->dense);
     mp->thr = malloc((rows + 1) * sizeof *mp->thr);
     if (!mp->Af || !mp->At || !mp->rinv || !mp->n1 || !mp->n2 || !mp->Xf ||
-        !mp->hi || !mp->Xd || !mp->thr || !mp->Ag || !mp->cnt ||
+        !mp->hi || !mp->Xd || !mp->thr || !mp->Ag || !mp->cnt || !mp->yref ||
         !mp->dense) {
         gm_ps_map_free(mp);
         return gm_err_set(err, GMSS_E_NOMEM,
@@ -102,6 +108,9 @@ void gm_ps_block_free(gm_ps_block *bl)
     free(bl->sinv);
     free(bl->winf);
     free(bl->w2);
+    free(bl->finf);
+    free(bl->f2);
+    free(bl->wref);
     memset(bl, 0, sizeof *bl);
 }
 
@@ -113,7 +122,11 @@ int gm_ps_block_init(gm_ps_block *bl, size_t n, size_t cap, gm_err *err)
     bl->sinv = malloc((cap + 1) * sizeof *bl->sinv);
     bl->winf = malloc((cap + 1) * sizeof *bl->winf);
     bl->w2 = malloc((cap + 1) * sizeof *bl->w2);
-    if (!bl->Wf || !bl->sinv || !bl->winf || !bl->w2) {
+    bl->finf = malloc((cap + 1) * sizeof *bl->finf);
+    bl->f2 = malloc((cap + 1) * sizeof *bl->f2);
+    bl->wref = malloc((n + 1) * sizeof *bl->wref);
+    if (!bl->Wf || !bl->sinv || !bl->winf || !bl->w2 || !bl->finf ||
+        !bl->f2 || !bl->wref) {
         gm_ps_block_free(bl);
         return gm_err_set(err, GMSS_E_NOMEM,
                           "transient: cannot allocate a single-precision "
@@ -128,28 +141,37 @@ void gm_ps_block_set(gm_ps_block *bl, const double *W, size_t ldw,
 {
     size_t n = bl->n;
     bl->nb = nb;
+    if (nb == 0)
+        return;
+    /* reference: the block's last sample (in a growing response the
+     * peak's neighbourhood, so the differences there are small) */
+    memcpy(bl->wref, W + ldw * (nb - 1), n * sizeof *bl->wref);
     for (size_t k = 0; k < nb; k++) {
         const double *w = W + ldw * k;
         float *wf = bl->Wf + n * k;
-        double wmax = 0.0;
+        double dmax = 0.0, fmx = 0.0, fs2 = 0.0;
         for (size_t j = 0; j < n; j++) {
-            double a = fabs(w[j]);
-            wmax = a > wmax ? a : wmax;
+            double a = fabs(w[j] - bl->wref[j]), b = fabs(w[j]);
+            dmax = a > dmax ? a : dmax;
+            fmx = b > fmx ? b : fmx;
+            fs2 += b * b;
         }
-        if (wmax == 0.0) { /* exactly zero: y = d exactly */
+        bl->finf[k] = fmx;
+        bl->f2[k] = sqrt(fs2);
+        if (dmax == 0.0) { /* w_k = w_ref exactly: y = y_ref + d */
             memset(wf, 0, n * sizeof *wf);
             bl->sinv[k] = 0.0;
             bl->winf[k] = bl->w2[k] = 0.0;
             continue;
         }
-        double sg = pow2_scale(wmax), s2 = 0.0;
+        double sg = pow2_scale(dmax), s2 = 0.0;
         for (size_t j = 0; j < n; j++) {
-            double a = sg * w[j];
+            double a = sg * (w[j] - bl->wref[j]);
             wf[j] = (float)a;
             s2 += a * a;
         }
         bl->sinv[k] = 1.0 / sg;
-        bl->winf[k] = sg * wmax;
+        bl->winf[k] = sg * dmax;
         bl->w2[k] = sqrt(s2);
     }
 }
@@ -170,22 +192,36 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
     double m2 = (double)(n + 2) * PS_U32;
     double gam = GM_PS_SAFETY * m2 / (1.0 - m2);
     double tiny = (double)(n + 2) * ldexp(1.0, -124);
-    /* pass 1: screened values, their upper bounds, the largest lower bound
-     * of each row */
+    /* y_ref = A w_ref in double */
+    double dl1 = 1.0, dl0 = 0.0;
+    dgemv_("T", &in, &ir, &dl1, mp->At, &in, bl->wref, &one, &dl0, mp->yref,
+           &one, 1);
+    /* the double-precision rounding of y_ref and of the recomputed value:
+     * gamma_{n+2}(double) sum_j |A_ij| (|w_ref,j| + |w_kj|) */
+    double gd = 2.0 * (double)(n + 2) * DBL_EPSILON;
+    /* pass 1: screened values y~ = y_ref + fl32(A (w_k - w_ref)) + d, their
+     * upper bounds, the largest lower bound of each row */
     for (size_t i = 0; i < rows; i++)
         mp->thr[i] = peak[i];
     for (size_t k = 0; k < nb; k++) {
         double sk = bl->sinv[k];
         for (size_t i = 0; i < rows; i++) {
             double d = D ? D[i + ldd * k] : 0.0, x = d, e = 0.0;
-            if (sk != 0.0 && mp->n1[i] != 0.0) {
-                double s = mp->rinv[i] * sk;
-                double b1 = mp->n1[i] * bl->winf[k],
-                       b2 = mp->n2[i] * bl->w2[k];
-                double xs = (double)mp->Xf[i + rows * k] * s;
-                x = xs + d;
-                e = (gam * (b1 < b2 ? b1 : b2) + tiny) * s +
-                    4.0 * DBL_EPSILON * (fabs(xs) + fabs(d));
+            if (mp->n1[i] != 0.0) {
+                double ri = mp->rinv[i], s = ri * sk, xs = 0.0;
+                double r1 = mp->n1[i] * bl->finf[nb - 1],
+                       r2 = mp->n2[i] * bl->f2[nb - 1],
+                       f1 = mp->n1[i] * bl->finf[k], f2 = mp->n2[i] * bl->f2[k];
+                e = gd * ri * ((r1 < r2 ? r1 : r2) + (f1 < f2 ? f1 : f2));
+                if (sk != 0.0) {
+                    double b1 = mp->n1[i] * bl->winf[k],
+                           b2 = mp->n2[i] * bl->w2[k];
+                    xs = (double)mp->Xf[i + rows * k] * s;
+                    e += (gam * (b1 < b2 ? b1 : b2) + tiny) * s;
+                }
+                x = mp->yref[i] + xs + d;
+                e += 4.0 * DBL_EPSILON *
+                     (fabs(mp->yref[i]) + fabs(xs) + fabs(d));
             }
             double a = fabs(x);
             mp->hi[i + rows * k] = a + e;

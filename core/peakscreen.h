@@ -63,6 +63,7 @@ typedef struct gm_ps_map {
     double *Xd;      /* GM_PS_GATHER x cap: fallback rows in double */
     double *Ag;      /* n x GM_PS_GATHER: their rows of A, gathered */
     double *thr;     /* [rows] */
+    double *yref;    /* [rows] A w_ref in double */
     size_t *cnt;     /* [rows] candidates of the block */
     size_t *dense;   /* [rows] the rows formed by dgemm */
     size_t n_recomputed;    /* values recomputed in double (statistics) */
@@ -72,10 +73,12 @@ typedef struct gm_ps_map {
 /* A block of up to cap sample columns w_k (n rows) in single precision. */
 typedef struct gm_ps_block {
     size_t n, cap, nb;
-    float *Wf;       /* n x cap, column k scaled by sigma_k */
-    double *sinv;    /* [cap] 1 / sigma_k (0 for a zero column) */
-    double *winf;    /* [cap] ||sigma_k w_k||_inf */
-    double *w2;      /* [cap] ||sigma_k w_k||_2 */
+    double *wref;    /* [n] the reference sample w_ref (the block's last) */
+    float *Wf;       /* n x cap, column k: sigma_k (w_k - w_ref) */
+    double *sinv;    /* [cap] 1 / sigma_k (0 when w_k = w_ref) */
+    double *winf;    /* [cap] ||sigma_k (w_k - w_ref)||_inf */
+    double *w2;      /* [cap] ||sigma_k (w_k - w_ref)||_2 */
+    double *finf, *f2; /* [cap] ||w_k||_inf, ||w_k||_2 */
 } gm_ps_block;
 
 /* Build the map of A (rows x n, lda >= rows) for blocks of up to cap

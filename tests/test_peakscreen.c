@@ -10,7 +10,9 @@
  *      against the value, the block falls back to dgemm;
  *   d. zero rows, zero columns, huge (1e250) and tiny (1e-250) scales;
  *   e. the screen is worth it: on a smooth response few values are
- *      recomputed (guards against a bound so loose that every value is).
+ *      recomputed (guards against a bound so loose that every value is);
+ *   f. a plateau (steady part plus a 1e-6 ripple): exact peaks, and few
+ *      rows fall back to dgemm (the screen works on w_k - w_ref).
  */
 #include "peakscreen.h"
 
@@ -176,6 +178,24 @@ static void test_random(void)
           "e. smooth response: %zu of %zu values recomputed, %zu rows x "
           "blocks by dgemm (want < 5 %%, <= 2)",
           nrec, rows * nt, nfb);
+    /* f. a plateau: a steady part (as from a constant thrust) with a
+     * ripple 1e-6 of it, below single precision's bound on the value:
+     * the difference from each block's first sample keeps the screen
+     * effective (few rows by dgemm) */
+    double *Wp = malloc(n * nt * sizeof *Wp), *ws = malloc(n * sizeof *ws);
+    for (size_t j = 0; j < n; j++)
+        ws[j] = 10.0 * lcg(&s);
+    for (size_t k = 0; k < nt; k++)
+        for (size_t j = 0; j < n; j++)
+            Wp[j + n * k] = ws[j] * fmin(1.0, (double)k / 200.0) +
+                            1e-6 * W[j + n * k];
+    compare("f. plateau with a 1e-6 ripple", rows, n, A, Wp, NULL, nt, cap,
+            &nrec, &nfb);
+    CHECK(nfb <= rows * ((nt + cap - 1) / cap) / 10,
+          "f. plateau: %zu of %zu rows x blocks by dgemm (want <= 10 %%)",
+          nfb, rows * ((nt + cap - 1) / cap));
+    free(Wp);
+    free(ws);
     compare("a. random rows plus an additive term d", rows, n, A, W, D, nt,
             cap, NULL, NULL);
     compare("a. random rows, blocks of 7 samples", rows, n, A, W, D, nt, 7,
