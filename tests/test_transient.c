@@ -1272,6 +1272,43 @@ static void compare_paths(const char *name, const gm_tr_system *sys,
     printf("# %s: modal vs dense max rel. diff peaks %.3g, histories %.3g; "
            "rcond %.3g\n",
            name, worst, dh, info[1].rcond);
+    /* issue 20: the screened single-precision outputs (GM_TR_MODAL) give
+     * the double-precision peaks of GM_TR_MODAL64 up to summation order */
+    {
+        double *p64[4];
+        size_t *k64 = calloc(n, sizeof(size_t));
+        for (int o = 0; o < 3; o++)
+            p64[o] = calloc(n, sizeof(double));
+        p64[3] = calloc(p, sizeof(double));
+        double *h64 = calloc(2 * nt, sizeof(double));
+        gm_tr_outputs out = {.peak_x = p64[0], .peak_v = p64[1],
+                             .peak_a = p64[2], .peak_k_x = k64, .p = p,
+                             .Cx = Cx, .Cv = Cv, .Ca = Ca, .ldc = p,
+                             .peak_y = p64[3], .nh = 2, .hist_rows = hr,
+                             .hist = h64, .ldh = 2};
+        gm_tr_info i64;
+        gm_err e;
+        gm_err_clear(&e);
+        int st = gm_tr_lti2_run_ex(sys, dt, nt, F, sys->m, x0, v0, &out,
+                                   GM_TR_MODAL64, &i64, &e);
+        double d64 = 0.0;
+        for (int o = 0; o < 4; o++)
+            d64 = fmax(d64, reldiff(pk[1][o], p64[o], o < 3 ? n : p));
+        int same = 1;
+        for (size_t i = 0; i < n; i++)
+            same &= kx[1][i] == k64[i] ||
+                    fabs(pk[1][0][i] - p64[0][i]) < 1e-13 * p64[0][i];
+        CHECK(st == GMSS_OK && i64.method == GM_TR_MODAL64 && d64 < 1e-13 &&
+                  same,
+              "%s: screened vs double modal outputs: peaks %.3g (< 1e-13), "
+              "indices %s; %zu values recomputed, %zu rows x blocks by dgemm",
+              name, d64, same ? "equal" : "DIFFER", info[1].n_recomputed,
+              info[1].n_fallback);
+        for (int o = 0; o < 4; o++)
+            free(p64[o]);
+        free(k64);
+        free(h64);
+    }
     for (int q = 0; q < 2; q++) {
         for (int o = 0; o < 4; o++)
             free(pk[q][o]);
