@@ -1164,7 +1164,8 @@ static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
         info->method = GM_TR_DENSE;
     }
     if (method != GM_TR_AUTO && method != GM_TR_DENSE &&
-        method != GM_TR_MODAL && method != GM_TR_MODAL64)
+        method != GM_TR_MODAL && method != GM_TR_MODAL64 &&
+        method != GM_TR_MODAL32)
         return gm_err_set(err, GMSS_E_ARG,
                           "transient: unknown method %d", (int)method);
     if (!sys || !sys->M || !sys->K || !F)
@@ -1315,7 +1316,10 @@ static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
         size_t nrigid = 0;
         size_t nscr[2] = {0, 0};
         st = modal_path(sys, &pr, dt, nt, F, ldf, x0, v0, out,
-                        method != GM_TR_MODAL64, &rcond, &nrigid, nscr, why,
+                        method == GM_TR_MODAL32 ||
+                            (method != GM_TR_MODAL64 &&
+                             2 * n >= GM_TR_SCREEN_MIN_N2),
+                        &rcond, &nrigid, nscr, why,
                         sizeof why, err);
         if (info) {
             info->rcond = rcond;
@@ -1325,11 +1329,14 @@ static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
         }
         if (st != GM_TR_NOT_MODAL) {
             if (info && st == GMSS_OK)
-                info->method = method == GM_TR_MODAL64 ? GM_TR_MODAL64
-                                                       : GM_TR_MODAL;
+                info->method = method == GM_TR_MODAL64 ||
+                                       method == GM_TR_MODAL32
+                                   ? method
+                                   : GM_TR_MODAL;
             goto done;
         }
-        if (method == GM_TR_MODAL || method == GM_TR_MODAL64) {
+        if (method == GM_TR_MODAL || method == GM_TR_MODAL64 ||
+            method == GM_TR_MODAL32) {
             st = gm_err_set(err, GMSS_E_NUMERIC,
                             "transient: modal path not applicable: %s", why);
             goto done;

@@ -191,19 +191,28 @@ int gm_tr_lti2_run(const gm_tr_system *sys, double dt, size_t nt,
  *                eigenvector, a rigid-body mode not on a coordinate).
  *   GM_TR_AUTO   GM_TR_MODAL when applicable, else GM_TR_DENSE.
  *   GM_TR_MODAL64  GM_TR_MODAL with every output product in double
- *                precision (issue 20: GM_TR_MODAL and GM_TR_AUTO form the
+ *                precision.  (Issue 20: GM_TR_MODAL and GM_TR_AUTO form the
  *                peaks of x, x'' and y, when no history of y is asked for,
  *                in single precision screened by a rigorous error bound
  *                and recompute in double the samples that can hold a peak,
  *                core/peakscreen.h: the same double-precision peaks up to
- *                the rounding of the summation order).  For comparisons.
+ *                the rounding of the summation order; only when the state
+ *                has 2n >= GM_TR_SCREEN_MIN_N2 rows, below which the
+ *                screen's per-value work costs more than it saves.)
+ *   GM_TR_MODAL32  GM_TR_MODAL with the screen at every size (tests).
  * gm_tr_lti2_run and gm_tr_coupled_run use GM_TR_AUTO. */
 typedef enum gm_tr_method {
     GM_TR_AUTO = 0,
     GM_TR_DENSE = 1,
     GM_TR_MODAL = 2,
-    GM_TR_MODAL64 = 3
+    GM_TR_MODAL64 = 3,
+    GM_TR_MODAL32 = 4
 } gm_tr_method;
+
+/* Smallest state size 2n at which GM_TR_AUTO / GM_TR_MODAL screen the
+ * output peaks in single precision (bench_transient, session 12: at
+ * 2n = 400 the screen was 16 % slower than double, at 2n = 2000 faster). */
+#define GM_TR_SCREEN_MIN_N2 1000
 
 /* Below this reciprocal condition number of the (balanced, unit-column)
  * eigenvector matrix the modal path is refused: its rounding error grows

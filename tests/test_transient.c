@@ -954,12 +954,14 @@ static void test_coupled_case(const char *name, const double *M0, int start)
         /* issue 20: the modal path computes only the rows of x and x''
          * whose peaks are asked for (x: Q and/or q, x'': Q'' and/or q'');
          * each subset against the dense path's full answer r[0] */
-        for (int sub = 0; sub < 3; sub++) {
+        for (int sub = 0; sub < 6; sub++) {
+            /* sub 3..5: the same with the single-precision screen */
+            gm_tr_method mth = sub < 3 ? GM_TR_MODAL : GM_TR_MODAL32;
             double s[5][NLVD + NO];
             double *ptr[5] = {NULL, NULL, NULL, NULL, NULL};
-            if (sub == 0) /* q and Q'' only */
+            if (sub % 3 == 0) /* q and Q'' only */
                 ptr[1] = s[1], ptr[2] = s[2];
-            else if (sub == 1) /* Q and q'' only */
+            else if (sub % 3 == 1) /* Q and q'' only */
                 ptr[0] = s[0], ptr[3] = s[3];
             else /* R_i'' only: no x row, no x'' row */
                 ptr[4] = s[4];
@@ -967,8 +969,8 @@ static void test_coupled_case(const char *name, const double *M0, int start)
             gm_err_clear(&e);
             int s5 = gm_tr_coupled_run_ex(&cp, dt, nt, F, NLVD, ptr[0],
                                           ptr[1], ptr[2], ptr[3], ptr[4],
-                                          NULL, GM_TR_MODAL, &is, &e);
-            CHECK(s5 == GMSS_OK && is.method == GM_TR_MODAL,
+                                          NULL, mth, &is, &e);
+            CHECK(s5 == GMSS_OK && is.method == mth,
                   "coupled %s: subset %d status %d %s", name, sub, s5,
                   e.msg);
             double dsub = 0;
@@ -976,9 +978,12 @@ static void test_coupled_case(const char *name, const double *M0, int start)
                 if (ptr[o])
                     dsub = fmax(dsub, reldiff(s[o], r[0][o], len[o]));
             CHECK(dsub < 1e-10,
-                  "coupled %s: modal path, only %s: peaks vs dense %.3g",
-                  name,
-                  sub == 0 ? "q, Q''" : sub == 1 ? "Q, q''" : "R_i''", dsub);
+                  "coupled %s: modal path%s, only %s: peaks vs dense %.3g",
+                  name, sub < 3 ? "" : " (single-precision screen)",
+                  sub % 3 == 0 ? "q, Q''"
+                  : sub % 3 == 1 ? "Q, q''"
+                                 : "R_i''",
+                  dsub);
         }
     }
 
@@ -1272,8 +1277,9 @@ static void compare_paths(const char *name, const gm_tr_system *sys,
     printf("# %s: modal vs dense max rel. diff peaks %.3g, histories %.3g; "
            "rcond %.3g\n",
            name, worst, dh, info[1].rcond);
-    /* issue 20: the screened single-precision outputs (GM_TR_MODAL) give
-     * the double-precision peaks of GM_TR_MODAL64 up to summation order */
+    /* issue 20: the screened single-precision outputs (GM_TR_MODAL32, the
+     * screen at any size) give the double-precision peaks of GM_TR_MODAL
+     * (at this size: every product in double) up to summation order */
     {
         double *p64[4];
         size_t *k64 = calloc(n, sizeof(size_t));
@@ -1290,7 +1296,7 @@ static void compare_paths(const char *name, const gm_tr_system *sys,
         gm_err e;
         gm_err_clear(&e);
         int st = gm_tr_lti2_run_ex(sys, dt, nt, F, sys->m, x0, v0, &out,
-                                   GM_TR_MODAL64, &i64, &e);
+                                   GM_TR_MODAL32, &i64, &e);
         double d64 = 0.0;
         for (int o = 0; o < 4; o++)
             d64 = fmax(d64, reldiff(pk[1][o], p64[o], o < 3 ? n : p));
@@ -1298,12 +1304,12 @@ static void compare_paths(const char *name, const gm_tr_system *sys,
         for (size_t i = 0; i < n; i++)
             same &= kx[1][i] == k64[i] ||
                     fabs(pk[1][0][i] - p64[0][i]) < 1e-13 * p64[0][i];
-        CHECK(st == GMSS_OK && i64.method == GM_TR_MODAL64 && d64 < 1e-13 &&
+        CHECK(st == GMSS_OK && i64.method == GM_TR_MODAL32 && d64 < 1e-13 &&
                   same,
               "%s: screened vs double modal outputs: peaks %.3g (< 1e-13), "
               "indices %s; %zu values recomputed, %zu rows x blocks by dgemm",
-              name, d64, same ? "equal" : "DIFFER", info[1].n_recomputed,
-              info[1].n_fallback);
+              name, d64, same ? "equal" : "DIFFER", i64.n_recomputed,
+              i64.n_fallback);
         for (int o = 0; o < 4; o++)
             free(p64[o]);
         free(k64);
