@@ -46,6 +46,8 @@ void gm_ps_map_free(gm_ps_map *mp)
     free(mp->Xd);
     free(mp->thr);
     free(mp->yref);
+    free(mp->Sg);
+    free(mp->Bg);
     free(mp->cnt);
     free(mp->dense);
     free(mp->Ag);
@@ -70,10 +72,14 @@ int gm_ps_map_init(gm_ps_map *mp, size_t rows, size_t n, const double *A,
     mp->Ag = malloc((ng * n + 1) * sizeof *mp->Ag);
     mp->cnt = malloc((rows + 1) * sizeof *mp->cnt);
     mp->yref = malloc((rows + 1) * sizeof *mp->yref);
+    mp->ng = n < GM_PS_GROUPS ? n : GM_PS_GROUPS;
+    mp->Sg = calloc(rows * mp->ng + 1, sizeof *mp->Sg);
+    mp->Bg = malloc(rc * sizeof *mp->Bg);
     mp->dense = malloc((rows + 1) * sizeof *mp->dense);
     mp->thr = malloc((rows + 1) * sizeof *mp->thr);
     if (!mp->Af || !mp->At || !mp->rinv || !mp->n1 || !mp->n2 || !mp->Xf ||
         !mp->hi || !mp->Xd || !mp->thr || !mp->Ag || !mp->cnt || !mp->yref ||
+        !mp->Sg || !mp->Bg ||
         !mp->dense) {
         gm_ps_map_free(mp);
         return gm_err_set(err, GMSS_E_NOMEM,
@@ -92,6 +98,7 @@ int gm_ps_map_init(gm_ps_map *mp, size_t rows, size_t n, const double *A,
         for (size_t j = 0; j < n; j++) {
             double a = rho * A[i + lda * j];
             mp->Af[i + rows * j] = (float)a;
+            mp->Sg[i + rows * (j * mp->ng / n)] += fabs(a);
             s1 += fabs(a);
             s2 += a * a;
         }
@@ -111,6 +118,7 @@ void gm_ps_block_free(gm_ps_block *bl)
     free(bl->finf);
     free(bl->f2);
     free(bl->wref);
+    free(bl->Mg);
     memset(bl, 0, sizeof *bl);
 }
 
@@ -125,8 +133,10 @@ int gm_ps_block_init(gm_ps_block *bl, size_t n, size_t cap, gm_err *err)
     bl->finf = malloc((cap + 1) * sizeof *bl->finf);
     bl->f2 = malloc((cap + 1) * sizeof *bl->f2);
     bl->wref = malloc((n + 1) * sizeof *bl->wref);
+    bl->ng = n < GM_PS_GROUPS ? n : GM_PS_GROUPS;
+    bl->Mg = calloc(bl->ng * cap + 1, sizeof *bl->Mg);
     if (!bl->Wf || !bl->sinv || !bl->winf || !bl->w2 || !bl->finf ||
-        !bl->f2 || !bl->wref) {
+        !bl->f2 || !bl->wref || !bl->Mg) {
         gm_ps_block_free(bl);
         return gm_err_set(err, GMSS_E_NOMEM,
                           "transient: cannot allocate a single-precision "
@@ -158,6 +168,9 @@ void gm_ps_block_set(gm_ps_block *bl, const double *W, size_t ldw,
         }
         bl->finf[k] = fmx;
         bl->f2[k] = sqrt(fs2);
+        double *mg = bl->Mg + bl->ng * k;
+        for (size_t g = 0; g < bl->ng; g++)
+            mg[g] = 0.0;
         if (dmax == 0.0) { /* w_k = w_ref exactly: y = y_ref + d */
             memset(wf, 0, n * sizeof *wf);
             bl->sinv[k] = 0.0;
@@ -167,8 +180,10 @@ void gm_ps_block_set(gm_ps_block *bl, const double *W, size_t ldw,
         double sg = pow2_scale(dmax), s2 = 0.0;
         for (size_t j = 0; j < n; j++) {
             double a = sg * (w[j] - bl->wref[j]);
+            size_t g = j * bl->ng / n;
             wf[j] = (float)a;
             s2 += a * a;
+            mg[g] = fabs(a) > mg[g] ? fabs(a) : mg[g];
         }
         bl->sinv[k] = 1.0 / sg;
         bl->winf[k] = sg * dmax;
@@ -192,6 +207,14 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
     double m2 = (double)(n + 2) * PS_U32;
     double gam = GM_PS_SAFETY * m2 / (1.0 - m2);
     double tiny = (double)(n + 2) * ldexp(1.0, -124);
+    /* the grouped bound sum_g (sum_{j in g} |A_ij|) max_{j in g} |dw_jk|
+     * (tighter than the norms when the differences differ by group) */
+    {
+        double d1 = 1.0, d0 = 0.0;
+        gm_lapack_int ig = (gm_lapack_int)mp->ng;
+        dgemm_("N", "N", &ir, &ib, &ig, &d1, mp->Sg, &ir, bl->Mg, &ig, &d0,
+               mp->Bg, &ir, 1, 1);
+    }
     /* y_ref = A w_ref in double */
     double dl1 = 1.0, dl0 = 0.0;
     dgemv_("T", &in, &ir, &dl1, mp->At, &in, bl->wref, &one, &dl0, mp->yref,
@@ -215,9 +238,13 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
                 e = gd * ri * ((r1 < r2 ? r1 : r2) + (f1 < f2 ? f1 : f2));
                 if (sk != 0.0) {
                     double b1 = mp->n1[i] * bl->winf[k],
-                           b2 = mp->n2[i] * bl->w2[k];
+                           b2 = mp->n2[i] * bl->w2[k],
+                           b3 = mp->Bg[i + rows * k];
+                    b1 = b1 < b2 ? b1 : b2;
+                    /* b3 is itself a sum in double: (ng + 1) eps margin */
+                    b3 *= 1.0 + (double)(mp->ng + 1) * DBL_EPSILON;
                     xs = (double)mp->Xf[i + rows * k] * s;
-                    e += (gam * (b1 < b2 ? b1 : b2) + tiny) * s;
+                    e += (gam * (b1 < b3 ? b1 : b3) + tiny) * s;
                 }
                 x = mp->yref[i] + xs + d;
                 e += 4.0 * DBL_EPSILON *

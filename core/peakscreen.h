@@ -21,7 +21,8 @@
  *   gamma_m = m u / (1 - m u),  u = 2^-24,
  * the last term covering products and operands below FLT_MIN (flushed to
  * zero or subnormal).  The sum is bounded by the smaller of
- * ||A_i||_1 ||w_k||_inf and ||A_i||_2 ||w_k||_2 (computed in double).  The
+ * ||A_i||_1 ||w_k||_inf, ||A_i||_2 ||w_k||_2 and the grouped bound below
+ * (computed in double).  The
  * double-precision value differs from the exact one by gamma_n(double)
  * times the same sum, ~1e-13 of it, far inside the margin GM_PS_SAFETY
  * puts on gamma_{n+2} (1e-2 of it, ~1e-6 of the sum).
@@ -51,6 +52,13 @@
 #define GM_PS_FALLBACK_DIV 8
 #define GM_PS_GATHER 64
 
+/* The columns are cut into this many contiguous groups for a third bound
+ * of sum_j |A_ij| |dw_jk|: sum_g (sum_{j in g} |A_ij|) max_{j in g} |dw_jk|,
+ * one small dgemm (rows x GM_PS_GROUPS x nb) per block.  It is tight
+ * when the modal coordinates' differences differ by orders of magnitude
+ * between groups (high-frequency modes rotate, low ones barely move). */
+#define GM_PS_GROUPS 32
+
 /* Single-precision copy of the rows x n matrix A (column-major, lda). */
 typedef struct gm_ps_map {
     size_t rows, n, cap;
@@ -64,6 +72,9 @@ typedef struct gm_ps_map {
     double *Ag;      /* n x GM_PS_GATHER: their rows of A, gathered */
     double *thr;     /* [rows] */
     double *yref;    /* [rows] A w_ref in double */
+    size_t ng;       /* column groups (GM_PS_GROUPS, contiguous) */
+    double *Sg;      /* rows x ng: sum over the group of |rho_i A_ij| */
+    double *Bg;      /* rows x cap: the grouped bound of the block */
     size_t *cnt;     /* [rows] candidates of the block */
     size_t *dense;   /* [rows] the rows formed by dgemm */
     size_t n_recomputed;    /* values recomputed in double (statistics) */
@@ -79,6 +90,8 @@ typedef struct gm_ps_block {
     double *winf;    /* [cap] ||sigma_k (w_k - w_ref)||_inf */
     double *w2;      /* [cap] ||sigma_k (w_k - w_ref)||_2 */
     double *finf, *f2; /* [cap] ||w_k||_inf, ||w_k||_2 */
+    size_t ng;
+    double *Mg;      /* ng x cap: max over the group of |sigma_k dw_jk| */
 } gm_ps_block;
 
 /* Build the map of A (rows x n, lda >= rows) for blocks of up to cap
