@@ -175,9 +175,15 @@ static void test_sdof(void)
                       ramp ? "ramp" : "step", xi);
             CHECK_REL(pa, paw, 1e-12, "SDOF %s xi=%g: peak |x''|",
                       ramp ? "ramp" : "step", xi);
-            CHECK(py[0] == px && py[1] == pv && fabs(py[2] - pa) <= 1e-13 * pa,
-                  "SDOF %s xi=%g: output rows reproduce the DOF peaks",
-                  ramp ? "ramp" : "step", xi);
+            /* the peak of x is screened in single precision and
+             * recomputed in double by a dot product, y's row by dgemm
+             * (histories): equal up to the summation order (issue 20) */
+            CHECK(fabs(py[0] - px) <= 4 * DBL_EPSILON * px && py[1] == pv &&
+                      fabs(py[2] - pa) <= 1e-13 * pa,
+                  "SDOF %s xi=%g: output rows reproduce the DOF peaks "
+                  "(x %.3g, a %.3g relative)",
+                  ramp ? "ramp" : "step", xi, (py[0] - px) / px,
+                  (py[2] - pa) / pa);
         }
     free(F);
     free(H);
@@ -948,12 +954,14 @@ static void test_coupled_case(const char *name, const double *M0, int start)
         /* issue 20: the modal path computes only the rows of x and x''
          * whose peaks are asked for (x: Q and/or q, x'': Q'' and/or q'');
          * each subset against the dense path's full answer r[0] */
-        for (int sub = 0; sub < 3; sub++) {
+        for (int sub = 0; sub < 6; sub++) {
+            /* sub 3..5: the same with the single-precision screen */
+            gm_tr_method mth = sub < 3 ? GM_TR_MODAL : GM_TR_MODAL32;
             double s[5][NLVD + NO];
             double *ptr[5] = {NULL, NULL, NULL, NULL, NULL};
-            if (sub == 0) /* q and Q'' only */
+            if (sub % 3 == 0) /* q and Q'' only */
                 ptr[1] = s[1], ptr[2] = s[2];
-            else if (sub == 1) /* Q and q'' only */
+            else if (sub % 3 == 1) /* Q and q'' only */
                 ptr[0] = s[0], ptr[3] = s[3];
             else /* R_i'' only: no x row, no x'' row */
                 ptr[4] = s[4];
@@ -961,8 +969,8 @@ static void test_coupled_case(const char *name, const double *M0, int start)
             gm_err_clear(&e);
             int s5 = gm_tr_coupled_run_ex(&cp, dt, nt, F, NLVD, ptr[0],
                                           ptr[1], ptr[2], ptr[3], ptr[4],
-                                          NULL, GM_TR_MODAL, &is, &e);
-            CHECK(s5 == GMSS_OK && is.method == GM_TR_MODAL,
+                                          NULL, mth, &is, &e);
+            CHECK(s5 == GMSS_OK && is.method == mth,
                   "coupled %s: subset %d status %d %s", name, sub, s5,
                   e.msg);
             double dsub = 0;
@@ -970,9 +978,12 @@ static void test_coupled_case(const char *name, const double *M0, int start)
                 if (ptr[o])
                     dsub = fmax(dsub, reldiff(s[o], r[0][o], len[o]));
             CHECK(dsub < 1e-10,
-                  "coupled %s: modal path, only %s: peaks vs dense %.3g",
-                  name,
-                  sub == 0 ? "q, Q''" : sub == 1 ? "Q, q''" : "R_i''", dsub);
+                  "coupled %s: modal path%s, only %s: peaks vs dense %.3g",
+                  name, sub < 3 ? "" : " (single-precision screen)",
+                  sub % 3 == 0 ? "q, Q''"
+                  : sub % 3 == 1 ? "Q, q''"
+                                 : "R_i''",
+                  dsub);
         }
     }
 
@@ -1266,6 +1277,44 @@ static void compare_paths(const char *name, const gm_tr_system *sys,
     printf("# %s: modal vs dense max rel. diff peaks %.3g, histories %.3g; "
            "rcond %.3g\n",
            name, worst, dh, info[1].rcond);
+    /* issue 20: the screened single-precision outputs (GM_TR_MODAL32, the
+     * screen at any size) give the double-precision peaks of GM_TR_MODAL
+     * (at this size: every product in double) up to summation order */
+    {
+        double *p64[4];
+        size_t *k64 = calloc(n, sizeof(size_t));
+        for (int o = 0; o < 3; o++)
+            p64[o] = calloc(n, sizeof(double));
+        p64[3] = calloc(p, sizeof(double));
+        double *h64 = calloc(2 * nt, sizeof(double));
+        gm_tr_outputs out = {.peak_x = p64[0], .peak_v = p64[1],
+                             .peak_a = p64[2], .peak_k_x = k64, .p = p,
+                             .Cx = Cx, .Cv = Cv, .Ca = Ca, .ldc = p,
+                             .peak_y = p64[3], .nh = 2, .hist_rows = hr,
+                             .hist = h64, .ldh = 2};
+        gm_tr_info i64;
+        gm_err e;
+        gm_err_clear(&e);
+        int st = gm_tr_lti2_run_ex(sys, dt, nt, F, sys->m, x0, v0, &out,
+                                   GM_TR_MODAL32, &i64, &e);
+        double d64 = 0.0;
+        for (int o = 0; o < 4; o++)
+            d64 = fmax(d64, reldiff(pk[1][o], p64[o], o < 3 ? n : p));
+        int same = 1;
+        for (size_t i = 0; i < n; i++)
+            same &= kx[1][i] == k64[i] ||
+                    fabs(pk[1][0][i] - p64[0][i]) < 1e-13 * p64[0][i];
+        CHECK(st == GMSS_OK && i64.method == GM_TR_MODAL32 && d64 < 1e-13 &&
+                  same,
+              "%s: screened vs double modal outputs: peaks %.3g (< 1e-13), "
+              "indices %s; %zu values recomputed, %zu rows x blocks by dgemm",
+              name, d64, same ? "equal" : "DIFFER", i64.n_recomputed,
+              i64.n_fallback);
+        for (int o = 0; o < 4; o++)
+            free(p64[o]);
+        free(k64);
+        free(h64);
+    }
     for (int q = 0; q < 2; q++) {
         for (int o = 0; o < 4; o++)
             free(pk[q][o]);
