@@ -193,7 +193,7 @@ foreach f : ['fixture_op2', 'fixture_punch', 'fixture_h5msc', 'fixture_op4']
 endforeach
 
 unit_tests = core_modules + io_modules + ['cli', 'run', 'abi_host', 'peer_data',
-  'multipoint', 'concurrency', 'fds', 'limits', 'conservatism']
+  'multipoint', 'concurrency', 'fds', 'limits', 'conservatism', 'physref']
 # The longest tests start first (meson runs higher priorities first), so
 # the two test slots are not left waiting on one long test at the end of a
 # stage.  Order from the CI of 778c453: plain cli 137 s, outfile 41,

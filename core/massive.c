@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lapack.h"
 #include "transient.h"
 
 #ifdef _OPENMP
@@ -225,6 +226,143 @@ int gm_massive_floor(const gm_bound_lv *lv, const gm_bound_sc *sc,
     return GMSS_OK;
 }
 
+/* MF-4 (issue 16, session 12; massive.h, doc/bounds.md "Two damping
+ * conventions"): the coupled transient of cp with SYSTEM-mode damping.
+ * The undamped coupled modes K y_k = w_k^2 M y_k (M, K of
+ * gm_tr_coupled_build, y_k^T M y_k = 1) each get the modal-strain-energy
+ * average of the component ratios
+ *   zeta_k = sum_j xi_j K_jj y_jk^2 / sum_j K_jj y_jk^2            (MF-4)
+ * (xi_j = xi_l of LV + M0 mode j, xi_s of spacecraft mode j; uniform
+ * ratios give zeta_k = xi exactly), and the damping matrix is the
+ * classical C = M Y diag(2 zeta_k w_k) Y^T M.  The rows and columns of the
+ * rigid-body coordinates (K row exactly 0) are set to exactly 0: in exact
+ * arithmetic they are (a rigid LV coordinate with q = 0 is a coupled
+ * rigid-body mode), and the modal path of gm_tr_lti2_run_ex splits them off
+ * only when they are.  Same forcing, start, outputs as the component run:
+ * pq [S] the peaks of |q_s|, ph (may be NULL) the caller's output rows. */
+static int sysdamp_run(const gm_tr_coupled *cp, double dt, size_t nt,
+                       const double *F, const gm_tr_outputs *ph, double *pq,
+                       gm_err *e)
+{
+    size_t L = cp->L, S = cp->S, N = L + S;
+    if (N > (size_t)GM_TR_MAX_N)
+        return gm_err_set(e, GMSS_E_LIMIT, "system-mode damping: %zu "
+                          "coupled coordinates (limit %d)", N, GM_TR_MAX_N);
+    double *M = calloc(N * N, sizeof *M), *K = calloc(N * N, sizeof *K),
+           *C = calloc(N * N, sizeof *C), *B = calloc(N * L, sizeof *B),
+           *Y = calloc(N * N, sizeof *Y), *Mw = calloc(N * N, sizeof *Mw),
+           *G = calloc(N * N, sizeof *G), *lam = calloc(N, sizeof *lam),
+           *xi = calloc(N, sizeof *xi), *px = calloc(N, sizeof *px),
+           *x0 = NULL, *work = NULL;
+    gm_lapack_int *iwork = NULL;
+    int st = GMSS_OK;
+    if (!M || !K || !C || !B || !Y || !Mw || !G || !lam || !xi || !px) {
+        st = gm_err_set(e, GMSS_E_NOMEM, "system-mode damping: out of "
+                        "memory (N = %zu)", N);
+        goto done;
+    }
+    st = gm_tr_coupled_build(cp, M, NULL, K, N, B, N, e);
+    if (st)
+        goto done;
+    for (size_t j = 0; j < N; j++)
+        xi[j] = j < L ? cp->xi_l[j] : cp->xi_s[j - L];
+    memcpy(Y, K, N * N * sizeof *Y);
+    memcpy(Mw, M, N * N * sizeof *Mw);
+    gm_lapack_int n = (gm_lapack_int)N, one = 1, info = 0, lw = -1,
+                  liw = -1, iwq = 0;
+    double wq = 0;
+    dsygvd_(&one, "V", "U", &n, Y, &n, Mw, &n, lam, &wq, &lw, &iwq, &liw,
+            &info, 1, 1);
+    lw = (gm_lapack_int)wq + 1;
+    liw = iwq + 1;
+    work = malloc((size_t)lw * sizeof *work);
+    iwork = malloc((size_t)liw * sizeof *iwork);
+    if (!work || !iwork) {
+        st = gm_err_set(e, GMSS_E_NOMEM, "system-mode damping: out of "
+                        "memory (eigen workspace)");
+        goto done;
+    }
+    if (info == 0)
+        dsygvd_(&one, "V", "U", &n, Y, &n, Mw, &n, lam, work, &lw, iwork,
+                &liw, &info, 1, 1);
+    if (info != 0) {
+        st = gm_err_set(e, GMSS_E_NUMERIC, "system-mode damping: the "
+                        "undamped coupled modes (dsygvd info %d)", (int)info);
+        goto done;
+    }
+    /* G = M Y diag(sqrt(2 zeta_k w_k)): C = G G^T (MF-4) */
+    {
+        double a1 = 1, b0 = 0;
+        dgemm_("N", "N", &n, &n, &n, &a1, M, &n, Y, &n, &b0, G, &n, 1, 1);
+        for (size_t k = 0; k < N; k++) {
+            const double *y = Y + N * k;
+            double en = 0, ex = 0;
+            for (size_t j = 0; j < N; j++) {
+                double ej = K[j + N * j] * y[j] * y[j];
+                en += ej;
+                ex += xi[j] * ej;
+            }
+            double w = sqrt(fmax(lam[k], 0)),
+                   zeta = en > 0 ? ex / en : 0,
+                   sc = sqrt(2 * zeta * w);
+            for (size_t j = 0; j < N; j++)
+                G[j + N * k] *= sc;
+        }
+        dgemm_("N", "T", &n, &n, &n, &a1, G, &n, G, &n, &b0, C, &n, 1, 1);
+    }
+    for (size_t j = 0; j < N; j++) {
+        int rigid = 1;
+        for (size_t i = 0; i < N && rigid; i++)
+            rigid = K[i + N * j] == 0;
+        if (rigid)
+            for (size_t i = 0; i < N; i++)
+                C[i + N * j] = C[j + N * i] = 0;
+    }
+    for (size_t j = 0; j < N; j++) /* exactly symmetric */
+        for (size_t i = j + 1; i < N; i++)
+            C[i + N * j] = C[j + N * i] =
+                0.5 * (C[i + N * j] + C[j + N * i]);
+    gm_tr_system sys = {.n = N, .m = L, .M = M, .C = C, .K = K, .ldm = N,
+                        .B = B, .ldb = N};
+    if (cp->start == GM_TR_START_STATIC) {
+        if (!(x0 = calloc(N, sizeof *x0))) {
+            st = gm_err_set(e, GMSS_E_NOMEM, "system-mode damping: out of "
+                            "memory");
+            goto done;
+        }
+        st = gm_tr_static_state(&sys, F, x0, NULL, e);
+        if (st)
+            goto done;
+    }
+    gm_tr_outputs o;
+    if (ph)
+        o = *ph;
+    else
+        memset(&o, 0, sizeof o);
+    o.peak_x = px;
+    st = gm_tr_lti2_run(&sys, dt, nt, F, L, x0, NULL, &o, e);
+    if (!st)
+        for (size_t s = 0; s < S; s++)
+            pq[s] = px[L + s];
+done:
+    if (st)
+        gm_err_prefix(e, "system-mode damping: ");
+    free(M);
+    free(K);
+    free(C);
+    free(B);
+    free(Y);
+    free(Mw);
+    free(G);
+    free(lam);
+    free(xi);
+    free(px);
+    free(x0);
+    free(work);
+    free(iwork);
+    return st;
+}
+
 int gm_massive_floor_exact(const gm_tr_coupled *cp, double dt, int64_t nt,
                            const double *F, double detune, int max_threads,
                            double *Qm, gm_err *e)
@@ -238,12 +376,27 @@ int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
                               const gm_massive_map *map, double *Qm,
                               double *Ym, gm_err *e)
 {
+    return gm_massive_floor_exact_conv(cp, dt, nt, F, detune, max_threads,
+                                       map, GM_MASSIVE_DAMP_BOTH, Qm, Ym,
+                                       NULL, e);
+}
+
+int gm_massive_floor_exact_conv(const gm_tr_coupled *cp, double dt,
+                                int64_t nt, const double *F, double detune,
+                                int max_threads, const gm_massive_map *map,
+                                int conv, double *Qm, double *Ym,
+                                gm_massive_info *info, gm_err *e)
+{
     if (!cp || !F || !Qm || !cp->omega_s || cp->S < 1 || nt < 1)
         return gm_err_set(e, GMSS_E_ARG, "massive floor: NULL argument or "
                           "no spacecraft mode");
     if (!(detune >= 0 && detune < 1))
         return gm_err_set(e, GMSS_E_ARG, "massive floor: detune %g (0 .. 1)",
                           detune);
+    if (conv < GM_MASSIVE_DAMP_COMPONENT || conv > GM_MASSIVE_DAMP_BOTH)
+        return gm_err_set(e, GMSS_E_ARG, "massive floor: damping "
+                          "convention %d (1 component, 2 system, 3 both)",
+                          conv);
     size_t p = map ? map->p : 0;
     if (map && (!Ym || (p > 0 && (map->ldc < p || (!map->Cx && !map->Ca)))))
         return gm_err_set(e, GMSS_E_ARG, "response floor: bad output map "
@@ -251,10 +404,13 @@ int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
     size_t S = cp->S;
     double alpha[3] = {1.0, 1.0 - detune, 1.0 + detune};
     int na = detune > 0 ? 3 : 1;
-    double *w = malloc((size_t)na * S * sizeof *w);
-    double *pk = calloc((size_t)na * S, sizeof *pk);
-    /* RF-1: the peaks of the output rows y = Cx x + Ca x'' per alpha */
-    double *py = p > 0 ? calloc((size_t)na * p, sizeof *py) : NULL;
+    /* runs k = 0 .. na-1 component damping (gmss verify's), na .. 2na-1
+       system-mode damping (MF-4), each for alpha[k % na] */
+    int nrun = 2 * na;
+    double *w = malloc((size_t)nrun * S * sizeof *w);
+    double *pk = calloc((size_t)nrun * S, sizeof *pk);
+    /* RF-1: the peaks of the output rows y = Cx x + Ca x'' per run */
+    double *py = p > 0 ? calloc((size_t)nrun * p, sizeof *py) : NULL;
     if (!w || !pk || (p > 0 && !py)) {
         free(w);
         free(pk);
@@ -267,11 +423,16 @@ int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
 #ifdef _OPENMP
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nthreads(max_threads))
 #endif
-    for (int k = 0; k < na; k++) {
+    for (int k = 0; k < nrun; k++) {
+        int sys = k >= na;
+        if (!(conv & (sys ? GM_MASSIVE_DAMP_SYSTEM
+                          : GM_MASSIVE_DAMP_COMPONENT)))
+            continue;
+        double a = alpha[k % na];
         gm_tr_coupled ck = *cp;
         double *wk = w + S * (size_t)k;
         for (size_t s = 0; s < S; s++)
-            wk[s] = alpha[k] * cp->omega_s[s];
+            wk[s] = a * cp->omega_s[s];
         ck.omega_s = wk;
         gm_tr_outputs ph;
         memset(&ph, 0, sizeof ph);
@@ -284,11 +445,15 @@ int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
         }
         gm_err le;
         gm_err_clear(&le);
-        if (gm_tr_coupled_run(&ck, dt, (size_t)nt, F, cp->L, NULL,
-                              pk + S * (size_t)k, NULL, NULL, NULL,
-                              p > 0 ? &ph : NULL, &le)) {
+        int rc = sys ? sysdamp_run(&ck, dt, (size_t)nt, F,
+                                   p > 0 ? &ph : NULL, pk + S * (size_t)k,
+                                   &le)
+                     : gm_tr_coupled_run(&ck, dt, (size_t)nt, F, cp->L, NULL,
+                                         pk + S * (size_t)k, NULL, NULL,
+                                         NULL, p > 0 ? &ph : NULL, &le);
+        if (rc) {
             gm_err_prefix(&le, "massive floor, spacecraft frequencies x "
-                          "%.4g: ", alpha[k]);
+                          "%.4g: ", a);
 #ifdef _OPENMP
 #pragma omp critical(gm_massive_err)
 #endif
@@ -300,17 +465,42 @@ int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
             }
         }
     }
-    for (size_t s = 0; s < S; s++) {
-        Qm[s] = 0;
-        for (int k = 0; k < na; k++)
-            if (pk[s + S * (size_t)k] > Qm[s])
-                Qm[s] = pk[s + S * (size_t)k];
+    if (info) {
+        memset(info, 0, sizeof *info);
+        info->q_raise = info->y_raise = 1;
+        info->q_worst = info->y_worst = -1;
     }
-    for (size_t r = 0; r < p; r++) { /* RF-2: the envelope over alpha */
-        Ym[r] = 0;
-        for (int k = 0; k < na; k++)
-            if (py[r + p * (size_t)k] > Ym[r])
-                Ym[r] = py[r + p * (size_t)k];
+    for (size_t s = 0; s < S; s++) {
+        double c = 0, y = 0; /* component, system-mode envelopes */
+        for (int k = 0; k < nrun; k++) {
+            double v = pk[s + S * (size_t)k];
+            if (k < na)
+                c = fmax(c, v);
+            else
+                y = fmax(y, v);
+        }
+        Qm[s] = fmax(c, y);
+        if (info && conv == GM_MASSIVE_DAMP_BOTH && c > 0 &&
+            Qm[s] / c > info->q_raise) {
+            info->q_raise = Qm[s] / c;
+            info->q_worst = (long)s;
+        }
+    }
+    for (size_t r = 0; r < p; r++) { /* RF-2: the envelope over the runs */
+        double c = 0, y = 0;
+        for (int k = 0; k < nrun; k++) {
+            double v = py[r + p * (size_t)k];
+            if (k < na)
+                c = fmax(c, v);
+            else
+                y = fmax(y, v);
+        }
+        Ym[r] = fmax(c, y);
+        if (info && conv == GM_MASSIVE_DAMP_BOTH && c > 0 &&
+            Ym[r] / c > info->y_raise) {
+            info->y_raise = Ym[r] / c;
+            info->y_worst = (long)r;
+        }
     }
     free(w);
     free(pk);

@@ -101,10 +101,43 @@ typedef struct gm_massive_map {
 } gm_massive_map;
 
 /* gm_massive_floor_exact, plus (map not NULL) Ym[p] = RF-2.  Errors: as
- * gm_massive_floor_exact; GMSS_E_ARG for a bad map. */
+ * gm_massive_floor_exact; GMSS_E_ARG for a bad map.  Since session 12 the
+ * envelope is over BOTH damping conventions (gm_massive_floor_exact_conv
+ * with GM_MASSIVE_DAMP_BOTH), so gm_massive_floor_exact too. */
 int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
                               const double *F, double detune, int max_threads,
                               const gm_massive_map *map, double *Qm,
                               double *Ym, gm_err *e);
+
+/* Issue 16, session 12: the two damping conventions of a coupled system
+ * built from damped component modes (doc/bounds.md "Two damping
+ * conventions").  COMPONENT: each LV + M0 and spacecraft mode keeps its
+ * own ratio, C = diag(2 xi_l Omega_l, 2 xi_s omega_s) in x = {Q; q} (what
+ * gmss verify integrates; non-classical).  SYSTEM (MF-4): every undamped
+ * coupled mode k gets the modal-strain-energy average of the component
+ * ratios,
+ *   zeta_k = sum_j xi_j K_jj y_jk^2 / sum_j K_jj y_jk^2,
+ *   C = M Y diag(2 zeta_k w_k) Y^T M        (classical damping)
+ * — with one ratio everywhere, that ratio on every coupled mode, as a
+ * coupled loads analysis in system modes (and the sample generator's
+ * physical model) damps them.  Measured (doc/verification.md): on the
+ * sample's problems the two differ by up to 3 % in the peaks of q_s and
+ * of the interface acceleration, in either direction; the floors take the
+ * larger of the two.
+ * conv: GM_MASSIVE_DAMP_COMPONENT, _SYSTEM or _BOTH (the envelope over
+ * both).  info (may be NULL): with _BOTH, how much the system-mode runs
+ * raised the component envelope at most (q_raise over q_s, y_raise over
+ * the map's rows, >= 1) and where (q_worst, y_worst: 0-based, -1 none). */
+enum { GM_MASSIVE_DAMP_COMPONENT = 1, GM_MASSIVE_DAMP_SYSTEM = 2,
+       GM_MASSIVE_DAMP_BOTH = 3 };
+typedef struct gm_massive_info {
+    double q_raise, y_raise;
+    long q_worst, y_worst;
+} gm_massive_info;
+int gm_massive_floor_exact_conv(const gm_tr_coupled *cp, double dt,
+                                int64_t nt, const double *F, double detune,
+                                int max_threads, const gm_massive_map *map,
+                                int conv, double *Qm, double *Ym,
+                                gm_massive_info *info, gm_err *e);
 
 #endif

@@ -3342,12 +3342,21 @@ static void test_massive_floor(void)
         CHECK_REL(Qm[s], ref[s], MASSIVE_TOL_INTERP,
                   "massive: MF-1 (every mode) = the exact coupled q_%d peak",
                   s + 1);
-    /* the exact form at alpha = 1 is the reference computation itself */
-    st = gm_massive_floor_exact(&cp, dt, NT, F, 0, 1, Qe, &e);
+    /* the exact form at alpha = 1 with component damping is the
+       reference computation itself; the default (both damping
+       conventions, session 12, massive.h MF-4) is at least it */
+    st = gm_massive_floor_exact_conv(&cp, dt, NT, F, 0, 1, NULL,
+                                     GM_MASSIVE_DAMP_COMPONENT, Qe, NULL,
+                                     NULL, &e);
     CHECK(st == 0, "massive: exact form: %s", e.msg);
     for (int s = 0; s < S; s++)
         CHECK(Qe[s] == ref[s], "massive: exact form q_%d %.17g = %.17g",
               s + 1, Qe[s], ref[s]);
+    st = gm_massive_floor_exact(&cp, dt, NT, F, 0, 1, Qe, &e);
+    CHECK(st == 0, "massive: exact form, both conventions: %s", e.msg);
+    for (int s = 0; s < S; s++)
+        CHECK(Qe[s] >= ref[s], "massive: both conventions q_%d %.17g >= "
+              "component %.17g", s + 1, Qe[s], ref[s]);
     /* the envelope over omega_s x {0.9, 1, 1.1}: at least the nominal,
        and above it for mode 1 (11 Hz, 1 % under the 11.5 Hz oscillation:
        detuned coupled frequencies move it onto the forcing) */

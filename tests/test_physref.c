@@ -1,0 +1,420 @@
+/* test_physref.c — issue 16, session 12: why the default job's bounds fell
+ * below the sample generator's PHYSICAL model (doc/verification.md "Two
+ * damping conventions"), and that they no longer do.
+ *
+ * Part 1 (core, in memory): the generator's own assembled LV + spacecraft
+ * model (sample_build: all 156 modes of the physical model, classical
+ * modal damping zeta on every coupled mode, ref_coupled_qs_peaks /
+ * ref_coupled_iface_accel) against the coupled modal equations of
+ * core/transient (the equations gmss verify and the floors integrate) on
+ * the EXACT LV + M0 modes — computed here by a direct eigen-solution of
+ * the generator's LV with the dummy's rigid mass at the interface, so no
+ * recovery error at all — and the new spacecraft's cantilevered modes:
+ *   - with each component mode damped at zeta (gmss verify's convention)
+ *     the q_s and interface-acceleration peaks differ from the physical
+ *     model's by up to a few per cent, either way: the shortfall of the
+ *     floors measured in session 11 (0.969 - 0.994) is this, not an error
+ *     of the recovered LV;
+ *   - with the system-mode damping MF-4 (massive.h) they agree to
+ *     PHYSREF_TOL: the difference is the damping convention alone;
+ *   - the floors' envelope over both conventions (gm_massive_floor_exact_ex,
+ *     the default since this session) is >= the physical peaks.
+ * Part 2 (the CLI, gmss verify of the default job on tuned and offset, the
+ * problems of the session-11 shortfall): every q_s bound of a mode with
+ * >= 0.5 % of the mass and every absolute-acceleration bound of the
+ * interface grid is >= its physical peak (before: tuned q_s 0.973, offset
+ * q_s 0.994 and the interface acceleration 0.993). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "lapack.h"
+#include "massive.h"
+#include "sample.h"
+#include "stick.h"
+#include "transient.h"
+
+/* Both sides are exact for piecewise-linear forcing (first-order hold):
+ * what is left is the rounding of two different eigen-solutions (the
+ * physical model's 156 DOF, the LV + M0's 96 then the coupled modal
+ * system's) and of the integrations; measured below 1e-8. */
+#define PHYSREF_TOL 1e-6
+/* Peaks below this fraction of the largest of their kind are not compared
+ * (a relative error of a near-zero peak says nothing). */
+#define PHYSREF_NEGLIGIBLE 1e-6
+#define MASSIVE_SHARE 0.005
+
+typedef struct phys_cmp {
+    double comp_min, comp_max;   /* component damping / physical, q_s */
+    double sys_dev;              /* max |system / physical - 1|, q_s */
+    double both_min;             /* envelope of both / physical, q_s */
+    double acc_comp_min, acc_comp_max, acc_sys_dev, acc_both_min;
+    int nq;
+} phys_cmp;
+
+static int core_problem(int variant, phys_cmp *pc)
+{
+    gm_sample_opts o;
+    sample_opts_default(&o);
+    o.variant = variant;
+    gm_sample s;
+    gm_err e;
+    gm_err_clear(&e);
+    const char *vn = sample_variant_name(variant);
+    int st = sample_build(&o, &s, &e);
+    CHECK(st == 0, "%s: sample_build: %s", vn, e.msg);
+    if (st)
+        return -1;
+    /* the exact LV + M0 modes: the generator's LV with the dummy's rigid
+       mass at the interface (Appendix C's M0), by dsygvd */
+    int n = s.lv.ndof, d0 = s.lv_engine_node * 6, di = s.lv_iface_node * 6;
+    size_t nn = (size_t)n * n;
+    double *K = malloc(nn * sizeof *K), *M = malloc(nn * sizeof *M),
+           *lam = malloc((size_t)n * sizeof *lam);
+    memcpy(K, s.lv.K, nn * sizeof *K);
+    memcpy(M, s.lv.M, nn * sizeof *M);
+    const double *M0 = s.dummy_cant.M_ii;
+    for (int j = 0; j < 6; j++)
+        for (int i = 0; i < 6; i++)
+            M[(size_t)(di + i) + (size_t)n * (di + j)] += M0[i + 6 * j];
+    gm_lapack_int N = n, one = 1, info = 0, lw = -1, liw = -1, iwq = 0;
+    double wq = 0;
+    dsygvd_(&one, "V", "U", &N, K, &N, M, &N, lam, &wq, &lw, &iwq, &liw,
+            &info, 1, 1);
+    lw = (gm_lapack_int)wq + 1;
+    liw = iwq + 1;
+    double *work = malloc((size_t)lw * sizeof *work);
+    gm_lapack_int *iwork = malloc((size_t)liw * sizeof *iwork);
+    dsygvd_(&one, "V", "U", &N, K, &N, M, &N, lam, work, &lw, iwork, &liw,
+            &info, 1, 1);
+    CHECK(info == 0, "%s: LV + M0 eigen-solution (info %d)", vn, (int)info);
+    const double *Phi = K; /* the eigenvectors, unit modal mass */
+    size_t L = (size_t)n, S = (size_t)s.sc_cant.nmode;
+    long nt = s.event_force.nrow;
+    double *Om = malloc(L * sizeof *Om), *xl = malloc(L * sizeof *xl),
+           *Psi = malloc(6 * L * sizeof *Psi),
+           *F = malloc(L * (size_t)nt * sizeof *F),
+           *ws = malloc(S * sizeof *ws), *xs = malloc(S * sizeof *xs);
+    double wr = 2 * 3.14159265358979323846 * GM_SAMPLE_RIGID_HZ;
+    for (size_t l = 0; l < L; l++) {
+        /* rigid-body modes exactly 0: the coupled K rows are then exactly
+           zero, as gmss's recovered rigid modes */
+        Om[l] = lam[l] < wr * wr ? 0.0 : sqrt(lam[l]);
+        xl[l] = o.zeta;
+        for (int i = 0; i < 6; i++)
+            Psi[(size_t)i + 6 * l] = Phi[(size_t)(di + i) + L * l];
+    }
+    for (long k = 0; k < nt; k++) {
+        const double *ev = s.event_force.data + (size_t)k * 4;
+        for (size_t l = 0; l < L; l++) {
+            double f = 0;
+            for (int c = 0; c < 3; c++)
+                f += Phi[(size_t)(d0 + c) + L * l] * ev[1 + c];
+            F[l + L * (size_t)k] = f;
+        }
+    }
+    for (size_t q = 0; q < S; q++) {
+        ws[q] = sqrt(s.sc_cant.lambda[q]);
+        xs[q] = o.zeta;
+    }
+    gm_tr_coupled cp;
+    memset(&cp, 0, sizeof cp);
+    cp.S = S;
+    cp.L = L;
+    cp.ni = 6;
+    cp.omega_s = ws;
+    cp.xi_s = xs;
+    cp.m_si = s.sc_cant.m_di;
+    cp.ldmsi = S;
+    cp.M_ii = s.sc_cant.M_ii;
+    cp.Omega_l = Om;
+    cp.xi_l = xl;
+    cp.Psi = Psi;
+    cp.ldpsi = 6;
+    cp.M0 = M0;
+    cp.start = variant == GM_SAMPLE_CUTOFF ? GM_TR_START_STATIC
+                                           : GM_TR_START_REST;
+    /* the interface acceleration Psi Q'' as the map's rows */
+    size_t Nc = L + S;
+    double *Ca = calloc(6 * Nc, sizeof *Ca);
+    for (size_t l = 0; l < L; l++)
+        for (int i = 0; i < 6; i++)
+            Ca[(size_t)i + 6 * l] = Psi[(size_t)i + 6 * l];
+    gm_massive_map map = {6, NULL, Ca, 6};
+    double *Qc = malloc(S * sizeof *Qc), *Qs = malloc(S * sizeof *Qs),
+           *Qb = malloc(S * sizeof *Qb), Yc[6], Ys[6], Yb[6];
+    gm_massive_info inf;
+    st = gm_massive_floor_exact_conv(&cp, o.dt, nt, F, 0, 2, &map,
+                                     GM_MASSIVE_DAMP_COMPONENT, Qc, Yc, NULL,
+                                     &e);
+    CHECK(st == 0, "%s: component-damped coupled run: %s", vn, e.msg);
+    if (!st) {
+        st = gm_massive_floor_exact_conv(&cp, o.dt, nt, F, 0, 2, &map,
+                                         GM_MASSIVE_DAMP_SYSTEM, Qs, Ys,
+                                         NULL, &e);
+        CHECK(st == 0, "%s: system-damped coupled run: %s", vn, e.msg);
+    }
+    if (!st) {
+        st = gm_massive_floor_exact_conv(&cp, o.dt, nt, F, 0, 2, &map,
+                                         GM_MASSIVE_DAMP_BOTH, Qb, Yb, &inf,
+                                         &e);
+        CHECK(st == 0, "%s: both conventions: %s", vn, e.msg);
+    }
+    memset(pc, 0, sizeof *pc);
+    pc->comp_min = pc->both_min = pc->acc_comp_min = pc->acc_both_min =
+        INFINITY;
+    pc->comp_max = pc->acc_comp_max = 0;
+    if (!st) {
+        const gm_table *rq = &s.ref_qs_peaks, *ra = &s.ref_iface_accel;
+        double qmax = 0, amax = 0;
+        for (int r = 0; r < rq->nrow; r++)
+            qmax = fmax(qmax, rq->data[(size_t)r * rq->ncol + 2]);
+        for (int r = 0; r < ra->nrow; r++)
+            amax = fmax(amax, ra->data[(size_t)r * ra->ncol + 1]);
+        int worst_sys = -1;
+        for (int r = 0; r < rq->nrow && (size_t)r < S; r++) {
+            int m = (int)rq->data[(size_t)r * rq->ncol] - 1;
+            double ref = rq->data[(size_t)r * rq->ncol + 2];
+            if (m < 0 || (size_t)m >= S || !(ref > PHYSREF_NEGLIGIBLE * qmax))
+                continue;
+            /* the massive modes only for the convention ratios (the
+               issue's item class); every compared mode for the MF-4
+               agreement */
+            double share = 0;
+            for (int i = 0; i < 6; i++) {
+                double mi = s.sc_cant.m_di[(size_t)m + S * i],
+                       Mi = s.sc_cant.M_ii[i + 6 * i];
+                if (Mi > 0)
+                    share = fmax(share, mi * mi / Mi);
+            }
+            double dev = fabs(Qs[m] / ref - 1);
+            if (dev > pc->sys_dev) {
+                pc->sys_dev = dev;
+                worst_sys = m + 1;
+            }
+            pc->both_min = fmin(pc->both_min, Qb[m] / ref);
+            if (share >= MASSIVE_SHARE) {
+                pc->nq++;
+                pc->comp_min = fmin(pc->comp_min, Qc[m] / ref);
+                pc->comp_max = fmax(pc->comp_max, Qc[m] / ref);
+            }
+        }
+        for (int r = 0; r < ra->nrow && r < 6; r++) {
+            int c = (int)ra->data[(size_t)r * ra->ncol] - 1;
+            double ref = ra->data[(size_t)r * ra->ncol + 1];
+            if (c < 0 || c > 5 || !(ref > PHYSREF_NEGLIGIBLE * amax))
+                continue;
+            pc->acc_comp_min = fmin(pc->acc_comp_min, Yc[c] / ref);
+            pc->acc_comp_max = fmax(pc->acc_comp_max, Yc[c] / ref);
+            pc->acc_sys_dev = fmax(pc->acc_sys_dev, fabs(Ys[c] / ref - 1));
+            pc->acc_both_min = fmin(pc->acc_both_min, Yb[c] / ref);
+        }
+        CHECK(pc->sys_dev <= PHYSREF_TOL && pc->acc_sys_dev <= PHYSREF_TOL,
+              "%s: with system-mode damping (MF-4) the coupled modal "
+              "equations on the exact LV + M0 modes reproduce the physical "
+              "model: q_s peaks within %.2g (mode %d), interface "
+              "accelerations within %.2g", vn, pc->sys_dev, worst_sys,
+              pc->acc_sys_dev);
+        CHECK(pc->both_min >= 1 - PHYSREF_TOL &&
+                  pc->acc_both_min >= 1 - PHYSREF_TOL,
+              "%s: the envelope over both conventions >= the physical "
+              "peaks: q_s %.6f, interface accelerations %.6f (raised over "
+              "the component runs by up to %.4f on q_s, %.4f on the "
+              "accelerations)", vn, pc->both_min, pc->acc_both_min,
+              inf.q_raise, inf.y_raise);
+        printf("# %s: component damping / physical: q_s of %d massive modes "
+               "%.4f .. %.4f, interface accelerations %.4f .. %.4f\n", vn,
+               pc->nq, pc->comp_min, pc->comp_max, pc->acc_comp_min,
+               pc->acc_comp_max);
+    }
+    free(Qc);
+    free(Qs);
+    free(Qb);
+    free(Ca);
+    free(Om);
+    free(xl);
+    free(Psi);
+    free(F);
+    free(ws);
+    free(xs);
+    free(work);
+    free(iwork);
+    free(K);
+    free(M);
+    free(lam);
+    sample_free(&s);
+    return st;
+}
+
+/* ---- part 2: the default job through the CLI ---------------------------- */
+
+static const char *exe;
+static char out_[1 << 16], err_[1 << 16];
+
+static int run(const char *args)
+{
+    return check_run_cmd(exe, args, "physref", out_, sizeof out_, err_,
+                         sizeof err_);
+}
+
+/* The sample's job with the rule keys removed (the job defaults), the OP2
+ * spacecraft (geometry: absolute accelerations), outputs HDF5 only. */
+static int write_job(const char *dir)
+{
+    char in[512], op[512], line[1024];
+    snprintf(in, sizeof in, "%s/sample.ini", dir);
+    snprintf(op, sizeof op, "%s/pr.ini", dir);
+    FILE *f = fopen(in, "r"), *g = fopen(op, "w");
+    if (!f || !g) {
+        if (f)
+            fclose(f);
+        if (g)
+            fclose(g);
+        return -1;
+    }
+    static const char *const drop[] = {"form", "combine_lv", "combine_sc",
+                                       "tuning", "base_floor",
+                                       "massive_floor", "response_floor",
+                                       "basename", "op2", "punch", "html",
+                                       "spacecraft_modes"};
+    while (fgets(line, sizeof line, f)) {
+        int skip = 0;
+        for (size_t k = 0; k < sizeof drop / sizeof drop[0]; k++) {
+            size_t n = strlen(drop[k]);
+            if (strncmp(line, drop[k], n) == 0 &&
+                (line[n] == ' ' || line[n] == '='))
+                skip = 1;
+        }
+        if (!strncmp(line, "spacecraft_modes", 16))
+            fputs("spacecraft_modes = newsc_modes.op2\n", g);
+        if (!skip)
+            fputs(line, g);
+        if (strncmp(line, "[outputs]", 9) == 0)
+            fputs("basename = pr\nop2 = no\npunch = no\nhtml = no\n", g);
+    }
+    fclose(f);
+    return fclose(g);
+}
+
+static int split(char *line, char **fld, int cap)
+{
+    int nf = 0, inq = 0;
+    fld[nf++] = line;
+    for (char *p = line; *p && nf < cap; p++) {
+        if (*p == '"')
+            inq = !inq;
+        else if (*p == ',' && !inq) {
+            *p = '\0';
+            fld[nf++] = p + 1;
+        }
+    }
+    return nf;
+}
+
+static void cli_problem(const char *variant)
+{
+    char dir[] = "/tmp/gmss_physref_XXXXXX", args[1024], p[700], line[2048];
+    CHECK(mkdtemp(dir) != NULL, "%s: scratch dir", variant);
+    snprintf(args, sizeof args, "demo '%s' --variant %s --quiet", dir,
+             variant);
+    int rc = run(args);
+    CHECK(rc == 0 && write_job(dir) == 0, "%s: demo and the default job "
+          "(%d: %.300s)", variant, rc, err_);
+    snprintf(args, sizeof args, "verify '%s/pr.ini' --quiet", dir);
+    rc = run(args);
+    CHECK(rc == 0, "%s: gmss verify (%d: %.300s)", variant, rc, err_);
+    /* the physical references */
+    double qref[256] = {0}, aref[6] = {0};
+    snprintf(p, sizeof p, "%s/ref_coupled_qs_peaks.csv", dir);
+    FILE *f = fopen(p, "r");
+    while (f && fgets(line, sizeof line, f)) {
+        int m;
+        double hz, pk;
+        if (sscanf(line, "%d,%lf,%lf", &m, &hz, &pk) == 3 && m >= 1 &&
+            m < 256)
+            qref[m] = pk;
+    }
+    if (f)
+        fclose(f);
+    snprintf(p, sizeof p, "%s/ref_coupled_iface_accel.csv", dir);
+    f = fopen(p, "r");
+    while (f && fgets(line, sizeof line, f)) {
+        int c;
+        double a;
+        if (sscanf(line, "%d,%lf", &c, &a) == 2 && c >= 1 && c <= 6)
+            aref[c - 1] = a;
+    }
+    if (f)
+        fclose(f);
+    static const char *const dof[6] = {"T1", "T2", "T3", "R1", "R2", "R3"};
+    snprintf(p, sizeof p, "%s/pr_thrust_verify.csv", dir);
+    f = fopen(p, "r");
+    CHECK(f != NULL, "%s: %s", variant, p);
+    int nq = 0, na = 0, bq = 0, ba = 0, wq = 0;
+    double qmin = INFINITY, amin = INFINITY;
+    char wa[8] = "";
+    while (f && fgets(line, sizeof line, f)) {
+        char *fld[20];
+        int nf = split(line, fld, 20);
+        if (nf < 17)
+            continue;
+        double b = strtod(fld[12], NULL);
+        int id = atoi(fld[9]);
+        if (!strcmp(fld[7], "q_s") && strtod(fld[16], NULL) >= MASSIVE_SHARE &&
+            id >= 1 && id < 256 && qref[id] > 0) {
+            double r = b / qref[id];
+            nq++;
+            bq += r < 1;
+            if (r < qmin) {
+                qmin = r;
+                wq = id;
+            }
+        } else if (!strcmp(fld[7], "accelerations") && id == 116)
+            for (int c = 0; c < 6; c++)
+                if (!strcmp(fld[11], dof[c]) && aref[c] > 0) {
+                    double r = b / aref[c];
+                    na++;
+                    ba += r < 1;
+                    if (r < amin) {
+                        amin = r;
+                        snprintf(wa, sizeof wa, "%s", dof[c]);
+                    }
+                }
+    }
+    if (f)
+        fclose(f);
+    CHECK(nq >= 30 && bq == 0,
+          "%s: q_s bounds of the %d massive modes over the physical model's "
+          "peaks: %d below 1, smallest %.4f (mode %d)", variant, nq, bq,
+          qmin, wq);
+    CHECK(na == 6 && ba == 0,
+          "%s: the interface grid's %d absolute-acceleration bounds over "
+          "the physical model's: %d below 1, smallest %.4f (%s)", variant,
+          na, ba, amin, wa);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    if (system(args) != 0)
+        fprintf(stderr, "could not remove %s\n", dir);
+}
+
+int main(void)
+{
+    static const int vars[] = {GM_SAMPLE_TUNED, GM_SAMPLE_OFFSET,
+                               GM_SAMPLE_CUTOFF};
+    for (size_t k = 0; k < sizeof vars / sizeof vars[0]; k++) {
+        phys_cmp pc;
+        core_problem(vars[k], &pc);
+    }
+    exe = getenv("GMSS_EXE");
+    if (!exe || check_under_valgrind()) {
+        /* the CLI part runs gmss as a child, which valgrind does not
+           trace (the ASan stage runs it) */
+        printf("# CLI part skipped (%s)\n",
+               exe ? "under valgrind" : "GMSS_EXE not set");
+        return check_done();
+    }
+    cli_problem("tuned");
+    cli_problem("offset");
+    return check_done();
+}
