@@ -376,9 +376,18 @@ int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
                               const gm_massive_map *map, double *Qm,
                               double *Ym, gm_err *e)
 {
-    return gm_massive_floor_exact_conv(cp, dt, nt, F, detune, max_threads,
-                                       map, GM_MASSIVE_DAMP_BOTH, Qm, Ym,
-                                       NULL, e);
+    int st = gm_massive_floor_exact_conv(cp, dt, nt, F, detune,
+                                         max_threads, map,
+                                         GM_MASSIVE_DAMP_BOTH, Qm, Ym, NULL,
+                                         e);
+    if (st)
+        return st;
+    /* MF-5: the rounding margin (massive.h GM_MASSIVE_FLOOR_ROUND) */
+    for (size_t s = 0; s < cp->S; s++)
+        Qm[s] *= 1 + GM_MASSIVE_FLOOR_ROUND;
+    for (size_t r = 0; map && r < map->p; r++)
+        Ym[r] *= 1 + GM_MASSIVE_FLOOR_ROUND;
+    return GMSS_OK;
 }
 
 int gm_massive_floor_exact_conv(const gm_tr_coupled *cp, double dt,

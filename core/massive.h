@@ -103,7 +103,18 @@ typedef struct gm_massive_map {
 /* gm_massive_floor_exact, plus (map not NULL) Ym[p] = RF-2.  Errors: as
  * gm_massive_floor_exact; GMSS_E_ARG for a bad map.  Since session 12 the
  * envelope is over BOTH damping conventions (gm_massive_floor_exact_conv
- * with GM_MASSIVE_DAMP_BOTH), so gm_massive_floor_exact too. */
+ * with GM_MASSIVE_DAMP_BOTH), so gm_massive_floor_exact too, and every
+ * Qm and Ym is raised by the relative margin GM_MASSIVE_FLOOR_ROUND
+ * (MF-5): a floor that reproduces a peak exactly is then >= it and not a
+ * coin toss of the last digits. */
+/* MF-5: the floors are exact transients of the recovered system; on the
+ * sample's problems the system-mode run reproduces the physical model's
+ * peaks to 1.9e-7 with the exact LV + M0 modes (tests/test_physref.c) and
+ * the recovered modal accelerations carry 1.4e-9 (doc/recovery.md), while
+ * the floor equal to the physical peak came out at 0.999999998 of it
+ * (inertia, bench/physref.py).  1e-6 covers both with a factor 5 and
+ * moves no load by a figure an analyst reads. */
+#define GM_MASSIVE_FLOOR_ROUND 1e-6
 int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
                               const double *F, double detune, int max_threads,
                               const gm_massive_map *map, double *Qm,

@@ -387,11 +387,11 @@ static void cli_problem(const char *variant)
         fclose(f);
     CHECK(nq >= 30 && bq == 0,
           "%s: q_s bounds of the %d massive modes over the physical model's "
-          "peaks: %d below 1, smallest %.4f (mode %d)", variant, nq, bq,
+          "peaks: %d below 1, smallest %.7f (mode %d)", variant, nq, bq,
           qmin, wq);
     CHECK(na == 6 && ba == 0,
           "%s: the interface grid's %d absolute-acceleration bounds over "
-          "the physical model's: %d below 1, smallest %.4f (%s)", variant,
+          "the physical model's: %d below 1, smallest %.7f (%s)", variant,
           na, ba, amin, wa);
     snprintf(args, sizeof args, "rm -rf '%s'", dir);
     if (system(args) != 0)
