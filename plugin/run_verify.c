@@ -281,22 +281,51 @@ int run_verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
 /* Issue 16: items whose bound is the response floor (run_bound.c
  * resp_apply) are the envelope of the same coupled transient this stage
  * integrates (alpha = 1 is it): their ratio is >= 1 by construction, no
- * independent check.  Counted in the JSON and said in the log. */
+ * independent check.  Counted in the JSON and said in the log.  Session
+ * 12: the other items (ind: their bound is the rule's own, above the
+ * floor) are the independent part of the comparison: "independent" in the
+ * JSON, their count, how many below 1 and the smallest ratio. */
+typedef struct vind {
+    int n, below;
+    double min;
+} vind;
+
+static void vind_add(vind *v, int floored, double r)
+{
+    if (floored)
+        return;
+    if (v->n == 0 || r < v->min)
+        v->min = r;
+    v->n++;
+    v->below += r < 1.0;
+}
+
 static void verify_by_resp(run_state *st, json_t *jcase, int kind, int nby,
-                           int n)
+                           int n, const vind *ind)
 {
     if (!st->resp_Y)
         return;
     json_t *jk = json_object_get(jcase, run_vk_name[kind]);
-    if (jk)
+    if (jk) {
         run_js_set(st, jk, "set_by_response_floor", json_integer(nby));
+        json_t *ji = run_js_obj(st, jk, "independent");
+        run_js_set(st, ji, "items", json_integer(ind->n));
+        run_js_set(st, ji, "below_1", json_integer(ind->below));
+        if (ind->n > 0)
+            run_js_set(st, ji, "min", run_js_num("%.4g", ind->min));
+    }
+    char tail[64] = "";
+    if (ind->n > 0)
+        snprintf(tail, sizeof tail, ", smallest ratio %.4g", ind->min);
     if (nby > 0)
         gm_logf(st->log, GMSS_LOG_NOTICE, "verification, event %s: %d of %d "
                 "%s bounds are the response floor (the tuning envelope of "
-                "this same coupled transient): their ratios are >= 1 by "
-                "construction, not an independent check (doc/bounds.md "
-                "\"Response floor\")", st->ev->name, nby, n,
-                run_vk_name[kind]);
+                "this same coupled transient under both damping "
+                "conventions): their ratios are >= 1 by construction, not "
+                "an independent check (doc/bounds.md \"Response floor\", "
+                "doc/verification.md); the other %d (the rule's own "
+                "bound): %d below 1%s", st->ev->name, nby, n,
+                run_vk_name[kind], ind->n, ind->below, tail);
 }
 
 /* Items of one case against the transient's peaks; JSON and vsum entries. */
@@ -320,6 +349,7 @@ static int verify_case_items(run_state *st, int ev, int k,
     if (nm > 0 && rs->nelemres == m->nelemres) {
         size_t r = 0;
         int n = 0, negl = 0, nby = 0;
+        vind ind = {0, 0, 0};
         for (int32_t b = 0; b < m->nelemres; b++) {
             const gm_elemres *er = &m->elemres[b], *bb = &rs->elemres[b];
             int same = bb->nitem == er->nitem && bb->ncomp == er->ncomp;
@@ -348,6 +378,7 @@ static int verify_case_items(run_state *st, int ev, int k,
                         continue;
                     }
                     nby += bd <= ry;
+                    vind_add(&ind, bd <= ry, bd / pk);
                     it[n++] = (vitem){bd, pk, bd / pk, er->eid[i],
                                       er->sub[i], b, c};
                 }
@@ -355,7 +386,7 @@ static int verify_case_items(run_state *st, int ev, int k,
         s = vsum_add(st, ev, cd, rs->subcase, VK_MEMBER, it, n, negl, jcase,
                      e);
         if (!s)
-            verify_by_resp(st, jcase, VK_MEMBER, nby, n);
+            verify_by_resp(st, jcase, VK_MEMBER, nby, n, &ind);
     }
     /* grid displacements and accelerations */
     for (int kind = VK_DISP; !s && kind <= VK_ACCEL && ng > 0; kind++) {
@@ -371,6 +402,7 @@ static int verify_case_items(run_state *st, int ev, int k,
         for (size_t q = 0; q < ng; q++)
             cmax[q % 6] = fmax(cmax[q % 6], pk[q]);
         int n = 0, negl = 0, nby = 0;
+        vind ind = {0, 0, 0};
         const double *ry = st->resp_Y
                                ? st->resp_Y + nm + (kind == VK_ACCEL ? ng : 0)
                                : NULL;
@@ -387,13 +419,15 @@ static int verify_case_items(run_state *st, int ev, int k,
                     negl++;
                     continue;
                 }
-                nby += ry && bd <= ry[(size_t)pi * 6 + c];
+                int fl = ry && bd <= ry[(size_t)pi * 6 + c];
+                nby += fl;
+                vind_add(&ind, fl, bd / y);
                 it[n++] = (vitem){bd, y, bd / y, g->point[j].id, 0, 0, c};
             }
         }
         s = vsum_add(st, ev, cd, rs->subcase, kind, it, n, negl, jcase, e);
         if (!s)
-            verify_by_resp(st, jcase, kind, nby, n);
+            verify_by_resp(st, jcase, kind, nby, n, &ind);
     }
     /* issue 16: interface force and moment components; negligible below
        VERIFY_NEGLIGIBLE of the largest force (moment) peak */
@@ -407,6 +441,7 @@ static int verify_case_items(run_state *st, int ev, int k,
         for (size_t a = 0; a < nif; a++)
             fmx[st->icomp[a] >= 3] = fmax(fmx[st->icomp[a] >= 3], pk[a]);
         int n = 0, negl = 0, nby = 0;
+        vind ind = {0, 0, 0};
         for (size_t a = 0; a < nif; a++) {
             int c = st->icomp[a];
             double bd = row[RUN_IFACE_BOUND + c];
@@ -416,13 +451,15 @@ static int verify_case_items(run_state *st, int ev, int k,
                 negl++;
                 continue;
             }
-            nby += st->resp_Y && bd <= st->resp_Y[nm + 2 * ng + a];
+            int fl = st->resp_Y && bd <= st->resp_Y[nm + 2 * ng + a];
+            nby += fl;
+            vind_add(&ind, fl, bd / pk[a]);
             it[n++] = (vitem){bd, pk[a], bd / pk[a], 0, 0, 0, c};
         }
         s = vsum_add(st, ev, cd, rs->subcase, VK_IFACE, it, n, negl, jcase,
                      e);
         if (!s)
-            verify_by_resp(st, jcase, VK_IFACE, nby, n);
+            verify_by_resp(st, jcase, VK_IFACE, nby, n, &ind);
     }
     free(it);
     free(gmax);
@@ -523,15 +560,25 @@ static int verify_massive(run_state *st, const gm_bound_case_diag *cd,
        independent check of it (doc/bounds.md "Massive-mode floor") */
     const double *Qm = st->diag.Q_massive;
     int by_floor = 0;
-    for (int a = 0; a < n && Qm; a++)
-        if (verify_mass_frac(st, it[a].s) >= VERIFY_MASS_FRAC &&
-            cd->Q_s[it[a].s] <= Qm[it[a].s])
-            by_floor++;
+    vind ind = {0, 0, 0}; /* the modes whose bound is the rule's own */
+    for (int a = 0; a < n; a++)
+        if (verify_mass_frac(st, it[a].s) >= VERIFY_MASS_FRAC) {
+            int fl = Qm && cd->Q_s[it[a].s] <= Qm[it[a].s];
+            by_floor += fl;
+            vind_add(&ind, fl, it[a].r);
+        }
     json_t *jm = run_js_obj(st, jcase, "q_s_massive");
     run_js_set(st, jm, "mass_share_min", run_js_num("%g", VERIFY_MASS_FRAC));
     run_js_set(st, jm, "modes", json_integer(m));
     run_js_set(st, jm, "below_1", json_integer(below));
     run_js_set(st, jm, "set_by_massive_floor", json_integer(by_floor));
+    if (Qm) {
+        json_t *ji = run_js_obj(st, jm, "independent");
+        run_js_set(st, ji, "modes", json_integer(ind.n));
+        run_js_set(st, ji, "below_1", json_integer(ind.below));
+        if (ind.n > 0)
+            run_js_set(st, ji, "min", run_js_num("%.4g", ind.min));
+    }
     if (m > 0) {
         run_js_set(st, jm, "min", run_js_num("%.4g", it[first].r));
         run_js_set(st, jm, "median", run_js_num("%.4g", it[mid].r));
@@ -561,10 +608,11 @@ static int verify_massive(run_state *st, const gm_bound_case_diag *cd,
             gm_logf(st->log, GMSS_LOG_INFO,
                     "  verify: %d of these %d bounds are set by the "
                     "massive-mode floor, the tuning envelope of this same "
-                    "coupled transient: their ratios are >= 1 by "
-                    "construction, not an independent check (the sample's "
-                    "physical-model peaks are, doc/conservatism.md)",
-                    by_floor, m);
+                    "coupled transient under both damping conventions: "
+                    "their ratios are >= 1 by construction, not an "
+                    "independent check (doc/verification.md); the other "
+                    "%d (the rule's own bound): %d below 1",
+                    by_floor, m, ind.n, ind.below);
     }
     return below;
 }
