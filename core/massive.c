@@ -226,7 +226,7 @@ int gm_massive_floor(const gm_bound_lv *lv, const gm_bound_sc *sc,
     return GMSS_OK;
 }
 
-/* MF-4 (issue 16, session 12; massive.h, doc/bounds.md "Two damping
+/* MF-4 (issue 16, session 12; massive.h, doc/verification.md "Two damping
  * conventions"): the coupled transient of cp with SYSTEM-mode damping.
  * The undamped coupled modes K y_k = w_k^2 M y_k (M, K of
  * gm_tr_coupled_build, y_k^T M y_k = 1) each get the modal-strain-energy

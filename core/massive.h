@@ -121,7 +121,7 @@ int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
                               double *Ym, gm_err *e);
 
 /* Issue 16, session 12: the two damping conventions of a coupled system
- * built from damped component modes (doc/bounds.md "Two damping
+ * built from damped component modes (doc/verification.md "Two damping
  * conventions").  COMPONENT: each LV + M0 and spacecraft mode keeps its
  * own ratio, C = diag(2 xi_l Omega_l, 2 xi_s omega_s) in x = {Q; q} (what
  * gmss verify integrates; non-classical).  SYSTEM (MF-4): every undamped

@@ -251,7 +251,7 @@ static int core_problem(int variant, phys_cmp *pc)
 /* ---- part 2: the default job through the CLI ---------------------------- */
 
 static const char *exe;
-static char out_[1 << 16], err_[1 << 16];
+static char out_[1 << 21], err_[1 << 16];
 
 static int run(const char *args)
 {
@@ -322,9 +322,16 @@ static void cli_problem(const char *variant)
     int rc = run(args);
     CHECK(rc == 0 && write_job(dir) == 0, "%s: demo and the default job "
           "(%d: %.300s)", variant, rc, err_);
-    snprintf(args, sizeof args, "verify '%s/pr.ini' --quiet", dir);
+    snprintf(args, sizeof args, "verify '%s/pr.ini' --json --quiet", dir);
     rc = run(args);
     CHECK(rc == 0, "%s: gmss verify (%d: %.300s)", variant, rc, err_);
+    /* item 3: with the floors on, the summary separates the items whose
+       bound is the rule's own (the independent part of the comparison) */
+    CHECK(strstr(out_, "\"set_by_response_floor\"") &&
+              strstr(out_, "\"independent\":{\"items\"") &&
+              strstr(out_, "\"independent\":{\"modes\""),
+          "%s: the verify summary counts the independent items beside the "
+          "floored ones", variant);
     /* the physical references */
     double qref[256] = {0}, aref[6] = {0};
     snprintf(p, sizeof p, "%s/ref_coupled_qs_peaks.csv", dir);
