@@ -290,6 +290,13 @@ static int sysdamp_run(const gm_tr_coupled *cp, double dt, size_t nt,
                         "undamped coupled modes (dsygvd info %d)", (int)info);
         goto done;
     }
+    /* the scratch of the eigen-solution first: the transient below needs
+       O(N^2) of its own */
+    free(Mw);
+    free(work);
+    free(iwork);
+    Mw = work = NULL;
+    iwork = NULL;
     /* G = M Y diag(sqrt(2 zeta_k w_k)): C = G G^T (MF-4) */
     {
         double a1 = 1, b0 = 0;
@@ -310,6 +317,9 @@ static int sysdamp_run(const gm_tr_coupled *cp, double dt, size_t nt,
         }
         dgemm_("N", "T", &n, &n, &n, &a1, G, &n, G, &n, &b0, C, &n, 1, 1);
     }
+    free(G);
+    free(Y);
+    G = Y = NULL;
     for (size_t j = 0; j < N; j++) {
         int rigid = 1;
         for (size_t i = 0; i < N && rigid; i++)
