@@ -409,7 +409,10 @@ int main(void)
 {
     static const int vars[] = {GM_SAMPLE_TUNED, GM_SAMPLE_OFFSET,
                                GM_SAMPLE_CUTOFF};
-    for (size_t k = 0; k < sizeof vars / sizeof vars[0]; k++) {
+    /* under valgrind one problem (each takes minutes there: 4 coupled
+       transients of 156 coordinates x 5001 steps) */
+    size_t nv = check_under_valgrind() ? 1 : sizeof vars / sizeof vars[0];
+    for (size_t k = 0; k < nv; k++) {
         phys_cmp pc;
         core_problem(vars[k], &pc);
     }
