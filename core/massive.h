@@ -132,9 +132,10 @@ int gm_massive_floor_exact_ex(const gm_tr_coupled *cp, double dt, int64_t nt,
  * — with one ratio everywhere, that ratio on every coupled mode, as a
  * coupled loads analysis in system modes (and the sample generator's
  * physical model) damps them.  Measured (doc/verification.md): on the
- * sample's problems the two differ by up to 3 % in the peaks of q_s and
- * of the interface acceleration, in either direction; the floors take the
- * larger of the two.
+ * sample's problems the two differ by up to 7 % in the peaks of q_s and
+ * 3 % in those of the interface acceleration (component / system-mode
+ * peaks 0.928 .. 1.026 and 0.968 .. 1.017), in either direction; the
+ * floors take the larger of the two.
  * conv: GM_MASSIVE_DAMP_COMPONENT, _SYSTEM or _BOTH (the envelope over
  * both).  info (may be NULL): with _BOTH, how much the system-mode runs
  * raised the component envelope at most (q_raise over q_s, y_raise over
