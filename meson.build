@@ -197,7 +197,7 @@ gmss_fixtures = static_library('gmss_fixtures', fixture_sources,
   include_directories : inc, dependencies : deps)
 
 unit_tests = core_modules + io_modules + ['cli', 'run', 'abi_host', 'peer_data',
-  'multipoint', 'concurrency', 'fds', 'limits', 'conservatism']
+  'multipoint', 'concurrency', 'fds', 'limits', 'conservatism', 'physref']
 # The longest tests start first (meson runs higher priorities first), so
 # the two test slots are not left waiting on one long test at the end of a
 # stage.  Order from the CI of 778c453: plain cli 137 s, outfile 41,
