@@ -1131,16 +1131,19 @@ static void job_defaults(gm_job *j)
     j->alpha_max = 1.1;
     j->alpha_step = 0.005;
     j->local_tolerance = 0.10;
-    /* the recommended analysis (issue 16, session 11, doc/conservatism.md
-       "The recommended analysis"): ABS over LV modes (RSS over l left q_s
-       of massive modes below the physical model's peaks, the sample's
-       mode 6 at 0.991), RSS over spacecraft modes with the response floor
-       (every member load, displacement, acceleration and interface force
-       >= the coupled transient's envelope: 0 items below 1 x verify on 7
-       problems, member loads >= 1.02 x the physical model; member-load
-       medians 2.16 default, 2.19 inertia, 2.56 offset, 2.71 cutoff, 5.94
-       tuned, 9.25 resonant against ABS / ABS's 5.01 .. 23.2) */
-    j->combine_lv = JOB_COMBINE_ABS;
+    /* the recommended analysis (issue 16, session 12, doc/conservatism.md
+       "The recommended analysis, session 12"): QS+RSS over LV modes (the
+       rigid-body term in absolute value plus the RSS of the elastic
+       terms), RSS over spacecraft modes, the massive-mode and response
+       floors.  On 7 problems 0 items below 1 x verify and every member
+       load, massive-mode q_s and interface acceleration >= 1 x the
+       physical model's peaks (members >= 1.014); member-load medians 1.95
+       default, 2.0 inertia, 2.11 offset, 2.44 cutoff (ABS over l, session
+       11: 2.18, 2.21, 2.56, 2.73).  ABS over l was kept in session 11 for
+       q_s of massive modes against the physical model (RSS over l: the
+       sample's mode 6 at 0.991); with the floors under both damping
+       conventions (core/massive.h MF-4) every rule over l is at >= 1 there. */
+    j->combine_lv = JOB_COMBINE_QS_RSS;
     j->combine_sc = JOB_COMBINE_RSS;
     j->weight = -1;
     j->weight_sc = -1;

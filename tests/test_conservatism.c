@@ -14,7 +14,8 @@
  * transient itself is checked against the sample's physical-model
  * transient in test_cli / doc/verification.md.
  *
- * Since session 11 the recommended analysis is paper / ABS / RSS with the
+ * Since session 11 the recommended analysis is paper / ABS / RSS (session
+ * 12: QS+RSS over LV modes) with the
  * response floor (doc/bounds.md "Response floor"): the items that floor
  * sets are >= 1 x verify by construction, so every member-load bound and
  * the interface grid's absolute accelerations are also checked against
@@ -340,11 +341,11 @@ static void problem(const char *variant, int want_items)
         int ncase = 0;
         char c0[128];
         int st = csv_kind(path, kinds[q], 0, &k, &ncase, c0, sizeof c0);
-        /* the recommended analysis (session 11): one case, paper / ABS
+        /* the recommended analysis (session 12): one case, paper / QS+RSS
            over LV modes / RSS over spacecraft modes, with the response
            floor */
-        CHECK(st == 0 && ncase == 1 && strcmp(c0, "paper/ABS/RSS") == 0,
-              "%s: the job defaults give one case, paper / ABS / RSS (%d "
+        CHECK(st == 0 && ncase == 1 && strcmp(c0, "paper/QS+RSS/RSS") == 0,
+              "%s: the job defaults give one case, paper / QS+RSS / RSS (%d "
               "cases, first %s)", variant, ncase, c0);
         CHECK(k.n >= want_items && k.below == 0 && k.min >= 1.0,
               "%s: every %s bounded: %d items, %d below 1, smallest "
@@ -566,8 +567,9 @@ int main(void)
         fprintf(stderr, "could not remove %s\n", cd);
 
     /* the truncated spacecraft (12 of 60 modes: member loads measured down
-       to 0.20, accelerations off the interface grid 0.19 of the all-mode
-       exact peaks with the recommended analysis and the dynamic residual,
+       to 0.18, accelerations off the interface grid 0.16 of the all-mode
+       exact peaks with the recommended analysis (session 12, QS+RSS over
+       LV modes) and the dynamic residual,
        doc/bounds.md "Truncated spacecraft") gets a warning naming the item
        classes that are not guaranteed, with the figures: stderr, summary,
        HTML report */
@@ -581,8 +583,8 @@ int main(void)
     CHECK(rc == 0 && strstr(err_, "truncated spacecraft (the kept modes "
                                   "carry 15.8 % of M_ii in direction 1") &&
               strstr(err_, tw) && strstr(err_, "member loads down to "
-                                               "0.20 (1 of 80") &&
-              strstr(err_, "accelerations off the interface grid to 0.19") &&
+                                               "0.18 (3 of 80") &&
+              strstr(err_, "accelerations off the interface grid to 0.16") &&
               strstr(out_, tw),
           "truncated: the truncation warning names member loads, "
           "displacements, accelerations, interface forces with the "

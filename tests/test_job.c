@@ -169,15 +169,15 @@ static void test_sample(void)
     CHECK(j.n_events == 1 && strcmp(j.events[0].qdot, want) == 0,
           "event qdot path");
     /* issue 16 (session 11): the sample names no form or rule, so it runs
-       the recommended analysis of doc/job-file.md: paper, ABS over LV
-       modes, RSS over spacecraft modes, the massive-mode and response
+       the recommended analysis of doc/job-file.md: paper, QS+RSS over LV
+       modes (session 12), RSS over spacecraft modes, the massive-mode and response
        floors on, the base-drive floor off */
     CHECK(j.forms == JOB_FORM_PAPER && j.line[JOB_K_FORM] == 0,
           "form defaults to paper");
-    CHECK(j.combine_lv == JOB_COMBINE_ABS &&
+    CHECK(j.combine_lv == JOB_COMBINE_QS_RSS &&
               j.combine_sc == JOB_COMBINE_RSS &&
               j.line[JOB_K_COMBINE_LV] == 0 && j.line[JOB_K_COMBINE_SC] == 0,
-          "combine_lv = abs, combine_sc = rss by default");
+          "combine_lv = qs+rss, combine_sc = rss by default");
     CHECK(j.base_floor == 0 && j.massive_floor == 1 && j.response_floor == 1,
           "floors: base off, massive and response on by default");
     {
