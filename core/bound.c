@@ -3551,3 +3551,71 @@ void bound_interface_add_static(int32_t ni, const double *M_ii,
         F[a] += fabs(v);
     }
 }
+
+/* ---- issue 16, session 12: the expected over-prediction ---- */
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int gm_bound_overpred_eval(const gm_bound_diag *d, int32_t k,
+                           const gm_bound_sc *sc, double *ratio, size_t n,
+                           gm_bound_overpred *o, gm_err *e)
+{
+    if (!d || !sc || !o || (n > 0 && !ratio) || k < 0 || k >= d->ncase ||
+        sc->S != d->S || sc->ni != d->ni)
+        return gm_err_set(e, GMSS_E_ARG, "bound: over-prediction: bad "
+                          "arguments (case %d of %d)", (int)k,
+                          d ? (int)d->ncase : 0);
+    memset(o, 0, sizeof *o);
+    o->median = NAN;
+    o->s = o->l = o->s_dir = -1;
+    o->nitem = (int32_t)n;
+    if (n > 0) {
+        qsort(ratio, n, sizeof *ratio, cmp_double);
+        /* the median as the bench and verify report it: element n / 2 */
+        o->median = ratio[n / 2];
+    }
+    const gm_bound_case_diag *cd = &d->cd[k];
+    if (!d->Q_massive || !cd->Q_s)
+        return GMSS_OK;
+    double best = 0;
+    for (int32_t s = 0; s < d->S; s++) {
+        double qm = d->Q_massive[s];
+        if (!(qm > 0))
+            continue;
+        double share = 0;
+        int32_t dir = -1;
+        for (int32_t i = 0; i < d->ni; i++) {
+            double Mii = sc->M_ii[(size_t)i * d->ni + i];
+            double m = sc->m_si[(size_t)i * d->S + s];
+            if (Mii > 0 && m * m / Mii > share) {
+                share = m * m / Mii;
+                dir = i;
+            }
+        }
+        if (share < GM_BOUND_MASSIVE_SHARE)
+            continue;
+        double r = cd->Q_s[s] / qm;
+        if (share * r > best) {
+            best = share * r;
+            o->s = s;
+            o->s_ratio = r;
+            o->s_share = share;
+            o->s_dir = dir;
+            o->f_s_hz = sc->omega[s] / (2 * M_PI);
+        }
+    }
+    if (o->s >= 0 && cd->dom_l && cd->dom_frac) {
+        int32_t l = cd->dom_l[(size_t)o->s * GM_BOUND_NDOM];
+        if (l >= 0 && l < d->L) {
+            o->l = l;
+            o->l_frac = cd->dom_frac[(size_t)o->s * GM_BOUND_NDOM];
+            o->l_rigid = l == d->rigid_col;
+            o->f_l_hz = o->l_rigid ? 0 : d->omega1[l] / (2 * M_PI);
+        }
+    }
+    return GMSS_OK;
+}

@@ -717,4 +717,45 @@ int bound_add_static(const gm_bound_sc *sc, int truncation,
                      gm_resultset *rs, gm_bound_case_diag *cd,
                      double *added_max, gm_err *e);
 
+/* ---- issue 16, session 12: the expected over-prediction (doc/bounds.md
+ * "Expected conservatism") ----
+ * With the response floor the run holds, per item, the envelope Y of the
+ * coupled transient of the recovered LV + M0 and every spacecraft mode
+ * (core/massive.h RF-2; >= the exact coupled peak gmss verify computes).
+ * bound / Y over the member loads estimates bound / exact peak from below:
+ * its median is what gmss verify would measure, before verify is run.
+ * GM_BOUND_MEDIAN_WARN: the member-load median above which the run warns
+ * that the bounds are that conservative (issue 16's goal, 2.5).  Measured
+ * on bench/conservatism.py's problems with the job defaults (paper, QS+RSS,
+ * RSS, floors; median over Y / median over verify): default, offset,
+ * cutoff and inertia below it, tuned, resonant and heavy above it
+ * (doc/conservatism.md "Expected conservatism"). */
+#define GM_BOUND_MEDIAN_WARN 2.5
+
+typedef struct gm_bound_overpred {
+    double median;    /* median over the items of bound / Y (NAN: none) */
+    int32_t nitem;    /* items with Y > 0 */
+    int32_t s;        /* the massive mode (mass share >= GM_BOUND_MASSIVE_
+                         SHARE) with the largest share x Q_s / Q_s,massive:
+                         the one that carries the over-prediction; -1 none
+                         (no massive-mode floor) */
+    double s_ratio;   /* its Q_s / Q_s,massive (the floor = its coupled-
+                         transient peak envelope) */
+    double s_share;   /* its largest m_si^2 / M_ii(i,i) */
+    int32_t s_dir;    /* that direction i (0-based) */
+    double f_s_hz;    /* its frequency */
+    int32_t l;        /* its dominant LV term (column, diag.dom_l); -1 */
+    int32_t l_rigid;  /* 1: l is the rigid-body subspace's term */
+    double l_frac;    /* Q_sl^2 / sum_l Q_sl^2 of that term */
+    double f_l_hz;    /* its corrected frequency omega1_l / 2 pi (0 rigid) */
+} gm_bound_overpred;
+
+/* The expected over-prediction of case k of d: the median of ratio[0..n)
+ * (bound / Y per item, finite, > 0; sorted in place) and the massive mode
+ * that carries it, with its dominant LV term.  sc gives the frequencies and
+ * m_si, M_ii.  Errors: GMSS_E_ARG (NULL, k out of range). */
+int gm_bound_overpred_eval(const gm_bound_diag *d, int32_t k,
+                           const gm_bound_sc *sc, double *ratio, size_t n,
+                           gm_bound_overpred *o, gm_err *e);
+
 #endif
