@@ -342,6 +342,114 @@ static void js_iface(run_state *st, json_t *jcase, const double *row)
 /* Issue 15, an event that starts in a quasi-static state: the exact static
  * response of the coupled system under the initial loads F_l(0) added to
  * every case's bounds (core/bound.c bound_add_static; doc/bounds.md). */
+/* ---- issue 16, session 12: the expected over-prediction (doc/bounds.md
+ * "Expected conservatism") ----
+ * After resp_apply: per case, bound / Y over the member loads (Y the
+ * response floor's coupled-transient envelope, >= verify's exact peak, so
+ * the median is a lower estimate of verify's), and the massive mode that
+ * carries it (core/bound.c gm_bound_overpred_eval).  Above
+ * GM_BOUND_MEDIAN_WARN a warning with the figures; in the summary JSON
+ * always (event key "expected_conservatism"). */
+static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
+                           gm_err *e)
+{
+    const gm_modeset *m = st->scm;
+    const gm_bound_diag *d = &st->diag;
+    if (!st->resp_Y || nm == 0 || !m)
+        return GMSS_OK;
+    double *ratio = gm_calloc_array(nm, sizeof(double));
+    if (!ratio)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    json_t *ja = run_js_arr(st, st->jev, "expected_conservatism");
+    for (int k = 0; k < d->ncase; k++) {
+        gm_resultset *rs = &st->res.set[st->res.nset - d->ncase + k];
+        size_t r = 0, n = 0;
+        for (int32_t b = 0; rs->nelemres == m->nelemres && b < m->nelemres;
+             b++) {
+            const gm_elemres *er = &m->elemres[b];
+            const gm_elemres *bb = &rs->elemres[b];
+            int same = bb->nitem == er->nitem && bb->ncomp == er->ncomp &&
+                       bb->value;
+            for (int64_t i = 0; i < er->nitem; i++)
+                for (int32_t c = 0; c < er->ncomp; c++) {
+                    if (bound_comp_nonlinear(er->comp[c]) != 0)
+                        continue;
+                    double y = r < nm ? st->resp_Y[r] : 0;
+                    r++;
+                    double v = same ? bb->value[(size_t)i * bb->ncomp +
+                                                (size_t)c]
+                                    : NAN;
+                    if (isfinite(v) && y > 0 && n < nm)
+                        ratio[n++] = v / y;
+                }
+        }
+        gm_bound_overpred o;
+        int s = gm_bound_overpred_eval(d, k, sc, ratio, n, &o, e);
+        if (s) {
+            free(ratio);
+            return s;
+        }
+        const gm_bound_case *cs = &d->cd[k].cs;
+        char dn[32] = "", term[96] = "";
+        if (o.s_dir >= 0)
+            run_dof_name(st, o.s_dir, dn, sizeof dn);
+        if (o.l >= 0 && o.l_rigid)
+            snprintf(term, sizeof term, "the LV's rigid-body term");
+        else if (o.l >= 0) {
+            double R = o.f_l_hz > 0 ? o.f_s_hz / o.f_l_hz : NAN;
+            /* within the method's tuning range (§6): a tuned pair */
+            int tuned = R >= GM_BOUND_TUNE_LO && R <= GM_BOUND_TUNE_HI;
+            snprintf(term, sizeof term, "LV + M0 mode %d (%.4g Hz, f_s / "
+                     "f_l = %.3f%s)", (int)o.l + 1, o.f_l_hz, R,
+                     tuned ? ", a tuned pair" : "");
+        }
+        int warn = o.nitem > 0 && o.median > GM_BOUND_MEDIAN_WARN;
+        json_t *jo = run_js_add_obj(st, ja);
+        run_js_set(st, jo, "form", run_js_str(bound_form_name(cs->form)));
+        run_js_set(st, jo, "lv", run_js_str(bound_comb_name(cs->lv_rule)));
+        run_js_set(st, jo, "sc", run_js_str(bound_comb_name(cs->sc_rule)));
+        run_js_set(st, jo, "members", json_integer(o.nitem));
+        run_js_set(st, jo, "member_median_over_floor",
+                   o.nitem > 0 ? run_js_num("%.4g", o.median) : json_null());
+        run_js_set(st, jo, "warn_above", run_js_num("%.3g",
+                                                    GM_BOUND_MEDIAN_WARN));
+        run_js_set(st, jo, "warned", json_boolean(warn));
+        if (o.s >= 0) {
+            run_js_set(st, jo, "mode", json_integer(o.s + 1));
+            run_js_set(st, jo, "mode_hz", run_js_num("%.6g", o.f_s_hz));
+            run_js_set(st, jo, "mode_share", run_js_num("%.4g", o.s_share));
+            run_js_set(st, jo, "mode_dir", run_js_str(dn));
+            run_js_set(st, jo, "mode_Q_over_peak",
+                       run_js_num("%.4g", o.s_ratio));
+            run_js_set(st, jo, "lv_term", o.l >= 0 ? json_integer(o.l + 1)
+                                                   : json_null());
+            run_js_set(st, jo, "lv_hz", run_js_num("%.6g", o.f_l_hz));
+            run_js_set(st, jo, "lv_share", run_js_num("%.4g", o.l_frac));
+        }
+        if (!warn)
+            continue;
+        char why[512] = "";
+        if (o.s >= 0)
+            snprintf(why, sizeof why, "; most of it is spacecraft mode %d "
+                     "(%.4g Hz, %.0f %% of the %s mass), whose Q_s is "
+                     "%.3g x its coupled-transient peak, %.0f %% of Q_s^2 "
+                     "from %s", (int)o.s + 1, o.f_s_hz, 100 * o.s_share, dn,
+                     o.s_ratio, 100 * o.l_frac, term[0] ? term : "-");
+        gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s, %s / LV %s / "
+                "SC %s: the member-load bounds are expected to be "
+                "conservative by ~%.2g x (median over %d member loads of "
+                "bound / the response floor's coupled-transient envelope, "
+                "which gmss verify's exact peak can only lower; above "
+                "%.2g)%s. They are bounds, not estimates of the loads "
+                "(doc/conservatism.md \"Expected conservatism\")",
+                st->ev->name, bound_form_name(cs->form),
+                bound_comb_name(cs->lv_rule), bound_comb_name(cs->sc_rule),
+                o.median, (int)o.nitem, GM_BOUND_MEDIAN_WARN, why);
+    }
+    free(ratio);
+    return GMSS_OK;
+}
+
 static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
 {
     const gm_recovery *r = &st->rec;
@@ -687,6 +795,8 @@ int run_stage_bound(run_state *st, gm_err *e)
         run_js_set(st, jr, "displacements", json_integer(nr[1]));
         run_js_set(st, jr, "accelerations", json_integer(nr[2]));
         run_js_set(st, jr, "interface_force", json_integer(nr[3]));
+        if ((s = overpred_report(st, &sc, rnm, e)))
+            return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
     }
     /* The absolute accelerations of the interface grid itself are the
        interface acceleration the truncation term carries (core/bound.c:
