@@ -80,8 +80,15 @@ static int write_default_job(const char *dir)
 typedef struct kstat {
     int n, below;
     double min;
+    double med; /* element n / 2 of the sorted ratios (as the bench) */
     char worst[128];
 } kstat;
+
+static int cmp_dbl(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
 
 /* Ratios of one kind from the verify CSV (columns as plugin/run_verify.c
  * verify_csv writes them); *ncase = distinct (form, lv, sc) keys. */
@@ -92,6 +99,7 @@ static int csv_kind(const char *path, const char *kind, double min_share,
     if (!f)
         return -1;
     char line[2048];
+    static double rv[8192];
     memset(k, 0, sizeof *k);
     k->min = INFINITY;
     *ncase = 0;
@@ -128,6 +136,8 @@ static int csv_kind(const char *path, const char *kind, double min_share,
         if (min_share > 0 && (nf < 17 || strtod(fld[16], NULL) < min_share))
             continue;
         double r = strtod(fld[14], NULL);
+        if (k->n < (int)(sizeof rv / sizeof rv[0]))
+            rv[k->n] = r;
         k->n++;
         k->below += r < 1.0;
         if (r < k->min) {
@@ -137,6 +147,11 @@ static int csv_kind(const char *path, const char *kind, double min_share,
     }
     *ncase += case0[0] ? 1 : 0;
     fclose(f);
+    int nv = k->n < (int)(sizeof rv / sizeof rv[0])
+                 ? k->n
+                 : (int)(sizeof rv / sizeof rv[0]);
+    qsort(rv, (size_t)nv, sizeof rv[0], cmp_dbl);
+    k->med = nv > 0 ? rv[nv / 2] : NAN;
     return 0;
 }
 
@@ -329,10 +344,11 @@ static void problem(const char *variant, int want_items)
     CHECK(!strstr(err_, "mass ratio ||M_ii||") &&
               !strstr(err_, "centre of gravity") &&
               !strstr(err_, "starts in a quasi-static state") &&
-              !strstr(err_, "truncated spacecraft"),
+              !strstr(err_, "truncated spacecraft") &&
+              !strstr(err_, "expected to be conservative"),
           "%s: where the bounds hold, neither the mass-ratio, the "
-          "centre-of-gravity, the loaded-start nor the truncation warning",
-          variant);
+          "centre-of-gravity, the loaded-start, the truncation nor the "
+          "expected-conservatism warning", variant);
     snprintf(path, sizeof path, "%s/rec_thrust_verify.csv", dir);
     static const char *const kinds[] = {"members", "displacements",
                                         "accelerations"};
@@ -565,6 +581,65 @@ int main(void)
     snprintf(args, sizeof args, "rm -rf '%s'", cd);
     if (system(args) != 0)
         fprintf(stderr, "could not remove %s\n", cd);
+
+    /* issue 16, session 12: a spacecraft mode near an LV mode (tuned:
+       mode 23 at 50.70 Hz, the thrust-driven LV + M0 mode 21 at f_s / f_l
+       = 0.94) makes the member-load bounds conservative by a median of
+       5.4 x the exact coupled peaks; the run says so before verify, with
+       the mode and the LV term that carry it (doc/conservatism.md
+       "Expected conservatism"): stderr, summary, HTML report.  Its figure
+       (bound / the response floor's envelope) is a LOWER estimate of
+       verify's median, which the exact transient checks here; default and
+       inertia (problem() above) do not warn. */
+    {
+        char ud[] = "/tmp/gmss_cons_XXXXXX", up[600];
+        CHECK(mkdtemp(ud) != NULL, "tuned: scratch dir");
+        snprintf(args, sizeof args, "demo '%s' --variant tuned --json", ud);
+        rc = run(args);
+        static const char cw[] = "member-load bounds are expected to be "
+                                 "conservative by ~";
+        const char *pe = strstr(err_, cw);
+        CHECK(rc == 0 && pe && strstr(out_, cw) &&
+                  strstr(err_, "spacecraft mode 23 (50.7 Hz") &&
+                  strstr(err_, "LV + M0 mode 21 (53.88 Hz"),
+              "tuned: the expected-conservatism warning with the mode and "
+              "the LV term, on stderr and in the summary (%d: %.600s)", rc,
+              err_);
+        const char *pj = strstr(out_, "\"member_median_over_floor\"");
+        double est = pj && strchr(pj, ':') ? strtod(strchr(pj, ':') + 1,
+                                                    NULL)
+                                           : NAN;
+        snprintf(up, sizeof up, "%s/gmss_sample.html", ud);
+        FILE *uf = fopen(up, "rb");
+        int in_rep = 0;
+        if (uf) {
+            static char html[1 << 22];
+            size_t n = fread(html, 1, sizeof html - 1, uf);
+            html[n] = '\0';
+            in_rep = strstr(html, cw) != NULL;
+            fclose(uf);
+        }
+        CHECK(in_rep, "tuned: the warning in the HTML report (%s)", up);
+        CHECK(write_default_job(ud) == 0, "tuned: the default job written");
+        snprintf(args, sizeof args, "verify '%s/rec.ini' --quiet", ud);
+        rc = run(args);
+        kstat k;
+        int ncase = 0;
+        char c0[128];
+        snprintf(up, sizeof up, "%s/rec_thrust_verify.csv", ud);
+        int st = rc == 0 ? csv_kind(up, "members", 0, &k, &ncase, c0,
+                                    sizeof c0)
+                         : -1;
+        /* the warning is true: verify's median is above the threshold
+           (measured 5.39) and at least the run's estimate (3.06) */
+        CHECK(st == 0 && k.n == 80 && k.med > 2.5 && isfinite(est) &&
+                  est > 2.5 && est <= k.med * (1 + 1e-9),
+              "tuned: verify's member-load median %.4g > 2.5 and >= the "
+              "run's estimate %.4g (%d items, rc %d)", k.med, est, k.n, rc);
+        snprintf(args, sizeof args, "rm -rf '%s'", ud);
+        if (system(args) != 0)
+            fprintf(stderr, "could not remove %s\n", ud);
+    }
 
     /* the truncated spacecraft (12 of 60 modes: member loads measured down
        to 0.18, accelerations off the interface grid 0.16 of the all-mode
