@@ -3422,6 +3422,81 @@ static void test_massive_floor(void)
     free(Qdd);
 }
 
+/* issue 16, session 12: gm_bound_overpred_eval on a hand-made diagnostic
+ * (the expected-conservatism warning of gmss run): the median is element
+ * n / 2 of the sorted ratios, the mode is the massive one (m_si^2 / M_ii
+ * >= GM_BOUND_MASSIVE_SHARE) with the largest share x Q_s / Q_s,massive,
+ * its LV term the dominant column with omega1 / 2 pi.  By hand: ratios
+ * {3, 1, 2, 5, 4} -> 3; shares 0.01, 0.25, 0.0025 (below the share),
+ * Q_s / Q_massive 5, 2, 100 -> scores 0.05, 0.5, - -> mode 2 (1-based). */
+static void test_overpred(void)
+{
+    double omega[3] = {2 * M_PI * 10, 2 * M_PI * 19, 2 * M_PI * 30};
+    double m_si[3] = {1.0, 5.0, 0.5}, M_ii[1] = {100.0};
+    double Q_s[3] = {10, 4, 100}, Q_m[3] = {2, 2, 1};
+    int32_t dom_l[9] = {0, -1, -1, 1, 0, -1, 0, -1, -1};
+    double dom_frac[9] = {1, 0, 0, 0.8, 0.2, 0, 1, 0, 0};
+    double omega1[2] = {2 * M_PI * 5, 2 * M_PI * 20};
+    gm_bound_case_diag cd;
+    memset(&cd, 0, sizeof cd);
+    cd.Q_s = Q_s;
+    cd.dom_l = dom_l;
+    cd.dom_frac = dom_frac;
+    gm_bound_diag d;
+    memset(&d, 0, sizeof d);
+    d.L = 2;
+    d.S = 3;
+    d.ni = 1;
+    d.ncase = 1;
+    d.cd = &cd;
+    d.omega1 = omega1;
+    d.rigid_col = -1;
+    d.Q_massive = Q_m;
+    gm_bound_sc sc;
+    memset(&sc, 0, sizeof sc);
+    sc.S = 3;
+    sc.ni = 1;
+    sc.omega = omega;
+    sc.m_si = m_si;
+    sc.M_ii = M_ii;
+    double r[5] = {3, 1, 2, 5, 4};
+    gm_bound_overpred o;
+    gm_err e = {0};
+    int st = gm_bound_overpred_eval(&d, 0, &sc, r, 5, &o, &e);
+    CHECK(st == 0 && o.median == 3 && o.nitem == 5,
+          "overpred: median of {3,1,2,5,4} = 3 (%d, %g)", st, o.median);
+    CHECK(o.s == 1 && fabs(o.s_ratio - 2) < 1e-15 &&
+              fabs(o.s_share - 0.25) < 1e-15 && o.s_dir == 0 &&
+              fabs(o.f_s_hz - 19) < 1e-12,
+          "overpred: mode 2 carries it (share 0.25, Q_s / Q_massive 2, 19 "
+          "Hz): got %d, %g, %g, %g", (int)o.s + 1, o.s_ratio, o.s_share,
+          o.f_s_hz);
+    CHECK(o.l == 1 && !o.l_rigid && fabs(o.l_frac - 0.8) < 1e-15 &&
+              fabs(o.f_l_hz - 20) < 1e-12,
+          "overpred: its LV term is column 2 (80 %%, 20 Hz): got %d, %g, %g",
+          (int)o.l + 1, o.l_frac, o.f_l_hz);
+    /* the rigid-body column is named as such, at 0 Hz */
+    d.rigid_col = 1;
+    st = gm_bound_overpred_eval(&d, 0, &sc, r, 5, &o, &e);
+    CHECK(st == 0 && o.l == 1 && o.l_rigid && o.f_l_hz == 0,
+          "overpred: the rigid-body term (%d, %g)", o.l_rigid, o.f_l_hz);
+    /* without the massive-mode floor: the median only */
+    d.Q_massive = NULL;
+    st = gm_bound_overpred_eval(&d, 0, &sc, r, 4, &o, &e);
+    CHECK(st == 0 && o.s == -1 && o.l == -1 && o.median == 3,
+          "overpred: no floor, no mode; median of 4 = element 2 (%g)",
+          o.median);
+    st = gm_bound_overpred_eval(&d, 0, &sc, NULL, 0, &o, &e);
+    CHECK(st == 0 && isnan(o.median) && o.nitem == 0,
+          "overpred: no items, median NAN");
+    /* bad arguments: a case out of range, mismatched sizes */
+    CHECK(gm_bound_overpred_eval(&d, 1, &sc, r, 5, &o, &e) == GMSS_E_ARG,
+          "overpred: case out of range refused");
+    sc.S = 2;
+    CHECK(gm_bound_overpred_eval(&d, 0, &sc, r, 5, &o, &e) == GMSS_E_ARG,
+          "overpred: S mismatch refused (%s)", e.msg);
+}
+
 int main(void)
 {
     test_kernels();
@@ -3448,5 +3523,6 @@ int main(void)
     test_base_floor();
     test_corr_rules();
     test_massive_floor();
+    test_overpred();
     return check_done();
 }
