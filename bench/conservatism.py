@@ -22,7 +22,9 @@ Only the gmss CLI is called (no library internals, no peers):
       abs+floor+massive: abs+floor with [bounds] massive_floor = on (the
                   session-10 default; the jobs above set massive_floor = off)
       abs+floors+response: abs+floor+massive with response_floor = on
-      abs+massive+response: the same with base_floor = off (its paper /
+      abs+massive+response: the same with base_floor = off, LV rules ABS,
+                  RSS and QS+RSS (its paper / QS+RSS / RSS case is the job
+                  default since session 12; session 11: paper /
                   ABS / RSS case is the job default since session 11)
     the bounds of the last three also over the generator's physical
     references (ref_coupled_*.csv)
@@ -92,9 +94,10 @@ JOBS = [
                              "combine_lv": "abs,rss",
                              "combine_sc": "abs,rss,cqc,dsc"},
      "base_floor = on\nmassive_floor = on\nresponse_floor = on"),
+    # its paper / QS+RSS / RSS case is the job default since session 12
     ("abs+massive+response", {"spacecraft_modes": "newsc_modes.op2",
                               "form": "paper,srs-coupled",
-                              "combine_lv": "abs,rss",
+                              "combine_lv": "abs,rss,qs+rss",
                               "combine_sc": "abs,rss,cqc,dsc"},
      "base_floor = off\nmassive_floor = on\nresponse_floor = on"),
 ]
@@ -413,6 +416,55 @@ def write_summary(w, results):
                                                 " | ".join(cells), worst))
 
 
+def write_expected(w, results):
+    """Issue 16, session 12: the run's own estimate of the member-load
+    median (summary JSON expected_conservatism: bound / the response
+    floor's coupled-transient envelope) beside verify's, for the default
+    case (paper / QS+RSS / RSS of abs+massive+response)."""
+    key = ("paper", "QS+RSS", "RSS")
+    rows = []
+    for r in results:
+        jb = r["jobs"].get("abs+massive+response")
+        if not jb or key not in jb["items"]:
+            continue
+        rs = stats(jb["items"][key].get("members", {}))
+        vmed = rs[len(rs) // 2][0] if rs else float("nan")
+        est = None
+        for o in jb["summary"]["events"][0].get("expected_conservatism", []):
+            if (o.get("form"), o.get("lv"), o.get("sc")) == key:
+                est = o
+        rows.append((r["variant"], vmed, est))
+    if not rows:
+        return
+    w("")
+    w("## Expected conservatism (generated)")
+    w("")
+    w("The job default (paper / QS+RSS / RSS, massive and response "
+      "floors): the member-load median of bound / `gmss verify` peak, the "
+      "run's own estimate of it before verify (summary JSON "
+      "`expected_conservatism`: bound / the response floor's "
+      "coupled-transient envelope, doc/bounds.md \"Expected "
+      "conservatism\"), whether the run warned (estimate above 2.5), and "
+      "the massive mode that carries it with its dominant LV term.")
+    w("")
+    w("| problem | verify median | run's estimate | warned | mode (Hz, "
+      "share) | its Q_s / coupled peak | dominant LV term (Hz, share of "
+      "Q_s²) |")
+    w("|---|---|---|---|---|---|---|")
+    for v, vmed, o in rows:
+        if not o:
+            w("| %s | %.3g | - | - | - | - | - |" % (v, vmed))
+            continue
+        mode = "-" if "mode" not in o else "%d (%.4g, %.2g %s)" % (
+            o["mode"], o["mode_hz"], o["mode_share"], o["mode_dir"])
+        lv = "-" if o.get("lv_term") is None else "%d (%.4g, %.2g)" % (
+            o["lv_term"], o["lv_hz"], o["lv_share"])
+        w("| %s | %.3g | %.3g | %s | %s | %.3g | %s |" % (
+            v, vmed, o["member_median_over_floor"] or float("nan"),
+            "yes" if o["warned"] else "no", mode,
+            o.get("mode_Q_over_peak", float("nan")), lv))
+
+
 def write_doc(path, results, version):
     L = []
     w = L.append
@@ -434,8 +486,9 @@ def write_doc(path, results, version):
       "session 10); **abs+floors+response** — abs+floor+massive with "
       "`response_floor = on` (doc/bounds.md, \"Response floor\"), forms "
       "paper and srs-coupled; **abs+massive+response** — the same with "
-      "`base_floor = off` (its paper / ABS / RSS row is the job default "
-      "since session 11). The jobs before them set `massive_floor = off` "
+      "`base_floor = off` and LV rules ABS, RSS and QS+RSS (its paper / "
+      "QS+RSS / RSS row is the job default since session 12; session 11: "
+      "paper / ABS / RSS). The jobs before them set `massive_floor = off` "
       "or `response_floor = off`. "
       "`gmss verify` compares every bound with the peak of the same "
       "quantity in the exact coupled transient (method §9; "
@@ -531,6 +584,7 @@ def write_doc(path, results, version):
             w("Warnings of the runs: " + " ".join(
                 "`%s`" % x for x in sorted(r["warnings"])))
     write_summary(w, results)
+    write_expected(w, results)
     w("")
     # the hand-written analysis after MARKER is kept from the existing file
     tail = ""
