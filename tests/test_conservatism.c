@@ -14,7 +14,8 @@
  * transient itself is checked against the sample's physical-model
  * transient in test_cli / doc/verification.md.
  *
- * Since session 11 the recommended analysis is paper / ABS / RSS with the
+ * Since session 11 the recommended analysis is paper / ABS / RSS (session
+ * 12: QS+RSS over LV modes) with the
  * response floor (doc/bounds.md "Response floor"): the items that floor
  * sets are >= 1 x verify by construction, so every member-load bound and
  * the interface grid's absolute accelerations are also checked against
@@ -79,8 +80,15 @@ static int write_default_job(const char *dir)
 typedef struct kstat {
     int n, below;
     double min;
+    double med; /* element n / 2 of the sorted ratios (as the bench) */
     char worst[128];
 } kstat;
+
+static int cmp_dbl(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
 
 /* Ratios of one kind from the verify CSV (columns as plugin/run_verify.c
  * verify_csv writes them); *ncase = distinct (form, lv, sc) keys. */
@@ -91,6 +99,7 @@ static int csv_kind(const char *path, const char *kind, double min_share,
     if (!f)
         return -1;
     char line[2048];
+    static double rv[8192];
     memset(k, 0, sizeof *k);
     k->min = INFINITY;
     *ncase = 0;
@@ -127,6 +136,8 @@ static int csv_kind(const char *path, const char *kind, double min_share,
         if (min_share > 0 && (nf < 17 || strtod(fld[16], NULL) < min_share))
             continue;
         double r = strtod(fld[14], NULL);
+        if (k->n < (int)(sizeof rv / sizeof rv[0]))
+            rv[k->n] = r;
         k->n++;
         k->below += r < 1.0;
         if (r < k->min) {
@@ -136,6 +147,11 @@ static int csv_kind(const char *path, const char *kind, double min_share,
     }
     *ncase += case0[0] ? 1 : 0;
     fclose(f);
+    int nv = k->n < (int)(sizeof rv / sizeof rv[0])
+                 ? k->n
+                 : (int)(sizeof rv / sizeof rv[0]);
+    qsort(rv, (size_t)nv, sizeof rv[0], cmp_dbl);
+    k->med = nv > 0 ? rv[nv / 2] : NAN;
     return 0;
 }
 
@@ -328,10 +344,11 @@ static void problem(const char *variant, int want_items)
     CHECK(!strstr(err_, "mass ratio ||M_ii||") &&
               !strstr(err_, "centre of gravity") &&
               !strstr(err_, "starts in a quasi-static state") &&
-              !strstr(err_, "truncated spacecraft"),
+              !strstr(err_, "truncated spacecraft") &&
+              !strstr(err_, "expected to be conservative"),
           "%s: where the bounds hold, neither the mass-ratio, the "
-          "centre-of-gravity, the loaded-start nor the truncation warning",
-          variant);
+          "centre-of-gravity, the loaded-start, the truncation nor the "
+          "expected-conservatism warning", variant);
     snprintf(path, sizeof path, "%s/rec_thrust_verify.csv", dir);
     static const char *const kinds[] = {"members", "displacements",
                                         "accelerations"};
@@ -340,11 +357,11 @@ static void problem(const char *variant, int want_items)
         int ncase = 0;
         char c0[128];
         int st = csv_kind(path, kinds[q], 0, &k, &ncase, c0, sizeof c0);
-        /* the recommended analysis (session 11): one case, paper / ABS
+        /* the recommended analysis (session 12): one case, paper / QS+RSS
            over LV modes / RSS over spacecraft modes, with the response
            floor */
-        CHECK(st == 0 && ncase == 1 && strcmp(c0, "paper/ABS/RSS") == 0,
-              "%s: the job defaults give one case, paper / ABS / RSS (%d "
+        CHECK(st == 0 && ncase == 1 && strcmp(c0, "paper/QS+RSS/RSS") == 0,
+              "%s: the job defaults give one case, paper / QS+RSS / RSS (%d "
               "cases, first %s)", variant, ncase, c0);
         CHECK(k.n >= want_items && k.below == 0 && k.min >= 1.0,
               "%s: every %s bounded: %d items, %d below 1, smallest "
@@ -565,9 +582,69 @@ int main(void)
     if (system(args) != 0)
         fprintf(stderr, "could not remove %s\n", cd);
 
+    /* issue 16, session 12: a spacecraft mode near an LV mode (tuned:
+       mode 23 at 50.70 Hz, the thrust-driven LV + M0 mode 21 at f_s / f_l
+       = 0.94) makes the member-load bounds conservative by a median of
+       5.4 x the exact coupled peaks; the run says so before verify, with
+       the mode and the LV term that carry it (doc/conservatism.md
+       "Expected conservatism"): stderr, summary, HTML report.  Its figure
+       (bound / the response floor's envelope) is a LOWER estimate of
+       verify's median, which the exact transient checks here; default and
+       inertia (problem() above) do not warn. */
+    {
+        char ud[] = "/tmp/gmss_cons_XXXXXX", up[600];
+        CHECK(mkdtemp(ud) != NULL, "tuned: scratch dir");
+        snprintf(args, sizeof args, "demo '%s' --variant tuned --json", ud);
+        rc = run(args);
+        static const char cw[] = "member-load bounds are expected to be "
+                                 "conservative by ~";
+        const char *pe = strstr(err_, cw);
+        CHECK(rc == 0 && pe && strstr(out_, cw) &&
+                  strstr(err_, "spacecraft mode 23 (50.7 Hz") &&
+                  strstr(err_, "LV + M0 mode 21 (53.88 Hz"),
+              "tuned: the expected-conservatism warning with the mode and "
+              "the LV term, on stderr and in the summary (%d: %.600s)", rc,
+              err_);
+        const char *pj = strstr(out_, "\"member_median_over_floor\"");
+        double est = pj && strchr(pj, ':') ? strtod(strchr(pj, ':') + 1,
+                                                    NULL)
+                                           : NAN;
+        snprintf(up, sizeof up, "%s/gmss_sample.html", ud);
+        FILE *uf = fopen(up, "rb");
+        int in_rep = 0;
+        if (uf) {
+            static char html[1 << 22];
+            size_t n = fread(html, 1, sizeof html - 1, uf);
+            html[n] = '\0';
+            in_rep = strstr(html, cw) != NULL;
+            fclose(uf);
+        }
+        CHECK(in_rep, "tuned: the warning in the HTML report (%s)", up);
+        CHECK(write_default_job(ud) == 0, "tuned: the default job written");
+        snprintf(args, sizeof args, "verify '%s/rec.ini' --quiet", ud);
+        rc = run(args);
+        kstat k;
+        int ncase = 0;
+        char c0[128];
+        snprintf(up, sizeof up, "%s/rec_thrust_verify.csv", ud);
+        int st = rc == 0 ? csv_kind(up, "members", 0, &k, &ncase, c0,
+                                    sizeof c0)
+                         : -1;
+        /* the warning is true: verify's median is above the threshold
+           (measured 5.39) and at least the run's estimate (3.06) */
+        CHECK(st == 0 && k.n == 80 && k.med > 2.5 && isfinite(est) &&
+                  est > 2.5 && est <= k.med * (1 + 1e-9),
+              "tuned: verify's member-load median %.4g > 2.5 and >= the "
+              "run's estimate %.4g (%d items, rc %d)", k.med, est, k.n, rc);
+        snprintf(args, sizeof args, "rm -rf '%s'", ud);
+        if (system(args) != 0)
+            fprintf(stderr, "could not remove %s\n", ud);
+    }
+
     /* the truncated spacecraft (12 of 60 modes: member loads measured down
-       to 0.20, accelerations off the interface grid 0.19 of the all-mode
-       exact peaks with the recommended analysis and the dynamic residual,
+       to 0.18, accelerations off the interface grid 0.16 of the all-mode
+       exact peaks with the recommended analysis (session 12, QS+RSS over
+       LV modes) and the dynamic residual,
        doc/bounds.md "Truncated spacecraft") gets a warning naming the item
        classes that are not guaranteed, with the figures: stderr, summary,
        HTML report */
@@ -581,8 +658,8 @@ int main(void)
     CHECK(rc == 0 && strstr(err_, "truncated spacecraft (the kept modes "
                                   "carry 15.8 % of M_ii in direction 1") &&
               strstr(err_, tw) && strstr(err_, "member loads down to "
-                                               "0.20 (1 of 80") &&
-              strstr(err_, "accelerations off the interface grid to 0.19") &&
+                                               "0.18 (3 of 80") &&
+              strstr(err_, "accelerations off the interface grid to 0.16") &&
               strstr(out_, tw),
           "truncated: the truncation warning names member loads, "
           "displacements, accelerations, interface forces with the "
