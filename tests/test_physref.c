@@ -409,9 +409,16 @@ int main(void)
 {
     static const int vars[] = {GM_SAMPLE_TUNED, GM_SAMPLE_OFFSET,
                                GM_SAMPLE_CUTOFF};
-    /* under valgrind one problem (each takes minutes there: 4 coupled
-       transients of 156 coordinates x 5001 steps) */
-    size_t nv = check_under_valgrind() ? 1 : sizeof vars / sizeof vars[0];
+    /* not under valgrind (check.h): one problem took 119 CPU-s there
+       (4 coupled transients of 156 coordinates x 5001 steps), about a
+       tenth of the valgrind stage; the floors' code (both damping
+       conventions, core/massive.c) runs under valgrind in test_bound and
+       test_run, and this test runs in the plain and ASan stages */
+    if (check_under_valgrind())
+        check_skip_all("minutes under valgrind: the plain and ASan runs "
+                       "check it; the floors' code is valgrinded by "
+                       "test_bound and test_run");
+    size_t nv = sizeof vars / sizeof vars[0];
     for (size_t k = 0; k < nv; k++) {
         phys_cmp pc;
         core_problem(vars[k], &pc);
