@@ -165,8 +165,9 @@ static int csv_kind(const char *path, const char *kind, double min_share,
  * shares nothing with the recovered modes): the q_s bounds of the massive
  * modes (verify CSV column 13) over its peaks.  Measured 1.0073 at the
  * smallest (mode 44, 469.8 Hz); without the +-10 % envelope 0.977 (modes
- * 35, 36: the recovered LV's assigned damping and truncation,
- * doc/verification.md). */
+ * 35, 36: component damping in verify against the physical model's
+ * system-mode damping, doc/verification.md "Two damping conventions"; the
+ * floors take both since session 12). */
 static void check_physical_qs(const char *dir, const char *vcsv)
 {
     char rp[600], line[2048];
