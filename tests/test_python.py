@@ -622,6 +622,37 @@ class Stages(unittest.TestCase):
                 np.testing.assert_array_equal(e.eid, r.eid)
                 np.testing.assert_array_equal(e.values, r.values)
 
+    def test_verify_floor_flags(self):
+        """gmss_verification_floors_copy (Verification.by_response_floor,
+        by_massive_floor) with the response floor on: both floors set some
+        items, every flagged ratio is >= 1 (a floor integrates the same
+        coupled transient verify does: >= 1 by construction), and the
+        rule's own bounds (unflagged) are there too; with the response
+        floor off (the class's options) no row is flagged."""
+        acc, sc = self.job_objects()
+        opts = gmss.Options(
+            recovery={"m0": "dummy", "recovered_damping": "table",
+                      "lv_damping": 0.01, "route": "forcing"},
+            srs={"damping": "spacecraft", "points": 50},
+            bounds={"form": "paper", "v0": "srs", "tuning": "none",
+                    "combine_lv": "qs+rss", "combine_sc": "rss",
+                    "massive_floor": "on", "response_floor": "on"})
+        v = gmss.verify(gmss.bound(acc, sc, opts, session=self.s),
+                        session=self.s)
+        fr, fm = v.by_response_floor, v.by_massive_floor
+        self.assertEqual(fr.shape, v.ratio.shape)
+        self.assertEqual(fm.shape, v.qs_ratio.shape)
+        fin = np.isfinite(v.ratio)
+        self.assertGreater(int((fr & fin).sum()), 0)
+        self.assertGreater(int((~fr & fin).sum()), 0)
+        self.assertGreater(int(fm.sum()), 0)
+        self.assertTrue(np.all(v.ratio[fr & fin] >= 1 - 1e-12))
+        qf = fm & np.isfinite(v.qs_ratio)
+        self.assertTrue(np.all(v.qs_ratio[qf] >= 1 - 1e-12))
+        v0 = gmss.verify(gmss.bound(acc, sc, self.opts, session=self.s),
+                         session=self.s)
+        self.assertEqual(int(v0.by_response_floor.sum()), 0)
+
     def test_spacecraft_rows_from_arrays(self):
         """The job's spacecraft's recovery rows (Spacecraft.rows) into a
         spacecraft from arrays: the same member-load and grid bounds and

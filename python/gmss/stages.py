@@ -119,6 +119,8 @@ _PROTOTYPES = {
     "gmss_verification_row_label": (_S, [_P, c_size_t, _CS, _CS]),
     "gmss_verification_rows_case_copy": (_S, [_P, c_size_t, c_size_t, _D,
                                               _D]),
+    "gmss_verification_floors_copy": (_S, [_P, c_size_t, c_size_t, _D,
+                                           c_size_t, _D]),
     "gmss_spacecraft_set_shapes": (_S, [_P, c_size_t, _D, _D]),
     "gmss_spacecraft_add_elements": (_S, [_P, c_char_p, c_size_t, _CS,
                                           c_size_t, _D, _D, _D]),
@@ -756,7 +758,12 @@ class Verification(_Object):
     (members, grid displacements and accelerations, interface force):
     kind (nrow,) names ("member", ...), id, sub (int32), etype and
     component (names), peak (nrow,); bound and ratio (ncase, nrow) (NaN
-    where a case has no bound or the peak is 0)."""
+    where a case has no bound or the peak is 0); by_response_floor
+    (ncase, nrow) and by_massive_floor (ncase, S) bool: the bounds set by
+    the response floor or the massive-mode floor, whose ratio is >= 1 by
+    construction (the floors integrate the same coupled transient; the
+    others are the rule's own bound, the independent check;
+    doc/verification.md)."""
 
     _DESTROY = "gmss_verification_destroy"
 
@@ -792,6 +799,13 @@ class Verification(_Object):
         for k in range(nc):
             _call("gmss_verification_rows_case_copy", handle, k, nr,
                   _ptr(self.bound[k]), _ptr(self.ratio[k]))
+        fr = np.zeros((nc, nr), dtype=np.int32)
+        fm = np.zeros((nc, S), dtype=np.int32)
+        for k in range(nc):
+            _call("gmss_verification_floors_copy", handle, k, nr,
+                  _ptr(fr[k]), S, _ptr(fm[k]))
+        self.by_response_floor = fr.astype(bool)
+        self.by_massive_floor = fm.astype(bool)
 
 
 def _stage(name, cls, session, *args):
