@@ -13,6 +13,13 @@ loaded machine run it with OPENBLAS_NUM_THREADS=1, as bench_recover.
 reads DIR/pencil_N.txt ("N C Sd L") and DIR/pencil_N.bin (raw little-endian
 float64: Mt N*N column-major, Kt N*N, then the L recovered LV lambdas)
 written by bench_recover.  Needs numpy and scipy (Debian python3-scipy).
+
+Also printed, as the floor of any route through LAPACK's dense
+nonsymmetric solver: the roots alone, eigvals(Mt^-1 Kt) (dgeev without
+vectors), and the number of complex roots (a definite pencil, the only
+kind a symmetric solver dsygvd / dsyevr can take, has none).  With
+GMSS_PEER_NO_QZ=1 in the environment the QZ solve (~7 s a run at N = 1200)
+is skipped and the LV roots are compared with the standard form's roots.
 """
 import glob
 import os
@@ -46,12 +53,14 @@ def main():
         mt = raw[:n * n].reshape((n, n), order="F")
         kt = raw[n * n:2 * n * n].reshape((n, n), order="F")
         lam_lv = raw[2 * n * n:]
-        times, cpu, stimes, scpu = [], [], [], []
+        no_qz = os.environ.get("GMSS_PEER_NO_QZ") == "1"
+        times, cpu, stimes, scpu, rcpu = [], [], [], [], []
         for _ in range(reps):
-            t0, c0 = time.perf_counter(), time.process_time()
-            w, v = scipy.linalg.eig(kt, mt)
-            times.append(time.perf_counter() - t0)
-            cpu.append(time.process_time() - c0)
+            if not no_qz:
+                t0, c0 = time.perf_counter(), time.process_time()
+                w, v = scipy.linalg.eig(kt, mt)
+                times.append(time.perf_counter() - t0)
+                cpu.append(time.process_time() - c0)
             # the standard problem (Mt^-1 Kt) v = lambda v: LU solve, then
             # dgeev (the limit issue 20 names, and what gmss now solves)
             t0, c0 = time.perf_counter(), time.process_time()
@@ -59,6 +68,14 @@ def main():
                 scipy.linalg.lu_solve(scipy.linalg.lu_factor(mt), kt))
             stimes.append(time.perf_counter() - t0)
             scpu.append(time.process_time() - c0)
+            # the roots alone (dgeev JOBVR = 'N'): what a dgeev route costs
+            # before a single eigenvector
+            a = scipy.linalg.lu_solve(scipy.linalg.lu_factor(mt), kt)
+            c0 = time.process_time()
+            wr = scipy.linalg.eigvals(a, overwrite_a=True)
+            rcpu.append(time.process_time() - c0)
+        if no_qz:
+            w, v = ws, vs
         # every recovered LV root must be a root of the pencil: distance of
         # each to the nearest scipy root, relative to max(|lambda|, 1), and
         # in units of the first-order rounding bound of a root of a
@@ -78,15 +95,23 @@ def main():
             d = abs(wf[k] - lam)
             worst = max(worst, d / max(abs(lam), 1.0))
             worst_b = max(worst_b, d * g / (eps * (nk + abs(lam) * nm)))
-        print("N %5d  C %5d  S_d %4d  scipy.linalg.eig median %.3f s "
-              "(min %.3f, %d runs)  cpu %.3f s  LV roots vs scipy max rel "
-              "diff %.1e (%.2f x rounding bound)"
-              % (n, c, sd, statistics.median(times), min(times), reps,
-                 statistics.median(cpu), worst, worst_b))
+        if no_qz:
+            print("N %5d  C %5d  S_d %4d  (QZ skipped)  LV roots vs scipy "
+                  "standard max rel diff %.1e (%.2f x rounding bound)"
+                  % (n, c, sd, worst, worst_b))
+        else:
+            print("N %5d  C %5d  S_d %4d  scipy.linalg.eig median %.3f s "
+                  "(min %.3f, %d runs)  cpu %.3f s  LV roots vs scipy max "
+                  "rel diff %.1e (%.2f x rounding bound)"
+                  % (n, c, sd, statistics.median(times), min(times), reps,
+                     statistics.median(cpu), worst, worst_b))
         print("N %5d  scipy standard eig(lu_solve(Mt, Kt)) median %.3f s "
               "(min %.3f)  cpu %.3f s"
               % (n, statistics.median(stimes), min(stimes),
                  statistics.median(scpu)))
+        print("N %5d  scipy eigvals(Mt^-1 Kt), roots only, cpu %.3f s;  "
+              "%d complex roots of %d"
+              % (n, statistics.median(rcpu), int(np.sum(wr.imag != 0)), n))
 
 
 if __name__ == "__main__":
