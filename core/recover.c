@@ -1,11 +1,13 @@
 /* recover.c — Appendix C recovery of the rigid-mass-loaded LV modes and the
  * modal-acceleration routes of method.md §2; see recover.h. */
+#define _DEFAULT_SOURCE 1 /* madvise MADV_HUGEPAGE (recover_alloc_big) */
 #include "recover.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 #include "lapack.h"
 #include "modeset.h" /* gm_calloc_array */
@@ -57,6 +59,33 @@ void dgemv_(const char *trans, const gm_lapack_int *m, const gm_lapack_int *n,
 /* A dummy mode's m_d adds a direction to the span the residual-flexibility
  * fit determines when it is independent of the others to this fraction. */
 #define RECOVER_SPAN_RTOL 1e-6
+
+/* Arrays of at least RECOVER_HUGE_MIN bytes are 2 MB aligned and advised as
+ * transparent huge pages (issue 20).  A recovery touches five or six fresh
+ * N x N arrays (Mt, Kt, A, B, VR, V: ~70 MB at N = 1200); on this virtual
+ * machine a 4 KB page fault costs several us, and the faults were ~0.1 of
+ * the 0.91 CPU-s of the N = 1200 recovery (doc/recovery.md, session 12).
+ * Same arithmetic, so results are bit-identical.  Zeroed like calloc;
+ * released with free(). */
+#define RECOVER_HUGE_BYTES ((size_t)1 << 21)
+#define RECOVER_HUGE_MIN (4 * RECOVER_HUGE_BYTES)
+static double *recover_alloc_big(size_t n)
+{
+    if (n > SIZE_MAX / sizeof(double))
+        return NULL;
+    size_t bytes = n * sizeof(double);
+    if (bytes < RECOVER_HUGE_MIN)
+        return gm_calloc_array(n, sizeof(double));
+    void *p = NULL;
+    if (posix_memalign(&p, RECOVER_HUGE_BYTES, bytes) != 0)
+        return NULL;
+#ifdef MADV_HUGEPAGE
+    (void)madvise(p, bytes & ~(RECOVER_HUGE_BYTES - 1),
+                  MADV_HUGEPAGE); /* a hint only */
+#endif
+    memset(p, 0, bytes);
+    return p;
+}
 
 static double *dup_array(const double *a, size_t n)
 {
@@ -1218,8 +1247,8 @@ int recover_modes_ex(const gm_recover_input *in,
     out->C = C;
     out->Sd = Sd;
     out->N = N;
-    out->Mt = gm_calloc_array(NN, sizeof(double));
-    out->Kt = gm_calloc_array(NN, sizeof(double));
+    out->Mt = recover_alloc_big(NN);
+    out->Kt = recover_alloc_big(NN);
     out->phi_ic = dup_array(in->phi_ic, sni * C);
     out->omega_c = dup_array(in->omega_c, (size_t)C);
     out->omega_d = dup_array(in->omega_d, (size_t)Sd);
@@ -1232,9 +1261,9 @@ int recover_modes_ex(const gm_recover_input *in,
     if (K0)
         out->K0 = dup_array(K0, sni * sni);
     out->root = gm_calloc_array((size_t)N, sizeof *out->root);
-    double *A = gm_calloc_array(NN, sizeof(double));
-    double *B = gm_calloc_array(NN, sizeof(double));
-    double *VR = gm_calloc_array(NN, sizeof(double));
+    double *A = recover_alloc_big(NN);
+    double *B = recover_alloc_big(NN);
+    double *VR = recover_alloc_big(NN);
     double *ar = gm_calloc_array((size_t)N, sizeof(double));
     double *ai = gm_calloc_array((size_t)N, sizeof(double));
     double *be = gm_calloc_array((size_t)N, sizeof(double));
@@ -1476,7 +1505,7 @@ int recover_modes_ex(const gm_recover_input *in,
     }
     out->L = L;
     out->Omega = gm_calloc_array((size_t)L + 1, sizeof(double));
-    out->V = gm_calloc_array((size_t)N * L + 1, sizeof(double));
+    out->V = recover_alloc_big((size_t)N * L + 1);
     out->Psi = gm_calloc_array(sni * L + 1, sizeof(double));
     MV = gm_calloc_array((size_t)N * L + 1, sizeof(double));
     if (!out->Omega || !out->V || !out->Psi || !MV) {
