@@ -396,36 +396,54 @@ size_t recover_root_table(const gm_recovery *r, char *buf, size_t n)
 /* Anti-resonance of dummy mode d (recover.h): zero of
  * h(lambda) = sum_c (m_d phi_ic)^2 / (omega_c^2 - lambda), increasing
  * between consecutive poles, in the pole interval around omega_d^2. */
+/* s = m_d phi_c, the residue's root of composite mode c in h (recover_zeta) */
+static double zeta_resid(const gm_recover_input *in, int d, int c)
+{
+    int ni = in->ni, Sd = in->Sd;
+    double s = 0;
+    for (int a = 0; a < ni; a++)
+        s += in->m_di[d + (size_t)Sd * a] * in->phi_ic[a + (size_t)ni * c];
+    return s;
+}
+
 double recover_zeta(const gm_recover_input *in, int d)
 {
-    int C = in->C, ni = in->ni, Sd = in->Sd;
+    int C = in->C;
     double L = in->omega_d[d] * in->omega_d[d], amax = 0;
+    /* the squared residues s^2, computed once (the bisection below used to
+     * recompute them every step: ~15 ms of the N = 1200 recovery, issue
+     * 20); without the memory, computed as before, with the same values */
+    double *s2 = malloc((size_t)(C > 0 ? C : 1) * sizeof *s2);
     for (int c = 0; c < C; c++) {
-        double s = 0;
-        for (int a = 0; a < ni; a++)
-            s += in->m_di[d + (size_t)Sd * a] * in->phi_ic[a + (size_t)ni * c];
+        double s = zeta_resid(in, d, c);
+        if (s2)
+            s2[c] = s * s;
         amax = fmax(amax, s * s);
     }
-    if (amax == 0)
+    if (amax == 0) {
+        free(s2);
         return L;
+    }
     double lo = -INFINITY, hi = INFINITY;
     for (int c = 0; c < C; c++) {
-        double s = 0;
-        for (int a = 0; a < ni; a++)
-            s += in->m_di[d + (size_t)Sd * a] * in->phi_ic[a + (size_t)ni * c];
-        if (s * s <= RECOVER_ZETA_RESID * amax)
+        double ss = s2 ? s2[c] : zeta_resid(in, d, c) * zeta_resid(in, d, c);
+        if (ss <= RECOVER_ZETA_RESID * amax)
             continue; /* no residue: not a pole of h */
         double p = in->omega_c[c] * in->omega_c[c];
-        if (p == L)
+        if (p == L) {
+            free(s2);
             return L; /* a composite mode exactly at omega_d: h has a pole,
                          not a zero, there; no measure of the violation */
+        }
         if (p < L)
             lo = fmax(lo, p);
         else
             hi = fmin(hi, p);
     }
-    if (!isfinite(lo) || !isfinite(hi))
+    if (!isfinite(lo) || !isfinite(hi)) {
+        free(s2);
         return INFINITY; /* h has one sign beyond the outermost pole */
+    }
     double x0 = lo, x1 = hi;
     for (int it = 0; it < 200 && x1 - x0 > 1e-15 * fmax(fabs(x1), 1e-300);
          it++) {
@@ -433,19 +451,18 @@ double recover_zeta(const gm_recover_input *in, int d)
         if (xm <= x0 || xm >= x1)
             break;
         for (int c = 0; c < C; c++) {
-            double s = 0;
-            for (int a = 0; a < ni; a++)
-                s += in->m_di[d + (size_t)Sd * a] *
-                     in->phi_ic[a + (size_t)ni * c];
-            if (s * s <= RECOVER_ZETA_RESID * amax)
+            double ss =
+                s2 ? s2[c] : zeta_resid(in, d, c) * zeta_resid(in, d, c);
+            if (ss <= RECOVER_ZETA_RESID * amax)
                 continue;
-            h += s * s / (in->omega_c[c] * in->omega_c[c] - xm);
+            h += ss / (in->omega_c[c] * in->omega_c[c] - xm);
         }
         if (h < 0)
             x0 = xm;
         else
             x1 = xm;
     }
+    free(s2);
     return 0.5 * (x0 + x1);
 }
 
