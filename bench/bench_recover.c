@@ -1,5 +1,6 @@
 /* bench_recover.c — time the Appendix C recovery (recover_modes: pencil
- * build, dggev3 on all C + S_d roots, classification, normalisation,
+ * build, the standard form M~^-1 K~ with dgeev on all C + S_d roots (QZ,
+ * dggev3, as fallback), classification, normalisation,
  * orthogonality check) for pencils of N = C + S_d = 300, 600, 1200.
  *
  * The pencils come from planar stick models made with core/stick: an LV
