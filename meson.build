@@ -86,7 +86,7 @@ core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
                 'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit', 'cb', 'massive',
                 'resample', 'sample_mp', 'iface', 'peakscreen']
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
-              'punch_write', 'csv_write', 'sample_write', 'op2_write',
+              'punch_write', 'csv_write', 'sample_write', 'sample_mp_write', 'op2_write',
               'h5msc_write', 'h5run_write', 'job', 'report', 'cbread',
               'history', 'meff', 'dti']
 # The job runner is run.c (the driver) and one file per stage, sharing the

@@ -3,6 +3,9 @@
  * substance, so that the job fixture and the core test share one model.) */
 #include "sample_mp.h"
 
+#include "recover.h"
+#include "scmodal.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -258,4 +261,85 @@ void gm_mp_base_force(double t, int n, double *f)
         f[6 * c + 2] = ramp * (1 + 0.1 * c);
     f[0] = 3e4 * exp(-0.5 * z * z);
     f[1] = -2e4 * exp(-0.5 * z * z);
+}
+
+int gm_mp_physical_resultant(const gm_mp_frame *lv, const gm_mp_frame *sc,
+                             const gm_mp_iset *is, int nt, double dt,
+                             int ref_node, double pr[6], gm_err *e)
+{
+    double *Kp = NULL, *Mp = NULL;
+    int maps[6 * GM_MP_MAXN];
+    int np = gm_mp_couple(lv, sc, is, &Kp, &Mp, maps), n = lv->n, ns = sc->n;
+    if (np < 0)
+        return gm_err_set(e, GMSS_E_NOMEM, "multi-point physical model: no "
+                          "memory");
+    double *lp = malloc(sizeof(double) * np);
+    double *pp = malloc(sizeof(double) * (size_t)np * np);
+    double *usc = calloc((size_t)ns * nt, sizeof *usc);
+    double *f = malloc(sizeof(double) * np), *fm = malloc(sizeof(double) * nt),
+           *am = malloc(sizeof(double) * nt);
+    double *W = malloc(sizeof(double) * 6 * (size_t)ns),
+           *T = malloc(sizeof(double) * 6 * (size_t)ns);
+    int rc = 0;
+    if (!lp || !pp || !usc || !f || !fm || !am || !W || !T) {
+        rc = gm_err_set(e, GMSS_E_NOMEM, "multi-point physical model: no "
+                        "memory");
+        goto out;
+    }
+    rc = stick_eigen(np, Kp, Mp, lp, pp, e);
+    /* every mode of the undamped coupled model, exact for the piecewise
+       linear base force; the spacecraft DOFs' accelerations */
+    for (int m = 0; !rc && m < np; m++) {
+        double w = sqrt(fmax(lp[m], 0));
+        if (w < GM_RECOVER_RIGID_OMEGA)
+            w = 0;
+        for (int k = 0; k < nt; k++) {
+            gm_mp_base_force(k * dt, np, f);
+            double s = 0;
+            for (int j = 0; j < n; j++)
+                s += pp[j + (size_t)np * m] * f[j];
+            fm[k] = s;
+        }
+        rc = recover_sdof_ramp(w, 0, dt, nt, fm, 0, 0, NULL, NULL, am, e);
+        for (int k = 0; !rc && k < nt; k++)
+            for (int d = 0; d < ns; d++)
+                usc[d + (size_t)ns * k] += pp[maps[d] + (size_t)np * m] * am[k];
+    }
+    /* the resultant = the spacecraft's momentum rate T^T M u'' about the
+       reference node (T the rigid-body map of every spacecraft DOF) */
+    static const int32_t all6[6] = {1, 2, 3, 4, 5, 6};
+    for (int d = 0; !rc && d < ns; d++) {
+        double G[36];
+        rc = scm_rigid_point(sc->xyz[d / 6], sc->xyz[ref_node], 6, all6, G, e);
+        for (int j = 0; j < 6; j++)
+            T[d + (size_t)ns * j] = G[(d % 6) * 6 + j];
+    }
+    for (int j = 0; !rc && j < 6; j++)
+        for (int d = 0; d < ns; d++) {
+            double v = 0;
+            for (int d2 = 0; d2 < ns; d2++)
+                v += T[d2 + (size_t)ns * j] * sc->M[d2 + (size_t)ns * d];
+            W[j + 6 * (size_t)d] = v;
+        }
+    for (int j = 0; j < 6; j++)
+        pr[j] = 0;
+    for (int k = 0; !rc && k < nt; k++)
+        for (int j = 0; j < 6; j++) {
+            double v = 0;
+            for (int d = 0; d < ns; d++)
+                v += W[j + 6 * (size_t)d] * usc[d + (size_t)ns * k];
+            pr[j] = fmax(pr[j], fabs(v));
+        }
+out:
+    free(Kp);
+    free(Mp);
+    free(lp);
+    free(pp);
+    free(usc);
+    free(f);
+    free(fm);
+    free(am);
+    free(W);
+    free(T);
+    return rc;
 }

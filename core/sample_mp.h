@@ -92,5 +92,14 @@ void gm_mp_boundary_stiffness(const gm_mp_frame *sc, const gm_mp_iset *is,
  * beyond): a thrust ramp on T3 of the 4 base nodes and a lateral Gaussian
  * gust on T1/T2 of base node 0 (N). */
 void gm_mp_base_force(double t, int n, double *f);
+/* The physical reference of the multi-point sample: LV + spacecraft
+ * coupled in physical DOFs (gm_mp_couple), undamped, every mode, exact for
+ * gm_mp_base_force sampled at nt steps of dt (piecewise linear); pr[6] =
+ * the peaks over time of |T^T M_sc u''_sc|, the resultant interface force
+ * (T1..T3) and moment (R1..R3) the spacecraft takes, about spacecraft node
+ * ref_node (0 = grid G1).  0, GMSS_E_NOMEM or GMSS_E_NUMERIC. */
+int gm_mp_physical_resultant(const gm_mp_frame *lv, const gm_mp_frame *sc,
+                             const gm_mp_iset *is, int nt, double dt,
+                             int ref_node, double pr[6], gm_err *e);
 
 #endif

@@ -25,6 +25,11 @@
 #include "sample_ini.h"
 #include "sample_seed_ini.h"
 #include "sample_write.h"
+#include "sample_mp_write.h"
+
+/* GMSS_PARAM_SAMPLE_VARIANT 8: the 4-grid multi-point problem
+ * (io/sample_mp_write), after core/sample's variants. */
+#define GMSS_SAMPLE_MULTIPOINT GM_SAMPLE_NVARIANT
 #include "srs.h"
 #include "stages.h"
 
@@ -195,7 +200,7 @@ static const param_spec params_[] = {
     {GMSS_PARAM_VERIFY, "GMSS_PARAM_VERIFY", 0, 1},
     {GMSS_PARAM_RUN_STOP, "GMSS_PARAM_RUN_STOP", 0, 3},
     {GMSS_PARAM_SAMPLE_VARIANT, "GMSS_PARAM_SAMPLE_VARIANT", 0,
-     GM_SAMPLE_NVARIANT - 1},
+     GMSS_SAMPLE_MULTIPOINT},
     {GMSS_PARAM_READ_SUBCASE, "GMSS_PARAM_READ_SUBCASE", 0, INT32_MAX},
     {GMSS_PARAM_READ_SHAPES, "GMSS_PARAM_READ_SHAPES", 0, 1},
     {GMSS_PARAM_READ_ELEMENTS, "GMSS_PARAM_READ_ELEMENTS", 0, 1},
@@ -1232,6 +1237,16 @@ static gmss_status sample_write_impl(gmss_session *s, const char *dir)
         return fail(GMSS_E_ARG, "gmss_sample_write: NULL argument");
     if (s->progress_fn && s->progress_fn(s->progress_user, "sample", 0.0))
         return fail(GMSS_E_CANCELLED, "sample writing cancelled by the host");
+    if (s->sample_variant == GMSS_SAMPLE_MULTIPOINT) { /* issue 17 */
+        gm_err me;
+        gm_err_clear(&me);
+        if (gm_mp_demo_write(dir, &me))
+            return fail_err(&me);
+        gm_log ml = session_log(s);
+        gm_logf(&ml, GMSS_LOG_INFO, "sample problem (multipoint variant: "
+                "4-grid interface, n_i 24) written into %s", dir);
+        return GMSS_OK;
+    }
     gm_sample_opts o;
     sample_opts_default(&o);
     o.variant = (int)s->sample_variant;
@@ -1320,6 +1335,26 @@ GMSS_API gmss_status gmss_run_job(gmss_session *s, const char *job_path,
     return writing_end(s, prev, run_job_impl(s, job_path, summary_json));
 }
 
+/* The multi-point demo: its sample.ini is written with its files
+ * (io/sample_mp_write); verified without the default sample's reference
+ * files (the physical resultant peaks are a file for the analyst). */
+static gmss_status demo_mp(gmss_session *s, const char *dir,
+                           const char **summary_json)
+{
+    char path[4096];
+    int n = snprintf(path, sizeof path, "%s/sample.ini", dir);
+    if (n < 0 || (size_t)n >= sizeof path)
+        return fail(GMSS_E_ARG, "gmss_demo: directory name too long");
+    gm_err e;
+    gm_err_clear(&e);
+    gm_job job;
+    if (job_load(path, &job, &e))
+        return fail_err(&e);
+    gmss_status st = session_run(s, &job, NULL, 1, GM_RUN_ALL, summary_json);
+    job_free(&job);
+    return st;
+}
+
 static gmss_status demo_impl(gmss_session *s, const char *dir,
                              const char **summary_json)
 {
@@ -1330,6 +1365,8 @@ static gmss_status demo_impl(gmss_session *s, const char *dir,
     gmss_status st = gmss_sample_write(s, dir);
     if (st)
         return st;
+    if (s->sample_variant == GMSS_SAMPLE_MULTIPOINT)
+        return demo_mp(s, dir, summary_json);
     /* the job file of the sample (samples/sample.ini, built in) */
     char path[4096];
     int n = snprintf(path, sizeof path, "%s/sample.ini", dir);

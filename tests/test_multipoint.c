@@ -38,6 +38,7 @@
 #include "bound.h"
 #include "recover.h"
 #include "sample_mp.h"
+#include "sample_mp_write.h"
 #include "stick.h"
 #include "transient.h"
 
@@ -692,120 +693,34 @@ static void dof_name(const iset *is, int a, char *b, size_t cap)
     snprintf(b, cap, "%d_%s", 101 + is->sc_dof[a] / 6, cnm[is->sc_dof[a] % 6]);
 }
 
-/* A CSV table: ncol named columns, nrow rows (row-major data). */
+/* The fixture's writers: io/sample_mp_write (shared with gmss demo
+ * --variant multipoint). */
 static int put_table(const char *dir, const char *name, int ncol, int nrow,
                      char (*names)[GM_NAME_MAX], const double *data)
 {
-    gm_table t;
-    memset(&t, 0, sizeof t);
-    t.ncol = ncol;
-    t.nrow = nrow;
-    t.colname = calloc((size_t)ncol, sizeof *t.colname);
-    t.data = malloc(sizeof(double) * (size_t)ncol * nrow);
-    for (int j = 0; j < ncol; j++)
-        snprintf(t.colname[j], sizeof t.colname[j], "%s", names[j]);
-    memcpy(t.data, data, sizeof(double) * (size_t)ncol * nrow);
-    char path[512];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
     gm_err e = {0};
-    int rc = csv_write_table(&t, path, "gmss test_multipoint job fixture", &e);
+    int rc = gm_mp_write_table(dir, name, ncol, nrow, names, data, &e);
     if (rc)
         printf("# %s: %s\n", name, e.msg);
-    gm_table_free(&t);
     return rc;
 }
 
-/* An n_i x n_i interface matrix with columns GRID_COMP. */
-static int put_iface(const char *dir, const char *name, const iset *is,
-                     const double *A)
-{
-    int ni = is->ni;
-    char (*nm)[GM_NAME_MAX] = calloc((size_t)ni, sizeof *nm);
-    double *d = malloc(sizeof(double) * (size_t)ni * ni);
-    for (int a = 0; a < ni; a++) {
-        dof_name(is, a, nm[a], sizeof nm[a]);
-        for (int b = 0; b < ni; b++)
-            d[(size_t)a * ni + b] = A[a + (size_t)ni * b];
-    }
-    int rc = put_table(dir, name, ni, ni, nm, d);
-    free(nm);
-    free(d);
-    return rc;
-}
-
-/* A mode set: nmode modes of eigenvalues lam, npoint grids ids[], shapes
- * sh[(k npoint + p) 6 + q], unit modal mass, as MSC HDF5 (doubles: a
- * punch file's 11 digits were measured to move the recovered interface
- * shapes by 8e-5 through the near-repeated pairs of this model). */
 static int put_modes(const char *dir, const char *name, int nmode,
                      const double *lam, int npoint, const int *ids,
-                     const double *sh, const char *label, const frame *geo)
+                     const double *sh, const frame *geo)
 {
-    gm_modeset m;
-    memset(&m, 0, sizeof m);
-    m.subcase = 1;
-    snprintf(m.title, sizeof m.title, "GMSS MULTI-POINT FIXTURE");
-    m.nmode = nmode;
-    m.mode = calloc((size_t)nmode, sizeof *m.mode);
-    m.npoint = npoint;
-    m.point = calloc((size_t)npoint, sizeof *m.point);
-    m.shape = malloc(sizeof(double) * (size_t)nmode * npoint * 6);
-    for (int k = 0; k < nmode; k++) {
-        double w = sqrt(fabs(lam[k])); /* as NASTRAN: sqrt |lambda| */
-        m.mode[k] = (gm_mode){k + 1, k + 1, lam[k], w, w / (2 * PI), 1.0,
-                              lam[k]};
-    }
-    for (int p = 0; p < npoint; p++)
-        m.point[p] = (gm_point){ids[p], GM_POINT_GRID, 0};
-    memcpy(m.shape, sh, sizeof(double) * (size_t)nmode * npoint * 6);
-    (void)label;
-    gm_h5_write_opts o;
-    h5msc_write_opts_default(&o);
-    o.force = 1;
-    char path[512];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
     gm_err e = {0};
-    /* issue 17: the grid geometry (HDF5 INPUT/NODE/GRID, basic system)
-       when geo is given: node p of geo is point p */
-    gm_grid g[GM_MP_MAXN];
-    for (int p = 0; geo && p < npoint; p++) {
-        g[p] = (gm_grid){ids[p], 0, 0, 0, {0, 0, 0}};
-        memcpy(g[p].x, geo->xyz[p], sizeof g[p].x);
-    }
-    int rc = h5msc_write_modesets(path, &m, 1, geo ? g : NULL,
-                                  geo ? npoint : 0, &o, &e);
+    int rc = gm_mp_write_modes(dir, name, nmode, lam, npoint, ids, sh, geo,
+                               &e);
     if (rc)
         printf("# %s: %s\n", name, e.msg);
-    free(m.mode);
-    free(m.point);
-    free(m.shape);
-    return rc;
-}
-
-/* Histories: time + one column per composite mode, nt rows. */
-static int put_hist(const char *dir, const char *name, int C, int nt,
-                    double dt, const double *x /* C x nt */)
-{
-    char (*nm)[GM_NAME_MAX] = calloc((size_t)C + 1, sizeof *nm);
-    double *d = malloc(sizeof(double) * (size_t)(C + 1) * nt);
-    snprintf(nm[0], sizeof nm[0], "time");
-    for (int c = 0; c < C; c++)
-        snprintf(nm[c + 1], sizeof nm[c + 1], "mode_%d", c + 1);
-    for (int k = 0; k < nt; k++) {
-        d[(size_t)k * (C + 1)] = k * dt;
-        for (int c = 0; c < C; c++)
-            d[(size_t)k * (C + 1) + c + 1] = x[c + (size_t)C * k];
-    }
-    int rc = put_table(dir, name, C + 1, nt, nm, d);
-    free(nm);
-    free(d);
     return rc;
 }
 
 /* Job fixture: time steps and step of the event (the core checks' base
  * force; 0.12 s holds the thrust ramp and the gust). */
-#define MP_JOB_NT 1200
-#define MP_JOB_DT 1e-4
+#define MP_JOB_NT GM_MP_JOB_NT
+#define MP_JOB_DT GM_MP_JOB_DT
 /* "No damping" of job A: lv_damping must be in (0, 1) (the pair bounds
  * divide by it); 1e-9 moves a peak by ~xi omega t <= 1e-9 x 2e3 x 0.12 =
  * 2.4e-7 of itself, below MP_TRAN_RTOL. */
@@ -848,39 +763,18 @@ static int write_job(const char *dir, const char *name, const char *grids,
                      double zeta_lv,
                      const char *sc_table, const char *bounds)
 {
-    char path[512];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    FILE *f = fopen(path, "w");
-    if (!f)
-        return -1;
-    fprintf(f,
-            "[job]\ntitle = gmss multi-point fixture (4 grids)\n"
-            "[inputs]\n"
-            "composite_modes = composite.h5\n"
-            "composite_table = composite.csv\n"
-            "interface_grids = %s\n"
-            "dummy_modes = dummy_modes.csv\n"
-            "dummy_rigid_mass = dummy_mass.csv\n"
-            "dummy_boundary_stiffness = dummy_kbb.csv\n"
-            "spacecraft_modes = sc.h5\n"
-            "spacecraft_table = %s\n"
-            "spacecraft_rigid_mass = sc_mass.csv\n"
-            "spacecraft_boundary_stiffness = sc_kbb.csv\n"
-            "[event base]\n"
-            "qddot = ev_qdd.csv\nqdot = ev_qd.csv\nq = ev_q.csv\n"
-            "[recovery]\nlv_damping = %.17g\n"
-            /* the massive-mode floor off: check_job_b compares the job
-               with a core chain of bound_run without it (the floor's
-               coupled transient is verify's, checked against the
-               physical integration above) */
-            "[bounds]\nmassive_floor = off\n%s"
-            "[outputs]\nbasename = %.*s\nop2 = no\nhdf5 = yes\nhtml = yes\n"
-            "force = yes\n",
-            grids, sc_table, zeta_lv, bounds, (int)(strlen(name) - 4), name);
-    return fclose(f);
+    /* the massive-mode floor off: check_job_b compares the job with a core
+       chain of bound_run without it (the floor's coupled transient is
+       verify's, checked against the physical integration above) */
+    char b[512];
+    snprintf(b, sizeof b, "massive_floor = off\n%s", bounds);
+    gm_err e = {0};
+    int rc = gm_mp_job_write(dir, name, grids, zeta_lv, sc_table, b, &e);
+    if (rc)
+        printf("# %s: %s\n", name, e.msg);
+    return rc;
 }
 
-/* The recovered-modes CSV of a job: L rows, freq_hz and psi_GRID_COMP. */
 static int read_recovered(const char *path, const iset *is, int L,
                           double *fhz, double *psi)
 {
@@ -1507,8 +1401,7 @@ static void check_job_trunc(const char *exe, const char *dir, const iset *is,
         row[4 * k + 2] = 0;
         row[4 * k + 3] = 1;
     }
-    int rc = put_modes(dir, "sc_t.h5", St, cs->lambda, 9, ids, sh,
-                       "TRUNCATED", sc) ||
+    int rc = put_modes(dir, "sc_t.h5", St, cs->lambda, 9, ids, sh, sc) ||
              put_table(dir, "sc_t.csv", 4, St, nm, row) ||
              text_variant(dir, "job_c.ini", "km_t4.ini", "sc.h5", "sc_t.h5") ||
              text_variant(dir, "km_t4.ini", "km_t5.ini", "sc_a.csv",
@@ -2224,150 +2117,23 @@ static void check_job(const int comps[4], int with_errors)
         printf("# GMSS_EXE not set: the multi-point job checks skipped\n");
         return;
     }
-    iset is = {.name = "job", .comps = {comps[0], comps[1], comps[2],
-                                        comps[3]}};
-    iset_fill(&is);
     char grids[128];
-    size_t gl = 0;
-    for (int g = 0; g < 4; g++) {
-        gl += (size_t)snprintf(grids + gl, sizeof grids - gl, "%s%d:",
-                               g ? ", " : "", 101 + g);
-        for (int q = 0; q < 6; q++)
-            if (comps[g] & (1 << q))
-                gl += (size_t)snprintf(grids + gl, sizeof grids - gl, "%d",
-                                       q + 1);
-    }
-    printf("# multi-point job: interface_grids = %s (n_i %d)\n", grids,
-           is.ni);
-    int ni = is.ni, nt = MP_JOB_NT;
-    double dt = MP_JOB_DT;
-    frame lv, dum, sc;
-    build_lv(&lv);
-    build_sc(&dum, GM_MP_DUMMY_KS, GM_MP_DUMMY_MS, GM_MP_DUMMY_MT);
-    build_sc(&sc, GM_MP_SC_KS, GM_MP_SC_MS, GM_MP_SC_MT);
-    gm_cantilever cd = {0}, cs = {0};
-    gm_err e = {0};
-    double Kbbd[24 * 24], Kbbs[24 * 24];
+    gm_mp_grids_string(comps, grids, sizeof grids);
     char dir[] = "/tmp/gmss_mp_XXXXXX";
-    double *Kc = NULL, *Mc = NULL;
-    int mapd[54];
-    if (cantilever(&dum, &is, &cd) || cantilever(&sc, &is, &cs) ||
-        !mkdtemp(dir)) {
-        CHECK(0, "job fixture: cantilevered dummy and spacecraft, directory");
-        goto out0;
+    if (!mkdtemp(dir)) {
+        CHECK(0, "job fixture: directory");
+        return;
     }
-    boundary_stiffness(&dum, &is, &cd, Kbbd);
-    boundary_stiffness(&sc, &is, &cs, Kbbs);
-    int C = couple(&lv, &dum, &is, &Kc, &Mc, mapd), S = cs.nmode,
-        Sd = cd.nmode, n = lv.n;
-    double *lam_c = malloc(sizeof(double) * C);
-    double *phi_c = malloc(sizeof(double) * (size_t)C * C);
-    double *omega_c = malloc(sizeof(double) * C);
-    double *phi_ic = malloc(sizeof(double) * (size_t)ni * C);
-    double *sh = calloc((size_t)(C > S ? C : S) * 9 * 6, sizeof *sh);
-    double *F_c = malloc(sizeof(double) * (size_t)C * nt);
-    double *q = malloc(sizeof(double) * (size_t)C * nt);
-    double *qd = malloc(sizeof(double) * (size_t)C * nt);
-    double *qdd = malloc(sizeof(double) * (size_t)C * nt);
-    double *f = malloc(sizeof(double) * C);
-    double *x = malloc(sizeof(double) * nt), *v = malloc(sizeof(double) * nt),
-           *acc = malloc(sizeof(double) * nt), *fm = malloc(sizeof(double) * nt);
-    int rc = eigen(C, Kc, Mc, lam_c, phi_c);
-    /* composite modes at the 4 grids, all 6 components */
-    static const int gid[4] = {101, 102, 103, 104};
-    for (int k = 0; !rc && k < C; k++) {
-        double w = sqrt(fmax(lam_c[k], 0));
-        omega_c[k] = w < GM_RECOVER_RIGID_OMEGA ? 0 : w;
-        for (int g = 0; g < 4; g++)
-            for (int c = 0; c < 6; c++)
-                sh[((size_t)k * 4 + g) * 6 + c] =
-                    phi_c[6 * LV_TOP(g) + c + (size_t)C * k];
-        for (int a = 0; a < ni; a++)
-            phi_ic[a + (size_t)ni * k] = phi_c[is.lv_dof[a] + (size_t)C * k];
-    }
-    if (!rc)
-        rc = put_modes(dir, "composite.h5", C, lam_c, 4, gid, sh,
-                       "COMPOSITE LV + DUMMY FREE-FREE", NULL);
-    char (*nm)[GM_NAME_MAX] = calloc((size_t)ni + 5, sizeof *nm);
-    double *row = calloc((size_t)(ni + 5) * (C > S ? C : S) + 1, sizeof *row);
-    if (!rc) { /* composite table */
-        snprintf(nm[0], sizeof nm[0], "mode");
-        snprintf(nm[1], sizeof nm[1], "genmass");
-        snprintf(nm[2], sizeof nm[2], "eigenvalue");
-        snprintf(nm[3], sizeof nm[3], "zeta");
-        for (int k = 0; k < C; k++) {
-            double *r = row + (size_t)4 * k;
-            r[0] = k + 1, r[1] = 1, r[2] = lam_c[k], r[3] = 0;
-        }
-        rc = put_table(dir, "composite.csv", 4, C, nm, row);
-    }
-    /* modal tables: mode, freq_hz, zeta, genmass, m_GRID_COMP */
-    for (int pass = 0; !rc && pass < 3; pass++) {
-        int N = pass == 0 ? Sd : S;
-        const double *lam = pass == 0 ? cd.lambda : cs.lambda;
-        const double *m = pass == 0 ? cd.m_di : cs.m_di;
-        double z = pass == 2 ? MP_ZETA : 0;
-        snprintf(nm[0], sizeof nm[0], "mode");
-        snprintf(nm[1], sizeof nm[1], "freq_hz");
-        snprintf(nm[2], sizeof nm[2], "zeta");
-        snprintf(nm[3], sizeof nm[3], "genmass");
-        for (int a = 0; a < ni; a++) {
-            char dn[32];
-            dof_name(&is, a, dn, sizeof dn);
-            snprintf(nm[4 + a], sizeof nm[4 + a], "m_%s", dn);
-        }
-        for (int k = 0; k < N; k++) {
-            double *r = row + (size_t)(4 + ni) * k;
-            r[0] = k + 1, r[1] = sqrt(lam[k]) / (2 * PI), r[2] = z, r[3] = 1;
-            for (int a = 0; a < ni; a++)
-                r[4 + a] = m[k + (size_t)N * a];
-        }
-        static const char *const tn[3] = {"dummy_modes.csv", "sc_a.csv",
-                                          "sc_b.csv"};
-        rc = put_table(dir, tn[pass], 4 + ni, N, nm, row);
-    }
-    if (!rc)
-        rc = put_iface(dir, "dummy_mass.csv", &is, cd.M_ii) ||
-             put_iface(dir, "dummy_kbb.csv", &is, Kbbd) ||
-             put_iface(dir, "sc_mass.csv", &is, cs.M_ii) ||
-             put_iface(dir, "sc_kbb.csv", &is, Kbbs);
-    if (!rc) { /* the spacecraft's cantilevered modes at its 9 nodes */
-        int ids[9];
-        for (int p = 0; p < 9; p++)
-            ids[p] = sc_node_id(p);
-        memset(sh, 0, sizeof(double) * (size_t)S * 9 * 6);
-        for (int k = 0; k < S; k++)
-            for (int o = 0; o < cs.no; o++)
-                sh[(size_t)k * 54 + cs.idof_o[o]] =
-                    cs.phi[o + (size_t)cs.no * k];
-        rc = put_modes(dir, "sc.h5", S, cs.lambda, 9, ids, sh,
-                       "NEW SPACECRAFT CANTILEVERED AT 4 GRIDS", &sc);
-    }
-    /* the event: the composite's exact undamped modal response to the
-       base force (piecewise linear between samples), q, qd, qdd */
-    for (int k = 0; !rc && k < nt; k++) {
-        gm_mp_base_force(k * dt, n, f);
-        for (int c = 0; c < C; c++) {
-            double s = 0;
-            for (int j = 0; j < n; j++)
-                s += phi_c[j + (size_t)C * c] * f[j];
-            F_c[c + (size_t)C * k] = s; /* [C-1] */
-        }
-    }
-    for (int c = 0; !rc && c < C; c++) {
-        for (int k = 0; k < nt; k++)
-            fm[k] = F_c[c + (size_t)C * k];
-        rc = recover_sdof_ramp(omega_c[c], 0, dt, nt, fm, 0, 0, x, v, acc, &e);
-        for (int k = 0; k < nt; k++) {
-            q[c + (size_t)C * k] = x[k];
-            qd[c + (size_t)C * k] = v[k];
-            qdd[c + (size_t)C * k] = acc[k];
-        }
-    }
-    if (!rc)
-        rc = put_hist(dir, "ev_qdd.csv", C, nt, dt, qdd) ||
-             put_hist(dir, "ev_qd.csv", C, nt, dt, qd) ||
-             put_hist(dir, "ev_q.csv", C, nt, dt, q);
+    /* the model's files: io/sample_mp_write (as gmss demo --variant
+       multipoint writes them) */
+    gm_mp_fixture fx;
+    gm_err e = {0};
+    int rc = gm_mp_fixture_write(dir, comps, &fx, &e);
+    if (rc)
+        printf("# fixture: %s\n", e.msg);
+    iset *is = &fx.is;
+    printf("# multi-point job: interface_grids = %s (n_i %d)\n", grids,
+           is->ni);
     static const char bounds_b[] = "form = paper,srs-coupled\n"
                                    "combine_lv = rss,abs\n"
                                    "combine_sc = rss,abs\n"
@@ -2381,19 +2147,20 @@ static void check_job(const int comps[4], int with_errors)
              write_job(dir, "job_b.ini", grids, MP_ZETA, "sc_b.csv",
                        bounds_b);
     CHECK(rc == 0, "job fixture written to %s (C %d composite, Sd %d dummy, "
-          "S %d spacecraft modes, n_i %d at 4 grids, %d samples)", dir, C, Sd,
-          S, ni, nt);
+          "S %d spacecraft modes, n_i %d at 4 grids, %d samples)", dir, fx.C,
+          fx.cd.nmode, fx.cs.nmode, is->ni, fx.nt);
     if (rc)
-        goto out1;
-    check_job_a(exe, dir, &is, &lv, &sc, &cs, Kbbs, nt, dt);
-    check_job_b(exe, dir, &is, C, phi_ic, omega_c, &cd, &cs, Kbbd, Kbbs, nt,
-                dt, F_c);
-    check_job_km(exe, dir, &is, &lv, &sc, &cs, nt, dt);
+        goto out;
+    check_job_a(exe, dir, is, &fx.lv, &fx.sc, &fx.cs, fx.Kbbs, fx.nt, fx.dt);
+    check_job_b(exe, dir, is, fx.C, fx.phi_ic, fx.omega_c, &fx.cd, &fx.cs,
+                fx.Kbbd, fx.Kbbs, fx.nt, fx.dt, fx.F_c);
+    check_job_km(exe, dir, is, &fx.lv, &fx.sc, &fx.cs, fx.nt, fx.dt);
     if (with_errors) { /* the messages name the mixed set's DOFs */
         check_job_errors(exe, dir);
-        check_job_m0(exe, dir, &is, &lv, &cs); /* after: bad_mass.csv */
+        check_job_m0(exe, dir, is, &fx.lv, &fx.cs); /* after: bad_mass.csv */
         check_job_outputs(exe, dir);
     }
+out:
     if (!getenv("GMSS_MP_KEEP")) {
         char cmd[600];
         snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
@@ -2402,31 +2169,84 @@ static void check_job(const int comps[4], int with_errors)
     } else {
         printf("# job fixture kept in %s (GMSS_MP_KEEP)\n", dir);
     }
-out1:
-    free(nm);
-    free(row);
-    free(lam_c);
-    free(phi_c);
-    free(omega_c);
-    free(phi_ic);
-    free(sh);
-    free(F_c);
-    free(q);
-    free(qd);
-    free(qdd);
-    free(f);
-    free(x);
-    free(v);
-    free(acc);
-    free(fm);
-out0:
-    free(Kc);
-    free(Mc);
-    cantilever_free(&cd);
-    cantilever_free(&cs);
-    frame_free(&lv);
-    frame_free(&dum);
-    frame_free(&sc);
+    gm_mp_fixture_free(&fx);
+}
+
+/* Issue 17: gmss demo --variant multipoint writes the 4 x 123456 problem
+ * of check_job (io/sample_mp_write) with 2 % damping and ABS / ABS rules,
+ * and runs it.  Its resultant interface force and moment bounds about G1
+ * must be >= this test's own physical integration of the undamped LV +
+ * spacecraft (mp_phys_res, check_job_a of the 4 x 123456 set: damping only
+ * lowers the peaks of this 0.12 s event, so the undamped peaks are the
+ * harder reference), and its reference file must hold those peaks. */
+#define MP_DEMO_REF_RTOL 1e-9 /* the file's %.17g against the same sum */
+static void check_demo(const char *exe)
+{
+    char dir[] = "/tmp/gmss_mpdemo_XXXXXX";
+    if (!mkdtemp(dir)) {
+        CHECK(0, "demo: directory");
+        return;
+    }
+    char args[600], path[700], line[1024], *fl[20];
+    snprintf(args, sizeof args, "demo --variant multipoint '%s' --json", dir);
+    char *js = NULL;
+    int rc = gmss_json(exe, args, &js);
+    CHECK(rc == 0 && strstr(js, "\"verify\""), "demo --variant multipoint "
+          "exits %d with a verify summary", rc);
+    free(js);
+    /* the resultant bounds about G1 (101) against the physical peaks */
+    snprintf(path, sizeof path, "%s/sample_base_verify.csv", dir);
+    FILE *f = fopen(path, "r");
+    double rmin = 1e300, xmin = 1e300;
+    int nrow = 0, seen = 0;
+    while (f && fgets(line, sizeof line, f)) {
+        if (csv_fields(line, fl, 20) < 15 ||
+            strcmp(fl[7], "interface_force") != 0 || atoi(fl[9]) != 101)
+            continue;
+        for (int c = 0; c < 6; c++)
+            if (!strcmp(fl[11], cnm[c]) && mp_phys_res[c] > 0) {
+                double bd = strtod(fl[12], NULL), ex = strtod(fl[13], NULL);
+                rmin = fmin(rmin, bd / mp_phys_res[c]);
+                xmin = fmin(xmin, bd / ex);
+                seen |= 1 << c;
+                nrow++;
+            }
+    }
+    if (f)
+        fclose(f);
+    CHECK(nrow >= 6 && seen == 63 && rmin >= 1, "demo: the resultant "
+          "interface force and moment bounds about G1 (%d rows of %s, all "
+          "6 components) >= the physical undamped peaks: min bound / "
+          "physical %.4g (bound / the demo's exact coupled peak: min %.4g)",
+          nrow, path, rmin, xmin);
+    /* the physical reference the demo writes for the analyst */
+    snprintf(path, sizeof path, "%s/ref_physical_resultant.csv", dir);
+    f = fopen(path, "r");
+    double err = 0;
+    int nref = 0;
+    while (f && fgets(line, sizeof line, f)) {
+        if (line[0] == '#' || csv_fields(line, fl, 20) < 3)
+            continue;
+        int c = atoi(fl[1]) - 1;
+        if (atoi(fl[0]) != 101 || c < 0 || c > 5)
+            continue;
+        err = fmax(err, fabs(strtod(fl[2], NULL) - mp_phys_res[c]) /
+                            mp_phys_res[c]);
+        nref++;
+    }
+    if (f)
+        fclose(f);
+    CHECK(nref == 6 && err <= MP_DEMO_REF_RTOL, "demo: %s holds the 6 "
+          "physical resultant peaks about G1 of this test to %.2e (<= %.0e)",
+          path, err, MP_DEMO_REF_RTOL);
+    if (!getenv("GMSS_MP_KEEP")) {
+        char cmd[600];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+        if (system(cmd) != 0)
+            printf("# could not remove %s\n", dir);
+    } else {
+        printf("# demo kept in %s (GMSS_MP_KEEP)\n", dir);
+    }
 }
 
 int main(void)
@@ -2449,7 +2269,10 @@ int main(void)
         static const int mixed_c[4] = {63, 7, 7, 7}, full_c[4] = {63, 63, 63,
                                                                     63};
         check_job(mixed_c, 1);
-        check_job(full_c, 0);
+        check_job(full_c, 0); /* sets mp_phys_res: the 4 x 123456 set */
+        const char *exe = getenv("GMSS_EXE");
+        if (exe && *exe)
+            check_demo(exe);
     }
     return check_done();
 }

@@ -1431,7 +1431,8 @@ static int cmd_demo(int argc, char **argv)
         case OPT_VARIANT: {
             static const char *const vn[] = {"default", "heavy", "tuned",
                                              "cutoff", "offset", "inertia",
-                                             "resonant", "truncated"};
+                                             "resonant", "truncated",
+                                             "multipoint"};
             variant = -1;
             for (int k = 0; k < (int)(sizeof vn / sizeof vn[0]); k++)
                 if (strcmp(optarg, vn[k]) == 0)
@@ -1439,7 +1440,8 @@ static int cmd_demo(int argc, char **argv)
             if (variant < 0)
                 return usage_error("demo", "--variant '%s': use default, "
                                    "heavy, tuned, cutoff, offset, inertia, "
-                                   "resonant or truncated", optarg);
+                                   "resonant, truncated or multipoint",
+                                   optarg);
             break;
         }
         default: {
@@ -1606,7 +1608,7 @@ static const command commands_[] = {
      "when it succeeded with warnings.\n",
      cmd_verify},
     {"demo", "gmss demo [DIR] [--variant default|heavy|tuned|cutoff|offset|"
-             "inertia|resonant|truncated] [--json] [--verbose] [--quiet] [--strict]",
+             "inertia|resonant|truncated|multipoint] [--json] [--verbose] [--quiet] [--strict]",
      "Write the built-in sample problem (a launch vehicle stick model with a\n"
      "dummy and a new spacecraft, generated from physics) and its job file\n"
      "into DIR (default ./gmss-demo, created if absent), then run the job:\n"
@@ -1621,7 +1623,10 @@ static const command commands_[] = {
      "starts from the steady-thrust equilibrium, not at rest; --variant\n"
      "truncated: only the lowest 20 % of the new spacecraft's modes are\n"
      "delivered (its rigid mass and LTM run complete: truncation\n"
-     "corrections, doc/bounds.md).\n",
+     "corrections, doc/bounds.md); --variant multipoint: a 3-D frame LV and\n"
+     "spacecraft joined at 4 interface grids (interface_grids, n_i 24),\n"
+     "with the physical model's resultant interface force peaks in\n"
+     "ref_physical_resultant.csv (doc/sample.md).\n",
      cmd_demo},
     {"help", "gmss help [COMMAND]", "Show the commands, or one command's help.\n",
      cmd_help},
