@@ -185,7 +185,10 @@ typedef enum gmss_param {
         nearest the default event's oscillations), sustained; 7 =
         "truncated": the default problem with only the lowest 20 % of the
         new spacecraft's modes written (modes files and table; its LTM run
-        and the references stay those of the full spacecraft). */
+        and the references stay those of the full spacecraft); 8 =
+        "multipoint": a separate 4-grid multi-point problem (issue 17,
+        doc/sample.md "Multi-point demo"): its files, its sample.ini and
+        ref_physical_resultant.csv. */
     GMSS_PARAM_SAMPLE_VARIANT = 5,
 
     /** Reading: only this subcase (0 = all, the default). */
