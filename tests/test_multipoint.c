@@ -2219,6 +2219,64 @@ static void check_demo(const char *exe)
           "6 components) >= the physical undamped peaks: min bound / "
           "physical %.4g (bound / the demo's exact coupled peak: min %.4g)",
           nrow, path, rmin, xmin);
+    /* the demo's problem is the physical one: its recovered LV + M0 + K0
+       frequencies = the direct eigen-solution of the LV frame with the
+       spacecraft's M_ii and K_bb on the 24 interface DOFs (as job A) */
+    {
+        iset is = {.name = "demo", .comps = {63, 63, 63, 63}};
+        iset_fill(&is);
+        frame lv, sc;
+        build_lv(&lv);
+        build_sc(&sc, GM_MP_SC_KS, GM_MP_SC_MS, GM_MP_SC_MT);
+        gm_cantilever cs = {0};
+        int n = lv.n, ni = is.ni;
+        double *Kbb = malloc(sizeof(double) * ni * ni);
+        double *M = malloc(sizeof(double) * (size_t)n * n);
+        double *K = malloc(sizeof(double) * (size_t)n * n);
+        double *lam = malloc(sizeof(double) * n);
+        double *phi = malloc(sizeof(double) * (size_t)n * n);
+        double *fhz = malloc(sizeof(double) * n);
+        double *psi = malloc(sizeof(double) * (size_t)ni * n);
+        snprintf(path, sizeof path, "%s/sample_recovered_modes.csv", dir);
+        int ok = cantilever(&sc, &is, &cs) == 0 &&
+                 read_recovered(path, &is, n, fhz, psi) == 0;
+        double fe = 0;
+        int nel = 0;
+        if (ok) {
+            gm_mp_boundary_stiffness(&sc, &is, &cs, Kbb);
+            memcpy(M, lv.M, sizeof(double) * (size_t)n * n);
+            memcpy(K, lv.K, sizeof(double) * (size_t)n * n);
+            for (int b = 0; b < ni; b++)
+                for (int a = 0; a < ni; a++) {
+                    M[is.lv_dof[a] + (size_t)n * is.lv_dof[b]] +=
+                        cs.M_ii[a + (size_t)ni * b];
+                    K[is.lv_dof[a] + (size_t)n * is.lv_dof[b]] +=
+                        Kbb[a + (size_t)ni * b];
+                }
+            ok = eigen(n, K, M, lam, phi) == 0;
+        }
+        for (int l = 0; ok && l < n; l++) {
+            double w = sqrt(fmax(lam[l], 0));
+            if (w < GM_RECOVER_RIGID_OMEGA)
+                continue;
+            fe = fmax(fe, fabs(2 * PI * fhz[l] - w) / w);
+            nel++;
+        }
+        CHECK(ok && nel == n - 6 && fe <= MP_FREQ_RTOL, "demo: its %d "
+              "elastic recovered LV + M0 + K0 frequencies (%s) = the direct "
+              "physical ones to %.2e (<= %.0e)", nel, path, fe,
+              MP_FREQ_RTOL);
+        free(Kbb);
+        free(M);
+        free(K);
+        free(lam);
+        free(phi);
+        free(fhz);
+        free(psi);
+        cantilever_free(&cs);
+        frame_free(&lv);
+        frame_free(&sc);
+    }
     /* the physical reference the demo writes for the analyst */
     snprintf(path, sizeof path, "%s/ref_physical_resultant.csv", dir);
     f = fopen(path, "r");
