@@ -373,10 +373,10 @@ int gm_mp_job_write(const char *dir, const char *name, const char *grids,
     int rc = path_of(path, sizeof path, dir, name, e);
     if (rc)
         return rc;
-    FILE *f = fopen(path, "w");
-    if (!f)
-        return gm_err_set(e, GMSS_E_IO, "%s: cannot write", path);
-    fprintf(f,
+    gm_textout w; /* atomic: <name>.part renamed when complete */
+    if ((rc = gm_textout_open(&w, path, e)))
+        return rc;
+    fprintf(w.fp,
             "[job]\ntitle = gmss multi-point sample (4 grids)\n"
             "[inputs]\n"
             "composite_modes = composite.h5\n"
@@ -396,9 +396,7 @@ int gm_mp_job_write(const char *dir, const char *name, const char *grids,
             "[outputs]\nbasename = %.*s\nop2 = no\nhdf5 = yes\nhtml = yes\n"
             "force = yes\n",
             grids, sc_table, zeta_lv, bounds, (int)(strlen(name) - 4), name);
-    if (fclose(f) != 0)
-        return gm_err_set(e, GMSS_E_IO, "%s: write failed", path);
-    return 0;
+    return gm_textout_commit(&w, e);
 }
 
 /* The demo's rules: ABS over LV and over spacecraft modes, the rules under
