@@ -37,7 +37,8 @@ logger = logging.getLogger("gmss")
 RUN_STOP = {"all": 0, "recovery": 1, "bounds": 2, "srs": 3}
 #: Values of GMSS_PARAM_SAMPLE_VARIANT by name (gmss demo --variant).
 SAMPLE_VARIANTS = {"default": 0, "heavy": 1, "tuned": 2, "cutoff": 3,
-                   "offset": 4, "inertia": 5, "resonant": 6}
+                   "offset": 4, "inertia": 5, "resonant": 6, "truncated": 7,
+                   "multipoint": 8}  # gmss.h GMSS_PARAM_SAMPLE_VARIANT
 
 
 class Session(_lib.Handle):
