@@ -21,6 +21,7 @@ import os
 import shutil
 import statistics
 import sys
+import subprocess
 import time
 
 import gmss
@@ -124,8 +125,12 @@ def main():
                 client.close()
                 for p in procs:         # the processes started above
                     p.terminate()
-                for p in procs:
-                    p.wait(timeout=60)
+                for p in procs:         # SIGTERM, then SIGKILL: a
+                    try:                # --no-nanny worker ignored SIGTERM
+                        p.wait(timeout=30)  # for > 60 s (session 12)
+                    except subprocess.TimeoutExpired:
+                        p.kill()
+                        p.wait()
             campaign.build_index(c)
             med = statistics.median(r["seconds"] for r in recs)
             cpu = statistics.median(r["cpu_seconds"] for r in recs)
