@@ -863,12 +863,11 @@ static void test_variants(const gm_sample *s0)
     gm_sample h;
     sample_opts_default(&o);
     o.variant = GM_SAMPLE_HEAVY;
-    int rc = 0;
+    int rc = 1;
     if (!variant_skipped("heavy")) {
         rc = sample_build(&o, &h, &e);
         CHECK(rc == 0, "heavy variant builds (%s)", e.msg);
-    } else
-        rc = 1;
+    }
     if (rc == 0) {
         rigid_mass_direct(&h.lv, (const double(*)[3])lvx, h.iface_xyz, Mrr);
         rigid_mass_direct(&h.newsc, (const double(*)[3])h.sc_xyz,
