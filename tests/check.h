@@ -123,6 +123,46 @@ static inline int check_run_cmd(const char *exe, const char *args,
     return WEXITSTATUS(rc);
 }
 
+/* Copy the job IN to OUT without the lines whose key is one of
+ * drop[0..ndrop) ("key =" or "key=" at the line's start); where a dropped
+ * line's key is `replace_key`, `replace_line` is written in its place; after
+ * the "[outputs]" line, `after_outputs` is written.  The end-to-end tests'
+ * way to get "the sample's job with the job defaults".  0 on success. */
+static inline int check_rewrite_job(const char *in, const char *out,
+                                    const char *const *drop, size_t ndrop,
+                                    const char *replace_key,
+                                    const char *replace_line,
+                                    const char *after_outputs)
+{
+    char line[1024];
+    FILE *f = fopen(in, "r"), *g = fopen(out, "w");
+    if (!f || !g) {
+        if (f)
+            fclose(f);
+        if (g)
+            fclose(g);
+        return -1;
+    }
+    while (fgets(line, sizeof line, f)) {
+        int skip = 0;
+        for (size_t k = 0; k < ndrop; k++) {
+            size_t n = strlen(drop[k]);
+            if (strncmp(line, drop[k], n) == 0 &&
+                (line[n] == ' ' || line[n] == '=')) {
+                skip = 1;
+                if (replace_key && !strcmp(drop[k], replace_key))
+                    fputs(replace_line, g);
+            }
+        }
+        if (!skip)
+            fputs(line, g);
+        if (after_outputs && strncmp(line, "[outputs]", 9) == 0)
+            fputs(after_outputs, g);
+    }
+    fclose(f);
+    return fclose(g);
+}
+
 static inline int check_under_valgrind(void)
 {
     const char *p = getenv("LD_PRELOAD");

@@ -44,37 +44,18 @@ static int run(const char *args)
  * reduced to HDF5, as DIR/rec.ini. */
 static int write_default_job(const char *dir)
 {
-    char in[512], outp[512], line[1024];
+    char in[512], outp[512];
     snprintf(in, sizeof in, "%s/sample.ini", dir);
     snprintf(outp, sizeof outp, "%s/rec.ini", dir);
-    FILE *f = fopen(in, "r"), *g = fopen(outp, "w");
-    if (!f || !g) {
-        if (f)
-            fclose(f);
-        if (g)
-            fclose(g);
-        return -1;
-    }
     static const char *const drop[] = {"form", "combine_lv", "combine_sc",
                                        "tuning", "base_floor",
                                        "massive_floor", "response_floor",
                                        "basename",
                                        "op2", "punch", "html"};
-    while (fgets(line, sizeof line, f)) {
-        int skip = 0;
-        for (size_t k = 0; k < sizeof drop / sizeof drop[0]; k++) {
-            size_t n = strlen(drop[k]);
-            if (strncmp(line, drop[k], n) == 0 &&
-                (line[n] == ' ' || line[n] == '='))
-                skip = 1;
-        }
-        if (!skip)
-            fputs(line, g);
-        if (strncmp(line, "[outputs]", 9) == 0)
-            fputs("basename = rec\nop2 = no\npunch = no\nhtml = no\n", g);
-    }
-    fclose(f);
-    return fclose(g);
+    return check_rewrite_job(in, outp, drop, sizeof drop / sizeof drop[0],
+                             NULL, NULL,
+                             "basename = rec\nop2 = no\npunch = no\n"
+                             "html = no\n");
 }
 
 typedef struct kstat {

@@ -263,39 +263,19 @@ static int run(const char *args)
  * spacecraft (geometry: absolute accelerations), outputs HDF5 only. */
 static int write_job(const char *dir)
 {
-    char in[512], op[512], line[1024];
+    char in[512], op[512];
     snprintf(in, sizeof in, "%s/sample.ini", dir);
     snprintf(op, sizeof op, "%s/pr.ini", dir);
-    FILE *f = fopen(in, "r"), *g = fopen(op, "w");
-    if (!f || !g) {
-        if (f)
-            fclose(f);
-        if (g)
-            fclose(g);
-        return -1;
-    }
     static const char *const drop[] = {"form", "combine_lv", "combine_sc",
                                        "tuning", "base_floor",
                                        "massive_floor", "response_floor",
                                        "basename", "op2", "punch", "html",
                                        "spacecraft_modes"};
-    while (fgets(line, sizeof line, f)) {
-        int skip = 0;
-        for (size_t k = 0; k < sizeof drop / sizeof drop[0]; k++) {
-            size_t n = strlen(drop[k]);
-            if (strncmp(line, drop[k], n) == 0 &&
-                (line[n] == ' ' || line[n] == '='))
-                skip = 1;
-        }
-        if (!strncmp(line, "spacecraft_modes", 16))
-            fputs("spacecraft_modes = newsc_modes.op2\n", g);
-        if (!skip)
-            fputs(line, g);
-        if (strncmp(line, "[outputs]", 9) == 0)
-            fputs("basename = pr\nop2 = no\npunch = no\nhtml = no\n", g);
-    }
-    fclose(f);
-    return fclose(g);
+    return check_rewrite_job(in, op, drop, sizeof drop / sizeof drop[0],
+                             "spacecraft_modes",
+                             "spacecraft_modes = newsc_modes.op2\n",
+                             "basename = pr\nop2 = no\npunch = no\n"
+                             "html = no\n");
 }
 
 static int split(char *line, char **fld, int cap)
