@@ -1284,7 +1284,9 @@ int gm_cb_load(const gm_cb_spec *sp, gm_cb_model *out, gm_err *e)
         goto done;
     }
     if ((s = read_labels(sp->dtm_rows, "TUG1", 0, dtm.p, dtm.id, dtm.comp, NULL,
-                         NULL, e)))
+                         NULL, e)) ||
+        (s = gm_dti_drop_pad(sp->dtm_rows, "TUG1", sp->dtm_path, dtm.name,
+                             dtm.val, &dtm.p, dtm.ncol, dtm.id, dtm.comp, e)))
         goto done;
     if (sp->atm_path) {
         atm.path = sp->atm_path;

@@ -221,24 +221,26 @@ int gm_dti_otm_labels(const char *path, const char *name, int elem,
         }
         if (!elem) {
             int grid = d->type == 1 && d->ncomp == 6;
-            int spoint = d->type == 2 && d->ncomp == 1;
+            int spoint = d->type == 2 && d->ncomp >= 1 &&
+                         d->ncomp <= GM_DTI_SPOINT_ROWS_MAX;
             if (!grid && !spoint) {
                 s = gm_err_set(e, GMSS_E_FORMAT,
                                "%s:%ld: DTI %s entry %d: type %ld id %ld with "
                                "%ld rows: gmss labels a grid (type 1) of 6 "
                                "rows T1..R3 or a scalar point (type 2) of 1 "
-                               "row; what these rows hold is not stated "
-                               "(a scalar point's rows 2.. are zero padding "
-                               "in the EXTSEOUT files seen, rows gmss cannot "
-                               "label): give the labels as a CSV "
+                               "row, or of 1 row and up to %d rows of zero "
+                               "padding: give the labels as a CSV "
                                "(grid,component)",
                                path, d->line, name, (int)k + 1, d->type,
-                               d->id, d->ncomp);
+                               d->id, d->ncomp, GM_DTI_SPOINT_ROWS_MAX - 1);
                 break;
             }
+            /* a scalar point's first row is its value (component 0); its
+               rows 2.. are the zero padding of the record (io/dti.h) */
             for (long c = 0; c < d->ncomp; c++) {
                 id[r + c] = (int32_t)d->id;
-                comp[r + c] = grid ? (int32_t)c + 1 : 0;
+                comp[r + c] = grid ? (int32_t)c + 1
+                                   : c == 0 ? 0 : GM_DTI_PAD;
             }
         } else {
             const char *tn = dti_etype_name(d->type);
@@ -269,4 +271,53 @@ int gm_dti_otm_labels(const char *path, const char *name, int elem,
                        "has %d", path, name, r, (int)p);
     free(v);
     return s;
+}
+
+int gm_dti_drop_pad(const char *path, const char *name, const char *mpath,
+                    const char *mname, double *val, int32_t *p, int32_t ncol,
+                    int32_t *id, int32_t *comp, gm_err *e)
+{
+    int32_t n = *p, q = 0;
+    for (int32_t r = 0; r < n; r++) {
+        if (comp[r] != GM_DTI_PAD)
+            continue;
+        /* exactly zero: the padding carries nothing; a value there would
+           be a response gmss cannot name, so it is an error, not dropped */
+        for (int32_t c = 0; c < ncol; c++) {
+            double v = val[(size_t)c * n + r];
+            if (v != 0.0)
+                return gm_err_set(e, GMSS_E_FORMAT,
+                                  "%s: matrix %s row %d column %d is %.9g: "
+                                  "DTI %s of %s names that row padding of "
+                                  "scalar point %d (rows after its first), "
+                                  "zero in the EXTSEOUT files seen; gmss "
+                                  "cannot label a nonzero there: give the "
+                                  "labels as a CSV (grid,component)",
+                                  mpath, mname, (int)r + 1, (int)c + 1, v,
+                                  name, path, (int)id[r]);
+        }
+    }
+    int32_t *keep = malloc(((size_t)n + 1) * sizeof *keep);
+    if (!keep)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int32_t r = 0; r < n; r++)
+        if (comp[r] != GM_DTI_PAD)
+            keep[q++] = r;
+    if (q == n) {
+        free(keep);
+        return GMSS_OK;
+    }
+    /* column-major p x ncol -> q x ncol in place: every destination index
+       c * q + k is at most its source c * n + keep[k], so a forward copy
+       never overwrites a value not yet moved */
+    for (int32_t c = 0; c < ncol; c++)
+        for (int32_t k = 0; k < q; k++)
+            val[(size_t)c * q + k] = val[(size_t)c * n + keep[k]];
+    for (int32_t k = 0; k < q; k++) {
+        id[k] = id[keep[k]];
+        comp[k] = comp[keep[k]];
+    }
+    free(keep);
+    *p = q;
+    return GMSS_OK;
 }

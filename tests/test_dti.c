@@ -92,8 +92,57 @@ static void test_written(void)
     }
     CHECK(ok, "TUG1: 101 T1..R3, scalar point 2001 (component 0), 102 "
           "T1..R3 (%s)", e.msg);
+    /* a scalar point written as NASTRAN does, with 6 rows: row 1 is
+       (2001, 0), rows 2..6 padding; gm_dti_drop_pad removes them from a
+       13 x 2 OTM when they are zero and refuses a nonzero one */
+    char p6[1024];
+    write_punch("spoint6.pch",
+                "        1       101     6       1       2       2001    6"
+                "       7\n        1       102     6       13      ENDREC\n",
+                p6, sizeof p6);
+    int32_t id6[18], comp6[18];
+    s = gm_dti_otm_labels(p6, "TUG1", 0, 18, id6, comp6, NULL, NULL, &e);
+    ok = s == 0;
+    for (int r = 0; ok && r < 18; r++) {
+        int wid = r < 6 ? 101 : r < 12 ? 2001 : 102;
+        int wc = r < 6 ? r + 1 : r == 6 ? 0 : r < 12 ? GM_DTI_PAD : r - 11;
+        ok = id6[r] == wid && comp6[r] == wc;
+    }
+    CHECK(ok, "TUG1 scalar point 2001 of 6 rows: row 7 (2001, 0), rows "
+          "8-12 padding (%s)", e.msg);
+    double v6[36];
+    for (int c = 0; c < 2; c++)
+        for (int r = 0; r < 18; r++)
+            v6[c * 18 + r] = r >= 7 && r < 12 ? 0.0 : 100.0 * c + r;
+    int32_t p6r = 18;
+    s = gm_dti_drop_pad(p6, "TUG1", "m.op4", "MUG1", v6, &p6r, 2, id6,
+                        comp6, &e);
+    ok = s == 0 && p6r == 13;
+    for (int c = 0; ok && c < 2; c++)
+        for (int r = 0; ok && r < 13; r++) {
+            int src = r < 7 ? r : r + 5;
+            ok = v6[c * 13 + r] == 100.0 * c + src && id6[r] ==
+                 (r < 6 ? 101 : r == 6 ? 2001 : 102);
+        }
+    CHECK(ok, "padding rows dropped: 13 of 18 rows kept, values and "
+          "labels moved (%s)", e.msg);
+    s = gm_dti_otm_labels(p6, "TUG1", 0, 18, id6, comp6, NULL, NULL, &e);
+    for (int c = 0; c < 2; c++)
+        for (int r = 0; r < 18; r++)
+            v6[c * 18 + r] = r >= 7 && r < 12 ? 0.0 : 1.0;
+    v6[18 + 9] = 2.5e-7;
+    p6r = 18;
+    gm_err_clear(&e);
+    s = gm_dti_drop_pad(p6, "TUG1", "m.op4", "MUG1", v6, &p6r, 2, id6,
+                        comp6, &e);
+    CHECK(s == GMSS_E_FORMAT && p6r == 18 &&
+              strstr(e.msg, "m.op4: matrix MUG1 row 10 column 2 is "
+                            "2.5e-07") &&
+              strstr(e.msg, "padding of scalar point 2001"),
+          "a nonzero padding row refused: %s", e.msg);
     int32_t eid[16];
     char type[16][GM_NAME_MAX], cn[16][GM_NAME_MAX];
+    gm_err_clear(&e);
     s = gm_dti_otm_labels(p, "TEF1", 1, 16, eid, NULL, type, cn, &e);
     static const char *const bar[8] = {"BM1A", "BM2A", "BM1B", "BM2B",
                                        "TS1",  "TS2",  "AF",   "TRQ"};
@@ -116,12 +165,12 @@ static void test_written(void)
          "8\n        ENDREC\n",
          "bad/gap.pch:6: DTI TUG1 entry 2 (type 1, id 102, comp 6, row 8): "
          "row 7 expected", 12},
-        {"spoint6.pch",
-         "        1       101     6       1       2       1995002 6       "
+        {"spoint7.pch",
+         "        1       101     6       1       2       1995002 7       "
          "7\n        ENDREC\n",
-         "DTI TUG1 entry 2: type 2 id 1995002 with 6 rows: gmss labels a "
+         "DTI TUG1 entry 2: type 2 id 1995002 with 7 rows: gmss labels a "
          "grid (type 1) of 6 rows T1..R3 or a scalar point (type 2) of 1 "
-         "row", 12},
+         "row, or of 1 row and up to 5 rows of zero padding", 13},
         {"text.pch", "        1       101     6       1       1       1O2"
                      "     6       7\n        ENDREC\n",
          "DTI TUG1 record 2 field 7 '1O2' is not an integer", 12},
@@ -182,8 +231,17 @@ typedef struct peer_rows {
     int32_t *id, *dof;
 } peer_rows;
 
+/* scipy's eigh of outboard.op4's q-set (KXX, MXX rows and columns 25..46,
+ * after the 24 b-set rows of 4 grids): eigenvalue and |φ| of q-set
+ * coordinate 2 (scalar point 1995002) per mode, the reference for the
+ * scalar point's shape */
+#define PEER_EIG_CAP 64
+static int peer_neig;
+static double peer_lam[PEER_EIG_CAP], peer_phi2[PEER_EIG_CAP];
+
 static int pyyeti_dti_all(const char *py, const char *const *file,
-                          const char *const *name, int npair, peer_rows *out)
+                          const char *const *name, int npair,
+                          const char *eig_op4, peer_rows *out)
 {
     char cmd[16384];
     size_t at = (size_t)snprintf(
@@ -193,11 +251,21 @@ static int pyyeti_dti_all(const char *py, const char *const *file,
         "a = sys.argv[1:]\n"
         "for k in range(len(a) // 2):\n"
         "    for i, d in bulk.rddtipch(a[2 * k], a[2 * k + 1]).tolist():\n"
-        "        print(k, i, d)\"",
+        "        print(k, i, d)\n"
+        "if len(a) %% 2:\n"
+        "    import numpy, scipy.linalg\n"
+        "    from pyyeti.nastran import op4\n"
+        "    d = op4.read(a[-1])\n"
+        "    k, m = d['kxx'][24:, 24:], d['mxx'][24:, 24:]\n"
+        "    lam, phi = scipy.linalg.eigh(k, m)\n"
+        "    for j in range(len(lam)):\n"
+        "        print('E', j, repr(lam[j]), repr(abs(phi[1, j])))\"",
         py);
     for (int k = 0; k < npair && at < sizeof cmd; k++)
         at += (size_t)snprintf(cmd + at, sizeof cmd - at, " '%s' '%s'",
                                file[k], name[k]);
+    if (eig_op4 && at < sizeof cmd)
+        at += (size_t)snprintf(cmd + at, sizeof cmd - at, " '%s'", eig_op4);
     if (at >= sizeof cmd - 8)
         return -1;
     snprintf(cmd + at, sizeof cmd - at, " 2>&1");
@@ -213,7 +281,15 @@ static int pyyeti_dti_all(const char *py, const char *const *file,
     int bad = 0;
     while (fgets(line, sizeof line, p)) {
         long k, a, b;
-        if (sscanf(line, "%ld %ld %ld", &k, &a, &b) == 3 && k >= 0 &&
+        double lam, phi;
+        if (sscanf(line, "E %ld %lf %lf", &k, &lam, &phi) == 3) {
+            if (k == peer_neig && k < PEER_EIG_CAP) {
+                peer_lam[k] = lam;
+                peer_phi2[peer_neig++] = phi;
+            } else {
+                bad = 1;
+            }
+        } else if (sscanf(line, "%ld %ld %ld", &k, &a, &b) == 3 && k >= 0 &&
             k < npair && out[k].n < PEER_CAP && out[k].id && out[k].dof) {
             out[k].id[out[k].n] = (int32_t)a;
             out[k].dof[out[k].n++] = (int32_t)b;
@@ -242,18 +318,19 @@ static void test_pyyeti(void)
     }
     static const struct {
         const char *file, *name;
-        const char *refuse; /* gmss refuses with this, pyYeti reads it */
+        int nspoint;        /* TYPE 2 entries: the SPOINT cards of the
+                               model (outboard.dat 1995001 THRU 1995022,
+                               of which SET 1 outputs 1995002;
+                               reduced_bset_notall6.asm 7590001 THRU
+                               7590010) */
     } F[] = {
-        {"nas2cam_extseout/inboard.pch", "TUG1", NULL},
-        {"nas2cam_extseout/inboard.pch", "TEF1", NULL},
-        {"nas2cam_extseout/outboard.pch", "TEF1", NULL},
-        {"nas2cam_extseout/reduced_bset_notall6.pch", "TUG1",
-         "reduced_bset_notall6.pch:302: DTI TUG1 entry 509: type 2 id "
-         "7590001 with 6 rows"},
-        {"cla_test_data_2020/outboard.pch", "TUG1", NULL},
-        {"cla_test_data_2020/outboard.pch", "TEF1", NULL},
-        {"nas2cam_extseout/outboard.pch", "TUG1",
-         "DTI TUG1 entry 7: type 2 id 1995002 with 6 rows"},
+        {"nas2cam_extseout/inboard.pch", "TUG1", 0},
+        {"nas2cam_extseout/inboard.pch", "TEF1", 0},
+        {"nas2cam_extseout/outboard.pch", "TEF1", 0},
+        {"nas2cam_extseout/reduced_bset_notall6.pch", "TUG1", 10},
+        {"cla_test_data_2020/outboard.pch", "TUG1", 0},
+        {"cla_test_data_2020/outboard.pch", "TEF1", 0},
+        {"nas2cam_extseout/outboard.pch", "TUG1", 1},
     };
     static int32_t gid[PEER_CAP], gcomp[PEER_CAP];
     static char gtype[PEER_CAP][GM_NAME_MAX], gcn[PEER_CAP][GM_NAME_MAX];
@@ -268,7 +345,9 @@ static void test_pyyeti(void)
         pn[k] = F[k].name;
     }
     peer_rows pr[NF];
-    int prc = pyyeti_dti_all(py, pf, pn, (int)NF, pr);
+    char ob_op4[1200];
+    snprintf(ob_op4, sizeof ob_op4, "%s/nas2cam_extseout/outboard.op4", dir);
+    int prc = pyyeti_dti_all(py, pf, pn, (int)NF, ob_op4, pr);
     CHECK(prc == 0, "pyYeti rddtipch read the %d (punch, DTI) pairs",
           (int)NF);
     for (size_t k = 0; k < NF; k++) {
@@ -284,25 +363,27 @@ static void test_pyyeti(void)
         gm_err_clear(&e);
         int s = gm_dti_otm_labels(path, F[k].name, elem, n, gid, gcomp,
                                   gtype, gcn, &e);
-        if (F[k].refuse) {
-            CHECK(s == GMSS_E_FORMAT && strstr(e.msg, F[k].refuse),
-                  "%s %s refused where pyYeti labels the scalar point's 6 "
-                  "rows dof 1..6: %s", F[k].file, F[k].name, e.msg);
-            continue;
-        }
-        int ok = s == 0, bad = -1;
+        int ok = s == 0, bad = -1, nsp = 0;
         for (int r = 0; ok && r < n; r++) {
+            /* a scalar point: pyYeti's dof 1 is gmss's component 0, its
+               dof 2..6 gmss's padding (pyYeti does not read TYPE) */
+            int sp = !elem && (gcomp[r] == 0 || gcomp[r] == GM_DTI_PAD);
+            nsp += sp && gcomp[r] == 0;
             ok = gid[r] == pid[r] &&
                  (elem ? strcmp(gtype[r], "CBAR") == 0 && pdof[r] >= 1 &&
                              pdof[r] <= 8 &&
                              strcmp(gcn[r], bar[pdof[r] - 1]) == 0
+                  : sp ? (gcomp[r] == 0) == (pdof[r] == 1)
                        : gcomp[r] == pdof[r]);
             if (!ok)
                 bad = r;
         }
-        CHECK(ok, "%s %s: %d row labels = pyYeti's [id, dof] (%s%s row %d)",
-              F[k].file, F[k].name, n, e.msg, elem ? "; CBAR dof k = the "
-              "k-th OEF component" : "", bad + 1);
+        CHECK(ok && nsp == F[k].nspoint,
+              "%s %s: %d row labels = pyYeti's [id, dof], %d scalar points "
+              "(%s%s row %d)", F[k].file, F[k].name, n, nsp, e.msg,
+              elem ? "; CBAR dof k = the k-th OEF component"
+                   : "; a scalar point's dof 1 = component 0, dof 2..6 = "
+                     "padding", bad + 1);
     }
 
     /* gm_cb_load of inboard.op4: the punch as label file = a CSV of
@@ -381,6 +462,52 @@ static void test_pyyeti(void)
         gm_cb_model_free(&a);
     if (sb == 0)
         gm_cb_model_free(&b);
+
+    /* gm_cb_load of outboard.op4 with outboard.pch's TUG1, whose scalar
+       point 1995002 has 6 rows (37-42 of MUG1): the padding dropped, the
+       scalar point's shape = its q-set coordinate's eigenvector entry, as
+       scipy's eigh of the q-set gives it (sign free).  outboard's q-set
+       is already modal (KXX_qq diagonal, MXX_qq = I), so that entry is 1
+       in mode 2 and 0 in the others, and both sides are exact */
+    char ob_pch[1200];
+    snprintf(ob_pch, sizeof ob_pch, "%s/nas2cam_extseout/outboard.pch", dir);
+    memset(&sp, 0, sizeof sp);
+    sp.k_path = ob_op4;
+    sp.m_path = ob_op4;
+    sp.bset = "1-24";
+    sp.dtm_path = ob_op4;
+    sp.dtm_rows = ob_pch;
+    gm_err_clear(&e);
+    int so = gm_cb_load(&sp, &a, &e);
+    CHECK(so == 0, "outboard.op4 with outboard.pch's DTI TUG1 (a scalar "
+          "point of 6 rows) loaded (%s)", e.msg);
+    if (so == 0) {
+        const gm_modeset *m = &a.modes.set[0];
+        int32_t ps = -1, ngrid = 0;
+        for (int32_t i = 0; i < m->npoint; i++) {
+            if (m->point[i].id == 1995002 &&
+                m->point[i].kind == GM_POINT_SCALAR)
+                ps = i;
+            ngrid += m->point[i].kind == GM_POINT_GRID;
+        }
+        double dl = 0, dp = 0;
+        int same_n = peer_neig == m->nmode && m->nmode > 0;
+        for (int32_t k = 0; same_n && k < m->nmode && ps >= 0; k++) {
+            double g = fabs(gm_shape_at(m, ((size_t)k * m->npoint + ps) * 6));
+            dl = fmax(dl, fabs(m->mode[k].eigenvalue - peer_lam[k]) /
+                              fmax(1.0, fabs(peer_lam[k])));
+            dp = fmax(dp, fabs(g - peer_phi2[k]));
+        }
+        /* eigenvalues of a 22 x 22 problem by two LAPACK drivers: ~1e-12
+           relative; the shapes of well-separated modes to ~1e-10 */
+        CHECK(ps >= 0 && ngrid == 6 && m->npoint == 7 && same_n &&
+                  dl < 1e-9 && dp < 1e-7,
+              "outboard: 6 grids + scalar point 1995002 (component 0); %d "
+              "modes, eigenvalues = scipy eigh of the q-set to %.2g "
+              "(relative), |shape of 1995002| = |phi[q 2]| to %.2g", m->nmode,
+              dl, dp);
+        gm_cb_model_free(&a);
+    }
     for (size_t k = 0; k < NF; k++) {
         free(pr[k].id);
         free(pr[k].dof);
