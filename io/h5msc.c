@@ -1642,6 +1642,179 @@ static int each_dataset(rd *r, const char *group, dataset_fn fn, void *ctx)
     return st;
 }
 
+/* ---- PVT: the run's PARAM entries (as the OP2's PVT0) -------------------- */
+
+/* /NASTRAN/INPUT/PARAMETER/PVT holds one compound table per value type:
+ * INT (NAME S8, VALUE int64, DOMAIN_ID) and CHAR (NAME S8, VALUE S8,
+ * DOMAIN_ID) -- seen in every MSC file at hand (peer-data
+ * modes_elements.h5: POST -1; AUTOSPC NO, PRTMAXIM YES: the bulk data's
+ * PARAM entries); DOUBLE (NAME S8, VALUE float64) for real PARAMs as
+ * pyNastran's HDF5 reader reads them (no file at hand has one).  PARAM,
+ * GRDPNT is an integer PARAM: PVT/INT.  Another table in the group is
+ * not decoded: a notice, and pvt0.complete 0 (so gm_meff_ref_point does
+ * not take "no GRDPNT" as NASTRAN's default). */
+#define GR_PVT "/NASTRAN/INPUT/PARAMETER/PVT"
+#define H5MSC_PVT_NAME 8   /* NAME and CHAR VALUE: 8-character strings */
+
+/* member `field` of every row of dpath (nrow rows) as a blank-stripped
+ * string of at most 8 characters into out[nrow][9] */
+static int pvt_strings(rd *r, const char *dpath, const char *field,
+                       int64_t nrow, char (*out)[H5MSC_PVT_NAME + 1])
+{
+    int st = GMSS_OK;
+    hid_t d = H5Dopen2(r->fid, dpath, H5P_DEFAULT);
+    hid_t ft = d >= 0 ? H5Dget_type(d) : -1;
+    hid_t mt = -1, s9 = -1;
+    if (ft < 0) {
+        st = h5_fail(r, GMSS_E_FORMAT, dpath, "cannot open dataset");
+        goto done;
+    }
+    int idx = H5Tget_member_index(ft, field);
+    hid_t m = idx >= 0 ? H5Tget_member_type(ft, (unsigned)idx) : -1;
+    int isstr = m >= 0 && H5Tget_class(m) == H5T_STRING &&
+                H5Tis_variable_str(m) == 0 && H5Tget_size(m) >= 1 &&
+                H5Tget_size(m) <= H5MSC_PVT_NAME;
+    if (m >= 0)
+        H5Tclose(m);
+    H5Eclear2(H5E_DEFAULT);
+    if (!isstr) {
+        st = rd_fail(r, GMSS_E_FORMAT, dpath, "field %s is not a string of "
+                     "1..%d characters", field, H5MSC_PVT_NAME);
+        goto done;
+    }
+    s9 = H5Tcopy(H5T_C_S1);
+    mt = H5Tcreate(H5T_COMPOUND, H5MSC_PVT_NAME + 1);
+    if (s9 < 0 || H5Tset_size(s9, H5MSC_PVT_NAME + 1) < 0 ||
+        H5Tset_strpad(s9, H5T_STR_NULLTERM) < 0 || mt < 0 ||
+        H5Tinsert(mt, field, 0, s9) < 0) {
+        st = h5_fail(r, GMSS_E_INTERNAL, dpath, "cannot build memory type");
+        goto done;
+    }
+    if (nrow > 0 && H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) {
+        st = h5_fail(r, GMSS_E_FORMAT, dpath, "reading field %s failed",
+                     field);
+        goto done;
+    }
+    for (int64_t i = 0; i < nrow; i++) {
+        out[i][H5MSC_PVT_NAME] = 0;
+        size_t n = strlen(out[i]);
+        while (n > 0 && (out[i][n - 1] == ' ' || out[i][n - 1] == 0))
+            out[i][--n] = 0;
+    }
+done:
+    if (s9 >= 0)
+        H5Tclose(s9);
+    if (mt >= 0)
+        H5Tclose(mt);
+    if (ft >= 0)
+        H5Tclose(ft);
+    if (d >= 0)
+        H5Dclose(d);
+    return st;
+}
+
+/* one PVT table: its rows into r->f->pvt0 (GRDPNT and WTMASS picked out,
+ * the first GM_PVT0_MAX entries kept) */
+static int pvt_table_fn(rd *r, const char *group, const char *name,
+                        void *ctx)
+{
+    (void)ctx;
+    gm_pvt0 *pv = &r->f->pvt0;
+    char dpath[256];
+    snprintf(dpath, sizeof dpath, "%s/%s", group, name);
+    int type = strcmp(name, "INT") == 0      ? GM_PARAM_INT
+               : strcmp(name, "DOUBLE") == 0 ? GM_PARAM_REAL
+               : strcmp(name, "CHAR") == 0   ? GM_PARAM_CHAR
+                                             : 0;
+    if (!type) {
+        pv->complete = 0;
+        int st = gm_file_notice(r->f, &r->o->log,
+                                "%s: %s: PARAM table not decoded (INT, "
+                                "DOUBLE, CHAR are): its entries are not read",
+                                r->path, dpath);
+        return st ? gm_err_set(r->e, st, "out of memory") : GMSS_OK;
+    }
+    /* the numeric value through tab_read (its checks of a damaged
+       compound); a CHAR table's DOMAIN_ID only for the checks and rows */
+    col c[1];
+    memset(c, 0, sizeof c);
+    snprintf(c[0].name, sizeof c[0].name, "%s",
+             type == GM_PARAM_CHAR ? "DOMAIN_ID" : "VALUE");
+    c[0].kind = type == GM_PARAM_REAL ? COL_REAL : COL_INT;
+    c[0].required = type != GM_PARAM_CHAR;
+    c[0].count = 1;
+    tab t;
+    int st = tab_read(r, dpath, c, 1, &t);
+    if (st)
+        return st;
+    char(*nm)[H5MSC_PVT_NAME + 1] =
+        gm_calloc_array((size_t)t.nrow + 1, sizeof *nm);
+    char(*sv)[H5MSC_PVT_NAME + 1] =
+        type == GM_PARAM_CHAR ? gm_calloc_array((size_t)t.nrow + 1,
+                                                sizeof *sv)
+                              : NULL;
+    if (!nm || (type == GM_PARAM_CHAR && !sv))
+        st = gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
+    if (!st)
+        st = pvt_strings(r, dpath, "NAME", t.nrow, nm);
+    if (!st && sv)
+        st = pvt_strings(r, dpath, "VALUE", t.nrow, sv);
+    for (int64_t i = 0; i < t.nrow && !st; i++) {
+        gm_param p;
+        memset(&p, 0, sizeof p);
+        snprintf(p.name, sizeof p.name, "%s", nm[i]);
+        p.type = type;
+        if (type == GM_PARAM_INT)
+            p.i = tab_i(&t, i, &c[0], 0);
+        else if (type == GM_PARAM_REAL)
+            p.r[0] = tab_d(&t, i, &c[0], 0);
+        else
+            snprintf(p.s, sizeof p.s, "%s", sv[i]);
+        if (strcmp(p.name, "GRDPNT") == 0) {
+            if (type != GM_PARAM_INT || p.i < INT32_MIN || p.i > INT32_MAX) {
+                st = rd_fail(r, GMSS_E_FORMAT, dpath,
+                             "row %lld: PARAM,GRDPNT is not a 32-bit "
+                             "integer (a grid id, or -1 / 0)",
+                             (long long)i + 1);
+                break;
+            }
+            pv->has_grdpnt = 1;
+            pv->grdpnt = (int32_t)p.i;
+        } else if (strcmp(p.name, "WTMASS") == 0 && type == GM_PARAM_REAL) {
+            if (!isfinite(p.r[0])) {
+                st = rd_fail(r, GMSS_E_FORMAT, dpath, "row %lld: PARAM,"
+                             "WTMASS %g is not finite", (long long)i + 1,
+                             p.r[0]);
+                break;
+            }
+            pv->has_wtmass = 1;
+            pv->wtmass = p.r[0];
+        }
+        if (pv->nparam < GM_PVT0_MAX)
+            pv->param[pv->nparam++] = p;
+        pv->nall++;
+    }
+    free(nm);
+    free(sv);
+    tab_free(&t);
+    return st;
+}
+
+/* The PVT group, when the file has it: gm_file.pvt0 as the OP2 route
+ * fills it from PVT0 (present, complete, GRDPNT: the MEFFMASS / OGPWG
+ * reference point of io/meff.c gm_meff_ref_point) */
+static int read_pvt(rd *r)
+{
+    if (!h5_exists(r, GR_PVT))
+        return GMSS_OK;
+    gm_pvt0 *pv = &r->f->pvt0;
+    memset(pv, 0, sizeof *pv);
+    pv->present = 1;
+    pv->complete = 1;
+    pv->grdpnt = -1;
+    return each_dataset(r, GR_PVT, pvt_table_fn, NULL);
+}
+
 typedef struct elem_group_ctx {
     int kind;
     const dom *dm;
@@ -2090,6 +2263,8 @@ static int read_open_file(rd *r)
     if (!h5_exists(r, "/NASTRAN"))
         return rd_fail(r, GMSS_E_FORMAT, "/NASTRAN",
                        "group missing: not an MSC Nastran HDF5 result file");
+    if ((st = read_pvt(r)))
+        return st;
     const char *required[] = {DS_DOMAINS, DS_EIGENVALUE, DS_EIGENVECTOR};
     /* a file of result sets only (no modes): read when asked for */
     if (r->o->want_results && h5_exists(r, DS_DOMAINS)

@@ -21,6 +21,8 @@
 #include "check.h"
 #include "fixture_h5msc.h"
 #include "h5msc.h"
+#include "meff.h"
+#include "op2.h"
 
 static char tmpdir[256];
 
@@ -882,6 +884,227 @@ static void test_peer(void)
     gm_file_free(&f);
 }
 
+/* ---- PVT: the run's PARAM entries -------------------------------------------- */
+
+/* one row of a PVT table written by the test: MSC's layout (peer-data
+ * modes_elements.h5, h5dump: NAME string 8 NULLTERM, VALUE int64 / string
+ * 8, DOMAIN_ID int64) */
+typedef struct pvt_row {
+    const char *name;
+    int64_t i;
+    double r;
+    const char *s;
+} pvt_row;
+
+/* add /NASTRAN/INPUT/PARAMETER/PVT/<table> to the file at path; kind 'i'
+ * int64 VALUE, 'd' float64, 'c' string 8 */
+static int add_pvt(const char *path, const char *table, int kind,
+                   const pvt_row *row, int n)
+{
+    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    if (f < 0)
+        return -1;
+    hid_t lc = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(lc, 1);
+    htri_t ex = H5Lexists(f, "/NASTRAN/INPUT", H5P_DEFAULT) > 0 &&
+                H5Lexists(f, "/NASTRAN/INPUT/PARAMETER", H5P_DEFAULT) > 0 &&
+                H5Lexists(f, "/NASTRAN/INPUT/PARAMETER/PVT", H5P_DEFAULT) > 0;
+    if (!ex) {
+        hid_t g = H5Gcreate2(f, "/NASTRAN/INPUT/PARAMETER/PVT", lc,
+                             H5P_DEFAULT, H5P_DEFAULT);
+        if (g >= 0)
+            H5Gclose(g);
+    }
+    enum { RS = 24 };
+    hid_t s8 = H5Tcopy(H5T_C_S1);
+    H5Tset_size(s8, 8);
+    H5Tset_strpad(s8, H5T_STR_NULLTERM);
+    hid_t t = H5Tcreate(H5T_COMPOUND, RS);
+    H5Tinsert(t, "NAME", 0, s8);
+    H5Tinsert(t, "VALUE", 8,
+              kind == 'i' ? H5T_STD_I64LE : kind == 'd' ? H5T_IEEE_F64LE : s8);
+    H5Tinsert(t, "DOMAIN_ID", 16, H5T_STD_I64LE);
+    unsigned char buf[16 * RS];
+    memset(buf, 0, sizeof buf);
+    for (int k = 0; k < n && k < 16; k++) {
+        unsigned char *b = buf + (size_t)k * RS;
+        /* MSC pads names with blanks to 8 characters */
+        char nm[9];
+        snprintf(nm, sizeof nm, "%-8s", row[k].name);
+        memcpy(b, nm, 8);
+        if (kind == 'i') {
+            memcpy(b + 8, &row[k].i, 8);
+        } else if (kind == 'd') {
+            memcpy(b + 8, &row[k].r, 8);
+        } else {
+            snprintf(nm, sizeof nm, "%-8s", row[k].s);
+            memcpy(b + 8, nm, 8);
+        }
+        int64_t dom = 0;
+        memcpy(b + 16, &dom, 8);
+    }
+    char dpath[128];
+    snprintf(dpath, sizeof dpath, "/NASTRAN/INPUT/PARAMETER/PVT/%s", table);
+    hsize_t dim = (hsize_t)n;
+    hid_t sp = H5Screate_simple(1, &dim, NULL);
+    hid_t d = H5Dcreate2(f, dpath, t, sp, lc, H5P_DEFAULT, H5P_DEFAULT);
+    int rc = d < 0 || H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0;
+    if (d >= 0)
+        H5Dclose(d);
+    H5Sclose(sp);
+    H5Tclose(t);
+    H5Tclose(s8);
+    H5Pclose(lc);
+    H5Fclose(f);
+    return rc ? -1 : 0;
+}
+
+static const gm_param *pvt_find(const gm_pvt0 *pv, const char *name)
+{
+    for (int32_t i = 0; i < pv->nparam; i++)
+        if (strcmp(pv->param[i].name, name) == 0)
+            return &pv->param[i];
+    return NULL;
+}
+
+/* PARAM,GRDPNT from PVT/INT is the MEFFMASS / OGPWG reference point
+ * (gm_meff_ref_point), as the OP2 route takes it from PVT0 */
+static void test_pvt(void)
+{
+    char path[512], why[256] = "";
+    tmp_path(path, sizeof path, "pvt.h5");
+    gm_file f;
+    gm_err e;
+    int32_t ref = -7;
+    int known = -1;
+    /* no PVT group: pvt0 absent, the reference point unknown */
+    int w = fx_h5msc_write(path, FX_H5_PLAIN, why, sizeof why);
+    int st = w ? -1 : gm_h5msc_read(path, NULL, &f, &e);
+    CHECK(st == 0 && !f.pvt0.present && gm_meff_ref_point(&f, path, &ref,
+                                                          &known, &e) == 0 &&
+              !known,
+          "PVT: a file without the group has no pvt0, reference point "
+          "unknown (%s)", st ? e.msg : why);
+    if (st == 0)
+        gm_file_free(&f);
+    /* INT with GRDPNT 305 and POST -1, CHAR, DOUBLE with WTMASS */
+    const pvt_row ints[] = {{"POST", -1, 0, NULL}, {"GRDPNT", 305, 0, NULL}};
+    const pvt_row chars[] = {{"AUTOSPC", 0, 0, "NO"},
+                             {"PRTMAXIM", 0, 0, "YES"}};
+    const pvt_row reals[] = {{"WTMASS", 0, 0.00259, NULL}};
+    w = fx_h5msc_write(path, FX_H5_PLAIN, why, sizeof why) ||
+        add_pvt(path, "INT", 'i', ints, 2) ||
+        add_pvt(path, "CHAR", 'c', chars, 2) ||
+        add_pvt(path, "DOUBLE", 'd', reals, 1);
+    st = w ? -1 : gm_h5msc_read(path, NULL, &f, &e);
+    if (st == 0) {
+        const gm_pvt0 *pv = &f.pvt0;
+        const gm_param *a = pvt_find(pv, "AUTOSPC"),
+                       *b = pvt_find(pv, "PRTMAXIM"),
+                       *c = pvt_find(pv, "POST");
+        int ok = pv->present && pv->complete && pv->nall == 5 &&
+                 pv->has_grdpnt && pv->grdpnt == 305 && pv->has_wtmass &&
+                 pv->wtmass == 0.00259 && a && a->type == GM_PARAM_CHAR &&
+                 strcmp(a->s, "NO") == 0 && b && strcmp(b->s, "YES") == 0 &&
+                 c && c->type == GM_PARAM_INT && c->i == -1;
+        ref = -7;
+        known = -1;
+        int rs = gm_meff_ref_point(&f, path, &ref, &known, &e);
+        CHECK(ok && rs == 0 && known && ref == 305,
+              "PVT: INT (POST -1, GRDPNT 305), CHAR (AUTOSPC NO, PRTMAXIM "
+              "YES), DOUBLE (WTMASS 0.00259) read; the MEFFMASS reference "
+              "point is grid 305 (%d entries, ref %d known %d)",
+              (int)pv->nall, (int)ref, known);
+        gm_file_free(&f);
+    } else {
+        CHECK(0, "PVT fixture read (%s)", w ? "write failed" : e.msg);
+    }
+    /* INT without GRDPNT: NASTRAN's default -1, the basic origin */
+    w = fx_h5msc_write(path, FX_H5_PLAIN, why, sizeof why) ||
+        add_pvt(path, "INT", 'i', ints, 1);
+    st = w ? -1 : gm_h5msc_read(path, NULL, &f, &e);
+    if (st == 0) {
+        ref = -7;
+        known = -1;
+        int rs = gm_meff_ref_point(&f, path, &ref, &known, &e);
+        CHECK(f.pvt0.present && !f.pvt0.has_grdpnt && rs == 0 && known &&
+                  ref == 0,
+              "PVT without GRDPNT: MEFFMASS about the basic origin (known "
+              "%d, ref %d)", known, (int)ref);
+        gm_file_free(&f);
+    }
+    /* a table the reader does not decode: a notice, not complete, so no
+       GRDPNT is not taken as the default */
+    w = fx_h5msc_write(path, FX_H5_PLAIN, why, sizeof why) ||
+        add_pvt(path, "INT", 'i', ints, 1) ||
+        add_pvt(path, "CPLX", 'd', reals, 1);
+    st = w ? -1 : gm_h5msc_read(path, NULL, &f, &e);
+    if (st == 0) {
+        known = -1;
+        int rs = gm_meff_ref_point(&f, path, &ref, &known, &e);
+        CHECK(f.pvt0.present && !f.pvt0.complete && rs == 0 && !known &&
+                  has_notice(&f, "PVT/CPLX: PARAM table not decoded"),
+              "PVT with an unknown table: notice, reference point unknown "
+              "(known %d)", known);
+        gm_file_free(&f);
+    }
+    /* GRDPNT as a string: refused naming the dataset */
+    const pvt_row badc[] = {{"GRDPNT", 0, 0, "305"}};
+    w = fx_h5msc_write(path, FX_H5_PLAIN, why, sizeof why) ||
+        add_pvt(path, "CHAR", 'c', badc, 1);
+    gm_err_clear(&e);
+    st = w ? -1 : gm_h5msc_read(path, NULL, &f, &e);
+    CHECK(st == GMSS_E_FORMAT && strstr(e.msg, "PVT/CHAR") &&
+              strstr(e.msg, "GRDPNT is not a 32-bit integer"),
+          "PVT: GRDPNT in the CHAR table refused: %s", e.msg);
+    if (st == 0)
+        gm_file_free(&f);
+    unlink(path);
+
+    /* the real MSC file: its PVT = the same run's OP2 PVT0 read by the
+       OP2 reader (a different file and reader) = the bulk data's PARAM
+       cards (POST -1, AUTOSPC NO, PRTMAXIM YES) */
+    const char *sh = check_shared_dir();
+    if (!sh) {
+        printf("ok %d - PVT of modes_elements.h5 # SKIP no shared/\n",
+               ++check_n_);
+        return;
+    }
+    char hp[1024], op[1024];
+    snprintf(hp, sizeof hp, "%s/peer-data/elements/modes_elements.h5", sh);
+    snprintf(op, sizeof op, "%s/peer-data/elements/modes_elements.op2", sh);
+    gm_file g;
+    gm_err e2;
+    st = gm_h5msc_read(hp, NULL, &f, &e);
+    int so = gm_op2_read(op, NULL, &g, &e2);
+    if (st == 0 && so == 0) {
+        const gm_pvt0 *h = &f.pvt0, *o = &g.pvt0;
+        int same = h->present && o->present && h->complete && o->complete &&
+                   h->nall == 3 && o->nall == h->nall && !h->has_grdpnt &&
+                   !o->has_grdpnt;
+        for (int32_t i = 0; same && i < h->nparam; i++) {
+            const gm_param *x = &h->param[i], *y = pvt_find(o, x->name);
+            same = y && x->type == y->type &&
+                   (x->type == GM_PARAM_CHAR ? strcmp(x->s, y->s) == 0
+                                             : x->i == y->i);
+        }
+        const gm_param *po = pvt_find(h, "POST"), *pa = pvt_find(h, "AUTOSPC"),
+                       *pp = pvt_find(h, "PRTMAXIM");
+        same = same && po && po->i == -1 && pa && strcmp(pa->s, "NO") == 0 &&
+               pp && strcmp(pp->s, "YES") == 0;
+        CHECK(same, "peer: modes_elements.h5 PVT (%d entries) = the OP2's "
+              "PVT0 = the bulk PARAMs POST -1, AUTOSPC NO, PRTMAXIM YES; no "
+              "GRDPNT", (int)h->nall);
+    } else {
+        CHECK(0, "peer PVT: h5 %s; op2 %s", st ? e.msg : "ok",
+              so ? e2.msg : "ok");
+    }
+    if (st == 0)
+        gm_file_free(&f);
+    if (so == 0)
+        gm_file_free(&g);
+}
+
 /* HDF5 1.10.8 itself crashes on this damaged file (doc/bad-inputs.md,
  * finding 7): the read runs first in a checking child (io/isolate.h), so
  * this process survives and gets GMSS_E_FORMAT naming the file and the
@@ -943,6 +1166,7 @@ int main(void)
     test_mutations();
     test_error_handler_restored();
     test_peer();
+    test_pvt();
     test_isolation();
     rmdir(tmpdir);
     return check_done();
