@@ -51,6 +51,14 @@ PYYETI_RTOL = 1e-8
 # allowed for 10-digit text); measured: omega_s 4.0e-13, Q_s 1.0e-10
 # relative, member / grid bounds 9.0e-13 of each quantity's largest
 CB_ROTATED_RTOL = 1e-8
+# pyYeti's cbcheck on its own matrices against gmss's CB route on the same
+# matrices: a modal q-set gives the same arithmetic (sqrt of the diagonal,
+# M_qb times the rigid-body modes), so only summation order differs
+# (measured: omega_s, m_si^2 equal, M_ii 1.4e-16 of its largest entry)
+CB_PYYETI_RTOL = 1e-12
+# M_ii against pyYeti's stiffness-based rigid-body mass (rigid modes from
+# K's null space, not from the geometry): measured 2.3e-11 of its largest
+CB_PYYETI_RBS_RTOL = 1e-9
 
 
 def punch_line(out, content):
@@ -934,6 +942,128 @@ class Stages(unittest.TestCase):
             np.testing.assert_allclose(
                 b.q_s[k], self.h5(f"/GMSS/BOUND/CASE{k + 1}/Q_S"),
                 rtol=PYYETI_RTOL)
+
+
+def _pyyeti_path():
+    """pyYeti's work tree ($GMSS_PYYETI, else /tmp/pyyeti_py) on sys.path
+    (meson's PYTHONPATH holds python/ only); None when absent."""
+    root = os.environ.get("GMSS_PYYETI", "/tmp/pyyeti_py")
+    data = os.path.join(root, "pyyeti", "tests", "nas2cam_extseout")
+    if not os.path.isfile(os.path.join(data, "inboard.op4")):
+        return None
+    if root not in sys.path:
+        sys.path.append(root)
+    return data
+
+
+class PyYetiCB(unittest.TestCase):
+    """Issue 18: the array Craig-Bampton route (gmss.Spacecraft.
+    craig_bampton) on a real NASTRAN EXTSEOUT model, pyYeti's
+    nas2cam_extseout/inboard (KXX, MXX, MUG1 of 24 b-set rows at 4 grids,
+    one in a non-basic output system, and 8 q-set modes; read by pyYeti's
+    op4 and bulk readers, never copied into the tree), against pyYeti's
+    own Craig-Bampton checks (pyyeti.cb.cbcheck) as the reference.
+
+    gmss's array route takes a b-set of one grid (6 rows), so the
+    4-grid boundary is carried to one point, grid 3 at (600, 0, 300), by
+    pyYeti's geometric rigid-body modes T (n2p.rbgeom_uset, 24 x 6):
+    K1 = [T'K_bb T, 0; 0, K_qq], M1 = [T'M_bb T, T'M_bq; M_qb T, M_qq]
+    -- the spacecraft's modes, participation and rigid mass about that
+    point are what cbcheck reports for the 24-row b-set: cb_frq, effmass
+    = (M_qb T)^2 and the rigid mass T'M_bb T (and the same mass from
+    stiffness-based rigid modes, K's null space, a second reference).
+    With the q-set rotated by an orthogonal matrix, gmss must solve the
+    eigenproblem (not modal any more) and give the same numbers to
+    CB_ROTATED_RTOL."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.data = _pyyeti_path()
+        if cls.data is None:
+            raise unittest.SkipTest("pyYeti's nas2cam_extseout data absent "
+                                    "(GMSS_PYYETI or /tmp/pyyeti_py)")
+        try:
+            import pandas  # noqa: F401  (pyYeti's cb needs it)
+            from pyyeti import cb
+            from pyyeti.nastran import bulk, n2p, op4
+        except ImportError as ex:
+            raise unittest.SkipTest(f"pyYeti is not importable ({ex})")
+        d = cls.data
+        uset, _, b = bulk.asm2uset(os.path.join(d, "inboard.asm"))
+        m = op4.read(os.path.join(d, "inboard.op4"))
+        cls.K, cls.M, cls.D = m["kxx"], m["mxx"], m["mug1"]
+        cls.tug1 = bulk.rddtipch(os.path.join(d, "inboard.pch"))
+        cls.bi, cls.qi = np.nonzero(b)[0], np.nonzero(~b)[0]
+        uref = (600.0, 0.0, 300.0)  # grid 3, the first b-set grid (basic)
+        import contextlib
+        import io
+        # cbcheck's free-free eigsh prints its iterations on stdout
+        with open(os.devnull, "w") as f, \
+                contextlib.redirect_stdout(io.StringIO()):
+            cls.chk = cb.cbcheck(f, cls.M, cls.K, cls.bi, cls.bi[:6], uset,
+                                 uref=uref)
+        cls.T = n2p.rbgeom_uset(uset.iloc[cls.bi], uref)
+
+    def one_point(self, Q=None):
+        """K1, M1, MUG1 of the model with its boundary carried to one
+        point by T, and its q-set rotated by Q (None: as delivered)."""
+        bi, qi, T = self.bi, self.qi, self.T
+        nq = qi.size
+        Q = np.eye(nq) if Q is None else Q
+        n = 6 + nq
+
+        def one(A):
+            B = np.zeros((n, n))
+            B[:6, :6] = T.T @ A[np.ix_(bi, bi)] @ T
+            B[:6, 6:] = T.T @ A[np.ix_(bi, qi)] @ Q
+            B[6:, :6] = B[:6, 6:].T
+            B[6:, 6:] = Q.T @ A[np.ix_(qi, qi)] @ Q
+            return (B + B.T) / 2  # products leave 1e-16 asymmetry
+
+        D1 = np.hstack([self.D[:, bi] @ T, self.D[:, qi] @ Q])
+        return one(self.K), one(self.M), D1
+
+    def spacecraft(self, Q=None):
+        K1, M1, D1 = self.one_point(Q)
+        sc = gmss.Spacecraft.craig_bampton(K1, M1, np.arange(6), D1,
+                                           self.tug1[:, 0], self.tug1[:, 1])
+        return sc.arrays()
+
+    def check_against_pyyeti(self, a, rtol):
+        chk = self.chk
+        S = self.qi.size
+        self.assertEqual(a["omega_s"].size, S)
+        np.testing.assert_allclose(a["omega_s"] / (2 * math.pi), chk.cb_frq,
+                                   rtol=rtol)
+        em = chk.effmass.values  # (M_qb T)^2 per mode and direction
+        self.assertEqual(em.shape, (S, 6))
+        self.assertLessEqual(np.abs(a["m_si"] ** 2 - em).max(),
+                             rtol * em.max())
+        mg = self.T.T @ self.M[np.ix_(self.bi, self.bi)] @ self.T
+        self.assertLessEqual(np.abs(a["M_ii"] - mg).max(),
+                             rtol * np.abs(mg).max())
+        ms = chk.rbs.T @ chk.m @ chk.rbs  # stiffness-based rigid modes
+        self.assertLessEqual(np.abs(a["M_ii"] - ms).max(),
+                             CB_PYYETI_RBS_RTOL * np.abs(ms).max())
+
+    def test_modal_qset(self):
+        """As delivered (a modal q-set): omega_s, m_si^2, M_ii = cbcheck's
+        cb_frq, effmass, rigid mass to CB_PYYETI_RTOL."""
+        self.assertEqual((self.bi.size, self.qi.size), (24, 8))
+        self.check_against_pyyeti(self.spacecraft(), CB_PYYETI_RTOL)
+
+    def test_rotated_qset(self):
+        """The q-set rotated by an orthogonal Q (K_qq, M_qq full): gmss's
+        eigen-solution gives cbcheck's numbers of the delivered model to
+        CB_ROTATED_RTOL (modes 1 and 2 are 1.3e-4 apart in frequency;
+        measured omega_s 4.6e-14, m_si^2 5.0e-11 of the largest)."""
+        nq = self.qi.size
+        Q, _ = np.linalg.qr(np.random.default_rng(17).standard_normal(
+            (nq, nq)))
+        K1, _, _ = self.one_point(Q)
+        self.assertGreater(np.abs(K1[6:, 6:] - np.diag(np.diag(
+            K1[6:, 6:]))).max(), 1e3)  # not modal any more
+        self.check_against_pyyeti(self.spacecraft(Q), CB_ROTATED_RTOL)
 
 
 if __name__ == "__main__":
