@@ -20,6 +20,7 @@
 #include "cbread.h"
 #include "check.h"
 #include "dti.h"
+#include "op4.h"
 
 static char tmpdir[] = "/tmp/gmss_dti_XXXXXX";
 
@@ -462,6 +463,67 @@ static void test_pyyeti(void)
         gm_cb_model_free(&a);
     if (sb == 0)
         gm_cb_model_free(&b);
+
+    /* reduced_bset_notall6: its 10 scalar points' padding rows are zero
+       in MUG1 and MUG1B as gmss's OP4 reader reads them, and drop: 3108
+       rows -> 3058; every kept row's values are the file's row */
+    char rb_op4[1200], rb_pch[1200];
+    snprintf(rb_op4, sizeof rb_op4,
+             "%s/nas2cam_extseout/reduced_bset_notall6.op4", dir);
+    snprintf(rb_pch, sizeof rb_pch,
+             "%s/nas2cam_extseout/reduced_bset_notall6.pch", dir);
+    {
+        gm_file of;
+        gm_file_init(&of);
+        gm_op4_dense *dm = NULL;
+        int32_t ndm = 0, nchk = 0, okall = 1;
+        gm_err_clear(&e);
+        int so = gm_op4_read_dense(rb_op4, NULL, &of, &dm, &ndm, &e);
+        for (int32_t k = 0; so == 0 && k < ndm; k++) {
+            gm_op4_dense *d = &dm[k];
+            if (strcmp(d->name, "MUG1") != 0 && strcmp(d->name, "MUG1B") != 0)
+                continue;
+            int32_t p0 = d->nrow, pk = p0;
+            int32_t *rid = calloc((size_t)p0, sizeof *rid),
+                    *rc = calloc((size_t)p0, sizeof *rc);
+            double *keep = malloc((size_t)p0 * d->ncol * sizeof *keep);
+            int ok = rid && rc && keep && p0 == 3108 &&
+                     gm_dti_otm_labels(rb_pch, "TUG1", 0, p0, rid, rc, NULL,
+                                       NULL, &e) == 0;
+            if (ok)
+                memcpy(keep, d->val, (size_t)p0 * d->ncol * sizeof *keep);
+            ok = ok && gm_dti_drop_pad(rb_pch, "TUG1", rb_op4, d->name,
+                                       d->val, &pk, d->ncol, rid, rc,
+                                       &e) == 0 &&
+                 pk == 3058;
+            /* the kept labels: 508 grids T1..R3 (rows 1-3048), then the
+               10 scalar points (TUG1 "2 7590001 6 3049" .. "2 7590010 6
+               3103") */
+            int nsp = 0;
+            for (int32_t r = 0; ok && r < pk; r++)
+                nsp += rc[r] == 0;
+            ok = ok && nsp == 10;
+            /* values: row r kept from file row r (grids) or 3048 + 6 j
+               (scalar point j) */
+            for (int32_t c = 0; ok && c < d->ncol; c++)
+                for (int32_t r = 0; ok && r < pk; r++) {
+                    int32_t src = r < 3048 ? r : 3048 + 6 * (r - 3048);
+                    ok = d->val[(size_t)c * pk + r] ==
+                         keep[(size_t)c * p0 + src];
+                }
+            okall &= ok;
+            nchk++;
+            free(rid);
+            free(rc);
+            free(keep);
+        }
+        CHECK(so == 0 && nchk == 2 && okall,
+              "reduced_bset_notall6.op4 MUG1 and MUG1B: the 10 scalar "
+              "points' 50 padding rows are zero and drop (3108 -> 3058 rows, "
+              "kept rows = the file's) (%s)", e.msg);
+        gm_op4_dense_free(dm, ndm);
+        gm_file_free(&of);
+    }
 
     /* gm_cb_load of outboard.op4 with outboard.pch's TUG1, whose scalar
        point 1995002 has 6 rows (37-42 of MUG1): the padding dropped, the
