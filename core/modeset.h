@@ -143,11 +143,12 @@ typedef struct gm_gpwg {
 } gm_gpwg;
 
 /* The run's PARAM entries from the OP2's PVT0 table (io/op2.c,
- * doc/formats-op2.md "PVT0"): what gmss needs of them -- PARAM,GRDPNT, the
+ * doc/formats-op2.md "PVT0") or the MSC HDF5's
+ * /NASTRAN/INPUT/PARAMETER/PVT tables (io/h5msc.c): what gmss needs of them -- PARAM,GRDPNT, the
  * reference point of MEFFMASS and the grid point weight generator
  * (io/meff.h), WTMASS -- plus the first GM_PVT0_MAX entries for the
- * inventory.  present 0: the file has no PVT0 (HDF5, punch, an OP2 written
- * without it). */
+ * inventory.  present 0: the file has neither (punch, an OP2 or HDF5
+ * written without it). */
 #define GM_PVT0_MAX 64
 enum { GM_PARAM_INT = 1, GM_PARAM_REAL = 2, GM_PARAM_CHAR = 3,
        GM_PARAM_COMPLEX = 5, GM_PARAM_LOGICAL = 7 };
@@ -199,7 +200,7 @@ typedef struct gm_file {
     int32_t nmatrix; gm_matrix *matrix;
     int32_t ngrid;   gm_grid *grid;
     gm_gpwg gpwg;
-    gm_pvt0 pvt0;           /* OP2 PVT0 (PARAM entries); present 0: none */
+    gm_pvt0 pvt0;           /* OP2 PVT0 / HDF5 PVT (PARAMs); present 0: none */
     int32_t nseries; gm_table *series;
     int32_t nnotice; char **notice;   /* skipped types etc., in file order */
     /* Result sets (static subcases: bounds written by gmss, SOL 101
