@@ -3619,3 +3619,133 @@ int gm_bound_overpred_eval(const gm_bound_diag *d, int32_t k,
     }
     return GMSS_OK;
 }
+
+/* ---- issue 16, session 13: the dominant term, per part (bound.h
+ * gm_bound_pair_terms_eval; doc/conservatism.md "Per-term measurement") */
+
+int gm_bound_pair_terms_eval(const gm_bound_diag *d, int32_t k,
+                             const gm_bound_sc *sc,
+                             const struct gm_tr_coupled *cp,
+                             const double *F, size_t ldf, double dt,
+                             size_t nt, int32_t s, int32_t l,
+                             gm_bound_pair_terms *o, gm_err *e)
+{
+    if (!d || !sc || !cp || !F || !o || k < 0 || k >= d->ncase || s < 0 ||
+        s >= d->S || l < 0 || l >= d->L || sc->S != d->S ||
+        sc->ni != d->ni || cp->L != (size_t)d->L || cp->S != (size_t)d->S ||
+        cp->ni != (size_t)d->ni || ldf < cp->L || nt < 2 || !(dt > 0) ||
+        !d->is_rigid || !d->cd[k].Q_sl)
+        return gm_err_set(e, GMSS_E_ARG, "bound: pair terms: bad arguments "
+                          "(case %d, mode %d, LV term %d)", (int)k,
+                          (int)s + 1, (int)l + 1);
+    const int32_t S = d->S, L = d->L, ni = d->ni;
+    const gm_bound_case_diag *cd = &d->cd[k];
+    int rigid = d->is_rigid[l] != 0;
+    o->Q_case = cd->Q_sl[s + (size_t)S * l];
+    o->Q_paper = o->Q_exact = o->Q_forced = NAN;
+    o->R = o->mu = o->v0 = NAN;
+    o->f_peak_hz = 0;
+    /* m_is and Psi_l^T m_is */
+    double m_is[GM_PAIR_MAX_NI];
+    for (int32_t i = 0; i < ni; i++)
+        m_is[i] = sc->m_si[s + (size_t)S * i];
+    if (!rigid && d->one_plus_Ml && d->omega1 && d->xi1 && d->w1v0) {
+        double g = 0;
+        for (int32_t i = 0; i < ni; i++)
+            g += cp->Psi[(size_t)i + cp->ldpsi * l] * m_is[i];
+        gm_pair_params p;
+        double opM = d->one_plus_Ml[l];
+        p.M_l = opM - 1;
+        p.m_sl = g * g;
+        p.mu = p.m_sl / opM;
+        p.omega1 = d->omega1[l];
+        p.xi1 = d->xi1[l];
+        p.omega2 = sc->omega[s];
+        p.xi2 = sc->xi[s];
+        p.R = p.omega1 / p.omega2;
+        o->R = p.R;
+        o->mu = p.mu;
+        o->v0 = p.omega1 > 0 ? d->w1v0[l] / p.omega1 : NAN;
+        o->f_peak_hz = d->f_peak_hz ? d->f_peak_hz[l] : 0;
+        double qp, qe;
+        if (isfinite(o->v0) &&
+            pair_q_sl(&p, o->v0, GM_PAIR_PAPER, &qp, NULL) == GMSS_OK &&
+            pair_q_sl(&p, o->v0, GM_PAIR_EXACT, &qe, NULL) == GMSS_OK) {
+            /* a cluster head's Q_sl uses the cluster's parameters: these
+               are then not its parts (PT-1 needs one mode) */
+            double tol = 1e-9 * fmax(fabs(o->Q_case), DBL_MIN);
+            int same = cd->cs.form == GM_BFORM_PAPER
+                           ? fabs(qp - o->Q_case) <= tol
+                       : cd->cs.form == GM_BFORM_EXACT
+                           ? fabs(qe - o->Q_case) <= tol
+                           : 1;
+            if (same) {
+                o->Q_paper = qp;
+                o->Q_exact = qe;
+            }
+        }
+    }
+    if (cp->K_bb)
+        return GMSS_OK; /* multi-point interface: no one-mode residual */
+    /* PT-1: the pair alone under F_l(t) */
+    int32_t n = 0;
+    int32_t *cols = gm_calloc_array((size_t)L, sizeof *cols);
+    if (!cols)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    for (int32_t j = 0; j < L; j++)
+        if (rigid ? d->is_rigid[j] != 0 : j == l)
+            cols[n++] = j;
+    double *Fs = gm_calloc_array((size_t)n * nt, sizeof(double));
+    double *Psi = gm_calloc_array((size_t)n * ni, sizeof(double));
+    double *Om = gm_calloc_array((size_t)n, sizeof(double));
+    double *xl = gm_calloc_array((size_t)n, sizeof(double));
+    int st = GMSS_OK;
+    if (!Fs || !Psi || !Om || !xl)
+        st = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    if (!st) {
+        for (int32_t j = 0; j < n; j++) {
+            int32_t c = cols[j];
+            Om[j] = cp->Omega_l[c];
+            xl[j] = cp->xi_l[c];
+            for (int32_t i = 0; i < ni; i++)
+                Psi[(size_t)i + (size_t)ni * j] =
+                    cp->Psi[(size_t)i + cp->ldpsi * c];
+            for (size_t t = 0; t < nt; t++)
+                Fs[(size_t)j + (size_t)n * t] = F[(size_t)c + ldf * t];
+        }
+        double Mii[GM_PAIR_MAX_NI * GM_PAIR_MAX_NI];
+        for (int32_t a = 0; a < ni; a++)
+            for (int32_t b = 0; b < ni; b++)
+                Mii[a + (size_t)ni * b] =
+                    d->M_res[a + (size_t)ni * b] + m_is[a] * m_is[b];
+        gm_tr_coupled sub = {0};
+        sub.S = 1;
+        sub.L = (size_t)n;
+        sub.ni = (size_t)ni;
+        sub.omega_s = &sc->omega[s];
+        sub.xi_s = &sc->xi[s];
+        sub.m_si = m_is;
+        sub.ldmsi = 1;
+        sub.M_ii = Mii;
+        sub.Omega_l = Om;
+        sub.xi_l = xl;
+        sub.Psi = Psi;
+        sub.ldpsi = (size_t)ni;
+        sub.M0 = cp->M0;
+        sub.start = cp->start;
+        double pq = 0;
+        st = gm_tr_coupled_run(&sub, dt, nt, Fs, (size_t)n, NULL, &pq, NULL,
+                               NULL, NULL, NULL, e);
+        if (!st)
+            o->Q_forced = pq;
+        else
+            gm_err_prefix(e, "bound: pair terms, mode %d with LV term %d "
+                          "alone: ", (int)s + 1, (int)l + 1);
+    }
+    free(cols);
+    free(Fs);
+    free(Psi);
+    free(Om);
+    free(xl);
+    return st;
+}

@@ -758,4 +758,41 @@ int gm_bound_overpred_eval(const gm_bound_diag *d, int32_t k,
                            const gm_bound_sc *sc, double *ratio, size_t n,
                            gm_bound_overpred *o, gm_err *e);
 
+
+/* ---- issue 16, session 13: where the dominant term's over-prediction
+ * comes from (doc/conservatism.md "Per-term measurement") ----
+ * For spacecraft mode s and its LV term l (an elastic column, or the
+ * rigid-body subspace's column d->rigid_col) of case k:
+ *   Q_case    Q_sl of the case (its form, at its design alpha);
+ *   Q_paper, Q_exact  [R-23] in the paper and the exact (impulse) forms
+ *             from the same pair parameters and v0 (elastic l only;
+ *             NAN for the rigid-body term and for a degenerate cluster's
+ *             head, whose parameters are the cluster's);
+ *   Q_forced  max_t |q_s(t)| of the pair ALONE driven by the LV + M0
+ *             modal forcing F_l(t) itself instead of v0: the coupled
+ *             equations of transient.h with LV mode l (or every rigid-body
+ *             mode) and spacecraft mode s only, the spacecraft's rigid
+ *             mass the residual mass plus mode s's, M_res + m_is m_si
+ *             ([R-7]: the pair's own system, [R-14]), component-mode
+ *             damping, cp's initial state (PT-1);
+ *   R, mu, v0 the pair parameters (elastic l; NAN rigid);
+ *   f_peak_hz the frequency of l's v0 spectrum peak A^P_l (0 rigid).
+ * So Q_case / Q_forced is what the impulse picture (v0 from the spectrum
+ * peak, [R-29]) adds over the pair's own forced response, Q_forced /
+ * (the coupled peak of q_s) what the pair's isolation adds.  cp: the
+ * coupled system of gmss verify (L + S), F: its forcing, L x nt (ld ldf).
+ * A multi-point interface (cp->K_bb) gives Q_forced = NAN.
+ * Errors: GMSS_E_ARG (NULL, s, l or k out of range), the transient's. */
+typedef struct gm_bound_pair_terms {
+    double Q_case, Q_paper, Q_exact, Q_forced;
+    double R, mu, v0, f_peak_hz;
+} gm_bound_pair_terms;
+
+int gm_bound_pair_terms_eval(const gm_bound_diag *d, int32_t k,
+                             const gm_bound_sc *sc,
+                             const struct gm_tr_coupled *cp,
+                             const double *F, size_t ldf, double dt,
+                             size_t nt, int32_t s, int32_t l,
+                             gm_bound_pair_terms *o, gm_err *e);
+
 #endif

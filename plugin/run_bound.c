@@ -364,6 +364,7 @@ static void js_iface(run_state *st, json_t *jcase, const double *row)
  * GM_BOUND_MEDIAN_WARN a warning with the figures; in the summary JSON
  * always (event key "expected_conservatism"). */
 static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
+                           const gm_tr_coupled *cp, const double *F,
                            gm_err *e)
 {
     const gm_modeset *m = st->scm;
@@ -417,6 +418,19 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
                      tuned ? ", a tuned pair" : "");
         }
         int warn = o.nitem > 0 && o.median > GM_BOUND_MEDIAN_WARN;
+        /* issue 16, session 13: that term's parts (core/bound.c
+           gm_bound_pair_terms_eval PT-1; doc/conservatism.md "Per-term
+           measurement") */
+        gm_bound_pair_terms pt = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, 0};
+        if (o.s >= 0 && o.l >= 0 && cp && F) {
+            gm_err pe = {0};
+            if (gm_bound_pair_terms_eval(d, k, sc, cp, F, cp->L, st->dt,
+                                         (size_t)st->nt, o.s, o.l, &pt,
+                                         &pe))
+                gm_logf(st->log, GMSS_LOG_NOTICE, "bound: event %s: no "
+                        "per-term measurement of the expected "
+                        "conservatism: %s", st->ev->name, pe.msg);
+        }
         json_t *jo = run_js_add_obj(st, ja);
         run_js_set(st, jo, "form", run_js_str(bound_form_name(cs->form)));
         run_js_set(st, jo, "lv", run_js_str(bound_comb_name(cs->lv_rule)));
@@ -438,6 +452,20 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
                                                    : json_null());
             run_js_set(st, jo, "lv_hz", run_js_num("%.6g", o.f_l_hz));
             run_js_set(st, jo, "lv_share", run_js_num("%.4g", o.l_frac));
+            const double *pv[9] = {&st->diag.cd[k].Q_s[o.s],
+                                   st->diag.Q_massive ? &st->diag.Q_massive[o.s]
+                                                      : NULL,
+                                   &pt.Q_case, &pt.Q_paper, &pt.Q_exact,
+                                   &pt.Q_forced, &pt.R, &pt.mu,
+                                   &pt.f_peak_hz};
+            static const char *const pn[9] = {
+                "mode_Q", "mode_Q_massive", "lv_term_Q", "lv_term_Q_paper",
+                "lv_term_Q_exact", "lv_term_Q_forced", "lv_term_R",
+                "lv_term_mu", "lv_term_f_peak_hz"};
+            for (int q = 0; q < 9; q++)
+                run_js_set(st, jo, pn[q], pv[q] && isfinite(*pv[q])
+                                              ? run_js_num("%.6g", *pv[q])
+                                              : json_null());
         }
         if (!warn)
             continue;
@@ -769,8 +797,7 @@ int run_stage_bound(run_state *st, gm_err *e)
     bound_diag_free(&st->diag);
     int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
                       &st->diag, e);
-    free(mF);
-    free(mOm);
+    /* mF, mOm (mcp) live on to overpred_report's per-term measurement */
     free(w1v0);
     free(dQdd);
     free(rCx);
@@ -780,8 +807,11 @@ int run_stage_bound(run_state *st, gm_err *e)
     else if (s && st->nws > 0 && strstr(e->msg, "weight"))
         gm_err_prefix(e, "[bounds] weights_sc: table %s: ",
                       c->weights_sc_table);
-    if (s)
+    if (s) {
+        free(mF);
+        free(mOm);
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+    }
     /* issue 16: interface force bounds from the dynamic Q_s, before the
        static part adds |q_s0| to Q_s */
     if (st->ngrid > 1 && !st->have_T_if) {
@@ -792,10 +822,13 @@ int run_stage_bound(run_state *st, gm_err *e)
         gm_logf(st->log, GMSS_LOG_NOTICE, "bounds, event %s: no interface "
                 "force bounds for the multi-point interface (%d grids): no "
                 "grid geometry for its resultant", st->ev->name, st->ngrid);
-    } else if ((s = run_iface_bounds(st, &sc, &o, e)))
+    } else if ((s = run_iface_bounds(st, &sc, &o, e)) ||
+               (st->start == GM_START_STATIC &&
+                (s = bound_static_part(st, &sc, e)))) {
+        free(mF);
+        free(mOm);
         return s;
-    if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
-        return s;
+    }
     const gm_bound_diag *d = &st->diag;
     if (st->resp_Y) {
         int nr[4];
@@ -813,9 +846,15 @@ int run_stage_bound(run_state *st, gm_err *e)
         run_js_set(st, jr, "displacements", json_integer(nr[1]));
         run_js_set(st, jr, "accelerations", json_integer(nr[2]));
         run_js_set(st, jr, "interface_force", json_integer(nr[3]));
-        if ((s = overpred_report(st, &sc, rnm, e)))
+        s = overpred_report(st, &sc, rnm, o.massive_cp, mF, e);
+        if (s) {
+            free(mF);
+            free(mOm);
             return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+        }
     }
+    free(mF);
+    free(mOm);
     /* The absolute accelerations of the interface grid itself are the
        interface acceleration the truncation term carries (core/bound.c:
        at interface DOFs the term is Rdd_i), the M0-loaded LV's, not the
