@@ -3435,6 +3435,134 @@ static void test_massive_floor(void)
  * its LV term the dominant column with omega1 / 2 pi.  By hand: ratios
  * {3, 1, 2, 5, 4} -> 3; shares 0.01, 0.25, 0.0025 (below the share),
  * Q_s / Q_massive 5, 2, 100 -> scores 0.05, 0.5, - -> mode 2 (1-based). */
+/* ---- issue 16, session 13: the dominant term's parts (PT-1) ------------
+ * gm_bound_pair_terms_eval on the 2-DOF problem of test_rk4: Q_exact is
+ * the exact-form case's Q_sl, and Q_forced (the pair alone under F_l(t),
+ * the exact FOH integrator of transient.h) against an RK4 integration of
+ * the coupled equations written out here, [I + Psi^T(M_res + m_is m_si -
+ * M0)Psi, Psi^T m_is; m_si Psi, 1] x'' + diag(2 xi w) x' + diag(w^2) x =
+ * {F(t); 0}, F piecewise linear. */
+static double rk4_pair_forced(double M11, double M12, double W, double xil,
+                              double om, double xs, const double *F,
+                              long nt, double dt, int sub)
+{
+    double det = M11 - M12 * M12, y[4] = {0, 0, 0, 0}, best = 0;
+    double h = dt / sub;
+    for (long k = 0; k + 1 < nt; k++)
+        for (int j = 0; j < sub; j++) {
+            double ks[4][4], yt[4];
+            for (int st = 0; st < 4; st++) {
+                double c = st == 0 ? 0 : (st == 3 ? 1 : 0.5);
+                for (int q = 0; q < 4; q++)
+                    yt[q] = y[q] + (st ? c * h * ks[st - 1][q] : 0);
+                double t = (j + c) * h;
+                double f = F[k] + (F[k + 1] - F[k]) * t / dt;
+                double r1 = f - 2 * xil * W * yt[2] - W * W * yt[0];
+                double r2 = -2 * xs * om * yt[3] - om * om * yt[1];
+                ks[st][0] = yt[2];
+                ks[st][1] = yt[3];
+                ks[st][2] = (r1 - M12 * r2) / det; /* M^-1 [r1; r2] */
+                ks[st][3] = (M11 * r2 - M12 * r1) / det;
+            }
+            for (int q = 0; q < 4; q++)
+                y[q] += h / 6 * (ks[0][q] + 2 * ks[1][q] + 2 * ks[2][q] +
+                                 ks[3][q]);
+            if (j == sub - 1)
+                best = fmax(best, fabs(y[1])); /* at the samples */
+        }
+    return best;
+}
+
+static void test_pair_terms(void)
+{
+    double fl = 1.1, W = TWO_PI * fl, xil = 0.04, dt = 0.005;
+    long nt = (long)(30.0 / dt);
+    double *a = malloc((size_t)nt * sizeof *a);
+    double *F = malloc((size_t)nt * sizeof *F);
+    for (long k = 0; k < nt; k++) {
+        double t = k * dt;
+        a[k] = 0.7 * decay_acc(W, xil, 1.0, t);
+        /* a sustained oscillation off the pair's frequencies, ramped */
+        F[k] = 0.3 * sin(TWO_PI * 0.8 * t) * fmin(1.0, t / 2.0) * exp(-t / 8);
+    }
+    double Psi = 1, msi = 0.2, Mii = 0.05, M0 = 0.21;
+    double om = TWO_PI * 1.1 / sqrt(0.8) / 0.9, xs = 0.05; /* R = 0.9 */
+    gm_bound_lv lv = {0};
+    lv.L = 1;
+    lv.ni = 1;
+    lv.Omega = &W;
+    lv.xi = &xil;
+    lv.Psi = &Psi;
+    lv.M0 = &M0;
+    lv.nt = nt;
+    lv.dt = dt;
+    lv.Qdd = a;
+    lv.ld_mode = nt;
+    lv.ld_time = 1;
+    gm_bound_sc sc = {0};
+    sc.S = 1;
+    sc.ni = 1;
+    sc.omega = &om;
+    sc.xi = &xs;
+    sc.m_si = &msi;
+    sc.M_ii = &Mii;
+    gm_bound_opts o;
+    bound_opts_default(&o);
+    o.rigid_expected = 0;
+    o.want_grids = o.want_members = 0;
+    gm_bound_case cs = {GM_BFORM_EXACT, GM_TUNE_NONE, GM_COMB_ABS,
+                        GM_COMB_ABS};
+    gm_results r = {0};
+    gm_bound_diag d;
+    gm_err e;
+    gm_err_clear(&e);
+    int st = bound_run(&lv, &sc, 1, &cs, &o, &r, &d, &e);
+    CHECK(st == 0, "pair terms: 2-DOF case runs (%s)", e.msg);
+    if (!st) {
+        gm_tr_coupled cp = {0};
+        cp.S = cp.L = cp.ni = 1;
+        cp.omega_s = &om;
+        cp.xi_s = &xs;
+        cp.m_si = &msi;
+        cp.ldmsi = 1;
+        cp.M_ii = &Mii;
+        cp.Omega_l = &W;
+        cp.xi_l = &xil;
+        cp.Psi = &Psi;
+        cp.ldpsi = 1;
+        cp.M0 = &M0;
+        gm_bound_pair_terms pt;
+        gm_err_clear(&e);
+        st = gm_bound_pair_terms_eval(&d, 0, &sc, &cp, F, 1, dt, (size_t)nt,
+                                      0, 0, &pt, &e);
+        CHECK(st == 0, "pair terms evaluate (%s)", e.msg);
+        CHECK_REL(pt.Q_case, d.cd[0].Q_s[0], 1e-15, "pair terms: Q_case is "
+                  "the case's Q_sl");
+        CHECK_REL(pt.Q_exact, pt.Q_case, 1e-12, "pair terms: Q_exact = the "
+                  "exact-form case's Q_sl (%.6g)", pt.Q_case);
+        CHECK(isfinite(pt.Q_paper) && fabs(pt.Q_paper / pt.Q_exact - 1) <
+                                          0.1,
+              "pair terms: Q_paper %.6g within 10 %% of the exact form at R "
+              "= 0.9 (doc/pair-bounds.md)", pt.Q_paper);
+        CHECK_REL(pt.R, 0.9, 1e-12, "pair terms: R = %.6g", pt.R);
+        /* M_res + m_is m_si = M_ii here (one spacecraft mode) */
+        double M11 = 1 + (Mii - M0), M12 = msi;
+        double ref = rk4_pair_forced(M11, M12, W, xil, om, xs, F, nt, dt, 20);
+        CHECK_REL(pt.Q_forced, ref, 1e-6, "pair terms: Q_forced %.8g = RK4 "
+                  "of the forced 2-DOF coupled equations %.8g", pt.Q_forced,
+                  ref);
+        gm_err_clear(&e);
+        st = gm_bound_pair_terms_eval(&d, 0, &sc, &cp, F, 1, dt, (size_t)nt,
+                                      1, 0, &pt, &e);
+        CHECK(st == GMSS_E_ARG && strstr(e.msg, "mode 2"),
+              "pair terms: mode out of range refused (%s)", e.msg);
+    }
+    bound_diag_free(&d);
+    gm_results_free(&r);
+    free(a);
+    free(F);
+}
+
 static void test_overpred(void)
 {
     double omega[3] = {2 * M_PI * 10, 2 * M_PI * 19, 2 * M_PI * 30};
@@ -3530,5 +3658,6 @@ int main(void)
     test_corr_rules();
     test_massive_floor();
     test_overpred();
+    test_pair_terms();
     return check_done();
 }
