@@ -431,6 +431,29 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
                         "per-term measurement of the expected "
                         "conservatism: %s", st->ev->name, pe.msg);
         }
+        /* every term of mode o.s forced alone, combined QS+RSS (the
+           rigid-body subspace's term in absolute value + the RSS of the
+           elastic ones): would pairs under their own forcing bound it? */
+        double fq_rig = 0, fq_el = 0;
+        int fq_ok = o.s >= 0 && cp && F && d->is_rigid;
+        for (int32_t l = 0; fq_ok && l < d->L; l++) {
+            if (d->is_rigid[l] ? l != d->rigid_col
+                               : (d->term_col && d->term_col[l] != l))
+                continue; /* carried by another column's term */
+            gm_bound_pair_terms pl;
+            gm_err pe = {0};
+            if (gm_bound_pair_terms_eval(d, k, sc, cp, F, cp->L, st->dt,
+                                         (size_t)st->nt, o.s, l, &pl, &pe) ||
+                !isfinite(pl.Q_forced)) {
+                fq_ok = 0;
+                break;
+            }
+            if (d->is_rigid[l])
+                fq_rig += pl.Q_forced;
+            else
+                fq_el += pl.Q_forced * pl.Q_forced;
+        }
+        double fq = fq_ok ? fq_rig + sqrt(fq_el) : NAN;
         json_t *jo = run_js_add_obj(st, ja);
         run_js_set(st, jo, "form", run_js_str(bound_form_name(cs->form)));
         run_js_set(st, jo, "lv", run_js_str(bound_comb_name(cs->lv_rule)));
@@ -462,6 +485,8 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
                 "mode_Q", "mode_Q_massive", "lv_term_Q", "lv_term_Q_paper",
                 "lv_term_Q_exact", "lv_term_Q_forced", "lv_term_R",
                 "lv_term_mu", "lv_term_f_peak_hz"};
+            run_js_set(st, jo, "mode_Q_forced_qsrss",
+                       isfinite(fq) ? run_js_num("%.6g", fq) : json_null());
             for (int q = 0; q < 9; q++)
                 run_js_set(st, jo, pn[q], pv[q] && isfinite(*pv[q])
                                               ? run_js_num("%.6g", *pv[q])
