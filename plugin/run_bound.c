@@ -494,13 +494,26 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
         }
         if (!warn)
             continue;
-        char why[512] = "";
+        char why[1024] = "";
         if (o.s >= 0)
             snprintf(why, sizeof why, "; most of it is spacecraft mode %d "
                      "(%.4g Hz, %.0f %% of the %s mass), whose Q_s is "
                      "%.3g x its coupled-transient peak, %.0f %% of Q_s^2 "
                      "from %s", (int)o.s + 1, o.f_s_hz, 100 * o.s_share, dn,
                      o.s_ratio, 100 * o.l_frac, term[0] ? term : "-");
+        /* session 13: where that term's excess is (PT-1) */
+        size_t wl = strlen(why);
+        if (o.s >= 0 && isfinite(pt.Q_forced) && pt.Q_forced > 0 &&
+            pt.Q_case > pt.Q_forced && wl < sizeof why)
+            snprintf(why + wl, sizeof why - wl, "; that term's pair alone, "
+                     "driven by its own LV + M0 forcing, peaks %.3g x lower "
+                     "(alone it is no bound): the excess is in %s, not in "
+                     "the pair form (doc/conservatism.md \"Per-term "
+                     "measurement\")", pt.Q_case / pt.Q_forced,
+                     o.l_rigid ? "[R-D]'s spectrum of the M0-loaded "
+                                 "rigid-body motion"
+                               : "[R-29]'s impulse picture, v0 from the "
+                                 "spectrum peak");
         gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s, %s / LV %s / "
                 "SC %s: the member-load bounds are expected to be "
                 "conservative by ~%.2g x (median over %d member loads of "
