@@ -503,6 +503,17 @@ static void interface_grid_warning(void)
         fprintf(stderr, "could not remove %s\n", dir);
 }
 
+/* the number after "key": in JSON text s (NAN if absent or null) */
+static double json_num_after(const char *s, const char *key)
+{
+    const char *p = strstr(s, key);
+    if (!p || !(p = strchr(p + strlen(key), ':')))
+        return NAN;
+    char *end;
+    double v = strtod(p + 1, &end);
+    return end == p + 1 ? NAN : v;
+}
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -606,6 +617,26 @@ int main(void)
               "tuned: the expected-conservatism warning with the mode and "
               "the LV term, on stderr and in the summary (%d: %.600s)", rc,
               err_);
+        /* session 13 (PT-1, doc/conservatism.md "Per-term measurement"):
+           the warning says where the term's excess is, and the summary
+           has the parts: the paper and exact (impulse) forms of that
+           term within 5 % of each other, the pair alone under its own
+           forcing (test_bound checks it against an RK4) well below both
+           (measured 5.07 x on this problem with tuning = none) */
+        static const char cp[] = "that term's pair alone, driven by its "
+                                 "own LV + M0 forcing, peaks ";
+        const char *pp = strstr(err_, cp);
+        double fac = pp ? strtod(pp + sizeof cp - 1, NULL) : NAN;
+        double qp = json_num_after(out_, "\"lv_term_Q_paper\"");
+        double qe = json_num_after(out_, "\"lv_term_Q_exact\"");
+        double qf = json_num_after(out_, "\"lv_term_Q_forced\"");
+        double qc = json_num_after(out_, "\"lv_term_Q\"");
+        CHECK(isfinite(fac) && fac > 3 && isfinite(qp) && qc == qp &&
+                  fabs(qe / qp - 1) < 0.05 && qf > 0 &&
+                  fabs(qc / qf / fac - 1) < 2e-3,
+              "tuned: the warning's per-term clause (x %.4g) = lv_term_Q "
+              "%.6g / lv_term_Q_forced %.6g; paper %.6g, exact %.6g",
+              fac, qc, qf, qp, qe);
         const char *pj = strstr(out_, "\"member_median_over_floor\"");
         double est = pj && strchr(pj, ':') ? strtod(strchr(pj, ':') + 1,
                                                     NULL)
