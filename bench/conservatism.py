@@ -465,6 +465,64 @@ def write_expected(w, results):
             o.get("mode_Q_over_peak", float("nan")), lv))
 
 
+
+def write_per_term(w, results):
+    """Issue 16, session 13: where the named mode's dominant LV term is too
+    large (summary JSON expected_conservatism, core/bound.c
+    gm_bound_pair_terms_eval PT-1), the default case of
+    abs+massive+response."""
+    key = ("paper", "QS+RSS", "RSS")
+    rows = []
+    for r in results:
+        jb = r["jobs"].get("abs+massive+response")
+        if not jb:
+            continue
+        for o in jb["summary"]["events"][0].get("expected_conservatism", []):
+            if (o.get("form"), o.get("lv"), o.get("sc")) == key and \
+                    o.get("mode") is not None:
+                rows.append((r["variant"], o))
+    if not rows:
+        return
+
+    def g(o, k):
+        v = o.get(k)
+        return "-" if v is None else "%.4g" % v
+
+    def q(a, b):
+        return "-" if a is None or b is None or not b else "%.3g" % (a / b)
+    w("")
+    w("## Per-term measurement (generated)")
+    w("")
+    w("The job default (paper / QS+RSS / RSS, floors), the massive mode "
+      "the expected-conservatism figure names and its dominant LV term l "
+      "(summary JSON `expected_conservatism`; doc/bounds.md \"Per-term "
+      "parts\"): Q_s of the mode and its coupled-transient envelope "
+      "Q_s,massive; the term Q_sl in the paper and the exact (impulse) "
+      "forms from the same v0; the pair alone driven by its own LV + M0 "
+      "forcing F_l(t) (PT-1; for the rigid-body term the rigid-body modes "
+      "with the mode); R = ω1/ω_s, μ; the v0 spectrum's peak frequency; "
+      "every term of the mode forced alone, QS+RSS, over Q_s,massive "
+      "(below 1: pairs alone are no bound).")
+    w("")
+    w("| problem | mode (Hz) | l (Hz, share) | Q_s / Q_s,massive | paper / "
+      "exact | Q_sl / pair forced | R | μ | v0 peak Hz | forced QS+RSS / "
+      "Q_s,massive |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    for v, o in rows:
+        lv = "rigid-body term" if not o.get("lv_hz") else "%d (%.4g, %.2g)" \
+            % (o["lv_term"], o["lv_hz"], o["lv_share"])
+        if not o.get("lv_hz") and o.get("lv_share") is not None:
+            lv += " (%.2g)" % o["lv_share"]
+        w("| %s | %d (%.4g) | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            v, o["mode"], o["mode_hz"], lv,
+            q(o.get("mode_Q"), o.get("mode_Q_massive")),
+            q(o.get("lv_term_Q_paper"), o.get("lv_term_Q_exact")),
+            q(o.get("lv_term_Q"), o.get("lv_term_Q_forced")),
+            g(o, "lv_term_R"), g(o, "lv_term_mu"),
+            g(o, "lv_term_f_peak_hz"),
+            q(o.get("mode_Q_forced_qsrss"), o.get("mode_Q_massive"))))
+
+
 def write_doc(path, results, version):
     L = []
     w = L.append
@@ -585,6 +643,7 @@ def write_doc(path, results, version):
                 "`%s`" % x for x in sorted(r["warnings"])))
     write_summary(w, results)
     write_expected(w, results)
+    write_per_term(w, results)
     w("")
     # the hand-written analysis after MARKER is kept from the existing file
     tail = ""
