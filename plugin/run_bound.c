@@ -375,6 +375,8 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
     if (!ratio)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     json_t *ja = run_js_arr(st, st->jev, "expected_conservatism");
+    int32_t fq_s = -1; /* the mode of fq_val (session 13, PT-1) */
+    double fq_val = NAN;
     for (int k = 0; k < d->ncase; k++) {
         gm_resultset *rs = &st->res.set[st->res.nset - d->ncase + k];
         size_t r = 0, n = 0;
@@ -434,26 +436,33 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
         /* every term of mode o.s forced alone, combined QS+RSS (the
            rigid-body subspace's term in absolute value + the RSS of the
            elastic ones): would pairs under their own forcing bound it? */
-        double fq_rig = 0, fq_el = 0;
-        int fq_ok = o.s >= 0 && cp && F && d->is_rigid;
-        for (int32_t l = 0; fq_ok && l < d->L; l++) {
-            if (d->is_rigid[l] ? l != d->rigid_col
-                               : (d->term_col && d->term_col[l] != l))
-                continue; /* carried by another column's term */
-            gm_bound_pair_terms pl;
-            gm_err pe = {0};
-            if (gm_bound_pair_terms_eval(d, k, sc, cp, F, cp->L, st->dt,
-                                         (size_t)st->nt, o.s, l, &pl, &pe) ||
-                !isfinite(pl.Q_forced)) {
-                fq_ok = 0;
-                break;
+        /* Q_forced depends on (s, l) only, not on the case: computed once
+           per mode (the cases of a job mostly name the same one) */
+        if (o.s >= 0 && o.s != fq_s && cp && F && d->is_rigid) {
+            double fq_rig = 0, fq_el = 0;
+            int ok = 1;
+            for (int32_t l = 0; ok && l < d->L; l++) {
+                if (d->is_rigid[l] ? l != d->rigid_col
+                                   : (d->term_col && d->term_col[l] != l))
+                    continue; /* carried by another column's term */
+                gm_bound_pair_terms pl;
+                gm_err pe = {0};
+                if (gm_bound_pair_terms_eval(d, k, sc, cp, F, cp->L, st->dt,
+                                             (size_t)st->nt, o.s, l, &pl,
+                                             &pe) ||
+                    !isfinite(pl.Q_forced)) {
+                    ok = 0;
+                    break;
+                }
+                if (d->is_rigid[l])
+                    fq_rig += pl.Q_forced;
+                else
+                    fq_el += pl.Q_forced * pl.Q_forced;
             }
-            if (d->is_rigid[l])
-                fq_rig += pl.Q_forced;
-            else
-                fq_el += pl.Q_forced * pl.Q_forced;
+            fq_s = o.s;
+            fq_val = ok ? fq_rig + sqrt(fq_el) : NAN;
         }
-        double fq = fq_ok ? fq_rig + sqrt(fq_el) : NAN;
+        double fq = o.s >= 0 && o.s == fq_s ? fq_val : NAN;
         json_t *jo = run_js_add_obj(st, ja);
         run_js_set(st, jo, "form", run_js_str(bound_form_name(cs->form)));
         run_js_set(st, jo, "lv", run_js_str(bound_comb_name(cs->lv_rule)));
