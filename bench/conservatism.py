@@ -519,7 +519,7 @@ def write_per_term(w, results):
             q(o.get("lv_term_Q_paper"), o.get("lv_term_Q_exact")),
             q(o.get("lv_term_Q"), o.get("lv_term_Q_forced")),
             g(o, "lv_term_R"), g(o, "lv_term_mu"),
-            g(o, "lv_term_f_peak_hz"),
+            g(o, "lv_term_f_peak_hz") if o.get("lv_hz") else "-",
             q(o.get("mode_Q_forced_qsrss"), o.get("mode_Q_massive"))))
 
 
