@@ -364,6 +364,7 @@ static void js_iface(run_state *st, json_t *jcase, const double *row)
  * GM_BOUND_MEDIAN_WARN a warning with the figures; in the summary JSON
  * always (event key "expected_conservatism"). */
 static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
+                           const gm_tr_coupled *cp, const double *F,
                            gm_err *e)
 {
     const gm_modeset *m = st->scm;
@@ -374,6 +375,8 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
     if (!ratio)
         return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
     json_t *ja = run_js_arr(st, st->jev, "expected_conservatism");
+    int32_t fq_s = -1; /* the mode of fq_val (session 13, PT-1) */
+    double fq_val = NAN;
     for (int k = 0; k < d->ncase; k++) {
         gm_resultset *rs = &st->res.set[st->res.nset - d->ncase + k];
         size_t r = 0, n = 0;
@@ -417,6 +420,49 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
                      tuned ? ", a tuned pair" : "");
         }
         int warn = o.nitem > 0 && o.median > GM_BOUND_MEDIAN_WARN;
+        /* issue 16, session 13: that term's parts (core/bound.c
+           gm_bound_pair_terms_eval PT-1; doc/conservatism.md "Per-term
+           measurement") */
+        gm_bound_pair_terms pt = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, 0};
+        if (o.s >= 0 && o.l >= 0 && cp && F) {
+            gm_err pe = {0};
+            if (gm_bound_pair_terms_eval(d, k, sc, cp, F, cp->L, st->dt,
+                                         (size_t)st->nt, o.s, o.l, &pt,
+                                         &pe))
+                gm_logf(st->log, GMSS_LOG_NOTICE, "bound: event %s: no "
+                        "per-term measurement of the expected "
+                        "conservatism: %s", st->ev->name, pe.msg);
+        }
+        /* every term of mode o.s forced alone, combined QS+RSS (the
+           rigid-body subspace's term in absolute value + the RSS of the
+           elastic ones): would pairs under their own forcing bound it? */
+        /* Q_forced depends on (s, l) only, not on the case: computed once
+           per mode (the cases of a job mostly name the same one) */
+        if (o.s >= 0 && o.s != fq_s && cp && F && d->is_rigid) {
+            double fq_rig = 0, fq_el = 0;
+            int ok = 1;
+            for (int32_t l = 0; ok && l < d->L; l++) {
+                if (d->is_rigid[l] ? l != d->rigid_col
+                                   : (d->term_col && d->term_col[l] != l))
+                    continue; /* carried by another column's term */
+                gm_bound_pair_terms pl;
+                gm_err pe = {0};
+                if (gm_bound_pair_terms_eval(d, k, sc, cp, F, cp->L, st->dt,
+                                             (size_t)st->nt, o.s, l, &pl,
+                                             &pe) ||
+                    !isfinite(pl.Q_forced)) {
+                    ok = 0;
+                    break;
+                }
+                if (d->is_rigid[l])
+                    fq_rig += pl.Q_forced;
+                else
+                    fq_el += pl.Q_forced * pl.Q_forced;
+            }
+            fq_s = o.s;
+            fq_val = ok ? fq_rig + sqrt(fq_el) : NAN;
+        }
+        double fq = o.s >= 0 && o.s == fq_s ? fq_val : NAN;
         json_t *jo = run_js_add_obj(st, ja);
         run_js_set(st, jo, "form", run_js_str(bound_form_name(cs->form)));
         run_js_set(st, jo, "lv", run_js_str(bound_comb_name(cs->lv_rule)));
@@ -438,16 +484,45 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
                                                    : json_null());
             run_js_set(st, jo, "lv_hz", run_js_num("%.6g", o.f_l_hz));
             run_js_set(st, jo, "lv_share", run_js_num("%.4g", o.l_frac));
+            const double *pv[9] = {&st->diag.cd[k].Q_s[o.s],
+                                   st->diag.Q_massive ? &st->diag.Q_massive[o.s]
+                                                      : NULL,
+                                   &pt.Q_case, &pt.Q_paper, &pt.Q_exact,
+                                   &pt.Q_forced, &pt.R, &pt.mu,
+                                   &pt.f_peak_hz};
+            static const char *const pn[9] = {
+                "mode_Q", "mode_Q_massive", "lv_term_Q", "lv_term_Q_paper",
+                "lv_term_Q_exact", "lv_term_Q_forced", "lv_term_R",
+                "lv_term_mu", "lv_term_f_peak_hz"};
+            run_js_set(st, jo, "mode_Q_forced_qsrss",
+                       isfinite(fq) ? run_js_num("%.6g", fq) : json_null());
+            for (int q = 0; q < 9; q++)
+                run_js_set(st, jo, pn[q], pv[q] && isfinite(*pv[q])
+                                              ? run_js_num("%.6g", *pv[q])
+                                              : json_null());
         }
         if (!warn)
             continue;
-        char why[512] = "";
+        char why[1024] = "";
         if (o.s >= 0)
             snprintf(why, sizeof why, "; most of it is spacecraft mode %d "
                      "(%.4g Hz, %.0f %% of the %s mass), whose Q_s is "
                      "%.3g x its coupled-transient peak, %.0f %% of Q_s^2 "
                      "from %s", (int)o.s + 1, o.f_s_hz, 100 * o.s_share, dn,
                      o.s_ratio, 100 * o.l_frac, term[0] ? term : "-");
+        /* session 13: where that term's excess is (PT-1) */
+        size_t wl = strlen(why);
+        if (o.s >= 0 && isfinite(pt.Q_forced) && pt.Q_forced > 0 &&
+            pt.Q_case > pt.Q_forced && wl < sizeof why)
+            snprintf(why + wl, sizeof why - wl, "; that term's pair alone, "
+                     "driven by its own LV + M0 forcing, peaks %.3g x lower "
+                     "(alone it is no bound): the excess is in %s, not in "
+                     "the pair form (doc/conservatism.md \"Per-term "
+                     "measurement\")", pt.Q_case / pt.Q_forced,
+                     o.l_rigid ? "[R-D]'s spectrum of the M0-loaded "
+                                 "rigid-body motion"
+                               : "[R-29]'s impulse picture, v0 from the "
+                                 "spectrum peak");
         gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s, %s / LV %s / "
                 "SC %s: the member-load bounds are expected to be "
                 "conservative by ~%.2g x (median over %d member loads of "
@@ -769,8 +844,7 @@ int run_stage_bound(run_state *st, gm_err *e)
     bound_diag_free(&st->diag);
     int s = bound_run(&lv, &sc, st->ncase, st->cases, &o, &st->res,
                       &st->diag, e);
-    free(mF);
-    free(mOm);
+    /* mF, mOm (mcp) live on to overpred_report's per-term measurement */
     free(w1v0);
     free(dQdd);
     free(rCx);
@@ -780,8 +854,11 @@ int run_stage_bound(run_state *st, gm_err *e)
     else if (s && st->nws > 0 && strstr(e->msg, "weight"))
         gm_err_prefix(e, "[bounds] weights_sc: table %s: ",
                       c->weights_sc_table);
-    if (s)
+    if (s) {
+        free(mF);
+        free(mOm);
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+    }
     /* issue 16: interface force bounds from the dynamic Q_s, before the
        static part adds |q_s0| to Q_s */
     if (st->ngrid > 1 && !st->have_T_if) {
@@ -792,10 +869,13 @@ int run_stage_bound(run_state *st, gm_err *e)
         gm_logf(st->log, GMSS_LOG_NOTICE, "bounds, event %s: no interface "
                 "force bounds for the multi-point interface (%d grids): no "
                 "grid geometry for its resultant", st->ev->name, st->ngrid);
-    } else if ((s = run_iface_bounds(st, &sc, &o, e)))
+    } else if ((s = run_iface_bounds(st, &sc, &o, e)) ||
+               (st->start == GM_START_STATIC &&
+                (s = bound_static_part(st, &sc, e)))) {
+        free(mF);
+        free(mOm);
         return s;
-    if (st->start == GM_START_STATIC && (s = bound_static_part(st, &sc, e)))
-        return s;
+    }
     const gm_bound_diag *d = &st->diag;
     if (st->resp_Y) {
         int nr[4];
@@ -813,9 +893,15 @@ int run_stage_bound(run_state *st, gm_err *e)
         run_js_set(st, jr, "displacements", json_integer(nr[1]));
         run_js_set(st, jr, "accelerations", json_integer(nr[2]));
         run_js_set(st, jr, "interface_force", json_integer(nr[3]));
-        if ((s = overpred_report(st, &sc, rnm, e)))
+        s = overpred_report(st, &sc, rnm, o.massive_cp, mF, e);
+        if (s) {
+            free(mF);
+            free(mOm);
             return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+        }
     }
+    free(mF);
+    free(mOm);
     /* The absolute accelerations of the interface grid itself are the
        interface acceleration the truncation term carries (core/bound.c:
        at interface DOFs the term is Rdd_i), the M0-loaded LV's, not the
