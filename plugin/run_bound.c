@@ -463,6 +463,109 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
     return GMSS_OK;
 }
 
+/* ---- issue 16, session 13: no response floor (doc/bounds.md "Without
+ * the response floor") ----
+ * Without the response floor nothing raises the member-load,
+ * displacement, acceleration and interface-force bounds to the coupled
+ * envelope, and the expected-conservatism estimate (overpred_report) has
+ * no envelope to divide by: the run knows nothing about these items.
+ * Measured (gmss verify on the generated problems, doc/conservatism.md
+ * "Without the response floor"): with the massive-mode floor and ABS over
+ * spacecraft modes every such item was >= 1 (smallest NORESP_ABS_MIN);
+ * with RSS, CQC or DSC over spacecraft modes, or without the massive-mode
+ * floor, items fell below 1 on every problem, and a multi-point
+ * interface's resultant force to ~0.49 of its exact peak.  So those cases
+ * warn with the figures; the others get an info line.  The summary says
+ * which cases, always (event key "no_response_floor"). */
+/* The measured figures (session 13; gmss verify of the default job with
+ * response_floor = off, forms paper and srs-coupled, LV QS+RSS, SC RSS and
+ * ABS, on the problems default, tuned, offset, inertia, resonant, cutoff,
+ * heavy; the multi-point demo with LV ABS / RSS / QS+RSS): the smallest
+ * bound / exact coupled peak.  NORESP_ABS_MIN: massive floor on, ABS over
+ * spacecraft modes, members / displacements / interface forces (relative
+ * accelerations 0.54 on offset, which has its centre-of-gravity warning).
+ * NORESP_MP_MIN: the 4-grid resultant with RSS over spacecraft modes and
+ * the massive floor (0.4864), NORESP_MP_MIN_NOMASSIVE without it (0.3841). */
+#define NORESP_ABS_MIN 1.06
+#define NORESP_MP_MIN 0.486
+#define NORESP_MP_MIN_NOMASSIVE 0.384
+#define NORESP_FIG_MASSIVE                                                   \
+    "members down to 0.715, displacements 0.715, interface forces 0.715, "  \
+    "relative accelerations 0.165 of gmss verify's exact peaks on 7 "       \
+    "problems (the default paper / QS+RSS / RSS on the sample itself: "     \
+    "accelerations 0.459, displacements 0.985)"
+#define NORESP_FIG_NOMASSIVE                                                 \
+    "members down to 0.257, displacements 0.216, relative accelerations "   \
+    "0.150, interface forces 0.676 of gmss verify's exact peaks on 7 "      \
+    "problems, with ABS over spacecraft modes too (members 0.521)"
+static void noresp_report(run_state *st, const gm_bound_sc *sc)
+{
+    const gm_job *c = st->c;
+    const gm_bound_diag *d = &st->diag;
+    int members = st->scm && st->scm->nelemres > 0;
+    int grids = sc->modes && gm_modeset_has_shapes(sc->modes);
+    int iface = st->iface && st->niface > 0;
+    if (!members && !grids && !iface)
+        return;
+    const char *why = !c->massive_floor    ? "massive_floor = off"
+                      : !c->response_floor ? "response_floor = off"
+                                           : "no spacecraft modes file";
+    char lst[256] = "";
+    size_t nl = 0;
+    int nw = 0;
+    for (int k = 0; k < d->ncase; k++) {
+        const gm_bound_case *cs = &d->cd[k].cs;
+        if (c->massive_floor && cs->sc_rule == GM_COMB_ABS)
+            continue;
+        if (nw++ < 3 && nl < sizeof lst)
+            nl += (size_t)snprintf(lst + nl, sizeof lst - nl, "%s%s / LV "
+                                   "%s / SC %s", nl ? ", " : "",
+                                   bound_form_name(cs->form),
+                                   bound_comb_name(cs->lv_rule),
+                                   bound_comb_name(cs->sc_rule));
+    }
+    if (nw > 3 && nl < sizeof lst)
+        snprintf(lst + nl, sizeof lst - nl, ", ...");
+    char kinds[96];
+    snprintf(kinds, sizeof kinds, "%s%s%s%s%s",
+             members ? "member-load" : "",
+             members && (grids || iface) ? ", " : "",
+             grids ? "displacement, acceleration" : "",
+             grids && iface ? ", " : "",
+             iface ? (st->ngrid > 1 ? "resultant interface-force"
+                                    : "interface-force") : "");
+    json_t *jn = run_js_obj(st, st->jev, "no_response_floor");
+    run_js_set(st, jn, "reason", run_js_str(why));
+    run_js_set(st, jn, "cases", json_integer(d->ncase));
+    run_js_set(st, jn, "cases_warned", json_integer(nw));
+    run_js_set(st, jn, "expected_conservatism", json_null());
+    if (nw == 0) {
+        gm_logf(st->log, GMSS_LOG_INFO, "bounds, event %s: no response "
+                "floor (%s): the %s bounds are the combination rule's "
+                "alone and the run has no estimate of their conservatism; "
+                "with the massive-mode floor and ABS over spacecraft modes "
+                "they were measured >= %.3g x gmss verify's exact peaks "
+                "(doc/conservatism.md \"Without the response floor\")",
+                st->ev->name, why, kinds, NORESP_ABS_MIN);
+        return;
+    }
+    char mp[192] = "";
+    if (iface && st->ngrid > 1)
+        snprintf(mp, sizeof mp, "; this %d-grid interface's resultant "
+                 "force and moment: down to %.3g (gmss demo --variant "
+                 "multipoint, SC RSS; %.3g without the massive floor)",
+                 st->ngrid, NORESP_MP_MIN, NORESP_MP_MIN_NOMASSIVE);
+    gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s: no response "
+            "floor (%s): the %s bounds of %d of %d cases (%s) are the "
+            "combination rule's alone, not guaranteed bounds, and the run "
+            "has no estimate of their conservatism (expected_conservatism "
+            "needs the floor); measured without it: %s%s "
+            "(doc/conservatism.md \"Without the response floor\")",
+            st->ev->name, why, kinds, nw, d->ncase, lst,
+            c->massive_floor ? NORESP_FIG_MASSIVE : NORESP_FIG_NOMASSIVE,
+            mp);
+}
+
 static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
 {
     const gm_recovery *r = &st->rec;
@@ -815,7 +918,8 @@ int run_stage_bound(run_state *st, gm_err *e)
         run_js_set(st, jr, "interface_force", json_integer(nr[3]));
         if ((s = overpred_report(st, &sc, rnm, e)))
             return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
-    }
+    } else if (!(c->response_floor && o.massive_floor && st->scm))
+        noresp_report(st, &sc); /* (rp == 0 warned above) */
     /* The absolute accelerations of the interface grid itself are the
        interface acceleration the truncation term carries (core/bound.c:
        at interface DOFs the term is Rdd_i), the M0-loaded LV's, not the
