@@ -2307,6 +2307,90 @@ static void check_demo(const char *exe)
     }
 }
 
+/* Issue 16, session 13: a multi-point resultant bounded with RSS over
+ * spacecraft modes and no response floor is no bound (measured 0.486 of
+ * gmss verify's exact peak, 0.384 without the massive floor): the run
+ * says so -- stderr, the summary's warning_list, the HTML report -- and the
+ * warning is true: bound / the physical undamped resultant peak
+ * (mp_phys_res, this test's own integration) and bound / verify's exact
+ * peak are below 1 for an SC-RSS case.  The demo's own job (ABS / ABS,
+ * the floors on) does not warn.  Before run_bound.c noresp_report only the
+ * q_s warning of massive_floor = off fired, and nothing with it on. */
+static char noresp_out_[1 << 20], noresp_err_[1 << 16];
+#define MP_NORESP_WARN "no response floor (response_floor = off)"
+static void check_demo_noresp(const char *exe)
+{
+    char dir[] = "/tmp/gmss_mpnoresp_XXXXXX";
+    if (!mkdtemp(dir)) {
+        CHECK(0, "no response floor: directory");
+        return;
+    }
+    char args[900], path[700], line[1024], *fl[20];
+    snprintf(args, sizeof args, "demo --variant multipoint '%s' --quiet",
+             dir);
+    int rc = check_run_cmd(exe, args, "mpnr", noresp_out_,
+                           sizeof noresp_out_, noresp_err_,
+                           sizeof noresp_err_);
+    CHECK(rc == 0 && !strstr(noresp_err_, "no response floor"),
+          "no response floor: the demo's job (ABS / ABS, floors on) does "
+          "not warn (%d)", rc);
+    snprintf(args, sizeof args, "sed -e 's/^combine_lv = abs$/combine_lv "
+             "= qs+rss/' -e 's/^combine_sc = abs$/combine_sc = "
+             "rss\\nresponse_floor = off/' -e 's/^basename = sample$/"
+             "basename = nr/' '%s/sample.ini' > '%s/nr.ini'", dir, dir);
+    CHECK(system(args) == 0, "no response floor: job written");
+    snprintf(args, sizeof args, "verify '%s/nr.ini' --json", dir);
+    rc = check_run_cmd(exe, args, "mpnr", noresp_out_, sizeof noresp_out_,
+                       noresp_err_, sizeof noresp_err_);
+    const char *wl = strstr(noresp_out_, "\"warning_list\"");
+    CHECK(rc == 0 && strstr(noresp_err_, MP_NORESP_WARN) &&
+              strstr(noresp_err_, "4-grid interface's resultant force") &&
+              wl && strstr(wl, MP_NORESP_WARN) &&
+              strstr(noresp_out_, "\"no_response_floor\""),
+          "no response floor: QS+RSS / RSS with response_floor = off warns "
+          "on stderr and in the summary's warning_list, with the "
+          "resultant's figure (%d: %.300s)", rc, noresp_err_);
+    snprintf(path, sizeof path, "%s/nr.html", dir);
+    FILE *f = fopen(path, "r");
+    int inhtml = 0;
+    while (f && fgets(line, sizeof line, f))
+        inhtml |= strstr(line, MP_NORESP_WARN) != NULL;
+    if (f)
+        fclose(f);
+    CHECK(inhtml, "no response floor: the warning is in the report %s",
+          path);
+    /* the warning is true: against the physical model and verify */
+    snprintf(path, sizeof path, "%s/nr_base_verify.csv", dir);
+    f = fopen(path, "r");
+    double pmin = 1e300, xmin = 1e300;
+    int nrow = 0;
+    while (f && fgets(line, sizeof line, f)) {
+        if (csv_fields(line, fl, 20) < 15 ||
+            strcmp(fl[7], "interface_force") != 0 || strcmp(fl[4], "RSS"))
+            continue;
+        for (int c = 0; c < 6; c++)
+            if (!strcmp(fl[11], cnm[c]) && mp_phys_res[c] > 0) {
+                double bd = strtod(fl[12], NULL), ex = strtod(fl[13], NULL);
+                pmin = fmin(pmin, bd / mp_phys_res[c]);
+                xmin = fmin(xmin, bd / ex);
+                nrow++;
+            }
+    }
+    if (f)
+        fclose(f);
+    printf("# no response floor, QS+RSS / RSS: resultant bound / physical "
+           "undamped peak min %.4g, bound / verify exact min %.4g (%d "
+           "rows)\n", pmin, xmin, nrow);
+    CHECK(nrow >= 6 && pmin < 1 && xmin < 1, "no response floor: the "
+          "warning is true, the SC-RSS resultant bounds fall below the "
+          "physical peaks (min %.4g) and verify's (min %.4g)", pmin, xmin);
+    if (!getenv("GMSS_MP_KEEP")) {
+        snprintf(args, sizeof args, "rm -rf '%s'", dir);
+        if (system(args) != 0)
+            printf("# could not remove %s\n", dir);
+    }
+}
+
 int main(void)
 {
     /* 4 grids x 123456: n_i = 24 */
@@ -2331,6 +2415,8 @@ int main(void)
         const char *exe = getenv("GMSS_EXE");
         if (exe && *exe)
             check_demo(exe);
+        if (exe && *exe)
+            check_demo_noresp(exe); /* after check_job: mp_phys_res */
     }
     return check_done();
 }
