@@ -484,6 +484,99 @@ static void interface_grid_warning(void)
         fprintf(stderr, "could not remove %s\n", dir);
 }
 
+/* Issue 16, session 13: without the response floor nothing raised the
+ * member-load, displacement, acceleration and interface-force bounds and
+ * the run said nothing about them (the expected-conservatism estimate
+ * needs the floor).  Now (plugin/run_bound.c noresp_report) a case whose
+ * SC rule is not ABS, or any case without the massive floor, warns with
+ * the measured figures; massive floor + ABS over spacecraft modes gets an
+ * info line (measured >= NORESP_ABS_MIN = 1.06 on 7 problems).  On the
+ * sample: the default job does not warn; with response_floor = off it
+ * warns on stderr and in the summary, and the warning is true (verify's
+ * relative accelerations measured 0.459, displacements 0.985); with ABS
+ * over spacecraft modes it does not, and verify's members, displacements
+ * and interface forces are >= 1.06 there (measured 1.111, 1.141, 2.29). */
+#define CONS_NORESP_WARN "no response floor (response_floor = off)"
+#define CONS_NORESP_ABS_MIN 1.06 /* the info line's claim (run_bound.c) */
+static void noresp_warning(void)
+{
+    char dir[] = "/tmp/gmss_cons_XXXXXX", args[1024], path[600];
+    CHECK(mkdtemp(dir) != NULL, "no response floor: scratch dir");
+    snprintf(args, sizeof args, "demo '%s' --quiet", dir);
+    int rc = run(args);
+    CHECK(rc == 0 && write_default_job(dir) == 0,
+          "no response floor: demo and default job (%d)", rc);
+    snprintf(args, sizeof args, "bound '%s/rec.ini' --json --quiet", dir);
+    rc = run(args);
+    CHECK(rc == 0 && !strstr(err_, "no response floor") &&
+              !strstr(out_, "\"no_response_floor\""),
+          "no response floor: the default job (the floors on) does not "
+          "warn (%d)", rc);
+    /* response_floor = off: the warning, and it is true */
+    snprintf(args, sizeof args, "sed -i 's/^\\[bounds\\]/[bounds]\\n"
+             "response_floor = off/' '%s/rec.ini'", dir);
+    CHECK(system(args) == 0, "no response floor: response_floor = off");
+    snprintf(args, sizeof args, "verify '%s/rec.ini' --json --quiet", dir);
+    rc = run(args);
+    const char *wl = strstr(out_, "\"warning_list\"");
+    CHECK(rc == 0 && strstr(err_, CONS_NORESP_WARN) &&
+              strstr(err_, "bounds of 1 of 1 cases (paper / LV QS+RSS / "
+                           "SC RSS)") &&
+              strstr(err_, "relative accelerations 0.165") && wl &&
+              strstr(wl, CONS_NORESP_WARN) &&
+              strstr(out_, "\"no_response_floor\""),
+          "no response floor: the warning names the case and the figures, "
+          "on stderr and in the summary (%d: %.600s)", rc, err_);
+    snprintf(path, sizeof path, "%s/rec_thrust_verify.csv", dir);
+    kstat ka, kd;
+    int ncase = 0;
+    char c0[128];
+    int st = csv_kind(path, "accelerations", 0, &ka, &ncase, c0, sizeof c0);
+    st |= csv_kind(path, "displacements", 0, &kd, &ncase, c0, sizeof c0);
+    printf("# no response floor, paper / QS+RSS / RSS: accelerations min "
+           "%.4g (%d of %d below 1), displacements min %.4g (%d below 1)\n",
+           ka.min, ka.below, ka.n, kd.min, kd.below);
+    CHECK(st == 0 && ka.n >= 60 && ka.below > 0 && kd.below > 0,
+          "no response floor: the warning is true: accelerations (min "
+          "%.4g, %d below 1) and displacements (min %.4g, %d below 1) "
+          "below verify's exact peaks", ka.min, ka.below, kd.min, kd.below);
+    /* ABS over spacecraft modes with the massive floor: an info line, and
+       its claim holds on the sample */
+    snprintf(args, sizeof args, "sed -i 's/^\\[bounds\\]/[bounds]\\n"
+             "combine_sc = abs/' '%s/rec.ini'", dir);
+    CHECK(system(args) == 0, "no response floor: combine_sc = abs");
+    snprintf(args, sizeof args, "verify '%s/rec.ini' --json --quiet", dir);
+    rc = run(args);
+    CHECK(rc == 0 && !strstr(err_, "no response floor") &&
+              strstr(out_, "\"cases_warned\":0"),
+          "no response floor: SC ABS with the massive floor: no warning, "
+          "the summary counts 0 cases warned (%d)", rc);
+    static const char *const kinds[] = {"members", "displacements",
+                                        "interface_force"};
+    for (int q = 0; q < 3; q++) {
+        kstat k;
+        st = csv_kind(path, kinds[q], 0, &k, &ncase, c0, sizeof c0);
+        CHECK(st == 0 && k.n >= 6 && k.min >= CONS_NORESP_ABS_MIN,
+              "no response floor, SC ABS: every %s bound >= %.3g x "
+              "verify's exact peak (min %.4g, %s; %d items)", kinds[q],
+              CONS_NORESP_ABS_MIN, k.min, k.worst, k.n);
+    }
+    /* without the massive floor every case warns, ABS too */
+    snprintf(args, sizeof args, "sed -i 's/^\\[bounds\\]/[bounds]\\n"
+             "massive_floor = off/' '%s/rec.ini'", dir);
+    CHECK(system(args) == 0, "no response floor: massive_floor = off");
+    snprintf(args, sizeof args, "bound '%s/rec.ini' --quiet --force", dir);
+    rc = run(args);
+    CHECK(rc == 0 && strstr(err_, "no response floor (massive_floor = "
+                                  "off)") &&
+              strstr(err_, "members 0.521"),
+          "no response floor: massive_floor = off warns for SC ABS too "
+          "(%d: %.400s)", rc, err_);
+    snprintf(args, sizeof args, "rm -rf '%s'", dir);
+    if (system(args) != 0)
+        fprintf(stderr, "could not remove %s\n", dir);
+}
+
 int main(void)
 {
     exe = getenv("GMSS_EXE");
@@ -661,5 +754,6 @@ int main(void)
     snprintf(args, sizeof args, "rm -rf '%s'", td);
     if (system(args) != 0)
         fprintf(stderr, "could not remove %s\n", td);
+    noresp_warning(); /* issue 16, session 13 */
     return check_done();
 }
