@@ -483,7 +483,8 @@ static int overpred_report(run_state *st, const gm_bound_sc *sc, size_t nm,
  * heavy; the multi-point demo with LV ABS / RSS / QS+RSS): the smallest
  * bound / exact coupled peak.  NORESP_ABS_MIN: massive floor on, ABS over
  * spacecraft modes, members / displacements / interface forces (relative
- * accelerations 0.54 on offset, which has its centre-of-gravity warning).
+ * accelerations 0.54 on offset and 0.64 on cutoff, which have their
+ * centre-of-gravity and loaded-start warnings).
  * NORESP_MP_MIN: the 4-grid resultant with RSS over spacecraft modes and
  * the massive floor (0.4864), NORESP_MP_MIN_NOMASSIVE without it (0.3841). */
 #define NORESP_ABS_MIN 1.06
@@ -544,7 +545,10 @@ static void noresp_report(run_state *st, const gm_bound_sc *sc)
                 "floor (%s): the %s bounds are the combination rule's "
                 "alone and the run has no estimate of their conservatism; "
                 "with the massive-mode floor and ABS over spacecraft modes "
-                "they were measured >= %.3g x gmss verify's exact peaks "
+                "members, displacements and interface forces were measured "
+                ">= %.3g x gmss verify's exact peaks on 7 problems, "
+                "relative accelerations down to 0.54 (offset, 0.64 cutoff: "
+                "their centre-of-gravity and loaded-start warnings) "
                 "(doc/conservatism.md \"Without the response floor\")",
                 st->ev->name, why, kinds, NORESP_ABS_MIN);
         return;
