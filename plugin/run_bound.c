@@ -684,6 +684,56 @@ static int bound_static_part(run_state *st, gm_bound_sc *sc, gm_err *e)
     return GMSS_OK;
 }
 
+/* ---- issue 16, session 13: a damping that is neither convention
+ * (doc/verification.md "Neither convention") ----
+ * The massive-mode and response floors envelope the coupled transient
+ * under component-mode and system-mode (MF-4, strain-energy weights)
+ * damping; with one ratio on every mode both are that ratio on every
+ * coupled mode, as any other convention.  With ratios that differ (a
+ * table by frequency, LV and spacecraft apart) a CLA damped otherwise is
+ * outside the envelope: measured (tests/test_physref.c part 3, exact LV +
+ * M0 modes) floors / peaks down to 0.981 (q_s) and 0.976 (interface
+ * accelerations) for kinetic-energy weights with LV 1 % / spacecraft 3 %
+ * on offset, 0.993 for a 1 % -> 3 % frequency table on the system modes.
+ * A spread below GM_MASSIVE_FLOOR_ROUND cannot move a peak (at most
+ * proportional to 1 / xi) by more than the floors' own margin. */
+static void damping_report(run_state *st)
+{
+    const gm_recovery *r = &st->rec;
+    double lmin = INFINITY, lmax = 0, smin = INFINITY, smax = 0;
+    for (int l = 0; l < r->L; l++)
+        if (r->Omega[l] >= TWO_PI * st->c->rigid_threshold_hz) {
+            lmin = fmin(lmin, r->xi[l]);
+            lmax = fmax(lmax, r->xi[l]);
+        }
+    for (int q = 0; q < st->S; q++) {
+        smin = fmin(smin, st->xi_s[q]);
+        smax = fmax(smax, st->xi_s[q]);
+    }
+    double lo = fmin(lmin, smin), hi = fmax(lmax, smax);
+    int uniform = !(hi > lo * (1 + GM_MASSIVE_FLOOR_ROUND));
+    json_t *jd = run_js_obj(st, st->jev, "damping");
+    run_js_set(st, jd, "lv_min", run_js_num("%.6g", lmin));
+    run_js_set(st, jd, "lv_max", run_js_num("%.6g", lmax));
+    run_js_set(st, jd, "sc_min", run_js_num("%.6g", smin));
+    run_js_set(st, jd, "sc_max", run_js_num("%.6g", smax));
+    run_js_set(st, jd, "uniform", json_boolean(uniform));
+    if (uniform || !isfinite(lo))
+        return;
+    gm_logf(st->log, GMSS_LOG_WARNING, "bound: event %s: the damping is "
+            "not one ratio (LV + M0 modes %.4g .. %.4g, spacecraft modes "
+            "%.4g .. %.4g): the massive-mode and response floors envelope "
+            "the component-mode and system-mode (strain-energy) damping "
+            "conventions, which agree only for one ratio; a coupled "
+            "analysis damped otherwise was measured above the floors (q_s "
+            "0.981, interface accelerations 0.976 of their peaks with "
+            "kinetic-energy weights, LV 1 %% / spacecraft 3 %%, on the "
+            "offset problem; 0.993 with a 1 %% -> 3 %% frequency table on "
+            "the system modes): the items the floors set are bounds under "
+            "those two conventions only (doc/verification.md \"Neither "
+            "convention\")", st->ev->name, lmin, lmax, smin, smax);
+}
+
 int run_stage_bound(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -889,6 +939,8 @@ int run_stage_bound(run_state *st, gm_err *e)
                       c->weights_sc_table);
     if (s)
         return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+    if (o.massive_floor)
+        damping_report(st); /* issue 16: neither damping convention */
     /* issue 16: interface force bounds from the dynamic Q_s, before the
        static part adds |q_s0| to Q_s */
     if (st->ngrid > 1 && !st->have_T_if) {
