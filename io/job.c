@@ -690,7 +690,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_SPACECRAFT_CB_KEEP_MODES: j->spacecraft_cb_keep_modes = (int)iv; break;
     case JOB_K_COMPOSITE_KEEP_BELOW_HZ: j->composite_keep_below_hz = dv; break;
     case JOB_K_HISTORY_RESAMPLE: j->history_resample = (job_resample)ev; break;
-    case JOB_K_WTMASS: j->wtmass = dv; break;
+    case JOB_K_WTMASS: j->wtmass = dv; j->wtmass_given = 1; break;
     case JOB_K_COMPOSITE_MODES: return set_path(c, k->name, &j->composite_modes, v, 1);
     case JOB_K_COMPOSITE_SUBCASE: j->composite_subcase = (int)iv; break;
     case JOB_K_COMPOSITE_TABLE: return set_path(c, k->name, &j->composite_table, v, 1);

@@ -243,6 +243,7 @@ typedef struct gm_job {
                                   PARAM,WTMASS of the decks, 1 default; the
                                   OGPWG (weight units) is multiplied by it
                                   before the comparison with M_ii */
+    int wtmass_given;          /* 1 when the job states wtmass */
 
     /* [inputs] */
     char *composite_modes;     /* OP2 / HDF5 / punch: required */

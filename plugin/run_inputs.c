@@ -624,11 +624,13 @@ static int dummy_from_nastran(run_state *st, gm_err *e)
         gm_meff_move_mass(T, mf.rbmass, st->M_iid);
         msrc = "MEFFMASS RBMASSS";
     } else if (!s && f.gpwg.present) {
-        double Mo[36];
+        double Mo[36], wt = 1;
+        s = run_wtmass(st, &f, c->dummy_modes, &wt, e);
         for (int i = 0; i < 6; i++)
             for (int j = 0; j < 6; j++)
-                Mo[i + 6 * j] = f.gpwg.mo[6 * i + j] * c->wtmass;
-        gm_meff_move_mass(T, Mo, st->M_iid);
+                Mo[i + 6 * j] = f.gpwg.mo[6 * i + j] * wt;
+        if (!s)
+            gm_meff_move_mass(T, Mo, st->M_iid);
         msrc = "OGPWG";
     } else if (!s)
         s = gm_err_set(e, GMSS_E_FORMAT,

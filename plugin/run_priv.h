@@ -293,6 +293,13 @@ int run_col_index(const gm_table *t, const char *name);
 int run_need_col(const gm_table *t, const char *path, const char *name,
                  int *out, gm_err *e);
 extern const char *const run_comp_names[6];
+/* The WTMASS that scales FILE's OGPWG (weight units) to mass: [job] wtmass
+ * when the job states it, else the file's PARAM,WTMASS (OP2 PVT0 / HDF5 PVT)
+ * when it has one, else 1.  A stated wtmass that differs from the file's
+ * PARAM,WTMASS is an error naming both (an OGPWG scaled by the wrong one
+ * gives M_ii off by that ratio, e.g. 386 x for lbf-in-s). */
+int run_wtmass(run_state *st, const gm_file *f, const char *path,
+               double *w, gm_err *e);
 int run_read_rigid_mass(const char *path, const char *what, double M[36],
                         gm_err *e);
 int run_need_mpf_cols(const gm_table *t, const char *path, int jm[6],

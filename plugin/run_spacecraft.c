@@ -477,6 +477,39 @@ static int spacecraft_rigid_geometry(run_state *st, const gm_modeset *m,
  * mass and the table's. */
 #define RUN_GPWG_TOL 1e-3
 
+/* issue 17: PARAM,WTMASS of the deck (run_priv.h) */
+#define RUN_WTMASS_TOL 1e-9 /* relative: the PVT0 holds it to the digit */
+int run_wtmass(run_state *st, const gm_file *f, const char *path,
+               double *w, gm_err *e)
+{
+    const gm_job *c = st->c;
+    const gm_pvt0 *pv = &f->pvt0;
+    *w = c->wtmass;
+    if (!pv->present || !pv->has_wtmass)
+        return GMSS_OK;
+    double wf = pv->wtmass;
+    if (!(wf > 0 && wf <= 1))
+        return gm_err_set(e, GMSS_E_FORMAT, "%s: PARAM,WTMASS %g in the run "
+                          "parameters (PVT0 / PVT) is outside (0, 1]", path,
+                          wf);
+    if (!c->wtmass_given) {
+        *w = wf;
+        if (wf != 1)
+            gm_logf(st->log, GMSS_LOG_INFO, "%s: PARAM,WTMASS %g from the "
+                    "run parameters scales its OGPWG (weight units) to mass "
+                    "([job] wtmass not given)", path, wf);
+        return GMSS_OK;
+    }
+    if (fabs(c->wtmass - wf) > RUN_WTMASS_TOL * wf)
+        return gm_err_set(e, GMSS_E_ARG, "[job] wtmass = %g, but %s was run "
+                          "with PARAM,WTMASS %g (PVT0 / PVT): its OGPWG "
+                          "(weight units) would be scaled by the wrong "
+                          "factor (M_ii %.6g x the deck's); state wtmass = "
+                          "%g or leave it out", c->wtmass, path, wf,
+                          c->wtmass / wf, wf);
+    return GMSS_OK;
+}
+
 /* Method §1.2: M_ii must equal the mass properties about i; the modes
  * file's OGPWG (MO about its reference point, basic frame) is moved to the
  * interface grid, M_i = T^T MO T (scm_gpwg_move), and compared with the
@@ -545,8 +578,12 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
     scm_gpwg_move(g->mo, gr ? gr->x : origin, gi->x, Mg);
     /* issue 17: OGPWG is in the deck's input (weight) units; PARAM,WTMASS
        scales the mass the modes see ([job] wtmass) */
+    double wt;
+    int sw = run_wtmass(st, &st->scf, c->spacecraft_modes, &wt, e);
+    if (sw)
+        return sw;
     for (int k = 0; k < 36; k++)
-        Mg[k] *= c->wtmass;
+        Mg[k] *= wt;
     int32_t ia = 0, ib = 0;
     double d = scm_rigid_mass_diff(st->M_ii, Mg, &ia, &ib);
     int km = c->spacecraft_k && c->spacecraft_m;
@@ -591,10 +628,10 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
                         "%.6g = 1 / %.7g (1 g in %s): the deck's masses are "
                         "weights scaled by PARAM,WTMASS; give [job] wtmass "
                         "= %.6g (now %g) so that the OGPWG is compared in "
-                        "mass units", ratio * c->wtmass,
+                        "mass units", ratio * wt,
                         job_units_g((job_units)u),
-                        job_units_name((job_units)u), ratio * c->wtmass,
-                        c->wtmass);
+                        job_units_name((job_units)u), ratio * wt,
+                        wt);
         }
         if (c->gpwg_check == JOB_GPWG_ERROR)
             return gm_err_set(e, GMSS_E_ARG,
@@ -1088,19 +1125,22 @@ static int spacecraft_mii(run_state *st, const gm_modeset *m,
     if (g->present) {
         double T[36], Mo[36];
         int s = spacecraft_meff_T(st, m, T, e);
+        double wt = 1;
+        if (!s)
+            s = run_wtmass(st, &st->scf, c->spacecraft_modes, &wt, e);
         if (s)
             return gm_err_prefix(e, "M_ii from the OGPWG: ");
         /* OGPWG's MO is row-major; symmetric, so either order */
         for (int i = 0; i < 6; i++)
             for (int j = 0; j < 6; j++)
-                Mo[i + 6 * j] = g->mo[6 * i + j] * c->wtmass;
+                Mo[i + 6 * j] = g->mo[6 * i + j] * wt;
         gm_meff_move_mass(T, Mo, st->M_ii);
         st->have_tab_mass = 1;
         st->M_ii_src = "OGPWG";
         gm_logf(st->log, GMSS_LOG_INFO,
                 "the spacecraft's M_ii from the OGPWG of %s (reference point "
                 "%d, times wtmass %g, moved to grid %d): mass %.9g",
-                c->spacecraft_modes, (int)g->ref_point, c->wtmass,
+                c->spacecraft_modes, (int)g->ref_point, wt,
                 c->interface_grid, st->M_ii[0]);
         return GMSS_OK;
     }

@@ -1047,6 +1047,47 @@ int main(void)
             CHECK(rc != 0 && strstr(err_, bad5[k].want),
                   "%s refused (rc %d): %.400s", bad5[k].name, rc, err_);
         }
+        /* PARAM,WTMASS (session 13): an OGPWG in weight units (the rigid
+           mass about 305 / 0.5), PVT0 WTMASS 0.5, no RBMASSS: M_ii comes
+           from the OGPWG times the file's WTMASS when the job states none
+           (before: times 1, M_ii 2 x, with no word from the gpwg check,
+           which compared the OGPWG with itself); a stated wtmass that
+           differs is an error naming both */
+        {
+            gm_pvt0 pvw = pv;
+            pvw.param[2].r[0] = 0.5;
+            gm_gpwg gw = sm.sc_gpwg;
+            gw.ref_point = 305;
+            for (int k = 0; k < 36; k++)
+                gw.mo[k] = M5[k] / 0.5; /* symmetric: either order */
+            char qw[1024], cmd[1400];
+            snprintf(qw, sizeof qw, "%s/newsc_wtmass05.op2", dir);
+            CHECK(write_meff_op2x(&sm, qw, m5, 2, &gw, &pvw, 0) == 0,
+                  "WTMASS file written (OGPWG / 0.5 about 305, PVT0 WTMASS "
+                  "0.5, MPFACS and MEFMASS only)");
+            write_job(dir, "wt05", "spacecraft_modes = newsc_wtmass05.op2\n"
+                                   "spacecraft_damping = sc_damping.csv\n");
+            rc = run_job(dir, "wt05", q2, &n2, &S2);
+            CHECK(rc == 0 && n2 == na && S2 == Sa &&
+                      strstr(out_, "\"M_ii_from\":\"OGPWG\""),
+                  "PVT0 WTMASS 0.5, no [job] wtmass: M_ii from the OGPWG "
+                  "(rc %d: %.300s)", rc, err_);
+            if (rc == 0 && n2 == na && S2 == Sa) {
+                double dq = qs_diff(qa, q2, na, Sa);
+                CHECK(dq <= 1e-5, "... times the file's WTMASS: Q_s = CSV "
+                      "route Q_s to %.3g (float32: <= 1e-5)", dq);
+            }
+            write_job(dir, "wt05j", "spacecraft_modes = newsc_wtmass05.op2\n"
+                                    "spacecraft_damping = sc_damping.csv\n");
+            snprintf(cmd, sizeof cmd, "sed -i 's/^title = meff$/title = "
+                     "meff\\nwtmass = 1/' '%s/wt05j.ini'", dir);
+            CHECK(system(cmd) == 0, "wtmass = 1 stated");
+            rc = run_job(dir, "wt05j", q2, &n2, &S2);
+            CHECK(rc != 0 && strstr(err_, "[job] wtmass = 1, but") &&
+                      strstr(err_, "PARAM,WTMASS 0.5"),
+                  "[job] wtmass = 1 against PVT0 WTMASS 0.5 refused, naming "
+                  "both (rc %d): %.300s", rc, err_);
+        }
         for (int k = 0; k < 3; k++) {
             free_matrix(&m5[k]);
             free_matrix(&m6[k]);
