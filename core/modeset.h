@@ -271,6 +271,11 @@ typedef struct gm_read_opts {
     int32_t inventory;     /* nonzero: an OP2 without modes, matrices or
                               result sets is read (tables and notices only)
                               instead of failing with GMSS_E_NOTFOUND */
+    int32_t elem_float;    /* nonzero: modal element results of a 32-bit
+                              OP2 go straight into gm_elemres.value32 (no
+                              double array first: half the reader's peak);
+                              0 (default): value, as always.  Results with
+                              a GRID word and static results stay double */
 } gm_read_opts;
 
 /* Defaults: everything, all subcases, no log. */

@@ -137,6 +137,12 @@ static inline double op2_flt(const op2 *r, const unsigned char *q)
     return r->wb == 4 ? (double)gm_get_f32(q, r->big) : gm_get_f64(q, r->big);
 }
 
+/* a 4-byte real as the file holds it (32-bit files only) */
+static inline float op2_flt32(const op2 *r, const unsigned char *q)
+{
+    return gm_get_f32(q, r->big);
+}
+
 #define OP2_WIN_SMALL ((int64_t)64)          /* framing walks */
 #define OP2_WIN_LARGE ((int64_t)1 << 20)     /* value streams */
 #define OP2_WIN_MIN ((int64_t)64 << 10)      /* ... of records this small */
@@ -2516,10 +2522,20 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
     pd->hk = gm_calloc_array((size_t)n, sizeof(int32_t));
     res->eid = gm_calloc_array((size_t)nitem, sizeof(int32_t));
     res->sub = gm_calloc_array((size_t)nitem, sizeof(int32_t));
-    res->value = gm_calloc_array((size_t)n * (size_t)nitem * (size_t)sw,
-                                 sizeof(double));
-    if (!pd->mode_id || !pd->eig || !pd->hk || !res->eid || !res->sub || !res->value
-        || op2_split_comps(L->comps, &res->comp, sw) != sw)
+    if (op2_split_comps(L->comps, &res->comp, sw) != sw)
+        return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
+    /* floats straight from a 32-bit file when asked (gmss run): the same
+       values gm_elemres_narrow would leave, without the double array; a
+       GRID word (an integer id, not always exact in float) keeps double */
+    int f32 = r->o.elem_float && r->wb == 4 && !statics &&
+              strcmp(res->comp[0], "GRID") != 0;
+    size_t nval = (size_t)n * (size_t)nitem * (size_t)sw;
+    if (f32)
+        res->value32 = gm_calloc_array(nval, sizeof(float));
+    else
+        res->value = gm_calloc_array(nval, sizeof(double));
+    if (!pd->mode_id || !pd->eig || !pd->hk || !res->eid || !res->sub ||
+        (!res->value && !res->value32))
         return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
     unsigned char scratch[OP2_MAX_ENTRY_WORDS * 8];
     for (int32_t k = 0; k < n; k++) {
@@ -2529,7 +2545,9 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
         pd->hk[k] = p->hk;
         op2_rd d;
         op2_rd_init(&d, r, &p->data);
-        double *vk = res->value + (size_t)k * (size_t)nitem * (size_t)sw;
+        size_t k0 = (size_t)k * (size_t)nitem * (size_t)sw;
+        double *vk = f32 ? NULL : res->value + k0;
+        float *vk32 = f32 ? res->value32 + k0 : NULL;
         for (int64_t e = 0; e < nel; e++) {
             int64_t off;
             const unsigned char *q = op2_rd_take(&d, ent, scratch, &off);
@@ -2553,6 +2571,20 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
                                     (long long)p0->w5, (int)res->eid[it]);
                 }
                 const unsigned char *w = q + (1 + L->lead + s * sw) * r->wb;
+                if (f32) {
+                    float *d32 = vk32 + (size_t)it * (size_t)sw;
+                    for (int c = 0; c < sw; c++) {
+                        float x = op2_flt32(r, w + c * 4);
+                        if (!isfinite(x))
+                            return op2_fail(r, GMSS_E_NUMERIC, off,
+                                            "%s element %d mode %lld %s is "
+                                            "%s", res->etype, (int)eid,
+                                            (long long)p->w5, res->comp[c],
+                                            isnan(x) ? "NaN" : "infinite");
+                        d32[c] = x;
+                    }
+                    continue;
+                }
                 double *dst = vk + (size_t)it * (size_t)sw;
                 for (int c = 0; c < sw; c++) {
                     /* GRID words are integers; all others are reals */
@@ -3634,19 +3666,25 @@ static int op2_finish(op2 *r)
                                 (int)m->mode[k].id, m->source_table,
                                 (int)m->nmode, (int)dst->nmode);
         size_t per = (size_t)dst->nitem * (size_t)dst->ncomp;
-        double *v = rc ? NULL
-                       : gm_calloc_array((size_t)m->nmode * per, sizeof(double));
+        size_t vsz = dst->value32 ? sizeof(float) : sizeof(double);
+        unsigned char *src = dst->value32 ? (unsigned char *)dst->value32
+                                          : (unsigned char *)dst->value;
+        unsigned char *v = rc ? NULL
+                              : gm_calloc_array((size_t)m->nmode * per, vsz);
         if (!rc && !v)
             rc = gm_err_set(r->e, GMSS_E_NOMEM, "out of memory");
         for (int32_t k = 0; !rc && k < m->nmode; k++)
-            memcpy(v + (size_t)k * per, dst->value + (size_t)at[k] * per,
-                   per * sizeof(double));
+            memcpy(v + (size_t)k * per * vsz, src + (size_t)at[k] * per * vsz,
+                   per * vsz);
         free(x);
         free(at);
         if (rc)
             return rc;
-        free(dst->value);
-        dst->value = v;
+        free(src);
+        if (dst->value32)
+            dst->value32 = (float *)(void *)v;
+        else
+            dst->value = (double *)(void *)v;
         dst->nmode = m->nmode;
     }
     /* output coordinate systems from the grids */

@@ -1129,6 +1129,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     /* without the modal table: MEFFMASS's matrices (io/meff.h) */
     o.want_matrices = c->spacecraft_table == NULL;
     o.subcase = c->spacecraft_subcase;
+    o.elem_float = 1; /* a 32-bit OP2's forces as floats: no double copy */
     o.log = *st->log;
     o.threads = st->threads;
     int s = gm_read_any(c->spacecraft_modes, &o, &st->scf, e);

@@ -1132,6 +1132,102 @@ static int apply_mutation(const unsigned char *b, long n, const mutation *u,
     return rc;
 }
 
+/* ---- element forces read as floats (gm_read_opts.elem_float, issue 20)
+ * The float route must hold exactly the floats the double route's
+ * gm_elemres_narrow leaves (bit for bit), in the mode set's mode order
+ * (here the OEF1X headers of modes 1 and 3 are swapped, so the reader's
+ * reordering runs), checked against the fixture's own force table; a 64-bit
+ * file and the GRID-word layouts stay double. */
+static void check_float_route(const char *tag, const char *path, int wb,
+                              const double *want, int swapped)
+{
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    gm_file fd, ff;
+    gm_err e;
+    int rc = read_file(path, &o, &fd, &e);
+    CHECK(rc == 0, "%s: double route read (%s)", tag, e.msg);
+    o.elem_float = 1;
+    int rc2 = read_file(path, &o, &ff, &e);
+    CHECK(rc2 == 0, "%s: float route read (%s)", tag, e.msg);
+    if (rc || rc2) {
+        gm_file_free(&fd);
+        gm_file_free(&ff);
+        return;
+    }
+    int nblk = 0, nfl = 0, same = 1;
+    for (int32_t s = 0; s < fd.nset && s < ff.nset; s++)
+        for (int32_t b = 0; b < fd.set[s].nelemres &&
+                        b < ff.set[s].nelemres; b++) {
+            gm_elemres *d = &fd.set[s].elemres[b];
+            const gm_elemres *f = &ff.set[s].elemres[b];
+            size_t n = (size_t)d->nmode * (size_t)d->nitem * (size_t)d->ncomp;
+            nblk++;
+            nfl += f->value32 != NULL;
+            if (fd.word_bytes == 8 || strcmp(d->comp[0], "GRID") == 0)
+                same &= f->value != NULL && f->value32 == NULL && d->value &&
+                        memcmp(f->value, d->value, n * sizeof(double)) == 0;
+            else
+                same &= gm_elemres_narrow(d) && f->value == NULL &&
+                        f->value32 &&
+                        memcmp(f->value32, d->value32, n * sizeof(float)) == 0;
+            same &= f->nmode == d->nmode && f->nitem == d->nitem &&
+                    memcmp(f->eid, d->eid, (size_t)f->nitem * sizeof *f->eid)
+                        == 0;
+        }
+    CHECK(fd.word_bytes == wb, "%s: %d-byte words", tag, fd.word_bytes);
+    CHECK(same && nblk > 0, "%s: %d element blocks, %d as floats: the "
+          "narrowed doubles bit for bit (64-bit and GRID-word layouts "
+          "double)", tag, nblk, nfl);
+    if (want && ff.nset == 1 && ff.set[0].nelemres == 1) {
+        const gm_elemres *f = &ff.set[0].elemres[0];
+        int ok = f->nmode == NM && f->nitem == NBAR && f->ncomp == 8;
+        for (int k = 0; ok && k < NM; k++) {
+            int src = swapped && k != 1 ? 2 - k : k; /* file order 3 2 1 */
+            for (int i = 0; i < NBAR * 8; i++)
+                ok &= gm_elemres_at(f, (size_t)(k * NBAR * 8 + i)) ==
+                      want[(src * NBAR) * 8 + i];
+        }
+        CHECK(ok, "%s: values in the mode set's order = the fixture's "
+              "forces", tag);
+    }
+    gm_file_free(&fd);
+    gm_file_free(&ff);
+}
+
+static void test_float_read(int big, int wb)
+{
+    char good[512], path[512], tag[64];
+    snprintf(tag, sizeof tag, "float route %s/%d-bit", big ? "BE" : "LE",
+             wb * 8);
+    tmp_path(good, sizeof good, "float_good.op2");
+    tmp_path(path, sizeof path, "float_swap.op2");
+    fixture_modes fm = basic();
+    gm_err e;
+    CHECK(fixture_op2_write(good, big, wb, &fm, &e) == 0, "%s: fixture", tag);
+    check_float_route(tag, good, wb, bar_force, 0);
+    long n = 0;
+    unsigned char *b = slurp(good, &n);
+    if (!b)
+        return;
+    /* OEF1X headers -3 (mode 1) and -7 (mode 3): mode ids swapped */
+    const mutation m1 = { "swap", MUT_WORD, "OEF1X", -3, 4, 3, 0, 0, 0, 0 };
+    const mutation m2 = { "swap", MUT_WORD, "OEF1X", -7, 4, 1, 0, 0, 0, 0 };
+    int rc = apply_mutation(b, n, &m1, path);
+    free(b);
+    b = rc ? NULL : slurp(path, &n);
+    rc = b ? apply_mutation(b, n, &m2, path) : -1;
+    free(b);
+    CHECK(rc == 0, "%s: OEF1X mode headers swapped", tag);
+    if (!rc) {
+        char t2[96];
+        snprintf(t2, sizeof t2, "%s, element modes 3 2 1", tag);
+        check_float_route(t2, path, wb, bar_force, 1);
+    }
+    unlink(good);
+    unlink(path);
+}
+
 static void test_content(int big, int wb)
 {
     char good[512], path[512];
@@ -1765,6 +1861,9 @@ int main(void)
         for (int wb = 4; wb <= 8; wb += 4)
             test_content(big, wb);
     test_block_positions();
+    for (int big = 0; big < 2; big++)
+        for (int wb = 4; wb <= 8; wb += 4)
+            test_float_read(big, wb);
     test_address_limit();
     test_real_64bit();
 
@@ -1773,6 +1872,11 @@ int main(void)
         for (size_t i = 0; i < sizeof facts / sizeof facts[0]; i++)
             test_peer_file(shared, &facts[i]);
         test_peer_elements(shared);
+        char pe[1024];
+        snprintf(pe, sizeof pe, "%s/peer-data/%s", shared,
+                 "sol_101_elements/mode_solid_shell_bar.op2");
+        check_float_route("float route, solid_shell_bar (NASTRAN)", pe, 4,
+                          NULL, 0);
     } else {
         printf("ok %d - peer-data checks # SKIP no shared/ (GMSS_SHARED unset "
                "or folder absent)\n", ++check_n_);
