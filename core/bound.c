@@ -31,7 +31,7 @@
 #define BOUND_E 2.71828182845904523536 /* e of */
 /* Rows of element results processed together by one thread (the
  * accumulators of every case for a block stay in cache). */
-#define BOUND_ROW_BLOCK 2048
+#define BOUND_ROW_BLOCK GM_BOUND_ROW_BLOCK
 
 /* Modal element force of mode s, row k (nrow = nitem * ncomp): the double
  * array, or the float one times its mode factor (gm_elemres_at without the
@@ -42,6 +42,24 @@ static inline double er_val(const gm_elemres *r, size_t s, size_t nrow,
     if (r->value)
         return r->value[s * nrow + k];
     double v = (double)r->value32[s * nrow + k];
+    return r->scale32 ? v * r->scale32[s] : v;
+}
+
+/* Whether block r's forces come from sc->elem_src (neither array held). */
+static inline int er_streamed(const gm_elemres *r)
+{
+    return !r->value && !r->value32;
+}
+
+/* Mode s, row r0 + k of block r: from the block buffer Fb ([S][n] floats
+ * of a streamed block, before scale32) or the held arrays; the same double
+ * as er_val for the same float. */
+static inline double blk_val(const gm_elemres *r, const float *Fb, size_t n,
+                             size_t s, size_t nrow, size_t r0, size_t k)
+{
+    if (!Fb)
+        return er_val(r, s, nrow, r0 + k);
+    double v = (double)Fb[s * n + k];
     return r->scale32 ? v * r->scale32[s] : v;
 }
 
@@ -1923,7 +1941,9 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
                               "results");
         for (int32_t b = 0; b < m->nelemres; b++) {
             const gm_elemres *r = &m->elemres[b];
-            if (r->nmode != c->S || (!r->value && !r->value32) ||
+            int strm = er_streamed(r) && sc->elem_src &&
+                       sc->elem_src->rows;
+            if (r->nmode != c->S || (er_streamed(r) && !strm) ||
                 r->nitem < 0 ||
                 r->ncomp < 1)
                 return gm_err_set(e, GMSS_E_ARG, "bound: element results "
@@ -1931,7 +1951,9 @@ static int check_responses(const bctx *c, int32_t *np_out, int32_t **pidx,
                                   "mode %d has no member forces", r->table,
                                   r->etype, r->nmode,
                                   (r->nmode < c->S ? r->nmode : 0) + 1);
-            size_t nrow = (size_t)r->nitem * (size_t)r->ncomp;
+            /* a streamed block is checked a row block at a time as it
+               is read (elem_bounds) */
+            size_t nrow = strm ? 0 : (size_t)r->nitem * (size_t)r->ncomp;
             for (int32_t s = 0; s < c->S; s++)
                 for (size_t k = 0; k < nrow; k++)
                     if (!isfinite(er_val(r, (size_t)s, nrow, k)) &&
@@ -2200,6 +2222,12 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
     }
     size_t nblk = (nrow + BOUND_ROW_BLOCK - 1) / BOUND_ROW_BLOCK;
     int nomem = 0;
+    /* streamed forces (issue 20): each thread reads its block's rows of
+       every mode into Fb ([S][n] floats, as value32 would hold them) */
+    const gm_elem_source *src = er_streamed(r) ? c->sc->elem_src : NULL;
+    int srcfail = 0;
+    gm_err srcerr;
+    gm_err_clear(&srcerr);
 #ifdef _OPENMP
 #pragma omp parallel num_threads(c->nth)
 #endif
@@ -2210,7 +2238,10 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
         double *Rl = Gm ? malloc((size_t)BOUND_ROW_BLOCK * (size_t)ni *
                                  sizeof *Rl)
                         : NULL;
-        if (!acc || !tl || !xr || (Gm && !Rl)) {
+        float *Fb = src ? gm_calloc_array((size_t)S * BOUND_ROW_BLOCK,
+                                          sizeof *Fb)
+                        : NULL;
+        if (!acc || !tl || !xr || (Gm && !Rl) || (src && !Fb)) {
 #ifdef _OPENMP
 #pragma omp atomic write
 #endif
@@ -2220,11 +2251,52 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
 #pragma omp for schedule(dynamic)
 #endif
         for (size_t bk = 0; bk < nblk; bk++) {
-            if (!acc || !tl || !xr || (Gm && !Rl))
+            if (!acc || !tl || !xr || (Gm && !Rl) || (src && !Fb))
+                continue;
+            int failed;
+#ifdef _OPENMP
+#pragma omp atomic read
+#endif
+            failed = srcfail;
+            if (failed)
                 continue;
             size_t r0 = bk * BOUND_ROW_BLOCK;
             size_t n = nrow - r0 < BOUND_ROW_BLOCK ? nrow - r0
                                                    : BOUND_ROW_BLOCK;
+            if (src) {
+                gm_err te;
+                gm_err_clear(&te);
+                int rs = src->rows(src->ctx, b, r0, n, Fb, &te);
+                /* the held route's check (check_responses), per block */
+                for (int32_t s = 0; !rs && s < S; s++)
+                    for (size_t k = 0; !rs && k < n; k++)
+                        if (!isfinite(Fb[(size_t)s * n + k]) &&
+                            !bound_comp_nonlinear(r->comp[(r0 + k) % (size_t)nc]))
+                            rs = gm_err_set(&te, GMSS_E_ARG, "bound: element "
+                                            "results %s %s: spacecraft mode "
+                                            "%d has no member force for "
+                                            "element %d component %s (NaN)",
+                                            r->table, r->etype, s + 1,
+                                            r->eid[(r0 + k) / (size_t)nc],
+                                            r->comp[(r0 + k) % (size_t)nc]);
+                if (rs) {
+#ifdef _OPENMP
+#pragma omp critical(gm_bound_srcerr)
+#endif
+                    {
+                        if (!srcerr.status) { /* the first error */
+                            srcerr = te;
+                            if (!srcerr.status)
+                                srcerr.status = rs;
+                        }
+#ifdef _OPENMP
+#pragma omp atomic write
+#endif
+                        srcfail = 1;
+                    }
+                    continue;
+                }
+            }
             memset(acc, 0, (size_t)ncase * BOUND_ROW_BLOCK * sizeof *acc);
             if (Rl) { /* this block's rows of Rl, n x ni (ld n) [J-43] */
                 for (int32_t i = 0; i < ni; i++)
@@ -2239,7 +2311,9 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                             for (size_t k = 0; k < n; k++)
                                 R[k] -= F[k] * g;
                         } else {
-                            const float *F = r->value32 + (size_t)s * nrow + r0;
+                            const float *F = Fb ? Fb + (size_t)s * n
+                                                : r->value32 +
+                                                      (size_t)s * nrow + r0;
                             double f = r->scale32 ? r->scale32[s] : 1.0;
                             for (size_t k = 0; k < n; k++)
                                 R[k] -= ((double)F[k] * f) * g;
@@ -2248,7 +2322,8 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
             }
             for (int32_t s = 0; s < S; s++) {
                 if (!r->value) { /* float forces times the mode factor */
-                    const float *F = r->value32 + (size_t)s * nrow + r0;
+                    const float *F = Fb ? Fb + (size_t)s * n
+                                        : r->value32 + (size_t)s * nrow + r0;
                     double f = r->scale32 ? r->scale32[s] : 1.0;
                     for (int32_t cc = 0; cc < ncase; cc++) {
                         double q = qm[(size_t)S * cc + s];
@@ -2297,13 +2372,15 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
                         continue;
                     }
                     if (cl == 2) {
-                        ov[k] = er_val(r, 0, nrow, row); /* label: mode 1 */
+                        ov[k] = blk_val(r, Fb, n, 0, nrow, r0, k); /* label:
+                                                                  mode 1 */
                         continue;
                     }
                     double v;
                     if (rho[cc]) {
                         for (int32_t s = 0; s < S; s++)
-                            xr[s] = er_val(r, (size_t)s, nrow, row) *
+                            xr[s] = blk_val(r, Fb, n, (size_t)s, nrow, r0,
+                                            k) *
                                     qm[(size_t)S * cc + s];
                         v = bound_combine_corr((size_t)S, xr, rho[cc]);
                     } else {
@@ -2332,6 +2409,7 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
         free(tl);
         free(xr);
         free(Rl);
+        free(Fb);
     }
     for (int32_t cc = 0; cc < ncase; cc++) {
         cd[cc].trunc_load_max = fmax(cd[cc].trunc_load_max, tmax[cc]);
@@ -2343,6 +2421,11 @@ static int elem_bounds(const bctx *c, int32_t b, int32_t ncase,
     if (nomem)
         st = gm_err_set(e, GMSS_E_NOMEM, "bound: out of memory (element "
                         "bounds)");
+    else if (srcfail) {
+        if (e)
+            *e = srcerr;
+        st = srcerr.status;
+    }
 out:
     free(cls);
     free(Gm);
@@ -3363,6 +3446,11 @@ int bound_add_static(const gm_bound_sc *sc, int truncation,
                               "block %s %s matches no block of the "
                               "spacecraft modes", o->table, o->etype);
         const gm_elemres *r = &m->elemres[b];
+        if (er_streamed(r))
+            return gm_err_set(e, GMSS_E_UNSUPPORTED, "bound static part: "
+                              "element results %s %s are streamed "
+                              "(gm_bound_sc.elem_src): the static part "
+                              "needs them held", r->table, r->etype);
         const double *ltm = truncation && sc->ltm_static
                                 ? sc->ltm_static[b] : NULL;
         size_t nrow = (size_t)r->nitem * (size_t)r->ncomp;

@@ -293,6 +293,21 @@ typedef struct gm_bound_lv {
                                rigid-body LV modes, gm_bound_diag.M_RR) */
 } gm_bound_lv;
 
+/* A row-block source of modal element forces (issue 20: a spacecraft
+ * whose forces do not fit in memory).  The member bound asks for rows
+ * [r0, r0 + n) of elemres block b for every mode, as the file's floats:
+ * dst[s * n + k] = mode s, row r0 + k (row = item * ncomp + comp), before
+ * the block's scale32 factor, i.e. exactly what value32 would hold
+ * (n <= GM_BOUND_ROW_BLOCK).  Called from the bound's threads at once: it
+ * must be thread-safe.  Nonzero = error, e set (file, record, offset).
+ * io/elemsrc.h reads such blocks from an OP2 without holding the forces. */
+#define GM_BOUND_ROW_BLOCK 2048
+typedef struct gm_elem_source {
+    int (*rows)(void *ctx, int32_t b, size_t r0, size_t n, float *dst,
+                gm_err *e);
+    void *ctx;
+} gm_elem_source;
+
 /* The new spacecraft: S cantilevered modes. */
 typedef struct gm_bound_sc {
     int32_t S, ni;
@@ -328,6 +343,12 @@ typedef struct gm_bound_sc {
     /* optional geometry copied into gm_results for viewers */
     const gm_grid *grid;
     int32_t ngrid;
+    /* optional (issue 20): element blocks of `modes` with neither value
+     * nor value32 (metadata, eid / sub / comp and scale32 only) are read
+     * a row block at a time through elem_src; the results are those of
+     * the same floats held in value32, bit for bit.  Not with a static
+     * part (bound_add_static refuses streamed blocks).  NULL = none. */
+    const gm_elem_source *elem_src;
 } gm_bound_sc;
 
 /* One bound case = one result set. */

@@ -4,6 +4,7 @@
  * pair.h evaluated directly, dense LAPACK static solutions and the sample
  * problem's exact coupled transient (core/sample.h). */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -1307,6 +1308,175 @@ static void corr_float_check(const gm_bound_lv *lv, const gm_bound_sc *sc,
     free(er.scale32);
 }
 
+/* Streamed element forces (issue 20, gm_bound_sc.elem_src): the sample's
+ * forces rounded to float and tiled STREAM_TILES times (4800 rows: two
+ * full row blocks and a partial one), mode factors as for a genmass != 1,
+ * truncation data tiled likewise.  Held as value32 and read through a
+ * row-block source serving the same floats, bound_run must agree bit for
+ * bit in RSS, ABS, CQC and DSC; every tile must give the untiled rows'
+ * bound (the block cuts change nothing); a source error and a NaN row
+ * come back as errors naming the block and element. */
+#define STREAM_TILES 60
+typedef struct stream_ctx {
+    const float *v;   /* [S][nrow] */
+    size_t nrow;
+    int32_t S;
+    size_t fail_r0;   /* a block starting here fails (SIZE_MAX: none) */
+    int calls;
+} stream_ctx;
+
+static int stream_rows(void *ctx, int32_t b, size_t r0, size_t n, float *dst,
+                       gm_err *e)
+{
+    stream_ctx *x = ctx;
+    if (b != 0 || r0 + n > x->nrow || n > GM_BOUND_ROW_BLOCK)
+        return gm_err_set(e, GMSS_E_ARG, "stream test: block %d rows %zu+%zu",
+                          (int)b, r0, n);
+    if (r0 == x->fail_r0)
+        return gm_err_set(e, GMSS_E_IO, "stream test: rows %zu..%zu unreadable",
+                          r0, r0 + n - 1);
+#ifdef _OPENMP
+#pragma omp atomic
+#endif
+    x->calls++;
+    for (int32_t s = 0; s < x->S; s++)
+        memcpy(dst + (size_t)s * n, x->v + (size_t)s * x->nrow + r0,
+               n * sizeof *dst);
+    return 0;
+}
+
+static void stream_check(const gm_bound_lv *lv, const gm_bound_sc *sc,
+                         const gm_bound_opts *o)
+{
+    gm_bound_case cs[4] = {
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_RSS},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_ABS},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_CQC},
+        {GM_BFORM_PAPER, GM_TUNE_NONE, GM_COMB_ABS, GM_COMB_DSC}};
+    const gm_elemres *e0 = &sc->modes->elemres[0];
+    int32_t S = e0->nmode, ni = sc->ni;
+    size_t nr0 = (size_t)e0->nitem * (size_t)e0->ncomp;
+    size_t nrow = nr0 * STREAM_TILES;
+    gm_modeset m = *sc->modes;
+    gm_elemres er = *e0;  /* tiled: items eid + 1000 t */
+    er.nitem = e0->nitem * STREAM_TILES;
+    er.value = NULL;
+    er.value32 = malloc((size_t)S * nrow * sizeof(float));
+    er.scale32 = malloc((size_t)S * sizeof(double));
+    er.eid = malloc((size_t)er.nitem * sizeof *er.eid);
+    er.sub = calloc((size_t)er.nitem, sizeof *er.sub);
+    double *ltm = sc->ltm_static && sc->ltm_static[0]
+                      ? malloc(nrow * (size_t)ni * sizeof *ltm) : NULL;
+    if (!er.value32 || !er.scale32 || !er.eid || !er.sub ||
+        (sc->ltm_static && sc->ltm_static[0] && !ltm)) {
+        CHECK(0, "stream: out of memory");
+        goto out;
+    }
+    for (int32_t s = 0; s < S; s++) {
+        er.scale32[s] = 1.0 / sqrt(1.0 + 0.01 * s); /* unit modal mass */
+        for (int t = 0; t < STREAM_TILES; t++)
+            for (size_t k = 0; k < nr0; k++)
+                er.value32[(size_t)s * nrow + t * nr0 + k] =
+                    (float)(gm_elemres_at(e0, (size_t)s * nr0 + k) /
+                            er.scale32[s]);
+    }
+    for (int t = 0; t < STREAM_TILES; t++)
+        for (int64_t i = 0; i < e0->nitem; i++)
+            er.eid[t * e0->nitem + i] = e0->eid[i] + 1000 * t;
+    for (int32_t i = 0; ltm && i < ni; i++)
+        for (int t = 0; t < STREAM_TILES; t++)
+            memcpy(ltm + nrow * i + t * nr0, sc->ltm_static[0] + nr0 * i,
+                   nr0 * sizeof *ltm);
+    const double *ltms[1] = {ltm};
+    m.elemres = &er;
+    m.nelemres = 1;
+    gm_bound_sc sch = *sc;
+    sch.modes = &m;
+    sch.ltm_static = ltm ? ltms : NULL;
+    gm_results r[2] = {{0}, {0}};
+    gm_bound_diag d[2];
+    gm_err e;
+    gm_err_clear(&e);
+    int st0 = bound_run(lv, &sch, 4, cs, o, &r[0], &d[0], &e);
+    CHECK(st0 == 0, "stream: held floats bound (%s)", e.msg);
+    /* the same floats through the source, none held */
+    float *held = er.value32;
+    stream_ctx x = {held, nrow, S, SIZE_MAX, 0};
+    gm_elem_source src = {stream_rows, &x};
+    er.value32 = NULL;
+    sch.elem_src = &src;
+    gm_err_clear(&e);
+    int st1 = bound_run(lv, &sch, 4, cs, o, &r[1], &d[1], &e);
+    size_t nblk = (nrow + GM_BOUND_ROW_BLOCK - 1) / GM_BOUND_ROW_BLOCK;
+    CHECK(st1 == 0 && x.calls == (int)nblk, "stream: streamed bound (%s), "
+          "%d block reads for %zu rows (%zu blocks)", e.msg, x.calls, nrow,
+          nblk);
+    if (st0 == 0 && st1 == 0) {
+        size_t ndiff = 0, ntile = 0;
+        for (int k = 0; k < 4; k++)
+            for (size_t row = 0; row < nrow; row++) {
+                double a = r[0].set[k].elemres[0].value[row];
+                double b = r[1].set[k].elemres[0].value[row];
+                double c = r[1].set[k].elemres[0].value[row % nr0];
+                ndiff += !(a == b || (isnan(a) && isnan(b)));
+                ntile += !(b == c || (isnan(b) && isnan(c)));
+            }
+        CHECK(ndiff == 0, "stream: RSS, ABS, CQC, DSC member bounds equal "
+              "the held floats' bit for bit (%zu of %zu differ)", ndiff,
+              4 * nrow);
+        CHECK(ntile == 0, "stream: every tile's bound = the first tile's "
+              "(%zu of %zu differ across the block cuts)", ntile, 4 * nrow);
+        CHECK(d[0].cd[0].trunc_load_max == d[1].cd[0].trunc_load_max &&
+              (!ltm || d[1].cd[0].trunc_load_max > 0),
+              "stream: truncation term max %.6g both routes",
+              d[1].cd[0].trunc_load_max);
+    }
+    if (st1 == 0) {
+        bound_diag_free(&d[1]);
+        gm_results_free(&r[1]);
+    }
+    /* a failing block read: its error, no result */
+    x.fail_r0 = GM_BOUND_ROW_BLOCK;
+    gm_results rf = {0};
+    gm_bound_diag df;
+    gm_err_clear(&e);
+    int stf = bound_run(lv, &sch, 1, cs, o, &rf, &df, &e);
+    CHECK(stf == GMSS_E_IO && strstr(e.msg, "rows 2048..") != NULL,
+          "stream: a source error is the bound's error (%d: %s)", stf, e.msg);
+    if (stf == 0) {
+        bound_diag_free(&df);
+        gm_results_free(&rf);
+    }
+    /* a NaN force in the last block: refused, naming the element */
+    x.fail_r0 = SIZE_MAX;
+    size_t bad = (size_t)3 * nrow + nrow - 5; /* mode 4, last item's comp 3 */
+    float keep = held[bad];
+    held[bad] = NAN;
+    gm_err_clear(&e);
+    stf = bound_run(lv, &sch, 1, cs, o, &rf, &df, &e);
+    char want[64];
+    snprintf(want, sizeof want, "mode 4 has no member force for element %d",
+             (int)er.eid[er.nitem - 1]);
+    CHECK(stf == GMSS_E_ARG && strstr(e.msg, want) != NULL,
+          "stream: a NaN in a streamed block is an error (%s)", e.msg);
+    if (stf == 0) {
+        bound_diag_free(&df);
+        gm_results_free(&rf);
+    }
+    held[bad] = keep;
+    er.value32 = held;
+    if (st0 == 0) {
+        bound_diag_free(&d[0]);
+        gm_results_free(&r[0]);
+    }
+out:
+    free(er.value32);
+    free(er.scale32);
+    free(er.eid);
+    free(er.sub);
+    free(ltm);
+}
+
 static void test_sample(void)
 {
     gm_sample s;
@@ -1457,6 +1627,7 @@ static void test_sample(void)
         }
         corr_sample_check(&lv, &sc, &o);
         corr_float_check(&lv, &sc, &o);
+        stream_check(&lv, &sc, &o);
         /* Issue 16: displacement truncation correction and interface
          * force bounds against the exact coupled transient with ALL 60
          * modes (core/transient, the LV + M0 modes of lv_m0_build: an
