@@ -88,7 +88,7 @@ core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'sample_mp_write', 'op2_write',
               'h5msc_write', 'h5run_write', 'job', 'report', 'cbread',
-              'history', 'meff', 'dti']
+              'history', 'meff', 'dti', 'elemsrc']
 # The job runner is run.c (the driver) and one file per stage, sharing the
 # private header plugin/run_priv.h (doc/layout.md).
 plugin_modules = ['gmss', 'run', 'run_summary', 'run_inputs', 'run_event',

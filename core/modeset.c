@@ -42,6 +42,8 @@ void gm_elemres_free(gm_elemres *r)
     free(r->value);
     free(r->value32);
     free(r->scale32);
+    if (r->ext_free)
+        r->ext_free(r->ext);
     memset(r, 0, sizeof *r);
 }
 

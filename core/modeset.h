@@ -81,6 +81,12 @@ typedef struct gm_elemres {
     double *scale32;              /* [nmode] with value32: mode k's values
                                      are (double)value32[..] * scale32[k]
                                      (unit modal mass); NULL = 1 */
+    void *ext;                    /* values left in the file (OP2 read
+                                     with gm_read_opts.elem_index): the
+                                     reader's index (io/elemsrc.h), value
+                                     and value32 NULL; read through a
+                                     gm_elem_source (core/bound.h) */
+    void (*ext_free)(void *);     /* frees ext (gm_elemres_free) */
 } gm_elemres;
 
 /* One subcase's modes. */
@@ -276,6 +282,10 @@ typedef struct gm_read_opts {
                               double array first: half the reader's peak);
                               0 (default): value, as always.  Results with
                               a GRID word and static results stay double */
+    int32_t elem_index;    /* nonzero: such results (32-bit OP2, modal, no
+                              GRID word) are checked but not held: value
+                              and value32 NULL, gm_elemres.ext the file
+                              offsets (io/elemsrc.h, issue 20) */
 } gm_read_opts;
 
 /* Defaults: everything, all subcases, no log. */

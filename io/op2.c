@@ -17,6 +17,7 @@
 #define _DEFAULT_SOURCE 1
 
 #include "op2.h"
+#include "elemsrc.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -2416,6 +2417,28 @@ static const char *op2_etype_name(int64_t t)
     return "?";
 }
 
+/* The pieces of rec (payload offsets) appended to x as its next record
+ * (gm_read_opts.elem_index). */
+static int op2_index_pieces(op2 *r, const op2_rec *rec, gm_elemidx *x)
+{
+    int rc = gm_elemidx_begin(x, r->e);
+    int64_t pos = rec->off, logical = 0;
+    for (int32_t i = 0; !rc && i < rec->npiece; i++) {
+        int64_t n, after, q, len;
+        rc = op2_marker(r, pos, &n, &after);
+        if (!rc)
+            rc = op2_block(r, after, &q, &len, &pos);
+        if (!rc && len > 0)
+            rc = gm_elemidx_piece(x, q, logical, len, r->e);
+        logical += len;
+    }
+    if (!rc && logical != rec->nbytes)
+        rc = op2_fail(r, GMSS_E_FORMAT, rec->off, "element record: pieces "
+                      "hold %lld bytes, the record %lld", (long long)logical,
+                      (long long)rec->nbytes);
+    return rc;
+}
+
 /* Element results of one (table, element type, subcase), in file mode
  * order, awaiting the owning mode set. */
 typedef struct op2_pend {
@@ -2527,15 +2550,38 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
     /* floats straight from a 32-bit file when asked (gmss run): the same
        values gm_elemres_narrow would leave, without the double array; a
        GRID word (an integer id, not always exact in float) keeps double */
-    int f32 = r->o.elem_float && r->wb == 4 && !statics &&
-              strcmp(res->comp[0], "GRID") != 0;
+    int f32 = (r->o.elem_float || r->o.elem_index) && r->wb == 4 &&
+              !statics && strcmp(res->comp[0], "GRID") != 0;
+    /* values left in the file, their record pieces indexed (elemsrc.h) */
+    gm_elemidx *ix = NULL;
+    if (f32 && r->o.elem_index) {
+        ix = calloc(1, sizeof *ix);
+        if (!ix)
+            return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory",
+                              r->path);
+        res->ext = ix;
+        res->ext_free = gm_elemidx_free;
+        ix->big = r->big;
+        ix->nmode = n;
+        ix->ent = ent;
+        ix->lead = L->lead;
+        ix->nsub = L->nsub;
+        ix->sw = sw;
+        ix->nent = nel;
+        ix->order = gm_calloc_array((size_t)n, sizeof *ix->order);
+        if (!ix->order)
+            return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory",
+                              r->path);
+        for (int32_t k = 0; k < n; k++)
+            ix->order[k] = k;
+    }
     size_t nval = (size_t)n * (size_t)nitem * (size_t)sw;
-    if (f32)
+    if (f32 && !ix)
         res->value32 = gm_calloc_array(nval, sizeof(float));
-    else
+    else if (!f32)
         res->value = gm_calloc_array(nval, sizeof(double));
     if (!pd->mode_id || !pd->eig || !pd->hk || !res->eid || !res->sub ||
-        (!res->value && !res->value32))
+        (!res->value && !res->value32 && !ix))
         return gm_err_set(r->e, GMSS_E_NOMEM, "%s: out of memory", r->path);
     unsigned char scratch[OP2_MAX_ENTRY_WORDS * 8];
     for (int32_t k = 0; k < n; k++) {
@@ -2547,7 +2593,12 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
         op2_rd_init(&d, r, &p->data);
         size_t k0 = (size_t)k * (size_t)nitem * (size_t)sw;
         double *vk = f32 ? NULL : res->value + k0;
-        float *vk32 = f32 ? res->value32 + k0 : NULL;
+        float *vk32 = f32 && !ix ? res->value32 + k0 : NULL;
+        if (ix) {
+            int rc = op2_index_pieces(r, &p->data, ix);
+            if (rc)
+                return rc;
+        }
         for (int64_t e = 0; e < nel; e++) {
             int64_t off;
             const unsigned char *q = op2_rd_take(&d, ent, scratch, &off);
@@ -2572,7 +2623,7 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
                 }
                 const unsigned char *w = q + (1 + L->lead + s * sw) * r->wb;
                 if (f32) {
-                    float *d32 = vk32 + (size_t)it * (size_t)sw;
+                    float *d32 = vk32 ? vk32 + (size_t)it * (size_t)sw : NULL;
                     for (int c = 0; c < sw; c++) {
                         float x = op2_flt32(r, w + c * 4);
                         if (!isfinite(x))
@@ -2581,7 +2632,8 @@ static int op2_elem_group(op2 *r, op2_table *t, op2_pairs *ps,
                                             "%s", res->etype, (int)eid,
                                             (long long)p->w5, res->comp[c],
                                             isnan(x) ? "NaN" : "infinite");
-                        d32[c] = x;
+                        if (d32)
+                            d32[c] = x;
                     }
                     continue;
                 }
@@ -3665,6 +3717,16 @@ static int op2_finish(op2 *r)
                                 (long long)pd->subcase, dst->etype,
                                 (int)m->mode[k].id, m->source_table,
                                 (int)m->nmode, (int)dst->nmode);
+        gm_elemidx *ix = dst->ext_free == gm_elemidx_free ? dst->ext : NULL;
+        if (ix && !rc) { /* the index: mode k of the set is record at[k] */
+            for (int32_t k = 0; k < m->nmode; k++)
+                ix->order[k] = at[k];
+            ix->nmode = m->nmode;
+            free(x);
+            free(at);
+            dst->nmode = m->nmode;
+            continue;
+        }
         size_t per = (size_t)dst->nitem * (size_t)dst->ncomp;
         size_t vsz = dst->value32 ? sizeof(float) : sizeof(double);
         unsigned char *src = dst->value32 ? (unsigned char *)dst->value32

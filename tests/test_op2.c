@@ -16,6 +16,8 @@
 #include "fixture_op2.h"
 #include "fuzz/op2_records.h"
 #include "op2.h"
+#include "elemsrc.h"
+#include "op2_write.h"
 
 static char tmpdir[256];
 
@@ -1228,6 +1230,181 @@ static void test_float_read(int big, int wb)
     unlink(path);
 }
 
+/* ---- element forces left in the file (gm_read_opts.elem_index, issue
+ * 20): an indexed read holds no values; the row-block source
+ * (io/elemsrc.h) must return the floats the float route holds, bit for bit,
+ * for whole blocks, ranges cutting entries and pieces, the last row alone,
+ * in the mode set's order (the swapped-header file), and refuse a range
+ * past the end.  The big file is written with 146-word pieces (entries of
+ * 9 words straddle them). */
+static int index_rows_match(const char *tag, const char *path)
+{
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.elem_float = 1;
+    gm_file ff, fi;
+    gm_err e;
+    int rc = read_file(path, &o, &ff, &e);
+    o.elem_float = 0;
+    o.elem_index = 1;
+    int rc2 = read_file(path, &o, &fi, &e);
+    CHECK(rc == 0 && rc2 == 0, "%s: float and indexed reads (%s)", tag,
+          e.msg);
+    int ok = rc == 0 && rc2 == 0 && ff.nset == fi.nset, nidx = 0;
+    for (int32_t s = 0; ok && s < fi.nset; s++) {
+        const gm_modeset *mf = &ff.set[s], *mi = &fi.set[s];
+        gm_elemsrc_op2 so;
+        gm_elem_source src;
+        ok &= gm_elemsrc_op2_open(path, mi, &so, &src, &e) == 0;
+        for (int32_t b = 0; ok && b < mi->nelemres; b++) {
+            const gm_elemres *rf = &mf->elemres[b], *ri = &mi->elemres[b];
+            if (!rf->value32) { /* GRID-word layouts stay held */
+                ok &= ri->value != NULL && ri->ext == NULL;
+                continue;
+            }
+            nidx++;
+            ok &= !ri->value && !ri->value32 && ri->ext &&
+                  ri->nmode == rf->nmode && ri->nitem == rf->nitem;
+            size_t nrow = (size_t)ri->nitem * (size_t)ri->ncomp;
+            size_t S = (size_t)ri->nmode;
+            float *buf = malloc(S * GM_BOUND_ROW_BLOCK * sizeof *buf);
+            size_t cuts[][2] = {{0, GM_BOUND_ROW_BLOCK}, {5, 1000},
+                                {nrow - 1, 1}, {nrow / 3, 777},
+                                {GM_BOUND_ROW_BLOCK, GM_BOUND_ROW_BLOCK}};
+            for (size_t c = 0; ok && buf && c < 5; c++) {
+                size_t r0 = cuts[c][0], n = cuts[c][1];
+                if (r0 >= nrow)
+                    continue;
+                if (r0 + n > nrow)
+                    n = nrow - r0;
+                ok &= src.rows(src.ctx, b, r0, n, buf, &e) == 0;
+                for (size_t k = 0; ok && k < S; k++)
+                    ok &= memcmp(buf + k * n, rf->value32 + k * nrow + r0,
+                                 n * sizeof *buf) == 0;
+            }
+            if (ok && buf) {
+                gm_err_clear(&e);
+                int bad = src.rows(src.ctx, b, nrow - 1, 2, buf, &e);
+                ok &= bad == GMSS_E_ARG && strstr(e.msg, "rows") != NULL;
+            }
+            free(buf);
+        }
+        gm_elemsrc_op2_close(&so);
+    }
+    CHECK(ok && nidx > 0, "%s: %d indexed blocks, source rows = the float "
+          "route's bit for bit (%s)", tag, nidx, ok ? "" : e.msg);
+    if (rc == 0)
+        gm_file_free(&ff);
+    if (rc2 == 0)
+        gm_file_free(&fi);
+    return ok;
+}
+
+static void test_index_read(void)
+{
+    char good[512], path[512];
+    tmp_path(good, sizeof good, "index_good.op2");
+    tmp_path(path, sizeof path, "index_swap.op2");
+    fixture_modes fm = basic();
+    gm_err e;
+    CHECK(fixture_op2_write(good, 1, 4, &fm, &e) == 0, "index: fixture");
+    index_rows_match("index BE/32-bit fixture", good);
+    long n = 0;
+    unsigned char *b = slurp(good, &n);
+    const mutation m1 = { "swap", MUT_WORD, "OEF1X", -3, 4, 3, 0, 0, 0, 0 };
+    const mutation m2 = { "swap", MUT_WORD, "OEF1X", -7, 4, 1, 0, 0, 0, 0 };
+    int rc = b ? apply_mutation(b, n, &m1, path) : -1;
+    free(b);
+    b = rc ? NULL : slurp(path, &n);
+    rc = b ? apply_mutation(b, n, &m2, path) : -1;
+    free(b);
+    if (rc == 0)
+        index_rows_match("index, element modes 3 2 1", path);
+
+    /* 3000 CBARs x 3 modes in 146-word pieces */
+    enum { XS = 3, XE = 3000 };
+    gm_modeset m;
+    memset(&m, 0, sizeof m);
+    gm_mode md[XS];
+    gm_point pt[1] = {{1, GM_POINT_GRID, 0}};
+    double sh[XS * 6];
+    for (int k = 0; k < XS; k++) {
+        md[k] = (gm_mode){k + 1, k + 1, 100.0 * (k + 1), sqrt(100.0 * (k + 1)),
+                          sqrt(100.0 * (k + 1)) / 6.283185307179586, 1, 100.0 * (k + 1)};
+        for (int c = 0; c < 6; c++)
+            sh[k * 6 + c] = 0.5 + k + c;
+    }
+    gm_elemres er;
+    memset(&er, 0, sizeof er);
+    snprintf(er.table, sizeof er.table, "OEF1X");
+    snprintf(er.etype, sizeof er.etype, "CBAR");
+    er.etype_code = 34;
+    er.kind = GM_RES_FORCE;
+    er.ncomp = 8;
+    er.nitem = XE;
+    er.nmode = XS;
+    static const char cn[8][GM_NAME_MAX] = {"BM1A", "BM2A", "BM1B", "BM2B",
+                                           "TS1", "TS2", "AF", "TRQ"};
+    er.comp = (char(*)[GM_NAME_MAX])cn;
+    er.eid = malloc(XE * sizeof *er.eid);
+    er.sub = calloc(XE, sizeof *er.sub);
+    er.value = malloc((size_t)XS * XE * 8 * sizeof *er.value);
+    for (int i = 0; er.eid && i < XE; i++)
+        er.eid[i] = 10 + 3 * i;
+    for (size_t i = 0; er.value && i < (size_t)XS * XE * 8; i++)
+        er.value[i] = ldexp((double)((int64_t)(i * 2654435761u % 2000001) -
+                                     1000000), -7); /* exact in float */
+    m.subcase = 1;
+    m.nmode = XS;
+    m.mode = md;
+    m.npoint = 1;
+    m.point = pt;
+    m.shape = sh;
+    m.nelemres = 1;
+    m.elemres = &er;
+    gm_op2_write_opts wo;
+    op2_write_opts_default(&wo);
+    wo.force = 1;
+    wo.piece_words = 146;
+    tmp_path(path, sizeof path, "index_big.op2");
+    rc = er.eid && er.sub && er.value
+             ? op2_write_modesets(path, &m, 1, NULL, 0, &wo, &e) : -1;
+    CHECK(rc == 0, "index: 3000 CBARs x 3 modes written, 146-word pieces "
+          "(%s)", e.msg);
+    if (rc == 0 && index_rows_match("index, 3000 CBARs in 146-word pieces",
+                                    path)) {
+        /* and against the values written (an independent reference) */
+        gm_read_opts o;
+        gm_read_opts_default(&o);
+        o.elem_index = 1;
+        gm_file fi;
+        int ok = read_file(path, &o, &fi, &e) == 0 && fi.nset == 1;
+        gm_elemsrc_op2 so;
+        gm_elem_source src;
+        ok = ok && gm_elemsrc_op2_open(path, &fi.set[0], &so, &src, &e) == 0;
+        size_t nrow = (size_t)XE * 8;
+        float *buf = malloc((size_t)XS * GM_BOUND_ROW_BLOCK * sizeof *buf);
+        for (size_t r0 = 0; ok && buf && r0 < nrow; r0 += GM_BOUND_ROW_BLOCK) {
+            size_t nn = nrow - r0 < GM_BOUND_ROW_BLOCK ? nrow - r0
+                                                       : GM_BOUND_ROW_BLOCK;
+            ok &= src.rows(src.ctx, 0, r0, nn, buf, &e) == 0;
+            for (size_t k = 0; ok && k < XS; k++)
+                for (size_t i = 0; i < nn; i++)
+                    ok &= (double)buf[k * nn + i] == er.value[k * nrow + r0 + i];
+        }
+        free(buf);
+        if (ok)
+            gm_elemsrc_op2_close(&so);
+        CHECK(ok, "index: every block = the forces written (%s)", e.msg);
+        gm_file_free(&fi);
+    }
+    free(er.eid);
+    free(er.sub);
+    free(er.value);
+    unlink(good);
+    unlink(path);
+}
+
 static void test_content(int big, int wb)
 {
     char good[512], path[512];
@@ -1864,6 +2041,7 @@ int main(void)
     for (int big = 0; big < 2; big++)
         for (int wb = 4; wb <= 8; wb += 4)
             test_float_read(big, wb);
+    test_index_read();
     test_address_limit();
     test_real_64bit();
 
@@ -1877,6 +2055,7 @@ int main(void)
                  "sol_101_elements/mode_solid_shell_bar.op2");
         check_float_route("float route, solid_shell_bar (NASTRAN)", pe, 4,
                           NULL, 0);
+        index_rows_match("index, solid_shell_bar (NASTRAN)", pe);
     } else {
         printf("ok %d - peer-data checks # SKIP no shared/ (GMSS_SHARED unset "
                "or folder absent)\n", ++check_n_);
