@@ -22,6 +22,18 @@
  * unit modal mass (gm_elemres_scale_mode).  --dump FILE writes the
  * element bounds of the three cases (binary doubles) to compare the two
  * storages bit for bit.
+ *
+ * --op2 FILE (issue 20): the same forces go through a 32-bit OP2 instead
+ * of memory: FILE is written as they are generated (op2_write_modesets
+ * for the modes, shapes and a one-element OEF1X CBAR table, whose data
+ * records are then rewritten with every element in 16386-word pieces; the
+ * values are never all held), then read back with --read stream (default:
+ * gm_read_opts.elem_index, the bound reads row blocks through
+ * io/elemsrc) or --read float (elem_float: held as value32, what gmss run
+ * does).  --comps must be 8 (the CBAR layout).  --keep 1 leaves FILE;
+ * --reuse 1 reads an existing FILE (written by the same options) without
+ * writing it.  The element bounds are those of the in-memory forces bit
+ * for bit (compare --dump).
  */
 #include <math.h>
 #include <stdio.h>
@@ -31,6 +43,10 @@
 #include <time.h>
 
 #include "bound.h"
+#include "elemsrc.h"
+#include "op2.h"
+#include "op2_write.h"
+#include "../tests/fuzz/op2_records.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -69,6 +85,138 @@ static double urand(uint64_t *s) /* [-1, 1) */
     return (double)lcg(s) / (double)(1ULL << 52) * 2 - 1;
 }
 
+/* ---- the OP2 route (--op2) -------------------------------------------- */
+
+static void put32(FILE *f, uint32_t v)
+{
+    fwrite(&v, 4, 1, f); /* little-endian host, little-endian file */
+}
+
+/* One record of nw words in pieces of at most pw words: word-count
+ * marker, then the Fortran block (the framing op2_write.c writes). */
+typedef struct rec_w {
+    FILE *f;
+    int64_t left, pleft, pw, pn;
+} rec_w;
+
+static void rec_word(rec_w *w, uint32_t v)
+{
+    if (w->pleft == 0) {
+        w->pn = w->left < w->pw ? w->left : w->pw;
+        put32(w->f, 4);
+        put32(w->f, (uint32_t)w->pn);
+        put32(w->f, 4);
+        put32(w->f, (uint32_t)(w->pn * 4));
+        w->pleft = w->pn;
+    }
+    put32(w->f, v);
+    w->left--;
+    if (--w->pleft == 0)
+        put32(w->f, (uint32_t)(w->pn * 4)); /* the block's trailing length */
+}
+
+/* Write FILE: the modes (om^2, unit genmass), shapes, and S x elems CBAR
+ * records of generated forces (the lcg stream of the in-memory route,
+ * mode-major, element-major, component-minor).  0 on success. */
+static int write_op2(const char *path, gm_modeset *ms, const double *om,
+                     long elems, uint64_t *seed)
+{
+    int S = ms->nmode;
+    gm_mode *md = calloc((size_t)S, sizeof *md);
+    gm_elemres t;
+    memset(&t, 0, sizeof t);
+    snprintf(t.table, sizeof t.table, "OEF1X");
+    snprintf(t.etype, sizeof t.etype, "CBAR");
+    t.etype_code = 34;
+    t.kind = GM_RES_FORCE;
+    t.ncomp = 8;
+    static const char cn[8][GM_NAME_MAX] = {"BM1A", "BM2A", "BM1B", "BM2B",
+                                           "TS1", "TS2", "AF", "TRQ"};
+    t.comp = (char(*)[GM_NAME_MAX])cn;
+    int32_t eid1 = 1, sub1 = 0;
+    t.nitem = 1;
+    t.eid = &eid1;
+    t.sub = &sub1;
+    t.nmode = S;
+    t.value = calloc((size_t)S * 8, sizeof *t.value);
+    for (int s = 0; md && s < S; s++)
+        md[s] = (gm_mode){s + 1, s + 1, om[s] * om[s], om[s],
+                          om[s] / (2 * M_PI), 1.0, om[s] * om[s]};
+    ms->mode = md;
+    ms->subcase = 1;
+    ms->nelemres = 1;
+    ms->elemres = &t;
+    char tmpl[1100];
+    snprintf(tmpl, sizeof tmpl, "%s.template", path);
+    gm_op2_write_opts wo;
+    op2_write_opts_default(&wo);
+    wo.force = 1;
+    gm_err e;
+    gm_err_clear(&e);
+    int rc = md && t.value ? op2_write_modesets(tmpl, ms, 1, NULL, 0, &wo, &e)
+                           : -1;
+    ms->nelemres = 0;
+    ms->elemres = NULL;
+    free(t.value);
+    if (rc) {
+        fprintf(stderr, "template: %s\n", e.msg);
+        return 1;
+    }
+    FILE *ft = fopen(tmpl, "rb");
+    fseek(ft, 0, SEEK_END);
+    long n = ftell(ft);
+    rewind(ft);
+    uint8_t *b = malloc((size_t)n);
+    if (!b || fread(b, 1, (size_t)n, ft) != (size_t)n)
+        return 1;
+    fclose(ft);
+    remove(tmpl);
+    op2r_file f;
+    if (op2r_scan(b, n, &f) || f.wb != 4 || f.big) {
+        fprintf(stderr, "template: not a little-endian 32-bit OP2\n");
+        return 1;
+    }
+    FILE *fo = fopen(path, "wb");
+    if (!fo)
+        return 1;
+    static char obuf[1 << 22];
+    setvbuf(fo, obuf, _IOFBF, sizeof obuf);
+    int64_t at = 0;
+    int nrec = 0;
+    for (int32_t i = 0; i < f.nrec; i++) {
+        const op2r_rec *r = &f.rec[i];
+        /* the data records of OEF1X: one 9-word entry in the template */
+        if (strcmp(r->table, "OEF1X") || r->data < 0 || r->dlen != 36)
+            continue;
+        int64_t piece0 = r->data - 4 - 12; /* its word-count marker */
+        fwrite(b + at, 1, (size_t)(piece0 - at), fo);
+        rec_w w = {fo, elems * 9, 0, 16386, 0};
+        for (long el = 0; el < elems; el++) {
+            uint32_t words[9];
+            words[0] = (uint32_t)((el + 1) * 10 + 1);
+            for (int c = 0; c < 8; c++) {
+                float v = (float)((double)(lcg(seed) & 0xffff) - 32768.0);
+                memcpy(&words[1 + c], &v, 4);
+            }
+            for (int k = 0; k < 9; k++)
+                rec_word(&w, words[k]);
+        }
+        at = r->end;
+        nrec++;
+    }
+    fwrite(b + at, 1, (size_t)(n - at), fo);
+    free(b);
+    op2r_free(&f);
+    ms->mode = NULL;
+    free(md);
+    if (fclose(fo) || nrec != S) {
+        fprintf(stderr, "%s: write failed (%d of %d records)\n", path, nrec,
+                S);
+        return 1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     int S = 300, L = 500, steps = 41, comps = 8, threads = 0;
@@ -76,7 +224,8 @@ int main(int argc, char **argv)
     gm_bound_form form = GM_BFORM_PAPER;
     int store32 = 1;
     double genmass = 1;
-    const char *dump = NULL;
+    const char *dump = NULL, *op2 = NULL;
+    int stream = 1, keep = 0, reuse = 0;
     for (int a = 1; a + 1 < argc; a += 2) {
         if (!strcmp(argv[a], "--sc"))
             S = atoi(argv[a + 1]);
@@ -98,6 +247,14 @@ int main(int argc, char **argv)
             genmass = atof(argv[a + 1]);
         else if (!strcmp(argv[a], "--dump"))
             dump = argv[a + 1];
+        else if (!strcmp(argv[a], "--op2"))
+            op2 = argv[a + 1];
+        else if (!strcmp(argv[a], "--read"))
+            stream = strcmp(argv[a + 1], "float") != 0;
+        else if (!strcmp(argv[a], "--keep"))
+            keep = atoi(argv[a + 1]);
+        else if (!strcmp(argv[a], "--reuse"))
+            reuse = atoi(argv[a + 1]);
         else if (!strcmp(argv[a], "--form"))
             form = !strcmp(argv[a + 1], "exact") ? GM_BFORM_EXACT
                                                  : GM_BFORM_PAPER;
@@ -107,7 +264,7 @@ int main(int argc, char **argv)
         }
     }
     if (S < 1 || L < 7 || steps < 1 || comps < 1 || elems < 0 || nt < 2 ||
-        !(genmass > 0)) {
+        !(genmass > 0) || (op2 && (comps != 8 || elems < 1))) {
         fprintf(stderr, "bad sizes\n");
         return 2;
     }
@@ -173,15 +330,53 @@ int main(int argc, char **argv)
     size_t nrow = (size_t)elems * comps;
     double t0 = now();
     size_t nval = (size_t)S * nrow;
-    if (store32)
+    gm_file of;
+    gm_file_init(&of);
+    gm_elemsrc_op2 so;
+    gm_elem_source src;
+    double twrite = 0, tread = 0;
+    if (op2) {
+        /* forces through the file: written as generated, read back */
+        if (!reuse && write_op2(op2, &ms, om, elems, &seed))
+            return 1;
+        if (reuse) /* the same lcg stream as the writer's */
+            for (size_t k = 0; k < nval; k++)
+                (void)lcg(&seed);
+        twrite = now() - t0;
+        double t1 = now();
+        gm_read_opts ro;
+        gm_read_opts_default(&ro);
+        ro.want_shapes = 0;
+        ro.want_matrices = 0;
+        ro.elem_index = stream;
+        ro.elem_float = !stream;
+        gm_err e1;
+        gm_err_clear(&e1);
+        if (gm_op2_read(op2, &ro, &of, &e1) || of.nset != 1 ||
+            of.set[0].nelemres != 1 || of.set[0].nmode != S) {
+            fprintf(stderr, "read %s: %s\n", op2, e1.msg);
+            return 1;
+        }
+        gm_elemres_free(&er);
+        er = of.set[0].elemres[0]; /* moved: of no longer owns it */
+        memset(&of.set[0].elemres[0], 0, sizeof er);
+        if (stream && gm_elemsrc_op2_open(op2, &ms, &so, &src, &e1)) {
+            fprintf(stderr, "%s\n", e1.msg);
+            return 1;
+        }
+        tread = now() - t1;
+    }
+    if (op2) {
+        /* nothing to generate */
+    } else if (store32)
         er.value32 = malloc((nval ? nval : 1) * sizeof *er.value32);
     else
         er.value = malloc((nval ? nval : 1) * sizeof *er.value);
-    if (!er.value && !er.value32) {
+    if (!op2 && !er.value && !er.value32) {
         fprintf(stderr, "cannot allocate %zu element values\n", S * nrow);
         return 1;
     }
-    for (size_t k = 0; k < (size_t)S * nrow; k++) {
+    for (size_t k = 0; !op2 && k < (size_t)S * nrow; k++) {
         double v = (double)(lcg(&seed) & 0xffff) - 32768.0;
         if (store32)
             er.value32[k] = (float)v; /* exact: |v| <= 2^15 */
@@ -197,7 +392,7 @@ int main(int argc, char **argv)
                 return 1;
             }
     }
-    double fbytes = (double)nval * (store32 ? 4 : 8);
+    double fbytes = op2 && stream ? 0 : (double)nval * (store32 ? 4 : 8);
     double *ltm = malloc((nrow ? nrow : 1) * ni * sizeof *ltm);
     for (size_t k = 0; k < nrow * ni; k++)
         ltm[k] = urand(&seed);
@@ -230,6 +425,8 @@ int main(int argc, char **argv)
     sc.modes = &ms;
     sc.phi_R_pt = phiR;
     sc.ltm_static = ltms;
+    if (op2 && stream)
+        sc.elem_src = &src;
     gm_bound_opts o;
     bound_opts_default(&o);
     o.max_threads = threads;
@@ -240,6 +437,11 @@ int main(int argc, char **argv)
            "%s, generated in %.2f s), %ld samples per LV history\n", S, L,
            bound_form_name(form), steps, elems, comps, fbytes / 1048576.0,
            store32 ? "float" : "double", tgen, nt);
+    if (op2)
+        printf("op2 %s: written in %.2f s%s, read (%s) in %.2f s, peak RSS "
+               "so far %.1f MiB\n", op2, twrite, reuse ? " (reused)" : "",
+               stream ? "index, forces left in the file" : "floats held",
+               tread, maxrss_mib());
 
     /* pair throughput: one untuned pass, no responses */
     {
@@ -301,6 +503,13 @@ int main(int argc, char **argv)
     ms.nelemres = 0;
     gm_elemres_free(&er);
     gm_modeset_free(&ms);
+    if (op2) {
+        if (stream)
+            gm_elemsrc_op2_close(&so);
+        gm_file_free(&of);
+        if (!keep)
+            remove(op2);
+    }
     free(Om);
     free(xil);
     free(Psi);

@@ -82,7 +82,8 @@ int gm_elemres_scale_mode(gm_elemres *r, int32_t k, double f, gm_err *e)
             v[j] *= f;
         return GMSS_OK;
     }
-    if (!r->value32)
+    if (!r->value32 && !r->ext) /* no values (a file's index: scale32
+                                   stands for them too) */
         return GMSS_OK;
     if (!r->scale32) {
         r->scale32 = gm_calloc_array((size_t)r->nmode, sizeof *r->scale32);
