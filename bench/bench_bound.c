@@ -87,32 +87,33 @@ static double urand(uint64_t *s) /* [-1, 1) */
 
 /* ---- the OP2 route (--op2) -------------------------------------------- */
 
-static void put32(FILE *f, uint32_t v)
-{
-    fwrite(&v, 4, 1, f); /* little-endian host, little-endian file */
-}
-
 /* One record of nw words in pieces of at most pw words: word-count
- * marker, then the Fortran block (the framing op2_write.c writes). */
+ * marker, then the Fortran block (the framing op2_write.c writes);
+ * little-endian host and file. */
 typedef struct rec_w {
     FILE *f;
     int64_t left, pleft, pw, pn;
+    uint32_t buf[16386 + 6]; /* one piece: count marker, block */
+    int64_t nb;
 } rec_w;
 
 static void rec_word(rec_w *w, uint32_t v)
 {
     if (w->pleft == 0) {
         w->pn = w->left < w->pw ? w->left : w->pw;
-        put32(w->f, 4);
-        put32(w->f, (uint32_t)w->pn);
-        put32(w->f, 4);
-        put32(w->f, (uint32_t)(w->pn * 4));
+        w->buf[0] = 4;
+        w->buf[1] = (uint32_t)w->pn;
+        w->buf[2] = 4;
+        w->buf[3] = (uint32_t)(w->pn * 4);
+        w->nb = 4;
         w->pleft = w->pn;
     }
-    put32(w->f, v);
+    w->buf[w->nb++] = v;
     w->left--;
-    if (--w->pleft == 0)
-        put32(w->f, (uint32_t)(w->pn * 4)); /* the block's trailing length */
+    if (--w->pleft == 0) {
+        w->buf[w->nb++] = (uint32_t)(w->pn * 4); /* trailing length */
+        fwrite(w->buf, 4, (size_t)w->nb, w->f);
+    }
 }
 
 /* Write FILE: the modes (om^2, unit genmass), shapes, and S x elems CBAR
@@ -190,7 +191,8 @@ static int write_op2(const char *path, gm_modeset *ms, const double *om,
             continue;
         int64_t piece0 = r->data - 4 - 12; /* its word-count marker */
         fwrite(b + at, 1, (size_t)(piece0 - at), fo);
-        rec_w w = {fo, elems * 9, 0, 16386, 0};
+        static rec_w w;
+        w = (rec_w){.f = fo, .left = elems * 9, .pw = 16386};
         for (long el = 0; el < elems; el++) {
             uint32_t words[9];
             words[0] = (uint32_t)((el + 1) * 10 + 1);
