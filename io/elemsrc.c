@@ -127,12 +127,23 @@ static int op2_rows(void *ctx, int32_t b, size_t r0, size_t n, float *dst,
     for (int32_t k = 0; k < x->nmode && !rc; k++) {
         rc = idx_read(s, x, x->order[k], lo, len, buf, e);
         float *d = dst + (size_t)k * n;
+        /* row r0 + i = (entry en, sub-row sub, component c), stepped
+           without a division per value */
+        size_t item = r0 / sw, c = r0 % sw, en = item / nsub,
+               sub = item % nsub;
+        const unsigned char *q = buf + (en - e0) * (size_t)x->ent +
+                                 4 * ((size_t)(1 + x->lead) + sub * sw);
         for (size_t i = 0; !rc && i < n; i++) {
-            size_t row = r0 + i, item = row / sw, c = row % sw;
-            size_t en = item / nsub, sub = item % nsub;
-            size_t w = (size_t)(1 + x->lead) + sub * sw + c;
-            d[i] = gm_get_f32(buf + (en - e0) * (size_t)x->ent + 4 * w,
-                              x->big);
+            d[i] = gm_get_f32(q + 4 * c, x->big);
+            if (++c == sw) {
+                c = 0;
+                if (++sub == nsub) {
+                    sub = 0;
+                    en++;
+                }
+                q = buf + (en - e0) * (size_t)x->ent +
+                    4 * ((size_t)(1 + x->lead) + sub * sw);
+            }
         }
     }
     free(buf);
