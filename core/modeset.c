@@ -42,6 +42,8 @@ void gm_elemres_free(gm_elemres *r)
     free(r->value);
     free(r->value32);
     free(r->scale32);
+    if (r->ext_free)
+        r->ext_free(r->ext);
     memset(r, 0, sizeof *r);
 }
 
@@ -80,7 +82,8 @@ int gm_elemres_scale_mode(gm_elemres *r, int32_t k, double f, gm_err *e)
             v[j] *= f;
         return GMSS_OK;
     }
-    if (!r->value32)
+    if (!r->value32 && !r->ext) /* no values (a file's index: scale32
+                                   stands for them too) */
         return GMSS_OK;
     if (!r->scale32) {
         r->scale32 = gm_calloc_array((size_t)r->nmode, sizeof *r->scale32);
