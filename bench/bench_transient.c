@@ -414,11 +414,11 @@ int main(int argc, char **argv)
             printf("gmss  N=%zu steps=%zu run %d: %.3f s wall, %.3f s CPU "
                    "(%s path, %zu rigid coordinates, eigenvector rcond "
                    "%.3g; screened outputs: %zu values recomputed in "
-                   "double, %zu rows x blocks by dgemm)\n",
+                   "double, %zu rows x blocks by dgemm, %zu skipped)\n",
                    N, nt, r + 1, tg[r], cg[r],
                    info.method == GM_TR_MODAL ? "modal" : "dense",
                    info.nrigid, info.rcond, info.n_recomputed,
-                   info.n_fallback);
+                   info.n_fallback, info.n_skipped);
             fflush(stdout);
             if (cmp64) { /* the modal path with double outputs, same run */
                 gm_tr_info i64;

@@ -51,6 +51,11 @@ void gm_ps_map_free(gm_ps_map *mp)
     free(mp->cnt);
     free(mp->dense);
     free(mp->Ag);
+    free(mp->Ah);
+    free(mp->Bs);
+    free(mp->Afg);
+    free(mp->Sgg);
+    free(mp->act);
     memset(mp, 0, sizeof *mp);
 }
 
@@ -77,7 +82,13 @@ int gm_ps_map_init(gm_ps_map *mp, size_t rows, size_t n, const double *A,
     mp->Bg = malloc(rc * sizeof *mp->Bg);
     mp->dense = malloc((rows + 1) * sizeof *mp->dense);
     mp->thr = malloc((rows + 1) * sizeof *mp->thr);
-    if (!mp->Af || !mp->At || !mp->rinv || !mp->n1 || !mp->n2 || !mp->Xf ||
+    mp->Ah = malloc(rn * sizeof *mp->Ah);
+    mp->Bs = malloc((2 * rows + 1) * sizeof *mp->Bs);
+    mp->Afg = malloc(rn * sizeof *mp->Afg);
+    mp->Sgg = malloc((rows * mp->ng + 1) * sizeof *mp->Sgg);
+    mp->act = malloc((rows + 1) * sizeof *mp->act);
+    if (!mp->Ah || !mp->Bs || !mp->Afg || !mp->Sgg || !mp->act ||
+        !mp->Af || !mp->At || !mp->rinv || !mp->n1 || !mp->n2 || !mp->Xf ||
         !mp->hi || !mp->Xd || !mp->thr || !mp->Ag || !mp->cnt || !mp->yref ||
         !mp->Sg || !mp->Bg ||
         !mp->dense) {
@@ -106,7 +117,25 @@ int gm_ps_map_init(gm_ps_map *mp, size_t rows, size_t n, const double *A,
         mp->n1[i] = s1;
         mp->n2[i] = sqrt(s2);
     }
+    gm_ps_map_pairs(mp, NULL);
     return GMSS_OK;
+}
+
+void gm_ps_map_pairs(gm_ps_map *mp, const unsigned char *pair)
+{
+    size_t rows = mp->rows, n = mp->n;
+    for (size_t i = 0; i < rows; i++) {
+        const double *a = mp->At + n * i;
+        for (size_t j = 0; j < n; j++) {
+            if (pair && pair[j] && j + 1 < n) {
+                mp->Ah[i + rows * j] = hypot(a[j], a[j + 1]);
+                mp->Ah[i + rows * (j + 1)] = 0.0;
+                j++;
+            } else {
+                mp->Ah[i + rows * j] = fabs(a[j]);
+            }
+        }
+    }
 }
 
 void gm_ps_block_free(gm_ps_block *bl)
@@ -119,6 +148,8 @@ void gm_ps_block_free(gm_ps_block *bl)
     free(bl->f2);
     free(bl->wref);
     free(bl->Mg);
+    free(bl->pair);
+    free(bl->mx);
     memset(bl, 0, sizeof *bl);
 }
 
@@ -135,7 +166,8 @@ int gm_ps_block_init(gm_ps_block *bl, size_t n, size_t cap, gm_err *err)
     bl->wref = malloc((n + 1) * sizeof *bl->wref);
     bl->ng = n < GM_PS_GROUPS ? n : GM_PS_GROUPS;
     bl->Mg = calloc(bl->ng * cap + 1, sizeof *bl->Mg);
-    if (!bl->Wf || !bl->sinv || !bl->winf || !bl->w2 || !bl->finf ||
+    bl->mx = calloc(2 * n + 1, sizeof *bl->mx);
+    if (!bl->mx || !bl->Wf || !bl->sinv || !bl->winf || !bl->w2 || !bl->finf ||
         !bl->f2 || !bl->wref || !bl->Mg) {
         gm_ps_block_free(bl);
         return gm_err_set(err, GMSS_E_NOMEM,
@@ -144,6 +176,53 @@ int gm_ps_block_init(gm_ps_block *bl, size_t n, size_t cap, gm_err *err)
                           n, cap);
     }
     return GMSS_OK;
+}
+
+int gm_ps_block_pairs(gm_ps_block *bl, const unsigned char *pair,
+                      gm_err *err)
+{
+    free(bl->pair);
+    bl->pair = NULL;
+    if (!pair)
+        return GMSS_OK;
+    bl->pair = malloc(bl->n + 1);
+    if (!bl->pair)
+        return gm_err_set(err, GMSS_E_NOMEM,
+                          "transient: cannot allocate the column pairs (%zu)",
+                          bl->n);
+    memcpy(bl->pair, pair, bl->n);
+    return GMSS_OK;
+}
+
+/* the row skip's column maxima: max_k |w_jk| and max_k |w_jk - w_ref,j|,
+ * a marked pair as its modulus in its first column */
+static void block_maxima(gm_ps_block *bl, const double *W, size_t ldw)
+{
+    size_t n = bl->n, nb = bl->nb;
+    double *ma = bl->mx, *md = bl->mx + n;
+    const double *wr = bl->wref;
+    for (size_t j = 0; j < n; j++) {
+        double a = 0.0, d = 0.0;
+        if (bl->pair && bl->pair[j] && j + 1 < n) {
+            for (size_t k = 0; k < nb; k++) {
+                const double *w = W + ldw * k + j;
+                double h = hypot(w[0], w[1]),
+                       e = hypot(w[0] - wr[j], w[1] - wr[j + 1]);
+                a = h > a ? h : a;
+                d = e > d ? e : d;
+            }
+            ma[j] = a, md[j] = d;
+            ma[j + 1] = md[j + 1] = 0.0;
+            j++;
+            continue;
+        }
+        for (size_t k = 0; k < nb; k++) {
+            double w = W[ldw * k + j], h = fabs(w), e = fabs(w - wr[j]);
+            a = h > a ? h : a;
+            d = e > d ? e : d;
+        }
+        ma[j] = a, md[j] = d;
+    }
 }
 
 void gm_ps_block_set(gm_ps_block *bl, const double *W, size_t ldw,
@@ -156,6 +235,7 @@ void gm_ps_block_set(gm_ps_block *bl, const double *W, size_t ldw,
     /* reference: the block's last sample (in a growing response the
      * peak's neighbourhood, so the differences there are small) */
     memcpy(bl->wref, W + ldw * (nb - 1), n * sizeof *bl->wref);
+    block_maxima(bl, W, ldw);
     for (size_t k = 0; k < nb; k++) {
         const double *w = W + ldw * k;
         float *wf = bl->Wf + n * k;
@@ -200,9 +280,58 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
         return;
     gm_lapack_int ir = (gm_lapack_int)rows, ib = (gm_lapack_int)nb,
                   in = (gm_lapack_int)n, one = 1;
+    double dl1 = 1.0, dl0 = 0.0;
+    /* y_ref = A w_ref in double */
+    dgemv_("T", &in, &ir, &dl1, mp->At, &in, bl->wref, &one, &dl0, mp->yref,
+           &one, 1);
+    /* row skip: bound each row's largest |y| over the block (peakscreen.h,
+     * GM_PS_SKIP_ROUNDINGS); only the rows that can reach their peak are
+     * formed */
+    {
+        gm_lapack_int i2 = 2;
+        dgemm_("N", "N", &ir, &i2, &in, &dl1, mp->Ah, &ir, bl->mx, &in, &dl0,
+               mp->Bs, &ir, 1, 1);
+    }
+    double gs = GM_PS_SKIP_ROUNDINGS * (double)(n + 8) * DBL_EPSILON,
+           us = (double)(n + 8) * DBL_MIN;
+    size_t nact = 0;
+    for (size_t i = 0; i < rows; i++) {
+        double dm = 0.0;
+        if (D)
+            for (size_t k = 0; k < nb; k++) {
+                double a = fabs(D[i + ldd * k]);
+                dm = a > dm ? a : dm;
+            }
+        double b0 = mp->Bs[i], b1 = fabs(mp->yref[i]) + mp->Bs[i + rows];
+        double bnd = (b0 < b1 ? b0 : b1) + dm,
+               mar = gs * (b0 + b1 + dm) + us;
+        if (bnd + mar < peak[i])
+            continue;
+        mp->act[nact++] = i;
+    }
+    mp->n_skipped += rows - nact;
+    if (nact == 0)
+        return;
+    /* the rows formed: gathered unless all of them */
+    const float *Af = mp->Af;
+    const double *Sg = mp->Sg;
+    if (nact < rows) {
+        for (size_t j = 0; j < n; j++) {
+            const float *a = mp->Af + rows * j;
+            float *g = mp->Afg + nact * j;
+            for (size_t c = 0; c < nact; c++)
+                g[c] = a[mp->act[c]];
+        }
+        for (size_t g = 0; g < mp->ng; g++)
+            for (size_t c = 0; c < nact; c++)
+                mp->Sgg[c + nact * g] = mp->Sg[mp->act[c] + rows * g];
+        Af = mp->Afg;
+        Sg = mp->Sgg;
+    }
+    gm_lapack_int ia = (gm_lapack_int)nact;
     float fone = 1.0f, fzero = 0.0f;
-    sgemm_("N", "N", &ir, &ib, &in, &fone, mp->Af, &ir, bl->Wf, &in, &fzero,
-           mp->Xf, &ir, 1, 1);
+    sgemm_("N", "N", &ia, &ib, &in, &fone, Af, &ia, bl->Wf, &in, &fzero,
+           mp->Xf, &ia, 1, 1);
     /* gamma_{n+2} with its margin, and the underflow term (scaled units) */
     double m2 = (double)(n + 2) * PS_U32;
     double gam = GM_PS_SAFETY * m2 / (1.0 - m2);
@@ -210,25 +339,22 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
     /* the grouped bound sum_g (sum_{j in g} |A_ij|) max_{j in g} |dw_jk|
      * (tighter than the norms when the differences differ by group) */
     {
-        double d1 = 1.0, d0 = 0.0;
         gm_lapack_int ig = (gm_lapack_int)mp->ng;
-        dgemm_("N", "N", &ir, &ib, &ig, &d1, mp->Sg, &ir, bl->Mg, &ig, &d0,
-               mp->Bg, &ir, 1, 1);
+        dgemm_("N", "N", &ia, &ib, &ig, &dl1, Sg, &ia, bl->Mg, &ig, &dl0,
+               mp->Bg, &ia, 1, 1);
     }
-    /* y_ref = A w_ref in double */
-    double dl1 = 1.0, dl0 = 0.0;
-    dgemv_("T", &in, &ir, &dl1, mp->At, &in, bl->wref, &one, &dl0, mp->yref,
-           &one, 1);
     /* the double-precision rounding of y_ref and of the recomputed value:
      * gamma_{n+2}(double) sum_j |A_ij| (|w_ref,j| + |w_kj|) */
     double gd = 2.0 * (double)(n + 2) * DBL_EPSILON;
     /* pass 1: screened values y~ = y_ref + fl32(A (w_k - w_ref)) + d, their
-     * upper bounds, the largest lower bound of each row */
-    for (size_t i = 0; i < rows; i++)
-        mp->thr[i] = peak[i];
+     * upper bounds, the largest lower bound of each row (row i = act[c],
+     * its values at c + nact k) */
+    for (size_t c = 0; c < nact; c++)
+        mp->thr[mp->act[c]] = peak[mp->act[c]];
     for (size_t k = 0; k < nb; k++) {
         double sk = bl->sinv[k];
-        for (size_t i = 0; i < rows; i++) {
+        for (size_t c = 0; c < nact; c++) {
+            size_t i = mp->act[c];
             double d = D ? D[i + ldd * k] : 0.0, x = d, e = 0.0;
             if (mp->n1[i] != 0.0) {
                 double ri = mp->rinv[i], s = ri * sk, xs = 0.0;
@@ -239,11 +365,11 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
                 if (sk != 0.0) {
                     double b1 = mp->n1[i] * bl->winf[k],
                            b2 = mp->n2[i] * bl->w2[k],
-                           b3 = mp->Bg[i + rows * k];
+                           b3 = mp->Bg[c + nact * k];
                     b1 = b1 < b2 ? b1 : b2;
                     /* b3 is itself a sum in double: (ng + 1) eps margin */
                     b3 *= 1.0 + (double)(mp->ng + 1) * DBL_EPSILON;
-                    xs = (double)mp->Xf[i + rows * k] * s;
+                    xs = (double)mp->Xf[c + nact * k] * s;
                     e += (gam * (b1 < b3 ? b1 : b3) + tiny) * s;
                 }
                 x = mp->yref[i] + xs + d;
@@ -251,7 +377,7 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
                      (fabs(mp->yref[i]) + fabs(xs) + fabs(d));
             }
             double a = fabs(x);
-            mp->hi[i + rows * k] = a + e;
+            mp->hi[c + nact * k] = a + e;
             if (a - e > mp->thr[i])
                 mp->thr[i] = a - e;
         }
@@ -260,14 +386,16 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
      * block's certain maximum; counted per row */
     size_t ncand = 0, ndense = 0,
            dmax = (nb + GM_PS_FALLBACK_DIV - 1) / GM_PS_FALLBACK_DIV;
-    for (size_t i = 0; i < rows; i++)
-        mp->cnt[i] = 0;
+    for (size_t c = 0; c < nact; c++)
+        mp->cnt[mp->act[c]] = 0;
     for (size_t k = 0; k < nb; k++)
-        for (size_t i = 0; i < rows; i++) {
-            double h = mp->hi[i + rows * k];
+        for (size_t c = 0; c < nact; c++) {
+            size_t i = mp->act[c];
+            double h = mp->hi[c + nact * k];
             mp->cnt[i] += h >= mp->thr[i] && h > peak[i];
         }
-    for (size_t i = 0; i < rows; i++) {
+    for (size_t c = 0; c < nact; c++) {
+        size_t i = mp->act[c];
         if (mp->cnt[i] > dmax)
             mp->dense[ndense++] = i;
         else
@@ -303,8 +431,9 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
         return;
     mp->n_recomputed += ncand;
     for (size_t k = 0; k < nb; k++)
-        for (size_t i = 0; i < rows; i++) {
-            double h = mp->hi[i + rows * k];
+        for (size_t c = 0; c < nact; c++) {
+            size_t i = mp->act[c];
+            double h = mp->hi[c + nact * k];
             if (mp->cnt[i] > dmax ||
                 !(h >= mp->thr[i] && h > peak[i]))
                 continue;

@@ -59,6 +59,23 @@
  * between groups (high-frequency modes rotate, low ones barely move). */
 #define GM_PS_GROUPS 32
 
+/* Row skip (session 13): before the single-precision product, each row's
+ * largest value over the block is bounded in double by
+ *   min( sum_j |A_ij| max_k |w_jk|,  |y_ref| + sum_j |A_ij| max_k |w_jk -
+ *        w_ref,j| ) + max_k |d_ik|
+ * (two columns of one dgemm with |A|, rows x n x 2 per block; a pair of
+ * columns (c, c+1) marked by gm_ps_map_pairs / gm_ps_block_pairs is
+ * bounded together by Cauchy-Schwarz, hypot(A_ic, A_ic+1) times
+ * max_k hypot(w_ck, w_c+1,k): a rotating complex mode's coordinate pair
+ * has a near-constant modulus).  A row whose bound, with the rounding
+ * margin below, is below its peak so far holds no sample that could
+ * change the peak: it is not formed at all for the block.  The margin is
+ * GM_PS_SKIP_ROUNDINGS times (n + 8) eps of the sums: the rounding of the
+ * double value the row would be compared with, of y_ref, of the bound's
+ * own sums and of the differences and moduli (each within (n + 2) eps
+ * relative, far above what the hypot and max add). */
+#define GM_PS_SKIP_ROUNDINGS 4.0
+
 /* Single-precision copy of the rows x n matrix A (column-major, lda). */
 typedef struct gm_ps_map {
     size_t rows, n, cap;
@@ -79,6 +96,13 @@ typedef struct gm_ps_map {
     size_t *dense;   /* [rows] the rows formed by dgemm */
     size_t n_recomputed;    /* values recomputed in double (statistics) */
     size_t n_fallback;      /* rows x blocks formed by dgemm */
+    /* row skip (GM_PS_SKIP_ROUNDINGS) */
+    double *Ah;      /* rows x n: |A_ij|, a pair's hypot in its first column */
+    double *Bs;      /* rows x 2: the block's two bound sums */
+    float *Afg;      /* rows x n: the rows formed, gathered */
+    double *Sgg;     /* rows x ng: their group sums, gathered */
+    size_t *act;     /* [rows] the rows formed in the block */
+    size_t n_skipped;       /* rows x blocks skipped (statistics) */
 } gm_ps_map;
 
 /* A block of up to cap sample columns w_k (n rows) in single precision. */
@@ -92,6 +116,10 @@ typedef struct gm_ps_block {
     double *finf, *f2; /* [cap] ||w_k||_inf, ||w_k||_2 */
     size_t ng;
     double *Mg;      /* ng x cap: max over the group of |sigma_k dw_jk| */
+    unsigned char *pair; /* [n] 1: columns j, j+1 bounded together */
+    double *mx;      /* n x 2: max_k |w_jk|, max_k |w_jk - w_ref,j| (a pair
+                        as its modulus, in its first column; 0 in the
+                        second) */
 } gm_ps_block;
 
 /* Build the map of A (rows x n, lda >= rows) for blocks of up to cap
@@ -101,7 +129,17 @@ int gm_ps_map_init(gm_ps_map *mp, size_t rows, size_t n, const double *A,
                    size_t lda, size_t cap, gm_err *err);
 void gm_ps_map_free(gm_ps_map *mp);
 
+/* Mark column pairs (pair[j] = 1: columns j and j + 1; pair[j + 1] is
+ * then ignored) for the row skip's bound: a complex mode's real and
+ * imaginary coordinates.  Any pairing is correct (Cauchy-Schwarz); it is
+ * only tighter for rotating pairs.  Call before the first gm_ps_peaks;
+ * the map's and the block's pairing must be the same.  pair = NULL: none. */
+void gm_ps_map_pairs(gm_ps_map *mp, const unsigned char *pair);
+
 int gm_ps_block_init(gm_ps_block *bl, size_t n, size_t cap, gm_err *err);
+/* Errors: GMSS_E_NOMEM. */
+int gm_ps_block_pairs(gm_ps_block *bl, const unsigned char *pair,
+                      gm_err *err);
 void gm_ps_block_free(gm_ps_block *bl);
 
 /* Load nb <= cap finite columns W (n x nb, ldw >= n) into bl. */

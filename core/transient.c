@@ -1050,6 +1050,26 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
         st = GMSS_E_NOMEM;
         goto done;
     }
+    if (scr_x || scr_y || scr_a) { /* a complex mode's two coordinates
+                                      bound together (peakscreen.h) */
+        unsigned char *pair = calloc(n2 + 1, 1);
+        if (!pair) {
+            st = gm_err_set(err, GMSS_E_NOMEM,
+                            "transient: cannot allocate the column pairs");
+            goto done;
+        }
+        for (size_t c = 0; c < 2 * ms.nf; c++)
+            pair[2 * ms.r + c] = ms.kind[c] == 1;
+        gm_ps_map_pairs(&psx, scr_x ? pair : NULL);
+        gm_ps_map_pairs(&psa, scr_a ? pair : NULL);
+        gm_ps_map_pairs(&psy, scr_y ? pair : NULL);
+        st = gm_ps_block_pairs(&pbw, scr_x || scr_y ? pair : NULL, err);
+        if (!st)
+            st = gm_ps_block_pairs(&pbd, scr_a ? pair : NULL, err);
+        free(pair);
+        if (st)
+            goto done;
+    }
 
     memcpy(W, ms.w0, n2 * sizeof *W);
     peaks_reset(out, n, p);
@@ -1124,6 +1144,7 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
 done:
     nscr[0] = psx.n_recomputed + psa.n_recomputed + psy.n_recomputed;
     nscr[1] = psx.n_fallback + psa.n_fallback + psy.n_fallback;
+    nscr[2] = psx.n_skipped + psa.n_skipped + psy.n_skipped;
     gm_ps_map_free(&psx);
     gm_ps_map_free(&psa);
     gm_ps_map_free(&psy);
@@ -1314,7 +1335,7 @@ static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
         char why[160] = "";
         double rcond = 0.0;
         size_t nrigid = 0;
-        size_t nscr[2] = {0, 0};
+        size_t nscr[3] = {0, 0, 0};
         st = modal_path(sys, &pr, dt, nt, F, ldf, x0, v0, out,
                         method == GM_TR_MODAL32 ||
                             (method != GM_TR_MODAL64 &&
@@ -1326,6 +1347,7 @@ static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
             info->nrigid = nrigid;
             info->n_recomputed = nscr[0];
             info->n_fallback = nscr[1];
+            info->n_skipped = nscr[2];
         }
         if (st != GM_TR_NOT_MODAL) {
             if (info && st == GMSS_OK)

@@ -230,6 +230,8 @@ typedef struct gm_tr_info {
     /* modal path, screened outputs (core/peakscreen.h): values recomputed
      * in double, and blocks of output rows formed by dgemm instead */
     size_t n_recomputed, n_fallback;
+    size_t n_skipped; /* rows x blocks not formed: their bound stayed below
+                         the peak (peakscreen.h, row skip) */
 } gm_tr_info;
 
 /* gm_tr_lti2_run with a choice of integrator (see gm_tr_method) and an
