@@ -23,6 +23,10 @@ double ddot_(const gm_lapack_int *n, const double *x,
              const gm_lapack_int *incx, const double *y,
              const gm_lapack_int *incy);
 
+/* below this, squared moduli may lose accuracy to underflow (block_maxima
+ * then uses hypot): 2^-900, far above DBL_MIN's 2^-1022 */
+#define PS_SQ_MIN 0x1p-900
+
 /* unit roundoff of float */
 #define PS_U32 (FLT_EPSILON / 2.0)
 
@@ -121,6 +125,11 @@ int gm_ps_map_init(gm_ps_map *mp, size_t rows, size_t n, const double *A,
     return GMSS_OK;
 }
 
+void gm_ps_map_double(gm_ps_map *mp, int on)
+{
+    mp->dbl = on != 0;
+}
+
 void gm_ps_map_pairs(gm_ps_map *mp, const unsigned char *pair)
 {
     size_t rows = mp->rows, n = mp->n;
@@ -204,12 +213,28 @@ static void block_maxima(gm_ps_block *bl, const double *W, size_t ldw)
     for (size_t j = 0; j < n; j++) {
         double a = 0.0, d = 0.0;
         if (bl->pair && bl->pair[j] && j + 1 < n) {
+            /* squared moduli, one sqrt per column; hypot if they overflow */
             for (size_t k = 0; k < nb; k++) {
                 const double *w = W + ldw * k + j;
-                double h = hypot(w[0], w[1]),
-                       e = hypot(w[0] - wr[j], w[1] - wr[j + 1]);
+                double p = w[0] - wr[j], q = w[1] - wr[j + 1],
+                       h = w[0] * w[0] + w[1] * w[1], e = p * p + q * q;
                 a = h > a ? h : a;
                 d = e > d ? e : d;
+            }
+            if (isfinite(a) && isfinite(d) &&
+                (a >= PS_SQ_MIN || a == 0.0)) {
+                /* sqrt of the rounded sums: within 2 eps of the moduli
+                 * (inside the skip margin) */
+                a = sqrt(a), d = sqrt(d);
+            } else { /* overflow or underflow of the squares */
+                a = d = 0.0;
+                for (size_t k = 0; k < nb; k++) {
+                    const double *w = W + ldw * k + j;
+                    double h = hypot(w[0], w[1]),
+                           e = hypot(w[0] - wr[j], w[1] - wr[j + 1]);
+                    a = h > a ? h : a;
+                    d = e > d ? e : d;
+                }
             }
             ma[j] = a, md[j] = d;
             ma[j + 1] = md[j + 1] = 0.0;
@@ -236,6 +261,16 @@ void gm_ps_block_set(gm_ps_block *bl, const double *W, size_t ldw,
      * peak's neighbourhood, so the differences there are small) */
     memcpy(bl->wref, W + ldw * (nb - 1), n * sizeof *bl->wref);
     block_maxima(bl, W, ldw);
+    bl->W = W, bl->ldw = ldw, bl->conv = 0;
+}
+
+/* the single-precision differences and their norms, formed only when some
+ * row of some map is not skipped */
+static void block_convert(gm_ps_block *bl)
+{
+    size_t n = bl->n, nb = bl->nb, ldw = bl->ldw;
+    const double *W = bl->W;
+    bl->conv = 1;
     for (size_t k = 0; k < nb; k++) {
         const double *w = W + ldw * k;
         float *wf = bl->Wf + n * k;
@@ -271,7 +306,7 @@ void gm_ps_block_set(gm_ps_block *bl, const double *W, size_t ldw,
     }
 }
 
-void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
+void gm_ps_peaks(gm_ps_map *mp, gm_ps_block *bl, const double *W,
                  size_t ldw, const double *D, size_t ldd, size_t k0,
                  double *peak, size_t *peak_k)
 {
@@ -312,6 +347,16 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
     mp->n_skipped += rows - nact;
     if (nact == 0)
         return;
+    size_t ndense = 0, ncand = 0,
+           dmax = (nb + GM_PS_FALLBACK_DIV - 1) / GM_PS_FALLBACK_DIV;
+    if (mp->dbl) { /* the rows formed all in double */
+        memcpy(mp->dense, mp->act, nact * sizeof *mp->dense);
+        ndense = nact;
+        mp->n_fallback += ndense;
+        goto formed;
+    }
+    if (!bl->conv)
+        block_convert(bl);
     /* the rows formed: gathered unless all of them */
     const float *Af = mp->Af;
     const double *Sg = mp->Sg;
@@ -384,8 +429,6 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
     }
     /* candidates: the exact value can exceed both the peak so far and the
      * block's certain maximum; counted per row */
-    size_t ncand = 0, ndense = 0,
-           dmax = (nb + GM_PS_FALLBACK_DIV - 1) / GM_PS_FALLBACK_DIV;
     for (size_t c = 0; c < nact; c++)
         mp->cnt[mp->act[c]] = 0;
     for (size_t k = 0; k < nb; k++)
@@ -404,6 +447,7 @@ void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
     /* rows with many candidates (a plateau, a slow growth, cancellation):
      * their block in double by dgemm, GM_PS_GATHER rows at a time */
     mp->n_fallback += ndense;
+formed:
     for (size_t c0 = 0; c0 < ndense; c0 += GM_PS_GATHER) {
         size_t nd = ndense - c0 < GM_PS_GATHER ? ndense - c0 : GM_PS_GATHER;
         for (size_t c = 0; c < nd; c++)

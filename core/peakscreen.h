@@ -103,6 +103,7 @@ typedef struct gm_ps_map {
     double *Sgg;     /* rows x ng: their group sums, gathered */
     size_t *act;     /* [rows] the rows formed in the block */
     size_t n_skipped;       /* rows x blocks skipped (statistics) */
+    int dbl;         /* gm_ps_map_double: no single-precision screen */
 } gm_ps_map;
 
 /* A block of up to cap sample columns w_k (n rows) in single precision. */
@@ -120,6 +121,9 @@ typedef struct gm_ps_block {
     double *mx;      /* n x 2: max_k |w_jk|, max_k |w_jk - w_ref,j| (a pair
                         as its modulus, in its first column; 0 in the
                         second) */
+    const double *W; /* the block set (kept for the lazy conversion) */
+    size_t ldw;
+    int conv;        /* Wf, sinv, ... formed (only when a row is formed) */
 } gm_ps_block;
 
 /* Build the map of A (rows x n, lda >= rows) for blocks of up to cap
@@ -136,13 +140,21 @@ void gm_ps_map_free(gm_ps_map *mp);
  * the map's and the block's pairing must be the same.  pair = NULL: none. */
 void gm_ps_map_pairs(gm_ps_map *mp, const unsigned char *pair);
 
+/* on != 0: the rows not skipped are formed in double by dgemm (GM_PS_GATHER
+ * rows at a time), without the single-precision screen: for small n, where
+ * the screen's per-value work costs more than sgemm saves.  The row skip
+ * stays.  n_fallback then counts those rows x blocks. */
+void gm_ps_map_double(gm_ps_map *mp, int on);
+
 int gm_ps_block_init(gm_ps_block *bl, size_t n, size_t cap, gm_err *err);
 /* Errors: GMSS_E_NOMEM. */
 int gm_ps_block_pairs(gm_ps_block *bl, const unsigned char *pair,
                       gm_err *err);
 void gm_ps_block_free(gm_ps_block *bl);
 
-/* Load nb <= cap finite columns W (n x nb, ldw >= n) into bl. */
+/* Load nb <= cap finite columns W (n x nb, ldw >= n) into bl.  W must
+ * stay unchanged until the last gm_ps_peaks of the block: its single-
+ * precision form is made there, only if some row is formed. */
 void gm_ps_block_set(gm_ps_block *bl, const double *W, size_t ldw,
                      size_t nb);
 
@@ -151,7 +163,7 @@ void gm_ps_block_set(gm_ps_block *bl, const double *W, size_t ldw,
  * updated as a double-precision peak_update would, first sample of the
  * largest value kept.  W is the double block bl was loaded from (ldw);
  * D (rows x nb, ldd) the additive double term, NULL = 0. */
-void gm_ps_peaks(gm_ps_map *mp, const gm_ps_block *bl, const double *W,
+void gm_ps_peaks(gm_ps_map *mp, gm_ps_block *bl, const double *W,
                  size_t ldw, const double *D, size_t ldd, size_t k0,
                  double *peak, size_t *peak_k);
 

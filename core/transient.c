@@ -1063,6 +1063,9 @@ static int modal_path(const gm_tr_system *sys, const lti_prep *pr,
         gm_ps_map_pairs(&psx, scr_x ? pair : NULL);
         gm_ps_map_pairs(&psa, scr_a ? pair : NULL);
         gm_ps_map_pairs(&psy, scr_y ? pair : NULL);
+        gm_ps_map_double(&psx, screen == 1);
+        gm_ps_map_double(&psa, screen == 1);
+        gm_ps_map_double(&psy, screen == 1);
         st = gm_ps_block_pairs(&pbw, scr_x || scr_y ? pair : NULL, err);
         if (!st)
             st = gm_ps_block_pairs(&pbd, scr_a ? pair : NULL, err);
@@ -1337,9 +1340,11 @@ static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
         size_t nrigid = 0;
         size_t nscr[3] = {0, 0, 0};
         st = modal_path(sys, &pr, dt, nt, F, ldf, x0, v0, out,
-                        method == GM_TR_MODAL32 ||
-                            (method != GM_TR_MODAL64 &&
-                             2 * n >= GM_TR_SCREEN_MIN_N2),
+                        method == GM_TR_MODAL64 ? 0
+                        : method == GM_TR_MODAL32 ||
+                                2 * n >= GM_TR_SCREEN_MIN_N2
+                            ? 2
+                            : 1,
                         &rcond, &nrigid, nscr, why,
                         sizeof why, err);
         if (info) {

@@ -1672,6 +1672,100 @@ static void test_interface_force(void)
     free(F);
 }
 
+/* Session 13: the row skip of the modal path's outputs (core/peakscreen.h,
+ * GM_PS_SKIP_ROUNDINGS): a row whose bound over a block of samples stays
+ * below its peak so far is not formed.  A coupled system (3 rigid + 17
+ * elastic LV modes, 15 spacecraft modes, 3 interface DOF) under a 40 ms
+ * pulse and then a free decay over 8 blocks: the peaks with the skip
+ * (GM_TR_MODAL: double products at this size; GM_TR_MODAL32: the
+ * single-precision screen) against GM_TR_MODAL64 (every row of every
+ * block formed in double) and the dense Van Loan path (independent). */
+static void test_row_skip(void)
+{
+    enum { L = 20, S = 15, NI = 3 };
+    double Om[L], xl[L], om[S], xs[S], Psi[NI * L], msi[S * NI];
+    double Mii[NI * NI] = {0}, M0[NI * NI] = {0};
+    unsigned long sd = 12345;
+    for (size_t l = 0; l < L; l++) {
+        Om[l] = l < 3 ? 0.0 : 2 * PI * (3.0 + 9.0 * (double)(l - 3));
+        xl[l] = l < 3 ? 0.0 : 0.01;
+        for (size_t i = 0; i < NI; i++) {
+            sd = sd * 6364136223846793005UL + 1442695040888963407UL;
+            Psi[i + NI * l] = 0.2 * ((double)(sd >> 11) / 9007199254740992.0 -
+                                     0.5);
+        }
+    }
+    for (size_t k = 0; k < S; k++) {
+        om[k] = 2 * PI * (5.0 + 11.0 * (double)k);
+        xs[k] = 0.02;
+        for (size_t i = 0; i < NI; i++) {
+            sd = sd * 6364136223846793005UL + 1442695040888963407UL;
+            msi[k + S * i] = 0.5 * ((double)(sd >> 11) / 9007199254740992.0 -
+                                    0.5);
+        }
+    }
+    for (size_t i = 0; i < NI; i++) {
+        Mii[i + NI * i] = 20.0 + 5.0 * (double)i;
+        M0[i + NI * i] = 0.5 * Mii[i + NI * i];
+    }
+    Mii[1] = Mii[NI] = 1.0;
+    const size_t nt = 2048;
+    const double dt = 0.001;
+    double *F = malloc(L * nt * sizeof *F);
+    for (size_t k = 0; k < nt; k++)
+        for (size_t l = 0; l < L; l++) {
+            double t = dt * (double)k;
+            F[l + L * k] = t < 0.04 ? (1.0 + 0.1 * (double)l) *
+                                          sin(PI * t / 0.04)
+                                    : 0.0;
+        }
+    gm_tr_coupled cp = {.S = S, .L = L, .ni = NI, .omega_s = om,
+                        .xi_s = xs, .m_si = msi, .ldmsi = S, .M_ii = Mii,
+                        .Omega_l = Om, .xi_l = xl, .Psi = Psi, .ldpsi = NI,
+                        .M0 = M0};
+    const gm_tr_method mth[4] = {GM_TR_MODAL64, GM_TR_MODAL, GM_TR_MODAL32,
+                                 GM_TR_DENSE};
+    const char *mname[4] = {"MODAL64", "MODAL", "MODAL32", "DENSE"};
+    double pk[4][5][L + S];
+    gm_tr_info inf[4];
+    for (int q = 0; q < 4; q++) {
+        gm_err e;
+        gm_err_clear(&e);
+        memset(&inf[q], 0, sizeof inf[q]);
+        int st = gm_tr_coupled_run_ex(&cp, dt, nt, F, L, pk[q][0], pk[q][1],
+                                      pk[q][2], pk[q][3], pk[q][4], NULL,
+                                      mth[q], &inf[q], &e);
+        CHECK(st == GMSS_OK, "row skip: %s status %d %s", mname[q], st,
+              e.msg);
+    }
+    const size_t len[5] = {L, S, L, S, NI};
+    double dsk = 0.0, dden = 0.0;
+    for (int q = 1; q < 4; q++)
+        for (int o = 0; o < 5; o++) {
+            double d = reldiff(pk[q][o], pk[0][o], len[o]);
+            if (q < 3)
+                dsk = fmax(dsk, d);
+            else
+                dden = fmax(dden, d);
+        }
+    CHECK(dsk < 1e-13,
+          "row skip: MODAL / MODAL32 peaks vs MODAL64 (no skip) %.3g "
+          "(< 1e-13: summation order only)",
+          dsk);
+    CHECK(dden < 1e-10, "row skip: MODAL64 vs the dense path %.3g", dden);
+    /* 5 output groups of (20 + 15 + 20 + 15 + 3) rows x 8 blocks; after
+     * the pulse most rows decay below their peak */
+    CHECK(inf[0].n_skipped == 0 && inf[1].n_skipped > 200 &&
+              inf[2].n_skipped > 200,
+          "row skip: rows x blocks skipped: MODAL64 %zu (0), MODAL %zu, "
+          "MODAL32 %zu (> 200 of 584)",
+          inf[0].n_skipped, inf[1].n_skipped, inf[2].n_skipped);
+    printf("# row skip: skipped %zu / %zu of 584 rows x blocks, peaks vs "
+           "no skip %.3g, vs dense %.3g\n",
+           inf[1].n_skipped, inf[2].n_skipped, dsk, dden);
+    free(F);
+}
+
 int main(void)
 {
     test_expm();
@@ -1683,5 +1777,6 @@ int main(void)
     test_modal_fallback();
     test_bad();
     test_interface_force();
+    test_row_skip();
     return check_done();
 }
