@@ -28,8 +28,9 @@
  *     full-length run, "%.17g" one a line, after a "# N nt" line) so that
  *     two builds can be compared number by number;
  *   - --compare64: after each gmss run, the same run with
- *     GM_TR_MODAL64 (every output product in double, no single-precision
- *     screening, core/peakscreen.h), timed, peaks compared;
+ *     GM_TR_MODAL64 (every output row of every block formed in double:
+ *     no row skip, no single-precision screening, core/peakscreen.h),
+ *     timed, peaks compared;
  *   - the 1-minute load average (/proc/loadavg) before and after each
  *     size: the machine is shared, wall times mean little without it.
  */

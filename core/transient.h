@@ -211,7 +211,12 @@ typedef enum gm_tr_method {
 
 /* Smallest state size 2n at which GM_TR_AUTO / GM_TR_MODAL screen the
  * output peaks in single precision (bench_transient, session 12: at
- * 2n = 400 the screen was 16 % slower than double, at 2n = 2000 faster). */
+ * 2n = 400 the screen was 16 % slower than double, at 2n = 2000 faster).
+ * Session 13: at every size GM_TR_AUTO / GM_TR_MODAL first skip the rows
+ * of a block whose double-precision bound stays below their peak so far
+ * (core/peakscreen.h, row skip); below this size the rows left are formed
+ * in double, from it on through the single-precision screen.
+ * GM_TR_MODAL64 forms every row of every block in double (no skip). */
 #define GM_TR_SCREEN_MIN_N2 1000
 
 /* Below this reciprocal condition number of the (balanced, unit-column)
