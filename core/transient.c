@@ -1339,6 +1339,9 @@ static int lti2_run_rows(const gm_tr_system *sys, double dt, size_t nt,
         double rcond = 0.0;
         size_t nrigid = 0;
         size_t nscr[3] = {0, 0, 0};
+        /* screen: 0 every row in double (MODAL64), 1 the row skip with
+         * double products, 2 the row skip and the single-precision screen
+         * (doc/transient.md §1c, §1d) */
         st = modal_path(sys, &pr, dt, nt, F, ldf, x0, v0, out,
                         method == GM_TR_MODAL64 ? 0
                         : method == GM_TR_MODAL32 ||
