@@ -28,8 +28,9 @@
  *     full-length run, "%.17g" one a line, after a "# N nt" line) so that
  *     two builds can be compared number by number;
  *   - --compare64: after each gmss run, the same run with
- *     GM_TR_MODAL64 (every output product in double, no single-precision
- *     screening, core/peakscreen.h), timed, peaks compared;
+ *     GM_TR_MODAL64 (every output row of every block formed in double:
+ *     no row skip, no single-precision screening, core/peakscreen.h),
+ *     timed, peaks compared;
  *   - the 1-minute load average (/proc/loadavg) before and after each
  *     size: the machine is shared, wall times mean little without it.
  */
@@ -414,11 +415,11 @@ int main(int argc, char **argv)
             printf("gmss  N=%zu steps=%zu run %d: %.3f s wall, %.3f s CPU "
                    "(%s path, %zu rigid coordinates, eigenvector rcond "
                    "%.3g; screened outputs: %zu values recomputed in "
-                   "double, %zu rows x blocks by dgemm)\n",
+                   "double, %zu rows x blocks by dgemm, %zu skipped)\n",
                    N, nt, r + 1, tg[r], cg[r],
                    info.method == GM_TR_MODAL ? "modal" : "dense",
                    info.nrigid, info.rcond, info.n_recomputed,
-                   info.n_fallback);
+                   info.n_fallback, info.n_skipped);
             fflush(stdout);
             if (cmp64) { /* the modal path with double outputs, same run */
                 gm_tr_info i64;
