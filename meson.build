@@ -83,7 +83,7 @@ inc = include_directories('plugin/include', 'core', 'io', 'plugin')
 # ---- sources ---------------------------------------------------------------
 # Modules are listed by name; a module is one .c with one .h.
 core_modules = ['error', 'modeset', 'srs', 'recover', 'pair', 'stick',
-                'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit', 'cb', 'massive',
+                'transient', 'sample', 'scmodal', 'bound', 'cgw', 'v0fit', 'cb', 'massive', 'trunc',
                 'resample', 'sample_mp', 'iface', 'peakscreen']
 io_modules = ['bytes', 'isolate', 'detect', 'outfile', 'op2', 'punch', 'h5msc', 'op4', 'csv',
               'punch_write', 'csv_write', 'sample_write', 'sample_mp_write', 'op2_write',

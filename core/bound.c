@@ -18,6 +18,7 @@
 
 #include "lapack.h"
 #include "massive.h"
+#include "trunc.h"
 #include "srs.h"
 
 #ifdef _OPENMP
@@ -2533,6 +2534,41 @@ out:
     return st;
 }
 
+/* Issue 16, session 13: the coupled dynamic residual (core/trunc.h TC-2)
+ * of a truncated spacecraft, from the massive-mode floor's coupled system;
+ * the scan's grid and damping as rdd_dyn_compute's.  Only when some
+ * direction's kept effective mass is below GM_BOUND_EFFMASS_WARN of M_ii
+ * (the truncation warning's test): a spacecraft with every mode kept has
+ * residuals of rounding size, and its bounds stay bit-identical. */
+static int rdd_cdyn_compute(const bctx *c, gm_bound_diag *d, gm_err *e)
+{
+    const gm_bound_opts *o = c->o;
+    const gm_bound_sc *sc = c->sc;
+    int trunc = 0;
+    for (int32_t i = 0; i < c->ni; i++)
+        trunc |= d->eff_frac[i] < GM_BOUND_EFFMASS_WARN;
+    if (!trunc || !o->massive_cp || !o->massive_F || c->S < 1 ||
+        !(o->iface_residual || sc->ltm_static || sc->phi_R_pt ||
+          sc->dtm_static) ||
+        !(d->Rdd_dyn_f0 > 0))
+        return GMSS_OK;
+    int st = gm_trunc_coupled_dyn(
+        o->massive_cp, c->lv->dt, c->lv->nt, o->massive_F, o->massive_detune,
+        d->Rdd_dyn_f0, d->Rdd_dyn_xi,
+        RDD_DYN_STEP * fmax(d->Rdd_dyn_xi, RDD_DYN_XI_MIN), RDD_DYN_MAX_FREQ,
+        c->nth, d->Rdd_cdyn, d->Rdd_cdyn_f, d->Rdd_cdyn_alpha, e);
+    if (st)
+        return gm_err_prefix(e, "bound: ");
+    d->Rdd_cdyn_on = 1;
+    for (int32_t i = 0; i < c->ni; i++)
+        gm_logf(&o->log, GMSS_LOG_INFO, "bound: truncated spacecraft: "
+                "interface component %d: coupled dynamic residual %g at "
+                "%.4g Hz (spacecraft frequencies x %.3g), M0-loaded %g at "
+                "%.4g Hz", (int)i + 1, d->Rdd_cdyn[i], d->Rdd_cdyn_f[i],
+                d->Rdd_cdyn_alpha[i], d->Rdd_dyn[i], d->Rdd_dyn_f[i]);
+    return GMSS_OK;
+}
+
 /* Rdd_i of the truncation corrections for one case, by opts.rdd_rule. */
 static void rdd_of_case(const gm_bound_diag *d, gm_bound_rdd rule,
                         gm_bound_comb lv_rule, double *out)
@@ -3120,6 +3156,8 @@ int bound_run(const gm_bound_lv *lv, const gm_bound_sc *sc, int32_t ncase,
     }
     if (o_in->massive_floor && (st = massive_compute(&c, &d, e)))
         goto fail;
+    if ((st = rdd_cdyn_compute(&c, &d, e)))
+        goto fail;
     if (!o_in->massive_floor)
         massive_warn(sc, &o_in->log);
     rdd_warn(&d, ncase, cases, o_in->rdd_rule,
@@ -3431,8 +3469,9 @@ void bound_case_rdd(const gm_bound_diag *d, gm_bound_rdd rule, int32_t k,
                     double *Rdd)
 {
     rdd_of_case(d, rule, d->cd[k].cs.lv_rule, Rdd);
-    for (int32_t i = 0; i < d->ni; i++) /* the dynamic residual */
-        Rdd[i] = fmax(Rdd[i], d->Rdd_dyn[i]);
+    for (int32_t i = 0; i < d->ni; i++) /* the dynamic residual, M0-loaded
+                                           and (truncated) coupled */
+        Rdd[i] = fmax(Rdd[i], fmax(d->Rdd_dyn[i], d->Rdd_cdyn[i]));
 }
 
 int bound_interface_force(const gm_bound_sc *sc, const gm_bound_opts *o,

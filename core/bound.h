@@ -534,6 +534,17 @@ typedef struct gm_bound_diag {
                                  (NAN unless n_i = 6 and M_ii(T1,T1) > 0) */
     double dsc_duration;      /* s of the DSC rule actually used (opts
                                  value, or the record length) */
+    /* issue 16, session 13 (core/trunc.h TC-2): the coupled dynamic
+       residual, computed only for a truncated spacecraft (the kept modes'
+       effective mass below GM_BOUND_EFFMASS_WARN of M_ii in some
+       direction) with the massive-mode floor's coupled system
+       (opts.massive_cp, massive_F); 0 otherwise.  bound_case_rdd takes
+       max(rule, Rdd_dyn, Rdd_cdyn) */
+    double Rdd_cdyn[GM_PAIR_MAX_NI];
+    double Rdd_cdyn_f[GM_PAIR_MAX_NI];     /* its oscillator, Hz */
+    double Rdd_cdyn_alpha[GM_PAIR_MAX_NI]; /* its spacecraft-frequency
+                                              scale alpha */
+    int32_t Rdd_cdyn_on;      /* 1: computed */
 } gm_bound_diag;
 
 /* Defaults above into o. */
