@@ -879,6 +879,16 @@ int run_stage_bound(run_state *st, gm_err *e)
         run_js_set(st, ji, "dyn_hz", run_js_nums("%.6g", d->Rdd_dyn_f, d->ni));
         run_js_set(st, ji, "dyn_from_hz", run_js_num("%.6g", d->Rdd_dyn_f0));
         run_js_set(st, ji, "dyn_xi", run_js_num("%.6g", d->Rdd_dyn_xi));
+        /* issue 16, session 13: a truncated spacecraft's coupled dynamic
+           residual (core/trunc.h TC-2), max'ed in too */
+        if (d->Rdd_cdyn_on) {
+            run_js_set(st, ji, "dyn_coupled",
+                       run_js_nums("%.6g", d->Rdd_cdyn, d->ni));
+            run_js_set(st, ji, "dyn_coupled_hz",
+                       run_js_nums("%.6g", d->Rdd_cdyn_f, d->ni));
+            run_js_set(st, ji, "dyn_coupled_alpha",
+                       run_js_nums("%.6g", d->Rdd_cdyn_alpha, d->ni));
+        }
         json_t *jb = run_js_arr(st, ji, "j41_below_peak");
         for (int a = 0; a < d->ni; a++)
             if (d->Rdd_below_i[a])
