@@ -3033,9 +3033,16 @@ static void ltm_checks(void)
                           !ltm_array6(ia, "\"peak_m0\":[", pk) &&
                           !ltm_array6(ia, "\"dyn\":[", dyn);
                 /* interface_acc = max, raised to the dynamic residual's
-                   (doc/bounds.md "Truncated spacecraft: dynamic residual") */
+                   (doc/bounds.md "Truncated spacecraft: dynamic residual")
+                   and, for a truncated spacecraft, the coupled one's
+                   (session 13, core/trunc.h) when the summary lists it */
+                double cdyn[6] = {0, 0, 0, 0, 0, 0};
+                if (okp && strstr(ia, "\"dyn_coupled\":["))
+                    okp = !ltm_array6(ia, "\"dyn_coupled\":[", cdyn);
                 for (int i = 0; i < 6; i++)
-                    rdd20[i] = okp ? fmax(fmax(j41[i], pk[i]), dyn[i]) : NAN;
+                    rdd20[i] = okp ? fmax(fmax(fmax(j41[i], pk[i]), dyn[i]),
+                                          cdyn[i])
+                                   : NAN;
             }
             snprintf(path, sizeof path, "%s/%s.h5", dir, base);
             below_p[t][w] = ltm_below_physical(&sm, path, &nitem[t][w],
