@@ -643,28 +643,51 @@ int main(void)
     }
 
     /* the truncated spacecraft (12 of 60 modes: member loads measured down
-       to 0.18, accelerations off the interface grid 0.16 of the all-mode
-       exact peaks with the recommended analysis (session 12, QS+RSS over
-       LV modes) and the dynamic residual,
-       doc/bounds.md "Truncated spacecraft") gets a warning naming the item
-       classes that are not guaranteed, with the figures: stderr, summary,
-       HTML report */
+       to 0.18, accelerations 0.16 of the all-mode exact peaks with the
+       recommended analysis and both dynamic residuals, session 13,
+       doc/bounds.md "Truncated spacecraft: the coupled dynamic residual")
+       gets a warning naming the item classes that are not guaranteed,
+       with the figures: stderr, summary, HTML report */
     char td[] = "/tmp/gmss_cons_XXXXXX", path[600];
     CHECK(mkdtemp(td) != NULL, "truncated: scratch dir");
     snprintf(args, sizeof args, "demo '%s' --variant truncated --json", td);
     rc = run(args);
-    static const char tw[] = "MEMBER LOADS, DISPLACEMENTS, ACCELERATIONS "
-                             "and INTERFACE FORCES of this run are not "
+    static const char tw[] = "MEMBER LOADS, DISPLACEMENTS, ACCELERATIONS, "
+                             "INTERFACE FORCES and q_s here are not "
                              "guaranteed bounds";
     CHECK(rc == 0 && strstr(err_, "truncated spacecraft (the kept modes "
                                   "carry 15.8 % of M_ii in direction 1") &&
-              strstr(err_, tw) && strstr(err_, "member loads down to "
-                                               "0.18 (3 of 80") &&
-              strstr(err_, "accelerations off the interface grid to 0.16") &&
-              strstr(out_, tw),
+              strstr(err_, tw) && strstr(err_, "members to 0.18 (2 of 80") &&
+              strstr(err_, "accelerations 0.16 (6 of 66)") &&
+              strstr(err_, "against the full model") && strstr(out_, tw),
           "truncated: the truncation warning names member loads, "
-          "displacements, accelerations, interface forces with the "
-          "figures, on stderr and in the summary (%d: %.900s)", rc, err_);
+          "displacements, accelerations, interface forces and q_s with the "
+          "figures, whole, on stderr and in the summary (%d: %.900s)", rc,
+          err_);
+    /* the coupled dynamic residual (core/trunc.h TC-2) is computed for it:
+       the coupled rocking interface acceleration R1 that the M0-loaded LV
+       has not (its PSA 3.4e-9 there, measured 16.1 coupled) */
+    {
+        const char *q = strstr(out_, "\"dyn_coupled\":[");
+        const char *m = strstr(out_, "\"dyn\":[");
+        double c[6] = {0}, d0[6] = {0};
+        int ok = q && m;
+        if (q)
+            q += strlen("\"dyn_coupled\":[");
+        if (m)
+            m += strlen("\"dyn\":[");
+        for (int i = 0; ok && i < 6; i++) {
+            char *e1, *e2;
+            c[i] = strtod(q, &e1);
+            d0[i] = strtod(m, &e2);
+            ok = e1 != q && e2 != m;
+            q = e1 + 1;
+            m = e2 + 1;
+        }
+        CHECK(ok && c[3] > 1.0 && d0[3] < 1e-6,
+              "truncated: the summary's coupled dynamic residual in R1 %.4g "
+              "(M0-loaded %.3g)", c[3], d0[3]);
+    }
     snprintf(path, sizeof path, "%s/gmss_sample.html", td);
     FILE *hf = fopen(path, "rb");
     int in_report = 0;
