@@ -3233,6 +3233,14 @@ static void ltm_checks(void)
           "peak ratio (below 1: %d -> %d, %d -> %d, %d -> %d)",
           below_p[0][0], below_p[0][1], below_p[1][0], below_p[1][1],
           below_p[2][0], below_p[2][1]);
+    /* issue 16, session 13: with the coupled dynamic residual (core/trunc.h)
+       the 20 lowest modes (84 Hz, above the 48.4 Hz thrust oscillation)
+       and the LTM run bound every member load of the full spacecraft's
+       physical model (before: 2 of 80 below 1, smallest 0.810) */
+    CHECK(below_p[1][1] == 0 && nitem[1][1] == 80 && rmin[1][1] >= 1.0,
+          "20 modes with the LTM run: every member load >= the physical "
+          "model's peak (%d of %d below 1, smallest %.4g)", below_p[1][1],
+          nitem[1][1], rmin[1][1]);
     /* the subcase map: the LTM run renumbered (subcase 16 = T1, 15 = T2,
        14 = T3, ..., 11 = R3), interface_components = 126 with
        spacecraft_ltm_subcases = 16,15,11: all modes kept, the correction
