@@ -1032,6 +1032,9 @@ static void print_summary(const cli *c, const char *summary)
         }
         const json_t *vf = json_object_get(ev, "verify");
         const json_t *vc = json_object_get(vf, "cases");
+        size_t ngrid = json_array_size(json_object_get(
+            json_object_get(json_object_get(r, "recovery"), "interface"),
+            "grids"));
         if (json_array_size(vc))
             printf("    verification: bound / exact coupled transient peak "
                    "(! = items below 1: not bounds; every item in "
@@ -1053,6 +1056,17 @@ static void print_summary(const cli *c, const char *summary)
                         json_object_get(cs, "displacements"), "items");
             print_ratio("", "accelerations",
                         json_object_get(cs, "accelerations"), "items");
+            /* issue 16/17: the interface force (one grid) or its resultant
+               about interface_resultant_grid (several grids), with the
+               worst component's bound and exact coupled peak */
+            const json_t *vi = json_object_get(cs, "interface_force");
+            print_ratio("", ngrid > 1 ? "interface resultant"
+                                      : "interface force", vi, "items");
+            const json_t *w0 = json_array_get(json_object_get(vi, "worst"), 0);
+            if (jnum(vi, "items") > 0 && json_is_object(w0))
+                printf("      %-34s   worst: %s: bound %.6g, exact %.6g\n",
+                       "", jstr(w0, "item"), jnum(w0, "bound"),
+                       jnum(w0, "peak"));
         }
     }
     if (c->warnings.n && isatty(STDOUT_FILENO) && isatty(STDERR_FILENO))
