@@ -2180,6 +2180,8 @@ out:
  * lowers the peaks of this 0.12 s event, so the undamped peaks are the
  * harder reference), and its reference file must hold those peaks. */
 #define MP_DEMO_REF_RTOL 1e-9 /* the file's %.17g against the same sum */
+/* the terminal table prints 3 (ratios) and 6 (bound, peak) digits */
+#define MP_TABLE_RTOL 5e-3
 static void check_demo(const char *exe)
 {
     char dir[] = "/tmp/gmss_mpdemo_XXXXXX";
@@ -2197,7 +2199,7 @@ static void check_demo(const char *exe)
     /* the resultant bounds about G1 (101) against the physical peaks */
     snprintf(path, sizeof path, "%s/sample_base_verify.csv", dir);
     FILE *f = fopen(path, "r");
-    double rmin = 1e300, xmin = 1e300;
+    double rmin = 1e300, xmin = 1e300, xbd = NAN, xex = NAN;
     int nrow = 0, seen = 0;
     while (f && fgets(line, sizeof line, f)) {
         if (csv_fields(line, fl, 20) < 15 ||
@@ -2207,6 +2209,8 @@ static void check_demo(const char *exe)
             if (!strcmp(fl[11], cnm[c]) && mp_phys_res[c] > 0) {
                 double bd = strtod(fl[12], NULL), ex = strtod(fl[13], NULL);
                 rmin = fmin(rmin, bd / mp_phys_res[c]);
+                if (bd / ex < xmin)
+                    xbd = bd, xex = ex;
                 xmin = fmin(xmin, bd / ex);
                 seen |= 1 << c;
                 nrow++;
@@ -2219,6 +2223,34 @@ static void check_demo(const char *exe)
           "6 components) >= the physical undamped peaks: min bound / "
           "physical %.4g (bound / the demo's exact coupled peak: min %.4g)",
           nrow, path, rmin, xmin);
+    /* session 13: the verify table on the terminal has the resultant's
+       row (gmss_cli.c print_summary): its count, min ratio and the worst
+       component's bound and exact peak are those of the CSV rows above */
+    {
+        snprintf(args, sizeof args, "verify '%s/sample.ini' -q", dir);
+        char *tab = NULL;
+        int rv = gmss_json(exe, args, &tab);
+        const char *row = strstr(tab, "interface resultant ");
+        const char *worst = row ? strstr(row, "worst: interface resultant ")
+                                : NULL;
+        int items = -1, below = -1;
+        double tmin = NAN, wb = NAN, wx = NAN;
+        if (row)
+            sscanf(row + strlen("interface resultant "), "%d %d %lf",
+                   &items, &below, &tmin);
+        const char *bp = worst ? strstr(worst, ": bound ") : NULL;
+        if (bp)
+            sscanf(bp, ": bound %lf, exact %lf", &wb, &wx);
+        CHECK(rv == 0 && items == 6 && below == 0 &&
+                  fabs(tmin - xmin) <= MP_TABLE_RTOL * xmin &&
+                  fabs(wb - xbd) <= MP_TABLE_RTOL * xbd &&
+                  fabs(wx - xex) <= MP_TABLE_RTOL * xex,
+              "demo: verify's table has the interface resultant row (%d "
+              "items, %d below 1, min %.4g; CSV min %.4g) and its worst "
+              "component (bound %.6g exact %.6g; CSV %.6g, %.6g)", items,
+              below, tmin, xmin, wb, wx, xbd, xex);
+        free(tab);
+    }
     /* the demo's problem is the physical one: its recovered LV + M0 + K0
        frequencies = the direct eigen-solution of the LV frame with the
        spacecraft's M_ii and K_bb on the 24 interface DOFs (as job A) */
