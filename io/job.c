@@ -601,9 +601,10 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
             int rc = parse_int_key(c, k, item, &iv);
             if (rc)
                 return rc;
-            if (n >= 6)
-                return ctx_fail(c, GMSS_E_ARG, k->name, "'%s': more than 6 "
-                                "subcases (one per interface component)", v);
+            if (n >= JOB_MAX_INTERFACE_GRIDS)
+                return ctx_fail(c, GMSS_E_ARG, k->name, "'%s': more than %d "
+                                "subcases (one per interface DOF)", v,
+                                JOB_MAX_INTERFACE_GRIDS);
             for (int a = 0; a < n; a++)
                 if (dst[a] == (int)iv)
                     return ctx_fail(c, GMSS_E_ARG, k->name, "subcase %lld "
@@ -1387,20 +1388,19 @@ static int job_check_multipoint(job_ctx *c)
         {JOB_K_SPACECRAFT_CB_K, "a Craig-Bampton spacecraft"},
         {JOB_K_SPACECRAFT_CB_M, "a Craig-Bampton spacecraft"},
     };
-    /* issue 17: an LTM run's subcases are GRAV (rigid-body inertia loads
-       -M phi_R a e_j); a redundant interface's phi_R are elastic
-       constraint modes, whose loads no GRAV card applies */
-    if (L[JOB_K_SPACECRAFT_LTM])
-        return key_fail(c, JOB_K_SPACECRAFT_LTM, GMSS_E_ARG, "an LTM run "
-                        "is not taken with a multi-point interface (%d "
-                        "grids): its static subcases are rigid-body inertia "
-                        "loads (GRAV), but the LTM of a redundant interface "
-                        "needs the loads of the spacecraft's elastic "
-                        "constraint modes -M [phi_R; I] e_j, one per "
-                        "interface DOF; give spacecraft_k / spacecraft_m "
-                        "(displacement truncation data from the matrices; "
-                        "doc/recovery.md \"LTM_static with several grids\")",
-                        j->n_interface_grids);
+    /* session 13: an LTM run of a multi-point interface has one static
+       subcase per interface DOF (loads -M [phi_R; I] e_j, doc/recovery.md
+       "LTM_static with several grids"); by default 1 .. n_i in the order
+       of interface_grids */
+    if (L[JOB_K_SPACECRAFT_LTM_SUBCASES] &&
+        j->n_ltm_subcases != j->n_interface)
+        return key_fail(c, JOB_K_SPACECRAFT_LTM_SUBCASES, GMSS_E_ARG,
+                        "%d subcases for %d interface DOFs (give one per "
+                        "DOF of interface_grids, in its order)",
+                        j->n_ltm_subcases, j->n_interface);
+    if (L[JOB_K_SPACECRAFT_LTM] && !L[JOB_K_SPACECRAFT_LTM_SUBCASES])
+        for (int a = 0; a < j->n_interface && a < JOB_MAX_INTERFACE_GRIDS; a++)
+            j->ltm_subcases[a] = a + 1;
     for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)
         if (L[refused[i].k])
             return key_fail(c, refused[i].k, GMSS_E_ARG, "%s is not taken "
@@ -1435,13 +1435,18 @@ static int job_check_multipoint(job_ctx *c)
     /* the resultant interface force about the first grid by default */
     if (!L[JOB_K_INTERFACE_RESULTANT_GRID])
         j->interface_resultant_grid = j->interface_grid_ids[0];
-    if (!km && L[JOB_K_TRUNCATION] && j->truncation)
+    /* session 13: with an LTM run the table route has DTM_static (the
+       displacement correction) and LTM_static (member loads); the
+       acceleration correction still needs phi_R (K and M) */
+    int ltm = L[JOB_K_SPACECRAFT_LTM] != 0;
+    if (!km && !ltm && L[JOB_K_TRUNCATION] && j->truncation)
         return key_fail(c, JOB_K_TRUNCATION, GMSS_E_ARG, "on needs the new "
-                        "spacecraft's constraint modes phi_R at every point, "
-                        "which the table route of a multi-point interface "
-                        "does not have: give spacecraft_k / spacecraft_m, or "
+                        "spacecraft's constraint modes phi_R at every point "
+                        "or its LTM run, which the table route of a "
+                        "multi-point interface does not have: give "
+                        "spacecraft_k / spacecraft_m or spacecraft_ltm, or "
                         "set truncation = off");
-    if (!km)
+    if (!km && !ltm)
         j->truncation = 0;
     if (L[JOB_K_GPWG_CHECK] && j->gpwg_check != JOB_GPWG_OFF)
         return key_fail(c, JOB_K_GPWG_CHECK, GMSS_E_ARG, "the OGPWG check "
@@ -1579,7 +1584,7 @@ static int job_check(job_ctx *c)
         if (L[ltm_keys[i]] && !L[JOB_K_SPACECRAFT_LTM])
             return key_fail(c, ltm_keys[i], GMSS_E_ARG, "applies only with "
                             "spacecraft_ltm (the static LTM file)");
-    if (L[JOB_K_SPACECRAFT_LTM_SUBCASES] &&
+    if (L[JOB_K_SPACECRAFT_LTM_SUBCASES] && j->n_interface_grids <= 1 &&
         j->n_ltm_subcases != j->n_interface)
         return key_fail(c, JOB_K_SPACECRAFT_LTM_SUBCASES, GMSS_E_ARG,
                         "%d subcases for %d interface components (give one "
@@ -2118,7 +2123,7 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_SPACECRAFT_LTM_SUBCASES: {
         size_t n = 0;
         b[0] = '\0';
-        for (int a = 0; a < j->n_interface && a < 6 && n < cap; a++) {
+        for (int a = 0; a < j->n_interface && a < JOB_MAX_INTERFACE_GRIDS && n < cap; a++) {
             int w = snprintf(b + n, cap - n, "%s%d", a ? "," : "",
                              j->ltm_subcases[a]);
             if (w > 0)

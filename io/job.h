@@ -290,9 +290,12 @@ typedef struct gm_job {
        cantilevered spacecraft under unit interface accelerations, one
        static subcase per interface component (NULL = none) */
     char *spacecraft_ltm;
-    int ltm_subcases[6];       /* subcase of the a-th chosen interface
-                                  component, ascending (T1 .. R3); default:
-                                  the component number itself */
+    int ltm_subcases[JOB_MAX_INTERFACE_GRIDS];
+                               /* subcase of the a-th interface DOF: one
+                                  grid, components ascending (T1 .. R3),
+                                  default the component number itself;
+                                  several grids (session 13), the DOFs of
+                                  interface_grids in order, default 1..n_i */
     int n_ltm_subcases;        /* entries given (0: the default) */
     double ltm_accel;          /* interface acceleration each subcase
                                   stands for, signed, model units (1): the

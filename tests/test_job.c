@@ -448,7 +448,7 @@ static const ecase cases[] = {
     {1, "interface_grids = 116\n", NULL, GMSS_E_ARG, "interface_grids", 0, "contradicts interface_grid (line"},
     {1, "interface_grids = 101:123, 102:123, 103 : 123, 104:1 2 3\n", "interface_grid", GMSS_E_FORMAT, "[inputs]", 0, "required key missing (a multi-point interface needs the dummy's boundary stiffness"},
     {1, "interface_grids = 101:123, 102:123\ndummy_boundary_stiffness = d.csv\n", "interface_grid", GMSS_E_FORMAT, "[inputs]", 0, "required key missing (a multi-point interface needs the new spacecraft's boundary stiffness"},
-    {1, "interface_grids = 101:123, 102:123\ndummy_boundary_stiffness = d.csv\nspacecraft_boundary_stiffness = d.csv\nspacecraft_ltm = d.csv\n", "interface_grid", GMSS_E_ARG, "spacecraft_ltm", 0, "an LTM run is not taken with a multi-point interface (2 grids): its static subcases are rigid-body inertia loads (GRAV)"},
+    {1, "interface_grids = 101:123, 102:123\ndummy_boundary_stiffness = d.csv\nspacecraft_boundary_stiffness = d.csv\nspacecraft_ltm = d.csv\nspacecraft_ltm_subcases = 1,2,3\n", "interface_grid", GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "3 subcases for 6 interface DOFs (give one per DOF of interface_grids"},
     {1, "dummy_boundary_stiffness = d.csv\n", NULL, GMSS_E_ARG, "dummy_boundary_stiffness", 0, "applies only to a multi-point interface"},
     {3, "m0 = spacecraft\n", NULL, GMSS_E_ARG, "m0", 0, "spacecraft applies only to a multi-point interface"},
     {1, "interface_resultant_grid = 205\n", NULL, GMSS_E_ARG, "interface_resultant_grid", 0, "applies only to a multi-point interface"},
@@ -469,7 +469,7 @@ static const ecase cases[] = {
     {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,x,4,5,6\n", NULL, GMSS_E_FORMAT, "spacecraft_ltm_subcases", 0, "'x' is not an integer"},
     {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,,4,5,6\n", NULL, GMSS_E_FORMAT, "spacecraft_ltm_subcases", 0, "empty item"},
     {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 0,2,3,4,5,6\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "0 is outside [1, 99999999]"},
-    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,3,4,5,6,7\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "more than 6"},
+    {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_subcases = 1,2,3,4,5,6,7\n", NULL, GMSS_E_ARG, "spacecraft_ltm_subcases", 0, "7 subcases for 6 interface components"},
     {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_accel = 0\n", NULL, GMSS_E_ARG, "spacecraft_ltm_accel", 0, "must not be 0"},
     {1, "spacecraft_ltm = s.op2\nspacecraft_ltm_accel = -9.80665\ninterface_components = 135\nspacecraft_ltm_subcases = 11, 13 ,15\n", "title", GMSS_E_OK_MARK, NULL, -1, NULL},
     /* issue 17: spacecraft_rigid_mass may be left out (M_ii from the
