@@ -170,7 +170,7 @@ static int ltm_dtm(run_state *st, const gm_modeset *m,
 {
     const char *path = st->c->spacecraft_ltm;
     int ni = st->ni, nhave = 0;
-    const gm_gridres *g[6] = {NULL};
+    const gm_gridres *g[RUN_MAX_NI] = {NULL};
     for (int a = 0; a < ni; a++) {
         for (int32_t j = 0; j < rs[a]->ngridres; j++)
             if (rs[a]->gridres[j].quantity == GM_QTY_DISPLACEMENT)
@@ -288,7 +288,7 @@ int run_spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e)
         gm_file_free(&f);
         return s;
     }
-    const gm_resultset *rs[6];
+    const gm_resultset *rs[RUN_MAX_NI];
     char have[160];
     size_t nh = 0;
     have[0] = '\0';
@@ -296,13 +296,17 @@ int run_spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e)
         nh += (size_t)snprintf(have + nh, sizeof have - nh, "%s%d",
                                k ? ", " : "", res->set[k].subcase);
     for (int a = 0; a < st->ni && !s; a++) {
+        char dn[32];
         rs[a] = gm_results_find_set(res, c->ltm_subcases[a]);
         if (!rs[a])
             s = gm_err_set(e, GMSS_E_FORMAT,
                            "spacecraft_ltm: %s: no static subcase %d (for "
-                           "interface component %s; the file's subcases: %s)",
+                           "interface %s %s; the file's subcases: %s)",
                            c->spacecraft_ltm, c->ltm_subcases[a],
-                           run_comp_names[st->icomp[a]], have);
+                           st->ngrid > 1 ? "DOF" : "component",
+                           st->ngrid > 1 ? run_dof_name(st, a, dn, sizeof dn)
+                                         : run_comp_names[st->icomp[a]],
+                           have);
     }
     int nb = m->nelemres, nmiss = 0;
     st->ltm_i = s ? NULL : gm_calloc_array((size_t)nb + 1, sizeof *st->ltm_i);
@@ -376,31 +380,41 @@ int run_spacecraft_ltm(run_state *st, const gm_modeset *m, gm_err *e)
     }
     /* the interface is fixed in a cantilevered static run: a moving
        interface grid means a different (free or differently supported)
-       model */
+       model.  One grid: all six components; several grids (session 13):
+       the interface DOFs (a component outside a grid's set is the
+       spacecraft's own DOF, a pin, and may move) */
     for (int a = 0; a < st->ni && !s; a++)
         for (int32_t g = 0; g < rs[a]->ngridres && !s; g++) {
             const gm_gridres *gr = &rs[a]->gridres[g];
             if (gr->quantity != GM_QTY_DISPLACEMENT)
                 continue;
-            for (int32_t p = 0; p < gr->npoint; p++)
-                if (gr->point[p].id == c->interface_grid)
-                    for (int q = 0; q < 6; q++)
+            for (int32_t p = 0; p < gr->npoint && !s; p++)
+                for (int d = 0; d < (st->ngrid > 1 ? st->ni : 1) && !s; d++) {
+                    int gid = st->ngrid > 1 ? st->dof_grid[d]
+                                            : c->interface_grid;
+                    if (gr->point[p].id != gid)
+                        continue;
+                    for (int q = 0; q < 6 && !s; q++) {
+                        if (st->ngrid > 1 && q != st->dof_comp[d])
+                            continue;
                         if (gr->value[(size_t)p * 6 + q] != 0)
                             s = gm_err_set(
                                 e, GMSS_E_FORMAT,
                                 "spacecraft_ltm: %s: subcase %d: the "
                                 "interface grid %d moves (%s = %g): the LTM "
                                 "run must be cantilevered at the interface",
-                                c->spacecraft_ltm, rs[a]->subcase,
-                                c->interface_grid, run_comp_names[q],
+                                c->spacecraft_ltm, rs[a]->subcase, gid,
+                                run_comp_names[q],
                                 gr->value[(size_t)p * 6 + q]);
+                    }
+                }
         }
     if (!s) /* issue 16: the same run's displacements */
         s = ltm_dtm(st, m, rs, e);
     if (!s) {
         st->ltm_nblk = nb - nmiss;
         st->ltm_nmiss = nmiss;
-        char used[96];
+        char used[RUN_MAX_NI * 10 + 16];
         size_t nu = 0;
         used[0] = '\0';
         for (int a = 0; a < st->ni && nu + 16 < sizeof used; a++)
