@@ -1408,7 +1408,16 @@ static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
     if (!st->K_bbs) /* job_check_multipoint requires one or the other */
         return gm_err_set(e, GMSS_E_ARG, "multi-point interface: no "
                           "boundary stiffness of the new spacecraft");
-    if (!st->phi_R_pt)
+    if (!st->phi_R_pt && c->spacecraft_ltm && !km) /* session 13 */
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "multi-point interface (%d grids, n_i = %d): no acceleration "
+                "truncation correction (the new spacecraft's constraint modes "
+                "phi_R at every point are not in the modal-table route: give "
+                "spacecraft_k / spacecraft_m); grid accelerations are "
+                "relative to the interface motion; the displacement and "
+                "member-load corrections come from spacecraft_ltm %s",
+                st->ngrid, st->ni, c->spacecraft_ltm);
+    else if (!st->phi_R_pt)
         gm_logf(st->log, GMSS_LOG_WARNING,
                 "multi-point interface (%d grids, n_i = %d): no truncation "
                 "corrections (%s); grid accelerations are relative to the "
