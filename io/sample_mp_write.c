@@ -6,6 +6,7 @@
 
 #include "csv_write.h"
 #include "h5msc_write.h"
+#include "lapack.h"
 #include "modeset.h"
 #include "recover.h"
 
@@ -194,6 +195,122 @@ void gm_mp_fixture_free(gm_mp_fixture *fx)
     memset(fx, 0, sizeof *fx);
 }
 
+/* Session 13: the new spacecraft's LTM run for a multi-point interface
+ * (doc/recovery.md "LTM_static with several grids"): the spacecraft
+ * cantilevered at the set's n_i DOFs, static subcase a + 1 under the
+ * inertial loads of interface DOF a accelerating by +1 with the others
+ * held, f_o = -(M Phi_b e_a)_o, Phi_b = [I; phi_R] the constraint modes;
+ * its displacements at the 9 nodes (the interface DOFs 0).  Solved here
+ * by dense LU of K_oo (phi_R = -K_oo^-1 K_oi, u_o = K_oo^-1 f_o): no
+ * modes.  Written as MSC HDF5 static results with the geometry. */
+static int put_ltm(const char *dir, const char *name, const gm_mp_frame *sc,
+                   const gm_mp_iset *is, gm_err *e)
+{
+    int n = sc->n, ni = is->ni, no = n - ni;
+    int *io = malloc(sizeof(int) * (size_t)no);
+    double *Koo = malloc(sizeof(double) * (size_t)no * no);
+    double *Koo2 = malloc(sizeof(double) * (size_t)no * no);
+    double *phR = malloc(sizeof(double) * (size_t)no * ni);
+    double *F = malloc(sizeof(double) * (size_t)no * ni);
+    gm_lapack_int *piv = malloc(sizeof(gm_lapack_int) * (size_t)no);
+    gm_results r;
+    memset(&r, 0, sizeof r);
+    int rc = 0;
+    if (!io || !Koo || !Koo2 || !phR || !F || !piv) {
+        rc = gm_err_set(e, GMSS_E_NOMEM, "multi-point sample: %s: no "
+                        "memory", name);
+        goto out;
+    }
+    int k = 0;
+    for (int j = 0; j < n; j++) {
+        int isi = 0;
+        for (int a = 0; a < ni; a++)
+            isi |= is->sc_dof[a] == j;
+        if (!isi)
+            io[k++] = j;
+    }
+    for (int b = 0; b < no; b++)
+        for (int a = 0; a < no; a++)
+            Koo[a + (size_t)no * b] = sc->K[io[a] + (size_t)n * io[b]];
+    memcpy(Koo2, Koo, sizeof(double) * (size_t)no * no);
+    for (int a = 0; a < ni; a++)
+        for (int o = 0; o < no; o++)
+            phR[o + (size_t)no * a] =
+                -sc->K[io[o] + (size_t)n * is->sc_dof[a]];
+    gm_lapack_int N = no, NR = ni, info = 0;
+    dgesv_(&N, &NR, Koo, &N, piv, phR, &N, &info);
+    if (info == 0) {
+        for (int a = 0; a < ni; a++)
+            for (int o = 0; o < no; o++) {
+                double v = sc->M[io[o] + (size_t)n * is->sc_dof[a]];
+                for (int q = 0; q < no; q++)
+                    v += sc->M[io[o] + (size_t)n * io[q]] *
+                         phR[q + (size_t)no * a];
+                F[o + (size_t)no * a] = -v;
+            }
+        dgesv_(&N, &NR, Koo2, &N, piv, F, &N, &info);
+    }
+    if (info != 0) {
+        rc = gm_err_set(e, GMSS_E_NUMERIC, "multi-point sample: %s: K_oo "
+                        "LU failed (info %d)", name, (int)info);
+        goto out;
+    }
+    r.grid = calloc(9, sizeof *r.grid);
+    if (!r.grid) {
+        rc = gm_err_set(e, GMSS_E_NOMEM, "multi-point sample: no memory");
+        goto out;
+    }
+    r.ngrid = 9;
+    for (int p = 0; p < 9; p++) {
+        r.grid[p] = (gm_grid){sc_node_id(p), 0, 0, 0, {0, 0, 0}};
+        memcpy(r.grid[p].x, sc->xyz[p], sizeof r.grid[p].x);
+    }
+    for (int a = 0; a < ni && !rc; a++) {
+        gm_resultset *rs = gm_results_add_set(&r, e);
+        gm_gridres *g = rs ? gm_resultset_add_gridres(rs, e) : NULL;
+        if (!g) {
+            rc = e->status ? e->status : GMSS_E_NOMEM;
+            break;
+        }
+        char dn[32];
+        dof_name(is, a, dn, sizeof dn);
+        rs->subcase = a + 1;
+        snprintf(rs->title, sizeof rs->title, "GMSS MULTI-POINT LTM RUN");
+        snprintf(rs->subtitle, sizeof rs->subtitle, "INERTIAL LOADS OF "
+                 "INTERFACE DOF %s ACCELERATING BY +1", dn);
+        g->quantity = GM_QTY_DISPLACEMENT;
+        g->npoint = 9;
+        g->point = calloc(9, sizeof *g->point);
+        g->value = calloc(54, sizeof *g->value);
+        if (!g->point || !g->value) {
+            rc = gm_err_set(e, GMSS_E_NOMEM, "multi-point sample: no memory");
+            break;
+        }
+        for (int p = 0; p < 9; p++)
+            g->point[p] = (gm_point){sc_node_id(p), GM_POINT_GRID, 0};
+        for (int o = 0; o < no; o++)
+            g->value[io[o]] = F[o + (size_t)no * a];
+    }
+    char path[4096];
+    if (!rc)
+        rc = path_of(path, sizeof path, dir, name, e);
+    if (!rc) {
+        gm_h5_write_opts o;
+        h5msc_write_opts_default(&o);
+        o.force = 1;
+        rc = h5msc_write_results(path, &r, &o, e);
+    }
+out:
+    gm_results_free(&r);
+    free(io);
+    free(Koo);
+    free(Koo2);
+    free(phR);
+    free(F);
+    free(piv);
+    return rc;
+}
+
 int gm_mp_fixture_write(const char *dir, const int comps[GM_MP_NGRID],
                         gm_mp_fixture *fx, gm_err *e)
 {
@@ -321,6 +438,8 @@ int gm_mp_fixture_write(const char *dir, const int comps[GM_MP_NGRID],
         rc = gm_mp_write_modes(dir, "sc.h5", S, cs->lambda, 9, ids, sh,
                                &fx->sc, e);
     }
+    if (!rc) /* session 13: its LTM run (spacecraft_ltm) */
+        rc = put_ltm(dir, GM_MP_LTM_FILE, &fx->sc, is, e);
     /* the event: the composite's exact undamped modal response to the
        base force (piecewise linear between samples), q, qd, qdd */
     for (int k = 0; !rc && k < nt; k++) {

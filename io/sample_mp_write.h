@@ -46,6 +46,13 @@ typedef struct gm_mp_fixture {
     double *lam_c, *phi_c, *omega_c, *phi_ic, *F_c;
 } gm_mp_fixture;
 
+/* The new spacecraft's LTM run ([inputs] spacecraft_ltm, session 13): the
+ * cantilevered spacecraft's static displacements at its 9 nodes, subcase
+ * a + 1 under the inertial loads -(M [phi_R; I] e_a)_o of interface DOF a
+ * (grid-major, components ascending: the job's DOF order) accelerating by
+ * +1, from a dense LU of K_oo (MSC HDF5, with the geometry). */
+#define GM_MP_LTM_FILE "sc_ltm.h5"
+
 /* A CSV table dir/name: ncol named columns, nrow rows (row-major data).
  * 0, GMSS_E_NOMEM or the writer's error naming the file. */
 int gm_mp_write_table(const char *dir, const char *name, int ncol, int nrow,
