@@ -1381,6 +1381,105 @@ static void iface_force_check(const iset *is, const frame *sc,
 #define MP_TRUNC_S 8
 #define MP_TRUNC_OFF_MAX 0.2
 #define MP_TRUNC_ON_MIN 0.8
+/* Session 13, job G: job E's cut spacecraft (MP_TRUNC_S modes) through the
+ * modal-table route (sc_t.h5, a table with the m_si columns, M_ii and K_bb
+ * tables; no K and M) with the LTM run of the multi-point interface
+ * (sc_ltm.h5 of io/sample_mp_write: n_i static subcases, the displacements
+ * under -(M [phi_R; I] e_a)_o by dense LU of K_oo) as [inputs]
+ * spacecraft_ltm: DTM_static from the file instead of CHOLMOD on K and M.
+ * Its displacement bounds must equal job E's at every spacecraft DOF (the
+ * same correction from an independent solve; the modes are the same
+ * cantilevered modes) and be >= MP_TRUNC_ON_MIN of the physical peaks pd
+ * with every mode, as job E's. */
+#define MP_LTM_RTOL 1e-7 /* dense LU vs CHOLMOD, 17-digit HDF5 */
+static void check_job_ltm(const char *exe, const char *dir, const iset *is,
+                          const gm_cantilever *cs, const double *pd)
+{
+    int St = MP_TRUNC_S, ni = is->ni;
+    char (*nm)[GM_NAME_MAX] = calloc((size_t)ni + 4, sizeof *nm);
+    double *row = calloc((size_t)(ni + 4) * St, sizeof *row);
+    snprintf(nm[0], sizeof nm[0], "mode");
+    snprintf(nm[1], sizeof nm[1], "freq_hz");
+    snprintf(nm[2], sizeof nm[2], "zeta");
+    snprintf(nm[3], sizeof nm[3], "genmass");
+    for (int a = 0; a < ni; a++) {
+        char dn[32];
+        dof_name(is, a, dn, sizeof dn);
+        snprintf(nm[4 + a], sizeof nm[4 + a], "m_%s", dn);
+    }
+    for (int k = 0; k < St; k++) {
+        double *r = row + (size_t)(4 + ni) * k;
+        r[0] = k + 1, r[1] = sqrt(cs->lambda[k]) / (2 * PI), r[2] = 0,
+        r[3] = 1;
+        for (int a = 0; a < ni; a++)
+            r[4 + a] = cs->m_di[k + (size_t)cs->nmode * a];
+    }
+    int rc = put_table(dir, "sc_tm.csv", 4 + ni, St, nm, row) ||
+             text_variant(dir, "job_e.ini", "ltm_g1.ini",
+                          "spacecraft_k = sc_k.op4\n"
+                          "spacecraft_m = sc_m.op4\n",
+                          "spacecraft_rigid_mass = sc_mass.csv\n"
+                          "spacecraft_boundary_stiffness = sc_kbb.csv\n"
+                          "spacecraft_ltm = " GM_MP_LTM_FILE "\n") ||
+             text_variant(dir, "ltm_g1.ini", "ltm_g2.ini", "sc_t.csv",
+                          "sc_tm.csv") ||
+             text_variant(dir, "ltm_g2.ini", "job_g.ini", "basename = job_e",
+                          "basename = job_g");
+    free(nm);
+    free(row);
+    CHECK(rc == 0, "job G (%s): the modal-table route with %s written",
+          is->name, GM_MP_LTM_FILE);
+    if (rc)
+        return;
+    char args[1024], path[600];
+    snprintf(args, sizeof args, "verify '%s/job_g.ini' --json", dir);
+    char *js = NULL;
+    int r = gmss_json(exe, args, &js);
+    int dtm = js && strstr(js, "\"dtm_static\":true") != NULL;
+    double tdm = json_num_after(js, "\"trunc_disp_max\":");
+    free(js);
+    double pk[54], bg[54], be[54];
+    snprintf(path, sizeof path, "%s/job_g_base_verify.csv", dir);
+    int ng = r == 0 ? verify_peaks(path, "displacements", pk, bg) : -1;
+    snprintf(path, sizeof path, "%s/job_e_base_verify.csv", dir);
+    int ne = verify_peaks(path, "displacements", pk, be);
+    double big = 0, dmax = 0, rmin = 1e300;
+    int nc = 0, wj = 0;
+    for (int j = 0; j < 54; j++)
+        if (!isnan(be[j]))
+            big = fmax(big, fabs(be[j]));
+    for (int j = 0; j < 54; j++) {
+        if (isnan(be[j]) != isnan(bg[j])) {
+            dmax = INFINITY, wj = j;
+            continue;
+        }
+        if (isnan(be[j]))
+            continue;
+        double d = fabs(bg[j] - be[j]) / big;
+        if (d > dmax)
+            dmax = d, wj = j;
+        nc++;
+        int isi = 0;
+        for (int a = 0; a < ni; a++)
+            isi |= is->sc_dof[a] == j;
+        if (!isi && j >= 24 && pd[j] > 0)
+            rmin = fmin(rmin, bg[j] / pd[j]);
+    }
+    printf("# job G (%s): DTM_static from %s: trunc_disp_max %.6g; "
+           "displacement bounds vs job E (K/M): %d rows, worst %d_%s %.3e "
+           "of the largest %.4g; min bound / physical (deck, top) %.4g\n",
+           is->name, GM_MP_LTM_FILE, tdm, nc, sc_node_id(wj / 6),
+           cnm[wj % 6], dmax, big, rmin);
+    CHECK(r == 0 && dtm && tdm > 0 && ng > 0 && ne == ng && nc == ng &&
+              dmax <= MP_LTM_RTOL && rmin >= MP_TRUNC_ON_MIN,
+          "job G (%s, %d of %d modes, n_i %d): spacecraft_ltm of a "
+          "multi-point interface gives DTM_static (summary dtm_static, "
+          "trunc_disp_max %.4g); its %d displacement bounds = job E's from "
+          "K and M to %.2e of the largest (<= %.0e), and >= %g of the "
+          "physical all-mode peaks (min %.4g)", is->name, St, cs->nmode, ni,
+          tdm, nc, dmax, MP_LTM_RTOL, MP_TRUNC_ON_MIN, rmin);
+}
+
 static void check_job_trunc(const char *exe, const char *dir, const iset *is,
                             const frame *sc, const gm_cantilever *cs,
                             const double *pa, const double *pd)
@@ -1492,6 +1591,7 @@ static void check_job_trunc(const char *exe, const char *dir, const iset *is,
           "and moment bounds (paper ABS/ABS) / the physical resultant peaks "
           "with every mode: min %.4g (truncation on), %.4g (off)", is->name,
           St, cs->nmode, rres[0], rres[1]);
+    check_job_ltm(exe, dir, is, cs, pd);
 }
 
 static void check_job_km(const char *exe, const char *dir, const iset *is,
@@ -1905,12 +2005,26 @@ static void check_job_errors(const char *exe, const char *dir)
         {"truncation on in the modal-table route (no phi_R per point)",
          "massive_floor = off\n", "massive_floor = off\ntruncation = on\n",
          "which the table route of a multi-point interface does not have: "
-         "give spacecraft_k / spacecraft_m, or set truncation = off"},
-        {"an LTM run (GRAV subcases) with several grids",
+         "give spacecraft_k / spacecraft_m or spacecraft_ltm, or set "
+         "truncation = off"},
+        /* session 13: an LTM run is taken with several grids (check_job_ltm);
+           these are its refusals */
+        {"the modes file as the LTM run of several grids",
          "spacecraft_table = sc_b.csv\n",
          "spacecraft_table = sc_b.csv\nspacecraft_ltm = sc.h5\n",
-         "an LTM run is not taken with a multi-point interface (4 grids): "
-         "its static subcases are rigid-body inertia loads (GRAV)"},
+         "sc.h5 holds no static subcases"},
+        {"an LTM run with 3 subcases for n_i = 15",
+         "spacecraft_table = sc_b.csv\n",
+         "spacecraft_table = sc_b.csv\nspacecraft_ltm = " GM_MP_LTM_FILE
+         "\nspacecraft_ltm_subcases = 1,2,3\n",
+         "3 subcases for 15 interface DOFs (give one per DOF of "
+         "interface_grids, in its order)"},
+        {"an LTM run lacking a subcase",
+         "spacecraft_table = sc_b.csv\n",
+         "spacecraft_table = sc_b.csv\nspacecraft_ltm = " GM_MP_LTM_FILE
+         "\nspacecraft_ltm_subcases = 1,2,3,4,5,6,7,8,9,10,11,12,13,14,99\n",
+         "no static subcase 99 (for interface DOF 104_T3; the file's "
+         "subcases: 1, 2, "},
         {"a resultant about a grid the geometry does not have",
          "[inputs]\n", "[inputs]\ninterface_resultant_grid = 999\n",
          "interface_resultant_grid = 999 (line 4): the resultant about it "
