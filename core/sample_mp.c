@@ -34,8 +34,33 @@ void gm_mp_frame_free(gm_mp_frame *f)
 
 /* Beam a-b: local stiffness (x along the beam; EIy = EIz, so any pair of
  * transverse axes), rotated to the global axes, and the lumped mass. */
+void gm_mp_rod_forces(const gm_mp_frame *f, const double *u, double *out)
+{
+    for (int k = 0; k < f->nel; k++) {
+        int a = f->el_a[k], b = f->el_b[k];
+        double d[3], L = 0, du = 0, dt = 0;
+        for (int c = 0; c < 3; c++) {
+            d[c] = f->xyz[b][c] - f->xyz[a][c];
+            L += d[c] * d[c];
+        }
+        L = sqrt(L);
+        for (int c = 0; c < 3; c++) {
+            du += (u[6 * b + c] - u[6 * a + c]) * d[c] / L;
+            dt += (u[6 * b + 3 + c] - u[6 * a + 3 + c]) * d[c] / L;
+        }
+        out[2 * k] = f->el_s[k].EA / L * du;
+        out[2 * k + 1] = f->el_s[k].GJ / L * dt;
+    }
+}
+
 void gm_mp_frame_beam(gm_mp_frame *f, int a, int b, gm_mp_section s)
 {
+    if (f->nel < GM_MP_MAXEL) {
+        f->el_a[f->nel] = a;
+        f->el_b[f->nel] = b;
+        f->el_s[f->nel] = s;
+        f->nel++;
+    }
     double d[3], L = 0;
     for (int k = 0; k < 3; k++) {
         d[k] = f->xyz[b][k] - f->xyz[a][k];

@@ -42,15 +42,32 @@
 #define GM_MP_SC_MS 1.0
 #define GM_MP_SC_MT 420.0
 
+typedef struct gm_mp_section {
+    double EA, EI, GJ, rhoA; /* circular: EIy = EIz = EI */
+} gm_mp_section;
+
+/* Most beams of a frame (the LV tower has 52) */
+#define GM_MP_MAXEL 96
+/* Element id of the spacecraft's beam k (CROD forces, session 13) */
+#define GM_MP_SC_EID(k) (3001 + (k))
+
 typedef struct gm_mp_frame {
     int nn, n;            /* nodes, DOFs (6 nn) */
     double xyz[GM_MP_MAXN][3];
     double *K, *M;        /* n x n column-major */
+    /* the beams in the order gm_mp_frame_beam added them (session 13:
+       their axial force and torque, gm_mp_rod_forces) */
+    int nel;
+    int el_a[GM_MP_MAXEL], el_b[GM_MP_MAXEL];
+    gm_mp_section el_s[GM_MP_MAXEL];
 } gm_mp_frame;
 
-typedef struct gm_mp_section {
-    double EA, EI, GJ, rhoA; /* circular: EIy = EIz = EI */
-} gm_mp_section;
+/* Axial force AF = EA/L (u_b - u_a) . e_x (tension positive) and torque
+ * TRQ = GJ/L (theta_b - theta_a) . e_x of every beam of f for the DOF
+ * vector u[f->n] (global axes): out[2 k] = AF, out[2 k + 1] = TRQ of beam
+ * k, exact for the Euler-Bernoulli element of gm_mp_frame_beam (axial and
+ * torsion decouple from bending).  As NASTRAN's CROD force output. */
+void gm_mp_rod_forces(const gm_mp_frame *f, const double *u, double *out);
 
 /* An interface set: comps[g] bit q = component q + 1 at grid g; iset_fill
  * gives ni and the DOFs, grid-major, components ascending. */
