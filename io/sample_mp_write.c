@@ -93,6 +93,40 @@ static int put_iface(const char *dir, const char *name, const gm_mp_iset *is,
  * shapes by 8e-5 through the near-repeated pairs of this model); the grid
  * geometry (INPUT/NODE/GRID, basic system) when geo is given: node p of
  * geo is point p. */
+/* Session 13: CROD forces (AF, TRQ) of every beam of geo for nv DOF
+ * vectors u[v][geo->n] (node p = point p) into a new element block of the
+ * set with nv modes / one static solution. */
+static gm_elemres *put_rods(gm_elemres *er, const gm_mp_frame *geo, int nv,
+                            const double *u, gm_err *e)
+{
+    if (!er)
+        return NULL;
+    int ne = geo->nel;
+    snprintf(er->table, sizeof er->table, "OEF1X");
+    snprintf(er->etype, sizeof er->etype, "CROD");
+    er->etype_code = 1;
+    er->kind = GM_RES_FORCE;
+    er->ncomp = 2;
+    er->comp = calloc(2, sizeof *er->comp);
+    er->eid = calloc((size_t)ne, sizeof *er->eid);
+    er->sub = calloc((size_t)ne, sizeof *er->sub);
+    er->value = calloc((size_t)nv * ne * 2, sizeof *er->value);
+    if (!er->comp || !er->eid || !er->sub || !er->value) {
+        gm_err_set(e, GMSS_E_NOMEM, "multi-point sample: no memory");
+        return NULL;
+    }
+    er->nitem = ne;
+    er->nmode = nv;
+    snprintf(er->comp[0], GM_NAME_MAX, "AF");
+    snprintf(er->comp[1], GM_NAME_MAX, "TRQ");
+    for (int j = 0; j < ne; j++)
+        er->eid[j] = GM_MP_SC_EID(j);
+    for (int v = 0; v < nv; v++)
+        gm_mp_rod_forces(geo, u + (size_t)v * geo->n,
+                         er->value + (size_t)v * ne * 2);
+    return er;
+}
+
 int gm_mp_write_modes(const char *dir, const char *name, int nmode,
                      const double *lam, int npoint, const int *ids,
                      const double *sh, const gm_mp_frame *geo, gm_err *e)
@@ -120,6 +154,12 @@ int gm_mp_write_modes(const char *dir, const char *name, int nmode,
     for (int p = 0; p < npoint; p++)
         m.point[p] = (gm_point){ids[p], GM_POINT_GRID, 0};
     memcpy(m.shape, sh, sizeof(double) * (size_t)nmode * npoint * 6);
+    /* session 13: the spacecraft's beam forces per mode (CROD AF, TRQ) */
+    if (geo && geo->nel > 0 && geo->n == npoint * 6 &&
+        !put_rods(gm_modeset_add_elemres(&m, e), geo, nmode, sh, e)) {
+        rc = e->status ? e->status : GMSS_E_NOMEM;
+        goto out;
+    }
     gm_h5_write_opts o;
     h5msc_write_opts_default(&o);
     o.force = 1;
@@ -134,6 +174,9 @@ int gm_mp_write_modes(const char *dir, const char *name, int nmode,
         rc = h5msc_write_modesets(path, &m, 1, geo ? g : NULL,
                                   geo ? npoint : 0, &o, e);
 out:
+    for (int32_t b = 0; b < m.nelemres; b++)
+        gm_elemres_free(&m.elemres[b]);
+    free(m.elemres);
     free(m.mode);
     free(m.point);
     free(m.shape);
@@ -290,6 +333,13 @@ static int put_ltm(const char *dir, const char *name, const gm_mp_frame *sc,
             g->point[p] = (gm_point){sc_node_id(p), GM_POINT_GRID, 0};
         for (int o = 0; o < no; o++)
             g->value[io[o]] = F[o + (size_t)no * a];
+        /* the beams' forces of the static solution (the same CROD
+           output as the modes file's) */
+        if (sc->nel > 0 && !put_rods(gm_resultset_add_elemres(rs, e), sc, 1,
+                                     g->value, e)) {
+            rc = e->status ? e->status : GMSS_E_NOMEM;
+            break;
+        }
     }
     char path[4096];
     if (!rc)
