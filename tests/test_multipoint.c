@@ -1392,8 +1392,141 @@ static void iface_force_check(const iset *is, const frame *sc,
  * cantilevered modes) and be >= MP_TRUNC_ON_MIN of the physical peaks pd
  * with every mode, as job E's. */
 #define MP_LTM_RTOL 1e-7 /* dense LU vs CHOLMOD, 17-digit HDF5 */
+/* The member rows of a verify CSV: bd / pk [2 k + c] for beam k (element
+ * GM_MP_SC_EID(k)), c = AF, TRQ; NaN where absent.  Rows or -1. */
+static int verify_members(const char *path, int nel, double *pk, double *bd)
+{
+    for (int k = 0; k < 2 * nel; k++)
+        pk[k] = bd[k] = NAN;
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    char line[1024], *fl[20];
+    int nrow = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (csv_fields(line, fl, 20) < 14 || strcmp(fl[7], "members") != 0)
+            continue;
+        int k = atoi(fl[9]) - GM_MP_SC_EID(0);
+        int c = !strcmp(fl[11], "AF") ? 0 : !strcmp(fl[11], "TRQ") ? 1 : -1;
+        if (k < 0 || k >= nel || c < 0)
+            continue;
+        pk[2 * k + c] = strtod(fl[13], NULL);
+        bd[2 * k + c] = strtod(fl[12], NULL);
+        nrow++;
+    }
+    fclose(f);
+    return nrow;
+}
+
+/* Job H: job G with every mode (sc.h5, sc_a.csv): LTM_static from the
+ * file = sum over all modes of C phi_s m_si / omega_s^2, so the member-load
+ * correction is rounding (trunc_load_rel <= MP_LTM_ALL_REL), and verify's
+ * exact member peaks (C phi_s q_s of the coupled transient) = the physical
+ * member peaks relative to the interface motion, C (u - [I; phi_R] u_i)
+ * (pm + 2 GM_MP_MAXEL; MP_TRAN_RTOL of the largest).  The physical total
+ * C u(t) (pm) also has C phi_R u_i, the loads of the redundant interface's
+ * own deformation, which the method's item lacks: printed.  Job G's member
+ * bounds (8 modes, the LTM correction) against the physical all-mode
+ * peaks, total and relative: printed and checked >= MP_LTM_MEMBER_MIN;
+ * without the correction (truncation off) they are lower (printed). */
+#define MP_LTM_ALL_REL 1e-9
+#define MP_LTM_MEMBER_MIN 1.0
+static void check_job_ltm_members(const char *exe, const char *dir,
+                                  const iset *is, const frame *sc,
+                                  const double *pm)
+{
+    int nel = sc->nel, rc =
+        text_variant(dir, "job_g.ini", "ltm_h1.ini", "sc_t.h5", "sc.h5") ||
+        text_variant(dir, "ltm_h1.ini", "ltm_h2.ini", "sc_tm.csv",
+                     "sc_a.csv") ||
+        text_variant(dir, "ltm_h2.ini", "job_h.ini", "basename = job_g",
+                     "basename = job_h") ||
+        text_variant(dir, "job_g.ini", "ltm_i1.ini", "truncation = on",
+                     "truncation = off") ||
+        text_variant(dir, "ltm_i1.ini", "job_i.ini", "basename = job_g",
+                     "basename = job_i");
+    CHECK(rc == 0 && nel == 16, "job H / I (%s): written (%d beams)",
+          is->name, nel);
+    if (rc || nel != 16)
+        return;
+    double big = 0;
+    for (int j = 0; j < 2 * nel; j++)
+        big = fmax(big, pm[j]);
+    char args[1024], path[600];
+    snprintf(args, sizeof args, "verify '%s/job_h.ini' --json", dir);
+    char *js = NULL;
+    int r = gmss_json(exe, args, &js);
+    double tlm = json_num_after(js, "\"trunc_load_max\":"),
+           tlr = json_num_after(js, "\"trunc_load_rel\":");
+    int nblk = (int)json_num_after(js, "\"ltm_blocks\":");
+    free(js);
+    double pk[2 * GM_MP_MAXEL], bd[2 * GM_MP_MAXEL];
+    snprintf(path, sizeof path, "%s/job_h_base_verify.csv", dir);
+    int nh = r == 0 ? verify_members(path, nel, pk, bd) : -1;
+    const double *pmr = pm + 2 * GM_MP_MAXEL;
+    double dx = 0, dt = 0, bigr = 0;
+    int wx = 0, miss = 0;
+    for (int j = 0; j < 2 * nel; j++)
+        bigr = fmax(bigr, pmr[j]);
+    for (int j = 0; j < 2 * nel; j++) {
+        if (isnan(pk[j])) {
+            miss++;
+            continue;
+        }
+        double d = fabs(pk[j] - pmr[j]) / bigr;
+        if (d > dx)
+            dx = d, wx = j;
+        dt = fmax(dt, fabs(pk[j] - pm[j]) / big);
+    }
+    printf("# job H (%s, every mode, %s): trunc_load_max %.4g, rel %.3g; "
+           "verify's member peaks vs the physical relative C (u - [I; "
+           "phi_R] u_i): worst CROD %d %s %.9g vs %.9g (largest %.4g); vs "
+           "the physical total C u: up to %.3g of the largest %.4g (the "
+           "interface deformation's C phi_R u_i)\n", is->name,
+           GM_MP_LTM_FILE, tlm, tlr, GM_MP_SC_EID(wx / 2),
+           wx % 2 ? "TRQ" : "AF", pk[wx], pmr[wx], bigr, dt, big);
+    CHECK(r == 0 && nblk == 1 && tlr >= 0 && tlr <= MP_LTM_ALL_REL &&
+              nh == 2 * nel && miss == 0 && dx <= MP_TRAN_RTOL,
+          "job H (%s, every mode): LTM_static from %s (1 CROD block) = the "
+          "modal sum over all modes: member-load correction %.3g of the "
+          "bound (<= %.0e); verify's %d exact member peaks = the physical "
+          "relative C (u - [I; phi_R] u_i) to %.2e of the largest (<= %.0e)",
+          is->name,
+          GM_MP_LTM_FILE, tlr, MP_LTM_ALL_REL, nh, dx, MP_TRAN_RTOL);
+    double rmin[2] = {1e300, 1e300}, rrel[2] = {1e300, 1e300},
+           tl[2] = {NAN, NAN};
+    for (int pass = 0; pass < 2; pass++) {
+        snprintf(args, sizeof args, "verify '%s/%s' --json", dir,
+                 pass ? "job_i.ini" : "job_g.ini");
+        js = NULL;
+        r = gmss_json(exe, args, &js);
+        tl[pass] = json_num_after(js, "\"trunc_load_max\":");
+        free(js);
+        snprintf(path, sizeof path, "%s/%s_base_verify.csv", dir,
+                 pass ? "job_i" : "job_g");
+        int nr = r == 0 ? verify_members(path, nel, pk, bd) : -1;
+        for (int j = 0; nr > 0 && j < 2 * nel; j++) {
+            if (!isnan(bd[j]) && pm[j] > MP_TRAN_RTOL * big)
+                rmin[pass] = fmin(rmin[pass], bd[j] / pm[j]);
+            if (!isnan(bd[j]) && pmr[j] > MP_TRAN_RTOL * bigr)
+                rrel[pass] = fmin(rrel[pass], bd[j] / pmr[j]);
+        }
+    }
+    printf("# job G / I (%s, %d modes): member bounds / physical all-mode "
+           "peaks (total C u; relative): min %.4g, %.4g with the LTM "
+           "correction (trunc_load_max %.4g); %.4g, %.4g without\n",
+           is->name, MP_TRUNC_S, rmin[0], rrel[0], tl[0], rmin[1], rrel[1]);
+    CHECK(tl[0] > 0 && rmin[0] >= MP_LTM_MEMBER_MIN &&
+              rrel[0] >= MP_LTM_MEMBER_MIN && rmin[0] > rmin[1],
+          "job G (%s, %d modes + %s): the member-load correction (max %.4g) "
+          "lifts the member bounds / the physical all-mode peaks from %.4g "
+          "(truncation off) to %.4g (>= %g)", is->name, MP_TRUNC_S,
+          GM_MP_LTM_FILE, tl[0], rmin[1], rmin[0], MP_LTM_MEMBER_MIN);
+}
+
 static void check_job_ltm(const char *exe, const char *dir, const iset *is,
-                          const gm_cantilever *cs, const double *pd)
+                          const frame *sc, const gm_cantilever *cs,
+                          const double *pd, const double *pm)
 {
     int St = MP_TRUNC_S, ni = is->ni;
     char (*nm)[GM_NAME_MAX] = calloc((size_t)ni + 4, sizeof *nm);
@@ -1478,11 +1611,13 @@ static void check_job_ltm(const char *exe, const char *dir, const iset *is,
           "K and M to %.2e of the largest (<= %.0e), and >= %g of the "
           "physical all-mode peaks (min %.4g)", is->name, St, cs->nmode, ni,
           tdm, nc, dmax, MP_LTM_RTOL, MP_TRUNC_ON_MIN, rmin);
+    check_job_ltm_members(exe, dir, is, sc, pm);
 }
 
 static void check_job_trunc(const char *exe, const char *dir, const iset *is,
                             const frame *sc, const gm_cantilever *cs,
-                            const double *pa, const double *pd)
+                            const double *pa, const double *pd,
+                            const double *pm)
 {
     int St = MP_TRUNC_S, ni = is->ni;
     int ids[9];
@@ -1591,7 +1726,7 @@ static void check_job_trunc(const char *exe, const char *dir, const iset *is,
           "and moment bounds (paper ABS/ABS) / the physical resultant peaks "
           "with every mode: min %.4g (truncation on), %.4g (off)", is->name,
           St, cs->nmode, rres[0], rres[1]);
-    check_job_ltm(exe, dir, is, cs, pd);
+    check_job_ltm(exe, dir, is, sc, cs, pd, pm);
 }
 
 static void check_job_km(const char *exe, const char *dir, const iset *is,
@@ -1718,6 +1853,29 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
         }
         for (int j = 0; j < n; j++)
             biga = fmax(biga, pa[j]), bigd = fmax(bigd, pd[j]);
+        /* session 13: the beams' CROD forces C u(t) of the physical
+           solution (gm_mp_rod_forces), peaks over time */
+        double pm[4 * GM_MP_MAXEL] = {0}, fe[2 * GM_MP_MAXEL], ur[54];
+        for (int k = 0; k < nt; k++) {
+            const double *uk = u + (size_t)n * k;
+            gm_mp_rod_forces(sc, uk, fe);
+            for (int j = 0; j < 2 * sc->nel; j++)
+                pm[j] = fmax(pm[j], fabs(fe[j]));
+            /* relative to the interface motion, u - [I; phi_R] u_i: the
+               item the method bounds (sum_s C phi_s q_s) */
+            memset(ur, 0, sizeof ur);
+            for (int o = 0; o < cs->no; o++) {
+                int j = cs->idof_o[o];
+                ur[j] = uk[j];
+                for (int a = 0; a < ni; a++)
+                    ur[j] -= cs->phi_R[o + (size_t)cs->no * a] *
+                             uk[is->sc_dof[a]];
+            }
+            gm_mp_rod_forces(sc, ur, fe);
+            for (int j = 0; j < 2 * sc->nel; j++)
+                pm[2 * GM_MP_MAXEL + j] =
+                    fmax(pm[2 * GM_MP_MAXEL + j], fabs(fe[j]));
+        }
         double qa = 0, qd = 0;
         int wa = 0, wd = 0, miss = 0;
         for (int j = 0; j < n; j++) {
@@ -1755,7 +1913,7 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
               "%.2e of the largest %.4g (<= %.0e)", sc_node_id(wd / 6),
               cnm[wd % 6], qd * MP_TRAN_RTOL, bigd, MP_TRAN_RTOL);
         iface_force_check(is, sc, cs, nt, u, udd);
-        check_job_trunc(exe, dir, is, sc, cs, pa, pd);
+        check_job_trunc(exe, dir, is, sc, cs, pa, pd, pm);
     } else {
         CHECK(0, "job C: physical coupled eigen-solution");
     }
