@@ -1408,6 +1408,17 @@ static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
     if (!st->K_bbs) /* job_check_multipoint requires one or the other */
         return gm_err_set(e, GMSS_E_ARG, "multi-point interface: no "
                           "boundary stiffness of the new spacecraft");
+    /* session 13: a redundant interface strains the spacecraft (K_bb u_b):
+       the member loads of u_b are not in the method's item */
+    if (m->nelemres > 0)
+        gm_logf(st->log, GMSS_LOG_WARNING,
+                "multi-point interface (%d grids): the member loads are "
+                "sum_s C phi_s q_s, relative to the interface motion; they "
+                "omit C phi_R u_b, the loads of the interface's own "
+                "deformation (u_b, not bounded by the method; gmss verify "
+                "omits it too): on the multi-point sample up to 11 %% of the "
+                "largest member load (doc/recovery.md \"LTM_static with "
+                "several grids\")", st->ngrid);
     if (!st->phi_R_pt && c->spacecraft_ltm && !km) /* session 13 */
         gm_logf(st->log, GMSS_LOG_WARNING,
                 "multi-point interface (%d grids, n_i = %d): no acceleration "
