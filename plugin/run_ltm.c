@@ -245,6 +245,10 @@ static int ltm_dtm(run_state *st, const gm_modeset *m,
         free(dtm);
         return s;
     }
+    if (st->dtm_i) /* K and M gave one too (spacecraft_km): this replaces it */
+        gm_logf(st->log, GMSS_LOG_INFO, "truncation data: DTM_static of %s "
+                "replaces the one from spacecraft_k / spacecraft_m", path);
+    free(st->dtm_i);
     st->dtm_i = dtm;
     gm_logf(st->log, GMSS_LOG_INFO, "truncation data: DTM_static from the "
             "displacements of %s at all %zu points", path, np);
