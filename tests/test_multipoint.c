@@ -1516,6 +1516,28 @@ static void check_job_ltm_members(const char *exe, const char *dir,
            "peaks (total C u; relative): min %.4g, %.4g with the LTM "
            "correction (trunc_load_max %.4g); %.4g, %.4g without\n",
            is->name, MP_TRUNC_S, rmin[0], rrel[0], tl[0], rmin[1], rrel[1]);
+    /* job K: job E (K and M, 8 modes) with the LTM run too: the K/M
+       DTM_static is replaced by the file's (it leaked before session 13's
+       fix: LeakSanitizer in the ASan run), the member correction is job
+       G's (same file, m_si from K/M instead of the table) */
+    {
+        int wk = text_variant(dir, "job_e.ini", "ltm_k1.ini",
+                              "spacecraft_m = sc_m.op4\n",
+                              "spacecraft_m = sc_m.op4\nspacecraft_ltm = "
+                              GM_MP_LTM_FILE "\n") ||
+                 text_variant(dir, "ltm_k1.ini", "job_k.ini",
+                              "basename = job_e", "basename = job_k");
+        snprintf(args, sizeof args, "run '%s/job_k.ini' --json", dir);
+        js = NULL;
+        int rk = wk ? -2 : gmss_json(exe, args, &js);
+        double tk = json_num_after(js, "\"trunc_load_max\":");
+        int phk = js && strstr(js, "\"phi_R\":\"K/M\"") != NULL;
+        free(js);
+        CHECK(rk == 0 && phk && fabs(tk - tl[0]) <= MP_LTM_RTOL * tl[0],
+              "job K (%s): K and M + %s: exit %d, phi_R from K/M, member "
+              "correction %.9g = job G's %.9g", is->name, GM_MP_LTM_FILE, rk,
+              tk, tl[0]);
+    }
     CHECK(tl[0] > 0 && rmin[0] >= MP_LTM_MEMBER_MIN &&
               rrel[0] >= MP_LTM_MEMBER_MIN && rmin[0] > rmin[1],
           "job G (%s, %d modes + %s): the member-load correction (max %.4g) "
