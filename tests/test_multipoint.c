@@ -1433,7 +1433,7 @@ static int verify_members(const char *path, int nel, double *pk, double *bd)
 #define MP_LTM_MEMBER_MIN 1.0
 static void check_job_ltm_members(const char *exe, const char *dir,
                                   const iset *is, const frame *sc,
-                                  const double *pm)
+                                  const double *pm, double tl_g)
 {
     int nel = sc->nel, rc =
         text_variant(dir, "job_g.ini", "ltm_h1.ini", "sc_t.h5", "sc.h5") ||
@@ -1496,12 +1496,16 @@ static void check_job_ltm_members(const char *exe, const char *dir,
     double rmin[2] = {1e300, 1e300}, rrel[2] = {1e300, 1e300},
            tl[2] = {NAN, NAN};
     for (int pass = 0; pass < 2; pass++) {
-        snprintf(args, sizeof args, "verify '%s/%s' --json", dir,
-                 pass ? "job_i.ini" : "job_g.ini");
-        js = NULL;
-        r = gmss_json(exe, args, &js);
-        tl[pass] = json_num_after(js, "\"trunc_load_max\":");
-        free(js);
+        /* job G ran in check_job_ltm: its CSV and trunc_load_max */
+        r = 0;
+        tl[pass] = tl_g;
+        if (pass) {
+            snprintf(args, sizeof args, "verify '%s/job_i.ini' --json", dir);
+            js = NULL;
+            r = gmss_json(exe, args, &js);
+            tl[pass] = json_num_after(js, "\"trunc_load_max\":");
+            free(js);
+        }
         snprintf(path, sizeof path, "%s/%s_base_verify.csv", dir,
                  pass ? "job_i" : "job_g");
         int nr = r == 0 ? verify_members(path, nel, pk, bd) : -1;
@@ -1591,7 +1595,8 @@ static void check_job_ltm(const char *exe, const char *dir, const iset *is,
     char *js = NULL;
     int r = gmss_json(exe, args, &js);
     int dtm = js && strstr(js, "\"dtm_static\":true") != NULL;
-    double tdm = json_num_after(js, "\"trunc_disp_max\":");
+    double tdm = json_num_after(js, "\"trunc_disp_max\":"),
+           tlg = json_num_after(js, "\"trunc_load_max\":");
     free(js);
     double pk[54], bg[54], be[54];
     snprintf(path, sizeof path, "%s/job_g_base_verify.csv", dir);
@@ -1633,7 +1638,7 @@ static void check_job_ltm(const char *exe, const char *dir, const iset *is,
           "K and M to %.2e of the largest (<= %.0e), and >= %g of the "
           "physical all-mode peaks (min %.4g)", is->name, St, cs->nmode, ni,
           tdm, nc, dmax, MP_LTM_RTOL, MP_TRUNC_ON_MIN, rmin);
-    check_job_ltm_members(exe, dir, is, sc, pm);
+    check_job_ltm_members(exe, dir, is, sc, pm, r == 0 ? tlg : NAN);
 }
 
 static void check_job_trunc(const char *exe, const char *dir, const iset *is,
@@ -2484,12 +2489,12 @@ static void check_demo(const char *exe)
         return;
     }
     char args[600], path[700], line[1024], *fl[20];
-    snprintf(args, sizeof args, "demo --variant multipoint '%s' --json", dir);
-    char *js = NULL;
-    int rc = gmss_json(exe, args, &js);
-    CHECK(rc == 0 && strstr(js, "\"verify\""), "demo --variant multipoint "
-          "exits %d with a verify summary", rc);
-    free(js);
+    /* the terminal summary (its verify table is checked below) */
+    snprintf(args, sizeof args, "demo --variant multipoint '%s'", dir);
+    char *tab = NULL;
+    int rc = gmss_json(exe, args, &tab);
+    CHECK(rc == 0 && strstr(tab, "    verification: bound / exact"),
+          "demo --variant multipoint exits %d with a verify table", rc);
     /* the resultant bounds about G1 (101) against the physical peaks */
     snprintf(path, sizeof path, "%s/sample_base_verify.csv", dir);
     FILE *f = fopen(path, "r");
@@ -2521,9 +2526,7 @@ static void check_demo(const char *exe)
        row (gmss_cli.c print_summary): its count, min ratio and the worst
        component's bound and exact peak are those of the CSV rows above */
     {
-        snprintf(args, sizeof args, "verify '%s/sample.ini' -q", dir);
-        char *tab = NULL;
-        int rv = gmss_json(exe, args, &tab);
+        int rv = rc;
         const char *row = strstr(tab, "interface resultant ");
         const char *worst = row ? strstr(row, "worst: interface resultant ")
                                 : NULL;
