@@ -1381,9 +1381,270 @@ static void iface_force_check(const iset *is, const frame *sc,
 #define MP_TRUNC_S 8
 #define MP_TRUNC_OFF_MAX 0.2
 #define MP_TRUNC_ON_MIN 0.8
+/* Session 13, job G: job E's cut spacecraft (MP_TRUNC_S modes) through the
+ * modal-table route (sc_t.h5, a table with the m_si columns, M_ii and K_bb
+ * tables; no K and M) with the LTM run of the multi-point interface
+ * (sc_ltm.h5 of io/sample_mp_write: n_i static subcases, the displacements
+ * under -(M [phi_R; I] e_a)_o by dense LU of K_oo) as [inputs]
+ * spacecraft_ltm: DTM_static from the file instead of CHOLMOD on K and M.
+ * Its displacement bounds must equal job E's at every spacecraft DOF (the
+ * same correction from an independent solve; the modes are the same
+ * cantilevered modes) and be >= MP_TRUNC_ON_MIN of the physical peaks pd
+ * with every mode, as job E's. */
+#define MP_LTM_RTOL 1e-7 /* dense LU vs CHOLMOD, 17-digit HDF5 */
+/* The member rows of a verify CSV: bd / pk [2 k + c] for beam k (element
+ * GM_MP_SC_EID(k)), c = AF, TRQ; NaN where absent.  Rows or -1. */
+static int verify_members(const char *path, int nel, double *pk, double *bd)
+{
+    for (int k = 0; k < 2 * nel; k++)
+        pk[k] = bd[k] = NAN;
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    char line[1024], *fl[20];
+    int nrow = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (csv_fields(line, fl, 20) < 14 || strcmp(fl[7], "members") != 0)
+            continue;
+        int k = atoi(fl[9]) - GM_MP_SC_EID(0);
+        int c = !strcmp(fl[11], "AF") ? 0 : !strcmp(fl[11], "TRQ") ? 1 : -1;
+        if (k < 0 || k >= nel || c < 0)
+            continue;
+        pk[2 * k + c] = strtod(fl[13], NULL);
+        bd[2 * k + c] = strtod(fl[12], NULL);
+        nrow++;
+    }
+    fclose(f);
+    return nrow;
+}
+
+/* Job H: job G with every mode (sc.h5, sc_a.csv): LTM_static from the
+ * file = sum over all modes of C phi_s m_si / omega_s^2, so the member-load
+ * correction is rounding (trunc_load_rel <= MP_LTM_ALL_REL), and verify's
+ * exact member peaks (C phi_s q_s of the coupled transient) = the physical
+ * member peaks relative to the interface motion, C (u - [I; phi_R] u_i)
+ * (pm + 2 GM_MP_MAXEL; MP_TRAN_RTOL of the largest).  The physical total
+ * C u(t) (pm) also has C phi_R u_i, the loads of the redundant interface's
+ * own deformation, which the method's item lacks: printed.  Job G's member
+ * bounds (8 modes, the LTM correction) against the physical all-mode
+ * peaks, total and relative: printed and checked >= MP_LTM_MEMBER_MIN;
+ * without the correction (truncation off) they are lower (printed). */
+#define MP_LTM_ALL_REL 1e-9
+#define MP_LTM_MEMBER_MIN 1.0
+static void check_job_ltm_members(const char *exe, const char *dir,
+                                  const iset *is, const frame *sc,
+                                  const double *pm, double tl_g)
+{
+    int nel = sc->nel, rc =
+        text_variant(dir, "job_g.ini", "ltm_h1.ini", "sc_t.h5", "sc.h5") ||
+        text_variant(dir, "ltm_h1.ini", "ltm_h2.ini", "sc_tm.csv",
+                     "sc_a.csv") ||
+        text_variant(dir, "ltm_h2.ini", "job_h.ini", "basename = job_g",
+                     "basename = job_h") ||
+        text_variant(dir, "job_g.ini", "ltm_i1.ini", "truncation = on",
+                     "truncation = off") ||
+        text_variant(dir, "ltm_i1.ini", "job_i.ini", "basename = job_g",
+                     "basename = job_i");
+    CHECK(rc == 0 && nel == 16, "job H / I (%s): written (%d beams)",
+          is->name, nel);
+    if (rc || nel != 16)
+        return;
+    double big = 0;
+    for (int j = 0; j < 2 * nel; j++)
+        big = fmax(big, pm[j]);
+    char args[1024], path[600];
+    snprintf(args, sizeof args, "verify '%s/job_h.ini' --json", dir);
+    char *js = NULL;
+    int r = gmss_json(exe, args, &js);
+    double tlm = json_num_after(js, "\"trunc_load_max\":"),
+           tlr = json_num_after(js, "\"trunc_load_rel\":");
+    int nblk = (int)json_num_after(js, "\"ltm_blocks\":");
+    free(js);
+    double pk[2 * GM_MP_MAXEL], bd[2 * GM_MP_MAXEL];
+    snprintf(path, sizeof path, "%s/job_h_base_verify.csv", dir);
+    int nh = r == 0 ? verify_members(path, nel, pk, bd) : -1;
+    const double *pmr = pm + 2 * GM_MP_MAXEL;
+    double dx = 0, dt = 0, bigr = 0;
+    int wx = 0, miss = 0;
+    for (int j = 0; j < 2 * nel; j++)
+        bigr = fmax(bigr, pmr[j]);
+    for (int j = 0; j < 2 * nel; j++) {
+        if (isnan(pk[j])) {
+            miss++;
+            continue;
+        }
+        double d = fabs(pk[j] - pmr[j]) / bigr;
+        if (d > dx)
+            dx = d, wx = j;
+        dt = fmax(dt, fabs(pk[j] - pm[j]) / big);
+    }
+    printf("# job H (%s, every mode, %s): trunc_load_max %.4g, rel %.3g; "
+           "verify's member peaks vs the physical relative C (u - [I; "
+           "phi_R] u_i): worst CROD %d %s %.9g vs %.9g (largest %.4g); vs "
+           "the physical total C u: up to %.3g of the largest %.4g (the "
+           "interface deformation's C phi_R u_i)\n", is->name,
+           GM_MP_LTM_FILE, tlm, tlr, GM_MP_SC_EID(wx / 2),
+           wx % 2 ? "TRQ" : "AF", pk[wx], pmr[wx], bigr, dt, big);
+    CHECK(r == 0 && nblk == 1 && tlr >= 0 && tlr <= MP_LTM_ALL_REL &&
+              nh == 2 * nel && miss == 0 && dx <= MP_TRAN_RTOL,
+          "job H (%s, every mode): LTM_static from %s (1 CROD block) = the "
+          "modal sum over all modes: member-load correction %.3g of the "
+          "bound (<= %.0e); verify's %d exact member peaks = the physical "
+          "relative C (u - [I; phi_R] u_i) to %.2e of the largest (<= %.0e)",
+          is->name,
+          GM_MP_LTM_FILE, tlr, MP_LTM_ALL_REL, nh, dx, MP_TRAN_RTOL);
+    double rmin[2] = {1e300, 1e300}, rrel[2] = {1e300, 1e300},
+           tl[2] = {NAN, NAN};
+    for (int pass = 0; pass < 2; pass++) {
+        /* job G ran in check_job_ltm: its CSV and trunc_load_max */
+        r = 0;
+        tl[pass] = tl_g;
+        if (pass) {
+            snprintf(args, sizeof args, "verify '%s/job_i.ini' --json", dir);
+            js = NULL;
+            r = gmss_json(exe, args, &js);
+            tl[pass] = json_num_after(js, "\"trunc_load_max\":");
+            free(js);
+        }
+        snprintf(path, sizeof path, "%s/%s_base_verify.csv", dir,
+                 pass ? "job_i" : "job_g");
+        int nr = r == 0 ? verify_members(path, nel, pk, bd) : -1;
+        for (int j = 0; nr > 0 && j < 2 * nel; j++) {
+            if (!isnan(bd[j]) && pm[j] > MP_TRAN_RTOL * big)
+                rmin[pass] = fmin(rmin[pass], bd[j] / pm[j]);
+            if (!isnan(bd[j]) && pmr[j] > MP_TRAN_RTOL * bigr)
+                rrel[pass] = fmin(rrel[pass], bd[j] / pmr[j]);
+        }
+    }
+    printf("# job G / I (%s, %d modes): member bounds / physical all-mode "
+           "peaks (total C u; relative): min %.4g, %.4g with the LTM "
+           "correction (trunc_load_max %.4g); %.4g, %.4g without\n",
+           is->name, MP_TRUNC_S, rmin[0], rrel[0], tl[0], rmin[1], rrel[1]);
+    /* job K: job E (K and M, 8 modes) with the LTM run too: the K/M
+       DTM_static is replaced by the file's (it leaked before session 13's
+       fix: LeakSanitizer in the ASan run), the member correction is job
+       G's (same file, m_si from K/M instead of the table) */
+    {
+        int wk = text_variant(dir, "job_e.ini", "ltm_k1.ini",
+                              "spacecraft_m = sc_m.op4\n",
+                              "spacecraft_m = sc_m.op4\nspacecraft_ltm = "
+                              GM_MP_LTM_FILE "\n") ||
+                 text_variant(dir, "ltm_k1.ini", "job_k.ini",
+                              "basename = job_e", "basename = job_k");
+        snprintf(args, sizeof args, "run '%s/job_k.ini' --json", dir);
+        js = NULL;
+        int rk = wk ? -2 : gmss_json(exe, args, &js);
+        double tk = json_num_after(js, "\"trunc_load_max\":");
+        int phk = js && strstr(js, "\"phi_R\":\"K/M\"") != NULL;
+        free(js);
+        CHECK(rk == 0 && phk && fabs(tk - tl[0]) <= MP_LTM_RTOL * tl[0],
+              "job K (%s): K and M + %s: exit %d, phi_R from K/M, member "
+              "correction %.9g = job G's %.9g", is->name, GM_MP_LTM_FILE, rk,
+              tk, tl[0]);
+    }
+    CHECK(tl[0] > 0 && rmin[0] >= MP_LTM_MEMBER_MIN &&
+              rrel[0] >= MP_LTM_MEMBER_MIN && rmin[0] > rmin[1],
+          "job G (%s, %d modes + %s): the member-load correction (max %.4g) "
+          "lifts the member bounds / the physical all-mode peaks from %.4g "
+          "(truncation off) to %.4g (>= %g)", is->name, MP_TRUNC_S,
+          GM_MP_LTM_FILE, tl[0], rmin[1], rmin[0], MP_LTM_MEMBER_MIN);
+}
+
+static void check_job_ltm(const char *exe, const char *dir, const iset *is,
+                          const frame *sc, const gm_cantilever *cs,
+                          const double *pd, const double *pm)
+{
+    int St = MP_TRUNC_S, ni = is->ni;
+    char (*nm)[GM_NAME_MAX] = calloc((size_t)ni + 4, sizeof *nm);
+    double *row = calloc((size_t)(ni + 4) * St, sizeof *row);
+    snprintf(nm[0], sizeof nm[0], "mode");
+    snprintf(nm[1], sizeof nm[1], "freq_hz");
+    snprintf(nm[2], sizeof nm[2], "zeta");
+    snprintf(nm[3], sizeof nm[3], "genmass");
+    for (int a = 0; a < ni; a++) {
+        char dn[32];
+        dof_name(is, a, dn, sizeof dn);
+        snprintf(nm[4 + a], sizeof nm[4 + a], "m_%s", dn);
+    }
+    for (int k = 0; k < St; k++) {
+        double *r = row + (size_t)(4 + ni) * k;
+        r[0] = k + 1, r[1] = sqrt(cs->lambda[k]) / (2 * PI), r[2] = 0,
+        r[3] = 1;
+        for (int a = 0; a < ni; a++)
+            r[4 + a] = cs->m_di[k + (size_t)cs->nmode * a];
+    }
+    int rc = put_table(dir, "sc_tm.csv", 4 + ni, St, nm, row) ||
+             text_variant(dir, "job_e.ini", "ltm_g1.ini",
+                          "spacecraft_k = sc_k.op4\n"
+                          "spacecraft_m = sc_m.op4\n",
+                          "spacecraft_rigid_mass = sc_mass.csv\n"
+                          "spacecraft_boundary_stiffness = sc_kbb.csv\n"
+                          "spacecraft_ltm = " GM_MP_LTM_FILE "\n") ||
+             text_variant(dir, "ltm_g1.ini", "ltm_g2.ini", "sc_t.csv",
+                          "sc_tm.csv") ||
+             text_variant(dir, "ltm_g2.ini", "job_g.ini", "basename = job_e",
+                          "basename = job_g");
+    free(nm);
+    free(row);
+    CHECK(rc == 0, "job G (%s): the modal-table route with %s written",
+          is->name, GM_MP_LTM_FILE);
+    if (rc)
+        return;
+    char args[1024], path[600];
+    snprintf(args, sizeof args, "verify '%s/job_g.ini' --json", dir);
+    char *js = NULL;
+    int r = gmss_json(exe, args, &js);
+    int dtm = js && strstr(js, "\"dtm_static\":true") != NULL;
+    double tdm = json_num_after(js, "\"trunc_disp_max\":"),
+           tlg = json_num_after(js, "\"trunc_load_max\":");
+    free(js);
+    double pk[54], bg[54], be[54];
+    snprintf(path, sizeof path, "%s/job_g_base_verify.csv", dir);
+    int ng = r == 0 ? verify_peaks(path, "displacements", pk, bg) : -1;
+    snprintf(path, sizeof path, "%s/job_e_base_verify.csv", dir);
+    int ne = verify_peaks(path, "displacements", pk, be);
+    double big = 0, dmax = 0, rmin = 1e300;
+    int nc = 0, wj = 0;
+    for (int j = 0; j < 54; j++)
+        if (!isnan(be[j]))
+            big = fmax(big, fabs(be[j]));
+    for (int j = 0; j < 54; j++) {
+        if (isnan(be[j]) != isnan(bg[j])) {
+            dmax = INFINITY, wj = j;
+            continue;
+        }
+        if (isnan(be[j]))
+            continue;
+        double d = fabs(bg[j] - be[j]) / big;
+        if (d > dmax)
+            dmax = d, wj = j;
+        nc++;
+        int isi = 0;
+        for (int a = 0; a < ni; a++)
+            isi |= is->sc_dof[a] == j;
+        if (!isi && j >= 24 && pd[j] > 0)
+            rmin = fmin(rmin, bg[j] / pd[j]);
+    }
+    printf("# job G (%s): DTM_static from %s: trunc_disp_max %.6g; "
+           "displacement bounds vs job E (K/M): %d rows, worst %d_%s %.3e "
+           "of the largest %.4g; min bound / physical (deck, top) %.4g\n",
+           is->name, GM_MP_LTM_FILE, tdm, nc, sc_node_id(wj / 6),
+           cnm[wj % 6], dmax, big, rmin);
+    CHECK(r == 0 && dtm && tdm > 0 && ng > 0 && ne == ng && nc == ng &&
+              dmax <= MP_LTM_RTOL && rmin >= MP_TRUNC_ON_MIN,
+          "job G (%s, %d of %d modes, n_i %d): spacecraft_ltm of a "
+          "multi-point interface gives DTM_static (summary dtm_static, "
+          "trunc_disp_max %.4g); its %d displacement bounds = job E's from "
+          "K and M to %.2e of the largest (<= %.0e), and >= %g of the "
+          "physical all-mode peaks (min %.4g)", is->name, St, cs->nmode, ni,
+          tdm, nc, dmax, MP_LTM_RTOL, MP_TRUNC_ON_MIN, rmin);
+    check_job_ltm_members(exe, dir, is, sc, pm, r == 0 ? tlg : NAN);
+}
+
 static void check_job_trunc(const char *exe, const char *dir, const iset *is,
                             const frame *sc, const gm_cantilever *cs,
-                            const double *pa, const double *pd)
+                            const double *pa, const double *pd,
+                            const double *pm)
 {
     int St = MP_TRUNC_S, ni = is->ni;
     int ids[9];
@@ -1492,6 +1753,7 @@ static void check_job_trunc(const char *exe, const char *dir, const iset *is,
           "and moment bounds (paper ABS/ABS) / the physical resultant peaks "
           "with every mode: min %.4g (truncation on), %.4g (off)", is->name,
           St, cs->nmode, rres[0], rres[1]);
+    check_job_ltm(exe, dir, is, sc, cs, pd, pm);
 }
 
 static void check_job_km(const char *exe, const char *dir, const iset *is,
@@ -1618,6 +1880,29 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
         }
         for (int j = 0; j < n; j++)
             biga = fmax(biga, pa[j]), bigd = fmax(bigd, pd[j]);
+        /* session 13: the beams' CROD forces C u(t) of the physical
+           solution (gm_mp_rod_forces), peaks over time */
+        double pm[4 * GM_MP_MAXEL] = {0}, fe[2 * GM_MP_MAXEL], ur[54];
+        for (int k = 0; k < nt; k++) {
+            const double *uk = u + (size_t)n * k;
+            gm_mp_rod_forces(sc, uk, fe);
+            for (int j = 0; j < 2 * sc->nel; j++)
+                pm[j] = fmax(pm[j], fabs(fe[j]));
+            /* relative to the interface motion, u - [I; phi_R] u_i: the
+               item the method bounds (sum_s C phi_s q_s) */
+            memset(ur, 0, sizeof ur);
+            for (int o = 0; o < cs->no; o++) {
+                int j = cs->idof_o[o];
+                ur[j] = uk[j];
+                for (int a = 0; a < ni; a++)
+                    ur[j] -= cs->phi_R[o + (size_t)cs->no * a] *
+                             uk[is->sc_dof[a]];
+            }
+            gm_mp_rod_forces(sc, ur, fe);
+            for (int j = 0; j < 2 * sc->nel; j++)
+                pm[2 * GM_MP_MAXEL + j] =
+                    fmax(pm[2 * GM_MP_MAXEL + j], fabs(fe[j]));
+        }
         double qa = 0, qd = 0;
         int wa = 0, wd = 0, miss = 0;
         for (int j = 0; j < n; j++) {
@@ -1655,7 +1940,7 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
               "%.2e of the largest %.4g (<= %.0e)", sc_node_id(wd / 6),
               cnm[wd % 6], qd * MP_TRAN_RTOL, bigd, MP_TRAN_RTOL);
         iface_force_check(is, sc, cs, nt, u, udd);
-        check_job_trunc(exe, dir, is, sc, cs, pa, pd);
+        check_job_trunc(exe, dir, is, sc, cs, pa, pd, pm);
     } else {
         CHECK(0, "job C: physical coupled eigen-solution");
     }
@@ -1905,12 +2190,26 @@ static void check_job_errors(const char *exe, const char *dir)
         {"truncation on in the modal-table route (no phi_R per point)",
          "massive_floor = off\n", "massive_floor = off\ntruncation = on\n",
          "which the table route of a multi-point interface does not have: "
-         "give spacecraft_k / spacecraft_m, or set truncation = off"},
-        {"an LTM run (GRAV subcases) with several grids",
+         "give spacecraft_k / spacecraft_m or spacecraft_ltm, or set "
+         "truncation = off"},
+        /* session 13: an LTM run is taken with several grids (check_job_ltm);
+           these are its refusals */
+        {"the modes file as the LTM run of several grids",
          "spacecraft_table = sc_b.csv\n",
          "spacecraft_table = sc_b.csv\nspacecraft_ltm = sc.h5\n",
-         "an LTM run is not taken with a multi-point interface (4 grids): "
-         "its static subcases are rigid-body inertia loads (GRAV)"},
+         "sc.h5 holds no static subcases"},
+        {"an LTM run with 3 subcases for n_i = 15",
+         "spacecraft_table = sc_b.csv\n",
+         "spacecraft_table = sc_b.csv\nspacecraft_ltm = " GM_MP_LTM_FILE
+         "\nspacecraft_ltm_subcases = 1,2,3\n",
+         "3 subcases for 15 interface DOFs (give one per DOF of "
+         "interface_grids, in its order)"},
+        {"an LTM run lacking a subcase",
+         "spacecraft_table = sc_b.csv\n",
+         "spacecraft_table = sc_b.csv\nspacecraft_ltm = " GM_MP_LTM_FILE
+         "\nspacecraft_ltm_subcases = 1,2,3,4,5,6,7,8,9,10,11,12,13,14,99\n",
+         "no static subcase 99 (for interface DOF 104_T3; the file's "
+         "subcases: 1, 2, "},
         {"a resultant about a grid the geometry does not have",
          "[inputs]\n", "[inputs]\ninterface_resultant_grid = 999\n",
          "interface_resultant_grid = 999 (line 4): the resultant about it "
@@ -2180,6 +2479,8 @@ out:
  * lowers the peaks of this 0.12 s event, so the undamped peaks are the
  * harder reference), and its reference file must hold those peaks. */
 #define MP_DEMO_REF_RTOL 1e-9 /* the file's %.17g against the same sum */
+/* the terminal table prints 3 (ratios) and 6 (bound, peak) digits */
+#define MP_TABLE_RTOL 5e-3
 static void check_demo(const char *exe)
 {
     char dir[] = "/tmp/gmss_mpdemo_XXXXXX";
@@ -2188,16 +2489,16 @@ static void check_demo(const char *exe)
         return;
     }
     char args[600], path[700], line[1024], *fl[20];
-    snprintf(args, sizeof args, "demo --variant multipoint '%s' --json", dir);
-    char *js = NULL;
-    int rc = gmss_json(exe, args, &js);
-    CHECK(rc == 0 && strstr(js, "\"verify\""), "demo --variant multipoint "
-          "exits %d with a verify summary", rc);
-    free(js);
+    /* the terminal summary (its verify table is checked below) */
+    snprintf(args, sizeof args, "demo --variant multipoint '%s'", dir);
+    char *tab = NULL;
+    int rc = gmss_json(exe, args, &tab);
+    CHECK(rc == 0 && strstr(tab, "    verification: bound / exact"),
+          "demo --variant multipoint exits %d with a verify table", rc);
     /* the resultant bounds about G1 (101) against the physical peaks */
     snprintf(path, sizeof path, "%s/sample_base_verify.csv", dir);
     FILE *f = fopen(path, "r");
-    double rmin = 1e300, xmin = 1e300;
+    double rmin = 1e300, xmin = 1e300, xbd = NAN, xex = NAN;
     int nrow = 0, seen = 0;
     while (f && fgets(line, sizeof line, f)) {
         if (csv_fields(line, fl, 20) < 15 ||
@@ -2207,6 +2508,8 @@ static void check_demo(const char *exe)
             if (!strcmp(fl[11], cnm[c]) && mp_phys_res[c] > 0) {
                 double bd = strtod(fl[12], NULL), ex = strtod(fl[13], NULL);
                 rmin = fmin(rmin, bd / mp_phys_res[c]);
+                if (bd / ex < xmin)
+                    xbd = bd, xex = ex;
                 xmin = fmin(xmin, bd / ex);
                 seen |= 1 << c;
                 nrow++;
@@ -2219,6 +2522,32 @@ static void check_demo(const char *exe)
           "6 components) >= the physical undamped peaks: min bound / "
           "physical %.4g (bound / the demo's exact coupled peak: min %.4g)",
           nrow, path, rmin, xmin);
+    /* session 13: the verify table on the terminal has the resultant's
+       row (gmss_cli.c print_summary): its count, min ratio and the worst
+       component's bound and exact peak are those of the CSV rows above */
+    {
+        int rv = rc;
+        const char *row = strstr(tab, "interface resultant ");
+        const char *worst = row ? strstr(row, "worst: interface resultant ")
+                                : NULL;
+        int items = -1, below = -1;
+        double tmin = NAN, wb = NAN, wx = NAN;
+        if (row)
+            sscanf(row + strlen("interface resultant "), "%d %d %lf",
+                   &items, &below, &tmin);
+        const char *bp = worst ? strstr(worst, ": bound ") : NULL;
+        if (bp)
+            sscanf(bp, ": bound %lf, exact %lf", &wb, &wx);
+        CHECK(rv == 0 && items == 6 && below == 0 &&
+                  fabs(tmin - xmin) <= MP_TABLE_RTOL * xmin &&
+                  fabs(wb - xbd) <= MP_TABLE_RTOL * xbd &&
+                  fabs(wx - xex) <= MP_TABLE_RTOL * xex,
+              "demo: verify's table has the interface resultant row (%d "
+              "items, %d below 1, min %.4g; CSV min %.4g) and its worst "
+              "component (bound %.6g exact %.6g; CSV %.6g, %.6g)", items,
+              below, tmin, xmin, wb, wx, xbd, xex);
+        free(tab);
+    }
     /* the demo's problem is the physical one: its recovered LV + M0 + K0
        frequencies = the direct eigen-solution of the LV frame with the
        spacecraft's M_ii and K_bb on the 24 interface DOFs (as job A) */
