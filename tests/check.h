@@ -18,6 +18,17 @@
 
 static int check_n_ = 0, check_failed_ = 0;
 
+/* TAP lines leave the process as they are printed.  Without this a child
+ * the library forks (io/isolate.c: the HDF5 reader's checking child) holds
+ * a copy of the unflushed lines; it ends with _exit, which writes nothing,
+ * but under valgrind the child's exit runs __libc_freeres, which flushes
+ * them: the no-shared/ valgrind run of test_h5msc printed "ok 455" twice
+ * and meson failed it on the count (session 13). */
+__attribute__((constructor)) static void check_line_buffered_(void)
+{
+    setvbuf(stdout, NULL, _IOLBF, 0);
+}
+
 static inline void check_report_(int ok, const char *file, int line,
                                  const char *what)
 {
