@@ -31,6 +31,15 @@ void dgemv_(const char *trans, const gm_lapack_int *m, const gm_lapack_int *n,
             const double *alpha, const double *a, const gm_lapack_int *lda,
             const double *x, const gm_lapack_int *incx, const double *beta,
             double *y, const gm_lapack_int *incy, size_t);
+void dsyrk_(const char *uplo, const char *trans, const gm_lapack_int *n,
+            const gm_lapack_int *k, const double *alpha, const double *a,
+            const gm_lapack_int *lda, const double *beta, double *c,
+            const gm_lapack_int *ldc, size_t, size_t);
+void dpotri_(const char *uplo, const gm_lapack_int *n, double *a,
+             const gm_lapack_int *lda, gm_lapack_int *info, size_t);
+void dpocon_(const char *uplo, const gm_lapack_int *n, const double *a,
+             const gm_lapack_int *lda, const double *anorm, double *rcond,
+             double *work, gm_lapack_int *iwork, gm_lapack_int *info, size_t);
 
 #define TWO_PI (2 * 3.14159265358979323846)
 
@@ -1165,6 +1174,92 @@ static int split_ritz(int N, const double *Kt, int full, double knorm,
     return 1;
 }
 
+/* A Schur-complement inverse of Mt is taken only when the Cholesky factor
+ * of S = Mt_cc + Mt_cd Mt_dc is this well conditioned relative to Mt
+ * (rcond(S) >= RECOVER_SCHUR_RCOND_FRAC rcond(Mt), both 1-norm estimates):
+ * S^-1 is the C x C block of Mt^-1, so ||S^-1|| <= ||Mt^-1||, and only a
+ * large ||Mt_cd||^2 in ||S|| can make S worse conditioned than Mt; there
+ * the LU solve is kept.  1/10: one decade of slack for the estimators. */
+#define RECOVER_SCHUR_RCOND_FRAC 0.1
+
+/* A = Mt^-1 Kt for a diagonal Kt [C-10], from the block structure of Mt
+ * [C-9] (issue 20, session 13):
+ *     Mt = [ Mcc  Bm ]      Mt^-1 = [ S^-1       S^-1 Bm        ]
+ *          [ Bm^T -I ],             [ Bm^T S^-1  Bm^T S^-1 Bm - I ],
+ * S = Mcc + Bm Bm^T (C x C, symmetric; the Schur complement of the exact
+ * -I dummy block; with every dummy mode kept and M0 = 0 it is I to
+ * rounding).  One Cholesky of S (C^3/3) and its inverse (dpotri, 2C^3/3)
+ * replace the N triangular solves on Kt (dgetrs, 2N^3): 0.073 -> ~0.03
+ * CPU-s at N = 1200.  S is positive definite whenever the LV + M0 mass in
+ * composite coordinates is; if dpotrf fails, or S is worse conditioned
+ * than RECOVER_SCHUR_RCOND_FRAC allows, or the dummy block is not exactly
+ * -I, nothing is written but A's work and 0 is returned: the caller keeps
+ * the LU solve.  Everything in place in A (N x N, lda N). */
+static int mt_inv_kt_schur(gm_lapack_int N, gm_lapack_int C,
+                           const double *Mt, const double *Kt,
+                           double rcond_Mt, double *A)
+{
+    gm_lapack_int Sd = N - C, info = 0;
+    size_t n = (size_t)N;
+    if (C < 1)
+        return 0;
+    for (gm_lapack_int j = C; j < N; j++)
+        for (gm_lapack_int i = C; i < N; i++)
+            if (Mt[i + n * j] != (i == j ? -1.0 : 0.0))
+                return 0;
+    const double one = 1, zero = 0;
+    const double *Bm = Mt + n * C; /* Mt_cd, C x Sd, lda N */
+    for (gm_lapack_int j = 0; j < C; j++)
+        memcpy(A + n * j, Mt + n * j, (size_t)C * sizeof(double));
+    if (Sd > 0) /* lower triangle of S += Bm Bm^T */
+        dsyrk_("L", "N", &C, &Sd, &one, Bm, &N, &one, A, &N, 1, 1);
+    for (gm_lapack_int j = 0; j < C; j++)
+        for (gm_lapack_int i = j + 1; i < C; i++)
+            A[j + n * i] = A[i + n * j];
+    double *work = gm_calloc_array(3 * (size_t)C, sizeof *work);
+    gm_lapack_int *iwork = gm_calloc_array((size_t)C, sizeof *iwork);
+    int ok = 0;
+    if (!work || !iwork)
+        goto done;
+    double anorm = dlange_("1", &C, &C, A, &N, work, 1), rcs = 0;
+    dpotrf_("L", &C, A, &N, &info, 1);
+    if (info != 0)
+        goto done;
+    dpocon_("L", &C, A, &N, &anorm, &rcs, work, iwork, &info, 1);
+    if (info != 0 || !(rcs >= RECOVER_SCHUR_RCOND_FRAC * rcond_Mt))
+        goto done;
+    dpotri_("L", &C, A, &N, &info, 1);
+    if (info != 0)
+        goto done;
+    for (gm_lapack_int j = 0; j < C; j++)
+        for (gm_lapack_int i = j + 1; i < C; i++)
+            A[j + n * i] = A[i + n * j];
+    if (Sd > 0) {
+        double *X = A + n * C;       /* S^-1 Bm, C x Sd */
+        double *Y = A + n * C + C;   /* Bm^T S^-1 Bm - I, Sd x Sd */
+        dgemm_("N", "N", &C, &Sd, &C, &one, A, &N, Bm, &N, &zero, X, &N, 1,
+               1);
+        dgemm_("T", "N", &Sd, &Sd, &C, &one, Bm, &N, X, &N, &zero, Y, &N, 1,
+               1);
+        for (gm_lapack_int d = 0; d < Sd; d++)
+            Y[d + n * d] -= 1;
+        for (gm_lapack_int c = 0; c < C; c++)
+            for (gm_lapack_int d = 0; d < Sd; d++)
+                A[(C + d) + n * c] = X[c + n * d];
+    }
+    /* A = Mt^-1 Kt: column j times Kt_jj */
+    for (gm_lapack_int j = 0; j < N; j++) {
+        double k = Kt[j * (n + 1)], *a = A + n * j;
+        for (gm_lapack_int i = 0; i < N; i++)
+            a[i] *= k;
+    }
+    ok = 1;
+done:
+    free(work);
+    free(iwork);
+    return ok;
+}
+
 /* The eigen-solution of Kt v = lambda Mt v, all N roots and right vectors,
  * into ar, ai, be (lambda = (ar + i ai) / be, dggev's convention) and VR
  * (dggev's layout: a complex pair (j, j+1) is VR_j +- i VR_{j+1}).
@@ -1183,7 +1278,8 @@ static int split_ritz(int N, const double *Kt, int full, double knorm,
  * against dggev3 and against the direct eigen-solutions of
  * tests/test_recover.c.  If dgetrf or dgeev fails, dggev3 on the pencil
  * (QZ) decides, and *qz says so.  A and B are N x N work arrays. */
-static int pencil_eig(gm_lapack_int N, const double *Mt, const double *Kt,
+static int pencil_eig(gm_lapack_int N, gm_lapack_int C, int Kt_full,
+                      double rcond_Mt, const double *Mt, const double *Kt,
                       double *A, double *B, const gm_lapack_int *ipiv,
                       double *ar, double *ai, double *be, double *VR, int *qz,
                       gm_err *e)
@@ -1195,8 +1291,10 @@ static int pencil_eig(gm_lapack_int N, const double *Mt, const double *Kt,
     /* B, ipiv: the LU of Mt from pencil_rcond (nonsingular, or the pencil
        was refused before).  The whole Kt: diagonal [C-10] (zeros off it),
        or full for a multi-point interface (the boundary stiffness term) */
-    memcpy(A, Kt, NN * sizeof(double));
-    dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
+    if (Kt_full || !mt_inv_kt_schur(N, C, Mt, Kt, rcond_Mt, A)) {
+        memcpy(A, Kt, NN * sizeof(double));
+        dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
+    }
     if (info == 0) {
         dgeev_("N", "V", &N, A, &N, ar, ai, &dummy, &one_i, VR, &N, &wq,
                &lwork, &info, 1, 1);
@@ -1319,8 +1417,8 @@ int recover_modes_ex(const gm_recover_input *in,
     }
     /* Kt v = lambda Mt v (A, B are work space here, free afterwards) */
     int used_qz = 0;
-    rc = pencil_eig(N, out->Mt, out->Kt, A, B, ipiv, ar, ai, be, VR,
-                    &used_qz, e);
+    rc = pencil_eig(N, C, out->Kt_full, rcond, out->Mt, out->Kt, A, B,
+                    ipiv, ar, ai, be, VR, &used_qz, e);
     if (rc)
         goto done;
     /* MVR = Mt VR in one product (A is free again): every g below and the
