@@ -35,6 +35,9 @@ void dsyrk_(const char *uplo, const char *trans, const gm_lapack_int *n,
             const gm_lapack_int *k, const double *alpha, const double *a,
             const gm_lapack_int *lda, const double *beta, double *c,
             const gm_lapack_int *ldc, size_t, size_t);
+double dlansy_(const char *norm, const char *uplo, const gm_lapack_int *n,
+               const double *a, const gm_lapack_int *lda, double *work,
+               size_t, size_t);
 void dpotri_(const char *uplo, const gm_lapack_int *n, double *a,
              const gm_lapack_int *lda, gm_lapack_int *info, size_t);
 void dpocon_(const char *uplo, const gm_lapack_int *n, const double *a,
@@ -1174,30 +1177,33 @@ static int split_ritz(int N, const double *Kt, int full, double knorm,
     return 1;
 }
 
-/* A Schur-complement inverse of Mt is taken only when the Cholesky factor
+/* A Schur-complement inverse of Mt is kept only when the Cholesky factor
  * of S = Mt_cc + Mt_cd Mt_dc is this well conditioned relative to Mt
- * (rcond(S) >= RECOVER_SCHUR_RCOND_FRAC rcond(Mt), both 1-norm estimates):
- * S^-1 is the C x C block of Mt^-1, so ||S^-1|| <= ||Mt^-1||, and only a
- * large ||Mt_cd||^2 in ||S|| can make S worse conditioned than Mt; there
- * the LU solve is kept.  1/10: one decade of slack for the estimators. */
+ * (rcond(S) >= RECOVER_SCHUR_RCOND_FRAC rcond(Mt), 1-norm; rcond(S) is
+ * dpocon's estimate): S^-1 is the C x C block of Mt^-1, so ||S^-1|| <=
+ * ||Mt^-1||, and only a large ||Mt_cd||^2 in ||S|| can make S worse
+ * conditioned than Mt; there the LU solve is used as before.  1/10: one
+ * decade of slack for the estimator. */
 #define RECOVER_SCHUR_RCOND_FRAC 0.1
 
-/* A = Mt^-1 Kt for a diagonal Kt [C-10], from the block structure of Mt
- * [C-9] (issue 20, session 13):
+/* Mt^-1 from the block structure of Mt [C-9] (issue 20, session 13):
  *     Mt = [ Mcc  Bm ]      Mt^-1 = [ S^-1       S^-1 Bm        ]
  *          [ Bm^T -I ],             [ Bm^T S^-1  Bm^T S^-1 Bm - I ],
- * S = Mcc + Bm Bm^T (C x C, symmetric; the Schur complement of the exact
+ * S = Mcc + Bm Bm^T (C x C, symmetric: the Schur complement of the exact
  * -I dummy block; with every dummy mode kept and M0 = 0 it is I to
  * rounding).  One Cholesky of S (C^3/3) and its inverse (dpotri, 2C^3/3)
- * replace the N triangular solves on Kt (dgetrs, 2N^3): 0.073 -> ~0.03
- * CPU-s at N = 1200.  S is positive definite whenever the LV + M0 mass in
- * composite coordinates is; if dpotrf fails, or S is worse conditioned
- * than RECOVER_SCHUR_RCOND_FRAC allows, or the dummy block is not exactly
- * -I, nothing is written but A's work and 0 is returned: the caller keeps
- * the LU solve.  Everything in place in A (N x N, lda N). */
-static int mt_inv_kt_schur(gm_lapack_int N, gm_lapack_int C,
-                           const double *Mt, const double *Kt,
-                           double rcond_Mt, double *A)
+ * replace the LU of Mt (2N^3/3) and the N triangular solves on Kt
+ * (dgetrs, 2N^3): at N = 1200 0.028 + 0.073 -> ~0.04 CPU-s.  With the
+ * inverse explicit, *rcond is the exact 1-norm reciprocal condition
+ * 1 / (||Mt||_1 ||Mt^-1||_1) (dgecon's is an estimate from below of
+ * ||Mt^-1||, i.e. an rcond from above: the exact one never accepts what
+ * the estimate refused).  S is positive definite whenever the LV + M0
+ * mass in composite coordinates is; if dpotrf fails, S is worse
+ * conditioned than RECOVER_SCHUR_RCOND_FRAC allows, or the dummy block is
+ * not exactly -I, 0 is returned (A is then only work space) and the
+ * caller takes the LU.  Everything in place in A (N x N, lda N). */
+static int mt_inv_schur(gm_lapack_int N, gm_lapack_int C, const double *Mt,
+                        double *A, double *rcond)
 {
     gm_lapack_int Sd = N - C, info = 0;
     size_t n = (size_t)N;
@@ -1210,23 +1216,20 @@ static int mt_inv_kt_schur(gm_lapack_int N, gm_lapack_int C,
     const double one = 1, zero = 0;
     const double *Bm = Mt + n * C; /* Mt_cd, C x Sd, lda N */
     for (gm_lapack_int j = 0; j < C; j++)
-        memcpy(A + n * j, Mt + n * j, (size_t)C * sizeof(double));
+        memcpy(A + n * j + j, Mt + n * j + j, (size_t)(C - j) * sizeof(double));
     if (Sd > 0) /* lower triangle of S += Bm Bm^T */
         dsyrk_("L", "N", &C, &Sd, &one, Bm, &N, &one, A, &N, 1, 1);
-    for (gm_lapack_int j = 0; j < C; j++)
-        for (gm_lapack_int i = j + 1; i < C; i++)
-            A[j + n * i] = A[i + n * j];
-    double *work = gm_calloc_array(3 * (size_t)C, sizeof *work);
+    double *work = gm_calloc_array(3 * (size_t)N, sizeof *work);
     gm_lapack_int *iwork = gm_calloc_array((size_t)C, sizeof *iwork);
     int ok = 0;
     if (!work || !iwork)
         goto done;
-    double anorm = dlange_("1", &C, &C, A, &N, work, 1), rcs = 0;
+    double anorm = dlansy_("1", "L", &C, A, &N, work, 1, 1), rcs = 0;
     dpotrf_("L", &C, A, &N, &info, 1);
     if (info != 0)
         goto done;
     dpocon_("L", &C, A, &N, &anorm, &rcs, work, iwork, &info, 1);
-    if (info != 0 || !(rcs >= RECOVER_SCHUR_RCOND_FRAC * rcond_Mt))
+    if (info != 0 || !(rcs > 0))
         goto done;
     dpotri_("L", &C, A, &N, &info, 1);
     if (info != 0)
@@ -1247,12 +1250,18 @@ static int mt_inv_kt_schur(gm_lapack_int N, gm_lapack_int C,
             for (gm_lapack_int d = 0; d < Sd; d++)
                 A[(C + d) + n * c] = X[c + n * d];
     }
-    /* A = Mt^-1 Kt: column j times Kt_jj */
-    for (gm_lapack_int j = 0; j < N; j++) {
-        double k = Kt[j * (n + 1)], *a = A + n * j;
-        for (gm_lapack_int i = 0; i < N; i++)
-            a[i] *= k;
+    double mnorm = dlange_("1", &N, &N, Mt, &N, work, 1), inorm = 0;
+    for (size_t j = 0; j < n; j++) {
+        double cs = 0;
+        for (size_t i = 0; i < n; i++)
+            cs += fabs(A[i + n * j]);
+        inorm = fmax(inorm, cs);
     }
+    double rc_exact = mnorm > 0 && inorm > 0 && isfinite(inorm)
+                          ? 1 / (mnorm * inorm) : 0;
+    if (!(rcs >= RECOVER_SCHUR_RCOND_FRAC * rc_exact) || !(rc_exact > 0))
+        goto done;
+    *rcond = rc_exact;
     ok = 1;
 done:
     free(work);
@@ -1278,8 +1287,8 @@ done:
  * against dggev3 and against the direct eigen-solutions of
  * tests/test_recover.c.  If dgetrf or dgeev fails, dggev3 on the pencil
  * (QZ) decides, and *qz says so.  A and B are N x N work arrays. */
-static int pencil_eig(gm_lapack_int N, gm_lapack_int C, int Kt_full,
-                      double rcond_Mt, const double *Mt, const double *Kt,
+static int pencil_eig(gm_lapack_int N, int have_inv, const double *Mt,
+                      const double *Kt,
                       double *A, double *B, const gm_lapack_int *ipiv,
                       double *ar, double *ai, double *be, double *VR, int *qz,
                       gm_err *e)
@@ -1291,7 +1300,13 @@ static int pencil_eig(gm_lapack_int N, gm_lapack_int C, int Kt_full,
     /* B, ipiv: the LU of Mt from pencil_rcond (nonsingular, or the pencil
        was refused before).  The whole Kt: diagonal [C-10] (zeros off it),
        or full for a multi-point interface (the boundary stiffness term) */
-    if (Kt_full || !mt_inv_kt_schur(N, C, Mt, Kt, rcond_Mt, A)) {
+    if (have_inv) { /* A = Mt^-1 (mt_inv_schur): column j times Kt_jj */
+        for (gm_lapack_int j = 0; j < N; j++) {
+            double k = Kt[j * ((size_t)N + 1)], *a = A + (size_t)N * j;
+            for (gm_lapack_int i = 0; i < N; i++)
+                a[i] *= k;
+        }
+    } else {
         memcpy(A, Kt, NN * sizeof(double));
         dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
     }
@@ -1402,9 +1417,15 @@ int recover_modes_ex(const gm_recover_input *in,
         rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)", N);
         goto done;
     }
-    rc = pencil_rcond(N, out->Mt, &rcond, B, ipiv, e);
-    if (rc)
-        goto done;
+    /* Mt^-1 and the exact rcond from the -I dummy block (a diagonal Kt
+     * only: A then becomes Mt^-1 Kt by a column scaling), else the LU of
+     * Mt and dgecon's estimate */
+    int have_inv = !out->Kt_full && mt_inv_schur(N, C, out->Mt, A, &rcond);
+    if (!have_inv) {
+        rc = pencil_rcond(N, out->Mt, &rcond, B, ipiv, e);
+        if (rc)
+            goto done;
+    }
     out->rcond_Mt = rcond;
     if (!(rcond >= GM_RECOVER_RCOND_MIN)) {
         rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: Mtilde is singular "
@@ -1417,8 +1438,8 @@ int recover_modes_ex(const gm_recover_input *in,
     }
     /* Kt v = lambda Mt v (A, B are work space here, free afterwards) */
     int used_qz = 0;
-    rc = pencil_eig(N, C, out->Kt_full, rcond, out->Mt, out->Kt, A, B,
-                    ipiv, ar, ai, be, VR, &used_qz, e);
+    rc = pencil_eig(N, have_inv, out->Mt, out->Kt, A, B, ipiv, ar, ai, be,
+                    VR, &used_qz, e);
     if (rc)
         goto done;
     /* MVR = Mt VR in one product (A is free again): every g below and the
