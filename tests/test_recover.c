@@ -11,6 +11,7 @@
  * would weigh 850 and the table's frequencies are not reproduced.
  */
 #include "check.h"
+#include "lapack.h"
 #include "bound.h"
 #include "recover.h"
 #include "sample.h"
@@ -800,6 +801,53 @@ static void test_sample_accel(double dt)
         st = recover_modes(&in, &rec, &e);
     CHECK(st == 0 && rec.L == n, "sample: %d LV modes recovered (%s)", rec.L,
           e.msg);
+    /* issue 20, session 13: the standard form from the Schur complement
+     * of Mt's -I dummy block.  Its roots against the direct LV + M0
+     * eigen-solution (the issue asks 1e-8), and its rcond(Mt), exact from
+     * the explicit inverse, against 1 / (|Mt|_1 |Mt^-1|_1) with Mt^-1 from
+     * an LU solve (dgesv) of the pencil's own Mt */
+    if (!st && rec.L == n && dt == 2e-4) {
+        double wf = 0;
+        int ne = 0;
+        for (int l = 0; l < n; l++)
+            if (sqrt(fabs(lam[l])) >= wrig) {
+                wf = fmax(wf, fabs(rec.Omega[l] * rec.Omega[l] / lam[l] - 1));
+                ne++;
+            }
+        printf("# sample: %d elastic recovered Omega^2 vs direct LV + M0, "
+               "worst rel %.2e\n", ne, wf);
+        CHECK(ne >= 90 && wf <= 1e-8, "sample: %d elastic roots = direct LV "
+              "+ M0 to 1e-8 (%.2e)", ne, wf);
+        gm_lapack_int N = rec.N, info = 0;
+        double *Mi = calloc((size_t)N * N, sizeof(double));
+        double *Mc = malloc(sizeof(double) * (size_t)N * N);
+        gm_lapack_int *ip = malloc(sizeof(gm_lapack_int) * (size_t)N);
+        double mn = 0, in1 = 0;
+        if (Mi && Mc && ip) {
+            memcpy(Mc, rec.Mt, sizeof(double) * (size_t)N * N);
+            for (int i = 0; i < N; i++)
+                Mi[i * ((size_t)N + 1)] = 1;
+            dgesv_(&N, &N, Mc, &N, ip, Mi, &N, &info);
+            for (int j = 0; j < N; j++) {
+                double a = 0, b = 0;
+                for (int i = 0; i < N; i++) {
+                    a += fabs(rec.Mt[i + (size_t)N * j]);
+                    b += fabs(Mi[i + (size_t)N * j]);
+                }
+                mn = fmax(mn, a);
+                in1 = fmax(in1, b);
+            }
+        }
+        double rc_ref = info == 0 && mn > 0 && in1 > 0 ? 1 / (mn * in1) : 0;
+        printf("# sample: rcond(Mt) %.6e, exact by dgesv %.6e\n",
+               rec.rcond_Mt, rc_ref);
+        CHECK(rc_ref > 0 && fabs(rec.rcond_Mt / rc_ref - 1) <= 1e-8,
+              "sample: rcond(Mt) %.3e = 1 / (|Mt|_1 |Mt^-1|_1) by an LU "
+              "inverse (%.3e)", rec.rcond_Mt, rc_ref);
+        free(Mi);
+        free(Mc);
+        free(ip);
+    }
     double one = 1.0, z = 0.01;
     if (!st)
         st = recover_damping_table(&rec, 1, &one, &z, &e);
