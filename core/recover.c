@@ -1276,9 +1276,11 @@ done:
  * Kt is diagonal [C-10] (full for a multi-point interface with its
  * boundary stiffness: copied whole) and Mt well conditioned (rcond(Mt) >=
  * GM_RECOVER_RCOND_MIN is checked before), so the pencil is the standard
- * problem  (Mt^-1 Kt) v = lambda v  with the same roots and vectors: one LU
- * of Mt (dgetrf), N triangular solves on the diagonal Kt (dgetrs; the
- * product Mt^-1 Kt costs no more than a GEMM), then dgeev (balancing,
+ * problem  (Mt^-1 Kt) v = lambda v  with the same roots and vectors.  With
+ * have_inv, A holds Mt^-1 from mt_inv_schur (the Schur complement of the
+ * -I dummy block; diagonal Kt only) and becomes Mt^-1 Kt by a column
+ * scaling; otherwise B, ipiv hold the LU of Mt (dgetrf) and A = Mt^-1 Kt
+ * comes from N triangular solves (dgetrs).  Then dgeev (balancing,
  * Hessenberg QR) in place of QZ, about 4x less work than dggev3 (issue 20;
  * doc/recovery.md).  The pencil is indefinite (Kt has -omega_d^2, Mt has
  * -I on the dummy block; complex pairs are genuine), so no symmetric
@@ -1288,8 +1290,8 @@ done:
  * tests/test_recover.c.  If dgetrf or dgeev fails, dggev3 on the pencil
  * (QZ) decides, and *qz says so.  A and B are N x N work arrays. */
 static int pencil_eig(gm_lapack_int N, int have_inv, const double *Mt,
-                      const double *Kt,
-                      double *A, double *B, const gm_lapack_int *ipiv,
+                      const double *Kt, double *A, double *B,
+                      const gm_lapack_int *ipiv,
                       double *ar, double *ai, double *be, double *VR, int *qz,
                       gm_err *e)
 {
@@ -1297,9 +1299,10 @@ static int pencil_eig(gm_lapack_int N, int have_inv, const double *Mt,
     gm_lapack_int info = 0, lwork = -1, one_i = 1;
     double wq = 0, dummy = 0, *work = NULL;
     *qz = 0;
-    /* B, ipiv: the LU of Mt from pencil_rcond (nonsingular, or the pencil
-       was refused before).  The whole Kt: diagonal [C-10] (zeros off it),
-       or full for a multi-point interface (the boundary stiffness term) */
+    /* without have_inv, B, ipiv: the LU of Mt from pencil_rcond
+       (nonsingular, or the pencil was refused before).  The whole Kt:
+       diagonal [C-10] (zeros off it), or full for a multi-point interface
+       (the boundary stiffness term; never have_inv) */
     if (have_inv) { /* A = Mt^-1 (mt_inv_schur): column j times Kt_jj */
         for (gm_lapack_int j = 0; j < N; j++) {
             double k = Kt[j * ((size_t)N + 1)], *a = A + (size_t)N * j;
