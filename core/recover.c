@@ -1202,9 +1202,10 @@ static int split_ritz(int N, const double *Kt, int full, double knorm,
  * conditioned than RECOVER_SCHUR_RCOND_FRAC allows, or the dummy block is
  * not exactly -I, 0 is returned (A is then only work space) and the
  * caller takes the LU.  Everything in place in A (N x N, lda N). */
-static int mt_inv_schur(gm_lapack_int N, gm_lapack_int C, const double *Mt,
+static int mt_inv_schur(const gm_recover_input *in, const double *Mt,
                         double *A, double *rcond)
 {
+    gm_lapack_int C = in->C, N = in->C + in->Sd, ni = in->ni;
     gm_lapack_int Sd = N - C, info = 0;
     size_t n = (size_t)N;
     if (C < 1)
@@ -1214,16 +1215,29 @@ static int mt_inv_schur(gm_lapack_int N, gm_lapack_int C, const double *Mt,
             if (Mt[i + n * j] != (i == j ? -1.0 : 0.0))
                 return 0;
     const double one = 1, zero = 0;
-    const double *Bm = Mt + n * C; /* Mt_cd, C x Sd, lda N */
     for (gm_lapack_int j = 0; j < C; j++)
         memcpy(A + n * j + j, Mt + n * j + j, (size_t)(C - j) * sizeof(double));
-    if (Sd > 0) /* lower triangle of S += Bm Bm^T */
-        dsyrk_("L", "N", &C, &Sd, &one, Bm, &N, &one, A, &N, 1, 1);
+    /* Bm = -phi_ci m_id has rank <= n_i: its products through the factors
+     * (O(C^2 n_i)), not as C x S_d dense GEMMs (issue 20: 0.015 CPU-s at
+     * N = 1200); the same matrices to rounding */
+    const double *phi = in->phi_ic, *mdi = in->m_di; /* ni x C, Sd x ni */
     double *work = gm_calloc_array(3 * (size_t)N, sizeof *work);
     gm_lapack_int *iwork = gm_calloc_array((size_t)C, sizeof *iwork);
+    double *T = gm_calloc_array((size_t)ni * N + 2 * (size_t)ni * ni,
+                                sizeof *T);
     int ok = 0;
-    if (!work || !iwork)
+    if (!work || !iwork || !T)
         goto done;
+    double *G = T + (size_t)ni * N, *Q = G + (size_t)ni * ni;
+    if (Sd > 0) {
+        /* S += phi_ci (m_id m_di) phi_ic: G = m_di^T m_di, T = G phi_ic */
+        dgemm_("T", "N", &ni, &ni, &Sd, &one, mdi, &Sd, mdi, &Sd, &zero, G,
+               &ni, 1, 1);
+        dgemm_("N", "N", &ni, &C, &ni, &one, G, &ni, phi, &ni, &zero, T, &ni,
+               1, 1);
+        dgemm_("T", "N", &C, &C, &ni, &one, phi, &ni, T, &ni, &one, A, &N, 1,
+               1);
+    }
     double anorm = dlansy_("1", "L", &C, A, &N, work, 1, 1), rcs = 0;
     dpotrf_("L", &C, A, &N, &info, 1);
     if (info != 0)
@@ -1240,10 +1254,20 @@ static int mt_inv_schur(gm_lapack_int N, gm_lapack_int C, const double *Mt,
     if (Sd > 0) {
         double *X = A + n * C;       /* S^-1 Bm, C x Sd */
         double *Y = A + n * C + C;   /* Bm^T S^-1 Bm - I, Sd x Sd */
-        dgemm_("N", "N", &C, &Sd, &C, &one, A, &N, Bm, &N, &zero, X, &N, 1,
+        const double mone = -1;
+        /* P = S^-1 phi_ci (C x ni, in T), X = -P m_id */
+        dgemm_("N", "T", &C, &ni, &C, &one, A, &N, phi, &ni, &zero, T, &C, 1,
                1);
-        dgemm_("T", "N", &Sd, &Sd, &C, &one, Bm, &N, X, &N, &zero, Y, &N, 1,
-               1);
+        dgemm_("N", "T", &C, &Sd, &ni, &mone, T, &C, mdi, &Sd, &zero, X, &N,
+               1, 1);
+        /* Y = m_di (phi_ic P) m_id - I: Q = phi_ic P, then (m_di Q) m_id,
+         * with m_di Q in P's place (T, Sd x ni) */
+        dgemm_("N", "N", &ni, &ni, &C, &one, phi, &ni, T, &C, &zero, Q, &ni,
+               1, 1);
+        dgemm_("N", "N", &Sd, &ni, &ni, &one, mdi, &Sd, Q, &ni, &zero, T, &Sd,
+               1, 1);
+        dgemm_("N", "T", &Sd, &Sd, &ni, &one, T, &Sd, mdi, &Sd, &zero, Y, &N,
+               1, 1);
         for (gm_lapack_int d = 0; d < Sd; d++)
             Y[d + n * d] -= 1;
         for (gm_lapack_int c = 0; c < C; c++)
@@ -1266,6 +1290,7 @@ static int mt_inv_schur(gm_lapack_int N, gm_lapack_int C, const double *Mt,
 done:
     free(work);
     free(iwork);
+    free(T);
     return ok;
 }
 
@@ -1423,7 +1448,7 @@ int recover_modes_ex(const gm_recover_input *in,
     /* Mt^-1 and the exact rcond from the -I dummy block (a diagonal Kt
      * only: A then becomes Mt^-1 Kt by a column scaling), else the LU of
      * Mt and dgecon's estimate */
-    int have_inv = !out->Kt_full && mt_inv_schur(N, C, out->Mt, A, &rcond);
+    int have_inv = !out->Kt_full && mt_inv_schur(in, out->Mt, A, &rcond);
     if (!have_inv) {
         rc = pencil_rcond(N, out->Mt, &rcond, B, ipiv, e);
         if (rc)
