@@ -1,5 +1,6 @@
 /* bench_recover.c — time the Appendix C recovery (recover_modes: pencil
- * build, the standard form M~^-1 K~ with dgeev on all C + S_d roots (QZ,
+ * build, the standard form M~^-1 K~ with dgeev on all C + S_d roots (M~^-1
+ * from the Schur complement of its -I dummy block since session 13; QZ,
  * dggev3, as fallback), classification, normalisation,
  * orthogonality check) for pencils of N = C + S_d = 300, 600, 1200.
  *
