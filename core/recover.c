@@ -31,6 +31,18 @@ void dgemv_(const char *trans, const gm_lapack_int *m, const gm_lapack_int *n,
             const double *alpha, const double *a, const gm_lapack_int *lda,
             const double *x, const gm_lapack_int *incx, const double *beta,
             double *y, const gm_lapack_int *incy, size_t);
+void dsyrk_(const char *uplo, const char *trans, const gm_lapack_int *n,
+            const gm_lapack_int *k, const double *alpha, const double *a,
+            const gm_lapack_int *lda, const double *beta, double *c,
+            const gm_lapack_int *ldc, size_t, size_t);
+double dlansy_(const char *norm, const char *uplo, const gm_lapack_int *n,
+               const double *a, const gm_lapack_int *lda, double *work,
+               size_t, size_t);
+void dpotri_(const char *uplo, const gm_lapack_int *n, double *a,
+             const gm_lapack_int *lda, gm_lapack_int *info, size_t);
+void dpocon_(const char *uplo, const gm_lapack_int *n, const double *a,
+             const gm_lapack_int *lda, const double *anorm, double *rcond,
+             double *work, gm_lapack_int *iwork, gm_lapack_int *info, size_t);
 
 #define TWO_PI (2 * 3.14159265358979323846)
 
@@ -1165,6 +1177,123 @@ static int split_ritz(int N, const double *Kt, int full, double knorm,
     return 1;
 }
 
+/* A Schur-complement inverse of Mt is kept only when the Cholesky factor
+ * of S = Mt_cc + Mt_cd Mt_dc is this well conditioned relative to Mt
+ * (rcond(S) >= RECOVER_SCHUR_RCOND_FRAC rcond(Mt), 1-norm; rcond(S) is
+ * dpocon's estimate): S^-1 is the C x C block of Mt^-1, so ||S^-1|| <=
+ * ||Mt^-1||, and only a large ||Mt_cd||^2 in ||S|| can make S worse
+ * conditioned than Mt; there the LU solve is used as before.  1/10: one
+ * decade of slack for the estimator. */
+#define RECOVER_SCHUR_RCOND_FRAC 0.1
+
+/* Mt^-1 from the block structure of Mt [C-9] (issue 20, session 13):
+ *     Mt = [ Mcc  Bm ]      Mt^-1 = [ S^-1       S^-1 Bm        ]
+ *          [ Bm^T -I ],             [ Bm^T S^-1  Bm^T S^-1 Bm - I ],
+ * S = Mcc + Bm Bm^T (C x C, symmetric: the Schur complement of the exact
+ * -I dummy block; with every dummy mode kept and M0 = 0 it is I to
+ * rounding).  One Cholesky of S (C^3/3) and its inverse (dpotri, 2C^3/3)
+ * replace the LU of Mt (2N^3/3) and the N triangular solves on Kt
+ * (dgetrs, 2N^3): at N = 1200 0.028 + 0.073 -> ~0.04 CPU-s.  With the
+ * inverse explicit, *rcond is the exact 1-norm reciprocal condition
+ * 1 / (||Mt||_1 ||Mt^-1||_1) (dgecon's is an estimate from below of
+ * ||Mt^-1||, i.e. an rcond from above: the exact one never accepts what
+ * the estimate refused).  S is positive definite whenever the LV + M0
+ * mass in composite coordinates is; if dpotrf fails, S is worse
+ * conditioned than RECOVER_SCHUR_RCOND_FRAC allows, or the dummy block is
+ * not exactly -I, 0 is returned (A is then only work space) and the
+ * caller takes the LU.  Everything in place in A (N x N, lda N). */
+static int mt_inv_schur(const gm_recover_input *in, const double *Mt,
+                        double *A, double *rcond)
+{
+    gm_lapack_int C = in->C, N = in->C + in->Sd, ni = in->ni;
+    gm_lapack_int Sd = N - C, info = 0;
+    size_t n = (size_t)N;
+    if (C < 1)
+        return 0;
+    for (gm_lapack_int j = C; j < N; j++)
+        for (gm_lapack_int i = C; i < N; i++)
+            if (Mt[i + n * j] != (i == j ? -1.0 : 0.0))
+                return 0;
+    const double one = 1, zero = 0;
+    for (gm_lapack_int j = 0; j < C; j++)
+        memcpy(A + n * j + j, Mt + n * j + j, (size_t)(C - j) * sizeof(double));
+    /* Bm = -phi_ci m_id has rank <= n_i: its products through the factors
+     * (O(C^2 n_i)), not as C x S_d dense GEMMs (issue 20: 0.015 CPU-s at
+     * N = 1200); the same matrices to rounding */
+    const double *phi = in->phi_ic, *mdi = in->m_di; /* ni x C, Sd x ni */
+    double *work = gm_calloc_array(3 * (size_t)N, sizeof *work);
+    gm_lapack_int *iwork = gm_calloc_array((size_t)C, sizeof *iwork);
+    double *T = gm_calloc_array((size_t)ni * N + 2 * (size_t)ni * ni,
+                                sizeof *T);
+    int ok = 0;
+    if (!work || !iwork || !T)
+        goto done;
+    double *G = T + (size_t)ni * N, *Q = G + (size_t)ni * ni;
+    if (Sd > 0) {
+        /* S += phi_ci (m_id m_di) phi_ic: G = m_di^T m_di, T = G phi_ic */
+        dgemm_("T", "N", &ni, &ni, &Sd, &one, mdi, &Sd, mdi, &Sd, &zero, G,
+               &ni, 1, 1);
+        dgemm_("N", "N", &ni, &C, &ni, &one, G, &ni, phi, &ni, &zero, T, &ni,
+               1, 1);
+        dgemm_("T", "N", &C, &C, &ni, &one, phi, &ni, T, &ni, &one, A, &N, 1,
+               1);
+    }
+    double anorm = dlansy_("1", "L", &C, A, &N, work, 1, 1), rcs = 0;
+    dpotrf_("L", &C, A, &N, &info, 1);
+    if (info != 0)
+        goto done;
+    dpocon_("L", &C, A, &N, &anorm, &rcs, work, iwork, &info, 1);
+    if (info != 0 || !(rcs > 0))
+        goto done;
+    dpotri_("L", &C, A, &N, &info, 1);
+    if (info != 0)
+        goto done;
+    for (gm_lapack_int j = 0; j < C; j++)
+        for (gm_lapack_int i = j + 1; i < C; i++)
+            A[j + n * i] = A[i + n * j];
+    if (Sd > 0) {
+        double *X = A + n * C;       /* S^-1 Bm, C x Sd */
+        double *Y = A + n * C + C;   /* Bm^T S^-1 Bm - I, Sd x Sd */
+        const double mone = -1;
+        /* P = S^-1 phi_ci (C x ni, in T), X = -P m_id */
+        dgemm_("N", "T", &C, &ni, &C, &one, A, &N, phi, &ni, &zero, T, &C, 1,
+               1);
+        dgemm_("N", "T", &C, &Sd, &ni, &mone, T, &C, mdi, &Sd, &zero, X, &N,
+               1, 1);
+        /* Y = m_di (phi_ic P) m_id - I: Q = phi_ic P, then (m_di Q) m_id,
+         * with m_di Q in P's place (T, Sd x ni) */
+        dgemm_("N", "N", &ni, &ni, &C, &one, phi, &ni, T, &C, &zero, Q, &ni,
+               1, 1);
+        dgemm_("N", "N", &Sd, &ni, &ni, &one, mdi, &Sd, Q, &ni, &zero, T, &Sd,
+               1, 1);
+        dgemm_("N", "T", &Sd, &Sd, &ni, &one, T, &Sd, mdi, &Sd, &zero, Y, &N,
+               1, 1);
+        for (gm_lapack_int d = 0; d < Sd; d++)
+            Y[d + n * d] -= 1;
+        for (gm_lapack_int c = 0; c < C; c++)
+            for (gm_lapack_int d = 0; d < Sd; d++)
+                A[(C + d) + n * c] = X[c + n * d];
+    }
+    double mnorm = dlange_("1", &N, &N, Mt, &N, work, 1), inorm = 0;
+    for (size_t j = 0; j < n; j++) {
+        double cs = 0;
+        for (size_t i = 0; i < n; i++)
+            cs += fabs(A[i + n * j]);
+        inorm = fmax(inorm, cs);
+    }
+    double rc_exact = mnorm > 0 && inorm > 0 && isfinite(inorm)
+                          ? 1 / (mnorm * inorm) : 0;
+    if (!(rcs >= RECOVER_SCHUR_RCOND_FRAC * rc_exact) || !(rc_exact > 0))
+        goto done;
+    *rcond = rc_exact;
+    ok = 1;
+done:
+    free(work);
+    free(iwork);
+    free(T);
+    return ok;
+}
+
 /* The eigen-solution of Kt v = lambda Mt v, all N roots and right vectors,
  * into ar, ai, be (lambda = (ar + i ai) / be, dggev's convention) and VR
  * (dggev's layout: a complex pair (j, j+1) is VR_j +- i VR_{j+1}).
@@ -1172,9 +1301,11 @@ static int split_ritz(int N, const double *Kt, int full, double knorm,
  * Kt is diagonal [C-10] (full for a multi-point interface with its
  * boundary stiffness: copied whole) and Mt well conditioned (rcond(Mt) >=
  * GM_RECOVER_RCOND_MIN is checked before), so the pencil is the standard
- * problem  (Mt^-1 Kt) v = lambda v  with the same roots and vectors: one LU
- * of Mt (dgetrf), N triangular solves on the diagonal Kt (dgetrs; the
- * product Mt^-1 Kt costs no more than a GEMM), then dgeev (balancing,
+ * problem  (Mt^-1 Kt) v = lambda v  with the same roots and vectors.  With
+ * have_inv, A holds Mt^-1 from mt_inv_schur (the Schur complement of the
+ * -I dummy block; diagonal Kt only) and becomes Mt^-1 Kt by a column
+ * scaling; otherwise B, ipiv hold the LU of Mt (dgetrf) and A = Mt^-1 Kt
+ * comes from N triangular solves (dgetrs).  Then dgeev (balancing,
  * Hessenberg QR) in place of QZ, about 4x less work than dggev3 (issue 20;
  * doc/recovery.md).  The pencil is indefinite (Kt has -omega_d^2, Mt has
  * -I on the dummy block; complex pairs are genuine), so no symmetric
@@ -1183,8 +1314,9 @@ static int split_ritz(int N, const double *Kt, int full, double knorm,
  * against dggev3 and against the direct eigen-solutions of
  * tests/test_recover.c.  If dgetrf or dgeev fails, dggev3 on the pencil
  * (QZ) decides, and *qz says so.  A and B are N x N work arrays. */
-static int pencil_eig(gm_lapack_int N, const double *Mt, const double *Kt,
-                      double *A, double *B, const gm_lapack_int *ipiv,
+static int pencil_eig(gm_lapack_int N, int have_inv, const double *Mt,
+                      const double *Kt, double *A, double *B,
+                      const gm_lapack_int *ipiv,
                       double *ar, double *ai, double *be, double *VR, int *qz,
                       gm_err *e)
 {
@@ -1192,11 +1324,20 @@ static int pencil_eig(gm_lapack_int N, const double *Mt, const double *Kt,
     gm_lapack_int info = 0, lwork = -1, one_i = 1;
     double wq = 0, dummy = 0, *work = NULL;
     *qz = 0;
-    /* B, ipiv: the LU of Mt from pencil_rcond (nonsingular, or the pencil
-       was refused before).  The whole Kt: diagonal [C-10] (zeros off it),
-       or full for a multi-point interface (the boundary stiffness term) */
-    memcpy(A, Kt, NN * sizeof(double));
-    dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
+    /* without have_inv, B, ipiv: the LU of Mt from pencil_rcond
+       (nonsingular, or the pencil was refused before).  The whole Kt:
+       diagonal [C-10] (zeros off it), or full for a multi-point interface
+       (the boundary stiffness term; never have_inv) */
+    if (have_inv) { /* A = Mt^-1 (mt_inv_schur): column j times Kt_jj */
+        for (gm_lapack_int j = 0; j < N; j++) {
+            double k = Kt[j * ((size_t)N + 1)], *a = A + (size_t)N * j;
+            for (gm_lapack_int i = 0; i < N; i++)
+                a[i] *= k;
+        }
+    } else {
+        memcpy(A, Kt, NN * sizeof(double));
+        dgetrs_("N", &N, &N, B, &N, ipiv, A, &N, &info, 1);
+    }
     if (info == 0) {
         dgeev_("N", "V", &N, A, &N, ar, ai, &dummy, &one_i, VR, &N, &wq,
                &lwork, &info, 1, 1);
@@ -1304,9 +1445,15 @@ int recover_modes_ex(const gm_recover_input *in,
         rc = gm_err_set(e, GMSS_E_NOMEM, "recover: out of memory (N %d)", N);
         goto done;
     }
-    rc = pencil_rcond(N, out->Mt, &rcond, B, ipiv, e);
-    if (rc)
-        goto done;
+    /* Mt^-1 and the exact rcond from the -I dummy block (a diagonal Kt
+     * only: A then becomes Mt^-1 Kt by a column scaling), else the LU of
+     * Mt and dgecon's estimate */
+    int have_inv = !out->Kt_full && mt_inv_schur(in, out->Mt, A, &rcond);
+    if (!have_inv) {
+        rc = pencil_rcond(N, out->Mt, &rcond, B, ipiv, e);
+        if (rc)
+            goto done;
+    }
     out->rcond_Mt = rcond;
     if (!(rcond >= GM_RECOVER_RCOND_MIN)) {
         rc = gm_err_set(e, GMSS_E_NUMERIC, "recover: Mtilde is singular "
@@ -1319,8 +1466,8 @@ int recover_modes_ex(const gm_recover_input *in,
     }
     /* Kt v = lambda Mt v (A, B are work space here, free afterwards) */
     int used_qz = 0;
-    rc = pencil_eig(N, out->Mt, out->Kt, A, B, ipiv, ar, ai, be, VR,
-                    &used_qz, e);
+    rc = pencil_eig(N, have_inv, out->Mt, out->Kt, A, B, ipiv, ar, ai, be,
+                    VR, &used_qz, e);
     if (rc)
         goto done;
     /* MVR = Mt VR in one product (A is free again): every g below and the
