@@ -1381,13 +1381,6 @@ static int job_check_multipoint(job_ctx *c)
                             "with several grids)");
         return GMSS_OK;
     }
-    static const struct {
-        job_key k;
-        const char *why;
-    } refused[] = {
-        {JOB_K_SPACECRAFT_CB_K, "a Craig-Bampton spacecraft"},
-        {JOB_K_SPACECRAFT_CB_M, "a Craig-Bampton spacecraft"},
-    };
     /* session 13: an LTM run of a multi-point interface has one static
        subcase per interface DOF (loads -M [phi_R; I] e_j, doc/recovery.md
        "LTM_static with several grids"); by default 1 .. n_i in the order
@@ -1401,19 +1394,13 @@ static int job_check_multipoint(job_ctx *c)
     if (L[JOB_K_SPACECRAFT_LTM] && !L[JOB_K_SPACECRAFT_LTM_SUBCASES])
         for (int a = 0; a < j->n_interface && a < JOB_MAX_INTERFACE_GRIDS; a++)
             j->ltm_subcases[a] = a + 1;
-    for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)
-        if (L[refused[i].k])
-            return key_fail(c, refused[i].k, GMSS_E_ARG, "%s is not taken "
-                            "with a multi-point interface (%d grids) yet: "
-                            "give the spacecraft as modes + spacecraft_table "
-                            "+ spacecraft_rigid_mass + "
-                            "spacecraft_boundary_stiffness, or modes + "
-                            "spacecraft_table + spacecraft_k / spacecraft_m "
-                            "(doc/job-file.md, interface_grids)",
-                            refused[i].why, j->n_interface_grids);
     /* the K/M route (issue 17): M_ii, m_si, K_bb and phi_R at every point
        come from the matrices; the tables, when given, are compared */
     int km = L[JOB_K_SPACECRAFT_K] && L[JOB_K_SPACECRAFT_M];
+    /* session 13: a Craig-Bampton spacecraft gives them from its CB
+       matrices (K_bb, M_bb, M_qb: doc/craig-bampton.md) */
+    int cb = L[JOB_K_SPACECRAFT_CB_K] != 0;
+    km = km || cb;
     if (require(c, JOB_K_DUMMY_BOUNDARY_STIFFNESS, "a multi-point interface "
                 "needs the dummy's boundary stiffness K_bb,d = K_ii + K_io "
                 "phi_R (n_i x n_i)") ||
@@ -1424,10 +1411,10 @@ static int job_check_multipoint(job_ctx *c)
         (!km && require(c, JOB_K_SPACECRAFT_RIGID_MASS, "a multi-point "
                         "interface needs the new spacecraft's n_i x n_i "
                         "M_ii, or spacecraft_k / spacecraft_m")) ||
-        require(c, JOB_K_SPACECRAFT_TABLE, "a multi-point interface takes "
+        (!cb && require(c, JOB_K_SPACECRAFT_TABLE, "a multi-point interface takes "
                 "the new spacecraft's modal table (mode, freq_hz, zeta; "
                 "m_GRID_COMP columns unless spacecraft_k / spacecraft_m give "
-                "them)"))
+                "them)")))
         return c->e->status;
     if (!L[JOB_K_M0])
         j->m0 = JOB_M0_SPACECRAFT;

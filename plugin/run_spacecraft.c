@@ -712,6 +712,147 @@ int run_spacecraft_cb_static(run_state *st, gm_cb_model *cm, gm_err *e)
     return GMSS_OK;
 }
 
+/* Session 13: the displacement OTM's b-set columns at an interface DOF's
+ * own row are the constraint mode's unit value there (u = Phi_b u_b +
+ * Phi_q q: Phi_b = I at the b-set); a deviation above this (the OTM is
+ * written from the same T, so exact but for the file's digits) means the
+ * b-set rows are not those DOFs. */
+#define RUN_CB_BSET_UNIT_TOL 1e-6
+
+/* Reorder the columns of the p x nb column-major A by perm (new column a
+ * = old column perm[a]). */
+static int cb_perm_cols(double *A, size_t p, int nb, const int *perm)
+{
+    double *t = gm_calloc_array(p * (size_t)nb + 1, sizeof *t);
+    if (!t)
+        return -1;
+    for (int a = 0; a < nb; a++)
+        memcpy(t + p * (size_t)a, A + p * (size_t)perm[a], p * sizeof *t);
+    memcpy(A, t, p * (size_t)nb * sizeof *t);
+    free(t);
+    return 0;
+}
+
+/* The same for the rows' inner index of [k][nb] (row-major per k). */
+static int cb_perm_inner(double *A, size_t nk, int nb, const int *perm)
+{
+    double t[RUN_MAX_NI];
+    for (size_t k = 0; k < nk; k++) {
+        double *r = A + k * (size_t)nb;
+        for (int a = 0; a < nb; a++)
+            t[a] = r[perm[a]];
+        memcpy(r, t, (size_t)nb * sizeof *t);
+    }
+    return 0;
+}
+
+/* Session 13, issue 17: a CB spacecraft with a multi-point b-set
+ * (interface_grids, n_i DOFs at several grids, any components).  The
+ * b-set must be the n_i interface DOFs: from DMIG labels in any order
+ * (matched by grid and component), from an OP4 row list in the order of
+ * interface_grids.  Where the displacement OTM has rows at an interface
+ * DOF, its b-set columns there must be that DOF's unit vector.  The CB
+ * arrays are put into the interface DOFs' order (m_si, M_bb, K_bb, the
+ * OTMs' b-set columns and static responses), K_bb is the boundary
+ * stiffness (redundant by design: no determinacy check), M_bb must be
+ * positive definite. */
+static int cb_bset_multipoint(run_state *st, gm_cb_model *cm, gm_err *e)
+{
+    const gm_job *c = st->c;
+    gm_cb *cb = &cm->cb;
+    int ni = st->ni, nb = cb->nb;
+    char dn[32];
+    if (nb != ni)
+        return gm_err_set(e, GMSS_E_FORMAT,
+                          "Craig-Bampton spacecraft %s (%s): a b-set of %d "
+                          "rows, but interface_grids has n_i = %d DOFs at %d "
+                          "grids: the b-set must be the interface DOFs",
+                          c->spacecraft_cb_k, cm->kname, nb, ni, st->ngrid);
+    int perm[RUN_MAX_NI];
+    for (int a = 0; a < ni; a++)
+        perm[a] = a;
+    if (cm->labelled) {
+        for (int r = 0; r < nb; r++) {
+            int hit = -1;
+            for (int a = 0; a < ni && hit < 0; a++)
+                if (cm->b_grid[r] == st->dof_grid[a] &&
+                    cm->b_comp[r] == st->dof_comp[a] + 1)
+                    hit = a;
+            if (hit < 0)
+                return gm_err_set(e, GMSS_E_FORMAT,
+                                  "Craig-Bampton spacecraft %s: %s b-set row "
+                                  "%d (matrix row %d) is grid %d component "
+                                  "%d, not an interface DOF of "
+                                  "interface_grids",
+                                  c->spacecraft_cb_k, cm->kname, r + 1,
+                                  cb->idof_b[r] + 1, cm->b_grid[r],
+                                  cm->b_comp[r]);
+            perm[hit] = r; /* labels are unique (cbread): a bijection */
+        }
+    }
+    /* the displacement OTM's rows at the interface DOFs */
+    const gm_modeset *m = &cm->modes.set[0];
+    int nchk = 0;
+    for (int a = 0; a < ni; a++) {
+        int p = gm_modeset_point_index(m, st->dof_grid[a]);
+        if (p < 0)
+            continue;
+        const double *row =
+            cm->phi_R_pt + ((size_t)p * 6 + (size_t)st->dof_comp[a]) * nb;
+        nchk++;
+        for (int r = 0; r < nb; r++) {
+            double want = r == perm[a] ? 1 : 0;
+            if (!(fabs(row[r] - want) <= RUN_CB_BSET_UNIT_TOL))
+                return gm_err_set(e, GMSS_E_FORMAT,
+                                  "Craig-Bampton spacecraft: %s (%s) row of "
+                                  "interface DOF %d of %d (%s): b-set column "
+                                  "%d is %.9g, not %g: the b-set rows of %s "
+                                  "(%s) are not the interface DOFs of "
+                                  "interface_grids in %s",
+                                  c->spacecraft_otm_disp, cm->dname, a + 1,
+                                  ni, run_dof_name(st, a, dn, sizeof dn),
+                                  r + 1, row[r], want, c->spacecraft_cb_k,
+                                  cm->labelled ? "DMIG labels"
+                                               : c->spacecraft_cb_bset,
+                                  cm->labelled ? "any order"
+                                               : "their order");
+        }
+    }
+    if (isnan(cb->kbb_hz))
+        return gm_err_set(e, GMSS_E_FORMAT, "Craig-Bampton spacecraft %s: "
+                          "M_bb (%s, %d x %d) is not positive definite",
+                          c->spacecraft_cb_k, cm->mname, nb, nb);
+    size_t np6 = (size_t)m->npoint * 6;
+    double eff[RUN_MAX_NI];
+    for (int a = 0; a < ni; a++)
+        eff[a] = cb->effmass_frac[perm[a]];
+    memcpy(cb->effmass_frac, eff, (size_t)ni * sizeof *eff);
+    int bad = cb_perm_cols(cb->m_si, (size_t)cb->S, nb, perm) ||
+              cb_perm_cols(cb->M_bb, (size_t)nb, nb, perm) ||
+              cb_perm_cols(cb->K_bb, (size_t)nb, nb, perm);
+    /* rows too (M_bb, K_bb symmetric in the new order) */
+    cb_perm_inner(cb->M_bb, (size_t)nb, nb, perm);
+    cb_perm_inner(cb->K_bb, (size_t)nb, nb, perm);
+    cb_perm_inner(cm->phi_R_pt, np6, nb, perm);
+    cb_perm_inner(cm->dtm_static, np6, nb, perm);
+    for (int b = 0; !bad && cm->ltm_static && b < cm->nltm; b++)
+        bad = cb_perm_cols(cm->ltm_static[b],
+                           (size_t)m->elemres[b].nitem *
+                               (size_t)m->elemres[b].ncomp,
+                           nb, perm);
+    if (bad)
+        return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+    gm_logf(st->log, GMSS_LOG_INFO,
+            "Craig-Bampton spacecraft %s: multi-point b-set of %d DOFs at %d "
+            "grids (%s; %d of them checked against the unit rows of %s); "
+            "K_bb the boundary stiffness (free-free up to %.6g Hz)",
+            c->spacecraft_cb_k, nb, st->ngrid,
+            cm->labelled ? "from the DMIG labels"
+                         : "the row list in the order of interface_grids",
+            nchk, cm->dname, cb->kbb_hz);
+    return GMSS_OK;
+}
+
 static int spacecraft_cb(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -734,6 +875,13 @@ static int spacecraft_cb(run_state *st, gm_err *e)
         return gm_err_prefix(e, "Craig-Bampton spacecraft: ");
     const gm_cb *cb = &cm.cb;
     int S = cb->S;
+    int mp = st->ngrid > 1, n6 = st->n6;
+    if (mp) {
+        /* session 13: a multi-point b-set, the n_i interface DOFs of
+           interface_grids (in any order), K_bb its boundary stiffness */
+        if ((s = cb_bset_multipoint(st, &cm, e)))
+            goto done;
+    } else {
     if (cb->nb != 6) {
         s = gm_err_set(e, GMSS_E_FORMAT,
                        "Craig-Bampton spacecraft %s: a b-set of %d rows: "
@@ -768,6 +916,7 @@ static int spacecraft_cb(run_state *st, gm_err *e)
             gm_err_prefix(e, "[K_bb free-free up to %.6g Hz] ", cb->kbb_hz);
         goto done;
     }
+    }
     st->scf = cm.modes;
     gm_file_init(&cm.modes);
     gm_modeset *m = &st->scf.set[0];
@@ -775,18 +924,29 @@ static int spacecraft_cb(run_state *st, gm_err *e)
     st->S = S;
     st->omega_s = gm_calloc_array((size_t)S, sizeof(double));
     st->xi_s = gm_calloc_array((size_t)S, sizeof(double));
-    st->m_si = gm_calloc_array((size_t)S * 6, sizeof(double));
+    st->m_si = gm_calloc_array((size_t)S * n6, sizeof(double));
     if (!st->omega_s || !st->xi_s || !st->m_si) {
         s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
         goto done;
     }
+    /* one grid: n6 = 6 = n_b; several: n6 = n_i = n_b (b-set in the
+       interface DOFs' order by now) */
     for (int k = 0; k < S; k++) {
         st->omega_s[k] = cb->omega[k];
-        for (int i = 0; i < 6; i++)
+        for (int i = 0; i < n6; i++)
             st->m_si[k + (size_t)S * i] = cb->m_si[k + (size_t)S * i];
     }
-    for (int i = 0; i < 36; i++)
+    for (int i = 0; i < n6 * n6; i++)
         st->M_ii[i] = cb->M_bb[i];
+    if (mp) {
+        free(st->K_bbs);
+        st->K_bbs = gm_calloc_array((size_t)n6 * n6, sizeof(double));
+        if (!st->K_bbs) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+            goto done;
+        }
+        memcpy(st->K_bbs, cb->K_bb, (size_t)n6 * n6 * sizeof(double));
+    }
     if (!c->spacecraft_table && (s = spacecraft_damping(st, e)))
         goto done;
     /* damping (and a check) from the table: mode k = row "mode" k+1 */
@@ -803,7 +963,11 @@ static int spacecraft_cb(run_state *st, gm_err *e)
             s = run_need_col(t, c->spacecraft_table, "freq_hz", &jf, e);
         if (!s)
             s = run_need_col(t, c->spacecraft_table, "zeta", &jz, e);
-        if (!s && run_col_index(t, "m_T1") >= 0) {
+        char mp0[48] = "m_T1", dn0[32];
+        if (mp) /* the first DOF's column, m_101_T1 */
+            snprintf(mp0, sizeof mp0, "m_%s",
+                     run_dof_name(st, 0, dn0, sizeof dn0));
+        if (!s && run_col_index(t, mp0) >= 0) {
             s = run_need_iface_mpf_cols(st, t, c->spacecraft_table, jmi, e);
             st->have_tab_mpf = !s;
         }
@@ -826,7 +990,7 @@ static int spacecraft_cb(run_state *st, gm_err *e)
             }
             st->xi_s[k] = row[jz];
             /* signs of modes are arbitrary: compare effective masses */
-            for (int i = 0; i < 6 && st->have_tab_mpf; i++) {
+            for (int i = 0; i < n6 && st->have_tab_mpf; i++) {
                 double a = st->m_si[k + (size_t)S * i], b = row[jmi[i]];
                 dmpf = fmax(dmpf, fabs(a * a - b * b));
                 mbig = fmax(mbig, b * b);
@@ -838,18 +1002,26 @@ static int spacecraft_cb(run_state *st, gm_err *e)
     }
     st->have_tab_mass = c->spacecraft_rigid_mass != NULL;
     if (st->have_tab_mass) {
-        double Mt[36];
-        if ((s = run_read_rigid_mass(c->spacecraft_rigid_mass,
-                                 "spacecraft rigid mass", Mt, e)))
+        double *Mt = gm_calloc_array(RUN_MAX_NI2, sizeof(double));
+        if (!Mt) {
+            s = gm_err_set(e, GMSS_E_NOMEM, "out of memory");
             goto done;
-        if (Mt[0] > 0 && fabs(st->M_ii[0] / Mt[0] - 1) > 1e-3) {
+        }
+        s = mp ? run_read_iface_matrix(st, c->spacecraft_rigid_mass,
+                                       "spacecraft rigid mass", Mt, e)
+               : run_read_rigid_mass(c->spacecraft_rigid_mass,
+                                     "spacecraft rigid mass", Mt, e);
+        double mcb = run_iface_mass(st, st->M_ii), mt = run_iface_mass(st, Mt);
+        free(Mt);
+        if (s)
+            goto done;
+        if (mt > 0 && fabs(mcb / mt - 1) > 1e-3) {
             s = gm_err_set(e, GMSS_E_ARG,
                            "the mass from the Craig-Bampton M_bb (%.9g, %s) "
                            "and from %s (%.9g) differ by a factor %.6g: the "
                            "decks do not match (units or models)",
-                           st->M_ii[0], c->spacecraft_cb_m,
-                           c->spacecraft_rigid_mass, Mt[0],
-                           st->M_ii[0] / Mt[0]);
+                           mcb, c->spacecraft_cb_m,
+                           c->spacecraft_rigid_mass, mt, mcb / mt);
             goto done;
         }
     }
@@ -865,17 +1037,20 @@ static int spacecraft_cb(run_state *st, gm_err *e)
             "effective masses %.3g relative",
             c->spacecraft_cb_k, cm.kname, c->spacecraft_cb_m, cm.mname,
             cm.labelled ? "from the DMIG labels" : c->spacecraft_cb_bset, S,
-            cb->q_modal ? "modal" : "not modal: solved", st->M_ii[0],
+            cb->q_modal ? "modal" : "not modal: solved",
+            run_iface_mass(st, st->M_ii),
             100 * cb->effmass_frac[0], cm.dname, m->npoint, m->nelemres,
             st->have_tab_mpf ? dmpf / fmax(mbig, 1e-300) : NAN);
     json_t *jc = run_js_obj(st, st->js, "spacecraft_cb");
     run_js_set(st, jc, "modes", json_integer(S));
     run_js_set(st, jc, "q_set_modes", json_integer(cm.S_all));
     run_js_set(st, jc, "q_modal", json_integer(cb->q_modal));
-    run_js_set(st, jc, "mass", run_js_num("%.12g", st->M_ii[0]));
+    run_js_set(st, jc, "mass", run_js_num("%.12g", run_iface_mass(st, st->M_ii)));
     run_js_set(st, jc, "kbb_hz", run_js_num("%.6g", cb->kbb_hz));
     run_js_set(st, jc, "kbq_rel", run_js_num("%.3e", cb->kbq_rel));
-    run_js_set(st, jc, "effmass_frac", run_js_nums("%.9g", cb->effmass_frac, 6));
+    run_js_set(st, jc, "effmass_frac", run_js_nums("%.9g", cb->effmass_frac, n6));
+    if (mp)
+        run_js_set(st, jc, "bset_dofs", json_integer(cb->nb));
     run_js_set(st, jc, "force_otm_b_rel", run_js_num("%.3e", cm.ltm_b_rel));
     if (c->spacecraft_otm_accel) {
         run_js_set(st, jc, "accel_otm_rows", json_integer(cm.atm_rows));
@@ -1162,6 +1337,8 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     const gm_job *c = st->c;
     if (c->spacecraft_cb_k) {
         int s = spacecraft_cb(st, e);
+        if (!s && st->ngrid > 1) /* session 13: a multi-point b-set */
+            return spacecraft_multipoint(st, st->scm, e);
         return s ? s : spacecraft_finish(st, st->scm, e);
     }
     gm_read_opts o;
@@ -1340,6 +1517,9 @@ static int spacecraft_iface_resultant(run_state *st, const gm_modeset *m,
                                       gm_err *e)
 {
     const gm_job *c = st->c;
+    /* a CB spacecraft has no modes file: its OTMs carry no geometry */
+    const char *geo_src = c->spacecraft_modes ? c->spacecraft_modes
+                                              : c->spacecraft_otm_disp;
     char why[240];
     why[0] = '\0';
     double xyz[RUN_MAX_NI * 3], ref[3] = {0, 0, 0};
@@ -1391,19 +1571,19 @@ static int spacecraft_iface_resultant(run_state *st, const gm_modeset *m,
                           "= %d (line %d): the resultant about it needs the "
                           "grids' positions from %s: %s", st->if_ref_grid,
                           c->line[JOB_K_INTERFACE_RESULTANT_GRID],
-                          c->spacecraft_modes, why);
+                          geo_src, why);
     if (why[0]) {
         gm_logf(st->log, GMSS_LOG_WARNING, "multi-point interface (%d "
                 "grids): no interface force bounds: the resultant about grid "
                 "%d needs the interface grids' positions from %s: %s",
-                st->ngrid, st->if_ref_grid, c->spacecraft_modes, why);
+                st->ngrid, st->if_ref_grid, geo_src, why);
         return GMSS_OK;
     }
     st->have_T_if = 1;
     gm_logf(st->log, GMSS_LOG_INFO, "multi-point interface (%d grids): the "
             "interface force is bounded as its resultant force and moment "
             "about grid %d (grid geometry of %s; doc/recovery.md)",
-            st->ngrid, st->if_ref_grid, c->spacecraft_modes);
+            st->ngrid, st->if_ref_grid, geo_src);
     return GMSS_OK;
 }
 
@@ -1427,11 +1607,39 @@ static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
                               "%d in %s but %d in %s: the decks do not match "
                               "(give both in the same system)",
                               st->dof_grid[a], m->point[pi].cd,
-                              c->spacecraft_modes, st->dof_cd[a],
+                              c->spacecraft_modes ? c->spacecraft_modes
+                                                  : c->spacecraft_otm_disp,
+                              st->dof_cd[a],
                               c->composite_modes);
     }
     int s = GMSS_OK;
-    if (c->spacecraft_boundary_stiffness) {
+    int cbm = c->spacecraft_cb_k != NULL; /* K_bb from the CB matrices */
+    if (cbm && c->spacecraft_boundary_stiffness) {
+        /* session 13: the table is compared with the CB K_bb, as the K/M
+           route compares it (RUN_KM_TAB_TOL) */
+        double *Kt = gm_calloc_array((size_t)st->ni * st->ni, sizeof *Kt);
+        if (!Kt)
+            return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
+        s = run_read_iface_matrix(st, c->spacecraft_boundary_stiffness,
+                                  "spacecraft boundary stiffness", Kt, e);
+        double dK = 0, Kbig = 0;
+        for (int k = 0; !s && k < st->ni * st->ni; k++) {
+            dK = fmax(dK, fabs(Kt[k] - st->K_bbs[k]));
+            Kbig = fmax(Kbig, fabs(st->K_bbs[k]));
+        }
+        free(Kt);
+        if (s)
+            return s;
+        double rK = dK / fmax(Kbig, 1e-300);
+        gm_logf(st->log, rK > RUN_KM_TAB_TOL ? GMSS_LOG_WARNING
+                                             : GMSS_LOG_INFO,
+                "Craig-Bampton spacecraft: K_bb of %s and %s differ by %.3g "
+                "of the largest entry (tolerance %g): the CB K_bb is used",
+                c->spacecraft_cb_k, c->spacecraft_boundary_stiffness, rK,
+                RUN_KM_TAB_TOL);
+        run_js_set(st, run_js_obj(st, st->js, "spacecraft_cb"),
+                   "K_bb_vs_table", run_js_num("%.3e", rK));
+    } else if (c->spacecraft_boundary_stiffness) {
         st->K_bbs = gm_calloc_array((size_t)st->ni * st->ni, sizeof(double));
         if (!st->K_bbs)
             return gm_err_set(e, GMSS_E_NOMEM, "out of memory");
@@ -1478,6 +1686,13 @@ static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e)
                    : "the new spacecraft's constraint modes phi_R at every "
                      "point are not in the modal-table route: give "
                      "spacecraft_k / spacecraft_m");
+    else if (cbm)
+        gm_logf(st->log, GMSS_LOG_INFO,
+                "multi-point interface (%d grids, n_i = %d): truncation data "
+                "from the Craig-Bampton model: phi_R (the displacement OTM's "
+                "b-set columns), DTM_static and LTM_static (its q-set "
+                "static responses) at every point of %s", st->ngrid, st->ni,
+                c->spacecraft_otm_disp);
     else
         gm_logf(st->log, GMSS_LOG_INFO,
                 "multi-point interface (%d grids, n_i = %d): truncation data "
