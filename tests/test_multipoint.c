@@ -1956,6 +1956,245 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
     free(xm);
 }
 
+/* Session 13 (issue 17): the new spacecraft as a Craig-Bampton model with
+ * the multi-point b-set, its physical K and M reduced by T = [I 0; phi_R
+ * Phi] (b-set = the n_i interface DOFs, q-set = every fixed-interface
+ * mode of the dense cantilever: the reduction is exact), MUG1 = T at the
+ * 54 DOFs, MEF1 = C T (the CROD forces of each column), written as OP4
+ * with CSV row labels.  Job CB = job C (K/M route, truncation on) with the
+ * CB keys instead of sc.h5 + K/M: the same problem through another route,
+ * so Q_s of every case and the member, displacement and acceleration
+ * bounds must agree to rounding of the reduction (MP_CB_RTOL of each
+ * quantity's largest).  Then a b-set whose rows are not the interface DOFs
+ * in order, and one row short, refused naming the matrix and the DOF. */
+#define MP_CB_RTOL 1e-8
+static int gmss_stderr(const char *exe, const char *args, char *buf,
+                       size_t cap);
+static int cb_write_labels(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    int bad = fputs(text, f) < 0;
+    return fclose(f) != 0 || bad ? -1 : 0;
+}
+
+static int cb_verify(const char *exe, const char *dir, const char *job,
+                     double *Q, int cap, int *nq)
+{
+    char args[1024], *js = NULL;
+    snprintf(args, sizeof args, "verify '%s/%s' --json", dir, job);
+    int rc = gmss_json(exe, args, &js);
+    *nq = 0;
+    const char *p = rc == 0 && js ? strstr(js, "\"cases\":[") : NULL;
+    while (p && *nq < cap) {
+        const char *qp = strstr(p, "\"Q_s\":[");
+        if (!qp)
+            break;
+        int k = json_nums(qp, "Q_s", Q + *nq, cap - *nq);
+        if (k <= 0)
+            break;
+        *nq += k;
+        p = qp + 6;
+    }
+    if (rc == 0 && js && !strstr(js, "\"m_si_from\":\"Craig-Bampton\"") &&
+        strstr(job, "cb"))
+        rc = -2;
+    free(js);
+    return rc;
+}
+
+static double cb_rel(const double *a, const double *b, int n, int *nan_)
+{
+    double d = 0, big = 0;
+    *nan_ = 0;
+    for (int k = 0; k < n; k++) {
+        if (isnan(a[k]) != isnan(b[k]))
+            (*nan_)++;
+        if (isnan(a[k]) || isnan(b[k]))
+            continue;
+        d = fmax(d, fabs(a[k] - b[k]));
+        big = fmax(big, fabs(b[k]));
+    }
+    return big > 0 ? d / big : (d > 0 ? INFINITY : 0);
+}
+
+static void check_job_cb(const char *exe, const char *dir, const iset *is,
+                         const frame *sc, const gm_cantilever *cs,
+                         int with_errors)
+{
+    int ni = is->ni, n = sc->n, S = cs->nmode, no = cs->no, nc = ni + S;
+    int nel = sc->nel;
+    CHECK(S == no && n == 54, "CB: every fixed-interface mode kept (%d of "
+          "%d o-set DOFs)", S, no);
+    if (S != no || n != 54)
+        return;
+    double *T = calloc((size_t)n * nc, sizeof *T);
+    double *A = calloc((size_t)n * nc, sizeof *A);
+    double *Kc = calloc((size_t)nc * nc, sizeof *Kc);
+    double *Mc = calloc((size_t)nc * nc, sizeof *Mc);
+    double *F = calloc((size_t)2 * nel * nc + 1, sizeof *F);
+    char *lab = malloc(64 * (size_t)(n + 2 * nel) + 64);
+    int rc = !T || !A || !Kc || !Mc || !F || !lab;
+    for (int a = 0; !rc && a < ni; a++) {
+        T[is->sc_dof[a] + (size_t)n * a] = 1;
+        for (int o = 0; o < no; o++)
+            T[cs->idof_o[o] + (size_t)n * a] = cs->phi_R[o + (size_t)no * a];
+    }
+    for (int k = 0; !rc && k < S; k++)
+        for (int o = 0; o < no; o++)
+            T[cs->idof_o[o] + (size_t)n * (ni + k)] =
+                cs->phi[o + (size_t)no * k];
+    /* K_cb = T' K T, M_cb = T' M T (symmetrised: both triangles stored) */
+    for (int pass = 0; !rc && pass < 2; pass++) {
+        const double *P = pass ? sc->M : sc->K;
+        double *out = pass ? Mc : Kc;
+        for (int j = 0; j < nc; j++)
+            for (int r = 0; r < n; r++) {
+                double v = 0;
+                for (int q = 0; q < n; q++)
+                    v += P[r + (size_t)n * q] * T[q + (size_t)n * j];
+                A[r + (size_t)n * j] = v;
+            }
+        for (int j = 0; j < nc; j++)
+            for (int i = 0; i < nc; i++) {
+                double v = 0;
+                for (int r = 0; r < n; r++)
+                    v += T[r + (size_t)n * i] * A[r + (size_t)n * j];
+                out[i + (size_t)nc * j] = v;
+            }
+        for (int j = 0; j < nc; j++)
+            for (int i = 0; i < j; i++) {
+                double v = 0.5 * (out[i + (size_t)nc * j] +
+                                  out[j + (size_t)nc * i]);
+                out[i + (size_t)nc * j] = out[j + (size_t)nc * i] = v;
+            }
+    }
+    for (int j = 0; !rc && j < nc; j++)
+        gm_mp_rod_forces(sc, T + (size_t)n * j, F + (size_t)2 * nel * j);
+    char pk[600], pm[600], pd[600], pf[600], pdl[600], pfl[600];
+    snprintf(pk, sizeof pk, "%s/cb_k.op4", dir);
+    snprintf(pm, sizeof pm, "%s/cb_m.op4", dir);
+    snprintf(pd, sizeof pd, "%s/cb_mug1.op4", dir);
+    snprintf(pf, sizeof pf, "%s/cb_mef1.op4", dir);
+    snprintf(pdl, sizeof pdl, "%s/cb_mug1.csv", dir);
+    snprintf(pfl, sizeof pfl, "%s/cb_mef1.csv", dir);
+    fx_op4_opts oo = {1, 0, 0, 2, FX_OP4_DENSE};
+    fx_op4_matrix mk[1] = {{"KAA", nc, nc, 6, Kc}};
+    fx_op4_matrix mm[1] = {{"MAA", nc, nc, 6, Mc}};
+    fx_op4_matrix md[1] = {{"MUG1", n, nc, 2, T}};
+    fx_op4_matrix mf[1] = {{"MEF1", 2 * nel, nc, 2, F}};
+    rc = rc || fx_op4_write(pk, mk, 1, &oo) || fx_op4_write(pm, mm, 1, &oo) ||
+         fx_op4_write(pd, md, 1, &oo) || fx_op4_write(pf, mf, 1, &oo);
+    if (!rc) {
+        size_t l = (size_t)sprintf(lab, "grid,component\n");
+        for (int r = 0; r < n; r++)
+            l += (size_t)sprintf(lab + l, "%d,%d\n", sc_node_id(r / 6),
+                                 r % 6 + 1);
+        rc = cb_write_labels(pdl, lab);
+        l = (size_t)sprintf(lab, "element,type,component\n");
+        for (int k = 0; k < 2 * nel; k++)
+            l += (size_t)sprintf(lab + l, "%d,CROD,%s\n",
+                                 GM_MP_SC_EID(k / 2), k % 2 ? "TRQ" : "AF");
+        rc = rc || cb_write_labels(pfl, lab);
+    }
+    char cbk[1024];
+    snprintf(cbk, sizeof cbk,
+             "spacecraft_cb_k = cb_k.op4\nspacecraft_cb_m = cb_m.op4\n"
+             "spacecraft_cb_bset = 1-%d\n"
+             "spacecraft_otm_disp = cb_mug1.op4\n"
+             "spacecraft_otm_disp_rows = cb_mug1.csv\n"
+             "spacecraft_otm_force = cb_mef1.op4\n"
+             "spacecraft_otm_force_rows = cb_mef1.csv\n", ni);
+    rc = rc ||
+         text_variant(dir, "job_c.ini", "cb_t1.ini", "spacecraft_modes = "
+                      "sc.h5\n", "") ||
+         text_variant(dir, "cb_t1.ini", "cb_t2.ini",
+                      "spacecraft_k = sc_k.op4\nspacecraft_m = sc_m.op4\n",
+                      cbk) ||
+         text_variant(dir, "cb_t2.ini", "job_cb.ini", "basename = job_c",
+                      "basename = job_cb");
+    free(T);
+    free(A);
+    free(Kc);
+    free(Mc);
+    free(F);
+    free(lab);
+    CHECK(rc == 0, "CB (n_i %d): K, M (%d x %d), MUG1 (%d x %d), MEF1 (%d x "
+          "%d) OP4 + row labels, job_cb.ini written", ni, nc, nc, n, nc,
+          2 * nel, nc);
+    if (rc)
+        return;
+    /* job C's run is check_job_km's; its verify again for the Q_s */
+    static double Qc[4096], Qb[4096];
+    int nqc = 0, nqb = 0;
+    int r1 = cb_verify(exe, dir, "job_c.ini", Qc, 4096, &nqc);
+    int r2 = cb_verify(exe, dir, "job_cb.ini", Qb, 4096, &nqb);
+    int qn = 0;
+    double rq = nqc == nqb ? cb_rel(Qb, Qc, nqc, &qn) : INFINITY;
+    CHECK(r1 == 0 && r2 == 0 && nqc > 0 && nqc == nqb && qn == 0 &&
+              rq <= MP_CB_RTOL,
+          "job CB (n_i %d): gmss verify through the Craig-Bampton route "
+          "(exit %d, m_si from the CB matrices) = job C through K/M (exit "
+          "%d): %d Q_s of every case within %.2e of the largest (<= %.0e)",
+          ni, r2, r1, nqb, rq, MP_CB_RTOL);
+    char path[600];
+    static const char *const kind[2] = {"accelerations", "displacements"};
+    for (int q = 0; q < 2; q++) {
+        double pc[54], bc[54], pb[54], bb[54];
+        snprintf(path, sizeof path, "%s/job_c_base_verify.csv", dir);
+        int na = verify_peaks(path, kind[q], pc, bc);
+        snprintf(path, sizeof path, "%s/job_cb_base_verify.csv", dir);
+        int nb = verify_peaks(path, kind[q], pb, bb);
+        int n1 = 0, n2 = 0;
+        double rb = cb_rel(bb, bc, 54, &n1), rp = cb_rel(pb, pc, 54, &n2);
+        CHECK(na > 0 && na == nb && n1 == 0 && n2 == 0 && rb <= MP_CB_RTOL &&
+                  rp <= MP_TRAN_RTOL,
+              "job CB: %d grid %s bounds within %.2e (<= %.0e), verify's "
+              "exact peaks within %.2e (<= %.0e, the transient's rounding) "
+              "of job C's largest (%d rows)", nb, kind[q], rb, MP_CB_RTOL, rp,
+              MP_TRAN_RTOL, na);
+    }
+    double pc[4 * GM_MP_MAXEL], bc[4 * GM_MP_MAXEL], pb[4 * GM_MP_MAXEL],
+        bb[4 * GM_MP_MAXEL];
+    snprintf(path, sizeof path, "%s/job_c_base_verify.csv", dir);
+    int ma = verify_members(path, nel, pc, bc);
+    snprintf(path, sizeof path, "%s/job_cb_base_verify.csv", dir);
+    int mb = verify_members(path, nel, pb, bb);
+    int n1 = 0, n2 = 0;
+    double rb = cb_rel(bb, bc, 2 * nel, &n1), rp = cb_rel(pb, pc, 2 * nel, &n2);
+    CHECK(ma > 0 && ma == mb && n1 == 0 && n2 == 0 && rb <= MP_CB_RTOL &&
+              rp <= MP_TRAN_RTOL,
+          "job CB: %d member bounds (CROD AF, TRQ from MEF1) within %.2e "
+          "(<= %.0e), exact peaks within %.2e (<= %.0e) of job C's (%d "
+          "rows)", mb, rb, MP_CB_RTOL, rp, MP_TRAN_RTOL, ma);
+    if (!with_errors)
+        return;
+    /* a b-set in the wrong order: rows 1 and 2 swapped (still CB form) */
+    char bad[64], old[64], msg[4096];
+    snprintf(old, sizeof old, "spacecraft_cb_bset = 1-%d\n", ni);
+    snprintf(bad, sizeof bad, "spacecraft_cb_bset = 2,1,3-%d\n", ni);
+    rc = text_variant(dir, "job_cb.ini", "cb_bad1.ini", old, bad);
+    snprintf(path, sizeof path, "run '%s/cb_bad1.ini'", dir);
+    int st = rc ? -1 : gmss_stderr(exe, path, msg, sizeof msg);
+    CHECK(st != 0 && strstr(msg, "cb_mug1.op4") && strstr(msg, "MUG1") &&
+              strstr(msg, "interface DOF 1 of") && strstr(msg, "101_T1") &&
+              strstr(msg, "not the interface DOFs"),
+          "CB: b-set rows 2,1,... (not the interface DOFs in order) refused "
+          "(exit %d), naming MUG1 and the DOF: %.300s", st, msg);
+    /* one row short: the last interface DOF is in the q-set */
+    snprintf(bad, sizeof bad, "spacecraft_cb_bset = 1-%d\n", ni - 1);
+    rc = text_variant(dir, "job_cb.ini", "cb_bad2.ini", old, bad);
+    snprintf(path, sizeof path, "run '%s/cb_bad2.ini'", dir);
+    st = rc ? -1 : gmss_stderr(exe, path, msg, sizeof msg);
+    char want[48];
+    snprintf(want, sizeof want, ", %d) = ", ni); /* K(r, n_i): the DOF */
+    CHECK(st != 0 && strstr(msg, "cb_k.op4") && strstr(msg, want) &&
+              strstr(msg, "Craig-Bampton form"),
+          "CB: a b-set of n_i - 1 = %d rows refused (exit %d), naming the "
+          "matrix and row: %.300s", ni - 1, st, msg);
+}
+
 /* Job B (2 % damping): its Q_s against the core chain on the same model,
  * and gmss verify's bound / exact ratios of q_s printed. */
 static void check_job_b(const char *exe, const char *dir, const iset *is,
@@ -2454,6 +2693,7 @@ static void check_job(const int comps[4], int with_errors)
     check_job_b(exe, dir, is, fx.C, fx.phi_ic, fx.omega_c, &fx.cd, &fx.cs,
                 fx.Kbbd, fx.Kbbs, fx.nt, fx.dt, fx.F_c);
     check_job_km(exe, dir, is, &fx.lv, &fx.sc, &fx.cs, fx.nt, fx.dt);
+    check_job_cb(exe, dir, is, &fx.sc, &fx.cs, with_errors);
     if (with_errors) { /* the messages name the mixed set's DOFs */
         check_job_errors(exe, dir);
         check_job_m0(exe, dir, is, &fx.lv, &fx.cs); /* after: bad_mass.csv */
