@@ -56,6 +56,7 @@
 #include "modeset.h"
 #include "h5msc_write.h"
 #include "fixture_op4.h"
+#include "fixture_punch.h"
 #include "scmodal.h"
 
 #define RUN_JOB_MAXNI 36
@@ -1968,6 +1969,7 @@ static void check_job_km(const char *exe, const char *dir, const iset *is,
  * quantity's largest).  Then a b-set whose rows are not the interface DOFs
  * in order, and one row short, refused naming the matrix and the DOF. */
 #define MP_CB_RTOL 1e-8
+#define MP_CB_SPOINT 9000001
 static int gmss_stderr(const char *exe, const char *args, char *buf,
                        size_t cap);
 static int cb_write_labels(const char *path, const char *text)
@@ -2098,6 +2100,45 @@ static void check_job_cb(const char *exe, const char *dir, const iset *is,
                                  GM_MP_SC_EID(k / 2), k % 2 ? "TRQ" : "AF");
         rc = rc || cb_write_labels(pfl, lab);
     }
+    /* the same K and M as labelled DMIG (free field, every digit): b-set
+       rows the interface DOFs (grid, component), the q-set SPOINTs
+       MP_CB_SPOINT + k; the reader's a-set order (grid, component
+       ascending) is the OP4's.  bad: the last b-set row relabelled as grid
+       150 T1 (same position in that order) */
+    char pp[600], pbad[600];
+    snprintf(pp, sizeof pp, "%s/cb.pch", dir);
+    snprintf(pbad, sizeof pbad, "%s/cb_bad.pch", dir);
+    for (int pass = 0; !rc && with_errors && pass < 2; pass++) {
+        size_t cap = (size_t)nc * (nc + 1) / 2;
+        int *ij = malloc(sizeof(int) * 4 * cap * 2 + 1);
+        double *va = malloc(sizeof(double) * cap * 2 + 1);
+        rc = !ij || !va;
+        int gid[6 * GM_MP_MAXNI + 64], cid[6 * GM_MP_MAXNI + 64];
+        for (int a = 0; a < nc; a++) {
+            gid[a] = a < ni ? 101 + is->sc_dof[a] / 6 : MP_CB_SPOINT + a - ni;
+            cid[a] = a < ni ? is->sc_dof[a] % 6 + 1 : 0;
+        }
+        if (pass) /* grid 150 T1: after 104, before the SPOINTs */
+            gid[ni - 1] = 150, cid[ni - 1] = 1;
+        fx_dmig d[2];
+        for (int w = 0; !rc && w < 2; w++) {
+            const double *P = w ? Mc : Kc;
+            int t = 0, *g = ij + (size_t)4 * cap * w;
+            double *v = va + cap * w;
+            for (int j = 0; j < nc; j++)
+                for (int i = 0; i <= j; i++) /* upper triangle, mirrored */
+                    if (P[i + (size_t)nc * j] != 0 || i == j) {
+                        g[t] = gid[j], g[cap + t] = cid[j];
+                        g[2 * cap + t] = gid[i], g[3 * cap + t] = cid[i];
+                        v[t++] = P[i + (size_t)nc * j];
+                    }
+            d[w] = (fx_dmig){w ? "MAA" : "KAA", 6, 2, FX_DMIG_FREE, t, g,
+                             g + cap, g + 2 * cap, g + 3 * cap, v};
+        }
+        rc = rc || fx_punch_write(pass ? pbad : pp, NULL, 0, d, 2);
+        free(ij);
+        free(va);
+    }
     char cbk[1024];
     snprintf(cbk, sizeof cbk,
              "spacecraft_cb_k = cb_k.op4\nspacecraft_cb_m = cb_m.op4\n"
@@ -2170,6 +2211,51 @@ static void check_job_cb(const char *exe, const char *dir, const iset *is,
           "rows)", mb, rb, MP_CB_RTOL, rp, MP_TRAN_RTOL, ma);
     if (!with_errors)
         return;
+    /* DMIG: the b-set from the labels (no row list) */
+    char cbo[128], cbd[128];
+    snprintf(cbo, sizeof cbo, "spacecraft_cb_k = cb_k.op4\nspacecraft_cb_m "
+             "= cb_m.op4\nspacecraft_cb_bset = 1-%d\n", ni);
+    snprintf(cbd, sizeof cbd, "spacecraft_cb_k = cb.pch\nspacecraft_cb_m = "
+             "cb.pch\n");
+    rc = text_variant(dir, "job_cb.ini", "cb_t3.ini", cbo, cbd) ||
+         text_variant(dir, "cb_t3.ini", "job_cbd.ini", "basename = job_cb",
+                      "basename = job_cbd");
+    static double Qd[4096];
+    int nqd = 0;
+    int r3 = rc ? -1 : cb_verify(exe, dir, "job_cbd.ini", Qd, 4096, &nqd);
+    double dq = nqd == nqb ? cb_rel(Qd, Qb, nqb, &qn) : INFINITY;
+    double b1[54], p1[54], b2[54], p2[54];
+    snprintf(path, sizeof path, "%s/job_cb_base_verify.csv", dir);
+    int nd1 = verify_peaks(path, "displacements", p1, b1);
+    snprintf(path, sizeof path, "%s/job_cbd_base_verify.csv", dir);
+    int nd2 = verify_peaks(path, "displacements", p2, b2);
+    double bm1[4 * GM_MP_MAXEL], pm1[4 * GM_MP_MAXEL], bm2[4 * GM_MP_MAXEL],
+        pm2[4 * GM_MP_MAXEL];
+    int nm2 = verify_members(path, nel, pm2, bm2);
+    snprintf(path, sizeof path, "%s/job_cb_base_verify.csv", dir);
+    int nm1 = verify_members(path, nel, pm1, bm1);
+    int n3 = 0, n4 = 0;
+    double dd = cb_rel(b2, b1, 54, &n3), dm = cb_rel(bm2, bm1, 2 * nel, &n4);
+    CHECK(r3 == 0 && nqd == nqb && qn == 0 && dq <= MP_CB_RTOL &&
+              nd1 > 0 && nd1 == nd2 && nm1 > 0 && nm1 == nm2 && n3 == 0 &&
+              n4 == 0 && dd <= MP_CB_RTOL && dm <= MP_CB_RTOL,
+          "job CBD: the same CB model as labelled DMIG (b-set from the "
+          "labels, q-set SPOINTs) = the OP4 route: %d Q_s within %.2e, %d "
+          "displacement bounds %.2e, %d member bounds %.2e (exit %d; <= "
+          "%.0e)", nqd, dq, nd2, dd, nm2, dm, r3, MP_CB_RTOL);
+    /* a labelled b-set row that is not an interface DOF */
+    rc = text_variant(dir, "job_cbd.ini", "cb_bad0.ini", cbd,
+                      "spacecraft_cb_k = cb_bad.pch\n"
+                      "spacecraft_cb_m = cb_bad.pch\n");
+    char msg0[4096], want0[128];
+    snprintf(path, sizeof path, "run '%s/cb_bad0.ini'", dir);
+    int st0 = rc ? -1 : gmss_stderr(exe, path, msg0, sizeof msg0);
+    snprintf(want0, sizeof want0, "b-set row %d (matrix row %d) is grid 150 "
+             "component 1, not an interface DOF", ni, ni);
+    CHECK(st0 != 0 && strstr(msg0, "cb_bad.pch") && strstr(msg0, "KAA") &&
+              strstr(msg0, want0),
+          "CB DMIG: a b-set row labelled grid 150 T1 refused (exit %d), "
+          "naming the matrix and the row: %.300s", st0, msg0);
     /* a b-set in the wrong order: rows 1 and 2 swapped (still CB form) */
     char bad[64], old[64], msg[4096];
     snprintf(old, sizeof old, "spacecraft_cb_bset = 1-%d\n", ni);
