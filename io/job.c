@@ -145,6 +145,7 @@ static const keydef keys[] = {
     {JOB_K_SPACECRAFT_OTM_FORCE_ROWS, SEC_INPUTS, "spacecraft_otm_force_rows", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_ACCEL, SEC_INPUTS, "spacecraft_otm_accel", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_OTM_ACCEL_ROWS, SEC_INPUTS, "spacecraft_otm_accel_rows", T_INFILE, 0, 0, 0, NULL},
+    {JOB_K_SPACECRAFT_CB_GEOMETRY, SEC_INPUTS, "spacecraft_cb_geometry", T_INFILE, 0, 0, 0, NULL},
     {JOB_K_SPACECRAFT_CB_KEEP_MODES, SEC_INPUTS, "spacecraft_cb_keep_modes", T_INT, 1, 1000000, 0, NULL},
     {JOB_K_SPACECRAFT_DAMPING, SEC_INPUTS, "spacecraft_damping", T_REAL_OR_FILE, 0, 1, OPEN_HI, NULL},
     {JOB_K_GPWG_CHECK, SEC_INPUTS, "gpwg_check", T_ENUM, 0, 0, 0, names_gpwg},
@@ -732,6 +733,7 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return set_path(c, k->name, &j->spacecraft_otm_force_rows, v, 1);
     case JOB_K_SPACECRAFT_OTM_ACCEL: return set_path(c, k->name, &j->spacecraft_otm_accel, v, 1);
     case JOB_K_SPACECRAFT_OTM_ACCEL_ROWS: return set_path(c, k->name, &j->spacecraft_otm_accel_rows, v, 1);
+    case JOB_K_SPACECRAFT_CB_GEOMETRY: return set_path(c, k->name, &j->spacecraft_cb_geometry, v, 1);
     case JOB_K_SPACECRAFT_DAMPING:
         /* issue 17: one ratio, or a CSV freq_hz,zeta evaluated at f_s */
         if (is_number) {
@@ -1370,6 +1372,12 @@ static int job_check_multipoint(job_ctx *c)
                                 "a multi-point interface (interface_grids "
                                 "with several grids): one grid is statically "
                                 "determinate and its K_bb is 0");
+        if (L[JOB_K_SPACECRAFT_CB_GEOMETRY])
+            return key_fail(c, JOB_K_SPACECRAFT_CB_GEOMETRY, GMSS_E_ARG,
+                            "applies only to a multi-point interface "
+                            "(interface_grids with several grids): the "
+                            "resultant interface force needs the grids' "
+                            "positions");
         if (L[JOB_K_INTERFACE_RESULTANT_GRID])
             return key_fail(c, JOB_K_INTERFACE_RESULTANT_GRID, GMSS_E_ARG,
                             "applies only to a multi-point interface "
@@ -1483,7 +1491,8 @@ static int job_check(job_ctx *c)
         JOB_K_SPACECRAFT_CB_BSET, JOB_K_SPACECRAFT_OTM_DISP,
         JOB_K_SPACECRAFT_OTM_DISP_ROWS, JOB_K_SPACECRAFT_OTM_FORCE,
         JOB_K_SPACECRAFT_OTM_FORCE_ROWS, JOB_K_SPACECRAFT_CB_KEEP_MODES,
-        JOB_K_SPACECRAFT_OTM_ACCEL, JOB_K_SPACECRAFT_OTM_ACCEL_ROWS};
+        JOB_K_SPACECRAFT_OTM_ACCEL, JOB_K_SPACECRAFT_OTM_ACCEL_ROWS,
+        JOB_K_SPACECRAFT_CB_GEOMETRY};
     static const job_key not_cb[] = {
         JOB_K_SPACECRAFT_MODES, JOB_K_SPACECRAFT_SUBCASE, JOB_K_SPACECRAFT_K,
         JOB_K_SPACECRAFT_M, JOB_K_SPACECRAFT_LTM};
@@ -1932,7 +1941,7 @@ void job_free(gm_job *job)
         &job->spacecraft_cb_bset, &job->spacecraft_otm_disp,
         &job->spacecraft_otm_disp_rows, &job->spacecraft_otm_force,
         &job->spacecraft_otm_force_rows, &job->spacecraft_otm_accel,
-        &job->spacecraft_otm_accel_rows,
+        &job->spacecraft_otm_accel_rows, &job->spacecraft_cb_geometry,
         &job->m0_path, &job->lv_damping_table, &job->weights_table,
         &job->spacecraft_damping_table,
         &job->weights_sc_table,
@@ -2128,6 +2137,7 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_SPACECRAFT_OTM_FORCE_ROWS: return j->spacecraft_otm_force_rows;
     case JOB_K_SPACECRAFT_OTM_ACCEL: return j->spacecraft_otm_accel;
     case JOB_K_SPACECRAFT_OTM_ACCEL_ROWS: return j->spacecraft_otm_accel_rows;
+    case JOB_K_SPACECRAFT_CB_GEOMETRY: return j->spacecraft_cb_geometry;
     case JOB_K_SPACECRAFT_DAMPING:
         if (j->spacecraft_damping_table)
             return j->spacecraft_damping_table;

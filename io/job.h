@@ -209,7 +209,7 @@ typedef enum job_key {
     JOB_K_SPACECRAFT_OTM_DISP, JOB_K_SPACECRAFT_OTM_DISP_ROWS,
     JOB_K_SPACECRAFT_OTM_FORCE, JOB_K_SPACECRAFT_OTM_FORCE_ROWS,
     JOB_K_SPACECRAFT_CB_KEEP_MODES, JOB_K_SPACECRAFT_OTM_ACCEL,
-    JOB_K_SPACECRAFT_OTM_ACCEL_ROWS,
+    JOB_K_SPACECRAFT_OTM_ACCEL_ROWS, JOB_K_SPACECRAFT_CB_GEOMETRY,
     JOB_K_SPACECRAFT_DAMPING,
     JOB_K_GPWG_CHECK,
     /* issue 17 (histories) */
@@ -312,6 +312,8 @@ typedef struct gm_job {
     char *spacecraft_otm_disp, *spacecraft_otm_disp_rows;
     char *spacecraft_otm_force, *spacecraft_otm_force_rows;
     char *spacecraft_otm_accel, *spacecraft_otm_accel_rows; /* ATM + labels */
+    char *spacecraft_cb_geometry; /* grid geometry of a CB spacecraft (OP2 /
+                                     HDF5), session 13 */
     int spacecraft_cb_keep_modes; /* the N lowest CB modes kept, the rest
                                      in LTM_static / DTM_static; 0 = all */
     double spacecraft_damping; /* xi_s of every mode (CB, or a modes file
