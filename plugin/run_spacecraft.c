@@ -853,6 +853,40 @@ static int cb_bset_multipoint(run_state *st, gm_cb_model *cm, gm_err *e)
     return GMSS_OK;
 }
 
+/* Session 13: [inputs] spacecraft_cb_geometry, the grid geometry of a CB
+ * spacecraft with a multi-point b-set (any file gm_read_any reads with
+ * grids: OP2 GEOM1 / BGPDT, MSC HDF5 GRID), for the resultant interface
+ * force about interface_resultant_grid (the OTMs carry no positions).
+ * Only the grids are kept (shapes and element results are not read). */
+static int cb_geometry(run_state *st, gm_err *e)
+{
+    const char *path = st->c->spacecraft_cb_geometry;
+    gm_read_opts o;
+    gm_read_opts_default(&o);
+    o.want_shapes = 0;
+    o.want_elements = 0;
+    o.log = *st->log;
+    gm_file g;
+    int s = gm_read_any(path, &o, &g, e);
+    if (s)
+        return gm_err_prefix(e, "spacecraft_cb_geometry: ");
+    if (g.ngrid < 1) {
+        gm_file_free(&g);
+        return gm_err_set(e, GMSS_E_FORMAT, "spacecraft_cb_geometry: %s "
+                          "holds no grid geometry (GEOM1 / BGPDT, HDF5 "
+                          "GRID)", path);
+    }
+    free(st->scf.grid);
+    st->scf.grid = g.grid;
+    st->scf.ngrid = g.ngrid;
+    g.grid = NULL;
+    g.ngrid = 0;
+    gm_file_free(&g);
+    gm_logf(st->log, GMSS_LOG_INFO, "Craig-Bampton spacecraft: grid "
+            "geometry of %d grids from %s", st->scf.ngrid, path);
+    return GMSS_OK;
+}
+
 static int spacecraft_cb(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -919,6 +953,8 @@ static int spacecraft_cb(run_state *st, gm_err *e)
     }
     st->scf = cm.modes;
     gm_file_init(&cm.modes);
+    if (c->spacecraft_cb_geometry && (s = cb_geometry(st, e)))
+        goto done;
     gm_modeset *m = &st->scf.set[0];
     st->scm = m;
     st->S = S;
