@@ -2021,6 +2021,26 @@ static double cb_rel(const double *a, const double *b, int n, int *nan_)
     return big > 0 ? d / big : (d > 0 ? INFINITY : 0);
 }
 
+/* The interface_force rows of a verify CSV: bound and exact peak, in file
+ * order; the count or -1. */
+static int cb_iface_rows(const char *path, double *bd, double *pk, int cap)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    char line[1024], *fl[20];
+    int n = 0;
+    while (fgets(line, sizeof line, f) && n < cap) {
+        if (csv_fields(line, fl, 20) < 14 ||
+            strcmp(fl[7], "interface_force") != 0)
+            continue;
+        bd[n] = strtod(fl[12], NULL);
+        pk[n++] = strtod(fl[13], NULL);
+    }
+    fclose(f);
+    return n;
+}
+
 static void check_job_cb(const char *exe, const char *dir, const iset *is,
                          const frame *sc, const gm_cantilever *cs,
                          int with_errors)
@@ -2146,7 +2166,8 @@ static void check_job_cb(const char *exe, const char *dir, const iset *is,
              "spacecraft_otm_disp = cb_mug1.op4\n"
              "spacecraft_otm_disp_rows = cb_mug1.csv\n"
              "spacecraft_otm_force = cb_mef1.op4\n"
-             "spacecraft_otm_force_rows = cb_mef1.csv\n", ni);
+             "spacecraft_otm_force_rows = cb_mef1.csv\n"
+             "spacecraft_cb_geometry = sc.h5\n", ni);
     rc = rc ||
          text_variant(dir, "job_c.ini", "cb_t1.ini", "spacecraft_modes = "
                       "sc.h5\n", "") ||
@@ -2209,6 +2230,22 @@ static void check_job_cb(const char *exe, const char *dir, const iset *is,
           "job CB: %d member bounds (CROD AF, TRQ from MEF1) within %.2e "
           "(<= %.0e), exact peaks within %.2e (<= %.0e) of job C's (%d "
           "rows)", mb, rb, MP_CB_RTOL, rp, MP_TRAN_RTOL, ma);
+    /* the resultant interface force about G1 (spacecraft_cb_geometry =
+       sc.h5: the grids' positions) */
+    double fb1[64], fp1[64], fb2[64], fp2[64];
+    snprintf(path, sizeof path, "%s/job_c_base_verify.csv", dir);
+    int nf1 = cb_iface_rows(path, fb1, fp1, 64);
+    snprintf(path, sizeof path, "%s/job_cb_base_verify.csv", dir);
+    int nf2 = cb_iface_rows(path, fb2, fp2, 64);
+    int n5 = 0, n6 = 0;
+    double rf = nf1 == nf2 && nf1 > 0 ? cb_rel(fb2, fb1, nf1, &n5) : INFINITY;
+    double rfp = nf1 == nf2 && nf1 > 0 ? cb_rel(fp2, fp1, nf1, &n6) : INFINITY;
+    CHECK(nf1 > 0 && nf1 == nf2 && n5 == 0 && n6 == 0 && rf <= MP_CB_RTOL &&
+              rfp <= MP_TRAN_RTOL,
+          "job CB: %d resultant interface force bounds within %.2e (<= "
+          "%.0e), exact peaks within %.2e (<= %.0e) of job C's (%d rows; "
+          "grid geometry from spacecraft_cb_geometry)", nf2, rf, MP_CB_RTOL,
+          rfp, MP_TRAN_RTOL, nf1);
     if (!with_errors)
         return;
     /* DMIG: the b-set from the labels (no row list) */
