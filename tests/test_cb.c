@@ -699,6 +699,13 @@ static void run_routes(const gm_sample *smp, const char *kpath,
         {"#spacecraft_cb_m = newsc_modes.csv\n",
          "spacecraft_cb_m: spacecraft_cb_k and spacecraft_cb_m go together",
          GMSS_E_ARG},
+        /* session 13: the CB geometry key is for several grids only */
+        {"@spacecraft_cb_geometry = newsc_modes.pch\n",
+         "spacecraft_cb_geometry: applies only to a multi-point interface",
+         GMSS_E_ARG},
+        {"#spacecraft_cb_geometry = newsc_modes.pch\n",
+         "spacecraft_cb_geometry: applies only to a Craig-Bampton",
+         GMSS_E_ARG},
     };
     for (size_t t = 0; t < sizeof jb / sizeof jb[0]; t++) {
         const char *x = jb[t].extra;
