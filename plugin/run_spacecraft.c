@@ -663,7 +663,9 @@ static int spacecraft_gpwg(run_state *st, const gm_modeset *m, gm_err *e)
  * m_si and M_ii come from them, the shapes and modal element forces from
  * the OTMs (in st->scf as a modes file would give them), phi_R at the
  * output points from the displacement OTM's b-set columns.  The b-set must
- * be the interface grid's T1..R3 and statically determinate. */
+ * be the interface grid's T1..R3 and statically determinate; with several
+ * grids (session 13) the n_i interface DOFs, K_bb the boundary stiffness
+ * (cb_bset_multipoint). */
 /* RUN_CB_KBB_RATIO: run_priv.h (the stages' CB spacecraft from arrays
    checks the same) */
 
