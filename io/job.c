@@ -92,6 +92,8 @@ static const char *const names_route[] = {"forcing", "pencil", "approx1",
 static const char *const names_v0[] = {"srs", "rigid", "interface", NULL};
 static const char *const names_gpwg[] = {"warn", "error", "off", NULL};
 static const char *const names_iface_acc[] = {"j41", "peak", "max", NULL};
+static const char *const names_elem_forces[] = {"auto", "memory", "stream",
+                                                NULL};
 static const char *const names_tuning[] = {"none", "local", "global", NULL};
 static const char *const names_form[] = {"paper", "exact", "srs-coupled",
                                          NULL};
@@ -188,6 +190,7 @@ static const keydef keys[] = {
     {JOB_K_HDF5, SEC_OUTPUTS, "hdf5", T_BOOL, 0, 0, 0, NULL},
     {JOB_K_HTML, SEC_OUTPUTS, "html", T_BOOL, 0, 0, 0, NULL},
     {JOB_K_FORCE, SEC_OUTPUTS, "force", T_BOOL, 0, 0, 0, NULL},
+    {JOB_K_ELEMENT_FORCES, SEC_OUTPUTS, "element_forces", T_ENUM, 0, 0, 0, names_elem_forces},
 };
 #define NKEYS (sizeof keys / sizeof keys[0])
 
@@ -846,6 +849,9 @@ static int store_key(job_ctx *c, const keydef *k, const char *v)
     case JOB_K_HDF5: j->hdf5 = bv; break;
     case JOB_K_HTML: j->html = bv; break;
     case JOB_K_FORCE: j->force = bv; break;
+    case JOB_K_ELEMENT_FORCES:
+        j->element_forces = (job_elem_forces)ev;
+        break;
     case JOB_K_COUNT: break;
     }
     return GMSS_OK;
@@ -2220,6 +2226,7 @@ static const char *value_text(const gm_job *j, job_key k, char *b, size_t cap)
     case JOB_K_HDF5: return j->hdf5 ? "yes" : "no";
     case JOB_K_HTML: return j->html ? "yes" : "no";
     case JOB_K_FORCE: return j->force ? "yes" : "no";
+    case JOB_K_ELEMENT_FORCES: return names_elem_forces[j->element_forces];
     case JOB_K_COUNT: break;
     }
     return NULL;

@@ -25,7 +25,8 @@
  *               local_tolerance, combine_lv, combine_sc, weights,
  *               weights_sc, truncation, interface_acc, base_floor,
  *               threads
- *   [outputs]   dir, basename, op2, punch, hdf5, html, force
+ *   [outputs]   dir, basename, op2, punch, hdf5, html, force,
+ *               element_forces
  *
  * Checking is complete at load time: unknown sections and keys, repeated
  * keys, wrong types, out-of-range values, contradictory options, missing
@@ -131,6 +132,19 @@ typedef enum job_iface_acc {
     JOB_IFACE_ACC_MAX      /* the larger of the two */
 } job_iface_acc;
 
+/* [outputs] element_forces (issue 20): how gmss run holds the spacecraft's
+ * modal element forces of an OP2 (doc/job-file.md). */
+typedef enum job_elem_forces {
+    JOB_ELEM_AUTO = 0, /* default: held up to JOB_ELEM_STREAM_AUTO values */
+    JOB_ELEM_MEMORY,   /* held (floats as a 32-bit OP2 stores them) */
+    JOB_ELEM_STREAM    /* left in the OP2, read a row block at a time */
+} job_elem_forces;
+
+/* auto streams a spacecraft OP2 whose modal element forces exceed this many
+ * values (5e7: 191 MiB as floats, ~ the rest of a large run's peak; below
+ * it the held route's speed, above it the memory of one row block) */
+#define JOB_ELEM_STREAM_AUTO 50000000.0
+
 typedef enum job_tuning {
     JOB_TUNING_NONE = 0,   /* default */
     JOB_TUNING_LOCAL,
@@ -224,7 +238,7 @@ typedef enum job_key {
     JOB_K_INTERFACE_ACC, JOB_K_BASE_FLOOR, JOB_K_MASSIVE_FLOOR, JOB_K_RESPONSE_FLOOR,
     JOB_K_THREADS,
     JOB_K_DIR, JOB_K_BASENAME, JOB_K_OP2, JOB_K_PUNCH, JOB_K_HDF5,
-    JOB_K_HTML, JOB_K_FORCE,
+    JOB_K_HTML, JOB_K_FORCE, JOB_K_ELEMENT_FORCES,
     JOB_K_COUNT
 } job_key;
 
@@ -373,6 +387,7 @@ typedef struct gm_job {
     char *out_dir;
     char *basename;
     int op2, punch, hdf5, html, force;
+    job_elem_forces element_forces; /* [outputs] element_forces (issue 20) */
 
     int line[JOB_K_COUNT];
     /* notices of the folder tidying job_load did (io/outfile.h
