@@ -98,6 +98,7 @@ static void state_free(run_state *st)
     free(st->ws_f);
     free(st->ws_W);
     recover_free(&st->rec);
+    run_elem_close(st); /* issue 20 */
     gm_file_free(&st->scf);
     gm_results_free(&st->res);
     bound_diag_free(&st->diag);

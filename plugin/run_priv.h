@@ -28,6 +28,7 @@
 #include "bound.h"
 #include "cgw.h"
 #include "csv.h"
+#include "elemsrc.h"
 #include "csv_write.h"
 #include "detect.h"
 #include "h5run_write.h"
@@ -132,6 +133,13 @@ typedef struct run_state {
     /* new spacecraft */
     gm_file scf;
     gm_modeset *scm;   /* into scf */
+    /* issue 20: [outputs] element_forces = stream: scm's element forces
+       left in the OP2, read through elem_src (elem_streamed 1; closed by
+       run_elem_close) */
+    int elem_streamed;
+    int elem_hold; /* set: never stream (the stage ABI's getters) */
+    gm_elemsrc_op2 elem_op2;
+    gm_elem_source elem_src;
     int S;
     double *omega_s, *xi_s, *m_si; /* m_si S x n6 */
     double M_ii[RUN_MAX_NI2];
@@ -362,6 +370,12 @@ int run_stage_srs(run_state *st, gm_err *e);
 
 /* ---- run_spacecraft.c ---- */
 int run_load_spacecraft(run_state *st, gm_err *e);
+/* issue 20: rows r0 .. r0 + n - 1 of the spacecraft's element block b for
+ * every mode, dst[s * n + k] = gm_elemres_at's value (held or streamed,
+ * the same double); and the stream's close (run.c's state free). */
+int run_elem_rows(const run_state *st, int32_t b, size_t r0, size_t n,
+                  double *dst, gm_err *e);
+void run_elem_close(run_state *st);
 
 /* ---- run_spacecraft.c: a Craig-Bampton spacecraft (also plugin/stages.c) */
 #define RUN_CB_KBB_RATIO 1e-3 /* b-set free-free frequency over the lowest

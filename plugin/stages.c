@@ -958,6 +958,7 @@ GMSS_API gmss_status gmss_spacecraft_from_job(gmss_session *s,
        is checked against its output system */
     if (!r)
         r = run_load_composite(st, &e);
+    st->elem_hold = 1; /* issue 20: its getters read held element forces */
     if (!r)
         r = run_load_spacecraft(st, &e);
     /* the LV side is not the spacecraft's */
