@@ -1157,6 +1157,104 @@ static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e);
 static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
                            gm_err *e);
 
+/* issue 20: [outputs] element_forces.  Whether the spacecraft OP2's modal
+ * element forces are left in the file (gm_read_opts.elem_index) or held as
+ * floats (elem_float): stream, or auto on a file of more than
+ * JOB_ELEM_STREAM_AUTO 4-byte words (an upper bound of its values). */
+static int elem_want_stream(const run_state *st)
+{
+    const gm_job *c = st->c;
+    if (st->elem_hold || c->element_forces == JOB_ELEM_MEMORY)
+        return 0;
+    if (c->element_forces == JOB_ELEM_STREAM)
+        return 1;
+    struct stat sb;
+    return stat(c->spacecraft_modes, &sb) == 0 &&
+           (double)sb.st_size / 4 > JOB_ELEM_STREAM_AUTO;
+}
+
+/* After an elem_index read: open the source over m's indexed blocks (none:
+ * the file's forces are held, e.g. not a 32-bit OP2). */
+static int elem_open_stream(run_state *st, gm_modeset *m, gm_err *e)
+{
+    const gm_job *c = st->c;
+    double nval = 0, nheld = 0;
+    int nidx = 0;
+    for (int32_t b = 0; b < m->nelemres; b++) {
+        const gm_elemres *r = &m->elemres[b];
+        double v = (double)r->nitem * r->ncomp * r->nmode;
+        if (!r->value && !r->value32 && r->ext) {
+            nidx++;
+            nval += v;
+        } else {
+            nheld += v;
+        }
+    }
+    if (nidx == 0) {
+        if (c->element_forces == JOB_ELEM_STREAM && m->nelemres > 0)
+            gm_logf(st->log, GMSS_LOG_NOTICE, "[outputs] element_forces = "
+                    "stream: %s's element forces are held (%.6g values): "
+                    "only a 32-bit OP2's modal results without a GRID word "
+                    "are streamed", c->spacecraft_modes, nheld);
+        return GMSS_OK;
+    }
+    int s = gm_elemsrc_op2_open(c->spacecraft_modes, m, &st->elem_op2,
+                                &st->elem_src, e);
+    if (s)
+        return gm_err_prefix(e, "spacecraft modes: element_forces = "
+                             "stream: ");
+    st->elem_streamed = 1;
+    gm_logf(st->log, GMSS_LOG_INFO, "spacecraft modes: element forces of %d "
+            "of %d blocks (%.6g values, %.1f MiB as floats) left in %s, read "
+            "a row block at a time ([outputs] element_forces = %s); %.6g "
+            "values held", nidx, (int)m->nelemres, nval,
+            nval * 4 / 1048576.0, c->spacecraft_modes,
+            c->element_forces == JOB_ELEM_STREAM ? "stream" : "auto", nheld);
+    return GMSS_OK;
+}
+
+int run_elem_rows(const run_state *st, int32_t b, size_t r0, size_t n,
+                  double *dst, gm_err *e)
+{
+    const gm_modeset *m = st->scm;
+    const gm_elemres *r = &m->elemres[b];
+    size_t nrow = (size_t)r->nitem * (size_t)r->ncomp, S = (size_t)st->S;
+    if (r0 + n > nrow || (size_t)r->nmode < S)
+        return gm_err_set(e, GMSS_E_ARG, "element results %s %s: rows "
+                          "%zu..%zu of %zu, %d modes of %zu", r->table,
+                          r->etype, r0, r0 + n - 1, nrow, (int)r->nmode, S);
+    if (r->value || r->value32) {
+        for (size_t q = 0; q < S; q++)
+            for (size_t k = 0; k < n; k++)
+                dst[q * n + k] = gm_elemres_at(r, q * nrow + r0 + k);
+        return GMSS_OK;
+    }
+    if (!st->elem_streamed || !st->elem_src.rows || (size_t)r->nmode != S)
+        return gm_err_set(e, GMSS_E_ARG, "element results %s %s: no values "
+                          "and no source of %zu modes", r->table, r->etype,
+                          S);
+    float *f = gm_calloc_array(S * n, sizeof *f);
+    if (!f)
+        return gm_err_set(e, GMSS_E_NOMEM, "element results %s %s: out of "
+                          "memory for %zu rows", r->table, r->etype, n);
+    int s = st->elem_src.rows(st->elem_src.ctx, b, r0, n, f, e);
+    for (size_t q = 0; !s && q < S; q++) /* as gm_elemres_at */
+        for (size_t k = 0; k < n; k++) {
+            double v = (double)f[q * n + k];
+            dst[q * n + k] = r->scale32 ? v * r->scale32[q] : v;
+        }
+    free(f);
+    return s;
+}
+
+void run_elem_close(run_state *st)
+{
+    if (st->elem_streamed)
+        gm_elemsrc_op2_close(&st->elem_op2);
+    st->elem_streamed = 0;
+    st->elem_src.rows = NULL;
+}
+
 int run_load_spacecraft(run_state *st, gm_err *e)
 {
     const gm_job *c = st->c;
@@ -1170,6 +1268,7 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     o.want_matrices = c->spacecraft_table == NULL;
     o.subcase = c->spacecraft_subcase;
     o.elem_float = 1; /* a 32-bit OP2's forces as floats: no double copy */
+    o.elem_index = elem_want_stream(st); /* issue 20: or left in the file */
     o.log = *st->log;
     o.threads = st->threads;
     int s = gm_read_any(c->spacecraft_modes, &o, &st->scf, e);
@@ -1194,6 +1293,8 @@ int run_load_spacecraft(run_state *st, gm_err *e)
     for (int32_t b = 0; b < m->nelemres; b++)
         gm_elemres_narrow(&m->elemres[b]);
     st->scm = m;
+    if (o.elem_index && (s = elem_open_stream(st, m, e)))
+        return s;
     int S = m->nmode;
     st->S = S;
     st->omega_s = gm_calloc_array((size_t)S, sizeof(double));
