@@ -840,6 +840,16 @@ int run_stage_bound(run_state *st, gm_err *e)
        idealisation of v0 and the spectra start from rest); the static
        part is added after bound_run (bound_static_part) */
     double *dQdd = NULL;
+    if (st->start == GM_START_STATIC && st->elem_streamed) /* issue 20 */
+        return gm_err_set(e, GMSS_E_UNSUPPORTED, "bounds (event %s): the "
+                          "event starts from a quasi-static state: its "
+                          "static member loads need the spacecraft's "
+                          "element forces held, and they are streamed from "
+                          "%s ([outputs] element_forces = %s): set "
+                          "element_forces = memory", st->ev->name,
+                          c->spacecraft_modes,
+                          c->element_forces == JOB_ELEM_STREAM ? "stream"
+                                                               : "auto");
     if (st->start == GM_START_STATIC) {
         size_t L = (size_t)st->rec.L, n = L * (size_t)st->nt;
         if (!(dQdd = gm_calloc_array(n, sizeof(double))))
@@ -857,6 +867,7 @@ int run_stage_bound(run_state *st, gm_err *e)
     sc.m_si = st->m_si_i;
     sc.M_ii = st->M_ii_i;
     sc.modes = st->scm;
+    sc.elem_src = st->elem_streamed ? &st->elem_src : NULL; /* issue 20 */
     sc.phi_R_pt = st->phi_R_i;
     sc.ltm_static = (const double *const *)st->ltm_i;
     sc.dtm_static = st->dtm_i;
