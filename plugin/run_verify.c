@@ -10,6 +10,9 @@ const char *const run_vk_name[VK_N] = {"q_s", "members", "displacements",
 #define VERIFY_NEGLIGIBLE 1e-9
 /* Largest output map p x (L + S) doubles the run builds (two of them). */
 #define VERIFY_MAX_MAP 50000000.0
+/* rows of modal element forces read at a time for the output maps (held
+ * or streamed, issue 20): 2048 x 300 modes = 4.7 MiB of doubles */
+#define VERIFY_ROW_BLOCK 2048
 
 /* ---- verification: Chen-Garba-Wada reduced transient (method §9) -------- */
 
@@ -196,18 +199,39 @@ int run_verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
                           "the %zu x %zu output maps", p, N);
     }
     size_t r = 0, ni = (size_t)st->ni;
+    /* the modal forces a row block at a time, held or streamed (issue 20:
+       run_elem_rows, the same doubles) */
+    double *F = nm > 0 ? gm_calloc_array(S * VERIFY_ROW_BLOCK, sizeof *F)
+                       : NULL;
+    if (nm > 0 && !F) {
+        free(*Cx);
+        free(*Ca);
+        *Cx = *Ca = NULL;
+        return gm_err_set(e, GMSS_E_NOMEM, "verification: out of memory");
+    }
     for (int32_t b = 0; b < nblk; b++) {
         const gm_elemres *er = &m->elemres[b];
         size_t nrow = (size_t)er->nitem * (size_t)er->ncomp;
         const double *ltm =
             st->c->truncation && st->ltm_i ? st->ltm_i[b] : NULL;
-        for (int64_t i = 0; i < er->nitem; i++)
-            for (int32_t c = 0; c < er->ncomp; c++) {
+        for (size_t row0 = 0; row0 < nrow; row0 += VERIFY_ROW_BLOCK) {
+            size_t nb = nrow - row0 < VERIFY_ROW_BLOCK ? nrow - row0
+                                                       : VERIFY_ROW_BLOCK;
+            int s0 = run_elem_rows(st, b, row0, nb, F, e);
+            if (s0) {
+                free(F);
+                free(*Cx);
+                free(*Ca);
+                *Cx = *Ca = NULL;
+                return gm_err_prefix(e, "verification output map: ");
+            }
+            for (size_t row = row0; row < row0 + nb; row++) {
+                int32_t c = (int32_t)(row % (size_t)er->ncomp);
                 if (bound_comp_nonlinear(er->comp[c]) != 0)
                     continue;
-                size_t row = (size_t)i * (size_t)er->ncomp + (size_t)c;
+                const double *Fr = F + (row - row0);
                 for (size_t q = 0; q < S; q++) /* modal member force */
-                    (*Cx)[r + p * (L + q)] = gm_elemres_at(er, q * nrow + row);
+                    (*Cx)[r + p * (L + q)] = Fr[q * nb];
                 /* with LTM_static the quasi-static part of the truncated
                    modes (mode acceleration): q_s'' + omega_s^2 q_s =
                    -m_si R_i'' gives -(LTM_static - sum_s C phi_s m_si /
@@ -216,15 +240,16 @@ int run_verify_maps(const run_state *st, size_t *p_out, size_t *nmem,
                 for (size_t a = 0; ltm && a < ni; a++) {
                     double rl = ltm[row + nrow * a];
                     for (size_t q = 0; q < S; q++)
-                        rl -= gm_elemres_at(er, q * nrow + row) *
-                              st->m_si_i[q + S * a] /
+                        rl -= Fr[q * nb] * st->m_si_i[q + S * a] /
                               (st->omega_s[q] * st->omega_s[q]);
                     for (size_t l = 0; l < L; l++)
                         (*Ca)[r + p * l] -= rl * st->Psi_i[a + ni * l];
                 }
                 r++;
             }
+        }
     }
+    free(F);
     int absacc = st->c->truncation && st->phi_R_pt;
     const double *dtm = st->c->truncation ? st->dtm_i : NULL;
     for (size_t k = 0; k < ng; k++) {
