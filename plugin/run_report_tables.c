@@ -436,8 +436,19 @@ int run_report_top_responses(gm_report *r, run_state *st, gm_err *e)
         for (int i = 0; i < rr[k].n && !s; i++) {
             rtop *t = &rr[k].top[i];
             const gm_bound_case_diag *cd = &d->cd[t->ccase];
-            for (int q = 0; q < st->S; q++)
-                term[q] = fabs(rtop_T(st, k, t, q)) * cd->Q_s[q];
+            if ((k == RT_FORCE || k == RT_STRESS) &&
+                !m->elemres[t->blk].value && !m->elemres[t->blk].value32) {
+                /* issue 20: a streamed block's row, every mode at once */
+                size_t nc = (size_t)m->elemres[t->blk].ncomp;
+                s = run_elem_rows(st, t->blk, (size_t)t->row * nc +
+                                  (size_t)t->comp, 1, term, e);
+                for (int q = 0; q < st->S && !s; q++)
+                    term[q] = fabs(term[q]) * cd->Q_s[q];
+                if (s)
+                    break;
+            } else
+                for (int q = 0; q < st->S; q++)
+                    term[q] = fabs(rtop_T(st, k, t, q)) * cd->Q_s[q];
             gm_bound_comb rule = cd->cs.sc_rule;
             const double *R = NULL;
             if (rule == GM_COMB_CQC || rule == GM_COMB_DSC) {
