@@ -120,6 +120,57 @@ static int scale_rigid(const char *dir, const char *name, double f)
     return fclose(out);
 }
 
+/* Copy dir/sample.ini into dir/NAME.ini with the spacecraft modes from
+ * newsc_modes.op2 (the demo writes it beside the punch: the same modes and
+ * CBAR forces, 32-bit floats), basename NAME and [outputs] element_forces
+ * = MODE (issue 20). */
+static int job_elem_forces(const char *dir, const char *name,
+                           const char *mode, char *path, size_t cap)
+{
+    char src[600], line[512];
+    snprintf(src, sizeof src, "%s/sample.ini", dir);
+    snprintf(path, cap, "%s/%s.ini", dir, name);
+    FILE *in = fopen(src, "r"), *out = fopen(path, "w");
+    if (!in || !out) {
+        if (in)
+            fclose(in);
+        if (out)
+            fclose(out);
+        return -1;
+    }
+    while (fgets(line, sizeof line, in)) {
+        if (!strncmp(line, "spacecraft_modes", 16))
+            fputs("spacecraft_modes = newsc_modes.op2\n", out);
+        else if (!strncmp(line, "basename", 8))
+            fprintf(out, "basename = %s\nelement_forces = %s\n", name, mode);
+        else
+            fputs(line, out);
+    }
+    fclose(in);
+    return fclose(out);
+}
+
+/* Whether files a and b hold the same bytes (both non-empty). */
+static int same_bytes(const char *a, const char *b)
+{
+    FILE *f = fopen(a, "rb"), *g = fopen(b, "rb");
+    int same = f && g;
+    long n = 0;
+    while (same) {
+        int x = fgetc(f), y = fgetc(g);
+        if (x != y)
+            same = 0;
+        if (x == EOF || y == EOF)
+            break;
+        n++;
+    }
+    if (f)
+        fclose(f);
+    if (g)
+        fclose(g);
+    return same && n > 0;
+}
+
 static int file_has(const char *path, const char *needle)
 {
     FILE *f = fopen(path, "r");
@@ -193,6 +244,40 @@ int main(void)
               file_has(path, "mass ratio ||M_ii||/||M_RR|| = 0.197 above"),
           "400x: the report says the ratio is above the limit, and lists "
           "the warning");
+
+
+    /* 4. issue 20: [outputs] element_forces = stream leaves the spacecraft
+     * OP2's CBAR forces in the file (io/elemsrc.c) and reads them a row
+     * block at a time in the member bound, the response floor's output
+     * maps and the report's dominant-mode column; the held route
+     * (element_forces = memory, floats as the file holds them) is an
+     * independent reader path (io/op2.c's value32): every output the same
+     * bytes */
+    static const char *const outs[] = {".op2", ".pch",
+                                       "_top_member_loads.csv"};
+    char jm[700], js[700], pa[800], pb[800];
+    CHECK(job_elem_forces(dir, "ef_mem", "memory", jm, sizeof jm) == 0 &&
+              job_elem_forces(dir, "ef_str", "stream", js, sizeof js) == 0,
+          "stream: jobs written");
+    snprintf(args, sizeof args, "run '%s' --verbose", jm);
+    rc = run(args);
+    CHECK(rc == 0 && !strstr(err_, "read a row block at a time"),
+          "stream: element_forces = memory runs, forces held (rc %d: "
+          "%.300s)", rc, err_);
+    snprintf(args, sizeof args, "run '%s' --verbose", js);
+    rc = run(args);
+    CHECK(rc == 0 && strstr(err_, "element forces of 1 of 1 blocks (4800 "
+                                  "values, 0.0 MiB as floats) left in"),
+          "stream: element_forces = stream runs, CBAR forces left in the "
+          "OP2 (rc %d: %.400s)", rc, err_);
+    CHECK(strstr(err_, "the response floor") && strstr(err_, "raised"),
+          "stream: the response floor ran on the streamed forces");
+    for (size_t k = 0; k < sizeof outs / sizeof outs[0]; k++) {
+        snprintf(pa, sizeof pa, "%s/ef_mem%s", dir, outs[k]);
+        snprintf(pb, sizeof pb, "%s/ef_str%s", dir, outs[k]);
+        CHECK(same_bytes(pa, pb), "stream: ef_str%s = ef_mem%s byte for "
+              "byte", outs[k], outs[k]);
+    }
 
     snprintf(args, sizeof args, "rm -rf '%s' '%s'", dir, hdir);
     CHECK(system(args) == 0, "scratch removed");
