@@ -376,6 +376,10 @@ int run_load_spacecraft(run_state *st, gm_err *e);
 int run_elem_rows(const run_state *st, int32_t b, size_t r0, size_t n,
                   double *dst, gm_err *e);
 void run_elem_close(run_state *st);
+/* issue 20: read every streamed block into held floats (value32, the
+ * floats the source gives) and close the stream: element_forces = auto
+ * when a consumer needs the forces held (a quasi-static start). */
+int run_elem_hold(run_state *st, gm_err *e);
 
 /* ---- run_spacecraft.c: a Craig-Bampton spacecraft (also plugin/stages.c) */
 #define RUN_CB_KBB_RATIO 1e-3 /* b-set free-free frequency over the lowest

@@ -1157,6 +1157,10 @@ static int spacecraft_multipoint(run_state *st, gm_modeset *m, gm_err *e);
 static int spacecraft_mass(run_state *st, gm_modeset *m, const gm_meff *mf,
                            gm_err *e);
 
+/* rows of a streamed block read at a time by run_elem_hold (2048 x 300
+ * modes: 2.4 MiB of floats) */
+#define RUN_ELEM_BLOCK 2048
+
 /* issue 20: [outputs] element_forces.  Whether the spacecraft OP2's modal
  * element forces are left in the file (gm_read_opts.elem_index) or held as
  * floats (elem_float): stream, or auto on a file of more than
@@ -1245,6 +1249,45 @@ int run_elem_rows(const run_state *st, int32_t b, size_t r0, size_t n,
         }
     free(f);
     return s;
+}
+
+int run_elem_hold(run_state *st, gm_err *e)
+{
+    gm_modeset *m = st->scm;
+    if (!st->elem_streamed || !m)
+        return GMSS_OK;
+    size_t S = (size_t)st->S;
+    for (int32_t b = 0; b < m->nelemres; b++) {
+        gm_elemres *r = &m->elemres[b];
+        if (r->value || r->value32)
+            continue;
+        size_t nrow = (size_t)r->nitem * (size_t)r->ncomp;
+        if ((size_t)r->nmode != S)
+            return gm_err_set(e, GMSS_E_ARG, "element results %s %s: %d "
+                              "modes, the spacecraft %zu", r->table,
+                              r->etype, (int)r->nmode, S);
+        float *v = gm_calloc_array(S * (nrow ? nrow : 1), sizeof *v);
+        float *f = gm_calloc_array(S * RUN_ELEM_BLOCK, sizeof *f);
+        int s = v && f ? GMSS_OK
+                       : gm_err_set(e, GMSS_E_NOMEM, "element results %s "
+                                    "%s: out of memory for %zu x %zu "
+                                    "floats", r->table, r->etype, S, nrow);
+        for (size_t r0 = 0; !s && r0 < nrow; r0 += RUN_ELEM_BLOCK) {
+            size_t n = nrow - r0 < RUN_ELEM_BLOCK ? nrow - r0
+                                                  : RUN_ELEM_BLOCK;
+            s = st->elem_src.rows(st->elem_src.ctx, b, r0, n, f, e);
+            for (size_t q = 0; !s && q < S; q++)
+                memcpy(v + q * nrow + r0, f + q * n, n * sizeof *v);
+        }
+        free(f);
+        if (s) {
+            free(v);
+            return s;
+        }
+        r->value32 = v; /* scale32 (the unit-modal-mass factors) stays */
+    }
+    run_elem_close(st);
+    return GMSS_OK;
 }
 
 void run_elem_close(run_state *st)
