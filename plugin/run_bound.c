@@ -840,7 +840,18 @@ int run_stage_bound(run_state *st, gm_err *e)
        idealisation of v0 and the spectra start from rest); the static
        part is added after bound_run (bound_static_part) */
     double *dQdd = NULL;
-    if (st->start == GM_START_STATIC && st->elem_streamed) /* issue 20 */
+    if (st->start == GM_START_STATIC && st->elem_streamed &&
+        c->element_forces == JOB_ELEM_AUTO) { /* issue 20 */
+        gm_logf(st->log, GMSS_LOG_NOTICE, "bounds (event %s): the event "
+                "starts from a quasi-static state: its static member loads "
+                "need the spacecraft's element forces held; element_forces "
+                "= auto: %s's are read into memory now (floats)",
+                st->ev->name, c->spacecraft_modes);
+        int s0 = run_elem_hold(st, e);
+        if (s0)
+            return gm_err_prefix(e, "bounds (event %s): ", st->ev->name);
+    }
+    if (st->start == GM_START_STATIC && st->elem_streamed)
         return gm_err_set(e, GMSS_E_UNSUPPORTED, "bounds (event %s): the "
                           "event starts from a quasi-static state: its "
                           "static member loads need the spacecraft's "
