@@ -139,7 +139,10 @@ typedef struct run_state {
     int elem_streamed;
     int elem_hold; /* set: never stream (the stage ABI's getters) */
     gm_elemsrc_op2 elem_op2;
-    gm_elem_source elem_src;
+    gm_elem_source elem_src;     /* elem_op2_src behind a check that the
+                                    file did not change since it was read */
+    gm_elem_source elem_op2_src; /* io/elemsrc's own */
+    int64_t elem_size, elem_mtime_s, elem_mtime_ns;
     int S;
     double *omega_s, *xi_s, *m_si; /* m_si S x n6 */
     double M_ii[RUN_MAX_NI2];

@@ -1177,6 +1177,25 @@ static int elem_want_stream(const run_state *st)
            (double)sb.st_size / 4 > JOB_ELEM_STREAM_AUTO;
 }
 
+/* The run's source: io/elemsrc's rows, refused when the OP2 changed (size
+ * or modification time) since it was read and indexed -- a file rewritten
+ * in place during a run would otherwise give other numbers silently. */
+static int elem_rows_checked(void *ctx, int32_t b, size_t r0, size_t n,
+                             float *dst, gm_err *e)
+{
+    const run_state *st = ctx;
+    struct stat sb;
+    if (fstat(st->elem_op2.fd, &sb) != 0 ||
+        (int64_t)sb.st_size != st->elem_size ||
+        (int64_t)sb.st_mtim.tv_sec != st->elem_mtime_s ||
+        (int64_t)sb.st_mtim.tv_nsec != st->elem_mtime_ns)
+        return gm_err_set(e, GMSS_E_IO, "%s: element forces: the file "
+                          "changed since it was read (size or modification "
+                          "time): streamed forces would not be the ones "
+                          "checked; rerun", st->elem_op2.path);
+    return st->elem_op2_src.rows(st->elem_op2_src.ctx, b, r0, n, dst, e);
+}
+
 /* After an elem_index read: open the source over m's indexed blocks (none:
  * the file's forces are held, e.g. not a 32-bit OP2). */
 static int elem_open_stream(run_state *st, gm_modeset *m, gm_err *e)
@@ -1203,10 +1222,21 @@ static int elem_open_stream(run_state *st, gm_modeset *m, gm_err *e)
         return GMSS_OK;
     }
     int s = gm_elemsrc_op2_open(c->spacecraft_modes, m, &st->elem_op2,
-                                &st->elem_src, e);
+                                &st->elem_op2_src, e);
     if (s)
         return gm_err_prefix(e, "spacecraft modes: element_forces = "
                              "stream: ");
+    struct stat sb;
+    if (fstat(st->elem_op2.fd, &sb) != 0) {
+        gm_elemsrc_op2_close(&st->elem_op2);
+        return gm_err_set(e, GMSS_E_IO, "spacecraft modes: %s: fstat: %s",
+                          c->spacecraft_modes, strerror(errno));
+    }
+    st->elem_size = (int64_t)sb.st_size;
+    st->elem_mtime_s = (int64_t)sb.st_mtim.tv_sec;
+    st->elem_mtime_ns = (int64_t)sb.st_mtim.tv_nsec;
+    st->elem_src.rows = elem_rows_checked;
+    st->elem_src.ctx = st;
     st->elem_streamed = 1;
     gm_logf(st->log, GMSS_LOG_INFO, "spacecraft modes: element forces of %d "
             "of %d blocks (%.6g values, %.1f MiB as floats) left in %s, read "
