@@ -272,6 +272,16 @@ int main(void)
           "OP2 (rc %d: %.400s)", rc, err_);
     CHECK(strstr(err_, "the response floor") && strstr(err_, "raised"),
           "stream: the response floor ran on the streamed forces");
+    /* a value outside auto | memory | stream: the job is refused, the
+       key and its line named, before any work */
+    CHECK(job_elem_forces(dir, "ef_bad", "sometimes", jm, sizeof jm) == 0,
+          "stream: bad job written");
+    snprintf(args, sizeof args, "run '%s'", jm);
+    rc = run(args);
+    CHECK(rc != 0 && strstr(err_, "element_forces") &&
+              strstr(err_, "sometimes"),
+          "stream: element_forces = sometimes refused naming the key (rc "
+          "%d: %.300s)", rc, err_);
     for (size_t k = 0; k < sizeof outs / sizeof outs[0]; k++) {
         snprintf(pa, sizeof pa, "%s/ef_mem%s", dir, outs[k]);
         snprintf(pb, sizeof pb, "%s/ef_str%s", dir, outs[k]);
