@@ -439,8 +439,13 @@ static int paper_check(double R, double mu, double xi1, double xi2,
  * time (4 or 8 lanes instead of SSE2's 2).  The same operations in the
  * same order in every clone: ISO C mode compiles with -ffp-contract=off,
  * so no clone fuses a multiply-add, and every clone gives the same bits. */
+/* Not under ThreadSanitizer: the clones' ifunc resolver runs while the
+ * loader relocates, before TSan's runtime is up, and the instrumented
+ * resolver crashes there (a TSan test_op2, which links core/pair.c for
+ * the streamed-bound tests, died with SIGSEGV in
+ * paper_block_newton[resolver] before main, session 13). */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) &&      \
-    defined(__linux__)
+    defined(__linux__) && !defined(__SANITIZE_THREAD__)
 #define PAIR_CLONES                                                          \
     __attribute__((target_clones("avx512f", "avx2", "default")))
 #else

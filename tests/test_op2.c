@@ -1307,6 +1307,7 @@ static void test_index_read(void)
     tmp_path(path, sizeof path, "index_swap.op2");
     fixture_modes fm = basic();
     gm_err e;
+    gm_err_clear(&e); /* printed below after a success too */
     CHECK(fixture_op2_write(good, 1, 4, &fm, &e) == 0, "index: fixture");
     index_rows_match("index BE/32-bit fixture", good);
     long n = 0;
