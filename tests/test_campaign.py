@@ -27,6 +27,7 @@ set, same script, same working directory), and the test says which.
 import json
 import os
 import random
+import re
 import shutil
 import socket
 import subprocess
@@ -264,11 +265,37 @@ PartitionName=ci Nodes={host} Default=YES MaxTime=INFINITE State=UP
                 if k not in ("LD_PRELOAD", "ASAN_OPTIONS")}
 
     def sbatch_wait(self, script, *args):
-        p = subprocess.run(["sbatch", "--parsable", "--wait", *args, script],
-                           env=dict(self.env, **ONE_THREAD),
-                           capture_output=True, text=True,
-                           timeout=SLURM_RUN_S)
-        return p
+        """submit and wait for the job (every array task) to end; returns
+        0 when every task COMPLETED.  Polled here every 0.25 s rather than
+        with `sbatch --wait`, whose sleeps grow 2, 8, 32 s: the 6-task
+        array ended ~30 s before sbatch noticed (session 13, CI time)."""
+        env = dict(self.env, **ONE_THREAD)
+        p = subprocess.run(["sbatch", "--parsable", *args, script], env=env,
+                           capture_output=True, text=True, timeout=60)
+        if p.returncode:
+            return p
+        jid = p.stdout.strip().split(";")[0]
+        t0 = time.monotonic()
+        while True:
+            q = subprocess.run(["squeue", "-h", "-j", jid, "-o", "%T"],
+                               env=self.env, capture_output=True, text=True,
+                               timeout=30)
+            if q.returncode == 0 and not q.stdout.strip():
+                break
+            if time.monotonic() - t0 > SLURM_RUN_S:
+                return subprocess.CompletedProcess(
+                    p.args, 1, p.stdout, f"job {jid} not done after "
+                    f"{SLURM_RUN_S} s: {q.stdout}{q.stderr}")
+            time.sleep(0.25)
+        s = subprocess.run(["scontrol", "-o", "show", "job", jid],
+                           env=self.env, capture_output=True, text=True,
+                           timeout=30)
+        states = re.findall(r"JobState=(\S+)", s.stdout)
+        ok = s.returncode == 0 and states and all(
+            x == "COMPLETED" for x in states)
+        return subprocess.CompletedProcess(
+            p.args, 0 if ok else 1, p.stdout,
+            "" if ok else f"job {jid}: {s.stdout}{s.stderr}")
 
     def stop(self):
         for pf in reversed(self.pidfiles):
