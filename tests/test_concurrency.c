@@ -33,7 +33,11 @@
 #include "gmss.h"
 
 #define NTHREAD 6
+#if defined(__SANITIZE_THREAD__)
+#define ROUNDS 2 /* each thread still reads every file in two orders */
+#else
 #define ROUNDS 3
+#endif
 #define MAXFILES 48
 #define PEER_MAX_BYTES (8L << 20)
 
@@ -436,10 +440,18 @@ static char *run_summary(const char *job, gmss_status *rc)
     return copy;
 }
 
+/* whole runs per session thread: 2, 1 under ThreadSanitizer (each run
+ * is ~10x slower there; the three threads still overlap every stage of
+ * the three different jobs, which is what TSan watches; CI time) */
+#if defined(__SANITIZE_THREAD__)
+#define JOB_ROUNDS 1
+#else
+#define JOB_ROUNDS 2
+#endif
 static void *job_work(void *arg)
 {
     job_worker *w = arg;
-    for (int r = 0; r < 2; r++) {
+    for (int r = 0; r < JOB_ROUNDS; r++) {
         int j = (w->index + r) % NJOB;
         gmss_status rc;
         char *got = run_summary(job_path[j], &rc);
@@ -547,9 +559,9 @@ static void full_sessions(void)
             pthread_join(th[t], NULL);
     CHECK(started == NJOB, "%d session threads started", started);
     for (int t = 0; t < NJOB; t++)
-        CHECK(w[t].mismatches == 0, "session thread %d: 2 whole runs, "
+        CHECK(w[t].mismatches == 0, "session thread %d: %d whole runs, "
               "summaries identical to the serial runs (%d differ%s%s)", t,
-              w[t].mismatches, w[t].mismatches ? ": " : "", w[t].first_bad);
+              JOB_ROUNDS, w[t].mismatches, w[t].mismatches ? ": " : "", w[t].first_bad);
     for (int j = 0; j < NJOB; j++)
         free(job_serial[j]);
     char cmd[700];
