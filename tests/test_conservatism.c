@@ -350,6 +350,20 @@ static void problem(const char *variant, int want_items)
               "bound / exact peak %.4g (%s)", variant, kinds[q], k.n,
               k.below, k.min, k.worst);
     }
+    /* issue 16's named classes include the 6 interface force and moment
+       components (verify's exact coupled peaks of M_ii Psi Q'' + sum m_is
+       q_s'') */
+    {
+        kstat k;
+        int ncase = 0;
+        char c0[128];
+        int st = csv_kind(path, "interface_force", 0, &k, &ncase, c0,
+                          sizeof c0);
+        CHECK(st == 0 && k.n == 6 && k.below == 0 && k.min >= 1.0,
+              "%s: every interface force component bounded: %d items, %d "
+              "below 1, smallest bound / exact peak %.4g (%s)", variant,
+              k.n, k.below, k.min, k.worst);
+    }
     /* issue 16: q_s of every mode with >= 0.5 % of the spacecraft's mass in
        some direction (the massive-mode floor, doc/bounds.md; before it the
        sample's mode 50, 746 Hz, was at 0.075 and inertia's mode 31 at
