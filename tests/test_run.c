@@ -127,27 +127,14 @@ static int scale_rigid(const char *dir, const char *name, double f)
 static int job_elem_forces(const char *dir, const char *name,
                            const char *mode, char *path, size_t cap)
 {
-    char src[600], line[512];
+    char src[600], after[256];
     snprintf(src, sizeof src, "%s/sample.ini", dir);
     snprintf(path, cap, "%s/%s.ini", dir, name);
-    FILE *in = fopen(src, "r"), *out = fopen(path, "w");
-    if (!in || !out) {
-        if (in)
-            fclose(in);
-        if (out)
-            fclose(out);
-        return -1;
-    }
-    while (fgets(line, sizeof line, in)) {
-        if (!strncmp(line, "spacecraft_modes", 16))
-            fputs("spacecraft_modes = newsc_modes.op2\n", out);
-        else if (!strncmp(line, "basename", 8))
-            fprintf(out, "basename = %s\nelement_forces = %s\n", name, mode);
-        else
-            fputs(line, out);
-    }
-    fclose(in);
-    return fclose(out);
+    snprintf(after, sizeof after, "basename = %s\nelement_forces = %s\n",
+             name, mode);
+    static const char *const drop[] = {"spacecraft_modes", "basename"};
+    return check_rewrite_job(src, path, drop, 2, "spacecraft_modes",
+                             "spacecraft_modes = newsc_modes.op2\n", after);
 }
 
 /* Whether files a and b hold the same bytes (both non-empty). */
