@@ -42,6 +42,32 @@
  * physical model's 156 DOF, the LV + M0's 96 then the coupled modal
  * system's) and of the integrations; measured below 1e-8. */
 #define PHYSREF_TOL 1e-6
+/* The coupled LV + M0 / cantilevered-spacecraft system of core/transient.h
+ * for the sample s (spacecraft modes ws, xs; LV + M0 modes Om, xl, Psi;
+ * M0), starting as the variant's event does. */
+static void coupled_setup(gm_tr_coupled *cp, const gm_sample *s, size_t S,
+                          size_t L, const double *ws, const double *xs,
+                          const double *Om, const double *xl,
+                          const double *Psi, const double *M0, int variant)
+{
+    memset(cp, 0, sizeof *cp);
+    cp->S = S;
+    cp->L = L;
+    cp->ni = 6;
+    cp->omega_s = ws;
+    cp->xi_s = xs;
+    cp->m_si = s->sc_cant.m_di;
+    cp->ldmsi = S;
+    cp->M_ii = s->sc_cant.M_ii;
+    cp->Omega_l = Om;
+    cp->xi_l = xl;
+    cp->Psi = Psi;
+    cp->ldpsi = 6;
+    cp->M0 = M0;
+    cp->start = variant == GM_SAMPLE_CUTOFF ? GM_TR_START_STATIC
+                                            : GM_TR_START_REST;
+}
+
 /* Peaks below this fraction of the largest of their kind are not compared
  * (a relative error of a near-zero peak says nothing). */
 #define PHYSREF_NEGLIGIBLE 1e-6
@@ -121,22 +147,7 @@ static int core_problem(int variant, phys_cmp *pc)
         xs[q] = o.zeta;
     }
     gm_tr_coupled cp;
-    memset(&cp, 0, sizeof cp);
-    cp.S = S;
-    cp.L = L;
-    cp.ni = 6;
-    cp.omega_s = ws;
-    cp.xi_s = xs;
-    cp.m_si = s.sc_cant.m_di;
-    cp.ldmsi = S;
-    cp.M_ii = s.sc_cant.M_ii;
-    cp.Omega_l = Om;
-    cp.xi_l = xl;
-    cp.Psi = Psi;
-    cp.ldpsi = 6;
-    cp.M0 = M0;
-    cp.start = variant == GM_SAMPLE_CUTOFF ? GM_TR_START_STATIC
-                                           : GM_TR_START_REST;
+    coupled_setup(&cp, &s, S, L, ws, xs, Om, xl, Psi, M0, variant);
     /* the interface acceleration Psi Q'' as the map's rows */
     size_t Nc = L + S;
     double *Ca = calloc(6 * Nc, sizeof *Ca);
@@ -604,22 +615,7 @@ static int damp3_problem(int variant, int ke, damp3_res *r)
                          : damp3_table(ws[q] / (2 * 3.14159265358979323846));
     }
     gm_tr_coupled cp;
-    memset(&cp, 0, sizeof cp);
-    cp.S = S;
-    cp.L = L;
-    cp.ni = 6;
-    cp.omega_s = ws;
-    cp.xi_s = xs;
-    cp.m_si = s.sc_cant.m_di;
-    cp.ldmsi = S;
-    cp.M_ii = s.sc_cant.M_ii;
-    cp.Omega_l = Om;
-    cp.xi_l = xl;
-    cp.Psi = Psi;
-    cp.ldpsi = 6;
-    cp.M0 = M0;
-    cp.start = variant == GM_SAMPLE_CUTOFF ? GM_TR_START_STATIC
-                                           : GM_TR_START_REST;
+    coupled_setup(&cp, &s, S, L, ws, xs, Om, xl, Psi, M0, variant);
     size_t Nc = L + S;
     double *Ca = calloc(6 * Nc, sizeof *Ca);
     for (size_t l = 0; l < L; l++)
